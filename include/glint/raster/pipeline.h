@@ -1,0 +1,154 @@
+// glint/raster/pipeline.h -- the emulated GPU: vertex stage, clipping, rasterization,
+// interpolation, depth test, pixel stage, output merge.
+//
+// This header is the contract between the raster module and everything that draws
+// (shading/, highlight/, render/). Its implementation lives in src/raster/, split as
+// llvmpipe splits it: setup (assembly, clipping, viewport, snapping, culling), binning
+// (tiles), rasterization (edge functions, fill rule), and per-tile shading/merge.
+//
+// Conventions (fixed; golden images depend on them)
+//  - Clip space is Direct3D/Vulkan style: visible where -w <= x, y <= w and 0 <= z <= w.
+//  - Window space: x right, y down, pixel (0,0) top-left, pixel centres at (i + 0.5, j + 0.5).
+//    NDC y = +1 maps to the top row.
+//  - Positions snap to 16.8 fixed point (raster/fixed_point.h), round to nearest even.
+//  - Front faces are counter-clockwise as seen by the viewer (OpenGL's default); culling is
+//    decided from the snapped positions.
+//  - Fill rule: Direct3D 11 top-left. A pixel centre on an edge shared by two triangles is
+//    drawn by exactly one of them.
+//  - Depth is z/w, interpolated linearly in screen space, stored as float32, cleared to 1.
+//  - Varyings are interpolated perspective-correctly at pixel centres unless declared
+//    no-perspective (linear in screen space) or flat (the provoking vertex: the first vertex
+//    of the triangle as given in the index list).
+//  - Within a draw, and across draws, every pixel sees its primitives in submission order,
+//    whatever the thread count: the screen is cut into tiles (raster/fixed_point.h), every
+//    tile is shaded whole by one thread, its primitives in order. Output is bit-identical
+//    for any ThreadPool size.
+//
+// What it does not do: it knows nothing of meshes, lights or materials. Shaders are small
+// const interfaces called on batches (no virtual call per pixel).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "glint/core/parallel.h"
+
+namespace glint::raster {
+
+inline constexpr int kMaxVaryings = 16;
+// Fragments handed to a pixel shader per call (at most).
+inline constexpr int kFragmentBatch = 64;
+
+enum class Interpolation : uint8_t { kPerspective, kNoPerspective, kFlat };
+
+struct VaryingLayout {
+  int count = 0;  // 0..kMaxVaryings
+  std::array<Interpolation, kMaxVaryings> modes{};  // modes[k] for varying k < count
+};
+
+// Vertex stage. shade_vertices is called concurrently on disjoint ranges and must be const
+// and free of side effects.
+class VertexShader {
+ public:
+  virtual ~VertexShader() = default;
+  virtual VaryingLayout varyings() const = 0;
+  // For every vertex i in [begin, end) of the draw's vertex buffer write
+  //   clip[i - begin]                              the clip-space position,
+  //   varyings[(i - begin) * kMaxVaryings + k]     varying k < varyings().count.
+  virtual void shade_vertices(int32_t begin, int32_t end, glm::vec4* clip,
+                              float* varyings) const = 0;
+};
+
+// Up to kFragmentBatch fragments of one primitive, all inside one tile.
+struct FragmentBatch {
+  int count = 0;
+  const int32_t* x = nullptr;  // [count] pixel column in the render target
+  const int32_t* y = nullptr;  // [count] pixel row in the render target
+  const float* depth = nullptr;  // [count] interpolated z/w, in [0, 1]
+  const float* varyings = nullptr;  // [count * kMaxVaryings]: varyings[i * kMaxVaryings + k]
+  int32_t primitive = 0;  // index of the triangle within the draw call's triangle list
+  bool front_facing = true;
+};
+
+// Pixel stage. shade_pixels is called concurrently for different tiles and must be const.
+class PixelShader {
+ public:
+  virtual ~PixelShader() = default;
+  // Writes color[i] (linear RGBA; premultiplied when the blend mode is kPremultipliedOver)
+  // and keep[i] (0 discards the fragment: no depth or colour write) for i < in.count.
+  virtual void shade_pixels(const FragmentBatch& in, glm::vec4* color, uint8_t* keep) const = 0;
+};
+
+enum class CullMode : uint8_t { kNone, kBack, kFront };
+enum class FrontFace : uint8_t { kCounterClockwise, kClockwise };
+enum class DepthTest : uint8_t { kLess, kLessEqual, kEqual, kAlways };
+// kReplace: dst = src. kAdd: dst += src. kPremultipliedOver: dst = src + (1 - src.a) * dst.
+enum class BlendMode : uint8_t { kReplace, kAdd, kPremultipliedOver };
+
+struct PipelineState {
+  CullMode cull = CullMode::kBack;
+  FrontFace front_face = FrontFace::kCounterClockwise;
+  DepthTest depth_test = DepthTest::kLess;
+  bool depth_write = true;
+  BlendMode blend = BlendMode::kReplace;
+};
+
+struct DrawCall {
+  const VertexShader* vertex_shader = nullptr;
+  const PixelShader* pixel_shader = nullptr;
+  int32_t vertex_count = 0;
+  const std::array<int32_t, 3>* triangles = nullptr;  // [triangle_count] indices < vertex_count
+  int32_t triangle_count = 0;
+  PipelineState state;
+};
+
+// A float32 RGBA colour target with a float32 depth buffer, row-major from the top-left.
+struct Framebuffer {
+  int width = 0, height = 0;
+  std::vector<glm::vec4> color;  // [height * width]
+  std::vector<float> depth;      // [height * width]
+
+  Framebuffer() = default;
+  Framebuffer(int w, int h, glm::vec4 clear_color = glm::vec4(0), float clear_depth = 1.0f)
+      : width(w), height(h), color(size_t(w) * h, clear_color), depth(size_t(w) * h, clear_depth) {}
+  glm::vec4& at(int x, int y) { return color[size_t(y) * width + x]; }
+  const glm::vec4& at(int x, int y) const { return color[size_t(y) * width + x]; }
+};
+
+// Counters and per-stage times of the draws since the last reset (for glint bench).
+struct DrawStats {
+  int64_t draws = 0, triangles_in = 0, triangles_culled = 0, triangles_clipped = 0,
+          triangles_rasterized = 0, fragments_shaded = 0;
+  double vertex_ms = 0, setup_ms = 0, raster_ms = 0;  // raster_ms: binning + tiles + shading
+};
+
+// Executes draw calls on a ThreadPool the caller owns. Holds scratch memory reused across
+// draws (no allocation per triangle or pixel), and no state that changes the image.
+class Renderer {
+ public:
+  explicit Renderer(ThreadPool& pool);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Draws into `target` (the viewport is the whole target); complete on return.
+  void draw(const DrawCall& call, Framebuffer& target);
+
+  const DrawStats& stats() const { return stats_; }
+  void reset_stats() { stats_ = {}; }
+
+ private:
+  struct Scratch;
+  ThreadPool& pool_;
+  Scratch* scratch_;
+  DrawStats stats_;
+};
+
+// Box-filters an N x N supersampled target (width and height multiples of `factor`) down to
+// one sample per pixel: the ordered-grid anti-aliasing resolve. Averages in linear space.
+Framebuffer resolve_box(const Framebuffer& supersampled, int factor);
+
+}  // namespace glint::raster

@@ -1,0 +1,62 @@
+// src/cli/args.h -- the command line's one argument parser.
+//
+// Each command declares its options (name, whether it takes a value, help text); parse()
+// rejects unknown options and missing values with a UsageError (exit code 2). Options may be
+// given as "--name value" or "--name=value"; "-o" is the only short option glint uses.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace glint::cli {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct OptionSpec {
+  std::string name;   // "--threads" or "-o"
+  std::string value;  // placeholder shown in help ("N"), empty for a flag
+  std::string help;
+  bool repeatable = false;  // value options only: every occurrence is kept
+};
+
+struct CommandSpec {
+  std::string name;      // "render"
+  std::string synopsis;  // "SCENE -o OUT.exr [options]"
+  std::string summary;   // one line
+  int min_positional = 0, max_positional = 0;
+  std::vector<OptionSpec> options;
+};
+
+class Args {
+ public:
+  // Parses argv[first..argc). Throws UsageError naming the command.
+  static Args parse(const CommandSpec& spec, int argc, char** argv, int first);
+
+  bool help() const { return help_; }
+  bool has(const std::string& name) const { return values_.count(name) > 0; }
+  std::optional<std::string> get(const std::string& name) const;
+  const std::vector<std::string>& all(const std::string& name) const;
+  std::string get_or(const std::string& name, const std::string& fallback) const;
+  int get_int(const std::string& name, int fallback, int min, int max) const;
+  const std::vector<std::string>& positional() const { return positional_; }
+
+ private:
+  const CommandSpec* spec_ = nullptr;
+  bool help_ = false;
+  std::map<std::string, std::vector<std::string>> values_;
+  std::vector<std::string> positional_;
+};
+
+std::string help_text(const CommandSpec& spec);
+
+// "WxH" -> {W, H}; throws UsageError.
+std::pair<int, int> parse_size(const std::string& option, const std::string& text);
+// "A:B" (inclusive) or "K" -> {A, B}; throws UsageError.
+std::pair<int, int> parse_frame_range(const std::string& option, const std::string& text);
+
+}  // namespace glint::cli

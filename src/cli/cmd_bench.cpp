@@ -1,0 +1,15 @@
+// glint bench -- placeholder until its issue lands; says so and fails.
+#include <iostream>
+
+#include "cli/commands.h"
+
+namespace glint::cli {
+namespace {
+const CommandSpec kSpec{"bench", "[options]", "(not built yet)", 0, 8, {}};
+int run(const Args&) {
+  std::cerr << "glint bench: not built yet\n";
+  return 1;
+}
+}  // namespace
+const Command kBenchCommand{&kSpec, run};
+}  // namespace glint::cli

@@ -1,0 +1,15 @@
+// glint coherence -- placeholder until its issue lands; says so and fails.
+#include <iostream>
+
+#include "cli/commands.h"
+
+namespace glint::cli {
+namespace {
+const CommandSpec kSpec{"coherence", "[options]", "(not built yet)", 0, 8, {}};
+int run(const Args&) {
+  std::cerr << "glint coherence: not built yet\n";
+  return 1;
+}
+}  // namespace
+const Command kCoherenceCommand{&kSpec, run};
+}  // namespace glint::cli

@@ -1,0 +1,15 @@
+// glint diff -- placeholder until its issue lands; says so and fails.
+#include <iostream>
+
+#include "cli/commands.h"
+
+namespace glint::cli {
+namespace {
+const CommandSpec kSpec{"diff", "[options]", "(not built yet)", 0, 8, {}};
+int run(const Args&) {
+  std::cerr << "glint diff: not built yet\n";
+  return 1;
+}
+}  // namespace
+const Command kDiffCommand{&kSpec, run};
+}  // namespace glint::cli

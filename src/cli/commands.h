@@ -1,0 +1,24 @@
+// src/cli/commands.h -- the glint commands. Each lives in its own cmd_<name>.cpp, parses its
+// own arguments with cli/args.h, and returns the process exit code:
+//   0 success, 1 failure, 2 bad input or usage (one line on stderr). `glint diff` has its
+//   own codes (see cmd_diff.cpp).
+#pragma once
+
+#include "cli/args.h"
+
+namespace glint::cli {
+
+struct Command {
+  const CommandSpec* spec;
+  int (*run)(const Args& args);
+};
+
+// Defined by each cmd_<name>.cpp.
+extern const Command kRenderCommand;
+extern const Command kBenchCommand;
+extern const Command kCurvatureCommand;
+extern const Command kDiffCommand;
+extern const Command kGoldenCommand;
+extern const Command kCoherenceCommand;
+
+}  // namespace glint::cli

@@ -1,0 +1,3 @@
+// The one main() for every module's test executable.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# tools/setup.sh -- everything the two README commands need, done once, quick when done.
+#  1. Debian packages that are missing are installed (as root, with apt-get).
+#  2. The real meshes the scenes use are extracted from Debian's libcgal-demo into
+#     build/meshes/ (never committed).
+#  3. CMake configures build/ (Ninja, Release) if it has not, and builds.
+# Usage: tools/setup.sh [ninja targets...]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build="$root/build"
+
+packages=(cmake ninja-build g++ pkg-config libcgal-dev libeigen3-dev libopenimageio-dev
+  openimageio-tools libopenexr-dev libglm-dev nlohmann-json3-dev doctest-dev libcgal-demo
+  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "setup: missing packages and not root; run: sudo apt-get install ${missing[*]}" >&2
+    exit 2
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq >&2
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi
+
+meshes="$build/meshes"
+archive=/usr/share/doc/libcgal-dev/data.tar.gz
+if [ ! -f "$meshes/.extracted" ]; then
+  mkdir -p "$meshes"
+  tar -xzf "$archive" -C "$meshes" --strip-components=2 \
+    data/meshes/head.off data/meshes/mannequin-devil.off data/meshes/knot1.off
+  touch "$meshes/.extracted"
+fi
+
+if [ ! -f "$build/build.ninja" ]; then
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >&2
+fi
+cmake --build "$build" -- "$@" >&2
