@@ -1,0 +1,27 @@
+// glint/mesh/adjacency.h -- who touches whom, computed once per mesh.
+//
+// Both the curvature ball walk (method.md §1) and the projector restriction walk (§7) run
+// over this; it is built once when a mesh is loaded and never per frame.
+//  - vertex -> incident triangles, compressed rows (CSR), triangles in increasing index.
+//  - triangle -> the triangle across each edge. Edge k of triangle t joins
+//    triangles[t][k] and triangles[t][(k + 1) % 3]. -1 marks a boundary edge, and also a
+//    non-manifold edge (shared by more than two triangles): neither walk crosses those.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "glint/mesh/triangle_mesh.h"
+
+namespace glint {
+
+struct MeshAdjacency {
+  std::vector<int32_t> vertex_triangle_offsets;  // #V + 1
+  std::vector<int32_t> vertex_triangles;         // incident triangles of v at [offsets[v], offsets[v+1])
+  std::vector<std::array<int32_t, 3>> triangle_neighbors;  // #F, -1 across boundary/non-manifold
+};
+
+MeshAdjacency build_adjacency(const TriangleMesh& mesh);
+
+}  // namespace glint
