@@ -1,15 +1,77 @@
-// glint bench -- placeholder until its issue lands; says so and fails.
+// glint bench -- per-stage median milliseconds per frame, as JSON on stdout.
+#include <algorithm>
+#include <chrono>
 #include <iostream>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/commands.h"
+#include "glint/render/render_frame.h"
+#include "glint/scene/scene.h"
 
 namespace glint::cli {
 namespace {
-const CommandSpec kSpec{"bench", "[options]", "(not built yet)", 0, 8, {}};
-int run(const Args&) {
-  std::cerr << "glint bench: not built yet\n";
-  return 1;
+
+const CommandSpec kSpec{
+    "bench",
+    "SCENE [options]",
+    "Render frames of a scene and print per-stage median milliseconds per frame as JSON.\n"
+    "Loading and one-time preprocessing are reported apart from the frame.",
+    1,
+    1,
+    {
+        {"--frames", "N", "frames to time (default 20), after 2 untimed warm-up frames"},
+        {"--threads", "N", "worker threads (default: all cores)"},
+        {"--size", "WxH", "override the scene's image size"},
+    }};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
+
+int run(const Args& args) {
+  const Scene scene = load_scene(args.positional()[0]);
+  const int frames = args.get_int("--frames", 20, 1, 100000);
+  const int threads = args.get_int("--threads", 0, 1, 256);
+  FrameRequest request;
+  if (auto size = args.get("--size")) std::tie(request.width, request.height) = parse_size("--size", *size);
+  ThreadPool pool(threads);
+  const PreparedScene prepared = prepare_scene(scene, pool);
+
+  std::vector<double> total, base, aov, resolve, vertex, setup, raster;
+  for (int i = -2; i < frames; ++i) {
+    request.frame = std::max(i, 0) % scene.animation.frames;
+    const FrameResult r = render_frame(scene, prepared, request, pool);
+    if (i < 0) continue;
+    total.push_back(r.times.total);
+    base.push_back(r.times.base_pass);
+    aov.push_back(r.times.aov_passes);
+    resolve.push_back(r.times.resolve);
+    vertex.push_back(r.stats.vertex_ms);
+    setup.push_back(r.stats.setup_ms);
+    raster.push_back(r.stats.raster_ms);
+  }
+  nlohmann::ordered_json j;
+  j["scene"] = scene.path.string();
+  j["width"] = request.width ? request.width : scene.image.width;
+  j["height"] = request.height ? request.height : scene.image.height;
+  j["threads"] = pool.size();
+  j["frames"] = frames;
+  j["triangles"] = prepared.mesh.triangle_count();
+  j["vertices"] = prepared.mesh.vertex_count();
+  j["load_ms"] = prepared.load_ms;
+  j["preprocess_ms"] = prepared.preprocess_ms;
+  j["frame_ms"] = median(total);
+  j["stages_ms"] = {{"vertex", median(vertex)},     {"setup", median(setup)},
+                    {"raster_and_shade", median(raster)}, {"base_pass", median(base)},
+                    {"aov_passes", median(aov)},    {"resolve", median(resolve)}};
+  j["fps"] = median(total) > 0 ? 1000.0 / median(total) : 0.0;
+  std::cout << j.dump(2) << "\n";
+  return 0;
+}
+
 }  // namespace
 const Command kBenchCommand{&kSpec, run};
 }  // namespace glint::cli

@@ -1,0 +1,66 @@
+// glint/scene/json_reader.h -- strict reading of JSON objects, with the place of every error.
+//
+// A scene names only what it uses, so every key is optional unless said otherwise, and a key
+// the reader was not asked for is an error naming its JSON pointer and the nearest known key:
+//   scenes/knot.json: /lights/0/colour: unknown key (did you mean "color"?)
+// Usage: construct over an object, call get()/child() for every key the format knows, then
+// finish(), which throws for anything left over.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <nlohmann/json.hpp>
+
+namespace glint {
+
+class JsonReader {
+ public:
+  // value must be an object (else InputError at `pointer`). file: for messages.
+  JsonReader(const nlohmann::json& value, std::string file, std::string pointer);
+
+  const std::string& file() const { return file_; }
+  const std::string& pointer() const { return pointer_; }
+  bool has(const std::string& key);  // marks the key known
+
+  double number(const std::string& key, double fallback, double min, double max);
+  int integer(const std::string& key, int fallback, int min, int max);
+  bool boolean(const std::string& key, bool fallback);
+  std::string string(const std::string& key, const std::string& fallback);
+  // One of `choices`; the error lists them.
+  std::string choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& choices);
+  glm::dvec3 vec3(const std::string& key, const glm::dvec3& fallback);
+  glm::vec4 color4(const std::string& key, const glm::vec4& fallback);  // 3 or 4 numbers
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback);
+
+  // Calls read(child) if `key` is present (an object).
+  void object(const std::string& key, const std::function<void(JsonReader&)>& read);
+  // Calls read(child, index) for every element of the array `key` (objects).
+  void array_of_objects(const std::string& key,
+                        const std::function<void(JsonReader&, size_t index)>& read);
+
+  // Throws InputError for the first key that no call above asked for.
+  void finish() const;
+
+  // Throws InputError at this object's `key`.
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+
+ private:
+  const nlohmann::json* get_known(const std::string& key);
+  std::string at(const std::string& key) const { return pointer_ + "/" + key; }
+
+  const nlohmann::json& value_;
+  std::string file_, pointer_;
+  std::set<std::string> known_;
+};
+
+// Levenshtein distance, for "did you mean".
+int edit_distance(const std::string& a, const std::string& b);
+
+}  // namespace glint

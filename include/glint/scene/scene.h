@@ -1,0 +1,79 @@
+// glint/scene/scene.h -- a scene as plain data, read from JSON (docs/scene-format.md).
+//
+// Conventions
+//  - World space: right-handed, y up, scene units. Angles in the file are degrees.
+//  - The object is placed by world_from_object = T(translate) * R(animation, frame) *
+//    R(rotate) * S(scale): uniform scale, then the static rotation, then the animation's
+//    rotation about its axis through the object-space origin, then the translation. Rigid
+//    plus uniform scale only, so curvature computed once in object space stays valid (it
+//    scales by 1/scale).
+//  - A scene names only what it uses: no highlights section, no curvature, no highlight pass.
+// The scene module only reads and validates; it loads no mesh and renders nothing.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "glint/mesh/procedural.h"
+#include "glint/shading/material.h"
+
+namespace glint {
+
+enum class Projection { kPerspective, kOrthographic };
+
+struct CameraDesc {
+  Projection projection = Projection::kPerspective;
+  glm::dvec3 position = glm::dvec3(0, 0, 4);
+  glm::dvec3 target = glm::dvec3(0);
+  glm::dvec3 up = glm::dvec3(0, 1, 0);
+  double fov_y_degrees = 45.0;  // perspective: vertical field of view
+  double ortho_height = 3.0;    // orthographic: height of the view volume, world units
+  double near = 0.1, far = 100.0;
+};
+
+struct MeshSource {
+  std::filesystem::path file;  // resolved against the scene file's folder; empty if procedural
+  std::optional<SurfaceParams> procedural;
+};
+
+struct ObjectTransform {
+  glm::dvec3 translate = glm::dvec3(0);
+  glm::dvec3 rotate_axis = glm::dvec3(0, 1, 0);
+  double rotate_degrees = 0;
+  double scale = 1;
+};
+
+struct Animation {
+  glm::dvec3 axis = glm::dvec3(0, 1, 0);
+  double degrees_per_frame = 0;
+  int frames = 1;  // frames 0 .. frames-1 make the whole animation
+};
+
+struct ImageDesc {
+  int width = 512, height = 512;
+  int samples = 1;  // ordered N x N supersampling per pixel, box resolve; 1 = off
+  glm::vec4 background = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);  // linear RGBA
+};
+
+struct Scene {
+  std::filesystem::path path;  // the file it came from
+  ImageDesc image;
+  CameraDesc camera;
+  std::vector<Light> lights;  // default: one directional light from (1, 1, 1)
+  Material material;
+  MeshSource mesh;
+  ObjectTransform transform;
+  Animation animation;
+};
+
+// Reads and validates a scene file. Throws InputError naming the file and JSON pointer.
+Scene load_scene(const std::filesystem::path& path);
+// The same from text (tests); `name` stands for the file in messages and resolves paths.
+Scene parse_scene(const std::string& text, const std::filesystem::path& name);
+
+}  // namespace glint

@@ -1,0 +1,107 @@
+// glint/shading/surface_shaders.h -- the base-pass shader pairs on the raster pipeline:
+// per-pixel Blinn-Phong, Gouraud (per-vertex Blinn-Phong), cartoon shading, and the AOV
+// shaders (world normal, thresholded specular mask).
+//
+// Conventions
+//  - Vertex data come straight from the TriangleMesh (object space, double). The vertex stage
+//    transforms in double and hands float varyings on, as a GPU's float pipeline would after
+//    a double-precision set-up on the host: clip = clip_from_world * world_from_object * p.
+//  - Surface varyings (SurfaceVertexShader): 0..2 world position, 3..5 world normal (not
+//    normalised after interpolation; the pixel shaders normalise), perspective-correct.
+//  - Gouraud varyings: 0..2 linear RGB colour, perspective-correct.
+//  - Normals transform with the inverse transpose of world_from_object's upper 3x3.
+//  - Pixel shaders write linear RGB with alpha 1 and never discard.
+#pragma once
+
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "glint/mesh/triangle_mesh.h"
+#include "glint/raster/pipeline.h"
+#include "glint/shading/blinn_phong.h"
+#include "glint/shading/material.h"
+
+namespace glint {
+
+// Everything the base shaders read besides the vertex data. Built once per frame.
+struct SurfaceUniforms {
+  glm::dmat4 world_from_object{1.0};
+  glm::dmat4 clip_from_world{1.0};
+  Material material;
+  std::vector<ShaderLight> lights;  // world space
+  ViewPoint view;
+};
+
+std::vector<ShaderLight> to_shader_lights(const std::vector<Light>& lights);
+
+class SurfaceVertexShader final : public raster::VertexShader {
+ public:
+  SurfaceVertexShader(const TriangleMesh& mesh, const SurfaceUniforms& uniforms);
+  raster::VaryingLayout varyings() const override;
+  void shade_vertices(int32_t begin, int32_t end, glm::vec4* clip, float* varyings) const override;
+
+ private:
+  const TriangleMesh& mesh_;
+  glm::dmat4 clip_from_object_;
+  glm::dmat4 world_from_object_;
+  glm::dmat3 normal_from_object_;
+};
+
+class GouraudVertexShader final : public raster::VertexShader {
+ public:
+  GouraudVertexShader(const TriangleMesh& mesh, const SurfaceUniforms& uniforms);
+  raster::VaryingLayout varyings() const override;
+  void shade_vertices(int32_t begin, int32_t end, glm::vec4* clip, float* varyings) const override;
+
+ private:
+  SurfaceVertexShader surface_;
+  const SurfaceUniforms& uniforms_;
+};
+
+class PhongPixelShader final : public raster::PixelShader {
+ public:
+  explicit PhongPixelShader(const SurfaceUniforms& uniforms) : u_(uniforms) {}
+  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override;
+
+ private:
+  const SurfaceUniforms& u_;
+};
+
+class CartoonPixelShader final : public raster::PixelShader {
+ public:
+  explicit CartoonPixelShader(const SurfaceUniforms& uniforms) : u_(uniforms) {}
+  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override;
+
+ private:
+  const SurfaceUniforms& u_;
+};
+
+// Writes the interpolated varyings 0..2 as RGB (Gouraud's colour).
+class VaryingColorPixelShader final : public raster::PixelShader {
+ public:
+  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override;
+};
+
+// AOV: the normalised world normal (surface varyings 3..5) as RGB, alpha 1.
+class NormalAovPixelShader final : public raster::PixelShader {
+ public:
+  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override;
+};
+
+// AOV: 1 where the Blinn-Phong highlight of light `light_index` is inside the threshold
+// region N.H >= s_t (normalised per-pixel N and H, N.L > 0), else 0; in R, alpha 1. It is
+// the truth that a projected circle highlight is measured against.
+class SpecularMaskPixelShader final : public raster::PixelShader {
+ public:
+  SpecularMaskPixelShader(const SurfaceUniforms& uniforms, int light_index, float threshold)
+      : u_(uniforms), light_(light_index), threshold_(threshold) {}
+  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override;
+
+ private:
+  const SurfaceUniforms& u_;
+  int light_;
+  float threshold_;
+};
+
+}  // namespace glint

@@ -1,0 +1,183 @@
+#include <fstream>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+
+#include "glint/core/error.h"
+#include "glint/scene/json_reader.h"
+#include "glint/scene/scene.h"
+
+namespace glint {
+
+namespace {
+
+constexpr double kHuge = 1e12;
+
+glm::dvec3 unit(JsonReader& r, const std::string& key, const glm::dvec3& fallback) {
+  const glm::dvec3 v = r.vec3(key, fallback);
+  const double len = glm::length(v);
+  if (!(len > 1e-12)) r.fail(key, "must be a non-zero vector");
+  return v / len;
+}
+
+void read_image(JsonReader& r, ImageDesc& image) {
+  image.width = r.integer("width", image.width, 1, 16384);
+  image.height = r.integer("height", image.height, 1, 16384);
+  image.samples = r.integer("samples", image.samples, 1, 8);
+  image.background = r.color4("background", image.background);
+}
+
+void read_camera(JsonReader& r, CameraDesc& c) {
+  c.projection = r.choice("projection", "perspective", {"perspective", "orthographic"}) ==
+                         "perspective"
+                     ? Projection::kPerspective
+                     : Projection::kOrthographic;
+  c.position = r.vec3("position", c.position);
+  c.target = r.vec3("target", c.target);
+  c.up = unit(r, "up", c.up);
+  c.fov_y_degrees = r.number("fov", c.fov_y_degrees, 1e-3, 179.0);
+  c.ortho_height = r.number("height", c.ortho_height, 1e-9, kHuge);
+  c.near = r.number("near", c.near, 1e-9, kHuge);
+  c.far = r.number("far", c.far, 1e-9, kHuge);
+  if (!(c.far > c.near)) r.fail("far", "must be greater than near");
+  const glm::dvec3 forward = c.target - c.position;
+  if (!(glm::length(forward) > 1e-12)) r.fail("target", "must differ from position");
+  if (glm::length(glm::cross(glm::normalize(forward), c.up)) < 1e-9)
+    r.fail("up", "must not be parallel to the view direction");
+}
+
+glm::vec3 rgb(JsonReader& r, const std::string& key, const glm::vec3& fallback) {
+  const glm::vec4 c = r.color4(key, glm::vec4(fallback, 1.0f));
+  return glm::vec3(c);
+}
+
+void read_light(JsonReader& r, Light& l) {
+  l.kind = r.choice("type", "directional", {"directional", "point"}) == "point"
+               ? LightKind::kPoint
+               : LightKind::kDirectional;
+  if (l.kind == LightKind::kDirectional) {
+    l.direction = unit(r, "direction", l.direction);
+  } else {
+    l.position = r.vec3("position", l.position);
+  }
+  l.color = rgb(r, "color", l.color);
+}
+
+void read_material(JsonReader& r, Material& m) {
+  const std::string s = r.choice("shading", "phong", {"phong", "gouraud", "cartoon"});
+  m.model = s == "phong" ? ShadingModel::kPhong
+            : s == "gouraud" ? ShadingModel::kGouraud
+                             : ShadingModel::kCartoon;
+  m.albedo = rgb(r, "albedo", m.albedo);
+  m.k_a = float(r.number("ka", m.k_a, 0, kHuge));
+  m.k_d = float(r.number("kd", m.k_d, 0, kHuge));
+  m.k_s = float(r.number("ks", m.k_s, 0, kHuge));
+  m.shininess = float(r.number("shininess", m.shininess, 0, 1e6));
+  m.cartoon_specular = r.boolean("cartoon_specular", m.cartoon_specular);
+  r.object("ramp", [&](JsonReader& ramp) {
+    std::vector<double> t = ramp.numbers("thresholds", {}), l = ramp.numbers("levels", {});
+    if (!ramp.has("thresholds") || !ramp.has("levels"))
+      ramp.fail("levels", "a ramp needs both thresholds and levels");
+    if (l.size() != t.size() + 1) ramp.fail("levels", "needs one more entry than thresholds");
+    for (size_t i = 1; i < t.size(); ++i)
+      if (!(t[i] > t[i - 1])) ramp.fail("thresholds", "must be increasing");
+    m.ramp.thresholds.assign(t.begin(), t.end());
+    m.ramp.levels.assign(l.begin(), l.end());
+  });
+}
+
+void read_mesh(JsonReader& r, MeshSource& mesh, const std::filesystem::path& scene_path) {
+  const bool has_file = r.has("file"), has_procedural = r.has("procedural");
+  if (has_file == has_procedural)
+    r.fail(has_file ? "procedural" : "file", "give exactly one of \"file\" and \"procedural\"");
+  if (has_file) {
+    const std::filesystem::path file = r.string("file", "");
+    mesh.file = file.is_absolute() ? file : scene_path.parent_path() / file;
+    return;
+  }
+  SurfaceParams p;
+  const std::string kind = r.string("procedural", "");
+  if (!parse_surface_kind(kind, &p.kind))
+    r.fail("procedural", "\"" + kind +
+                             "\" is not one of \"sphere\", \"icosphere\", \"ellipsoid\", "
+                             "\"torus\", \"cylinder\", \"plane\", \"saddle\", \"torus_knot\"");
+  p.radius = r.number("radius", p.radius, 1e-12, kHuge);
+  p.radii = r.vec3("radii", p.radii);
+  p.major_radius = r.number("major_radius", p.major_radius, 1e-12, kHuge);
+  p.minor_radius = r.number("minor_radius", p.minor_radius, 1e-12, kHuge);
+  p.height = r.number("height", p.height, 1e-12, kHuge);
+  p.size = r.number("size", p.size, 1e-12, kHuge);
+  p.saddle_scale = r.number("saddle_scale", p.saddle_scale, -kHuge, kHuge);
+  p.knot_p = r.integer("p", p.knot_p, 1, 64);
+  p.knot_q = r.integer("q", p.knot_q, 1, 64);
+  p.tube_radius = r.number("tube_radius", p.tube_radius, 1e-12, kHuge);
+  p.resolution_u = r.integer("resolution_u", p.resolution_u, 3, 1 << 16);
+  p.resolution_v = r.integer("resolution_v", p.resolution_v, 3, 1 << 16);
+  p.subdivisions = r.integer("subdivisions", p.subdivisions, 0, 9);
+  mesh.procedural = p;
+}
+
+void read_transform(JsonReader& r, ObjectTransform& t) {
+  t.translate = r.vec3("translate", t.translate);
+  t.scale = r.number("scale", t.scale, 1e-12, kHuge);
+  r.object("rotate", [&](JsonReader& rot) {
+    t.rotate_axis = unit(rot, "axis", t.rotate_axis);
+    t.rotate_degrees = rot.number("degrees", 0, -kHuge, kHuge);
+  });
+}
+
+void read_animation(JsonReader& r, Animation& a) {
+  a.axis = unit(r, "axis", a.axis);
+  a.degrees_per_frame = r.number("degrees_per_frame", a.degrees_per_frame, -kHuge, kHuge);
+  a.frames = r.integer("frames", a.frames, 1, 1000000);
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::filesystem::path& name) {
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is the offset of the error; turn it into a line number.
+    size_t line = 1;
+    for (size_t i = 0; i < std::min(text.size(), size_t(e.byte ? e.byte - 1 : 0)); ++i)
+      line += text[i] == '\n';
+    std::string what = e.what();
+    if (auto pos = what.find("parse error"); pos != std::string::npos) what = what.substr(pos);
+    throw InputError(name.string(), "line " + std::to_string(line), "invalid JSON: " + what);
+  }
+  Scene scene;
+  scene.path = name;
+  JsonReader r(root, name.string(), "");
+  r.string("comment", "");  // free text, ignored
+  r.object("image", [&](JsonReader& c) { read_image(c, scene.image); });
+  r.object("camera", [&](JsonReader& c) { read_camera(c, scene.camera); });
+  if (r.has("lights")) {
+    r.array_of_objects("lights", [&](JsonReader& c, size_t) {
+      Light l;
+      read_light(c, l);
+      scene.lights.push_back(l);
+    });
+    if (scene.lights.empty()) r.fail("lights", "an empty list: give at least one light");
+  } else {
+    scene.lights.push_back(Light{});
+  }
+  r.object("material", [&](JsonReader& c) { read_material(c, scene.material); });
+  if (!r.has("mesh")) throw InputError(name.string(), "/mesh", "missing: a scene needs a mesh");
+  r.object("mesh", [&](JsonReader& c) { read_mesh(c, scene.mesh, name); });
+  r.object("transform", [&](JsonReader& c) { read_transform(c, scene.transform); });
+  r.object("animation", [&](JsonReader& c) { read_animation(c, scene.animation); });
+  r.finish();
+  return scene;
+}
+
+Scene load_scene(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "", "cannot open scene file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_scene(text.str(), path);
+}
+
+}  // namespace glint
