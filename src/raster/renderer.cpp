@@ -1,0 +1,139 @@
+// Renderer::draw: the stages in order -- vertex shading, setup, binning, tiles -- and
+// resolve_box.
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <string>
+
+#include "glint/core/error.h"
+#include "glint/raster/pipeline.h"
+#include "raster/setup.h"
+#include "raster/tile.h"
+
+namespace glint::raster {
+
+// Fixed chunk sizes (they fix which work goes together, never which thread does it).
+namespace {
+constexpr int64_t kVertexChunk = 1024;
+constexpr int64_t kSetupChunk = 1024;
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+// Memory reused across draws: it only grows, so steady-state draws allocate nothing.
+struct Renderer::Scratch {
+  std::vector<glm::vec4> clip;  // [vertex_count] vertex shader output positions
+  std::vector<float> varyings;  // [vertex_count * kMaxVaryings]
+  detail::PostVertices post;    // [vertex_count] window data
+  std::vector<detail::SetupChunk> chunks;
+  std::vector<detail::Bin> bins;        // [tiles]
+  std::vector<int64_t> tile_fragments;  // [tiles]
+};
+
+Renderer::Renderer(ThreadPool& pool) : pool_(pool), scratch_(new Scratch) {}
+Renderer::~Renderer() { delete scratch_; }
+
+void Renderer::draw(const DrawCall& call, Framebuffer& target) {
+  GLINT_CHECK(call.vertex_shader != nullptr && call.pixel_shader != nullptr);
+  GLINT_CHECK(call.vertex_count >= 0 && call.triangle_count >= 0);
+  GLINT_CHECK(call.triangle_count == 0 || call.triangles != nullptr);
+  GLINT_CHECK(target.width > 0 && target.height > 0 && target.width <= kMaxTargetSize &&
+              target.height <= kMaxTargetSize);
+  GLINT_CHECK(target.color.size() == size_t(target.width) * target.height &&
+              target.depth.size() == target.color.size());
+  const VaryingLayout layout = call.vertex_shader->varyings();
+  GLINT_CHECK(layout.count >= 0 && layout.count <= kMaxVaryings);
+  for (int32_t i = 0; i < call.triangle_count; ++i)
+    for (int32_t v : call.triangles[i])
+      if (v < 0 || v >= call.vertex_count)
+        throw std::out_of_range("glint::raster::Renderer::draw: triangle " + std::to_string(i) +
+                                " has vertex index " + std::to_string(v) + " out of range");
+
+  Scratch& s = *scratch_;
+  const int W = target.width, H = target.height;
+  const GuardBand guard = guard_band(W, H);
+  ++stats_.draws;
+  stats_.triangles_in += call.triangle_count;
+
+  // Vertex stage, then each vertex's outcode and window position.
+  auto t0 = std::chrono::steady_clock::now();
+  const size_t nv = size_t(call.vertex_count);
+  if (s.clip.size() < nv) s.clip.resize(nv);
+  if (s.varyings.size() < nv * kMaxVaryings) s.varyings.resize(nv * kMaxVaryings);
+  if (s.post.X.size() < nv) s.post.resize(nv);
+  parallel_for(pool_, call.vertex_count, kVertexChunk, [&](int64_t begin, int64_t end) {
+    call.vertex_shader->shade_vertices(int32_t(begin), int32_t(end), s.clip.data() + begin,
+                                       s.varyings.data() + begin * kMaxVaryings);
+    for (int64_t v = begin; v < end; ++v) {
+      const uint8_t code = detail::outcode(s.clip[v], guard);
+      s.post.outcode[v] = code;
+      if (code == 0)
+        detail::to_window(s.clip[v], W, H, s.post.X[v], s.post.Y[v], s.post.z[v], s.post.inv_w[v]);
+    }
+  });
+  stats_.vertex_ms += ms_since(t0);
+
+  // Setup, one fixed chunk of triangles per task.
+  t0 = std::chrono::steady_clock::now();
+  const int chunk_count = int((call.triangle_count + kSetupChunk - 1) / kSetupChunk);
+  if (int(s.chunks.size()) < chunk_count) s.chunks.resize(chunk_count);
+  detail::SetupContext ctx;
+  ctx.width = W, ctx.height = H, ctx.guard = guard, ctx.state = call.state;
+  ctx.layout = layout;
+  ctx.clip = s.clip.data(), ctx.varyings = s.varyings.data(), ctx.post = &s.post;
+  pool_.run(chunk_count, [&](int64_t c) {
+    const int32_t begin = int32_t(c * kSetupChunk);
+    const int32_t end = int32_t(std::min<int64_t>(call.triangle_count, begin + kSetupChunk));
+    detail::setup_triangles(ctx, call.triangles, begin, end, s.chunks[c]);
+  });
+  for (int c = 0; c < chunk_count; ++c) {
+    stats_.triangles_culled += s.chunks[c].culled;
+    stats_.triangles_clipped += s.chunks[c].clipped;
+    stats_.triangles_rasterized += int64_t(s.chunks[c].triangles.size());
+  }
+  stats_.setup_ms += ms_since(t0);
+
+  // Binning in submission order, then every tile whole by one thread.
+  t0 = std::chrono::steady_clock::now();
+  const int tiles_x = (W + kTileSize - 1) / kTileSize, tiles_y = (H + kTileSize - 1) / kTileSize;
+  detail::bin_triangles(s.chunks, chunk_count, tiles_x, tiles_y, s.bins);
+  s.tile_fragments.assign(size_t(tiles_x) * tiles_y, 0);
+  detail::TileJob job;
+  job.layout = &layout, job.shader = call.pixel_shader, job.state = call.state;
+  job.target = &target;
+  pool_.run(int64_t(tiles_x) * tiles_y, [&](int64_t tile) {
+    if (s.bins[tile].empty()) return;
+    s.tile_fragments[tile] =
+        detail::render_tile(job, int(tile % tiles_x), int(tile / tiles_x), s.bins[tile]);
+  });
+  for (int64_t f : s.tile_fragments) stats_.fragments_shaded += f;
+  stats_.raster_ms += ms_since(t0);
+}
+
+Framebuffer resolve_box(const Framebuffer& supersampled, int factor) {
+  GLINT_CHECK(factor >= 1 && supersampled.width % factor == 0 && supersampled.height % factor == 0);
+  const int w = supersampled.width / factor, h = supersampled.height / factor;
+  Framebuffer out(w, h);
+  const float n = float(factor * factor);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      // Samples summed row by row, left to right, then divided by N^2 (a fixed order).
+      glm::vec4 sum(0.0f);
+      float depth = std::numeric_limits<float>::infinity();
+      for (int sy = 0; sy < factor; ++sy) {
+        for (int sx = 0; sx < factor; ++sx) {
+          const size_t p = size_t(y * factor + sy) * supersampled.width + (x * factor + sx);
+          sum += supersampled.color[p];
+          depth = std::min(depth, supersampled.depth[p]);
+        }
+      }
+      out.color[size_t(y) * w + x] = sum / n;
+      out.depth[size_t(y) * w + x] = depth;
+    }
+  }
+  return out;
+}
+
+}  // namespace glint::raster

@@ -1,0 +1,264 @@
+// Triangle setup: assembly, clipping, viewport, snapping, culling (see setup.h).
+#include "raster/setup.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace glint::raster::detail {
+namespace {
+
+constexpr uint8_t kOutNonFinite = 128;  // a NaN or infinite component: the triangle is dropped
+
+// Signed distances to the clip planes, in double (the same expressions give the outcodes and
+// the clipper's intersection parameters, so the two never disagree).
+enum Plane { kNear, kFar, kW, kLeft, kRight, kTop, kBottom, kPlaneCount };
+
+inline double plane_distance(int plane, const double p[4], GuardBand g) {
+  switch (plane) {
+    case kNear:
+      return p[2];
+    case kFar:
+      return p[3] - p[2];
+    case kW:
+      return p[3] - double(kMinClipW);
+    case kLeft:
+      return p[0] + double(g.x) * p[3];
+    case kRight:
+      return double(g.x) * p[3] - p[0];
+    case kTop:
+      return double(g.y) * p[3] - p[1];
+    default:
+      return p[1] + double(g.y) * p[3];  // kBottom
+  }
+}
+
+// A polygon vertex during clipping: a position in double, its varyings, and the original
+// vertex it is (or -1 for a point made by the clipper).
+struct ClipVertex {
+  double p[4];
+  float v[kMaxVaryings];
+  int32_t original;
+};
+
+// The largest polygon: a triangle clipped by 7 planes gains at most one vertex per plane.
+constexpr int kMaxPolygon = 3 + kPlaneCount;
+
+// Sutherland-Hodgman against one plane. The intersection is always computed from the inside
+// vertex towards the outside one, so that an edge shared by two triangles is cut at the
+// bit-identical point in both (no cracks along clipped shared edges). Varyings are linear in
+// clip space along the edge.
+int clip_polygon(int plane, GuardBand g, int nvar, const ClipVertex* in, int n, ClipVertex* out) {
+  int m = 0;
+  for (int i = 0; i < n; ++i) {
+    const ClipVertex& a = in[i];
+    const ClipVertex& b = in[i + 1 == n ? 0 : i + 1];
+    const double da = plane_distance(plane, a.p, g);
+    const double db = plane_distance(plane, b.p, g);
+    if (da >= 0) out[m++] = a;
+    if ((da >= 0) != (db >= 0)) {
+      const ClipVertex& inside = da >= 0 ? a : b;
+      const ClipVertex& outside = da >= 0 ? b : a;
+      const double di = da >= 0 ? da : db;
+      const double dout = da >= 0 ? db : da;
+      const double t = di / (di - dout);  // in [0, 1): di >= 0 > dout
+      ClipVertex& c = out[m++];
+      for (int k = 0; k < 4; ++k) c.p[k] = inside.p[k] + t * (outside.p[k] - inside.p[k]);
+      for (int k = 0; k < nvar; ++k)
+        c.v[k] = float(double(inside.v[k]) + t * (double(outside.v[k]) - double(inside.v[k])));
+      c.original = -1;
+    }
+  }
+  return m;
+}
+
+inline int64_t area2_of(const int32_t* X, const int32_t* Y) {
+  return int64_t(X[1] - X[0]) * (Y[2] - Y[0]) - int64_t(X[2] - X[0]) * (Y[1] - Y[0]);
+}
+
+// Fills bbox from the snapped positions; false when no pixel centre of the target can be
+// inside it. Pixel i's centre is at i * 256 + 128, so the first pixel at or right of X is
+// ceil((X - 128) / 256) and the last at or left of X is floor((X - 128) / 256).
+inline bool bounding_box(const int32_t* X, const int32_t* Y, int width, int height, int32_t* bbox) {
+  const int32_t x_min = std::min({X[0], X[1], X[2]}), x_max = std::max({X[0], X[1], X[2]});
+  const int32_t y_min = std::min({Y[0], Y[1], Y[2]}), y_max = std::max({Y[0], Y[1], Y[2]});
+  bbox[0] = std::max(0, (x_min - kSubpixelHalf + kSubpixelScale - 1) >> kSubpixelBits);
+  bbox[1] = std::max(0, (y_min - kSubpixelHalf + kSubpixelScale - 1) >> kSubpixelBits);
+  bbox[2] = std::min(width - 1, (x_max - kSubpixelHalf) >> kSubpixelBits);
+  bbox[3] = std::min(height - 1, (y_max - kSubpixelHalf) >> kSubpixelBits);
+  return bbox[0] <= bbox[2] && bbox[1] <= bbox[3];
+}
+
+// Front-facing: counter-clockwise to the viewer in NDC (y up) is clockwise in window space
+// (y down), where it has a negative area2.
+inline bool is_front(int64_t area2, FrontFace front_face) {
+  return front_face == FrontFace::kCounterClockwise ? area2 < 0 : area2 > 0;
+}
+
+inline bool is_culled(bool front, CullMode cull) {
+  return (cull == CullMode::kBack && !front) || (cull == CullMode::kFront && front);
+}
+
+// Window data of one polygon corner.
+struct WindowVertex {
+  int32_t X, Y;
+  float z, inv_w;
+  const float* var;  // nullptr: a clipper vertex, its varyings at clip_offset in the chunk
+  int64_t clip_offset;
+};
+
+// Emits the triangle (a, b, c) of primitive `prim`, given its facing, with area2 != 0 of
+// the sign that matches the facing. Swaps b and c to make the area positive.
+void emit(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c, int64_t area2,
+          bool front, int32_t prim, const float* flat, int width, int height,
+          std::vector<std::pair<int64_t, int64_t>>& fixups, SetupChunk& out) {
+  SetupTriangle t;
+  const WindowVertex* v[3] = {&a, &b, &c};
+  if (area2 < 0) std::swap(v[1], v[2]), area2 = -area2;
+  for (int i = 0; i < 3; ++i) {
+    t.X[i] = v[i]->X, t.Y[i] = v[i]->Y, t.z[i] = v[i]->z, t.inv_w[i] = v[i]->inv_w;
+    t.var[i] = v[i]->var;
+  }
+  if (!bounding_box(t.X, t.Y, width, height, t.bbox)) return;
+  t.area2 = area2;
+  t.flat = flat;
+  t.primitive = prim;
+  t.front_facing = front;
+  const int64_t index = int64_t(out.triangles.size());
+  for (int i = 0; i < 3; ++i)
+    if (!v[i]->var) fixups.push_back({index * 3 + i, v[i]->clip_offset});
+  out.triangles.push_back(t);
+}
+
+}  // namespace
+
+uint8_t outcode(const glm::vec4& clip, GuardBand guard) {
+  if (!std::isfinite(clip.x) || !std::isfinite(clip.y) || !std::isfinite(clip.z) ||
+      !std::isfinite(clip.w))
+    return kOutNonFinite;
+  const double p[4] = {clip.x, clip.y, clip.z, clip.w};
+  uint8_t code = 0;
+  for (int plane = 0; plane < kPlaneCount; ++plane)
+    if (plane_distance(plane, p, guard) < 0) code |= uint8_t(1u << plane);
+  return code;
+}
+
+void to_window(const glm::vec4& clip, int width, int height, int32_t& X, int32_t& Y, float& z,
+               float& inv_w) {
+  inv_w = 1.0f / clip.w;
+  const float xw = (clip.x * inv_w * 0.5f + 0.5f) * float(width);
+  const float yw = (0.5f - clip.y * inv_w * 0.5f) * float(height);
+  // Scaling by 256 is exact; nearbyint rounds to nearest even in the default mode.
+  const float fx =
+      std::clamp(std::nearbyint(xw * float(kSubpixelScale)), -float(kMaxFixed), float(kMaxFixed));
+  const float fy =
+      std::clamp(std::nearbyint(yw * float(kSubpixelScale)), -float(kMaxFixed), float(kMaxFixed));
+  X = int32_t(fx);
+  Y = int32_t(fy);
+  z = std::clamp(clip.z * inv_w, 0.0f, 1.0f);
+}
+
+void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* triangles,
+                     int32_t begin, int32_t end, SetupChunk& out) {
+  out.triangles.clear();
+  out.clip_varyings.clear();
+  out.culled = out.clipped = 0;
+  std::vector<std::pair<int64_t, int64_t>>& fixups = out.fixups;
+  fixups.clear();
+  const PostVertices& post = *ctx.post;
+  const int nvar = ctx.layout.count;
+  const int W = ctx.width, H = ctx.height;
+
+  for (int32_t prim = begin; prim < end; ++prim) {
+    const std::array<int32_t, 3>& tri = triangles[prim];
+    const uint8_t c0 = post.outcode[tri[0]], c1 = post.outcode[tri[1]], c2 = post.outcode[tri[2]];
+    const float* flat = ctx.varyings + size_t(tri[0]) * kMaxVaryings;  // provoking vertex
+    if (((c0 | c1 | c2) & kOutNonFinite) || (c0 & c1 & c2)) {  // bad, or all outside one plane
+      ++out.culled;
+      continue;
+    }
+    if ((c0 | c1 | c2) == 0) {  // the common case: no clipping
+      WindowVertex w[3];
+      for (int i = 0; i < 3; ++i) {
+        const int32_t v = tri[i];
+        w[i] = {
+            post.X[v], post.Y[v], post.z[v], post.inv_w[v], ctx.varyings + size_t(v) * kMaxVaryings,
+            0};
+      }
+      const int32_t X[3] = {w[0].X, w[1].X, w[2].X}, Y[3] = {w[0].Y, w[1].Y, w[2].Y};
+      const int64_t area2 = area2_of(X, Y);
+      const bool front = is_front(area2, ctx.state.front_face);
+      if (area2 == 0 || is_culled(front, ctx.state.cull)) {
+        ++out.culled;
+        continue;
+      }
+      const size_t before = out.triangles.size();
+      emit(w[0], w[1], w[2], area2, front, prim, flat, W, H, fixups, out);
+      if (out.triangles.size() == before) ++out.culled;  // off-screen
+      continue;
+    }
+
+    // Clip the triangle as a polygon against the planes its vertices are outside of.
+    ++out.clipped;
+    ClipVertex buf[2][kMaxPolygon]{};  // zeroed: unused varyings are copied too
+    int n = 3;
+    for (int i = 0; i < 3; ++i) {
+      const glm::vec4& c = ctx.clip[tri[i]];
+      ClipVertex& cv = buf[0][i];
+      cv.p[0] = c.x, cv.p[1] = c.y, cv.p[2] = c.z, cv.p[3] = c.w;
+      const float* src = ctx.varyings + size_t(tri[i]) * kMaxVaryings;
+      std::copy(src, src + nvar, cv.v);
+      cv.original = tri[i];
+    }
+    int cur = 0;
+    const uint8_t any = c0 | c1 | c2;
+    for (int plane = 0; plane < kPlaneCount && n >= 3; ++plane) {
+      if (!(any & (1u << plane))) continue;
+      n = clip_polygon(plane, ctx.guard, nvar, buf[cur], n, buf[1 - cur]);
+      cur = 1 - cur;
+    }
+    if (n < 3) {
+      ++out.culled;
+      continue;
+    }
+    WindowVertex w[kMaxPolygon];
+    for (int i = 0; i < n; ++i) {
+      const ClipVertex& cv = buf[cur][i];
+      if (cv.original >= 0) {  // an original vertex: exactly the data its neighbours use
+        const int32_t v = cv.original;
+        w[i] = {
+            post.X[v], post.Y[v], post.z[v], post.inv_w[v], ctx.varyings + size_t(v) * kMaxVaryings,
+            0};
+      } else {
+        const glm::vec4 c(float(cv.p[0]), float(cv.p[1]), float(cv.p[2]),
+                          std::max(float(cv.p[3]), kMinClipW));
+        to_window(c, W, H, w[i].X, w[i].Y, w[i].z, w[i].inv_w);
+        w[i].var = nullptr;
+        w[i].clip_offset = int64_t(out.clip_varyings.size());
+        out.clip_varyings.insert(out.clip_varyings.end(), cv.v, cv.v + kMaxVaryings);
+      }
+    }
+    // Facing of the whole polygon (the sum of its fan's areas); fan triangles whose snapped
+    // area has the other sign or is zero are snapping slivers and are dropped.
+    int64_t total = 0, areas[kMaxPolygon];
+    for (int i = 1; i + 1 < n; ++i) {
+      const int32_t X[3] = {w[0].X, w[i].X, w[i + 1].X}, Y[3] = {w[0].Y, w[i].Y, w[i + 1].Y};
+      areas[i] = area2_of(X, Y);
+      total += areas[i];
+    }
+    const bool front = is_front(total, ctx.state.front_face);
+    if (total == 0 || is_culled(front, ctx.state.cull)) {
+      ++out.culled;
+      continue;
+    }
+    const size_t before = out.triangles.size();
+    for (int i = 1; i + 1 < n; ++i) {
+      if (areas[i] == 0 || (areas[i] < 0) != (total < 0)) continue;
+      emit(w[0], w[i], w[i + 1], areas[i], front, prim, flat, W, H, fixups, out);
+    }
+    if (out.triangles.size() == before) ++out.culled;
+  }
+  for (const auto& [slot, offset] : fixups)
+    out.triangles[slot / 3].var[slot % 3] = out.clip_varyings.data() + offset;
+}
+
+}  // namespace glint::raster::detail

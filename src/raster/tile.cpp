@@ -1,0 +1,253 @@
+// Binning and per-tile rasterization, interpolation, depth, shading, merge (see tile.h).
+#include "raster/tile.h"
+
+#include <algorithm>
+
+namespace glint::raster::detail {
+namespace {
+
+// One edge function E(p) = dX (Y_p - Y_a) - dY (X_p - X_a) of the directed edge a -> b, positive
+// inside a triangle of positive area2 (window space, y down, i.e. clockwise on screen).
+// Direct3D 11 top-left rule for such a triangle: an edge is "top" when it is horizontal and
+// runs right (dY == 0, dX > 0: the interior is below it), "left" when it runs up (dY < 0).
+// A pixel centre is inside iff E > 0 on every edge, or E == 0 on a top or left edge; in
+// integers, iff E - bias >= 0 with bias = 0 on top-left edges and 1 elsewhere. Since the
+// shared edge of two triangles is traversed in opposite directions by them, exactly one of
+// the two counts it as top-left: a centre on it belongs to exactly one triangle.
+struct Edge {
+  int64_t value;   // E(p) - bias at the first pixel centre of the walk
+  int64_t step_x;  // E(p + (1 pixel, 0)) - E(p) = -dY * 256
+  int64_t step_y;  // E(p + (0, 1 pixel)) - E(p) = dX * 256
+  int64_t bias;
+};
+
+inline Edge make_edge(int32_t ax, int32_t ay, int32_t bx, int32_t by, int64_t px, int64_t py) {
+  const int64_t dx = int64_t(bx) - ax, dy = int64_t(by) - ay;
+  const bool top_left = dy < 0 || (dy == 0 && dx > 0);
+  Edge e;
+  e.bias = top_left ? 0 : 1;
+  e.value = dx * (py - ay) - dy * (px - ax) - e.bias;
+  e.step_x = -dy * kSubpixelScale;
+  e.step_y = dx * kSubpixelScale;
+  return e;
+}
+
+// Edge i of a triangle is opposite vertex i: from vertex i+1 to vertex i+2. Its E at a point
+// is then twice the area of the sub-triangle (p, v[i+1], v[i+2]), i.e. area2 * b_i, b_i
+// the screen-space barycentric coordinate of vertex i (E_i(v_i) == area2 exactly).
+inline Edge triangle_edge(const SetupTriangle& t, int i, int64_t px, int64_t py) {
+  const int a = (i + 1) % 3, b = (i + 2) % 3;
+  return make_edge(t.X[a], t.Y[a], t.X[b], t.Y[b], px, py);
+}
+
+inline int64_t pixel_centre(int32_t i) { return int64_t(i) * kSubpixelScale + kSubpixelHalf; }
+
+// Fragments of one triangle gathered for a batch (before the depth test).
+struct Candidates {
+  int n = 0;
+  int32_t x[kFragmentBatch], y[kFragmentBatch];
+  float e[3][kFragmentBatch];  // unbiased edge functions, as float
+};
+
+inline bool depth_pass(DepthTest test, float z, float stored) {
+  switch (test) {
+    case DepthTest::kLess:
+      return z < stored;
+    case DepthTest::kLessEqual:
+      return z <= stored;
+    case DepthTest::kEqual:
+      return z == stored;
+    default:
+      return true;
+  }
+}
+
+// Interpolation, depth test, shading and merge of one batch of candidates.
+//
+// Barycentrics. Screen-space b_i = E_i / area2, a division, so that b_i is exactly 1 at
+// vertex i and exactly 0 on the edge opposite it (E_i == 0 there, an integer). Depth is
+// z = (b0 z0 + b1 z1) + b2 z2 (screen-linear, as z/w must be), clamped to [0, 1].
+// Perspective-correct b'_i = q_i / (q0 + q1 + q2) with q_i = E_i / w_i (the 1/area2 cancels);
+// also exact at vertices and zero on the opposite edge. A varying is then
+// (b0 v0 + b1 v1) + b2 v2 with b' (perspective), b (no-perspective), or the provoking vertex's
+// value (flat). On an edge shared by two triangles only the edge's two vertices contribute.
+//
+// Early depth test. The test runs before the pixel shader and only the fragments that pass
+// are shaded. That is exact, not an approximation: the pixel shader cannot write depth, so the
+// test's outcome is the same before or after shading; the batch holds each pixel at most once
+// (one triangle) and nothing else writes those pixels until the batch is merged, so the stored
+// depth it compares with is the one a late test would see; a fragment the shader then
+// discards (keep == 0) writes neither depth nor colour, exactly as after a late test.
+void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& shaded) {
+  const int n = c.n;
+  c.n = 0;
+  Framebuffer& fb = *job.target;
+  const PipelineState& st = job.state;
+  const float area = float(t.area2);
+
+  alignas(64) float b[3][kFragmentBatch];
+  alignas(64) float z[kFragmentBatch];
+  for (int i = 0; i < n; ++i) {
+    b[0][i] = c.e[0][i] / area;
+    b[1][i] = c.e[1][i] / area;
+    b[2][i] = c.e[2][i] / area;
+  }
+  for (int i = 0; i < n; ++i) {
+    const float zi = (b[0][i] * t.z[0] + b[1][i] * t.z[1]) + b[2][i] * t.z[2];
+    z[i] = std::min(std::max(zi, 0.0f), 1.0f);
+  }
+
+  // Depth test, compacting the survivors to the front of the arrays.
+  int m = 0;
+  alignas(64) int32_t xs[kFragmentBatch], ys[kFragmentBatch];
+  for (int i = 0; i < n; ++i) {
+    const float stored = fb.depth[size_t(c.y[i]) * fb.width + c.x[i]];
+    if (!depth_pass(st.depth_test, z[i], stored)) continue;
+    xs[m] = c.x[i], ys[m] = c.y[i], z[m] = z[i];
+    for (int k = 0; k < 3; ++k) b[k][m] = b[k][i], c.e[k][m] = c.e[k][i];
+    ++m;
+  }
+  if (m == 0) return;
+
+  const VaryingLayout& layout = *job.layout;
+  alignas(64) float var[kFragmentBatch * kMaxVaryings];
+  if (layout.count > 0) {
+    bool any_perspective = false;
+    for (int k = 0; k < layout.count; ++k)
+      any_perspective |= layout.modes[k] == Interpolation::kPerspective;
+    alignas(64) float bp[3][kFragmentBatch];
+    if (any_perspective) {
+      for (int i = 0; i < m; ++i) {
+        const float q0 = c.e[0][i] * t.inv_w[0], q1 = c.e[1][i] * t.inv_w[1],
+                    q2 = c.e[2][i] * t.inv_w[2];
+        const float s = (q0 + q1) + q2;
+        bp[0][i] = q0 / s, bp[1][i] = q1 / s, bp[2][i] = q2 / s;
+      }
+    }
+    for (int k = 0; k < layout.count; ++k) {
+      const Interpolation mode = layout.modes[k];
+      if (mode == Interpolation::kFlat) {
+        const float v = t.flat[k];
+        for (int i = 0; i < m; ++i) var[i * kMaxVaryings + k] = v;
+        continue;
+      }
+      const float(*w)[kFragmentBatch] = mode == Interpolation::kPerspective ? bp : b;
+      const float v0 = t.var[0][k], v1 = t.var[1][k], v2 = t.var[2][k];
+      for (int i = 0; i < m; ++i)
+        var[i * kMaxVaryings + k] = (w[0][i] * v0 + w[1][i] * v1) + w[2][i] * v2;
+    }
+  }
+
+  FragmentBatch batch;
+  batch.count = m;
+  batch.x = xs;
+  batch.y = ys;
+  batch.depth = z;
+  batch.varyings = var;
+  batch.primitive = t.primitive;
+  batch.front_facing = t.front_facing;
+  glm::vec4 color[kFragmentBatch];
+  uint8_t keep[kFragmentBatch];
+  job.shader->shade_pixels(batch, color, keep);
+  shaded += m;
+
+  for (int i = 0; i < m; ++i) {
+    if (!keep[i]) continue;
+    const size_t p = size_t(ys[i]) * fb.width + xs[i];
+    if (st.depth_write) fb.depth[p] = z[i];
+    glm::vec4& dst = fb.color[p];
+    const glm::vec4& src = color[i];
+    switch (st.blend) {
+      case BlendMode::kReplace:
+        dst = src;
+        break;
+      case BlendMode::kAdd:
+        dst = dst + src;
+        break;
+      case BlendMode::kPremultipliedOver: {
+        const float f = 1.0f - src.a;
+        dst = glm::vec4(src.r + f * dst.r, src.g + f * dst.g, src.b + f * dst.b, src.a + f * dst.a);
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void bin_triangles(const std::vector<SetupChunk>& chunks, int chunk_count, int tiles_x, int tiles_y,
+                   std::vector<Bin>& bins) {
+  bins.resize(size_t(tiles_x) * tiles_y);
+  for (Bin& bin : bins) bin.clear();
+  for (int c = 0; c < chunk_count; ++c) {
+    for (const SetupTriangle& t : chunks[c].triangles) {
+      const int tx0 = t.bbox[0] >> kTileOrder, tx1 = t.bbox[2] >> kTileOrder;
+      const int ty0 = t.bbox[1] >> kTileOrder, ty1 = t.bbox[3] >> kTileOrder;
+      if (tx0 == tx1 && ty0 == ty1) {
+        bins[size_t(ty0) * tiles_x + tx0].push_back(&t);
+        continue;
+      }
+      // Several tiles: skip those that some edge excludes entirely. The largest value of an
+      // edge function over a tile's pixel centres is at the corner its steps point to.
+      Edge e[3];
+      for (int i = 0; i < 3; ++i) e[i] = triangle_edge(t, i, 0, 0);  // at the origin
+      for (int ty = ty0; ty <= ty1; ++ty) {
+        for (int tx = tx0; tx <= tx1; ++tx) {
+          bool outside = false;
+          for (int i = 0; i < 3 && !outside; ++i) {
+            const int32_t cx = tx * kTileSize + (e[i].step_x > 0 ? kTileSize - 1 : 0);
+            const int32_t cy = ty * kTileSize + (e[i].step_y > 0 ? kTileSize - 1 : 0);
+            const int64_t px = pixel_centre(cx), py = pixel_centre(cy);
+            // E at (px, py) from its value at the origin: linear in the position.
+            const int64_t v =
+                e[i].value + e[i].step_x / kSubpixelScale * px + e[i].step_y / kSubpixelScale * py;
+            outside = v < 0;
+          }
+          if (!outside) bins[size_t(ty) * tiles_x + tx].push_back(&t);
+        }
+      }
+    }
+  }
+}
+
+int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) {
+  const Framebuffer& fb = *job.target;
+  const int32_t tx0 = tile_x * kTileSize, ty0 = tile_y * kTileSize;
+  const int32_t tx1 = std::min(tx0 + kTileSize, fb.width) - 1;
+  const int32_t ty1 = std::min(ty0 + kTileSize, fb.height) - 1;
+  int64_t shaded = 0;
+  Candidates c;
+  for (const SetupTriangle* tp : bin) {
+    const SetupTriangle& t = *tp;
+    const int32_t x0 = std::max(t.bbox[0], tx0), x1 = std::min(t.bbox[2], tx1);
+    const int32_t y0 = std::max(t.bbox[1], ty0), y1 = std::min(t.bbox[3], ty1);
+    if (x0 > x1 || y0 > y1) continue;
+    const int64_t px = pixel_centre(x0), py = pixel_centre(y0);
+    const Edge e0 = triangle_edge(t, 0, px, py), e1 = triangle_edge(t, 1, px, py),
+               e2 = triangle_edge(t, 2, px, py);
+    int64_t r0 = e0.value, r1 = e1.value, r2 = e2.value;
+    for (int32_t y = y0; y <= y1; ++y) {
+      int64_t v0 = r0, v1 = r1, v2 = r2;
+      bool entered = false;
+      for (int32_t x = x0; x <= x1; ++x) {
+        if ((v0 | v1 | v2) >= 0) {
+          entered = true;
+          const int i = c.n++;
+          c.x[i] = x, c.y[i] = y;
+          c.e[0][i] = float(v0 + e0.bias);
+          c.e[1][i] = float(v1 + e1.bias);
+          c.e[2][i] = float(v2 + e2.bias);
+          if (c.n == kFragmentBatch) flush(job, t, c, shaded);
+        } else if (entered) {
+          break;  // a triangle is convex: its pixels in a row are one span
+        }
+        v0 += e0.step_x, v1 += e1.step_x, v2 += e2.step_x;
+      }
+      r0 += e0.step_y, r1 += e1.step_y, r2 += e2.step_y;
+    }
+    if (c.n > 0) flush(job, t, c, shaded);
+  }
+  return shaded;
+}
+
+}  // namespace glint::raster::detail

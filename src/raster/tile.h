@@ -1,0 +1,34 @@
+// src/raster/tile.h -- binning into tiles and per-tile rasterization, interpolation, depth
+// test, pixel shading and output merge. Internal to the raster module.
+//
+// Binning walks the setup chunks in order, so every tile's bin lists its triangles in
+// submission order. A tile is then rendered whole by one thread: for each triangle of its bin,
+// in order, the pixels of the triangle's bounding box inside the tile are tested with
+// incremental 64-bit edge functions (Direct3D 11 top-left rule), gathered into batches of up
+// to kFragmentBatch, depth-tested, shaded, and merged.
+#pragma once
+
+#include <vector>
+
+#include "raster/setup.h"
+
+namespace glint::raster::detail {
+
+using Bin = std::vector<const SetupTriangle*>;
+
+// Appends every triangle of `chunks` (in order) to the bins of the tiles it may cover.
+// bins: [tiles_x * tiles_y], row-major, cleared first.
+void bin_triangles(const std::vector<SetupChunk>& chunks, int chunk_count, int tiles_x, int tiles_y,
+                   std::vector<Bin>& bins);
+
+struct TileJob {
+  const VaryingLayout* layout = nullptr;
+  const PixelShader* shader = nullptr;
+  PipelineState state;
+  Framebuffer* target = nullptr;
+};
+
+// Renders tile (tile_x, tile_y) of `job.target` from `bin`; returns the fragments shaded.
+int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin);
+
+}  // namespace glint::raster::detail
