@@ -1,0 +1,213 @@
+// llvmpipe_bench/blinn_phong_pass.cpp -- GL objects, shaders and the draw (see the header).
+#include "llvmpipe_bench/blinn_phong_pass.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat4x4.hpp>
+
+namespace llvmpipe_bench {
+namespace {
+
+const char* const kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position_object;
+layout(location = 1) in vec3 normal_object;
+uniform mat4 clip_from_world;
+out vec3 position_world;
+out vec3 normal_world;
+void main() {
+  // world_from_object is the identity: the benchmark object sits at the origin, unrotated.
+  position_world = position_object;
+  normal_world = normal_object;
+  gl_Position = clip_from_world * vec4(position_object, 1.0);
+}
+)";
+
+const char* const kFragmentShader = R"(#version 330 core
+in vec3 position_world;
+in vec3 normal_world;
+uniform vec3 eye_world;
+uniform vec3 to_light_world;  // unit
+uniform vec3 light_radiance;
+uniform vec3 albedo;
+uniform float k_a, k_d, k_s, shininess;
+layout(location = 0) out vec4 colour;
+void main() {
+  vec3 N = normalize(normal_world);
+  vec3 L = to_light_world;
+  vec3 V = normalize(eye_world - position_world);
+  vec3 halfway = normalize(L + V);
+  vec3 c = k_a * albedo + light_radiance * (k_d * albedo * max(dot(N, L), 0.0) +
+                                            k_s * pow(max(dot(N, halfway), 0.0), shininess));
+  colour = vec4(c, 1.0);
+}
+)";
+
+GLuint compile(GLenum stage, const char* source) {
+  const GLuint shader = glCreateShader(stage);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    char log[4096] = {};
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    glDeleteShader(shader);
+    throw std::runtime_error(std::string("llvmpipe_bench: shader does not compile: ") + log);
+  }
+  return shader;
+}
+
+GLuint link(const char* vertex_source, const char* fragment_source) {
+  const GLuint vertex = compile(GL_VERTEX_SHADER, vertex_source);
+  const GLuint fragment = compile(GL_FRAGMENT_SHADER, fragment_source);
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vertex);
+  glAttachShader(program, fragment);
+  glLinkProgram(program);
+  glDeleteShader(vertex);
+  glDeleteShader(fragment);
+  GLint ok = GL_FALSE;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    char log[4096] = {};
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    glDeleteProgram(program);
+    throw std::runtime_error(std::string("llvmpipe_bench: program does not link: ") + log);
+  }
+  return program;
+}
+
+void check_gl(const char* where) {
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR)
+    throw std::runtime_error(std::string("llvmpipe_bench: GL error ") + std::to_string(error) +
+                             " in " + where);
+}
+
+}  // namespace
+
+BlinnPhongPass::BlinnPhongPass(const glint::TriangleMesh& mesh, int width, int height)
+    : width_(width), height_(height) {
+  if (mesh.normals.size() != mesh.positions.size())
+    throw std::runtime_error("llvmpipe_bench: mesh " + mesh.source + " has no vertex normals");
+  program_ = link(kVertexShader, kFragmentShader);
+
+  // Interleaved x, y, z, nx, ny, nz per vertex, float (what glint's vertex stage also uses).
+  std::vector<float> vertices;
+  vertices.reserve(mesh.positions.size() * 6);
+  for (size_t v = 0; v < mesh.positions.size(); ++v) {
+    for (int k = 0; k < 3; ++k) vertices.push_back(static_cast<float>(mesh.positions[v][k]));
+    for (int k = 0; k < 3; ++k) vertices.push_back(static_cast<float>(mesh.normals[v][k]));
+  }
+  std::vector<uint32_t> indices;
+  indices.reserve(mesh.triangles.size() * 3);
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) indices.push_back(static_cast<uint32_t>(t[k]));
+  index_count_ = static_cast<GLsizei>(indices.size());
+
+  glGenVertexArrays(1, &vertex_array_);
+  glBindVertexArray(vertex_array_);
+  glGenBuffers(1, &vertex_buffer_);
+  glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+               vertices.data(), GL_STATIC_DRAW);
+  glGenBuffers(1, &index_buffer_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer_);  // recorded in the VAO
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)),
+               indices.data(), GL_STATIC_DRAW);
+  const GLsizei stride = 6 * sizeof(float);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(3 * sizeof(float)));
+  check_gl("vertex upload");
+
+  glGenRenderbuffers(1, &colour_);
+  glBindRenderbuffer(GL_RENDERBUFFER, colour_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width_, height_);
+  glGenRenderbuffers(1, &depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width_, height_);
+  glGenFramebuffers(1, &framebuffer_);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("llvmpipe_bench: RGBA32F + DEPTH32F framebuffer is incomplete");
+  const GLenum draw_buffer = GL_COLOR_ATTACHMENT0;
+  glDrawBuffers(1, &draw_buffer);
+  check_gl("framebuffer");
+
+  glViewport(0, 0, width_, height_);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  glDisable(GL_BLEND);
+  glDisable(GL_DITHER);
+  glClearColor(0, 0, 0, 0);
+  glClearDepth(1.0);
+  glUseProgram(program_);
+  check_gl("state");
+}
+
+BlinnPhongPass::~BlinnPhongPass() {
+  glDeleteFramebuffers(1, &framebuffer_);
+  glDeleteRenderbuffers(1, &colour_);
+  glDeleteRenderbuffers(1, &depth_);
+  glDeleteBuffers(1, &index_buffer_);
+  glDeleteBuffers(1, &vertex_buffer_);
+  glDeleteVertexArrays(1, &vertex_array_);
+  glDeleteProgram(program_);
+}
+
+void BlinnPhongPass::set_scene(const Camera& camera, const DirectionalLight& light,
+                               const BlinnPhongMaterial& material) {
+  // Matrices in double, handed to GL as float (as glint's vertex stage does).
+  const glm::dmat4 view_from_world = glm::lookAt(camera.eye, camera.target, camera.up);
+  const glm::dmat4 clip_from_view =
+      glm::perspective(glm::radians(camera.fov_y_degrees), static_cast<double>(width_) / height_,
+                       camera.near, camera.far);
+  const glm::mat4 clip_from_world(clip_from_view * view_from_world);
+  const glm::vec3 to_light(glm::normalize(light.to_light));
+
+  const auto at = [&](const char* name) { return glGetUniformLocation(program_, name); };
+  glUniformMatrix4fv(at("clip_from_world"), 1, GL_FALSE, glm::value_ptr(clip_from_world));
+  glUniform3fv(at("eye_world"), 1, glm::value_ptr(glm::vec3(camera.eye)));
+  glUniform3fv(at("to_light_world"), 1, glm::value_ptr(to_light));
+  glUniform3fv(at("light_radiance"), 1, glm::value_ptr(glm::vec3(light.radiance)));
+  glUniform3fv(at("albedo"), 1, glm::value_ptr(glm::vec3(material.albedo)));
+  glUniform1f(at("k_a"), static_cast<float>(material.k_a));
+  glUniform1f(at("k_d"), static_cast<float>(material.k_d));
+  glUniform1f(at("k_s"), static_cast<float>(material.k_s));
+  glUniform1f(at("shininess"), static_cast<float>(material.shininess));
+  check_gl("uniforms");
+}
+
+void BlinnPhongPass::draw() {
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+}
+
+std::vector<float> BlinnPhongPass::read_rgba() const {
+  std::vector<float> bottom_up(static_cast<size_t>(width_) * height_ * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, bottom_up.data());
+  check_gl("glReadPixels");
+  std::vector<float> top_down(bottom_up.size());
+  const size_t row = static_cast<size_t>(width_) * 4;
+  for (int y = 0; y < height_; ++y)
+    std::copy_n(bottom_up.begin() + static_cast<std::ptrdiff_t>(y * row), row,
+                top_down.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * row));
+  return top_down;
+}
+
+}  // namespace llvmpipe_bench

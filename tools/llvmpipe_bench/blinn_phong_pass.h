@@ -1,0 +1,75 @@
+// llvmpipe_bench/blinn_phong_pass.h -- one mesh drawn with per-pixel Blinn-Phong into an FBO.
+//
+// The reference workload glint's frame time is compared against, in plain OpenGL 3.3 core:
+//  - Framebuffer: width x height, colour GL_RGBA32F, depth GL_DEPTH_COMPONENT32F, cleared to
+//    colour (0, 0, 0, 0) and depth 1 every frame.
+//  - Geometry: one interleaved VBO of float positions and normals (object space, converted
+//    from the mesh's doubles), one IBO of uint32 triangle indices; uploaded once.
+//  - Vertex stage: world = object (the object sits at the origin, unrotated), clip =
+//    perspective(fov_y, width/height, near, far) * lookAt(eye, target, up), OpenGL's
+//    conventions (right-handed world, NDC z in [-1, 1]).
+//  - Fixed function: depth test GL_LESS, back faces culled, counter-clockwise is front (the
+//    mesh module's winding seen from outside).
+//  - Pixel stage, per pixel with the interpolated world position p and normal:
+//      N = normalize(normal), L = to_light (unit), V = normalize(eye - p), H = normalize(L + V)
+//      colour = k_a*albedo + radiance*(k_d*albedo*max(N.L, 0) + k_s*max(N.H, 0)^shininess)
+//    written unclamped with alpha 1. (No N.L > 0 gate on the specular term, exactly as the
+//    formula says: it changes nothing about the cost.)
+// Not done here: timing, synchronisation (draw() only submits; the caller calls glFinish),
+// context creation (a current context must exist for the object's whole life).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <GL/glcorearb.h>
+#include <glm/vec3.hpp>
+
+#include "glint/mesh/triangle_mesh.h"
+
+namespace llvmpipe_bench {
+
+struct Camera {
+  glm::dvec3 eye{0, 0, 4}, target{0, 0, 0}, up{0, 1, 0};
+  double fov_y_degrees = 45, near = 0.1, far = 100;
+};
+
+struct DirectionalLight {
+  glm::dvec3 to_light{1, 1,
+                      1};  // world space, from the surface towards the light; normalised on use
+  glm::dvec3 radiance{1, 1, 1};
+};
+
+struct BlinnPhongMaterial {
+  glm::dvec3 albedo{0.8, 0.3, 0.2};
+  double k_a = 0.1, k_d = 0.7, k_s = 0.5, shininess = 40;
+};
+
+class BlinnPhongPass {
+ public:
+  // mesh: #V positions and #V unit normals (object space), #F CCW triangles. Throws
+  // std::runtime_error when a GL object cannot be made (shader compile log included).
+  BlinnPhongPass(const glint::TriangleMesh& mesh, int width, int height);
+  ~BlinnPhongPass();
+  BlinnPhongPass(const BlinnPhongPass&) = delete;
+  BlinnPhongPass& operator=(const BlinnPhongPass&) = delete;
+
+  // Sets the uniforms for every later draw().
+  void set_scene(const Camera& camera, const DirectionalLight& light,
+                 const BlinnPhongMaterial& material);
+
+  // Clears and draws the mesh once; returns without waiting for the GPU (llvmpipe) to finish.
+  void draw();
+
+  // height x width x 4 floats (RGBA), row 0 = top of the image (flipped from GL's bottom-up).
+  // Waits for all drawing (glReadPixels is synchronous).
+  std::vector<float> read_rgba() const;
+
+ private:
+  int width_ = 0, height_ = 0;
+  GLsizei index_count_ = 0;
+  GLuint program_ = 0, vertex_array_ = 0, vertex_buffer_ = 0, index_buffer_ = 0;
+  GLuint framebuffer_ = 0, colour_ = 0, depth_ = 0;
+};
+
+}  // namespace llvmpipe_bench

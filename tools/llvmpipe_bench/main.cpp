@@ -1,0 +1,331 @@
+// llvmpipe_bench -- times Mesa's llvmpipe drawing one mesh with per-pixel Blinn-Phong, so that
+// `glint bench` has a reference to beat (the frame-time requirement: glint's frame at
+// 1024x1024 with 2 threads must take less time than llvmpipe with LP_NUM_THREADS=2 on the
+// same mesh, shading, camera and size). See blinn_phong_pass.h for exactly what is drawn.
+//
+//   llvmpipe_bench (--procedural knot|knot50k | --mesh FILE) [--size WxH] [--frames N]
+//                  [--warmup N] [--eye X,Y,Z] [--target X,Y,Z] [--up X,Y,Z] [--fov DEG]
+//                  [--near D] [--far D] [--auto-frame] [--light-dir X,Y,Z]
+//                  [--albedo R,G,B] [--ka K] [--kd K] [--ks K] [--shininess N] [--exr OUT]
+//
+// Defaults are the benchmark scenes' (scenes/bench_knot.json, scenes/bench_50k.json): eye
+// (0, 0, 4), target 0, up +y, fov_y 45 degrees, near 0.1, far 100; light towards (1, 1, 1)
+// normalised, radiance 1; albedo (0.8, 0.3, 0.2), k_a 0.1, k_d 0.7, k_s 0.5, n 40; object
+// at the origin, unrotated; 1024x1024; 5 warm-up frames then 20 timed.
+//
+// One frame = glClear + glDrawElements + glFinish, timed on the steady clock. After the timed
+// frames one glReadPixels of the whole colour buffer is timed apart (readback_ms) and used for
+// the coverage count and the optional EXR. Output: one JSON object on stdout ("frame_ms" is
+// the median, as in `glint bench`). Exit codes: 0 ok, 2 bad command line or input, 1 failure
+// (no EGL, renderer not llvmpipe, GL error).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <GL/glcorearb.h>
+#include <OpenImageIO/imageio.h>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
+
+#include "glint/core/atomic_file.h"
+#include "glint/core/error.h"
+#include "glint/mesh/load_mesh.h"
+#include "glint/mesh/procedural.h"
+#include "llvmpipe_bench/blinn_phong_pass.h"
+#include "llvmpipe_bench/headless_gl.h"
+
+namespace llvmpipe_bench {
+namespace {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  std::string mesh_file, procedural;
+  int width = 1024, height = 1024, frames = 20, warmup = 5;
+  Camera camera;
+  bool auto_frame = false;
+  DirectionalLight light;
+  BlinnPhongMaterial material;
+  std::string exr;
+};
+
+const char* const kUsage =
+    "usage: llvmpipe_bench (--procedural knot|knot50k | --mesh FILE) [--size WxH] [--frames N]\n"
+    "         [--warmup N] [--eye X,Y,Z] [--target X,Y,Z] [--up X,Y,Z] [--fov DEG] [--near D]\n"
+    "         [--far D] [--auto-frame] [--light-dir X,Y,Z] [--albedo R,G,B] [--ka K] [--kd K]\n"
+    "         [--ks K] [--shininess N] [--exr OUT.exr]\n"
+    "Times llvmpipe (set LP_NUM_THREADS) drawing the mesh with per-pixel Blinn-Phong; JSON on "
+    "stdout.\n";
+
+double parse_number(const std::string& option, const std::string& text) {
+  size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(value))
+    throw UsageError(option + ": not a finite number: \"" + text + "\"");
+  return value;
+}
+
+int parse_int(const std::string& option, const std::string& text, int min, int max) {
+  const double value = parse_number(option, text);
+  if (value != std::floor(value) || value < min || value > max)
+    throw UsageError(option + ": want an integer in [" + std::to_string(min) + ", " +
+                     std::to_string(max) + "], got \"" + text + "\"");
+  return static_cast<int>(value);
+}
+
+glm::dvec3 parse_vec3(const std::string& option, const std::string& text) {
+  glm::dvec3 v;
+  size_t start = 0;
+  for (int k = 0; k < 3; ++k) {
+    const size_t comma = text.find(',', start);
+    if ((k < 2) != (comma != std::string::npos))
+      throw UsageError(option + ": want X,Y,Z, got \"" + text + "\"");
+    v[k] = parse_number(option, text.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return v;
+}
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  const std::map<std::string, bool> known = {
+      {"--procedural", true}, {"--mesh", true},      {"--size", true},   {"--frames", true},
+      {"--warmup", true},     {"--eye", true},       {"--target", true}, {"--up", true},
+      {"--fov", true},        {"--near", true},      {"--far", true},    {"--auto-frame", false},
+      {"--light-dir", true},  {"--albedo", true},    {"--ka", true},     {"--kd", true},
+      {"--ks", true},         {"--shininess", true}, {"--exr", true},    {"--help", false}};
+  for (int i = 1; i < argc; ++i) {
+    std::string name = argv[i], value;
+    if (const size_t eq = name.find('='); eq != std::string::npos) {
+      value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    }
+    const auto it = known.find(name);
+    if (it == known.end()) throw UsageError("unknown option \"" + name + "\"");
+    if (it->second && value.empty()) {
+      if (i + 1 >= argc) throw UsageError(name + ": missing value");
+      value = argv[++i];
+    }
+    if (name == "--help") {
+      std::cout << kUsage;
+      std::exit(0);
+    } else if (name == "--procedural") {
+      if (value != "knot" && value != "knot50k")
+        throw UsageError("--procedural: want knot or knot50k, got \"" + value + "\"");
+      o.procedural = value;
+    } else if (name == "--mesh") {
+      o.mesh_file = value;
+    } else if (name == "--size") {
+      const size_t x = value.find('x');
+      if (x == std::string::npos) throw UsageError("--size: want WxH, got \"" + value + "\"");
+      o.width = parse_int(name, value.substr(0, x), 1, 16384);
+      o.height = parse_int(name, value.substr(x + 1), 1, 16384);
+    } else if (name == "--frames") {
+      o.frames = parse_int(name, value, 1, 100000);
+    } else if (name == "--warmup") {
+      o.warmup = parse_int(name, value, 0, 100000);
+    } else if (name == "--eye") {
+      o.camera.eye = parse_vec3(name, value);
+    } else if (name == "--target") {
+      o.camera.target = parse_vec3(name, value);
+    } else if (name == "--up") {
+      o.camera.up = parse_vec3(name, value);
+    } else if (name == "--fov") {
+      o.camera.fov_y_degrees = parse_number(name, value);
+    } else if (name == "--near") {
+      o.camera.near = parse_number(name, value);
+    } else if (name == "--far") {
+      o.camera.far = parse_number(name, value);
+    } else if (name == "--auto-frame") {
+      o.auto_frame = true;
+    } else if (name == "--light-dir") {
+      o.light.to_light = parse_vec3(name, value);
+    } else if (name == "--albedo") {
+      o.material.albedo = parse_vec3(name, value);
+    } else if (name == "--ka") {
+      o.material.k_a = parse_number(name, value);
+    } else if (name == "--kd") {
+      o.material.k_d = parse_number(name, value);
+    } else if (name == "--ks") {
+      o.material.k_s = parse_number(name, value);
+    } else if (name == "--shininess") {
+      o.material.shininess = parse_number(name, value);
+    } else if (name == "--exr") {
+      o.exr = value;
+    }
+  }
+  if (o.mesh_file.empty() == o.procedural.empty())
+    throw UsageError("give exactly one of --procedural knot|knot50k and --mesh FILE");
+  const Camera& c = o.camera;
+  if (!(c.fov_y_degrees > 0 && c.fov_y_degrees < 180))
+    throw UsageError("--fov: want degrees in (0, 180)");
+  if (!(c.near > 0 && c.far > c.near)) throw UsageError("--near/--far: want 0 < near < far");
+  const glm::dvec3 forward = c.target - c.eye;
+  if (glm::length(forward) == 0 || glm::length(glm::cross(forward, c.up)) == 0)
+    throw UsageError("--eye/--target/--up: eye equals target or up is parallel to the view");
+  if (glm::length(o.light.to_light) == 0) throw UsageError("--light-dir: zero vector");
+  if (!(o.material.shininess > 0)) throw UsageError("--shininess: want > 0");
+  return o;
+}
+
+// The two benchmark meshes of the requirement: the knot tube (2,880 faces) and a ~50k-face
+// tessellation of the same knot (50,000 faces), SurfaceParams' defaults otherwise.
+glint::TriangleMesh load(const Options& o) {
+  if (!o.mesh_file.empty()) return glint::load_mesh(o.mesh_file);
+  glint::SurfaceParams params;
+  params.kind = glint::SurfaceKind::kTorusKnot;
+  params.resolution_u = o.procedural == "knot" ? 60 : 1000;
+  params.resolution_v = o.procedural == "knot" ? 24 : 25;
+  return glint::make_procedural(params).mesh;
+}
+
+// Auto framing (--auto-frame), the rule a glint scene must copy to get the same camera:
+//   c = centre of the mesh's axis-aligned bounding box (object = world space),
+//   r = half the length of the box's diagonal (a sphere of radius r about c holds the mesh),
+//   the view direction d = normalize(target - eye) of the given camera is kept,
+//   target = c, eye = c - d * distance, with
+//   distance = r / sin(alpha), alpha = atan(0.7 * tan(fov_y / 2)),
+// so the bounding sphere's silhouette, seen from eye, is a disc whose diameter is exactly 70%
+// of the image height (of the width too when width < height the disc is larger than 70% of
+// the width). up, fov_y, near and far are kept.
+Camera auto_frame(const glint::TriangleMesh& mesh, Camera camera) {
+  glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+  for (const glm::dvec3& p : mesh.positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const glm::dvec3 centre = 0.5 * (lo + hi);
+  const double radius = 0.5 * glm::length(hi - lo);
+  const double alpha =
+      std::atan(0.7 * std::tan(0.5 * camera.fov_y_degrees * 3.14159265358979323846 / 180.0));
+  const glm::dvec3 view = glm::normalize(camera.target - camera.eye);
+  camera.target = centre;
+  camera.eye = centre - view * (radius / std::sin(alpha));
+  return camera;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void write_exr(const std::string& path, int width, int height, const std::vector<float>& rgba) {
+  glint::write_atomically(path, [&](const std::filesystem::path& temp) {
+    // The temporary's name does not end in .exr, so the format is named explicitly.
+    auto out = OIIO::ImageOutput::create("exr");
+    if (!out) throw std::runtime_error("OpenImageIO cannot write EXR: " + OIIO::geterror());
+    const OIIO::ImageSpec spec(width, height, 4, OIIO::TypeDesc::FLOAT);
+    if (!out->open(temp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, rgba.data()) ||
+        !out->close())
+      throw std::runtime_error(path + ": " + out->geterror());
+  });
+}
+
+nlohmann::ordered_json vec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+
+int run(int argc, char** argv) {
+  const Options o = parse_options(argc, argv);
+  const glint::TriangleMesh mesh = load(o);
+  const Camera camera = o.auto_frame ? auto_frame(mesh, o.camera) : o.camera;
+
+  HeadlessGL gl(3, 3);
+  BlinnPhongPass pass(mesh, o.width, o.height);
+  pass.set_scene(camera, o.light, o.material);
+
+  using Clock = std::chrono::steady_clock;
+  const auto ms_since = [](Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  };
+  for (int i = 0; i < o.warmup; ++i) {
+    pass.draw();
+    glFinish();
+  }
+  std::vector<double> frame_ms;
+  for (int i = 0; i < o.frames; ++i) {
+    const auto start = Clock::now();
+    pass.draw();
+    glFinish();
+    frame_ms.push_back(ms_since(start));
+  }
+  const auto readback_start = Clock::now();
+  const std::vector<float> rgba = pass.read_rgba();
+  const double readback_ms = ms_since(readback_start);
+
+  int64_t covered = 0;  // pixels some triangle wrote (alpha 1; the clear leaves alpha 0)
+  for (size_t i = 3; i < rgba.size(); i += 4) covered += rgba[i] > 0.5f;
+  if (!o.exr.empty()) write_exr(o.exr, o.width, o.height, rgba);
+
+  const char* threads = std::getenv("LP_NUM_THREADS");
+  nlohmann::ordered_json report = {
+      {"tool", "llvmpipe_bench"},
+      {"renderer", gl.renderer()},
+      {"gl_version", gl.version()},
+      {"lp_num_threads",
+       threads != nullptr ? nlohmann::ordered_json(threads) : nlohmann::ordered_json()},
+      {"mesh", mesh.source},
+      {"triangles", mesh.triangle_count()},
+      {"vertices", mesh.vertex_count()},
+      {"width", o.width},
+      {"height", o.height},
+      {"warmup", o.warmup},
+      {"frames", o.frames},
+      {"frame_ms", median(frame_ms)},
+      {"frame_ms_min", *std::min_element(frame_ms.begin(), frame_ms.end())},
+      {"frame_ms_max", *std::max_element(frame_ms.begin(), frame_ms.end())},
+      {"frame_ms_all", frame_ms},
+      {"readback_ms", readback_ms},
+      {"covered_pixels", covered},
+      {"camera",
+       {{"eye", vec(camera.eye)},
+        {"target", vec(camera.target)},
+        {"up", vec(camera.up)},
+        {"fov_y_degrees", camera.fov_y_degrees},
+        {"near", camera.near},
+        {"far", camera.far}}},
+      {"light",
+       {{"to_light", vec(glm::normalize(o.light.to_light))}, {"radiance", vec(o.light.radiance)}}},
+      {"material",
+       {{"albedo", vec(o.material.albedo)},
+        {"k_a", o.material.k_a},
+        {"k_d", o.material.k_d},
+        {"k_s", o.material.k_s},
+        {"shininess", o.material.shininess}}}};
+  if (threads == nullptr)
+    std::cerr << "llvmpipe_bench: warning: LP_NUM_THREADS is unset (llvmpipe uses all cores)\n";
+  std::cout << report.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace llvmpipe_bench
+
+int main(int argc, char** argv) {
+  try {
+    return llvmpipe_bench::run(argc, argv);
+  } catch (const llvmpipe_bench::UsageError& e) {
+    std::cerr << "llvmpipe_bench: " << e.what() << "\n" << llvmpipe_bench::kUsage;
+    return 2;
+  } catch (const glint::InputError& e) {
+    std::cerr << "llvmpipe_bench: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  }
+}
