@@ -1,0 +1,332 @@
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <utility>
+
+#include <glm/geometric.hpp>
+
+#include "glint/core/error.h"
+#include "glint/mesh/procedural.h"
+
+using namespace glint;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Topology {
+  int64_t boundary_edges = 0, interior_edges = 0, nonmanifold_edges = 0;
+  int64_t inconsistent = 0;  // directed edges used twice: neighbours wound oppositely
+  int64_t euler = 0;
+  bool closed() const { return boundary_edges == 0 && nonmanifold_edges == 0; }
+};
+
+Topology topology(const TriangleMesh& m) {
+  std::map<std::pair<int32_t, int32_t>, int> undirected, directed;
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int32_t a = t[k], b = t[(k + 1) % 3];
+      ++undirected[std::minmax(a, b)];
+      ++directed[{a, b}];
+    }
+  Topology r;
+  for (const auto& [e, n] : undirected) {
+    if (n == 1) ++r.boundary_edges;
+    if (n == 2) ++r.interior_edges;
+    if (n > 2) ++r.nonmanifold_edges;
+  }
+  for (const auto& [e, n] : directed) r.inconsistent += n > 1;
+  r.euler = m.vertex_count() - static_cast<int64_t>(undirected.size()) + m.triangle_count();
+  return r;
+}
+
+double signed_volume(const TriangleMesh& m) {
+  double v = 0;
+  for (const auto& t : m.triangles)
+    v += glm::dot(m.positions[t[0]], glm::cross(m.positions[t[1]], m.positions[t[2]])) / 6.0;
+  return v;
+}
+
+// Invariants every vertex's exact frame must satisfy.
+void check_frames(const ProceduralMesh& pm) {
+  REQUIRE(pm.truth.size() == pm.mesh.positions.size());
+  REQUIRE(pm.mesh.normals.size() == pm.mesh.positions.size());
+  for (size_t i = 0; i < pm.truth.size(); ++i) {
+    const SurfaceFrame& f = pm.truth[i];
+    INFO("vertex " << i);
+    CHECK(std::abs(glm::length(f.normal) - 1.0) < 1e-12);
+    CHECK(std::abs(glm::length(f.e_max) - 1.0) < 1e-12);
+    CHECK(std::abs(glm::length(f.e_min) - 1.0) < 1e-12);
+    CHECK(f.kappa_max >= f.kappa_min);
+    CHECK(std::abs(glm::dot(f.e_max, f.e_min)) < 1e-12);
+    CHECK(std::abs(glm::dot(f.e_max, f.normal)) < 1e-12);
+    CHECK(std::abs(glm::dot(f.e_min, f.normal)) < 1e-12);
+    CHECK(glm::dot(glm::cross(f.e_max, f.e_min), f.normal) > 1.0 - 1e-12);  // right-handed
+    CHECK(pm.mesh.positions[i] == f.position);
+    CHECK(pm.mesh.normals[i] == f.normal);
+  }
+}
+
+// Face normals agree with the exact normals at their corners up to the tessellation: the
+// normal turns by at most about |kappa| * edge length across a triangle.
+void check_face_normals(const ProceduralMesh& pm) {
+  for (size_t t = 0; t < pm.mesh.triangles.size(); ++t) {
+    const auto& tri = pm.mesh.triangles[t];
+    const glm::dvec3 p0 = pm.mesh.positions[tri[0]], p1 = pm.mesh.positions[tri[1]],
+                     p2 = pm.mesh.positions[tri[2]];
+    const glm::dvec3 c = glm::cross(p1 - p0, p2 - p0);
+    REQUIRE(glm::length(c) > 0);  // no degenerate triangles, poles included
+    const glm::dvec3 face = glm::normalize(c);
+    const double h = std::max({glm::length(p1 - p0), glm::length(p2 - p1), glm::length(p0 - p2)});
+    for (int k = 0; k < 3; ++k) {
+      const SurfaceFrame& f = pm.truth[tri[k]];
+      const double kappa = std::max(std::abs(f.kappa_max), std::abs(f.kappa_min));
+      const double angle = std::acos(std::clamp(glm::dot(face, f.normal), -1.0, 1.0));
+      INFO("triangle " << t << " corner " << k);
+      CHECK(angle <= 1.0 * kappa * h + 1e-9);
+    }
+  }
+}
+
+// The shape operator rebuilt from (kappa, e) must map each chart derivative dx to the
+// normal's derivative dn, both by central differences of the exact frames: an independent
+// check of curvature against the normal field.
+void check_shape_operator_fd(const SurfaceParams& p, double u, double v) {
+  const double h = 1e-5;
+  const SurfaceFrame f = surface_frame_at(p, u, v);
+  const double scale = std::max({std::abs(f.kappa_max), std::abs(f.kappa_min), 1e-3});
+  for (int dir = 0; dir < 2; ++dir) {
+    const double du = dir == 0 ? h : 0, dv = dir == 1 ? h : 0;
+    const SurfaceFrame a = surface_frame_at(p, u + du, v + dv);
+    const SurfaceFrame b = surface_frame_at(p, u - du, v - dv);
+    const glm::dvec3 dx = a.position - b.position, dn = a.normal - b.normal;
+    const glm::dvec3 Sdx = f.kappa_max * glm::dot(dx, f.e_max) * f.e_max +
+                           f.kappa_min * glm::dot(dx, f.e_min) * f.e_min;
+    INFO(surface_kind_name(p.kind) << " at u=" << u << " v=" << v << " dir " << dir);
+    CHECK(glm::length(Sdx - dn) <= 1e-6 * scale * glm::length(dx));
+  }
+}
+
+std::string error_of(const SurfaceParams& p) {
+  try {
+    make_procedural(p);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST_CASE("procedural: closed surfaces are watertight, consistently wound, outward") {
+  struct Case {
+    SurfaceKind kind;
+    int euler;
+  };
+  for (const Case c : {Case{SurfaceKind::kSphereUV, 2}, Case{SurfaceKind::kIcosphere, 2},
+                       Case{SurfaceKind::kEllipsoid, 2}, Case{SurfaceKind::kTorus, 0},
+                       Case{SurfaceKind::kTorusKnot, 0}}) {
+    SurfaceParams p = default_surface_params(c.kind);
+    p.radii = glm::dvec3(1.0, 0.6, 1.7);
+    const ProceduralMesh pm = make_procedural(p);
+    INFO(surface_kind_name(c.kind));
+    const Topology topo = topology(pm.mesh);
+    CHECK(topo.closed());
+    CHECK(topo.inconsistent == 0);
+    CHECK(topo.euler == c.euler);
+    CHECK(signed_volume(pm.mesh) > 0);
+    check_frames(pm);
+    check_face_normals(pm);
+  }
+}
+
+TEST_CASE("procedural: open surfaces have the expected boundary and orientation") {
+  for (SurfaceKind kind : {SurfaceKind::kCylinder, SurfaceKind::kPlane, SurfaceKind::kSaddle}) {
+    SurfaceParams p = default_surface_params(kind);
+    p.resolution_u = 12;
+    p.resolution_v = 5;
+    const ProceduralMesh pm = make_procedural(p);
+    INFO(surface_kind_name(kind));
+    const Topology topo = topology(pm.mesh);
+    CHECK(topo.nonmanifold_edges == 0);
+    CHECK(topo.inconsistent == 0);
+    CHECK(pm.mesh.triangle_count() == 2 * 12 * 5);
+    if (kind == SurfaceKind::kCylinder) {
+      CHECK(topo.boundary_edges == 2 * 12);  // the two rims
+      CHECK(topo.euler == 0);
+    } else {
+      CHECK(topo.boundary_edges == 2 * (12 + 5));
+      CHECK(topo.euler == 1);
+    }
+    check_frames(pm);
+    check_face_normals(pm);
+    // Outward: the face normals agree with the exact normals (checked above); for the plane
+    // also the stated +y.
+    if (kind == SurfaceKind::kPlane) {
+      const auto& t = pm.mesh.triangles[0];
+      const glm::dvec3 n = glm::cross(pm.mesh.positions[t[1]] - pm.mesh.positions[t[0]],
+                                      pm.mesh.positions[t[2]] - pm.mesh.positions[t[0]]);
+      CHECK(n.y > 0);
+    }
+  }
+}
+
+TEST_CASE("procedural: counts follow the documented formulas") {
+  SurfaceParams p = default_surface_params(SurfaceKind::kSphereUV);
+  p.resolution_u = 10;
+  p.resolution_v = 6;
+  ProceduralMesh pm = make_procedural(p);
+  CHECK(pm.mesh.vertex_count() == 10 * 5 + 2);
+  CHECK(pm.mesh.triangle_count() == 2 * 10 * 5);
+  p.kind = SurfaceKind::kIcosphere;
+  p.subdivisions = 3;
+  pm = make_procedural(p);
+  CHECK(pm.mesh.triangle_count() == 20 * 64);
+  CHECK(pm.mesh.vertex_count() == 10 * 64 + 2);
+}
+
+TEST_CASE("procedural: the paper's torus knot has 2,880 faces at its default resolution") {
+  const SurfaceParams p = default_surface_params(SurfaceKind::kTorusKnot);
+  CHECK(p.resolution_u == 60);
+  CHECK(p.resolution_v == 24);
+  const ProceduralMesh pm = make_procedural(p);
+  CHECK(pm.mesh.triangle_count() == 2880);
+  CHECK(pm.mesh.vertex_count() == 1440);
+}
+
+TEST_CASE("procedural: sphere curvature is 1/R everywhere, umbilic") {
+  for (SurfaceKind kind : {SurfaceKind::kSphereUV, SurfaceKind::kIcosphere}) {
+    SurfaceParams p = default_surface_params(kind);
+    p.radius = 2.5;
+    p.subdivisions = 2;
+    const ProceduralMesh pm = make_procedural(p);
+    for (const SurfaceFrame& f : pm.truth) {
+      CHECK(f.umbilic);
+      CHECK(f.kappa_max == doctest::Approx(0.4).epsilon(1e-12));
+      CHECK(f.kappa_min == doctest::Approx(0.4).epsilon(1e-12));
+      CHECK(glm::length(f.position) == doctest::Approx(2.5).epsilon(1e-14));
+      CHECK(glm::length(f.position / 2.5 - f.normal) < 1e-14);
+    }
+  }
+}
+
+TEST_CASE("procedural: cylinder is 1/R around the axis and 0 along it") {
+  SurfaceParams p = default_surface_params(SurfaceKind::kCylinder);
+  p.radius = 0.5;
+  const ProceduralMesh pm = make_procedural(p);
+  for (const SurfaceFrame& f : pm.truth) {
+    CHECK_FALSE(f.umbilic);
+    CHECK(f.kappa_max == doctest::Approx(2.0).epsilon(1e-12));
+    CHECK(std::abs(f.kappa_min) < 1e-12);
+    CHECK(std::abs(std::abs(f.e_min.y) - 1.0) < 1e-12);  // e_min along the axis
+    CHECK(std::abs(f.e_max.y) < 1e-12);
+  }
+}
+
+TEST_CASE("procedural: torus follows 1/r across the tube and cos(psi)/(R + r cos psi) along") {
+  SurfaceParams p = default_surface_params(SurfaceKind::kTorus);
+  p.major_radius = 2.0;
+  p.minor_radius = 0.5;
+  for (double v : {0.0, 0.125, 0.25, 0.5, 0.8}) {
+    const SurfaceFrame f = surface_frame_at(p, 0.3, v);
+    const double psi = 2 * kPi * v;
+    CHECK(f.kappa_max == doctest::Approx(2.0).epsilon(1e-12));
+    CHECK(f.kappa_min ==
+          doctest::Approx(std::cos(psi) / (2.0 + 0.5 * std::cos(psi))).epsilon(1e-12));
+  }
+  // outer equator 1/(R + r), inner -1/(R - r)
+  CHECK(surface_frame_at(p, 0.0, 0.0).kappa_min == doctest::Approx(1.0 / 2.5));
+  CHECK(surface_frame_at(p, 0.0, 0.5).kappa_min == doctest::Approx(-1.0 / 1.5));
+  // e_min runs around the y axis (along the tube)
+  const SurfaceFrame f = surface_frame_at(p, 0.0, 0.1);  // phi = 0: along is +-z
+  CHECK(std::abs(std::abs(f.e_min.z) - 1.0) < 1e-12);
+}
+
+TEST_CASE("procedural: ellipsoid and saddle closed values at special points") {
+  SurfaceParams p = default_surface_params(SurfaceKind::kEllipsoid);
+  p.radii = glm::dvec3(1.0, 2.0, 3.0);
+  // north pole (0, b, 0): curvatures b/a^2 (along x) and b/c^2 (along z)
+  SurfaceFrame f = surface_frame_at(p, 0.0, 0.0);
+  CHECK(f.kappa_max == doctest::Approx(2.0).epsilon(1e-12));
+  CHECK(f.kappa_min == doctest::Approx(2.0 / 9.0).epsilon(1e-12));
+  CHECK(std::abs(std::abs(f.e_max.x) - 1.0) < 1e-12);
+  // a spheroid's pole is umbilic
+  p.radii = glm::dvec3(1.5, 0.7, 1.5);
+  f = surface_frame_at(p, 0.3, 0.0);
+  CHECK(f.umbilic);
+  CHECK(f.kappa_max == doctest::Approx(0.7 / 2.25).epsilon(1e-12));
+
+  SurfaceParams s = default_surface_params(SurfaceKind::kSaddle);
+  s.saddle_scale = 0.75;
+  f = surface_frame_at(s, 0.5, 0.5);  // origin: +-2 s, max along z, min along x
+  CHECK(f.kappa_max == doctest::Approx(1.5).epsilon(1e-12));
+  CHECK(f.kappa_min == doctest::Approx(-1.5).epsilon(1e-12));
+  CHECK(std::abs(std::abs(f.e_max.z) - 1.0) < 1e-12);
+  CHECK(f.normal == glm::dvec3(0, 1, 0));
+}
+
+TEST_CASE("procedural: exact curvature agrees with finite differences of the exact normal") {
+  SurfaceParams ell = default_surface_params(SurfaceKind::kEllipsoid);
+  ell.radii = glm::dvec3(1.0, 0.6, 1.7);
+  SurfaceParams torus = default_surface_params(SurfaceKind::kTorus);
+  SurfaceParams saddle = default_surface_params(SurfaceKind::kSaddle);
+  saddle.saddle_scale = 0.8;
+  SurfaceParams knot = default_surface_params(SurfaceKind::kTorusKnot);
+  SurfaceParams knot52 = knot;
+  knot52.knot_p = 5;
+  knot52.knot_q = 2;
+  knot52.tube_radius = 0.12;
+  SurfaceParams sphere = default_surface_params(SurfaceKind::kSphereUV);
+  sphere.radius = 0.3;
+  SurfaceParams cyl = default_surface_params(SurfaceKind::kCylinder);
+  for (const SurfaceParams& p : {ell, torus, saddle, knot, knot52, sphere, cyl})
+    for (double u : {0.05, 0.31, 0.62, 0.9})
+      for (double v : {0.1, 0.37, 0.5, 0.77}) check_shape_operator_fd(p, u, v);
+}
+
+TEST_CASE("procedural: parameters out of range throw InputError naming kind and parameter") {
+  SurfaceParams p = default_surface_params(SurfaceKind::kSphereUV);
+  p.radius = -1;
+  CHECK(error_of(p).rfind("procedural sphere: radius: must be a finite number > 0", 0) == 0);
+  p.radius = std::nan("");
+  CHECK(error_of(p).rfind("procedural sphere: radius:", 0) == 0);
+  p = default_surface_params(SurfaceKind::kSphereUV);
+  p.resolution_v = 2;
+  CHECK(error_of(p).rfind("procedural sphere: resolution_v: must be >= 3", 0) == 0);
+  p = default_surface_params(SurfaceKind::kTorus);
+  p.minor_radius = 1.5;
+  CHECK(error_of(p).rfind("procedural torus: minor_radius:", 0) == 0);
+  p = default_surface_params(SurfaceKind::kEllipsoid);
+  p.radii.z = 0;
+  CHECK(error_of(p).rfind("procedural ellipsoid: radii.z:", 0) == 0);
+  p = default_surface_params(SurfaceKind::kTorusKnot);
+  p.knot_p = 2;
+  p.knot_q = 4;
+  CHECK(error_of(p).rfind("procedural torus_knot: knot_q: knot_p and knot_q must be coprime", 0) ==
+        0);
+  p = default_surface_params(SurfaceKind::kTorusKnot);
+  p.tube_radius = 0.6;
+  CHECK(error_of(p).rfind("procedural torus_knot: tube_radius: too large", 0) == 0);
+  p = default_surface_params(SurfaceKind::kTorusKnot);
+  p.resolution_u = 1 << 14;
+  p.resolution_v = 1 << 14;
+  CHECK(error_of(p).rfind("procedural torus_knot: resolution: too many vertices", 0) == 0);
+  p = default_surface_params(SurfaceKind::kIcosphere);
+  p.subdivisions = 11;
+  CHECK(error_of(p).rfind("procedural icosphere: subdivisions:", 0) == 0);
+}
+
+TEST_CASE("procedural: surface kind names round-trip") {
+  for (SurfaceKind k : {SurfaceKind::kSphereUV, SurfaceKind::kIcosphere, SurfaceKind::kEllipsoid,
+                        SurfaceKind::kTorus, SurfaceKind::kCylinder, SurfaceKind::kPlane,
+                        SurfaceKind::kSaddle, SurfaceKind::kTorusKnot}) {
+    SurfaceKind back = SurfaceKind::kPlane;
+    REQUIRE(parse_surface_kind(surface_kind_name(k), &back));
+    CHECK(back == k);
+  }
+  SurfaceKind unused;
+  CHECK_FALSE(parse_surface_kind("teapot", &unused));
+}
