@@ -1,0 +1,30 @@
+#include "glint/image/image.h"
+
+#include <set>
+
+#include "glint/core/error.h"
+
+namespace glint {
+
+Image::Image(int width_, int height_, std::vector<std::string> channels_)
+    : width(width_), height(height_), channels(std::move(channels_)) {
+  GLINT_CHECK(width >= 0 && height >= 0);
+  pixels.assign(static_cast<std::size_t>(width) * height * channels.size(), 0.0f);
+}
+
+int Image::channel_index(std::string_view name) const {
+  for (std::size_t i = 0; i < channels.size(); ++i)
+    if (channels[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+bool Image::is_consistent() const {
+  if (width < 0 || height < 0) return false;
+  if (pixels.size() != static_cast<std::size_t>(width) * height * channels.size()) return false;
+  std::set<std::string> seen;
+  for (const auto& c : channels)
+    if (c.empty() || !seen.insert(c).second) return false;
+  return true;
+}
+
+}  // namespace glint

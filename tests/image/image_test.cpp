@@ -1,0 +1,279 @@
+// Tests for the image module: EXR/PNG writing, reading, atomicity, textures, heat maps.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <OpenImageIO/imageio.h>
+
+#include "glint/core/error.h"
+#include "glint/image/heat_map.h"
+#include "glint/image/image.h"
+#include "glint/image/load_texture.h"
+#include "glint/image/read_image.h"
+#include "glint/image/srgb.h"
+#include "glint/image/write_image.h"
+
+namespace fs = std::filesystem;
+using glint::Image;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::path(GLINT_BINARY_DIR) / "test-scratch" / "image";
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Files in p's directory whose name starts with p's stem followed by ".tmp-".
+int temp_files_beside(const fs::path& p) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(p.parent_path()))
+    if (e.path().filename().string().rfind(p.stem().string() + ".tmp-", 0) == 0) ++n;
+  return n;
+}
+
+uint32_t bits(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return u;
+}
+
+// Writes raw 8-bit data with OpenImageIO (a PNG with straight alpha, as PNG defines).
+void write_png_codes(const fs::path& p, int w, int h, int nc, const std::vector<uint8_t>& codes) {
+  OIIO::ImageSpec spec(w, h, nc, OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:UnassociatedAlpha", 1);
+  auto out = OIIO::ImageOutput::create(p.string());
+  REQUIRE(out);
+  REQUIRE(out->open(p.string(), spec));
+  REQUIRE(out->write_image(OIIO::TypeDesc::UINT8, codes.data()));
+  REQUIRE(out->close());
+}
+
+}  // namespace
+
+TEST_CASE("EXR round trip is bit-exact float32 and keeps channel names") {
+  // Deliberately unsorted names: EXR stores them sorted, the reader must not lose any.
+  Image img(5, 3, {"Z", "R", "G", "B", "A", "N.x", "N.y", "N.z"});
+  for (std::size_t i = 0; i < img.pixels.size(); ++i)
+    img.pixels[i] = static_cast<float>(std::sin(double(i) * 1.37) * 1e3) + 1e-7f * float(i);
+  img.at(0, 0, 0) = std::numeric_limits<float>::denorm_min();  // a value half would lose
+  img.at(1, 0, 0) = 65520.0f * 4;                              // beyond half's range
+  const fs::path p = scratch("roundtrip.exr");
+  glint::write_exr(p, img);
+  const Image back = glint::read_image(p);
+  REQUIRE(back.width == 5);
+  REQUIRE(back.height == 3);
+  REQUIRE(back.channel_count() == img.channel_count());
+  for (int c = 0; c < img.channel_count(); ++c) {
+    const int k = back.channel_index(img.channels[c]);
+    REQUIRE_MESSAGE(k >= 0, img.channels[c]);
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) CHECK(bits(back.at(x, y, k)) == bits(img.at(x, y, c)));
+  }
+
+  // The file itself: float channels, ZIP compression.
+  auto in = OIIO::ImageInput::open(p.string());
+  REQUIRE(in);
+  CHECK(in->spec().get_string_attribute("compression") == "zip");
+  for (int c = 0; c < in->spec().nchannels; ++c)
+    CHECK(in->spec().channelformat(c) == OIIO::TypeDesc::FLOAT);
+  in->close();
+}
+
+TEST_CASE("EXR: row 0 is the top row") {
+  Image img(1, 2, {"Y"});
+  img.at(0, 0, 0) = 1.0f;
+  const fs::path p = scratch("rows.exr");
+  glint::write_exr(p, img);
+  auto in = OIIO::ImageInput::open(p.string());
+  REQUIRE(in);
+  float first = -1;
+  REQUIRE(in->read_scanline(0, 0, OIIO::TypeDesc::FLOAT, &first));
+  CHECK(first == 1.0f);
+}
+
+TEST_CASE("sRGB encoding of known linear values") {
+  CHECK(glint::srgb8_from_linear(0.0f) == 0);
+  CHECK(glint::srgb8_from_linear(-1.0f) == 0);
+  // At the break 12.92 * 0.0031308 = 0.04045 -> 10.31 -> 10.
+  CHECK(glint::srgb8_from_linear(0.0031308f) == 10);
+  CHECK(glint::srgb_encode(0.0031308) == doctest::Approx(0.040449936).epsilon(1e-8));
+  // 1.055 * 0.5^(1/2.4) - 0.055 = 0.735357 -> 187.52 -> 188 (a 2.2 gamma would give 186).
+  CHECK(glint::srgb8_from_linear(0.5f) == 188);
+  CHECK(glint::srgb8_from_linear(1.0f) == 255);
+  CHECK(glint::srgb8_from_linear(7.5f) == 255);
+  CHECK(glint::srgb_decode(glint::srgb_encode(0.2)) == doctest::Approx(0.2).epsilon(1e-12));
+  CHECK(glint::srgb_decode(0.04045) == doctest::Approx(0.0031308).epsilon(1e-6));
+}
+
+TEST_CASE("PNG: sRGB-encoded R,G,B, alpha only quantised") {
+  Image img(5, 1, {"R", "G", "B", "A"});
+  const float linear[5] = {0.0f, 0.0031308f, 0.5f, 1.0f, 3.0f};
+  const uint8_t want[5] = {0, 10, 188, 255, 255};
+  for (int x = 0; x < 5; ++x) {
+    img.at(x, 0, 0) = img.at(x, 0, 1) = img.at(x, 0, 2) = linear[x];
+    img.at(x, 0, 3) = 0.5f;  // alpha: 127.5 -> 128, not sRGB-encoded (that would be 188)
+  }
+  img.at(4, 0, 1) = 0.5f;
+  const fs::path p = scratch("srgb.png");
+  glint::write_png(p, img);
+  auto in = OIIO::ImageInput::open(p.string());
+  REQUIRE(in);
+  REQUIRE(in->spec().nchannels == 4);
+  CHECK(in->spec().format == OIIO::TypeDesc::UINT8);
+  std::vector<uint8_t> codes(5 * 4);
+  OIIO::ImageSpec config;
+  in->close();
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  in = OIIO::ImageInput::open(p.string(), &config);
+  REQUIRE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, codes.data()));
+  for (int x = 0; x < 5; ++x) {
+    CHECK(codes[x * 4 + 0] == want[x]);
+    CHECK(codes[x * 4 + 2] == want[x]);
+    CHECK(codes[x * 4 + 3] == 128);
+  }
+  CHECK(codes[4 * 4 + 1] == 188);
+}
+
+TEST_CASE("PNG: display encoding and grey, channels found by name") {
+  Image img(1, 1, {"B", "G", "R"});  // out of order on purpose
+  img.at(0, 0, 0) = 0.5f, img.at(0, 0, 1) = 0.25f, img.at(0, 0, 2) = 1.0f;
+  const fs::path p = scratch("display.png");
+  glint::write_png(p, img, glint::PngEncoding::kDisplay);
+  const Image back = glint::read_image(p);
+  REQUIRE(back.channel_count() == 3);
+  CHECK(back.at(0, 0, 0) == doctest::Approx(255 / 255.0));  // R first in the PNG
+  CHECK(back.at(0, 0, 1) == doctest::Approx(64 / 255.0));   // 0.25 * 255 = 63.75 -> 64
+  CHECK(back.at(0, 0, 2) == doctest::Approx(128 / 255.0));  // 127.5 -> 128
+  Image two(1, 1, {"X", "Y"});
+  CHECK_THROWS_AS(glint::write_png(scratch("bad.png"), two), std::invalid_argument);
+}
+
+TEST_CASE("Writers refuse NaN/Inf and leave an existing file untouched, no temp file") {
+  const fs::path p = scratch("keep.exr");
+  Image good(2, 2, {"R", "G", "B"});
+  good.at(1, 1, 2) = 0.75f;
+  glint::write_exr(p, good);
+  const std::string before = slurp(p);
+  Image bad = good;
+  bad.at(1, 0, 1) = std::numeric_limits<float>::quiet_NaN();
+  CHECK_THROWS_WITH_AS(glint::write_exr(p, bad), doctest::Contains("pixel (1, 0) channel G"),
+                       std::invalid_argument);
+  bad.at(1, 0, 1) = std::numeric_limits<float>::infinity();
+  CHECK_THROWS_AS(glint::write_png(p, bad), std::invalid_argument);
+  Image inconsistent = good;
+  inconsistent.pixels.pop_back();
+  CHECK_THROWS_AS(glint::write_exr(p, inconsistent), std::invalid_argument);
+  CHECK(slurp(p) == before);
+  CHECK(temp_files_beside(p) == 0);
+}
+
+TEST_CASE("A write that fails inside OpenImageIO leaves the target unchanged, no temp file") {
+  // Tests run as root, so permissions cannot make a directory unwritable: make the target's
+  // parent a regular file instead, so nothing can be created.
+  const fs::path blocker = scratch("not-a-dir");
+  { std::ofstream(blocker) << "x"; }
+  Image img(1, 1, {"R", "G", "B"});
+  CHECK_THROWS(glint::write_exr(blocker / "out.exr", img));
+  CHECK(slurp(blocker) == "x");
+
+  // One that fails after the temporary is complete: the target is a non-empty directory,
+  // so the final rename fails; the temporary must be cleaned up.
+  const fs::path dir_target = scratch("dir-target.png");
+  fs::create_directories(dir_target / "child");
+  CHECK_THROWS(glint::write_png(dir_target, img));
+  CHECK(fs::is_directory(dir_target / "child"));
+  CHECK(temp_files_beside(dir_target) == 0);
+}
+
+TEST_CASE("read_image: missing and non-image files are InputErrors naming the file") {
+  CHECK_THROWS_WITH_AS(glint::read_image(scratch("does-not-exist.exr")),
+                       doctest::Contains("does-not-exist.exr: no such file"), glint::InputError);
+  const fs::path junk = scratch("junk.exr");
+  { std::ofstream(junk) << "this is not an EXR"; }
+  CHECK_THROWS_AS(glint::read_image(junk), glint::InputError);
+  CHECK_THROWS_AS(glint::load_texture(junk), glint::InputError);
+}
+
+TEST_CASE("load_texture: 8-bit PNG is sRGB-decoded and straight alpha premultiplied") {
+  const fs::path p = scratch("tex-rgba.png");
+  // texel 0: sRGB 188 (linear ~0.5029), alpha 255; texel 1: 255 with alpha 51 (0.2)
+  write_png_codes(p, 2, 1, 4, {188, 188, 188, 255, 255, 0, 255, 51});
+  const glint::raster::Texture t = glint::load_texture(p);
+  REQUIRE(t.width == 2);
+  REQUIRE(t.height == 1);
+  CHECK(t.texels[0].r == doctest::Approx(glint::srgb_decode(188 / 255.0)).epsilon(1e-6));
+  CHECK(t.texels[0].r == doctest::Approx(0.5029).epsilon(1e-3));
+  CHECK(t.texels[0].a == 1.0f);
+  CHECK(t.texels[1].r == doctest::Approx(0.2).epsilon(1e-6));  // 1.0 * alpha
+  CHECK(t.texels[1].g == 0.0f);
+  CHECK(t.texels[1].a == doctest::Approx(0.2).epsilon(1e-6));
+}
+
+TEST_CASE("load_texture: grey, grey+alpha and RGB PNGs") {
+  const fs::path g = scratch("tex-grey.png");
+  write_png_codes(g, 1, 1, 1, {255});
+  auto t = glint::load_texture(g);
+  CHECK(t.texels[0] == glm::vec4(1, 1, 1, 1));
+  const fs::path ga = scratch("tex-grey-alpha.png");
+  write_png_codes(ga, 1, 1, 2, {255, 128});
+  t = glint::load_texture(ga);
+  CHECK(t.texels[0].r == doctest::Approx(128 / 255.0));
+  CHECK(t.texels[0].b == doctest::Approx(128 / 255.0));
+  CHECK(t.texels[0].a == doctest::Approx(128 / 255.0));
+  const fs::path rgb = scratch("tex-rgb.png");
+  write_png_codes(rgb, 1, 2, 3, {0, 0, 0, 255, 10, 0});  // row 0 black, row 1 red-ish
+  t = glint::load_texture(rgb);
+  CHECK(t.texels[0] == glm::vec4(0, 0, 0, 1));
+  CHECK(t.texels[1].r == 1.0f);
+  CHECK(t.texels[1].g == doctest::Approx(glint::srgb_decode(10 / 255.0)));
+  CHECK(t.texels[1].a == 1.0f);
+}
+
+TEST_CASE("load_texture: float EXR is linear and already premultiplied") {
+  Image img(1, 1, {"R", "G", "B", "A"});
+  img.at(0, 0, 0) = 0.25f, img.at(0, 0, 1) = 2.0f, img.at(0, 0, 2) = 0.0f, img.at(0, 0, 3) = 0.5f;
+  const fs::path p = scratch("tex.exr");
+  glint::write_exr(p, img);
+  const auto t = glint::load_texture(p);
+  CHECK(t.texels[0] == glm::vec4(0.25f, 2.0f, 0.0f, 0.5f));
+}
+
+TEST_CASE("load_texture: a NaN texel is an InputError naming file and texel") {
+  // write_exr refuses NaN, so write this one with OpenImageIO directly.
+  const fs::path p = scratch("tex-nan.exr");
+  OIIO::ImageSpec spec(3, 2, 3, OIIO::TypeDesc::FLOAT);
+  std::vector<float> px(3 * 2 * 3, 0.5f);
+  px[(1 * 3 + 2) * 3 + 1] = std::numeric_limits<float>::quiet_NaN();  // texel (2, 1), G
+  auto out = OIIO::ImageOutput::create(p.string());
+  REQUIRE(out->open(p.string(), spec));
+  REQUIRE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+  REQUIRE(out->close());
+  CHECK_THROWS_WITH_AS(glint::load_texture(p),
+                       doctest::Contains("tex-nan.exr: texel (2, 1) channel G"), glint::InputError);
+}
+
+TEST_CASE("heat_map: 0 is the map's bottom, scale its top, monotone luminance") {
+  const std::vector<float> v = {0.0f, 0.5f, 1.0f, 2.0f};
+  const Image h = glint::heat_map(v, 4, 1, 1.0);
+  REQUIRE(h.channels == std::vector<std::string>{"R", "G", "B"});
+  auto lum = [&](int x) { return h.at(x, 0, 0) + h.at(x, 0, 1) + h.at(x, 0, 2); };
+  CHECK(lum(0) < 0.05f);  // inferno starts black
+  CHECK(lum(0) < lum(1));
+  CHECK(lum(1) < lum(2));
+  CHECK(lum(2) == lum(3));  // clamped at the scale
+  const Image half = glint::heat_map(v, 4, 1, 2.0);
+  CHECK(half.at(3, 0, 0) == h.at(2, 0, 0));
+}
