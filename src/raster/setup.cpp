@@ -32,6 +32,32 @@ inline double plane_distance(int plane, const double p[4], GuardBand g) {
   }
 }
 
+inline void set_on_plane(int plane, GuardBand g, double p[4]) {
+  switch (plane) {
+    case kNear:
+      p[2] = 0;
+      break;
+    case kFar:
+      p[2] = p[3];
+      break;
+    case kW:
+      p[3] = double(kMinClipW);
+      break;
+    case kLeft:
+      p[0] = -double(g.x) * p[3];
+      break;
+    case kRight:
+      p[0] = double(g.x) * p[3];
+      break;
+    case kTop:
+      p[1] = double(g.y) * p[3];
+      break;
+    default:
+      p[1] = -double(g.y) * p[3];
+      break;  // kBottom
+  }
+}
+
 // A polygon vertex during clipping: a position in double, its varyings, and the original
 // vertex it is (or -1 for a point made by the clipper).
 struct ClipVertex {
@@ -66,6 +92,11 @@ int clip_polygon(int plane, GuardBand g, int nvar, const ClipVertex* in, int n, 
       for (int k = 0; k < nvar; ++k)
         c.v[k] = float(double(inside.v[k]) + t * (double(outside.v[k]) - double(inside.v[k])));
       c.original = -1;
+      // Put the point exactly on the plane. With vertices at 1e30 the interpolated coordinate
+      // is only accurate to ~1e14 absolute, and a point left inside the plane (rather than on
+      // it) would make the polygon lose the part between the two; along the plane, the
+      // error is relative to the point's own magnitude and harmless.
+      set_on_plane(plane, g, c.p);
     }
   }
   return m;
