@@ -71,6 +71,8 @@ inline bool depth_pass(DepthTest test, float z, float stored) {
 // also exact at vertices and zero on the opposite edge. A varying is then
 // (b0 v0 + b1 v1) + b2 v2 with b' (perspective), b (no-perspective), or the provoking vertex's
 // value (flat). On an edge shared by two triangles only the edge's two vertices contribute.
+// A quantity equal at the three vertices is that value exactly (the weights' float sum is
+// only nearly 1), so a constant depth or varying stays bit-exact.
 //
 // Early depth test. The test runs before the pixel shader and only the fragments that pass
 // are shaded. That is exact, not an approximation: the pixel shader cannot write depth, so the
@@ -92,9 +94,13 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
     b[1][i] = c.e[1][i] / area;
     b[2][i] = c.e[2][i] / area;
   }
-  for (int i = 0; i < n; ++i) {
-    const float zi = (b[0][i] * t.z[0] + b[1][i] * t.z[1]) + b[2][i] * t.z[2];
-    z[i] = std::min(std::max(zi, 0.0f), 1.0f);
+  if (t.z[0] == t.z[1] && t.z[0] == t.z[2]) {
+    for (int i = 0; i < n; ++i) z[i] = t.z[0];
+  } else {
+    for (int i = 0; i < n; ++i) {
+      const float zi = (b[0][i] * t.z[0] + b[1][i] * t.z[1]) + b[2][i] * t.z[2];
+      z[i] = std::min(std::max(zi, 0.0f), 1.0f);
+    }
   }
 
   // Depth test, compacting the survivors to the front of the arrays.
@@ -133,6 +139,10 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
       }
       const float(*w)[kFragmentBatch] = mode == Interpolation::kPerspective ? bp : b;
       const float v0 = t.var[0][k], v1 = t.var[1][k], v2 = t.var[2][k];
+      if (v0 == v1 && v0 == v2) {  // exactly constant (the weights' sum is only nearly 1)
+        for (int i = 0; i < m; ++i) var[i * kMaxVaryings + k] = v0;
+        continue;
+      }
       for (int i = 0; i < m; ++i)
         var[i * kMaxVaryings + k] = (w[0][i] * v0 + w[1][i] * v1) + w[2][i] * v2;
     }

@@ -1,0 +1,251 @@
+// Fixed-function state: depth tests, depth writes, blending, culling; resolve_box; stats.
+#include <doctest/doctest.h>
+
+#include "test_shaders.h"
+
+using namespace glint;
+using namespace glint::raster;
+using namespace glint::raster::test;
+
+namespace {
+
+constexpr int kW = 32, kH = 32;
+
+// A screen-covering quad at window depth z (w = 1), counter-clockwise to the viewer (front).
+void quad(ArrayVertexShader& vs, std::vector<std::array<int32_t, 3>>& tris, float z) {
+  const int32_t base = int32_t(vs.clip.size());
+  vs.clip.push_back(glm::vec4(-1, -1, z, 1));
+  vs.clip.push_back(glm::vec4(1, -1, z, 1));
+  vs.clip.push_back(glm::vec4(1, 1, z, 1));
+  vs.clip.push_back(glm::vec4(-1, 1, z, 1));
+  tris.push_back({base, base + 1, base + 2});
+  tris.push_back({base, base + 2, base + 3});
+}
+
+void draw(Renderer& r, Framebuffer& fb, float z, glm::vec4 color, PipelineState state) {
+  ArrayVertexShader vs;
+  std::vector<std::array<int32_t, 3>> tris;
+  quad(vs, tris, z);
+  ConstantPixelShader ps(color);
+  DrawCall call = make_call(vs, ps, tris, 4);
+  call.state = state;
+  r.draw(call, fb);
+}
+
+bool all_color(const Framebuffer& fb, glm::vec4 c) {
+  for (const glm::vec4& p : fb.color)
+    if (p != c) return false;
+  return true;
+}
+
+bool all_depth(const Framebuffer& fb, float d) {
+  for (float p : fb.depth)
+    if (p != d) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("depth: with LESS the nearer surface wins whatever the order") {
+  ThreadPool pool(2);
+  Renderer r(pool);
+  const glm::vec4 red(1, 0, 0, 1), green(0, 1, 0, 1);
+  Framebuffer a(kW, kH), b(kW, kH);
+  draw(r, a, 0.3f, red, {});
+  draw(r, a, 0.6f, green, {});
+  draw(r, b, 0.6f, green, {});
+  draw(r, b, 0.3f, red, {});
+  CHECK(all_color(a, red));
+  CHECK(all_color(b, red));
+  CHECK(all_depth(a, 0.3f));
+  // LESS fails on equal depth; LESS_EQUAL and EQUAL pass on a re-draw of the same geometry.
+  PipelineState s;
+  draw(r, a, 0.3f, green, s);
+  CHECK(all_color(a, red));
+  s.depth_test = DepthTest::kLessEqual;
+  draw(r, a, 0.3f, green, s);
+  CHECK(all_color(a, green));
+  s.depth_test = DepthTest::kEqual;
+  draw(r, a, 0.3f, red, s);
+  CHECK(all_color(a, red));
+  draw(r, a, 0.30001f, green, s);  // EQUAL fails elsewhere
+  CHECK(all_color(a, red));
+  // ALWAYS draws behind and writes its depth.
+  s.depth_test = DepthTest::kAlways;
+  draw(r, a, 0.9f, green, s);
+  CHECK(all_color(a, green));
+  CHECK(all_depth(a, 0.9f));
+}
+
+TEST_CASE("depth: EQUAL re-draw of the same perspective geometry passes at every pixel") {
+  ThreadPool pool(3);
+  Renderer r(pool);
+  ArrayVertexShader vs;
+  vs.clip = {glm::vec4(-2, -1, 0.1f, 1.5f), glm::vec4(3, -2, 2.5f, 3.0f),
+             glm::vec4(0.2f, 2.9f, 1.9f, 3.0f), glm::vec4(-0.9f, 0.8f, 0.2f, 1.0f)};
+  std::vector<std::array<int32_t, 3>> tris = {{0, 1, 2}, {0, 2, 3}};
+  ConstantPixelShader p1(glm::vec4(1, 0, 0, 1)), p2(glm::vec4(0, 0, 1, 1));
+  Framebuffer fb(61, 47);
+  DrawCall call = make_call(vs, p1, tris, 4);
+  call.state.cull = CullMode::kNone;
+  r.draw(call, fb);
+  int first = 0;
+  for (const glm::vec4& c : fb.color) first += c.r == 1.0f;
+  call.pixel_shader = &p2;
+  call.state.depth_test = DepthTest::kEqual;
+  r.draw(call, fb);
+  int second = 0, red_left = 0;
+  for (const glm::vec4& c : fb.color) second += c.b == 1.0f, red_left += c.r == 1.0f;
+  CHECK(first > 500);
+  CHECK(second == first);
+  CHECK(red_left == 0);
+}
+
+TEST_CASE("depth: depth_write off tests but leaves the buffer") {
+  ThreadPool pool(1);
+  Renderer r(pool);
+  Framebuffer fb(kW, kH);
+  PipelineState s;
+  s.depth_write = false;
+  draw(r, fb, 0.5f, glm::vec4(1), s);
+  CHECK(all_depth(fb, 1.0f));
+  CHECK(all_color(fb, glm::vec4(1)));
+  draw(r, fb, 0.7f, glm::vec4(0.5f), {});  // writes 0.7
+  draw(r, fb, 0.8f, glm::vec4(0.25f), s);  // fails LESS against 0.7
+  CHECK(all_color(fb, glm::vec4(0.5f)));
+  CHECK(all_depth(fb, 0.7f));
+}
+
+TEST_CASE("blending: replace, add, premultiplied over") {
+  ThreadPool pool(2);
+  Renderer r(pool);
+  PipelineState s;
+  s.depth_test = DepthTest::kAlways;
+  s.depth_write = false;
+  const glm::vec4 dst(0.2f, 0.4f, 0.6f, 0.8f), src(0.1f, 0.3f, 0.05f, 0.25f);
+  Framebuffer fb(kW, kH, dst);
+  s.blend = BlendMode::kReplace;
+  draw(r, fb, 0.5f, src, s);
+  CHECK(all_color(fb, src));
+  fb = Framebuffer(kW, kH, dst);
+  s.blend = BlendMode::kAdd;
+  draw(r, fb, 0.5f, src, s);
+  CHECK(all_color(fb, dst + src));
+  fb = Framebuffer(kW, kH, dst);
+  s.blend = BlendMode::kPremultipliedOver;
+  draw(r, fb, 0.5f, src, s);
+  const float f = 1.0f - src.a;
+  CHECK(all_color(
+      fb, glm::vec4(src.r + f * dst.r, src.g + f * dst.g, src.b + f * dst.b, src.a + f * dst.a)));
+  CHECK(fb.color[0].g == doctest::Approx(0.3 + 0.75 * 0.4));
+}
+
+TEST_CASE("discard: a discarded fragment writes neither colour nor depth") {
+  class Checker : public PixelShader {
+   public:
+    void shade_pixels(const FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override {
+      for (int i = 0; i < in.count; ++i) {
+        color[i] = glm::vec4(1);
+        keep[i] = (in.x[i] + in.y[i]) % 2;
+      }
+    }
+  };
+  ThreadPool pool(2);
+  Renderer r(pool);
+  ArrayVertexShader vs;
+  std::vector<std::array<int32_t, 3>> tris;
+  quad(vs, tris, 0.25f);
+  Checker ps;
+  DrawCall call = make_call(vs, ps, tris, 4);
+  Framebuffer fb(kW, kH);
+  r.draw(call, fb);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const bool kept = (x + y) % 2;
+      CHECK(fb.at(x, y).r == (kept ? 1.0f : 0.0f));
+      CHECK(fb.depth[size_t(y) * kW + x] == (kept ? 0.25f : 1.0f));
+    }
+  CHECK(r.stats().fragments_shaded == kW * kH);
+}
+
+TEST_CASE("culling: CullMode and FrontFace against the winding on screen") {
+  ThreadPool pool(1);
+  Renderer r(pool);
+  // Counter-clockwise to the viewer (NDC y up) ...
+  ArrayVertexShader vs;
+  vs.clip = {glm::vec4(-0.5f, -0.5f, 0.5f, 1), glm::vec4(0.5f, -0.5f, 0.5f, 1),
+             glm::vec4(0, 0.5f, 0.5f, 1)};
+  ConstantPixelShader ps(glm::vec4(1));
+  struct Case {
+    bool ccw;
+    CullMode cull;
+    FrontFace front;
+    bool drawn;
+    bool front_facing;
+  };
+  const Case cases[] = {
+      {true, CullMode::kBack, FrontFace::kCounterClockwise, true, true},
+      {false, CullMode::kBack, FrontFace::kCounterClockwise, false, false},
+      {true, CullMode::kFront, FrontFace::kCounterClockwise, false, true},
+      {false, CullMode::kFront, FrontFace::kCounterClockwise, true, false},
+      {true, CullMode::kBack, FrontFace::kClockwise, false, false},
+      {false, CullMode::kBack, FrontFace::kClockwise, true, true},
+      {true, CullMode::kNone, FrontFace::kCounterClockwise, true, true},
+      {false, CullMode::kNone, FrontFace::kCounterClockwise, true, false},
+  };
+  class FacingShader : public PixelShader {
+   public:
+    void shade_pixels(const FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override {
+      for (int i = 0; i < in.count; ++i)
+        color[i] = glm::vec4(1, in.front_facing ? 1.0f : 0.0f, 0, 1), keep[i] = 1;
+    }
+  } facing;
+  for (const Case& c : cases) {
+    std::vector<std::array<int32_t, 3>> tris = {c.ccw ? std::array<int32_t, 3>{0, 1, 2}
+                                                      : std::array<int32_t, 3>{0, 2, 1}};
+    DrawCall call = make_call(vs, facing, tris, 3);
+    call.state.cull = c.cull;
+    call.state.front_face = c.front;
+    Framebuffer fb(kW, kH);
+    r.draw(call, fb);
+    const glm::vec4 centre = fb.at(kW / 2, kH / 2);
+    CHECK(centre.r == (c.drawn ? 1.0f : 0.0f));
+    if (c.drawn) CHECK(centre.g == (c.front_facing ? 1.0f : 0.0f));
+  }
+  (void)ps;
+  // Zero area after snapping: dropped and counted as culled.
+  r.reset_stats();
+  ArrayVertexShader thin;
+  thin.clip = {glm::vec4(-0.5f, 0, 0.5f, 1), glm::vec4(0.5f, 0.0001f, 0.5f, 1),
+               glm::vec4(0.9f, 0.0002f, 0.5f, 1)};
+  std::vector<std::array<int32_t, 3>> tris = {{0, 1, 2}};
+  DrawCall call = make_call(thin, ps, tris, 3);
+  call.state.cull = CullMode::kNone;
+  Framebuffer fb(kW, kH);
+  r.draw(call, fb);
+  CHECK(r.stats().triangles_culled == 1);
+  CHECK(r.stats().triangles_rasterized == 0);
+  CHECK(all_color(fb, glm::vec4(0)));
+}
+
+TEST_CASE("resolve_box: averages N x N blocks") {
+  Framebuffer ss(6, 4);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 6; ++x) {
+      ss.at(x, y) = glm::vec4(float(x), float(y), float(x * y), 1.0f);
+      ss.depth[size_t(y) * 6 + x] = 0.1f * float(x + y);
+    }
+  const Framebuffer out = resolve_box(ss, 2);
+  REQUIRE(out.width == 3);
+  REQUIRE(out.height == 2);
+  // Block (1, 0) covers x = 2, 3 and y = 0, 1: mean x 2.5, mean y 0.5, mean x y = (0+0+2+3)/4.
+  CHECK(out.at(1, 0) == glm::vec4(2.5f, 0.5f, 1.25f, 1.0f));
+  CHECK(out.at(2, 1) == glm::vec4(4.5f, 2.5f, (8 + 10 + 12 + 15) / 4.0f, 1.0f));
+  CHECK(out.depth[1] == doctest::Approx(0.2f));  // the nearest sample
+  const Framebuffer same = resolve_box(ss, 1);
+  CHECK(same.color == ss.color);
+  Framebuffer three(3, 3, glm::vec4(0));
+  three.at(1, 1) = glm::vec4(9);
+  CHECK(resolve_box(three, 3).at(0, 0) == glm::vec4(1));
+  CHECK_THROWS(resolve_box(ss, 4));  // 6 is not a multiple of 4
+}
