@@ -1,10 +1,24 @@
 // glint/mesh/load_mesh.h -- reading OFF, OBJ and PLY files (through CGAL's IO).
 //
-// Polygons are triangulated (fan for convex, CGAL's triangulation otherwise); vertex normals
-// come from the file when it has them for every vertex, else are computed angle-weighted.
-// Validation: NaN/Inf coordinates, out-of-range indices and a mesh with no faces throw
-// InputError naming the file and the element; degenerate (zero-area or repeated-index)
-// faces are dropped and counted.
+// The format is chosen by the extension (.off, .obj, .ply, any case). CGAL reads the polygon
+// soup (CGAL::IO::read_OFF / read_OBJ / read_PLY, ASCII or binary PLY); glint validates it.
+// Vertices keep the file's order and indices (unreferenced vertices stay, with a fallback
+// normal), so per-vertex outputs line up with the input file.
+//  - Polygons are triangulated: a fan for convex ones, CGAL's
+//    Polygon_mesh_processing::triangulate_hole_polyline otherwise, keeping the polygon's
+//    winding (Newell normal).
+//  - Vertex normals come from the file when it has them for every vertex (OFF: NOFF; PLY:
+//    nx ny nz vertex properties), normalised; else angle-weighted (mesh/vertex_normals.h).
+//    OBJ `vn` normals belong to face corners, not vertices, and are not read.
+//  - Validation: a missing file, an unknown extension, a file CGAL rejects (for ASCII OFF and
+//    OBJ the offending element and line are found and named), NaN/Inf coordinates
+//    ("vertex 12: coordinate is NaN"), out-of-range indices ("face 7: vertex index 900 out of
+//    range (mesh has 40 vertices)"; OBJ indices are quoted as written, from 1), non-finite
+//    file normals and a mesh with no faces throw InputError naming the file and the element.
+//    Degenerate triangles (a repeated index, or area below 1e-12 of the longest edge
+//    squared) and polygons of fewer than 3 vertices are dropped and counted.
+// Not done here: orientation consistency, manifoldness, merging duplicate vertices (the
+// curvature module and the scene decide what to do with those).
 #pragma once
 
 #include <filesystem>
@@ -16,12 +30,13 @@ namespace glint {
 
 struct MeshLoadReport {
   int64_t polygons_read = 0;
-  int64_t degenerate_faces_dropped = 0;
+  int64_t degenerate_faces_dropped = 0;  // triangles (after triangulation) and short polygons
   bool normals_from_file = false;
   std::string warning;  // one line, empty when nothing to say ("dropped 3 degenerate faces")
 };
 
-// Throws InputError on a missing or malformed file.
+// Returns the mesh with #V unit normals. Throws InputError on a missing or malformed file;
+// *report, when given, says what was read and dropped.
 TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report = nullptr);
 
 }  // namespace glint

@@ -1,0 +1,335 @@
+#include "glint/mesh/load_mesh.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "glint/core/error.h"
+#include "glint/mesh/vertex_normals.h"
+#include "mesh/polygon_soup.h"
+
+namespace glint {
+
+namespace {
+
+using mesh_detail::MeshFormat;
+using mesh_detail::PolygonSoup;
+
+const char* format_name(MeshFormat f) {
+  switch (f) {
+    case MeshFormat::kOff:
+      return "OFF";
+    case MeshFormat::kObj:
+      return "OBJ";
+    case MeshFormat::kPly:
+      return "PLY";
+  }
+  return "?";
+}
+
+// What is wrong with one coordinate token, or empty when it is a finite number.
+std::string coordinate_problem(const std::string& token) {
+  char* end = nullptr;
+  const double x = std::strtod(token.c_str(), &end);
+  if (end == token.c_str() || *end != '\0') return "cannot read coordinate '" + token + "'";
+  if (std::isnan(x)) return "coordinate is NaN";
+  if (std::isinf(x)) return "coordinate is infinite";
+  return "";
+}
+
+struct Diagnosis {
+  std::string place, message;
+};
+
+// CGAL's text readers only say "false". These scanners re-read an ASCII OFF or OBJ file
+// that CGAL refused, just far enough to name the element that broke it.
+std::optional<Diagnosis> diagnose_off(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::vector<std::pair<int64_t, std::vector<std::string>>> lines;  // (line number, tokens)
+  std::string line;
+  for (int64_t no = 1; std::getline(in, line); ++no) {
+    line = line.substr(0, line.find('#'));
+    std::istringstream ss(line);
+    std::vector<std::string> tokens;
+    for (std::string t; ss >> t;) tokens.push_back(t);
+    if (!tokens.empty()) lines.push_back({no, std::move(tokens)});
+  }
+  if (lines.empty()) return Diagnosis{"", "empty file"};
+  size_t at = 0;
+  std::vector<std::string> head = lines[0].second;
+  if (head[0].size() >= 3 && head[0].compare(head[0].size() - 3, 3, "OFF") == 0) {
+    if (head[0] != "OFF" && head[0] != "NOFF") return std::nullopt;  // C/ST/4/n variants
+    if (head.size() > 1 && head[1] == "BINARY") return std::nullopt;
+    head.erase(head.begin());
+    if (head.empty()) {
+      if (++at >= lines.size()) return Diagnosis{"header", "missing vertex and face counts"};
+      head = lines[at].second;
+    }
+  } else {
+    return Diagnosis{"line " + std::to_string(lines[0].first), "missing OFF header"};
+  }
+  char* end = nullptr;
+  const long long nv = head.size() >= 2 ? std::strtoll(head[0].c_str(), &end, 10) : -1;
+  const long long nf = head.size() >= 2 ? std::strtoll(head[1].c_str(), &end, 10) : -1;
+  if (nv < 0 || nf < 0) return Diagnosis{"header", "cannot read vertex and face counts"};
+  for (long long v = 0; v < nv; ++v) {
+    if (++at >= lines.size())
+      return Diagnosis{
+          "vertex " + std::to_string(v),
+          "file ends after " + std::to_string(v) + " of " + std::to_string(nv) + " vertices"};
+    const auto& [no, tokens] = lines[at];
+    const std::string where = " (line " + std::to_string(no) + ")";
+    if (tokens.size() < 3)
+      return Diagnosis{"vertex " + std::to_string(v), "fewer than 3 coordinates" + where};
+    for (int k = 0; k < 3; ++k) {
+      const std::string problem = coordinate_problem(tokens[k]);
+      if (!problem.empty()) return Diagnosis{"vertex " + std::to_string(v), problem + where};
+    }
+  }
+  for (long long f = 0; f < nf; ++f) {
+    if (++at >= lines.size())
+      return Diagnosis{"face " + std::to_string(f), "file ends after " + std::to_string(f) +
+                                                        " of " + std::to_string(nf) + " faces"};
+    const auto& [no, tokens] = lines[at];
+    const std::string where = " (line " + std::to_string(no) + ")";
+    const long long n = std::strtoll(tokens[0].c_str(), &end, 10);
+    if (*end != '\0' || n < 0 || static_cast<long long>(tokens.size()) < n + 1)
+      return Diagnosis{"face " + std::to_string(f), "cannot read the vertex index list" + where};
+    for (long long k = 1; k <= n; ++k) {
+      const long long id = std::strtoll(tokens[k].c_str(), &end, 10);
+      if (*end != '\0')
+        return Diagnosis{"face " + std::to_string(f),
+                         "cannot read vertex index '" + tokens[k] + "'" + where};
+      if (id < 0 || id >= nv)
+        return Diagnosis{"face " + std::to_string(f),
+                         "vertex index " + std::to_string(id) + " out of range (mesh has " +
+                             std::to_string(nv) + " vertices)" + where};
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Diagnosis> diagnose_obj(const std::filesystem::path& path) {
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(path);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+  }
+  int64_t vertices = 0, faces = 0;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    std::istringstream ss(lines[i]);
+    std::string tag;
+    if (!(ss >> tag) || tag != "v") continue;
+    const std::string where = " (line " + std::to_string(i + 1) + ")";
+    for (int k = 0; k < 3; ++k) {
+      std::string token;
+      if (!(ss >> token))
+        return Diagnosis{"vertex " + std::to_string(vertices), "fewer than 3 coordinates" + where};
+      const std::string problem = coordinate_problem(token);
+      if (!problem.empty()) return Diagnosis{"vertex " + std::to_string(vertices), problem + where};
+    }
+    ++vertices;
+  }
+  int64_t seen = 0;  // vertices defined so far: negative indices count back from here
+  for (size_t i = 0; i < lines.size(); ++i) {
+    std::istringstream ss(lines[i]);
+    std::string tag;
+    if (!(ss >> tag)) continue;
+    if (tag == "v") ++seen;
+    if (tag != "f") continue;
+    const std::string where = " (line " + std::to_string(i + 1) + ")";
+    for (std::string token; ss >> token;) {
+      char* end = nullptr;
+      const long long id = std::strtoll(token.c_str(), &end, 10);
+      if (end == token.c_str())
+        return Diagnosis{"face " + std::to_string(faces),
+                         "cannot read vertex index '" + token + "'" + where};
+      const long long resolved = id < 0 ? seen + id + 1 : id;  // 1-based
+      if (id == 0 || resolved < 1 || resolved > vertices)
+        return Diagnosis{"face " + std::to_string(faces),
+                         "vertex index " + std::to_string(id) + " out of range (mesh has " +
+                             std::to_string(vertices) + " vertices)" + where};
+    }
+    ++faces;
+  }
+  if (vertices == 0) return Diagnosis{"", "no vertices"};
+  if (faces == 0) return Diagnosis{"", "no faces"};
+  return std::nullopt;
+}
+
+// Newell's normal of a polygon loop: robust for non-planar loops, length = 2 x area when
+// planar.
+glm::dvec3 newell_normal(const std::vector<glm::dvec3>& loop) {
+  glm::dvec3 n(0.0);
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const glm::dvec3& a = loop[i];
+    const glm::dvec3& b = loop[(i + 1) % loop.size()];
+    n +=
+        glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+  }
+  return n;
+}
+
+bool is_convex(const std::vector<glm::dvec3>& loop, const glm::dvec3& n) {
+  const size_t m = loop.size();
+  for (size_t i = 0; i < m; ++i) {
+    const glm::dvec3 e0 = loop[(i + 1) % m] - loop[i], e1 = loop[(i + 2) % m] - loop[(i + 1) % m];
+    if (!(glm::dot(glm::cross(e0, e1), n) > 0.0)) return false;
+  }
+  return true;
+}
+
+// Zero area or a repeated index: the triangle has no normal and no interior.
+bool degenerate(const std::vector<glm::dvec3>& p, const std::array<int32_t, 3>& t) {
+  if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) return true;
+  const glm::dvec3 e0 = p[t[1]] - p[t[0]], e1 = p[t[2]] - p[t[0]], e2 = p[t[2]] - p[t[1]];
+  const double longest = std::max({glm::dot(e0, e0), glm::dot(e1, e1), glm::dot(e2, e2)});
+  // Area relative to the longest edge squared: below 1e-12 the normal is rounding noise.
+  return !(glm::length(glm::cross(e0, e1)) > 1e-12 * longest);
+}
+
+}  // namespace
+
+TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report) {
+  namespace fs = std::filesystem;
+  const std::string file = path.string();
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  MeshFormat format;
+  if (ext == ".off")
+    format = MeshFormat::kOff;
+  else if (ext == ".obj")
+    format = MeshFormat::kObj;
+  else if (ext == ".ply")
+    format = MeshFormat::kPly;
+  else
+    throw InputError(file, "", "unknown mesh format '" + ext + "' (expected .off, .obj or .ply)");
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(file, "", "no such file");
+  if (!fs::is_regular_file(path, ec)) throw InputError(file, "", "not a regular file");
+  {
+    std::ifstream probe(path);
+    if (!probe) throw InputError(file, "", "cannot open for reading");
+  }
+
+  PolygonSoup soup;
+  if (!mesh_detail::cgal_read_soup(path, format, &soup)) {
+    std::optional<Diagnosis> d;
+    if (format == MeshFormat::kOff) d = diagnose_off(path);
+    if (format == MeshFormat::kObj) d = diagnose_obj(path);
+    if (d) throw InputError(file, d->place, d->message);
+    throw InputError(
+        file, "",
+        std::string("not a valid ") + format_name(format) + " file (CGAL's reader rejected it)");
+  }
+
+  const int64_t nv = static_cast<int64_t>(soup.positions.size());
+  if (nv > INT32_MAX) throw InputError(file, "", "too many vertices");
+  for (int64_t v = 0; v < nv; ++v) {
+    const glm::dvec3& p = soup.positions[v];
+    for (int k = 0; k < 3; ++k) {
+      if (std::isnan(p[k]))
+        throw InputError(file, "vertex " + std::to_string(v), "coordinate is NaN");
+      if (std::isinf(p[k]))
+        throw InputError(file, "vertex " + std::to_string(v), "coordinate is infinite");
+    }
+  }
+  // OBJ counts from 1 in the file; say the index the way the user wrote it.
+  const int64_t shown = format == MeshFormat::kObj ? 1 : 0;
+  for (size_t f = 0; f < soup.polygons.size(); ++f)
+    for (int64_t id : soup.polygons[f])
+      if (id < 0 || id >= nv)
+        throw InputError(file, "face " + std::to_string(f),
+                         "vertex index " + std::to_string(id + shown) + " out of range (mesh has " +
+                             std::to_string(nv) + " vertices)");
+
+  TriangleMesh mesh;
+  mesh.source = file;
+  mesh.positions = std::move(soup.positions);
+  int64_t dropped = 0;
+  std::vector<glm::dvec3> loop;
+  for (const auto& poly : soup.polygons) {
+    const size_t m = poly.size();
+    if (m < 3) {
+      ++dropped;
+      continue;
+    }
+    auto keep = [&](std::array<int32_t, 3> t) {
+      if (degenerate(mesh.positions, t))
+        ++dropped;
+      else
+        mesh.triangles.push_back(t);
+    };
+    if (m == 3) {
+      keep({static_cast<int32_t>(poly[0]), static_cast<int32_t>(poly[1]),
+            static_cast<int32_t>(poly[2])});
+      continue;
+    }
+    loop.clear();
+    for (int64_t id : poly) loop.push_back(mesh.positions[id]);
+    const glm::dvec3 n = newell_normal(loop);
+    std::vector<std::array<int32_t, 3>> local;
+    if (!is_convex(loop, n)) {
+      local = mesh_detail::cgal_triangulate_loop(loop);
+    }
+    if (local.empty())  // convex, or CGAL found nothing: a fan from the first corner
+      for (size_t k = 1; k + 1 < m; ++k)
+        local.push_back({0, static_cast<int32_t>(k), static_cast<int32_t>(k + 1)});
+    for (auto t : local) {
+      // keep the polygon's winding (CGAL's hole filler does not promise one)
+      const glm::dvec3 c = glm::cross(loop[t[1]] - loop[t[0]], loop[t[2]] - loop[t[0]]);
+      if (glm::dot(c, n) < 0.0) std::swap(t[1], t[2]);
+      keep({static_cast<int32_t>(poly[t[0]]), static_cast<int32_t>(poly[t[1]]),
+            static_cast<int32_t>(poly[t[2]])});
+    }
+  }
+  if (soup.polygons.empty()) throw InputError(file, "", "no faces");
+  if (mesh.triangles.empty())
+    throw InputError(
+        file, "", "no faces left after dropping " + std::to_string(dropped) + " degenerate faces");
+
+  bool from_file = false;
+  std::string warning;
+  auto warn = [&](const std::string& w) { warning += (warning.empty() ? "" : "; ") + w; };
+  if (!soup.normals.empty()) {
+    from_file = true;
+    for (size_t v = 0; v < soup.normals.size(); ++v) {
+      const glm::dvec3& n = soup.normals[v];
+      if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z))
+        throw InputError(file, "vertex " + std::to_string(v), "normal is not finite");
+      if (!(glm::length(n) > 0.0)) from_file = false;
+    }
+    if (from_file) {
+      for (auto& n : soup.normals) n = glm::normalize(n);
+      mesh.normals = std::move(soup.normals);
+    } else {
+      warn("file normals include a zero vector: computed angle-weighted normals instead");
+    }
+  }
+  if (!from_file) {
+    std::vector<int32_t> fallback;
+    mesh.normals = angle_weighted_normals(mesh, &fallback);
+    if (!fallback.empty())
+      warn(std::to_string(fallback.size()) + " vertices without a usable face (first: vertex " +
+           std::to_string(fallback[0]) + ") got a fallback normal");
+  }
+  if (dropped > 0) warn("dropped " + std::to_string(dropped) + " degenerate faces");
+  if (report) {
+    report->polygons_read = static_cast<int64_t>(soup.polygons.size());
+    report->degenerate_faces_dropped = dropped;
+    report->normals_from_file = from_file;
+    report->warning = warning;
+  }
+  return mesh;
+}
+
+}  // namespace glint
