@@ -14,6 +14,38 @@ else()
     llvmpipe_bench/main.cpp
     llvmpipe_bench/headless_gl.cpp
     llvmpipe_bench/blinn_phong_pass.cpp)
+  # --scene reads scenes with glint's own scene module when the build has it (and everything
+  # it links); without it the tool still builds, refusing --scene.
+  set(scene_ok FALSE)
+  if(TARGET glint_scene)
+    set(scene_ok TRUE)
+    get_target_property(scene_deps glint_scene INTERFACE_LINK_LIBRARIES)
+    set(pending ${scene_deps})
+    set(seen "")
+    while(pending)
+      list(POP_FRONT pending dep)
+      if(dep IN_LIST seen OR NOT dep MATCHES "^glint_")
+        continue()
+      endif()
+      list(APPEND seen ${dep})
+      if(NOT TARGET ${dep})
+        set(scene_ok FALSE)
+        break()
+      endif()
+      get_target_property(more ${dep} INTERFACE_LINK_LIBRARIES)
+      if(more)
+        list(APPEND pending ${more})
+      endif()
+    endwhile()
+  endif()
+  if(scene_ok)
+    target_sources(llvmpipe_bench PRIVATE llvmpipe_bench/workload_scene.cpp)
+    target_link_libraries(llvmpipe_bench PRIVATE glint_scene)
+  else()
+    message(STATUS "tools: glint_scene (or a module it needs) not built yet: "
+                   "llvmpipe_bench --scene is unavailable")
+    target_sources(llvmpipe_bench PRIVATE llvmpipe_bench/workload_no_scene.cpp)
+  endif()
   # build/tools/llvmpipe_bench, beside nothing of glint's own.
   set_target_properties(llvmpipe_bench PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)

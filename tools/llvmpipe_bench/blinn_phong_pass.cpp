@@ -8,7 +8,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
 
 namespace llvmpipe_bench {
 namespace {
@@ -16,14 +18,16 @@ namespace {
 const char* const kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position_object;
 layout(location = 1) in vec3 normal_object;
+uniform mat4 world_from_object;
+uniform mat3 normal_from_object;  // inverse transpose of world_from_object's 3x3
 uniform mat4 clip_from_world;
 out vec3 position_world;
 out vec3 normal_world;
 void main() {
-  // world_from_object is the identity: the benchmark object sits at the origin, unrotated.
-  position_world = position_object;
-  normal_world = normal_object;
-  gl_Position = clip_from_world * vec4(position_object, 1.0);
+  vec4 p = world_from_object * vec4(position_object, 1.0);
+  position_world = p.xyz;
+  normal_world = normal_from_object * normal_object;
+  gl_Position = clip_from_world * p;
 }
 )";
 
@@ -41,8 +45,10 @@ void main() {
   vec3 L = to_light_world;
   vec3 V = normalize(eye_world - position_world);
   vec3 halfway = normalize(L + V);
-  vec3 c = k_a * albedo + light_radiance * (k_d * albedo * max(dot(N, L), 0.0) +
-                                            k_s * pow(max(dot(N, halfway), 0.0), shininess));
+  float n_dot_l = dot(N, L);
+  // [N.L > 0]: no highlight on the unlit side (glint/shading/material.h).
+  float specular = n_dot_l > 0.0 ? k_s * pow(max(dot(N, halfway), 0.0), shininess) : 0.0;
+  vec3 c = k_a * albedo + light_radiance * (k_d * albedo * max(n_dot_l, 0.0) + specular);
   colour = vec4(c, 1.0);
 }
 )";
@@ -168,8 +174,8 @@ BlinnPhongPass::~BlinnPhongPass() {
   glDeleteProgram(program_);
 }
 
-void BlinnPhongPass::set_scene(const Camera& camera, const DirectionalLight& light,
-                               const BlinnPhongMaterial& material) {
+void BlinnPhongPass::set_scene(const glm::dmat4& world_from_object, const Camera& camera,
+                               const DirectionalLight& light, const BlinnPhongMaterial& material) {
   // Matrices in double, handed to GL as float (as glint's vertex stage does).
   const glm::dmat4 view_from_world = glm::lookAt(camera.eye, camera.target, camera.up);
   const glm::dmat4 clip_from_view =
@@ -177,8 +183,12 @@ void BlinnPhongPass::set_scene(const Camera& camera, const DirectionalLight& lig
                        camera.near, camera.far);
   const glm::mat4 clip_from_world(clip_from_view * view_from_world);
   const glm::vec3 to_light(glm::normalize(light.to_light));
+  const glm::mat4 world_from_object_f(world_from_object);
+  const glm::mat3 normal_from_object(glm::transpose(glm::inverse(glm::dmat3(world_from_object))));
 
   const auto at = [&](const char* name) { return glGetUniformLocation(program_, name); };
+  glUniformMatrix4fv(at("world_from_object"), 1, GL_FALSE, glm::value_ptr(world_from_object_f));
+  glUniformMatrix3fv(at("normal_from_object"), 1, GL_FALSE, glm::value_ptr(normal_from_object));
   glUniformMatrix4fv(at("clip_from_world"), 1, GL_FALSE, glm::value_ptr(clip_from_world));
   glUniform3fv(at("eye_world"), 1, glm::value_ptr(glm::vec3(camera.eye)));
   glUniform3fv(at("to_light_world"), 1, glm::value_ptr(to_light));

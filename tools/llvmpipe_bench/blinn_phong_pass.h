@@ -5,16 +5,19 @@
 //    colour (0, 0, 0, 0) and depth 1 every frame.
 //  - Geometry: one interleaved VBO of float positions and normals (object space, converted
 //    from the mesh's doubles), one IBO of uint32 triangle indices; uploaded once.
-//  - Vertex stage: world = object (the object sits at the origin, unrotated), clip =
-//    perspective(fov_y, width/height, near, far) * lookAt(eye, target, up), OpenGL's
-//    conventions (right-handed world, NDC z in [-1, 1]).
+//  - Vertex stage: p_world = world_from_object * p_object, normal_world = inverse-transpose
+//    of world_from_object's 3x3 times the normal; clip = perspective(fov_y, width/height, near,
+//    far) * lookAt(eye, target, up), OpenGL's conventions (right-handed world, NDC z in
+//    [-1, 1]). Matrices are formed in double and handed to GL as float.
 //  - Fixed function: depth test GL_LESS, back faces culled, counter-clockwise is front (the
 //    mesh module's winding seen from outside).
-//  - Pixel stage, per pixel with the interpolated world position p and normal:
+//  - Pixel stage, per pixel with the interpolated world position p and normal, glint's
+//    Blinn-Phong exactly as glint/shading/material.h defines it:
 //      N = normalize(normal), L = to_light (unit), V = normalize(eye - p), H = normalize(L + V)
-//      colour = k_a*albedo + radiance*(k_d*albedo*max(N.L, 0) + k_s*max(N.H, 0)^shininess)
-//    written unclamped with alpha 1. (No N.L > 0 gate on the specular term, exactly as the
-//    formula says: it changes nothing about the cost.)
+//      colour = k_a*albedo + radiance*(k_d*albedo*max(N.L, 0)
+//                                      + k_s*max(N.H, 0)^shininess * [N.L > 0])
+//    written unclamped with alpha 1. The clear leaves alpha 0, which is how coverage is
+//    counted; the clear colour costs the same whatever it is.
 // Not done here: timing, synchronisation (draw() only submits; the caller calls glFinish),
 // context creation (a current context must exist for the object's whole life).
 #pragma once
@@ -23,6 +26,7 @@
 #include <vector>
 
 #include <GL/glcorearb.h>
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "glint/mesh/triangle_mesh.h"
@@ -54,9 +58,10 @@ class BlinnPhongPass {
   BlinnPhongPass(const BlinnPhongPass&) = delete;
   BlinnPhongPass& operator=(const BlinnPhongPass&) = delete;
 
-  // Sets the uniforms for every later draw().
-  void set_scene(const Camera& camera, const DirectionalLight& light,
-                 const BlinnPhongMaterial& material);
+  // Sets the uniforms for every later draw(). world_from_object: rigid motion times uniform
+  // scale (glint's scene transform), identity for the benchmark objects.
+  void set_scene(const glm::dmat4& world_from_object, const Camera& camera,
+                 const DirectionalLight& light, const BlinnPhongMaterial& material);
 
   // Clears and draws the mesh once; returns without waiting for the GPU (llvmpipe) to finish.
   void draw();

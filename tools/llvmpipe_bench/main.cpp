@@ -3,12 +3,15 @@
 // 1024x1024 with 2 threads must take less time than llvmpipe with LP_NUM_THREADS=2 on the
 // same mesh, shading, camera and size). See blinn_phong_pass.h for exactly what is drawn.
 //
+//   llvmpipe_bench --scene SCENE.json [--size WxH] [--frames N] [--warmup N] [--exr OUT]
 //   llvmpipe_bench (--procedural knot|knot50k | --mesh FILE) [--size WxH] [--frames N]
 //                  [--warmup N] [--eye X,Y,Z] [--target X,Y,Z] [--up X,Y,Z] [--fov DEG]
 //                  [--near D] [--far D] [--auto-frame] [--light-dir X,Y,Z]
 //                  [--albedo R,G,B] [--ka K] [--kd K] [--ks K] [--shininess N] [--exr OUT]
 //
-// Defaults are the benchmark scenes' (scenes/bench_knot.json, scenes/bench_50k.json): eye
+// --scene reads a glint scene with glint's own scene module (workload.h), so both renderers
+// draw the same thing; --size then overrides the scene's image size. Without --scene the
+// defaults are the benchmark scenes' (scenes/bench_knot.json, scenes/bench_50k.json): eye
 // (0, 0, 4), target 0, up +y, fov_y 45 degrees, near 0.1, far 100; light towards (1, 1, 1)
 // normalised, radiance 1; albedo (0.8, 0.3, 0.2), k_a 0.1, k_d 0.7, k_s 0.5, n 40; object
 // at the origin, unrotated; 1024x1024; 5 warm-up frames then 20 timed.
@@ -25,6 +28,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -41,6 +45,7 @@
 #include "glint/mesh/procedural.h"
 #include "llvmpipe_bench/blinn_phong_pass.h"
 #include "llvmpipe_bench/headless_gl.h"
+#include "llvmpipe_bench/workload.h"
 
 namespace llvmpipe_bench {
 namespace {
@@ -50,7 +55,8 @@ struct UsageError : std::runtime_error {
 };
 
 struct Options {
-  std::string mesh_file, procedural;
+  std::string scene, mesh_file, procedural;
+  bool size_given = false, drawing_given = false;  // drawing: mesh/camera/light/material
   int width = 1024, height = 1024, frames = 20, warmup = 5;
   Camera camera;
   bool auto_frame = false;
@@ -60,7 +66,8 @@ struct Options {
 };
 
 const char* const kUsage =
-    "usage: llvmpipe_bench (--procedural knot|knot50k | --mesh FILE) [--size WxH] [--frames N]\n"
+    "usage: llvmpipe_bench --scene SCENE.json [--size WxH] [--frames N] [--warmup N] [--exr OUT]\n"
+    "   or: llvmpipe_bench (--procedural knot|knot50k | --mesh FILE) [--size WxH] [--frames N]\n"
     "         [--warmup N] [--eye X,Y,Z] [--target X,Y,Z] [--up X,Y,Z] [--fov DEG] [--near D]\n"
     "         [--far D] [--auto-frame] [--light-dir X,Y,Z] [--albedo R,G,B] [--ka K] [--kd K]\n"
     "         [--ks K] [--shininess N] [--exr OUT.exr]\n"
@@ -108,7 +115,10 @@ Options parse_options(int argc, char** argv) {
       {"--warmup", true},     {"--eye", true},       {"--target", true}, {"--up", true},
       {"--fov", true},        {"--near", true},      {"--far", true},    {"--auto-frame", false},
       {"--light-dir", true},  {"--albedo", true},    {"--ka", true},     {"--kd", true},
-      {"--ks", true},         {"--shininess", true}, {"--exr", true},    {"--help", false}};
+      {"--ks", true},         {"--shininess", true}, {"--exr", true},    {"--help", false},
+      {"--scene", true}};
+  const std::set<std::string> not_drawing = {"--scene",  "--size", "--frames",
+                                             "--warmup", "--exr",  "--help"};
   for (int i = 1; i < argc; ++i) {
     std::string name = argv[i], value;
     if (const size_t eq = name.find('='); eq != std::string::npos) {
@@ -121,6 +131,7 @@ Options parse_options(int argc, char** argv) {
       if (i + 1 >= argc) throw UsageError(name + ": missing value");
       value = argv[++i];
     }
+    if (!not_drawing.count(name)) o.drawing_given = true;
     if (name == "--help") {
       std::cout << kUsage;
       std::exit(0);
@@ -128,6 +139,8 @@ Options parse_options(int argc, char** argv) {
       if (value != "knot" && value != "knot50k")
         throw UsageError("--procedural: want knot or knot50k, got \"" + value + "\"");
       o.procedural = value;
+    } else if (name == "--scene") {
+      o.scene = value;
     } else if (name == "--mesh") {
       o.mesh_file = value;
     } else if (name == "--size") {
@@ -135,6 +148,7 @@ Options parse_options(int argc, char** argv) {
       if (x == std::string::npos) throw UsageError("--size: want WxH, got \"" + value + "\"");
       o.width = parse_int(name, value.substr(0, x), 1, 16384);
       o.height = parse_int(name, value.substr(x + 1), 1, 16384);
+      o.size_given = true;
     } else if (name == "--frames") {
       o.frames = parse_int(name, value, 1, 100000);
     } else if (name == "--warmup") {
@@ -169,8 +183,15 @@ Options parse_options(int argc, char** argv) {
       o.exr = value;
     }
   }
+  if (!o.scene.empty()) {
+    if (o.drawing_given)
+      throw UsageError(
+          "--scene takes the mesh, camera, light and material from the scene; "
+          "only --size, --frames, --warmup and --exr go with it");
+    return o;
+  }
   if (o.mesh_file.empty() == o.procedural.empty())
-    throw UsageError("give exactly one of --procedural knot|knot50k and --mesh FILE");
+    throw UsageError("give exactly one of --scene FILE, --procedural knot|knot50k, --mesh FILE");
   const Camera& c = o.camera;
   if (!(c.fov_y_degrees > 0 && c.fov_y_degrees < 180))
     throw UsageError("--fov: want degrees in (0, 180)");
@@ -239,14 +260,32 @@ void write_exr(const std::string& path, int width, int height, const std::vector
 
 nlohmann::ordered_json vec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
+// The workload from the scene or from the command line.
+Workload workload(const Options& o) {
+  Workload w;
+  if (!o.scene.empty()) {
+    w = workload_from_scene(o.scene);
+  } else {
+    w.mesh = load(o);
+    w.camera = o.auto_frame ? auto_frame(w.mesh, o.camera) : o.camera;
+    w.light = o.light;
+    w.material = o.material;
+  }
+  if (o.size_given || o.scene.empty()) {
+    w.width = o.width;
+    w.height = o.height;
+  }
+  return w;
+}
+
 int run(int argc, char** argv) {
   const Options o = parse_options(argc, argv);
-  const glint::TriangleMesh mesh = load(o);
-  const Camera camera = o.auto_frame ? auto_frame(mesh, o.camera) : o.camera;
+  const Workload w = workload(o);
+  const Camera& camera = w.camera;
 
   HeadlessGL gl(3, 3);
-  BlinnPhongPass pass(mesh, o.width, o.height);
-  pass.set_scene(camera, o.light, o.material);
+  BlinnPhongPass pass(w.mesh, w.width, w.height);
+  pass.set_scene(w.world_from_object, camera, w.light, w.material);
 
   using Clock = std::chrono::steady_clock;
   const auto ms_since = [](Clock::time_point start) {
@@ -269,7 +308,7 @@ int run(int argc, char** argv) {
 
   int64_t covered = 0;  // pixels some triangle wrote (alpha 1; the clear leaves alpha 0)
   for (size_t i = 3; i < rgba.size(); i += 4) covered += rgba[i] > 0.5f;
-  if (!o.exr.empty()) write_exr(o.exr, o.width, o.height, rgba);
+  if (!o.exr.empty()) write_exr(o.exr, w.width, w.height, rgba);
 
   const char* threads = std::getenv("LP_NUM_THREADS");
   nlohmann::ordered_json report = {
@@ -278,11 +317,12 @@ int run(int argc, char** argv) {
       {"gl_version", gl.version()},
       {"lp_num_threads",
        threads != nullptr ? nlohmann::ordered_json(threads) : nlohmann::ordered_json()},
-      {"mesh", mesh.source},
-      {"triangles", mesh.triangle_count()},
-      {"vertices", mesh.vertex_count()},
-      {"width", o.width},
-      {"height", o.height},
+      {"scene", o.scene.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(o.scene)},
+      {"mesh", w.mesh.source},
+      {"triangles", w.mesh.triangle_count()},
+      {"vertices", w.mesh.vertex_count()},
+      {"width", w.width},
+      {"height", w.height},
       {"warmup", o.warmup},
       {"frames", o.frames},
       {"frame_ms", median(frame_ms)},
@@ -299,13 +339,13 @@ int run(int argc, char** argv) {
         {"near", camera.near},
         {"far", camera.far}}},
       {"light",
-       {{"to_light", vec(glm::normalize(o.light.to_light))}, {"radiance", vec(o.light.radiance)}}},
+       {{"to_light", vec(glm::normalize(w.light.to_light))}, {"radiance", vec(w.light.radiance)}}},
       {"material",
-       {{"albedo", vec(o.material.albedo)},
-        {"k_a", o.material.k_a},
-        {"k_d", o.material.k_d},
-        {"k_s", o.material.k_s},
-        {"shininess", o.material.shininess}}}};
+       {{"albedo", vec(w.material.albedo)},
+        {"k_a", w.material.k_a},
+        {"k_d", w.material.k_d},
+        {"k_s", w.material.k_s},
+        {"shininess", w.material.shininess}}}};
   if (threads == nullptr)
     std::cerr << "llvmpipe_bench: warning: LP_NUM_THREADS is unset (llvmpipe uses all cores)\n";
   std::cout << report.dump(2) << "\n";
