@@ -6,6 +6,11 @@
 //  - triangle -> the triangle across each edge. Edge k of triangle t joins
 //    triangles[t][k] and triangles[t][(k + 1) % 3]. -1 marks a boundary edge, and also a
 //    non-manifold edge (shared by more than two triangles): neither walk crosses those.
+//    A collapsed edge of a degenerate triangle (both ends the same vertex) is -1 too, and a
+//    triangle never neighbours itself. Two triangles sharing an edge are neighbours whether
+//    or not their windings agree (orientation checks belong to the curvature module).
+//  - Deterministic: sorted edges, O(F log F); the result depends on the mesh only.
+// Throws InputError (file = mesh.source, place = "triangle t") on an out-of-range index.
 #pragma once
 
 #include <array>
