@@ -1,0 +1,35 @@
+#include "glint/curvature/line_field.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace glint {
+
+glm::dvec3 align_direction(const glm::dvec3& d, const glm::dvec3& reference) {
+  return glm::dot(d, reference) < 0 ? -d : d;
+}
+
+glm::dvec3 average_directions(std::span<const glm::dvec3> directions,
+                              std::span<const double> weights, const glm::dvec3& reference) {
+  if (directions.empty()) return reference;
+  const glm::dvec3 ref = glm::dot(reference, reference) > 0 ? reference : directions[0];
+  glm::dvec3 sum(0);
+  for (size_t i = 0; i < directions.size(); ++i) {
+    const double w = weights.empty() ? 1.0 : weights[i];
+    sum += w * align_direction(directions[i], ref);
+  }
+  const double len = glm::length(sum);
+  // All inputs zero (or weights zero): return the reference rather than a NaN.
+  if (!(len > 0) || !std::isfinite(len)) return ref;
+  return sum / len;
+}
+
+glm::dvec3 interpolate_directions(const glm::dvec3& d0, const glm::dvec3& d1, const glm::dvec3& d2,
+                                  const glm::dvec3& barycentric) {
+  const glm::dvec3 dirs[3] = {d0, d1, d2};
+  const double w[3] = {barycentric.x, barycentric.y, barycentric.z};
+  return average_directions(dirs, w, d0);
+}
+
+}  // namespace glint
