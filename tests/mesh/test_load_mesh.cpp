@@ -19,14 +19,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh directory per test run under the system temp dir (not the build tree).
-fs::path temp_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("glint_test_mesh_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+// A fresh directory per test run under the system temp dir (not the build tree), removed
+// when the test program exits.
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("glint_test_mesh_" + std::to_string(::getpid()));
+  TempDir() { fs::create_directories(path); }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
+const fs::path& temp_dir() {
+  static const TempDir dir;
+  return dir.path;
 }
 
 fs::path write_file(const std::string& name, const std::string& text) {
@@ -143,8 +149,7 @@ TEST_CASE("load_mesh: binary little-endian PLY; a NaN in it is caught after CGAL
 TEST_CASE("load_mesh: a non-convex polygon is triangulated inside its outline") {
   // An L-shaped hexagon in z = 0, area 3, listed from the corner next to the reflex one: a fan
   // from its first corner would put a triangle outside the outline.
-  const std::string text =
-      "OFF\n6 1 0\n2 1 0\n1 1 0\n1 2 0\n0 2 0\n0 0 0\n2 0 0\n6 0 1 2 3 4 5\n";
+  const std::string text = "OFF\n6 1 0\n2 1 0\n1 1 0\n1 2 0\n0 2 0\n0 0 0\n2 0 0\n6 0 1 2 3 4 5\n";
   const TriangleMesh m = load_mesh(write_file("ell.off", text));
   REQUIRE(m.triangle_count() == 4);
   double area = 0;

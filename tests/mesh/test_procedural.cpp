@@ -330,3 +330,48 @@ TEST_CASE("procedural: surface kind names round-trip") {
   SurfaceKind unused;
   CHECK_FALSE(parse_surface_kind("teapot", &unused));
 }
+
+TEST_CASE("procedural: extreme scales and shapes stay finite and exact") {
+  // A tiny and a huge sphere: curvature 1/R to rounding, no NaN.
+  for (double R : {1e-6, 1e6}) {
+    SurfaceParams p = default_surface_params(SurfaceKind::kSphereUV);
+    p.radius = R;
+    p.resolution_u = 8;
+    p.resolution_v = 5;
+    const ProceduralMesh pm = make_procedural(p);
+    check_frames(pm);
+    for (const auto& f : pm.truth) CHECK(f.kappa_max == doctest::Approx(1.0 / R).epsilon(1e-12));
+  }
+  // A flat ellipsoid (a thousand to one): rim curvature b/... stays finite and ordered.
+  SurfaceParams e = default_surface_params(SurfaceKind::kEllipsoid);
+  e.radii = glm::dvec3(1.0, 1e-3, 1.0);
+  e.resolution_u = 16;
+  e.resolution_v = 9;
+  const ProceduralMesh flat = make_procedural(e);
+  check_frames(flat);
+  // equator point (1, 0, 0): curvatures a/b^2 across the rim and 1/a around it
+  const SurfaceFrame rim = surface_frame_at(e, 0.0, 0.5);
+  CHECK(rim.kappa_max == doctest::Approx(1e6).epsilon(1e-9));
+  CHECK(rim.kappa_min == doctest::Approx(1.0).epsilon(1e-9));
+  // A saddle with scale 0 is a plane: every point umbilic, curvature 0.
+  SurfaceParams s = default_surface_params(SurfaceKind::kSaddle);
+  s.saddle_scale = 0.0;
+  s.resolution_u = s.resolution_v = 3;
+  for (const auto& f : make_procedural(s).truth) {
+    CHECK(f.umbilic);
+    CHECK(f.kappa_max == 0.0);
+  }
+  // The thinnest allowed cylinder: one band of quads.
+  SurfaceParams c = default_surface_params(SurfaceKind::kCylinder);
+  c.resolution_u = 3;
+  c.resolution_v = 1;
+  CHECK(make_procedural(c).mesh.triangle_count() == 6);
+}
+
+TEST_CASE("procedural: output is bit-identical run to run") {
+  const SurfaceParams p = default_surface_params(SurfaceKind::kTorusKnot);
+  const ProceduralMesh a = make_procedural(p), b = make_procedural(p);
+  CHECK(a.mesh.positions == b.mesh.positions);
+  CHECK(a.mesh.normals == b.mesh.normals);
+  CHECK(a.mesh.triangles == b.mesh.triangles);
+}

@@ -18,10 +18,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("glint_test_ply_" + std::to_string(::getpid()));
+  TempDir() { fs::create_directories(path); }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
 fs::path temp_path(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("glint_test_ply_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d / name;
+  static const TempDir dir;  // removed when the test program exits
+  return dir.path / name;
 }
 
 std::string slurp(const fs::path& p) {
