@@ -15,7 +15,10 @@
 //    decided from the snapped positions.
 //  - Fill rule: Direct3D 11 top-left. A pixel centre on an edge shared by two triangles is
 //    drawn by exactly one of them.
-//  - Depth is z/w, interpolated linearly in screen space, stored as float32, cleared to 1.
+//  - Depth is z/w, interpolated linearly in screen space, clamped to [0, 1], stored as
+//    float32, cleared to 1. The depth test runs before the pixel shader; that is exact (the
+//    shader cannot write depth, and a discarded fragment writes nothing), see tile.cpp.
+//  - A triangle with a NaN or infinite clip-space coordinate is dropped (never drawn).
 //  - Varyings are interpolated perspective-correctly at pixel centres unless declared
 //    no-perspective (linear in screen space) or flat (the provoking vertex: the first vertex
 //    of the triangle as given in the index list).
@@ -45,7 +48,7 @@ inline constexpr int kFragmentBatch = 64;
 enum class Interpolation : uint8_t { kPerspective, kNoPerspective, kFlat };
 
 struct VaryingLayout {
-  int count = 0;  // 0..kMaxVaryings
+  int count = 0;                                    // 0..kMaxVaryings
   std::array<Interpolation, kMaxVaryings> modes{};  // modes[k] for varying k < count
 };
 
@@ -65,11 +68,11 @@ class VertexShader {
 // Up to kFragmentBatch fragments of one primitive, all inside one tile.
 struct FragmentBatch {
   int count = 0;
-  const int32_t* x = nullptr;  // [count] pixel column in the render target
-  const int32_t* y = nullptr;  // [count] pixel row in the render target
-  const float* depth = nullptr;  // [count] interpolated z/w, in [0, 1]
+  const int32_t* x = nullptr;       // [count] pixel column in the render target
+  const int32_t* y = nullptr;       // [count] pixel row in the render target
+  const float* depth = nullptr;     // [count] interpolated z/w, in [0, 1]
   const float* varyings = nullptr;  // [count * kMaxVaryings]: varyings[i * kMaxVaryings + k]
-  int32_t primitive = 0;  // index of the triangle within the draw call's triangle list
+  int32_t primitive = 0;            // index of the triangle within the draw call's triangle list
   bool front_facing = true;
 };
 
@@ -119,6 +122,12 @@ struct Framebuffer {
 };
 
 // Counters and per-stage times of the draws since the last reset (for glint bench).
+//  triangles_culled: dropped whole -- back/front-face culling, zero area after snapping,
+//    outside the view volume or the target, or a non-finite clip position;
+//  triangles_clipped: triangles that crossed a clip plane (near, far, w, guard band);
+//  triangles_rasterized: triangles that reached the rasterizer (a clipped triangle counts
+//    once per triangle of its fan); fragments_shaded: fragments given to the pixel shader
+//    (those that passed the early depth test, see src/raster/tile.cpp).
 struct DrawStats {
   int64_t draws = 0, triangles_in = 0, triangles_culled = 0, triangles_clipped = 0,
           triangles_rasterized = 0, fragments_shaded = 0;
@@ -135,6 +144,9 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Draws into `target` (the viewport is the whole target); complete on return.
+  // Throws std::out_of_range for a vertex index outside [0, vertex_count), std::logic_error
+  // (GLINT_CHECK) for missing shaders, a varying count outside [0, kMaxVaryings], or a target
+  // that is empty, inconsistent, or larger than kMaxTargetSize (raster/fixed_point.h) a side.
   void draw(const DrawCall& call, Framebuffer& target);
 
   const DrawStats& stats() const { return stats_; }
@@ -148,7 +160,9 @@ class Renderer {
 };
 
 // Box-filters an N x N supersampled target (width and height multiples of `factor`) down to
-// one sample per pixel: the ordered-grid anti-aliasing resolve. Averages in linear space.
+// one sample per pixel: the ordered-grid anti-aliasing resolve. Averages colour in linear
+// space (samples summed row by row, then divided by N^2); the resolved depth is the nearest
+// (smallest) sample's. Throws std::logic_error when the sizes are not multiples of factor.
 Framebuffer resolve_box(const Framebuffer& supersampled, int factor);
 
 }  // namespace glint::raster

@@ -7,6 +7,14 @@
 //    takes the four texels around u * size - 0.5 with weights from its fraction.
 //  - Address modes apply per axis to integer texel indices after that shift: clamp (to the
 //    edge texel), wrap (repeat), border (indices outside read the border colour).
+//  - Nearest picks texel floor(u * size) (the texel whose square contains the point; on a
+//    texel boundary, the higher one). Bilinear, in this float order (no FMA):
+//      x = u * width - 0.5; x0 = floor(x); fx = x - x0  (the same for y)
+//      top = t00 * (1 - fx) + t10 * fx; bottom = t01 * (1 - fx) + t11 * fx
+//      result = top * (1 - fy) + bottom * fy
+//    with t00 at (x0, y0), t10 at (x0 + 1, y0), t01 at (x0, y0 + 1), t11 at (x0 + 1, y0 + 1)
+//    after addressing. Wrap is a true modulo (negative indices wrap from the end). A NaN
+//    texel coordinate is taken as 0 and |coordinate| is clamped to 2^30 texels.
 //  - No mip-mapping: no scene needs it (the highlight textures are magnified or near 1:1).
 #pragma once
 
