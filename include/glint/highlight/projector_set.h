@@ -1,0 +1,75 @@
+// glint/highlight/projector_set.h -- one frame's highlight projectors: points, projectors and
+// restricted triangles for every light, and their JSON form for GPU ports to compare with.
+//
+// This is the module's entry point for the render driver: per frame, with the eye and the
+// lights already in the mesh's object space, build_projectors runs method.md §2-§7 for every
+// light. Everything in a HighlightProjector is object space, scene units, 1/length for
+// curvature (see highlight/specular_points.h and highlight/projector.h for each quantity).
+//
+// JSON (projectors_to_json), one object per projector, in the order of the vector:
+//   light        int     index of the light in the caller's list
+//   triangle     int     seed triangle holding the point
+//   barycentric  [3]     alpha, beta, gamma of the point in `triangle` (sum 1; may lie up to
+//                        SpecularPointOptions::barycentric_eps outside [0, 1])
+//   position     [3]     the maximum specular point p
+//   normal       [3]     unit interpolated render normal at p (the projector's axis before
+//                        rotation; the axis itself is `axis`)
+//   kappa_max, kappa_min  interpolated principal curvatures at p (1/length)
+//   n_dot_h      float   normal . halfway at p
+//   relative_residual float  residual ratio of the linear solve, in [0, 1]
+//   centre       [3]     projector centre c (p moved by the translation control)
+//   right, up, axis [3]  unit projector frame after rotation, right x up = axis
+//   half_sizes   [3]     half_right, half_up, half_depth of the orthographic box
+//   triangles    [int]   kept triangles, increasing
+//   visited      int     triangles the restriction walk tested
+// Doubles are written with round-trip precision (nlohmann-json's default).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "glint/core/parallel.h"
+#include "glint/highlight/principal_frames.h"
+#include "glint/highlight/projector.h"
+#include "glint/highlight/restriction.h"
+#include "glint/highlight/specular_points.h"
+#include "glint/mesh/adjacency.h"
+#include "glint/mesh/triangle_mesh.h"
+
+namespace glint::highlight {
+
+struct HighlightProjector {
+  int32_t light = 0;
+  SpecularPoint point;
+  Projector projector;
+  std::vector<int32_t> triangles;  // kept by the restriction walk, increasing
+  int64_t visited = 0;
+};
+
+struct HighlightSettings {
+  SpecularPointOptions points;
+  ProjectorParams projector;
+  RestrictionOptions restriction;
+};
+
+// Appends the projectors of one light (index light_index) to *out, in increasing seed
+// triangle order. Inputs as find_specular_points and restrict_projector.
+void build_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+                            const PrincipalFrames& frames, int32_t light_index,
+                            const ObjectLight& light, const ObjectEye& eye,
+                            const HighlightSettings& settings, ThreadPool& pool,
+                            RestrictionWorkspace& workspace, std::vector<HighlightProjector>* out,
+                            SpecularPointStats* stats = nullptr);
+
+// All lights, light by light in list order, with the same settings.
+std::vector<HighlightProjector> build_projectors(
+    const TriangleMesh& mesh, const MeshAdjacency& adjacency, const PrincipalFrames& frames,
+    const std::vector<ObjectLight>& lights, const ObjectEye& eye, const HighlightSettings& settings,
+    ThreadPool& pool, RestrictionWorkspace& workspace);
+
+// {"version": 1, "projectors": [ ... ]} with the fields above.
+nlohmann::json projectors_to_json(const std::vector<HighlightProjector>& projectors);
+
+}  // namespace glint::highlight

@@ -1,0 +1,69 @@
+// One frame's projectors: method.md §2-§7 chained per light, and their JSON form.
+#include "glint/highlight/projector_set.h"
+
+namespace glint::highlight {
+
+void build_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+                            const PrincipalFrames& frames, int32_t light_index,
+                            const ObjectLight& light, const ObjectEye& eye,
+                            const HighlightSettings& settings, ThreadPool& pool,
+                            RestrictionWorkspace& workspace, std::vector<HighlightProjector>* out,
+                            SpecularPointStats* stats) {
+  const std::vector<SpecularPoint> points =
+      find_specular_points(mesh, frames, light, eye, settings.points, pool, stats);
+  for (const SpecularPoint& p : points) {
+    HighlightProjector hp;
+    hp.light = light_index;
+    hp.point = p;
+    hp.projector = make_projector(p, settings.projector);
+    hp.visited = restrict_projector(mesh, adjacency, hp.projector, p.triangle, settings.restriction,
+                                    workspace, &hp.triangles);
+    out->push_back(std::move(hp));
+  }
+}
+
+std::vector<HighlightProjector> build_projectors(
+    const TriangleMesh& mesh, const MeshAdjacency& adjacency, const PrincipalFrames& frames,
+    const std::vector<ObjectLight>& lights, const ObjectEye& eye, const HighlightSettings& settings,
+    ThreadPool& pool, RestrictionWorkspace& workspace) {
+  std::vector<HighlightProjector> out;
+  for (size_t i = 0; i < lights.size(); ++i)
+    build_light_projectors(mesh, adjacency, frames, static_cast<int32_t>(i), lights[i], eye,
+                           settings, pool, workspace, &out);
+  return out;
+}
+
+namespace {
+
+nlohmann::json vec3(const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+
+}  // namespace
+
+nlohmann::json projectors_to_json(const std::vector<HighlightProjector>& projectors) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const HighlightProjector& hp : projectors) {
+    const SpecularPoint& p = hp.point;
+    const Projector& pr = hp.projector;
+    nlohmann::json j;
+    j["light"] = hp.light;
+    j["triangle"] = p.triangle;
+    j["barycentric"] = nlohmann::json::array({p.alpha, p.beta, p.gamma});
+    j["position"] = vec3(p.position);
+    j["normal"] = vec3(p.normal);
+    j["kappa_max"] = p.kappa_max;
+    j["kappa_min"] = p.kappa_min;
+    j["n_dot_h"] = p.n_dot_h;
+    j["relative_residual"] = p.relative_residual;
+    j["centre"] = vec3(pr.centre);
+    j["right"] = vec3(pr.right);
+    j["up"] = vec3(pr.up);
+    j["axis"] = vec3(pr.axis);
+    j["half_sizes"] = nlohmann::json::array({pr.half_right, pr.half_up, pr.half_depth});
+    j["triangles"] = hp.triangles;
+    j["visited"] = hp.visited;
+    list.push_back(std::move(j));
+  }
+  return nlohmann::json{{"version", 1}, {"projectors", std::move(list)}};
+}
+
+}  // namespace glint::highlight

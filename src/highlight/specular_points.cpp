@@ -1,0 +1,355 @@
+// Maximum specular points: the paper's per-triangle least-squares solve (method.md §2),
+// its residual and rank tests, the merge of duplicates, and the exact-maximum refinement.
+#include "glint/highlight/specular_points.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <Eigen/Dense>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+#include "glint/core/error.h"
+
+namespace glint::highlight {
+
+void validate_principal_frames(const PrincipalFrames& frames, int32_t vertex_count,
+                               const std::string& source) {
+  const size_t n = static_cast<size_t>(vertex_count);
+  if (frames.normal.size() != n || frames.e_max.size() != n || frames.e_min.size() != n ||
+      frames.kappa_max.size() != n || frames.kappa_min.size() != n)
+    throw InputError(source, "principal frames",
+                     "expected " + std::to_string(vertex_count) + " entries per array");
+  auto finite3 = [](const glm::dvec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+  };
+  for (size_t i = 0; i < n; ++i) {
+    if (!finite3(frames.normal[i]) || !finite3(frames.e_max[i]) || !finite3(frames.e_min[i]) ||
+        !std::isfinite(frames.kappa_max[i]) || !std::isfinite(frames.kappa_min[i]))
+      throw InputError(source, "principal frames: vertex " + std::to_string(i), "non-finite value");
+  }
+}
+
+glm::dvec3 to_light(const ObjectLight& light, const glm::dvec3& x) {
+  const glm::dvec3 d = light.kind == LightKind::kPoint ? light.position - x : light.direction;
+  const double len = glm::length(d);
+  return len > 0 ? d / len : glm::dvec3(0.0);
+}
+
+glm::dvec3 to_eye(const ObjectEye& eye, const glm::dvec3& x) {
+  const glm::dvec3 d = eye.orthographic ? eye.direction : eye.position - x;
+  const double len = glm::length(d);
+  return len > 0 ? d / len : glm::dvec3(0.0);
+}
+
+glm::dvec3 halfway_at(const ObjectLight& light, const ObjectEye& eye, const glm::dvec3& x) {
+  const glm::dvec3 l = to_light(light, x), v = to_eye(eye, x);
+  if (l == glm::dvec3(0.0) || v == glm::dvec3(0.0)) return glm::dvec3(0.0);
+  const glm::dvec3 h = l + v;
+  const double len = glm::length(h);
+  // |L + V| below 1e-9 means L and V are opposite to within ~1e-9 rad: H is undefined there.
+  return len > 1e-9 ? h / len : glm::dvec3(0.0);
+}
+
+namespace {
+
+enum class Outcome : uint8_t { kNone, kDegenerate, kRankDeficient, kOutside, kResidual, kOk };
+
+struct TriangleSolution {
+  Outcome outcome = Outcome::kNone;
+  double alpha = 0, beta = 0;
+  double relative_residual = 0;
+};
+
+Eigen::Vector3d to_eigen(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+
+// f(alpha, beta) = N^.H^ with N, H the affine interpolants (defined outside the triangle too),
+// and its gradient with respect to (alpha, beta).
+struct Objective {
+  glm::dvec3 n2, dn0, dn1, h2, dh0, dh1;  // N = n2 + a dn0 + b dn1, same for H
+
+  double value(double a, double b, glm::dvec2* grad) const {
+    const glm::dvec3 n = n2 + a * dn0 + b * dn1, h = h2 + a * dh0 + b * dh1;
+    const double ln = glm::length(n), lh = glm::length(h);
+    if (ln < 1e-300 || lh < 1e-300) {
+      if (grad) *grad = glm::dvec2(0.0);
+      return -1.0;
+    }
+    const glm::dvec3 nh = n / ln, hh = h / lh;
+    const double f = glm::dot(nh, hh);
+    if (grad) {
+      // d(n^) = (I - n^ n^T) dN / |N|, so df = g_n . dN + g_h . dH.
+      const glm::dvec3 g_n = (hh - f * nh) / ln, g_h = (nh - f * hh) / lh;
+      *grad = glm::dvec2(glm::dot(g_n, dn0) + glm::dot(g_h, dh0),
+                         glm::dot(g_n, dn1) + glm::dot(g_h, dh1));
+    }
+    return f;
+  }
+};
+
+// Newton ascent with a finite-difference Hessian and backtracking; falls back to a bounded
+// gradient step where the Hessian is not negative definite. Unconstrained: the caller applies
+// the barycentric test to the result, so a maximum outside the triangle is left to the
+// neighbour that holds it.
+void refine_exact(const Objective& obj, int iterations, double* alpha, double* beta) {
+  double a = *alpha, b = *beta;
+  glm::dvec2 g;
+  double f = obj.value(a, b, &g);
+  for (int it = 0; it < iterations; ++it) {
+    const double gn = glm::length(g);
+    if (!(gn > 1e-15)) break;
+    const double step_h = 1e-6;
+    glm::dvec2 ga, gb;
+    obj.value(a + step_h, b, &ga);
+    obj.value(a, b + step_h, &gb);
+    glm::dvec2 gam, gbm;
+    obj.value(a - step_h, b, &gam);
+    obj.value(a, b - step_h, &gbm);
+    const double haa = (ga.x - gam.x) / (2 * step_h), hbb = (gb.y - gbm.y) / (2 * step_h);
+    const double hab = 0.5 * ((ga.y - gam.y) + (gb.x - gbm.x)) / (2 * step_h);
+    const double det = haa * hbb - hab * hab;
+    glm::dvec2 step;
+    if (haa < 0 && det > 0) {
+      step = glm::dvec2(-(hbb * g.x - hab * g.y) / det, -(-hab * g.x + haa * g.y) / det);
+    } else {
+      step = g / gn * 0.1;
+    }
+    const double sl = glm::length(step);
+    if (sl > 0.25) step *= 0.25 / sl;  // stay near the triangle: barycentric units
+    bool improved = false;
+    for (int k = 0; k < 30; ++k) {
+      glm::dvec2 g_new;
+      const double f_new = obj.value(a + step.x, b + step.y, &g_new);
+      if (f_new >= f) {
+        a += step.x;
+        b += step.y;
+        f = f_new;
+        g = g_new;
+        improved = true;
+        break;
+      }
+      step *= 0.5;
+    }
+    if (!improved || glm::length(step) < 1e-14) break;
+  }
+  if (std::isfinite(a) && std::isfinite(b)) {
+    *alpha = a;
+    *beta = b;
+  }
+}
+
+TriangleSolution solve_triangle(const TriangleMesh& mesh, const std::array<int32_t, 3>& tri,
+                                const ObjectLight& light, const ObjectEye& eye,
+                                const SpecularPointOptions& options) {
+  TriangleSolution s;
+  glm::dvec3 n[3], h[3], d[3];
+  double d_max = 0;
+  for (int k = 0; k < 3; ++k) {
+    n[k] = mesh.normals[tri[k]];
+    h[k] = halfway_at(light, eye, mesh.positions[tri[k]]);
+    if (h[k] == glm::dvec3(0.0)) {
+      s.outcome = Outcome::kDegenerate;
+      return s;
+    }
+    d[k] = n[k] - h[k];
+    d_max = std::max(d_max, glm::length(d[k]));
+  }
+  Eigen::Matrix<double, 3, 2> A;
+  A.col(0) = to_eigen(d[0] - d[2]);
+  A.col(1) = to_eigen(d[1] - d[2]);
+  const Eigen::Vector3d b = -to_eigen(d[2]);
+  // Scale so that the largest column is unit: the rank threshold is then relative. D_i are
+  // differences of unit vectors (|D_i| <= 2), so a column below 1e-12 is rounding noise.
+  const double scale = std::max(A.col(0).norm(), A.col(1).norm());
+  if (!(scale > 1e-12)) {
+    s.outcome = Outcome::kRankDeficient;
+    return s;
+  }
+  Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 3, 2>> qr(A / scale);
+  qr.setThreshold(options.rank_threshold);
+  if (qr.rank() < 2) {
+    s.outcome = Outcome::kRankDeficient;
+    return s;
+  }
+  const Eigen::Vector2d x = qr.solve(b / scale);
+  s.alpha = x(0);
+  s.beta = x(1);
+  s.relative_residual = d_max > 0 ? (A * x - b).norm() / d_max : 0.0;
+  if (!std::isfinite(s.alpha) || !std::isfinite(s.beta) || !std::isfinite(s.relative_residual)) {
+    s.outcome = Outcome::kRankDeficient;
+    return s;
+  }
+  if (s.relative_residual > options.max_relative_residual) {
+    s.outcome = Outcome::kResidual;
+    return s;
+  }
+  if (options.solve == SpecularSolve::kExact) {
+    // Refine only solutions near the triangle: far ones cannot pass the test below anyway.
+    const double g = 1.0 - s.alpha - s.beta;
+    if (std::min({s.alpha, s.beta, g}) > -1.0 && std::max({s.alpha, s.beta, g}) < 2.0) {
+      Objective obj{n[2], n[0] - n[2], n[1] - n[2], h[2], h[0] - h[2], h[1] - h[2]};
+      refine_exact(obj, options.newton_iterations, &s.alpha, &s.beta);
+    }
+  }
+  const double gamma = 1.0 - s.alpha - s.beta;
+  const double lo = -options.barycentric_eps, hi = 1.0 + options.barycentric_eps;
+  if (s.alpha < lo || s.beta < lo || gamma < lo || s.alpha > hi || s.beta > hi || gamma > hi) {
+    s.outcome = Outcome::kOutside;
+    return s;
+  }
+  s.outcome = Outcome::kOk;
+  return s;
+}
+
+double mean_edge_length(const TriangleMesh& mesh, int32_t t) {
+  const auto& tri = mesh.triangles[t];
+  const glm::dvec3 &a = mesh.positions[tri[0]], &b = mesh.positions[tri[1]],
+                   &c = mesh.positions[tri[2]];
+  return (glm::distance(a, b) + glm::distance(b, c) + glm::distance(c, a)) / 3.0;
+}
+
+bool share_vertex(const std::array<int32_t, 3>& s, const std::array<int32_t, 3>& t) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (s[i] == t[j]) return true;
+  return false;
+}
+
+// Any unit vector perpendicular to n (deterministic).
+glm::dvec3 any_perpendicular(const glm::dvec3& n) {
+  const glm::dvec3 axis = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  return glm::normalize(axis - glm::dot(axis, n) * n);
+}
+
+// Fills the frame of the point from the render normals and the principal frames. Returns
+// false when the interpolated normal vanishes (opposite vertex normals).
+bool interpolate_frame(const TriangleMesh& mesh, const PrincipalFrames& frames, SpecularPoint* p) {
+  const auto& tri = mesh.triangles[p->triangle];
+  const double w[3] = {p->alpha, p->beta, p->gamma};
+  glm::dvec3 pos(0.0), nrm(0.0), e(0.0);
+  double kmax = 0, kmin = 0;
+  const glm::dvec3 ref = frames.e_max[tri[0]];
+  for (int k = 0; k < 3; ++k) {
+    pos += w[k] * mesh.positions[tri[k]];
+    nrm += w[k] * mesh.normals[tri[k]];
+    // Line field: align every vertex's direction with the first vertex's before summing.
+    glm::dvec3 ek = frames.e_max[tri[k]];
+    if (glm::dot(ek, ref) < 0) ek = -ek;
+    e += w[k] * ek;
+    kmax += w[k] * frames.kappa_max[tri[k]];
+    kmin += w[k] * frames.kappa_min[tri[k]];
+  }
+  const double ln = glm::length(nrm);
+  if (!(ln > 1e-12)) return false;
+  nrm /= ln;
+  e -= glm::dot(e, nrm) * nrm;
+  double le = glm::length(e);
+  if (!(le > 1e-8)) {  // directions cancel (e.g. arbitrary umbilic frames): take the heaviest
+    const int k = (w[0] >= w[1] && w[0] >= w[2]) ? 0 : (w[1] >= w[2] ? 1 : 2);
+    e = frames.e_max[tri[k]] - glm::dot(frames.e_max[tri[k]], nrm) * nrm;
+    le = glm::length(e);
+  }
+  e = le > 1e-8 ? e / le : any_perpendicular(nrm);
+  p->position = pos;
+  p->normal = nrm;
+  p->e_max = e;
+  p->e_min = glm::cross(nrm, e);
+  p->kappa_max = std::max(kmax, kmin);  // linear interpolation keeps the order; rounding may not
+  p->kappa_min = std::min(kmax, kmin);
+  return true;
+}
+
+}  // namespace
+
+std::vector<SpecularPoint> find_specular_points(const TriangleMesh& mesh,
+                                                const PrincipalFrames& frames,
+                                                const ObjectLight& light, const ObjectEye& eye,
+                                                const SpecularPointOptions& options,
+                                                ThreadPool& pool, SpecularPointStats* stats) {
+  if (mesh.normals.size() != mesh.positions.size())
+    throw InputError(mesh.source, "normals", "the mesh needs one render normal per vertex");
+  validate_principal_frames(frames, mesh.vertex_count(), mesh.source);
+
+  const int64_t nf = mesh.triangle_count();
+  std::vector<TriangleSolution> solutions(static_cast<size_t>(nf));
+  parallel_for(pool, nf, 2048, [&](int64_t begin, int64_t end) {
+    for (int64_t t = begin; t < end; ++t)
+      solutions[t] = solve_triangle(mesh, mesh.triangles[t], light, eye, options);
+  });
+
+  SpecularPointStats st;
+  st.triangles = nf;
+  std::vector<SpecularPoint> kept;
+  for (int32_t t = 0; t < nf; ++t) {
+    const TriangleSolution& s = solutions[t];
+    switch (s.outcome) {
+      case Outcome::kDegenerate:
+        ++st.degenerate_halfway;
+        continue;
+      case Outcome::kRankDeficient:
+        ++st.rank_deficient;
+        continue;
+      case Outcome::kOutside:
+        ++st.outside;
+        continue;
+      case Outcome::kResidual:
+        ++st.residual_rejected;
+        continue;
+      case Outcome::kNone:
+        continue;
+      case Outcome::kOk:
+        break;
+    }
+    ++st.candidates;
+    SpecularPoint p;
+    p.triangle = t;
+    p.alpha = s.alpha;
+    p.beta = s.beta;
+    p.gamma = 1.0 - s.alpha - s.beta;
+    p.relative_residual = s.relative_residual;
+    const auto& tri = mesh.triangles[t];
+    for (int k = 0; k < 3; ++k)
+      p.position += (k == 0 ? p.alpha : k == 1 ? p.beta : p.gamma) * mesh.positions[tri[k]];
+    // Merge with an earlier (lower-index) candidate of a triangle sharing a vertex.
+    bool merged = false;
+    const double edge_t = mean_edge_length(mesh, t);
+    for (SpecularPoint& q : kept) {
+      if (!share_vertex(mesh.triangles[q.triangle], tri)) continue;
+      const double tol =
+          options.merge_tolerance * 0.5 * (edge_t + mean_edge_length(mesh, q.triangle));
+      if (glm::distance(q.position, p.position) <= tol) {
+        ++q.merged;
+        merged = true;
+        break;
+      }
+    }
+    if (merged) {
+      ++st.merged_away;
+      continue;
+    }
+    kept.push_back(p);
+  }
+
+  std::vector<SpecularPoint> points;
+  points.reserve(kept.size());
+  for (SpecularPoint& p : kept) {
+    if (!interpolate_frame(mesh, frames, &p)) {
+      ++st.facing_rejected;
+      continue;
+    }
+    const glm::dvec3 v = to_eye(eye, p.position), l = to_light(light, p.position);
+    if (!(glm::dot(p.normal, v) > 0) || !(glm::dot(p.normal, l) > 0)) {
+      ++st.facing_rejected;
+      continue;
+    }
+    p.halfway = halfway_at(light, eye, p.position);
+    p.n_dot_h = glm::dot(p.normal, p.halfway);
+    points.push_back(p);
+  }
+  st.points = static_cast<int64_t>(points.size());
+  if (stats) *stats = st;
+  return points;
+}
+
+}  // namespace glint::highlight

@@ -1,0 +1,384 @@
+// Maximum specular points (method.md §2): closed forms on analytic surfaces, the rank,
+// residual and barycentric tests, the merge of duplicates, linear versus exact.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "glint/core/error.h"
+#include "glint/highlight/specular_points.h"
+#include "support.h"
+
+using namespace glint;
+using namespace glint::highlight;
+using namespace glint::highlight::test;
+
+namespace {
+
+ObjectLight directional(glm::dvec3 d) {
+  ObjectLight l;
+  l.kind = LightKind::kDirectional;
+  l.direction = d;
+  return l;
+}
+
+ObjectEye orthographic(glm::dvec3 d) {
+  ObjectEye e;
+  e.orthographic = true;
+  e.direction = d;
+  return e;
+}
+
+// Closed-form error of the single point found, in mean edge lengths: the whole distance
+// (which includes the flat triangle's distance below the curved surface, the same for every
+// solver) and its part tangent to the surface at the expected point (what the solver
+// controls). -1 when the count is not one.
+struct Error {
+  double total = -1, tangential = -1;
+};
+
+Error closed_form_error(const ProceduralMesh& pm, const ObjectLight& l, const ObjectEye& e,
+                        const glm::dvec3& expected, const glm::dvec3& expected_normal,
+                        SpecularSolve solve, size_t* count) {
+  ThreadPool pool(1);
+  SpecularPointOptions o;
+  o.solve = solve;
+  const auto points = find_specular_points(pm.mesh, frames_from_truth(pm), l, e, o, pool);
+  *count = points.size();
+  if (points.size() != 1) return {};
+  const glm::dvec3 d = points[0].position - expected;
+  const double h = mean_edge(pm.mesh);
+  return {glm::length(d) / h, glm::length(d - glm::dot(d, expected_normal) * expected_normal) / h};
+}
+
+std::string name(SpecularSolve s) { return s == SpecularSolve::kLinear ? "linear" : "exact"; }
+
+glm::dvec3 ellipsoid_point(glm::dvec3 r, glm::dvec3 h) {
+  const glm::dvec3 r2 = r * r;
+  return r2 * h / std::sqrt(glm::dot(r2, h * h));
+}
+
+}  // namespace
+
+TEST_CASE("sphere, directional light, orthographic eye: one point at R H") {
+  const glm::dvec3 L = glm::normalize(glm::dvec3(1, 2, 3)), V(0, 0, 1);
+  const glm::dvec3 H = glm::normalize(L + V);
+  for (int res : {16, 32, 64}) {
+    const double R = 1.5;
+    const ProceduralMesh pm = sphere(R, res, res / 2);
+    for (SpecularSolve solve : {SpecularSolve::kLinear, SpecularSolve::kExact}) {
+      size_t count = 0;
+      const Error err =
+          closed_form_error(pm, directional(L), orthographic(V), R * H, H, solve, &count);
+      MESSAGE("sphere " << res << "x" << res / 2 << " " << name(solve) << ": error " << err.total
+                        << " (tangential " << err.tangential << ") mean edge lengths");
+      REQUIRE(count == 1);
+      CHECK(err.total < 0.1);
+    }
+  }
+}
+
+TEST_CASE("ellipsoid (1, 0.7, 0.5): one point where the normal equals H") {
+  const glm::dvec3 radii(1, 0.7, 0.5);
+  const glm::dvec3 L = glm::normalize(glm::dvec3(0.4, 0.8, 0.5)),
+                   V = glm::normalize(glm::dvec3(0.3, 0.2, 1));
+  const glm::dvec3 H = glm::normalize(L + V);
+  const glm::dvec3 expected = ellipsoid_point(radii, H);
+  for (int res : {24, 48, 96}) {
+    const ProceduralMesh pm = ellipsoid(radii, res, res / 2);
+    for (SpecularSolve solve : {SpecularSolve::kLinear, SpecularSolve::kExact}) {
+      size_t count = 0;
+      const Error err =
+          closed_form_error(pm, directional(L), orthographic(V), expected, H, solve, &count);
+      MESSAGE("ellipsoid " << res << "x" << res / 2 << " " << name(solve) << ": error " << err.total
+                           << " (tangential " << err.tangential << ") mean edge lengths");
+      REQUIRE(count == 1);
+      CHECK(err.total < 0.1);
+    }
+  }
+}
+
+TEST_CASE("sphere: exactly one point for many light directions (eps and merge)") {
+  const ProceduralMesh pm = sphere(1.0, 32, 16);
+  const PrincipalFrames f = frames_from_truth(pm);
+  ThreadPool pool(1);
+  int bad = 0;
+  double worst = 0;
+  // A deterministic spiral of directions over the upper hemisphere seen from +z.
+  for (int i = 0; i < 60; ++i) {
+    const double z = 0.05 + 0.9 * (i + 0.5) / 60.0, phi = 2.399963229728653 * i;
+    const double s = std::sqrt(1 - z * z);
+    const glm::dvec3 L(s * std::cos(phi), s * std::sin(phi), z), V(0, 0, 1);
+    const auto pts = find_specular_points(pm.mesh, f, directional(L), orthographic(V), {}, pool);
+    if (pts.size() != 1) {
+      ++bad;
+      continue;
+    }
+    worst =
+        std::max(worst, glm::distance(pts[0].position, glm::normalize(L + V)) / mean_edge(pm.mesh));
+  }
+  MESSAGE("60 directions: worst error " << worst << " mean edge lengths");
+  CHECK(bad == 0);
+  CHECK(worst < 0.1);
+}
+
+TEST_CASE("plane, point light, perspective eye: the mirror point, within the measured bound") {
+  // Light and eye above the plane y = 0; the reflected ray reaches the eye at the point where
+  // the segment from the light to the eye's mirror image (y -> -y) crosses the plane.
+  const glm::dvec3 light_pos(0.3, 1.0, 0.2), eye_pos(-0.4, 2.0, 0.1);
+  const glm::dvec3 mirror(eye_pos.x, -eye_pos.y, eye_pos.z);
+  const double t = light_pos.y / (light_pos.y - mirror.y);
+  const glm::dvec3 expected = light_pos + t * (mirror - light_pos);
+  ObjectLight l;
+  l.kind = LightKind::kPoint;
+  l.position = light_pos;
+  ObjectEye e;
+  e.position = eye_pos;
+  ThreadPool pool(1);
+  double previous = 1e9;
+  for (int res : {10, 20, 40}) {
+    const ProceduralMesh pm = plane(2.0, res);
+    for (SpecularSolve solve : {SpecularSolve::kLinear, SpecularSolve::kExact}) {
+      SpecularPointOptions o;
+      o.solve = solve;
+      const auto pts = find_specular_points(pm.mesh, frames_from_truth(pm), l, e, o, pool);
+      REQUIRE(pts.size() == 1);
+      const double err = glm::distance(pts[0].position, expected) / mean_edge(pm.mesh);
+      MESSAGE("plane " << res << "x" << res << " " << name(solve) << ": error " << err
+                       << " mean edge lengths");
+      // Measured: at most 0.006 mean edge lengths for both solvers at these resolutions (H
+      // varies non-linearly over a triangle and both interpolate it linearly).
+      CHECK(err < 0.01);
+      CHECK(std::abs(pts[0].position.y) < 1e-12);
+      if (solve == SpecularSolve::kLinear) {
+        CHECK(err * 2.0 / res <= previous);  // the error in length shrinks with the mesh
+        previous = err * 2.0 / res;
+      }
+    }
+  }
+}
+
+TEST_CASE("rank-deficient: flat plane under a directional light and an orthographic eye") {
+  const ProceduralMesh pm = plane(2.0, 6);
+  ThreadPool pool(1);
+  SpecularPointStats st;
+  // D_i constant and non-zero.
+  auto pts = find_specular_points(pm.mesh, frames_from_truth(pm), directional({1, 2, 0}),
+                                  orthographic({0, 1, 1}), {}, pool, &st);
+  CHECK(pts.empty());
+  CHECK(st.rank_deficient == pm.mesh.triangle_count());
+  // D_i = 0 exactly (N = H everywhere): still no crash, no NaN, no point.
+  pts = find_specular_points(pm.mesh, frames_from_truth(pm), directional({0, 1, 0}),
+                             orthographic({0, 1, 0}), {}, pool, &st);
+  CHECK(pts.empty());
+  CHECK(st.rank_deficient == pm.mesh.triangle_count());
+}
+
+namespace {
+
+// A flat grid (y = 0) whose render normals are H + k (x - x0): the linear model of eq. 6 is
+// then exact and its solution is x0, with zero residual.
+TriangleMesh linear_field_grid(glm::dvec3 x0, const glm::dvec3& H, double k) {
+  TriangleMesh m = plane(2.0, 8).mesh;  // spacing 0.25
+  for (size_t i = 0; i < m.positions.size(); ++i) m.normals[i] = H + k * (m.positions[i] - x0);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("solution exactly on a vertex: one point across the triangles sharing it") {
+  const glm::dvec3 H(0, 1, 0);
+  TriangleMesh m = linear_field_grid(glm::dvec3(0.25, 0, -0.5), H, 0.5);
+  ThreadPool pool(1);
+  SpecularPointStats st;
+  const auto pts =
+      find_specular_points(m, flat_frames(m, H), directional(H), orthographic(H), {}, pool, &st);
+  REQUIRE(pts.size() == 1);
+  CHECK(glm::distance(pts[0].position, glm::dvec3(0.25, 0, -0.5)) < 1e-12);
+  CHECK(st.candidates >= 3);  // every triangle around the vertex finds it
+  CHECK(pts[0].merged == st.candidates);
+  CHECK(st.merged_away == st.candidates - 1);
+}
+
+TEST_CASE("solution exactly on a shared edge: one point") {
+  const glm::dvec3 H(0, 1, 0);
+  // Midpoint of the grid edge from (0, 0, 0) to (0.25, 0, 0).
+  TriangleMesh m = linear_field_grid(glm::dvec3(0.125, 0, 0), H, 0.5);
+  ThreadPool pool(1);
+  SpecularPointStats st;
+  const auto pts =
+      find_specular_points(m, flat_frames(m, H), directional(H), orthographic(H), {}, pool, &st);
+  REQUIRE(pts.size() == 1);
+  CHECK(glm::distance(pts[0].position, glm::dvec3(0.125, 0, 0)) < 1e-12);
+  CHECK(st.candidates == 2);
+  CHECK(pts[0].merged == 2);
+}
+
+TEST_CASE("residual test rejects a least-squares solution inside the triangle") {
+  // One triangle whose normals point away from H: the least-squares foot point lies inside
+  // (barycentrics ~1/3) but explains nothing (relative residual ~1).
+  TriangleMesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 0, 1}};
+  m.triangles = {{0, 2, 1}};
+  m.normals = {glm::normalize(glm::dvec3(0.1, -1, 0)), glm::normalize(glm::dvec3(-0.05, -1, 0.09)),
+               glm::normalize(glm::dvec3(-0.05, -1, -0.09))};
+  const glm::dvec3 H(0, 1, 0);
+  ThreadPool pool(1);
+  SpecularPointStats st;
+  auto pts =
+      find_specular_points(m, flat_frames(m, H), directional(H), orthographic(H), {}, pool, &st);
+  CHECK(pts.empty());
+  CHECK(st.residual_rejected == 1);
+  CHECK(st.candidates == 0);
+  // Without the residual test it would be a candidate (then dropped as facing away).
+  SpecularPointOptions o;
+  o.max_relative_residual = 1.0;
+  pts = find_specular_points(m, flat_frames(m, H), directional(H), orthographic(H), o, pool, &st);
+  CHECK(st.candidates == 1);
+  CHECK(st.facing_rejected == 1);
+}
+
+TEST_CASE("the residual test removes the antipodal minimum on a sphere") {
+  const ProceduralMesh pm = sphere(1.0, 32, 16);
+  ThreadPool pool(1);
+  SpecularPointStats st;
+  const glm::dvec3 L = glm::normalize(glm::dvec3(0.3, 0.4, 1));
+  find_specular_points(pm.mesh, frames_from_truth(pm), directional(L), orthographic(L), {}, pool,
+                       &st);
+  CHECK(st.residual_rejected >= 1);
+  CHECK(st.facing_rejected == 0);
+  SpecularPointOptions o;
+  o.max_relative_residual = 1.0;
+  find_specular_points(pm.mesh, frames_from_truth(pm), directional(L), orthographic(L), o, pool,
+                       &st);
+  CHECK(st.facing_rejected >= 1);  // the minimum at -H came through
+}
+
+TEST_CASE("exact maximum versus linear solve on coarse meshes") {
+  const glm::dvec3 L = glm::normalize(glm::dvec3(1, 2, 3)), V(0, 0, 1);
+  const glm::dvec3 H = glm::normalize(L + V);
+  const glm::dvec3 radii(1, 0.7, 0.5);
+  for (int which = 0; which < 2; ++which) {
+    const ProceduralMesh pm = which == 0 ? sphere(1.0, 12, 6) : ellipsoid(radii, 12, 6);
+    const glm::dvec3 expected = which == 0 ? H : ellipsoid_point(radii, H);
+    size_t n_lin = 0, n_exact = 0;
+    const Error lin = closed_form_error(pm, directional(L), orthographic(V), expected, H,
+                                        SpecularSolve::kLinear, &n_lin);
+    const Error exact = closed_form_error(pm, directional(L), orthographic(V), expected, H,
+                                          SpecularSolve::kExact, &n_exact);
+    MESSAGE(std::string(which == 0 ? "sphere" : "ellipsoid")
+            << " 12x6: tangential error linear " << lin.tangential << ", exact " << exact.tangential
+            << " (total " << lin.total << ", " << exact.total << ") mean edge lengths");
+    REQUIRE(n_lin == 1);
+    REQUIRE(n_exact == 1);
+    // On the sphere the exact maximiser of the normalised interpolated normal is where the
+    // ray along H meets the flat triangle: no tangential error at all.
+    // On the ellipsoid the interpolated normals are not the surface's, and neither solver is
+    // the better one: measured 0.080 (linear) against 0.081 (exact) at 12x6. Reported in
+    // docs/highlights.md; both must stay well inside a tenth of an edge.
+    if (which == 0) {
+      CHECK(exact.tangential < 1e-9);
+      CHECK(exact.tangential <= lin.tangential);
+    }
+    CHECK(lin.tangential < 0.1);
+    CHECK(exact.tangential < 0.1);
+  }
+}
+
+TEST_CASE("frame at the point: unit, orthogonal, right-handed, finite; curvature of the sphere") {
+  const ProceduralMesh pm = sphere(2.0, 32, 16);
+  ThreadPool pool(1);
+  const glm::dvec3 L = glm::normalize(glm::dvec3(-1, 1, 2)), V(0, 0, 1);
+  const auto pts = find_specular_points(pm.mesh, frames_from_truth(pm), directional(L),
+                                        orthographic(V), {}, pool);
+  REQUIRE(pts.size() == 1);
+  const SpecularPoint& p = pts[0];
+  CHECK(finite3(p.e_max));
+  CHECK(std::abs(glm::length(p.normal) - 1) < 1e-12);
+  CHECK(std::abs(glm::length(p.e_max) - 1) < 1e-12);
+  CHECK(std::abs(glm::dot(p.e_max, p.normal)) < 1e-12);
+  CHECK(glm::distance(glm::cross(p.e_max, p.e_min), p.normal) < 1e-12);
+  CHECK(p.kappa_max == doctest::Approx(0.5).epsilon(1e-9));
+  CHECK(p.kappa_min == doctest::Approx(0.5).epsilon(1e-9));
+  CHECK(p.n_dot_h > 0.999);
+  CHECK(p.alpha + p.beta + p.gamma == doctest::Approx(1.0));
+}
+
+TEST_CASE("line-field directions: opposite signs at the vertices do not cancel") {
+  ProceduralMesh pm = ellipsoid({1, 0.7, 0.5}, 48, 24);
+  PrincipalFrames f = frames_from_truth(pm);
+  for (size_t i = 0; i < f.e_max.size(); i += 2) {  // flip every other vertex's directions
+    f.e_max[i] = -f.e_max[i];
+    f.e_min[i] = -f.e_min[i];
+  }
+  ThreadPool pool(1);
+  const glm::dvec3 L = glm::normalize(glm::dvec3(0.4, 0.8, 0.5)), V(0, 0, 1);
+  const auto a = find_specular_points(pm.mesh, frames_from_truth(pm), directional(L),
+                                      orthographic(V), {}, pool);
+  const auto b = find_specular_points(pm.mesh, f, directional(L), orthographic(V), {}, pool);
+  REQUIRE(a.size() == 1);
+  REQUIRE(b.size() == 1);
+  CHECK(std::abs(glm::dot(a[0].e_max, b[0].e_max)) > 1 - 1e-12);
+}
+
+TEST_CASE("facing: every point faces both the eye and the light, even with grazing light") {
+  const ProceduralMesh pm = sphere(1.0, 32, 16);
+  ThreadPool pool(1);
+  SpecularPointOptions o;
+  o.max_relative_residual = 1.0;  // let the minima through: the facing test must stop them
+  int64_t rejected = 0;
+  for (double a : {0.02, 0.1, 0.5, 1.0}) {
+    // L and V almost opposite (a -> 0): H is nearly tangent to both.
+    const ObjectLight l = directional({std::sin(a), 0, -std::cos(a)});
+    const ObjectEye e = orthographic({std::sin(a), 0.01, std::cos(a)});
+    SpecularPointStats st;
+    const auto pts = find_specular_points(pm.mesh, frames_from_truth(pm), l, e, o, pool, &st);
+    rejected += st.facing_rejected;
+    for (const SpecularPoint& p : pts) {
+      CHECK(glm::dot(p.normal, to_eye(e, p.position)) > 0);
+      CHECK(glm::dot(p.normal, to_light(l, p.position)) > 0);
+    }
+  }
+  CHECK(rejected >= 4);  // at least the minimum of each configuration
+}
+
+TEST_CASE("result does not depend on the thread count") {
+  const ProceduralMesh pm = ellipsoid({1, 0.7, 0.5}, 96, 48);
+  const glm::dvec3 L = glm::normalize(glm::dvec3(0.4, 0.8, 0.5));
+  ObjectEye e;
+  e.position = {0.5, 0.5, 3};
+  ThreadPool one(1), two(2);
+  for (SpecularSolve solve : {SpecularSolve::kLinear, SpecularSolve::kExact}) {
+    SpecularPointOptions o;
+    o.solve = solve;
+    const auto a = find_specular_points(pm.mesh, frames_from_truth(pm), directional(L), e, o, one);
+    const auto b = find_specular_points(pm.mesh, frames_from_truth(pm), directional(L), e, o, two);
+    REQUIRE(a.size() == b.size());
+    REQUIRE(!a.empty());
+    for (size_t i = 0; i < a.size(); ++i) {
+      CHECK(a[i].triangle == b[i].triangle);
+      CHECK(a[i].position == b[i].position);
+      CHECK(a[i].e_max == b[i].e_max);
+    }
+  }
+}
+
+TEST_CASE("bad input throws InputError") {
+  ProceduralMesh pm = sphere(1.0, 8, 4);
+  ThreadPool pool(1);
+  PrincipalFrames f = frames_from_truth(pm);
+  f.kappa_max.pop_back();
+  CHECK_THROWS_AS(
+      find_specular_points(pm.mesh, f, directional({0, 1, 0}), orthographic({0, 0, 1}), {}, pool),
+      InputError);
+  f = frames_from_truth(pm);
+  f.kappa_min[3] = std::nan("");
+  CHECK_THROWS_AS(
+      find_specular_points(pm.mesh, f, directional({0, 1, 0}), orthographic({0, 0, 1}), {}, pool),
+      InputError);
+  pm.mesh.normals.clear();
+  CHECK_THROWS_AS(find_specular_points(pm.mesh, frames_from_truth(pm), directional({0, 1, 0}),
+                                       orthographic({0, 0, 1}), {}, pool),
+                  InputError);
+}

@@ -1,0 +1,81 @@
+// Helpers shared by the highlight tests: principal frames from a procedural surface's truth,
+// mean edge length, small hand-made meshes.
+#pragma once
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "glint/highlight/principal_frames.h"
+#include "glint/mesh/procedural.h"
+
+namespace glint::highlight::test {
+
+inline PrincipalFrames frames_from_truth(const ProceduralMesh& pm) {
+  PrincipalFrames f;
+  for (const SurfaceFrame& s : pm.truth) {
+    f.normal.push_back(s.normal);
+    f.e_max.push_back(s.e_max);
+    f.e_min.push_back(s.e_min);
+    f.kappa_max.push_back(s.kappa_max);
+    f.kappa_min.push_back(s.kappa_min);
+  }
+  return f;
+}
+
+// Frames of a flat surface with normal n everywhere (kappa = 0).
+inline PrincipalFrames flat_frames(const TriangleMesh& mesh, glm::dvec3 n) {
+  PrincipalFrames f;
+  n = glm::normalize(n);
+  const glm::dvec3 a = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  const glm::dvec3 e_max = glm::normalize(a - glm::dot(a, n) * n);
+  for (int32_t i = 0; i < mesh.vertex_count(); ++i) {
+    f.normal.push_back(n);
+    f.e_max.push_back(e_max);
+    f.e_min.push_back(glm::cross(n, e_max));
+    f.kappa_max.push_back(0);
+    f.kappa_min.push_back(0);
+  }
+  return f;
+}
+
+inline double mean_edge(const TriangleMesh& m) {
+  double sum = 0;
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k)
+      sum += glm::distance(m.positions[t[k]], m.positions[t[(k + 1) % 3]]);
+  return sum / (3.0 * m.triangle_count());
+}
+
+inline ProceduralMesh sphere(double radius, int u, int v) {
+  SurfaceParams p;
+  p.kind = SurfaceKind::kSphereUV;
+  p.radius = radius;
+  p.resolution_u = u;
+  p.resolution_v = v;
+  return make_procedural(p);
+}
+
+inline ProceduralMesh ellipsoid(glm::dvec3 radii, int u, int v) {
+  SurfaceParams p;
+  p.kind = SurfaceKind::kEllipsoid;
+  p.radii = radii;
+  p.resolution_u = u;
+  p.resolution_v = v;
+  return make_procedural(p);
+}
+
+inline ProceduralMesh plane(double size, int res) {
+  SurfaceParams p;
+  p.kind = SurfaceKind::kPlane;
+  p.size = size;
+  p.resolution_u = res;
+  p.resolution_v = res;
+  return make_procedural(p);
+}
+
+inline bool finite3(const glm::dvec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+}  // namespace glint::highlight::test
