@@ -1,6 +1,7 @@
 #include "glint/mesh/procedural.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -504,14 +505,33 @@ static void validate(const SurfaceParams& s) {
                              std::to_string(s.tube_radius * kappa_max) + ", must be < 0.95)");
       const double length = arc[n];
       const double min_arc = kPi * s.tube_radius * 2.0;
+      // Bucket the samples in cells of size 2 tube_radius: close pairs lie in neighbouring
+      // cells, so the check is O(n) rather than O(n^2) (surface_frame_at validates per call).
+      const double cell = 2.0 * s.tube_radius;
+      std::map<std::array<int64_t, 3>, std::vector<int>> grid;
+      auto key = [&](const glm::dvec3& x) {
+        return std::array<int64_t, 3>{static_cast<int64_t>(std::floor(x.x / cell)),
+                                      static_cast<int64_t>(std::floor(x.y / cell)),
+                                      static_cast<int64_t>(std::floor(x.z / cell))};
+      };
+      for (int i = 0; i < n; ++i) grid[key(c[i])].push_back(i);
       for (int i = 0; i < n; ++i) {
-        for (int j = i + 1; j < n; ++j) {
-          const double along = std::min(arc[j] - arc[i], length - (arc[j] - arc[i]));
-          if (along > min_arc && glm::length(c[i] - c[j]) < 2.0 * s.tube_radius)
-            throw InputError(check.file, "tube_radius",
-                             "too large: the tube intersects itself (strands " +
-                                 std::to_string(glm::length(c[i] - c[j])) + " apart)");
-        }
+        const auto k = key(c[i]);
+        for (int64_t dx = -1; dx <= 1; ++dx)
+          for (int64_t dy = -1; dy <= 1; ++dy)
+            for (int64_t dz = -1; dz <= 1; ++dz) {
+              const auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+              if (it == grid.end()) continue;
+              for (int j : it->second) {
+                if (j <= i) continue;
+                const double along = std::min(arc[j] - arc[i], length - (arc[j] - arc[i]));
+                const double d = glm::length(c[i] - c[j]);
+                if (along > min_arc && d < 2.0 * s.tube_radius)
+                  throw InputError(check.file, "tube_radius",
+                                   "too large: the tube intersects itself (strands " +
+                                       std::to_string(d) + " apart)");
+              }
+            }
       }
       break;
     }

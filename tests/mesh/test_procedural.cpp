@@ -375,3 +375,14 @@ TEST_CASE("procedural: output is bit-identical run to run") {
   CHECK(a.mesh.normals == b.mesh.normals);
   CHECK(a.mesh.triangles == b.mesh.triangles);
 }
+
+TEST_CASE("procedural: a torus knot whose strands would touch is refused") {
+  // (2, 3) knot, minor 0.35: strands cross 2 * 0.35 = 0.7 apart, so a tube of radius 0.36
+  // overlaps itself there although it bends gently enough (0.36 * kappa_max ~ 0.45).
+  SurfaceParams p = default_surface_params(SurfaceKind::kTorusKnot);
+  p.tube_radius = 0.36;
+  CHECK(error_of(p).rfind("procedural torus_knot: tube_radius: too large: the tube intersects",
+                          0) == 0);
+  p.tube_radius = 0.34;
+  CHECK(error_of(p) == "(no error)");
+}
