@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <string>
@@ -490,14 +491,19 @@ static void validate(const SurfaceParams& s) {
       const int n = 2048;
       std::vector<glm::dvec3> c(n);
       std::vector<double> arc(n + 1, 0.0);
-      double kappa_max = 0.0;
+      double kappa_max = 0.0, kappa_low = std::numeric_limits<double>::infinity();
       for (int i = 0; i < n; ++i) {
         const double t = kTwoPi * i / n;
         glm::dvec3 d1, d2;
         curve.eval(t, &c[i], &d1, &d2);
         kappa_max = std::max(kappa_max, curve.curvature(t));
+        kappa_low = std::min(kappa_low, curve.curvature(t));
         arc[i + 1] = arc[i] + glm::length(d1) * kTwoPi / n;
       }
+      // The Frenet frame needs a curvature that never vanishes (torus knots bend everywhere;
+      // this guards the formula, not a case seen in practice).
+      if (!(kappa_low > 1e-9 * kappa_max))
+        throw InputError(check.file, "knot_q", "the knot is straight somewhere: no Frenet frame");
       if (!(s.tube_radius * kappa_max < 0.95))
         throw InputError(check.file, "tube_radius",
                          "too large: the tube folds over itself where the knot bends (tube_radius "
