@@ -222,8 +222,8 @@ glint::TriangleMesh load(const Options& o) {
 //   target = c, eye = c - d * distance, with
 //   distance = r / sin(alpha), alpha = atan(0.7 * tan(fov_y / 2)),
 // so the bounding sphere's silhouette, seen from eye, is a disc whose diameter is exactly 70%
-// of the image height (of the width too when width < height the disc is larger than 70% of
-// the width). up, fov_y, near and far are kept.
+// of the image height (a larger fraction of the width when width < height). The mesh itself
+// covers less than the disc unless it is round. up, fov_y, near and far are kept.
 Camera auto_frame(const glint::TriangleMesh& mesh, Camera camera) {
   glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
   for (const glm::dvec3& p : mesh.positions) {
