@@ -1,6 +1,14 @@
 // Binning and per-tile rasterization, interpolation, depth, shading, merge (see tile.h).
 #include "raster/tile.h"
 
+// The batch loops below (barycentrics, depth, varyings) are written to vectorize. GCC's -O2
+// uses only its "very cheap" vectorizer model, which leaves them scalar; ask for the normal
+// one here. Safe for determinism: without -ffast-math the vectorizer does not reassociate
+// float operations, so each lane computes exactly what the scalar code would.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("tree-vectorize")
+#endif
+
 #include <algorithm>
 
 namespace glint::raster::detail {
