@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "glint/raster/fixed_point.h"
 #include "test_shaders.h"
 
 using namespace glint;
@@ -177,4 +178,29 @@ TEST_CASE("clipping: non-finite clip positions are dropped") {
   const Result r = check_triangle({glm::vec4(-0.5f, -0.5f, 0.5f, 1), glm::vec4(0.5f, -0.5f, nan, 1),
                                    glm::vec4(0, 0.5f, 0.5f, 1)});
   CHECK(r.covered == 0);
+}
+
+TEST_CASE("stiff: the widest target (guard band = viewport) with an enormous quad") {
+  ThreadPool pool(2);
+  Renderer renderer(pool);
+  for (const auto [W, H] : {std::pair{kMaxTargetSize, 2}, std::pair{3, kMaxTargetSize}}) {
+    ArrayVertexShader vs;
+    const float s = 1e20f;
+    vs.clip = {glm::vec4(-s, -s, 0.5f, 1), glm::vec4(s, -s, 0.5f, 1), glm::vec4(s, s, 0.5f, 1),
+               glm::vec4(-s, s, 0.5f, 1)};
+    ConstantPixelShader ps(glm::vec4(1));
+    std::vector<std::array<int32_t, 3>> tris = {{0, 1, 2}, {0, 2, 3}};
+    DrawCall call = make_call(vs, ps, tris, 4);
+    call.state = counting_state();
+    Framebuffer fb(W, H);
+    renderer.draw(call, fb);
+    int ones = 0;
+    for (const glm::vec4& c : fb.color) ones += c.r == 1.0f;
+    CHECK(ones == W * H);
+  }
+  Framebuffer too_wide(kMaxTargetSize + 1, 1);
+  ArrayVertexShader vs;
+  ConstantPixelShader ps(glm::vec4(1));
+  std::vector<std::array<int32_t, 3>> none;
+  CHECK_THROWS_AS(renderer.draw(make_call(vs, ps, none, 0), too_wide), std::logic_error);
 }

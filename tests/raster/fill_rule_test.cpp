@@ -181,3 +181,30 @@ TEST_CASE("fill rule: a single triangle's horizontal bottom and top edges") {
   CHECK(fb.at(0, 3).r == 1.0f);   // the left vertex's pixel centre: left edges are in
   CHECK(fb.at(12, 3).r == 0.0f);  // the right vertex's: right edges are out
 }
+
+TEST_CASE("fill rule: a grid of sub-pixel triangles still covers every pixel once") {
+  ThreadPool pool(2);
+  Renderer renderer(pool);
+  const int W = 12, H = 10, cells = 31;  // cells of about 0.35 pixel, vertices off the grid
+  Framebuffer fb(W, H);
+  ArrayVertexShader vs;
+  for (int j = 0; j <= cells; ++j)
+    for (int i = 0; i <= cells; ++i)
+      vs.add_window(-0.5f + (W + 1.0f) * float(i) / cells, -0.5f + (H + 1.0f) * float(j) / cells,
+                    0.5f, W, H);
+  std::vector<std::array<int32_t, 3>> tris;
+  for (int j = 0; j < cells; ++j)
+    for (int i = 0; i < cells; ++i) {
+      const int a = j * (cells + 1) + i, b = a + 1, c = a + cells + 1, d = c + 1;
+      tris.push_back({a, b, d});
+      tris.push_back({a, d, c});
+    }
+  ConstantPixelShader ps(glm::vec4(1));
+  DrawCall call = make_call(vs, ps, tris, int32_t(vs.clip.size()));
+  call.state = counting_state();
+  renderer.draw(call, fb);
+  const Counts all = count(fb, 0, 0, W - 1, H - 1);
+  CHECK(all.one == W * H);
+  // Most of the tiny triangles contain no pixel centre and are rasterized to nothing.
+  CHECK(renderer.stats().fragments_shaded == W * H);
+}
