@@ -183,7 +183,7 @@ TEST_CASE("clipping: non-finite clip positions are dropped") {
 TEST_CASE("stiff: the widest target (guard band = viewport) with an enormous quad") {
   ThreadPool pool(2);
   Renderer renderer(pool);
-  for (const auto [W, H] : {std::pair{kMaxTargetSize, 2}, std::pair{3, kMaxTargetSize}}) {
+  for (const auto& [W, H] : {std::pair{kMaxTargetSize, 2}, std::pair{3, kMaxTargetSize}}) {
     ArrayVertexShader vs;
     const float s = 1e20f;
     vs.clip = {glm::vec4(-s, -s, 0.5f, 1), glm::vec4(s, -s, 0.5f, 1), glm::vec4(s, s, 0.5f, 1),
