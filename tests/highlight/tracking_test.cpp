@@ -1,0 +1,76 @@
+// Projector tracking between frames: continued, appeared, vanished, split, merged, and the
+// 180-degree frame alignment.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "glint/highlight/tracking.h"
+#include "glint/mesh/adjacency.h"
+#include "support.h"
+
+using namespace glint;
+using namespace glint::highlight;
+using namespace glint::highlight::test;
+
+namespace {
+
+HighlightProjector at(glm::dvec3 p, int32_t light = 0, double half = 0.1) {
+  HighlightProjector hp;
+  hp.light = light;
+  hp.point.position = p;
+  hp.projector.point = hp.projector.centre = p;
+  hp.projector.half_right = hp.projector.half_up = half;
+  return hp;
+}
+
+}  // namespace
+
+TEST_CASE("tracking: continued, appeared, vanished, split, merged") {
+  // previous: A at 0, B at 1, C at 2 and D at 2.15 (two close highlights); E of light 1.
+  const std::vector<HighlightProjector> prev = {at({0, 0, 0}), at({1, 0, 0}), at({2, 0, 0}),
+                                                at({2.15, 0, 0}), at({5, 0, 0}, 1)};
+  // current: A moved a little; B split in two; C and D merged; E's light has a projector at
+  // E's place but of light 0 (must not match E); one new highlight far away.
+  const std::vector<HighlightProjector> cur = {at({0.05, 0, 0}), at({0.9, 0, 0}),  at({1.12, 0, 0}),
+                                               at({2.08, 0, 0}), at({5, 0, 0}, 0), at({9, 0, 0})};
+  const TrackingResult r = track_projectors(prev, cur);
+  CHECK(r.parent == std::vector<int32_t>{0, 1, 1, 3, -1, -1});
+  CHECK(r.child == std::vector<int32_t>{0, 1, 3, 3, -1});
+  CHECK(r.continued == std::vector<std::pair<int32_t, int32_t>>{{0, 0}, {1, 1}, {3, 3}});
+  CHECK(r.appeared == std::vector<int32_t>{4, 5});
+  CHECK(r.vanished == std::vector<int32_t>{4});
+  CHECK(r.split == std::vector<int32_t>{1});
+  CHECK(r.merged == std::vector<int32_t>{3});
+}
+
+TEST_CASE("tracking a highlight over a turning light on a sphere, with frame alignment") {
+  const ProceduralMesh pm = sphere(1.0, 32, 16);
+  const MeshAdjacency adj = build_adjacency(pm.mesh);
+  ThreadPool pool(1);
+  RestrictionWorkspace ws;
+  ObjectEye eye;
+  eye.orthographic = true;
+  eye.direction = {0, 0, 1};
+  std::vector<HighlightProjector> prev;
+  for (int frame = 0; frame < 10; ++frame) {
+    const double a = 0.05 * frame;
+    std::vector<ObjectLight> lights(1);
+    lights[0].direction = {std::sin(a), 0.3, std::cos(a)};
+    auto cur = build_projectors(pm.mesh, adj, frames_from_truth(pm), lights, eye, {}, pool, ws);
+    REQUIRE(cur.size() == 1);
+    if (frame > 0) {
+      const TrackingResult r = track_projectors(prev, cur);
+      CHECK(r.continued.size() == 1);
+      CHECK(r.appeared.empty());
+      CHECK(r.vanished.empty());
+      // Pretend the curvature estimate flipped the sign: alignment turns it back.
+      cur[0].projector.right = -cur[0].projector.right;
+      cur[0].projector.up = -cur[0].projector.up;
+      align_with_previous(prev, r, &cur);
+      CHECK(glm::dot(cur[0].projector.right, prev[0].projector.right) > 0);
+      CHECK(glm::distance(glm::cross(cur[0].projector.right, cur[0].projector.up),
+                          cur[0].projector.axis) < 1e-12);
+    }
+    prev = cur;
+  }
+}
