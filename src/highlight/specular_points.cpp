@@ -140,14 +140,14 @@ void refine_exact(const Objective& obj, int iterations, double* alpha, double* b
 }
 
 TriangleSolution solve_triangle(const TriangleMesh& mesh, const std::array<int32_t, 3>& tri,
-                                const ObjectLight& light, const ObjectEye& eye,
+                                const std::vector<glm::dvec3>& halfway,
                                 const SpecularPointOptions& options) {
   TriangleSolution s;
   glm::dvec3 n[3], h[3], d[3];
   double d_max = 0;
   for (int k = 0; k < 3; ++k) {
     n[k] = mesh.normals[tri[k]];
-    h[k] = halfway_at(light, eye, mesh.positions[tri[k]]);
+    h[k] = halfway[tri[k]];
     if (h[k] == glm::dvec3(0.0)) {
       s.outcome = Outcome::kDegenerate;
       return s;
@@ -271,11 +271,16 @@ std::vector<SpecularPoint> find_specular_points(const TriangleMesh& mesh,
     throw InputError(mesh.source, "normals", "the mesh needs one render normal per vertex");
   validate_principal_frames(frames, mesh.vertex_count(), mesh.source);
 
-  const int64_t nf = mesh.triangle_count();
+  // H_i once per vertex (a vertex is shared by ~6 triangles), then the solve per triangle.
+  const int64_t nv = mesh.vertex_count(), nf = mesh.triangle_count();
+  std::vector<glm::dvec3> halfway(static_cast<size_t>(nv));
+  parallel_for(pool, nv, 4096, [&](int64_t begin, int64_t end) {
+    for (int64_t v = begin; v < end; ++v) halfway[v] = halfway_at(light, eye, mesh.positions[v]);
+  });
   std::vector<TriangleSolution> solutions(static_cast<size_t>(nf));
   parallel_for(pool, nf, 2048, [&](int64_t begin, int64_t end) {
     for (int64_t t = begin; t < end; ++t)
-      solutions[t] = solve_triangle(mesh, mesh.triangles[t], light, eye, options);
+      solutions[t] = solve_triangle(mesh, mesh.triangles[t], halfway, options);
   });
 
   SpecularPointStats st;
