@@ -27,6 +27,10 @@ struct FaceData {
   std::vector<double> beta;
   // Per half-edge: 1 when the face across has the same orientation of this edge.
   std::vector<uint8_t> inconsistent;
+  // Per half-edge: beta * ê êᵀ (xx xy xz yy yz zz) and |e|, so that the per-vertex loop is six
+  // multiply-adds per edge (both half-edges of an edge hold the same values).
+  std::vector<std::array<double, 6>> edge_tensor;
+  std::vector<double> edge_length;
 };
 
 FaceData face_data(const TriangleMesh& mesh, const MeshAdjacency& adj, bool unsigned_dihedral,
@@ -38,6 +42,8 @@ FaceData face_data(const TriangleMesh& mesh, const MeshAdjacency& adj, bool unsi
   fd.degenerate.assign(nf, 0);
   fd.beta.assign(3 * nf, 0);
   fd.inconsistent.assign(3 * nf, 0);
+  fd.edge_tensor.assign(3 * nf, {});
+  fd.edge_length.assign(3 * nf, 0);
   const auto& P = mesh.positions;
   parallel_for(pool, nf, 4096, [&](int64_t begin, int64_t end) {
     for (int64_t t = begin; t < end; ++t) {
@@ -79,6 +85,14 @@ FaceData face_data(const TriangleMesh& mesh, const MeshAdjacency& adj, bool unsi
         // (n1 x n2) points along the edge as it runs in t.
         if (!unsigned_dihedral && glm::dot(cr, P[vb] - P[va]) < 0) beta = -beta;
         fd.beta[3 * t + k] = beta;
+        // The same unit vector from either side: orient it from the lower vertex index.
+        const glm::dvec3 e = va < vb ? P[vb] - P[va] : P[va] - P[vb];
+        const double len = glm::length(e);
+        fd.edge_length[3 * t + k] = len;
+        if (!(len > 0)) continue;
+        const glm::dvec3 u = e / len;
+        fd.edge_tensor[3 * t + k] = {beta * u.x * u.x, beta * u.x * u.y, beta * u.x * u.z,
+                                     beta * u.y * u.y, beta * u.y * u.z, beta * u.z * u.z};
       }
     }
   });
@@ -193,21 +207,14 @@ VertexResult vertex_tensor(const TriangleMesh& mesh, const MeshAdjacency& adj, c
       if (fd.degenerate[o]) continue;
       if (s.triangle_stamp[o] == epoch && o < t) continue;  // each edge once
       ++interior_edges;
-      const double beta = fd.beta[3 * t + k];
-      if (beta == 0) continue;
-      const glm::dvec3 a = P[tri[k]], b = P[tri[(k + 1) % 3]];
-      const glm::dvec3 e = b - a;
-      const double len = glm::length(e);
-      const double len_in = exact ? detail::segment_length_in_ball(a, b, center, radius) : len;
+      const int32_t h = 3 * t + k;
+      if (fd.beta[h] == 0) continue;
+      const double len_in =
+          exact ? detail::segment_length_in_ball(P[tri[k]], P[tri[(k + 1) % 3]], center, radius)
+                : fd.edge_length[h];
       if (!(len_in > 0)) continue;
-      const glm::dvec3 u = e / len;
-      const double c = beta * len_in;
-      T[0] += c * u.x * u.x;
-      T[1] += c * u.x * u.y;
-      T[2] += c * u.x * u.z;
-      T[3] += c * u.y * u.y;
-      T[4] += c * u.y * u.z;
-      T[5] += c * u.z * u.z;
+      const auto& m = fd.edge_tensor[h];
+      for (int i = 0; i < 6; ++i) T[i] += len_in * m[i];
     }
   }
   if (interior_edges < 3) {
