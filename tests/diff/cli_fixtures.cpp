@@ -1,0 +1,68 @@
+// The image files tests/cli/diff.cmake runs `glint diff` on. Registered there as a CTest
+// fixture (FIXTURES_SETUP); as an ordinary test case it only checks that they were written.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include <OpenImageIO/imageio.h>
+
+#include "glint/core/atomic_file.h"
+#include "glint/image/write_image.h"
+
+namespace fs = std::filesystem;
+using glint::Image;
+
+namespace {
+
+// write_exr refuses NaN and Inf, as it should; the fixtures need them, so write raw.
+void write_raw_exr(const fs::path& path, const Image& img) {
+  glint::write_atomically(path, [&](const fs::path& temp) {
+    OIIO::ImageSpec spec(img.width, img.height, img.channel_count(), OIIO::TypeDesc::FLOAT);
+    spec.channelnames = img.channels;
+    auto out = OIIO::ImageOutput::create("openexr");
+    REQUIRE(out);
+    REQUIRE(out->open(temp.string(), spec));
+    REQUIRE(out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data()));
+    REQUIRE(out->close());
+  });
+}
+
+Image gradient(std::vector<std::string> channels, int w = 4, int h = 4) {
+  Image img(w, h, std::move(channels));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < img.channel_count(); ++c)
+        img.at(x, y, c) = 0.1f + 0.05f * float(x) + 0.1f * float(y) + 0.02f * float(c);
+  return img;
+}
+
+}  // namespace
+
+TEST_CASE("write the glint diff CLI fixture images") {
+  const fs::path dir = fs::path(GLINT_BINARY_DIR) / "test-scratch" / "diff-cli";
+  fs::create_directories(dir);
+  const Image ref = gradient({"R", "G", "B"});
+  write_raw_exr(dir / "ref.exr", ref);
+  write_raw_exr(dir / "same.exr", ref);
+  Image one = ref;
+  one.at(2, 1, 1) += 0.1f;
+  write_raw_exr(dir / "one-pixel.exr", one);
+  Image slight = ref;
+  for (auto& v : slight.pixels) v += 1e-4f;
+  write_raw_exr(dir / "slight.exr", slight);
+  Image nan = ref;
+  nan.at(3, 0, 0) = std::numeric_limits<float>::quiet_NaN();
+  write_raw_exr(dir / "nan.exr", nan);
+  write_raw_exr(dir / "nan-same.exr", nan);
+  Image inf = ref;
+  inf.at(0, 3, 2) = std::numeric_limits<float>::infinity();
+  write_raw_exr(dir / "inf.exr", inf);
+  write_raw_exr(dir / "size.exr", gradient({"R", "G", "B"}, 4, 5));
+  write_raw_exr(dir / "xyz.exr", gradient({"X", "Y", "Z"}));
+  write_raw_exr(dir / "rgba.exr", gradient({"R", "G", "B", "A"}));
+  glint::write_text_atomically(dir / "junk.exr", "not an image\n");
+  for (const char* f : {"ref.exr", "nan.exr", "inf.exr", "size.exr", "xyz.exr", "junk.exr"})
+    CHECK(fs::exists(dir / f));
+}
