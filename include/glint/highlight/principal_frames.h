@@ -16,6 +16,7 @@
 //    normals; the frames contribute curvature and directions only.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 

@@ -70,7 +70,7 @@ struct SpecularPointOptions {
   // gives |b| = |D_2|). At a true maximum it is about theta/2, theta the angle the normals
   // spread over the triangle (the affine plane of the normals misses the unit sphere by
   // ~theta^2/2); at the spurious "solution" opposite the highlight (normals ~ -H) it is ~1.
-  // 0.25 keeps triangles whose normals spread up to ~30 degrees (an 12-segment sphere).
+  // 0.25 keeps triangles whose normals spread up to ~30 degrees (a 12-segment sphere).
   double max_relative_residual = 0.25;
   // Rank test: the 3x2 system (scaled so its largest column has unit length) must have two
   // pivots above rank_threshold times the largest (ColPivHouseholderQR); else the triangle is
