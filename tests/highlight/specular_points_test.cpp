@@ -364,6 +364,22 @@ TEST_CASE("result does not depend on the thread count") {
   }
 }
 
+TEST_CASE("cylinder (a ridge of maxima): rank-deficient everywhere, no point, no NaN") {
+  // Documented limitation (docs/highlights.md): a change here must update the docs.
+  SurfaceParams sp;
+  sp.kind = SurfaceKind::kCylinder;
+  sp.resolution_u = 48;
+  sp.resolution_v = 24;
+  const ProceduralMesh pm = make_procedural(sp);
+  ThreadPool pool(1);
+  SpecularPointStats st;
+  const glm::dvec3 L = glm::normalize(glm::dvec3(0.3, 0.5, 1));
+  const auto pts = find_specular_points(pm.mesh, frames_from_truth(pm), directional(L),
+                                        orthographic(L), {}, pool, &st);
+  CHECK(pts.empty());
+  CHECK(st.rank_deficient == pm.mesh.triangle_count());
+}
+
 TEST_CASE("bad input throws InputError") {
   ProceduralMesh pm = sphere(1.0, 8, 4);
   ThreadPool pool(1);
