@@ -50,6 +50,9 @@ nlohmann::json projectors_to_json(const std::vector<HighlightProjector>& project
     j["barycentric"] = nlohmann::json::array({p.alpha, p.beta, p.gamma});
     j["position"] = vec3(p.position);
     j["normal"] = vec3(p.normal);
+    j["e_max"] = vec3(p.e_max);
+    j["e_min"] = vec3(p.e_min);
+    j["halfway"] = vec3(p.halfway);
     j["kappa_max"] = p.kappa_max;
     j["kappa_min"] = p.kappa_min;
     j["n_dot_h"] = p.n_dot_h;

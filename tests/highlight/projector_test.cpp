@@ -234,3 +234,30 @@ TEST_CASE("projector set on a sphere, two lights, and its JSON") {
   const nlohmann::json back = nlohmann::json::parse(j.dump());
   CHECK(back == j);
 }
+
+TEST_CASE("projector set JSON does not depend on the thread count") {
+  SurfaceParams sp;
+  sp.kind = SurfaceKind::kTorusKnot;
+  sp.resolution_u = 256;
+  sp.resolution_v = 32;
+  const ProceduralMesh pm = make_procedural(sp);
+  const MeshAdjacency adj = build_adjacency(pm.mesh);
+  std::vector<ObjectLight> lights(2);
+  lights[0].direction = {0.3, 0.5, 1};
+  lights[1].kind = LightKind::kPoint;
+  lights[1].position = {2, 3, 4};
+  ObjectEye eye;
+  eye.position = {0, 0, 6};
+  HighlightSettings settings;
+  settings.projector.radius_bound = 0.3;
+  settings.projector.rotation = 0.2;
+  settings.projector.translate_up = 0.5;
+  ThreadPool one(1), two(2);
+  RestrictionWorkspace ws1, ws2;
+  const auto a =
+      build_projectors(pm.mesh, adj, frames_from_truth(pm), lights, eye, settings, one, ws1);
+  const auto b =
+      build_projectors(pm.mesh, adj, frames_from_truth(pm), lights, eye, settings, two, ws2);
+  REQUIRE(a.size() >= 2);
+  CHECK(projectors_to_json(a).dump() == projectors_to_json(b).dump());
+}

@@ -14,6 +14,8 @@
 //   position     [3]     the maximum specular point p
 //   normal       [3]     unit interpolated render normal at p (the projector's axis before
 //                        rotation; the axis itself is `axis`)
+//   e_max, e_min [3]     unit principal directions at p (before the up choice and rotation)
+//   halfway      [3]     unit halfway vector at p
 //   kappa_max, kappa_min  interpolated principal curvatures at p (1/length)
 //   n_dot_h      float   normal . halfway at p
 //   relative_residual float  residual ratio of the linear solve, in [0, 1]
