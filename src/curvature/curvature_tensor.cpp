@@ -309,9 +309,9 @@ CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshAdjacency& 
   frame_options.radius = field.radius_used > 0 ? field.radius_used : 1;
   const double radius = field.radius_used;
 
-  // Chunks depend on #V only (at most ~64 of them, so the per-chunk scratch of #V + #F stamps
+  // Chunks depend on #V only (at most 32 of them, so the per-chunk scratch of #V + #F stamps
   // is cheap); each vertex writes only its own outputs: bit-identical for any thread count.
-  const int64_t grain = std::max<int64_t>(256, (int64_t{nv} + 63) / 64);
+  const int64_t grain = std::max<int64_t>(1024, (int64_t{nv} + 31) / 32);
   parallel_for(pool, nv, grain, [&](int64_t begin, int64_t end) {
     Scratch s;
     s.vertex_stamp.assign(nv, 0);
