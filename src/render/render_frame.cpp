@@ -1,6 +1,8 @@
 #include "glint/render/render_frame.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "glint/core/error.h"
 #include "glint/mesh/procedural.h"
@@ -48,7 +50,11 @@ PreparedScene prepare_scene(const Scene& scene, ThreadPool&) {
   PreparedScene prepared;
   const auto t0 = Clock::now();
   if (scene.mesh.procedural) {
-    prepared.mesh = make_procedural(*scene.mesh.procedural).mesh;
+    try {
+      prepared.mesh = make_procedural(*scene.mesh.procedural).mesh;
+    } catch (const InputError& e) {  // name the scene, not only the surface
+      throw InputError(scene.path.string(), "/mesh", e.what());
+    }
   } else {
     prepared.mesh = load_mesh(scene.mesh.file, &prepared.load_report);
   }
@@ -158,6 +164,12 @@ FrameResult render_frame(const Scene& scene, const PreparedScene& prepared,
       }
     }
   }
+  // Never let a NaN reach an output: a shader bug must fail loudly, not paint.
+  for (size_t i = 0; i < image.pixels.size(); ++i)
+    if (!std::isfinite(image.pixels[i]))
+      throw std::runtime_error("internal error: pixel (" + std::to_string(i / nc % width) + ", " +
+                               std::to_string(i / nc / width) + ") channel " + channels[i % nc] +
+                               " is not finite");
   result.times.resolve = ms_since(t0);
   result.times.total = ms_since(t_frame);
   return result;

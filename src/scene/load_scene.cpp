@@ -95,12 +95,14 @@ void read_mesh(JsonReader& r, MeshSource& mesh, const std::filesystem::path& sce
     mesh.file = file.is_absolute() ? file : scene_path.parent_path() / file;
     return;
   }
-  SurfaceParams p;
   const std::string kind = r.string("procedural", "");
-  if (!parse_surface_kind(kind, &p.kind))
+  SurfaceKind parsed{};
+  if (!parse_surface_kind(kind, &parsed))
     r.fail("procedural", "\"" + kind +
                              "\" is not one of \"sphere\", \"icosphere\", \"ellipsoid\", "
                              "\"torus\", \"cylinder\", \"plane\", \"saddle\", \"torus_knot\"");
+  // Each kind's own defaults (the knot: the paper's 2,880 faces).
+  SurfaceParams p = default_surface_params(parsed);
   p.radius = r.number("radius", p.radius, 1e-12, kHuge);
   p.radii = r.vec3("radii", p.radii);
   p.major_radius = r.number("major_radius", p.major_radius, 1e-12, kHuge);
@@ -111,9 +113,9 @@ void read_mesh(JsonReader& r, MeshSource& mesh, const std::filesystem::path& sce
   p.knot_p = r.integer("p", p.knot_p, 1, 64);
   p.knot_q = r.integer("q", p.knot_q, 1, 64);
   p.tube_radius = r.number("tube_radius", p.tube_radius, 1e-12, kHuge);
-  p.resolution_u = r.integer("resolution_u", p.resolution_u, 3, 1 << 16);
-  p.resolution_v = r.integer("resolution_v", p.resolution_v, 3, 1 << 16);
-  p.subdivisions = r.integer("subdivisions", p.subdivisions, 0, 9);
+  p.resolution_u = r.integer("resolution_u", p.resolution_u, 1, 1 << 16);
+  p.resolution_v = r.integer("resolution_v", p.resolution_v, 1, 1 << 16);
+  p.subdivisions = r.integer("subdivisions", p.subdivisions, 0, 10);
   mesh.procedural = p;
 }
 
