@@ -204,14 +204,16 @@ Options parse_options(int argc, char** argv) {
   return o;
 }
 
-// The two benchmark meshes of the requirement: the knot tube (2,880 faces) and a ~50k-face
-// tessellation of the same knot (50,000 faces), SurfaceParams' defaults otherwise.
+// The two benchmark meshes of the requirement, as scenes/bench_knot.json and
+// scenes/bench_50k.json give them: the knot tube at the mesh module's default knot resolution
+// (60 x 24, 2,880 faces) and the same knot at 1000 x 25 (50,000 faces).
 glint::TriangleMesh load(const Options& o) {
   if (!o.mesh_file.empty()) return glint::load_mesh(o.mesh_file);
-  glint::SurfaceParams params;
-  params.kind = glint::SurfaceKind::kTorusKnot;
-  params.resolution_u = o.procedural == "knot" ? 60 : 1000;
-  params.resolution_v = o.procedural == "knot" ? 24 : 25;
+  glint::SurfaceParams params = glint::default_surface_params(glint::SurfaceKind::kTorusKnot);
+  if (o.procedural == "knot50k") {
+    params.resolution_u = 1000;
+    params.resolution_v = 25;
+  }
   return glint::make_procedural(params).mesh;
 }
 
