@@ -58,6 +58,7 @@ enum class Outcome : uint8_t { kNone, kDegenerate, kRankDeficient, kOutside, kRe
 
 struct TriangleSolution {
   Outcome outcome = Outcome::kNone;
+  bool ridge = false;  // rank 1, solved with options.ridges (a line of solutions)
   double alpha = 0, beta = 0;
   double relative_residual = 0;
 };
@@ -168,11 +169,31 @@ TriangleSolution solve_triangle(const TriangleMesh& mesh, const std::array<int32
   }
   Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 3, 2>> qr(A / scale);
   qr.setThreshold(options.rank_threshold);
-  if (qr.rank() < 2) {
+  Eigen::Vector2d x;
+  if (qr.rank() == 2) {
+    x = qr.solve(b / scale);
+  } else if (qr.rank() == 1 && options.ridges) {
+    // A line of solutions: take the one nearest the centroid, x = x_c + v (w.(b - A x_c)) / |w|^2
+    // with v the unit right singular vector of the nonzero singular value and w = A v, so
+    // that w spans the range of A. v is the dominant eigenvector of the 2x2 A^T A (its gap
+    // is sigma0^2 when rank is 1, so it is well conditioned).
+    const Eigen::Matrix<double, 3, 2> As = A / scale;
+    const Eigen::Vector3d bs = b / scale;
+    const double p = As.col(0).squaredNorm(), r = As.col(1).squaredNorm();
+    const double q = As.col(0).dot(As.col(1));
+    const double lambda = 0.5 * (p + r) + std::hypot(0.5 * (p - r), q);
+    Eigen::Vector2d v1(lambda - r, q), v2(q, lambda - p);
+    Eigen::Vector2d v = v1.squaredNorm() >= v2.squaredNorm() ? v1 : v2;
+    if (!(v.norm() > 0)) v = p >= r ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1);
+    v.normalize();
+    const Eigen::Vector3d w = As * v;
+    const Eigen::Vector2d xc(1.0 / 3.0, 1.0 / 3.0);
+    x = xc + v * (w.dot(bs - As * xc) / w.squaredNorm());
+    s.ridge = true;
+  } else {
     s.outcome = Outcome::kRankDeficient;
     return s;
   }
-  const Eigen::Vector2d x = qr.solve(b / scale);
   s.alpha = x(0);
   s.beta = x(1);
   s.relative_residual = d_max > 0 ? (A * x - b).norm() / d_max : 0.0;
@@ -184,7 +205,7 @@ TriangleSolution solve_triangle(const TriangleMesh& mesh, const std::array<int32
     s.outcome = Outcome::kResidual;
     return s;
   }
-  if (options.solve == SpecularSolve::kExact) {
+  if (options.solve == SpecularSolve::kExact && !s.ridge) {
     // Refine only solutions near the triangle: far ones cannot pass the test below anyway.
     const double g = 1.0 - s.alpha - s.beta;
     if (std::min({s.alpha, s.beta, g}) > -1.0 && std::max({s.alpha, s.beta, g}) < 2.0) {
@@ -260,6 +281,53 @@ bool interpolate_frame(const TriangleMesh& mesh, const PrincipalFrames& frames, 
   return true;
 }
 
+// Ridge candidates (in triangle order) form clusters through triangles sharing a vertex,
+// transitively and whatever the distance: one ridge, one point. Each cluster is represented
+// by its candidate nearest to the cluster's mean position (ties: the lower triangle index),
+// which stands for all of them (merged = cluster size).
+void merge_ridges(const TriangleMesh& mesh, const std::vector<SpecularPoint>& ridge,
+                  std::vector<SpecularPoint>* kept) {
+  const size_t n = ridge.size();
+  std::vector<size_t> root(n);
+  for (size_t i = 0; i < n; ++i) root[i] = i;
+  auto find = [&](size_t i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  // Candidates sharing a vertex: bucket by vertex (sorted pairs), then join neighbours.
+  std::vector<std::pair<int32_t, size_t>> by_vertex;
+  for (size_t i = 0; i < n; ++i)
+    for (int32_t v : mesh.triangles[ridge[i].triangle]) by_vertex.emplace_back(v, i);
+  std::sort(by_vertex.begin(), by_vertex.end());
+  for (size_t k = 1; k < by_vertex.size(); ++k)
+    if (by_vertex[k].first == by_vertex[k - 1].first) {
+      const size_t a = find(by_vertex[k].second), b = find(by_vertex[k - 1].second);
+      if (a != b) root[std::max(a, b)] = std::min(a, b);
+    }
+  std::vector<glm::dvec3> sum(n, glm::dvec3(0.0));
+  std::vector<int32_t> count(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    sum[find(i)] += ridge[i].position;
+    ++count[find(i)];
+  }
+  std::vector<size_t> best(n, n);
+  std::vector<double> best_d(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    const size_t r = find(i);
+    const double d = glm::distance(ridge[i].position, sum[r] / double(count[r]));
+    if (best[r] == n || d < best_d[r]) {
+      best[r] = i;
+      best_d[r] = d;
+    }
+  }
+  for (size_t r = 0; r < n; ++r)
+    if (count[r] > 0) {
+      SpecularPoint p = ridge[best[r]];
+      p.merged = count[r];
+      kept->push_back(p);
+    }
+}
+
 }  // namespace
 
 std::vector<SpecularPoint> find_specular_points(const TriangleMesh& mesh,
@@ -285,7 +353,7 @@ std::vector<SpecularPoint> find_specular_points(const TriangleMesh& mesh,
 
   SpecularPointStats st;
   st.triangles = nf;
-  std::vector<SpecularPoint> kept;
+  std::vector<SpecularPoint> kept, ridge;
   for (int32_t t = 0; t < nf; ++t) {
     const TriangleSolution& s = solutions[t];
     switch (s.outcome) {
@@ -316,6 +384,11 @@ std::vector<SpecularPoint> find_specular_points(const TriangleMesh& mesh,
     const auto& tri = mesh.triangles[t];
     for (int k = 0; k < 3; ++k)
       p.position += (k == 0 ? p.alpha : k == 1 ? p.beta : p.gamma) * mesh.positions[tri[k]];
+    if (s.ridge) {
+      ++st.ridge_candidates;
+      ridge.push_back(p);
+      continue;
+    }
     // Merge with an earlier (lower-index) candidate of a triangle sharing a vertex.
     bool merged = false;
     const double edge_t = mean_edge_length(mesh, t);
@@ -334,6 +407,13 @@ std::vector<SpecularPoint> find_specular_points(const TriangleMesh& mesh,
       continue;
     }
     kept.push_back(p);
+  }
+
+  if (!ridge.empty()) {
+    merge_ridges(mesh, ridge, &kept);
+    std::sort(kept.begin(), kept.end(), [](const SpecularPoint& a, const SpecularPoint& b) {
+      return a.triangle < b.triangle;
+    });
   }
 
   std::vector<SpecularPoint> points;

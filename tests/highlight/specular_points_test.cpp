@@ -380,6 +380,34 @@ TEST_CASE("cylinder (a ridge of maxima): rank-deficient everywhere, no point, no
   CHECK(st.rank_deficient == pm.mesh.triangle_count());
 }
 
+TEST_CASE("cylinder with ridges on: one point on the ridge, mid-way along it") {
+  SurfaceParams sp;
+  sp.kind = SurfaceKind::kCylinder;
+  sp.resolution_u = 48;
+  sp.resolution_v = 24;
+  const ProceduralMesh pm = make_procedural(sp);
+  ThreadPool pool(1);
+  SpecularPointOptions o;
+  o.ridges = true;
+  const glm::dvec3 L = glm::normalize(glm::dvec3(0.3, 0.5, 1)),
+                   V = glm::normalize(glm::dvec3(0.1, -0.5, 1));
+  SpecularPointStats st;
+  const auto pts = find_specular_points(pm.mesh, frames_from_truth(pm), directional(L),
+                                        orthographic(V), o, pool, &st);
+  REQUIRE(pts.size() == 1);
+  const SpecularPoint& p = pts[0];
+  CHECK(st.ridge_candidates >= sp.resolution_v);  // the whole line along the axis
+  CHECK(p.merged == st.ridge_candidates);
+  // On the ridge: the normal is H projected across the axis (y).
+  const glm::dvec3 H = glm::normalize(L + V);
+  const glm::dvec3 across = glm::normalize(glm::dvec3(H.x, 0, H.z));
+  const double h = mean_edge(pm.mesh);
+  CHECK(glm::distance(glm::dvec3(p.position.x, 0, p.position.z), across) < 0.1 * h);
+  CHECK(std::abs(p.position.y) < h);  // the middle of the cylinder (height 2 about y = 0)
+  CHECK(p.kappa_min == doctest::Approx(0.0));
+  CHECK(std::abs(p.e_min.y) > 0.999);  // e_min along the axis
+}
+
 TEST_CASE("bad input throws InputError") {
   ProceduralMesh pm = sphere(1.0, 8, 4);
   ThreadPool pool(1);

@@ -77,6 +77,12 @@ struct SpecularPointOptions {
   // rank-deficient (all D_i equal, e.g. a flat triangle under a directional light and an
   // orthographic eye: every point or no point is maximal) and yields nothing.
   double rank_threshold = 1e-9;
+  // Ridges (a curve of maxima, e.g. along a cylinder): there D_i span one direction only and
+  // every triangle is rank-deficient, so the paper's solve finds nothing. With ridges = true
+  // a rank-1 triangle takes the solution nearest its centroid, passes the same barycentric
+  // and residual tests, and all such candidates connected through shared vertices become
+  // one point: the one nearest their mean position. Off by default (the paper's behaviour).
+  bool ridges = false;
   // Two candidates from triangles sharing a vertex merge when closer than merge_tolerance
   // times the mean edge length of the two triangles; the lower triangle index wins.
   double merge_tolerance = 0.5;
@@ -105,9 +111,10 @@ struct SpecularPointStats {
   int64_t rank_deficient = 0;
   int64_t outside = 0;  // solution outside [-eps, 1 + eps]
   int64_t residual_rejected = 0;
-  int64_t candidates = 0;       // passed all per-triangle tests
-  int64_t merged_away = 0;      // candidates dropped as duplicates
-  int64_t facing_rejected = 0;  // N.V <= 0 or N.L <= 0 at the point
+  int64_t candidates = 0;        // passed all per-triangle tests
+  int64_t ridge_candidates = 0;  // of which rank-1 (SpecularPointOptions::ridges)
+  int64_t merged_away = 0;       // candidates dropped as duplicates (ridges not counted)
+  int64_t facing_rejected = 0;   // N.V <= 0 or N.L <= 0 at the point
   int64_t points = 0;
 };
 
