@@ -320,3 +320,31 @@ TEST_CASE("line fields: aligned before averaging") {
 }
 
 }  // namespace glint
+
+namespace glint {
+
+TEST_CASE("a NaN position: that vertex reported, its faces skipped, no NaN anywhere") {
+  SurfaceParams p;
+  p.kind = SurfaceKind::kIcosphere;
+  p.subdivisions = 2;
+  auto s = test::surface(p);
+  TriangleMesh m = s.p.mesh;
+  m.positions[10].x = std::nan("");
+  m.normals.clear();  // computed inside, from the finite faces
+  ThreadPool pool(2);
+  const CurvatureField f = compute_curvature(m, s.adj, {}, pool);
+  // The fan of vertex 10 (valence 5: one of the icosahedron's corners).
+  CHECK(f.degenerate_faces ==
+        s.adj.vertex_triangle_offsets[11] - s.adj.vertex_triangle_offsets[10]);
+  REQUIRE(f.skipped.size() == 1);
+  CHECK(f.skipped[0] == 10);
+  CHECK(f.skip_reasons[0] == SkipReason::kNonFinite);
+  CHECK(std::isfinite(f.mean_edge_length));
+  for (size_t v = 0; v < f.normal.size(); ++v) {
+    REQUIRE(std::isfinite(f.kappa_max[v]));
+    REQUIRE(std::isfinite(f.e_max[v].x + f.e_max[v].y + f.e_max[v].z));
+    REQUIRE(std::isfinite(f.normal[v].x + f.normal[v].y + f.normal[v].z));
+  }
+}
+
+}  // namespace glint
