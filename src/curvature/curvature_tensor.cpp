@@ -168,10 +168,11 @@ VertexResult vertex_tensor(const TriangleMesh& mesh, const MeshAdjacency& adj, c
       const int32_t t = adj.vertex_triangles[i];
       if (fd.degenerate[t] || s.triangle_stamp[t] == epoch) continue;
       const auto& tri = mesh.triangles[t];
-      bool corner_inside = false;
-      for (int32_t w : tri) {
-        const glm::dvec3 d = P[w] - center;
-        corner_inside = corner_inside || glm::dot(d, d) <= r2;
+      // In the paper's variant every queued vertex is inside, so t has a corner inside.
+      bool corner_inside = !exact;
+      for (int j = 0; j < 3 && !corner_inside; ++j) {
+        const glm::dvec3 d = P[tri[j]] - center;
+        corner_inside = glm::dot(d, d) <= r2;
       }
       if (!corner_inside &&
           !(exact && detail::triangle_meets_ball(P[tri[0]], P[tri[1]], P[tri[2]], center, radius)))
