@@ -40,10 +40,11 @@ int run(const Args& args) {
   ThreadPool pool(threads);
   const PreparedScene prepared = prepare_scene(scene, pool);
 
+  FrameRenderer renderer(scene, prepared, pool);
   std::vector<double> total, base, aov, resolve, vertex, setup, raster;
   for (int i = -2; i < frames; ++i) {
     request.frame = std::max(i, 0) % scene.animation.frames;
-    const FrameResult r = render_frame(scene, prepared, request, pool);
+    const FrameResult& r = renderer.render(request);
     if (i < 0) continue;
     total.push_back(r.times.total);
     base.push_back(r.times.base_pass);

@@ -72,9 +72,10 @@ int run(const Args& args) {
   if (!prepared.load_report.warning.empty())
     std::cerr << "glint render: " << scene.mesh.file.string() << ": warning: "
               << prepared.load_report.warning << "\n";
+  FrameRenderer renderer(scene, prepared, pool);
   for (int frame = first; frame <= last; ++frame) {
     request.frame = frame;
-    FrameResult result = render_frame(scene, prepared, request, pool);
+    const FrameResult& result = renderer.render(request);
     const std::string exr = range ? frame_path(*out, frame, "-o") : *out;
     write_exr(exr, result.image);
     if (png) write_png(range ? frame_path(*png, frame, "--png") : *png, result.image);

@@ -18,6 +18,18 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// Sizes `fb` (allocating only when the size changes) and clears it.
+void clear_framebuffer(raster::Framebuffer& fb, int width, int height, glm::vec4 color,
+                       float depth) {
+  const size_t n = size_t(width) * height;
+  fb.width = width;
+  fb.height = height;
+  fb.color.resize(n);
+  fb.depth.resize(n);
+  std::fill(fb.color.begin(), fb.color.end(), color);
+  std::fill(fb.depth.begin(), fb.depth.end(), depth);
+}
+
 raster::DrawCall surface_draw(const TriangleMesh& mesh, const raster::VertexShader& vs,
                               const raster::PixelShader& ps) {
   raster::DrawCall call;
@@ -32,16 +44,15 @@ raster::DrawCall surface_draw(const TriangleMesh& mesh, const raster::VertexShad
 // Re-draws the surface with `ps` into a target that holds the base pass's depth, with
 // DepthTest::kEqual and no depth write: identical geometry gives identical depth, so every
 // visible pixel (and only those) is shaded again, exactly.
-raster::Framebuffer aov_pass(raster::Renderer& renderer, const TriangleMesh& mesh,
-                             const raster::VertexShader& vs, const raster::PixelShader& ps,
-                             const raster::Framebuffer& base, glm::vec4 clear) {
-  raster::Framebuffer target(base.width, base.height, clear);
-  target.depth = base.depth;
+void aov_pass(raster::Renderer& renderer, const TriangleMesh& mesh,
+              const raster::VertexShader& vs, const raster::PixelShader& ps,
+              const raster::Framebuffer& base, glm::vec4 clear, raster::Framebuffer& target) {
+  clear_framebuffer(target, base.width, base.height, clear, 1.0f);
+  std::copy(base.depth.begin(), base.depth.end(), target.depth.begin());
   raster::DrawCall call = surface_draw(mesh, vs, ps);
   call.state.depth_test = raster::DepthTest::kEqual;
   call.state.depth_write = false;
   renderer.draw(call, target);
-  return target;
 }
 
 }  // namespace
@@ -62,8 +73,27 @@ PreparedScene prepare_scene(const Scene& scene, ThreadPool&) {
   return prepared;
 }
 
+struct FrameRenderer::Buffers {
+  raster::Framebuffer base, normal, resolved;
+  std::vector<float> view_depth;
+};
+
+FrameRenderer::FrameRenderer(const Scene& scene, const PreparedScene& prepared, ThreadPool& pool)
+    : scene_(scene), prepared_(prepared), renderer_(pool), buffers_(new Buffers) {}
+
+FrameRenderer::~FrameRenderer() { delete buffers_; }
+
 FrameResult render_frame(const Scene& scene, const PreparedScene& prepared,
                          const FrameRequest& request, ThreadPool& pool) {
+  FrameRenderer renderer(scene, prepared, pool);
+  return renderer.render(request);
+}
+
+const FrameResult& FrameRenderer::render(const FrameRequest& request) {
+  const Scene& scene = scene_;
+  const PreparedScene& prepared = prepared_;
+  raster::Renderer& renderer = renderer_;
+  Buffers& buf = *buffers_;
   const auto t_frame = Clock::now();
   for (const auto& aov : request.aovs)
     if (aov != "Z" && aov != "N")
@@ -82,12 +112,14 @@ FrameResult render_frame(const Scene& scene, const PreparedScene& prepared,
   uniforms.lights = to_shader_lights(scene.lights);
   uniforms.view = camera.view_point;
 
-  FrameResult result;
-  raster::Renderer renderer(pool);
+  FrameResult& result = result_;
+  result.times = {};
+  renderer.reset_stats();
 
   // Base pass.
   auto t0 = Clock::now();
-  raster::Framebuffer base(width * ss, height * ss, scene.image.background);
+  raster::Framebuffer& base = buf.base;
+  clear_framebuffer(base, width * ss, height * ss, scene.image.background, 1.0f);
   SurfaceVertexShader surface_vs(prepared.mesh, uniforms);
   GouraudVertexShader gouraud_vs(prepared.mesh, uniforms);
   PhongPixelShader phong_ps(uniforms);
@@ -109,21 +141,22 @@ FrameResult render_frame(const Scene& scene, const PreparedScene& prepared,
   // AOV passes (only those asked for).
   t0 = Clock::now();
   std::vector<std::string> channels = {"R", "G", "B", "A"};
-  raster::Framebuffer normal_target;
   const bool want_n = std::find(request.aovs.begin(), request.aovs.end(), "N") != request.aovs.end();
   if (want_n) {
     NormalAovPixelShader normal_ps;
-    normal_target = aov_pass(renderer, prepared.mesh, surface_vs, normal_ps, base, glm::vec4(0));
+    aov_pass(renderer, prepared.mesh, surface_vs, normal_ps, base, glm::vec4(0), buf.normal);
   }
   result.times.aov_passes = ms_since(t0);
 
   // Resolve and pack channels.
   t0 = Clock::now();
-  const raster::Framebuffer color = ss > 1 ? raster::resolve_box(base, ss) : base;
-  raster::Framebuffer normals;
-  if (want_n) normals = ss > 1 ? raster::resolve_box(normal_target, ss) : normal_target;
+  if (ss > 1) buf.resolved = raster::resolve_box(base, ss);
+  const raster::Framebuffer& color = ss > 1 ? buf.resolved : base;
+  raster::Framebuffer resolved_normals;
+  if (want_n && ss > 1) resolved_normals = raster::resolve_box(buf.normal, ss);
+  const raster::Framebuffer& normals = ss > 1 ? resolved_normals : buf.normal;
   // Depth resolves as the mean of view depths over the samples.
-  std::vector<float> view_depth;
+  std::vector<float>& view_depth = buf.view_depth;
   const bool want_z = std::find(request.aovs.begin(), request.aovs.end(), "Z") != request.aovs.end();
   if (want_z) {
     view_depth.assign(size_t(width) * height, 0.0f);
@@ -149,7 +182,7 @@ FrameResult render_frame(const Scene& scene, const PreparedScene& prepared,
   image.width = width;
   image.height = height;
   image.channels = channels;
-  image.pixels.assign(size_t(width) * height * channels.size(), 0.0f);
+  image.pixels.resize(size_t(width) * height * channels.size());
   const size_t nc = channels.size();
   for (size_t i = 0; i < size_t(width) * height; ++i) {
     float* px = &image.pixels[i * nc];

@@ -46,7 +46,30 @@ struct FrameResult {
   raster::DrawStats stats;  // of the base pass
 };
 
-// Throws InputError for an unknown AOV name.
+// Renders frames of one prepared scene. It owns the raster::Renderer and every frame-sized
+// buffer, and reuses them from frame to frame: on this class of machine a fresh 16 MB
+// allocation per frame costs more in page faults than drawing it. Every buffer is cleared
+// at the start of a frame, so no frame sees anything of the one before.
+class FrameRenderer {
+ public:
+  FrameRenderer(const Scene& scene, const PreparedScene& prepared, ThreadPool& pool);
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  // The result stays valid until the next call. Throws InputError for an unknown AOV name.
+  const FrameResult& render(const FrameRequest& request);
+
+ private:
+  struct Buffers;
+  const Scene& scene_;
+  const PreparedScene& prepared_;
+  raster::Renderer renderer_;
+  Buffers* buffers_;
+  FrameResult result_;
+};
+
+// One frame, with buffers of its own (tests, one-off renders).
 FrameResult render_frame(const Scene& scene, const PreparedScene& prepared,
                          const FrameRequest& request, ThreadPool& pool);
 
