@@ -31,6 +31,23 @@ void validate_principal_frames(const PrincipalFrames& frames, int32_t vertex_cou
   }
 }
 
+void validate_specular_point_options(const SpecularPointOptions& o, const std::string& file,
+                                     const std::string& place) {
+  auto bad = [&](const char* field, const std::string& what) {
+    throw InputError(file, place + "/" + field, what);
+  };
+  if (!(o.barycentric_eps >= 0.0 && o.barycentric_eps <= 1.0))
+    bad("barycentric_eps", "must be in [0, 1]");
+  if (!(o.max_relative_residual > 0.0 && o.max_relative_residual <= 1.0))
+    bad("max_relative_residual", "must be in (0, 1]");
+  if (!(o.rank_threshold > 0.0 && o.rank_threshold < 1.0))
+    bad("rank_threshold", "must be in (0, 1)");
+  if (!(o.merge_tolerance >= 0.0) || !std::isfinite(o.merge_tolerance))
+    bad("merge_tolerance", "must be a finite number >= 0");
+  if (o.newton_iterations < 0 || o.newton_iterations > 100)
+    bad("newton_iterations", "must be in [0, 100]");
+}
+
 glm::dvec3 to_light(const ObjectLight& light, const glm::dvec3& x) {
   const glm::dvec3 d = light.kind == LightKind::kPoint ? light.position - x : light.direction;
   const double len = glm::length(d);

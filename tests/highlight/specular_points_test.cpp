@@ -426,3 +426,24 @@ TEST_CASE("bad input throws InputError") {
                                        orthographic({0, 0, 1}), {}, pool),
                   InputError);
 }
+
+TEST_CASE("option validation names the field") {
+  SpecularPointOptions o;
+  CHECK_NOTHROW(validate_specular_point_options(o, "s.json", "/highlight"));
+  o.barycentric_eps = -0.1;
+  try {
+    validate_specular_point_options(o, "s.json", "/highlight");
+    FAIL("no throw");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()) == "s.json: /highlight/barycentric_eps: must be in [0, 1]");
+  }
+  o = {};
+  o.max_relative_residual = 0;
+  CHECK_THROWS_AS(validate_specular_point_options(o, "f", "p"), InputError);
+  o = {};
+  o.merge_tolerance = std::nan("");
+  CHECK_THROWS_AS(validate_specular_point_options(o, "f", "p"), InputError);
+  o = {};
+  o.newton_iterations = -1;
+  CHECK_THROWS_AS(validate_specular_point_options(o, "f", "p"), InputError);
+}

@@ -24,6 +24,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -117,6 +118,12 @@ struct SpecularPointStats {
   int64_t facing_rejected = 0;   // N.V <= 0 or N.L <= 0 at the point
   int64_t points = 0;
 };
+
+// Throws InputError(file, place + "/<field>", ...) naming the first field out of range:
+// barycentric_eps in [0, 1], max_relative_residual in (0, 1], rank_threshold in (0, 1),
+// merge_tolerance >= 0, newton_iterations in [0, 100].
+void validate_specular_point_options(const SpecularPointOptions& options, const std::string& file,
+                                     const std::string& place);
 
 // Unit vector from `x` towards the light / the eye (object space). Zero when undefined
 // (x at the point light or the eye).
