@@ -15,6 +15,7 @@
 #include <glm/vec2.hpp>
 
 #include "cli/commands.h"
+#include "glint/curvature/curvature_report.h"
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
 #include "glint/curvature/curvature_tensor.h"
@@ -93,19 +94,7 @@ Input load(const std::string& name, const Args& args) {
 }
 
 void write_csv(const std::string& path, const TriangleMesh& mesh, const CurvatureField& f) {
-  std::string s =
-      "vertex,x,y,z,nx,ny,nz,kappa_max,kappa_min,emax_x,emax_y,emax_z,emin_x,emin_y,emin_z\n";
-  char buf[512];
-  for (int32_t v = 0; v < mesh.vertex_count(); ++v) {
-    const glm::dvec3 &p = mesh.positions[v], &n = f.normal[v], &a = f.e_max[v], &b = f.e_min[v];
-    std::snprintf(buf, sizeof buf,
-                  "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
-                  "%.17g,%.17g\n",
-                  v, p.x, p.y, p.z, n.x, n.y, n.z, f.kappa_max[v], f.kappa_min[v], a.x, a.y, a.z,
-                  b.x, b.y, b.z);
-    s += buf;
-  }
-  write_text_atomically(path, s);
+  write_text_atomically(path, curvature_csv(mesh, f));
 }
 
 void write_fields_ply(const std::string& path, const TriangleMesh& mesh, const CurvatureField& f) {

@@ -3,10 +3,19 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+
+#include <glm/matrix.hpp>
 
 #include "glint/core/error.h"
+#include "glint/highlight/projector.h"
+#include "glint/highlight/restriction.h"
+#include "glint/highlight/specular_points.h"
+#include "glint/image/load_texture.h"
 #include "glint/mesh/procedural.h"
 #include "glint/render/camera.h"
+#include "glint/shading/highlight_shaders.h"
+#include "glint/shading/highlight_textures.h"
 #include "glint/shading/surface_shaders.h"
 
 namespace glint {
@@ -57,7 +66,70 @@ void aov_pass(raster::Renderer& renderer, const TriangleMesh& mesh,
 
 }  // namespace
 
-PreparedScene prepare_scene(const Scene& scene, ThreadPool&) {
+// The fallback reference for umbilic and flat points (curvature_tensor.h): unless the scene
+// names one, the camera's right in object space at frame 0. The fallback sets e_max, and the
+// projector's up is e_min = normal x e_max, so on a sphere the highlight's up is the camera's
+// up: a directional texture stands upright where curvature cannot orient it.
+glm::dvec3 default_fallback_reference(const Scene& scene) {
+  const CameraDesc& c = scene.camera;
+  const glm::dvec3 right = glm::normalize(glm::cross(c.target - c.position, c.up));
+  const glm::dmat3 object_from_world =
+      glm::inverse(glm::dmat3(world_from_object(scene.transform, scene.animation, 0)));
+  return glm::normalize(object_from_world * right);
+}
+
+HighlightResources prepare_highlights(const Scene& scene, const TriangleMesh& mesh,
+                                      ThreadPool& pool) {
+  const HighlightDesc& desc = *scene.highlights;
+  HighlightResources h;
+  auto t0 = Clock::now();
+  h.adjacency = build_adjacency(mesh);
+  h.adjacency_ms = ms_since(t0);
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
+  for (const glm::dvec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  for (const glm::dvec3& p : mesh.positions)
+    h.mesh_radius = std::max(h.mesh_radius, glm::length(p - 0.5 * (lo + hi)));
+
+  t0 = Clock::now();
+  CurvatureOptions options = desc.curvature;
+  if (!desc.fallback_reference_given) options.fallback_reference = default_fallback_reference(scene);
+  h.curvature = compute_curvature(mesh, h.adjacency, options, pool);
+  h.frames.normal = h.curvature.normal;
+  h.frames.e_max = h.curvature.e_max;
+  h.frames.e_min = h.curvature.e_min;
+  h.frames.kappa_max = h.curvature.kappa_max;
+  h.frames.kappa_min = h.curvature.kappa_min;
+  h.curvature_ms = ms_since(t0);
+
+  t0 = Clock::now();
+  switch (desc.texture.kind) {
+    case HighlightTextureDesc::Kind::kCircle:
+      h.texture = make_builtin_texture(BuiltinTexture::kCircle, desc.texture.size);
+      break;
+    case HighlightTextureDesc::Kind::kExclamation:
+      h.texture = make_builtin_texture(BuiltinTexture::kExclamation, desc.texture.size);
+      break;
+    case HighlightTextureDesc::Kind::kFile:
+      h.texture = load_texture(desc.texture.file);
+      break;
+  }
+  h.texture_ms = ms_since(t0);
+  return h;
+}
+
+// The settings for light i: the scene-wide ones, its own projector parameters if it has
+// them, and the radius bound the scene chose (scene.h, HighlightDesc::RadiusBound).
+highlight::HighlightSettings light_settings(const HighlightDesc& desc, size_t light,
+                                            const HighlightResources& res) {
+  highlight::HighlightSettings s = desc.settings;
+  if (desc.light_projector[light]) s.projector = *desc.light_projector[light];
+  if (desc.radius_bound == HighlightDesc::RadiusBound::kMesh) s.projector.radius_bound = res.mesh_radius;
+  if (desc.radius_bound == HighlightDesc::RadiusBound::kBall)
+    s.projector.radius_bound = res.curvature.radius_used;
+  return s;
+}
+
+PreparedScene prepare_scene(const Scene& scene, ThreadPool& pool) {
   PreparedScene prepared;
   const auto t0 = Clock::now();
   if (scene.mesh.procedural) {
@@ -70,18 +142,114 @@ PreparedScene prepare_scene(const Scene& scene, ThreadPool&) {
     prepared.mesh = load_mesh(scene.mesh.file, &prepared.load_report);
   }
   prepared.load_ms = ms_since(t0);
+  if (scene.highlights) prepared.highlights = prepare_highlights(scene, prepared.mesh, pool);
+  if (prepared.highlights) {
+    const auto& h = *prepared.highlights;
+    prepared.preprocess_ms = h.adjacency_ms + h.curvature_ms + h.texture_ms;
+  }
   return prepared;
 }
 
 struct FrameRenderer::Buffers {
-  raster::Framebuffer base, normal, resolved;
+  raster::Framebuffer base, normal, mask, mask_light, coverage, resolved;
   std::vector<float> view_depth;
+  highlight::RestrictionWorkspace walk;
+  std::vector<int32_t> vertex_slot;  // #V: local index + 1 in the current projector's draw
+  std::vector<int32_t> local_vertices;
+  std::vector<std::array<int32_t, 3>> local_triangles;
 };
 
 FrameRenderer::FrameRenderer(const Scene& scene, const PreparedScene& prepared, ThreadPool& pool)
-    : scene_(scene), prepared_(prepared), renderer_(pool), buffers_(new Buffers) {}
+    : scene_(scene), prepared_(prepared), pool_(pool), renderer_(pool), buffers_(new Buffers) {}
 
 FrameRenderer::~FrameRenderer() { delete buffers_; }
+
+void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
+                                    const CameraMatrices& camera, FrameResult& result) {
+  const HighlightDesc& desc = *scene_.highlights;
+  const HighlightResources& res = *prepared_.highlights;
+  const glm::dmat4 object_from_world = glm::inverse(world_from_object);
+  const glm::dmat3 object_from_world_dir(object_from_world);
+  highlight::ObjectEye eye;
+  eye.orthographic = camera.view_point.orthographic;
+  eye.position = glm::dvec3(object_from_world * glm::dvec4(camera.view_point.eye, 1.0));
+  eye.direction = glm::normalize(object_from_world_dir * camera.view_point.to_eye);
+  for (size_t i = 0; i < scene_.lights.size(); ++i) {
+    if (!desc.light_enabled[i]) continue;
+    const Light& l = scene_.lights[i];
+    highlight::ObjectLight light;
+    if (l.kind == LightKind::kPoint) {
+      light.kind = highlight::LightKind::kPoint;
+      light.position = glm::dvec3(object_from_world * glm::dvec4(l.position, 1.0));
+    } else {
+      light.kind = highlight::LightKind::kDirectional;
+      light.direction = glm::normalize(object_from_world_dir * l.direction);
+    }
+    const highlight::HighlightSettings settings =
+        light_settings(desc, i, res);
+    auto t0 = Clock::now();
+    const std::vector<highlight::SpecularPoint> points = highlight::find_specular_points(
+        prepared_.mesh, res.frames, light, eye, settings.points, pool_);
+    result.times.specular_points += ms_since(t0);
+    t0 = Clock::now();
+    for (const highlight::SpecularPoint& p : points) {
+      highlight::HighlightProjector hp;
+      hp.light = int32_t(i);
+      hp.point = p;
+      hp.projector = highlight::make_projector(p, settings.projector);
+      hp.visited = highlight::restrict_projector(prepared_.mesh, res.adjacency, hp.projector,
+                                                 p.triangle, settings.restriction,
+                                                 buffers_->walk, &hp.triangles);
+      result.triangles_visited += hp.visited;
+      result.projectors.push_back(std::move(hp));
+    }
+    result.times.projectors += ms_since(t0);
+  }
+}
+
+void FrameRenderer::draw_highlights(const SurfaceUniforms& uniforms, raster::Framebuffer& target,
+                                    raster::BlendMode blend) {
+  const HighlightDesc& desc = *scene_.highlights;
+  const TriangleMesh& mesh = prepared_.mesh;
+  Buffers& buf = *buffers_;
+  buf.vertex_slot.assign(size_t(mesh.vertex_count()), 0);
+  for (const highlight::HighlightProjector& hp : result_.projectors) {
+    if (hp.triangles.empty()) continue;
+    // Only the vertices of the kept triangles go through the vertex stage.
+    buf.local_vertices.clear();
+    buf.local_triangles.clear();
+    for (int32_t t : hp.triangles) {
+      std::array<int32_t, 3> local{};
+      for (int k = 0; k < 3; ++k) {
+        const int32_t v = mesh.triangles[size_t(t)][size_t(k)];
+        int32_t& slot = buf.vertex_slot[size_t(v)];
+        if (slot == 0) {
+          buf.local_vertices.push_back(v);
+          slot = int32_t(buf.local_vertices.size());
+        }
+        local[size_t(k)] = slot - 1;
+      }
+      buf.local_triangles.push_back(local);
+    }
+    for (int32_t v : buf.local_vertices) buf.vertex_slot[size_t(v)] = 0;
+
+    const glm::vec3 rgb = desc.color * uniforms.lights[size_t(hp.light)].color * desc.intensity;
+    HighlightVertexShader vs(mesh, buf.local_vertices, uniforms.world_from_object,
+                             uniforms.clip_from_world,
+                             highlight::projector_clip_from_object(hp.projector));
+    HighlightPixelShader ps(prepared_.highlights->texture, glm::vec4(rgb, 1.0f));
+    raster::DrawCall call;
+    call.vertex_shader = &vs;
+    call.pixel_shader = &ps;
+    call.vertex_count = int32_t(buf.local_vertices.size());
+    call.triangles = buf.local_triangles.data();
+    call.triangle_count = int32_t(buf.local_triangles.size());
+    call.state.depth_test = raster::DepthTest::kLessEqual;
+    call.state.depth_write = false;
+    call.state.blend = blend;
+    renderer_.draw(call, target);
+  }
+}
 
 FrameResult render_frame(const Scene& scene, const PreparedScene& prepared,
                          const FrameRequest& request, ThreadPool& pool) {
@@ -96,8 +264,8 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   Buffers& buf = *buffers_;
   const auto t_frame = Clock::now();
   for (const auto& aov : request.aovs)
-    if (aov != "Z" && aov != "N")
-      throw InputError("--aov", aov, "unknown AOV (known: Z, N)");
+    if (aov != "Z" && aov != "N" && aov != "mask" && aov != "highlight")
+      throw InputError("--aov", aov, "unknown AOV (known: Z, N, mask, highlight)");
 
   const int width = request.width > 0 ? request.width : scene.image.width;
   const int height = request.height > 0 ? request.height : scene.image.height;
@@ -138,6 +306,16 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   result.stats = renderer.stats();
   result.times.base_pass = ms_since(t0);
 
+  // Highlights: specular points and projectors in object space, then one pass each.
+  result.projectors.clear();
+  result.triangles_visited = 0;
+  if (scene.highlights) {
+    find_projectors(uniforms.world_from_object, camera, result);
+    t0 = Clock::now();
+    draw_highlights(uniforms, base, scene.highlights->blend);
+    result.times.highlight_passes = ms_since(t0);
+  }
+
   // AOV passes (only those asked for).
   t0 = Clock::now();
   std::vector<std::string> channels = {"R", "G", "B", "A"};
@@ -145,6 +323,26 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   if (want_n) {
     NormalAovPixelShader normal_ps;
     aov_pass(renderer, prepared.mesh, surface_vs, normal_ps, base, glm::vec4(0), buf.normal);
+  }
+  const bool want_mask = std::find(request.aovs.begin(), request.aovs.end(), "mask") != request.aovs.end();
+  if (want_mask) {
+    clear_framebuffer(buf.mask, base.width, base.height, glm::vec4(0), 1.0f);
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+      const double threshold =
+          scene.highlights ? light_settings(*scene.highlights, i, *prepared.highlights).projector.threshold
+                           : highlight::ProjectorParams{}.threshold;
+      SpecularMaskPixelShader mask_ps(uniforms, int(i), float(threshold));
+      aov_pass(renderer, prepared.mesh, surface_vs, mask_ps, base, glm::vec4(0), buf.mask_light);
+      for (size_t k = 0; k < buf.mask.color.size(); ++k)
+        buf.mask.color[k] = glm::max(buf.mask.color[k], buf.mask_light.color[k]);
+    }
+  }
+  const bool want_coverage =
+      std::find(request.aovs.begin(), request.aovs.end(), "highlight") != request.aovs.end();
+  if (want_coverage) {
+    clear_framebuffer(buf.coverage, base.width, base.height, glm::vec4(0), 1.0f);
+    std::copy(base.depth.begin(), base.depth.end(), buf.coverage.depth.begin());
+    if (scene.highlights) draw_highlights(uniforms, buf.coverage, raster::BlendMode::kPremultipliedOver);
   }
   result.times.aov_passes = ms_since(t0);
 
@@ -155,6 +353,11 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   raster::Framebuffer resolved_normals;
   if (want_n && ss > 1) resolved_normals = raster::resolve_box(buf.normal, ss);
   const raster::Framebuffer& normals = ss > 1 ? resolved_normals : buf.normal;
+  raster::Framebuffer resolved_mask, resolved_coverage;
+  if (want_mask && ss > 1) resolved_mask = raster::resolve_box(buf.mask, ss);
+  if (want_coverage && ss > 1) resolved_coverage = raster::resolve_box(buf.coverage, ss);
+  const raster::Framebuffer& mask = ss > 1 ? resolved_mask : buf.mask;
+  const raster::Framebuffer& coverage = ss > 1 ? resolved_coverage : buf.coverage;
   // Depth resolves as the mean of view depths over the samples.
   std::vector<float>& view_depth = buf.view_depth;
   const bool want_z = std::find(request.aovs.begin(), request.aovs.end(), "Z") != request.aovs.end();
@@ -177,6 +380,8 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   for (const auto& aov : request.aovs) {
     if (aov == "Z") channels.push_back("Z");
     if (aov == "N") channels.insert(channels.end(), {"N.x", "N.y", "N.z"});
+    if (aov == "mask") channels.push_back("mask");
+    if (aov == "highlight") channels.push_back("highlight");
   }
   Image& image = result.image;
   image.width = width;
@@ -195,6 +400,8 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
         const glm::vec4 nn = normals.color[i];
         px[k++] = nn.x, px[k++] = nn.y, px[k++] = nn.z;
       }
+      if (aov == "mask") px[k++] = mask.color[i].r;
+      if (aov == "highlight") px[k++] = coverage.color[i].a;
     }
   }
   // Never let a NaN reach an output: a shader bug must fail loudly, not paint.

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -134,6 +135,80 @@ void read_animation(JsonReader& r, Animation& a) {
   a.frames = r.integer("frames", a.frames, 1, 1000000);
 }
 
+void read_projector_params(JsonReader& r, highlight::ProjectorParams& p) {
+  p.threshold = r.number("threshold", p.threshold, 0.0, 0.999999);
+  if (!r.is_string("radius_bound")) p.radius_bound = r.number("radius_bound", p.radius_bound, 1e-12, kHuge);
+  p.up = r.choice("up", p.up == highlight::UpAxis::kEMin ? "e_min" : "e_max", {"e_min", "e_max"}) ==
+                 "e_min"
+             ? highlight::UpAxis::kEMin
+             : highlight::UpAxis::kEMax;
+  p.rotation = r.number("rotate", p.rotation * 180.0 / M_PI, -kHuge, kHuge) * M_PI / 180.0;
+  if (r.has("translate")) {
+    const auto t = r.numbers("translate", {});
+    if (t.size() != 2) r.fail("translate", "expected [right, up] in half-sizes");
+    p.translate_right = t[0];
+    p.translate_up = t[1];
+  }
+  if (r.has("scale")) {
+    const std::vector<double> k = r.numbers("scale", {});
+    if (k.size() != 2) r.fail("scale", "expected [scale_max, scale_min]");
+    if (!(k[0] > 0 && k[1] > 0)) r.fail("scale", "curvature scale factors must be > 0");
+    p.scale_max = k[0];
+    p.scale_min = k[1];
+  }
+  p.depth_scale = r.number("depth_scale", p.depth_scale, 1e-6, kHuge);
+  highlight::validate_projector_params(p, r.file(), r.pointer());
+}
+
+void read_highlights(JsonReader& r, HighlightDesc& h, const std::filesystem::path& scene_path) {
+  using highlight::SpecularSolve;
+  const std::string texture = r.string("texture", "circle");
+  if (texture == "circle") {
+    h.texture.kind = HighlightTextureDesc::Kind::kCircle;
+  } else if (texture == "exclamation") {
+    h.texture.kind = HighlightTextureDesc::Kind::kExclamation;
+  } else {
+    h.texture.kind = HighlightTextureDesc::Kind::kFile;
+    const std::filesystem::path file = texture;
+    h.texture.file = file.is_absolute() ? file : scene_path.parent_path() / file;
+  }
+  h.texture.size = r.integer("texture_size", h.texture.size, 8, 4096);
+  h.color = rgb(r, "color", h.color);
+  h.intensity = float(r.number("intensity", h.intensity, 0, kHuge));
+  h.blend = r.choice("blend", "over", {"over", "add"}) == "over" ? raster::BlendMode::kPremultipliedOver
+                                                                  : raster::BlendMode::kAdd;
+  if (r.is_string("radius_bound")) {
+    h.radius_bound = r.choice("radius_bound", "mesh", {"mesh", "ball"}) == "mesh"
+                         ? HighlightDesc::RadiusBound::kMesh
+                         : HighlightDesc::RadiusBound::kBall;
+  } else if (r.has("radius_bound")) {
+    h.radius_bound = HighlightDesc::RadiusBound::kGiven;
+  }
+  read_projector_params(r, h.settings.projector);
+  auto& pts = h.settings.points;
+  pts.solve = r.choice("solve", "linear", {"linear", "exact"}) == "linear" ? SpecularSolve::kLinear
+                                                                           : SpecularSolve::kExact;
+  pts.barycentric_eps = r.number("barycentric_eps", pts.barycentric_eps, 0, 1);
+  pts.max_relative_residual = r.number("max_relative_residual", pts.max_relative_residual, 0, 1);
+  pts.merge_tolerance = r.number("merge_tolerance", pts.merge_tolerance, 0, kHuge);
+  pts.ridges = r.boolean("ridges", pts.ridges);
+  pts.newton_iterations = r.integer("newton_iterations", pts.newton_iterations, 0, 100);
+  auto& rest = h.settings.restriction;
+  rest.facing_threshold = r.number("facing_threshold", rest.facing_threshold, -0.999999, 0.999999);
+  rest.box_test = r.choice("box_test", "sat", {"sat", "bbox"}) == "sat"
+                      ? highlight::BoxTest::kSeparatingAxis
+                      : highlight::BoxTest::kBoundingBox;
+  r.object("curvature", [&](JsonReader& c) {
+    auto& o = h.curvature;
+    o.radius = c.number("radius", o.radius, 0, kHuge);
+    o.default_radius_factor = c.number("radius_factor", o.default_radius_factor, 1e-3, 1e3);
+    o.exact_ball = c.boolean("exact", o.exact_ball);
+    o.unsigned_dihedral = c.boolean("unsigned", o.unsigned_dihedral);
+    h.fallback_reference_given = c.has("fallback_reference");
+    if (h.fallback_reference_given) o.fallback_reference = unit(c, "fallback_reference", {0, 1, 0});
+  });
+}
+
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::filesystem::path& name) {
@@ -151,6 +226,7 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& name) {
   }
   Scene scene;
   scene.path = name;
+  std::vector<std::string> light_highlight;  // JSON pointer of lights/i when it has "highlight"
   JsonReader r(root, name.string(), "");
   r.string("comment", "");  // free text, ignored
   r.object("image", [&](JsonReader& c) { read_image(c, scene.image); });
@@ -160,6 +236,8 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& name) {
       Light l;
       read_light(c, l);
       scene.lights.push_back(l);
+      // Read after the scene-wide section below; keep the raw objects' places for now.
+      light_highlight.push_back(c.has("highlight") ? c.pointer() : std::string());
     });
     if (scene.lights.empty()) r.fail("lights", "an empty list: give at least one light");
   } else {
@@ -170,6 +248,27 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& name) {
   r.object("mesh", [&](JsonReader& c) { read_mesh(c, scene.mesh, name); });
   r.object("transform", [&](JsonReader& c) { read_transform(c, scene.transform); });
   r.object("animation", [&](JsonReader& c) { read_animation(c, scene.animation); });
+  if (r.has("highlights")) {
+    HighlightDesc h;
+    r.object("highlights", [&](JsonReader& c) { read_highlights(c, h, name); });
+    h.light_projector.assign(scene.lights.size(), std::nullopt);
+    h.light_enabled.assign(scene.lights.size(), true);
+    scene.highlights = h;
+  }
+  // Per-light overrides start from the scene-wide projector parameters.
+  for (size_t i = 0; i < light_highlight.size(); ++i) {
+    if (light_highlight[i].empty()) continue;
+    const nlohmann::json& object = root["lights"][i]["highlight"];
+    if (!scene.highlights)
+      throw InputError(name.string(), light_highlight[i] + "/highlight",
+                       "a light's highlight needs the scene's \"highlights\" section");
+    JsonReader c(object, name.string(), light_highlight[i] + "/highlight");
+    highlight::ProjectorParams p = scene.highlights->settings.projector;
+    read_projector_params(c, p);
+    scene.highlights->light_enabled[i] = c.boolean("enabled", true);
+    c.finish();
+    scene.highlights->light_projector[i] = p;
+  }
   r.finish();
   return scene;
 }

@@ -6,21 +6,42 @@
 // stage does not run it. Nothing is kept between frames except what prepare_scene() made.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "glint/core/parallel.h"
+#include "glint/curvature/curvature_tensor.h"
+#include "glint/highlight/principal_frames.h"
+#include "glint/highlight/projector_set.h"
+#include "glint/mesh/adjacency.h"
 #include "glint/image/image.h"
 #include "glint/mesh/load_mesh.h"
 #include "glint/mesh/triangle_mesh.h"
 #include "glint/raster/pipeline.h"
+#include "glint/raster/sampler.h"
 #include "glint/scene/scene.h"
 
 namespace glint {
 
+struct CameraMatrices;
+struct SurfaceUniforms;
+
+// What a scene with highlights needs once: adjacency for the walks, the curvature field in
+// object space (it holds under the object's rigid motion), and the highlight texture.
+struct HighlightResources {
+  MeshAdjacency adjacency;
+  CurvatureField curvature;
+  highlight::PrincipalFrames frames;  // from `curvature`
+  raster::Texture texture;
+  double mesh_radius = 0;  // bounding-sphere radius about the bounding box's centre, object space
+  double adjacency_ms = 0, curvature_ms = 0, texture_ms = 0;
+};
+
 struct PreparedScene {
   TriangleMesh mesh;
   MeshLoadReport load_report;
+  std::optional<HighlightResources> highlights;  // only when the scene has highlights
   double load_ms = 0;        // reading or building the mesh
   double preprocess_ms = 0;  // adjacency, curvature, textures (0 when not needed)
 };
@@ -28,7 +49,10 @@ struct PreparedScene {
 PreparedScene prepare_scene(const Scene& scene, ThreadPool& pool);
 
 // AOV names: "Z" (view-space depth along -z, scene units; far where nothing is drawn),
-// "N" (world normal, channels N.x N.y N.z; 0 where nothing is drawn).
+// "N" (world normal, channels N.x N.y N.z; 0 where nothing is drawn), "mask" (1 where the
+// thresholded Blinn-Phong highlight N.H >= s_t of any light is, per pixel: the truth a
+// circle highlight is measured against; s_t is that light's projector threshold), and
+// "highlight" (the coverage, alpha, of the highlight passes alone).
 struct FrameRequest {
   int frame = 0;
   int width = 0, height = 0;  // 0: the scene's size
@@ -37,13 +61,17 @@ struct FrameRequest {
 
 // Milliseconds per stage of one frame (glint bench reports medians of these).
 struct FrameTimes {
-  double base_pass = 0, aov_passes = 0, resolve = 0, total = 0;
+  double specular_points = 0;  // halfway vectors per vertex and the eq. 6 solves, all lights
+  double projectors = 0;       // frames, frusta and the restriction walks
+  double base_pass = 0, highlight_passes = 0, aov_passes = 0, resolve = 0, total = 0;
 };
 
 struct FrameResult {
   Image image;  // channels R, G, B, A, then the AOVs' channels in request order
   FrameTimes times;
   raster::DrawStats stats;  // of the base pass
+  std::vector<highlight::HighlightProjector> projectors;  // light by light, seed order
+  int64_t triangles_visited = 0;                          // by all restriction walks
 };
 
 // Renders frames of one prepared scene. It owns the raster::Renderer and every frame-sized
@@ -62,8 +90,16 @@ class FrameRenderer {
 
  private:
   struct Buffers;
+  // Specular points and projectors of every light, in object space, into result.
+  void find_projectors(const glm::dmat4& world_from_object, const CameraMatrices& camera,
+                       FrameResult& result);
+  // One pass per projector of result_.projectors over its kept triangles, into target.
+  void draw_highlights(const SurfaceUniforms& uniforms, raster::Framebuffer& target,
+                       raster::BlendMode blend);
+
   const Scene& scene_;
   const PreparedScene& prepared_;
+  ThreadPool& pool_;
   raster::Renderer renderer_;
   Buffers* buffers_;
   FrameResult result_;

@@ -19,7 +19,10 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "glint/curvature/curvature_tensor.h"
+#include "glint/highlight/projector_set.h"
 #include "glint/mesh/procedural.h"
+#include "glint/raster/pipeline.h"
 #include "glint/shading/material.h"
 
 namespace glint {
@@ -60,6 +63,34 @@ struct ImageDesc {
   glm::vec4 background = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);  // linear RGBA
 };
 
+// The stylized highlights (method.md §2-§8). Present only when the scene has a "highlights"
+// section; without it no curvature, no specular points and no highlight pass run.
+struct HighlightTextureDesc {
+  enum class Kind { kCircle, kExclamation, kFile } kind = Kind::kCircle;
+  std::filesystem::path file;  // kFile: resolved against the scene's folder
+  int size = 256;              // built-in shapes: texels per side
+};
+
+struct HighlightDesc {
+  highlight::HighlightSettings settings;  // for every light unless overridden
+  // Per light (same order as Scene::lights): projector parameters replacing settings.projector
+  // for that light; empty optional = the shared ones. `enabled` false skips that light.
+  std::vector<std::optional<highlight::ProjectorParams>> light_projector;
+  std::vector<bool> light_enabled;
+  // The bound r of rho = min(1/|kappa|, r) (method.md §4). kMesh (default): the mesh's
+  // bounding-sphere radius, object space. **Deviation:** the paper bounds by the radius of
+  // the curvature ball B, a few edge lengths, which caps nearly every highlight at that size
+  // whatever the curvature (a unit sphere's s_t = 0.9 highlight would shrink from 0.44 to
+  // about 0.09); kBall keeps the paper's choice selectable; kGiven: the number in the scene.
+  enum class RadiusBound { kMesh, kBall, kGiven } radius_bound = RadiusBound::kMesh;
+  HighlightTextureDesc texture;
+  glm::vec3 color = glm::vec3(1.0f);  // tint of the (white) highlight texture, linear RGB
+  float intensity = 1.0f;
+  raster::BlendMode blend = raster::BlendMode::kPremultipliedOver;
+  CurvatureOptions curvature;
+  bool fallback_reference_given = false;  // else the camera's right, in object space (frame 0)
+};
+
 struct Scene {
   std::filesystem::path path;  // the file it came from
   ImageDesc image;
@@ -69,6 +100,7 @@ struct Scene {
   MeshSource mesh;
   ObjectTransform transform;
   Animation animation;
+  std::optional<HighlightDesc> highlights;
 };
 
 // Reads and validates a scene file. Throws InputError naming the file and JSON pointer.

@@ -1,0 +1,52 @@
+#include "glint/shading/highlight_shaders.h"
+
+namespace glint {
+
+HighlightVertexShader::HighlightVertexShader(const TriangleMesh& mesh,
+                                             const std::vector<int32_t>& vertices,
+                                             const glm::dmat4& world_from_object,
+                                             const glm::dmat4& clip_from_world,
+                                             const glm::dmat4& projector_clip_from_object)
+    : mesh_(mesh),
+      vertices_(vertices),
+      // The same expression as SurfaceVertexShader: the depth must match the base pass.
+      clip_from_object_(clip_from_world * world_from_object),
+      projector_(projector_clip_from_object) {}
+
+raster::VaryingLayout HighlightVertexShader::varyings() const {
+  raster::VaryingLayout layout;
+  layout.count = 2;
+  layout.modes.fill(raster::Interpolation::kPerspective);
+  return layout;
+}
+
+void HighlightVertexShader::shade_vertices(int32_t begin, int32_t end, glm::vec4* clip,
+                                           float* varyings) const {
+  for (int32_t i = begin; i < end; ++i) {
+    const glm::dvec4 p(mesh_.positions[size_t(vertices_[size_t(i)])], 1.0);
+    clip[i - begin] = glm::vec4(clip_from_object_ * p);
+    const glm::dvec4 q = projector_ * p;  // orthographic: q.w = 1, kept for eq. 9's form
+    float* out = varyings + size_t(i - begin) * raster::kMaxVaryings;
+    out[0] = float(0.5 + 0.5 * q.x / q.w);
+    out[1] = float(0.5 - 0.5 * q.y / q.w);
+  }
+}
+
+HighlightPixelShader::HighlightPixelShader(const raster::Texture& texture, glm::vec4 tint)
+    : texture_(texture), tint_(tint) {
+  sampler_.filter = raster::Filter::kBilinear;
+  sampler_.address_u = sampler_.address_v = raster::AddressMode::kBorder;
+  sampler_.border = glm::vec4(0.0f);
+}
+
+void HighlightPixelShader::shade_pixels(const raster::FragmentBatch& in, glm::vec4* color,
+                                        uint8_t* keep) const {
+  for (int i = 0; i < in.count; ++i) {
+    const float* v = in.varyings + size_t(i) * raster::kMaxVaryings;
+    const glm::vec4 texel = raster::sample(texture_, sampler_, glm::vec2(v[0], v[1]));
+    color[i] = texel * tint_;
+    keep[i] = texel.a > 0.0f;  // fully transparent texels write nothing
+  }
+}
+
+}  // namespace glint
