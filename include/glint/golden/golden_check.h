@@ -1,0 +1,117 @@
+// glint/golden/golden_check.h -- golden checks: render a scene, compare everything it
+// produces with the files in golden/, or rewrite those files (`glint golden check|update`).
+//
+// Layout of a golden folder (GOLDEN, by default golden/ in the source tree):
+//   GOLDEN/manifest.json             tolerances (manifest.h)
+//   GOLDEN/NAME/image.exr            the frame: float32 RGBA, ZIP (image/write_image.h)
+//   GOLDEN/NAME/<document>.json      per-stage data the renderer provides for the scene
+//                                    (stage_documents below: "projectors.json" and
+//                                    "curvature.json" for scenes with highlights)
+// NAME is the scene file's stem; every scenes/*.json is a golden scene, whatever its name.
+// A scene renders frame 0 at the scene's own size with the caller's pool (the output does
+// not depend on the thread count).
+//
+// A check fails when anything is missing: a golden for a scene (with the command to make
+// it), a document the renderer provides but the golden lacks, or one the golden holds and
+// the renderer no longer provides. Nothing here writes outside GOLDEN or the report folder,
+// and every file is written under a temporary name and renamed (core/atomic_file.h).
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "glint/core/parallel.h"
+#include "glint/diff/diff_images.h"
+#include "glint/golden/json_compare.h"
+#include "glint/golden/manifest.h"
+#include "glint/image/image.h"
+#include "glint/render/render_frame.h"
+#include "glint/scene/scene.h"
+
+namespace glint {
+
+struct GoldenScene {
+  std::string name;  // file stem
+  std::filesystem::path scene_file;
+};
+
+// Every *.json directly in `scenes_dir`, sorted by name (byte order). Throws InputError
+// when the folder is missing or holds no scene.
+std::vector<GoldenScene> list_scenes(const std::filesystem::path& scenes_dir);
+
+// --shard K/N: shard K (1-based) of N takes the scenes whose index in name order is
+// congruent to K - 1 modulo N. Deterministic, needs nothing but the scene list, and the N
+// shards together take every scene exactly once (round-robin keeps them within one scene of
+// each other in size).
+struct Shard {
+  int index = 1, count = 1;
+};
+// Parses "K/N" with 1 <= K <= N; throws std::invalid_argument with a one-line reason.
+Shard parse_shard(const std::string& text);
+std::vector<GoldenScene> select_shard(const std::vector<GoldenScene>& scenes, Shard shard);
+
+// What a golden scene produces: the image and the per-stage documents, by file name.
+struct GoldenOutputs {
+  Image image;
+  std::map<std::string, nlohmann::json> documents;
+  double prepare_ms = 0;  // prepare_scene: mesh load/build, curvature, textures
+  double frame_ms = 0;    // render_frame: FrameTimes::total
+};
+
+// The per-stage documents of a rendered frame, by golden file name: for a scene with
+// highlights, "curvature.json" (curvature_summary of the prepared curvature field) and
+// "projectors.json" (projectors_to_json of the frame's projectors); none otherwise.
+std::map<std::string, nlohmann::json> stage_documents(const PreparedScene& prepared,
+                                                      const FrameResult& frame);
+
+GoldenOutputs render_golden_outputs(const Scene& scene, ThreadPool& pool);
+
+struct DocumentCheck {
+  enum class Status { kPass, kFail, kMissingGolden, kMissingNew };
+  std::string file;  // "projectors.json"
+  Status status = Status::kPass;
+  JsonDiff diff;  // for kPass and kFail
+};
+
+struct SceneCheck {
+  enum class Status { kPass, kWarn, kFail, kMissing, kError };
+  std::string name;
+  Status status = Status::kError;
+  std::string message;  // one line: why this status ("" for pass)
+  GoldenTolerances tolerances;
+  DiffResult image;  // golden = A, new = B; verdict kFileError when not compared
+  std::vector<DocumentCheck> documents;
+  double prepare_ms = 0, frame_ms = 0;
+  Image rendered, golden;  // kept for the report (empty when not available)
+};
+
+const char* status_name(SceneCheck::Status status);  // "PASS", "WARN", "FAIL", ...
+
+// Renders `scene` and compares it with GOLDEN/NAME under the manifest's tolerances for it.
+// Never throws for a bad scene or golden: the error becomes kError with its message.
+SceneCheck check_scene(const GoldenScene& scene, const std::filesystem::path& golden_dir,
+                       const GoldenManifest& manifest, ThreadPool& pool);
+
+struct FileChange {
+  enum class Kind { kUnchanged, kCreated, kChanged, kRemoved };
+  std::string file;  // relative to GOLDEN ("knot_gouraud/image.exr")
+  Kind kind = Kind::kUnchanged;
+  std::string how_much;  // for kChanged: "max error 0.0123 at (4, 9), 17 pixels differ"
+};
+
+struct SceneUpdate {
+  std::string name;
+  std::vector<FileChange> files;
+};
+
+// Renders `scene` and rewrites only the golden files whose content differs (an image with
+// any value not bit-identical, a document not equal as JSON), each atomically; removes
+// documents the renderer no longer provides. Throws on a bad scene.
+SceneUpdate update_scene(const GoldenScene& scene, const std::filesystem::path& golden_dir,
+                         ThreadPool& pool);
+
+}  // namespace glint

@@ -1,0 +1,55 @@
+// glint/golden/json_compare.h -- comparing two JSON documents of per-stage data (the
+// projectors JSON, the curvature summary) against a golden, the way a port is judged.
+//
+// The verdict is structural first, numeric second:
+//  - Structure must be identical: the same type at every place, objects with the same key
+//    set, arrays of the same length. A missing or extra key, a changed length or type is a
+//    difference, whatever the tolerances.
+//  - Integers (JSON numbers written without '.' or exponent, e.g. triangle ids, counts,
+//    light indices) must be equal exactly: a kept-triangle list [3, 7, 9] is not "close to"
+//    [3, 7, 8]. An integer in one document where the other has a float is a type difference.
+//  - Strings, booleans and null must be equal exactly.
+//  - Floats pass when |a - b| <= abs or |a - b| <= rel * max(|a|, |b|) (either suffices: abs
+//    covers values near zero, rel covers large ones). The tolerance is looked up by the
+//    leaf's object key in JsonTolerance::fields (e.g. "relative_residual"), else the
+//    default. A NaN never matches anything (glint writes none; a NaN in a port is a fault).
+// Places are JSON pointers ("/0/triangles/3"). Every difference is listed (up to a limit),
+// in document order, so a report shows the first one that matters. Deterministic.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace glint {
+
+struct NumberTolerance {
+  double abs = 0;  // absolute tolerance, document units
+  double rel = 0;  // relative to max(|a|, |b|)
+};
+
+struct JsonTolerance {
+  NumberTolerance number;                         // for every float leaf without an entry below
+  std::map<std::string, NumberTolerance> fields;  // by the leaf's object key
+};
+
+struct JsonDiff {
+  bool equal = true;                     // no structural, exact or numeric difference
+  std::vector<std::string> differences;  // "<pointer>: <what>", at most kMaxListed
+  int64_t difference_count = 0;          // all of them, also those not listed
+  int64_t floats_compared = 0, integers_compared = 0;
+  double max_abs_error = 0;     // over float leaves of identical structure
+  double max_rel_error = 0;     // |a - b| / max(|a|, |b|) (0 when both are 0)
+  std::string max_abs_pointer;  // where max_abs_error is ("" when 0)
+
+  static constexpr int kMaxListed = 20;
+};
+
+// Compares `candidate` with `golden` under `tolerance`.
+JsonDiff compare_json(const nlohmann::json& golden, const nlohmann::json& candidate,
+                      const JsonTolerance& tolerance);
+
+}  // namespace glint

@@ -1,0 +1,188 @@
+// golden/manifest.json: reading, validating and layering the per-scene tolerances.
+#include "glint/golden/manifest.h"
+
+#include <fstream>
+#include <limits>
+
+#include "glint/core/error.h"
+
+namespace glint {
+namespace {
+
+using json = nlohmann::json;
+
+struct Reader {
+  std::string file;
+
+  [[noreturn]] void fail(const std::string& place, const std::string& message) const {
+    throw InputError(file, place, message);
+  }
+
+  void require_object(const json& j, const std::string& place) const {
+    if (!j.is_object()) fail(place, "expected an object");
+  }
+
+  double threshold(const json& j, const std::string& place) const {
+    if (j.is_string() && j.get<std::string>() == "inf")
+      return std::numeric_limits<double>::infinity();
+    if (!j.is_number()) fail(place, "expected a number >= 0 or \"inf\"");
+    const double v = j.get<double>();
+    if (!(v >= 0)) fail(place, "expected a number >= 0 or \"inf\"");
+    return v;
+  }
+
+  void apply_image(const json& j, const std::string& place, DiffThresholds& t) const {
+    require_object(j, place);
+    const std::map<std::string, double DiffThresholds::*> numbers = {
+        {"fail", &DiffThresholds::fail},
+        {"failrel", &DiffThresholds::failrel},
+        {"failpercent", &DiffThresholds::failpercent},
+        {"hardfail", &DiffThresholds::hardfail},
+        {"warn", &DiffThresholds::warn},
+        {"warnrel", &DiffThresholds::warnrel},
+        {"warnpercent", &DiffThresholds::warnpercent},
+        {"hardwarn", &DiffThresholds::hardwarn}};
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const std::string p = place + "/" + it.key();
+      if (auto n = numbers.find(it.key()); n != numbers.end()) {
+        t.*(n->second) = threshold(it.value(), p);
+      } else if (it.key() == "channels") {
+        if (!it.value().is_array()) fail(p, "expected an array of channel names");
+        t.channels.clear();
+        for (const auto& c : it.value()) {
+          if (!c.is_string()) fail(p, "expected an array of channel names");
+          t.channels.push_back(c.get<std::string>());
+        }
+      } else if (it.key() == "allow_nonfinite") {
+        if (!it.value().is_boolean()) fail(p, "expected true or false");
+        t.allow_nonfinite = it.value().get<bool>();
+      } else {
+        fail(p,
+             "unknown image tolerance (fail, failrel, failpercent, hardfail, warn, warnrel, "
+             "warnpercent, hardwarn, channels, allow_nonfinite)");
+      }
+    }
+    try {
+      validate(t);
+    } catch (const std::invalid_argument& e) {
+      fail(place, e.what());
+    }
+  }
+
+  NumberTolerance number(const json& j, const std::string& place, NumberTolerance t) const {
+    require_object(j, place);
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const std::string p = place + "/" + it.key();
+      if (it.key() == "abs")
+        t.abs = threshold(it.value(), p);
+      else if (it.key() == "rel")
+        t.rel = threshold(it.value(), p);
+      else
+        fail(p, "unknown number tolerance (abs, rel)");
+    }
+    return t;
+  }
+
+  void apply_json(const json& j, const std::string& place, JsonTolerance& t) const {
+    require_object(j, place);
+    json plain = json::object();
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (it.key() == "fields") {
+        require_object(it.value(), place + "/fields");
+        for (auto f = it.value().begin(); f != it.value().end(); ++f) {
+          const auto old = t.fields.count(f.key()) ? t.fields.at(f.key()) : t.number;
+          t.fields[f.key()] = number(f.value(), place + "/fields/" + f.key(), old);
+        }
+      } else {
+        plain[it.key()] = it.value();
+      }
+    }
+    t.number = number(plain, place, t.number);
+  }
+
+  void apply(const json& j, const std::string& place, GoldenTolerances& t) const {
+    require_object(j, place);
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (it.key() == "image")
+        apply_image(it.value(), place + "/image", t.image);
+      else if (it.key() == "json")
+        apply_json(it.value(), place + "/json", t.json);
+      else if (it.key() != "comment")
+        fail(place + "/" + it.key(), "unknown key (image, json, comment)");
+    }
+  }
+};
+
+json threshold_json(double v) {
+  return v == std::numeric_limits<double>::infinity() ? json("inf") : json(v);
+}
+
+}  // namespace
+
+GoldenManifest parse_manifest(const nlohmann::json& document, const std::string& name) {
+  const Reader r{name};
+  r.require_object(document, "");
+  GoldenManifest m;
+  m.document = document;
+  // nlohmann::json objects iterate in key order, so "default" is applied before "scenes"
+  // is validated against it, wherever it stands in the file.
+  for (auto it = document.begin(); it != document.end(); ++it) {
+    if (it.key() == "comment") continue;
+    if (it.key() == "default") {
+      r.apply(it.value(), "/default", m.defaults);
+    } else if (it.key() == "scenes") {
+      r.require_object(it.value(), "/scenes");
+      for (auto s = it.value().begin(); s != it.value().end(); ++s) {
+        GoldenTolerances check = m.defaults;  // validate now, layer later
+        r.apply(s.value(), "/scenes/" + s.key(), check);
+        m.scenes[s.key()] = s.value();
+      }
+    } else {
+      r.fail("/" + it.key(), "unknown key (comment, default, scenes)");
+    }
+  }
+  return m;
+}
+
+GoldenTolerances GoldenManifest::for_scene(const std::string& name) const {
+  GoldenTolerances t = defaults;
+  if (auto it = scenes.find(name); it != scenes.end())
+    Reader{"manifest"}.apply(it->second, "/scenes/" + name, t);
+  return t;
+}
+
+GoldenManifest load_manifest(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) return GoldenManifest{};
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string(), "", "cannot open");
+  json document;
+  try {
+    document = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError(path.string(), "", std::string("not valid JSON: ") + e.what());
+  }
+  return parse_manifest(document, path.string());
+}
+
+nlohmann::json to_json(const GoldenTolerances& t) {
+  json image = {{"fail", threshold_json(t.image.fail)},
+                {"failrel", threshold_json(t.image.failrel)},
+                {"failpercent", threshold_json(t.image.failpercent)},
+                {"hardfail", threshold_json(t.image.hardfail)},
+                {"warn", threshold_json(t.image.warn)},
+                {"warnrel", threshold_json(t.image.warnrel)},
+                {"warnpercent", threshold_json(t.image.warnpercent)},
+                {"hardwarn", threshold_json(t.image.hardwarn)},
+                {"channels", t.image.channels},
+                {"allow_nonfinite", t.image.allow_nonfinite}};
+  json fields = json::object();
+  for (const auto& [key, n] : t.json.fields)
+    fields[key] = {{"abs", threshold_json(n.abs)}, {"rel", threshold_json(n.rel)}};
+  return {{"image", image},
+          {"json",
+           {{"abs", threshold_json(t.json.number.abs)},
+            {"rel", threshold_json(t.json.number.rel)},
+            {"fields", fields}}}};
+}
+
+}  // namespace glint

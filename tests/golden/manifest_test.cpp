@@ -1,0 +1,63 @@
+// golden/manifest.json: layering default <- scene, validation, and the committed manifest.
+#include <doctest/doctest.h>
+
+#include "glint/core/error.h"
+#include "glint/golden/manifest.h"
+
+using namespace glint;
+using json = nlohmann::json;
+
+TEST_CASE("built-in defaults: 1e-6 absolute, no pixel over, any difference warns") {
+  const GoldenTolerances t = GoldenManifest{}.for_scene("anything");
+  CHECK(t.image.fail == 1e-6);
+  CHECK(t.image.failpercent == 0);
+  CHECK(t.image.warn == 0);
+  CHECK(t.json.number.abs == 1e-9);
+}
+
+TEST_CASE("a scene entry overrides the default field by field") {
+  const auto m = parse_manifest(json::parse(R"({
+    "comment": "x",
+    "scenes": {"knot": {"image": {"failpercent": 0.5, "hardfail": "inf"},
+                        "json": {"fields": {"relative_residual": {"abs": 1e-6}}}}},
+    "default": {"image": {"fail": 1e-5}, "json": {"abs": 1e-7, "rel": 1e-8}}
+  })"),
+                                "m.json");
+  const GoldenTolerances knot = m.for_scene("knot"), other = m.for_scene("other");
+  CHECK(knot.image.fail == 1e-5);  // from the default
+  CHECK(knot.image.failpercent == 0.5);
+  CHECK(std::isinf(knot.image.hardfail));
+  CHECK(knot.json.fields.at("relative_residual").abs == 1e-6);
+  CHECK(knot.json.fields.at("relative_residual").rel == 1e-8);  // inherits the default's
+  CHECK(other.image.failpercent == 0);
+  CHECK(other.json.number.abs == 1e-7);
+  CHECK(other.json.fields.empty());
+  CHECK(to_json(knot)["image"]["hardfail"] == "inf");
+}
+
+TEST_CASE("bad manifests name the place") {
+  auto message = [](const char* text) {
+    try {
+      parse_manifest(json::parse(text), "m.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK(message(R"({"default": {"image": {"fial": 1}}})").find("m.json: /default/image/fial") == 0);
+  CHECK(message(R"({"default": {"image": {"fail": -1}}})").find("/default/image/fail") !=
+        std::string::npos);
+  CHECK(message(R"({"scenes": {"a": {"image": {"failpercent": 200}}}})").find("/scenes/a/image") !=
+        std::string::npos);
+  CHECK(message(R"({"scenes": {"a": {"json": {"abss": 1}}}})").find("/scenes/a/json/abss") !=
+        std::string::npos);
+  CHECK(message(R"({"defaults": {}})").find("/defaults: unknown key") != std::string::npos);
+  CHECK(message(R"([1])").find("expected an object") != std::string::npos);
+}
+
+TEST_CASE("the committed golden/manifest.json is valid") {
+  const GoldenManifest m =
+      load_manifest(std::filesystem::path(GLINT_SOURCE_DIR) / "golden" / "manifest.json");
+  CHECK(m.document.contains("default"));
+  CHECK(m.for_scene("sphere_phong").image.fail > 0);
+}

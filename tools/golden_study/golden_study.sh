@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# tools/golden_study/golden_study.sh -- the measurements behind docs/porting.md's tolerances.
+#
+# Renders every scene in scenes/ with variants of glint and compares each render with its
+# golden (golden/NAME/image.exr, made by the default -O2 GCC build) using `glint diff`,
+# counting the pixels over a ladder of absolute thresholds. Variants:
+#   O0            the same sources built at -O0 (GCC, CMAKE_BUILD_TYPE=Debug, no -g)
+#   clang         the same sources built by clang++ at -O2 (another compiler)
+#   interp_ulp    barycentric b0 of every fragment raised by one float ulp (tile.cpp)
+#   sampler_ulp   the bilinear texel coordinate raised by one ulp (sampler.cpp)
+#   fill_rule     top-left rule inverted: ties go to bottom-right edges (tile.cpp)
+#   pixel_centre  sample at the pixel's corner, not its centre (D3D9's half-pixel offset)
+# Faults are made by patching a COPY of the source tree (sed), never the tree itself; the
+# renderer has no fault hooks. Not part of the test run: it builds three extra trees
+# (minutes on two cores).
+#
+# usage: tools/golden_study/golden_study.sh [BUILD] [WORK]
+#   BUILD  the default build with glint and the goldens' binary (default: build)
+#   WORK   scratch folder for the copies and builds (default: /tmp/glint-study)
+# Output: one table row per variant and scene on stdout (also WORK/study.tsv).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build=$(cd "${1:-$root/build}" && pwd)
+work=${2:-/tmp/glint-study}
+glint=$build/glint
+jobs=${JOBS:-2}
+mkdir -p "$work"
+
+# A copy of the source tree (mtimes kept, so a re-run rebuilds only what changed).
+copy_tree() {  # DEST
+  mkdir -p "$1"
+  (cd "$root" && tar --exclude='./build*' --exclude='./.git' -cf - .) | tar -xf - -C "$1"
+}
+
+build_tree() {  # SRC BUILD_DIR CMAKE_ARGS...
+  local src=$1 dir=$2; shift 2
+  cmake -S "$src" -B "$dir" -G Ninja "$@" >/dev/null
+  nice ninja -C "$dir" -j"$jobs" glint >"$dir.log" 2>&1 || { tail -20 "$dir.log"; exit 1; }
+}
+
+thresholds=(0 1e-7 1e-6 1e-5 1e-4 1e-3 0.00392)  # 0.00392 = 1/255
+printf 'variant\tscene\tmax_error\tmean_error' | tee "$work/study.tsv"
+for t in "${thresholds[@]}"; do printf '\tpx>%s' "$t"; done | tee -a "$work/study.tsv"
+printf '\n' | tee -a "$work/study.tsv"
+
+measure() {  # VARIANT GLINT_BINARY
+  local variant=$1 bin=$2 out=$work/renders/$1
+  mkdir -p "$out"
+  for scene in "$root"/scenes/*.json; do
+    local name; name=$(basename "$scene" .json)
+    local golden=$root/golden/$name/image.exr
+    [ -f "$golden" ] || { echo "no golden for $name (glint golden update)" >&2; continue; }
+    "$bin" render "$scene" -o "$out/$name.exr" --threads "$jobs"
+    local row max mean
+    row=$("$glint" diff "$golden" "$out/$name.exr" --json --fail 0 || true)
+    max=$(jq -r .max_error <<<"$row"); mean=$(jq -r .mean_error <<<"$row")
+    printf '%s\t%s\t%s\t%s' "$variant" "$name" "$max" "$mean"
+    for t in "${thresholds[@]}"; do
+      printf '\t%s' "$("$glint" diff "$golden" "$out/$name.exr" --json --fail "$t" |
+                       jq -r .pixels_over.fail || true)"
+    done
+    printf '\n'
+  done | tee -a "$work/study.tsv"
+}
+
+measure O2 "$glint"  # the goldens' own build: must be all zeros
+
+copy_tree "$work/src"
+build_tree "$work/src" "$work/build-O0" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0
+measure O0 "$work/build-O0/glint"
+
+if command -v clang++ >/dev/null; then
+  build_tree "$work/src" "$work/build-clang" -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_COMPILER=clang++
+  measure clang "$work/build-clang/glint"
+fi
+
+# Faults: one patched copy, rebuilt per fault (only the patched file recompiles).
+copy_tree "$work/fault-src"
+build_tree "$work/fault-src" "$work/build-fault" -DCMAKE_BUILD_TYPE=Release
+fault() {  # NAME FILE FROM TO
+  local name=$1 file=$work/fault-src/$2 from=$3 to=$4
+  cp "$root/$2" "$file"
+  grep -qF -- "$from" "$file" || { echo "fault $name: pattern not found in $2" >&2; exit 1; }
+  FROM=$from TO=$to perl -0pi -e 's/\Q$ENV{FROM}\E/$ENV{TO}/g' "$file"
+  grep -q '<cmath>' "$file" || sed -i '1i #include <cmath>' "$file"  # for std::nextafter
+  nice ninja -C "$work/build-fault" -j"$jobs" glint >/dev/null
+  measure "$name" "$work/build-fault/glint"
+  cp "$root/$2" "$file"
+}
+fault interp_ulp src/raster/tile.cpp "b[0][i] = c.e[0][i] / area;" \
+  "b[0][i] = std::nextafter(c.e[0][i] / area, 2.0f);"
+fault sampler_ulp src/raster/sampler.cpp "const float x = sanitize(uv.x * w - 0.5f)" \
+  "const float x = sanitize(std::nextafter(uv.x * w - 0.5f, 1e30f))"
+fault fill_rule src/raster/tile.cpp "e.bias = top_left ? 0 : 1;" "e.bias = top_left ? 1 : 0;"
+fault pixel_centre src/raster/tile.cpp "return int64_t(i) * kSubpixelScale + kSubpixelHalf;" \
+  "return int64_t(i) * kSubpixelScale;"
+nice ninja -C "$work/build-fault" -j"$jobs" glint >/dev/null  # back to the real sources
