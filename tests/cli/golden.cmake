@@ -59,5 +59,7 @@ if(TARGET glint_golden)
                      $<TARGET_FILE:glint_golden_fault> ${PROJECT_SOURCE_DIR}/scenes
                      ${PROJECT_SOURCE_DIR}/golden sphere_phong
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties("golden: fault pixel centre" PROPERTIES
+                         ENVIRONMENT "SOURCE=${PROJECT_SOURCE_DIR}")
   endif()
 endif()

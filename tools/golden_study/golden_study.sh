@@ -4,6 +4,7 @@
 # Renders every scene in scenes/ with variants of glint and compares each render with its
 # golden (golden/NAME/image.exr, made by the default -O2 GCC build) using `glint diff`,
 # counting the pixels over a ladder of absolute thresholds. Variants:
+#   reference     the default -O2 GCC build of the same copy (compared with golden/)
 #   O0            the same sources built at -O0 (GCC, CMAKE_BUILD_TYPE=Debug, no -g)
 #   clang         the same sources built by clang++ at -O2 (another compiler)
 #   interp_ulp    barycentric b0 of every fragment raised by one float ulp (tile.cpp)
@@ -11,7 +12,7 @@
 #   fill_rule     top-left rule inverted: ties go to bottom-right edges (tile.cpp)
 #   pixel_centre  sample at the pixel's corner, not its centre (D3D9's half-pixel offset)
 # Faults are made by patching a COPY of the source tree (sed), never the tree itself; the
-# renderer has no fault hooks. Not part of the test run: it builds three extra trees
+# renderer has no fault hooks. Not part of the test run: it builds three extra trees (reference, -O0, clang)
 # (minutes on two cores).
 #
 # usage: tools/golden_study/golden_study.sh [BUILD] [WORK]
@@ -43,50 +44,55 @@ printf 'variant\tscene\tmax_error\tmean_error' | tee "$work/study.tsv"
 for t in "${thresholds[@]}"; do printf '\tpx>%s' "$t"; done | tee -a "$work/study.tsv"
 printf '\n' | tee -a "$work/study.tsv"
 
-measure() {  # VARIANT GLINT_BINARY
-  local variant=$1 bin=$2 out=$work/renders/$1
-  mkdir -p "$out"
+# Every variant is compared with the reference build of the SAME copy of the sources
+# (renders/reference), so that edits made to the tree since the goldens were written do not
+# count as a variant's error. The first rows compare that reference with golden/.
+render_all() {  # VARIANT GLINT_BINARY
+  mkdir -p "$work/renders/$1"
+  for scene in "$root"/scenes/*.json; do
+    "$2" render "$scene" -o "$work/renders/$1/$(basename "$scene" .json).exr" --threads "$jobs"
+  done
+}
+measure() {  # VARIANT REFERENCE_DIR_OR_golden
+  local variant=$1 ref=$2
   for scene in "$root"/scenes/*.json; do
     local name; name=$(basename "$scene" .json)
-    local golden=$root/golden/$name/image.exr
-    [ -f "$golden" ] || { echo "no golden for $name (glint golden update)" >&2; continue; }
-    "$bin" render "$scene" -o "$out/$name.exr" --threads "$jobs"
+    local a=$work/renders/$ref/$name.exr b=$work/renders/$variant/$name.exr
+    [ "$ref" = golden ] && a=$root/golden/$name/image.exr
+    [ -f "$a" ] || { echo "no $a (glint golden update)" >&2; continue; }
     local row max mean
-    row=$("$glint" diff "$golden" "$out/$name.exr" --json --fail 0 || true)
+    row=$("$glint" diff "$a" "$b" --json --fail 0 || true)
     max=$(jq -r .max_error <<<"$row"); mean=$(jq -r .mean_error <<<"$row")
     printf '%s\t%s\t%s\t%s' "$variant" "$name" "$max" "$mean"
     for t in "${thresholds[@]}"; do
-      printf '\t%s' "$("$glint" diff "$golden" "$out/$name.exr" --json --fail "$t" |
-                       jq -r .pixels_over.fail || true)"
+      printf '\t%s' "$("$glint" diff "$a" "$b" --json --fail "$t" | jq -r .pixels_over.fail || true)"
     done
     printf '\n'
   done | tee -a "$work/study.tsv"
 }
 
-measure O2 "$glint"  # the goldens' own build: must be all zeros
-
 copy_tree "$work/src"
+build_tree "$work/src" "$work/build-reference" -DCMAKE_BUILD_TYPE=Release
+render_all reference "$work/build-reference/glint"
+measure reference golden
+
 build_tree "$work/src" "$work/build-O0" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0
-measure O0 "$work/build-O0/glint"
+render_all O0 "$work/build-O0/glint"
+measure O0 reference
 
-if command -v clang++ >/dev/null; then
-  build_tree "$work/src" "$work/build-clang" -DCMAKE_BUILD_TYPE=Release \
-    -DCMAKE_CXX_COMPILER=clang++
-  measure clang "$work/build-clang/glint"
-fi
-
-# Faults: one patched copy, rebuilt per fault (only the patched file recompiles).
-copy_tree "$work/fault-src"
-build_tree "$work/fault-src" "$work/build-fault" -DCMAKE_BUILD_TYPE=Release
+# Faults: the reference tree patched and rebuilt per fault (only the patched file
+# recompiles), then restored from its own copy.
 fault() {  # NAME FILE FROM TO
-  local name=$1 file=$work/fault-src/$2 from=$3 to=$4
-  cp "$root/$2" "$file"
-  grep -qF -- "$from" "$file" || { echo "fault $name: pattern not found in $2" >&2; exit 1; }
+  local name=$1 file=$work/src/$2 from=$3 to=$4
+  cp -p "$file" "$file.orig"
+  grep -qF -- "$from" "$file" || { echo "fault $name: pattern not found in $2" >&2; return; }
   FROM=$from TO=$to perl -0pi -e 's/\Q$ENV{FROM}\E/$ENV{TO}/g' "$file"
   grep -q '<cmath>' "$file" || sed -i '1i #include <cmath>' "$file"  # for std::nextafter
-  nice ninja -C "$work/build-fault" -j"$jobs" glint >/dev/null
-  measure "$name" "$work/build-fault/glint"
-  cp "$root/$2" "$file"
+  nice ninja -C "$work/build-reference" -j"$jobs" glint >/dev/null
+  render_all "$name" "$work/build-reference/glint"
+  measure "$name" reference
+  mv "$file.orig" "$file"
+  touch "$file"
 }
 fault interp_ulp src/raster/tile.cpp "b[0][i] = c.e[0][i] / area;" \
   "b[0][i] = std::nextafter(c.e[0][i] / area, 2.0f);"
@@ -95,4 +101,12 @@ fault sampler_ulp src/raster/sampler.cpp "const float x = sanitize(uv.x * w - 0.
 fault fill_rule src/raster/tile.cpp "e.bias = top_left ? 0 : 1;" "e.bias = top_left ? 1 : 0;"
 fault pixel_centre src/raster/tile.cpp "return int64_t(i) * kSubpixelScale + kSubpixelHalf;" \
   "return int64_t(i) * kSubpixelScale;"
-nice ninja -C "$work/build-fault" -j"$jobs" glint >/dev/null  # back to the real sources
+
+nice ninja -C "$work/build-reference" -j"$jobs" glint >/dev/null  # the real sources again
+
+if command -v clang++ >/dev/null && [ -z "${SKIP_CLANG:-}" ]; then
+  build_tree "$work/src" "$work/build-clang" -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_COMPILER=clang++
+  render_all clang "$work/build-clang/glint"
+  measure clang reference
+fi
