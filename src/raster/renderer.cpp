@@ -103,6 +103,7 @@ void Renderer::draw(const DrawCall& call, Framebuffer& target) {
   detail::TileJob job;
   job.layout = &layout, job.shader = call.pixel_shader, job.state = call.state;
   job.target = &target;
+  job.soa = call.pixel_shader->varying_storage() == VaryingStorage::kSoA;
   pool_.run(int64_t(tiles_x) * tiles_y, [&](int64_t tile) {
     if (s.bins[tile].empty()) return;
     s.tile_fragments[tile] =

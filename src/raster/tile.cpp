@@ -124,7 +124,9 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
   if (m == 0) return;
 
   const VaryingLayout& layout = *job.layout;
+  // AoS: var[i * kMaxVaryings + k]; SoA: var[k * kFragmentBatch + i]. The same values.
   alignas(64) float var[kFragmentBatch * kMaxVaryings];
+  const bool soa = job.soa;
   if (layout.count > 0) {
     bool any_perspective = false;
     for (int k = 0; k < layout.count; ++k)
@@ -140,19 +142,29 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
     }
     for (int k = 0; k < layout.count; ++k) {
       const Interpolation mode = layout.modes[k];
+      float* out = soa ? var + k * kFragmentBatch : var + k;
+      const int stride = soa ? 1 : kMaxVaryings;
       if (mode == Interpolation::kFlat) {
         const float v = t.flat[k];
-        for (int i = 0; i < m; ++i) var[i * kMaxVaryings + k] = v;
+        if (soa)
+          for (int i = 0; i < m; ++i) out[i] = v;
+        else
+          for (int i = 0; i < m; ++i) out[i * stride] = v;
         continue;
       }
       const float(*w)[kFragmentBatch] = mode == Interpolation::kPerspective ? bp : b;
       const float v0 = t.var[0][k], v1 = t.var[1][k], v2 = t.var[2][k];
       if (v0 == v1 && v0 == v2) {  // exactly constant (the weights' sum is only nearly 1)
-        for (int i = 0; i < m; ++i) var[i * kMaxVaryings + k] = v0;
+        if (soa)
+          for (int i = 0; i < m; ++i) out[i] = v0;
+        else
+          for (int i = 0; i < m; ++i) out[i * stride] = v0;
         continue;
       }
-      for (int i = 0; i < m; ++i)
-        var[i * kMaxVaryings + k] = (w[0][i] * v0 + w[1][i] * v1) + w[2][i] * v2;
+      if (soa)
+        for (int i = 0; i < m; ++i) out[i] = (w[0][i] * v0 + w[1][i] * v1) + w[2][i] * v2;
+      else
+        for (int i = 0; i < m; ++i) out[i * stride] = (w[0][i] * v0 + w[1][i] * v1) + w[2][i] * v2;
     }
   }
 
@@ -161,7 +173,8 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
   batch.x = xs;
   batch.y = ys;
   batch.depth = z;
-  batch.varyings = var;
+  batch.varyings = soa ? nullptr : var;
+  batch.varyings_soa = soa ? var : nullptr;
   batch.primitive = t.primitive;
   batch.front_facing = t.front_facing;
   glm::vec4 color[kFragmentBatch];

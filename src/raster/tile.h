@@ -26,6 +26,7 @@ struct TileJob {
   const PixelShader* shader = nullptr;
   PipelineState state;
   Framebuffer* target = nullptr;
+  bool soa = false;  // shader->varying_storage() == kSoA: fill FragmentBatch::varyings_soa
 };
 
 // Renders tile (tile_x, tile_y) of `job.target` from `bin`; returns the fragments shaded.

@@ -1,8 +1,15 @@
 #include "glint/shading/surface_shaders.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace glint {
 
@@ -73,12 +80,113 @@ void GouraudVertexShader::shade_vertices(int32_t begin, int32_t end, glm::vec4* 
   }
 }
 
+#if defined(__SSE2__)
+namespace {
+
+// blinn_phong (blinn_phong.h) on four fragments, one per SSE lane, with normalize(n) of the
+// interpolated normal first, as PhongPixelShader's scalar path does. Every operation is the
+// scalar code's, in its order: glm's dot is (x x' + y y') + z z', normalize is
+// v * (1 / sqrt(dot(v, v))), max(a, 0) is (a < 0 ? 0 : a); _mm_sqrt_ps and _mm_div_ps round
+// exactly as sqrtf and '/'. A light's term is added only in lanes with !(N.L <= 0) (a NaN
+// N.L adds it, as the scalar test does), and std::pow runs only there.
+struct Vec4x3 {
+  __m128 x, y, z;
+};
+
+inline __m128 dot4(const Vec4x3& a, const Vec4x3& b) {
+  return _mm_add_ps(_mm_add_ps(_mm_mul_ps(a.x, b.x), _mm_mul_ps(a.y, b.y)), _mm_mul_ps(a.z, b.z));
+}
+
+inline Vec4x3 normalize4(const Vec4x3& v) {
+  const __m128 r = _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(dot4(v, v)));
+  return {_mm_mul_ps(v.x, r), _mm_mul_ps(v.y, r), _mm_mul_ps(v.z, r)};
+}
+
+inline Vec4x3 splat(const glm::vec3& v) {
+  return {_mm_set1_ps(v.x), _mm_set1_ps(v.y), _mm_set1_ps(v.z)};
+}
+
+inline __m128 select(__m128 mask, __m128 a, __m128 b) {  // mask ? a : b
+  return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
+}
+
+void shade_phong_soa(const SurfaceUniforms& u, const FragmentBatch& in, glm::vec4* color) {
+  const Material& m = u.material;
+  const float* V = in.varyings_soa;
+  constexpr int B = raster::kFragmentBatch;
+  const glm::vec3 ambient = m.k_a * m.albedo;
+  const glm::vec3 eye(u.view.eye), to_eye(u.view.to_eye);
+  const __m128 zero = _mm_setzero_ps();
+  for (int i0 = 0; i0 < in.count; i0 += 4) {
+    const int lanes = std::min(4, in.count - i0);
+    const Vec4x3 p = {_mm_load_ps(V + 0 * B + i0), _mm_load_ps(V + 1 * B + i0),
+                      _mm_load_ps(V + 2 * B + i0)};
+    const Vec4x3 n = normalize4(
+        {_mm_load_ps(V + 3 * B + i0), _mm_load_ps(V + 4 * B + i0), _mm_load_ps(V + 5 * B + i0)});
+    const Vec4x3 v =
+        u.view.orthographic
+            ? splat(to_eye)
+            : normalize4({_mm_sub_ps(_mm_set1_ps(eye.x), p.x), _mm_sub_ps(_mm_set1_ps(eye.y), p.y),
+                          _mm_sub_ps(_mm_set1_ps(eye.z), p.z)});
+    Vec4x3 c = splat(ambient);
+    for (const ShaderLight& light : u.lights) {
+      const Vec4x3 l = light.point ? normalize4({_mm_sub_ps(_mm_set1_ps(light.vector.x), p.x),
+                                                 _mm_sub_ps(_mm_set1_ps(light.vector.y), p.y),
+                                                 _mm_sub_ps(_mm_set1_ps(light.vector.z), p.z)})
+                                   : splat(light.vector);
+      const __m128 n_dot_l = dot4(n, l);
+      const __m128 lit = _mm_cmpnle_ps(n_dot_l, zero);  // !(N.L <= 0)
+      const int lit_bits = _mm_movemask_ps(lit) & ((1 << lanes) - 1);
+      if (lit_bits == 0) continue;
+      const Vec4x3 h =
+          normalize4({_mm_add_ps(l.x, v.x), _mm_add_ps(l.y, v.y), _mm_add_ps(l.z, v.z)});
+      alignas(16) float n_dot_h[4], spec[4];
+      _mm_store_ps(n_dot_h, dot4(n, h));
+      for (int j = 0; j < 4; ++j) {
+        spec[j] = 0.0f;
+        if (!(lit_bits & (1 << j))) continue;
+        const float nh = n_dot_h[j] < 0.0f ? 0.0f : n_dot_h[j];  // glm::max(n_dot_h, 0)
+        spec[j] = m.k_s * std::pow(nh, m.shininess);
+      }
+      const __m128 s = _mm_load_ps(spec);
+      const __m128 kd_n_dot_l = _mm_mul_ps(_mm_set1_ps(m.k_d), n_dot_l);
+      const __m128 tx = _mm_add_ps(_mm_mul_ps(kd_n_dot_l, _mm_set1_ps(m.albedo.x)), s);
+      const __m128 ty = _mm_add_ps(_mm_mul_ps(kd_n_dot_l, _mm_set1_ps(m.albedo.y)), s);
+      const __m128 tz = _mm_add_ps(_mm_mul_ps(kd_n_dot_l, _mm_set1_ps(m.albedo.z)), s);
+      c.x = select(lit, _mm_add_ps(c.x, _mm_mul_ps(_mm_set1_ps(light.color.x), tx)), c.x);
+      c.y = select(lit, _mm_add_ps(c.y, _mm_mul_ps(_mm_set1_ps(light.color.y), ty)), c.y);
+      c.z = select(lit, _mm_add_ps(c.z, _mm_mul_ps(_mm_set1_ps(light.color.z), tz)), c.z);
+    }
+    alignas(16) float r[4], g[4], b[4];
+    _mm_store_ps(r, c.x), _mm_store_ps(g, c.y), _mm_store_ps(b, c.z);
+    for (int j = 0; j < lanes; ++j) color[i0 + j] = glm::vec4(r[j], g[j], b[j], 1.0f);
+  }
+}
+
+}  // namespace
+#endif
+
+raster::VaryingStorage PhongPixelShader::varying_storage() const {
+#if defined(__SSE2__)
+  return raster::VaryingStorage::kSoA;
+#else
+  return raster::VaryingStorage::kAoS;
+#endif
+}
+
 void PhongPixelShader::shade_pixels(const FragmentBatch& in, glm::vec4* color,
                                     uint8_t* keep) const {
+#if defined(__SSE2__)
+  if (in.varyings_soa) {
+    shade_phong_soa(u_, in, color);
+    for (int i = 0; i < in.count; ++i) keep[i] = 1;
+    return;
+  }
+#endif
   for (int i = 0; i < in.count; ++i) {
     const float* v = in.varyings + size_t(i) * kMaxVaryings;
-    const glm::vec3 c = blinn_phong(u_.material, u_.lights.data(), int(u_.lights.size()),
-                                    u_.view, read3(v), glm::normalize(read3(v + 3)));
+    const glm::vec3 c = blinn_phong(u_.material, u_.lights.data(), int(u_.lights.size()), u_.view,
+                                    read3(v), glm::normalize(read3(v + 3)));
     color[i] = glm::vec4(c, 1.0f);
     keep[i] = 1;
   }

@@ -72,14 +72,24 @@ struct FragmentBatch {
   const int32_t* y = nullptr;       // [count] pixel row in the render target
   const float* depth = nullptr;     // [count] interpolated z/w, in [0, 1]
   const float* varyings = nullptr;  // [count * kMaxVaryings]: varyings[i * kMaxVaryings + k]
-  int32_t primitive = 0;            // index of the triangle within the draw call's triangle list
+  // The same values transposed, for shaders that work on several fragments at once:
+  // varyings_soa[k * kFragmentBatch + i]. Only for a shader whose varying_storage() is kSoA;
+  // then `varyings` is nullptr (and otherwise this is). Entries i in [count, round_up(count,
+  // 4)) exist (readable) but hold unspecified values.
+  const float* varyings_soa = nullptr;
+  int32_t primitive = 0;  // index of the triangle within the draw call's triangle list
   bool front_facing = true;
 };
+
+// How the rasterizer hands varyings to a pixel shader: FragmentBatch::varyings (kAoS, the
+// default) or FragmentBatch::varyings_soa (kSoA). Asked once per draw.
+enum class VaryingStorage : uint8_t { kAoS, kSoA };
 
 // Pixel stage. shade_pixels is called concurrently for different tiles and must be const.
 class PixelShader {
  public:
   virtual ~PixelShader() = default;
+  virtual VaryingStorage varying_storage() const { return VaryingStorage::kAoS; }
   // Writes color[i] (linear RGBA; premultiplied when the blend mode is kPremultipliedOver)
   // and keep[i] (0 discards the fragment: no depth or colour write) for i < in.count.
   virtual void shade_pixels(const FragmentBatch& in, glm::vec4* color, uint8_t* keep) const = 0;

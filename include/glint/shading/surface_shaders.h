@@ -59,10 +59,15 @@ class GouraudVertexShader final : public raster::VertexShader {
   const SurfaceUniforms& uniforms_;
 };
 
+// Per-pixel blinn_phong. On x86-64 it shades four fragments at once from the SoA varyings
+// (SSE2: the same IEEE operations, in the same order, lane by lane, and the same std::pow
+// call per lit fragment), so its output is bit-identical to blinn_phong's.
 class PhongPixelShader final : public raster::PixelShader {
  public:
   explicit PhongPixelShader(const SurfaceUniforms& uniforms) : u_(uniforms) {}
-  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override;
+  raster::VaryingStorage varying_storage() const override;
+  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color,
+                    uint8_t* keep) const override;
 
  private:
   const SurfaceUniforms& u_;
@@ -71,7 +76,8 @@ class PhongPixelShader final : public raster::PixelShader {
 class CartoonPixelShader final : public raster::PixelShader {
  public:
   explicit CartoonPixelShader(const SurfaceUniforms& uniforms) : u_(uniforms) {}
-  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override;
+  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color,
+                    uint8_t* keep) const override;
 
  private:
   const SurfaceUniforms& u_;
@@ -80,13 +86,15 @@ class CartoonPixelShader final : public raster::PixelShader {
 // Writes the interpolated varyings 0..2 as RGB (Gouraud's colour).
 class VaryingColorPixelShader final : public raster::PixelShader {
  public:
-  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override;
+  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color,
+                    uint8_t* keep) const override;
 };
 
 // AOV: the normalised world normal (surface varyings 3..5) as RGB, alpha 1.
 class NormalAovPixelShader final : public raster::PixelShader {
  public:
-  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override;
+  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color,
+                    uint8_t* keep) const override;
 };
 
 // AOV: 1 where the Blinn-Phong highlight of light `light_index` is inside the threshold
@@ -96,7 +104,8 @@ class SpecularMaskPixelShader final : public raster::PixelShader {
  public:
   SpecularMaskPixelShader(const SurfaceUniforms& uniforms, int light_index, float threshold)
       : u_(uniforms), light_(light_index), threshold_(threshold) {}
-  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override;
+  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color,
+                    uint8_t* keep) const override;
 
  private:
   const SurfaceUniforms& u_;
