@@ -1,15 +1,160 @@
-// glint coherence -- placeholder until its issue lands; says so and fails.
+// glint coherence -- how smoothly highlights move across the frames of an animation
+// (paper Fig. 8, method.md §9): projectors are matched frame to frame, chained into tracks,
+// and each track is measured in screen space.
+#include <cmath>
 #include <iostream>
+#include <map>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "glint/core/atomic_file.h"
+#include "glint/core/error.h"
+#include "glint/highlight/tracking.h"
+#include "glint/render/camera.h"
+#include "glint/render/render_frame.h"
+#include "glint/scene/scene.h"
 
 namespace glint::cli {
 namespace {
-const CommandSpec kSpec{"coherence", "[options]", "(not built yet)", 0, 8, {}};
-int run(const Args&) {
-  std::cerr << "glint coherence: not built yet\n";
-  return 1;
+
+const CommandSpec kSpec{
+    "coherence",
+    "SCENE --frames A:B [options]",
+    "Track highlight projectors across frames: per track the trajectory smoothness (RMS second\n"
+    "difference of the screen-space centre over the mean speed, pixels), the orientation change\n"
+    "per frame (degrees, modulo 180), and the frames where projectors appear, vanish, split or\n"
+    "merge. JSON on stdout (or --json FILE).",
+    1,
+    1,
+    {
+        {"--frames", "A:B", "frames to analyse (required, at least 2)"},
+        {"--threads", "N", "worker threads (default: all cores)"},
+        {"--gate", "G", "match radius in highlight half-sizes (default 2)"},
+        {"--json", "FILE", "write the report here instead of stdout"},
+    }};
+
+struct Sample {
+  int frame;
+  glm::dvec2 centre;     // pixels
+  double angle_degrees;  // of the projector's up on screen, modulo 180
+};
+
+double angle_difference_mod180(double a, double b) {
+  double d = std::fmod(std::fabs(a - b), 180.0);
+  return d > 90.0 ? 180.0 - d : d;
 }
+
+int run(const Args& args) {
+  if (!args.has("--frames")) throw UsageError("glint coherence: --frames A:B is required");
+  auto [first, last] = parse_frame_range("--frames", *args.get("--frames"));
+  if (last <= first) throw UsageError("glint coherence: --frames needs at least two frames");
+  const Scene scene = load_scene(args.positional()[0]);
+  if (!scene.highlights)
+    throw InputError(scene.path.string(), "/highlights", "missing: coherence tracks highlights");
+  highlight::TrackingOptions tracking;
+  if (auto g = args.get("--gate")) {
+    try {
+      tracking.gate = std::stod(*g);
+    } catch (...) {
+      tracking.gate = -1;
+    }
+    if (!(tracking.gate > 0)) throw UsageError("glint coherence: --gate must be a positive number");
+  }
+  ThreadPool pool(args.get_int("--threads", 0, 1, 256));
+  const PreparedScene prepared = prepare_scene(scene, pool);
+  FrameRenderer renderer(scene, prepared, pool);
+  const int w = scene.image.width, h = scene.image.height;
+  const CameraMatrices camera = camera_matrices(scene.camera, w, h);
+
+  auto to_screen = [&](const glm::dmat4& world_from_obj, const glm::dvec3& p) {
+    const glm::dvec4 c = camera.clip_from_world * world_from_obj * glm::dvec4(p, 1.0);
+    return glm::dvec2((c.x / c.w * 0.5 + 0.5) * w, (0.5 - c.y / c.w * 0.5) * h);
+  };
+
+  std::map<int, std::vector<Sample>> tracks;  // track id -> samples
+  std::vector<int> previous_ids;
+  std::vector<highlight::HighlightProjector> previous;
+  int next_id = 0;
+  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  std::vector<int> counts;
+  FrameRequest request;
+  request.draw = false;
+  for (int frame = first; frame <= last; ++frame) {
+    request.frame = frame;
+    const std::vector<highlight::HighlightProjector> current = renderer.render(request).projectors;
+    const glm::dmat4 wfo = world_from_object(scene.transform, scene.animation, frame);
+    std::vector<int> ids(current.size(), -1);
+    if (frame > first) {
+      const highlight::TrackingResult t = highlight::track_projectors(previous, current, tracking);
+      for (auto [p, c] : t.continued) ids[size_t(c)] = previous_ids[size_t(p)];
+      auto list = [](const std::vector<int32_t>& v) { return nlohmann::json(v); };
+      if (!t.appeared.empty() || !t.vanished.empty() || !t.split.empty() || !t.merged.empty())
+        events.push_back({{"frame", frame},
+                          {"appeared", list(t.appeared)},
+                          {"vanished", list(t.vanished)},
+                          {"split", list(t.split)},
+                          {"merged", list(t.merged)}});
+    }
+    for (size_t i = 0; i < current.size(); ++i) {
+      if (ids[i] < 0) ids[i] = next_id++;
+      const highlight::Projector& pr = current[i].projector;
+      const glm::dvec2 c = to_screen(wfo, pr.centre);
+      const glm::dvec2 u = to_screen(wfo, pr.centre + pr.half_up * pr.up) - c;
+      double a = std::atan2(-u.y, u.x) * 180.0 / M_PI;  // screen y is down
+      a = std::fmod(a + 360.0, 180.0);
+      tracks[ids[i]].push_back({frame, c, a});
+    }
+    counts.push_back(int(current.size()));
+    previous = current;
+    previous_ids = ids;
+    std::cerr << "glint coherence: frame " << frame << " (" << frame - first + 1 << "/"
+              << last - first + 1 << "): " << current.size() << " projectors\n";
+  }
+
+  nlohmann::ordered_json report;
+  report["scene"] = scene.path.string();
+  report["frames"] = {first, last};
+  report["projectors_per_frame"] = counts;
+  nlohmann::ordered_json per_track = nlohmann::ordered_json::array();
+  double worst_rotation = 0;
+  for (const auto& [id, samples] : tracks) {
+    nlohmann::ordered_json t;
+    t["track"] = id;
+    t["first_frame"] = samples.front().frame;
+    t["last_frame"] = samples.back().frame;
+    t["length"] = samples.size();
+    double speed = 0, second = 0, rot_max = 0, rot_sum = 0;
+    for (size_t k = 1; k < samples.size(); ++k) {
+      speed += glm::length(samples[k].centre - samples[k - 1].centre);
+      const double r = angle_difference_mod180(samples[k].angle_degrees, samples[k - 1].angle_degrees);
+      rot_max = std::max(rot_max, r);
+      rot_sum += r;
+    }
+    for (size_t k = 2; k < samples.size(); ++k) {
+      const glm::dvec2 d2 = samples[k].centre - 2.0 * samples[k - 1].centre + samples[k - 2].centre;
+      second += glm::dot(d2, d2);
+    }
+    const size_t steps = samples.size() - 1;
+    const double mean_speed = steps ? speed / double(steps) : 0.0;
+    const double rms2 = samples.size() > 2 ? std::sqrt(second / double(samples.size() - 2)) : 0.0;
+    t["mean_speed_px"] = mean_speed;
+    t["rms_second_difference_px"] = rms2;
+    t["smoothness"] = mean_speed > 0 ? rms2 / mean_speed : 0.0;  // 0 = perfectly uniform motion
+    t["rotation_per_frame_deg"] = {{"mean", steps ? rot_sum / double(steps) : 0.0}, {"max", rot_max}};
+    worst_rotation = std::max(worst_rotation, rot_max);
+    per_track.push_back(t);
+  }
+  report["tracks"] = per_track;
+  report["events"] = events;
+  report["max_rotation_per_frame_deg"] = worst_rotation;
+  const std::string text = report.dump(2) + "\n";
+  if (auto out = args.get("--json")) write_text_atomically(*out, text);
+  else std::cout << text;
+  return 0;
+}
+
 }  // namespace
 const Command kCoherenceCommand{&kSpec, run};
 }  // namespace glint::cli

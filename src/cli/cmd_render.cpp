@@ -4,7 +4,10 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
+#include "glint/curvature/curvature_report.h"
+#include "glint/highlight/projector_set.h"
 #include "glint/image/write_image.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
@@ -26,7 +29,8 @@ const CommandSpec kSpec{
         {"--size", "WxH", "override the scene's image size"},
         {"--frame", "K", "animation frame to render (default 0)"},
         {"--frames", "A:B", "render frames A..B inclusive (progress on stderr)"},
-        {"--aov", "LIST", "extra channels, comma-separated: Z, N"},
+        {"--aov", "LIST", "extra channels, comma-separated: Z, N, mask, highlight"},
+        {"--dump", "DIR", "write projectors.json (per frame) and the curvature field (docs/porting.md)"},
     }};
 
 std::vector<std::string> split(const std::string& s, char sep) {
@@ -72,6 +76,15 @@ int run(const Args& args) {
   if (!prepared.load_report.warning.empty())
     std::cerr << "glint render: " << scene.mesh.file.string() << ": warning: "
               << prepared.load_report.warning << "\n";
+  const auto dump = args.get("--dump");
+  if (dump) {
+    if (!prepared.highlights)
+      throw UsageError("glint render: --dump needs a scene with a \"highlights\" section");
+    const std::filesystem::path dir = *dump;
+    write_text_atomically(dir / "curvature.csv", curvature_csv(prepared.mesh, prepared.highlights->curvature));
+    write_text_atomically(dir / "curvature_summary.json",
+                          curvature_summary(prepared.highlights->curvature).dump(2) + "\n");
+  }
   FrameRenderer renderer(scene, prepared, pool);
   for (int frame = first; frame <= last; ++frame) {
     request.frame = frame;
@@ -79,6 +92,14 @@ int run(const Args& args) {
     const std::string exr = range ? frame_path(*out, frame, "-o") : *out;
     write_exr(exr, result.image);
     if (png) write_png(range ? frame_path(*png, frame, "--png") : *png, result.image);
+    if (dump) {
+      nlohmann::json j = highlight::projectors_to_json(result.projectors);
+      j["scene"] = scene.path.string();
+      j["frame"] = frame;
+      char name[64];
+      std::snprintf(name, sizeof name, range ? "projectors_%04d.json" : "projectors.json", frame);
+      write_text_atomically(std::filesystem::path(*dump) / name, j.dump(2) + "\n");
+    }
     if (range)
       std::cerr << "glint render: frame " << frame << " (" << frame - first + 1 << "/"
                 << last - first + 1 << ") " << result.times.total << " ms -> " << exr << "\n";

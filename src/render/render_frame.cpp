@@ -8,6 +8,7 @@
 #include <glm/matrix.hpp>
 
 #include "glint/core/error.h"
+#include "glint/curvature/principal_frame.h"
 #include "glint/highlight/projector.h"
 #include "glint/highlight/restriction.h"
 #include "glint/highlight/specular_points.h"
@@ -84,6 +85,7 @@ HighlightResources prepare_highlights(const Scene& scene, const TriangleMesh& me
   HighlightResources h;
   auto t0 = Clock::now();
   h.adjacency = build_adjacency(mesh);
+  h.triangles = mesh.triangles;
   h.adjacency_ms = ms_since(t0);
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
   for (const glm::dvec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
@@ -127,6 +129,31 @@ highlight::HighlightSettings light_settings(const HighlightDesc& desc, size_t li
   if (desc.radius_bound == HighlightDesc::RadiusBound::kBall)
     s.projector.radius_bound = res.curvature.radius_used;
   return s;
+}
+
+// Where the surface is umbilic or flat the curvature frame is the fallback frame, set once
+// in object space from the camera at frame 0; when the object turns, that frame turns with
+// it and a highlight on a sphere would spin. At each specular point this blends e_max
+// towards the camera's right of the current frame (projected on the tangent plane) by the
+// interpolated anisotropy weight w: e_max = normalize(w e_max + (1 - w) f), e_max aligned
+// to f first. w = 1 (clearly anisotropic) leaves the curvature frame untouched; w = 0 gives
+// exactly the camera-aligned frame, so the sphere's highlight stays still.
+void orient_by_camera(const HighlightResources& res, const glm::dvec3& reference,
+                      highlight::SpecularPoint& p) {
+  const std::array<int32_t, 3>& v = res.triangles[size_t(p.triangle)];
+  const double w = std::clamp(p.alpha * res.curvature.anisotropy_weight[size_t(v[0])] +
+                                  p.beta * res.curvature.anisotropy_weight[size_t(v[1])] +
+                                  p.gamma * res.curvature.anisotropy_weight[size_t(v[2])],
+                              0.0, 1.0);
+  if (w >= 1.0) return;
+  const glm::dvec3 f = fallback_direction(p.normal, reference);
+  glm::dvec3 e = p.e_max;
+  if (glm::dot(e, f) < 0) e = -e;
+  const glm::dvec3 blended = w * e + (1.0 - w) * f;
+  const double len = glm::length(blended);
+  if (!(len > 1e-12)) return;
+  p.e_max = blended / len;
+  p.e_min = glm::cross(p.normal, p.e_max);
 }
 
 PreparedScene prepare_scene(const Scene& scene, ThreadPool& pool) {
@@ -174,6 +201,10 @@ void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
   eye.orthographic = camera.view_point.orthographic;
   eye.position = glm::dvec3(object_from_world * glm::dvec4(camera.view_point.eye, 1.0));
   eye.direction = glm::normalize(object_from_world_dir * camera.view_point.to_eye);
+  // The camera's right in object space at this frame (see orient_by_camera).
+  const CameraDesc& c = scene_.camera;
+  const glm::dvec3 reference = glm::normalize(
+      object_from_world_dir * glm::normalize(glm::cross(c.target - c.position, c.up)));
   for (size_t i = 0; i < scene_.lights.size(); ++i) {
     if (!desc.light_enabled[i]) continue;
     const Light& l = scene_.lights[i];
@@ -196,7 +227,8 @@ void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
       highlight::HighlightProjector hp;
       hp.light = int32_t(i);
       hp.point = p;
-      hp.projector = highlight::make_projector(p, settings.projector);
+      if (!desc.fallback_reference_given) orient_by_camera(res, reference, hp.point);
+      hp.projector = highlight::make_projector(hp.point, settings.projector);
       hp.visited = highlight::restrict_projector(prepared_.mesh, res.adjacency, hp.projector,
                                                  p.triangle, settings.restriction,
                                                  buffers_->walk, &hp.triangles);
@@ -283,6 +315,14 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   FrameResult& result = result_;
   result.times = {};
   renderer.reset_stats();
+  if (!request.draw) {
+    result.projectors.clear();
+    result.triangles_visited = 0;
+    result.image = Image();
+    if (scene.highlights) find_projectors(uniforms.world_from_object, camera, result);
+    result.times.total = ms_since(t_frame);
+    return result;
+  }
 
   // Base pass.
   auto t0 = Clock::now();

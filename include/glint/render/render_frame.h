@@ -31,6 +31,7 @@ struct SurfaceUniforms;
 // object space (it holds under the object's rigid motion), and the highlight texture.
 struct HighlightResources {
   MeshAdjacency adjacency;
+  std::vector<std::array<int32_t, 3>> triangles;  // the mesh's, for interpolating per-vertex data
   CurvatureField curvature;
   highlight::PrincipalFrames frames;  // from `curvature`
   raster::Texture texture;
@@ -57,6 +58,9 @@ struct FrameRequest {
   int frame = 0;
   int width = 0, height = 0;  // 0: the scene's size
   std::vector<std::string> aovs;
+  // false: only the projectors (specular points, frames, walks) are computed and no pass is
+  // drawn; `image` is left empty (glint coherence).
+  bool draw = true;
 };
 
 // Milliseconds per stage of one frame (glint bench reports medians of these).
