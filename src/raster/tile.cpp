@@ -10,6 +10,7 @@
 #endif
 
 #include <algorithm>
+#include <cmath>
 
 namespace glint::raster::detail {
 namespace {
@@ -256,25 +257,57 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) 
     const int64_t px = pixel_centre(x0), py = pixel_centre(y0);
     const Edge e0 = triangle_edge(t, 0, px, py), e1 = triangle_edge(t, 1, px, py),
                e2 = triangle_edge(t, 2, px, py);
-    int64_t r0 = e0.value, r1 = e1.value, r2 = e2.value;
+    const Edge* edges[3] = {&e0, &e1, &e2};
+    // 1 / step_x, for a first guess of where each row's span starts and ends (then made exact).
+    double inv_step[3];
+    for (int j = 0; j < 3; ++j)
+      inv_step[j] = edges[j]->step_x != 0 ? 1.0 / double(edges[j]->step_x) : 0.0;
+    const int32_t n = x1 - x0 + 1;  // pixels of the box in a row
+    int64_t r[3] = {e0.value, e1.value, e2.value};
     for (int32_t y = y0; y <= y1; ++y) {
-      int64_t v0 = r0, v1 = r1, v2 = r2;
-      bool entered = false;
-      for (int32_t x = x0; x <= x1; ++x) {
-        if ((v0 | v1 | v2) >= 0) {
-          entered = true;
-          const int i = c.n++;
-          c.x[i] = x, c.y[i] = y;
-          c.e[0][i] = float(v0 + e0.bias);
-          c.e[1][i] = float(v1 + e1.bias);
-          c.e[2][i] = float(v2 + e2.bias);
-          if (c.n == kFragmentBatch) flush(job, t, c, shaded);
-        } else if (entered) {
-          break;  // a triangle is convex: its pixels in a row are one span
+      // The row's span [lo, hi] (offsets from x0): the pixels with E_j(x0 + k) =
+      // r_j + k step_j >= 0 for all three edges -- exactly those the per-pixel test takes,
+      // found from each edge's crossing instead of by testing every pixel of the box.
+      int32_t lo = 0, hi = n - 1;
+      for (int j = 0; j < 3 && lo <= hi; ++j) {
+        const int64_t v = r[j], s = edges[j]->step_x;
+        if (s == 0) {
+          if (v < 0) hi = -1;
+        } else if (s > 0) {  // E grows to the right: the first k with v + k s >= 0
+          if (v >= 0) continue;
+          double guess = std::ceil(double(-v) * inv_step[j]);
+          int64_t k = int64_t(std::min(std::max(guess, 0.0), double(n)));
+          while (k > 0 && v + (k - 1) * s >= 0) --k;
+          while (k < n && v + k * s < 0) ++k;
+          lo = std::max(lo, int32_t(k));
+        } else {  // E falls to the right: the last k with v + k s >= 0
+          if (v < 0) {
+            hi = -1;
+            continue;
+          }
+          double guess = std::floor(double(v) * -inv_step[j]);
+          int64_t k = int64_t(std::min(std::max(guess, 0.0), double(n - 1)));
+          while (k + 1 < n && v + (k + 1) * s >= 0) ++k;
+          while (k > 0 && v + k * s < 0) --k;
+          hi = std::min(hi, int32_t(k));
         }
-        v0 += e0.step_x, v1 += e1.step_x, v2 += e2.step_x;
       }
-      r0 += e0.step_y, r1 += e1.step_y, r2 += e2.step_y;
+      if (lo <= hi) {
+        int64_t v0 = r[0] + lo * e0.step_x + e0.bias, v1 = r[1] + lo * e1.step_x + e1.bias,
+                v2 = r[2] + lo * e2.step_x + e2.bias;  // unbiased
+        for (int32_t x = x0 + lo; x <= x0 + hi;) {
+          const int32_t count = std::min(x0 + hi - x + 1, kFragmentBatch - c.n);
+          for (int32_t q = 0; q < count; ++q) {
+            const int i = c.n + q;
+            c.x[i] = x + q, c.y[i] = y;
+            c.e[0][i] = float(v0), c.e[1][i] = float(v1), c.e[2][i] = float(v2);
+            v0 += e0.step_x, v1 += e1.step_x, v2 += e2.step_x;
+          }
+          c.n += count, x += count;
+          if (c.n == kFragmentBatch) flush(job, t, c, shaded);
+        }
+      }
+      r[0] += e0.step_y, r[1] += e1.step_y, r[2] += e2.step_y;
     }
     if (c.n > 0) flush(job, t, c, shaded);
   }
