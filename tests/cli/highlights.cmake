@@ -1,0 +1,13 @@
+# Highlights from the command line: --dump, coherence, and their bad input.
+set(D ${PROJECT_SOURCE_DIR}/tests/data)
+set(S ${PROJECT_SOURCE_DIR}/scenes)
+set(T ${CMAKE_BINARY_DIR}/test-scratch/highlights)
+file(MAKE_DIRECTORY ${T})
+glint_cli_test(render-dump-needs-highlights 2 "--dump needs a scene with a \"highlights\" section" render ${D}/tiny.json -o ${T}/x.exr --dump ${T}/d0)
+glint_cli_test(coherence-needs-frames 2 "--frames A:B is required" coherence ${S}/fig8_knot_rotating.json)
+glint_cli_test(coherence-needs-two-frames 2 "at least two frames" coherence ${S}/fig8_knot_rotating.json --frames 3:3)
+glint_cli_test(coherence-needs-highlights 2 "tiny.json: /highlights: missing" coherence ${D}/tiny.json --frames 0:1)
+glint_cli_test(highlight-bad-threshold 2 "bad_threshold.json: /highlights/threshold: must be in" render ${D}/bad_threshold.json -o ${T}/x.exr)
+glint_cli_test(highlight-light-override-needs-section 2 "/lights/0/highlight: a light's highlight needs" render ${D}/light_highlight_only.json -o ${T}/x.exr)
+add_test(NAME "cli: render-dump-and-coherence"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/dump_and_coherence.sh $<TARGET_FILE:glint> ${D} ${T}/dump)

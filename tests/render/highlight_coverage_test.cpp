@@ -1,0 +1,93 @@
+// The projected circle against the truth it stands for: the thresholded Blinn-Phong region
+// N.H >= s_t ("mask" AOV), measured as intersection over union of the pixels, on a sphere,
+// an ellipsoid and a torus. The bounds are the measured values minus a margin, recorded in
+// docs/highlights.md ("Circle against the thresholded Phong region").
+#include <doctest/doctest.h>
+
+#include <cstdio>
+
+#include "glint/render/render_frame.h"
+#include "glint/scene/scene.h"
+
+using namespace glint;
+
+namespace {
+
+struct Coverage {
+  double iou = 0;
+  int64_t mask = 0, highlight = 0;
+};
+
+Coverage measure(const std::string& mesh_json, double threshold, const std::string& extra = "") {
+  const std::string text = R"({
+    "image": {"width": 256, "height": 256},
+    "camera": {"projection": "orthographic", "position": [0, 0, 6], "height": 3.2},
+    "lights": [{"type": "directional", "direction": [0.5, 0.6, 1.0]}],
+    "material": {"ks": 0},
+    "mesh": )" + mesh_json + R"(,
+    "highlights": {"texture": "circle", "threshold": )" + std::to_string(threshold) + extra + "}}";
+  const Scene scene = parse_scene(text, "coverage.json");
+  ThreadPool pool(2);
+  const PreparedScene prepared = prepare_scene(scene, pool);
+  FrameRequest request;
+  request.aovs = {"mask", "highlight"};
+  const FrameResult r = render_frame(scene, prepared, request, pool);
+  const int m = r.image.channel_index("mask"), h = r.image.channel_index("highlight");
+  REQUIRE(m >= 0);
+  REQUIRE(h >= 0);
+  Coverage c;
+  int64_t both = 0, either = 0;
+  for (int y = 0; y < r.image.height; ++y)
+    for (int x = 0; x < r.image.width; ++x) {
+      const bool in_mask = r.image.at(x, y, m) > 0.5f, in_hl = r.image.at(x, y, h) > 0.5f;
+      both += in_mask && in_hl;
+      either += in_mask || in_hl;
+      c.mask += in_mask;
+      c.highlight += in_hl;
+    }
+  c.iou = either ? double(both) / double(either) : 0.0;
+  std::printf("coverage %s s=%.2f %s: IoU %.3f (mask %lld px, circle %lld px)\n", mesh_json.c_str(),
+              threshold, extra.c_str(), c.iou, (long long)c.mask, (long long)c.highlight);
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("circle highlight covers the thresholded Phong region: sphere") {
+  const std::string sphere = R"({"procedural": "sphere", "resolution_u": 96, "resolution_v": 48})";
+  // The paper's ball overestimates curvature by about 6 % here (docs/curvature.md), so the
+  // circle comes out about 12 % too small in area: IoU 0.78.
+  const Coverage paper = measure(sphere, 0.9);
+  CHECK(paper.mask > 500);
+  CHECK(paper.iou > 0.75);
+  CHECK(paper.highlight < paper.mask);
+  // With the exact ball the curvature is within ~1 % and the circle matches the cap.
+  const Coverage exact = measure(sphere, 0.9, R"(, "curvature": {"exact": true})");
+  CHECK(exact.iou > paper.iou);
+  CHECK(exact.iou > 0.95);
+}
+
+TEST_CASE("circle highlight covers the thresholded Phong region: ellipsoid") {
+  const Coverage c =
+      measure(R"({"procedural": "ellipsoid", "radii": [1.3, 0.9, 0.7], "resolution_u": 96, "resolution_v": 48})", 0.9);
+  CHECK(c.mask > 300);
+  CHECK(c.iou > 0.58);
+}
+
+TEST_CASE("circle highlight covers the thresholded Phong region: torus") {
+  const Coverage c = measure(
+      R"({"procedural": "torus", "major_radius": 1.0, "minor_radius": 0.45, "resolution_u": 96, "resolution_v": 48})", 0.9);
+  CHECK(c.mask > 200);
+  CHECK(c.iou > 0.8);
+}
+
+TEST_CASE("a scene without highlights computes no curvature and draws no highlight") {
+  const Scene scene = parse_scene(R"({"mesh": {"procedural": "sphere"}, "image": {"width": 32, "height": 32}})", "plain.json");
+  ThreadPool pool(1);
+  const PreparedScene prepared = prepare_scene(scene, pool);
+  CHECK_FALSE(prepared.highlights.has_value());
+  CHECK(prepared.preprocess_ms == 0.0);
+  const FrameResult r = render_frame(scene, prepared, FrameRequest{}, pool);
+  CHECK(r.projectors.empty());
+  CHECK(r.times.highlight_passes == 0.0);
+}
