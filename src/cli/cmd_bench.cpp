@@ -41,7 +41,8 @@ int run(const Args& args) {
   const PreparedScene prepared = prepare_scene(scene, pool);
 
   FrameRenderer renderer(scene, prepared, pool);
-  std::vector<double> total, base, aov, resolve, vertex, setup, raster;
+  std::vector<double> total, base, aov, resolve, vertex, setup, raster, points, projectors,
+      highlight, regions, visited;
   for (int i = -2; i < frames; ++i) {
     request.frame = std::max(i, 0) % scene.animation.frames;
     const FrameResult& r = renderer.render(request);
@@ -53,6 +54,11 @@ int run(const Args& args) {
     vertex.push_back(r.stats.vertex_ms);
     setup.push_back(r.stats.setup_ms);
     raster.push_back(r.stats.raster_ms);
+    points.push_back(r.times.specular_points);
+    projectors.push_back(r.times.projectors);
+    highlight.push_back(r.times.highlight_passes);
+    regions.push_back(double(r.projectors.size()));
+    visited.push_back(double(r.triangles_visited));
   }
   nlohmann::ordered_json j;
   j["scene"] = scene.path.string();
@@ -64,10 +70,25 @@ int run(const Args& args) {
   j["vertices"] = prepared.mesh.vertex_count();
   j["load_ms"] = prepared.load_ms;
   j["preprocess_ms"] = prepared.preprocess_ms;
+  if (prepared.highlights) {
+    const auto& h = *prepared.highlights;
+    j["preprocess_stages_ms"] = {
+        {"adjacency", h.adjacency_ms}, {"curvature", h.curvature_ms}, {"texture", h.texture_ms}};
+  }
   j["frame_ms"] = median(total);
-  j["stages_ms"] = {{"vertex", median(vertex)},     {"setup", median(setup)},
-                    {"raster_and_shade", median(raster)}, {"base_pass", median(base)},
-                    {"aov_passes", median(aov)},    {"resolve", median(resolve)}};
+  // Base-pass raster stages (vertex, setup, raster_and_shade) add up to base_pass; the
+  // highlight stages run only for scenes with highlights.
+  j["stages_ms"] = {{"vertex", median(vertex)},
+                    {"setup", median(setup)},
+                    {"raster_and_shade", median(raster)},
+                    {"base_pass", median(base)},
+                    {"specular_points", median(points)},
+                    {"projectors_and_walk", median(projectors)},
+                    {"highlight_passes", median(highlight)},
+                    {"aov_passes", median(aov)},
+                    {"resolve", median(resolve)}};
+  j["highlight_regions"] = median(regions);
+  j["triangles_visited"] = median(visited);
   j["fps"] = median(total) > 0 ? 1000.0 / median(total) : 0.0;
   std::cout << j.dump(2) << "\n";
   return 0;
