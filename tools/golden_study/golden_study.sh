@@ -39,7 +39,7 @@ build_tree() {  # SRC BUILD_DIR CMAKE_ARGS...
   nice ninja -C "$dir" -j"$jobs" glint >"$dir.log" 2>&1 || { tail -20 "$dir.log"; exit 1; }
 }
 
-thresholds=(0 1e-7 1e-6 1e-5 1e-4 1e-3 0.00392)  # 0.00392 = 1/255
+thresholds=(0 1e-7 1e-6 1e-5 1e-4 1e-3 0.00392 0.1)  # 0.00392 = 1/255
 printf 'variant\tscene\tmax_error\tmean_error' | tee "$work/study.tsv"
 for t in "${thresholds[@]}"; do printf '\tpx>%s' "$t"; done | tee -a "$work/study.tsv"
 printf '\n' | tee -a "$work/study.tsv"
@@ -60,12 +60,14 @@ measure() {  # VARIANT REFERENCE_DIR_OR_golden
     local a=$work/renders/$ref/$name.exr b=$work/renders/$variant/$name.exr
     [ "$ref" = golden ] && a=$root/golden/$name/image.exr
     [ -f "$a" ] || { echo "no $a (glint golden update)" >&2; continue; }
-    local row max mean
-    row=$("$glint" diff "$a" "$b" --json --fail 0 || true)
-    max=$(jq -r .max_error <<<"$row"); mean=$(jq -r .mean_error <<<"$row")
-    printf '%s\t%s\t%s\t%s' "$variant" "$name" "$max" "$mean"
-    for t in "${thresholds[@]}"; do
-      printf '\t%s' "$("$glint" diff "$a" "$b" --json --fail "$t" | jq -r .pixels_over.fail || true)"
+    # Two diffs give eight counts: pixels over fail, hardfail, warn and hardwarn each.
+    local r1 r2
+    r1=$("$glint" diff "$a" "$b" --json --fail 0 --hardfail 1e-7 --warn 1e-6 --hardwarn 1e-5 || true)
+    r2=$("$glint" diff "$a" "$b" --json --fail 1e-4 --hardfail 1e-3 --warn 0.00392 --hardwarn 0.1 || true)
+    printf '%s\t%s\t%s\t%s' "$variant" "$name" "$(jq -r .max_error <<<"$r1")" \
+      "$(jq -r .mean_error <<<"$r1")"
+    for r in "$r1" "$r2"; do
+      printf '\t%s' $(jq -r '.pixels_over | "\(.fail) \(.hardfail) \(.warn) \(.hardwarn)"' <<<"$r")
     done
     printf '\n'
   done | tee -a "$work/study.tsv"
