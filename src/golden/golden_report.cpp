@@ -103,6 +103,8 @@ figure img { display: block; width: 160px; height: auto; image-rendering: pixela
 table { border-collapse: collapse; font-size: 13px; }
 td, th { padding: 1px 10px 1px 0; text-align: left; vertical-align: top; }
 th { color: #555; font-weight: normal; }
+table.overview { margin-bottom: 18px; background: #fff; border: 1px solid #ddd; }
+table.overview td, table.overview th { padding: 2px 12px; border-bottom: 1px solid #eee; }
 )";
 
 }  // namespace
@@ -120,7 +122,19 @@ void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks) {
   const int bad = int(checks.size()) - counts["PASS"] - counts["WARN"];
 
   json scenes = json::array();
-  std::ostringstream body;
+  std::ostringstream body, overview;
+  overview << "<table class=\"overview\"><tr><th>scene</th><th>status</th><th>render ms</th>"
+           << "<th>max error</th><th>mean error</th><th>pixels over fail</th></tr>\n";
+  for (const auto& c : checks) {
+    const bool figures = compared(c.image);
+    overview << "<tr><td><a href=\"#" << escape(c.name) << "\">" << escape(c.name)
+             << "</a></td><td><span class=\"badge " << status_name(c.status) << "\">"
+             << status_name(c.status) << "</span></td><td>" << num(c.prepare_ms + c.frame_ms)
+             << "</td><td>" << (figures ? num(c.image.max_error, 6) : "-") << "</td><td>"
+             << (figures ? num(c.image.mean_error, 6) : "-") << "</td><td>"
+             << (figures ? std::to_string(c.image.pixels_over_fail) : "-") << "</td></tr>\n";
+  }
+  overview << "</table>\n";
   for (const auto& c : checks) {
     const fs::path folder = dir / c.name;
     bool have_new = false, have_golden = false, have_heat = false;
@@ -156,8 +170,9 @@ void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks) {
                       {"tolerances", to_json(c.tolerances)}});
 
     const std::string st = status_name(c.status);
-    body << "<section class=\"scene " << st << "\">\n<h2><span class=\"badge " << st << "\">" << st
-         << "</span>" << escape(c.name) << "</h2>\n";
+    body << "<section class=\"scene " << st << "\" id=\"" << escape(c.name)
+         << "\">\n<h2><span class=\"badge " << st << "\">" << st << "</span>" << escape(c.name)
+         << "</h2>\n";
     if (!c.message.empty()) body << "<div class=\"message\">" << escape(c.message) << "</div>\n";
     body << "<div class=\"row\">\n";
     auto fig = [&](bool have, const char* file, const std::string& caption) {
@@ -211,7 +226,7 @@ void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks) {
   bool first = true;
   for (const auto& [k, v] : counts) html << (first ? "" : ", ") << v << " " << k, first = false;
   html << "; total render time " << num(total_ms, 4) << " ms. Figures: report.json.</div>\n"
-       << body.str() << "</body></html>\n";
+       << overview.str() << body.str() << "</body></html>\n";
   write_text_atomically(dir / "index.html", html.str());
 }
 

@@ -2,7 +2,8 @@
 // for people and the same figures as JSON for CI.
 //
 // DIR/index.html   plain HTML and CSS, no script: a summary line at the top (counts per
-//                  status, total render time), then one section per scene, failures first
+//                  status, total render time), a table of every scene's status, render
+//                  time and errors, then one section per scene, failures first
 //                  (ERROR, MISSING, FAIL, WARN, PASS; by name within a status): the new
 //                  image, the golden, the heat map of the per-pixel error, and the error
 //                  figures beside the render time (prepare and frame, milliseconds).
