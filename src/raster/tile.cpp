@@ -58,19 +58,6 @@ struct Candidates {
   float e[3][kFragmentBatch];  // unbiased edge functions, as float
 };
 
-inline bool depth_pass(DepthTest test, float z, float stored) {
-  switch (test) {
-    case DepthTest::kLess:
-      return z < stored;
-    case DepthTest::kLessEqual:
-      return z <= stored;
-    case DepthTest::kEqual:
-      return z == stored;
-    default:
-      return true;
-  }
-}
-
 // Interpolation, depth test, shading and merge of one batch of candidates.
 //
 // Barycentrics. Screen-space b_i = E_i / area2, a division, so that b_i is exactly 1 at
@@ -112,15 +99,43 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
     }
   }
 
-  // Depth test, compacting the survivors to the front of the arrays.
+  // Depth test, then compacting the survivors to the front of the arrays (skipped when all
+  // pass; b only when a no-perspective varying reads it after this point).
+  alignas(64) uint8_t pass[kFragmentBatch];
+  const float* depth = fb.depth.data();
+  const size_t fw = size_t(fb.width);
+  switch (st.depth_test) {
+    case DepthTest::kLess:
+      for (int i = 0; i < n; ++i) pass[i] = z[i] < depth[size_t(c.y[i]) * fw + c.x[i]];
+      break;
+    case DepthTest::kLessEqual:
+      for (int i = 0; i < n; ++i) pass[i] = z[i] <= depth[size_t(c.y[i]) * fw + c.x[i]];
+      break;
+    case DepthTest::kEqual:
+      for (int i = 0; i < n; ++i) pass[i] = z[i] == depth[size_t(c.y[i]) * fw + c.x[i]];
+      break;
+    default:
+      for (int i = 0; i < n; ++i) pass[i] = 1;
+      break;
+  }
   int m = 0;
+  for (int i = 0; i < n; ++i) m += pass[i];
   alignas(64) int32_t xs[kFragmentBatch], ys[kFragmentBatch];
-  for (int i = 0; i < n; ++i) {
-    const float stored = fb.depth[size_t(c.y[i]) * fb.width + c.x[i]];
-    if (!depth_pass(st.depth_test, z[i], stored)) continue;
-    xs[m] = c.x[i], ys[m] = c.y[i], z[m] = z[i];
-    for (int k = 0; k < 3; ++k) b[k][m] = b[k][i], c.e[k][m] = c.e[k][i];
-    ++m;
+  if (m == n) {
+    std::copy(c.x, c.x + n, xs);
+    std::copy(c.y, c.y + n, ys);
+  } else if (m > 0) {
+    bool need_b = false;
+    for (int k = 0; k < job.layout->count; ++k)
+      need_b |= job.layout->modes[k] == Interpolation::kNoPerspective;
+    int j = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!pass[i]) continue;
+      xs[j] = c.x[i], ys[j] = c.y[i], z[j] = z[i];
+      c.e[0][j] = c.e[0][i], c.e[1][j] = c.e[1][i], c.e[2][j] = c.e[2][i];
+      if (need_b) b[0][j] = b[0][i], b[1][j] = b[1][i], b[2][j] = b[2][i];
+      ++j;
+    }
   }
   if (m == 0) return;
 
@@ -183,25 +198,30 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
   job.shader->shade_pixels(batch, color, keep);
   shaded += m;
 
-  for (int i = 0; i < m; ++i) {
-    if (!keep[i]) continue;
-    const size_t p = size_t(ys[i]) * fb.width + xs[i];
-    if (st.depth_write) fb.depth[p] = z[i];
-    glm::vec4& dst = fb.color[p];
-    const glm::vec4& src = color[i];
-    switch (st.blend) {
-      case BlendMode::kReplace:
-        dst = src;
-        break;
-      case BlendMode::kAdd:
-        dst = dst + src;
-        break;
-      case BlendMode::kPremultipliedOver: {
+  // Output merge; the state's switches hoisted out of the per-fragment loop.
+  float* depth_out = st.depth_write ? fb.depth.data() : nullptr;
+  glm::vec4* out = fb.color.data();
+  auto merge = [&](auto blend) {
+    for (int i = 0; i < m; ++i) {
+      if (!keep[i]) continue;
+      const size_t p = size_t(ys[i]) * fw + xs[i];
+      if (depth_out) depth_out[p] = z[i];
+      blend(out[p], color[i]);
+    }
+  };
+  switch (st.blend) {
+    case BlendMode::kReplace:
+      merge([](glm::vec4& dst, const glm::vec4& src) { dst = src; });
+      break;
+    case BlendMode::kAdd:
+      merge([](glm::vec4& dst, const glm::vec4& src) { dst = dst + src; });
+      break;
+    case BlendMode::kPremultipliedOver:
+      merge([](glm::vec4& dst, const glm::vec4& src) {
         const float f = 1.0f - src.a;
         dst = glm::vec4(src.r + f * dst.r, src.g + f * dst.g, src.b + f * dst.b, src.a + f * dst.a);
-        break;
-      }
-    }
+      });
+      break;
   }
 }
 
