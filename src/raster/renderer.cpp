@@ -113,6 +113,17 @@ void Renderer::draw(const DrawCall& call, Framebuffer& target) {
   stats_.raster_ms += ms_since(t0);
 }
 
+void Renderer::clear(Framebuffer& target, glm::vec4 clear_color, float clear_depth) {
+  const size_t n = size_t(target.width) * size_t(target.height);
+  GLINT_CHECK(target.width >= 0 && target.height >= 0 && target.color.size() == n &&
+              target.depth.size() == n);
+  constexpr int64_t kClearChunk = 1 << 16;  // pixels per task
+  parallel_for(pool_, int64_t(n), kClearChunk, [&](int64_t begin, int64_t end) {
+    std::fill(target.color.begin() + begin, target.color.begin() + end, clear_color);
+    std::fill(target.depth.begin() + begin, target.depth.begin() + end, clear_depth);
+  });
+}
+
 Framebuffer resolve_box(const Framebuffer& supersampled, int factor) {
   GLINT_CHECK(factor >= 1 && supersampled.width % factor == 0 && supersampled.height % factor == 0);
   const int w = supersampled.width / factor, h = supersampled.height / factor;

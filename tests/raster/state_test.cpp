@@ -249,3 +249,17 @@ TEST_CASE("resolve_box: averages N x N blocks") {
   CHECK(resolve_box(three, 3).at(0, 0) == glm::vec4(1));
   CHECK_THROWS(resolve_box(ss, 4));  // 6 is not a multiple of 4
 }
+
+TEST_CASE("clear: Renderer::clear sets every colour and depth, on any pool size") {
+  for (int threads : {1, 3}) {
+    ThreadPool pool(threads);
+    Renderer renderer(pool);
+    Framebuffer fb(301, 257, glm::vec4(5), 0.25f);  // > one chunk, not a multiple of it
+    fb.at(300, 256) = glm::vec4(9);
+    renderer.clear(fb, glm::vec4(0.5f, -1.0f, 2.0f, 0.75f), 0.875f);
+    int wrong = 0;
+    for (size_t p = 0; p < fb.color.size(); ++p)
+      wrong += fb.color[p] != glm::vec4(0.5f, -1.0f, 2.0f, 0.75f) || fb.depth[p] != 0.875f;
+    CHECK(wrong == 0);
+  }
+}

@@ -159,6 +159,10 @@ class Renderer {
   // that is empty, inconsistent, or larger than kMaxTargetSize (raster/fixed_point.h) a side.
   void draw(const DrawCall& call, Framebuffer& target);
 
+  // Sets every pixel of `target` to clear_color and its depth to clear_depth, on the pool
+  // (fixed row chunks; the same result as std::fill, faster on a large target).
+  void clear(Framebuffer& target, glm::vec4 clear_color, float clear_depth = 1.0f);
+
   const DrawStats& stats() const { return stats_; }
   void reset_stats() { stats_ = {}; }
 
