@@ -90,8 +90,12 @@ int run(const Args& args) {
     request.frame = frame;
     const FrameResult& result = renderer.render(request);
     const std::string exr = range ? frame_path(*out, frame, "-o") : *out;
-    write_exr(exr, result.image);
-    if (png) write_png(range ? frame_path(*png, frame, "--png") : *png, result.image);
+    // The EXR is renamed into place only after the PNG is written: a run that fails at any
+    // point replaces neither.
+    write_atomically(exr, [&](const std::filesystem::path& temp) {
+      write_exr(temp, result.image);
+      if (png) write_png(range ? frame_path(*png, frame, "--png") : *png, result.image);
+    });
     if (dump) {
       nlohmann::json j = highlight::projectors_to_json(result.projectors);
       j["scene"] = scene.path.string();
