@@ -10,7 +10,6 @@
 #endif
 
 #include <algorithm>
-#include <cmath>
 
 namespace glint::raster::detail {
 namespace {
@@ -48,6 +47,10 @@ inline Edge triangle_edge(const SetupTriangle& t, int i, int64_t px, int64_t py)
   const int a = (i + 1) % 3, b = (i + 2) % 3;
   return make_edge(t.X[a], t.Y[a], t.X[b], t.Y[b], px, py);
 }
+
+// Boxes at most this many pixels wide are scanned pixel by pixel; wider ones find each row's
+// span from the edges' crossings. Both give the same fragments in the same order.
+constexpr int32_t kScanWidth = 12;
 
 inline int64_t pixel_centre(int32_t i) { return int64_t(i) * kSubpixelScale + kSubpixelHalf; }
 
@@ -278,12 +281,36 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) 
     const Edge e0 = triangle_edge(t, 0, px, py), e1 = triangle_edge(t, 1, px, py),
                e2 = triangle_edge(t, 2, px, py);
     const Edge* edges[3] = {&e0, &e1, &e2};
+    const int32_t n = x1 - x0 + 1;  // pixels of the box in a row
+    int64_t r[3] = {e0.value, e1.value, e2.value};
+    if (n <= kScanWidth) {
+      // A narrow box: test every pixel (cheaper than finding the crossings).
+      for (int32_t y = y0; y <= y1; ++y) {
+        int64_t v0 = r[0], v1 = r[1], v2 = r[2];
+        bool entered = false;
+        for (int32_t x = x0; x <= x1; ++x) {
+          if ((v0 | v1 | v2) >= 0) {
+            entered = true;
+            const int i = c.n++;
+            c.x[i] = x, c.y[i] = y;
+            c.e[0][i] = float(v0 + e0.bias);
+            c.e[1][i] = float(v1 + e1.bias);
+            c.e[2][i] = float(v2 + e2.bias);
+            if (c.n == kFragmentBatch) flush(job, t, c, shaded);
+          } else if (entered) {
+            break;  // a triangle is convex: its pixels in a row are one span
+          }
+          v0 += e0.step_x, v1 += e1.step_x, v2 += e2.step_x;
+        }
+        r[0] += e0.step_y, r[1] += e1.step_y, r[2] += e2.step_y;
+      }
+      if (c.n > 0) flush(job, t, c, shaded);
+      continue;
+    }
     // 1 / step_x, for a first guess of where each row's span starts and ends (then made exact).
     double inv_step[3];
     for (int j = 0; j < 3; ++j)
       inv_step[j] = edges[j]->step_x != 0 ? 1.0 / double(edges[j]->step_x) : 0.0;
-    const int32_t n = x1 - x0 + 1;  // pixels of the box in a row
-    int64_t r[3] = {e0.value, e1.value, e2.value};
     for (int32_t y = y0; y <= y1; ++y) {
       // The row's span [lo, hi] (offsets from x0): the pixels with E_j(x0 + k) =
       // r_j + k step_j >= 0 for all three edges -- exactly those the per-pixel test takes,
@@ -295,7 +322,9 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) 
           if (v < 0) hi = -1;
         } else if (s > 0) {  // E grows to the right: the first k with v + k s >= 0
           if (v >= 0) continue;
-          double guess = std::ceil(double(-v) * inv_step[j]);
+          // Truncation (a floor here: the product is >= 0) may be one short, or off by the
+          // product's rounding; the loops below make k exact.
+          const double guess = double(-v) * inv_step[j];
           int64_t k = int64_t(std::min(std::max(guess, 0.0), double(n)));
           while (k > 0 && v + (k - 1) * s >= 0) --k;
           while (k < n && v + k * s < 0) ++k;
@@ -305,7 +334,7 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) 
             hi = -1;
             continue;
           }
-          double guess = std::floor(double(v) * -inv_step[j]);
+          const double guess = double(v) * -inv_step[j];
           int64_t k = int64_t(std::min(std::max(guess, 0.0), double(n - 1)));
           while (k + 1 < n && v + (k + 1) * s >= 0) ++k;
           while (k > 0 && v + k * s < 0) --k;

@@ -4,8 +4,9 @@
 // Binning walks the setup chunks in order, so every tile's bin lists its triangles in
 // submission order. A tile is then rendered whole by one thread: for each triangle of its bin,
 // in order, the pixels of the triangle's bounding box inside the tile are tested with
-// incremental 64-bit edge functions (Direct3D 11 top-left rule), gathered into batches of up
-// to kFragmentBatch, depth-tested, shaded, and merged.
+// incremental 64-bit edge functions (Direct3D 11 top-left rule; a wide box finds each row's
+// span from the edges' crossings, exactly), gathered into batches of up to kFragmentBatch,
+// depth-tested, shaded, and merged. Varyings reach the shader AoS or SoA, as it asks.
 #pragma once
 
 #include <vector>

@@ -157,9 +157,11 @@ void shade_phong_soa(const SurfaceUniforms& u, const FragmentBatch& in, glm::vec
       c.y = select(lit, _mm_add_ps(c.y, _mm_mul_ps(_mm_set1_ps(light.color.y), ty)), c.y);
       c.z = select(lit, _mm_add_ps(c.z, _mm_mul_ps(_mm_set1_ps(light.color.z), tz)), c.z);
     }
-    alignas(16) float r[4], g[4], b[4];
-    _mm_store_ps(r, c.x), _mm_store_ps(g, c.y), _mm_store_ps(b, c.z);
-    for (int j = 0; j < lanes; ++j) color[i0 + j] = glm::vec4(r[j], g[j], b[j], 1.0f);
+    // Transpose the lanes to (r, g, b, 1) per fragment.
+    __m128 r = c.x, g = c.y, b = c.z, a = _mm_set1_ps(1.0f);
+    _MM_TRANSPOSE4_PS(r, g, b, a);
+    const __m128 rgba[4] = {r, g, b, a};
+    for (int j = 0; j < lanes; ++j) _mm_storeu_ps(&color[i0 + j].x, rgba[j]);
   }
 }
 

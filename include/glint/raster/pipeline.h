@@ -160,7 +160,7 @@ class Renderer {
   void draw(const DrawCall& call, Framebuffer& target);
 
   // Sets every pixel of `target` to clear_color and its depth to clear_depth, on the pool
-  // (fixed row chunks; the same result as std::fill, faster on a large target).
+  // (fixed chunks of pixels; the same result as std::fill, faster on a large target).
   void clear(Framebuffer& target, glm::vec4 clear_color, float clear_depth = 1.0f);
 
   const DrawStats& stats() const { return stats_; }
