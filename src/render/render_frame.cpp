@@ -28,16 +28,15 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// Sizes `fb` (allocating only when the size changes) and clears it.
-void clear_framebuffer(raster::Framebuffer& fb, int width, int height, glm::vec4 color,
-                       float depth) {
+// Sizes `fb` (allocating only when the size changes) and clears it on the pool.
+void clear_framebuffer(raster::Renderer& renderer, raster::Framebuffer& fb, int width,
+                       int height, glm::vec4 color, float depth) {
   const size_t n = size_t(width) * height;
   fb.width = width;
   fb.height = height;
   fb.color.resize(n);
   fb.depth.resize(n);
-  std::fill(fb.color.begin(), fb.color.end(), color);
-  std::fill(fb.depth.begin(), fb.depth.end(), depth);
+  renderer.clear(fb, color, depth);
 }
 
 raster::DrawCall surface_draw(const TriangleMesh& mesh, const raster::VertexShader& vs,
@@ -57,7 +56,7 @@ raster::DrawCall surface_draw(const TriangleMesh& mesh, const raster::VertexShad
 void aov_pass(raster::Renderer& renderer, const TriangleMesh& mesh,
               const raster::VertexShader& vs, const raster::PixelShader& ps,
               const raster::Framebuffer& base, glm::vec4 clear, raster::Framebuffer& target) {
-  clear_framebuffer(target, base.width, base.height, clear, 1.0f);
+  clear_framebuffer(renderer, target, base.width, base.height, clear, 1.0f);
   std::copy(base.depth.begin(), base.depth.end(), target.depth.begin());
   raster::DrawCall call = surface_draw(mesh, vs, ps);
   call.state.depth_test = raster::DepthTest::kEqual;
@@ -327,7 +326,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   // Base pass.
   auto t0 = Clock::now();
   raster::Framebuffer& base = buf.base;
-  clear_framebuffer(base, width * ss, height * ss, scene.image.background, 1.0f);
+  clear_framebuffer(renderer, base, width * ss, height * ss, scene.image.background, 1.0f);
   SurfaceVertexShader surface_vs(prepared.mesh, uniforms);
   GouraudVertexShader gouraud_vs(prepared.mesh, uniforms);
   PhongPixelShader phong_ps(uniforms);
@@ -366,7 +365,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   }
   const bool want_mask = std::find(request.aovs.begin(), request.aovs.end(), "mask") != request.aovs.end();
   if (want_mask) {
-    clear_framebuffer(buf.mask, base.width, base.height, glm::vec4(0), 1.0f);
+    clear_framebuffer(renderer, buf.mask, base.width, base.height, glm::vec4(0), 1.0f);
     for (size_t i = 0; i < scene.lights.size(); ++i) {
       const double threshold =
           scene.highlights ? light_settings(*scene.highlights, i, *prepared.highlights).projector.threshold
@@ -380,7 +379,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   const bool want_coverage =
       std::find(request.aovs.begin(), request.aovs.end(), "highlight") != request.aovs.end();
   if (want_coverage) {
-    clear_framebuffer(buf.coverage, base.width, base.height, glm::vec4(0), 1.0f);
+    clear_framebuffer(renderer, buf.coverage, base.width, base.height, glm::vec4(0), 1.0f);
     std::copy(base.depth.begin(), base.depth.end(), buf.coverage.depth.begin());
     if (scene.highlights) draw_highlights(uniforms, buf.coverage, raster::BlendMode::kPremultipliedOver);
   }
@@ -429,27 +428,36 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   image.channels = channels;
   image.pixels.resize(size_t(width) * height * channels.size());
   const size_t nc = channels.size();
-  for (size_t i = 0; i < size_t(width) * height; ++i) {
-    float* px = &image.pixels[i * nc];
-    const glm::vec4 c = color.color[i];
-    px[0] = c.r, px[1] = c.g, px[2] = c.b, px[3] = c.a;
-    size_t k = 4;
-    for (const auto& aov : request.aovs) {
-      if (aov == "Z") px[k++] = view_depth[i];
-      if (aov == "N") {
-        const glm::vec4 nn = normals.color[i];
-        px[k++] = nn.x, px[k++] = nn.y, px[k++] = nn.z;
+  // Pack rows in parallel (fixed chunks of rows; each writes only its own pixels), and find
+  // the first non-finite value per chunk so the error names the same pixel on any pool.
+  const int64_t rows_per_chunk = 16;
+  std::vector<int64_t> first_bad(size_t((height + rows_per_chunk - 1) / rows_per_chunk), -1);
+  parallel_for(pool_, height, rows_per_chunk, [&](int64_t y0, int64_t y1) {
+    int64_t& bad = first_bad[size_t(y0 / rows_per_chunk)];
+    for (size_t i = size_t(y0) * width; i < size_t(y1) * width; ++i) {
+      float* px = &image.pixels[i * nc];
+      const glm::vec4 c = color.color[i];
+      px[0] = c.r, px[1] = c.g, px[2] = c.b, px[3] = c.a;
+      size_t k = 4;
+      for (const auto& aov : request.aovs) {
+        if (aov == "Z") px[k++] = view_depth[i];
+        if (aov == "N") {
+          const glm::vec4 nn = normals.color[i];
+          px[k++] = nn.x, px[k++] = nn.y, px[k++] = nn.z;
+        }
+        if (aov == "mask") px[k++] = mask.color[i].r;
+        if (aov == "highlight") px[k++] = coverage.color[i].a;
       }
-      if (aov == "mask") px[k++] = mask.color[i].r;
-      if (aov == "highlight") px[k++] = coverage.color[i].a;
+      for (size_t q = 0; q < nc && bad < 0; ++q)
+        if (!std::isfinite(px[q])) bad = int64_t(i * nc + q);
     }
-  }
+  });
   // Never let a NaN reach an output: a shader bug must fail loudly, not paint.
-  for (size_t i = 0; i < image.pixels.size(); ++i)
-    if (!std::isfinite(image.pixels[i]))
-      throw std::runtime_error("internal error: pixel (" + std::to_string(i / nc % width) + ", " +
-                               std::to_string(i / nc / width) + ") channel " + channels[i % nc] +
-                               " is not finite");
+  for (int64_t bad : first_bad)
+    if (bad >= 0)
+      throw std::runtime_error("internal error: pixel (" + std::to_string(size_t(bad) / nc % width) +
+                               ", " + std::to_string(size_t(bad) / nc / width) + ") channel " +
+                               channels[size_t(bad) % nc] + " is not finite");
   result.times.resolve = ms_since(t0);
   result.times.total = ms_since(t_frame);
   return result;
