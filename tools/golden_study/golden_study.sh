@@ -27,10 +27,17 @@ glint=$build/glint
 jobs=${JOBS:-2}
 mkdir -p "$work"
 
-# A copy of the source tree (mtimes kept, so a re-run rebuilds only what changed).
+# A copy of the source tree. Only files whose content changed are rewritten, with a fresh
+# mtime: keeping the tree's mtimes would let ninja skip a source edited before its stale
+# object was built.
 copy_tree() {  # DEST
-  mkdir -p "$1"
-  (cd "$root" && tar --exclude='./build*' --exclude='./.git' -cf - .) | tar -xf - -C "$1"
+  local stage=$1.stage
+  rm -rf "$stage" && mkdir -p "$stage" "$1"
+  (cd "$root" && tar --exclude='./build*' --exclude='./.git' -cf - .) | tar -xf - -C "$stage"
+  (cd "$stage" && find . -type f) | while read -r f; do
+    cmp -s "$stage/$f" "$1/$f" || { mkdir -p "$(dirname "$1/$f")"; cp "$stage/$f" "$1/$f"; }
+  done
+  rm -rf "$stage"
 }
 
 build_tree() {  # SRC BUILD_DIR CMAKE_ARGS...
@@ -44,9 +51,9 @@ printf 'variant\tscene\tmax_error\tmean_error' | tee "$work/study.tsv"
 for t in "${thresholds[@]}"; do printf '\tpx>%s' "$t"; done | tee -a "$work/study.tsv"
 printf '\n' | tee -a "$work/study.tsv"
 
-# Every variant is compared with the reference build of the SAME copy of the sources
-# (renders/reference), so that edits made to the tree since the goldens were written do not
-# count as a variant's error. The first rows compare that reference with golden/.
+# Every variant is compared with golden/. Run `glint golden update` with BUILD first, from
+# the same sources, so that only the variant's change counts; the `reference` rows (the
+# copy's own -O2 build) show that it is so: they must be all zero.
 render_all() {  # VARIANT GLINT_BINARY
   mkdir -p "$work/renders/$1"
   for scene in "$root"/scenes/*.json; do
@@ -80,7 +87,7 @@ measure reference golden
 
 build_tree "$work/src" "$work/build-O0" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0
 render_all O0 "$work/build-O0/glint"
-measure O0 reference
+measure O0 golden
 
 # Faults: the reference tree patched and rebuilt per fault (only the patched file
 # recompiles), then restored from its own copy.
@@ -92,7 +99,7 @@ fault() {  # NAME FILE FROM TO
   grep -q '<cmath>' "$file" || sed -i '1i #include <cmath>' "$file"  # for std::nextafter
   nice ninja -C "$work/build-reference" -j"$jobs" glint >/dev/null
   render_all "$name" "$work/build-reference/glint"
-  measure "$name" reference
+  measure "$name" golden
   mv "$file.orig" "$file"
   touch "$file"
 }
@@ -110,5 +117,5 @@ if command -v clang++ >/dev/null && [ -z "${SKIP_CLANG:-}" ]; then
   build_tree "$work/src" "$work/build-clang" -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_CXX_COMPILER=clang++
   render_all clang "$work/build-clang/glint"
-  measure clang reference
+  measure clang golden
 fi
