@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <glm/matrix.hpp>
@@ -155,6 +156,45 @@ void orient_by_camera(const HighlightResources& res, const glm::dvec3& reference
   p.e_min = glm::cross(p.normal, p.e_max);
 }
 
+// HighlightDesc::one_per_region: among projectors[first, end) (one light's), drop those
+// whose kept triangles overlap a better one's. Kept triangle lists are sorted, so overlap
+// is a merge walk. Order of the survivors is unchanged.
+void keep_one_per_region(std::vector<highlight::HighlightProjector>& projectors, size_t first) {
+  auto overlap = [](const std::vector<int32_t>& a, const std::vector<int32_t>& b) {
+    size_t i = 0, j = 0;
+    while (i < a.size() && j < b.size()) {
+      if (a[i] == b[j]) return true;
+      a[i] < b[j] ? ++i : ++j;
+    }
+    return false;
+  };
+  auto better = [](const highlight::HighlightProjector& a, const highlight::HighlightProjector& b) {
+    if (a.point.n_dot_h != b.point.n_dot_h) return a.point.n_dot_h > b.point.n_dot_h;
+    return a.point.triangle < b.point.triangle;
+  };
+  const size_t n = projectors.size() - first;
+  // Union the overlapping ones into regions (small n: a handful per light).
+  std::vector<size_t> region(n);
+  for (size_t i = 0; i < n; ++i) region[i] = i;
+  auto find = [&](size_t i) {
+    while (region[i] != i) i = region[i] = region[region[i]];
+    return i;
+  };
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      if (overlap(projectors[first + i].triangles, projectors[first + j].triangles))
+        region[find(j)] = find(i);
+  std::vector<size_t> best(n, SIZE_MAX);
+  for (size_t i = 0; i < n; ++i) {
+    size_t& b = best[find(i)];
+    if (b == SIZE_MAX || better(projectors[first + i], projectors[first + b])) b = i;
+  }
+  size_t out = first;
+  for (size_t i = 0; i < n; ++i)
+    if (best[find(i)] == i) projectors[out++] = std::move(projectors[first + i]);
+  projectors.resize(out);
+}
+
 PreparedScene prepare_scene(const Scene& scene, ThreadPool& pool) {
   PreparedScene prepared;
   const auto t0 = Clock::now();
@@ -222,6 +262,7 @@ void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
         prepared_.mesh, res.frames, light, eye, settings.points, pool_);
     result.times.specular_points += ms_since(t0);
     t0 = Clock::now();
+    const size_t first = result.projectors.size();
     for (const highlight::SpecularPoint& p : points) {
       highlight::HighlightProjector hp;
       hp.light = int32_t(i);
@@ -234,6 +275,7 @@ void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
       result.triangles_visited += hp.visited;
       result.projectors.push_back(std::move(hp));
     }
+    if (desc.one_per_region) keep_one_per_region(result.projectors, first);
     result.times.projectors += ms_since(t0);
   }
 }

@@ -194,6 +194,7 @@ void read_highlights(JsonReader& r, HighlightDesc& h, const std::filesystem::pat
   pts.ridges = r.boolean("ridges", pts.ridges);
   pts.newton_iterations = r.integer("newton_iterations", pts.newton_iterations, 0, 100);
   highlight::validate_specular_point_options(pts, r.file(), r.pointer());
+  h.one_per_region = r.boolean("one_per_region", h.one_per_region);
   auto& rest = h.settings.restriction;
   rest.facing_threshold = r.number("facing_threshold", rest.facing_threshold, -0.999999, 0.999999);
   rest.box_test = r.choice("box_test", "sat", {"sat", "bbox"}) == "sat"

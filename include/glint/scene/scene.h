@@ -89,6 +89,11 @@ struct HighlightDesc {
   raster::BlendMode blend = raster::BlendMode::kPremultipliedOver;
   CurvatureOptions curvature;
   bool fallback_reference_given = false;  // else the camera's right, in object space (frame 0)
+  // Keep one projector per highlight region: projectors of one light whose kept triangles
+  // overlap paint the same region; only the one nearest a perfect maximum (largest N.H,
+  // then lowest seed triangle) is kept. A per-frame rule, so it holds across a split or
+  // merge without state between frames (method.md §9 leaves tracking open).
+  bool one_per_region = false;
 };
 
 struct Scene {
