@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include <glm/matrix.hpp>
@@ -474,25 +475,50 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   // the first non-finite value per chunk so the error names the same pixel on any pool.
   const int64_t rows_per_chunk = 16;
   std::vector<int64_t> first_bad(size_t((height + rows_per_chunk - 1) / rows_per_chunk), -1);
+  enum class Aov : uint8_t { kZ, kN, kMask, kHighlight };
+  std::vector<Aov> kinds;
+  for (const auto& aov : request.aovs)
+    kinds.push_back(aov == "Z" ? Aov::kZ : aov == "N" ? Aov::kN : aov == "mask" ? Aov::kMask : Aov::kHighlight);
+  static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "colour rows are copied as floats");
   parallel_for(pool_, height, rows_per_chunk, [&](int64_t y0, int64_t y1) {
-    int64_t& bad = first_bad[size_t(y0 / rows_per_chunk)];
-    for (size_t i = size_t(y0) * width; i < size_t(y1) * width; ++i) {
-      float* px = &image.pixels[i * nc];
-      const glm::vec4 c = color.color[i];
-      px[0] = c.r, px[1] = c.g, px[2] = c.b, px[3] = c.a;
-      size_t k = 4;
-      for (const auto& aov : request.aovs) {
-        if (aov == "Z") px[k++] = view_depth[i];
-        if (aov == "N") {
-          const glm::vec4 nn = normals.color[i];
-          px[k++] = nn.x, px[k++] = nn.y, px[k++] = nn.z;
+    const size_t begin = size_t(y0) * width, end = size_t(y1) * width;
+    if (kinds.empty()) {  // RGBA only: the colour rows are the image rows
+      std::memcpy(&image.pixels[begin * 4], &color.color[begin], (end - begin) * sizeof(glm::vec4));
+    } else {
+      for (size_t i = begin; i < end; ++i) {
+        float* px = &image.pixels[i * nc];
+        const glm::vec4 c = color.color[i];
+        px[0] = c.r, px[1] = c.g, px[2] = c.b, px[3] = c.a;
+        size_t k = 4;
+        for (const Aov kind : kinds) {
+          switch (kind) {
+            case Aov::kZ: px[k++] = view_depth[i]; break;
+            case Aov::kN: {
+              const glm::vec4 nn = normals.color[i];
+              px[k++] = nn.x, px[k++] = nn.y, px[k++] = nn.z;
+              break;
+            }
+            case Aov::kMask: px[k++] = mask.color[i].r; break;
+            case Aov::kHighlight: px[k++] = coverage.color[i].a; break;
+          }
         }
-        if (aov == "mask") px[k++] = mask.color[i].r;
-        if (aov == "highlight") px[k++] = coverage.color[i].a;
       }
-      for (size_t q = 0; q < nc && bad < 0; ++q)
-        if (!std::isfinite(px[q])) bad = int64_t(i * nc + q);
     }
+    // Exponent bits all ones = Inf or NaN; a branch-free scan, then the first one's place.
+    const float* values = &image.pixels[begin * nc];
+    const size_t count = (end - begin) * nc;
+    uint32_t any = 0;
+    for (size_t q = 0; q < count; ++q) {
+      uint32_t bits;
+      std::memcpy(&bits, &values[q], sizeof bits);
+      any |= uint32_t((bits & 0x7f800000u) == 0x7f800000u);
+    }
+    if (any)
+      for (size_t q = 0; q < count; ++q)
+        if (!std::isfinite(values[q])) {
+          first_bad[size_t(y0 / rows_per_chunk)] = int64_t(begin * nc + q);
+          break;
+        }
   });
   // Never let a NaN reach an output: a shader bug must fail loudly, not paint.
   for (int64_t bad : first_bad)
