@@ -38,7 +38,9 @@ Args Args::parse(const CommandSpec& spec, int argc, char** argv, int first) {
         inline_value = true;
       }
       const OptionSpec* o = find_option(spec, name);
-      if (!o) throw UsageError(prefix + "unknown option '" + name + "' (see glint " + spec.name + " --help)");
+      if (!o)
+        throw UsageError(prefix + "unknown option '" + name + "' (see glint " + spec.name +
+                         " --help)");
       if (o->value.empty()) {
         if (inline_value) throw UsageError(prefix + name + " takes no value");
         args.values_[name].push_back("");
@@ -58,9 +60,11 @@ Args Args::parse(const CommandSpec& spec, int argc, char** argv, int first) {
   if (args.help_) return args;
   const int n = static_cast<int>(args.positional_.size());
   if (n < spec.min_positional)
-    throw UsageError(prefix + "missing argument (usage: glint " + spec.name + " " + spec.synopsis + ")");
+    throw UsageError(prefix + "missing argument (usage: glint " + spec.name + " " + spec.synopsis +
+                     ")");
   if (n > spec.max_positional)
-    throw UsageError(prefix + "unexpected argument '" + args.positional_[spec.max_positional] + "'");
+    throw UsageError(prefix + "unexpected argument '" + args.positional_[spec.max_positional] +
+                     "'");
   return args;
 }
 
@@ -96,8 +100,10 @@ std::string help_text(const CommandSpec& spec) {
   if (!spec.options.empty()) s << "\noptions:\n";
   for (const auto& o : spec.options) {
     std::string left = "  " + o.name + (o.value.empty() ? "" : " " + o.value);
-    if (left.size() < 24) left.resize(24, ' ');
-    else left += "  ";
+    if (left.size() < 24)
+      left.resize(24, ' ');
+    else
+      left += "  ";
     s << left << o.help << "\n";
   }
   return s.str();
@@ -115,10 +121,12 @@ std::pair<int, int> parse_size(const std::string& option, const std::string& tex
 std::pair<int, int> parse_frame_range(const std::string& option, const std::string& text) {
   auto c = text.find(':');
   long long a = 0, b = 0;
-  bool ok = c == std::string::npos ? parse_int(text, a) && (b = a, true)
-                                   : parse_int(text.substr(0, c), a) && parse_int(text.substr(c + 1), b);
+  bool ok = c == std::string::npos
+                ? parse_int(text, a) && (b = a, true)
+                : parse_int(text.substr(0, c), a) && parse_int(text.substr(c + 1), b);
   if (!ok || a < 0 || b < a || b > 1000000)
-    throw UsageError(option + ": expected FRAME or FIRST:LAST with 0 <= FIRST <= LAST, got '" + text + "'");
+    throw UsageError(option + ": expected FRAME or FIRST:LAST with 0 <= FIRST <= LAST, got '" +
+                     text + "'");
   return {static_cast<int>(a), static_cast<int>(b)};
 }
 

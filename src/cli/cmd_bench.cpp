@@ -36,7 +36,8 @@ int run(const Args& args) {
   const int frames = args.get_int("--frames", 20, 1, 100000);
   const int threads = args.get_int("--threads", 0, 1, 256);
   FrameRequest request;
-  if (auto size = args.get("--size")) std::tie(request.width, request.height) = parse_size("--size", *size);
+  if (auto size = args.get("--size"))
+    std::tie(request.width, request.height) = parse_size("--size", *size);
   ThreadPool pool(threads);
   const PreparedScene prepared = prepare_scene(scene, pool);
 

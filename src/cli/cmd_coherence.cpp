@@ -128,7 +128,8 @@ int run(const Args& args) {
     double speed = 0, second = 0, rot_max = 0, rot_sum = 0;
     for (size_t k = 1; k < samples.size(); ++k) {
       speed += glm::length(samples[k].centre - samples[k - 1].centre);
-      const double r = angle_difference_mod180(samples[k].angle_degrees, samples[k - 1].angle_degrees);
+      const double r =
+          angle_difference_mod180(samples[k].angle_degrees, samples[k - 1].angle_degrees);
       rot_max = std::max(rot_max, r);
       rot_sum += r;
     }
@@ -142,7 +143,8 @@ int run(const Args& args) {
     t["mean_speed_px"] = mean_speed;
     t["rms_second_difference_px"] = rms2;
     t["smoothness"] = mean_speed > 0 ? rms2 / mean_speed : 0.0;  // 0 = perfectly uniform motion
-    t["rotation_per_frame_deg"] = {{"mean", steps ? rot_sum / double(steps) : 0.0}, {"max", rot_max}};
+    t["rotation_per_frame_deg"] = {{"mean", steps ? rot_sum / double(steps) : 0.0},
+                                   {"max", rot_max}};
     worst_rotation = std::max(worst_rotation, rot_max);
     per_track.push_back(t);
   }
@@ -150,8 +152,10 @@ int run(const Args& args) {
   report["events"] = events;
   report["max_rotation_per_frame_deg"] = worst_rotation;
   const std::string text = report.dump(2) + "\n";
-  if (auto out = args.get("--json")) write_text_atomically(*out, text);
-  else std::cout << text;
+  if (auto out = args.get("--json"))
+    write_text_atomically(*out, text);
+  else
+    std::cout << text;
   return 0;
 }
 

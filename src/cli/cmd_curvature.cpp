@@ -15,9 +15,9 @@
 #include <glm/vec2.hpp>
 
 #include "cli/commands.h"
-#include "glint/curvature/curvature_report.h"
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
+#include "glint/curvature/curvature_report.h"
 #include "glint/curvature/curvature_tensor.h"
 #include "glint/curvature/jet_fitting.h"
 #include "glint/curvature/orientation.h"

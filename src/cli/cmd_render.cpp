@@ -30,7 +30,8 @@ const CommandSpec kSpec{
         {"--frame", "K", "animation frame to render (default 0)"},
         {"--frames", "A:B", "render frames A..B inclusive (progress on stderr)"},
         {"--aov", "LIST", "extra channels, comma-separated: Z, N, mask, highlight"},
-        {"--dump", "DIR", "write projectors.json (per frame) and the curvature field (docs/porting.md)"},
+        {"--dump", "DIR",
+         "write projectors.json (per frame) and the curvature field (docs/porting.md)"},
     }};
 
 std::vector<std::string> split(const std::string& s, char sep) {
@@ -62,7 +63,8 @@ int run(const Args& args) {
   if (!out) throw UsageError("glint render: -o OUT.exr is required");
   const Scene scene = load_scene(args.positional()[0]);
   FrameRequest request;
-  if (auto size = args.get("--size")) std::tie(request.width, request.height) = parse_size("--size", *size);
+  if (auto size = args.get("--size"))
+    std::tie(request.width, request.height) = parse_size("--size", *size);
   if (auto aovs = args.get("--aov")) request.aovs = split(*aovs, ',');
   int first = args.get_int("--frame", 0, 0, 1000000), last = first;
   const bool range = args.has("--frames");
@@ -74,14 +76,15 @@ int run(const Args& args) {
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
   const PreparedScene prepared = prepare_scene(scene, pool);
   if (!prepared.load_report.warning.empty())
-    std::cerr << "glint render: " << scene.mesh.file.string() << ": warning: "
-              << prepared.load_report.warning << "\n";
+    std::cerr << "glint render: " << scene.mesh.file.string()
+              << ": warning: " << prepared.load_report.warning << "\n";
   const auto dump = args.get("--dump");
   if (dump) {
     if (!prepared.highlights)
       throw UsageError("glint render: --dump needs a scene with a \"highlights\" section");
     const std::filesystem::path dir = *dump;
-    write_text_atomically(dir / "curvature.csv", curvature_csv(prepared.mesh, prepared.highlights->curvature));
+    write_text_atomically(dir / "curvature.csv",
+                          curvature_csv(prepared.mesh, prepared.highlights->curvature));
     write_text_atomically(dir / "curvature_summary.json",
                           curvature_summary(prepared.highlights->curvature).dump(2) + "\n");
   }

@@ -12,9 +12,8 @@ namespace {
 using glint::cli::Command;
 
 const Command* const kCommands[] = {
-    &glint::cli::kRenderCommand,    &glint::cli::kBenchCommand,
-    &glint::cli::kCurvatureCommand, &glint::cli::kDiffCommand,
-    &glint::cli::kGoldenCommand,    &glint::cli::kCoherenceCommand,
+    &glint::cli::kRenderCommand, &glint::cli::kBenchCommand,  &glint::cli::kCurvatureCommand,
+    &glint::cli::kDiffCommand,   &glint::cli::kGoldenCommand, &glint::cli::kCoherenceCommand,
 };
 
 void print_usage(std::ostream& out) {

@@ -14,9 +14,9 @@ void write_atomically(const std::filesystem::path& path,
   static std::atomic<int> counter{0};  // only makes temp names unique; holds no render state
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
   // Keep the extension last so that format-sniffing writers (OpenImageIO) still see it.
-  const fs::path temp = path.parent_path() /
-                        (path.stem().string() + ".tmp-" + std::to_string(getpid()) + "-" +
-                         std::to_string(counter++) + path.extension().string());
+  const fs::path temp =
+      path.parent_path() / (path.stem().string() + ".tmp-" + std::to_string(getpid()) + "-" +
+                            std::to_string(counter++) + path.extension().string());
   try {
     write(temp);
     fs::rename(temp, path);

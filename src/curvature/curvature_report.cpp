@@ -47,7 +47,8 @@ nlohmann::json curvature_summary(const CurvatureField& f) {
   j["kappa_min"] = order_statistics(f.kappa_min);
   size_t anisotropic = 0;
   for (double w : f.anisotropy_weight) anisotropic += w >= 1.0;
-  j["anisotropic_fraction"] = f.kappa_max.empty() ? 0.0 : double(anisotropic) / double(f.kappa_max.size());
+  j["anisotropic_fraction"] =
+      f.kappa_max.empty() ? 0.0 : double(anisotropic) / double(f.kappa_max.size());
   return j;
 }
 

@@ -31,8 +31,8 @@ double ms_since(Clock::time_point t0) {
 }
 
 // Sizes `fb` (allocating only when the size changes) and clears it on the pool.
-void clear_framebuffer(raster::Renderer& renderer, raster::Framebuffer& fb, int width,
-                       int height, glm::vec4 color, float depth) {
+void clear_framebuffer(raster::Renderer& renderer, raster::Framebuffer& fb, int width, int height,
+                       glm::vec4 color, float depth) {
   const size_t n = size_t(width) * height;
   fb.width = width;
   fb.height = height;
@@ -55,9 +55,9 @@ raster::DrawCall surface_draw(const TriangleMesh& mesh, const raster::VertexShad
 // Re-draws the surface with `ps` into a target that holds the base pass's depth, with
 // DepthTest::kEqual and no depth write: identical geometry gives identical depth, so every
 // visible pixel (and only those) is shaded again, exactly.
-void aov_pass(raster::Renderer& renderer, const TriangleMesh& mesh,
-              const raster::VertexShader& vs, const raster::PixelShader& ps,
-              const raster::Framebuffer& base, glm::vec4 clear, raster::Framebuffer& target) {
+void aov_pass(raster::Renderer& renderer, const TriangleMesh& mesh, const raster::VertexShader& vs,
+              const raster::PixelShader& ps, const raster::Framebuffer& base, glm::vec4 clear,
+              raster::Framebuffer& target) {
   clear_framebuffer(renderer, target, base.width, base.height, clear, 1.0f);
   std::copy(base.depth.begin(), base.depth.end(), target.depth.begin());
   raster::DrawCall call = surface_draw(mesh, vs, ps);
@@ -95,7 +95,8 @@ HighlightResources prepare_highlights(const Scene& scene, const TriangleMesh& me
 
   t0 = Clock::now();
   CurvatureOptions options = desc.curvature;
-  if (!desc.fallback_reference_given) options.fallback_reference = default_fallback_reference(scene);
+  if (!desc.fallback_reference_given)
+    options.fallback_reference = default_fallback_reference(scene);
   h.curvature = compute_curvature(mesh, h.adjacency, options, pool);
   h.frames.normal = h.curvature.normal;
   h.frames.e_max = h.curvature.e_max;
@@ -126,7 +127,8 @@ highlight::HighlightSettings light_settings(const HighlightDesc& desc, size_t li
                                             const HighlightResources& res) {
   highlight::HighlightSettings s = desc.settings;
   if (desc.light_projector[light]) s.projector = *desc.light_projector[light];
-  if (desc.radius_bound == HighlightDesc::RadiusBound::kMesh) s.projector.radius_bound = res.mesh_radius;
+  if (desc.radius_bound == HighlightDesc::RadiusBound::kMesh)
+    s.projector.radius_bound = res.mesh_radius;
   if (desc.radius_bound == HighlightDesc::RadiusBound::kBall)
     s.projector.radius_bound = res.curvature.radius_used;
   return s;
@@ -256,8 +258,7 @@ void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
       light.kind = highlight::LightKind::kDirectional;
       light.direction = glm::normalize(object_from_world_dir * l.direction);
     }
-    const highlight::HighlightSettings settings =
-        light_settings(desc, i, res);
+    const highlight::HighlightSettings settings = light_settings(desc, i, res);
     auto t0 = Clock::now();
     const std::vector<highlight::SpecularPoint> points = highlight::find_specular_points(
         prepared_.mesh, res.frames, light, eye, settings.points, pool_);
@@ -270,9 +271,9 @@ void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
       hp.point = p;
       if (!desc.fallback_reference_given) orient_by_camera(res, reference, hp.point);
       hp.projector = highlight::make_projector(hp.point, settings.projector);
-      hp.visited = highlight::restrict_projector(prepared_.mesh, res.adjacency, hp.projector,
-                                                 p.triangle, settings.restriction,
-                                                 buffers_->walk, &hp.triangles);
+      hp.visited =
+          highlight::restrict_projector(prepared_.mesh, res.adjacency, hp.projector, p.triangle,
+                                        settings.restriction, buffers_->walk, &hp.triangles);
       result.triangles_visited += hp.visited;
       result.projectors.push_back(std::move(hp));
     }
@@ -376,15 +377,15 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   CartoonPixelShader cartoon_ps(uniforms);
   VaryingColorPixelShader gouraud_ps;
   const bool gouraud = scene.material.model == ShadingModel::kGouraud;
-  const raster::PixelShader& base_ps =
-      gouraud ? static_cast<const raster::PixelShader&>(gouraud_ps)
-      : scene.material.model == ShadingModel::kCartoon
-          ? static_cast<const raster::PixelShader&>(cartoon_ps)
-          : static_cast<const raster::PixelShader&>(phong_ps);
-  renderer.draw(surface_draw(prepared.mesh, gouraud ? static_cast<const raster::VertexShader&>(gouraud_vs)
-                                                    : surface_vs,
-                             base_ps),
-                base);
+  const raster::PixelShader& base_ps = gouraud ? static_cast<const raster::PixelShader&>(gouraud_ps)
+                                       : scene.material.model == ShadingModel::kCartoon
+                                           ? static_cast<const raster::PixelShader&>(cartoon_ps)
+                                           : static_cast<const raster::PixelShader&>(phong_ps);
+  renderer.draw(
+      surface_draw(prepared.mesh,
+                   gouraud ? static_cast<const raster::VertexShader&>(gouraud_vs) : surface_vs,
+                   base_ps),
+      base);
   result.stats = renderer.stats();
   result.times.base_pass = ms_since(t0);
 
@@ -401,18 +402,21 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   // AOV passes (only those asked for).
   t0 = Clock::now();
   std::vector<std::string> channels = {"R", "G", "B", "A"};
-  const bool want_n = std::find(request.aovs.begin(), request.aovs.end(), "N") != request.aovs.end();
+  const bool want_n =
+      std::find(request.aovs.begin(), request.aovs.end(), "N") != request.aovs.end();
   if (want_n) {
     NormalAovPixelShader normal_ps;
     aov_pass(renderer, prepared.mesh, surface_vs, normal_ps, base, glm::vec4(0), buf.normal);
   }
-  const bool want_mask = std::find(request.aovs.begin(), request.aovs.end(), "mask") != request.aovs.end();
+  const bool want_mask =
+      std::find(request.aovs.begin(), request.aovs.end(), "mask") != request.aovs.end();
   if (want_mask) {
     clear_framebuffer(renderer, buf.mask, base.width, base.height, glm::vec4(0), 1.0f);
     for (size_t i = 0; i < scene.lights.size(); ++i) {
       const double threshold =
-          scene.highlights ? light_settings(*scene.highlights, i, *prepared.highlights).projector.threshold
-                           : highlight::ProjectorParams{}.threshold;
+          scene.highlights
+              ? light_settings(*scene.highlights, i, *prepared.highlights).projector.threshold
+              : highlight::ProjectorParams{}.threshold;
       SpecularMaskPixelShader mask_ps(uniforms, int(i), float(threshold));
       aov_pass(renderer, prepared.mesh, surface_vs, mask_ps, base, glm::vec4(0), buf.mask_light);
       for (size_t k = 0; k < buf.mask.color.size(); ++k)
@@ -424,7 +428,8 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   if (want_coverage) {
     clear_framebuffer(renderer, buf.coverage, base.width, base.height, glm::vec4(0), 1.0f);
     std::copy(base.depth.begin(), base.depth.end(), buf.coverage.depth.begin());
-    if (scene.highlights) draw_highlights(uniforms, buf.coverage, raster::BlendMode::kPremultipliedOver);
+    if (scene.highlights)
+      draw_highlights(uniforms, buf.coverage, raster::BlendMode::kPremultipliedOver);
   }
   result.times.aov_passes = ms_since(t0);
 
@@ -442,7 +447,8 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   const raster::Framebuffer& coverage = ss > 1 ? resolved_coverage : buf.coverage;
   // Depth resolves as the mean of view depths over the samples.
   std::vector<float>& view_depth = buf.view_depth;
-  const bool want_z = std::find(request.aovs.begin(), request.aovs.end(), "Z") != request.aovs.end();
+  const bool want_z =
+      std::find(request.aovs.begin(), request.aovs.end(), "Z") != request.aovs.end();
   if (want_z) {
     view_depth.assign(size_t(width) * height, 0.0f);
     const double n = scene.camera.near, f = scene.camera.far;
@@ -478,7 +484,10 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   enum class Aov : uint8_t { kZ, kN, kMask, kHighlight };
   std::vector<Aov> kinds;
   for (const auto& aov : request.aovs)
-    kinds.push_back(aov == "Z" ? Aov::kZ : aov == "N" ? Aov::kN : aov == "mask" ? Aov::kMask : Aov::kHighlight);
+    kinds.push_back(aov == "Z"      ? Aov::kZ
+                    : aov == "N"    ? Aov::kN
+                    : aov == "mask" ? Aov::kMask
+                                    : Aov::kHighlight);
   static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "colour rows are copied as floats");
   parallel_for(pool_, height, rows_per_chunk, [&](int64_t y0, int64_t y1) {
     const size_t begin = size_t(y0) * width, end = size_t(y1) * width;
@@ -492,14 +501,20 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
         size_t k = 4;
         for (const Aov kind : kinds) {
           switch (kind) {
-            case Aov::kZ: px[k++] = view_depth[i]; break;
+            case Aov::kZ:
+              px[k++] = view_depth[i];
+              break;
             case Aov::kN: {
               const glm::vec4 nn = normals.color[i];
               px[k++] = nn.x, px[k++] = nn.y, px[k++] = nn.z;
               break;
             }
-            case Aov::kMask: px[k++] = mask.color[i].r; break;
-            case Aov::kHighlight: px[k++] = coverage.color[i].a; break;
+            case Aov::kMask:
+              px[k++] = mask.color[i].r;
+              break;
+            case Aov::kHighlight:
+              px[k++] = coverage.color[i].a;
+              break;
           }
         }
       }
@@ -523,8 +538,9 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   // Never let a NaN reach an output: a shader bug must fail loudly, not paint.
   for (int64_t bad : first_bad)
     if (bad >= 0)
-      throw std::runtime_error("internal error: pixel (" + std::to_string(size_t(bad) / nc % width) +
-                               ", " + std::to_string(size_t(bad) / nc / width) + ") channel " +
+      throw std::runtime_error("internal error: pixel (" +
+                               std::to_string(size_t(bad) / nc % width) + ", " +
+                               std::to_string(size_t(bad) / nc / width) + ") channel " +
                                channels[size_t(bad) % nc] + " is not finite");
   result.times.resolve = ms_since(t0);
   result.times.total = ms_since(t_frame);

@@ -29,10 +29,10 @@ void read_image(JsonReader& r, ImageDesc& image) {
 }
 
 void read_camera(JsonReader& r, CameraDesc& c) {
-  c.projection = r.choice("projection", "perspective", {"perspective", "orthographic"}) ==
-                         "perspective"
-                     ? Projection::kPerspective
-                     : Projection::kOrthographic;
+  c.projection =
+      r.choice("projection", "perspective", {"perspective", "orthographic"}) == "perspective"
+          ? Projection::kPerspective
+          : Projection::kOrthographic;
   c.position = r.vec3("position", c.position);
   c.target = r.vec3("target", c.target);
   c.up = unit(r, "up", c.up);
@@ -66,7 +66,7 @@ void read_light(JsonReader& r, Light& l) {
 
 void read_material(JsonReader& r, Material& m) {
   const std::string s = r.choice("shading", "phong", {"phong", "gouraud", "cartoon"});
-  m.model = s == "phong" ? ShadingModel::kPhong
+  m.model = s == "phong"     ? ShadingModel::kPhong
             : s == "gouraud" ? ShadingModel::kGouraud
                              : ShadingModel::kCartoon;
   m.albedo = rgb(r, "albedo", m.albedo);
@@ -137,7 +137,8 @@ void read_animation(JsonReader& r, Animation& a) {
 
 void read_projector_params(JsonReader& r, highlight::ProjectorParams& p) {
   p.threshold = r.number("threshold", p.threshold, 0.0, 0.999999);
-  if (!r.is_string("radius_bound")) p.radius_bound = r.number("radius_bound", p.radius_bound, 1e-12, kHuge);
+  if (!r.is_string("radius_bound"))
+    p.radius_bound = r.number("radius_bound", p.radius_bound, 1e-12, kHuge);
   p.up = r.choice("up", p.up == highlight::UpAxis::kEMin ? "e_min" : "e_max", {"e_min", "e_max"}) ==
                  "e_min"
              ? highlight::UpAxis::kEMin
@@ -175,8 +176,9 @@ void read_highlights(JsonReader& r, HighlightDesc& h, const std::filesystem::pat
   h.texture.size = r.integer("texture_size", h.texture.size, 8, 4096);
   h.color = rgb(r, "color", h.color);
   h.intensity = float(r.number("intensity", h.intensity, 0, kHuge));
-  h.blend = r.choice("blend", "over", {"over", "add"}) == "over" ? raster::BlendMode::kPremultipliedOver
-                                                                  : raster::BlendMode::kAdd;
+  h.blend = r.choice("blend", "over", {"over", "add"}) == "over"
+                ? raster::BlendMode::kPremultipliedOver
+                : raster::BlendMode::kAdd;
   if (r.is_string("radius_bound")) {
     h.radius_bound = r.choice("radius_bound", "mesh", {"mesh", "ball"}) == "mesh"
                          ? HighlightDesc::RadiusBound::kMesh

@@ -24,8 +24,10 @@ Coverage measure(const std::string& mesh_json, double threshold, const std::stri
     "camera": {"projection": "orthographic", "position": [0, 0, 6], "height": 3.2},
     "lights": [{"type": "directional", "direction": [0.5, 0.6, 1.0]}],
     "material": {"ks": 0},
-    "mesh": )" + mesh_json + R"(,
-    "highlights": {"texture": "circle", "threshold": )" + std::to_string(threshold) + extra + "}}";
+    "mesh": )" + mesh_json +
+                           R"(,
+    "highlights": {"texture": "circle", "threshold": )" +
+                           std::to_string(threshold) + extra + "}}";
   const Scene scene = parse_scene(text, "coverage.json");
   ThreadPool pool(2);
   const PreparedScene prepared = prepare_scene(scene, pool);
@@ -68,21 +70,24 @@ TEST_CASE("circle highlight covers the thresholded Phong region: sphere") {
 }
 
 TEST_CASE("circle highlight covers the thresholded Phong region: ellipsoid") {
-  const Coverage c =
-      measure(R"({"procedural": "ellipsoid", "radii": [1.3, 0.9, 0.7], "resolution_u": 96, "resolution_v": 48})", 0.9);
+  const Coverage c = measure(
+      R"({"procedural": "ellipsoid", "radii": [1.3, 0.9, 0.7], "resolution_u": 96, "resolution_v": 48})",
+      0.9);
   CHECK(c.mask > 300);
   CHECK(c.iou > 0.58);
 }
 
 TEST_CASE("circle highlight covers the thresholded Phong region: torus") {
   const Coverage c = measure(
-      R"({"procedural": "torus", "major_radius": 1.0, "minor_radius": 0.45, "resolution_u": 96, "resolution_v": 48})", 0.9);
+      R"({"procedural": "torus", "major_radius": 1.0, "minor_radius": 0.45, "resolution_u": 96, "resolution_v": 48})",
+      0.9);
   CHECK(c.mask > 200);
   CHECK(c.iou > 0.8);
 }
 
 TEST_CASE("a scene without highlights computes no curvature and draws no highlight") {
-  const Scene scene = parse_scene(R"({"mesh": {"procedural": "sphere"}, "image": {"width": 32, "height": 32}})", "plain.json");
+  const Scene scene = parse_scene(
+      R"({"mesh": {"procedural": "sphere"}, "image": {"width": 32, "height": 32}})", "plain.json");
   ThreadPool pool(1);
   const PreparedScene prepared = prepare_scene(scene, pool);
   CHECK_FALSE(prepared.highlights.has_value());

@@ -50,8 +50,8 @@ TEST_CASE("one projector per highlight region") {
     }
     for (size_t i = 0; i < all.size(); ++i)
       for (size_t j = i + 1; j < all.size(); ++j)
-        overlapping_without += all[i].light == all[j].light &&
-                               share_a_triangle(all[i].triangles, all[j].triangles);
+        overlapping_without +=
+            all[i].light == all[j].light && share_a_triangle(all[i].triangles, all[j].triangles);
   }
   // The knot does have overlapping projectors without the option (else this tests nothing).
   CHECK(overlapping_without > 0);

@@ -44,7 +44,8 @@ TEST_CASE("every section is read") {
     "mesh": {"procedural": "torus", "major_radius": 2, "minor_radius": 0.5, "resolution_u": 12},
     "transform": {"translate": [1, 0, 0], "scale": 2, "rotate": {"axis": [1, 0, 0], "degrees": 90}},
     "animation": {"degrees_per_frame": 3, "frames": 120}
-  })", "scenes/b.json");
+  })",
+                              "scenes/b.json");
   CHECK(s.image.width == 64);
   CHECK(s.image.samples == 2);
   CHECK(s.image.background.g == doctest::Approx(0.2));
@@ -86,18 +87,20 @@ TEST_CASE("bad values name their place") {
         "scenes/test.json: /image/width: must be an integer in [1, 16384], got 0");
   CHECK(error_of(R"({"mesh": {"procedural": "sphere"}, "image": {"width": "big"}})") ==
         "scenes/test.json: /image/width: expected an integer");
-  CHECK(error_of(R"({"mesh": {"procedural": "blob"}})").find("/mesh/procedural: \"blob\" is not one of") !=
-        std::string::npos);
-  CHECK(error_of(R"({"mesh": {"procedural": "sphere", "file": "x.off"}})").find(
-            "give exactly one of") != std::string::npos);
+  CHECK(error_of(R"({"mesh": {"procedural": "blob"}})")
+            .find("/mesh/procedural: \"blob\" is not one of") != std::string::npos);
+  CHECK(error_of(R"({"mesh": {"procedural": "sphere", "file": "x.off"}})")
+            .find("give exactly one of") != std::string::npos);
   CHECK(error_of(R"({"mesh": {"procedural": "sphere"}, "camera": {"near": 5, "far": 1}})") ==
         "scenes/test.json: /camera/far: must be greater than near");
   CHECK(error_of(R"({"mesh": {"procedural": "sphere"}, "camera": {"up": [0, 0, 0]}})") ==
         "scenes/test.json: /camera/up: must be a non-zero vector");
   CHECK(error_of(R"({"mesh": {"procedural": "sphere"}, "lights": []})") ==
         "scenes/test.json: /lights: an empty list: give at least one light");
-  CHECK(error_of(R"({"mesh": {"procedural": "sphere"}, "material": {"ramp": {"thresholds": [0.5], "levels": [1]}}})") ==
-        "scenes/test.json: /material/ramp/levels: needs one more entry than thresholds");
+  CHECK(
+      error_of(
+          R"({"mesh": {"procedural": "sphere"}, "material": {"ramp": {"thresholds": [0.5], "levels": [1]}}})") ==
+      "scenes/test.json: /material/ramp/levels: needs one more entry than thresholds");
   CHECK(error_of(R"({"mesh": {"procedural": "sphere"}, "camera": {"position": [0, 1]}})") ==
         "scenes/test.json: /camera/position: expected 3 numbers [x, y, z]");
 }

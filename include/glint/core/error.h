@@ -37,11 +37,11 @@ class InputError : public std::runtime_error {
 };
 
 // An internal invariant that must hold whatever the input (pbrt's CHECK): always on.
-#define GLINT_CHECK(cond)                                                                  \
-  do {                                                                                     \
-    if (!(cond))                                                                           \
-      throw std::logic_error(std::string(__FILE__) + ":" + std::to_string(__LINE__) +      \
-                             ": check failed: " #cond);                                    \
+#define GLINT_CHECK(cond)                                                             \
+  do {                                                                                \
+    if (!(cond))                                                                      \
+      throw std::logic_error(std::string(__FILE__) + ":" + std::to_string(__LINE__) + \
+                             ": check failed: " #cond);                               \
   } while (0)
 
 }  // namespace glint

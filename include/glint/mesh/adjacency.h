@@ -23,7 +23,7 @@ namespace glint {
 
 struct MeshAdjacency {
   std::vector<int32_t> vertex_triangle_offsets;  // #V + 1
-  std::vector<int32_t> vertex_triangles;         // incident triangles of v at [offsets[v], offsets[v+1])
+  std::vector<int32_t> vertex_triangles;  // incident triangles of v at [offsets[v], offsets[v+1])
   std::vector<std::array<int32_t, 3>> triangle_neighbors;  // #F, -1 across boundary/non-manifold
 };
 

@@ -21,8 +21,8 @@
 namespace glint {
 
 struct TriangleMesh {
-  std::vector<glm::dvec3> positions;            // #V, object space
-  std::vector<glm::dvec3> normals;              // #V, unit, outward (empty until computed)
+  std::vector<glm::dvec3> positions;              // #V, object space
+  std::vector<glm::dvec3> normals;                // #V, unit, outward (empty until computed)
   std::vector<std::array<int32_t, 3>> triangles;  // #F, counter-clockwise from outside
   std::string source;  // file path or procedural description, used in messages
 

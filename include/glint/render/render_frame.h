@@ -14,8 +14,8 @@
 #include "glint/curvature/curvature_tensor.h"
 #include "glint/highlight/principal_frames.h"
 #include "glint/highlight/projector_set.h"
-#include "glint/mesh/adjacency.h"
 #include "glint/image/image.h"
+#include "glint/mesh/adjacency.h"
 #include "glint/mesh/load_mesh.h"
 #include "glint/mesh/triangle_mesh.h"
 #include "glint/raster/pipeline.h"
@@ -43,7 +43,7 @@ struct PreparedScene {
   TriangleMesh mesh;
   MeshLoadReport load_report;
   std::optional<HighlightResources> highlights;  // only when the scene has highlights
-  double load_ms = 0;        // reading or building the mesh
+  double load_ms = 0;                            // reading or building the mesh
   double preprocess_ms = 0;  // adjacency, curvature, textures (0 when not needed)
 };
 
@@ -73,7 +73,7 @@ struct FrameTimes {
 struct FrameResult {
   Image image;  // channels R, G, B, A, then the AOVs' channels in request order
   FrameTimes times;
-  raster::DrawStats stats;  // of the base pass
+  raster::DrawStats stats;                                // of the base pass
   std::vector<highlight::HighlightProjector> projectors;  // light by light, seed order
   int64_t triangles_visited = 0;                          // by all restriction walks
 };

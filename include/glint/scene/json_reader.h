@@ -27,7 +27,9 @@ class JsonReader {
   const std::string& file() const { return file_; }
   const std::string& pointer() const { return pointer_; }
   bool has(const std::string& key);  // marks the key known
-  bool is_string(const std::string& key) const { return value_.contains(key) && value_[key].is_string(); }
+  bool is_string(const std::string& key) const {
+    return value_.contains(key) && value_[key].is_string();
+  }
 
   double number(const std::string& key, double fallback, double min, double max);
   int integer(const std::string& key, int fallback, int min, int max);

@@ -41,7 +41,8 @@ class HighlightVertexShader final : public raster::VertexShader {
 class HighlightPixelShader final : public raster::PixelShader {
  public:
   HighlightPixelShader(const raster::Texture& texture, glm::vec4 tint);
-  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override;
+  void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color,
+                    uint8_t* keep) const override;
 
  private:
   const raster::Texture& texture_;

@@ -25,7 +25,7 @@ namespace glint {
 enum class ShadingModel { kPhong, kGouraud, kCartoon };
 
 struct CartoonRamp {
-  std::vector<float> thresholds = {0.15f, 0.6f};  // increasing, in N.L
+  std::vector<float> thresholds = {0.15f, 0.6f};    // increasing, in N.L
   std::vector<float> levels = {0.25f, 0.6f, 1.0f};  // thresholds.size() + 1 diffuse factors
 };
 
@@ -43,15 +43,15 @@ enum class LightKind { kDirectional, kPoint };
 struct Light {
   LightKind kind = LightKind::kDirectional;
   glm::dvec3 direction = glm::dvec3(0.57735026918962573);  // world, unit, towards the light
-  glm::dvec3 position = glm::dvec3(0, 5, 5);                 // world (point lights)
-  glm::vec3 color = glm::vec3(1.0f);                         // linear RGB radiance scale
+  glm::dvec3 position = glm::dvec3(0, 5, 5);               // world (point lights)
+  glm::vec3 color = glm::vec3(1.0f);                       // linear RGB radiance scale
 };
 
 // Where the eye is, as the shading needs it (world space).
 struct ViewPoint {
   bool orthographic = false;
-  glm::dvec3 eye = glm::dvec3(0, 0, 4);             // perspective: the eye position
-  glm::dvec3 to_eye = glm::dvec3(0, 0, 1);          // orthographic: unit direction to the eye
+  glm::dvec3 eye = glm::dvec3(0, 0, 4);     // perspective: the eye position
+  glm::dvec3 to_eye = glm::dvec3(0, 0, 1);  // orthographic: unit direction to the eye
 };
 
 }  // namespace glint

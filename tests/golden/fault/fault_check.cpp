@@ -23,8 +23,8 @@ int main(int argc, char** argv) {
           glint::load_manifest(std::filesystem::path(argv[2]) / "manifest.json");
       const glint::SceneCheck c = glint::check_scene(scene, argv[2], manifest, pool);
       std::cout << glint::status_name(c.status) << " " << c.name << ": " << c.message << "\n";
-      std::cout << "max error " << c.image.max_error << ", " << c.image.pixels_over_fail
-                << " of " << c.image.pixels << " pixels over fail\n";
+      std::cout << "max error " << c.image.max_error << ", " << c.image.pixels_over_fail << " of "
+                << c.image.pixels << " pixels over fail\n";
       return c.status == glint::SceneCheck::Status::kFail ? 0 : 1;
     }
     std::cerr << "no scene " << name << "\n";
