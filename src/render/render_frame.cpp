@@ -86,7 +86,6 @@ HighlightResources prepare_highlights(const Scene& scene, const TriangleMesh& me
   HighlightResources h;
   auto t0 = Clock::now();
   h.adjacency = build_adjacency(mesh);
-  h.triangles = mesh.triangles;
   h.adjacency_ms = ms_since(t0);
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
   for (const glm::dvec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
@@ -141,9 +140,9 @@ highlight::HighlightSettings light_settings(const HighlightDesc& desc, size_t li
 // interpolated anisotropy weight w: e_max = normalize(w e_max + (1 - w) f), e_max aligned
 // to f first. w = 1 (clearly anisotropic) leaves the curvature frame untouched; w = 0 gives
 // exactly the camera-aligned frame, so the sphere's highlight stays still.
-void orient_by_camera(const HighlightResources& res, const glm::dvec3& reference,
-                      highlight::SpecularPoint& p) {
-  const std::array<int32_t, 3>& v = res.triangles[size_t(p.triangle)];
+void orient_by_camera(const TriangleMesh& mesh, const HighlightResources& res,
+                      const glm::dvec3& reference, highlight::SpecularPoint& p) {
+  const std::array<int32_t, 3>& v = mesh.triangles[size_t(p.triangle)];
   const double w = std::clamp(p.alpha * res.curvature.anisotropy_weight[size_t(v[0])] +
                                   p.beta * res.curvature.anisotropy_weight[size_t(v[1])] +
                                   p.gamma * res.curvature.anisotropy_weight[size_t(v[2])],
@@ -269,7 +268,8 @@ void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
       highlight::HighlightProjector hp;
       hp.light = int32_t(i);
       hp.point = p;
-      if (!desc.fallback_reference_given) orient_by_camera(res, reference, hp.point);
+      if (!desc.fallback_reference_given)
+        orient_by_camera(prepared_.mesh, res, reference, hp.point);
       hp.projector = highlight::make_projector(hp.point, settings.projector);
       hp.visited =
           highlight::restrict_projector(prepared_.mesh, res.adjacency, hp.projector, p.triangle,

@@ -31,7 +31,6 @@ struct SurfaceUniforms;
 // object space (it holds under the object's rigid motion), and the highlight texture.
 struct HighlightResources {
   MeshAdjacency adjacency;
-  std::vector<std::array<int32_t, 3>> triangles;  // the mesh's, for interpolating per-vertex data
   CurvatureField curvature;
   highlight::PrincipalFrames frames;  // from `curvature`
   raster::Texture texture;
