@@ -75,12 +75,39 @@ enum class Outcome : uint8_t { kNone, kDegenerate, kRankDeficient, kOutside, kRe
 
 struct TriangleSolution {
   Outcome outcome = Outcome::kNone;
-  bool ridge = false;  // rank 1, solved with options.ridges (a line of solutions)
+  bool ridge = false;   // rank 1, solved with options.ridges (a line of solutions)
+  bool culled = false;  // kResidual from residual_exceeds_everywhere, without a solve
   double alpha = 0, beta = 0;
   double relative_residual = 0;
 };
 
 Eigen::Vector3d to_eigen(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+
+// True when no point of the triangle grown by eps can pass the residual test, so that the
+// solve may be skipped: the kept points are exactly those without this test.
+//
+// The residual at barycentrics b is r(b) = b_0 D_0 + b_1 D_1 + b_2 D_2 (A x - b of the solve,
+// x = (b_0, b_1)). A solution is kept only if b lies in P = {sum b = 1, -eps <= b_k <= 1 + eps}
+// AND |r(b)| <= max_relative_residual * d_max; the least-squares b minimises |r| over the
+// plane, so if |r| exceeds the threshold all over P, every outcome is a rejection (residual,
+// or outside when the minimiser leaves P). For a unit u, |r(b)| >= u.r(b) = sum b_k c_k with
+// c_k = u.D_k, a linear function whose minimum over P is at one of P's vertices, the
+// permutations of (1 + eps, -eps, 0); it is at least (1 + eps) c_min - eps c_max. u is the
+// direction of D_0 + D_1 + D_2: far from the highlight the D_k nearly agree and the bound is
+// close to |D|, which culls almost every triangle of a mesh. A margin of 1e-9 d_max covers the
+// rounding of the solve's own residual (~1e-15 relative).
+bool residual_exceeds_everywhere(const glm::dvec3 d[3], double d_max,
+                                 const SpecularPointOptions& options) {
+  const glm::dvec3 sum = (d[0] + d[1]) + d[2];
+  const double len = glm::length(sum);
+  if (!(len > 1e-12)) return false;
+  const glm::dvec3 u = sum / len;
+  const double c0 = glm::dot(u, d[0]), c1 = glm::dot(u, d[1]), c2 = glm::dot(u, d[2]);
+  const double c_min = std::min({c0, c1, c2}), c_max = std::max({c0, c1, c2});
+  const double eps = options.barycentric_eps;
+  const double lower = (1.0 + eps) * c_min - eps * c_max;
+  return lower > (options.max_relative_residual + 1e-9) * d_max;
+}
 
 // f(alpha, beta) = N^.H^ with N, H the affine interpolants (defined outside the triangle too),
 // and its gradient with respect to (alpha, beta).
@@ -172,6 +199,12 @@ TriangleSolution solve_triangle(const TriangleMesh& mesh, const std::array<int32
     }
     d[k] = n[k] - h[k];
     d_max = std::max(d_max, glm::length(d[k]));
+  }
+  if (options.cull_by_bound && options.solve == SpecularSolve::kLinear &&
+      residual_exceeds_everywhere(d, d_max, options)) {
+    s.outcome = Outcome::kResidual;
+    s.culled = true;
+    return s;
   }
   Eigen::Matrix<double, 3, 2> A;
   A.col(0) = to_eigen(d[0] - d[2]);
@@ -385,6 +418,7 @@ std::vector<SpecularPoint> find_specular_points(const TriangleMesh& mesh,
         continue;
       case Outcome::kResidual:
         ++st.residual_rejected;
+        st.residual_bound += s.culled;
         continue;
       case Outcome::kNone:
         continue;

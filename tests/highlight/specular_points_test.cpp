@@ -163,16 +163,27 @@ TEST_CASE("rank-deficient: flat plane under a directional light and an orthograp
   const ProceduralMesh pm = plane(2.0, 6);
   ThreadPool pool(1);
   SpecularPointStats st;
+  SpecularPointOptions o;
+  o.cull_by_bound = false;  // the bound would reject these first (as residual): test the solve
   // D_i constant and non-zero.
   auto pts = find_specular_points(pm.mesh, frames_from_truth(pm), directional({1, 2, 0}),
-                                  orthographic({0, 1, 1}), {}, pool, &st);
+                                  orthographic({0, 1, 1}), o, pool, &st);
   CHECK(pts.empty());
   CHECK(st.rank_deficient == pm.mesh.triangle_count());
-  // D_i = 0 exactly (N = H everywhere): still no crash, no NaN, no point.
-  pts = find_specular_points(pm.mesh, frames_from_truth(pm), directional({0, 1, 0}),
-                             orthographic({0, 1, 0}), {}, pool, &st);
+  // With the bound: the same (no) points, every triangle culled without a solve.
+  pts = find_specular_points(pm.mesh, frames_from_truth(pm), directional({1, 2, 0}),
+                             orthographic({0, 1, 1}), {}, pool, &st);
   CHECK(pts.empty());
-  CHECK(st.rank_deficient == pm.mesh.triangle_count());
+  CHECK(st.residual_bound == pm.mesh.triangle_count());
+  // D_i = 0 exactly (N = H everywhere): still no crash, no NaN, no point; the bound cannot
+  // decide (its direction is undefined) and leaves it to the rank test.
+  for (bool cull : {false, true}) {
+    o.cull_by_bound = cull;
+    pts = find_specular_points(pm.mesh, frames_from_truth(pm), directional({0, 1, 0}),
+                               orthographic({0, 1, 0}), o, pool, &st);
+    CHECK(pts.empty());
+    CHECK(st.rank_deficient == pm.mesh.triangle_count());
+  }
 }
 
 namespace {
@@ -364,6 +375,75 @@ TEST_CASE("result does not depend on the thread count") {
   }
 }
 
+TEST_CASE("the residual bound skips solves without changing a single point") {
+  // Surfaces with one, several and ridge-like maxima; directional and point lights;
+  // orthographic and perspective eyes; ridges on and off. With the bound the points must be
+  // bit-identical to the full solve's, and most triangles must be culled.
+  SurfaceParams torus_params;
+  torus_params.kind = SurfaceKind::kTorus;
+  SurfaceParams knot_params;
+  knot_params.kind = SurfaceKind::kTorusKnot;
+  SurfaceParams cylinder_params;
+  cylinder_params.kind = SurfaceKind::kCylinder;
+  const ProceduralMesh meshes[] = {sphere(1.0, 12, 6),
+                                   sphere(1.0, 32, 16),
+                                   ellipsoid({1, 0.7, 0.5}, 48, 24),
+                                   make_procedural(torus_params),
+                                   make_procedural(knot_params),
+                                   make_procedural(cylinder_params)};
+  ThreadPool pool(2);
+  int64_t triangles = 0, culled = 0, points = 0;
+  for (const ProceduralMesh& pm : meshes) {
+    for (int config = 0; config < 24; ++config) {
+      const glm::dvec3 dir =
+          glm::normalize(glm::dvec3(std::cos(1.3 * config), 0.6 - 0.2 * config, 1.0));
+      ObjectLight l = directional(dir);
+      if (config % 2) {
+        l.kind = LightKind::kPoint;
+        l.position = 4.0 * dir;
+      }
+      ObjectEye e = orthographic(glm::normalize(glm::dvec3(0.2, -0.1 * config, 1)));
+      if (config % 4 >= 2) {
+        e.orthographic = false;
+        e.position = {0.3, 0.2 * config - 0.5, 4};
+      }
+      SpecularPointOptions full;
+      full.cull_by_bound = false;
+      full.ridges = config % 8 >= 4;
+      // Tight thresholds put kept points' residuals close to the threshold, where a bound
+      // that is not a true lower bound would drop them.
+      full.max_relative_residual = config < 8 ? 0.25 : config < 16 ? 0.05 : 0.02;
+      SpecularPointOptions culling = full;
+      culling.cull_by_bound = true;
+      SpecularPointStats st_full, st_cull;
+      const auto a =
+          find_specular_points(pm.mesh, frames_from_truth(pm), l, e, full, pool, &st_full);
+      const auto b =
+          find_specular_points(pm.mesh, frames_from_truth(pm), l, e, culling, pool, &st_cull);
+      REQUIRE(a.size() == b.size());
+      for (size_t i = 0; i < a.size(); ++i) {
+        CHECK(a[i].triangle == b[i].triangle);
+        CHECK(a[i].alpha == b[i].alpha);
+        CHECK(a[i].beta == b[i].beta);
+        CHECK(a[i].position == b[i].position);
+        CHECK(a[i].e_max == b[i].e_max);
+        CHECK(a[i].merged == b[i].merged);
+        CHECK(a[i].relative_residual == b[i].relative_residual);
+      }
+      CHECK(st_full.residual_bound == 0);
+      CHECK(st_cull.candidates == st_full.candidates);
+      CHECK(st_cull.rank_deficient + st_cull.outside + st_cull.residual_rejected ==
+            st_full.rank_deficient + st_full.outside + st_full.residual_rejected);
+      triangles += st_cull.triangles;
+      culled += st_cull.residual_bound;
+      points += int64_t(b.size());
+    }
+  }
+  CHECK(points >= 40);                 // the comparison saw points
+  CHECK(culled > triangles * 7 / 10);  // and the bound does its job
+  MESSAGE("bound culled " << culled << " of " << triangles << " triangles");
+}
+
 TEST_CASE("cylinder (a ridge of maxima): rank-deficient everywhere, no point, no NaN") {
   // Documented limitation (docs/highlights.md): a change here must update the docs.
   SurfaceParams sp;
@@ -373,9 +453,11 @@ TEST_CASE("cylinder (a ridge of maxima): rank-deficient everywhere, no point, no
   const ProceduralMesh pm = make_procedural(sp);
   ThreadPool pool(1);
   SpecularPointStats st;
+  SpecularPointOptions o;
+  o.cull_by_bound = false;  // away from the ridge the bound would reject first
   const glm::dvec3 L = glm::normalize(glm::dvec3(0.3, 0.5, 1));
   const auto pts = find_specular_points(pm.mesh, frames_from_truth(pm), directional(L),
-                                        orthographic(L), {}, pool, &st);
+                                        orthographic(L), o, pool, &st);
   CHECK(pts.empty());
   CHECK(st.rank_deficient == pm.mesh.triangle_count());
 }

@@ -89,6 +89,12 @@ struct SpecularPointOptions {
   double merge_tolerance = 0.5;
   // kExact: Newton iterations on (alpha, beta) from the linear solution.
   int newton_iterations = 12;
+  // kLinear: skip the solve of a triangle when a cheap lower bound on the residual over the
+  // whole eps-grown triangle already exceeds the residual threshold (specular_points.cpp,
+  // residual_exceeds_everywhere). Exact: the points are the same with it on or off; only the
+  // counters differ (such a triangle counts as residual-rejected, never as outside or
+  // rank-deficient). Far from the highlight nearly every triangle is culled this way.
+  bool cull_by_bound = true;
 };
 
 // One maximum specular point.
@@ -112,6 +118,7 @@ struct SpecularPointStats {
   int64_t rank_deficient = 0;
   int64_t outside = 0;  // solution outside [-eps, 1 + eps]
   int64_t residual_rejected = 0;
+  int64_t residual_bound = 0;    // of residual_rejected: by the bound, without a solve
   int64_t candidates = 0;        // passed all per-triangle tests
   int64_t ridge_candidates = 0;  // of which rank-1 (SpecularPointOptions::ridges)
   int64_t merged_away = 0;       // candidates dropped as duplicates (ridges not counted)
