@@ -222,9 +222,12 @@ struct FrameRenderer::Buffers {
   raster::Framebuffer base, normal, mask, mask_light, coverage, resolved;
   std::vector<float> view_depth;
   highlight::RestrictionWorkspace walk;
-  std::vector<int32_t> vertex_slot;  // #V: local index + 1 in the current projector's draw
-  std::vector<int32_t> local_vertices;
-  std::vector<std::array<int32_t, 3>> local_triangles;
+  // The highlight draw (draw_highlights): #V scratch, its vertex buffer, triangles and
+  // per-projector projections.
+  std::vector<int32_t> vertex_slot;
+  std::vector<HighlightVertex> highlight_vertices;
+  std::vector<std::array<int32_t, 3>> highlight_triangles;
+  std::vector<HighlightProjection> projections;
 };
 
 FrameRenderer::FrameRenderer(const Scene& scene, const PreparedScene& prepared, ThreadPool& pool)
@@ -287,43 +290,49 @@ void FrameRenderer::draw_highlights(const SurfaceUniforms& uniforms, raster::Fra
   const HighlightDesc& desc = *scene_.highlights;
   const TriangleMesh& mesh = prepared_.mesh;
   Buffers& buf = *buffers_;
+  // One draw for all projectors (shading/highlight_shaders.h): per projector, in order, the
+  // vertices of its kept triangles (each once) and then those triangles.
   buf.vertex_slot.assign(size_t(mesh.vertex_count()), 0);
+  buf.highlight_vertices.clear();
+  buf.highlight_triangles.clear();
+  buf.projections.clear();
   for (const highlight::HighlightProjector& hp : result_.projectors) {
     if (hp.triangles.empty()) continue;
-    // Only the vertices of the kept triangles go through the vertex stage.
-    buf.local_vertices.clear();
-    buf.local_triangles.clear();
+    const int32_t projector = int32_t(buf.projections.size());
+    const glm::vec3 tint = desc.color * uniforms.lights[size_t(hp.light)].color * desc.intensity;
+    buf.projections.push_back({highlight::projector_clip_from_object(hp.projector), tint});
+    const size_t first_vertex = buf.highlight_vertices.size();
     for (int32_t t : hp.triangles) {
       std::array<int32_t, 3> local{};
       for (int k = 0; k < 3; ++k) {
         const int32_t v = mesh.triangles[size_t(t)][size_t(k)];
-        int32_t& slot = buf.vertex_slot[size_t(v)];
+        int32_t& slot = buf.vertex_slot[size_t(v)];  // index + 1 within this projector's
         if (slot == 0) {
-          buf.local_vertices.push_back(v);
-          slot = int32_t(buf.local_vertices.size());
+          buf.highlight_vertices.push_back({v, projector});
+          slot = int32_t(buf.highlight_vertices.size() - first_vertex);
         }
-        local[size_t(k)] = slot - 1;
+        local[size_t(k)] = int32_t(first_vertex) + slot - 1;
       }
-      buf.local_triangles.push_back(local);
+      buf.highlight_triangles.push_back(local);
     }
-    for (int32_t v : buf.local_vertices) buf.vertex_slot[size_t(v)] = 0;
-
-    const glm::vec3 rgb = desc.color * uniforms.lights[size_t(hp.light)].color * desc.intensity;
-    HighlightVertexShader vs(mesh, buf.local_vertices, uniforms.world_from_object,
-                             uniforms.clip_from_world,
-                             highlight::projector_clip_from_object(hp.projector));
-    HighlightPixelShader ps(prepared_.highlights->texture, glm::vec4(rgb, 1.0f));
-    raster::DrawCall call;
-    call.vertex_shader = &vs;
-    call.pixel_shader = &ps;
-    call.vertex_count = int32_t(buf.local_vertices.size());
-    call.triangles = buf.local_triangles.data();
-    call.triangle_count = int32_t(buf.local_triangles.size());
-    call.state.depth_test = raster::DepthTest::kLessEqual;
-    call.state.depth_write = false;
-    call.state.blend = blend;
-    renderer_.draw(call, target);
+    for (size_t i = first_vertex; i < buf.highlight_vertices.size(); ++i)
+      buf.vertex_slot[size_t(buf.highlight_vertices[i].vertex)] = 0;
   }
+  if (buf.highlight_triangles.empty()) return;
+
+  HighlightVertexShader vs(mesh, buf.highlight_vertices, buf.projections,
+                           uniforms.world_from_object, uniforms.clip_from_world);
+  HighlightPixelShader ps(prepared_.highlights->texture);
+  raster::DrawCall call;
+  call.vertex_shader = &vs;
+  call.pixel_shader = &ps;
+  call.vertex_count = int32_t(buf.highlight_vertices.size());
+  call.triangles = buf.highlight_triangles.data();
+  call.triangle_count = int32_t(buf.highlight_triangles.size());
+  call.state.depth_test = raster::DepthTest::kLessEqual;
+  call.state.depth_write = false;
+  call.state.blend = blend;
+  renderer_.draw(call, target);
 }
 
 FrameResult render_frame(const Scene& scene, const PreparedScene& prepared,

@@ -3,37 +3,40 @@
 namespace glint {
 
 HighlightVertexShader::HighlightVertexShader(const TriangleMesh& mesh,
-                                             const std::vector<int32_t>& vertices,
+                                             const std::vector<HighlightVertex>& vertices,
+                                             const std::vector<HighlightProjection>& projections,
                                              const glm::dmat4& world_from_object,
-                                             const glm::dmat4& clip_from_world,
-                                             const glm::dmat4& projector_clip_from_object)
+                                             const glm::dmat4& clip_from_world)
     : mesh_(mesh),
       vertices_(vertices),
+      projections_(projections),
       // The same expression as SurfaceVertexShader: the depth must match the base pass.
-      clip_from_object_(clip_from_world * world_from_object),
-      projector_(projector_clip_from_object) {}
+      clip_from_object_(clip_from_world * world_from_object) {}
 
 raster::VaryingLayout HighlightVertexShader::varyings() const {
   raster::VaryingLayout layout;
-  layout.count = 2;
+  layout.count = 5;
   layout.modes.fill(raster::Interpolation::kPerspective);
+  layout.modes[2] = layout.modes[3] = layout.modes[4] = raster::Interpolation::kFlat;
   return layout;
 }
 
 void HighlightVertexShader::shade_vertices(int32_t begin, int32_t end, glm::vec4* clip,
                                            float* varyings) const {
   for (int32_t i = begin; i < end; ++i) {
-    const glm::dvec4 p(mesh_.positions[size_t(vertices_[size_t(i)])], 1.0);
+    const HighlightVertex& hv = vertices_[size_t(i)];
+    const HighlightProjection& proj = projections_[size_t(hv.projector)];
+    const glm::dvec4 p(mesh_.positions[size_t(hv.vertex)], 1.0);
     clip[i - begin] = glm::vec4(clip_from_object_ * p);
-    const glm::dvec4 q = projector_ * p;  // orthographic: q.w = 1, kept for eq. 9's form
+    const glm::dvec4 q = proj.clip_from_object * p;  // orthographic: q.w = 1, kept for eq. 9
     float* out = varyings + size_t(i - begin) * raster::kMaxVaryings;
     out[0] = float(0.5 + 0.5 * q.x / q.w);
     out[1] = float(0.5 - 0.5 * q.y / q.w);
+    out[2] = proj.tint.r, out[3] = proj.tint.g, out[4] = proj.tint.b;
   }
 }
 
-HighlightPixelShader::HighlightPixelShader(const raster::Texture& texture, glm::vec4 tint)
-    : texture_(texture), tint_(tint) {
+HighlightPixelShader::HighlightPixelShader(const raster::Texture& texture) : texture_(texture) {
   sampler_.filter = raster::Filter::kBilinear;
   sampler_.address_u = sampler_.address_v = raster::AddressMode::kBorder;
   sampler_.border = glm::vec4(0.0f);
@@ -44,7 +47,7 @@ void HighlightPixelShader::shade_pixels(const raster::FragmentBatch& in, glm::ve
   for (int i = 0; i < in.count; ++i) {
     const float* v = in.varyings + size_t(i) * raster::kMaxVaryings;
     const glm::vec4 texel = raster::sample(texture_, sampler_, glm::vec2(v[0], v[1]));
-    color[i] = texel * tint_;
+    color[i] = texel * glm::vec4(v[2], v[3], v[4], 1.0f);
     keep[i] = texel.a > 0.0f;  // fully transparent texels write nothing
   }
 }
