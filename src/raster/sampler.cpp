@@ -12,7 +12,18 @@ namespace {
 // has no fractional bits left, and the conversion would overflow). NaN becomes 0.
 inline float sanitize(float t) {
   if (!(t == t)) return 0.0f;
-  return std::fmin(std::fmax(t, -1073741824.0f), 1073741824.0f);
+  constexpr float kLimit = 1073741824.0f;  // 2^30
+  return t < -kLimit ? -kLimit : (t > kLimit ? kLimit : t);
+}
+
+// std::floor of a sanitized coordinate (|t| <= 2^30), without the libm call the baseline
+// x86-64 target makes for it (roundss is SSE4.1): truncate, step down when that went up, and
+// keep floor's signed zero (floor(-0) = -0).
+inline float floor_sanitized(float t) {
+  float f = float(int32_t(t));
+  if (f > t) f -= 1.0f;
+  if (f == 0.0f) f = std::copysign(0.0f, t);
+  return f;
 }
 
 // Texel index i on an axis of `size` texels under `mode`; -1 means "the border colour".
@@ -34,25 +45,24 @@ inline glm::vec4 fetch(const Texture& tex, const SamplerState& st, int64_t i, in
   return tex.texels[size_t(j) * tex.width + size_t(i)];
 }
 
-}  // namespace
-
-glm::vec4 sample(const Texture& texture, const SamplerState& state, glm::vec2 uv) {
-  GLINT_CHECK(texture.width > 0 && texture.height > 0 &&
-              texture.texels.size() == size_t(texture.width) * texture.height);
+// One sample, after the texture's validity has been checked (sample, sample_batch).
+[[gnu::always_inline]] inline glm::vec4 sample_checked(const Texture& texture,
+                                                       const SamplerState& state, float u,
+                                                       float v) {
   const float w = float(texture.width), h = float(texture.height);
   if (state.filter == Filter::kNearest) {
     // The texel whose square contains (u w, v h): floor(u w). A coordinate exactly between
     // two texel centres' midpoint, i.e. on a texel boundary, picks the higher texel.
-    const int64_t i = int64_t(std::floor(sanitize(uv.x * w)));
-    const int64_t j = int64_t(std::floor(sanitize(uv.y * h)));
+    const int64_t i = int64_t(floor_sanitized(sanitize(u * w)));
+    const int64_t j = int64_t(floor_sanitized(sanitize(v * h)));
     return fetch(texture, state, address(i, texture.width, state.address_u),
                  address(j, texture.height, state.address_v));
   }
   // Bilinear, in this order: x = u w - 0.5; x0 = floor(x); fx = x - x0 (same for y);
   // top = t00 (1 - fx) + t10 fx; bottom = t01 (1 - fx) + t11 fx; result = top (1 - fy) +
   // bottom fy, per component, each product and sum rounded to float (no FMA).
-  const float x = sanitize(uv.x * w - 0.5f), y = sanitize(uv.y * h - 0.5f);
-  const float x0 = std::floor(x), y0 = std::floor(y);
+  const float x = sanitize(u * w - 0.5f), y = sanitize(v * h - 0.5f);
+  const float x0 = floor_sanitized(x), y0 = floor_sanitized(y);
   const float fx = x - x0, fy = y - y0;
   const int64_t i0 = int64_t(x0), j0 = int64_t(y0);
   const int64_t ia = address(i0, texture.width, state.address_u);
@@ -64,6 +74,24 @@ glm::vec4 sample(const Texture& texture, const SamplerState& state, glm::vec2 uv
   const glm::vec4 top = t00 * (1.0f - fx) + t10 * fx;
   const glm::vec4 bottom = t01 * (1.0f - fx) + t11 * fx;
   return top * (1.0f - fy) + bottom * fy;
+}
+
+void check_texture(const Texture& texture) {
+  GLINT_CHECK(texture.width > 0 && texture.height > 0 &&
+              texture.texels.size() == size_t(texture.width) * texture.height);
+}
+
+}  // namespace
+
+glm::vec4 sample(const Texture& texture, const SamplerState& state, glm::vec2 uv) {
+  check_texture(texture);
+  return sample_checked(texture, state, uv.x, uv.y);
+}
+
+void sample_batch(const Texture& texture, const SamplerState& state, int count, const float* u,
+                  const float* v, glm::vec4* out) {
+  check_texture(texture);
+  for (int i = 0; i < count; ++i) out[i] = sample_checked(texture, state, u[i], v[i]);
 }
 
 }  // namespace glint::raster

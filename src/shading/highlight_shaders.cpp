@@ -42,12 +42,18 @@ HighlightPixelShader::HighlightPixelShader(const raster::Texture& texture) : tex
   sampler_.border = glm::vec4(0.0f);
 }
 
+raster::VaryingStorage HighlightPixelShader::varying_storage() const {
+  return raster::VaryingStorage::kSoA;
+}
+
 void HighlightPixelShader::shade_pixels(const raster::FragmentBatch& in, glm::vec4* color,
                                         uint8_t* keep) const {
+  constexpr int B = raster::kFragmentBatch;
+  const float* v = in.varyings_soa;  // v[k * B + i]: u, v, then the flat tint r, g, b
+  raster::sample_batch(texture_, sampler_, in.count, v, v + B, color);
   for (int i = 0; i < in.count; ++i) {
-    const float* v = in.varyings + size_t(i) * raster::kMaxVaryings;
-    const glm::vec4 texel = raster::sample(texture_, sampler_, glm::vec2(v[0], v[1]));
-    color[i] = texel * glm::vec4(v[2], v[3], v[4], 1.0f);
+    const glm::vec4 texel = color[i];
+    color[i] = texel * glm::vec4(v[2 * B + i], v[3 * B + i], v[4 * B + i], 1.0f);
     keep[i] = texel.a > 0.0f;  // fully transparent texels write nothing
   }
 }

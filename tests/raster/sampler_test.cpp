@@ -105,3 +105,95 @@ TEST_CASE("sampler: nearest picks floor(u size); a texel boundary goes to the hi
   CHECK(sample(r, state(Filter::kNearest, AddressMode::kBorder, glm::vec4(7)), {0.99f, 0.5f}).r ==
         3.0f);
 }
+
+namespace {
+
+// sampler.h's documented order of operations, transcribed with std::floor and std::fmin /
+// std::fmax: the reference the sampler's own (libm-free) floor and clamp must match bit for
+// bit, signed zeros included.
+float reference_sanitize(float t) {
+  if (std::isnan(t)) return 0.0f;
+  return std::fmin(std::fmax(t, -1073741824.0f), 1073741824.0f);
+}
+
+int64_t reference_address(int64_t i, int size, AddressMode mode) {
+  if (mode == AddressMode::kClamp) return i < 0 ? 0 : (i >= size ? size - 1 : i);
+  if (mode == AddressMode::kWrap) return ((i % size) + size) % size;
+  return (i < 0 || i >= size) ? -1 : i;
+}
+
+glm::vec4 reference_fetch(const Texture& t, const SamplerState& s, int64_t i, int64_t j) {
+  return i < 0 || j < 0 ? s.border : t.texels[size_t(j) * t.width + size_t(i)];
+}
+
+glm::vec4 reference_sample(const Texture& t, const SamplerState& s, float u, float v) {
+  const float w = float(t.width), h = float(t.height);
+  if (s.filter == Filter::kNearest)
+    return reference_fetch(
+        t, s,
+        reference_address(int64_t(std::floor(reference_sanitize(u * w))), t.width, s.address_u),
+        reference_address(int64_t(std::floor(reference_sanitize(v * h))), t.height, s.address_v));
+  const float x = reference_sanitize(u * w - 0.5f), y = reference_sanitize(v * h - 0.5f);
+  const float x0 = std::floor(x), y0 = std::floor(y);
+  const float fx = x - x0, fy = y - y0;
+  const int64_t i0 = int64_t(x0), j0 = int64_t(y0);
+  const int64_t ia = reference_address(i0, t.width, s.address_u),
+                ib = reference_address(i0 + 1, t.width, s.address_u);
+  const int64_t ja = reference_address(j0, t.height, s.address_v),
+                jb = reference_address(j0 + 1, t.height, s.address_v);
+  const glm::vec4 top =
+      reference_fetch(t, s, ia, ja) * (1.0f - fx) + reference_fetch(t, s, ib, ja) * fx;
+  const glm::vec4 bottom =
+      reference_fetch(t, s, ia, jb) * (1.0f - fx) + reference_fetch(t, s, ib, jb) * fx;
+  return top * (1.0f - fy) + bottom * fy;
+}
+
+bool same_bits(const glm::vec4& a, const glm::vec4& b) {
+  for (int k = 0; k < 4; ++k)
+    if (std::signbit(a[k]) != std::signbit(b[k]) ||
+        !(a[k] == b[k] || (a[k] != a[k] && b[k] != b[k])))
+      return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "sampler: sample and sample_batch equal the documented order of operations, bit for bit") {
+  // A 5 x 3 texture with signed zeros and negative values, so a floor or a clamp that loses a
+  // zero's sign, or a texel one off, changes some result.
+  Texture t;
+  t.width = 5;
+  t.height = 3;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 5; ++i)
+      t.texels.push_back(glm::vec4(i == 2 ? -0.0f : float(i) - 1.5f, float(j) * 0.25f,
+                                   (i + j) % 2 ? -0.0f : 0.0f, 0.125f * float(i * j)));
+  std::vector<float> us, vs;
+  const float special[] = {0.0f, -0.0f,    0.1f,      0.5f,        1.0f, -1e-8f,     1e-8f, 0.2f,
+                           0.3f, -0.35f,   1.75f,     -2.5f,       3e9f, -3e9f,      1e30f, -1e30f,
+                           NAN,  INFINITY, -INFINITY, 0.19999999f, 0.6f, 0.70000005f};
+  for (float a : special)
+    for (float b : special) us.push_back(a), vs.push_back(b);
+  uint32_t seed = 12345;
+  for (int k = 0; k < 4000; ++k) {
+    seed = seed * 1664525u + 1013904223u;
+    const float a = float(int32_t(seed >> 8) % 4000) / 1000.0f - 1.5f;
+    seed = seed * 1664525u + 1013904223u;
+    const float b = float(int32_t(seed >> 8) % 4000) / 1000.0f - 1.5f;
+    us.push_back(a), vs.push_back(b);
+  }
+  for (Filter f : {Filter::kNearest, Filter::kBilinear})
+    for (AddressMode m : {AddressMode::kClamp, AddressMode::kWrap, AddressMode::kBorder}) {
+      const SamplerState s = state(f, m, glm::vec4(0.5f, -0.0f, 0.25f, 1.0f));
+      std::vector<glm::vec4> batch(us.size());
+      sample_batch(t, s, int(us.size()), us.data(), vs.data(), batch.data());
+      int mismatches = 0;
+      for (size_t k = 0; k < us.size(); ++k) {
+        const glm::vec4 expected = reference_sample(t, s, us[k], vs[k]);
+        mismatches += !same_bits(sample(t, s, {us[k], vs[k]}), expected);
+        mismatches += !same_bits(batch[k], expected);
+      }
+      CHECK_MESSAGE(mismatches == 0, "filter " << int(f) << " address " << int(m));
+    }
+}

@@ -44,4 +44,9 @@ struct SamplerState {
 // Samples `texture` at `uv`. Float arithmetic in a fixed order, so a GPU port can match it.
 glm::vec4 sample(const Texture& texture, const SamplerState& state, glm::vec2 uv);
 
+// sample() at (u[i], v[i]) into out[i] for i < count: the same values, bit for bit, without
+// a call and a texture check per sample (a pixel shader's batch).
+void sample_batch(const Texture& texture, const SamplerState& state, int count, const float* u,
+                  const float* v, glm::vec4* out);
+
 }  // namespace glint::raster

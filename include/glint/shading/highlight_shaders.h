@@ -59,6 +59,7 @@ class HighlightVertexShader final : public raster::VertexShader {
 class HighlightPixelShader final : public raster::PixelShader {
  public:
   explicit HighlightPixelShader(const raster::Texture& texture);
+  raster::VaryingStorage varying_storage() const override;
   void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color,
                     uint8_t* keep) const override;
 
