@@ -15,6 +15,7 @@
 #include "glint/highlight/restriction.h"
 #include "glint/highlight/specular_points.h"
 #include "glint/image/load_texture.h"
+#include "glint/image/nonfinite.h"
 #include "glint/mesh/procedural.h"
 #include "glint/render/camera.h"
 #include "glint/shading/highlight_shaders.h"
@@ -500,8 +501,10 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "colour rows are copied as floats");
   parallel_for(pool_, height, rows_per_chunk, [&](int64_t y0, int64_t y1) {
     const size_t begin = size_t(y0) * width, end = size_t(y1) * width;
+    bool any_bad = false;
     if (kinds.empty()) {  // RGBA only: the colour rows are the image rows
-      std::memcpy(&image.pixels[begin * 4], &color.color[begin], (end - begin) * sizeof(glm::vec4));
+      any_bad = copy_and_find_nonfinite(&color.color[begin].x, &image.pixels[begin * 4],
+                                        (end - begin) * 4);
     } else {
       for (size_t i = begin; i < end; ++i) {
         float* px = &image.pixels[i * nc];
@@ -528,16 +531,10 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
         }
       }
     }
-    // Exponent bits all ones = Inf or NaN; a branch-free scan, then the first one's place.
     const float* values = &image.pixels[begin * nc];
     const size_t count = (end - begin) * nc;
-    uint32_t any = 0;
-    for (size_t q = 0; q < count; ++q) {
-      uint32_t bits;
-      std::memcpy(&bits, &values[q], sizeof bits);
-      any |= uint32_t((bits & 0x7f800000u) == 0x7f800000u);
-    }
-    if (any)
+    if (!kinds.empty()) any_bad = copy_and_find_nonfinite(values, nullptr, count);
+    if (any_bad)
       for (size_t q = 0; q < count; ++q)
         if (!std::isfinite(values[q])) {
           first_bad[size_t(y0 / rows_per_chunk)] = int64_t(begin * nc + q);

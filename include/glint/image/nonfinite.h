@@ -1,0 +1,17 @@
+// glint/image/nonfinite.h -- the scan that keeps a NaN or an infinity out of every image glint
+// writes (a shader bug must fail loudly, not paint).
+//
+// A float is non-finite when its exponent bits are all ones (IEEE 754 binary32: Inf or any
+// NaN, quiet or signalling, either sign). Denormals, signed zeros and FLT_MAX are finite.
+#pragma once
+
+#include <cstddef>
+
+namespace glint {
+
+// Copies src[0, n) to dst[0, n) (skipped when dst is nullptr; the ranges must not overlap)
+// and returns whether any of the n values is non-finite. One branch-free pass, SSE2 where the
+// target has it: the check costs no more than the copy.
+bool copy_and_find_nonfinite(const float* src, float* dst, size_t n);
+
+}  // namespace glint
