@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <limits>
+#include <memory>
+#include <mutex>
 
 #include <glm/geometric.hpp>
 
 #include "ball_geometry.h"
+#include "curvature_walk.h"
 #include "glint/core/error.h"
 #include "glint/curvature/principal_frame.h"
 
@@ -23,7 +28,9 @@ struct FaceData {
   std::vector<glm::dvec3> normal;
   std::vector<double> area;
   std::vector<uint8_t> degenerate;
-  // Per half-edge (3 t + k): signed dihedral angle, 0 on boundary/degenerate edges.
+  // The exact ball's per half-edge data (empty for the paper ball, which keeps its own in
+  // PaperBallMesh). Per half-edge (3 t + k): signed dihedral angle, 0 on boundary/degenerate
+  // edges.
   std::vector<double> beta;
   // Per half-edge: 1 when the face across has the same orientation of this edge.
   std::vector<uint8_t> inconsistent;
@@ -33,17 +40,60 @@ struct FaceData {
   std::vector<double> edge_length;
 };
 
+// The dihedral angle at half-edge k of t, with o the face across (both non-degenerate), as
+// the two arguments of atan2 and the sign: beta = atan2(x, y), negated when `negative`.
+struct Dihedral {
+  double x, y;
+  bool negative;
+  bool same;  // o runs the edge the same way as t: inconsistently oriented
+};
+
+Dihedral dihedral(const TriangleMesh& mesh, const FaceData& fd, int64_t t, int k, int32_t o,
+                  bool unsigned_dihedral) {
+  const auto& P = mesh.positions;
+  const int32_t va = mesh.triangles[t][k], vb = mesh.triangles[t][(k + 1) % 3];
+  // Orientation: a consistent neighbour runs the edge vb -> va.
+  bool same = false;
+  for (int j = 0; j < 3; ++j)
+    if (mesh.triangles[o][j] == va && mesh.triangles[o][(j + 1) % 3] == vb) same = true;
+  const glm::dvec3 n1 = fd.normal[t];
+  const glm::dvec3 n2 = same ? -fd.normal[o] : fd.normal[o];  // as if oriented like t
+  const glm::dvec3 cr = glm::cross(n1, n2);
+  // atan2 keeps full precision near 0, where acos(n1 . n2) loses half the digits.
+  // Convex (outward normals turning away from each other across the edge) when
+  // (n1 x n2) points along the edge as it runs in t.
+  return {glm::length(cr), glm::dot(n1, n2), !unsigned_dihedral && glm::dot(cr, P[vb] - P[va]) < 0,
+          same};
+}
+
+double beta_of(const Dihedral& d) {
+  const double beta = std::atan2(d.x, d.y);
+  return d.negative ? -beta : beta;
+}
+
+// The edge's unit vector, the same from either side: oriented from the lower vertex index.
+// False (and no unit vector) when the edge has no positive length.
+bool edge_unit(const TriangleMesh& mesh, int32_t va, int32_t vb, double* len, glm::dvec3* u) {
+  const auto& P = mesh.positions;
+  const glm::dvec3 e = va < vb ? P[vb] - P[va] : P[va] - P[vb];
+  *len = glm::length(e);
+  if (!(*len > 0)) return false;
+  *u = e / *len;
+  return true;
+}
+
+std::array<double, 6> edge_tensor(double beta, const glm::dvec3& u) {
+  return {beta * u.x * u.x, beta * u.x * u.y, beta * u.x * u.z,
+          beta * u.y * u.y, beta * u.y * u.z, beta * u.z * u.z};
+}
+
 FaceData face_data(const TriangleMesh& mesh, const MeshAdjacency& adj, bool unsigned_dihedral,
-                   ThreadPool& pool) {
+                   bool half_edges, ThreadPool& pool) {
   const int64_t nf = mesh.triangle_count();
   FaceData fd;
   fd.normal.assign(nf, glm::dvec3(0));
   fd.area.assign(nf, 0);
   fd.degenerate.assign(nf, 0);
-  fd.beta.assign(3 * nf, 0);
-  fd.inconsistent.assign(3 * nf, 0);
-  fd.edge_tensor.assign(3 * nf, {});
-  fd.edge_length.assign(3 * nf, 0);
   const auto& P = mesh.positions;
   parallel_for(pool, nf, 4096, [&](int64_t begin, int64_t end) {
     for (int64_t t = begin; t < end; ++t) {
@@ -64,43 +114,37 @@ FaceData face_data(const TriangleMesh& mesh, const MeshAdjacency& adj, bool unsi
       }
     }
   });
+  if (!half_edges) return fd;
+  fd.beta.assign(3 * nf, 0);
+  fd.inconsistent.assign(3 * nf, 0);
+  fd.edge_tensor.assign(3 * nf, {});
+  fd.edge_length.assign(3 * nf, 0);
   const auto& nb = adj.triangle_neighbors;
   parallel_for(pool, nf, 4096, [&](int64_t begin, int64_t end) {
     for (int64_t t = begin; t < end; ++t) {
       for (int k = 0; k < 3; ++k) {
         const int32_t o = nb[t][k];
         if (o < 0 || fd.degenerate[t] || fd.degenerate[o]) continue;
-        const int32_t va = mesh.triangles[t][k], vb = mesh.triangles[t][(k + 1) % 3];
-        // Orientation: a consistent neighbour runs the edge vb -> va.
-        bool same = false;
-        for (int j = 0; j < 3; ++j)
-          if (mesh.triangles[o][j] == va && mesh.triangles[o][(j + 1) % 3] == vb) same = true;
-        fd.inconsistent[3 * t + k] = same;
-        const glm::dvec3 n1 = fd.normal[t];
-        const glm::dvec3 n2 = same ? -fd.normal[o] : fd.normal[o];  // as if oriented like t
-        const glm::dvec3 cr = glm::cross(n1, n2);
-        // atan2 keeps full precision near 0, where acos(n1 . n2) loses half the digits.
-        double beta = std::atan2(glm::length(cr), glm::dot(n1, n2));
-        // Convex (outward normals turning away from each other across the edge) when
-        // (n1 x n2) points along the edge as it runs in t.
-        if (!unsigned_dihedral && glm::dot(cr, P[vb] - P[va]) < 0) beta = -beta;
+        const Dihedral d = dihedral(mesh, fd, t, k, o, unsigned_dihedral);
+        fd.inconsistent[3 * t + k] = d.same;
+        const double beta = beta_of(d);
         fd.beta[3 * t + k] = beta;
-        // The same unit vector from either side: orient it from the lower vertex index.
-        const glm::dvec3 e = va < vb ? P[vb] - P[va] : P[va] - P[vb];
-        const double len = glm::length(e);
+        double len;
+        glm::dvec3 u;
+        const bool has_unit =
+            edge_unit(mesh, mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3], &len, &u);
         fd.edge_length[3 * t + k] = len;
-        if (!(len > 0)) continue;
-        const glm::dvec3 u = e / len;
-        fd.edge_tensor[3 * t + k] = {beta * u.x * u.x, beta * u.x * u.y, beta * u.x * u.z,
-                                     beta * u.y * u.y, beta * u.y * u.z, beta * u.z * u.z};
+        if (has_unit) fd.edge_tensor[3 * t + k] = edge_tensor(beta, u);
       }
     }
   });
   return fd;
 }
 
-std::vector<glm::dvec3> vertex_normals(const TriangleMesh& mesh, const MeshAdjacency& adj,
-                                       const FaceData& fd) {
+// The mesh's own normals when it has usable ones (then `out` stays empty: no copy), else
+// computed into `out`.
+const std::vector<glm::dvec3>& vertex_normals(const TriangleMesh& mesh, const MeshAdjacency& adj,
+                                              const FaceData& fd, std::vector<glm::dvec3>& out) {
   const int64_t nv = mesh.vertex_count();
   if (static_cast<int64_t>(mesh.normals.size()) == nv) {
     bool ok = true;
@@ -108,7 +152,7 @@ std::vector<glm::dvec3> vertex_normals(const TriangleMesh& mesh, const MeshAdjac
     if (ok) return mesh.normals;
   }
   // Angle-weighted normals (Thürmer and Wüthrich), in the CSR order: deterministic.
-  std::vector<glm::dvec3> out(nv, glm::dvec3(0));
+  out.assign(nv, glm::dvec3(0));
   for (int64_t v = 0; v < nv; ++v) {
     glm::dvec3 sum(0);
     for (int32_t i = adj.vertex_triangle_offsets[v]; i < adj.vertex_triangle_offsets[v + 1]; ++i) {
@@ -128,11 +172,147 @@ std::vector<glm::dvec3> vertex_normals(const TriangleMesh& mesh, const MeshAdjac
   return out;
 }
 
-// Scratch for one chunk of vertices: stamps instead of clearing per vertex.
+// The paper's ball's edges, laid out for the per-vertex accumulation (computed once per mesh;
+// the walk itself runs over the adjacency and FaceData). Memory is what costs here (a
+// fresh page is slower to fault in than the arithmetic done on it), so it is kept small:
+//  - slot: per half-edge (3 t + k), the edge's entry in `weighted`, ~entry where this side
+//    adds it negated, kNoEdge where the face across is degenerate (or there is none).
+//  - weighted: one per interior edge, |e| * beta ê êᵀ as the face of lower index sees it (zero
+//    where the edge adds nothing: beta = 0 or |e| = 0). Adding +-0 to a sum that starts at +0
+//    never changes its bits, so the sums are those of the per-half-edge loop, term for term.
+//    Both sides of an edge compute the same atan2 arguments bit for bit (the cross product
+//    and dot product of the two normals only change sign or operand order); the sign of beta
+//    may differ between the sides (inconsistently oriented faces), hence ~entry.
+struct PaperBallMesh {
+  static constexpr int32_t kNoEdge = std::numeric_limits<int32_t>::min();
+  // Left uninitialised when allocated (every entry is written once): a fresh page is paid for
+  // when first touched, and touching it once is cheaper than zeroing it and then writing it.
+  std::unique_ptr<std::array<int32_t, 3>[]> slot;  // #F
+  std::unique_ptr<std::array<double, 6>[]> weighted;
+  int64_t inconsistent_edges = 0;
+  // False if some edge's two sides disagreed on the atan2 arguments after all; the caller
+  // then uses the general walk (never seen: IEEE arithmetic makes them agree).
+  bool ok = true;
+};
+
+PaperBallMesh paper_ball_mesh(const TriangleMesh& mesh, const MeshAdjacency& adj,
+                              const FaceData& fd, bool unsigned_dihedral, ThreadPool& pool) {
+  PaperBallMesh pb;
+  const int64_t nf = mesh.triangle_count();
+  const auto& nb = adj.triangle_neighbors;
+  // An interior edge is owned by its face of lower index, which fills in both half-edges'
+  // slots; entries in the owners' order (chunk by chunk, each chunk's count first).
+  auto owns = [&](int64_t t, int k) {
+    const int32_t o = nb[t][k];
+    return o > t && !fd.degenerate[t] && !fd.degenerate[o];
+  };
+  const int64_t grain = 4096, chunks = (nf + grain - 1) / grain;
+  std::vector<int64_t> chunk_first(chunks + 1, 0);
+  parallel_for(pool, nf, grain, [&](int64_t begin, int64_t end) {
+    int64_t n = 0;
+    for (int64_t t = begin; t < end; ++t) n += owns(t, 0) + owns(t, 1) + owns(t, 2);
+    chunk_first[begin / grain + 1] = n;
+  });
+  for (int64_t c = 0; c < chunks; ++c) chunk_first[c + 1] += chunk_first[c];
+  GLINT_CHECK(chunk_first[chunks] < std::numeric_limits<int32_t>::max());
+  pb.slot.reset(new std::array<int32_t, 3>[std::max<int64_t>(nf, 1)]);
+  pb.weighted.reset(new std::array<double, 6>[std::max<int64_t>(chunk_first[chunks], 1)]);
+  std::vector<uint8_t> chunk_failed(chunks, 0);
+  std::vector<int64_t> chunk_inconsistent(chunks, 0);
+  parallel_for(pool, nf, grain, [&](int64_t begin, int64_t end) {
+    const int64_t c = begin / grain;
+    int32_t next = static_cast<int32_t>(chunk_first[c]);
+    for (int64_t t = begin; t < end; ++t) {
+      for (int k = 0; k < 3; ++k) {
+        const int32_t o = nb[t][k];
+        if (o < 0 || fd.degenerate[t] || fd.degenerate[o]) {
+          pb.slot[t][k] = PaperBallMesh::kNoEdge;
+          continue;
+        }
+        if (o < t) continue;  // filled in by its owner, o
+        const int32_t slot = next++;
+        const Dihedral d = dihedral(mesh, fd, t, k, o, unsigned_dihedral);
+        chunk_inconsistent[c] += d.same;
+        const double beta = beta_of(d);
+        double len;
+        glm::dvec3 u;
+        std::array<double, 6> w{};
+        if (beta != 0 &&
+            edge_unit(mesh, mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3], &len, &u)) {
+          const std::array<double, 6> m = edge_tensor(beta, u);
+          for (int i = 0; i < 6; ++i) w[i] = len * m[i];
+        }
+        pb.weighted[slot] = w;
+        pb.slot[t][k] = slot;
+        // The other side: the half-edge of o with the same two vertices. Its atan2 arguments
+        // must be these bit for bit (checked); its beta is then +-this one.
+        const int32_t va = mesh.triangles[t][k], vb = mesh.triangles[t][(k + 1) % 3];
+        int j = -1;
+        for (int i = 0; i < 3; ++i) {
+          const int32_t a = mesh.triangles[o][i], b = mesh.triangles[o][(i + 1) % 3];
+          if (nb[o][i] == t && ((a == va && b == vb) || (a == vb && b == va))) j = i;
+        }
+        if (j < 0) {
+          chunk_failed[c] = 1;
+          continue;
+        }
+        const Dihedral od = dihedral(mesh, fd, o, j, static_cast<int32_t>(t), unsigned_dihedral);
+        if (std::bit_cast<uint64_t>(od.x) != std::bit_cast<uint64_t>(d.x) ||
+            std::bit_cast<uint64_t>(od.y) != std::bit_cast<uint64_t>(d.y))
+          chunk_failed[c] = 1;
+        pb.slot[o][j] = od.negative == d.negative ? slot : ~slot;
+      }
+    }
+  });
+  for (uint8_t f : chunk_failed) pb.ok = pb.ok && !f;
+  for (int64_t n : chunk_inconsistent) pb.inconsistent_edges += n;
+  return pb;
+}
+
+// Scratch for a run of vertices: stamps instead of clearing per vertex.
 struct Scratch {
   std::vector<int32_t> vertex_stamp, triangle_stamp;
   std::vector<int32_t> queue, ball;
+  // The paper ball's queue and ball: #V and #F entries, left uninitialised (only the first
+  // few hundred are ever touched).
+  std::unique_ptr<int32_t[]> paper_queue, paper_ball;
   int32_t epoch = 0;
+};
+
+// One Scratch per worker rather than per chunk (a chunk takes one that is free and gives it
+// back): its contents never reach a result, the stamps only have to be unique per Scratch.
+class ScratchPool {
+ public:
+  ScratchPool(int32_t vertices, int32_t triangles, bool paper_ball)
+      : vertices_(vertices), triangles_(triangles), paper_ball_(paper_ball) {}
+  std::unique_ptr<Scratch> take() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!free_.empty()) {
+        std::unique_ptr<Scratch> s = std::move(free_.back());
+        free_.pop_back();
+        return s;
+      }
+    }
+    auto s = std::make_unique<Scratch>();
+    s->vertex_stamp.assign(vertices_, 0);
+    s->triangle_stamp.assign(triangles_, 0);
+    if (paper_ball_) {
+      s->paper_queue.reset(new int32_t[std::max(vertices_, 1)]);
+      s->paper_ball.reset(new int32_t[std::max(triangles_, 1)]);
+    }
+    return s;
+  }
+  void give_back(std::unique_ptr<Scratch> s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    free_.push_back(std::move(s));
+  }
+
+ private:
+  int32_t vertices_, triangles_;
+  bool paper_ball_;
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<Scratch>> free_;
 };
 
 struct VertexResult {
@@ -140,6 +320,27 @@ struct VertexResult {
   SkipReason skip{};
   bool skipped = false, boundary = false;
 };
+
+// The tensor from the ball's sums T (xx xy xz yy yz zz), or the reason it has none.
+void finish_tensor(int interior_edges, double area, std::array<double, 6> T, VertexResult& out) {
+  if (interior_edges < 3) {
+    out.skipped = true;
+    out.skip = SkipReason::kSmallBall;
+    return;
+  }
+  if (!(area > 0)) {
+    out.skipped = true;
+    out.skip = SkipReason::kZeroArea;
+    return;
+  }
+  for (double& x : T) x /= area;
+  out.tensor = {T[0], T[1], T[2], T[1], T[3], T[4], T[2], T[4], T[5]};
+  for (double x : out.tensor)
+    if (!std::isfinite(x)) {
+      out.skipped = true;
+      out.skip = SkipReason::kNonFinite;
+    }
+}
 
 VertexResult vertex_tensor(const TriangleMesh& mesh, const MeshAdjacency& adj, const FaceData& fd,
                            int32_t v, double radius, bool exact, Scratch& s) {
@@ -218,23 +419,106 @@ VertexResult vertex_tensor(const TriangleMesh& mesh, const MeshAdjacency& adj, c
       for (int i = 0; i < 6; ++i) T[i] += len_in * m[i];
     }
   }
-  if (interior_edges < 3) {
+  finish_tensor(interior_edges, area, T, out);
+  return out;
+}
+
+// vertex_tensor for the paper's ball (exact = false) with PaperBallMesh's edges: the same
+// walk, the same sums in the same order, bit for bit.
+VertexResult paper_ball_tensor(const TriangleMesh& mesh, const MeshAdjacency& adj,
+                               const FaceData& fd, const PaperBallMesh& pb, int32_t v,
+                               double radius, Scratch& s) {
+  VertexResult out;
+  const glm::dvec3* P = mesh.positions.data();
+  const glm::dvec3 center = P[v];
+  if (!finite3(center)) {
     out.skipped = true;
-    out.skip = SkipReason::kSmallBall;
+    out.skip = SkipReason::kNonFinite;
     return out;
   }
-  if (!(area > 0)) {
-    out.skipped = true;
-    out.skip = SkipReason::kZeroArea;
-    return out;
-  }
-  for (double& x : T) x /= area;
-  out.tensor = {T[0], T[1], T[2], T[1], T[3], T[4], T[2], T[4], T[5]};
-  for (double x : out.tensor)
-    if (!std::isfinite(x)) {
-      out.skipped = true;
-      out.skip = SkipReason::kNonFinite;
+  const int32_t epoch = ++s.epoch;
+  const double r2 = radius * radius;
+  int32_t* vstamp = s.vertex_stamp.data();
+  int32_t* tstamp = s.triangle_stamp.data();
+  // The queue holds each vertex at most once and the ball each triangle at most once, so
+  // arrays of #V and #F entries never overflow.
+  int32_t* queue = s.paper_queue.get();
+  int32_t* ball = s.paper_ball.get();
+  int32_t queued = 0, balled = 0;
+  queue[queued++] = v;
+  vstamp[v] = epoch;
+  const int32_t* offsets = adj.vertex_triangle_offsets.data();
+  const int32_t* incident = adj.vertex_triangles.data();
+  const uint8_t* degenerate = fd.degenerate.data();
+  // Every queued vertex is inside, so each of its non-degenerate triangles joins B (in the
+  // adjacency's order); their corners are tested once per ball (the stamp), in each
+  // triangle's corner order, and queued when inside.
+  const std::array<int32_t, 3>* tris = mesh.triangles.data();
+  for (int32_t qi = 0; qi < queued; ++qi) {
+    const int32_t u = queue[qi];
+    const int32_t fan_end = offsets[u + 1];
+    for (int32_t i = offsets[u]; i < fan_end; ++i) {
+      const int32_t t = incident[i];
+      if (tstamp[t] == epoch || degenerate[t]) continue;
+      tstamp[t] = epoch;
+      ball[balled++] = t;
+      const std::array<int32_t, 3> tri = tris[t];
+      for (int j = 0; j < 3; ++j) {
+        const int32_t w = tri[j];
+        if (vstamp[w] == epoch) continue;
+        vstamp[w] = epoch;
+        const glm::dvec3 d = P[w] - center;
+        if (glm::dot(d, d) <= r2) queue[queued++] = w;
+      }
     }
+  }
+  if (balled == 0) {
+    out.skipped = true;
+    out.skip = SkipReason::kIsolated;
+    return out;
+  }
+  // Three pairs of lanes; lane-wise IEEE adds, the same as six scalar sums.
+  typedef double Pair __attribute__((vector_size(16), aligned(8)));
+  bool boundary = false;
+  Pair T01 = {0, 0}, T23 = {0, 0}, T45 = {0, 0};  // xx xy | xz yy | yz zz
+  double area = 0;
+  int interior_edges = 0;
+  const std::array<int32_t, 3>* across = adj.triangle_neighbors.data();
+  const std::array<int32_t, 3>* slots = pb.slot.get();
+  const std::array<double, 6>* weighted = pb.weighted.get();
+  const double* areas = fd.area.data();
+  for (int32_t bi = 0; bi < balled; ++bi) {
+    const int32_t t = ball[bi];
+    area += areas[t];
+    const std::array<int32_t, 3> nb = across[t], sl = slots[t];
+    auto edge = [&](int k) {
+      const int32_t o = nb[k];
+      if (o < 0) {
+        boundary = true;  // a boundary edge contributes nothing (beta = 0)
+        return;
+      }
+      const int32_t slot = sl[k];
+      if (slot == PaperBallMesh::kNoEdge) return;  // the face across is degenerate
+      if (o < t && tstamp[o] == epoch) return;     // each edge once
+      ++interior_edges;
+      const double* m = weighted[slot < 0 ? ~slot : slot].data();
+      Pair w01 = *reinterpret_cast<const Pair*>(m), w23 = *reinterpret_cast<const Pair*>(m + 2),
+           w45 = *reinterpret_cast<const Pair*>(m + 4);
+      if (slot < 0) {
+        w01 = -w01;
+        w23 = -w23;
+        w45 = -w45;
+      }
+      T01 += w01;
+      T23 += w23;
+      T45 += w45;
+    };
+    edge(0);
+    edge(1);
+    edge(2);
+  }
+  out.boundary = boundary;
+  finish_tensor(interior_edges, area, {T01[0], T01[1], T23[0], T23[1], T45[0], T45[1]}, out);
   return out;
 }
 
@@ -271,8 +555,10 @@ double mean_edge_length(const TriangleMesh& mesh, const MeshAdjacency& adj) {
   return count ? sum / count : 0;
 }
 
-CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshAdjacency& adj,
-                                 const CurvatureOptions& options, ThreadPool& pool) {
+namespace {
+
+CurvatureField compute(const TriangleMesh& mesh, const MeshAdjacency& adj,
+                       const CurvatureOptions& options, ThreadPool& pool, bool compact_walk) {
   const int32_t nv = mesh.vertex_count();
   GLINT_CHECK(static_cast<int64_t>(adj.vertex_triangle_offsets.size()) == int64_t{nv} + 1);
   GLINT_CHECK(adj.triangle_neighbors.size() == mesh.triangles.size());
@@ -286,13 +572,27 @@ CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshAdjacency& 
   field.mean_edge_length = mean_edge_length(mesh, adj);
   field.radius_used =
       options.radius > 0 ? options.radius : options.default_radius_factor * field.mean_edge_length;
-  const FaceData fd = face_data(mesh, adj, options.unsigned_dihedral, pool);
+  // The paper ball keeps its edges in PaperBallMesh; the exact ball (and the paper ball's
+  // reference, or should the compact layout ever refuse a mesh) walks FaceData's half-edges.
+  bool paper = !options.exact_ball && compact_walk;
+  FaceData fd = face_data(mesh, adj, options.unsigned_dihedral, !paper, pool);
+  PaperBallMesh pb;
+  if (paper) {
+    pb = paper_ball_mesh(mesh, adj, fd, options.unsigned_dihedral, pool);
+    if (!pb.ok) {
+      paper = false;
+      pb = PaperBallMesh{};
+      fd = face_data(mesh, adj, options.unsigned_dihedral, true, pool);
+    }
+  }
   for (uint8_t d : fd.degenerate) field.degenerate_faces += d;
+  if (paper) field.inconsistent_edges = pb.inconsistent_edges;
   for (size_t i = 0; i < fd.inconsistent.size(); ++i) {
     const int32_t o = adj.triangle_neighbors[i / 3][i % 3];
     if (fd.inconsistent[i] && static_cast<int32_t>(i / 3) < o) ++field.inconsistent_edges;
   }
-  const std::vector<glm::dvec3> vnormal = vertex_normals(mesh, adj, fd);
+  std::vector<glm::dvec3> computed_normals;
+  const std::vector<glm::dvec3>& vnormal = vertex_normals(mesh, adj, fd, computed_normals);
 
   field.normal.resize(nv);
   field.e_max.resize(nv);
@@ -310,16 +610,18 @@ CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshAdjacency& 
   frame_options.radius = field.radius_used > 0 ? field.radius_used : 1;
   const double radius = field.radius_used;
 
-  // Chunks depend on #V only (at most 32 of them, so the per-chunk scratch of #V + #F stamps
-  // is cheap); each vertex writes only its own outputs: bit-identical for any thread count.
+  // Chunks depend on #V only (at most 32 of them); each vertex writes only its own outputs:
+  // bit-identical for any thread count. The #V + #F stamps are allocated once per worker.
+  ScratchPool scratch_pool(nv, mesh.triangle_count(), paper);
   const int64_t grain = std::max<int64_t>(1024, (int64_t{nv} + 31) / 32);
   parallel_for(pool, nv, grain, [&](int64_t begin, int64_t end) {
-    Scratch s;
-    s.vertex_stamp.assign(nv, 0);
-    s.triangle_stamp.assign(mesh.triangles.size(), 0);
+    std::unique_ptr<Scratch> scratch = scratch_pool.take();
+    Scratch& s = *scratch;
     for (int64_t v = begin; v < end; ++v) {
       const VertexResult r =
-          vertex_tensor(mesh, adj, fd, static_cast<int32_t>(v), radius, options.exact_ball, s);
+          paper ? paper_ball_tensor(mesh, adj, fd, pb, static_cast<int32_t>(v), radius, s)
+                : vertex_tensor(mesh, adj, fd, static_cast<int32_t>(v), radius, options.exact_ball,
+                                s);
       const std::array<double, 9> zero{};
       const PrincipalFrame f =
           principal_frame(r.skipped ? zero : r.tensor, vnormal[v], frame_options);
@@ -332,6 +634,7 @@ CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshAdjacency& 
       skip[v] = r.skipped ? static_cast<uint8_t>(r.skip) : 0;
       boundary[v] = r.boundary;
     }
+    scratch_pool.give_back(std::move(scratch));
   });
   for (int32_t v = 0; v < nv; ++v) {
     field.boundary_vertices += boundary[v];
@@ -340,6 +643,20 @@ CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshAdjacency& 
     field.skip_reasons.push_back(static_cast<SkipReason>(skip[v]));
   }
   return field;
+}
+
+}  // namespace
+
+CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshAdjacency& adj,
+                                 const CurvatureOptions& options, ThreadPool& pool) {
+  return compute(mesh, adj, options, pool, true);
+}
+
+CurvatureField detail::compute_curvature_general_walk(const TriangleMesh& mesh,
+                                                      const MeshAdjacency& adj,
+                                                      const CurvatureOptions& options,
+                                                      ThreadPool& pool) {
+  return compute(mesh, adj, options, pool, false);
 }
 
 }  // namespace glint
