@@ -11,6 +11,10 @@
 
 #include <algorithm>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace glint::raster::detail {
 namespace {
 
@@ -96,7 +100,21 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
   if (t.z[0] == t.z[1] && t.z[0] == t.z[2]) {
     for (int i = 0; i < n; ++i) z[i] = t.z[0];
   } else {
-    for (int i = 0; i < n; ++i) {
+    int i = 0;
+#if defined(__SSE2__)
+    // min(max(zi, 0), 1) as std::min / std::max define it: max(zi, 0) = (zi < 0 ? 0 : zi) is
+    // _mm_max_ps(0, zi) (which returns its second operand for -0 and NaN, as std::max does),
+    // and min(x, 1) = (1 < x ? 1 : x) is _mm_min_ps(1, x).
+    const __m128 z0 = _mm_set1_ps(t.z[0]), z1 = _mm_set1_ps(t.z[1]), z2 = _mm_set1_ps(t.z[2]);
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+    for (; i + 4 <= n; i += 4) {
+      const __m128 zi = _mm_add_ps(
+          _mm_add_ps(_mm_mul_ps(_mm_load_ps(b[0] + i), z0), _mm_mul_ps(_mm_load_ps(b[1] + i), z1)),
+          _mm_mul_ps(_mm_load_ps(b[2] + i), z2));
+      _mm_store_ps(z + i, _mm_min_ps(one, _mm_max_ps(zero, zi)));
+    }
+#endif
+    for (; i < n; ++i) {
       const float zi = (b[0][i] * t.z[0] + b[1][i] * t.z[1]) + b[2][i] * t.z[2];
       z[i] = std::min(std::max(zi, 0.0f), 1.0f);
     }
@@ -123,18 +141,18 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
   }
   int m = 0;
   for (int i = 0; i < n; ++i) m += pass[i];
-  alignas(64) int32_t xs[kFragmentBatch], ys[kFragmentBatch];
-  if (m == n) {
-    std::copy(c.x, c.x + n, xs);
-    std::copy(c.y, c.y + n, ys);
-  } else if (m > 0) {
+  alignas(64) int32_t xs_kept[kFragmentBatch], ys_kept[kFragmentBatch];
+  const int32_t* xs = c.x;  // the survivors' positions: the candidates' own when all pass
+  const int32_t* ys = c.y;
+  if (m < n && m > 0) {
+    xs = xs_kept, ys = ys_kept;
     bool need_b = false;
     for (int k = 0; k < job.layout->count; ++k)
       need_b |= job.layout->modes[k] == Interpolation::kNoPerspective;
     int j = 0;
     for (int i = 0; i < n; ++i) {
       if (!pass[i]) continue;
-      xs[j] = c.x[i], ys[j] = c.y[i], z[j] = z[i];
+      xs_kept[j] = c.x[i], ys_kept[j] = c.y[i], z[j] = z[i];
       c.e[0][j] = c.e[0][i], c.e[1][j] = c.e[1][i], c.e[2][j] = c.e[2][i];
       if (need_b) b[0][j] = b[0][i], b[1][j] = b[1][i], b[2][j] = b[2][i];
       ++j;

@@ -110,57 +110,97 @@ inline __m128 select(__m128 mask, __m128 a, __m128 b) {  // mask ? a : b
   return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
 }
 
+// In three sweeps over the batch per light, so that the std::pow calls run in a tight loop
+// of their own (a call clobbers every SSE register: inside the vector code it would spill
+// and reload all of them, four times per group of four fragments).
 void shade_phong_soa(const SurfaceUniforms& u, const FragmentBatch& in, glm::vec4* color) {
   const Material& m = u.material;
   const float* V = in.varyings_soa;
   constexpr int B = raster::kFragmentBatch;
+  const int count = in.count, groups = (count + 3) / 4;
   const glm::vec3 ambient = m.k_a * m.albedo;
   const glm::vec3 eye(u.view.eye), to_eye(u.view.to_eye);
   const __m128 zero = _mm_setzero_ps();
-  for (int i0 = 0; i0 < in.count; i0 += 4) {
-    const int lanes = std::min(4, in.count - i0);
-    const Vec4x3 p = {_mm_load_ps(V + 0 * B + i0), _mm_load_ps(V + 1 * B + i0),
-                      _mm_load_ps(V + 2 * B + i0)};
+  // Per fragment (SoA over the batch): the unit normal and view vector, the colour so far.
+  alignas(16) float nx[B], ny[B], nz[B], vx[B], vy[B], vz[B], cr[B], cg[B], cb[B];
+  for (int g = 0; g < groups; ++g) {
+    const int i0 = 4 * g;
     const Vec4x3 n = normalize4(
         {_mm_load_ps(V + 3 * B + i0), _mm_load_ps(V + 4 * B + i0), _mm_load_ps(V + 5 * B + i0)});
-    const Vec4x3 v =
-        u.view.orthographic
-            ? splat(to_eye)
-            : normalize4({_mm_sub_ps(_mm_set1_ps(eye.x), p.x), _mm_sub_ps(_mm_set1_ps(eye.y), p.y),
-                          _mm_sub_ps(_mm_set1_ps(eye.z), p.z)});
-    Vec4x3 c = splat(ambient);
-    for (const ShaderLight& light : u.lights) {
+    _mm_store_ps(nx + i0, n.x), _mm_store_ps(ny + i0, n.y), _mm_store_ps(nz + i0, n.z);
+    if (!u.view.orthographic) {
+      const Vec4x3 v = normalize4({_mm_sub_ps(_mm_set1_ps(eye.x), _mm_load_ps(V + 0 * B + i0)),
+                                   _mm_sub_ps(_mm_set1_ps(eye.y), _mm_load_ps(V + 1 * B + i0)),
+                                   _mm_sub_ps(_mm_set1_ps(eye.z), _mm_load_ps(V + 2 * B + i0))});
+      _mm_store_ps(vx + i0, v.x), _mm_store_ps(vy + i0, v.y), _mm_store_ps(vz + i0, v.z);
+    }
+    _mm_store_ps(cr + i0, _mm_set1_ps(ambient.x));
+    _mm_store_ps(cg + i0, _mm_set1_ps(ambient.y));
+    _mm_store_ps(cb + i0, _mm_set1_ps(ambient.z));
+  }
+  auto load3 = [](const float* x, const float* y, const float* z, int i0) {
+    return Vec4x3{_mm_load_ps(x + i0), _mm_load_ps(y + i0), _mm_load_ps(z + i0)};
+  };
+  alignas(16) float n_dot_l[B], n_dot_h[B], spec[B];
+  alignas(16) int32_t lit_bits[B / 4];
+  for (const ShaderLight& light : u.lights) {
+    // Sweep 1: N.L, which lanes are lit (!(N.L <= 0): a NaN N.L counts, as in the scalar
+    // test), and N.H.
+    int any_lit = 0;
+    for (int g = 0; g < groups; ++g) {
+      const int i0 = 4 * g;
+      const int lanes = std::min(4, count - i0);
+      const Vec4x3 p = load3(V + 0 * B, V + 1 * B, V + 2 * B, i0);
+      const Vec4x3 n = load3(nx, ny, nz, i0);
+      const Vec4x3 v = u.view.orthographic ? splat(to_eye) : load3(vx, vy, vz, i0);
       const Vec4x3 l = light.point ? normalize4({_mm_sub_ps(_mm_set1_ps(light.vector.x), p.x),
                                                  _mm_sub_ps(_mm_set1_ps(light.vector.y), p.y),
                                                  _mm_sub_ps(_mm_set1_ps(light.vector.z), p.z)})
                                    : splat(light.vector);
-      const __m128 n_dot_l = dot4(n, l);
-      const __m128 lit = _mm_cmpnle_ps(n_dot_l, zero);  // !(N.L <= 0)
-      const int lit_bits = _mm_movemask_ps(lit) & ((1 << lanes) - 1);
-      if (lit_bits == 0) continue;
+      const __m128 nl = dot4(n, l);
+      _mm_store_ps(n_dot_l + i0, nl);
+      lit_bits[g] = _mm_movemask_ps(_mm_cmpnle_ps(nl, zero)) & ((1 << lanes) - 1);
+      any_lit |= lit_bits[g];
+      if (lit_bits[g] == 0) continue;
       const Vec4x3 h =
           normalize4({_mm_add_ps(l.x, v.x), _mm_add_ps(l.y, v.y), _mm_add_ps(l.z, v.z)});
-      alignas(16) float n_dot_h[4], spec[4];
-      _mm_store_ps(n_dot_h, dot4(n, h));
-      for (int j = 0; j < 4; ++j) {
-        spec[j] = 0.0f;
-        if (!(lit_bits & (1 << j))) continue;
-        const float nh = n_dot_h[j] < 0.0f ? 0.0f : n_dot_h[j];  // glm::max(n_dot_h, 0)
-        spec[j] = m.k_s * std::pow(nh, m.shininess);
-      }
-      const __m128 s = _mm_load_ps(spec);
-      const __m128 kd_n_dot_l = _mm_mul_ps(_mm_set1_ps(m.k_d), n_dot_l);
+      _mm_store_ps(n_dot_h + i0, dot4(n, h));
+    }
+    if (!any_lit) continue;
+    // Sweep 2: the specular term, scalar (std::pow), only in lit lanes.
+    for (int i = 0; i < count; ++i) {
+      spec[i] = 0.0f;
+      if (!(lit_bits[i / 4] & (1 << (i % 4)))) continue;
+      const float nh = n_dot_h[i] < 0.0f ? 0.0f : n_dot_h[i];  // glm::max(n_dot_h, 0)
+      spec[i] = m.k_s * std::pow(nh, m.shininess);
+    }
+    // Sweep 3: c += light colour * (k_d N.L albedo + spec), in lit lanes.
+    for (int g = 0; g < groups; ++g) {
+      if (lit_bits[g] == 0) continue;
+      const int i0 = 4 * g;
+      const __m128 lit = _mm_cmpnle_ps(_mm_load_ps(n_dot_l + i0), zero);
+      const __m128 s = _mm_load_ps(spec + i0);
+      const __m128 kd_n_dot_l = _mm_mul_ps(_mm_set1_ps(m.k_d), _mm_load_ps(n_dot_l + i0));
       const __m128 tx = _mm_add_ps(_mm_mul_ps(kd_n_dot_l, _mm_set1_ps(m.albedo.x)), s);
       const __m128 ty = _mm_add_ps(_mm_mul_ps(kd_n_dot_l, _mm_set1_ps(m.albedo.y)), s);
       const __m128 tz = _mm_add_ps(_mm_mul_ps(kd_n_dot_l, _mm_set1_ps(m.albedo.z)), s);
-      c.x = select(lit, _mm_add_ps(c.x, _mm_mul_ps(_mm_set1_ps(light.color.x), tx)), c.x);
-      c.y = select(lit, _mm_add_ps(c.y, _mm_mul_ps(_mm_set1_ps(light.color.y), ty)), c.y);
-      c.z = select(lit, _mm_add_ps(c.z, _mm_mul_ps(_mm_set1_ps(light.color.z), tz)), c.z);
+      const __m128 r = _mm_load_ps(cr + i0), gg = _mm_load_ps(cg + i0), b = _mm_load_ps(cb + i0);
+      _mm_store_ps(cr + i0,
+                   select(lit, _mm_add_ps(r, _mm_mul_ps(_mm_set1_ps(light.color.x), tx)), r));
+      _mm_store_ps(cg + i0,
+                   select(lit, _mm_add_ps(gg, _mm_mul_ps(_mm_set1_ps(light.color.y), ty)), gg));
+      _mm_store_ps(cb + i0,
+                   select(lit, _mm_add_ps(b, _mm_mul_ps(_mm_set1_ps(light.color.z), tz)), b));
     }
-    // Transpose the lanes to (r, g, b, 1) per fragment.
-    __m128 r = c.x, g = c.y, b = c.z, a = _mm_set1_ps(1.0f);
-    _MM_TRANSPOSE4_PS(r, g, b, a);
-    const __m128 rgba[4] = {r, g, b, a};
+  }
+  // Transpose the lanes to (r, g, b, 1) per fragment.
+  for (int g = 0; g < groups; ++g) {
+    const int i0 = 4 * g;
+    const int lanes = std::min(4, count - i0);
+    __m128 r = _mm_load_ps(cr + i0), gg = _mm_load_ps(cg + i0), b = _mm_load_ps(cb + i0),
+           a = _mm_set1_ps(1.0f);
+    _MM_TRANSPOSE4_PS(r, gg, b, a);
+    const __m128 rgba[4] = {r, gg, b, a};
     for (int j = 0; j < lanes; ++j) _mm_storeu_ps(&color[i0 + j].x, rgba[j]);
   }
 }
