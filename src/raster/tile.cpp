@@ -61,8 +61,9 @@ inline int64_t pixel_centre(int32_t i) { return int64_t(i) * kSubpixelScale + kS
 // Fragments of one triangle gathered for a batch (before the depth test).
 struct Candidates {
   int n = 0;
-  int32_t x[kFragmentBatch], y[kFragmentBatch];
-  float e[3][kFragmentBatch];  // unbiased edge functions, as float
+  // Three entries of slack after the batch: spans are appended four at a time.
+  int32_t x[kFragmentBatch + 3], y[kFragmentBatch + 3];
+  float e[3][kFragmentBatch + 3];  // unbiased edge functions, as float
 };
 
 // Interpolation, depth test, shading and merge of one batch of candidates.
@@ -122,25 +123,36 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
 
   // Depth test, then compacting the survivors to the front of the arrays (skipped when all
   // pass; b only when a no-perspective varying reads it after this point).
-  alignas(64) uint8_t pass[kFragmentBatch];
+  // pass: bit i set when fragment i passes (n <= 64 = kFragmentBatch).
+  static_assert(kFragmentBatch <= 64, "the depth test's pass mask is one 64-bit word");
   const float* depth = fb.depth.data();
   const size_t fw = size_t(fb.width);
-  switch (st.depth_test) {
-    case DepthTest::kLess:
-      for (int i = 0; i < n; ++i) pass[i] = z[i] < depth[size_t(c.y[i]) * fw + c.x[i]];
-      break;
-    case DepthTest::kLessEqual:
-      for (int i = 0; i < n; ++i) pass[i] = z[i] <= depth[size_t(c.y[i]) * fw + c.x[i]];
-      break;
-    case DepthTest::kEqual:
-      for (int i = 0; i < n; ++i) pass[i] = z[i] == depth[size_t(c.y[i]) * fw + c.x[i]];
-      break;
-    default:
-      for (int i = 0; i < n; ++i) pass[i] = 1;
-      break;
+  auto stored = [&](int i) { return depth[size_t(c.y[i]) * fw + c.x[i]]; };
+  const DepthTest test = st.depth_test;
+  uint64_t pass = 0;
+  int i = 0;
+  if (test == DepthTest::kAlways) {
+    pass = n == 64 ? ~uint64_t(0) : (uint64_t(1) << n) - 1;
+    i = n;
   }
-  int m = 0;
-  for (int i = 0; i < n; ++i) m += pass[i];
+#if defined(__SSE2__)
+  for (; i + 4 <= n; i += 4) {
+    const __m128 zi = _mm_load_ps(z + i);
+    const __m128 d = _mm_setr_ps(stored(i), stored(i + 1), stored(i + 2), stored(i + 3));
+    const __m128 ok = test == DepthTest::kLess        ? _mm_cmplt_ps(zi, d)
+                      : test == DepthTest::kLessEqual ? _mm_cmple_ps(zi, d)
+                                                      : _mm_cmpeq_ps(zi, d);
+    pass |= uint64_t(_mm_movemask_ps(ok)) << i;
+  }
+#endif
+  for (; i < n; ++i) {
+    const float d = stored(i);
+    const bool ok = test == DepthTest::kLess        ? z[i] < d
+                    : test == DepthTest::kLessEqual ? z[i] <= d
+                                                    : z[i] == d;
+    pass |= uint64_t(ok) << i;
+  }
+  const int m = __builtin_popcountll(pass);
   alignas(64) int32_t xs_kept[kFragmentBatch], ys_kept[kFragmentBatch];
   const int32_t* xs = c.x;  // the survivors' positions: the candidates' own when all pass
   const int32_t* ys = c.y;
@@ -151,7 +163,7 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
       need_b |= job.layout->modes[k] == Interpolation::kNoPerspective;
     int j = 0;
     for (int i = 0; i < n; ++i) {
-      if (!pass[i]) continue;
+      if (!((pass >> i) & 1)) continue;
       xs_kept[j] = c.x[i], ys_kept[j] = c.y[i], z[j] = z[i];
       c.e[0][j] = c.e[0][i], c.e[1][j] = c.e[1][i], c.e[2][j] = c.e[2][i];
       if (need_b) b[0][j] = b[0][i], b[1][j] = b[1][i], b[2][j] = b[2][i];
@@ -362,6 +374,49 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) 
       if (lo <= hi) {
         int64_t v0 = r[0] + lo * e0.step_x + e0.bias, v1 = r[1] + lo * e1.step_x + e1.bias,
                 v2 = r[2] + lo * e2.step_x + e2.bias;  // unbiased
+#if defined(__SSE2__)
+        // When the span's values fit in 31 bits (they are linear: check both ends) and so do
+        // four steps, make them four at a time in int32 lanes; cvtdq2ps rounds an integer to
+        // float exactly as cvtsi2ss does, so the floats are the same.
+        const int32_t len = hi - lo;
+        auto fits = [&](int64_t v, int64_t step) {
+          const int64_t limit = int64_t(1) << 30, w = v + len * step;
+          return v > -limit && v < limit && w > -limit && w < limit && step > -(limit >> 2) &&
+                 step < (limit >> 2);
+        };
+        if (fits(v0, e0.step_x) && fits(v1, e1.step_x) && fits(v2, e2.step_x)) {
+          const int64_t steps[3] = {e0.step_x, e1.step_x, e2.step_x};
+          int64_t v[3] = {v0, v1, v2};
+          const __m128i lane = _mm_setr_epi32(0, 1, 2, 3), four = _mm_set1_epi32(4);
+          for (int32_t x = x0 + lo; x <= x0 + hi;) {
+            const int32_t count = std::min(x0 + hi - x + 1, kFragmentBatch - c.n);
+            __m128i xs = _mm_add_epi32(_mm_set1_epi32(x), lane), e[3], step4[3];
+            for (int j = 0; j < 3; ++j) {
+              const int32_t s = int32_t(steps[j]);
+              e[j] =
+                  _mm_add_epi32(_mm_set1_epi32(int32_t(v[j])), _mm_setr_epi32(0, s, 2 * s, 3 * s));
+              step4[j] = _mm_set1_epi32(4 * s);
+            }
+            const __m128i ys = _mm_set1_epi32(y);
+            // Lanes past `count` (at most 3, inside the arrays' slack) hold garbage, unread.
+            for (int32_t q = 0; q < count; q += 4) {
+              const int i = c.n + q;
+              _mm_storeu_si128(reinterpret_cast<__m128i*>(c.x + i), xs);
+              _mm_storeu_si128(reinterpret_cast<__m128i*>(c.y + i), ys);
+              _mm_storeu_ps(c.e[0] + i, _mm_cvtepi32_ps(e[0]));
+              _mm_storeu_ps(c.e[1] + i, _mm_cvtepi32_ps(e[1]));
+              _mm_storeu_ps(c.e[2] + i, _mm_cvtepi32_ps(e[2]));
+              xs = _mm_add_epi32(xs, four);
+              for (int j = 0; j < 3; ++j) e[j] = _mm_add_epi32(e[j], step4[j]);
+            }
+            for (int j = 0; j < 3; ++j) v[j] += int64_t(count) * steps[j];
+            c.n += count, x += count;
+            if (c.n == kFragmentBatch) flush(job, t, c, shaded);
+          }
+          r[0] += e0.step_y, r[1] += e1.step_y, r[2] += e2.step_y;
+          continue;
+        }
+#endif
         for (int32_t x = x0 + lo; x <= x0 + hi;) {
           const int32_t count = std::min(x0 + hi - x + 1, kFragmentBatch - c.n);
           for (int32_t q = 0; q < count; ++q) {
