@@ -25,7 +25,7 @@ bool finite3(const glm::dvec3& v) {
 // Per-face data computed once: unit normal, area, and whether the face is degenerate (zero
 // area relative to its size, a repeated index, or a non-finite corner).
 struct FaceData {
-  std::vector<glm::dvec3> normal;
+  std::vector<glm::dvec3> normal;  // empty unless face_data(half_edges = true)
   std::vector<double> area;
   std::vector<uint8_t> degenerate;
   // The exact ball's per half-edge data (empty for the paper ball, which keeps its own in
@@ -48,16 +48,17 @@ struct Dihedral {
   bool same;  // o runs the edge the same way as t: inconsistently oriented
 };
 
-Dihedral dihedral(const TriangleMesh& mesh, const FaceData& fd, int64_t t, int k, int32_t o,
-                  bool unsigned_dihedral) {
+// nt, no: the unit normals of t and o (FaceData::normal, face_normal).
+Dihedral dihedral(const TriangleMesh& mesh, const glm::dvec3& nt, const glm::dvec3& no, int64_t t,
+                  int k, int32_t o, bool unsigned_dihedral) {
   const auto& P = mesh.positions;
   const int32_t va = mesh.triangles[t][k], vb = mesh.triangles[t][(k + 1) % 3];
   // Orientation: a consistent neighbour runs the edge vb -> va.
   bool same = false;
   for (int j = 0; j < 3; ++j)
     if (mesh.triangles[o][j] == va && mesh.triangles[o][(j + 1) % 3] == vb) same = true;
-  const glm::dvec3 n1 = fd.normal[t];
-  const glm::dvec3 n2 = same ? -fd.normal[o] : fd.normal[o];  // as if oriented like t
+  const glm::dvec3 n1 = nt;
+  const glm::dvec3 n2 = same ? -no : no;  // as if oriented like t
   const glm::dvec3 cr = glm::cross(n1, n2);
   // atan2 keeps full precision near 0, where acos(n1 . n2) loses half the digits.
   // Convex (outward normals turning away from each other across the edge) when
@@ -87,11 +88,22 @@ std::array<double, 6> edge_tensor(double beta, const glm::dvec3& u) {
           beta * u.y * u.y, beta * u.y * u.z, beta * u.z * u.z};
 }
 
+// The unit normal of a non-degenerate face, computed as face_data computes it (bit for bit).
+glm::dvec3 face_normal(const TriangleMesh& mesh, int64_t t) {
+  const auto& P = mesh.positions;
+  const auto& tri = mesh.triangles[t];
+  const glm::dvec3 &a = P[tri[0]], &b = P[tri[1]], &c = P[tri[2]];
+  const glm::dvec3 cr = glm::cross(b - a, c - a);
+  return cr / glm::length(cr);
+}
+
+// half_edges: also the normals and the per half-edge data (the general walk's); without them
+// the normals are left empty (face_normal recomputes one where needed: cheaper than the pages).
 FaceData face_data(const TriangleMesh& mesh, const MeshAdjacency& adj, bool unsigned_dihedral,
                    bool half_edges, ThreadPool& pool) {
   const int64_t nf = mesh.triangle_count();
   FaceData fd;
-  fd.normal.assign(nf, glm::dvec3(0));
+  if (half_edges) fd.normal.assign(nf, glm::dvec3(0));
   fd.area.assign(nf, 0);
   fd.degenerate.assign(nf, 0);
   const auto& P = mesh.positions;
@@ -109,7 +121,7 @@ FaceData face_data(const TriangleMesh& mesh, const MeshAdjacency& adj, bool unsi
                               !std::isfinite(len) || !(len > 1e-14 * longest2);
       fd.degenerate[t] = degenerate;
       if (!degenerate) {
-        fd.normal[t] = cr / len;
+        if (half_edges) fd.normal[t] = cr / len;
         fd.area[t] = 0.5 * len;
       }
     }
@@ -125,7 +137,7 @@ FaceData face_data(const TriangleMesh& mesh, const MeshAdjacency& adj, bool unsi
       for (int k = 0; k < 3; ++k) {
         const int32_t o = nb[t][k];
         if (o < 0 || fd.degenerate[t] || fd.degenerate[o]) continue;
-        const Dihedral d = dihedral(mesh, fd, t, k, o, unsigned_dihedral);
+        const Dihedral d = dihedral(mesh, fd.normal[t], fd.normal[o], t, k, o, unsigned_dihedral);
         fd.inconsistent[3 * t + k] = d.same;
         const double beta = beta_of(d);
         fd.beta[3 * t + k] = beta;
@@ -164,7 +176,7 @@ const std::vector<glm::dvec3>& vertex_normals(const TriangleMesh& mesh, const Me
       const glm::dvec3 e1 = mesh.positions[tri[(k + 1) % 3]] - p;
       const glm::dvec3 e2 = mesh.positions[tri[(k + 2) % 3]] - p;
       const double angle = std::atan2(glm::length(glm::cross(e1, e2)), glm::dot(e1, e2));
-      sum += angle * fd.normal[t];
+      sum += angle * face_normal(mesh, t);
     }
     const double len = glm::length(sum);
     out[v] = len > 0 && std::isfinite(len) ? sum / len : glm::dvec3(0, 0, 1);
@@ -223,6 +235,7 @@ PaperBallMesh paper_ball_mesh(const TriangleMesh& mesh, const MeshAdjacency& adj
     const int64_t c = begin / grain;
     int32_t next = static_cast<int32_t>(chunk_first[c]);
     for (int64_t t = begin; t < end; ++t) {
+      const glm::dvec3 nt = fd.degenerate[t] ? glm::dvec3(0) : face_normal(mesh, t);
       for (int k = 0; k < 3; ++k) {
         const int32_t o = nb[t][k];
         if (o < 0 || fd.degenerate[t] || fd.degenerate[o]) {
@@ -231,7 +244,8 @@ PaperBallMesh paper_ball_mesh(const TriangleMesh& mesh, const MeshAdjacency& adj
         }
         if (o < t) continue;  // filled in by its owner, o
         const int32_t slot = next++;
-        const Dihedral d = dihedral(mesh, fd, t, k, o, unsigned_dihedral);
+        const glm::dvec3 no = face_normal(mesh, o);
+        const Dihedral d = dihedral(mesh, nt, no, t, k, o, unsigned_dihedral);
         chunk_inconsistent[c] += d.same;
         const double beta = beta_of(d);
         double len;
@@ -256,7 +270,8 @@ PaperBallMesh paper_ball_mesh(const TriangleMesh& mesh, const MeshAdjacency& adj
           chunk_failed[c] = 1;
           continue;
         }
-        const Dihedral od = dihedral(mesh, fd, o, j, static_cast<int32_t>(t), unsigned_dihedral);
+        const Dihedral od =
+            dihedral(mesh, no, nt, o, j, static_cast<int32_t>(t), unsigned_dihedral);
         if (std::bit_cast<uint64_t>(od.x) != std::bit_cast<uint64_t>(d.x) ||
             std::bit_cast<uint64_t>(od.y) != std::bit_cast<uint64_t>(d.y))
           chunk_failed[c] = 1;
