@@ -104,8 +104,9 @@ void Renderer::draw(const DrawCall& call, Framebuffer& target) {
   job.layout = &layout, job.shader = call.pixel_shader, job.state = call.state;
   job.target = &target;
   job.soa = call.pixel_shader->varying_storage() == VaryingStorage::kSoA;
+  job.clear_first = call.clear_first;
   pool_.run(int64_t(tiles_x) * tiles_y, [&](int64_t tile) {
-    if (s.bins[tile].empty()) return;
+    if (s.bins[tile].empty() && !call.clear_first) return;
     s.tile_fragments[tile] =
         detail::render_tile(job, int(tile % tiles_x), int(tile / tiles_x), s.bins[tile]);
   });

@@ -296,10 +296,19 @@ void bin_triangles(const std::vector<SetupChunk>& chunks, int chunk_count, int t
 }
 
 int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) {
-  const Framebuffer& fb = *job.target;
+  Framebuffer& fb = *job.target;
   const int32_t tx0 = tile_x * kTileSize, ty0 = tile_y * kTileSize;
   const int32_t tx1 = std::min(tx0 + kTileSize, fb.width) - 1;
   const int32_t ty1 = std::min(ty0 + kTileSize, fb.height) - 1;
+  if (job.clear_first) {
+    for (int32_t y = ty0; y <= ty1; ++y) {
+      const size_t row = size_t(y) * fb.width;
+      std::fill(fb.color.begin() + row + tx0, fb.color.begin() + row + tx1 + 1,
+                job.clear_first->color);
+      std::fill(fb.depth.begin() + row + tx0, fb.depth.begin() + row + tx1 + 1,
+                job.clear_first->depth);
+    }
+  }
   int64_t shaded = 0;
   Candidates c;
   for (const SetupTriangle* tp : bin) {

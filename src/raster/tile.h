@@ -28,9 +28,11 @@ struct TileJob {
   PipelineState state;
   Framebuffer* target = nullptr;
   bool soa = false;  // shader->varying_storage() == kSoA: fill FragmentBatch::varyings_soa
+  const TargetClear* clear_first = nullptr;  // DrawCall::clear_first
 };
 
-// Renders tile (tile_x, tile_y) of `job.target` from `bin`; returns the fragments shaded.
+// Renders tile (tile_x, tile_y) of `job.target` from `bin` (after clearing the tile when
+// job.clear_first is set); returns the fragments shaded.
 int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin);
 
 }  // namespace glint::raster::detail

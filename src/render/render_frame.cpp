@@ -380,7 +380,11 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   // Base pass.
   auto t0 = Clock::now();
   raster::Framebuffer& base = buf.base;
-  clear_framebuffer(renderer, base, width * ss, height * ss, scene.image.background, 1.0f);
+  // Sized here, cleared by the base draw itself (DrawCall::clear_first), tile by tile.
+  base.width = width * ss, base.height = height * ss;
+  base.color.resize(size_t(base.width) * base.height);
+  base.depth.resize(base.color.size());
+  const raster::TargetClear base_clear{scene.image.background, 1.0f};
   SurfaceVertexShader surface_vs(prepared.mesh, uniforms);
   GouraudVertexShader gouraud_vs(prepared.mesh, uniforms);
   PhongPixelShader phong_ps(uniforms);
@@ -391,11 +395,11 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
                                        : scene.material.model == ShadingModel::kCartoon
                                            ? static_cast<const raster::PixelShader&>(cartoon_ps)
                                            : static_cast<const raster::PixelShader&>(phong_ps);
-  renderer.draw(
-      surface_draw(prepared.mesh,
-                   gouraud ? static_cast<const raster::VertexShader&>(gouraud_vs) : surface_vs,
-                   base_ps),
-      base);
+  raster::DrawCall base_call = surface_draw(
+      prepared.mesh, gouraud ? static_cast<const raster::VertexShader&>(gouraud_vs) : surface_vs,
+      base_ps);
+  base_call.clear_first = &base_clear;
+  renderer.draw(base_call, base);
   result.stats = renderer.stats();
   result.times.base_pass = ms_since(t0);
 

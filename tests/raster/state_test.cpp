@@ -263,3 +263,31 @@ TEST_CASE("clear: Renderer::clear sets every colour and depth, on any pool size"
     CHECK(wrong == 0);
   }
 }
+
+TEST_CASE("clear_first: a draw that clears first equals Renderer::clear then the draw") {
+  // A small triangle (so that most tiles have an empty bin and must still be cleared) on a
+  // target whose size is not a multiple of the tile size, over stale contents.
+  const TargetClear clear{glm::vec4(0.25f, -0.5f, 1.5f, 1.0f), 0.75f};
+  for (int threads : {1, 2, 3}) {
+    ThreadPool pool(threads);
+    Renderer renderer(pool);
+    ArrayVertexShader vs;
+    vs.clip = {glm::vec4(-0.2f, -0.2f, 0.5f, 1), glm::vec4(0.3f, -0.2f, 0.5f, 1),
+               glm::vec4(0.0f, 0.4f, 0.5f, 1)};
+    const std::vector<std::array<int32_t, 3>> tris = {{0, 1, 2}};
+    ConstantPixelShader ps(glm::vec4(0, 1, 0, 1));
+    Framebuffer expected(150, 97, glm::vec4(7), 0.1f), actual(150, 97, glm::vec4(7), 0.1f);
+    renderer.clear(expected, clear.color, clear.depth);
+    renderer.draw(make_call(vs, ps, tris, 3), expected);
+    DrawCall call = make_call(vs, ps, tris, 3);
+    call.clear_first = &clear;
+    renderer.draw(call, actual);
+    CHECK(actual.color == expected.color);
+    CHECK(actual.depth == expected.depth);
+    int drawn = 0;
+    for (const glm::vec4& p : actual.color) drawn += p == glm::vec4(0, 1, 0, 1);
+    CHECK(drawn > 100);  // the triangle is there, on a cleared background
+    CHECK(actual.color.front() == clear.color);
+    CHECK(actual.color.back() == clear.color);
+  }
+}

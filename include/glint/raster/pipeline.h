@@ -109,6 +109,12 @@ struct PipelineState {
   BlendMode blend = BlendMode::kReplace;
 };
 
+// Values a draw may clear its target to first (DrawCall::clear_first).
+struct TargetClear {
+  glm::vec4 color{0.0f};
+  float depth = 1.0f;
+};
+
 struct DrawCall {
   const VertexShader* vertex_shader = nullptr;
   const PixelShader* pixel_shader = nullptr;
@@ -116,6 +122,10 @@ struct DrawCall {
   const std::array<int32_t, 3>* triangles = nullptr;  // [triangle_count] indices < vertex_count
   int32_t triangle_count = 0;
   PipelineState state;
+  // When set, every pixel of the target is first set to these values: the same result as
+  // Renderer::clear followed by the draw, but each tile is cleared by the thread that then
+  // draws it, while it is in cache, instead of in a pass of its own over the whole target.
+  const TargetClear* clear_first = nullptr;
 };
 
 // A float32 RGBA colour target with a float32 depth buffer, row-major from the top-left.
