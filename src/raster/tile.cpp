@@ -399,24 +399,31 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) 
           const __m128i lane = _mm_setr_epi32(0, 1, 2, 3), four = _mm_set1_epi32(4);
           for (int32_t x = x0 + lo; x <= x0 + hi;) {
             const int32_t count = std::min(x0 + hi - x + 1, kFragmentBatch - c.n);
-            __m128i xs = _mm_add_epi32(_mm_set1_epi32(x), lane), e[3], step4[3];
-            for (int j = 0; j < 3; ++j) {
-              const int32_t s = int32_t(steps[j]);
-              e[j] =
-                  _mm_add_epi32(_mm_set1_epi32(int32_t(v[j])), _mm_setr_epi32(0, s, 2 * s, 3 * s));
-              step4[j] = _mm_set1_epi32(4 * s);
-            }
+            // Named registers, not arrays: an array indexed in a loop lives on the stack.
+            auto lanes = [](int64_t v, int64_t step) {
+              const int32_t s = int32_t(step);
+              return _mm_add_epi32(_mm_set1_epi32(int32_t(v)), _mm_setr_epi32(0, s, 2 * s, 3 * s));
+            };
+            __m128i xs = _mm_add_epi32(_mm_set1_epi32(x), lane);
+            __m128i ev0 = lanes(v[0], steps[0]), ev1 = lanes(v[1], steps[1]),
+                    ev2 = lanes(v[2], steps[2]);
+            const __m128i st0 = _mm_set1_epi32(int32_t(4 * steps[0])),
+                          st1 = _mm_set1_epi32(int32_t(4 * steps[1])),
+                          st2 = _mm_set1_epi32(int32_t(4 * steps[2]));
             const __m128i ys = _mm_set1_epi32(y);
+            int32_t* cx = c.x + c.n;
+            int32_t* cy = c.y + c.n;
+            float *ce0 = c.e[0] + c.n, *ce1 = c.e[1] + c.n, *ce2 = c.e[2] + c.n;
             // Lanes past `count` (at most 3, inside the arrays' slack) hold garbage, unread.
             for (int32_t q = 0; q < count; q += 4) {
-              const int i = c.n + q;
-              _mm_storeu_si128(reinterpret_cast<__m128i*>(c.x + i), xs);
-              _mm_storeu_si128(reinterpret_cast<__m128i*>(c.y + i), ys);
-              _mm_storeu_ps(c.e[0] + i, _mm_cvtepi32_ps(e[0]));
-              _mm_storeu_ps(c.e[1] + i, _mm_cvtepi32_ps(e[1]));
-              _mm_storeu_ps(c.e[2] + i, _mm_cvtepi32_ps(e[2]));
+              _mm_storeu_si128(reinterpret_cast<__m128i*>(cx + q), xs);
+              _mm_storeu_si128(reinterpret_cast<__m128i*>(cy + q), ys);
+              _mm_storeu_ps(ce0 + q, _mm_cvtepi32_ps(ev0));
+              _mm_storeu_ps(ce1 + q, _mm_cvtepi32_ps(ev1));
+              _mm_storeu_ps(ce2 + q, _mm_cvtepi32_ps(ev2));
               xs = _mm_add_epi32(xs, four);
-              for (int j = 0; j < 3; ++j) e[j] = _mm_add_epi32(e[j], step4[j]);
+              ev0 = _mm_add_epi32(ev0, st0), ev1 = _mm_add_epi32(ev1, st1);
+              ev2 = _mm_add_epi32(ev2, st2);
             }
             for (int j = 0; j < 3; ++j) v[j] += int64_t(count) * steps[j];
             c.n += count, x += count;
