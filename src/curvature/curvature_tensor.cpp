@@ -609,13 +609,20 @@ CurvatureField compute(const TriangleMesh& mesh, const MeshAdjacency& adj,
   std::vector<glm::dvec3> computed_normals;
   const std::vector<glm::dvec3>& vnormal = vertex_normals(mesh, adj, fd, computed_normals);
 
-  field.normal.resize(nv);
-  field.e_max.resize(nv);
-  field.e_min.resize(nv);
-  field.kappa_max.resize(nv);
-  field.kappa_min.resize(nv);
-  field.anisotropy_weight.resize(nv);
-  std::vector<uint8_t> skip(nv, 0), boundary(nv, 0);
+  // The outputs are fresh memory: zero-filled side by side on the pool's threads (first
+  // touching new pages is a good part of the run time).
+  std::vector<uint8_t> skip, boundary;
+  std::vector<glm::dvec3>* const vectors[] = {&field.normal, &field.e_max, &field.e_min};
+  std::vector<double>* const scalars[] = {&field.kappa_max, &field.kappa_min,
+                                          &field.anisotropy_weight};
+  parallel_for(pool, 6, 1, [&](int64_t i, int64_t) {
+    if (i < 3) vectors[i]->resize(nv);
+    if (i >= 3) scalars[i - 3]->resize(nv);
+    if (i == 5) {
+      skip.assign(nv, 0);
+      boundary.assign(nv, 0);
+    }
+  });
 
   FrameOptions frame_options;
   frame_options.fallback_reference = options.fallback_reference;
