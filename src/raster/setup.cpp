@@ -142,22 +142,24 @@ struct WindowVertex {
 void emit(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c, int64_t area2,
           bool front, int32_t prim, const float* flat, int width, int height,
           std::vector<std::pair<int64_t, int64_t>>& fixups, SetupChunk& out) {
-  SetupTriangle t;
   const WindowVertex* v[3] = {&a, &b, &c};
   if (area2 < 0) std::swap(v[1], v[2]), area2 = -area2;
+  int32_t X[3], Y[3], bbox[4];
+  for (int i = 0; i < 3; ++i) X[i] = v[i]->X, Y[i] = v[i]->Y;
+  if (!bounding_box(X, Y, width, height, bbox)) return;
+  const int64_t index = int64_t(out.triangles.size());
+  SetupTriangle& t = out.triangles.emplace_back();  // in place: no copy of the record
   for (int i = 0; i < 3; ++i) {
-    t.X[i] = v[i]->X, t.Y[i] = v[i]->Y, t.z[i] = v[i]->z, t.inv_w[i] = v[i]->inv_w;
+    t.X[i] = X[i], t.Y[i] = Y[i], t.z[i] = v[i]->z, t.inv_w[i] = v[i]->inv_w;
     t.var[i] = v[i]->var;
   }
-  if (!bounding_box(t.X, t.Y, width, height, t.bbox)) return;
+  for (int k = 0; k < 4; ++k) t.bbox[k] = bbox[k];
   t.area2 = area2;
   t.flat = flat;
   t.primitive = prim;
   t.front_facing = front;
-  const int64_t index = int64_t(out.triangles.size());
   for (int i = 0; i < 3; ++i)
     if (!v[i]->var) fixups.push_back({index * 3 + i, v[i]->clip_offset});
-  out.triangles.push_back(t);
 }
 
 }  // namespace

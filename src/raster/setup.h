@@ -41,8 +41,11 @@ struct PostVertices {
   }
 };
 
-// A triangle ready to rasterize.
+// A triangle ready to rasterize. Its constructor leaves the fields unset on purpose: setup
+// appends records in place and writes every field (a zeroing constructor cost a rep stos of
+// the whole record per triangle).
 struct SetupTriangle {
+  SetupTriangle() {}    // NOLINT: deliberately not "= default" (that would zero on emplace_back)
   int32_t X[3], Y[3];   // snapped 16.8 window positions, area2 > 0
   int64_t area2;        // twice the signed area in 16.16 units (y down)
   float z[3];           // z / w
