@@ -93,20 +93,22 @@ Eigen::Vector3d to_eigen(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 // or outside when the minimiser leaves P). For a unit u, |r(b)| >= u.r(b) = sum b_k c_k with
 // c_k = u.D_k, a linear function whose minimum over P is at one of P's vertices, the
 // permutations of (1 + eps, -eps, 0); it is at least (1 + eps) c_min - eps c_max. u is the
-// direction of D_0 + D_1 + D_2: far from the highlight the D_k nearly agree and the bound is
-// close to |D|, which culls almost every triangle of a mesh. A margin of 1e-9 d_max covers the
-// rounding of the solve's own residual (~1e-15 relative).
-bool residual_exceeds_everywhere(const glm::dvec3 d[3], double d_max,
+// direction of S = D_0 + D_1 + D_2: far from the highlight the D_k nearly agree and the bound
+// is close to |D|, which culls almost every triangle of a mesh. Evaluated without square
+// roots: with c'_k = S.D_k = |S| c_k the test lower > t d_max reads L' > 0 and
+// L'^2 > t^2 d_max^2 |S|^2, L' = (1 + eps) c'_min - eps c'_max. The margin 1e-9 in t covers
+// rounding (here and in the solve's own residual, ~1e-15 relative).
+bool residual_exceeds_everywhere(const glm::dvec3 d[3], double d_max_squared,
                                  const SpecularPointOptions& options) {
   const glm::dvec3 sum = (d[0] + d[1]) + d[2];
-  const double len = glm::length(sum);
-  if (!(len > 1e-12)) return false;
-  const glm::dvec3 u = sum / len;
-  const double c0 = glm::dot(u, d[0]), c1 = glm::dot(u, d[1]), c2 = glm::dot(u, d[2]);
+  const double len_squared = glm::dot(sum, sum);
+  if (!(len_squared > 1e-24)) return false;
+  const double c0 = glm::dot(sum, d[0]), c1 = glm::dot(sum, d[1]), c2 = glm::dot(sum, d[2]);
   const double c_min = std::min({c0, c1, c2}), c_max = std::max({c0, c1, c2});
   const double eps = options.barycentric_eps;
   const double lower = (1.0 + eps) * c_min - eps * c_max;
-  return lower > (options.max_relative_residual + 1e-9) * d_max;
+  const double t = options.max_relative_residual + 1e-9;
+  return lower > 0 && lower * lower > t * t * d_max_squared * len_squared;
 }
 
 // f(alpha, beta) = N^.H^ with N, H the affine interpolants (defined outside the triangle too),
@@ -189,7 +191,7 @@ TriangleSolution solve_triangle(const TriangleMesh& mesh, const std::array<int32
                                 const SpecularPointOptions& options) {
   TriangleSolution s;
   glm::dvec3 n[3], h[3], d[3];
-  double d_max = 0;
+  double d_max_squared = 0;
   for (int k = 0; k < 3; ++k) {
     n[k] = mesh.normals[tri[k]];
     h[k] = halfway[tri[k]];
@@ -198,14 +200,16 @@ TriangleSolution solve_triangle(const TriangleMesh& mesh, const std::array<int32
       return s;
     }
     d[k] = n[k] - h[k];
-    d_max = std::max(d_max, glm::length(d[k]));
+    d_max_squared = std::max(d_max_squared, glm::dot(d[k], d[k]));
   }
   if (options.cull_by_bound && options.solve == SpecularSolve::kLinear &&
-      residual_exceeds_everywhere(d, d_max, options)) {
+      residual_exceeds_everywhere(d, d_max_squared, options)) {
     s.outcome = Outcome::kResidual;
     s.culled = true;
     return s;
   }
+  // max_k |D_k| (sqrt is monotonic and correctly rounded: the same as the max of the lengths).
+  const double d_max = std::sqrt(d_max_squared);
   Eigen::Matrix<double, 3, 2> A;
   A.col(0) = to_eigen(d[0] - d[2]);
   A.col(1) = to_eigen(d[1] - d[2]);
@@ -395,69 +399,87 @@ std::vector<SpecularPoint> find_specular_points(const TriangleMesh& mesh,
   parallel_for(pool, nv, 4096, [&](int64_t begin, int64_t end) {
     for (int64_t v = begin; v < end; ++v) halfway[v] = halfway_at(light, eye, mesh.positions[v]);
   });
-  std::vector<TriangleSolution> solutions(static_cast<size_t>(nf));
-  parallel_for(pool, nf, 2048, [&](int64_t begin, int64_t end) {
-    for (int64_t t = begin; t < end; ++t)
-      solutions[t] = solve_triangle(mesh, mesh.triangles[t], halfway, options);
+  // Fixed chunks of triangles; each keeps its counters and its (few) solutions, in triangle
+  // order, so that the sequential pass below sees them in triangle order whatever the pool.
+  constexpr int64_t kChunk = 2048;
+  struct ChunkResult {
+    SpecularPointStats counts;
+    std::vector<std::pair<int32_t, TriangleSolution>> solved;  // outcome kOk only
+  };
+  std::vector<ChunkResult> chunks(static_cast<size_t>((nf + kChunk - 1) / kChunk));
+  pool.run(int64_t(chunks.size()), [&](int64_t c) {
+    ChunkResult& r = chunks[size_t(c)];
+    for (int64_t t = c * kChunk; t < std::min(nf, (c + 1) * kChunk); ++t) {
+      const TriangleSolution s = solve_triangle(mesh, mesh.triangles[t], halfway, options);
+      switch (s.outcome) {
+        case Outcome::kDegenerate:
+          ++r.counts.degenerate_halfway;
+          break;
+        case Outcome::kRankDeficient:
+          ++r.counts.rank_deficient;
+          break;
+        case Outcome::kOutside:
+          ++r.counts.outside;
+          break;
+        case Outcome::kResidual:
+          ++r.counts.residual_rejected;
+          r.counts.residual_bound += s.culled;
+          break;
+        case Outcome::kNone:
+          break;
+        case Outcome::kOk:
+          r.solved.emplace_back(int32_t(t), s);
+          break;
+      }
+    }
   });
 
   SpecularPointStats st;
   st.triangles = nf;
+  for (const ChunkResult& r : chunks) {
+    st.degenerate_halfway += r.counts.degenerate_halfway;
+    st.rank_deficient += r.counts.rank_deficient;
+    st.outside += r.counts.outside;
+    st.residual_rejected += r.counts.residual_rejected;
+    st.residual_bound += r.counts.residual_bound;
+  }
   std::vector<SpecularPoint> kept, ridge;
-  for (int32_t t = 0; t < nf; ++t) {
-    const TriangleSolution& s = solutions[t];
-    switch (s.outcome) {
-      case Outcome::kDegenerate:
-        ++st.degenerate_halfway;
+  for (const ChunkResult& r : chunks) {
+    for (const auto& [t, s] : r.solved) {
+      ++st.candidates;
+      SpecularPoint p;
+      p.triangle = t;
+      p.alpha = s.alpha;
+      p.beta = s.beta;
+      p.gamma = 1.0 - s.alpha - s.beta;
+      p.relative_residual = s.relative_residual;
+      const auto& tri = mesh.triangles[t];
+      for (int k = 0; k < 3; ++k)
+        p.position += (k == 0 ? p.alpha : k == 1 ? p.beta : p.gamma) * mesh.positions[tri[k]];
+      if (s.ridge) {
+        ++st.ridge_candidates;
+        ridge.push_back(p);
         continue;
-      case Outcome::kRankDeficient:
-        ++st.rank_deficient;
-        continue;
-      case Outcome::kOutside:
-        ++st.outside;
-        continue;
-      case Outcome::kResidual:
-        ++st.residual_rejected;
-        st.residual_bound += s.culled;
-        continue;
-      case Outcome::kNone:
-        continue;
-      case Outcome::kOk:
-        break;
-    }
-    ++st.candidates;
-    SpecularPoint p;
-    p.triangle = t;
-    p.alpha = s.alpha;
-    p.beta = s.beta;
-    p.gamma = 1.0 - s.alpha - s.beta;
-    p.relative_residual = s.relative_residual;
-    const auto& tri = mesh.triangles[t];
-    for (int k = 0; k < 3; ++k)
-      p.position += (k == 0 ? p.alpha : k == 1 ? p.beta : p.gamma) * mesh.positions[tri[k]];
-    if (s.ridge) {
-      ++st.ridge_candidates;
-      ridge.push_back(p);
-      continue;
-    }
-    // Merge with an earlier (lower-index) candidate of a triangle sharing a vertex.
-    bool merged = false;
-    const double edge_t = mean_edge_length(mesh, t);
-    for (SpecularPoint& q : kept) {
-      if (!share_vertex(mesh.triangles[q.triangle], tri)) continue;
-      const double tol =
-          options.merge_tolerance * 0.5 * (edge_t + mean_edge_length(mesh, q.triangle));
-      if (glm::distance(q.position, p.position) <= tol) {
-        ++q.merged;
-        merged = true;
-        break;
       }
+      // Merge with an earlier (lower-index) candidate of a triangle sharing a vertex.
+      bool merged = false;
+      const double edge_t = mean_edge_length(mesh, t);
+      for (SpecularPoint& q : kept) {
+        if (!share_vertex(mesh.triangles[q.triangle], tri)) continue;
+        const double tol =
+            options.merge_tolerance * 0.5 * (edge_t + mean_edge_length(mesh, q.triangle));
+        if (glm::distance(q.position, p.position) <= tol) {
+          ++q.merged;
+          merged = true;
+          break;
+        }
+      }
+      if (merged) {
+        ++st.merged_away;
+        continue;
+      }
+      kept.push_back(p);
     }
-    if (merged) {
-      ++st.merged_away;
-      continue;
-    }
-    kept.push_back(p);
   }
 
   if (!ridge.empty()) {
