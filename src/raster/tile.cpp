@@ -152,7 +152,11 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
                                                     : z[i] == d;
     pass |= uint64_t(ok) << i;
   }
-  const int m = __builtin_popcountll(pass);
+  // Population count of the mask (SWAR: __builtin_popcountll is a libgcc call without POPCNT).
+  uint64_t bits = pass - ((pass >> 1) & 0x5555555555555555ull);
+  bits = (bits & 0x3333333333333333ull) + ((bits >> 2) & 0x3333333333333333ull);
+  bits = (bits + (bits >> 4)) & 0x0f0f0f0f0f0f0f0full;
+  const int m = int((bits * 0x0101010101010101ull) >> 56);
   alignas(64) int32_t xs_kept[kFragmentBatch], ys_kept[kFragmentBatch];
   const int32_t* xs = c.x;  // the survivors' positions: the candidates' own when all pass
   const int32_t* ys = c.y;
