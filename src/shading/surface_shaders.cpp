@@ -200,8 +200,11 @@ void shade_phong_soa(const SurfaceUniforms& u, const FragmentBatch& in, glm::vec
     __m128 r = _mm_load_ps(cr + i0), gg = _mm_load_ps(cg + i0), b = _mm_load_ps(cb + i0),
            a = _mm_set1_ps(1.0f);
     _MM_TRANSPOSE4_PS(r, gg, b, a);
-    const __m128 rgba[4] = {r, gg, b, a};
-    for (int j = 0; j < lanes; ++j) _mm_storeu_ps(&color[i0 + j].x, rgba[j]);
+    // Explicit stores (a loop over an array of the four would become a rep movs).
+    _mm_storeu_ps(&color[i0].x, r);
+    if (lanes > 1) _mm_storeu_ps(&color[i0 + 1].x, gg);
+    if (lanes > 2) _mm_storeu_ps(&color[i0 + 2].x, b);
+    if (lanes > 3) _mm_storeu_ps(&color[i0 + 3].x, a);
   }
 }
 
