@@ -72,7 +72,7 @@ glint_module(curvature DEPS glint_mesh Eigen3::Eigen nlohmann_json::nlohmann_jso
 glint_module(raster   DEPS glint_core)
 glint_module(image    DEPS glint_core OpenImageIO::OpenImageIO)
 glint_module(shading  DEPS glint_raster glint_image)
-glint_module(highlight DEPS glint_mesh Eigen3::Eigen nlohmann_json::nlohmann_json)
+glint_module(highlight DEPS glint_mesh glint_curvature Eigen3::Eigen nlohmann_json::nlohmann_json)
 glint_module(scene    DEPS glint_mesh glint_curvature glint_highlight glint_shading nlohmann_json::nlohmann_json)
 glint_module(render   DEPS glint_scene glint_curvature glint_highlight glint_shading glint_image)
 glint_module(diff     DEPS glint_image)

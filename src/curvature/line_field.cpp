@@ -32,4 +32,33 @@ glm::dvec3 interpolate_directions(const glm::dvec3& d0, const glm::dvec3& d1, co
   return average_directions(dirs, w, d0);
 }
 
+glm::dvec3 average_tangent_directions(std::span<const glm::dvec3> directions,
+                                      std::span<const double> weights, const glm::dvec3& normal) {
+  glm::dvec3 t1(0.0);
+  for (const glm::dvec3& d : directions) {
+    const glm::dvec3 p = d - glm::dot(d, normal) * normal;
+    const double len = glm::length(p);
+    if (len > 1e-12) {
+      t1 = p / len;
+      break;
+    }
+  }
+  if (t1 == glm::dvec3(0.0)) return t1;
+  const glm::dvec3 t2 = glm::cross(normal, t1);
+  double x = 0, y = 0, total = 0;
+  for (size_t i = 0; i < directions.size(); ++i) {
+    const double w = weights.empty() ? 1.0 : weights[i];
+    const glm::dvec3 p = directions[i] - glm::dot(directions[i], normal) * normal;
+    const double len = glm::length(p);
+    if (!(len > 1e-12)) continue;
+    const double c = glm::dot(p, t1) / len, s = glm::dot(p, t2) / len;
+    x += w * (c * c - s * s);  // cos 2 theta
+    y += w * (2.0 * c * s);    // sin 2 theta
+    total += std::abs(w);
+  }
+  if (!(std::hypot(x, y) > 1e-12 * total)) return glm::dvec3(0.0);
+  const double half = 0.5 * std::atan2(y, x);  // in (-90, 90] degrees from t1
+  return glm::normalize(std::cos(half) * t1 + std::sin(half) * t2);
+}
+
 }  // namespace glint

@@ -11,6 +11,7 @@
 #include <glm/vec2.hpp>
 
 #include "glint/core/error.h"
+#include "glint/curvature/line_field.h"
 
 namespace glint::highlight {
 
@@ -302,30 +303,27 @@ glm::dvec3 any_perpendicular(const glm::dvec3& n) {
 bool interpolate_frame(const TriangleMesh& mesh, const PrincipalFrames& frames, SpecularPoint* p) {
   const auto& tri = mesh.triangles[p->triangle];
   const double w[3] = {p->alpha, p->beta, p->gamma};
-  glm::dvec3 pos(0.0), nrm(0.0), e(0.0);
+  glm::dvec3 pos(0.0), nrm(0.0);
   double kmax = 0, kmin = 0;
-  const glm::dvec3 ref = frames.e_max[tri[0]];
   for (int k = 0; k < 3; ++k) {
     pos += w[k] * mesh.positions[tri[k]];
     nrm += w[k] * mesh.normals[tri[k]];
-    // Line field: align every vertex's direction with the first vertex's before summing.
-    glm::dvec3 ek = frames.e_max[tri[k]];
-    if (glm::dot(ek, ref) < 0) ek = -ek;
-    e += w[k] * ek;
     kmax += w[k] * frames.kappa_max[tri[k]];
     kmin += w[k] * frames.kappa_min[tri[k]];
   }
   const double ln = glm::length(nrm);
   if (!(ln > 1e-12)) return false;
   nrm /= ln;
-  e -= glm::dot(e, nrm) * nrm;
-  double le = glm::length(e);
-  if (!(le > 1e-8)) {  // directions cancel (e.g. arbitrary umbilic frames): take the heaviest
+  // e_max: the vertices' directions as a line field in the point's tangent plane
+  // (curvature/line_field.h; measured from vertex 0's, so its sign follows vertex 0's).
+  const glm::dvec3 dirs[3] = {frames.e_max[tri[0]], frames.e_max[tri[1]], frames.e_max[tri[2]]};
+  glm::dvec3 e = average_tangent_directions(dirs, w, nrm);
+  if (e == glm::dvec3(0.0)) {  // undefined (e.g. arbitrary umbilic frames): the heaviest
     const int k = (w[0] >= w[1] && w[0] >= w[2]) ? 0 : (w[1] >= w[2] ? 1 : 2);
     e = frames.e_max[tri[k]] - glm::dot(frames.e_max[tri[k]], nrm) * nrm;
-    le = glm::length(e);
+    const double le = glm::length(e);
+    e = le > 1e-8 ? e / le : any_perpendicular(nrm);
   }
-  e = le > 1e-8 ? e / le : any_perpendicular(nrm);
   p->position = pos;
   p->normal = nrm;
   p->e_max = e;

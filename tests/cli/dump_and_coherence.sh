@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# dump_and_coherence.sh GLINT DATA SCRATCH: --dump writes the projector and curvature data a
-# GPU port compares against, and coherence keeps a rotating sphere's highlight still.
+# dump_and_coherence.sh GLINT DATA SCRATCH SCENES: --dump writes the projector and curvature
+# data a GPU port compares against, coherence keeps a rotating sphere's highlight still, and
+# the rotating knot's projectors turn smoothly.
 set -eu
-glint=$1 data=$2 dir=$3
+glint=$1 data=$2 dir=$3 scenes=$4
 rm -rf "$dir"; mkdir -p "$dir"
 "$glint" render "$data/rotating_sphere.json" -o "$dir/f.exr" --dump "$dir/d"
 python3 - "$dir/d" <<'PY'
@@ -33,5 +34,17 @@ assert len(c["tracks"]) == 1 and c["tracks"][0]["length"] == 13
 assert c["max_rotation_per_frame_deg"] < 0.01, c["max_rotation_per_frame_deg"]
 assert c["tracks"][0]["mean_speed_px"] < 0.1, c["tracks"][0]["mean_speed_px"]
 assert c["events"] == []
+PY
+# The knot (paper Fig. 8): its vertex frames differ by up to ~90 degrees within a triangle
+# (2,880 faces); interpolated as a tangent line field, no projector may jump between frames
+# (it did by up to 87 degrees when the directions were aligned in 3D with the first vertex).
+"$glint" coherence "$scenes/fig8_knot_rotating.json" --frames 0:30 --json "$dir/k.json" 2>/dev/null
+python3 - "$dir/k.json" <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1]))
+assert c["max_rotation_per_frame_deg"] < 10, c["max_rotation_per_frame_deg"]
+long = [t for t in c["tracks"] if t["length"] == 31]
+assert len(long) >= 6, len(long)  # the main highlights are followed through all 31 frames
+assert max(t["rotation_per_frame_deg"]["mean"] for t in long) < 2
 PY
 echo ok

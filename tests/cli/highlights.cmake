@@ -10,4 +10,4 @@ glint_cli_test(coherence-needs-highlights 2 "tiny.json: /highlights: missing" co
 glint_cli_test(highlight-bad-threshold 2 "bad_threshold.json: /highlights/threshold: must be in" render ${D}/bad_threshold.json -o ${T}/x.exr)
 glint_cli_test(highlight-light-override-needs-section 2 "/lights/0/highlight: a light's highlight needs" render ${D}/light_highlight_only.json -o ${T}/x.exr)
 add_test(NAME "cli: render-dump-and-coherence"
-         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/dump_and_coherence.sh $<TARGET_FILE:glint> ${D} ${T}/dump)
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/dump_and_coherence.sh $<TARGET_FILE:glint> ${D} ${T}/dump ${S})

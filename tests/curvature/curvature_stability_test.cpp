@@ -319,6 +319,54 @@ TEST_CASE("line fields: aligned before averaging") {
   CHECK(average_directions(zero, {}, d) == d);
 }
 
+TEST_CASE("line fields: tangent-plane average of directions far from the first") {
+  // The coarse-knot case: in the plane z = 0, vertex 0's direction at 0 degrees, vertices 1
+  // and 2 at 80 and 95 degrees (as lines: 15 degrees apart, both far from vertex 0). 3D
+  // alignment with vertex 0 flips vertex 2 (dot < 0) but not vertex 1, so they cancel and
+  // the mean swings with the weights; the doubled-angle mean does not.
+  const glm::dvec3 n(0, 0, 1);
+  auto at = [](double deg) {
+    const double r = deg * M_PI / 180.0;
+    return glm::dvec3(std::cos(r), std::sin(r), 0.0);
+  };
+  auto angle_of = [](const glm::dvec3& e) {  // as a line, in [0, 180)
+    double a = std::atan2(e.y, e.x) * 180.0 / M_PI;
+    while (a < 0) a += 180.0;
+    while (a >= 180.0) a -= 180.0;
+    return a;
+  };
+  const glm::dvec3 dirs[] = {at(0.0), at(80.0), at(95.0)};
+  // Weights mostly on vertices 1 and 2: the mean must lie between 80 and 95 degrees.
+  const double w[] = {0.02, 0.49, 0.49};
+  const glm::dvec3 m = average_tangent_directions(dirs, w, n);
+  CHECK(std::abs(glm::length(m) - 1.0) < 1e-12);
+  CHECK(std::abs(glm::dot(m, n)) < 1e-12);
+  CHECK(angle_of(m) > 80.0);
+  CHECK(angle_of(m) < 95.0);
+  // Continuous: moving the weights a little moves the mean a little.
+  double previous = angle_of(m), worst = 0;
+  for (int k = 1; k <= 100; ++k) {
+    const double a = 0.02 + 0.004 * k;
+    const double wk[] = {a, 0.5 * (1 - a), 0.5 * (1 - a)};
+    const double now = angle_of(average_tangent_directions(dirs, wk, n));
+    worst = std::max(worst, std::abs(now - previous));
+    previous = now;
+  }
+  CHECK(worst < 2.0);
+  // Signs of the inputs do not matter, except the first's, which sets the result's sense.
+  const glm::dvec3 flipped[] = {at(0.0), -at(80.0), -at(95.0)};
+  CHECK(glm::distance(average_tangent_directions(flipped, w, n), m) < 1e-12);
+  // Directions out of the plane are projected first; a normal direction has no projection.
+  const glm::dvec3 tilted[] = {at(0.0) + glm::dvec3(0, 0, 3), at(80.0) - glm::dvec3(0, 0, 0.5),
+                               at(95.0) + glm::dvec3(0, 0, 2)};
+  CHECK(glm::distance(average_tangent_directions(tilted, w, n), m) < 1e-12);
+  const glm::dvec3 along_normal[] = {n, -n};
+  CHECK(average_tangent_directions(along_normal, {}, n) == glm::dvec3(0.0));
+  // A doubled-angle sum that cancels (two lines 90 degrees apart, equal weights): undefined.
+  const glm::dvec3 crossed[] = {at(10.0), at(100.0)};
+  CHECK(average_tangent_directions(crossed, {}, n) == glm::dvec3(0.0));
+}
+
 }  // namespace glint
 
 namespace glint {
