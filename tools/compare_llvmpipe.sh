@@ -11,6 +11,9 @@
 # llvmpipe runs alternate so that load from other processes hits both alike. Reported: the
 # median over runs of each run's median frame time, and the range of run medians.
 #
+# Reported per mesh: draw against draw (the requirement), and glint's whole frame, resolve
+# included, against llvmpipe's draw (stricter: only glint pays for its read-back).
+#
 # Usage: tools/compare_llvmpipe.sh [RUNS [FRAMES]]     (default 5 runs x 20 frames)
 # Environment: BUILD=build dir (default build/), SIZE=WxH (default 1024x1024).
 # Exit code: 0 when it measured (whatever the verdict), 1 when llvmpipe_bench cannot run.
@@ -89,24 +92,36 @@ for case in knot:bench_knot.json 50k:bench_50k.json; do
     fi
   fi
 
-  lp=() gl=() triangles=""
+  # Per run: llvmpipe's frame (clear + draw + glFinish; its glReadPixels, timed once after
+  # the frames, is shown but not compared: a single cold call, dominated by first touches of
+  # the 16 MB destination); glint's draw (clear + passes: draw_ms) and its whole frame (draw +
+  # resolve, the copy into the output image with its NaN/Inf check: frame_ms). The
+  # requirement compares draw with draw; glint's whole frame against llvmpipe's draw (which
+  # counts glint's read-back and not llvmpipe's) is printed beside it, the stricter test.
+  lp=() lpr=() gl=() glf=() triangles=""
   for ((r = 0; r < runs; r++)); do
     LP_NUM_THREADS=$threads "$bench" "${llvmpipe_args[@]}" --frames "$frames" >"$tmp/lp.json"
     lp+=("$(json_field "$tmp/lp.json" frame_ms)")
+    lpr+=("$(python3 -c "import sys; print(float(sys.argv[1]) + float(sys.argv[2]))" \
+      "$(json_field "$tmp/lp.json" frame_ms)" "$(json_field "$tmp/lp.json" readback_ms)")")
     triangles=$(json_field "$tmp/lp.json" triangles)
     if [ "$glint_ok" = yes ]; then
       "$glint" bench "$scene" --frames "$frames" --threads "$threads" --size "$size" >"$tmp/gl.json"
-      gl+=("$(json_field "$tmp/gl.json" frame_ms)")
+      gl+=("$(json_field "$tmp/gl.json" draw_ms)")
+      glf+=("$(json_field "$tmp/gl.json" frame_ms)")
     fi
   done
   read -r lp_med lp_min lp_max < <(summary "${lp[@]}")
-  echo "$name ($triangles triangles): llvmpipe frame $lp_med ms (run medians $lp_min..$lp_max)"
+  read -r lpr_med lpr_min lpr_max < <(summary "${lpr[@]}")
+  echo "$name ($triangles triangles): llvmpipe draw $lp_med ms (run medians $lp_min..$lp_max); one cold glReadPixels $(python3 -c "import sys; print('%.1f' % (float(sys.argv[1]) - float(sys.argv[2])))" "$lpr_med" "$lp_med") ms"
   if [ "$glint_ok" = yes ]; then
     read -r gl_med gl_min gl_max < <(summary "${gl[@]}")
+    read -r glf_med glf_min glf_max < <(summary "${glf[@]}")
     ratio=$(python3 -c "import sys; print('%.3f' % (float(sys.argv[1]) / float(sys.argv[2])))" "$gl_med" "$lp_med")
+    ratio_rb=$(python3 -c "import sys; print('%.3f' % (float(sys.argv[1]) / float(sys.argv[2])))" "$glf_med" "$lp_med")
     met=$(python3 -c "import sys; print('met' if float(sys.argv[1]) < 1 else 'NOT met')" "$ratio")
-    echo "$name ($triangles triangles): glint    frame $gl_med ms (run medians $gl_min..$gl_max)"
-    echo "$name: glint/llvmpipe = $ratio  (requirement < 1: $met)"
+    echo "$name ($triangles triangles): glint    draw $gl_med ms (run medians $gl_min..$gl_max), with resolve $glf_med ms ($glf_min..$glf_max)"
+    echo "$name: glint/llvmpipe draw = $ratio  (requirement < 1: $met); glint frame with resolve / llvmpipe draw = $ratio_rb"
     verdicts+=("$name: $met")
   else
     why="glint bench is unavailable"

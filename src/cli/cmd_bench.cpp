@@ -42,13 +42,14 @@ int run(const Args& args) {
   const PreparedScene prepared = prepare_scene(scene, pool);
 
   FrameRenderer renderer(scene, prepared, pool);
-  std::vector<double> total, base, aov, resolve, vertex, setup, raster, points, projectors,
+  std::vector<double> total, draw, base, aov, resolve, vertex, setup, raster, points, projectors,
       highlight, regions, visited;
   for (int i = -2; i < frames; ++i) {
     request.frame = std::max(i, 0) % scene.animation.frames;
     const FrameResult& r = renderer.render(request);
     if (i < 0) continue;
     total.push_back(r.times.total);
+    draw.push_back(r.times.total - r.times.resolve);
     base.push_back(r.times.base_pass);
     aov.push_back(r.times.aov_passes);
     resolve.push_back(r.times.resolve);
@@ -77,6 +78,9 @@ int run(const Args& args) {
         {"adjacency", h.adjacency_ms}, {"curvature", h.curvature_ms}, {"texture", h.texture_ms}};
   }
   j["frame_ms"] = median(total);
+  // The frame without its last stage, resolve (copy into the output image, NaN/Inf check):
+  // what a GPU's "draw" is (clear, passes, finish), its read-back not included.
+  j["draw_ms"] = median(draw);
   // Base-pass raster stages (vertex, setup, raster_and_shade) add up to base_pass; the
   // highlight stages run only for scenes with highlights.
   j["stages_ms"] = {{"vertex", median(vertex)},
