@@ -13,12 +13,16 @@ namespace glint::highlight {
 bool triangle_overlaps_box(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                            const glm::dvec3& centre, const glm::dvec3& half) {
   const glm::dvec3 v[3] = {a - centre, b - centre, c - centre};
-  // 1. The box's face normals: the triangle's bounding box against the box.
+  // 1. The box's face normals: the triangle's bounding box against the box. A bounding box
+  // inside the box means the triangle is inside it: overlap, without the other axes.
+  bool inside = true;
   for (int k = 0; k < 3; ++k) {
     const double lo = std::min({v[0][k], v[1][k], v[2][k]});
     const double hi = std::max({v[0][k], v[1][k], v[2][k]});
     if (lo > half[k] || hi < -half[k]) return false;
+    inside = inside && lo >= -half[k] && hi <= half[k];
   }
+  if (inside) return true;
   const glm::dvec3 e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
   // 2. The triangle's normal (skipped for a degenerate triangle: the edge axes cover it).
   const glm::dvec3 n = glm::cross(e[0], e[1]);

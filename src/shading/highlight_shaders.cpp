@@ -50,9 +50,26 @@ void HighlightPixelShader::shade_pixels(const raster::FragmentBatch& in, glm::ve
                                         uint8_t* keep) const {
   constexpr int B = raster::kFragmentBatch;
   const float* v = in.varyings_soa;  // v[k * B + i]: u, v, then the flat tint r, g, b
-  raster::sample_batch(texture_, sampler_, in.count, v, v + B, color);
+  // Fragments whose four bilinear taps all fall outside the texture read only the border,
+  // transparent black: the sampler would return exactly (0, 0, 0, 0) (non-negative weights
+  // times zero), so they are discarded without sampling. Most of a projector's kept
+  // triangles lie outside its texture's square. Taps x0 = floor(u w - 0.5) and x0 + 1 are
+  // both outside iff u w - 0.5 < -1 or >= w (the same for v); NaN samples as 0 (sampler.h)
+  // and so is not skipped.
+  const float w = float(texture_.width), h = float(texture_.height);
+  alignas(16) float us[B], vs[B];
+  int index[B], n = 0;
   for (int i = 0; i < in.count; ++i) {
-    const glm::vec4 texel = color[i];
+    const float x = v[i] * w - 0.5f, y = v[B + i] * h - 0.5f;
+    keep[i] = 0;
+    if (x < -1.0f || x >= w || y < -1.0f || y >= h) continue;
+    us[n] = v[i], vs[n] = v[B + i], index[n++] = i;
+  }
+  glm::vec4 texels[B];
+  if (n > 0) raster::sample_batch(texture_, sampler_, n, us, vs, texels);
+  for (int k = 0; k < n; ++k) {
+    const int i = index[k];
+    const glm::vec4 texel = texels[k];
     color[i] = texel * glm::vec4(v[2 * B + i], v[3 * B + i], v[4 * B + i], 1.0f);
     keep[i] = texel.a > 0.0f;  // fully transparent texels write nothing
   }
