@@ -18,7 +18,8 @@ glint_cli_test(render-bad-procedural 2 "bad_procedural.json: /mesh: " render ${D
 glint_cli_test(render-unknown-aov 2 "unknown AOV" render ${D}/tiny.json -o ${T}/x.exr --aov Q)
 glint_cli_test(render-frames-needs-pattern 2 "%d-style pattern" render ${D}/tiny.json -o ${T}/x.exr --frames 0:1)
 glint_cli_test(render-ok 0 "^" render ${D}/tiny.json -o ${T}/ok.exr --png ${T}/ok.png --aov Z,N)
-glint_cli_test(bench-ok 0 "\"frame_ms\"" bench ${D}/tiny.json --frames 2 --threads 2)
+glint_cli_test(bench-ok 0 "\"frame_ms\": [0-9]" bench ${D}/tiny.json --frames 2 --threads 2)
+glint_cli_test(bench-reports-draw 0 "\"draw_ms\": [0-9]" bench ${D}/tiny.json --frames 2 --threads 2)
 glint_cli_test(bench-bad-frames 2 "--frames must be an integer" bench ${D}/tiny.json --frames -3)
 
 # A failed run never replaces a good file: render a good image, then fail on bad input to
