@@ -262,6 +262,70 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
   }
 }
 
+// Appends fragments x .. x + count - 1 of row y to `c`, whose unbiased edge functions are
+// start[j] + k step[j] at x + k, and flushes every full batch. Where the span's values, and
+// four steps, fit in 31 bits (they are linear: both ends are checked) they are made four at a
+// time in int32 lanes; cvtdq2ps rounds an integer to float exactly as cvtsi2ss does, so the
+// floats are those of the scalar int64 path.
+void append_span(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& shaded,
+                 int32_t x, int32_t y, int32_t count, const int64_t start[3],
+                 const int64_t step[3]) {
+  int64_t v[3] = {start[0], start[1], start[2]};
+#if defined(__SSE2__)
+  bool fits = true;
+  for (int j = 0; j < 3; ++j) {
+    const int64_t limit = int64_t(1) << 30, end = v[j] + int64_t(count - 1) * step[j];
+    fits = fits && v[j] > -limit && v[j] < limit && end > -limit && end < limit &&
+           step[j] > -(limit >> 2) && step[j] < (limit >> 2);
+  }
+  if (fits) {
+    const __m128i lane = _mm_setr_epi32(0, 1, 2, 3), four = _mm_set1_epi32(4);
+    const __m128i st0 = _mm_set1_epi32(int32_t(4 * step[0])),
+                  st1 = _mm_set1_epi32(int32_t(4 * step[1])),
+                  st2 = _mm_set1_epi32(int32_t(4 * step[2]));
+    auto lanes = [&](int64_t value, int64_t s) {
+      const int32_t s32 = int32_t(s);
+      return _mm_add_epi32(_mm_set1_epi32(int32_t(value)),
+                           _mm_setr_epi32(0, s32, 2 * s32, 3 * s32));
+    };
+    const __m128i ys = _mm_set1_epi32(y);
+    while (count > 0) {
+      const int32_t m = std::min(count, kFragmentBatch - c.n);
+      // Named registers, not arrays: an array indexed in a loop lives on the stack.
+      __m128i xs = _mm_add_epi32(_mm_set1_epi32(x), lane);
+      __m128i ev0 = lanes(v[0], step[0]), ev1 = lanes(v[1], step[1]), ev2 = lanes(v[2], step[2]);
+      int32_t *cx = c.x + c.n, *cy = c.y + c.n;
+      float *ce0 = c.e[0] + c.n, *ce1 = c.e[1] + c.n, *ce2 = c.e[2] + c.n;
+      // Lanes past m (at most 3, inside the arrays' slack) hold garbage, never read.
+      for (int32_t q = 0; q < m; q += 4) {
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(cx + q), xs);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(cy + q), ys);
+        _mm_storeu_ps(ce0 + q, _mm_cvtepi32_ps(ev0));
+        _mm_storeu_ps(ce1 + q, _mm_cvtepi32_ps(ev1));
+        _mm_storeu_ps(ce2 + q, _mm_cvtepi32_ps(ev2));
+        xs = _mm_add_epi32(xs, four);
+        ev0 = _mm_add_epi32(ev0, st0), ev1 = _mm_add_epi32(ev1, st1), ev2 = _mm_add_epi32(ev2, st2);
+      }
+      for (int j = 0; j < 3; ++j) v[j] += int64_t(m) * step[j];
+      c.n += m, x += m, count -= m;
+      if (c.n == kFragmentBatch) flush(job, t, c, shaded);
+    }
+    return;
+  }
+#endif
+  while (count > 0) {
+    const int32_t m = std::min(count, kFragmentBatch - c.n);
+    for (int32_t q = 0; q < m; ++q) {
+      const int i = c.n + q;
+      c.x[i] = x + q, c.y[i] = y;
+      c.e[0][i] = float(v[0]), c.e[1][i] = float(v[1]), c.e[2][i] = float(v[2]);
+      v[0] += step[0], v[1] += step[1], v[2] += step[2];
+    }
+    c.n += m, x += m, count -= m;
+    if (c.n == kFragmentBatch) flush(job, t, c, shaded);
+  }
+}
+
 }  // namespace
 
 void bin_triangles(const std::vector<SetupChunk>& chunks, int chunk_count, int tiles_x, int tiles_y,
@@ -350,6 +414,7 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) 
       if (c.n > 0) flush(job, t, c, shaded);
       continue;
     }
+    const int64_t steps[3] = {e0.step_x, e1.step_x, e2.step_x};
     // 1 / step_x, for a first guess of where each row's span starts and ends (then made exact).
     double inv_step[3];
     for (int j = 0; j < 3; ++j)
@@ -385,69 +450,10 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) 
         }
       }
       if (lo <= hi) {
-        int64_t v0 = r[0] + lo * e0.step_x + e0.bias, v1 = r[1] + lo * e1.step_x + e1.bias,
-                v2 = r[2] + lo * e2.step_x + e2.bias;  // unbiased
-#if defined(__SSE2__)
-        // When the span's values fit in 31 bits (they are linear: check both ends) and so do
-        // four steps, make them four at a time in int32 lanes; cvtdq2ps rounds an integer to
-        // float exactly as cvtsi2ss does, so the floats are the same.
-        const int32_t len = hi - lo;
-        auto fits = [&](int64_t v, int64_t step) {
-          const int64_t limit = int64_t(1) << 30, w = v + len * step;
-          return v > -limit && v < limit && w > -limit && w < limit && step > -(limit >> 2) &&
-                 step < (limit >> 2);
-        };
-        if (fits(v0, e0.step_x) && fits(v1, e1.step_x) && fits(v2, e2.step_x)) {
-          const int64_t steps[3] = {e0.step_x, e1.step_x, e2.step_x};
-          int64_t v[3] = {v0, v1, v2};
-          const __m128i lane = _mm_setr_epi32(0, 1, 2, 3), four = _mm_set1_epi32(4);
-          for (int32_t x = x0 + lo; x <= x0 + hi;) {
-            const int32_t count = std::min(x0 + hi - x + 1, kFragmentBatch - c.n);
-            // Named registers, not arrays: an array indexed in a loop lives on the stack.
-            auto lanes = [](int64_t v, int64_t step) {
-              const int32_t s = int32_t(step);
-              return _mm_add_epi32(_mm_set1_epi32(int32_t(v)), _mm_setr_epi32(0, s, 2 * s, 3 * s));
-            };
-            __m128i xs = _mm_add_epi32(_mm_set1_epi32(x), lane);
-            __m128i ev0 = lanes(v[0], steps[0]), ev1 = lanes(v[1], steps[1]),
-                    ev2 = lanes(v[2], steps[2]);
-            const __m128i st0 = _mm_set1_epi32(int32_t(4 * steps[0])),
-                          st1 = _mm_set1_epi32(int32_t(4 * steps[1])),
-                          st2 = _mm_set1_epi32(int32_t(4 * steps[2]));
-            const __m128i ys = _mm_set1_epi32(y);
-            int32_t* cx = c.x + c.n;
-            int32_t* cy = c.y + c.n;
-            float *ce0 = c.e[0] + c.n, *ce1 = c.e[1] + c.n, *ce2 = c.e[2] + c.n;
-            // Lanes past `count` (at most 3, inside the arrays' slack) hold garbage, unread.
-            for (int32_t q = 0; q < count; q += 4) {
-              _mm_storeu_si128(reinterpret_cast<__m128i*>(cx + q), xs);
-              _mm_storeu_si128(reinterpret_cast<__m128i*>(cy + q), ys);
-              _mm_storeu_ps(ce0 + q, _mm_cvtepi32_ps(ev0));
-              _mm_storeu_ps(ce1 + q, _mm_cvtepi32_ps(ev1));
-              _mm_storeu_ps(ce2 + q, _mm_cvtepi32_ps(ev2));
-              xs = _mm_add_epi32(xs, four);
-              ev0 = _mm_add_epi32(ev0, st0), ev1 = _mm_add_epi32(ev1, st1);
-              ev2 = _mm_add_epi32(ev2, st2);
-            }
-            for (int j = 0; j < 3; ++j) v[j] += int64_t(count) * steps[j];
-            c.n += count, x += count;
-            if (c.n == kFragmentBatch) flush(job, t, c, shaded);
-          }
-          r[0] += e0.step_y, r[1] += e1.step_y, r[2] += e2.step_y;
-          continue;
-        }
-#endif
-        for (int32_t x = x0 + lo; x <= x0 + hi;) {
-          const int32_t count = std::min(x0 + hi - x + 1, kFragmentBatch - c.n);
-          for (int32_t q = 0; q < count; ++q) {
-            const int i = c.n + q;
-            c.x[i] = x + q, c.y[i] = y;
-            c.e[0][i] = float(v0), c.e[1][i] = float(v1), c.e[2][i] = float(v2);
-            v0 += e0.step_x, v1 += e1.step_x, v2 += e2.step_x;
-          }
-          c.n += count, x += count;
-          if (c.n == kFragmentBatch) flush(job, t, c, shaded);
-        }
+        const int64_t unbiased[3] = {r[0] + lo * e0.step_x + e0.bias,
+                                     r[1] + lo * e1.step_x + e1.bias,
+                                     r[2] + lo * e2.step_x + e2.bias};
+        append_span(job, t, c, shaded, x0 + lo, y, hi - lo + 1, unbiased, steps);
       }
       r[0] += e0.step_y, r[1] += e1.step_y, r[2] += e2.step_y;
     }
