@@ -262,6 +262,20 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
   }
 }
 
+// True when every one of the n stored depths is below z (NaN-safe: a NaN compares false and
+// keeps the span).
+inline bool span_occluded(const float* depth, int32_t n, float z) {
+  int32_t i = 0;
+#if defined(__SSE2__)
+  const __m128 zz = _mm_set1_ps(z);
+  for (; i + 4 <= n; i += 4)
+    if (_mm_movemask_ps(_mm_cmplt_ps(_mm_loadu_ps(depth + i), zz)) != 0xf) return false;
+#endif
+  for (; i < n; ++i)
+    if (!(depth[i] < z)) return false;
+  return true;
+}
+
 // Appends fragments x .. x + count - 1 of row y to `c`, whose unbiased edge functions are
 // start[j] + k step[j] at x + k, and flushes every full batch. Where the span's values, and
 // four steps, fit in 31 bits (they are linear: both ends are checked) they are made four at a
@@ -415,6 +429,12 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) 
       continue;
     }
     const int64_t steps[3] = {e0.step_x, e1.step_x, e2.step_x};
+    // A row span whose every stored depth is below the triangle's smallest vertex depth (less
+    // a margin of 1e-6 for the rounding of the interpolation, z in [0, 1]) fails the depth
+    // test in every pixel under LESS, LESS_EQUAL and EQUAL: it is skipped before any
+    // fragment is made. Exact: those fragments would have been rejected before shading.
+    const bool occlusion_test = job.state.depth_test != DepthTest::kAlways;
+    const float z_floor = std::min({t.z[0], t.z[1], t.z[2]}) - 1e-6f;
     // 1 / step_x, for a first guess of where each row's span starts and ends (then made exact).
     double inv_step[3];
     for (int j = 0; j < 3; ++j)
@@ -449,6 +469,9 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) 
           hi = std::min(hi, int32_t(k));
         }
       }
+      if (lo <= hi && occlusion_test &&
+          span_occluded(fb.depth.data() + size_t(y) * fb.width + x0 + lo, hi - lo + 1, z_floor))
+        lo = hi + 1;
       if (lo <= hi) {
         const int64_t unbiased[3] = {r[0] + lo * e0.step_x + e0.bias,
                                      r[1] + lo * e1.step_x + e1.bias,
