@@ -42,8 +42,8 @@ int run(const Args& args) {
   const PreparedScene prepared = prepare_scene(scene, pool);
 
   FrameRenderer renderer(scene, prepared, pool);
-  std::vector<double> total, draw, base, aov, resolve, vertex, setup, raster, points, projectors,
-      highlight, regions, visited;
+  std::vector<double> total, draw, base, aov, resolve, vertex, setup, raster, points, halfway,
+      search, projectors, highlight, regions, visited;
   for (int i = -2; i < frames; ++i) {
     request.frame = std::max(i, 0) % scene.animation.frames;
     const FrameResult& r = renderer.render(request);
@@ -57,6 +57,8 @@ int run(const Args& args) {
     setup.push_back(r.stats.setup_ms);
     raster.push_back(r.stats.raster_ms);
     points.push_back(r.times.specular_points);
+    halfway.push_back(r.times.halfway);
+    search.push_back(r.times.point_search);
     projectors.push_back(r.times.projectors);
     highlight.push_back(r.times.highlight_passes);
     regions.push_back(double(r.projectors.size()));
@@ -82,12 +84,15 @@ int run(const Args& args) {
   // what a GPU's "draw" is (clear, passes, finish), its read-back not included.
   j["draw_ms"] = median(draw);
   // Base-pass raster stages (vertex, setup, raster_and_shade) add up to base_pass; the
-  // highlight stages run only for scenes with highlights.
+  // highlight stages run only for scenes with highlights; halfway_per_vertex and point_search
+  // are the two parts of specular_points.
   j["stages_ms"] = {{"vertex", median(vertex)},
                     {"setup", median(setup)},
                     {"raster_and_shade", median(raster)},
                     {"base_pass", median(base)},
                     {"specular_points", median(points)},
+                    {"halfway_per_vertex", median(halfway)},
+                    {"point_search", median(search)},
                     {"projectors_and_walk", median(projectors)},
                     {"highlight_passes", median(highlight)},
                     {"aov_passes", median(aov)},

@@ -3,6 +3,7 @@
 #include "glint/highlight/specular_points.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -392,11 +393,13 @@ std::vector<SpecularPoint> find_specular_points(const TriangleMesh& mesh,
   validate_principal_frames(frames, mesh.vertex_count(), mesh.source);
 
   // H_i once per vertex (a vertex is shared by ~6 triangles), then the solve per triangle.
+  const auto t_start = std::chrono::steady_clock::now();
   const int64_t nv = mesh.vertex_count(), nf = mesh.triangle_count();
   std::vector<glm::dvec3> halfway(static_cast<size_t>(nv));
   parallel_for(pool, nv, 4096, [&](int64_t begin, int64_t end) {
     for (int64_t v = begin; v < end; ++v) halfway[v] = halfway_at(light, eye, mesh.positions[v]);
   });
+  const auto t_halfway = std::chrono::steady_clock::now();
   // Fixed chunks of triangles; each keeps its counters and its (few) solutions, in triangle
   // order, so that the sequential pass below sees them in triangle order whatever the pool.
   constexpr int64_t kChunk = 2048;
@@ -504,6 +507,9 @@ std::vector<SpecularPoint> find_specular_points(const TriangleMesh& mesh,
     points.push_back(p);
   }
   st.points = static_cast<int64_t>(points.size());
+  const auto t_end = std::chrono::steady_clock::now();
+  st.halfway_ms = std::chrono::duration<double, std::milli>(t_halfway - t_start).count();
+  st.search_ms = std::chrono::duration<double, std::milli>(t_end - t_halfway).count();
   if (stats) *stats = st;
   return points;
 }

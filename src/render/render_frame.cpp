@@ -263,9 +263,12 @@ void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
     }
     const highlight::HighlightSettings settings = light_settings(desc, i, res);
     auto t0 = Clock::now();
+    highlight::SpecularPointStats point_stats;
     const std::vector<highlight::SpecularPoint> points = highlight::find_specular_points(
-        prepared_.mesh, res.frames, light, eye, settings.points, pool_);
+        prepared_.mesh, res.frames, light, eye, settings.points, pool_, &point_stats);
     result.times.specular_points += ms_since(t0);
+    result.times.halfway += point_stats.halfway_ms;
+    result.times.point_search += point_stats.search_ms;
     t0 = Clock::now();
     const size_t first = result.projectors.size();
     for (const highlight::SpecularPoint& p : points) {

@@ -124,6 +124,9 @@ struct SpecularPointStats {
   int64_t merged_away = 0;       // candidates dropped as duplicates (ridges not counted)
   int64_t facing_rejected = 0;   // N.V <= 0 or N.L <= 0 at the point
   int64_t points = 0;
+  // Wall time of the call's two parts: H at every vertex, then the per-triangle solves with
+  // the merge and the frames at the points (ms).
+  double halfway_ms = 0, search_ms = 0;
 };
 
 // Throws InputError(file, place + "/<field>", ...) naming the first field out of range:

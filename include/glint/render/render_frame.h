@@ -65,7 +65,8 @@ struct FrameRequest {
 // Milliseconds per stage of one frame (glint bench reports medians of these).
 struct FrameTimes {
   double specular_points = 0;  // halfway vectors per vertex and the eq. 6 solves, all lights
-  double projectors = 0;       // frames, frusta and the restriction walks
+  double halfway = 0, point_search = 0;  // its two parts (SpecularPointStats), all lights
+  double projectors = 0;                 // frames, frusta and the restriction walks
   double base_pass = 0, highlight_passes = 0, aov_passes = 0, resolve = 0, total = 0;
 };
 
