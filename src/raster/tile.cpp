@@ -130,27 +130,29 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
   auto stored = [&](int i) { return depth[size_t(c.y[i]) * fw + c.x[i]]; };
   const DepthTest test = st.depth_test;
   uint64_t pass = 0;
-  int i = 0;
+  int tested = 0;  // fragments [0, tested) have their bit in `pass`
   if (test == DepthTest::kAlways) {
     pass = n == 64 ? ~uint64_t(0) : (uint64_t(1) << n) - 1;
-    i = n;
+    tested = n;
   }
 #if defined(__SSE2__)
-  for (; i + 4 <= n; i += 4) {
-    const __m128 zi = _mm_load_ps(z + i);
-    const __m128 d = _mm_setr_ps(stored(i), stored(i + 1), stored(i + 2), stored(i + 3));
-    const __m128 ok = test == DepthTest::kLess        ? _mm_cmplt_ps(zi, d)
-                      : test == DepthTest::kLessEqual ? _mm_cmple_ps(zi, d)
-                                                      : _mm_cmpeq_ps(zi, d);
-    pass |= uint64_t(_mm_movemask_ps(ok)) << i;
+  for (; tested + 4 <= n; tested += 4) {
+    const int q = tested;
+    const __m128 zq = _mm_load_ps(z + q);
+    const __m128 d = _mm_setr_ps(stored(q), stored(q + 1), stored(q + 2), stored(q + 3));
+    const __m128 ok = test == DepthTest::kLess        ? _mm_cmplt_ps(zq, d)
+                      : test == DepthTest::kLessEqual ? _mm_cmple_ps(zq, d)
+                                                      : _mm_cmpeq_ps(zq, d);
+    pass |= uint64_t(_mm_movemask_ps(ok)) << q;
   }
 #endif
-  for (; i < n; ++i) {
-    const float d = stored(i);
-    const bool ok = test == DepthTest::kLess        ? z[i] < d
-                    : test == DepthTest::kLessEqual ? z[i] <= d
-                                                    : z[i] == d;
-    pass |= uint64_t(ok) << i;
+  for (; tested < n; ++tested) {
+    const int q = tested;
+    const float d = stored(q);
+    const bool ok = test == DepthTest::kLess        ? z[q] < d
+                    : test == DepthTest::kLessEqual ? z[q] <= d
+                                                    : z[q] == d;
+    pass |= uint64_t(ok) << q;
   }
   // Population count of the mask (SWAR: __builtin_popcountll is a libgcc call without POPCNT).
   uint64_t bits = pass - ((pass >> 1) & 0x5555555555555555ull);

@@ -7,6 +7,9 @@
 // incremental 64-bit edge functions (Direct3D 11 top-left rule; a wide box finds each row's
 // span from the edges' crossings, exactly), gathered into batches of up to kFragmentBatch,
 // depth-tested, shaded, and merged. Varyings reach the shader AoS or SoA, as it asks.
+// Shortcuts that change no result: a row span whose stored depths all lie in front of the
+// triangle is skipped before its fragments are made; spans whose edge values fit in 31 bits
+// are made four fragments at a time; the depth test runs four at a time into a bit mask.
 #pragma once
 
 #include <vector>
