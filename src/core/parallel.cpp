@@ -1,19 +1,60 @@
 #include "glint/core/parallel.h"
 
 #include <algorithm>
+#include <chrono>
+#include <limits>
+#include <stdexcept>
 
 namespace glint {
 
+namespace {
+
+constexpr uint64_t pack(uint64_t next, uint64_t end) { return end << 32 | next; }
+constexpr int64_t next_of(uint64_t range) { return int64_t(range & 0xffffffffu); }
+constexpr int64_t end_of(uint64_t range) { return int64_t(range >> 32); }
+
+// How long an idle thread polls before it sleeps. The runs of one frame come tens of
+// microseconds apart, and waking a sleeping thread took about 30 us per run on the VM glint is
+// measured on (ten runs a frame: 0.3 ms). Polling is bounded, so an idle pool costs nothing.
+constexpr std::chrono::microseconds kPoll(100);
+
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+// Polls done() until it holds or `limit` has passed; returns done().
+template <class Done>
+bool poll_for(std::chrono::microseconds limit, Done done) {
+  if (limit.count() == 0) return done();
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  for (;;) {
+    for (int i = 0; i < 64; ++i) {
+      if (done()) return true;
+      cpu_relax();
+    }
+    if (std::chrono::steady_clock::now() >= deadline) return done();
+  }
+}
+
+}  // namespace
+
 ThreadPool::ThreadPool(int threads) {
-  if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads <= 0) threads = cores;
   size_ = threads;
-  for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { worker_loop(); });
+  // More threads than cores: a polling thread would take the core from one that has work.
+  poll_ = threads <= cores ? kPoll : std::chrono::microseconds(0);
+  blocks_.reset(new Block[size_]);
+  for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { worker_loop(i); });
 }
 
 ThreadPool::~ThreadPool() {
   {
     std::lock_guard lock(mutex_);
     stop_ = true;
+    generation_.fetch_add(1, std::memory_order_release);
   }
   wake_.notify_all();
   for (auto& w : workers_) w.join();
@@ -22,58 +63,107 @@ ThreadPool::~ThreadPool() {
 void ThreadPool::run(int64_t chunks, const std::function<void(int64_t)>& task) {
   if (chunks <= 0) return;
   if (workers_.empty() || chunks == 1) {
-    for (int64_t c = 0; c < chunks; ++c) task(c);
+    // As with workers: every chunk runs, then the lowest failing one's exception.
+    std::exception_ptr first;
+    for (int64_t c = 0; c < chunks; ++c) try {
+        task(c);
+      } catch (...) {
+        if (!first) first = std::current_exception();
+      }
+    if (first) std::rethrow_exception(first);
     return;
   }
-  std::unique_lock lock(mutex_);
-  task_ = &task;
-  chunks_ = chunks;
-  next_ = 0;
-  finished_ = 0;
-  error_chunk_ = -1;
-  error_ = nullptr;
-  ++generation_;
-  wake_.notify_all();
-  // The caller works too.
-  while (next_ < chunks_) {
-    const int64_t c = next_++;
-    lock.unlock();
-    std::exception_ptr e;
-    try {
-      task(c);
-    } catch (...) {
-      e = std::current_exception();
-    }
-    lock.lock();
-    if (e && (error_chunk_ < 0 || c < error_chunk_)) error_chunk_ = c, error_ = e;
-    ++finished_;
+  if (chunks > int64_t(std::numeric_limits<uint32_t>::max()))
+    throw std::length_error("glint::ThreadPool::run: more than 2^32 - 1 chunks");
+  for (int w = 0; w < size_; ++w)
+    blocks_[w].range.store(pack(uint64_t(chunks * w / size_), uint64_t(chunks * (w + 1) / size_)),
+                           std::memory_order_relaxed);
+  finished_.store(0, std::memory_order_relaxed);
+  {
+    std::lock_guard lock(mutex_);
+    task_ = &task;
+    chunks_ = chunks;
+    error_chunk_ = -1;
+    error_ = nullptr;
+    open_ = true;
+    generation_.fetch_add(1, std::memory_order_release);
   }
-  done_.wait(lock, [&] { return finished_ == chunks_; });
+  wake_.notify_all();
+  participate(0, task);
+
+  // Every chunk was claimed before participate() returned; wait for the ones still running.
+  const auto all_done = [&] { return finished_.load(std::memory_order_acquire) == chunks; };
+  while (!poll_for(poll_, all_done)) {
+    const int64_t f = finished_.load(std::memory_order_acquire);
+    if (f != chunks) finished_.wait(f, std::memory_order_acquire);
+  }
+  {
+    std::lock_guard lock(mutex_);
+    open_ = false;  // no worker joins from here on
+  }
+  // Workers that joined may still be looking for a chunk (there is none left); they must be
+  // out before the blocks are reused by the next run.
+  while (!poll_for(poll_, [&] { return active_.load(std::memory_order_acquire) == 0; }))
+    std::this_thread::yield();
   task_ = nullptr;
   if (error_) std::rethrow_exception(error_);
 }
 
-void ThreadPool::worker_loop() {
-  uint64_t seen = 0;
-  std::unique_lock lock(mutex_);
-  for (;;) {
-    wake_.wait(lock, [&] { return stop_ || (generation_ != seen && task_ && next_ < chunks_); });
-    if (stop_) return;
-    seen = generation_;
-    while (task_ && next_ < chunks_) {
-      const int64_t c = next_++;
-      const auto* task = task_;
-      lock.unlock();
-      std::exception_ptr e;
-      try {
-        (*task)(c);
-      } catch (...) {
-        e = std::current_exception();
-      }
-      lock.lock();
-      if (e && (error_chunk_ < 0 || c < error_chunk_)) error_chunk_ = c, error_ = e;
-      if (++finished_ == chunks_) done_.notify_all();
+void ThreadPool::execute(int64_t chunk, const std::function<void(int64_t)>& task) {
+  try {
+    task(chunk);
+  } catch (...) {
+    std::lock_guard lock(mutex_);
+    if (error_chunk_ < 0 || chunk < error_chunk_)
+      error_chunk_ = chunk, error_ = std::current_exception();
+  }
+  if (finished_.fetch_add(1, std::memory_order_acq_rel) + 1 == chunks_) finished_.notify_all();
+}
+
+void ThreadPool::participate(int self, const std::function<void(int64_t)>& task) {
+  // Own block first, front to back.
+  std::atomic<uint64_t>& mine = blocks_[self].range;
+  uint64_t r = mine.load(std::memory_order_acquire);
+  while (next_of(r) < end_of(r)) {
+    if (mine.compare_exchange_weak(r, pack(uint64_t(next_of(r) + 1), uint64_t(end_of(r))),
+                                   std::memory_order_acq_rel, std::memory_order_acquire)) {
+      execute(next_of(r), task);
+      r = mine.load(std::memory_order_acquire);
     }
+  }
+  // Then the others', back to front, starting with the next participant's.
+  for (int k = 1; k < size_; ++k) {
+    std::atomic<uint64_t>& theirs = blocks_[(self + k) % size_].range;
+    r = theirs.load(std::memory_order_acquire);
+    while (next_of(r) < end_of(r)) {
+      if (theirs.compare_exchange_weak(r, pack(uint64_t(next_of(r)), uint64_t(end_of(r) - 1)),
+                                       std::memory_order_acq_rel, std::memory_order_acquire)) {
+        execute(end_of(r) - 1, task);
+        r = theirs.load(std::memory_order_acquire);
+      }
+    }
+  }
+}
+
+void ThreadPool::worker_loop(int self) {
+  uint64_t seen = 0;
+  for (;;) {
+    const auto news = [&] { return generation_.load(std::memory_order_acquire) != seen; };
+    std::unique_lock lock(mutex_, std::defer_lock);
+    if (!poll_for(poll_, news)) {
+      lock.lock();
+      wake_.wait(lock, news);
+    } else {
+      lock.lock();
+    }
+    if (stop_) return;
+    seen = generation_.load(std::memory_order_relaxed);
+    if (!open_) continue;  // that run finished before this worker got here
+    active_.fetch_add(1, std::memory_order_relaxed);
+    const auto* task = task_;
+    lock.unlock();
+    participate(self, *task);
+    active_.fetch_sub(1, std::memory_order_release);
   }
 }
 

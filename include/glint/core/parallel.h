@@ -6,13 +6,25 @@
 // thread count. No floating-point reduction ever crosses chunks inside this helper: a caller
 // that needs a sum keeps one partial per chunk and adds them in chunk order.
 //
+// Which thread runs which chunk never changes a result, but it decides where the chunk's data
+// sits in the caches. So run() gives participant w of T the contiguous block of chunks
+// [w n / T, (w + 1) n / T) first: two loops over the same number of chunks (a pass over the
+// framebuffer's tiles, then the next pass over the same tiles) touch each chunk's memory from
+// the same thread, so the data stays in that core's caches. On the 2-core VM glint is measured
+// on, the two cores share no cache: a 5 MB buffer written on one core and read on the other
+// took 0.84 ms, against 0.14 ms on one core. A participant that runs out of its own block
+// steals from the far end of another's, so a slow block never stalls the loop.
+//
 // A ThreadPool is an explicit object passed down by the caller (no global pool). With
 // threads == 1 everything runs on the calling thread.
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -29,21 +41,38 @@ class ThreadPool {
 
   int size() const { return size_; }
 
-  // Runs task(chunk) for every chunk in [0, chunks). Chunks are claimed in increasing
-  // order; which thread runs which chunk is unspecified and must not matter. Blocks until
-  // all are done. Rethrows the first exception (lowest chunk index) after all finish.
+  // Runs task(chunk) exactly once for every chunk in [0, chunks) and blocks until all are
+  // done. The calling thread is participant 0 and worker i is participant i; each starts on
+  // its own block (above) in increasing order. The order across blocks, and which thread runs
+  // a stolen chunk, are unspecified and must not matter. Rethrows the exception of the
+  // lowest-numbered chunk that threw, after all chunks finish. Not reentrant: a task must not
+  // call run() on the same pool.
   void run(int64_t chunks, const std::function<void(int64_t chunk)>& task);
 
  private:
-  void worker_loop();
+  // One participant's block, packed as (end << 32) | next, claimed by compare-and-swap: the
+  // owner takes `next` from the front, a thief takes `end - 1` from the back. On its own
+  // cache line, so owners do not slow each other down.
+  struct alignas(64) Block {
+    std::atomic<uint64_t> range{0};
+  };
+
+  void participate(int self, const std::function<void(int64_t)>& task);
+  void execute(int64_t chunk, const std::function<void(int64_t)>& task);
+  void worker_loop(int self);
 
   int size_ = 1;
+  std::chrono::microseconds poll_{0};  // how long an idle thread polls before it sleeps
   std::vector<std::thread> workers_;
-  std::mutex mutex_;
-  std::condition_variable wake_, done_;
+  std::unique_ptr<Block[]> blocks_;                  // [size_]
+  alignas(64) std::atomic<uint64_t> generation_{0};  // bumped when a run opens
+  alignas(64) std::atomic<int64_t> finished_{0};     // chunks of the open run done
+  std::atomic<int> active_{0};                       // workers inside the open run
+  std::mutex mutex_;  // guards the fields below, joining a run, and the sleep of workers
+  std::condition_variable wake_;
   const std::function<void(int64_t)>* task_ = nullptr;
-  int64_t chunks_ = 0, next_ = 0, finished_ = 0;
-  uint64_t generation_ = 0;
+  int64_t chunks_ = 0;
+  bool open_ = false;  // a run is in progress and workers may join it
   bool stop_ = false;
   int64_t error_chunk_ = -1;
   std::exception_ptr error_;

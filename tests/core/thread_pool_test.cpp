@@ -1,0 +1,127 @@
+// ThreadPool::run: every chunk exactly once, each participant's own block first, stealing when
+// a block is slow, the lowest failing chunk's exception, and many runs back to back (the
+// blocks are reused by each run, so a worker left over from the previous run would show).
+#include <doctest/doctest.h>
+
+#include <atomic>
+#include <chrono>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "glint/core/parallel.h"
+
+using glint::ThreadPool;
+
+TEST_CASE("ThreadPool::run runs every chunk exactly once, for any pool size and chunk count") {
+  for (int threads : {1, 2, 3, 5}) {
+    ThreadPool pool(threads);
+    CHECK(pool.size() == threads);
+    for (int64_t chunks : {0, 1, 2, 3, 4, 5, 7, 64, 257, 1000}) {
+      std::vector<std::atomic<int>> count(size_t(chunks) + 1);
+      pool.run(chunks, [&](int64_t c) {
+        REQUIRE(c >= 0);
+        REQUIRE(c < chunks);
+        count[size_t(c)].fetch_add(1);
+      });
+      for (int64_t c = 0; c < chunks; ++c) {
+        INFO("threads " << threads << ", chunks " << chunks << ", chunk " << c);
+        CHECK(count[size_t(c)].load() == 1);
+      }
+      CHECK(count[size_t(chunks)].load() == 0);
+    }
+  }
+}
+
+TEST_CASE("ThreadPool::run: thousands of back-to-back runs, each sees only its own task") {
+  ThreadPool pool(3);
+  std::vector<int64_t> out(97);
+  for (int run = 0; run < 3000; ++run) {
+    const int64_t chunks = 1 + run % 97;
+    pool.run(chunks, [&, run](int64_t c) { out[size_t(c)] = run * 1000 + c; });
+    bool ok = true;
+    for (int64_t c = 0; c < chunks; ++c) ok = ok && out[size_t(c)] == run * 1000 + c;
+    REQUIRE_MESSAGE(ok, "run " << run);
+  }
+}
+
+TEST_CASE("ThreadPool::run: a participant takes its own contiguous block front to back") {
+  // The caller is participant 0 and owns chunks [0, 8) of 16 on a pool of 2. Whatever the
+  // timing, the chunks of its own block that it ran are 0, 1, ..., m - 1 in that order (a
+  // thief takes from the back), and the ones it stole from the worker's block [8, 16) come
+  // back to front. A pool that hands out chunks in one global order fails this.
+  ThreadPool pool(2);
+  const std::thread::id caller = std::this_thread::get_id();
+  for (int rep = 0; rep < 50; ++rep) {
+    std::vector<int64_t> by_caller;
+    pool.run(16, [&](int64_t c) {
+      const auto t0 = std::chrono::steady_clock::now();
+      while (std::chrono::steady_clock::now() - t0 < std::chrono::microseconds(20)) {
+      }
+      if (std::this_thread::get_id() == caller) by_caller.push_back(c);  // only the caller
+    });
+    size_t k = 0;
+    for (; k < by_caller.size() && by_caller[k] < 8; ++k) CHECK(by_caller[k] == int64_t(k));
+    for (size_t j = k; j < by_caller.size(); ++j) {
+      CHECK(by_caller[j] >= 8);
+      if (j + 1 < by_caller.size()) CHECK(by_caller[j] > by_caller[j + 1]);
+    }
+  }
+}
+
+TEST_CASE("ThreadPool::run: a slow block is finished by the other participants") {
+  // Chunks 0..3 (the caller's block when 4 participants share 16 chunks) are slow; the run
+  // must still complete, and the other threads must have taken some of the caller's chunks.
+  ThreadPool pool(4);
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<int> caller_block_by_others{0};
+  std::vector<std::atomic<int>> count(16);
+  pool.run(16, [&](int64_t c) {
+    count[size_t(c)].fetch_add(1);
+    if (c < 4) {
+      if (std::this_thread::get_id() != caller) caller_block_by_others.fetch_add(1);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  for (auto& n : count) CHECK(n.load() == 1);
+  CHECK(caller_block_by_others.load() > 0);
+}
+
+TEST_CASE("ThreadPool::run rethrows the lowest-numbered failing chunk's exception") {
+  for (int threads : {1, 2, 4}) {
+    ThreadPool pool(threads);
+    std::atomic<int> ran{0};
+    try {
+      pool.run(50, [&](int64_t c) {
+        ran.fetch_add(1);
+        if (c == 41 || c == 17 || c == 30) throw std::runtime_error("chunk " + std::to_string(c));
+      });
+      FAIL("no exception");
+    } catch (const std::runtime_error& e) {
+      CHECK(std::string(e.what()) == "chunk 17");
+    }
+    CHECK(ran.load() == 50);  // the other chunks still ran
+    // The pool is usable afterwards.
+    std::atomic<int> after{0};
+    pool.run(10, [&](int64_t) { after.fetch_add(1); });
+    CHECK(after.load() == 10);
+  }
+}
+
+TEST_CASE("parallel_for covers 0 .. n-1 in chunks whose boundaries depend on n and grain only") {
+  for (int threads : {1, 2, 3}) {
+    ThreadPool pool(threads);
+    for (int64_t n : {0, 1, 9, 10, 11, 1000}) {
+      std::vector<int> hits(size_t(n), 0);
+      std::vector<std::pair<int64_t, int64_t>> ranges(size_t(n / 10 + 1), {-1, -1});
+      glint::parallel_for(pool, n, 10, [&](int64_t b, int64_t e) {
+        ranges[size_t(b / 10)] = {b, e};
+        for (int64_t i = b; i < e; ++i) ++hits[size_t(i)];
+      });
+      for (int64_t i = 0; i < n; ++i) CHECK(hits[size_t(i)] == 1);
+      for (int64_t b = 0; b < n; b += 10)
+        CHECK(ranges[size_t(b / 10)] == std::make_pair(b, std::min(n, b + 10)));
+    }
+  }
+}
