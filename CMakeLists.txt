@@ -40,6 +40,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(doctest REQUIRED)
 include(doctest)
 
+# Every executable (glint, test programs, tools) links this: global operator new that puts
+# blocks of 1 MiB and more on transparent huge pages (src/core/large_pages/operator_new.cpp).
+add_library(glint_large_pages OBJECT ${PROJECT_SOURCE_DIR}/src/core/large_pages/operator_new.cpp)
+
 # glint_module(NAME DEPS ...): a static library from src/NAME/*.cpp, public headers in
 # include/, and, when tests/NAME/*.cpp exist, the test executable test_NAME.
 function(glint_module name)
@@ -56,7 +60,7 @@ function(glint_module name)
   if(tests)
     add_executable(test_${name} ${tests} ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp)
     set_target_properties(test_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-    target_link_libraries(test_${name} PRIVATE glint_${name} doctest::doctest)
+    target_link_libraries(test_${name} PRIVATE glint_${name} doctest::doctest glint_large_pages)
     target_compile_definitions(test_${name} PRIVATE
       GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLINT_BINARY_DIR="${CMAKE_BINARY_DIR}")
     doctest_discover_tests(test_${name} TEST_PREFIX "${name}: "
@@ -82,6 +86,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 if(cli_sources)
   add_executable(glint ${cli_sources})
   target_include_directories(glint PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(glint PRIVATE glint_large_pages)
   foreach(m core mesh curvature raster image shading highlight scene render diff golden)
     if(TARGET glint_${m})
       target_link_libraries(glint PRIVATE glint_${m})

@@ -50,7 +50,7 @@ if(TARGET glint_golden)
     add_executable(glint_golden_fault ${PROJECT_SOURCE_DIR}/tests/golden/fault/fault_check.cpp
                                       ${CMAKE_BINARY_DIR}/golden-fault/tile_pixel_centre.cpp)
     target_include_directories(glint_golden_fault PRIVATE ${PROJECT_SOURCE_DIR}/src)
-    target_link_libraries(glint_golden_fault PRIVATE glint_golden)
+    target_link_libraries(glint_golden_fault PRIVATE glint_golden glint_large_pages)
     set_target_properties(glint_golden_fault PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                                                         ${CMAKE_BINARY_DIR}/tests)
     add_test(NAME "golden: fault pixel centre"
