@@ -39,6 +39,8 @@ const CommandSpec kSpec{
     {{"--radius", "R", "ball radius in mesh units (default: 3 mean edge lengths)"},
      {"--exact", "", "exact ball: edges clipped by the sphere, partial triangle areas"},
      {"--unsigned", "", "the paper's unsigned dihedral angle (default: signed)"},
+     {"--solver", "direct|iterative",
+      "Eigen's 3x3 eigensolver: closed form (default) or iterative QR (the reference)"},
      {"--compare", "cgal", "also estimate with CGAL's jet fitting (degrees 2 and 4) and compare"},
      {"--csv", "OUT", "one row per vertex (mesh coordinates)"},
      {"--ply", "OUT", "the mesh with the fields as vertex properties"},
@@ -284,6 +286,11 @@ int run(const Args& args) {
   }
   options.exact_ball = args.has("--exact");
   options.unsigned_dihedral = args.has("--unsigned");
+  const std::string solver = args.get_or("--solver", "direct");
+  if (solver != "direct" && solver != "iterative")
+    throw UsageError("glint curvature: --solver takes 'direct' or 'iterative', got '" + solver +
+                     "'");
+  options.solver = solver == "direct" ? EigenSolver::kDirect : EigenSolver::kIterative;
   const std::string compare = args.get_or("--compare", "");
   if (!compare.empty() && compare != "cgal")
     throw UsageError("glint curvature: --compare takes 'cgal', got '" + compare + "'");
@@ -310,8 +317,8 @@ int run(const Args& args) {
             << "curvature: radius " << fmt("%.6g", f.radius_used) << " ("
             << fmt("%.3g", f.radius_used / std::max(f.mean_edge_length, 1e-300)) << " mean edges), "
             << (options.exact_ball ? "exact ball" : "paper ball") << ", "
-            << (options.unsigned_dihedral ? "unsigned" : "signed") << " dihedral, "
-            << fmt("%.3f", seconds) << " s on " << pool.size() << " threads\n"
+            << (options.unsigned_dihedral ? "unsigned" : "signed") << " dihedral, " << solver
+            << " eigensolver, " << fmt("%.3f", seconds) << " s on " << pool.size() << " threads\n"
             << "  kappa_max: min " << fmt("%.6g", percentile(kmax, 0)) << ", median "
             << fmt("%.6g", percentile(kmax, 0.5)) << ", max " << fmt("%.6g", percentile(kmax, 1))
             << "\n  kappa_min: min " << fmt("%.6g", percentile(kmin, 0)) << ", median "

@@ -625,6 +625,7 @@ CurvatureField compute(const TriangleMesh& mesh, const MeshAdjacency& adj,
   });
 
   FrameOptions frame_options;
+  frame_options.solver = options.solver;
   frame_options.fallback_reference = options.fallback_reference;
   frame_options.umbilic_low = options.umbilic_low;
   frame_options.umbilic_high = options.umbilic_high;

@@ -73,7 +73,11 @@ PrincipalFrame principal_frame(const std::array<double, 9>& tensor, const glm::d
     Eigen::Matrix3d m;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) m(i, j) = 0.5 * (tensor[3 * i + j] + tensor[3 * j + i]) / scale;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(m);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    if (options.solver == EigenSolver::kDirect)
+      solver.computeDirect(m);
+    else
+      solver.compute(m);
     if (solver.info() == Eigen::Success) {
       const Eigen::Vector3d lambda = solver.eigenvalues();
       glm::dvec3 v[3];

@@ -29,6 +29,7 @@
 #include <glm/vec3.hpp>
 
 #include "glint/core/parallel.h"
+#include "glint/curvature/principal_frame.h"
 #include "glint/mesh/adjacency.h"
 #include "glint/mesh/triangle_mesh.h"
 
@@ -52,6 +53,8 @@ struct CurvatureOptions {
   // blends from the fallback frame (q <= umbilic_low) to the curvature frame (q >= umbilic_high).
   double umbilic_low = 0.05, umbilic_high = 0.25;
   double flat_scale = 0.05;  // curvature below flat_scale / r counts as flat (noise level)
+  // Eigen's closed-form 3x3 solver, or its iterative QR (the reference; principal_frame.h).
+  EigenSolver solver = EigenSolver::kDirect;
 };
 
 enum class SkipReason : int32_t {
