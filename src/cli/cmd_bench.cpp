@@ -43,7 +43,8 @@ int run(const Args& args) {
 
   FrameRenderer renderer(scene, prepared, pool);
   std::vector<double> total, draw, base, aov, resolve, vertex, setup, raster, points, halfway,
-      search, projectors, highlight, regions, visited;
+      search, projectors, highlight, regions, visited, base_fragments, base_triangles,
+      highlight_fragments, highlight_triangles;
   for (int i = -2; i < frames; ++i) {
     request.frame = std::max(i, 0) % scene.animation.frames;
     const FrameResult& r = renderer.render(request);
@@ -63,6 +64,10 @@ int run(const Args& args) {
     highlight.push_back(r.times.highlight_passes);
     regions.push_back(double(r.projectors.size()));
     visited.push_back(double(r.triangles_visited));
+    base_fragments.push_back(double(r.stats.fragments_shaded));
+    base_triangles.push_back(double(r.stats.triangles_rasterized));
+    highlight_fragments.push_back(double(r.highlight_stats.fragments_shaded));
+    highlight_triangles.push_back(double(r.highlight_stats.triangles_rasterized));
   }
   nlohmann::ordered_json j;
   j["scene"] = scene.path.string();
@@ -99,6 +104,12 @@ int run(const Args& args) {
                     {"resolve", median(resolve)}};
   j["highlight_regions"] = median(regions);
   j["triangles_visited"] = median(visited);
+  // Per pass: triangles that reached the rasterizer (after culling and clipping) and
+  // fragments that passed the early depth test and were shaded.
+  j["counts"] = {{"base_triangles_rasterized", median(base_triangles)},
+                 {"base_fragments_shaded", median(base_fragments)},
+                 {"highlight_triangles_rasterized", median(highlight_triangles)},
+                 {"highlight_fragments_shaded", median(highlight_fragments)}};
   j["fps"] = median(total) > 0 ? 1000.0 / median(total) : 0.0;
   std::cout << j.dump(2) << "\n";
   return 0;

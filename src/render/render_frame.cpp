@@ -409,10 +409,13 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   // Highlights: specular points and projectors in object space, then one pass each.
   result.projectors.clear();
   result.triangles_visited = 0;
+  result.highlight_stats = {};
   if (scene.highlights) {
     find_projectors(uniforms.world_from_object, camera, result);
     t0 = Clock::now();
+    renderer.reset_stats();
     draw_highlights(uniforms, base, scene.highlights->blend);
+    result.highlight_stats = renderer.stats();
     result.times.highlight_passes = ms_since(t0);
   }
 

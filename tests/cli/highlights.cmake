@@ -12,3 +12,4 @@ glint_cli_test(highlight-light-override-needs-section 2 "/lights/0/highlight: a 
 add_test(NAME "cli: render-dump-and-coherence"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/dump_and_coherence.sh $<TARGET_FILE:glint> ${D} ${T}/dump ${S})
 glint_cli_test(bench-highlight-stages 0 "\"point_search\": [0-9]" bench ${S}/fig6_sphere_circle.json --frames 1 --threads 1 --size 64x64)
+glint_cli_test(bench-highlight-counts 0 "\"highlight_fragments_shaded\": [1-9]" bench ${S}/fig6_sphere_circle.json --frames 1 --threads 1 --size 64x64)

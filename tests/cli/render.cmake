@@ -37,3 +37,4 @@ foreach(scene sphere_phong knot_gouraud torus_cartoon)
   add_test(NAME "cli: determinism ${scene}"
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/determinism.sh $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR}/scenes/${scene}.json ${T}/det-${scene})
 endforeach()
+glint_cli_test(bench-counts-without-highlights 0 "\"highlight_fragments_shaded\": 0" bench ${D}/tiny.json --frames 2 --threads 2)

@@ -74,6 +74,7 @@ struct FrameResult {
   Image image;  // channels R, G, B, A, then the AOVs' channels in request order
   FrameTimes times;
   raster::DrawStats stats;                                // of the base pass
+  raster::DrawStats highlight_stats;                      // of the highlight draw (or zero)
   std::vector<highlight::HighlightProjector> projectors;  // light by light, seed order
   int64_t triangles_visited = 0;                          // by all restriction walks
 };
