@@ -167,12 +167,18 @@ void shade_phong_soa(const SurfaceUniforms& u, const FragmentBatch& in, glm::vec
       _mm_store_ps(n_dot_h + i0, dot4(n, h));
     }
     if (!any_lit) continue;
-    // Sweep 2: the specular term, scalar (std::pow), only in lit lanes.
+    // Sweep 2: the specular term, scalar (std::pow), only in lit lanes. With k_s = 0 (every
+    // stylized-highlight scene: the projected texture replaces the Phong highlight) the term is
+    // k_s itself, a signed zero, wherever the power is finite and non-negative, so std::pow is
+    // skipped there: for nh in [0, 1 + 1e-5] and a shininess in [0, 1e6] (the scene loader's
+    // bounds) nh^shininess <= e^10. Unit vectors give nh <= 1 + 4 ulp; a larger nh, or a NaN,
+    // still goes through std::pow.
+    const bool zero_specular = m.k_s == 0.0f && m.shininess >= 0.0f && m.shininess <= 1e6f;
     for (int i = 0; i < count; ++i) {
       spec[i] = 0.0f;
       if (!(lit_bits[i / 4] & (1 << (i % 4)))) continue;
       const float nh = n_dot_h[i] < 0.0f ? 0.0f : n_dot_h[i];  // glm::max(n_dot_h, 0)
-      spec[i] = m.k_s * std::pow(nh, m.shininess);
+      spec[i] = zero_specular && nh <= 1.00001f ? m.k_s : m.k_s * std::pow(nh, m.shininess);
     }
     // Sweep 3: c += light colour * (k_d N.L albedo + spec), in lit lanes.
     for (int g = 0; g < groups; ++g) {

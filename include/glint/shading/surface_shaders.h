@@ -61,7 +61,8 @@ class GouraudVertexShader final : public raster::VertexShader {
 
 // Per-pixel blinn_phong. On x86-64 it shades four fragments at once from the SoA varyings
 // (SSE2: the same IEEE operations, in the same order, lane by lane, and the same std::pow
-// call per lit fragment), so its output is bit-identical to blinn_phong's.
+// call per lit fragment, skipped where k_s = 0 makes its product exactly k_s), so its output
+// is bit-identical to blinn_phong's (tests/shading/phong_soa_test.cpp).
 class PhongPixelShader final : public raster::PixelShader {
  public:
   explicit PhongPixelShader(const SurfaceUniforms& uniforms) : u_(uniforms) {}

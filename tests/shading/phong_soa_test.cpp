@@ -1,0 +1,94 @@
+// PhongPixelShader (four lanes at a time from SoA varyings) against the scalar blinn_phong it
+// stands for, bit for bit: materials with k_s = 0.5, +0 and -0 (the zero shortcut must give
+// the same signed zero as k_s * pow), shininess 0, 1, 40 and the loader's limit 1e6, normals
+// on, near and away from the half vector, directional and point lights, perspective and
+// orthographic views, and batch sizes that leave partial lane groups.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "glint/raster/pipeline.h"
+#include "glint/shading/blinn_phong.h"
+#include "glint/shading/surface_shaders.h"
+
+using namespace glint;
+
+namespace {
+
+bool same_bits(const glm::vec3& a, const glm::vec4& b) {
+  return std::memcmp(&a.x, &b.x, sizeof(float)) == 0 &&
+         std::memcmp(&a.y, &b.y, sizeof(float)) == 0 &&
+         std::memcmp(&a.z, &b.z, sizeof(float)) == 0 && b.w == 1.0f;
+}
+
+}  // namespace
+
+TEST_CASE("Phong SoA shader equals blinn_phong bit for bit, k_s = 0 included") {
+  constexpr int B = raster::kFragmentBatch;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1, 1);
+  int compared = 0, zero_spec_lit = 0;
+  for (float ks : {0.5f, 0.0f, -0.0f})
+    for (float shininess : {0.0f, 1.0f, 40.0f, 1e6f})
+      for (bool ortho : {false, true})
+        for (bool point : {false, true}) {
+          SurfaceUniforms uni;
+          uni.material.albedo = glm::vec3(0.8f, 0.3f, 0.2f);
+          uni.material.k_a = 0.1f, uni.material.k_d = 0.7f;
+          uni.material.k_s = ks, uni.material.shininess = shininess;
+          uni.view.orthographic = ortho;
+          uni.view.eye = glm::dvec3(0.3, 0.2, 4.0);
+          uni.view.to_eye = glm::normalize(glm::dvec3(0.1, 0.2, 1.0));
+          ShaderLight light;
+          light.point = point;
+          light.vector = point ? glm::vec3(2, 3, 4) : glm::normalize(glm::vec3(1, 1, 1));
+          light.color = glm::vec3(1.0f, 0.9f, 0.8f);
+          uni.lights = {
+              light,
+              ShaderLight{false, glm::normalize(glm::vec3(-1, 0.5f, 1)), {0.3f, 0.3f, 0.3f}}};
+          PhongPixelShader shader(uni);
+          REQUIRE(shader.varying_storage() == raster::VaryingStorage::kSoA);
+          for (int count : {1, 3, 4, 5, 31, 64}) {
+            alignas(64) float soa[raster::kMaxVaryings * B] = {};
+            std::vector<glm::vec3> p(static_cast<size_t>(count)), n(static_cast<size_t>(count));
+            for (int i = 0; i < count; ++i) {
+              p[size_t(i)] = glm::vec3(u(rng), u(rng), u(rng));
+              glm::vec3 nn(u(rng), u(rng), u(rng));
+              if (i % 7 == 0) {  // exactly along a half vector: N.H = 1 (or a rounding above)
+                const glm::vec3 v = view_direction(uni.view, p[size_t(i)]);
+                nn = light_direction(light, p[size_t(i)]) + v;
+              }
+              n[size_t(i)] = nn;  // unnormalised: the shader normalises, as blinn_phong's caller
+              for (int k = 0; k < 3; ++k) {
+                soa[k * B + i] = p[size_t(i)][k];
+                soa[(3 + k) * B + i] = nn[k];
+              }
+            }
+            raster::FragmentBatch batch;
+            batch.count = count;
+            batch.varyings_soa = soa;
+            glm::vec4 color[B];
+            uint8_t keep[B];
+            shader.shade_pixels(batch, color, keep);
+            for (int i = 0; i < count; ++i) {
+              const glm::vec3 ref = blinn_phong(uni.material, uni.lights.data(), 2, uni.view,
+                                                p[size_t(i)], glm::normalize(n[size_t(i)]));
+              INFO("k_s " << ks << " shininess " << shininess << " ortho " << ortho << " point "
+                          << point << " count " << count << " fragment " << i);
+              CHECK(same_bits(ref, color[i]));
+              CHECK(keep[i] == 1);
+              ++compared;
+              if (ks == 0.0f &&
+                  glm::dot(glm::normalize(n[size_t(i)]), light_direction(light, p[size_t(i)])) > 0)
+                ++zero_spec_lit;
+            }
+          }
+        }
+  CHECK(compared == 3 * 4 * 2 * 2 * (1 + 3 + 4 + 5 + 31 + 64));
+  CHECK(zero_spec_lit > 100);  // the shortcut was taken, many times
+}
