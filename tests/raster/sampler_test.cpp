@@ -183,17 +183,21 @@ TEST_CASE(
     const float b = float(int32_t(seed >> 8) % 4000) / 1000.0f - 1.5f;
     us.push_back(a), vs.push_back(b);
   }
+  const AddressMode modes[] = {AddressMode::kClamp, AddressMode::kWrap, AddressMode::kBorder};
   for (Filter f : {Filter::kNearest, Filter::kBilinear})
-    for (AddressMode m : {AddressMode::kClamp, AddressMode::kWrap, AddressMode::kBorder}) {
-      const SamplerState s = state(f, m, glm::vec4(0.5f, -0.0f, 0.25f, 1.0f));
-      std::vector<glm::vec4> batch(us.size());
-      sample_batch(t, s, int(us.size()), us.data(), vs.data(), batch.data());
-      int mismatches = 0;
-      for (size_t k = 0; k < us.size(); ++k) {
-        const glm::vec4 expected = reference_sample(t, s, us[k], vs[k]);
-        mismatches += !same_bits(sample(t, s, {us[k], vs[k]}), expected);
-        mismatches += !same_bits(batch[k], expected);
+    for (AddressMode m : modes)
+      for (AddressMode mv : modes) {  // every pair of modes for u and v
+        SamplerState s = state(f, m, glm::vec4(0.5f, -0.0f, 0.25f, 1.0f));
+        s.address_v = mv;
+        std::vector<glm::vec4> batch(us.size());
+        sample_batch(t, s, int(us.size()), us.data(), vs.data(), batch.data());
+        int mismatches = 0;
+        for (size_t k = 0; k < us.size(); ++k) {
+          const glm::vec4 expected = reference_sample(t, s, us[k], vs[k]);
+          mismatches += !same_bits(sample(t, s, {us[k], vs[k]}), expected);
+          mismatches += !same_bits(batch[k], expected);
+        }
+        CHECK_MESSAGE(mismatches == 0,
+                      "filter " << int(f) << " address u " << int(m) << " v " << int(mv));
       }
-      CHECK_MESSAGE(mismatches == 0, "filter " << int(f) << " address " << int(m));
-    }
 }
