@@ -42,7 +42,8 @@ inline int64_t address(int64_t i, int size, AddressMode mode) {
 
 inline glm::vec4 fetch(const Texture& tex, const SamplerState& st, int64_t i, int64_t j) {
   if (i < 0 || j < 0) return st.border;
-  return tex.texels[size_t(j) * tex.width + size_t(i)];
+  const size_t k = size_t(j) * tex.width + size_t(i);
+  return tex.gray.empty() ? tex.texels[k] : glm::vec4(tex.gray[k]);
 }
 
 // One sample, after the texture's validity has been checked (sample, sample_batch).
@@ -77,8 +78,10 @@ inline glm::vec4 fetch(const Texture& tex, const SamplerState& st, int64_t i, in
 }
 
 void check_texture(const Texture& texture) {
+  const size_t n = size_t(texture.width) * size_t(texture.height);
   GLINT_CHECK(texture.width > 0 && texture.height > 0 &&
-              texture.texels.size() == size_t(texture.width) * texture.height);
+              (texture.gray.empty() ? texture.texels.size() == n
+                                    : texture.gray.size() == n && texture.texels.empty()));
 }
 
 }  // namespace

@@ -35,13 +35,13 @@ raster::Texture make_builtin_texture(BuiltinTexture shape, int size) {
   GLINT_CHECK(size >= 8);
   raster::Texture t;
   t.width = t.height = size;
-  t.texels.resize(size_t(size) * size);
+  t.gray.resize(size_t(size) * size);  // white: the four channels are the coverage
   const double texel = 1.0 / size;
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
       const double d = shape_distance(shape, (x + 0.5) * texel, (y + 0.5) * texel);
       const float coverage = float(std::clamp(0.5 - d / texel, 0.0, 1.0));
-      t.texels[size_t(y) * size + x] = glm::vec4(coverage);  // premultiplied white
+      t.gray[size_t(y) * size + x] = coverage;  // premultiplied white
     }
   return t;
 }

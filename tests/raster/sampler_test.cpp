@@ -2,6 +2,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <vector>
 
 #include "glint/raster/sampler.h"
 
@@ -200,4 +202,53 @@ TEST_CASE(
         CHECK_MESSAGE(mismatches == 0,
                       "filter " << int(f) << " address u " << int(m) << " v " << int(mv));
       }
+}
+
+TEST_CASE("sampler: a gray texture (one float per texel) samples to the bits of its RGBA copy") {
+  // Values with signed zeros and negatives; coordinates across, on and outside the edges;
+  // every filter and pair of address modes, a border colour whose channels differ (so the
+  // border taps mix channels that the gray texels do not).
+  Texture gray, rgba;
+  gray.width = rgba.width = 7;
+  gray.height = rgba.height = 4;
+  for (int k = 0; k < 28; ++k) {
+    const float g = k % 5 == 0 ? -0.0f : float(k % 9) * 0.37f - 1.0f;
+    gray.gray.push_back(g);
+    rgba.texels.push_back(glm::vec4(g));
+  }
+  std::vector<float> coords;
+  for (int k = -30; k <= 160; ++k) coords.push_back(float(k) / 97.0f);
+  for (float c : {0.0f, -0.0f, 1.0f, NAN, INFINITY, -3e9f}) coords.push_back(c);
+  const AddressMode modes[] = {AddressMode::kClamp, AddressMode::kWrap, AddressMode::kBorder};
+  int compared = 0, mismatches = 0;
+  for (Filter f : {Filter::kNearest, Filter::kBilinear})
+    for (AddressMode mu : modes)
+      for (AddressMode mv : modes) {
+        SamplerState s = state(f, mu, glm::vec4(0.5f, -0.0f, 0.25f, 1.0f));
+        s.address_v = mv;
+        std::vector<float> us, vs;
+        for (float a : coords)
+          for (float b : {0.3f, -0.01f, 0.999f, 1.2f}) us.push_back(a), vs.push_back(b);
+        std::vector<glm::vec4> from_gray(us.size()), from_rgba(us.size());
+        sample_batch(gray, s, int(us.size()), us.data(), vs.data(), from_gray.data());
+        sample_batch(rgba, s, int(us.size()), us.data(), vs.data(), from_rgba.data());
+        for (size_t k = 0; k < us.size(); ++k, ++compared) {
+          mismatches += !same_bits(from_gray[k], from_rgba[k]);
+          mismatches += !same_bits(sample(gray, s, {us[k], vs[k]}), from_rgba[k]);
+        }
+      }
+  CHECK(compared == 2 * 9 * int(coords.size()) * 4);
+  CHECK(mismatches == 0);
+  // A texture must hold its texels in exactly one of the two forms, of the right size.
+  Texture both = rgba;
+  both.gray = gray.gray;
+  glm::vec4 out;
+  const float u0 = 0.5f;
+  CHECK_THROWS_AS(
+      sample_batch(both, state(Filter::kBilinear, AddressMode::kClamp), 1, &u0, &u0, &out),
+      std::logic_error);
+  Texture short_gray = gray;
+  short_gray.gray.pop_back();
+  CHECK_THROWS_AS(sample(short_gray, state(Filter::kNearest, AddressMode::kClamp), {0.5f, 0.5f}),
+                  std::logic_error);
 }

@@ -3,6 +3,9 @@
 // Conventions
 //  - Textures are float RGBA, row-major from the top-left texel; texture coordinate (0,0) is
 //    the top-left corner of texel (0,0), (1,1) the bottom-right corner of the last texel.
+//    A texture whose four channels are equal may be stored with one float per texel
+//    (Texture::gray, read as (g, g, g, g): a GPU's R32F with an RRRR swizzle); it samples to
+//    the same bits as its RGBA copy, in a quarter of the memory.
 //  - Direct3D texel convention: texel centres sit at (i + 0.5) / size. Bilinear filtering
 //    takes the four texels around u * size - 0.5 with weights from its fraction.
 //  - Address modes apply per axis to integer texel indices after that shift: clamp (to the
@@ -29,6 +32,8 @@ struct Texture {
   int width = 0, height = 0;
   std::vector<glm::vec4> texels;  // [height * width], linear RGBA (alpha premultiplied or not:
                                   // the sampler does not care, it only filters)
+  std::vector<float> gray;        // or [height * width], each texel (g, g, g, g); exactly one
+                                  // of the two holds the texels
 };
 
 enum class Filter : uint8_t { kNearest, kBilinear };

@@ -1,7 +1,9 @@
 // glint/shading/highlight_textures.h -- the built-in highlight shapes (paper Fig. 4, 6).
 //
 // Conventions
-//  - Linear RGBA, premultiplied alpha, white: the highlight pass tints them.
+//  - Linear RGBA, premultiplied alpha, white: the highlight pass tints them. Stored as
+//    raster::Texture::gray (one float per texel, all four channels equal): a 256 x 256 shape
+//    is 256 KiB instead of 1 MiB, which the highlight pass's scattered taps feel.
 //  - Texture (u, v) as the sampler's: v = 0 is the top row, which the projector maps to its
 //    +up direction (highlight/projector.h), so the exclamation mark's dot is at the bottom.
 //  - Edges are anti-aliased analytically (coverage by a one-texel linear ramp across the
