@@ -1,7 +1,9 @@
 // The texture sampler (see sampler.h for the conventions and the order of operations).
 #include "glint/raster/sampler.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "glint/core/error.h"
 
@@ -94,6 +96,34 @@ glm::vec4 sample(const Texture& texture, const SamplerState& state, glm::vec2 uv
 void sample_batch(const Texture& texture, const SamplerState& state, int count, const float* u,
                   const float* v, glm::vec4* out) {
   check_texture(texture);
+  const glm::vec4 b = state.border;
+  auto bits = [](float x) { return std::bit_cast<uint32_t>(x); };  // -0 and +0 differ here
+  if (state.filter == Filter::kBilinear && state.address_u == AddressMode::kBorder &&
+      state.address_v == AddressMode::kBorder && !texture.gray.empty() && bits(b.r) == bits(b.g) &&
+      bits(b.r) == bits(b.b) && bits(b.r) == bits(b.a)) {
+    // The highlight shader's case: sample_checked with the switches resolved. Every tap is
+    // (g, g, g, g) (a gray texel or an equal-channel border), so the four channels are the
+    // same computation on the same operands; it is done once, on the red channel's operands.
+    const float* gray = texture.gray.data();
+    const float border = b.r;
+    const int64_t tw = texture.width, th = texture.height;
+    const float w = float(texture.width), h = float(texture.height);
+    auto tap = [&](int64_t i, int64_t j) {
+      return i < 0 || i >= tw || j < 0 || j >= th ? border : gray[j * tw + i];
+    };
+    for (int k = 0; k < count; ++k) {
+      const float x = sanitize(u[k] * w - 0.5f), y = sanitize(v[k] * h - 0.5f);
+      const float x0 = floor_sanitized(x), y0 = floor_sanitized(y);
+      const float fx = x - x0, fy = y - y0;
+      const int64_t i0 = int64_t(x0), j0 = int64_t(y0);
+      const float t00 = tap(i0, j0), t10 = tap(i0 + 1, j0);
+      const float t01 = tap(i0, j0 + 1), t11 = tap(i0 + 1, j0 + 1);
+      const float top = t00 * (1.0f - fx) + t10 * fx;
+      const float bottom = t01 * (1.0f - fx) + t11 * fx;
+      out[k] = glm::vec4(top * (1.0f - fy) + bottom * fy);
+    }
+    return;
+  }
   for (int i = 0; i < count; ++i) out[i] = sample_checked(texture, state, u[i], v[i]);
 }
 

@@ -206,8 +206,10 @@ TEST_CASE(
 
 TEST_CASE("sampler: a gray texture (one float per texel) samples to the bits of its RGBA copy") {
   // Values with signed zeros and negatives; coordinates across, on and outside the edges;
-  // every filter and pair of address modes, a border colour whose channels differ (so the
-  // border taps mix channels that the gray texels do not).
+  // every filter and pair of address modes; a border colour whose channels differ (so the
+  // border taps mix channels that the gray texels do not), equal-channel borders (the
+  // highlight shader's transparent black takes a path of its own: bilinear, border, gray),
+  // and one whose channels differ only in the sign of zero.
   Texture gray, rgba;
   gray.width = rgba.width = 7;
   gray.height = rgba.height = 4;
@@ -221,23 +223,26 @@ TEST_CASE("sampler: a gray texture (one float per texel) samples to the bits of 
   for (float c : {0.0f, -0.0f, 1.0f, NAN, INFINITY, -3e9f}) coords.push_back(c);
   const AddressMode modes[] = {AddressMode::kClamp, AddressMode::kWrap, AddressMode::kBorder};
   int compared = 0, mismatches = 0;
-  for (Filter f : {Filter::kNearest, Filter::kBilinear})
-    for (AddressMode mu : modes)
-      for (AddressMode mv : modes) {
-        SamplerState s = state(f, mu, glm::vec4(0.5f, -0.0f, 0.25f, 1.0f));
-        s.address_v = mv;
-        std::vector<float> us, vs;
-        for (float a : coords)
-          for (float b : {0.3f, -0.01f, 0.999f, 1.2f}) us.push_back(a), vs.push_back(b);
-        std::vector<glm::vec4> from_gray(us.size()), from_rgba(us.size());
-        sample_batch(gray, s, int(us.size()), us.data(), vs.data(), from_gray.data());
-        sample_batch(rgba, s, int(us.size()), us.data(), vs.data(), from_rgba.data());
-        for (size_t k = 0; k < us.size(); ++k, ++compared) {
-          mismatches += !same_bits(from_gray[k], from_rgba[k]);
-          mismatches += !same_bits(sample(gray, s, {us[k], vs[k]}), from_rgba[k]);
+  const glm::vec4 borders[] = {glm::vec4(0.5f, -0.0f, 0.25f, 1.0f), glm::vec4(0.0f),
+                               glm::vec4(0.625f), glm::vec4(0.0f, -0.0f, 0.0f, 0.0f)};
+  for (const glm::vec4& border : borders)
+    for (Filter f : {Filter::kNearest, Filter::kBilinear})
+      for (AddressMode mu : modes)
+        for (AddressMode mv : modes) {
+          SamplerState s = state(f, mu, border);
+          s.address_v = mv;
+          std::vector<float> us, vs;
+          for (float a : coords)
+            for (float b : {0.3f, -0.01f, 0.999f, 1.2f}) us.push_back(a), vs.push_back(b);
+          std::vector<glm::vec4> from_gray(us.size()), from_rgba(us.size());
+          sample_batch(gray, s, int(us.size()), us.data(), vs.data(), from_gray.data());
+          sample_batch(rgba, s, int(us.size()), us.data(), vs.data(), from_rgba.data());
+          for (size_t k = 0; k < us.size(); ++k, ++compared) {
+            mismatches += !same_bits(from_gray[k], from_rgba[k]);
+            mismatches += !same_bits(sample(gray, s, {us[k], vs[k]}), from_rgba[k]);
+          }
         }
-      }
-  CHECK(compared == 2 * 9 * int(coords.size()) * 4);
+  CHECK(compared == 4 * 2 * 9 * int(coords.size()) * 4);
   CHECK(mismatches == 0);
   // A texture must hold its texels in exactly one of the two forms, of the right size.
   Texture both = rgba;
