@@ -3,33 +3,45 @@
 
 namespace glint::highlight {
 
+void make_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+                           const std::vector<SpecularPoint>& points, int32_t light_index,
+                           const HighlightSettings& settings, ThreadPool& pool,
+                           RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
+                           const std::function<void(SpecularPoint&)>& adjust) {
+  const size_t first = out->size();
+  out->resize(first + points.size());
+  pool.run(int64_t(points.size()), [&](int64_t k) {
+    HighlightProjector& hp = (*out)[first + size_t(k)];
+    hp.light = light_index;
+    hp.point = points[size_t(k)];
+    if (adjust) adjust(hp.point);
+    hp.projector = make_projector(hp.point, settings.projector);
+    std::unique_ptr<RestrictionWorkspace> workspace = workspaces.take();
+    hp.visited = restrict_projector(mesh, adjacency, hp.projector, hp.point.triangle,
+                                    settings.restriction, *workspace, &hp.triangles);
+    workspaces.give_back(std::move(workspace));
+  });
+}
+
 void build_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
                             const PrincipalFrames& frames, int32_t light_index,
                             const ObjectLight& light, const ObjectEye& eye,
                             const HighlightSettings& settings, ThreadPool& pool,
-                            RestrictionWorkspace& workspace, std::vector<HighlightProjector>* out,
+                            RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
                             SpecularPointStats* stats) {
   const std::vector<SpecularPoint> points =
       find_specular_points(mesh, frames, light, eye, settings.points, pool, stats);
-  for (const SpecularPoint& p : points) {
-    HighlightProjector hp;
-    hp.light = light_index;
-    hp.point = p;
-    hp.projector = make_projector(p, settings.projector);
-    hp.visited = restrict_projector(mesh, adjacency, hp.projector, p.triangle, settings.restriction,
-                                    workspace, &hp.triangles);
-    out->push_back(std::move(hp));
-  }
+  make_light_projectors(mesh, adjacency, points, light_index, settings, pool, workspaces, out);
 }
 
 std::vector<HighlightProjector> build_projectors(
     const TriangleMesh& mesh, const MeshAdjacency& adjacency, const PrincipalFrames& frames,
     const std::vector<ObjectLight>& lights, const ObjectEye& eye, const HighlightSettings& settings,
-    ThreadPool& pool, RestrictionWorkspace& workspace) {
+    ThreadPool& pool, RestrictionWorkspaces& workspaces) {
   std::vector<HighlightProjector> out;
   for (size_t i = 0; i < lights.size(); ++i)
     build_light_projectors(mesh, adjacency, frames, static_cast<int32_t>(i), lights[i], eye,
-                           settings, pool, workspace, &out);
+                           settings, pool, workspaces, &out);
   return out;
 }
 

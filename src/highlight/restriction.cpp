@@ -10,6 +10,19 @@
 
 namespace glint::highlight {
 
+std::unique_ptr<RestrictionWorkspace> RestrictionWorkspaces::take() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (free_.empty()) return std::make_unique<RestrictionWorkspace>();
+  std::unique_ptr<RestrictionWorkspace> workspace = std::move(free_.back());
+  free_.pop_back();
+  return workspace;
+}
+
+void RestrictionWorkspaces::give_back(std::unique_ptr<RestrictionWorkspace> workspace) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  free_.push_back(std::move(workspace));
+}
+
 bool triangle_overlaps_box(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                            const glm::dvec3& centre, const glm::dvec3& half) {
   const glm::dvec3 v[3] = {a - centre, b - centre, c - centre};

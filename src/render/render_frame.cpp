@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <limits>
 
 #include <glm/matrix.hpp>
@@ -12,6 +13,7 @@
 #include "glint/core/error.h"
 #include "glint/curvature/principal_frame.h"
 #include "glint/highlight/projector.h"
+#include "glint/highlight/projector_set.h"
 #include "glint/highlight/restriction.h"
 #include "glint/highlight/specular_points.h"
 #include "glint/image/load_texture.h"
@@ -222,7 +224,7 @@ PreparedScene prepare_scene(const Scene& scene, ThreadPool& pool) {
 struct FrameRenderer::Buffers {
   raster::Framebuffer base, normal, mask, mask_light, coverage, resolved;
   std::vector<float> view_depth;
-  highlight::RestrictionWorkspace walk;
+  highlight::RestrictionWorkspaces walks;
   // The highlight draw (draw_highlights): #V scratch, its vertex buffer, triangles and
   // per-projector projections.
   std::vector<int32_t> vertex_slot;
@@ -271,19 +273,15 @@ void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
     result.times.point_search += point_stats.search_ms;
     t0 = Clock::now();
     const size_t first = result.projectors.size();
-    for (const highlight::SpecularPoint& p : points) {
-      highlight::HighlightProjector hp;
-      hp.light = int32_t(i);
-      hp.point = p;
-      if (!desc.fallback_reference_given)
-        orient_by_camera(prepared_.mesh, res, reference, hp.point);
-      hp.projector = highlight::make_projector(hp.point, settings.projector);
-      hp.visited =
-          highlight::restrict_projector(prepared_.mesh, res.adjacency, hp.projector, p.triangle,
-                                        settings.restriction, buffers_->walk, &hp.triangles);
-      result.triangles_visited += hp.visited;
-      result.projectors.push_back(std::move(hp));
-    }
+    std::function<void(highlight::SpecularPoint&)> orient;
+    if (!desc.fallback_reference_given)
+      orient = [&](highlight::SpecularPoint& p) {
+        orient_by_camera(prepared_.mesh, res, reference, p);
+      };
+    highlight::make_light_projectors(prepared_.mesh, res.adjacency, points, int32_t(i), settings,
+                                     pool_, buffers_->walks, &result.projectors, orient);
+    for (size_t k = first; k < result.projectors.size(); ++k)
+      result.triangles_visited += result.projectors[k].visited;
     if (desc.one_per_region) keep_one_per_region(result.projectors, first);
     result.times.projectors += ms_since(t0);
   }

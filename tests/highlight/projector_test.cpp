@@ -199,7 +199,7 @@ TEST_CASE("projector set on a sphere, two lights, and its JSON") {
   const ProceduralMesh pm = sphere(1.0, 32, 16);
   const MeshAdjacency adj = build_adjacency(pm.mesh);
   ThreadPool pool(1);
-  RestrictionWorkspace ws;
+  RestrictionWorkspaces ws;
   std::vector<ObjectLight> lights(2);
   lights[0].direction = {0, 0.3, 1};
   lights[1].direction = {1, 0.2, 0.4};
@@ -253,7 +253,7 @@ TEST_CASE("projector set JSON does not depend on the thread count") {
   settings.projector.rotation = 0.2;
   settings.projector.translate_up = 0.5;
   ThreadPool one(1), two(2);
-  RestrictionWorkspace ws1, ws2;
+  RestrictionWorkspaces ws1, ws2;
   const auto a =
       build_projectors(pm.mesh, adj, frames_from_truth(pm), lights, eye, settings, one, ws1);
   const auto b =

@@ -47,7 +47,7 @@ TEST_CASE("tracking a highlight over a turning light on a sphere, with frame ali
   const ProceduralMesh pm = sphere(1.0, 32, 16);
   const MeshAdjacency adj = build_adjacency(pm.mesh);
   ThreadPool pool(1);
-  RestrictionWorkspace ws;
+  RestrictionWorkspaces ws;
   ObjectEye eye;
   eye.orthographic = true;
   eye.direction = {0, 0, 1};

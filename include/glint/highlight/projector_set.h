@@ -28,6 +28,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -56,20 +57,30 @@ struct HighlightSettings {
   RestrictionOptions restriction;
 };
 
-// Appends the projectors of one light (index light_index) to *out, in increasing seed
-// triangle order. Inputs as find_specular_points and restrict_projector.
+// One projector per point, appended to *out in the points' order: `adjust` (when set) may
+// change the point first (the render driver orients umbilic points by the camera), then
+// make_projector and restrict_projector. The points run side by side on `pool`, one task
+// each; each result depends on its own point only, so *out is the same on any pool.
+void make_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+                           const std::vector<SpecularPoint>& points, int32_t light_index,
+                           const HighlightSettings& settings, ThreadPool& pool,
+                           RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
+                           const std::function<void(SpecularPoint&)>& adjust = {});
+
+// find_specular_points, then make_light_projectors: the projectors of one light (index
+// light_index) appended to *out, in increasing seed triangle order.
 void build_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
                             const PrincipalFrames& frames, int32_t light_index,
                             const ObjectLight& light, const ObjectEye& eye,
                             const HighlightSettings& settings, ThreadPool& pool,
-                            RestrictionWorkspace& workspace, std::vector<HighlightProjector>* out,
+                            RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
                             SpecularPointStats* stats = nullptr);
 
 // All lights, light by light in list order, with the same settings.
 std::vector<HighlightProjector> build_projectors(
     const TriangleMesh& mesh, const MeshAdjacency& adjacency, const PrincipalFrames& frames,
     const std::vector<ObjectLight>& lights, const ObjectEye& eye, const HighlightSettings& settings,
-    ThreadPool& pool, RestrictionWorkspace& workspace);
+    ThreadPool& pool, RestrictionWorkspaces& workspaces);
 
 // {"version": 1, "projectors": [ ... ]} with the fields above.
 nlohmann::json projectors_to_json(const std::vector<HighlightProjector>& projectors);

@@ -23,6 +23,8 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -53,6 +55,22 @@ class RestrictionWorkspace {
   std::vector<uint32_t> stamp_;  // #F: visited when == current_
   uint32_t current_ = 0;
   std::vector<int32_t> queue_;
+};
+
+// Workspaces for walks that run side by side (one per projector, on a ThreadPool): a walk
+// takes one that is free, or a new one, and gives it back. Kept across frames, so once there
+// is one per thread a frame allocates none. Which walk gets which never reaches a result.
+class RestrictionWorkspaces {
+ public:
+  RestrictionWorkspaces() = default;
+  RestrictionWorkspaces(const RestrictionWorkspaces&) = delete;
+  RestrictionWorkspaces& operator=(const RestrictionWorkspaces&) = delete;
+  std::unique_ptr<RestrictionWorkspace> take();
+  void give_back(std::unique_ptr<RestrictionWorkspace> workspace);
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<RestrictionWorkspace>> free_;
 };
 
 // Does the closed triangle (a, b, c) overlap the closed box centre +- half? Exact
