@@ -32,6 +32,13 @@ struct Renderer::Scratch {
   std::vector<int64_t> tile_fragments;  // [tiles]
 };
 
+VectorIsa best_vector_isa() {
+#if defined(GLINT_HAVE_AVX2_PATH)
+  if (__builtin_cpu_supports("avx2")) return VectorIsa::kAvx2;
+#endif
+  return VectorIsa::kBaseline;
+}
+
 Renderer::Renderer(ThreadPool& pool) : pool_(pool), scratch_(new Scratch) {}
 Renderer::~Renderer() { delete scratch_; }
 
@@ -105,6 +112,7 @@ void Renderer::draw(const DrawCall& call, Framebuffer& target) {
   job.target = &target;
   job.soa = call.pixel_shader->varying_storage() == VaryingStorage::kSoA;
   job.clear_first = call.clear_first;
+  job.isa = isa_;
   pool_.run(int64_t(tiles_x) * tiles_y, [&](int64_t tile) {
     if (s.bins[tile].empty() && !call.clear_first) return;
     s.tile_fragments[tile] =

@@ -84,7 +84,8 @@ struct Candidates {
 // (one triangle) and nothing else writes those pixels until the batch is merged, so the stored
 // depth it compares with is the one a late test would see; a fragment the shader then
 // discards (keep == 0) writes neither depth nor colour, exactly as after a late test.
-void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& shaded) {
+[[gnu::always_inline]] inline void flush_body(const TileJob& job, const SetupTriangle& t,
+                                              Candidates& c, int64_t& shaded) {
   const int n = c.n;
   c.n = 0;
   Framebuffer& fb = *job.target;
@@ -262,6 +263,28 @@ void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& s
       });
       break;
   }
+}
+
+// flush_body compiled twice: for the baseline x86-64 (SSE2) and, where the CPU has it, for
+// AVX2, whose eight lanes run the batch loops above (barycentrics, depth, the perspective
+// weights, varyings) in half the instructions. Without FMA contraction or reassociation each
+// lane does the IEEE operations the scalar loop does, so both give the same bits
+// (tests/raster/vector_isa_test.cpp renders with both and compares).
+void flush_baseline(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& shaded) {
+  flush_body(job, t, c, shaded);
+}
+#if defined(GLINT_HAVE_AVX2_PATH)
+__attribute__((target("avx2"))) void flush_avx2(const TileJob& job, const SetupTriangle& t,
+                                                Candidates& c, int64_t& shaded) {
+  flush_body(job, t, c, shaded);
+}
+#endif
+
+void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& shaded) {
+#if defined(GLINT_HAVE_AVX2_PATH)
+  if (job.isa == VectorIsa::kAvx2) return flush_avx2(job, t, c, shaded);
+#endif
+  flush_baseline(job, t, c, shaded);
 }
 
 // True when every one of the n stored depths is below z (NaN-safe: a NaN compares false and

@@ -16,6 +16,11 @@
 
 #include "raster/setup.h"
 
+// The AVX2 build of the batch loops (tile.cpp) needs GCC or Clang on x86-64.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define GLINT_HAVE_AVX2_PATH 1
+#endif
+
 namespace glint::raster::detail {
 
 using Bin = std::vector<const SetupTriangle*>;
@@ -32,6 +37,7 @@ struct TileJob {
   Framebuffer* target = nullptr;
   bool soa = false;  // shader->varying_storage() == kSoA: fill FragmentBatch::varyings_soa
   const TargetClear* clear_first = nullptr;  // DrawCall::clear_first
+  VectorIsa isa = VectorIsa::kBaseline;      // Renderer::isa(): which build of the batch loops
 };
 
 // Renders tile (tile_x, tile_y) of `job.target` from `bin` (after clearing the tile when

@@ -26,58 +26,112 @@ class WavyShader : public PixelShader {
   }
 };
 
+// Thousands of random triangles: small and large, crossing the near and far planes and the
+// guard band, w from 0.3 to 3, with perspective, no-perspective and flat varyings.
+struct RandomScene {
+  ArrayVertexShader vs;
+  std::vector<std::array<int32_t, 3>> tris;
+  RandomScene() {
+    std::mt19937 rng(2006);
+    std::uniform_real_distribution<float> pos(-1.3f, 1.3f), depth(-0.2f, 1.1f), wv(0.3f, 3.0f),
+        val(0.0f, 1.0f), size(0.005f, 0.3f);
+    vs.layout.count = 3;
+    vs.layout.modes[0] = Interpolation::kPerspective;
+    vs.layout.modes[1] = Interpolation::kNoPerspective;
+    vs.layout.modes[2] = Interpolation::kFlat;
+    for (int t = 0; t < 4000; ++t) {
+      const float cx = pos(rng), cy = pos(rng), s = t % 50 == 0 ? 3.0f : size(rng);
+      for (int k = 0; k < 3; ++k) {
+        const float w = wv(rng);
+        vs.clip.push_back(
+            glm::vec4((cx + s * pos(rng)) * w, (cy + s * pos(rng)) * w, depth(rng) * w, w));
+        vs.values.insert(vs.values.end(), {val(rng), val(rng), val(rng)});
+      }
+      tris.push_back({3 * t, 3 * t + 1, 3 * t + 2});
+    }
+  }
+};
+
+// Two draws into one target: the first half of the triangles blended over with LESS_EQUAL,
+// the second half added with ALWAYS and back-face culling (order-dependent blends, scratch
+// reused between draws).
+Framebuffer render_scene(const RandomScene& scene, const PixelShader& ps, int threads,
+                         VectorIsa isa, DrawStats* stats) {
+  ThreadPool pool(threads);
+  Renderer renderer(pool);
+  renderer.set_isa(isa);
+  Framebuffer fb(300, 200, glm::vec4(0.1f, 0.2f, 0.3f, 1));
+  DrawCall call = make_call(scene.vs, ps, scene.tris, int32_t(scene.vs.clip.size()));
+  call.state.cull = CullMode::kNone;
+  call.state.blend = BlendMode::kPremultipliedOver;
+  call.state.depth_test = DepthTest::kLessEqual;
+  call.triangle_count = 2000;
+  renderer.draw(call, fb);
+  call.triangles = scene.tris.data() + 2000;
+  call.state.depth_test = DepthTest::kAlways;
+  call.state.blend = BlendMode::kAdd;
+  call.state.cull = CullMode::kBack;
+  renderer.draw(call, fb);
+  *stats = renderer.stats();
+  return fb;
+}
+
+bool same_bits(const Framebuffer& a, const Framebuffer& b) {
+  return std::memcmp(a.color.data(), b.color.data(), a.color.size() * sizeof(glm::vec4)) == 0 &&
+         std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)) == 0;
+}
+
+// WavyShader reading the SoA varyings.
+class WavySoaShader : public PixelShader {
+ public:
+  VaryingStorage varying_storage() const override { return VaryingStorage::kSoA; }
+  void shade_pixels(const FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override {
+    const float* v = in.varyings_soa;
+    for (int i = 0; i < in.count; ++i) {
+      const float v0 = v[i], v1 = v[kFragmentBatch + i], v2 = v[2 * kFragmentBatch + i];
+      const float a = 0.25f + 0.5f * std::abs(std::sin(v0 * 7.0f + v1));
+      color[i] = glm::vec4(v0 * a, v1 * a, v2 * in.depth[i] * a, a);
+      keep[i] = std::fmod(std::abs(v2) * 13.0f, 1.0f) > 0.1f;
+    }
+  }
+};
+
 }  // namespace
 
 TEST_CASE("determinism: thousands of random triangles, thread counts 1, 2, 3, 8") {
-  std::mt19937 rng(2006);
-  std::uniform_real_distribution<float> pos(-1.3f, 1.3f), depth(-0.2f, 1.1f), wv(0.3f, 3.0f),
-      val(0.0f, 1.0f), size(0.005f, 0.3f);
-  ArrayVertexShader vs;
-  vs.layout.count = 3;
-  vs.layout.modes[0] = Interpolation::kPerspective;
-  vs.layout.modes[1] = Interpolation::kNoPerspective;
-  vs.layout.modes[2] = Interpolation::kFlat;
-  std::vector<std::array<int32_t, 3>> tris;
-  for (int t = 0; t < 4000; ++t) {
-    const float cx = pos(rng), cy = pos(rng), s = t % 50 == 0 ? 3.0f : size(rng);
-    for (int k = 0; k < 3; ++k) {
-      const float w = wv(rng);
-      vs.clip.push_back(
-          glm::vec4((cx + s * pos(rng)) * w, (cy + s * pos(rng)) * w, depth(rng) * w, w));
-      vs.values.insert(vs.values.end(), {val(rng), val(rng), val(rng)});
-    }
-    tris.push_back({3 * t, 3 * t + 1, 3 * t + 2});
-  }
+  const RandomScene scene;
   WavyShader ps;
   std::vector<Framebuffer> results;
   std::vector<DrawStats> stats;
   for (int threads : {1, 2, 3, 8}) {
-    ThreadPool pool(threads);
-    Renderer renderer(pool);
-    Framebuffer fb(300, 200, glm::vec4(0.1f, 0.2f, 0.3f, 1));
-    DrawCall call = make_call(vs, ps, tris, int32_t(vs.clip.size()));
-    call.state.cull = CullMode::kNone;
-    call.state.blend = BlendMode::kPremultipliedOver;  // order-dependent
-    call.state.depth_test = DepthTest::kLessEqual;
-    // Two draws: the second half of the triangles with another state, reusing scratch.
-    call.triangle_count = 2000;
-    renderer.draw(call, fb);
-    call.triangles = tris.data() + 2000;
-    call.state.depth_test = DepthTest::kAlways;
-    call.state.blend = BlendMode::kAdd;
-    call.state.cull = CullMode::kBack;
-    renderer.draw(call, fb);
-    results.push_back(std::move(fb));
-    stats.push_back(renderer.stats());
+    DrawStats st;
+    results.push_back(render_scene(scene, ps, threads, best_vector_isa(), &st));
+    stats.push_back(st);
   }
   CHECK(stats[0].triangles_clipped > 10);
   CHECK(stats[0].fragments_shaded > 10000);
   for (size_t i = 1; i < results.size(); ++i) {
-    CHECK(std::memcmp(results[i].color.data(), results[0].color.data(),
-                      results[0].color.size() * sizeof(glm::vec4)) == 0);
-    CHECK(std::memcmp(results[i].depth.data(), results[0].depth.data(),
-                      results[0].depth.size() * sizeof(float)) == 0);
+    CHECK(same_bits(results[i], results[0]));
     CHECK(stats[i].fragments_shaded == stats[0].fragments_shaded);
     CHECK(stats[i].triangles_rasterized == stats[0].triangles_rasterized);
+  }
+}
+
+TEST_CASE("determinism: the baseline (SSE2) and AVX2 batch loops give the same bits") {
+  // Perspective, no-perspective and flat varyings, AoS and SoA, all four depth tests' paths
+  // through the early test, partial batches: every loop of the rasterizer's flush.
+  if (best_vector_isa() != VectorIsa::kAvx2)
+    MESSAGE("this CPU has no AVX2: both renders take the baseline loops");
+  const RandomScene scene;
+  const WavyShader aos;
+  const WavySoaShader soa;
+  for (const PixelShader* ps :
+       {static_cast<const PixelShader*>(&aos), static_cast<const PixelShader*>(&soa)}) {
+    DrawStats base_stats, wide_stats;
+    const Framebuffer base = render_scene(scene, *ps, 2, VectorIsa::kBaseline, &base_stats);
+    const Framebuffer wide = render_scene(scene, *ps, 2, VectorIsa::kAvx2, &wide_stats);
+    CHECK(base_stats.fragments_shaded > 10000);
+    CHECK(wide_stats.fragments_shaded == base_stats.fragments_shaded);
+    CHECK(same_bits(base, wide));
   }
 }

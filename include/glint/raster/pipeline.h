@@ -154,6 +154,14 @@ struct DrawStats {
   double vertex_ms = 0, setup_ms = 0, raster_ms = 0;  // raster_ms: binning + tiles + shading
 };
 
+// The instruction set the rasterizer's per-fragment batch loops run with. Both give the same
+// bits (each lane does the scalar loop's IEEE operations, no FMA); kAvx2 runs them eight
+// lanes wide. Only where the CPU has AVX2 (x86-64).
+enum class VectorIsa : uint8_t { kBaseline, kAvx2 };
+
+// The best VectorIsa this CPU and build offer.
+VectorIsa best_vector_isa();
+
 // Executes draw calls on a ThreadPool the caller owns. Holds scratch memory reused across
 // draws (no allocation per triangle or pixel), and no state that changes the image.
 class Renderer {
@@ -173,6 +181,12 @@ class Renderer {
   // (fixed chunks of pixels; the same result as std::fill, faster on a large target).
   void clear(Framebuffer& target, glm::vec4 clear_color, float clear_depth = 1.0f);
 
+  // The instruction set of the batch loops: best_vector_isa() unless set (tests set
+  // kBaseline to check that both give the same image). A request the CPU cannot honour
+  // falls back to kBaseline.
+  VectorIsa isa() const { return isa_; }
+  void set_isa(VectorIsa isa) { isa_ = isa == VectorIsa::kAvx2 ? best_vector_isa() : isa; }
+
   const DrawStats& stats() const { return stats_; }
   void reset_stats() { stats_ = {}; }
 
@@ -181,6 +195,7 @@ class Renderer {
   ThreadPool& pool_;
   Scratch* scratch_;
   DrawStats stats_;
+  VectorIsa isa_ = best_vector_isa();
 };
 
 // Box-filters an N x N supersampled target (width and height multiples of `factor`) down to
