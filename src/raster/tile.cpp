@@ -233,6 +233,7 @@ struct Candidates {
   batch.varyings_soa = soa ? var : nullptr;
   batch.primitive = t.primitive;
   batch.front_facing = t.front_facing;
+  batch.isa = job.isa;
   glm::vec4 color[kFragmentBatch];
   uint8_t keep[kFragmentBatch];
   job.shader->shade_pixels(batch, color, keep);

@@ -10,6 +10,13 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+// The AVX2 build of the Phong lane kernel needs GCC on x86-64 (its target pragma).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define GLINT_AVX2_SHADERS 1
+#include <immintrin.h>
+#else
+#define GLINT_AVX2_SHADERS 0
+#endif
 
 namespace glint {
 
@@ -83,135 +90,66 @@ void GouraudVertexShader::shade_vertices(int32_t begin, int32_t end, glm::vec4* 
 #if defined(__SSE2__)
 namespace {
 
-// blinn_phong (blinn_phong.h) on four fragments, one per SSE lane, with normalize(n) of the
-// interpolated normal first, as PhongPixelShader's scalar path does. Every operation is the
-// scalar code's, in its order: glm's dot is (x x' + y y') + z z', normalize is
-// v * (1 / sqrt(dot(v, v))), max(a, 0) is (a < 0 ? 0 : a); _mm_sqrt_ps and _mm_div_ps round
-// exactly as sqrtf and '/'. A light's term is added only in lanes with !(N.L <= 0) (a NaN
-// N.L adds it, as the scalar test does), and std::pow runs only there.
-struct Vec4x3 {
-  __m128 x, y, z;
+// The lane kernel, four SSE2 lanes wide.
+namespace sse2 {
+struct Lanes {
+  using F = __m128;
+  static constexpr int kWidth = 4;
+  static F load(const float* p) { return _mm_load_ps(p); }
+  static void store(float* p, F v) { _mm_store_ps(p, v); }
+  static F set1(float x) { return _mm_set1_ps(x); }
+  static F zero() { return _mm_setzero_ps(); }
+  static F add(F a, F b) { return _mm_add_ps(a, b); }
+  static F sub(F a, F b) { return _mm_sub_ps(a, b); }
+  static F mul(F a, F b) { return _mm_mul_ps(a, b); }
+  static F div(F a, F b) { return _mm_div_ps(a, b); }
+  static F sqrt(F a) { return _mm_sqrt_ps(a); }
+  static F cmpnle(F a, F b) { return _mm_cmpnle_ps(a, b); }  // !(a <= b): true for NaN
+  static int movemask(F a) { return _mm_movemask_ps(a); }
+  static F select(F mask, F a, F b) {  // mask ? a : b
+    return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
+  }
 };
+#include "phong_soa_kernel.inc"
+}  // namespace sse2
 
-inline __m128 dot4(const Vec4x3& a, const Vec4x3& b) {
-  return _mm_add_ps(_mm_add_ps(_mm_mul_ps(a.x, b.x), _mm_mul_ps(a.y, b.y)), _mm_mul_ps(a.z, b.z));
-}
+#if GLINT_AVX2_SHADERS
+// The same kernel eight AVX2 lanes wide, for CPUs that have AVX2 (raster::best_vector_isa).
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace avx2 {
+struct Lanes {
+  using F = __m256;
+  static constexpr int kWidth = 8;
+  static F load(const float* p) { return _mm256_load_ps(p); }
+  static void store(float* p, F v) { _mm256_store_ps(p, v); }
+  static F set1(float x) { return _mm256_set1_ps(x); }
+  static F zero() { return _mm256_setzero_ps(); }
+  static F add(F a, F b) { return _mm256_add_ps(a, b); }
+  static F sub(F a, F b) { return _mm256_sub_ps(a, b); }
+  static F mul(F a, F b) { return _mm256_mul_ps(a, b); }
+  static F div(F a, F b) { return _mm256_div_ps(a, b); }
+  static F sqrt(F a) { return _mm256_sqrt_ps(a); }
+  static F cmpnle(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_NLE_UQ); }  // as cmpnleps
+  static int movemask(F a) { return _mm256_movemask_ps(a); }
+  static F select(F mask, F a, F b) { return _mm256_blendv_ps(b, a, mask); }
+};
+#include "phong_soa_kernel.inc"
+}  // namespace avx2
+#pragma GCC pop_options
+#endif
 
-inline Vec4x3 normalize4(const Vec4x3& v) {
-  const __m128 r = _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(dot4(v, v)));
-  return {_mm_mul_ps(v.x, r), _mm_mul_ps(v.y, r), _mm_mul_ps(v.z, r)};
-}
-
-inline Vec4x3 splat(const glm::vec3& v) {
-  return {_mm_set1_ps(v.x), _mm_set1_ps(v.y), _mm_set1_ps(v.z)};
-}
-
-inline __m128 select(__m128 mask, __m128 a, __m128 b) {  // mask ? a : b
-  return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
-}
-
-// In three sweeps over the batch per light, so that the std::pow calls run in a tight loop
-// of their own (a call clobbers every SSE register: inside the vector code it would spill
-// and reload all of them, four times per group of four fragments).
 void shade_phong_soa(const SurfaceUniforms& u, const FragmentBatch& in, glm::vec4* color) {
-  const Material& m = u.material;
-  const float* V = in.varyings_soa;
-  constexpr int B = raster::kFragmentBatch;
-  const int count = in.count, groups = (count + 3) / 4;
-  const glm::vec3 ambient = m.k_a * m.albedo;
-  const glm::vec3 eye(u.view.eye), to_eye(u.view.to_eye);
-  const __m128 zero = _mm_setzero_ps();
-  // Per fragment (SoA over the batch): the unit normal and view vector, the colour so far.
-  alignas(16) float nx[B], ny[B], nz[B], vx[B], vy[B], vz[B], cr[B], cg[B], cb[B];
-  for (int g = 0; g < groups; ++g) {
-    const int i0 = 4 * g;
-    const Vec4x3 n = normalize4(
-        {_mm_load_ps(V + 3 * B + i0), _mm_load_ps(V + 4 * B + i0), _mm_load_ps(V + 5 * B + i0)});
-    _mm_store_ps(nx + i0, n.x), _mm_store_ps(ny + i0, n.y), _mm_store_ps(nz + i0, n.z);
-    if (!u.view.orthographic) {
-      const Vec4x3 v = normalize4({_mm_sub_ps(_mm_set1_ps(eye.x), _mm_load_ps(V + 0 * B + i0)),
-                                   _mm_sub_ps(_mm_set1_ps(eye.y), _mm_load_ps(V + 1 * B + i0)),
-                                   _mm_sub_ps(_mm_set1_ps(eye.z), _mm_load_ps(V + 2 * B + i0))});
-      _mm_store_ps(vx + i0, v.x), _mm_store_ps(vy + i0, v.y), _mm_store_ps(vz + i0, v.z);
-    }
-    _mm_store_ps(cr + i0, _mm_set1_ps(ambient.x));
-    _mm_store_ps(cg + i0, _mm_set1_ps(ambient.y));
-    _mm_store_ps(cb + i0, _mm_set1_ps(ambient.z));
-  }
-  auto load3 = [](const float* x, const float* y, const float* z, int i0) {
-    return Vec4x3{_mm_load_ps(x + i0), _mm_load_ps(y + i0), _mm_load_ps(z + i0)};
-  };
-  alignas(16) float n_dot_l[B], n_dot_h[B], spec[B];
-  alignas(16) int32_t lit_bits[B / 4];
-  for (const ShaderLight& light : u.lights) {
-    // Sweep 1: N.L, which lanes are lit (!(N.L <= 0): a NaN N.L counts, as in the scalar
-    // test), and N.H.
-    int any_lit = 0;
-    for (int g = 0; g < groups; ++g) {
-      const int i0 = 4 * g;
-      const int lanes = std::min(4, count - i0);
-      const Vec4x3 p = load3(V + 0 * B, V + 1 * B, V + 2 * B, i0);
-      const Vec4x3 n = load3(nx, ny, nz, i0);
-      const Vec4x3 v = u.view.orthographic ? splat(to_eye) : load3(vx, vy, vz, i0);
-      const Vec4x3 l = light.point ? normalize4({_mm_sub_ps(_mm_set1_ps(light.vector.x), p.x),
-                                                 _mm_sub_ps(_mm_set1_ps(light.vector.y), p.y),
-                                                 _mm_sub_ps(_mm_set1_ps(light.vector.z), p.z)})
-                                   : splat(light.vector);
-      const __m128 nl = dot4(n, l);
-      _mm_store_ps(n_dot_l + i0, nl);
-      lit_bits[g] = _mm_movemask_ps(_mm_cmpnle_ps(nl, zero)) & ((1 << lanes) - 1);
-      any_lit |= lit_bits[g];
-      if (lit_bits[g] == 0) continue;
-      const Vec4x3 h =
-          normalize4({_mm_add_ps(l.x, v.x), _mm_add_ps(l.y, v.y), _mm_add_ps(l.z, v.z)});
-      _mm_store_ps(n_dot_h + i0, dot4(n, h));
-    }
-    if (!any_lit) continue;
-    // Sweep 2: the specular term, scalar (std::pow), only in lit lanes. With k_s = 0 (every
-    // stylized-highlight scene: the projected texture replaces the Phong highlight) the term is
-    // k_s itself, a signed zero, wherever the power is finite and non-negative, so std::pow is
-    // skipped there: for nh in [0, 1 + 1e-5] and a shininess in [0, 1e6] (the scene loader's
-    // bounds) nh^shininess <= e^10. Unit vectors give nh <= 1 + 4 ulp; a larger nh, or a NaN,
-    // still goes through std::pow.
-    const bool zero_specular = m.k_s == 0.0f && m.shininess >= 0.0f && m.shininess <= 1e6f;
-    for (int i = 0; i < count; ++i) {
-      spec[i] = 0.0f;
-      if (!(lit_bits[i / 4] & (1 << (i % 4)))) continue;
-      const float nh = n_dot_h[i] < 0.0f ? 0.0f : n_dot_h[i];  // glm::max(n_dot_h, 0)
-      spec[i] = zero_specular && nh <= 1.00001f ? m.k_s : m.k_s * std::pow(nh, m.shininess);
-    }
-    // Sweep 3: c += light colour * (k_d N.L albedo + spec), in lit lanes.
-    for (int g = 0; g < groups; ++g) {
-      if (lit_bits[g] == 0) continue;
-      const int i0 = 4 * g;
-      const __m128 lit = _mm_cmpnle_ps(_mm_load_ps(n_dot_l + i0), zero);
-      const __m128 s = _mm_load_ps(spec + i0);
-      const __m128 kd_n_dot_l = _mm_mul_ps(_mm_set1_ps(m.k_d), _mm_load_ps(n_dot_l + i0));
-      const __m128 tx = _mm_add_ps(_mm_mul_ps(kd_n_dot_l, _mm_set1_ps(m.albedo.x)), s);
-      const __m128 ty = _mm_add_ps(_mm_mul_ps(kd_n_dot_l, _mm_set1_ps(m.albedo.y)), s);
-      const __m128 tz = _mm_add_ps(_mm_mul_ps(kd_n_dot_l, _mm_set1_ps(m.albedo.z)), s);
-      const __m128 r = _mm_load_ps(cr + i0), gg = _mm_load_ps(cg + i0), b = _mm_load_ps(cb + i0);
-      _mm_store_ps(cr + i0,
-                   select(lit, _mm_add_ps(r, _mm_mul_ps(_mm_set1_ps(light.color.x), tx)), r));
-      _mm_store_ps(cg + i0,
-                   select(lit, _mm_add_ps(gg, _mm_mul_ps(_mm_set1_ps(light.color.y), ty)), gg));
-      _mm_store_ps(cb + i0,
-                   select(lit, _mm_add_ps(b, _mm_mul_ps(_mm_set1_ps(light.color.z), tz)), b));
-    }
-  }
-  // Transpose the lanes to (r, g, b, 1) per fragment.
-  for (int g = 0; g < groups; ++g) {
-    const int i0 = 4 * g;
-    const int lanes = std::min(4, count - i0);
-    __m128 r = _mm_load_ps(cr + i0), gg = _mm_load_ps(cg + i0), b = _mm_load_ps(cb + i0),
-           a = _mm_set1_ps(1.0f);
-    _MM_TRANSPOSE4_PS(r, gg, b, a);
-    // Explicit stores (a loop over an array of the four would become a rep movs).
-    _mm_storeu_ps(&color[i0].x, r);
-    if (lanes > 1) _mm_storeu_ps(&color[i0 + 1].x, gg);
-    if (lanes > 2) _mm_storeu_ps(&color[i0 + 2].x, b);
-    if (lanes > 3) _mm_storeu_ps(&color[i0 + 3].x, a);
-  }
+  const float eye[3] = {float(u.view.eye.x), float(u.view.eye.y), float(u.view.eye.z)};
+  const float to_eye[3] = {float(u.view.to_eye.x), float(u.view.to_eye.y), float(u.view.to_eye.z)};
+  const ShaderLight* lights = u.lights.data();
+  const int light_count = int(u.lights.size());
+#if GLINT_AVX2_SHADERS
+  if (in.isa == raster::VectorIsa::kAvx2)
+    return avx2::shade(u.material, lights, light_count, u.view.orthographic, eye, to_eye, in,
+                       color);
+#endif
+  sse2::shade(u.material, lights, light_count, u.view.orthographic, eye, to_eye, in, color);
 }
 
 }  // namespace

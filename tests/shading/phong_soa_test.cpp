@@ -1,8 +1,8 @@
-// PhongPixelShader (four lanes at a time from SoA varyings) against the scalar blinn_phong it
-// stands for, bit for bit: materials with k_s = 0.5, +0 and -0 (the zero shortcut must give
-// the same signed zero as k_s * pow), shininess 0, 1, 40 and the loader's limit 1e6, normals
-// on, near and away from the half vector, directional and point lights, perspective and
-// orthographic views, and batch sizes that leave partial lane groups.
+// PhongPixelShader (four SSE2 or eight AVX2 lanes at a time from SoA varyings) against the
+// scalar blinn_phong it stands for, bit for bit: materials with k_s = 0.5, +0 and -0 (the zero
+// shortcut must give the same signed zero as k_s * pow), shininess 0, 1, 40 and the loader's limit
+// 1e6, normals on, near and away from the half vector, directional and point lights, perspective
+// and orthographic views, and batch sizes that leave partial lane groups.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -28,11 +28,17 @@ bool same_bits(const glm::vec3& a, const glm::vec4& b) {
 
 }  // namespace
 
-TEST_CASE("Phong SoA shader equals blinn_phong bit for bit, k_s = 0 included") {
+TEST_CASE("Phong SoA shader equals blinn_phong bit for bit, k_s = 0 included, SSE2 and AVX2") {
   constexpr int B = raster::kFragmentBatch;
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(-1, 1);
   int compared = 0, zero_spec_lit = 0;
+  // The baseline (SSE2, four lanes) kernel and, where the CPU has it, the AVX2 one (eight).
+  std::vector<raster::VectorIsa> isas = {raster::VectorIsa::kBaseline};
+  if (raster::best_vector_isa() == raster::VectorIsa::kAvx2)
+    isas.push_back(raster::VectorIsa::kAvx2);
+  else
+    MESSAGE("this CPU has no AVX2: only the baseline kernel is checked");
   for (float ks : {0.5f, 0.0f, -0.0f})
     for (float shininess : {0.0f, 1.0f, 40.0f, 1e6f})
       for (bool ortho : {false, true})
@@ -69,26 +75,32 @@ TEST_CASE("Phong SoA shader equals blinn_phong bit for bit, k_s = 0 included") {
                 soa[(3 + k) * B + i] = nn[k];
               }
             }
-            raster::FragmentBatch batch;
-            batch.count = count;
-            batch.varyings_soa = soa;
-            glm::vec4 color[B];
-            uint8_t keep[B];
-            shader.shade_pixels(batch, color, keep);
-            for (int i = 0; i < count; ++i) {
-              const glm::vec3 ref = blinn_phong(uni.material, uni.lights.data(), 2, uni.view,
-                                                p[size_t(i)], glm::normalize(n[size_t(i)]));
-              INFO("k_s " << ks << " shininess " << shininess << " ortho " << ortho << " point "
-                          << point << " count " << count << " fragment " << i);
-              CHECK(same_bits(ref, color[i]));
-              CHECK(keep[i] == 1);
-              ++compared;
-              if (ks == 0.0f &&
-                  glm::dot(glm::normalize(n[size_t(i)]), light_direction(light, p[size_t(i)])) > 0)
-                ++zero_spec_lit;
+            // Lanes past `count` hold garbage, as the rasterizer leaves them.
+            for (int i = count; i < B; ++i)
+              for (int k = 0; k < 6; ++k) soa[k * B + i] = i % 2 ? NAN : -1e30f;
+            for (raster::VectorIsa isa : isas) {
+              raster::FragmentBatch batch;
+              batch.count = count;
+              batch.varyings_soa = soa;
+              batch.isa = isa;
+              glm::vec4 color[B];
+              uint8_t keep[B];
+              shader.shade_pixels(batch, color, keep);
+              for (int i = 0; i < count; ++i) {
+                const glm::vec3 ref = blinn_phong(uni.material, uni.lights.data(), 2, uni.view,
+                                                  p[size_t(i)], glm::normalize(n[size_t(i)]));
+                INFO("k_s " << ks << " shininess " << shininess << " ortho " << ortho << " point "
+                            << point << " count " << count << " fragment " << i);
+                CHECK(same_bits(ref, color[i]));
+                CHECK(keep[i] == 1);
+                ++compared;
+                if (ks == 0.0f && glm::dot(glm::normalize(n[size_t(i)]),
+                                           light_direction(light, p[size_t(i)])) > 0)
+                  ++zero_spec_lit;
+              }
             }
           }
         }
-  CHECK(compared == 3 * 4 * 2 * 2 * (1 + 3 + 4 + 5 + 31 + 64));
+  CHECK(compared == int(isas.size()) * 3 * 4 * 2 * 2 * (1 + 3 + 4 + 5 + 31 + 64));
   CHECK(zero_spec_lit > 100);  // the shortcut was taken, many times
 }

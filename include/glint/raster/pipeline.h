@@ -65,6 +65,15 @@ class VertexShader {
                               float* varyings) const = 0;
 };
 
+// The instruction set the per-fragment batch loops run with: the rasterizer's, and a pixel
+// shader's that has lane kernels (FragmentBatch::isa). Both give the same bits (each lane does
+// the scalar loop's IEEE operations, no FMA); kAvx2 runs them eight lanes wide. Only where the
+// CPU has AVX2 (x86-64).
+enum class VectorIsa : uint8_t { kBaseline, kAvx2 };
+
+// The best VectorIsa this CPU and build offer.
+VectorIsa best_vector_isa();
+
 // Up to kFragmentBatch fragments of one primitive, all inside one tile.
 struct FragmentBatch {
   int count = 0;
@@ -74,11 +83,14 @@ struct FragmentBatch {
   const float* varyings = nullptr;  // [count * kMaxVaryings]: varyings[i * kMaxVaryings + k]
   // The same values transposed, for shaders that work on several fragments at once:
   // varyings_soa[k * kFragmentBatch + i]. Only for a shader whose varying_storage() is kSoA;
-  // then `varyings` is nullptr (and otherwise this is). Entries i in [count, round_up(count,
-  // 4)) exist (readable) but hold unspecified values.
+  // then `varyings` is nullptr (and otherwise this is). Entries i in [count, kFragmentBatch)
+  // exist (readable, so a shader may load whole groups of lanes) but hold unspecified values.
   const float* varyings_soa = nullptr;
   int32_t primitive = 0;  // index of the triangle within the draw call's triangle list
   bool front_facing = true;
+  // The rasterizer's instruction set (Renderer::isa); a shader with lane kernels may follow
+  // it, so that Renderer::set_isa(kBaseline) reaches the whole pixel stage.
+  VectorIsa isa = VectorIsa::kBaseline;
 };
 
 // How the rasterizer hands varyings to a pixel shader: FragmentBatch::varyings (kAoS, the
@@ -153,14 +165,6 @@ struct DrawStats {
           triangles_rasterized = 0, fragments_shaded = 0;
   double vertex_ms = 0, setup_ms = 0, raster_ms = 0;  // raster_ms: binning + tiles + shading
 };
-
-// The instruction set the rasterizer's per-fragment batch loops run with. Both give the same
-// bits (each lane does the scalar loop's IEEE operations, no FMA); kAvx2 runs them eight
-// lanes wide. Only where the CPU has AVX2 (x86-64).
-enum class VectorIsa : uint8_t { kBaseline, kAvx2 };
-
-// The best VectorIsa this CPU and build offer.
-VectorIsa best_vector_isa();
 
 // Executes draw calls on a ThreadPool the caller owns. Holds scratch memory reused across
 // draws (no allocation per triangle or pixel), and no state that changes the image.
