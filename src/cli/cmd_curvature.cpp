@@ -237,7 +237,7 @@ void compare_cgal(const TriangleMesh& mesh, const MeshAdjacency& adj, const Curv
                   double our_seconds, ThreadPool& pool) {
   std::cout << "compare cgal (Monge_via_jet_fitting, neighbourhood: the same ball radius "
             << fmt("%.6g", f.radius_used) << ", grown by rings to the minimum):\n";
-  std::cout << "  glint tensor: " << fmt("%.3f", our_seconds) << " s\n";
+  std::cout << "  glint tensor: " << fmt("%.4f", our_seconds) << " s\n";
   for (int degree : {2, 4}) {
     JetFittingOptions o;
     o.degree = degree;
@@ -260,7 +260,7 @@ void compare_cgal(const TriangleMesh& mesh, const MeshAdjacency& adj, const Curv
     }
     int64_t few = 0, ill = 0;
     for (JetSkipReason r : j.skip_reasons) (r == JetSkipReason::kTooFewPoints ? few : ill)++;
-    std::cout << "  degree " << degree << ": " << fmt("%.3f", s) << " s ("
+    std::cout << "  degree " << degree << ": " << fmt("%.4f", s) << " s ("
               << fmt("%.1f", s / std::max(our_seconds, 1e-9)) << "x the tensor's time)\n"
               << "    kappa_max rel. difference "
               << rel_stats(f.kappa_max, j.kappa_max, j.kappa_max, j.kappa_min, use, flat) << "\n"
