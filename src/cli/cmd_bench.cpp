@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +24,9 @@ const CommandSpec kSpec{
         {"--frames", "N", "frames to time (default 20), after 2 untimed warm-up frames"},
         {"--threads", "N", "worker threads (default: all cores)"},
         {"--size", "WxH", "override the scene's image size"},
+        {"--isa", "auto|sse2",
+         "the per-fragment kernels' instruction set: the best the CPU has (default; AVX2 where "
+         "present) or the SSE2 baseline (the same image either way)"},
     }};
 
 double median(std::vector<double> v) {
@@ -42,6 +46,10 @@ int run(const Args& args) {
   const PreparedScene prepared = prepare_scene(scene, pool);
 
   FrameRenderer renderer(scene, prepared, pool);
+  const std::string isa = args.get("--isa").value_or("auto");
+  if (isa != "auto" && isa != "sse2")
+    throw UsageError("glint bench: --isa takes 'auto' or 'sse2', got '" + isa + "'");
+  if (isa == "sse2") renderer.set_isa(raster::VectorIsa::kBaseline);
   std::vector<double> total, draw, base, aov, resolve, vertex, setup, raster, points, halfway,
       search, projectors, highlight, regions, visited, base_fragments, base_triangles,
       highlight_fragments, highlight_triangles;
@@ -74,6 +82,7 @@ int run(const Args& args) {
   j["width"] = request.width ? request.width : scene.image.width;
   j["height"] = request.height ? request.height : scene.image.height;
   j["threads"] = pool.size();
+  j["vector_isa"] = renderer.isa() == raster::VectorIsa::kAvx2 ? "avx2" : "sse2";
   j["frames"] = frames;
   j["triangles"] = prepared.mesh.triangle_count();
   j["vertices"] = prepared.mesh.vertex_count();

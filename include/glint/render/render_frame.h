@@ -93,6 +93,11 @@ class FrameRenderer {
   // The result stays valid until the next call. Throws InputError for an unknown AOV name.
   const FrameResult& render(const FrameRequest& request);
 
+  // The per-fragment kernels' instruction set (raster::Renderer::set_isa): the same image
+  // either way; for timing the two and for ports that want the baseline's loops.
+  void set_isa(raster::VectorIsa isa) { renderer_.set_isa(isa); }
+  raster::VectorIsa isa() const { return renderer_.isa(); }
+
  private:
   struct Buffers;
   // Specular points and projectors of every light, in object space, into result.
