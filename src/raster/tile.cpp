@@ -88,7 +88,7 @@ struct Candidates {
                                               Candidates& c, int64_t& shaded) {
   const int n = c.n;
   c.n = 0;
-  Framebuffer& fb = *job.target;
+  const TilePixels& px = job.pixels;
   const PipelineState& st = job.state;
   const float area = float(t.area2);
 
@@ -126,9 +126,8 @@ struct Candidates {
   // pass; b only when a no-perspective varying reads it after this point).
   // pass: bit i set when fragment i passes (n <= 64 = kFragmentBatch).
   static_assert(kFragmentBatch <= 64, "the depth test's pass mask is one 64-bit word");
-  const float* depth = fb.depth.data();
-  const size_t fw = size_t(fb.width);
-  auto stored = [&](int i) { return depth[size_t(c.y[i]) * fw + c.x[i]]; };
+  const float* depth = px.depth;
+  auto stored = [&](int i) { return depth[px.index(c.x[i], c.y[i])]; };
   const DepthTest test = st.depth_test;
   uint64_t pass = 0;
   int tested = 0;  // fragments [0, tested) have their bit in `pass`
@@ -240,12 +239,12 @@ struct Candidates {
   shaded += m;
 
   // Output merge; the state's switches hoisted out of the per-fragment loop.
-  float* depth_out = st.depth_write ? fb.depth.data() : nullptr;
-  glm::vec4* out = fb.color.data();
+  float* depth_out = st.depth_write ? px.depth : nullptr;
+  glm::vec4* out = px.color;
   auto merge = [&](auto blend) {
     for (int i = 0; i < m; ++i) {
       if (!keep[i]) continue;
-      const size_t p = size_t(ys[i]) * fw + xs[i];
+      const size_t p = px.index(xs[i], ys[i]);
       if (depth_out) depth_out[p] = z[i];
       blend(out[p], color[i]);
     }
@@ -404,17 +403,15 @@ void bin_triangles(const std::vector<SetupChunk>& chunks, int chunk_count, int t
 }
 
 int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) {
-  Framebuffer& fb = *job.target;
+  const TilePixels& pix = job.pixels;
   const int32_t tx0 = tile_x * kTileSize, ty0 = tile_y * kTileSize;
-  const int32_t tx1 = std::min(tx0 + kTileSize, fb.width) - 1;
-  const int32_t ty1 = std::min(ty0 + kTileSize, fb.height) - 1;
+  const int32_t tx1 = std::min(tx0 + kTileSize, job.width) - 1;
+  const int32_t ty1 = std::min(ty0 + kTileSize, job.height) - 1;
   if (job.clear_first) {
     for (int32_t y = ty0; y <= ty1; ++y) {
-      const size_t row = size_t(y) * fb.width;
-      std::fill(fb.color.begin() + row + tx0, fb.color.begin() + row + tx1 + 1,
-                job.clear_first->color);
-      std::fill(fb.depth.begin() + row + tx0, fb.depth.begin() + row + tx1 + 1,
-                job.clear_first->depth);
+      const size_t row = pix.index(tx0, y);
+      std::fill(pix.color + row, pix.color + row + (tx1 - tx0 + 1), job.clear_first->color);
+      std::fill(pix.depth + row, pix.depth + row + (tx1 - tx0 + 1), job.clear_first->depth);
     }
   }
   int64_t shaded = 0;
@@ -496,7 +493,7 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) 
         }
       }
       if (lo <= hi && occlusion_test &&
-          span_occluded(fb.depth.data() + size_t(y) * fb.width + x0 + lo, hi - lo + 1, z_floor))
+          span_occluded(pix.depth + pix.index(x0 + lo, y), hi - lo + 1, z_floor))
         lo = hi + 1;
       if (lo <= hi) {
         const int64_t unbiased[3] = {r[0] + lo * e0.step_x + e0.bias,

@@ -30,11 +30,23 @@ using Bin = std::vector<const SetupTriangle*>;
 void bin_triangles(const std::vector<SetupChunk>& chunks, int chunk_count, int tiles_x, int tiles_y,
                    std::vector<Bin>& bins);
 
+// Where the pixels of the tile being rendered live: the whole target (origin 0, stride =
+// its width) or a tile-sized buffer (origin = the tile's top-left pixel, stride kTileSize).
+struct TilePixels {
+  glm::vec4* color = nullptr;
+  float* depth = nullptr;
+  size_t stride = 0;
+  int32_t x0 = 0, y0 = 0;
+  // Offset of target pixel (x, y).
+  size_t index(int32_t x, int32_t y) const { return size_t(y - y0) * stride + size_t(x - x0); }
+};
+
 struct TileJob {
   const VaryingLayout* layout = nullptr;
   const PixelShader* shader = nullptr;
   PipelineState state;
-  Framebuffer* target = nullptr;
+  int32_t width = 0, height = 0;  // the target's size in pixels
+  TilePixels pixels;              // set per tile
   bool soa = false;  // shader->varying_storage() == kSoA: fill FragmentBatch::varyings_soa
   const TargetClear* clear_first = nullptr;  // DrawCall::clear_first
   VectorIsa isa = VectorIsa::kBaseline;      // Renderer::isa(): which build of the batch loops

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <optional>
 
 #include <glm/matrix.hpp>
 
@@ -19,6 +20,7 @@
 #include "glint/image/load_texture.h"
 #include "glint/image/nonfinite.h"
 #include "glint/mesh/procedural.h"
+#include "glint/raster/fixed_point.h"
 #include "glint/render/camera.h"
 #include "glint/shading/highlight_shaders.h"
 #include "glint/shading/highlight_textures.h"
@@ -224,6 +226,7 @@ PreparedScene prepare_scene(const Scene& scene, ThreadPool& pool) {
 struct FrameRenderer::Buffers {
   raster::Framebuffer base, normal, mask, mask_light, coverage, resolved;
   std::vector<float> view_depth;
+  std::vector<int64_t> first_bad;  // the tiled frame's first non-finite value per tile
   highlight::RestrictionWorkspaces walks;
   // The highlight draw (draw_highlights): #V scratch, its vertex buffer, triangles and
   // per-projector projections.
@@ -287,8 +290,7 @@ void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
   }
 }
 
-void FrameRenderer::draw_highlights(const SurfaceUniforms& uniforms, raster::Framebuffer& target,
-                                    raster::BlendMode blend) {
+bool FrameRenderer::collect_highlight_geometry(const SurfaceUniforms& uniforms) {
   const HighlightDesc& desc = *scene_.highlights;
   const TriangleMesh& mesh = prepared_.mesh;
   Buffers& buf = *buffers_;
@@ -320,11 +322,13 @@ void FrameRenderer::draw_highlights(const SurfaceUniforms& uniforms, raster::Fra
     for (size_t i = first_vertex; i < buf.highlight_vertices.size(); ++i)
       buf.vertex_slot[size_t(buf.highlight_vertices[i].vertex)] = 0;
   }
-  if (buf.highlight_triangles.empty()) return;
+  return !buf.highlight_triangles.empty();
+}
 
-  HighlightVertexShader vs(mesh, buf.highlight_vertices, buf.projections,
-                           uniforms.world_from_object, uniforms.clip_from_world);
-  HighlightPixelShader ps(prepared_.highlights->texture);
+raster::DrawCall FrameRenderer::highlight_call(const HighlightVertexShader& vs,
+                                               const HighlightPixelShader& ps,
+                                               raster::BlendMode blend) const {
+  const Buffers& buf = *buffers_;
   raster::DrawCall call;
   call.vertex_shader = &vs;
   call.pixel_shader = &ps;
@@ -334,8 +338,55 @@ void FrameRenderer::draw_highlights(const SurfaceUniforms& uniforms, raster::Fra
   call.state.depth_test = raster::DepthTest::kLessEqual;
   call.state.depth_write = false;
   call.state.blend = blend;
-  renderer_.draw(call, target);
+  return call;
 }
+
+void FrameRenderer::draw_highlights(const SurfaceUniforms& uniforms, raster::Framebuffer& target,
+                                    raster::BlendMode blend) {
+  if (!collect_highlight_geometry(uniforms)) return;
+  const Buffers& buf = *buffers_;
+  HighlightVertexShader vs(prepared_.mesh, buf.highlight_vertices, buf.projections,
+                           uniforms.world_from_object, uniforms.clip_from_world);
+  HighlightPixelShader ps(prepared_.highlights->texture);
+  renderer_.draw(highlight_call(vs, ps, blend), target);
+}
+
+namespace {
+
+// The tiled frame's output stage (FrameRenderer::render): each finished tile's colour rows
+// copied into the RGBA image, and the tile's first non-finite value (row-major, -1 if none)
+// into first_bad[tile], so the error names the same pixel on any pool.
+class ImageTileSink : public raster::TileSink {
+ public:
+  ImageTileSink(Image& image, std::vector<int64_t>& first_bad)
+      : image_(image),
+        first_bad_(first_bad),
+        tiles_x_((image.width + raster::kTileSize - 1) / raster::kTileSize) {}
+  void tile_done(const raster::TileView& t) const override {
+    static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "colour rows are copied as floats");
+    int64_t bad = -1;
+    const size_t n = size_t(t.x1 - t.x0) * 4;
+    for (int32_t y = t.y0; y < t.y1; ++y) {
+      const size_t begin = (size_t(y) * size_t(image_.width) + size_t(t.x0)) * 4;
+      const float* row = &t.color[size_t(y - t.y0) * t.stride].x;
+      if (!copy_and_find_nonfinite(row, &image_.pixels[begin], n) || bad >= 0) continue;
+      for (size_t q = 0; q < n; ++q)
+        if (!std::isfinite(row[q])) {
+          bad = int64_t(begin + q);
+          break;
+        }
+    }
+    first_bad_[size_t(t.y0 / raster::kTileSize) * size_t(tiles_x_) +
+               size_t(t.x0 / raster::kTileSize)] = bad;
+  }
+
+ private:
+  Image& image_;
+  std::vector<int64_t>& first_bad_;
+  int tiles_x_;
+};
+
+}  // namespace
 
 FrameResult render_frame(const Scene& scene, const PreparedScene& prepared,
                          const FrameRequest& request, ThreadPool& pool) {
@@ -378,13 +429,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
     return result;
   }
 
-  // Base pass.
-  auto t0 = Clock::now();
-  raster::Framebuffer& base = buf.base;
-  // Sized here, cleared by the base draw itself (DrawCall::clear_first), tile by tile.
-  base.width = width * ss, base.height = height * ss;
-  base.color.resize(size_t(base.width) * base.height);
-  base.depth.resize(base.color.size());
+  // Shaders and the base draw.
   const raster::TargetClear base_clear{scene.image.background, 1.0f};
   SurfaceVertexShader surface_vs(prepared.mesh, uniforms);
   GouraudVertexShader gouraud_vs(prepared.mesh, uniforms);
@@ -400,14 +445,68 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
       prepared.mesh, gouraud ? static_cast<const raster::VertexShader&>(gouraud_vs) : surface_vs,
       base_ps);
   base_call.clear_first = &base_clear;
+  result.projectors.clear();
+  result.triangles_visited = 0;
+  result.highlight_stats = {};
+
+  // A frame whose only output is its colour (no AOV, one sample per pixel) is drawn tile by
+  // tile (Renderer::draw_tiles): per tile, the clear, the base pass and the highlight pass in
+  // a tile-sized buffer, then straight into the image. The same pixels as the passes below,
+  // which fill full-size framebuffers for the AOV passes and the resolve to read. The
+  // projectors come first here (they only need the geometry).
+  if (request.aovs.empty() && ss == 1) {
+    if (scene.highlights) find_projectors(uniforms.world_from_object, camera, result);
+    auto t0 = Clock::now();
+    raster::DrawCall calls[2] = {base_call, {}};
+    int call_count = 1;
+    std::optional<HighlightVertexShader> highlight_vs;
+    std::optional<HighlightPixelShader> highlight_ps;
+    if (scene.highlights && collect_highlight_geometry(uniforms)) {
+      highlight_vs.emplace(prepared.mesh, buf.highlight_vertices, buf.projections,
+                           uniforms.world_from_object, uniforms.clip_from_world);
+      highlight_ps.emplace(prepared.highlights->texture);
+      calls[call_count++] = highlight_call(*highlight_vs, *highlight_ps, scene.highlights->blend);
+    }
+    Image& image = result.image;
+    image.width = width;
+    image.height = height;
+    image.channels = {"R", "G", "B", "A"};
+    image.pixels.resize(size_t(width) * height * 4);
+    const int tiles_x = (width + raster::kTileSize - 1) / raster::kTileSize;
+    const int tiles_y = (height + raster::kTileSize - 1) / raster::kTileSize;
+    std::vector<int64_t>& first_bad = buf.first_bad;
+    first_bad.assign(size_t(tiles_x) * tiles_y, -1);
+    raster::DrawStats stats[2];
+    renderer.draw_tiles(calls, call_count, width, height, ImageTileSink(image, first_bad), stats);
+    result.stats = stats[0];
+    if (call_count == 2) result.highlight_stats = stats[1];
+    // Base pass, highlight pass and the copy into the image, drawn together.
+    result.times.base_pass = ms_since(t0);
+    result.tiled = true;
+    int64_t bad = -1;
+    for (int64_t b : first_bad)
+      if (b >= 0 && (bad < 0 || b < bad)) bad = b;
+    if (bad >= 0)
+      throw std::runtime_error("internal error: pixel (" + std::to_string(size_t(bad) / 4 % width) +
+                               ", " + std::to_string(size_t(bad) / 4 / width) + ") channel " +
+                               image.channels[size_t(bad) % 4] + " is not finite");
+    result.times.total = ms_since(t_frame);
+    return result;
+  }
+
+  // Base pass.
+  result.tiled = false;
+  auto t0 = Clock::now();
+  raster::Framebuffer& base = buf.base;
+  // Sized here, cleared by the base draw itself (DrawCall::clear_first), tile by tile.
+  base.width = width * ss, base.height = height * ss;
+  base.color.resize(size_t(base.width) * base.height);
+  base.depth.resize(base.color.size());
   renderer.draw(base_call, base);
   result.stats = renderer.stats();
   result.times.base_pass = ms_since(t0);
 
   // Highlights: specular points and projectors in object space, then one pass each.
-  result.projectors.clear();
-  result.triangles_visited = 0;
-  result.highlight_stats = {};
   if (scene.highlights) {
     find_projectors(uniforms.world_from_object, camera, result);
     t0 = Clock::now();

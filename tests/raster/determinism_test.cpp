@@ -5,6 +5,7 @@
 #include <cstring>
 #include <random>
 
+#include "glint/raster/fixed_point.h"
 #include "test_shaders.h"
 
 using namespace glint;
@@ -133,5 +134,66 @@ TEST_CASE("determinism: the baseline (SSE2) and AVX2 batch loops give the same b
     CHECK(base_stats.fragments_shaded > 10000);
     CHECK(wide_stats.fragments_shaded == base_stats.fragments_shaded);
     CHECK(same_bits(base, wide));
+  }
+}
+
+namespace {
+
+// Collects draw_tiles' tiles into a framebuffer, counting the calls per tile.
+class CollectingSink : public TileSink {
+ public:
+  CollectingSink(Framebuffer& out, std::vector<int>& calls) : out_(out), calls_(calls) {}
+  void tile_done(const TileView& t) const override {
+    for (int32_t y = t.y0; y < t.y1; ++y)
+      for (int32_t x = t.x0; x < t.x1; ++x) {
+        const size_t i = size_t(y - t.y0) * t.stride + size_t(x - t.x0);
+        out_.at(x, y) = t.color[i];
+        out_.depth[size_t(y) * out_.width + x] = t.depth[i];
+      }
+    ++calls_[size_t(t.y0 / kTileSize) * size_t((out_.width + kTileSize - 1) / kTileSize) +
+             size_t(t.x0 / kTileSize)];
+  }
+
+ private:
+  Framebuffer& out_;
+  std::vector<int>& calls_;
+};
+
+}  // namespace
+
+TEST_CASE("draw_tiles: the same pixels as the draws into a framebuffer, every tile once") {
+  // render_scene's two draws (over with LESS_EQUAL, then add with ALWAYS and culling) into a
+  // target that is never stored whole; the first call clears each tile to the colour the
+  // framebuffer starts with.
+  const RandomScene scene;
+  const WavySoaShader ps;
+  DrawStats st;
+  const Framebuffer want = render_scene(scene, ps, 2, best_vector_isa(), &st);
+  for (int threads : {1, 2, 3}) {
+    ThreadPool pool(threads);
+    Renderer renderer(pool);
+    const TargetClear clear{glm::vec4(0.1f, 0.2f, 0.3f, 1), 1.0f};
+    DrawCall calls[2];
+    calls[0] = make_call(scene.vs, ps, scene.tris, int32_t(scene.vs.clip.size()));
+    calls[0].clear_first = &clear;
+    calls[0].state.cull = CullMode::kNone;
+    calls[0].state.blend = BlendMode::kPremultipliedOver;
+    calls[0].state.depth_test = DepthTest::kLessEqual;
+    calls[0].triangle_count = 2000;
+    calls[1] = calls[0];
+    calls[1].clear_first = nullptr;
+    calls[1].triangles = scene.tris.data() + 2000;
+    calls[1].state.depth_test = DepthTest::kAlways;
+    calls[1].state.blend = BlendMode::kAdd;
+    calls[1].state.cull = CullMode::kBack;
+    Framebuffer got(300, 200, glm::vec4(-7.0f), -7.0f);  // every pixel must be overwritten
+    std::vector<int> tile_calls(
+        size_t(((300 + kTileSize - 1) / kTileSize) * ((200 + kTileSize - 1) / kTileSize)), 0);
+    DrawStats per_call[2];
+    renderer.draw_tiles(calls, 2, 300, 200, CollectingSink(got, tile_calls), per_call);
+    CHECK(same_bits(got, want));
+    for (int n : tile_calls) CHECK(n == 1);
+    CHECK(per_call[0].fragments_shaded + per_call[1].fragments_shaded == st.fragments_shaded);
+    CHECK(per_call[1].fragments_shaded > 1000);
   }
 }

@@ -153,6 +153,23 @@ struct Framebuffer {
   const glm::vec4& at(int x, int y) const { return color[size_t(y) * width + x]; }
 };
 
+// A tile of the target after the last call of Renderer::draw_tiles: pixels [x0, x1) x
+// [y0, y1), pixel (x, y) at color[(y - y0) * stride + (x - x0)] (and the same in depth).
+struct TileView {
+  int32_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  const glm::vec4* color = nullptr;
+  const float* depth = nullptr;
+  size_t stride = 0;
+};
+
+// Receives the tiles of Renderer::draw_tiles. tile_done is called once per tile, concurrently
+// for different tiles (from the thread that drew it), and must be const.
+class TileSink {
+ public:
+  virtual ~TileSink() = default;
+  virtual void tile_done(const TileView& tile) const = 0;
+};
+
 // Counters and per-stage times of the draws since the last reset (for glint bench).
 //  triangles_culled: dropped whole -- back/front-face culling, zero area after snapping,
 //    outside the view volume or the target, or a non-finite clip position;
@@ -180,6 +197,16 @@ class Renderer {
   // (GLINT_CHECK) for missing shaders, a varying count outside [0, kMaxVaryings], or a target
   // that is empty, inconsistent, or larger than kMaxTargetSize (raster/fixed_point.h) a side.
   void draw(const DrawCall& call, Framebuffer& target);
+
+  // calls[0 .. call_count) drawn in order into a width x height target that is never stored
+  // whole: each tile is cleared (calls[0].clear_first, which must be set), drawn by every
+  // call in turn, and handed to `sink`, in a tile-sized buffer that stays in the drawing
+  // core's cache. The same pixels, bit for bit, as clearing a Framebuffer and drawing the
+  // calls into it one after the other (every pixel sees the same fragments in the same
+  // order; tiles are independent). call_stats (if set): [call_count], each call's counters;
+  // the tiles' time goes to the first call's raster_ms.
+  void draw_tiles(const DrawCall* calls, int call_count, int width, int height,
+                  const TileSink& sink, DrawStats* call_stats = nullptr);
 
   // Sets every pixel of `target` to clear_color and its depth to clear_depth, on the pool
   // (fixed chunks of pixels; the same result as std::fill, faster on a large target).

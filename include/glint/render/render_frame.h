@@ -26,6 +26,8 @@ namespace glint {
 
 struct CameraMatrices;
 struct SurfaceUniforms;
+class HighlightVertexShader;
+class HighlightPixelShader;
 
 // What a scene with highlights needs once: adjacency for the walks, the curvature field in
 // object space (it holds under the object's rigid motion), and the highlight texture.
@@ -67,6 +69,8 @@ struct FrameTimes {
   double specular_points = 0;  // halfway vectors per vertex and the eq. 6 solves, all lights
   double halfway = 0, point_search = 0;  // its two parts (SpecularPointStats), all lights
   double projectors = 0;                 // frames, frusta and the restriction walks
+  // base_pass: with FrameResult::tiled, the base pass, the highlight passes and the copy into
+  // the image together (drawn tile by tile); highlight_passes and resolve are then 0.
   double base_pass = 0, highlight_passes = 0, aov_passes = 0, resolve = 0, total = 0;
 };
 
@@ -77,6 +81,9 @@ struct FrameResult {
   raster::DrawStats highlight_stats;                      // of the highlight draw (or zero)
   std::vector<highlight::HighlightProjector> projectors;  // light by light, seed order
   int64_t triangles_visited = 0;                          // by all restriction walks
+  // The frame was drawn tile by tile straight into the image (no AOV, one sample per pixel:
+  // raster::Renderer::draw_tiles) rather than into full-size framebuffers. The same pixels.
+  bool tiled = false;
 };
 
 // Renders frames of one prepared scene. It owns the raster::Renderer and every frame-sized
@@ -103,7 +110,13 @@ class FrameRenderer {
   // Specular points and projectors of every light, in object space, into result.
   void find_projectors(const glm::dmat4& world_from_object, const CameraMatrices& camera,
                        FrameResult& result);
-  // One pass per projector of result_.projectors over its kept triangles, into target.
+  // The highlight draw's vertices and triangles (every projector of result_.projectors, in
+  // order, over its kept triangles) into the buffers; false when there are none.
+  bool collect_highlight_geometry(const SurfaceUniforms& uniforms);
+  // The highlight draw over the collected geometry, blended with `blend`.
+  raster::DrawCall highlight_call(const HighlightVertexShader& vs, const HighlightPixelShader& ps,
+                                  raster::BlendMode blend) const;
+  // collect_highlight_geometry, then the highlight draw into target.
   void draw_highlights(const SurfaceUniforms& uniforms, raster::Framebuffer& target,
                        raster::BlendMode blend);
 
