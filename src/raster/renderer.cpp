@@ -193,13 +193,7 @@ void Renderer::draw_tiles(const DrawCall* calls, int call_count, int width, int 
     for (int64_t f : sc.calls[size_t(c)].tile_fragments) st.fragments_shaded += f;
     if (c == 0) st.raster_ms += tiles_ms;  // the tiles run every call at once
     if (call_stats) call_stats[c] = st;
-    stats_.draws += st.draws, stats_.triangles_in += st.triangles_in;
-    stats_.triangles_culled += st.triangles_culled,
-        stats_.triangles_clipped += st.triangles_clipped;
-    stats_.triangles_rasterized += st.triangles_rasterized;
-    stats_.fragments_shaded += st.fragments_shaded;
-    stats_.vertex_ms += st.vertex_ms, stats_.setup_ms += st.setup_ms;
-    stats_.raster_ms += st.raster_ms;
+    stats_ += st;
   }
 }
 

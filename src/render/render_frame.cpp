@@ -353,6 +353,20 @@ void FrameRenderer::draw_highlights(const SurfaceUniforms& uniforms, raster::Fra
 
 namespace {
 
+// Never let a NaN reach an output: a shader bug must fail loudly, not paint. first_bad: per
+// piece of the image (a tile, a band of rows), the index into image.pixels of its first
+// non-finite value, or -1; the smallest names the pixel, the same on any pool.
+void throw_if_nonfinite(const std::vector<int64_t>& first_bad, const Image& image) {
+  int64_t bad = -1;
+  for (int64_t b : first_bad)
+    if (b >= 0 && (bad < 0 || b < bad)) bad = b;
+  if (bad < 0) return;
+  const size_t nc = image.channels.size(), pixel = size_t(bad) / nc;
+  throw std::runtime_error("internal error: pixel (" + std::to_string(pixel % size_t(image.width)) +
+                           ", " + std::to_string(pixel / size_t(image.width)) + ") channel " +
+                           image.channels[size_t(bad) % nc] + " is not finite");
+}
+
 // The tiled frame's output stage (FrameRenderer::render): each finished tile's colour rows
 // copied into the RGBA image, and the tile's first non-finite value (row-major, -1 if none)
 // into first_bad[tile], so the error names the same pixel on any pool.
@@ -483,13 +497,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
     // Base pass, highlight pass and the copy into the image, drawn together.
     result.times.base_pass = ms_since(t0);
     result.tiled = true;
-    int64_t bad = -1;
-    for (int64_t b : first_bad)
-      if (b >= 0 && (bad < 0 || b < bad)) bad = b;
-    if (bad >= 0)
-      throw std::runtime_error("internal error: pixel (" + std::to_string(size_t(bad) / 4 % width) +
-                               ", " + std::to_string(size_t(bad) / 4 / width) + ") channel " +
-                               image.channels[size_t(bad) % 4] + " is not finite");
+    throw_if_nonfinite(first_bad, image);
     result.times.total = ms_since(t_frame);
     return result;
   }
@@ -648,13 +656,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
           break;
         }
   });
-  // Never let a NaN reach an output: a shader bug must fail loudly, not paint.
-  for (int64_t bad : first_bad)
-    if (bad >= 0)
-      throw std::runtime_error("internal error: pixel (" +
-                               std::to_string(size_t(bad) / nc % width) + ", " +
-                               std::to_string(size_t(bad) / nc / width) + ") channel " +
-                               channels[size_t(bad) % nc] + " is not finite");
+  throw_if_nonfinite(first_bad, image);
   result.times.resolve = ms_since(t0);
   result.times.total = ms_since(t_frame);
   return result;

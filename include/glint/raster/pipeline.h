@@ -181,6 +181,14 @@ struct DrawStats {
   int64_t draws = 0, triangles_in = 0, triangles_culled = 0, triangles_clipped = 0,
           triangles_rasterized = 0, fragments_shaded = 0;
   double vertex_ms = 0, setup_ms = 0, raster_ms = 0;  // raster_ms: binning + tiles + shading
+
+  DrawStats& operator+=(const DrawStats& o) {
+    draws += o.draws, triangles_in += o.triangles_in, triangles_culled += o.triangles_culled;
+    triangles_clipped += o.triangles_clipped, triangles_rasterized += o.triangles_rasterized;
+    fragments_shaded += o.fragments_shaded;
+    vertex_ms += o.vertex_ms, setup_ms += o.setup_ms, raster_ms += o.raster_ms;
+    return *this;
+  }
 };
 
 // Executes draw calls on a ThreadPool the caller owns. Holds scratch memory reused across
