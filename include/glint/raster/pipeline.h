@@ -212,7 +212,10 @@ class Renderer {
   // core's cache. The same pixels, bit for bit, as clearing a Framebuffer and drawing the
   // calls into it one after the other (every pixel sees the same fragments in the same
   // order; tiles are independent). call_stats (if set): [call_count], each call's counters;
-  // the tiles' time goes to the first call's raster_ms.
+  // the tiles' time goes to the first call's raster_ms. The tile buffer (80 KiB) lives on the
+  // stack of each thread that draws a tile, the calling thread included: call it from a thread
+  // with at least a few hundred KiB of stack (the main thread's and std::thread's defaults
+  // are megabytes).
   void draw_tiles(const DrawCall* calls, int call_count, int width, int height,
                   const TileSink& sink, DrawStats* call_stats = nullptr);
 
