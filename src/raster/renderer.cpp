@@ -165,15 +165,26 @@ void Renderer::draw_tiles(const DrawCall* calls, int call_count, int width, int 
 
   // Every tile whole by one thread, every call in turn, in a tile-sized buffer on that
   // thread's stack (the same memory tile after tile: it stays in the core's cache), then to
-  // the sink.
+  // the sink. A tile that no call's triangle reaches holds only the clear: it goes to the
+  // sink as such, neither cleared nor drawn.
   const auto t0 = std::chrono::steady_clock::now();
   const int tiles_x = (width + kTileSize - 1) / kTileSize;
   const int tiles_y = (height + kTileSize - 1) / kTileSize;
   pool_.run(int64_t(tiles_x) * tiles_y, [&](int64_t tile) {
-    alignas(64) glm::vec4 color[kTileSize * kTileSize];
-    alignas(64) float depth[kTileSize * kTileSize];
     const int tx = int(tile % tiles_x), ty = int(tile / tiles_x);
     const int32_t x0 = tx * kTileSize, y0 = ty * kTileSize;
+    TileView view;
+    view.x0 = x0, view.y0 = y0;
+    view.x1 = std::min(x0 + kTileSize, width), view.y1 = std::min(y0 + kTileSize, height);
+    bool drawn = false;
+    for (int c = 0; c < call_count; ++c) drawn = drawn || !sc.calls[size_t(c)].bins[tile].empty();
+    if (!drawn) {
+      view.uniform = calls[0].clear_first;
+      sink.tile_done(view);
+      return;
+    }
+    alignas(64) glm::vec4 color[kTileSize * kTileSize];
+    alignas(64) float depth[kTileSize * kTileSize];
     for (int c = 0; c < call_count; ++c) {
       CallScratch& s = sc.calls[size_t(c)];
       if (s.bins[tile].empty() && c > 0) continue;
@@ -181,9 +192,6 @@ void Renderer::draw_tiles(const DrawCall* calls, int call_count, int width, int 
       job.pixels = {color, depth, size_t(kTileSize), x0, y0};
       s.tile_fragments[tile] = detail::render_tile(job, tx, ty, s.bins[tile]);
     }
-    TileView view;
-    view.x0 = x0, view.y0 = y0;
-    view.x1 = std::min(x0 + kTileSize, width), view.y1 = std::min(y0 + kTileSize, height);
     view.color = color, view.depth = depth, view.stride = size_t(kTileSize);
     sink.tile_done(view);
   });

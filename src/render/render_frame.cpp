@@ -380,6 +380,21 @@ class ImageTileSink : public raster::TileSink {
     static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "colour rows are copied as floats");
     int64_t bad = -1;
     const size_t n = size_t(t.x1 - t.x0) * 4;
+    const size_t tile =
+        size_t(t.y0 / raster::kTileSize) * size_t(tiles_x_) + size_t(t.x0 / raster::kTileSize);
+    if (t.uniform) {  // every pixel the clear colour: its first bad channel at (x0, y0)
+      const glm::vec4 c = t.uniform->color;
+      for (int32_t y = t.y0; y < t.y1; ++y) {
+        float* row = &image_.pixels[(size_t(y) * size_t(image_.width) + size_t(t.x0)) * 4];
+        for (size_t q = 0; q < n; q += 4)
+          row[q] = c.r, row[q + 1] = c.g, row[q + 2] = c.b, row[q + 3] = c.a;
+      }
+      for (int k = 0; k < 4 && bad < 0; ++k)
+        if (!std::isfinite(c[k]))
+          bad = int64_t((size_t(t.y0) * size_t(image_.width) + size_t(t.x0)) * 4 + size_t(k));
+      first_bad_[tile] = bad;
+      return;
+    }
     for (int32_t y = t.y0; y < t.y1; ++y) {
       const size_t begin = (size_t(y) * size_t(image_.width) + size_t(t.x0)) * 4;
       const float* row = &t.color[size_t(y - t.y0) * t.stride].x;
@@ -390,8 +405,7 @@ class ImageTileSink : public raster::TileSink {
           break;
         }
     }
-    first_bad_[size_t(t.y0 / raster::kTileSize) * size_t(tiles_x_) +
-               size_t(t.x0 / raster::kTileSize)] = bad;
+    first_bad_[tile] = bad;
   }
 
  private:

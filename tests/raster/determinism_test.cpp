@@ -139,24 +139,30 @@ TEST_CASE("determinism: the baseline (SSE2) and AVX2 batch loops give the same b
 
 namespace {
 
-// Collects draw_tiles' tiles into a framebuffer, counting the calls per tile.
+// Collects draw_tiles' tiles into a framebuffer, counting the calls per tile and the tiles
+// handed over as uniform (a clear colour instead of pixels).
 class CollectingSink : public TileSink {
  public:
-  CollectingSink(Framebuffer& out, std::vector<int>& calls) : out_(out), calls_(calls) {}
+  CollectingSink(Framebuffer& out, std::vector<int>& calls, std::vector<int>* uniform = nullptr)
+      : out_(out), calls_(calls), uniform_(uniform) {}
   void tile_done(const TileView& t) const override {
+    const size_t tile =
+        size_t(t.y0 / kTileSize) * size_t((out_.width + kTileSize - 1) / kTileSize) +
+        size_t(t.x0 / kTileSize);
     for (int32_t y = t.y0; y < t.y1; ++y)
       for (int32_t x = t.x0; x < t.x1; ++x) {
         const size_t i = size_t(y - t.y0) * t.stride + size_t(x - t.x0);
-        out_.at(x, y) = t.color[i];
-        out_.depth[size_t(y) * out_.width + x] = t.depth[i];
+        out_.at(x, y) = t.uniform ? t.uniform->color : t.color[i];
+        out_.depth[size_t(y) * out_.width + x] = t.uniform ? t.uniform->depth : t.depth[i];
       }
-    ++calls_[size_t(t.y0 / kTileSize) * size_t((out_.width + kTileSize - 1) / kTileSize) +
-             size_t(t.x0 / kTileSize)];
+    ++calls_[tile];
+    if (uniform_) (*uniform_)[tile] = t.uniform != nullptr;
   }
 
  private:
   Framebuffer& out_;
   std::vector<int>& calls_;
+  std::vector<int>* uniform_;
 };
 
 }  // namespace
@@ -195,5 +201,56 @@ TEST_CASE("draw_tiles: the same pixels as the draws into a framebuffer, every ti
     for (int n : tile_calls) CHECK(n == 1);
     CHECK(per_call[0].fragments_shaded + per_call[1].fragments_shaded == st.fragments_shaded);
     CHECK(per_call[1].fragments_shaded > 1000);
+  }
+}
+
+TEST_CASE("draw_tiles: a tile no triangle reaches is handed over as the clear, not drawn") {
+  // The random scene's small triangles left of x = 0.2 (NDC, pixel 180) in the first call,
+  // right of x = 0.75 (pixel 262) in the second: they reach the three left columns of tiles
+  // (first call) and the last one (second); the fourth column must come as uniform tiles of
+  // the clear, and the image must still be that of the draws into a cleared framebuffer.
+  const RandomScene scene;
+  std::vector<std::array<int32_t, 3>> left, right;
+  for (size_t t = 0; t < scene.tris.size(); ++t) {
+    float lo = 2, hi = -2;
+    for (int32_t v : scene.tris[t]) {
+      const glm::vec4 p = scene.vs.clip[size_t(v)];
+      lo = std::min(lo, p.x / p.w), hi = std::max(hi, p.x / p.w);
+    }
+    if (hi < 0.2f) left.push_back(scene.tris[t]);
+    if (lo > 0.75f) right.push_back(scene.tris[t]);
+  }
+  REQUIRE(left.size() > 200);
+  REQUIRE(right.size() > 50);
+  const WavySoaShader ps;
+  const TargetClear clear{glm::vec4(0.1f, 0.2f, 0.3f, 1), 1.0f};
+  for (int threads : {1, 2}) {
+    ThreadPool pool(threads);
+    Renderer renderer(pool);
+    DrawCall calls[2];
+    calls[0] = make_call(scene.vs, ps, left, int32_t(scene.vs.clip.size()));
+    calls[0].state.cull = CullMode::kNone;
+    calls[0].state.depth_test = DepthTest::kLessEqual;
+    calls[1] = make_call(scene.vs, ps, right, int32_t(scene.vs.clip.size()));
+    calls[1].state.cull = CullMode::kNone;
+    calls[1].state.depth_test = DepthTest::kLessEqual;
+    calls[1].state.blend = BlendMode::kAdd;
+    Framebuffer want(300, 200, clear.color, clear.depth);
+    renderer.draw(calls[0], want);
+    renderer.draw(calls[1], want);
+    calls[0].clear_first = &clear;
+    Framebuffer got(300, 200, glm::vec4(-7.0f), -7.0f);  // every pixel must be overwritten
+    const size_t tiles =
+        size_t(((300 + kTileSize - 1) / kTileSize) * ((200 + kTileSize - 1) / kTileSize));
+    std::vector<int> tile_calls(tiles, 0), uniform(tiles, 0);
+    renderer.draw_tiles(calls, 2, 300, 200, CollectingSink(got, tile_calls, &uniform));
+    CHECK(same_bits(got, want));
+    for (int n : tile_calls) CHECK(n == 1);
+    int drawn_by_column[5] = {};
+    for (size_t t = 0; t < tiles; ++t) drawn_by_column[t % 5] += uniform[t] == 0;
+    CHECK(drawn_by_column[0] > 0);
+    CHECK(drawn_by_column[2] > 0);
+    CHECK(drawn_by_column[3] == 0);
+    CHECK(drawn_by_column[4] > 0);
   }
 }

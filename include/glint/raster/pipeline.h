@@ -155,11 +155,14 @@ struct Framebuffer {
 
 // A tile of the target after the last call of Renderer::draw_tiles: pixels [x0, x1) x
 // [y0, y1), pixel (x, y) at color[(y - y0) * stride + (x - x0)] (and the same in depth).
+// A tile that no call's triangle reaches is never drawn: `uniform` is then the clear every
+// pixel of it holds (colour and depth), and color and depth are null.
 struct TileView {
   int32_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   const glm::vec4* color = nullptr;
   const float* depth = nullptr;
   size_t stride = 0;
+  const TargetClear* uniform = nullptr;
 };
 
 // Receives the tiles of Renderer::draw_tiles. tile_done is called once per tile, concurrently
