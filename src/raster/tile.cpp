@@ -14,6 +14,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(GLINT_HAVE_AVX2_PATH)
+#include <immintrin.h>
+#endif
 
 namespace glint::raster::detail {
 namespace {
@@ -61,9 +64,9 @@ inline int64_t pixel_centre(int32_t i) { return int64_t(i) * kSubpixelScale + kS
 // Fragments of one triangle gathered for a batch (before the depth test).
 struct Candidates {
   int n = 0;
-  // Three entries of slack after the batch: spans are appended four at a time.
-  int32_t x[kFragmentBatch + 3], y[kFragmentBatch + 3];
-  float e[3][kFragmentBatch + 3];  // unbiased edge functions, as float
+  // Seven entries of slack after the batch: fragments are appended up to eight at a time.
+  int32_t x[kFragmentBatch + 7], y[kFragmentBatch + 7];
+  float e[3][kFragmentBatch + 7];  // unbiased edge functions, as float
 };
 
 // Interpolation, depth test, shading and merge of one batch of candidates.
@@ -269,7 +272,7 @@ struct Candidates {
 // AVX2, whose eight lanes run the batch loops above (barycentrics, depth, the perspective
 // weights, varyings) in half the instructions. Without FMA contraction or reassociation each
 // lane does the IEEE operations the scalar loop does, so both give the same bits
-// (tests/raster/vector_isa_test.cpp renders with both and compares).
+// (tests/raster/determinism_test.cpp renders with both and compares).
 void flush_baseline(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& shaded) {
   flush_body(job, t, c, shaded);
 }
@@ -365,6 +368,135 @@ void append_span(const TileJob& job, const SetupTriangle& t, Candidates& c, int6
   }
 }
 
+#if defined(GLINT_HAVE_AVX2_PATH)
+// The small-box rasterizer (AVX2): a triangle's box in the tile scanned eight pixels at a
+// time in int32 lanes, for boxes whose edge values all fit in 31 bits (small_box_fits). The
+// same fragments as the per-pixel and span scans above, in the same row-major order, less
+// those a per-pixel occlusion test proves to fail the depth test (below); nothing else
+// differs, since a fragment's interpolation, depth, shading and merge do not depend on which
+// others share its batch.
+
+// kCompact[m]: the indices of the set bits of the 8-bit mask m, in increasing order, one per
+// byte from the lowest (unused bytes 0): the vpermd pattern that moves the kept lanes to the
+// front.
+struct CompactTable {
+  uint64_t index[256];
+};
+constexpr CompactTable make_compact_table() {
+  CompactTable t{};
+  for (int m = 0; m < 256; ++m) {
+    int k = 0;
+    for (int lane = 0; lane < 8; ++lane)
+      if (m >> lane & 1) t.index[m] |= uint64_t(lane) << (8 * k++);
+  }
+  return t;
+}
+constexpr CompactTable kCompact = make_compact_table();
+
+// True when every edge value the small-box scan computes -- at each pixel of the box
+// [x0, x0 + 8 ceil(n / 8)] x [y0, y1 + 1]: the lanes past x1, and one chunk and one row
+// beyond the last -- lies in (-2^30, 2^30). Always so for a triangle whose vertices span at
+// most kSmallSpan pixels on each axis: an edge's dX, dY are then at most 48 * 256 and those
+// pixels lie within 57 * 256 of its vertices, so |E| <= 256^2 (48 * 50 + 48 * 57) < 2^29.
+// Otherwise the values are checked at the box's corners (they are linear in the pixel).
+constexpr int32_t kSmallSpan = 48;
+inline bool small_box_fits(const SetupTriangle& t, const Edge (&e)[3], int32_t n, int32_t rows) {
+  const int32_t span_x = std::max({t.X[0], t.X[1], t.X[2]}) - std::min({t.X[0], t.X[1], t.X[2]});
+  const int32_t span_y = std::max({t.Y[0], t.Y[1], t.Y[2]}) - std::min({t.Y[0], t.Y[1], t.Y[2]});
+  if (span_x <= kSmallSpan * kSubpixelScale && span_y <= kSmallSpan * kSubpixelScale) return true;
+  const int64_t limit = int64_t(1) << 30;
+  const int64_t columns = (int64_t(n) + 7) / 8 * 8;
+  for (const Edge& edge : e) {
+    for (int64_t cx : {int64_t(0), columns})
+      for (int64_t cy : {int64_t(0), int64_t(rows)}) {
+        const int64_t v = edge.value + cx * edge.step_x + cy * edge.step_y;
+        if (v <= -limit || v >= limit) return false;
+      }
+  }
+  return true;
+}
+
+// The box [x0, x1] x [y0, y1] (inside the tile) of triangle t, whose edges e are at (x0, y0).
+// Per row, eight lanes of E - bias; a lane is inside when all three are >= 0 (sign bits of
+// their OR clear). With occlusion_test, a covered lane whose stored depth is below z_floor is
+// dropped: its fragment would fail the LESS, LESS_EQUAL or EQUAL test (see render_tile). The
+// kept lanes are compacted to the end of the candidates, whose slack takes a batch's overflow
+// until it is flushed.
+__attribute__((target("avx2,popcnt"))) void scan_small_box(
+    const TileJob& job, const SetupTriangle& t, const Edge (&e)[3], int32_t x0, int32_t y0,
+    int32_t x1, int32_t y1, bool occlusion_test, float z_floor, Candidates& c, int64_t& shaded) {
+  const TilePixels& pix = job.pixels;
+  // Every value a vector, stepped by adds: no broadcast inside the loops.
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i eight = _mm256_set1_epi32(8), end_x = _mm256_set1_epi32(x1 + 1);
+  __m256i row[3], chunk_step[3], row_step[3], bias[3];
+  for (int j = 0; j < 3; ++j) {
+    const __m256i sx = _mm256_set1_epi32(int32_t(e[j].step_x));
+    row[j] = _mm256_add_epi32(_mm256_set1_epi32(int32_t(e[j].value)), _mm256_mullo_epi32(sx, lane));
+    chunk_step[j] = _mm256_slli_epi32(sx, 3);
+    row_step[j] = _mm256_set1_epi32(int32_t(e[j].step_y));
+    bias[j] = _mm256_set1_epi32(int32_t(e[j].bias));
+  }
+  const __m256 zf = _mm256_set1_ps(z_floor);
+  const __m256i first_xs = _mm256_add_epi32(_mm256_set1_epi32(x0), lane);
+  __m256i ys = _mm256_set1_epi32(y0);
+  int n = c.n;  // in a register: the stores into c's int32 arrays could alias c.n
+  for (int32_t y = y0; y <= y1; ++y) {
+    __m256i ev0 = row[0], ev1 = row[1], ev2 = row[2], xs = first_xs;
+    bool covered = false;  // this row has a covered pixel
+    for (int32_t x = x0; x <= x1; x += 8) {
+      const __m256i outside = _mm256_or_si256(_mm256_or_si256(ev0, ev1), ev2);
+      const __m256i valid = _mm256_cmpgt_epi32(end_x, xs);
+      const __m256i inside = _mm256_andnot_si256(_mm256_srai_epi32(outside, 31), valid);
+      uint32_t keep = uint32_t(_mm256_movemask_ps(_mm256_castsi256_ps(inside)));
+      if (keep == 0) {
+        if (covered) break;  // a triangle is convex: its pixels in a row are one span
+      } else {
+        covered = true;
+        if (occlusion_test) {
+          const __m256 stored = _mm256_maskload_ps(pix.depth + pix.index(x, y), inside);
+          keep &= ~uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(stored, zf, _CMP_LT_OQ)));
+        }
+      }
+      if (keep != 0) {
+        const __m256i perm = _mm256_cvtepu8_epi32(
+            _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&kCompact.index[keep])));
+        const int at = n;
+        auto put = [&](void* dst, __m256i v) {
+          _mm256_storeu_si256(static_cast<__m256i*>(dst), _mm256_permutevar8x32_epi32(v, perm));
+        };
+        put(c.x + at, xs);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.y + at), ys);
+        put(c.e[0] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev0, bias[0]))));
+        put(c.e[1] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev1, bias[1]))));
+        put(c.e[2] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev2, bias[2]))));
+        const int total = at + __builtin_popcount(keep);
+        n = total;
+        if (total >=
+            kFragmentBatch) {  // a full batch, then the overflow (in the slack) to the front
+          c.n = kFragmentBatch;
+          flush(job, t, c, shaded);  // reads and reorders only [0, kFragmentBatch)
+          for (int i = kFragmentBatch; i < total; ++i) {
+            const int k = i - kFragmentBatch;
+            c.x[k] = c.x[i], c.y[k] = c.y[i];
+            c.e[0][k] = c.e[0][i], c.e[1][k] = c.e[1][i], c.e[2][k] = c.e[2][i];
+          }
+          n = total - kFragmentBatch;
+        }
+      }
+      ev0 = _mm256_add_epi32(ev0, chunk_step[0]);
+      ev1 = _mm256_add_epi32(ev1, chunk_step[1]);
+      ev2 = _mm256_add_epi32(ev2, chunk_step[2]);
+      xs = _mm256_add_epi32(xs, eight);
+    }
+    for (int j = 0; j < 3; ++j) row[j] = _mm256_add_epi32(row[j], row_step[j]);
+    ys = _mm256_add_epi32(ys, _mm256_set1_epi32(1));
+  }
+  c.n = n;
+  if (c.n > 0) flush(job, t, c, shaded);
+}
+#endif
+
 }  // namespace
 
 void bin_triangles(const std::vector<SetupChunk>& chunks, int chunk_count, int tiles_x, int tiles_y,
@@ -426,6 +558,18 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) 
                e2 = triangle_edge(t, 2, px, py);
     const Edge* edges[3] = {&e0, &e1, &e2};
     const int32_t n = x1 - x0 + 1;  // pixels of the box in a row
+    // A row span whose every stored depth is below the triangle's smallest vertex depth (less
+    // a margin of 1e-6 for the rounding of the interpolation, z in [0, 1]) fails the depth
+    // test in every pixel under LESS, LESS_EQUAL and EQUAL: it is skipped before any
+    // fragment is made. Exact: those fragments would have been rejected before shading.
+    const bool occlusion_test = job.state.depth_test != DepthTest::kAlways;
+    const float z_floor = std::min({t.z[0], t.z[1], t.z[2]}) - 1e-6f;
+#if defined(GLINT_HAVE_AVX2_PATH)
+    if (job.isa == VectorIsa::kAvx2 && small_box_fits(t, {e0, e1, e2}, n, y1 - y0 + 1)) {
+      scan_small_box(job, t, {e0, e1, e2}, x0, y0, x1, y1, occlusion_test, z_floor, c, shaded);
+      continue;
+    }
+#endif
     int64_t r[3] = {e0.value, e1.value, e2.value};
     if (n <= kScanWidth) {
       // A narrow box: test every pixel (cheaper than finding the crossings).
@@ -452,12 +596,6 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) 
       continue;
     }
     const int64_t steps[3] = {e0.step_x, e1.step_x, e2.step_x};
-    // A row span whose every stored depth is below the triangle's smallest vertex depth (less
-    // a margin of 1e-6 for the rounding of the interpolation, z in [0, 1]) fails the depth
-    // test in every pixel under LESS, LESS_EQUAL and EQUAL: it is skipped before any
-    // fragment is made. Exact: those fragments would have been rejected before shading.
-    const bool occlusion_test = job.state.depth_test != DepthTest::kAlways;
-    const float z_floor = std::min({t.z[0], t.z[1], t.z[2]}) - 1e-6f;
     // 1 / step_x, for a first guess of where each row's span starts and ends (then made exact).
     double inv_step[3];
     for (int j = 0; j < 3; ++j)

@@ -10,6 +10,10 @@
 // Shortcuts that change no result: a row span whose stored depths all lie in front of the
 // triangle is skipped before its fragments are made; spans whose edge values fit in 31 bits
 // are made four fragments at a time; the depth test runs four at a time into a bit mask.
+// With VectorIsa::kAvx2, a box whose edge values fit in 31 bits (every triangle of a few
+// dozen pixels) is instead scanned eight pixels at a time in int32 lanes, dropping each
+// covered pixel whose stored depth lies in front of the triangle: the same fragments, in the
+// same order, less some that the depth test would have rejected.
 #pragma once
 
 #include <vector>

@@ -98,6 +98,10 @@ struct FragmentBatch {
 enum class VaryingStorage : uint8_t { kAoS, kSoA };
 
 // Pixel stage. shade_pixels is called concurrently for different tiles and must be const.
+// Fragment i's outputs must depend on fragment i's inputs only: which fragments share a batch
+// is not part of the contract (it differs between Renderer::isa() settings, which drop
+// occluded fragments at different points), so a shader that mixed lanes would not give the
+// same image on every CPU.
 class PixelShader {
  public:
   virtual ~PixelShader() = default;
