@@ -443,46 +443,41 @@ __attribute__((target("avx2,popcnt"))) void scan_small_box(
   int n = c.n;  // in a register: the stores into c's int32 arrays could alias c.n
   for (int32_t y = y0; y <= y1; ++y) {
     __m256i ev0 = row[0], ev1 = row[1], ev2 = row[2], xs = first_xs;
-    bool covered = false;  // this row has a covered pixel
+    // Every chunk of the row, without a branch on its coverage: the same trip count row after
+    // row, and the stores below made even for no lane (they advance the count by zero). A
+    // branch per chunk, to stop at the end of the row's span, was mispredicted often enough
+    // to cost more (knot and sphere frames ~4 % slower).
     for (int32_t x = x0; x <= x1; x += 8) {
       const __m256i outside = _mm256_or_si256(_mm256_or_si256(ev0, ev1), ev2);
       const __m256i valid = _mm256_cmpgt_epi32(end_x, xs);
       const __m256i inside = _mm256_andnot_si256(_mm256_srai_epi32(outside, 31), valid);
       uint32_t keep = uint32_t(_mm256_movemask_ps(_mm256_castsi256_ps(inside)));
-      if (keep == 0) {
-        if (covered) break;  // a triangle is convex: its pixels in a row are one span
-      } else {
-        covered = true;
-        if (occlusion_test) {
-          const __m256 stored = _mm256_maskload_ps(pix.depth + pix.index(x, y), inside);
-          keep &= ~uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(stored, zf, _CMP_LT_OQ)));
-        }
+      if (occlusion_test) {  // the masked load reads only covered pixels
+        const __m256 stored = _mm256_maskload_ps(pix.depth + pix.index(x, y), inside);
+        keep &= ~uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(stored, zf, _CMP_LT_OQ)));
       }
-      if (keep != 0) {
-        const __m256i perm = _mm256_cvtepu8_epi32(
-            _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&kCompact.index[keep])));
-        const int at = n;
-        auto put = [&](void* dst, __m256i v) {
-          _mm256_storeu_si256(static_cast<__m256i*>(dst), _mm256_permutevar8x32_epi32(v, perm));
-        };
-        put(c.x + at, xs);
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.y + at), ys);
-        put(c.e[0] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev0, bias[0]))));
-        put(c.e[1] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev1, bias[1]))));
-        put(c.e[2] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev2, bias[2]))));
-        const int total = at + __builtin_popcount(keep);
-        n = total;
-        if (total >=
-            kFragmentBatch) {  // a full batch, then the overflow (in the slack) to the front
-          c.n = kFragmentBatch;
-          flush(job, t, c, shaded);  // reads and reorders only [0, kFragmentBatch)
-          for (int i = kFragmentBatch; i < total; ++i) {
-            const int k = i - kFragmentBatch;
-            c.x[k] = c.x[i], c.y[k] = c.y[i];
-            c.e[0][k] = c.e[0][i], c.e[1][k] = c.e[1][i], c.e[2][k] = c.e[2][i];
-          }
-          n = total - kFragmentBatch;
+      const __m256i perm = _mm256_cvtepu8_epi32(
+          _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&kCompact.index[keep])));
+      const int at = n;
+      auto put = [&](void* dst, __m256i v) {
+        _mm256_storeu_si256(static_cast<__m256i*>(dst), _mm256_permutevar8x32_epi32(v, perm));
+      };
+      put(c.x + at, xs);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.y + at), ys);
+      put(c.e[0] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev0, bias[0]))));
+      put(c.e[1] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev1, bias[1]))));
+      put(c.e[2] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev2, bias[2]))));
+      const int total = at + __builtin_popcount(keep);
+      n = total;
+      if (total >= kFragmentBatch) {  // a full batch; then the overflow, in the slack, to the front
+        c.n = kFragmentBatch;
+        flush(job, t, c, shaded);  // reads and reorders only [0, kFragmentBatch)
+        for (int i = kFragmentBatch; i < total; ++i) {
+          const int k = i - kFragmentBatch;
+          c.x[k] = c.x[i], c.y[k] = c.y[i];
+          c.e[0][k] = c.e[0][i], c.e[1][k] = c.e[1][i], c.e[2][k] = c.e[2][i];
         }
+        n = total - kFragmentBatch;
       }
       ev0 = _mm256_add_epi32(ev0, chunk_step[0]);
       ev1 = _mm256_add_epi32(ev1, chunk_step[1]);
