@@ -553,10 +553,11 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) 
                e2 = triangle_edge(t, 2, px, py);
     const Edge* edges[3] = {&e0, &e1, &e2};
     const int32_t n = x1 - x0 + 1;  // pixels of the box in a row
-    // A row span whose every stored depth is below the triangle's smallest vertex depth (less
-    // a margin of 1e-6 for the rounding of the interpolation, z in [0, 1]) fails the depth
-    // test in every pixel under LESS, LESS_EQUAL and EQUAL: it is skipped before any
-    // fragment is made. Exact: those fragments would have been rejected before shading.
+    // A pixel whose stored depth is below the triangle's smallest vertex depth (less a margin
+    // of 1e-6 for the rounding of the interpolation, z in [0, 1]) fails the depth test under
+    // LESS, LESS_EQUAL and EQUAL: the span scan below skips a row span of such pixels, and the
+    // small-box scan drops each one, before any fragment is made. Exact: those fragments would
+    // have been rejected before shading.
     const bool occlusion_test = job.state.depth_test != DepthTest::kAlways;
     const float z_floor = std::min({t.z[0], t.z[1], t.z[2]}) - 1e-6f;
 #if defined(GLINT_HAVE_AVX2_PATH)
