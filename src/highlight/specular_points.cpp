@@ -396,13 +396,13 @@ std::vector<SpecularPoint> find_specular_points(const TriangleMesh& mesh,
   const auto t_start = std::chrono::steady_clock::now();
   const int64_t nv = mesh.vertex_count(), nf = mesh.triangle_count();
   std::vector<glm::dvec3> halfway(static_cast<size_t>(nv));
-  parallel_for(pool, nv, 4096, [&](int64_t begin, int64_t end) {
+  parallel_for(pool, nv, 256, [&](int64_t begin, int64_t end) {
     for (int64_t v = begin; v < end; ++v) halfway[v] = halfway_at(light, eye, mesh.positions[v]);
   });
   const auto t_halfway = std::chrono::steady_clock::now();
   // Fixed chunks of triangles; each keeps its counters and its (few) solutions, in triangle
   // order, so that the sequential pass below sees them in triangle order whatever the pool.
-  constexpr int64_t kChunk = 2048;
+  constexpr int64_t kChunk = 256;
   struct ChunkResult {
     SpecularPointStats counts;
     std::vector<std::pair<int32_t, TriangleSolution>> solved;  // outcome kOk only

@@ -14,8 +14,8 @@ namespace glint::raster {
 
 // Fixed chunk sizes (they fix which work goes together, never which thread does it).
 namespace {
-constexpr int64_t kVertexChunk = 1024;
-constexpr int64_t kSetupChunk = 1024;
+constexpr int64_t kVertexChunk = 256;
+constexpr int64_t kSetupChunk = 256;
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
