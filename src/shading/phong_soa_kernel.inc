@@ -10,7 +10,8 @@
 // scalar code's, in its order: glm's dot is (x x' + y y') + z z', normalize is
 // v * (1 / sqrt(dot(v, v))), max(a, 0) is (a < 0 ? 0 : a); sqrt and division round exactly as
 // sqrtf and '/' in every lane. A light's term is added only in lanes with !(N.L <= 0) (a NaN
-// N.L adds it, as the scalar test does), and std::pow runs only there.
+// N.L adds it, as the scalar test does), and std::pow runs only there. With k_s = 0 there is
+// no specular term (material.h): neither H nor N.H is computed, and the term is k_s itself.
 
 struct Vec3L {
   Lanes::F x, y, z;
@@ -47,13 +48,15 @@ void shade(const Material& m, const ShaderLight* lights, int light_count, bool o
   const Lanes::F zero = Lanes::zero();
   // Per fragment (SoA over the batch): the unit normal and view vector, the colour so far.
   alignas(32) float nx[B], ny[B], nz[B], vx[B], vy[B], vz[B], cr[B], cg[B], cb[B];
+  // V is needed only for H, and H only for a specular term.
+  const bool specular = m.k_s != 0.0f;
   const float ambient_r = m.k_a * m.albedo.x, ambient_g = m.k_a * m.albedo.y,
               ambient_b = m.k_a * m.albedo.z;
   for (int g = 0; g < groups; ++g) {
     const int i0 = W * g;
     const Vec3L n = normalize(load3(V + 3 * B, V + 4 * B, V + 5 * B, i0));
     Lanes::store(nx + i0, n.x), Lanes::store(ny + i0, n.y), Lanes::store(nz + i0, n.z);
-    if (!orthographic) {
+    if (!orthographic && specular) {
       const Vec3L v = normalize({Lanes::sub(Lanes::set1(eye[0]), Lanes::load(V + 0 * B + i0)),
                                  Lanes::sub(Lanes::set1(eye[1]), Lanes::load(V + 1 * B + i0)),
                                  Lanes::sub(Lanes::set1(eye[2]), Lanes::load(V + 2 * B + i0))});
@@ -67,14 +70,13 @@ void shade(const Material& m, const ShaderLight* lights, int light_count, bool o
   int32_t lit_bits[B / W];  // bit j of group g: fragment W g + j is lit
   for (int li = 0; li < light_count; ++li) {
     const ShaderLight& light = lights[li];
-    // Sweep 1: N.L, which lanes are lit, and N.H.
+    // Sweep 1: N.L, which lanes are lit, and (with a specular term) N.H.
     int any_lit = 0;
     for (int g = 0; g < groups; ++g) {
       const int i0 = W * g;
       const int lanes = count - i0 < W ? count - i0 : W;
       const Vec3L p = load3(V + 0 * B, V + 1 * B, V + 2 * B, i0);
       const Vec3L n = load3(nx, ny, nz, i0);
-      const Vec3L v = orthographic ? splat(to_eye[0], to_eye[1], to_eye[2]) : load3(vx, vy, vz, i0);
       const Vec3L l = light.point ? normalize({Lanes::sub(Lanes::set1(light.vector.x), p.x),
                                                Lanes::sub(Lanes::set1(light.vector.y), p.y),
                                                Lanes::sub(Lanes::set1(light.vector.z), p.z)})
@@ -83,30 +85,27 @@ void shade(const Material& m, const ShaderLight* lights, int light_count, bool o
       Lanes::store(n_dot_l + i0, nl);
       lit_bits[g] = Lanes::movemask(Lanes::cmpnle(nl, zero)) & ((1 << lanes) - 1);
       any_lit |= lit_bits[g];
-      if (lit_bits[g] == 0) continue;
+      if (lit_bits[g] == 0 || !specular) continue;
+      const Vec3L v = orthographic ? splat(to_eye[0], to_eye[1], to_eye[2]) : load3(vx, vy, vz, i0);
       const Vec3L h = normalize({Lanes::add(l.x, v.x), Lanes::add(l.y, v.y), Lanes::add(l.z, v.z)});
       Lanes::store(n_dot_h + i0, dot(n, h));
     }
     if (!any_lit) continue;
-    // Sweep 2: the specular term, scalar (std::pow), only in lit lanes. With k_s = 0 (every
-    // stylized-highlight scene: the projected texture replaces the Phong highlight) the term is
-    // k_s itself, a signed zero, wherever the power is finite and non-negative, so std::pow is
-    // skipped there: for nh in [0, 1 + 1e-5] and a shininess in [0, 1e6] (the scene loader's
-    // bounds) nh^shininess <= e^10. Unit vectors give nh <= 1 + 4 ulp; a larger nh, or a NaN,
-    // still goes through std::pow.
-    const bool zero_specular = m.k_s == 0.0f && m.shininess >= 0.0f && m.shininess <= 1e6f;
-    for (int i = 0; i < count; ++i) {
-      spec[i] = 0.0f;
-      if (!(lit_bits[i / W] & (1 << (i % W)))) continue;
-      const float nh = n_dot_h[i] < 0.0f ? 0.0f : n_dot_h[i];  // glm::max(n_dot_h, 0)
-      spec[i] = zero_specular && nh <= 1.00001f ? m.k_s : m.k_s * std::pow(nh, m.shininess);
+    // Sweep 2: the specular term, scalar (std::pow), only in lit lanes.
+    if (specular) {
+      for (int i = 0; i < count; ++i) {
+        spec[i] = 0.0f;
+        if (!(lit_bits[i / W] & (1 << (i % W)))) continue;
+        const float nh = n_dot_h[i] < 0.0f ? 0.0f : n_dot_h[i];  // glm::max(n_dot_h, 0)
+        spec[i] = m.k_s * std::pow(nh, m.shininess);
+      }
     }
     // Sweep 3: c += light colour * (k_d N.L albedo + spec), in lit lanes.
     for (int g = 0; g < groups; ++g) {
       if (lit_bits[g] == 0) continue;
       const int i0 = W * g;
       const Lanes::F lit = Lanes::cmpnle(Lanes::load(n_dot_l + i0), zero);
-      const Lanes::F s = Lanes::load(spec + i0);
+      const Lanes::F s = specular ? Lanes::load(spec + i0) : Lanes::set1(m.k_s);
       const Lanes::F kd_n_dot_l = Lanes::mul(Lanes::set1(m.k_d), Lanes::load(n_dot_l + i0));
       const Lanes::F tx = Lanes::add(Lanes::mul(kd_n_dot_l, Lanes::set1(m.albedo.x)), s);
       const Lanes::F ty = Lanes::add(Lanes::mul(kd_n_dot_l, Lanes::set1(m.albedo.y)), s);

@@ -1,8 +1,8 @@
 // PhongPixelShader (four SSE2 or eight AVX2 lanes at a time from SoA varyings) against the
-// scalar blinn_phong it stands for, bit for bit: materials with k_s = 0.5, +0 and -0 (the zero
-// shortcut must give the same signed zero as k_s * pow), shininess 0, 1, 40 and the loader's limit
-// 1e6, normals on, near and away from the half vector, directional and point lights, perspective
-// and orthographic views, and batch sizes that leave partial lane groups.
+// scalar blinn_phong it stands for, bit for bit: materials with k_s = 0.5, +0 and -0 (k_s = 0
+// leaves the specular term out in both: the same signed zero), shininess 0, 1, 40 and the loader's
+// limit 1e6, normals on, near and away from the half vector, directional and point lights,
+// perspective and orthographic views, and batch sizes that leave partial lane groups.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -103,4 +103,51 @@ TEST_CASE("Phong SoA shader equals blinn_phong bit for bit, k_s = 0 included, SS
         }
   CHECK(compared == int(isas.size()) * 3 * 4 * 2 * 2 * (1 + 3 + 4 + 5 + 31 + 64));
   CHECK(zero_spec_lit > 100);  // the shortcut was taken, many times
+}
+
+TEST_CASE("Phong with k_s = 0 has no specular term: an undefined H (L = -V) stays finite") {
+  // A directional light straight opposite the orthographic view direction: L + V = 0, so
+  // H = normalize(L + V) is NaN. With k_s = 0.5 the colour is NaN (the term is undefined);
+  // with k_s = +-0 there is no term, so the colour is the ambient and diffuse ones, in the
+  // scalar function and in both lane kernels alike.
+  constexpr int B = raster::kFragmentBatch;
+  std::vector<raster::VectorIsa> isas = {raster::VectorIsa::kBaseline};
+  if (raster::best_vector_isa() == raster::VectorIsa::kAvx2)
+    isas.push_back(raster::VectorIsa::kAvx2);
+  for (float ks : {0.5f, 0.0f, -0.0f}) {
+    SurfaceUniforms uni;
+    uni.material.k_s = ks;
+    uni.view.orthographic = true;
+    uni.view.to_eye = glm::dvec3(0, 0, 1);
+    uni.lights = {ShaderLight{false, glm::vec3(0, 0, -1), glm::vec3(1)}};
+    const glm::vec3 p(0.1f, 0.2f, 0.3f), n = glm::normalize(glm::vec3(0.2f, 0.1f, -1.0f));
+    const glm::vec3 ref = blinn_phong(uni.material, uni.lights.data(), 1, uni.view, p, n);
+    const float n_dot_l = glm::dot(n, glm::vec3(0, 0, -1));
+    REQUIRE(n_dot_l > 0.0f);
+    INFO("k_s " << ks);
+    if (ks != 0.0f) {
+      CHECK(std::isnan(ref.x));
+    } else {
+      const glm::vec3 want =
+          uni.material.k_a * uni.material.albedo +
+          glm::vec3(1) * (uni.material.k_d * n_dot_l * uni.material.albedo + glm::vec3(ks));
+      CHECK(same_bits(want, glm::vec4(ref, 1.0f)));
+    }
+    PhongPixelShader shader(uni);
+    alignas(64) float soa[raster::kMaxVaryings * B] = {};
+    for (int k = 0; k < 3; ++k) soa[k * B] = p[k], soa[(3 + k) * B] = n[k];
+    for (raster::VectorIsa isa : isas) {
+      raster::FragmentBatch batch;
+      batch.count = 1;
+      batch.varyings_soa = soa;
+      batch.isa = isa;
+      glm::vec4 color[B];
+      uint8_t keep[B];
+      shader.shade_pixels(batch, color, keep);
+      if (ks != 0.0f)
+        CHECK(std::isnan(color[0].x));
+      else
+        CHECK(same_bits(ref, color[0]));
+    }
+  }
 }

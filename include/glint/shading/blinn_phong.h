@@ -37,9 +37,12 @@ inline glm::vec3 blinn_phong(const Material& m, const ShaderLight* lights, int l
     const glm::vec3 l = light_direction(lights[i], p);
     const float n_dot_l = glm::dot(n, l);
     if (n_dot_l <= 0.0f) continue;
-    const glm::vec3 h = glm::normalize(l + v);
-    const float n_dot_h = glm::max(glm::dot(n, h), 0.0f);
-    const float spec = m.k_s * std::pow(n_dot_h, m.shininess);
+    float spec = m.k_s;  // k_s = 0: no specular term (material.h), a signed zero
+    if (m.k_s != 0.0f) {
+      const glm::vec3 h = glm::normalize(l + v);
+      const float n_dot_h = glm::max(glm::dot(n, h), 0.0f);
+      spec = m.k_s * std::pow(n_dot_h, m.shininess);
+    }
     c += lights[i].color * (m.k_d * n_dot_l * m.albedo + glm::vec3(spec));
   }
   return c;

@@ -10,6 +10,10 @@
 //                                              + k_s * max(N.H, 0)^n * [N.L > 0]),
 //    H = normalize(L + V), V from the surface to the eye (orthographic: the constant
 //    direction to the camera). The [N.L > 0] factor keeps the highlight off the unlit side.
+//    With k_s = 0 (every stylized-highlight scene: the projected texture stands for the
+//    highlight) the specular term is left out, H included: it is k_s itself, a signed zero,
+//    which is what k_s * max(N.H, 0)^n gives wherever H is defined; where it is not (L = -V)
+//    the colour stays finite instead of becoming NaN.
 //  - Cartoon (Lake et al. 2000): the diffuse term is replaced by a step function of N.L:
 //    `levels[i]` for thresholds[i-1] <= N.L < thresholds[i] (levels has one more entry than
 //    thresholds); specular is off unless `cartoon_specular` is set, in which case a hard
