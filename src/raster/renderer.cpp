@@ -33,6 +33,10 @@ struct CallScratch {
   std::vector<int64_t> tile_fragments;  // [tiles]
   VaryingLayout layout;
   detail::TileJob job;
+  // prepare_calls: this call's first chunk in the shared vertex and setup runs, its number
+  // of setup chunks, and its setup context.
+  int64_t first_vertex_chunk = 0, first_setup_chunk = 0, setup_chunks = 0;
+  detail::SetupContext setup;
 };
 
 struct Renderer::Scratch {
@@ -67,65 +71,97 @@ void check_call(const DrawCall& call, int W, int H) {
                                 " has vertex index " + std::to_string(v) + " out of range");
 }
 
-// Vertex stage, setup and binning of one call for a W x H target, into s; s.job is then
-// ready for render_tile but for its pixels.
-void prepare_call(ThreadPool& pool, const DrawCall& call, int W, int H, VectorIsa isa,
-                  CallScratch& s, DrawStats& stats) {
+// Vertex stage, setup and binning of calls[0 .. n) for a W x H target, into s[0 .. n); each
+// s[c].job is then ready for render_tile but for its pixels. Every call's vertices go in one
+// pool run, every call's setup chunks in the next, and every call's binning in a third (one
+// task per call), so a second call adds no join of its own. Chunks are fixed per call: the
+// same work goes together whatever the other calls. The shared runs' times go to stats[0].
+void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H, VectorIsa isa,
+                   CallScratch* s, DrawStats* stats) {
   const GuardBand guard = guard_band(W, H);
-  ++stats.draws;
-  stats.triangles_in += call.triangle_count;
-  s.layout = call.vertex_shader->varyings();
+  int64_t vertex_chunks = 0, setup_chunks = 0;  // of all calls
+  for (int c = 0; c < n; ++c) {
+    CallScratch& sc = s[c];
+    ++stats[c].draws;
+    stats[c].triangles_in += calls[c].triangle_count;
+    sc.layout = calls[c].vertex_shader->varyings();
+    const size_t nv = size_t(calls[c].vertex_count);
+    if (sc.clip.size() < nv) sc.clip.resize(nv);
+    if (sc.varyings.size() < nv * kMaxVaryings) sc.varyings.resize(nv * kMaxVaryings);
+    if (sc.post.X.size() < nv) sc.post.resize(nv);
+    sc.setup_chunks = (calls[c].triangle_count + kSetupChunk - 1) / kSetupChunk;
+    if (int64_t(sc.chunks.size()) < sc.setup_chunks) sc.chunks.resize(size_t(sc.setup_chunks));
+    sc.first_vertex_chunk = vertex_chunks, sc.first_setup_chunk = setup_chunks;
+    vertex_chunks += (calls[c].vertex_count + kVertexChunk - 1) / kVertexChunk;
+    setup_chunks += sc.setup_chunks;
+    detail::SetupContext& x = sc.setup;
+    x.width = W, x.height = H, x.guard = guard, x.state = calls[c].state;
+    x.layout = sc.layout;
+    x.clip = sc.clip.data(), x.varyings = sc.varyings.data(), x.post = &sc.post;
+  }
+  // The call that holds chunk g of a shared run (the last whose first chunk is <= g).
+  auto call_of = [&](int64_t g, int64_t CallScratch::*first) {
+    int c = n - 1;
+    while (c > 0 && s[c].*first > g) --c;
+    return c;
+  };
 
   // Vertex stage, then each vertex's outcode and window position.
   auto t0 = std::chrono::steady_clock::now();
-  const size_t nv = size_t(call.vertex_count);
-  if (s.clip.size() < nv) s.clip.resize(nv);
-  if (s.varyings.size() < nv * kMaxVaryings) s.varyings.resize(nv * kMaxVaryings);
-  if (s.post.X.size() < nv) s.post.resize(nv);
-  parallel_for(pool, call.vertex_count, kVertexChunk, [&](int64_t begin, int64_t end) {
-    call.vertex_shader->shade_vertices(int32_t(begin), int32_t(end), s.clip.data() + begin,
-                                       s.varyings.data() + begin * kMaxVaryings);
+  pool.run(vertex_chunks, [&](int64_t g) {
+    const int c = call_of(g, &CallScratch::first_vertex_chunk);
+    CallScratch& sc = s[c];
+    const int64_t begin = (g - sc.first_vertex_chunk) * kVertexChunk;
+    const int64_t end = std::min<int64_t>(calls[c].vertex_count, begin + kVertexChunk);
+    calls[c].vertex_shader->shade_vertices(int32_t(begin), int32_t(end), sc.clip.data() + begin,
+                                           sc.varyings.data() + begin * kMaxVaryings);
     for (int64_t v = begin; v < end; ++v) {
-      const uint8_t code = detail::outcode(s.clip[v], guard);
-      s.post.outcode[v] = code;
+      const uint8_t code = detail::outcode(sc.clip[v], guard);
+      sc.post.outcode[v] = code;
       if (code == 0)
-        detail::to_window(s.clip[v], W, H, s.post.X[v], s.post.Y[v], s.post.z[v], s.post.inv_w[v]);
+        detail::to_window(sc.clip[v], W, H, sc.post.X[v], sc.post.Y[v], sc.post.z[v],
+                          sc.post.inv_w[v]);
     }
   });
-  stats.vertex_ms += ms_since(t0);
+  stats[0].vertex_ms += ms_since(t0);
 
-  // Setup, one fixed chunk of triangles per task.
+  // Setup, one fixed chunk of one call's triangles per task.
   t0 = std::chrono::steady_clock::now();
-  const int chunk_count = int((call.triangle_count + kSetupChunk - 1) / kSetupChunk);
-  if (int(s.chunks.size()) < chunk_count) s.chunks.resize(chunk_count);
-  detail::SetupContext ctx;
-  ctx.width = W, ctx.height = H, ctx.guard = guard, ctx.state = call.state;
-  ctx.layout = s.layout;
-  ctx.clip = s.clip.data(), ctx.varyings = s.varyings.data(), ctx.post = &s.post;
-  pool.run(chunk_count, [&](int64_t c) {
-    const int32_t begin = int32_t(c * kSetupChunk);
-    const int32_t end = int32_t(std::min<int64_t>(call.triangle_count, begin + kSetupChunk));
-    detail::setup_triangles(ctx, call.triangles, begin, end, s.chunks[c]);
+  pool.run(setup_chunks, [&](int64_t g) {
+    const int c = call_of(g, &CallScratch::first_setup_chunk);
+    const int64_t k = g - s[c].first_setup_chunk;
+    const int32_t begin = int32_t(k * kSetupChunk);
+    const int32_t end = int32_t(std::min<int64_t>(calls[c].triangle_count, begin + kSetupChunk));
+    detail::setup_triangles(s[c].setup, calls[c].triangles, begin, end, s[c].chunks[size_t(k)]);
   });
-  for (int c = 0; c < chunk_count; ++c) {
-    stats.triangles_culled += s.chunks[c].culled;
-    stats.triangles_clipped += s.chunks[c].clipped;
-    stats.triangles_rasterized += int64_t(s.chunks[c].triangles.size());
+  for (int c = 0; c < n; ++c) {
+    for (int64_t k = 0; k < s[c].setup_chunks; ++k) {
+      const detail::SetupChunk& chunk = s[c].chunks[size_t(k)];
+      stats[c].triangles_culled += chunk.culled;
+      stats[c].triangles_clipped += chunk.clipped;
+      stats[c].triangles_rasterized += int64_t(chunk.triangles.size());
+    }
   }
-  stats.setup_ms += ms_since(t0);
+  stats[0].setup_ms += ms_since(t0);
 
-  // Binning in submission order (counted with the tiles, in raster_ms).
+  // Binning, each call's in submission order (counted with the tiles, in raster_ms).
   t0 = std::chrono::steady_clock::now();
   const int tiles_x = (W + kTileSize - 1) / kTileSize, tiles_y = (H + kTileSize - 1) / kTileSize;
-  detail::bin_triangles(s.chunks, chunk_count, tiles_x, tiles_y, s.bins);
-  s.tile_fragments.assign(size_t(tiles_x) * tiles_y, 0);
-  s.job = {};
-  s.job.layout = &s.layout, s.job.shader = call.pixel_shader, s.job.state = call.state;
-  s.job.width = W, s.job.height = H;
-  s.job.soa = call.pixel_shader->varying_storage() == VaryingStorage::kSoA;
-  s.job.clear_first = call.clear_first;
-  s.job.isa = isa;
-  stats.raster_ms += ms_since(t0);
+  pool.run(n, [&](int64_t c) {
+    detail::bin_triangles(s[c].chunks, int(s[c].setup_chunks), tiles_x, tiles_y, s[c].bins);
+  });
+  for (int c = 0; c < n; ++c) {
+    CallScratch& sc = s[c];
+    sc.tile_fragments.assign(size_t(tiles_x) * tiles_y, 0);
+    sc.job = {};
+    sc.job.layout = &sc.layout, sc.job.shader = calls[c].pixel_shader;
+    sc.job.state = calls[c].state;
+    sc.job.width = W, sc.job.height = H;
+    sc.job.soa = calls[c].pixel_shader->varying_storage() == VaryingStorage::kSoA;
+    sc.job.clear_first = calls[c].clear_first;
+    sc.job.isa = isa;
+  }
+  stats[0].raster_ms += ms_since(t0);
 }
 
 }  // namespace
@@ -136,7 +172,7 @@ void Renderer::draw(const DrawCall& call, Framebuffer& target) {
   GLINT_CHECK(target.color.size() == size_t(W) * H && target.depth.size() == target.color.size());
   if (scratch_->calls.empty()) scratch_->calls.resize(1);
   CallScratch& s = scratch_->calls[0];
-  prepare_call(pool_, call, W, H, isa_, s, stats_);
+  prepare_calls(pool_, &call, 1, W, H, isa_, &s, &stats_);
 
   // Every tile whole by one thread, in place in the target.
   const auto t0 = std::chrono::steady_clock::now();
@@ -160,8 +196,7 @@ void Renderer::draw_tiles(const DrawCall* calls, int call_count, int width, int 
   if (int(sc.calls.size()) < call_count) sc.calls.resize(size_t(call_count));
   std::vector<DrawStats>& stats = sc.stats;
   stats.assign(size_t(call_count), DrawStats{});
-  for (int c = 0; c < call_count; ++c)
-    prepare_call(pool_, calls[c], width, height, isa_, sc.calls[size_t(c)], stats[size_t(c)]);
+  prepare_calls(pool_, calls, call_count, width, height, isa_, sc.calls.data(), stats.data());
 
   // Every tile whole by one thread, every call in turn, in a tile-sized buffer on that
   // thread's stack (the same memory tile after tile: it stays in the core's cache), then to

@@ -219,7 +219,9 @@ class Renderer {
   // core's cache. The same pixels, bit for bit, as clearing a Framebuffer and drawing the
   // calls into it one after the other (every pixel sees the same fragments in the same
   // order; tiles are independent). call_stats (if set): [call_count], each call's counters;
-  // the tiles' time goes to the first call's raster_ms. The tile buffer (80 KiB) lives on the
+  // the calls' vertex stages run together, then their setups, then their binning (one pool
+  // run each), and then the tiles, so those times all go to the first call's vertex_ms,
+  // setup_ms and raster_ms. The tile buffer (80 KiB) lives on the
   // stack of each thread that draws a tile, the calling thread included: call it from a thread
   // with at least a few hundred KiB of stack (the main thread's and std::thread's defaults
   // are megabytes).
