@@ -5,6 +5,10 @@
 #include <cmath>
 #include <cstdint>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include "glint/core/error.h"
 
 namespace glint::raster {
@@ -79,6 +83,67 @@ inline glm::vec4 fetch(const Texture& tex, const SamplerState& st, int64_t i, in
   return top * (1.0f - fy) + bottom * fy;
 }
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define GLINT_SAMPLER_AVX2 1
+// sample_batch's gray-border-bilinear loop, eight samples at a time, samples [0, count - count
+// % 8); the caller does the rest. Each lane does the scalar loop's operations: the same
+// products and sums in the same order; sanitize as compare-and-blend (NaN to 0, then the
+// clamp, as min and max on a non-NaN value); floor_sanitized as roundps toward -inf (the same
+// for |t| <= 2^30, signed zero included); the taps as gathers of the in-range texels over a
+// vector of the border value.
+#define GLINT_AVX2 __attribute__((target("avx2"), always_inline)) inline
+GLINT_AVX2 __m256 sanitize8(__m256 t) {
+  t = _mm256_andnot_ps(_mm256_cmp_ps(t, t, _CMP_UNORD_Q), t);  // NaN -> +0
+  return _mm256_max_ps(_mm256_set1_ps(-1073741824.0f),
+                       _mm256_min_ps(_mm256_set1_ps(1073741824.0f), t));
+}
+// Lanes with 0 <= i < size (signed compares; i is at most 2^30 + 1).
+GLINT_AVX2 __m256i inside8(__m256i i, __m256i size) {
+  return _mm256_andnot_si256(_mm256_cmpgt_epi32(_mm256_setzero_si256(), i),
+                             _mm256_cmpgt_epi32(size, i));
+}
+// Texel row + i where both indices are in range, else the border.
+GLINT_AVX2 __m256 tap8(const float* gray, __m256 border, __m256i row, __m256i i, __m256i in_row,
+                       __m256i in_i) {
+  return _mm256_mask_i32gather_ps(border, gray, _mm256_add_epi32(row, i),
+                                  _mm256_castsi256_ps(_mm256_and_si256(in_row, in_i)), 4);
+}
+#undef GLINT_AVX2
+
+__attribute__((target("avx2"))) int sample_gray_border_avx2(const float* gray, int tw, int th,
+                                                            float border, int count, const float* u,
+                                                            const float* v, glm::vec4* out) {
+  const __m256 w = _mm256_set1_ps(float(tw)), h = _mm256_set1_ps(float(th));
+  const __m256 half = _mm256_set1_ps(0.5f), one = _mm256_set1_ps(1.0f);
+  const __m256 b = _mm256_set1_ps(border);
+  const __m256i width = _mm256_set1_epi32(tw), height = _mm256_set1_epi32(th);
+  const __m256i one_i = _mm256_set1_epi32(1);
+  int k = 0;
+  for (; k + 8 <= count; k += 8) {
+    const __m256 x = sanitize8(_mm256_sub_ps(_mm256_mul_ps(_mm256_loadu_ps(u + k), w), half));
+    const __m256 y = sanitize8(_mm256_sub_ps(_mm256_mul_ps(_mm256_loadu_ps(v + k), h), half));
+    const __m256 x0 = _mm256_floor_ps(x), y0 = _mm256_floor_ps(y);
+    const __m256 fx = _mm256_sub_ps(x, x0), fy = _mm256_sub_ps(y, y0);
+    const __m256i i0 = _mm256_cvttps_epi32(x0), j0 = _mm256_cvttps_epi32(y0);
+    const __m256i i1 = _mm256_add_epi32(i0, one_i), j1 = _mm256_add_epi32(j0, one_i);
+    const __m256i in_i0 = inside8(i0, width), in_i1 = inside8(i1, width);
+    const __m256i in_j0 = inside8(j0, height), in_j1 = inside8(j1, height);
+    const __m256i row0 = _mm256_mullo_epi32(j0, width), row1 = _mm256_mullo_epi32(j1, width);
+    const __m256 t00 = tap8(gray, b, row0, i0, in_j0, in_i0);
+    const __m256 t10 = tap8(gray, b, row0, i1, in_j0, in_i1);
+    const __m256 t01 = tap8(gray, b, row1, i0, in_j1, in_i0);
+    const __m256 t11 = tap8(gray, b, row1, i1, in_j1, in_i1);
+    const __m256 gx = _mm256_sub_ps(one, fx), gy = _mm256_sub_ps(one, fy);
+    const __m256 top = _mm256_add_ps(_mm256_mul_ps(t00, gx), _mm256_mul_ps(t10, fx));
+    const __m256 bottom = _mm256_add_ps(_mm256_mul_ps(t01, gx), _mm256_mul_ps(t11, fx));
+    alignas(32) float r[8];
+    _mm256_store_ps(r, _mm256_add_ps(_mm256_mul_ps(top, gy), _mm256_mul_ps(bottom, fy)));
+    for (int q = 0; q < 8; ++q) out[k + q] = glm::vec4(r[q]);
+  }
+  return k;
+}
+#endif
+
 void check_texture(const Texture& texture) {
   const size_t n = size_t(texture.width) * size_t(texture.height);
   GLINT_CHECK(texture.width > 0 && texture.height > 0 &&
@@ -94,7 +159,7 @@ glm::vec4 sample(const Texture& texture, const SamplerState& state, glm::vec2 uv
 }
 
 void sample_batch(const Texture& texture, const SamplerState& state, int count, const float* u,
-                  const float* v, glm::vec4* out) {
+                  const float* v, glm::vec4* out, VectorIsa isa) {
   check_texture(texture);
   const glm::vec4 b = state.border;
   auto bits = [](float x) { return std::bit_cast<uint32_t>(x); };  // -0 and +0 differ here
@@ -111,7 +176,12 @@ void sample_batch(const Texture& texture, const SamplerState& state, int count, 
     auto tap = [&](int64_t i, int64_t j) {
       return i < 0 || i >= tw || j < 0 || j >= th ? border : gray[j * tw + i];
     };
-    for (int k = 0; k < count; ++k) {
+    int k = 0;
+#if GLINT_SAMPLER_AVX2
+    if (isa == VectorIsa::kAvx2)
+      k = sample_gray_border_avx2(gray, texture.width, texture.height, border, count, u, v, out);
+#endif
+    for (; k < count; ++k) {
       const float x = sanitize(u[k] * w - 0.5f), y = sanitize(v[k] * h - 0.5f);
       const float x0 = floor_sanitized(x), y0 = floor_sanitized(y);
       const float fx = x - x0, fy = y - y0;

@@ -66,7 +66,7 @@ void HighlightPixelShader::shade_pixels(const raster::FragmentBatch& in, glm::ve
     us[n] = v[i], vs[n] = v[B + i], index[n++] = i;
   }
   glm::vec4 texels[B];
-  if (n > 0) raster::sample_batch(texture_, sampler_, n, us, vs, texels);
+  if (n > 0) raster::sample_batch(texture_, sampler_, n, us, vs, texels, in.isa);
   for (int k = 0; k < n; ++k) {
     const int i = index[k];
     const glm::vec4 texel = texels[k];

@@ -234,15 +234,22 @@ TEST_CASE("sampler: a gray texture (one float per texel) samples to the bits of 
           std::vector<float> us, vs;
           for (float a : coords)
             for (float b : {0.3f, -0.01f, 0.999f, 1.2f}) us.push_back(a), vs.push_back(b);
-          std::vector<glm::vec4> from_gray(us.size()), from_rgba(us.size());
+          std::vector<glm::vec4> from_gray(us.size()), from_rgba(us.size()), wide(us.size());
           sample_batch(gray, s, int(us.size()), us.data(), vs.data(), from_gray.data());
           sample_batch(rgba, s, int(us.size()), us.data(), vs.data(), from_rgba.data());
+          // The AVX2 batch (eight samples at a time in the highlight shader's case, and a
+          // scalar tail: the count is 4 past a multiple of 8), where the CPU has it.
+          sample_batch(gray, s, int(us.size()), us.data(), vs.data(), wide.data(),
+                       best_vector_isa());
           for (size_t k = 0; k < us.size(); ++k, ++compared) {
             mismatches += !same_bits(from_gray[k], from_rgba[k]);
+            mismatches += !same_bits(wide[k], from_rgba[k]);
             mismatches += !same_bits(sample(gray, s, {us[k], vs[k]}), from_rgba[k]);
           }
         }
   CHECK(compared == 4 * 2 * 9 * int(coords.size()) * 4);
+  CHECK(coords.size() * 4 % 8 == 4);
+  if (best_vector_isa() != VectorIsa::kAvx2) MESSAGE("no AVX2: the baseline batch only");
   CHECK(mismatches == 0);
   // A texture must hold its texels in exactly one of the two forms, of the right size.
   Texture both = rgba;

@@ -38,6 +38,7 @@
 #include <glm/vec4.hpp>
 
 #include "glint/core/parallel.h"
+#include "glint/raster/vector_isa.h"
 
 namespace glint::raster {
 
@@ -64,15 +65,6 @@ class VertexShader {
   virtual void shade_vertices(int32_t begin, int32_t end, glm::vec4* clip,
                               float* varyings) const = 0;
 };
-
-// The instruction set the per-fragment batch loops run with: the rasterizer's, and a pixel
-// shader's that has lane kernels (FragmentBatch::isa). Both give the same bits (each lane does
-// the scalar loop's IEEE operations, no FMA); kAvx2 runs them eight lanes wide. Only where the
-// CPU has AVX2 (x86-64).
-enum class VectorIsa : uint8_t { kBaseline, kAvx2 };
-
-// The best VectorIsa this CPU and build offer.
-VectorIsa best_vector_isa();
 
 // Up to kFragmentBatch fragments of one primitive, all inside one tile.
 struct FragmentBatch {

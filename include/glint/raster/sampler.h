@@ -26,6 +26,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
+#include "glint/raster/vector_isa.h"
+
 namespace glint::raster {
 
 struct Texture {
@@ -50,8 +52,10 @@ struct SamplerState {
 glm::vec4 sample(const Texture& texture, const SamplerState& state, glm::vec2 uv);
 
 // sample() at (u[i], v[i]) into out[i] for i < count: the same values, bit for bit, without
-// a call and a texture check per sample (a pixel shader's batch).
+// a call and a texture check per sample (a pixel shader's batch). With VectorIsa::kAvx2 the
+// highlight shader's case (bilinear, border on both axes, a gray texture, a border whose
+// channels are one value) runs eight samples at a time, each lane the scalar operations.
 void sample_batch(const Texture& texture, const SamplerState& state, int count, const float* u,
-                  const float* v, glm::vec4* out);
+                  const float* v, glm::vec4* out, VectorIsa isa = VectorIsa::kBaseline);
 
 }  // namespace glint::raster
