@@ -353,18 +353,27 @@ void FrameRenderer::draw_highlights(const SurfaceUniforms& uniforms, raster::Fra
 
 namespace {
 
-// Never let a NaN reach an output: a shader bug must fail loudly, not paint. first_bad: per
-// piece of the image (a tile, a band of rows), the index into image.pixels of its first
-// non-finite value, or -1; the smallest names the pixel, the same on any pool.
-void throw_if_nonfinite(const std::vector<int64_t>& first_bad, const Image& image) {
+// Never let a NaN or an infinity reach an output. first_bad: per piece of the image (a tile,
+// a band of rows), the index into image.pixels of its first non-finite value, or -1; the
+// smallest names the pixel, the same on any pool. Every input the scene loader accepts is
+// finite, so an infinity there is an overflow of float by the scene's own magnitudes
+// (colours, coefficients, intensities, texture values): bad input, named in the scene file
+// (exit 2). A NaN has no such reading and is an internal error.
+void throw_if_nonfinite(const std::vector<int64_t>& first_bad, const Image& image,
+                        const std::filesystem::path& scene_file) {
   int64_t bad = -1;
   for (int64_t b : first_bad)
     if (b >= 0 && (bad < 0 || b < bad)) bad = b;
   if (bad < 0) return;
   const size_t nc = image.channels.size(), pixel = size_t(bad) / nc;
-  throw std::runtime_error("internal error: pixel (" + std::to_string(pixel % size_t(image.width)) +
-                           ", " + std::to_string(pixel / size_t(image.width)) + ") channel " +
-                           image.channels[size_t(bad) % nc] + " is not finite");
+  const std::string where = "pixel (" + std::to_string(pixel % size_t(image.width)) + ", " +
+                            std::to_string(pixel / size_t(image.width)) + ") channel " +
+                            image.channels[size_t(bad) % nc];
+  if (std::isinf(image.pixels[size_t(bad)]))
+    throw InputError(scene_file.string(), where,
+                     "the value is infinite: the scene's colours, coefficients, intensities or "
+                     "texture values overflow float");
+  throw std::runtime_error("internal error: " + where + " is not finite");
 }
 
 // The tiled frame's output stage (FrameRenderer::render): each finished tile's colour rows
@@ -511,7 +520,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
     // Base pass, highlight pass and the copy into the image, drawn together.
     result.times.base_pass = ms_since(t0);
     result.tiled = true;
-    throw_if_nonfinite(first_bad, image);
+    throw_if_nonfinite(first_bad, image, scene.path);
     result.times.total = ms_since(t_frame);
     return result;
   }
@@ -670,7 +679,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
           break;
         }
   });
-  throw_if_nonfinite(first_bad, image);
+  throw_if_nonfinite(first_bad, image, scene.path);
   result.times.resolve = ms_since(t0);
   result.times.total = ms_since(t_frame);
   return result;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "glint/core/error.h"
 
@@ -102,6 +103,11 @@ glm::vec4 JsonReader::color4(const std::string& key, const glm::vec4& fallback) 
   if (!value_.contains(key)) return known_.insert(key), fallback;
   const auto v = numbers(key, {});
   if (v.size() != 3 && v.size() != 4) fail(key, "expected [r, g, b] or [r, g, b, a]");
+  // Colours are float: a finite number beyond float's range would become an infinity.
+  for (size_t i = 0; i < v.size(); ++i)
+    if (!(std::abs(v[i]) <= double(std::numeric_limits<float>::max())))
+      throw InputError(file_, at(key) + "/" + std::to_string(i),
+                       "expected a number within float's range (|x| <= 3.4e38)");
   return {float(v[0]), float(v[1]), float(v[2]), v.size() == 4 ? float(v[3]) : 1.0f};
 }
 

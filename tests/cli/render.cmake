@@ -41,8 +41,10 @@ glint_cli_test(bench-counts-without-highlights 0 "\"highlight_fragments_shaded\"
 glint_cli_test(bench-reports-isa 0 "\"vector_isa\": \"(avx2|sse2)\"" bench ${D}/tiny.json --frames 1 --threads 1)
 glint_cli_test(bench-isa-sse2 0 "\"vector_isa\": \"sse2\"" bench ${D}/tiny.json --frames 1 --threads 1 --isa sse2)
 glint_cli_test(bench-bad-isa 2 "--isa takes 'auto' or 'sse2'" bench ${D}/tiny.json --isa avx512)
-# A non-finite pixel is an internal error (exit 1) naming the first such pixel, the same on
-# both paths, and no file is written.
-glint_cli_test(render-nonfinite-tiled 1 "pixel \\(95, 28\\) channel R is not finite" render ${D}/overflow.json -o ${T}/overflow.exr)
-glint_cli_test(render-nonfinite-full 1 "pixel \\(95, 28\\) channel R is not finite" render ${D}/overflow.json -o ${T}/overflow.exr --aov Z)
+# Finite scene values whose products overflow float: bad input (exit 2) naming the scene file
+# and the first infinite pixel, the same on both paths, and no file is written.
+glint_cli_test(render-nonfinite-tiled 2 "overflow.json: pixel \\(95, 28\\) channel R: the value is infinite" render ${D}/overflow.json -o ${T}/overflow.exr)
+glint_cli_test(render-nonfinite-full 2 "overflow.json: pixel \\(95, 28\\) channel R: the value is infinite" render ${D}/overflow.json -o ${T}/overflow.exr --aov Z)
+# A colour beyond float's range (finite in JSON, infinite as float) is refused at load.
+glint_cli_test(render-colour-beyond-float 2 "colour_beyond_float.json: /image/background/0: expected a number within float's range" render ${D}/colour_beyond_float.json -o ${T}/beyond.exr)
 
