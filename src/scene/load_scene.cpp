@@ -1,6 +1,9 @@
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -82,6 +85,12 @@ void read_material(JsonReader& r, Material& m) {
     if (l.size() != t.size() + 1) ramp.fail("levels", "needs one more entry than thresholds");
     for (size_t i = 1; i < t.size(); ++i)
       if (!(t[i] > t[i - 1])) ramp.fail("thresholds", "must be increasing");
+    // Both are float: a finite number beyond float's range would become an infinity.
+    for (const auto& [key, values] : {std::pair{"thresholds", &t}, std::pair{"levels", &l}})
+      for (size_t i = 0; i < values->size(); ++i)
+        if (!(std::abs((*values)[i]) <= double(std::numeric_limits<float>::max())))
+          ramp.fail(key,
+                    "entry " + std::to_string(i) + " lies beyond float's range (|x| <= 3.4e38)");
     m.ramp.thresholds.assign(t.begin(), t.end());
     m.ramp.levels.assign(l.begin(), l.end());
   });
