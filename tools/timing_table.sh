@@ -36,9 +36,10 @@ done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-frame_ms() {  # BIN SCENE SIZE: one bench run's frame_ms
+frame_ms() {  # BIN SCENE SIZE: one bench run's "frame_ms faces regions"
   "$1" bench "$root/scenes/table_$2.json" --size "$3" --threads "$threads" --frames "$frames" |
-    python3 -c 'import json, sys; print(json.load(sys.stdin)["frame_ms"])'
+    python3 -c 'import json, sys; d = json.load(sys.stdin)
+print(d["frame_ms"], d["triangles"], d["highlight_regions"])'
 }
 
 for size in $sizes; do
@@ -57,8 +58,9 @@ python3 - "$work" "$sizes" "$scenes" "$runs" "$baseline" <<'PY'
 import statistics, sys
 work, sizes, scenes, runs, baseline = sys.argv[1], sys.argv[2].split(), sys.argv[3].split(), int(sys.argv[4]), sys.argv[5]
 paper = {"sphere": 2164, "knot": 808, "head": 418, "mannequin": 147}
-head = "| scene | size | median ms | fastest | slowest | median FPS | paper FPS | runs beating it |"
-rule = "|---|---|---:|---:|---:|---:|---:|---:|"
+head = ("| scene | faces | regions | size | median ms | fastest | slowest | median FPS | "
+        "paper FPS | runs beating it |")
+rule = "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|"
 if baseline:
     head += " baseline median ms | paired ratio |"
     rule += "---:|---:|"
@@ -66,13 +68,15 @@ print(head)
 print(rule)
 for size in sizes:
     for scene in scenes:
-        new = [float(x) for x in open(f"{work}/{scene}.{size}.new")]
+        lines = [l.split() for l in open(f"{work}/{scene}.{size}.new")]
+        new = [float(l[0]) for l in lines]
+        faces, regions = int(lines[0][1]), float(lines[0][2])  # regions: mean per frame
         med = statistics.median(new)
         beat = sum(1000.0 / ms > paper[scene] for ms in new)
-        row = (f"| {scene} | {size} | {med:.3f} | {min(new):.3f} | {max(new):.3f} | "
-               f"{1000.0 / med:.0f} | {paper[scene]} | {beat} of {len(new)} |")
+        row = (f"| {scene} | {faces:,} | {regions:g} | {size} | {med:.3f} | {min(new):.3f} | "
+               f"{max(new):.3f} | {1000.0 / med:.0f} | {paper[scene]} | {beat} of {len(new)} |")
         if baseline:
-            old = [float(x) for x in open(f"{work}/{scene}.{size}.old")]
+            old = [float(l.split()[0]) for l in open(f"{work}/{scene}.{size}.old")]
             ratio = statistics.median(n / o for n, o in zip(new, old))
             row += f" {statistics.median(old):.3f} | {ratio:.3f} |"
         print(row)
