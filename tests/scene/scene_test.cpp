@@ -103,17 +103,29 @@ TEST_CASE("bad values name their place") {
       "scenes/test.json: /material/ramp/levels: needs one more entry than thresholds");
   CHECK(error_of(R"({"mesh": {"procedural": "sphere"}, "camera": {"position": [0, 1]}})") ==
         "scenes/test.json: /camera/position: expected 3 numbers [x, y, z]");
-  // Finite in JSON, infinite as float: refused where they would become an infinity.
-  CHECK(error_of(R"({"mesh": {"procedural": "sphere"}, "lights": [{"color": [1, -1e39, 1]}]})") ==
-        "scenes/test.json: /lights/0/color/1: expected a number within float's range "
-        "(|x| <= 3.4e38)");
-  CHECK(
-      error_of(
-          R"({"mesh": {"procedural": "sphere"}, "material": {"ramp": {"thresholds": [0.5], "levels": [1, 1e39]}}})") ==
-      "scenes/test.json: /material/ramp/levels: entry 1 lies beyond float's range (|x| <= 3.4e38)");
-  // The largest float itself is accepted.
-  CHECK(error_of(R"({"mesh": {"procedural": "sphere"}, "material": {"albedo": [3.4e38, 0, 0]}})") ==
-        "(no error)");
+}
+
+TEST_CASE("numbers that float cannot hold are refused where they would become infinities") {
+  // Finite in JSON, infinite as float (colours and ramps are stored as float); float's
+  // largest value itself is accepted.
+  const struct {
+    const char* scene;
+    const char* error;
+  } cases[] = {
+      {R"({"mesh": {"procedural": "sphere"}, "lights": [{"color": [1, -1e39, 1]}]})",
+       "scenes/test.json: /lights/0/color/1: expected a number within float's range "
+       "(|x| <= 3.4e38)"},
+      {R"({"mesh": {"procedural": "sphere"}, "material": {"ramp": {"thresholds": [0.5],
+           "levels": [1, 1e39]}}})",
+       "scenes/test.json: /material/ramp/levels: entry 1 lies beyond float's range "
+       "(|x| <= 3.4e38)"},
+      {R"({"mesh": {"procedural": "sphere"}, "material": {"albedo": [3.4e38, 0, 0]}})",
+       "(no error)"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.scene);
+    CHECK(error_of(c.scene) == c.error);
+  }
 }
 
 TEST_CASE("malformed JSON gives the line") {
