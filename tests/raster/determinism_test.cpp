@@ -204,6 +204,48 @@ TEST_CASE("draw_tiles: the same pixels as the draws into a framebuffer, every ti
   }
 }
 
+TEST_CASE("draw_tiles: calls without vertices or triangles between others change nothing") {
+  // prepare_calls runs every call's vertex chunks in one pool run and every call's setup
+  // chunks in the next: an empty call (no vertices, or vertices and no triangles) before,
+  // between and after the others must own no chunk of those runs, and the others must still
+  // get theirs. Five calls, two of them drawing, against the two drawn one after the other.
+  const RandomScene scene;
+  const WavySoaShader ps;
+  const std::vector<std::array<int32_t, 3>> none;
+  const std::vector<std::array<int32_t, 3>> first(scene.tris.begin(), scene.tris.begin() + 2000);
+  const std::vector<std::array<int32_t, 3>> second(scene.tris.begin() + 2000, scene.tris.end());
+  const int32_t nv = int32_t(scene.vs.clip.size());
+  const TargetClear clear{glm::vec4(0.1f, 0.2f, 0.3f, 1), 1.0f};
+  for (int threads : {1, 2}) {
+    ThreadPool pool(threads);
+    Renderer renderer(pool);
+    DrawCall calls[5] = {make_call(scene.vs, ps, none, 0), make_call(scene.vs, ps, first, nv),
+                         make_call(scene.vs, ps, none, nv), make_call(scene.vs, ps, second, nv),
+                         make_call(scene.vs, ps, none, 0)};
+    for (DrawCall& c : calls) {
+      c.state.cull = CullMode::kNone;
+      c.state.depth_test = DepthTest::kLessEqual;
+      c.state.blend = BlendMode::kAdd;
+    }
+    Framebuffer want(300, 200, clear.color, clear.depth);
+    renderer.draw(calls[1], want);
+    renderer.draw(calls[3], want);
+    calls[0].clear_first = &clear;
+    Framebuffer got(300, 200, glm::vec4(-7.0f), -7.0f);  // every pixel must be overwritten
+    const size_t tiles =
+        size_t(((300 + kTileSize - 1) / kTileSize) * ((200 + kTileSize - 1) / kTileSize));
+    std::vector<int> tile_calls(tiles, 0);
+    DrawStats per_call[5];
+    renderer.draw_tiles(calls, 5, 300, 200, CollectingSink(got, tile_calls), per_call);
+    CHECK(same_bits(got, want));
+    CHECK(per_call[1].fragments_shaded > 1000);
+    CHECK(per_call[3].fragments_shaded > 1000);
+    CHECK(per_call[0].fragments_shaded + per_call[2].fragments_shaded +
+              per_call[4].fragments_shaded ==
+          0);
+  }
+}
+
 TEST_CASE("draw_tiles: a tile no triangle reaches is handed over as the clear, not drawn") {
   // The random scene's small triangles left of x = 0.2 (NDC, pixel 180) in the first call,
   // right of x = 0.75 (pixel 262) in the second: they reach the three left columns of tiles
