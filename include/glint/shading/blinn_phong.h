@@ -31,7 +31,8 @@ inline glm::vec3 view_direction(const ViewPoint& view, const glm::vec3& p) {
 // Blinn-Phong at world position p with unit normal n (see material.h for the formula).
 inline glm::vec3 blinn_phong(const Material& m, const ShaderLight* lights, int light_count,
                              const ViewPoint& view, const glm::vec3& p, const glm::vec3& n) {
-  const glm::vec3 v = view_direction(view, p);
+  // V is needed only for H, and H only for a specular term.
+  const glm::vec3 v = m.k_s != 0.0f ? view_direction(view, p) : glm::vec3(0.0f);
   glm::vec3 c = m.k_a * m.albedo;
   for (int i = 0; i < light_count; ++i) {
     const glm::vec3 l = light_direction(lights[i], p);
