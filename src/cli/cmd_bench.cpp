@@ -49,7 +49,7 @@ int run(const Args& args) {
   const std::string isa = args.get("--isa").value_or("auto");
   if (isa != "auto" && isa != "sse2")
     throw UsageError("glint bench: --isa takes 'auto' or 'sse2', got '" + isa + "'");
-  if (isa == "sse2") renderer.set_isa(raster::VectorIsa::kBaseline);
+  if (isa == "sse2") renderer.set_isa(VectorIsa::kBaseline);
   std::vector<double> total, draw, base, aov, resolve, vertex, setup, raster, points, halfway,
       search, projectors, highlight, regions, visited, base_fragments, base_triangles,
       highlight_fragments, highlight_triangles;
@@ -84,7 +84,7 @@ int run(const Args& args) {
   j["width"] = request.width ? request.width : scene.image.width;
   j["height"] = request.height ? request.height : scene.image.height;
   j["threads"] = pool.size();
-  j["vector_isa"] = renderer.isa() == raster::VectorIsa::kAvx2 ? "avx2" : "sse2";
+  j["vector_isa"] = renderer.isa() == VectorIsa::kAvx2 ? "avx2" : "sse2";
   j["frames"] = frames;
   j["triangles"] = prepared.mesh.triangle_count();
   j["vertices"] = prepared.mesh.vertex_count();

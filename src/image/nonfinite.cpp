@@ -3,13 +3,46 @@
 #include <cstdint>
 #include <cstring>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "image/wide_stores.h"
 
 namespace glint {
+namespace {
 
-bool copy_and_find_nonfinite(const float* src, float* dst, size_t n) {
+// The scalar tail (and the whole of it without SSE2).
+uint32_t copy_and_find_scalar(const float* src, float* dst, size_t q, size_t n) {
+  uint32_t any = 0;
+  for (; q < n; ++q) {
+    uint32_t bits;
+    std::memcpy(&bits, &src[q], sizeof bits);
+    if (dst) std::memcpy(&dst[q], &bits, sizeof bits);
+    any |= uint32_t((bits & 0x7f800000u) == 0x7f800000u);
+  }
+  return any;
+}
+
+#if defined(GLINT_IMAGE_AVX2)
+// 32-byte loads and stores: on the Zen 5 VM glint is measured on, rows of the 4 MiB RGBA
+// image copy about twice as fast as with 16-byte ones.
+__attribute__((target("avx2"))) bool copy_and_find_avx2(const float* src, float* dst, size_t n) {
+  size_t q = 0;
+  const __m256i exponent = _mm256_set1_epi32(0x7f800000);
+  __m256i bad = _mm256_setzero_si256();
+  for (; q + 8 <= n; q += 8) {
+    const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(src + q));
+    if (dst) _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst + q), v);
+    bad = _mm256_or_si256(bad, _mm256_cmpeq_epi32(_mm256_and_si256(v, exponent), exponent));
+  }
+  return (uint32_t(_mm256_movemask_epi8(bad)) | copy_and_find_scalar(src, dst, q, n)) != 0;
+}
+#endif
+
+}  // namespace
+
+bool copy_and_find_nonfinite(const float* src, float* dst, size_t n, VectorIsa isa) {
+#if defined(GLINT_IMAGE_AVX2)
+  if (isa == VectorIsa::kAvx2) return copy_and_find_avx2(src, dst, n);
+#endif
+  (void)isa;
   size_t q = 0;
   uint32_t any = 0;
 #if defined(__SSE2__)
@@ -22,13 +55,7 @@ bool copy_and_find_nonfinite(const float* src, float* dst, size_t n) {
   }
   any = uint32_t(_mm_movemask_epi8(bad));
 #endif
-  for (; q < n; ++q) {
-    uint32_t bits;
-    std::memcpy(&bits, &src[q], sizeof bits);
-    if (dst) std::memcpy(&dst[q], &bits, sizeof bits);
-    any |= uint32_t((bits & 0x7f800000u) == 0x7f800000u);
-  }
-  return any != 0;
+  return (any | copy_and_find_scalar(src, dst, q, n)) != 0;
 }
 
 }  // namespace glint

@@ -44,13 +44,6 @@ struct Renderer::Scratch {
   std::vector<DrawStats> stats;  // draw_tiles: per call
 };
 
-VectorIsa best_vector_isa() {
-#if defined(GLINT_HAVE_AVX2_PATH)
-  if (__builtin_cpu_supports("avx2")) return VectorIsa::kAvx2;
-#endif
-  return VectorIsa::kBaseline;
-}
-
 Renderer::Renderer(ThreadPool& pool) : pool_(pool), scratch_(new Scratch) {}
 Renderer::~Renderer() { delete scratch_; }
 

@@ -17,6 +17,7 @@
 #include "glint/highlight/projector_set.h"
 #include "glint/highlight/restriction.h"
 #include "glint/highlight/specular_points.h"
+#include "glint/image/fill_pixels.h"
 #include "glint/image/load_texture.h"
 #include "glint/image/nonfinite.h"
 #include "glint/mesh/procedural.h"
@@ -381,10 +382,11 @@ void throw_if_nonfinite(const std::vector<int64_t>& first_bad, const Image& imag
 // into first_bad[tile], so the error names the same pixel on any pool.
 class ImageTileSink : public raster::TileSink {
  public:
-  ImageTileSink(Image& image, std::vector<int64_t>& first_bad)
+  ImageTileSink(Image& image, std::vector<int64_t>& first_bad, VectorIsa isa)
       : image_(image),
         first_bad_(first_bad),
-        tiles_x_((image.width + raster::kTileSize - 1) / raster::kTileSize) {}
+        tiles_x_((image.width + raster::kTileSize - 1) / raster::kTileSize),
+        isa_(isa) {}
   void tile_done(const raster::TileView& t) const override {
     static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "colour rows are copied as floats");
     int64_t bad = -1;
@@ -393,11 +395,10 @@ class ImageTileSink : public raster::TileSink {
         size_t(t.y0 / raster::kTileSize) * size_t(tiles_x_) + size_t(t.x0 / raster::kTileSize);
     if (t.uniform) {  // every pixel the clear colour: its first bad channel at (x0, y0)
       const glm::vec4 c = t.uniform->color;
-      for (int32_t y = t.y0; y < t.y1; ++y) {
-        float* row = &image_.pixels[(size_t(y) * size_t(image_.width) + size_t(t.x0)) * 4];
-        for (size_t q = 0; q < n; q += 4)
-          row[q] = c.r, row[q + 1] = c.g, row[q + 2] = c.b, row[q + 3] = c.a;
-      }
+      const float rgba[4] = {c.r, c.g, c.b, c.a};
+      for (int32_t y = t.y0; y < t.y1; ++y)
+        fill_pixels(&image_.pixels[(size_t(y) * size_t(image_.width) + size_t(t.x0)) * 4],
+                    size_t(t.x1 - t.x0), rgba, isa_);
       for (int k = 0; k < 4 && bad < 0; ++k)
         if (!std::isfinite(c[k]))
           bad = int64_t((size_t(t.y0) * size_t(image_.width) + size_t(t.x0)) * 4 + size_t(k));
@@ -407,7 +408,7 @@ class ImageTileSink : public raster::TileSink {
     for (int32_t y = t.y0; y < t.y1; ++y) {
       const size_t begin = (size_t(y) * size_t(image_.width) + size_t(t.x0)) * 4;
       const float* row = &t.color[size_t(y - t.y0) * t.stride].x;
-      if (!copy_and_find_nonfinite(row, &image_.pixels[begin], n) || bad >= 0) continue;
+      if (!copy_and_find_nonfinite(row, &image_.pixels[begin], n, isa_) || bad >= 0) continue;
       for (size_t q = 0; q < n; ++q)
         if (!std::isfinite(row[q])) {
           bad = int64_t(begin + q);
@@ -421,6 +422,7 @@ class ImageTileSink : public raster::TileSink {
   Image& image_;
   std::vector<int64_t>& first_bad_;
   int tiles_x_;
+  VectorIsa isa_;  // of the rows' copy and fill (the same bits either way)
 };
 
 }  // namespace
@@ -514,7 +516,8 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
     std::vector<int64_t>& first_bad = buf.first_bad;
     first_bad.assign(size_t(tiles_x) * tiles_y, -1);
     raster::DrawStats stats[2];
-    renderer.draw_tiles(calls, call_count, width, height, ImageTileSink(image, first_bad), stats);
+    renderer.draw_tiles(calls, call_count, width, height,
+                        ImageTileSink(image, first_bad, renderer.isa()), stats);
     result.stats = stats[0];
     if (call_count == 2) result.highlight_stats = stats[1];
     // Base pass, highlight pass and the copy into the image, drawn together.
@@ -642,7 +645,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
     bool any_bad = false;
     if (kinds.empty()) {  // RGBA only: the colour rows are the image rows
       any_bad = copy_and_find_nonfinite(&color.color[begin].x, &image.pixels[begin * 4],
-                                        (end - begin) * 4);
+                                        (end - begin) * 4, renderer_.isa());
     } else {
       for (size_t i = begin; i < end; ++i) {
         float* px = &image.pixels[i * nc];
@@ -671,7 +674,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
     }
     const float* values = &image.pixels[begin * nc];
     const size_t count = (end - begin) * nc;
-    if (!kinds.empty()) any_bad = copy_and_find_nonfinite(values, nullptr, count);
+    if (!kinds.empty()) any_bad = copy_and_find_nonfinite(values, nullptr, count, renderer_.isa());
     if (any_bad)
       for (size_t q = 0; q < count; ++q)
         if (!std::isfinite(values[q])) {

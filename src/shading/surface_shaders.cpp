@@ -114,7 +114,7 @@ struct Lanes {
 }  // namespace sse2
 
 #if GLINT_AVX2_SHADERS
-// The same kernel eight AVX2 lanes wide, for CPUs that have AVX2 (raster::best_vector_isa).
+// The same kernel eight AVX2 lanes wide, for CPUs that have AVX2 (best_vector_isa).
 #pragma GCC push_options
 #pragma GCC target("avx2")
 namespace avx2 {
@@ -145,7 +145,7 @@ void shade_phong_soa(const SurfaceUniforms& u, const FragmentBatch& in, glm::vec
   const ShaderLight* lights = u.lights.data();
   const int light_count = int(u.lights.size());
 #if GLINT_AVX2_SHADERS
-  if (in.isa == raster::VectorIsa::kAvx2)
+  if (in.isa == VectorIsa::kAvx2)
     return avx2::shade(u.material, lights, light_count, u.view.orthographic, eye, to_eye, in,
                        color);
 #endif

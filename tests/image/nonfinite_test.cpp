@@ -1,4 +1,4 @@
-// The non-finite scan that guards every image glint writes.
+// The image rows' copy with its non-finite scan, and their fill.
 #include <doctest/doctest.h>
 
 #include <cfloat>
@@ -8,11 +8,20 @@
 #include <limits>
 #include <vector>
 
+#include "glint/image/fill_pixels.h"
 #include "glint/image/nonfinite.h"
 
 using glint::copy_and_find_nonfinite;
+using glint::VectorIsa;
 
 namespace {
+
+// Both builds of the scan, where the CPU has the wide one.
+std::vector<VectorIsa> isas() {
+  std::vector<VectorIsa> all = {VectorIsa::kBaseline};
+  if (glint::best_vector_isa() == VectorIsa::kAvx2) all.push_back(VectorIsa::kAvx2);
+  return all;
+}
 
 float from_bits(uint32_t b) {
   float f;
@@ -30,15 +39,17 @@ TEST_CASE("copy_and_find_nonfinite: every kind of NaN and Inf, at every position
                        from_bits(0xffffffffu),
                        std::numeric_limits<float>::infinity(),
                        -std::numeric_limits<float>::infinity()};
-  // Lengths around the 4-wide loop's edges, so that the tail and every lane are tried.
-  for (size_t n : {1, 3, 4, 5, 8, 13, 64}) {
-    for (size_t at = 0; at < n; ++at) {
-      for (float b : bad) {
-        std::vector<float> src(n, 0.5f), dst(n, 7.0f);
-        src[at] = b;
-        CHECK(copy_and_find_nonfinite(src.data(), dst.data(), n));
-        CHECK(copy_and_find_nonfinite(src.data(), nullptr, n));
-        CHECK(std::memcmp(src.data(), dst.data(), n * sizeof(float)) == 0);  // bits copied
+  // Lengths around the 4- and 8-wide loops' edges, so that the tail and every lane are tried.
+  for (VectorIsa isa : isas()) {
+    for (size_t n : {1, 3, 4, 5, 7, 8, 9, 13, 16, 17, 64}) {
+      for (size_t at = 0; at < n; ++at) {
+        for (float b : bad) {
+          std::vector<float> src(n, 0.5f), dst(n, 7.0f);
+          src[at] = b;
+          CHECK(copy_and_find_nonfinite(src.data(), dst.data(), n, isa));
+          CHECK(copy_and_find_nonfinite(src.data(), nullptr, n, isa));
+          CHECK(std::memcmp(src.data(), dst.data(), n * sizeof(float)) == 0);  // bits copied
+        }
       }
     }
   }
@@ -56,10 +67,34 @@ TEST_CASE("copy_and_find_nonfinite: finite extremes pass and are copied bit for 
                         1.0f,
                         -3.5f,
                         1e30f};
-  for (size_t n : {0, 1, 4, 11, 33}) {
-    std::vector<float> src(n), dst(n, 9.0f);
-    for (size_t i = 0; i < n; ++i) src[i] = good[i % (sizeof good / sizeof good[0])];
-    CHECK_FALSE(copy_and_find_nonfinite(src.data(), dst.data(), n));
-    CHECK(std::memcmp(src.data(), dst.data(), n * sizeof(float)) == 0);
+  for (VectorIsa isa : isas()) {
+    for (size_t n : {0, 1, 4, 8, 11, 33}) {
+      std::vector<float> src(n), dst(n + 1, 9.0f);
+      for (size_t i = 0; i < n; ++i) src[i] = good[i % (sizeof good / sizeof good[0])];
+      CHECK_FALSE(copy_and_find_nonfinite(src.data(), dst.data(), n, isa));
+      CHECK(std::memcmp(src.data(), dst.data(), n * sizeof(float)) == 0);
+      CHECK(dst[n] == 9.0f);  // nothing past the end
+    }
+  }
+}
+
+TEST_CASE("fill_pixels: every pixel of the row gets the value's bits, and nothing beside it") {
+  // A NaN with a payload and a negative zero: a copy of bits, not of values.
+  const float rgba[4] = {from_bits(0x7fc01234u), -0.0f, FLT_MAX, from_bits(1u)};
+  for (VectorIsa isa : isas()) {
+    for (size_t n : {0, 1, 2, 3, 5, 8, 63, 64}) {
+      // Row at offset 4 of a buffer with a guard pixel on either side.
+      std::vector<float> buf(4 * (n + 2), 5.0f);
+      glint::fill_pixels(buf.data() + 4, n, rgba, isa);
+      for (size_t i = 0; i < n + 2; ++i)
+        for (int k = 0; k < 4; ++k) {
+          const bool inside = i >= 1 && i <= n;
+          uint32_t got, want;
+          const float expect = inside ? rgba[k] : 5.0f;
+          std::memcpy(&got, &buf[4 * i + size_t(k)], 4);
+          std::memcpy(&want, &expect, 4);
+          CHECK(got == want);
+        }
+    }
   }
 }

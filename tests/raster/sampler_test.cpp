@@ -8,6 +8,8 @@
 #include "glint/raster/sampler.h"
 
 using namespace glint::raster;
+using glint::best_vector_isa;
+using glint::VectorIsa;
 
 namespace {
 

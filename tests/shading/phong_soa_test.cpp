@@ -34,9 +34,9 @@ TEST_CASE("Phong SoA shader equals blinn_phong bit for bit, k_s = 0 included, SS
   std::uniform_real_distribution<float> u(-1, 1);
   int compared = 0, zero_spec_lit = 0;
   // The baseline (SSE2, four lanes) kernel and, where the CPU has it, the AVX2 one (eight).
-  std::vector<raster::VectorIsa> isas = {raster::VectorIsa::kBaseline};
-  if (raster::best_vector_isa() == raster::VectorIsa::kAvx2)
-    isas.push_back(raster::VectorIsa::kAvx2);
+  std::vector<VectorIsa> isas = {VectorIsa::kBaseline};
+  if (best_vector_isa() == VectorIsa::kAvx2)
+    isas.push_back(VectorIsa::kAvx2);
   else
     MESSAGE("this CPU has no AVX2: only the baseline kernel is checked");
   for (float ks : {0.5f, 0.0f, -0.0f})
@@ -78,7 +78,7 @@ TEST_CASE("Phong SoA shader equals blinn_phong bit for bit, k_s = 0 included, SS
             // Lanes past `count` hold garbage, as the rasterizer leaves them.
             for (int i = count; i < B; ++i)
               for (int k = 0; k < 6; ++k) soa[k * B + i] = i % 2 ? NAN : -1e30f;
-            for (raster::VectorIsa isa : isas) {
+            for (VectorIsa isa : isas) {
               raster::FragmentBatch batch;
               batch.count = count;
               batch.varyings_soa = soa;
@@ -111,9 +111,9 @@ TEST_CASE("Phong with k_s = 0 has no specular term: an undefined H (L = -V) stay
   // with k_s = +-0 there is no term, so the colour is the ambient and diffuse ones, in the
   // scalar function and in both lane kernels alike.
   constexpr int B = raster::kFragmentBatch;
-  std::vector<raster::VectorIsa> isas = {raster::VectorIsa::kBaseline};
-  if (raster::best_vector_isa() == raster::VectorIsa::kAvx2)
-    isas.push_back(raster::VectorIsa::kAvx2);
+  std::vector<VectorIsa> isas = {VectorIsa::kBaseline};
+  if (best_vector_isa() == VectorIsa::kAvx2)
+    isas.push_back(VectorIsa::kAvx2);
   for (float ks : {0.5f, 0.0f, -0.0f}) {
     SurfaceUniforms uni;
     uni.material.k_s = ks;
@@ -136,7 +136,7 @@ TEST_CASE("Phong with k_s = 0 has no specular term: an undefined H (L = -V) stay
     PhongPixelShader shader(uni);
     alignas(64) float soa[raster::kMaxVaryings * B] = {};
     for (int k = 0; k < 3; ++k) soa[k * B] = p[k], soa[(3 + k) * B] = n[k];
-    for (raster::VectorIsa isa : isas) {
+    for (VectorIsa isa : isas) {
       raster::FragmentBatch batch;
       batch.count = 1;
       batch.varyings_soa = soa;

@@ -7,11 +7,15 @@
 
 #include <cstddef>
 
+#include "glint/core/vector_isa.h"
+
 namespace glint {
 
 // Copies src[0, n) to dst[0, n) (skipped when dst is nullptr; the ranges must not overlap)
-// and returns whether any of the n values is non-finite. One branch-free pass, SSE2 where the
-// target has it: the check costs no more than the copy.
-bool copy_and_find_nonfinite(const float* src, float* dst, size_t n);
+// and returns whether any of the n values is non-finite. One branch-free pass, 4 floats at a
+// time with SSE2, 8 with isa == kAvx2 (the same copy and answer): the check costs no more
+// than the copy.
+bool copy_and_find_nonfinite(const float* src, float* dst, size_t n,
+                             VectorIsa isa = VectorIsa::kBaseline);
 
 }  // namespace glint

@@ -38,7 +38,7 @@
 #include <glm/vec4.hpp>
 
 #include "glint/core/parallel.h"
-#include "glint/raster/vector_isa.h"
+#include "glint/core/vector_isa.h"
 
 namespace glint::raster {
 

@@ -26,7 +26,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
-#include "glint/raster/vector_isa.h"
+#include "glint/core/vector_isa.h"
 
 namespace glint::raster {
 

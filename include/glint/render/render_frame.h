@@ -102,8 +102,8 @@ class FrameRenderer {
 
   // The per-fragment kernels' instruction set (raster::Renderer::set_isa): the same image
   // either way; for timing the two and for ports that want the baseline's loops.
-  void set_isa(raster::VectorIsa isa) { renderer_.set_isa(isa); }
-  raster::VectorIsa isa() const { return renderer_.isa(); }
+  void set_isa(VectorIsa isa) { renderer_.set_isa(isa); }
+  VectorIsa isa() const { return renderer_.isa(); }
 
  private:
   struct Buffers;
