@@ -1,5 +1,6 @@
 #include "cli/args.h"
 
+#include <cctype>
 #include <charconv>
 #include <sstream>
 
@@ -10,6 +11,15 @@ const OptionSpec* find_option(const CommandSpec& spec, const std::string& name) 
   for (const auto& o : spec.options)
     if (o.name == name) return &o;
   return nullptr;
+}
+
+// Whether path ends in ext (".exr"), in any case.
+bool has_extension(const std::string& path, const std::string& ext) {
+  if (path.size() < ext.size()) return false;
+  for (size_t i = 0; i < ext.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(path[path.size() - ext.size() + i])) != ext[i])
+      return false;
+  return true;
 }
 
 bool parse_int(const std::string& text, long long& out) {
@@ -50,6 +60,9 @@ Args Args::parse(const CommandSpec& spec, int argc, char** argv, int first) {
         if (i + 1 >= argc) throw UsageError(prefix + name + " needs a value (" + o->value + ")");
         value = argv[++i];
       }
+      if (!o->extension.empty() && !has_extension(value, o->extension))
+        throw UsageError(prefix + name + " " + value + ": the file is written as " +
+                         o->extension.substr(1) + ", so its name must end in " + o->extension);
       auto& slot = args.values_[name];
       if (!slot.empty() && !o->repeatable) throw UsageError(prefix + name + " given twice");
       slot.push_back(value);

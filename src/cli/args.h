@@ -22,6 +22,9 @@ struct OptionSpec {
   std::string value;  // placeholder shown in help ("N"), empty for a flag
   std::string help;
   bool repeatable = false;  // value options only: every occurrence is kept
+  // An output file whose format is fixed (".exr"): its name must end in this, in any case.
+  // A name that says another format is a mistake, refused before any work is done.
+  std::string extension = {};
 };
 
 struct CommandSpec {

@@ -42,9 +42,9 @@ const CommandSpec kSpec{
      {"--solver", "direct|iterative",
       "Eigen's 3x3 eigensolver: closed form (default) or iterative QR (the reference)"},
      {"--compare", "cgal", "also estimate with CGAL's jet fitting (degrees 2 and 4) and compare"},
-     {"--csv", "OUT", "one row per vertex (mesh coordinates)"},
-     {"--ply", "OUT", "the mesh with the fields as vertex properties"},
-     {"--png", "OUT", "picture: colour by mean curvature, lines along e_max"},
+     {"--csv", "OUT.csv", "one row per vertex (mesh coordinates)", false, ".csv"},
+     {"--ply", "OUT.ply", "the mesh with the fields as vertex properties", false, ".ply"},
+     {"--png", "OUT.png", "picture: colour by mean curvature, lines along e_max", false, ".png"},
      {"--resolution", "UxV", "tessellation of a procedural:KIND mesh"},
      {"--threads", "N", "worker threads (default: all cores); results do not depend on it"}}};
 

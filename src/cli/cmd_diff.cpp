@@ -41,7 +41,8 @@ const CommandSpec kSpec{
         {"--channels", "LIST", "compare only these channels, by name (R,G,B); each must exist"},
         {"--allow-nonfinite", "", "accept NaN/Inf where both images hold the same at one place"},
         {"--json", "", "print the result as one JSON object"},
-        {"-o", "heat.png", "write a heat map of the per-pixel max-channel error (PNG)"},
+        {"-o", "heat.png", "write a heat map of the per-pixel max-channel error (PNG)", false,
+         ".png"},
         {"--heat-scale", "S", "error drawn at the top of the heat map (default: max error)"},
     }};
 

@@ -23,8 +23,8 @@ const CommandSpec kSpec{
     1,
     1,
     {
-        {"-o", "OUT.exr", "output EXR (float32 RGBA + AOV channels, ZIP)"},
-        {"--png", "OUT.png", "also write the sRGB-encoded 8-bit image"},
+        {"-o", "OUT.exr", "output EXR (float32 RGBA + AOV channels, ZIP)", false, ".exr"},
+        {"--png", "OUT.png", "also write the sRGB-encoded 8-bit image", false, ".png"},
         {"--threads", "N", "worker threads (default: all cores); output is identical for any N"},
         {"--size", "WxH", "override the scene's image size"},
         {"--frame", "K", "animation frame to render (default 0)"},

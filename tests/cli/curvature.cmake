@@ -17,6 +17,8 @@ glint_cli_test(curvature-bad-compare 2 "--compare takes 'cgal'"
 glint_cli_test(curvature-bad-procedural 2 "unknown procedural surface"
   curvature procedural:teapot)
 glint_cli_test(curvature-no-mesh 2 "missing argument" curvature)
+glint_cli_test(curvature-ply-not-ply 2 "--ply test-out/curvature.obj: the file is written as ply"
+  curvature procedural:torus --ply test-out/curvature.obj)
 glint_cli_test(curvature-solver-iterative 0 "signed dihedral, iterative eigensolver"
   curvature procedural:torus --solver iterative)
 glint_cli_test(curvature-bad-solver 2 "--solver takes 'direct' or 'iterative'"

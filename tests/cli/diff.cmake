@@ -36,6 +36,8 @@ if(TARGET test_diff AND TARGET glint)
   glint_diff_test(extra-channel 3 "only in B: A" ${D}/ref.exr ${D}/rgba.exr)
   glint_diff_test(channels-option 0 "^PASS" ${D}/ref.exr ${D}/rgba.exr --channels R,G,B)
   glint_diff_test(channels-missing 3 "channel A missing in A" ${D}/ref.exr ${D}/rgba.exr --channels A)
+  glint_diff_test(heat-map-not-png 2 "-o .*heat.exr: the file is written as png, so its name must end in .png"
+                  ${D}/ref.exr ${D}/same.exr -o ${D}/heat.exr)
   glint_diff_test(missing-file 4 "^FILE ERROR: .*nope.exr: no such file" ${D}/ref.exr ${D}/nope.exr)
   glint_diff_test(junk-file 4 "^FILE ERROR: .*junk.exr" ${D}/junk.exr ${D}/ref.exr)
   glint_diff_test(json 2 "\"verdict\": \"FAIL\"" ${D}/ref.exr ${D}/one-pixel.exr --json)
