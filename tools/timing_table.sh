@@ -3,20 +3,21 @@
 # table"): `glint bench` on scenes/table_*.json, RUNS runs per scene and size, 2 threads.
 #
 # usage: tools/timing_table.sh [--runs N] [--frames F] [--threads T] [--sizes "512x512 ..."]
-#                              [--scenes "sphere knot head mannequin"] [--glint BIN]
+#                              [--scenes "sphere knot6 knot head mannequin"] [--glint BIN]
 #                              [--baseline OLD_BIN]
 #
 # With --baseline, every run of BIN is followed by the same run of OLD_BIN, so that both see the
 # same swings of the machine's speed (this project's VM runs at two speeds, minutes at a time);
 # the ratio is then the median of the per-pair ratios, the only comparison such a machine
 # supports. Prints a Markdown table: per scene and size the median, fastest and slowest frame
-# (ms), the median FPS, how many runs beat the paper's FPS (GeForce 7800: sphere 2164, knot 808,
-# angel 418 for the head, Carlos 147 for the mannequin), and with a baseline its median and
+# (ms), the median FPS, how many runs beat the paper's FPS (GeForce 7800: sphere 2164; knot 808
+# with 6 regions, for knot6, and 750 with 7, for knot; angel 418 for the head, Carlos 147 for
+# the mannequin), and with a baseline its median and
 # the paired ratio. Progress on stderr. Defaults: 7 runs of 20 frames, 512x512 and 1024x1024,
 # build/glint. The head and mannequin need the meshes tools/setup.sh extracts.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-runs=7 frames=20 threads=2 sizes="512x512 1024x1024" scenes="sphere knot head mannequin"
+runs=7 frames=20 threads=2 sizes="512x512 1024x1024" scenes="sphere knot6 knot head mannequin"
 bin="$root/build/glint" baseline=""
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -57,7 +58,9 @@ done
 python3 - "$work" "$sizes" "$scenes" "$runs" "$baseline" <<'PY'
 import statistics, sys
 work, sizes, scenes, runs, baseline = sys.argv[1], sys.argv[2].split(), sys.argv[3].split(), int(sys.argv[4]), sys.argv[5]
-paper = {"sphere": 2164, "knot": 808, "head": 418, "mannequin": 147}
+# The paper's row for each scene: its knot has 6 regions in one row and 7 in the other, as
+# table_knot6 and table_knot do.
+paper = {"sphere": 2164, "knot6": 808, "knot": 750, "head": 418, "mannequin": 147}
 head = ("| scene | faces | regions | size | median ms | fastest | slowest | median FPS | "
         "paper FPS | runs beating it |")
 rule = "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|"
