@@ -3,7 +3,7 @@
 # table"): `glint bench` on scenes/table_*.json, RUNS runs per scene and size, 2 threads.
 #
 # usage: tools/timing_table.sh [--runs N] [--frames F] [--threads T] [--sizes "512x512 ..."]
-#                              [--scenes "sphere knot6 knot head mannequin"] [--glint BIN]
+#                              [--scenes "sphere knot6 knot head head2 mannequin"] [--glint BIN]
 #                              [--baseline OLD_BIN]
 #
 # With --baseline, every run of BIN is followed by the same run of OLD_BIN, so that both see the
@@ -11,13 +11,14 @@
 # the ratio is then the median of the per-pair ratios, the only comparison such a machine
 # supports. Prints a Markdown table: per scene and size the median, fastest and slowest frame
 # (ms), the median FPS, how many runs beat the paper's FPS (GeForce 7800: sphere 2164; knot 808
-# with 6 regions, for knot6, and 750 with 7, for knot; angel 418 for the head, Carlos 147 for
-# the mannequin), and with a baseline its median and
+# with 6 regions, for knot6, and 750 with 7, for knot; the angel's 418 (19 regions) for the
+# head, with 13, and head2, with 21; Carlos 147 for the mannequin), and with a baseline its
+# median and
 # the paired ratio. Progress on stderr. Defaults: 7 runs of 20 frames, 512x512 and 1024x1024,
 # build/glint. The head and mannequin need the meshes tools/setup.sh extracts.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-runs=7 frames=20 threads=2 sizes="512x512 1024x1024" scenes="sphere knot6 knot head mannequin"
+runs=7 frames=20 threads=2 sizes="512x512 1024x1024" scenes="sphere knot6 knot head head2 mannequin"
 bin="$root/build/glint" baseline=""
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -60,7 +61,7 @@ import statistics, sys
 work, sizes, scenes, runs, baseline = sys.argv[1], sys.argv[2].split(), sys.argv[3].split(), int(sys.argv[4]), sys.argv[5]
 # The paper's row for each scene: its knot has 6 regions in one row and 7 in the other, as
 # table_knot6 and table_knot do.
-paper = {"sphere": 2164, "knot6": 808, "knot": 750, "head": 418, "mannequin": 147}
+paper = {"sphere": 2164, "knot6": 808, "knot": 750, "head": 418, "head2": 418, "mannequin": 147}
 head = ("| scene | faces | regions | size | median ms | fastest | slowest | median FPS | "
         "paper FPS | runs beating it |")
 rule = "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|"
