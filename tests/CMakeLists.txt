@@ -15,3 +15,15 @@ file(GLOB cli_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cli/*.cmake)
 foreach(f ${cli_tests})
   include(${f})
 endforeach()
+
+# Allocation counts (tests/allocations): a program of its own, because it replaces the global
+# operator new with one that counts, in place of glint_large_pages'.
+file(GLOB allocation_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/allocations/*.cpp)
+if(allocation_tests)
+  add_executable(test_allocations ${allocation_tests} ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp)
+  set_target_properties(test_allocations PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_include_directories(test_allocations PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(test_allocations PRIVATE glint_highlight doctest::doctest)
+  doctest_discover_tests(test_allocations TEST_PREFIX "allocations: "
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()

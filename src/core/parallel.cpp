@@ -60,7 +60,7 @@ ThreadPool::~ThreadPool() {
   for (auto& w : workers_) w.join();
 }
 
-void ThreadPool::run(int64_t chunks, const std::function<void(int64_t)>& task) {
+void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
   if (chunks <= 0) return;
   if (workers_.empty() || chunks == 1) {
     // As with workers: every chunk runs, then the lowest failing one's exception.
@@ -81,7 +81,7 @@ void ThreadPool::run(int64_t chunks, const std::function<void(int64_t)>& task) {
   finished_.store(0, std::memory_order_relaxed);
   {
     std::lock_guard lock(mutex_);
-    task_ = &task;
+    task_ = task;
     chunks_ = chunks;
     error_chunk_ = -1;
     error_ = nullptr;
@@ -105,11 +105,11 @@ void ThreadPool::run(int64_t chunks, const std::function<void(int64_t)>& task) {
   // out before the blocks are reused by the next run.
   while (!poll_for(poll_, [&] { return active_.load(std::memory_order_acquire) == 0; }))
     std::this_thread::yield();
-  task_ = nullptr;
+  task_ = {};
   if (error_) std::rethrow_exception(error_);
 }
 
-void ThreadPool::execute(int64_t chunk, const std::function<void(int64_t)>& task) {
+void ThreadPool::execute(int64_t chunk, FunctionRef<void(int64_t)> task) {
   try {
     task(chunk);
   } catch (...) {
@@ -120,7 +120,7 @@ void ThreadPool::execute(int64_t chunk, const std::function<void(int64_t)>& task
   if (finished_.fetch_add(1, std::memory_order_acq_rel) + 1 == chunks_) finished_.notify_all();
 }
 
-void ThreadPool::participate(int self, const std::function<void(int64_t)>& task) {
+void ThreadPool::participate(int self, FunctionRef<void(int64_t)> task) {
   // Own block first, front to back.
   std::atomic<uint64_t>& mine = blocks_[self].range;
   uint64_t r = mine.load(std::memory_order_acquire);
@@ -160,9 +160,9 @@ void ThreadPool::worker_loop(int self) {
     seen = generation_.load(std::memory_order_relaxed);
     if (!open_) continue;  // that run finished before this worker got here
     active_.fetch_add(1, std::memory_order_relaxed);
-    const auto* task = task_;
+    const FunctionRef<void(int64_t)> task = task_;
     lock.unlock();
-    participate(self, *task);
+    participate(self, task);
     active_.fetch_sub(1, std::memory_order_release);
   }
 }

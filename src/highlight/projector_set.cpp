@@ -7,9 +7,12 @@ void make_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjace
                            const std::vector<SpecularPoint>& points, int32_t light_index,
                            const HighlightSettings& settings, ThreadPool& pool,
                            RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
-                           const std::function<void(SpecularPoint&)>& adjust) {
+                           FunctionRef<void(SpecularPoint&)> adjust) {
   const size_t first = out->size();
   out->resize(first + points.size());
+  // The lists in projector order, here rather than in the tasks: with recycle_projectors'
+  // reverse order, projector k gets the list projector k had the frame before.
+  for (size_t k = 0; k < points.size(); ++k) (*out)[first + k].triangles = workspaces.take_list();
   pool.run(int64_t(points.size()), [&](int64_t k) {
     HighlightProjector& hp = (*out)[first + size_t(k)];
     hp.light = light_index;
@@ -21,6 +24,16 @@ void make_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjace
                                     settings.restriction, *workspace, &hp.triangles);
     workspaces.give_back(std::move(workspace));
   });
+}
+
+void recycle_projectors(std::vector<HighlightProjector>* projectors,
+                        RestrictionWorkspaces& workspaces) {
+  // Last first: take_list hands back the last given, so the next frame's projector k (in
+  // make_light_projectors' order) gets this frame's projector k's list, whose capacity a
+  // frame like this one needs.
+  for (auto hp = projectors->rbegin(); hp != projectors->rend(); ++hp)
+    workspaces.give_back_list(std::move(hp->triangles));
+  projectors->clear();
 }
 
 void build_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjacency,

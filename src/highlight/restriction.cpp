@@ -23,6 +23,21 @@ void RestrictionWorkspaces::give_back(std::unique_ptr<RestrictionWorkspace> work
   free_.push_back(std::move(workspace));
 }
 
+std::vector<int32_t> RestrictionWorkspaces::take_list() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (free_lists_.empty()) return {};
+  std::vector<int32_t> list = std::move(free_lists_.back());
+  free_lists_.pop_back();
+  list.clear();
+  return list;
+}
+
+void RestrictionWorkspaces::give_back_list(std::vector<int32_t> list) {
+  if (list.capacity() == 0) return;  // nothing to keep
+  std::lock_guard<std::mutex> lock(mutex_);
+  free_lists_.push_back(std::move(list));
+}
+
 bool triangle_overlaps_box(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                            const glm::dvec3& centre, const glm::dvec3& half) {
   const glm::dvec3 v[3] = {a - centre, b - centre, c - centre};

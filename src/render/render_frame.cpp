@@ -277,13 +277,13 @@ void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
     result.times.point_search += point_stats.search_ms;
     t0 = Clock::now();
     const size_t first = result.projectors.size();
-    std::function<void(highlight::SpecularPoint&)> orient;
-    if (!desc.fallback_reference_given)
-      orient = [&](highlight::SpecularPoint& p) {
-        orient_by_camera(prepared_.mesh, res, reference, p);
-      };
-    highlight::make_light_projectors(prepared_.mesh, res.adjacency, points, int32_t(i), settings,
-                                     pool_, buffers_->walks, &result.projectors, orient);
+    const auto orient = [&](highlight::SpecularPoint& p) {
+      orient_by_camera(prepared_.mesh, res, reference, p);
+    };
+    highlight::make_light_projectors(
+        prepared_.mesh, res.adjacency, points, int32_t(i), settings, pool_, buffers_->walks,
+        &result.projectors,
+        desc.fallback_reference_given ? FunctionRef<void(highlight::SpecularPoint&)>() : orient);
     for (size_t k = first; k < result.projectors.size(); ++k)
       result.triangles_visited += result.projectors[k].visited;
     if (desc.one_per_region) keep_one_per_region(result.projectors, first);
@@ -460,7 +460,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   result.times = {};
   renderer.reset_stats();
   if (!request.draw) {
-    result.projectors.clear();
+    highlight::recycle_projectors(&result.projectors, buffers_->walks);
     result.triangles_visited = 0;
     result.image = Image();
     if (scene.highlights) find_projectors(uniforms.world_from_object, camera, result);
@@ -484,7 +484,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
       prepared.mesh, gouraud ? static_cast<const raster::VertexShader&>(gouraud_vs) : surface_vs,
       base_ps);
   base_call.clear_first = &base_clear;
-  result.projectors.clear();
+  highlight::recycle_projectors(&result.projectors, buffers_->walks);
   result.triangles_visited = 0;
   result.highlight_stats = {};
 

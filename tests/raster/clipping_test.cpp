@@ -1,6 +1,7 @@
 // Clipping: near, far, the eye plane (w <= 0), and enormous triangles in the guard band.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "glint/raster/fixed_point.h"

@@ -23,11 +23,12 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
+
+#include "glint/core/function_ref.h"
 
 namespace glint {
 
@@ -47,7 +48,7 @@ class ThreadPool {
   // a stolen chunk, are unspecified and must not matter. Rethrows the exception of the
   // lowest-numbered chunk that threw, after all chunks finish. Not reentrant: a task must not
   // call run() on the same pool.
-  void run(int64_t chunks, const std::function<void(int64_t chunk)>& task);
+  void run(int64_t chunks, FunctionRef<void(int64_t chunk)> task);
 
  private:
   // One participant's block, packed as (end << 32) | next, claimed by compare-and-swap: the
@@ -57,8 +58,8 @@ class ThreadPool {
     std::atomic<uint64_t> range{0};
   };
 
-  void participate(int self, const std::function<void(int64_t)>& task);
-  void execute(int64_t chunk, const std::function<void(int64_t)>& task);
+  void participate(int self, FunctionRef<void(int64_t)> task);
+  void execute(int64_t chunk, FunctionRef<void(int64_t)> task);
   void worker_loop(int self);
 
   int size_ = 1;
@@ -70,7 +71,7 @@ class ThreadPool {
   std::atomic<int> active_{0};                       // workers inside the open run
   std::mutex mutex_;  // guards the fields below, joining a run, and the sleep of workers
   std::condition_variable wake_;
-  const std::function<void(int64_t)>* task_ = nullptr;
+  FunctionRef<void(int64_t)> task_;  // the open run's task
   int64_t chunks_ = 0;
   bool open_ = false;  // a run is in progress and workers may join it
   bool stop_ = false;
@@ -81,7 +82,7 @@ class ThreadPool {
 // Calls body(begin, end) over [0, n) in chunks of `grain` elements (the last may be
 // shorter). Chunk boundaries depend on n and grain only.
 inline void parallel_for(ThreadPool& pool, int64_t n, int64_t grain,
-                         const std::function<void(int64_t begin, int64_t end)>& body) {
+                         FunctionRef<void(int64_t begin, int64_t end)> body) {
   if (n <= 0) return;
   if (grain < 1) grain = 1;
   const int64_t chunks = (n + grain - 1) / grain;

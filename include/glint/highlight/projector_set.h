@@ -28,11 +28,11 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "glint/core/function_ref.h"
 #include "glint/core/parallel.h"
 #include "glint/highlight/principal_frames.h"
 #include "glint/highlight/projector.h"
@@ -59,13 +59,21 @@ struct HighlightSettings {
 
 // One projector per point, appended to *out in the points' order: `adjust` (when set) may
 // change the point first (the render driver orients umbilic points by the camera), then
-// make_projector and restrict_projector. The points run side by side on `pool`, one task
-// each; each result depends on its own point only, so *out is the same on any pool.
+// make_projector and restrict_projector, whose kept list comes from workspaces.take_list().
+// The points run side by side on `pool`, one task each; each result depends on its own point
+// only, so *out is the same on any pool.
 void make_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
                            const std::vector<SpecularPoint>& points, int32_t light_index,
                            const HighlightSettings& settings, ThreadPool& pool,
                            RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
-                           const std::function<void(SpecularPoint&)>& adjust = {});
+                           FunctionRef<void(SpecularPoint&)> adjust = {});
+
+// Empties *projectors, giving each one's kept list back to workspaces for the next frame's
+// walks (RestrictionWorkspaces::take_list), in an order that hands projector k's list to the
+// next frame's projector k: a frame with the projectors of the frame before then allocates
+// nothing in make_light_projectors (tests/allocations).
+void recycle_projectors(std::vector<HighlightProjector>* projectors,
+                        RestrictionWorkspaces& workspaces);
 
 // find_specular_points, then make_light_projectors: the projectors of one light (index
 // light_index) appended to *out, in increasing seed triangle order.

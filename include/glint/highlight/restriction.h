@@ -60,6 +60,9 @@ class RestrictionWorkspace {
 // Workspaces for walks that run side by side (one per projector, on a ThreadPool): a walk
 // takes one that is free, or a new one, and gives it back. Kept across frames, so once there
 // is one per thread a frame allocates none. Which walk gets which never reaches a result.
+// The same for the walks' output lists: a list given back keeps its capacity, and
+// restrict_projector reuses a list's capacity, so once a frame's projectors have given their
+// lists back the next frame's walks allocate nothing either.
 class RestrictionWorkspaces {
  public:
   RestrictionWorkspaces() = default;
@@ -67,10 +70,16 @@ class RestrictionWorkspaces {
   RestrictionWorkspaces& operator=(const RestrictionWorkspaces&) = delete;
   std::unique_ptr<RestrictionWorkspace> take();
   void give_back(std::unique_ptr<RestrictionWorkspace> workspace);
+  // An empty list: the one given back last (with its capacity), or a new one. Unlike the
+  // workspaces, lists are taken in a fixed order (make_light_projectors takes them before its
+  // tasks run), so that a list goes back to the projector that needed its capacity.
+  std::vector<int32_t> take_list();
+  void give_back_list(std::vector<int32_t> list);
 
  private:
   std::mutex mutex_;
   std::vector<std::unique_ptr<RestrictionWorkspace>> free_;
+  std::vector<std::vector<int32_t>> free_lists_;
 };
 
 // Does the closed triangle (a, b, c) overlap the closed box centre +- half? Exact
