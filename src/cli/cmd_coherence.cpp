@@ -1,5 +1,5 @@
 // glint coherence -- how smoothly highlights move across the frames of an animation
-// (paper Fig. 8, method.md §9): projectors are matched frame to frame, chained into tracks,
+// (paper Fig. 8, docs/method.md §9): projectors are matched frame to frame, chained into tracks,
 // and each track is measured in screen space.
 #include <cmath>
 #include <iostream>

@@ -1,8 +1,7 @@
-// glint curvature -- principal curvatures of a mesh (method.md §1), as numbers (summary, CSV,
+// glint curvature -- principal curvatures of a mesh (docs/method.md §1), as numbers (summary, CSV,
 // PLY), as a picture (PNG: colour by mean curvature, short lines along e_max), and checked
 // against CGAL's jet fitting (--compare cgal).
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -10,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include <OpenImageIO/imageio.h>
 #include <glm/geometric.hpp>
-#include <glm/vec2.hpp>
 
 #include "cli/commands.h"
+#include "cli/curvature_picture.h"
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
+#include "glint/core/stopwatch.h"
 #include "glint/curvature/curvature_report.h"
 #include "glint/curvature/curvature_tensor.h"
 #include "glint/curvature/jet_fitting.h"
@@ -47,16 +46,6 @@ const CommandSpec kSpec{
      {"--png", "OUT.png", "picture: colour by mean curvature, lines along e_max", false, ".png"},
      {"--resolution", "UxV", "tessellation of a procedural:KIND mesh"},
      {"--threads", "N", "worker threads (default: all cores); results do not depend on it"}}};
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
-}
 
 std::string fmt(const char* f, double a) {
   char buf[64];
@@ -115,112 +104,6 @@ void write_fields_ply(const std::string& path, const TriangleMesh& mesh, const C
   write_ply(path, m, props);
 }
 
-// The picture: orthographic view from above-front-right, z-buffered triangles with colours
-// interpolated from the vertices (mean curvature on a blue-white-red scale, shaded by the
-// normal), then short black lines along e_max where the frame is the curvature frame, and a
-// colour bar on the right (its range goes to stdout).
-void write_png(const std::string& path, const TriangleMesh& mesh, const CurvatureField& f,
-               double* colour_range) {
-  const int W = 900, H = 700, bar = 70;
-  const double yaw = 0.6, pitch = 0.45;
-  const glm::dvec3 right(std::cos(yaw), 0, -std::sin(yaw));
-  const glm::dvec3 fwd0(std::sin(yaw), 0, std::cos(yaw));
-  const glm::dvec3 up = std::cos(pitch) * glm::dvec3(0, 1, 0) - std::sin(pitch) * fwd0;
-  const glm::dvec3 toward = glm::cross(right, up);  // towards the viewer
-  glm::dvec3 lo(1e300), hi(-1e300);
-  std::vector<glm::dvec3> view(mesh.positions.size());
-  for (size_t v = 0; v < view.size(); ++v) {
-    const glm::dvec3& p = mesh.positions[v];
-    view[v] = glm::dvec3(glm::dot(p, right), glm::dot(p, up), glm::dot(p, toward));
-    lo = glm::min(lo, view[v]);
-    hi = glm::max(hi, view[v]);
-  }
-  const double span = std::max({hi.x - lo.x, hi.y - lo.y, 1e-300});
-  const double scale = 0.9 * std::min(W - bar, H) / span;
-  const glm::dvec2 mid(0.5 * (lo.x + hi.x), 0.5 * (lo.y + hi.y));
-  auto screen = [&](const glm::dvec3& q) {
-    return glm::dvec3(0.5 * (W - bar) + (q.x - mid.x) * scale, 0.5 * H - (q.y - mid.y) * scale,
-                      q.z);
-  };
-  std::vector<double> mean(f.kappa_max.size()), absmean;
-  for (size_t v = 0; v < mean.size(); ++v) {
-    mean[v] = 0.5 * (f.kappa_max[v] + f.kappa_min[v]);
-    absmean.push_back(std::abs(mean[v]));
-  }
-  const double range = std::max(percentile(absmean, 0.95), 1e-300);
-  *colour_range = range;
-  auto colour = [&](double h) {
-    const double t = std::clamp(h / range, -1.0, 1.0);
-    return t >= 0 ? glm::dvec3(1, 1 - t, 1 - t) : glm::dvec3(1 + t, 1 + t, 1);
-  };
-  std::vector<glm::dvec3> img(W * H, glm::dvec3(0.18));
-  std::vector<double> depth(W * H, -1e300);
-  for (const auto& tri : mesh.triangles) {
-    const glm::dvec3 a = screen(view[tri[0]]), b = screen(view[tri[1]]), c = screen(view[tri[2]]);
-    const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-    if (!(std::abs(area) > 0)) continue;
-    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}))));
-    const int x1 = std::min(W - bar - 1, static_cast<int>(std::ceil(std::max({a.x, b.x, c.x}))));
-    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({a.y, b.y, c.y}))));
-    const int y1 = std::min(H - 1, static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}))));
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        const double px = x + 0.5, py = y + 0.5;
-        const double w0 = ((b.x - px) * (c.y - py) - (b.y - py) * (c.x - px)) / area;
-        const double w1 = ((c.x - px) * (a.y - py) - (c.y - py) * (a.x - px)) / area;
-        const double w2 = 1 - w0 - w1;
-        if (w0 < 0 || w1 < 0 || w2 < 0) continue;
-        const double z = w0 * a.z + w1 * b.z + w2 * c.z;
-        if (z <= depth[y * W + x]) continue;
-        depth[y * W + x] = z;
-        const glm::dvec3 n = w0 * f.normal[tri[0]] + w1 * f.normal[tri[1]] + w2 * f.normal[tri[2]];
-        const double shade = 0.35 + 0.65 * std::abs(glm::dot(glm::normalize(n), toward));
-        img[y * W + x] = shade * colour(w0 * mean[tri[0]] + w1 * mean[tri[1]] + w2 * mean[tri[2]]);
-      }
-  }
-  // e_max lines: about 2500 of them, visible ones only (depth test with a tolerance).
-  const int32_t nv = mesh.vertex_count();
-  const int32_t step = std::max<int32_t>(1, nv / 2500);
-  const double half = 0.6 * std::max(f.mean_edge_length, 0.01 * span) * scale *
-                      std::max(1.0, std::sqrt(static_cast<double>(step)));
-  for (int32_t v = 0; v < nv; v += step) {
-    if (f.anisotropy_weight[v] < 0.5) continue;
-    const glm::dvec3 c = screen(view[v]);
-    const glm::dvec3 d(glm::dot(f.e_max[v], right), -glm::dot(f.e_max[v], up), 0);
-    const int steps = static_cast<int>(2 * half) + 1;
-    for (int i = -steps; i <= steps; ++i) {
-      const double t = half * i / steps;
-      const int x = static_cast<int>(c.x + t * d.x), y = static_cast<int>(c.y + t * d.y);
-      if (x < 0 || y < 0 || x >= W - bar || y >= H) continue;
-      if (depth[y * W + x] > c.z + 2 * f.mean_edge_length) continue;
-      img[y * W + x] = glm::dvec3(0.05);
-    }
-  }
-  // The colour bar: -range (bottom, blue) .. +range (top, red), a tick at 0.
-  for (int y = 30; y < H - 30; ++y) {
-    const double h = range * (1 - 2.0 * (y - 30) / (H - 61));
-    for (int x = W - bar + 20; x < W - 20; ++x) img[y * W + x] = colour(h);
-    if (std::abs(h) < range / (H - 61)) {
-      for (int x = W - bar + 10; x < W - 10; ++x) img[y * W + x] = glm::dvec3(0);
-    }
-  }
-  std::vector<unsigned char> bytes(W * H * 3);
-  for (int i = 0; i < W * H; ++i)
-    for (int k = 0; k < 3; ++k) {
-      const double lin = std::clamp(img[i][k], 0.0, 1.0);
-      const double srgb = lin <= 0.0031308 ? 12.92 * lin : 1.055 * std::pow(lin, 1 / 2.4) - 0.055;
-      bytes[3 * i + k] = static_cast<unsigned char>(std::lround(255 * srgb));
-    }
-  write_atomically(path, [&](const std::filesystem::path& temp) {
-    auto out = OIIO::ImageOutput::create("png");
-    if (!out) throw std::runtime_error("OpenImageIO cannot write PNG");
-    OIIO::ImageSpec spec(W, H, 3, OIIO::TypeDesc::UINT8);
-    if (!out->open(temp.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) ||
-        !out->close())
-      throw std::runtime_error("writing " + path + ": " + out->geterror());
-  });
-}
-
 // Median and 95th percentile of |a - b| / s_v, s_v = the vertex's larger |kappa| of `b` (at
 // least the flat level 0.05 / r, so flat vertices do not divide by zero).
 std::string rel_stats(const std::vector<double>& a, const std::vector<double>& b,
@@ -242,9 +125,9 @@ void compare_cgal(const TriangleMesh& mesh, const MeshAdjacency& adj, const Curv
     JetFittingOptions o;
     o.degree = degree;
     o.radius = f.radius_used;
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch jet;
     const JetFittingField j = jet_fitting_curvature(mesh, adj, f.normal, o, pool);
-    const double s = seconds_since(t0);
+    const double s = jet.seconds();
     std::vector<uint8_t> use(mesh.positions.size(), 1), aniso(mesh.positions.size(), 0);
     for (int32_t v : f.skipped) use[v] = 0;
     for (int32_t v : j.skipped) use[v] = 0;
@@ -306,9 +189,9 @@ int run(const Args& args) {
     adj = build_adjacency(mesh);
   }
 
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch tensor;
   const CurvatureField f = compute_curvature(mesh, adj, options, pool);
-  const double seconds = seconds_since(t0);
+  const double seconds = tensor.seconds();
 
   std::vector<double> kmax = f.kappa_max, kmin = f.kappa_min;
   std::cout << "mesh: " << name << ": " << mesh.vertex_count() << " vertices, "
@@ -356,8 +239,7 @@ int run(const Args& args) {
   if (auto p = args.get("--csv")) write_csv(*p, mesh, f);
   if (auto p = args.get("--ply")) write_fields_ply(*p, mesh, f);
   if (auto p = args.get("--png")) {
-    double range = 0;
-    write_png(*p, mesh, f, &range);
+    const double range = write_curvature_png(*p, mesh, f, pool);
     std::cout << "picture: " << *p << ": mean curvature from -" << fmt("%.4g", range)
               << " (blue) to +" << fmt("%.4g", range) << " (red), lines along e_max\n";
   }

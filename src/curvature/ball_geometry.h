@@ -1,5 +1,5 @@
 // src/curvature/ball_geometry.h -- exact pieces of a triangle and an edge inside a sphere, for
-// the exact-ball variant of the curvature tensor (method.md §1). Private to the module.
+// the exact-ball variant of the curvature tensor (docs/method.md §1). Private to the module.
 #pragma once
 
 #include <glm/vec3.hpp>

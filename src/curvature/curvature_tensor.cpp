@@ -6,21 +6,19 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <mutex>
 
 #include <glm/geometric.hpp>
 
 #include "ball_geometry.h"
 #include "curvature_walk.h"
 #include "glint/core/error.h"
+#include "glint/core/finite.h"
+#include "glint/core/scratch_pool.h"
 #include "glint/curvature/principal_frame.h"
+#include "glint/mesh/vertex_normals.h"
 
 namespace glint {
 namespace {
-
-bool finite3(const glm::dvec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
 
 // Per-face data computed once: unit normal, area, and whether the face is degenerate (zero
 // area relative to its size, a repeated index, or a non-finite corner).
@@ -154,33 +152,16 @@ FaceData face_data(const TriangleMesh& mesh, const MeshAdjacency& adj, bool unsi
 }
 
 // The mesh's own normals when it has usable ones (then `out` stays empty: no copy), else
-// computed into `out`.
-const std::vector<glm::dvec3>& vertex_normals(const TriangleMesh& mesh, const MeshAdjacency& adj,
-                                              const FaceData& fd, std::vector<glm::dvec3>& out) {
-  const int64_t nv = mesh.vertex_count();
-  if (static_cast<int64_t>(mesh.normals.size()) == nv) {
+// the angle-weighted normals of mesh/vertex_normals.h (the one routine: loaded and
+// procedural meshes come with normals, so only a mesh built by hand gets here).
+const std::vector<glm::dvec3>& vertex_normals(const TriangleMesh& mesh,
+                                              std::vector<glm::dvec3>& out) {
+  if (mesh.normals.size() == mesh.positions.size()) {
     bool ok = true;
-    for (const auto& n : mesh.normals) ok = ok && finite3(n) && glm::dot(n, n) > 0.25;
+    for (const auto& n : mesh.normals) ok = ok && all_finite(n) && glm::dot(n, n) > 0.25;
     if (ok) return mesh.normals;
   }
-  // Angle-weighted normals (Thürmer and Wüthrich), in the CSR order: deterministic.
-  out.assign(nv, glm::dvec3(0));
-  for (int64_t v = 0; v < nv; ++v) {
-    glm::dvec3 sum(0);
-    for (int32_t i = adj.vertex_triangle_offsets[v]; i < adj.vertex_triangle_offsets[v + 1]; ++i) {
-      const int32_t t = adj.vertex_triangles[i];
-      if (fd.degenerate[t]) continue;
-      const auto& tri = mesh.triangles[t];
-      int k = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
-      const glm::dvec3 p = mesh.positions[v];
-      const glm::dvec3 e1 = mesh.positions[tri[(k + 1) % 3]] - p;
-      const glm::dvec3 e2 = mesh.positions[tri[(k + 2) % 3]] - p;
-      const double angle = std::atan2(glm::length(glm::cross(e1, e2)), glm::dot(e1, e2));
-      sum += angle * face_normal(mesh, t);
-    }
-    const double len = glm::length(sum);
-    out[v] = len > 0 && std::isfinite(len) ? sum / len : glm::dvec3(0, 0, 1);
-  }
+  out = angle_weighted_normals(mesh);
   return out;
 }
 
@@ -294,41 +275,19 @@ struct Scratch {
   int32_t epoch = 0;
 };
 
-// One Scratch per worker rather than per chunk (a chunk takes one that is free and gives it
-// back): its contents never reach a result, the stamps only have to be unique per Scratch.
-class ScratchPool {
- public:
-  ScratchPool(int32_t vertices, int32_t triangles, bool paper_ball)
-      : vertices_(vertices), triangles_(triangles), paper_ball_(paper_ball) {}
-  std::unique_ptr<Scratch> take() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (!free_.empty()) {
-        std::unique_ptr<Scratch> s = std::move(free_.back());
-        free_.pop_back();
-        return s;
-      }
-    }
-    auto s = std::make_unique<Scratch>();
-    s->vertex_stamp.assign(vertices_, 0);
-    s->triangle_stamp.assign(triangles_, 0);
-    if (paper_ball_) {
-      s->paper_queue.reset(new int32_t[std::max(vertices_, 1)]);
-      s->paper_ball.reset(new int32_t[std::max(triangles_, 1)]);
-    }
-    return s;
+// A new Scratch: stamps for every vertex and triangle (and, for the paper ball, its queue and
+// ball buffers). One per worker (core/scratch_pool.h): its contents never reach a result,
+// the stamps only have to be unique per Scratch.
+std::unique_ptr<Scratch> make_scratch(int32_t vertices, int32_t triangles, bool paper_ball) {
+  auto s = std::make_unique<Scratch>();
+  s->vertex_stamp.assign(vertices, 0);
+  s->triangle_stamp.assign(triangles, 0);
+  if (paper_ball) {
+    s->paper_queue.reset(new int32_t[std::max(vertices, 1)]);
+    s->paper_ball.reset(new int32_t[std::max(triangles, 1)]);
   }
-  void give_back(std::unique_ptr<Scratch> s) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    free_.push_back(std::move(s));
-  }
-
- private:
-  int32_t vertices_, triangles_;
-  bool paper_ball_;
-  std::mutex mutex_;
-  std::vector<std::unique_ptr<Scratch>> free_;
-};
+  return s;
+}
 
 struct VertexResult {
   std::array<double, 9> tensor{};
@@ -362,7 +321,7 @@ VertexResult vertex_tensor(const TriangleMesh& mesh, const MeshAdjacency& adj, c
   VertexResult out;
   const auto& P = mesh.positions;
   const glm::dvec3 center = P[v];
-  if (!finite3(center)) {
+  if (!all_finite(center)) {
     out.skipped = true;
     out.skip = SkipReason::kNonFinite;
     return out;
@@ -374,7 +333,7 @@ VertexResult vertex_tensor(const TriangleMesh& mesh, const MeshAdjacency& adj, c
   s.queue.push_back(v);
   s.vertex_stamp[v] = epoch;
   // Breadth-first over vertices inside the sphere; every non-degenerate triangle touching a
-  // reached vertex joins B (method.md §1), so the walk never jumps to another sheet.
+  // reached vertex joins B (docs/method.md §1), so the walk never jumps to another sheet.
   // The exact variant also walks on from every triangle that meets the sphere without a
   // corner inside it (an edge passing through the ball), through its corners' fans, so that
   // the clipped areas and lengths cover the whole of B.
@@ -446,7 +405,7 @@ VertexResult paper_ball_tensor(const TriangleMesh& mesh, const MeshAdjacency& ad
   VertexResult out;
   const glm::dvec3* P = mesh.positions.data();
   const glm::dvec3 center = P[v];
-  if (!finite3(center)) {
+  if (!all_finite(center)) {
     out.skipped = true;
     out.skip = SkipReason::kNonFinite;
     return out;
@@ -553,7 +512,7 @@ const char* skip_reason_name(SkipReason reason) {
   return "unknown";
 }
 
-double mean_edge_length(const TriangleMesh& mesh, const MeshAdjacency& adj) {
+double mesh_mean_edge_length(const TriangleMesh& mesh, const MeshAdjacency& adj) {
   double sum = 0;
   int64_t count = 0;
   for (int32_t t = 0; t < mesh.triangle_count(); ++t) {
@@ -584,7 +543,7 @@ CurvatureField compute(const TriangleMesh& mesh, const MeshAdjacency& adj,
     throw InputError(mesh.source, "curvature radius factor", "must be finite and positive");
 
   CurvatureField field;
-  field.mean_edge_length = mean_edge_length(mesh, adj);
+  field.mean_edge_length = mesh_mean_edge_length(mesh, adj);
   field.radius_used =
       options.radius > 0 ? options.radius : options.default_radius_factor * field.mean_edge_length;
   // The paper ball keeps its edges in PaperBallMesh; the exact ball (and the paper ball's
@@ -607,7 +566,7 @@ CurvatureField compute(const TriangleMesh& mesh, const MeshAdjacency& adj,
     if (fd.inconsistent[i] && static_cast<int32_t>(i / 3) < o) ++field.inconsistent_edges;
   }
   std::vector<glm::dvec3> computed_normals;
-  const std::vector<glm::dvec3>& vnormal = vertex_normals(mesh, adj, fd, computed_normals);
+  const std::vector<glm::dvec3>& vnormal = vertex_normals(mesh, computed_normals);
 
   // The outputs are fresh memory: zero-filled side by side on the pool's threads (first
   // touching new pages is a good part of the run time).
@@ -635,10 +594,12 @@ CurvatureField compute(const TriangleMesh& mesh, const MeshAdjacency& adj,
 
   // Chunks depend on #V only (at most 32 of them); each vertex writes only its own outputs:
   // bit-identical for any thread count. The #V + #F stamps are allocated once per worker.
-  ScratchPool scratch_pool(nv, mesh.triangle_count(), paper);
+  ScratchPool<Scratch> scratch_pool;
+  const int32_t nt = mesh.triangle_count();
   const int64_t grain = std::max<int64_t>(1024, (int64_t{nv} + 31) / 32);
   parallel_for(pool, nv, grain, [&](int64_t begin, int64_t end) {
-    std::unique_ptr<Scratch> scratch = scratch_pool.take();
+    std::unique_ptr<Scratch> scratch =
+        scratch_pool.take([&] { return make_scratch(nv, nt, paper); });
     Scratch& s = *scratch;
     for (int64_t v = begin; v < end; ++v) {
       const VertexResult r =

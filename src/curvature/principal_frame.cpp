@@ -6,14 +6,11 @@
 #include <Eigen/Eigenvalues>
 #include <glm/geometric.hpp>
 
+#include "glint/core/finite.h"
 #include "glint/curvature/line_field.h"
 
 namespace glint {
 namespace {
-
-bool finite3(const glm::dvec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
 
 // A unit vector perpendicular to n, chosen by n's smallest component (deterministic).
 glm::dvec3 any_perpendicular(const glm::dvec3& n) {
@@ -58,8 +55,8 @@ glm::dvec3 fallback_direction(const glm::dvec3& normal, const glm::dvec3& refere
 PrincipalFrame principal_frame(const std::array<double, 9>& tensor, const glm::dvec3& vertex_normal,
                                const FrameOptions& options) {
   PrincipalFrame out;
-  glm::dvec3 N =
-      finite3(vertex_normal) ? safe_unit(vertex_normal, glm::dvec3(0, 0, 1)) : glm::dvec3(0, 0, 1);
+  glm::dvec3 N = all_finite(vertex_normal) ? safe_unit(vertex_normal, glm::dvec3(0, 0, 1))
+                                           : glm::dvec3(0, 0, 1);
   double scale = 0;
   for (double t : tensor) {
     if (!std::isfinite(t)) out.finite = false;
@@ -128,7 +125,7 @@ PrincipalFrame principal_frame(const std::array<double, 9>& tensor, const glm::d
     out.e_min = glm::cross(n, f);
     return out;
   }
-  // The swap rule (method.md §1): the tensor's eigenvalue of a tangent direction is the
+  // The swap rule (docs/method.md §1): the tensor's eigenvalue of a tangent direction is the
   // curvature across it.
   out.kappa_max = kappa_a;
   out.kappa_min = kappa_b;

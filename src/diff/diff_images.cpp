@@ -9,6 +9,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include "glint/core/error.h"
+#include "glint/core/format_number.h"
 #include "glint/image/read_image.h"
 
 namespace glint {
@@ -16,13 +17,6 @@ namespace glint {
 namespace {
 
 using Verdict = DiffResult::Verdict;
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(9);
-  s << v;
-  return s.str();
-}
 
 std::string join(const std::vector<std::string>& names) {
   std::string s;
@@ -62,8 +56,8 @@ DiffResult mismatch(std::string reason) {
 void validate(const DiffThresholds& t) {
   auto check = [](double v, const char* name, double max) {
     if (!(v >= 0) || v > max)
-      throw std::invalid_argument(std::string(name) + " must be in [0, " + num(max) + "], got " +
-                                  num(v));
+      throw std::invalid_argument(std::string(name) + " must be in [0, " + format_number(max, 9) +
+                                  "], got " + format_number(v, 9));
   };
   const double inf = DiffThresholds::kInf;
   check(t.fail, "fail", inf), check(t.failrel, "failrel", inf);
@@ -187,23 +181,28 @@ DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t) 
     why << "non-finite values (A has " << r.nonfinite_a << ", B has " << r.nonfinite_b << ", "
         << r.nonfinite_unmatched << " unmatched" << (t.allow_nonfinite ? "" : ", none allowed")
         << "); first at (" << r.first_nonfinite_x << ", " << r.first_nonfinite_y << ") channel "
-        << r.first_nonfinite_channel << ": A = " << num(first_a) << ", B = " << num(first_b);
+        << r.first_nonfinite_channel << ": A = " << format_number(first_a, 9)
+        << ", B = " << format_number(first_b, 9);
   } else if (r.pixels_over_hardfail > 0) {
     r.verdict = Verdict::kFail;
-    why << pixels_phrase(r.pixels_over_hardfail, r.pixels) << " over hardfail " << num(t.hardfail);
+    why << pixels_phrase(r.pixels_over_hardfail, r.pixels) << " over hardfail "
+        << format_number(t.hardfail, 9);
   } else if (too_many(r.pixels_over_fail, t.failpercent)) {
     r.verdict = Verdict::kFail;
-    why << pixels_phrase(r.pixels_over_fail, r.pixels) << " over fail " << num(t.fail)
-        << (t.failrel > 0 ? " and failrel " + num(t.failrel) : "")
-        << (t.failpercent > 0 ? ", more than the " + num(t.failpercent) + "% allowed" : "");
+    why << pixels_phrase(r.pixels_over_fail, r.pixels) << " over fail " << format_number(t.fail, 9)
+        << (t.failrel > 0 ? " and failrel " + format_number(t.failrel, 9) : "")
+        << (t.failpercent > 0 ? ", more than the " + format_number(t.failpercent, 9) + "% allowed"
+                              : "");
   } else if (r.pixels_over_hardwarn > 0) {
     r.verdict = Verdict::kWarn;
-    why << pixels_phrase(r.pixels_over_hardwarn, r.pixels) << " over hardwarn " << num(t.hardwarn);
+    why << pixels_phrase(r.pixels_over_hardwarn, r.pixels) << " over hardwarn "
+        << format_number(t.hardwarn, 9);
   } else if (too_many(r.pixels_over_warn, t.warnpercent)) {
     r.verdict = Verdict::kWarn;
-    why << pixels_phrase(r.pixels_over_warn, r.pixels) << " over warn " << num(t.warn)
-        << (t.warnrel > 0 ? " and warnrel " + num(t.warnrel) : "")
-        << (t.warnpercent > 0 ? ", more than the " + num(t.warnpercent) + "% allowed" : "");
+    why << pixels_phrase(r.pixels_over_warn, r.pixels) << " over warn " << format_number(t.warn, 9)
+        << (t.warnrel > 0 ? " and warnrel " + format_number(t.warnrel, 9) : "")
+        << (t.warnpercent > 0 ? ", more than the " + format_number(t.warnpercent, 9) + "% allowed"
+                              : "");
   }
   r.reason = why.str();
   return r;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glint/core/error.h"
+#include "glint/core/format_number.h"
 #include "glint/image/heat_map.h"
 
 namespace glint {
@@ -14,18 +15,11 @@ namespace {
 
 using Verdict = DiffResult::Verdict;
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(9);
-  s << v;
-  return s.str();
-}
-
 std::string count_line(const char* what, double threshold, int64_t n, int64_t total) {
   std::ostringstream s;
   s.precision(4);
-  s << "  over " << what << " " << num(threshold) << ": " << n << (n == 1 ? " pixel" : " pixels")
-    << " (" << (total > 0 ? 100.0 * n / total : 0.0) << "%)\n";
+  s << "  over " << what << " " << format_number(threshold, 9) << ": " << n
+    << (n == 1 ? " pixel" : " pixels") << " (" << (total > 0 ? 100.0 * n / total : 0.0) << "%)\n";
   return s.str();
 }
 
@@ -77,13 +71,14 @@ std::string to_text(const DiffResult& r, const DiffThresholds& t) {
   std::string names;
   for (const auto& c : r.channels) names += (names.empty() ? "" : ",") + c;
   s << "  compared:   " << r.width << "x" << r.height << ", channels " << names << "\n";
-  s << "  mean error: " << num(r.mean_error) << "\n";
-  s << "  RMS error:  " << num(r.rms_error) << "\n";
-  s << "  PSNR:       " << (std::isinf(r.psnr) ? "inf (identical)" : num(r.psnr) + " dB") << "\n";
-  s << "  max error:  " << num(r.max_error);
+  s << "  mean error: " << format_number(r.mean_error, 9) << "\n";
+  s << "  RMS error:  " << format_number(r.rms_error, 9) << "\n";
+  s << "  PSNR:       "
+    << (std::isinf(r.psnr) ? "inf (identical)" : format_number(r.psnr, 9) + " dB") << "\n";
+  s << "  max error:  " << format_number(r.max_error, 9);
   if (r.max_x >= 0)
     s << " at (" << r.max_x << ", " << r.max_y << ") channel " << r.max_channel
-      << ": A = " << num(r.max_a) << ", B = " << num(r.max_b);
+      << ": A = " << format_number(r.max_a, 9) << ", B = " << format_number(r.max_b, 9);
   s << "\n";
   s << count_line("fail", t.fail, r.pixels_over_fail, r.pixels);
   if (std::isfinite(t.hardfail))

@@ -2,13 +2,13 @@
 #include "glint/golden/golden_check.h"
 
 #include <algorithm>
-#include <chrono>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
+#include "glint/core/stopwatch.h"
 #include "glint/curvature/curvature_report.h"
 #include "glint/highlight/projector_set.h"
 #include "glint/image/read_image.h"
@@ -107,11 +107,10 @@ std::map<std::string, json> stage_documents(const PreparedScene& prepared,
 }
 
 GoldenOutputs render_golden_outputs(const Scene& scene, ThreadPool& pool) {
-  using clock = std::chrono::steady_clock;
   GoldenOutputs out;
-  const auto t0 = clock::now();
+  const Stopwatch prepare;
   const PreparedScene prepared = prepare_scene(scene, pool);
-  out.prepare_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+  out.prepare_ms = prepare.ms();
   FrameResult frame = render_frame(scene, prepared, FrameRequest{}, pool);
   out.frame_ms = frame.times.total;
   out.documents = stage_documents(prepared, frame);

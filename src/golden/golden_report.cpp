@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glint/core/atomic_file.h"
+#include "glint/core/format_number.h"
 #include "glint/diff/diff_report.h"
 #include "glint/image/write_image.h"
 
@@ -53,14 +54,6 @@ std::string escape(const std::string& text) {
     }
   }
   return out;
-}
-
-std::string num(double v, int precision = 4) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
 }
 
 bool compared(const DiffResult& r) {
@@ -129,9 +122,10 @@ void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks) {
     const bool figures = compared(c.image);
     overview << "<tr><td><a href=\"#" << escape(c.name) << "\">" << escape(c.name)
              << "</a></td><td><span class=\"badge " << status_name(c.status) << "\">"
-             << status_name(c.status) << "</span></td><td>" << num(c.prepare_ms + c.frame_ms)
-             << "</td><td>" << (figures ? num(c.image.max_error, 6) : "-") << "</td><td>"
-             << (figures ? num(c.image.mean_error, 6) : "-") << "</td><td>"
+             << status_name(c.status) << "</span></td><td>"
+             << format_number(c.prepare_ms + c.frame_ms, 4) << "</td><td>"
+             << (figures ? format_number(c.image.max_error, 6) : "-") << "</td><td>"
+             << (figures ? format_number(c.image.mean_error, 6) : "-") << "</td><td>"
              << (figures ? std::to_string(c.image.pixels_over_fail) : "-") << "</td></tr>\n";
   }
   overview << "</table>\n";
@@ -182,31 +176,33 @@ void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks) {
     };
     fig(have_new, "new.png", "new");
     fig(have_golden, "golden.png", "golden");
-    fig(have_heat, "heat.png", "error 0 .. " + num(heat_scale));
+    fig(have_heat, "heat.png", "error 0 .. " + format_number(heat_scale, 4));
     body << "<table>\n";
     auto row = [&](const std::string& k, const std::string& v) {
       body << "<tr><th>" << escape(k) << "</th><td>" << escape(v) << "</td></tr>\n";
     };
-    row("render time", num(c.prepare_ms + c.frame_ms, 4) + " ms (prepare " + num(c.prepare_ms, 4) +
-                           ", frame " + num(c.frame_ms, 4) + ")");
+    row("render time", format_number(c.prepare_ms + c.frame_ms, 4) + " ms (prepare " +
+                           format_number(c.prepare_ms, 4) + ", frame " +
+                           format_number(c.frame_ms, 4) + ")");
     if (compared(c.image)) {
       const DiffResult& r = c.image;
       row("size", std::to_string(r.width) + " x " + std::to_string(r.height));
-      row("max error", num(r.max_error, 6) +
+      row("max error", format_number(r.max_error, 6) +
                            (r.max_error > 0 ? " at (" + std::to_string(r.max_x) + ", " +
                                                   std::to_string(r.max_y) + ") " + r.max_channel
                                             : ""));
-      row("mean / RMS error", num(r.mean_error, 6) + " / " + num(r.rms_error, 6));
-      row("PSNR", std::isinf(r.psnr) ? "inf (identical)" : num(r.psnr, 5) + " dB");
-      row("pixels over fail " + num(c.tolerances.image.fail, 3),
+      row("mean / RMS error",
+          format_number(r.mean_error, 6) + " / " + format_number(r.rms_error, 6));
+      row("PSNR", std::isinf(r.psnr) ? "inf (identical)" : format_number(r.psnr, 5) + " dB");
+      row("pixels over fail " + format_number(c.tolerances.image.fail, 3),
           std::to_string(r.pixels_over_fail) + " of " + std::to_string(r.pixels) + " (allowed " +
-              num(c.tolerances.image.failpercent, 3) + " %)");
-      row("pixels over warn " + num(c.tolerances.image.warn, 3),
+              format_number(c.tolerances.image.failpercent, 3) + " %)");
+      row("pixels over warn " + format_number(c.tolerances.image.warn, 3),
           std::to_string(r.pixels_over_warn));
     }
     for (const auto& d : c.documents)
       row(d.file, std::string(document_status(d.status)) + ", max abs error " +
-                      num(d.diff.max_abs_error, 6) + ", " +
+                      format_number(d.diff.max_abs_error, 6) + ", " +
                       std::to_string(d.diff.difference_count) + " difference(s)");
     body << "</table>\n</div>\n</section>\n";
   }
@@ -225,7 +221,8 @@ void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks) {
        << "</b> &mdash; ";
   bool first = true;
   for (const auto& [k, v] : counts) html << (first ? "" : ", ") << v << " " << k, first = false;
-  html << "; total render time " << num(total_ms, 4) << " ms. Figures: report.json.</div>\n"
+  html << "; total render time " << format_number(total_ms, 4)
+       << " ms. Figures: report.json.</div>\n"
        << overview.str() << body.str() << "</body></html>\n";
   write_text_atomically(dir / "index.html", html.str());
 }

@@ -20,7 +20,7 @@ TEST_CASE("jet fitting: sphere 1/R positive, torus kappa_max = 1/r along the tub
   for (int degree : {2, 4}) {
     JetFittingOptions o;
     o.degree = degree;
-    o.radius = 3 * mean_edge_length(s.p.mesh, s.adj);
+    o.radius = 3 * mesh_mean_edge_length(s.p.mesh, s.adj);
     const JetFittingField j = jet_fitting_curvature(s.p.mesh, s.adj, s.p.mesh.normals, o, pool);
     CHECK(j.skipped.empty());
     std::vector<double> emax, emin, angle;

@@ -1,6 +1,6 @@
 // glint/curvature/curvature_tensor.h -- principal curvatures and directions at every vertex,
 // from the normal-cycle tensor of Cohen-Steiner and Morvan (2003) as the paper uses it
-// (method.md §1).
+// (docs/method.md §1).
 //
 // For vertex v and radius r the ball B is gathered by a walk over the mesh (a triangle joins
 // when one of its vertices lies within r of v and it touches a vertex already reached), and
@@ -86,7 +86,8 @@ struct CurvatureField {
 CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
                                  const CurvatureOptions& options, ThreadPool& pool);
 
-// Mean length of the mesh's distinct edges (each interior edge once), in a fixed order.
-double mean_edge_length(const TriangleMesh& mesh, const MeshAdjacency& adjacency);
+// Mean length of the mesh's distinct edges (each interior edge once), in a fixed order: the
+// mesh's scale (CurvatureField::mean_edge_length; the default ball radius is a multiple).
+double mesh_mean_edge_length(const TriangleMesh& mesh, const MeshAdjacency& adjacency);
 
 }  // namespace glint
