@@ -1,4 +1,4 @@
-// Accuracy and invariants of compute_curvature on the procedural surfaces (method.md §1).
+// Accuracy and invariants of compute_curvature on the procedural surfaces (docs/method.md §1).
 // Bounds are the measured values of docs/curvature.md with a margin of about 1.5x.
 #include <cmath>
 #include <cstring>

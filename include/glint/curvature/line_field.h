@@ -1,5 +1,5 @@
 // glint/curvature/line_field.h -- principal directions are line fields: d and -d are the
-// same direction (method.md §1). Before averaging or interpolating directions from several
+// same direction (docs/method.md §1). Before averaging or interpolating directions from several
 // vertices, flip each to agree with a reference (the first one, by default); otherwise two
 // nearly equal directions of opposite sign cancel.
 //

@@ -1,5 +1,5 @@
 // glint/curvature/principal_frame.h -- from one vertex's curvature tensor to its principal
-// frame, with the umbilic fallback (method.md §1).
+// frame, with the umbilic fallback (docs/method.md §1).
 //
 // The tensor is scaled by its largest entry before Eigen's symmetric 3x3 eigensolver: the
 // closed form (computeDirect) by default, the iterative QR (compute) selectable; the closed

@@ -1,6 +1,6 @@
 // glint/mesh/adjacency.h -- who touches whom, computed once per mesh.
 //
-// Both the curvature ball walk (method.md §1) and the projector restriction walk (§7) run
+// Both the curvature ball walk (docs/method.md §1) and the projector restriction walk (§7) run
 // over this; it is built once when a mesh is loaded and never per frame.
 //  - vertex -> incident triangles, compressed rows (CSR), triangles in increasing index.
 //  - triangle -> the triangle across each edge. Edge k of triangle t joins

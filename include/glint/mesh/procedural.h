@@ -84,7 +84,7 @@ struct ProceduralMesh {
 ProceduralMesh make_procedural(const SurfaceParams& params);
 
 // SurfaceParams for `kind` with that kind's default resolution: the torus knot gets
-// resolution 60 x 24 = 2,880 triangles (the paper's knot, method.md Table 1), plane and
+// resolution 60 x 24 = 2,880 triangles (the paper's knot, docs/method.md Table 1), plane and
 // saddle 32 x 32; the others keep SurfaceParams' defaults.
 SurfaceParams default_surface_params(SurfaceKind kind);
 

@@ -63,7 +63,7 @@ struct ImageDesc {
   glm::vec4 background = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);  // linear RGBA
 };
 
-// The stylized highlights (method.md §2-§8). Present only when the scene has a "highlights"
+// The stylized highlights (docs/method.md §2-§8). Present only when the scene has a "highlights"
 // section; without it no curvature, no specular points and no highlight pass run.
 struct HighlightTextureDesc {
   enum class Kind { kCircle, kExclamation, kFile } kind = Kind::kCircle;
@@ -77,7 +77,7 @@ struct HighlightDesc {
   // for that light; empty optional = the shared ones. `enabled` false skips that light.
   std::vector<std::optional<highlight::ProjectorParams>> light_projector;
   std::vector<bool> light_enabled;
-  // The bound r of rho = min(1/|kappa|, r) (method.md §4). kMesh (default): the mesh's
+  // The bound r of rho = min(1/|kappa|, r) (docs/method.md §4). kMesh (default): the mesh's
   // bounding-sphere radius, object space. **Deviation:** the paper bounds by the radius of
   // the curvature ball B, a few edge lengths, which caps nearly every highlight at that size
   // whatever the curvature (a unit sphere's s_t = 0.9 highlight would shrink from 0.44 to
@@ -92,7 +92,7 @@ struct HighlightDesc {
   // Keep one projector per highlight region: projectors of one light whose kept triangles
   // overlap paint the same region; only the one nearest a perfect maximum (largest N.H,
   // then lowest seed triangle) is kept. A per-frame rule, so it holds across a split or
-  // merge without state between frames (method.md §9 leaves tracking open).
+  // merge without state between frames (docs/method.md §9 leaves tracking open).
   bool one_per_region = false;
 };
 

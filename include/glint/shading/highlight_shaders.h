@@ -1,6 +1,6 @@
-// glint/shading/highlight_shaders.h -- the highlight pass's shader pair (method.md §6, §8).
+// glint/shading/highlight_shaders.h -- the highlight pass's shader pair (docs/method.md §6, §8).
 //
-// One draw per frame paints every projector (method.md §8's "one pass per projector", in one
+// One draw per frame paints every projector (docs/method.md §8's "one pass per projector", in one
 // call): its vertex buffer lists, projector by projector, the vertices of that projector's
 // kept triangles, and its triangles follow in the same order. A pixel therefore sees the
 // projectors in the order one draw per projector would give it (the raster pipeline keeps
