@@ -2,8 +2,8 @@
 #
 # The tree is one static library per stage of the data's path (src/<module>, headers in
 # include/glint/<module>), one doctest executable per module (tests/<module>), and the
-# command-line program build/glint (src/cli). Modules are found by glob so that adding a
-# file needs no edit here; a module with no sources yet is skipped.
+# command-line program build/glint (src/cli). A module's files are found by glob so that
+# adding a file needs no edit here; adding an include of another module needs its DEPS.
 cmake_minimum_required(VERSION 3.25)
 project(glint VERSION 0.1 LANGUAGES CXX)
 
@@ -18,7 +18,15 @@ endif()
 # no -march=native (see README, "Determinism"). -O2 rather than -O3 keeps the default build
 # conventional; both are bit-identical under these flags.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
-add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math)
+# -Wmissing-declarations: a function with external linkage has a declaration in a header (or
+# sits in an anonymous namespace), so no definition is reachable by accident from elsewhere.
+add_compile_options(-Wall -Wextra -Wpedantic -Wmissing-declarations -ffp-contract=off -fno-fast-math)
+# Warnings as errors for CI (.ci/run, preset "ci"); off by default so a newer compiler's new
+# warning does not stop a user's build.
+option(GLINT_WERROR "Treat compiler warnings as errors" OFF)
+if(GLINT_WERROR)
+  add_compile_options(-Werror)
+endif()
 # The binary lands at build/glint, as the README promises.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -40,70 +48,129 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(doctest REQUIRED)
 include(doctest)
 
+# The real meshes some scenes use (CGAL's head, mannequin-devil, knot1) come from Debian's
+# libcgal-demo archive, extracted at configure time into build/meshes, which is where a scene's
+# "$GLINT_MESH_DIR/..." resolves unless the environment's GLINT_MESH_DIR says otherwise
+# (docs/scene-format.md). So any build folder works; nothing is downloaded.
+set(GLINT_MESH_ARCHIVE /usr/share/doc/libcgal-dev/data.tar.gz CACHE FILEPATH
+    "CGAL's data archive (Debian: libcgal-demo) holding data/meshes/{head,mannequin-devil,knot1}.off")
+set(GLINT_MESH_DIR ${CMAKE_BINARY_DIR}/meshes)
+set(glint_meshes head.off mannequin-devil.off knot1.off)
+set(glint_meshes_missing FALSE)
+foreach(m ${glint_meshes})
+  if(NOT EXISTS ${GLINT_MESH_DIR}/${m})
+    set(glint_meshes_missing TRUE)
+  endif()
+endforeach()
+if(glint_meshes_missing)
+  if(NOT EXISTS ${GLINT_MESH_ARCHIVE})
+    message(FATAL_ERROR "glint: ${GLINT_MESH_ARCHIVE} not found (install libcgal-demo, or set "
+                        "GLINT_MESH_ARCHIVE): the scenes and tests need its meshes")
+  endif()
+  set(staging ${CMAKE_BINARY_DIR}/meshes-extract)
+  file(REMOVE_RECURSE ${staging})
+  list(TRANSFORM glint_meshes PREPEND "data/meshes/" OUTPUT_VARIABLE members)
+  file(ARCHIVE_EXTRACT INPUT ${GLINT_MESH_ARCHIVE} DESTINATION ${staging} PATTERNS ${members})
+  file(MAKE_DIRECTORY ${GLINT_MESH_DIR})
+  foreach(m ${glint_meshes})
+    file(COPY_FILE ${staging}/data/meshes/${m} ${GLINT_MESH_DIR}/${m})
+  endforeach()
+  file(REMOVE_RECURSE ${staging})
+endif()
+
 # Every executable (glint, test programs, tools) links this: global operator new that puts
 # blocks of 1 MiB and more on transparent huge pages (src/core/large_pages/operator_new.cpp).
 add_library(glint_large_pages OBJECT ${PROJECT_SOURCE_DIR}/src/core/large_pages/operator_new.cpp)
 
-# glint_module(NAME DEPS ...): a static library from src/NAME/*.cpp, public headers in
-# include/, and, when tests/NAME/*.cpp exist, the test executable test_NAME.
+# The module graph is enforced, not only drawn. Each module's public headers are reachable
+# only through a staging folder of its own, build/include/<module>/glint/<module> (a symlink
+# to include/glint/<module>), which is glint_<module>'s one PUBLIC include directory; a module
+# sees another module's headers only through target_link_libraries, i.e. only when it
+# declares that module (directly, or through a module it declares). An #include of anything
+# else fails to compile (test "graph: undeclared include fails to compile"). Private headers
+# (src/<module>/*.h, included as "<module>/x.h") are staged the same way under
+# build/private/<module>, visible to that module's sources alone. No file moves: headers stay
+# where they are edited.
+function(glint_stage_headers target name)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/include/glint/${name})
+    set(public ${CMAKE_BINARY_DIR}/include/${name})
+    file(MAKE_DIRECTORY ${public}/glint)
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/glint/${name} ${public}/glint/${name} SYMBOLIC)
+    target_include_directories(${target} PUBLIC ${public})
+  endif()
+  set(private ${CMAKE_BINARY_DIR}/private/${name})
+  file(MAKE_DIRECTORY ${private})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${name} ${private}/${name} SYMBOLIC)
+  target_include_directories(${target} PRIVATE ${private})
+endfunction()
+
+# glint_module(NAME DEPS ...): the static library glint_NAME from src/NAME/*.cpp, public
+# headers include/glint/NAME, linking exactly DEPS (other glint_ modules and external
+# libraries); and the test executable test_NAME from tests/NAME/*.cpp, which sees what
+# glint_NAME exports. The declared graph is written to build/module_graph.txt, which
+# tools/check_module_graph.py compares with the sources' includes and docs/architecture.md.
 function(glint_module name)
   cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
-  if(NOT sources)
-    return()
-  endif()
   add_library(glint_${name} STATIC ${sources})
-  target_include_directories(glint_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
-                                             PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  glint_stage_headers(glint_${name} ${name})
   target_link_libraries(glint_${name} PUBLIC ${M_DEPS})
+  list(JOIN M_DEPS " " deps)
+  set_property(GLOBAL APPEND PROPERTY GLINT_MODULE_GRAPH "${name}: ${deps}")
   file(GLOB tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${name}/*.cpp)
-  if(tests)
-    add_executable(test_${name} ${tests} ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp)
-    set_target_properties(test_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-    target_link_libraries(test_${name} PRIVATE glint_${name} doctest::doctest glint_large_pages)
-    target_compile_definitions(test_${name} PRIVATE
-      GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLINT_BINARY_DIR="${CMAKE_BINARY_DIR}")
-    doctest_discover_tests(test_${name} TEST_PREFIX "${name}: "
-      WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  endif()
+  add_executable(test_${name} ${tests} ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp)
+  set_target_properties(test_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_link_libraries(test_${name} PRIVATE glint_${name} doctest::doctest glint_large_pages)
+  target_compile_definitions(test_${name} PRIVATE
+    GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLINT_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  doctest_discover_tests(test_${name} TEST_PREFIX "${name}: "
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endfunction()
 
-# Stage order = the data's path: scene -> mesh -> curvature -> highlight -> raster/shading ->
-# image -> diff. Each module depends only on modules before it.
-glint_module(core     DEPS glm::glm Threads::Threads)
-glint_module(mesh     DEPS glint_core CGAL::CGAL Eigen3::Eigen)
-glint_module(curvature DEPS glint_mesh Eigen3::Eigen nlohmann_json::nlohmann_json)
+# The graph, in the data's order; each module depends only on modules before it. A module
+# includes headers only of the modules it lists here (tools/check_module_graph.py holds it
+# to that; the compiler already refuses any module it does not reach). Why each edge exists:
+#  - image -> raster: load_texture returns a raster::Texture for the sampler.
+#  - shading -> mesh: the shaders read a TriangleMesh's vertices and normals.
+#  - scene -> mesh, curvature, highlight, raster, shading: a scene file carries those
+#    modules' own option structs (SurfaceParams, CurvatureOptions, projector settings, the
+#    pipeline's state, materials), read and validated in one place.
+glint_module(core      DEPS glm::glm Threads::Threads)
+glint_module(mesh      DEPS glint_core CGAL::CGAL Eigen3::Eigen)
+glint_module(curvature DEPS glint_core glint_mesh Eigen3::Eigen nlohmann_json::nlohmann_json)
 # -O3 for the curvature module alone: Eigen's 3x3 eigensolver and the ball walk run 9 % faster
 # (glint curvature on the 51k-face torus, 0.046 -> 0.042 s); its CSVs are bit-identical.
 target_compile_options(glint_curvature PRIVATE $<$<CONFIG:Release>:-O3>)
-glint_module(raster   DEPS glint_core)
-glint_module(image    DEPS glint_core OpenImageIO::OpenImageIO)
-glint_module(shading  DEPS glint_raster glint_image)
-glint_module(highlight DEPS glint_mesh glint_curvature Eigen3::Eigen nlohmann_json::nlohmann_json)
-glint_module(scene    DEPS glint_mesh glint_curvature glint_highlight glint_shading nlohmann_json::nlohmann_json)
-glint_module(render   DEPS glint_scene glint_curvature glint_highlight glint_shading glint_image)
-glint_module(diff     DEPS glint_image)
-glint_module(golden   DEPS glint_render glint_diff nlohmann_json::nlohmann_json)
+glint_module(highlight DEPS glint_core glint_mesh glint_curvature Eigen3::Eigen nlohmann_json::nlohmann_json)
+glint_module(raster    DEPS glint_core)
+glint_module(image     DEPS glint_core glint_raster OpenImageIO::OpenImageIO)
+glint_module(shading   DEPS glint_core glint_mesh glint_raster)
+glint_module(scene     DEPS glint_core glint_mesh glint_curvature glint_highlight glint_raster
+                            glint_shading nlohmann_json::nlohmann_json)
+# The folder a scene's "$GLINT_MESH_DIR/" names when the environment does not set it.
+set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/scene/load_scene.cpp APPEND PROPERTY
+  COMPILE_DEFINITIONS GLINT_DEFAULT_MESH_DIR="${GLINT_MESH_DIR}")
+glint_module(render    DEPS glint_core glint_mesh glint_curvature glint_highlight glint_raster
+                            glint_shading glint_image glint_scene)
+glint_module(diff      DEPS glint_core glint_image)
+glint_module(golden    DEPS glint_core glint_curvature glint_highlight glint_image glint_scene
+                            glint_render glint_diff nlohmann_json::nlohmann_json)
 
+get_property(graph GLOBAL PROPERTY GLINT_MODULE_GRAPH)
+list(JOIN graph "\n" graph)
+file(WRITE ${CMAKE_BINARY_DIR}/module_graph.txt "${graph}\n")
+
+# The command line uses every module; its own headers are src/cli/*.h ("cli/args.h").
 file(GLOB cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
-if(cli_sources)
-  add_executable(glint ${cli_sources})
-  target_include_directories(glint PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(glint PRIVATE glint_large_pages)
-  foreach(m core mesh curvature raster image shading highlight scene render diff golden)
-    if(TARGET glint_${m})
-      target_link_libraries(glint PRIVATE glint_${m})
-    endif()
-  endforeach()
-endif()
+add_executable(glint ${cli_sources})
+glint_stage_headers(glint cli)
+target_link_libraries(glint PRIVATE glint_large_pages glint_core glint_mesh glint_curvature
+  glint_raster glint_image glint_shading glint_highlight glint_scene glint_render glint_diff
+  glint_golden)
 
-# Tools outside the default build's hot path (benchmarks against llvmpipe, studies).
-if(EXISTS ${PROJECT_SOURCE_DIR}/tools/CMakeLists.txt)
-  add_subdirectory(tools)
-endif()
+# Tools outside the default test run's hot path (benchmarks against llvmpipe, studies).
+add_subdirectory(tools)
 
 enable_testing()
-# Command-line tests (exit codes, messages) and golden checks register themselves here.
-if(EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt)
-  add_subdirectory(tests)
-endif()
+# Command-line tests (exit codes, messages), golden checks and the graph's checks.
+add_subdirectory(tests)

@@ -27,3 +27,23 @@ if(allocation_tests)
   doctest_discover_tests(test_allocations TEST_PREFIX "allocations: "
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
+
+# The module graph (top-level CMakeLists.txt, glint_module): two probes compiled as code that
+# links glint_raster alone, outside the default build; probe.cmake builds both and passes only
+# when the declared include compiles and the undeclared one fails for want of the header.
+add_library(graph_probe_declared OBJECT EXCLUDE_FROM_ALL module_graph/declared_include.cpp)
+target_link_libraries(graph_probe_declared PRIVATE glint_raster)
+add_library(graph_probe_undeclared OBJECT EXCLUDE_FROM_ALL module_graph/undeclared_include.cpp)
+target_link_libraries(graph_probe_undeclared PRIVATE glint_raster)
+add_test(NAME "graph: undeclared include fails to compile"
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/module_graph/probe.cmake)
+# Every module includes only what it declares, and docs/architecture.md draws that graph.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME "graph: includes and docs/architecture.md match the declared graph"
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_module_graph.py
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/module_graph.txt)
+# Every "method.md §N" / "Table N" in the sources and docs names a part of docs/method.md.
+add_test(NAME "docs: method.md citations resolve"
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_method_citations.py
+                 ${PROJECT_SOURCE_DIR})

@@ -1,57 +1,32 @@
 # tools/: programs outside the default test run (benchmarks against llvmpipe, studies).
-#
+
+# frame_bench: the base pass of a procedural scene, timed, without writing images
+# (tools/perf/frame_bench.cpp). Linked with --as-needed so that it carries no OpenImageIO
+# at run time, for valgrind.
+add_executable(frame_bench perf/frame_bench.cpp)
+target_link_libraries(frame_bench PRIVATE glint_render glint_scene glint_shading glint_raster
+  glint_mesh glint_core)
+target_link_options(frame_bench PRIVATE -Wl,--as-needed)
+set_target_properties(frame_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+
 # llvmpipe_bench needs EGL and desktop OpenGL (Debian: libegl-dev, libgl-dev, libegl-mesa0,
-# libgl1-mesa-dri) and the mesh module. When either is missing the target is skipped with a
-# message, so the default build never fails because of it.
+# libgl1-mesa-dri). Without them the target is skipped with a message: the default build
+# never fails because of an optional benchmark's system libraries.
 find_package(OpenGL COMPONENTS OpenGL EGL)
 if(NOT TARGET OpenGL::OpenGL OR NOT TARGET OpenGL::EGL)
   message(STATUS "tools: EGL/OpenGL not found, skipping llvmpipe_bench "
                  "(install libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri)")
-elseif(NOT TARGET glint_mesh OR NOT TARGET glint_core)
-  message(STATUS "tools: glint_mesh not built yet, skipping llvmpipe_bench")
-else()
-  add_executable(llvmpipe_bench
-    llvmpipe_bench/main.cpp
-    llvmpipe_bench/headless_gl.cpp
-    llvmpipe_bench/blinn_phong_pass.cpp)
-  # --scene reads scenes with glint's own scene module when the build has it (and everything
-  # it links); without it the tool still builds, refusing --scene.
-  set(scene_ok FALSE)
-  if(TARGET glint_scene)
-    set(scene_ok TRUE)
-    get_target_property(scene_deps glint_scene INTERFACE_LINK_LIBRARIES)
-    set(pending ${scene_deps})
-    set(seen "")
-    while(pending)
-      list(POP_FRONT pending dep)
-      if(dep IN_LIST seen OR NOT dep MATCHES "^glint_")
-        continue()
-      endif()
-      list(APPEND seen ${dep})
-      if(NOT TARGET ${dep})
-        set(scene_ok FALSE)
-        break()
-      endif()
-      get_target_property(more ${dep} INTERFACE_LINK_LIBRARIES)
-      if(more)
-        list(APPEND pending ${more})
-      endif()
-    endwhile()
-  endif()
-  if(scene_ok)
-    target_sources(llvmpipe_bench PRIVATE llvmpipe_bench/workload_scene.cpp)
-    target_link_libraries(llvmpipe_bench PRIVATE glint_scene)
-  else()
-    message(STATUS "tools: glint_scene (or a module it needs) not built yet: "
-                   "llvmpipe_bench --scene is unavailable")
-    target_sources(llvmpipe_bench PRIVATE llvmpipe_bench/workload_no_scene.cpp)
-  endif()
-  # build/tools/llvmpipe_bench, beside nothing of glint's own.
-  set_target_properties(llvmpipe_bench PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
-  target_include_directories(llvmpipe_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  # Core-profile entry points are exported by GLVND's libOpenGL, so prototypes suffice.
-  target_compile_definitions(llvmpipe_bench PRIVATE GL_GLEXT_PROTOTYPES)
-  target_link_libraries(llvmpipe_bench PRIVATE glint_mesh glint_core OpenGL::OpenGL OpenGL::EGL
-    OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json glm::glm)
+  return()
 endif()
+add_executable(llvmpipe_bench
+  llvmpipe_bench/main.cpp
+  llvmpipe_bench/headless_gl.cpp
+  llvmpipe_bench/blinn_phong_pass.cpp
+  llvmpipe_bench/workload_scene.cpp)
+# build/tools/llvmpipe_bench, beside nothing of glint's own.
+set_target_properties(llvmpipe_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+target_include_directories(llvmpipe_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Core-profile entry points are exported by GLVND's libOpenGL, so prototypes suffice.
+target_compile_definitions(llvmpipe_bench PRIVATE GL_GLEXT_PROTOTYPES)
+target_link_libraries(llvmpipe_bench PRIVATE glint_scene glint_mesh glint_core OpenGL::OpenGL
+  OpenGL::EGL OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json glm::glm)

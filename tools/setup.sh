@@ -1,10 +1,9 @@
 #!/usr/bin/env bash
 # tools/setup.sh -- everything the two README commands need, done once, quick when done.
 #  1. Debian packages that are missing are installed (as root, with apt-get).
-#  2. The real meshes the scenes use are extracted from Debian's libcgal-demo into
-#     build/meshes/ (never committed).
-#  3. CMake configures build/ (Ninja, Release) if it has not, and builds.
-# Usage: tools/setup.sh [ninja targets...]
+#  2. CMake configures build/ (Ninja, Release) if it has not, and builds. (Configuring also
+#     extracts the real meshes the scenes use from Debian's libcgal-demo into build/meshes/.)
+# Usage: tools/setup.sh [--packages-only | ninja targets...]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build"
@@ -27,13 +26,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 fi
 
-meshes="$build/meshes"
-archive=/usr/share/doc/libcgal-dev/data.tar.gz
-if [ ! -f "$meshes/.extracted" ]; then
-  mkdir -p "$meshes"
-  tar -xzf "$archive" -C "$meshes" --strip-components=2 \
-    data/meshes/head.off data/meshes/mannequin-devil.off data/meshes/knot1.off
-  touch "$meshes/.extracted"
+if [ "${1:-}" = "--packages-only" ]; then
+  exit 0
 fi
 
 if [ ! -f "$build/build.ninja" ]; then

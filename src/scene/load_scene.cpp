@@ -1,8 +1,10 @@
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -16,6 +18,18 @@ namespace glint {
 namespace {
 
 constexpr double kHuge = 1e12;
+
+// A mesh "file" that starts with this names a file in the folder of the meshes the build
+// extracted (CMakeLists.txt: GLINT_MESH_DIR), so that a scene in the source tree works with a
+// build configured in any folder. The environment's GLINT_MESH_DIR, when set and not empty,
+// overrides the build's folder (an installed glint, or meshes kept elsewhere).
+constexpr std::string_view kMeshDirPrefix = "$GLINT_MESH_DIR/";
+
+std::filesystem::path mesh_dir() {
+  const char* env = std::getenv("GLINT_MESH_DIR");
+  if (env != nullptr && env[0] != '\0') return env;
+  return GLINT_DEFAULT_MESH_DIR;
+}
 
 glm::dvec3 unit(JsonReader& r, const std::string& key, const glm::dvec3& fallback) {
   const glm::dvec3 v = r.vec3(key, fallback);
@@ -101,7 +115,12 @@ void read_mesh(JsonReader& r, MeshSource& mesh, const std::filesystem::path& sce
   if (has_file == has_procedural)
     r.fail(has_file ? "procedural" : "file", "give exactly one of \"file\" and \"procedural\"");
   if (has_file) {
-    const std::filesystem::path file = r.string("file", "");
+    const std::string name = r.string("file", "");
+    if (name.starts_with(kMeshDirPrefix)) {
+      mesh.file = mesh_dir() / name.substr(kMeshDirPrefix.size());
+      return;
+    }
+    const std::filesystem::path file = name;
     mesh.file = file.is_absolute() ? file : scene_path.parent_path() / file;
     return;
   }

@@ -27,9 +27,6 @@ struct Workload {
   int width = 1024, height = 1024;
 };
 
-// True when this build has glint_scene (workload_from_scene is then available).
-bool have_scene_support();
-
 // Reads scene_file with glint::load_scene, loads or generates its mesh. Throws InputError.
 Workload workload_from_scene(const std::filesystem::path& scene_file);
 

@@ -1,5 +1,4 @@
 // llvmpipe_bench/workload_scene.cpp -- a glint scene file as a Workload (see workload.h).
-// Compiled only when glint_scene is part of the build; workload_no_scene.cpp otherwise.
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -11,8 +10,6 @@
 #include "llvmpipe_bench/workload.h"
 
 namespace llvmpipe_bench {
-
-bool have_scene_support() { return true; }
 
 Workload workload_from_scene(const std::filesystem::path& scene_file) {
   const glint::Scene scene = glint::load_scene(scene_file);

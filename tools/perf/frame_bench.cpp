@@ -4,7 +4,7 @@
 // OpenImageIO (libhwy's start-up executes an instruction valgrind lacks) and CGAL (its
 // rounding-mode self-check fails under valgrind). Scratch tool for the raster/shading
 // optimisation; prints the median draw time and a checksum of the colour and depth bits, so
-// that two builds can be compared without writing images. Build: tools/perf/build.sh.
+// that two builds can be compared without writing images. Built by CMake: build/tools/frame_bench.
 //
 // usage: frame_bench SCENE [WIDTH HEIGHT THREADS FRAMES]
 #include <algorithm>
