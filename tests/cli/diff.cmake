@@ -1,51 +1,49 @@
 # glint diff: exit codes 0 pass, 1 warn, 2 fail, 3 size/channel mismatch, 4 file error, on
 # images written by the test_diff case "write the glint diff CLI fixture images" (a CTest
 # fixture, so these run after it even with ctest -j).
-if(TARGET test_diff AND TARGET glint)
-  add_test(NAME "cli: diff fixtures"
-           COMMAND test_diff "--test-case=write the glint diff CLI fixture images"
-           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties("cli: diff fixtures" PROPERTIES FIXTURES_SETUP glint_diff_images)
+add_test(NAME "cli: diff fixtures"
+         COMMAND test_diff "--test-case=write the glint diff CLI fixture images"
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties("cli: diff fixtures" PROPERTIES FIXTURES_SETUP glint_diff_images)
 
-  set(D test-scratch/diff-cli)
-  # glint_diff_test(NAME CODE REGEX args...): a glint_cli_test that needs the fixture.
-  function(glint_diff_test name code regex)
-    glint_cli_test(diff-${name} ${code} "${regex}" diff ${ARGN})
-    set_tests_properties("cli: diff-${name}" PROPERTIES FIXTURES_REQUIRED glint_diff_images)
-  endfunction()
+set(D test-scratch/diff-cli)
+# glint_diff_test(NAME CODE REGEX args...): a glint_cli_test that needs the fixture.
+function(glint_diff_test name code regex)
+  glint_cli_test(diff-${name} ${code} "${regex}" diff ${ARGN})
+  set_tests_properties("cli: diff-${name}" PROPERTIES FIXTURES_REQUIRED glint_diff_images)
+endfunction()
 
-  glint_diff_test(identical 0 "^PASS" ${D}/ref.exr ${D}/same.exr)
-  glint_diff_test(one-pixel 2 "^FAIL: 1 pixel \\(6.25%\\) over fail" ${D}/ref.exr ${D}/one-pixel.exr)
-  glint_diff_test(one-pixel-where 2 "at \\(2, 1\\) channel G" ${D}/ref.exr ${D}/one-pixel.exr)
-  glint_diff_test(one-pixel-percent-warns 1 "^WARN" ${D}/ref.exr ${D}/one-pixel.exr --failpercent 10)
-  glint_diff_test(one-pixel-hardfail 2 "over hardfail 0.05"
-                  ${D}/ref.exr ${D}/one-pixel.exr --failpercent 10 --hardfail 0.05)
-  glint_diff_test(slight-fails 2 "^FAIL: 16 pixels" ${D}/ref.exr ${D}/slight.exr)
-  glint_diff_test(slight-warns 1 "^WARN: 16 pixels \\(100%\\) over warn 1e-05"
-                  ${D}/ref.exr ${D}/slight.exr --fail 1e-3 --warn 1e-5)
-  glint_diff_test(slight-passes 0 "^PASS" ${D}/ref.exr ${D}/slight.exr --fail 1e-3 --warn 1e-3)
-  glint_diff_test(nan 2 "^FAIL: non-finite values.*\\(3, 0\\) channel R" ${D}/ref.exr ${D}/nan.exr)
-  glint_diff_test(nan-loose 2 "^FAIL: non-finite"
-                  ${D}/nan.exr ${D}/ref.exr --fail 1e9 --failpercent 100 --allow-nonfinite)
-  glint_diff_test(nan-both 2 "^FAIL: non-finite" ${D}/nan.exr ${D}/nan-same.exr)
-  glint_diff_test(nan-both-allowed 0 "^PASS" ${D}/nan.exr ${D}/nan-same.exr --allow-nonfinite)
-  glint_diff_test(inf 2 "^FAIL: non-finite.*channel B" ${D}/ref.exr ${D}/inf.exr)
-  glint_diff_test(size 3 "^MISMATCH: size differs: A is 4x4, B is 4x5" ${D}/ref.exr ${D}/size.exr)
-  glint_diff_test(size-loose 3 "^MISMATCH" ${D}/ref.exr ${D}/size.exr --failpercent 100 --fail 1e9)
-  glint_diff_test(channel-names 3 "^MISMATCH: channels differ" ${D}/ref.exr ${D}/xyz.exr)
-  glint_diff_test(extra-channel 3 "only in B: A" ${D}/ref.exr ${D}/rgba.exr)
-  glint_diff_test(channels-option 0 "^PASS" ${D}/ref.exr ${D}/rgba.exr --channels R,G,B)
-  glint_diff_test(channels-missing 3 "channel A missing in A" ${D}/ref.exr ${D}/rgba.exr --channels A)
-  glint_diff_test(heat-map-not-png 2 "-o .*heat.exr: the file is written as png, so its name must end in .png"
-                  ${D}/ref.exr ${D}/same.exr -o ${D}/heat.exr)
-  glint_diff_test(missing-file 4 "^FILE ERROR: .*nope.exr: no such file" ${D}/ref.exr ${D}/nope.exr)
-  glint_diff_test(junk-file 4 "^FILE ERROR: .*junk.exr" ${D}/junk.exr ${D}/ref.exr)
-  glint_diff_test(json 2 "\"verdict\": \"FAIL\"" ${D}/ref.exr ${D}/one-pixel.exr --json)
-  glint_diff_test(heat-map 2 "heat map: .*heat.png \\(inferno, 0 at black .. 0.0999"
-                  ${D}/ref.exr ${D}/one-pixel.exr -o ${D}/heat.png)
-  glint_diff_test(heat-map-unwritable 4 "cannot write heat map"
-                  ${D}/ref.exr ${D}/one-pixel.exr -o ${D}/junk.exr/heat.png)
-  glint_diff_test(bad-threshold 2 "--fail must be a number" ${D}/ref.exr ${D}/same.exr --fail x)
-  glint_diff_test(one-argument 2 "missing argument" ${D}/ref.exr)
-  glint_diff_test(help 0 "exit|pass" --help)
-endif()
+glint_diff_test(identical 0 "^PASS" ${D}/ref.exr ${D}/same.exr)
+glint_diff_test(one-pixel 2 "^FAIL: 1 pixel \\(6.25%\\) over fail" ${D}/ref.exr ${D}/one-pixel.exr)
+glint_diff_test(one-pixel-where 2 "at \\(2, 1\\) channel G" ${D}/ref.exr ${D}/one-pixel.exr)
+glint_diff_test(one-pixel-percent-warns 1 "^WARN" ${D}/ref.exr ${D}/one-pixel.exr --failpercent 10)
+glint_diff_test(one-pixel-hardfail 2 "over hardfail 0.05"
+                ${D}/ref.exr ${D}/one-pixel.exr --failpercent 10 --hardfail 0.05)
+glint_diff_test(slight-fails 2 "^FAIL: 16 pixels" ${D}/ref.exr ${D}/slight.exr)
+glint_diff_test(slight-warns 1 "^WARN: 16 pixels \\(100%\\) over warn 1e-05"
+                ${D}/ref.exr ${D}/slight.exr --fail 1e-3 --warn 1e-5)
+glint_diff_test(slight-passes 0 "^PASS" ${D}/ref.exr ${D}/slight.exr --fail 1e-3 --warn 1e-3)
+glint_diff_test(nan 2 "^FAIL: non-finite values.*\\(3, 0\\) channel R" ${D}/ref.exr ${D}/nan.exr)
+glint_diff_test(nan-loose 2 "^FAIL: non-finite"
+                ${D}/nan.exr ${D}/ref.exr --fail 1e9 --failpercent 100 --allow-nonfinite)
+glint_diff_test(nan-both 2 "^FAIL: non-finite" ${D}/nan.exr ${D}/nan-same.exr)
+glint_diff_test(nan-both-allowed 0 "^PASS" ${D}/nan.exr ${D}/nan-same.exr --allow-nonfinite)
+glint_diff_test(inf 2 "^FAIL: non-finite.*channel B" ${D}/ref.exr ${D}/inf.exr)
+glint_diff_test(size 3 "^MISMATCH: size differs: A is 4x4, B is 4x5" ${D}/ref.exr ${D}/size.exr)
+glint_diff_test(size-loose 3 "^MISMATCH" ${D}/ref.exr ${D}/size.exr --failpercent 100 --fail 1e9)
+glint_diff_test(channel-names 3 "^MISMATCH: channels differ" ${D}/ref.exr ${D}/xyz.exr)
+glint_diff_test(extra-channel 3 "only in B: A" ${D}/ref.exr ${D}/rgba.exr)
+glint_diff_test(channels-option 0 "^PASS" ${D}/ref.exr ${D}/rgba.exr --channels R,G,B)
+glint_diff_test(channels-missing 3 "channel A missing in A" ${D}/ref.exr ${D}/rgba.exr --channels A)
+glint_diff_test(heat-map-not-png 2 "-o .*heat.exr: the file is written as png, so its name must end in .png"
+                ${D}/ref.exr ${D}/same.exr -o ${D}/heat.exr)
+glint_diff_test(missing-file 4 "^FILE ERROR: .*nope.exr: no such file" ${D}/ref.exr ${D}/nope.exr)
+glint_diff_test(junk-file 4 "^FILE ERROR: .*junk.exr" ${D}/junk.exr ${D}/ref.exr)
+glint_diff_test(json 2 "\"verdict\": \"FAIL\"" ${D}/ref.exr ${D}/one-pixel.exr --json)
+glint_diff_test(heat-map 2 "heat map: .*heat.png \\(inferno, 0 at black .. 0.0999"
+                ${D}/ref.exr ${D}/one-pixel.exr -o ${D}/heat.png)
+glint_diff_test(heat-map-unwritable 4 "cannot write heat map"
+                ${D}/ref.exr ${D}/one-pixel.exr -o ${D}/junk.exr/heat.png)
+glint_diff_test(bad-threshold 2 "--fail must be a number" ${D}/ref.exr ${D}/same.exr --fail x)
+glint_diff_test(one-argument 2 "missing argument" ${D}/ref.exr)
+glint_diff_test(help 0 "exit|pass" --help)
