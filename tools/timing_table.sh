@@ -15,7 +15,7 @@
 # head, with 13, and head2, with 21; Carlos 147 for the mannequin), and with a baseline its
 # median and
 # the paired ratio. Progress on stderr. Defaults: 7 runs of 20 frames, 512x512 and 1024x1024,
-# build/glint. The head and mannequin need the meshes tools/setup.sh extracts.
+# build/glint. The head and mannequin need the meshes CMake extracts into the build folder.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 runs=7 frames=20 threads=2 sizes="512x512 1024x1024" scenes="sphere knot6 knot head head2 mannequin"
