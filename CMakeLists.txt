@@ -26,16 +26,22 @@ find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
-find_package(OpenImageIO REQUIRED)
-# Debian 12's OpenImageIO config names /usr/include/opencv4 as an include directory although
-# nothing of OpenCV is needed (or installed); drop it so CMake does not reject the target.
-foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
-  get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
-  if(dirs)
-    list(FILTER dirs EXCLUDE REGEX "opencv")
-    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${dirs}")
-  endif()
-endforeach()
+# Image files: EXR through OpenEXR, PNG through libpng (cheap to load, on every hot path).
+# OpenImageIO only in the module glint_oiio (below), for the other formats.
+find_package(OpenEXR REQUIRED)
+find_package(PNG REQUIRED)
+find_package(OpenImageIO)
+if(TARGET OpenImageIO::OpenImageIO)
+  # Debian 12's OpenImageIO config names /usr/include/opencv4 as an include directory
+  # although nothing of OpenCV is needed (or installed); drop it so CMake does not reject it.
+  foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+    get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
+    if(dirs)
+      list(FILTER dirs EXCLUDE REGEX "opencv")
+      set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${dirs}")
+    endif()
+  endforeach()
+endif()
 find_package(nlohmann_json 3 REQUIRED)
 find_package(doctest REQUIRED)
 include(doctest)
@@ -77,13 +83,38 @@ glint_module(curvature DEPS glint_mesh Eigen3::Eigen nlohmann_json::nlohmann_jso
 # (glint curvature on the 51k-face torus, 0.046 -> 0.042 s); its CSVs are bit-identical.
 target_compile_options(glint_curvature PRIVATE $<$<CONFIG:Release>:-O3>)
 glint_module(raster   DEPS glint_core)
-glint_module(image    DEPS glint_core OpenImageIO::OpenImageIO)
+glint_module(image    DEPS glint_core OpenEXR::OpenEXR OpenEXR::OpenEXRCore PNG::PNG ${CMAKE_DL_LIBS})
+# The OpenImageIO module: a shared library the image module loads with dlopen when it meets
+# a format other than EXR and PNG (src/image/oiio_module.h), so that no other run maps
+# OpenImageIO's ~250 libraries. It lands beside build/glint, where the loader looks first;
+# GLINT_OIIO_MODULE_DIR is where programs elsewhere (build/tests) find it.
+target_compile_definitions(glint_image PRIVATE GLINT_OIIO_MODULE_DIR="${CMAKE_BINARY_DIR}")
+if(TARGET OpenImageIO::OpenImageIO)
+  add_library(glint_oiio MODULE ${PROJECT_SOURCE_DIR}/src/oiio/glint_oiio.cpp)
+  set_target_properties(glint_oiio PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                                              CXX_VISIBILITY_PRESET hidden)
+  target_include_directories(glint_oiio PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(glint_oiio PRIVATE OpenImageIO::OpenImageIO)
+  add_dependencies(glint_image glint_oiio)
+else()
+  message(STATUS "OpenImageIO not found: glint reads EXR and PNG only (no glint_oiio module)")
+endif()
 glint_module(shading  DEPS glint_raster glint_image)
 glint_module(highlight DEPS glint_mesh glint_curvature Eigen3::Eigen nlohmann_json::nlohmann_json)
 glint_module(scene    DEPS glint_mesh glint_curvature glint_highlight glint_shading nlohmann_json::nlohmann_json)
 glint_module(render   DEPS glint_scene glint_curvature glint_highlight glint_shading glint_image)
 glint_module(diff     DEPS glint_image)
 glint_module(golden   DEPS glint_render glint_diff nlohmann_json::nlohmann_json)
+# Test programs that make and inspect image files with OpenEXR and libpng directly
+# (tests/support/image_files.h), independently of the image module they test.
+foreach(t test_image test_diff)
+  if(TARGET ${t})
+    target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  endif()
+endforeach()
+if(TARGET test_image)
+  target_include_directories(test_image PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the readers' detail
+endif()
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 if(cli_sources)

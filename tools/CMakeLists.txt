@@ -52,6 +52,6 @@ else()
   target_include_directories(llvmpipe_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # Core-profile entry points are exported by GLVND's libOpenGL, so prototypes suffice.
   target_compile_definitions(llvmpipe_bench PRIVATE GL_GLEXT_PROTOTYPES)
-  target_link_libraries(llvmpipe_bench PRIVATE glint_mesh glint_core OpenGL::OpenGL OpenGL::EGL
-    OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json glm::glm)
+  target_link_libraries(llvmpipe_bench PRIVATE glint_mesh glint_image glint_core OpenGL::OpenGL
+    OpenGL::EGL nlohmann_json::nlohmann_json glm::glm)
 endif()

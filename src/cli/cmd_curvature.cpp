@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include <OpenImageIO/imageio.h>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
@@ -21,6 +20,7 @@
 #include "glint/curvature/curvature_tensor.h"
 #include "glint/curvature/jet_fitting.h"
 #include "glint/curvature/orientation.h"
+#include "glint/image/write_image.h"
 #include "glint/mesh/adjacency.h"
 #include "glint/mesh/load_mesh.h"
 #include "glint/mesh/procedural.h"
@@ -211,14 +211,7 @@ void write_png(const std::string& path, const TriangleMesh& mesh, const Curvatur
       const double srgb = lin <= 0.0031308 ? 12.92 * lin : 1.055 * std::pow(lin, 1 / 2.4) - 0.055;
       bytes[3 * i + k] = static_cast<unsigned char>(std::lround(255 * srgb));
     }
-  write_atomically(path, [&](const std::filesystem::path& temp) {
-    auto out = OIIO::ImageOutput::create("png");
-    if (!out) throw std::runtime_error("OpenImageIO cannot write PNG");
-    OIIO::ImageSpec spec(W, H, 3, OIIO::TypeDesc::UINT8);
-    if (!out->open(temp.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) ||
-        !out->close())
-      throw std::runtime_error("writing " + path + ": " + out->geterror());
-  });
+  write_png_codes(path, W, H, 3, bytes);
 }
 
 // Median and 95th percentile of |a - b| / s_v, s_v = the vertex's larger |kappa| of `b` (at

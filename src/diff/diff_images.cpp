@@ -1,12 +1,10 @@
 #include "glint/diff/diff_images.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
 #include <stdexcept>
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include "glint/core/error.h"
 #include "glint/image/read_image.h"
@@ -118,7 +116,7 @@ DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t) 
   r.pixels = static_cast<int64_t>(a.width) * a.height;
   r.pixel_error.assign(static_cast<std::size_t>(r.pixels), 0.0f);
 
-  // Gather the compared channels of both, in the same order, for compare(); non-finite
+  // Gather the compared channels of both, in the same order, for the figures; non-finite
   // pairs enter as 0 vs 0 and are judged here instead.
   std::vector<float> va(static_cast<std::size_t>(r.pixels) * nc), vb(va.size());
   int64_t offending = 0;
@@ -159,24 +157,36 @@ DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t) 
       r.pixels_over_hardfail += p_hardfail, r.pixels_over_hardwarn += p_hardwarn;
     }
 
-  // The figures, from OpenImageIO, single-threaded so that they are reproducible.
-  const OIIO::ImageSpec spec(a.width, a.height, nc, OIIO::TypeDesc::FLOAT);
-  const OIIO::ImageBuf buf_a(spec, va.data()), buf_b(spec, vb.data());
-  // Its thresholds are given as +inf: in 2.4.7 CompareResults::error is also set whenever a
-  // value is over failthresh, so only with no failures can `error` mean an error. Its own
-  // counts are not used (glint counts above, with the relative test and non-finite rules).
-  const float inf = std::numeric_limits<float>::infinity();
-  const auto cr = OIIO::ImageBufAlgo::compare(buf_a, buf_b, inf, inf, OIIO::ROI(), 1);
-  if (cr.error) throw std::runtime_error("OpenImageIO compare failed: " + buf_a.geterror());
-  r.mean_error = cr.meanerror;
-  r.rms_error = cr.rms_error;
-  r.psnr = cr.rms_error > 0 ? 20.0 * std::log10(1.0 / cr.rms_error)
-                            : std::numeric_limits<double>::infinity();
-  r.max_error = cr.maxerror;
-  if (cr.maxerror > 0) {
-    r.max_x = cr.maxx, r.max_y = cr.maxy, r.max_channel = names[cr.maxc];
-    const std::size_t i = (static_cast<std::size_t>(cr.maxy) * a.width + cr.maxx) * nc + cr.maxc;
-    r.max_a = va[i], r.max_b = vb[i];
+  // The figures. Summed as OpenImageIO 2.4's ImageBufAlgo::compare summed them when glint
+  // called it, so they are the same to the bit: per value d = |a - b| in float, widened to
+  // double; sums of d and d^2 per batch of 4096 pixels, batches added into the totals in
+  // order; the maximum is the first largest d in row-major, channel-minor order.
+  constexpr int64_t kBatch = 4096;
+  double total = 0, total_sq = 0, max_d = 0;
+  std::size_t max_i = 0;
+  for (int64_t p0 = 0; p0 < r.pixels; p0 += kBatch) {
+    double batch = 0, batch_sq = 0;
+    const std::size_t end = static_cast<std::size_t>(std::min(p0 + kBatch, r.pixels)) * nc;
+    for (std::size_t i = static_cast<std::size_t>(p0) * nc; i < end; ++i) {
+      const double d = std::fabs(va[i] - vb[i]);  // float difference, as compare's
+      batch += d;
+      batch_sq += d * d;
+      if (!(d <= max_d)) max_d = d, max_i = i;
+    }
+    total += batch;
+    total_sq += batch_sq;
+  }
+  const double n_values = static_cast<double>(r.pixels * nc);
+  r.mean_error = total / n_values;
+  r.rms_error = std::sqrt(total_sq / n_values);
+  r.psnr = r.rms_error > 0 ? 20.0 * std::log10(1.0 / r.rms_error)
+                           : std::numeric_limits<double>::infinity();
+  r.max_error = max_d;
+  if (max_d > 0) {
+    const std::size_t p = max_i / nc;
+    r.max_x = static_cast<int>(p % a.width), r.max_y = static_cast<int>(p / a.width);
+    r.max_channel = names[max_i % nc];
+    r.max_a = va[max_i], r.max_b = vb[max_i];
   }
 
   // The verdict: non-finite values, then hard limits, then percentages; fail before warn.

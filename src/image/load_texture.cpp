@@ -4,14 +4,14 @@
 
 #include "glint/core/error.h"
 #include "glint/image/srgb.h"
-#include "image/read_oiio.h"
+#include "image/image_file.h"
 
 namespace glint {
 
 raster::Texture load_texture(const std::filesystem::path& path) {
   const std::string name = path.string();
-  OIIO::ImageSpec spec;
-  const Image image = detail::read_with_spec(path, spec);
+  const detail::ReadResult file = detail::read_any(path);
+  const Image& image = file.image;
 
   // Which file channels feed R, G, B, A (-1: constant 1 for A).
   int src[4] = {0, 0, 0, -1};
@@ -34,13 +34,8 @@ raster::Texture load_texture(const std::filesystem::path& path) {
                      std::to_string(nc) + " channels and no R, G, B: not usable as a texture");
   }
 
-  const bool is_float = spec.format.basetype == OIIO::TypeDesc::FLOAT ||
-                        spec.format.basetype == OIIO::TypeDesc::HALF ||
-                        spec.format.basetype == OIIO::TypeDesc::DOUBLE;
-  const std::string colorspace = spec.get_string_attribute("oiio:ColorSpace");
-  const bool declared_linear = colorspace == "Linear" || colorspace == "linear";
-  const bool decode_srgb = !is_float && !declared_linear;
-  const bool straight_alpha = src[3] >= 0 && spec.get_int_attribute("oiio:UnassociatedAlpha") != 0;
+  const bool decode_srgb = !file.is_float && !file.declared_linear;
+  const bool straight_alpha = src[3] >= 0 && file.straight_alpha;
 
   raster::Texture texture;
   texture.width = image.width;

@@ -3,10 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <OpenImageIO/imageio.h>
-
-#include "glint/core/atomic_file.h"
 #include "glint/image/srgb.h"
+#include "image/image_file.h"
 
 namespace glint {
 
@@ -31,29 +29,11 @@ void check_writable(const std::filesystem::path& path, const Image& image) {
   }
 }
 
-// Opens, writes and closes one image file with OpenImageIO; throws with its error message.
-void write_with_oiio(const std::string& format, const std::filesystem::path& temp,
-                     const OIIO::ImageSpec& spec, OIIO::TypeDesc data_type, const void* data) {
-  auto out = OIIO::ImageOutput::create(format);
-  if (!out)
-    throw std::runtime_error("OpenImageIO cannot create a " + format +
-                             " writer: " + OIIO::geterror());
-  if (!out->open(temp.string(), spec) || !out->write_image(data_type, data) || !out->close())
-    throw std::runtime_error(temp.string() + ": cannot write " + format + ": " + out->geterror());
-}
-
 }  // namespace
 
 void write_exr(const std::filesystem::path& path, const Image& image) {
   check_writable(path, image);
-  OIIO::ImageSpec spec(image.width, image.height, image.channel_count(), OIIO::TypeDesc::FLOAT);
-  spec.channelnames = image.channels;
-  spec.alpha_channel = image.channel_index("A");
-  spec.z_channel = image.channel_index("Z");
-  spec.attribute("compression", "zip");
-  write_atomically(path, [&](const std::filesystem::path& temp) {
-    write_with_oiio("openexr", temp, spec, OIIO::TypeDesc::FLOAT, image.pixels.data());
-  });
+  detail::write_exr_file(path, image);
 }
 
 void write_png(const std::filesystem::path& path, const Image& image, PngEncoding encoding) {
@@ -81,14 +61,7 @@ void write_png(const std::filesystem::path& path, const Image& image, PngEncodin
       codes[p * nc + k] = (is_alpha || encoding == PngEncoding::kDisplay) ? unorm8_from_float(v)
                                                                           : srgb8_from_linear(v);
     }
-  OIIO::ImageSpec spec(image.width, image.height, nc, OIIO::TypeDesc::UINT8);
-  spec.alpha_channel = nc == 4 ? 3 : -1;
-  // The codes are final: OpenImageIO must not un-premultiply them on the way out.
-  spec.attribute("oiio:UnassociatedAlpha", 1);
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  write_atomically(path, [&](const std::filesystem::path& temp) {
-    write_with_oiio("png", temp, spec, OIIO::TypeDesc::UINT8, codes.data());
-  });
+  write_png_codes(path, image.width, image.height, nc, codes);
 }
 
 }  // namespace glint

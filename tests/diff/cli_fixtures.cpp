@@ -6,10 +6,9 @@
 #include <fstream>
 #include <limits>
 
-#include <OpenImageIO/imageio.h>
-
 #include "glint/core/atomic_file.h"
 #include "glint/image/write_image.h"
+#include "support/image_files.h"
 
 namespace fs = std::filesystem;
 using glint::Image;
@@ -18,15 +17,8 @@ namespace {
 
 // write_exr refuses NaN and Inf, as it should; the fixtures need them, so write raw.
 void write_raw_exr(const fs::path& path, const Image& img) {
-  glint::write_atomically(path, [&](const fs::path& temp) {
-    OIIO::ImageSpec spec(img.width, img.height, img.channel_count(), OIIO::TypeDesc::FLOAT);
-    spec.channelnames = img.channels;
-    auto out = OIIO::ImageOutput::create("openexr");
-    REQUIRE(out);
-    REQUIRE(out->open(temp.string(), spec));
-    REQUIRE(out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data()));
-    REQUIRE(out->close());
-  });
+  glint::write_atomically(path,
+                          [&](const fs::path& temp) { glint::test::write_raw_exr(temp, img); });
 }
 
 Image gradient(std::vector<std::string> channels, int w = 4, int h = 4) {

@@ -8,8 +8,6 @@
 #include <limits>
 #include <sstream>
 
-#include <OpenImageIO/imageio.h>
-
 #include "glint/core/error.h"
 #include "glint/image/heat_map.h"
 #include "glint/image/image.h"
@@ -17,6 +15,7 @@
 #include "glint/image/read_image.h"
 #include "glint/image/srgb.h"
 #include "glint/image/write_image.h"
+#include "support/image_files.h"
 
 namespace fs = std::filesystem;
 using glint::Image;
@@ -50,15 +49,16 @@ uint32_t bits(float f) {
   return u;
 }
 
-// Writes raw 8-bit data with OpenImageIO (a PNG with straight alpha, as PNG defines).
+// Writes raw 8-bit data with libpng (a PNG with straight alpha, as PNG defines).
 void write_png_codes(const fs::path& p, int w, int h, int nc, const std::vector<uint8_t>& codes) {
-  OIIO::ImageSpec spec(w, h, nc, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:UnassociatedAlpha", 1);
-  auto out = OIIO::ImageOutput::create(p.string());
-  REQUIRE(out);
-  REQUIRE(out->open(p.string(), spec));
-  REQUIRE(out->write_image(OIIO::TypeDesc::UINT8, codes.data()));
-  REQUIRE(out->close());
+  glint::test::RawPng png;
+  png.width = w, png.height = h;
+  png.color_type = nc == 1   ? PNG_COLOR_TYPE_GRAY
+                   : nc == 2 ? PNG_COLOR_TYPE_GRAY_ALPHA
+                   : nc == 3 ? PNG_COLOR_TYPE_RGB
+                             : PNG_COLOR_TYPE_RGB_ALPHA;
+  png.codes.assign(codes.begin(), codes.end());
+  glint::test::write_raw_png(p, png);
 }
 
 }  // namespace
@@ -84,12 +84,11 @@ TEST_CASE("EXR round trip is bit-exact float32 and keeps channel names") {
   }
 
   // The file itself: float channels, ZIP compression.
-  auto in = OIIO::ImageInput::open(p.string());
-  REQUIRE(in);
-  CHECK(in->spec().get_string_attribute("compression") == "zip");
-  for (int c = 0; c < in->spec().nchannels; ++c)
-    CHECK(in->spec().channelformat(c) == OIIO::TypeDesc::FLOAT);
-  in->close();
+  const glint::test::ExrFacts facts = glint::test::exr_facts(p);
+  CHECK(facts.compression == Imf::ZIP_COMPRESSION);
+  CHECK(!facts.tiled);
+  REQUIRE(facts.types.size() == img.channels.size());
+  for (const Imf::PixelType t : facts.types) CHECK(t == Imf::FLOAT);
 }
 
 TEST_CASE("EXR: row 0 is the top row") {
@@ -97,11 +96,9 @@ TEST_CASE("EXR: row 0 is the top row") {
   img.at(0, 0, 0) = 1.0f;
   const fs::path p = scratch("rows.exr");
   glint::write_exr(p, img);
-  auto in = OIIO::ImageInput::open(p.string());
-  REQUIRE(in);
-  float first = -1;
-  REQUIRE(in->read_scanline(0, 0, OIIO::TypeDesc::FLOAT, &first));
-  CHECK(first == 1.0f);
+  const std::vector<float> y = glint::test::exr_channel(p, "Y");
+  REQUIRE(y.size() == 2);
+  CHECK(y[0] == 1.0f);  // the file's first scanline
 }
 
 TEST_CASE("sRGB encoding of known linear values") {
@@ -129,16 +126,11 @@ TEST_CASE("PNG: sRGB-encoded R,G,B, alpha only quantised") {
   img.at(4, 0, 1) = 0.5f;
   const fs::path p = scratch("srgb.png");
   glint::write_png(p, img);
-  auto in = OIIO::ImageInput::open(p.string());
-  REQUIRE(in);
-  REQUIRE(in->spec().nchannels == 4);
-  CHECK(in->spec().format == OIIO::TypeDesc::UINT8);
-  std::vector<uint8_t> codes(5 * 4);
-  OIIO::ImageSpec config;
-  in->close();
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  in = OIIO::ImageInput::open(p.string(), &config);
-  REQUIRE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, codes.data()));
+  const glint::Image back = glint::read_image(p);  // stored as 8-bit RGBA
+  REQUIRE(back.channel_count() == 4);
+  int w = 0, h = 0;
+  const std::vector<uint8_t> codes = glint::test::png_rgba_codes(p, w, h);
+  REQUIRE(codes.size() == 5 * 4);
   for (int x = 0; x < 5; ++x) {
     CHECK(codes[x * 4 + 0] == want[x]);
     CHECK(codes[x * 4 + 2] == want[x]);
@@ -180,7 +172,7 @@ TEST_CASE("Writers refuse NaN/Inf and leave an existing file untouched, no temp 
   CHECK(temp_files_beside(p) == 0);
 }
 
-TEST_CASE("A write that fails inside OpenImageIO leaves the target unchanged, no temp file") {
+TEST_CASE("A write that fails inside the file library leaves the target unchanged, no temp file") {
   // Tests run as root, so permissions cannot make a directory unwritable: make the target's
   // parent a regular file instead, so nothing can be created.
   const fs::path blocker = scratch("not-a-dir");
@@ -252,15 +244,12 @@ TEST_CASE("load_texture: float EXR is linear and already premultiplied") {
 }
 
 TEST_CASE("load_texture: a NaN texel is an InputError naming file and texel") {
-  // write_exr refuses NaN, so write this one with OpenImageIO directly.
+  // write_exr refuses NaN, so write this one with OpenEXR directly.
   const fs::path p = scratch("tex-nan.exr");
-  OIIO::ImageSpec spec(3, 2, 3, OIIO::TypeDesc::FLOAT);
-  std::vector<float> px(3 * 2 * 3, 0.5f);
-  px[(1 * 3 + 2) * 3 + 1] = std::numeric_limits<float>::quiet_NaN();  // texel (2, 1), G
-  auto out = OIIO::ImageOutput::create(p.string());
-  REQUIRE(out->open(p.string(), spec));
-  REQUIRE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
-  REQUIRE(out->close());
+  Image img(3, 2, {"R", "G", "B"});
+  for (float& v : img.pixels) v = 0.5f;
+  img.at(2, 1, 1) = std::numeric_limits<float>::quiet_NaN();  // texel (2, 1), G
+  glint::test::write_raw_exr(p, img);
   CHECK_THROWS_WITH_AS(glint::load_texture(p),
                        doctest::Contains("tex-nan.exr: texel (2, 1) channel G"), glint::InputError);
 }

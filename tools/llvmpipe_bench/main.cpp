@@ -34,13 +34,12 @@
 #include <vector>
 
 #include <GL/glcorearb.h>
-#include <OpenImageIO/imageio.h>
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
-#include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
+#include "glint/image/write_image.h"
 #include "glint/mesh/load_mesh.h"
 #include "glint/mesh/procedural.h"
 #include "llvmpipe_bench/blinn_phong_pass.h"
@@ -249,15 +248,9 @@ double median(std::vector<double> v) {
 }
 
 void write_exr(const std::string& path, int width, int height, const std::vector<float>& rgba) {
-  glint::write_atomically(path, [&](const std::filesystem::path& temp) {
-    // The temporary's name does not end in .exr, so the format is named explicitly.
-    auto out = OIIO::ImageOutput::create("exr");
-    if (!out) throw std::runtime_error("OpenImageIO cannot write EXR: " + OIIO::geterror());
-    const OIIO::ImageSpec spec(width, height, 4, OIIO::TypeDesc::FLOAT);
-    if (!out->open(temp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, rgba.data()) ||
-        !out->close())
-      throw std::runtime_error(path + ": " + out->geterror());
-  });
+  glint::Image image(width, height, {"R", "G", "B", "A"});
+  image.pixels = rgba;
+  glint::write_exr(path, image);  // float32 ZIP, as glint's own renders
 }
 
 nlohmann::ordered_json vec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }

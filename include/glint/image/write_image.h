@@ -4,10 +4,16 @@
 // and an existing file is left untouched when anything fails. Both refuse an image holding
 // a NaN or an infinity (std::invalid_argument naming pixel and channel): glint is ground
 // truth and never writes a non-finite value. Both refuse an inconsistent Image
-// (Image::is_consistent) the same way. OpenImageIO failures throw std::runtime_error.
+// (Image::is_consistent) the same way. Failures of the file's library (OpenEXR, libpng) or of
+// the disk throw std::runtime_error.
+//
+// Neither file holds a time or any other attribute that changes between runs: the same image
+// always gives the same bytes (the README's "bit-identical on every run" covers the files).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include "glint/image/image.h"
 
@@ -15,8 +21,7 @@ namespace glint {
 
 // Writes `image` as OpenEXR, whatever the extension of `path`: every channel float32 (never
 // half), ZIP compression, channel names exactly as given (EXR itself stores them sorted by
-// name; read back by name). Scanline file, no tiling, no extra metadata, so the same image
-// always gives the same bytes.
+// name; read back by name). Scanline file, no tiling, no extra metadata.
 void write_exr(const std::filesystem::path& path, const Image& image);
 
 // How write_png turns R, G, B values into 8-bit codes.
@@ -32,5 +37,11 @@ enum class PngEncoding {
 // std::invalid_argument for other channel sets.
 void write_png(const std::filesystem::path& path, const Image& image,
                PngEncoding encoding = PngEncoding::kLinearToSrgb);
+
+// Writes 8-bit codes as they are (already encoded): `channels` 1 (grey), 3 (RGB) or 4 (RGBA,
+// straight alpha), codes[(y * width + x) * channels + c], row 0 at the top. The file is
+// tagged sRGB like write_png's. Throws std::invalid_argument when the sizes do not fit.
+void write_png_codes(const std::filesystem::path& path, int width, int height, int channels,
+                     const std::vector<uint8_t>& codes);
 
 }  // namespace glint

@@ -1,0 +1,265 @@
+// OpenEXR reading and writing through OpenEXR itself (the C++ library for pixels; its C core,
+// which parses headers without allocating image-sized buffers, to check a file first).
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/openexr.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+#include <string_view>
+
+#include "glint/core/atomic_file.h"
+#include "glint/core/error.h"
+#include "glint/image/write_image.h"
+#include "image/image_file.h"
+
+namespace glint {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
+bool iequals(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+// The order OpenImageIO 2.4 presents an EXR's channels in (its exrinput.cpp, which glint's
+// diff reports and dumps listed before): by layer ("N." of "N.x"; "" for none), then within
+// a layer the reserved names first (R, G, B, ..., A, ..., Z) -- X, Y, Z before the rest when
+// the layer has X and Y or Z -- then the remaining names in byte order.
+struct ChannelKey {
+  std::string name, layer, suffix;  // strings, not views: sorting moves the names
+  int special = 10000;
+};
+
+std::vector<std::string> oiio_channel_order(std::vector<std::string> names) {
+  static const char* const kSpecial[] = {"R",    "Red",  "G",  "Green", "B",     "Blue", "Y",
+                                         "real", "imag", "A",  "Alpha", "AR",    "RA",   "AG",
+                                         "GA",   "AB",   "BA", "Z",     "Depth", "Zback"};
+  static const char* const kSpecialXyz[] = {"R",  "Red", "G",    "Green", "B",  "Blue",  "X",
+                                            "Y",  "Z",   "real", "imag",  "A",  "Alpha", "AR",
+                                            "RA", "AG",  "GA",   "AB",    "BA", "Depth", "Zback"};
+  std::vector<ChannelKey> keys(names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    keys[i].name = std::move(names[i]);
+    const std::string& full = keys[i].name;
+    const std::size_t dot = full.find_last_of('.');
+    keys[i].layer = dot == std::string::npos ? std::string() : full.substr(0, dot + 1);
+    keys[i].suffix = dot == std::string::npos ? full : full.substr(dot + 1);
+  }
+  std::sort(keys.begin(), keys.end(),
+            [](const ChannelKey& a, const ChannelKey& b) { return a.layer < b.layer; });
+  for (auto begin = keys.begin(); begin != keys.end();) {
+    auto end = std::find_if(begin, keys.end(),
+                            [&](const ChannelKey& k) { return k.layer != begin->layer; });
+    auto has = [&](const char* s) {
+      return std::any_of(begin, end, [&](const ChannelKey& k) { return iequals(k.suffix, s); });
+    };
+    const bool xyz = has("X") && (has("Y") || has("Z"));
+    for (auto k = begin; k != end; ++k) {
+      const auto& table =
+          xyz ? std::vector<const char*>(std::begin(kSpecialXyz), std::end(kSpecialXyz))
+              : std::vector<const char*>(std::begin(kSpecial), std::end(kSpecial));
+      for (std::size_t i = 0; i < table.size(); ++i)
+        if (iequals(k->suffix, table[i])) {
+          k->special = static_cast<int>(i);
+          break;
+        }
+    }
+    std::sort(begin, end, [](const ChannelKey& a, const ChannelKey& b) {
+      return a.special != b.special ? a.special < b.special : a.suffix < b.suffix;
+    });
+    begin = end;
+  }
+  std::vector<std::string> out;
+  for (auto& k : keys) out.push_back(std::move(k.name));
+  return out;
+}
+
+// Header facts, read and checked through OpenEXR's C core before the C++ library (which
+// sizes buffers from the header) sees the file.
+struct ExrHeader {
+  int min_x = 0, min_y = 0, width = 0, height = 0;
+  std::vector<std::string> channels;  // as stored (sorted by name)
+};
+
+struct CoreMessage {
+  char text[256] = "";
+};
+
+void on_core_error(exr_const_context_t ctxt, exr_result_t code, const char* msg) {
+  void* user = nullptr;
+  if (exr_get_user_data(ctxt, &user) != EXR_ERR_SUCCESS || !user) return;
+  auto* m = static_cast<CoreMessage*>(user);
+  std::snprintf(m->text, sizeof m->text, "%s", msg ? msg : exr_get_error_code_as_string(code));
+}
+
+// The largest ratio of raw to stored bytes each compression can reach (0: no bound known,
+// the memory budget alone applies): deflate's 1032:1 for ZIP; PXR24 stores a float in 3
+// bytes before deflate; RLE's runs are 2 bytes for at most 128; B44 a 4x4 block of halves
+// (32 bytes) in at least 3.
+double max_ratio(exr_compression_t c) {
+  switch (c) {
+    case EXR_COMPRESSION_NONE:
+      return 1;
+    case EXR_COMPRESSION_RLE:
+      return 64;
+    case EXR_COMPRESSION_ZIPS:
+    case EXR_COMPRESSION_ZIP:
+      return 1032;
+    case EXR_COMPRESSION_PXR24:
+      return 1032 * 4.0 / 3.0;
+    case EXR_COMPRESSION_B44:
+    case EXR_COMPRESSION_B44A:
+      return 11;
+    default:
+      return 0;  // PIZ, DWAA, DWAB
+  }
+}
+
+ExrHeader check_header(const fs::path& path, const detail::ImageFile& file) {
+  const std::string name = path.string();
+  CoreMessage message;
+  exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+  init.error_handler_fn = on_core_error;
+  init.user_data = &message;
+  init.flags = EXR_CONTEXT_FLAG_SILENT_HEADER_PARSE;
+  exr_context_t ctxt = nullptr;
+  if (exr_start_read(&ctxt, path.c_str(), &init) != EXR_ERR_SUCCESS) {
+    exr_finish(&ctxt);
+    throw InputError(name, "", std::string("corrupt OpenEXR header: ") + message.text);
+  }
+  struct Finish {
+    exr_context_t* c;
+    ~Finish() { exr_finish(c); }
+  } finish{&ctxt};
+
+  int parts = 0;
+  exr_get_count(ctxt, &parts);
+  if (parts != 1)
+    throw InputError(name, "",
+                     "multi-part OpenEXR (" + std::to_string(parts) +
+                         " parts): glint reads single-part files (one image per file)");
+  exr_storage_t storage = EXR_STORAGE_SCANLINE;
+  exr_get_storage(ctxt, 0, &storage);
+  if (storage != EXR_STORAGE_SCANLINE && storage != EXR_STORAGE_TILED)
+    throw InputError(name, "", "deep OpenEXR: glint reads flat (scanline or tiled) images only");
+  exr_attr_box2i_t dw{};
+  const exr_attr_chlist_t* list = nullptr;
+  exr_compression_t compression = EXR_COMPRESSION_NONE;
+  if (exr_get_data_window(ctxt, 0, &dw) != EXR_ERR_SUCCESS ||
+      exr_get_channels(ctxt, 0, &list) != EXR_ERR_SUCCESS || !list ||
+      exr_get_compression(ctxt, 0, &compression) != EXR_ERR_SUCCESS)
+    throw InputError(name, "", std::string("corrupt OpenEXR header: ") + message.text);
+  ExrHeader h;
+  const int64_t w = int64_t(dw.max.x) - dw.min.x + 1, ht = int64_t(dw.max.y) - dw.min.y + 1;
+  if (w < 1 || ht < 1 || list->num_channels < 1)
+    throw InputError(name, "", "OpenEXR with no pixels or no channels");
+  std::uint64_t bytes_per_pixel = 0;
+  for (int c = 0; c < list->num_channels; ++c) {
+    const exr_attr_chlist_entry_t& e = list->entries[c];
+    const std::string cname(e.name.str, e.name.length);
+    if (e.x_sampling != 1 || e.y_sampling != 1)
+      throw InputError(name, "channel " + cname,
+                       "subsampled (" + std::to_string(e.x_sampling) + "x" +
+                           std::to_string(e.y_sampling) +
+                           "): glint reads full-resolution channels");
+    if (e.pixel_type == EXR_PIXEL_UINT)
+      throw InputError(name, "channel " + cname,
+                       "32-bit unsigned integer data: glint reads half and float channels");
+    bytes_per_pixel += e.pixel_type == EXR_PIXEL_HALF ? 2 : 4;
+    h.channels.push_back(cname);
+  }
+  detail::check_declared_size(
+      path, "OpenEXR", std::uint64_t(w), std::uint64_t(ht), std::uint64_t(list->num_channels),
+      std::uint64_t(w) * std::uint64_t(ht) * bytes_per_pixel, file.size, max_ratio(compression));
+  if (storage == EXR_STORAGE_TILED) {
+    uint32_t tx = 0, ty = 0;
+    exr_tile_level_mode_t level{};
+    exr_tile_round_mode_t round{};
+    if (exr_get_tile_descriptor(ctxt, 0, &tx, &ty, &level, &round) != EXR_ERR_SUCCESS)
+      throw InputError(name, "", std::string("corrupt OpenEXR header: ") + message.text);
+    detail::check_declared_size(path, "OpenEXR tile size", tx, ty,
+                                std::uint64_t(list->num_channels), 0, file.size, 0);
+  }
+  h.min_x = dw.min.x, h.min_y = dw.min.y;
+  h.width = static_cast<int>(w), h.height = static_cast<int>(ht);
+  return h;
+}
+
+}  // namespace
+
+namespace detail {
+
+ReadResult read_exr(const fs::path& path, const ImageFile& file) {
+  const std::string name = path.string();
+  const ExrHeader h = check_header(path, file);
+  ReadResult out;
+  out.is_float = true;  // half or float: linear, alpha associated (EXR's convention)
+  out.declared_linear = true;
+  Image& img = out.image;
+  img.width = h.width;
+  img.height = h.height;
+  img.channels = oiio_channel_order(h.channels);
+  img.pixels.resize(std::size_t(h.width) * h.height * img.channels.size());
+  try {
+    // A file with a data window off the origin is read as OpenImageIO read it: the window's
+    // pixels, row 0 its top row.
+    Imf::InputFile in(path.c_str());
+    const Imath::Box2i dw = in.header().dataWindow();
+    const std::size_t nc = img.channels.size();
+    Imf::FrameBuffer fb;
+    for (std::size_t c = 0; c < nc; ++c)
+      fb.insert(img.channels[c],
+                Imf::Slice::Make(Imf::FLOAT, img.pixels.data() + c, dw, nc * sizeof(float),
+                                 std::size_t(h.width) * nc * sizeof(float)));
+    in.setFrameBuffer(fb);
+    in.readPixels(dw.min.y, dw.max.y);
+  } catch (const std::exception& e) {
+    throw InputError(name, "", "corrupt OpenEXR: " + one_line(e.what()));
+  }
+  return out;
+}
+
+void write_exr_file(const fs::path& path, const Image& image) {
+  GLINT_CHECK(image.is_consistent() && image.width >= 1 && image.height >= 1 &&
+              !image.channels.empty());
+  const std::size_t nc = image.channels.size();
+  write_atomically(path, [&](const fs::path& temp) {
+    try {
+      Imf::Header header(image.width, image.height);  // ZIP, increasing y, no extra attribute
+      header.compression() = Imf::ZIP_COMPRESSION;
+      Imf::FrameBuffer fb;
+      for (std::size_t c = 0; c < nc; ++c) {
+        header.channels().insert(image.channels[c], Imf::Channel(Imf::FLOAT));
+        fb.insert(
+            image.channels[c],
+            Imf::Slice(Imf::FLOAT,
+                       const_cast<char*>(reinterpret_cast<const char*>(image.pixels.data() + c)),
+                       nc * sizeof(float), std::size_t(image.width) * nc * sizeof(float)));
+      }
+      Imf::OutputFile out(temp.c_str(), header);
+      out.setFrameBuffer(fb);
+      out.writePixels(image.height);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(temp.string() + ": cannot write OpenEXR: " + one_line(e.what()));
+    }
+  });
+}
+
+}  // namespace detail
+
+}  // namespace glint
