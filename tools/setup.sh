@@ -10,7 +10,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build"
 
 packages=(cmake ninja-build g++ pkg-config libcgal-dev libeigen3-dev libopenimageio-dev
-  openimageio-tools libopenexr-dev libglm-dev nlohmann-json3-dev doctest-dev libcgal-demo
+  openimageio-tools libopenexr-dev libpng-dev libglm-dev nlohmann-json3-dev doctest-dev libcgal-demo
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri python3)
 missing=()
 for p in "${packages[@]}"; do

@@ -1,13 +1,14 @@
 // glint/image/image.h -- the in-memory image every glint stage hands to the image module.
 //
-// The image module is responsible for getting float images in and out of files through
-// OpenImageIO: EXR (float32, ZIP) and PNG (8-bit sRGB) writing, reading any format as float,
-// and textures for the sampler. It does no colour management beyond the sRGB transfer
-// curve, no resampling and no tone mapping.
+// The image module is responsible for getting float images in and out of files: EXR
+// (float32, ZIP; through OpenEXR) and PNG (8-bit sRGB; through libpng) writing and reading,
+// any other format read through OpenImageIO in a module loaded only when such a file is met
+// (src/image/oiio_module.h), and textures for the sampler. It does no colour management
+// beyond the sRGB transfer curve, no resampling and no tone mapping.
 //
 // Conventions
 //  - Pixels are float, channel-interleaved, row-major with row 0 at the TOP of the picture
-//    (as EXR, PNG and OpenImageIO store them): pixels[(y * width + x) * #channels + c].
+//    (as EXR and PNG store them): pixels[(y * width + x) * #channels + c].
 //  - Channel names are free strings ("R", "G", "B", "A", "Z", "N.x", ...). Code must find a
 //    channel by name (channel_index), never assume an index: EXR stores channels sorted by
 //    name, so a file read back may list them in another order than they were written.

@@ -6,7 +6,8 @@
 //  - Channels: 1 -> grey, opaque (a = 1); 2 -> grey + alpha; 3 -> RGB, opaque; 4 -> RGBA.
 //    More channels: R, G, B (and A if present) by name; otherwise the file is rejected.
 //  - Transfer: integer files (8 or 16 bit: PNG, JPEG, TIFF, ...) are sRGB-encoded unless
-//    the file declares itself linear (OpenImageIO's oiio:ColorSpace "Linear"); they are
+//    the file declares itself linear (a PNG's gAMA of 1.0 without sRGB chunk; OpenImageIO's
+//    oiio:ColorSpace "Linear" for the formats it reads); they are
 //    decoded to linear with the exact sRGB curve (srgb.h). Float files (EXR, HDR, float
 //    TIFF) are taken as linear. Alpha is never decoded.
 //  - Alpha: a file whose alpha is straight (PNG always, TIFF when it says so: OpenImageIO
