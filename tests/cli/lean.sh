@@ -20,7 +20,8 @@ fi
 # Runs "$@" with the loader's log in $dir/ld.<name>.*, the module pointed at nothing.
 logged() {
   local name=$1; shift
-  GLINT_OIIO_MODULE="$dir/no-such-module.so" LD_DEBUG=files LD_DEBUG_OUTPUT="$dir/ld.$name" "$@"
+  GLINT_OIIO_MODULE="$dir/no-such-module.so" LD_DEBUG=files LD_DEBUG_OUTPUT="$dir/ld.$name" "$@" ||
+    fail "$name failed (exit $?) with the module pointed at nothing: $*"
 }
 mapped_oiio() { grep -lE 'OpenImageIO|glint_oiio' "$dir"/ld."$1".* 2>/dev/null || true; }
 
