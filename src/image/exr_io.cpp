@@ -93,6 +93,7 @@ std::vector<std::string> oiio_channel_order(std::vector<std::string> names) {
 // sizes buffers from the header) sees the file.
 struct ExrHeader {
   int min_x = 0, min_y = 0, width = 0, height = 0;
+  bool tiled = false;
   std::vector<std::string> channels;  // as stored (sorted by name)
 };
 
@@ -197,7 +198,74 @@ ExrHeader check_header(const fs::path& path, const detail::ImageFile& file) {
   }
   h.min_x = dw.min.x, h.min_y = dw.min.y;
   h.width = static_cast<int>(w), h.height = static_cast<int>(ht);
+  h.tiled = storage == EXR_STORAGE_TILED;
   return h;
+}
+
+// A scanline file's pixels through OpenEXR's C core, chunk by chunk, straight into `img`
+// (float, interleaved in img.channels' order): its unpackers are about twice as fast as the
+// C++ library's frame-buffer copy, which is most of `glint diff`'s time. The values are the
+// same (half to float is exact). Throws InputError with the core's message.
+void decode_scanlines(const fs::path& path, const ExrHeader& h, Image& img) {
+  const std::string name = path.string();
+  CoreMessage message;
+  exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+  init.error_handler_fn = on_core_error;
+  init.user_data = &message;
+  init.flags = EXR_CONTEXT_FLAG_SILENT_HEADER_PARSE;
+  exr_context_t ctxt = nullptr;
+  exr_decode_pipeline_t decoder = EXR_DECODE_PIPELINE_INITIALIZER;
+  bool initialised = false;
+  struct Finish {
+    exr_context_t* c;
+    exr_decode_pipeline_t* d;
+    bool* initialised;
+    ~Finish() {
+      if (*initialised) exr_decoding_destroy(*c, d);
+      exr_finish(c);
+    }
+  } finish{&ctxt, &decoder, &initialised};
+  const auto check = [&](exr_result_t rv) {
+    if (rv != EXR_ERR_SUCCESS)
+      throw InputError(name, "",
+                       std::string("corrupt OpenEXR: ") +
+                           (message.text[0] ? message.text : exr_get_error_code_as_string(rv)));
+  };
+  check(exr_start_read(&ctxt, path.c_str(), &init));
+  int32_t lines = 0;
+  check(exr_get_scanlines_per_chunk(ctxt, 0, &lines));
+  GLINT_CHECK(lines >= 1);
+  const std::size_t nc = img.channels.size();
+  const std::size_t pixel = nc * sizeof(float), line = std::size_t(h.width) * pixel;
+  char* const base = reinterpret_cast<char*>(img.pixels.data());
+  std::vector<std::size_t> slot;  // per decoder channel, its index in img.channels
+  for (int64_t y = h.min_y; y < int64_t(h.min_y) + h.height; y += lines) {
+    exr_chunk_info_t chunk{};
+    check(exr_read_scanline_chunk_info(ctxt, 0, static_cast<int>(y), &chunk));
+    if (!initialised) {
+      check(exr_decoding_initialize(ctxt, 0, &chunk, &decoder));
+      initialised = true;
+      for (int c = 0; c < decoder.channel_count; ++c) {
+        const std::string cname = decoder.channels[c].channel_name;
+        slot.push_back(static_cast<std::size_t>(
+            std::find(img.channels.begin(), img.channels.end(), cname) - img.channels.begin()));
+        GLINT_CHECK(slot.back() < nc);
+      }
+    } else {
+      check(exr_decoding_update(ctxt, 0, &chunk, &decoder));
+    }
+    for (int c = 0; c < decoder.channel_count; ++c) {
+      exr_coding_channel_info_t& ch = decoder.channels[c];
+      ch.decode_to_ptr = reinterpret_cast<uint8_t*>(
+          base + std::size_t(chunk.start_y - h.min_y) * line + slot[c] * sizeof(float));
+      ch.user_pixel_stride = static_cast<int32_t>(pixel);
+      ch.user_line_stride = static_cast<int32_t>(line);
+      ch.user_data_type = EXR_PIXEL_FLOAT;
+      ch.user_bytes_per_element = sizeof(float);
+    }
+    if (y == h.min_y) check(exr_decoding_choose_default_routines(ctxt, 0, &decoder));
+    check(exr_decoding_run(ctxt, 0, &decoder));
+  }
 }
 
 }  // namespace
@@ -215,9 +283,13 @@ ReadResult read_exr(const fs::path& path, const ImageFile& file) {
   img.height = h.height;
   img.channels = oiio_channel_order(h.channels);
   img.pixels.resize(std::size_t(h.width) * h.height * img.channels.size());
+  // A file with a data window off the origin is read as OpenImageIO read it: the window's
+  // pixels, row 0 its top row.
+  if (!h.tiled) {
+    decode_scanlines(path, h, img);
+    return out;
+  }
   try {
-    // A file with a data window off the origin is read as OpenImageIO read it: the window's
-    // pixels, row 0 its top row.
     Imf::InputFile in(path.c_str());
     const Imath::Box2i dw = in.header().dataWindow();
     const std::size_t nc = img.channels.size();
