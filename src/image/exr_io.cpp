@@ -69,11 +69,10 @@ std::vector<std::string> oiio_channel_order(std::vector<std::string> names) {
       return std::any_of(begin, end, [&](const ChannelKey& k) { return iequals(k.suffix, s); });
     };
     const bool xyz = has("X") && (has("Y") || has("Z"));
+    const char* const* table = xyz ? kSpecialXyz : kSpecial;
+    const std::size_t table_size = xyz ? std::size(kSpecialXyz) : std::size(kSpecial);
     for (auto k = begin; k != end; ++k) {
-      const auto& table =
-          xyz ? std::vector<const char*>(std::begin(kSpecialXyz), std::end(kSpecialXyz))
-              : std::vector<const char*>(std::begin(kSpecial), std::end(kSpecial));
-      for (std::size_t i = 0; i < table.size(); ++i)
+      for (std::size_t i = 0; i < table_size; ++i)
         if (iequals(k->suffix, table[i])) {
           k->special = static_cast<int>(i);
           break;
