@@ -20,6 +20,7 @@
 #include "glint/curvature/curvature_tensor.h"
 #include "glint/curvature/jet_fitting.h"
 #include "glint/curvature/orientation.h"
+#include "glint/image/write_image.h"
 #include "glint/mesh/adjacency.h"
 #include "glint/mesh/load_mesh.h"
 #include "glint/mesh/procedural.h"
