@@ -1,13 +1,22 @@
 // One frame's projectors: method.md §2-§7 chained per light, and their JSON form.
 #include "glint/highlight/projector_set.h"
 
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+
+#include <glm/geometric.hpp>
+
+#include "glint/core/error.h"
+#include "glint/curvature/principal_frame.h"
+
 namespace glint::highlight {
 
 void make_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
                            const std::vector<SpecularPoint>& points, int32_t light_index,
                            const HighlightSettings& settings, ThreadPool& pool,
-                           RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
-                           FunctionRef<void(SpecularPoint&)> adjust) {
+                           RestrictionWorkspaces& workspaces,
+                           std::vector<HighlightProjector>* out) {
   const size_t first = out->size();
   out->resize(first + points.size());
   // The lists in projector order, here rather than in the tasks: with recycle_projectors'
@@ -17,7 +26,6 @@ void make_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjace
     HighlightProjector& hp = (*out)[first + size_t(k)];
     hp.light = light_index;
     hp.point = points[size_t(k)];
-    if (adjust) adjust(hp.point);
     hp.projector = make_projector(hp.point, settings.projector);
     std::unique_ptr<RestrictionWorkspace> workspace = workspaces.take();
     hp.visited = restrict_projector(mesh, adjacency, hp.projector, hp.point.triangle,
@@ -36,26 +44,102 @@ void recycle_projectors(std::vector<HighlightProjector>* projectors,
   projectors->clear();
 }
 
-void build_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
-                            const PrincipalFrames& frames, int32_t light_index,
-                            const ObjectLight& light, const ObjectEye& eye,
-                            const HighlightSettings& settings, ThreadPool& pool,
-                            RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
-                            SpecularPointStats* stats) {
-  const std::vector<SpecularPoint> points =
-      find_specular_points(mesh, frames, light, eye, settings.points, pool, stats);
-  make_light_projectors(mesh, adjacency, points, light_index, settings, pool, workspaces, out);
+void orient_by_camera(const TriangleMesh& mesh, const PrincipalFrames& frames,
+                      const glm::dvec3& reference, SpecularPoint& p) {
+  if (frames.anisotropy_weight.empty()) return;
+  const std::array<int32_t, 3>& v = mesh.triangles[size_t(p.triangle)];
+  const std::vector<double>& weight = frames.anisotropy_weight;
+  const double w = std::clamp(p.alpha * weight[size_t(v[0])] + p.beta * weight[size_t(v[1])] +
+                                  p.gamma * weight[size_t(v[2])],
+                              0.0, 1.0);
+  if (w >= 1.0) return;
+  const glm::dvec3 f = fallback_direction(p.normal, reference);
+  glm::dvec3 e = p.e_max;
+  if (glm::dot(e, f) < 0) e = -e;
+  const glm::dvec3 blended = w * e + (1.0 - w) * f;
+  const double len = glm::length(blended);
+  if (!(len > 1e-12)) return;
+  p.e_max = blended / len;
+  p.e_min = glm::cross(p.normal, p.e_max);
 }
 
-std::vector<HighlightProjector> build_projectors(
-    const TriangleMesh& mesh, const MeshAdjacency& adjacency, const PrincipalFrames& frames,
-    const std::vector<ObjectLight>& lights, const ObjectEye& eye, const HighlightSettings& settings,
-    ThreadPool& pool, RestrictionWorkspaces& workspaces) {
-  std::vector<HighlightProjector> out;
-  for (size_t i = 0; i < lights.size(); ++i)
-    build_light_projectors(mesh, adjacency, frames, static_cast<int32_t>(i), lights[i], eye,
-                           settings, pool, workspaces, &out);
-  return out;
+void keep_one_per_region(std::vector<HighlightProjector>& projectors, size_t first) {
+  auto overlap = [](const std::vector<int32_t>& a, const std::vector<int32_t>& b) {
+    size_t i = 0, j = 0;  // both increasing: a merge walk
+    while (i < a.size() && j < b.size()) {
+      if (a[i] == b[j]) return true;
+      a[i] < b[j] ? ++i : ++j;
+    }
+    return false;
+  };
+  auto better = [](const HighlightProjector& a, const HighlightProjector& b) {
+    if (a.point.n_dot_h != b.point.n_dot_h) return a.point.n_dot_h > b.point.n_dot_h;
+    return a.point.triangle < b.point.triangle;
+  };
+  const size_t n = projectors.size() - first;
+  // Union the overlapping ones into regions (small n: a handful per light).
+  std::vector<size_t> region(n);
+  for (size_t i = 0; i < n; ++i) region[i] = i;
+  auto find = [&](size_t i) {
+    while (region[i] != i) i = region[i] = region[region[i]];
+    return i;
+  };
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      if (overlap(projectors[first + i].triangles, projectors[first + j].triangles))
+        region[find(j)] = find(i);
+  std::vector<size_t> best(n, SIZE_MAX);
+  for (size_t i = 0; i < n; ++i) {
+    size_t& b = best[find(i)];
+    if (b == SIZE_MAX || better(projectors[first + i], projectors[first + b])) b = i;
+  }
+  size_t out = first;
+  for (size_t i = 0; i < n; ++i)
+    if (best[find(i)] == i) projectors[out++] = std::move(projectors[first + i]);
+  projectors.resize(out);
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+void frame_projectors(const FrameProjectorInput& input, ThreadPool& pool,
+                      RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
+                      FrameProjectorStats* stats) {
+  GLINT_CHECK(input.mesh != nullptr && input.adjacency != nullptr && input.frames != nullptr);
+  const TriangleMesh& mesh = *input.mesh;
+  FrameProjectorStats s;
+  for (const FrameLight& fl : input.lights) {
+    auto t0 = Clock::now();
+    SpecularPointStats point_stats;
+    std::vector<SpecularPoint> points = find_specular_points(
+        mesh, *input.frames, fl.light, input.eye, fl.settings.points, pool, &point_stats);
+    s.specular_points_ms += ms_since(t0);
+    s.halfway_ms += point_stats.halfway_ms;
+    s.point_search_ms += point_stats.search_ms;
+    t0 = Clock::now();
+    if (input.camera_reference)
+      for (SpecularPoint& p : points)
+        orient_by_camera(mesh, *input.frames, *input.camera_reference, p);
+    const size_t first = out->size();
+    make_light_projectors(mesh, *input.adjacency, points, fl.index, fl.settings, pool, workspaces,
+                          out);
+    for (size_t k = first; k < out->size(); ++k) s.triangles_visited += (*out)[k].visited;
+    if (input.one_per_region) keep_one_per_region(*out, first);
+    s.projectors_ms += ms_since(t0);
+  }
+  if (stats) {
+    stats->specular_points_ms += s.specular_points_ms;
+    stats->halfway_ms += s.halfway_ms;
+    stats->point_search_ms += s.point_search_ms;
+    stats->projectors_ms += s.projectors_ms;
+    stats->triangles_visited += s.triangles_visited;
+  }
 }
 
 namespace {

@@ -20,7 +20,8 @@ void validate_principal_frames(const PrincipalFrames& frames, int32_t vertex_cou
                                const std::string& source) {
   const size_t n = static_cast<size_t>(vertex_count);
   if (frames.normal.size() != n || frames.e_max.size() != n || frames.e_min.size() != n ||
-      frames.kappa_max.size() != n || frames.kappa_min.size() != n)
+      frames.kappa_max.size() != n || frames.kappa_min.size() != n ||
+      (!frames.anisotropy_weight.empty() && frames.anisotropy_weight.size() != n))
     throw InputError(source, "principal frames",
                      "expected " + std::to_string(vertex_count) + " entries per array");
   auto finite3 = [](const glm::dvec3& v) {
@@ -28,7 +29,8 @@ void validate_principal_frames(const PrincipalFrames& frames, int32_t vertex_cou
   };
   for (size_t i = 0; i < n; ++i) {
     if (!finite3(frames.normal[i]) || !finite3(frames.e_max[i]) || !finite3(frames.e_min[i]) ||
-        !std::isfinite(frames.kappa_max[i]) || !std::isfinite(frames.kappa_min[i]))
+        !std::isfinite(frames.kappa_max[i]) || !std::isfinite(frames.kappa_min[i]) ||
+        (!frames.anisotropy_weight.empty() && !std::isfinite(frames.anisotropy_weight[i])))
       throw InputError(source, "principal frames: vertex " + std::to_string(i), "non-finite value");
   }
 }

@@ -103,11 +103,6 @@ HighlightResources prepare_highlights(const Scene& scene, const TriangleMesh& me
   if (!desc.fallback_reference_given)
     options.fallback_reference = default_fallback_reference(scene);
   h.curvature = compute_curvature(mesh, h.adjacency, options, pool);
-  h.frames.normal = h.curvature.normal;
-  h.frames.e_max = h.curvature.e_max;
-  h.frames.e_min = h.curvature.e_min;
-  h.frames.kappa_max = h.curvature.kappa_max;
-  h.frames.kappa_min = h.curvature.kappa_min;
   h.curvature_ms = ms_since(t0);
 
   t0 = Clock::now();
@@ -139,70 +134,6 @@ highlight::HighlightSettings light_settings(const HighlightDesc& desc, size_t li
   return s;
 }
 
-// Where the surface is umbilic or flat the curvature frame is the fallback frame, set once
-// in object space from the camera at frame 0; when the object turns, that frame turns with
-// it and a highlight on a sphere would spin. At each specular point this blends e_max
-// towards the camera's right of the current frame (projected on the tangent plane) by the
-// interpolated anisotropy weight w: e_max = normalize(w e_max + (1 - w) f), e_max aligned
-// to f first. w = 1 (clearly anisotropic) leaves the curvature frame untouched; w = 0 gives
-// exactly the camera-aligned frame, so the sphere's highlight stays still.
-void orient_by_camera(const TriangleMesh& mesh, const HighlightResources& res,
-                      const glm::dvec3& reference, highlight::SpecularPoint& p) {
-  const std::array<int32_t, 3>& v = mesh.triangles[size_t(p.triangle)];
-  const double w = std::clamp(p.alpha * res.curvature.anisotropy_weight[size_t(v[0])] +
-                                  p.beta * res.curvature.anisotropy_weight[size_t(v[1])] +
-                                  p.gamma * res.curvature.anisotropy_weight[size_t(v[2])],
-                              0.0, 1.0);
-  if (w >= 1.0) return;
-  const glm::dvec3 f = fallback_direction(p.normal, reference);
-  glm::dvec3 e = p.e_max;
-  if (glm::dot(e, f) < 0) e = -e;
-  const glm::dvec3 blended = w * e + (1.0 - w) * f;
-  const double len = glm::length(blended);
-  if (!(len > 1e-12)) return;
-  p.e_max = blended / len;
-  p.e_min = glm::cross(p.normal, p.e_max);
-}
-
-// HighlightDesc::one_per_region: among projectors[first, end) (one light's), drop those
-// whose kept triangles overlap a better one's. Kept triangle lists are sorted, so overlap
-// is a merge walk. Order of the survivors is unchanged.
-void keep_one_per_region(std::vector<highlight::HighlightProjector>& projectors, size_t first) {
-  auto overlap = [](const std::vector<int32_t>& a, const std::vector<int32_t>& b) {
-    size_t i = 0, j = 0;
-    while (i < a.size() && j < b.size()) {
-      if (a[i] == b[j]) return true;
-      a[i] < b[j] ? ++i : ++j;
-    }
-    return false;
-  };
-  auto better = [](const highlight::HighlightProjector& a, const highlight::HighlightProjector& b) {
-    if (a.point.n_dot_h != b.point.n_dot_h) return a.point.n_dot_h > b.point.n_dot_h;
-    return a.point.triangle < b.point.triangle;
-  };
-  const size_t n = projectors.size() - first;
-  // Union the overlapping ones into regions (small n: a handful per light).
-  std::vector<size_t> region(n);
-  for (size_t i = 0; i < n; ++i) region[i] = i;
-  auto find = [&](size_t i) {
-    while (region[i] != i) i = region[i] = region[region[i]];
-    return i;
-  };
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = i + 1; j < n; ++j)
-      if (overlap(projectors[first + i].triangles, projectors[first + j].triangles))
-        region[find(j)] = find(i);
-  std::vector<size_t> best(n, SIZE_MAX);
-  for (size_t i = 0; i < n; ++i) {
-    size_t& b = best[find(i)];
-    if (b == SIZE_MAX || better(projectors[first + i], projectors[first + b])) b = i;
-  }
-  size_t out = first;
-  for (size_t i = 0; i < n; ++i)
-    if (best[find(i)] == i) projectors[out++] = std::move(projectors[first + i]);
-  projectors.resize(out);
-}
-
 PreparedScene prepare_scene(const Scene& scene, ThreadPool& pool) {
   PreparedScene prepared;
   const auto t0 = Clock::now();
@@ -229,6 +160,7 @@ struct FrameRenderer::Buffers {
   std::vector<float> view_depth;
   std::vector<int64_t> first_bad;  // the tiled frame's first non-finite value per tile
   highlight::RestrictionWorkspaces walks;
+  std::vector<highlight::FrameLight> frame_lights;  // find_projectors' input, reused
   // The highlight draw (draw_highlights): #V scratch, its vertex buffer, triangles and
   // per-projector projections.
   std::vector<int32_t> vertex_slot;
@@ -248,47 +180,44 @@ void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
   const HighlightResources& res = *prepared_.highlights;
   const glm::dmat4 object_from_world = glm::inverse(world_from_object);
   const glm::dmat3 object_from_world_dir(object_from_world);
-  highlight::ObjectEye eye;
-  eye.orthographic = camera.view_point.orthographic;
-  eye.position = glm::dvec3(object_from_world * glm::dvec4(camera.view_point.eye, 1.0));
-  eye.direction = glm::normalize(object_from_world_dir * camera.view_point.to_eye);
-  // The camera's right in object space at this frame (see orient_by_camera).
+  highlight::FrameProjectorInput input;
+  input.mesh = &prepared_.mesh;
+  input.adjacency = &res.adjacency;
+  input.frames = &res.curvature;
+  input.eye.orthographic = camera.view_point.orthographic;
+  input.eye.position = glm::dvec3(object_from_world * glm::dvec4(camera.view_point.eye, 1.0));
+  input.eye.direction = glm::normalize(object_from_world_dir * camera.view_point.to_eye);
+  // The camera's right in object space at this frame (highlight::orient_by_camera), unless
+  // the scene named the fallback reference itself.
   const CameraDesc& c = scene_.camera;
-  const glm::dvec3 reference = glm::normalize(
-      object_from_world_dir * glm::normalize(glm::cross(c.target - c.position, c.up)));
+  if (!desc.fallback_reference_given)
+    input.camera_reference = glm::normalize(
+        object_from_world_dir * glm::normalize(glm::cross(c.target - c.position, c.up)));
+  input.one_per_region = desc.one_per_region;
+  std::vector<highlight::FrameLight>& lights = buffers_->frame_lights;
+  lights.clear();
   for (size_t i = 0; i < scene_.lights.size(); ++i) {
     if (!desc.light_enabled[i]) continue;
     const Light& l = scene_.lights[i];
-    highlight::ObjectLight light;
+    highlight::FrameLight& fl = lights.emplace_back();
+    fl.index = int32_t(i);
     if (l.kind == LightKind::kPoint) {
-      light.kind = highlight::LightKind::kPoint;
-      light.position = glm::dvec3(object_from_world * glm::dvec4(l.position, 1.0));
+      fl.light.kind = highlight::LightKind::kPoint;
+      fl.light.position = glm::dvec3(object_from_world * glm::dvec4(l.position, 1.0));
     } else {
-      light.kind = highlight::LightKind::kDirectional;
-      light.direction = glm::normalize(object_from_world_dir * l.direction);
+      fl.light.kind = highlight::LightKind::kDirectional;
+      fl.light.direction = glm::normalize(object_from_world_dir * l.direction);
     }
-    const highlight::HighlightSettings settings = light_settings(desc, i, res);
-    auto t0 = Clock::now();
-    highlight::SpecularPointStats point_stats;
-    const std::vector<highlight::SpecularPoint> points = highlight::find_specular_points(
-        prepared_.mesh, res.frames, light, eye, settings.points, pool_, &point_stats);
-    result.times.specular_points += ms_since(t0);
-    result.times.halfway += point_stats.halfway_ms;
-    result.times.point_search += point_stats.search_ms;
-    t0 = Clock::now();
-    const size_t first = result.projectors.size();
-    const auto orient = [&](highlight::SpecularPoint& p) {
-      orient_by_camera(prepared_.mesh, res, reference, p);
-    };
-    highlight::make_light_projectors(
-        prepared_.mesh, res.adjacency, points, int32_t(i), settings, pool_, buffers_->walks,
-        &result.projectors,
-        desc.fallback_reference_given ? FunctionRef<void(highlight::SpecularPoint&)>() : orient);
-    for (size_t k = first; k < result.projectors.size(); ++k)
-      result.triangles_visited += result.projectors[k].visited;
-    if (desc.one_per_region) keep_one_per_region(result.projectors, first);
-    result.times.projectors += ms_since(t0);
+    fl.settings = light_settings(desc, i, res);
   }
+  input.lights = lights;
+  highlight::FrameProjectorStats stats;
+  highlight::frame_projectors(input, pool_, buffers_->walks, &result.projectors, &stats);
+  result.times.specular_points += stats.specular_points_ms;
+  result.times.halfway += stats.halfway_ms;
+  result.times.point_search += stats.point_search_ms;
+  result.times.projectors += stats.projectors_ms;
+  result.triangles_visited += stats.triangles_visited;
 }
 
 bool FrameRenderer::collect_highlight_geometry(const SurfaceUniforms& uniforms) {

@@ -208,7 +208,7 @@ TEST_CASE("projector set on a sphere, two lights, and its JSON") {
   eye.direction = {0, 0, 1};
   HighlightSettings settings;
   const auto set =
-      build_projectors(pm.mesh, adj, frames_from_truth(pm), lights, eye, settings, pool, ws);
+      all_projectors(pm.mesh, adj, frames_from_truth(pm), lights, eye, settings, pool, ws);
   REQUIRE(set.size() == 2);
   CHECK(set[0].light == 0);
   CHECK(set[1].light == 1);
@@ -255,9 +255,9 @@ TEST_CASE("projector set JSON does not depend on the thread count") {
   ThreadPool one(1), two(2);
   RestrictionWorkspaces ws1, ws2;
   const auto a =
-      build_projectors(pm.mesh, adj, frames_from_truth(pm), lights, eye, settings, one, ws1);
+      all_projectors(pm.mesh, adj, frames_from_truth(pm), lights, eye, settings, one, ws1);
   const auto b =
-      build_projectors(pm.mesh, adj, frames_from_truth(pm), lights, eye, settings, two, ws2);
+      all_projectors(pm.mesh, adj, frames_from_truth(pm), lights, eye, settings, two, ws2);
   REQUIRE(a.size() >= 2);
   CHECK(projectors_to_json(a).dump() == projectors_to_json(b).dump());
 }

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "glint/highlight/principal_frames.h"
+#include "glint/highlight/projector_set.h"
 #include "glint/mesh/procedural.h"
 
 namespace glint::highlight::test {
@@ -37,6 +38,26 @@ inline PrincipalFrames flat_frames(const TriangleMesh& mesh, glm::dvec3 n) {
     f.kappa_min.push_back(0);
   }
   return f;
+}
+
+// frame_projectors for `lights` (indices 0, 1, ...), all with the same settings, no camera
+// orientation and no region filter.
+inline std::vector<HighlightProjector> all_projectors(
+    const TriangleMesh& mesh, const MeshAdjacency& adjacency, const PrincipalFrames& frames,
+    const std::vector<ObjectLight>& lights, const ObjectEye& eye, const HighlightSettings& settings,
+    ThreadPool& pool, RestrictionWorkspaces& workspaces) {
+  std::vector<FrameLight> frame_lights;
+  for (size_t i = 0; i < lights.size(); ++i)
+    frame_lights.push_back({int32_t(i), lights[i], settings});
+  FrameProjectorInput input;
+  input.mesh = &mesh;
+  input.adjacency = &adjacency;
+  input.frames = &frames;
+  input.lights = frame_lights;
+  input.eye = eye;
+  std::vector<HighlightProjector> out;
+  frame_projectors(input, pool, workspaces, &out);
+  return out;
 }
 
 inline double mean_edge(const TriangleMesh& m) {

@@ -56,7 +56,7 @@ TEST_CASE("tracking a highlight over a turning light on a sphere, with frame ali
     const double a = 0.05 * frame;
     std::vector<ObjectLight> lights(1);
     lights[0].direction = {std::sin(a), 0.3, std::cos(a)};
-    auto cur = build_projectors(pm.mesh, adj, frames_from_truth(pm), lights, eye, {}, pool, ws);
+    auto cur = all_projectors(pm.mesh, adj, frames_from_truth(pm), lights, eye, {}, pool, ws);
     REQUIRE(cur.size() == 1);
     if (frame > 0) {
       const TrackingResult r = track_projectors(prev, cur);

@@ -1,8 +1,13 @@
 // glint/highlight/principal_frames.h -- the per-vertex curvature frames the highlight module reads.
 //
-// The highlight module takes principal curvatures and directions as plain input so that it
-// does not depend on how they were obtained: the render driver fills this from the curvature
-// module's estimate (method.md §1), tests fill it from the exact truth of a procedural surface.
+// The highlight module follows the curvature module in the graph (docs/architecture.md) and
+// reads its field as it is: PrincipalFrames is curvature's CurvatureField, not a copy of it.
+// The highlight code reads only these of its arrays, and a port or a test fills only these:
+//   normal, e_max, e_min, kappa_max, kappa_min  (#V each), and
+//   anisotropy_weight                           (#V, or empty).
+// The render driver passes the field compute_curvature made (method.md §1); tests fill the
+// arrays from the exact truth of a procedural surface. The other members (skip lists, radius,
+// counters) are the curvature estimate's report and are ignored here.
 //
 // Conventions
 //  - Object space of the mesh, one entry per vertex (#V each, same order as positions).
@@ -10,7 +15,11 @@
 //    right-handed. e_max is the direction along which the normal turns at rate kappa_max.
 //  - kappa_max >= kappa_min, in 1/length; positive where the surface is convex with respect
 //    to the outward normal.
-//  - Directions are line fields: e and -e mean the same; consumers align signs themselves.
+//  - Directions are line fields: e and -e mean the same; consumers align signs themselves
+//    (curvature/line_field.h).
+//  - anisotropy_weight in [0, 1]: 1 where the frame is the curvature's own, 0 where it is the
+//    umbilic/flat fallback frame (curvature_tensor.h). Empty means 1 everywhere; it is read
+//    only by the camera orientation of frame_projectors (highlight/projector_set.h).
 //  - `normal` is the frame's normal. The specular-point solve uses the mesh's render normals
 //    (TriangleMesh::normals) instead, because the highlight that is drawn is the one of those
 //    normals; the frames contribute curvature and directions only.
@@ -18,24 +27,16 @@
 
 #include <cstdint>
 #include <string>
-#include <vector>
 
-#include <glm/vec3.hpp>
+#include "glint/curvature/curvature_tensor.h"
 
 namespace glint::highlight {
 
-struct PrincipalFrames {
-  std::vector<glm::dvec3> normal;  // #V unit
-  std::vector<glm::dvec3> e_max;   // #V unit tangent, direction of kappa_max
-  std::vector<glm::dvec3> e_min;   // #V unit tangent, direction of kappa_min
-  std::vector<double> kappa_max;   // #V, 1/length
-  std::vector<double> kappa_min;   // #V, 1/length, <= kappa_max
+using PrincipalFrames = CurvatureField;
 
-  int32_t size() const { return static_cast<int32_t>(normal.size()); }
-};
-
-// Throws InputError(source, "principal frames", ...) unless every array has `vertex_count`
-// entries and every value is finite.
+// Throws InputError(source, "principal frames", ...) unless normal, e_max, e_min, kappa_max
+// and kappa_min have `vertex_count` entries, anisotropy_weight has 0 or `vertex_count`, and
+// every value is finite.
 void validate_principal_frames(const PrincipalFrames& frames, int32_t vertex_count,
                                const std::string& source);
 

@@ -1,10 +1,14 @@
 // glint/highlight/projector_set.h -- one frame's highlight projectors: points, projectors and
 // restricted triangles for every light, and their JSON form for GPU ports to compare with.
 //
-// This is the module's entry point for the render driver: per frame, with the eye and the
-// lights already in the mesh's object space, build_projectors runs method.md §2-§7 for every
-// light. Everything in a HighlightProjector is object space, scene units, 1/length for
-// curvature (see highlight/specular_points.h and highlight/projector.h for each quantity).
+// frame_projectors is the module's entry point for the render driver and for ports: per
+// frame, with the eye and the lights already in the mesh's object space, it runs method.md
+// §2-§7 for every light and applies the frame's policy (the umbilic points' orientation by
+// the camera, one projector per region). Its input and output are plain data (FrameLight,
+// FrameProjectorInput, HighlightProjector), so a port can feed it the same arrays it uploads
+// and compare its own projectors with projectors_to_json. Everything in a HighlightProjector
+// is object space, scene units, 1/length for curvature (see highlight/specular_points.h and
+// highlight/projector.h for each quantity).
 //
 // JSON (projectors_to_json), one object per projector, in the order of the vector:
 //   light        int     index of the light in the caller's list
@@ -32,7 +36,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "glint/core/function_ref.h"
+#include <optional>
+#include <span>
+
+#include <glm/vec3.hpp>
+
 #include "glint/core/parallel.h"
 #include "glint/highlight/principal_frames.h"
 #include "glint/highlight/projector.h"
@@ -57,16 +65,14 @@ struct HighlightSettings {
   RestrictionOptions restriction;
 };
 
-// One projector per point, appended to *out in the points' order: `adjust` (when set) may
-// change the point first (the render driver orients umbilic points by the camera), then
-// make_projector and restrict_projector, whose kept list comes from workspaces.take_list().
-// The points run side by side on `pool`, one task each; each result depends on its own point
-// only, so *out is the same on any pool.
+// One projector per point, appended to *out in the points' order: make_projector and
+// restrict_projector, whose kept list comes from workspaces.take_list(). The points run side
+// by side on `pool`, one task each; each result depends on its own point only, so *out is the
+// same on any pool.
 void make_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
                            const std::vector<SpecularPoint>& points, int32_t light_index,
                            const HighlightSettings& settings, ThreadPool& pool,
-                           RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
-                           FunctionRef<void(SpecularPoint&)> adjust = {});
+                           RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out);
 
 // Empties *projectors, giving each one's kept list back to workspaces for the next frame's
 // walks (RestrictionWorkspaces::take_list), in an order that hands projector k's list to the
@@ -75,20 +81,66 @@ void make_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjace
 void recycle_projectors(std::vector<HighlightProjector>* projectors,
                         RestrictionWorkspaces& workspaces);
 
-// find_specular_points, then make_light_projectors: the projectors of one light (index
-// light_index) appended to *out, in increasing seed triangle order.
-void build_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
-                            const PrincipalFrames& frames, int32_t light_index,
-                            const ObjectLight& light, const ObjectEye& eye,
-                            const HighlightSettings& settings, ThreadPool& pool,
-                            RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
-                            SpecularPointStats* stats = nullptr);
+// Where a point's frame is the umbilic/flat fallback frame (PrincipalFrames::
+// anisotropy_weight below 1), that frame was fixed once in object space; when the object
+// turns, it turns with it and a highlight on a sphere would spin. This blends the point's
+// e_max towards `reference` (the camera's right in object space at this frame), projected on
+// the point's tangent plane (curvature/principal_frame.h, fallback_direction), by the
+// barycentric interpolation w of the anisotropy weight at the point:
+//   e_max = normalize(w e_max + (1 - w) f), e_max aligned to f first; e_min = normal x e_max.
+// w = 1 (clearly anisotropic, or an empty anisotropy_weight) leaves the point untouched; w = 0
+// gives exactly the camera-aligned frame, so the sphere's highlight stays still.
+void orient_by_camera(const TriangleMesh& mesh, const PrincipalFrames& frames,
+                      const glm::dvec3& reference, SpecularPoint& point);
 
-// All lights, light by light in list order, with the same settings.
-std::vector<HighlightProjector> build_projectors(
-    const TriangleMesh& mesh, const MeshAdjacency& adjacency, const PrincipalFrames& frames,
-    const std::vector<ObjectLight>& lights, const ObjectEye& eye, const HighlightSettings& settings,
-    ThreadPool& pool, RestrictionWorkspaces& workspaces);
+// One projector per highlight region (FrameProjectorInput::one_per_region): among
+// projectors[first, end) (one light's), those whose kept triangles overlap (directly or
+// through others) form a region, and only each region's best survives: the highest
+// point.n_dot_h, on a tie the lower seed triangle. The survivors keep their order. Kept lists
+// must be increasing (as restrict_projector makes them). The dropped projectors' lists are
+// freed, not recycled.
+void keep_one_per_region(std::vector<HighlightProjector>& projectors, size_t first);
+
+// One light of a frame: its index in the caller's list (HighlightProjector::light), the light
+// in object space and its settings.
+struct FrameLight {
+  int32_t index = 0;
+  ObjectLight light;
+  HighlightSettings settings;
+};
+
+// Everything a frame's projectors depend on. The pointers are not owned and must outlive the
+// call; mesh needs #V render normals, adjacency is build_adjacency(*mesh), frames has #V
+// entries (highlight/principal_frames.h).
+struct FrameProjectorInput {
+  const TriangleMesh* mesh = nullptr;
+  const MeshAdjacency* adjacency = nullptr;
+  const PrincipalFrames* frames = nullptr;
+  std::span<const FrameLight> lights;  // the frame's lights, in order
+  ObjectEye eye;                       // object space
+  // The camera's right in object space at this frame: every point is oriented by it
+  // (orient_by_camera) before its projector is made. Unset: points keep the frames' own
+  // directions (a scene that names its fallback reference wants that frame, unturned).
+  std::optional<glm::dvec3> camera_reference;
+  bool one_per_region = false;  // keep_one_per_region per light
+};
+
+// What a frame's projectors cost (milliseconds and counts, all lights together).
+struct FrameProjectorStats {
+  double specular_points_ms = 0;               // find_specular_points
+  double halfway_ms = 0, point_search_ms = 0;  // its two parts (SpecularPointStats)
+  double projectors_ms = 0;       // orientation, frames, frusta, walks and the region filter
+  int64_t triangles_visited = 0;  // by all restriction walks (before the region filter)
+};
+
+// The frame's projectors, appended to *out light by light in input order; per light, in
+// increasing seed triangle order: find_specular_points, orient_by_camera (when
+// camera_reference is set), make_light_projectors, keep_one_per_region (when asked). Give
+// the previous frame's projectors back first (recycle_projectors) and a frame like it
+// allocates no kept lists. The same *out on any pool. stats (if set) is added to.
+void frame_projectors(const FrameProjectorInput& input, ThreadPool& pool,
+                      RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
+                      FrameProjectorStats* stats = nullptr);
 
 // {"version": 1, "projectors": [ ... ]} with the fields above.
 nlohmann::json projectors_to_json(const std::vector<HighlightProjector>& projectors);

@@ -35,7 +35,12 @@
 
 namespace glint::highlight {
 
-enum class LightKind : uint8_t { kPoint, kDirectional };
+// The kind of an object-space light. The highlight module has its own light type because it
+// works in the mesh's object space and comes before shading in the graph: glint::Light
+// (shading/material.h) is the world-space light the shaders see, this one the same light as
+// the highlight stages see it (the render driver maps one to the other per frame,
+// render/frame.cpp). Both enums list the kinds in the same order.
+enum class LightKind : uint8_t { kDirectional, kPoint };
 
 // A light in the mesh's object space.
 struct ObjectLight {

@@ -33,8 +33,7 @@ class HighlightPixelShader;
 // object space (it holds under the object's rigid motion), and the highlight texture.
 struct HighlightResources {
   MeshAdjacency adjacency;
-  CurvatureField curvature;
-  highlight::PrincipalFrames frames;  // from `curvature`
+  CurvatureField curvature;  // also the highlight stages' frames (highlight/principal_frames.h)
   raster::Texture texture;
   double mesh_radius = 0;  // bounding-sphere radius about the bounding box's centre, object space
   double adjacency_ms = 0, curvature_ms = 0, texture_ms = 0;
