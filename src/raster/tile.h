@@ -1,5 +1,6 @@
-// src/raster/tile.h -- binning into tiles and per-tile rasterization, interpolation, depth
-// test, pixel shading and output merge. Internal to the raster module.
+// src/raster/tile.h -- binning into tiles (binning.cpp) and per-tile rasterization: the
+// coverage scans (coverage.cpp) feeding the fragment batch's interpolation, depth test, pixel
+// shading and output merge (fragment_batch.h). Internal to the raster module.
 //
 // Binning walks the setup chunks in order, so every tile's bin lists its triangles in
 // submission order. A tile is then rendered whole by one thread: for each triangle of its bin,
@@ -8,19 +9,20 @@
 // span from the edges' crossings, exactly), gathered into batches of up to kFragmentBatch,
 // depth-tested, shaded, and merged. Varyings reach the shader AoS or SoA, as it asks.
 // Shortcuts that change no result: a row span whose stored depths all lie in front of the
-// triangle is skipped before its fragments are made; spans whose edge values fit in 31 bits
-// are made four fragments at a time; the depth test runs four at a time into a bit mask.
-// With VectorIsa::kAvx2, a box whose edge values fit in 31 bits (every triangle of a few
-// dozen pixels) is instead scanned eight pixels at a time in int32 lanes, dropping each
-// covered pixel whose stored depth lies in front of the triangle: the same fragments, in the
-// same order, less some that the depth test would have rejected.
+// triangle is skipped before its fragments are made; spans whose edge values fit in int32
+// lanes (raster/fixed_point.h, kLaneEdgeLimit) are made four fragments at a time; the depth test
+// runs four at a time into a bit mask. With VectorIsa::kAvx2, a box whose edge values fit in int32
+// lanes (every triangle of a few dozen pixels) is instead scanned eight pixels at a time in int32
+// lanes, dropping each covered pixel whose stored depth lies in front of the triangle: the same
+// fragments, in the same order, less some that the depth test would have rejected.
 #pragma once
 
 #include <vector>
 
 #include "raster/setup.h"
 
-// The AVX2 build of the batch loops (tile.cpp) needs GCC or Clang on x86-64.
+// The AVX2 builds of the batch loops and the small-box scan (fragment_batch.cpp,
+// coverage.cpp) need GCC or Clang on x86-64.
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define GLINT_HAVE_AVX2_PATH 1
 #endif

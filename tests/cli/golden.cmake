@@ -29,13 +29,14 @@ if(TARGET glint AND TARGET glint_golden)
 endif()
 
 # A deliberately broken renderer must fail the golden check. The fault is made at configure
-# time from the real source, with no hook in the renderer: a copy of src/raster/tile.cpp
-# with the pixel centre moved from (x + 1/2, y + 1/2) to the pixel's corner (Direct3D 9's
-# half-pixel offset, the classic rasterization-rule difference of a port) is compiled into
-# glint_golden_fault in place of the real one (its object file defines every symbol of
-# tile.cpp.o, so the linker never takes the archive's member).
+# time from the real source, with no hook in the renderer: a copy of src/raster/edge.h with
+# the pixel centre moved from (x + 1/2, y + 1/2) to the pixel's corner (Direct3D 9's
+# half-pixel offset, the classic rasterization-rule difference of a port), found first on the
+# include path of the two files that use it, binning.cpp and coverage.cpp, compiled into
+# glint_golden_fault in place of the real ones (their object files define every symbol of
+# binning.cpp.o and coverage.cpp.o, so the linker never takes the archive's members).
 if(TARGET glint_golden)
-  set(fault_source ${PROJECT_SOURCE_DIR}/src/raster/tile.cpp)
+  set(fault_source ${PROJECT_SOURCE_DIR}/src/raster/edge.h)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fault_source})
   file(READ ${fault_source} fault_text)
   set(fault_from "return int64_t(i) * kSubpixelScale + kSubpixelHalf;")
@@ -46,9 +47,11 @@ if(TARGET glint_golden)
                     "the golden fault test needs updating")
     add_test(NAME "golden: fault pixel centre" COMMAND false)
   else()
-    file(WRITE ${CMAKE_BINARY_DIR}/golden-fault/tile_pixel_centre.cpp "${fault_patched}")
+    file(WRITE ${CMAKE_BINARY_DIR}/golden-fault/raster/edge.h "${fault_patched}")
     add_executable(glint_golden_fault ${PROJECT_SOURCE_DIR}/tests/golden/fault/fault_check.cpp
-                                      ${CMAKE_BINARY_DIR}/golden-fault/tile_pixel_centre.cpp)
+                                      ${PROJECT_SOURCE_DIR}/src/raster/binning.cpp
+                                      ${PROJECT_SOURCE_DIR}/src/raster/coverage.cpp)
+    target_include_directories(glint_golden_fault BEFORE PRIVATE ${CMAKE_BINARY_DIR}/golden-fault)
     target_include_directories(glint_golden_fault PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_link_libraries(glint_golden_fault PRIVATE glint_golden glint_large_pages)
     set_target_properties(glint_golden_fault PROPERTIES RUNTIME_OUTPUT_DIRECTORY

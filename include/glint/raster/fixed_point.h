@@ -47,6 +47,15 @@ inline constexpr int32_t kMaxFixed = (1 << 23) - 1;
 // in float (their sum of three too).
 inline constexpr float kMinClipW = 1e-20f;
 
+// Edge values in int32 lanes. The SSE2 span scan and the AVX2 small-box scan
+// (src/raster/coverage.cpp) step edge functions in 32-bit lanes where the values allow: every
+// value a lane holds must lie in (-kLaneEdgeLimit, kLaneEdgeLimit), and every addend stepped
+// onto it (one step, four steps of the span scan, the fill rule's bias) too. A value plus one
+// addend then stays inside (-2^31, 2^31): a lane never wraps, so it holds the exact int64
+// value, and converts to the same float. Triangles whose values exceed it (|E| reaches 2^49,
+// above) take the int64 path; the bound only decides which path, never the result.
+inline constexpr int64_t kLaneEdgeLimit = int64_t(1) << 30;
+
 // Tiles: 64 x 64 pixels (llvmpipe's TILE_ORDER 6). One thread renders one tile whole, its
 // triangles in submission order. 64 keeps a tile's colour (64 KiB) and depth (16 KiB) in L2.
 inline constexpr int kTileOrder = 6;

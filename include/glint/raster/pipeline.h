@@ -3,8 +3,10 @@
 //
 // This header is the contract between the raster module and everything that draws
 // (shading/, highlight/, render/). Its implementation lives in src/raster/, split as
-// llvmpipe splits it: setup (assembly, clipping, viewport, snapping, culling), binning
-// (tiles), rasterization (edge functions, fill rule), and per-tile shading/merge.
+// llvmpipe splits it: setup (setup.cpp: assembly, clipping, viewport, snapping, culling),
+// binning (binning.cpp: tiles), rasterization (coverage.cpp: edge functions, fill rule,
+// coverage scans), and the fragment batch (fragment_batch.cpp: interpolation, depth, shading,
+// merge); renderer.cpp runs the stages in order.
 //
 // Conventions (fixed; golden images depend on them)
 //  - Clip space is Direct3D/Vulkan style: visible where -w <= x, y <= w and 0 <= z <= w.
@@ -17,7 +19,8 @@
 //    drawn by exactly one of them.
 //  - Depth is z/w, interpolated linearly in screen space, clamped to [0, 1], stored as
 //    float32, cleared to 1. The depth test runs before the pixel shader; that is exact (the
-//    shader cannot write depth, and a discarded fragment writes nothing), see tile.cpp.
+//    shader cannot write depth, and a discarded fragment writes nothing), see
+//    src/raster/fragment_batch.cpp.
 //  - A triangle with a NaN or infinite clip-space coordinate is dropped (never drawn).
 //  - Varyings are interpolated perspective-correctly at pixel centres unless declared
 //    no-perspective (linear in screen space) or flat (the provoking vertex: the first vertex
@@ -175,7 +178,7 @@ class TileSink {
 //  triangles_clipped: triangles that crossed a clip plane (near, far, w, guard band);
 //  triangles_rasterized: triangles that reached the rasterizer (a clipped triangle counts
 //    once per triangle of its fan); fragments_shaded: fragments given to the pixel shader
-//    (those that passed the early depth test, see src/raster/tile.cpp).
+//    (those that passed the early depth test, see src/raster/fragment_batch.cpp).
 struct DrawStats {
   int64_t draws = 0, triangles_in = 0, triangles_culled = 0, triangles_clipped = 0,
           triangles_rasterized = 0, fragments_shaded = 0;

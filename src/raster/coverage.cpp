@@ -1,0 +1,351 @@
+// Per-tile rasterization: the tile's clear, then each triangle's coverage scan -- per pixel
+// (narrow boxes), per row span (wide boxes) or, with AVX2, eight pixels at a time (small
+// boxes) -- feeding the fragment batch (see tile.h, fragment_batch.h).
+#include "raster/tile.h"
+
+// Written to vectorize. GCC's -O2 uses only its "very cheap" vectorizer model, which leaves
+// such loops scalar; ask for the normal one here. Safe for determinism: without -ffast-math
+// the vectorizer does not reassociate float operations, so each lane computes exactly what the
+// scalar code would.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("tree-vectorize")
+#endif
+
+#include <algorithm>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+#if defined(GLINT_HAVE_AVX2_PATH)
+#include <immintrin.h>
+#endif
+
+#include "raster/edge.h"
+#include "raster/fragment_batch.h"
+
+namespace glint::raster::detail {
+namespace {
+
+// Boxes at most this many pixels wide are scanned pixel by pixel; wider ones find each row's
+// span from the edges' crossings. Both give the same fragments in the same order.
+constexpr int32_t kScanWidth = 12;
+
+// True when every one of the n stored depths is below z (NaN-safe: a NaN compares false and
+// keeps the span).
+inline bool span_occluded(const float* depth, int32_t n, float z) {
+  int32_t i = 0;
+#if defined(__SSE2__)
+  const __m128 zz = _mm_set1_ps(z);
+  for (; i + 4 <= n; i += 4)
+    if (_mm_movemask_ps(_mm_cmplt_ps(_mm_loadu_ps(depth + i), zz)) != 0xf) return false;
+#endif
+  for (; i < n; ++i)
+    if (!(depth[i] < z)) return false;
+  return true;
+}
+
+// Appends fragments x .. x + count - 1 of row y to `c`, whose unbiased edge functions are
+// start[j] + k step[j] at x + k, and flushes every full batch. Where the span's values, and
+// four steps, fit in int32 lanes (kLaneEdgeLimit; they are linear: both ends are checked) they are
+// made four at a time in int32 lanes; cvtdq2ps rounds an integer to float exactly as cvtsi2ss does,
+// so the floats are those of the scalar int64 path.
+void append_span(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& shaded,
+                 int32_t x, int32_t y, int32_t count, const int64_t start[3],
+                 const int64_t step[3]) {
+  int64_t v[3] = {start[0], start[1], start[2]};
+#if defined(__SSE2__)
+  bool fits = true;
+  for (int j = 0; j < 3; ++j) {
+    const int64_t limit = kLaneEdgeLimit, end = v[j] + int64_t(count - 1) * step[j];
+    fits = fits && v[j] > -limit && v[j] < limit && end > -limit && end < limit &&
+           step[j] > -(limit >> 2) && step[j] < (limit >> 2);
+  }
+  if (fits) {
+    const __m128i lane = _mm_setr_epi32(0, 1, 2, 3), four = _mm_set1_epi32(4);
+    const __m128i st0 = _mm_set1_epi32(int32_t(4 * step[0])),
+                  st1 = _mm_set1_epi32(int32_t(4 * step[1])),
+                  st2 = _mm_set1_epi32(int32_t(4 * step[2]));
+    auto lanes = [&](int64_t value, int64_t s) {
+      const int32_t s32 = int32_t(s);
+      return _mm_add_epi32(_mm_set1_epi32(int32_t(value)),
+                           _mm_setr_epi32(0, s32, 2 * s32, 3 * s32));
+    };
+    const __m128i ys = _mm_set1_epi32(y);
+    while (count > 0) {
+      const int32_t m = std::min(count, kFragmentBatch - c.n);
+      // Named registers, not arrays: an array indexed in a loop lives on the stack.
+      __m128i xs = _mm_add_epi32(_mm_set1_epi32(x), lane);
+      __m128i ev0 = lanes(v[0], step[0]), ev1 = lanes(v[1], step[1]), ev2 = lanes(v[2], step[2]);
+      int32_t *cx = c.x + c.n, *cy = c.y + c.n;
+      float *ce0 = c.e[0] + c.n, *ce1 = c.e[1] + c.n, *ce2 = c.e[2] + c.n;
+      // Lanes past m (at most 3, inside the arrays' slack) hold garbage, never read.
+      for (int32_t q = 0; q < m; q += 4) {
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(cx + q), xs);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(cy + q), ys);
+        _mm_storeu_ps(ce0 + q, _mm_cvtepi32_ps(ev0));
+        _mm_storeu_ps(ce1 + q, _mm_cvtepi32_ps(ev1));
+        _mm_storeu_ps(ce2 + q, _mm_cvtepi32_ps(ev2));
+        xs = _mm_add_epi32(xs, four);
+        ev0 = _mm_add_epi32(ev0, st0), ev1 = _mm_add_epi32(ev1, st1), ev2 = _mm_add_epi32(ev2, st2);
+      }
+      for (int j = 0; j < 3; ++j) v[j] += int64_t(m) * step[j];
+      c.n += m, x += m, count -= m;
+      if (c.n == kFragmentBatch) flush(job, t, c, shaded);
+    }
+    return;
+  }
+#endif
+  while (count > 0) {
+    const int32_t m = std::min(count, kFragmentBatch - c.n);
+    for (int32_t q = 0; q < m; ++q) {
+      const int i = c.n + q;
+      c.x[i] = x + q, c.y[i] = y;
+      c.e[0][i] = float(v[0]), c.e[1][i] = float(v[1]), c.e[2][i] = float(v[2]);
+      v[0] += step[0], v[1] += step[1], v[2] += step[2];
+    }
+    c.n += m, x += m, count -= m;
+    if (c.n == kFragmentBatch) flush(job, t, c, shaded);
+  }
+}
+
+#if defined(GLINT_HAVE_AVX2_PATH)
+// The small-box rasterizer (AVX2): a triangle's box in the tile scanned eight pixels at a
+// time in int32 lanes, for boxes whose edge values all fit in them (small_box_fits). The
+// same fragments as the per-pixel and span scans above, in the same row-major order, less
+// those a per-pixel occlusion test proves to fail the depth test (below); nothing else
+// differs, since a fragment's interpolation, depth, shading and merge do not depend on which
+// others share its batch.
+
+// kCompact[m]: the indices of the set bits of the 8-bit mask m, in increasing order, one per
+// byte from the lowest (unused bytes 0): the vpermd pattern that moves the kept lanes to the
+// front.
+struct CompactTable {
+  uint64_t index[256];
+};
+constexpr CompactTable make_compact_table() {
+  CompactTable t{};
+  for (int m = 0; m < 256; ++m) {
+    int k = 0;
+    for (int lane = 0; lane < 8; ++lane)
+      if (m >> lane & 1) t.index[m] |= uint64_t(lane) << (8 * k++);
+  }
+  return t;
+}
+constexpr CompactTable kCompact = make_compact_table();
+
+// True when every edge value the small-box scan computes -- at each pixel of the box
+// [x0, x0 + 8 ceil(n / 8)] x [y0, y1 + 1]: the lanes past x1, and one chunk and one row
+// beyond the last -- lies in (-kLaneEdgeLimit, kLaneEdgeLimit) (raster/fixed_point.h). Always so
+// for a triangle whose vertices span at most kSmallSpan pixels on each axis: an edge's dX, dY are
+// then at most 48 * 256 and those pixels lie within 57 * 256 of its vertices, so |E| <= 256^2 (48 *
+// 50 + 48 * 57) < 2^29. Otherwise the values are checked at the box's corners (they are linear in
+// the pixel).
+constexpr int32_t kSmallSpan = 48;
+inline bool small_box_fits(const SetupTriangle& t, const Edge (&e)[3], int32_t n, int32_t rows) {
+  const int32_t span_x = std::max({t.X[0], t.X[1], t.X[2]}) - std::min({t.X[0], t.X[1], t.X[2]});
+  const int32_t span_y = std::max({t.Y[0], t.Y[1], t.Y[2]}) - std::min({t.Y[0], t.Y[1], t.Y[2]});
+  if (span_x <= kSmallSpan * kSubpixelScale && span_y <= kSmallSpan * kSubpixelScale) return true;
+  const int64_t limit = kLaneEdgeLimit;
+  const int64_t columns = (int64_t(n) + 7) / 8 * 8;
+  for (const Edge& edge : e) {
+    for (int64_t cx : {int64_t(0), columns})
+      for (int64_t cy : {int64_t(0), int64_t(rows)}) {
+        const int64_t v = edge.value + cx * edge.step_x + cy * edge.step_y;
+        if (v <= -limit || v >= limit) return false;
+      }
+  }
+  return true;
+}
+
+// The box [x0, x1] x [y0, y1] (inside the tile) of triangle t, whose edges e are at (x0, y0).
+// Per row, eight lanes of E - bias; a lane is inside when all three are >= 0 (sign bits of
+// their OR clear). With occlusion_test, a covered lane whose stored depth is below z_floor is
+// dropped: its fragment would fail the LESS, LESS_EQUAL or EQUAL test (see render_tile). The
+// kept lanes are compacted to the end of the candidates, whose slack takes a batch's overflow
+// until it is flushed.
+__attribute__((target("avx2,popcnt"))) void scan_small_box(
+    const TileJob& job, const SetupTriangle& t, const Edge (&e)[3], int32_t x0, int32_t y0,
+    int32_t x1, int32_t y1, bool occlusion_test, float z_floor, Candidates& c, int64_t& shaded) {
+  const TilePixels& pix = job.pixels;
+  // Every value a vector, stepped by adds: no broadcast inside the loops.
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i eight = _mm256_set1_epi32(8), end_x = _mm256_set1_epi32(x1 + 1);
+  __m256i row[3], chunk_step[3], row_step[3], bias[3];
+  for (int j = 0; j < 3; ++j) {
+    const __m256i sx = _mm256_set1_epi32(int32_t(e[j].step_x));
+    row[j] = _mm256_add_epi32(_mm256_set1_epi32(int32_t(e[j].value)), _mm256_mullo_epi32(sx, lane));
+    chunk_step[j] = _mm256_slli_epi32(sx, 3);
+    row_step[j] = _mm256_set1_epi32(int32_t(e[j].step_y));
+    bias[j] = _mm256_set1_epi32(int32_t(e[j].bias));
+  }
+  const __m256 zf = _mm256_set1_ps(z_floor);
+  const __m256i first_xs = _mm256_add_epi32(_mm256_set1_epi32(x0), lane);
+  __m256i ys = _mm256_set1_epi32(y0);
+  int n = c.n;  // in a register: the stores into c's int32 arrays could alias c.n
+  for (int32_t y = y0; y <= y1; ++y) {
+    __m256i ev0 = row[0], ev1 = row[1], ev2 = row[2], xs = first_xs;
+    // Every chunk of the row, without a branch on its coverage: the same trip count row after
+    // row, and the stores below made even for no lane (they advance the count by zero). A
+    // branch per chunk, to stop at the end of the row's span, was mispredicted often enough
+    // to cost more (knot and sphere frames ~4 % slower).
+    for (int32_t x = x0; x <= x1; x += 8) {
+      const __m256i outside = _mm256_or_si256(_mm256_or_si256(ev0, ev1), ev2);
+      const __m256i valid = _mm256_cmpgt_epi32(end_x, xs);
+      const __m256i inside = _mm256_andnot_si256(_mm256_srai_epi32(outside, 31), valid);
+      uint32_t keep = uint32_t(_mm256_movemask_ps(_mm256_castsi256_ps(inside)));
+      if (occlusion_test) {  // the masked load reads only covered pixels
+        const __m256 stored = _mm256_maskload_ps(pix.depth + pix.index(x, y), inside);
+        keep &= ~uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(stored, zf, _CMP_LT_OQ)));
+      }
+      const __m256i perm = _mm256_cvtepu8_epi32(
+          _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&kCompact.index[keep])));
+      const int at = n;
+      auto put = [&](void* dst, __m256i v) {
+        _mm256_storeu_si256(static_cast<__m256i*>(dst), _mm256_permutevar8x32_epi32(v, perm));
+      };
+      put(c.x + at, xs);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.y + at), ys);
+      put(c.e[0] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev0, bias[0]))));
+      put(c.e[1] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev1, bias[1]))));
+      put(c.e[2] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev2, bias[2]))));
+      const int total = at + __builtin_popcount(keep);
+      n = total;
+      if (total >= kFragmentBatch) {  // a full batch; then the overflow, in the slack, to the front
+        c.n = kFragmentBatch;
+        flush(job, t, c, shaded);  // reads and reorders only [0, kFragmentBatch)
+        for (int i = kFragmentBatch; i < total; ++i) {
+          const int k = i - kFragmentBatch;
+          c.x[k] = c.x[i], c.y[k] = c.y[i];
+          c.e[0][k] = c.e[0][i], c.e[1][k] = c.e[1][i], c.e[2][k] = c.e[2][i];
+        }
+        n = total - kFragmentBatch;
+      }
+      ev0 = _mm256_add_epi32(ev0, chunk_step[0]);
+      ev1 = _mm256_add_epi32(ev1, chunk_step[1]);
+      ev2 = _mm256_add_epi32(ev2, chunk_step[2]);
+      xs = _mm256_add_epi32(xs, eight);
+    }
+    for (int j = 0; j < 3; ++j) row[j] = _mm256_add_epi32(row[j], row_step[j]);
+    ys = _mm256_add_epi32(ys, _mm256_set1_epi32(1));
+  }
+  c.n = n;
+  if (c.n > 0) flush(job, t, c, shaded);
+}
+#endif
+
+}  // namespace
+
+int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) {
+  const TilePixels& pix = job.pixels;
+  const int32_t tx0 = tile_x * kTileSize, ty0 = tile_y * kTileSize;
+  const int32_t tx1 = std::min(tx0 + kTileSize, job.width) - 1;
+  const int32_t ty1 = std::min(ty0 + kTileSize, job.height) - 1;
+  if (job.clear_first) {
+    for (int32_t y = ty0; y <= ty1; ++y) {
+      const size_t row = pix.index(tx0, y);
+      std::fill(pix.color + row, pix.color + row + (tx1 - tx0 + 1), job.clear_first->color);
+      std::fill(pix.depth + row, pix.depth + row + (tx1 - tx0 + 1), job.clear_first->depth);
+    }
+  }
+  int64_t shaded = 0;
+  Candidates c;
+  for (const SetupTriangle* tp : bin) {
+    const SetupTriangle& t = *tp;
+    const int32_t x0 = std::max(t.bbox[0], tx0), x1 = std::min(t.bbox[2], tx1);
+    const int32_t y0 = std::max(t.bbox[1], ty0), y1 = std::min(t.bbox[3], ty1);
+    if (x0 > x1 || y0 > y1) continue;
+    const int64_t px = pixel_centre(x0), py = pixel_centre(y0);
+    const Edge e0 = triangle_edge(t, 0, px, py), e1 = triangle_edge(t, 1, px, py),
+               e2 = triangle_edge(t, 2, px, py);
+    const Edge* edges[3] = {&e0, &e1, &e2};
+    const int32_t n = x1 - x0 + 1;  // pixels of the box in a row
+    // A pixel whose stored depth is below the triangle's smallest vertex depth (less a margin
+    // of 1e-6 for the rounding of the interpolation, z in [0, 1]) fails the depth test under
+    // LESS, LESS_EQUAL and EQUAL: the span scan below skips a row span of such pixels, and the
+    // small-box scan drops each one, before any fragment is made. Exact: those fragments would
+    // have been rejected before shading.
+    const bool occlusion_test = job.state.depth_test != DepthTest::kAlways;
+    const float z_floor = std::min({t.z[0], t.z[1], t.z[2]}) - 1e-6f;
+#if defined(GLINT_HAVE_AVX2_PATH)
+    if (job.isa == VectorIsa::kAvx2 && small_box_fits(t, {e0, e1, e2}, n, y1 - y0 + 1)) {
+      scan_small_box(job, t, {e0, e1, e2}, x0, y0, x1, y1, occlusion_test, z_floor, c, shaded);
+      continue;
+    }
+#endif
+    int64_t r[3] = {e0.value, e1.value, e2.value};
+    if (n <= kScanWidth) {
+      // A narrow box: test every pixel (cheaper than finding the crossings).
+      for (int32_t y = y0; y <= y1; ++y) {
+        int64_t v0 = r[0], v1 = r[1], v2 = r[2];
+        bool entered = false;
+        for (int32_t x = x0; x <= x1; ++x) {
+          if ((v0 | v1 | v2) >= 0) {
+            entered = true;
+            const int i = c.n++;
+            c.x[i] = x, c.y[i] = y;
+            c.e[0][i] = float(v0 + e0.bias);
+            c.e[1][i] = float(v1 + e1.bias);
+            c.e[2][i] = float(v2 + e2.bias);
+            if (c.n == kFragmentBatch) flush(job, t, c, shaded);
+          } else if (entered) {
+            break;  // a triangle is convex: its pixels in a row are one span
+          }
+          v0 += e0.step_x, v1 += e1.step_x, v2 += e2.step_x;
+        }
+        r[0] += e0.step_y, r[1] += e1.step_y, r[2] += e2.step_y;
+      }
+      if (c.n > 0) flush(job, t, c, shaded);
+      continue;
+    }
+    const int64_t steps[3] = {e0.step_x, e1.step_x, e2.step_x};
+    // 1 / step_x, for a first guess of where each row's span starts and ends (then made exact).
+    double inv_step[3];
+    for (int j = 0; j < 3; ++j)
+      inv_step[j] = edges[j]->step_x != 0 ? 1.0 / double(edges[j]->step_x) : 0.0;
+    for (int32_t y = y0; y <= y1; ++y) {
+      // The row's span [lo, hi] (offsets from x0): the pixels with E_j(x0 + k) =
+      // r_j + k step_j >= 0 for all three edges -- exactly those the per-pixel test takes,
+      // found from each edge's crossing instead of by testing every pixel of the box.
+      int32_t lo = 0, hi = n - 1;
+      for (int j = 0; j < 3 && lo <= hi; ++j) {
+        const int64_t v = r[j], s = edges[j]->step_x;
+        if (s == 0) {
+          if (v < 0) hi = -1;
+        } else if (s > 0) {  // E grows to the right: the first k with v + k s >= 0
+          if (v >= 0) continue;
+          // Truncation (a floor here: the product is >= 0) may be one short, or off by the
+          // product's rounding; the loops below make k exact.
+          const double guess = double(-v) * inv_step[j];
+          int64_t k = int64_t(std::min(std::max(guess, 0.0), double(n)));
+          while (k > 0 && v + (k - 1) * s >= 0) --k;
+          while (k < n && v + k * s < 0) ++k;
+          lo = std::max(lo, int32_t(k));
+        } else {  // E falls to the right: the last k with v + k s >= 0
+          if (v < 0) {
+            hi = -1;
+            continue;
+          }
+          const double guess = double(v) * -inv_step[j];
+          int64_t k = int64_t(std::min(std::max(guess, 0.0), double(n - 1)));
+          while (k + 1 < n && v + (k + 1) * s >= 0) ++k;
+          while (k > 0 && v + k * s < 0) --k;
+          hi = std::min(hi, int32_t(k));
+        }
+      }
+      if (lo <= hi && occlusion_test &&
+          span_occluded(pix.depth + pix.index(x0 + lo, y), hi - lo + 1, z_floor))
+        lo = hi + 1;
+      if (lo <= hi) {
+        const int64_t unbiased[3] = {r[0] + lo * e0.step_x + e0.bias,
+                                     r[1] + lo * e1.step_x + e1.bias,
+                                     r[2] + lo * e2.step_x + e2.bias};
+        append_span(job, t, c, shaded, x0 + lo, y, hi - lo + 1, unbiased, steps);
+      }
+      r[0] += e0.step_y, r[1] += e1.step_y, r[2] += e2.step_y;
+    }
+    if (c.n > 0) flush(job, t, c, shaded);
+  }
+  return shaded;
+}
+
+}  // namespace glint::raster::detail

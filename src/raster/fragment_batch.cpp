@@ -1,0 +1,247 @@
+// The fragment batch: interpolation, depth test, shading and merge (see fragment_batch.h).
+#include "raster/fragment_batch.h"
+
+// Written to vectorize. GCC's -O2 uses only its "very cheap" vectorizer model, which leaves
+// such loops scalar; ask for the normal one here. Safe for determinism: without -ffast-math
+// the vectorizer does not reassociate float operations, so each lane computes exactly what the
+// scalar code would.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("tree-vectorize")
+#endif
+
+#include <algorithm>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+#if defined(GLINT_HAVE_AVX2_PATH)
+#include <immintrin.h>
+#endif
+
+namespace glint::raster::detail {
+namespace {
+
+// Interpolation, depth test, shading and merge of one batch of candidates.
+//
+// Barycentrics. Screen-space b_i = E_i / area2, a division, so that b_i is exactly 1 at
+// vertex i and exactly 0 on the edge opposite it (E_i == 0 there, an integer). Depth is
+// z = (b0 z0 + b1 z1) + b2 z2 (screen-linear, as z/w must be), clamped to [0, 1].
+// Perspective-correct b'_i = q_i / (q0 + q1 + q2) with q_i = E_i / w_i (the 1/area2 cancels);
+// also exact at vertices and zero on the opposite edge. A varying is then
+// (b0 v0 + b1 v1) + b2 v2 with b' (perspective), b (no-perspective), or the provoking vertex's
+// value (flat). On an edge shared by two triangles only the edge's two vertices contribute.
+// A quantity equal at the three vertices is that value exactly (the weights' float sum is
+// only nearly 1), so a constant depth or varying stays bit-exact.
+//
+// Early depth test. The test runs before the pixel shader and only the fragments that pass
+// are shaded. That is exact, not an approximation: the pixel shader cannot write depth, so the
+// test's outcome is the same before or after shading; the batch holds each pixel at most once
+// (one triangle) and nothing else writes those pixels until the batch is merged, so the stored
+// depth it compares with is the one a late test would see; a fragment the shader then
+// discards (keep == 0) writes neither depth nor colour, exactly as after a late test.
+[[gnu::always_inline]] inline void flush_body(const TileJob& job, const SetupTriangle& t,
+                                              Candidates& c, int64_t& shaded) {
+  const int n = c.n;
+  c.n = 0;
+  const TilePixels& px = job.pixels;
+  const PipelineState& st = job.state;
+  const float area = float(t.area2);
+
+  alignas(64) float b[3][kFragmentBatch];
+  alignas(64) float z[kFragmentBatch];
+  for (int i = 0; i < n; ++i) {
+    b[0][i] = c.e[0][i] / area;
+    b[1][i] = c.e[1][i] / area;
+    b[2][i] = c.e[2][i] / area;
+  }
+  if (t.z[0] == t.z[1] && t.z[0] == t.z[2]) {
+    for (int i = 0; i < n; ++i) z[i] = t.z[0];
+  } else {
+    int i = 0;
+#if defined(__SSE2__)
+    // min(max(zi, 0), 1) as std::min / std::max define it: max(zi, 0) = (zi < 0 ? 0 : zi) is
+    // _mm_max_ps(0, zi) (which returns its second operand for -0 and NaN, as std::max does),
+    // and min(x, 1) = (1 < x ? 1 : x) is _mm_min_ps(1, x).
+    const __m128 z0 = _mm_set1_ps(t.z[0]), z1 = _mm_set1_ps(t.z[1]), z2 = _mm_set1_ps(t.z[2]);
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+    for (; i + 4 <= n; i += 4) {
+      const __m128 zi = _mm_add_ps(
+          _mm_add_ps(_mm_mul_ps(_mm_load_ps(b[0] + i), z0), _mm_mul_ps(_mm_load_ps(b[1] + i), z1)),
+          _mm_mul_ps(_mm_load_ps(b[2] + i), z2));
+      _mm_store_ps(z + i, _mm_min_ps(one, _mm_max_ps(zero, zi)));
+    }
+#endif
+    for (; i < n; ++i) {
+      const float zi = (b[0][i] * t.z[0] + b[1][i] * t.z[1]) + b[2][i] * t.z[2];
+      z[i] = std::min(std::max(zi, 0.0f), 1.0f);
+    }
+  }
+
+  // Depth test, then compacting the survivors to the front of the arrays (skipped when all
+  // pass; b only when a no-perspective varying reads it after this point).
+  // pass: bit i set when fragment i passes (n <= 64 = kFragmentBatch).
+  static_assert(kFragmentBatch <= 64, "the depth test's pass mask is one 64-bit word");
+  const float* depth = px.depth;
+  auto stored = [&](int i) { return depth[px.index(c.x[i], c.y[i])]; };
+  const DepthTest test = st.depth_test;
+  uint64_t pass = 0;
+  int tested = 0;  // fragments [0, tested) have their bit in `pass`
+  if (test == DepthTest::kAlways) {
+    pass = n == 64 ? ~uint64_t(0) : (uint64_t(1) << n) - 1;
+    tested = n;
+  }
+#if defined(__SSE2__)
+  for (; tested + 4 <= n; tested += 4) {
+    const int q = tested;
+    const __m128 zq = _mm_load_ps(z + q);
+    const __m128 d = _mm_setr_ps(stored(q), stored(q + 1), stored(q + 2), stored(q + 3));
+    const __m128 ok = test == DepthTest::kLess        ? _mm_cmplt_ps(zq, d)
+                      : test == DepthTest::kLessEqual ? _mm_cmple_ps(zq, d)
+                                                      : _mm_cmpeq_ps(zq, d);
+    pass |= uint64_t(_mm_movemask_ps(ok)) << q;
+  }
+#endif
+  for (; tested < n; ++tested) {
+    const int q = tested;
+    const float d = stored(q);
+    const bool ok = test == DepthTest::kLess        ? z[q] < d
+                    : test == DepthTest::kLessEqual ? z[q] <= d
+                                                    : z[q] == d;
+    pass |= uint64_t(ok) << q;
+  }
+  // Population count of the mask (SWAR: __builtin_popcountll is a libgcc call without POPCNT).
+  uint64_t bits = pass - ((pass >> 1) & 0x5555555555555555ull);
+  bits = (bits & 0x3333333333333333ull) + ((bits >> 2) & 0x3333333333333333ull);
+  bits = (bits + (bits >> 4)) & 0x0f0f0f0f0f0f0f0full;
+  const int m = int((bits * 0x0101010101010101ull) >> 56);
+  alignas(64) int32_t xs_kept[kFragmentBatch], ys_kept[kFragmentBatch];
+  const int32_t* xs = c.x;  // the survivors' positions: the candidates' own when all pass
+  const int32_t* ys = c.y;
+  if (m < n && m > 0) {
+    xs = xs_kept, ys = ys_kept;
+    bool need_b = false;
+    for (int k = 0; k < job.layout->count; ++k)
+      need_b |= job.layout->modes[k] == Interpolation::kNoPerspective;
+    int j = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!((pass >> i) & 1)) continue;
+      xs_kept[j] = c.x[i], ys_kept[j] = c.y[i], z[j] = z[i];
+      c.e[0][j] = c.e[0][i], c.e[1][j] = c.e[1][i], c.e[2][j] = c.e[2][i];
+      if (need_b) b[0][j] = b[0][i], b[1][j] = b[1][i], b[2][j] = b[2][i];
+      ++j;
+    }
+  }
+  if (m == 0) return;
+
+  const VaryingLayout& layout = *job.layout;
+  // AoS: var[i * kMaxVaryings + k]; SoA: var[k * kFragmentBatch + i]. The same values.
+  alignas(64) float var[kFragmentBatch * kMaxVaryings];
+  const bool soa = job.soa;
+  if (layout.count > 0) {
+    bool any_perspective = false;
+    for (int k = 0; k < layout.count; ++k)
+      any_perspective |= layout.modes[k] == Interpolation::kPerspective;
+    alignas(64) float bp[3][kFragmentBatch];
+    if (any_perspective) {
+      for (int i = 0; i < m; ++i) {
+        const float q0 = c.e[0][i] * t.inv_w[0], q1 = c.e[1][i] * t.inv_w[1],
+                    q2 = c.e[2][i] * t.inv_w[2];
+        const float s = (q0 + q1) + q2;
+        bp[0][i] = q0 / s, bp[1][i] = q1 / s, bp[2][i] = q2 / s;
+      }
+    }
+    for (int k = 0; k < layout.count; ++k) {
+      const Interpolation mode = layout.modes[k];
+      float* out = soa ? var + k * kFragmentBatch : var + k;
+      const int stride = soa ? 1 : kMaxVaryings;
+      if (mode == Interpolation::kFlat) {
+        const float v = t.flat[k];
+        if (soa)
+          for (int i = 0; i < m; ++i) out[i] = v;
+        else
+          for (int i = 0; i < m; ++i) out[i * stride] = v;
+        continue;
+      }
+      const float(*w)[kFragmentBatch] = mode == Interpolation::kPerspective ? bp : b;
+      const float v0 = t.var[0][k], v1 = t.var[1][k], v2 = t.var[2][k];
+      if (v0 == v1 && v0 == v2) {  // exactly constant (the weights' sum is only nearly 1)
+        if (soa)
+          for (int i = 0; i < m; ++i) out[i] = v0;
+        else
+          for (int i = 0; i < m; ++i) out[i * stride] = v0;
+        continue;
+      }
+      if (soa)
+        for (int i = 0; i < m; ++i) out[i] = (w[0][i] * v0 + w[1][i] * v1) + w[2][i] * v2;
+      else
+        for (int i = 0; i < m; ++i) out[i * stride] = (w[0][i] * v0 + w[1][i] * v1) + w[2][i] * v2;
+    }
+  }
+
+  FragmentBatch batch;
+  batch.count = m;
+  batch.x = xs;
+  batch.y = ys;
+  batch.depth = z;
+  batch.varyings = soa ? nullptr : var;
+  batch.varyings_soa = soa ? var : nullptr;
+  batch.primitive = t.primitive;
+  batch.front_facing = t.front_facing;
+  batch.isa = job.isa;
+  glm::vec4 color[kFragmentBatch];
+  uint8_t keep[kFragmentBatch];
+  job.shader->shade_pixels(batch, color, keep);
+  shaded += m;
+
+  // Output merge; the state's switches hoisted out of the per-fragment loop.
+  float* depth_out = st.depth_write ? px.depth : nullptr;
+  glm::vec4* out = px.color;
+  auto merge = [&](auto blend) {
+    for (int i = 0; i < m; ++i) {
+      if (!keep[i]) continue;
+      const size_t p = px.index(xs[i], ys[i]);
+      if (depth_out) depth_out[p] = z[i];
+      blend(out[p], color[i]);
+    }
+  };
+  switch (st.blend) {
+    case BlendMode::kReplace:
+      merge([](glm::vec4& dst, const glm::vec4& src) { dst = src; });
+      break;
+    case BlendMode::kAdd:
+      merge([](glm::vec4& dst, const glm::vec4& src) { dst = dst + src; });
+      break;
+    case BlendMode::kPremultipliedOver:
+      merge([](glm::vec4& dst, const glm::vec4& src) {
+        const float f = 1.0f - src.a;
+        dst = glm::vec4(src.r + f * dst.r, src.g + f * dst.g, src.b + f * dst.b, src.a + f * dst.a);
+      });
+      break;
+  }
+}
+
+// flush_body compiled twice: for the baseline x86-64 (SSE2) and, where the CPU has it, for
+// AVX2, whose eight lanes run the batch loops above (barycentrics, depth, the perspective
+// weights, varyings) in half the instructions. Without FMA contraction or reassociation each
+// lane does the IEEE operations the scalar loop does, so both give the same bits
+// (tests/raster/determinism_test.cpp renders with both and compares).
+void flush_baseline(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& shaded) {
+  flush_body(job, t, c, shaded);
+}
+#if defined(GLINT_HAVE_AVX2_PATH)
+__attribute__((target("avx2"))) void flush_avx2(const TileJob& job, const SetupTriangle& t,
+                                                Candidates& c, int64_t& shaded) {
+  flush_body(job, t, c, shaded);
+}
+#endif
+
+}  // namespace
+
+void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& shaded) {
+#if defined(GLINT_HAVE_AVX2_PATH)
+  if (job.isa == VectorIsa::kAvx2) return flush_avx2(job, t, c, shaded);
+#endif
+  flush_baseline(job, t, c, shaded);
+}
+
+}  // namespace glint::raster::detail
