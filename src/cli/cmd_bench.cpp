@@ -53,11 +53,9 @@ int run(const Args& args) {
   std::vector<double> total, draw, base, aov, resolve, vertex, setup, raster, points, halfway,
       search, projectors, highlight, regions, visited, base_fragments, base_triangles,
       highlight_fragments, highlight_triangles;
-  bool tiled = false;
   for (int i = -2; i < frames; ++i) {
     request.frame = std::max(i, 0) % scene.animation.frames;
     const FrameResult& r = renderer.render(request);
-    tiled = r.tiled;
     if (i < 0) continue;
     total.push_back(r.times.total);
     draw.push_back(r.times.total - r.times.resolve);
@@ -101,10 +99,10 @@ int run(const Args& args) {
   j["draw_ms"] = median(draw);
   // Base-pass raster stages (vertex, setup, raster_and_shade) add up to base_pass; the
   // highlight stages run only for scenes with highlights; halfway_per_vertex and point_search
-  // are the two parts of specular_points. With "tiled_passes" (a frame with no AOV and one
-  // sample per pixel, as here), base_pass holds the base and highlight passes and the copy
-  // into the image, drawn tile by tile; highlight_passes and resolve are then 0.
-  j["tiled_passes"] = tiled;
+  // are the two parts of specular_points. "tiled_passes": every frame is drawn tile by tile
+  // (render/render_frame.h, FrameTimes): base_pass holds the base and highlight passes and
+  // the copy into the image; highlight_passes and resolve are then 0.
+  j["tiled_passes"] = true;
   j["stages_ms"] = {{"vertex", median(vertex)},
                     {"setup", median(setup)},
                     {"raster_and_shade", median(raster)},

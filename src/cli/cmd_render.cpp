@@ -65,7 +65,7 @@ int run(const Args& args) {
   FrameRequest request;
   if (auto size = args.get("--size"))
     std::tie(request.width, request.height) = parse_size("--size", *size);
-  if (auto aovs = args.get("--aov")) request.aovs = split(*aovs, ',');
+  if (auto aovs = args.get("--aov")) request.aovs = parse_aovs(split(*aovs, ','));
   int first = args.get_int("--frame", 0, 0, 1000000), last = first;
   const bool range = args.has("--frames");
   if (range) {

@@ -1,9 +1,11 @@
-// Renderer::draw and draw_tiles: the stages in order -- vertex shading, setup, binning, tiles --
-// and resolve_box.
+// Renderer::draw and draw_tiles: the stages in order -- vertex shading, setup, binning, then
+// every tile's program (run_tile_program: the one road of both) -- and resolve_box.
 #include <algorithm>
 #include <chrono>
 #include <limits>
 #include <string>
+
+#include <glm/common.hpp>
 
 #include "glint/core/error.h"
 #include "glint/raster/pipeline.h"
@@ -41,7 +43,8 @@ struct CallScratch {
 
 struct Renderer::Scratch {
   std::vector<CallScratch> calls;
-  std::vector<DrawStats> stats;  // draw_tiles: per call
+  std::vector<DrawStats> stats;              // draw_tiles: per call
+  std::vector<TileCommand> default_program;  // draw_tiles without a program: each call in turn
 };
 
 Renderer::Renderer(ThreadPool& pool) : pool_(pool), scratch_(new Scratch) {}
@@ -159,6 +162,77 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
 
 }  // namespace
 
+namespace {
+
+// Where a tile's targets live: colour target k at color[k], every target sharing `depth`;
+// the whole target (origin 0, stride its width) or tile-sized buffers (origin the tile's
+// top-left pixel, stride kTileSize).
+struct TileTargets {
+  glm::vec4* color[kMaxTileTargets] = {};
+  float* depth = nullptr;
+  size_t stride = 0;
+  int32_t x0 = 0, y0 = 0;
+};
+
+// Runs `program` on tile (tile_x, tile_y) of a W x H target: the one road of draw and
+// draw_tiles. A draw whose bin is empty and that clears nothing is skipped (it would change
+// no pixel of the tile).
+void run_tile_program(const DrawCall* calls, CallScratch* s, const TileCommand* program,
+                      int command_count, int tile_x, int tile_y, int W, int H,
+                      const TileTargets& t) {
+  const int64_t tile = int64_t(tile_y) * ((W + kTileSize - 1) / kTileSize) + tile_x;
+  const int32_t x0 = tile_x * kTileSize, y0 = tile_y * kTileSize;
+  const int32_t x1 = std::min(x0 + kTileSize, W), y1 = std::min(y0 + kTileSize, H);
+  auto row = [&](int32_t target, int32_t y) {
+    return t.color[target] + size_t(y - t.y0) * t.stride + size_t(x0 - t.x0);
+  };
+  for (int k = 0; k < command_count; ++k) {
+    const TileCommand& cmd = program[k];
+    switch (cmd.op) {
+      case TileCommand::Op::kDraw: {
+        CallScratch& sc = s[cmd.call];
+        const detail::Bin& bin = sc.bins[size_t(tile)];
+        if (bin.empty() && !calls[cmd.call].clear_first) break;
+        detail::TileJob job = sc.job;
+        job.pixels = {t.color[cmd.target], t.depth, t.stride, t.x0, t.y0};
+        sc.tile_fragments[size_t(tile)] += detail::render_tile(job, tile_x, tile_y, bin);
+        break;
+      }
+      case TileCommand::Op::kClear:
+        for (int32_t y = y0; y < y1; ++y) std::fill_n(row(cmd.target, y), x1 - x0, cmd.color);
+        break;
+      case TileCommand::Op::kMax:
+        for (int32_t y = y0; y < y1; ++y) {
+          glm::vec4* dst = row(cmd.target, y);
+          const glm::vec4* src = row(cmd.source, y);
+          for (int32_t x = 0; x < x1 - x0; ++x) dst[x] = glm::max(dst[x], src[x]);
+        }
+        break;
+    }
+  }
+}
+
+// draw_tiles' tile: `program` in tile-sized buffers for targets [0, kTargets) on this
+// thread's stack (the same memory tile after tile: it stays in the core's cache), then to
+// the sink. kTargets is 1 or kMaxTileTargets, so that a one-target frame's stack holds one.
+template <int kTargets>
+void draw_tile_buffers(const DrawCall* calls, CallScratch* s, const TileCommand* program,
+                       int command_count, int target_count, int tile_x, int tile_y, int W, int H,
+                       TileView& view, const TileSink& sink) {
+  alignas(64) glm::vec4 color[kTargets][kTileSize * kTileSize];
+  alignas(64) float depth[kTileSize * kTileSize];
+  TileTargets t;
+  for (int k = 0; k < kTargets; ++k) t.color[k] = color[k];
+  t.depth = depth, t.stride = size_t(kTileSize), t.x0 = view.x0, t.y0 = view.y0;
+  run_tile_program(calls, s, program, command_count, tile_x, tile_y, W, H, t);
+  view.color = color[0], view.depth = depth, view.stride = size_t(kTileSize);
+  view.target_count = target_count;
+  for (int k = 0; k < target_count; ++k) view.targets[k] = color[k];
+  sink.tile_done(view);
+}
+
+}  // namespace
+
 void Renderer::draw(const DrawCall& call, Framebuffer& target) {
   const int W = target.width, H = target.height;
   check_call(call, W, H);
@@ -170,58 +244,68 @@ void Renderer::draw(const DrawCall& call, Framebuffer& target) {
   // Every tile whole by one thread, in place in the target.
   const auto t0 = std::chrono::steady_clock::now();
   const int tiles_x = (W + kTileSize - 1) / kTileSize, tiles_y = (H + kTileSize - 1) / kTileSize;
+  const TileCommand program[1] = {TileCommand::draw(0)};
+  TileTargets t;
+  t.color[0] = target.color.data(), t.depth = target.depth.data(), t.stride = size_t(W);
   pool_.run(int64_t(tiles_x) * tiles_y, [&](int64_t tile) {
-    if (s.bins[tile].empty() && !call.clear_first) return;
-    detail::TileJob job = s.job;
-    job.pixels = {target.color.data(), target.depth.data(), size_t(W), 0, 0};
-    s.tile_fragments[tile] =
-        detail::render_tile(job, int(tile % tiles_x), int(tile / tiles_x), s.bins[tile]);
+    run_tile_program(&call, &s, program, 1, int(tile % tiles_x), int(tile / tiles_x), W, H, t);
   });
   for (int64_t f : s.tile_fragments) stats_.fragments_shaded += f;
   stats_.raster_ms += ms_since(t0);
 }
 
 void Renderer::draw_tiles(const DrawCall* calls, int call_count, int width, int height,
-                          const TileSink& sink, DrawStats* call_stats) {
+                          const TileSink& sink, DrawStats* call_stats,
+                          std::span<const TileCommand> program) {
   GLINT_CHECK(call_count >= 1 && calls[0].clear_first != nullptr);
   for (int c = 0; c < call_count; ++c) check_call(calls[c], width, height);
   Scratch& sc = *scratch_;
+  if (program.empty()) {
+    sc.default_program.clear();
+    for (int c = 0; c < call_count; ++c) sc.default_program.push_back(TileCommand::draw(c));
+    program = sc.default_program;
+  }
+  int target_count = 1;
+  for (const TileCommand& cmd : program) {
+    GLINT_CHECK(cmd.target >= 0 && cmd.target < kMaxTileTargets);
+    GLINT_CHECK(cmd.op != TileCommand::Op::kDraw || (cmd.call >= 0 && cmd.call < call_count));
+    GLINT_CHECK(cmd.op != TileCommand::Op::kMax ||
+                (cmd.source >= 0 && cmd.source < kMaxTileTargets));
+    target_count = std::max(target_count, cmd.target + 1);
+    if (cmd.op == TileCommand::Op::kMax) target_count = std::max(target_count, cmd.source + 1);
+  }
   if (int(sc.calls.size()) < call_count) sc.calls.resize(size_t(call_count));
   std::vector<DrawStats>& stats = sc.stats;
   stats.assign(size_t(call_count), DrawStats{});
   prepare_calls(pool_, calls, call_count, width, height, isa_, sc.calls.data(), stats.data());
 
-  // Every tile whole by one thread, every call in turn, in a tile-sized buffer on that
-  // thread's stack (the same memory tile after tile: it stays in the core's cache), then to
-  // the sink. A tile that no call's triangle reaches holds only the clear: it goes to the
+  // Every tile whole by one thread, its program in tile-sized buffers, then to the sink. A
+  // one-target tile that no call's triangle reaches holds only the clear: it goes to the
   // sink as such, neither cleared nor drawn.
   const auto t0 = std::chrono::steady_clock::now();
   const int tiles_x = (width + kTileSize - 1) / kTileSize;
   const int tiles_y = (height + kTileSize - 1) / kTileSize;
+  const int command_count = int(program.size());
   pool_.run(int64_t(tiles_x) * tiles_y, [&](int64_t tile) {
     const int tx = int(tile % tiles_x), ty = int(tile / tiles_x);
     const int32_t x0 = tx * kTileSize, y0 = ty * kTileSize;
     TileView view;
     view.x0 = x0, view.y0 = y0;
     view.x1 = std::min(x0 + kTileSize, width), view.y1 = std::min(y0 + kTileSize, height);
-    bool drawn = false;
-    for (int c = 0; c < call_count; ++c) drawn = drawn || !sc.calls[size_t(c)].bins[tile].empty();
-    if (!drawn) {
-      view.uniform = calls[0].clear_first;
-      sink.tile_done(view);
-      return;
+    if (target_count == 1) {
+      bool drawn = false;
+      for (int c = 0; c < call_count; ++c) drawn = drawn || !sc.calls[size_t(c)].bins[tile].empty();
+      if (!drawn) {
+        view.uniform = calls[0].clear_first;
+        sink.tile_done(view);
+        return;
+      }
+      draw_tile_buffers<1>(calls, sc.calls.data(), program.data(), command_count, 1, tx, ty, width,
+                           height, view, sink);
+    } else {
+      draw_tile_buffers<kMaxTileTargets>(calls, sc.calls.data(), program.data(), command_count,
+                                         target_count, tx, ty, width, height, view, sink);
     }
-    alignas(64) glm::vec4 color[kTileSize * kTileSize];
-    alignas(64) float depth[kTileSize * kTileSize];
-    for (int c = 0; c < call_count; ++c) {
-      CallScratch& s = sc.calls[size_t(c)];
-      if (s.bins[tile].empty() && c > 0) continue;
-      detail::TileJob job = s.job;
-      job.pixels = {color, depth, size_t(kTileSize), x0, y0};
-      s.tile_fragments[tile] = detail::render_tile(job, tx, ty, s.bins[tile]);
-    }
-    view.color = color, view.depth = depth, view.stride = size_t(kTileSize);
-    sink.tile_done(view);
   });
   const double tiles_ms = ms_since(t0);
   for (int c = 0; c < call_count; ++c) {

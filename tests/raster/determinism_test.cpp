@@ -5,6 +5,8 @@
 #include <cstring>
 #include <random>
 
+#include <glm/common.hpp>
+
 #include "glint/raster/fixed_point.h"
 #include "test_shaders.h"
 
@@ -294,5 +296,84 @@ TEST_CASE("draw_tiles: a tile no triangle reaches is handed over as the clear, n
     CHECK(drawn_by_column[2] > 0);
     CHECK(drawn_by_column[3] == 0);
     CHECK(drawn_by_column[4] > 0);
+  }
+}
+
+namespace {
+
+// Collects every target of draw_tiles' tiles (all of them drawn) into framebuffers.
+class TargetsSink : public TileSink {
+ public:
+  explicit TargetsSink(std::vector<Framebuffer>& out) : out_(out) {}
+  void tile_done(const TileView& t) const override {
+    REQUIRE(t.uniform == nullptr);
+    REQUIRE(t.target_count == int(out_.size()));
+    for (int32_t y = t.y0; y < t.y1; ++y)
+      for (int32_t x = t.x0; x < t.x1; ++x) {
+        const size_t i = size_t(y - t.y0) * t.stride + size_t(x - t.x0);
+        for (size_t k = 0; k < out_.size(); ++k) {
+          out_[k].at(x, y) = t.targets[k][i];
+          out_[k].depth[size_t(y) * out_[k].width + x] = t.depth[i];
+        }
+      }
+  }
+
+ private:
+  std::vector<Framebuffer>& out_;
+};
+
+}  // namespace
+
+TEST_CASE("draw_tiles: a tile program over three targets, as the same steps on framebuffers") {
+  // Target 0: the first 2000 triangles, clearing first, with a depth test and depth writes.
+  // Target 1: cleared to grey, then the rest added over target 0's depth (LESS_EQUAL, no
+  // depth write). Target 2: cleared to zero, every triangle drawn with ALWAYS, then the
+  // per-channel maximum with target 1. The same steps on framebuffers that each start from
+  // target 0's depth must give the same bits, on any pool.
+  const RandomScene scene;
+  const WavySoaShader ps;
+  const int32_t nv = int32_t(scene.vs.clip.size());
+  const TargetClear clear{glm::vec4(0.1f, 0.2f, 0.3f, 1), 1.0f};
+  DrawCall calls[3];
+  calls[0] = make_call(scene.vs, ps, scene.tris, nv);
+  calls[0].state.cull = CullMode::kNone;
+  calls[0].state.depth_test = DepthTest::kLessEqual;
+  calls[0].triangle_count = 2000;
+  calls[1] = calls[0];
+  calls[1].triangles = scene.tris.data() + 2000;
+  calls[1].triangle_count = int32_t(scene.tris.size()) - 2000;
+  calls[1].state.depth_write = false;
+  calls[1].state.blend = BlendMode::kAdd;
+  calls[2] = make_call(scene.vs, ps, scene.tris, nv);
+  calls[2].state.cull = CullMode::kNone;
+  calls[2].state.depth_test = DepthTest::kAlways;
+  calls[2].state.depth_write = false;
+  const glm::vec4 grey(0.5f);
+  const TileCommand program[] = {TileCommand::draw(0, 0), TileCommand::clear(1, grey),
+                                 TileCommand::draw(1, 1), TileCommand::clear(2, glm::vec4(0)),
+                                 TileCommand::draw(2, 2), TileCommand::max(2, 1)};
+  ThreadPool one(1);
+  Renderer reference(one);
+  std::vector<Framebuffer> want(3, Framebuffer(300, 200, clear.color, clear.depth));
+  reference.draw(calls[0], want[0]);
+  want[1] = Framebuffer(300, 200, grey), want[1].depth = want[0].depth;
+  reference.draw(calls[1], want[1]);
+  want[2] = Framebuffer(300, 200, glm::vec4(0)), want[2].depth = want[0].depth;
+  reference.draw(calls[2], want[2]);
+  for (size_t i = 0; i < want[2].color.size(); ++i)
+    want[2].color[i] = glm::max(want[2].color[i], want[1].color[i]);
+  want[1].depth = want[2].depth = want[0].depth;  // the shared depth, for the comparison
+  int64_t differs_from_clear = 0;
+  for (size_t i = 0; i < want[2].color.size(); ++i) differs_from_clear += want[2].color[i] != grey;
+  CHECK(differs_from_clear > 1000);  // the maximum is not just target 1
+  calls[0].clear_first = &clear;
+  for (int threads : {1, 2, 3}) {
+    ThreadPool pool(threads);
+    Renderer renderer(pool);
+    std::vector<Framebuffer> got(3, Framebuffer(300, 200, glm::vec4(-7.0f), -7.0f));
+    DrawStats per_call[3];
+    renderer.draw_tiles(calls, 3, 300, 200, TargetsSink(got), per_call, program);
+    for (int k = 0; k < 3; ++k) CHECK(same_bits(got[size_t(k)], want[size_t(k)]));
+    CHECK(per_call[1].fragments_shaded > 1000);
   }
 }

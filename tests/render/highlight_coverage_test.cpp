@@ -32,7 +32,7 @@ Coverage measure(const std::string& mesh_json, double threshold, const std::stri
   ThreadPool pool(2);
   const PreparedScene prepared = prepare_scene(scene, pool);
   FrameRequest request;
-  request.aovs = {"mask", "highlight"};
+  request.aovs = {Aov::kMask, Aov::kHighlight};
   const FrameResult r = render_frame(scene, prepared, request, pool);
   const int m = r.image.channel_index("mask"), h = r.image.channel_index("highlight");
   REQUIRE(m >= 0);

@@ -1,7 +1,8 @@
-// A frame with no AOV and one sample per pixel is drawn tile by tile straight into the image
-// (Renderer::draw_tiles); with an AOV the passes fill full-size framebuffers first. The RGBA
-// channels must be the same bits either way, on every shading model, with and without
-// highlights, over and add blending, perspective and orthographic cameras.
+// Every frame is drawn tile by tile (Renderer::draw_tiles). A frame with no AOV and one sample
+// per pixel goes from the tiles straight into the image; with an AOV, the AOVs' passes run in
+// tile targets of their own and every target is copied into frame-sized buffers for the
+// pack. The RGBA channels must be the same bits either way, on every shading model, with and
+// without highlights, over and add blending, perspective and orthographic cameras.
 #include <doctest/doctest.h>
 
 #include <cstring>
@@ -23,11 +24,11 @@ void check_same_rgba(const std::string& text, int frames) {
     FrameRequest plain;
     plain.frame = f;
     FrameRequest with_aov = plain;
-    with_aov.aovs = {"Z"};
+    with_aov.aovs = {Aov::kZ, Aov::kN, Aov::kMask, Aov::kHighlight};
     const FrameResult& a = tiled.render(plain);
     const FrameResult& b = full.render(with_aov);
     REQUIRE(a.image.channels.size() == 4);
-    REQUIRE(b.image.channels.size() == 5);
+    REQUIRE(b.image.channels.size() == 10);
     REQUIRE(a.image.width == b.image.width);
     int64_t differ = 0, painted = 0;
     for (int y = 0; y < a.image.height; ++y)

@@ -36,6 +36,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -152,16 +153,57 @@ struct Framebuffer {
   const glm::vec4& at(int x, int y) const { return color[size_t(y) * width + x]; }
 };
 
-// A tile of the target after the last call of Renderer::draw_tiles: pixels [x0, x1) x
-// [y0, y1), pixel (x, y) at color[(y - y0) * stride + (x - x0)] (and the same in depth).
-// A tile that no call's triangle reaches is never drawn: `uniform` is then the clear every
-// pixel of it holds (colour and depth), and color and depth are null.
+// Colour targets a tile program may address (TileCommand::target): target 0, the draw's
+// colour, and up to kMaxTileTargets - 1 more (a frame's AOVs). Each is a tile-sized buffer
+// (64 KiB) on the stack of the thread that draws the tile.
+inline constexpr int kMaxTileTargets = 6;
+
+// One step of the program Renderer::draw_tiles runs on every tile, in order: the contract
+// between the frame's set-up (which calls exist, what each tile does with them) and the
+// rasterizer (which runs it on every tile from the calls' bins). Every target of a tile
+// shares one depth buffer, which calls[0].clear_first clears and only draws write.
+struct TileCommand {
+  enum class Op : uint8_t {
+    kDraw,   // calls[call] into colour target `target`, against the tile's depth
+    kClear,  // colour target `target` set to `color`
+    kMax,    // target = glm::max(target, source), channel by channel
+  };
+  Op op = Op::kDraw;
+  int32_t call = 0;       // kDraw
+  int32_t target = 0;     // in [0, kMaxTileTargets)
+  int32_t source = 0;     // kMax
+  glm::vec4 color{0.0f};  // kClear
+
+  static TileCommand draw(int32_t call, int32_t target = 0) {
+    TileCommand c;
+    c.op = Op::kDraw, c.call = call, c.target = target;
+    return c;
+  }
+  static TileCommand clear(int32_t target, glm::vec4 color) {
+    TileCommand c;
+    c.op = Op::kClear, c.target = target, c.color = color;
+    return c;
+  }
+  static TileCommand max(int32_t target, int32_t source) {
+    TileCommand c;
+    c.op = Op::kMax, c.target = target, c.source = source;
+    return c;
+  }
+};
+
+// A tile of the target after the program of Renderer::draw_tiles: pixels [x0, x1) x
+// [y0, y1), pixel (x, y) of colour target k at targets[k][(y - y0) * stride + (x - x0)] (and
+// the same in depth, shared by every target); color is targets[0]. A frame of one target
+// (target_count 1) draws no tile that no call's triangle reaches: `uniform` is then the clear
+// every pixel of it holds (colour and depth), and color, targets and depth are null.
 struct TileView {
   int32_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   const glm::vec4* color = nullptr;
   const float* depth = nullptr;
   size_t stride = 0;
   const TargetClear* uniform = nullptr;
+  std::array<const glm::vec4*, kMaxTileTargets> targets{};  // [target_count]
+  int target_count = 1;
 };
 
 // Receives the tiles of Renderer::draw_tiles. tile_done is called once per tile, concurrently
@@ -208,20 +250,23 @@ class Renderer {
   // that is empty, inconsistent, or larger than kMaxTargetSize (raster/fixed_point.h) a side.
   void draw(const DrawCall& call, Framebuffer& target);
 
-  // calls[0 .. call_count) drawn in order into a width x height target that is never stored
-  // whole: each tile is cleared (calls[0].clear_first, which must be set), drawn by every
-  // call in turn, and handed to `sink`, in a tile-sized buffer that stays in the drawing
-  // core's cache. The same pixels, bit for bit, as clearing a Framebuffer and drawing the
-  // calls into it one after the other (every pixel sees the same fragments in the same
-  // order; tiles are independent). call_stats (if set): [call_count], each call's counters;
-  // the calls' vertex stages run together, then their setups, then their binning (one pool
-  // run each), and then the tiles, so those times all go to the first call's vertex_ms,
-  // setup_ms and raster_ms. The tile buffer (80 KiB) lives on the
-  // stack of each thread that draws a tile, the calling thread included: call it from a thread
-  // with at least a few hundred KiB of stack (the main thread's and std::thread's defaults
-  // are megabytes).
+  // calls[0 .. call_count) drawn into a width x height target that is never stored whole:
+  // every tile runs `program` (TileCommand) in tile-sized buffers, one per colour target it
+  // names, and is then handed to `sink`; the buffers stay in the drawing core's cache. An
+  // empty program draws each call in turn into target 0. calls[0].clear_first must be set:
+  // it clears target 0 and the depth before calls[0] draws (put it first); any other target
+  // holds unspecified values until the program clears it. The same pixels, bit for bit, as
+  // running the program on frame-sized targets with Renderer::draw (every pixel sees the
+  // same fragments in the same order; tiles are independent). call_stats (if set):
+  // [call_count], each call's counters; the calls' vertex stages run together, then their
+  // setups, then their binning (one pool run each), and then the tiles, so those times all go
+  // to the first call's vertex_ms, setup_ms and raster_ms. The tile buffers (80 KiB for one
+  // target, 400 KiB for more) live on the stack of each thread that draws a tile, the calling
+  // thread included: call it from a thread with at least a MiB of stack (the main thread's
+  // and std::thread's defaults are megabytes).
   void draw_tiles(const DrawCall* calls, int call_count, int width, int height,
-                  const TileSink& sink, DrawStats* call_stats = nullptr);
+                  const TileSink& sink, DrawStats* call_stats = nullptr,
+                  std::span<const TileCommand> program = {});
 
   // Sets every pixel of `target` to clear_color and its depth to clear_depth, on the pool
   // (fixed chunks of pixels; the same result as std::fill, faster on a large target).

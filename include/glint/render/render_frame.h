@@ -2,8 +2,13 @@
 //
 // prepare_scene() does the one-time work a scene needs (load or build the mesh; for scenes
 // with highlights: adjacency, curvature, textures); render_frame() then renders any frame of
-// it: base pass, AOV passes, highlight passes, resolve. A scene that does not ask for a
-// stage does not run it. Nothing is kept between frames except what prepare_scene() made.
+// it: projectors, then every pass (base, highlight, AOVs) tile by tile, then the resolve and
+// the image. A scene that does not ask for a stage does not run it. Nothing is kept between
+// frames except what prepare_scene() made.
+//
+// The code is split by layer: src/render/scene_preparation.cpp (prepare_scene), frame.cpp
+// (FrameRenderer::render: the frame from top to bottom), aovs.cpp (the AOVs' passes, the
+// tile sinks, resolve and pack).
 #pragma once
 
 #include <optional>
@@ -49,15 +54,25 @@ struct PreparedScene {
 
 PreparedScene prepare_scene(const Scene& scene, ThreadPool& pool);
 
-// AOV names: "Z" (view-space depth along -z, scene units; far where nothing is drawn),
-// "N" (world normal, channels N.x N.y N.z; 0 where nothing is drawn), "mask" (1 where the
-// thresholded Blinn-Phong highlight N.H >= s_t of any light is, per pixel: the truth a
-// circle highlight is measured against; s_t is that light's projector threshold), and
-// "highlight" (the coverage, alpha, of the highlight passes alone).
+// The AOVs a frame may add to its RGBA, parsed once from their names (parse_aovs):
+//  kZ          "Z": view-space depth along -z, scene units (far where nothing is drawn);
+//              channel Z
+//  kN          "N": world normal, channels N.x N.y N.z (0 where nothing is drawn)
+//  kMask       "mask": 1 where the thresholded Blinn-Phong highlight N.H >= s_t of any light
+//              is, per pixel (the truth a circle highlight is measured against; s_t is that
+//              light's projector threshold); channel mask
+//  kHighlight  "highlight": the coverage (alpha) of the highlight passes alone; channel
+//              highlight
+enum class Aov : uint8_t { kZ, kN, kMask, kHighlight };
+
+// The AOVs named in `names`, in order. Throws InputError("--aov", name, ...) for a name that
+// is none of Z, N, mask, highlight.
+std::vector<Aov> parse_aovs(const std::vector<std::string>& names);
+
 struct FrameRequest {
   int frame = 0;
   int width = 0, height = 0;  // 0: the scene's size
-  std::vector<std::string> aovs;
+  std::vector<Aov> aovs;      // their channels follow R, G, B, A in this order
   // false: only the projectors (specular points, frames, walks) are computed and no pass is
   // drawn; `image` is left empty (glint coherence).
   bool draw = true;
@@ -68,8 +83,10 @@ struct FrameTimes {
   double specular_points = 0;  // halfway vectors per vertex and the eq. 6 solves, all lights
   double halfway = 0, point_search = 0;  // its two parts (SpecularPointStats), all lights
   double projectors = 0;                 // frames, frusta and the restriction walks
-  // base_pass: with FrameResult::tiled, the base pass, the highlight passes and the copy into
-  // the image together (drawn tile by tile); highlight_passes and resolve are then 0.
+  // base_pass: every pass of the frame, drawn together tile by tile (base, highlights, AOVs),
+  // with, for an RGBA frame of one sample per pixel, the copy into the image; resolve: the
+  // resolve and the packing of the other frames' channels. highlight_passes and aov_passes
+  // are 0: their passes are drawn with the base pass (the fields stay for glint bench).
   double base_pass = 0, highlight_passes = 0, aov_passes = 0, resolve = 0, total = 0;
 };
 
@@ -80,9 +97,6 @@ struct FrameResult {
   raster::DrawStats highlight_stats;                      // of the highlight draw (or zero)
   std::vector<highlight::HighlightProjector> projectors;  // light by light, seed order
   int64_t triangles_visited = 0;                          // by all restriction walks
-  // The frame was drawn tile by tile straight into the image (no AOV, one sample per pixel:
-  // raster::Renderer::draw_tiles) rather than into full-size framebuffers. The same pixels.
-  bool tiled = false;
 };
 
 // Renders frames of one prepared scene. It owns the raster::Renderer and every frame-sized
@@ -96,7 +110,7 @@ class FrameRenderer {
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
 
-  // The result stays valid until the next call. Throws InputError for an unknown AOV name.
+  // The result stays valid until the next call.
   const FrameResult& render(const FrameRequest& request);
 
   // The per-fragment kernels' instruction set (raster::Renderer::set_isa): the same image
@@ -106,18 +120,15 @@ class FrameRenderer {
 
  private:
   struct Buffers;
-  // Specular points and projectors of every light, in object space, into result.
-  void find_projectors(const glm::dmat4& world_from_object, const CameraMatrices& camera,
-                       FrameResult& result);
+  // Specular points and projectors of every light, in object space, into result_
+  // (highlight::frame_projectors).
+  void find_projectors(const glm::dmat4& world_from_object, const CameraMatrices& camera);
   // The highlight draw's vertices and triangles (every projector of result_.projectors, in
   // order, over its kept triangles) into the buffers; false when there are none.
   bool collect_highlight_geometry(const SurfaceUniforms& uniforms);
   // The highlight draw over the collected geometry, blended with `blend`.
   raster::DrawCall highlight_call(const HighlightVertexShader& vs, const HighlightPixelShader& ps,
                                   raster::BlendMode blend) const;
-  // collect_highlight_geometry, then the highlight draw into target.
-  void draw_highlights(const SurfaceUniforms& uniforms, raster::Framebuffer& target,
-                       raster::BlendMode blend);
 
   const Scene& scene_;
   const PreparedScene& prepared_;

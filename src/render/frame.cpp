@@ -1,0 +1,269 @@
+// The frame: FrameRenderer::render from top to bottom -- set-up, projectors, the draws and
+// their tile program, drawing tile by tile, resolve and pack.
+#include <chrono>
+#include <optional>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "glint/highlight/projector.h"
+#include "glint/highlight/projector_set.h"
+#include "glint/highlight/restriction.h"
+#include "glint/raster/fixed_point.h"
+#include "glint/render/camera.h"
+#include "glint/render/render_frame.h"
+#include "glint/shading/highlight_shaders.h"
+#include "glint/shading/surface_shaders.h"
+#include "render/frame_stages.h"
+
+namespace glint {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+struct FrameRenderer::Buffers {
+  highlight::RestrictionWorkspaces walks;
+  std::vector<highlight::FrameLight> frame_lights;  // find_projectors' input, reused
+  // The highlight draw (collect_highlight_geometry): #V scratch, its vertex buffer, triangles
+  // and per-projector projections.
+  std::vector<int32_t> vertex_slot;
+  std::vector<HighlightVertex> highlight_vertices;
+  std::vector<std::array<int32_t, 3>> highlight_triangles;
+  std::vector<HighlightProjection> projections;
+  // The frame's draws and the tile program that runs them (raster::Renderer::draw_tiles).
+  std::vector<raster::DrawCall> calls;
+  std::vector<raster::TileCommand> program;
+  std::vector<raster::DrawStats> call_stats;
+  std::vector<int64_t> first_bad;  // an RGBA frame's first non-finite value per tile
+  FrameTargets targets;            // any other frame's samples, AOVs and resolve
+};
+
+FrameRenderer::FrameRenderer(const Scene& scene, const PreparedScene& prepared, ThreadPool& pool)
+    : scene_(scene), prepared_(prepared), pool_(pool), renderer_(pool), buffers_(new Buffers) {}
+
+FrameRenderer::~FrameRenderer() { delete buffers_; }
+
+void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
+                                    const CameraMatrices& camera) {
+  FrameResult& result = result_;
+  const HighlightDesc& desc = *scene_.highlights;
+  const HighlightResources& res = *prepared_.highlights;
+  const glm::dmat4 object_from_world = glm::inverse(world_from_object);
+  const glm::dmat3 object_from_world_dir(object_from_world);
+  highlight::FrameProjectorInput input;
+  input.mesh = &prepared_.mesh;
+  input.adjacency = &res.adjacency;
+  input.frames = &res.curvature;
+  input.eye.orthographic = camera.view_point.orthographic;
+  input.eye.position = glm::dvec3(object_from_world * glm::dvec4(camera.view_point.eye, 1.0));
+  input.eye.direction = glm::normalize(object_from_world_dir * camera.view_point.to_eye);
+  // The camera's right in object space at this frame (highlight::orient_by_camera), unless
+  // the scene named the fallback reference itself.
+  const CameraDesc& c = scene_.camera;
+  if (!desc.fallback_reference_given)
+    input.camera_reference = glm::normalize(
+        object_from_world_dir * glm::normalize(glm::cross(c.target - c.position, c.up)));
+  input.one_per_region = desc.one_per_region;
+  std::vector<highlight::FrameLight>& lights = buffers_->frame_lights;
+  lights.clear();
+  for (size_t i = 0; i < scene_.lights.size(); ++i) {
+    if (!desc.light_enabled[i]) continue;
+    const Light& l = scene_.lights[i];
+    highlight::FrameLight& fl = lights.emplace_back();
+    fl.index = int32_t(i);
+    if (l.kind == LightKind::kPoint) {
+      fl.light.kind = highlight::LightKind::kPoint;
+      fl.light.position = glm::dvec3(object_from_world * glm::dvec4(l.position, 1.0));
+    } else {
+      fl.light.kind = highlight::LightKind::kDirectional;
+      fl.light.direction = glm::normalize(object_from_world_dir * l.direction);
+    }
+    fl.settings = light_settings(desc, i, res);
+  }
+  input.lights = lights;
+  highlight::FrameProjectorStats stats;
+  highlight::frame_projectors(input, pool_, buffers_->walks, &result.projectors, &stats);
+  result.times.specular_points += stats.specular_points_ms;
+  result.times.halfway += stats.halfway_ms;
+  result.times.point_search += stats.point_search_ms;
+  result.times.projectors += stats.projectors_ms;
+  result.triangles_visited += stats.triangles_visited;
+}
+
+bool FrameRenderer::collect_highlight_geometry(const SurfaceUniforms& uniforms) {
+  const HighlightDesc& desc = *scene_.highlights;
+  const TriangleMesh& mesh = prepared_.mesh;
+  Buffers& buf = *buffers_;
+  // One draw for all projectors (shading/highlight_shaders.h): per projector, in order, the
+  // vertices of its kept triangles (each once) and then those triangles.
+  buf.vertex_slot.assign(size_t(mesh.vertex_count()), 0);
+  buf.highlight_vertices.clear();
+  buf.highlight_triangles.clear();
+  buf.projections.clear();
+  for (const highlight::HighlightProjector& hp : result_.projectors) {
+    if (hp.triangles.empty()) continue;
+    const int32_t projector = int32_t(buf.projections.size());
+    const glm::vec3 tint = desc.color * uniforms.lights[size_t(hp.light)].color * desc.intensity;
+    buf.projections.push_back({highlight::projector_clip_from_object(hp.projector), tint});
+    const size_t first_vertex = buf.highlight_vertices.size();
+    for (int32_t t : hp.triangles) {
+      std::array<int32_t, 3> local{};
+      for (int k = 0; k < 3; ++k) {
+        const int32_t v = mesh.triangles[size_t(t)][size_t(k)];
+        int32_t& slot = buf.vertex_slot[size_t(v)];  // index + 1 within this projector's
+        if (slot == 0) {
+          buf.highlight_vertices.push_back({v, projector});
+          slot = int32_t(buf.highlight_vertices.size() - first_vertex);
+        }
+        local[size_t(k)] = int32_t(first_vertex) + slot - 1;
+      }
+      buf.highlight_triangles.push_back(local);
+    }
+    for (size_t i = first_vertex; i < buf.highlight_vertices.size(); ++i)
+      buf.vertex_slot[size_t(buf.highlight_vertices[i].vertex)] = 0;
+  }
+  return !buf.highlight_triangles.empty();
+}
+
+raster::DrawCall FrameRenderer::highlight_call(const HighlightVertexShader& vs,
+                                               const HighlightPixelShader& ps,
+                                               raster::BlendMode blend) const {
+  const Buffers& buf = *buffers_;
+  raster::DrawCall call;
+  call.vertex_shader = &vs;
+  call.pixel_shader = &ps;
+  call.vertex_count = int32_t(buf.highlight_vertices.size());
+  call.triangles = buf.highlight_triangles.data();
+  call.triangle_count = int32_t(buf.highlight_triangles.size());
+  call.state.depth_test = raster::DepthTest::kLessEqual;
+  call.state.depth_write = false;
+  call.state.blend = blend;
+  return call;
+}
+
+FrameResult render_frame(const Scene& scene, const PreparedScene& prepared,
+                         const FrameRequest& request, ThreadPool& pool) {
+  FrameRenderer renderer(scene, prepared, pool);
+  return renderer.render(request);
+}
+
+const FrameResult& FrameRenderer::render(const FrameRequest& request) {
+  const Scene& scene = scene_;
+  const PreparedScene& prepared = prepared_;
+  Buffers& buf = *buffers_;
+  const auto t_frame = Clock::now();
+  const int width = request.width > 0 ? request.width : scene.image.width;
+  const int height = request.height > 0 ? request.height : scene.image.height;
+  const int ss = scene.image.samples;
+
+  // Frame set-up: camera, object placement, lights (host side, double precision).
+  const CameraMatrices camera = camera_matrices(scene.camera, width, height);
+  SurfaceUniforms uniforms;
+  uniforms.world_from_object = world_from_object(scene.transform, scene.animation, request.frame);
+  uniforms.clip_from_world = camera.clip_from_world;
+  uniforms.material = scene.material;
+  uniforms.lights = to_shader_lights(scene.lights);
+  uniforms.view = camera.view_point;
+  FrameResult& result = result_;
+  result.times = {};
+  result.stats = {};
+  result.highlight_stats = {};
+  result.triangles_visited = 0;
+  renderer_.reset_stats();
+  highlight::recycle_projectors(&result.projectors, buf.walks);
+
+  // Specular points and projectors in object space: they need only the geometry.
+  if (scene.highlights) find_projectors(uniforms.world_from_object, camera);
+  if (!request.draw) {
+    result.image = Image();
+    result.times.total = ms_since(t_frame);
+    return result;
+  }
+
+  // Shaders and draws, in order: the base pass (it clears each tile first), the highlight
+  // pass (one draw for every projector), then the AOVs' passes over the base pass's depth.
+  // Each draw has its tile command; every tile runs the program in order.
+  const raster::TargetClear base_clear{scene.image.background, 1.0f};
+  SurfaceVertexShader surface_vs(prepared.mesh, uniforms);
+  GouraudVertexShader gouraud_vs(prepared.mesh, uniforms);
+  PhongPixelShader phong_ps(uniforms);
+  CartoonPixelShader cartoon_ps(uniforms);
+  VaryingColorPixelShader gouraud_ps;
+  const bool gouraud = scene.material.model == ShadingModel::kGouraud;
+  const raster::PixelShader& base_ps = gouraud ? static_cast<const raster::PixelShader&>(gouraud_ps)
+                                       : scene.material.model == ShadingModel::kCartoon
+                                           ? static_cast<const raster::PixelShader&>(cartoon_ps)
+                                           : static_cast<const raster::PixelShader&>(phong_ps);
+  raster::DrawCall base_call;
+  base_call.vertex_shader =
+      gouraud ? static_cast<const raster::VertexShader*>(&gouraud_vs) : &surface_vs;
+  base_call.pixel_shader = &base_ps;
+  base_call.vertex_count = prepared.mesh.vertex_count();
+  base_call.triangles = prepared.mesh.triangles.data();
+  base_call.triangle_count = prepared.mesh.triangle_count();
+  base_call.clear_first = &base_clear;
+  std::vector<raster::DrawCall>& calls = buf.calls;
+  std::vector<raster::TileCommand>& program = buf.program;
+  calls.assign(1, base_call);
+  program.assign(1, raster::TileCommand::draw(0, kColourTarget));
+  std::optional<HighlightVertexShader> highlight_vs;
+  std::optional<HighlightPixelShader> highlight_ps;
+  int highlight = -1;  // the highlight draw's index in calls
+  if (scene.highlights && collect_highlight_geometry(uniforms)) {
+    highlight_vs.emplace(prepared.mesh, buf.highlight_vertices, buf.projections,
+                         uniforms.world_from_object, uniforms.clip_from_world);
+    highlight_ps.emplace(prepared.highlights->texture);
+    highlight = int(calls.size());
+    calls.push_back(highlight_call(*highlight_vs, *highlight_ps, scene.highlights->blend));
+    program.push_back(raster::TileCommand::draw(highlight, kColourTarget));
+  }
+  AovPasses aov_passes(scene, prepared, uniforms, surface_vs, request.aovs);
+  aov_passes.append(highlight >= 0 ? &calls[size_t(highlight)] : nullptr, calls, program);
+
+  // Every pass tile by tile, in a tile-sized buffer per target. A frame whose only output is
+  // its colour at one sample per pixel goes from the tiles straight into the image; any
+  // other keeps its samples and AOVs in frame-sized targets for the resolve.
+  auto t0 = Clock::now();
+  Image& image = result.image;
+  const bool direct = request.aovs.empty() && ss == 1;
+  buf.call_stats.resize(calls.size());
+  if (direct) {
+    image.width = width;
+    image.height = height;
+    image.channels = {"R", "G", "B", "A"};
+    image.pixels.resize(size_t(width) * height * 4);
+    const int tiles_x = (width + raster::kTileSize - 1) / raster::kTileSize;
+    const int tiles_y = (height + raster::kTileSize - 1) / raster::kTileSize;
+    buf.first_bad.assign(size_t(tiles_x) * tiles_y, -1);
+    renderer_.draw_tiles(calls.data(), int(calls.size()), width, height,
+                         ImageTileSink(image, buf.first_bad, renderer_.isa()),
+                         buf.call_stats.data(), program);
+  } else {
+    size_frame_targets(buf.targets, request.aovs, width * ss, height * ss);
+    renderer_.draw_tiles(calls.data(), int(calls.size()), width * ss, height * ss,
+                         FrameTargetSink(buf.targets, request.aovs), buf.call_stats.data(),
+                         program);
+  }
+  result.stats = buf.call_stats[0];
+  if (highlight >= 0) result.highlight_stats = buf.call_stats[size_t(highlight)];
+  result.times.base_pass = ms_since(t0);
+
+  // Resolve and pack channels, checked for NaN and infinity (no NaN reaches an output).
+  t0 = Clock::now();
+  if (direct)
+    throw_if_nonfinite(buf.first_bad, image, scene.path);
+  else
+    resolve_and_pack(scene, request.aovs, width, height, buf.targets, pool_, renderer_.isa(),
+                     image);
+  result.times.resolve = ms_since(t0);
+  result.times.total = ms_since(t_frame);
+  return result;
+}
+
+}  // namespace glint

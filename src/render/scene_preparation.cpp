@@ -1,0 +1,108 @@
+// Scene preparation: the one-time work of a scene (mesh; for highlight scenes adjacency,
+// curvature and texture) and the per-light highlight settings it implies.
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "glint/core/error.h"
+#include "glint/image/load_texture.h"
+#include "glint/mesh/procedural.h"
+#include "glint/render/camera.h"
+#include "glint/render/render_frame.h"
+#include "glint/shading/highlight_textures.h"
+#include "render/frame_stages.h"
+
+namespace glint {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// The fallback reference for umbilic and flat points (curvature_tensor.h): unless the scene
+// names one, the camera's right in object space at frame 0. The fallback sets e_max, and the
+// projector's up is e_min = normal x e_max, so on a sphere the highlight's up is the camera's
+// up: a directional texture stands upright where curvature cannot orient it.
+glm::dvec3 default_fallback_reference(const Scene& scene) {
+  const CameraDesc& c = scene.camera;
+  const glm::dvec3 right = glm::normalize(glm::cross(c.target - c.position, c.up));
+  const glm::dmat3 object_from_world =
+      glm::inverse(glm::dmat3(world_from_object(scene.transform, scene.animation, 0)));
+  return glm::normalize(object_from_world * right);
+}
+
+HighlightResources prepare_highlights(const Scene& scene, const TriangleMesh& mesh,
+                                      ThreadPool& pool) {
+  const HighlightDesc& desc = *scene.highlights;
+  HighlightResources h;
+  auto t0 = Clock::now();
+  h.adjacency = build_adjacency(mesh);
+  h.adjacency_ms = ms_since(t0);
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
+  for (const glm::dvec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  for (const glm::dvec3& p : mesh.positions)
+    h.mesh_radius = std::max(h.mesh_radius, glm::length(p - 0.5 * (lo + hi)));
+
+  t0 = Clock::now();
+  CurvatureOptions options = desc.curvature;
+  if (!desc.fallback_reference_given)
+    options.fallback_reference = default_fallback_reference(scene);
+  h.curvature = compute_curvature(mesh, h.adjacency, options, pool);
+  h.curvature_ms = ms_since(t0);
+
+  t0 = Clock::now();
+  switch (desc.texture.kind) {
+    case HighlightTextureDesc::Kind::kCircle:
+      h.texture = make_builtin_texture(BuiltinTexture::kCircle, desc.texture.size);
+      break;
+    case HighlightTextureDesc::Kind::kExclamation:
+      h.texture = make_builtin_texture(BuiltinTexture::kExclamation, desc.texture.size);
+      break;
+    case HighlightTextureDesc::Kind::kFile:
+      h.texture = load_texture(desc.texture.file);
+      break;
+  }
+  h.texture_ms = ms_since(t0);
+  return h;
+}
+
+}  // namespace
+
+highlight::HighlightSettings light_settings(const HighlightDesc& desc, size_t light,
+                                            const HighlightResources& res) {
+  highlight::HighlightSettings s = desc.settings;
+  if (desc.light_projector[light]) s.projector = *desc.light_projector[light];
+  if (desc.radius_bound == HighlightDesc::RadiusBound::kMesh)
+    s.projector.radius_bound = res.mesh_radius;
+  if (desc.radius_bound == HighlightDesc::RadiusBound::kBall)
+    s.projector.radius_bound = res.curvature.radius_used;
+  return s;
+}
+
+PreparedScene prepare_scene(const Scene& scene, ThreadPool& pool) {
+  PreparedScene prepared;
+  const auto t0 = Clock::now();
+  if (scene.mesh.procedural) {
+    try {
+      prepared.mesh = make_procedural(*scene.mesh.procedural).mesh;
+    } catch (const InputError& e) {  // name the scene, not only the surface
+      throw InputError(scene.path.string(), "/mesh", e.what());
+    }
+  } else {
+    prepared.mesh = load_mesh(scene.mesh.file, &prepared.load_report);
+  }
+  prepared.load_ms = ms_since(t0);
+  if (scene.highlights) prepared.highlights = prepare_highlights(scene, prepared.mesh, pool);
+  if (prepared.highlights) {
+    const auto& h = *prepared.highlights;
+    prepared.preprocess_ms = h.adjacency_ms + h.curvature_ms + h.texture_ms;
+  }
+  return prepared;
+}
+
+}  // namespace glint
