@@ -27,12 +27,13 @@ glint_cli_test(golden-empty-shard 0 "ok: 0 of 0 scenes passed" golden check
                --scenes $SOURCE/scenes --golden $SOURCE/golden --shard 100/100)
 
 # A deliberately broken renderer must fail the golden check. The fault is made at configure
-# time from the real source, with no hook in the renderer: a copy of src/raster/tile.cpp
-# with the pixel centre moved from (x + 1/2, y + 1/2) to the pixel's corner (Direct3D 9's
-# half-pixel offset, the classic rasterization-rule difference of a port) is compiled into
-# glint_golden_fault in place of the real one (its object file defines every symbol of
-# tile.cpp.o, so the linker never takes the archive's member).
-set(fault_source ${PROJECT_SOURCE_DIR}/src/raster/tile.cpp)
+# time from the real source, with no hook in the renderer: a copy of src/raster/edge.h with
+# the pixel centre moved from (x + 1/2, y + 1/2) to the pixel's corner (Direct3D 9's
+# half-pixel offset, the classic rasterization-rule difference of a port), found first on the
+# include path of the two files that use it, binning.cpp and coverage.cpp, compiled into
+# glint_golden_fault in place of the real ones (their object files define every symbol of
+# binning.cpp.o and coverage.cpp.o, so the linker never takes the archive's members).
+set(fault_source ${PROJECT_SOURCE_DIR}/src/raster/edge.h)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fault_source})
 file(READ ${fault_source} fault_text)
 set(fault_from "return int64_t(i) * kSubpixelScale + kSubpixelHalf;")
@@ -43,10 +44,12 @@ if(fault_patched STREQUAL fault_text)
                   "the golden fault test needs updating")
   add_test(NAME "golden: fault pixel centre" COMMAND false)
 else()
-  file(WRITE ${CMAKE_BINARY_DIR}/golden-fault/tile_pixel_centre.cpp "${fault_patched}")
+  file(WRITE ${CMAKE_BINARY_DIR}/golden-fault/raster/edge.h "${fault_patched}")
   add_executable(glint_golden_fault ${PROJECT_SOURCE_DIR}/tests/golden/fault/fault_check.cpp
-                                    ${CMAKE_BINARY_DIR}/golden-fault/tile_pixel_centre.cpp)
-  # tile.cpp includes raster's private headers ("raster/tile.h"): raster's staged private folder.
+                                    ${PROJECT_SOURCE_DIR}/src/raster/binning.cpp
+                                    ${PROJECT_SOURCE_DIR}/src/raster/coverage.cpp)
+  target_include_directories(glint_golden_fault BEFORE PRIVATE ${CMAKE_BINARY_DIR}/golden-fault)
+  # The rest of raster's private headers: its staged private folder.
   target_include_directories(glint_golden_fault PRIVATE ${CMAKE_BINARY_DIR}/private/raster)
   target_link_libraries(glint_golden_fault PRIVATE glint_golden glint_large_pages)
   set_target_properties(glint_golden_fault PROPERTIES RUNTIME_OUTPUT_DIRECTORY
