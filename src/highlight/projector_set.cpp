@@ -1,5 +1,7 @@
 // One frame's projectors: method.md §2-§7 chained per light, and their JSON form.
 #include "glint/highlight/projector_set.h"
+#include "glint/core/stopwatch.h"
+#include "glint/core/union_find.h"
 
 #include <algorithm>
 #include <chrono>
@@ -78,33 +80,25 @@ void keep_one_per_region(std::vector<HighlightProjector>& projectors, size_t fir
   };
   const size_t n = projectors.size() - first;
   // Union the overlapping ones into regions (small n: a handful per light).
-  std::vector<size_t> region(n);
-  for (size_t i = 0; i < n; ++i) region[i] = i;
-  auto find = [&](size_t i) {
-    while (region[i] != i) i = region[i] = region[region[i]];
-    return i;
-  };
+  UnionFind regions(n);
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j)
       if (overlap(projectors[first + i].triangles, projectors[first + j].triangles))
-        region[find(j)] = find(i);
+        regions.unite(i, j);
   std::vector<size_t> best(n, SIZE_MAX);
   for (size_t i = 0; i < n; ++i) {
-    size_t& b = best[find(i)];
+    size_t& b = best[regions.find(i)];
     if (b == SIZE_MAX || better(projectors[first + i], projectors[first + b])) b = i;
   }
   size_t out = first;
   for (size_t i = 0; i < n; ++i)
-    if (best[find(i)] == i) projectors[out++] = std::move(projectors[first + i]);
+    if (best[regions.find(i)] == i) projectors[out++] = std::move(projectors[first + i]);
   projectors.resize(out);
 }
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 }  // namespace
 

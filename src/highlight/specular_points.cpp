@@ -1,6 +1,8 @@
 // Maximum specular points: the paper's per-triangle least-squares solve (method.md §2),
 // its residual and rank tests, the merge of duplicates, and the exact-maximum refinement.
 #include "glint/highlight/specular_points.h"
+#include "glint/core/finite.h"
+#include "glint/core/union_find.h"
 
 #include <algorithm>
 #include <chrono>
@@ -24,12 +26,10 @@ void validate_principal_frames(const PrincipalFrames& frames, int32_t vertex_cou
       (!frames.anisotropy_weight.empty() && frames.anisotropy_weight.size() != n))
     throw InputError(source, "principal frames",
                      "expected " + std::to_string(vertex_count) + " entries per array");
-  auto finite3 = [](const glm::dvec3& v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-  };
   for (size_t i = 0; i < n; ++i) {
-    if (!finite3(frames.normal[i]) || !finite3(frames.e_max[i]) || !finite3(frames.e_min[i]) ||
-        !std::isfinite(frames.kappa_max[i]) || !std::isfinite(frames.kappa_min[i]) ||
+    if (!all_finite(frames.normal[i]) || !all_finite(frames.e_max[i]) ||
+        !all_finite(frames.e_min[i]) || !std::isfinite(frames.kappa_max[i]) ||
+        !std::isfinite(frames.kappa_min[i]) ||
         (!frames.anisotropy_weight.empty() && !std::isfinite(frames.anisotropy_weight[i])))
       throw InputError(source, "principal frames: vertex " + std::to_string(i), "non-finite value");
   }
@@ -343,22 +343,16 @@ bool interpolate_frame(const TriangleMesh& mesh, const PrincipalFrames& frames, 
 void merge_ridges(const TriangleMesh& mesh, const std::vector<SpecularPoint>& ridge,
                   std::vector<SpecularPoint>* kept) {
   const size_t n = ridge.size();
-  std::vector<size_t> root(n);
-  for (size_t i = 0; i < n; ++i) root[i] = i;
-  auto find = [&](size_t i) {
-    while (root[i] != i) i = root[i] = root[root[i]];
-    return i;
-  };
+  UnionFind clusters(n);  // the smallest index represents a cluster
+  auto find = [&](size_t i) { return clusters.find(i); };
   // Candidates sharing a vertex: bucket by vertex (sorted pairs), then join neighbours.
   std::vector<std::pair<int32_t, size_t>> by_vertex;
   for (size_t i = 0; i < n; ++i)
     for (int32_t v : mesh.triangles[ridge[i].triangle]) by_vertex.emplace_back(v, i);
   std::sort(by_vertex.begin(), by_vertex.end());
   for (size_t k = 1; k < by_vertex.size(); ++k)
-    if (by_vertex[k].first == by_vertex[k - 1].first) {
-      const size_t a = find(by_vertex[k].second), b = find(by_vertex[k - 1].second);
-      if (a != b) root[std::max(a, b)] = std::min(a, b);
-    }
+    if (by_vertex[k].first == by_vertex[k - 1].first)
+      clusters.unite(by_vertex[k].second, by_vertex[k - 1].second);
   std::vector<glm::dvec3> sum(n, glm::dvec3(0.0));
   std::vector<int32_t> count(n, 0);
   for (size_t i = 0; i < n; ++i) {

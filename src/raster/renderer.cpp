@@ -8,6 +8,7 @@
 #include <glm/common.hpp>
 
 #include "glint/core/error.h"
+#include "glint/core/stopwatch.h"
 #include "glint/raster/pipeline.h"
 #include "raster/setup.h"
 #include "raster/tile.h"
@@ -18,10 +19,6 @@ namespace glint::raster {
 namespace {
 constexpr int64_t kVertexChunk = 256;
 constexpr int64_t kSetupChunk = 256;
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 }  // namespace
 
 // Memory reused across draws: it only grows, so steady-state draws allocate nothing. One per

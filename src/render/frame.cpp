@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "glint/core/stopwatch.h"
 #include "glint/highlight/projector.h"
 #include "glint/highlight/projector_set.h"
 #include "glint/highlight/restriction.h"
@@ -21,9 +22,6 @@ namespace glint {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 }  // namespace
 

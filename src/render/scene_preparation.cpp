@@ -8,6 +8,7 @@
 #include <glm/matrix.hpp>
 
 #include "glint/core/error.h"
+#include "glint/core/stopwatch.h"
 #include "glint/image/load_texture.h"
 #include "glint/mesh/procedural.h"
 #include "glint/render/camera.h"
@@ -20,9 +21,6 @@ namespace glint {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 // The fallback reference for umbilic and flat points (curvature_tensor.h): unless the scene
 // names one, the camera's right in object space at frame 0. The fallback sets e_max, and the
