@@ -1,23 +1,35 @@
-// glint diff A B -- compare two images (glint/diff/diff_images.h has the exact semantics).
+// glint diff A B -- compare two images (glint/diff/diff_images.h has the exact semantics),
+// or two JSON documents (both names ending in .json: glint/golden/json_compare.h).
 //
-// Exit codes (glint diff's own, idiff's where they overlap):
-//   0 pass, 1 warn, 2 fail, 3 size or channel mismatch, 4 file error (A or B missing or
-//   unreadable, or the -o heat map cannot be written).
-// A usage error (unknown option, bad number) also exits 2, as for every glint command: it
-// coincides with "fail", which is the safe reading -- it never looks like a pass. An
-// unexpected internal error exits 2 for the same reason (not 1, which would read as warn).
+// Exit codes (the README's table, shared by every glint command):
+//   0 pass, 1 fail, 2 usage error or refused comparison, 3 size or channel mismatch (not
+//   comparable), 4 file error (A or B missing or unreadable, or the -o heat map cannot be
+//   written), 5 warn (within the fail thresholds, over a warn threshold).
+// A usage error is never a failed comparison's code. An unexpected internal error exits 1
+// (fail), so that it never reads as a pass.
+// Images: an 8-bit sRGB PNG holds display codes, a linear EXR scene-referred values; compared
+// raw they differ by the sRGB curve everywhere. So a PNG against a non-PNG is refused (exit
+// 2, with the reason) unless --decode srgb converts the PNG's R, G, B to linear first
+// (image/srgb.h; alpha stays as stored).
 // Text on stdout: the verdict line first, then the figures; --json prints one JSON object
 // instead. -o writes a PNG heat map of the per-pixel max-channel error.
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "glint/core/error.h"
 #include "glint/diff/diff_images.h"
 #include "glint/diff/diff_report.h"
+#include "glint/golden/json_compare.h"
+#include "glint/image/read_image.h"
+#include "glint/image/srgb.h"
 #include "glint/image/write_image.h"
 
 namespace glint::cli {
@@ -25,8 +37,9 @@ namespace {
 
 const CommandSpec kSpec{
     "diff",
-    "A B [--fail T] [--failrel R] [--failpercent P] [--hardfail H] [--warn T] ... [-o heat.png]",
-    "compare two images: 0 pass, 1 warn, 2 fail, 3 size/channel mismatch, 4 file error",
+    "A B [--fail T] [--failrel R] [--failpercent P] [--hardfail H] [--warn T] ... [-o heat.png]\n"
+    "       glint diff A.json B.json [--abs A] [--rel R] [--json]",
+    "compare two images or JSON documents: 0 pass, 1 fail, 2 usage, 3 mismatch, 4 file, 5 warn",
     2,
     2,
     {
@@ -44,6 +57,9 @@ const CommandSpec kSpec{
         {"-o", "heat.png", "write a heat map of the per-pixel max-channel error (PNG)", false,
          ".png"},
         {"--heat-scale", "S", "error drawn at the top of the heat map (default: max error)"},
+        {"--decode", "srgb", "decode an 8-bit sRGB PNG's R, G, B to linear before comparing"},
+        {"--abs", "A", "JSON: absolute tolerance of floats (default 0: exact)"},
+        {"--rel", "R", "JSON: relative tolerance of floats, to max(|a|, |b|) (default 0)"},
     }};
 
 double parse_number(const Args& args, const std::string& name, double fallback) {
@@ -70,7 +86,103 @@ std::vector<std::string> split_list(const std::string& text) {
   return out;
 }
 
+bool has_extension(const std::string& path, const std::string& ext) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (auto& ch : e) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  return e == ext;
+}
+
+int run_json(const Args& args) {
+  for (const char* image_only : {"--fail", "--failrel", "--failpercent", "--hardfail", "--warn",
+                                 "--warnrel", "--warnpercent", "--hardwarn", "--channels",
+                                 "--allow-nonfinite", "-o", "--heat-scale", "--decode"})
+    if (args.has(image_only))
+      throw UsageError(std::string("glint diff: ") + image_only + " is for images, not JSON");
+  JsonTolerance t;
+  t.number.abs = parse_number(args, "--abs", 0);
+  t.number.rel = parse_number(args, "--rel", 0);
+  const auto& files = args.positional();
+  nlohmann::json doc[2];
+  for (int i = 0; i < 2; ++i) {
+    std::ifstream in(files[size_t(i)]);
+    if (!in) {
+      std::cout << "FILE ERROR: " << files[size_t(i)] << ": cannot open\n";
+      return 4;
+    }
+    try {
+      doc[i] = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error& e) {
+      std::cout << "FILE ERROR: " << files[size_t(i)] << ": not valid JSON: " << e.what() << "\n";
+      return 4;
+    }
+  }
+  const JsonDiff d = compare_json(doc[0], doc[1], t);
+  const int code = d.equal ? 0 : 1;
+  if (args.has("--json")) {
+    nlohmann::json j = {{"verdict", d.equal ? "PASS" : "FAIL"},
+                        {"exit_code", code},
+                        {"difference_count", d.difference_count},
+                        {"differences", d.differences},
+                        {"floats_compared", d.floats_compared},
+                        {"integers_compared", d.integers_compared},
+                        {"max_abs_error", d.max_abs_error},
+                        {"max_rel_error", d.max_rel_error},
+                        {"max_abs_pointer", d.max_abs_pointer},
+                        {"tolerance", {{"abs", t.number.abs}, {"rel", t.number.rel}}}};
+    std::cout << j.dump(2) << "\n";
+    return code;
+  }
+  std::cout << (d.equal ? "PASS" : "FAIL: " + std::to_string(d.difference_count) + " difference(s)")
+            << "\n";
+  for (const auto& line : d.differences) std::cout << "  " << line << "\n";
+  if (d.difference_count > int64_t(d.differences.size()))
+    std::cout << "  ... " << d.difference_count - int64_t(d.differences.size()) << " more\n";
+  std::cout << "  compared: " << d.floats_compared << " floats, " << d.integers_compared
+            << " integers; max abs error " << d.max_abs_error
+            << (d.max_abs_pointer.empty() ? "" : " at " + d.max_abs_pointer) << ", max rel error "
+            << d.max_rel_error << "\n";
+  return code;
+}
+
+// Reads an image for comparison; with `decode`, a PNG's R, G, B codes become linear values.
+Image read_for_diff(const std::string& path, bool decode) {
+  Image im = read_image(path);
+  if (decode && has_extension(path, ".png"))
+    for (const char* name : {"R", "G", "B"}) {
+      const int c = im.channel_index(name);
+      if (c < 0) continue;
+      for (int y = 0; y < im.height; ++y)
+        for (int x = 0; x < im.width; ++x)
+          im.at(x, y, c) = static_cast<float>(srgb_decode(im.at(x, y, c)));
+    }
+  return im;
+}
+
 int run(const Args& args) {
+  {
+    const auto& files = args.positional();
+    const bool ja = has_extension(files[0], ".json"), jb = has_extension(files[1], ".json");
+    if (ja && jb) return run_json(args);
+    if (ja != jb)
+      throw UsageError("glint diff: " + files[ja ? 0 : 1] +
+                       " is a JSON document and the other an image: compare like with like");
+    if (args.has("--abs") || args.has("--rel"))
+      throw UsageError("glint diff: --abs and --rel are for JSON documents");
+  }
+  bool decode = false;
+  if (auto d = args.get("--decode")) {
+    if (*d != "srgb") throw UsageError("glint diff: --decode takes 'srgb', got '" + *d + "'");
+    decode = true;
+  }
+  {
+    const auto& files = args.positional();
+    const bool pa = has_extension(files[0], ".png"), pb = has_extension(files[1], ".png");
+    if (pa != pb && !decode)
+      throw UsageError("glint diff: " + files[pa ? 0 : 1] +
+                       " is an 8-bit sRGB PNG (display codes) and " + files[pa ? 1 : 0] +
+                       " is not: compared as raw values they differ by the sRGB curve; "
+                       "give --decode srgb to compare it as linear values");
+  }
   DiffThresholds t;
   t.fail = parse_number(args, "--fail", t.fail);
   t.failrel = parse_number(args, "--failrel", t.failrel);
@@ -95,7 +207,13 @@ int run(const Args& args) {
 
   try {
     const auto& files = args.positional();
-    const DiffResult r = diff_files(files[0], files[1], t);
+    DiffResult r;
+    try {
+      r = diff_images(read_for_diff(files[0], decode), read_for_diff(files[1], decode), t);
+    } catch (const InputError& e) {
+      r.verdict = DiffResult::Verdict::kFileError;
+      r.reason = e.what();
+    }
     int code = exit_code(r.verdict);
 
     std::string heat_note;  // "" or what happened to the heat map
@@ -140,9 +258,9 @@ int run(const Args& args) {
     }
     return code;
   } catch (const std::exception& e) {
-    // Never let an internal error read as pass (0) or warn (1).
+    // Never let an internal error read as pass (0) or warn (5).
     std::cerr << "glint diff: error: " << e.what() << "\n";
-    return 2;
+    return 1;
   }
 }
 

@@ -1,17 +1,21 @@
 // glint golden check|update -- golden-image checks (glint/golden/golden_check.h).
 //
-// check:  renders each selected scene and compares image and per-stage data with GOLDEN.
-//         Exit 0 when every scene passes or warns, 1 when any fails, is missing its golden
-//         or cannot be rendered, 2 for a usage error or bad input (scene folder, manifest).
-//         One line per scene on stdout; --report DIR writes the HTML page and its JSON.
+// check:  renders each selected scene and compares image, highlight coverage and per-stage
+//         data with GOLDEN. Exit 0 when every scene passes or warns (the warned ones are
+//         listed with their figures after the scene lines), 1 when any fails, is missing its
+//         golden or cannot be rendered, 2 for a usage error or bad input (scene folder,
+//         manifest). One line per scene on stdout; --report DIR writes the HTML page and its
+//         JSON (a shard writes its own part: golden_report.h), --junit FILE the JUnit XML.
 // update: renders each selected scene and rewrites only the golden files that changed,
-//         printing what changed and by how much. Never run by the tests.
+//         printing what changed and by how much; --failing re-blesses only the scenes that
+//         `check` fails (over tolerance or missing). Never run on golden/ by the tests.
 // --shard K/N selects every N-th scene (1-based K) in name order, for CI matrices and job
 // arrays; --only NAME (repeatable, or comma-separated) selects scenes by name.
 #include <iostream>
 #include <set>
 #include <sstream>
 
+#include "cli/check_output.h"
 #include "cli/commands.h"
 #include "glint/core/error.h"
 #include "glint/golden/golden_check.h"
@@ -22,7 +26,8 @@ namespace {
 
 const CommandSpec kSpec{
     "golden",
-    "check|update [--scenes DIR] [--golden DIR] [--report DIR] [--shard K/N] [--only NAME]",
+    "check|update [--scenes DIR] [--golden DIR] [--report DIR] [--junit FILE] [--shard K/N] "
+    "[--only NAME] [--failing]",
     "check renders against golden/ (exit 0 pass, 1 fail) or update golden/ (only what changed)",
     1,
     1,
@@ -30,77 +35,54 @@ const CommandSpec kSpec{
         {"--scenes", "DIR", "scene folder: every *.json in it is a golden scene (default scenes)"},
         {"--golden", "DIR", "golden folder with manifest.json and NAME/ (default golden)"},
         {"--report", "DIR", "check: write DIR/index.html, DIR/report.json and the images"},
+        {"--junit", "FILE", "check: write the JUnit XML (one testcase per scene)", false, ".xml"},
         {"--shard", "K/N", "only shard K of N (1 <= K <= N; every N-th scene in name order)"},
         {"--only", "NAME", "only these scenes (repeatable, or comma-separated)", true},
+        {"--failing", "", "update: only the scenes that check fails (over tolerance, missing)"},
         {"--threads", "N", "worker threads (default: all cores); output is identical for any N"},
     }};
 
-std::string ms(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v << " ms";
-  return s.str();
-}
-
-std::vector<GoldenScene> select(const Args& args) {
-  std::vector<GoldenScene> scenes = list_scenes(args.get_or("--scenes", "scenes"));
-  if (args.has("--only")) {
-    std::set<std::string> wanted;
-    for (const auto& value : args.all("--only")) {
-      std::stringstream in(value);
-      for (std::string name; std::getline(in, name, ',');)
-        if (!name.empty()) wanted.insert(name);
-    }
-    std::vector<GoldenScene> kept;
-    for (const auto& s : scenes)
-      if (wanted.erase(s.name)) kept.push_back(s);
-    if (!wanted.empty())
-      throw UsageError("glint golden: --only: no scene named '" + *wanted.begin() + "' in " +
-                       args.get_or("--scenes", "scenes"));
-    scenes = kept;
-  }
-  if (auto shard = args.get("--shard")) {
-    try {
-      scenes = select_shard(scenes, parse_shard(*shard));
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("glint golden: ") + e.what());
-    }
-  }
-  return scenes;
-}
-
-int check(const Args& args, const std::vector<GoldenScene>& scenes, ThreadPool& pool) {
+int check(const Args& args, const std::vector<GoldenScene>& scenes, int selected,
+          ThreadPool& pool) {
+  if (args.has("--failing")) throw UsageError("glint golden check: --failing is for update");
   const std::filesystem::path golden = args.get_or("--golden", "golden");
   const GoldenManifest manifest = load_manifest(golden / "manifest.json");
   std::vector<SceneCheck> checks;
-  int failed = 0;
   for (const auto& scene : scenes) {
     SceneCheck c = check_scene(scene, golden, manifest, pool);
-    const bool ok = c.status == SceneCheck::Status::kPass || c.status == SceneCheck::Status::kWarn;
-    failed += ok ? 0 : 1;
-    std::cout << status_name(c.status) << " " << c.name << " (" << ms(c.prepare_ms + c.frame_ms);
-    if (c.image.verdict != DiffResult::Verdict::kFileError &&
-        c.image.verdict != DiffResult::Verdict::kMismatch)
-      std::cout << ", max error " << c.image.max_error << ", " << c.image.pixels_over_fail
-                << " pixels over " << c.tolerances.image.fail;
-    std::cout << ")" << (c.message.empty() ? "" : ": " + c.message) << "\n";
+    print_scene(c);
     checks.push_back(std::move(c));
   }
-  std::cout << (failed ? "FAILED: " : "ok: ") << scenes.size() - failed << " of " << scenes.size()
-            << " scenes passed\n";
-  if (auto report = args.get("--report")) {
-    write_golden_report(*report, std::move(checks));
-    std::cout << "report: " << *report << "/index.html\n";
-  }
-  return failed ? 1 : 0;
+  ReportContext context;
+  context.tool = "glint golden check";
+  context.command = command_line(kSpec, args);
+  context.commit = checkout_commit(golden.string());
+  context.manifest = (golden / "manifest.json").string();
+  context.golden = golden.string();
+  if (auto shard = args.get("--shard")) context.shard = parse_shard(*shard), context.sharded = true;
+  context.selected = selected;
+  return finish_check(args, std::move(checks), context, "glint.golden");
 }
 
 int update(const Args& args, const std::vector<GoldenScene>& scenes, ThreadPool& pool) {
-  if (args.has("--report")) throw UsageError("glint golden update: --report is for check");
+  if (args.has("--report") || args.has("--junit"))
+    throw UsageError("glint golden update: --report and --junit are for check");
   const std::filesystem::path golden = args.get_or("--golden", "golden");
-  load_manifest(golden / "manifest.json");  // refuse to write beside a broken manifest
-  int written = 0;
+  // Refuse to write beside a broken manifest; --failing judges by it.
+  const GoldenManifest manifest = load_manifest(golden / "manifest.json");
+  int written = 0, skipped = 0;
   for (const auto& scene : scenes) {
+    if (args.has("--failing")) {
+      const SceneCheck c = check_scene(scene, golden, manifest, pool);
+      if (c.status != SceneCheck::Status::kFail && c.status != SceneCheck::Status::kMissing) {
+        if (c.status == SceneCheck::Status::kError)
+          throw std::runtime_error(scene.name + ": " + c.message);
+        std::cout << "within tolerance, kept: " << scene.name << " (" << status_name(c.status)
+                  << ")\n";
+        ++skipped;
+        continue;
+      }
+    }
     const SceneUpdate u = update_scene(scene, golden, pool);
     for (const auto& f : u.files) {
       switch (f.kind) {
@@ -119,7 +101,9 @@ int update(const Args& args, const std::vector<GoldenScene>& scenes, ThreadPool&
       }
     }
   }
-  std::cout << written << " file(s) written or removed in " << golden.string() << "\n";
+  std::cout << written << " file(s) written or removed in " << golden.string();
+  if (args.has("--failing")) std::cout << " (" << skipped << " scene(s) within tolerance kept)";
+  std::cout << "\n";
   return 0;
 }
 
@@ -127,9 +111,12 @@ int run(const Args& args) {
   const std::string action = args.positional()[0];
   if (action != "check" && action != "update")
     throw UsageError("glint golden: expected 'check' or 'update', got '" + action + "'");
-  const std::vector<GoldenScene> scenes = select(args);
+  const std::string scenes_dir = args.get_or("--scenes", "scenes");
+  int selected = 0;
+  const std::vector<GoldenScene> scenes =
+      select_scenes(args, list_scenes(scenes_dir), "glint golden", scenes_dir, &selected);
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
-  return action == "check" ? check(args, scenes, pool) : update(args, scenes, pool);
+  return action == "check" ? check(args, scenes, selected, pool) : update(args, scenes, pool);
 }
 
 }  // namespace

@@ -9,6 +9,8 @@
 #include "glint/curvature/curvature_report.h"
 #include "glint/highlight/projector_set.h"
 #include "glint/image/write_image.h"
+#include "glint/mesh/write_ply.h"
+#include "glint/render/camera.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
 
@@ -31,7 +33,7 @@ const CommandSpec kSpec{
         {"--frames", "A:B", "render frames A..B inclusive (progress on stderr)"},
         {"--aov", "LIST", "extra channels, comma-separated: Z, N, mask, highlight"},
         {"--dump", "DIR",
-         "write projectors.json (per frame) and the curvature field (docs/porting.md)"},
+         "write what a port needs, laid out like golden/NAME (docs/porting.md, the schema)"},
     }};
 
 std::vector<std::string> split(const std::string& s, char sep) {
@@ -58,6 +60,113 @@ std::string frame_path(const std::string& pattern, int frame, const char* option
   return pattern.substr(0, pos) + buf + pattern.substr(end + 1);
 }
 
+// --dump DIR (docs/porting.md, "One schema"): DIR is laid out like golden/NAME, so that
+// `glint port check --candidate PARENT` reads it as it is. Frame-independent files:
+//   mesh.ply        the mesh as the renderer indexes it (face k = triangle id k), with the
+//                   render normals (nx ny nz) and, for scenes with highlights, the curvature
+//                   field per vertex (curvature_nx.., kappa_max, kappa_min, emax_*, emin_*,
+//                   anisotropy_weight)
+//   curvature.json  curvature_summary (scenes with highlights), as in golden/NAME
+// Per frame (with --frames: the name gets _%04d before the extension):
+//   image.exr       the frame as -o writes it (RGBA, then the --aov channels)
+//   highlight.exr   scenes with highlights, no --aov: the coverage, as in golden/NAME
+//   projectors.json projectors_to_json, as in golden/NAME (scenes with highlights)
+//   frame.json      the frame's matrices, eye and lights (object and world space)
+std::string dump_name(const std::string& stem, const std::string& ext, bool range, int frame) {
+  if (!range) return stem + ext;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "_%04d", frame);
+  return stem + buf + ext;
+}
+
+nlohmann::json rows(const glm::dmat4& m) {  // row-major: rows[r][c] = m[c][r]
+  nlohmann::json out = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) out.push_back({m[0][r], m[1][r], m[2][r], m[3][r]});
+  return out;
+}
+
+nlohmann::json vec3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+
+std::string as_relative(const std::filesystem::path& p) {
+  return p.is_absolute() ? std::filesystem::proximate(p).generic_string() : p.generic_string();
+}
+
+void write_dump_mesh(const std::filesystem::path& dir, const PreparedScene& prepared) {
+  std::vector<std::pair<std::string, std::vector<double>>> fields;
+  if (prepared.highlights) {
+    const CurvatureField& f = prepared.highlights->curvature;
+    auto component = [](const std::vector<glm::dvec3>& v, int k) {
+      std::vector<double> out(v.size());
+      for (size_t i = 0; i < v.size(); ++i) out[i] = v[i][k];
+      return out;
+    };
+    const char* axes[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k)
+      fields.emplace_back(std::string("curvature_n") + axes[k], component(f.normal, k));
+    fields.emplace_back("kappa_max", f.kappa_max);
+    fields.emplace_back("kappa_min", f.kappa_min);
+    for (int k = 0; k < 3; ++k)
+      fields.emplace_back(std::string("emax_") + axes[k], component(f.e_max, k));
+    for (int k = 0; k < 3; ++k)
+      fields.emplace_back(std::string("emin_") + axes[k], component(f.e_min, k));
+    fields.emplace_back("anisotropy_weight", f.anisotropy_weight);
+  }
+  write_ply(dir / "mesh.ply", prepared.mesh, fields);
+}
+
+nlohmann::json dump_frame(const Scene& scene, const PreparedScene& prepared, int frame, int width,
+                          int height) {
+  const CameraMatrices camera = camera_matrices(scene.camera, width, height);
+  const glm::dmat4 world_from_object_m = world_from_object(scene.transform, scene.animation, frame);
+  const glm::dmat4 object_from_world = glm::inverse(world_from_object_m);
+  const glm::dmat3 object_from_world_dir(object_from_world);
+  // The same expressions as FrameRenderer::find_projectors (render_frame.cpp): the eye and
+  // the lights as the highlight stage sees them.
+  nlohmann::json eye = {{"orthographic", camera.view_point.orthographic}};
+  if (camera.view_point.orthographic)
+    eye["direction"] = vec3(glm::normalize(object_from_world_dir * camera.view_point.to_eye)),
+    eye["direction_world"] = vec3(camera.view_point.to_eye);
+  else
+    eye["position"] = vec3(glm::dvec3(object_from_world * glm::dvec4(camera.view_point.eye, 1.0))),
+    eye["position_world"] = vec3(camera.view_point.eye);
+  nlohmann::json lights = nlohmann::json::array();
+  for (size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& l = scene.lights[i];
+    nlohmann::json j = {{"light", i},
+                        {"color", {l.color.r, l.color.g, l.color.b}},
+                        {"highlights", scene.highlights && prepared.highlights &&
+                                           scene.highlights->light_enabled[i]}};
+    if (l.kind == LightKind::kPoint)
+      j["kind"] = "point",
+      j["position"] = vec3(glm::dvec3(object_from_world * glm::dvec4(l.position, 1.0))),
+      j["position_world"] = vec3(l.position);
+    else
+      j["kind"] = "directional",
+      j["direction"] = vec3(glm::normalize(object_from_world_dir * l.direction)),
+      j["direction_world"] = vec3(l.direction);
+    lights.push_back(j);
+  }
+  const CameraDesc& c = scene.camera;
+  nlohmann::json j = {{"version", 1},
+                      {"scene", as_relative(scene.path)},
+                      {"frame", frame},
+                      {"width", width},
+                      {"height", height},
+                      {"world_from_object", rows(world_from_object_m)},
+                      {"object_from_world", rows(object_from_world)},
+                      {"view_from_world", rows(camera.view_from_world)},
+                      {"clip_from_view", rows(camera.clip_from_view)},
+                      {"clip_from_world", rows(camera.clip_from_world)},
+                      {"eye", eye},
+                      {"lights", lights}};
+  if (prepared.highlights) {
+    j["camera_right_object"] = vec3(glm::normalize(
+        object_from_world_dir * glm::normalize(glm::cross(c.target - c.position, c.up))));
+    j["mesh_radius"] = prepared.highlights->mesh_radius;
+  }
+  return j;
+}
+
 int run(const Args& args) {
   const auto out = args.get("-o");
   if (!out) throw UsageError("glint render: -o OUT.exr is required");
@@ -80,18 +189,18 @@ int run(const Args& args) {
               << ": warning: " << prepared.load_report.warning << "\n";
   const auto dump = args.get("--dump");
   if (dump) {
-    if (!prepared.highlights)
-      throw UsageError("glint render: --dump needs a scene with a \"highlights\" section");
+    // A scene without highlights dumps what applies to it (mesh, frame), not an error.
     const std::filesystem::path dir = *dump;
-    write_text_atomically(dir / "curvature.csv",
-                          curvature_csv(prepared.mesh, prepared.highlights->curvature));
-    write_text_atomically(dir / "curvature_summary.json",
-                          curvature_summary(prepared.highlights->curvature).dump(2) + "\n");
+    write_dump_mesh(dir, prepared);
+    if (prepared.highlights)
+      write_text_atomically(dir / "curvature.json",
+                            curvature_summary(prepared.highlights->curvature).dump(2) + "\n");
   }
   FrameRenderer renderer(scene, prepared, pool);
   for (int frame = first; frame <= last; ++frame) {
     request.frame = frame;
     const FrameResult& result = renderer.render(request);
+    const double frame_ms = result.times.total;  // `result` is reused by the dump's coverage
     const std::string exr = range ? frame_path(*out, frame, "-o") : *out;
     // The EXR is renamed into place only after the PNG is written: a run that fails at any
     // point replaces neither.
@@ -100,16 +209,31 @@ int run(const Args& args) {
       if (png) write_png(range ? frame_path(*png, frame, "--png") : *png, result.image);
     });
     if (dump) {
-      nlohmann::json j = highlight::projectors_to_json(result.projectors);
-      j["scene"] = scene.path.string();
-      j["frame"] = frame;
-      char name[64];
-      std::snprintf(name, sizeof name, range ? "projectors_%04d.json" : "projectors.json", frame);
-      write_text_atomically(std::filesystem::path(*dump) / name, j.dump(2) + "\n");
+      const std::filesystem::path dir = *dump;
+      const int width = result.image.width, height = result.image.height;
+      if (prepared.highlights)
+        write_text_atomically(dir / dump_name("projectors", ".json", range, frame),
+                              highlight::projectors_to_json(result.projectors).dump(2) + "\n");
+      write_text_atomically(dir / dump_name("frame", ".json", range, frame),
+                            dump_frame(scene, prepared, frame, width, height).dump(2) + "\n");
+      write_exr(dir / dump_name("image", ".exr", range, frame), result.image);
+      if (prepared.highlights && request.aovs.empty()) {
+        // The golden's coverage file: the highlight AOV of the same frame, alone.
+        FrameRequest coverage = request;
+        coverage.aovs = {"highlight"};
+        const FrameResult& with = renderer.render(coverage);
+        const int c = with.image.channel_index("highlight");
+        Image h;
+        h.width = width, h.height = height, h.channels = {"highlight"};
+        h.pixels.resize(size_t(width) * size_t(height));
+        for (int y = 0; y < height; ++y)
+          for (int x = 0; x < width; ++x) h.at(x, y, 0) = with.image.at(x, y, c);
+        write_exr(dir / dump_name("highlight", ".exr", range, frame), h);
+      }
     }
     if (range)
       std::cerr << "glint render: frame " << frame << " (" << frame - first + 1 << "/"
-                << last - first + 1 << ") " << result.times.total << " ms -> " << exr << "\n";
+                << last - first + 1 << ") " << frame_ms << " ms -> " << exr << "\n";
   }
   return 0;
 }

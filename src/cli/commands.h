@@ -1,7 +1,7 @@
 // src/cli/commands.h -- the glint commands. Each lives in its own cmd_<name>.cpp, parses its
 // own arguments with cli/args.h, and returns the process exit code:
-//   0 success, 1 failure, 2 bad input or usage (one line on stderr). `glint diff` has its
-//   own codes (see cmd_diff.cpp).
+//   0 success, 1 failure (a comparison failed), 2 bad input or usage (one line on stderr);
+//   `glint diff` adds 3 not comparable, 4 file error, 5 warn (README: exit codes).
 #pragma once
 
 #include "cli/args.h"
@@ -20,5 +20,7 @@ extern const Command kCurvatureCommand;
 extern const Command kDiffCommand;
 extern const Command kGoldenCommand;
 extern const Command kCoherenceCommand;
+extern const Command kPortCommand;
+extern const Command kReportCommand;
 
 }  // namespace glint::cli

@@ -14,6 +14,7 @@ using glint::cli::Command;
 const Command* const kCommands[] = {
     &glint::cli::kRenderCommand, &glint::cli::kBenchCommand,  &glint::cli::kCurvatureCommand,
     &glint::cli::kDiffCommand,   &glint::cli::kGoldenCommand, &glint::cli::kCoherenceCommand,
+    &glint::cli::kPortCommand,   &glint::cli::kReportCommand,
 };
 
 void print_usage(std::ostream& out) {

@@ -39,6 +39,7 @@ nlohmann::ordered_json order_statistics(std::vector<double> v) {
 
 nlohmann::json curvature_summary(const CurvatureField& f) {
   nlohmann::ordered_json j;
+  j["version"] = 1;
   j["vertices"] = f.kappa_max.size();
   j["radius_used"] = f.radius_used;
   j["mean_edge_length"] = f.mean_edge_length;

@@ -59,15 +59,15 @@ int exit_code(Verdict v) {
     case Verdict::kPass:
       return 0;
     case Verdict::kWarn:
-      return 1;
+      return 5;
     case Verdict::kFail:
-      return 2;
+      return 1;
     case Verdict::kMismatch:
       return 3;
     case Verdict::kFileError:
       return 4;
   }
-  return 2;
+  return 1;
 }
 
 std::string to_text(const DiffResult& r, const DiffThresholds& t) {

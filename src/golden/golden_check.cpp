@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <iterator>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,6 +23,7 @@ using json = nlohmann::json;
 namespace {
 
 constexpr const char* kImageFile = "image.exr";
+constexpr const char* kHighlightFile = "highlight.exr";
 
 std::string figure(double v) {
   std::ostringstream s;
@@ -112,10 +115,28 @@ GoldenOutputs render_golden_outputs(const Scene& scene, ThreadPool& pool) {
   const auto t0 = clock::now();
   const PreparedScene prepared = prepare_scene(scene, pool);
   out.prepare_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
-  FrameResult frame = render_frame(scene, prepared, FrameRequest{}, pool);
-  out.frame_ms = frame.times.total;
-  out.documents = stage_documents(prepared, frame);
-  out.image = std::move(frame.image);
+  FrameRenderer renderer(scene, prepared, pool);
+  {
+    const FrameResult& frame = renderer.render(FrameRequest{});
+    out.frame_ms = frame.times.total;
+    out.documents = stage_documents(prepared, frame);
+    out.image = frame.image;
+  }
+  if (prepared.highlights) {
+    // The coverage comes from a second frame with the AOV: the golden image above stays the
+    // plain frame's (tiled) pixels, whatever the AOV path does.
+    FrameRequest with_coverage;
+    with_coverage.aovs = {"highlight"};
+    const FrameResult& frame = renderer.render(with_coverage);
+    const int c = frame.image.channel_index("highlight");
+    GLINT_CHECK(c >= 0);
+    out.highlight.width = frame.image.width, out.highlight.height = frame.image.height;
+    out.highlight.channels = {"highlight"};
+    out.highlight.pixels.resize(size_t(frame.image.width) * size_t(frame.image.height));
+    for (int y = 0; y < frame.image.height; ++y)
+      for (int x = 0; x < frame.image.width; ++x)
+        out.highlight.at(x, y, 0) = frame.image.at(x, y, c);
+  }
   return out;
 }
 
@@ -134,6 +155,178 @@ const char* status_name(SceneCheck::Status status) {
   }
 }
 
+namespace {
+
+// The projectors per light and their seed triangles, golden against candidate: what a port
+// must reproduce exactly, said in the words of the stage rather than as JSON pointers.
+std::vector<std::string> projector_structure(const json& golden, const json& candidate) {
+  std::vector<std::string> problems;
+  auto seeds = [](const json& doc) {
+    std::map<int64_t, std::vector<int64_t>> by_light;
+    if (!doc.is_object() || !doc.contains("projectors") || !doc["projectors"].is_array())
+      return by_light;
+    for (const auto& p : doc["projectors"])
+      if (p.is_object() && p.contains("light") && p["light"].is_number_integer() &&
+          p.contains("triangle") && p["triangle"].is_number_integer())
+        by_light[p["light"].get<int64_t>()].push_back(p["triangle"].get<int64_t>());
+    return by_light;
+  };
+  const auto g = seeds(golden), c = seeds(candidate);
+  std::set<int64_t> lights;
+  for (const auto& [l, v] : g) lights.insert(l);
+  for (const auto& [l, v] : c) lights.insert(l);
+  for (const int64_t light : lights) {
+    const auto gi = g.find(light), ci = c.find(light);
+    const std::vector<int64_t> gs = gi == g.end() ? std::vector<int64_t>{} : gi->second;
+    const std::vector<int64_t> cs = ci == c.end() ? std::vector<int64_t>{} : ci->second;
+    if (gs == cs) continue;
+    std::vector<int64_t> a = gs, b = cs, missing, added;
+    std::sort(a.begin(), a.end()), std::sort(b.begin(), b.end());
+    std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(missing));
+    std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(added));
+    auto list = [](const std::vector<int64_t>& v) {
+      std::string s;
+      for (const auto t : v) s += (s.empty() ? "" : ",") + std::to_string(t);
+      return "[" + s + "]";
+    };
+    problems.push_back("projectors.json: light " + std::to_string(light) + ": " +
+                       std::to_string(cs.size()) + " projector(s), golden " +
+                       std::to_string(gs.size()) + "; seed triangles missing " + list(missing) +
+                       ", added " + list(added));
+  }
+  return problems;
+}
+
+Image read_coverage(const fs::path& path) {
+  Image m = read_image(path);
+  if (m.channel_index("highlight") < 0)
+    throw InputError(path.string(), "", "no channel \"highlight\"");
+  return m;
+}
+
+}  // namespace
+
+void judge_outputs(SceneCheck& c, const fs::path& golden_dir, const CandidateOutputs& candidate,
+                   bool port) {
+  using V = DiffResult::Verdict;
+  const fs::path folder = golden_dir / c.name;
+  const std::string create = "create it with `glint golden update --only " + c.name + "`";
+  std::vector<std::string> problems;
+  const fs::path image_path = folder / kImageFile;
+  c.golden_file = image_path.string();
+  if (candidate.image) {
+    c.rendered = *candidate.image;
+    c.golden = read_image(image_path);
+    c.image = diff_images(c.golden, c.rendered, c.tolerances.image);
+    if (c.image.verdict != V::kPass && c.image.verdict != V::kWarn)
+      problems.push_back("image: " + c.image.reason);
+  } else {
+    c.not_provided.push_back(kImageFile);
+  }
+
+  const StructureTolerances& st = c.tolerances.structure;
+  const fs::path coverage_path = folder / kHighlightFile;
+  const bool compared =
+      c.image.verdict == V::kPass || c.image.verdict == V::kWarn || c.image.verdict == V::kFail;
+  if (candidate.image && compared && st.enabled()) {
+    c.structure_checked = true;
+    const DiffThresholds& t = c.tolerances.image;
+    const std::vector<uint8_t> over =
+        over_mask(c.golden, c.rendered, c.image.channels, t.fail, t.failrel);
+    c.clusters = find_clusters(over, c.golden.width, c.golden.height);
+    const PixelCluster& big = c.clusters.largest;
+    if (st.max_cluster > 0 && big.pixels > st.max_cluster)
+      problems.push_back("image: " + std::to_string(big.pixels) +
+                         " failing pixels touch each other in (" + std::to_string(big.x0) + ", " +
+                         std::to_string(big.y0) + ")-(" + std::to_string(big.x1) + ", " +
+                         std::to_string(big.y1) + "), more than the " +
+                         std::to_string(st.max_cluster) + " allowed in one cluster");
+    if (st.highlight_fail >= 0 && fs::exists(coverage_path)) {
+      const Image coverage = read_coverage(coverage_path);
+      if (coverage.width != c.golden.width || coverage.height != c.golden.height)
+        throw InputError(coverage_path.string(), "", "size differs from image.exr");
+      const int h = coverage.channel_index("highlight");
+      const std::vector<uint8_t> tight =
+          over_mask(c.golden, c.rendered, c.image.channels, st.highlight_fail, 0);
+      for (int y = 0; y < coverage.height; ++y)
+        for (int x = 0; x < coverage.width; ++x) {
+          if (!(coverage.at(x, y, h) > 0)) continue;
+          ++c.highlight_pixels;
+          c.highlight_over += tight[size_t(y) * size_t(coverage.width) + size_t(x)];
+        }
+      if (100.0 * double(c.highlight_over) >
+          st.highlight_failpercent * double(c.highlight_pixels)) {
+        std::ostringstream s;
+        s.precision(4);
+        s << "image: " << c.highlight_over << " of the " << c.highlight_pixels
+          << " pixels of the golden's highlight coverage over " << st.highlight_fail << " ("
+          << 100.0 * double(c.highlight_over) / double(std::max<int64_t>(c.highlight_pixels, 1))
+          << "%), more than the " << st.highlight_failpercent << "% allowed";
+        problems.push_back(s.str());
+      }
+    }
+  }
+
+  if (!port) {  // glint's own coverage is golden data like the image, bit for bit
+    if (candidate.highlight && !fs::exists(coverage_path)) {
+      problems.push_back(std::string(kHighlightFile) +
+                         ": the renderer provides it, the golden lacks it (" + create + ")");
+    } else if (!candidate.highlight && fs::exists(coverage_path)) {
+      problems.push_back(std::string(kHighlightFile) +
+                         ": in the golden, but the renderer no longer provides it");
+    } else if (candidate.highlight) {
+      const DiffResult d =
+          diff_images(read_coverage(coverage_path), *candidate.highlight, c.tolerances.image);
+      if (d.verdict != V::kPass && d.verdict != V::kWarn)
+        problems.push_back(std::string(kHighlightFile) + ": " + d.reason);
+    }
+  }
+
+  std::vector<std::string> names = golden_documents(folder);
+  for (const auto& [name, doc] : candidate.documents) names.push_back(name);
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  for (const auto& name : names) {
+    DocumentCheck d;
+    d.file = name;
+    const auto it = candidate.documents.find(name);
+    const bool in_golden = fs::exists(folder / name);
+    if (!in_golden) {
+      d.status = DocumentCheck::Status::kMissingGolden;
+      problems.push_back(
+          name + (port ? ": the port provides it, the golden has none"
+                       : ": the renderer provides it, the golden lacks it (" + create + ")"));
+    } else if (it == candidate.documents.end()) {
+      d.status = DocumentCheck::Status::kMissingNew;
+      if (port)
+        c.not_provided.push_back(name);
+      else
+        problems.push_back(name + ": in the golden, but the renderer no longer provides it");
+    } else {
+      const json golden_doc = read_json_file(folder / name);
+      d.diff = compare_json(golden_doc, it->second, c.tolerances.json);
+      d.status = d.diff.equal ? DocumentCheck::Status::kPass : DocumentCheck::Status::kFail;
+      if (name == "projectors.json")
+        for (auto& p : projector_structure(golden_doc, it->second)) problems.push_back(p);
+      if (!d.diff.equal)
+        problems.push_back(name + ": " + std::to_string(d.diff.difference_count) +
+                           " difference(s), first " + d.diff.differences.front());
+    }
+    c.documents.push_back(std::move(d));
+  }
+
+  c.message.clear();
+  if (!problems.empty()) {
+    c.status = SceneCheck::Status::kFail;
+    for (size_t i = 0; i < problems.size(); ++i) c.message += (i ? "; " : "") + problems[i];
+  } else if (c.image.verdict == V::kWarn) {
+    c.status = SceneCheck::Status::kWarn;
+    c.message = "image: " + c.image.reason;
+  } else {
+    c.status = SceneCheck::Status::kPass;
+  }
+}
+
 SceneCheck check_scene(const GoldenScene& scene, const fs::path& golden_dir,
                        const GoldenManifest& manifest, ThreadPool& pool) {
   SceneCheck c;
@@ -145,57 +338,17 @@ SceneCheck check_scene(const GoldenScene& scene, const fs::path& golden_dir,
     const GoldenOutputs out = render_golden_outputs(load_scene(scene.scene_file), pool);
     c.prepare_ms = out.prepare_ms, c.frame_ms = out.frame_ms;
     c.rendered = out.image;
-
-    const fs::path folder = golden_dir / scene.name;
-    const fs::path image_path = folder / kImageFile;
+    const fs::path image_path = golden_dir / scene.name / kImageFile;
     if (!fs::exists(image_path)) {
       c.status = SceneCheck::Status::kMissing;
       c.message = "no golden image " + image_path.string() + ": " + create;
       return c;
     }
-    c.golden = read_image(image_path);
-    c.image = diff_images(c.golden, c.rendered, c.tolerances.image);
-
-    std::vector<std::string> problems;
-    using V = DiffResult::Verdict;
-    if (c.image.verdict != V::kPass && c.image.verdict != V::kWarn)
-      problems.push_back("image: " + c.image.reason);
-
-    std::vector<std::string> names = golden_documents(folder);
-    for (const auto& [name, doc] : out.documents) names.push_back(name);
-    std::sort(names.begin(), names.end());
-    names.erase(std::unique(names.begin(), names.end()), names.end());
-    for (const auto& name : names) {
-      DocumentCheck d;
-      d.file = name;
-      const auto it = out.documents.find(name);
-      const bool in_golden = fs::exists(folder / name);
-      if (!in_golden) {
-        d.status = DocumentCheck::Status::kMissingGolden;
-        problems.push_back(name + ": the renderer provides it, the golden lacks it (" + create +
-                           ")");
-      } else if (it == out.documents.end()) {
-        d.status = DocumentCheck::Status::kMissingNew;
-        problems.push_back(name + ": in the golden, but the renderer no longer provides it");
-      } else {
-        d.diff = compare_json(read_json_file(folder / name), it->second, c.tolerances.json);
-        d.status = d.diff.equal ? DocumentCheck::Status::kPass : DocumentCheck::Status::kFail;
-        if (!d.diff.equal)
-          problems.push_back(name + ": " + std::to_string(d.diff.difference_count) +
-                             " difference(s), first " + d.diff.differences.front());
-      }
-      c.documents.push_back(std::move(d));
-    }
-
-    if (!problems.empty()) {
-      c.status = SceneCheck::Status::kFail;
-      for (size_t i = 0; i < problems.size(); ++i) c.message += (i ? "; " : "") + problems[i];
-    } else if (c.image.verdict == V::kWarn) {
-      c.status = SceneCheck::Status::kWarn;
-      c.message = "image: " + c.image.reason;
-    } else {
-      c.status = SceneCheck::Status::kPass;
-    }
+    CandidateOutputs candidate;
+    candidate.image = &out.image;
+    candidate.documents = out.documents;
+    candidate.highlight = out.highlight.width > 0 ? &out.highlight : nullptr;
+    judge_outputs(c, golden_dir, candidate, false);
   } catch (const std::exception& e) {
     c.status = SceneCheck::Status::kError;
     c.message = e.what();
@@ -234,6 +387,29 @@ SceneUpdate update_scene(const GoldenScene& scene, const fs::path& golden_dir, T
   }
   if (image.kind != FileChange::Kind::kUnchanged) write_exr(image_path, out.image);
   u.files.push_back(image);
+
+  const fs::path coverage_path = folder / kHighlightFile;
+  if (out.highlight.width > 0) {
+    FileChange f{prefix + kHighlightFile, FileChange::Kind::kUnchanged, ""};
+    if (!fs::exists(coverage_path)) {
+      f.kind = FileChange::Kind::kCreated;
+    } else {
+      DiffResult d;
+      try {
+        d = exact_diff(read_image(coverage_path), out.highlight);
+      } catch (const InputError&) {
+        d.verdict = DiffResult::Verdict::kFileError;
+      }
+      if (d.verdict != DiffResult::Verdict::kPass)
+        f.kind = FileChange::Kind::kChanged,
+        f.how_much = d.reason.empty() ? "unreadable golden replaced" : d.reason;
+    }
+    if (f.kind != FileChange::Kind::kUnchanged) write_exr(coverage_path, out.highlight);
+    u.files.push_back(f);
+  } else if (fs::exists(coverage_path)) {
+    fs::remove(coverage_path);
+    u.files.push_back({prefix + kHighlightFile, FileChange::Kind::kRemoved, "no longer provided"});
+  }
 
   for (const auto& [name, doc] : out.documents) {
     FileChange f{prefix + name, FileChange::Kind::kUnchanged, ""};

@@ -1,14 +1,18 @@
-// The HTML + JSON golden report (see golden_report.h).
+// The HTML + JSON golden and port reports, and their merge (see golden_report.h).
 #include "glint/golden/golden_report.h"
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <set>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "glint/core/atomic_file.h"
+#include "glint/core/error.h"
+#include "glint/diff/clusters.h"
 #include "glint/diff/diff_report.h"
+#include "glint/golden/junit.h"
+#include "glint/image/heat_map.h"
 #include "glint/image/write_image.h"
 
 namespace glint {
@@ -17,19 +21,12 @@ using json = nlohmann::json;
 
 namespace {
 
-int severity(SceneCheck::Status s) {
-  switch (s) {
-    case SceneCheck::Status::kError:
-      return 0;
-    case SceneCheck::Status::kMissing:
-      return 1;
-    case SceneCheck::Status::kFail:
-      return 2;
-    case SceneCheck::Status::kWarn:
-      return 3;
-    default:
-      return 4;
-  }
+int severity(const std::string& s) {
+  if (s == "ERROR") return 0;
+  if (s == "MISSING") return 1;
+  if (s == "FAIL") return 2;
+  if (s == "WARN") return 3;
+  return 4;
 }
 
 std::string escape(const std::string& text) {
@@ -63,6 +60,12 @@ std::string num(double v, int precision = 4) {
   return s.str();
 }
 
+std::string num(const json& j, int precision = 4) {
+  if (j.is_number()) return num(j.get<double>(), precision);
+  if (j.is_string()) return j.get<std::string>();
+  return "-";
+}
+
 bool compared(const DiffResult& r) {
   return r.verdict != DiffResult::Verdict::kMismatch &&
          r.verdict != DiffResult::Verdict::kFileError;
@@ -75,17 +78,47 @@ const char* document_status(DocumentCheck::Status s) {
     case DocumentCheck::Status::kFail:
       return "FAIL";
     case DocumentCheck::Status::kMissingGolden:
-      return "MISSING GOLDEN";
+      return "NO GOLDEN";
     default:
       return "NOT PROVIDED";
   }
 }
 
+// The per-pixel error on the report's fixed logarithmic scale, as the colour map's [0, 1].
+std::vector<float> log_scaled(const std::vector<float>& error) {
+  std::vector<float> out(error.size());
+  const double span = kReportHeatLog10Max - kReportHeatLog10Min;
+  for (size_t i = 0; i < error.size(); ++i) {
+    const double e = error[i];
+    if (!(e > 0)) {
+      out[i] = e == 0 ? 0.0f : 1.0f;  // NaN (never here) drawn at the top
+      continue;
+    }
+    const double t = (std::log10(e) - kReportHeatLog10Min) / span;
+    out[i] = float(std::clamp(t, 0.0, 1.0));
+  }
+  return out;
+}
+
+// A one-pixel cyan frame around the cluster's box (clipped to the image), on the heat map.
+void draw_box(Image& heat, const PixelCluster& box) {
+  if (box.pixels <= 0) return;
+  const int x0 = std::max(box.x0 - 1, 0), y0 = std::max(box.y0 - 1, 0);
+  const int x1 = std::min(box.x1 + 1, heat.width - 1), y1 = std::min(box.y1 + 1, heat.height - 1);
+  auto put = [&](int x, int y) {
+    heat.at(x, y, 0) = 0, heat.at(x, y, 1) = 1, heat.at(x, y, 2) = 1;
+  };
+  for (int x = x0; x <= x1; ++x) put(x, y0), put(x, y1);
+  for (int y = y0; y <= y1; ++y) put(x0, y), put(x1, y);
+}
+
 const char* kStyle = R"(
 body { font: 14px/1.4 sans-serif; margin: 24px; color: #222; background: #fafafa; }
 h1 { font-size: 20px; margin: 0 0 8px; }
-.summary { padding: 10px 14px; border-radius: 6px; margin-bottom: 18px; font-size: 15px; }
+.summary { padding: 10px 14px; border-radius: 6px; margin-bottom: 10px; font-size: 15px; }
 .summary.ok { background: #e3f4e1; } .summary.bad { background: #fbe1e1; }
+.summary.part { background: #fff4d6; }
+.meta { font-family: monospace; font-size: 12px; margin-bottom: 16px; color: #444; }
 .scene { background: #fff; border: 1px solid #ddd; border-left: 8px solid #888;
          border-radius: 6px; padding: 10px 14px; margin-bottom: 16px; }
 .scene.PASS { border-left-color: #3a3; } .scene.WARN { border-left-color: #d90; }
@@ -94,12 +127,21 @@ h1 { font-size: 20px; margin: 0 0 8px; }
 .badge { display: inline-block; padding: 1px 8px; border-radius: 4px; color: #fff;
          font-size: 12px; margin-right: 8px; background: #888; }
 .badge.PASS { background: #3a3; } .badge.WARN { background: #d90; }
-.badge.FAIL, .badge.MISSING, .badge.ERROR { background: #c22; }
+.badge.FAIL, .badge.MISSING, .badge.ERROR, .badge.INCOMPLETE { background: #c22; }
 .message { font-family: monospace; color: #a11; margin: 4px 0 8px; white-space: pre-wrap; }
+.bless { font-family: monospace; color: #245; margin: 4px 0 8px; }
 .row { display: flex; gap: 16px; align-items: flex-start; flex-wrap: wrap; }
 figure { margin: 0; text-align: center; font-size: 12px; color: #555; }
-figure img { display: block; width: 160px; height: auto; image-rendering: pixelated;
-             border: 1px solid #ccc; background: #000; }
+figure img { display: block; image-rendering: pixelated; border: 1px solid #ccc;
+             background: #000; }
+.flip { display: none; }
+.flip + label { cursor: pointer; user-select: none; display: inline-block; margin-bottom: 4px;
+                padding: 1px 8px; border: 1px solid #aaa; border-radius: 4px; font-size: 12px; }
+.flipbox .golden { display: none; }
+.flip:checked ~ .flipbox .golden { display: block; }
+.flip:checked ~ .flipbox .new { display: none; }
+.colourbar img { width: 256px; height: 14px; }
+.ticks { display: flex; justify-content: space-between; width: 256px; font-size: 10px; }
 table { border-collapse: collapse; font-size: 13px; }
 td, th { padding: 1px 10px 1px 0; text-align: left; vertical-align: top; }
 th { color: #555; font-weight: normal; }
@@ -107,46 +149,242 @@ table.overview { margin-bottom: 18px; background: #fff; border: 1px solid #ddd; 
 table.overview td, table.overview th { padding: 2px 12px; border-bottom: 1px solid #eee; }
 )";
 
-}  // namespace
+std::string part_suffix(const json& report) {
+  const json& sh = report["shard"];
+  if (!report.value("sharded", false)) return "";
+  return "-" + std::to_string(sh["index"].get<int>()) + "-of-" +
+         std::to_string(sh["count"].get<int>());
+}
 
-void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks) {
-  std::stable_sort(checks.begin(), checks.end(), [](const SceneCheck& a, const SceneCheck& b) {
-    if (severity(a.status) != severity(b.status)) return severity(a.status) < severity(b.status);
-    return a.name < b.name;
-  });
+// The page of a report document; image paths in it are relative to the page's folder.
+std::string render_html(const json& report, const std::vector<std::string>& problems) {
+  const json& summary = report["summary"];
+  const int total = summary["scenes"].get<int>(), bad = summary["failed"].get<int>();
+  const bool partial = report.value("sharded", false) && !report.value("merged", false);
+  const bool incomplete = !problems.empty();
+  std::ostringstream html, overview, body;
+  const std::string tool = report.value("tool", "glint golden check");
+  html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << escape(tool)
+       << "</title>\n<style>" << kStyle << "</style></head><body>\n<h1>" << escape(tool)
+       << "</h1>\n";
+  std::string verdict;
+  if (incomplete)
+    verdict = "INCOMPLETE: " + std::to_string(bad) + " of " + std::to_string(total) +
+              " scenes present failed, and the run is not whole";
+  else if (bad)
+    verdict = std::to_string(bad) + " of " + std::to_string(total) + " scenes failed";
+  else
+    verdict = "all " + std::to_string(total) + " scenes passed";
+  if (partial)
+    verdict = "shard " + std::to_string(report["shard"]["index"].get<int>()) + " of " +
+              std::to_string(report["shard"]["count"].get<int>()) + " only: " + verdict +
+              " (join the shards with `glint report merge`)";
+  html << "<div class=\"summary "
+       << (bad || incomplete ? "bad"
+           : partial         ? "part"
+                             : "ok")
+       << "\"><b>" << escape(verdict) << "</b> &mdash; ";
+  bool first = true;
+  for (auto it = summary.begin(); it != summary.end(); ++it) {
+    if (it.key() == "scenes" || it.key() == "failed" || it.key() == "total_ms") continue;
+    html << (first ? "" : ", ") << it.value().get<int>() << " " << escape(it.key());
+    first = false;
+  }
+  html << "; total render time " << num(summary["total_ms"]) << " ms. Figures: report"
+       << part_suffix(report) << ".json.</div>\n";
+  for (const auto& p : problems) html << "<div class=\"message\">" << escape(p) << "</div>\n";
+  html << "<div class=\"meta\">command: " << escape(report.value("command", ""))
+       << "<br>commit: " << escape(report.value("commit", "unknown"))
+       << "<br>manifest: " << escape(report.value("manifest", ""))
+       << "<br>golden: " << escape(report.value("golden", ""));
+  if (!report.value("candidate", "").empty())
+    html << "<br>candidate: " << escape(report.value("candidate", ""));
+  html << "<br>shard: "
+       << (report.value("merged", false)
+               ? "merged from " + std::to_string(report.value("parts", 0)) + " part(s)"
+               : std::to_string(report["shard"]["index"].get<int>()) + "/" +
+                     std::to_string(report["shard"]["count"].get<int>()))
+       << "<br>heat maps: log10 of the per-pixel max-channel error, "
+       << "<span class=\"colourbar\"><img src=\"" << escape(report.value("colour_bar", ""))
+       << "\" alt=\"colour bar\"></span> 1e-7 (black) .. 1 (top), the same scale for every "
+       << "scene; the largest failing cluster boxed in cyan</div>\n";
 
-  std::map<std::string, int> counts;
-  double total_ms = 0;
-  for (const auto& c : checks)
-    ++counts[status_name(c.status)], total_ms += c.prepare_ms + c.frame_ms;
-  const int bad = int(checks.size()) - counts["PASS"] - counts["WARN"];
-
-  json scenes = json::array();
-  std::ostringstream body, overview;
   overview << "<table class=\"overview\"><tr><th>scene</th><th>status</th><th>render ms</th>"
-           << "<th>max error</th><th>mean error</th><th>pixels over fail</th></tr>\n";
-  for (const auto& c : checks) {
-    const bool figures = compared(c.image);
-    overview << "<tr><td><a href=\"#" << escape(c.name) << "\">" << escape(c.name)
-             << "</a></td><td><span class=\"badge " << status_name(c.status) << "\">"
-             << status_name(c.status) << "</span></td><td>" << num(c.prepare_ms + c.frame_ms)
-             << "</td><td>" << (figures ? num(c.image.max_error, 6) : "-") << "</td><td>"
-             << (figures ? num(c.image.mean_error, 6) : "-") << "</td><td>"
-             << (figures ? std::to_string(c.image.pixels_over_fail) : "-") << "</td></tr>\n";
+           << "<th>max error</th><th>mean error</th><th>pixels over fail</th>"
+           << "<th>largest cluster</th></tr>\n";
+  for (const auto& s : report["scenes"]) {
+    const std::string name = s["name"], st = s["status"];
+    const json& im = s["image"];
+    const bool fig = im.is_object() && im.contains("max_error");
+    overview << "<tr><td><a href=\"#" << escape(name) << "\">" << escape(name)
+             << "</a></td><td><span class=\"badge " << st << "\">" << st << "</span></td><td>"
+             << num(s["prepare_ms"].get<double>() + s["frame_ms"].get<double>()) << "</td><td>"
+             << (fig ? num(im["max_error"], 6) : "-") << "</td><td>"
+             << (fig ? num(im["mean_error"], 6) : "-") << "</td><td>"
+             << (fig ? std::to_string(im["pixels_over"]["fail"].get<int64_t>()) : "-")
+             << "</td><td>"
+             << (s["structure"].is_object()
+                     ? std::to_string(s["structure"]["largest_cluster"]["pixels"].get<int64_t>())
+                     : "-")
+             << "</td></tr>\n";
+
+    const json& files = s["files"];
+    body << "<section class=\"scene " << st << "\" id=\"" << escape(name)
+         << "\">\n<h2><span class=\"badge " << st << "\">" << st << "</span>" << escape(name)
+         << "</h2>\n";
+    if (!s["message"].get<std::string>().empty())
+      body << "<div class=\"message\">" << escape(s["message"]) << "</div>\n";
+    if (s.contains("bless") && st != "PASS")
+      body << "<div class=\"bless\">if the new image is right (glint changed on purpose): "
+           << escape(s["bless"]) << "</div>\n";
+    body << "<div class=\"row\">\n";
+    const std::string id = "flip-" + name;
+    if (files.contains("new_png") || files.contains("golden_png")) {
+      body << "<div><input type=\"checkbox\" class=\"flip\" id=\"" << escape(id)
+           << "\"><label for=\"" << escape(id)
+           << "\">flip new / golden</label><div class=\"flipbox\">";
+      if (files.contains("new_png"))
+        body << "<figure class=\"new\"><img src=\"" << escape(files["new_png"])
+             << "\" alt=\"new\">new"
+             << (files.contains("new_exr")
+                     ? " (<a href=\"" + escape(files["new_exr"]) + "\">EXR</a>)"
+                     : "")
+             << "</figure>";
+      if (files.contains("golden_png"))
+        body << "<figure class=\"golden\"><img src=\"" << escape(files["golden_png"])
+             << "\" alt=\"golden\">golden</figure>";
+      body << "</div></div>\n";
+    }
+    if (files.contains("heat_png"))
+      body << "<figure><img src=\"" << escape(files["heat_png"])
+           << "\" alt=\"heat map\">error, log10 scale 1e-7 .. 1<div class=\"colourbar\"><img src=\""
+           << escape(report.value("colour_bar", ""))
+           << "\" alt=\"\"></div><div class=\"ticks\"><span>1e-7</span><span>1e-5</span>"
+           << "<span>1e-3</span><span>1e-1</span><span>1</span></div></figure>\n";
+    body << "<table>\n";
+    auto row = [&](const std::string& k, const std::string& v) {
+      body << "<tr><th>" << escape(k) << "</th><td>" << escape(v) << "</td></tr>\n";
+    };
+    row("render time", num(s["prepare_ms"].get<double>() + s["frame_ms"].get<double>()) +
+                           " ms (prepare " + num(s["prepare_ms"]) + ", frame " +
+                           num(s["frame_ms"]) + ")");
+    if (fig) {
+      const json& t = s["tolerances"]["image"];
+      row("size",
+          std::to_string(im["width"].get<int>()) + " x " + std::to_string(im["height"].get<int>()));
+      row("max error",
+          num(im["max_error"], 6) + (im["max"]["x"].get<int>() >= 0
+                                         ? " at (" + std::to_string(im["max"]["x"].get<int>()) +
+                                               ", " + std::to_string(im["max"]["y"].get<int>()) +
+                                               ") " + im["max"]["channel"].get<std::string>()
+                                         : ""));
+      row("mean / RMS error", num(im["mean_error"], 6) + " / " + num(im["rms_error"], 6));
+      row("pixels over fail " + num(t["fail"], 3),
+          std::to_string(im["pixels_over"]["fail"].get<int64_t>()) + " of " +
+              std::to_string(im["pixels"].get<int64_t>()) + " (allowed " +
+              num(t["failpercent"], 3) + " %)");
+      row("pixels over warn " + num(t["warn"], 3),
+          std::to_string(im["pixels_over"]["warn"].get<int64_t>()));
+      for (const auto& ch : s["channels"])
+        row("channel " + ch["channel"].get<std::string>(),
+            "max " + num(ch["max_error"], 6) + ", mean " + num(ch["mean_error"], 6));
+    }
+    if (s["structure"].is_object()) {
+      const json& c = s["structure"]["largest_cluster"];
+      row("largest failing cluster",
+          std::to_string(c["pixels"].get<int64_t>()) + " px" +
+              (c["pixels"].get<int64_t>() > 0 ? " in (" + std::to_string(c["x0"].get<int>()) +
+                                                    ", " + std::to_string(c["y0"].get<int>()) +
+                                                    ")-(" + std::to_string(c["x1"].get<int>()) +
+                                                    ", " + std::to_string(c["y1"].get<int>()) + ")"
+                                              : "") +
+              " (allowed " + num(s["tolerances"]["structure"]["max_cluster"]) + ")");
+      row("highlight coverage",
+          std::to_string(s["structure"]["highlight_over"].get<int64_t>()) + " of " +
+              std::to_string(s["structure"]["highlight_pixels"].get<int64_t>()) + " px over " +
+              num(s["tolerances"]["structure"]["highlight_fail"]));
+    }
+    for (const auto& d : s["documents"])
+      row(d["file"], d["status"].get<std::string>() + ", max abs error " +
+                         num(d["max_abs_error"], 6) + ", " +
+                         std::to_string(d["difference_count"].get<int64_t>()) + " difference(s)");
+    if (!s["not_provided"].empty()) {
+      std::string list;
+      for (const auto& f : s["not_provided"])
+        list += (list.empty() ? "" : ", ") + f.get<std::string>();
+      row("not provided", list);
+    }
+    body << "</table>\n</div>\n</section>\n";
   }
   overview << "</table>\n";
+  html << overview.str() << body.str() << "</body></html>\n";
+  return html.str();
+}
+
+json summary_of(const json& scenes) {
+  std::map<std::string, int> counts;
+  double total_ms = 0;
+  int bad = 0;
+  for (const auto& s : scenes) {
+    const std::string st = s["status"];
+    ++counts[st];
+    total_ms += s["prepare_ms"].get<double>() + s["frame_ms"].get<double>();
+    bad += st != "PASS" && st != "WARN";
+  }
+  json summary = {{"scenes", scenes.size()}, {"failed", bad}, {"total_ms", total_ms}};
+  for (const auto& [k, v] : counts) summary[k] = v;
+  return summary;
+}
+
+void sort_scenes(json& scenes) {
+  std::vector<json> v(scenes.begin(), scenes.end());
+  std::stable_sort(v.begin(), v.end(), [](const json& a, const json& b) {
+    const int sa = severity(a["status"]), sb = severity(b["status"]);
+    if (sa != sb) return sa < sb;
+    return a["name"].get<std::string>() < b["name"].get<std::string>();
+  });
+  scenes = json(v);
+}
+
+void write_colour_bar(const fs::path& dir) {
+  std::vector<float> ramp(256 * 14);
+  for (int y = 0; y < 14; ++y)
+    for (int x = 0; x < 256; ++x) ramp[size_t(y) * 256 + size_t(x)] = float(x) / 255.0f;
+  write_png(dir / "colour_bar.png", heat_map(ramp, 256, 14, 1.0), PngEncoding::kDisplay);
+}
+
+}  // namespace
+
+void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks,
+                         const ReportContext& context) {
+  fs::create_directories(dir);
+  write_colour_bar(dir);
+  json scenes = json::array();
   for (const auto& c : checks) {
     const fs::path folder = dir / c.name;
-    bool have_new = false, have_golden = false, have_heat = false;
-    double heat_scale = 0;
-    if (c.rendered.width > 0) write_png(folder / "new.png", c.rendered), have_new = true;
-    if (c.golden.width > 0) write_png(folder / "golden.png", c.golden), have_golden = true;
-    if (compared(c.image)) {
-      heat_scale = default_heat_scale(c.image);
-      write_png(folder / "heat.png", diff_heat_map(c.image, heat_scale), PngEncoding::kDisplay);
-      have_heat = true;
+    json files = json::object();
+    if (!c.golden_file.empty()) files["golden"] = c.golden_file;
+    if (!c.new_file.empty()) files["new"] = c.new_file;
+    if (c.rendered.width > 0) {
+      write_exr(folder / "new.exr", c.rendered);
+      write_png(folder / "new.png", c.rendered);
+      files["new_exr"] = c.name + "/new.exr", files["new_png"] = c.name + "/new.png";
     }
-
+    if (c.golden.width > 0)
+      write_png(folder / "golden.png", c.golden), files["golden_png"] = c.name + "/golden.png";
+    json channels = json::array();
+    if (compared(c.image)) {
+      Image heat = heat_map(log_scaled(c.image.pixel_error), c.image.width, c.image.height, 1.0);
+      if (c.structure_checked) draw_box(heat, c.clusters.largest);
+      write_png(folder / "heat.png", heat, PngEncoding::kDisplay);
+      files["heat_png"] = c.name + "/heat.png";
+      for (const auto& s : channel_stats(c.golden, c.rendered, c.image.channels))
+        channels.push_back({{"channel", s.channel},
+                            {"mean_error", s.mean_error},
+                            {"max_error", s.max_error},
+                            {"max", {{"x", s.max_x}, {"y", s.max_y}}},
+                            {"nonfinite", s.nonfinite}});
+    }
     json docs = json::array();
     for (const auto& d : c.documents)
       docs.push_back({{"file", d.file},
@@ -159,75 +397,146 @@ void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks) {
     json image = compared(c.image) || c.image.verdict == DiffResult::Verdict::kMismatch
                      ? json::parse(to_json(c.image, c.tolerances.image))
                      : json(nullptr);
-    scenes.push_back({{"name", c.name},
-                      {"status", status_name(c.status)},
-                      {"message", c.message},
-                      {"prepare_ms", c.prepare_ms},
-                      {"frame_ms", c.frame_ms},
-                      {"image", image},
-                      {"heat_scale", heat_scale},
-                      {"documents", docs},
-                      {"tolerances", to_json(c.tolerances)}});
-
-    const std::string st = status_name(c.status);
-    body << "<section class=\"scene " << st << "\" id=\"" << escape(c.name)
-         << "\">\n<h2><span class=\"badge " << st << "\">" << st << "</span>" << escape(c.name)
-         << "</h2>\n";
-    if (!c.message.empty()) body << "<div class=\"message\">" << escape(c.message) << "</div>\n";
-    body << "<div class=\"row\">\n";
-    auto fig = [&](bool have, const char* file, const std::string& caption) {
-      if (have)
-        body << "<figure><img src=\"" << escape(c.name) << "/" << file << "\" alt=\"" << caption
-             << "\">" << escape(caption) << "</figure>\n";
-    };
-    fig(have_new, "new.png", "new");
-    fig(have_golden, "golden.png", "golden");
-    fig(have_heat, "heat.png", "error 0 .. " + num(heat_scale));
-    body << "<table>\n";
-    auto row = [&](const std::string& k, const std::string& v) {
-      body << "<tr><th>" << escape(k) << "</th><td>" << escape(v) << "</td></tr>\n";
-    };
-    row("render time", num(c.prepare_ms + c.frame_ms, 4) + " ms (prepare " + num(c.prepare_ms, 4) +
-                           ", frame " + num(c.frame_ms, 4) + ")");
-    if (compared(c.image)) {
-      const DiffResult& r = c.image;
-      row("size", std::to_string(r.width) + " x " + std::to_string(r.height));
-      row("max error", num(r.max_error, 6) +
-                           (r.max_error > 0 ? " at (" + std::to_string(r.max_x) + ", " +
-                                                  std::to_string(r.max_y) + ") " + r.max_channel
-                                            : ""));
-      row("mean / RMS error", num(r.mean_error, 6) + " / " + num(r.rms_error, 6));
-      row("PSNR", std::isinf(r.psnr) ? "inf (identical)" : num(r.psnr, 5) + " dB");
-      row("pixels over fail " + num(c.tolerances.image.fail, 3),
-          std::to_string(r.pixels_over_fail) + " of " + std::to_string(r.pixels) + " (allowed " +
-              num(c.tolerances.image.failpercent, 3) + " %)");
-      row("pixels over warn " + num(c.tolerances.image.warn, 3),
-          std::to_string(r.pixels_over_warn));
+    json structure = nullptr;
+    if (c.structure_checked) {
+      const PixelCluster& b = c.clusters.largest;
+      structure = {{"components", c.clusters.components},
+                   {"failing_pixels", c.clusters.set_pixels},
+                   {"largest_cluster",
+                    {{"pixels", b.pixels}, {"x0", b.x0}, {"y0", b.y0}, {"x1", b.x1}, {"y1", b.y1}}},
+                   {"highlight_pixels", c.highlight_pixels},
+                   {"highlight_over", c.highlight_over}};
     }
-    for (const auto& d : c.documents)
-      row(d.file, std::string(document_status(d.status)) + ", max abs error " +
-                      num(d.diff.max_abs_error, 6) + ", " +
-                      std::to_string(d.diff.difference_count) + " difference(s)");
-    body << "</table>\n</div>\n</section>\n";
+    json scene = {{"name", c.name},
+                  {"status", status_name(c.status)},
+                  {"message", c.message},
+                  {"prepare_ms", c.prepare_ms},
+                  {"frame_ms", c.frame_ms},
+                  {"image", image},
+                  {"channels", channels},
+                  {"structure", structure},
+                  {"documents", docs},
+                  {"not_provided", c.not_provided},
+                  {"figures", scene_figures(c)},
+                  {"tolerances", to_json(c.tolerances)},
+                  {"files", files}};
+    if (context.bless_hint) scene["bless"] = "glint golden update --only " + c.name;
+    scenes.push_back(scene);
+  }
+  sort_scenes(scenes);
+  json report = {{"version", 1},
+                 {"tool", context.tool},
+                 {"command", context.command},
+                 {"commit", context.commit},
+                 {"manifest", context.manifest},
+                 {"golden", context.golden},
+                 {"candidate", context.candidate},
+                 {"shard", {{"index", context.shard.index}, {"count", context.shard.count}}},
+                 {"sharded", context.sharded},
+                 {"selected", context.selected},
+                 {"colour_bar", "colour_bar.png"},
+                 {"summary", summary_of(scenes)},
+                 {"scenes", scenes}};
+  const std::string part = part_suffix(report);
+  write_text_atomically(dir / ("report" + part + ".json"), report.dump(2) + "\n");
+  write_text_atomically(dir / ("index" + part + ".html"), render_html(report, {}));
+}
+
+MergeResult merge_reports(const std::vector<fs::path>& dirs, const fs::path& out) {
+  std::vector<std::pair<fs::path, json>> parts;
+  for (const auto& dir : dirs) {
+    if (!fs::is_directory(dir)) throw InputError(dir.string(), "", "no such report folder");
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string n = e.path().filename().string();
+      if (e.is_regular_file() && n.rfind("report-", 0) == 0 && e.path().extension() == ".json")
+        files.push_back(e.path());
+      // An unsharded report.json is a whole run: merging it with parts is a mistake the
+      // check below reports (its shard count is 1).
+      if (e.is_regular_file() && n == "report.json" &&
+          fs::canonical(dir) != fs::weakly_canonical(out))
+        files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      std::ifstream in(f);
+      json j;
+      try {
+        j = json::parse(in);
+      } catch (const json::parse_error& e) {
+        throw InputError(f.string(), "", std::string("not valid JSON: ") + e.what());
+      }
+      if (!j.is_object() || !j.contains("scenes") || !j.contains("shard") || !j.contains("tool"))
+        throw InputError(f.string(), "", "not a glint report part (no tool, shard or scenes)");
+      parts.emplace_back(f, std::move(j));
+    }
+  }
+  if (parts.empty()) {
+    std::string list;
+    for (const auto& d : dirs) list += (list.empty() ? "" : " ") + d.string();
+    throw InputError(list, "", "no report-K-of-N.json part found");
   }
 
-  json summary = {{"scenes", checks.size()}, {"failed", bad}, {"total_ms", total_ms}};
-  for (const auto& [k, v] : counts) summary[k] = v;
-  write_text_atomically(dir / "report.json",
-                        json{{"summary", summary}, {"scenes", scenes}}.dump(2) + "\n");
-
-  std::ostringstream html;
-  html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>glint golden check"
-       << "</title>\n<style>" << kStyle << "</style></head><body>\n<h1>glint golden check</h1>\n"
-       << "<div class=\"summary " << (bad ? "bad" : "ok") << "\"><b>"
-       << (bad ? std::to_string(bad) + " of " + std::to_string(checks.size()) + " scenes failed"
-               : "all " + std::to_string(checks.size()) + " scenes passed")
-       << "</b> &mdash; ";
-  bool first = true;
-  for (const auto& [k, v] : counts) html << (first ? "" : ", ") << v << " " << k, first = false;
-  html << "; total render time " << num(total_ms, 4) << " ms. Figures: report.json.</div>\n"
-       << overview.str() << body.str() << "</body></html>\n";
-  write_text_atomically(dir / "index.html", html.str());
+  MergeResult r;
+  const json& first = parts.front().second;
+  const int count = first["shard"]["count"].get<int>();
+  std::set<int> seen;
+  std::set<std::string> names;
+  json scenes = json::array();
+  for (const auto& [file, j] : parts) {
+    if (j["tool"] != first["tool"])
+      r.problems.push_back(file.string() + ": a part of another tool (" +
+                           j["tool"].get<std::string>() + ")");
+    if (j["shard"]["count"].get<int>() != count)
+      r.problems.push_back(file.string() + ": shard count " +
+                           std::to_string(j["shard"]["count"].get<int>()) + ", not " +
+                           std::to_string(count) + " like " + parts.front().first.string());
+    const int index = j["shard"]["index"].get<int>();
+    if (!seen.insert(index).second)
+      r.problems.push_back(file.string() + ": shard " + std::to_string(index) + " given twice");
+    if (j.value("selected", 0) != first.value("selected", 0))
+      r.problems.push_back(file.string() + ": a run of " + std::to_string(j.value("selected", 0)) +
+                           " scenes, not " + std::to_string(first.value("selected", 0)));
+    const fs::path dir = file.parent_path();
+    for (json s : j["scenes"]) {
+      if (!names.insert(s["name"].get<std::string>()).second)
+        r.problems.push_back(file.string() + ": scene " + s["name"].get<std::string>() +
+                             " is in two parts");
+      for (auto& [key, value] : s["files"].items())
+        if (key != "golden" && key != "new")
+          value = fs::proximate(fs::absolute(dir / value.get<std::string>()), fs::absolute(out))
+                      .generic_string();
+      scenes.push_back(s);
+    }
+  }
+  for (int k = 1; k <= count; ++k)
+    if (!seen.count(k))
+      r.problems.push_back("shard " + std::to_string(k) + " of " + std::to_string(count) +
+                           " is missing: its scenes were not checked");
+  if (int(scenes.size()) != first.value("selected", 0) && r.problems.empty())
+    r.problems.push_back(std::to_string(scenes.size()) + " scenes in the parts, but the run " +
+                         "selected " + std::to_string(first.value("selected", 0)));
+  sort_scenes(scenes);
+  fs::create_directories(out);
+  write_colour_bar(out);
+  json report = first;
+  report["scenes"] = scenes;
+  report["summary"] = summary_of(scenes);
+  report["merged"] = true;
+  report["parts"] = parts.size();
+  report["problems"] = r.problems;
+  report["complete"] = r.problems.empty();
+  report["colour_bar"] = "colour_bar.png";
+  report["sharded"] = false;
+  std::string commands;
+  for (const auto& [file, j] : parts)
+    commands += (commands.empty() ? "" : " | ") + j.value("command", std::string());
+  report["command"] = commands;
+  r.passed = r.problems.empty() && report["summary"]["failed"].get<int>() == 0;
+  write_text_atomically(out / "report.json", report.dump(2) + "\n");
+  write_text_atomically(out / "index.html", render_html(report, r.problems));
+  r.report = std::move(report);
+  return r;
 }
 
 }  // namespace glint

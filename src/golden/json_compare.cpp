@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 
 namespace glint {
@@ -46,6 +47,38 @@ struct Walker {
     return it == tolerance.fields.end() ? tolerance.number : it->second;
   }
 
+  static bool integer_list(const json& j) {
+    return j.is_array() &&
+           std::all_of(j.begin(), j.end(), [](const json& e) { return e.is_number_integer(); });
+  }
+
+  // Two lists of integers (kept triangles, ids): equal element by element, or one
+  // difference that names the ids only in the golden and only in the new document (as sets:
+  // a reordered list is reported as reordered).
+  void compare_ids(const json& g, const json& c, const std::string& pointer) {
+    out.integers_compared += int64_t(std::min(g.size(), c.size()));
+    if (g == c) return;
+    std::vector<int64_t> a, b;
+    for (const auto& e : g) a.push_back(e.get<int64_t>());
+    for (const auto& e : c) b.push_back(e.get<int64_t>());
+    std::vector<int64_t> sa = a, sb = b, only_g, only_c;
+    std::sort(sa.begin(), sa.end()), std::sort(sb.begin(), sb.end());
+    std::set_difference(sa.begin(), sa.end(), sb.begin(), sb.end(), std::back_inserter(only_g));
+    std::set_difference(sb.begin(), sb.end(), sa.begin(), sa.end(), std::back_inserter(only_c));
+    auto list = [](const std::vector<int64_t>& v) {
+      std::string s = "[";
+      for (size_t i = 0; i < v.size() && i < 20; ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+      return s + (v.size() > 20 ? ", ... (" + std::to_string(v.size()) + " in all)]" : "]");
+    };
+    std::string what = "integer list differs: golden " + std::to_string(g.size()) + ", new " +
+                       std::to_string(c.size()) + " entries";
+    if (only_g.empty() && only_c.empty())
+      what += "; the same ids in another order or multiplicity";
+    else
+      what += "; missing in new " + list(only_g) + ", added in new " + list(only_c);
+    note(pointer, what);
+  }
+
   // `key` is the nearest enclosing object key (array elements inherit it: the tolerance of
   // "position" applies to each of its three numbers).
   void walk(const json& g, const json& c, const std::string& pointer, const std::string& key) {
@@ -65,6 +98,10 @@ struct Walker {
       for (auto it = c.begin(); it != c.end(); ++it)
         if (!g.contains(it.key())) note(pointer + "/" + escape(it.key()), "only in new");
     } else if (g.is_array()) {
+      if (integer_list(g) && integer_list(c) && !(g.empty() && c.empty())) {
+        compare_ids(g, c, pointer);
+        return;
+      }
       if (g.size() != c.size()) {
         note(pointer, "array length differs: golden " + std::to_string(g.size()) + ", new " +
                           std::to_string(c.size()));

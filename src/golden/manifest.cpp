@@ -100,6 +100,27 @@ struct Reader {
     t.number = number(plain, place, t.number);
   }
 
+  void apply_structure(const json& j, const std::string& place, StructureTolerances& t) const {
+    require_object(j, place);
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const std::string p = place + "/" + it.key();
+      if (it.key() == "max_cluster") {
+        if (!it.value().is_number_integer() || it.value().get<int64_t>() < 0)
+          fail(p, "expected an integer >= 0 (pixels; 0 = off)");
+        t.max_cluster = it.value().get<int64_t>();
+      } else if (it.key() == "highlight_fail") {
+        t.highlight_fail = threshold(it.value(), p);
+      } else if (it.key() == "highlight_failpercent") {
+        t.highlight_failpercent = threshold(it.value(), p);
+        if (t.highlight_failpercent > 100) fail(p, "expected a percentage in [0, 100]");
+      } else {
+        fail(p,
+             "unknown structure tolerance (max_cluster, highlight_fail, "
+             "highlight_failpercent)");
+      }
+    }
+  }
+
   void apply(const json& j, const std::string& place, GoldenTolerances& t) const {
     require_object(j, place);
     for (auto it = j.begin(); it != j.end(); ++it) {
@@ -107,8 +128,10 @@ struct Reader {
         apply_image(it.value(), place + "/image", t.image);
       else if (it.key() == "json")
         apply_json(it.value(), place + "/json", t.json);
+      else if (it.key() == "structure")
+        apply_structure(it.value(), place + "/structure", t.structure);
       else if (it.key() != "comment")
-        fail(place + "/" + it.key(), "unknown key (image, json, comment)");
+        fail(place + "/" + it.key(), "unknown key (image, json, structure, comment)");
     }
   }
 };
@@ -178,11 +201,16 @@ nlohmann::json to_json(const GoldenTolerances& t) {
   json fields = json::object();
   for (const auto& [key, n] : t.json.fields)
     fields[key] = {{"abs", threshold_json(n.abs)}, {"rel", threshold_json(n.rel)}};
-  return {{"image", image},
-          {"json",
-           {{"abs", threshold_json(t.json.number.abs)},
-            {"rel", threshold_json(t.json.number.rel)},
-            {"fields", fields}}}};
+  json out = {{"image", image},
+              {"json",
+               {{"abs", threshold_json(t.json.number.abs)},
+                {"rel", threshold_json(t.json.number.rel)},
+                {"fields", fields}}}};
+  if (t.structure.enabled())
+    out["structure"] = {{"max_cluster", t.structure.max_cluster},
+                        {"highlight_fail", t.structure.highlight_fail},
+                        {"highlight_failpercent", t.structure.highlight_failpercent}};
+  return out;
 }
 
 }  // namespace glint

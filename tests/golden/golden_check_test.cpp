@@ -182,7 +182,7 @@ TEST_CASE("the report: failures first, pictures beside it, the same figures as J
   write_exr(dir / "golden" / "beta" / "image.exr", g);
   std::vector<SceneCheck> checks;
   for (const auto& s : scenes) checks.push_back(check_scene(s, dir / "golden", {}, pool));
-  write_golden_report(dir / "report", checks);
+  write_golden_report(dir / "report", checks, ReportContext{});
 
   std::ifstream in(dir / "report" / "report.json");
   const json r = json::parse(in);

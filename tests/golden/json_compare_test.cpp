@@ -77,7 +77,9 @@ TEST_CASE("kept-triangle ids must be identical: one id off fails whatever the to
   const auto d = compare_json(projectors(), b, loose);
   CHECK_FALSE(d.equal);
   REQUIRE(d.differences.size() == 1);
-  CHECK(d.differences[0] == "/0/triangles/2: integer differs: golden 9, new 10");
+  CHECK(d.differences[0] ==
+        "/0/triangles: integer list differs: golden 4, new 4 entries; missing in new [9], added "
+        "in new [10]");
 }
 
 TEST_CASE("structure must be identical: length, keys and types") {
@@ -87,7 +89,17 @@ TEST_CASE("structure must be identical: length, keys and types") {
   b[1]["triangles"].push_back(31);
   auto d = compare_json(projectors(), b, loose);
   CHECK_FALSE(d.equal);
-  CHECK(d.differences[0].find("array length differs: golden 1, new 2") != std::string::npos);
+  CHECK(d.differences[0] ==
+        "/1/triangles: integer list differs: golden 1, new 2 entries; missing in new [], added in "
+        "new [31]");
+  b = projectors();
+  b[1]["triangles"] = json::array();  // every kept triangle lost
+  d = compare_json(projectors(), b, loose);
+  CHECK(d.differences[0].find("missing in new [30]") != std::string::npos);
+  b = projectors();
+  b.erase(1);  // a lost projector: the list of projectors is shorter
+  d = compare_json(projectors(), b, loose);
+  CHECK(d.differences[0].find("array length differs: golden 2, new 1") != std::string::npos);
 
   b = projectors();
   b[0].erase("visited");
@@ -122,9 +134,9 @@ TEST_CASE("strings, booleans and null compare exactly; a curvature-summary shape
 
 TEST_CASE("many differences are all counted, only the first ones listed") {
   json a = json::array(), b = json::array();
-  for (int i = 0; i < 100; ++i) a.push_back(i), b.push_back(i + 1);
+  for (int i = 0; i < 100; ++i) a.push_back({{"id", i}}), b.push_back({{"id", i + 1}});
   const auto d = compare_json(a, b, tight());
   CHECK(d.difference_count == 100);
   CHECK(d.differences.size() == size_t(glint::JsonDiff::kMaxListed));
-  CHECK(d.differences[0] == "/0: integer differs: golden 0, new 1");
+  CHECK(d.differences[0] == "/0/id: integer differs: golden 0, new 1");
 }

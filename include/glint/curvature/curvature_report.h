@@ -17,7 +17,7 @@ namespace glint {
 
 std::string curvature_csv(const TriangleMesh& mesh, const CurvatureField& field);
 
-// {"vertices", "radius_used", "mean_edge_length", "skipped", "kappa_max": {min, median, max,
+// {"version": 1, "vertices", "radius_used", "mean_edge_length", "skipped", "kappa_max": {min, median, max,
 // mean}, "kappa_min": {...}, "anisotropic_fraction"} -- order statistics, so they do not
 // depend on summation order.
 nlohmann::json curvature_summary(const CurvatureField& field);

@@ -16,8 +16,9 @@ namespace glint {
 // "PASS", "WARN", "FAIL", "MISMATCH", "FILE ERROR".
 const char* verdict_name(DiffResult::Verdict verdict);
 
-// The exit codes of `glint diff`: 0 pass, 1 warn, 2 fail, 3 size or channel mismatch,
-// 4 file error.
+// The exit codes of `glint diff` (the README's table, shared by every command): 0 pass,
+// 1 fail, 3 size or channel mismatch, 4 file error, 5 warn (2 is a usage error, never a
+// verdict).
 int exit_code(DiffResult::Verdict verdict);
 
 // First line: "<VERDICT>" or "<VERDICT>: <reason>"; then one figure a line (mean, RMS,

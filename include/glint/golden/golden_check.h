@@ -4,6 +4,10 @@
 // Layout of a golden folder (GOLDEN, by default golden/ in the source tree):
 //   GOLDEN/manifest.json             tolerances (manifest.h)
 //   GOLDEN/NAME/image.exr            the frame: float32 RGBA, ZIP (image/write_image.h)
+//   GOLDEN/NAME/highlight.exr        scenes with highlights: the highlight passes' coverage
+//                                    of frame 0 (one float32 channel "highlight", in
+//                                    [0, 1]: the `highlight` AOV), the mask inside which a
+//                                    port is judged more tightly (manifest.h, structure)
 //   GOLDEN/NAME/<document>.json      per-stage data the renderer provides for the scene
 //                                    (stage_documents below: "projectors.json" and
 //                                    "curvature.json" for scenes with highlights)
@@ -25,6 +29,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glint/core/parallel.h"
+#include "glint/diff/clusters.h"
 #include "glint/diff/diff_images.h"
 #include "glint/golden/json_compare.h"
 #include "glint/golden/manifest.h"
@@ -57,6 +62,7 @@ std::vector<GoldenScene> select_shard(const std::vector<GoldenScene>& scenes, Sh
 // What a golden scene produces: the image and the per-stage documents, by file name.
 struct GoldenOutputs {
   Image image;
+  Image highlight;  // one channel "highlight" (scenes with highlights), else empty
   std::map<std::string, nlohmann::json> documents;
   double prepare_ms = 0;  // prepare_scene: mesh load/build, curvature, textures
   double frame_ms = 0;    // render_frame: FrameTimes::total
@@ -87,7 +93,33 @@ struct SceneCheck {
   std::vector<DocumentCheck> documents;
   double prepare_ms = 0, frame_ms = 0;
   Image rendered, golden;  // kept for the report (empty when not available)
+  // Structure (tolerances.structure, when enabled and the images were compared): the
+  // 8-connected components of the pixels over image.fail, and inside the golden's highlight
+  // coverage the covered pixels and those over structure.highlight_fail.
+  ClusterSummary clusters;
+  int64_t highlight_pixels = 0, highlight_over = 0;
+  bool structure_checked = false;
+  // Where the compared files are (as given, for reports); "" when not read from a file.
+  std::string golden_file, new_file;
+  // Files a port did not provide (port checks only): "projectors.json", ...
+  std::vector<std::string> not_provided;
 };
+
+// The candidate side of a comparison: what a renderer (or a port) produced for one scene.
+struct CandidateOutputs {
+  const Image* image = nullptr;                     // nullptr: not provided
+  std::map<std::string, nlohmann::json> documents;  // by golden file name
+  const Image* highlight = nullptr;                 // glint's own coverage (golden check only)
+};
+
+// Compares `candidate` with GOLDEN/NAME (c.name, c.tolerances set by the caller) and sets
+// c's figures, status and message. `port`: documents are optional (one the golden holds
+// and the candidate lacks is listed in c.not_provided, not a failure) and glint's own
+// highlight.exr is not expected; otherwise every document must be on both sides. Adds the
+// structure checks (manifest.h) and, for projectors.json, the number of projectors per
+// light and their seed triangles. Throws on unreadable golden files.
+void judge_outputs(SceneCheck& c, const std::filesystem::path& golden_dir,
+                   const CandidateOutputs& candidate, bool port);
 
 const char* status_name(SceneCheck::Status status);  // "PASS", "WARN", "FAIL", ...
 

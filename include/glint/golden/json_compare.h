@@ -8,6 +8,9 @@
 //  - Integers (JSON numbers written without '.' or exponent, e.g. triangle ids, counts,
 //    light indices) must be equal exactly: a kept-triangle list [3, 7, 9] is not "close to"
 //    [3, 7, 8]. An integer in one document where the other has a float is a type difference.
+//  - An array of integers only (kept triangle ids) that differs is ONE difference that names
+//    the ids missing in the new document and those added in it (as sets, with both lengths),
+//    not its length alone or every shifted element.
 //  - Strings, booleans and null must be equal exactly.
 //  - Floats pass when |a - b| <= abs or |a - b| <= rel * max(|a|, |b|) (either suffices: abs
 //    covers values near zero, rel covers large ones). The tolerance is looked up by the

@@ -9,6 +9,8 @@
 //     "default": {"image": {...}, "json": {...}},
 //     "scenes": {"NAME": {"image": {...}, "json": {...}}, ...}
 //   }
+// "structure" holds the checks that a pixel count cannot make (StructureTolerances below:
+// max_cluster, highlight_fail, highlight_failpercent; absent = off).
 // "image" holds DiffThresholds fields by name (fail, failrel, failpercent, hardfail, warn,
 // warnrel, warnpercent, hardwarn: numbers >= 0 or the string "inf"; channels: [names];
 // allow_nonfinite: bool). "json" holds {"abs": A, "rel": R, "fields": {"KEY": {"abs", "rel"}}}
@@ -28,6 +30,20 @@
 
 namespace glint {
 
+// Structural checks of an image comparison (docs/porting.md, tier 3). Both are off by
+// default: the same build is judged bit for bit anyway.
+struct StructureTolerances {
+  // The largest 8-connected component of pixels over image.fail (diff/clusters.h) may hold
+  // at most this many pixels; more fails, whatever image.failpercent allows. 0 = off.
+  int64_t max_cluster = 0;
+  // Inside the golden's highlight coverage (GOLDEN/NAME/highlight.exr, coverage > 0), a
+  // pixel is over when a value differs by more than highlight_fail; more than
+  // highlight_failpercent % of the covered pixels over fails. highlight_fail < 0 = off.
+  double highlight_fail = -1;
+  double highlight_failpercent = 0;
+  bool enabled() const { return max_cluster > 0 || highlight_fail >= 0; }
+};
+
 struct GoldenTolerances {
   // Built-in default: same-binary output is bit-identical, so the image may differ by no
   // more than 1e-6 absolute anywhere (a few float ulps of libm at values <= 4; a one-pixel
@@ -45,6 +61,7 @@ struct GoldenTolerances {
     t.number = {1e-9, 1e-9};
     return t;
   }();
+  StructureTolerances structure;
 };
 
 struct GoldenManifest {

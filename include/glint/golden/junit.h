@@ -1,0 +1,31 @@
+// glint/golden/junit.h -- `--junit FILE` of `glint golden check` and `glint port check`:
+// the JUnit XML that CI systems (GitLab, Jenkins, GitHub test reporters) read.
+//
+// One <testsuite> named after the command ("glint golden check", "glint port check"), one
+// <testcase classname="glint.golden|glint.port" name="NAME"> per scene in the order given,
+// with time = the scene's render time in seconds (0 for a port: nothing is rendered):
+//   PASS     an empty testcase
+//   WARN     passes; <system-out> holds "WARN: " and the figures
+//   FAIL     <failure type="FAIL" message="the one-line message">the figures</failure>
+//   MISSING  <failure type="MISSING" ...>
+//   ERROR    <error type="ERROR" ...>
+// The figures: max error and where, mean error, pixels over fail and warn, the largest
+// failing cluster and the highlight-coverage counts when checked, the documents' status and
+// max error. The suite's tests/failures/errors/skipped attributes count the cases (skipped is
+// always 0: a scene is never skipped). Text is XML-escaped; control characters are dropped.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "glint/golden/golden_check.h"
+
+namespace glint {
+
+// The figures of one scene as plain text, one per line (also the console's WARN lines).
+std::string scene_figures(const SceneCheck& check);
+
+std::string junit_xml(const std::string& suite, const std::string& classname,
+                      const std::vector<SceneCheck>& checks);
+
+}  // namespace glint

@@ -1,0 +1,154 @@
+// Shared parts of the check commands (see check_output.h).
+#include "cli/check_output.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "glint/core/atomic_file.h"
+#include "glint/golden/junit.h"
+
+extern char** environ;
+
+namespace glint::cli {
+
+std::vector<GoldenScene> select_scenes(const Args& args, std::vector<GoldenScene> scenes,
+                                       const std::string& command, const std::string& where,
+                                       int* selected) {
+  if (args.has("--only")) {
+    std::set<std::string> wanted;
+    for (const auto& value : args.all("--only")) {
+      std::stringstream in(value);
+      for (std::string name; std::getline(in, name, ',');)
+        if (!name.empty()) wanted.insert(name);
+    }
+    std::vector<GoldenScene> kept;
+    for (const auto& s : scenes)
+      if (wanted.erase(s.name)) kept.push_back(s);
+    if (!wanted.empty())
+      throw UsageError(command + ": --only: no scene named '" + *wanted.begin() + "' in " + where);
+    scenes = kept;
+  }
+  *selected = int(scenes.size());
+  if (auto shard = args.get("--shard")) {
+    try {
+      scenes = select_shard(scenes, parse_shard(*shard));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(command + ": " + e.what());
+    }
+  }
+  return scenes;
+}
+
+std::string command_line(const CommandSpec& spec, const Args& args) {
+  std::string s = "glint " + spec.name;
+  for (const auto& p : args.positional()) s += " " + p;
+  for (const auto& o : spec.options) {
+    if (!args.has(o.name)) continue;
+    if (o.value.empty()) {
+      s += " " + o.name;
+      continue;
+    }
+    for (const auto& v : args.all(o.name)) s += " " + o.name + " " + v;
+  }
+  return s;
+}
+
+std::string checkout_commit(const std::string& path) {
+  // git with an argument vector (no shell), its stdout through a pipe; any failure gives
+  // "unknown": the commit is a label in a report, never needed for the verdict.
+  int fds[2];
+  if (pipe(fds) != 0) return "unknown";
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
+  posix_spawn_file_actions_addclose(&actions, fds[0]);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", 0, 0);
+  std::string dir = path.empty() ? "." : path;
+  std::vector<std::string> argv_s = {"git", "-C", dir, "rev-parse", "--short=12", "HEAD"};
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, "git", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(fds[1]);
+  std::string out;
+  if (rc == 0) {
+    char buf[128];
+    for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0 && out.size() < 256;)
+      out.append(buf, size_t(n));
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) out.clear();
+  }
+  close(fds[0]);
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out.empty() ? "unknown" : out;
+}
+
+void print_scene(const SceneCheck& c) {
+  std::ostringstream s;
+  s.precision(4);
+  s << status_name(c.status) << " " << c.name;
+  const bool timed = c.prepare_ms + c.frame_ms > 0;
+  const bool figures = c.image.verdict != DiffResult::Verdict::kFileError &&
+                       c.image.verdict != DiffResult::Verdict::kMismatch;
+  if (timed || figures) {
+    s << " (";
+    if (timed) s << c.prepare_ms + c.frame_ms << " ms";
+    if (figures) {
+      s.precision(6);
+      s << (timed ? ", " : "") << "max error " << c.image.max_error << ", "
+        << c.image.pixels_over_fail << " pixels over " << c.tolerances.image.fail;
+      if (c.structure_checked) s << ", largest cluster " << c.clusters.largest.pixels << " px";
+    }
+    s << ")";
+  }
+  std::cout << s.str() << (c.message.empty() ? "" : ": " + c.message) << "\n";
+}
+
+int finish_check(const Args& args, std::vector<SceneCheck> checks, const ReportContext& context,
+                 const std::string& junit_classname) {
+  int failed = 0, warned = 0;
+  for (const auto& c : checks) {
+    failed += c.status != SceneCheck::Status::kPass && c.status != SceneCheck::Status::kWarn;
+    warned += c.status == SceneCheck::Status::kWarn;
+  }
+  if (warned > 0) {
+    // A WARN passes, so it must be seen here and not only in the per-scene lines above.
+    std::cout << "warned: " << warned << " scene(s) passed with differences over warn:\n";
+    for (const auto& c : checks) {
+      if (c.status != SceneCheck::Status::kWarn) continue;
+      std::cout << "  WARN " << c.name << ": " << c.message << "\n";
+      std::istringstream figures(scene_figures(c));
+      for (std::string line; std::getline(figures, line);) std::cout << "    " << line << "\n";
+    }
+  }
+  std::cout << (failed ? "FAILED: " : "ok: ") << checks.size() - size_t(failed) << " of "
+            << checks.size() << " scenes passed"
+            << (warned ? " (" + std::to_string(warned) + " with warnings)" : "")
+            << (context.sharded ? " (shard " + std::to_string(context.shard.index) + "/" +
+                                      std::to_string(context.shard.count) + ")"
+                                : "")
+            << "\n";
+  if (auto junit = args.get("--junit")) {
+    write_text_atomically(*junit, junit_xml(context.tool, junit_classname, checks));
+    std::cout << "junit: " << *junit << "\n";
+  }
+  if (auto report = args.get("--report")) {
+    write_golden_report(*report, std::move(checks), context);
+    std::cout << "report: " << *report << "/index"
+              << (context.sharded ? "-" + std::to_string(context.shard.index) + "-of-" +
+                                        std::to_string(context.shard.count)
+                                  : "")
+              << ".html\n";
+  }
+  return failed ? 1 : 0;
+}
+
+}  // namespace glint::cli

@@ -1,0 +1,37 @@
+// src/cli/check_output.h -- what `glint golden check` and `glint port check` share: scene
+// selection (--only, --shard), the console lines (one per scene, then the WARN list and the
+// summary), --junit and --report, and the exit code (0 every scene passed or warned, 1 any
+// failed, was missing or could not be checked).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cli/args.h"
+#include "glint/golden/golden_check.h"
+#include "glint/golden/golden_report.h"
+
+namespace glint::cli {
+
+// --only NAME (repeatable or comma-separated; an unknown name is a usage error naming
+// `where`) then --shard K/N. *selected: how many --only left before sharding.
+std::vector<GoldenScene> select_scenes(const Args& args, std::vector<GoldenScene> scenes,
+                                       const std::string& command, const std::string& where,
+                                       int* selected);
+
+// The command line as parsed, options in the spec's order ("glint port check --candidate
+// out ..."), for reports.
+std::string command_line(const CommandSpec& spec, const Args& args);
+
+// The commit of the git checkout holding `path` ("unknown" outside one or without git).
+std::string checkout_commit(const std::string& path);
+
+// One line on stdout for a scene.
+void print_scene(const SceneCheck& check);
+
+// After the scene lines: every WARN scene with its figures, the summary line, then --junit
+// and --report when given. Returns the exit code.
+int finish_check(const Args& args, std::vector<SceneCheck> checks, const ReportContext& context,
+                 const std::string& junit_classname);
+
+}  // namespace glint::cli

@@ -1,0 +1,76 @@
+// glint port check -- a port's outputs against the goldens, in one process
+// (glint/golden/port_check.h; docs/porting.md, tier 3).
+//
+// Every golden scene (GOLDEN/NAME/image.exr) is checked, or those --only and --shard select:
+// CANDIDATE/NAME/{image.exr, projectors.json, curvature.json}, each optional, a scene with
+// none of them MISSING. Tolerances: --manifest FILE (default GOLDEN/port-manifest.json, the
+// shipped port tier). Exit 0 when every scene passes (or warns), 1 when any fails or is
+// missing, 2 for a usage error or bad input (no golden folder, a broken manifest).
+#include <filesystem>
+#include <iostream>
+
+#include "cli/check_output.h"
+#include "cli/commands.h"
+#include "glint/core/error.h"
+#include "glint/golden/port_check.h"
+
+namespace glint::cli {
+namespace {
+
+const CommandSpec kSpec{
+    "port",
+    "check --candidate DIR [--golden DIR] [--manifest FILE] [--report DIR] [--junit FILE] "
+    "[--shard K/N] [--only NAME]",
+    "check a port's outputs (DIR/NAME/image.exr, projectors.json, curvature.json) against the "
+    "goldens",
+    1,
+    1,
+    {
+        {"--candidate", "DIR", "the port's outputs, laid out like golden/ (required)"},
+        {"--golden", "DIR", "golden folder (default golden)"},
+        {"--manifest", "FILE", "tolerances (default GOLDEN/port-manifest.json: the port tier)"},
+        {"--report", "DIR", "write DIR/index.html, DIR/report.json and the images"},
+        {"--junit", "FILE", "write the JUnit XML (one testcase per scene)", false, ".xml"},
+        {"--shard", "K/N", "only shard K of N (1 <= K <= N; every N-th scene in name order)"},
+        {"--only", "NAME", "only these scenes (repeatable, or comma-separated)", true},
+    }};
+
+int run(const Args& args) {
+  if (args.positional()[0] != "check")
+    throw UsageError("glint port: expected 'check', got '" + args.positional()[0] + "'");
+  const auto candidate = args.get("--candidate");
+  if (!candidate) throw UsageError("glint port check: --candidate DIR is required");
+  if (!std::filesystem::is_directory(*candidate))
+    throw UsageError("glint port check: --candidate " + *candidate + ": no such folder");
+  const std::filesystem::path golden = args.get_or("--golden", "golden");
+  const std::filesystem::path manifest_path =
+      args.get_or("--manifest", (golden / "port-manifest.json").string());
+  if (!std::filesystem::exists(manifest_path))
+    throw InputError(manifest_path.string(), "", "no such manifest");
+  const GoldenManifest manifest = load_manifest(manifest_path);
+  int selected = 0;
+  const std::vector<GoldenScene> scenes = select_scenes(
+      args, list_golden_scenes(golden), "glint port check", golden.string(), &selected);
+
+  std::vector<SceneCheck> checks;
+  for (const auto& scene : scenes) {
+    SceneCheck c = check_candidate(scene.name, *candidate, golden, manifest);
+    print_scene(c);
+    checks.push_back(std::move(c));
+  }
+  ReportContext context;
+  context.tool = "glint port check";
+  context.command = command_line(kSpec, args);
+  context.commit = checkout_commit(golden.string());
+  context.manifest = manifest_path.string();
+  context.golden = golden.string();
+  context.candidate = *candidate;
+  if (auto shard = args.get("--shard")) context.shard = parse_shard(*shard), context.sharded = true;
+  context.selected = selected;
+  context.bless_hint = false;  // a port's output is never blessed
+  return finish_check(args, std::move(checks), context, "glint.port");
+}
+
+}  // namespace
+const Command kPortCommand{&kSpec, run};
+}  // namespace glint::cli
