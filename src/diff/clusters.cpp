@@ -7,17 +7,21 @@
 
 namespace glint {
 
-ClusterSummary find_clusters(const std::vector<uint8_t>& mask, int width, int height) {
+std::vector<PixelCluster> label_clusters(const std::vector<uint8_t>& mask, int width, int height,
+                                         std::vector<int32_t>* labels) {
   GLINT_CHECK(width >= 0 && height >= 0);
   GLINT_CHECK(mask.size() == size_t(width) * size_t(height));
-  ClusterSummary out;
-  std::vector<uint8_t> seen(mask.size(), 0);
+  std::vector<int32_t> own;
+  std::vector<int32_t>& label = labels ? *labels : own;
+  label.assign(mask.size(), -1);
+  std::vector<PixelCluster> out;
   std::vector<int64_t> stack;
   for (int64_t start = 0; start < int64_t(mask.size()); ++start) {
-    if (!mask[size_t(start)] || seen[size_t(start)]) continue;
+    if (!mask[size_t(start)] || label[size_t(start)] >= 0) continue;
+    const int32_t id = int32_t(out.size());
     PixelCluster c;
     c.x0 = c.x1 = int(start % width), c.y0 = c.y1 = int(start / width);
-    seen[size_t(start)] = 1;
+    label[size_t(start)] = id;
     stack.push_back(start);
     while (!stack.empty()) {
       const int64_t p = stack.back();
@@ -31,9 +35,17 @@ ClusterSummary find_clusters(const std::vector<uint8_t>& mask, int width, int he
           const int nx = x + dx, ny = y + dy;
           if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
           const int64_t q = int64_t(ny) * width + nx;
-          if (mask[size_t(q)] && !seen[size_t(q)]) seen[size_t(q)] = 1, stack.push_back(q);
+          if (mask[size_t(q)] && label[size_t(q)] < 0) label[size_t(q)] = id, stack.push_back(q);
         }
     }
+    out.push_back(c);
+  }
+  return out;
+}
+
+ClusterSummary find_clusters(const std::vector<uint8_t>& mask, int width, int height) {
+  ClusterSummary out;
+  for (const PixelCluster& c : label_clusters(mask, width, height)) {
     ++out.components;
     out.set_pixels += c.pixels;
     if (c.pixels > out.largest.pixels) out.largest = c;

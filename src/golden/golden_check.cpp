@@ -322,6 +322,18 @@ void judge_outputs(SceneCheck& c, const fs::path& golden_dir, const CandidateOut
   } else if (c.image.verdict == V::kWarn) {
     c.status = SceneCheck::Status::kWarn;
     c.message = "image: " + c.image.reason;
+  } else if (const auto stale =
+                 std::find_if(c.documents.begin(), c.documents.end(),
+                              [](const DocumentCheck& d) { return d.diff.max_abs_error > 0; });
+             !port && stale != c.documents.end()) {
+    // Within tolerance but not the same bits: the same build must reproduce its goldens
+    // exactly, so this is a stale golden or another build's (the 1e-9 tolerance is tier 2's).
+    c.status = SceneCheck::Status::kWarn;
+    std::ostringstream m;
+    m.precision(3);
+    m << stale->file << ": within tolerance but not bit-identical (max abs error "
+      << stale->diff.max_abs_error << " at " << stale->diff.max_abs_pointer << ")";
+    c.message = m.str();
   } else {
     c.status = SceneCheck::Status::kPass;
   }

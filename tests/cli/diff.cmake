@@ -1,4 +1,4 @@
-# glint diff: exit codes 0 pass, 1 warn, 2 fail, 3 size/channel mismatch, 4 file error, on
+# glint diff: exit codes 0 pass, 1 fail, 2 usage, 3 size/channel mismatch, 4 file error, 5 warn, on
 # images written by the test_diff case "write the glint diff CLI fixture images" (a CTest
 # fixture, so these run after it even with ctest -j).
 if(TARGET test_diff AND TARGET glint)
@@ -15,21 +15,21 @@ if(TARGET test_diff AND TARGET glint)
   endfunction()
 
   glint_diff_test(identical 0 "^PASS" ${D}/ref.exr ${D}/same.exr)
-  glint_diff_test(one-pixel 2 "^FAIL: 1 pixel \\(6.25%\\) over fail" ${D}/ref.exr ${D}/one-pixel.exr)
-  glint_diff_test(one-pixel-where 2 "at \\(2, 1\\) channel G" ${D}/ref.exr ${D}/one-pixel.exr)
-  glint_diff_test(one-pixel-percent-warns 1 "^WARN" ${D}/ref.exr ${D}/one-pixel.exr --failpercent 10)
-  glint_diff_test(one-pixel-hardfail 2 "over hardfail 0.05"
+  glint_diff_test(one-pixel 1 "^FAIL: 1 pixel \\(6.25%\\) over fail" ${D}/ref.exr ${D}/one-pixel.exr)
+  glint_diff_test(one-pixel-where 1 "at \\(2, 1\\) channel G" ${D}/ref.exr ${D}/one-pixel.exr)
+  glint_diff_test(one-pixel-percent-warns 5 "^WARN" ${D}/ref.exr ${D}/one-pixel.exr --failpercent 10)
+  glint_diff_test(one-pixel-hardfail 1 "over hardfail 0.05"
                   ${D}/ref.exr ${D}/one-pixel.exr --failpercent 10 --hardfail 0.05)
-  glint_diff_test(slight-fails 2 "^FAIL: 16 pixels" ${D}/ref.exr ${D}/slight.exr)
-  glint_diff_test(slight-warns 1 "^WARN: 16 pixels \\(100%\\) over warn 1e-05"
+  glint_diff_test(slight-fails 1 "^FAIL: 16 pixels" ${D}/ref.exr ${D}/slight.exr)
+  glint_diff_test(slight-warns 5 "^WARN: 16 pixels \\(100%\\) over warn 1e-05"
                   ${D}/ref.exr ${D}/slight.exr --fail 1e-3 --warn 1e-5)
   glint_diff_test(slight-passes 0 "^PASS" ${D}/ref.exr ${D}/slight.exr --fail 1e-3 --warn 1e-3)
-  glint_diff_test(nan 2 "^FAIL: non-finite values.*\\(3, 0\\) channel R" ${D}/ref.exr ${D}/nan.exr)
-  glint_diff_test(nan-loose 2 "^FAIL: non-finite"
+  glint_diff_test(nan 1 "^FAIL: non-finite values.*\\(3, 0\\) channel R" ${D}/ref.exr ${D}/nan.exr)
+  glint_diff_test(nan-loose 1 "^FAIL: non-finite"
                   ${D}/nan.exr ${D}/ref.exr --fail 1e9 --failpercent 100 --allow-nonfinite)
-  glint_diff_test(nan-both 2 "^FAIL: non-finite" ${D}/nan.exr ${D}/nan-same.exr)
+  glint_diff_test(nan-both 1 "^FAIL: non-finite" ${D}/nan.exr ${D}/nan-same.exr)
   glint_diff_test(nan-both-allowed 0 "^PASS" ${D}/nan.exr ${D}/nan-same.exr --allow-nonfinite)
-  glint_diff_test(inf 2 "^FAIL: non-finite.*channel B" ${D}/ref.exr ${D}/inf.exr)
+  glint_diff_test(inf 1 "^FAIL: non-finite.*channel B" ${D}/ref.exr ${D}/inf.exr)
   glint_diff_test(size 3 "^MISMATCH: size differs: A is 4x4, B is 4x5" ${D}/ref.exr ${D}/size.exr)
   glint_diff_test(size-loose 3 "^MISMATCH" ${D}/ref.exr ${D}/size.exr --failpercent 100 --fail 1e9)
   glint_diff_test(channel-names 3 "^MISMATCH: channels differ" ${D}/ref.exr ${D}/xyz.exr)
@@ -40,8 +40,8 @@ if(TARGET test_diff AND TARGET glint)
                   ${D}/ref.exr ${D}/same.exr -o ${D}/heat.exr)
   glint_diff_test(missing-file 4 "^FILE ERROR: .*nope.exr: no such file" ${D}/ref.exr ${D}/nope.exr)
   glint_diff_test(junk-file 4 "^FILE ERROR: .*junk.exr" ${D}/junk.exr ${D}/ref.exr)
-  glint_diff_test(json 2 "\"verdict\": \"FAIL\"" ${D}/ref.exr ${D}/one-pixel.exr --json)
-  glint_diff_test(heat-map 2 "heat map: .*heat.png \\(inferno, 0 at black .. 0.0999"
+  glint_diff_test(json 1 "\"verdict\": \"FAIL\"" ${D}/ref.exr ${D}/one-pixel.exr --json)
+  glint_diff_test(heat-map 1 "heat map: .*heat.png \\(inferno, 0 at black .. 0.0999"
                   ${D}/ref.exr ${D}/one-pixel.exr -o ${D}/heat.png)
   glint_diff_test(heat-map-unwritable 4 "cannot write heat map"
                   ${D}/ref.exr ${D}/one-pixel.exr -o ${D}/junk.exr/heat.png)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# dump_and_coherence.sh GLINT DATA SCRATCH SCENES: --dump writes the projector and curvature
-# data a GPU port compares against, coherence keeps a rotating sphere's highlight still, and
+# dump_and_coherence.sh GLINT DATA SCRATCH SCENES: --dump writes golden/NAME's files (and the
+# mesh, the frame's matrices) that a GPU port compares against, coherence keeps a rotating sphere's highlight still, and
 # the rotating knot's projectors turn smoothly.
 set -eu
 glint=$1 data=$2 dir=$3 scenes=$4
@@ -10,7 +10,7 @@ python3 - "$dir/d" <<'PY'
 import json, sys, csv
 d = sys.argv[1]
 p = json.load(open(d + "/projectors.json"))
-assert p["version"] == 1 and p["frame"] == 0, p.keys()
+assert p["version"] == 1 and set(p) == {"version", "projectors"}, p.keys()
 assert len(p["projectors"]) == 1, len(p["projectors"])
 pr = p["projectors"][0]
 for k in ["light", "triangle", "barycentric", "position", "normal", "right", "up", "axis",
@@ -18,12 +18,31 @@ for k in ["light", "triangle", "barycentric", "position", "normal", "right", "up
     assert k in pr, k
 assert pr["triangles"] == sorted(pr["triangles"]) and len(pr["triangles"]) > 0
 assert abs(sum(pr["barycentric"]) - 1) < 1e-12
-rows = list(csv.reader(open(d + "/curvature.csv")))
-assert rows[0][:4] == ["vertex", "x", "y", "z"] and len(rows[0]) == 15, rows[0]
-assert len(rows) == 1 + 642, len(rows)  # icosphere, 3 subdivisions
-s = json.load(open(d + "/curvature_summary.json"))
-assert s["vertices"] == 642
+s = json.load(open(d + "/curvature.json"))
+assert s["version"] == 1 and s["vertices"] == 642  # icosphere, 3 subdivisions
+f = json.load(open(d + "/frame.json"))
+assert f["version"] == 1 and f["frame"] == 0 and not f["scene"].startswith("/"), f["scene"]
+for k in ["world_from_object", "object_from_world", "view_from_world", "clip_from_view",
+          "clip_from_world"]:
+    assert len(f[k]) == 4 and all(len(r) == 4 for r in f[k]), k
+assert f["lights"][0]["highlights"] and "direction" in f["lights"][0]
+ply = open(d + "/mesh.ply", "rb").read()
+head = ply[:ply.index(b"end_header")].decode()
+assert "element vertex 642" in head and "property double anisotropy_weight" in head, head
+assert "property double nx" in head and "property double kappa_max" in head, head
+import os
+for f in ["image.exr", "highlight.exr"]:
+    assert os.path.exists(d + "/" + f), f
 PY
+# The dump is laid out like golden/NAME: a dump of a golden scene is a candidate that
+# `glint port check` reads as it is, and the same build passes even the exact tier.
+"$glint" render "$scenes/table_knot.json" -o "$dir/k.exr" --dump "$dir/candidate/table_knot"
+"$glint" port check --candidate "$dir/candidate" --golden "$scenes/../golden" --only table_knot \
+  --manifest "$scenes/../golden/manifest.json" | grep -q "^ok: 1 of 1 scenes passed$"
+# A scene without highlights dumps what applies to it: the mesh and the frame.
+"$glint" render "$data/tiny.json" -o "$dir/t.exr" --dump "$dir/t"
+test -f "$dir/t/mesh.ply" && test -f "$dir/t/frame.json" && test -f "$dir/t/image.exr"
+test ! -e "$dir/t/projectors.json"
 "$glint" coherence "$data/rotating_sphere.json" --frames 0:12 --json "$dir/c.json" 2>/dev/null
 python3 - "$dir/c.json" <<'PY'
 import json, sys

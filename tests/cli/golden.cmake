@@ -26,6 +26,66 @@ if(TARGET glint AND TARGET glint_golden)
                  --scenes $SOURCE/scenes --golden test-scratch/golden-cli/empty --shard 1/100)
   glint_cli_test(golden-empty-shard 0 "ok: 0 of 0 scenes passed" golden check
                  --scenes $SOURCE/scenes --golden $SOURCE/golden --shard 100/100)
+  glint_cli_test(golden-failing-is-for-update 2 "--failing is for update" golden check
+                 --failing --scenes $SOURCE/scenes --golden $SOURCE/golden)
+
+  # The goldens are this code's output bit for bit: `golden update` on a copy of the
+  # committed golden/ rewrites nothing (issue 15: a fresh clone's update rewrote 30 JSON
+  # files, stale since the eigensolver change). Then --failing on a copy with one scene's
+  # image broken re-blesses that scene only.
+  add_test(NAME "golden: update rewrites nothing"
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/golden_update.sh $<TARGET_FILE:glint>
+                   ${PROJECT_SOURCE_DIR} test-scratch/golden-update
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties("golden: update rewrites nothing" PROPERTIES TIMEOUT 120)
+endif()
+
+# glint port check on the candidate folder written by test_golden's "write the port check CLI
+# fixture" (every golden scene, table_knot with its 213-pixel highlight region replaced by
+# the base shading).
+if(TARGET glint AND TARGET test_golden)
+  add_test(NAME "cli: port fixture"
+           COMMAND test_golden "--test-case=write the port check CLI fixture"
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties("cli: port fixture" PROPERTIES FIXTURES_SETUP glint_port_candidate)
+  set(P test-scratch/port-cli)
+  function(glint_port_test name code regex)
+    glint_cli_test(port-${name} ${code} "${regex}" ${ARGN})
+    set_tests_properties("cli: port-${name}" PROPERTIES FIXTURES_REQUIRED glint_port_candidate)
+  endfunction()
+  glint_port_test(lost-highlight 1
+                  "FAIL table_knot .*213 failing pixels touch each other"
+                  port check --candidate ${P}/candidate --golden $SOURCE/golden)
+  glint_port_test(others-pass 0 "^ok: 2 of 2 scenes passed"
+                  port check --candidate ${P}/candidate --golden $SOURCE/golden
+                  --only sphere_phong,table_sphere)
+  glint_port_test(missing 1 "MISSING table_knot: the candidate has none of"
+                  port check --candidate ${P} --golden $SOURCE/golden --only table_knot)
+  glint_port_test(no-candidate 2 "--candidate DIR is required" port check --golden $SOURCE/golden)
+  glint_port_test(bad-candidate 2 "no such folder" port check --candidate ${P}/nope)
+  glint_port_test(bad-action 2 "expected 'check'" port verify --candidate ${P}/candidate)
+  glint_port_test(bad-shard 2 "--shard takes K/N" port check --candidate ${P}/candidate
+                  --golden $SOURCE/golden --shard 0/2)
+  glint_port_test(unknown-scene 2 "no scene named 'nope'" port check --candidate ${P}/candidate
+                  --golden $SOURCE/golden --only nope)
+  glint_port_test(junit 1 "junit: " port check --candidate ${P}/candidate --golden $SOURCE/golden
+                  --only table_knot --junit ${P}/junit.xml)
+  glint_port_test(diff-json-ids 1 "integer list differs: golden [0-9]+, new [0-9]+ entries. missing in new \\[[0-9]+\\], added in new \\[\\]"
+                  diff $SOURCE/golden/table_knot/projectors.json ${P}/projectors-lost-triangle.json)
+  glint_port_test(diff-json-same 0 "^PASS" diff $SOURCE/golden/table_knot/projectors.json
+                  ${P}/candidate/table_knot/projectors.json)
+  glint_port_test(diff-json-vs-image 2 "compare like with like"
+                  diff $SOURCE/golden/table_knot/projectors.json $SOURCE/golden/table_knot/image.exr)
+  glint_port_test(diff-png-refused 2 "sRGB PNG .*--decode srgb"
+                  diff ${P}/table_knot.png $SOURCE/golden/table_knot/image.exr)
+  glint_port_test(diff-png-decoded 0 "^PASS" diff ${P}/table_knot.png
+                  $SOURCE/golden/table_knot/image.exr --decode srgb --fail 0.01 --warn 0.01)
+  add_test(NAME "cli: port shards and report merge"
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/port_shards.sh $<TARGET_FILE:glint>
+                   ${PROJECT_SOURCE_DIR}/golden ${P}/candidate test-scratch/port-shards
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties("cli: port shards and report merge" PROPERTIES
+                       FIXTURES_REQUIRED glint_port_candidate)
 endif()
 
 # A deliberately broken renderer must fail the golden check. The fault is made at configure

@@ -289,7 +289,7 @@ TEST_CASE("report: text starts with the verdict, JSON parses and has the figures
   CHECK(text.find("at (1, 1) channel R") != std::string::npos);
   const auto j = nlohmann::json::parse(glint::to_json(r, t));
   CHECK(j["verdict"] == "FAIL");
-  CHECK(j["exit_code"] == 2);
+  CHECK(j["exit_code"] == 1);
   CHECK(j["max"]["x"] == 1);
   CHECK(j["max"]["channel"] == "R");
   CHECK(j["pixels_over"]["fail"] == 1);

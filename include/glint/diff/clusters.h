@@ -36,6 +36,11 @@ struct ClusterSummary {
 // The 8-connected components of `mask` (width * height bytes).
 ClusterSummary find_clusters(const std::vector<uint8_t>& mask, int width, int height);
 
+// Every component, in the order found; with `labels`, each pixel's component index
+// (-1 where the mask is not set), width * height entries.
+std::vector<PixelCluster> label_clusters(const std::vector<uint8_t>& mask, int width, int height,
+                                         std::vector<int32_t>* labels = nullptr);
+
 // The mask of pixels "over" an absolute/relative threshold in any of `channels` (names,
 // each present in both images of equal size), with diff_images.h's exact definition of
 // "over" (d > abs and, when rel > 0, d / mean magnitude > rel); a NaN or infinity on either
