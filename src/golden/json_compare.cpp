@@ -89,6 +89,7 @@ struct Walker {
     }
     if (g.is_object()) {
       for (auto it = g.begin(); it != g.end(); ++it) {
+        if (tolerance.ignore.count(it.key())) continue;
         const std::string p = pointer + "/" + escape(it.key());
         if (!c.contains(it.key()))
           note(p, "missing in new");
@@ -96,7 +97,8 @@ struct Walker {
           walk(it.value(), c.at(it.key()), p, it.key());
       }
       for (auto it = c.begin(); it != c.end(); ++it)
-        if (!g.contains(it.key())) note(pointer + "/" + escape(it.key()), "only in new");
+        if (!g.contains(it.key()) && !tolerance.ignore.count(it.key()))
+          note(pointer + "/" + escape(it.key()), "only in new");
     } else if (g.is_array()) {
       if (integer_list(g) && integer_list(c) && !(g.empty() && c.empty())) {
         compare_ids(g, c, pointer);

@@ -87,7 +87,13 @@ struct Reader {
     require_object(j, place);
     json plain = json::object();
     for (auto it = j.begin(); it != j.end(); ++it) {
-      if (it.key() == "fields") {
+      if (it.key() == "ignore") {
+        if (!it.value().is_array()) fail(place + "/ignore", "expected an array of keys");
+        for (const auto& k : it.value()) {
+          if (!k.is_string()) fail(place + "/ignore", "expected an array of keys");
+          t.ignore.insert(k.get<std::string>());
+        }
+      } else if (it.key() == "fields") {
         require_object(it.value(), place + "/fields");
         for (auto f = it.value().begin(); f != it.value().end(); ++f) {
           const auto old = t.fields.count(f.key()) ? t.fields.at(f.key()) : t.number;
@@ -205,7 +211,8 @@ nlohmann::json to_json(const GoldenTolerances& t) {
               {"json",
                {{"abs", threshold_json(t.json.number.abs)},
                 {"rel", threshold_json(t.json.number.rel)},
-                {"fields", fields}}}};
+                {"fields", fields},
+                {"ignore", t.json.ignore}}}};
   if (t.structure.enabled())
     out["structure"] = {{"max_cluster", t.structure.max_cluster},
                         {"highlight_fail", t.structure.highlight_fail},

@@ -140,3 +140,15 @@ TEST_CASE("many differences are all counted, only the first ones listed") {
   CHECK(d.differences.size() == size_t(glint::JsonDiff::kMaxListed));
   CHECK(d.differences[0] == "/0/id: integer differs: golden 0, new 1");
 }
+
+TEST_CASE("ignored keys are not compared, at any depth, on either side") {
+  JsonTolerance t = tight();
+  t.ignore = {"visited"};
+  json b = projectors();
+  b[0]["visited"] = 41;  // glint's walk counter: a port need not match it
+  b[1].erase("visited");
+  CHECK(compare_json(projectors(), b, t).equal);
+  CHECK_FALSE(compare_json(projectors(), b, tight()).equal);
+  b[0]["triangles"][0] = 4;  // everything else still is
+  CHECK_FALSE(compare_json(projectors(), b, t).equal);
+}

@@ -16,12 +16,14 @@
 //    covers values near zero, rel covers large ones). The tolerance is looked up by the
 //    leaf's object key in JsonTolerance::fields (e.g. "relative_residual"), else the
 //    default. A NaN never matches anything (glint writes none; a NaN in a port is a fault).
+// Keys in JsonTolerance::ignore are skipped on both sides.
 // Places are JSON pointers ("/0/triangles/3"). Every difference is listed (up to a limit),
 // in document order, so a report shows the first one that matters. Deterministic.
 #pragma once
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,9 @@ struct NumberTolerance {
 struct JsonTolerance {
   NumberTolerance number;                         // for every float leaf without an entry below
   std::map<std::string, NumberTolerance> fields;  // by the leaf's object key
+  // Object keys not compared at all, at any depth (present or not, any value): counters of
+  // glint's own implementation that a port need not reproduce ("visited").
+  std::set<std::string> ignore;
 };
 
 struct JsonDiff {

@@ -13,7 +13,8 @@
 // max_cluster, highlight_fail, highlight_failpercent; absent = off).
 // "image" holds DiffThresholds fields by name (fail, failrel, failpercent, hardfail, warn,
 // warnrel, warnpercent, hardwarn: numbers >= 0 or the string "inf"; channels: [names];
-// allow_nonfinite: bool). "json" holds {"abs": A, "rel": R, "fields": {"KEY": {"abs", "rel"}}}
+// allow_nonfinite: bool). "json" holds {"abs": A, "rel": R, "fields": {"KEY": {"abs", "rel"}},
+// "ignore": ["KEY", ...]}
 // for the per-stage JSON documents (json_compare.h). A scene's entry overrides the default
 // field by field; a field absent everywhere keeps the built-in default below. NAME is the
 // scene file's stem (scenes/knot_gouraud.json -> "knot_gouraud"). Unknown keys are errors.
