@@ -9,9 +9,12 @@
 //     "default": {"image": {...}, "json": {...}},
 //     "scenes": {"NAME": {"image": {...}, "json": {...}}, ...}
 //   }
+// "structure" holds the checks that a pixel count cannot make (StructureTolerances below:
+// max_cluster, highlight_fail, highlight_failpercent; absent = off).
 // "image" holds DiffThresholds fields by name (fail, failrel, failpercent, hardfail, warn,
 // warnrel, warnpercent, hardwarn: numbers >= 0 or the string "inf"; channels: [names];
-// allow_nonfinite: bool). "json" holds {"abs": A, "rel": R, "fields": {"KEY": {"abs", "rel"}}}
+// allow_nonfinite: bool). "json" holds {"abs": A, "rel": R, "fields": {"KEY": {"abs", "rel"}},
+// "ignore": ["KEY", ...]}
 // for the per-stage JSON documents (json_compare.h). A scene's entry overrides the default
 // field by field; a field absent everywhere keeps the built-in default below. NAME is the
 // scene file's stem (scenes/knot_gouraud.json -> "knot_gouraud"). Unknown keys are errors.
@@ -27,6 +30,20 @@
 #include "glint/golden/json_compare.h"
 
 namespace glint {
+
+// Structural checks of an image comparison (docs/porting.md, tier 3). Both are off by
+// default: the same build is judged bit for bit anyway.
+struct StructureTolerances {
+  // The largest 8-connected component of pixels over image.fail (diff/clusters.h) may hold
+  // at most this many pixels; more fails, whatever image.failpercent allows. 0 = off.
+  int64_t max_cluster = 0;
+  // Inside the golden's highlight coverage (GOLDEN/NAME/highlight.exr, coverage > 0), a
+  // pixel is over when a value differs by more than highlight_fail; more than
+  // highlight_failpercent % of the covered pixels over fails. highlight_fail < 0 = off.
+  double highlight_fail = -1;
+  double highlight_failpercent = 0;
+  bool enabled() const { return max_cluster > 0 || highlight_fail >= 0; }
+};
 
 struct GoldenTolerances {
   // Built-in default: same-binary output is bit-identical, so the image may differ by no
@@ -45,6 +62,7 @@ struct GoldenTolerances {
     t.number = {1e-9, 1e-9};
     return t;
   }();
+  StructureTolerances structure;
 };
 
 struct GoldenManifest {
