@@ -9,10 +9,12 @@ namespace glint {
 
 namespace {
 
-// The 17 knots (R, G, B) of OpenImageIO 2.4's "inferno" (ImageBufAlgo::color_map): matplotlib's
-// inferno (CC0, by Nathaniel Smith and Stefan van der Walt) as OpenImageIO linearised and
-// decimated it. Read back from OpenImageIO at x = k / 16, where its interpolation returns the
-// knots exactly; glint's heat maps were drawn with it and stay the same to the bit.
+// The 17 knots (R, G, B) of the "inferno" colour map: matplotlib's inferno (CC0, by Nathaniel
+// Smith and Stefan van der Walt; Debian's python3-matplotlib, _cm_listed.py) at entries
+// 0, 16, ..., 240 and 255, sRGB-decoded to linear and written to 6 digits. That is the table
+// OpenImageIO 2.4's ImageBufAlgo::color_map("inferno") interpolates, which glint's heat maps
+// were drawn with before; its last digit is kept where it rounds differently (knots 9 and 12),
+// so the heat maps stay the same to the bit.
 constexpr float kInferno[17][3] = {
     {0.000113f, 0.000036f, 0.001073f}, {0.003275f, 0.002178f, 0.017634f},
     {0.015183f, 0.003697f, 0.068760f}, {0.046307f, 0.002834f, 0.130327f},
