@@ -46,7 +46,10 @@ for f in cut.exr cut.png text.png claims-20000.png fifo.png /dev/zero; do
   esac
   expect 2 "$(basename "$path"): $why" render "$dir/scene.json" -o "$dir/out.exr"
   [ "$(wc -l <<<"$out")" -eq 1 ] || fail "texture $f: more than one line: $out"
-  expect 4 "^FILE ERROR: .*$(basename "$path"): $why" diff "$dir/good.exr" "$path"
+  # Against a file of the same kind: glint diff refuses a PNG against an EXR before reading.
+  ref=$dir/good.exr
+  case "$path" in *.png) ref=$dir/good.png ;; esac
+  expect 4 "^FILE ERROR: .*$(basename "$path"): $why" diff "$ref" "$path"
 done
 [ ! -e "$dir/out.exr" ] || fail "a failed render wrote its output"
 echo "bad images: one line each, exit 2 (texture) and 4 (diff)"
