@@ -27,3 +27,33 @@ if(allocation_tests)
   doctest_discover_tests(test_allocations TEST_PREFIX "allocations: "
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
+
+# The named stability suite (issue 19; docs/stability.md lists every case). Not a module, so
+# registered here: test_stability links the whole library chain. Its precision cases compare
+# the base pass with the reference's float arithmetic against the same pass in double: the
+# object library below builds src/shading/phong_pixel_shader.cpp a second time with
+# GLINT_BASE_PASS_DOUBLE (its class then has another name, surface_shaders.h), together with
+# the harness that draws with it (tests/stability/base_pass.cpp, also built plain).
+file(GLOB stability_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/stability/*_test.cpp)
+if(stability_tests)
+  add_library(stability_base_pass_double OBJECT
+    ${PROJECT_SOURCE_DIR}/src/shading/phong_pixel_shader.cpp
+    ${PROJECT_SOURCE_DIR}/tests/stability/base_pass.cpp)
+  target_compile_definitions(stability_base_pass_double PRIVATE GLINT_BASE_PASS_DOUBLE)
+  target_include_directories(stability_base_pass_double PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(stability_base_pass_double PRIVATE glint_render)
+  add_executable(test_stability ${stability_tests} ${PROJECT_SOURCE_DIR}/tests/stability/base_pass.cpp
+    ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp $<TARGET_OBJECTS:stability_base_pass_double>)
+  set_target_properties(test_stability PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_include_directories(test_stability PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(test_stability PRIVATE glint_render glint_diff doctest::doctest
+    glint_large_pages)
+  target_compile_definitions(test_stability PRIVATE
+    GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLINT_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  doctest_discover_tests(test_stability TEST_PREFIX "stability: "
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  # The page and the suite name the same cases (tests/stability/page_matches_suite.sh).
+  add_test(NAME "stability page: docs/stability.md lists exactly the suite's cases"
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/stability/page_matches_suite.sh
+                   $<TARGET_FILE:test_stability> ${PROJECT_SOURCE_DIR}/docs/stability.md)
+endif()

@@ -87,8 +87,12 @@ int clip_polygon(int plane, GuardBand g, int nvar, const ClipVertex* in, int n, 
       const double di = da >= 0 ? da : db;
       const double dout = da >= 0 ? db : da;
       const double t = di / (di - dout);  // in [0, 1): di >= 0 > dout
+      // Both weights computed, not 1 - t: near the outside vertex (t = 1 - 1e-30, a vertex at
+      // w = 1e-30 just behind the near plane) 1 - t rounds to 0 and the point would collapse
+      // onto the outside vertex, drawing pixels outside the clipped triangle.
+      const double s = -dout / (di - dout);
       ClipVertex& c = out[m++];
-      for (int k = 0; k < 4; ++k) c.p[k] = inside.p[k] + t * (outside.p[k] - inside.p[k]);
+      for (int k = 0; k < 4; ++k) c.p[k] = s * inside.p[k] + t * outside.p[k];
       for (int k = 0; k < nvar; ++k)
         c.v[k] = float(double(inside.v[k]) + t * (double(outside.v[k]) - double(inside.v[k])));
       c.original = -1;

@@ -59,6 +59,14 @@ class GouraudVertexShader final : public raster::VertexShader {
   const SurfaceUniforms& uniforms_;
 };
 
+// GLINT_BASE_PASS_DOUBLE: a compile definition for the precision study alone (tests/stability
+// builds src/shading/phong_pixel_shader.cpp a second time with it). PhongPixelShader then does
+// its per-fragment arithmetic in double (blinn_phong_in<double>) and is declared in the inline
+// namespace base_pass_double, so that both variants link into one test program side by side.
+// The library and glint never define it.
+#if defined(GLINT_BASE_PASS_DOUBLE)
+inline namespace base_pass_double {
+#endif
 // Per-pixel blinn_phong. On x86-64 it shades four fragments at once from the SoA varyings
 // (SSE2: the same IEEE operations, in the same order, lane by lane, and the same std::pow
 // call per lit fragment, skipped where k_s = 0 makes its product exactly k_s), so its output
@@ -73,6 +81,9 @@ class PhongPixelShader final : public raster::PixelShader {
  private:
   const SurfaceUniforms& u_;
 };
+#if defined(GLINT_BASE_PASS_DOUBLE)
+}  // namespace base_pass_double
+#endif
 
 class CartoonPixelShader final : public raster::PixelShader {
  public:

@@ -1,0 +1,150 @@
+// PhongPixelShader (surface_shaders.h): per-pixel Blinn-Phong, by the lane kernel
+// (phong_soa_kernel.inc) four or eight fragments at once, or by blinn_phong one at a time.
+//
+// Compiled with GLINT_BASE_PASS_DOUBLE (tests/stability only, never the library glint links)
+// it evaluates the same formula in double instead: blinn_phong_in<double> on the float
+// varyings widened to double, the colour rounded to float at the end. That variant measures
+// how far the float reference is from exact arithmetic (docs/stability.md, "Precision").
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "glint/shading/surface_shaders.h"
+
+#if !defined(GLINT_BASE_PASS_DOUBLE)
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+// The AVX2 build of the Phong lane kernel needs GCC on x86-64 (its target pragma).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define GLINT_AVX2_SHADERS 1
+#include <immintrin.h>
+#else
+#define GLINT_AVX2_SHADERS 0
+#endif
+#endif
+
+namespace glint {
+
+using raster::FragmentBatch;
+using raster::kMaxVaryings;
+
+#if defined(GLINT_BASE_PASS_DOUBLE)
+
+raster::VaryingStorage PhongPixelShader::varying_storage() const {
+  return raster::VaryingStorage::kAoS;
+}
+
+void PhongPixelShader::shade_pixels(const FragmentBatch& in, glm::vec4* color,
+                                    uint8_t* keep) const {
+  for (int i = 0; i < in.count; ++i) {
+    const float* v = in.varyings + size_t(i) * kMaxVaryings;
+    const glm::dvec3 p(v[0], v[1], v[2]);
+    const glm::dvec3 n = glm::normalize(glm::dvec3(v[3], v[4], v[5]));
+    const glm::dvec3 c =
+        blinn_phong_in<double>(u_.material, u_.lights.data(), int(u_.lights.size()), u_.view, p, n);
+    color[i] = glm::vec4(glm::vec3(c), 1.0f);
+    keep[i] = 1;
+  }
+}
+
+#else
+
+#if defined(__SSE2__)
+namespace {
+
+// The lane kernel, four SSE2 lanes wide.
+namespace sse2 {
+struct Lanes {
+  using F = __m128;
+  static constexpr int kWidth = 4;
+  static F load(const float* p) { return _mm_load_ps(p); }
+  static void store(float* p, F v) { _mm_store_ps(p, v); }
+  static F set1(float x) { return _mm_set1_ps(x); }
+  static F zero() { return _mm_setzero_ps(); }
+  static F add(F a, F b) { return _mm_add_ps(a, b); }
+  static F sub(F a, F b) { return _mm_sub_ps(a, b); }
+  static F mul(F a, F b) { return _mm_mul_ps(a, b); }
+  static F div(F a, F b) { return _mm_div_ps(a, b); }
+  static F sqrt(F a) { return _mm_sqrt_ps(a); }
+  static F cmpnle(F a, F b) { return _mm_cmpnle_ps(a, b); }  // !(a <= b): true for NaN
+  static int movemask(F a) { return _mm_movemask_ps(a); }
+  static F select(F mask, F a, F b) {  // mask ? a : b
+    return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
+  }
+};
+#include "phong_soa_kernel.inc"
+}  // namespace sse2
+
+#if GLINT_AVX2_SHADERS
+// The same kernel eight AVX2 lanes wide, for CPUs that have AVX2 (best_vector_isa).
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace avx2 {
+struct Lanes {
+  using F = __m256;
+  static constexpr int kWidth = 8;
+  static F load(const float* p) { return _mm256_load_ps(p); }
+  static void store(float* p, F v) { _mm256_store_ps(p, v); }
+  static F set1(float x) { return _mm256_set1_ps(x); }
+  static F zero() { return _mm256_setzero_ps(); }
+  static F add(F a, F b) { return _mm256_add_ps(a, b); }
+  static F sub(F a, F b) { return _mm256_sub_ps(a, b); }
+  static F mul(F a, F b) { return _mm256_mul_ps(a, b); }
+  static F div(F a, F b) { return _mm256_div_ps(a, b); }
+  static F sqrt(F a) { return _mm256_sqrt_ps(a); }
+  static F cmpnle(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_NLE_UQ); }  // as cmpnleps
+  static int movemask(F a) { return _mm256_movemask_ps(a); }
+  static F select(F mask, F a, F b) { return _mm256_blendv_ps(b, a, mask); }
+};
+#include "phong_soa_kernel.inc"
+}  // namespace avx2
+#pragma GCC pop_options
+#endif
+
+void shade_phong_soa(const SurfaceUniforms& u, const FragmentBatch& in, glm::vec4* color) {
+  const float eye[3] = {float(u.view.eye.x), float(u.view.eye.y), float(u.view.eye.z)};
+  const float to_eye[3] = {float(u.view.to_eye.x), float(u.view.to_eye.y), float(u.view.to_eye.z)};
+  const ShaderLight* lights = u.lights.data();
+  const int light_count = int(u.lights.size());
+#if GLINT_AVX2_SHADERS
+  if (in.isa == VectorIsa::kAvx2)
+    return avx2::shade(u.material, lights, light_count, u.view.orthographic, eye, to_eye, in,
+                       color);
+#endif
+  sse2::shade(u.material, lights, light_count, u.view.orthographic, eye, to_eye, in, color);
+}
+
+}  // namespace
+#endif
+
+raster::VaryingStorage PhongPixelShader::varying_storage() const {
+#if defined(__SSE2__)
+  return raster::VaryingStorage::kSoA;
+#else
+  return raster::VaryingStorage::kAoS;
+#endif
+}
+
+void PhongPixelShader::shade_pixels(const FragmentBatch& in, glm::vec4* color,
+                                    uint8_t* keep) const {
+#if defined(__SSE2__)
+  if (in.varyings_soa) {
+    shade_phong_soa(u_, in, color);
+    for (int i = 0; i < in.count; ++i) keep[i] = 1;
+    return;
+  }
+#endif
+  for (int i = 0; i < in.count; ++i) {
+    const float* v = in.varyings + size_t(i) * kMaxVaryings;
+    const glm::vec3 c =
+        blinn_phong(u_.material, u_.lights.data(), int(u_.lights.size()), u_.view,
+                    glm::vec3(v[0], v[1], v[2]), glm::normalize(glm::vec3(v[3], v[4], v[5])));
+    color[i] = glm::vec4(c, 1.0f);
+    keep[i] = 1;
+  }
+}
+
+#endif  // GLINT_BASE_PASS_DOUBLE
+
+}  // namespace glint
