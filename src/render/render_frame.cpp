@@ -23,6 +23,7 @@
 #include "glint/mesh/procedural.h"
 #include "glint/raster/fixed_point.h"
 #include "glint/render/camera.h"
+#include "glint/render/precision.h"
 #include "glint/shading/highlight_shaders.h"
 #include "glint/shading/highlight_textures.h"
 #include "glint/shading/surface_shaders.h"
@@ -216,6 +217,7 @@ PreparedScene prepare_scene(const Scene& scene, ThreadPool& pool) {
     prepared.mesh = load_mesh(scene.mesh.file, &prepared.load_report);
   }
   prepared.load_ms = ms_since(t0);
+  check_float_precision(scene, prepared.mesh);  // far from the origin: refuse, not garbage
   if (scene.highlights) prepared.highlights = prepare_highlights(scene, prepared.mesh, pool);
   if (prepared.highlights) {
     const auto& h = *prepared.highlights;

@@ -138,32 +138,48 @@ TEST_CASE("lighting: shininess 1 and 1e4: the closed form within float's bound")
 }
 
 TEST_CASE("lighting: threshold s_t at 0 and 1 - 1e-7 sizes the projector, 1 is an error") {
+  // The highlight API takes s_t in [0, 1); the scene format caps it at 0.999999.
+  const ProceduralMesh pm = uv_sphere(1.0, 48, 24);
+  const Chain c = analyse(pm.mesh);
+  const auto points = points_of(c.mesh, c.frames, directional(glm::dvec3(0.3, 0.4, 1)),
+                                orthographic(glm::dvec3(0, 0, 1)));
+  REQUIRE(points.size() == 1);
   double half[2] = {0, 0};
   int k = 0;
-  for (const char* threshold : {"0", "0.9999999"}) {
-    const Rendered r = render_text(
-        sphere_scene(R"([{"type": "directional", "direction": [0.3, 0.4, 1]}])", R"({"ks": 0})",
-                     std::string(R"({"threshold": )") + threshold + "}"));
-    REQUIRE(image_finite(r.result.image));
-    REQUIRE(r.result.projectors.size() == 1);
-    const highlight::Projector& p = r.result.projectors[0].projector;
+  for (const double s : {0.0, 1 - 1e-7}) {
+    highlight::ProjectorParams params;
+    params.threshold = s;
+    highlight::validate_projector_params(params, "stability", "projector");
+    const highlight::Projector p = highlight::make_projector(points[0], params);
     REQUIRE(projector_finite(p));
+    // Eq. 9 maps the point to the texture's centre and right + half_right to its edge.
+    const glm::dmat4 m = highlight::projector_clip_from_object(p);
+    const glm::dvec2 centre = highlight::projector_texcoord(m, p.centre);
+    const glm::dvec2 edge = highlight::projector_texcoord(m, p.centre + p.half_right * p.right);
+    CHECK(std::abs(centre.x - 0.5) < 1e-12);
+    CHECK(std::abs(edge.x - 1.0) < 1e-9);
     half[k++] = p.half_right;
   }
   // The same point, the same rho: the half-sizes are in the ratio sqrt(1 - s^2) of eq. 8.
-  const double s = 0.9999999;
+  const double s = 1 - 1e-7;
   const double ratio = half[1] / half[0], expected = std::sqrt(1 - s * s);
-  STABILITY_FIGURE("threshold: half-size ratio %.6g, sqrt(1 - s^2) = %.6g (relative %.2g)", ratio,
-                   expected, std::abs(ratio / expected - 1));
-  CHECK(std::abs(ratio / expected - 1) < 1e-9);
-  bool thrown = false;
-  try {
-    render_text(sphere_scene("[{}]", "{}", R"({"threshold": 1})"));
-  } catch (const InputError& e) {
-    thrown = true;
-    CHECK(std::string(e.what()).find("threshold") != std::string::npos);
-  }
-  CHECK(thrown);
+  STABILITY_FIGURE("threshold 1 - 1e-7: half-size ratio %.6g, sqrt(1 - s^2) = %.6g (relative %.2g)",
+                   ratio, expected, std::abs(ratio / expected - 1));
+  CHECK(std::abs(ratio / expected - 1) < 1e-12);
+  // Through a whole frame at the scene format's largest threshold: finite, one projector.
+  const Rendered r =
+      render_text(sphere_scene(R"([{"type": "directional", "direction": [0.3, 0.4, 1]}])",
+                               R"({"ks": 0})", R"({"threshold": 0.999999})"));
+  REQUIRE(image_finite(r.result.image));
+  REQUIRE(r.result.projectors.size() == 1);
+  CHECK(projector_finite(r.result.projectors[0].projector));
+  // s_t = 1: a region of zero size. Invalid, and said so, in the API and in a scene.
+  highlight::ProjectorParams one;
+  one.threshold = 1.0;
+  CHECK_THROWS_WITH_AS(highlight::validate_projector_params(one, "stability", "projector"),
+                       doctest::Contains("threshold"), InputError);
+  CHECK_THROWS_WITH_AS(render_text(sphere_scene("[{}]", "{}", R"({"threshold": 1})")),
+                       doctest::Contains("/highlights/threshold"), InputError);
 }
 
 TEST_CASE("lighting: a light colour of 0: the ambient image, the highlight only by its alpha") {
@@ -216,7 +232,12 @@ TEST_CASE("lighting: 64 lights: the same as one light 64 times as bright, 64 equ
   CHECK(same);
   // The base pass sums 64 terms of 1/64 (exact scalings) instead of one: rounding only.
   // (The highlights: 64 textures of tint 1/64 added, against one of tint 1.)
-  const double e = max_abs_difference(a.result.image, b.result.image);
+  double e = 0;  // RGB (alpha: each additive highlight adds its own coverage)
+  const Image &ia = a.result.image, &ib = b.result.image;
+  for (int y = 0; y < ia.height; ++y)
+    for (int x = 0; x < ia.width; ++x)
+      for (int ch = 0; ch < 3; ++ch)
+        e = std::max(e, std::abs(double(ia.at(x, y, ch)) - double(ib.at(x, y, ch))));
   STABILITY_FIGURE("64 lights: max difference %.3g from one light of 64 times the colour", e);
   CHECK(e < 1e-5);
 }
