@@ -138,16 +138,17 @@ struct Objective {
 };
 
 // Newton ascent with a finite-difference Hessian and backtracking; falls back to a bounded
-// gradient step where the Hessian is not negative definite. Unconstrained: the caller applies
-// the barycentric test to the result, so a maximum outside the triangle is left to the
-// neighbour that holds it.
+// gradient step where the Hessian is not negative definite. Where the gradient vanishes but
+// the Hessian is not negative definite (a saddle or a minimum of N^.H^, where the linear
+// solution can land: tests/stability, "saddle") it leaves along the direction of largest
+// curvature instead of stopping there. Unconstrained: the caller applies the barycentric test
+// to the result, so a maximum outside the triangle is left to the neighbour that holds it.
 void refine_exact(const Objective& obj, int iterations, double* alpha, double* beta) {
   double a = *alpha, b = *beta;
   glm::dvec2 g;
   double f = obj.value(a, b, &g);
   for (int it = 0; it < iterations; ++it) {
     const double gn = glm::length(g);
-    if (!(gn > 1e-15)) break;
     const double step_h = 1e-6;
     glm::dvec2 ga, gb;
     obj.value(a + step_h, b, &ga);
@@ -159,7 +160,15 @@ void refine_exact(const Objective& obj, int iterations, double* alpha, double* b
     const double hab = 0.5 * ((ga.y - gam.y) + (gb.x - gbm.x)) / (2 * step_h);
     const double det = haa * hbb - hab * hab;
     glm::dvec2 step;
-    if (haa < 0 && det > 0) {
+    if (!(gn > 1e-15)) {
+      // No slope: a maximum unless some direction curves upwards.
+      const double largest = 0.5 * (haa + hbb) + std::hypot(0.5 * (haa - hbb), hab);
+      if (!(largest > 0)) break;
+      const glm::dvec2 v1(hab, largest - haa), v2(largest - hbb, hab);
+      const glm::dvec2 v = glm::dot(v1, v1) >= glm::dot(v2, v2) ? v1 : v2;
+      if (!(glm::length(v) > 0)) break;
+      step = v / glm::length(v) * 0.1;
+    } else if (haa < 0 && det > 0) {
       step = glm::dvec2(-(hbb * g.x - hab * g.y) / det, -(-hab * g.x + haa * g.y) / det);
     } else {
       step = g / gn * 0.1;

@@ -140,3 +140,109 @@ TEST_CASE("solver: maximum exactly on an edge shared by two triangles: one point
   CHECK(error < 2e-3);
   CHECK(exact_error < 1e-9);
 }
+
+namespace {
+
+// The exact solve's objective (specular_points.cpp, Objective): N^.H^ of the interpolated
+// render normals and the interpolated vertex halfway vectors, at barycentrics (a, b).
+double objective(const std::array<glm::dvec3, 3>& n, const std::array<glm::dvec3, 3>& h, double a,
+                 double b) {
+  const glm::dvec3 N = a * n[0] + b * n[1] + (1 - a - b) * n[2];
+  const glm::dvec3 H = a * h[0] + b * h[1] + (1 - a - b) * h[2];
+  return glm::dot(glm::normalize(N), glm::normalize(H));
+}
+
+}  // namespace
+
+TEST_CASE("solver: the exact solve started at a saddle point of N^.H^ reports no point there") {
+  // A triangle symmetric about the plane x = 0 (vertex 1 mirrors vertex 0, vertex 2 on the
+  // plane), so the least-squares solution of eq. 6 lies on the mirror line a = b and N^.H^
+  // has no slope across it. The halfway vector of vertex 2 (angle b2 in the plane) is
+  // solved for by bisection so that the slope along the line vanishes there too, to the last
+  // bit: the Newton start is a critical point with N^ != H^, a minimum along the line and a
+  // maximum across it.
+  auto in_plane = [](double x, double angle) {
+    const double c = std::sqrt(1 - x * x);
+    return glm::dvec3(x, c * std::sin(angle), c * std::cos(angle));
+  };
+  const glm::dvec3 n0 = in_plane(0.2, -1.0), h0 = in_plane(0.4, -1.0);
+  const std::array<glm::dvec3, 3> n = {n0, glm::dvec3(-n0.x, n0.y, n0.z), in_plane(0, 1.0)};
+
+  // d/dt of N^.H^ along the mirror line (a = b = t) at eq. 6's least-squares t, analytic.
+  auto slope_at_solution = [&](double b2) {
+    const glm::dvec3 h2 = in_plane(0, b2), h0m(-h0.x, h0.y, h0.z), n0m(-n0.x, n0.y, n0.z);
+    const glm::dvec3 d2 = n[2] - h2, u = (n0 - h0) + (n0m - h0m) - 2.0 * d2;
+    const double t = -glm::dot(d2, u) / glm::dot(u, u);  // min |d2 + t u|
+    const glm::dvec3 N = t * (n0 + n0m) + (1 - 2 * t) * n[2], dN = n0 + n0m - 2.0 * n[2];
+    const glm::dvec3 H = t * (h0 + h0m) + (1 - 2 * t) * h2, dH = h0 + h0m - 2.0 * h2;
+    const double ln = glm::length(N), lh = glm::length(H), f = glm::dot(N, H) / (ln * lh);
+    return (glm::dot(dN, H) + glm::dot(N, dH)) / (ln * lh) -
+           f * (glm::dot(N, dN) / (ln * ln) + glm::dot(H, dH) / (lh * lh));
+  };
+  double lo = 0.7, hi = 0.9;  // the slope changes sign in between (near 0.7942)
+  REQUIRE((slope_at_solution(lo) > 0) != (slope_at_solution(hi) > 0));
+  for (int i = 0; i < 200 && lo < hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid == lo || mid == hi) break;
+    ((slope_at_solution(mid) > 0) == (slope_at_solution(lo) > 0) ? lo : hi) = mid;
+  }
+  // 129 starts: b2 and its neighbours up to 64 ulps away, each a saddle to rounding (the
+  // slope left is ~1e-15, sometimes exactly 0, where Newton has no gradient to follow).
+  int starts = 0, spurious = 0, to_maximum = 0, none = 0;
+  double worst_slope = 0;
+  for (int k = -64; k <= 64; ++k) {
+    double b2 = lo;
+    for (int j = 0; j < std::abs(k); ++j) b2 = std::nextafter(b2, k > 0 ? 1.0 : 0.0);
+    const std::array<glm::dvec3, 3> h = {h0, glm::dvec3(-h0.x, h0.y, h0.z), in_plane(0, b2)};
+    // Any unit H_i with H_i.V > 0 comes from an orthographic eye V and a point light at P:
+    // the vertex at P - 10 d_i with d_i = 2 (H_i.V) H_i - V (V mirrored about H_i) sees the
+    // light along d_i, so normalize(d_i + V) = H_i. V near the halfway vector at the start,
+    // so that the point faces both the eye and the light.
+    const glm::dvec3 V = glm::normalize(0.3848 * (h[0] + h[1]) + (1 - 2 * 0.3848) * h[2]);
+    const glm::dvec3 P(0, 0, 10);
+    std::vector<glm::dvec3> positions;
+    for (int i = 0; i < 3; ++i) {
+      REQUIRE(glm::dot(h[i], V) > 0);
+      positions.push_back(P - 10.0 * (2 * glm::dot(h[i], V) * h[i] - V));
+    }
+    TriangleMesh m = mesh_of(positions, {{0, 1, 2}}, "saddle start");
+    m.normals = {n[0], n[1], n[2]};
+    highlight::ObjectLight light;
+    light.kind = highlight::LightKind::kPoint;
+    light.position = P;
+    for (int i = 0; i < 3; ++i)
+      REQUIRE(glm::distance(highlight::halfway_at(light, orthographic(V), positions[i]), h[i]) <
+              1e-12);
+    // The linear solution: the start, at the saddle.
+    const auto linear = points_of(m, flat_frames(3), light, orthographic(V));
+    REQUIRE(linear.size() == 1);
+    const double a = linear[0].alpha, b = linear[0].beta, e = 1e-4;
+    const double f0 = objective(n, h, a, b);
+    const double along = objective(n, h, a + e, b + e) + objective(n, h, a - e, b - e) - 2 * f0;
+    const double across = objective(n, h, a + e, b - e) + objective(n, h, a - e, b + e) - 2 * f0;
+    REQUIRE(std::abs(a - b) < 1e-12);
+    REQUIRE(along > 0);   // a minimum along the mirror line ...
+    REQUIRE(across < 0);  // ... and a maximum across it: a saddle
+    worst_slope = std::max(worst_slope, std::abs(slope_at_solution(b2)));
+    ++starts;
+    // The exact solve must not stop there: either no point, or one uphill of the saddle.
+    highlight::SpecularPointOptions exact;
+    exact.solve = highlight::SpecularSolve::kExact;
+    const auto refined = points_of(m, flat_frames(3), light, orthographic(V), exact);
+    REQUIRE(refined.size() <= 1);
+    if (refined.empty()) ++none;
+    for (const auto& p : refined) {
+      REQUIRE(point_finite(p));
+      if (objective(n, h, p.alpha, p.beta) - f0 > 1e-9)
+        ++to_maximum;
+      else
+        ++spurious;
+    }
+  }
+  STABILITY_FIGURE(
+      "saddle starts: %d (N^.H^ = 1 - 2.5e-4 there, slope up to %.2g): %d left "
+      "for the maximum in the triangle, %d for one outside it, %d stayed",
+      starts, worst_slope, to_maximum, none, spurious);
+  CHECK(worst_slope < 1e-13);
+  CHECK(spurious == 0);
+}
