@@ -12,6 +12,7 @@
 #include "glint/image/load_texture.h"
 #include "glint/mesh/procedural.h"
 #include "glint/render/camera.h"
+#include "glint/render/precision.h"
 #include "glint/render/render_frame.h"
 #include "glint/shading/highlight_textures.h"
 #include "render/frame_stages.h"
@@ -95,6 +96,7 @@ PreparedScene prepare_scene(const Scene& scene, ThreadPool& pool) {
     prepared.mesh = load_mesh(scene.mesh.file, &prepared.load_report);
   }
   prepared.load_ms = ms_since(t0);
+  check_float_precision(scene, prepared.mesh);  // far from the origin: refuse, not garbage
   if (scene.highlights) prepared.highlights = prepare_highlights(scene, prepared.mesh, pool);
   if (prepared.highlights) {
     const auto& h = *prepared.highlights;
