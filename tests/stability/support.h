@@ -133,7 +133,7 @@ inline Rendered render_text(const std::string& text, const std::vector<std::stri
   ThreadPool pool(threads);
   const PreparedScene prepared = prepare_scene(r.scene, pool);
   FrameRequest request;
-  request.aovs = aovs;
+  request.aovs = parse_aovs(aovs);
   r.result = render_frame(r.scene, prepared, request, pool);
   return r;
 }
