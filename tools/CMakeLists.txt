@@ -55,3 +55,31 @@ else()
   target_link_libraries(llvmpipe_bench PRIVATE glint_mesh glint_core OpenGL::OpenGL OpenGL::EGL
     OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json glm::glm)
 endif()
+
+# glint-gl: the GLSL port (OpenGL 4.5 core over EGL; docs/porting.md). It shares scene
+# loading, the prepared scene and each frame's projectors with glint (glint_render) and draws
+# everything itself: build/glint-gl. Each port bug the goldens must catch is built in as a
+# fault executable of its own, build/faults/glint-gl-<fault> (a compile definition, no run-time
+# hook), the way tests/golden/fault builds glint with one.
+if(TARGET OpenGL::OpenGL AND TARGET OpenGL::EGL)
+  set(glint_gl_sources glint_gl/main.cpp glint_gl/egl_context.cpp glint_gl/port_renderer.cpp
+    glint_gl/port_projector.cpp)
+  function(glint_gl_executable name)
+    add_executable(${name} ${glint_gl_sources})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE GL_GLEXT_PROTOTYPES ${ARGN})
+    target_link_libraries(${name} PRIVATE glint_render glint_scene glint_image glint_core
+      OpenGL::OpenGL OpenGL::EGL nlohmann_json::nlohmann_json glm::glm glint_large_pages)
+  endfunction()
+  glint_gl_executable(glint-gl)
+  set_target_properties(glint-gl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  set(GLINT_GL_FAULTS half_pixel depth_range texel_centre noperspective v_not_flipped
+    swap_frame half_width pass_order)
+  foreach(fault ${GLINT_GL_FAULTS})
+    string(TOUPPER ${fault} upper)
+    glint_gl_executable(glint-gl-${fault} GLINT_GL_FAULT_${upper})
+    set_target_properties(glint-gl-${fault} PROPERTIES
+      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/faults EXCLUDE_FROM_ALL FALSE)
+  endforeach()
+  set(GLINT_GL_FAULTS ${GLINT_GL_FAULTS} PARENT_SCOPE)
+endif()

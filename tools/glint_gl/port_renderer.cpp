@@ -1,0 +1,428 @@
+// glint_gl/port_renderer.cpp -- GL objects, the frame's matrices, the draws (see the header).
+#include "glint_gl/port_renderer.h"
+
+#include <GL/glcorearb.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include "glint_gl/port_projector.h"
+#include "glint_gl/shaders.h"
+
+namespace glint_gl {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+uint32_t compile(EglContext& gl, GLenum stage, const std::string& source) {
+  const GLuint shader = glCreateShader(stage);
+  const char* text = source.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    char log[4096] = {};
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    glDeleteShader(shader);
+    gl.errors_.clear();  // the compile log says more than the debug messages
+    throw GlError(std::string("GLSL compile failed: ") + log);
+  }
+  return shader;
+}
+
+// The fault builds' GLSL switches (compile definitions of the fault executables, never a
+// run-time option).
+const char* const kFaultDefines =
+    ""
+#ifdef GLINT_GL_FAULT_NOPERSPECTIVE
+    "#define FAULT_NOPERSPECTIVE\n"
+#endif
+#ifdef GLINT_GL_FAULT_V_NOT_FLIPPED
+    "#define FAULT_V_NOT_FLIPPED\n"
+#endif
+#ifdef GLINT_GL_FAULT_TEXEL_CENTRE
+    "#define FAULT_TEXEL_CENTRE\n"
+#endif
+    ;
+
+uint32_t link(EglContext& gl, const std::string& vertex, const std::string& fragment) {
+  const std::string head = std::string("#version 450 core\n") + kFaultDefines;
+  const GLuint vs = compile(gl, GL_VERTEX_SHADER, head + vertex);
+  const GLuint fs = compile(gl, GL_FRAGMENT_SHADER, head + fragment);
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = GL_FALSE;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    char log[4096] = {};
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    glDeleteProgram(program);
+    gl.errors_.clear();
+    throw GlError(std::string("GLSL link failed: ") + log);
+  }
+  gl.check("linking a program");
+  return program;
+}
+
+GLint at(uint32_t program, const char* name) { return glGetUniformLocation(program, name); }
+
+// The port's own frame matrices (glint: render/camera.h), in double.
+glm::dmat4 world_from_object(const glint::ObjectTransform& t, const glint::Animation& a,
+                             int frame) {
+  glm::dmat4 m = glm::translate(glm::dmat4(1.0), t.translate);
+  const double spin = a.degrees_per_frame * frame;
+  if (spin != 0.0) m = glm::rotate(m, glm::radians(spin), a.axis);
+  if (t.rotate_degrees != 0.0) m = glm::rotate(m, glm::radians(t.rotate_degrees), t.rotate_axis);
+  return glm::scale(m, glm::dvec3(t.scale));
+}
+
+glm::dmat4 clip_from_world(const glint::CameraDesc& c, int width, int height) {
+  const double aspect = double(width) / double(height);
+  const glm::dmat4 view = glm::lookAtRH(c.position, c.target, c.up);
+  if (c.projection == glint::Projection::kPerspective)
+    return glm::perspectiveRH_ZO(glm::radians(c.fov_y_degrees), aspect, c.near, c.far) * view;
+  const double h = 0.5 * c.ortho_height, w = h * aspect;
+  return glm::orthoRH_ZO(-w, w, -h, h, c.near, c.far) * view;
+}
+
+}  // namespace
+
+void check_supported(const glint::Scene& scene) {
+  const auto lacks = [&](const std::string& feature) {
+    return Unsupported(scene.path.string() + ": the port does not support " + feature);
+  };
+  if (scene.lights.size() > size_t(kMaxLights))
+    throw lacks("more than " + std::to_string(kMaxLights) + " lights");
+  if (scene.material.ramp.thresholds.size() > size_t(kMaxRampLevels))
+    throw lacks("a cartoon ramp of more than " + std::to_string(kMaxRampLevels) + " thresholds");
+}
+
+PortRenderer::PortRenderer(EglContext& gl, const glint::Scene& scene,
+                           const glint::PreparedScene& prepared)
+    : gl_(gl), scene_(scene), prepared_(prepared) {
+  check_supported(scene);
+  const glint::TriangleMesh& mesh = prepared.mesh;
+  const glint::ShadingModel model = scene.material.model;
+  const std::string lighting = kLightingGlsl;
+  const std::string clip = kClipPosition;
+  if (model == glint::ShadingModel::kGouraud)
+    program_ = link(gl, clip + lighting + kGouraudVertex, kGouraudFragment);
+  else if (model == glint::ShadingModel::kCartoon)
+    program_ = link(gl, clip + kSurfaceVertex, lighting + kCartoonFragment);
+  else
+    program_ = link(gl, clip + kSurfaceVertex, lighting + kPhongFragment);
+  resolve_program_ = link(gl, kFullScreenVertex, kResolveFragment);
+  if (scene.highlights) {
+    highlight_program_ = link(gl, clip + kHighlightVertex, kHighlightFragment);
+    // The highlight texture as glint prepared it: linear, premultiplied RGBA, row 0 at the
+    // top, which is GL's t = 0 row as uploaded; eq. 9's v = 0 is that top row.
+    const glint::raster::Texture& t = prepared.highlights->texture;
+    std::vector<float> texels(size_t(t.width) * size_t(t.height) * 4);
+    for (size_t i = 0; i < size_t(t.width) * size_t(t.height); ++i)
+      for (int k = 0; k < 4; ++k)
+        texels[i * 4 + size_t(k)] = t.gray.empty() ? t.texels[i][k] : t.gray[i];
+    glCreateTextures(GL_TEXTURE_2D, 1, &highlight_texture_);
+    glTextureStorage2D(highlight_texture_, 1, GL_RGBA32F, t.width, t.height);
+    glTextureSubImage2D(highlight_texture_, 0, 0, 0, t.width, t.height, GL_RGBA, GL_FLOAT,
+                        texels.data());
+    glTextureParameteri(highlight_texture_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(highlight_texture_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(highlight_texture_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glTextureParameteri(highlight_texture_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float border[4] = {0, 0, 0, 0};
+    glTextureParameterfv(highlight_texture_, GL_TEXTURE_BORDER_COLOR, border);
+    glCreateBuffers(1, &highlight_index_buffer_);
+    gl.check("creating the highlight texture");
+  }
+
+  // Interleaved float positions and normals (the GPU's float; glint converts at its vertex
+  // stage too, after a double transform).
+  std::vector<float> vertices;
+  vertices.reserve(mesh.positions.size() * 6);
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    for (int k = 0; k < 3; ++k) vertices.push_back(float(mesh.positions[i][k]));
+    for (int k = 0; k < 3; ++k) vertices.push_back(float(mesh.normals[i][k]));
+  }
+  std::vector<uint32_t> indices;
+  indices.reserve(mesh.triangles.size() * 3);
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) indices.push_back(uint32_t(t[k]));
+  index_count_ = int32_t(indices.size());
+
+  glCreateVertexArrays(1, &vao_);
+  glCreateBuffers(1, &vertex_buffer_);
+  glCreateBuffers(1, &index_buffer_);
+  glNamedBufferStorage(vertex_buffer_, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(),
+                       0);
+  glNamedBufferStorage(index_buffer_, GLsizeiptr(indices.size() * sizeof(uint32_t)), indices.data(),
+                       0);
+  glVertexArrayVertexBuffer(vao_, 0, vertex_buffer_, 0, 6 * sizeof(float));
+  glVertexArrayElementBuffer(vao_, index_buffer_);
+  for (GLuint a = 0; a < 2; ++a) {
+    glEnableVertexArrayAttrib(vao_, a);
+    glVertexArrayAttribFormat(vao_, a, 3, GL_FLOAT, GL_FALSE, a * 3 * sizeof(float));
+    glVertexArrayAttribBinding(vao_, a, 0);
+  }
+  glCreateVertexArrays(1, &empty_vao_);
+  gl.check("creating the mesh buffers");
+}
+
+PortRenderer::~PortRenderer() {
+  glDeleteProgram(program_);
+  glDeleteProgram(resolve_program_);
+  glDeleteProgram(highlight_program_);
+  glDeleteTextures(1, &highlight_texture_);
+  glDeleteBuffers(1, &highlight_index_buffer_);
+  glDeleteVertexArrays(1, &vao_);
+  glDeleteVertexArrays(1, &empty_vao_);
+  glDeleteBuffers(1, &vertex_buffer_);
+  glDeleteBuffers(1, &index_buffer_);
+  glDeleteFramebuffers(1, &fbo_);
+  glDeleteFramebuffers(1, &resolved_fbo_);
+  glDeleteTextures(1, &colour_);
+  glDeleteTextures(1, &depth_);
+  glDeleteTextures(1, &resolved_colour_);
+}
+
+void PortRenderer::ensure_targets(int width, int height) {
+  if (width == target_width_ && height == target_height_) return;
+  glDeleteFramebuffers(1, &fbo_);
+  glDeleteFramebuffers(1, &resolved_fbo_);
+  glDeleteTextures(1, &colour_);
+  glDeleteTextures(1, &depth_);
+  glDeleteTextures(1, &resolved_colour_);
+  fbo_ = resolved_fbo_ = colour_ = depth_ = resolved_colour_ = 0;
+  const int ss = scene_.image.samples;
+  glCreateTextures(GL_TEXTURE_2D, 1, &colour_);
+  glTextureStorage2D(colour_, 1, GL_RGBA32F, width * ss, height * ss);
+  glCreateTextures(GL_TEXTURE_2D, 1, &depth_);
+  glTextureStorage2D(depth_, 1, GL_DEPTH_COMPONENT32F, width * ss, height * ss);
+  glCreateFramebuffers(1, &fbo_);
+  glNamedFramebufferTexture(fbo_, GL_COLOR_ATTACHMENT0, colour_, 0);
+  glNamedFramebufferTexture(fbo_, GL_DEPTH_ATTACHMENT, depth_, 0);
+  if (glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw GlError("the RGBA32F + DEPTH32F framebuffer is incomplete");
+  if (ss > 1) {
+    glCreateTextures(GL_TEXTURE_2D, 1, &resolved_colour_);
+    glTextureStorage2D(resolved_colour_, 1, GL_RGBA32F, width, height);
+    glCreateFramebuffers(1, &resolved_fbo_);
+    glNamedFramebufferTexture(resolved_fbo_, GL_COLOR_ATTACHMENT0, resolved_colour_, 0);
+    if (glCheckNamedFramebufferStatus(resolved_fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw GlError("the resolve framebuffer is incomplete");
+  }
+  target_width_ = width;
+  target_height_ = height;
+  gl_.check("creating the frame's targets");
+}
+
+// The projector parameters of light `light` as the scene sets them (glint:
+// render_frame.cpp's light_settings): the light's own or the shared ones, and the radius
+// bound the scene chose.
+static glint::highlight::ProjectorParams light_params(const glint::Scene& scene,
+                                                      const glint::HighlightResources& res,
+                                                      size_t light) {
+  const glint::HighlightDesc& desc = *scene.highlights;
+  glint::highlight::ProjectorParams p = desc.settings.projector;
+  if (desc.light_projector[light]) p = *desc.light_projector[light];
+  if (desc.radius_bound == glint::HighlightDesc::RadiusBound::kMesh)
+    p.radius_bound = res.mesh_radius;
+  if (desc.radius_bound == glint::HighlightDesc::RadiusBound::kBall)
+    p.radius_bound = res.curvature.radius_used;
+  return p;
+}
+
+void PortRenderer::draw_highlights(
+    const std::vector<glint::highlight::HighlightProjector>& projectors,
+    const glm::vec3* light_colours) {
+  const glint::HighlightDesc& desc = *scene_.highlights;
+  const glint::TriangleMesh& mesh = prepared_.mesh;
+  // One index range per projector, its kept triangles in increasing order.
+  highlight_indices_.clear();
+  for (const auto& hp : projectors)
+    for (int32_t t : hp.triangles)
+      for (int k = 0; k < 3; ++k)
+        highlight_indices_.push_back(uint32_t(mesh.triangles[size_t(t)][size_t(k)]));
+  if (highlight_indices_.empty()) return;
+  const size_t bytes = highlight_indices_.size() * sizeof(uint32_t);
+  if (bytes > highlight_index_capacity_) {
+    glNamedBufferData(highlight_index_buffer_, GLsizeiptr(bytes), nullptr, GL_STREAM_DRAW);
+    highlight_index_capacity_ = bytes;
+  }
+  glNamedBufferSubData(highlight_index_buffer_, 0, GLsizeiptr(bytes), highlight_indices_.data());
+  glVertexArrayElementBuffer(vao_, highlight_index_buffer_);
+
+  glUseProgram(highlight_program_);
+  glBindTextureUnit(0, highlight_texture_);
+  glUniform1i(at(highlight_program_, "highlight_texture"), 0);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_FUNC_ADD);
+  if (desc.blend == glint::raster::BlendMode::kAdd)
+    glBlendFunc(GL_ONE, GL_ONE);
+  else  // premultiplied over: dst = src + (1 - src.a) dst, alpha included
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  size_t first = 0;
+  for (const auto& hp : projectors) {
+    const size_t count = hp.triangles.size() * 3;
+    if (count == 0) continue;
+    const glm::dmat4 projector = projector_clip_from_object(
+        hp.point, light_params(scene_, *prepared_.highlights, size_t(hp.light)));
+    const glm::vec3 tint = desc.color * light_colours[hp.light] * desc.intensity;
+    glUniformMatrix4fv(at(highlight_program_, "projector_clip_from_object"), 1, GL_FALSE,
+                       glm::value_ptr(glm::mat4(projector)));
+    glUniform3fv(at(highlight_program_, "tint"), 1, glm::value_ptr(tint));
+    glDrawElements(GL_TRIANGLES, GLsizei(count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(first * sizeof(uint32_t)));
+    first += count;
+  }
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+  glVertexArrayElementBuffer(vao_, index_buffer_);
+  gl_.check("the highlight passes");
+}
+
+glint::Image PortRenderer::render(
+    int frame, int width, int height,
+    const std::vector<glint::highlight::HighlightProjector>& projectors, PortTimes* times) {
+  const auto t0 = Clock::now();
+  ensure_targets(width, height);
+  const int ss = scene_.image.samples;
+
+  // Host set-up in double, handed on as float.
+  const glm::dmat4 world = world_from_object(scene_.transform, scene_.animation, frame);
+  const glm::dmat4 clip = clip_from_world(scene_.camera, width, height) * world;
+  const glm::dmat3 normal = glm::transpose(glm::inverse(glm::dmat3(world)));
+  const glint::Material& m = scene_.material;
+  const glint::CameraDesc& c = scene_.camera;
+
+#ifdef GLINT_GL_FAULT_HALF_PIXEL
+  const glm::vec2 half_pixel(1.0f / float(width * ss), -1.0f / float(height * ss));
+#else
+  const glm::vec2 half_pixel(0.0f);
+#endif
+  for (uint32_t program : {highlight_program_, program_}) {
+    if (program == 0) continue;
+    glUseProgram(program);
+    glUniformMatrix4fv(at(program, "clip_from_object"), 1, GL_FALSE,
+                       glm::value_ptr(glm::mat4(clip)));
+    glUniform2fv(at(program, "half_pixel_fault"), 1, glm::value_ptr(half_pixel));
+  }
+  glUniformMatrix4fv(at(program_, "world_from_object"), 1, GL_FALSE,
+                     glm::value_ptr(glm::mat4(world)));
+  glUniformMatrix3fv(at(program_, "normal_from_object"), 1, GL_FALSE,
+                     glm::value_ptr(glm::mat3(normal)));
+  const int lights = int(scene_.lights.size());
+  std::vector<GLint> point(kMaxLights, 0);
+  std::vector<glm::vec3> vec(kMaxLights), light_colour(kMaxLights);
+  for (int i = 0; i < lights; ++i) {
+    const glint::Light& l = scene_.lights[size_t(i)];
+    point[size_t(i)] = l.kind == glint::LightKind::kPoint;
+    vec[size_t(i)] =
+        point[size_t(i)] ? glm::vec3(l.position) : glm::vec3(glm::normalize(l.direction));
+    light_colour[size_t(i)] = l.color;
+  }
+  glUniform1i(at(program_, "light_count"), lights);
+  glUniform1iv(at(program_, "light_point"), kMaxLights, point.data());
+  glUniform3fv(at(program_, "light_vector"), kMaxLights, glm::value_ptr(vec[0]));
+  glUniform3fv(at(program_, "light_color"), kMaxLights, glm::value_ptr(light_colour[0]));
+  glUniform1i(at(program_, "orthographic"), c.projection == glint::Projection::kOrthographic);
+  glUniform3fv(at(program_, "eye_world"), 1, glm::value_ptr(glm::vec3(c.position)));
+  glUniform3fv(at(program_, "to_eye"), 1,
+               glm::value_ptr(glm::vec3(glm::normalize(c.position - c.target))));
+  glUniform3fv(at(program_, "albedo"), 1, glm::value_ptr(m.albedo));
+  glUniform1f(at(program_, "k_a"), m.k_a);
+  glUniform1f(at(program_, "k_d"), m.k_d);
+  glUniform1f(at(program_, "k_s"), m.k_s);
+  glUniform1f(at(program_, "shininess"), m.shininess);
+  std::vector<float> thresholds(kMaxRampLevels, 0.0f), levels(kMaxRampLevels + 1, 1.0f);
+  for (size_t i = 0; i < m.ramp.thresholds.size(); ++i) thresholds[i] = m.ramp.thresholds[i];
+  for (size_t i = 0; i < m.ramp.levels.size() && i < levels.size(); ++i)
+    levels[i] = m.ramp.levels[i];
+  glUniform1i(at(program_, "ramp_count"), int(m.ramp.thresholds.size()));
+  glUniform1fv(at(program_, "ramp_threshold"), kMaxRampLevels, thresholds.data());
+  glUniform1fv(at(program_, "ramp_level"), kMaxRampLevels + 1, levels.data());
+  glUniform1i(at(program_, "cartoon_specular"), m.cartoon_specular ? 1 : 0);
+  gl_.check("setting the base pass's uniforms");
+
+  // Base pass into the (supersampled) target.
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, width * ss, height * ss);
+#ifdef GLINT_GL_FAULT_DEPTH_RANGE
+  glClipControl(GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // fault: OpenGL's default depth range
+#else
+  glClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE);
+#endif
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  glDisable(GL_BLEND);
+  const glm::vec4 bg = scene_.image.background;
+  glClearColor(bg.r, bg.g, bg.b, bg.a);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glBindVertexArray(vao_);
+#ifdef GLINT_GL_FAULT_PASS_ORDER  // fault: the highlight passes drawn before the base pass
+  if (scene_.highlights) draw_highlights(projectors, light_colour.data());
+  glUseProgram(program_);
+  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  gl_.check("the base pass");
+#else
+  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  gl_.check("the base pass");
+  if (scene_.highlights) draw_highlights(projectors, light_colour.data());
+#endif
+
+  GLuint out_fbo = fbo_;
+  if (ss > 1) {
+    glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo_);
+    glViewport(0, 0, width, height);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glUseProgram(resolve_program_);
+    glBindTextureUnit(0, colour_);
+    glUniform1i(at(resolve_program_, "supersampled"), 0);
+    glUniform1i(at(resolve_program_, "factor"), ss);
+    glBindVertexArray(empty_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    gl_.check("the resolve pass");
+    out_fbo = resolved_fbo_;
+  }
+  glFinish();
+  const auto t1 = Clock::now();
+
+  glint::Image image;
+  image.width = width;
+  image.height = height;
+  image.channels = {"R", "G", "B", "A"};
+  image.pixels.resize(size_t(width) * size_t(height) * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, out_fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, image.pixels.data());
+  gl_.check("reading the frame back");
+  const auto t2 = Clock::now();
+  if (times != nullptr) *times = {ms_between(t0, t1), ms_between(t1, t2)};
+  return image;
+}
+
+}  // namespace glint_gl
