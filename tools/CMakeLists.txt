@@ -62,14 +62,19 @@ endif()
 # fault executable of its own, build/faults/glint-gl-<fault> (a compile definition, no run-time
 # hook), the way tests/golden/fault builds glint with one.
 if(TARGET OpenGL::OpenGL AND TARGET OpenGL::EGL)
-  set(glint_gl_sources glint_gl/main.cpp glint_gl/egl_context.cpp glint_gl/port_renderer.cpp
-    glint_gl/port_projector.cpp)
+  # What no fault changes is compiled once.
+  add_library(glint_gl_common OBJECT glint_gl/main.cpp glint_gl/egl_context.cpp glint_gl/gpu_points.cpp)
+  function(glint_gl_target target)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${target} PRIVATE GL_GLEXT_PROTOTYPES ${ARGN})
+    target_link_libraries(${target} PRIVATE glint_render glint_scene glint_image glint_core
+      OpenGL::OpenGL OpenGL::EGL nlohmann_json::nlohmann_json glm::glm)
+  endfunction()
+  glint_gl_target(glint_gl_common)
   function(glint_gl_executable name)
-    add_executable(${name} ${glint_gl_sources})
-    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_compile_definitions(${name} PRIVATE GL_GLEXT_PROTOTYPES ${ARGN})
-    target_link_libraries(${name} PRIVATE glint_render glint_scene glint_image glint_core
-      OpenGL::OpenGL OpenGL::EGL nlohmann_json::nlohmann_json glm::glm glint_large_pages)
+    add_executable(${name} glint_gl/port_renderer.cpp glint_gl/port_projector.cpp)
+    glint_gl_target(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE glint_gl_common glint_large_pages)
   endfunction()
   glint_gl_executable(glint-gl)
   set_target_properties(glint-gl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -78,8 +83,13 @@ if(TARGET OpenGL::OpenGL AND TARGET OpenGL::EGL)
   foreach(fault ${GLINT_GL_FAULTS})
     string(TOUPPER ${fault} upper)
     glint_gl_executable(glint-gl-${fault} GLINT_GL_FAULT_${upper})
-    set_target_properties(glint-gl-${fault} PROPERTIES
-      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/faults EXCLUDE_FROM_ALL FALSE)
+    set_target_properties(glint-gl-${fault} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/faults)
   endforeach()
   set(GLINT_GL_FAULTS ${GLINT_GL_FAULTS} PARENT_SCOPE)
 endif()
+
+# port_study: a port's error by kind of pixel (silhouette, texture border, interior), for
+# tools/port_study.sh and docs/porting.md. build/tools/port_study.
+add_executable(port_study glint_gl/port_study.cpp)
+set_target_properties(port_study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+target_link_libraries(port_study PRIVATE glint_image glint_core nlohmann_json::nlohmann_json)

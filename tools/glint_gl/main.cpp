@@ -2,7 +2,9 @@
 // port that `glint port check` judges against glint's goldens (docs/porting.md).
 //
 //   glint-gl SCENE -o OUT.exr [--png OUT.png] [--size WxH] [--frame K | --frames A:B] [--gpu]
+//            [--gpu-points PROJECTORS.json]
 //   glint-gl bench SCENE [--frames N] [--warmup N] [--size WxH] [--gpu]
+//   glint-gl info [--gpu]      (opens the context, prints GL_RENDERER; exit 1 if it cannot)
 //
 // The command line is `glint render`'s for what the port supports; `bench` prints the JSON
 // keys of `glint bench` that apply (frame_ms, draw_ms, fps, ...). The GL renderer string goes
@@ -22,12 +24,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
 #include "glint/core/parallel.h"
 #include "glint/image/write_image.h"
+#include "glint/render/camera.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
+#include "glint/curvature/principal_frame.h"
 #include "glint_gl/egl_context.h"
+#include "glint_gl/gpu_points.h"
 #include "glint_gl/port_renderer.h"
 
 namespace {
@@ -38,8 +44,9 @@ struct Usage : std::runtime_error {
 
 const char* const kHelp =
     "usage: glint-gl SCENE -o OUT.exr [--png OUT.png] [--size WxH] [--frame K | --frames A:B] "
-    "[--gpu]\n"
-    "       glint-gl bench SCENE [--frames N] [--warmup N] [--size WxH] [--gpu]\n";
+    "[--gpu] [--gpu-points PROJECTORS.json]\n"
+    "       glint-gl bench SCENE [--frames N] [--warmup N] [--size WxH] [--gpu]\n"
+    "       glint-gl info [--gpu]\n";
 
 // "--name value" or "--name=value"; flags take no value.
 struct Parsed {
@@ -136,6 +143,95 @@ struct CpuSide {
   }
 };
 
+// The port's own frame of projectors for --gpu-points: the points from the compute shader,
+// the umbilic frames blended towards the camera's right (the port's re-statement of glint's
+// orientation rule, docs/method.md), then glint's projectors and restriction walk on them.
+class GpuProjectors {
+ public:
+  GpuProjectors(glint_gl::EglContext& gl, const glint::Scene& scene, CpuSide& cpu)
+      : scene_(scene), cpu_(cpu), search_(gl, cpu.prepared.mesh) {
+    const glint::HighlightDesc& d = *scene.highlights;
+    if (d.settings.points.solve != glint::highlight::SpecularSolve::kLinear)
+      throw glint_gl::Unsupported(scene.path.string() +
+                                  ": --gpu-points does not support \"solve\": \"exact\"");
+    if (d.settings.points.ridges)
+      throw glint_gl::Unsupported(scene.path.string() + ": --gpu-points does not support ridges");
+    if (d.one_per_region)
+      throw glint_gl::Unsupported(scene.path.string() +
+                                  ": --gpu-points does not support one_per_region");
+  }
+  ~GpuProjectors() { glint::highlight::recycle_projectors(&out_, walks_); }
+
+  const std::vector<glint::highlight::HighlightProjector>& frame(int frame) {
+    using namespace glint;
+    const HighlightDesc& desc = *scene_.highlights;
+    const HighlightResources& res = *cpu_.prepared.highlights;
+    const TriangleMesh& mesh = cpu_.prepared.mesh;
+    highlight::recycle_projectors(&out_, walks_);
+    const glm::dmat4 world = world_from_object(scene_.transform, scene_.animation, frame);
+    const glm::dmat4 object_from_world = glm::inverse(world);
+    const glm::dmat3 dir(object_from_world);
+    const CameraDesc& c = scene_.camera;
+    highlight::ObjectEye eye;
+    eye.orthographic = c.projection == Projection::kOrthographic;
+    eye.position = glm::dvec3(object_from_world * glm::dvec4(c.position, 1.0));
+    eye.direction = glm::normalize(dir * glm::normalize(c.position - c.target));
+    const glm::dvec3 reference =
+        glm::normalize(dir * glm::normalize(glm::cross(c.target - c.position, c.up)));
+    for (size_t i = 0; i < scene_.lights.size(); ++i) {
+      if (!desc.light_enabled[i]) continue;
+      const Light& l = scene_.lights[i];
+      highlight::ObjectLight light;
+      if (l.kind == LightKind::kPoint) {
+        light.kind = highlight::LightKind::kPoint;
+        light.position = glm::dvec3(object_from_world * glm::dvec4(l.position, 1.0));
+      } else {
+        light.kind = highlight::LightKind::kDirectional;
+        light.direction = glm::normalize(dir * l.direction);
+      }
+      highlight::HighlightSettings settings = desc.settings;
+      if (desc.light_projector[i]) settings.projector = *desc.light_projector[i];
+      if (desc.radius_bound == HighlightDesc::RadiusBound::kMesh)
+        settings.projector.radius_bound = res.mesh_radius;
+      if (desc.radius_bound == HighlightDesc::RadiusBound::kBall)
+        settings.projector.radius_bound = res.curvature.radius_used;
+      std::vector<highlight::SpecularPoint> points =
+          search_.find(res.frames, light, eye, settings.points);
+      if (!desc.fallback_reference_given)
+        for (highlight::SpecularPoint& p : points) orient(mesh, res, reference, p);
+      highlight::make_light_projectors(mesh, res.adjacency, points, int32_t(i), settings,
+                                       cpu_.pool, walks_, &out_);
+    }
+    return out_;
+  }
+
+ private:
+  // Where the curvature frame is the fallback (umbilic, flat), e_max is blended towards the
+  // camera's right by the interpolated anisotropy weight w, so a sphere's highlight does not
+  // spin with the object: e_max = normalize(w e_max + (1 - w) f).
+  static void orient(const glint::TriangleMesh& mesh, const glint::HighlightResources& res,
+                     const glm::dvec3& reference, glint::highlight::SpecularPoint& p) {
+    const auto& v = mesh.triangles[size_t(p.triangle)];
+    const auto& aw = res.curvature.anisotropy_weight;
+    const double w = std::clamp(
+        p.alpha * aw[size_t(v[0])] + p.beta * aw[size_t(v[1])] + p.gamma * aw[size_t(v[2])], 0.0, 1.0);
+    if (w >= 1.0) return;
+    const glm::dvec3 f = glint::fallback_direction(p.normal, reference);
+    glm::dvec3 e = glm::dot(p.e_max, f) < 0 ? -p.e_max : p.e_max;
+    const glm::dvec3 blended = w * e + (1.0 - w) * f;
+    const double len = glm::length(blended);
+    if (!(len > 1e-12)) return;
+    p.e_max = blended / len;
+    p.e_min = glm::cross(p.normal, p.e_max);
+  }
+
+  const glint::Scene& scene_;
+  CpuSide& cpu_;
+  glint_gl::GpuPointSearch search_;
+  glint::highlight::RestrictionWorkspaces walks_;
+  std::vector<glint::highlight::HighlightProjector> out_;
+};
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -144,7 +240,7 @@ double median(std::vector<double> v) {
 }
 
 int render(int argc, char** argv) {
-  const Parsed p = parse(argc, argv, 1, {"-o", "--png", "--size", "--frame", "--frames"});
+  const Parsed p = parse(argc, argv, 1, {"-o", "--png", "--size", "--frame", "--frames", "--gpu-points"});
   if (p.positional.size() != 1) throw Usage("expected one SCENE");
   if (!p.values.count("-o")) throw Usage("missing -o OUT.exr");
   const std::string out = p.values.at("-o");
@@ -179,8 +275,21 @@ int render(int argc, char** argv) {
   glint_gl::EglContext gl(p.gpu ? glint_gl::Platform::kDevice : glint_gl::Platform::kSurfaceless);
   std::cerr << "glint-gl: " << gl.renderer() << " (" << gl.version() << ")\n";
   glint_gl::PortRenderer renderer(gl, scene, cpu.prepared);
+  const std::string points_json = p.values.count("--gpu-points") ? p.values.at("--gpu-points") : "";
+  if (!points_json.empty() && range) throw Usage("--gpu-points writes one frame's projectors: use --frame");
+  if (!points_json.empty() && !ends_with(points_json, ".json"))
+    throw Usage("--gpu-points " + points_json + ": the file is written as json");
+  std::optional<GpuProjectors> gpu_points;
+  if (!points_json.empty()) {
+    if (!scene.highlights) throw Usage("--gpu-points: " + scene.path.string() + " has no highlights");
+    gpu_points.emplace(gl, scene, cpu);
+  }
   for (int f = first; f <= last; ++f) {
-    const glint::Image image = renderer.render(f, width, height, cpu.frame(f, width, height));
+    const auto& projectors = gpu_points ? gpu_points->frame(f) : cpu.frame(f, width, height);
+    const glint::Image image = renderer.render(f, width, height, projectors);
+    if (gpu_points)
+      glint::write_text_atomically(points_json,
+                                   glint::highlight::projectors_to_json(projectors).dump(2) + "\n");
     glint::write_exr(range ? frame_name(out, f) : out, image);
     if (!png.empty()) glint::write_png(range ? frame_name(png, f) : png, image);
     if (range) std::cerr << "glint-gl: frame " << f << " of " << first << ".." << last << "\n";
@@ -246,6 +355,12 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (argc >= 2 && std::string(argv[1]) == "bench") return bench(argc, argv);
+    if (argc >= 2 && std::string(argv[1]) == "info") {
+      const Parsed p = parse(argc, argv, 2, {});
+      glint_gl::EglContext gl(p.gpu ? glint_gl::Platform::kDevice : glint_gl::Platform::kSurfaceless);
+      std::cout << gl.renderer() << " (" << gl.version() << ")\n";
+      return 0;
+    }
     return render(argc, argv);
   } catch (const Usage& e) {
     std::cerr << "glint-gl: " << e.what() << "\n" << kHelp;

@@ -1,0 +1,33 @@
+# The GLSL port (tools/glint_gl) held against the goldens (docs/porting.md, "The GLSL port").
+#  - "port: render": build/glint-gl renders every scene that has a golden into a candidate
+#    folder laid out like golden/ (a fixture);
+#  - "port: check": `glint port check` passes it under the shipped port tier
+#    (golden/port-manifest.json), structural checks included;
+#  - "port: fault NAME": each port bug built into build/faults/glint-gl-NAME must FAIL.
+# Where no OpenGL 4.5 context can be opened at all these report as skipped (exit 77), with
+# the reason, never as passed.
+if(TARGET glint-gl AND TARGET glint)
+  set(P test-scratch/port)
+  add_test(NAME "port: render"
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/render_candidate.sh
+                   $<TARGET_FILE:glint-gl> ${PROJECT_SOURCE_DIR} ${P}/candidate
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties("port: render" PROPERTIES FIXTURES_SETUP glint_port_candidate
+                       SKIP_RETURN_CODE 77)
+  add_test(NAME "port: check"
+           COMMAND $<TARGET_FILE:glint> port check --candidate ${P}/candidate
+                   --golden ${PROJECT_SOURCE_DIR}/golden --junit ${P}/junit.xml
+                   --report ${P}/report
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties("port: check" PROPERTIES FIXTURES_REQUIRED glint_port_candidate)
+  # The scenes each fault is rendered on: the probe (which shows every fault) and two of the
+  # paper's figures, so that a fault is caught on a real scene where it can be.
+  foreach(fault ${GLINT_GL_FAULTS})
+    add_test(NAME "port: fault ${fault}"
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/expect_fault.sh
+                     $<TARGET_FILE:glint> $<TARGET_FILE:glint-gl-${fault}> ${PROJECT_SOURCE_DIR}
+                     ${P}/fault-${fault} port_probe fig6_sphere_exclamation table_knot
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties("port: fault ${fault}" PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+endif()

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# tests/port/render_candidate.sh GLINT_GL SOURCE OUT [NAME...] -- renders every scene that has
+# a golden (or the NAMEs given) with the port GLINT_GL into OUT/NAME/image.exr, laid out as
+# golden/ is, for `glint port check --candidate OUT`. Exit 77 (ctest: skipped) when the port
+# cannot open an OpenGL 4.5 context at all, with the reason on stderr; 1 when a render fails.
+set -u
+gl=$1 src=$2 out=$3
+shift 3
+if ! reason=$("$gl" info 2>&1); then
+  echo "SKIP: glint-gl cannot open OpenGL here: $reason" >&2
+  exit 77
+fi
+echo "port: $reason" >&2
+names=("$@")
+if [ ${#names[@]} -eq 0 ]; then
+  for d in "$src"/golden/*/; do
+    n=$(basename "$d")
+    [ -f "$src/scenes/$n.json" ] && names+=("$n")
+  done
+fi
+rm -rf "$out"
+mkdir -p "$out"
+status=0
+for n in "${names[@]}"; do
+  mkdir -p "$out/$n"
+  if ! "$gl" "$src/scenes/$n.json" -o "$out/$n/image.exr" 2>"$out/$n/stderr.txt"; then
+    echo "render failed: $n: $(tail -n 1 "$out/$n/stderr.txt")" >&2
+    status=1
+  fi
+done
+exit $status
