@@ -12,14 +12,14 @@ if(TARGET glint-gl AND TARGET glint)
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/render_candidate.sh
                    $<TARGET_FILE:glint-gl> ${PROJECT_SOURCE_DIR} ${P}/candidate
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties("port: render" PROPERTIES FIXTURES_SETUP glint_port_candidate
+  set_tests_properties("port: render" PROPERTIES FIXTURES_SETUP glint_gl_candidate
                        SKIP_RETURN_CODE 77)
   add_test(NAME "port: check"
            COMMAND $<TARGET_FILE:glint> port check --candidate ${P}/candidate
                    --golden ${PROJECT_SOURCE_DIR}/golden --junit ${P}/junit.xml
                    --report ${P}/report
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties("port: check" PROPERTIES FIXTURES_REQUIRED glint_port_candidate)
+  set_tests_properties("port: check" PROPERTIES FIXTURES_REQUIRED glint_gl_candidate)
   # The scenes each fault is rendered on: the probe (which shows every fault) and two of the
   # paper's figures, so that a fault is caught on a real scene where it can be.
   foreach(fault ${GLINT_GL_FAULTS})

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # tests/port/render_candidate.sh GLINT_GL SOURCE OUT [NAME...] -- renders every scene that has
 # a golden (or the NAMEs given) with the port GLINT_GL into OUT/NAME/image.exr, laid out as
-# golden/ is, for `glint port check --candidate OUT`. Exit 77 (ctest: skipped) when the port
+# golden/ is, for `glint port check --candidate OUT`; where the golden holds projectors.json,
+# the port's compute-shader point search writes its own (--gpu-points OUT/NAME/projectors.json)
+# and the image is drawn with those projectors. Exit 77 (ctest: skipped) when the port
 # cannot open an OpenGL 4.5 context at all, with the reason on stderr; 1 when a render fails.
 set -u
 gl=$1 src=$2 out=$3
@@ -23,7 +25,9 @@ mkdir -p "$out"
 status=0
 for n in "${names[@]}"; do
   mkdir -p "$out/$n"
-  if ! "$gl" "$src/scenes/$n.json" -o "$out/$n/image.exr" 2>"$out/$n/stderr.txt"; then
+  points=()
+  [ -f "$src/golden/$n/projectors.json" ] && points=(--gpu-points "$out/$n/projectors.json")
+  if ! "$gl" "$src/scenes/$n.json" -o "$out/$n/image.exr" "${points[@]}" 2>"$out/$n/stderr.txt"; then
     echo "render failed: $n: $(tail -n 1 "$out/$n/stderr.txt")" >&2
     status=1
   fi
