@@ -126,109 +126,101 @@ std::string frame_name(const std::string& pattern, int frame) {
 }
 
 // glint's CPU side of a frame, as the paper keeps it on the CPU: the prepared scene (mesh,
-// curvature, texture) and each frame's projectors with their kept triangles.
-struct CpuSide {
-  glint::ThreadPool pool;
-  glint::PreparedScene prepared;
-  glint::FrameRenderer projectors;
-  explicit CpuSide(const glint::Scene& scene)
-      : pool(0), prepared(glint::prepare_scene(scene, pool)), projectors(scene, prepared, pool) {}
-  const std::vector<glint::highlight::HighlightProjector>& frame(int frame, int width, int height) {
-    glint::FrameRequest request;
-    request.frame = frame;
-    request.width = width;
-    request.height = height;
-    request.draw = false;
-    return projectors.render(request).projectors;
-  }
-};
-
-// The port's own frame of projectors for --gpu-points: the points from the compute shader,
-// the umbilic frames blended towards the camera's right (the port's re-statement of glint's
-// orientation rule, docs/method.md), then glint's projectors and restriction walk on them.
-class GpuProjectors {
+// render normals, curvature field, highlight texture) and each frame's projectors with their
+// kept triangles, from highlight::frame_projectors. The frame's object-space eye, lights and
+// camera reference are the port's own set-up (in double, from the scene). With --gpu-points
+// the maximum specular points come from the port's compute shader instead (gpu_points.h),
+// and glint's orientation, projectors, restriction walks and region filter follow on them.
+class FrameSetUp {
  public:
-  GpuProjectors(glint_gl::EglContext& gl, const glint::Scene& scene, CpuSide& cpu)
-      : scene_(scene), cpu_(cpu), search_(gl, cpu.prepared.mesh) {
-    const glint::HighlightDesc& d = *scene.highlights;
+  explicit FrameSetUp(const glint::Scene& scene)
+      : scene_(scene), pool(0), prepared(glint::prepare_scene(scene, pool)) {}
+  ~FrameSetUp() { glint::highlight::recycle_projectors(&out_, walks_); }
+
+  // Switches the point search to the port's compute shader (the scene must have highlights).
+  void use_gpu_points(glint_gl::EglContext& gl) {
+    const glint::HighlightDesc& d = *scene_.highlights;
     if (d.settings.points.solve != glint::highlight::SpecularSolve::kLinear)
-      throw glint_gl::Unsupported(scene.path.string() +
+      throw glint_gl::Unsupported(scene_.path.string() +
                                   ": --gpu-points does not support \"solve\": \"exact\"");
     if (d.settings.points.ridges)
-      throw glint_gl::Unsupported(scene.path.string() + ": --gpu-points does not support ridges");
-    if (d.one_per_region)
-      throw glint_gl::Unsupported(scene.path.string() +
-                                  ": --gpu-points does not support one_per_region");
+      throw glint_gl::Unsupported(scene_.path.string() + ": --gpu-points does not support ridges");
+    gpu_.emplace(gl, prepared.mesh);
   }
-  ~GpuProjectors() { glint::highlight::recycle_projectors(&out_, walks_); }
 
   const std::vector<glint::highlight::HighlightProjector>& frame(int frame) {
     using namespace glint;
-    const HighlightDesc& desc = *scene_.highlights;
-    const HighlightResources& res = *cpu_.prepared.highlights;
-    const TriangleMesh& mesh = cpu_.prepared.mesh;
     highlight::recycle_projectors(&out_, walks_);
-    const glm::dmat4 world = world_from_object(scene_.transform, scene_.animation, frame);
-    const glm::dmat4 object_from_world = glm::inverse(world);
+    if (!scene_.highlights) return out_;
+    const HighlightDesc& desc = *scene_.highlights;
+    const HighlightResources& res = *prepared.highlights;
+    const glm::dmat4 object_from_world =
+        glm::inverse(world_from_object(scene_.transform, scene_.animation, frame));
     const glm::dmat3 dir(object_from_world);
     const CameraDesc& c = scene_.camera;
-    highlight::ObjectEye eye;
-    eye.orthographic = c.projection == Projection::kOrthographic;
-    eye.position = glm::dvec3(object_from_world * glm::dvec4(c.position, 1.0));
-    eye.direction = glm::normalize(dir * glm::normalize(c.position - c.target));
-    const glm::dvec3 reference =
-        glm::normalize(dir * glm::normalize(glm::cross(c.target - c.position, c.up)));
+    highlight::FrameProjectorInput in;
+    in.mesh = &prepared.mesh;
+    in.adjacency = &res.adjacency;
+    in.frames = &res.curvature;
+    in.eye.orthographic = c.projection == Projection::kOrthographic;
+    in.eye.position = glm::dvec3(object_from_world * glm::dvec4(c.position, 1.0));
+    in.eye.direction = glm::normalize(dir * glm::normalize(c.position - c.target));
+    if (!desc.fallback_reference_given)
+      in.camera_reference =
+          glm::normalize(dir * glm::normalize(glm::cross(c.target - c.position, c.up)));
+    in.one_per_region = desc.one_per_region;
+    lights_.clear();
     for (size_t i = 0; i < scene_.lights.size(); ++i) {
       if (!desc.light_enabled[i]) continue;
       const Light& l = scene_.lights[i];
-      highlight::ObjectLight light;
+      highlight::FrameLight fl;
+      fl.index = int32_t(i);
       if (l.kind == LightKind::kPoint) {
-        light.kind = highlight::LightKind::kPoint;
-        light.position = glm::dvec3(object_from_world * glm::dvec4(l.position, 1.0));
+        fl.light.kind = highlight::LightKind::kPoint;
+        fl.light.position = glm::dvec3(object_from_world * glm::dvec4(l.position, 1.0));
       } else {
-        light.kind = highlight::LightKind::kDirectional;
-        light.direction = glm::normalize(dir * l.direction);
+        fl.light.kind = highlight::LightKind::kDirectional;
+        fl.light.direction = glm::normalize(dir * l.direction);
       }
-      highlight::HighlightSettings settings = desc.settings;
-      if (desc.light_projector[i]) settings.projector = *desc.light_projector[i];
+      fl.settings = desc.settings;
+      if (desc.light_projector[i]) fl.settings.projector = *desc.light_projector[i];
       if (desc.radius_bound == HighlightDesc::RadiusBound::kMesh)
-        settings.projector.radius_bound = res.mesh_radius;
+        fl.settings.projector.radius_bound = res.mesh_radius;
       if (desc.radius_bound == HighlightDesc::RadiusBound::kBall)
-        settings.projector.radius_bound = res.curvature.radius_used;
+        fl.settings.projector.radius_bound = res.curvature.radius_used;
+      lights_.push_back(fl);
+    }
+    in.lights = lights_;
+    if (!gpu_) {
+      highlight::frame_projectors(in, pool, walks_, &out_);
+      return out_;
+    }
+    // The same steps as frame_projectors, with the points from the compute shader.
+    for (const highlight::FrameLight& fl : lights_) {
       std::vector<highlight::SpecularPoint> points =
-          search_.find(res.frames, light, eye, settings.points);
-      if (!desc.fallback_reference_given)
-        for (highlight::SpecularPoint& p : points) orient(mesh, res, reference, p);
-      highlight::make_light_projectors(mesh, res.adjacency, points, int32_t(i), settings,
-                                       cpu_.pool, walks_, &out_);
+          gpu_->find(res.curvature, fl.light, in.eye, fl.settings.points);
+      if (in.camera_reference)
+        for (highlight::SpecularPoint& p : points)
+          highlight::orient_by_camera(prepared.mesh, res.curvature, *in.camera_reference, p);
+      const size_t first = out_.size();
+      highlight::make_light_projectors(prepared.mesh, res.adjacency, points, fl.index, fl.settings,
+                                       pool, walks_, &out_);
+      if (in.one_per_region) highlight::keep_one_per_region(out_, first);
     }
     return out_;
   }
 
  private:
-  // Where the curvature frame is the fallback (umbilic, flat), e_max is blended towards the
-  // camera's right by the interpolated anisotropy weight w, so a sphere's highlight does not
-  // spin with the object: e_max = normalize(w e_max + (1 - w) f).
-  static void orient(const glint::TriangleMesh& mesh, const glint::HighlightResources& res,
-                     const glm::dvec3& reference, glint::highlight::SpecularPoint& p) {
-    const auto& v = mesh.triangles[size_t(p.triangle)];
-    const auto& aw = res.curvature.anisotropy_weight;
-    const double w = std::clamp(
-        p.alpha * aw[size_t(v[0])] + p.beta * aw[size_t(v[1])] + p.gamma * aw[size_t(v[2])], 0.0, 1.0);
-    if (w >= 1.0) return;
-    const glm::dvec3 f = glint::fallback_direction(p.normal, reference);
-    glm::dvec3 e = glm::dot(p.e_max, f) < 0 ? -p.e_max : p.e_max;
-    const glm::dvec3 blended = w * e + (1.0 - w) * f;
-    const double len = glm::length(blended);
-    if (!(len > 1e-12)) return;
-    p.e_max = blended / len;
-    p.e_min = glm::cross(p.normal, p.e_max);
-  }
-
   const glint::Scene& scene_;
-  CpuSide& cpu_;
-  glint_gl::GpuPointSearch search_;
+
+ public:
+  glint::ThreadPool pool;
+  const glint::PreparedScene prepared;
+
+ private:
+  std::optional<glint_gl::GpuPointSearch> gpu_;
   glint::highlight::RestrictionWorkspaces walks_;
+  std::vector<glint::highlight::FrameLight> lights_;
   std::vector<glint::highlight::HighlightProjector> out_;
 };
 
@@ -270,7 +262,7 @@ int render(int argc, char** argv) {
     frame_name(out, first);
     if (!png.empty()) frame_name(png, first);
   }
-  CpuSide cpu(scene);
+  FrameSetUp cpu(scene);
 
   glint_gl::EglContext gl(p.gpu ? glint_gl::Platform::kDevice : glint_gl::Platform::kSurfaceless);
   std::cerr << "glint-gl: " << gl.renderer() << " (" << gl.version() << ")\n";
@@ -279,15 +271,14 @@ int render(int argc, char** argv) {
   if (!points_json.empty() && range) throw Usage("--gpu-points writes one frame's projectors: use --frame");
   if (!points_json.empty() && !ends_with(points_json, ".json"))
     throw Usage("--gpu-points " + points_json + ": the file is written as json");
-  std::optional<GpuProjectors> gpu_points;
   if (!points_json.empty()) {
     if (!scene.highlights) throw Usage("--gpu-points: " + scene.path.string() + " has no highlights");
-    gpu_points.emplace(gl, scene, cpu);
+    cpu.use_gpu_points(gl);
   }
   for (int f = first; f <= last; ++f) {
-    const auto& projectors = gpu_points ? gpu_points->frame(f) : cpu.frame(f, width, height);
+    const auto& projectors = cpu.frame(f);
     const glint::Image image = renderer.render(f, width, height, projectors);
-    if (gpu_points)
+    if (!points_json.empty())
       glint::write_text_atomically(points_json,
                                    glint::highlight::projectors_to_json(projectors).dump(2) + "\n");
     glint::write_exr(range ? frame_name(out, f) : out, image);
@@ -308,7 +299,7 @@ int bench(int argc, char** argv) {
       p.values.count("--warmup") ? to_int(p.values.at("--warmup"), "--warmup", 0, 100000) : 5;
   int width = 0, height = 0;
   parse_size(p, scene, width, height);
-  CpuSide cpu(scene);
+  FrameSetUp cpu(scene);
   const glint::TriangleMesh& mesh = cpu.prepared.mesh;
   glint_gl::EglContext gl(p.gpu ? glint_gl::Platform::kDevice : glint_gl::Platform::kSurfaceless);
   std::cerr << "glint-gl: " << gl.renderer() << " (" << gl.version() << ")\n";
@@ -317,7 +308,7 @@ int bench(int argc, char** argv) {
   for (int i = -warmup; i < frames; ++i) {
     glint_gl::PortTimes t;
     const auto t0 = std::chrono::steady_clock::now();
-    const auto& projectors = cpu.frame(0, width, height);
+    const auto& projectors = cpu.frame(0);
     const double points_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     renderer.render(0, width, height, projectors, &t);

@@ -8,17 +8,22 @@
 //  - Integers (JSON numbers written without '.' or exponent, e.g. triangle ids, counts,
 //    light indices) must be equal exactly: a kept-triangle list [3, 7, 9] is not "close to"
 //    [3, 7, 8]. An integer in one document where the other has a float is a type difference.
+//  - An array of integers only (kept triangle ids) that differs is ONE difference that names
+//    the ids missing in the new document and those added in it (as sets, with both lengths),
+//    not its length alone or every shifted element.
 //  - Strings, booleans and null must be equal exactly.
 //  - Floats pass when |a - b| <= abs or |a - b| <= rel * max(|a|, |b|) (either suffices: abs
 //    covers values near zero, rel covers large ones). The tolerance is looked up by the
 //    leaf's object key in JsonTolerance::fields (e.g. "relative_residual"), else the
 //    default. A NaN never matches anything (glint writes none; a NaN in a port is a fault).
+// Keys in JsonTolerance::ignore are skipped on both sides.
 // Places are JSON pointers ("/0/triangles/3"). Every difference is listed (up to a limit),
 // in document order, so a report shows the first one that matters. Deterministic.
 #pragma once
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -34,6 +39,9 @@ struct NumberTolerance {
 struct JsonTolerance {
   NumberTolerance number;                         // for every float leaf without an entry below
   std::map<std::string, NumberTolerance> fields;  // by the leaf's object key
+  // Object keys not compared at all, at any depth (present or not, any value): counters of
+  // glint's own implementation that a port need not reproduce ("visited").
+  std::set<std::string> ignore;
 };
 
 struct JsonDiff {

@@ -1,10 +1,12 @@
-// Binning and per-tile rasterization, interpolation, depth, shading, merge (see tile.h).
+// Per-tile rasterization: the tile's clear, then each triangle's coverage scan -- per pixel
+// (narrow boxes), per row span (wide boxes) or, with AVX2, eight pixels at a time (small
+// boxes) -- feeding the fragment batch (see tile.h, fragment_batch.h).
 #include "raster/tile.h"
 
-// The batch loops below (barycentrics, depth, varyings) are written to vectorize. GCC's -O2
-// uses only its "very cheap" vectorizer model, which leaves them scalar; ask for the normal
-// one here. Safe for determinism: without -ffast-math the vectorizer does not reassociate
-// float operations, so each lane computes exactly what the scalar code would.
+// Written to vectorize. GCC's -O2 uses only its "very cheap" vectorizer model, which leaves
+// such loops scalar; ask for the normal one here. Safe for determinism: without -ffast-math
+// the vectorizer does not reassociate float operations, so each lane computes exactly what the
+// scalar code would.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("tree-vectorize")
 #endif
@@ -18,277 +20,15 @@
 #include <immintrin.h>
 #endif
 
+#include "raster/edge.h"
+#include "raster/fragment_batch.h"
+
 namespace glint::raster::detail {
 namespace {
-
-// One edge function E(p) = dX (Y_p - Y_a) - dY (X_p - X_a) of the directed edge a -> b, positive
-// inside a triangle of positive area2 (window space, y down, i.e. clockwise on screen).
-// Direct3D 11 top-left rule for such a triangle: an edge is "top" when it is horizontal and
-// runs right (dY == 0, dX > 0: the interior is below it), "left" when it runs up (dY < 0).
-// A pixel centre is inside iff E > 0 on every edge, or E == 0 on a top or left edge; in
-// integers, iff E - bias >= 0 with bias = 0 on top-left edges and 1 elsewhere. Since the
-// shared edge of two triangles is traversed in opposite directions by them, exactly one of
-// the two counts it as top-left: a centre on it belongs to exactly one triangle.
-struct Edge {
-  int64_t value;   // E(p) - bias at the first pixel centre of the walk
-  int64_t step_x;  // E(p + (1 pixel, 0)) - E(p) = -dY * 256
-  int64_t step_y;  // E(p + (0, 1 pixel)) - E(p) = dX * 256
-  int64_t bias;
-};
-
-inline Edge make_edge(int32_t ax, int32_t ay, int32_t bx, int32_t by, int64_t px, int64_t py) {
-  const int64_t dx = int64_t(bx) - ax, dy = int64_t(by) - ay;
-  const bool top_left = dy < 0 || (dy == 0 && dx > 0);
-  Edge e;
-  e.bias = top_left ? 0 : 1;
-  e.value = dx * (py - ay) - dy * (px - ax) - e.bias;
-  e.step_x = -dy * kSubpixelScale;
-  e.step_y = dx * kSubpixelScale;
-  return e;
-}
-
-// Edge i of a triangle is opposite vertex i: from vertex i+1 to vertex i+2. Its E at a point
-// is then twice the area of the sub-triangle (p, v[i+1], v[i+2]), i.e. area2 * b_i, b_i
-// the screen-space barycentric coordinate of vertex i (E_i(v_i) == area2 exactly).
-inline Edge triangle_edge(const SetupTriangle& t, int i, int64_t px, int64_t py) {
-  const int a = (i + 1) % 3, b = (i + 2) % 3;
-  return make_edge(t.X[a], t.Y[a], t.X[b], t.Y[b], px, py);
-}
 
 // Boxes at most this many pixels wide are scanned pixel by pixel; wider ones find each row's
 // span from the edges' crossings. Both give the same fragments in the same order.
 constexpr int32_t kScanWidth = 12;
-
-inline int64_t pixel_centre(int32_t i) { return int64_t(i) * kSubpixelScale + kSubpixelHalf; }
-
-// Fragments of one triangle gathered for a batch (before the depth test).
-struct Candidates {
-  int n = 0;
-  // Seven entries of slack after the batch: fragments are appended up to eight at a time.
-  int32_t x[kFragmentBatch + 7], y[kFragmentBatch + 7];
-  float e[3][kFragmentBatch + 7];  // unbiased edge functions, as float
-};
-
-// Interpolation, depth test, shading and merge of one batch of candidates.
-//
-// Barycentrics. Screen-space b_i = E_i / area2, a division, so that b_i is exactly 1 at
-// vertex i and exactly 0 on the edge opposite it (E_i == 0 there, an integer). Depth is
-// z = (b0 z0 + b1 z1) + b2 z2 (screen-linear, as z/w must be), clamped to [0, 1].
-// Perspective-correct b'_i = q_i / (q0 + q1 + q2) with q_i = E_i / w_i (the 1/area2 cancels);
-// also exact at vertices and zero on the opposite edge. A varying is then
-// (b0 v0 + b1 v1) + b2 v2 with b' (perspective), b (no-perspective), or the provoking vertex's
-// value (flat). On an edge shared by two triangles only the edge's two vertices contribute.
-// A quantity equal at the three vertices is that value exactly (the weights' float sum is
-// only nearly 1), so a constant depth or varying stays bit-exact.
-//
-// Early depth test. The test runs before the pixel shader and only the fragments that pass
-// are shaded. That is exact, not an approximation: the pixel shader cannot write depth, so the
-// test's outcome is the same before or after shading; the batch holds each pixel at most once
-// (one triangle) and nothing else writes those pixels until the batch is merged, so the stored
-// depth it compares with is the one a late test would see; a fragment the shader then
-// discards (keep == 0) writes neither depth nor colour, exactly as after a late test.
-[[gnu::always_inline]] inline void flush_body(const TileJob& job, const SetupTriangle& t,
-                                              Candidates& c, int64_t& shaded) {
-  const int n = c.n;
-  c.n = 0;
-  const TilePixels& px = job.pixels;
-  const PipelineState& st = job.state;
-  const float area = float(t.area2);
-
-  alignas(64) float b[3][kFragmentBatch];
-  alignas(64) float z[kFragmentBatch];
-  for (int i = 0; i < n; ++i) {
-    b[0][i] = c.e[0][i] / area;
-    b[1][i] = c.e[1][i] / area;
-    b[2][i] = c.e[2][i] / area;
-  }
-  if (t.z[0] == t.z[1] && t.z[0] == t.z[2]) {
-    for (int i = 0; i < n; ++i) z[i] = t.z[0];
-  } else {
-    int i = 0;
-#if defined(__SSE2__)
-    // min(max(zi, 0), 1) as std::min / std::max define it: max(zi, 0) = (zi < 0 ? 0 : zi) is
-    // _mm_max_ps(0, zi) (which returns its second operand for -0 and NaN, as std::max does),
-    // and min(x, 1) = (1 < x ? 1 : x) is _mm_min_ps(1, x).
-    const __m128 z0 = _mm_set1_ps(t.z[0]), z1 = _mm_set1_ps(t.z[1]), z2 = _mm_set1_ps(t.z[2]);
-    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-    for (; i + 4 <= n; i += 4) {
-      const __m128 zi = _mm_add_ps(
-          _mm_add_ps(_mm_mul_ps(_mm_load_ps(b[0] + i), z0), _mm_mul_ps(_mm_load_ps(b[1] + i), z1)),
-          _mm_mul_ps(_mm_load_ps(b[2] + i), z2));
-      _mm_store_ps(z + i, _mm_min_ps(one, _mm_max_ps(zero, zi)));
-    }
-#endif
-    for (; i < n; ++i) {
-      const float zi = (b[0][i] * t.z[0] + b[1][i] * t.z[1]) + b[2][i] * t.z[2];
-      z[i] = std::min(std::max(zi, 0.0f), 1.0f);
-    }
-  }
-
-  // Depth test, then compacting the survivors to the front of the arrays (skipped when all
-  // pass; b only when a no-perspective varying reads it after this point).
-  // pass: bit i set when fragment i passes (n <= 64 = kFragmentBatch).
-  static_assert(kFragmentBatch <= 64, "the depth test's pass mask is one 64-bit word");
-  const float* depth = px.depth;
-  auto stored = [&](int i) { return depth[px.index(c.x[i], c.y[i])]; };
-  const DepthTest test = st.depth_test;
-  uint64_t pass = 0;
-  int tested = 0;  // fragments [0, tested) have their bit in `pass`
-  if (test == DepthTest::kAlways) {
-    pass = n == 64 ? ~uint64_t(0) : (uint64_t(1) << n) - 1;
-    tested = n;
-  }
-#if defined(__SSE2__)
-  for (; tested + 4 <= n; tested += 4) {
-    const int q = tested;
-    const __m128 zq = _mm_load_ps(z + q);
-    const __m128 d = _mm_setr_ps(stored(q), stored(q + 1), stored(q + 2), stored(q + 3));
-    const __m128 ok = test == DepthTest::kLess        ? _mm_cmplt_ps(zq, d)
-                      : test == DepthTest::kLessEqual ? _mm_cmple_ps(zq, d)
-                                                      : _mm_cmpeq_ps(zq, d);
-    pass |= uint64_t(_mm_movemask_ps(ok)) << q;
-  }
-#endif
-  for (; tested < n; ++tested) {
-    const int q = tested;
-    const float d = stored(q);
-    const bool ok = test == DepthTest::kLess        ? z[q] < d
-                    : test == DepthTest::kLessEqual ? z[q] <= d
-                                                    : z[q] == d;
-    pass |= uint64_t(ok) << q;
-  }
-  // Population count of the mask (SWAR: __builtin_popcountll is a libgcc call without POPCNT).
-  uint64_t bits = pass - ((pass >> 1) & 0x5555555555555555ull);
-  bits = (bits & 0x3333333333333333ull) + ((bits >> 2) & 0x3333333333333333ull);
-  bits = (bits + (bits >> 4)) & 0x0f0f0f0f0f0f0f0full;
-  const int m = int((bits * 0x0101010101010101ull) >> 56);
-  alignas(64) int32_t xs_kept[kFragmentBatch], ys_kept[kFragmentBatch];
-  const int32_t* xs = c.x;  // the survivors' positions: the candidates' own when all pass
-  const int32_t* ys = c.y;
-  if (m < n && m > 0) {
-    xs = xs_kept, ys = ys_kept;
-    bool need_b = false;
-    for (int k = 0; k < job.layout->count; ++k)
-      need_b |= job.layout->modes[k] == Interpolation::kNoPerspective;
-    int j = 0;
-    for (int i = 0; i < n; ++i) {
-      if (!((pass >> i) & 1)) continue;
-      xs_kept[j] = c.x[i], ys_kept[j] = c.y[i], z[j] = z[i];
-      c.e[0][j] = c.e[0][i], c.e[1][j] = c.e[1][i], c.e[2][j] = c.e[2][i];
-      if (need_b) b[0][j] = b[0][i], b[1][j] = b[1][i], b[2][j] = b[2][i];
-      ++j;
-    }
-  }
-  if (m == 0) return;
-
-  const VaryingLayout& layout = *job.layout;
-  // AoS: var[i * kMaxVaryings + k]; SoA: var[k * kFragmentBatch + i]. The same values.
-  alignas(64) float var[kFragmentBatch * kMaxVaryings];
-  const bool soa = job.soa;
-  if (layout.count > 0) {
-    bool any_perspective = false;
-    for (int k = 0; k < layout.count; ++k)
-      any_perspective |= layout.modes[k] == Interpolation::kPerspective;
-    alignas(64) float bp[3][kFragmentBatch];
-    if (any_perspective) {
-      for (int i = 0; i < m; ++i) {
-        const float q0 = c.e[0][i] * t.inv_w[0], q1 = c.e[1][i] * t.inv_w[1],
-                    q2 = c.e[2][i] * t.inv_w[2];
-        const float s = (q0 + q1) + q2;
-        bp[0][i] = q0 / s, bp[1][i] = q1 / s, bp[2][i] = q2 / s;
-      }
-    }
-    for (int k = 0; k < layout.count; ++k) {
-      const Interpolation mode = layout.modes[k];
-      float* out = soa ? var + k * kFragmentBatch : var + k;
-      const int stride = soa ? 1 : kMaxVaryings;
-      if (mode == Interpolation::kFlat) {
-        const float v = t.flat[k];
-        if (soa)
-          for (int i = 0; i < m; ++i) out[i] = v;
-        else
-          for (int i = 0; i < m; ++i) out[i * stride] = v;
-        continue;
-      }
-      const float(*w)[kFragmentBatch] = mode == Interpolation::kPerspective ? bp : b;
-      const float v0 = t.var[0][k], v1 = t.var[1][k], v2 = t.var[2][k];
-      if (v0 == v1 && v0 == v2) {  // exactly constant (the weights' sum is only nearly 1)
-        if (soa)
-          for (int i = 0; i < m; ++i) out[i] = v0;
-        else
-          for (int i = 0; i < m; ++i) out[i * stride] = v0;
-        continue;
-      }
-      if (soa)
-        for (int i = 0; i < m; ++i) out[i] = (w[0][i] * v0 + w[1][i] * v1) + w[2][i] * v2;
-      else
-        for (int i = 0; i < m; ++i) out[i * stride] = (w[0][i] * v0 + w[1][i] * v1) + w[2][i] * v2;
-    }
-  }
-
-  FragmentBatch batch;
-  batch.count = m;
-  batch.x = xs;
-  batch.y = ys;
-  batch.depth = z;
-  batch.varyings = soa ? nullptr : var;
-  batch.varyings_soa = soa ? var : nullptr;
-  batch.primitive = t.primitive;
-  batch.front_facing = t.front_facing;
-  batch.isa = job.isa;
-  glm::vec4 color[kFragmentBatch];
-  uint8_t keep[kFragmentBatch];
-  job.shader->shade_pixels(batch, color, keep);
-  shaded += m;
-
-  // Output merge; the state's switches hoisted out of the per-fragment loop.
-  float* depth_out = st.depth_write ? px.depth : nullptr;
-  glm::vec4* out = px.color;
-  auto merge = [&](auto blend) {
-    for (int i = 0; i < m; ++i) {
-      if (!keep[i]) continue;
-      const size_t p = px.index(xs[i], ys[i]);
-      if (depth_out) depth_out[p] = z[i];
-      blend(out[p], color[i]);
-    }
-  };
-  switch (st.blend) {
-    case BlendMode::kReplace:
-      merge([](glm::vec4& dst, const glm::vec4& src) { dst = src; });
-      break;
-    case BlendMode::kAdd:
-      merge([](glm::vec4& dst, const glm::vec4& src) { dst = dst + src; });
-      break;
-    case BlendMode::kPremultipliedOver:
-      merge([](glm::vec4& dst, const glm::vec4& src) {
-        const float f = 1.0f - src.a;
-        dst = glm::vec4(src.r + f * dst.r, src.g + f * dst.g, src.b + f * dst.b, src.a + f * dst.a);
-      });
-      break;
-  }
-}
-
-// flush_body compiled twice: for the baseline x86-64 (SSE2) and, where the CPU has it, for
-// AVX2, whose eight lanes run the batch loops above (barycentrics, depth, the perspective
-// weights, varyings) in half the instructions. Without FMA contraction or reassociation each
-// lane does the IEEE operations the scalar loop does, so both give the same bits
-// (tests/raster/determinism_test.cpp renders with both and compares).
-void flush_baseline(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& shaded) {
-  flush_body(job, t, c, shaded);
-}
-#if defined(GLINT_HAVE_AVX2_PATH)
-__attribute__((target("avx2"))) void flush_avx2(const TileJob& job, const SetupTriangle& t,
-                                                Candidates& c, int64_t& shaded) {
-  flush_body(job, t, c, shaded);
-}
-#endif
-
-void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& shaded) {
-#if defined(GLINT_HAVE_AVX2_PATH)
-  if (job.isa == VectorIsa::kAvx2) return flush_avx2(job, t, c, shaded);
-#endif
-  flush_baseline(job, t, c, shaded);
-}
 
 // True when every one of the n stored depths is below z (NaN-safe: a NaN compares false and
 // keeps the span).
@@ -306,9 +46,9 @@ inline bool span_occluded(const float* depth, int32_t n, float z) {
 
 // Appends fragments x .. x + count - 1 of row y to `c`, whose unbiased edge functions are
 // start[j] + k step[j] at x + k, and flushes every full batch. Where the span's values, and
-// four steps, fit in 31 bits (they are linear: both ends are checked) they are made four at a
-// time in int32 lanes; cvtdq2ps rounds an integer to float exactly as cvtsi2ss does, so the
-// floats are those of the scalar int64 path.
+// four steps, fit in int32 lanes (kLaneEdgeLimit; they are linear: both ends are checked) they are
+// made four at a time in int32 lanes; cvtdq2ps rounds an integer to float exactly as cvtsi2ss does,
+// so the floats are those of the scalar int64 path.
 void append_span(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& shaded,
                  int32_t x, int32_t y, int32_t count, const int64_t start[3],
                  const int64_t step[3]) {
@@ -316,7 +56,7 @@ void append_span(const TileJob& job, const SetupTriangle& t, Candidates& c, int6
 #if defined(__SSE2__)
   bool fits = true;
   for (int j = 0; j < 3; ++j) {
-    const int64_t limit = int64_t(1) << 30, end = v[j] + int64_t(count - 1) * step[j];
+    const int64_t limit = kLaneEdgeLimit, end = v[j] + int64_t(count - 1) * step[j];
     fits = fits && v[j] > -limit && v[j] < limit && end > -limit && end < limit &&
            step[j] > -(limit >> 2) && step[j] < (limit >> 2);
   }
@@ -370,7 +110,7 @@ void append_span(const TileJob& job, const SetupTriangle& t, Candidates& c, int6
 
 #if defined(GLINT_HAVE_AVX2_PATH)
 // The small-box rasterizer (AVX2): a triangle's box in the tile scanned eight pixels at a
-// time in int32 lanes, for boxes whose edge values all fit in 31 bits (small_box_fits). The
+// time in int32 lanes, for boxes whose edge values all fit in them (small_box_fits). The
 // same fragments as the per-pixel and span scans above, in the same row-major order, less
 // those a per-pixel occlusion test proves to fail the depth test (below); nothing else
 // differs, since a fragment's interpolation, depth, shading and merge do not depend on which
@@ -395,16 +135,17 @@ constexpr CompactTable kCompact = make_compact_table();
 
 // True when every edge value the small-box scan computes -- at each pixel of the box
 // [x0, x0 + 8 ceil(n / 8)] x [y0, y1 + 1]: the lanes past x1, and one chunk and one row
-// beyond the last -- lies in (-2^30, 2^30). Always so for a triangle whose vertices span at
-// most kSmallSpan pixels on each axis: an edge's dX, dY are then at most 48 * 256 and those
-// pixels lie within 57 * 256 of its vertices, so |E| <= 256^2 (48 * 50 + 48 * 57) < 2^29.
-// Otherwise the values are checked at the box's corners (they are linear in the pixel).
+// beyond the last -- lies in (-kLaneEdgeLimit, kLaneEdgeLimit) (raster/fixed_point.h). Always so
+// for a triangle whose vertices span at most kSmallSpan pixels on each axis: an edge's dX, dY are
+// then at most 48 * 256 and those pixels lie within 57 * 256 of its vertices, so |E| <= 256^2 (48 *
+// 50 + 48 * 57) < 2^29. Otherwise the values are checked at the box's corners (they are linear in
+// the pixel).
 constexpr int32_t kSmallSpan = 48;
 inline bool small_box_fits(const SetupTriangle& t, const Edge (&e)[3], int32_t n, int32_t rows) {
   const int32_t span_x = std::max({t.X[0], t.X[1], t.X[2]}) - std::min({t.X[0], t.X[1], t.X[2]});
   const int32_t span_y = std::max({t.Y[0], t.Y[1], t.Y[2]}) - std::min({t.Y[0], t.Y[1], t.Y[2]});
   if (span_x <= kSmallSpan * kSubpixelScale && span_y <= kSmallSpan * kSubpixelScale) return true;
-  const int64_t limit = int64_t(1) << 30;
+  const int64_t limit = kLaneEdgeLimit;
   const int64_t columns = (int64_t(n) + 7) / 8 * 8;
   for (const Edge& edge : e) {
     for (int64_t cx : {int64_t(0), columns})
@@ -493,41 +234,6 @@ __attribute__((target("avx2,popcnt"))) void scan_small_box(
 #endif
 
 }  // namespace
-
-void bin_triangles(const std::vector<SetupChunk>& chunks, int chunk_count, int tiles_x, int tiles_y,
-                   std::vector<Bin>& bins) {
-  bins.resize(size_t(tiles_x) * tiles_y);
-  for (Bin& bin : bins) bin.clear();
-  for (int c = 0; c < chunk_count; ++c) {
-    for (const SetupTriangle& t : chunks[c].triangles) {
-      const int tx0 = t.bbox[0] >> kTileOrder, tx1 = t.bbox[2] >> kTileOrder;
-      const int ty0 = t.bbox[1] >> kTileOrder, ty1 = t.bbox[3] >> kTileOrder;
-      if (tx0 == tx1 && ty0 == ty1) {
-        bins[size_t(ty0) * tiles_x + tx0].push_back(&t);
-        continue;
-      }
-      // Several tiles: skip those that some edge excludes entirely. The largest value of an
-      // edge function over a tile's pixel centres is at the corner its steps point to.
-      Edge e[3];
-      for (int i = 0; i < 3; ++i) e[i] = triangle_edge(t, i, 0, 0);  // at the origin
-      for (int ty = ty0; ty <= ty1; ++ty) {
-        for (int tx = tx0; tx <= tx1; ++tx) {
-          bool outside = false;
-          for (int i = 0; i < 3 && !outside; ++i) {
-            const int32_t cx = tx * kTileSize + (e[i].step_x > 0 ? kTileSize - 1 : 0);
-            const int32_t cy = ty * kTileSize + (e[i].step_y > 0 ? kTileSize - 1 : 0);
-            const int64_t px = pixel_centre(cx), py = pixel_centre(cy);
-            // E at (px, py) from its value at the origin: linear in the position.
-            const int64_t v =
-                e[i].value + e[i].step_x / kSubpixelScale * px + e[i].step_y / kSubpixelScale * py;
-            outside = v < 0;
-          }
-          if (!outside) bins[size_t(ty) * tiles_x + tx].push_back(&t);
-        }
-      }
-    }
-  }
-}
 
 int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) {
   const TilePixels& pix = job.pixels;
