@@ -9,6 +9,12 @@ target_link_libraries(frame_bench PRIVATE glint_render glint_scene glint_shading
 target_link_options(frame_bench PRIVATE -Wl,--as-needed)
 set_target_properties(frame_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
 
+# port_study: a port's error by kind of pixel (silhouette, texture border, interior), for
+# tools/port_study.sh and docs/porting.md. build/tools/port_study.
+add_executable(port_study glint_gl/port_study.cpp)
+set_target_properties(port_study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+target_link_libraries(port_study PRIVATE glint_image glint_core nlohmann_json::nlohmann_json)
+
 # llvmpipe_bench needs EGL and desktop OpenGL (Debian: libegl-dev, libgl-dev, libegl-mesa0,
 # libgl1-mesa-dri). Without them the target is skipped with a message: the default build
 # never fails because of an optional benchmark's system libraries.
@@ -30,3 +36,33 @@ target_include_directories(llvmpipe_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(llvmpipe_bench PRIVATE GL_GLEXT_PROTOTYPES)
 target_link_libraries(llvmpipe_bench PRIVATE glint_scene glint_mesh glint_image glint_core
   OpenGL::OpenGL OpenGL::EGL nlohmann_json::nlohmann_json glm::glm)
+
+# glint-gl: the GLSL port (OpenGL 4.5 core over EGL; docs/porting.md). It shares scene
+# loading, the prepared scene and each frame's projectors with glint (glint_render) and draws
+# everything itself: build/glint-gl. Each port bug the goldens must catch is built in as a
+# fault executable of its own, build/faults/glint-gl-<fault> (a compile definition, no run-time
+# hook), the way tests/golden/fault builds glint with one.
+# What no fault changes is compiled once.
+add_library(glint_gl_common OBJECT glint_gl/main.cpp glint_gl/egl_context.cpp glint_gl/gpu_points.cpp)
+function(glint_gl_target target)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE GL_GLEXT_PROTOTYPES ${ARGN})
+  target_link_libraries(${target} PRIVATE glint_render glint_scene glint_image glint_core
+    OpenGL::OpenGL OpenGL::EGL nlohmann_json::nlohmann_json glm::glm)
+endfunction()
+glint_gl_target(glint_gl_common)
+function(glint_gl_executable name)
+  add_executable(${name} glint_gl/port_renderer.cpp glint_gl/port_projector.cpp)
+  glint_gl_target(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE glint_gl_common glint_large_pages)
+endfunction()
+glint_gl_executable(glint-gl)
+set_target_properties(glint-gl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set(GLINT_GL_FAULTS half_pixel depth_range texel_centre noperspective v_not_flipped
+  swap_frame half_width pass_order)
+foreach(fault ${GLINT_GL_FAULTS})
+  string(TOUPPER ${fault} upper)
+  glint_gl_executable(glint-gl-${fault} GLINT_GL_FAULT_${upper})
+  set_target_properties(glint-gl-${fault} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/faults)
+endforeach()
+set(GLINT_GL_FAULTS ${GLINT_GL_FAULTS} PARENT_SCOPE)
