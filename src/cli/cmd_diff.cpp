@@ -10,6 +10,7 @@
 // instead. -o writes a PNG heat map of the per-pixel max-channel error.
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -84,6 +85,18 @@ int run(const Args& args) {
   t.allow_nonfinite = args.has("--allow-nonfinite");
   const bool json = args.has("--json");
   const auto heat_path = args.get("-o");
+  if (heat_path) {
+    // The heat map must not replace an image it is made from.
+    namespace fs = std::filesystem;
+    auto resolved = [](const fs::path& p) {
+      std::error_code ec;
+      const fs::path r = fs::weakly_canonical(fs::absolute(p), ec);
+      return ec ? fs::absolute(p).lexically_normal() : r;
+    };
+    for (const auto& input : args.positional())
+      if (resolved(*heat_path) == resolved(input))
+        throw UsageError("glint diff: -o " + *heat_path + " would overwrite the input " + input);
+  }
   const double heat_scale_given = parse_number(args, "--heat-scale", 0);
   if (args.has("--heat-scale") && !(heat_scale_given > 0 && std::isfinite(heat_scale_given)))
     throw UsageError("glint diff: --heat-scale must be a finite number > 0");

@@ -8,11 +8,13 @@
 //         printing what changed and by how much. Never run by the tests.
 // --shard K/N selects every N-th scene (1-based K) in name order, for CI matrices and job
 // arrays; --only NAME (repeatable, or comma-separated) selects scenes by name.
+#include <algorithm>
 #include <iostream>
 #include <set>
 #include <sstream>
 
 #include "cli/commands.h"
+#include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
 #include "glint/golden/golden_check.h"
 #include "glint/golden/golden_report.h"
@@ -51,6 +53,7 @@ std::vector<GoldenScene> select(const Args& args) {
       for (std::string name; std::getline(in, name, ',');)
         if (!name.empty()) wanted.insert(name);
     }
+    if (wanted.empty()) throw UsageError("glint golden: --only: no scene name given");
     std::vector<GoldenScene> kept;
     for (const auto& s : scenes)
       if (wanted.erase(s.name)) kept.push_back(s);
@@ -61,16 +64,36 @@ std::vector<GoldenScene> select(const Args& args) {
   }
   if (auto shard = args.get("--shard")) {
     try {
+      const size_t before = scenes.size();
       scenes = select_shard(scenes, parse_shard(*shard));
+      if (scenes.empty())
+        throw UsageError("glint golden: --shard " + *shard + " selects no scene (of " +
+                         std::to_string(before) + "): a check that checks nothing must not pass");
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("glint golden: ") + e.what());
     }
   }
+  if (scenes.empty())
+    throw UsageError("glint golden: no scene selected in " + args.get_or("--scenes", "scenes"));
   return scenes;
+}
+
+// Temporaries a killed run left in the golden folder (core/atomic_file.h names them).
+std::vector<std::filesystem::path> stale_temporaries(const std::filesystem::path& golden) {
+  std::vector<std::filesystem::path> found;
+  std::error_code ec;
+  for (auto it = std::filesystem::recursive_directory_iterator(golden, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
+    if (is_glint_temporary(it->path())) found.push_back(it->path());
+  std::sort(found.begin(), found.end());
+  return found;
 }
 
 int check(const Args& args, const std::vector<GoldenScene>& scenes, ThreadPool& pool) {
   const std::filesystem::path golden = args.get_or("--golden", "golden");
+  for (const auto& t : stale_temporaries(golden))
+    std::cout << "stale temporary " << t.string()
+              << " (left by a killed run; glint golden update removes it)\n";
   const GoldenManifest manifest = load_manifest(golden / "manifest.json");
   std::vector<SceneCheck> checks;
   int failed = 0;
@@ -100,6 +123,12 @@ int update(const Args& args, const std::vector<GoldenScene>& scenes, ThreadPool&
   const std::filesystem::path golden = args.get_or("--golden", "golden");
   load_manifest(golden / "manifest.json");  // refuse to write beside a broken manifest
   int written = 0;
+  for (const auto& t : stale_temporaries(golden)) {
+    std::error_code ec;
+    std::filesystem::remove(t, ec);
+    std::cout << (ec ? "cannot remove stale temporary " : "removed stale temporary ") << t.string()
+              << (ec ? ": " + ec.message() : "") << "\n";
+  }
   for (const auto& scene : scenes) {
     const SceneUpdate u = update_scene(scene, golden, pool);
     for (const auto& f : u.files) {

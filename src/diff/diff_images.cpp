@@ -5,9 +5,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include "glint/core/error.h"
 #include "glint/image/read_image.h"
 
@@ -118,10 +115,12 @@ DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t) 
   r.pixels = static_cast<int64_t>(a.width) * a.height;
   r.pixel_error.assign(static_cast<std::size_t>(r.pixels), 0.0f);
 
-  // Gather the compared channels of both, in the same order, for compare(); non-finite
-  // pairs enter as 0 vs 0 and are judged here instead.
-  std::vector<float> va(static_cast<std::size_t>(r.pixels) * nc), vb(va.size());
+  // Non-finite pairs enter the figures as 0 vs 0 and are judged here instead.
   int64_t offending = 0;
+  // Sums of |a - b| and its square in double, in pixel order: two values near +-3.4e38 differ
+  // by more than float holds, and the mean and RMS must stay finite (OpenImageIO's would not).
+  double sum_error = 0, sum_squared = 0, max_error = 0;
+  int max_x = 0, max_y = 0, max_k = 0;
   float first_a = 0, first_b = 0;  // the values at the first offending non-finite pair
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x) {
@@ -142,12 +141,11 @@ DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t) 
               r.first_nonfinite_channel = names[k], first_a = fa, first_b = fb;
             p_error = std::numeric_limits<float>::infinity();
           }
-          va[p * nc + k] = vb[p * nc + k] = 0.0f;
           continue;
         }
-        va[p * nc + k] = fa;
-        vb[p * nc + k] = fb;
         const double da = fa, db = fb, d = std::fabs(da - db);
+        sum_error += d, sum_squared += d * d;
+        if (d > max_error) max_error = d, max_x = x, max_y = y, max_k = k;  // the first largest
         if (static_cast<float>(d) > p_error) p_error = static_cast<float>(d);
         p_fail = p_fail || over(da, db, t.fail, t.failrel);
         p_warn = p_warn || over(da, db, t.warn, t.warnrel);
@@ -159,24 +157,15 @@ DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t) 
       r.pixels_over_hardfail += p_hardfail, r.pixels_over_hardwarn += p_hardwarn;
     }
 
-  // The figures, from OpenImageIO, single-threaded so that they are reproducible.
-  const OIIO::ImageSpec spec(a.width, a.height, nc, OIIO::TypeDesc::FLOAT);
-  const OIIO::ImageBuf buf_a(spec, va.data()), buf_b(spec, vb.data());
-  // Its thresholds are given as +inf: in 2.4.7 CompareResults::error is also set whenever a
-  // value is over failthresh, so only with no failures can `error` mean an error. Its own
-  // counts are not used (glint counts above, with the relative test and non-finite rules).
-  const float inf = std::numeric_limits<float>::infinity();
-  const auto cr = OIIO::ImageBufAlgo::compare(buf_a, buf_b, inf, inf, OIIO::ROI(), 1);
-  if (cr.error) throw std::runtime_error("OpenImageIO compare failed: " + buf_a.geterror());
-  r.mean_error = cr.meanerror;
-  r.rms_error = cr.rms_error;
-  r.psnr = cr.rms_error > 0 ? 20.0 * std::log10(1.0 / cr.rms_error)
-                            : std::numeric_limits<double>::infinity();
-  r.max_error = cr.maxerror;
-  if (cr.maxerror > 0) {
-    r.max_x = cr.maxx, r.max_y = cr.maxy, r.max_channel = names[cr.maxc];
-    const std::size_t i = (static_cast<std::size_t>(cr.maxy) * a.width + cr.maxx) * nc + cr.maxc;
-    r.max_a = va[i], r.max_b = vb[i];
+  const double values = static_cast<double>(r.pixels) * nc;
+  r.mean_error = sum_error / values;
+  r.rms_error = std::sqrt(sum_squared / values);
+  r.psnr = r.rms_error > 0 ? 20.0 * std::log10(1.0 / r.rms_error)
+                           : std::numeric_limits<double>::infinity();
+  r.max_error = max_error;
+  if (max_error > 0) {
+    r.max_x = max_x, r.max_y = max_y, r.max_channel = names[max_k];
+    r.max_a = a.at(max_x, max_y, idx_a[max_k]), r.max_b = b.at(max_x, max_y, idx_b[max_k]);
   }
 
   // The verdict: non-finite values, then hard limits, then percentages; fail before warn.

@@ -1,6 +1,7 @@
 #include "glint/diff/diff_report.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -79,7 +80,9 @@ std::string to_text(const DiffResult& r, const DiffThresholds& t) {
   s << "  compared:   " << r.width << "x" << r.height << ", channels " << names << "\n";
   s << "  mean error: " << num(r.mean_error) << "\n";
   s << "  RMS error:  " << num(r.rms_error) << "\n";
-  s << "  PSNR:       " << (std::isinf(r.psnr) ? "inf (identical)" : num(r.psnr) + " dB") << "\n";
+  s << "  PSNR:       "
+    << (r.psnr == std::numeric_limits<double>::infinity() ? "inf (identical)" : num(r.psnr) + " dB")
+    << "\n";
   s << "  max error:  " << num(r.max_error);
   if (r.max_x >= 0)
     s << " at (" << r.max_x << ", " << r.max_y << ") channel " << r.max_channel

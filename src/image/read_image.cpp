@@ -3,6 +3,7 @@
 #include <system_error>
 
 #include "glint/core/error.h"
+#include "glint/core/input_file.h"
 #include "image/read_oiio.h"
 
 namespace glint {
@@ -11,9 +12,7 @@ namespace detail {
 
 Image read_with_spec(const std::filesystem::path& path, OIIO::ImageSpec& spec) {
   const std::string name = path.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(name, "", "no such file");
-  if (std::filesystem::is_directory(path, ec)) throw InputError(name, "", "is a directory");
+  require_regular_file(path);  // a FIFO or /dev/zero would hang or feed the reader forever
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha straight
   auto in = OIIO::ImageInput::open(name, &config);

@@ -13,7 +13,9 @@
 #include <glm/geometric.hpp>
 
 #include "glint/core/error.h"
+#include "glint/core/input_file.h"
 #include "glint/mesh/vertex_normals.h"
+#include "mesh/mesh_scan.h"
 #include "mesh/polygon_soup.h"
 
 namespace glint {
@@ -33,136 +35,6 @@ const char* format_name(MeshFormat f) {
       return "PLY";
   }
   return "?";
-}
-
-// What is wrong with one coordinate token, or empty when it is a finite number.
-std::string coordinate_problem(const std::string& token) {
-  char* end = nullptr;
-  const double x = std::strtod(token.c_str(), &end);
-  if (end == token.c_str() || *end != '\0') return "cannot read coordinate '" + token + "'";
-  if (std::isnan(x)) return "coordinate is NaN";
-  if (std::isinf(x)) return "coordinate is infinite";
-  return "";
-}
-
-struct Diagnosis {
-  std::string place, message;
-};
-
-// CGAL's text readers only say "false". These scanners re-read an ASCII OFF or OBJ file
-// that CGAL refused, just far enough to name the element that broke it.
-std::optional<Diagnosis> diagnose_off(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::vector<std::pair<int64_t, std::vector<std::string>>> lines;  // (line number, tokens)
-  std::string line;
-  for (int64_t no = 1; std::getline(in, line); ++no) {
-    line = line.substr(0, line.find('#'));
-    std::istringstream ss(line);
-    std::vector<std::string> tokens;
-    for (std::string t; ss >> t;) tokens.push_back(t);
-    if (!tokens.empty()) lines.push_back({no, std::move(tokens)});
-  }
-  if (lines.empty()) return Diagnosis{"", "empty file"};
-  size_t at = 0;
-  std::vector<std::string> head = lines[0].second;
-  if (head[0].size() >= 3 && head[0].compare(head[0].size() - 3, 3, "OFF") == 0) {
-    if (head[0] != "OFF" && head[0] != "NOFF") return std::nullopt;  // C/ST/4/n variants
-    if (head.size() > 1 && head[1] == "BINARY") return std::nullopt;
-    head.erase(head.begin());
-    if (head.empty()) {
-      if (++at >= lines.size()) return Diagnosis{"header", "missing vertex and face counts"};
-      head = lines[at].second;
-    }
-  } else {
-    return Diagnosis{"line " + std::to_string(lines[0].first), "missing OFF header"};
-  }
-  char* end = nullptr;
-  const long long nv = head.size() >= 2 ? std::strtoll(head[0].c_str(), &end, 10) : -1;
-  const long long nf = head.size() >= 2 ? std::strtoll(head[1].c_str(), &end, 10) : -1;
-  if (nv < 0 || nf < 0) return Diagnosis{"header", "cannot read vertex and face counts"};
-  for (long long v = 0; v < nv; ++v) {
-    if (++at >= lines.size())
-      return Diagnosis{
-          "vertex " + std::to_string(v),
-          "file ends after " + std::to_string(v) + " of " + std::to_string(nv) + " vertices"};
-    const auto& [no, tokens] = lines[at];
-    const std::string where = " (line " + std::to_string(no) + ")";
-    if (tokens.size() < 3)
-      return Diagnosis{"vertex " + std::to_string(v), "fewer than 3 coordinates" + where};
-    for (int k = 0; k < 3; ++k) {
-      const std::string problem = coordinate_problem(tokens[k]);
-      if (!problem.empty()) return Diagnosis{"vertex " + std::to_string(v), problem + where};
-    }
-  }
-  for (long long f = 0; f < nf; ++f) {
-    if (++at >= lines.size())
-      return Diagnosis{"face " + std::to_string(f), "file ends after " + std::to_string(f) +
-                                                        " of " + std::to_string(nf) + " faces"};
-    const auto& [no, tokens] = lines[at];
-    const std::string where = " (line " + std::to_string(no) + ")";
-    const long long n = std::strtoll(tokens[0].c_str(), &end, 10);
-    if (*end != '\0' || n < 0 || static_cast<long long>(tokens.size()) < n + 1)
-      return Diagnosis{"face " + std::to_string(f), "cannot read the vertex index list" + where};
-    for (long long k = 1; k <= n; ++k) {
-      const long long id = std::strtoll(tokens[k].c_str(), &end, 10);
-      if (*end != '\0')
-        return Diagnosis{"face " + std::to_string(f),
-                         "cannot read vertex index '" + tokens[k] + "'" + where};
-      if (id < 0 || id >= nv)
-        return Diagnosis{"face " + std::to_string(f),
-                         "vertex index " + std::to_string(id) + " out of range (mesh has " +
-                             std::to_string(nv) + " vertices)" + where};
-    }
-  }
-  return std::nullopt;
-}
-
-std::optional<Diagnosis> diagnose_obj(const std::filesystem::path& path) {
-  std::vector<std::string> lines;
-  {
-    std::ifstream in(path);
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-  }
-  int64_t vertices = 0, faces = 0;
-  for (size_t i = 0; i < lines.size(); ++i) {
-    std::istringstream ss(lines[i]);
-    std::string tag;
-    if (!(ss >> tag) || tag != "v") continue;
-    const std::string where = " (line " + std::to_string(i + 1) + ")";
-    for (int k = 0; k < 3; ++k) {
-      std::string token;
-      if (!(ss >> token))
-        return Diagnosis{"vertex " + std::to_string(vertices), "fewer than 3 coordinates" + where};
-      const std::string problem = coordinate_problem(token);
-      if (!problem.empty()) return Diagnosis{"vertex " + std::to_string(vertices), problem + where};
-    }
-    ++vertices;
-  }
-  int64_t seen = 0;  // vertices defined so far: negative indices count back from here
-  for (size_t i = 0; i < lines.size(); ++i) {
-    std::istringstream ss(lines[i]);
-    std::string tag;
-    if (!(ss >> tag)) continue;
-    if (tag == "v") ++seen;
-    if (tag != "f") continue;
-    const std::string where = " (line " + std::to_string(i + 1) + ")";
-    for (std::string token; ss >> token;) {
-      char* end = nullptr;
-      const long long id = std::strtoll(token.c_str(), &end, 10);
-      if (end == token.c_str())
-        return Diagnosis{"face " + std::to_string(faces),
-                         "cannot read vertex index '" + token + "'" + where};
-      const long long resolved = id < 0 ? seen + id + 1 : id;  // 1-based
-      if (id == 0 || resolved < 1 || resolved > vertices)
-        return Diagnosis{"face " + std::to_string(faces),
-                         "vertex index " + std::to_string(id) + " out of range (mesh has " +
-                             std::to_string(vertices) + " vertices)" + where};
-    }
-    ++faces;
-  }
-  if (vertices == 0) return Diagnosis{"", "no vertices"};
-  if (faces == 0) return Diagnosis{"", "no faces"};
-  return std::nullopt;
 }
 
 // Newell's normal of a polygon loop: robust for non-planar loops, length = 2 x area when
@@ -199,7 +71,6 @@ bool degenerate(const std::vector<glm::dvec3>& p, const std::array<int32_t, 3>& 
 }  // namespace
 
 TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report) {
-  namespace fs = std::filesystem;
   const std::string file = path.string();
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -213,24 +84,24 @@ TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report
     format = MeshFormat::kPly;
   else
     throw InputError(file, "", "unknown mesh format '" + ext + "' (expected .off, .obj or .ply)");
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(file, "", "no such file");
-  if (!fs::is_regular_file(path, ec)) throw InputError(file, "", "not a regular file");
+  const std::uintmax_t size = require_regular_file(path);
   {
     std::ifstream probe(path);
     if (!probe) throw InputError(file, "", "cannot open for reading");
   }
+  // The file's structure and every declared count are checked before CGAL allocates for
+  // them (mesh/mesh_scan.h).
+  std::optional<mesh_detail::ScanProblem> problem;
+  if (format == MeshFormat::kOff) problem = mesh_detail::scan_off(path, size);
+  if (format == MeshFormat::kObj) problem = mesh_detail::scan_obj(path);
+  if (format == MeshFormat::kPly) problem = mesh_detail::scan_ply(path, size);
+  if (problem) throw InputError(file, problem->place, problem->message);
 
   PolygonSoup soup;
-  if (!mesh_detail::cgal_read_soup(path, format, &soup)) {
-    std::optional<Diagnosis> d;
-    if (format == MeshFormat::kOff) d = diagnose_off(path);
-    if (format == MeshFormat::kObj) d = diagnose_obj(path);
-    if (d) throw InputError(file, d->place, d->message);
+  if (!mesh_detail::cgal_read_soup(path, format, &soup))
     throw InputError(
         file, "",
         std::string("not a valid ") + format_name(format) + " file (CGAL's reader rejected it)");
-  }
 
   const int64_t nv = static_cast<int64_t>(soup.positions.size());
   if (nv > INT32_MAX) throw InputError(file, "", "too many vertices");

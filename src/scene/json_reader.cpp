@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "glint/core/error.h"
+#include "glint/core/input_file.h"
 
 namespace glint {
 
@@ -74,7 +75,7 @@ std::string JsonReader::choice(const std::string& key, const std::string& fallba
   if (std::find(choices.begin(), choices.end(), s) != choices.end()) return s;
   std::string list;
   for (const auto& c : choices) list += (list.empty() ? "\"" : ", \"") + c + "\"";
-  fail(key, "\"" + s + "\" is not one of " + list);
+  fail(key, "\"" + quote_for_message(s) + "\" is not one of " + list);
 }
 
 std::vector<double> JsonReader::numbers(const std::string& key,
@@ -96,6 +97,12 @@ glm::dvec3 JsonReader::vec3(const std::string& key, const glm::dvec3& fallback) 
   if (!value_.contains(key)) return known_.insert(key), fallback;
   const auto v = numbers(key, {});
   if (v.size() != 3) fail(key, "expected 3 numbers [x, y, z]");
+  // Beyond this, lengths and cross products overflow to infinity or round to zero, and a
+  // position or direction would fail later under another name ("not finite", "parallel").
+  for (size_t i = 0; i < 3; ++i)
+    if (!(std::abs(v[i]) <= kVec3Limit))
+      throw InputError(file_, at(key) + "/" + std::to_string(i),
+                       "must be within [-1e12, 1e12], got " + json(v[i]).dump());
   return {v[0], v[1], v[2]};
 }
 
@@ -143,7 +150,8 @@ void JsonReader::finish() const {
     std::string message = "unknown key";
     if (!best.empty() && best_distance <= std::max<int>(2, int(it.key().size()) / 3))
       message += " (did you mean \"" + best + "\"?)";
-    throw InputError(file_, at(it.key()), message);
+    // The key as written may be huge or hold control bytes: quote it capped.
+    throw InputError(file_, pointer_ + "/" + quote_for_message(it.key()), message);
   }
 }
 

@@ -16,6 +16,6 @@ if "$glint" render "$data/tiny.json" -o "$dir/out.exr" --png "$dir/blocker/out.p
   echo "render into an impossible path succeeded" >&2; exit 1
 fi
 [ "$(cat "$dir/out.exr" "$dir/out.png" | md5sum)" = "$sum_before" ] || { echo "output changed" >&2; exit 1; }
-leftover=$(find "$dir" -name '*.tmp-*')
+leftover=$(find "$dir" -name '*glint-tmp-*')
 [ -z "$leftover" ] || { echo "temporary files left: $leftover" >&2; exit 1; }
 echo ok

@@ -10,7 +10,7 @@ glint_cli_test(render-output-upper-case-exr 0 "-> .*/upper_0000.EXR" render ${D}
 glint_cli_test(render-unknown-option 2 "unknown option '--fast'" render ${D}/tiny.json -o ${T}/x.exr --fast)
 glint_cli_test(render-bad-size 2 "--size: expected WxH" render ${D}/tiny.json -o ${T}/x.exr --size 12by4)
 glint_cli_test(render-bad-threads 2 "--threads must be an integer" render ${D}/tiny.json -o ${T}/x.exr --threads zero)
-glint_cli_test(render-missing-scene 2 "no_such_scene.json: cannot open scene file" render ${D}/no_such_scene.json -o ${T}/x.exr)
+glint_cli_test(render-missing-scene 2 "no_such_scene.json: no such file" render ${D}/no_such_scene.json -o ${T}/x.exr)
 glint_cli_test(render-unknown-key 2 "unknown_key.json: /lights/0/colour: unknown key \\(did you mean \"color\"\\?\\)" render ${D}/unknown_key.json -o ${T}/x.exr)
 glint_cli_test(render-truncated-json 2 "truncated.json: line [0-9]+: invalid JSON" render ${D}/truncated.json -o ${T}/x.exr)
 glint_cli_test(render-missing-mesh 2 "no_such_mesh.off" render ${D}/missing_mesh.json -o ${T}/x.exr)

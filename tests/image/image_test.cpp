@@ -36,11 +36,12 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// Files in p's directory whose name starts with p's stem followed by ".tmp-".
+// glint's temporaries for p in p's directory (".NAME.glint-tmp-PID-N", core/atomic_file.h).
 int temp_files_beside(const fs::path& p) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(p.parent_path()))
-    if (e.path().filename().string().rfind(p.stem().string() + ".tmp-", 0) == 0) ++n;
+    if (e.path().filename().string().rfind("." + p.filename().string() + ".glint-tmp-", 0) == 0)
+      ++n;
   return n;
 }
 

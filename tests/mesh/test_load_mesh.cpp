@@ -219,18 +219,18 @@ TEST_CASE("load_mesh: bad inputs throw InputError naming the file and the elemen
         all_degenerate.string() + ": no faces left after dropping 1 degenerate faces");
 
   const fs::path garbage = write_file("garbage.ply", "this is not a mesh\n\x01\x02\x03");
-  CHECK(error_of(garbage) ==
-        garbage.string() + ": not a valid PLY file (CGAL's reader rejected it)");
+  CHECK(error_of(garbage) == garbage.string() + ": header: missing 'ply' magic");
 
   const fs::path garbage_off = write_file("garbage.off", "hello world\n");
   CHECK(error_of(garbage_off) == garbage_off.string() + ": line 1: missing OFF header");
 
-  const fs::path short_off = write_file("short.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n");
+  const fs::path short_off =
+      write_file("short.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n\n\n\n\n\n\n\n\n\n\n");
   CHECK(error_of(short_off) == short_off.string() + ": vertex 2: file ends after 2 of 4 vertices");
 
   const fs::path dir = temp_dir() / "adir.off";
   fs::create_directories(dir);
-  CHECK(error_of(dir) == dir.string() + ": not a regular file");
+  CHECK(error_of(dir) == dir.string() + ": is a directory, not a regular file");
 }
 
 TEST_CASE("load_mesh: CGAL's head.off from the Debian archive (when installed)") {
@@ -254,7 +254,7 @@ TEST_CASE("load_mesh: OBJ index one past the end and an OBJ with no faces") {
   // CGAL's OBJ reader lets index #V + 1 (1-based) through; glint's own range check stops it.
   const fs::path past = write_file("past.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
   CHECK(error_of(past) ==
-        past.string() + ": face 0: vertex index 4 out of range (mesh has 3 vertices)");
+        past.string() + ": face 0: vertex index 4 out of range (mesh has 3 vertices) (line 4)");
   const fs::path none = write_file("none.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
   CHECK(error_of(none) == none.string() + ": no faces");
   const fs::path rel = write_file("rel.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");

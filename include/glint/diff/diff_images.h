@@ -2,9 +2,10 @@
 // cannot slip through. glint's EXRs are ground truth for golden-image CI and GPU ports; this
 // is the comparison they are judged by (`glint diff`, and the golden checks).
 //
-// The figures (mean, RMS, PSNR, maximum error and where) come from OpenImageIO's
-// ImageBufAlgo::compare, run single-threaded on the compared channels; the verdict is
-// glint's own, decided in this order (the first that applies wins):
+// The figures (mean, RMS, PSNR, maximum error and where) are summed in double, one thread,
+// in pixel order, over the compared channels (non-finite pairs count as 0 vs 0), so they stay
+// finite for any two float images (+-3.4e38 included); the verdict is glint's own, decided
+// in this order (the first that applies wins):
 //
 //  1. kFileError  (diff_files only) a file is missing or unreadable.
 //  2. kMismatch   different width or height; or different channel NAME SETS (channels are

@@ -38,7 +38,9 @@ class JsonReader {
   // One of `choices`; the error lists them.
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& choices);
+  // Each component must lie in [-kVec3Limit, kVec3Limit].
   glm::dvec3 vec3(const std::string& key, const glm::dvec3& fallback);
+  static constexpr double kVec3Limit = 1e12;
   glm::vec4 color4(const std::string& key, const glm::vec4& fallback);  // 3 or 4 numbers
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback);
 

@@ -1,0 +1,65 @@
+# Hostile input and hard limits (issue 18): each reproduction of the issue, refused with
+# the right exit code and one line naming the file and the place, before any work.
+set(D ${PROJECT_SOURCE_DIR}/tests/data)
+set(S ${PROJECT_SOURCE_DIR}/scenes)
+set(T ${CMAKE_BINARY_DIR}/test-scratch/hostile)
+file(MAKE_DIRECTORY ${T})
+
+# Memory: known before it is allocated, refused over the budget with exit 2.
+glint_cli_test(hostile-memory-16k-aovs 2 "glint render: this run needs about 48.4 GiB .*over the memory budget of 4.0 GiB \\(--max-memory\\)"
+  render ${S}/fig6_sphere_circle.json -o ${T}/x.exr --size 16384x16384 --aov Z,N,mask,highlight --threads 64 --max-memory 4G)
+glint_cli_test(hostile-memory-default-budget 2 "over the memory budget of .* \\(3/4 of this machine's memory"
+  render ${D}/samples8_16k.json -o ${T}/x.exr)
+glint_cli_test(hostile-memory-bad-option 2 "--max-memory: expected a size such as 512M or 8G, got '12Q'"
+  render ${D}/tiny.json -o ${T}/x.exr --max-memory 12Q)
+glint_cli_test(hostile-memory-within 0 "^" render ${D}/tiny.json -o ${T}/small.exr --max-memory 512M)
+
+# Non-regular inputs: refused at the open, never read.
+glint_cli_test(hostile-scene-dev-zero 2 "glint render: /dev/zero: not a regular file \\(a character device\\)"
+  render /dev/zero -o ${T}/x.exr)
+glint_cli_test(hostile-scene-directory 2 "hostile: is a directory, not a regular file" render ${T} -o ${T}/x.exr)
+glint_cli_test(hostile-diff-dev-zero 4 "/dev/zero: not a regular file" diff /dev/zero ${D}/tiny.json)
+add_test(NAME "cli: hostile-fifo-inputs"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/hostile_fifo.sh $<TARGET_FILE:glint> ${D} ${T}/fifo)
+
+# Scene values: exit 2 naming the file and the place.
+glint_cli_test(hostile-fov-1e999 2 "fov_1e999.json: line 1: number 1e999 is beyond double's range"
+  render ${D}/fov_1e999.json -o ${T}/x.exr)
+glint_cli_test(hostile-light-direction-1e308 2 "light_direction_1e308.json: /lights/0/direction/0: must be within \\[-1e12, 1e12\\]"
+  render ${D}/light_direction_1e308.json -o ${T}/x.exr)
+glint_cli_test(hostile-point-light-1e308 2 "point_light_1e308.json: /lights/0/position/0: must be within \\[-1e12, 1e12\\]"
+  render ${D}/point_light_1e308.json -o ${T}/x.exr)
+glint_cli_test(hostile-camera-1e308 2 "camera_1e308.json: /camera/position/0: must be within \\[-1e12, 1e12\\], got 1e\\+308$"
+  render ${D}/camera_1e308.json -o ${T}/x.exr)
+glint_cli_test(hostile-near-far 2 "near_far_extreme.json: /camera/far: far / near must be at most 1e9"
+  render ${D}/near_far_extreme.json -o ${T}/x.exr --aov Z)
+glint_cli_test(hostile-duplicate-key 2 "duplicate_key.json: /image: duplicate key"
+  render ${D}/duplicate_key.json -o ${T}/x.exr)
+glint_cli_test(hostile-nul-byte 2 "nul_byte.json: line 1: NUL byte at offset 111"
+  render ${D}/nul_byte.json -o ${T}/x.exr)
+glint_cli_test(hostile-nul-in-key 2 "nul_in_key.json: /material/sh\\\\x00ading: unknown key \\(did you mean \"shading\"\\?\\)$"
+  render ${D}/nul_in_key.json -o ${T}/x.exr)
+add_test(NAME "cli: hostile-huge-value-capped"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/hostile_huge_value.sh $<TARGET_FILE:glint> ${T}/huge)
+
+# Command-line values.
+glint_cli_test(hostile-aov-twice 2 "glint render: --aov: Z given twice" render ${D}/tiny.json -o ${T}/x.exr --aov Z,Z)
+glint_cli_test(hostile-frame-past-end 2 "--frame: frame 90 is past the scene's last frame \\(90 frames, 0 to 89\\)"
+  render ${D}/rotating_sphere.json -o ${T}/x.exr --frame 90)
+glint_cli_test(hostile-frames-past-end 2 "--frames: frame 95 is past the scene's last frame"
+  render ${D}/rotating_sphere.json -o ${T}/x_%d.exr --frames 88:95)
+glint_cli_test(hostile-frame-width 2 "-o: field width over 255" render ${D}/tiny.json -o ${T}/f_%0999d.exr --frames 0:0)
+glint_cli_test(hostile-output-is-scene 2 "-o would overwrite the scene .*scene_named.exr"
+  render ${T}/../hostile-scene/scene_named.exr -o ${T}/../hostile-scene/scene_named.exr)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-scratch/hostile-scene)
+file(COPY_FILE ${D}/tiny.json ${CMAKE_BINARY_DIR}/test-scratch/hostile-scene/scene_named.exr)
+glint_cli_test(golden-only-empty 2 "glint golden: --only: no scene name given"
+  golden check --only , --scenes $SOURCE/scenes --golden $SOURCE/golden)
+glint_cli_test(golden-shard-empty 2 "--shard 30/30 selects no scene \\(of 25\\)"
+  golden check --shard 30/30 --scenes $SOURCE/scenes --golden $SOURCE/golden)
+add_test(NAME "cli: hostile-psnr-at-float-max"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/hostile_psnr.sh $<TARGET_FILE:glint> ${D} ${T}/psnr)
+
+# Outputs: all of a run or none; frame names whole and distinct; no input overwritten.
+add_test(NAME "cli: hostile-outputs"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/hostile_outputs.sh $<TARGET_FILE:glint> ${D} ${T}/outputs)
