@@ -24,7 +24,8 @@ if(TARGET glint AND TARGET glint_golden)
                  --scenes $SOURCE/no-such-folder)
   glint_cli_test(golden-missing 1 "MISSING .*glint golden update --only" golden check
                  --scenes $SOURCE/scenes --golden test-scratch/golden-cli/empty --shard 1/100)
-  glint_cli_test(golden-empty-shard 0 "ok: 0 of 0 scenes passed" golden check
+  # A check that checks nothing must not pass (issue 18).
+  glint_cli_test(golden-empty-shard 2 "--shard 100/100 selects no scene" golden check
                  --scenes $SOURCE/scenes --golden $SOURCE/golden --shard 100/100)
 endif()
 
