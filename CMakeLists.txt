@@ -40,9 +40,32 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(doctest REQUIRED)
 include(doctest)
 
+# ASan + UBSan (tools/test.sh --sanitize builds build-sanitize/ with it). Any report aborts
+# the program, so a test that triggers one fails.
+option(GLINT_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(GLINT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(GLINT_SANITIZE=1)
+endif()
+
+# libFuzzer coverage for every library (tools/fuzz.sh builds build-fuzz/ with clang and
+# this); the fuzz programs themselves link -fsanitize=fuzzer (tests/fuzz/CMakeLists.txt).
+option(GLINT_FUZZ "instrument for libFuzzer (clang) and build tests/fuzz's fuzz_* programs" OFF)
+if(GLINT_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Every executable (glint, test programs, tools) links this: global operator new that puts
 # blocks of 1 MiB and more on transparent huge pages (src/core/large_pages/operator_new.cpp).
-add_library(glint_large_pages OBJECT ${PROJECT_SOURCE_DIR}/src/core/large_pages/operator_new.cpp)
+# Not in a sanitizer build: its regions would hide 256 KiB - 1 MiB blocks from ASan, which
+# sees only the region, not the blocks carved out of it.
+if(GLINT_SANITIZE)
+  add_library(glint_large_pages INTERFACE)
+else()
+  add_library(glint_large_pages OBJECT ${PROJECT_SOURCE_DIR}/src/core/large_pages/operator_new.cpp)
+endif()
 
 # glint_module(NAME DEPS ...): a static library from src/NAME/*.cpp, public headers in
 # include/, and, when tests/NAME/*.cpp exist, the test executable test_NAME.

@@ -27,3 +27,7 @@ if(allocation_tests)
   doctest_discover_tests(test_allocations TEST_PREFIX "allocations: "
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
+
+# Fuzz targets: the replay of seed corpora and kept findings; libFuzzer programs with
+# GLINT_FUZZ=ON (tests/fuzz/CMakeLists.txt, tools/fuzz.sh).
+add_subdirectory(fuzz)

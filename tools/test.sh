@@ -1,7 +1,28 @@
 #!/usr/bin/env bash
 # tools/test.sh -- set up, build, and run the whole test suite through ctest.
+#   tools/test.sh [ctest args...]             the normal build in build/
+#   tools/test.sh --sanitize [ctest args...]  ASan + UBSan (GLINT_SANITIZE=ON) in its own
+#                                             folder build-sanitize/, without the large-page
+#                                             operator new; any report fails its test
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/setup.sh"
+if [ "${1:-}" = "--sanitize" ]; then
+  shift
+  build="$root/build-sanitize"
+  if [ ! -f "$build/build.ninja" ]; then
+    cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DGLINT_SANITIZE=ON >&2
+  fi
+  cmake --build "$build" >&2
+  # The scenes name ../build/meshes (made by setup.sh); the CLI tests run in the build folder.
+  mkdir -p "$build/meshes"
+  cp -n "$root"/build/meshes/*.off "$build/meshes/" 2>/dev/null || true
+  cd "$build"
+  # Leaks are not errors of a run that exits (the pool's threads hold memory until exit).
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1}
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+  ctest --output-on-failure -j "$(nproc)" "$@"
+  exit
+fi
 cd "$root/build"
 ctest --output-on-failure -j "$(nproc)" "$@"

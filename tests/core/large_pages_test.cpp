@@ -4,6 +4,9 @@
 // request honoured, failures reported the standard way.
 #include <doctest/doctest.h>
 
+// A sanitizer build links no large-page operator new (CMakeLists.txt, GLINT_SANITIZE).
+#ifndef GLINT_SANITIZE
+
 #include <atomic>
 #include <cstdint>
 #include <limits>
@@ -109,3 +112,5 @@ TEST_CASE("operator new: an impossible size throws bad_alloc, the nothrow form r
   CHECK(::operator new(huge, std::nothrow) == nullptr);
   CHECK(::operator new[](huge, std::align_val_t(64), std::nothrow) == nullptr);
 }
+
+#endif  // GLINT_SANITIZE

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# tools/fuzz.sh [SECONDS] -- fuzz glint's readers with libFuzzer (clang 14), all targets at
+# once under nice, each for SECONDS (default 60), under -rss_limit_mb so that the memory
+# bounds are fuzzed too.
+#
+# Targets (tests/fuzz/fuzz_targets.h): off, obj, ply (load_mesh), scene (parse_scene),
+# image (read_image, as `glint diff` reads). The build is build-fuzz/ (clang, GLINT_FUZZ=ON,
+# ASan + UBSan). Each target starts from its seed corpus tests/fuzz/corpus/TARGET and its
+# kept findings tests/fuzz/regressions/TARGET, grows a working corpus in
+# build-fuzz/corpus/TARGET (never committed), and writes crashes, leaks, timeouts and
+# out-of-memory inputs to build-fuzz/findings/TARGET/. Keep a fixed finding by copying it
+# to tests/fuzz/regressions/TARGET/, which ctest replays ("fuzz: replay TARGET").
+# Environment: FUZZ_TARGETS="off obj" to run a subset; FUZZ_RSS_MB (default 2048).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+seconds=${1:-60}
+targets=${FUZZ_TARGETS:-off obj ply scene image}
+rss=${FUZZ_RSS_MB:-2048}
+build="$root/build-fuzz"
+
+# clang's libFuzzer and sanitizer runtimes (Debian: clang-14, libclang-rt-14-dev).
+missing=()
+for p in clang-14 libclang-rt-14-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "fuzz: missing ${missing[*]}; run: sudo apt-get install ${missing[*]}" >&2
+    exit 2
+  fi
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi
+"$root/tools/setup.sh" >/dev/null  # packages and meshes
+
+if [ ! -f "$build/build.ninja" ]; then
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_COMPILER=clang++-14 -DGLINT_FUZZ=ON -DGLINT_SANITIZE=ON >&2
+fi
+cmake --build "$build" --target $(for t in $targets; do printf 'fuzz_%s ' "$t"; done) >&2
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0}
+pids=()
+for t in $targets; do
+  mkdir -p "$build/corpus/$t" "$build/findings/$t" "$build/logs"
+  seeds=("$root/tests/fuzz/corpus/$t")
+  [ -d "$root/tests/fuzz/regressions/$t" ] && seeds+=("$root/tests/fuzz/regressions/$t")
+  (cd "$build/findings/$t" &&
+    nice -n 19 "$build/fuzz/fuzz_$t" "$build/corpus/$t" "${seeds[@]}" \
+      -max_total_time="$seconds" -rss_limit_mb="$rss" -timeout=10 -print_final_stats=1 \
+      -artifact_prefix="$build/findings/$t/" >"$build/logs/$t.log" 2>&1) &
+  pids+=($!)
+done
+status=0
+for p in "${pids[@]}"; do wait "$p" || status=1; done
+for t in $targets; do
+  log="$build/logs/$t.log"
+  last=$(grep -E "^#[0-9]+" "$log" | tail -1 || true)
+  execs=$(grep -E "stat::number_of_executed_units" "$log" | awk '{print $2}' || true)
+  rate=$(grep -E "stat::average_exec_per_sec" "$log" | awk '{print $2}' || true)
+  found=$(find "$build/findings/$t" -type f | wc -l)
+  echo "fuzz $t: ${execs:-?} runs, ${rate:-?} exec/s, findings: $found; last: $last"
+done
+exit $status
