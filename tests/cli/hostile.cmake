@@ -63,3 +63,5 @@ add_test(NAME "cli: hostile-psnr-at-float-max"
 # Outputs: all of a run or none; frame names whole and distinct; no input overwritten.
 add_test(NAME "cli: hostile-outputs"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/hostile_outputs.sh $<TARGET_FILE:glint> ${D} ${T}/outputs)
+add_test(NAME "cli: golden-stale-temporaries"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/golden_temporaries.sh $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${T}/golden)
