@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/memory_budget.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
 
@@ -27,6 +28,8 @@ const CommandSpec kSpec{
         {"--isa", "auto|sse2",
          "the per-fragment kernels' instruction set: the best the CPU has (default; AVX2 where "
          "present) or the SSE2 baseline (the same image either way)"},
+        {"--max-memory", "BYTES",
+         "refuse a run needing more (512M, 8G; default 3/4 of the machine's memory)"},
     }};
 
 double median(std::vector<double> v) {
@@ -43,6 +46,12 @@ int run(const Args& args) {
   if (auto size = args.get("--size"))
     std::tie(request.width, request.height) = parse_size("--size", *size);
   ThreadPool pool(threads);
+  require_within_budget(
+      "bench",
+      estimate_render_memory(request.width > 0 ? request.width : scene.image.width,
+                             request.height > 0 ? request.height : scene.image.height,
+                             scene.image.samples, request.aovs, pool.size()),
+      memory_budget(args, "bench"), args.has("--max-memory"));
   const PreparedScene prepared = prepare_scene(scene, pool);
 
   FrameRenderer renderer(scene, prepared, pool);
