@@ -95,11 +95,13 @@ Input load(const std::string& name, const Args& args) {
   return in;
 }
 
-void write_csv(const std::string& path, const TriangleMesh& mesh, const CurvatureField& f) {
-  write_text_atomically(path, curvature_csv(mesh, f));
+void write_csv(OutputTransaction& outputs, const std::string& path, const TriangleMesh& mesh,
+               const CurvatureField& f) {
+  outputs.stage_text(path, curvature_csv(mesh, f));
 }
 
-void write_fields_ply(const std::string& path, const TriangleMesh& mesh, const CurvatureField& f) {
+void write_fields_ply(OutputTransaction& outputs, const std::string& path, const TriangleMesh& mesh,
+                      const CurvatureField& f) {
   TriangleMesh m = mesh;
   m.normals = f.normal;
   std::vector<std::pair<std::string, std::vector<double>>> props;
@@ -112,15 +114,15 @@ void write_fields_ply(const std::string& path, const TriangleMesh& mesh, const C
     props.push_back({names[i], std::move(c)});
   }
   props.push_back({"anisotropy_weight", f.anisotropy_weight});
-  write_ply(path, m, props);
+  outputs.stage(path, [&](const std::filesystem::path& temp) { write_ply(temp, m, props); });
 }
 
 // The picture: orthographic view from above-front-right, z-buffered triangles with colours
 // interpolated from the vertices (mean curvature on a blue-white-red scale, shaded by the
 // normal), then short black lines along e_max where the frame is the curvature frame, and a
 // colour bar on the right (its range goes to stdout).
-void write_png(const std::string& path, const TriangleMesh& mesh, const CurvatureField& f,
-               double* colour_range) {
+void write_png(OutputTransaction& outputs, const std::string& path, const TriangleMesh& mesh,
+               const CurvatureField& f, double* colour_range) {
   const int W = 900, H = 700, bar = 70;
   const double yaw = 0.6, pitch = 0.45;
   const glm::dvec3 right(std::cos(yaw), 0, -std::sin(yaw));
@@ -211,7 +213,7 @@ void write_png(const std::string& path, const TriangleMesh& mesh, const Curvatur
       const double srgb = lin <= 0.0031308 ? 12.92 * lin : 1.055 * std::pow(lin, 1 / 2.4) - 0.055;
       bytes[3 * i + k] = static_cast<unsigned char>(std::lround(255 * srgb));
     }
-  write_atomically(path, [&](const std::filesystem::path& temp) {
+  outputs.stage(path, [&](const std::filesystem::path& temp) {
     auto out = OIIO::ImageOutput::create("png");
     if (!out) throw std::runtime_error("OpenImageIO cannot write PNG");
     OIIO::ImageSpec spec(W, H, 3, OIIO::TypeDesc::UINT8);
@@ -296,6 +298,13 @@ int run(const Args& args) {
     throw UsageError("glint curvature: --compare takes 'cgal', got '" + compare + "'");
   ThreadPool pool(args.get_int("--threads", 0, 0, 1024));
 
+  // An output must not replace the mesh it is computed from (--ply onto the input PLY).
+  for (const char* option : {"--csv", "--ply", "--png"}) {
+    std::error_code ec;
+    if (auto p = args.get(option); p && std::filesystem::equivalent(*p, name, ec))
+      throw UsageError(std::string("glint curvature: ") + option + " " + *p +
+                       " would overwrite the input mesh");
+  }
   Input in = load(name, args);
   TriangleMesh& mesh = in.mesh;
   MeshAdjacency adj = build_adjacency(mesh);
@@ -353,14 +362,17 @@ int run(const Args& args) {
               << fmt("%.4f", percentile(dmin, 0.95)) << "\n";
   }
   if (compare == "cgal") compare_cgal(mesh, adj, f, seconds, pool);
-  if (auto p = args.get("--csv")) write_csv(*p, mesh, f);
-  if (auto p = args.get("--ply")) write_fields_ply(*p, mesh, f);
+  // The outputs are renamed into place together, after all are written (core/atomic_file.h).
+  OutputTransaction outputs;
+  if (auto p = args.get("--csv")) write_csv(outputs, *p, mesh, f);
+  if (auto p = args.get("--ply")) write_fields_ply(outputs, *p, mesh, f);
   if (auto p = args.get("--png")) {
     double range = 0;
-    write_png(*p, mesh, f, &range);
+    write_png(outputs, *p, mesh, f, &range);
     std::cout << "picture: " << *p << ": mean curvature from -" << fmt("%.4g", range)
               << " (blue) to +" << fmt("%.4g", range) << " (red), lines along e_max\n";
   }
+  outputs.commit();
   return 0;
 }
 

@@ -15,10 +15,10 @@ mkdir "$dir/out.exr"
 [ "$(cat "$dir/keep.png")" = keep ] || fail "keep.png was replaced by a failed run"
 
 # A render that fails after --dump started leaves the dump as it was.
-"$glint" render "$data/rotating_sphere.json" -o "$dir/a.exr" --dump "$dir/dump" || fail "first dump render failed"
+"$glint" render "$data/rotating_sphere.json" --size 32x32 -o "$dir/a.exr" --dump "$dir/dump" || fail "first dump render failed"
 before=$(sum "$dir/a.exr" "$dir"/dump/*)
 touch "$dir/blocker"
-"$glint" render "$data/rotating_sphere.json" --frame 3 -o "$dir/a.exr" --dump "$dir/dump" \
+"$glint" render "$data/rotating_sphere.json" --size 32x32 --frame 3 -o "$dir/a.exr" --dump "$dir/dump" \
   --png "$dir/blocker/a.png" 2>"$dir/err.txt" && fail "render with an unwritable --png succeeded"
 cat "$dir/err.txt"
 [ "$(sum "$dir/a.exr" "$dir"/dump/*)" = "$before" ] || fail "a failed run replaced -o or the dump"
@@ -43,6 +43,14 @@ echo "$out"
 [ "$rc" -eq 2 ] || fail "diff -o A: exit $rc, wanted 2"
 grep -q "would overwrite the input" <<<"$out" || fail "diff -o A: wrong message"
 cmp -s "$dir/c.png" "$dir/d.png" || fail "diff -o A replaced A"
+
+# glint curvature: --ply onto the mesh it reads.
+"$glint" curvature procedural:sphere --ply "$dir/sphere.ply" >/dev/null || fail "curvature --ply failed"
+cp "$dir/sphere.ply" "$dir/sphere_copy.ply"
+out=$("$glint" curvature "$dir/sphere.ply" --ply "$dir/sphere.ply" 2>&1); rc=$?
+echo "$out"
+[ "$rc" -eq 2 ] || fail "curvature --ply onto its input: exit $rc, wanted 2"
+cmp -s "$dir/sphere.ply" "$dir/sphere_copy.ply" || fail "curvature replaced its input"
 
 # No temporary anywhere, and none would match an extension glob.
 leftover=$(find "$dir" -name '*glint-tmp*')
