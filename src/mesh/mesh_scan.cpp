@@ -298,6 +298,11 @@ std::optional<ScanProblem> scan_ply(const std::filesystem::path& path, std::uint
     }
   }
   if (!have_format) return ScanProblem{"header", "missing format line"};
+  // Rows without properties take no bytes: no file size could bound their count.
+  for (const PlyElement& e : elements)
+    if (e.properties.empty() && e.count > 0)
+      return ScanProblem{"header", "element '" + quote_for_message(e.name) + "' declares " +
+                                       std::to_string(e.count) + " rows but no properties"};
   const std::streamoff body_start = in.tellg();
   const long double body = static_cast<long double>(file_size) - body_start;
   // Each row needs, per property, a scalar's bytes or a list's count (binary), or a token

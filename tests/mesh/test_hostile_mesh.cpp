@@ -132,6 +132,16 @@ TEST_CASE("hostile mesh: a 220-byte binary PLY whose face list claims 4e9 entrie
         std::string::npos);
 }
 
+TEST_CASE("hostile mesh: a PLY element with rows but no properties") {
+  // Rows of no bytes: 1e18 of them fit any file, and walking them would never end.
+  std::string s = binary_ply_header(3, 1);
+  s.insert(s.find("end_header"), "element junk 1000000000000000000\n");
+  const fs::path q = write_file("empty_rows2.ply", s);
+  CHECK(error_of(q) == q.string() +
+                           ": header: element 'junk' declares 1000000000000000000 rows but no "
+                           "properties");
+}
+
 TEST_CASE("hostile mesh: a FIFO is refused without being opened") {
   const fs::path fifo = temp_dir() / "pipe.off";
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
