@@ -459,7 +459,8 @@ __attribute__((target("avx2,popcnt"))) void scan_small_box(
       const __m256i perm = _mm256_cvtepu8_epi32(
           _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&kCompact.index[keep])));
       const int at = n;
-      auto put = [&](void* dst, __m256i v) {
+      // The lambda names its target too: clang does not give it the enclosing function's.
+      auto put = [&](void* dst, __m256i v) __attribute__((target("avx2"))) {
         _mm256_storeu_si256(static_cast<__m256i*>(dst), _mm256_permutevar8x32_epi32(v, perm));
       };
       put(c.x + at, xs);
