@@ -9,7 +9,8 @@
 # kept findings tests/fuzz/regressions/TARGET, grows a working corpus in
 # build-fuzz/corpus/TARGET (never committed), and writes crashes, leaks, timeouts and
 # out-of-memory inputs to build-fuzz/findings/TARGET/. Keep a fixed finding by copying it
-# to tests/fuzz/regressions/TARGET/, which ctest replays ("fuzz: replay TARGET").
+# to tests/fuzz/regressions/TARGET/, which ctest replays ("fuzz: replay TARGET"). Fork mode
+# (-fork=1, -ignore_*): a finding does not end the run, each target runs its whole time.
 # Environment: FUZZ_TARGETS="off obj" to run a subset; FUZZ_RSS_MB (default 2048).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -47,6 +48,7 @@ for t in $targets; do
   (cd "$build/findings/$t" &&
     nice -n 19 "$build/fuzz/fuzz_$t" "$build/corpus/$t" "${seeds[@]}" \
       -max_total_time="$seconds" -rss_limit_mb="$rss" -timeout=10 -print_final_stats=1 \
+      -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
       -artifact_prefix="$build/findings/$t/" >"$build/logs/$t.log" 2>&1) &
   pids+=($!)
 done
