@@ -197,7 +197,8 @@ std::optional<ScanProblem> scan_obj(const std::filesystem::path& path) {
 namespace {
 
 struct PlyProperty {
-  std::string name;
+  std::string name, type;  // type: a scalar's, or a list's items'
+
   int size = 0;        // bytes of a scalar, or of a list's items
   int count_size = 0;  // lists: bytes of the count; 0 for a scalar
   bool count_signed = false;
@@ -280,6 +281,7 @@ std::optional<ScanProblem> scan_ply(const std::filesystem::path& path, std::uint
       if (type == "list") {
         std::string count_type, item_type;
         ss >> count_type >> item_type >> p.name;
+        p.type = item_type;
         p.count_size = ply_type_size(count_type, &p.count_signed);
         p.size = ply_type_size(item_type);
         if (p.count_size == 0 || p.size == 0 || p.count_size == 8)
@@ -287,6 +289,7 @@ std::optional<ScanProblem> scan_ply(const std::filesystem::path& path, std::uint
                                            quote_for_message(item_type) + "'" + where};
       } else {
         ss >> p.name;
+        p.type = type;
         p.size = ply_type_size(type);
         if (p.size == 0)
           return ScanProblem{"header",
@@ -298,6 +301,18 @@ std::optional<ScanProblem> scan_ply(const std::filesystem::path& path, std::uint
     }
   }
   if (!have_format) return ScanProblem{"header", "missing format line"};
+  // CGAL reads a vertex's position and normal only as float or double (an int32 "nx" trips
+  // an assertion in its reader).
+  for (const PlyElement& e : elements) {
+    if (e.name != "vertex") continue;
+    for (const PlyProperty& p : e.properties)
+      for (const char* coordinate : {"x", "y", "z", "nx", "ny", "nz"})
+        if (p.name == coordinate && (p.count_size || (p.size != 4 && p.size != 8) ||
+                                     p.type.find("int") != std::string::npos))
+          return ScanProblem{"header",
+                             "vertex property '" + p.name + "' must be float or double, not " +
+                                 (p.count_size ? "a list" : "'" + quote_for_message(p.type) + "'")};
+  }
   // Rows without properties take no bytes: no file size could bound their count.
   for (const PlyElement& e : elements)
     if (e.properties.empty() && e.count > 0)
