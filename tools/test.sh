@@ -18,7 +18,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   mkdir -p "$build/meshes"
   cp -n "$root"/build/meshes/*.off "$build/meshes/" 2>/dev/null || true
   cd "$build"
-  # Leaks are not errors of a run that exits (the pool's threads hold memory until exit).
+  # LeakSanitizer is off: it needs ptrace, which containers often refuse.
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
   ctest --output-on-failure -j "$(nproc)" "$@"

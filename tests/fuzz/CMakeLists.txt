@@ -15,8 +15,13 @@ foreach(t ${fuzz_targets})
   endif()
   # Under 4 GiB of address space: an input that makes a reader allocate for a claim the
   # file cannot back meets bad_alloc, which the target reports as a finding.
-  add_test(NAME "fuzz: replay ${t}"
-           COMMAND bash -c "ulimit -v 4194304 && exec \"$0\" \"$@\"" $<TARGET_FILE:fuzz_replay> ${t} ${paths})
+  # (Not under ASan, which reserves terabytes of address space for its shadow.)
+  if(GLINT_SANITIZE)
+    add_test(NAME "fuzz: replay ${t}" COMMAND fuzz_replay ${t} ${paths})
+  else()
+    add_test(NAME "fuzz: replay ${t}"
+             COMMAND bash -c "ulimit -v 4194304 && exec \"$0\" \"$@\"" $<TARGET_FILE:fuzz_replay> ${t} ${paths})
+  endif()
 endforeach()
 
 if(GLINT_FUZZ)
