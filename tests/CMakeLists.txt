@@ -75,3 +75,7 @@ doctest_discover_tests(test_stability TEST_PREFIX "stability: "
 add_test(NAME "stability page: docs/stability.md lists exactly the suite's cases"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/stability/page_matches_suite.sh
                  $<TARGET_FILE:test_stability> ${PROJECT_SOURCE_DIR}/docs/stability.md)
+
+# Fuzz targets: the replay of seed corpora and kept findings; libFuzzer programs with
+# GLINT_FUZZ=ON (tests/fuzz/CMakeLists.txt, tools/fuzz.sh).
+add_subdirectory(fuzz)

@@ -26,6 +26,7 @@ std::vector<GoldenScene> select_scenes(const Args& args, std::vector<GoldenScene
       for (std::string name; std::getline(in, name, ',');)
         if (!name.empty()) wanted.insert(name);
     }
+    if (wanted.empty()) throw UsageError(command + ": --only: no scene name given");
     std::vector<GoldenScene> kept;
     for (const auto& s : scenes)
       if (wanted.erase(s.name)) kept.push_back(s);
@@ -40,7 +41,12 @@ std::vector<GoldenScene> select_scenes(const Args& args, std::vector<GoldenScene
     } catch (const std::invalid_argument& e) {
       throw UsageError(command + ": " + e.what());
     }
+    // A check that checks nothing must not pass.
+    if (scenes.empty())
+      throw UsageError(command + ": --shard " + *shard + " selects no scene (of " +
+                       std::to_string(*selected) + "): a check that checks nothing must not pass");
   }
+  if (scenes.empty()) throw UsageError(command + ": no scene selected in " + where);
   return scenes;
 }
 

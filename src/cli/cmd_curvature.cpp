@@ -85,11 +85,13 @@ Input load(const std::string& name, const Args& args) {
   return in;
 }
 
-void write_csv(const std::string& path, const TriangleMesh& mesh, const CurvatureField& f) {
-  write_text_atomically(path, curvature_csv(mesh, f));
+void write_csv(OutputTransaction& outputs, const std::string& path, const TriangleMesh& mesh,
+               const CurvatureField& f) {
+  outputs.stage_text(path, curvature_csv(mesh, f));
 }
 
-void write_fields_ply(const std::string& path, const TriangleMesh& mesh, const CurvatureField& f) {
+void write_fields_ply(OutputTransaction& outputs, const std::string& path, const TriangleMesh& mesh,
+                      const CurvatureField& f) {
   TriangleMesh m = mesh;
   m.normals = f.normal;
   std::vector<std::pair<std::string, std::vector<double>>> props;
@@ -102,7 +104,7 @@ void write_fields_ply(const std::string& path, const TriangleMesh& mesh, const C
     props.push_back({names[i], std::move(c)});
   }
   props.push_back({"anisotropy_weight", f.anisotropy_weight});
-  write_ply(path, m, props);
+  outputs.stage(path, [&](const std::filesystem::path& temp) { write_ply(temp, m, props); });
 }
 
 // Median and 95th percentile of |a - b| / s_v, s_v = the vertex's larger |kappa| of `b` (at
@@ -180,6 +182,13 @@ int run(const Args& args) {
     throw UsageError("glint curvature: --compare takes 'cgal', got '" + compare + "'");
   ThreadPool pool(args.get_int("--threads", 0, 0, 1024));
 
+  // An output must not replace the mesh it is computed from (--ply onto the input PLY).
+  for (const char* option : {"--csv", "--ply", "--png"}) {
+    std::error_code ec;
+    if (auto p = args.get(option); p && std::filesystem::equivalent(*p, name, ec))
+      throw UsageError(std::string("glint curvature: ") + option + " " + *p +
+                       " would overwrite the input mesh");
+  }
   Input in = load(name, args);
   TriangleMesh& mesh = in.mesh;
   MeshAdjacency adj = build_adjacency(mesh);
@@ -237,13 +246,20 @@ int run(const Args& args) {
               << fmt("%.4f", percentile(dmin, 0.95)) << "\n";
   }
   if (compare == "cgal") compare_cgal(mesh, adj, f, seconds, pool);
-  if (auto p = args.get("--csv")) write_csv(*p, mesh, f);
-  if (auto p = args.get("--ply")) write_fields_ply(*p, mesh, f);
+  // The outputs are renamed into place together, after all are written (core/atomic_file.h).
+  OutputTransaction outputs;
+  if (auto p = args.get("--csv")) write_csv(outputs, *p, mesh, f);
+  if (auto p = args.get("--ply")) write_fields_ply(outputs, *p, mesh, f);
   if (auto p = args.get("--png")) {
-    const double range = write_curvature_png(*p, mesh, f, pool);
+    const CurvaturePicture picture = draw_curvature_picture(mesh, f, pool);
+    const double range = picture.range;
+    outputs.stage(*p, [&](const std::filesystem::path& temp) {
+      write_png(temp, picture.image, PngEncoding::kLinearToSrgb);
+    });
     std::cout << "picture: " << *p << ": mean curvature from -" << fmt("%.4g", range)
               << " (blue) to +" << fmt("%.4g", range) << " (red), lines along e_max\n";
   }
+  outputs.commit();
   return 0;
 }
 

@@ -11,12 +11,14 @@
 //         `check` fails (over tolerance or missing). Never run on golden/ by the tests.
 // --shard K/N selects every N-th scene (1-based K) in name order, for CI matrices and job
 // arrays; --only NAME (repeatable, or comma-separated) selects scenes by name.
+#include <algorithm>
 #include <iostream>
 #include <set>
 #include <sstream>
 
 #include "cli/check_output.h"
 #include "cli/commands.h"
+#include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
 #include "glint/golden/golden_check.h"
 #include "glint/golden/golden_report.h"
@@ -42,10 +44,24 @@ const CommandSpec kSpec{
         {"--threads", "N", "worker threads (default: all cores); output is identical for any N"},
     }};
 
+// Temporaries a killed run left in the golden folder (core/atomic_file.h names them).
+std::vector<std::filesystem::path> stale_temporaries(const std::filesystem::path& golden) {
+  std::vector<std::filesystem::path> found;
+  std::error_code ec;
+  for (auto it = std::filesystem::recursive_directory_iterator(golden, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
+    if (is_glint_temporary(it->path())) found.push_back(it->path());
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
 int check(const Args& args, const std::vector<GoldenScene>& scenes, int selected,
           ThreadPool& pool) {
   if (args.has("--failing")) throw UsageError("glint golden check: --failing is for update");
   const std::filesystem::path golden = args.get_or("--golden", "golden");
+  for (const auto& t : stale_temporaries(golden))
+    std::cout << "stale temporary " << t.string()
+              << " (left by a killed run; glint golden update removes it)\n";
   const GoldenManifest manifest = load_manifest(golden / "manifest.json");
   std::vector<SceneCheck> checks;
   for (const auto& scene : scenes) {
@@ -71,6 +87,12 @@ int update(const Args& args, const std::vector<GoldenScene>& scenes, ThreadPool&
   // Refuse to write beside a broken manifest; --failing judges by it.
   const GoldenManifest manifest = load_manifest(golden / "manifest.json");
   int written = 0, skipped = 0;
+  for (const auto& t : stale_temporaries(golden)) {
+    std::error_code ec;
+    std::filesystem::remove(t, ec);
+    std::cout << (ec ? "cannot remove stale temporary " : "removed stale temporary ") << t.string()
+              << (ec ? ": " + ec.message() : "") << "\n";
+  }
   for (const auto& scene : scenes) {
     if (args.has("--failing")) {
       const SceneCheck c = check_scene(scene, golden, manifest, pool);

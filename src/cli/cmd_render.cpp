@@ -1,9 +1,13 @@
 // glint render -- render a scene (one frame or a range) to float EXR, optionally PNG.
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include "cli/commands.h"
+#include "cli/memory_budget.h"
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
 #include "glint/curvature/curvature_report.h"
@@ -34,6 +38,8 @@ const CommandSpec kSpec{
         {"--aov", "LIST", "extra channels, comma-separated: Z, N, mask, highlight"},
         {"--dump", "DIR",
          "write what a port needs, laid out like golden/NAME (docs/porting.md, the schema)"},
+        {"--max-memory", "BYTES",
+         "refuse a run needing more (512M, 8G; default 3/4 of the machine's memory)"},
     }};
 
 std::vector<std::string> split(const std::string& s, char sep) {
@@ -44,20 +50,47 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-// Expands a printf pattern with one integer conversion (%d, %04d, ...).
-std::string frame_path(const std::string& pattern, int frame, const char* option) {
+// A printf pattern with one integer conversion (%d, %04d, %6d), checked once.
+struct FramePattern {
+  std::string before, after;
+  bool zero_pad = false;
+  size_t width = 0;
+};
+
+FramePattern parse_frame_pattern(const std::string& pattern, const char* option) {
   const auto pos = pattern.find('%');
   if (pos == std::string::npos || pattern.find('%', pos + 1) != std::string::npos)
     throw UsageError(std::string("glint render: ") + option +
                      " must hold exactly one %d-style pattern with --frames");
   size_t end = pos + 1;
+  FramePattern p;
+  if (end < pattern.size() && pattern[end] == '0') p.zero_pad = true, ++end;
+  const size_t digits = end;
   while (end < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[end]))) ++end;
   if (end >= pattern.size() || pattern[end] != 'd')
     throw UsageError(std::string("glint render: ") + option + ": expected %d or %0Nd");
-  char buf[32];
-  std::snprintf(buf, sizeof buf, ("%" + pattern.substr(pos + 1, end - pos - 1) + "d").c_str(),
-                frame);
-  return pattern.substr(0, pos) + buf + pattern.substr(end + 1);
+  // A file name holds at most 255 bytes: a wider field can only be a mistake.
+  if (end - digits > 3 || (end > digits && std::stoul(pattern.substr(digits, end - digits)) > 255))
+    throw UsageError(std::string("glint render: ") + option + ": field width over 255");
+  p.width = end > digits ? std::stoul(pattern.substr(digits, end - digits)) : 0;
+  p.before = pattern.substr(0, pos);
+  p.after = pattern.substr(end + 1);
+  return p;
+}
+
+// The pattern with `frame` in it, never truncated (frames are >= 0).
+std::string frame_path(const FramePattern& p, int frame) {
+  std::string digits = std::to_string(frame);
+  if (digits.size() < p.width) digits.insert(0, p.width - digits.size(), p.zero_pad ? '0' : ' ');
+  return p.before + digits + p.after;
+}
+
+// A path as the file system will resolve it, for comparing outputs with each other and
+// with inputs (symbolic links in the existing part followed).
+std::filesystem::path resolved(const std::filesystem::path& p) {
+  std::error_code ec;
+  auto r = std::filesystem::weakly_canonical(std::filesystem::absolute(p), ec);
+  return ec ? std::filesystem::absolute(p).lexically_normal() : r;
 }
 
 // --dump DIR (docs/porting.md, "One schema"): DIR is laid out like golden/NAME, so that
@@ -91,7 +124,8 @@ std::string as_relative(const std::filesystem::path& p) {
   return p.is_absolute() ? std::filesystem::proximate(p).generic_string() : p.generic_string();
 }
 
-void write_dump_mesh(const std::filesystem::path& dir, const PreparedScene& prepared) {
+// The dump's mesh.ply, written to `path` (the transaction's temporary).
+void write_dump_mesh(const std::filesystem::path& path, const PreparedScene& prepared) {
   std::vector<std::pair<std::string, std::vector<double>>> fields;
   if (prepared.highlights) {
     const CurvatureField& f = prepared.highlights->curvature;
@@ -111,7 +145,7 @@ void write_dump_mesh(const std::filesystem::path& dir, const PreparedScene& prep
       fields.emplace_back(std::string("emin_") + axes[k], component(f.e_min, k));
     fields.emplace_back("anisotropy_weight", f.anisotropy_weight);
   }
-  write_ply(dir / "mesh.ply", prepared.mesh, fields);
+  write_ply(path, prepared.mesh, fields);
 }
 
 nlohmann::json dump_frame(const Scene& scene, const PreparedScene& prepared, int frame, int width,
@@ -174,7 +208,14 @@ int run(const Args& args) {
   FrameRequest request;
   if (auto size = args.get("--size"))
     std::tie(request.width, request.height) = parse_size("--size", *size);
-  if (auto aovs = args.get("--aov")) request.aovs = parse_aovs(split(*aovs, ','));
+  std::vector<std::string> aov_names;
+  if (auto aovs = args.get("--aov")) {
+    aov_names = split(*aovs, ',');
+    std::set<std::string> seen;
+    for (const auto& a : aov_names)
+      if (!seen.insert(a).second) throw UsageError("glint render: --aov: " + a + " given twice");
+    request.aovs = parse_aovs(aov_names);
+  }
   int first = args.get_int("--frame", 0, 0, 1000000), last = first;
   const bool range = args.has("--frames");
   if (range) {
@@ -182,41 +223,109 @@ int run(const Args& args) {
     std::tie(first, last) = parse_frame_range("--frames", *args.get("--frames"));
   }
   const auto png = args.get("--png");
+  const auto dump = args.get("--dump");
+
+  // Every output of the run, by frame, named and checked before any work: no two the same
+  // file, none an input, none an existing directory.
+  std::optional<FramePattern> exr_pattern, png_pattern;
+  if (range) {
+    exr_pattern = parse_frame_pattern(*out, "-o");
+    if (png) png_pattern = parse_frame_pattern(*png, "--png");
+  }
+  if (last >= scene.animation.frames)
+    throw UsageError("glint render: " + std::string(range ? "--frames" : "--frame") + ": frame " +
+                     std::to_string(last) + " is past the scene's last frame (" +
+                     std::to_string(scene.animation.frames) + " frame" +
+                     (scene.animation.frames == 1 ? "" : "s") + ", 0 to " +
+                     std::to_string(scene.animation.frames - 1) + ")");
+  auto exr_name = [&](int f) { return range ? frame_path(*exr_pattern, f) : *out; };
+  auto png_name = [&](int f) { return range ? frame_path(*png_pattern, f) : *png; };
+  {
+    std::map<std::filesystem::path, std::string> outputs;  // resolved path -> what it is
+    auto claim = [&](const std::filesystem::path& p, const std::string& what) {
+      const auto [it, fresh] = outputs.emplace(resolved(p), what);
+      if (!fresh)
+        throw UsageError("glint render: " + what + " and " + it->second + " are the same file " +
+                         p.string());
+      std::error_code ec;
+      if (std::filesystem::is_directory(p, ec))
+        throw UsageError("glint render: " + what + " " + p.string() + " is a directory");
+    };
+    for (int f = first; f <= last; ++f) {
+      const std::string frame = range ? " (frame " + std::to_string(f) + ")" : "";
+      claim(exr_name(f), "-o" + frame);
+      if (png) claim(png_name(f), "--png" + frame);
+      if (dump)
+        for (const char* stem : {"projectors.json", "frame.json", "image.exr", "highlight.exr"}) {
+          const std::string name = stem;
+          const auto dot = name.find('.');
+          claim(std::filesystem::path(*dump) /
+                    dump_name(name.substr(0, dot), name.substr(dot), range, f),
+                "--dump's " + name + frame);
+        }
+    }
+    if (dump) {
+      claim(std::filesystem::path(*dump) / "mesh.ply", "--dump's mesh.ply");
+      claim(std::filesystem::path(*dump) / "curvature.json", "--dump's curvature.json");
+    }
+    std::vector<std::pair<std::filesystem::path, std::string>> inputs = {{scene.path, "the scene"}};
+    if (!scene.mesh.file.empty()) inputs.push_back({scene.mesh.file, "the mesh"});
+    if (scene.highlights && !scene.highlights->texture.file.empty())
+      inputs.push_back({scene.highlights->texture.file, "the highlight texture"});
+    for (const auto& [p, what] : inputs)
+      if (auto it = outputs.find(resolved(p)); it != outputs.end())
+        throw UsageError("glint render: " + it->second + " would overwrite " + what + " " +
+                         p.string());
+  }
+
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
+  // Refuse what would not fit before allocating any of it.
+  {
+    const std::uint64_t budget = memory_budget(args, "render");
+    const int width = request.width > 0 ? request.width : scene.image.width;
+    const int height = request.height > 0 ? request.height : scene.image.height;
+    require_within_budget(
+        "render",
+        estimate_render_memory(width, height, scene.image.samples, aov_names, pool.size()),
+        budget, args.has("--max-memory"));
+  }
   const PreparedScene prepared = prepare_scene(scene, pool);
   if (!prepared.load_report.warning.empty())
     std::cerr << "glint render: " << scene.mesh.file.string()
               << ": warning: " << prepared.load_report.warning << "\n";
-  const auto dump = args.get("--dump");
+
+  // All outputs of the run are written to temporaries and renamed into place together at the
+  // end: a run that fails at any frame replaces none of them (core/atomic_file.h).
+  OutputTransaction outputs;
   if (dump) {
     // A scene without highlights dumps what applies to it (mesh, frame), not an error.
     const std::filesystem::path dir = *dump;
-    write_dump_mesh(dir, prepared);
+    outputs.stage(dir / "mesh.ply",
+                  [&](const std::filesystem::path& temp) { write_dump_mesh(temp, prepared); });
     if (prepared.highlights)
-      write_text_atomically(dir / "curvature.json",
-                            curvature_summary(prepared.highlights->curvature).dump(2) + "\n");
+      outputs.stage_text(dir / "curvature.json",
+                         curvature_summary(prepared.highlights->curvature).dump(2) + "\n");
   }
   FrameRenderer renderer(scene, prepared, pool);
   for (int frame = first; frame <= last; ++frame) {
     request.frame = frame;
     const FrameResult& result = renderer.render(request);
     const double frame_ms = result.times.total;  // `result` is reused by the dump's coverage
-    const std::string exr = range ? frame_path(*out, frame, "-o") : *out;
-    // The EXR is renamed into place only after the PNG is written: a run that fails at any
-    // point replaces neither.
-    write_atomically(exr, [&](const std::filesystem::path& temp) {
-      write_exr(temp, result.image);
-      if (png) write_png(range ? frame_path(*png, frame, "--png") : *png, result.image);
-    });
+    const std::string exr = exr_name(frame);
+    outputs.stage(exr, [&](const std::filesystem::path& temp) { write_exr(temp, result.image); });
+    if (png)
+      outputs.stage(png_name(frame),
+                    [&](const std::filesystem::path& temp) { write_png(temp, result.image); });
     if (dump) {
       const std::filesystem::path dir = *dump;
       const int width = result.image.width, height = result.image.height;
       if (prepared.highlights)
-        write_text_atomically(dir / dump_name("projectors", ".json", range, frame),
-                              highlight::projectors_to_json(result.projectors).dump(2) + "\n");
-      write_text_atomically(dir / dump_name("frame", ".json", range, frame),
-                            dump_frame(scene, prepared, frame, width, height).dump(2) + "\n");
-      write_exr(dir / dump_name("image", ".exr", range, frame), result.image);
+        outputs.stage_text(dir / dump_name("projectors", ".json", range, frame),
+                           highlight::projectors_to_json(result.projectors).dump(2) + "\n");
+      outputs.stage_text(dir / dump_name("frame", ".json", range, frame),
+                         dump_frame(scene, prepared, frame, width, height).dump(2) + "\n");
+      outputs.stage(dir / dump_name("image", ".exr", range, frame),
+                    [&](const std::filesystem::path& temp) { write_exr(temp, result.image); });
       if (prepared.highlights && request.aovs.empty()) {
         // The golden's coverage file: the highlight AOV of the same frame, alone.
         FrameRequest coverage = request;
@@ -228,13 +337,15 @@ int run(const Args& args) {
         h.pixels.resize(size_t(width) * size_t(height));
         for (int y = 0; y < height; ++y)
           for (int x = 0; x < width; ++x) h.at(x, y, 0) = with.image.at(x, y, c);
-        write_exr(dir / dump_name("highlight", ".exr", range, frame), h);
+        outputs.stage(dir / dump_name("highlight", ".exr", range, frame),
+                      [&](const std::filesystem::path& temp) { write_exr(temp, h); });
       }
     }
     if (range)
       std::cerr << "glint render: frame " << frame << " (" << frame - first + 1 << "/"
                 << last - first + 1 << ") " << frame_ms << " ms -> " << exr << "\n";
   }
+  outputs.commit();
   return 0;
 }
 

@@ -13,7 +13,6 @@
 #include <glm/vec4.hpp>
 
 #include "glint/image/image.h"
-#include "glint/image/write_image.h"
 #include "glint/raster/pipeline.h"
 
 namespace glint::cli {
@@ -135,8 +134,8 @@ double percentile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
 }
 
-double write_curvature_png(const std::string& path, const TriangleMesh& mesh,
-                           const CurvatureField& f, ThreadPool& pool) {
+CurvaturePicture draw_curvature_picture(const TriangleMesh& mesh, const CurvatureField& f,
+                                        ThreadPool& pool) {
   const double yaw = 0.6, pitch = 0.45;
   const glm::dvec3 right(std::cos(yaw), 0, -std::sin(yaw));
   const glm::dvec3 fwd0(std::sin(yaw), 0, std::cos(yaw));
@@ -228,8 +227,7 @@ double write_curvature_png(const std::string& path, const TriangleMesh& mesh,
   for (int y = 0; y < kHeight; ++y)
     for (int x = 0; x < kWidth; ++x)
       for (int k = 0; k < 3; ++k) image.pixels[image.offset(x, y, k)] = target.at(x, y)[k];
-  write_png(path, image, PngEncoding::kLinearToSrgb);
-  return range;
+  return {std::move(image), range};
 }
 
 }  // namespace glint::cli

@@ -16,6 +16,7 @@
 
 #include "glint/core/parallel.h"
 #include "glint/curvature/curvature_tensor.h"
+#include "glint/image/image.h"
 #include "glint/mesh/triangle_mesh.h"
 
 namespace glint::cli {
@@ -24,9 +25,13 @@ namespace glint::cli {
 // when empty. The picture's colour range and `glint curvature`'s summary use it.
 double percentile(std::vector<double> values, double q);
 
-// Draws the picture and writes it to `path` (write_atomically: complete or untouched).
-// Returns the colour range (the |H| that maps to full red or blue), which the caller reports.
-double write_curvature_png(const std::string& path, const TriangleMesh& mesh,
-                           const CurvatureField& field, ThreadPool& pool);
+// The picture, linear RGB (the caller writes it with write_png, sRGB-encoded), and its colour
+// range (the |H| that maps to full red or blue), which the caller reports.
+struct CurvaturePicture {
+  Image image;
+  double range = 0;
+};
+CurvaturePicture draw_curvature_picture(const TriangleMesh& mesh, const CurvatureField& field,
+                                        ThreadPool& pool);
 
 }  // namespace glint::cli

@@ -162,7 +162,9 @@ DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t) 
     double batch = 0, batch_sq = 0;
     const std::size_t end = static_cast<std::size_t>(std::min(p0 + kBatch, r.pixels)) * nc;
     for (std::size_t i = static_cast<std::size_t>(p0) * nc; i < end; ++i) {
-      const double d = std::fabs(va[i] - vb[i]);  // float difference, as compare's
+      // The float difference, as compare's; in double where it overflows (+-3.4e38 apart).
+      const float df = std::fabs(va[i] - vb[i]);
+      const double d = std::isfinite(df) ? double(df) : std::fabs(double(va[i]) - double(vb[i]));
       batch += d;
       batch_sq += d * d;
       if (!(d <= max_d)) max_d = d, max_i = i;

@@ -4,7 +4,9 @@
 //
 // The figures (mean, RMS, PSNR, maximum error and where) are glint's, summed in the order
 // OpenImageIO 2.4's ImageBufAlgo::compare sums them (which computed them before glint stopped
-// linking OpenImageIO), so they are the same to the bit; the verdict is glint's own, decided
+// linking OpenImageIO), so they are the same to the bit; where two finite values are so far
+// apart that their float difference overflows (+-3.4e38), that difference is taken in double,
+// so the figures stay finite for any two float images. The verdict is glint's own, decided
 // in this order (the first that applies wins):
 //
 //  1. kFileError  (diff_files only) a file is missing or unreadable.
