@@ -82,6 +82,7 @@ if(glint_meshes_missing)
     file(COPY_FILE ${staging}/data/meshes/${m} ${GLINT_MESH_DIR}/${m})
   endforeach()
   file(REMOVE_RECURSE ${staging})
+endif()
 
 # ASan + UBSan (tools/test.sh --sanitize builds build-sanitize/ with it). Any report aborts
 # the program, so a test that triggers one fails.
