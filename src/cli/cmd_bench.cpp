@@ -50,7 +50,7 @@ int run(const Args& args) {
       "bench",
       estimate_render_memory(request.width > 0 ? request.width : scene.image.width,
                              request.height > 0 ? request.height : scene.image.height,
-                             scene.image.samples, request.aovs, pool.size()),
+                             scene.image.samples, {}, pool.size()),  // bench draws no AOV
       memory_budget(args, "bench"), args.has("--max-memory"));
   const PreparedScene prepared = prepare_scene(scene, pool);
 

@@ -75,7 +75,7 @@ ImageFile inspect_image_file(const fs::path& path) {
   if (st.type() == fs::file_type::directory) throw InputError(name, "", "is a directory");
   // Never opened: a FIFO would block, a device (/dev/zero) never ends.
   if (st.type() != fs::file_type::regular)
-    throw InputError(name, "", "is " + file_type_name(st.type()) + ", not a regular file");
+    throw InputError(name, "", "not a regular file (" + file_type_name(st.type()) + ")");
   ImageFile f;
   f.size = fs::file_size(path, ec);
   if (ec) throw InputError(name, "", "cannot read: " + ec.message());

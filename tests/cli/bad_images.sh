@@ -41,8 +41,8 @@ for f in cut.exr cut.png text.png claims-20000.png fifo.png /dev/zero; do
     cut.png) why='corrupt PNG: the file ends early' ;;
     text.png) why='not a PNG file' ;;
     claims-20000.png) why="PNG declares 20000x20000 pixels of 3 channels, over glint's image memory budget" ;;
-    fifo.png) why='is a FIFO, not a regular file' ;;
-    /dev/zero) why='is a character device, not a regular file' ;;
+    fifo.png) why='not a regular file \(a FIFO\)' ;;
+    /dev/zero) why='not a regular file \(a character device\)' ;;
   esac
   expect 2 "$(basename "$path"): $why" render "$dir/scene.json" -o "$dir/out.exr"
   [ "$(wc -l <<<"$out")" -eq 1 ] || fail "texture $f: more than one line: $out"

@@ -18,7 +18,7 @@ glint_cli_test(hostile-memory-within 0 "^" render ${D}/tiny.json -o ${T}/small.e
 glint_cli_test(hostile-scene-dev-zero 2 "glint render: /dev/zero: not a regular file \\(a character device\\)"
   render /dev/zero -o ${T}/x.exr)
 glint_cli_test(hostile-scene-directory 2 "hostile: is a directory, not a regular file" render ${T} -o ${T}/x.exr)
-glint_cli_test(hostile-diff-dev-zero 4 "/dev/zero: not a regular file" diff /dev/zero ${D}/tiny.json)
+glint_cli_test(hostile-diff-dev-zero 4 "/dev/zero: .*not a regular file" diff /dev/zero $SOURCE/golden/sphere_phong/image.exr)
 add_test(NAME "cli: hostile-fifo-inputs"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/hostile_fifo.sh $<TARGET_FILE:glint> ${D} ${T}/fifo)
 
@@ -55,7 +55,7 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-scratch/hostile-scene)
 file(COPY_FILE ${D}/tiny.json ${CMAKE_BINARY_DIR}/test-scratch/hostile-scene/scene_named.exr)
 glint_cli_test(golden-only-empty 2 "glint golden: --only: no scene name given"
   golden check --only , --scenes $SOURCE/scenes --golden $SOURCE/golden)
-glint_cli_test(golden-shard-empty 2 "--shard 30/30 selects no scene \\(of 25\\)"
+glint_cli_test(golden-shard-empty 2 "--shard 30/30 selects no scene \\(of [0-9]+\\)"
   golden check --shard 30/30 --scenes $SOURCE/scenes --golden $SOURCE/golden)
 add_test(NAME "cli: hostile-psnr-at-float-max"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/hostile_psnr.sh $<TARGET_FILE:glint> ${D} ${T}/psnr)

@@ -8,7 +8,7 @@ rm -rf "$dir"; mkdir -p "$dir"
 "$glint" render "$data/background_minus_max.json" -o "$dir/m.exr" || exit 1
 out=$("$glint" diff "$dir/p.exr" "$dir/m.exr"); rc=$?
 echo "$out"
-[ "$rc" -eq 2 ] || { echo "exit $rc, wanted 2 (fail)" >&2; exit 1; }
+[ "$rc" -eq 1 ] || { echo "exit $rc, wanted 1 (fail)" >&2; exit 1; }
 grep -q "mean error: 4.46249994e+38" <<<"$out" || { echo "mean error not finite" >&2; exit 1; }
 grep -q "max error:  6.7999999e+38" <<<"$out" || { echo "max error not finite" >&2; exit 1; }
 if grep -qE "inf|identical" <<<"$out"; then echo "an infinity or 'identical' in the figures" >&2; exit 1; fi

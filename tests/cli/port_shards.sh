@@ -7,6 +7,8 @@ set -u
 glint=$1 golden=$2 candidate=$3 scratch=$4
 fail() { echo "port_shards.sh: $*" >&2; exit 1; }
 rm -rf "$scratch" && mkdir -p "$scratch"
+# Every golden scene is checked; the candidate fails one of them.
+n=$(find "$golden" -mindepth 1 -maxdepth 1 -type d | wc -l)
 codes=""
 for k in 1 2; do
   "$glint" port check --candidate "$candidate" --golden "$golden" --shard $k/2 \
@@ -23,9 +25,9 @@ grep -q '<failure type="FAIL"' "$scratch"/junit-*.xml || fail "no JUnit failure"
 out=$("$glint" report merge "$scratch/report"); rc=$?
 echo "$out"
 [ $rc -eq 1 ] || fail "merge exit code $rc, wanted 1"
-grep -q '^FAILED: 24 of 25 scenes passed, from 2 part' <<<"$out" || fail "merge summary"
+grep -q "^FAILED: $((n - 1)) of $n scenes passed, from 2 part" <<<"$out" || fail "merge summary"
 grep -q 'all [0-9]* scenes passed' "$scratch/report/index.html" && fail "merged page says all passed"
-grep -q '1 of 25 scenes failed' "$scratch/report/index.html" || fail "merged page lacks the failure"
+grep -q "1 of $n scenes failed" "$scratch/report/index.html" || fail "merged page lacks the failure"
 mkdir -p "$scratch/one"
 cp "$scratch/report/report-2-of-2.json" "$scratch/one/"
 out=$("$glint" report merge "$scratch/one"); rc=$?

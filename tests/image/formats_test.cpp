@@ -278,13 +278,13 @@ TEST_CASE("Declared sizes are checked before allocating: budget and file size") 
 
 TEST_CASE("Non-regular files are refused without being opened") {
   CHECK_THROWS_WITH_AS(glint::read_image("/dev/zero"),
-                       doctest::Contains("/dev/zero: is a character device, not a regular file"),
+                       doctest::Contains("/dev/zero: not a regular file (a character device)"),
                        InputError);
   const fs::path fifo = scratch("fifo.png");
   fs::remove(fifo);
   REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
   CHECK_THROWS_WITH_AS(glint::load_texture(fifo),
-                       doctest::Contains("fifo.png: is a FIFO, not a regular file"), InputError);
+                       doctest::Contains("fifo.png: not a regular file (a FIFO)"), InputError);
   fs::remove(fifo);
   write_bytes(scratch("empty.exr"), "");
   CHECK_THROWS_WITH_AS(glint::read_image(scratch("empty.exr")), doctest::Contains("empty file"),
