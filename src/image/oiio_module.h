@@ -36,3 +36,8 @@ struct OiioFileInfo {
 using OiioReadFn = bool (*)(const char* path, Image& image, OiioFileInfo& info, std::string& error);
 
 }  // namespace glint::detail
+
+// The module's definition of the entry point (src/oiio/glint_oiio.cpp); the image module
+// never calls it by name, only through dlsym(kOiioReadSymbol) as an OiioReadFn.
+extern "C" bool glint_oiio_read_v1(const char* path, glint::Image& image,
+                                   glint::detail::OiioFileInfo& info, std::string& error);
