@@ -6,7 +6,7 @@
 # (the scene without its "highlights" section) and with highlights: `glint bench --threads 2`
 # and `glint-gl bench` with LP_NUM_THREADS=2, REPS (default 5) alternating runs of FRAMES
 # (default 20) frames each; the median of the runs' frame_ms medians, and glint / port.
-# glint's goal: at most half of the port's frame time in every row.
+# glint's goal: at most half of the port's frame time in every row. SCENES="a b" picks others.
 # Prints a markdown table on stdout, progress on stderr.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -18,7 +18,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 # The base-pass variant of a scene: the same file without "highlights", its mesh path made
-# absolute so that the copy can live elsewhere.
+# absolute so that the copy can live elsewhere ("$GLINT_MESH_DIR/..." resolves anywhere).
 base_variant() {
   python3 - "$1" "$2" <<'PY'
 import json, os, sys
@@ -26,7 +26,7 @@ src, dst = sys.argv[1], sys.argv[2]
 scene = json.load(open(src))
 scene.pop("highlights", None)
 mesh = scene.get("mesh", {})
-if "file" in mesh and not os.path.isabs(mesh["file"]):
+if "file" in mesh and not os.path.isabs(mesh["file"]) and not mesh["file"].startswith("$"):
     mesh["file"] = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(src)), mesh["file"]))
 json.dump(scene, open(dst, "w"))
 PY
@@ -37,7 +37,7 @@ median() { python3 -c 'import statistics,sys; print("%.3f" % statistics.median(f
 
 echo "| scene | size | passes | glint frame ms | glint-gl (llvmpipe) frame ms | glint / port |"
 echo "|---|---|---|---:|---:|---:|"
-for name in table_knot table_head table_mannequin; do
+for name in ${SCENES:-table_knot table_head table_mannequin}; do
   base_variant "$root/scenes/$name.json" "$tmp/$name-base.json"
   for size in 512 1024; do
     for mode in base highlights; do

@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/memory_budget.h"
+#include "glint/core/stopwatch.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
 
@@ -22,7 +23,9 @@ const CommandSpec kSpec{
     1,
     1,
     {
-        {"--frames", "N", "frames to time (default 20), after 2 untimed warm-up frames"},
+        {"--frames", "N",
+         "frames to time (default 20), after untimed warm-up frames (see --warmup-ms)"},
+        {"--warmup-ms", "MS", "untimed warm-up before the timed frames, at least 2 frames (default 750)"},
         {"--threads", "N", "worker threads (default: all cores)"},
         {"--size", "WxH", "override the scene's image size"},
         {"--isa", "auto|sse2",
@@ -62,10 +65,19 @@ int run(const Args& args) {
   std::vector<double> total, draw, base, aov, resolve, vertex, setup, raster, points, halfway,
       search, projectors, highlight, regions, visited, base_fragments, base_triangles,
       highlight_fragments, highlight_triangles;
-  for (int i = -2; i < frames; ++i) {
-    request.frame = std::max(i, 0) % scene.animation.frames;
+  // Untimed warm-up: at least 2 frames and --warmup-ms of them (frame 0). A process that starts
+  // in milliseconds reaches its first frames on a CPU that has not been busy: on this 2-core
+  // VM the frames of the first ~0.5 s ran 2-2.5x slower than the steady state (table_knot,
+  // 512 x 512, 2 threads: a median of 3.3 ms over 50 frames after 2 warm-up frames against
+  // 1.45 ms over 400), whatever the code; half a second of library start-up (OpenImageIO,
+  // before issue 17) used to hide it. The timed frames are the steady state.
+  const double warmup_ms = args.get_int("--warmup-ms", 750, 0, 60000);
+  request.frame = 0;
+  const Stopwatch warm_up;
+  for (int w = 0; w < 2 || (warm_up.ms() < warmup_ms && w < 1000000); ++w) renderer.render(request);
+  for (int i = 0; i < frames; ++i) {
+    request.frame = i % scene.animation.frames;
     const FrameResult& r = renderer.render(request);
-    if (i < 0) continue;
     total.push_back(r.times.total);
     draw.push_back(r.times.total - r.times.resolve);
     base.push_back(r.times.base_pass);
