@@ -172,8 +172,8 @@ glint_module(curvature DEPS glint_core glint_mesh Eigen3::Eigen nlohmann_json::n
 target_compile_options(glint_curvature PRIVATE $<$<CONFIG:Release>:-O3>)
 glint_module(highlight DEPS glint_core glint_mesh glint_curvature Eigen3::Eigen nlohmann_json::nlohmann_json)
 glint_module(raster    DEPS glint_core)
-glint_module(image     DEPS glint_core glint_raster OpenEXR::OpenEXR OpenEXR::OpenEXRCore PNG::PNG
-                            ${CMAKE_DL_LIBS})
+# EXR through OpenEXR's C core alone (src/image/exr_io.cpp says why not the C++ library).
+glint_module(image     DEPS glint_core glint_raster OpenEXR::OpenEXRCore PNG::PNG ${CMAKE_DL_LIBS})
 # The OpenImageIO module: a shared library the image module loads with dlopen when it meets
 # a format other than EXR and PNG (src/image/oiio_module.h), so that no other run maps
 # OpenImageIO's ~250 libraries. It lands beside build/glint, where the loader looks first;
@@ -204,6 +204,7 @@ glint_module(golden    DEPS glint_core glint_curvature glint_highlight glint_ima
 # (tests/support/image_files.h), independently of the image module they test.
 foreach(t test_image test_diff)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${t} PRIVATE OpenEXR::OpenEXR)
 endforeach()
 target_include_directories(test_image PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the readers' detail
 

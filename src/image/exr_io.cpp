@@ -1,10 +1,8 @@
-// OpenEXR reading and writing through OpenEXR itself (the C++ library for pixels; its C core,
-// which parses headers without allocating image-sized buffers, to check a file first).
-#include <OpenEXR/ImfChannelList.h>
-#include <OpenEXR/ImfFrameBuffer.h>
-#include <OpenEXR/ImfHeader.h>
-#include <OpenEXR/ImfInputFile.h>
-#include <OpenEXR/ImfOutputFile.h>
+// OpenEXR reading and writing through OpenEXR's C core (libOpenEXRCore): it parses a header
+// without allocating image-sized buffers, so a file is checked first, and it decodes and
+// encodes chunks straight from and into glint's interleaved float rows. The C++ library
+// (libOpenEXR with Iex, IlmThread, Imath) is not linked: loading those four C++ libraries
+// was about 3 ms of every glint process's start, --help included (README, issue 17).
 #include <OpenEXR/openexr.h>
 
 #include <algorithm>
@@ -201,11 +199,11 @@ ExrHeader check_header(const fs::path& path, const detail::ImageFile& file) {
   return h;
 }
 
-// A scanline file's pixels through OpenEXR's C core, chunk by chunk, straight into `img`
-// (float, interleaved in img.channels' order): its unpackers are about twice as fast as the
-// C++ library's frame-buffer copy, which is most of `glint diff`'s time. The values are the
-// same (half to float is exact). Throws InputError with the core's message.
-void decode_scanlines(const fs::path& path, const ExrHeader& h, Image& img) {
+// A file's pixels through OpenEXR's C core, chunk by chunk (scanline blocks, or level 0's
+// tiles), straight into `img` (float, interleaved in img.channels' order): no frame buffer and
+// no copy; its unpackers are about twice as fast as the C++ library's frame-buffer copy. Half
+// to float is exact. Throws InputError with the core's message.
+void decode_pixels(const fs::path& path, const ExrHeader& h, Image& img) {
   const std::string name = path.string();
   CoreMessage message;
   exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
@@ -231,16 +229,13 @@ void decode_scanlines(const fs::path& path, const ExrHeader& h, Image& img) {
                            (message.text[0] ? message.text : exr_get_error_code_as_string(rv)));
   };
   check(exr_start_read(&ctxt, path.c_str(), &init));
-  int32_t lines = 0;
-  check(exr_get_scanlines_per_chunk(ctxt, 0, &lines));
-  GLINT_CHECK(lines >= 1);
   const std::size_t nc = img.channels.size();
   const std::size_t pixel = nc * sizeof(float), line = std::size_t(h.width) * pixel;
   char* const base = reinterpret_cast<char*>(img.pixels.data());
   std::vector<std::size_t> slot;  // per decoder channel, its index in img.channels
-  for (int64_t y = h.min_y; y < int64_t(h.min_y) + h.height; y += lines) {
-    exr_chunk_info_t chunk{};
-    check(exr_read_scanline_chunk_info(ctxt, 0, static_cast<int>(y), &chunk));
+  // Decodes one chunk whose top-left pixel is (x, y) of the data window.
+  const auto decode = [&](const exr_chunk_info_t& chunk, int64_t x, int64_t y) {
+    GLINT_CHECK(x >= 0 && y >= 0 && x + chunk.width <= h.width && y + chunk.height <= h.height);
     if (!initialised) {
       check(exr_decoding_initialize(ctxt, 0, &chunk, &decoder));
       initialised = true;
@@ -256,15 +251,39 @@ void decode_scanlines(const fs::path& path, const ExrHeader& h, Image& img) {
     for (int c = 0; c < decoder.channel_count; ++c) {
       exr_coding_channel_info_t& ch = decoder.channels[c];
       ch.decode_to_ptr = reinterpret_cast<uint8_t*>(
-          base + std::size_t(chunk.start_y - h.min_y) * line + slot[c] * sizeof(float));
+          base + std::size_t(y) * line + std::size_t(x) * pixel + slot[c] * sizeof(float));
       ch.user_pixel_stride = static_cast<int32_t>(pixel);
       ch.user_line_stride = static_cast<int32_t>(line);
       ch.user_data_type = EXR_PIXEL_FLOAT;
       ch.user_bytes_per_element = sizeof(float);
     }
-    if (y == h.min_y) check(exr_decoding_choose_default_routines(ctxt, 0, &decoder));
+    // Picked once: they depend on the channels' types and the strides, the same every chunk.
+    if (!decoder.unpack_and_convert_fn)
+      check(exr_decoding_choose_default_routines(ctxt, 0, &decoder));
     check(exr_decoding_run(ctxt, 0, &decoder));
+  };
+  if (!h.tiled) {
+    int32_t lines = 0;
+    check(exr_get_scanlines_per_chunk(ctxt, 0, &lines));
+    GLINT_CHECK(lines >= 1);
+    for (int64_t y = h.min_y; y < int64_t(h.min_y) + h.height; y += lines) {
+      exr_chunk_info_t chunk{};
+      check(exr_read_scanline_chunk_info(ctxt, 0, static_cast<int>(y), &chunk));
+      decode(chunk, 0, chunk.start_y - int64_t(h.min_y));
+    }
+    return;
   }
+  // Tiled: level 0 only (the full-resolution image; mip and rip levels are not read).
+  int32_t tw = 0, th = 0;
+  check(exr_get_tile_sizes(ctxt, 0, 0, 0, &tw, &th));
+  GLINT_CHECK(tw >= 1 && th >= 1);
+  for (int64_t ty = 0; ty * th < h.height; ++ty)
+    for (int64_t tx = 0; tx * tw < h.width; ++tx) {
+      exr_chunk_info_t chunk{};
+      check(exr_read_tile_chunk_info(ctxt, 0, static_cast<int>(tx), static_cast<int>(ty), 0, 0,
+                                     &chunk));
+      decode(chunk, tx * tw, ty * th);
+    }
 }
 
 }  // namespace
@@ -284,24 +303,7 @@ ReadResult read_exr(const fs::path& path, const ImageFile& file) {
   img.pixels.resize(std::size_t(h.width) * h.height * img.channels.size());
   // A file with a data window off the origin is read as OpenImageIO read it: the window's
   // pixels, row 0 its top row.
-  if (!h.tiled) {
-    decode_scanlines(path, h, img);
-    return out;
-  }
-  try {
-    Imf::InputFile in(path.c_str());
-    const Imath::Box2i dw = in.header().dataWindow();
-    const std::size_t nc = img.channels.size();
-    Imf::FrameBuffer fb;
-    for (std::size_t c = 0; c < nc; ++c)
-      fb.insert(img.channels[c],
-                Imf::Slice::Make(Imf::FLOAT, img.pixels.data() + c, dw, nc * sizeof(float),
-                                 std::size_t(h.width) * nc * sizeof(float)));
-    in.setFrameBuffer(fb);
-    in.readPixels(dw.min.y, dw.max.y);
-  } catch (const std::exception& e) {
-    throw InputError(name, "", "corrupt OpenEXR: " + one_line(e.what()));
-  }
+  decode_pixels(path, h, img);
   return out;
 }
 
@@ -309,25 +311,84 @@ void write_exr_file(const fs::path& path, const Image& image) {
   GLINT_CHECK(image.is_consistent() && image.width >= 1 && image.height >= 1 &&
               !image.channels.empty());
   const std::size_t nc = image.channels.size();
+  const std::size_t pixel = nc * sizeof(float), line = std::size_t(image.width) * pixel;
   write_atomically(path, [&](const fs::path& temp) {
-    try {
-      Imf::Header header(image.width, image.height);  // ZIP, increasing y, no extra attribute
-      header.compression() = Imf::ZIP_COMPRESSION;
-      Imf::FrameBuffer fb;
-      for (std::size_t c = 0; c < nc; ++c) {
-        header.channels().insert(image.channels[c], Imf::Channel(Imf::FLOAT));
-        fb.insert(
-            image.channels[c],
-            Imf::Slice(Imf::FLOAT,
-                       const_cast<char*>(reinterpret_cast<const char*>(image.pixels.data() + c)),
-                       nc * sizeof(float), std::size_t(image.width) * nc * sizeof(float)));
+    CoreMessage message;
+    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    init.error_handler_fn = on_core_error;
+    init.user_data = &message;
+    exr_context_t ctxt = nullptr;
+    exr_encode_pipeline_t encoder = EXR_ENCODE_PIPELINE_INITIALIZER;
+    bool initialised = false;
+    struct Finish {
+      exr_context_t* c;
+      exr_encode_pipeline_t* e;
+      bool* initialised;
+      ~Finish() {
+        if (*initialised) exr_encoding_destroy(*c, e);
+        exr_finish(c);
       }
-      Imf::OutputFile out(temp.c_str(), header);
-      out.setFrameBuffer(fb);
-      out.writePixels(image.height);
-    } catch (const std::exception& e) {
-      throw std::runtime_error(temp.string() + ": cannot write OpenEXR: " + one_line(e.what()));
+    } finish{&ctxt, &encoder, &initialised};
+    const auto check = [&](exr_result_t rv) {
+      if (rv != EXR_ERR_SUCCESS)
+        throw std::runtime_error(
+            temp.string() + ": cannot write OpenEXR: " +
+            one_line(message.text[0] ? message.text : exr_get_error_code_as_string(rv)));
+    };
+    // The temporary file is written directly; write_atomically renames it when complete.
+    check(exr_start_write(&ctxt, temp.c_str(), EXR_WRITE_FILE_DIRECTLY, &init));
+    int part = 0;
+    check(exr_add_part(ctxt, "", EXR_STORAGE_SCANLINE, &part));
+    // Data and display window (0, 0)-(w-1, h-1), aspect 1, increasing y; no other attribute.
+    check(exr_initialize_required_attr_simple(ctxt, part, image.width, image.height,
+                                              EXR_COMPRESSION_ZIP));
+    // Level 4: the C++ library's default, which wrote glint's EXRs before; its chunks and
+    // these are the same bytes (the headers differ: the core lists the "type" attribute).
+    check(exr_set_zip_compression_level(ctxt, part, 4));
+    bool long_names = false;
+    for (const auto& c : image.channels) {
+      long_names = long_names || c.size() > 31;
+      check(exr_add_channel(ctxt, part, c.c_str(), EXR_PIXEL_FLOAT, EXR_PERCEPTUALLY_LOGARITHMIC, 1,
+                            1));
     }
+    if (long_names) check(exr_set_longname_support(ctxt, 1));
+    check(exr_write_header(ctxt));
+    int32_t lines = 0;
+    check(exr_get_scanlines_per_chunk(ctxt, part, &lines));
+    GLINT_CHECK(lines >= 1);
+    const char* const base = reinterpret_cast<const char*>(image.pixels.data());
+    for (int y = 0; y < image.height; y += lines) {
+      exr_chunk_info_t chunk{};
+      check(exr_write_scanline_chunk_info(ctxt, part, y, &chunk));
+      if (!initialised) {
+        check(exr_encoding_initialize(ctxt, part, &chunk, &encoder));
+        initialised = true;
+      } else {
+        check(exr_encoding_update(ctxt, part, &chunk, &encoder));
+      }
+      for (int c = 0; c < encoder.channel_count; ++c) {
+        exr_coding_channel_info_t& ch = encoder.channels[c];
+        const std::size_t k = static_cast<std::size_t>(
+            std::find(image.channels.begin(), image.channels.end(), ch.channel_name) -
+            image.channels.begin());
+        GLINT_CHECK(k < nc);
+        ch.encode_from_ptr =
+            reinterpret_cast<const uint8_t*>(base + std::size_t(y) * line + k * sizeof(float));
+        ch.user_pixel_stride = static_cast<int32_t>(pixel);
+        ch.user_line_stride = static_cast<int32_t>(line);
+        ch.user_data_type = EXR_PIXEL_FLOAT;
+        ch.user_bytes_per_element = sizeof(float);
+      }
+      if (!encoder.convert_and_pack_fn)
+        check(exr_encoding_choose_default_routines(ctxt, part, &encoder));
+      check(exr_encoding_run(ctxt, part, &encoder));
+    }
+    if (initialised) check(exr_encoding_destroy(ctxt, &encoder));
+    initialised = false;
+    // exr_finish writes the offset table; its failure is the file's.
+    exr_context_t done = ctxt;
+    ctxt = nullptr;
+    check(exr_finish(&done));
   });
 }
 
