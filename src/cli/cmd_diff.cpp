@@ -144,18 +144,16 @@ int run_json(const Args& args) {
   return code;
 }
 
-// Reads an image for comparison; with `decode`, a PNG's R, G, B codes become linear values.
-Image read_for_diff(const std::string& path, bool decode) {
-  Image im = read_image(path);
-  if (decode && has_extension(path, ".png"))
-    for (const char* name : {"R", "G", "B"}) {
-      const int c = im.channel_index(name);
-      if (c < 0) continue;
-      for (int y = 0; y < im.height; ++y)
-        for (int x = 0; x < im.width; ++x)
-          im.at(x, y, c) = static_cast<float>(srgb_decode(im.at(x, y, c)));
-    }
-  return im;
+// With `decode`, a PNG's R, G, B codes become linear values.
+void decode_for_diff(Image& im, const std::string& path, bool decode) {
+  if (!decode || !has_extension(path, ".png")) return;
+  for (const char* name : {"R", "G", "B"}) {
+    const int c = im.channel_index(name);
+    if (c < 0) continue;
+    for (int y = 0; y < im.height; ++y)
+      for (int x = 0; x < im.width; ++x)
+        im.at(x, y, c) = static_cast<float>(srgb_decode(im.at(x, y, c)));
+  }
 }
 
 int run(const Args& args) {
@@ -221,7 +219,11 @@ int run(const Args& args) {
     const auto& files = args.positional();
     DiffResult r;
     try {
-      r = diff_images(read_for_diff(files[0], decode), read_for_diff(files[1], decode), t);
+      ImagePair images = read_image_pair(files[0], files[1]);
+      decode_for_diff(images.a, files[0], decode);
+      decode_for_diff(images.b, files[1], decode);
+      // The per-pixel errors only for the heat map.
+      r = diff_images(images.a, images.b, t, heat_path ? PixelErrors::kKeep : PixelErrors::kSkip);
     } catch (const InputError& e) {
       r.verdict = DiffResult::Verdict::kFileError;
       r.reason = e.what();

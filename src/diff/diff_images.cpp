@@ -69,7 +69,8 @@ void validate(const DiffThresholds& t) {
   }
 }
 
-DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t) {
+DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t,
+                       PixelErrors pixel_errors) {
   validate(t);
   GLINT_CHECK(a.is_consistent() && b.is_consistent());
   if (a.width != b.width || a.height != b.height)
@@ -108,66 +109,70 @@ DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t) 
   r.height = a.height;
   r.channels = names;
   r.pixels = static_cast<int64_t>(a.width) * a.height;
-  r.pixel_error.assign(static_cast<std::size_t>(r.pixels), 0.0f);
+  const bool keep_errors = pixel_errors == PixelErrors::kKeep;
+  if (keep_errors) r.pixel_error.assign(static_cast<std::size_t>(r.pixels), 0.0f);
 
-  // Gather the compared channels of both, in the same order, for the figures; non-finite
-  // pairs enter as 0 vs 0 and are judged here instead.
-  std::vector<float> va(static_cast<std::size_t>(r.pixels) * nc), vb(va.size());
+  // One pass over the pixels, straight from both images (no gathered copies): per value the
+  // verdict's tests and the figures. The figures are summed as OpenImageIO 2.4's
+  // ImageBufAlgo::compare summed them when glint called it, so they are the same to the bit:
+  // per value d = |a - b| in float, widened to double; sums of d and d^2 per batch of 4096
+  // pixels, batches added into the totals in order; the maximum is the first largest d in
+  // row-major, channel-minor order. A non-finite pair enters the figures as 0 vs 0 (adding
+  // +0.0 changes no sum, and d = 0 never beats the maximum), so it is skipped there and
+  // judged on its own.
+  constexpr int64_t kBatch = 4096;
+  const std::size_t stride_a = a.channels.size(), stride_b = b.channels.size();
+  const float* const pa = a.pixels.data();
+  const float* const pb = b.pixels.data();
+  double total = 0, total_sq = 0, max_d = 0;
+  int64_t max_i = 0;
+  float max_fa = 0, max_fb = 0;
   int64_t offending = 0;
   float first_a = 0, first_b = 0;  // the values at the first offending non-finite pair
-  for (int y = 0; y < a.height; ++y)
-    for (int x = 0; x < a.width; ++x) {
-      const std::size_t p = static_cast<std::size_t>(y) * a.width + x;
+  for (int64_t p0 = 0; p0 < r.pixels; p0 += kBatch) {
+    double batch = 0, batch_sq = 0;
+    const int64_t p1 = std::min(p0 + kBatch, r.pixels);
+    for (int64_t p = p0; p < p1; ++p) {
+      const float* const va = pa + static_cast<std::size_t>(p) * stride_a;
+      const float* const vb = pb + static_cast<std::size_t>(p) * stride_b;
       bool p_fail = false, p_hardfail = false, p_warn = false, p_hardwarn = false;
       float p_error = 0;
       for (int k = 0; k < nc; ++k) {
-        const float fa = a.at(x, y, idx_a[k]), fb = b.at(x, y, idx_b[k]);
-        const int ca = nonfinite_class(fa), cb = nonfinite_class(fb);
-        if (ca != 0 || cb != 0) {
+        const float fa = va[idx_a[k]], fb = vb[idx_b[k]];
+        if (!std::isfinite(fa) || !std::isfinite(fb)) {
+          const int ca = nonfinite_class(fa), cb = nonfinite_class(fb);
           r.nonfinite_a += ca != 0;
           r.nonfinite_b += cb != 0;
           const bool matched = ca == cb;
           r.nonfinite_unmatched += !matched;
           if (!matched || !t.allow_nonfinite) {
             if (offending++ == 0)
-              r.first_nonfinite_x = x, r.first_nonfinite_y = y,
+              r.first_nonfinite_x = static_cast<int>(p % a.width),
+              r.first_nonfinite_y = static_cast<int>(p / a.width),
               r.first_nonfinite_channel = names[k], first_a = fa, first_b = fb;
             p_error = std::numeric_limits<float>::infinity();
           }
-          va[p * nc + k] = vb[p * nc + k] = 0.0f;
           continue;
         }
-        va[p * nc + k] = fa;
-        vb[p * nc + k] = fb;
-        const double da = fa, db = fb, d = std::fabs(da - db);
+        // The figures' d: the float difference, as compare's; in double where it overflows
+        // (+-3.4e38 apart).
+        const double da = fa, db = fb;
+        const float df = std::fabs(fa - fb);
+        const double dfig = std::isfinite(df) ? double(df) : std::fabs(da - db);
+        batch += dfig;
+        batch_sq += dfig * dfig;
+        if (!(dfig <= max_d)) max_d = dfig, max_i = p * nc + k, max_fa = fa, max_fb = fb;
+        // The verdict's d, in double.
+        const double d = std::fabs(da - db);
         if (static_cast<float>(d) > p_error) p_error = static_cast<float>(d);
         p_fail = p_fail || over(da, db, t.fail, t.failrel);
         p_warn = p_warn || over(da, db, t.warn, t.warnrel);
         p_hardfail = p_hardfail || d > t.hardfail;
         p_hardwarn = p_hardwarn || d > t.hardwarn;
       }
-      r.pixel_error[p] = p_error;
+      if (keep_errors) r.pixel_error[static_cast<std::size_t>(p)] = p_error;
       r.pixels_over_fail += p_fail, r.pixels_over_warn += p_warn;
       r.pixels_over_hardfail += p_hardfail, r.pixels_over_hardwarn += p_hardwarn;
-    }
-
-  // The figures. Summed as OpenImageIO 2.4's ImageBufAlgo::compare summed them when glint
-  // called it, so they are the same to the bit: per value d = |a - b| in float, widened to
-  // double; sums of d and d^2 per batch of 4096 pixels, batches added into the totals in
-  // order; the maximum is the first largest d in row-major, channel-minor order.
-  constexpr int64_t kBatch = 4096;
-  double total = 0, total_sq = 0, max_d = 0;
-  std::size_t max_i = 0;
-  for (int64_t p0 = 0; p0 < r.pixels; p0 += kBatch) {
-    double batch = 0, batch_sq = 0;
-    const std::size_t end = static_cast<std::size_t>(std::min(p0 + kBatch, r.pixels)) * nc;
-    for (std::size_t i = static_cast<std::size_t>(p0) * nc; i < end; ++i) {
-      // The float difference, as compare's; in double where it overflows (+-3.4e38 apart).
-      const float df = std::fabs(va[i] - vb[i]);
-      const double d = std::isfinite(df) ? double(df) : std::fabs(double(va[i]) - double(vb[i]));
-      batch += d;
-      batch_sq += d * d;
-      if (!(d <= max_d)) max_d = d, max_i = i;
     }
     total += batch;
     total_sq += batch_sq;
@@ -179,10 +184,10 @@ DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t) 
                            : std::numeric_limits<double>::infinity();
   r.max_error = max_d;
   if (max_d > 0) {
-    const std::size_t p = max_i / nc;
+    const int64_t p = max_i / nc;
     r.max_x = static_cast<int>(p % a.width), r.max_y = static_cast<int>(p / a.width);
-    r.max_channel = names[max_i % nc];
-    r.max_a = va[max_i], r.max_b = vb[max_i];
+    r.max_channel = names[static_cast<std::size_t>(max_i % nc)];
+    r.max_a = max_fa, r.max_b = max_fb;
   }
 
   // The verdict: non-finite values, then hard limits, then percentages; fail before warn.
@@ -221,19 +226,18 @@ DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t) 
 }
 
 DiffResult diff_files(const std::filesystem::path& a, const std::filesystem::path& b,
-                      const DiffThresholds& thresholds) {
+                      const DiffThresholds& thresholds, PixelErrors pixel_errors) {
   validate(thresholds);
-  Image ia, ib;
+  ImagePair images;
   try {
-    ia = read_image(a);
-    ib = read_image(b);
+    images = read_image_pair(a, b);
   } catch (const InputError& e) {
     DiffResult r;
     r.verdict = Verdict::kFileError;
     r.reason = e.what();
     return r;
   }
-  return diff_images(ia, ib, thresholds);
+  return diff_images(images.a, images.b, thresholds, pixel_errors);
 }
 
 }  // namespace glint

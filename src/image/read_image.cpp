@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <system_error>
+#include <thread>
 
 #include "glint/core/error.h"
 #include "image/image_file.h"
@@ -145,6 +147,27 @@ ReadResult read_any(const fs::path& path) {
 
 Image read_image(const std::filesystem::path& path) {
   return std::move(detail::read_any(path).image);
+}
+
+ImagePair read_image_pair(const std::filesystem::path& a, const std::filesystem::path& b) {
+  ImagePair out;
+  std::exception_ptr error_a, error_b;
+  std::thread second([&] {
+    try {
+      out.b = read_image(b);
+    } catch (...) {
+      error_b = std::current_exception();
+    }
+  });
+  try {
+    out.a = read_image(a);
+  } catch (...) {
+    error_a = std::current_exception();
+  }
+  second.join();
+  if (error_a) std::rethrow_exception(error_a);
+  if (error_b) std::rethrow_exception(error_b);
+  return out;
 }
 
 }  // namespace glint

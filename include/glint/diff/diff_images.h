@@ -65,7 +65,8 @@
 //             is always 1.0, so PSNR depends on the error only.
 //   not taken: idiff's -allowfailures, -p (perceptual), subimage/mip comparison.
 //
-// Deterministic: one thread, fixed order; the same inputs give the same figures bit for bit.
+// Deterministic: the comparison runs on one thread in a fixed order; the same inputs give the
+// same figures bit for bit.
 #pragma once
 
 #include <cstdint>
@@ -124,13 +125,21 @@ struct DiffResult {
   std::vector<float> pixel_error;
 };
 
-// Compares `a` (the reference, by convention) with `b` under `thresholds` (validated
-// first). Never returns kFileError.
-DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& thresholds);
+// Whether DiffResult::pixel_error is filled: a heat map needs it, a verdict does not (a
+// 512x512 comparison without it writes a megabyte less). Nothing else depends on it.
+enum class PixelErrors { kKeep, kSkip };
 
-// Reads both files (glint::read_image: the stored values, no colour conversion) and
-// compares them; a missing or unreadable file gives kFileError with the reader's message.
+// Compares `a` (the reference, by convention) with `b` under `thresholds` (validated
+// first), in one pass over the pixels of both. Never returns kFileError. With kSkip,
+// pixel_error stays empty; every other field is the same.
+DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& thresholds,
+                       PixelErrors pixel_errors = PixelErrors::kKeep);
+
+// Reads both files at once (glint::read_image_pair: the stored values, no colour
+// conversion) and compares them; a missing or unreadable file gives kFileError with the
+// reader's message (A's when both fail).
 DiffResult diff_files(const std::filesystem::path& a, const std::filesystem::path& b,
-                      const DiffThresholds& thresholds);
+                      const DiffThresholds& thresholds,
+                      PixelErrors pixel_errors = PixelErrors::kKeep);
 
 }  // namespace glint

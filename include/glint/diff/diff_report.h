@@ -34,7 +34,8 @@ std::string to_json(const DiffResult& result, const DiffThresholds& thresholds);
 
 // The heat map of result.pixel_error: 0 at the colour map's bottom, `scale` (> 0) at its
 // top (inferno, as OpenImageIO 2.4 draws it: heat_map.h). An R, G, B display-referred image;
-// write it with write_png(path, image, PngEncoding::kDisplay). Requires a compared result.
+// write it with write_png(path, image, PngEncoding::kDisplay). Requires a compared result
+// whose pixel_error was kept (PixelErrors::kKeep).
 Image diff_heat_map(const DiffResult& result, double scale);
 
 // The heat-map scale to use when none is given: max_error when it is finite and > 0,

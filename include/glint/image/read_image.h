@@ -29,4 +29,14 @@ namespace glint {
 // (above) or unreadable.
 Image read_image(const std::filesystem::path& path);
 
+struct ImagePair {
+  Image a, b;
+};
+
+// read_image of two files at once: `a` on the calling thread, `b` on a thread of its own
+// (decompression is most of a comparison's time, and two files decode in about the time of
+// one on two cores). Both reads always run to their end; throws a's exception when a fails,
+// else b's, so the message is the one reading a then b would give.
+ImagePair read_image_pair(const std::filesystem::path& a, const std::filesystem::path& b);
+
 }  // namespace glint
