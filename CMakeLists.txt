@@ -219,6 +219,14 @@ glint_stage_headers(glint cli)
 target_link_libraries(glint PRIVATE glint_large_pages glint_core glint_mesh glint_curvature
   glint_raster glint_image glint_shading glint_highlight glint_scene glint_render glint_diff
   glint_golden)
+# The C++ runtime inside the executable: loading libstdc++.so and binding its ~5,000
+# relocations was most of what remained of `glint --help` (1.9 of 2.4 million instructions,
+# README "Start-up"). Safe beside the OpenImageIO module, which brings libstdc++.so, because
+# nothing of C++ crosses that boundary (src/image/oiio_module.h). Not under the sanitizers,
+# whose runtimes expect the shared one.
+if(NOT GLINT_SANITIZE AND NOT GLINT_FUZZ)
+  target_link_options(glint PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 
 # Tools outside the default test run's hot path (benchmarks against llvmpipe, studies).
 add_subdirectory(tools)

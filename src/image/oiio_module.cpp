@@ -49,6 +49,26 @@ std::vector<fs::path> module_candidates() {
                        "Debian's " + kOiioPackage + " (libopenimageio-dev to build it)");
 }
 
+// The module's callback (GlintOiioAllocateFn): the image's memory, in glint's own Image.
+struct Allocation {
+  Image* image;
+  std::string failure;  // why the memory was refused ("" when it was not)
+};
+
+float* allocate(void* user, int width, int height, int channels, const char* const* names) {
+  auto* a = static_cast<Allocation*>(user);
+  try {  // nothing may throw into the module's frames (oiio_module.h)
+    std::vector<std::string> list(names, names + channels);
+    *a->image = Image(width, height, std::move(list));
+    return a->image->pixels.data();
+  } catch (const std::exception& e) {
+    a->failure = std::string("cannot allocate the image: ") + e.what();
+  } catch (...) {
+    a->failure = "cannot allocate the image";
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 ReadResult read_with_oiio(const fs::path& path, const ImageFile& file) {
@@ -69,21 +89,22 @@ ReadResult read_with_oiio(const fs::path& path, const ImageFile& file) {
     break;
   }
   if (!handle) refuse(path, file.format, "is not installed (looked for " + tried + ")");
-  auto read = reinterpret_cast<OiioReadFn>(dlsym(handle, kOiioReadSymbol));
+  auto read = reinterpret_cast<GlintOiioReadFn>(dlsym(handle, kOiioReadSymbol));
   if (!read) {
     dlclose(handle);
     refuse(path, file.format,
            "did not load (no entry point " + std::string(kOiioReadSymbol) + ": not glint's)");
   }
   ReadResult r;
-  OiioFileInfo info;
-  std::string error;
-  const bool ok = read(path.c_str(), r.image, info, error);
+  Allocation target{&r.image, {}};
+  GlintOiioInfo info{};
+  char error[512] = "";
+  const int ok = read(path.c_str(), allocate, &target, &info, error, sizeof error);
   dlclose(handle);
-  if (!ok) throw InputError(path.string(), "", error);
-  r.is_float = info.is_float;
-  r.declared_linear = info.declared_linear;
-  r.straight_alpha = info.straight_alpha;
+  if (!ok) throw InputError(path.string(), "", target.failure.empty() ? error : target.failure);
+  r.is_float = info.is_float != 0;
+  r.declared_linear = info.declared_linear != 0;
+  r.straight_alpha = info.straight_alpha != 0;
   return r;
 }
 

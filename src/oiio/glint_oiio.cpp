@@ -3,6 +3,11 @@
 // only when such a file is met (src/image/oiio_module.h says why); nothing else links it.
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+#include <cstring>
+#include <string>
+#include <vector>
+
 #include "image/oiio_module.h"
 
 namespace {
@@ -14,7 +19,15 @@ std::string one_line(std::string s) {
   return s;
 }
 
-bool read(const char* path, glint::Image& image, glint::detail::OiioFileInfo& info,
+// Copies `text` into the C buffer, cut to fit, NUL-ended.
+void put(const std::string& text, char* out, std::size_t size) {
+  if (size == 0) return;
+  const std::size_t n = std::min(text.size(), size - 1);
+  std::memcpy(out, text.data(), n);
+  out[n] = '\0';
+}
+
+bool read(const char* path, GlintOiioAllocateFn allocate, void* user, GlintOiioInfo& info,
           std::string& error) {
   // One thread: the conversion to float is per value, and OpenImageIO's pool is not needed.
   OIIO::attribute("threads", 1);
@@ -41,21 +54,25 @@ bool read(const char* path, glint::Image& image, glint::detail::OiioFileInfo& in
             " channels, over glint's image memory budget of 2^28 values";
     return false;
   }
-  info.format_name = in->format_name();
+  put(in->format_name(), info.format_name, sizeof info.format_name);
   info.is_float = spec.format.basetype == OIIO::TypeDesc::FLOAT ||
                   spec.format.basetype == OIIO::TypeDesc::HALF ||
                   spec.format.basetype == OIIO::TypeDesc::DOUBLE;
   const std::string colorspace = spec.get_string_attribute("oiio:ColorSpace");
   info.declared_linear = colorspace == "Linear" || colorspace == "linear";
   info.straight_alpha = spec.get_int_attribute("oiio:UnassociatedAlpha") != 0;
-  image.width = spec.width;
-  image.height = spec.height;
-  image.channels = spec.channelnames;
-  image.channels.resize(spec.nchannels);
+  std::vector<std::string> names = spec.channelnames;
+  names.resize(spec.nchannels);
   for (int c = 0; c < spec.nchannels; ++c)
-    if (image.channels[c].empty()) image.channels[c] = "channel" + std::to_string(c);
-  image.pixels.resize(static_cast<std::size_t>(values));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
+    if (names[c].empty()) names[c] = "channel" + std::to_string(c);
+  std::vector<const char*> name_ptrs;
+  for (const auto& n : names) name_ptrs.push_back(n.c_str());
+  float* const pixels = allocate(user, spec.width, spec.height, spec.nchannels, name_ptrs.data());
+  if (!pixels) {
+    error = "glint could not take the image's memory";
+    return false;
+  }
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels)) {
     std::string why = one_line(in->geterror());
     error = "cannot read pixels: " + (why.empty() ? "truncated?" : why);
     return false;
@@ -66,15 +83,21 @@ bool read(const char* path, glint::Image& image, glint::detail::OiioFileInfo& in
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) bool glint_oiio_read_v1(
-    const char* path, glint::Image& image, glint::detail::OiioFileInfo& info, std::string& error) {
+extern "C" __attribute__((visibility("default"))) int glint_oiio_read_v2(
+    const char* path, GlintOiioAllocateFn allocate, void* user, GlintOiioInfo* info, char* error,
+    std::size_t error_size) {
+  std::string message;
   try {
-    return read(path, image, info, error);
+    *info = GlintOiioInfo{};
+    if (read(path, allocate, user, *info, message)) return 1;
   } catch (const std::exception& e) {
-    error = one_line(e.what());
-    return false;
+    message = one_line(e.what());
+  } catch (...) {
+    message = "unknown error in OpenImageIO";
   }
+  put(message, error, error_size);
+  return 0;
 }
 
 // The loader checks that the symbol's type matches the header's.
-static_assert(std::is_same_v<decltype(&glint_oiio_read_v1), glint::detail::OiioReadFn>);
+static_assert(std::is_same_v<decltype(&glint_oiio_read_v2), GlintOiioReadFn>);
