@@ -8,6 +8,11 @@
 #     pixels as the same texture in PNG (the JPEG's decoded pixels, written as PNG).
 #  4. output files are reproducible: two renders at different times and thread counts give
 #     byte-identical EXR and PNG files (cmp).
+#  5. `glint --help` maps only the C libraries every run needs (OpenEXR's C core, libpng, zlib,
+#     libm, libc): not libstdc++.so (the executable has the C++ runtime inside), not OpenEXR's
+#     C++ library (Iex, IlmThread, Imath). Each of those cost about a millisecond of every
+#     process's start (README "Start-up"). A sanitizer build links the shared runtimes; there
+#     only the OpenEXR part is checked.
 set -eu
 glint=$1 src=$2 dir=$3
 rm -rf "$dir"; mkdir -p "$dir"
@@ -16,6 +21,19 @@ fail() { echo "lean.sh: $*" >&2; exit 1; }
 if readelf -d "$glint" | grep NEEDED | grep -qi openimageio; then
   fail "$glint links OpenImageIO: $(readelf -d "$glint" | grep -i openimageio)"
 fi
+
+LD_DEBUG=files LD_DEBUG_OUTPUT="$dir/ld.help" "$glint" --help >/dev/null || fail "--help failed"
+ls "$dir"/ld.help.* >/dev/null 2>&1 || fail "no loader log for --help (LD_DEBUG unsupported?)"
+opened=$(grep -ho 'file=[^ ]*' "$dir"/ld.help.* | sed 's/^file=//' | sort -u)
+[ -n "$opened" ] || fail "--help: the loader's log names no object"
+if readelf -d "$glint" | grep NEEDED | grep -qE 'libasan|libubsan'; then
+  allowed='^(libOpenEXRCore-[0-9_]+\.so\.[0-9]+|libpng16\.so\.16|libz\.so\.1|libm\.so\.6|libc\.so\.6|libstdc\+\+\.so\.6|libgcc_s\.so\.1|libasan\.so\.[0-9]+|libubsan\.so\.[0-9]+)$'
+else
+  allowed='^(libOpenEXRCore-[0-9_]+\.so\.[0-9]+|libpng16\.so\.16|libz\.so\.1|libm\.so\.6|libc\.so\.6)$'
+fi
+for f in $opened; do
+  grep -qE "$allowed" <<<"$(basename "$f")" || fail "--help maps $f, which a run that only prints its usage does not need"
+done
 
 # Runs "$@" with the loader's log in $dir/ld.<name>.*, the module pointed at nothing.
 logged() {
