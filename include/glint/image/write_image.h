@@ -21,7 +21,8 @@ namespace glint {
 
 // Writes `image` as OpenEXR, whatever the extension of `path`: every channel float32 (never
 // half), ZIP compression, channel names exactly as given (EXR itself stores them sorted by
-// name; read back by name). Scanline file, no tiling, no extra metadata.
+// name; read back by name). Scanline file, no tiling, no metadata beyond the required
+// attributes and the part type OpenEXR's C core writes ("type": "scanlineimage").
 void write_exr(const std::filesystem::path& path, const Image& image);
 
 // How write_png turns R, G, B values into 8-bit codes.
