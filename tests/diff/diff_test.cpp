@@ -307,3 +307,31 @@ TEST_CASE("report: text starts with the verdict, JSON parses and has the figures
   CHECK(lum(1, 1) > 2.0f);   // the worst pixel at the top of inferno (pale yellow)
   CHECK(lum(0, 0) < 0.05f);  // no error: black
 }
+
+// glint diff leaves the per-pixel errors out when no heat map is asked for; nothing else may
+// change. Over one batch of the figures' sums (4096 pixels), with a matched NaN, channels in
+// another order in B, and errors of every size.
+TEST_CASE("PixelErrors::kSkip: the same verdict and figures, no per-pixel errors") {
+  Image a = reference({"R", "G", "B", "A"}, 90, 50);
+  Image b(90, 50, {"A", "B", "G", "R"});
+  for (int y = 0; y < 50; ++y)
+    for (int x = 0; x < 90; ++x)
+      for (int c = 0; c < 4; ++c) {
+        const float v = a.at(x, y, c);
+        b.at(x, y, 3 - c) = (x * 7 + y * 3 + c) % 5 == 0 ? v + 1e-3f * float((x + y) % 9) : v;
+      }
+  a.at(17, 44, 2) = kNaN;
+  b.at(17, 44, 1) = kNaN;  // B of B, matched
+  DiffThresholds t;
+  t.allow_nonfinite = true;
+  t.failpercent = 30;
+  t.warn = 1e-4;
+  const DiffResult keep = glint::diff_images(a, b, t, glint::PixelErrors::kKeep);
+  const DiffResult skip = glint::diff_images(a, b, t, glint::PixelErrors::kSkip);
+  CHECK(keep.pixel_error.size() == 90 * 50);
+  CHECK(skip.pixel_error.empty());
+  CHECK(keep.pixels_over_fail > 0);
+  CHECK(keep.nonfinite_a == 1);
+  CHECK(glint::to_json(keep, t) == glint::to_json(skip, t));
+  CHECK(glint::to_text(keep, t) == glint::to_text(skip, t));
+}

@@ -6,6 +6,7 @@
 #include <OpenEXR/ImfMultiPartOutputFile.h>
 #include <OpenEXR/ImfOutputPart.h>
 #include <OpenEXR/ImfPartType.h>
+#include <OpenEXR/ImfTiledOutputFile.h>
 #include <sys/stat.h>
 #include <zlib.h>
 
@@ -170,6 +171,66 @@ TEST_CASE("EXR variants read as OpenImageIO reads them: channel order, half, til
   check_same_as_oiio(scratch("none.exr"));
   glint::write_exr(scratch("written.exr"), aov);
   check_same_as_oiio(scratch("written.exr"));
+}
+
+// The C core's tile path: edge tiles, a data window off the origin, and mip levels (only
+// level 0, the full image, is read; the smaller levels hold other values).
+TEST_CASE("EXR: a tiled file with mip levels and a data window off the origin reads level 0") {
+  const Image img = sample_image(11, 6, {"R", "G", "B", "A"});
+  const fs::path p = scratch("tiled-mip-window.exr");
+  {
+    const Imath::Box2i dw(Imath::V2i(3, -2), Imath::V2i(3 + 11 - 1, -2 + 6 - 1));
+    Imf::Header header(dw, dw);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    header.setTileDescription(Imf::TileDescription(4, 4, Imf::MIPMAP_LEVELS, Imf::ROUND_DOWN));
+    for (const auto& c : img.channels) header.channels().insert(c, Imf::Channel(Imf::FLOAT));
+    Imf::TiledOutputFile out(p.c_str(), header);
+    REQUIRE(out.numLevels() > 1);
+    const std::size_t nc = img.channels.size();
+    for (int level = 0; level < out.numLevels(); ++level) {
+      const Imath::Box2i lw = out.dataWindowForLevel(level);
+      const std::size_t w = std::size_t(lw.max.x - lw.min.x + 1);
+      std::vector<float> data =
+          level == 0 ? img.pixels
+                     : std::vector<float>(w * std::size_t(lw.max.y - lw.min.y + 1) * nc, 7.0f);
+      Imf::FrameBuffer fb;
+      for (std::size_t c = 0; c < nc; ++c)
+        fb.insert(img.channels[c], Imf::Slice::Make(Imf::FLOAT, data.data() + c, lw,
+                                                    nc * sizeof(float), w * nc * sizeof(float)));
+      out.setFrameBuffer(fb);
+      out.writeTiles(0, out.numXTiles(level) - 1, 0, out.numYTiles(level) - 1, level);
+    }
+  }
+  const Image r = glint::read_image(p);
+  REQUIRE(r.width == 11);
+  REQUIRE(r.height == 6);
+  REQUIRE(r.channels == img.channels);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < r.pixels.size(); ++i)
+    differ += bits(r.pixels[i]) != bits(img.pixels[i]);
+  CHECK(differ == 0);
+  check_same_as_oiio(p);
+}
+
+// glint diff reads its two files at once; a failure must read as reading A, then B, did.
+TEST_CASE("read_image_pair: both images as read_image reads them; A's error before B's") {
+  const fs::path a = scratch("pair-a.exr"), b = scratch("pair-b.png");
+  glint::write_exr(a, sample_image(5, 3, {"R", "G", "B", "A", "Z"}));
+  glint::write_png(b, sample_image(4, 2, {"R", "G", "B"}));
+  const glint::ImagePair pair = glint::read_image_pair(a, b);
+  const Image ra = glint::read_image(a), rb = glint::read_image(b);
+  CHECK(pair.a.channels == ra.channels);
+  CHECK(pair.a.pixels == ra.pixels);
+  CHECK(pair.b.channels == rb.channels);
+  CHECK(pair.b.pixels == rb.pixels);
+  const fs::path missing_a = scratch("pair-missing-a.exr"),
+                 missing_b = scratch("pair-missing-b.exr");
+  CHECK_THROWS_WITH_AS(glint::read_image_pair(missing_a, missing_b),
+                       doctest::Contains("pair-missing-a.exr: no such file"), InputError);
+  CHECK_THROWS_WITH_AS(glint::read_image_pair(a, missing_b),
+                       doctest::Contains("pair-missing-b.exr: no such file"), InputError);
+  CHECK_THROWS_WITH_AS(glint::read_image_pair(missing_a, b),
+                       doctest::Contains("pair-missing-a.exr: no such file"), InputError);
 }
 
 TEST_CASE("PNG: 16-bit, palette and grey+alpha are read, with OpenImageIO's names") {
