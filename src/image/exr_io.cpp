@@ -235,7 +235,9 @@ void decode_pixels(const fs::path& path, const ExrHeader& h, Image& img) {
   std::vector<std::size_t> slot;  // per decoder channel, its index in img.channels
   // Decodes one chunk whose top-left pixel is (x, y) of the data window.
   const auto decode = [&](const exr_chunk_info_t& chunk, int64_t x, int64_t y) {
-    GLINT_CHECK(x >= 0 && y >= 0 && x + chunk.width <= h.width && y + chunk.height <= h.height);
+    if (x < 0 || y < 0 || chunk.width < 1 || chunk.height < 1 || x + chunk.width > h.width ||
+        y + chunk.height > h.height)
+      throw InputError(name, "", "corrupt OpenEXR: a chunk outside the data window");
     if (!initialised) {
       check(exr_decoding_initialize(ctxt, 0, &chunk, &decoder));
       initialised = true;
