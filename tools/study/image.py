@@ -53,21 +53,23 @@ def _truth(ctx, name: str) -> tuple[list[list[float]], tuple[int, int]]:
     path, (w, h) = _scene(ctx, name, 8)
     im = frames.render(ctx, path, f"image-{name}-truth", size=(2 * w, 2 * h),
                        channels=["R", "G", "B"])
-    out = []
-    for c in ("R", "G", "B"):
-        v = im.channel(c)
-        W = 2 * w
-        ch = [0.0] * (w * h)
-        for y in range(h):
-            r0, r1 = 2 * y * W, (2 * y + 1) * W
-            for x in range(w):
-                i = 2 * x
-                ch[y * w + x] = 0.25 * (v[r0 + i] + v[r0 + i + 1] + v[r1 + i] + v[r1 + i + 1])
-        out.append(ch)
-    return out, (w, h)
+    return [box_2x2(im.channel(c), w, h) for c in ("R", "G", "B")], (w, h)
 
 
-def _errors(truth: list[list[float]], im) -> tuple[float, float, float]:
+def box_2x2(v, w: int, h: int) -> list[float]:
+    """The w x h image whose pixel (x, y) is the mean of pixels (2x..2x+1, 2y..2y+1) of the
+    2w x 2h row-major values v."""
+    W = 2 * w
+    ch = [0.0] * (w * h)
+    for y in range(h):
+        r0, r1 = 2 * y * W, (2 * y + 1) * W
+        for x in range(w):
+            i = 2 * x
+            ch[y * w + x] = 0.25 * (v[r0 + i] + v[r0 + i + 1] + v[r1 + i] + v[r1 + i + 1])
+    return ch
+
+
+def errors(truth: list[list[float]], im) -> tuple[float, float, float]:
     """(mean absolute error over R, G, B; share of pixels over 1/255; largest error)."""
     chans = [im.channel(c) for c in ("R", "G", "B")]
     n = len(truth[0])
@@ -99,7 +101,7 @@ def run(ctx: common.Context) -> common.Part:
         im = frames.render(ctx, p, f"image-{n}-{s}", channels=["R", "G", "B"])
         if (im.width, im.height) != truths[n][1]:
             raise RuntimeError(f"image: {n} at {s} samples is {im.width}x{im.height}, truth {truths[n][1]}")
-        errs.append(_errors(truths[n][0], im))
+        errs.append(errors(truths[n][0], im))
     times = frames.bench_configs(ctx, paths)
     rows = []
     for (n, s), (mae, share, mx), tm in zip(configs, errs, times):

@@ -121,7 +121,7 @@ def plots(rows):
     out.append(common.Plot("work-pixels", "Frame time against covered pixels",
                            "covered pixels (base pass fragments)", "frame time (ms)", ser, front=False))
     pts = rows["regions"]
-    ours = common.Series("glint (table scenes, knot with 1-4 lights)",
+    ours = common.Series("glint (this machine)",
                          [(max(r["regions"], 0.1), r["frame_ms"]) for r in pts],
                          names=[f"{r['scene'].replace('table_', '')}" + (f" x{r['lights']}" if r["lights"] > 1 else "")
                                 for r in pts])
