@@ -28,6 +28,7 @@ SURFACES = {
     "knot": ({"procedural": "torus_knot"}, [(60, 24), (30, 12), (120, 48)], 4.4),
 }
 LIGHT = [0.5, 0.6, 1.0]
+BOUNDS = ["mesh", "ball", "0.5", "2"]  # the default first
 
 
 def grid(quick: bool) -> list[tuple]:
@@ -44,7 +45,7 @@ def grid(quick: bool) -> list[tuple]:
     for s, (_, res, _) in SURFACES.items():
         r0 = f"{res[0][0]}x{res[0][1]}"
         for t in (0.7, 0.8, 0.9, 0.95, 0.98):
-            for b in ("mesh", "ball", "0.5"):
+            for b in BOUNDS:
                 out.append((s, r0, t, b))
         for u, v in res[1:]:
             for b in ("mesh", "ball"):
@@ -127,21 +128,21 @@ def plots(rows: list[dict]) -> list[common.Plot]:
     surfaces = [s for s in SURFACES if any(r["surface"] == s for r in rows)]
     at_res = [r for r in rows if r["resolution"] == _default_res(r["surface"])]
     series = []
-    for s in surfaces:
-        pts = [r for r in at_res if r["surface"] == s and not _is_default(r)]
-        series.append(common.Series(
-            f"{s} (s_t, bound)", [_pt(r) for r in pts],
-            names=[f"{r['threshold']:g}/{r['radius_bound']}" if r["threshold"] == 0.9 else ""
-                   for r in pts]))
-    series.append(common.Series("default (0.9, mesh)", [_pt(r) for r in at_res if _is_default(r)],
-                                kind="default", names=[r["surface"] for r in at_res if _is_default(r)]))
+    for s in surfaces:  # the s_t sweep at the default bound, one colour per surface
+        pts = [r for r in at_res if r["surface"] == s and r["radius_bound"] == DEFAULT_BOUND
+               and not _is_default(r)]
+        series.append(common.Series(f"{s}, bound mesh (s_t)", [_pt(r) for r in pts],
+                                    names=[f"{r['threshold']:g}" for r in pts]))
+    for b in BOUNDS[1:]:  # the other bounds, every surface and s_t together
+        pts = [r for r in at_res if r["radius_bound"] == b]
+        series.append(common.Series(f"bound {b}, all surfaces", [_pt(r) for r in pts]))
     out = [common.Plot("footprint-iou",
-                       "Footprint: 1 - IoU of circle and Phong region, each surface",
+                       "Footprint: 1 - IoU of circle and Phong region (s_t 0.7-0.98)",
                        "frame time (ms)", "1 - IoU", series, front=False)]
     # Per surface, the front over its (s_t, bound) settings at the default resolution.
     for s in surfaces:
         ser = []
-        for b in ("mesh", "ball", "0.5"):
+        for b in BOUNDS:
             pts = [r for r in at_res if r["surface"] == s and r["radius_bound"] == b
                    and not _is_default(r)]
             if pts:
@@ -151,17 +152,19 @@ def plots(rows: list[dict]) -> list[common.Plot]:
                                              and _is_default(r)], kind="default"))
         out.append(common.Plot(f"footprint-{s}", f"Footprint on the {s}: s_t and radius_bound",
                                "frame time (ms)", "1 - IoU", ser))
-    # Mesh resolution at s_t 0.9.
+    # Mesh resolution at s_t 0.9, the default bound (the paper's ball stays near 1 - IoU = 1
+    # at every resolution: the CSV has it).
     ser = []
     for s in surfaces:
-        for b in ("mesh", "ball"):
+        for b in (DEFAULT_BOUND,):
             pts = sorted((r for r in rows if r["surface"] == s and r["threshold"] == 0.9
                           and r["radius_bound"] == b), key=lambda r: r["faces"])
             if len(pts) > 1:
                 ser.append(common.Series(f"{s}, {b}", [_pt(r) for r in pts],
                                          names=[str(r["faces"]) for r in pts]))
     if ser:
-        out.append(common.Plot("footprint-resolution", "Footprint against mesh resolution (s_t 0.9)",
+        out.append(common.Plot("footprint-resolution",
+                               "Footprint against mesh resolution (s_t 0.9, bound mesh)",
                                "frame time (ms)", "1 - IoU", ser, front=False))
     return out
 
@@ -189,7 +192,7 @@ def markdown(ctx: common.Context, rows: list[dict], size: int) -> str:
           "Surfaces: unit sphere, ellipsoid (1.3, 0.9, 0.7), torus (R = 1, r = 0.45), the paper's "
           "torus knot; knobs: `threshold` s_t, `radius_bound` (`\"mesh\"`: the bounding radius, "
           "the default; `\"ball\"`: the curvature ball's radius, the paper; a number in scene "
-          "units), and the tessellation.",
+          "units: 0.5 and 2), and the tessellation.",
           "",
           "![footprint: 1 - IoU against frame time]({plots}/footprint-iou.svg)",
           "",
