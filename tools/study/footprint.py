@@ -136,6 +136,8 @@ def plots(rows: list[dict]) -> list[common.Plot]:
     for b in BOUNDS[1:]:  # the other bounds, every surface and s_t together
         pts = [r for r in at_res if r["radius_bound"] == b]
         series.append(common.Series(f"bound {b}, all surfaces", [_pt(r) for r in pts]))
+    series.append(common.Series("default (0.9, mesh)", [_pt(r) for r in at_res if _is_default(r)],
+                                kind="default", names=[r["surface"] for r in at_res if _is_default(r)]))
     out = [common.Plot("footprint-iou",
                        "Footprint: 1 - IoU of circle and Phong region (s_t 0.7-0.98)",
                        "frame time (ms)", "1 - IoU", series, front=False)]
@@ -169,14 +171,14 @@ def plots(rows: list[dict]) -> list[common.Plot]:
     return out
 
 
-def _verdict(points: list[dict], default: dict, what) -> tuple[bool, list[dict]]:
-    """Whether default is on the front of points; the points dominating it."""
-    pts = [_pt(r) for r in points]
-    on = common.on_front(_pt(default), pts)
+def _verdict(points: list[dict], default: dict) -> tuple[bool, list[dict]]:
+    """Whether the default stands (no other setting is strictly more accurate and no slower,
+    the issue's rule), and the settings that beat it. An equal IoU is a tie, not a win, even
+    where the median frame is lower: settings that give the same footprint (`2` and `"mesh"`
+    where both exceed 1 / |kappa|) draw the same pixels, and their times differ by noise."""
     x, y = _pt(default)
-    better = [r for r in points if r is not default and r["frame_ms"] <= x and r["iou_error"] <= y
-              and (r["frame_ms"] < x or r["iou_error"] < y)]
-    return on, better
+    better = [r for r in points if r is not default and r["iou_error"] < y and r["frame_ms"] <= x]
+    return not better, better
 
 
 def markdown(ctx: common.Context, rows: list[dict], size: int) -> str:
@@ -236,9 +238,12 @@ def markdown(ctx: common.Context, rows: list[dict], size: int) -> str:
         d = [r for r in pts if r["radius_bound"] == DEFAULT_BOUND]
         if not d:
             continue
-        on, better = _verdict(pts, d[0], "radius_bound")
+        on, better = _verdict(pts, d[0])
         if on:
-            lines.append(f"- {s}: `\"mesh\"` is on the front (IoU {d[0]['iou']:.3f})")
+            ties = [r["radius_bound"] for r in pts if r is not d[0] and r["iou"] == d[0]["iou"]]
+            lines.append(f"- {s}: `\"mesh\"` is on the front (IoU {d[0]['iou']:.3f}; no setting is more "
+                         "accurate and no slower" + (f"; `{'`, `'.join(ties)}` ties: the same "
+                                                     "IoU" if ties else "") + ")")
         else:
             off.append(s)
             lines.append(f"- {s}: `\"mesh\"` is not on the front: "
@@ -250,14 +255,18 @@ def markdown(ctx: common.Context, rows: list[dict], size: int) -> str:
     md += lines
     md.append("")
     if not off:
-        md.append("The default `\"mesh\"` stays: on the front on every surface.")
+        md.append("The default `\"mesh\"` stays: on every surface no other bound is both more "
+                  "accurate and no slower. (The frames differ only by the highlight pass's few "
+                  "fragments: between settings the medians differ mostly by the machine's noise, "
+                  "see the CSV's min-max; the drawn fronts count a tie in IoU with a lower median "
+                  "as a win, this decision does not.)")
     elif len(off) < len(surfaces):
-        md.append(f"The default `\"mesh\"` stays: it is off the front on {', '.join(off)} only, and a "
+        md.append(f"The default `\"mesh\"` stays: it is beaten on {', '.join(off)} only, and a "
                   "default serves every mesh; on the others no setting is both more accurate and "
                   "no slower. (The frames differ only by the highlight pass's few fragments, so "
-                  "where errors tie the times decide by noise: see the CSV's min-max.)")
+                  "the medians differ mostly by noise: see the CSV's min-max.)")
     else:
-        md.append("**`\"mesh\"` is off the front on every surface**: the setting that dominates it "
+        md.append("**`\"mesh\"` is beaten on every surface**: the setting that beats it "
                   "should become the default (not changed by this run; the lead decides on the "
                   "idle machine's numbers).")
     md.append("")
@@ -269,9 +278,9 @@ def markdown(ctx: common.Context, rows: list[dict], size: int) -> str:
         d = [r for r in pts if r["threshold"] == DEFAULT_THRESHOLD]
         if not d or len(pts) < 2:
             continue
-        on, better = _verdict(pts, d[0], "threshold")
+        on, better = _verdict(pts, d[0])
         lines.append(f"{s} " + ("on the front" if on else
-                                "off the front (" + ", ".join(f"s_t {r['threshold']:g}: IoU "
+                                "not on the front (" + ", ".join(f"s_t {r['threshold']:g}: IoU "
                                                               f"{r['iou']:.3f}" for r in better) + ")"))
     md.append("**`threshold`** s_t = 0.9 (`radius_bound` \"mesh\"): " + "; ".join(lines) + ". "
               "s_t is not an accuracy knob: it picks the highlight's size (the truth itself, the "
