@@ -263,8 +263,9 @@ def markdown(ctx: common.Context, rows: list[dict], size: int) -> str:
     elif len(off) < len(surfaces):
         md.append(f"The default `\"mesh\"` stays: it is beaten on {', '.join(off)} only, and a "
                   "default serves every mesh; on the others no setting is both more accurate and "
-                  "no slower. (The frames differ only by the highlight pass's few fragments, so "
-                  "the medians differ mostly by noise: see the CSV's min-max.)")
+                  "no slower, and a number is in scene units, so it does not follow the mesh's "
+                  "size as `\"mesh\"` does. (The frames differ only by the highlight pass's few "
+                  "fragments, so the medians differ mostly by noise: see the CSV's min-max.)")
     else:
         md.append("**`\"mesh\"` is beaten on every surface**: the setting that beats it "
                   "should become the default (not changed by this run; the lead decides on the "
