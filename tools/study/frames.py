@@ -20,8 +20,13 @@ import exr
 
 # glint bench per timed process: the frames timed and the untimed warm-up (at least two
 # frames). Quick mode keeps both small: its times are checked for being finite, not read.
+# The full study's parts 3 and 4 compare configurations with each other, all after the same
+# 150 ms; part 5 reports absolute frame rates beside the paper's, so it keeps bench's own
+# 750 ms (cmd_bench.cpp: shorter warm-ups left the first frames on a CPU that had not been
+# busy, 2-2.5x slower), as tools/timing_table.sh does.
 BENCH_FRAMES = {True: 5, False: 20}
 BENCH_WARMUP_MS = {True: 20, False: 150}
+BENCH_WARMUP_MS_ABSOLUTE = 750
 
 
 def write_scene(ctx: common.Context, name: str, scene: dict) -> str:
@@ -50,24 +55,30 @@ def render(ctx: common.Context, scene_path: str, out_name: str, aovs: Sequence[s
     return im
 
 
-def bench_once(ctx: common.Context, scene_path: str, size: tuple[int, int] | None = None) -> dict:
+def warmup_ms(ctx: common.Context, absolute: bool = False) -> int:
+    return BENCH_WARMUP_MS_ABSOLUTE if absolute and not ctx.quick else BENCH_WARMUP_MS[ctx.quick]
+
+
+def bench_once(ctx: common.Context, scene_path: str, size: tuple[int, int] | None = None,
+               absolute: bool = False) -> dict:
     """One `glint bench` process: its JSON (frame_ms, counts, highlight_regions, ...)."""
     args = ["bench", scene_path, "--threads", str(ctx.threads),
-            "--frames", str(BENCH_FRAMES[ctx.quick]), "--warmup-ms", str(BENCH_WARMUP_MS[ctx.quick])]
+            "--frames", str(BENCH_FRAMES[ctx.quick]), "--warmup-ms", str(warmup_ms(ctx, absolute))]
     if size:
         args += ["--size", f"{size[0]}x{size[1]}"]
     return json.loads(ctx.run(args).stdout)
 
 
-def bench_configs(ctx: common.Context, configs: Sequence[tuple[str, tuple[int, int] | None]]
-                  ) -> list[dict]:
-    """Times every (scene path, size) ctx.reps times, interleaved. Per configuration:
+def bench_configs(ctx: common.Context, configs: Sequence[tuple[str, tuple[int, int] | None]],
+                  absolute: bool = False) -> list[dict]:
+    """Times every (scene path, size) ctx.reps times, interleaved (absolute: with bench's
+    full warm-up, for times reported as frame rates). Per configuration:
     {"median", "min", "max"} of frame_ms over the repetitions, and "last": the last
     repetition's whole bench JSON (for its counts, which do not depend on the run)."""
     last: dict[int, dict] = {}
 
     def measure(i):
-        j = bench_once(ctx, *configs[i])
+        j = bench_once(ctx, *configs[i], absolute=absolute)
         last[i] = j
         return float(j["frame_ms"])
 

@@ -139,7 +139,9 @@ def markdown(ctx, rows) -> str:
           "box-filtered 2 x 2 here, which is the 16 x 16 ordered grid and box resolve exactly "
           "(the scene format allows 1..8). Errors over linear R, G, B: mean absolute error "
           "(MAE), and the share of pixels whose largest channel error exceeds 1/255. Time: "
-          "`glint bench`'s median frame at that `samples`. Scenes, each scaled to "
+          "`glint bench`'s median frame at that `samples` "
+          f"({frames.BENCH_FRAMES[ctx.quick]} frames after {frames.warmup_ms(ctx)} ms of warm-up). "
+          "Scenes, each scaled to "
           f"{'64' if ctx.quick else '160'} pixels on its long side: "
           + "; ".join(f"`{n}` ({SCENES[n][0]}: {SCENES[n][1]})" for n in SCENES) + ".",
           "",

@@ -72,7 +72,7 @@ def run(ctx: common.Context) -> common.Part:
             s["lights"] = [{"type": "directional", "direction": d} for d in LIGHTS[:k]]
         p = frames.write_scene(ctx, f"work-{name}-{k}", s)
         configs.append(("regions", (name, k), p, (table_size, table_size)))
-    times = frames.bench_configs(ctx, [(p, size) for _, _, p, size in configs])
+    times = frames.bench_configs(ctx, [(p, size) for _, _, p, size in configs], absolute=True)
 
     cols_t = ["frame_ms", "frame_ms_min", "frame_ms_max"]
     t_faces = common.Table("work-faces", ["mesh", "resolution", "faces", "regions",
@@ -146,7 +146,11 @@ def _fit_slope(pts):
 def markdown(ctx, rows, table_size) -> str:
     md = ["## Frame time against work",
           "",
-          "Time only (no error): `glint bench`'s median frame, the median over the repetitions "
+          "Time only (no error): `glint bench`'s median frame "
+          f"({frames.BENCH_FRAMES[ctx.quick]} frames after an untimed warm-up of "
+          f"{frames.warmup_ms(ctx, True)} ms"
+          + (", bench's own" if frames.warmup_ms(ctx, True) == frames.BENCH_WARMUP_MS_ABSOLUTE else "")
+          + "), the median over the repetitions "
           "(min-max in the CSV files). Log-log plots, no front (there is no knob to choose here).",
           "",
           "![frame time against faces]({plots}/work-faces.svg)",
