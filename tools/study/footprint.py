@@ -47,9 +47,8 @@ def grid(quick: bool) -> list[tuple]:
         for t in (0.7, 0.8, 0.9, 0.95, 0.98):
             for b in BOUNDS:
                 out.append((s, r0, t, b))
-        for u, v in res[1:]:
-            for b in ("mesh", "ball"):
-                out.append((s, f"{u}x{v}", 0.9, b))
+        for u, v in res[1:]:  # at the default bound (the paper's ball: 1 - IoU near 1 anywhere)
+            out.append((s, f"{u}x{v}", 0.9, DEFAULT_BOUND))
     return out
 
 

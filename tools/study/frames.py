@@ -21,11 +21,11 @@ import exr
 # glint bench per timed process: the frames timed and the untimed warm-up (at least two
 # frames). Quick mode keeps both small: its times are checked for being finite, not read.
 # The full study's parts 3 and 4 compare configurations with each other, all after the same
-# 150 ms; part 5 reports absolute frame rates beside the paper's, so it keeps bench's own
+# 100 ms; part 5 reports absolute frame rates beside the paper's, so it keeps bench's own
 # 750 ms (cmd_bench.cpp: shorter warm-ups left the first frames on a CPU that had not been
 # busy, 2-2.5x slower), as tools/timing_table.sh does.
 BENCH_FRAMES = {True: 5, False: 20}
-BENCH_WARMUP_MS = {True: 20, False: 150}
+BENCH_WARMUP_MS = {True: 20, False: 100}
 BENCH_WARMUP_MS_ABSOLUTE = 750
 
 

@@ -72,7 +72,16 @@ def run(ctx: common.Context) -> common.Part:
             s["lights"] = [{"type": "directional", "direction": d} for d in LIGHTS[:k]]
         p = frames.write_scene(ctx, f"work-{name}-{k}", s)
         configs.append(("regions", (name, k), p, (table_size, table_size)))
-    times = frames.bench_configs(ctx, [(p, size) for _, _, p, size in configs], absolute=True)
+    # A frame that two tables hold (the knot's and the sphere's table tessellation at the
+    # table size, the table scenes at 512^2) is timed once and reported in both.
+    unique: dict[tuple, int] = {}
+    for _, _, p, size in configs:
+        unique.setdefault((open(p).read(), size), len(unique))
+    paths = [None] * len(unique)
+    for _, _, p, size in configs:
+        paths[unique[(open(p).read(), size)]] = (p, size)
+    measured = frames.bench_configs(ctx, paths, absolute=True)
+    times = [measured[unique[(open(p).read(), size)]] for _, _, p, size in configs]
 
     cols_t = ["frame_ms", "frame_ms_min", "frame_ms_max"]
     t_faces = common.Table("work-faces", ["mesh", "resolution", "faces", "regions",
