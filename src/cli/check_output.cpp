@@ -16,9 +16,10 @@ extern char** environ;
 
 namespace glint::cli {
 
-std::vector<GoldenScene> select_scenes(const Args& args, std::vector<GoldenScene> scenes,
-                                       const std::string& command, const std::string& where,
-                                       int* selected) {
+std::vector<golden::GoldenScene> select_scenes(const Args& args,
+                                               std::vector<golden::GoldenScene> scenes,
+                                               const std::string& command, const std::string& where,
+                                               int* selected) {
   if (args.has("--only")) {
     std::set<std::string> wanted;
     for (const auto& value : args.all("--only")) {
@@ -27,7 +28,7 @@ std::vector<GoldenScene> select_scenes(const Args& args, std::vector<GoldenScene
         if (!name.empty()) wanted.insert(name);
     }
     if (wanted.empty()) throw UsageError(command + ": --only: no scene name given");
-    std::vector<GoldenScene> kept;
+    std::vector<golden::GoldenScene> kept;
     for (const auto& s : scenes)
       if (wanted.erase(s.name)) kept.push_back(s);
     if (!wanted.empty())
@@ -37,7 +38,7 @@ std::vector<GoldenScene> select_scenes(const Args& args, std::vector<GoldenScene
   *selected = int(scenes.size());
   if (auto shard = args.get("--shard")) {
     try {
-      scenes = select_shard(scenes, parse_shard(*shard));
+      scenes = golden::select_shard(scenes, golden::parse_shard(*shard));
     } catch (const std::invalid_argument& e) {
       throw UsageError(command + ": " + e.what());
     }
@@ -97,13 +98,13 @@ std::string checkout_commit(const std::string& path) {
   return out.empty() ? "unknown" : out;
 }
 
-void print_scene(const SceneCheck& c) {
+void print_scene(const golden::SceneCheck& c) {
   std::ostringstream s;
   s.precision(4);
-  s << status_name(c.status) << " " << c.name;
+  s << golden::status_name(c.status) << " " << c.name;
   const bool timed = c.prepare_ms + c.frame_ms > 0;
-  const bool figures = c.image.verdict != DiffResult::Verdict::kFileError &&
-                       c.image.verdict != DiffResult::Verdict::kMismatch;
+  const bool figures = c.image.verdict != diff::DiffResult::Verdict::kFileError &&
+                       c.image.verdict != diff::DiffResult::Verdict::kMismatch;
   if (timed || figures) {
     s << " (";
     if (timed) s << c.prepare_ms + c.frame_ms << " ms";
@@ -118,20 +119,21 @@ void print_scene(const SceneCheck& c) {
   std::cout << s.str() << (c.message.empty() ? "" : ": " + c.message) << "\n";
 }
 
-int finish_check(const Args& args, std::vector<SceneCheck> checks, const ReportContext& context,
-                 const std::string& junit_classname) {
+int finish_check(const Args& args, std::vector<golden::SceneCheck> checks,
+                 const golden::ReportContext& context, const std::string& junit_classname) {
   int failed = 0, warned = 0;
   for (const auto& c : checks) {
-    failed += c.status != SceneCheck::Status::kPass && c.status != SceneCheck::Status::kWarn;
-    warned += c.status == SceneCheck::Status::kWarn;
+    failed += c.status != golden::SceneCheck::Status::kPass &&
+              c.status != golden::SceneCheck::Status::kWarn;
+    warned += c.status == golden::SceneCheck::Status::kWarn;
   }
   if (warned > 0) {
     // A WARN passes, so it must be seen here and not only in the per-scene lines above.
     std::cout << "warned: " << warned << " scene(s) passed with differences over warn:\n";
     for (const auto& c : checks) {
-      if (c.status != SceneCheck::Status::kWarn) continue;
+      if (c.status != golden::SceneCheck::Status::kWarn) continue;
       std::cout << "  WARN " << c.name << ": " << c.message << "\n";
-      std::istringstream figures(scene_figures(c));
+      std::istringstream figures(golden::scene_figures(c));
       for (std::string line; std::getline(figures, line);) std::cout << "    " << line << "\n";
     }
   }
@@ -143,11 +145,11 @@ int finish_check(const Args& args, std::vector<SceneCheck> checks, const ReportC
                                 : "")
             << "\n";
   if (auto junit = args.get("--junit")) {
-    write_text_atomically(*junit, junit_xml(context.tool, junit_classname, checks));
+    write_text_atomically(*junit, golden::junit_xml(context.tool, junit_classname, checks));
     std::cout << "junit: " << *junit << "\n";
   }
   if (auto report = args.get("--report")) {
-    write_golden_report(*report, std::move(checks), context);
+    golden::write_golden_report(*report, std::move(checks), context);
     std::cout << "report: " << *report << "/index"
               << (context.sharded ? "-" + std::to_string(context.shard.index) + "-of-" +
                                         std::to_string(context.shard.count)

@@ -15,9 +15,10 @@ namespace glint::cli {
 
 // --only NAME (repeatable or comma-separated; an unknown name is a usage error naming
 // `where`) then --shard K/N. *selected: how many --only left before sharding.
-std::vector<GoldenScene> select_scenes(const Args& args, std::vector<GoldenScene> scenes,
-                                       const std::string& command, const std::string& where,
-                                       int* selected);
+std::vector<golden::GoldenScene> select_scenes(const Args& args,
+                                               std::vector<golden::GoldenScene> scenes,
+                                               const std::string& command, const std::string& where,
+                                               int* selected);
 
 // The command line as parsed, options in the spec's order ("glint port check --candidate
 // out ..."), for reports.
@@ -27,11 +28,11 @@ std::string command_line(const CommandSpec& spec, const Args& args);
 std::string checkout_commit(const std::string& path);
 
 // One line on stdout for a scene.
-void print_scene(const SceneCheck& check);
+void print_scene(const golden::SceneCheck& check);
 
 // After the scene lines: every WARN scene with its figures, the summary line, then --junit
 // and --report when given. Returns the exit code.
-int finish_check(const Args& args, std::vector<SceneCheck> checks, const ReportContext& context,
-                 const std::string& junit_classname);
+int finish_check(const Args& args, std::vector<golden::SceneCheck> checks,
+                 const golden::ReportContext& context, const std::string& junit_classname);
 
 }  // namespace glint::cli

@@ -25,7 +25,8 @@ const CommandSpec kSpec{
     {
         {"--frames", "N",
          "frames to time (default 20), after untimed warm-up frames (see --warmup-ms)"},
-        {"--warmup-ms", "MS", "untimed warm-up before the timed frames, at least 2 frames (default 750)"},
+        {"--warmup-ms", "MS",
+         "untimed warm-up before the timed frames, at least 2 frames (default 750)"},
         {"--threads", "N", "worker threads (default: all cores)"},
         {"--size", "WxH", "override the scene's image size"},
         {"--isa", "auto|sse2",
@@ -42,10 +43,10 @@ double median(std::vector<double> v) {
 }
 
 int run(const Args& args) {
-  const Scene scene = load_scene(args.positional()[0]);
+  const scene::Scene scene = scene::load_scene(args.positional()[0]);
   const int frames = args.get_int("--frames", 20, 1, 100000);
   const int threads = args.get_int("--threads", 0, 1, 256);
-  FrameRequest request;
+  render::FrameRequest request;
   if (auto size = args.get("--size"))
     std::tie(request.width, request.height) = parse_size("--size", *size);
   ThreadPool pool(threads);
@@ -55,9 +56,9 @@ int run(const Args& args) {
                              request.height > 0 ? request.height : scene.image.height,
                              scene.image.samples, {}, pool.size()),  // bench draws no AOV
       memory_budget(args, "bench"), args.has("--max-memory"));
-  const PreparedScene prepared = prepare_scene(scene, pool);
+  const render::PreparedScene prepared = render::prepare_scene(scene, pool);
 
-  FrameRenderer renderer(scene, prepared, pool);
+  render::FrameRenderer renderer(scene, prepared, pool);
   const std::string isa = args.get("--isa").value_or("auto");
   if (isa != "auto" && isa != "sse2")
     throw UsageError("glint bench: --isa takes 'auto' or 'sse2', got '" + isa + "'");
@@ -77,7 +78,7 @@ int run(const Args& args) {
   for (int w = 0; w < 2 || (warm_up.ms() < warmup_ms && w < 1000000); ++w) renderer.render(request);
   for (int i = 0; i < frames; ++i) {
     request.frame = i % scene.animation.frames;
-    const FrameResult& r = renderer.render(request);
+    const render::FrameResult& r = renderer.render(request);
     total.push_back(r.times.total);
     draw.push_back(r.times.total - r.times.resolve);
     base.push_back(r.times.base_pass);

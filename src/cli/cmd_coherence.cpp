@@ -50,7 +50,7 @@ int run(const Args& args) {
   if (!args.has("--frames")) throw UsageError("glint coherence: --frames A:B is required");
   auto [first, last] = parse_frame_range("--frames", *args.get("--frames"));
   if (last <= first) throw UsageError("glint coherence: --frames needs at least two frames");
-  const Scene scene = load_scene(args.positional()[0]);
+  const scene::Scene scene = scene::load_scene(args.positional()[0]);
   if (!scene.highlights)
     throw InputError(scene.path.string(), "/highlights", "missing: coherence tracks highlights");
   highlight::TrackingOptions tracking;
@@ -63,10 +63,10 @@ int run(const Args& args) {
     if (!(tracking.gate > 0)) throw UsageError("glint coherence: --gate must be a positive number");
   }
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
-  const PreparedScene prepared = prepare_scene(scene, pool);
-  FrameRenderer renderer(scene, prepared, pool);
+  const render::PreparedScene prepared = render::prepare_scene(scene, pool);
+  render::FrameRenderer renderer(scene, prepared, pool);
   const int w = scene.image.width, h = scene.image.height;
-  const CameraMatrices camera = camera_matrices(scene.camera, w, h);
+  const render::CameraMatrices camera = render::camera_matrices(scene.camera, w, h);
 
   auto to_screen = [&](const glm::dmat4& world_from_obj, const glm::dvec3& p) {
     const glm::dvec4 c = camera.clip_from_world * world_from_obj * glm::dvec4(p, 1.0);
@@ -79,12 +79,12 @@ int run(const Args& args) {
   int next_id = 0;
   nlohmann::ordered_json events = nlohmann::ordered_json::array();
   std::vector<int> counts;
-  FrameRequest request;
+  render::FrameRequest request;
   request.draw = false;
   for (int frame = first; frame <= last; ++frame) {
     request.frame = frame;
     const std::vector<highlight::HighlightProjector> current = renderer.render(request).projectors;
-    const glm::dmat4 wfo = world_from_object(scene.transform, scene.animation, frame);
+    const glm::dmat4 wfo = render::world_from_object(scene.transform, scene.animation, frame);
     std::vector<int> ids(current.size(), -1);
     if (frame > first) {
       const highlight::TrackingResult t = highlight::track_projectors(previous, current, tracking);

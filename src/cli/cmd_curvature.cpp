@@ -55,44 +55,44 @@ std::string fmt(const char* f, double a) {
 }
 
 struct Input {
-  TriangleMesh mesh;
-  std::vector<SurfaceFrame> truth;  // procedural only
+  mesh::TriangleMesh mesh;
+  std::vector<mesh::SurfaceFrame> truth;  // procedural only
 };
 
 Input load(const std::string& name, const Args& args) {
   Input in;
   const std::string prefix = "procedural:";
   if (name.rfind(prefix, 0) == 0) {
-    SurfaceKind kind;
-    if (!parse_surface_kind(name.substr(prefix.size()), &kind))
+    mesh::SurfaceKind kind;
+    if (!mesh::parse_surface_kind(name.substr(prefix.size()), &kind))
       throw InputError(name, "",
                        "unknown procedural surface (sphere, icosphere, ellipsoid, "
                        "torus, cylinder, plane, saddle, torus_knot)");
-    SurfaceParams p = default_surface_params(kind);
+    mesh::SurfaceParams p = mesh::default_surface_params(kind);
     if (auto r = args.get("--resolution")) {
       const auto [u, v] = parse_size("--resolution", *r);
       p.resolution_u = u;
       p.resolution_v = v;
     }
-    ProceduralMesh pm = make_procedural(p);
+    mesh::ProceduralMesh pm = mesh::make_procedural(p);
     in.mesh = std::move(pm.mesh);
     in.truth = std::move(pm.truth);
     return in;
   }
-  MeshLoadReport report;
-  in.mesh = load_mesh(name, &report);
+  mesh::MeshLoadReport report;
+  in.mesh = mesh::load_mesh(name, &report);
   if (!report.warning.empty()) std::cout << "mesh: " << report.warning << "\n";
   return in;
 }
 
-void write_csv(OutputTransaction& outputs, const std::string& path, const TriangleMesh& mesh,
-               const CurvatureField& f) {
-  outputs.stage_text(path, curvature_csv(mesh, f));
+void write_csv(OutputTransaction& outputs, const std::string& path, const mesh::TriangleMesh& mesh,
+               const curvature::CurvatureField& f) {
+  outputs.stage_text(path, curvature::curvature_csv(mesh, f));
 }
 
-void write_fields_ply(OutputTransaction& outputs, const std::string& path, const TriangleMesh& mesh,
-                      const CurvatureField& f) {
-  TriangleMesh m = mesh;
+void write_fields_ply(OutputTransaction& outputs, const std::string& path,
+                      const mesh::TriangleMesh& mesh, const curvature::CurvatureField& f) {
+  mesh::TriangleMesh m = mesh;
   m.normals = f.normal;
   std::vector<std::pair<std::string, std::vector<double>>> props;
   props.push_back({"kappa_max", f.kappa_max});
@@ -104,7 +104,7 @@ void write_fields_ply(OutputTransaction& outputs, const std::string& path, const
     props.push_back({names[i], std::move(c)});
   }
   props.push_back({"anisotropy_weight", f.anisotropy_weight});
-  outputs.stage(path, [&](const std::filesystem::path& temp) { write_ply(temp, m, props); });
+  outputs.stage(path, [&](const std::filesystem::path& temp) { mesh::write_ply(temp, m, props); });
 }
 
 // Median and 95th percentile of |a - b| / s_v, s_v = the vertex's larger |kappa| of `b` (at
@@ -119,17 +119,18 @@ std::string rel_stats(const std::vector<double>& a, const std::vector<double>& b
   return "median " + fmt("%.4f", percentile(d, 0.5)) + ", p95 " + fmt("%.4f", percentile(d, 0.95));
 }
 
-void compare_cgal(const TriangleMesh& mesh, const MeshAdjacency& adj, const CurvatureField& f,
-                  double our_seconds, ThreadPool& pool) {
+void compare_cgal(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj,
+                  const curvature::CurvatureField& f, double our_seconds, ThreadPool& pool) {
   std::cout << "compare cgal (Monge_via_jet_fitting, neighbourhood: the same ball radius "
             << fmt("%.6g", f.radius_used) << ", grown by rings to the minimum):\n";
   std::cout << "  glint tensor: " << fmt("%.4f", our_seconds) << " s\n";
   for (int degree : {2, 4}) {
-    JetFittingOptions o;
+    curvature::JetFittingOptions o;
     o.degree = degree;
     o.radius = f.radius_used;
     const Stopwatch jet;
-    const JetFittingField j = jet_fitting_curvature(mesh, adj, f.normal, o, pool);
+    const curvature::JetFittingField j =
+        curvature::jet_fitting_curvature(mesh, adj, f.normal, o, pool);
     const double s = jet.seconds();
     std::vector<uint8_t> use(mesh.positions.size(), 1), aniso(mesh.positions.size(), 0);
     for (int32_t v : f.skipped) use[v] = 0;
@@ -145,7 +146,8 @@ void compare_cgal(const TriangleMesh& mesh, const MeshAdjacency& adj, const Curv
       angles.push_back(std::acos(c) * 180 / M_PI);
     }
     int64_t few = 0, ill = 0;
-    for (JetSkipReason r : j.skip_reasons) (r == JetSkipReason::kTooFewPoints ? few : ill)++;
+    for (curvature::JetSkipReason r : j.skip_reasons)
+      (r == curvature::JetSkipReason::kTooFewPoints ? few : ill)++;
     std::cout << "  degree " << degree << ": " << fmt("%.4f", s) << " s ("
               << fmt("%.1f", s / std::max(our_seconds, 1e-9)) << "x the tensor's time)\n"
               << "    kappa_max rel. difference "
@@ -162,7 +164,7 @@ void compare_cgal(const TriangleMesh& mesh, const MeshAdjacency& adj, const Curv
 
 int run(const Args& args) {
   const std::string name = args.positional()[0];
-  CurvatureOptions options;
+  curvature::CurvatureOptions options;
   if (auto r = args.get("--radius")) {
     char* end = nullptr;
     options.radius = std::strtod(r->c_str(), &end);
@@ -176,7 +178,8 @@ int run(const Args& args) {
   if (solver != "direct" && solver != "iterative")
     throw UsageError("glint curvature: --solver takes 'direct' or 'iterative', got '" + solver +
                      "'");
-  options.solver = solver == "direct" ? EigenSolver::kDirect : EigenSolver::kIterative;
+  options.solver =
+      solver == "direct" ? curvature::EigenSolver::kDirect : curvature::EigenSolver::kIterative;
   const std::string compare = args.get_or("--compare", "");
   if (!compare.empty() && compare != "cgal")
     throw UsageError("glint curvature: --compare takes 'cgal', got '" + compare + "'");
@@ -190,17 +193,17 @@ int run(const Args& args) {
                        " would overwrite the input mesh");
   }
   Input in = load(name, args);
-  TriangleMesh& mesh = in.mesh;
-  MeshAdjacency adj = build_adjacency(mesh);
-  const OrientationRepair repair = orient_consistently(mesh, adj);
+  mesh::TriangleMesh& mesh = in.mesh;
+  mesh::MeshAdjacency adj = mesh::build_adjacency(mesh);
+  const curvature::OrientationRepair repair = curvature::orient_consistently(mesh, adj);
   if (!repair.message.empty()) std::cout << "orientation: " << repair.message << "\n";
   if (repair.changed) {
-    mesh.normals = angle_weighted_normals(mesh);
-    adj = build_adjacency(mesh);
+    mesh.normals = mesh::angle_weighted_normals(mesh);
+    adj = mesh::build_adjacency(mesh);
   }
 
   const Stopwatch tensor;
-  const CurvatureField f = compute_curvature(mesh, adj, options, pool);
+  const curvature::CurvatureField f = curvature::compute_curvature(mesh, adj, options, pool);
   const double seconds = tensor.seconds();
 
   std::vector<double> kmax = f.kappa_max, kmin = f.kappa_min;
@@ -224,10 +227,11 @@ int run(const Args& args) {
             << "; degenerate faces skipped: " << f.degenerate_faces
             << "; inconsistent edges: " << f.inconsistent_edges << "\n";
   std::cout << "  skipped vertices: " << f.skipped.size();
-  for (SkipReason r : {SkipReason::kIsolated, SkipReason::kSmallBall, SkipReason::kZeroArea,
-                       SkipReason::kNonFinite}) {
+  for (curvature::SkipReason r :
+       {curvature::SkipReason::kIsolated, curvature::SkipReason::kSmallBall,
+        curvature::SkipReason::kZeroArea, curvature::SkipReason::kNonFinite}) {
     const auto n = std::count(f.skip_reasons.begin(), f.skip_reasons.end(), r);
-    if (n) std::cout << "; " << n << " " << skip_reason_name(r);
+    if (n) std::cout << "; " << n << " " << curvature::skip_reason_name(r);
   }
   std::cout << "\n";
   if (!in.truth.empty()) {
@@ -254,7 +258,7 @@ int run(const Args& args) {
     const CurvaturePicture picture = draw_curvature_picture(mesh, f, pool);
     const double range = picture.range;
     outputs.stage(*p, [&](const std::filesystem::path& temp) {
-      write_png(temp, picture.image, PngEncoding::kLinearToSrgb);
+      image::write_png(temp, picture.image, image::PngEncoding::kLinearToSrgb);
     });
     std::cout << "picture: " << *p << ": mean curvature from -" << fmt("%.4g", range)
               << " (blue) to +" << fmt("%.4g", range) << " (red), lines along e_max\n";

@@ -65,7 +65,7 @@ const CommandSpec kSpec{
 double parse_number(const Args& args, const std::string& name, double fallback) {
   auto text = args.get(name);
   if (!text) return fallback;
-  if (*text == "inf" || *text == "infinity") return DiffThresholds::kInf;
+  if (*text == "inf" || *text == "infinity") return diff::DiffThresholds::kInf;
   double v = 0;
   const char* end = text->data() + text->size();
   auto [p, ec] = std::from_chars(text->data(), end, v);
@@ -98,7 +98,7 @@ int run_json(const Args& args) {
                                  "--allow-nonfinite", "-o", "--heat-scale", "--decode"})
     if (args.has(image_only))
       throw UsageError(std::string("glint diff: ") + image_only + " is for images, not JSON");
-  JsonTolerance t;
+  golden::JsonTolerance t;
   t.number.abs = parse_number(args, "--abs", 0);
   t.number.rel = parse_number(args, "--rel", 0);
   const auto& files = args.positional();
@@ -116,7 +116,7 @@ int run_json(const Args& args) {
       return 4;
     }
   }
-  const JsonDiff d = compare_json(doc[0], doc[1], t);
+  const golden::JsonDiff d = golden::compare_json(doc[0], doc[1], t);
   const int code = d.equal ? 0 : 1;
   if (args.has("--json")) {
     nlohmann::json j = {{"verdict", d.equal ? "PASS" : "FAIL"},
@@ -145,15 +145,15 @@ int run_json(const Args& args) {
 }
 
 // Reads an image for comparison; with `decode`, a PNG's R, G, B codes become linear values.
-Image read_for_diff(const std::string& path, bool decode) {
-  Image im = read_image(path);
+image::Image read_for_diff(const std::string& path, bool decode) {
+  image::Image im = image::read_image(path);
   if (decode && has_extension(path, ".png"))
     for (const char* name : {"R", "G", "B"}) {
       const int c = im.channel_index(name);
       if (c < 0) continue;
       for (int y = 0; y < im.height; ++y)
         for (int x = 0; x < im.width; ++x)
-          im.at(x, y, c) = static_cast<float>(srgb_decode(im.at(x, y, c)));
+          im.at(x, y, c) = static_cast<float>(image::srgb_decode(im.at(x, y, c)));
     }
   return im;
 }
@@ -183,7 +183,7 @@ int run(const Args& args) {
                        " is not: compared as raw values they differ by the sRGB curve; "
                        "give --decode srgb to compare it as linear values");
   }
-  DiffThresholds t;
+  diff::DiffThresholds t;
   t.fail = parse_number(args, "--fail", t.fail);
   t.failrel = parse_number(args, "--failrel", t.failrel);
   t.failpercent = parse_number(args, "--failpercent", t.failpercent);
@@ -212,33 +212,34 @@ int run(const Args& args) {
   if (args.has("--heat-scale") && !(heat_scale_given > 0 && std::isfinite(heat_scale_given)))
     throw UsageError("glint diff: --heat-scale must be a finite number > 0");
   try {
-    validate(t);
+    diff::validate(t);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("glint diff: ") + e.what());
   }
 
   try {
     const auto& files = args.positional();
-    DiffResult r;
+    diff::DiffResult r;
     try {
-      r = diff_images(read_for_diff(files[0], decode), read_for_diff(files[1], decode), t);
+      r = diff::diff_images(read_for_diff(files[0], decode), read_for_diff(files[1], decode), t);
     } catch (const InputError& e) {
-      r.verdict = DiffResult::Verdict::kFileError;
+      r.verdict = diff::DiffResult::Verdict::kFileError;
       r.reason = e.what();
     }
-    int code = exit_code(r.verdict);
+    int code = diff::exit_code(r.verdict);
 
     std::string heat_note;  // "" or what happened to the heat map
     double heat_scale = 0;
     bool heat_written = false;
     if (heat_path) {
-      if (r.verdict == DiffResult::Verdict::kMismatch ||
-          r.verdict == DiffResult::Verdict::kFileError) {
+      if (r.verdict == diff::DiffResult::Verdict::kMismatch ||
+          r.verdict == diff::DiffResult::Verdict::kFileError) {
         heat_note = "no heat map: the images were not compared";
       } else {
-        heat_scale = args.has("--heat-scale") ? heat_scale_given : default_heat_scale(r);
+        heat_scale = args.has("--heat-scale") ? heat_scale_given : diff::default_heat_scale(r);
         try {
-          write_png(*heat_path, diff_heat_map(r, heat_scale), PngEncoding::kDisplay);
+          image::write_png(*heat_path, diff::diff_heat_map(r, heat_scale),
+                           image::PngEncoding::kDisplay);
           heat_written = true;
           heat_note = "heat map: " + *heat_path + " (inferno, 0 at black .. " + [&] {
             std::ostringstream s;
@@ -249,14 +250,14 @@ int run(const Args& args) {
         } catch (const std::exception& e) {
           std::cerr << "glint diff: cannot write heat map " << *heat_path << ": " << e.what()
                     << "\n";
-          code = exit_code(DiffResult::Verdict::kFileError);
+          code = diff::exit_code(diff::DiffResult::Verdict::kFileError);
           heat_note = "heat map not written";
         }
       }
     }
 
     if (json) {
-      auto j = nlohmann::json::parse(to_json(r, t));
+      auto j = nlohmann::json::parse(diff::to_json(r, t));
       if (heat_path)
         j["heat_map"] = {{"path", *heat_path},
                          {"written", heat_written},
@@ -265,7 +266,7 @@ int run(const Args& args) {
       j["exit_code"] = code;
       std::cout << j.dump(2) << "\n";
     } else {
-      std::cout << to_text(r, t);
+      std::cout << diff::to_text(r, t);
       if (!heat_note.empty()) std::cout << "  " << heat_note << "\n";
     }
     return code;

@@ -55,37 +55,38 @@ std::vector<std::filesystem::path> stale_temporaries(const std::filesystem::path
   return found;
 }
 
-int check(const Args& args, const std::vector<GoldenScene>& scenes, int selected,
+int check(const Args& args, const std::vector<golden::GoldenScene>& scenes, int selected,
           ThreadPool& pool) {
   if (args.has("--failing")) throw UsageError("glint golden check: --failing is for update");
   const std::filesystem::path golden = args.get_or("--golden", "golden");
   for (const auto& t : stale_temporaries(golden))
     std::cout << "stale temporary " << t.string()
               << " (left by a killed run; glint golden update removes it)\n";
-  const GoldenManifest manifest = load_manifest(golden / "manifest.json");
-  std::vector<SceneCheck> checks;
+  const golden::GoldenManifest manifest = golden::load_manifest(golden / "manifest.json");
+  std::vector<golden::SceneCheck> checks;
   for (const auto& scene : scenes) {
-    SceneCheck c = check_scene(scene, golden, manifest, pool);
+    golden::SceneCheck c = golden::check_scene(scene, golden, manifest, pool);
     print_scene(c);
     checks.push_back(std::move(c));
   }
-  ReportContext context;
+  golden::ReportContext context;
   context.tool = "glint golden check";
   context.command = command_line(kSpec, args);
   context.commit = checkout_commit(golden.string());
   context.manifest = (golden / "manifest.json").string();
   context.golden = golden.string();
-  if (auto shard = args.get("--shard")) context.shard = parse_shard(*shard), context.sharded = true;
+  if (auto shard = args.get("--shard"))
+    context.shard = golden::parse_shard(*shard), context.sharded = true;
   context.selected = selected;
   return finish_check(args, std::move(checks), context, "glint.golden");
 }
 
-int update(const Args& args, const std::vector<GoldenScene>& scenes, ThreadPool& pool) {
+int update(const Args& args, const std::vector<golden::GoldenScene>& scenes, ThreadPool& pool) {
   if (args.has("--report") || args.has("--junit"))
     throw UsageError("glint golden update: --report and --junit are for check");
   const std::filesystem::path golden = args.get_or("--golden", "golden");
   // Refuse to write beside a broken manifest; --failing judges by it.
-  const GoldenManifest manifest = load_manifest(golden / "manifest.json");
+  const golden::GoldenManifest manifest = golden::load_manifest(golden / "manifest.json");
   int written = 0, skipped = 0;
   for (const auto& t : stale_temporaries(golden)) {
     std::error_code ec;
@@ -95,29 +96,30 @@ int update(const Args& args, const std::vector<GoldenScene>& scenes, ThreadPool&
   }
   for (const auto& scene : scenes) {
     if (args.has("--failing")) {
-      const SceneCheck c = check_scene(scene, golden, manifest, pool);
-      if (c.status != SceneCheck::Status::kFail && c.status != SceneCheck::Status::kMissing) {
-        if (c.status == SceneCheck::Status::kError)
+      const golden::SceneCheck c = golden::check_scene(scene, golden, manifest, pool);
+      if (c.status != golden::SceneCheck::Status::kFail &&
+          c.status != golden::SceneCheck::Status::kMissing) {
+        if (c.status == golden::SceneCheck::Status::kError)
           throw std::runtime_error(scene.name + ": " + c.message);
-        std::cout << "within tolerance, kept: " << scene.name << " (" << status_name(c.status)
-                  << ")\n";
+        std::cout << "within tolerance, kept: " << scene.name << " ("
+                  << golden::status_name(c.status) << ")\n";
         ++skipped;
         continue;
       }
     }
-    const SceneUpdate u = update_scene(scene, golden, pool);
+    const golden::SceneUpdate u = golden::update_scene(scene, golden, pool);
     for (const auto& f : u.files) {
       switch (f.kind) {
-        case FileChange::Kind::kUnchanged:
+        case golden::FileChange::Kind::kUnchanged:
           std::cout << "unchanged " << f.file << "\n";
           break;
-        case FileChange::Kind::kCreated:
+        case golden::FileChange::Kind::kCreated:
           std::cout << "created   " << f.file << "\n", ++written;
           break;
-        case FileChange::Kind::kChanged:
+        case golden::FileChange::Kind::kChanged:
           std::cout << "changed   " << f.file << ": " << f.how_much << "\n", ++written;
           break;
-        case FileChange::Kind::kRemoved:
+        case golden::FileChange::Kind::kRemoved:
           std::cout << "removed   " << f.file << ": " << f.how_much << "\n", ++written;
           break;
       }
@@ -135,8 +137,8 @@ int run(const Args& args) {
     throw UsageError("glint golden: expected 'check' or 'update', got '" + action + "'");
   const std::string scenes_dir = args.get_or("--scenes", "scenes");
   int selected = 0;
-  const std::vector<GoldenScene> scenes =
-      select_scenes(args, list_scenes(scenes_dir), "glint golden", scenes_dir, &selected);
+  const std::vector<golden::GoldenScene> scenes =
+      select_scenes(args, golden::list_scenes(scenes_dir), "glint golden", scenes_dir, &selected);
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
   return action == "check" ? check(args, scenes, selected, pool) : update(args, scenes, pool);
 }

@@ -47,25 +47,26 @@ int run(const Args& args) {
       args.get_or("--manifest", (golden / "port-manifest.json").string());
   if (!std::filesystem::exists(manifest_path))
     throw InputError(manifest_path.string(), "", "no such manifest");
-  const GoldenManifest manifest = load_manifest(manifest_path);
+  const golden::GoldenManifest manifest = golden::load_manifest(manifest_path);
   int selected = 0;
-  const std::vector<GoldenScene> scenes = select_scenes(
-      args, list_golden_scenes(golden), "glint port check", golden.string(), &selected);
+  const std::vector<golden::GoldenScene> scenes = select_scenes(
+      args, golden::list_golden_scenes(golden), "glint port check", golden.string(), &selected);
 
-  std::vector<SceneCheck> checks;
+  std::vector<golden::SceneCheck> checks;
   for (const auto& scene : scenes) {
-    SceneCheck c = check_candidate(scene.name, *candidate, golden, manifest);
+    golden::SceneCheck c = golden::check_candidate(scene.name, *candidate, golden, manifest);
     print_scene(c);
     checks.push_back(std::move(c));
   }
-  ReportContext context;
+  golden::ReportContext context;
   context.tool = "glint port check";
   context.command = command_line(kSpec, args);
   context.commit = checkout_commit(golden.string());
   context.manifest = manifest_path.string();
   context.golden = golden.string();
   context.candidate = *candidate;
-  if (auto shard = args.get("--shard")) context.shard = parse_shard(*shard), context.sharded = true;
+  if (auto shard = args.get("--shard"))
+    context.shard = golden::parse_shard(*shard), context.sharded = true;
   context.selected = selected;
   context.bless_hint = false;  // a port's output is never blessed
   return finish_check(args, std::move(checks), context, "glint.port");

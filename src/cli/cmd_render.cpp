@@ -125,10 +125,10 @@ std::string as_relative(const std::filesystem::path& p) {
 }
 
 // The dump's mesh.ply, written to `path` (the transaction's temporary).
-void write_dump_mesh(const std::filesystem::path& path, const PreparedScene& prepared) {
+void write_dump_mesh(const std::filesystem::path& path, const render::PreparedScene& prepared) {
   std::vector<std::pair<std::string, std::vector<double>>> fields;
   if (prepared.highlights) {
-    const CurvatureField& f = prepared.highlights->curvature;
+    const curvature::CurvatureField& f = prepared.highlights->curvature;
     auto component = [](const std::vector<glm::dvec3>& v, int k) {
       std::vector<double> out(v.size());
       for (size_t i = 0; i < v.size(); ++i) out[i] = v[i][k];
@@ -145,13 +145,14 @@ void write_dump_mesh(const std::filesystem::path& path, const PreparedScene& pre
       fields.emplace_back(std::string("emin_") + axes[k], component(f.e_min, k));
     fields.emplace_back("anisotropy_weight", f.anisotropy_weight);
   }
-  write_ply(path, prepared.mesh, fields);
+  mesh::write_ply(path, prepared.mesh, fields);
 }
 
-nlohmann::json dump_frame(const Scene& scene, const PreparedScene& prepared, int frame, int width,
-                          int height) {
-  const CameraMatrices camera = camera_matrices(scene.camera, width, height);
-  const glm::dmat4 world_from_object_m = world_from_object(scene.transform, scene.animation, frame);
+nlohmann::json dump_frame(const scene::Scene& scene, const render::PreparedScene& prepared,
+                          int frame, int width, int height) {
+  const render::CameraMatrices camera = render::camera_matrices(scene.camera, width, height);
+  const glm::dmat4 world_from_object_m =
+      render::world_from_object(scene.transform, scene.animation, frame);
   const glm::dmat4 object_from_world = glm::inverse(world_from_object_m);
   const glm::dmat3 object_from_world_dir(object_from_world);
   // The same expressions as FrameRenderer::find_projectors (render_frame.cpp): the eye and
@@ -165,12 +166,12 @@ nlohmann::json dump_frame(const Scene& scene, const PreparedScene& prepared, int
     eye["position_world"] = vec3(camera.view_point.eye);
   nlohmann::json lights = nlohmann::json::array();
   for (size_t i = 0; i < scene.lights.size(); ++i) {
-    const Light& l = scene.lights[i];
+    const shading::Light& l = scene.lights[i];
     nlohmann::json j = {{"light", i},
                         {"color", {l.color.r, l.color.g, l.color.b}},
                         {"highlights", scene.highlights && prepared.highlights &&
                                            scene.highlights->light_enabled[i]}};
-    if (l.kind == LightKind::kPoint)
+    if (l.kind == shading::LightKind::kPoint)
       j["kind"] = "point",
       j["position"] = vec3(glm::dvec3(object_from_world * glm::dvec4(l.position, 1.0))),
       j["position_world"] = vec3(l.position);
@@ -180,7 +181,7 @@ nlohmann::json dump_frame(const Scene& scene, const PreparedScene& prepared, int
       j["direction_world"] = vec3(l.direction);
     lights.push_back(j);
   }
-  const CameraDesc& c = scene.camera;
+  const scene::CameraDesc& c = scene.camera;
   nlohmann::json j = {{"version", 1},
                       {"scene", as_relative(scene.path)},
                       {"frame", frame},
@@ -204,8 +205,8 @@ nlohmann::json dump_frame(const Scene& scene, const PreparedScene& prepared, int
 int run(const Args& args) {
   const auto out = args.get("-o");
   if (!out) throw UsageError("glint render: -o OUT.exr is required");
-  const Scene scene = load_scene(args.positional()[0]);
-  FrameRequest request;
+  const scene::Scene scene = scene::load_scene(args.positional()[0]);
+  render::FrameRequest request;
   if (auto size = args.get("--size"))
     std::tie(request.width, request.height) = parse_size("--size", *size);
   std::vector<std::string> aov_names;
@@ -214,7 +215,7 @@ int run(const Args& args) {
     std::set<std::string> seen;
     for (const auto& a : aov_names)
       if (!seen.insert(a).second) throw UsageError("glint render: --aov: " + a + " given twice");
-    request.aovs = parse_aovs(aov_names);
+    request.aovs = render::parse_aovs(aov_names);
   }
   int first = args.get_int("--frame", 0, 0, 1000000), last = first;
   const bool range = args.has("--frames");
@@ -286,10 +287,10 @@ int run(const Args& args) {
     const int height = request.height > 0 ? request.height : scene.image.height;
     require_within_budget(
         "render",
-        estimate_render_memory(width, height, scene.image.samples, aov_names, pool.size()),
-        budget, args.has("--max-memory"));
+        estimate_render_memory(width, height, scene.image.samples, aov_names, pool.size()), budget,
+        args.has("--max-memory"));
   }
-  const PreparedScene prepared = prepare_scene(scene, pool);
+  const render::PreparedScene prepared = render::prepare_scene(scene, pool);
   if (!prepared.load_report.warning.empty())
     std::cerr << "glint render: " << scene.mesh.file.string()
               << ": warning: " << prepared.load_report.warning << "\n";
@@ -303,19 +304,22 @@ int run(const Args& args) {
     outputs.stage(dir / "mesh.ply",
                   [&](const std::filesystem::path& temp) { write_dump_mesh(temp, prepared); });
     if (prepared.highlights)
-      outputs.stage_text(dir / "curvature.json",
-                         curvature_summary(prepared.highlights->curvature).dump(2) + "\n");
+      outputs.stage_text(
+          dir / "curvature.json",
+          curvature::curvature_summary(prepared.highlights->curvature).dump(2) + "\n");
   }
-  FrameRenderer renderer(scene, prepared, pool);
+  render::FrameRenderer renderer(scene, prepared, pool);
   for (int frame = first; frame <= last; ++frame) {
     request.frame = frame;
-    const FrameResult& result = renderer.render(request);
+    const render::FrameResult& result = renderer.render(request);
     const double frame_ms = result.times.total;  // `result` is reused by the dump's coverage
     const std::string exr = exr_name(frame);
-    outputs.stage(exr, [&](const std::filesystem::path& temp) { write_exr(temp, result.image); });
+    outputs.stage(exr,
+                  [&](const std::filesystem::path& temp) { image::write_exr(temp, result.image); });
     if (png)
-      outputs.stage(png_name(frame),
-                    [&](const std::filesystem::path& temp) { write_png(temp, result.image); });
+      outputs.stage(png_name(frame), [&](const std::filesystem::path& temp) {
+        image::write_png(temp, result.image);
+      });
     if (dump) {
       const std::filesystem::path dir = *dump;
       const int width = result.image.width, height = result.image.height;
@@ -324,21 +328,22 @@ int run(const Args& args) {
                            highlight::projectors_to_json(result.projectors).dump(2) + "\n");
       outputs.stage_text(dir / dump_name("frame", ".json", range, frame),
                          dump_frame(scene, prepared, frame, width, height).dump(2) + "\n");
-      outputs.stage(dir / dump_name("image", ".exr", range, frame),
-                    [&](const std::filesystem::path& temp) { write_exr(temp, result.image); });
+      outputs.stage(
+          dir / dump_name("image", ".exr", range, frame),
+          [&](const std::filesystem::path& temp) { image::write_exr(temp, result.image); });
       if (prepared.highlights && request.aovs.empty()) {
         // The golden's coverage file: the highlight AOV of the same frame, alone.
-        FrameRequest coverage = request;
-        coverage.aovs = {Aov::kHighlight};
-        const FrameResult& with = renderer.render(coverage);
+        render::FrameRequest coverage = request;
+        coverage.aovs = {render::Aov::kHighlight};
+        const render::FrameResult& with = renderer.render(coverage);
         const int c = with.image.channel_index("highlight");
-        Image h;
+        image::Image h;
         h.width = width, h.height = height, h.channels = {"highlight"};
         h.pixels.resize(size_t(width) * size_t(height));
         for (int y = 0; y < height; ++y)
           for (int x = 0; x < width; ++x) h.at(x, y, 0) = with.image.at(x, y, c);
         outputs.stage(dir / dump_name("highlight", ".exr", range, frame),
-                      [&](const std::filesystem::path& temp) { write_exr(temp, h); });
+                      [&](const std::filesystem::path& temp) { image::write_exr(temp, h); });
       }
     }
     if (range)

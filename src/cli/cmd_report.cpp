@@ -26,7 +26,7 @@ int run(const Args& args) {
   if (pos[0] != "merge") throw UsageError("glint report: expected 'merge', got '" + pos[0] + "'");
   std::vector<std::filesystem::path> dirs(pos.begin() + 1, pos.end());
   const std::filesystem::path out = args.get_or("-o", dirs.front().string());
-  const MergeResult r = merge_reports(dirs, out);
+  const golden::MergeResult r = golden::merge_reports(dirs, out);
   const auto& summary = r.report["summary"];
   for (const auto& p : r.problems) std::cout << "INCOMPLETE: " << p << "\n";
   std::cout << (r.passed ? "ok: " : "FAILED: ")

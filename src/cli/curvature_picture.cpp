@@ -134,8 +134,8 @@ double percentile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
 }
 
-CurvaturePicture draw_curvature_picture(const TriangleMesh& mesh, const CurvatureField& f,
-                                        ThreadPool& pool) {
+CurvaturePicture draw_curvature_picture(const mesh::TriangleMesh& mesh,
+                                        const curvature::CurvatureField& f, ThreadPool& pool) {
   const double yaw = 0.6, pitch = 0.45;
   const glm::dvec3 right(std::cos(yaw), 0, -std::sin(yaw));
   const glm::dvec3 fwd0(std::sin(yaw), 0, std::cos(yaw));
@@ -223,7 +223,7 @@ CurvaturePicture draw_curvature_picture(const TriangleMesh& mesh, const Curvatur
   lines.state.depth_write = false;
   renderer.draw(lines, target);
 
-  Image image(kWidth, kHeight, {"R", "G", "B"});
+  image::Image image(kWidth, kHeight, {"R", "G", "B"});
   for (int y = 0; y < kHeight; ++y)
     for (int x = 0; x < kWidth; ++x)
       for (int k = 0; k < 3; ++k) image.pixels[image.offset(x, y, k)] = target.at(x, y)[k];

@@ -28,10 +28,10 @@ double percentile(std::vector<double> values, double q);
 // The picture, linear RGB (the caller writes it with write_png, sRGB-encoded), and its colour
 // range (the |H| that maps to full red or blue), which the caller reports.
 struct CurvaturePicture {
-  Image image;
+  image::Image image;
   double range = 0;
 };
-CurvaturePicture draw_curvature_picture(const TriangleMesh& mesh, const CurvatureField& field,
-                                        ThreadPool& pool);
+CurvaturePicture draw_curvature_picture(const mesh::TriangleMesh& mesh,
+                                        const curvature::CurvatureField& field, ThreadPool& pool);
 
 }  // namespace glint::cli

@@ -6,7 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
-namespace glint::detail {
+namespace glint::curvature::detail {
 namespace {
 
 // Parameters t0 <= t1 where |a + t d|^2 = rho^2; false when the line misses the circle/sphere.
@@ -107,4 +107,4 @@ double triangle_area_in_ball(const glm::dvec3& p0, const glm::dvec3& p1, const g
   return std::clamp(std::abs(area), 0.0, 0.5 * len);
 }
 
-}  // namespace glint::detail
+}  // namespace glint::curvature::detail

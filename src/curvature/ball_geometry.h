@@ -4,7 +4,7 @@
 
 #include <glm/vec3.hpp>
 
-namespace glint::detail {
+namespace glint::curvature::detail {
 
 // Length of the part of segment [p0, p1] inside the closed ball (center, radius).
 double segment_length_in_ball(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& center,
@@ -21,4 +21,4 @@ double triangle_area_in_ball(const glm::dvec3& p0, const glm::dvec3& p1, const g
 bool triangle_meets_ball(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
                          const glm::dvec3& center, double radius);
 
-}  // namespace glint::detail
+}  // namespace glint::curvature::detail

@@ -14,7 +14,7 @@
 #include "glint/curvature/jet_fitting.h"
 #include "glint/curvature/orientation.h"
 
-namespace glint {
+namespace glint::curvature {
 namespace {
 
 using Kernel = CGAL::Simple_cartesian<double>;
@@ -22,9 +22,9 @@ using Fitting = CGAL::Monge_via_jet_fitting<Kernel>;
 
 // Vertices reached by the tensor's ball walk (within radius, over triangle fans), or by
 // `rings` rings; then more rings until `needed` points. Returns the number of extra rings.
-int gather(const TriangleMesh& mesh, const MeshAdjacency& adj, int32_t v, bool by_radius,
-           double radius, int rings, size_t needed, std::vector<int32_t>& stamp, int32_t epoch,
-           std::vector<int32_t>& out) {
+int gather(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj, int32_t v,
+           bool by_radius, double radius, int rings, size_t needed, std::vector<int32_t>& stamp,
+           int32_t epoch, std::vector<int32_t>& out) {
   out.clear();
   out.push_back(v);
   stamp[v] = epoch;
@@ -71,7 +71,8 @@ glm::dvec3 to_glm(const Kernel::Vector_3& v) { return glm::dvec3(v.x(), v.y(), v
 
 }  // namespace
 
-JetFittingField jet_fitting_curvature(const TriangleMesh& mesh, const MeshAdjacency& adj,
+JetFittingField jet_fitting_curvature(const mesh::TriangleMesh& mesh,
+                                      const mesh::MeshAdjacency& adj,
                                       const std::vector<glm::dvec3>& vertex_normals,
                                       const JetFittingOptions& options, ThreadPool& pool) {
   GLINT_CHECK(options.degree >= 2 && options.degree <= 4);
@@ -142,7 +143,7 @@ JetFittingField jet_fitting_curvature(const TriangleMesh& mesh, const MeshAdjace
   return f;
 }
 
-int64_t count_inconsistent_edges(const TriangleMesh& mesh, const MeshAdjacency& adj) {
+int64_t count_inconsistent_edges(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj) {
   int64_t count = 0;
   for (int32_t t = 0; t < mesh.triangle_count(); ++t)
     for (int k = 0; k < 3; ++k) {
@@ -155,14 +156,14 @@ int64_t count_inconsistent_edges(const TriangleMesh& mesh, const MeshAdjacency& 
   return count;
 }
 
-bool is_closed(const TriangleMesh& mesh, const MeshAdjacency& adj) {
+bool is_closed(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj) {
   for (const auto& nb : adj.triangle_neighbors)
     for (int32_t o : nb)
       if (o < 0) return false;
   return mesh.triangle_count() > 0;
 }
 
-OrientationRepair orient_consistently(TriangleMesh& mesh, const MeshAdjacency& adj) {
+OrientationRepair orient_consistently(mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj) {
   OrientationRepair r;
   const int64_t bad = count_inconsistent_edges(mesh, adj);
   if (bad == 0) return r;
@@ -232,4 +233,4 @@ OrientationRepair orient_consistently(TriangleMesh& mesh, const MeshAdjacency& a
   return r;
 }
 
-}  // namespace glint
+}  // namespace glint::curvature

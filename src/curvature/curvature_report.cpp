@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 
-namespace glint {
+namespace glint::curvature {
 
-std::string curvature_csv(const TriangleMesh& mesh, const CurvatureField& f) {
+std::string curvature_csv(const mesh::TriangleMesh& mesh, const CurvatureField& f) {
   std::string s =
       "vertex,x,y,z,nx,ny,nz,kappa_max,kappa_min,emax_x,emax_y,emax_z,emin_x,emin_y,emin_z\n";
   char buf[512];
@@ -53,4 +53,4 @@ nlohmann::json curvature_summary(const CurvatureField& f) {
   return j;
 }
 
-}  // namespace glint
+}  // namespace glint::curvature

@@ -17,7 +17,7 @@
 #include "glint/curvature/principal_frame.h"
 #include "glint/mesh/vertex_normals.h"
 
-namespace glint {
+namespace glint::curvature {
 namespace {
 
 // Per-face data computed once: unit normal, area, and whether the face is degenerate (zero
@@ -47,8 +47,8 @@ struct Dihedral {
 };
 
 // nt, no: the unit normals of t and o (FaceData::normal, face_normal).
-Dihedral dihedral(const TriangleMesh& mesh, const glm::dvec3& nt, const glm::dvec3& no, int64_t t,
-                  int k, int32_t o, bool unsigned_dihedral) {
+Dihedral dihedral(const mesh::TriangleMesh& mesh, const glm::dvec3& nt, const glm::dvec3& no,
+                  int64_t t, int k, int32_t o, bool unsigned_dihedral) {
   const auto& P = mesh.positions;
   const int32_t va = mesh.triangles[t][k], vb = mesh.triangles[t][(k + 1) % 3];
   // Orientation: a consistent neighbour runs the edge vb -> va.
@@ -72,7 +72,7 @@ double beta_of(const Dihedral& d) {
 
 // The edge's unit vector, the same from either side: oriented from the lower vertex index.
 // False (and no unit vector) when the edge has no positive length.
-bool edge_unit(const TriangleMesh& mesh, int32_t va, int32_t vb, double* len, glm::dvec3* u) {
+bool edge_unit(const mesh::TriangleMesh& mesh, int32_t va, int32_t vb, double* len, glm::dvec3* u) {
   const auto& P = mesh.positions;
   const glm::dvec3 e = va < vb ? P[vb] - P[va] : P[va] - P[vb];
   *len = glm::length(e);
@@ -87,7 +87,7 @@ std::array<double, 6> edge_tensor(double beta, const glm::dvec3& u) {
 }
 
 // The unit normal of a non-degenerate face, computed as face_data computes it (bit for bit).
-glm::dvec3 face_normal(const TriangleMesh& mesh, int64_t t) {
+glm::dvec3 face_normal(const mesh::TriangleMesh& mesh, int64_t t) {
   const auto& P = mesh.positions;
   const auto& tri = mesh.triangles[t];
   const glm::dvec3 &a = P[tri[0]], &b = P[tri[1]], &c = P[tri[2]];
@@ -97,8 +97,8 @@ glm::dvec3 face_normal(const TriangleMesh& mesh, int64_t t) {
 
 // half_edges: also the normals and the per half-edge data (the general walk's); without them
 // the normals are left empty (face_normal recomputes one where needed: cheaper than the pages).
-FaceData face_data(const TriangleMesh& mesh, const MeshAdjacency& adj, bool unsigned_dihedral,
-                   bool half_edges, ThreadPool& pool) {
+FaceData face_data(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj,
+                   bool unsigned_dihedral, bool half_edges, ThreadPool& pool) {
   const int64_t nf = mesh.triangle_count();
   FaceData fd;
   if (half_edges) fd.normal.assign(nf, glm::dvec3(0));
@@ -154,14 +154,14 @@ FaceData face_data(const TriangleMesh& mesh, const MeshAdjacency& adj, bool unsi
 // The mesh's own normals when it has usable ones (then `out` stays empty: no copy), else
 // the angle-weighted normals of mesh/vertex_normals.h (the one routine: loaded and
 // procedural meshes come with normals, so only a mesh built by hand gets here).
-const std::vector<glm::dvec3>& vertex_normals(const TriangleMesh& mesh,
+const std::vector<glm::dvec3>& vertex_normals(const mesh::TriangleMesh& mesh,
                                               std::vector<glm::dvec3>& out) {
   if (mesh.normals.size() == mesh.positions.size()) {
     bool ok = true;
     for (const auto& n : mesh.normals) ok = ok && all_finite(n) && glm::dot(n, n) > 0.25;
     if (ok) return mesh.normals;
   }
-  out = angle_weighted_normals(mesh);
+  out = mesh::angle_weighted_normals(mesh);
   return out;
 }
 
@@ -188,7 +188,7 @@ struct PaperBallMesh {
   bool ok = true;
 };
 
-PaperBallMesh paper_ball_mesh(const TriangleMesh& mesh, const MeshAdjacency& adj,
+PaperBallMesh paper_ball_mesh(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj,
                               const FaceData& fd, bool unsigned_dihedral, ThreadPool& pool) {
   PaperBallMesh pb;
   const int64_t nf = mesh.triangle_count();
@@ -316,8 +316,8 @@ void finish_tensor(int interior_edges, double area, std::array<double, 6> T, Ver
     }
 }
 
-VertexResult vertex_tensor(const TriangleMesh& mesh, const MeshAdjacency& adj, const FaceData& fd,
-                           int32_t v, double radius, bool exact, Scratch& s) {
+VertexResult vertex_tensor(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj,
+                           const FaceData& fd, int32_t v, double radius, bool exact, Scratch& s) {
   VertexResult out;
   const auto& P = mesh.positions;
   const glm::dvec3 center = P[v];
@@ -399,7 +399,7 @@ VertexResult vertex_tensor(const TriangleMesh& mesh, const MeshAdjacency& adj, c
 
 // vertex_tensor for the paper's ball (exact = false) with PaperBallMesh's edges: the same
 // walk, the same sums in the same order, bit for bit.
-VertexResult paper_ball_tensor(const TriangleMesh& mesh, const MeshAdjacency& adj,
+VertexResult paper_ball_tensor(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj,
                                const FaceData& fd, const PaperBallMesh& pb, int32_t v,
                                double radius, Scratch& s) {
   VertexResult out;
@@ -512,7 +512,7 @@ const char* skip_reason_name(SkipReason reason) {
   return "unknown";
 }
 
-double mesh_mean_edge_length(const TriangleMesh& mesh, const MeshAdjacency& adj) {
+double mesh_mean_edge_length(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj) {
   double sum = 0;
   int64_t count = 0;
   for (int32_t t = 0; t < mesh.triangle_count(); ++t) {
@@ -531,7 +531,7 @@ double mesh_mean_edge_length(const TriangleMesh& mesh, const MeshAdjacency& adj)
 
 namespace {
 
-CurvatureField compute(const TriangleMesh& mesh, const MeshAdjacency& adj,
+CurvatureField compute(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj,
                        const CurvatureOptions& options, ThreadPool& pool, bool compact_walk) {
   const int32_t nv = mesh.vertex_count();
   GLINT_CHECK(static_cast<int64_t>(adj.vertex_triangle_offsets.size()) == int64_t{nv} + 1);
@@ -631,16 +631,16 @@ CurvatureField compute(const TriangleMesh& mesh, const MeshAdjacency& adj,
 
 }  // namespace
 
-CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshAdjacency& adj,
+CurvatureField compute_curvature(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj,
                                  const CurvatureOptions& options, ThreadPool& pool) {
   return compute(mesh, adj, options, pool, true);
 }
 
-CurvatureField detail::compute_curvature_general_walk(const TriangleMesh& mesh,
-                                                      const MeshAdjacency& adj,
+CurvatureField detail::compute_curvature_general_walk(const mesh::TriangleMesh& mesh,
+                                                      const mesh::MeshAdjacency& adj,
                                                       const CurvatureOptions& options,
                                                       ThreadPool& pool) {
   return compute(mesh, adj, options, pool, false);
 }
 
-}  // namespace glint
+}  // namespace glint::curvature

@@ -4,7 +4,7 @@
 
 #include <glm/geometric.hpp>
 
-namespace glint {
+namespace glint::curvature {
 
 glm::dvec3 align_direction(const glm::dvec3& d, const glm::dvec3& reference) {
   return glm::dot(d, reference) < 0 ? -d : d;
@@ -61,4 +61,4 @@ glm::dvec3 average_tangent_directions(std::span<const glm::dvec3> directions,
   return glm::normalize(std::cos(half) * t1 + std::sin(half) * t2);
 }
 
-}  // namespace glint
+}  // namespace glint::curvature

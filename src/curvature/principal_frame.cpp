@@ -9,7 +9,7 @@
 #include "glint/core/finite.h"
 #include "glint/curvature/line_field.h"
 
-namespace glint {
+namespace glint::curvature {
 namespace {
 
 // A unit vector perpendicular to n, chosen by n's smallest component (deterministic).
@@ -143,4 +143,4 @@ PrincipalFrame principal_frame(const std::array<double, 9>& tensor, const glm::d
   return out;
 }
 
-}  // namespace glint
+}  // namespace glint::curvature

@@ -5,7 +5,7 @@
 
 #include "glint/core/error.h"
 
-namespace glint {
+namespace glint::diff {
 
 std::vector<PixelCluster> label_clusters(const std::vector<uint8_t>& mask, int width, int height,
                                          std::vector<int32_t>* labels) {
@@ -53,7 +53,7 @@ ClusterSummary find_clusters(const std::vector<uint8_t>& mask, int width, int he
   return out;
 }
 
-std::vector<uint8_t> over_mask(const Image& a, const Image& b,
+std::vector<uint8_t> over_mask(const image::Image& a, const image::Image& b,
                                const std::vector<std::string>& channels, double abs, double rel) {
   GLINT_CHECK(a.width == b.width && a.height == b.height);
   std::vector<uint8_t> mask(size_t(a.width) * size_t(a.height), 0);
@@ -72,7 +72,7 @@ std::vector<uint8_t> over_mask(const Image& a, const Image& b,
   return mask;
 }
 
-std::vector<ChannelStats> channel_stats(const Image& a, const Image& b,
+std::vector<ChannelStats> channel_stats(const image::Image& a, const image::Image& b,
                                         const std::vector<std::string>& channels) {
   GLINT_CHECK(a.width == b.width && a.height == b.height);
   std::vector<ChannelStats> out;
@@ -100,4 +100,4 @@ std::vector<ChannelStats> channel_stats(const Image& a, const Image& b,
   return out;
 }
 
-}  // namespace glint
+}  // namespace glint::diff

@@ -10,7 +10,7 @@
 #include "glint/core/format_number.h"
 #include "glint/image/read_image.h"
 
-namespace glint {
+namespace glint::diff {
 
 namespace {
 
@@ -69,7 +69,7 @@ void validate(const DiffThresholds& t) {
   }
 }
 
-DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t) {
+DiffResult diff_images(const image::Image& a, const image::Image& b, const DiffThresholds& t) {
   validate(t);
   GLINT_CHECK(a.is_consistent() && b.is_consistent());
   if (a.width != b.width || a.height != b.height)
@@ -223,10 +223,10 @@ DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t) 
 DiffResult diff_files(const std::filesystem::path& a, const std::filesystem::path& b,
                       const DiffThresholds& thresholds) {
   validate(thresholds);
-  Image ia, ib;
+  image::Image ia, ib;
   try {
-    ia = read_image(a);
-    ib = read_image(b);
+    ia = image::read_image(a);
+    ib = image::read_image(b);
   } catch (const InputError& e) {
     DiffResult r;
     r.verdict = Verdict::kFileError;
@@ -236,4 +236,4 @@ DiffResult diff_files(const std::filesystem::path& a, const std::filesystem::pat
   return diff_images(ia, ib, thresholds);
 }
 
-}  // namespace glint
+}  // namespace glint::diff

@@ -9,7 +9,7 @@
 #include "glint/core/format_number.h"
 #include "glint/image/heat_map.h"
 
-namespace glint {
+namespace glint::diff {
 
 namespace {
 
@@ -130,14 +130,14 @@ std::string to_json(const DiffResult& r, const DiffThresholds& t) {
   return j.dump(2) + "\n";
 }
 
-Image diff_heat_map(const DiffResult& r, double scale) {
+image::Image diff_heat_map(const DiffResult& r, double scale) {
   GLINT_CHECK(compared(r));
   GLINT_CHECK(r.pixel_error.size() == static_cast<std::size_t>(r.width) * r.height);
-  return heat_map(r.pixel_error, r.width, r.height, scale);
+  return image::heat_map(r.pixel_error, r.width, r.height, scale);
 }
 
 double default_heat_scale(const DiffResult& r) {
   return std::isfinite(r.max_error) && r.max_error > 0 ? r.max_error : 1.0;
 }
 
-}  // namespace glint
+}  // namespace glint::diff

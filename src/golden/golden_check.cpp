@@ -16,7 +16,7 @@
 #include "glint/image/read_image.h"
 #include "glint/image/write_image.h"
 
-namespace glint {
+namespace glint::golden {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
@@ -54,10 +54,10 @@ std::vector<std::string> golden_documents(const fs::path& folder) {
 }
 
 // Bit-for-bit image comparison, for update's "changed?" (fail = warn = 0).
-DiffResult exact_diff(const Image& golden, const Image& candidate) {
-  DiffThresholds exact;
+diff::DiffResult exact_diff(const image::Image& golden, const image::Image& candidate) {
+  diff::DiffThresholds exact;
   exact.fail = exact.warn = 0;
-  return diff_images(golden, candidate, exact);
+  return diff::diff_images(golden, candidate, exact);
 }
 
 }  // namespace
@@ -97,26 +97,26 @@ std::vector<GoldenScene> select_shard(const std::vector<GoldenScene>& scenes, Sh
   return out;
 }
 
-std::map<std::string, json> stage_documents(const PreparedScene& prepared,
-                                            const FrameResult& frame) {
+std::map<std::string, json> stage_documents(const render::PreparedScene& prepared,
+                                            const render::FrameResult& frame) {
   std::map<std::string, json> documents;
   // Scenes with highlights run the curvature and highlight stages; their data is golden too.
   // A new stage's document is one more line here: check and update pick it up by name.
   if (prepared.highlights) {
-    documents["curvature.json"] = curvature_summary(prepared.highlights->curvature);
+    documents["curvature.json"] = curvature::curvature_summary(prepared.highlights->curvature);
     documents["projectors.json"] = highlight::projectors_to_json(frame.projectors);
   }
   return documents;
 }
 
-GoldenOutputs render_golden_outputs(const Scene& scene, ThreadPool& pool) {
+GoldenOutputs render_golden_outputs(const scene::Scene& scene, ThreadPool& pool) {
   GoldenOutputs out;
   const Stopwatch prepare;
-  const PreparedScene prepared = prepare_scene(scene, pool);
+  const render::PreparedScene prepared = render::prepare_scene(scene, pool);
   out.prepare_ms = prepare.ms();
-  FrameRenderer renderer(scene, prepared, pool);
+  render::FrameRenderer renderer(scene, prepared, pool);
   {
-    const FrameResult& frame = renderer.render(FrameRequest{});
+    const render::FrameResult& frame = renderer.render(render::FrameRequest{});
     out.frame_ms = frame.times.total;
     out.documents = stage_documents(prepared, frame);
     out.image = frame.image;
@@ -124,9 +124,9 @@ GoldenOutputs render_golden_outputs(const Scene& scene, ThreadPool& pool) {
   if (prepared.highlights) {
     // The coverage comes from a second frame with the AOV: the golden image above stays the
     // plain frame's (tiled) pixels, whatever the AOV path does.
-    FrameRequest with_coverage;
-    with_coverage.aovs = {Aov::kHighlight};
-    const FrameResult& frame = renderer.render(with_coverage);
+    render::FrameRequest with_coverage;
+    with_coverage.aovs = {render::Aov::kHighlight};
+    const render::FrameResult& frame = renderer.render(with_coverage);
     const int c = frame.image.channel_index("highlight");
     GLINT_CHECK(c >= 0);
     out.highlight.width = frame.image.width, out.highlight.height = frame.image.height;
@@ -196,8 +196,8 @@ std::vector<std::string> projector_structure(const json& golden, const json& can
   return problems;
 }
 
-Image read_coverage(const fs::path& path) {
-  Image m = read_image(path);
+image::Image read_coverage(const fs::path& path) {
+  image::Image m = image::read_image(path);
   if (m.channel_index("highlight") < 0)
     throw InputError(path.string(), "", "no channel \"highlight\"");
   return m;
@@ -207,7 +207,7 @@ Image read_coverage(const fs::path& path) {
 
 void judge_outputs(SceneCheck& c, const fs::path& golden_dir, const CandidateOutputs& candidate,
                    bool port) {
-  using V = DiffResult::Verdict;
+  using V = diff::DiffResult::Verdict;
   const fs::path folder = golden_dir / c.name;
   const std::string create = "create it with `glint golden update --only " + c.name + "`";
   std::vector<std::string> problems;
@@ -215,8 +215,8 @@ void judge_outputs(SceneCheck& c, const fs::path& golden_dir, const CandidateOut
   c.golden_file = image_path.string();
   if (candidate.image) {
     c.rendered = *candidate.image;
-    c.golden = read_image(image_path);
-    c.image = diff_images(c.golden, c.rendered, c.tolerances.image);
+    c.golden = image::read_image(image_path);
+    c.image = diff::diff_images(c.golden, c.rendered, c.tolerances.image);
     if (c.image.verdict != V::kPass && c.image.verdict != V::kWarn)
       problems.push_back("image: " + c.image.reason);
   } else {
@@ -229,11 +229,11 @@ void judge_outputs(SceneCheck& c, const fs::path& golden_dir, const CandidateOut
       c.image.verdict == V::kPass || c.image.verdict == V::kWarn || c.image.verdict == V::kFail;
   if (candidate.image && compared && st.enabled()) {
     c.structure_checked = true;
-    const DiffThresholds& t = c.tolerances.image;
+    const diff::DiffThresholds& t = c.tolerances.image;
     const std::vector<uint8_t> over =
-        over_mask(c.golden, c.rendered, c.image.channels, t.fail, t.failrel);
-    c.clusters = find_clusters(over, c.golden.width, c.golden.height);
-    const PixelCluster& big = c.clusters.largest;
+        diff::over_mask(c.golden, c.rendered, c.image.channels, t.fail, t.failrel);
+    c.clusters = diff::find_clusters(over, c.golden.width, c.golden.height);
+    const diff::PixelCluster& big = c.clusters.largest;
     if (st.max_cluster > 0 && big.pixels > st.max_cluster)
       problems.push_back("image: " + std::to_string(big.pixels) +
                          " failing pixels touch each other in (" + std::to_string(big.x0) + ", " +
@@ -241,12 +241,12 @@ void judge_outputs(SceneCheck& c, const fs::path& golden_dir, const CandidateOut
                          std::to_string(big.y1) + "), more than the " +
                          std::to_string(st.max_cluster) + " allowed in one cluster");
     if (st.highlight_fail >= 0 && fs::exists(coverage_path)) {
-      const Image coverage = read_coverage(coverage_path);
+      const image::Image coverage = read_coverage(coverage_path);
       if (coverage.width != c.golden.width || coverage.height != c.golden.height)
         throw InputError(coverage_path.string(), "", "size differs from image.exr");
       const int h = coverage.channel_index("highlight");
       const std::vector<uint8_t> tight =
-          over_mask(c.golden, c.rendered, c.image.channels, st.highlight_fail, 0);
+          diff::over_mask(c.golden, c.rendered, c.image.channels, st.highlight_fail, 0);
       for (int y = 0; y < coverage.height; ++y)
         for (int x = 0; x < coverage.width; ++x) {
           if (!(coverage.at(x, y, h) > 0)) continue;
@@ -274,8 +274,8 @@ void judge_outputs(SceneCheck& c, const fs::path& golden_dir, const CandidateOut
       problems.push_back(std::string(kHighlightFile) +
                          ": in the golden, but the renderer no longer provides it");
     } else if (candidate.highlight) {
-      const DiffResult d =
-          diff_images(read_coverage(coverage_path), *candidate.highlight, c.tolerances.image);
+      const diff::DiffResult d =
+          diff::diff_images(read_coverage(coverage_path), *candidate.highlight, c.tolerances.image);
       if (d.verdict != V::kPass && d.verdict != V::kWarn)
         problems.push_back(std::string(kHighlightFile) + ": " + d.reason);
     }
@@ -342,11 +342,11 @@ SceneCheck check_scene(const GoldenScene& scene, const fs::path& golden_dir,
                        const GoldenManifest& manifest, ThreadPool& pool) {
   SceneCheck c;
   c.name = scene.name;
-  c.image.verdict = DiffResult::Verdict::kFileError;
+  c.image.verdict = diff::DiffResult::Verdict::kFileError;
   const std::string create = "create it with `glint golden update --only " + scene.name + "`";
   try {
     c.tolerances = manifest.for_scene(scene.name);
-    const GoldenOutputs out = render_golden_outputs(load_scene(scene.scene_file), pool);
+    const GoldenOutputs out = render_golden_outputs(scene::load_scene(scene.scene_file), pool);
     c.prepare_ms = out.prepare_ms, c.frame_ms = out.frame_ms;
     c.rendered = out.image;
     const fs::path image_path = golden_dir / scene.name / kImageFile;
@@ -370,7 +370,7 @@ SceneCheck check_scene(const GoldenScene& scene, const fs::path& golden_dir,
 SceneUpdate update_scene(const GoldenScene& scene, const fs::path& golden_dir, ThreadPool& pool) {
   SceneUpdate u;
   u.name = scene.name;
-  const GoldenOutputs out = render_golden_outputs(load_scene(scene.scene_file), pool);
+  const GoldenOutputs out = render_golden_outputs(scene::load_scene(scene.scene_file), pool);
   const fs::path folder = golden_dir / scene.name;
   const std::string prefix = scene.name + "/";
 
@@ -379,15 +379,15 @@ SceneUpdate update_scene(const GoldenScene& scene, const fs::path& golden_dir, T
   if (!fs::exists(image_path)) {
     image.kind = FileChange::Kind::kCreated;
   } else {
-    DiffResult d;
+    diff::DiffResult d;
     try {
-      d = exact_diff(read_image(image_path), out.image);
+      d = exact_diff(image::read_image(image_path), out.image);
     } catch (const InputError&) {
-      d.verdict = DiffResult::Verdict::kFileError;  // an unreadable golden is replaced
+      d.verdict = diff::DiffResult::Verdict::kFileError;  // an unreadable golden is replaced
     }
-    if (d.verdict != DiffResult::Verdict::kPass) {
+    if (d.verdict != diff::DiffResult::Verdict::kPass) {
       image.kind = FileChange::Kind::kChanged;
-      if (d.verdict == DiffResult::Verdict::kFail)
+      if (d.verdict == diff::DiffResult::Verdict::kFail)
         image.how_much = "max error " + figure(d.max_error) + " at (" + std::to_string(d.max_x) +
                          ", " + std::to_string(d.max_y) + ") " + d.max_channel + ", mean " +
                          figure(d.mean_error) + ", " + std::to_string(d.pixels_over_fail) + " of " +
@@ -396,7 +396,7 @@ SceneUpdate update_scene(const GoldenScene& scene, const fs::path& golden_dir, T
         image.how_much = d.reason.empty() ? "unreadable golden replaced" : d.reason;
     }
   }
-  if (image.kind != FileChange::Kind::kUnchanged) write_exr(image_path, out.image);
+  if (image.kind != FileChange::Kind::kUnchanged) image::write_exr(image_path, out.image);
   u.files.push_back(image);
 
   const fs::path coverage_path = folder / kHighlightFile;
@@ -405,17 +405,17 @@ SceneUpdate update_scene(const GoldenScene& scene, const fs::path& golden_dir, T
     if (!fs::exists(coverage_path)) {
       f.kind = FileChange::Kind::kCreated;
     } else {
-      DiffResult d;
+      diff::DiffResult d;
       try {
-        d = exact_diff(read_image(coverage_path), out.highlight);
+        d = exact_diff(image::read_image(coverage_path), out.highlight);
       } catch (const InputError&) {
-        d.verdict = DiffResult::Verdict::kFileError;
+        d.verdict = diff::DiffResult::Verdict::kFileError;
       }
-      if (d.verdict != DiffResult::Verdict::kPass)
+      if (d.verdict != diff::DiffResult::Verdict::kPass)
         f.kind = FileChange::Kind::kChanged,
         f.how_much = d.reason.empty() ? "unreadable golden replaced" : d.reason;
     }
-    if (f.kind != FileChange::Kind::kUnchanged) write_exr(coverage_path, out.highlight);
+    if (f.kind != FileChange::Kind::kUnchanged) image::write_exr(coverage_path, out.highlight);
     u.files.push_back(f);
   } else if (fs::exists(coverage_path)) {
     fs::remove(coverage_path);
@@ -454,4 +454,4 @@ SceneUpdate update_scene(const GoldenScene& scene, const fs::path& golden_dir, T
   return u;
 }
 
-}  // namespace glint
+}  // namespace glint::golden

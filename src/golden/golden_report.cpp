@@ -16,7 +16,7 @@
 #include "glint/image/heat_map.h"
 #include "glint/image/write_image.h"
 
-namespace glint {
+namespace glint::golden {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
@@ -61,9 +61,9 @@ std::string num(const json& j, int precision = 4) {
   return "-";
 }
 
-bool compared(const DiffResult& r) {
-  return r.verdict != DiffResult::Verdict::kMismatch &&
-         r.verdict != DiffResult::Verdict::kFileError;
+bool compared(const diff::DiffResult& r) {
+  return r.verdict != diff::DiffResult::Verdict::kMismatch &&
+         r.verdict != diff::DiffResult::Verdict::kFileError;
 }
 
 const char* document_status(DocumentCheck::Status s) {
@@ -96,7 +96,7 @@ std::vector<float> log_scaled(const std::vector<float>& error) {
 }
 
 // A one-pixel cyan frame around the cluster's box (clipped to the image), on the heat map.
-void draw_box(Image& heat, const PixelCluster& box) {
+void draw_box(image::Image& heat, const diff::PixelCluster& box) {
   if (box.pixels <= 0) return;
   const int x0 = std::max(box.x0 - 1, 0), y0 = std::max(box.y0 - 1, 0);
   const int x1 = std::min(box.x1 + 1, heat.width - 1), y1 = std::min(box.y1 + 1, heat.height - 1);
@@ -345,7 +345,8 @@ void write_colour_bar(const fs::path& dir) {
   std::vector<float> ramp(256 * 14);
   for (int y = 0; y < 14; ++y)
     for (int x = 0; x < 256; ++x) ramp[size_t(y) * 256 + size_t(x)] = float(x) / 255.0f;
-  write_png(dir / "colour_bar.png", heat_map(ramp, 256, 14, 1.0), PngEncoding::kDisplay);
+  image::write_png(dir / "colour_bar.png", image::heat_map(ramp, 256, 14, 1.0),
+                   image::PngEncoding::kDisplay);
 }
 
 }  // namespace
@@ -361,19 +362,21 @@ void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks,
     if (!c.golden_file.empty()) files["golden"] = c.golden_file;
     if (!c.new_file.empty()) files["new"] = c.new_file;
     if (c.rendered.width > 0) {
-      write_exr(folder / "new.exr", c.rendered);
-      write_png(folder / "new.png", c.rendered);
+      image::write_exr(folder / "new.exr", c.rendered);
+      image::write_png(folder / "new.png", c.rendered);
       files["new_exr"] = c.name + "/new.exr", files["new_png"] = c.name + "/new.png";
     }
     if (c.golden.width > 0)
-      write_png(folder / "golden.png", c.golden), files["golden_png"] = c.name + "/golden.png";
+      image::write_png(folder / "golden.png", c.golden),
+          files["golden_png"] = c.name + "/golden.png";
     json channels = json::array();
     if (compared(c.image)) {
-      Image heat = heat_map(log_scaled(c.image.pixel_error), c.image.width, c.image.height, 1.0);
+      image::Image heat =
+          image::heat_map(log_scaled(c.image.pixel_error), c.image.width, c.image.height, 1.0);
       if (c.structure_checked) draw_box(heat, c.clusters.largest);
-      write_png(folder / "heat.png", heat, PngEncoding::kDisplay);
+      image::write_png(folder / "heat.png", heat, image::PngEncoding::kDisplay);
       files["heat_png"] = c.name + "/heat.png";
-      for (const auto& s : channel_stats(c.golden, c.rendered, c.image.channels))
+      for (const auto& s : diff::channel_stats(c.golden, c.rendered, c.image.channels))
         channels.push_back({{"channel", s.channel},
                             {"mean_error", s.mean_error},
                             {"max_error", s.max_error},
@@ -389,12 +392,12 @@ void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks,
                       {"max_abs_error", d.diff.max_abs_error},
                       {"max_rel_error", d.diff.max_rel_error},
                       {"max_abs_pointer", d.diff.max_abs_pointer}});
-    json image = compared(c.image) || c.image.verdict == DiffResult::Verdict::kMismatch
-                     ? json::parse(to_json(c.image, c.tolerances.image))
+    json image = compared(c.image) || c.image.verdict == diff::DiffResult::Verdict::kMismatch
+                     ? json::parse(diff::to_json(c.image, c.tolerances.image))
                      : json(nullptr);
     json structure = nullptr;
     if (c.structure_checked) {
-      const PixelCluster& b = c.clusters.largest;
+      const diff::PixelCluster& b = c.clusters.largest;
       structure = {{"components", c.clusters.components},
                    {"failing_pixels", c.clusters.set_pixels},
                    {"largest_cluster",
@@ -534,4 +537,4 @@ MergeResult merge_reports(const std::vector<fs::path>& dirs, const fs::path& out
   return r;
 }
 
-}  // namespace glint
+}  // namespace glint::golden

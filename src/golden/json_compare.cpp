@@ -6,7 +6,7 @@
 #include <iterator>
 #include <sstream>
 
-namespace glint {
+namespace glint::golden {
 namespace {
 
 using json = nlohmann::json;
@@ -146,4 +146,4 @@ JsonDiff compare_json(const nlohmann::json& golden, const nlohmann::json& candid
   return out;
 }
 
-}  // namespace glint
+}  // namespace glint::golden

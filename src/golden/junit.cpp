@@ -3,7 +3,7 @@
 
 #include <sstream>
 
-namespace glint {
+namespace glint::golden {
 namespace {
 
 std::string xml(const std::string& text) {
@@ -50,8 +50,8 @@ const char* document_status(DocumentCheck::Status s) {
 std::string scene_figures(const SceneCheck& c) {
   std::ostringstream s;
   s.precision(6);
-  using V = DiffResult::Verdict;
-  const DiffResult& r = c.image;
+  using V = diff::DiffResult::Verdict;
+  const diff::DiffResult& r = c.image;
   if (r.verdict == V::kPass || r.verdict == V::kWarn || r.verdict == V::kFail) {
     s << "max error " << r.max_error;
     if (r.max_x >= 0) s << " at (" << r.max_x << ", " << r.max_y << ") " << r.max_channel;
@@ -62,7 +62,7 @@ std::string scene_figures(const SceneCheck& c) {
       s << "non-finite values: golden " << r.nonfinite_a << ", new " << r.nonfinite_b << "\n";
   }
   if (c.structure_checked) {
-    const PixelCluster& b = c.clusters.largest;
+    const diff::PixelCluster& b = c.clusters.largest;
     s << "largest failing cluster " << b.pixels << " px";
     if (b.pixels > 0) s << " in (" << b.x0 << ", " << b.y0 << ")-(" << b.x1 << ", " << b.y1 << ")";
     s << " (allowed " << c.tolerances.structure.max_cluster << "), " << c.clusters.components
@@ -127,4 +127,4 @@ std::string junit_xml(const std::string& suite, const std::string& classname,
   return s.str();
 }
 
-}  // namespace glint
+}  // namespace glint::golden

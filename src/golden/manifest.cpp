@@ -6,7 +6,7 @@
 
 #include "glint/core/error.h"
 
-namespace glint {
+namespace glint::golden {
 namespace {
 
 using json = nlohmann::json;
@@ -31,17 +31,17 @@ struct Reader {
     return v;
   }
 
-  void apply_image(const json& j, const std::string& place, DiffThresholds& t) const {
+  void apply_image(const json& j, const std::string& place, diff::DiffThresholds& t) const {
     require_object(j, place);
-    const std::map<std::string, double DiffThresholds::*> numbers = {
-        {"fail", &DiffThresholds::fail},
-        {"failrel", &DiffThresholds::failrel},
-        {"failpercent", &DiffThresholds::failpercent},
-        {"hardfail", &DiffThresholds::hardfail},
-        {"warn", &DiffThresholds::warn},
-        {"warnrel", &DiffThresholds::warnrel},
-        {"warnpercent", &DiffThresholds::warnpercent},
-        {"hardwarn", &DiffThresholds::hardwarn}};
+    const std::map<std::string, double diff::DiffThresholds::*> numbers = {
+        {"fail", &diff::DiffThresholds::fail},
+        {"failrel", &diff::DiffThresholds::failrel},
+        {"failpercent", &diff::DiffThresholds::failpercent},
+        {"hardfail", &diff::DiffThresholds::hardfail},
+        {"warn", &diff::DiffThresholds::warn},
+        {"warnrel", &diff::DiffThresholds::warnrel},
+        {"warnpercent", &diff::DiffThresholds::warnpercent},
+        {"hardwarn", &diff::DiffThresholds::hardwarn}};
     for (auto it = j.begin(); it != j.end(); ++it) {
       const std::string p = place + "/" + it.key();
       if (auto n = numbers.find(it.key()); n != numbers.end()) {
@@ -63,7 +63,7 @@ struct Reader {
       }
     }
     try {
-      validate(t);
+      diff::validate(t);
     } catch (const std::invalid_argument& e) {
       fail(place, e.what());
     }
@@ -220,4 +220,4 @@ nlohmann::json to_json(const GoldenTolerances& t) {
   return out;
 }
 
-}  // namespace glint
+}  // namespace glint::golden

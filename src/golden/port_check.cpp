@@ -7,7 +7,7 @@
 #include "glint/core/error.h"
 #include "glint/image/read_image.h"
 
-namespace glint {
+namespace glint::golden {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
@@ -28,7 +28,7 @@ SceneCheck check_candidate(const std::string& name, const fs::path& candidate_di
                            const fs::path& golden_dir, const GoldenManifest& manifest) {
   SceneCheck c;
   c.name = name;
-  c.image.verdict = DiffResult::Verdict::kFileError;
+  c.image.verdict = diff::DiffResult::Verdict::kFileError;
   const fs::path folder = candidate_dir / name;
   try {
     c.tolerances = manifest.for_scene(name);
@@ -42,13 +42,13 @@ SceneCheck check_candidate(const std::string& name, const fs::path& candidate_di
     }
     // A candidate file that cannot be read is the port's fault: FAIL, naming the file.
     std::vector<std::string> unreadable;
-    Image image;
+    image::Image image;
     CandidateOutputs candidate;
     const fs::path image_path = folder / "image.exr";
     c.new_file = image_path.string();
     if (fs::exists(image_path)) {
       try {
-        image = read_image(image_path);
+        image = image::read_image(image_path);
         candidate.image = &image;
       } catch (const InputError& e) {
         unreadable.push_back(e.what());
@@ -85,4 +85,4 @@ SceneCheck check_candidate(const std::string& name, const fs::path& candidate_di
   return c;
 }
 
-}  // namespace glint
+}  // namespace glint::golden

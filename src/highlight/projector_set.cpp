@@ -14,7 +14,7 @@
 
 namespace glint::highlight {
 
-void make_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency,
                            const std::vector<SpecularPoint>& points, int32_t light_index,
                            const HighlightSettings& settings, ThreadPool& pool,
                            RestrictionWorkspaces& workspaces,
@@ -46,7 +46,7 @@ void recycle_projectors(std::vector<HighlightProjector>* projectors,
   projectors->clear();
 }
 
-void orient_by_camera(const TriangleMesh& mesh, const PrincipalFrames& frames,
+void orient_by_camera(const mesh::TriangleMesh& mesh, const PrincipalFrames& frames,
                       const glm::dvec3& reference, SpecularPoint& p) {
   if (frames.anisotropy_weight.empty()) return;
   const std::array<int32_t, 3>& v = mesh.triangles[size_t(p.triangle)];
@@ -55,7 +55,7 @@ void orient_by_camera(const TriangleMesh& mesh, const PrincipalFrames& frames,
                                   p.gamma * weight[size_t(v[2])],
                               0.0, 1.0);
   if (w >= 1.0) return;
-  const glm::dvec3 f = fallback_direction(p.normal, reference);
+  const glm::dvec3 f = curvature::fallback_direction(p.normal, reference);
   glm::dvec3 e = p.e_max;
   if (glm::dot(e, f) < 0) e = -e;
   const glm::dvec3 blended = w * e + (1.0 - w) * f;
@@ -106,7 +106,7 @@ void frame_projectors(const FrameProjectorInput& input, ThreadPool& pool,
                       RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
                       FrameProjectorStats* stats) {
   GLINT_CHECK(input.mesh != nullptr && input.adjacency != nullptr && input.frames != nullptr);
-  const TriangleMesh& mesh = *input.mesh;
+  const mesh::TriangleMesh& mesh = *input.mesh;
   FrameProjectorStats s;
   for (const FrameLight& fl : input.lights) {
     auto t0 = Clock::now();

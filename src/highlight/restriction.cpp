@@ -86,7 +86,7 @@ bool bbox_overlaps_box(const glm::dvec3 v[3], const glm::dvec3& centre, const gl
 
 }  // namespace
 
-int64_t restrict_projector(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+int64_t restrict_projector(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency,
                            const Projector& projector, int32_t seed,
                            const RestrictionOptions& options, RestrictionWorkspace& ws,
                            std::vector<int32_t>* kept) {

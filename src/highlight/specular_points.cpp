@@ -199,7 +199,7 @@ void refine_exact(const Objective& obj, int iterations, double* alpha, double* b
   }
 }
 
-TriangleSolution solve_triangle(const TriangleMesh& mesh, const std::array<int32_t, 3>& tri,
+TriangleSolution solve_triangle(const mesh::TriangleMesh& mesh, const std::array<int32_t, 3>& tri,
                                 const std::vector<glm::dvec3>& halfway,
                                 const SpecularPointOptions& options) {
   TriangleSolution s;
@@ -290,7 +290,7 @@ TriangleSolution solve_triangle(const TriangleMesh& mesh, const std::array<int32
   return s;
 }
 
-double mean_edge_length(const TriangleMesh& mesh, int32_t t) {
+double mean_edge_length(const mesh::TriangleMesh& mesh, int32_t t) {
   const auto& tri = mesh.triangles[t];
   const glm::dvec3 &a = mesh.positions[tri[0]], &b = mesh.positions[tri[1]],
                    &c = mesh.positions[tri[2]];
@@ -312,7 +312,8 @@ glm::dvec3 any_perpendicular(const glm::dvec3& n) {
 
 // Fills the frame of the point from the render normals and the principal frames. Returns
 // false when the interpolated normal vanishes (opposite vertex normals).
-bool interpolate_frame(const TriangleMesh& mesh, const PrincipalFrames& frames, SpecularPoint* p) {
+bool interpolate_frame(const mesh::TriangleMesh& mesh, const PrincipalFrames& frames,
+                       SpecularPoint* p) {
   const auto& tri = mesh.triangles[p->triangle];
   const double w[3] = {p->alpha, p->beta, p->gamma};
   glm::dvec3 pos(0.0), nrm(0.0);
@@ -329,7 +330,7 @@ bool interpolate_frame(const TriangleMesh& mesh, const PrincipalFrames& frames, 
   // e_max: the vertices' directions as a line field in the point's tangent plane
   // (curvature/line_field.h; measured from vertex 0's, so its sign follows vertex 0's).
   const glm::dvec3 dirs[3] = {frames.e_max[tri[0]], frames.e_max[tri[1]], frames.e_max[tri[2]]};
-  glm::dvec3 e = average_tangent_directions(dirs, w, nrm);
+  glm::dvec3 e = curvature::average_tangent_directions(dirs, w, nrm);
   if (e == glm::dvec3(0.0)) {  // undefined (e.g. arbitrary umbilic frames): the heaviest
     const int k = (w[0] >= w[1] && w[0] >= w[2]) ? 0 : (w[1] >= w[2] ? 1 : 2);
     e = frames.e_max[tri[k]] - glm::dot(frames.e_max[tri[k]], nrm) * nrm;
@@ -349,7 +350,7 @@ bool interpolate_frame(const TriangleMesh& mesh, const PrincipalFrames& frames, 
 // transitively and whatever the distance: one ridge, one point. Each cluster is represented
 // by its candidate nearest to the cluster's mean position (ties: the lower triangle index),
 // which stands for all of them (merged = cluster size).
-void merge_ridges(const TriangleMesh& mesh, const std::vector<SpecularPoint>& ridge,
+void merge_ridges(const mesh::TriangleMesh& mesh, const std::vector<SpecularPoint>& ridge,
                   std::vector<SpecularPoint>* kept) {
   const size_t n = ridge.size();
   UnionFind clusters(n);  // the smallest index represents a cluster
@@ -388,7 +389,7 @@ void merge_ridges(const TriangleMesh& mesh, const std::vector<SpecularPoint>& ri
 
 }  // namespace
 
-std::vector<SpecularPoint> find_specular_points(const TriangleMesh& mesh,
+std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
                                                 const PrincipalFrames& frames,
                                                 const ObjectLight& light, const ObjectEye& eye,
                                                 const SpecularPointOptions& options,

@@ -17,7 +17,7 @@
 #include "glint/image/write_image.h"
 #include "image/image_file.h"
 
-namespace glint {
+namespace glint::image {
 
 namespace {
 
@@ -333,4 +333,4 @@ void write_exr_file(const fs::path& path, const Image& image) {
 
 }  // namespace detail
 
-}  // namespace glint
+}  // namespace glint::image

@@ -4,7 +4,7 @@
 
 #include "image/wide_stores.h"
 
-namespace glint {
+namespace glint::image {
 namespace {
 
 #if defined(GLINT_IMAGE_AVX2)
@@ -28,4 +28,4 @@ void fill_pixels(float* dst, size_t pixel_count, const float (&rgba)[4], VectorI
   for (size_t i = 0; i < pixel_count; ++i) std::memcpy(dst + 4 * i, rgba, sizeof rgba);
 }
 
-}  // namespace glint
+}  // namespace glint::image

@@ -5,7 +5,7 @@
 
 #include "glint/core/error.h"
 
-namespace glint {
+namespace glint::image {
 
 namespace {
 
@@ -60,4 +60,4 @@ Image heat_map(const std::vector<float>& values, int width, int height, double s
   return out;
 }
 
-}  // namespace glint
+}  // namespace glint::image

@@ -4,7 +4,7 @@
 
 #include "glint/core/error.h"
 
-namespace glint {
+namespace glint::image {
 
 Image::Image(int width_, int height_, std::vector<std::string> channels_)
     : width(width_), height(height_), channels(std::move(channels_)) {
@@ -27,4 +27,4 @@ bool Image::is_consistent() const {
   return true;
 }
 
-}  // namespace glint
+}  // namespace glint::image

@@ -12,7 +12,7 @@
 
 #include "glint/image/image.h"
 
-namespace glint::detail {
+namespace glint::image::detail {
 
 // The largest image a reader allocates: 2^28 float values (1 GiB), e.g. 8192 x 8192 RGBA.
 // A file declaring more is refused before any pixel memory is allocated.
@@ -64,4 +64,4 @@ void check_declared_size(const std::filesystem::path& path, const std::string& f
                          std::uint64_t width, std::uint64_t height, std::uint64_t channels,
                          std::uint64_t raw_bytes, std::uintmax_t file_size, double max_ratio);
 
-}  // namespace glint::detail
+}  // namespace glint::image::detail

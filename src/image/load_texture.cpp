@@ -6,7 +6,7 @@
 #include "glint/image/srgb.h"
 #include "image/image_file.h"
 
-namespace glint {
+namespace glint::image {
 
 raster::Texture load_texture(const std::filesystem::path& path) {
   const std::string name = path.string();
@@ -62,4 +62,4 @@ raster::Texture load_texture(const std::filesystem::path& path) {
   return texture;
 }
 
-}  // namespace glint
+}  // namespace glint::image

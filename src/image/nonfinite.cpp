@@ -5,7 +5,7 @@
 
 #include "image/wide_stores.h"
 
-namespace glint {
+namespace glint::image {
 namespace {
 
 // The scalar tail (and the whole of it without SSE2).
@@ -58,4 +58,4 @@ bool copy_and_find_nonfinite(const float* src, float* dst, size_t n, VectorIsa i
   return (any | copy_and_find_scalar(src, dst, q, n)) != 0;
 }
 
-}  // namespace glint
+}  // namespace glint::image

@@ -23,7 +23,7 @@
 #define GLINT_OIIO_MODULE_DIR ""
 #endif
 
-namespace glint::detail {
+namespace glint::image::detail {
 
 namespace {
 
@@ -87,4 +87,4 @@ ReadResult read_with_oiio(const fs::path& path, const ImageFile& file) {
   return r;
 }
 
-}  // namespace glint::detail
+}  // namespace glint::image::detail

@@ -14,7 +14,7 @@
 
 #include "glint/image/image.h"
 
-namespace glint::detail {
+namespace glint::image::detail {
 
 inline constexpr const char* kOiioModuleFile = "glint_oiio.so";
 // The Debian package the module's own dependencies come from (for error messages).
@@ -35,9 +35,9 @@ struct OiioFileInfo {
 // failure.
 using OiioReadFn = bool (*)(const char* path, Image& image, OiioFileInfo& info, std::string& error);
 
-}  // namespace glint::detail
+}  // namespace glint::image::detail
 
 // The module's definition of the entry point (src/oiio/glint_oiio.cpp); the image module
 // never calls it by name, only through dlsym(kOiioReadSymbol) as an OiioReadFn.
-extern "C" bool glint_oiio_read_v1(const char* path, glint::Image& image,
-                                   glint::detail::OiioFileInfo& info, std::string& error);
+extern "C" bool glint_oiio_read_v1(const char* path, glint::image::Image& image,
+                                   glint::image::detail::OiioFileInfo& info, std::string& error);

@@ -15,7 +15,7 @@
 #include "glint/image/write_image.h"
 #include "image/image_file.h"
 
-namespace glint {
+namespace glint::image {
 
 namespace {
 
@@ -208,4 +208,4 @@ void write_png_codes(const fs::path& path, int width, int height, int channels,
   });
 }
 
-}  // namespace glint
+}  // namespace glint::image

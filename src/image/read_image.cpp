@@ -8,7 +8,7 @@
 #include "glint/core/error.h"
 #include "image/image_file.h"
 
-namespace glint {
+namespace glint::image {
 
 namespace detail {
 
@@ -147,4 +147,4 @@ Image read_image(const std::filesystem::path& path) {
   return std::move(detail::read_any(path).image);
 }
 
-}  // namespace glint
+}  // namespace glint::image

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace glint {
+namespace glint::image {
 
 namespace {
 double clamp01(double v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; }  // NaN -> 0
@@ -27,4 +27,4 @@ uint8_t unorm8_from_float(float value) {
   return static_cast<uint8_t>(std::lround(clamp01(value) * 255.0));
 }
 
-}  // namespace glint
+}  // namespace glint::image

@@ -6,7 +6,7 @@
 #include "glint/image/srgb.h"
 #include "image/image_file.h"
 
-namespace glint {
+namespace glint::image {
 
 namespace {
 
@@ -64,4 +64,4 @@ void write_png(const std::filesystem::path& path, const Image& image, PngEncodin
   write_png_codes(path, image.width, image.height, nc, codes);
 }
 
-}  // namespace glint
+}  // namespace glint::image

@@ -5,7 +5,7 @@
 
 #include "glint/core/error.h"
 
-namespace glint {
+namespace glint::mesh {
 
 MeshAdjacency build_adjacency(const TriangleMesh& mesh) {
   const int32_t nv = mesh.vertex_count();
@@ -76,4 +76,4 @@ MeshAdjacency build_adjacency(const TriangleMesh& mesh) {
   return adj;
 }
 
-}  // namespace glint
+}  // namespace glint::mesh

@@ -14,7 +14,7 @@
 
 #include "mesh/polygon_soup.h"
 
-namespace glint::mesh_detail {
+namespace glint::mesh::detail {
 
 namespace {
 
@@ -109,4 +109,4 @@ std::vector<std::array<int32_t, 3>> cgal_triangulate_loop(const std::vector<glm:
   return out;
 }
 
-}  // namespace glint::mesh_detail
+}  // namespace glint::mesh::detail

@@ -18,12 +18,12 @@
 #include "mesh/mesh_scan.h"
 #include "mesh/polygon_soup.h"
 
-namespace glint {
+namespace glint::mesh {
 
 namespace {
 
-using mesh_detail::MeshFormat;
-using mesh_detail::PolygonSoup;
+using detail::MeshFormat;
+using detail::PolygonSoup;
 
 const char* format_name(MeshFormat f) {
   switch (f) {
@@ -91,14 +91,14 @@ TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report
   }
   // The file's structure and every declared count are checked before CGAL allocates for
   // them (mesh/mesh_scan.h).
-  std::optional<mesh_detail::ScanProblem> problem;
-  if (format == MeshFormat::kOff) problem = mesh_detail::scan_off(path, size);
-  if (format == MeshFormat::kObj) problem = mesh_detail::scan_obj(path);
-  if (format == MeshFormat::kPly) problem = mesh_detail::scan_ply(path, size);
+  std::optional<detail::ScanProblem> problem;
+  if (format == MeshFormat::kOff) problem = detail::scan_off(path, size);
+  if (format == MeshFormat::kObj) problem = detail::scan_obj(path);
+  if (format == MeshFormat::kPly) problem = detail::scan_ply(path, size);
   if (problem) throw InputError(file, problem->place, problem->message);
 
   PolygonSoup soup;
-  if (!mesh_detail::cgal_read_soup(path, format, &soup))
+  if (!detail::cgal_read_soup(path, format, &soup))
     throw InputError(
         file, "",
         std::string("not a valid ") + format_name(format) + " file (CGAL's reader rejected it)");
@@ -150,7 +150,7 @@ TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report
     const glm::dvec3 n = newell_normal(loop);
     std::vector<std::array<int32_t, 3>> local;
     if (!is_convex(loop, n)) {
-      local = mesh_detail::cgal_triangulate_loop(loop);
+      local = detail::cgal_triangulate_loop(loop);
     }
     if (local.empty())  // convex, or CGAL found nothing: a fan from the first corner
       for (size_t k = 1; k + 1 < m; ++k)
@@ -203,4 +203,4 @@ TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report
   return mesh;
 }
 
-}  // namespace glint
+}  // namespace glint::mesh

@@ -10,7 +10,7 @@
 
 #include "glint/core/input_file.h"
 
-namespace glint::mesh_detail {
+namespace glint::mesh::detail {
 
 namespace {
 
@@ -398,4 +398,4 @@ std::optional<ScanProblem> scan_ply(const std::filesystem::path& path, std::uint
   return std::nullopt;
 }
 
-}  // namespace glint::mesh_detail
+}  // namespace glint::mesh::detail

@@ -15,7 +15,7 @@
 #include <optional>
 #include <string>
 
-namespace glint::mesh_detail {
+namespace glint::mesh::detail {
 
 struct ScanProblem {
   std::string place;    // "header", "vertex 3", "face 7", "" (the whole file)
@@ -28,4 +28,4 @@ std::optional<ScanProblem> scan_off(const std::filesystem::path& path, std::uint
 std::optional<ScanProblem> scan_obj(const std::filesystem::path& path);
 std::optional<ScanProblem> scan_ply(const std::filesystem::path& path, std::uintmax_t file_size);
 
-}  // namespace glint::mesh_detail
+}  // namespace glint::mesh::detail

@@ -10,7 +10,7 @@
 
 #include <glm/vec3.hpp>
 
-namespace glint::mesh_detail {
+namespace glint::mesh::detail {
 
 enum class MeshFormat { kOff, kObj, kPly };
 
@@ -31,4 +31,4 @@ bool cgal_read_soup(const std::filesystem::path& path, MeshFormat format, Polygo
 // triples into the loop, or an empty vector when CGAL finds no triangulation.
 std::vector<std::array<int32_t, 3>> cgal_triangulate_loop(const std::vector<glm::dvec3>& loop);
 
-}  // namespace glint::mesh_detail
+}  // namespace glint::mesh::detail

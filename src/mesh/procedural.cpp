@@ -15,7 +15,7 @@
 
 #include "glint/core/error.h"
 
-namespace glint {
+namespace glint::mesh {
 
 namespace {
 
@@ -584,4 +584,4 @@ ProceduralMesh make_procedural(const SurfaceParams& s) {
   return out;
 }
 
-}  // namespace glint
+}  // namespace glint::mesh

@@ -6,7 +6,7 @@
 
 #include "glint/core/error.h"
 
-namespace glint {
+namespace glint::mesh {
 
 namespace {
 
@@ -52,4 +52,4 @@ std::vector<glm::dvec3> angle_weighted_normals(const TriangleMesh& mesh,
   return normals;
 }
 
-}  // namespace glint
+}  // namespace glint::mesh

@@ -10,7 +10,7 @@
 
 #include "glint/core/atomic_file.h"
 
-namespace glint {
+namespace glint::mesh {
 
 namespace {
 
@@ -103,4 +103,4 @@ void write_ply(const std::filesystem::path& path, const TriangleMesh& mesh,
   });
 }
 
-}  // namespace glint
+}  // namespace glint::mesh

@@ -14,7 +14,7 @@ std::string one_line(std::string s) {
   return s;
 }
 
-bool read(const char* path, glint::Image& image, glint::detail::OiioFileInfo& info,
+bool read(const char* path, glint::image::Image& image, glint::image::detail::OiioFileInfo& info,
           std::string& error) {
   // One thread: the conversion to float is per value, and OpenImageIO's pool is not needed.
   OIIO::attribute("threads", 1);
@@ -67,7 +67,8 @@ bool read(const char* path, glint::Image& image, glint::detail::OiioFileInfo& in
 }  // namespace
 
 extern "C" __attribute__((visibility("default"))) bool glint_oiio_read_v1(
-    const char* path, glint::Image& image, glint::detail::OiioFileInfo& info, std::string& error) {
+    const char* path, glint::image::Image& image, glint::image::detail::OiioFileInfo& info,
+    std::string& error) {
   try {
     return read(path, image, info, error);
   } catch (const std::exception& e) {
@@ -77,4 +78,4 @@ extern "C" __attribute__((visibility("default"))) bool glint_oiio_read_v1(
 }
 
 // The loader checks that the symbol's type matches the header's.
-static_assert(std::is_same_v<decltype(&glint_oiio_read_v1), glint::detail::OiioReadFn>);
+static_assert(std::is_same_v<decltype(&glint_oiio_read_v1), glint::image::detail::OiioReadFn>);

@@ -14,7 +14,7 @@
 #include "glint/raster/fixed_point.h"
 #include "render/frame_stages.h"
 
-namespace glint {
+namespace glint::render {
 
 std::vector<Aov> parse_aovs(const std::vector<std::string>& names) {
   std::vector<Aov> aovs;
@@ -41,9 +41,9 @@ bool wants(const std::vector<Aov>& aovs, Aov aov) {
 
 }  // namespace
 
-AovPasses::AovPasses(const Scene& scene, const PreparedScene& prepared,
-                     const SurfaceUniforms& uniforms, const raster::VertexShader& surface_vs,
-                     const std::vector<Aov>& aovs)
+AovPasses::AovPasses(const scene::Scene& scene, const PreparedScene& prepared,
+                     const shading::SurfaceUniforms& uniforms,
+                     const raster::VertexShader& surface_vs, const std::vector<Aov>& aovs)
     : prepared_(prepared), surface_vs_(surface_vs), aovs_(aovs) {
   if (!wants(aovs, Aov::kMask)) return;   // an RGBA frame allocates nothing here
   mask_ps_.reserve(scene.lights.size());  // no reallocation after: calls point at them
@@ -81,7 +81,7 @@ void AovPasses::append(const raster::DrawCall* highlight, std::vector<raster::Dr
   if (wants(aovs_, Aov::kN)) surface_pass(normal_ps_, kNormalTarget);
   if (wants(aovs_, Aov::kMask)) {
     program.push_back(TileCommand::clear(kMaskTarget, glm::vec4(0)));
-    for (const SpecularMaskPixelShader& ps : mask_ps_) {
+    for (const shading::SpecularMaskPixelShader& ps : mask_ps_) {
       surface_pass(ps, kMaskLightTarget);
       program.push_back(TileCommand::max(kMaskTarget, kMaskLightTarget));
     }
@@ -97,7 +97,7 @@ void AovPasses::append(const raster::DrawCall* highlight, std::vector<raster::Dr
   }
 }
 
-ImageTileSink::ImageTileSink(Image& image, std::vector<int64_t>& first_bad, VectorIsa isa)
+ImageTileSink::ImageTileSink(image::Image& image, std::vector<int64_t>& first_bad, VectorIsa isa)
     : image_(image),
       first_bad_(first_bad),
       tiles_x_((image.width + raster::kTileSize - 1) / raster::kTileSize),
@@ -113,8 +113,8 @@ void ImageTileSink::tile_done(const raster::TileView& t) const {
     const glm::vec4 c = t.uniform->color;
     const float rgba[4] = {c.r, c.g, c.b, c.a};
     for (int32_t y = t.y0; y < t.y1; ++y)
-      fill_pixels(&image_.pixels[(size_t(y) * size_t(image_.width) + size_t(t.x0)) * 4],
-                  size_t(t.x1 - t.x0), rgba, isa_);
+      image::fill_pixels(&image_.pixels[(size_t(y) * size_t(image_.width) + size_t(t.x0)) * 4],
+                         size_t(t.x1 - t.x0), rgba, isa_);
     for (int k = 0; k < 4 && bad < 0; ++k)
       if (!std::isfinite(c[k]))
         bad = int64_t((size_t(t.y0) * size_t(image_.width) + size_t(t.x0)) * 4 + size_t(k));
@@ -124,7 +124,7 @@ void ImageTileSink::tile_done(const raster::TileView& t) const {
   for (int32_t y = t.y0; y < t.y1; ++y) {
     const size_t begin = (size_t(y) * size_t(image_.width) + size_t(t.x0)) * 4;
     const float* row = &t.color[size_t(y - t.y0) * t.stride].x;
-    if (!copy_and_find_nonfinite(row, &image_.pixels[begin], n, isa_) || bad >= 0) continue;
+    if (!image::copy_and_find_nonfinite(row, &image_.pixels[begin], n, isa_) || bad >= 0) continue;
     for (size_t q = 0; q < n; ++q)
       if (!std::isfinite(row[q])) {
         bad = int64_t(begin + q);
@@ -172,8 +172,9 @@ void size_frame_targets(FrameTargets& targets, const std::vector<Aov>& aovs, int
   if (wants(aovs, Aov::kHighlight)) size(targets.coverage);
 }
 
-void resolve_and_pack(const Scene& scene, const std::vector<Aov>& aovs, int width, int height,
-                      FrameTargets& targets, ThreadPool& pool, VectorIsa isa, Image& image) {
+void resolve_and_pack(const scene::Scene& scene, const std::vector<Aov>& aovs, int width,
+                      int height, FrameTargets& targets, ThreadPool& pool, VectorIsa isa,
+                      image::Image& image) {
   const int ss = scene.image.samples;
   const raster::Framebuffer& base = targets.base;
   const bool want_n = wants(aovs, Aov::kN), want_mask = wants(aovs, Aov::kMask);
@@ -192,7 +193,7 @@ void resolve_and_pack(const Scene& scene, const std::vector<Aov>& aovs, int widt
   if (want_z) {
     view_depth.assign(size_t(width) * height, 0.0f);
     const double n = scene.camera.near, f = scene.camera.far;
-    const bool ortho = scene.camera.projection == Projection::kOrthographic;
+    const bool ortho = scene.camera.projection == scene::Projection::kOrthographic;
     for (int y = 0; y < height; ++y)
       for (int x = 0; x < width; ++x) {
         double sum = 0;
@@ -237,8 +238,8 @@ void resolve_and_pack(const Scene& scene, const std::vector<Aov>& aovs, int widt
     const size_t begin = size_t(y0) * width, end = size_t(y1) * width;
     bool any_bad = false;
     if (aovs.empty()) {  // RGBA only: the colour rows are the image rows
-      any_bad = copy_and_find_nonfinite(&color.color[begin].x, &image.pixels[begin * 4],
-                                        (end - begin) * 4, isa);
+      any_bad = image::copy_and_find_nonfinite(&color.color[begin].x, &image.pixels[begin * 4],
+                                               (end - begin) * 4, isa);
     } else {
       for (size_t i = begin; i < end; ++i) {
         float* px = &image.pixels[i * nc];
@@ -267,7 +268,7 @@ void resolve_and_pack(const Scene& scene, const std::vector<Aov>& aovs, int widt
     }
     const float* values = &image.pixels[begin * nc];
     const size_t count = (end - begin) * nc;
-    if (!aovs.empty()) any_bad = copy_and_find_nonfinite(values, nullptr, count, isa);
+    if (!aovs.empty()) any_bad = image::copy_and_find_nonfinite(values, nullptr, count, isa);
     if (any_bad)
       for (size_t q = 0; q < count; ++q)
         if (!std::isfinite(values[q])) {
@@ -278,7 +279,7 @@ void resolve_and_pack(const Scene& scene, const std::vector<Aov>& aovs, int widt
   throw_if_nonfinite(first_bad, image, scene.path);
 }
 
-void throw_if_nonfinite(const std::vector<int64_t>& first_bad, const Image& image,
+void throw_if_nonfinite(const std::vector<int64_t>& first_bad, const image::Image& image,
                         const std::filesystem::path& scene_file) {
   int64_t bad = -1;
   for (int64_t b : first_bad)
@@ -295,4 +296,4 @@ void throw_if_nonfinite(const std::vector<int64_t>& first_bad, const Image& imag
   throw std::runtime_error("internal error: " + where + " is not finite");
 }
 
-}  // namespace glint
+}  // namespace glint::render

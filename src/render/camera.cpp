@@ -5,13 +5,13 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-namespace glint {
+namespace glint::render {
 
-CameraMatrices camera_matrices(const CameraDesc& c, int width, int height) {
+CameraMatrices camera_matrices(const scene::CameraDesc& c, int width, int height) {
   CameraMatrices m;
   const double aspect = double(width) / double(height);
   m.view_from_world = glm::lookAtRH(c.position, c.target, c.up);
-  if (c.projection == Projection::kPerspective) {
+  if (c.projection == scene::Projection::kPerspective) {
     m.clip_from_view = glm::perspectiveRH_ZO(glm::radians(c.fov_y_degrees), aspect, c.near, c.far);
     m.view_point.orthographic = false;
   } else {
@@ -25,7 +25,8 @@ CameraMatrices camera_matrices(const CameraDesc& c, int width, int height) {
   return m;
 }
 
-glm::dmat4 world_from_object(const ObjectTransform& t, const Animation& a, int frame) {
+glm::dmat4 world_from_object(const scene::ObjectTransform& t, const scene::Animation& a,
+                             int frame) {
   glm::dmat4 m = glm::translate(glm::dmat4(1.0), t.translate);
   const double spin = a.degrees_per_frame * frame;
   if (spin != 0.0) m = glm::rotate(m, glm::radians(spin), a.axis);
@@ -33,4 +34,4 @@ glm::dmat4 world_from_object(const ObjectTransform& t, const Animation& a, int f
   return glm::scale(m, glm::dvec3(t.scale));
 }
 
-}  // namespace glint
+}  // namespace glint::render

@@ -17,7 +17,7 @@
 #include "glint/shading/surface_shaders.h"
 #include "render/frame_stages.h"
 
-namespace glint {
+namespace glint::render {
 
 namespace {
 
@@ -31,9 +31,9 @@ struct FrameRenderer::Buffers {
   // The highlight draw (collect_highlight_geometry): #V scratch, its vertex buffer, triangles
   // and per-projector projections.
   std::vector<int32_t> vertex_slot;
-  std::vector<HighlightVertex> highlight_vertices;
+  std::vector<shading::HighlightVertex> highlight_vertices;
   std::vector<std::array<int32_t, 3>> highlight_triangles;
-  std::vector<HighlightProjection> projections;
+  std::vector<shading::HighlightProjection> projections;
   // The frame's draws and the tile program that runs them (raster::Renderer::draw_tiles).
   std::vector<raster::DrawCall> calls;
   std::vector<raster::TileCommand> program;
@@ -42,7 +42,8 @@ struct FrameRenderer::Buffers {
   FrameTargets targets;            // any other frame's samples, AOVs and resolve
 };
 
-FrameRenderer::FrameRenderer(const Scene& scene, const PreparedScene& prepared, ThreadPool& pool)
+FrameRenderer::FrameRenderer(const scene::Scene& scene, const PreparedScene& prepared,
+                             ThreadPool& pool)
     : scene_(scene), prepared_(prepared), pool_(pool), renderer_(pool), buffers_(new Buffers) {}
 
 FrameRenderer::~FrameRenderer() { delete buffers_; }
@@ -50,7 +51,7 @@ FrameRenderer::~FrameRenderer() { delete buffers_; }
 void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
                                     const CameraMatrices& camera) {
   FrameResult& result = result_;
-  const HighlightDesc& desc = *scene_.highlights;
+  const scene::HighlightDesc& desc = *scene_.highlights;
   const HighlightResources& res = *prepared_.highlights;
   const glm::dmat4 object_from_world = glm::inverse(world_from_object);
   const glm::dmat3 object_from_world_dir(object_from_world);
@@ -63,7 +64,7 @@ void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
   input.eye.direction = glm::normalize(object_from_world_dir * camera.view_point.to_eye);
   // The camera's right in object space at this frame (highlight::orient_by_camera), unless
   // the scene named the fallback reference itself.
-  const CameraDesc& c = scene_.camera;
+  const scene::CameraDesc& c = scene_.camera;
   if (!desc.fallback_reference_given)
     input.camera_reference = glm::normalize(
         object_from_world_dir * glm::normalize(glm::cross(c.target - c.position, c.up)));
@@ -72,10 +73,10 @@ void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
   lights.clear();
   for (size_t i = 0; i < scene_.lights.size(); ++i) {
     if (!desc.light_enabled[i]) continue;
-    const Light& l = scene_.lights[i];
+    const shading::Light& l = scene_.lights[i];
     highlight::FrameLight& fl = lights.emplace_back();
     fl.index = int32_t(i);
-    if (l.kind == LightKind::kPoint) {
+    if (l.kind == shading::LightKind::kPoint) {
       fl.light.kind = highlight::LightKind::kPoint;
       fl.light.position = glm::dvec3(object_from_world * glm::dvec4(l.position, 1.0));
     } else {
@@ -94,9 +95,9 @@ void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
   result.triangles_visited += stats.triangles_visited;
 }
 
-bool FrameRenderer::collect_highlight_geometry(const SurfaceUniforms& uniforms) {
-  const HighlightDesc& desc = *scene_.highlights;
-  const TriangleMesh& mesh = prepared_.mesh;
+bool FrameRenderer::collect_highlight_geometry(const shading::SurfaceUniforms& uniforms) {
+  const scene::HighlightDesc& desc = *scene_.highlights;
+  const mesh::TriangleMesh& mesh = prepared_.mesh;
   Buffers& buf = *buffers_;
   // One draw for all projectors (shading/highlight_shaders.h): per projector, in order, the
   // vertices of its kept triangles (each once) and then those triangles.
@@ -129,8 +130,8 @@ bool FrameRenderer::collect_highlight_geometry(const SurfaceUniforms& uniforms) 
   return !buf.highlight_triangles.empty();
 }
 
-raster::DrawCall FrameRenderer::highlight_call(const HighlightVertexShader& vs,
-                                               const HighlightPixelShader& ps,
+raster::DrawCall FrameRenderer::highlight_call(const shading::HighlightVertexShader& vs,
+                                               const shading::HighlightPixelShader& ps,
                                                raster::BlendMode blend) const {
   const Buffers& buf = *buffers_;
   raster::DrawCall call;
@@ -145,14 +146,14 @@ raster::DrawCall FrameRenderer::highlight_call(const HighlightVertexShader& vs,
   return call;
 }
 
-FrameResult render_frame(const Scene& scene, const PreparedScene& prepared,
+FrameResult render_frame(const scene::Scene& scene, const PreparedScene& prepared,
                          const FrameRequest& request, ThreadPool& pool) {
   FrameRenderer renderer(scene, prepared, pool);
   return renderer.render(request);
 }
 
 const FrameResult& FrameRenderer::render(const FrameRequest& request) {
-  const Scene& scene = scene_;
+  const scene::Scene& scene = scene_;
   const PreparedScene& prepared = prepared_;
   Buffers& buf = *buffers_;
   const auto t_frame = Clock::now();
@@ -162,11 +163,11 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
 
   // Frame set-up: camera, object placement, lights (host side, double precision).
   const CameraMatrices camera = camera_matrices(scene.camera, width, height);
-  SurfaceUniforms uniforms;
+  shading::SurfaceUniforms uniforms;
   uniforms.world_from_object = world_from_object(scene.transform, scene.animation, request.frame);
   uniforms.clip_from_world = camera.clip_from_world;
   uniforms.material = scene.material;
-  uniforms.lights = to_shader_lights(scene.lights);
+  uniforms.lights = shading::to_shader_lights(scene.lights);
   uniforms.view = camera.view_point;
   FrameResult& result = result_;
   result.times = {};
@@ -179,7 +180,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   // Specular points and projectors in object space: they need only the geometry.
   if (scene.highlights) find_projectors(uniforms.world_from_object, camera);
   if (!request.draw) {
-    result.image = Image();
+    result.image = image::Image();
     result.times.total = ms_since(t_frame);
     return result;
   }
@@ -188,14 +189,14 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   // pass (one draw for every projector), then the AOVs' passes over the base pass's depth.
   // Each draw has its tile command; every tile runs the program in order.
   const raster::TargetClear base_clear{scene.image.background, 1.0f};
-  SurfaceVertexShader surface_vs(prepared.mesh, uniforms);
-  GouraudVertexShader gouraud_vs(prepared.mesh, uniforms);
-  PhongPixelShader phong_ps(uniforms);
-  CartoonPixelShader cartoon_ps(uniforms);
-  VaryingColorPixelShader gouraud_ps;
-  const bool gouraud = scene.material.model == ShadingModel::kGouraud;
+  shading::SurfaceVertexShader surface_vs(prepared.mesh, uniforms);
+  shading::GouraudVertexShader gouraud_vs(prepared.mesh, uniforms);
+  shading::PhongPixelShader phong_ps(uniforms);
+  shading::CartoonPixelShader cartoon_ps(uniforms);
+  shading::VaryingColorPixelShader gouraud_ps;
+  const bool gouraud = scene.material.model == shading::ShadingModel::kGouraud;
   const raster::PixelShader& base_ps = gouraud ? static_cast<const raster::PixelShader&>(gouraud_ps)
-                                       : scene.material.model == ShadingModel::kCartoon
+                                       : scene.material.model == shading::ShadingModel::kCartoon
                                            ? static_cast<const raster::PixelShader&>(cartoon_ps)
                                            : static_cast<const raster::PixelShader&>(phong_ps);
   raster::DrawCall base_call;
@@ -210,8 +211,8 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   std::vector<raster::TileCommand>& program = buf.program;
   calls.assign(1, base_call);
   program.assign(1, raster::TileCommand::draw(0, kColourTarget));
-  std::optional<HighlightVertexShader> highlight_vs;
-  std::optional<HighlightPixelShader> highlight_ps;
+  std::optional<shading::HighlightVertexShader> highlight_vs;
+  std::optional<shading::HighlightPixelShader> highlight_ps;
   int highlight = -1;  // the highlight draw's index in calls
   if (scene.highlights && collect_highlight_geometry(uniforms)) {
     highlight_vs.emplace(prepared.mesh, buf.highlight_vertices, buf.projections,
@@ -228,7 +229,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   // its colour at one sample per pixel goes from the tiles straight into the image; any
   // other keeps its samples and AOVs in frame-sized targets for the resolve.
   auto t0 = Clock::now();
-  Image& image = result.image;
+  image::Image& image = result.image;
   const bool direct = request.aovs.empty() && ss == 1;
   buf.call_stats.resize(calls.size());
   if (direct) {
@@ -264,4 +265,4 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   return result;
 }
 
-}  // namespace glint
+}  // namespace glint::render

@@ -21,11 +21,11 @@
 #include "glint/scene/scene.h"
 #include "glint/shading/surface_shaders.h"
 
-namespace glint {
+namespace glint::render {
 
 // The settings for light i: the scene-wide ones, its own projector parameters if it has
 // them, and the radius bound the scene chose (scene.h, HighlightDesc::RadiusBound).
-highlight::HighlightSettings light_settings(const HighlightDesc& desc, size_t light,
+highlight::HighlightSettings light_settings(const scene::HighlightDesc& desc, size_t light,
                                             const HighlightResources& res);
 
 enum TileTarget : int32_t {
@@ -55,8 +55,9 @@ struct FrameTargets {
 // drawn.
 class AovPasses {
  public:
-  AovPasses(const Scene& scene, const PreparedScene& prepared, const SurfaceUniforms& uniforms,
-            const raster::VertexShader& surface_vs, const std::vector<Aov>& aovs);
+  AovPasses(const scene::Scene& scene, const PreparedScene& prepared,
+            const shading::SurfaceUniforms& uniforms, const raster::VertexShader& surface_vs,
+            const std::vector<Aov>& aovs);
   void append(const raster::DrawCall* highlight, std::vector<raster::DrawCall>& calls,
               std::vector<raster::TileCommand>& program);
 
@@ -64,8 +65,8 @@ class AovPasses {
   const PreparedScene& prepared_;
   const raster::VertexShader& surface_vs_;
   const std::vector<Aov>& aovs_;
-  NormalAovPixelShader normal_ps_;
-  std::vector<SpecularMaskPixelShader> mask_ps_;  // one per light
+  shading::NormalAovPixelShader normal_ps_;
+  std::vector<shading::SpecularMaskPixelShader> mask_ps_;  // one per light
 };
 
 // An RGBA frame of one sample per pixel: each finished tile's colour rows copied into the
@@ -73,11 +74,11 @@ class AovPasses {
 // so the error names the same pixel on any pool.
 class ImageTileSink : public raster::TileSink {
  public:
-  ImageTileSink(Image& image, std::vector<int64_t>& first_bad, VectorIsa isa);
+  ImageTileSink(image::Image& image, std::vector<int64_t>& first_bad, VectorIsa isa);
   void tile_done(const raster::TileView& t) const override;
 
  private:
-  Image& image_;
+  image::Image& image_;
   std::vector<int64_t>& first_bad_;
   int tiles_x_;
   VectorIsa isa_;  // of the rows' copy and fill (the same bits either way)
@@ -102,8 +103,9 @@ void size_frame_targets(FrameTargets& targets, const std::vector<Aov>& aovs, int
 // The image from the frame targets: box resolve of ss x ss samples (raster::resolve_box), Z
 // as the mean of the samples' view depths, and the channels R, G, B, A then the AOVs' in
 // request order; throws as throw_if_nonfinite does.
-void resolve_and_pack(const Scene& scene, const std::vector<Aov>& aovs, int width, int height,
-                      FrameTargets& targets, ThreadPool& pool, VectorIsa isa, Image& image);
+void resolve_and_pack(const scene::Scene& scene, const std::vector<Aov>& aovs, int width,
+                      int height, FrameTargets& targets, ThreadPool& pool, VectorIsa isa,
+                      image::Image& image);
 
 // Never let a NaN or an infinity reach an output. first_bad: per piece of the image (a tile,
 // a band of rows), the index into image.pixels of its first non-finite value, or -1; the
@@ -111,7 +113,7 @@ void resolve_and_pack(const Scene& scene, const std::vector<Aov>& aovs, int widt
 // finite, so an infinity there is an overflow of float by the scene's own magnitudes
 // (colours, coefficients, intensities, texture values): bad input, named in the scene file
 // (exit 2). A NaN has no such reading and is an internal error.
-void throw_if_nonfinite(const std::vector<int64_t>& first_bad, const Image& image,
+void throw_if_nonfinite(const std::vector<int64_t>& first_bad, const image::Image& image,
                         const std::filesystem::path& scene_file);
 
-}  // namespace glint
+}  // namespace glint::render

@@ -9,9 +9,9 @@
 
 #include "glint/core/error.h"
 
-namespace glint {
+namespace glint::render {
 
-FloatPrecision float_precision(const Scene& scene, const TriangleMesh& mesh) {
+FloatPrecision float_precision(const scene::Scene& scene, const mesh::TriangleMesh& mesh) {
   FloatPrecision f;
   if (mesh.positions.empty()) return f;
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
@@ -34,7 +34,7 @@ FloatPrecision float_precision(const Scene& scene, const TriangleMesh& mesh) {
   return f;
 }
 
-void check_float_precision(const Scene& scene, const TriangleMesh& mesh) {
+void check_float_precision(const scene::Scene& scene, const mesh::TriangleMesh& mesh) {
   const FloatPrecision f = float_precision(scene, mesh);
   if (!(f.relative > kMaxRelativeSpacing)) return;  // NaN reach: the mesh reader's to refuse
   char message[320];
@@ -46,4 +46,4 @@ void check_float_precision(const Scene& scene, const TriangleMesh& mesh) {
   throw InputError(scene.path.string(), "/transform/translate", message);
 }
 
-}  // namespace glint
+}  // namespace glint::render

@@ -17,7 +17,7 @@
 #include "glint/shading/highlight_textures.h"
 #include "render/frame_stages.h"
 
-namespace glint {
+namespace glint::render {
 
 namespace {
 
@@ -27,20 +27,20 @@ using Clock = std::chrono::steady_clock;
 // names one, the camera's right in object space at frame 0. The fallback sets e_max, and the
 // projector's up is e_min = normal x e_max, so on a sphere the highlight's up is the camera's
 // up: a directional texture stands upright where curvature cannot orient it.
-glm::dvec3 default_fallback_reference(const Scene& scene) {
-  const CameraDesc& c = scene.camera;
+glm::dvec3 default_fallback_reference(const scene::Scene& scene) {
+  const scene::CameraDesc& c = scene.camera;
   const glm::dvec3 right = glm::normalize(glm::cross(c.target - c.position, c.up));
   const glm::dmat3 object_from_world =
       glm::inverse(glm::dmat3(world_from_object(scene.transform, scene.animation, 0)));
   return glm::normalize(object_from_world * right);
 }
 
-HighlightResources prepare_highlights(const Scene& scene, const TriangleMesh& mesh,
+HighlightResources prepare_highlights(const scene::Scene& scene, const mesh::TriangleMesh& mesh,
                                       ThreadPool& pool) {
-  const HighlightDesc& desc = *scene.highlights;
+  const scene::HighlightDesc& desc = *scene.highlights;
   HighlightResources h;
   auto t0 = Clock::now();
-  h.adjacency = build_adjacency(mesh);
+  h.adjacency = mesh::build_adjacency(mesh);
   h.adjacency_ms = ms_since(t0);
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
   for (const glm::dvec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
@@ -48,22 +48,24 @@ HighlightResources prepare_highlights(const Scene& scene, const TriangleMesh& me
     h.mesh_radius = std::max(h.mesh_radius, glm::length(p - 0.5 * (lo + hi)));
 
   t0 = Clock::now();
-  CurvatureOptions options = desc.curvature;
+  curvature::CurvatureOptions options = desc.curvature;
   if (!desc.fallback_reference_given)
     options.fallback_reference = default_fallback_reference(scene);
-  h.curvature = compute_curvature(mesh, h.adjacency, options, pool);
+  h.curvature = curvature::compute_curvature(mesh, h.adjacency, options, pool);
   h.curvature_ms = ms_since(t0);
 
   t0 = Clock::now();
   switch (desc.texture.kind) {
-    case HighlightTextureDesc::Kind::kCircle:
-      h.texture = make_builtin_texture(BuiltinTexture::kCircle, desc.texture.size);
+    case scene::HighlightTextureDesc::Kind::kCircle:
+      h.texture =
+          shading::make_builtin_texture(shading::BuiltinTexture::kCircle, desc.texture.size);
       break;
-    case HighlightTextureDesc::Kind::kExclamation:
-      h.texture = make_builtin_texture(BuiltinTexture::kExclamation, desc.texture.size);
+    case scene::HighlightTextureDesc::Kind::kExclamation:
+      h.texture =
+          shading::make_builtin_texture(shading::BuiltinTexture::kExclamation, desc.texture.size);
       break;
-    case HighlightTextureDesc::Kind::kFile:
-      h.texture = load_texture(desc.texture.file);
+    case scene::HighlightTextureDesc::Kind::kFile:
+      h.texture = image::load_texture(desc.texture.file);
       break;
   }
   h.texture_ms = ms_since(t0);
@@ -72,28 +74,28 @@ HighlightResources prepare_highlights(const Scene& scene, const TriangleMesh& me
 
 }  // namespace
 
-highlight::HighlightSettings light_settings(const HighlightDesc& desc, size_t light,
+highlight::HighlightSettings light_settings(const scene::HighlightDesc& desc, size_t light,
                                             const HighlightResources& res) {
   highlight::HighlightSettings s = desc.settings;
   if (desc.light_projector[light]) s.projector = *desc.light_projector[light];
-  if (desc.radius_bound == HighlightDesc::RadiusBound::kMesh)
+  if (desc.radius_bound == scene::HighlightDesc::RadiusBound::kMesh)
     s.projector.radius_bound = res.mesh_radius;
-  if (desc.radius_bound == HighlightDesc::RadiusBound::kBall)
+  if (desc.radius_bound == scene::HighlightDesc::RadiusBound::kBall)
     s.projector.radius_bound = res.curvature.radius_used;
   return s;
 }
 
-PreparedScene prepare_scene(const Scene& scene, ThreadPool& pool) {
+PreparedScene prepare_scene(const scene::Scene& scene, ThreadPool& pool) {
   PreparedScene prepared;
   const auto t0 = Clock::now();
   if (scene.mesh.procedural) {
     try {
-      prepared.mesh = make_procedural(*scene.mesh.procedural).mesh;
+      prepared.mesh = mesh::make_procedural(*scene.mesh.procedural).mesh;
     } catch (const InputError& e) {  // name the scene, not only the surface
       throw InputError(scene.path.string(), "/mesh", e.what());
     }
   } else {
-    prepared.mesh = load_mesh(scene.mesh.file, &prepared.load_report);
+    prepared.mesh = mesh::load_mesh(scene.mesh.file, &prepared.load_report);
   }
   prepared.load_ms = ms_since(t0);
   check_float_precision(scene, prepared.mesh);  // far from the origin: refuse, not garbage
@@ -105,4 +107,4 @@ PreparedScene prepare_scene(const Scene& scene, ThreadPool& pool) {
   return prepared;
 }
 
-}  // namespace glint
+}  // namespace glint::render

@@ -7,7 +7,7 @@
 #include "glint/core/error.h"
 #include "glint/core/input_file.h"
 
-namespace glint {
+namespace glint::scene {
 
 using nlohmann::json;
 
@@ -170,4 +170,4 @@ int edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
-}  // namespace glint
+}  // namespace glint::scene

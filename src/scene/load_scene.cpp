@@ -15,7 +15,7 @@
 #include "glint/scene/json_reader.h"
 #include "glint/scene/scene.h"
 
-namespace glint {
+namespace glint::scene {
 
 namespace {
 
@@ -74,11 +74,11 @@ glm::vec3 rgb(JsonReader& r, const std::string& key, const glm::vec3& fallback) 
   return glm::vec3(c);
 }
 
-void read_light(JsonReader& r, Light& l) {
+void read_light(JsonReader& r, shading::Light& l) {
   l.kind = r.choice("type", "directional", {"directional", "point"}) == "point"
-               ? LightKind::kPoint
-               : LightKind::kDirectional;
-  if (l.kind == LightKind::kDirectional) {
+               ? shading::LightKind::kPoint
+               : shading::LightKind::kDirectional;
+  if (l.kind == shading::LightKind::kDirectional) {
     l.direction = unit(r, "direction", l.direction);
   } else {
     l.position = r.vec3("position", l.position);
@@ -86,11 +86,11 @@ void read_light(JsonReader& r, Light& l) {
   l.color = rgb(r, "color", l.color);
 }
 
-void read_material(JsonReader& r, Material& m) {
+void read_material(JsonReader& r, shading::Material& m) {
   const std::string s = r.choice("shading", "phong", {"phong", "gouraud", "cartoon"});
-  m.model = s == "phong"     ? ShadingModel::kPhong
-            : s == "gouraud" ? ShadingModel::kGouraud
-                             : ShadingModel::kCartoon;
+  m.model = s == "phong"     ? shading::ShadingModel::kPhong
+            : s == "gouraud" ? shading::ShadingModel::kGouraud
+                             : shading::ShadingModel::kCartoon;
   m.albedo = rgb(r, "albedo", m.albedo);
   m.k_a = float(r.number("ka", m.k_a, 0, kHuge));
   m.k_d = float(r.number("kd", m.k_d, 0, kHuge));
@@ -130,13 +130,13 @@ void read_mesh(JsonReader& r, MeshSource& mesh, const std::filesystem::path& sce
     return;
   }
   const std::string kind = r.string("procedural", "");
-  SurfaceKind parsed{};
-  if (!parse_surface_kind(kind, &parsed))
+  mesh::SurfaceKind parsed{};
+  if (!mesh::parse_surface_kind(kind, &parsed))
     r.fail("procedural", "\"" + kind +
                              "\" is not one of \"sphere\", \"icosphere\", \"ellipsoid\", "
                              "\"torus\", \"cylinder\", \"plane\", \"saddle\", \"torus_knot\"");
   // Each kind's own defaults (the knot: the paper's 2,880 faces).
-  SurfaceParams p = default_surface_params(parsed);
+  mesh::SurfaceParams p = mesh::default_surface_params(parsed);
   p.radius = r.number("radius", p.radius, 1e-12, kHuge);
   p.radii = r.vec3("radii", p.radii);
   p.major_radius = r.number("major_radius", p.major_radius, 1e-12, kHuge);
@@ -350,7 +350,7 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& name) {
   r.object("camera", [&](JsonReader& c) { read_camera(c, scene.camera); });
   if (r.has("lights")) {
     r.array_of_objects("lights", [&](JsonReader& c, size_t) {
-      Light l;
+      shading::Light l;
       read_light(c, l);
       scene.lights.push_back(l);
       // Read after the scene-wide section below; keep the raw objects' places for now.
@@ -358,7 +358,7 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& name) {
     });
     if (scene.lights.empty()) r.fail("lights", "an empty list: give at least one light");
   } else {
-    scene.lights.push_back(Light{});
+    scene.lights.push_back(shading::Light{});
   }
   r.object("material", [&](JsonReader& c) { read_material(c, scene.material); });
   if (!r.has("mesh")) throw InputError(name.string(), "/mesh", "missing: a scene needs a mesh");
@@ -396,4 +396,4 @@ Scene load_scene(const std::filesystem::path& path) {
   return parse_scene(read_regular_file(path, kMaxSceneBytes), path);
 }
 
-}  // namespace glint
+}  // namespace glint::scene

@@ -1,8 +1,8 @@
 #include "glint/shading/highlight_shaders.h"
 
-namespace glint {
+namespace glint::shading {
 
-HighlightVertexShader::HighlightVertexShader(const TriangleMesh& mesh,
+HighlightVertexShader::HighlightVertexShader(const mesh::TriangleMesh& mesh,
                                              const std::vector<HighlightVertex>& vertices,
                                              const std::vector<HighlightProjection>& projections,
                                              const glm::dmat4& world_from_object,
@@ -75,4 +75,4 @@ void HighlightPixelShader::shade_pixels(const raster::FragmentBatch& in, glm::ve
   }
 }
 
-}  // namespace glint
+}  // namespace glint::shading

@@ -5,7 +5,7 @@
 
 #include "glint/core/error.h"
 
-namespace glint {
+namespace glint::shading {
 
 namespace {
 
@@ -46,4 +46,4 @@ raster::Texture make_builtin_texture(BuiltinTexture shape, int size) {
   return t;
 }
 
-}  // namespace glint
+}  // namespace glint::shading

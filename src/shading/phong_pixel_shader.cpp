@@ -24,7 +24,7 @@
 #endif
 #endif
 
-namespace glint {
+namespace glint::shading {
 
 using raster::FragmentBatch;
 using raster::kMaxVaryings;
@@ -147,4 +147,4 @@ void PhongPixelShader::shade_pixels(const FragmentBatch& in, glm::vec4* color,
 
 #endif  // GLINT_BASE_PASS_DOUBLE
 
-}  // namespace glint
+}  // namespace glint::shading

@@ -7,7 +7,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
-namespace glint {
+namespace glint::shading {
 
 using raster::FragmentBatch;
 using raster::Interpolation;
@@ -38,7 +38,7 @@ VaryingLayout perspective_varyings(int count) {
 glm::vec3 read3(const float* v) { return glm::vec3(v[0], v[1], v[2]); }
 }  // namespace
 
-SurfaceVertexShader::SurfaceVertexShader(const TriangleMesh& mesh, const SurfaceUniforms& u)
+SurfaceVertexShader::SurfaceVertexShader(const mesh::TriangleMesh& mesh, const SurfaceUniforms& u)
     : mesh_(mesh),
       clip_from_object_(u.clip_from_world * u.world_from_object),
       world_from_object_(u.world_from_object),
@@ -59,7 +59,7 @@ void SurfaceVertexShader::shade_vertices(int32_t begin, int32_t end, glm::vec4* 
   }
 }
 
-GouraudVertexShader::GouraudVertexShader(const TriangleMesh& mesh, const SurfaceUniforms& u)
+GouraudVertexShader::GouraudVertexShader(const mesh::TriangleMesh& mesh, const SurfaceUniforms& u)
     : surface_(mesh, u), uniforms_(u) {}
 
 VaryingLayout GouraudVertexShader::varyings() const { return perspective_varyings(3); }
@@ -117,4 +117,4 @@ void SpecularMaskPixelShader::shade_pixels(const FragmentBatch& in, glm::vec4* c
   }
 }
 
-}  // namespace glint
+}  // namespace glint::shading

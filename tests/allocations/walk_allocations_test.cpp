@@ -38,8 +38,8 @@ namespace {
 // list (a larger list to a smaller projector is fine, the other way round it must grow) would
 // show.
 struct TwoRegions {
-  ProceduralMesh pm = test::ellipsoid({1.0, 1.0, 0.3}, 96, 48);
-  MeshAdjacency adjacency = build_adjacency(pm.mesh);
+  mesh::ProceduralMesh pm = test::ellipsoid({1.0, 1.0, 0.3}, 96, 48);
+  mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
   PrincipalFrames frames = test::frames_from_truth(pm);
   HighlightSettings settings;
   std::vector<SpecularPoint> points;

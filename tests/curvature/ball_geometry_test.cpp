@@ -8,9 +8,9 @@
 namespace glint {
 
 TEST_CASE("exact ball: segment and triangle clipping against known values") {
-  using detail::segment_length_in_ball;
-  using detail::triangle_area_in_ball;
-  using detail::triangle_meets_ball;
+  using curvature::detail::segment_length_in_ball;
+  using curvature::detail::triangle_area_in_ball;
+  using curvature::detail::triangle_meets_ball;
   const glm::dvec3 o(0);
   CHECK(segment_length_in_ball({-2, 0, 0}, {2, 0, 0}, o, 1) == doctest::Approx(2));
   CHECK(segment_length_in_ball({0, 0, 0}, {2, 0, 0}, o, 1) == doctest::Approx(1));

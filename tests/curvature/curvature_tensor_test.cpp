@@ -16,12 +16,13 @@ using test::errors;
 using test::interior;
 using test::surface;
 
-CurvatureField run(const test::Surface& s, CurvatureOptions o = {}, int threads = 1) {
+curvature::CurvatureField run(const test::Surface& s, curvature::CurvatureOptions o = {},
+                              int threads = 1) {
   ThreadPool pool(threads);
-  return compute_curvature(s.p.mesh, s.adj, o, pool);
+  return curvature::compute_curvature(s.p.mesh, s.adj, o, pool);
 }
 
-void check_frames(const CurvatureField& f) {
+void check_frames(const curvature::CurvatureField& f) {
   for (size_t v = 0; v < f.normal.size(); ++v) {
     REQUIRE(std::isfinite(f.kappa_max[v]));
     REQUIRE(std::isfinite(f.kappa_min[v]));
@@ -39,12 +40,12 @@ void check_frames(const CurvatureField& f) {
 }  // namespace
 
 TEST_CASE("sphere: 1/R, umbilic everywhere, fallback directions") {
-  SurfaceParams p;
-  p.kind = SurfaceKind::kIcosphere;
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kIcosphere;
   p.radius = 2.5;
   p.subdivisions = 4;
   const auto s = surface(p);
-  const CurvatureField f = run(s);
+  const curvature::CurvatureField f = run(s);
   check_frames(f);
   CHECK(f.skipped.empty());
   const double rel = 1.0 / p.radius;
@@ -59,9 +60,9 @@ TEST_CASE("sphere: 1/R, umbilic everywhere, fallback directions") {
   CHECK(test::percentile(e, 0.5) < 0.10);
   CHECK(test::percentile(e, 0.95) < 0.12);
   // The exact ball removes the rim bias: 1 % measured.
-  CurvatureOptions exact;
+  curvature::CurvatureOptions exact;
   exact.exact_ball = true;
-  const CurvatureField fx = run(s, exact);
+  const curvature::CurvatureField fx = run(s, exact);
   std::vector<double> ex;
   for (int v = 0; v < s.p.mesh.vertex_count(); ++v)
     ex.push_back(std::abs(0.5 * (fx.kappa_max[v] + fx.kappa_min[v]) - rel) / rel);
@@ -70,12 +71,12 @@ TEST_CASE("sphere: 1/R, umbilic everywhere, fallback directions") {
 }
 
 TEST_CASE("torus and ellipsoid: error bounds at the default radius") {
-  SurfaceParams torus;
-  torus.kind = SurfaceKind::kTorus;
+  mesh::SurfaceParams torus;
+  torus.kind = mesh::SurfaceKind::kTorus;
   torus.resolution_u = 64;
   torus.resolution_v = 32;
   const auto st = surface(torus);
-  const CurvatureField ft = run(st);
+  const curvature::CurvatureField ft = run(st);
   check_frames(ft);
   const auto et = errors(ft, st.p.truth);
   MESSAGE("torus 64x32: kmax med ", et.median_max, " p95 ", et.p95_max, " kmin med ", et.median_min,
@@ -87,13 +88,13 @@ TEST_CASE("torus and ellipsoid: error bounds at the default radius") {
   CHECK(et.median_angle_deg < 2.0);
   CHECK(et.p95_angle_deg < 21.0);
 
-  SurfaceParams ell;
-  ell.kind = SurfaceKind::kEllipsoid;
+  mesh::SurfaceParams ell;
+  ell.kind = mesh::SurfaceKind::kEllipsoid;
   ell.radii = glm::dvec3(1.0, 0.6, 0.8);
   ell.resolution_u = 64;
   ell.resolution_v = 32;
   const auto se = surface(ell);
-  const CurvatureField fe = run(se);
+  const curvature::CurvatureField fe = run(se);
   check_frames(fe);
   const auto ee = errors(fe, se.p.truth);
   MESSAGE("ellipsoid 64x32: kmax med ", ee.median_max, " p95 ", ee.p95_max, " kmin med ",
@@ -107,17 +108,17 @@ TEST_CASE("torus and ellipsoid: error bounds at the default radius") {
 }
 
 TEST_CASE("deterministic: bit-identical for 1, 2 and 3 threads") {
-  SurfaceParams p;
-  p.kind = SurfaceKind::kTorus;
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kTorus;
   p.resolution_u = 48;
   p.resolution_v = 24;
   const auto s = surface(p);
   for (bool exact : {false, true}) {
-    CurvatureOptions o;
+    curvature::CurvatureOptions o;
     o.exact_ball = exact;
-    const CurvatureField a = run(s, o, 1), b = run(s, o, 2), c = run(s, o, 3);
+    const curvature::CurvatureField a = run(s, o, 1), b = run(s, o, 2), c = run(s, o, 3);
     const size_t n = a.normal.size();
-    for (const CurvatureField* x : {&b, &c}) {
+    for (const curvature::CurvatureField* x : {&b, &c}) {
       CHECK(std::memcmp(a.normal.data(), x->normal.data(), n * sizeof(glm::dvec3)) == 0);
       CHECK(std::memcmp(a.e_max.data(), x->e_max.data(), n * sizeof(glm::dvec3)) == 0);
       CHECK(std::memcmp(a.e_min.data(), x->e_min.data(), n * sizeof(glm::dvec3)) == 0);
@@ -130,11 +131,11 @@ TEST_CASE("deterministic: bit-identical for 1, 2 and 3 threads") {
 }
 
 TEST_CASE("bad radius is an InputError") {
-  SurfaceParams p;
-  p.kind = SurfaceKind::kIcosphere;
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kIcosphere;
   p.subdivisions = 1;
   const auto s = surface(p);
-  CurvatureOptions o;
+  curvature::CurvatureOptions o;
   o.radius = -1;
   CHECK_THROWS_AS(run(s, o), InputError);
   o.radius = std::nan("");

@@ -15,13 +15,13 @@
 namespace glint::test {
 
 struct Surface {
-  ProceduralMesh p;
-  MeshAdjacency adj;
+  mesh::ProceduralMesh p;
+  mesh::MeshAdjacency adj;
 };
 
-inline Surface surface(const SurfaceParams& params) {
-  Surface s{make_procedural(params), {}};
-  s.adj = build_adjacency(s.p.mesh);
+inline Surface surface(const mesh::SurfaceParams& params) {
+  Surface s{mesh::make_procedural(params), {}};
+  s.adj = mesh::build_adjacency(s.p.mesh);
   return s;
 }
 
@@ -41,7 +41,8 @@ struct ErrorStats {
 // Errors at vertices whose ball stays away from the boundary (distance > 2 r from it is not
 // known here, so: vertices not skipped whose truth is finite; callers exclude boundaries by
 // `include`). The curvature scale is max over the mesh of max(|kappa_max|, |kappa_min|).
-inline ErrorStats errors(const CurvatureField& f, const std::vector<SurfaceFrame>& truth,
+inline ErrorStats errors(const curvature::CurvatureField& f,
+                         const std::vector<mesh::SurfaceFrame>& truth,
                          const std::vector<bool>& include = {}) {
   double scale = 0;
   for (const auto& t : truth)
@@ -69,7 +70,7 @@ inline ErrorStats errors(const CurvatureField& f, const std::vector<SurfaceFrame
 }
 
 // Vertices farther than `margin` from every boundary vertex (the cylinder, plane, saddle).
-inline std::vector<bool> interior(const TriangleMesh& mesh, const MeshAdjacency& adj,
+inline std::vector<bool> interior(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj,
                                   double margin) {
   std::vector<bool> boundary_vertex(mesh.positions.size(), false);
   for (int32_t t = 0; t < mesh.triangle_count(); ++t)

@@ -12,16 +12,17 @@ namespace glint {
 
 TEST_CASE("jet fitting: sphere 1/R positive, torus kappa_max = 1/r along the tube") {
   ThreadPool pool(1);
-  SurfaceParams p;
-  p.kind = SurfaceKind::kTorus;
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kTorus;
   p.resolution_u = 64;
   p.resolution_v = 32;
   const auto s = test::surface(p);
   for (int degree : {2, 4}) {
-    JetFittingOptions o;
+    curvature::JetFittingOptions o;
     o.degree = degree;
-    o.radius = 3 * mesh_mean_edge_length(s.p.mesh, s.adj);
-    const JetFittingField j = jet_fitting_curvature(s.p.mesh, s.adj, s.p.mesh.normals, o, pool);
+    o.radius = 3 * curvature::mesh_mean_edge_length(s.p.mesh, s.adj);
+    const curvature::JetFittingField j =
+        curvature::jet_fitting_curvature(s.p.mesh, s.adj, s.p.mesh.normals, o, pool);
     CHECK(j.skipped.empty());
     std::vector<double> emax, emin, angle;
     for (int v = 0; v < s.p.mesh.vertex_count(); ++v) {
@@ -41,11 +42,12 @@ TEST_CASE("jet fitting: sphere 1/R positive, torus kappa_max = 1/r along the tub
     CHECK(test::percentile(angle, 0.95) < (degree == 2 ? 0.04 : 0.006));
   }
   // Rings too few for degree 4 (15 points) grow until they are enough.
-  JetFittingOptions rings;
+  curvature::JetFittingOptions rings;
   rings.degree = 4;
   rings.by_radius = false;
   rings.rings = 1;
-  const JetFittingField j = jet_fitting_curvature(s.p.mesh, s.adj, s.p.mesh.normals, rings, pool);
+  const curvature::JetFittingField j =
+      curvature::jet_fitting_curvature(s.p.mesh, s.adj, s.p.mesh.normals, rings, pool);
   CHECK(j.enlarged == s.p.mesh.vertex_count());
   for (int32_t n : j.neighbourhood_size) CHECK(n >= 15);
 }

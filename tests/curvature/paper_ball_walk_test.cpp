@@ -23,11 +23,13 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
 }
 
 // Every output of the two walks, compared as bits.
-void check_identical(const TriangleMesh& m, CurvatureOptions o = {}, int threads = 1) {
-  const MeshAdjacency a = build_adjacency(m);
+void check_identical(const mesh::TriangleMesh& m, curvature::CurvatureOptions o = {},
+                     int threads = 1) {
+  const mesh::MeshAdjacency a = mesh::build_adjacency(m);
   ThreadPool pool(threads);
-  const CurvatureField f = compute_curvature(m, a, o, pool);
-  const CurvatureField g = detail::compute_curvature_general_walk(m, a, o, pool);
+  const curvature::CurvatureField f = curvature::compute_curvature(m, a, o, pool);
+  const curvature::CurvatureField g =
+      curvature::detail::compute_curvature_general_walk(m, a, o, pool);
   CHECK(same_bits(f.normal, g.normal));
   CHECK(same_bits(f.e_max, g.e_max));
   CHECK(same_bits(f.e_min, g.e_min));
@@ -41,8 +43,8 @@ void check_identical(const TriangleMesh& m, CurvatureOptions o = {}, int threads
   CHECK(f.boundary_vertices == g.boundary_vertices);
 }
 
-SurfaceParams params(SurfaceKind kind, int u = 0, int v = 0) {
-  SurfaceParams p = default_surface_params(kind);
+mesh::SurfaceParams params(mesh::SurfaceKind kind, int u = 0, int v = 0) {
+  mesh::SurfaceParams p = mesh::default_surface_params(kind);
   if (u) p.resolution_u = u;
   if (v) p.resolution_v = v;
   return p;
@@ -51,13 +53,14 @@ SurfaceParams params(SurfaceKind kind, int u = 0, int v = 0) {
 }  // namespace
 
 TEST_CASE("paper ball walk: bit-identical to the general walk on closed surfaces") {
-  for (SurfaceKind k : {SurfaceKind::kTorus, SurfaceKind::kEllipsoid, SurfaceKind::kTorusKnot}) {
-    const TriangleMesh m = surface(params(k)).p.mesh;
+  for (mesh::SurfaceKind k :
+       {mesh::SurfaceKind::kTorus, mesh::SurfaceKind::kEllipsoid, mesh::SurfaceKind::kTorusKnot}) {
+    const mesh::TriangleMesh m = surface(params(k)).p.mesh;
     check_identical(m);
-    CurvatureOptions unsigned_angle;
+    curvature::CurvatureOptions unsigned_angle;
     unsigned_angle.unsigned_dihedral = true;
     check_identical(m, unsigned_angle);
-    CurvatureOptions wide;
+    curvature::CurvatureOptions wide;
     wide.default_radius_factor = 5.5;
     check_identical(m, wide, 2);
   }
@@ -65,10 +68,10 @@ TEST_CASE("paper ball walk: bit-identical to the general walk on closed surfaces
 
 TEST_CASE("paper ball walk: bit-identical with boundaries, slivers and isolated vertices") {
   // Open cylinder and saddle: boundary edges on the balls' rims.
-  check_identical(surface(params(SurfaceKind::kCylinder)).p.mesh);
-  check_identical(surface(params(SurfaceKind::kSaddle)).p.mesh);
+  check_identical(surface(params(mesh::SurfaceKind::kCylinder)).p.mesh);
+  check_identical(surface(params(mesh::SurfaceKind::kSaddle)).p.mesh);
   // An icosphere with a zero-area, a collinear and a lone triangle, a duplicate vertex.
-  TriangleMesh m = surface(params(SurfaceKind::kIcosphere)).p.mesh;
+  mesh::TriangleMesh m = surface(params(mesh::SurfaceKind::kIcosphere)).p.mesh;
   m.triangles.push_back({0, 0, 1});
   const int32_t c = m.vertex_count();
   m.positions.push_back(0.5 * (m.positions[0] + m.positions[1]));
@@ -80,7 +83,7 @@ TEST_CASE("paper ball walk: bit-identical with boundaries, slivers and isolated 
   m.normals.clear();  // angle-weighted normals, from the faces
   check_identical(m);
   // A NaN position: its faces are degenerate, their neighbours see a degenerate face across.
-  TriangleMesh n = surface(params(SurfaceKind::kTorus, 32, 16)).p.mesh;
+  mesh::TriangleMesh n = surface(params(mesh::SurfaceKind::kTorus, 32, 16)).p.mesh;
   n.positions[40].y = std::numeric_limits<double>::quiet_NaN();
   check_identical(n);
 }
@@ -88,18 +91,18 @@ TEST_CASE("paper ball walk: bit-identical with boundaries, slivers and isolated 
 TEST_CASE("paper ball walk: bit-identical with inconsistently oriented faces (signs flipped)") {
   // Flipped faces, left as they are: across their edges beta has opposite signs on the two
   // sides, and a ball whose rim cuts such an edge counts it from the face of higher index.
-  TriangleMesh m = surface(params(SurfaceKind::kTorus, 32, 16)).p.mesh;
+  mesh::TriangleMesh m = surface(params(mesh::SurfaceKind::kTorus, 32, 16)).p.mesh;
   for (int32_t t : {7, 100, 101, 333, 600}) std::swap(m.triangles[t][1], m.triangles[t][2]);
-  const MeshAdjacency a = build_adjacency(m);
+  const mesh::MeshAdjacency a = mesh::build_adjacency(m);
   ThreadPool pool(1);
   // 5 faces, 3 edges each, less the edge that the neighbours 100 and 101 still agree on.
-  CHECK(count_inconsistent_edges(m, a) == 13);
-  CHECK(compute_curvature(m, a, {}, pool).inconsistent_edges == 13);
+  CHECK(curvature::count_inconsistent_edges(m, a) == 13);
+  CHECK(curvature::compute_curvature(m, a, {}, pool).inconsistent_edges == 13);
   check_identical(m);
-  CurvatureOptions unsigned_angle;
+  curvature::CurvatureOptions unsigned_angle;
   unsigned_angle.unsigned_dihedral = true;
   check_identical(m, unsigned_angle);
-  TriangleMesh open = surface(params(SurfaceKind::kPlane)).p.mesh;
+  mesh::TriangleMesh open = surface(params(mesh::SurfaceKind::kPlane)).p.mesh;
   for (int32_t t : {3, 40, 41}) std::swap(open.triangles[t][1], open.triangles[t][2]);
   check_identical(open);
 }

@@ -47,7 +47,7 @@ double angle(const glm::dvec3& a, const glm::dvec3& b) {
   return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
-bool finite(const PrincipalFrame& f) {
+bool finite(const curvature::PrincipalFrame& f) {
   const double v[] = {f.normal.x, f.normal.y,  f.normal.z,  f.e_max.x,
                       f.e_max.y,  f.e_max.z,   f.e_min.x,   f.e_min.y,
                       f.e_min.z,  f.kappa_max, f.kappa_min, f.anisotropy_weight};
@@ -60,11 +60,11 @@ int compared = 0;
 
 void check_agree(const std::array<double, 9>& t, const glm::dvec3& vertex_normal,
                  const std::string& what) {
-  FrameOptions direct, iterative;
-  direct.solver = EigenSolver::kDirect;
-  iterative.solver = EigenSolver::kIterative;
-  const PrincipalFrame d = principal_frame(t, vertex_normal, direct);
-  const PrincipalFrame r = principal_frame(t, vertex_normal, iterative);
+  curvature::FrameOptions direct, iterative;
+  direct.solver = curvature::EigenSolver::kDirect;
+  iterative.solver = curvature::EigenSolver::kIterative;
+  const curvature::PrincipalFrame d = curvature::principal_frame(t, vertex_normal, direct);
+  const curvature::PrincipalFrame r = curvature::principal_frame(t, vertex_normal, iterative);
   INFO(what);
   REQUIRE(finite(d));
   REQUIRE(finite(r));

@@ -11,7 +11,7 @@
 #include "support/image_files.h"
 
 namespace fs = std::filesystem;
-using glint::Image;
+using glint::image::Image;
 
 namespace {
 

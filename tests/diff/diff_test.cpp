@@ -11,9 +11,9 @@
 #include "glint/diff/diff_report.h"
 #include "glint/image/write_image.h"
 
-using glint::DiffResult;
-using glint::DiffThresholds;
-using glint::Image;
+using glint::diff::DiffResult;
+using glint::diff::DiffThresholds;
+using glint::image::Image;
 using Verdict = DiffResult::Verdict;
 
 namespace {
@@ -32,7 +32,7 @@ Image reference(std::vector<std::string> channels = {"R", "G", "B"}, int w = 4, 
 }
 
 DiffResult diff(const Image& a, const Image& b, DiffThresholds t = {}) {
-  return glint::diff_images(a, b, t);
+  return glint::diff::diff_images(a, b, t);
 }
 
 }  // namespace
@@ -48,7 +48,7 @@ TEST_CASE("identical images pass with zero error and infinite PSNR") {
   CHECK(r.max_x == -1);
   CHECK(r.pixels == 16);
   CHECK(r.pixels_over_fail == 0);
-  CHECK(glint::exit_code(r.verdict) == 0);
+  CHECK(glint::diff::exit_code(r.verdict) == 0);
 }
 
 TEST_CASE("one pixel off: fails, located by pixel and channel name") {
@@ -210,7 +210,7 @@ TEST_CASE("different size is a mismatch, whatever the thresholds") {
   CHECK(r.verdict == Verdict::kMismatch);
   CHECK(r.reason.find("4x4") != std::string::npos);
   CHECK(r.reason.find("4x5") != std::string::npos);
-  CHECK(glint::exit_code(r.verdict) == 3);
+  CHECK(glint::diff::exit_code(r.verdict) == 3);
   CHECK(r.pixel_error.empty());
 }
 
@@ -270,12 +270,12 @@ TEST_CASE("diff_files: a missing or unreadable file is a file error") {
   const auto dir = std::filesystem::path(GLINT_BINARY_DIR) / "test-scratch" / "diff";
   std::filesystem::create_directories(dir);
   const auto good = dir / "good.exr";
-  glint::write_exr(good, reference());
-  CHECK(glint::diff_files(good, good, {}).verdict == Verdict::kPass);
-  const DiffResult r = glint::diff_files(good, dir / "missing.exr", {});
+  glint::image::write_exr(good, reference());
+  CHECK(glint::diff::diff_files(good, good, {}).verdict == Verdict::kPass);
+  const DiffResult r = glint::diff::diff_files(good, dir / "missing.exr", {});
   CHECK(r.verdict == Verdict::kFileError);
   CHECK(r.reason.find("missing.exr") != std::string::npos);
-  CHECK(glint::exit_code(r.verdict) == 4);
+  CHECK(glint::diff::exit_code(r.verdict) == 4);
 }
 
 TEST_CASE("report: text starts with the verdict, JSON parses and has the figures") {
@@ -284,10 +284,10 @@ TEST_CASE("report: text starts with the verdict, JSON parses and has the figures
   b.at(1, 1, 0) += 0.25f;
   DiffThresholds t;
   const DiffResult r = diff(a, b, t);
-  const std::string text = glint::to_text(r, t);
+  const std::string text = glint::diff::to_text(r, t);
   CHECK(text.rfind("FAIL: 1 pixel (6.25%) over fail 1e-06\n", 0) == 0);
   CHECK(text.find("at (1, 1) channel R") != std::string::npos);
-  const auto j = nlohmann::json::parse(glint::to_json(r, t));
+  const auto j = nlohmann::json::parse(glint::diff::to_json(r, t));
   CHECK(j["verdict"] == "FAIL");
   CHECK(j["exit_code"] == 1);
   CHECK(j["max"]["x"] == 1);
@@ -295,11 +295,11 @@ TEST_CASE("report: text starts with the verdict, JSON parses and has the figures
   CHECK(j["pixels_over"]["fail"] == 1);
   CHECK(j["max_error"].get<double>() == doctest::Approx(0.25).epsilon(1e-6));
   CHECK(j["thresholds"]["hardfail"].is_null());  // inf is not JSON
-  const auto same = nlohmann::json::parse(glint::to_json(diff(a, a, t), t));
+  const auto same = nlohmann::json::parse(glint::diff::to_json(diff(a, a, t), t));
   CHECK(same["psnr"].is_null());
   CHECK(same["verdict"] == "PASS");
 
-  const Image heat = glint::diff_heat_map(r, glint::default_heat_scale(r));
+  const Image heat = glint::diff::diff_heat_map(r, glint::diff::default_heat_scale(r));
   CHECK(heat.width == 4);
   const auto lum = [&](int x, int y) {
     return heat.at(x, y, 0) + heat.at(x, y, 1) + heat.at(x, y, 2);

@@ -43,7 +43,7 @@ int guarded(const char* what, F&& f) {
 
 int mesh(const char* extension, const uint8_t* data, size_t size) {
   const fs::path p = scratch(extension, data, size);
-  return guarded(extension, [&] { load_mesh(p); });
+  return guarded(extension, [&] { mesh::load_mesh(p); });
 }
 
 }  // namespace
@@ -54,13 +54,13 @@ int ply(const uint8_t* data, size_t size) { return mesh(".ply", data, size); }
 
 int scene(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  return guarded("scene", [&] { parse_scene(text, "fuzz.json"); });
+  return guarded("scene", [&] { scene::parse_scene(text, "fuzz.json"); });
 }
 
 int image(const uint8_t* data, size_t size) {
   if (size == 0) return 0;
   const fs::path p = scratch(data[0] % 2 ? ".png" : ".exr", data + 1, size - 1);
-  return guarded("image", [&] { read_image(p); });
+  return guarded("image", [&] { image::read_image(p); });
 }
 
 Target find_target(const std::string& name) {

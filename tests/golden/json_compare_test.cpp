@@ -3,8 +3,8 @@
 
 #include "glint/golden/json_compare.h"
 
-using glint::compare_json;
-using glint::JsonTolerance;
+using glint::golden::compare_json;
+using glint::golden::JsonTolerance;
 using json = nlohmann::json;
 
 namespace {
@@ -137,7 +137,7 @@ TEST_CASE("many differences are all counted, only the first ones listed") {
   for (int i = 0; i < 100; ++i) a.push_back({{"id", i}}), b.push_back({{"id", i + 1}});
   const auto d = compare_json(a, b, tight());
   CHECK(d.difference_count == 100);
-  CHECK(d.differences.size() == size_t(glint::JsonDiff::kMaxListed));
+  CHECK(d.differences.size() == size_t(glint::golden::JsonDiff::kMaxListed));
   CHECK(d.differences[0] == "/0/id: integer differs: golden 0, new 1");
 }
 

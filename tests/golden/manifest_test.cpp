@@ -8,7 +8,7 @@ using namespace glint;
 using json = nlohmann::json;
 
 TEST_CASE("built-in defaults: 1e-6 absolute, no pixel over, any difference warns") {
-  const GoldenTolerances t = GoldenManifest{}.for_scene("anything");
+  const golden::GoldenTolerances t = golden::GoldenManifest{}.for_scene("anything");
   CHECK(t.image.fail == 1e-6);
   CHECK(t.image.failpercent == 0);
   CHECK(t.image.warn == 0);
@@ -16,14 +16,14 @@ TEST_CASE("built-in defaults: 1e-6 absolute, no pixel over, any difference warns
 }
 
 TEST_CASE("a scene entry overrides the default field by field") {
-  const auto m = parse_manifest(json::parse(R"({
+  const auto m = golden::parse_manifest(json::parse(R"({
     "comment": "x",
     "scenes": {"knot": {"image": {"failpercent": 0.5, "hardfail": "inf"},
                         "json": {"fields": {"relative_residual": {"abs": 1e-6}}}}},
     "default": {"image": {"fail": 1e-5}, "json": {"abs": 1e-7, "rel": 1e-8}}
   })"),
-                                "m.json");
-  const GoldenTolerances knot = m.for_scene("knot"), other = m.for_scene("other");
+                                        "m.json");
+  const golden::GoldenTolerances knot = m.for_scene("knot"), other = m.for_scene("other");
   CHECK(knot.image.fail == 1e-5);  // from the default
   CHECK(knot.image.failpercent == 0.5);
   CHECK(std::isinf(knot.image.hardfail));
@@ -32,13 +32,13 @@ TEST_CASE("a scene entry overrides the default field by field") {
   CHECK(other.image.failpercent == 0);
   CHECK(other.json.number.abs == 1e-7);
   CHECK(other.json.fields.empty());
-  CHECK(to_json(knot)["image"]["hardfail"] == "inf");
+  CHECK(golden::to_json(knot)["image"]["hardfail"] == "inf");
 }
 
 TEST_CASE("bad manifests name the place") {
   auto message = [](const char* text) {
     try {
-      parse_manifest(json::parse(text), "m.json");
+      golden::parse_manifest(json::parse(text), "m.json");
     } catch (const InputError& e) {
       return std::string(e.what());
     }
@@ -56,8 +56,8 @@ TEST_CASE("bad manifests name the place") {
 }
 
 TEST_CASE("the committed golden/manifest.json is valid") {
-  const GoldenManifest m =
-      load_manifest(std::filesystem::path(GLINT_SOURCE_DIR) / "golden" / "manifest.json");
+  const golden::GoldenManifest m =
+      golden::load_manifest(std::filesystem::path(GLINT_SOURCE_DIR) / "golden" / "manifest.json");
   CHECK(m.document.contains("default"));
   CHECK(m.for_scene("sphere_phong").image.fail > 0);
 }

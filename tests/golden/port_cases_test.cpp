@@ -28,30 +28,33 @@ namespace {
 const fs::path kSource = GLINT_SOURCE_DIR;
 const fs::path kGolden = kSource / "golden";
 
-GoldenManifest port_manifest() { return load_manifest(kGolden / "port-manifest.json"); }
+golden::GoldenManifest port_manifest() {
+  return golden::load_manifest(kGolden / "port-manifest.json");
+}
 
 // table_knot rendered without its highlights: the base shading under every highlight.
-Image base_shading(const std::string& scene_name) {
-  Scene scene = load_scene(kSource / "scenes" / (scene_name + ".json"));
+image::Image base_shading(const std::string& scene_name) {
+  scene::Scene scene = scene::load_scene(kSource / "scenes" / (scene_name + ".json"));
   scene.highlights.reset();
   ThreadPool pool(2);
-  const PreparedScene prepared = prepare_scene(scene, pool);
-  return render_frame(scene, prepared, FrameRequest{}, pool).image;
+  const render::PreparedScene prepared = render::prepare_scene(scene, pool);
+  return render::render_frame(scene, prepared, render::FrameRequest{}, pool).image;
 }
 
 // The golden's highlight regions: 8-connected components of coverage > 0.
-std::vector<PixelCluster> highlight_regions(const std::string& scene,
-                                            std::vector<int32_t>* labels) {
-  const Image coverage = read_image(kGolden / scene / "highlight.exr");
+std::vector<diff::PixelCluster> highlight_regions(const std::string& scene,
+                                                  std::vector<int32_t>* labels) {
+  const image::Image coverage = image::read_image(kGolden / scene / "highlight.exr");
   std::vector<uint8_t> mask(size_t(coverage.width) * size_t(coverage.height));
   for (int y = 0; y < coverage.height; ++y)
     for (int x = 0; x < coverage.width; ++x)
       mask[size_t(y) * size_t(coverage.width) + size_t(x)] = coverage.at(x, y, 0) > 0;
-  return label_clusters(mask, coverage.width, coverage.height, labels);
+  return diff::label_clusters(mask, coverage.width, coverage.height, labels);
 }
 
 // Copies every channel of `from` into `to` at the pixels of region `id`.
-void replace_region(Image& to, const Image& from, const std::vector<int32_t>& labels, int id) {
+void replace_region(image::Image& to, const image::Image& from, const std::vector<int32_t>& labels,
+                    int id) {
   for (int y = 0; y < to.height; ++y)
     for (int x = 0; x < to.width; ++x)
       if (labels[size_t(y) * size_t(to.width) + size_t(x)] == id)
@@ -60,14 +63,15 @@ void replace_region(Image& to, const Image& from, const std::vector<int32_t>& la
 }
 
 // A candidate folder holding one scene (image and, when given, documents), checked.
-SceneCheck judge(const std::string& case_name, const std::string& scene, const Image& image,
-                 const std::map<std::string, json>& documents = {}) {
+golden::SceneCheck judge(const std::string& case_name, const std::string& scene,
+                         const image::Image& image,
+                         const std::map<std::string, json>& documents = {}) {
   const fs::path dir = fs::path(GLINT_BINARY_DIR) / "test-scratch" / "port-cases" / case_name;
   fs::remove_all(dir);
   fs::create_directories(dir / scene);
-  write_exr(dir / scene / "image.exr", image);
+  image::write_exr(dir / scene / "image.exr", image);
   for (const auto& [name, doc] : documents) std::ofstream(dir / scene / name) << doc.dump(2);
-  return check_candidate(scene, dir, kGolden, port_manifest());
+  return golden::check_candidate(scene, dir, kGolden, port_manifest());
 }
 
 json read_json(const fs::path& path) {
@@ -78,22 +82,22 @@ json read_json(const fs::path& path) {
 }  // namespace
 
 TEST_CASE("port tier: the golden itself passes, with every document") {
-  const Image golden = read_image(kGolden / "table_knot" / "image.exr");
-  const SceneCheck c =
+  const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
+  const golden::SceneCheck c =
       judge("golden", "table_knot", golden,
             {{"projectors.json", read_json(kGolden / "table_knot" / "projectors.json")},
              {"curvature.json", read_json(kGolden / "table_knot" / "curvature.json")}});
-  CHECK(c.status == SceneCheck::Status::kPass);
+  CHECK(c.status == golden::SceneCheck::Status::kPass);
   CHECK(c.structure_checked);
   CHECK(c.not_provided.empty());
   CHECK(c.highlight_pixels > 0);
 }
 
 TEST_CASE("port tier: a lost highlight region fails (213 pixels, and 49)") {
-  const Image golden = read_image(kGolden / "table_knot" / "image.exr");
-  const Image base = base_shading("table_knot");
+  const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
+  const image::Image base = base_shading("table_knot");
   std::vector<int32_t> labels;
-  const std::vector<PixelCluster> regions = highlight_regions("table_knot", &labels);
+  const std::vector<diff::PixelCluster> regions = highlight_regions("table_knot", &labels);
   std::string sizes;
   for (const auto& r : regions) sizes += std::to_string(r.pixels) + " ";
   MESSAGE("table_knot highlight regions (pixels): " << sizes);
@@ -102,51 +106,51 @@ TEST_CASE("port tier: a lost highlight region fails (213 pixels, and 49)") {
     for (size_t i = 0; i < regions.size(); ++i)
       if (regions[i].pixels == size) id = int(i);
     REQUIRE_MESSAGE(id >= 0, "no highlight region of " << size << " pixels in table_knot");
-    Image lost = golden;
+    image::Image lost = golden;
     replace_region(lost, base, labels, id);
     // Without the structure checks, the tier's pixel count alone lets it through.
-    GoldenTolerances plain = port_manifest().for_scene("table_knot");
-    const DiffResult counted = diff_images(golden, lost, plain.image);
-    CHECK(counted.verdict != DiffResult::Verdict::kFail);
-    const SceneCheck c = judge("lost-" + std::to_string(size), "table_knot", lost);
+    golden::GoldenTolerances plain = port_manifest().for_scene("table_knot");
+    const diff::DiffResult counted = diff::diff_images(golden, lost, plain.image);
+    CHECK(counted.verdict != diff::DiffResult::Verdict::kFail);
+    const golden::SceneCheck c = judge("lost-" + std::to_string(size), "table_knot", lost);
     MESSAGE("lost " << size << " px: " << c.message);
-    CHECK(c.status == SceneCheck::Status::kFail);
+    CHECK(c.status == golden::SceneCheck::Status::kFail);
     CHECK(c.clusters.largest.pixels > c.tolerances.structure.max_cluster);
   }
 }
 
 TEST_CASE("port tier: a half-pixel shift fails") {
-  const Image golden = read_image(kGolden / "table_knot" / "image.exr");
-  Image shifted = golden;  // sampled half a pixel to the right: the mean of x and x + 1
+  const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
+  image::Image shifted = golden;  // sampled half a pixel to the right: the mean of x and x + 1
   for (int y = 0; y < golden.height; ++y)
     for (int x = 0; x < golden.width; ++x)
       for (size_t c = 0; c < golden.channels.size(); ++c)
         shifted.at(x, y, int(c)) = 0.5f * (golden.at(x, y, int(c)) +
                                            golden.at(std::min(x + 1, golden.width - 1), y, int(c)));
-  const SceneCheck c = judge("shift", "table_knot", shifted);
+  const golden::SceneCheck c = judge("shift", "table_knot", shifted);
   MESSAGE("half-pixel shift: " << c.message);
-  CHECK(c.status == SceneCheck::Status::kFail);
+  CHECK(c.status == golden::SceneCheck::Status::kFail);
 }
 
 TEST_CASE("port tier: one NaN fails") {
   // glint's EXR writer refuses a NaN (as it should), so this candidate is judged in memory,
   // on the same path check_candidate takes after reading the files.
-  Image nan = read_image(kGolden / "table_knot" / "image.exr");
+  image::Image nan = image::read_image(kGolden / "table_knot" / "image.exr");
   nan.at(nan.width / 2, nan.height / 2, nan.channel_index("G")) =
       std::numeric_limits<float>::quiet_NaN();
-  SceneCheck c;
+  golden::SceneCheck c;
   c.name = "table_knot";
   c.tolerances = port_manifest().for_scene("table_knot");
-  CandidateOutputs candidate;
+  golden::CandidateOutputs candidate;
   candidate.image = &nan;
-  judge_outputs(c, kGolden, candidate, true);
-  CHECK(c.status == SceneCheck::Status::kFail);
+  golden::judge_outputs(c, kGolden, candidate, true);
+  CHECK(c.status == golden::SceneCheck::Status::kFail);
   CHECK(c.message.find("non-finite") != std::string::npos);
 }
 
 TEST_CASE("port tier: 36 scattered silhouette pixels off by 0.3 pass") {
-  const Image golden = read_image(kGolden / "table_knot" / "image.exr");
-  const Image coverage = read_image(kGolden / "table_knot" / "highlight.exr");
+  const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
+  const image::Image coverage = image::read_image(kGolden / "table_knot" / "highlight.exr");
   const int r = golden.channel_index("R");
   const int w = golden.width, h = golden.height;
   // The background is opaque, so an edge is where the colour jumps: a pixel whose R, G or B
@@ -173,32 +177,32 @@ TEST_CASE("port tier: 36 scattered silhouette pixels off by 0.3 pass") {
       if (far) taken.emplace_back(x, y);
     }
   REQUIRE(taken.size() == 36);
-  Image edges = golden;
+  image::Image edges = golden;
   for (const auto& [x, y] : taken) edges.at(x, y, r) += 0.3f;
-  const SceneCheck c = judge("edges", "table_knot", edges);
+  const golden::SceneCheck c = judge("edges", "table_knot", edges);
   MESSAGE("36 edge pixels: " << c.message);
-  CHECK(c.status != SceneCheck::Status::kFail);
+  CHECK(c.status != golden::SceneCheck::Status::kFail);
   CHECK(c.image.pixels_over_fail == 36);
   CHECK(c.clusters.largest.pixels == 1);
 }
 
 TEST_CASE("port tier: a 5e-4 bias on every value passes") {
-  Image bias = read_image(kGolden / "table_knot" / "image.exr");
+  image::Image bias = image::read_image(kGolden / "table_knot" / "image.exr");
   for (float& v : bias.pixels) v += 5e-4f;
-  const SceneCheck c = judge("bias", "table_knot", bias);
-  CHECK(c.status != SceneCheck::Status::kFail);
+  const golden::SceneCheck c = judge("bias", "table_knot", bias);
+  CHECK(c.status != golden::SceneCheck::Status::kFail);
   CHECK(c.image.pixels_over_fail == 0);
 }
 
 TEST_CASE("port tier: a lost projector fails, naming the light and the seed triangle") {
-  const Image golden = read_image(kGolden / "table_knot" / "image.exr");
+  const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
   json projectors = read_json(kGolden / "table_knot" / "projectors.json");
   REQUIRE(projectors["projectors"].size() > 1);
   const int64_t seed = projectors["projectors"][0]["triangle"].get<int64_t>();
   projectors["projectors"].erase(0);
-  const SceneCheck c =
+  const golden::SceneCheck c =
       judge("lost-projector", "table_knot", golden, {{"projectors.json", projectors}});
-  CHECK(c.status == SceneCheck::Status::kFail);
+  CHECK(c.status == golden::SceneCheck::Status::kFail);
   CHECK(c.message.find("light 0:") != std::string::npos);
   CHECK(c.message.find("seed triangles missing [" + std::to_string(seed) + "]") !=
         std::string::npos);
@@ -209,8 +213,8 @@ TEST_CASE("port tier: a scene the candidate lacks is MISSING, not skipped") {
   const fs::path dir = fs::path(GLINT_BINARY_DIR) / "test-scratch" / "port-cases" / "empty";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const SceneCheck c = check_candidate("table_knot", dir, kGolden, port_manifest());
-  CHECK(c.status == SceneCheck::Status::kMissing);
+  const golden::SceneCheck c = golden::check_candidate("table_knot", dir, kGolden, port_manifest());
+  CHECK(c.status == golden::SceneCheck::Status::kMissing);
 }
 
 // The candidate folder of the CLI tests (tests/cli/golden.cmake, a CTest fixture): every
@@ -220,28 +224,28 @@ TEST_CASE("port tier: a scene the candidate lacks is MISSING, not skipped") {
 TEST_CASE("write the port check CLI fixture") {
   const fs::path dir = fs::path(GLINT_BINARY_DIR) / "test-scratch" / "port-cli";
   fs::remove_all(dir);
-  for (const auto& scene : list_golden_scenes(kGolden)) {
+  for (const auto& scene : golden::list_golden_scenes(kGolden)) {
     fs::create_directories(dir / "candidate" / scene.name);
     for (const char* f : {"image.exr", "projectors.json", "curvature.json"})
       if (fs::exists(kGolden / scene.name / f))
         fs::copy_file(kGolden / scene.name / f, dir / "candidate" / scene.name / f);
   }
-  const Image golden = read_image(kGolden / "table_knot" / "image.exr");
+  const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
   std::vector<int32_t> labels;
   const auto regions = highlight_regions("table_knot", &labels);
   int id = -1;
   for (size_t i = 0; i < regions.size(); ++i)
     if (regions[i].pixels == 213) id = int(i);
   REQUIRE(id >= 0);
-  Image lost = golden;
+  image::Image lost = golden;
   replace_region(lost, base_shading("table_knot"), labels, id);
-  write_exr(dir / "candidate" / "table_knot" / "image.exr", lost);
+  image::write_exr(dir / "candidate" / "table_knot" / "image.exr", lost);
 
   json projectors = read_json(kGolden / "table_knot" / "projectors.json");
   auto& kept = projectors["projectors"][0]["triangles"];
   REQUIRE(kept.size() > 2);
   kept.erase(1);
   std::ofstream(dir / "projectors-lost-triangle.json") << projectors.dump(2);
-  write_png(dir / "table_knot.png", golden);
+  image::write_png(dir / "table_knot.png", golden);
   CHECK(fs::exists(dir / "candidate" / "table_knot" / "image.exr"));
 }

@@ -56,7 +56,7 @@ TEST_CASE("keep_one_per_region keeps the best of each overlapping group, in orde
 }
 
 TEST_CASE("orient_by_camera blends a fallback frame towards the camera's right") {
-  TriangleMesh mesh;
+  mesh::TriangleMesh mesh;
   mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   mesh.triangles = {{0, 1, 2}};
   PrincipalFrames frames;
@@ -67,7 +67,7 @@ TEST_CASE("orient_by_camera blends a fallback frame towards the camera's right")
   p.e_max = {0, 1, 0};
   p.e_min = glm::cross(p.normal, p.e_max);
   const glm::dvec3 reference = glm::normalize(glm::dvec3(1, 0.5, 0.3));
-  const glm::dvec3 f = fallback_direction(p.normal, reference);
+  const glm::dvec3 f = curvature::fallback_direction(p.normal, reference);
 
   SpecularPoint q = p;  // no weights: every frame is the curvature's own
   orient_by_camera(mesh, frames, reference, q);
@@ -92,8 +92,8 @@ TEST_CASE("orient_by_camera blends a fallback frame towards the camera's right")
 }
 
 TEST_CASE("frame_projectors: light indices, camera orientation and the region filter") {
-  const ProceduralMesh pm = sphere(1.0, 32, 16);
-  const MeshAdjacency adj = build_adjacency(pm.mesh);
+  const mesh::ProceduralMesh pm = sphere(1.0, 32, 16);
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(pm.mesh);
   PrincipalFrames frames = frames_from_truth(pm);
   ThreadPool pool(2);
   RestrictionWorkspaces ws;
@@ -126,7 +126,8 @@ TEST_CASE("frame_projectors: light indices, camera orientation and the region fi
   frame_projectors(input, pool, ws, &oriented);
   REQUIRE(oriented.size() == 2);
   for (const HighlightProjector& hp : oriented) {
-    CHECK(glm::length(hp.point.e_max - fallback_direction(hp.point.normal, reference)) < 1e-12);
+    CHECK(glm::length(hp.point.e_max - curvature::fallback_direction(hp.point.normal, reference)) <
+          1e-12);
     const HighlightProjector& unturned = plain[size_t(&hp - oriented.data())];
     CHECK(hp.point.position == unturned.point.position);  // only the frame turns
     CHECK(glm::length(hp.point.e_max - unturned.point.e_max) > 1e-3);

@@ -196,8 +196,8 @@ TEST_CASE("parameter validation names the field") {
 }
 
 TEST_CASE("projector set on a sphere, two lights, and its JSON") {
-  const ProceduralMesh pm = sphere(1.0, 32, 16);
-  const MeshAdjacency adj = build_adjacency(pm.mesh);
+  const mesh::ProceduralMesh pm = sphere(1.0, 32, 16);
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(pm.mesh);
   ThreadPool pool(1);
   RestrictionWorkspaces ws;
   std::vector<ObjectLight> lights(2);
@@ -236,12 +236,12 @@ TEST_CASE("projector set on a sphere, two lights, and its JSON") {
 }
 
 TEST_CASE("projector set JSON does not depend on the thread count") {
-  SurfaceParams sp;
-  sp.kind = SurfaceKind::kTorusKnot;
+  mesh::SurfaceParams sp;
+  sp.kind = mesh::SurfaceKind::kTorusKnot;
   sp.resolution_u = 256;
   sp.resolution_v = 32;
-  const ProceduralMesh pm = make_procedural(sp);
-  const MeshAdjacency adj = build_adjacency(pm.mesh);
+  const mesh::ProceduralMesh pm = mesh::make_procedural(sp);
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(pm.mesh);
   std::vector<ObjectLight> lights(2);
   lights[0].direction = {0.3, 0.5, 1};
   lights[1].kind = LightKind::kPoint;

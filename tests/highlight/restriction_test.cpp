@@ -15,7 +15,7 @@ using namespace glint::highlight::test;
 
 namespace {
 
-glm::dvec3 face_normal(const TriangleMesh& m, int32_t t) {
+glm::dvec3 face_normal(const mesh::TriangleMesh& m, int32_t t) {
   const auto& f = m.triangles[t];
   return glm::normalize(
       glm::cross(m.positions[f[1]] - m.positions[f[0]], m.positions[f[2]] - m.positions[f[0]]));
@@ -23,7 +23,7 @@ glm::dvec3 face_normal(const TriangleMesh& m, int32_t t) {
 
 // Accepted = facing and overlapping the box; kept = the accepted triangles connected to the
 // seed through accepted triangles. Computed by relaxation until nothing changes.
-std::vector<int32_t> reference_kept(const TriangleMesh& m, const MeshAdjacency& adj,
+std::vector<int32_t> reference_kept(const mesh::TriangleMesh& m, const mesh::MeshAdjacency& adj,
                                     const Projector& pr, int32_t seed, double facing) {
   const int32_t nf = m.triangle_count();
   std::vector<char> accepted(nf, 0), reached(nf, 0);
@@ -57,7 +57,7 @@ std::vector<int32_t> reference_kept(const TriangleMesh& m, const MeshAdjacency& 
   return out;
 }
 
-int32_t nearest_triangle(const TriangleMesh& m, glm::dvec3 p) {
+int32_t nearest_triangle(const mesh::TriangleMesh& m, glm::dvec3 p) {
   int32_t best = -1;
   double best_d = 1e300;
   for (int32_t t = 0; t < m.triangle_count(); ++t) {
@@ -103,8 +103,8 @@ TEST_CASE("triangle/box overlap: separating axes, not just vertices or bounding 
 }
 
 TEST_CASE("sphere: the kept set is the connected cap the reference finds") {
-  const ProceduralMesh pm = sphere(1.0, 64, 32);
-  const MeshAdjacency adj = build_adjacency(pm.mesh);
+  const mesh::ProceduralMesh pm = sphere(1.0, 64, 32);
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(pm.mesh);
   RestrictionWorkspace ws;
   std::vector<int32_t> kept;
   const glm::dvec3 n = glm::normalize(glm::dvec3(0.3, 0.5, 0.8));
@@ -138,8 +138,8 @@ TEST_CASE("sphere: the kept set is the connected cap the reference finds") {
 
 TEST_CASE("thin two-sided plate: the back sheet is not kept") {
   // A flat ellipsoid, 0.04 thick: the projector's box holds both sheets and the rim.
-  const ProceduralMesh pm = ellipsoid({0.2, 0.02, 0.2}, 48, 24);
-  const MeshAdjacency adj = build_adjacency(pm.mesh);
+  const mesh::ProceduralMesh pm = ellipsoid({0.2, 0.02, 0.2}, 48, 24);
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(pm.mesh);
   RestrictionWorkspace ws;
   std::vector<int32_t> kept;
   const Projector pr = projector_at({0, 0.02, 0}, {0, 1, 0}, 0.5);
@@ -165,14 +165,14 @@ TEST_CASE("thin two-sided plate: the back sheet is not kept") {
 }
 
 TEST_CASE("torus, box holding the whole mesh: exactly the front-facing connected triangles") {
-  SurfaceParams sp;
-  sp.kind = SurfaceKind::kTorus;
+  mesh::SurfaceParams sp;
+  sp.kind = mesh::SurfaceKind::kTorus;
   sp.major_radius = 1.0;
   sp.minor_radius = 0.35;
   sp.resolution_u = 48;
   sp.resolution_v = 24;
-  const ProceduralMesh pm = make_procedural(sp);
-  const MeshAdjacency adj = build_adjacency(pm.mesh);
+  const mesh::ProceduralMesh pm = mesh::make_procedural(sp);
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(pm.mesh);
   RestrictionWorkspace ws;
   std::vector<int32_t> kept;
   const Projector pr = projector_at({1.0, 0.35, 0}, {0, 1, 0}, 5.0);
@@ -186,8 +186,8 @@ TEST_CASE("torus, box holding the whole mesh: exactly the front-facing connected
 }
 
 TEST_CASE("translated projector: the walk reaches a box that misses the seed") {
-  const ProceduralMesh pm = sphere(1.0, 64, 32);
-  const MeshAdjacency adj = build_adjacency(pm.mesh);
+  const mesh::ProceduralMesh pm = sphere(1.0, 64, 32);
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(pm.mesh);
   RestrictionWorkspace ws;
   Projector pr = projector_at({0, 0, 1}, {0, 0, 1}, 0.1);
   pr.centre = pr.point + 0.4 * pr.right;  // far outside the untranslated box
@@ -215,8 +215,8 @@ TEST_CASE("translated projector: the walk reaches a box that misses the seed") {
 }
 
 TEST_CASE("a seed that fails the tests keeps nothing; out-of-range seed too") {
-  const ProceduralMesh pm = sphere(1.0, 16, 8);
-  const MeshAdjacency adj = build_adjacency(pm.mesh);
+  const mesh::ProceduralMesh pm = sphere(1.0, 16, 8);
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(pm.mesh);
   RestrictionWorkspace ws;
   std::vector<int32_t> kept{1, 2, 3};
   const Projector pr = projector_at({0, 0, 1}, {0, 0, 1}, 0.3);
@@ -231,9 +231,9 @@ TEST_CASE("corrugated sheet: the walk does not cross rejected triangles") {
   // y = 0.15 sin(4 pi x): with facing_threshold 0.9 the accepted triangles are strips along
   // the crests and troughs, parted by steep flanks. The box covers the whole sheet; only the
   // crest holding the seed may be kept.
-  ProceduralMesh pm = plane(2.0, 64);
+  mesh::ProceduralMesh pm = plane(2.0, 64);
   for (auto& p : pm.mesh.positions) p.y = 0.15 * std::sin(4 * 3.14159265358979323846 * p.x);
-  const MeshAdjacency adj = build_adjacency(pm.mesh);
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(pm.mesh);
   RestrictionWorkspace ws;
   RestrictionOptions o;
   o.facing_threshold = 0.9;

@@ -38,7 +38,7 @@ struct Error {
   double total = -1, tangential = -1;
 };
 
-Error closed_form_error(const ProceduralMesh& pm, const ObjectLight& l, const ObjectEye& e,
+Error closed_form_error(const mesh::ProceduralMesh& pm, const ObjectLight& l, const ObjectEye& e,
                         const glm::dvec3& expected, const glm::dvec3& expected_normal,
                         SpecularSolve solve, size_t* count) {
   ThreadPool pool(1);
@@ -66,7 +66,7 @@ TEST_CASE("sphere, directional light, orthographic eye: one point at R H") {
   const glm::dvec3 H = glm::normalize(L + V);
   for (int res : {16, 32, 64}) {
     const double R = 1.5;
-    const ProceduralMesh pm = sphere(R, res, res / 2);
+    const mesh::ProceduralMesh pm = sphere(R, res, res / 2);
     for (SpecularSolve solve : {SpecularSolve::kLinear, SpecularSolve::kExact}) {
       size_t count = 0;
       const Error err =
@@ -86,7 +86,7 @@ TEST_CASE("ellipsoid (1, 0.7, 0.5): one point where the normal equals H") {
   const glm::dvec3 H = glm::normalize(L + V);
   const glm::dvec3 expected = ellipsoid_point(radii, H);
   for (int res : {24, 48, 96}) {
-    const ProceduralMesh pm = ellipsoid(radii, res, res / 2);
+    const mesh::ProceduralMesh pm = ellipsoid(radii, res, res / 2);
     for (SpecularSolve solve : {SpecularSolve::kLinear, SpecularSolve::kExact}) {
       size_t count = 0;
       const Error err =
@@ -100,7 +100,7 @@ TEST_CASE("ellipsoid (1, 0.7, 0.5): one point where the normal equals H") {
 }
 
 TEST_CASE("sphere: exactly one point for many light directions (eps and merge)") {
-  const ProceduralMesh pm = sphere(1.0, 32, 16);
+  const mesh::ProceduralMesh pm = sphere(1.0, 32, 16);
   const PrincipalFrames f = frames_from_truth(pm);
   ThreadPool pool(1);
   int bad = 0;
@@ -138,7 +138,7 @@ TEST_CASE("plane, point light, perspective eye: the mirror point, within the mea
   ThreadPool pool(1);
   double previous = 1e9;
   for (int res : {10, 20, 40}) {
-    const ProceduralMesh pm = plane(2.0, res);
+    const mesh::ProceduralMesh pm = plane(2.0, res);
     for (SpecularSolve solve : {SpecularSolve::kLinear, SpecularSolve::kExact}) {
       SpecularPointOptions o;
       o.solve = solve;
@@ -160,7 +160,7 @@ TEST_CASE("plane, point light, perspective eye: the mirror point, within the mea
 }
 
 TEST_CASE("rank-deficient: flat plane under a directional light and an orthographic eye") {
-  const ProceduralMesh pm = plane(2.0, 6);
+  const mesh::ProceduralMesh pm = plane(2.0, 6);
   ThreadPool pool(1);
   SpecularPointStats st;
   SpecularPointOptions o;
@@ -190,8 +190,8 @@ namespace {
 
 // A flat grid (y = 0) whose render normals are H + k (x - x0): the linear model of eq. 6 is
 // then exact and its solution is x0, with zero residual.
-TriangleMesh linear_field_grid(glm::dvec3 x0, const glm::dvec3& H, double k) {
-  TriangleMesh m = plane(2.0, 8).mesh;  // spacing 0.25
+mesh::TriangleMesh linear_field_grid(glm::dvec3 x0, const glm::dvec3& H, double k) {
+  mesh::TriangleMesh m = plane(2.0, 8).mesh;  // spacing 0.25
   for (size_t i = 0; i < m.positions.size(); ++i) m.normals[i] = H + k * (m.positions[i] - x0);
   return m;
 }
@@ -200,7 +200,7 @@ TriangleMesh linear_field_grid(glm::dvec3 x0, const glm::dvec3& H, double k) {
 
 TEST_CASE("solution exactly on a vertex: one point across the triangles sharing it") {
   const glm::dvec3 H(0, 1, 0);
-  TriangleMesh m = linear_field_grid(glm::dvec3(0.25, 0, -0.5), H, 0.5);
+  mesh::TriangleMesh m = linear_field_grid(glm::dvec3(0.25, 0, -0.5), H, 0.5);
   ThreadPool pool(1);
   SpecularPointStats st;
   const auto pts =
@@ -215,7 +215,7 @@ TEST_CASE("solution exactly on a vertex: one point across the triangles sharing 
 TEST_CASE("solution exactly on a shared edge: one point") {
   const glm::dvec3 H(0, 1, 0);
   // Midpoint of the grid edge from (0, 0, 0) to (0.25, 0, 0).
-  TriangleMesh m = linear_field_grid(glm::dvec3(0.125, 0, 0), H, 0.5);
+  mesh::TriangleMesh m = linear_field_grid(glm::dvec3(0.125, 0, 0), H, 0.5);
   ThreadPool pool(1);
   SpecularPointStats st;
   const auto pts =
@@ -229,7 +229,7 @@ TEST_CASE("solution exactly on a shared edge: one point") {
 TEST_CASE("residual test rejects a least-squares solution inside the triangle") {
   // One triangle whose normals point away from H: the least-squares foot point lies inside
   // (barycentrics ~1/3) but explains nothing (relative residual ~1).
-  TriangleMesh m;
+  mesh::TriangleMesh m;
   m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 0, 1}};
   m.triangles = {{0, 2, 1}};
   m.normals = {glm::normalize(glm::dvec3(0.1, -1, 0)), glm::normalize(glm::dvec3(-0.05, -1, 0.09)),
@@ -251,7 +251,7 @@ TEST_CASE("residual test rejects a least-squares solution inside the triangle") 
 }
 
 TEST_CASE("the residual test removes the antipodal minimum on a sphere") {
-  const ProceduralMesh pm = sphere(1.0, 32, 16);
+  const mesh::ProceduralMesh pm = sphere(1.0, 32, 16);
   ThreadPool pool(1);
   SpecularPointStats st;
   const glm::dvec3 L = glm::normalize(glm::dvec3(0.3, 0.4, 1));
@@ -271,7 +271,7 @@ TEST_CASE("exact maximum versus linear solve on coarse meshes") {
   const glm::dvec3 H = glm::normalize(L + V);
   const glm::dvec3 radii(1, 0.7, 0.5);
   for (int which = 0; which < 2; ++which) {
-    const ProceduralMesh pm = which == 0 ? sphere(1.0, 12, 6) : ellipsoid(radii, 12, 6);
+    const mesh::ProceduralMesh pm = which == 0 ? sphere(1.0, 12, 6) : ellipsoid(radii, 12, 6);
     const glm::dvec3 expected = which == 0 ? H : ellipsoid_point(radii, H);
     size_t n_lin = 0, n_exact = 0;
     const Error lin = closed_form_error(pm, directional(L), orthographic(V), expected, H,
@@ -298,7 +298,7 @@ TEST_CASE("exact maximum versus linear solve on coarse meshes") {
 }
 
 TEST_CASE("frame at the point: unit, orthogonal, right-handed, finite; curvature of the sphere") {
-  const ProceduralMesh pm = sphere(2.0, 32, 16);
+  const mesh::ProceduralMesh pm = sphere(2.0, 32, 16);
   ThreadPool pool(1);
   const glm::dvec3 L = glm::normalize(glm::dvec3(-1, 1, 2)), V(0, 0, 1);
   const auto pts = find_specular_points(pm.mesh, frames_from_truth(pm), directional(L),
@@ -317,7 +317,7 @@ TEST_CASE("frame at the point: unit, orthogonal, right-handed, finite; curvature
 }
 
 TEST_CASE("line-field directions: opposite signs at the vertices do not cancel") {
-  ProceduralMesh pm = ellipsoid({1, 0.7, 0.5}, 48, 24);
+  mesh::ProceduralMesh pm = ellipsoid({1, 0.7, 0.5}, 48, 24);
   PrincipalFrames f = frames_from_truth(pm);
   for (size_t i = 0; i < f.e_max.size(); i += 2) {  // flip every other vertex's directions
     f.e_max[i] = -f.e_max[i];
@@ -334,7 +334,7 @@ TEST_CASE("line-field directions: opposite signs at the vertices do not cancel")
 }
 
 TEST_CASE("facing: every point faces both the eye and the light, even with grazing light") {
-  const ProceduralMesh pm = sphere(1.0, 32, 16);
+  const mesh::ProceduralMesh pm = sphere(1.0, 32, 16);
   ThreadPool pool(1);
   SpecularPointOptions o;
   o.max_relative_residual = 1.0;  // let the minima through: the facing test must stop them
@@ -355,7 +355,7 @@ TEST_CASE("facing: every point faces both the eye and the light, even with grazi
 }
 
 TEST_CASE("result does not depend on the thread count") {
-  const ProceduralMesh pm = ellipsoid({1, 0.7, 0.5}, 96, 48);
+  const mesh::ProceduralMesh pm = ellipsoid({1, 0.7, 0.5}, 96, 48);
   const glm::dvec3 L = glm::normalize(glm::dvec3(0.4, 0.8, 0.5));
   ObjectEye e;
   e.position = {0.5, 0.5, 3};
@@ -379,21 +379,21 @@ TEST_CASE("the residual bound skips solves without changing a single point") {
   // Surfaces with one, several and ridge-like maxima; directional and point lights;
   // orthographic and perspective eyes; ridges on and off. With the bound the points must be
   // bit-identical to the full solve's, and most triangles must be culled.
-  SurfaceParams torus_params;
-  torus_params.kind = SurfaceKind::kTorus;
-  SurfaceParams knot_params;
-  knot_params.kind = SurfaceKind::kTorusKnot;
-  SurfaceParams cylinder_params;
-  cylinder_params.kind = SurfaceKind::kCylinder;
-  const ProceduralMesh meshes[] = {sphere(1.0, 12, 6),
-                                   sphere(1.0, 32, 16),
-                                   ellipsoid({1, 0.7, 0.5}, 48, 24),
-                                   make_procedural(torus_params),
-                                   make_procedural(knot_params),
-                                   make_procedural(cylinder_params)};
+  mesh::SurfaceParams torus_params;
+  torus_params.kind = mesh::SurfaceKind::kTorus;
+  mesh::SurfaceParams knot_params;
+  knot_params.kind = mesh::SurfaceKind::kTorusKnot;
+  mesh::SurfaceParams cylinder_params;
+  cylinder_params.kind = mesh::SurfaceKind::kCylinder;
+  const mesh::ProceduralMesh meshes[] = {sphere(1.0, 12, 6),
+                                         sphere(1.0, 32, 16),
+                                         ellipsoid({1, 0.7, 0.5}, 48, 24),
+                                         mesh::make_procedural(torus_params),
+                                         mesh::make_procedural(knot_params),
+                                         mesh::make_procedural(cylinder_params)};
   ThreadPool pool(2);
   int64_t triangles = 0, culled = 0, points = 0;
-  for (const ProceduralMesh& pm : meshes) {
+  for (const mesh::ProceduralMesh& pm : meshes) {
     for (int config = 0; config < 24; ++config) {
       const glm::dvec3 dir =
           glm::normalize(glm::dvec3(std::cos(1.3 * config), 0.6 - 0.2 * config, 1.0));
@@ -446,11 +446,11 @@ TEST_CASE("the residual bound skips solves without changing a single point") {
 
 TEST_CASE("cylinder (a ridge of maxima): rank-deficient everywhere, no point, no NaN") {
   // Documented limitation (docs/highlights.md): a change here must update the docs.
-  SurfaceParams sp;
-  sp.kind = SurfaceKind::kCylinder;
+  mesh::SurfaceParams sp;
+  sp.kind = mesh::SurfaceKind::kCylinder;
   sp.resolution_u = 48;
   sp.resolution_v = 24;
-  const ProceduralMesh pm = make_procedural(sp);
+  const mesh::ProceduralMesh pm = mesh::make_procedural(sp);
   ThreadPool pool(1);
   SpecularPointStats st;
   SpecularPointOptions o;
@@ -463,11 +463,11 @@ TEST_CASE("cylinder (a ridge of maxima): rank-deficient everywhere, no point, no
 }
 
 TEST_CASE("cylinder with ridges on: one point on the ridge, mid-way along it") {
-  SurfaceParams sp;
-  sp.kind = SurfaceKind::kCylinder;
+  mesh::SurfaceParams sp;
+  sp.kind = mesh::SurfaceKind::kCylinder;
   sp.resolution_u = 48;
   sp.resolution_v = 24;
-  const ProceduralMesh pm = make_procedural(sp);
+  const mesh::ProceduralMesh pm = mesh::make_procedural(sp);
   ThreadPool pool(1);
   SpecularPointOptions o;
   o.ridges = true;
@@ -491,7 +491,7 @@ TEST_CASE("cylinder with ridges on: one point on the ridge, mid-way along it") {
 }
 
 TEST_CASE("bad input throws InputError") {
-  ProceduralMesh pm = sphere(1.0, 8, 4);
+  mesh::ProceduralMesh pm = sphere(1.0, 8, 4);
   ThreadPool pool(1);
   PrincipalFrames f = frames_from_truth(pm);
   f.kappa_max.pop_back();

@@ -12,9 +12,9 @@
 
 namespace glint::highlight::test {
 
-inline PrincipalFrames frames_from_truth(const ProceduralMesh& pm) {
+inline PrincipalFrames frames_from_truth(const mesh::ProceduralMesh& pm) {
   PrincipalFrames f;
-  for (const SurfaceFrame& s : pm.truth) {
+  for (const mesh::SurfaceFrame& s : pm.truth) {
     f.normal.push_back(s.normal);
     f.e_max.push_back(s.e_max);
     f.e_min.push_back(s.e_min);
@@ -25,7 +25,7 @@ inline PrincipalFrames frames_from_truth(const ProceduralMesh& pm) {
 }
 
 // Frames of a flat surface with normal n everywhere (kappa = 0).
-inline PrincipalFrames flat_frames(const TriangleMesh& mesh, glm::dvec3 n) {
+inline PrincipalFrames flat_frames(const mesh::TriangleMesh& mesh, glm::dvec3 n) {
   PrincipalFrames f;
   n = glm::normalize(n);
   const glm::dvec3 a = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
@@ -43,9 +43,9 @@ inline PrincipalFrames flat_frames(const TriangleMesh& mesh, glm::dvec3 n) {
 // frame_projectors for `lights` (indices 0, 1, ...), all with the same settings, no camera
 // orientation and no region filter.
 inline std::vector<HighlightProjector> all_projectors(
-    const TriangleMesh& mesh, const MeshAdjacency& adjacency, const PrincipalFrames& frames,
-    const std::vector<ObjectLight>& lights, const ObjectEye& eye, const HighlightSettings& settings,
-    ThreadPool& pool, RestrictionWorkspaces& workspaces) {
+    const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency,
+    const PrincipalFrames& frames, const std::vector<ObjectLight>& lights, const ObjectEye& eye,
+    const HighlightSettings& settings, ThreadPool& pool, RestrictionWorkspaces& workspaces) {
   std::vector<FrameLight> frame_lights;
   for (size_t i = 0; i < lights.size(); ++i)
     frame_lights.push_back({int32_t(i), lights[i], settings});
@@ -60,7 +60,7 @@ inline std::vector<HighlightProjector> all_projectors(
   return out;
 }
 
-inline double mean_edge(const TriangleMesh& m) {
+inline double mean_edge(const mesh::TriangleMesh& m) {
   double sum = 0;
   for (const auto& t : m.triangles)
     for (int k = 0; k < 3; ++k)
@@ -68,31 +68,31 @@ inline double mean_edge(const TriangleMesh& m) {
   return sum / (3.0 * m.triangle_count());
 }
 
-inline ProceduralMesh sphere(double radius, int u, int v) {
-  SurfaceParams p;
-  p.kind = SurfaceKind::kSphereUV;
+inline mesh::ProceduralMesh sphere(double radius, int u, int v) {
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kSphereUV;
   p.radius = radius;
   p.resolution_u = u;
   p.resolution_v = v;
-  return make_procedural(p);
+  return mesh::make_procedural(p);
 }
 
-inline ProceduralMesh ellipsoid(glm::dvec3 radii, int u, int v) {
-  SurfaceParams p;
-  p.kind = SurfaceKind::kEllipsoid;
+inline mesh::ProceduralMesh ellipsoid(glm::dvec3 radii, int u, int v) {
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kEllipsoid;
   p.radii = radii;
   p.resolution_u = u;
   p.resolution_v = v;
-  return make_procedural(p);
+  return mesh::make_procedural(p);
 }
 
-inline ProceduralMesh plane(double size, int res) {
-  SurfaceParams p;
-  p.kind = SurfaceKind::kPlane;
+inline mesh::ProceduralMesh plane(double size, int res) {
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kPlane;
   p.size = size;
   p.resolution_u = res;
   p.resolution_v = res;
-  return make_procedural(p);
+  return mesh::make_procedural(p);
 }
 
 inline bool finite3(const glm::dvec3& v) {

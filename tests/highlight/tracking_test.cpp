@@ -44,8 +44,8 @@ TEST_CASE("tracking: continued, appeared, vanished, split, merged") {
 }
 
 TEST_CASE("tracking a highlight over a turning light on a sphere, with frame alignment") {
-  const ProceduralMesh pm = sphere(1.0, 32, 16);
-  const MeshAdjacency adj = build_adjacency(pm.mesh);
+  const mesh::ProceduralMesh pm = sphere(1.0, 32, 16);
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(pm.mesh);
   ThreadPool pool(1);
   RestrictionWorkspaces ws;
   ObjectEye eye;

@@ -23,9 +23,9 @@
 #include "support/image_files.h"
 
 namespace fs = std::filesystem;
-using glint::Image;
 using glint::InputError;
-using glint::detail::ReadResult;
+using glint::image::Image;
+using glint::image::detail::ReadResult;
 
 namespace {
 
@@ -53,9 +53,9 @@ uint32_t bits(float f) {
 // `path` read by glint's own reader and by the OpenImageIO module: the same image, bit for bit.
 void check_same_as_oiio(const fs::path& path) {
   INFO(path.string());
-  const ReadResult own = glint::detail::read_any(path);
+  const ReadResult own = glint::image::detail::read_any(path);
   const ReadResult oiio =
-      glint::detail::read_with_oiio(path, glint::detail::inspect_image_file(path));
+      glint::image::detail::read_with_oiio(path, glint::image::detail::inspect_image_file(path));
   REQUIRE(own.image.width == oiio.image.width);
   REQUIRE(own.image.height == oiio.image.height);
   REQUIRE(own.image.channels == oiio.image.channels);  // names and order
@@ -150,7 +150,7 @@ TEST_CASE("PNG variants read as OpenImageIO reads them") {
   }
   // glint's own PNGs, too.
   const fs::path own = scratch("written.png");
-  glint::write_png(own, sample_image(6, 4, {"R", "G", "B", "A"}));
+  glint::image::write_png(own, sample_image(6, 4, {"R", "G", "B", "A"}));
   check_same_as_oiio(own);
 }
 
@@ -168,7 +168,7 @@ TEST_CASE("EXR variants read as OpenImageIO reads them: channel order, half, til
   check_same_as_oiio(scratch("tiled-rle.exr"));
   write_raw_exr(scratch("none.exr"), sample_image(3, 2, {"Y"}), Imf::NO_COMPRESSION);
   check_same_as_oiio(scratch("none.exr"));
-  glint::write_exr(scratch("written.exr"), aov);
+  glint::image::write_exr(scratch("written.exr"), aov);
   check_same_as_oiio(scratch("written.exr"));
 }
 
@@ -176,7 +176,7 @@ TEST_CASE("PNG: 16-bit, palette and grey+alpha are read, with OpenImageIO's name
   glint::test::RawPng p = raw_png(2, 1, PNG_COLOR_TYPE_GRAY_ALPHA, 16, 2);
   p.codes = {65535, 32768, 1, 0};
   glint::test::write_raw_png(scratch("ga16.png"), p);
-  Image img = glint::read_image(scratch("ga16.png"));
+  Image img = glint::image::read_image(scratch("ga16.png"));
   CHECK(img.channels == std::vector<std::string>{"Y", "A"});
   CHECK(img.at(0, 0, 0) == 1.0f);
   CHECK(img.at(0, 0, 1) == 32768.0f * (1.0f / 65535.0f));
@@ -187,7 +187,7 @@ TEST_CASE("PNG: 16-bit, palette and grey+alpha are read, with OpenImageIO's name
   pal.palette_alpha = {128};  // entry 0 half transparent, entry 1 opaque
   pal.codes = {0, 1};
   glint::test::write_raw_png(scratch("pal.png"), pal);
-  img = glint::read_image(scratch("pal.png"));
+  img = glint::image::read_image(scratch("pal.png"));
   CHECK(img.channels == std::vector<std::string>{"R", "G", "B", "A"});
   CHECK(img.at(0, 0, 2) == 51.0f * (1.0f / 255.0f));
   CHECK(img.at(0, 0, 3) == 128.0f * (1.0f / 255.0f));
@@ -200,7 +200,7 @@ TEST_CASE("EXR: half channels and tiles are read exactly") {
   glint::test::write_raw_exr(scratch("half.exr"), img, Imf::ZIP_COMPRESSION, Imf::HALF);
   glint::test::write_raw_exr(scratch("tiled.exr"), img, Imf::ZIP_COMPRESSION, Imf::FLOAT, 2);
   for (const char* name : {"half.exr", "tiled.exr"}) {
-    const Image back = glint::read_image(scratch(name));
+    const Image back = glint::image::read_image(scratch(name));
     REQUIRE(back.width == 5);
     REQUIRE(back.channels == img.channels);
     CHECK(back.pixels == img.pixels);  // quarters are exact in half
@@ -226,35 +226,35 @@ TEST_CASE("EXR: multi-part files are refused with the reason") {
       part.writePixels(2);
     }
   }
-  CHECK_THROWS_WITH_AS(glint::read_image(p),
+  CHECK_THROWS_WITH_AS(glint::image::read_image(p),
                        doctest::Contains("two-parts.exr: multi-part OpenEXR (2 parts)"),
                        InputError);
 }
 
 TEST_CASE("Corrupt and truncated EXR and PNG files are InputErrors naming the file") {
   // A valid file cut in half, and one with its signature but garbage after it.
-  glint::write_exr(scratch("whole.exr"), sample_image(64, 64, {"R", "G", "B"}));
+  glint::image::write_exr(scratch("whole.exr"), sample_image(64, 64, {"R", "G", "B"}));
   const std::string exr = read_bytes(scratch("whole.exr"));
   write_bytes(scratch("cut.exr"), exr.substr(0, exr.size() / 2));
-  CHECK_THROWS_WITH_AS(glint::read_image(scratch("cut.exr")),
+  CHECK_THROWS_WITH_AS(glint::image::read_image(scratch("cut.exr")),
                        doctest::Contains("cut.exr: corrupt OpenEXR"), InputError);
   write_bytes(scratch("garbage.exr"), std::string("\x76\x2f\x31\x01", 4) + std::string(200, 'x'));
-  CHECK_THROWS_WITH_AS(glint::read_image(scratch("garbage.exr")),
+  CHECK_THROWS_WITH_AS(glint::image::read_image(scratch("garbage.exr")),
                        doctest::Contains("garbage.exr: corrupt OpenEXR"), InputError);
 
-  glint::write_png(scratch("whole.png"), sample_image(64, 64, {"R", "G", "B"}));
+  glint::image::write_png(scratch("whole.png"), sample_image(64, 64, {"R", "G", "B"}));
   const std::string png = read_bytes(scratch("whole.png"));
   write_bytes(scratch("cut.png"), png.substr(0, png.size() / 2));
-  CHECK_THROWS_WITH_AS(glint::read_image(scratch("cut.png")),
+  CHECK_THROWS_WITH_AS(glint::image::read_image(scratch("cut.png")),
                        doctest::Contains("cut.png: corrupt PNG"), InputError);
   std::string bad_crc = png;
   bad_crc[29] ^= 0x55;  // IHDR's CRC
   write_bytes(scratch("crc.png"), bad_crc);
-  CHECK_THROWS_WITH_AS(glint::read_image(scratch("crc.png")),
+  CHECK_THROWS_WITH_AS(glint::image::read_image(scratch("crc.png")),
                        doctest::Contains("crc.png: corrupt PNG"), InputError);
   // A name that promises PNG on content that is not: refused without OpenImageIO.
   write_bytes(scratch("text.png"), "just text");
-  CHECK_THROWS_WITH_AS(glint::read_image(scratch("text.png")),
+  CHECK_THROWS_WITH_AS(glint::image::read_image(scratch("text.png")),
                        doctest::Contains("text.png: not a PNG file"), InputError);
 }
 
@@ -263,32 +263,32 @@ TEST_CASE("Declared sizes are checked before allocating: budget and file size") 
   write_bytes(huge, tiny_png_claiming(20000, 20000));
   CHECK(fs::file_size(huge) == 69);
   const auto t0 = std::chrono::steady_clock::now();
-  CHECK_THROWS_WITH_AS(glint::read_image(huge),
+  CHECK_THROWS_WITH_AS(glint::image::read_image(huge),
                        doctest::Contains("claims-20000.png: PNG declares 20000x20000 pixels of 3 "
                                          "channels, over glint's image memory budget"),
                        InputError);
   // Within the budget, but no 69-byte file can hold 8000 x 8000 pixels.
   const fs::path big = scratch("claims-8000.png");
   write_bytes(big, tiny_png_claiming(8000, 8000));
-  CHECK_THROWS_WITH_AS(glint::read_image(big),
+  CHECK_THROWS_WITH_AS(glint::image::read_image(big),
                        doctest::Contains("but the file holds only 69 bytes: truncated or corrupt"),
                        InputError);
   CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(1));
 }
 
 TEST_CASE("Non-regular files are refused without being opened") {
-  CHECK_THROWS_WITH_AS(glint::read_image("/dev/zero"),
+  CHECK_THROWS_WITH_AS(glint::image::read_image("/dev/zero"),
                        doctest::Contains("/dev/zero: not a regular file (a character device)"),
                        InputError);
   const fs::path fifo = scratch("fifo.png");
   fs::remove(fifo);
   REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
-  CHECK_THROWS_WITH_AS(glint::load_texture(fifo),
+  CHECK_THROWS_WITH_AS(glint::image::load_texture(fifo),
                        doctest::Contains("fifo.png: not a regular file (a FIFO)"), InputError);
   fs::remove(fifo);
   write_bytes(scratch("empty.exr"), "");
-  CHECK_THROWS_WITH_AS(glint::read_image(scratch("empty.exr")), doctest::Contains("empty file"),
-                       InputError);
+  CHECK_THROWS_WITH_AS(glint::image::read_image(scratch("empty.exr")),
+                       doctest::Contains("empty file"), InputError);
 }
 
 TEST_CASE("Other formats need the OpenImageIO module: missing or broken, a one-line error") {
@@ -298,16 +298,16 @@ TEST_CASE("Other formats need the OpenImageIO module: missing or broken, a one-l
   const std::string saved = before ? before : "";
   setenv("GLINT_OIIO_MODULE", scratch("no-such-module.so").c_str(), 1);
   CHECK_THROWS_WITH_AS(
-      glint::load_texture(tiff),
+      glint::image::load_texture(tiff),
       doctest::Contains("texture.tif: reading a TIFF file needs glint's OpenImageIO module, "
                         "which is not installed"),
       InputError);
-  CHECK_THROWS_WITH_AS(glint::read_image(tiff), doctest::Contains("Debian's libopenimageio2.4"),
-                       InputError);
+  CHECK_THROWS_WITH_AS(glint::image::read_image(tiff),
+                       doctest::Contains("Debian's libopenimageio2.4"), InputError);
   write_bytes(scratch("not-a-module.so"), "not a shared library");
   setenv("GLINT_OIIO_MODULE", scratch("not-a-module.so").c_str(), 1);
   CHECK_THROWS_WITH_AS(
-      glint::read_image(tiff),
+      glint::image::read_image(tiff),
       doctest::Contains(
           ("module, which did not load (" + scratch("not-a-module.so").string()).c_str()),
       InputError);
@@ -316,7 +316,7 @@ TEST_CASE("Other formats need the OpenImageIO module: missing or broken, a one-l
   else
     unsetenv("GLINT_OIIO_MODULE");
   try {
-    glint::read_image(tiff);
+    glint::image::read_image(tiff);
     FAIL("a TIFF of zeros read");
   } catch (const InputError& e) {
     const std::string what = e.what();

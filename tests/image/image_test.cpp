@@ -18,7 +18,7 @@
 #include "support/image_files.h"
 
 namespace fs = std::filesystem;
-using glint::Image;
+using glint::image::Image;
 
 namespace {
 
@@ -72,8 +72,8 @@ TEST_CASE("EXR round trip is bit-exact float32 and keeps channel names") {
   img.at(0, 0, 0) = std::numeric_limits<float>::denorm_min();  // a value half would lose
   img.at(1, 0, 0) = 65520.0f * 4;                              // beyond half's range
   const fs::path p = scratch("roundtrip.exr");
-  glint::write_exr(p, img);
-  const Image back = glint::read_image(p);
+  glint::image::write_exr(p, img);
+  const Image back = glint::image::read_image(p);
   REQUIRE(back.width == 5);
   REQUIRE(back.height == 3);
   REQUIRE(back.channel_count() == img.channel_count());
@@ -96,24 +96,25 @@ TEST_CASE("EXR: row 0 is the top row") {
   Image img(1, 2, {"Y"});
   img.at(0, 0, 0) = 1.0f;
   const fs::path p = scratch("rows.exr");
-  glint::write_exr(p, img);
+  glint::image::write_exr(p, img);
   const std::vector<float> y = glint::test::exr_channel(p, "Y");
   REQUIRE(y.size() == 2);
   CHECK(y[0] == 1.0f);  // the file's first scanline
 }
 
 TEST_CASE("sRGB encoding of known linear values") {
-  CHECK(glint::srgb8_from_linear(0.0f) == 0);
-  CHECK(glint::srgb8_from_linear(-1.0f) == 0);
+  CHECK(glint::image::srgb8_from_linear(0.0f) == 0);
+  CHECK(glint::image::srgb8_from_linear(-1.0f) == 0);
   // At the break 12.92 * 0.0031308 = 0.04045 -> 10.31 -> 10.
-  CHECK(glint::srgb8_from_linear(0.0031308f) == 10);
-  CHECK(glint::srgb_encode(0.0031308) == doctest::Approx(0.040449936).epsilon(1e-8));
+  CHECK(glint::image::srgb8_from_linear(0.0031308f) == 10);
+  CHECK(glint::image::srgb_encode(0.0031308) == doctest::Approx(0.040449936).epsilon(1e-8));
   // 1.055 * 0.5^(1/2.4) - 0.055 = 0.735357 -> 187.52 -> 188 (a 2.2 gamma would give 186).
-  CHECK(glint::srgb8_from_linear(0.5f) == 188);
-  CHECK(glint::srgb8_from_linear(1.0f) == 255);
-  CHECK(glint::srgb8_from_linear(7.5f) == 255);
-  CHECK(glint::srgb_decode(glint::srgb_encode(0.2)) == doctest::Approx(0.2).epsilon(1e-12));
-  CHECK(glint::srgb_decode(0.04045) == doctest::Approx(0.0031308).epsilon(1e-6));
+  CHECK(glint::image::srgb8_from_linear(0.5f) == 188);
+  CHECK(glint::image::srgb8_from_linear(1.0f) == 255);
+  CHECK(glint::image::srgb8_from_linear(7.5f) == 255);
+  CHECK(glint::image::srgb_decode(glint::image::srgb_encode(0.2)) ==
+        doctest::Approx(0.2).epsilon(1e-12));
+  CHECK(glint::image::srgb_decode(0.04045) == doctest::Approx(0.0031308).epsilon(1e-6));
 }
 
 TEST_CASE("PNG: sRGB-encoded R,G,B, alpha only quantised") {
@@ -126,8 +127,8 @@ TEST_CASE("PNG: sRGB-encoded R,G,B, alpha only quantised") {
   }
   img.at(4, 0, 1) = 0.5f;
   const fs::path p = scratch("srgb.png");
-  glint::write_png(p, img);
-  const glint::Image back = glint::read_image(p);  // stored as 8-bit RGBA
+  glint::image::write_png(p, img);
+  const glint::image::Image back = glint::image::read_image(p);  // stored as 8-bit RGBA
   REQUIRE(back.channel_count() == 4);
   int w = 0, h = 0;
   const std::vector<uint8_t> codes = glint::test::png_rgba_codes(p, w, h);
@@ -144,31 +145,31 @@ TEST_CASE("PNG: display encoding and grey, channels found by name") {
   Image img(1, 1, {"B", "G", "R"});  // out of order on purpose
   img.at(0, 0, 0) = 0.5f, img.at(0, 0, 1) = 0.25f, img.at(0, 0, 2) = 1.0f;
   const fs::path p = scratch("display.png");
-  glint::write_png(p, img, glint::PngEncoding::kDisplay);
-  const Image back = glint::read_image(p);
+  glint::image::write_png(p, img, glint::image::PngEncoding::kDisplay);
+  const Image back = glint::image::read_image(p);
   REQUIRE(back.channel_count() == 3);
   CHECK(back.at(0, 0, 0) == doctest::Approx(255 / 255.0));  // R first in the PNG
   CHECK(back.at(0, 0, 1) == doctest::Approx(64 / 255.0));   // 0.25 * 255 = 63.75 -> 64
   CHECK(back.at(0, 0, 2) == doctest::Approx(128 / 255.0));  // 127.5 -> 128
   Image two(1, 1, {"X", "Y"});
-  CHECK_THROWS_AS(glint::write_png(scratch("bad.png"), two), std::invalid_argument);
+  CHECK_THROWS_AS(glint::image::write_png(scratch("bad.png"), two), std::invalid_argument);
 }
 
 TEST_CASE("Writers refuse NaN/Inf and leave an existing file untouched, no temp file") {
   const fs::path p = scratch("keep.exr");
   Image good(2, 2, {"R", "G", "B"});
   good.at(1, 1, 2) = 0.75f;
-  glint::write_exr(p, good);
+  glint::image::write_exr(p, good);
   const std::string before = slurp(p);
   Image bad = good;
   bad.at(1, 0, 1) = std::numeric_limits<float>::quiet_NaN();
-  CHECK_THROWS_WITH_AS(glint::write_exr(p, bad), doctest::Contains("pixel (1, 0) channel G"),
+  CHECK_THROWS_WITH_AS(glint::image::write_exr(p, bad), doctest::Contains("pixel (1, 0) channel G"),
                        std::invalid_argument);
   bad.at(1, 0, 1) = std::numeric_limits<float>::infinity();
-  CHECK_THROWS_AS(glint::write_png(p, bad), std::invalid_argument);
+  CHECK_THROWS_AS(glint::image::write_png(p, bad), std::invalid_argument);
   Image inconsistent = good;
   inconsistent.pixels.pop_back();
-  CHECK_THROWS_AS(glint::write_exr(p, inconsistent), std::invalid_argument);
+  CHECK_THROWS_AS(glint::image::write_exr(p, inconsistent), std::invalid_argument);
   CHECK(slurp(p) == before);
   CHECK(temp_files_beside(p) == 0);
 }
@@ -179,35 +180,35 @@ TEST_CASE("A write that fails inside the file library leaves the target unchange
   const fs::path blocker = scratch("not-a-dir");
   { std::ofstream(blocker) << "x"; }
   Image img(1, 1, {"R", "G", "B"});
-  CHECK_THROWS(glint::write_exr(blocker / "out.exr", img));
+  CHECK_THROWS(glint::image::write_exr(blocker / "out.exr", img));
   CHECK(slurp(blocker) == "x");
 
   // One that fails after the temporary is complete: the target is a non-empty directory,
   // so the final rename fails; the temporary must be cleaned up.
   const fs::path dir_target = scratch("dir-target.png");
   fs::create_directories(dir_target / "child");
-  CHECK_THROWS(glint::write_png(dir_target, img));
+  CHECK_THROWS(glint::image::write_png(dir_target, img));
   CHECK(fs::is_directory(dir_target / "child"));
   CHECK(temp_files_beside(dir_target) == 0);
 }
 
 TEST_CASE("read_image: missing and non-image files are InputErrors naming the file") {
-  CHECK_THROWS_WITH_AS(glint::read_image(scratch("does-not-exist.exr")),
+  CHECK_THROWS_WITH_AS(glint::image::read_image(scratch("does-not-exist.exr")),
                        doctest::Contains("does-not-exist.exr: no such file"), glint::InputError);
   const fs::path junk = scratch("junk.exr");
   { std::ofstream(junk) << "this is not an EXR"; }
-  CHECK_THROWS_AS(glint::read_image(junk), glint::InputError);
-  CHECK_THROWS_AS(glint::load_texture(junk), glint::InputError);
+  CHECK_THROWS_AS(glint::image::read_image(junk), glint::InputError);
+  CHECK_THROWS_AS(glint::image::load_texture(junk), glint::InputError);
 }
 
 TEST_CASE("load_texture: 8-bit PNG is sRGB-decoded and straight alpha premultiplied") {
   const fs::path p = scratch("tex-rgba.png");
   // texel 0: sRGB 188 (linear ~0.5029), alpha 255; texel 1: 255 with alpha 51 (0.2)
   write_png_codes(p, 2, 1, 4, {188, 188, 188, 255, 255, 0, 255, 51});
-  const glint::raster::Texture t = glint::load_texture(p);
+  const glint::raster::Texture t = glint::image::load_texture(p);
   REQUIRE(t.width == 2);
   REQUIRE(t.height == 1);
-  CHECK(t.texels[0].r == doctest::Approx(glint::srgb_decode(188 / 255.0)).epsilon(1e-6));
+  CHECK(t.texels[0].r == doctest::Approx(glint::image::srgb_decode(188 / 255.0)).epsilon(1e-6));
   CHECK(t.texels[0].r == doctest::Approx(0.5029).epsilon(1e-3));
   CHECK(t.texels[0].a == 1.0f);
   CHECK(t.texels[1].r == doctest::Approx(0.2).epsilon(1e-6));  // 1.0 * alpha
@@ -218,20 +219,20 @@ TEST_CASE("load_texture: 8-bit PNG is sRGB-decoded and straight alpha premultipl
 TEST_CASE("load_texture: grey, grey+alpha and RGB PNGs") {
   const fs::path g = scratch("tex-grey.png");
   write_png_codes(g, 1, 1, 1, {255});
-  auto t = glint::load_texture(g);
+  auto t = glint::image::load_texture(g);
   CHECK(t.texels[0] == glm::vec4(1, 1, 1, 1));
   const fs::path ga = scratch("tex-grey-alpha.png");
   write_png_codes(ga, 1, 1, 2, {255, 128});
-  t = glint::load_texture(ga);
+  t = glint::image::load_texture(ga);
   CHECK(t.texels[0].r == doctest::Approx(128 / 255.0));
   CHECK(t.texels[0].b == doctest::Approx(128 / 255.0));
   CHECK(t.texels[0].a == doctest::Approx(128 / 255.0));
   const fs::path rgb = scratch("tex-rgb.png");
   write_png_codes(rgb, 1, 2, 3, {0, 0, 0, 255, 10, 0});  // row 0 black, row 1 red-ish
-  t = glint::load_texture(rgb);
+  t = glint::image::load_texture(rgb);
   CHECK(t.texels[0] == glm::vec4(0, 0, 0, 1));
   CHECK(t.texels[1].r == 1.0f);
-  CHECK(t.texels[1].g == doctest::Approx(glint::srgb_decode(10 / 255.0)));
+  CHECK(t.texels[1].g == doctest::Approx(glint::image::srgb_decode(10 / 255.0)));
   CHECK(t.texels[1].a == 1.0f);
 }
 
@@ -239,8 +240,8 @@ TEST_CASE("load_texture: float EXR is linear and already premultiplied") {
   Image img(1, 1, {"R", "G", "B", "A"});
   img.at(0, 0, 0) = 0.25f, img.at(0, 0, 1) = 2.0f, img.at(0, 0, 2) = 0.0f, img.at(0, 0, 3) = 0.5f;
   const fs::path p = scratch("tex.exr");
-  glint::write_exr(p, img);
-  const auto t = glint::load_texture(p);
+  glint::image::write_exr(p, img);
+  const auto t = glint::image::load_texture(p);
   CHECK(t.texels[0] == glm::vec4(0.25f, 2.0f, 0.0f, 0.5f));
 }
 
@@ -251,19 +252,19 @@ TEST_CASE("load_texture: a NaN texel is an InputError naming file and texel") {
   for (float& v : img.pixels) v = 0.5f;
   img.at(2, 1, 1) = std::numeric_limits<float>::quiet_NaN();  // texel (2, 1), G
   glint::test::write_raw_exr(p, img);
-  CHECK_THROWS_WITH_AS(glint::load_texture(p),
+  CHECK_THROWS_WITH_AS(glint::image::load_texture(p),
                        doctest::Contains("tex-nan.exr: texel (2, 1) channel G"), glint::InputError);
 }
 
 TEST_CASE("heat_map: 0 is the map's bottom, scale its top, monotone luminance") {
   const std::vector<float> v = {0.0f, 0.5f, 1.0f, 2.0f};
-  const Image h = glint::heat_map(v, 4, 1, 1.0);
+  const Image h = glint::image::heat_map(v, 4, 1, 1.0);
   REQUIRE(h.channels == std::vector<std::string>{"R", "G", "B"});
   auto lum = [&](int x) { return h.at(x, 0, 0) + h.at(x, 0, 1) + h.at(x, 0, 2); };
   CHECK(lum(0) < 0.05f);  // inferno starts black
   CHECK(lum(0) < lum(1));
   CHECK(lum(1) < lum(2));
   CHECK(lum(2) == lum(3));  // clamped at the scale
-  const Image half = glint::heat_map(v, 4, 1, 2.0);
+  const Image half = glint::image::heat_map(v, 4, 1, 2.0);
   CHECK(half.at(3, 0, 0) == h.at(2, 0, 0));
 }

@@ -11,8 +11,8 @@
 #include "glint/image/fill_pixels.h"
 #include "glint/image/nonfinite.h"
 
-using glint::copy_and_find_nonfinite;
 using glint::VectorIsa;
+using glint::image::copy_and_find_nonfinite;
 
 namespace {
 
@@ -85,7 +85,7 @@ TEST_CASE("fill_pixels: every pixel of the row gets the value's bits, and nothin
     for (size_t n : {0, 1, 2, 3, 5, 8, 63, 64}) {
       // Row at offset 4 of a buffer with a guard pixel on either side.
       std::vector<float> buf(4 * (n + 2), 5.0f);
-      glint::fill_pixels(buf.data() + 4, n, rgba, isa);
+      glint::image::fill_pixels(buf.data() + 4, n, rgba, isa);
       for (size_t i = 0; i < n + 2; ++i)
         for (int k = 0; k < 4; ++k) {
           const bool inside = i >= 1 && i <= n;

@@ -9,7 +9,7 @@ using namespace glint;
 namespace {
 
 // The edge k of triangle t joins triangles[t][k] and triangles[t][(k + 1) % 3].
-bool shares_edge(const TriangleMesh& m, int32_t t, int k, int32_t other) {
+bool shares_edge(const mesh::TriangleMesh& m, int32_t t, int k, int32_t other) {
   const int32_t a = m.triangles[t][k], b = m.triangles[t][(k + 1) % 3];
   for (int j = 0; j < 3; ++j) {
     const int32_t c = m.triangles[other][j], d = m.triangles[other][(j + 1) % 3];
@@ -19,8 +19,8 @@ bool shares_edge(const TriangleMesh& m, int32_t t, int k, int32_t other) {
 }
 
 // Two triangles forming a unit square in the xy plane: 0-1-2 and 0-2-3.
-TriangleMesh square() {
-  TriangleMesh m;
+mesh::TriangleMesh square() {
+  mesh::TriangleMesh m;
   m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
   m.triangles = {{0, 1, 2}, {0, 2, 3}};
   m.source = "square";
@@ -30,10 +30,10 @@ TriangleMesh square() {
 }  // namespace
 
 TEST_CASE("adjacency: closed icosphere, every edge has a symmetric neighbour") {
-  SurfaceParams p = default_surface_params(SurfaceKind::kIcosphere);
+  mesh::SurfaceParams p = mesh::default_surface_params(mesh::SurfaceKind::kIcosphere);
   p.subdivisions = 2;
-  const TriangleMesh m = make_procedural(p).mesh;
-  const MeshAdjacency adj = build_adjacency(m);
+  const mesh::TriangleMesh m = mesh::make_procedural(p).mesh;
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(m);
   REQUIRE(adj.triangle_neighbors.size() == m.triangles.size());
   for (int32_t t = 0; t < m.triangle_count(); ++t) {
     for (int k = 0; k < 3; ++k) {
@@ -50,11 +50,11 @@ TEST_CASE("adjacency: closed icosphere, every edge has a symmetric neighbour") {
 }
 
 TEST_CASE("adjacency: vertex rows list exactly the incident triangles, increasing") {
-  SurfaceParams p = default_surface_params(SurfaceKind::kTorus);
+  mesh::SurfaceParams p = mesh::default_surface_params(mesh::SurfaceKind::kTorus);
   p.resolution_u = 7;
   p.resolution_v = 5;
-  const TriangleMesh m = make_procedural(p).mesh;
-  const MeshAdjacency adj = build_adjacency(m);
+  const mesh::TriangleMesh m = mesh::make_procedural(p).mesh;
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(m);
   REQUIRE(adj.vertex_triangle_offsets.size() == m.positions.size() + 1);
   CHECK(adj.vertex_triangle_offsets.back() == 3 * m.triangle_count());
   for (int32_t v = 0; v < m.vertex_count(); ++v) {
@@ -69,7 +69,7 @@ TEST_CASE("adjacency: vertex rows list exactly the incident triangles, increasin
 }
 
 TEST_CASE("adjacency: boundary edges of an open square are -1") {
-  const MeshAdjacency adj = build_adjacency(square());
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(square());
   // Triangle 0 = (0,1,2): edge 2 (2-0) is the diagonal, shared with triangle 1.
   CHECK(adj.triangle_neighbors[0] == std::array<int32_t, 3>{-1, -1, 1});
   // Triangle 1 = (0,2,3): edge 0 (0-2) is the diagonal.
@@ -79,19 +79,19 @@ TEST_CASE("adjacency: boundary edges of an open square are -1") {
 }
 
 TEST_CASE("adjacency: a non-manifold edge (three triangles) is crossed by no one") {
-  TriangleMesh m = square();
+  mesh::TriangleMesh m = square();
   m.positions.push_back({0.5, 0.5, 1});
   m.triangles.push_back({0, 2, 4});  // a fin on the diagonal 0-2
-  const MeshAdjacency adj = build_adjacency(m);
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(m);
   CHECK(adj.triangle_neighbors[0][2] == -1);
   CHECK(adj.triangle_neighbors[1][0] == -1);
   CHECK(adj.triangle_neighbors[2][0] == -1);
 }
 
 TEST_CASE("adjacency: a degenerate triangle with a repeated index does not pair with itself") {
-  TriangleMesh m = square();
+  mesh::TriangleMesh m = square();
   m.triangles.push_back({1, 2, 1});  // edges 1-2, 2-1 (itself), 1-1
-  const MeshAdjacency adj = build_adjacency(m);
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(m);
   CHECK(adj.triangle_neighbors[2] == std::array<int32_t, 3>{-1, -1, -1});
   // 1-2 now has two entries from triangles 0 and 2 (twice): not a manifold pair.
   CHECK(adj.triangle_neighbors[0][1] == -1);
@@ -100,10 +100,10 @@ TEST_CASE("adjacency: a degenerate triangle with a repeated index does not pair 
 }
 
 TEST_CASE("adjacency: an out-of-range index throws InputError naming the triangle") {
-  TriangleMesh m = square();
+  mesh::TriangleMesh m = square();
   m.triangles[1][2] = 9;
   try {
-    build_adjacency(m);
+    mesh::build_adjacency(m);
     FAIL("no throw");
   } catch (const InputError& e) {
     CHECK(std::string(e.what()) ==

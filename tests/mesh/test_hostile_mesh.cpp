@@ -54,7 +54,7 @@ std::string error_of(const fs::path& p) {
   const auto t0 = std::chrono::steady_clock::now();
   std::string what = "(no error)";
   try {
-    load_mesh(p);
+    mesh::load_mesh(p);
   } catch (const InputError& e) {
     what = e.what();
   }
@@ -99,7 +99,9 @@ TEST_CASE("hostile mesh: OFF index 2.9 and trailing junk") {
   CHECK(error_of(on_line) ==
         on_line.string() + ": face 0: unexpected 'x' after the vertex indices (line 6)");
   // A face colour after the indices is part of the format.
-  CHECK(load_mesh(write_file("colour.off", head + "3 0 1 2 0.5 0.5 0.5\n")).triangle_count() == 1);
+  CHECK(
+      mesh::load_mesh(write_file("colour.off", head + "3 0 1 2 0.5 0.5 0.5\n")).triangle_count() ==
+      1);
 }
 
 TEST_CASE("hostile mesh: OBJ index 2147483648 and index 0") {

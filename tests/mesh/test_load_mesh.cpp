@@ -43,7 +43,7 @@ fs::path write_file(const std::string& name, const std::string& text) {
 
 std::string error_of(const fs::path& p) {
   try {
-    load_mesh(p);
+    mesh::load_mesh(p);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -58,7 +58,7 @@ const char* kCubeOff =
     "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
     "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n";
 
-double signed_volume(const TriangleMesh& m) {
+double signed_volume(const mesh::TriangleMesh& m) {
   double v = 0;
   for (const auto& t : m.triangles)
     v += glm::dot(m.positions[t[0]], glm::cross(m.positions[t[1]], m.positions[t[2]])) / 6.0;
@@ -68,8 +68,8 @@ double signed_volume(const TriangleMesh& m) {
 }  // namespace
 
 TEST_CASE("load_mesh: OFF cube of quads is triangulated, wound outward, with normals") {
-  MeshLoadReport report;
-  const TriangleMesh m = load_mesh(write_file("cube.off", kCubeOff), &report);
+  mesh::MeshLoadReport report;
+  const mesh::TriangleMesh m = mesh::load_mesh(write_file("cube.off", kCubeOff), &report);
   CHECK(m.vertex_count() == 8);
   CHECK(m.triangle_count() == 12);
   CHECK(report.polygons_read == 6);
@@ -86,8 +86,8 @@ TEST_CASE("load_mesh: OFF cube of quads is triangulated, wound outward, with nor
 
 TEST_CASE("load_mesh: NOFF normals come from the file, normalised") {
   const std::string text = "NOFF\n3 1 0\n0 0 0 0 0 2\n1 0 0 0 0 1\n0 1 0 0 0.6 0.8\n3 0 1 2\n";
-  MeshLoadReport report;
-  const TriangleMesh m = load_mesh(write_file("tri.off", text), &report);
+  mesh::MeshLoadReport report;
+  const mesh::TriangleMesh m = mesh::load_mesh(write_file("tri.off", text), &report);
   CHECK(report.normals_from_file);
   CHECK(m.normals[0] == glm::dvec3(0, 0, 1));
   CHECK(glm::length(m.normals[2] - glm::dvec3(0, 0.6, 0.8)) < 1e-15);
@@ -100,8 +100,8 @@ TEST_CASE("load_mesh: OBJ with quads, slashes and comments") {
       "vn 0 0 1\n"
       "f 1//1 2//1 3//1 4//1\n"
       "f 2 5 3\n";
-  MeshLoadReport report;
-  const TriangleMesh m = load_mesh(write_file("square.obj", text), &report);
+  mesh::MeshLoadReport report;
+  const mesh::TriangleMesh m = mesh::load_mesh(write_file("square.obj", text), &report);
   CHECK(m.vertex_count() == 5);
   CHECK(m.triangle_count() == 3);
   CHECK(report.polygons_read == 2);
@@ -117,8 +117,8 @@ TEST_CASE("load_mesh: ASCII PLY with nx ny nz and a quad") {
       "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
       "0 0 0 0 0 1\n1 0 0 0 0.6 0.8\n1 1 0 0 0 1\n0 1 0 0 0 3\n"
       "4 0 1 2 3\n";
-  MeshLoadReport report;
-  const TriangleMesh m = load_mesh(write_file("quad.ply", text), &report);
+  mesh::MeshLoadReport report;
+  const mesh::TriangleMesh m = mesh::load_mesh(write_file("quad.ply", text), &report);
   CHECK(m.vertex_count() == 4);
   CHECK(m.triangle_count() == 2);
   CHECK(report.normals_from_file);
@@ -139,7 +139,7 @@ TEST_CASE("load_mesh: binary little-endian PLY; a NaN in it is caught after CGAL
     s.append(reinterpret_cast<const char*>(idx), sizeof idx);
     return s;
   };
-  const TriangleMesh m = load_mesh(write_file("bin.ply", make(0.0f)));
+  const mesh::TriangleMesh m = mesh::load_mesh(write_file("bin.ply", make(0.0f)));
   CHECK(m.triangle_count() == 1);
   CHECK(m.positions[1] == glm::dvec3(1, 0, 0));
   const fs::path p = write_file("bin_nan.ply", make(std::nanf("")));
@@ -150,7 +150,7 @@ TEST_CASE("load_mesh: a non-convex polygon is triangulated inside its outline") 
   // An L-shaped hexagon in z = 0, area 3, listed from the corner next to the reflex one: a fan
   // from its first corner would put a triangle outside the outline.
   const std::string text = "OFF\n6 1 0\n2 1 0\n1 1 0\n1 2 0\n0 2 0\n0 0 0\n2 0 0\n6 0 1 2 3 4 5\n";
-  const TriangleMesh m = load_mesh(write_file("ell.off", text));
+  const mesh::TriangleMesh m = mesh::load_mesh(write_file("ell.off", text));
   REQUIRE(m.triangle_count() == 4);
   double area = 0;
   for (const auto& t : m.triangles) {
@@ -169,8 +169,8 @@ TEST_CASE("load_mesh: degenerate faces are dropped and counted") {
       "3 0 1 1\n"  // repeated index
       "3 0 1 3\n"  // collinear: zero area
       "3 0 2 4\n";
-  MeshLoadReport report;
-  const TriangleMesh m = load_mesh(write_file("degenerate.off", text), &report);
+  mesh::MeshLoadReport report;
+  const mesh::TriangleMesh m = mesh::load_mesh(write_file("degenerate.off", text), &report);
   CHECK(m.triangle_count() == 2);
   CHECK(report.polygons_read == 4);
   CHECK(report.degenerate_faces_dropped == 2);
@@ -241,8 +241,8 @@ TEST_CASE("load_mesh: CGAL's head.off from the Debian archive (when installed)")
   const std::string cmd = "tar -xzf " + std::string(archive) + " -C " + dir.string() +
                           " --strip-components=2 data/meshes/head.off 2>/dev/null";
   REQUIRE(std::system(cmd.c_str()) == 0);
-  MeshLoadReport report;
-  const TriangleMesh m = load_mesh(dir / "head.off", &report);
+  mesh::MeshLoadReport report;
+  const mesh::TriangleMesh m = mesh::load_mesh(dir / "head.off", &report);
   CHECK(m.vertex_count() > 100);
   CHECK(m.triangle_count() > 100);
   CHECK(m.normals.size() == m.positions.size());
@@ -258,5 +258,5 @@ TEST_CASE("load_mesh: OBJ index one past the end and an OBJ with no faces") {
   const fs::path none = write_file("none.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
   CHECK(error_of(none) == none.string() + ": no faces");
   const fs::path rel = write_file("rel.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
-  CHECK(load_mesh(rel).triangles[0] == std::array<int32_t, 3>{0, 1, 2});
+  CHECK(mesh::load_mesh(rel).triangles[0] == std::array<int32_t, 3>{0, 1, 2});
 }

@@ -24,7 +24,7 @@ struct Topology {
   bool closed() const { return boundary_edges == 0 && nonmanifold_edges == 0; }
 };
 
-Topology topology(const TriangleMesh& m) {
+Topology topology(const mesh::TriangleMesh& m) {
   std::map<std::pair<int32_t, int32_t>, int> undirected, directed;
   for (const auto& t : m.triangles)
     for (int k = 0; k < 3; ++k) {
@@ -43,7 +43,7 @@ Topology topology(const TriangleMesh& m) {
   return r;
 }
 
-double signed_volume(const TriangleMesh& m) {
+double signed_volume(const mesh::TriangleMesh& m) {
   double v = 0;
   for (const auto& t : m.triangles)
     v += glm::dot(m.positions[t[0]], glm::cross(m.positions[t[1]], m.positions[t[2]])) / 6.0;
@@ -51,11 +51,11 @@ double signed_volume(const TriangleMesh& m) {
 }
 
 // Invariants every vertex's exact frame must satisfy.
-void check_frames(const ProceduralMesh& pm) {
+void check_frames(const mesh::ProceduralMesh& pm) {
   REQUIRE(pm.truth.size() == pm.mesh.positions.size());
   REQUIRE(pm.mesh.normals.size() == pm.mesh.positions.size());
   for (size_t i = 0; i < pm.truth.size(); ++i) {
-    const SurfaceFrame& f = pm.truth[i];
+    const mesh::SurfaceFrame& f = pm.truth[i];
     INFO("vertex " << i);
     CHECK(std::abs(glm::length(f.normal) - 1.0) < 1e-12);
     CHECK(std::abs(glm::length(f.e_max) - 1.0) < 1e-12);
@@ -72,7 +72,7 @@ void check_frames(const ProceduralMesh& pm) {
 
 // Face normals agree with the exact normals at their corners up to the tessellation: the
 // normal turns by at most about |kappa| * edge length across a triangle.
-void check_face_normals(const ProceduralMesh& pm) {
+void check_face_normals(const mesh::ProceduralMesh& pm) {
   for (size_t t = 0; t < pm.mesh.triangles.size(); ++t) {
     const auto& tri = pm.mesh.triangles[t];
     const glm::dvec3 p0 = pm.mesh.positions[tri[0]], p1 = pm.mesh.positions[tri[1]],
@@ -82,7 +82,7 @@ void check_face_normals(const ProceduralMesh& pm) {
     const glm::dvec3 face = glm::normalize(c);
     const double h = std::max({glm::length(p1 - p0), glm::length(p2 - p1), glm::length(p0 - p2)});
     for (int k = 0; k < 3; ++k) {
-      const SurfaceFrame& f = pm.truth[tri[k]];
+      const mesh::SurfaceFrame& f = pm.truth[tri[k]];
       const double kappa = std::max(std::abs(f.kappa_max), std::abs(f.kappa_min));
       const double angle = std::acos(std::clamp(glm::dot(face, f.normal), -1.0, 1.0));
       INFO("triangle " << t << " corner " << k);
@@ -94,25 +94,25 @@ void check_face_normals(const ProceduralMesh& pm) {
 // The shape operator rebuilt from (kappa, e) must map each chart derivative dx to the
 // normal's derivative dn, both by central differences of the exact frames: an independent
 // check of curvature against the normal field.
-void check_shape_operator_fd(const SurfaceParams& p, double u, double v) {
+void check_shape_operator_fd(const mesh::SurfaceParams& p, double u, double v) {
   const double h = 1e-5;
-  const SurfaceFrame f = surface_frame_at(p, u, v);
+  const mesh::SurfaceFrame f = mesh::surface_frame_at(p, u, v);
   const double scale = std::max({std::abs(f.kappa_max), std::abs(f.kappa_min), 1e-3});
   for (int dir = 0; dir < 2; ++dir) {
     const double du = dir == 0 ? h : 0, dv = dir == 1 ? h : 0;
-    const SurfaceFrame a = surface_frame_at(p, u + du, v + dv);
-    const SurfaceFrame b = surface_frame_at(p, u - du, v - dv);
+    const mesh::SurfaceFrame a = mesh::surface_frame_at(p, u + du, v + dv);
+    const mesh::SurfaceFrame b = mesh::surface_frame_at(p, u - du, v - dv);
     const glm::dvec3 dx = a.position - b.position, dn = a.normal - b.normal;
     const glm::dvec3 Sdx = f.kappa_max * glm::dot(dx, f.e_max) * f.e_max +
                            f.kappa_min * glm::dot(dx, f.e_min) * f.e_min;
-    INFO(surface_kind_name(p.kind) << " at u=" << u << " v=" << v << " dir " << dir);
+    INFO(mesh::surface_kind_name(p.kind) << " at u=" << u << " v=" << v << " dir " << dir);
     CHECK(glm::length(Sdx - dn) <= 1e-6 * scale * glm::length(dx));
   }
 }
 
-std::string error_of(const SurfaceParams& p) {
+std::string error_of(const mesh::SurfaceParams& p) {
   try {
-    make_procedural(p);
+    mesh::make_procedural(p);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -123,16 +123,17 @@ std::string error_of(const SurfaceParams& p) {
 
 TEST_CASE("procedural: closed surfaces are watertight, consistently wound, outward") {
   struct Case {
-    SurfaceKind kind;
+    mesh::SurfaceKind kind;
     int euler;
   };
-  for (const Case c : {Case{SurfaceKind::kSphereUV, 2}, Case{SurfaceKind::kIcosphere, 2},
-                       Case{SurfaceKind::kEllipsoid, 2}, Case{SurfaceKind::kTorus, 0},
-                       Case{SurfaceKind::kTorusKnot, 0}}) {
-    SurfaceParams p = default_surface_params(c.kind);
+  for (const Case c :
+       {Case{mesh::SurfaceKind::kSphereUV, 2}, Case{mesh::SurfaceKind::kIcosphere, 2},
+        Case{mesh::SurfaceKind::kEllipsoid, 2}, Case{mesh::SurfaceKind::kTorus, 0},
+        Case{mesh::SurfaceKind::kTorusKnot, 0}}) {
+    mesh::SurfaceParams p = mesh::default_surface_params(c.kind);
     p.radii = glm::dvec3(1.0, 0.6, 1.7);
-    const ProceduralMesh pm = make_procedural(p);
-    INFO(surface_kind_name(c.kind));
+    const mesh::ProceduralMesh pm = mesh::make_procedural(p);
+    INFO(mesh::surface_kind_name(c.kind));
     const Topology topo = topology(pm.mesh);
     CHECK(topo.closed());
     CHECK(topo.inconsistent == 0);
@@ -144,17 +145,18 @@ TEST_CASE("procedural: closed surfaces are watertight, consistently wound, outwa
 }
 
 TEST_CASE("procedural: open surfaces have the expected boundary and orientation") {
-  for (SurfaceKind kind : {SurfaceKind::kCylinder, SurfaceKind::kPlane, SurfaceKind::kSaddle}) {
-    SurfaceParams p = default_surface_params(kind);
+  for (mesh::SurfaceKind kind :
+       {mesh::SurfaceKind::kCylinder, mesh::SurfaceKind::kPlane, mesh::SurfaceKind::kSaddle}) {
+    mesh::SurfaceParams p = mesh::default_surface_params(kind);
     p.resolution_u = 12;
     p.resolution_v = 5;
-    const ProceduralMesh pm = make_procedural(p);
-    INFO(surface_kind_name(kind));
+    const mesh::ProceduralMesh pm = mesh::make_procedural(p);
+    INFO(mesh::surface_kind_name(kind));
     const Topology topo = topology(pm.mesh);
     CHECK(topo.nonmanifold_edges == 0);
     CHECK(topo.inconsistent == 0);
     CHECK(pm.mesh.triangle_count() == 2 * 12 * 5);
-    if (kind == SurfaceKind::kCylinder) {
+    if (kind == mesh::SurfaceKind::kCylinder) {
       CHECK(topo.boundary_edges == 2 * 12);  // the two rims
       CHECK(topo.euler == 0);
     } else {
@@ -165,7 +167,7 @@ TEST_CASE("procedural: open surfaces have the expected boundary and orientation"
     check_face_normals(pm);
     // Outward: the face normals agree with the exact normals (checked above); for the plane
     // also the stated +y.
-    if (kind == SurfaceKind::kPlane) {
+    if (kind == mesh::SurfaceKind::kPlane) {
       const auto& t = pm.mesh.triangles[0];
       const glm::dvec3 n = glm::cross(pm.mesh.positions[t[1]] - pm.mesh.positions[t[0]],
                                       pm.mesh.positions[t[2]] - pm.mesh.positions[t[0]]);
@@ -175,35 +177,35 @@ TEST_CASE("procedural: open surfaces have the expected boundary and orientation"
 }
 
 TEST_CASE("procedural: counts follow the documented formulas") {
-  SurfaceParams p = default_surface_params(SurfaceKind::kSphereUV);
+  mesh::SurfaceParams p = mesh::default_surface_params(mesh::SurfaceKind::kSphereUV);
   p.resolution_u = 10;
   p.resolution_v = 6;
-  ProceduralMesh pm = make_procedural(p);
+  mesh::ProceduralMesh pm = mesh::make_procedural(p);
   CHECK(pm.mesh.vertex_count() == 10 * 5 + 2);
   CHECK(pm.mesh.triangle_count() == 2 * 10 * 5);
-  p.kind = SurfaceKind::kIcosphere;
+  p.kind = mesh::SurfaceKind::kIcosphere;
   p.subdivisions = 3;
-  pm = make_procedural(p);
+  pm = mesh::make_procedural(p);
   CHECK(pm.mesh.triangle_count() == 20 * 64);
   CHECK(pm.mesh.vertex_count() == 10 * 64 + 2);
 }
 
 TEST_CASE("procedural: the paper's torus knot has 2,880 faces at its default resolution") {
-  const SurfaceParams p = default_surface_params(SurfaceKind::kTorusKnot);
+  const mesh::SurfaceParams p = mesh::default_surface_params(mesh::SurfaceKind::kTorusKnot);
   CHECK(p.resolution_u == 60);
   CHECK(p.resolution_v == 24);
-  const ProceduralMesh pm = make_procedural(p);
+  const mesh::ProceduralMesh pm = mesh::make_procedural(p);
   CHECK(pm.mesh.triangle_count() == 2880);
   CHECK(pm.mesh.vertex_count() == 1440);
 }
 
 TEST_CASE("procedural: sphere curvature is 1/R everywhere, umbilic") {
-  for (SurfaceKind kind : {SurfaceKind::kSphereUV, SurfaceKind::kIcosphere}) {
-    SurfaceParams p = default_surface_params(kind);
+  for (mesh::SurfaceKind kind : {mesh::SurfaceKind::kSphereUV, mesh::SurfaceKind::kIcosphere}) {
+    mesh::SurfaceParams p = mesh::default_surface_params(kind);
     p.radius = 2.5;
     p.subdivisions = 2;
-    const ProceduralMesh pm = make_procedural(p);
-    for (const SurfaceFrame& f : pm.truth) {
+    const mesh::ProceduralMesh pm = mesh::make_procedural(p);
+    for (const mesh::SurfaceFrame& f : pm.truth) {
       CHECK(f.umbilic);
       CHECK(f.kappa_max == doctest::Approx(0.4).epsilon(1e-12));
       CHECK(f.kappa_min == doctest::Approx(0.4).epsilon(1e-12));
@@ -214,10 +216,10 @@ TEST_CASE("procedural: sphere curvature is 1/R everywhere, umbilic") {
 }
 
 TEST_CASE("procedural: cylinder is 1/R around the axis and 0 along it") {
-  SurfaceParams p = default_surface_params(SurfaceKind::kCylinder);
+  mesh::SurfaceParams p = mesh::default_surface_params(mesh::SurfaceKind::kCylinder);
   p.radius = 0.5;
-  const ProceduralMesh pm = make_procedural(p);
-  for (const SurfaceFrame& f : pm.truth) {
+  const mesh::ProceduralMesh pm = mesh::make_procedural(p);
+  for (const mesh::SurfaceFrame& f : pm.truth) {
     CHECK_FALSE(f.umbilic);
     CHECK(f.kappa_max == doctest::Approx(2.0).epsilon(1e-12));
     CHECK(std::abs(f.kappa_min) < 1e-12);
@@ -227,41 +229,41 @@ TEST_CASE("procedural: cylinder is 1/R around the axis and 0 along it") {
 }
 
 TEST_CASE("procedural: torus follows 1/r across the tube and cos(psi)/(R + r cos psi) along") {
-  SurfaceParams p = default_surface_params(SurfaceKind::kTorus);
+  mesh::SurfaceParams p = mesh::default_surface_params(mesh::SurfaceKind::kTorus);
   p.major_radius = 2.0;
   p.minor_radius = 0.5;
   for (double v : {0.0, 0.125, 0.25, 0.5, 0.8}) {
-    const SurfaceFrame f = surface_frame_at(p, 0.3, v);
+    const mesh::SurfaceFrame f = mesh::surface_frame_at(p, 0.3, v);
     const double psi = 2 * kPi * v;
     CHECK(f.kappa_max == doctest::Approx(2.0).epsilon(1e-12));
     CHECK(f.kappa_min ==
           doctest::Approx(std::cos(psi) / (2.0 + 0.5 * std::cos(psi))).epsilon(1e-12));
   }
   // outer equator 1/(R + r), inner -1/(R - r)
-  CHECK(surface_frame_at(p, 0.0, 0.0).kappa_min == doctest::Approx(1.0 / 2.5));
-  CHECK(surface_frame_at(p, 0.0, 0.5).kappa_min == doctest::Approx(-1.0 / 1.5));
+  CHECK(mesh::surface_frame_at(p, 0.0, 0.0).kappa_min == doctest::Approx(1.0 / 2.5));
+  CHECK(mesh::surface_frame_at(p, 0.0, 0.5).kappa_min == doctest::Approx(-1.0 / 1.5));
   // e_min runs around the y axis (along the tube)
-  const SurfaceFrame f = surface_frame_at(p, 0.0, 0.1);  // phi = 0: along is +-z
+  const mesh::SurfaceFrame f = mesh::surface_frame_at(p, 0.0, 0.1);  // phi = 0: along is +-z
   CHECK(std::abs(std::abs(f.e_min.z) - 1.0) < 1e-12);
 }
 
 TEST_CASE("procedural: ellipsoid and saddle closed values at special points") {
-  SurfaceParams p = default_surface_params(SurfaceKind::kEllipsoid);
+  mesh::SurfaceParams p = mesh::default_surface_params(mesh::SurfaceKind::kEllipsoid);
   p.radii = glm::dvec3(1.0, 2.0, 3.0);
   // north pole (0, b, 0): curvatures b/a^2 (along x) and b/c^2 (along z)
-  SurfaceFrame f = surface_frame_at(p, 0.0, 0.0);
+  mesh::SurfaceFrame f = mesh::surface_frame_at(p, 0.0, 0.0);
   CHECK(f.kappa_max == doctest::Approx(2.0).epsilon(1e-12));
   CHECK(f.kappa_min == doctest::Approx(2.0 / 9.0).epsilon(1e-12));
   CHECK(std::abs(std::abs(f.e_max.x) - 1.0) < 1e-12);
   // a spheroid's pole is umbilic
   p.radii = glm::dvec3(1.5, 0.7, 1.5);
-  f = surface_frame_at(p, 0.3, 0.0);
+  f = mesh::surface_frame_at(p, 0.3, 0.0);
   CHECK(f.umbilic);
   CHECK(f.kappa_max == doctest::Approx(0.7 / 2.25).epsilon(1e-12));
 
-  SurfaceParams s = default_surface_params(SurfaceKind::kSaddle);
+  mesh::SurfaceParams s = mesh::default_surface_params(mesh::SurfaceKind::kSaddle);
   s.saddle_scale = 0.75;
-  f = surface_frame_at(s, 0.5, 0.5);  // origin: +-2 s, max along z, min along x
+  f = mesh::surface_frame_at(s, 0.5, 0.5);  // origin: +-2 s, max along z, min along x
   CHECK(f.kappa_max == doctest::Approx(1.5).epsilon(1e-12));
   CHECK(f.kappa_min == doctest::Approx(-1.5).epsilon(1e-12));
   CHECK(std::abs(std::abs(f.e_max.z) - 1.0) < 1e-12);
@@ -269,108 +271,109 @@ TEST_CASE("procedural: ellipsoid and saddle closed values at special points") {
 }
 
 TEST_CASE("procedural: exact curvature agrees with finite differences of the exact normal") {
-  SurfaceParams ell = default_surface_params(SurfaceKind::kEllipsoid);
+  mesh::SurfaceParams ell = mesh::default_surface_params(mesh::SurfaceKind::kEllipsoid);
   ell.radii = glm::dvec3(1.0, 0.6, 1.7);
-  SurfaceParams torus = default_surface_params(SurfaceKind::kTorus);
-  SurfaceParams saddle = default_surface_params(SurfaceKind::kSaddle);
+  mesh::SurfaceParams torus = mesh::default_surface_params(mesh::SurfaceKind::kTorus);
+  mesh::SurfaceParams saddle = mesh::default_surface_params(mesh::SurfaceKind::kSaddle);
   saddle.saddle_scale = 0.8;
-  SurfaceParams knot = default_surface_params(SurfaceKind::kTorusKnot);
-  SurfaceParams knot52 = knot;
+  mesh::SurfaceParams knot = mesh::default_surface_params(mesh::SurfaceKind::kTorusKnot);
+  mesh::SurfaceParams knot52 = knot;
   knot52.knot_p = 5;
   knot52.knot_q = 2;
   knot52.tube_radius = 0.12;
-  SurfaceParams sphere = default_surface_params(SurfaceKind::kSphereUV);
+  mesh::SurfaceParams sphere = mesh::default_surface_params(mesh::SurfaceKind::kSphereUV);
   sphere.radius = 0.3;
-  SurfaceParams cyl = default_surface_params(SurfaceKind::kCylinder);
-  for (const SurfaceParams& p : {ell, torus, saddle, knot, knot52, sphere, cyl})
+  mesh::SurfaceParams cyl = mesh::default_surface_params(mesh::SurfaceKind::kCylinder);
+  for (const mesh::SurfaceParams& p : {ell, torus, saddle, knot, knot52, sphere, cyl})
     for (double u : {0.05, 0.31, 0.62, 0.9})
       for (double v : {0.1, 0.37, 0.5, 0.77}) check_shape_operator_fd(p, u, v);
 }
 
 TEST_CASE("procedural: parameters out of range throw InputError naming kind and parameter") {
-  SurfaceParams p = default_surface_params(SurfaceKind::kSphereUV);
+  mesh::SurfaceParams p = mesh::default_surface_params(mesh::SurfaceKind::kSphereUV);
   p.radius = -1;
   CHECK(error_of(p).rfind("procedural sphere: radius: must be a finite number > 0", 0) == 0);
   p.radius = std::nan("");
   CHECK(error_of(p).rfind("procedural sphere: radius:", 0) == 0);
-  p = default_surface_params(SurfaceKind::kSphereUV);
+  p = mesh::default_surface_params(mesh::SurfaceKind::kSphereUV);
   p.resolution_v = 2;
   CHECK(error_of(p).rfind("procedural sphere: resolution_v: must be >= 3", 0) == 0);
-  p = default_surface_params(SurfaceKind::kTorus);
+  p = mesh::default_surface_params(mesh::SurfaceKind::kTorus);
   p.minor_radius = 1.5;
   CHECK(error_of(p).rfind("procedural torus: minor_radius:", 0) == 0);
-  p = default_surface_params(SurfaceKind::kEllipsoid);
+  p = mesh::default_surface_params(mesh::SurfaceKind::kEllipsoid);
   p.radii.z = 0;
   CHECK(error_of(p).rfind("procedural ellipsoid: radii.z:", 0) == 0);
-  p = default_surface_params(SurfaceKind::kTorusKnot);
+  p = mesh::default_surface_params(mesh::SurfaceKind::kTorusKnot);
   p.knot_p = 2;
   p.knot_q = 4;
   CHECK(error_of(p).rfind("procedural torus_knot: knot_q: knot_p and knot_q must be coprime", 0) ==
         0);
-  p = default_surface_params(SurfaceKind::kTorusKnot);
+  p = mesh::default_surface_params(mesh::SurfaceKind::kTorusKnot);
   p.tube_radius = 0.6;
   CHECK(error_of(p).rfind("procedural torus_knot: tube_radius: too large", 0) == 0);
-  p = default_surface_params(SurfaceKind::kTorusKnot);
+  p = mesh::default_surface_params(mesh::SurfaceKind::kTorusKnot);
   p.resolution_u = 1 << 14;
   p.resolution_v = 1 << 14;
   CHECK(error_of(p).rfind("procedural torus_knot: resolution: too many vertices", 0) == 0);
-  p = default_surface_params(SurfaceKind::kIcosphere);
+  p = mesh::default_surface_params(mesh::SurfaceKind::kIcosphere);
   p.subdivisions = 11;
   CHECK(error_of(p).rfind("procedural icosphere: subdivisions:", 0) == 0);
 }
 
 TEST_CASE("procedural: surface kind names round-trip") {
-  for (SurfaceKind k : {SurfaceKind::kSphereUV, SurfaceKind::kIcosphere, SurfaceKind::kEllipsoid,
-                        SurfaceKind::kTorus, SurfaceKind::kCylinder, SurfaceKind::kPlane,
-                        SurfaceKind::kSaddle, SurfaceKind::kTorusKnot}) {
-    SurfaceKind back = SurfaceKind::kPlane;
+  for (mesh::SurfaceKind k :
+       {mesh::SurfaceKind::kSphereUV, mesh::SurfaceKind::kIcosphere, mesh::SurfaceKind::kEllipsoid,
+        mesh::SurfaceKind::kTorus, mesh::SurfaceKind::kCylinder, mesh::SurfaceKind::kPlane,
+        mesh::SurfaceKind::kSaddle, mesh::SurfaceKind::kTorusKnot}) {
+    mesh::SurfaceKind back = mesh::SurfaceKind::kPlane;
     REQUIRE(parse_surface_kind(surface_kind_name(k), &back));
     CHECK(back == k);
   }
-  SurfaceKind unused;
+  mesh::SurfaceKind unused;
   CHECK_FALSE(parse_surface_kind("teapot", &unused));
 }
 
 TEST_CASE("procedural: extreme scales and shapes stay finite and exact") {
   // A tiny and a huge sphere: curvature 1/R to rounding, no NaN.
   for (double R : {1e-6, 1e6}) {
-    SurfaceParams p = default_surface_params(SurfaceKind::kSphereUV);
+    mesh::SurfaceParams p = mesh::default_surface_params(mesh::SurfaceKind::kSphereUV);
     p.radius = R;
     p.resolution_u = 8;
     p.resolution_v = 5;
-    const ProceduralMesh pm = make_procedural(p);
+    const mesh::ProceduralMesh pm = mesh::make_procedural(p);
     check_frames(pm);
     for (const auto& f : pm.truth) CHECK(f.kappa_max == doctest::Approx(1.0 / R).epsilon(1e-12));
   }
   // A flat ellipsoid (a thousand to one): rim curvature b/... stays finite and ordered.
-  SurfaceParams e = default_surface_params(SurfaceKind::kEllipsoid);
+  mesh::SurfaceParams e = mesh::default_surface_params(mesh::SurfaceKind::kEllipsoid);
   e.radii = glm::dvec3(1.0, 1e-3, 1.0);
   e.resolution_u = 16;
   e.resolution_v = 9;
-  const ProceduralMesh flat = make_procedural(e);
+  const mesh::ProceduralMesh flat = mesh::make_procedural(e);
   check_frames(flat);
   // equator point (1, 0, 0): curvatures a/b^2 across the rim and 1/a around it
-  const SurfaceFrame rim = surface_frame_at(e, 0.0, 0.5);
+  const mesh::SurfaceFrame rim = mesh::surface_frame_at(e, 0.0, 0.5);
   CHECK(rim.kappa_max == doctest::Approx(1e6).epsilon(1e-9));
   CHECK(rim.kappa_min == doctest::Approx(1.0).epsilon(1e-9));
   // A saddle with scale 0 is a plane: every point umbilic, curvature 0.
-  SurfaceParams s = default_surface_params(SurfaceKind::kSaddle);
+  mesh::SurfaceParams s = mesh::default_surface_params(mesh::SurfaceKind::kSaddle);
   s.saddle_scale = 0.0;
   s.resolution_u = s.resolution_v = 3;
-  for (const auto& f : make_procedural(s).truth) {
+  for (const auto& f : mesh::make_procedural(s).truth) {
     CHECK(f.umbilic);
     CHECK(f.kappa_max == 0.0);
   }
   // The thinnest allowed cylinder: one band of quads.
-  SurfaceParams c = default_surface_params(SurfaceKind::kCylinder);
+  mesh::SurfaceParams c = mesh::default_surface_params(mesh::SurfaceKind::kCylinder);
   c.resolution_u = 3;
   c.resolution_v = 1;
-  CHECK(make_procedural(c).mesh.triangle_count() == 6);
+  CHECK(mesh::make_procedural(c).mesh.triangle_count() == 6);
 }
 
 TEST_CASE("procedural: output is bit-identical run to run") {
-  const SurfaceParams p = default_surface_params(SurfaceKind::kTorusKnot);
-  const ProceduralMesh a = make_procedural(p), b = make_procedural(p);
+  const mesh::SurfaceParams p = mesh::default_surface_params(mesh::SurfaceKind::kTorusKnot);
+  const mesh::ProceduralMesh a = mesh::make_procedural(p), b = mesh::make_procedural(p);
   CHECK(a.mesh.positions == b.mesh.positions);
   CHECK(a.mesh.normals == b.mesh.normals);
   CHECK(a.mesh.triangles == b.mesh.triangles);
@@ -379,7 +382,7 @@ TEST_CASE("procedural: output is bit-identical run to run") {
 TEST_CASE("procedural: a torus knot whose strands would touch is refused") {
   // (2, 3) knot, minor 0.35: strands cross 2 * 0.35 = 0.7 apart, so a tube of radius 0.36
   // overlaps itself there although it bends gently enough (0.36 * kappa_max ~ 0.45).
-  SurfaceParams p = default_surface_params(SurfaceKind::kTorusKnot);
+  mesh::SurfaceParams p = mesh::default_surface_params(mesh::SurfaceKind::kTorusKnot);
   p.tube_radius = 0.36;
   CHECK(error_of(p).rfind("procedural torus_knot: tube_radius: too large: the tube intersects",
                           0) == 0);

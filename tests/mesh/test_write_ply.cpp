@@ -42,22 +42,23 @@ std::string slurp(const fs::path& p) {
 }  // namespace
 
 TEST_CASE("write_ply: binary and ASCII round-trip through load_mesh exactly") {
-  SurfaceParams p = default_surface_params(SurfaceKind::kTorus);
+  mesh::SurfaceParams p = mesh::default_surface_params(mesh::SurfaceKind::kTorus);
   p.resolution_u = 9;
   p.resolution_v = 5;
-  const ProceduralMesh pm = make_procedural(p);
+  const mesh::ProceduralMesh pm = mesh::make_procedural(p);
   std::vector<double> kmax, kmin;
   for (const auto& f : pm.truth) {
     kmax.push_back(f.kappa_max);
     kmin.push_back(f.kappa_min);
   }
-  for (PlyEncoding enc : {PlyEncoding::kBinaryLittleEndian, PlyEncoding::kAscii}) {
-    const fs::path path = temp_path(enc == PlyEncoding::kAscii ? "a.ply" : "b.ply");
-    write_ply(path, pm.mesh, {{"kappa_max", kmax}, {"kappa_min", kmin}}, enc);
+  for (mesh::PlyEncoding enc :
+       {mesh::PlyEncoding::kBinaryLittleEndian, mesh::PlyEncoding::kAscii}) {
+    const fs::path path = temp_path(enc == mesh::PlyEncoding::kAscii ? "a.ply" : "b.ply");
+    mesh::write_ply(path, pm.mesh, {{"kappa_max", kmax}, {"kappa_min", kmin}}, enc);
     const std::string text = slurp(path);
     CHECK(text.find("property double kappa_max\nproperty double kappa_min\n") != std::string::npos);
-    MeshLoadReport report;
-    const TriangleMesh back = load_mesh(path, &report);
+    mesh::MeshLoadReport report;
+    const mesh::TriangleMesh back = mesh::load_mesh(path, &report);
     CHECK(report.normals_from_file);
     CHECK(back.positions == pm.mesh.positions);  // float64 and %.17g: bit-exact
     CHECK(back.triangles == pm.mesh.triangles);
@@ -67,16 +68,16 @@ TEST_CASE("write_ply: binary and ASCII round-trip through load_mesh exactly") {
 }
 
 TEST_CASE("write_ply: bad properties are refused and leave no file") {
-  SurfaceParams p = default_surface_params(SurfaceKind::kPlane);
+  mesh::SurfaceParams p = mesh::default_surface_params(mesh::SurfaceKind::kPlane);
   p.resolution_u = p.resolution_v = 2;
-  const TriangleMesh m = make_procedural(p).mesh;
+  const mesh::TriangleMesh m = mesh::make_procedural(p).mesh;
   const fs::path path = temp_path("bad.ply");
   std::vector<double> ok(m.positions.size(), 1.0), short_(3, 1.0), nan = ok;
   nan[4] = std::nan("");
-  CHECK_THROWS_AS(write_ply(path, m, {{"k", short_}}), std::invalid_argument);
-  CHECK_THROWS_AS(write_ply(path, m, {{"k", nan}}), std::invalid_argument);
-  CHECK_THROWS_AS(write_ply(path, m, {{"has space", ok}}), std::invalid_argument);
-  CHECK_THROWS_AS(write_ply(path, m, {{"nx", ok}}), std::invalid_argument);
-  CHECK_THROWS_AS(write_ply(path, m, {{"k", ok}, {"k", ok}}), std::invalid_argument);
+  CHECK_THROWS_AS(mesh::write_ply(path, m, {{"k", short_}}), std::invalid_argument);
+  CHECK_THROWS_AS(mesh::write_ply(path, m, {{"k", nan}}), std::invalid_argument);
+  CHECK_THROWS_AS(mesh::write_ply(path, m, {{"has space", ok}}), std::invalid_argument);
+  CHECK_THROWS_AS(mesh::write_ply(path, m, {{"nx", ok}}), std::invalid_argument);
+  CHECK_THROWS_AS(mesh::write_ply(path, m, {{"k", ok}, {"k", ok}}), std::invalid_argument);
   CHECK_FALSE(fs::exists(path));
 }

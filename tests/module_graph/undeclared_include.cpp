@@ -5,5 +5,5 @@
 #include "glint/raster/pipeline.h"
 
 namespace {
-[[maybe_unused]] glint::TriangleMesh probe_mesh() { return {}; }
+[[maybe_unused]] glint::mesh::TriangleMesh probe_mesh() { return {}; }
 }  // namespace

@@ -28,12 +28,12 @@ Coverage measure(const std::string& mesh_json, double threshold, const std::stri
                            R"(,
     "highlights": {"texture": "circle", "threshold": )" +
                            std::to_string(threshold) + extra + "}}";
-  const Scene scene = parse_scene(text, "coverage.json");
+  const scene::Scene scene = scene::parse_scene(text, "coverage.json");
   ThreadPool pool(2);
-  const PreparedScene prepared = prepare_scene(scene, pool);
-  FrameRequest request;
-  request.aovs = {Aov::kMask, Aov::kHighlight};
-  const FrameResult r = render_frame(scene, prepared, request, pool);
+  const render::PreparedScene prepared = render::prepare_scene(scene, pool);
+  render::FrameRequest request;
+  request.aovs = {render::Aov::kMask, render::Aov::kHighlight};
+  const render::FrameResult r = render::render_frame(scene, prepared, request, pool);
   const int m = r.image.channel_index("mask"), h = r.image.channel_index("highlight");
   REQUIRE(m >= 0);
   REQUIRE(h >= 0);
@@ -86,13 +86,13 @@ TEST_CASE("circle highlight covers the thresholded Phong region: torus") {
 }
 
 TEST_CASE("a scene without highlights computes no curvature and draws no highlight") {
-  const Scene scene = parse_scene(
+  const scene::Scene scene = scene::parse_scene(
       R"({"mesh": {"procedural": "sphere"}, "image": {"width": 32, "height": 32}})", "plain.json");
   ThreadPool pool(1);
-  const PreparedScene prepared = prepare_scene(scene, pool);
+  const render::PreparedScene prepared = render::prepare_scene(scene, pool);
   CHECK_FALSE(prepared.highlights.has_value());
   CHECK(prepared.preprocess_ms == 0.0);
-  const FrameResult r = render_frame(scene, prepared, FrameRequest{}, pool);
+  const render::FrameResult r = render::render_frame(scene, prepared, render::FrameRequest{}, pool);
   CHECK(r.projectors.empty());
   CHECK(r.times.highlight_passes == 0.0);
 }

@@ -18,13 +18,13 @@ std::vector<highlight::HighlightProjector> projectors(bool one_per_region, int f
     "animation": {"degrees_per_frame": 4, "frames": 90},
     "highlights": {"threshold": 0.88, "one_per_region": )") +
                            (one_per_region ? "true" : "false") + "}}";
-  const Scene scene = parse_scene(text, "knot.json");
+  const scene::Scene scene = scene::parse_scene(text, "knot.json");
   ThreadPool pool(2);
-  const PreparedScene prepared = prepare_scene(scene, pool);
-  FrameRequest request;
+  const render::PreparedScene prepared = render::prepare_scene(scene, pool);
+  render::FrameRequest request;
   request.frame = frame;
   request.draw = false;
-  return render_frame(scene, prepared, request, pool).projectors;
+  return render::render_frame(scene, prepared, request, pool).projectors;
 }
 
 bool share_a_triangle(const std::vector<int32_t>& a, const std::vector<int32_t>& b) {

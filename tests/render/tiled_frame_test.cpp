@@ -16,17 +16,17 @@ using namespace glint;
 namespace {
 
 void check_same_rgba(const std::string& text, int frames) {
-  const Scene scene = parse_scene(text, "tiled.json");
+  const scene::Scene scene = scene::parse_scene(text, "tiled.json");
   ThreadPool pool(2);
-  const PreparedScene prepared = prepare_scene(scene, pool);
-  FrameRenderer tiled(scene, prepared, pool), full(scene, prepared, pool);
+  const render::PreparedScene prepared = render::prepare_scene(scene, pool);
+  render::FrameRenderer tiled(scene, prepared, pool), full(scene, prepared, pool);
   for (int f = 0; f < frames; ++f) {
-    FrameRequest plain;
+    render::FrameRequest plain;
     plain.frame = f;
-    FrameRequest with_aov = plain;
-    with_aov.aovs = {Aov::kZ, Aov::kN, Aov::kMask, Aov::kHighlight};
-    const FrameResult& a = tiled.render(plain);
-    const FrameResult& b = full.render(with_aov);
+    render::FrameRequest with_aov = plain;
+    with_aov.aovs = {render::Aov::kZ, render::Aov::kN, render::Aov::kMask, render::Aov::kHighlight};
+    const render::FrameResult& a = tiled.render(plain);
+    const render::FrameResult& b = full.render(with_aov);
     REQUIRE(a.image.channels.size() == 4);
     REQUIRE(b.image.channels.size() == 10);
     REQUIRE(a.image.width == b.image.width);

@@ -9,7 +9,7 @@ using namespace glint;
 namespace {
 std::string error_of(const std::string& text) {
   try {
-    parse_scene(text, "scenes/test.json");
+    scene::parse_scene(text, "scenes/test.json");
   } catch (const InputError& e) {
     return e.what();
   }
@@ -18,23 +18,24 @@ std::string error_of(const std::string& text) {
 }  // namespace
 
 TEST_CASE("a scene with only a mesh gets the documented defaults") {
-  const Scene s = parse_scene(R"({"mesh": {"procedural": "sphere"}})", "scenes/a.json");
+  const scene::Scene s =
+      scene::parse_scene(R"({"mesh": {"procedural": "sphere"}})", "scenes/a.json");
   CHECK(s.image.width == 512);
   CHECK(s.image.height == 512);
   CHECK(s.image.samples == 1);
-  CHECK(s.camera.projection == Projection::kPerspective);
+  CHECK(s.camera.projection == scene::Projection::kPerspective);
   CHECK(s.camera.position.z == 4.0);
   CHECK(s.camera.fov_y_degrees == 45.0);
   REQUIRE(s.lights.size() == 1);
-  CHECK(s.lights[0].kind == LightKind::kDirectional);
-  CHECK(s.material.model == ShadingModel::kPhong);
+  CHECK(s.lights[0].kind == shading::LightKind::kDirectional);
+  CHECK(s.material.model == shading::ShadingModel::kPhong);
   REQUIRE(s.mesh.procedural.has_value());
-  CHECK(s.mesh.procedural->kind == SurfaceKind::kSphereUV);
+  CHECK(s.mesh.procedural->kind == mesh::SurfaceKind::kSphereUV);
   CHECK(s.animation.frames == 1);
 }
 
 TEST_CASE("every section is read") {
-  const Scene s = parse_scene(R"({
+  const scene::Scene s = scene::parse_scene(R"({
     "image": {"width": 64, "height": 32, "samples": 2, "background": [0.1, 0.2, 0.3]},
     "camera": {"projection": "orthographic", "position": [0, 0, 9], "height": 4, "near": 1, "far": 20},
     "lights": [{"type": "point", "position": [1, 2, 3], "color": [0.5, 0.5, 0.5]},
@@ -45,18 +46,18 @@ TEST_CASE("every section is read") {
     "transform": {"translate": [1, 0, 0], "scale": 2, "rotate": {"axis": [1, 0, 0], "degrees": 90}},
     "animation": {"degrees_per_frame": 3, "frames": 120}
   })",
-                              "scenes/b.json");
+                                            "scenes/b.json");
   CHECK(s.image.width == 64);
   CHECK(s.image.samples == 2);
   CHECK(s.image.background.g == doctest::Approx(0.2));
   CHECK(s.image.background.a == 1.0f);
-  CHECK(s.camera.projection == Projection::kOrthographic);
+  CHECK(s.camera.projection == scene::Projection::kOrthographic);
   CHECK(s.camera.ortho_height == 4.0);
   REQUIRE(s.lights.size() == 2);
-  CHECK(s.lights[0].kind == LightKind::kPoint);
+  CHECK(s.lights[0].kind == shading::LightKind::kPoint);
   CHECK(s.lights[0].position.y == 2.0);
   CHECK(s.lights[1].direction.y == doctest::Approx(1.0));  // normalised
-  CHECK(s.material.model == ShadingModel::kCartoon);
+  CHECK(s.material.model == shading::ShadingModel::kCartoon);
   CHECK(s.material.ramp.levels.size() == 2);
   CHECK(s.mesh.procedural->major_radius == 2.0);
   CHECK(s.mesh.procedural->resolution_u == 12);
@@ -66,7 +67,8 @@ TEST_CASE("every section is read") {
 }
 
 TEST_CASE("mesh files resolve against the scene's folder") {
-  const Scene s = parse_scene(R"({"mesh": {"file": "../meshes/head.off"}})", "scenes/c.json");
+  const scene::Scene s =
+      scene::parse_scene(R"({"mesh": {"file": "../meshes/head.off"}})", "scenes/c.json");
   CHECK(s.mesh.file == std::filesystem::path("scenes/../meshes/head.off"));
   CHECK_FALSE(s.mesh.procedural.has_value());
 }
@@ -134,7 +136,7 @@ TEST_CASE("malformed JSON gives the line") {
 }
 
 TEST_CASE("edit distance") {
-  CHECK(edit_distance("colour", "color") == 1);
-  CHECK(edit_distance("", "abc") == 3);
-  CHECK(edit_distance("same", "same") == 0);
+  CHECK(scene::edit_distance("colour", "color") == 1);
+  CHECK(scene::edit_distance("", "abc") == 3);
+  CHECK(scene::edit_distance("same", "same") == 0);
 }

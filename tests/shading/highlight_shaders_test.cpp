@@ -23,7 +23,7 @@ TEST_CASE("highlight shader: the border shortcut changes no fragment (sampler * 
   state.filter = raster::Filter::kBilinear;
   state.address_u = state.address_v = raster::AddressMode::kBorder;
   state.border = glm::vec4(0.0f);
-  HighlightPixelShader shader(tex);
+  shading::HighlightPixelShader shader(tex);
   REQUIRE(shader.varying_storage() == raster::VaryingStorage::kSoA);
 
   // u, v over [-1.5, 2.5], with the exact edges of the shortcut, u w - 0.5 = -1 and = w, and

@@ -43,21 +43,21 @@ TEST_CASE("Phong SoA shader equals blinn_phong bit for bit, k_s = 0 included, SS
     for (float shininess : {0.0f, 1.0f, 40.0f, 1e6f})
       for (bool ortho : {false, true})
         for (bool point : {false, true}) {
-          SurfaceUniforms uni;
+          shading::SurfaceUniforms uni;
           uni.material.albedo = glm::vec3(0.8f, 0.3f, 0.2f);
           uni.material.k_a = 0.1f, uni.material.k_d = 0.7f;
           uni.material.k_s = ks, uni.material.shininess = shininess;
           uni.view.orthographic = ortho;
           uni.view.eye = glm::dvec3(0.3, 0.2, 4.0);
           uni.view.to_eye = glm::normalize(glm::dvec3(0.1, 0.2, 1.0));
-          ShaderLight light;
+          shading::ShaderLight light;
           light.point = point;
           light.vector = point ? glm::vec3(2, 3, 4) : glm::normalize(glm::vec3(1, 1, 1));
           light.color = glm::vec3(1.0f, 0.9f, 0.8f);
-          uni.lights = {
-              light,
-              ShaderLight{false, glm::normalize(glm::vec3(-1, 0.5f, 1)), {0.3f, 0.3f, 0.3f}}};
-          PhongPixelShader shader(uni);
+          uni.lights = {light,
+                        shading::ShaderLight{
+                            false, glm::normalize(glm::vec3(-1, 0.5f, 1)), {0.3f, 0.3f, 0.3f}}};
+          shading::PhongPixelShader shader(uni);
           REQUIRE(shader.varying_storage() == raster::VaryingStorage::kSoA);
           for (int count : {1, 3, 4, 5, 31, 64}) {
             alignas(64) float soa[raster::kMaxVaryings * B] = {};
@@ -66,8 +66,8 @@ TEST_CASE("Phong SoA shader equals blinn_phong bit for bit, k_s = 0 included, SS
               p[size_t(i)] = glm::vec3(u(rng), u(rng), u(rng));
               glm::vec3 nn(u(rng), u(rng), u(rng));
               if (i % 7 == 0) {  // exactly along a half vector: N.H = 1 (or a rounding above)
-                const glm::vec3 v = view_direction(uni.view, p[size_t(i)]);
-                nn = light_direction(light, p[size_t(i)]) + v;
+                const glm::vec3 v = shading::view_direction(uni.view, p[size_t(i)]);
+                nn = shading::light_direction(light, p[size_t(i)]) + v;
               }
               n[size_t(i)] = nn;  // unnormalised: the shader normalises, as blinn_phong's caller
               for (int k = 0; k < 3; ++k) {
@@ -87,15 +87,16 @@ TEST_CASE("Phong SoA shader equals blinn_phong bit for bit, k_s = 0 included, SS
               uint8_t keep[B];
               shader.shade_pixels(batch, color, keep);
               for (int i = 0; i < count; ++i) {
-                const glm::vec3 ref = blinn_phong(uni.material, uni.lights.data(), 2, uni.view,
-                                                  p[size_t(i)], glm::normalize(n[size_t(i)]));
+                const glm::vec3 ref =
+                    shading::blinn_phong(uni.material, uni.lights.data(), 2, uni.view, p[size_t(i)],
+                                         glm::normalize(n[size_t(i)]));
                 INFO("k_s " << ks << " shininess " << shininess << " ortho " << ortho << " point "
                             << point << " count " << count << " fragment " << i);
                 CHECK(same_bits(ref, color[i]));
                 CHECK(keep[i] == 1);
                 ++compared;
                 if (ks == 0.0f && glm::dot(glm::normalize(n[size_t(i)]),
-                                           light_direction(light, p[size_t(i)])) > 0)
+                                           shading::light_direction(light, p[size_t(i)])) > 0)
                   ++zero_spec_lit;
               }
             }
@@ -112,16 +113,15 @@ TEST_CASE("Phong with k_s = 0 has no specular term: an undefined H (L = -V) stay
   // scalar function and in both lane kernels alike.
   constexpr int B = raster::kFragmentBatch;
   std::vector<VectorIsa> isas = {VectorIsa::kBaseline};
-  if (best_vector_isa() == VectorIsa::kAvx2)
-    isas.push_back(VectorIsa::kAvx2);
+  if (best_vector_isa() == VectorIsa::kAvx2) isas.push_back(VectorIsa::kAvx2);
   for (float ks : {0.5f, 0.0f, -0.0f}) {
-    SurfaceUniforms uni;
+    shading::SurfaceUniforms uni;
     uni.material.k_s = ks;
     uni.view.orthographic = true;
     uni.view.to_eye = glm::dvec3(0, 0, 1);
-    uni.lights = {ShaderLight{false, glm::vec3(0, 0, -1), glm::vec3(1)}};
+    uni.lights = {shading::ShaderLight{false, glm::vec3(0, 0, -1), glm::vec3(1)}};
     const glm::vec3 p(0.1f, 0.2f, 0.3f), n = glm::normalize(glm::vec3(0.2f, 0.1f, -1.0f));
-    const glm::vec3 ref = blinn_phong(uni.material, uni.lights.data(), 1, uni.view, p, n);
+    const glm::vec3 ref = shading::blinn_phong(uni.material, uni.lights.data(), 1, uni.view, p, n);
     const float n_dot_l = glm::dot(n, glm::vec3(0, 0, -1));
     REQUIRE(n_dot_l > 0.0f);
     INFO("k_s " << ks);
@@ -133,7 +133,7 @@ TEST_CASE("Phong with k_s = 0 has no specular term: an undefined H (L = -V) stay
           glm::vec3(1) * (uni.material.k_d * n_dot_l * uni.material.albedo + glm::vec3(ks));
       CHECK(same_bits(want, glm::vec4(ref, 1.0f)));
     }
-    PhongPixelShader shader(uni);
+    shading::PhongPixelShader shader(uni);
     alignas(64) float soa[raster::kMaxVaryings * B] = {};
     for (int k = 0; k < 3; ++k) soa[k * B] = p[k], soa[(3 + k) * B] = n[k];
     for (VectorIsa isa : isas) {

@@ -1,6 +1,6 @@
 // Compiled twice (tests/CMakeLists.txt): plain into test_stability, and with
 // GLINT_BASE_PASS_DOUBLE next to the double build of src/shading/phong_pixel_shader.cpp, where
-// PhongPixelShader names the double variant (glint::base_pass_double::PhongPixelShader).
+// PhongPixelShader names the double variant (glint::shading::base_pass_double::PhongPixelShader).
 #include "base_pass.h"
 
 #include "glint/render/camera.h"
@@ -14,18 +14,19 @@
 
 namespace glint::stability {
 
-raster::Framebuffer GLINT_BASE_PASS_FUNCTION(const Scene& scene, const PreparedScene& prepared,
+raster::Framebuffer GLINT_BASE_PASS_FUNCTION(const scene::Scene& scene,
+                                             const render::PreparedScene& prepared,
                                              ThreadPool& pool) {
   const int width = scene.image.width, height = scene.image.height;
-  const CameraMatrices camera = camera_matrices(scene.camera, width, height);
-  SurfaceUniforms uniforms;
-  uniforms.world_from_object = world_from_object(scene.transform, scene.animation, 0);
+  const render::CameraMatrices camera = render::camera_matrices(scene.camera, width, height);
+  shading::SurfaceUniforms uniforms;
+  uniforms.world_from_object = render::world_from_object(scene.transform, scene.animation, 0);
   uniforms.clip_from_world = camera.clip_from_world;
   uniforms.material = scene.material;
-  uniforms.lights = to_shader_lights(scene.lights);
+  uniforms.lights = shading::to_shader_lights(scene.lights);
   uniforms.view = camera.view_point;
-  SurfaceVertexShader vs(prepared.mesh, uniforms);
-  PhongPixelShader ps(uniforms);
+  shading::SurfaceVertexShader vs(prepared.mesh, uniforms);
+  shading::PhongPixelShader ps(uniforms);
   raster::DrawCall call;
   call.vertex_shader = &vs;
   call.pixel_shader = &ps;

@@ -13,9 +13,9 @@ namespace glint::stability {
 
 // Frame 0 of `scene` at its own size and one sample per pixel: the camera, the object's
 // placement, the lights and the material as render_frame sets them up, Phong shading.
-raster::Framebuffer base_pass_float(const Scene& scene, const PreparedScene& prepared,
-                                    ThreadPool& pool);
-raster::Framebuffer base_pass_double(const Scene& scene, const PreparedScene& prepared,
-                                     ThreadPool& pool);
+raster::Framebuffer base_pass_float(const scene::Scene& scene,
+                                    const render::PreparedScene& prepared, ThreadPool& pool);
+raster::Framebuffer base_pass_double(const scene::Scene& scene,
+                                     const render::PreparedScene& prepared, ThreadPool& pool);
 
 }  // namespace glint::stability

@@ -28,7 +28,7 @@ glm::dvec3 sphere_point(glm::dvec3 centre, double radius, glm::dvec3 l, glm::dve
 }
 
 // The triangle whose centroid is nearest the direction d (outward mesh).
-int32_t triangle_towards(const TriangleMesh& m, glm::dvec3 d) {
+int32_t triangle_towards(const mesh::TriangleMesh& m, glm::dvec3 d) {
   int32_t best = 0;
   double best_dot = -2;
   for (int32_t t = 0; t < m.triangle_count(); ++t) {
@@ -45,8 +45,8 @@ int32_t triangle_towards(const TriangleMesh& m, glm::dvec3 d) {
 // distance, then takes or drops them with the last bit of rounding (docs/stability.md).
 constexpr double kRadius = 0.47;
 
-CurvatureOptions with_radius(double radius) {
-  CurvatureOptions o;
+curvature::CurvatureOptions with_radius(double radius) {
+  curvature::CurvatureOptions o;
   o.radius = radius;
   return o;
 }
@@ -56,12 +56,12 @@ const glm::dvec3 kEye(0, 0, 1);
 }  // namespace
 
 TEST_CASE("geometry: flat plane: kappa = 0, the fallback frame, a projector of radius_bound") {
-  SurfaceParams p;
-  p.kind = SurfaceKind::kPlane;
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kPlane;
   p.resolution_u = p.resolution_v = 16;
-  CurvatureOptions o;
+  curvature::CurvatureOptions o;
   o.fallback_reference = glm::dvec3(1, 0, 0);  // tangent to the plane (normal +y)
-  const Chain c = analyse(make_procedural(p).mesh, o);
+  const Chain c = analyse(mesh::make_procedural(p).mesh, o);
   REQUIRE(field_finite(c.curvature));
   double kappa = 0, frame = 0;
   for (int v = 0; v < c.mesh.vertex_count(); ++v) {
@@ -98,10 +98,10 @@ TEST_CASE("geometry: flat plane: kappa = 0, the fallback frame, a projector of r
 }
 
 TEST_CASE("geometry: sphere: umbilic everywhere, no spin as the light moves, IoU bound") {
-  SurfaceParams p;
-  p.kind = SurfaceKind::kIcosphere;
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kIcosphere;
   p.subdivisions = 3;
-  const ProceduralMesh pm = make_procedural(p);
+  const mesh::ProceduralMesh pm = mesh::make_procedural(p);
   const Chain c = analyse(pm.mesh);
   REQUIRE(field_finite(c.curvature));
   double weight = 0;
@@ -121,7 +121,8 @@ TEST_CASE("geometry: sphere: umbilic everywhere, no spin as the light moves, IoU
     REQUIRE(point_finite(points[0]));
     const highlight::Projector pr = highlight::make_projector(points[0], {});
     REQUIRE(projector_finite(pr));
-    spin = std::max(spin, angle_between(pr.right, fallback_direction(pr.axis, reference)));
+    spin =
+        std::max(spin, angle_between(pr.right, curvature::fallback_direction(pr.axis, reference)));
     ++count;
   }
   // IoU of the projected circle against the thresholded Phong region (exact ball).
@@ -134,7 +135,7 @@ TEST_CASE("geometry: sphere: umbilic everywhere, no spin as the light moves, IoU
     "highlights": {"texture": "circle", "threshold": 0.9, "curvature": {"exact": true}}})",
                                  {"mask", "highlight"});
   REQUIRE(image_finite(r.result.image));
-  const Image& im = r.result.image;
+  const image::Image& im = r.result.image;
   const int m = im.channel_index("mask"), h = im.channel_index("highlight");
   int64_t both = 0, either = 0, mask = 0;
   for (int y = 0; y < im.height; ++y)
@@ -151,15 +152,15 @@ TEST_CASE("geometry: sphere: umbilic everywhere, no spin as the light moves, IoU
 }
 
 TEST_CASE("geometry: ellipsoid within 1e-6 of a sphere: continuous with the sphere") {
-  const ProceduralMesh sphere = uv_sphere(1.0, 32, 16);
-  SurfaceParams p;
-  p.kind = SurfaceKind::kEllipsoid;
+  const mesh::ProceduralMesh sphere = uv_sphere(1.0, 32, 16);
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kEllipsoid;
   p.radii = glm::dvec3(1.0, 1.0 + 1e-6, 1.0);
   p.resolution_u = 32;
   p.resolution_v = 16;
-  const ProceduralMesh ellipsoid = make_procedural(p);
+  const mesh::ProceduralMesh ellipsoid = mesh::make_procedural(p);
   REQUIRE(ellipsoid.mesh.vertex_count() == sphere.mesh.vertex_count());
-  const CurvatureOptions o = with_radius(kRadius);
+  const curvature::CurvatureOptions o = with_radius(kRadius);
   const Chain a = analyse(sphere.mesh, o), b = analyse(ellipsoid.mesh, o);
   REQUIRE(field_finite(b.curvature));
   double dk = 0, de = 0;
@@ -188,11 +189,11 @@ TEST_CASE("geometry: ellipsoid within 1e-6 of a sphere: continuous with the sphe
 }
 
 TEST_CASE("geometry: cylinder: kappa_min = 0, rho bounded by radius_bound") {
-  SurfaceParams p;
-  p.kind = SurfaceKind::kCylinder;
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kCylinder;
   p.resolution_u = 48;
   p.resolution_v = 16;
-  const Chain c = analyse(make_procedural(p).mesh);
+  const Chain c = analyse(mesh::make_procedural(p).mesh);
   REQUIRE(field_finite(c.curvature));
   highlight::SpecularPointOptions options;
   options.ridges = true;  // a line of maxima: the paper's solve finds none
@@ -213,12 +214,12 @@ TEST_CASE("geometry: cylinder: kappa_min = 0, rho bounded by radius_bound") {
 }
 
 TEST_CASE("geometry: saddle: opposite signs, the signed dihedral resolves them, unsigned not") {
-  SurfaceParams p;
-  p.kind = SurfaceKind::kSaddle;
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kSaddle;
   p.saddle_scale = 0.5;
-  const ProceduralMesh pm = make_procedural(p);
+  const mesh::ProceduralMesh pm = mesh::make_procedural(p);
   const Chain s = analyse(pm.mesh);
-  CurvatureOptions u;
+  curvature::CurvatureOptions u;
   u.unsigned_dihedral = true;
   const Chain g = analyse(pm.mesh, u);
   REQUIRE(field_finite(s.curvature));
@@ -238,7 +239,7 @@ TEST_CASE("geometry: saddle: opposite signs, the signed dihedral resolves them, 
 }
 
 TEST_CASE("geometry: cube: sharp edges, finite, one point exactly on the corner") {
-  TriangleMesh m;
+  mesh::TriangleMesh m;
   for (int i = 0; i < 8; ++i) m.positions.push_back(glm::dvec3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
   m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                  {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
@@ -262,13 +263,13 @@ TEST_CASE("geometry: cube: sharp edges, finite, one point exactly on the corner"
 }
 
 TEST_CASE("geometry: slivers of aspect ratio 1e3 and 1e6: finite, the sphere's point kept") {
-  const ProceduralMesh base = uv_sphere(1.0, 24, 12);
+  const mesh::ProceduralMesh base = uv_sphere(1.0, 24, 12);
   const glm::dvec3 l(0.3, 0.5, 1.0);
   const glm::dvec3 truth = sphere_point(glm::dvec3(0), 1.0, l, kEye);
-  const CurvatureOptions o = with_radius(kRadius);
+  const curvature::CurvatureOptions o = with_radius(kRadius);
   const Chain plain = analyse(base.mesh, o);
   for (const double aspect : {1e3, 1e6}) {
-    TriangleMesh m = base.mesh;
+    mesh::TriangleMesh m = base.mesh;
     // Split the triangle holding the point by a vertex just inside its edge c-a: (c, a, mid)
     // is a cap of aspect `aspect`, its neighbours two ordinary triangles.
     const int32_t t = triangle_towards(m, truth);
@@ -302,8 +303,8 @@ TEST_CASE("geometry: slivers of aspect ratio 1e3 and 1e6: finite, the sphere's p
 }
 
 TEST_CASE("geometry: zero-area and duplicated-vertex triangles: skipped, counted, one point") {
-  const ProceduralMesh base = uv_sphere(1.0, 24, 12);
-  TriangleMesh m = base.mesh;
+  const mesh::ProceduralMesh base = uv_sphere(1.0, 24, 12);
+  mesh::TriangleMesh m = base.mesh;
   const glm::dvec3 l(0.2, 0.3, 1.0);
   const glm::dvec3 truth = sphere_point(glm::dvec3(0), 1.0, l, kEye);
   const auto near_tri = m.triangles[triangle_towards(m, truth)];
@@ -329,8 +330,8 @@ TEST_CASE("geometry: zero-area and duplicated-vertex triangles: skipped, counted
 }
 
 TEST_CASE("geometry: non-manifold edges and vertices: finite, the point of the sphere kept") {
-  const ProceduralMesh base = uv_sphere(1.0, 24, 12);
-  TriangleMesh m = base.mesh;
+  const mesh::ProceduralMesh base = uv_sphere(1.0, 24, 12);
+  mesh::TriangleMesh m = base.mesh;
   const glm::dvec3 l(-0.3, 0.2, 1.0);
   const glm::dvec3 truth = sphere_point(glm::dvec3(0), 1.0, l, kEye);
   // A fin on an edge far from the point (three faces on that edge) ...
@@ -365,8 +366,8 @@ TEST_CASE("geometry: non-manifold edges and vertices: finite, the point of the s
 }
 
 TEST_CASE("geometry: open boundary: counted, finite, the point away from it unchanged") {
-  const ProceduralMesh base = uv_sphere(1.0, 24, 12);
-  TriangleMesh m = base.mesh;
+  const mesh::ProceduralMesh base = uv_sphere(1.0, 24, 12);
+  mesh::TriangleMesh m = base.mesh;
   // Remove the southern cap (every triangle with a vertex below y = -0.6).
   std::vector<std::array<int32_t, 3>> kept;
   for (const auto& t : m.triangles)
@@ -393,22 +394,22 @@ TEST_CASE("geometry: open boundary: counted, finite, the point away from it unch
 }
 
 TEST_CASE("geometry: inconsistent orientation: detected, repaired to the consistent result") {
-  SurfaceParams p;
-  p.kind = SurfaceKind::kIcosphere;
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kIcosphere;
   p.subdivisions = 2;
-  const TriangleMesh good = make_procedural(p).mesh;
-  TriangleMesh bad = good;
+  const mesh::TriangleMesh good = mesh::make_procedural(p).mesh;
+  mesh::TriangleMesh bad = good;
   for (int t : {3, 40, 41, 100, 250}) std::swap(bad.triangles[t][1], bad.triangles[t][2]);
-  const MeshAdjacency adjacency = build_adjacency(bad);
-  const int64_t inconsistent = count_inconsistent_edges(bad, adjacency);
+  const mesh::MeshAdjacency adjacency = mesh::build_adjacency(bad);
+  const int64_t inconsistent = curvature::count_inconsistent_edges(bad, adjacency);
   CHECK(inconsistent > 0);
   const Chain unrepaired = analyse(bad);
   REQUIRE(field_finite(unrepaired.curvature));
   CHECK(unrepaired.curvature.inconsistent_edges == inconsistent);
-  const OrientationRepair repair = orient_consistently(bad, adjacency);
+  const curvature::OrientationRepair repair = curvature::orient_consistently(bad, adjacency);
   CHECK(repair.changed);
   CHECK(repair.flipped_faces == 5);
-  CHECK(count_inconsistent_edges(bad, build_adjacency(bad)) == 0);
+  CHECK(curvature::count_inconsistent_edges(bad, mesh::build_adjacency(bad)) == 0);
   const Chain a = analyse(good), b = analyse(bad);
   double dk = 0;
   for (int v = 0; v < good.vertex_count(); ++v)
@@ -423,7 +424,7 @@ TEST_CASE("geometry: a mesh of one triangle: every vertex skipped, finite, its o
   std::vector<glm::dvec3> ps = {glm::normalize(glm::dvec3(-0.2, -0.15, 1)),
                                 glm::normalize(glm::dvec3(0.2, -0.15, 1)),
                                 glm::normalize(glm::dvec3(0.0, 0.2, 1))};
-  TriangleMesh m = mesh_of(ps, {{0, 1, 2}}, "one triangle");
+  mesh::TriangleMesh m = mesh_of(ps, {{0, 1, 2}}, "one triangle");
   m.normals = ps;
   const Chain c = analyse(m);
   REQUIRE(field_finite(c.curvature));
@@ -441,8 +442,8 @@ TEST_CASE("geometry: a mesh of one triangle: every vertex skipped, finite, its o
 }
 
 TEST_CASE("geometry: two disconnected parts: each as it is alone") {
-  const ProceduralMesh one = uv_sphere(1.0, 24, 12);
-  TriangleMesh two = one.mesh;
+  const mesh::ProceduralMesh one = uv_sphere(1.0, 24, 12);
+  mesh::TriangleMesh two = one.mesh;
   const int32_t n = one.mesh.vertex_count();
   for (int32_t v = 0; v < n; ++v) {
     two.positions.push_back(one.mesh.positions[v] + glm::dvec3(4, 0, 0));
@@ -469,13 +470,13 @@ TEST_CASE("geometry: two disconnected parts: each as it is alone") {
 }
 
 TEST_CASE("geometry: a vertex shared by 1,000 triangles: finite, the pole's point exact") {
-  const ProceduralMesh pm = uv_sphere(1.0, 1000, 8);  // each pole: a fan of 1,000 triangles
+  const mesh::ProceduralMesh pm = uv_sphere(1.0, 1000, 8);  // each pole: a fan of 1,000 triangles
   const Chain c = analyse(pm.mesh);
   REQUIRE(field_finite(c.curvature));
   int32_t pole = 0;
   for (int32_t v = 0; v < pm.mesh.vertex_count(); ++v)
     if (pm.mesh.positions[v].y > pm.mesh.positions[pole].y) pole = v;
-  const MeshAdjacency& adj = c.adjacency;
+  const mesh::MeshAdjacency& adj = c.adjacency;
   CHECK(adj.vertex_triangle_offsets[pole + 1] - adj.vertex_triangle_offsets[pole] == 1000);
   const auto points = points_of(c.mesh, c.frames, directional(glm::dvec3(0, 1, 0)),
                                 orthographic(glm::dvec3(0, 1, 0)));

@@ -39,7 +39,7 @@ std::string sphere_scene(const std::string& lights, const std::string& material,
 }
 
 // Largest |pixel - c| over the RGB of every pixel (all of them show the plane).
-double max_error(const Image& im, glm::dvec3 c) {
+double max_error(const image::Image& im, glm::dvec3 c) {
   double e = 0;
   for (int y = 0; y < im.height; ++y)
     for (int x = 0; x < im.width; ++x)
@@ -76,7 +76,7 @@ TEST_CASE("lighting: L = -V exactly: H undefined, finite, only the ambient term"
     if (std::string(shading) != "cartoon") {
       const glm::vec3 ambient = 0.1f * glm::vec3(kAlbedo);
       int64_t sphere = 0, other = 0;
-      const Image& im = r.result.image;
+      const image::Image& im = r.result.image;
       for (int y = 0; y < im.height; ++y)
         for (int x = 0; x < im.width; ++x) {
           const glm::vec3 c(im.at(x, y, 0), im.at(x, y, 1), im.at(x, y, 2));
@@ -139,7 +139,7 @@ TEST_CASE("lighting: shininess 1 and 1e4: the closed form within float's bound")
 
 TEST_CASE("lighting: threshold s_t at 0 and 1 - 1e-7 sizes the projector, 1 is an error") {
   // The highlight API takes s_t in [0, 1); the scene format caps it at 0.999999.
-  const ProceduralMesh pm = uv_sphere(1.0, 48, 24);
+  const mesh::ProceduralMesh pm = uv_sphere(1.0, 48, 24);
   const Chain c = analyse(pm.mesh);
   const auto points = points_of(c.mesh, c.frames, directional(glm::dvec3(0.3, 0.4, 1)),
                                 orthographic(glm::dvec3(0, 0, 1)));
@@ -191,7 +191,7 @@ TEST_CASE("lighting: a light colour of 0: the ambient image, the highlight only 
         {"highlight"});
     REQUIRE(image_finite(r.result.image));
     REQUIRE(r.result.projectors.size() == 1);
-    const Image& im = r.result.image;
+    const image::Image& im = r.result.image;
     const int h = im.channel_index("highlight");
     const glm::vec3 ambient = 0.1f * glm::vec3(kAlbedo);
     int64_t wrong = 0, covered = 0;
@@ -233,7 +233,7 @@ TEST_CASE("lighting: 64 lights: the same as one light 64 times as bright, 64 equ
   // The base pass sums 64 terms of 1/64 (exact scalings) instead of one: rounding only.
   // (The highlights: 64 textures of tint 1/64 added, against one of tint 1.)
   double e = 0;  // RGB (alpha: each additive highlight adds its own coverage)
-  const Image &ia = a.result.image, &ib = b.result.image;
+  const image::Image &ia = a.result.image, &ib = b.result.image;
   for (int y = 0; y < ia.height; ++y)
     for (int x = 0; x < ia.width; ++x)
       for (int ch = 0; ch < 3; ++ch)

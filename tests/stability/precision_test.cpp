@@ -18,15 +18,16 @@ namespace {
 
 void compare(const char* name) {
   const std::filesystem::path path = std::filesystem::path(GLINT_SOURCE_DIR) / "scenes" / name;
-  const Scene scene = load_scene(path);
-  REQUIRE(scene.material.model == ShadingModel::kPhong);
+  const scene::Scene scene = scene::load_scene(path);
+  REQUIRE(scene.material.model == shading::ShadingModel::kPhong);
   ThreadPool pool(2);
-  const PreparedScene prepared = prepare_scene(scene, pool);
+  const render::PreparedScene prepared = render::prepare_scene(scene, pool);
   const raster::Framebuffer f = base_pass_float(scene, prepared, pool);
   const raster::Framebuffer d = base_pass_double(scene, prepared, pool);
   // The harness's float pass is the reference's: the frame's colour, bit for bit.
   if (!scene.highlights) {
-    const FrameResult r = render_frame(scene, prepared, FrameRequest{}, pool);
+    const render::FrameResult r =
+        render::render_frame(scene, prepared, render::FrameRequest{}, pool);
     int64_t differ = 0;
     for (int y = 0; y < f.height; ++y)
       for (int x = 0; x < f.width; ++x)

@@ -258,7 +258,7 @@ TEST_CASE("raster: images 1 x 1 and 16384 x 1: every pixel once, a scene finite"
     text.replace(text.find("%W"), 2, std::to_string(W));
     const stability::Rendered r = stability::render_text(text, {"N"});
     REQUIRE(stability::image_finite(r.result.image));
-    const Image& im = r.result.image;
+    const image::Image& im = r.result.image;
     for (int x = 0; x < im.width; ++x) lit[k] += im.at(x, 0, 0) > 0.0f;
     ++k;
   }

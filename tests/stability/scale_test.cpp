@@ -39,7 +39,7 @@ struct Difference {
   int64_t over = 0;  // pixels with a channel more than 1e-3 off
 };
 
-Difference difference(const Image& a, const Image& b) {
+Difference difference(const image::Image& a, const image::Image& b) {
   Difference d;
   REQUIRE(a.pixels.size() == b.pixels.size());
   for (size_t p = 0; p < a.pixels.size() / 4; ++p) {
@@ -84,14 +84,14 @@ TEST_CASE("position: translated by 1e4: the precision lost stays within the boun
   const Rendered at_origin = render_text(scene_text(1, 0));
   const Rendered moved = render_text(scene_text(1, 1e4));
   REQUIRE(image_finite(moved.result.image));
-  const FloatPrecision f =
-      float_precision(moved.scene, make_procedural(*moved.scene.mesh.procedural).mesh);
+  const render::FloatPrecision f = render::float_precision(
+      moved.scene, mesh::make_procedural(*moved.scene.mesh.procedural).mesh);
   const Difference d = difference(at_origin.result.image, moved.result.image);
   STABILITY_FIGURE(
       "translated 1e4: float spacing %.3g = %.2g of the size (bound %.0e); image max "
       "difference %.3g, %lld px over 1e-3",
-      f.spacing, f.relative, kMaxRelativeSpacing, d.max, (long long)d.over);
-  CHECK(f.relative <= kMaxRelativeSpacing);
+      f.spacing, f.relative, render::kMaxRelativeSpacing, d.max, (long long)d.over);
+  CHECK(f.relative <= render::kMaxRelativeSpacing);
   CHECK(d.max < 2e-3);
   CHECK(d.over < 20);
 }
@@ -103,22 +103,22 @@ TEST_CASE("position: translated by 1e7: refused with a message instead of drawin
                        InputError);
   // What it would have drawn: the base pass alone, past the check, against the sphere at the
   // origin.
-  const Scene far = parse_scene(text, "far.json"),
-              near = parse_scene(scene_text(1, 0), "near.json");
-  PreparedScene pf, pn;
-  pf.mesh = make_procedural(*far.mesh.procedural).mesh;
-  pn.mesh = make_procedural(*near.mesh.procedural).mesh;
+  const scene::Scene far = scene::parse_scene(text, "far.json"),
+                     near = scene::parse_scene(scene_text(1, 0), "near.json");
+  render::PreparedScene pf, pn;
+  pf.mesh = mesh::make_procedural(*far.mesh.procedural).mesh;
+  pn.mesh = mesh::make_procedural(*near.mesh.procedural).mesh;
   ThreadPool pool(2);
   const raster::Framebuffer a = base_pass_float(far, pf, pool), b = base_pass_float(near, pn, pool);
   double worst = 0;
   for (size_t i = 0; i < a.color.size(); ++i)
     for (int k = 0; k < 3; ++k)
       worst = std::max(worst, double(std::abs(a.color[i][k] - b.color[i][k])));
-  const FloatPrecision f = float_precision(far, pf.mesh);
+  const render::FloatPrecision f = render::float_precision(far, pf.mesh);
   STABILITY_FIGURE(
       "translated 1e7: spacing %.3g = %.2g of the size; the refused image would be "
       "%.3g off",
       f.spacing, f.relative, worst);
-  CHECK(f.relative > kMaxRelativeSpacing);
+  CHECK(f.relative > render::kMaxRelativeSpacing);
   CHECK(worst > 0.05);  // garbage indeed: the check refuses a visibly wrong image
 }

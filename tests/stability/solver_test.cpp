@@ -14,9 +14,9 @@ namespace {
 
 // One triangle in the plane z = 0 with the given vertex normals; light and eye along +z, so
 // H = (0, 0, 1) everywhere and D_i = N_i - H.
-TriangleMesh triangle(const std::array<glm::dvec3, 3>& normals) {
-  TriangleMesh m = mesh_of({glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0)},
-                           {{0, 1, 2}}, "solver triangle");
+mesh::TriangleMesh triangle(const std::array<glm::dvec3, 3>& normals) {
+  mesh::TriangleMesh m = mesh_of({glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0)},
+                                 {{0, 1, 2}}, "solver triangle");
   for (int k = 0; k < 3; ++k) m.normals[k] = glm::normalize(normals[k]);
   return m;
 }
@@ -40,8 +40,9 @@ const glm::dvec3 kZ(0, 0, 1);
 TEST_CASE("solver: eq. 6 nearly singular, N ~ H at all three vertices: the point, no NaN") {
   // N_i = H + 1e-9 (a_i, b_i, 0) with sum a_i = sum b_i = 0: the exact solution is the centroid.
   const double e = 1e-9;
-  const TriangleMesh m = triangle({kZ + e * glm::dvec3(1, -1, 0), kZ + e * glm::dvec3(-1, -1, 0),
-                                   kZ + e * glm::dvec3(0, 2, 0)});
+  const mesh::TriangleMesh m =
+      triangle({kZ + e * glm::dvec3(1, -1, 0), kZ + e * glm::dvec3(-1, -1, 0),
+                kZ + e * glm::dvec3(0, 2, 0)});
   highlight::SpecularPointStats stats;
   const auto points = points_of(m, flat_frames(3), directional(kZ), orthographic(kZ), {}, &stats);
   REQUIRE(points.size() == 1);
@@ -59,7 +60,7 @@ TEST_CASE("solver: eq. 6 nearly singular, N ~ H at all three vertices: the point
 TEST_CASE("solver: the three D_i nearly collinear: rank-deficient, no spurious point") {
   // D_i = s_i u + 1e-13 w_i: a line of near-solutions crosses the triangle (a ridge).
   const glm::dvec3 u(1, 0, 0), w(0, 1, 0);
-  const TriangleMesh m =
+  const mesh::TriangleMesh m =
       triangle({kZ - 0.01 * u + 1e-13 * w, kZ + 0.02 * u - 1e-13 * w, kZ - 0.01 * u + 2e-13 * w});
   highlight::SpecularPointStats stats;
   const auto points = points_of(m, flat_frames(3), directional(kZ), orthographic(kZ), {}, &stats);
@@ -78,7 +79,7 @@ TEST_CASE("solver: the three D_i nearly collinear: rank-deficient, no spurious p
 
 TEST_CASE("solver: all three D_i equal: rank-deficient, no point, no NaN") {
   for (const glm::dvec3 n : {kZ, glm::normalize(glm::dvec3(0.1, 0.2, 1))}) {
-    const TriangleMesh m = triangle({n, n, n});
+    const mesh::TriangleMesh m = triangle({n, n, n});
     highlight::SpecularPointStats stats;
     const auto points = points_of(m, flat_frames(3), directional(kZ), orthographic(kZ), {}, &stats);
     CHECK(points.empty());
@@ -96,7 +97,7 @@ TEST_CASE("solver: all three D_i equal: rank-deficient, no point, no NaN") {
 }
 
 TEST_CASE("solver: maximum exactly on a vertex: one point, on the vertex") {
-  const ProceduralMesh pm = uv_sphere(1.0, 24, 12);
+  const mesh::ProceduralMesh pm = uv_sphere(1.0, 24, 12);
   const Chain c = analyse(pm.mesh);
   const int32_t v = 24 * 4 + 7;  // a vertex of the fifth ring, shared by six triangles
   const glm::dvec3 n = pm.mesh.normals[v];
@@ -112,7 +113,7 @@ TEST_CASE("solver: maximum exactly on a vertex: one point, on the vertex") {
 }
 
 TEST_CASE("solver: maximum exactly on an edge shared by two triangles: one point") {
-  const ProceduralMesh pm = uv_sphere(1.0, 24, 12);
+  const mesh::ProceduralMesh pm = uv_sphere(1.0, 24, 12);
   const Chain c = analyse(pm.mesh);
   // A ring edge: H along the sum of its two vertex normals, which by symmetry puts both
   // triangles' least-squares solutions on the edge, at its midpoint.
@@ -205,7 +206,7 @@ TEST_CASE("solver: the exact solve started at a saddle point of N^.H^ reports no
       REQUIRE(glm::dot(h[i], V) > 0);
       positions.push_back(P - 10.0 * (2 * glm::dot(h[i], V) * h[i] - V));
     }
-    TriangleMesh m = mesh_of(positions, {{0, 1, 2}}, "saddle start");
+    mesh::TriangleMesh m = mesh_of(positions, {{0, 1, 2}}, "saddle start");
     m.normals = {n[0], n[1], n[2]};
     highlight::ObjectLight light;
     light.kind = highlight::LightKind::kPoint;

@@ -35,7 +35,7 @@ inline bool finite3(const glm::dvec3& v) {
   } while (0)
 
 // Every output of a curvature field is finite and kappa_max >= kappa_min.
-inline bool field_finite(const CurvatureField& f) {
+inline bool field_finite(const curvature::CurvatureField& f) {
   for (size_t v = 0; v < f.normal.size(); ++v) {
     if (!finite3(f.normal[v]) || !finite3(f.e_max[v]) || !finite3(f.e_min[v])) return false;
     if (!std::isfinite(f.kappa_max[v]) || !std::isfinite(f.kappa_min[v])) return false;
@@ -44,7 +44,7 @@ inline bool field_finite(const CurvatureField& f) {
   return true;
 }
 
-inline highlight::PrincipalFrames frames_of(const CurvatureField& c) {
+inline highlight::PrincipalFrames frames_of(const curvature::CurvatureField& c) {
   highlight::PrincipalFrames f;
   f.normal = c.normal;
   f.e_max = c.e_max;
@@ -54,9 +54,9 @@ inline highlight::PrincipalFrames frames_of(const CurvatureField& c) {
   return f;
 }
 
-inline highlight::PrincipalFrames frames_of(const ProceduralMesh& pm) {
+inline highlight::PrincipalFrames frames_of(const mesh::ProceduralMesh& pm) {
   highlight::PrincipalFrames f;
-  for (const SurfaceFrame& s : pm.truth) {
+  for (const mesh::SurfaceFrame& s : pm.truth) {
     f.normal.push_back(s.normal);
     f.e_max.push_back(s.e_max);
     f.e_min.push_back(s.e_min);
@@ -68,19 +68,20 @@ inline highlight::PrincipalFrames frames_of(const ProceduralMesh& pm) {
 
 // A mesh taken through the whole geometry chain, as prepare_scene and a frame do it.
 struct Chain {
-  TriangleMesh mesh;
-  MeshAdjacency adjacency;
-  CurvatureField curvature;
+  mesh::TriangleMesh mesh;
+  mesh::MeshAdjacency adjacency;
+  curvature::CurvatureField curvature;
   highlight::PrincipalFrames frames;
 };
 
-inline Chain analyse(TriangleMesh mesh, const CurvatureOptions& options = {}) {
+inline Chain analyse(mesh::TriangleMesh mesh, const curvature::CurvatureOptions& options = {}) {
   Chain c;
-  if (mesh.normals.size() != mesh.positions.size()) mesh.normals = angle_weighted_normals(mesh);
+  if (mesh.normals.size() != mesh.positions.size())
+    mesh.normals = mesh::angle_weighted_normals(mesh);
   c.mesh = std::move(mesh);
-  c.adjacency = build_adjacency(c.mesh);
+  c.adjacency = mesh::build_adjacency(c.mesh);
   ThreadPool pool(1);
-  c.curvature = compute_curvature(c.mesh, c.adjacency, options, pool);
+  c.curvature = curvature::compute_curvature(c.mesh, c.adjacency, options, pool);
   c.frames = frames_of(c.curvature);
   return c;
 }
@@ -100,7 +101,7 @@ inline highlight::ObjectEye orthographic(glm::dvec3 towards) {
 }
 
 inline std::vector<highlight::SpecularPoint> points_of(
-    const TriangleMesh& mesh, const highlight::PrincipalFrames& frames,
+    const mesh::TriangleMesh& mesh, const highlight::PrincipalFrames& frames,
     const highlight::ObjectLight& light, const highlight::ObjectEye& eye,
     const highlight::SpecularPointOptions& options = {},
     highlight::SpecularPointStats* stats = nullptr) {
@@ -123,28 +124,28 @@ inline bool projector_finite(const highlight::Projector& p) {
 
 // A scene from JSON text, prepared and rendered (frame 0, the given AOVs).
 struct Rendered {
-  Scene scene;
-  FrameResult result;
+  scene::Scene scene;
+  render::FrameResult result;
 };
 
 inline Rendered render_text(const std::string& text, const std::vector<std::string>& aovs = {},
                             int threads = 2) {
-  Rendered r{parse_scene(text, "stability.json"), {}};
+  Rendered r{scene::parse_scene(text, "stability.json"), {}};
   ThreadPool pool(threads);
-  const PreparedScene prepared = prepare_scene(r.scene, pool);
-  FrameRequest request;
-  request.aovs = parse_aovs(aovs);
-  r.result = render_frame(r.scene, prepared, request, pool);
+  const render::PreparedScene prepared = render::prepare_scene(r.scene, pool);
+  render::FrameRequest request;
+  request.aovs = render::parse_aovs(aovs);
+  r.result = render::render_frame(r.scene, prepared, request, pool);
   return r;
 }
 
-inline bool image_finite(const Image& image) {
+inline bool image_finite(const image::Image& image) {
   return std::all_of(image.pixels.begin(), image.pixels.end(),
                      [](float v) { return std::isfinite(v); });
 }
 
 // Largest absolute difference over every channel of two images of the same shape.
-inline double max_abs_difference(const Image& a, const Image& b) {
+inline double max_abs_difference(const image::Image& a, const image::Image& b) {
   if (a.width != b.width || a.height != b.height || a.pixels.size() != b.pixels.size())
     return INFINITY;
   double m = 0;
@@ -154,24 +155,24 @@ inline double max_abs_difference(const Image& a, const Image& b) {
 }
 
 // A small triangle mesh from positions and triangles (normals computed).
-inline TriangleMesh mesh_of(std::vector<glm::dvec3> positions,
-                            std::vector<std::array<int32_t, 3>> triangles,
-                            const std::string& source) {
-  TriangleMesh m;
+inline mesh::TriangleMesh mesh_of(std::vector<glm::dvec3> positions,
+                                  std::vector<std::array<int32_t, 3>> triangles,
+                                  const std::string& source) {
+  mesh::TriangleMesh m;
   m.positions = std::move(positions);
   m.triangles = std::move(triangles);
   m.source = source;
-  m.normals = angle_weighted_normals(m);
+  m.normals = mesh::angle_weighted_normals(m);
   return m;
 }
 
-inline ProceduralMesh uv_sphere(double radius, int u, int v) {
-  SurfaceParams p;
-  p.kind = SurfaceKind::kSphereUV;
+inline mesh::ProceduralMesh uv_sphere(double radius, int u, int v) {
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kSphereUV;
   p.radius = radius;
   p.resolution_u = u;
   p.resolution_v = v;
-  return make_procedural(p);
+  return mesh::make_procedural(p);
 }
 
 }  // namespace glint::stability

@@ -1,6 +1,6 @@
 // tests/support/image_files.h -- image files for tests, made and inspected with OpenEXR and
 // libpng directly, not with the code under test: EXRs holding NaN and Inf (which
-// glint::write_exr refuses), the header facts of an EXR, the raw codes of a PNG.
+// glint::image::write_exr refuses), the header facts of an EXR, the raw codes of a PNG.
 #pragma once
 
 #include <OpenEXR/ImfChannelList.h>
@@ -23,7 +23,7 @@ namespace glint::test {
 
 // Writes `img` as it is (NaN and Inf included) with the given compression and per-channel
 // type (Imf::FLOAT or Imf::HALF), scanline or tiled (tile > 0: tiles of tile x tile).
-inline void write_raw_exr(const std::filesystem::path& path, const Image& img,
+inline void write_raw_exr(const std::filesystem::path& path, const image::Image& img,
                           Imf::Compression compression = Imf::ZIP_COMPRESSION,
                           Imf::PixelType type = Imf::FLOAT, int tile = 0) {
   Imf::Header header(img.width, img.height);

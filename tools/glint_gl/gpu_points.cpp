@@ -83,7 +83,7 @@ uint32_t storage(const void* data, size_t bytes, GLbitfield flags) {
   return b;
 }
 
-double mean_edge_length(const glint::TriangleMesh& mesh, int32_t t) {
+double mean_edge_length(const glint::mesh::TriangleMesh& mesh, int32_t t) {
   const auto& tri = mesh.triangles[size_t(t)];
   const glm::dvec3 &a = mesh.positions[size_t(tri[0])], &b = mesh.positions[size_t(tri[1])],
                    &c = mesh.positions[size_t(tri[2])];
@@ -112,7 +112,7 @@ glm::dvec3 unit_towards_eye(const glint::highlight::ObjectEye& eye, const glm::d
 
 }  // namespace
 
-GpuPointSearch::GpuPointSearch(EglContext& gl, const glint::TriangleMesh& mesh)
+GpuPointSearch::GpuPointSearch(EglContext& gl, const glint::mesh::TriangleMesh& mesh)
     : gl_(gl), mesh_(mesh) {
   const GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
   glShaderSource(shader, 1, &kPointSearch, nullptr);
@@ -155,8 +155,7 @@ GpuPointSearch::~GpuPointSearch() {
 
 std::vector<glint::highlight::SpecularPoint> GpuPointSearch::find(
     const glint::highlight::PrincipalFrames& frames, const glint::highlight::ObjectLight& light,
-    const glint::highlight::ObjectEye& eye,
-    const glint::highlight::SpecularPointOptions& options) {
+    const glint::highlight::ObjectEye& eye, const glint::highlight::SpecularPointOptions& options) {
   using glint::highlight::LightKind;
   using glint::highlight::SpecularPoint;
   const int32_t nf = mesh_.triangle_count();
@@ -196,7 +195,8 @@ std::vector<glint::highlight::SpecularPoint> GpuPointSearch::find(
     p.relative_residual = r[2];
     const auto& tri = mesh_.triangles[size_t(t)];
     p.position = p.alpha * mesh_.positions[size_t(tri[0])] +
-                 p.beta * mesh_.positions[size_t(tri[1])] + p.gamma * mesh_.positions[size_t(tri[2])];
+                 p.beta * mesh_.positions[size_t(tri[1])] +
+                 p.gamma * mesh_.positions[size_t(tri[2])];
     bool merged = false;
     for (SpecularPoint& q : kept) {
       if (!share_vertex(mesh_.triangles[size_t(q.triangle)], tri)) continue;
@@ -228,7 +228,7 @@ std::vector<glint::highlight::SpecularPoint> GpuPointSearch::find(
     nrm /= ln;
     const glm::dvec3 dirs[3] = {frames.e_max[size_t(tri[0])], frames.e_max[size_t(tri[1])],
                                 frames.e_max[size_t(tri[2])]};
-    glm::dvec3 e = glint::average_tangent_directions(dirs, w, nrm);
+    glm::dvec3 e = glint::curvature::average_tangent_directions(dirs, w, nrm);
     if (e == glm::dvec3(0.0)) {  // undefined: the heaviest vertex's, projected
       const int k = (w[0] >= w[1] && w[0] >= w[2]) ? 0 : (w[1] >= w[2] ? 1 : 2);
       e = frames.e_max[size_t(tri[k])] - glm::dot(frames.e_max[size_t(tri[k])], nrm) * nrm;
@@ -239,7 +239,8 @@ std::vector<glint::highlight::SpecularPoint> GpuPointSearch::find(
     p.e_min = glm::cross(nrm, e);
     p.kappa_max = std::max(kmax, kmin);
     p.kappa_min = std::min(kmax, kmin);
-    const glm::dvec3 v = unit_towards_eye(eye, p.position), l = unit_towards_light(light, p.position);
+    const glm::dvec3 v = unit_towards_eye(eye, p.position),
+                     l = unit_towards_light(light, p.position);
     if (!(glm::dot(p.normal, v) > 0) || !(glm::dot(p.normal, l) > 0)) continue;
     const glm::dvec3 s = l + v;
     p.halfway = glm::length(s) > 0 ? s / glm::length(s) : glm::dvec3(0.0);

@@ -26,7 +26,7 @@ namespace glint_gl {
 
 class GpuPointSearch {
  public:
-  GpuPointSearch(EglContext& gl, const glint::TriangleMesh& mesh);
+  GpuPointSearch(EglContext& gl, const glint::mesh::TriangleMesh& mesh);
   ~GpuPointSearch();
   GpuPointSearch(const GpuPointSearch&) = delete;
   GpuPointSearch& operator=(const GpuPointSearch&) = delete;
@@ -34,11 +34,12 @@ class GpuPointSearch {
   // The points of one light, sorted by seed triangle.
   std::vector<glint::highlight::SpecularPoint> find(
       const glint::highlight::PrincipalFrames& frames, const glint::highlight::ObjectLight& light,
-      const glint::highlight::ObjectEye& eye, const glint::highlight::SpecularPointOptions& options);
+      const glint::highlight::ObjectEye& eye,
+      const glint::highlight::SpecularPointOptions& options);
 
  private:
   EglContext& gl_;
-  const glint::TriangleMesh& mesh_;
+  const glint::mesh::TriangleMesh& mesh_;
   uint32_t program_ = 0, positions_ = 0, normals_ = 0, triangles_ = 0, results_ = 0;
   std::vector<float> readback_;
 };

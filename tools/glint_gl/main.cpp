@@ -27,11 +27,11 @@
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
 #include "glint/core/parallel.h"
+#include "glint/curvature/principal_frame.h"
 #include "glint/image/write_image.h"
 #include "glint/render/camera.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
-#include "glint/curvature/principal_frame.h"
 #include "glint_gl/egl_context.h"
 #include "glint_gl/gpu_points.h"
 #include "glint_gl/port_renderer.h"
@@ -95,7 +95,7 @@ int to_int(const std::string& s, const std::string& what, int lo, int hi) {
   return int(v);
 }
 
-void parse_size(const Parsed& p, const glint::Scene& scene, int& w, int& h) {
+void parse_size(const Parsed& p, const glint::scene::Scene& scene, int& w, int& h) {
   w = scene.image.width;
   h = scene.image.height;
   const auto it = p.values.find("--size");
@@ -133,13 +133,13 @@ std::string frame_name(const std::string& pattern, int frame) {
 // and glint's orientation, projectors, restriction walks and region filter follow on them.
 class FrameSetUp {
  public:
-  explicit FrameSetUp(const glint::Scene& scene)
-      : scene_(scene), pool(0), prepared(glint::prepare_scene(scene, pool)) {}
+  explicit FrameSetUp(const glint::scene::Scene& scene)
+      : scene_(scene), pool(0), prepared(glint::render::prepare_scene(scene, pool)) {}
   ~FrameSetUp() { glint::highlight::recycle_projectors(&out_, walks_); }
 
   // Switches the point search to the port's compute shader (the scene must have highlights).
   void use_gpu_points(glint_gl::EglContext& gl) {
-    const glint::HighlightDesc& d = *scene_.highlights;
+    const glint::scene::HighlightDesc& d = *scene_.highlights;
     if (d.settings.points.solve != glint::highlight::SpecularSolve::kLinear)
       throw glint_gl::Unsupported(scene_.path.string() +
                                   ": --gpu-points does not support \"solve\": \"exact\"");
@@ -152,17 +152,17 @@ class FrameSetUp {
     using namespace glint;
     highlight::recycle_projectors(&out_, walks_);
     if (!scene_.highlights) return out_;
-    const HighlightDesc& desc = *scene_.highlights;
-    const HighlightResources& res = *prepared.highlights;
+    const scene::HighlightDesc& desc = *scene_.highlights;
+    const render::HighlightResources& res = *prepared.highlights;
     const glm::dmat4 object_from_world =
-        glm::inverse(world_from_object(scene_.transform, scene_.animation, frame));
+        glm::inverse(render::world_from_object(scene_.transform, scene_.animation, frame));
     const glm::dmat3 dir(object_from_world);
-    const CameraDesc& c = scene_.camera;
+    const scene::CameraDesc& c = scene_.camera;
     highlight::FrameProjectorInput in;
     in.mesh = &prepared.mesh;
     in.adjacency = &res.adjacency;
     in.frames = &res.curvature;
-    in.eye.orthographic = c.projection == Projection::kOrthographic;
+    in.eye.orthographic = c.projection == scene::Projection::kOrthographic;
     in.eye.position = glm::dvec3(object_from_world * glm::dvec4(c.position, 1.0));
     in.eye.direction = glm::normalize(dir * glm::normalize(c.position - c.target));
     if (!desc.fallback_reference_given)
@@ -172,10 +172,10 @@ class FrameSetUp {
     lights_.clear();
     for (size_t i = 0; i < scene_.lights.size(); ++i) {
       if (!desc.light_enabled[i]) continue;
-      const Light& l = scene_.lights[i];
+      const shading::Light& l = scene_.lights[i];
       highlight::FrameLight fl;
       fl.index = int32_t(i);
-      if (l.kind == LightKind::kPoint) {
+      if (l.kind == shading::LightKind::kPoint) {
         fl.light.kind = highlight::LightKind::kPoint;
         fl.light.position = glm::dvec3(object_from_world * glm::dvec4(l.position, 1.0));
       } else {
@@ -184,9 +184,9 @@ class FrameSetUp {
       }
       fl.settings = desc.settings;
       if (desc.light_projector[i]) fl.settings.projector = *desc.light_projector[i];
-      if (desc.radius_bound == HighlightDesc::RadiusBound::kMesh)
+      if (desc.radius_bound == scene::HighlightDesc::RadiusBound::kMesh)
         fl.settings.projector.radius_bound = res.mesh_radius;
-      if (desc.radius_bound == HighlightDesc::RadiusBound::kBall)
+      if (desc.radius_bound == scene::HighlightDesc::RadiusBound::kBall)
         fl.settings.projector.radius_bound = res.curvature.radius_used;
       lights_.push_back(fl);
     }
@@ -211,11 +211,11 @@ class FrameSetUp {
   }
 
  private:
-  const glint::Scene& scene_;
+  const glint::scene::Scene& scene_;
 
  public:
   glint::ThreadPool pool;
-  const glint::PreparedScene prepared;
+  const glint::render::PreparedScene prepared;
 
  private:
   std::optional<glint_gl::GpuPointSearch> gpu_;
@@ -232,7 +232,8 @@ double median(std::vector<double> v) {
 }
 
 int render(int argc, char** argv) {
-  const Parsed p = parse(argc, argv, 1, {"-o", "--png", "--size", "--frame", "--frames", "--gpu-points"});
+  const Parsed p =
+      parse(argc, argv, 1, {"-o", "--png", "--size", "--frame", "--frames", "--gpu-points"});
   if (p.positional.size() != 1) throw Usage("expected one SCENE");
   if (!p.values.count("-o")) throw Usage("missing -o OUT.exr");
   const std::string out = p.values.at("-o");
@@ -243,7 +244,7 @@ int render(int argc, char** argv) {
   if (p.values.count("--frame") && p.values.count("--frames"))
     throw Usage("--frame and --frames exclude each other");
 
-  const glint::Scene scene = glint::load_scene(p.positional[0]);
+  const glint::scene::Scene scene = glint::scene::load_scene(p.positional[0]);
   glint_gl::check_supported(scene);
   int first = 0, last = 0;
   const bool range = p.values.count("--frames") != 0;
@@ -268,21 +269,23 @@ int render(int argc, char** argv) {
   std::cerr << "glint-gl: " << gl.renderer() << " (" << gl.version() << ")\n";
   glint_gl::PortRenderer renderer(gl, scene, cpu.prepared);
   const std::string points_json = p.values.count("--gpu-points") ? p.values.at("--gpu-points") : "";
-  if (!points_json.empty() && range) throw Usage("--gpu-points writes one frame's projectors: use --frame");
+  if (!points_json.empty() && range)
+    throw Usage("--gpu-points writes one frame's projectors: use --frame");
   if (!points_json.empty() && !ends_with(points_json, ".json"))
     throw Usage("--gpu-points " + points_json + ": the file is written as json");
   if (!points_json.empty()) {
-    if (!scene.highlights) throw Usage("--gpu-points: " + scene.path.string() + " has no highlights");
+    if (!scene.highlights)
+      throw Usage("--gpu-points: " + scene.path.string() + " has no highlights");
     cpu.use_gpu_points(gl);
   }
   for (int f = first; f <= last; ++f) {
     const auto& projectors = cpu.frame(f);
-    const glint::Image image = renderer.render(f, width, height, projectors);
+    const glint::image::Image image = renderer.render(f, width, height, projectors);
     if (!points_json.empty())
       glint::write_text_atomically(points_json,
                                    glint::highlight::projectors_to_json(projectors).dump(2) + "\n");
-    glint::write_exr(range ? frame_name(out, f) : out, image);
-    if (!png.empty()) glint::write_png(range ? frame_name(png, f) : png, image);
+    glint::image::write_exr(range ? frame_name(out, f) : out, image);
+    if (!png.empty()) glint::image::write_png(range ? frame_name(png, f) : png, image);
     if (range) std::cerr << "glint-gl: frame " << f << " of " << first << ".." << last << "\n";
   }
   return 0;
@@ -291,7 +294,7 @@ int render(int argc, char** argv) {
 int bench(int argc, char** argv) {
   const Parsed p = parse(argc, argv, 2, {"--frames", "--warmup", "--size"});
   if (p.positional.size() != 1) throw Usage("bench: expected one SCENE");
-  const glint::Scene scene = glint::load_scene(p.positional[0]);
+  const glint::scene::Scene scene = glint::scene::load_scene(p.positional[0]);
   glint_gl::check_supported(scene);
   const int frames =
       p.values.count("--frames") ? to_int(p.values.at("--frames"), "--frames", 1, 100000) : 20;
@@ -300,7 +303,7 @@ int bench(int argc, char** argv) {
   int width = 0, height = 0;
   parse_size(p, scene, width, height);
   FrameSetUp cpu(scene);
-  const glint::TriangleMesh& mesh = cpu.prepared.mesh;
+  const glint::mesh::TriangleMesh& mesh = cpu.prepared.mesh;
   glint_gl::EglContext gl(p.gpu ? glint_gl::Platform::kDevice : glint_gl::Platform::kSurfaceless);
   std::cerr << "glint-gl: " << gl.renderer() << " (" << gl.version() << ")\n";
   glint_gl::PortRenderer renderer(gl, scene, cpu.prepared);
@@ -348,7 +351,8 @@ int main(int argc, char** argv) {
     if (argc >= 2 && std::string(argv[1]) == "bench") return bench(argc, argv);
     if (argc >= 2 && std::string(argv[1]) == "info") {
       const Parsed p = parse(argc, argv, 2, {});
-      glint_gl::EglContext gl(p.gpu ? glint_gl::Platform::kDevice : glint_gl::Platform::kSurfaceless);
+      glint_gl::EglContext gl(p.gpu ? glint_gl::Platform::kDevice
+                                    : glint_gl::Platform::kSurfaceless);
       std::cout << gl.renderer() << " (" << gl.version() << ")\n";
       return 0;
     }

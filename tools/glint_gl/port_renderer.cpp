@@ -83,8 +83,8 @@ uint32_t link(EglContext& gl, const std::string& vertex, const std::string& frag
 GLint at(uint32_t program, const char* name) { return glGetUniformLocation(program, name); }
 
 // The port's own frame matrices (glint: render/camera.h), in double.
-glm::dmat4 world_from_object(const glint::ObjectTransform& t, const glint::Animation& a,
-                             int frame) {
+glm::dmat4 world_from_object(const glint::scene::ObjectTransform& t,
+                             const glint::scene::Animation& a, int frame) {
   glm::dmat4 m = glm::translate(glm::dmat4(1.0), t.translate);
   const double spin = a.degrees_per_frame * frame;
   if (spin != 0.0) m = glm::rotate(m, glm::radians(spin), a.axis);
@@ -92,10 +92,10 @@ glm::dmat4 world_from_object(const glint::ObjectTransform& t, const glint::Anima
   return glm::scale(m, glm::dvec3(t.scale));
 }
 
-glm::dmat4 clip_from_world(const glint::CameraDesc& c, int width, int height) {
+glm::dmat4 clip_from_world(const glint::scene::CameraDesc& c, int width, int height) {
   const double aspect = double(width) / double(height);
   const glm::dmat4 view = glm::lookAtRH(c.position, c.target, c.up);
-  if (c.projection == glint::Projection::kPerspective)
+  if (c.projection == glint::scene::Projection::kPerspective)
     return glm::perspectiveRH_ZO(glm::radians(c.fov_y_degrees), aspect, c.near, c.far) * view;
   const double h = 0.5 * c.ortho_height, w = h * aspect;
   return glm::orthoRH_ZO(-w, w, -h, h, c.near, c.far) * view;
@@ -103,7 +103,7 @@ glm::dmat4 clip_from_world(const glint::CameraDesc& c, int width, int height) {
 
 }  // namespace
 
-void check_supported(const glint::Scene& scene) {
+void check_supported(const glint::scene::Scene& scene) {
   const auto lacks = [&](const std::string& feature) {
     return Unsupported(scene.path.string() + ": the port does not support " + feature);
   };
@@ -113,17 +113,17 @@ void check_supported(const glint::Scene& scene) {
     throw lacks("a cartoon ramp of more than " + std::to_string(kMaxRampLevels) + " thresholds");
 }
 
-PortRenderer::PortRenderer(EglContext& gl, const glint::Scene& scene,
-                           const glint::PreparedScene& prepared)
+PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
+                           const glint::render::PreparedScene& prepared)
     : gl_(gl), scene_(scene), prepared_(prepared) {
   check_supported(scene);
-  const glint::TriangleMesh& mesh = prepared.mesh;
-  const glint::ShadingModel model = scene.material.model;
+  const glint::mesh::TriangleMesh& mesh = prepared.mesh;
+  const glint::shading::ShadingModel model = scene.material.model;
   const std::string lighting = kLightingGlsl;
   const std::string clip = kClipPosition;
-  if (model == glint::ShadingModel::kGouraud)
+  if (model == glint::shading::ShadingModel::kGouraud)
     program_ = link(gl, clip + lighting + kGouraudVertex, kGouraudFragment);
-  else if (model == glint::ShadingModel::kCartoon)
+  else if (model == glint::shading::ShadingModel::kCartoon)
     program_ = link(gl, clip + kSurfaceVertex, lighting + kCartoonFragment);
   else
     program_ = link(gl, clip + kSurfaceVertex, lighting + kPhongFragment);
@@ -234,15 +234,15 @@ void PortRenderer::ensure_targets(int width, int height) {
 // The projector parameters of light `light` as the scene sets them (glint:
 // render_frame.cpp's light_settings): the light's own or the shared ones, and the radius
 // bound the scene chose.
-static glint::highlight::ProjectorParams light_params(const glint::Scene& scene,
-                                                      const glint::HighlightResources& res,
+static glint::highlight::ProjectorParams light_params(const glint::scene::Scene& scene,
+                                                      const glint::render::HighlightResources& res,
                                                       size_t light) {
-  const glint::HighlightDesc& desc = *scene.highlights;
+  const glint::scene::HighlightDesc& desc = *scene.highlights;
   glint::highlight::ProjectorParams p = desc.settings.projector;
   if (desc.light_projector[light]) p = *desc.light_projector[light];
-  if (desc.radius_bound == glint::HighlightDesc::RadiusBound::kMesh)
+  if (desc.radius_bound == glint::scene::HighlightDesc::RadiusBound::kMesh)
     p.radius_bound = res.mesh_radius;
-  if (desc.radius_bound == glint::HighlightDesc::RadiusBound::kBall)
+  if (desc.radius_bound == glint::scene::HighlightDesc::RadiusBound::kBall)
     p.radius_bound = res.curvature.radius_used;
   return p;
 }
@@ -250,8 +250,8 @@ static glint::highlight::ProjectorParams light_params(const glint::Scene& scene,
 void PortRenderer::draw_highlights(
     const std::vector<glint::highlight::HighlightProjector>& projectors,
     const glm::vec3* light_colours) {
-  const glint::HighlightDesc& desc = *scene_.highlights;
-  const glint::TriangleMesh& mesh = prepared_.mesh;
+  const glint::scene::HighlightDesc& desc = *scene_.highlights;
+  const glint::mesh::TriangleMesh& mesh = prepared_.mesh;
   // One index range per projector, its kept triangles in increasing order.
   highlight_indices_.clear();
   for (const auto& hp : projectors)
@@ -299,7 +299,7 @@ void PortRenderer::draw_highlights(
   gl_.check("the highlight passes");
 }
 
-glint::Image PortRenderer::render(
+glint::image::Image PortRenderer::render(
     int frame, int width, int height,
     const std::vector<glint::highlight::HighlightProjector>& projectors, PortTimes* times) {
   const auto t0 = Clock::now();
@@ -310,8 +310,8 @@ glint::Image PortRenderer::render(
   const glm::dmat4 world = world_from_object(scene_.transform, scene_.animation, frame);
   const glm::dmat4 clip = clip_from_world(scene_.camera, width, height) * world;
   const glm::dmat3 normal = glm::transpose(glm::inverse(glm::dmat3(world)));
-  const glint::Material& m = scene_.material;
-  const glint::CameraDesc& c = scene_.camera;
+  const glint::shading::Material& m = scene_.material;
+  const glint::scene::CameraDesc& c = scene_.camera;
 
 #ifdef GLINT_GL_FAULT_HALF_PIXEL
   const glm::vec2 half_pixel(1.0f / float(width * ss), -1.0f / float(height * ss));
@@ -333,8 +333,8 @@ glint::Image PortRenderer::render(
   std::vector<GLint> point(kMaxLights, 0);
   std::vector<glm::vec3> vec(kMaxLights), light_colour(kMaxLights);
   for (int i = 0; i < lights; ++i) {
-    const glint::Light& l = scene_.lights[size_t(i)];
-    point[size_t(i)] = l.kind == glint::LightKind::kPoint;
+    const glint::shading::Light& l = scene_.lights[size_t(i)];
+    point[size_t(i)] = l.kind == glint::shading::LightKind::kPoint;
     vec[size_t(i)] =
         point[size_t(i)] ? glm::vec3(l.position) : glm::vec3(glm::normalize(l.direction));
     light_colour[size_t(i)] = l.color;
@@ -343,7 +343,8 @@ glint::Image PortRenderer::render(
   glUniform1iv(at(program_, "light_point"), kMaxLights, point.data());
   glUniform3fv(at(program_, "light_vector"), kMaxLights, glm::value_ptr(vec[0]));
   glUniform3fv(at(program_, "light_color"), kMaxLights, glm::value_ptr(light_colour[0]));
-  glUniform1i(at(program_, "orthographic"), c.projection == glint::Projection::kOrthographic);
+  glUniform1i(at(program_, "orthographic"),
+              c.projection == glint::scene::Projection::kOrthographic);
   glUniform3fv(at(program_, "eye_world"), 1, glm::value_ptr(glm::vec3(c.position)));
   glUniform3fv(at(program_, "to_eye"), 1,
                glm::value_ptr(glm::vec3(glm::normalize(c.position - c.target))));
@@ -411,7 +412,7 @@ glint::Image PortRenderer::render(
   glFinish();
   const auto t1 = Clock::now();
 
-  glint::Image image;
+  glint::image::Image image;
   image.width = width;
   image.height = height;
   image.channels = {"R", "G", "B", "A"};

@@ -1,7 +1,7 @@
 // glint_gl/port_renderer.h -- one scene's frames drawn with OpenGL 4.5 + GLSL.
 //
 // What is shared with glint's library, as the paper shares its set-up on the CPU: the scene
-// file (glint::Scene), the prepared scene (mesh with its render normals, curvature field,
+// file (glint::scene::Scene), the prepared scene (mesh with its render normals, curvature field,
 // highlight texture) and each frame's projectors with their kept triangles (the points and
 // the restriction walk). What is the port's own: the camera and object matrices (rebuilt here
 // from the scene, in double, handed to the shaders as float), each projector's matrices
@@ -14,7 +14,7 @@
 //  - counter-clockwise front faces, back faces culled, depth test LESS, cleared to 1;
 //  - a GL_RGBA32F colour target and GL_DEPTH_COMPONENT32F depth: float32 throughout;
 //  - N x N supersampling: the frame drawn at N times the size, then a box-filter pass.
-// Output: glint::Image with channels R, G, B, A, row 0 at the top.
+// Output: glint::image::Image with channels R, G, B, A, row 0 at the top.
 #pragma once
 
 #include <cstdint>
@@ -37,7 +37,7 @@ struct Unsupported : std::runtime_error {
 };
 
 // Throws Unsupported when the scene uses a feature the port lacks.
-void check_supported(const glint::Scene& scene);
+void check_supported(const glint::scene::Scene& scene);
 
 struct PortTimes {
   double draw_ms = 0;      // clear, base pass, highlight passes, resolve, glFinish
@@ -46,16 +46,17 @@ struct PortTimes {
 
 class PortRenderer {
  public:
-  PortRenderer(EglContext& gl, const glint::Scene& scene, const glint::PreparedScene& prepared);
+  PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
+               const glint::render::PreparedScene& prepared);
   ~PortRenderer();
   PortRenderer(const PortRenderer&) = delete;
   PortRenderer& operator=(const PortRenderer&) = delete;
 
   // Frame `frame` of the scene's animation at width x height pixels; `projectors` are that
   // frame's (glint's FrameRenderer with FrameRequest::draw = false), empty without highlights.
-  glint::Image render(int frame, int width, int height,
-                      const std::vector<glint::highlight::HighlightProjector>& projectors,
-                      PortTimes* times = nullptr);
+  glint::image::Image render(int frame, int width, int height,
+                             const std::vector<glint::highlight::HighlightProjector>& projectors,
+                             PortTimes* times = nullptr);
 
  private:
   void ensure_targets(int width, int height);
@@ -63,8 +64,8 @@ class PortRenderer {
                        const glm::vec3* light_colours);
 
   EglContext& gl_;
-  const glint::Scene& scene_;
-  const glint::PreparedScene& prepared_;
+  const glint::scene::Scene& scene_;
+  const glint::render::PreparedScene& prepared_;
   uint32_t program_ = 0, resolve_program_ = 0, highlight_program_ = 0, highlight_texture_ = 0;
   uint32_t highlight_index_buffer_ = 0;
   size_t highlight_index_capacity_ = 0;  // bytes

@@ -30,8 +30,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const glint::Image ref = glint::read_image(argv[1]);
-    const glint::Image port = glint::read_image(argv[2]);
+    const glint::image::Image ref = glint::image::read_image(argv[1]);
+    const glint::image::Image port = glint::image::read_image(argv[2]);
     const int z = ref.channel_index("Z"), h = ref.channel_index("highlight");
     if (z < 0 || h < 0) throw glint::InputError(argv[1], "", "needs the Z and highlight AOVs");
     if (port.width != ref.width || port.height != ref.height)
@@ -73,12 +73,9 @@ int main(int argc, char** argv) {
     nlohmann::ordered_json j;
     j["pixels"] = long(W) * H;
     for (int k = 0; k < 3; ++k)
-      j[names[k]] = {{"pixels", classes[k].pixels},
-                     {"max_error", classes[k].max_error},
-                     {"over_1e-4", classes[k].over[0]},
-                     {"over_1e-3", classes[k].over[1]},
-                     {"over_1e-2", classes[k].over[2]},
-                     {"over_1e-1", classes[k].over[3]}};
+      j[names[k]] = {{"pixels", classes[k].pixels},     {"max_error", classes[k].max_error},
+                     {"over_1e-4", classes[k].over[0]}, {"over_1e-3", classes[k].over[1]},
+                     {"over_1e-2", classes[k].over[2]}, {"over_1e-1", classes[k].over[3]}};
     std::cout << j.dump(2) << "\n";
     return 0;
   } catch (const glint::InputError& e) {

@@ -97,7 +97,7 @@ void check_gl(const char* where) {
 
 }  // namespace
 
-BlinnPhongPass::BlinnPhongPass(const glint::TriangleMesh& mesh, int width, int height)
+BlinnPhongPass::BlinnPhongPass(const glint::mesh::TriangleMesh& mesh, int width, int height)
     : width_(width), height_(height) {
   if (mesh.normals.size() != mesh.positions.size())
     throw std::runtime_error("llvmpipe_bench: mesh " + mesh.source + " has no vertex normals");

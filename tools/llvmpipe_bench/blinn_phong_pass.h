@@ -53,7 +53,7 @@ class BlinnPhongPass {
  public:
   // mesh: #V positions and #V unit normals (object space), #F CCW triangles. Throws
   // std::runtime_error when a GL object cannot be made (shader compile log included).
-  BlinnPhongPass(const glint::TriangleMesh& mesh, int width, int height);
+  BlinnPhongPass(const glint::mesh::TriangleMesh& mesh, int width, int height);
   ~BlinnPhongPass();
   BlinnPhongPass(const BlinnPhongPass&) = delete;
   BlinnPhongPass& operator=(const BlinnPhongPass&) = delete;

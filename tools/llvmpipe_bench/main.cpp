@@ -206,14 +206,15 @@ Options parse_options(int argc, char** argv) {
 // The two benchmark meshes of the requirement, as scenes/bench_knot.json and
 // scenes/bench_50k.json give them: the knot tube at the mesh module's default knot resolution
 // (60 x 24, 2,880 faces) and the same knot at 1000 x 25 (50,000 faces).
-glint::TriangleMesh load(const Options& o) {
-  if (!o.mesh_file.empty()) return glint::load_mesh(o.mesh_file);
-  glint::SurfaceParams params = glint::default_surface_params(glint::SurfaceKind::kTorusKnot);
+glint::mesh::TriangleMesh load(const Options& o) {
+  if (!o.mesh_file.empty()) return glint::mesh::load_mesh(o.mesh_file);
+  glint::mesh::SurfaceParams params =
+      glint::mesh::default_surface_params(glint::mesh::SurfaceKind::kTorusKnot);
   if (o.procedural == "knot50k") {
     params.resolution_u = 1000;
     params.resolution_v = 25;
   }
-  return glint::make_procedural(params).mesh;
+  return glint::mesh::make_procedural(params).mesh;
 }
 
 // Auto framing (--auto-frame), the rule a glint scene must copy to get the same camera:
@@ -225,7 +226,7 @@ glint::TriangleMesh load(const Options& o) {
 // so the bounding sphere's silhouette, seen from eye, is a disc whose diameter is exactly 70%
 // of the image height (a larger fraction of the width when width < height). The mesh itself
 // covers less than the disc unless it is round. up, fov_y, near and far are kept.
-Camera auto_frame(const glint::TriangleMesh& mesh, Camera camera) {
+Camera auto_frame(const glint::mesh::TriangleMesh& mesh, Camera camera) {
   glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
   for (const glm::dvec3& p : mesh.positions) {
     lo = glm::min(lo, p);
@@ -248,9 +249,9 @@ double median(std::vector<double> v) {
 }
 
 void write_exr(const std::string& path, int width, int height, const std::vector<float>& rgba) {
-  glint::Image image(width, height, {"R", "G", "B", "A"});
+  glint::image::Image image(width, height, {"R", "G", "B", "A"});
   image.pixels = rgba;
-  glint::write_exr(path, image);  // float32 ZIP, as glint's own renders
+  glint::image::write_exr(path, image);  // float32 ZIP, as glint's own renders
 }
 
 nlohmann::ordered_json vec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }

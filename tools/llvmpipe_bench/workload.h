@@ -19,7 +19,7 @@
 namespace llvmpipe_bench {
 
 struct Workload {
-  glint::TriangleMesh mesh;           // object space
+  glint::mesh::TriangleMesh mesh;     // object space
   glm::dmat4 world_from_object{1.0};  // scene transform at animation frame 0
   Camera camera;
   DirectionalLight light;
@@ -27,7 +27,7 @@ struct Workload {
   int width = 1024, height = 1024;
 };
 
-// Reads scene_file with glint::load_scene, loads or generates its mesh. Throws InputError.
+// Reads scene_file with glint::scene::load_scene, loads or generates its mesh. Throws InputError.
 Workload workload_from_scene(const std::filesystem::path& scene_file);
 
 }  // namespace llvmpipe_bench

@@ -12,7 +12,7 @@
 namespace llvmpipe_bench {
 
 Workload workload_from_scene(const std::filesystem::path& scene_file) {
-  const glint::Scene scene = glint::load_scene(scene_file);
+  const glint::scene::Scene scene = glint::scene::load_scene(scene_file);
   const std::string file = scene_file.string();
   const auto unsupported = [&](const std::string& place, const std::string& what) {
     throw glint::InputError(file, place,
@@ -20,20 +20,20 @@ Workload workload_from_scene(const std::filesystem::path& scene_file) {
                                 " (llvmpipe_bench times one directional "
                                 "light, per-pixel Blinn-Phong, 1 sample)");
   };
-  if (scene.camera.projection != glint::Projection::kPerspective)
+  if (scene.camera.projection != glint::scene::Projection::kPerspective)
     unsupported("/camera/projection", "orthographic camera");
-  if (scene.lights.size() != 1 || scene.lights[0].kind != glint::LightKind::kDirectional)
+  if (scene.lights.size() != 1 || scene.lights[0].kind != glint::shading::LightKind::kDirectional)
     unsupported("/lights", "not exactly one directional light");
-  if (scene.material.model != glint::ShadingModel::kPhong)
+  if (scene.material.model != glint::shading::ShadingModel::kPhong)
     unsupported("/material/shading", "not phong");
   if (scene.image.samples != 1) unsupported("/image/samples", "supersampling");
 
   Workload w;
-  w.mesh = scene.mesh.procedural ? glint::make_procedural(*scene.mesh.procedural).mesh
-                                 : glint::load_mesh(scene.mesh.file);
+  w.mesh = scene.mesh.procedural ? glint::mesh::make_procedural(*scene.mesh.procedural).mesh
+                                 : glint::mesh::load_mesh(scene.mesh.file);
   // world_from_object = T(translate) * R(animation, frame 0 = identity) * R(rotate) * S(scale)
   // (glint/scene/scene.h).
-  const glint::ObjectTransform& t = scene.transform;
+  const glint::scene::ObjectTransform& t = scene.transform;
   w.world_from_object =
       glm::translate(glm::dmat4(1.0), t.translate) *
       glm::rotate(glm::dmat4(1.0), glm::radians(t.rotate_degrees), t.rotate_axis) *

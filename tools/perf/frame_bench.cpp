@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: frame_bench SCENE [WIDTH HEIGHT THREADS FRAMES]\n");
     return 2;
   }
-  const glint::Scene scene = glint::load_scene(argv[1]);
+  const glint::scene::Scene scene = glint::scene::load_scene(argv[1]);
   if (!scene.mesh.procedural) {
     std::fprintf(stderr, "frame_bench: procedural scenes only\n");
     return 2;
@@ -35,28 +35,29 @@ int main(int argc, char** argv) {
   const int height = argc > 3 ? std::atoi(argv[3]) : 1024;
   const int threads = argc > 4 ? std::atoi(argv[4]) : 2;
   const int frames = argc > 5 ? std::atoi(argv[5]) : 3;
-  const glint::TriangleMesh mesh = glint::make_procedural(*scene.mesh.procedural).mesh;
-  const glint::CameraMatrices camera = glint::camera_matrices(scene.camera, width, height);
-  glint::SurfaceUniforms u;
-  u.world_from_object = glint::world_from_object(scene.transform, scene.animation, 0);
+  const glint::mesh::TriangleMesh mesh = glint::mesh::make_procedural(*scene.mesh.procedural).mesh;
+  const glint::render::CameraMatrices camera =
+      glint::render::camera_matrices(scene.camera, width, height);
+  glint::shading::SurfaceUniforms u;
+  u.world_from_object = glint::render::world_from_object(scene.transform, scene.animation, 0);
   u.clip_from_world = camera.clip_from_world;
   u.material = scene.material;
-  u.lights = glint::to_shader_lights(scene.lights);
+  u.lights = glint::shading::to_shader_lights(scene.lights);
   u.view = camera.view_point;
-  glint::SurfaceVertexShader surface_vs(mesh, u);
-  glint::GouraudVertexShader gouraud_vs(mesh, u);
-  glint::PhongPixelShader phong_ps(u);
-  glint::CartoonPixelShader cartoon_ps(u);
-  glint::VaryingColorPixelShader gouraud_ps;
+  glint::shading::SurfaceVertexShader surface_vs(mesh, u);
+  glint::shading::GouraudVertexShader gouraud_vs(mesh, u);
+  glint::shading::PhongPixelShader phong_ps(u);
+  glint::shading::CartoonPixelShader cartoon_ps(u);
+  glint::shading::VaryingColorPixelShader gouraud_ps;
   const auto model = scene.material.model;
   const glint::raster::PixelShader& ps =
-      model == glint::ShadingModel::kGouraud
+      model == glint::shading::ShadingModel::kGouraud
           ? static_cast<const glint::raster::PixelShader&>(gouraud_ps)
-      : model == glint::ShadingModel::kCartoon
+      : model == glint::shading::ShadingModel::kCartoon
           ? static_cast<const glint::raster::PixelShader&>(cartoon_ps)
           : static_cast<const glint::raster::PixelShader&>(phong_ps);
   glint::raster::DrawCall call;
-  call.vertex_shader = model == glint::ShadingModel::kGouraud
+  call.vertex_shader = model == glint::shading::ShadingModel::kGouraud
                            ? static_cast<const glint::raster::VertexShader*>(&gouraud_vs)
                            : &surface_vs;
   call.pixel_shader = &ps;

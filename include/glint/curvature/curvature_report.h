@@ -13,13 +13,13 @@
 
 #include "glint/curvature/curvature_tensor.h"
 
-namespace glint {
+namespace glint::curvature {
 
-std::string curvature_csv(const TriangleMesh& mesh, const CurvatureField& field);
+std::string curvature_csv(const mesh::TriangleMesh& mesh, const CurvatureField& field);
 
-// {"version": 1, "vertices", "radius_used", "mean_edge_length", "skipped", "kappa_max": {min, median, max,
-// mean}, "kappa_min": {...}, "anisotropic_fraction"} -- order statistics, so they do not
-// depend on summation order.
+// {"version": 1, "vertices", "radius_used", "mean_edge_length", "skipped", "kappa_max": {min,
+// median, max, mean}, "kappa_min": {...}, "anisotropic_fraction"} -- order statistics, so they do
+// not depend on summation order.
 nlohmann::json curvature_summary(const CurvatureField& field);
 
-}  // namespace glint
+}  // namespace glint::curvature

@@ -33,7 +33,7 @@
 #include "glint/mesh/adjacency.h"
 #include "glint/mesh/triangle_mesh.h"
 
-namespace glint {
+namespace glint::curvature {
 
 struct CurvatureOptions {
   // Ball radius in object units; 0 = default_radius_factor * mean edge length.
@@ -83,11 +83,12 @@ struct CurvatureField {
 
 // mesh: #V positions (normals used when present, else angle-weighted normals are computed);
 // adjacency: build_adjacency(mesh). Throws InputError on a non-positive or non-finite radius.
-CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+CurvatureField compute_curvature(const mesh::TriangleMesh& mesh,
+                                 const mesh::MeshAdjacency& adjacency,
                                  const CurvatureOptions& options, ThreadPool& pool);
 
 // Mean length of the mesh's distinct edges (each interior edge once), in a fixed order: the
 // mesh's scale (CurvatureField::mean_edge_length; the default ball radius is a multiple).
-double mesh_mean_edge_length(const TriangleMesh& mesh, const MeshAdjacency& adjacency);
+double mesh_mean_edge_length(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency);
 
-}  // namespace glint
+}  // namespace glint::curvature

@@ -20,7 +20,7 @@
 #include "glint/mesh/adjacency.h"
 #include "glint/mesh/triangle_mesh.h"
 
-namespace glint {
+namespace glint::curvature {
 
 struct JetFittingOptions {
   int degree = 2;         // jet degree d, 2..4 (the Monge form is taken to degree 2)
@@ -44,8 +44,9 @@ struct JetFittingField {
 };
 
 // vertex_normals: #V unit outward normals (the orientation given to CGAL).
-JetFittingField jet_fitting_curvature(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+JetFittingField jet_fitting_curvature(const mesh::TriangleMesh& mesh,
+                                      const mesh::MeshAdjacency& adjacency,
                                       const std::vector<glm::dvec3>& vertex_normals,
                                       const JetFittingOptions& options, ThreadPool& pool);
 
-}  // namespace glint
+}  // namespace glint::curvature

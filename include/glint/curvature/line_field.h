@@ -11,7 +11,7 @@
 
 #include <glm/vec3.hpp>
 
-namespace glint {
+namespace glint::curvature {
 
 // d or -d, whichever has a non-negative dot product with reference.
 glm::dvec3 align_direction(const glm::dvec3& d, const glm::dvec3& reference);
@@ -43,4 +43,4 @@ glm::dvec3 interpolate_directions(const glm::dvec3& d0, const glm::dvec3& d1, co
 glm::dvec3 average_tangent_directions(std::span<const glm::dvec3> directions,
                                       std::span<const double> weights, const glm::dvec3& normal);
 
-}  // namespace glint
+}  // namespace glint::curvature

@@ -14,13 +14,14 @@
 #include "glint/mesh/adjacency.h"
 #include "glint/mesh/triangle_mesh.h"
 
-namespace glint {
+namespace glint::curvature {
 
 // Interior edges whose two faces disagree in orientation (each edge counted once).
-int64_t count_inconsistent_edges(const TriangleMesh& mesh, const MeshAdjacency& adjacency);
+int64_t count_inconsistent_edges(const mesh::TriangleMesh& mesh,
+                                 const mesh::MeshAdjacency& adjacency);
 
 // Whether every edge has exactly two faces (no boundary, no non-manifold edge).
-bool is_closed(const TriangleMesh& mesh, const MeshAdjacency& adjacency);
+bool is_closed(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency);
 
 struct OrientationRepair {
   bool changed = false;  // triangles were re-wound (positions and their order unchanged)
@@ -32,6 +33,7 @@ struct OrientationRepair {
 // it unchanged and says so in the message. Normals are not recomputed (the caller does).
 // Vertices are never duplicated: if CGAL would have to split a non-orientable surface the mesh
 // is left as it was and the message says so.
-OrientationRepair orient_consistently(TriangleMesh& mesh, const MeshAdjacency& adjacency);
+OrientationRepair orient_consistently(mesh::TriangleMesh& mesh,
+                                      const mesh::MeshAdjacency& adjacency);
 
-}  // namespace glint
+}  // namespace glint::curvature

@@ -23,7 +23,7 @@
 
 #include <glm/vec3.hpp>
 
-namespace glint {
+namespace glint::curvature {
 
 struct PrincipalFrame {
   glm::dvec3 normal{0, 0, 1}, e_max{1, 0, 0}, e_min{0, 1, 0};
@@ -53,4 +53,4 @@ PrincipalFrame principal_frame(const std::array<double, 9>& tensor, const glm::d
 // The reference projected on the tangent plane of `normal`, unit, continuous in both.
 glm::dvec3 fallback_direction(const glm::dvec3& normal, const glm::dvec3& reference);
 
-}  // namespace glint
+}  // namespace glint::curvature

@@ -20,7 +20,7 @@
 
 #include "glint/image/image.h"
 
-namespace glint {
+namespace glint::diff {
 
 struct PixelCluster {
   int64_t pixels = 0;
@@ -45,7 +45,7 @@ std::vector<PixelCluster> label_clusters(const std::vector<uint8_t>& mask, int w
 // each present in both images of equal size), with diff_images.h's exact definition of
 // "over" (d > abs and, when rel > 0, d / mean magnitude > rel); a NaN or infinity on either
 // side is over whatever the thresholds (a non-finite value is never close to anything).
-std::vector<uint8_t> over_mask(const Image& a, const Image& b,
+std::vector<uint8_t> over_mask(const image::Image& a, const image::Image& b,
                                const std::vector<std::string>& channels, double abs, double rel);
 
 // Per compared channel, over all pixels (finite value pairs; non-finite ones counted apart):
@@ -56,7 +56,7 @@ struct ChannelStats {
   int max_x = -1, max_y = -1;
   int64_t nonfinite = 0;
 };
-std::vector<ChannelStats> channel_stats(const Image& a, const Image& b,
+std::vector<ChannelStats> channel_stats(const image::Image& a, const image::Image& b,
                                         const std::vector<std::string>& channels);
 
-}  // namespace glint
+}  // namespace glint::diff

@@ -76,7 +76,7 @@
 
 #include "glint/image/image.h"
 
-namespace glint {
+namespace glint::diff {
 
 struct DiffThresholds {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -126,11 +126,12 @@ struct DiffResult {
 
 // Compares `a` (the reference, by convention) with `b` under `thresholds` (validated
 // first). Never returns kFileError.
-DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& thresholds);
+DiffResult diff_images(const image::Image& a, const image::Image& b,
+                       const DiffThresholds& thresholds);
 
-// Reads both files (glint::read_image: the stored values, no colour conversion) and
+// Reads both files (image::read_image: the stored values, no colour conversion) and
 // compares them; a missing or unreadable file gives kFileError with the reader's message.
 DiffResult diff_files(const std::filesystem::path& a, const std::filesystem::path& b,
                       const DiffThresholds& thresholds);
 
-}  // namespace glint
+}  // namespace glint::diff

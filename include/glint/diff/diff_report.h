@@ -11,7 +11,7 @@
 #include "glint/diff/diff_images.h"
 #include "glint/image/image.h"
 
-namespace glint {
+namespace glint::diff {
 
 // "PASS", "WARN", "FAIL", "MISMATCH", "FILE ERROR".
 const char* verdict_name(DiffResult::Verdict verdict);
@@ -35,10 +35,10 @@ std::string to_json(const DiffResult& result, const DiffThresholds& thresholds);
 // The heat map of result.pixel_error: 0 at the colour map's bottom, `scale` (> 0) at its
 // top (inferno, as OpenImageIO 2.4 draws it: heat_map.h). An R, G, B display-referred image;
 // write it with write_png(path, image, PngEncoding::kDisplay). Requires a compared result.
-Image diff_heat_map(const DiffResult& result, double scale);
+image::Image diff_heat_map(const DiffResult& result, double scale);
 
 // The heat-map scale to use when none is given: max_error when it is finite and > 0,
 // else 1.
 double default_heat_scale(const DiffResult& result);
 
-}  // namespace glint
+}  // namespace glint::diff

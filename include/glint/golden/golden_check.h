@@ -37,7 +37,7 @@
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
 
-namespace glint {
+namespace glint::golden {
 
 struct GoldenScene {
   std::string name;  // file stem
@@ -61,8 +61,8 @@ std::vector<GoldenScene> select_shard(const std::vector<GoldenScene>& scenes, Sh
 
 // What a golden scene produces: the image and the per-stage documents, by file name.
 struct GoldenOutputs {
-  Image image;
-  Image highlight;  // one channel "highlight" (scenes with highlights), else empty
+  image::Image image;
+  image::Image highlight;  // one channel "highlight" (scenes with highlights), else empty
   std::map<std::string, nlohmann::json> documents;
   double prepare_ms = 0;  // prepare_scene: mesh load/build, curvature, textures
   double frame_ms = 0;    // render_frame: FrameTimes::total
@@ -71,10 +71,10 @@ struct GoldenOutputs {
 // The per-stage documents of a rendered frame, by golden file name: for a scene with
 // highlights, "curvature.json" (curvature_summary of the prepared curvature field) and
 // "projectors.json" (projectors_to_json of the frame's projectors); none otherwise.
-std::map<std::string, nlohmann::json> stage_documents(const PreparedScene& prepared,
-                                                      const FrameResult& frame);
+std::map<std::string, nlohmann::json> stage_documents(const render::PreparedScene& prepared,
+                                                      const render::FrameResult& frame);
 
-GoldenOutputs render_golden_outputs(const Scene& scene, ThreadPool& pool);
+GoldenOutputs render_golden_outputs(const scene::Scene& scene, ThreadPool& pool);
 
 struct DocumentCheck {
   enum class Status { kPass, kFail, kMissingGolden, kMissingNew };
@@ -89,14 +89,14 @@ struct SceneCheck {
   Status status = Status::kError;
   std::string message;  // one line: why this status ("" for pass)
   GoldenTolerances tolerances;
-  DiffResult image;  // golden = A, new = B; verdict kFileError when not compared
+  diff::DiffResult image;  // golden = A, new = B; verdict kFileError when not compared
   std::vector<DocumentCheck> documents;
   double prepare_ms = 0, frame_ms = 0;
-  Image rendered, golden;  // kept for the report (empty when not available)
+  image::Image rendered, golden;  // kept for the report (empty when not available)
   // Structure (tolerances.structure, when enabled and the images were compared): the
   // 8-connected components of the pixels over image.fail, and inside the golden's highlight
   // coverage the covered pixels and those over structure.highlight_fail.
-  ClusterSummary clusters;
+  diff::ClusterSummary clusters;
   int64_t highlight_pixels = 0, highlight_over = 0;
   bool structure_checked = false;
   // Where the compared files are (as given, for reports); "" when not read from a file.
@@ -107,9 +107,9 @@ struct SceneCheck {
 
 // The candidate side of a comparison: what a renderer (or a port) produced for one scene.
 struct CandidateOutputs {
-  const Image* image = nullptr;                     // nullptr: not provided
+  const image::Image* image = nullptr;              // nullptr: not provided
   std::map<std::string, nlohmann::json> documents;  // by golden file name
-  const Image* highlight = nullptr;                 // glint's own coverage (golden check only)
+  const image::Image* highlight = nullptr;          // glint's own coverage (golden check only)
 };
 
 // Compares `candidate` with GOLDEN/NAME (c.name, c.tolerances set by the caller) and sets
@@ -146,4 +146,4 @@ struct SceneUpdate {
 SceneUpdate update_scene(const GoldenScene& scene, const std::filesystem::path& golden_dir,
                          ThreadPool& pool);
 
-}  // namespace glint
+}  // namespace glint::golden

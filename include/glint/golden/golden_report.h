@@ -35,7 +35,7 @@
 
 #include "glint/golden/golden_check.h"
 
-namespace glint {
+namespace glint::golden {
 
 struct ReportContext {
   std::string tool = "glint golden check";  // or "glint port check"
@@ -70,4 +70,4 @@ struct MergeResult {
 MergeResult merge_reports(const std::vector<std::filesystem::path>& dirs,
                           const std::filesystem::path& out);
 
-}  // namespace glint
+}  // namespace glint::golden

@@ -29,7 +29,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace glint {
+namespace glint::golden {
 
 struct NumberTolerance {
   double abs = 0;  // absolute tolerance, document units
@@ -60,4 +60,4 @@ struct JsonDiff {
 JsonDiff compare_json(const nlohmann::json& golden, const nlohmann::json& candidate,
                       const JsonTolerance& tolerance);
 
-}  // namespace glint
+}  // namespace glint::golden

@@ -20,7 +20,7 @@
 
 #include "glint/golden/golden_check.h"
 
-namespace glint {
+namespace glint::golden {
 
 // The figures of one scene as plain text, one per line (also the console's WARN lines).
 std::string scene_figures(const SceneCheck& check);
@@ -28,4 +28,4 @@ std::string scene_figures(const SceneCheck& check);
 std::string junit_xml(const std::string& suite, const std::string& classname,
                       const std::vector<SceneCheck>& checks);
 
-}  // namespace glint
+}  // namespace glint::golden

@@ -29,7 +29,7 @@
 #include "glint/diff/diff_images.h"
 #include "glint/golden/json_compare.h"
 
-namespace glint {
+namespace glint::golden {
 
 // Structural checks of an image comparison (docs/porting.md, tier 3). Both are off by
 // default: the same build is judged bit for bit anyway.
@@ -50,8 +50,8 @@ struct GoldenTolerances {
   // more than 1e-6 absolute anywhere (a few float ulps of libm at values <= 4; a one-pixel
   // coverage change or a 1/255 shade change is 1e3 times larger) with no pixel allowed
   // over; any difference at all warns (warn = 0).
-  DiffThresholds image = [] {
-    DiffThresholds t;
+  diff::DiffThresholds image = [] {
+    diff::DiffThresholds t;
     t.fail = 1e-6;
     t.warn = 0;
     return t;
@@ -83,4 +83,4 @@ GoldenManifest parse_manifest(const nlohmann::json& document, const std::string&
 // The tolerances as JSON in the manifest's own vocabulary (reports print these).
 nlohmann::json to_json(const GoldenTolerances& tolerances);
 
-}  // namespace glint
+}  // namespace glint::golden

@@ -20,7 +20,7 @@
 #include "glint/golden/golden_check.h"
 #include "glint/golden/manifest.h"
 
-namespace glint {
+namespace glint::golden {
 
 // The files of a candidate scene folder that are compared, in the order they are read.
 inline const std::vector<std::string>& port_files() {
@@ -38,4 +38,4 @@ std::vector<GoldenScene> list_golden_scenes(const std::filesystem::path& golden_
 SceneCheck check_candidate(const std::string& name, const std::filesystem::path& candidate_dir,
                            const std::filesystem::path& golden_dir, const GoldenManifest& manifest);
 
-}  // namespace glint
+}  // namespace glint::golden

@@ -32,7 +32,7 @@
 
 namespace glint::highlight {
 
-using PrincipalFrames = CurvatureField;
+using PrincipalFrames = curvature::CurvatureField;
 
 // Throws InputError(source, "principal frames", ...) unless normal, e_max, e_min, kappa_max
 // and kappa_min have `vertex_count` entries, anisotropy_weight has 0 or `vertex_count`, and

@@ -69,7 +69,7 @@ struct HighlightSettings {
 // restrict_projector, whose kept list comes from workspaces.take_list(). The points run side
 // by side on `pool`, one task each; each result depends on its own point only, so *out is the
 // same on any pool.
-void make_light_projectors(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency,
                            const std::vector<SpecularPoint>& points, int32_t light_index,
                            const HighlightSettings& settings, ThreadPool& pool,
                            RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out);
@@ -90,7 +90,7 @@ void recycle_projectors(std::vector<HighlightProjector>* projectors,
 //   e_max = normalize(w e_max + (1 - w) f), e_max aligned to f first; e_min = normal x e_max.
 // w = 1 (clearly anisotropic, or an empty anisotropy_weight) leaves the point untouched; w = 0
 // gives exactly the camera-aligned frame, so the sphere's highlight stays still.
-void orient_by_camera(const TriangleMesh& mesh, const PrincipalFrames& frames,
+void orient_by_camera(const mesh::TriangleMesh& mesh, const PrincipalFrames& frames,
                       const glm::dvec3& reference, SpecularPoint& point);
 
 // One projector per highlight region (FrameProjectorInput::one_per_region): among
@@ -113,8 +113,8 @@ struct FrameLight {
 // call; mesh needs #V render normals, adjacency is build_adjacency(*mesh), frames has #V
 // entries (highlight/principal_frames.h).
 struct FrameProjectorInput {
-  const TriangleMesh* mesh = nullptr;
-  const MeshAdjacency* adjacency = nullptr;
+  const mesh::TriangleMesh* mesh = nullptr;
+  const mesh::MeshAdjacency* adjacency = nullptr;
   const PrincipalFrames* frames = nullptr;
   std::span<const FrameLight> lights;  // the frame's lights, in order
   ObjectEye eye;                       // object space

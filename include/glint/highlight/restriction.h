@@ -49,9 +49,9 @@ class RestrictionWorkspace {
   RestrictionWorkspace() = default;
 
  private:
-  friend int64_t restrict_projector(const TriangleMesh&, const MeshAdjacency&, const Projector&,
-                                    int32_t, const RestrictionOptions&, RestrictionWorkspace&,
-                                    std::vector<int32_t>*);
+  friend int64_t restrict_projector(const mesh::TriangleMesh&, const mesh::MeshAdjacency&,
+                                    const Projector&, int32_t, const RestrictionOptions&,
+                                    RestrictionWorkspace&, std::vector<int32_t>*);
   std::vector<uint32_t> stamp_;  // #F: visited when == current_
   uint32_t current_ = 0;
   std::vector<int32_t> queue_;
@@ -91,7 +91,7 @@ bool triangle_overlaps_box(const glm::dvec3& a, const glm::dvec3& b, const glm::
 // the seed triangle (in [0, #F)), options, workspace. Output: *kept = the ids of the kept
 // triangles in increasing order (cleared first; its capacity is reused). Returns the number
 // of triangles visited (tested), the walk's cost. A seed that fails the tests keeps nothing.
-int64_t restrict_projector(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
+int64_t restrict_projector(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency,
                            const Projector& projector, int32_t seed,
                            const RestrictionOptions& options, RestrictionWorkspace& workspace,
                            std::vector<int32_t>* kept);

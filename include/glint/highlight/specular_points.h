@@ -36,7 +36,7 @@
 namespace glint::highlight {
 
 // The kind of an object-space light. The highlight module has its own light type because it
-// works in the mesh's object space and comes before shading in the graph: glint::Light
+// works in the mesh's object space and comes before shading in the graph: shading::Light
 // (shading/material.h) is the world-space light the shaders see, this one the same light as
 // the highlight stages see it (the render driver maps one to the other per frame,
 // render/frame.cpp). Both enums list the kinds in the same order.
@@ -153,7 +153,7 @@ glm::dvec3 halfway_at(const ObjectLight& light, const ObjectEye& eye, const glm:
 // chunks (the result does not depend on its size). Output: the points sorted by seed
 // triangle index, and the counters when `stats` is not null.
 // Throws InputError when mesh.normals or the frames do not have #V entries.
-std::vector<SpecularPoint> find_specular_points(const TriangleMesh& mesh,
+std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
                                                 const PrincipalFrames& frames,
                                                 const ObjectLight& light, const ObjectEye& eye,
                                                 const SpecularPointOptions& options,

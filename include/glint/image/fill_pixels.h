@@ -5,7 +5,7 @@
 
 #include "glint/core/vector_isa.h"
 
-namespace glint {
+namespace glint::image {
 
 // Writes rgba[0..3] to each of the pixel_count pixels dst[4 i .. 4 i + 3] (interleaved float
 // RGBA, as Image::pixels holds four channels). 16 bytes a store in the baseline build, 32 with
@@ -14,4 +14,4 @@ namespace glint {
 void fill_pixels(float* dst, size_t pixel_count, const float (&rgba)[4],
                  VectorIsa isa = VectorIsa::kBaseline);
 
-}  // namespace glint
+}  // namespace glint::image

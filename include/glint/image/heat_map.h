@@ -12,7 +12,7 @@
 
 #include "glint/image/image.h"
 
-namespace glint {
+namespace glint::image {
 
 // values: height * width, row 0 = top, finite (NaN/Inf are drawn as 1, the map's top).
 // scale > 0: the value drawn at the top of the map. Returns an R, G, B image. map_name must
@@ -20,4 +20,4 @@ namespace glint {
 Image heat_map(const std::vector<float>& values, int width, int height, double scale,
                const std::string& map_name = "inferno");
 
-}  // namespace glint
+}  // namespace glint::image

@@ -20,7 +20,7 @@
 #include <string_view>
 #include <vector>
 
-namespace glint {
+namespace glint::image {
 
 struct Image {
   int width = 0, height = 0;
@@ -46,4 +46,4 @@ struct Image {
   bool is_consistent() const;
 };
 
-}  // namespace glint
+}  // namespace glint::image

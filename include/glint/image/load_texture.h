@@ -20,10 +20,10 @@
 
 #include "glint/raster/sampler.h"
 
-namespace glint {
+namespace glint::image {
 
 // Throws InputError(path, place, reason): file missing or unreadable, unusable channel set,
 // or a non-finite value (place "texel (x, y) channel C").
 raster::Texture load_texture(const std::filesystem::path& path);
 
-}  // namespace glint
+}  // namespace glint::image

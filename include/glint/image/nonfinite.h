@@ -9,7 +9,7 @@
 
 #include "glint/core/vector_isa.h"
 
-namespace glint {
+namespace glint::image {
 
 // Copies src[0, n) to dst[0, n) (skipped when dst is nullptr; the ranges must not overlap)
 // and returns whether any of the n values is non-finite. One branch-free pass, 4 floats at a
@@ -18,4 +18,4 @@ namespace glint {
 bool copy_and_find_nonfinite(const float* src, float* dst, size_t n,
                              VectorIsa isa = VectorIsa::kBaseline);
 
-}  // namespace glint
+}  // namespace glint::image

@@ -23,10 +23,10 @@
 
 #include "glint/image/image.h"
 
-namespace glint {
+namespace glint::image {
 
 // Throws InputError(path, place, reason) when the file is missing, not an image, refused
 // (above) or unreadable.
 Image read_image(const std::filesystem::path& path);
 
-}  // namespace glint
+}  // namespace glint::image

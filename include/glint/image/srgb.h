@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-namespace glint {
+namespace glint::image {
 
 // linear in [0, 1] -> encoded in [0, 1]. Inputs outside [0, 1] are clamped first.
 double srgb_encode(double linear);
@@ -20,4 +20,4 @@ uint8_t srgb8_from_linear(float linear);
 // Plain 8-bit quantisation of a value in [0, 1] (alpha, display-referred data).
 uint8_t unorm8_from_float(float value);
 
-}  // namespace glint
+}  // namespace glint::image

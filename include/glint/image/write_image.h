@@ -17,7 +17,7 @@
 
 #include "glint/image/image.h"
 
-namespace glint {
+namespace glint::image {
 
 // Writes `image` as OpenEXR, whatever the extension of `path`: every channel float32 (never
 // half), ZIP compression, channel names exactly as given (EXR itself stores them sorted by
@@ -44,4 +44,4 @@ void write_png(const std::filesystem::path& path, const Image& image,
 void write_png_codes(const std::filesystem::path& path, int width, int height, int channels,
                      const std::vector<uint8_t>& codes);
 
-}  // namespace glint
+}  // namespace glint::image

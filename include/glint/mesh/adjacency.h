@@ -19,7 +19,7 @@
 
 #include "glint/mesh/triangle_mesh.h"
 
-namespace glint {
+namespace glint::mesh {
 
 struct MeshAdjacency {
   std::vector<int32_t> vertex_triangle_offsets;  // #V + 1
@@ -29,4 +29,4 @@ struct MeshAdjacency {
 
 MeshAdjacency build_adjacency(const TriangleMesh& mesh);
 
-}  // namespace glint
+}  // namespace glint::mesh

@@ -26,7 +26,7 @@
 
 #include "glint/mesh/triangle_mesh.h"
 
-namespace glint {
+namespace glint::mesh {
 
 struct MeshLoadReport {
   int64_t polygons_read = 0;
@@ -39,4 +39,4 @@ struct MeshLoadReport {
 // *report, when given, says what was read and dropped.
 TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report = nullptr);
 
-}  // namespace glint
+}  // namespace glint::mesh

@@ -39,7 +39,7 @@
 
 #include "glint/mesh/triangle_mesh.h"
 
-namespace glint {
+namespace glint::mesh {
 
 enum class SurfaceKind {
   kSphereUV,   // radius; resolution_u segments around y, resolution_v rings
@@ -103,4 +103,4 @@ SurfaceFrame surface_frame_at(const SurfaceParams& params, double u, double v);
 const char* surface_kind_name(SurfaceKind kind);
 bool parse_surface_kind(const std::string& name, SurfaceKind* kind);
 
-}  // namespace glint
+}  // namespace glint::mesh

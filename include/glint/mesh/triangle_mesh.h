@@ -18,7 +18,7 @@
 
 #include <glm/vec3.hpp>
 
-namespace glint {
+namespace glint::mesh {
 
 struct TriangleMesh {
   std::vector<glm::dvec3> positions;              // #V, object space
@@ -30,4 +30,4 @@ struct TriangleMesh {
   int32_t triangle_count() const { return static_cast<int32_t>(triangles.size()); }
 };
 
-}  // namespace glint
+}  // namespace glint::mesh

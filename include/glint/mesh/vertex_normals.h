@@ -17,7 +17,7 @@
 
 #include "glint/mesh/triangle_mesh.h"
 
-namespace glint {
+namespace glint::mesh {
 
 // Inputs: mesh positions (#V) and triangles (#F); indices must be in range (else
 // std::logic_error via GLINT_CHECK: a mesh that reached here was validated when built).
@@ -31,4 +31,4 @@ namespace glint {
 std::vector<glm::dvec3> angle_weighted_normals(const TriangleMesh& mesh,
                                                std::vector<int32_t>* fallback_vertices = nullptr);
 
-}  // namespace glint
+}  // namespace glint::mesh

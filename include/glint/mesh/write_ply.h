@@ -15,7 +15,7 @@
 
 #include "glint/mesh/triangle_mesh.h"
 
-namespace glint {
+namespace glint::mesh {
 
 enum class PlyEncoding { kBinaryLittleEndian, kAscii };
 
@@ -28,4 +28,4 @@ void write_ply(const std::filesystem::path& path, const TriangleMesh& mesh,
                const std::vector<std::pair<std::string, std::vector<double>>>& vertex_properties,
                PlyEncoding encoding = PlyEncoding::kBinaryLittleEndian);
 
-}  // namespace glint
+}  // namespace glint::mesh

@@ -14,19 +14,19 @@
 #include "glint/scene/scene.h"
 #include "glint/shading/material.h"
 
-namespace glint {
+namespace glint::render {
 
 struct CameraMatrices {
   glm::dmat4 view_from_world{1.0};
   glm::dmat4 clip_from_view{1.0};
   glm::dmat4 clip_from_world{1.0};
-  ViewPoint view_point;  // for shading: eye position or direction to the eye, world space
+  shading::ViewPoint view_point;  // for shading: eye position or direction to the eye, world space
 };
 
-CameraMatrices camera_matrices(const CameraDesc& camera, int width, int height);
+CameraMatrices camera_matrices(const scene::CameraDesc& camera, int width, int height);
 
 // T * R(animation, frame) * R(rotate) * S (scene.h).
-glm::dmat4 world_from_object(const ObjectTransform& transform, const Animation& animation,
-                             int frame);
+glm::dmat4 world_from_object(const scene::ObjectTransform& transform,
+                             const scene::Animation& animation, int frame);
 
-}  // namespace glint
+}  // namespace glint::render

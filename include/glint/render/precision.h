@@ -20,7 +20,7 @@
 #include "glint/mesh/triangle_mesh.h"
 #include "glint/scene/scene.h"
 
-namespace glint {
+namespace glint::render {
 
 inline constexpr double kMaxRelativeSpacing = 1e-3;
 
@@ -31,10 +31,10 @@ struct FloatPrecision {
   double relative = 0;  // spacing / size (0 for an object of size 0)
 };
 
-FloatPrecision float_precision(const Scene& scene, const TriangleMesh& mesh);
+FloatPrecision float_precision(const scene::Scene& scene, const mesh::TriangleMesh& mesh);
 
 // Throws InputError(scene path, "/transform/translate", ...) when the relative spacing
 // exceeds kMaxRelativeSpacing, naming the reach, the spacing, the size and the limit.
-void check_float_precision(const Scene& scene, const TriangleMesh& mesh);
+void check_float_precision(const scene::Scene& scene, const mesh::TriangleMesh& mesh);
 
-}  // namespace glint
+}  // namespace glint::render

@@ -27,32 +27,36 @@
 #include "glint/raster/sampler.h"
 #include "glint/scene/scene.h"
 
-namespace glint {
-
-struct CameraMatrices;
+namespace glint::shading {
 struct SurfaceUniforms;
 class HighlightVertexShader;
 class HighlightPixelShader;
+}  // namespace glint::shading
+
+namespace glint::render {
+
+struct CameraMatrices;
 
 // What a scene with highlights needs once: adjacency for the walks, the curvature field in
 // object space (it holds under the object's rigid motion), and the highlight texture.
 struct HighlightResources {
-  MeshAdjacency adjacency;
-  CurvatureField curvature;  // also the highlight stages' frames (highlight/principal_frames.h)
+  mesh::MeshAdjacency adjacency;
+  curvature::CurvatureField
+      curvature;  // also the highlight stages' frames (highlight/principal_frames.h)
   raster::Texture texture;
   double mesh_radius = 0;  // bounding-sphere radius about the bounding box's centre, object space
   double adjacency_ms = 0, curvature_ms = 0, texture_ms = 0;
 };
 
 struct PreparedScene {
-  TriangleMesh mesh;
-  MeshLoadReport load_report;
+  mesh::TriangleMesh mesh;
+  mesh::MeshLoadReport load_report;
   std::optional<HighlightResources> highlights;  // only when the scene has highlights
   double load_ms = 0;                            // reading or building the mesh
   double preprocess_ms = 0;  // adjacency, curvature, textures (0 when not needed)
 };
 
-PreparedScene prepare_scene(const Scene& scene, ThreadPool& pool);
+PreparedScene prepare_scene(const scene::Scene& scene, ThreadPool& pool);
 
 // The AOVs a frame may add to its RGBA, parsed once from their names (parse_aovs):
 //  kZ          "Z": view-space depth along -z, scene units (far where nothing is drawn);
@@ -91,7 +95,7 @@ struct FrameTimes {
 };
 
 struct FrameResult {
-  Image image;  // channels R, G, B, A, then the AOVs' channels in request order
+  image::Image image;  // channels R, G, B, A, then the AOVs' channels in request order
   FrameTimes times;
   raster::DrawStats stats;                                // of the base pass
   raster::DrawStats highlight_stats;                      // of the highlight draw (or zero)
@@ -105,7 +109,7 @@ struct FrameResult {
 // at the start of a frame, so no frame sees anything of the one before.
 class FrameRenderer {
  public:
-  FrameRenderer(const Scene& scene, const PreparedScene& prepared, ThreadPool& pool);
+  FrameRenderer(const scene::Scene& scene, const PreparedScene& prepared, ThreadPool& pool);
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
@@ -125,12 +129,13 @@ class FrameRenderer {
   void find_projectors(const glm::dmat4& world_from_object, const CameraMatrices& camera);
   // The highlight draw's vertices and triangles (every projector of result_.projectors, in
   // order, over its kept triangles) into the buffers; false when there are none.
-  bool collect_highlight_geometry(const SurfaceUniforms& uniforms);
+  bool collect_highlight_geometry(const shading::SurfaceUniforms& uniforms);
   // The highlight draw over the collected geometry, blended with `blend`.
-  raster::DrawCall highlight_call(const HighlightVertexShader& vs, const HighlightPixelShader& ps,
+  raster::DrawCall highlight_call(const shading::HighlightVertexShader& vs,
+                                  const shading::HighlightPixelShader& ps,
                                   raster::BlendMode blend) const;
 
-  const Scene& scene_;
+  const scene::Scene& scene_;
   const PreparedScene& prepared_;
   ThreadPool& pool_;
   raster::Renderer renderer_;
@@ -139,7 +144,7 @@ class FrameRenderer {
 };
 
 // One frame, with buffers of its own (tests, one-off renders).
-FrameResult render_frame(const Scene& scene, const PreparedScene& prepared,
+FrameResult render_frame(const scene::Scene& scene, const PreparedScene& prepared,
                          const FrameRequest& request, ThreadPool& pool);
 
-}  // namespace glint
+}  // namespace glint::render

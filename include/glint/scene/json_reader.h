@@ -17,7 +17,7 @@
 #include <glm/vec4.hpp>
 #include <nlohmann/json.hpp>
 
-namespace glint {
+namespace glint::scene {
 
 class JsonReader {
  public:
@@ -68,4 +68,4 @@ class JsonReader {
 // Levenshtein distance, for "did you mean".
 int edit_distance(const std::string& a, const std::string& b);
 
-}  // namespace glint
+}  // namespace glint::scene

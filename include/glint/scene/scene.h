@@ -25,7 +25,7 @@
 #include "glint/raster/pipeline.h"
 #include "glint/shading/material.h"
 
-namespace glint {
+namespace glint::scene {
 
 enum class Projection { kPerspective, kOrthographic };
 
@@ -41,7 +41,7 @@ struct CameraDesc {
 
 struct MeshSource {
   std::filesystem::path file;  // resolved against the scene file's folder; empty if procedural
-  std::optional<SurfaceParams> procedural;
+  std::optional<mesh::SurfaceParams> procedural;
 };
 
 struct ObjectTransform {
@@ -87,7 +87,7 @@ struct HighlightDesc {
   glm::vec3 color = glm::vec3(1.0f);  // tint of the (white) highlight texture, linear RGB
   float intensity = 1.0f;
   raster::BlendMode blend = raster::BlendMode::kPremultipliedOver;
-  CurvatureOptions curvature;
+  curvature::CurvatureOptions curvature;
   bool fallback_reference_given = false;  // else the camera's right, in object space (frame 0)
   // Keep one projector per highlight region: projectors of one light whose kept triangles
   // overlap paint the same region; only the one nearest a perfect maximum (largest N.H,
@@ -100,8 +100,8 @@ struct Scene {
   std::filesystem::path path;  // the file it came from
   ImageDesc image;
   CameraDesc camera;
-  std::vector<Light> lights;  // default: one directional light from (1, 1, 1)
-  Material material;
+  std::vector<shading::Light> lights;  // default: one directional light from (1, 1, 1)
+  shading::Material material;
   MeshSource mesh;
   ObjectTransform transform;
   Animation animation;
@@ -113,4 +113,4 @@ Scene load_scene(const std::filesystem::path& path);
 // The same from text (tests); `name` stands for the file in messages and resolves paths.
 Scene parse_scene(const std::string& text, const std::filesystem::path& name);
 
-}  // namespace glint
+}  // namespace glint::scene

@@ -11,7 +11,7 @@
 
 #include "glint/shading/material.h"
 
-namespace glint {
+namespace glint::shading {
 
 // A light reduced to what a shader needs, in float: for directional lights `vector` is L,
 // for point lights the position.
@@ -95,4 +95,4 @@ inline glm::vec3 cartoon(const Material& m, const ShaderLight* lights, int light
   return c;
 }
 
-}  // namespace glint
+}  // namespace glint::shading

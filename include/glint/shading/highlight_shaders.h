@@ -25,7 +25,7 @@
 #include "glint/raster/pipeline.h"
 #include "glint/raster/sampler.h"
 
-namespace glint {
+namespace glint::shading {
 
 // What the highlight draw projects with, per projector.
 struct HighlightProjection {
@@ -43,14 +43,15 @@ class HighlightVertexShader final : public raster::VertexShader {
  public:
   // vertices: the draw's vertex buffer; projections: indexed by HighlightVertex::projector;
   // world_from_object and clip_from_world: the camera's, as in the base pass.
-  HighlightVertexShader(const TriangleMesh& mesh, const std::vector<HighlightVertex>& vertices,
+  HighlightVertexShader(const mesh::TriangleMesh& mesh,
+                        const std::vector<HighlightVertex>& vertices,
                         const std::vector<HighlightProjection>& projections,
                         const glm::dmat4& world_from_object, const glm::dmat4& clip_from_world);
   raster::VaryingLayout varyings() const override;
   void shade_vertices(int32_t begin, int32_t end, glm::vec4* clip, float* varyings) const override;
 
  private:
-  const TriangleMesh& mesh_;
+  const mesh::TriangleMesh& mesh_;
   const std::vector<HighlightVertex>& vertices_;
   const std::vector<HighlightProjection>& projections_;
   glm::dmat4 clip_from_object_;
@@ -68,4 +69,4 @@ class HighlightPixelShader final : public raster::PixelShader {
   raster::SamplerState sampler_;
 };
 
-}  // namespace glint
+}  // namespace glint::shading

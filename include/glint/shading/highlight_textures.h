@@ -18,11 +18,11 @@
 
 #include "glint/raster/sampler.h"
 
-namespace glint {
+namespace glint::shading {
 
 enum class BuiltinTexture { kCircle, kExclamation };
 
 // size x size texels, size >= 8.
 raster::Texture make_builtin_texture(BuiltinTexture shape, int size = 256);
 
-}  // namespace glint
+}  // namespace glint::shading

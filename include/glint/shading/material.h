@@ -24,7 +24,7 @@
 
 #include <glm/vec3.hpp>
 
-namespace glint {
+namespace glint::shading {
 
 enum class ShadingModel { kPhong, kGouraud, kCartoon };
 
@@ -58,4 +58,4 @@ struct ViewPoint {
   glm::dvec3 to_eye = glm::dvec3(0, 0, 1);  // orthographic: unit direction to the eye
 };
 
-}  // namespace glint
+}  // namespace glint::shading

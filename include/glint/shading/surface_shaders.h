@@ -22,7 +22,7 @@
 #include "glint/shading/blinn_phong.h"
 #include "glint/shading/material.h"
 
-namespace glint {
+namespace glint::shading {
 
 // Everything the base shaders read besides the vertex data. Built once per frame.
 struct SurfaceUniforms {
@@ -37,12 +37,12 @@ std::vector<ShaderLight> to_shader_lights(const std::vector<Light>& lights);
 
 class SurfaceVertexShader final : public raster::VertexShader {
  public:
-  SurfaceVertexShader(const TriangleMesh& mesh, const SurfaceUniforms& uniforms);
+  SurfaceVertexShader(const mesh::TriangleMesh& mesh, const SurfaceUniforms& uniforms);
   raster::VaryingLayout varyings() const override;
   void shade_vertices(int32_t begin, int32_t end, glm::vec4* clip, float* varyings) const override;
 
  private:
-  const TriangleMesh& mesh_;
+  const mesh::TriangleMesh& mesh_;
   glm::dmat4 clip_from_object_;
   glm::dmat4 world_from_object_;
   glm::dmat3 normal_from_object_;
@@ -50,7 +50,7 @@ class SurfaceVertexShader final : public raster::VertexShader {
 
 class GouraudVertexShader final : public raster::VertexShader {
  public:
-  GouraudVertexShader(const TriangleMesh& mesh, const SurfaceUniforms& uniforms);
+  GouraudVertexShader(const mesh::TriangleMesh& mesh, const SurfaceUniforms& uniforms);
   raster::VaryingLayout varyings() const override;
   void shade_vertices(int32_t begin, int32_t end, glm::vec4* clip, float* varyings) const override;
 
@@ -125,4 +125,4 @@ class SpecularMaskPixelShader final : public raster::PixelShader {
   float threshold_;
 };
 
-}  // namespace glint
+}  // namespace glint::shading

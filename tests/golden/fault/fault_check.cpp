@@ -16,16 +16,18 @@ int main(int argc, char** argv) {
   }
   try {
     const std::string name = argv[3];
-    for (const auto& scene : glint::list_scenes(argv[1])) {
+    for (const auto& scene : glint::golden::list_scenes(argv[1])) {
       if (scene.name != name) continue;
       glint::ThreadPool pool(1);
-      const glint::GoldenManifest manifest =
-          glint::load_manifest(std::filesystem::path(argv[2]) / "manifest.json");
-      const glint::SceneCheck c = glint::check_scene(scene, argv[2], manifest, pool);
-      std::cout << glint::status_name(c.status) << " " << c.name << ": " << c.message << "\n";
+      const glint::golden::GoldenManifest manifest =
+          glint::golden::load_manifest(std::filesystem::path(argv[2]) / "manifest.json");
+      const glint::golden::SceneCheck c =
+          glint::golden::check_scene(scene, argv[2], manifest, pool);
+      std::cout << glint::golden::status_name(c.status) << " " << c.name << ": " << c.message
+                << "\n";
       std::cout << "max error " << c.image.max_error << ", " << c.image.pixels_over_fail << " of "
                 << c.image.pixels << " pixels over fail\n";
-      return c.status == glint::SceneCheck::Status::kFail ? 0 : 1;
+      return c.status == glint::golden::SceneCheck::Status::kFail ? 0 : 1;
     }
     std::cerr << "no scene " << name << "\n";
   } catch (const std::exception& e) {
