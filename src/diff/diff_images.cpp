@@ -10,7 +10,7 @@
 #include "glint/core/format_number.h"
 #include "glint/image/read_image.h"
 
-namespace glint {
+namespace glint::diff {
 
 namespace {
 
@@ -69,7 +69,7 @@ void validate(const DiffThresholds& t) {
   }
 }
 
-DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t,
+DiffResult diff_images(const image::Image& a, const image::Image& b, const DiffThresholds& t,
                        PixelErrors pixel_errors) {
   validate(t);
   GLINT_CHECK(a.is_consistent() && b.is_consistent());
@@ -228,9 +228,9 @@ DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& t,
 DiffResult diff_files(const std::filesystem::path& a, const std::filesystem::path& b,
                       const DiffThresholds& thresholds, PixelErrors pixel_errors) {
   validate(thresholds);
-  ImagePair images;
+  image::ImagePair images;
   try {
-    images = read_image_pair(a, b);
+    images = image::read_image_pair(a, b);
   } catch (const InputError& e) {
     DiffResult r;
     r.verdict = Verdict::kFileError;
@@ -240,4 +240,4 @@ DiffResult diff_files(const std::filesystem::path& a, const std::filesystem::pat
   return diff_images(images.a, images.b, thresholds, pixel_errors);
 }
 
-}  // namespace glint
+}  // namespace glint::diff

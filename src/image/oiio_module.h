@@ -47,11 +47,11 @@ int glint_oiio_read_v2(const char* path, GlintOiioAllocateFn allocate, void* use
                        GlintOiioInfo* info, char* error, std::size_t error_size);
 }
 
-namespace glint::detail {
+namespace glint::image::detail {
 
 inline constexpr const char* kOiioModuleFile = "glint_oiio.so";
 // The Debian package the module's own dependencies come from (for error messages).
 inline constexpr const char* kOiioPackage = "libopenimageio2.4";
 inline constexpr const char* kOiioReadSymbol = "glint_oiio_read_v2";
 
-}  // namespace glint::detail
+}  // namespace glint::image::detail

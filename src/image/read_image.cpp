@@ -10,7 +10,7 @@
 #include "glint/core/error.h"
 #include "image/image_file.h"
 
-namespace glint {
+namespace glint::image {
 
 namespace detail {
 
@@ -170,4 +170,4 @@ ImagePair read_image_pair(const std::filesystem::path& a, const std::filesystem:
   return out;
 }
 
-}  // namespace glint
+}  // namespace glint::image

@@ -77,7 +77,7 @@
 
 #include "glint/image/image.h"
 
-namespace glint {
+namespace glint::diff {
 
 struct DiffThresholds {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -132,14 +132,15 @@ enum class PixelErrors { kKeep, kSkip };
 // Compares `a` (the reference, by convention) with `b` under `thresholds` (validated
 // first), in one pass over the pixels of both. Never returns kFileError. With kSkip,
 // pixel_error stays empty; every other field is the same.
-DiffResult diff_images(const Image& a, const Image& b, const DiffThresholds& thresholds,
+DiffResult diff_images(const image::Image& a, const image::Image& b,
+                       const DiffThresholds& thresholds,
                        PixelErrors pixel_errors = PixelErrors::kKeep);
 
-// Reads both files at once (glint::read_image_pair: the stored values, no colour
+// Reads both files at once (image::read_image_pair: the stored values, no colour
 // conversion) and compares them; a missing or unreadable file gives kFileError with the
 // reader's message (A's when both fail).
 DiffResult diff_files(const std::filesystem::path& a, const std::filesystem::path& b,
                       const DiffThresholds& thresholds,
                       PixelErrors pixel_errors = PixelErrors::kKeep);
 
-}  // namespace glint
+}  // namespace glint::diff

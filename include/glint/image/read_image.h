@@ -23,7 +23,7 @@
 
 #include "glint/image/image.h"
 
-namespace glint {
+namespace glint::image {
 
 // Throws InputError(path, place, reason) when the file is missing, not an image, refused
 // (above) or unreadable.
@@ -39,4 +39,4 @@ struct ImagePair {
 // else b's, so the message is the one reading a then b would give.
 ImagePair read_image_pair(const std::filesystem::path& a, const std::filesystem::path& b);
 
-}  // namespace glint
+}  // namespace glint::image
