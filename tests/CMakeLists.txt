@@ -79,3 +79,5 @@ add_test(NAME "stability page: docs/stability.md lists exactly the suite's cases
 # Fuzz targets: the replay of seed corpora and kept findings; libFuzzer programs with
 # GLINT_FUZZ=ON (tests/fuzz/CMakeLists.txt, tools/fuzz.sh).
 add_subdirectory(fuzz)
+# The error-against-time study's quick run and its checker (tests/study/CMakeLists.txt).
+add_subdirectory(study)

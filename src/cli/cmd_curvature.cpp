@@ -1,6 +1,7 @@
 // glint curvature -- principal curvatures of a mesh (docs/method.md §1), as numbers (summary, CSV,
 // PLY), as a picture (PNG: colour by mean curvature, short lines along e_max), and checked
-// against CGAL's jet fitting (--compare cgal).
+// against CGAL's jet fitting (--compare cgal); --json writes the numbers the error-against-time
+// study (tools/study/curvature.py) reads: times and errors against the exact surface.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "cli/curvature_picture.h"
@@ -32,16 +34,31 @@ namespace {
 
 const CommandSpec kSpec{
     "curvature",
-    "MESH [--radius R] [--exact] [--unsigned] [--compare cgal] [--csv OUT] [--ply OUT] [--png OUT]",
+    "MESH [--radius R] [--ball paper|exact] [--unsigned] [--compare cgal] [--csv OUT] [--ply OUT] "
+    "[--png OUT] [--json OUT]",
     "principal curvatures per vertex: summary, CSV/PLY fields, a picture, CGAL cross-check",
     1,
     1,
     {{"--radius", "R", "ball radius in mesh units (default: 3 mean edge lengths)"},
-     {"--exact", "", "exact ball: edges clipped by the sphere, partial triangle areas"},
+     {"--ball", "paper|exact",
+      "the paper's ball (whole triangles, default) or the exact ball (edges clipped by the "
+      "sphere, partial triangle areas)"},
+     {"--exact", "", "the same as --ball exact"},
      {"--unsigned", "", "the paper's unsigned dihedral angle (default: signed)"},
      {"--solver", "direct|iterative",
       "Eigen's 3x3 eigensolver: closed form (default) or iterative QR (the reference)"},
      {"--compare", "cgal", "also estimate with CGAL's jet fitting (degrees 2 and 4) and compare"},
+     {"--jet-degree", "2|3|4", "with --compare cgal: only this jet degree"},
+     {"--json", "OUT.json",
+      "times and errors as JSON (procedural meshes: against the exact surface, per vertex)", false,
+      ".json"},
+     {"--margin", "D",
+      "procedural meshes with a boundary: errors only at vertices farther than D (mesh units) "
+      "from every boundary vertex (default 0: all vertices)"},
+     {"--param", "NAME=VALUE",
+      "a procedural:KIND parameter as in the scene format (radius, radii=X,Y,Z, major_radius, "
+      "minor_radius, height, size, saddle_scale, tube_radius); repeatable",
+      true},
      {"--csv", "OUT.csv", "one row per vertex (mesh coordinates)", false, ".csv"},
      {"--ply", "OUT.ply", "the mesh with the fields as vertex properties", false, ".ply"},
      {"--png", "OUT.png", "picture: colour by mean curvature, lines along e_max", false, ".png"},
@@ -59,6 +76,47 @@ struct Input {
   std::vector<SurfaceFrame> truth;  // procedural only
 };
 
+// A finite number filling all of `text`, or a UsageError naming the option.
+double parse_number(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(x))
+    throw UsageError("glint curvature: " + option + " needs a number, got '" + text + "'");
+  return x;
+}
+
+// --param NAME=VALUE: the scene format's procedural keys (docs/scene-format.md, Mesh) that
+// shape a surface; the ranges are make_procedural's (its InputError names the parameter).
+void set_param(const std::string& param, SurfaceParams* p) {
+  const size_t eq = param.find('=');
+  const std::string key = param.substr(0, eq),
+                    value = eq == std::string::npos ? "" : param.substr(eq + 1);
+  const std::string option = "--param " + key;
+  if (key == "radii") {
+    std::vector<double> r;
+    std::stringstream in(value);
+    for (std::string item; std::getline(in, item, ',');) r.push_back(parse_number(option, item));
+    if (r.size() != 3)
+      throw UsageError("glint curvature: --param radii takes X,Y,Z, got '" + value + "'");
+    p->radii = glm::dvec3(r[0], r[1], r[2]);
+    return;
+  }
+  double* target = key == "radius"         ? &p->radius
+                   : key == "major_radius" ? &p->major_radius
+                   : key == "minor_radius" ? &p->minor_radius
+                   : key == "height"       ? &p->height
+                   : key == "size"         ? &p->size
+                   : key == "saddle_scale" ? &p->saddle_scale
+                   : key == "tube_radius"  ? &p->tube_radius
+                                           : nullptr;
+  if (!target || eq == std::string::npos)
+    throw UsageError(
+        "glint curvature: --param takes NAME=VALUE with NAME one of radius, radii, "
+        "major_radius, minor_radius, height, size, saddle_scale, tube_radius; got '" +
+        param + "'");
+  *target = parse_number(option, value);
+}
+
 Input load(const std::string& name, const Args& args) {
   Input in;
   const std::string prefix = "procedural:";
@@ -69,6 +127,7 @@ Input load(const std::string& name, const Args& args) {
                        "unknown procedural surface (sphere, icosphere, ellipsoid, "
                        "torus, cylinder, plane, saddle, torus_knot)");
     SurfaceParams p = default_surface_params(kind);
+    for (const std::string& param : args.all("--param")) set_param(param, &p);
     if (auto r = args.get("--resolution")) {
       const auto [u, v] = parse_size("--resolution", *r);
       p.resolution_u = u;
@@ -119,12 +178,94 @@ std::string rel_stats(const std::vector<double>& a, const std::vector<double>& b
   return "median " + fmt("%.4f", percentile(d, 0.5)) + ", p95 " + fmt("%.4f", percentile(d, 0.95));
 }
 
-void compare_cgal(const TriangleMesh& mesh, const MeshAdjacency& adj, const CurvatureField& f,
-                  double our_seconds, ThreadPool& pool) {
+// Errors of one estimate against the exact surface, per vertex (the definitions of
+// docs/error-vs-time.md, Curvature). s_v = max(|kappa_max|, |kappa_min|) of the truth at v;
+// kappa errors are |estimate - truth| / max(|truth|, s_v / 10): relative, except where that
+// curvature is below a tenth of the larger one (the torus's kappa_min crosses 0), where they
+// are scaled by s_v / 10 instead (absolute where the surface is flat, s_v = 0). The e_max
+// angle (degrees, modulo 180) counts only anisotropic vertices: kappa_max - kappa_min >= s_v / 2
+// and not an umbilic of the truth.
+struct TruthErrors {
+  int64_t vertices = 0, anisotropic = 0;
+  double kmax_median = 0, kmax_p95 = 0, kmin_median = 0, kmin_p95 = 0;
+  double angle_median = 0, angle_p95 = 0;
+};
+
+TruthErrors truth_errors(const std::vector<double>& kmax, const std::vector<double>& kmin,
+                         const std::vector<glm::dvec3>& emax, const std::vector<uint8_t>& use,
+                         const std::vector<SurfaceFrame>& truth) {
+  std::vector<double> dmax, dmin, angle;
+  for (size_t v = 0; v < truth.size(); ++v) {
+    if (!use[v]) continue;
+    const SurfaceFrame& t = truth[v];
+    const double sv = std::max(std::abs(t.kappa_max), std::abs(t.kappa_min));
+    const double floor = sv > 0 ? sv / 10 : 1;
+    dmax.push_back(std::abs(kmax[v] - t.kappa_max) / std::max(std::abs(t.kappa_max), floor));
+    dmin.push_back(std::abs(kmin[v] - t.kappa_min) / std::max(std::abs(t.kappa_min), floor));
+    if (!t.umbilic && sv > 0 && t.kappa_max - t.kappa_min >= sv / 2) {
+      const double c = std::min(1.0, std::abs(glm::dot(glm::normalize(emax[v]), t.e_max)));
+      angle.push_back(std::acos(c) * 180 / M_PI);
+    }
+  }
+  TruthErrors e;
+  e.vertices = int64_t(dmax.size());
+  e.anisotropic = int64_t(angle.size());
+  e.kmax_median = percentile(dmax, 0.5);
+  e.kmax_p95 = percentile(dmax, 0.95);
+  e.kmin_median = percentile(dmin, 0.5);
+  e.kmin_p95 = percentile(dmin, 0.95);
+  e.angle_median = percentile(angle, 0.5);
+  e.angle_p95 = percentile(angle, 0.95);
+  return e;
+}
+
+nlohmann::ordered_json to_json(const TruthErrors& e) {
+  return {{"vertices", e.vertices},
+          {"kappa_max_median", e.kmax_median},
+          {"kappa_max_p95", e.kmax_p95},
+          {"kappa_min_median", e.kmin_median},
+          {"kappa_min_p95", e.kmin_p95},
+          {"anisotropic_vertices", e.anisotropic},
+          {"e_max_angle_median_deg", e.angle_median},
+          {"e_max_angle_p95_deg", e.angle_p95}};
+}
+
+// Vertices whose errors count: computed, and (--margin D) farther than D from every boundary
+// vertex, so that balls cut by a boundary do not weigh on a boundary-free comparison.
+std::vector<uint8_t> counted_vertices(const TriangleMesh& mesh, const MeshAdjacency& adj,
+                                      const CurvatureField& f, double margin) {
+  std::vector<uint8_t> use(mesh.positions.size(), 1);
+  for (int32_t v : f.skipped) use[v] = 0;
+  if (margin <= 0) return use;
+  std::vector<glm::dvec3> boundary;
+  std::vector<uint8_t> seen(mesh.positions.size(), 0);
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      if (adj.triangle_neighbors[t][k] < 0)
+        for (int32_t v : {mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]})
+          if (!seen[v]) {
+            seen[v] = 1;
+            boundary.push_back(glm::dvec3(mesh.positions[v]));
+          }
+  for (size_t v = 0; v < use.size(); ++v)
+    for (const glm::dvec3& b : boundary)
+      if (glm::length(glm::dvec3(mesh.positions[v]) - b) <= margin) {
+        use[v] = 0;
+        break;
+      }
+  return use;
+}
+
+nlohmann::ordered_json compare_cgal(const TriangleMesh& mesh, const MeshAdjacency& adj,
+                                    const CurvatureField& f, double our_seconds,
+                                    const std::vector<int>& degrees,
+                                    const std::vector<SurfaceFrame>& truth,
+                                    const std::vector<uint8_t>& counted, ThreadPool& pool) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
   std::cout << "compare cgal (Monge_via_jet_fitting, neighbourhood: the same ball radius "
             << fmt("%.6g", f.radius_used) << ", grown by rings to the minimum):\n";
   std::cout << "  glint tensor: " << fmt("%.4f", our_seconds) << " s\n";
-  for (int degree : {2, 4}) {
+  for (int degree : degrees) {
     JetFittingOptions o;
     o.degree = degree;
     o.radius = f.radius_used;
@@ -157,7 +298,16 @@ void compare_cgal(const TriangleMesh& mesh, const MeshAdjacency& adj, const Curv
               << ", p95 " << fmt("%.2f", percentile(angles, 0.95))
               << "\n    skipped by CGAL: " << j.skipped.size() << " (" << few << " too few points, "
               << ill << " ill-conditioned); neighbourhoods grown by rings: " << j.enlarged << "\n";
+    nlohmann::ordered_json d = {
+        {"degree", degree}, {"seconds", s}, {"skipped", int64_t(j.skipped.size())}};
+    if (!truth.empty()) {
+      std::vector<uint8_t> use = counted;
+      for (int32_t v : j.skipped) use[v] = 0;
+      d["truth"] = to_json(truth_errors(j.kappa_max, j.kappa_min, j.e_max, use, truth));
+    }
+    out.push_back(std::move(d));
   }
+  return out;
 }
 
 int run(const Args& args) {
@@ -170,7 +320,12 @@ int run(const Args& args) {
         !std::isfinite(options.radius))
       throw UsageError("glint curvature: --radius must be a positive length, got '" + *r + "'");
   }
-  options.exact_ball = args.has("--exact");
+  const std::string ball = args.get_or("--ball", args.has("--exact") ? "exact" : "paper");
+  if (ball != "paper" && ball != "exact")
+    throw UsageError("glint curvature: --ball takes 'paper' or 'exact', got '" + ball + "'");
+  if (args.has("--exact") && ball != "exact")
+    throw UsageError("glint curvature: --exact contradicts --ball " + ball);
+  options.exact_ball = ball == "exact";
   options.unsigned_dihedral = args.has("--unsigned");
   const std::string solver = args.get_or("--solver", "direct");
   if (solver != "direct" && solver != "iterative")
@@ -180,10 +335,24 @@ int run(const Args& args) {
   const std::string compare = args.get_or("--compare", "");
   if (!compare.empty() && compare != "cgal")
     throw UsageError("glint curvature: --compare takes 'cgal', got '" + compare + "'");
+  std::vector<int> degrees = {2, 4};
+  if (auto d = args.get("--jet-degree")) {
+    if (*d != "2" && *d != "3" && *d != "4")
+      throw UsageError("glint curvature: --jet-degree takes 2, 3 or 4, got '" + *d + "'");
+    if (compare.empty()) throw UsageError("glint curvature: --jet-degree needs --compare cgal");
+    degrees = {std::stoi(*d)};
+  }
+  double margin = 0;
+  if (auto m = args.get("--margin")) {
+    margin = parse_number("--margin", *m);
+    if (margin < 0) throw UsageError("glint curvature: --margin must be >= 0, got '" + *m + "'");
+  }
+  if (args.has("--param") && name.rfind("procedural:", 0) != 0)
+    throw UsageError("glint curvature: --param applies to procedural:KIND meshes only");
   ThreadPool pool(args.get_int("--threads", 0, 0, 1024));
 
   // An output must not replace the mesh it is computed from (--ply onto the input PLY).
-  for (const char* option : {"--csv", "--ply", "--png"}) {
+  for (const char* option : {"--csv", "--ply", "--png", "--json"}) {
     std::error_code ec;
     if (auto p = args.get(option); p && std::filesystem::equivalent(*p, name, ec))
       throw UsageError(std::string("glint curvature: ") + option + " " + *p +
@@ -209,9 +378,9 @@ int run(const Args& args) {
             << "\n"
             << "curvature: radius " << fmt("%.6g", f.radius_used) << " ("
             << fmt("%.3g", f.radius_used / std::max(f.mean_edge_length, 1e-300)) << " mean edges), "
-            << (options.exact_ball ? "exact ball" : "paper ball") << ", "
-            << (options.unsigned_dihedral ? "unsigned" : "signed") << " dihedral, " << solver
-            << " eigensolver, " << fmt("%.3f", seconds) << " s on " << pool.size() << " threads\n"
+            << ball << " ball, " << (options.unsigned_dihedral ? "unsigned" : "signed")
+            << " dihedral, " << solver << " eigensolver, " << fmt("%.3f", seconds) << " s on "
+            << pool.size() << " threads\n"
             << "  kappa_max: min " << fmt("%.6g", percentile(kmax, 0)) << ", median "
             << fmt("%.6g", percentile(kmax, 0.5)) << ", max " << fmt("%.6g", percentile(kmax, 1))
             << "\n  kappa_min: min " << fmt("%.6g", percentile(kmin, 0)) << ", median "
@@ -245,9 +414,32 @@ int run(const Args& args) {
               << fmt("%.4f", percentile(dmin, 0.5)) << ", p95 "
               << fmt("%.4f", percentile(dmin, 0.95)) << "\n";
   }
-  if (compare == "cgal") compare_cgal(mesh, adj, f, seconds, pool);
+  const std::vector<uint8_t> counted = counted_vertices(mesh, adj, f, margin);
+  nlohmann::ordered_json cgal = nlohmann::ordered_json::array();
+  if (compare == "cgal")
+    cgal = compare_cgal(mesh, adj, f, seconds, degrees, in.truth, counted, pool);
   // The outputs are renamed into place together, after all are written (core/atomic_file.h).
   OutputTransaction outputs;
+  if (auto p = args.get("--json")) {
+    // The study's input (tools/study/curvature.py); "truth" only for procedural meshes.
+    nlohmann::ordered_json j;
+    j["version"] = 1;
+    j["mesh"] = name;
+    j["vertices"] = mesh.vertex_count();
+    j["triangles"] = mesh.triangle_count();
+    j["mean_edge"] = f.mean_edge_length;
+    j["radius"] = f.radius_used;
+    j["radius_factor"] = f.radius_used / std::max(f.mean_edge_length, 1e-300);
+    j["ball"] = ball;
+    j["threads"] = pool.size();
+    j["seconds"] = seconds;  // compute_curvature alone (the tensor, the frames)
+    j["skipped"] = int64_t(f.skipped.size());
+    j["margin"] = margin;
+    if (!in.truth.empty())
+      j["truth"] = to_json(truth_errors(f.kappa_max, f.kappa_min, f.e_max, counted, in.truth));
+    j["cgal"] = cgal;
+    outputs.stage_text(*p, j.dump(1) + "\n");
+  }
   if (auto p = args.get("--csv")) write_csv(outputs, *p, mesh, f);
   if (auto p = args.get("--ply")) write_fields_ply(outputs, *p, mesh, f);
   if (auto p = args.get("--png")) {

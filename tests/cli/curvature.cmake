@@ -23,3 +23,26 @@ glint_cli_test(curvature-solver-iterative 0 "signed dihedral, iterative eigensol
   curvature procedural:torus --solver iterative)
 glint_cli_test(curvature-bad-solver 2 "--solver takes 'direct' or 'iterative'"
   curvature procedural:torus --solver jacobi)
+# --json: the study's numbers (tools/study/curvature.py), checked by tests/cli/curvature_json.sh.
+add_test(NAME "cli: curvature-json-against-truth"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/curvature_json.sh $<TARGET_FILE:glint>
+                 ${CMAKE_BINARY_DIR}/test-out/curvature-json)
+glint_cli_test(curvature-ball-exact 0 "exact ball, signed dihedral" curvature procedural:torus --ball exact)
+glint_cli_test(curvature-bad-ball 2 "--ball takes 'paper' or 'exact'" curvature procedural:torus --ball round)
+glint_cli_test(curvature-ball-contradiction 2 "--exact contradicts --ball paper"
+  curvature procedural:torus --exact --ball paper)
+glint_cli_test(curvature-bad-radii 2 "--param radii takes X,Y,Z"
+  curvature procedural:ellipsoid --param radii=1,2)
+glint_cli_test(curvature-bad-param 2 "--param takes NAME=VALUE"
+  curvature procedural:torus --param girth=2)
+glint_cli_test(curvature-param-not-number 2 "--param minor_radius needs a number"
+  curvature procedural:torus --param minor_radius=thin)
+glint_cli_test(curvature-param-out-of-range 2 "minor_radius"
+  curvature procedural:torus --param minor_radius=2)
+glint_cli_test(curvature-param-on-file 2 "--param applies to procedural:KIND meshes only"
+  curvature meshes/knot1.off --param radius=2)
+glint_cli_test(curvature-jet-degree-alone 2 "--jet-degree needs --compare cgal"
+  curvature procedural:torus --jet-degree 2)
+glint_cli_test(curvature-bad-margin 2 "--margin must be >= 0" curvature procedural:saddle --margin -1)
+glint_cli_test(curvature-json-not-json 2 "--json test-out/curvature.txt: the file is written as json"
+  curvature procedural:torus --json test-out/curvature.txt)

@@ -1,0 +1,18 @@
+# The error-against-time study (issue 20; tools/error_vs_time.sh, docs/error-vs-time.md).
+# "study: error_vs_time --quick" runs the reduced grid of every part into
+# <build>/error-vs-time-quick and fails when tools/study/check.py finds a table missing a
+# column or a configuration, or a figure that is not a finite number. Label "study": the
+# slowest test of the suite (about a minute on 2 loaded cores); `ctest -LE study` leaves it out.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME "study: error_vs_time --quick"
+         COMMAND ${CMAKE_COMMAND} -E env BUILD=${CMAKE_BINARY_DIR}
+                 bash ${PROJECT_SOURCE_DIR}/tools/error_vs_time.sh --quick
+                 --out ${CMAKE_BINARY_DIR}/error-vs-time-quick
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties("study: error_vs_time --quick" PROPERTIES LABELS "study" TIMEOUT 300)
+# check.py itself: a NaN, a missing configuration and a missing column each fail it.
+add_test(NAME "study: check.py refuses a NaN, a missing configuration, a missing column"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_refuses.sh
+                 ${PROJECT_SOURCE_DIR}/tools/study/check.py ${CMAKE_CURRENT_BINARY_DIR}/check)
+set_tests_properties("study: check.py refuses a NaN, a missing configuration, a missing column"
+                     PROPERTIES LABELS "study")
