@@ -41,8 +41,8 @@ const CommandSpec kSpec{
     1,
     {{"--radius", "R", "ball radius in mesh units (default: 3 mean edge lengths)"},
      {"--ball", "paper|exact",
-      "the paper's ball (whole triangles, default) or the exact ball (edges clipped by the "
-      "sphere, partial triangle areas)"},
+      "the exact ball (edges clipped by the sphere, partial triangle areas; the default) or the "
+      "paper's ball (whole triangles)"},
      {"--exact", "", "the same as --ball exact"},
      {"--unsigned", "", "the paper's unsigned dihedral angle (default: signed)"},
      {"--solver", "direct|iterative",
@@ -320,7 +320,8 @@ int run(const Args& args) {
         !std::isfinite(options.radius))
       throw UsageError("glint curvature: --radius must be a positive length, got '" + *r + "'");
   }
-  const std::string ball = args.get_or("--ball", args.has("--exact") ? "exact" : "paper");
+  const std::string ball = args.get_or(
+      "--ball", args.has("--exact") || CurvatureOptions{}.exact_ball ? "exact" : "paper");
   if (ball != "paper" && ball != "exact")
     throw UsageError("glint curvature: --ball takes 'paper' or 'exact', got '" + ball + "'");
   if (args.has("--exact") && ball != "exact")

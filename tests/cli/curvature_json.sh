@@ -10,8 +10,9 @@ mkdir -p "$out"
 e="procedural:ellipsoid --param radii=1,0.7,0.5 --resolution 56x28 --threads 2"
 $glint curvature $e --ball paper --json "$out/cj_paper.json" > /dev/null
 $glint curvature $e --ball exact --compare cgal --jet-degree 2 --json "$out/cj_exact.json" > /dev/null
-$glint curvature procedural:saddle --json "$out/cj_saddle_all.json" > /dev/null
-$glint curvature procedural:saddle --margin 0.5 --json "$out/cj_saddle_inner.json" > /dev/null
+# The paper's ball: its balls cut by the boundary are the worst vertices (the p95 check below).
+$glint curvature procedural:saddle --ball paper --json "$out/cj_saddle_all.json" > /dev/null
+$glint curvature procedural:saddle --ball paper --margin 0.5 --json "$out/cj_saddle_inner.json" > /dev/null
 python3 - "$out" <<'PY'
 import json, math, sys
 d = sys.argv[1]

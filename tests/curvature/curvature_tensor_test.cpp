@@ -16,7 +16,16 @@ using test::errors;
 using test::interior;
 using test::surface;
 
-CurvatureField run(const test::Surface& s, CurvatureOptions o = {}, int threads = 1) {
+// The paper's ball unless a test says otherwise: the bounds below (docs/curvature.md, "Bounds
+// asserted by the tests") are the paper ball's; the library's default is the exact ball
+// (docs/error-vs-time.md), tested by "the default ball is the exact one".
+CurvatureOptions paper_ball() {
+  CurvatureOptions o;
+  o.exact_ball = false;
+  return o;
+}
+
+CurvatureField run(const test::Surface& s, CurvatureOptions o = paper_ball(), int threads = 1) {
   ThreadPool pool(threads);
   return compute_curvature(s.p.mesh, s.adj, o, pool);
 }
@@ -139,6 +148,22 @@ TEST_CASE("bad radius is an InputError") {
   CHECK_THROWS_AS(run(s, o), InputError);
   o.radius = std::nan("");
   CHECK_THROWS_AS(run(s, o), InputError);
+}
+
+TEST_CASE("the default ball is the exact one (docs/error-vs-time.md, section 1)") {
+  CHECK(CurvatureOptions{}.exact_ball);
+  CHECK(CurvatureOptions{}.default_radius_factor == 3.0);
+  // And it is the more accurate one where the paper ball's bounds above are measured.
+  SurfaceParams torus;
+  torus.kind = SurfaceKind::kTorus;
+  torus.resolution_u = 64;
+  torus.resolution_v = 32;
+  const auto st = surface(torus);
+  const auto paper = errors(run(st), st.p.truth);
+  const auto exact = errors(run(st, CurvatureOptions{}), st.p.truth);
+  MESSAGE("torus 64x32 kmax median: paper ", paper.median_max, ", default (exact) ",
+          exact.median_max);
+  CHECK(exact.median_max < 0.5 * paper.median_max);
 }
 
 }  // namespace glint

@@ -59,12 +59,13 @@ TEST_CASE("circle highlight covers the thresholded Phong region: sphere") {
   const std::string sphere = R"({"procedural": "sphere", "resolution_u": 96, "resolution_v": 48})";
   // The paper's ball overestimates curvature by about 6 % here (docs/curvature.md), so the
   // circle comes out about 12 % too small in area: IoU 0.78.
-  const Coverage paper = measure(sphere, 0.9);
+  const Coverage paper = measure(sphere, 0.9, R"(, "curvature": {"ball": "paper"})");
   CHECK(paper.mask > 500);
   CHECK(paper.iou > 0.75);
   CHECK(paper.highlight < paper.mask);
-  // With the exact ball the curvature is within ~1 % and the circle matches the cap.
-  const Coverage exact = measure(sphere, 0.9, R"(, "curvature": {"exact": true})");
+  // With the exact ball (the default, docs/error-vs-time.md) the curvature is within ~1 % and
+  // the circle matches the cap.
+  const Coverage exact = measure(sphere, 0.9);
   CHECK(exact.iou > paper.iou);
   CHECK(exact.iou > 0.95);
 }
@@ -72,7 +73,7 @@ TEST_CASE("circle highlight covers the thresholded Phong region: sphere") {
 TEST_CASE("circle highlight covers the thresholded Phong region: ellipsoid") {
   const Coverage c = measure(
       R"({"procedural": "ellipsoid", "radii": [1.3, 0.9, 0.7], "resolution_u": 96, "resolution_v": 48})",
-      0.9);
+      0.9, R"(, "curvature": {"ball": "paper"})");  // docs/highlights.md's row: the paper ball
   CHECK(c.mask > 300);
   CHECK(c.iou > 0.58);
 }
@@ -80,7 +81,7 @@ TEST_CASE("circle highlight covers the thresholded Phong region: ellipsoid") {
 TEST_CASE("circle highlight covers the thresholded Phong region: torus") {
   const Coverage c = measure(
       R"({"procedural": "torus", "major_radius": 1.0, "minor_radius": 0.45, "resolution_u": 96, "resolution_v": 48})",
-      0.9);
+      0.9, R"(, "curvature": {"ball": "paper"})");  // docs/highlights.md's row: the paper ball
   CHECK(c.mask > 200);
   CHECK(c.iou > 0.8);
 }

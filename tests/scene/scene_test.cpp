@@ -138,3 +138,26 @@ TEST_CASE("edit distance") {
   CHECK(edit_distance("", "abc") == 3);
   CHECK(edit_distance("same", "same") == 0);
 }
+
+TEST_CASE("highlights.curvature.ball names the ball, exact is its older spelling") {
+  const auto ball = [](const std::string& curvature) {
+    const Scene s = parse_scene(
+        R"({"mesh": {"procedural": "sphere"}, "highlights": {"curvature": )" + curvature + "}}",
+        "scenes/a.json");
+    REQUIRE(s.highlights.has_value());
+    return s.highlights->curvature.exact_ball;
+  };
+  CHECK(ball("{}") == CurvatureOptions{}.exact_ball);
+  CHECK(ball(R"({"ball": "paper"})") == false);
+  CHECK(ball(R"({"ball": "exact"})") == true);
+  CHECK(ball(R"({"exact": false})") == false);
+  CHECK(ball(R"({"exact": true})") == true);
+  CHECK(ball(R"({"ball": "exact", "exact": true})") == true);
+  const auto error = [](const std::string& curvature) {
+    return error_of(R"({"mesh": {"procedural": "sphere"}, "highlights": {"curvature": )" +
+                    curvature + "}}");
+  };
+  CHECK(error(R"({"ball": "paper", "exact": true})").find("/highlights/curvature/ball") !=
+        std::string::npos);
+  CHECK(error(R"({"ball": "round"})").find("\"paper\"") != std::string::npos);
+}

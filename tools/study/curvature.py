@@ -163,16 +163,17 @@ def plot_for(name, title, ylabel, agg: dict, default: tuple) -> common.Plot:
     series = []
     for ball in ("paper", "exact"):
         keys = sorted(k for k in agg if k[0] == ball)
-        series.append(common.Series(METHOD_LABEL[ball], [agg[k] for k in keys], "config",
+        series.append(common.Series(METHOD_LABEL[ball] + " (label: r)", [agg[k] for k in keys], "config",
                                     [f"{k[1]:g}" for k in keys]))
     if default in agg:
-        series.append(common.Series(f"default ({METHOD_LABEL[default[0]]}, {default[1]:g} edges)",
+        series.append(common.Series(f"default: {default[0]}, r = {default[1]:g}",
                                     [agg[default]], "default"))
     for m in ("cgal2", "cgal4"):
         keys = [k for k in agg if k[0] == m]
         if keys:
             series.append(common.Series(METHOD_LABEL[m], [agg[k] for k in keys], "anchor"))
-    return common.Plot(name, title, "estimation time (ms, glint's timer)", ylabel, series)
+    return common.Plot(name, title, "estimation time (ms, glint's timer; r in mean edges)", ylabel,
+                       series)
 
 
 def choose(agg_kmax: dict, agg_angle: dict) -> tuple[tuple, str]:
@@ -267,7 +268,12 @@ def summarise(ctx, table, rows, configs) -> common.Part:
               + "). "
               + ("The default is that configuration." if chosen == default else
                  f"**The data asks for {cn} instead of the default.**")
-              + " Curvature is computed once per scene (preprocessing, not per frame), so a "
-              "few milliseconds more buy the accuracy. The paper's ball stays selectable: "
-              "`\"curvature\": {\"ball\": \"paper\", \"radius_factor\": 3}`.\n")
+              + " Curvature is computed once per scene (preprocessing, not per frame), so the "
+              "exact ball's extra time is paid once. What changed (issue 20): the default was the "
+              "paper's ball at 3 edges, on the front only as its cheap end, about 9 % off in "
+              "kappa_max at 12k triangles; it is now the exact ball at 3 edges "
+              "(`CurvatureOptions::exact_ball = true`), and every highlight scene's golden was "
+              "re-made with it (the circles grow or shrink by the paper ball's few-percent bias). "
+              "The paper's ball stays selectable by name: `glint curvature --ball paper`, scene "
+              "`\"curvature\": {\"ball\": \"paper\"}` (docs/scene-format.md).\n")
     return common.Part("curvature", "\n".join(md), [table], plots)

@@ -115,7 +115,7 @@ def run(ctx: common.Context) -> common.Part:
             d = json.load(open(ej))
             edges[size], tris[size] = d["mean_edge"], d["triangles"]
         errs[cfg] = errors(ctx, cfg, p, edges[size])
-    frames, warm = (5, 50) if ctx.quick else (20, 200)
+    frames, warm = (5, 50) if ctx.quick else (10, 200)
     times = {c: {"sp": [], "ps": []} for c in configs}
 
     def measure(cfg):
@@ -142,22 +142,40 @@ def run(ctx: common.Context) -> common.Part:
     return page(ctx, table, rows, configs)
 
 
+def newton_text(rows, configs, sizes) -> str:
+    """What the iteration count buys, from the numbers: the spread of the error over the
+    exact solve's counts >= 1, and the exact solve's cost against the linear one's."""
+    spread = max(max(rows[c]["error_edges_mean"] for c in configs if c[0] == s and c[1] == "exact" and c[2] >= 1) -
+                 min(rows[c]["error_edges_mean"] for c in configs if c[0] == s and c[1] == "exact" and c[2] >= 1)
+                 for s in sizes)
+    ratio = [min(rows[c]["specular_points_ms_median"] for c in configs if c[0] == s and c[1] == "exact") /
+             max(rows[(s, "linear", DEFAULT[1])]["specular_points_ms_median"], 1e-9) for s in sizes]
+    return (f"`newton_iterations` (read only by `\"solve\": \"exact\"`): from 1 to the most "
+            f"iterations the mean error moves by at most {spread:.2g} mean edge lengths, so the "
+            "count is not an accuracy knob on this surface (Newton converges in one step from the "
+            "linear solution) and its time differences are the machine's noise; the default 12 "
+            "stays, a bound the loop stops short of once converged. The exact solve itself costs "
+            f"{min(ratio):.1f}-{max(ratio):.1f}x the linear solve's stage time here, because the "
+            "residual bound that skips hopeless triangles (`cull_by_bound`) applies to the linear "
+            "solve only (include/glint/highlight/specular_points.h).")
+
+
 def page(ctx, table, rows, configs) -> common.Part:
     sizes = [s for s in RESOLUTIONS if any(c[0] == s for c in configs)]
     series = []
     for s in sizes:
         ex = [c for c in configs if c[0] == s and c[1] == "exact"]
-        series.append(common.Series(f"exact solve, {s}",
+        series.append(common.Series(f"exact, {s} (label: its)",
                                     [(rows[c]["specular_points_ms_median"], rows[c]["error_edges_mean"]) for c in ex],
                                     "config", [f"{c[2]}" for c in ex]))
     lin = [c for c in configs if c[1] == "linear"]
-    series.append(common.Series("default: linear (the paper's eq. 6)",
+    series.append(common.Series("linear, eq. 6 (default)",
                                 [(rows[c]["specular_points_ms_median"], rows[c]["error_edges_mean"]) for c in lin],
                                 "default", [c[0] for c in lin]))
     plot = common.Plot("specular-centre",
                        "maximum specular point, ellipsoid, orthographic, 4 lights",
                        "specular_points stage per frame (ms, median)",
-                       "centre error (mean edge lengths, mean of 4 lights)", series, front=False)
+                       "centre error (mean edge lengths, mean of 4 lights)", series)
     # The front is per mesh size (the sizes differ in both time and error by construction).
     verdicts = []
     for s in sizes:
@@ -216,6 +234,5 @@ def page(ctx, table, rows, configs) -> common.Part:
            if linear_better else
            "At some size an exact configuration is more accurate than the linear solve; see "
            "the verdicts above for whether it is also no slower. ")
-        + "`newton_iterations` applies only to `\"solve\": \"exact\"`; its default 12 is kept "
-        "for that solve (see the table: beyond a few iterations the point no longer moves).\n")
+        + newton_text(rows, configs, sizes) + "\n")
     return common.Part("specular", "\n".join(md), [table], [plot])

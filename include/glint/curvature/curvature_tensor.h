@@ -38,13 +38,19 @@ namespace glint {
 struct CurvatureOptions {
   // Ball radius in object units; 0 = default_radius_factor * mean edge length.
   double radius = 0;
-  // 3 mean edge lengths (docs/curvature.md, error-versus-radius table): with the paper's
+  // 3 mean edge lengths (docs/curvature.md, error-versus-radius table; docs/error-vs-time.md
+  // for both balls and their times): with the paper's
   // whole-triangle ball the values carry a bias of roughly +(rim edges)/(all edges), 12 % at 2
   // edge lengths and 5-7 % at 3 on the torus, ellipsoid and sphere; above 3 the ball starts to
   // smooth features (torus tube: minor radius 0.35 = 4 edge lengths at 64x32) and the e_max
   // error grows; the run time grows as r^2.
+  // The exact ball (edges clipped by the sphere, partial triangle areas) by default: on the
+  // error-against-time study's curvature front (docs/error-vs-time.md, section 1) it is the
+  // fastest configuration as accurate as CGAL's degree-2 jet on kappa_max (about 2 % against
+  // the paper's ball's 9 % at 12k triangles, at ~8x the paper ball's time, once per scene).
+  // false = the paper's ball (whole triangles in, by their distance; scene `"ball": "paper"`).
   double default_radius_factor = 3.0;
-  bool exact_ball = false;         // edges clipped by the sphere, partial triangle areas
+  bool exact_ball = true;
   bool unsigned_dihedral = false;  // the paper's |beta| (saddles then come out isotropic)
   // Fallback direction at umbilic/flat points, object space: the camera's up by default.
   // It is projected on each tangent plane; see principal_frame.h.
