@@ -195,6 +195,25 @@ def choose(agg_kmax: dict, agg_angle: dict) -> tuple[tuple, str]:
     return best, "no ball configuration reaches CGAL's degree-2 accuracy; the most accurate one"
 
 
+def other_fronts(default: tuple, kmin: dict, angle: dict) -> str:
+    """The default's place on the kappa_min and e_max fronts (reported; the rule is kappa_max's)."""
+    out = []
+    for what, agg in (("kappa_min", kmin), ("e_max angle", angle)):
+        balls = {k: v for k, v in agg.items() if k[0] in ("paper", "exact")}
+        if default not in balls:
+            continue
+        d = balls[default]
+        dom = sorted((k for k, v in balls.items() if k != default and v[0] <= d[0] and v[1] <= d[1]),
+                     key=lambda k: balls[k][0])
+        if not dom:
+            out.append(f"on the {what} front")
+        else:
+            out.append(f"not on the {what} front ("
+                       + ", ".join(f"{METHOD_LABEL[k[0]]} {k[1]:g}" for k in dom)
+                       + " faster and more accurate there)")
+    return ("The default is also " + "; ".join(out) + ".") if out else ""
+
+
 def summarise(ctx, table, rows, configs) -> common.Part:
     size = "3k" if ctx.quick else "12k"
     default = current_default(ctx.root)
@@ -261,13 +280,17 @@ def summarise(ctx, table, rows, configs) -> common.Part:
               + ("on the kappa_max front." if d_on else
                  "not on the kappa_max front: another configuration is faster and more accurate.")
               + f" Decision rule: {why}: {cn} "
-              f"(kappa_max {kmax[chosen][1] * 100:.2f} % in {kmax[chosen][0]:.1f} ms against the "
-              f"default's {kmax[default][1] * 100:.2f} % in {kmax[default][0]:.1f} ms"
+              f"(kappa_max {kmax[chosen][1] * 100:.2f} % in {kmax[chosen][0]:.1f} ms"
+              + ("" if chosen == default else
+                 f" against the default's {kmax[default][1] * 100:.2f} % in {kmax[default][0]:.1f} ms")
               + (f"; CGAL degree 2: {kmax[('cgal2', CGAL_FACTOR)][1] * 100:.2f} % in "
                  f"{kmax[('cgal2', CGAL_FACTOR)][0]:.1f} ms" if ("cgal2", CGAL_FACTOR) in kmax else "")
               + "). "
               + ("The default is that configuration." if chosen == default else
-                 f"**The data asks for {cn} instead of the default.**")
+                 f"**The data asks for {cn} instead of the default.**"
+                 + (" (The quick grid has the 3k meshes and two radii only: the full study "
+                    "decides the default.)" if ctx.quick else ""))
+              + " " + other_fronts(default, kmin, angle)
               + " Curvature is computed once per scene (preprocessing, not per frame), so the "
               "exact ball's extra time is paid once. What changed (issue 20): the default was the "
               "paper's ball at 3 edges, on the front only as its cheap end, about 9 % off in "
