@@ -72,8 +72,8 @@ std::string fmt(const char* f, double a) {
 }
 
 struct Input {
-  TriangleMesh mesh;
-  std::vector<SurfaceFrame> truth;  // procedural only
+  mesh::TriangleMesh mesh;
+  std::vector<mesh::SurfaceFrame> truth;  // procedural only
 };
 
 // A finite number filling all of `text`, or a UsageError naming the option.
@@ -86,8 +86,8 @@ double parse_number(const std::string& option, const std::string& text) {
 }
 
 // --param NAME=VALUE: the scene format's procedural keys (docs/scene-format.md, Mesh) that
-// shape a surface; the ranges are make_procedural's (its InputError names the parameter).
-void set_param(const std::string& param, SurfaceParams* p) {
+// shape a surface; the ranges are mesh::make_procedural's (its InputError names the parameter).
+void set_param(const std::string& param, mesh::SurfaceParams* p) {
   const size_t eq = param.find('=');
   const std::string key = param.substr(0, eq),
                     value = eq == std::string::npos ? "" : param.substr(eq + 1);
@@ -121,37 +121,37 @@ Input load(const std::string& name, const Args& args) {
   Input in;
   const std::string prefix = "procedural:";
   if (name.rfind(prefix, 0) == 0) {
-    SurfaceKind kind;
-    if (!parse_surface_kind(name.substr(prefix.size()), &kind))
+    mesh::SurfaceKind kind;
+    if (!mesh::parse_surface_kind(name.substr(prefix.size()), &kind))
       throw InputError(name, "",
                        "unknown procedural surface (sphere, icosphere, ellipsoid, "
                        "torus, cylinder, plane, saddle, torus_knot)");
-    SurfaceParams p = default_surface_params(kind);
+    mesh::SurfaceParams p = mesh::default_surface_params(kind);
     for (const std::string& param : args.all("--param")) set_param(param, &p);
     if (auto r = args.get("--resolution")) {
       const auto [u, v] = parse_size("--resolution", *r);
       p.resolution_u = u;
       p.resolution_v = v;
     }
-    ProceduralMesh pm = make_procedural(p);
+    mesh::ProceduralMesh pm = mesh::make_procedural(p);
     in.mesh = std::move(pm.mesh);
     in.truth = std::move(pm.truth);
     return in;
   }
-  MeshLoadReport report;
-  in.mesh = load_mesh(name, &report);
+  mesh::MeshLoadReport report;
+  in.mesh = mesh::load_mesh(name, &report);
   if (!report.warning.empty()) std::cout << "mesh: " << report.warning << "\n";
   return in;
 }
 
-void write_csv(OutputTransaction& outputs, const std::string& path, const TriangleMesh& mesh,
-               const CurvatureField& f) {
-  outputs.stage_text(path, curvature_csv(mesh, f));
+void write_csv(OutputTransaction& outputs, const std::string& path, const mesh::TriangleMesh& mesh,
+               const curvature::CurvatureField& f) {
+  outputs.stage_text(path, curvature::curvature_csv(mesh, f));
 }
 
-void write_fields_ply(OutputTransaction& outputs, const std::string& path, const TriangleMesh& mesh,
-                      const CurvatureField& f) {
-  TriangleMesh m = mesh;
+void write_fields_ply(OutputTransaction& outputs, const std::string& path,
+                      const mesh::TriangleMesh& mesh, const curvature::CurvatureField& f) {
+  mesh::TriangleMesh m = mesh;
   m.normals = f.normal;
   std::vector<std::pair<std::string, std::vector<double>>> props;
   props.push_back({"kappa_max", f.kappa_max});
@@ -163,7 +163,7 @@ void write_fields_ply(OutputTransaction& outputs, const std::string& path, const
     props.push_back({names[i], std::move(c)});
   }
   props.push_back({"anisotropy_weight", f.anisotropy_weight});
-  outputs.stage(path, [&](const std::filesystem::path& temp) { write_ply(temp, m, props); });
+  outputs.stage(path, [&](const std::filesystem::path& temp) { mesh::write_ply(temp, m, props); });
 }
 
 // Median and 95th percentile of |a - b| / s_v, s_v = the vertex's larger |kappa| of `b` (at
@@ -193,11 +193,11 @@ struct TruthErrors {
 
 TruthErrors truth_errors(const std::vector<double>& kmax, const std::vector<double>& kmin,
                          const std::vector<glm::dvec3>& emax, const std::vector<uint8_t>& use,
-                         const std::vector<SurfaceFrame>& truth) {
+                         const std::vector<mesh::SurfaceFrame>& truth) {
   std::vector<double> dmax, dmin, angle;
   for (size_t v = 0; v < truth.size(); ++v) {
     if (!use[v]) continue;
-    const SurfaceFrame& t = truth[v];
+    const mesh::SurfaceFrame& t = truth[v];
     const double sv = std::max(std::abs(t.kappa_max), std::abs(t.kappa_min));
     const double floor = sv > 0 ? sv / 10 : 1;
     dmax.push_back(std::abs(kmax[v] - t.kappa_max) / std::max(std::abs(t.kappa_max), floor));
@@ -232,8 +232,9 @@ nlohmann::ordered_json to_json(const TruthErrors& e) {
 
 // Vertices whose errors count: computed, and (--margin D) farther than D from every boundary
 // vertex, so that balls cut by a boundary do not weigh on a boundary-free comparison.
-std::vector<uint8_t> counted_vertices(const TriangleMesh& mesh, const MeshAdjacency& adj,
-                                      const CurvatureField& f, double margin) {
+std::vector<uint8_t> counted_vertices(const mesh::TriangleMesh& mesh,
+                                      const mesh::MeshAdjacency& adj,
+                                      const curvature::CurvatureField& f, double margin) {
   std::vector<uint8_t> use(mesh.positions.size(), 1);
   for (int32_t v : f.skipped) use[v] = 0;
   if (margin <= 0) return use;
@@ -256,21 +257,22 @@ std::vector<uint8_t> counted_vertices(const TriangleMesh& mesh, const MeshAdjace
   return use;
 }
 
-nlohmann::ordered_json compare_cgal(const TriangleMesh& mesh, const MeshAdjacency& adj,
-                                    const CurvatureField& f, double our_seconds,
+nlohmann::ordered_json compare_cgal(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj,
+                                    const curvature::CurvatureField& f, double our_seconds,
                                     const std::vector<int>& degrees,
-                                    const std::vector<SurfaceFrame>& truth,
+                                    const std::vector<mesh::SurfaceFrame>& truth,
                                     const std::vector<uint8_t>& counted, ThreadPool& pool) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   std::cout << "compare cgal (Monge_via_jet_fitting, neighbourhood: the same ball radius "
             << fmt("%.6g", f.radius_used) << ", grown by rings to the minimum):\n";
   std::cout << "  glint tensor: " << fmt("%.4f", our_seconds) << " s\n";
   for (int degree : degrees) {
-    JetFittingOptions o;
+    curvature::JetFittingOptions o;
     o.degree = degree;
     o.radius = f.radius_used;
     const Stopwatch jet;
-    const JetFittingField j = jet_fitting_curvature(mesh, adj, f.normal, o, pool);
+    const curvature::JetFittingField j =
+        curvature::jet_fitting_curvature(mesh, adj, f.normal, o, pool);
     const double s = jet.seconds();
     std::vector<uint8_t> use(mesh.positions.size(), 1), aniso(mesh.positions.size(), 0);
     for (int32_t v : f.skipped) use[v] = 0;
@@ -286,7 +288,8 @@ nlohmann::ordered_json compare_cgal(const TriangleMesh& mesh, const MeshAdjacenc
       angles.push_back(std::acos(c) * 180 / M_PI);
     }
     int64_t few = 0, ill = 0;
-    for (JetSkipReason r : j.skip_reasons) (r == JetSkipReason::kTooFewPoints ? few : ill)++;
+    for (curvature::JetSkipReason r : j.skip_reasons)
+      (r == curvature::JetSkipReason::kTooFewPoints ? few : ill)++;
     std::cout << "  degree " << degree << ": " << fmt("%.4f", s) << " s ("
               << fmt("%.1f", s / std::max(our_seconds, 1e-9)) << "x the tensor's time)\n"
               << "    kappa_max rel. difference "
@@ -312,7 +315,7 @@ nlohmann::ordered_json compare_cgal(const TriangleMesh& mesh, const MeshAdjacenc
 
 int run(const Args& args) {
   const std::string name = args.positional()[0];
-  CurvatureOptions options;
+  curvature::CurvatureOptions options;
   if (auto r = args.get("--radius")) {
     char* end = nullptr;
     options.radius = std::strtod(r->c_str(), &end);
@@ -321,7 +324,8 @@ int run(const Args& args) {
       throw UsageError("glint curvature: --radius must be a positive length, got '" + *r + "'");
   }
   const std::string ball = args.get_or(
-      "--ball", args.has("--exact") || CurvatureOptions{}.exact_ball ? "exact" : "paper");
+      "--ball",
+      args.has("--exact") || curvature::CurvatureOptions{}.exact_ball ? "exact" : "paper");
   if (ball != "paper" && ball != "exact")
     throw UsageError("glint curvature: --ball takes 'paper' or 'exact', got '" + ball + "'");
   if (args.has("--exact") && ball != "exact")
@@ -332,7 +336,8 @@ int run(const Args& args) {
   if (solver != "direct" && solver != "iterative")
     throw UsageError("glint curvature: --solver takes 'direct' or 'iterative', got '" + solver +
                      "'");
-  options.solver = solver == "direct" ? EigenSolver::kDirect : EigenSolver::kIterative;
+  options.solver =
+      solver == "direct" ? curvature::EigenSolver::kDirect : curvature::EigenSolver::kIterative;
   const std::string compare = args.get_or("--compare", "");
   if (!compare.empty() && compare != "cgal")
     throw UsageError("glint curvature: --compare takes 'cgal', got '" + compare + "'");
@@ -360,17 +365,17 @@ int run(const Args& args) {
                        " would overwrite the input mesh");
   }
   Input in = load(name, args);
-  TriangleMesh& mesh = in.mesh;
-  MeshAdjacency adj = build_adjacency(mesh);
-  const OrientationRepair repair = orient_consistently(mesh, adj);
+  mesh::TriangleMesh& mesh = in.mesh;
+  mesh::MeshAdjacency adj = mesh::build_adjacency(mesh);
+  const curvature::OrientationRepair repair = curvature::orient_consistently(mesh, adj);
   if (!repair.message.empty()) std::cout << "orientation: " << repair.message << "\n";
   if (repair.changed) {
-    mesh.normals = angle_weighted_normals(mesh);
-    adj = build_adjacency(mesh);
+    mesh.normals = mesh::angle_weighted_normals(mesh);
+    adj = mesh::build_adjacency(mesh);
   }
 
   const Stopwatch tensor;
-  const CurvatureField f = compute_curvature(mesh, adj, options, pool);
+  const curvature::CurvatureField f = curvature::compute_curvature(mesh, adj, options, pool);
   const double seconds = tensor.seconds();
 
   std::vector<double> kmax = f.kappa_max, kmin = f.kappa_min;
@@ -394,10 +399,11 @@ int run(const Args& args) {
             << "; degenerate faces skipped: " << f.degenerate_faces
             << "; inconsistent edges: " << f.inconsistent_edges << "\n";
   std::cout << "  skipped vertices: " << f.skipped.size();
-  for (SkipReason r : {SkipReason::kIsolated, SkipReason::kSmallBall, SkipReason::kZeroArea,
-                       SkipReason::kNonFinite}) {
+  for (curvature::SkipReason r :
+       {curvature::SkipReason::kIsolated, curvature::SkipReason::kSmallBall,
+        curvature::SkipReason::kZeroArea, curvature::SkipReason::kNonFinite}) {
     const auto n = std::count(f.skip_reasons.begin(), f.skip_reasons.end(), r);
-    if (n) std::cout << "; " << n << " " << skip_reason_name(r);
+    if (n) std::cout << "; " << n << " " << curvature::skip_reason_name(r);
   }
   std::cout << "\n";
   if (!in.truth.empty()) {
@@ -433,7 +439,7 @@ int run(const Args& args) {
     j["radius_factor"] = f.radius_used / std::max(f.mean_edge_length, 1e-300);
     j["ball"] = ball;
     j["threads"] = pool.size();
-    j["seconds"] = seconds;  // compute_curvature alone (the tensor, the frames)
+    j["seconds"] = seconds;  // curvature::compute_curvature alone (the tensor, the frames)
     j["skipped"] = int64_t(f.skipped.size());
     j["margin"] = margin;
     if (!in.truth.empty())
@@ -447,7 +453,7 @@ int run(const Args& args) {
     const CurvaturePicture picture = draw_curvature_picture(mesh, f, pool);
     const double range = picture.range;
     outputs.stage(*p, [&](const std::filesystem::path& temp) {
-      write_png(temp, picture.image, PngEncoding::kLinearToSrgb);
+      image::write_png(temp, picture.image, image::PngEncoding::kLinearToSrgb);
     });
     std::cout << "picture: " << *p << ": mean curvature from -" << fmt("%.4g", range)
               << " (blue) to +" << fmt("%.4g", range) << " (red), lines along e_max\n";

@@ -19,18 +19,19 @@ using test::surface;
 // The paper's ball unless a test says otherwise: the bounds below (docs/curvature.md, "Bounds
 // asserted by the tests") are the paper ball's; the library's default is the exact ball
 // (docs/error-vs-time.md), tested by "the default ball is the exact one".
-CurvatureOptions paper_ball() {
-  CurvatureOptions o;
+curvature::CurvatureOptions paper_ball() {
+  curvature::CurvatureOptions o;
   o.exact_ball = false;
   return o;
 }
 
-CurvatureField run(const test::Surface& s, CurvatureOptions o = paper_ball(), int threads = 1) {
+curvature::CurvatureField run(const test::Surface& s, curvature::CurvatureOptions o = paper_ball(),
+                              int threads = 1) {
   ThreadPool pool(threads);
-  return compute_curvature(s.p.mesh, s.adj, o, pool);
+  return curvature::compute_curvature(s.p.mesh, s.adj, o, pool);
 }
 
-void check_frames(const CurvatureField& f) {
+void check_frames(const curvature::CurvatureField& f) {
   for (size_t v = 0; v < f.normal.size(); ++v) {
     REQUIRE(std::isfinite(f.kappa_max[v]));
     REQUIRE(std::isfinite(f.kappa_min[v]));
@@ -48,12 +49,12 @@ void check_frames(const CurvatureField& f) {
 }  // namespace
 
 TEST_CASE("sphere: 1/R, umbilic everywhere, fallback directions") {
-  SurfaceParams p;
-  p.kind = SurfaceKind::kIcosphere;
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kIcosphere;
   p.radius = 2.5;
   p.subdivisions = 4;
   const auto s = surface(p);
-  const CurvatureField f = run(s);
+  const curvature::CurvatureField f = run(s);
   check_frames(f);
   CHECK(f.skipped.empty());
   const double rel = 1.0 / p.radius;
@@ -68,9 +69,9 @@ TEST_CASE("sphere: 1/R, umbilic everywhere, fallback directions") {
   CHECK(test::percentile(e, 0.5) < 0.10);
   CHECK(test::percentile(e, 0.95) < 0.12);
   // The exact ball removes the rim bias: 1 % measured.
-  CurvatureOptions exact;
+  curvature::CurvatureOptions exact;
   exact.exact_ball = true;
-  const CurvatureField fx = run(s, exact);
+  const curvature::CurvatureField fx = run(s, exact);
   std::vector<double> ex;
   for (int v = 0; v < s.p.mesh.vertex_count(); ++v)
     ex.push_back(std::abs(0.5 * (fx.kappa_max[v] + fx.kappa_min[v]) - rel) / rel);
@@ -79,12 +80,12 @@ TEST_CASE("sphere: 1/R, umbilic everywhere, fallback directions") {
 }
 
 TEST_CASE("torus and ellipsoid: error bounds at the default radius") {
-  SurfaceParams torus;
-  torus.kind = SurfaceKind::kTorus;
+  mesh::SurfaceParams torus;
+  torus.kind = mesh::SurfaceKind::kTorus;
   torus.resolution_u = 64;
   torus.resolution_v = 32;
   const auto st = surface(torus);
-  const CurvatureField ft = run(st);
+  const curvature::CurvatureField ft = run(st);
   check_frames(ft);
   const auto et = errors(ft, st.p.truth);
   MESSAGE("torus 64x32: kmax med ", et.median_max, " p95 ", et.p95_max, " kmin med ", et.median_min,
@@ -96,13 +97,13 @@ TEST_CASE("torus and ellipsoid: error bounds at the default radius") {
   CHECK(et.median_angle_deg < 2.0);
   CHECK(et.p95_angle_deg < 21.0);
 
-  SurfaceParams ell;
-  ell.kind = SurfaceKind::kEllipsoid;
+  mesh::SurfaceParams ell;
+  ell.kind = mesh::SurfaceKind::kEllipsoid;
   ell.radii = glm::dvec3(1.0, 0.6, 0.8);
   ell.resolution_u = 64;
   ell.resolution_v = 32;
   const auto se = surface(ell);
-  const CurvatureField fe = run(se);
+  const curvature::CurvatureField fe = run(se);
   check_frames(fe);
   const auto ee = errors(fe, se.p.truth);
   MESSAGE("ellipsoid 64x32: kmax med ", ee.median_max, " p95 ", ee.p95_max, " kmin med ",
@@ -116,17 +117,17 @@ TEST_CASE("torus and ellipsoid: error bounds at the default radius") {
 }
 
 TEST_CASE("deterministic: bit-identical for 1, 2 and 3 threads") {
-  SurfaceParams p;
-  p.kind = SurfaceKind::kTorus;
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kTorus;
   p.resolution_u = 48;
   p.resolution_v = 24;
   const auto s = surface(p);
   for (bool exact : {false, true}) {
-    CurvatureOptions o;
+    curvature::CurvatureOptions o;
     o.exact_ball = exact;
-    const CurvatureField a = run(s, o, 1), b = run(s, o, 2), c = run(s, o, 3);
+    const curvature::CurvatureField a = run(s, o, 1), b = run(s, o, 2), c = run(s, o, 3);
     const size_t n = a.normal.size();
-    for (const CurvatureField* x : {&b, &c}) {
+    for (const curvature::CurvatureField* x : {&b, &c}) {
       CHECK(std::memcmp(a.normal.data(), x->normal.data(), n * sizeof(glm::dvec3)) == 0);
       CHECK(std::memcmp(a.e_max.data(), x->e_max.data(), n * sizeof(glm::dvec3)) == 0);
       CHECK(std::memcmp(a.e_min.data(), x->e_min.data(), n * sizeof(glm::dvec3)) == 0);
@@ -139,11 +140,11 @@ TEST_CASE("deterministic: bit-identical for 1, 2 and 3 threads") {
 }
 
 TEST_CASE("bad radius is an InputError") {
-  SurfaceParams p;
-  p.kind = SurfaceKind::kIcosphere;
+  mesh::SurfaceParams p;
+  p.kind = mesh::SurfaceKind::kIcosphere;
   p.subdivisions = 1;
   const auto s = surface(p);
-  CurvatureOptions o;
+  curvature::CurvatureOptions o;
   o.radius = -1;
   CHECK_THROWS_AS(run(s, o), InputError);
   o.radius = std::nan("");
@@ -151,16 +152,16 @@ TEST_CASE("bad radius is an InputError") {
 }
 
 TEST_CASE("the default ball is the exact one (docs/error-vs-time.md, section 1)") {
-  CHECK(CurvatureOptions{}.exact_ball);
-  CHECK(CurvatureOptions{}.default_radius_factor == 3.0);
+  CHECK(curvature::CurvatureOptions{}.exact_ball);
+  CHECK(curvature::CurvatureOptions{}.default_radius_factor == 3.0);
   // And it is the more accurate one where the paper ball's bounds above are measured.
-  SurfaceParams torus;
-  torus.kind = SurfaceKind::kTorus;
+  mesh::SurfaceParams torus;
+  torus.kind = mesh::SurfaceKind::kTorus;
   torus.resolution_u = 64;
   torus.resolution_v = 32;
   const auto st = surface(torus);
   const auto paper = errors(run(st), st.p.truth);
-  const auto exact = errors(run(st, CurvatureOptions{}), st.p.truth);
+  const auto exact = errors(run(st, curvature::CurvatureOptions{}), st.p.truth);
   MESSAGE("torus 64x32 kmax median: paper ", paper.median_max, ", default (exact) ",
           exact.median_max);
   CHECK(exact.median_max < 0.5 * paper.median_max);
