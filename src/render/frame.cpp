@@ -48,6 +48,10 @@ FrameRenderer::FrameRenderer(const scene::Scene& scene, const PreparedScene& pre
 
 FrameRenderer::~FrameRenderer() { delete buffers_; }
 
+// One light, two spaces (shading/material.h, highlight/specular_points.h): the kinds agree.
+static_assert(int(shading::LightKind::kDirectional) == int(highlight::LightKind::kDirectional) &&
+              int(shading::LightKind::kPoint) == int(highlight::LightKind::kPoint));
+
 void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
                                     const CameraMatrices& camera) {
   FrameResult& result = result_;

@@ -39,7 +39,8 @@ namespace glint::highlight {
 // works in the mesh's object space and comes before shading in the graph: shading::Light
 // (shading/material.h) is the world-space light the shaders see, this one the same light as
 // the highlight stages see it (the render driver maps one to the other per frame,
-// render/frame.cpp). Both enums list the kinds in the same order.
+// render/frame.cpp). Both enums list the kinds in the same order, on the same underlying
+// type (a static_assert in render/frame.cpp holds it).
 enum class LightKind : uint8_t { kDirectional, kPoint };
 
 // A light in the mesh's object space.

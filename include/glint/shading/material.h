@@ -20,6 +20,7 @@
 //    step at N.H^n >= 0.5 adds k_s.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -42,7 +43,12 @@ struct Material {
   bool cartoon_specular = false;
 };
 
-enum class LightKind { kDirectional, kPoint };
+// The kind of a world-space light, as the shaders see it. highlight::LightKind
+// (highlight/specular_points.h) is the same light in the mesh's object space, a type of its
+// own because highlight comes before shading in the graph (and may not include it); both
+// list the kinds in the same order, on the same underlying type (render/frame.cpp maps one
+// to the other per frame).
+enum class LightKind : uint8_t { kDirectional, kPoint };
 
 struct Light {
   LightKind kind = LightKind::kDirectional;
