@@ -116,14 +116,15 @@ int run(const Args& args) {
         {"adjacency", h.adjacency_ms}, {"curvature", h.curvature_ms}, {"texture", h.texture_ms}};
   }
   j["frame_ms"] = median(total);
-  // The frame without its last stage, resolve (copy into the output image, NaN/Inf check):
-  // what a GPU's "draw" is (clear, passes, finish), its read-back not included.
+  // The frame without its last stage, resolve (the image's NaN/Inf check; each tile's copy or
+  // resolve into the image is drawn with the tiles): what a GPU's "draw" is (clear, passes,
+  // resolve, finish), its read-back not included.
   j["draw_ms"] = median(draw);
   // Base-pass raster stages (vertex, setup, raster_and_shade) add up to base_pass; the
   // highlight stages run only for scenes with highlights; halfway_per_vertex and point_search
   // are the two parts of specular_points. "tiled_passes": every frame is drawn tile by tile
   // (render/render_frame.h, FrameTimes): base_pass holds the base and highlight passes and
-  // the copy into the image; highlight_passes and resolve are then 0.
+  // each tile's copy or resolve into the image; highlight_passes is then 0.
   j["tiled_passes"] = true;
   j["stages_ms"] = {{"vertex", median(vertex)},
                     {"setup", median(setup)},

@@ -14,8 +14,6 @@ namespace glint::cli {
 RenderMemory estimate_render_memory(int width, int height, int samples,
                                     const std::vector<std::string>& aovs, int threads) {
   const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
-  const std::uint64_t s2 = std::uint64_t(samples) * std::uint64_t(samples);
-  constexpr std::uint64_t kFramebufferTexel = 16 + 4;  // glm::vec4 colour + float depth
   auto has = [&](const char* name) {
     return std::find(aovs.begin(), aovs.end(), name) != aovs.end();
   };
@@ -23,22 +21,20 @@ RenderMemory estimate_render_memory(int width, int height, int samples,
   for (const auto& a : aovs) channels += a == "N" ? 3 : 1;
   const std::uint64_t image = pixels * channels * 4;  // float
   RenderMemory m;
-  if (aovs.empty() && samples == 1) {
-    // The tiled path: tile-sized buffers per thread, the image written tile by tile.
-    m.frame_buffers = 0;
-  } else {
-    int passes = 1;                     // the base pass
-    if (has("N")) passes += 1;          // normals
-    if (has("mask")) passes += 2;       // the mask and one light's mask
-    if (has("highlight")) passes += 1;  // highlight coverage
-    m.frame_buffers = std::uint64_t(passes) * pixels * s2 * kFramebufferTexel;
-    // Resolved copies of each pass at one sample per pixel, and Z's view depth.
-    if (samples > 1) m.frame_buffers += std::uint64_t(passes) * pixels * kFramebufferTexel;
-    if (has("Z")) m.frame_buffers += pixels * 4;
+  // Every frame is drawn tile by tile into the image: no frame-sized buffer. A supersampled
+  // frame's tiles are drawn in groups of s x s tiles (64 s samples a side), in a group buffer
+  // per thread: colour per tile target (the highest the AOVs use, render/frame_stages.h's
+  // TileTarget, plus one) and depth.
+  std::uint64_t per_thread = 4u << 20;  // tiles on the stack and the rasterizer's scratch
+  if (samples > 1) {
+    const int targets = has("highlight") ? 5 : has("mask") ? 4 : has("N") ? 2 : 1;
+    const std::uint64_t edge = 64 * std::uint64_t(samples);
+    constexpr std::uint64_t kColour = 16, kDepth = 4;  // glm::vec4, float
+    per_thread += edge * edge * (std::uint64_t(targets) * kColour + kDepth);
   }
   // The image, the writer's converted copy (EXR), and the PNG's 8-bit codes with its copy.
   m.image = 2 * image + 2 * pixels * 4;
-  m.threads = std::uint64_t(std::max(threads, 1)) * (4u << 20);
+  m.threads = std::uint64_t(std::max(threads, 1)) * per_thread;
   m.fixed = 128u << 20;
   return m;
 }
@@ -119,8 +115,8 @@ void require_within_budget(const std::string& command, const RenderMemory& need,
                            std::uint64_t budget, bool budget_given) {
   if (need.total() <= budget) return;
   throw UsageError("glint " + command + ": this run needs about " + format_bytes(need.total()) +
-                   " (" + std::to_string(need.total()) + " bytes; frame buffers " +
-                   format_bytes(need.frame_buffers) + ", image " + format_bytes(need.image) +
+                   " (" + std::to_string(need.total()) + " bytes; image " +
+                   format_bytes(need.image) + ", threads " + format_bytes(need.threads) +
                    "), over the memory budget of " + format_bytes(budget) +
                    (budget_given ? " (--max-memory)"
                                  : " (3/4 of this machine's memory; raise it with --max-memory)"));

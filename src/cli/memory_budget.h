@@ -1,10 +1,12 @@
 // src/cli/memory_budget.h -- what a render will allocate, known before it allocates it.
 //
-// A run's memory is dominated by its frame buffers, whose sizes follow from the request
-// alone: W x H pixels, s x s samples per pixel (the scene's "samples"), the AOVs, the
-// threads. estimate_render_memory() adds up what render/render_frame.cpp sizes for one
-// frame (buffers are reused from frame to frame) plus what writing the EXR and PNG copies;
-// the mesh and its per-frame geometry are bounded by the mesh file's size and not counted.
+// A run's memory is dominated by its image, whose size follows from the request alone: W x H
+// pixels, the AOVs' channels; every frame is drawn tile by tile into it, a supersampled one
+// (s x s samples per pixel, the scene's "samples") in groups of s x s tiles with a group
+// buffer per thread, so no frame-sized buffer exists. estimate_render_memory() adds up what
+// render/frame.cpp sizes for one frame (buffers are reused from frame to frame) plus what
+// writing the EXR and PNG copies; the mesh and its per-frame geometry are bounded by the
+// mesh file's size and not counted.
 // The command line compares the estimate with the budget (--max-memory, or
 // default_memory_budget()) and refuses a run over it with exit 2 before any work.
 // Sizes are in bytes.
@@ -18,11 +20,10 @@
 namespace glint::cli {
 
 struct RenderMemory {
-  std::uint64_t frame_buffers = 0;  // colour + depth at s x s samples, per pass that needs one
-  std::uint64_t image = 0;          // the packed output image, its resolve and the writer's copy
-  std::uint64_t threads = 0;        // per-thread tiles and scratch
-  std::uint64_t fixed = 0;          // the program, libraries, the prepared scene's small parts
-  std::uint64_t total() const { return frame_buffers + image + threads + fixed; }
+  std::uint64_t image = 0;    // the packed output image and the writers' copies
+  std::uint64_t threads = 0;  // per-thread tiles, tile groups (s > 1) and scratch
+  std::uint64_t fixed = 0;    // the program, libraries, the prepared scene's small parts
+  std::uint64_t total() const { return image + threads + fixed; }
 };
 
 // width, height: output pixels; samples: per axis (1..8); aovs: as given to --aov;

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include <glm/common.hpp>
 
 #include "glint/core/error.h"
+#include "glint/core/scratch_pool.h"
 #include "glint/core/stopwatch.h"
 #include "glint/raster/pipeline.h"
 #include "raster/setup.h"
@@ -38,8 +40,16 @@ struct CallScratch {
   detail::SetupContext setup;
 };
 
+// A tile group's targets (draw_tiles with group > 1): colour target k at color[k * n], depth,
+// n = edge * edge pixels; they only grow.
+struct GroupBuffers {
+  std::vector<glm::vec4> color;
+  std::vector<float> depth;
+};
+
 struct Renderer::Scratch {
   std::vector<CallScratch> calls;
+  ScratchPool<GroupBuffers> groups;          // draw_tiles' tile groups: at most one per thread
   std::vector<DrawStats> stats;              // draw_tiles: per call
   std::vector<TileCommand> default_program;  // draw_tiles without a program: each call in turn
 };
@@ -253,8 +263,9 @@ void Renderer::draw(const DrawCall& call, Framebuffer& target) {
 
 void Renderer::draw_tiles(const DrawCall* calls, int call_count, int width, int height,
                           const TileSink& sink, DrawStats* call_stats,
-                          std::span<const TileCommand> program) {
+                          std::span<const TileCommand> program, int group) {
   GLINT_CHECK(call_count >= 1 && calls[0].clear_first != nullptr);
+  GLINT_CHECK(group >= 1 && group <= kMaxTileGroup);
   for (int c = 0; c < call_count; ++c) check_call(calls[c], width, height);
   Scratch& sc = *scratch_;
   if (program.empty()) {
@@ -283,27 +294,75 @@ void Renderer::draw_tiles(const DrawCall* calls, int call_count, int width, int 
   const int tiles_x = (width + kTileSize - 1) / kTileSize;
   const int tiles_y = (height + kTileSize - 1) / kTileSize;
   const int command_count = int(program.size());
-  pool_.run(int64_t(tiles_x) * tiles_y, [&](int64_t tile) {
-    const int tx = int(tile % tiles_x), ty = int(tile / tiles_x);
-    const int32_t x0 = tx * kTileSize, y0 = ty * kTileSize;
-    TileView view;
-    view.x0 = x0, view.y0 = y0;
-    view.x1 = std::min(x0 + kTileSize, width), view.y1 = std::min(y0 + kTileSize, height);
-    if (target_count == 1) {
-      bool drawn = false;
-      for (int c = 0; c < call_count; ++c) drawn = drawn || !sc.calls[size_t(c)].bins[tile].empty();
-      if (!drawn) {
-        view.uniform = calls[0].clear_first;
-        sink.tile_done(view);
-        return;
+  // Whether any call's triangles reach tile (tx, ty).
+  auto reached = [&](int tx, int ty) {
+    const size_t tile = size_t(ty) * size_t(tiles_x) + size_t(tx);
+    for (int c = 0; c < call_count; ++c)
+      if (!sc.calls[size_t(c)].bins[tile].empty()) return true;
+    return false;
+  };
+  if (group > 1) {
+    // Tile groups: every group whole by one thread, its tiles row by row in place in the
+    // group's buffers (run_tile_program's road, as draw's into a whole target), then to the
+    // sink.
+    const int edge = group * kTileSize;
+    const int groups_x = (width + edge - 1) / edge, groups_y = (height + edge - 1) / edge;
+    pool_.run(int64_t(groups_x) * groups_y, [&](int64_t g) {
+      const int gx = int(g % groups_x), gy = int(g / groups_x);
+      TileView view;
+      view.x0 = gx * edge, view.y0 = gy * edge;
+      view.x1 = std::min(view.x0 + edge, width), view.y1 = std::min(view.y0 + edge, height);
+      const int tx0 = gx * group, tx1 = std::min(tx0 + group, tiles_x);
+      const int ty0 = gy * group, ty1 = std::min(ty0 + group, tiles_y);
+      if (target_count == 1) {
+        bool drawn = false;
+        for (int ty = ty0; ty < ty1 && !drawn; ++ty)
+          for (int tx = tx0; tx < tx1 && !drawn; ++tx) drawn = reached(tx, ty);
+        if (!drawn) {
+          view.uniform = calls[0].clear_first;
+          sink.tile_done(view);
+          return;
+        }
       }
-      draw_tile_buffers<1>(calls, sc.calls.data(), program.data(), command_count, 1, tx, ty, width,
-                           height, view, sink);
-    } else {
-      draw_tile_buffers<kMaxTileTargets>(calls, sc.calls.data(), program.data(), command_count,
-                                         target_count, tx, ty, width, height, view, sink);
-    }
-  });
+      std::unique_ptr<GroupBuffers> buffers = sc.groups.take();
+      const size_t n = size_t(edge) * size_t(edge);
+      if (buffers->color.size() < n * size_t(target_count))
+        buffers->color.resize(n * size_t(target_count));
+      if (buffers->depth.size() < n) buffers->depth.resize(n);
+      TileTargets t;
+      for (int k = 0; k < target_count; ++k) t.color[k] = buffers->color.data() + size_t(k) * n;
+      t.depth = buffers->depth.data(), t.stride = size_t(edge), t.x0 = view.x0, t.y0 = view.y0;
+      for (int ty = ty0; ty < ty1; ++ty)
+        for (int tx = tx0; tx < tx1; ++tx)
+          run_tile_program(calls, sc.calls.data(), program.data(), command_count, tx, ty, width,
+                           height, t);
+      view.color = t.color[0], view.depth = t.depth, view.stride = t.stride;
+      view.target_count = target_count;
+      for (int k = 0; k < target_count; ++k) view.targets[k] = t.color[k];
+      sink.tile_done(view);
+      sc.groups.give_back(std::move(buffers));
+    });
+  } else {
+    pool_.run(int64_t(tiles_x) * tiles_y, [&](int64_t tile) {
+      const int tx = int(tile % tiles_x), ty = int(tile / tiles_x);
+      const int32_t x0 = tx * kTileSize, y0 = ty * kTileSize;
+      TileView view;
+      view.x0 = x0, view.y0 = y0;
+      view.x1 = std::min(x0 + kTileSize, width), view.y1 = std::min(y0 + kTileSize, height);
+      if (target_count == 1) {
+        if (!reached(tx, ty)) {
+          view.uniform = calls[0].clear_first;
+          sink.tile_done(view);
+          return;
+        }
+        draw_tile_buffers<1>(calls, sc.calls.data(), program.data(), command_count, 1, tx, ty,
+                             width, height, view, sink);
+      } else {
+        draw_tile_buffers<kMaxTileTargets>(calls, sc.calls.data(), program.data(), command_count,
+                                           target_count, tx, ty, width, height, view, sink);
+      }
+    });
+  }
   const double tiles_ms = ms_since(t0);
   for (int c = 0; c < call_count; ++c) {
     DrawStats& st = stats[size_t(c)];

@@ -1,5 +1,5 @@
 // The AOVs of a frame (their names, passes and channels) and the frame's output stage: the
-// tile sinks, the resolve and the packing of the image (see frame_stages.h).
+// tile sinks, which resolve and pack the image tile by tile (see frame_stages.h).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -134,78 +134,7 @@ void ImageTileSink::tile_done(const raster::TileView& t) const {
   first_bad_[tile] = bad;
 }
 
-FrameTargetSink::FrameTargetSink(FrameTargets& targets, const std::vector<Aov>& aovs)
-    : targets_(targets),
-      normal_(wants(aovs, Aov::kN)),
-      mask_(wants(aovs, Aov::kMask)),
-      coverage_(wants(aovs, Aov::kHighlight)) {}
-
-void FrameTargetSink::tile_done(const raster::TileView& t) const {
-  raster::Framebuffer& base = targets_.base;
-  const size_t n = size_t(t.x1 - t.x0);
-  for (int32_t y = t.y0; y < t.y1; ++y) {
-    const size_t at = size_t(y) * size_t(base.width) + size_t(t.x0);
-    if (t.uniform) {  // no AOV: only the colour target, every pixel the clear
-      std::fill_n(&base.color[at], n, t.uniform->color);
-      std::fill_n(&base.depth[at], n, t.uniform->depth);
-      continue;
-    }
-    const size_t row = size_t(y - t.y0) * t.stride;
-    std::copy_n(t.targets[kColourTarget] + row, n, &base.color[at]);
-    std::copy_n(t.depth + row, n, &base.depth[at]);
-    if (normal_) std::copy_n(t.targets[kNormalTarget] + row, n, &targets_.normal.color[at]);
-    if (mask_) std::copy_n(t.targets[kMaskTarget] + row, n, &targets_.mask.color[at]);
-    if (coverage_) std::copy_n(t.targets[kCoverageTarget] + row, n, &targets_.coverage.color[at]);
-  }
-}
-
-void size_frame_targets(FrameTargets& targets, const std::vector<Aov>& aovs, int width,
-                        int height) {
-  auto size = [&](raster::Framebuffer& fb) {
-    fb.width = width, fb.height = height;
-    fb.color.resize(size_t(width) * height);
-    fb.depth.resize(fb.color.size());  // read by resolve_box, never by the image
-  };
-  size(targets.base);
-  if (wants(aovs, Aov::kN)) size(targets.normal);
-  if (wants(aovs, Aov::kMask)) size(targets.mask);
-  if (wants(aovs, Aov::kHighlight)) size(targets.coverage);
-}
-
-void resolve_and_pack(const scene::Scene& scene, const std::vector<Aov>& aovs, int width,
-                      int height, FrameTargets& targets, ThreadPool& pool, VectorIsa isa,
-                      image::Image& image) {
-  const int ss = scene.image.samples;
-  const raster::Framebuffer& base = targets.base;
-  const bool want_n = wants(aovs, Aov::kN), want_mask = wants(aovs, Aov::kMask);
-  const bool want_coverage = wants(aovs, Aov::kHighlight), want_z = wants(aovs, Aov::kZ);
-  if (ss > 1) targets.resolved = raster::resolve_box(base, ss);
-  const raster::Framebuffer& color = ss > 1 ? targets.resolved : base;
-  if (want_n && ss > 1) targets.resolved_normal = raster::resolve_box(targets.normal, ss);
-  if (want_mask && ss > 1) targets.resolved_mask = raster::resolve_box(targets.mask, ss);
-  if (want_coverage && ss > 1)
-    targets.resolved_coverage = raster::resolve_box(targets.coverage, ss);
-  const raster::Framebuffer& normals = ss > 1 ? targets.resolved_normal : targets.normal;
-  const raster::Framebuffer& mask = ss > 1 ? targets.resolved_mask : targets.mask;
-  const raster::Framebuffer& coverage = ss > 1 ? targets.resolved_coverage : targets.coverage;
-  // Depth resolves as the mean of view depths over the samples.
-  std::vector<float>& view_depth = targets.view_depth;
-  if (want_z) {
-    view_depth.assign(size_t(width) * height, 0.0f);
-    const double n = scene.camera.near, f = scene.camera.far;
-    const bool ortho = scene.camera.projection == scene::Projection::kOrthographic;
-    for (int y = 0; y < height; ++y)
-      for (int x = 0; x < width; ++x) {
-        double sum = 0;
-        for (int sy = 0; sy < ss; ++sy)
-          for (int sx = 0; sx < ss; ++sx) {
-            const double d = base.depth[size_t(y * ss + sy) * base.width + (x * ss + sx)];
-            // Invert z_ndc = f (z - n) / (z (f - n)) (perspective) or (z - n) / (f - n).
-            sum += ortho ? n + d * (f - n) : n * f / (f - d * (f - n));
-          }
-        view_depth[size_t(y) * width + x] = float(sum / (ss * ss));
-      }
-  }
+std::vector<std::string> image_channels(const std::vector<Aov>& aovs) {
   std::vector<std::string> channels = {"R", "G", "B", "A"};
   for (const Aov aov : aovs) {
     switch (aov) {
@@ -223,60 +152,103 @@ void resolve_and_pack(const scene::Scene& scene, const std::vector<Aov>& aovs, i
         break;
     }
   }
-  image.width = width;
-  image.height = height;
-  image.channels = channels;
-  image.pixels.resize(size_t(width) * height * channels.size());
-  const size_t nc = channels.size();
-  // Pack rows in parallel (fixed chunks of rows; each writes only its own pixels), and find
-  // the first non-finite value per chunk so the error names the same pixel on any pool.
-  const int64_t rows_per_chunk = 16;
-  std::vector<int64_t>& first_bad = targets.first_bad;
-  first_bad.assign(size_t((height + rows_per_chunk - 1) / rows_per_chunk), -1);
-  static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "colour rows are copied as floats");
-  parallel_for(pool, height, rows_per_chunk, [&](int64_t y0, int64_t y1) {
-    const size_t begin = size_t(y0) * width, end = size_t(y1) * width;
-    bool any_bad = false;
-    if (aovs.empty()) {  // RGBA only: the colour rows are the image rows
-      any_bad = image::copy_and_find_nonfinite(&color.color[begin].x, &image.pixels[begin * 4],
-                                               (end - begin) * 4, isa);
-    } else {
-      for (size_t i = begin; i < end; ++i) {
-        float* px = &image.pixels[i * nc];
-        const glm::vec4 c = color.color[i];
-        px[0] = c.r, px[1] = c.g, px[2] = c.b, px[3] = c.a;
-        size_t k = 4;
-        for (const Aov aov : aovs) {
-          switch (aov) {
-            case Aov::kZ:
-              px[k++] = view_depth[i];
-              break;
-            case Aov::kN: {
-              const glm::vec4 nn = normals.color[i];
-              px[k++] = nn.x, px[k++] = nn.y, px[k++] = nn.z;
-              break;
-            }
-            case Aov::kMask:
-              px[k++] = mask.color[i].r;
-              break;
-            case Aov::kHighlight:
-              px[k++] = coverage.color[i].a;
-              break;
+  return channels;
+}
+
+ResolveTileSink::ResolveTileSink(const scene::Scene& scene, const std::vector<Aov>& aovs,
+                                 image::Image& image, std::vector<int64_t>& first_bad,
+                                 VectorIsa isa)
+    : aovs_(aovs),
+      image_(image),
+      first_bad_(first_bad),
+      ss_(scene.image.samples),
+      tiles_x_((image.width + raster::kTileSize - 1) / raster::kTileSize),
+      near_(scene.camera.near),
+      far_(scene.camera.far),
+      ortho_(scene.camera.projection == scene::Projection::kOrthographic),
+      isa_(isa) {}
+
+void ResolveTileSink::tile_done(const raster::TileView& t) const {
+  const int ss = ss_;
+  const int x0 = t.x0 / ss, y0 = t.y0 / ss, x1 = t.x1 / ss, y1 = t.y1 / ss;  // output pixels
+  const size_t nc = image_.channels.size(), width = size_t(image_.width);
+  const float n = float(ss * ss);
+  // A uniform view (no AOV pass: target_count 1) holds its clear in every sample.
+  const glm::vec4 clear_color = t.uniform ? t.uniform->color : glm::vec4(0.0f);
+  const float clear_depth = t.uniform ? t.uniform->depth : 0.0f;
+  // Output pixel (x, y) of colour target k, resolved as raster::resolve_box does: the
+  // samples summed row by row, left to right, then divided by ss^2 (at one sample, the
+  // sample itself).
+  auto resolve = [&](int k, int x, int y) {
+    if (t.uniform) {
+      GLINT_CHECK(k == kColourTarget);
+      if (ss == 1) return clear_color;
+      glm::vec4 sum(0.0f);
+      for (int q = 0; q < ss * ss; ++q) sum += clear_color;
+      return sum / n;
+    }
+    const glm::vec4* p =
+        t.targets[size_t(k)] + size_t(y * ss - t.y0) * t.stride + size_t(x * ss - t.x0);
+    if (ss == 1) return *p;
+    glm::vec4 sum(0.0f);
+    for (int sy = 0; sy < ss; ++sy)
+      for (int sx = 0; sx < ss; ++sx) sum += p[size_t(sy) * t.stride + size_t(sx)];
+    return sum / n;
+  };
+  // Z: the mean of the samples' view depths, inverting z_ndc = f (z - n) / (z (f - n))
+  // (perspective) or (z - n) / (f - n).
+  auto view_depth = [&](int x, int y) {
+    const double nd = near_, fd = far_;
+    double sum = 0;
+    for (int sy = 0; sy < ss; ++sy)
+      for (int sx = 0; sx < ss; ++sx) {
+        const double d =
+            t.uniform ? clear_depth
+                      : t.depth[size_t(y * ss + sy - t.y0) * t.stride + size_t(x * ss + sx - t.x0)];
+        sum += ortho_ ? nd + d * (fd - nd) : nd * fd / (fd - d * (fd - nd));
+      }
+    return float(sum / (ss * ss));
+  };
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      float* px = &image_.pixels[(size_t(y) * width + size_t(x)) * nc];
+      const glm::vec4 c = resolve(kColourTarget, x, y);
+      px[0] = c.r, px[1] = c.g, px[2] = c.b, px[3] = c.a;
+      size_t k = 4;
+      for (const Aov aov : aovs_) {
+        switch (aov) {
+          case Aov::kZ:
+            px[k++] = view_depth(x, y);
+            break;
+          case Aov::kN: {
+            const glm::vec4 nn = resolve(kNormalTarget, x, y);
+            px[k++] = nn.x, px[k++] = nn.y, px[k++] = nn.z;
+            break;
           }
+          case Aov::kMask:
+            px[k++] = resolve(kMaskTarget, x, y).r;
+            break;
+          case Aov::kHighlight:
+            px[k++] = resolve(kCoverageTarget, x, y).a;
+            break;
         }
       }
     }
-    const float* values = &image.pixels[begin * nc];
-    const size_t count = (end - begin) * nc;
-    if (!aovs.empty()) any_bad = image::copy_and_find_nonfinite(values, nullptr, count, isa);
-    if (any_bad)
-      for (size_t q = 0; q < count; ++q)
-        if (!std::isfinite(values[q])) {
-          first_bad[size_t(y0 / rows_per_chunk)] = int64_t(begin * nc + q);
-          break;
-        }
-  });
-  throw_if_nonfinite(first_bad, image, scene.path);
+  // The tile's first non-finite value, row by row (the smallest index of the tile's).
+  int64_t bad = -1;
+  const size_t count = size_t(x1 - x0) * nc;
+  for (int y = y0; y < y1 && bad < 0; ++y) {
+    const size_t begin = (size_t(y) * width + size_t(x0)) * nc;
+    const float* values = &image_.pixels[begin];
+    if (!image::copy_and_find_nonfinite(values, nullptr, count, isa_)) continue;
+    for (size_t q = 0; q < count; ++q)
+      if (!std::isfinite(values[q])) {
+        bad = int64_t(begin + q);
+        break;
+      }
+  }
+  first_bad_[size_t(y0 / raster::kTileSize) * size_t(tiles_x_) + size_t(x0 / raster::kTileSize)] =
+      bad;
 }
 
 void throw_if_nonfinite(const std::vector<int64_t>& first_bad, const image::Image& image,

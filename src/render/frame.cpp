@@ -1,11 +1,13 @@
 // The frame: FrameRenderer::render from top to bottom -- set-up, projectors, the draws and
-// their tile program, drawing tile by tile, resolve and pack.
+// their tile program, drawing tile by tile (each tile resolved and packed into the image).
 #include <chrono>
 #include <optional>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "glint/core/error.h"
 #include "glint/core/stopwatch.h"
 #include "glint/highlight/projector.h"
 #include "glint/highlight/projector_set.h"
@@ -38,8 +40,7 @@ struct FrameRenderer::Buffers {
   std::vector<raster::DrawCall> calls;
   std::vector<raster::TileCommand> program;
   std::vector<raster::DrawStats> call_stats;
-  std::vector<int64_t> first_bad;  // an RGBA frame's first non-finite value per tile
-  FrameTargets targets;            // any other frame's samples, AOVs and resolve
+  std::vector<int64_t> first_bad;  // the first non-finite value per output tile
 };
 
 FrameRenderer::FrameRenderer(const scene::Scene& scene, const PreparedScene& prepared,
@@ -164,6 +165,13 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   const int width = request.width > 0 ? request.width : scene.image.width;
   const int height = request.height > 0 ? request.height : scene.image.height;
   const int ss = scene.image.samples;
+  // The supersampled target is what the rasterizer draws (fixed-point bounds, fixed_point.h).
+  if (int64_t(width) * ss > raster::kMaxTargetSize || int64_t(height) * ss > raster::kMaxTargetSize)
+    throw InputError(scene.path.string(), "image.samples",
+                     std::to_string(width) + " x " + std::to_string(height) + " pixels at " +
+                         std::to_string(ss) + " x " + std::to_string(ss) +
+                         " samples: the supersampled target exceeds " +
+                         std::to_string(raster::kMaxTargetSize) + " a side");
 
   // Frame set-up: camera, object placement, lights (host side, double precision).
   const CameraMatrices camera = camera_matrices(scene.camera, width, height);
@@ -229,41 +237,38 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   AovPasses aov_passes(scene, prepared, uniforms, surface_vs, request.aovs);
   aov_passes.append(highlight >= 0 ? &calls[size_t(highlight)] : nullptr, calls, program);
 
-  // Every pass tile by tile, in a tile-sized buffer per target. A frame whose only output is
-  // its colour at one sample per pixel goes from the tiles straight into the image; any
-  // other keeps its samples and AOVs in frame-sized targets for the resolve.
+  // Every pass tile by tile, in a tile-sized buffer per target, and each finished tile
+  // straight into the image. A frame of ss x ss samples per pixel draws its tiles in groups
+  // of ss x ss (ss * kTileSize samples a side: whole output pixels, an output tile), each
+  // resolved into the image as it is finished, with the AOVs' channels; an RGBA frame of one
+  // sample per pixel is only copied.
   auto t0 = Clock::now();
   image::Image& image = result.image;
-  const bool direct = request.aovs.empty() && ss == 1;
+  image.width = width;
+  image.height = height;
+  image.channels = image_channels(request.aovs);
+  image.pixels.resize(size_t(width) * height * image.channels.size());
+  const int tiles_x = (width + raster::kTileSize - 1) / raster::kTileSize;
+  const int tiles_y = (height + raster::kTileSize - 1) / raster::kTileSize;
+  buf.first_bad.assign(size_t(tiles_x) * tiles_y, -1);
   buf.call_stats.resize(calls.size());
-  if (direct) {
-    image.width = width;
-    image.height = height;
-    image.channels = {"R", "G", "B", "A"};
-    image.pixels.resize(size_t(width) * height * 4);
-    const int tiles_x = (width + raster::kTileSize - 1) / raster::kTileSize;
-    const int tiles_y = (height + raster::kTileSize - 1) / raster::kTileSize;
-    buf.first_bad.assign(size_t(tiles_x) * tiles_y, -1);
+  if (request.aovs.empty() && ss == 1)
     renderer_.draw_tiles(calls.data(), int(calls.size()), width, height,
                          ImageTileSink(image, buf.first_bad, renderer_.isa()),
                          buf.call_stats.data(), program);
-  } else {
-    size_frame_targets(buf.targets, request.aovs, width * ss, height * ss);
-    renderer_.draw_tiles(calls.data(), int(calls.size()), width * ss, height * ss,
-                         FrameTargetSink(buf.targets, request.aovs), buf.call_stats.data(),
-                         program);
-  }
+  else
+    renderer_.draw_tiles(
+        calls.data(), int(calls.size()), width * ss, height * ss,
+        ResolveTileSink(scene, request.aovs, image, buf.first_bad, renderer_.isa()),
+        buf.call_stats.data(), program, ss);
   result.stats = buf.call_stats[0];
   if (highlight >= 0) result.highlight_stats = buf.call_stats[size_t(highlight)];
   result.times.base_pass = ms_since(t0);
 
-  // Resolve and pack channels, checked for NaN and infinity (no NaN reaches an output).
+  // The image's NaN and infinity check (no NaN reaches an output): the tiles' first bad
+  // values, the smallest of them named.
   t0 = Clock::now();
-  if (direct)
-    throw_if_nonfinite(buf.first_bad, image, scene.path);
-  else
-    resolve_and_pack(scene, request.aovs, width, height, buf.targets, pool_, renderer_.isa(),
-                     image);
+  throw_if_nonfinite(buf.first_bad, image, scene.path);
   result.times.resolve = ms_since(t0);
   result.times.total = ms_since(t_frame);
   return result;

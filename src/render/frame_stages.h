@@ -1,6 +1,7 @@
 // src/render/frame_stages.h -- the layers FrameRenderer::render (frame.cpp) calls: the
-// per-light highlight settings (scene_preparation.cpp), and the AOVs' passes, the tile sinks,
-// the resolve and the packing of the image (aovs.cpp). Internal to the render module.
+// per-light highlight settings (scene_preparation.cpp), and the AOVs' passes and the tile
+// sinks, which resolve and pack the image tile by tile (aovs.cpp). Internal to the render
+// module.
 //
 // Tile targets (raster::TileCommand::target) of a frame: kColourTarget holds the base and
 // highlight passes; each AOV that needs a pass has a target of its own; every target shares
@@ -10,6 +11,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "glint/core/parallel.h"
@@ -36,17 +38,6 @@ enum TileTarget : int32_t {
   kCoverageTarget = 4,   // Aov::kHighlight
 };
 static_assert(kCoverageTarget < raster::kMaxTileTargets);
-
-// Frame-sized copies of the tile targets, for a frame that has more to do than copy its
-// colour into the image (AOVs, or a resolve): the sink writes them, resolve_and_pack reads
-// them. Sized (not cleared: every pixel is written) by size_frame_targets.
-struct FrameTargets {
-  raster::Framebuffer base;                    // colour and depth
-  raster::Framebuffer normal, mask, coverage;  // colour; only those the AOVs need
-  raster::Framebuffer resolved, resolved_normal, resolved_mask, resolved_coverage;  // ss > 1
-  std::vector<float> view_depth;   // Aov::kZ, one sample per pixel
-  std::vector<int64_t> first_bad;  // resolve_and_pack's, per band of rows
-};
 
 // The draws of one frame's `aovs`, after the base (calls[0]) and highlight draws: appended to
 // `calls`, their tile commands to `program`. `highlight` is the colour highlight draw, or
@@ -84,28 +75,33 @@ class ImageTileSink : public raster::TileSink {
   VectorIsa isa_;  // of the rows' copy and fill (the same bits either way)
 };
 
-// Any other frame: each finished tile's targets copied into `targets` (frame-sized, sized by
-// size_frame_targets for the same AOVs and size) for resolve_and_pack.
-class FrameTargetSink : public raster::TileSink {
+// The image's channels for `aovs`: R, G, B, A, then the AOVs' in request order.
+std::vector<std::string> image_channels(const std::vector<Aov>& aovs);
+
+// Any other frame (AOVs, or ss x ss samples per pixel, the scene's "samples"), drawn with
+// draw_tiles' tile groups of ss x ss tiles, so that each view the sink gets holds whole output
+// pixels (an output tile, kTileSize a side): resolved and packed straight into `image` (sized
+// with image_channels): colour and each AOV pass by raster::resolve_box's box filter (the
+// samples summed row by row, left to right, then divided by ss^2; at one sample, the values
+// themselves), Z as the mean of the samples' view depths; the output tile's first non-finite
+// value (row-major, -1 if none) into first_bad[tile], as ImageTileSink's. No target is ever
+// stored whole.
+class ResolveTileSink : public raster::TileSink {
  public:
-  FrameTargetSink(FrameTargets& targets, const std::vector<Aov>& aovs);
+  ResolveTileSink(const scene::Scene& scene, const std::vector<Aov>& aovs, image::Image& image,
+                  std::vector<int64_t>& first_bad, VectorIsa isa);
   void tile_done(const raster::TileView& t) const override;
 
  private:
-  FrameTargets& targets_;
-  bool normal_ = false, mask_ = false, coverage_ = false;
+  const std::vector<Aov>& aovs_;
+  image::Image& image_;
+  std::vector<int64_t>& first_bad_;
+  int ss_;
+  int tiles_x_;  // output tiles per row
+  double near_, far_;
+  bool ortho_;
+  VectorIsa isa_;
 };
-
-// Sizes the frame targets the sink writes for `aovs` on a width x height target (allocating
-// only when the size changes).
-void size_frame_targets(FrameTargets& targets, const std::vector<Aov>& aovs, int width, int height);
-
-// The image from the frame targets: box resolve of ss x ss samples (raster::resolve_box), Z
-// as the mean of the samples' view depths, and the channels R, G, B, A then the AOVs' in
-// request order; throws as throw_if_nonfinite does.
-void resolve_and_pack(const scene::Scene& scene, const std::vector<Aov>& aovs, int width,
-                      int height, FrameTargets& targets, ThreadPool& pool, VectorIsa isa,
-                      image::Image& image);
 
 // Never let a NaN or an infinity reach an output. first_bad: per piece of the image (a tile,
 // a band of rows), the index into image.pixels of its first non-finite value, or -1; the

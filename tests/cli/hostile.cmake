@@ -6,10 +6,10 @@ set(T ${CMAKE_BINARY_DIR}/test-scratch/hostile)
 file(MAKE_DIRECTORY ${T})
 
 # Memory: known before it is allocated, refused over the budget with exit 2.
-glint_cli_test(hostile-memory-16k-aovs 2 "glint render: this run needs about 48.4 GiB .*over the memory budget of 4.0 GiB \\(--max-memory\\)"
+glint_cli_test(hostile-memory-16k-aovs 2 "glint render: this run needs about 22.4 GiB .*over the memory budget of 4.0 GiB \\(--max-memory\\)"
   render ${S}/fig6_sphere_circle.json -o ${T}/x.exr --size 16384x16384 --aov Z,N,mask,highlight --threads 64 --max-memory 4G)
 glint_cli_test(hostile-memory-default-budget 2 "over the memory budget of .* \\(3/4 of this machine's memory"
-  render ${D}/samples8_16k.json -o ${T}/x.exr)
+  render ${S}/fig6_sphere_circle.json -o ${T}/x.exr --size 16384x16384 --aov Z,N,mask,highlight --threads 64)
 glint_cli_test(hostile-memory-bad-option 2 "--max-memory: expected a size such as 512M or 8G, got '12Q'"
   render ${D}/tiny.json -o ${T}/x.exr --max-memory 12Q)
 glint_cli_test(hostile-memory-within 0 "^" render ${D}/tiny.json -o ${T}/small.exr --max-memory 512M)
@@ -70,4 +70,8 @@ if(NOT GLINT_SANITIZE)
   add_test(NAME "cli: hostile-memory-estimate-bounds-rss"
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/memory_estimate.sh $<TARGET_FILE:glint> ${D} ${T}/estimate)
 endif()
-glint_cli_test(hostile-bench-memory 2 "glint bench: this run needs about" bench ${D}/samples8_16k.json --frames 1)
+glint_cli_test(hostile-bench-memory 2 "glint bench: this run needs about" bench ${D}/samples8_16k.json --frames 1 --max-memory 1G)
+# Within the memory budget but over the rasterizer's largest target (16384 a side) once
+# supersampled: bad input, refused before the frame allocates anything.
+glint_cli_test(hostile-samples-over-target 2 "samples8_16k.json: image.samples: 16384 x 16384 pixels at 8 x 8 samples: the supersampled target exceeds 16384 a side"
+  render ${D}/samples8_16k.json -o ${T}/x.exr --max-memory 64G)

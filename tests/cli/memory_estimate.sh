@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # memory_estimate.sh GLINT DATA SCRATCH: the memory estimate glint refuses runs by
 # (src/cli/memory_budget.h) must bound what a run really takes: the peak resident set of
-# renders on both frame paths (tiled; full-size buffers with every AOV at 4x4 samples) stays
-# under the estimate the refusal message states.
+# renders on both sinks (an RGBA frame's tiles copied; every AOV at 4x4 samples, resolved
+# tile group by tile group) stays under the estimate the refusal message states.
 set -u
 glint=$1 data=$2 dir=$3
 rm -rf "$dir"; mkdir -p "$dir"

@@ -1,6 +1,7 @@
 // Bit-identical output for any thread count.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -375,5 +376,81 @@ TEST_CASE("draw_tiles: a tile program over three targets, as the same steps on f
     renderer.draw_tiles(calls, 3, 300, 200, TargetsSink(got), per_call, program);
     for (int k = 0; k < 3; ++k) CHECK(same_bits(got[size_t(k)], want[size_t(k)]));
     CHECK(per_call[1].fragments_shaded > 1000);
+  }
+}
+
+namespace {
+
+// Collects draw_tiles' views of tile groups (g x g tiles) into a framebuffer of target 0,
+// checking that each is one whole group and counting the views and the uniform ones.
+class GroupSink : public TileSink {
+ public:
+  GroupSink(Framebuffer& out, int group, std::vector<int>& views, int& uniform)
+      : out_(out), group_(group), views_(views), uniform_(uniform) {}
+  void tile_done(const TileView& t) const override {
+    const int edge = group_ * kTileSize;
+    REQUIRE(t.x0 % edge == 0);
+    REQUIRE(t.y0 % edge == 0);
+    REQUIRE(t.x1 == std::min(t.x0 + edge, out_.width));
+    REQUIRE(t.y1 == std::min(t.y0 + edge, out_.height));
+    for (int32_t y = t.y0; y < t.y1; ++y)
+      for (int32_t x = t.x0; x < t.x1; ++x) {
+        const size_t i = size_t(y - t.y0) * t.stride + size_t(x - t.x0);
+        out_.at(x, y) = t.uniform ? t.uniform->color : t.color[i];
+        out_.depth[size_t(y) * out_.width + x] = t.uniform ? t.uniform->depth : t.depth[i];
+      }
+    const int groups_x = (out_.width + edge - 1) / edge;
+    ++views_[size_t(t.y0 / edge) * size_t(groups_x) + size_t(t.x0 / edge)];
+    if (t.uniform) ++uniform_;
+  }
+
+ private:
+  Framebuffer& out_;
+  int group_;
+  std::vector<int>& views_;
+  int& uniform_;
+};
+
+}  // namespace
+
+TEST_CASE("draw_tiles: tile groups, one view per group of g x g tiles, the same pixels") {
+  // The supersampled frame's road (render/frame.cpp: g = the scene's samples): every group
+  // whole by one thread, in a group-sized buffer. Triangles in the left half only, so that
+  // the one-target frame hands groups no triangle reaches over as the clear.
+  const RandomScene scene;
+  const WavySoaShader ps;
+  std::vector<std::array<int32_t, 3>> left;
+  for (const auto& t : scene.tris) {
+    bool inside = true;
+    for (int32_t v : t)
+      inside = inside && scene.vs.clip[size_t(v)].x < -0.2f * scene.vs.clip[size_t(v)].w;
+    if (inside) left.push_back(t);
+  }
+  REQUIRE(left.size() > 100);
+  const TargetClear clear{glm::vec4(0.1f, 0.2f, 0.3f, 1), 1.0f};
+  DrawCall call = make_call(scene.vs, ps, left, int32_t(scene.vs.clip.size()));
+  call.state.cull = CullMode::kNone;
+  call.state.depth_test = DepthTest::kLessEqual;
+  const int W = 700, H = 450;
+  ThreadPool one(1);
+  Renderer reference(one);
+  Framebuffer want(W, H, clear.color, clear.depth);
+  reference.draw(call, want);
+  call.clear_first = &clear;
+  for (int group : {2, 3, 5}) {
+    for (int threads : {1, 3}) {
+      ThreadPool pool(threads);
+      Renderer renderer(pool);
+      Framebuffer got(W, H, glm::vec4(-7.0f), -7.0f);
+      const int edge = group * kTileSize;
+      std::vector<int> views(size_t(((W + edge - 1) / edge) * ((H + edge - 1) / edge)), 0);
+      int uniform = 0;
+      renderer.draw_tiles(&call, 1, W, H, GroupSink(got, group, views, uniform), nullptr, {},
+                          group);
+      CHECK(same_bits(got, want));
+      for (int n : views) CHECK(n == 1);
+      CHECK(uniform > 0);
+      CHECK(uniform < int(views.size()));
+    }
   }
 }

@@ -158,6 +158,10 @@ struct Framebuffer {
 // (64 KiB) on the stack of the thread that draws the tile.
 inline constexpr int kMaxTileTargets = 6;
 
+// The largest tile group of Renderer::draw_tiles: g x g tiles, for g x g samples per pixel
+// (a scene's "samples", 1 .. 8).
+inline constexpr int kMaxTileGroup = 8;
+
 // One step of the program Renderer::draw_tiles runs on every tile, in order: the contract
 // between the frame's set-up (which calls exist, what each tile does with them) and the
 // rasterizer (which runs it on every tile from the calls' bins). Every target of a tile
@@ -195,7 +199,9 @@ struct TileCommand {
 // [y0, y1), pixel (x, y) of colour target k at targets[k][(y - y0) * stride + (x - x0)] (and
 // the same in depth, shared by every target); color is targets[0]. A frame of one target
 // (target_count 1) draws no tile that no call's triangle reaches: `uniform` is then the clear
-// every pixel of it holds (colour and depth), and color, targets and depth are null.
+// every pixel of it holds (colour and depth), and color, targets and depth are null. With
+// tile groups (draw_tiles' `group` g > 1) the view is a whole group: g x g tiles, g *
+// kTileSize pixels a side (cut at the target's right and bottom edges).
 struct TileView {
   int32_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   const glm::vec4* color = nullptr;
@@ -264,9 +270,15 @@ class Renderer {
   // target, 400 KiB for more) live on the stack of each thread that draws a tile, the calling
   // thread included: call it from a thread with at least a MiB of stack (the main thread's
   // and std::thread's defaults are megabytes).
+  // group (1 .. kMaxTileGroup): with g > 1 the sink is handed groups of g x g tiles instead
+  // (TileView), each group's tiles run by one thread, row by row, in place in a group-sized
+  // buffer per target (g * kTileSize a side, reused: a ScratchPool of at most one per
+  // thread): the same pixels again, since every tile is independent. A supersampled frame of
+  // g x g samples per pixel draws so that every group holds whole output pixels (kTileSize
+  // of them a side), which its sink resolves at once: no target is ever stored whole.
   void draw_tiles(const DrawCall* calls, int call_count, int width, int height,
                   const TileSink& sink, DrawStats* call_stats = nullptr,
-                  std::span<const TileCommand> program = {});
+                  std::span<const TileCommand> program = {}, int group = 1);
 
   // Sets every pixel of `target` to clear_color and its depth to clear_depth, on the pool
   // (fixed chunks of pixels; the same result as std::fill, faster on a large target).

@@ -2,13 +2,13 @@
 //
 // prepare_scene() does the one-time work a scene needs (load or build the mesh; for scenes
 // with highlights: adjacency, curvature, textures); render_frame() then renders any frame of
-// it: projectors, then every pass (base, highlight, AOVs) tile by tile, then the resolve and
-// the image. A scene that does not ask for a stage does not run it. Nothing is kept between
-// frames except what prepare_scene() made.
+// it: projectors, then every pass (base, highlight, AOVs) tile by tile, each tile resolved
+// into the image as it is finished. A scene that does not ask for a stage does not run it.
+// Nothing is kept between frames except what prepare_scene() made.
 //
 // The code is split by layer: src/render/scene_preparation.cpp (prepare_scene), frame.cpp
-// (FrameRenderer::render: the frame from top to bottom), aovs.cpp (the AOVs' passes, the
-// tile sinks, resolve and pack).
+// (FrameRenderer::render: the frame from top to bottom), aovs.cpp (the AOVs' passes and the
+// tile sinks, which resolve and pack).
 #pragma once
 
 #include <optional>
@@ -88,9 +88,10 @@ struct FrameTimes {
   double halfway = 0, point_search = 0;  // its two parts (SpecularPointStats), all lights
   double projectors = 0;                 // frames, frusta and the restriction walks
   // base_pass: every pass of the frame, drawn together tile by tile (base, highlights, AOVs),
-  // with, for an RGBA frame of one sample per pixel, the copy into the image; resolve: the
-  // resolve and the packing of the other frames' channels. highlight_passes and aov_passes
-  // are 0: their passes are drawn with the base pass (the fields stay for glint bench).
+  // with each tile's copy into the image, or its resolve and packing (supersampled frames and
+  // AOVs); resolve: what is left after the tiles, the image's NaN and infinity check.
+  // highlight_passes and aov_passes are 0: their passes are drawn with the base pass (the
+  // fields stay for glint bench).
   double base_pass = 0, highlight_passes = 0, aov_passes = 0, resolve = 0, total = 0;
 };
 
