@@ -2,13 +2,14 @@
 against a 16 x 16 supersampled truth.
 
 glint's `samples` N renders the frame at N times the width and height (an ordered N x N grid
-of sample positions (i + 0.5) / N in each pixel) and box-filters it down (src/render/
-frame.cpp, raster::resolve_box). The scene format allows N = 1..8 (docs/scene-format.md), so
+of sample positions (i + 0.5) / N in each pixel) and box-filters it down, tile group by
+tile group (src/render/aovs.cpp, ResolveTileSink, in raster::resolve_box's order). The scene format allows N = 1..8 (docs/scene-format.md), so
 the 16 x 16 truth is rendered at twice the width and height with N = 8 and box-filtered 2 x 2
 here: sample j of sub-pixel s (s = 0, 1) sits at (s * 8 + j + 0.5) / 16 of the pixel, which is
 exactly the 16 x 16 grid, and the mean of four means of 64 is the mean of 256 (up to float32
-rounding, < 1e-7, far below the figures measured). The limit of 8 stays: 16 would quadruple
-the frame-sized targets the resolve needs.
+rounding, < 1e-7, far below the figures measured). The limit of 8 stays: the supersampled
+target may not exceed 16384 a side (raster/fixed_point.h), and 16 would quadruple each
+thread's tile-group buffer ((64 N)^2 samples per target).
 
 Errors over the R, G, B channels (linear, unclamped): mean absolute error; and the share of
 pixels whose largest channel error exceeds 1/255. Time: `glint bench`'s frame at that N.
