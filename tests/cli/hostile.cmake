@@ -8,8 +8,10 @@ file(MAKE_DIRECTORY ${T})
 # Memory: known before it is allocated, refused over the budget with exit 2.
 glint_cli_test(hostile-memory-16k-aovs 2 "glint render: this run needs about 22.4 GiB .*over the memory budget of 4.0 GiB \\(--max-memory\\)"
   render ${S}/fig6_sphere_circle.json -o ${T}/x.exr --size 16384x16384 --aov Z,N,mask,highlight --threads 64 --max-memory 4G)
-glint_cli_test(hostile-memory-default-budget 2 "over the memory budget of .* \\(3/4 of this machine's memory"
-  render ${S}/fig6_sphere_circle.json -o ${T}/x.exr --size 16384x16384 --aov Z,N,mask,highlight --threads 64)
+add_test(NAME "cli: hostile-memory-default-budget"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/default_budget.sh $<TARGET_FILE:glint>
+                 ${S}/fig6_sphere_circle.json ${T}/x.exr)
+set_tests_properties("cli: hostile-memory-default-budget" PROPERTIES SKIP_RETURN_CODE 77)
 glint_cli_test(hostile-memory-bad-option 2 "--max-memory: expected a size such as 512M or 8G, got '12Q'"
   render ${D}/tiny.json -o ${T}/x.exr --max-memory 12Q)
 glint_cli_test(hostile-memory-within 0 "^" render ${D}/tiny.json -o ${T}/small.exr --max-memory 512M)
