@@ -16,3 +16,11 @@ add_test(NAME "study: check.py refuses a NaN, a missing configuration, a missing
                  ${PROJECT_SOURCE_DIR}/tools/study/check.py ${CMAKE_CURRENT_BINARY_DIR}/check)
 set_tests_properties("study: check.py refuses a NaN, a missing configuration, a missing column"
                      PROPERTIES LABELS "study")
+# What the footprint, image and work parts compute their errors with (exr.py's ZIP decoding,
+# the image part's figures against `glint diff --json`, IoU and the 2 x 2 box by hand).
+add_test(NAME "study: the frame parts' figures against glint diff and by hand"
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/study/test_frame_parts.py
+                 $<TARGET_FILE:glint>
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties("study: the frame parts' figures against glint diff and by hand"
+                     PROPERTIES LABELS "study")
