@@ -14,6 +14,7 @@
 
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
+#include "glint/core/input_file.h"
 #include "glint/image/write_image.h"
 #include "image/image_file.h"
 
@@ -96,15 +97,24 @@ struct ExrHeader {
   std::vector<std::string> channels;  // as stored (sorted by name)
 };
 
+// The core's first message about a file: the most specific one (a bad header names the
+// attribute first, then reports the required attributes that parsing it cost). Attribute
+// names are the file's bytes, so the message is made printable (quote_for_message).
 struct CoreMessage {
-  char text[256] = "";
+  std::string text;
 };
 
 void on_core_error(exr_const_context_t ctxt, exr_result_t code, const char* msg) {
   void* user = nullptr;
   if (exr_get_user_data(ctxt, &user) != EXR_ERR_SUCCESS || !user) return;
   auto* m = static_cast<CoreMessage*>(user);
-  std::snprintf(m->text, sizeof m->text, "%s", msg ? msg : exr_get_error_code_as_string(code));
+  if (m->text.empty())
+    m->text = quote_for_message(msg ? msg : exr_get_error_code_as_string(code), 200);
+}
+
+// `message`'s text, or the name of the core's result code when the core said nothing.
+std::string core_reason(const CoreMessage& message, exr_result_t rv) {
+  return message.text.empty() ? exr_get_error_code_as_string(rv) : message.text;
 }
 
 // The largest ratio of raw to stored bytes each compression can reach (0: no bound known,
@@ -136,11 +146,10 @@ ExrHeader check_header(const fs::path& path, const detail::ImageFile& file) {
   exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
   init.error_handler_fn = on_core_error;
   init.user_data = &message;
-  init.flags = EXR_CONTEXT_FLAG_SILENT_HEADER_PARSE;
   exr_context_t ctxt = nullptr;
-  if (exr_start_read(&ctxt, path.c_str(), &init) != EXR_ERR_SUCCESS) {
+  if (const exr_result_t rv = exr_start_read(&ctxt, path.c_str(), &init); rv != EXR_ERR_SUCCESS) {
     exr_finish(&ctxt);
-    throw InputError(name, "", std::string("corrupt OpenEXR header: ") + message.text);
+    throw InputError(name, "", "corrupt OpenEXR header: " + core_reason(message, rv));
   }
   struct Finish {
     exr_context_t* c;
@@ -160,10 +169,13 @@ ExrHeader check_header(const fs::path& path, const detail::ImageFile& file) {
   exr_attr_box2i_t dw{};
   const exr_attr_chlist_t* list = nullptr;
   exr_compression_t compression = EXR_COMPRESSION_NONE;
+  int32_t chunks = 0;
   if (exr_get_data_window(ctxt, 0, &dw) != EXR_ERR_SUCCESS ||
       exr_get_channels(ctxt, 0, &list) != EXR_ERR_SUCCESS || !list ||
-      exr_get_compression(ctxt, 0, &compression) != EXR_ERR_SUCCESS)
-    throw InputError(name, "", std::string("corrupt OpenEXR header: ") + message.text);
+      exr_get_compression(ctxt, 0, &compression) != EXR_ERR_SUCCESS ||
+      exr_get_chunk_count(ctxt, 0, &chunks) != EXR_ERR_SUCCESS || chunks < 1)
+    throw InputError(name, "",
+                     "corrupt OpenEXR header: " + core_reason(message, EXR_ERR_FILE_BAD_HEADER));
   ExrHeader h;
   const int64_t w = int64_t(dw.max.x) - dw.min.x + 1, ht = int64_t(dw.max.y) - dw.min.y + 1;
   if (w < 1 || ht < 1 || list->num_channels < 1)
@@ -191,10 +203,24 @@ ExrHeader check_header(const fs::path& path, const detail::ImageFile& file) {
     exr_tile_level_mode_t level{};
     exr_tile_round_mode_t round{};
     if (exr_get_tile_descriptor(ctxt, 0, &tx, &ty, &level, &round) != EXR_ERR_SUCCESS)
-      throw InputError(name, "", std::string("corrupt OpenEXR header: ") + message.text);
+      throw InputError(name, "",
+                       "corrupt OpenEXR header: " + core_reason(message, EXR_ERR_FILE_BAD_HEADER));
     detail::check_declared_size(path, "OpenEXR tile size", tx, ty,
                                 std::uint64_t(list->num_channels), 0, file.size, 0);
   }
+  // Every chunk has its 8-byte entry in the offset table and, where that points, a header
+  // (scanline: y and size, 8 bytes; tile: 4 coordinates and size, 20) and at least one byte
+  // of data. A header claiming more chunks than that is refused before the core reads the
+  // table (it allocates it whole: 64 MiB for a 341-byte PIZ file claiming 1 x 2^28 pixels)
+  // and before the image is allocated. PIZ and DWA have no ratio bound above, so this and
+  // the 2^28-value budget are what bounds them.
+  const std::uint64_t min_chunk = storage == EXR_STORAGE_TILED ? 8 + 20 + 1 : 8 + 8 + 1;
+  if (std::uint64_t(chunks) > file.size / min_chunk)
+    throw InputError(name, "",
+                     "OpenEXR declares " + std::to_string(chunks) + " chunks of pixel data (" +
+                         std::to_string(w) + "x" + std::to_string(ht) +
+                         " pixels) but the file holds only " + std::to_string(file.size) +
+                         " bytes: truncated or corrupt");
   h.min_x = dw.min.x, h.min_y = dw.min.y;
   h.width = static_cast<int>(w), h.height = static_cast<int>(ht);
   h.tiled = storage == EXR_STORAGE_TILED;
@@ -204,7 +230,10 @@ ExrHeader check_header(const fs::path& path, const detail::ImageFile& file) {
 // A scanline file's pixels through OpenEXR's C core, chunk by chunk, straight into `img`
 // (float, interleaved in img.channels' order): its unpackers are about twice as fast as the
 // C++ library's frame-buffer copy, which is most of `glint diff`'s time. The values are the
-// same (half to float is exact). Throws InputError with the core's message.
+// same (half to float is exact). Every chunk's table entry and header is read and checked
+// first (the core checks offsets and sizes against the file), and only then are the image's
+// pixels allocated: a corrupt table costs no image-sized allocation. Throws InputError with the
+// core's message.
 void decode_scanlines(const fs::path& path, const ExrHeader& h, Image& img) {
   const std::string name = path.string();
   CoreMessage message;
@@ -226,21 +255,25 @@ void decode_scanlines(const fs::path& path, const ExrHeader& h, Image& img) {
   } finish{&ctxt, &decoder, &initialised};
   const auto check = [&](exr_result_t rv) {
     if (rv != EXR_ERR_SUCCESS)
-      throw InputError(name, "",
-                       std::string("corrupt OpenEXR: ") +
-                           (message.text[0] ? message.text : exr_get_error_code_as_string(rv)));
+      throw InputError(name, "", "corrupt OpenEXR: " + core_reason(message, rv));
   };
   check(exr_start_read(&ctxt, path.c_str(), &init));
   int32_t lines = 0;
   check(exr_get_scanlines_per_chunk(ctxt, 0, &lines));
   GLINT_CHECK(lines >= 1);
-  const std::size_t nc = img.channels.size();
-  const std::size_t pixel = nc * sizeof(float), line = std::size_t(h.width) * pixel;
-  char* const base = reinterpret_cast<char*>(img.pixels.data());
-  std::vector<std::size_t> slot;  // per decoder channel, its index in img.channels
+  // At most file size / 17 chunks (check_header), so this list is small next to the file.
+  std::vector<exr_chunk_info_t> chunks;
   for (int64_t y = h.min_y; y < int64_t(h.min_y) + h.height; y += lines) {
     exr_chunk_info_t chunk{};
     check(exr_read_scanline_chunk_info(ctxt, 0, static_cast<int>(y), &chunk));
+    chunks.push_back(chunk);
+  }
+  const std::size_t nc = img.channels.size();
+  img.pixels.resize(std::size_t(h.width) * h.height * nc);
+  const std::size_t pixel = nc * sizeof(float), line = std::size_t(h.width) * pixel;
+  char* const base = reinterpret_cast<char*>(img.pixels.data());
+  std::vector<std::size_t> slot;  // per decoder channel, its index in img.channels
+  for (const exr_chunk_info_t& chunk : chunks) {
     if (!initialised) {
       check(exr_decoding_initialize(ctxt, 0, &chunk, &decoder));
       initialised = true;
@@ -262,7 +295,7 @@ void decode_scanlines(const fs::path& path, const ExrHeader& h, Image& img) {
       ch.user_data_type = EXR_PIXEL_FLOAT;
       ch.user_bytes_per_element = sizeof(float);
     }
-    if (y == h.min_y) check(exr_decoding_choose_default_routines(ctxt, 0, &decoder));
+    if (&chunk == &chunks.front()) check(exr_decoding_choose_default_routines(ctxt, 0, &decoder));
     check(exr_decoding_run(ctxt, 0, &decoder));
   }
 }
@@ -281,13 +314,15 @@ ReadResult read_exr(const fs::path& path, const ImageFile& file) {
   img.width = h.width;
   img.height = h.height;
   img.channels = oiio_channel_order(h.channels);
-  img.pixels.resize(std::size_t(h.width) * h.height * img.channels.size());
   // A file with a data window off the origin is read as OpenImageIO read it: the window's
   // pixels, row 0 its top row.
   if (!h.tiled) {
     decode_scanlines(path, h, img);
     return out;
   }
+  // Tiles through the C++ library, which check_header has bounded (its own limits,
+  // Imf::Header::setMaxImageSize, are process-wide state and would be looser).
+  img.pixels.resize(std::size_t(h.width) * h.height * img.channels.size());
   try {
     Imf::InputFile in(path.c_str());
     const Imath::Box2i dw = in.header().dataWindow();

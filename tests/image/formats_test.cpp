@@ -6,6 +6,7 @@
 #include <OpenEXR/ImfMultiPartOutputFile.h>
 #include <OpenEXR/ImfOutputPart.h>
 #include <OpenEXR/ImfPartType.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <zlib.h>
 
@@ -274,6 +275,80 @@ TEST_CASE("Declared sizes are checked before allocating: budget and file size") 
                        doctest::Contains("but the file holds only 69 bytes: truncated or corrupt"),
                        InputError);
   CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(1));
+}
+
+namespace {
+
+// A scanline EXR header (one half channel "Y", the given compression, OpenEXR's codes: 4 PIZ,
+// 8 DWAA) for a w x h data window, followed by `tail` where the offset table would be.
+std::string exr_header_claiming(int w, int h, char compression, const std::string& tail) {
+  std::string out;
+  const auto i32 = [&](int32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
+  const auto attr = [&](const std::string& name, const std::string& type, int32_t size) {
+    out += name + '\0' + type + '\0';
+    i32(size);
+  };
+  i32(20000630), i32(2);
+  attr("channels", "chlist", 19);  // one entry and the list's terminating NUL
+  out += std::string("Y\0", 2);
+  i32(1), i32(0), i32(1), i32(1);  // HALF, pLinear and reserved, x and y sampling
+  out += '\0';
+  attr("compression", "compression", 1);
+  out += compression;
+  for (const char* window : {"dataWindow", "displayWindow"}) {
+    attr(window, "box2i", 16);
+    i32(0), i32(0), i32(w - 1), i32(h - 1);
+  }
+  attr("lineOrder", "lineOrder", 1);
+  out += '\0';
+  const float one = 1, zero = 0;
+  attr("pixelAspectRatio", "float", 4);
+  out.append(reinterpret_cast<const char*>(&one), 4);
+  attr("screenWindowCenter", "v2f", 8);
+  out.append(reinterpret_cast<const char*>(&zero), 4)
+      .append(reinterpret_cast<const char*>(&zero), 4);
+  attr("screenWindowWidth", "float", 4);
+  out.append(reinterpret_cast<const char*>(&one), 4);
+  return out + '\0' + tail;
+}
+
+long max_rss_kib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+
+}  // namespace
+
+TEST_CASE("EXR: claims a file cannot back are refused before allocating, in bounded time") {
+  const long rss_before = max_rss_kib();
+  const auto t0 = std::chrono::steady_clock::now();
+  // PIZ has no ratio bound, so 1 x 2^28 halves pass the budget and the ratio check; its
+  // 8388608 chunks (32 lines each) need a 64 MiB offset table that 341 bytes cannot hold.
+  const fs::path tall = scratch("piz-1x2e28.exr");
+  write_bytes(tall, exr_header_claiming(1, 1 << 28, 4, std::string(64, '\0')));
+  CHECK(fs::file_size(tall) == 341);
+  CHECK_THROWS_WITH_AS(glint::read_image(tall),
+                       doctest::Contains("piz-1x2e28.exr: OpenEXR declares 8388608 chunks of "
+                                         "pixel data (1x268435456 pixels) but the file holds only "
+                                         "341 bytes"),
+                       InputError);
+  // One chunk of 2^23 x 32 pixels whose table entry points at nothing: refused from the
+  // table, before the image's 1 GiB is allocated.
+  const fs::path wide = scratch("dwaa-wide.exr");
+  write_bytes(wide, exr_header_claiming(1 << 23, 32, 8, std::string(64, '\0')));
+  CHECK_THROWS_WITH_AS(glint::read_image(wide),
+                       doctest::Contains("dwaa-wide.exr: corrupt OpenEXR: "), InputError);
+  // A header whose attribute names are the file's bytes: the core's first message, printable.
+  const fs::path named = scratch("bad-attribute.exr");
+  write_bytes(named, std::string("\x76\x2f\x31\x01\x02\0\0\0ch\x01\n\0string\0\x13\0\0\x31", 24));
+  CHECK_THROWS_WITH_AS(
+      glint::read_image(named),
+      doctest::Contains("bad-attribute.exr: corrupt OpenEXR header: Attribute 'ch\\x01\\x0a', "
+                        "type 'string': Invalid size"),
+      InputError);
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(1));
+  CHECK(max_rss_kib() - rss_before < 64 * 1024);  // under 64 MiB more at the peak
 }
 
 TEST_CASE("Non-regular files are refused without being opened") {
