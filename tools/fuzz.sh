@@ -40,6 +40,8 @@ fi
 cmake --build "$build" --target $(for t in $targets; do printf 'fuzz_%s ' "$t"; done) >&2
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0}
+stamp="$build/logs/.started"  # findings newer than this are this run's
+mkdir -p "$build/logs" && touch "$stamp"
 pids=()
 for t in $targets; do
   mkdir -p "$build/corpus/$t" "$build/findings/$t" "$build/logs"
@@ -54,12 +56,15 @@ for t in $targets; do
 done
 status=0
 for p in "${pids[@]}"; do wait "$p" || status=1; done
+# The summary from the fork-mode parent's last status line ("#RUNS: cov: C ft: F corp: N
+# exec/s E ... time: Ts"), whose exec/s is the last job's: the rate given is RUNS / T.
 for t in $targets; do
   log="$build/logs/$t.log"
-  last=$(grep -E "^#[0-9]+" "$log" | tail -1 || true)
-  execs=$(grep -E "stat::number_of_executed_units" "$log" | awk '{print $2}' || true)
-  rate=$(grep -E "stat::average_exec_per_sec" "$log" | awk '{print $2}' || true)
-  found=$(find "$build/findings/$t" -type f | wc -l)
-  echo "fuzz $t: ${execs:-?} runs, ${rate:-?} exec/s, findings: $found; last: $last"
+  last=$(grep -E "^#[0-9]+: cov:" "$log" | tail -1 || true)
+  read -r runs cov ft corp secs < <(sed -E 's/^#([0-9]+): cov: ([0-9]+) ft: ([0-9]+) corp: ([0-9]+).* time: ([0-9]+)s.*/\1 \2 \3 \4 \5/' <<<"$last") || true
+  rate=$([ -n "${secs:-}" ] && [ "$secs" -gt 0 ] && echo $((runs / secs)) || echo "?")
+  found=$(find "$build/findings/$t" -type f -newer "$stamp" | wc -l)
+  echo "fuzz $t: ${runs:-?} runs in ${secs:-?} s, $rate exec/s, cov ${cov:-?}, ft ${ft:-?}," \
+    "corpus ${corp:-?}, findings: $found (build-fuzz/findings/$t)"
 done
 exit $status

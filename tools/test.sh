@@ -4,6 +4,9 @@
 #   tools/test.sh --sanitize [ctest args...]  ASan + UBSan (GLINT_SANITIZE=ON) in its own
 #                                             folder build-sanitize/, without the large-page
 #                                             operator new; any report fails its test
+# Under --sanitize, tests labelled measures-memory are skipped, named on stderr: they compare
+# the peak resident set with glint's own estimate, and ASan's shadow memory and quarantine
+# are in that set without being the program's. Every other test runs.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/setup.sh"
@@ -21,8 +24,17 @@ if [ "${1:-}" = "--sanitize" ]; then
   # LeakSanitizer is off: it needs ptrace, which containers often refuse.
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-  ctest --output-on-failure -j "$(nproc)" "$@"
-  exit
+  skipped=$(ctest -N -L '^measures-memory$' | sed -n 's/^ *Test *#[0-9]*: //p')
+  if [ -n "$skipped" ]; then
+    echo "test.sh --sanitize: skipping $(wc -l <<<"$skipped") test(s) labelled measures-memory" \
+      "(peak RSS against glint's estimate; ASan's shadow and quarantine are not glint's memory):" >&2
+    sed 's/^/  /' <<<"$skipped" >&2
+  fi
+  start=$(date +%s)
+  status=0
+  ctest --output-on-failure -j "$(nproc)" -LE '^measures-memory$' "$@" || status=$?
+  echo "test.sh --sanitize: ctest took $(( $(date +%s) - start )) s" >&2
+  exit $status
 fi
 cd "$root/build"
 ctest --output-on-failure -j "$(nproc)" "$@"

@@ -65,9 +65,10 @@ add_test(NAME "cli: hostile-outputs"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/hostile_outputs.sh $<TARGET_FILE:glint> ${D} ${T}/outputs)
 add_test(NAME "cli: golden-stale-temporaries"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/golden_temporaries.sh $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${T}/golden)
-# (Not in a sanitizer build: ASan's shadow and quarantine are not the program's memory.)
-if(NOT GLINT_SANITIZE)
-  add_test(NAME "cli: hostile-memory-estimate-bounds-rss"
-           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/memory_estimate.sh $<TARGET_FILE:glint> ${D} ${T}/estimate)
-endif()
+# Label measures-memory: it compares the peak resident set with glint's estimate, and under
+# ASan that set holds the shadow and the quarantine, which are not the program's memory;
+# tools/test.sh --sanitize excludes the label and says so.
+add_test(NAME "cli: hostile-memory-estimate-bounds-rss"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/memory_estimate.sh $<TARGET_FILE:glint> ${D} ${T}/estimate)
+set_tests_properties("cli: hostile-memory-estimate-bounds-rss" PROPERTIES LABELS measures-memory)
 glint_cli_test(hostile-bench-memory 2 "glint bench: this run needs about" bench ${D}/samples8_16k.json --frames 1)
