@@ -51,5 +51,19 @@ for f in cut.exr cut.png text.png claims-20000.png fifo.png /dev/zero; do
   case "$path" in *.png) ref=$dir/good.png ;; esac
   expect 4 "^FILE ERROR: .*$(basename "$path"): $why" diff "$ref" "$path"
 done
+# The kept image fuzz findings (tests/fuzz/regressions/image: the first byte picks the
+# extension, even .exr, odd .png; the rest is the file): one line naming the file, as a
+# texture and to glint diff.
+for f in "$src"/tests/fuzz/regressions/image/*; do
+  ext=exr
+  [ $(( $(od -An -tu1 -N1 "$f") % 2 )) -eq 1 ] && ext=png
+  path=$dir/finding-$(basename "$f").$ext
+  tail -c +2 "$f" > "$path"
+  sed -e "s#\"texture\": \"circle\"#\"texture\": \"$path\"#" "$scene" > "$dir/scene.json"
+  why='(corrupt (OpenEXR|PNG)|(OpenEXR|PNG) declares|not a PNG)'
+  expect 2 "$(basename "$path"): $why" render "$dir/scene.json" -o "$dir/out.exr"
+  [ "$(wc -l <<<"$out")" -eq 1 ] || fail "texture $f: more than one line: $out"
+  expect 4 "^FILE ERROR: .*$(basename "$path"): $why" diff "$dir/good.$ext" "$path"
+done
 [ ! -e "$dir/out.exr" ] || fail "a failed render wrote its output"
 echo "bad images: one line each, exit 2 (texture) and 4 (diff)"
