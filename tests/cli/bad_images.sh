@@ -3,9 +3,16 @@
 # the file and the reason, and the documented exit code: 2 for a texture (bad input), 4
 # (FILE ERROR) for glint diff. None of them loads OpenImageIO, and none takes long or much
 # memory: the run is capped at 2 GiB of address space (the 20000x20000 PNG
-# would need 4.5 GiB as float).
+# would need 4.5 GiB as float). Not in a sanitizer build (GLINT_SANITIZE=1 from ctest):
+# ASan's shadow alone reserves terabytes of address space, so there the cap is off and only
+# the time limit holds.
 set -eu
 glint=$1 src=$2 dir=$3
+cap=2097152  # KiB
+if [ -n "${GLINT_SANITIZE:-}" ]; then
+  cap=unlimited
+  echo "bad_images.sh: sanitizer build: no address-space cap (ASan's shadow needs terabytes)"
+fi
 rm -rf "$dir"; mkdir -p "$dir"
 fail() { echo "bad_images.sh: $*" >&2; exit 1; }
 scene=$src/scenes/fig6_sphere_circle.json
@@ -28,7 +35,7 @@ PY
 expect() {
   local code=$1 regex=$2; shift 2
   set +e
-  out=$(ulimit -v 2097152; GLINT_OIIO_MODULE="$dir/no-such-module.so" timeout 10 "$glint" "$@" 2>&1); rc=$?
+  out=$(ulimit -v "$cap"; GLINT_OIIO_MODULE="$dir/no-such-module.so" timeout 10 "$glint" "$@" 2>&1); rc=$?
   set -e
   [ "$rc" -eq "$code" ] || fail "glint $*: exit $rc, wanted $code: $out"
   grep -qE -- "$regex" <<<"$out" || fail "glint $*: output does not match /$regex/: $out"
