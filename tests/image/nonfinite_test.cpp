@@ -72,7 +72,8 @@ TEST_CASE("copy_and_find_nonfinite: finite extremes pass and are copied bit for 
       std::vector<float> src(n), dst(n + 1, 9.0f);
       for (size_t i = 0; i < n; ++i) src[i] = good[i % (sizeof good / sizeof good[0])];
       CHECK_FALSE(copy_and_find_nonfinite(src.data(), dst.data(), n, isa));
-      CHECK(std::memcmp(src.data(), dst.data(), n * sizeof(float)) == 0);
+      // (memcmp of an empty vector's null data() is undefined, UBSan says; nothing to compare)
+      if (n > 0) CHECK(std::memcmp(src.data(), dst.data(), n * sizeof(float)) == 0);
       CHECK(dst[n] == 9.0f);  // nothing past the end
     }
   }
