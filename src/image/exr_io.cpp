@@ -18,7 +18,7 @@
 #include "glint/image/write_image.h"
 #include "image/image_file.h"
 
-namespace glint {
+namespace glint::image {
 
 namespace {
 
@@ -368,4 +368,4 @@ void write_exr_file(const fs::path& path, const Image& image) {
 
 }  // namespace detail
 
-}  // namespace glint
+}  // namespace glint::image
