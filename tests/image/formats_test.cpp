@@ -328,7 +328,7 @@ TEST_CASE("EXR: claims a file cannot back are refused before allocating, in boun
   const fs::path tall = scratch("piz-1x2e28.exr");
   write_bytes(tall, exr_header_claiming(1, 1 << 28, 4, std::string(64, '\0')));
   CHECK(fs::file_size(tall) == 341);
-  CHECK_THROWS_WITH_AS(glint::read_image(tall),
+  CHECK_THROWS_WITH_AS(glint::image::read_image(tall),
                        doctest::Contains("piz-1x2e28.exr: OpenEXR declares 8388608 chunks of "
                                          "pixel data (1x268435456 pixels) but the file holds only "
                                          "341 bytes"),
@@ -337,13 +337,13 @@ TEST_CASE("EXR: claims a file cannot back are refused before allocating, in boun
   // table, before the image's 1 GiB is allocated.
   const fs::path wide = scratch("dwaa-wide.exr");
   write_bytes(wide, exr_header_claiming(1 << 23, 32, 8, std::string(64, '\0')));
-  CHECK_THROWS_WITH_AS(glint::read_image(wide),
+  CHECK_THROWS_WITH_AS(glint::image::read_image(wide),
                        doctest::Contains("dwaa-wide.exr: corrupt OpenEXR: "), InputError);
   // A header whose attribute names are the file's bytes: the core's first message, printable.
   const fs::path named = scratch("bad-attribute.exr");
   write_bytes(named, std::string("\x76\x2f\x31\x01\x02\0\0\0ch\x01\n\0string\0\x13\0\0\x31", 24));
   CHECK_THROWS_WITH_AS(
-      glint::read_image(named),
+      glint::image::read_image(named),
       doctest::Contains("bad-attribute.exr: corrupt OpenEXR header: Attribute 'ch\\x01\\x0a', "
                         "type 'string': Invalid size"),
       InputError);
