@@ -30,6 +30,9 @@ if [ "${1:-}" = "--sanitize" ]; then
       "(peak RSS against glint's estimate; ASan's shadow and quarantine are not glint's memory):" >&2
     sed 's/^/  /' <<<"$skipped" >&2
   fi
+  # Not a skip: a sanitizer build has no large-page operator new, so its tests
+  # (tests/core/large_pages_test.cpp) are not compiled in.
+  echo "test.sh --sanitize: the large-page operator new and its tests are not in this build" >&2
   start=$(date +%s)
   status=0
   ctest --output-on-failure -j "$(nproc)" -LE '^measures-memory$' "$@" || status=$?
