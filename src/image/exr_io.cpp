@@ -12,6 +12,7 @@
 
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
+#include "glint/core/input_file.h"
 #include "glint/image/write_image.h"
 #include "image/image_file.h"
 
@@ -94,15 +95,24 @@ struct ExrHeader {
   std::vector<std::string> channels;  // as stored (sorted by name)
 };
 
+// The core's first message about a file: the most specific one (a bad header names the
+// attribute first, then reports the required attributes that parsing it cost). Attribute
+// names are the file's bytes, so the message is made printable (quote_for_message).
 struct CoreMessage {
-  char text[256] = "";
+  std::string text;
 };
 
 void on_core_error(exr_const_context_t ctxt, exr_result_t code, const char* msg) {
   void* user = nullptr;
   if (exr_get_user_data(ctxt, &user) != EXR_ERR_SUCCESS || !user) return;
   auto* m = static_cast<CoreMessage*>(user);
-  std::snprintf(m->text, sizeof m->text, "%s", msg ? msg : exr_get_error_code_as_string(code));
+  if (m->text.empty())
+    m->text = quote_for_message(msg ? msg : exr_get_error_code_as_string(code), 200);
+}
+
+// `message`'s text, or the name of the core's result code when the core said nothing.
+std::string core_reason(const CoreMessage& message, exr_result_t rv) {
+  return message.text.empty() ? exr_get_error_code_as_string(rv) : message.text;
 }
 
 // The largest ratio of raw to stored bytes each compression can reach (0: no bound known,
@@ -134,11 +144,10 @@ ExrHeader check_header(const fs::path& path, const detail::ImageFile& file) {
   exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
   init.error_handler_fn = on_core_error;
   init.user_data = &message;
-  init.flags = EXR_CONTEXT_FLAG_SILENT_HEADER_PARSE;
   exr_context_t ctxt = nullptr;
-  if (exr_start_read(&ctxt, path.c_str(), &init) != EXR_ERR_SUCCESS) {
+  if (const exr_result_t rv = exr_start_read(&ctxt, path.c_str(), &init); rv != EXR_ERR_SUCCESS) {
     exr_finish(&ctxt);
-    throw InputError(name, "", std::string("corrupt OpenEXR header: ") + message.text);
+    throw InputError(name, "", "corrupt OpenEXR header: " + core_reason(message, rv));
   }
   struct Finish {
     exr_context_t* c;
@@ -158,10 +167,13 @@ ExrHeader check_header(const fs::path& path, const detail::ImageFile& file) {
   exr_attr_box2i_t dw{};
   const exr_attr_chlist_t* list = nullptr;
   exr_compression_t compression = EXR_COMPRESSION_NONE;
+  int32_t chunks = 0;
   if (exr_get_data_window(ctxt, 0, &dw) != EXR_ERR_SUCCESS ||
       exr_get_channels(ctxt, 0, &list) != EXR_ERR_SUCCESS || !list ||
-      exr_get_compression(ctxt, 0, &compression) != EXR_ERR_SUCCESS)
-    throw InputError(name, "", std::string("corrupt OpenEXR header: ") + message.text);
+      exr_get_compression(ctxt, 0, &compression) != EXR_ERR_SUCCESS ||
+      exr_get_chunk_count(ctxt, 0, &chunks) != EXR_ERR_SUCCESS || chunks < 1)
+    throw InputError(name, "",
+                     "corrupt OpenEXR header: " + core_reason(message, EXR_ERR_FILE_BAD_HEADER));
   ExrHeader h;
   const int64_t w = int64_t(dw.max.x) - dw.min.x + 1, ht = int64_t(dw.max.y) - dw.min.y + 1;
   if (w < 1 || ht < 1 || list->num_channels < 1)
@@ -189,10 +201,24 @@ ExrHeader check_header(const fs::path& path, const detail::ImageFile& file) {
     exr_tile_level_mode_t level{};
     exr_tile_round_mode_t round{};
     if (exr_get_tile_descriptor(ctxt, 0, &tx, &ty, &level, &round) != EXR_ERR_SUCCESS)
-      throw InputError(name, "", std::string("corrupt OpenEXR header: ") + message.text);
+      throw InputError(name, "",
+                       "corrupt OpenEXR header: " + core_reason(message, EXR_ERR_FILE_BAD_HEADER));
     detail::check_declared_size(path, "OpenEXR tile size", tx, ty,
                                 std::uint64_t(list->num_channels), 0, file.size, 0);
   }
+  // Every chunk has its 8-byte entry in the offset table and, where that points, a header
+  // (scanline: y and size, 8 bytes; tile: 4 coordinates and size, 20) and at least one byte
+  // of data. A header claiming more chunks than that is refused before the core reads the
+  // table (it allocates it whole: 64 MiB for a 341-byte PIZ file claiming 1 x 2^28 pixels)
+  // and before the image is allocated. PIZ and DWA have no ratio bound above, so this and
+  // the 2^28-value budget are what bounds them.
+  const std::uint64_t min_chunk = storage == EXR_STORAGE_TILED ? 8 + 20 + 1 : 8 + 8 + 1;
+  if (std::uint64_t(chunks) > file.size / min_chunk)
+    throw InputError(name, "",
+                     "OpenEXR declares " + std::to_string(chunks) + " chunks of pixel data (" +
+                         std::to_string(w) + "x" + std::to_string(ht) +
+                         " pixels) but the file holds only " + std::to_string(file.size) +
+                         " bytes: truncated or corrupt");
   h.min_x = dw.min.x, h.min_y = dw.min.y;
   h.width = static_cast<int>(w), h.height = static_cast<int>(ht);
   h.tiled = storage == EXR_STORAGE_TILED;
@@ -202,7 +228,10 @@ ExrHeader check_header(const fs::path& path, const detail::ImageFile& file) {
 // A file's pixels through OpenEXR's C core, chunk by chunk (scanline blocks, or level 0's
 // tiles), straight into `img` (float, interleaved in img.channels' order): no frame buffer and
 // no copy; its unpackers are about twice as fast as the C++ library's frame-buffer copy. Half
-// to float is exact. Throws InputError with the core's message.
+// to float is exact. Every chunk's table entry and header is read and checked first (the core
+// checks offsets and sizes against the file; check_header bounded their number by the file's
+// size), and only then are the image's pixels allocated: a corrupt table costs no image-sized
+// allocation. Throws InputError with the core's message.
 void decode_pixels(const fs::path& path, const ExrHeader& h, Image& img) {
   const std::string name = path.string();
   CoreMessage message;
@@ -224,22 +253,49 @@ void decode_pixels(const fs::path& path, const ExrHeader& h, Image& img) {
   } finish{&ctxt, &decoder, &initialised};
   const auto check = [&](exr_result_t rv) {
     if (rv != EXR_ERR_SUCCESS)
-      throw InputError(name, "",
-                       std::string("corrupt OpenEXR: ") +
-                           (message.text[0] ? message.text : exr_get_error_code_as_string(rv)));
+      throw InputError(name, "", "corrupt OpenEXR: " + core_reason(message, rv));
   };
   check(exr_start_read(&ctxt, path.c_str(), &init));
+  // Each chunk with the data-window position of its top-left pixel.
+  struct PlacedChunk {
+    exr_chunk_info_t chunk;
+    int64_t x, y;
+  };
+  std::vector<PlacedChunk> chunks;
+  if (!h.tiled) {
+    int32_t lines = 0;
+    check(exr_get_scanlines_per_chunk(ctxt, 0, &lines));
+    GLINT_CHECK(lines >= 1);
+    for (int64_t y = h.min_y; y < int64_t(h.min_y) + h.height; y += lines) {
+      exr_chunk_info_t chunk{};
+      check(exr_read_scanline_chunk_info(ctxt, 0, static_cast<int>(y), &chunk));
+      chunks.push_back({chunk, 0, chunk.start_y - int64_t(h.min_y)});
+    }
+  } else {
+    // Level 0 only (the full-resolution image; mip and rip levels are not read).
+    int32_t tw = 0, th = 0;
+    check(exr_get_tile_sizes(ctxt, 0, 0, 0, &tw, &th));
+    GLINT_CHECK(tw >= 1 && th >= 1);
+    for (int64_t ty = 0; ty * th < h.height; ++ty)
+      for (int64_t tx = 0; tx * tw < h.width; ++tx) {
+        exr_chunk_info_t chunk{};
+        check(exr_read_tile_chunk_info(ctxt, 0, static_cast<int>(tx), static_cast<int>(ty), 0, 0,
+                                       &chunk));
+        chunks.push_back({chunk, tx * tw, ty * th});
+      }
+  }
+  for (const PlacedChunk& p : chunks)
+    if (p.x < 0 || p.y < 0 || p.chunk.width < 1 || p.chunk.height < 1 ||
+        p.x + p.chunk.width > h.width || p.y + p.chunk.height > h.height)
+      throw InputError(name, "", "corrupt OpenEXR: a chunk outside the data window");
   const std::size_t nc = img.channels.size();
+  img.pixels.resize(std::size_t(h.width) * h.height * nc);
   const std::size_t pixel = nc * sizeof(float), line = std::size_t(h.width) * pixel;
   char* const base = reinterpret_cast<char*>(img.pixels.data());
   std::vector<std::size_t> slot;  // per decoder channel, its index in img.channels
-  // Decodes one chunk whose top-left pixel is (x, y) of the data window.
-  const auto decode = [&](const exr_chunk_info_t& chunk, int64_t x, int64_t y) {
-    if (x < 0 || y < 0 || chunk.width < 1 || chunk.height < 1 || x + chunk.width > h.width ||
-        y + chunk.height > h.height)
-      throw InputError(name, "", "corrupt OpenEXR: a chunk outside the data window");
+  for (const PlacedChunk& p : chunks) {
     if (!initialised) {
-      check(exr_decoding_initialize(ctxt, 0, &chunk, &decoder));
+      check(exr_decoding_initialize(ctxt, 0, &p.chunk, &decoder));
       initialised = true;
       for (int c = 0; c < decoder.channel_count; ++c) {
         const std::string cname = decoder.channels[c].channel_name;
@@ -248,12 +304,12 @@ void decode_pixels(const fs::path& path, const ExrHeader& h, Image& img) {
         GLINT_CHECK(slot.back() < nc);
       }
     } else {
-      check(exr_decoding_update(ctxt, 0, &chunk, &decoder));
+      check(exr_decoding_update(ctxt, 0, &p.chunk, &decoder));
     }
     for (int c = 0; c < decoder.channel_count; ++c) {
       exr_coding_channel_info_t& ch = decoder.channels[c];
       ch.decode_to_ptr = reinterpret_cast<uint8_t*>(
-          base + std::size_t(y) * line + std::size_t(x) * pixel + slot[c] * sizeof(float));
+          base + std::size_t(p.y) * line + std::size_t(p.x) * pixel + slot[c] * sizeof(float));
       ch.user_pixel_stride = static_cast<int32_t>(pixel);
       ch.user_line_stride = static_cast<int32_t>(line);
       ch.user_data_type = EXR_PIXEL_FLOAT;
@@ -263,29 +319,7 @@ void decode_pixels(const fs::path& path, const ExrHeader& h, Image& img) {
     if (!decoder.unpack_and_convert_fn)
       check(exr_decoding_choose_default_routines(ctxt, 0, &decoder));
     check(exr_decoding_run(ctxt, 0, &decoder));
-  };
-  if (!h.tiled) {
-    int32_t lines = 0;
-    check(exr_get_scanlines_per_chunk(ctxt, 0, &lines));
-    GLINT_CHECK(lines >= 1);
-    for (int64_t y = h.min_y; y < int64_t(h.min_y) + h.height; y += lines) {
-      exr_chunk_info_t chunk{};
-      check(exr_read_scanline_chunk_info(ctxt, 0, static_cast<int>(y), &chunk));
-      decode(chunk, 0, chunk.start_y - int64_t(h.min_y));
-    }
-    return;
   }
-  // Tiled: level 0 only (the full-resolution image; mip and rip levels are not read).
-  int32_t tw = 0, th = 0;
-  check(exr_get_tile_sizes(ctxt, 0, 0, 0, &tw, &th));
-  GLINT_CHECK(tw >= 1 && th >= 1);
-  for (int64_t ty = 0; ty * th < h.height; ++ty)
-    for (int64_t tx = 0; tx * tw < h.width; ++tx) {
-      exr_chunk_info_t chunk{};
-      check(exr_read_tile_chunk_info(ctxt, 0, static_cast<int>(tx), static_cast<int>(ty), 0, 0,
-                                     &chunk));
-      decode(chunk, tx * tw, ty * th);
-    }
 }
 
 }  // namespace
@@ -302,7 +336,6 @@ ReadResult read_exr(const fs::path& path, const ImageFile& file) {
   img.width = h.width;
   img.height = h.height;
   img.channels = oiio_channel_order(h.channels);
-  img.pixels.resize(std::size_t(h.width) * h.height * img.channels.size());
   // A file with a data window off the origin is read as OpenImageIO read it: the window's
   // pixels, row 0 its top row.
   decode_pixels(path, h, img);
@@ -333,9 +366,8 @@ void write_exr_file(const fs::path& path, const Image& image) {
     } finish{&ctxt, &encoder, &initialised};
     const auto check = [&](exr_result_t rv) {
       if (rv != EXR_ERR_SUCCESS)
-        throw std::runtime_error(
-            temp.string() + ": cannot write OpenEXR: " +
-            one_line(message.text[0] ? message.text : exr_get_error_code_as_string(rv)));
+        throw std::runtime_error(temp.string() +
+                                 ": cannot write OpenEXR: " + one_line(core_reason(message, rv)));
     };
     // The temporary file is written directly; write_atomically renames it when complete.
     check(exr_start_write(&ctxt, temp.c_str(), EXR_WRITE_FILE_DIRECTLY, &init));
