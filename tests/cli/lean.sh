@@ -11,8 +11,9 @@
 #  5. `glint --help` maps only the C libraries every run needs (OpenEXR's C core, libpng, zlib,
 #     libm, libc): not libstdc++.so (the executable has the C++ runtime inside), not OpenEXR's
 #     C++ library (Iex, IlmThread, Imath). Each of those cost about a millisecond of every
-#     process's start (README "Start-up"). A sanitizer build links the shared runtimes; there
-#     only the OpenEXR part is checked.
+#     process's start (README "Start-up"). A sanitizer build links the shared runtimes, and
+#     its instrumented CGAL code keeps references to GMP and MPFR that the release build's
+#     linker drops; there only the OpenEXR part is checked.
 set -eu
 glint=$1 src=$2 dir=$3
 rm -rf "$dir"; mkdir -p "$dir"
@@ -27,7 +28,7 @@ ls "$dir"/ld.help.* >/dev/null 2>&1 || fail "no loader log for --help (LD_DEBUG 
 opened=$(grep -ho 'file=[^ ]*' "$dir"/ld.help.* | sed 's/^file=//' | sort -u)
 [ -n "$opened" ] || fail "--help: the loader's log names no object"
 if readelf -d "$glint" | grep NEEDED | grep -qE 'libasan|libubsan'; then
-  allowed='^(libOpenEXRCore-[0-9_]+\.so\.[0-9]+|libpng16\.so\.16|libz\.so\.1|libm\.so\.6|libc\.so\.6|libstdc\+\+\.so\.6|libgcc_s\.so\.1|libasan\.so\.[0-9]+|libubsan\.so\.[0-9]+)$'
+  allowed='^(libOpenEXRCore-[0-9_]+\.so\.[0-9]+|libpng16\.so\.16|libz\.so\.1|libm\.so\.6|libc\.so\.6|libstdc\+\+\.so\.6|libgcc_s\.so\.1|libasan\.so\.[0-9]+|libubsan\.so\.[0-9]+|libgmp\.so\.10|libgmpxx\.so\.4|libmpfr\.so\.6)$'
 else
   allowed='^(libOpenEXRCore-[0-9_]+\.so\.[0-9]+|libpng16\.so\.16|libz\.so\.1|libm\.so\.6|libc\.so\.6)$'
 fi
