@@ -164,7 +164,7 @@ endfunction()
 #  - scene -> mesh, curvature, highlight, raster, shading: a scene file carries those
 #    modules' own option structs (SurfaceParams, CurvatureOptions, projector settings, the
 #    pipeline's state, materials), read and validated in one place.
-glint_module(core      DEPS glm::glm Threads::Threads)
+glint_module(core      DEPS glm::glm Threads::Threads nlohmann_json::nlohmann_json)
 glint_module(mesh      DEPS glint_core CGAL::CGAL Eigen3::Eigen)
 glint_module(curvature DEPS glint_core glint_mesh Eigen3::Eigen nlohmann_json::nlohmann_json)
 # -O3 for the curvature module alone: Eigen's 3x3 eigensolver and the ball walk run 9 % faster

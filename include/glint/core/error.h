@@ -5,6 +5,7 @@
 //    It names the file and the place inside it ("scenes/knot.json: /lights/0/colour: ...",
 //    "bunny.off: face 12: vertex index 900 out of range"). The command line prints
 //    what() on one line and exits with code 2.
+//    MemoryBudgetError is one: the input asks for more memory than the run may take.
 //  - anything else (std::runtime_error and friends): glint failed; exit code 1.
 // There is no global error state: functions throw, callers decide.
 #pragma once
@@ -34,6 +35,14 @@ class InputError : public std::runtime_error {
     return s.empty() ? message : s + ": " + message;
   }
   std::string file_, place_;
+};
+
+// A run that would need more memory than its budget (`--max-memory`, or the default that
+// src/cli/memory_budget.h derives from the machine): refused before the memory is taken, on
+// one line naming what is too big. An InputError, so the command line exits 2.
+class MemoryBudgetError : public InputError {
+ public:
+  using InputError::InputError;
 };
 
 // An internal invariant that must hold whatever the input (pbrt's CHECK): always on.
