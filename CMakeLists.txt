@@ -51,6 +51,13 @@ if(TARGET OpenImageIO::OpenImageIO)
   endforeach()
 endif()
 find_package(nlohmann_json 3 REQUIRED)
+# SHA-256 for the run identity of report parts (golden/run_identity.h): libmd (BSD licence,
+# Debian's libmd-dev), linked statically, so that no run maps one more shared library.
+find_library(GLINT_LIBMD_STATIC NAMES libmd.a REQUIRED)
+find_path(GLINT_LIBMD_INCLUDE sha2.h REQUIRED)
+add_library(libmd::libmd STATIC IMPORTED)
+set_target_properties(libmd::libmd PROPERTIES IMPORTED_LOCATION ${GLINT_LIBMD_STATIC}
+                                              INTERFACE_INCLUDE_DIRECTORIES ${GLINT_LIBMD_INCLUDE})
 find_package(doctest REQUIRED)
 include(doctest)
 
@@ -199,7 +206,7 @@ glint_module(render    DEPS glint_core glint_mesh glint_curvature glint_highligh
                             glint_shading glint_image glint_scene)
 glint_module(diff      DEPS glint_core glint_image)
 glint_module(golden    DEPS glint_core glint_curvature glint_highlight glint_image glint_scene
-                            glint_render glint_diff nlohmann_json::nlohmann_json)
+                            glint_render glint_diff nlohmann_json::nlohmann_json libmd::libmd)
 # Test programs that make and inspect image files with OpenEXR and libpng directly
 # (tests/support/image_files.h), independently of the image module they test.
 foreach(t test_image test_diff)

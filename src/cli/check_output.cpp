@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "glint/core/atomic_file.h"
+#include "glint/core/input_file.h"
 #include "glint/golden/junit.h"
 
 extern char** environ;
@@ -19,7 +20,7 @@ namespace glint::cli {
 std::vector<golden::GoldenScene> select_scenes(const Args& args,
                                                std::vector<golden::GoldenScene> scenes,
                                                const std::string& command, const std::string& where,
-                                               int* selected) {
+                                               std::vector<std::string>* selection) {
   if (args.has("--only")) {
     std::set<std::string> wanted;
     for (const auto& value : args.all("--only")) {
@@ -35,7 +36,8 @@ std::vector<golden::GoldenScene> select_scenes(const Args& args,
       throw UsageError(command + ": --only: no scene named '" + *wanted.begin() + "' in " + where);
     scenes = kept;
   }
-  *selected = int(scenes.size());
+  selection->clear();
+  for (const auto& s : scenes) selection->push_back(s.name);
   if (auto shard = args.get("--shard")) {
     try {
       scenes = golden::select_shard(scenes, golden::parse_shard(*shard));
@@ -45,10 +47,27 @@ std::vector<golden::GoldenScene> select_scenes(const Args& args,
     // A check that checks nothing must not pass.
     if (scenes.empty())
       throw UsageError(command + ": --shard " + *shard + " selects no scene (of " +
-                       std::to_string(*selected) + "): a check that checks nothing must not pass");
+                       std::to_string(selection->size()) +
+                       "): a check that checks nothing must not pass");
   }
   if (scenes.empty()) throw UsageError(command + ": no scene selected in " + where);
   return scenes;
+}
+
+golden::RunIdentity run_identity(const std::filesystem::path& golden,
+                                 const std::filesystem::path& manifest,
+                                 const std::string& candidate,
+                                 const std::vector<std::string>& selection) {
+  golden::RunIdentity id;
+  id.commit = checkout_commit(golden.string());
+  id.golden_digest = golden::sha256_of_tree(golden);
+  std::error_code ec;
+  id.manifest_digest = std::filesystem::exists(std::filesystem::symlink_status(manifest, ec))
+                           ? golden::sha256_of_file(manifest)
+                           : "none";
+  id.candidate = candidate;
+  id.selection = selection;
+  return id;
 }
 
 std::string command_line(const CommandSpec& spec, const Args& args) {
@@ -101,7 +120,9 @@ std::string checkout_commit(const std::string& path) {
 void print_scene(const golden::SceneCheck& c) {
   std::ostringstream s;
   s.precision(4);
-  s << golden::status_name(c.status) << " " << c.name;
+  // Names and messages as printable text: a scene file's name may hold a newline, an escape
+  // sequence or bytes that are not UTF-8 (core/input_file.h).
+  s << golden::status_name(c.status) << " " << printable_text(c.name);
   const bool timed = c.prepare_ms + c.frame_ms > 0;
   const bool figures = c.image.verdict != diff::DiffResult::Verdict::kFileError &&
                        c.image.verdict != diff::DiffResult::Verdict::kMismatch;
@@ -116,7 +137,7 @@ void print_scene(const golden::SceneCheck& c) {
     }
     s << ")";
   }
-  std::cout << s.str() << (c.message.empty() ? "" : ": " + c.message) << "\n";
+  std::cout << s.str() << (c.message.empty() ? "" : ": " + printable_text(c.message, true)) << "\n";
 }
 
 int finish_check(const Args& args, std::vector<golden::SceneCheck> checks,
@@ -132,9 +153,11 @@ int finish_check(const Args& args, std::vector<golden::SceneCheck> checks,
     std::cout << "warned: " << warned << " scene(s) passed with differences over warn:\n";
     for (const auto& c : checks) {
       if (c.status != golden::SceneCheck::Status::kWarn) continue;
-      std::cout << "  WARN " << c.name << ": " << c.message << "\n";
+      std::cout << "  WARN " << printable_text(c.name) << ": " << printable_text(c.message, true)
+                << "\n";
       std::istringstream figures(golden::scene_figures(c));
-      for (std::string line; std::getline(figures, line);) std::cout << "    " << line << "\n";
+      for (std::string line; std::getline(figures, line);)
+        std::cout << "    " << printable_text(line, true) << "\n";
     }
   }
   std::cout << (failed ? "FAILED: " : "ok: ") << checks.size() - size_t(failed) << " of "
@@ -144,18 +167,22 @@ int finish_check(const Args& args, std::vector<golden::SceneCheck> checks,
                                       std::to_string(context.shard.count) + ")"
                                 : "")
             << "\n";
-  if (auto junit = args.get("--junit")) {
-    write_text_atomically(*junit, golden::junit_xml(context.tool, junit_classname, checks));
-    std::cout << "junit: " << *junit << "\n";
-  }
-  if (auto report = args.get("--report")) {
-    golden::write_golden_report(*report, std::move(checks), context);
+  // Every output of the check in one transaction, the JUnit verdict staged last.
+  OutputTransaction outputs;
+  const auto report = args.get("--report");
+  const auto junit = args.get("--junit");
+  const std::string junit_text =
+      junit ? golden::junit_xml(context.tool, junit_classname, checks) : "";
+  if (report) golden::stage_golden_report(outputs, *report, std::move(checks), context);
+  if (junit) outputs.stage_text(*junit, junit_text);
+  outputs.commit();
+  if (report)
     std::cout << "report: " << *report << "/index"
               << (context.sharded ? "-" + std::to_string(context.shard.index) + "-of-" +
                                         std::to_string(context.shard.count)
                                   : "")
               << ".html\n";
-  }
+  if (junit) std::cout << "junit: " << *junit << "\n";
   return failed ? 1 : 0;
 }
 

@@ -4,21 +4,30 @@
 // failed, was missing or could not be checked).
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "cli/args.h"
 #include "glint/golden/golden_check.h"
 #include "glint/golden/golden_report.h"
+#include "glint/golden/run_identity.h"
 
 namespace glint::cli {
 
 // --only NAME (repeatable or comma-separated; an unknown name is a usage error naming
-// `where`) then --shard K/N. *selected: how many --only left before sharding.
+// `where`) then --shard K/N. *selection: the names --only left before sharding, in order.
 std::vector<golden::GoldenScene> select_scenes(const Args& args,
                                                std::vector<golden::GoldenScene> scenes,
                                                const std::string& command, const std::string& where,
-                                               int* selected);
+                                               std::vector<std::string>* selection);
+
+// The run identity of a check (golden/run_identity.h), for --report: the golden folder's
+// commit and digest, the manifest's digest ("none" when absent), what was judged.
+golden::RunIdentity run_identity(const std::filesystem::path& golden,
+                                 const std::filesystem::path& manifest,
+                                 const std::string& candidate,
+                                 const std::vector<std::string>& selection);
 
 // The command line as parsed, options in the spec's order ("glint port check --candidate
 // out ..."), for reports.
@@ -30,8 +39,10 @@ std::string checkout_commit(const std::string& path);
 // One line on stdout for a scene.
 void print_scene(const golden::SceneCheck& check);
 
-// After the scene lines: every WARN scene with its figures, the summary line, then --junit
-// and --report when given. Returns the exit code.
+// After the scene lines: every WARN scene with its figures, the summary line, then --report
+// and --junit when given, committed together (core/atomic_file.h) with the JUnit file, the
+// verdict a CI system reads, last: a run that cannot write its report writes no verdict.
+// Returns the exit code.
 int finish_check(const Args& args, std::vector<golden::SceneCheck> checks,
                  const golden::ReportContext& context, const std::string& junit_classname);
 

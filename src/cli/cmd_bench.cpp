@@ -55,7 +55,7 @@ int run(const Args& args) {
       estimate_render_memory(request.width > 0 ? request.width : scene.image.width,
                              request.height > 0 ? request.height : scene.image.height,
                              scene.image.samples, {}, pool.size()),  // bench draws no AOV
-      memory_budget(args, "bench"), args.has("--max-memory"));
+      memory_budget(args, "bench"));
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);
 
   render::FrameRenderer renderer(scene, prepared, pool);

@@ -17,14 +17,15 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/memory_budget.h"
 #include "glint/core/error.h"
+#include "glint/core/json_file.h"
 #include "glint/diff/diff_images.h"
 #include "glint/diff/diff_report.h"
 #include "glint/golden/json_compare.h"
@@ -60,6 +61,8 @@ const CommandSpec kSpec{
         {"--decode", "srgb", "decode an 8-bit sRGB PNG's R, G, B to linear before comparing"},
         {"--abs", "A", "JSON: absolute tolerance of floats (default 0: exact)"},
         {"--rel", "R", "JSON: relative tolerance of floats, to max(|a|, |b|) (default 0)"},
+        {"--max-memory", "BYTES",
+         "refuse inputs needing more (512M, 8G; default 3/4 of the machine's memory)"},
     }};
 
 double parse_number(const Args& args, const std::string& name, double fallback) {
@@ -102,19 +105,23 @@ int run_json(const Args& args) {
   t.number.abs = parse_number(args, "--abs", 0);
   t.number.rel = parse_number(args, "--rel", 0);
   const auto& files = args.positional();
+  // Both documents are held at once: the second may take what the first left of the budget.
+  const MemoryBudget budget = memory_budget(args, "diff");
+  std::uint64_t held = 0;
   nlohmann::json doc[2];
   for (int i = 0; i < 2; ++i) {
-    std::ifstream in(files[size_t(i)]);
-    if (!in) {
-      std::cout << "FILE ERROR: " << files[size_t(i)] << ": cannot open\n";
-      return 4;
-    }
     try {
-      doc[i] = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
-      std::cout << "FILE ERROR: " << files[size_t(i)] << ": not valid JSON: " << e.what() << "\n";
+      JsonLimits limits;
+      limits.max_bytes = kStageJsonBytes;
+      doc[i] = read_json_file(files[size_t(i)], json_limits(limits, budget, held));
+    } catch (const MemoryBudgetError&) {
+      throw;  // a run over its budget is exit 2, like every command's
+    } catch (const InputError& e) {
+      // Missing, not a regular file, not JSON, or over a limit: a file error (exit 4).
+      std::cout << "FILE ERROR: " << e.what() << "\n";
       return 4;
     }
+    held += json_memory_estimate(doc[i]);
   }
   const golden::JsonDiff d = golden::compare_json(doc[0], doc[1], t);
   const int code = d.equal ? 0 : 1;

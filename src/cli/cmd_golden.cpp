@@ -20,6 +20,7 @@
 #include "cli/commands.h"
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
+#include "glint/core/input_file.h"
 #include "glint/golden/golden_check.h"
 #include "glint/golden/golden_report.h"
 
@@ -55,12 +56,19 @@ std::vector<std::filesystem::path> stale_temporaries(const std::filesystem::path
   return found;
 }
 
-int check(const Args& args, const std::vector<golden::GoldenScene>& scenes, int selected,
-          ThreadPool& pool) {
+int check(const Args& args, const std::vector<golden::GoldenScene>& scenes,
+          const std::vector<std::string>& selection, ThreadPool& pool) {
   if (args.has("--failing")) throw UsageError("glint golden check: --failing is for update");
   const std::filesystem::path golden = args.get_or("--golden", "golden");
+  // A check against goldens that are not there is a mistake of the command line, not a
+  // run of MISSING scenes under default tolerances (port check says the same).
+  if (!std::filesystem::is_directory(golden))
+    throw InputError(golden.string(), "", "no such golden folder");
+  if (!std::filesystem::exists(golden / "manifest.json"))
+    throw InputError((golden / "manifest.json").string(), "",
+                     "no such manifest (a golden folder holds its tolerances there)");
   for (const auto& t : stale_temporaries(golden))
-    std::cout << "stale temporary " << t.string()
+    std::cout << "stale temporary " << printable_text(t.string())
               << " (left by a killed run; glint golden update removes it)\n";
   const golden::GoldenManifest manifest = golden::load_manifest(golden / "manifest.json");
   std::vector<golden::SceneCheck> checks;
@@ -77,7 +85,10 @@ int check(const Args& args, const std::vector<golden::GoldenScene>& scenes, int 
   context.golden = golden.string();
   if (auto shard = args.get("--shard"))
     context.shard = golden::parse_shard(*shard), context.sharded = true;
-  context.selected = selected;
+  context.selected = int(selection.size());
+  if (args.has("--report"))
+    context.run = run_identity(golden, golden / "manifest.json", args.get_or("--scenes", "scenes"),
+                               selection);
   return finish_check(args, std::move(checks), context, "glint.golden");
 }
 
@@ -91,8 +102,8 @@ int update(const Args& args, const std::vector<golden::GoldenScene>& scenes, Thr
   for (const auto& t : stale_temporaries(golden)) {
     std::error_code ec;
     std::filesystem::remove(t, ec);
-    std::cout << (ec ? "cannot remove stale temporary " : "removed stale temporary ") << t.string()
-              << (ec ? ": " + ec.message() : "") << "\n";
+    std::cout << (ec ? "cannot remove stale temporary " : "removed stale temporary ")
+              << printable_text(t.string()) << (ec ? ": " + ec.message() : "") << "\n";
   }
   for (const auto& scene : scenes) {
     if (args.has("--failing")) {
@@ -101,7 +112,7 @@ int update(const Args& args, const std::vector<golden::GoldenScene>& scenes, Thr
           c.status != golden::SceneCheck::Status::kMissing) {
         if (c.status == golden::SceneCheck::Status::kError)
           throw std::runtime_error(scene.name + ": " + c.message);
-        std::cout << "within tolerance, kept: " << scene.name << " ("
+        std::cout << "within tolerance, kept: " << printable_text(scene.name) << " ("
                   << golden::status_name(c.status) << ")\n";
         ++skipped;
         continue;
@@ -111,16 +122,18 @@ int update(const Args& args, const std::vector<golden::GoldenScene>& scenes, Thr
     for (const auto& f : u.files) {
       switch (f.kind) {
         case golden::FileChange::Kind::kUnchanged:
-          std::cout << "unchanged " << f.file << "\n";
+          std::cout << "unchanged " << printable_text(f.file) << "\n";
           break;
         case golden::FileChange::Kind::kCreated:
-          std::cout << "created   " << f.file << "\n", ++written;
+          std::cout << "created   " << printable_text(f.file) << "\n", ++written;
           break;
         case golden::FileChange::Kind::kChanged:
-          std::cout << "changed   " << f.file << ": " << f.how_much << "\n", ++written;
+          std::cout << "changed   " << printable_text(f.file) << ": " << f.how_much << "\n",
+              ++written;
           break;
         case golden::FileChange::Kind::kRemoved:
-          std::cout << "removed   " << f.file << ": " << f.how_much << "\n", ++written;
+          std::cout << "removed   " << printable_text(f.file) << ": " << f.how_much << "\n",
+              ++written;
           break;
       }
     }
@@ -136,11 +149,11 @@ int run(const Args& args) {
   if (action != "check" && action != "update")
     throw UsageError("glint golden: expected 'check' or 'update', got '" + action + "'");
   const std::string scenes_dir = args.get_or("--scenes", "scenes");
-  int selected = 0;
+  std::vector<std::string> selection;
   const std::vector<golden::GoldenScene> scenes =
-      select_scenes(args, golden::list_scenes(scenes_dir), "glint golden", scenes_dir, &selected);
+      select_scenes(args, golden::list_scenes(scenes_dir), "glint golden", scenes_dir, &selection);
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
-  return action == "check" ? check(args, scenes, selected, pool) : update(args, scenes, pool);
+  return action == "check" ? check(args, scenes, selection, pool) : update(args, scenes, pool);
 }
 
 }  // namespace

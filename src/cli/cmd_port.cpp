@@ -48,9 +48,9 @@ int run(const Args& args) {
   if (!std::filesystem::exists(manifest_path))
     throw InputError(manifest_path.string(), "", "no such manifest");
   const golden::GoldenManifest manifest = golden::load_manifest(manifest_path);
-  int selected = 0;
+  std::vector<std::string> selection;
   const std::vector<golden::GoldenScene> scenes = select_scenes(
-      args, golden::list_golden_scenes(golden), "glint port check", golden.string(), &selected);
+      args, golden::list_golden_scenes(golden), "glint port check", golden.string(), &selection);
 
   std::vector<golden::SceneCheck> checks;
   for (const auto& scene : scenes) {
@@ -67,8 +67,10 @@ int run(const Args& args) {
   context.candidate = *candidate;
   if (auto shard = args.get("--shard"))
     context.shard = golden::parse_shard(*shard), context.sharded = true;
-  context.selected = selected;
+  context.selected = int(selection.size());
   context.bless_hint = false;  // a port's output is never blessed
+  if (args.has("--report"))
+    context.run = run_identity(golden, manifest_path, *candidate, selection);
   return finish_check(args, std::move(checks), context, "glint.port");
 }
 

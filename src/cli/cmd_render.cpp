@@ -282,13 +282,12 @@ int run(const Args& args) {
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
   // Refuse what would not fit before allocating any of it.
   {
-    const std::uint64_t budget = memory_budget(args, "render");
+    const MemoryBudget budget = memory_budget(args, "render");
     const int width = request.width > 0 ? request.width : scene.image.width;
     const int height = request.height > 0 ? request.height : scene.image.height;
     require_within_budget(
         "render",
-        estimate_render_memory(width, height, scene.image.samples, aov_names, pool.size()), budget,
-        args.has("--max-memory"));
+        estimate_render_memory(width, height, scene.image.samples, aov_names, pool.size()), budget);
   }
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);
   if (!prepared.load_report.warning.empty())

@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "glint/core/error.h"
+#include "glint/core/input_file.h"
 
 namespace {
 
@@ -16,6 +17,10 @@ const Command* const kCommands[] = {
     &glint::cli::kDiffCommand,   &glint::cli::kGoldenCommand, &glint::cli::kCoherenceCommand,
     &glint::cli::kPortCommand,   &glint::cli::kReportCommand,
 };
+
+// An error as one line of printable text: a file name may hold a newline, an escape sequence
+// or bytes that are not UTF-8 (core/input_file.h).
+std::string shown(const char* message) { return glint::printable_text(message, true); }
 
 void print_usage(std::ostream& out) {
   out << "usage: glint COMMAND [options]   (glint COMMAND --help for its options)\n\n"
@@ -50,13 +55,13 @@ int main(int argc, char** argv) {
       }
       return c->run(args);
     } catch (const glint::cli::UsageError& e) {
-      std::cerr << e.what() << "\n";
+      std::cerr << shown(e.what()) << "\n";
       return 2;
     } catch (const glint::InputError& e) {
-      std::cerr << "glint " << name << ": " << e.what() << "\n";
+      std::cerr << "glint " << name << ": " << shown(e.what()) << "\n";
       return 2;
     } catch (const std::exception& e) {
-      std::cerr << "glint " << name << ": error: " << e.what() << "\n";
+      std::cerr << "glint " << name << ": error: " << shown(e.what()) << "\n";
       return 1;
     }
   }

@@ -1,11 +1,6 @@
 #include "cli/memory_budget.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <charconv>
-#include <cstdio>
-#include <fstream>
 
 #include "cli/args.h"
 
@@ -39,87 +34,31 @@ RenderMemory estimate_render_memory(int width, int height, int samples,
   return m;
 }
 
-std::uint64_t default_memory_budget() {
-  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-  std::uint64_t total =
-      pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page) : std::uint64_t(4) << 30;
-  std::ifstream cgroup("/sys/fs/cgroup/memory.max");
-  std::string limit;
-  if (cgroup >> limit && limit != "max") {
-    std::uint64_t v = 0;
-    auto [p, ec] = std::from_chars(limit.data(), limit.data() + limit.size(), v);
-    if (ec == std::errc() && v > 0) total = std::min(total, v);
-  }
-  return total / 4 * 3;
-}
-
-std::optional<std::uint64_t> parse_memory_size(const std::string& text) {
-  std::uint64_t v = 0;
-  const char* end = text.data() + text.size();
-  auto [p, ec] = std::from_chars(text.data(), end, v);
-  if (ec != std::errc() || p == text.data()) return std::nullopt;
-  int shift = 0;
-  if (p != end) {
-    const char unit = *p++;
-    if (p != end && (*p == 'i' || *p == 'B')) ++p;  // "Mi", "MB", "MiB" read as M
-    if (p != end && *p == 'B') ++p;
-    if (p != end) return std::nullopt;
-    switch (unit) {
-      case 'K':
-      case 'k':
-        shift = 10;
-        break;
-      case 'M':
-      case 'm':
-        shift = 20;
-        break;
-      case 'G':
-      case 'g':
-        shift = 30;
-        break;
-      case 'T':
-      case 't':
-        shift = 40;
-        break;
-      default:
-        return std::nullopt;
-    }
-  }
-  if (v > (UINT64_MAX >> shift)) return std::nullopt;
-  return v << shift;
-}
-
-std::uint64_t memory_budget(const Args& args, const std::string& command) {
+MemoryBudget memory_budget(const Args& args, const std::string& command) {
   const auto text = args.get("--max-memory");
   if (!text) return default_memory_budget();
   const auto v = parse_memory_size(*text);
   if (!v || *v == 0)
     throw UsageError("glint " + command +
                      ": --max-memory: expected a size such as 512M or 8G, got '" + *text + "'");
-  return *v;
+  return {*v, "--max-memory"};
 }
 
-std::string format_bytes(std::uint64_t bytes) {
-  char buf[32];
-  const double b = double(bytes);
-  if (bytes >= (std::uint64_t(1) << 30))
-    std::snprintf(buf, sizeof buf, "%.1f GiB", b / double(1 << 30));
-  else if (bytes >= (1u << 20))
-    std::snprintf(buf, sizeof buf, "%.1f MiB", b / double(1 << 20));
-  else
-    std::snprintf(buf, sizeof buf, "%.0f KiB", b / 1024.0);
-  return buf;
+JsonLimits json_limits(JsonLimits limits, const MemoryBudget& budget, std::uint64_t held) {
+  limits.max_memory = budget.bytes - std::min(budget.bytes, held);
+  limits.memory_source = "the memory budget of " + format_bytes(budget.bytes) + " (" +
+                         budget.source + ")" + (held ? " less what the run holds" : "");
+  return limits;
 }
 
 void require_within_budget(const std::string& command, const RenderMemory& need,
-                           std::uint64_t budget, bool budget_given) {
-  if (need.total() <= budget) return;
+                           const MemoryBudget& budget) {
+  if (need.total() <= budget.bytes) return;
   throw UsageError("glint " + command + ": this run needs about " + format_bytes(need.total()) +
                    " (" + std::to_string(need.total()) + " bytes; image " +
                    format_bytes(need.image) + ", threads " + format_bytes(need.threads) +
-                   "), over the memory budget of " + format_bytes(budget) +
-                   (budget_given ? " (--max-memory)"
-                                 : " (3/4 of this machine's memory; raise it with --max-memory)"));
+                   "), over the memory budget of " + format_bytes(budget.bytes) + " (" +
+                   budget.source + ")");
 }
 
 }  // namespace glint::cli

@@ -17,6 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "glint/core/json_file.h"
+#include "glint/core/memory_budget.h"
+
 namespace glint::cli {
 
 struct RenderMemory {
@@ -31,23 +34,16 @@ struct RenderMemory {
 RenderMemory estimate_render_memory(int width, int height, int samples,
                                     const std::vector<std::string>& aovs, int threads);
 
-// 3/4 of the machine's physical memory (sysconf: _SC_PHYS_PAGES x _SC_PAGE_SIZE), or of the
-// cgroup's limit (/sys/fs/cgroup/memory.max) when that is lower.
-std::uint64_t default_memory_budget();
-
-// "512M", "8G", "1048576" (bytes; K, M, G, T are powers of 1024); nothing when unreadable.
-std::optional<std::uint64_t> parse_memory_size(const std::string& text);
-
 class Args;
-// The budget from --max-memory when given (UsageError when unreadable or 0), else
-// default_memory_budget().
-std::uint64_t memory_budget(const Args& args, const std::string& command);
+// The budget from --max-memory when given (UsageError when unreadable or 0; source
+// "--max-memory"), else core's default_memory_budget() (core/memory_budget.h).
+MemoryBudget memory_budget(const Args& args, const std::string& command);
 
-// "1.5 GiB"
-std::string format_bytes(std::uint64_t bytes);
+// limits with max_memory set to what `budget` leaves after `held` bytes.
+JsonLimits json_limits(JsonLimits limits, const MemoryBudget& budget, std::uint64_t held = 0);
 
 // Throws UsageError (exit 2, one line naming the command) when `need` exceeds `budget`.
 void require_within_budget(const std::string& command, const RenderMemory& need,
-                           std::uint64_t budget, bool budget_given);
+                           const MemoryBudget& budget);
 
 }  // namespace glint::cli

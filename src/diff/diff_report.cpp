@@ -127,7 +127,9 @@ std::string to_json(const DiffResult& r, const DiffThresholds& t) {
                         {"y", r.first_nonfinite_y},
                         {"channel", r.first_nonfinite_channel}}}};
   }
-  return j.dump(2) + "\n";
+  // A channel name comes from the file and need not be UTF-8: such bytes become U+FFFD rather
+  // than a type_error that ends the run.
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 image::Image diff_heat_map(const DiffResult& r, double scale) {

@@ -10,6 +10,7 @@
 
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
+#include "glint/core/json_file.h"
 #include "glint/core/stopwatch.h"
 #include "glint/curvature/curvature_report.h"
 #include "glint/highlight/projector_set.h"
@@ -32,14 +33,11 @@ std::string figure(double v) {
   return s.str();
 }
 
-json read_json_file(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string(), "", "cannot open");
-  try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path.string(), "", std::string("not valid JSON: ") + e.what());
-  }
+// A golden's per-stage document, under the limits of every JSON input (core/json_file.h).
+json read_golden_document(const fs::path& path) {
+  JsonLimits limits;
+  limits.max_bytes = kStageJsonBytes;
+  return read_json_file(path, limits);
 }
 
 // The documents present in a golden scene folder: every *.json in it.
@@ -302,7 +300,7 @@ void judge_outputs(SceneCheck& c, const fs::path& golden_dir, const CandidateOut
       else
         problems.push_back(name + ": in the golden, but the renderer no longer provides it");
     } else {
-      const json golden_doc = read_json_file(folder / name);
+      const json golden_doc = read_golden_document(folder / name);
       d.diff = compare_json(golden_doc, it->second, c.tolerances.json);
       d.status = d.diff.equal ? DocumentCheck::Status::kPass : DocumentCheck::Status::kFail;
       if (name == "projectors.json")
@@ -430,7 +428,7 @@ SceneUpdate update_scene(const GoldenScene& scene, const fs::path& golden_dir, T
     } else {
       json old;
       try {
-        old = read_json_file(path);
+        old = read_golden_document(path);
       } catch (const InputError&) {
         old = nullptr;
       }

@@ -10,9 +10,12 @@
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
 #include "glint/core/format_number.h"
+#include "glint/core/input_file.h"
+#include "glint/core/json_file.h"
 #include "glint/diff/clusters.h"
 #include "glint/diff/diff_report.h"
 #include "glint/golden/junit.h"
+#include "glint/golden/report_part.h"
 #include "glint/image/heat_map.h"
 #include "glint/image/write_image.h"
 
@@ -30,7 +33,13 @@ int severity(const std::string& s) {
   return 4;
 }
 
-std::string escape(const std::string& text) {
+// Every value a page shows is escaped for where it stands: text and attribute values through
+// html() (printable UTF-8, core/input_file.h, then the five entities: nothing in a value can
+// open a tag, end an attribute or start a script), links through url() (a relative path with
+// every byte outside [A-Za-z0-9._~/-] percent-encoded: no scheme such as "javascript:", no
+// "//host"), element ids made from the scene's index, never from its name.
+std::string html(const std::string& raw) {
+  const std::string text = printable_text(raw, true);
   std::string out;
   for (char ch : text) {
     switch (ch) {
@@ -46,6 +55,9 @@ std::string escape(const std::string& text) {
       case '"':
         out += "&quot;";
         break;
+      case '\'':
+        out += "&#39;";
+        break;
       default:
         out += ch;
     }
@@ -53,11 +65,39 @@ std::string escape(const std::string& text) {
   return out;
 }
 
+// printable_text line by line: the newlines of a multi-line text (the figures) kept.
+std::string printable_lines(const std::string& text) {
+  std::string out;
+  std::size_t start = 0;
+  for (std::size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1)
+    out += printable_text(text.substr(start, nl - start), true) + "\n";
+  return out + printable_text(text.substr(start), true);
+}
+
+std::string url(const std::string& relative_path) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  for (const char ch : relative_path) {
+    const auto c = static_cast<unsigned char>(ch);
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                       c == '-' || c == '.' || c == '_' || c == '~' || c == '/';
+    if (plain) {
+      out += ch;
+    } else {
+      out += '%';
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  // A path is relative to the page; "/x" or "//host/x" would leave the report.
+  return !out.empty() && out[0] == '/' ? "." + out : out;
+}
+
 std::string num(double v, int precision = 4) { return format_number(v, precision); }
 
 std::string num(const json& j, int precision = 4) {
   if (j.is_number()) return num(j.get<double>(), precision);
-  if (j.is_string()) return j.get<std::string>();
+  if (j.is_string()) return j.get<std::string>();  // "inf"; html() escapes it where shown
   return "-";
 }
 
@@ -157,11 +197,10 @@ std::string render_html(const json& report, const std::vector<std::string>& prob
   const int total = summary["scenes"].get<int>(), bad = summary["failed"].get<int>();
   const bool partial = report.value("sharded", false) && !report.value("merged", false);
   const bool incomplete = !problems.empty();
-  std::ostringstream html, overview, body;
+  std::ostringstream page, overview, body;
   const std::string tool = report.value("tool", "glint golden check");
-  html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << escape(tool)
-       << "</title>\n<style>" << kStyle << "</style></head><body>\n<h1>" << escape(tool)
-       << "</h1>\n";
+  page << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << html(tool)
+       << "</title>\n<style>" << kStyle << "</style></head><body>\n<h1>" << html(tool) << "</h1>\n";
   std::string verdict;
   if (incomplete)
     verdict = "INCOMPLETE: " + std::to_string(bad) + " of " + std::to_string(total) +
@@ -174,44 +213,46 @@ std::string render_html(const json& report, const std::vector<std::string>& prob
     verdict = "shard " + std::to_string(report["shard"]["index"].get<int>()) + " of " +
               std::to_string(report["shard"]["count"].get<int>()) + " only: " + verdict +
               " (join the shards with `glint report merge`)";
-  html << "<div class=\"summary "
+  page << "<div class=\"summary "
        << (bad || incomplete ? "bad"
            : partial         ? "part"
                              : "ok")
-       << "\"><b>" << escape(verdict) << "</b> &mdash; ";
+       << "\"><b>" << html(verdict) << "</b> &mdash; ";
   bool first = true;
   for (auto it = summary.begin(); it != summary.end(); ++it) {
     if (it.key() == "scenes" || it.key() == "failed" || it.key() == "total_ms") continue;
-    html << (first ? "" : ", ") << it.value().get<int>() << " " << escape(it.key());
+    page << (first ? "" : ", ") << it.value().get<int>() << " " << html(it.key());
     first = false;
   }
-  html << "; total render time " << num(summary["total_ms"]) << " ms. Figures: report"
+  page << "; total render time " << num(summary["total_ms"]) << " ms. Figures: report"
        << part_suffix(report) << ".json.</div>\n";
-  for (const auto& p : problems) html << "<div class=\"message\">" << escape(p) << "</div>\n";
-  html << "<div class=\"meta\">command: " << escape(report.value("command", ""))
-       << "<br>commit: " << escape(report.value("commit", "unknown"))
-       << "<br>manifest: " << escape(report.value("manifest", ""))
-       << "<br>golden: " << escape(report.value("golden", ""));
+  for (const auto& p : problems) page << "<div class=\"message\">" << html(p) << "</div>\n";
+  page << "<div class=\"meta\">command: " << html(report.value("command", ""))
+       << "<br>commit: " << html(report.value("commit", "unknown"))
+       << "<br>manifest: " << html(report.value("manifest", ""))
+       << "<br>golden: " << html(report.value("golden", ""));
   if (!report.value("candidate", "").empty())
-    html << "<br>candidate: " << escape(report.value("candidate", ""));
-  html << "<br>shard: "
+    page << "<br>candidate: " << html(report.value("candidate", ""));
+  page << "<br>shard: "
        << (report.value("merged", false)
                ? "merged from " + std::to_string(report.value("parts", 0)) + " part(s)"
                : std::to_string(report["shard"]["index"].get<int>()) + "/" +
                      std::to_string(report["shard"]["count"].get<int>()))
        << "<br>heat maps: log10 of the per-pixel max-channel error, "
-       << "<span class=\"colourbar\"><img src=\"" << escape(report.value("colour_bar", ""))
+       << "<span class=\"colourbar\"><img src=\"" << url(report.value("colour_bar", ""))
        << "\" alt=\"colour bar\"></span> 1e-7 (black) .. 1 (top), the same scale for every "
        << "scene; the largest failing cluster boxed in cyan</div>\n";
 
   overview << "<table class=\"overview\"><tr><th>scene</th><th>status</th><th>render ms</th>"
            << "<th>max error</th><th>mean error</th><th>pixels over fail</th>"
            << "<th>largest cluster</th></tr>\n";
+  int index = 0;
   for (const auto& s : report["scenes"]) {
-    const std::string name = s["name"], st = s["status"];
+    const std::string name = s["name"], st = html(s["status"]);
+    const std::string anchor = "scene-" + std::to_string(index++);
     const json& im = s["image"];
     const bool fig = im.is_object() && im.contains("max_error");
-    overview << "<tr><td><a href=\"#" << escape(name) << "\">" << escape(name)
+    overview << "<tr><td><a href=\"#" << anchor << "\">" << html(name)
              << "</a></td><td><span class=\"badge " << st << "\">" << st << "</span></td><td>"
              << num(s["prepare_ms"].get<double>() + s["frame_ms"].get<double>()) << "</td><td>"
              << (fig ? num(im["max_error"], 6) : "-") << "</td><td>"
@@ -224,41 +265,38 @@ std::string render_html(const json& report, const std::vector<std::string>& prob
              << "</td></tr>\n";
 
     const json& files = s["files"];
-    body << "<section class=\"scene " << st << "\" id=\"" << escape(name)
-         << "\">\n<h2><span class=\"badge " << st << "\">" << st << "</span>" << escape(name)
+    body << "<section class=\"scene " << st << "\" id=\"" << anchor
+         << "\">\n<h2><span class=\"badge " << st << "\">" << st << "</span>" << html(name)
          << "</h2>\n";
     if (!s["message"].get<std::string>().empty())
-      body << "<div class=\"message\">" << escape(s["message"]) << "</div>\n";
+      body << "<div class=\"message\">" << html(s["message"]) << "</div>\n";
     if (s.contains("bless") && st != "PASS")
       body << "<div class=\"bless\">if the new image is right (glint changed on purpose): "
-           << escape(s["bless"]) << "</div>\n";
+           << html(s["bless"]) << "</div>\n";
     body << "<div class=\"row\">\n";
-    const std::string id = "flip-" + name;
+    const std::string id = "flip-" + anchor;
     if (files.contains("new_png") || files.contains("golden_png")) {
-      body << "<div><input type=\"checkbox\" class=\"flip\" id=\"" << escape(id)
-           << "\"><label for=\"" << escape(id)
-           << "\">flip new / golden</label><div class=\"flipbox\">";
+      body << "<div><input type=\"checkbox\" class=\"flip\" id=\"" << html(id) << "\"><label for=\""
+           << html(id) << "\">flip new / golden</label><div class=\"flipbox\">";
       if (files.contains("new_png"))
-        body << "<figure class=\"new\"><img src=\"" << escape(files["new_png"])
-             << "\" alt=\"new\">new"
-             << (files.contains("new_exr")
-                     ? " (<a href=\"" + escape(files["new_exr"]) + "\">EXR</a>)"
-                     : "")
+        body << "<figure class=\"new\"><img src=\"" << url(files["new_png"]) << "\" alt=\"new\">new"
+             << (files.contains("new_exr") ? " (<a href=\"" + url(files["new_exr"]) + "\">EXR</a>)"
+                                           : "")
              << "</figure>";
       if (files.contains("golden_png"))
-        body << "<figure class=\"golden\"><img src=\"" << escape(files["golden_png"])
+        body << "<figure class=\"golden\"><img src=\"" << url(files["golden_png"])
              << "\" alt=\"golden\">golden</figure>";
       body << "</div></div>\n";
     }
     if (files.contains("heat_png"))
-      body << "<figure><img src=\"" << escape(files["heat_png"])
+      body << "<figure><img src=\"" << url(files["heat_png"])
            << "\" alt=\"heat map\">error, log10 scale 1e-7 .. 1<div class=\"colourbar\"><img src=\""
-           << escape(report.value("colour_bar", ""))
+           << url(report.value("colour_bar", ""))
            << "\" alt=\"\"></div><div class=\"ticks\"><span>1e-7</span><span>1e-5</span>"
            << "<span>1e-3</span><span>1e-1</span><span>1</span></div></figure>\n";
     body << "<table>\n";
     auto row = [&](const std::string& k, const std::string& v) {
-      body << "<tr><th>" << escape(k) << "</th><td>" << escape(v) << "</td></tr>\n";
+      body << "<tr><th>" << html(k) << "</th><td>" << html(v) << "</td></tr>\n";
     };
     row("render time", num(s["prepare_ms"].get<double>() + s["frame_ms"].get<double>()) +
                            " ms (prepare " + num(s["prepare_ms"]) + ", frame " +
@@ -312,8 +350,8 @@ std::string render_html(const json& report, const std::vector<std::string>& prob
     body << "</table>\n</div>\n</section>\n";
   }
   overview << "</table>\n";
-  html << overview.str() << body.str() << "</body></html>\n";
-  return html.str();
+  page << overview.str() << body.str() << "</body></html>\n";
+  return page.str();
 }
 
 json summary_of(const json& scenes) {
@@ -341,57 +379,67 @@ void sort_scenes(json& scenes) {
   scenes = json(v);
 }
 
-void write_colour_bar(const fs::path& dir) {
+void write_colour_bar(const fs::path& path) {
   std::vector<float> ramp(256 * 14);
   for (int y = 0; y < 14; ++y)
     for (int x = 0; x < 256; ++x) ramp[size_t(y) * 256 + size_t(x)] = float(x) / 255.0f;
-  image::write_png(dir / "colour_bar.png", image::heat_map(ramp, 256, 14, 1.0),
-                   image::PngEncoding::kDisplay);
+  image::write_png(path, image::heat_map(ramp, 256, 14, 1.0), image::PngEncoding::kDisplay);
 }
 
 }  // namespace
 
-void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks,
-                         const ReportContext& context) {
-  fs::create_directories(dir);
-  write_colour_bar(dir);
+void stage_golden_report(OutputTransaction& outputs, const fs::path& dir,
+                         std::vector<SceneCheck> checks, const ReportContext& context) {
+  outputs.stage(dir / "colour_bar.png", [&](const fs::path& temp) { write_colour_bar(temp); });
   json scenes = json::array();
   for (const auto& c : checks) {
-    const fs::path folder = dir / c.name;
+    // The name as every output shows it (valid UTF-8, no control character), and the
+    // folder of its images, which no name can lead out of the report (report_part.h).
+    const std::string name = printable_text(c.name);
+    const std::string folder = report_folder(name);
     json files = json::object();
-    if (!c.golden_file.empty()) files["golden"] = c.golden_file;
-    if (!c.new_file.empty()) files["new"] = c.new_file;
+    if (!c.golden_file.empty()) files["golden"] = printable_text(c.golden_file, true);
+    if (!c.new_file.empty()) files["new"] = printable_text(c.new_file, true);
     if (c.rendered.width > 0) {
-      image::write_exr(folder / "new.exr", c.rendered);
-      image::write_png(folder / "new.png", c.rendered);
-      files["new_exr"] = c.name + "/new.exr", files["new_png"] = c.name + "/new.png";
+      outputs.stage(dir / folder / "new.exr",
+                    [&](const fs::path& temp) { image::write_exr(temp, c.rendered); });
+      outputs.stage(dir / folder / "new.png",
+                    [&](const fs::path& temp) { image::write_png(temp, c.rendered); });
+      files["new_exr"] = folder + "/new.exr", files["new_png"] = folder + "/new.png";
     }
-    if (c.golden.width > 0)
-      image::write_png(folder / "golden.png", c.golden),
-          files["golden_png"] = c.name + "/golden.png";
+    if (c.golden.width > 0) {
+      outputs.stage(dir / folder / "golden.png",
+                    [&](const fs::path& temp) { image::write_png(temp, c.golden); });
+      files["golden_png"] = folder + "/golden.png";
+    }
     json channels = json::array();
     if (compared(c.image)) {
       image::Image heat =
           image::heat_map(log_scaled(c.image.pixel_error), c.image.width, c.image.height, 1.0);
       if (c.structure_checked) draw_box(heat, c.clusters.largest);
-      image::write_png(folder / "heat.png", heat, image::PngEncoding::kDisplay);
-      files["heat_png"] = c.name + "/heat.png";
+      outputs.stage(dir / folder / "heat.png", [&](const fs::path& temp) {
+        image::write_png(temp, heat, image::PngEncoding::kDisplay);
+      });
+      files["heat_png"] = folder + "/heat.png";
       for (const auto& s : diff::channel_stats(c.golden, c.rendered, c.image.channels))
-        channels.push_back({{"channel", s.channel},
+        channels.push_back({{"channel", printable_text(s.channel, true)},
                             {"mean_error", s.mean_error},
                             {"max_error", s.max_error},
                             {"max", {{"x", s.max_x}, {"y", s.max_y}}},
                             {"nonfinite", s.nonfinite}});
     }
     json docs = json::array();
-    for (const auto& d : c.documents)
-      docs.push_back({{"file", d.file},
+    for (const auto& d : c.documents) {
+      json differences = json::array();
+      for (const auto& line : d.diff.differences) differences.push_back(printable_text(line, true));
+      docs.push_back({{"file", printable_text(d.file, true)},
                       {"status", document_status(d.status)},
                       {"difference_count", d.diff.difference_count},
-                      {"differences", d.diff.differences},
+                      {"differences", differences},
                       {"max_abs_error", d.diff.max_abs_error},
                       {"max_rel_error", d.diff.max_rel_error},
-                      {"max_abs_pointer", d.diff.max_abs_pointer}});
+                      {"max_abs_pointer", printable_text(d.diff.max_abs_pointer, true)}});
+    }
     json image = compared(c.image) || c.image.verdict == diff::DiffResult::Verdict::kMismatch
                      ? json::parse(diff::to_json(c.image, c.tolerances.image))
                      : json(nullptr);
@@ -405,30 +453,40 @@ void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks,
                    {"highlight_pixels", c.highlight_pixels},
                    {"highlight_over", c.highlight_over}};
     }
-    json scene = {{"name", c.name},
+    json not_provided = json::array();
+    for (const auto& f : c.not_provided) not_provided.push_back(printable_text(f, true));
+    json scene = {{"name", name},
                   {"status", status_name(c.status)},
-                  {"message", c.message},
+                  {"message", printable_text(c.message, true)},
                   {"prepare_ms", c.prepare_ms},
                   {"frame_ms", c.frame_ms},
                   {"image", image},
                   {"channels", channels},
                   {"structure", structure},
                   {"documents", docs},
-                  {"not_provided", c.not_provided},
-                  {"figures", scene_figures(c)},
+                  {"not_provided", not_provided},
+                  {"figures", printable_lines(scene_figures(c))},
                   {"tolerances", to_json(c.tolerances)},
                   {"files", files}};
-    if (context.bless_hint) scene["bless"] = "glint golden update --only " + c.name;
+    if (context.bless_hint) scene["bless"] = "glint golden update --only " + name;
     scenes.push_back(scene);
   }
   sort_scenes(scenes);
-  json report = {{"version", 1},
+  json selection = json::array();
+  for (const auto& n : context.run.selection) selection.push_back(printable_text(n));
+  json report = {{"version", kReportVersion},
                  {"tool", context.tool},
-                 {"command", context.command},
-                 {"commit", context.commit},
-                 {"manifest", context.manifest},
-                 {"golden", context.golden},
-                 {"candidate", context.candidate},
+                 {"command", printable_text(context.command, true)},
+                 {"commit", printable_text(context.commit, true)},
+                 {"manifest", printable_text(context.manifest, true)},
+                 {"golden", printable_text(context.golden, true)},
+                 {"candidate", printable_text(context.candidate, true)},
+                 {"run",
+                  {{"commit", printable_text(context.run.commit, true)},
+                   {"golden_digest", context.run.golden_digest},
+                   {"manifest_digest", context.run.manifest_digest},
+                   {"candidate", printable_text(context.run.candidate, true)},
+                   {"selection", selection}}},
                  {"shard", {{"index", context.shard.index}, {"count", context.shard.count}}},
                  {"sharded", context.sharded},
                  {"selected", context.selected},
@@ -436,38 +494,53 @@ void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks,
                  {"summary", summary_of(scenes)},
                  {"scenes", scenes}};
   const std::string part = part_suffix(report);
-  write_text_atomically(dir / ("report" + part + ".json"), report.dump(2) + "\n");
-  write_text_atomically(dir / ("index" + part + ".html"), render_html(report, {}));
+  outputs.stage_text(dir / ("report" + part + ".json"), report.dump(2) + "\n");
+  outputs.stage_text(dir / ("index" + part + ".html"), render_html(report, {}));
 }
 
+void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks,
+                         const ReportContext& context) {
+  OutputTransaction outputs;
+  stage_golden_report(outputs, dir, std::move(checks), context);
+  outputs.commit();
+}
+
+namespace {
+
+// What differs between two parts' run identities, in words ("" when they are one run's).
+std::string identity_difference(const RunIdentity& a, const RunIdentity& b) {
+  if (a.commit != b.commit) return "commit " + a.commit + ", not " + b.commit;
+  if (a.golden_digest != b.golden_digest)
+    return "golden tree " + a.golden_digest + ", not " + b.golden_digest;
+  if (a.manifest_digest != b.manifest_digest)
+    return "manifest " + a.manifest_digest + ", not " + b.manifest_digest;
+  if (a.candidate != b.candidate) return "candidate " + a.candidate + ", not " + b.candidate;
+  if (a.selection != b.selection)
+    return "a selection of " + std::to_string(a.selection.size()) + " scenes, not the same " +
+           std::to_string(b.selection.size());
+  return "";
+}
+
+}  // namespace
+
 MergeResult merge_reports(const std::vector<fs::path>& dirs, const fs::path& out) {
-  std::vector<std::pair<fs::path, json>> parts;
+  std::vector<ReportPart> parts;
   for (const auto& dir : dirs) {
     if (!fs::is_directory(dir)) throw InputError(dir.string(), "", "no such report folder");
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(dir)) {
       const std::string n = e.path().filename().string();
-      if (e.is_regular_file() && n.rfind("report-", 0) == 0 && e.path().extension() == ".json")
-        files.push_back(e.path());
+      std::error_code ec;
+      if (is_glint_temporary(e.path()) || e.path().extension() != ".json") continue;
       // An unsharded report.json is a whole run: merging it with parts is a mistake the
-      // check below reports (its shard count is 1).
-      if (e.is_regular_file() && n == "report.json" &&
-          fs::canonical(dir) != fs::weakly_canonical(out))
-        files.push_back(e.path());
+      // checks below report (its shard count is 1). The merged report in OUT is not a part.
+      const bool part =
+          n.rfind("report-", 0) == 0 ||
+          (n == "report.json" && fs::weakly_canonical(dir, ec) != fs::weakly_canonical(out, ec));
+      if (part) files.push_back(e.path());  // read_report_part refuses what is not a file
     }
     std::sort(files.begin(), files.end());
-    for (const auto& f : files) {
-      std::ifstream in(f);
-      json j;
-      try {
-        j = json::parse(in);
-      } catch (const json::parse_error& e) {
-        throw InputError(f.string(), "", std::string("not valid JSON: ") + e.what());
-      }
-      if (!j.is_object() || !j.contains("scenes") || !j.contains("shard") || !j.contains("tool"))
-        throw InputError(f.string(), "", "not a glint report part (no tool, shard or scenes)");
-      parts.emplace_back(f, std::move(j));
-    }
+    for (const auto& f : files) parts.push_back(read_report_part(f));
   }
   if (parts.empty()) {
     std::string list;
@@ -475,31 +548,31 @@ MergeResult merge_reports(const std::vector<fs::path>& dirs, const fs::path& out
     throw InputError(list, "", "no report-K-of-N.json part found");
   }
 
+  // Only the N parts of one run, each once, make a whole report: the same tool, the same
+  // run identity (run_identity.h) and the same shard count in every part.
   MergeResult r;
-  const json& first = parts.front().second;
-  const int count = first["shard"]["count"].get<int>();
+  const ReportPart& first = parts.front();
+  const int count = first.shard_count;
   std::set<int> seen;
   std::set<std::string> names;
   json scenes = json::array();
-  for (const auto& [file, j] : parts) {
-    if (j["tool"] != first["tool"])
-      r.problems.push_back(file.string() + ": a part of another tool (" +
-                           j["tool"].get<std::string>() + ")");
-    if (j["shard"]["count"].get<int>() != count)
-      r.problems.push_back(file.string() + ": shard count " +
-                           std::to_string(j["shard"]["count"].get<int>()) + ", not " +
-                           std::to_string(count) + " like " + parts.front().first.string());
-    const int index = j["shard"]["index"].get<int>();
-    if (!seen.insert(index).second)
-      r.problems.push_back(file.string() + ": shard " + std::to_string(index) + " given twice");
-    if (j.value("selected", 0) != first.value("selected", 0))
-      r.problems.push_back(file.string() + ": a run of " + std::to_string(j.value("selected", 0)) +
-                           " scenes, not " + std::to_string(first.value("selected", 0)));
-    const fs::path dir = file.parent_path();
-    for (json s : j["scenes"]) {
+  for (const ReportPart& p : parts) {
+    const std::string file = printable_text(p.file.string(), true);
+    if (p.tool != first.tool)
+      r.problems.push_back(file + ": a part of " + p.tool + ", not " + first.tool);
+    if (const std::string d = identity_difference(p.run, first.run); !d.empty())
+      r.problems.push_back(file + ": a part of another run (" + printable_text(d, true) + " like " +
+                           printable_text(first.file.string(), true) + ")");
+    if (p.shard_count != count)
+      r.problems.push_back(file + ": shard count " + std::to_string(p.shard_count) + ", not " +
+                           std::to_string(count) + " like " +
+                           printable_text(first.file.string(), true));
+    if (!seen.insert(p.shard_index).second)
+      r.problems.push_back(file + ": shard " + std::to_string(p.shard_index) + " given twice");
+    const fs::path dir = p.file.parent_path();
+    for (json s : p.document["scenes"]) {
       if (!names.insert(s["name"].get<std::string>()).second)
-        r.problems.push_back(file.string() + ": scene " + s["name"].get<std::string>() +
-                             " is in two parts");
+        r.problems.push_back(file + ": scene " + s["name"].get<std::string>() + " is in two parts");
       for (auto& [key, value] : s["files"].items())
         if (key != "golden" && key != "new")
           value = fs::proximate(fs::absolute(dir / value.get<std::string>()), fs::absolute(out))
@@ -511,13 +584,11 @@ MergeResult merge_reports(const std::vector<fs::path>& dirs, const fs::path& out
     if (!seen.count(k))
       r.problems.push_back("shard " + std::to_string(k) + " of " + std::to_string(count) +
                            " is missing: its scenes were not checked");
-  if (int(scenes.size()) != first.value("selected", 0) && r.problems.empty())
+  if (r.problems.empty() && scenes.size() != first.run.selection.size())
     r.problems.push_back(std::to_string(scenes.size()) + " scenes in the parts, but the run " +
-                         "selected " + std::to_string(first.value("selected", 0)));
+                         "selected " + std::to_string(first.run.selection.size()));
   sort_scenes(scenes);
-  fs::create_directories(out);
-  write_colour_bar(out);
-  json report = first;
+  json report = first.document;
   report["scenes"] = scenes;
   report["summary"] = summary_of(scenes);
   report["merged"] = true;
@@ -527,12 +598,15 @@ MergeResult merge_reports(const std::vector<fs::path>& dirs, const fs::path& out
   report["colour_bar"] = "colour_bar.png";
   report["sharded"] = false;
   std::string commands;
-  for (const auto& [file, j] : parts)
-    commands += (commands.empty() ? "" : " | ") + j.value("command", std::string());
+  for (const ReportPart& p : parts)
+    commands += (commands.empty() ? "" : " | ") + p.document["command"].get<std::string>();
   report["command"] = commands;
   r.passed = r.problems.empty() && report["summary"]["failed"].get<int>() == 0;
-  write_text_atomically(out / "report.json", report.dump(2) + "\n");
-  write_text_atomically(out / "index.html", render_html(report, r.problems));
+  OutputTransaction outputs;
+  outputs.stage(out / "colour_bar.png", [&](const fs::path& temp) { write_colour_bar(temp); });
+  outputs.stage_text(out / "report.json", report.dump(2) + "\n");
+  outputs.stage_text(out / "index.html", render_html(report, r.problems));
+  outputs.commit();
   r.report = std::move(report);
   return r;
 }

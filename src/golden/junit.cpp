@@ -3,10 +3,21 @@
 
 #include <sstream>
 
+#include "glint/core/input_file.h"
+
 namespace glint::golden {
 namespace {
 
-std::string xml(const std::string& text) {
+// XML text or attribute: valid UTF-8 whatever the input (a scene file name need not be; a
+// control character is not allowed in XML 1.0), with core/input_file.h's printable_text on
+// each line (newlines kept; backslashes too: a message quotes with them), then the five
+// entities. Names are made printable_text before, losslessly, as in every report.
+std::string xml(const std::string& raw) {
+  std::string text;
+  std::size_t start = 0;
+  for (std::size_t nl; (nl = raw.find('\n', start)) != std::string::npos; start = nl + 1)
+    text += printable_text(raw.substr(start, nl - start), true) + "\n";
+  text += printable_text(raw.substr(start), true);
   std::string out;
   for (const char ch : text) {
     switch (ch) {
@@ -26,7 +37,7 @@ std::string xml(const std::string& text) {
         out += "&apos;";
         break;
       default:
-        if (static_cast<unsigned char>(ch) >= 0x20 || ch == '\n' || ch == '\t') out += ch;
+        out += ch;
     }
   }
   return out;
@@ -103,8 +114,8 @@ std::string junit_xml(const std::string& suite, const std::string& classname,
     << "<testsuite name=\"" << xml(suite) << "\" tests=\"" << checks.size() << "\" failures=\""
     << failures << "\" errors=\"" << errors << "\" skipped=\"0\" time=\"" << total << "\">\n";
   for (const auto& c : checks) {
-    s << "  <testcase classname=\"" << xml(classname) << "\" name=\"" << xml(c.name) << "\" time=\""
-      << (c.prepare_ms + c.frame_ms) / 1000.0 << "\"";
+    s << "  <testcase classname=\"" << xml(classname) << "\" name=\"" << xml(printable_text(c.name))
+      << "\" time=\"" << (c.prepare_ms + c.frame_ms) / 1000.0 << "\"";
     const std::string figures = scene_figures(c);
     switch (c.status) {
       case SceneCheck::Status::kPass:

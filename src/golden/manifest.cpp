@@ -1,10 +1,10 @@
 // golden/manifest.json: reading, validating and layering the per-scene tolerances.
 #include "glint/golden/manifest.h"
 
-#include <fstream>
 #include <limits>
 
 #include "glint/core/error.h"
+#include "glint/core/json_file.h"
 
 namespace glint::golden {
 namespace {
@@ -181,16 +181,11 @@ GoldenTolerances GoldenManifest::for_scene(const std::string& name) const {
 }
 
 GoldenManifest load_manifest(const std::filesystem::path& path) {
-  if (!std::filesystem::exists(path)) return GoldenManifest{};
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string(), "", "cannot open");
-  json document;
-  try {
-    document = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path.string(), "", std::string("not valid JSON: ") + e.what());
-  }
-  return parse_manifest(document, path.string());
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return GoldenManifest{};
+  JsonLimits limits;
+  limits.max_bytes = kManifestJsonBytes;
+  return parse_manifest(read_json_file(path, limits), path.string());
 }
 
 nlohmann::json to_json(const GoldenTolerances& t) {

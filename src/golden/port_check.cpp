@@ -2,9 +2,9 @@
 #include "glint/golden/port_check.h"
 
 #include <algorithm>
-#include <fstream>
 
 #include "glint/core/error.h"
+#include "glint/core/json_file.h"
 #include "glint/image/read_image.h"
 
 namespace glint::golden {
@@ -25,7 +25,8 @@ std::vector<GoldenScene> list_golden_scenes(const fs::path& golden_dir) {
 }
 
 SceneCheck check_candidate(const std::string& name, const fs::path& candidate_dir,
-                           const fs::path& golden_dir, const GoldenManifest& manifest) {
+                           const fs::path& golden_dir, const GoldenManifest& manifest,
+                           const JsonLimits& document_limits) {
   SceneCheck c;
   c.name = name;
   c.image.verdict = diff::DiffResult::Verdict::kFileError;
@@ -56,11 +57,12 @@ SceneCheck check_candidate(const std::string& name, const fs::path& candidate_di
     }
     for (const auto& f : port_files()) {
       if (f == "image.exr" || !fs::exists(folder / f)) continue;
-      std::ifstream in(folder / f);
       try {
-        candidate.documents[f] = json::parse(in);
-      } catch (const json::parse_error& e) {
-        unreadable.push_back((folder / f).string() + ": not valid JSON: " + e.what());
+        candidate.documents[f] = read_json_file(folder / f, document_limits);
+      } catch (const MemoryBudgetError&) {
+        throw;  // not the port's fault: the run is over its budget (exit 2)
+      } catch (const InputError& e) {
+        unreadable.push_back(e.what());
       }
     }
     judge_outputs(c, golden_dir, candidate, true);
@@ -78,6 +80,8 @@ SceneCheck check_candidate(const std::string& name, const fs::path& candidate_di
       c.status = SceneCheck::Status::kFail;
       c.message = m + (c.message.empty() ? "" : "; " + c.message);
     }
+  } catch (const MemoryBudgetError&) {
+    throw;
   } catch (const std::exception& e) {
     c.status = SceneCheck::Status::kError;
     c.message = e.what();

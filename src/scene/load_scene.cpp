@@ -258,99 +258,11 @@ void read_highlights(JsonReader& r, HighlightDesc& h, const std::filesystem::pat
 
 }  // namespace
 
-namespace {
-
-// Line number (from 1) of byte `offset` in `text`.
-size_t line_of(const std::string& text, size_t offset) {
-  size_t line = 1;
-  for (size_t i = 0; i < std::min(text.size(), offset); ++i) line += text[i] == '\n';
-  return line;
-}
-
-// nlohmann::json keeps the last of two equal keys without a word; a scene that says a thing
-// twice is ambiguous. This parser callback tracks the JSON pointer of the value being read
-// and throws at the second occurrence of a key in one object.
-class DuplicateKeyCheck {
- public:
-  explicit DuplicateKeyCheck(std::string file) : file_(std::move(file)) {}
-
-  bool operator()(int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
-    using E = nlohmann::json::parse_event_t;
-    switch (event) {
-      case E::object_start:
-      case E::array_start:
-        begin_element();
-        frames_.push_back({event == E::object_start, {}, {}, 0});
-        break;
-      case E::object_end:
-      case E::array_end:
-        frames_.pop_back();
-        break;
-      case E::key: {
-        Frame& f = frames_.back();
-        f.key = parsed.get<std::string>();
-        if (!f.keys.insert(f.key).second)
-          throw InputError(file_, pointer(),
-                           "duplicate key (given twice in one object; the scene would be "
-                           "ambiguous)");
-        break;
-      }
-      case E::value:
-        begin_element();
-        break;
-    }
-    return true;
-  }
-
- private:
-  struct Frame {
-    bool object;
-    std::set<std::string> keys;
-    std::string key;   // object: the key being read
-    size_t count = 0;  // array: elements begun
-  };
-  void begin_element() {
-    if (!frames_.empty() && !frames_.back().object) ++frames_.back().count;
-  }
-  std::string pointer() const {
-    std::string p;
-    for (const Frame& f : frames_)
-      p += "/" + (f.object ? quote_for_message(f.key) : std::to_string(f.count - 1));
-    return p;
-  }
-  std::string file_;
-  std::vector<Frame> frames_;
-};
-
-}  // namespace
-
-Scene parse_scene(const std::string& text, const std::filesystem::path& name) {
-  // A NUL byte would cut every later message that quotes the text, and no JSON holds one
-  // raw (inside a string it must be written \u0000).
-  if (const size_t nul = text.find('\0'); nul != std::string::npos)
-    throw InputError(name.string(), "line " + std::to_string(line_of(text, nul)),
-                     "NUL byte at offset " + std::to_string(nul) + ": not a JSON text file");
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(text, DuplicateKeyCheck(name.string()));
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is the offset of the error; turn it into a line number.
-    std::string what = e.what();
-    if (auto pos = what.find("parse error"); pos != std::string::npos) what = what.substr(pos);
-    throw InputError(name.string(),
-                     "line " + std::to_string(line_of(text, e.byte ? e.byte - 1 : 0)),
-                     "invalid JSON: " + quote_for_message(what, 200));
-  } catch (const nlohmann::json::out_of_range& e) {
-    // A number beyond double's range ("1e999"): the exception names the token, not where it
-    // is; find the token to say the line.
-    std::string what = e.what(), token;
-    if (auto a = what.find('\''), b = what.rfind('\''); a != std::string::npos && b > a)
-      token = what.substr(a + 1, b - a - 1);
-    const size_t at = token.empty() ? std::string::npos : text.find(token);
-    throw InputError(name.string(),
-                     at == std::string::npos ? "" : "line " + std::to_string(line_of(text, at)),
-                     "number " + quote_for_message(token) + " is beyond double's range");
-  }
+Scene parse_scene(const std::string& text, const std::filesystem::path& name,
+                  const JsonLimits& limits) {
+  // One reader, one set of rules for every JSON input (core/json_file.h): NUL bytes, depth,
+  // duplicate keys (a scene that says a thing twice is ambiguous), numbers beyond double.
+  const nlohmann::json root = parse_json(text, name.string(), limits);
   Scene scene;
   scene.path = name;
   std::vector<std::string> light_highlight;  // JSON pointer of lights/i when it has "highlight"
@@ -385,7 +297,7 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& name) {
   // Per-light overrides start from the scene-wide projector parameters.
   for (size_t i = 0; i < light_highlight.size(); ++i) {
     if (light_highlight[i].empty()) continue;
-    const nlohmann::json& object = root["lights"][i]["highlight"];
+    const nlohmann::json& object = root.at("lights").at(i).at("highlight");
     if (!scene.highlights)
       throw InputError(name.string(), light_highlight[i] + "/highlight",
                        "a light's highlight needs the scene's \"highlights\" section");
@@ -400,10 +312,9 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& name) {
   return scene;
 }
 
-Scene load_scene(const std::filesystem::path& path) {
+Scene load_scene(const std::filesystem::path& path, const JsonLimits& limits) {
   // A scene is a small text; the cap bounds what a wrong file (a mesh, an image) can cost.
-  constexpr std::uintmax_t kMaxSceneBytes = 64u << 20;
-  return parse_scene(read_regular_file(path, kMaxSceneBytes), path);
+  return parse_scene(read_regular_file(path, limits.max_bytes), path, limits);
 }
 
 }  // namespace glint::scene

@@ -21,8 +21,17 @@ glint_cli_test(golden-unknown-scene 2 "no scene named 'no_such_scene'" golden ch
                --only no_such_scene --scenes $SOURCE/scenes --golden $SOURCE/golden)
 glint_cli_test(golden-no-scene-folder 2 "no such scene folder" golden check
                --scenes $SOURCE/no-such-folder)
+# A golden folder with its manifest and no scene: every scene is MISSING. A golden folder or
+# manifest that is not there is a usage error, as in port check (issue 26).
+file(WRITE ${CMAKE_BINARY_DIR}/test-scratch/golden-cli/empty/manifest.json "{}\n")
 glint_cli_test(golden-missing 1 "MISSING .*glint golden update --only" golden check
                --scenes $SOURCE/scenes --golden test-scratch/golden-cli/empty --shard 1/100)
+glint_cli_test(golden-no-golden-folder 2 "glint golden: /nonexistent: no such golden folder$"
+               golden check --scenes $SOURCE/scenes --golden /nonexistent)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-scratch/golden-cli/no-manifest)
+glint_cli_test(golden-no-manifest 2 "no-manifest/manifest.json: no such manifest"
+               golden check --scenes $SOURCE/scenes --golden test-scratch/golden-cli/no-manifest
+               --shard 1/100)
 # A check that checks nothing must not pass (issue 18).
 glint_cli_test(golden-empty-shard 2 "--shard 100/100 selects no scene" golden check
                --scenes $SOURCE/scenes --golden $SOURCE/golden --shard 100/100)

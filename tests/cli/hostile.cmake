@@ -78,3 +78,10 @@ glint_cli_test(hostile-bench-memory 2 "glint bench: this run needs about" bench 
 # supersampled: bad input, refused before the frame allocates anything.
 glint_cli_test(hostile-samples-over-target 2 "samples8_16k.json: image.samples: 16384 x 16384 pixels at 8 x 8 samples: the supersampled target exceeds 16384 a side"
   render ${D}/samples8_16k.json -o ${T}/x.exr --max-memory 64G)
+
+# Every JSON input through the one reader with limits (issue 26): FIFOs, deep nesting,
+# numbers beyond double, directories, duplicate keys and NUL bytes, in diff, port check,
+# golden check and scenes.
+add_test(NAME "cli: hostile-json-inputs"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/hostile_json.sh $<TARGET_FILE:glint>
+                 ${PROJECT_SOURCE_DIR} ${T}/json)

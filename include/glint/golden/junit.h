@@ -12,7 +12,8 @@
 // The figures: max error and where, mean error, pixels over fail and warn, the largest
 // failing cluster and the highlight-coverage counts when checked, the documents' status and
 // max error. The suite's tests/failures/errors/skipped attributes count the cases (skipped is
-// always 0: a scene is never skipped). Text is XML-escaped; control characters are dropped.
+// always 0: a scene is never skipped). Text is valid UTF-8 and XML-escaped: control characters
+// and bytes outside UTF-8 are written as \xNN (core/input_file.h, printable_text).
 #pragma once
 
 #include <string>

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "glint/core/json_file.h"
 #include "glint/golden/golden_check.h"
 #include "glint/golden/manifest.h"
 
@@ -32,10 +33,21 @@ inline const std::vector<std::string>& port_files() {
 // by name. Throws InputError when GOLDEN is missing or holds no golden scene.
 std::vector<GoldenScene> list_golden_scenes(const std::filesystem::path& golden_dir);
 
+// The limits a candidate's documents are read under (core/json_file.h: 1 GiB of text, depth
+// 64); the command sets max_memory from its memory budget.
+inline JsonLimits candidate_json_limits() {
+  JsonLimits limits;
+  limits.max_bytes = kStageJsonBytes;
+  return limits;
+}
+
 // Compares CANDIDATE/NAME with GOLDEN/NAME under manifest.for_scene(NAME). Never throws for
-// bad candidate files: an unreadable image or document makes the scene FAIL with the
-// file's name and the reader's message.
+// bad candidate files: an unreadable image or document (not a regular file, not JSON, over
+// a limit of core/json_file.h) makes the scene FAIL with the file's name and the reader's
+// message. A document over document_limits.max_memory throws MemoryBudgetError: the run,
+// not the port, is over its budget.
 SceneCheck check_candidate(const std::string& name, const std::filesystem::path& candidate_dir,
-                           const std::filesystem::path& golden_dir, const GoldenManifest& manifest);
+                           const std::filesystem::path& golden_dir, const GoldenManifest& manifest,
+                           const JsonLimits& document_limits = candidate_json_limits());
 
 }  // namespace glint::golden

@@ -19,6 +19,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "glint/core/json_file.h"
 #include "glint/curvature/curvature_tensor.h"
 #include "glint/highlight/projector_set.h"
 #include "glint/mesh/procedural.h"
@@ -108,9 +109,19 @@ struct Scene {
   std::optional<HighlightDesc> highlights;
 };
 
-// Reads and validates a scene file. Throws InputError naming the file and JSON pointer.
-Scene load_scene(const std::filesystem::path& path);
+// The limits a scene file is read under (core/json_file.h): 64 MiB of text, depth 64; a
+// command sets max_memory from its budget.
+inline JsonLimits scene_json_limits() {
+  JsonLimits limits;
+  limits.max_bytes = kSceneJsonBytes;
+  return limits;
+}
+
+// Reads and validates a scene file. Throws InputError naming the file and JSON pointer
+// (MemoryBudgetError when its document alone would pass limits.max_memory).
+Scene load_scene(const std::filesystem::path& path, const JsonLimits& limits = scene_json_limits());
 // The same from text (tests); `name` stands for the file in messages and resolves paths.
-Scene parse_scene(const std::string& text, const std::filesystem::path& name);
+Scene parse_scene(const std::string& text, const std::filesystem::path& name,
+                  const JsonLimits& limits = scene_json_limits());
 
 }  // namespace glint::scene
