@@ -1,6 +1,7 @@
 // Shared parts of the check commands (see check_output.h).
 #include "cli/check_output.h"
 
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -99,8 +100,17 @@ std::string checkout_commit(const std::string& path) {
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // git starts with no signal blocked (main blocks SIGINT, SIGTERM and SIGHUP in glint's
+  // own threads: core/atomic_file.h).
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
   pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, "git", &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawnp(&pid, "git", &actions, &attributes, argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   close(fds[1]);
   std::string out;

@@ -50,6 +50,7 @@ int run(const Args& args) {
   if (auto size = args.get("--size"))
     std::tie(request.width, request.height) = parse_size("--size", *size);
   ThreadPool pool(threads);
+  warn_thread_shortfall(pool, "bench");
   require_within_budget(
       "bench",
       estimate_render_memory(request.width > 0 ? request.width : scene.image.width,

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/memory_budget.h"
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
 #include "glint/highlight/tracking.h"
@@ -63,6 +64,7 @@ int run(const Args& args) {
     if (!(tracking.gate > 0)) throw UsageError("glint coherence: --gate must be a positive number");
   }
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
+  warn_thread_shortfall(pool, "coherence");
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);
   render::FrameRenderer renderer(scene, prepared, pool);
   const int w = scene.image.width, h = scene.image.height;

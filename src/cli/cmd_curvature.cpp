@@ -15,6 +15,7 @@
 
 #include "cli/commands.h"
 #include "cli/curvature_picture.h"
+#include "cli/memory_budget.h"
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
 #include "glint/core/stopwatch.h"
@@ -356,6 +357,7 @@ int run(const Args& args) {
   if (args.has("--param") && name.rfind("procedural:", 0) != 0)
     throw UsageError("glint curvature: --param applies to procedural:KIND meshes only");
   ThreadPool pool(args.get_int("--threads", 0, 0, 1024));
+  warn_thread_shortfall(pool, "curvature");
 
   // An output must not replace the mesh it is computed from (--ply onto the input PLY).
   for (const char* option : {"--csv", "--ply", "--png", "--json"}) {

@@ -18,6 +18,7 @@
 
 #include "cli/check_output.h"
 #include "cli/commands.h"
+#include "cli/memory_budget.h"
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
 #include "glint/core/input_file.h"
@@ -153,6 +154,7 @@ int run(const Args& args) {
   const std::vector<golden::GoldenScene> scenes =
       select_scenes(args, golden::list_scenes(scenes_dir), "glint golden", scenes_dir, &selection);
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
+  warn_thread_shortfall(pool, "golden");
   return action == "check" ? check(args, scenes, selection, pool) : update(args, scenes, pool);
 }
 

@@ -280,6 +280,8 @@ int run(const Args& args) {
   }
 
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
+
+  warn_thread_shortfall(pool, "render");
   // Refuse what would not fit before allocating any of it.
   {
     const MemoryBudget budget = memory_budget(args, "render");

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
 #include "glint/core/input_file.h"
 
@@ -36,6 +37,8 @@ void print_usage(std::ostream& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before any thread starts: SIGINT, SIGTERM and SIGHUP remove the run's temporaries.
+  glint::remove_temporaries_on_signal();
   if (argc < 2) {
     print_usage(std::cerr);
     return 2;

@@ -1,6 +1,7 @@
 #include "cli/memory_budget.h"
 
 #include <algorithm>
+#include <iostream>
 
 #include "cli/args.h"
 
@@ -32,6 +33,12 @@ RenderMemory estimate_render_memory(int width, int height, int samples,
   m.threads = std::uint64_t(std::max(threads, 1)) * per_thread;
   m.fixed = 128u << 20;
   return m;
+}
+
+void warn_thread_shortfall(const ThreadPool& pool, const std::string& command) {
+  if (pool.start_failure().empty()) return;
+  std::cerr << "glint " << command << ": warning: " << pool.start_failure() << "; running on "
+            << pool.size() << ", the output is the same\n";
 }
 
 MemoryBudget memory_budget(const Args& args, const std::string& command) {

@@ -19,6 +19,7 @@
 
 #include "glint/core/json_file.h"
 #include "glint/core/memory_budget.h"
+#include "glint/core/parallel.h"
 
 namespace glint::cli {
 
@@ -35,6 +36,12 @@ RenderMemory estimate_render_memory(int width, int height, int samples,
                                     const std::vector<std::string>& aovs, int threads);
 
 class Args;
+
+// After a pool is made: one warning line on stderr when not every thread could start
+// ("glint render: warning: started 19 of 64 threads (Resource temporarily unavailable);
+// running on 19, the output is the same"). A run goes on with the threads it has rather
+// than fail: a pids limit is a normal CI container's, and no result depends on the count.
+void warn_thread_shortfall(const ThreadPool& pool, const std::string& command);
 // The budget from --max-memory when given (UsageError when unreadable or 0; source
 // "--max-memory"), else core's default_memory_budget() (core/memory_budget.h).
 MemoryBudget memory_budget(const Args& args, const std::string& command);

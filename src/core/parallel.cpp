@@ -4,6 +4,8 @@
 #include <chrono>
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <system_error>
 
 namespace glint {
 
@@ -45,9 +47,23 @@ ThreadPool::ThreadPool(int threads) {
   if (threads <= 0) threads = cores;
   size_ = threads;
   // More threads than cores: a polling thread would take the core from one that has work.
+  // (Set before any worker starts, which reads it at once.)
   poll_ = threads <= cores ? kPoll : std::chrono::microseconds(0);
   blocks_.reset(new Block[size_]);
-  for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { worker_loop(i); });
+  for (int i = 1; i < threads; ++i) {
+    try {
+      workers_.emplace_back([this, i] { worker_loop(i); });
+    } catch (const std::system_error& e) {
+      // A thread that cannot start (a pids or process limit, the address space for its
+      // stack): run with those that did. Every result is the same for any thread count, so
+      // only speed is lost; the caller says so (start_failure). Throwing instead would leave
+      // the started workers waiting on a condition variable that unwinding destroys.
+      start_failure_ = "started " + std::to_string(i) + " of " + std::to_string(threads) +
+                       " threads (" + e.code().message() + ")";
+      size_ = i;
+      break;
+    }
+  }
 }
 
 ThreadPool::~ThreadPool() {

@@ -85,3 +85,25 @@ glint_cli_test(hostile-samples-over-target 2 "samples8_16k.json: image.samples: 
 add_test(NAME "cli: hostile-json-inputs"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/hostile_json.sh $<TARGET_FILE:glint>
                  ${PROJECT_SOURCE_DIR} ${T}/json)
+
+# Files a failed run must not touch (issue 26): an unreplaceable target, a long name, signals
+# during a range of frames, the JUnit verdict last. Threads that cannot start: never a hang.
+add_test(NAME "cli: hostile-commit-all-or-nothing"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/hostile_commit.sh $<TARGET_FILE:glint>
+                 ${PROJECT_SOURCE_DIR} ${T}/commit)
+set_tests_properties("cli: hostile-commit-all-or-nothing" PROPERTIES TIMEOUT 300)
+add_test(NAME "cli: hostile-thread-limits"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/thread_limits.sh $<TARGET_FILE:glint>
+                 ${PROJECT_SOURCE_DIR} ${T}/threads)
+if(GLINT_SANITIZE)
+  set_tests_properties("cli: hostile-thread-limits" PROPERTIES ENVIRONMENT GLINT_SANITIZE=1)
+else()
+  # The default budget reads RLIMIT_AS (ASan's shadow cannot live under one).
+  # At e223b93: std::bad_alloc, exit 1.
+  add_test(NAME "cli: hostile-memory-address-space"
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/expect.sh 2
+                   "over the memory budget of 2.8 GiB \\(3/4 of the address-space limit RLIMIT_AS"
+                   prlimit --as=4000000000 $<TARGET_FILE:glint> render ${D}/tiny.json
+                   -o ${T}/as.exr --size 16384x16384 --threads 1)
+  set_tests_properties("cli: hostile-memory-address-space" PROPERTIES ENVIRONMENT "SOURCE=${PROJECT_SOURCE_DIR}")
+endif()

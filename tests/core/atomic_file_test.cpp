@@ -4,6 +4,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -117,4 +119,51 @@ TEST_CASE("atomic_file: a transaction commits all its outputs or none") {
     t.stage_text(a, "1");
     CHECK_THROWS_AS(t.stage_text(a, "2"), std::logic_error);
   }
+}
+
+TEST_CASE("atomic_file: a temporary's name fits wherever its output's does") {
+  Scratch s;
+  // 244 bytes: a valid name, which the hidden temporary's ~20 bytes used to push past 255.
+  const fs::path out = s.dir / (std::string(240, 'n') + ".exr");
+  const fs::path t = temporary_path_for(out);
+  CHECK(t.filename().string().size() <= 255);
+  CHECK(is_glint_temporary(t));
+  CHECK(t.parent_path() == s.dir);
+  write_text_atomically(out, "long");
+  CHECK(read(out) == "long");
+  const fs::path longest = s.dir / std::string(255, 'x');
+  write_text_atomically(longest, "255");
+  CHECK(read(longest) == "255");
+  CHECK(temporaries_in(s.dir) == 0);
+}
+
+TEST_CASE("atomic_file: a commit that fails part way puts every output back") {
+  Scratch s;
+  const fs::path a = s.dir / "a.exr", b = s.dir / "b.exr", c = s.dir / "c.png";
+  write_text_atomically(a, "old a");
+  write_text_atomically(c, "old c");  // b does not exist before
+  for (int failing = 1; failing <= 3; ++failing) {
+    CAPTURE(failing);
+    OutputTransaction t;
+    t.stage_text(a, "new a");
+    t.stage_text(b, "new b");
+    t.stage_text(c, "new c");
+    int calls = 0;
+    CHECK_THROWS_WITH(t.commit_with([&](const fs::path& from, const fs::path& to) {
+      if (++calls == failing) return EPERM;
+      return std::rename(from.c_str(), to.c_str()) == 0 ? 0 : errno;
+    }),
+                      doctest::Contains("no output of this run was written"));
+    CHECK(read(a) == "old a");
+    CHECK_FALSE(fs::exists(b));
+    CHECK(read(c) == "old c");
+    CHECK(temporaries_in(s.dir) == 0);
+  }
+  OutputTransaction t;
+  t.stage_text(a, "new a");
+  t.stage_text(b, "new b");
+  t.commit();
+  CHECK(read(a) == "new a");
+  CHECK(read(b) == "new b");
+  CHECK(temporaries_in(s.dir) == 0);
 }

@@ -9,10 +9,24 @@
 // them).
 //
 // OutputTransaction does the same for all outputs of one run together: each is written to
-// its temporary when staged, and commit() renames them all into place only after every one
-// was written and every target was checked to be replaceable (not a directory). A run that
-// fails before commit() -- a bad frame, a full disk, an output that is a directory -- replaces
-// none of its outputs.
+// its temporary when staged, and commit() puts them all in place only after every one was
+// written, or none of them. It first keeps every target that exists (a hard link to it under
+// a temporary's name, or, where a link is refused, the target itself moved aside), which is
+// where a target that cannot be replaced (a file of another user in a sticky folder, an
+// immutable file) is found, before any target is touched; then renames each temporary over
+// its target, and on any failure puts every kept target back. A run that fails before or in
+// commit() -- a bad frame, a full disk, an output that is a directory or cannot be
+// replaced -- replaces none of its outputs.
+//
+// A temporary's name fits wherever its output's does: the output's name is shortened in it
+// when the two would pass the folder's NAME_MAX (a 244-byte output name is a valid name).
+//
+// remove_temporaries_on_signal(), called once by a program at the start of main: SIGINT,
+// SIGTERM and SIGHUP then remove every temporary this process has on disk (and put back a
+// target moved aside) before the process ends by that signal (a shell sees 128 + N); a
+// signal the process was started ignoring (nohup) stays ignored. A temporary survives only
+// SIGKILL or a crash. This is the one piece of process-wide state
+// here: a signal belongs to the process, not to a run.
 #pragma once
 
 #include <filesystem>
@@ -52,13 +66,25 @@ class OutputTransaction {
   void stage(const std::filesystem::path& path, const FileWriter& write);
   void stage_text(const std::filesystem::path& path, const std::string& text);
 
-  // Renames every staged output into place, in staging order, after checking that no target
-  // is a directory. Throws, with nothing renamed, when one is.
+  // Puts every staged output in place, in staging order, or none (above). Throws naming the
+  // target that could not be written or replaced ("...; no output of this run was written").
   void commit();
+
+  // commit() with the rename it places outputs by given (tests: a rename that fails at the
+  // k-th output shows the roll-back). `rename(from, to)` returns 0 or an errno value.
+  using Rename =
+      std::function<int(const std::filesystem::path& from, const std::filesystem::path& to)>;
+  void commit_with(const Rename& rename);
 
  private:
   std::vector<std::pair<std::filesystem::path, std::filesystem::path>> staged_;  // (out, temp)
   bool committed_ = false;
 };
+
+// Blocks SIGINT, SIGTERM and SIGHUP in the calling thread (and so in every thread it starts
+// later) and starts a thread that waits for them (above). Call before any other thread
+// starts. Without a thread to spare (a full pids limit), does nothing: the signals keep
+// their default action.
+void remove_temporaries_on_signal();
 
 }  // namespace glint

@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -35,12 +36,17 @@ namespace glint {
 class ThreadPool {
  public:
   // threads: total workers including the caller; 0 means std::thread::hardware_concurrency().
+  // A thread that cannot be started (a pids limit, RLIMIT_NPROC, no address space for its
+  // stack) leaves the pool with the threads that did start, never a hang or a throw; size()
+  // is then smaller and start_failure() says why.
   explicit ThreadPool(int threads = 1);
   ~ThreadPool();
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
 
   int size() const { return size_; }
+  // "" when every requested thread started, else "started K of N threads (why)".
+  const std::string& start_failure() const { return start_failure_; }
 
   // Runs task(chunk) exactly once for every chunk in [0, chunks) and blocks until all are
   // done. The calling thread is participant 0 and worker i is participant i; each starts on
@@ -63,6 +69,7 @@ class ThreadPool {
   void worker_loop(int self);
 
   int size_ = 1;
+  std::string start_failure_;
   std::chrono::microseconds poll_{0};  // how long an idle thread polls before it sleeps
   std::vector<std::thread> workers_;
   std::unique_ptr<Block[]> blocks_;                  // [size_]
