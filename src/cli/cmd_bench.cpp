@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/memory_budget.h"
 #include "glint/core/stopwatch.h"
+#include "glint/render/memory_estimate.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
 
@@ -43,7 +44,8 @@ double median(std::vector<double> v) {
 }
 
 int run(const Args& args) {
-  const scene::Scene scene = scene::load_scene(args.positional()[0]);
+  const scene::Scene scene = scene::load_scene(
+      args.positional()[0], json_limits(scene::scene_json_limits(), memory_budget(args, "bench")));
   const int frames = args.get_int("--frames", 20, 1, 100000);
   const int threads = args.get_int("--threads", 0, 1, 256);
   render::FrameRequest request;
@@ -55,7 +57,8 @@ int run(const Args& args) {
       "bench",
       estimate_render_memory(request.width > 0 ? request.width : scene.image.width,
                              request.height > 0 ? request.height : scene.image.height,
-                             scene.image.samples, {}, pool.size()),  // bench draws no AOV
+                             scene.image.samples, {}, pool.size(),  // bench draws no AOV
+                             render::estimate_scene_memory(scene, pool.size())),
       memory_budget(args, "bench"));
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);
 

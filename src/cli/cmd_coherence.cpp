@@ -14,6 +14,7 @@
 #include "glint/core/error.h"
 #include "glint/highlight/tracking.h"
 #include "glint/render/camera.h"
+#include "glint/render/memory_estimate.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
 
@@ -34,6 +35,8 @@ const CommandSpec kSpec{
         {"--threads", "N", "worker threads (default: all cores)"},
         {"--gate", "G", "match radius in highlight half-sizes (default 2)"},
         {"--json", "FILE", "write the report here instead of stdout"},
+        {"--max-memory", "BYTES",
+         "refuse a run needing more (512M, 8G; default 3/4 of the machine's memory)"},
     }};
 
 struct Sample {
@@ -51,7 +54,9 @@ int run(const Args& args) {
   if (!args.has("--frames")) throw UsageError("glint coherence: --frames A:B is required");
   auto [first, last] = parse_frame_range("--frames", *args.get("--frames"));
   if (last <= first) throw UsageError("glint coherence: --frames needs at least two frames");
-  const scene::Scene scene = scene::load_scene(args.positional()[0]);
+  const scene::Scene scene =
+      scene::load_scene(args.positional()[0],
+                        json_limits(scene::scene_json_limits(), memory_budget(args, "coherence")));
   if (!scene.highlights)
     throw InputError(scene.path.string(), "/highlights", "missing: coherence tracks highlights");
   highlight::TrackingOptions tracking;
@@ -63,8 +68,19 @@ int run(const Args& args) {
     }
     if (!(tracking.gate > 0)) throw UsageError("glint coherence: --gate must be a positive number");
   }
+  // As `glint render`, a frame past the animation's last is a usage error.
+  if (last >= scene.animation.frames)
+    throw UsageError("glint coherence: --frames: frame " + std::to_string(last) +
+                     " is past the scene's last frame (" + std::to_string(scene.animation.frames) +
+                     " frame" + (scene.animation.frames == 1 ? "" : "s") + ", 0 to " +
+                     std::to_string(scene.animation.frames - 1) + ")");
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
   warn_thread_shortfall(pool, "coherence");
+  // Projectors only, no pass drawn: the geometry is the run's memory.
+  require_within_budget("coherence",
+                        estimate_render_memory(0, 0, 1, {}, pool.size(),
+                                               render::estimate_scene_memory(scene, pool.size())),
+                        memory_budget(args, "coherence"));
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);
   render::FrameRenderer renderer(scene, prepared, pool);
   const int w = scene.image.width, h = scene.image.height;

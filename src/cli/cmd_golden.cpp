@@ -24,6 +24,8 @@
 #include "glint/core/input_file.h"
 #include "glint/golden/golden_check.h"
 #include "glint/golden/golden_report.h"
+#include "glint/render/memory_estimate.h"
+#include "glint/scene/scene.h"
 
 namespace glint::cli {
 namespace {
@@ -44,7 +46,30 @@ const CommandSpec kSpec{
         {"--only", "NAME", "only these scenes (repeatable, or comma-separated)", true},
         {"--failing", "", "update: only the scenes that check fails (over tolerance, missing)"},
         {"--threads", "N", "worker threads (default: all cores); output is identical for any N"},
+        {"--max-memory", "BYTES",
+         "refuse a scene needing more (512M, 8G; default 3/4 of the machine's memory)"},
     }};
+
+// A scene that would pass the budget is refused before it is rendered (exit 2), as `glint
+// render` refuses it; a scene that cannot be read is left to the check, which reports it.
+void require_scene_within_budget(const Args& args, const golden::GoldenScene& scene,
+                                 const ThreadPool& pool) {
+  const MemoryBudget budget = memory_budget(args, "golden");
+  scene::Scene s;
+  try {
+    s = scene::load_scene(scene.scene_file, json_limits(scene::scene_json_limits(), budget));
+  } catch (const MemoryBudgetError&) {
+    throw;
+  } catch (const InputError&) {
+    return;
+  }
+  // The check renders the frame, then its highlight coverage (one more channel).
+  require_within_budget(
+      "golden",
+      estimate_render_memory(s.image.width, s.image.height, s.image.samples, {"highlight"},
+                             pool.size(), render::estimate_scene_memory(s, pool.size())),
+      budget);
+}
 
 // Temporaries a killed run left in the golden folder (core/atomic_file.h names them).
 std::vector<std::filesystem::path> stale_temporaries(const std::filesystem::path& golden) {
@@ -74,6 +99,7 @@ int check(const Args& args, const std::vector<golden::GoldenScene>& scenes,
   const golden::GoldenManifest manifest = golden::load_manifest(golden / "manifest.json");
   std::vector<golden::SceneCheck> checks;
   for (const auto& scene : scenes) {
+    require_scene_within_budget(args, scene, pool);
     golden::SceneCheck c = golden::check_scene(scene, golden, manifest, pool);
     print_scene(c);
     checks.push_back(std::move(c));
@@ -107,6 +133,7 @@ int update(const Args& args, const std::vector<golden::GoldenScene>& scenes, Thr
               << printable_text(t.string()) << (ec ? ": " + ec.message() : "") << "\n";
   }
   for (const auto& scene : scenes) {
+    require_scene_within_budget(args, scene, pool);
     if (args.has("--failing")) {
       const golden::SceneCheck c = golden::check_scene(scene, golden, manifest, pool);
       if (c.status != golden::SceneCheck::Status::kFail &&

@@ -11,6 +11,7 @@
 
 #include "cli/check_output.h"
 #include "cli/commands.h"
+#include "cli/memory_budget.h"
 #include "glint/core/error.h"
 #include "glint/golden/port_check.h"
 
@@ -33,6 +34,8 @@ const CommandSpec kSpec{
         {"--junit", "FILE", "write the JUnit XML (one testcase per scene)", false, ".xml"},
         {"--shard", "K/N", "only shard K of N (1 <= K <= N; every N-th scene in name order)"},
         {"--only", "NAME", "only these scenes (repeatable, or comma-separated)", true},
+        {"--max-memory", "BYTES",
+         "refuse candidate documents needing more (512M, 8G; default 3/4 of the machine's)"},
     }};
 
 int run(const Args& args) {
@@ -52,9 +55,16 @@ int run(const Args& args) {
   const std::vector<golden::GoldenScene> scenes = select_scenes(
       args, golden::list_golden_scenes(golden), "glint port check", golden.string(), &selection);
 
+  // A candidate's documents are read within what the budget leaves of the images the
+  // checks before it keep for the report (a document over it is exit 2, named).
+  const MemoryBudget budget = memory_budget(args, "port check");
+  std::uint64_t held = 8u << 20;  // the program, as in a render's estimate
   std::vector<golden::SceneCheck> checks;
   for (const auto& scene : scenes) {
-    golden::SceneCheck c = golden::check_candidate(scene.name, *candidate, golden, manifest);
+    golden::SceneCheck c =
+        golden::check_candidate(scene.name, *candidate, golden, manifest,
+                                json_limits(golden::candidate_json_limits(), budget, held));
+    held += 4 * (c.rendered.pixels.size() + c.golden.pixels.size());
     print_scene(c);
     checks.push_back(std::move(c));
   }

@@ -15,6 +15,7 @@
 #include "glint/image/write_image.h"
 #include "glint/mesh/write_ply.h"
 #include "glint/render/camera.h"
+#include "glint/render/memory_estimate.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
 
@@ -205,7 +206,8 @@ nlohmann::json dump_frame(const scene::Scene& scene, const render::PreparedScene
 int run(const Args& args) {
   const auto out = args.get("-o");
   if (!out) throw UsageError("glint render: -o OUT.exr is required");
-  const scene::Scene scene = scene::load_scene(args.positional()[0]);
+  const scene::Scene scene = scene::load_scene(
+      args.positional()[0], json_limits(scene::scene_json_limits(), memory_budget(args, "render")));
   render::FrameRequest request;
   if (auto size = args.get("--size"))
     std::tie(request.width, request.height) = parse_size("--size", *size);
@@ -289,7 +291,9 @@ int run(const Args& args) {
     const int height = request.height > 0 ? request.height : scene.image.height;
     require_within_budget(
         "render",
-        estimate_render_memory(width, height, scene.image.samples, aov_names, pool.size()), budget);
+        estimate_render_memory(width, height, scene.image.samples, aov_names, pool.size(),
+                               render::estimate_scene_memory(scene, pool.size())),
+        budget);
   }
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);
   if (!prepared.load_report.warning.empty())

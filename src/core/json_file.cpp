@@ -9,6 +9,7 @@
 
 #include "glint/core/error.h"
 #include "glint/core/input_file.h"
+#include "glint/core/memory_budget.h"
 
 namespace glint {
 
@@ -16,10 +17,12 @@ namespace {
 
 using json = nlohmann::json;
 
-std::string mib(std::uint64_t bytes) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f MiB", double(bytes) / double(1 << 20));
-  return buf;
+std::string mib(std::uint64_t bytes) { return format_bytes(bytes); }
+
+// What a document was over: the caller's words for its limit, or the limit itself.
+std::string over(const JsonLimits& limits) {
+  return limits.memory_source.empty() ? "the limit of " + mib(limits.max_memory)
+                                      : limits.memory_source;
 }
 
 // Line number (from 1) of byte `offset` in `text`.
@@ -42,9 +45,15 @@ std::uint64_t long_string(std::uint64_t length) {
   return length > kShortString ? heap_block_bytes(length + 1) : 0;
 }
 
-// An array of n elements as push_back grows it: capacity the next power of two.
+// An array of n elements as push_back grows it: capacity the next power of two. Past 256 KiB
+// the blocks it outgrew (half its own, together) stay with the process: glibc raises its
+// mmap threshold to the size of each large block freed, so that the next smaller ones come
+// from, and go back to, the heap (measured: a 4-million-value array read second took 95 MB,
+// first 65 MB).
 std::uint64_t array_block(std::uint64_t n) {
-  return n == 0 ? 0 : heap_block_bytes(kValue * std::bit_ceil(n));
+  if (n == 0) return 0;
+  const std::uint64_t block = kValue * std::bit_ceil(n);
+  return heap_block_bytes(block) + (block > (std::uint64_t(256) << 10) ? block / 2 : 0);
 }
 
 // The SAX pass. Tracks the JSON pointer of the value being read (for messages), the keys of
@@ -106,12 +115,7 @@ class Scanner {
     std::uint64_t count = 0;  // array: elements begun
   };
 
-  void add(std::uint64_t bytes) {
-    scan_.document_bytes += bytes;
-    // Checked as the scan goes, so that a flat array of a billion zeros costs no more time
-    // than it takes to find it too big.
-    if (text_.size() + scan_.document_bytes > limits_.max_memory) over_budget();
-  }
+  void add(std::uint64_t bytes) { scan_.document_bytes += bytes; }
 
   bool value(std::uint64_t bytes) {
     ++scan_.values;
@@ -128,14 +132,6 @@ class Scanner {
                            " arrays and objects (glint's limit for a JSON document)");
     frames_.push_back({object, {}, {}, 0});
     return true;
-  }
-
-  [[noreturn]] void over_budget() const {
-    throw MemoryBudgetError(name_, "",
-                            "reading this document would take more than " +
-                                mib(limits_.max_memory) + " (" + mib(text_.size()) +
-                                " of text, and its values so far " + mib(scan_.document_bytes) +
-                                "), over " + limits_.memory_source);
   }
 
   std::string pointer() const {
@@ -176,13 +172,19 @@ JsonScan scan_json(const std::string& text, const std::string& name, const JsonL
   if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
     throw InputError(name, "line " + std::to_string(line_of(text, nul)),
                      "NUL byte at offset " + std::to_string(nul) + ": not a JSON text file");
-  if (text.size() > limits.max_memory)
-    throw MemoryBudgetError(name, "",
-                            "its " + mib(text.size()) + " of text alone are over " +
-                                limits.memory_source + " (" + mib(limits.max_memory) + ")");
   Scanner scanner(text, name, limits);
   json::sax_parse(text, &scanner, json::input_format_t::json, true);
-  return scanner.result();
+  const JsonScan scan = scanner.result();
+  // Checked after the whole scan (whose own memory is the open objects' keys), so that the
+  // message gives what the document needs; the scan takes time in the text's size only.
+  if (text.size() + scan.document_bytes > limits.max_memory)
+    throw MemoryBudgetError(name, "",
+                            "this document needs about " + mib(text.size() + scan.document_bytes) +
+                                " in memory (" + std::to_string(text.size() + scan.document_bytes) +
+                                " bytes: " + mib(text.size()) + " of text, " +
+                                mib(scan.document_bytes) + " for its " +
+                                std::to_string(scan.values) + " values), over " + over(limits));
+  return scan;
 }
 
 json parse_json(const std::string& text, const std::string& name, const JsonLimits& limits) {
@@ -192,6 +194,11 @@ json parse_json(const std::string& text, const std::string& name, const JsonLimi
 }
 
 json read_json_file(const std::filesystem::path& path, const JsonLimits& limits) {
+  // A file whose text alone is over the budget is refused before it is read.
+  const std::uintmax_t size = require_regular_file(path);
+  if (size <= limits.max_bytes && size > limits.max_memory)
+    throw MemoryBudgetError(path.string(), "",
+                            "its " + mib(size) + " of text alone are over " + over(limits));
   return parse_json(read_regular_file(path, limits.max_bytes), path.string(), limits);
 }
 

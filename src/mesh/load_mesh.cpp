@@ -68,27 +68,37 @@ bool degenerate(const std::vector<glm::dvec3>& p, const std::array<int32_t, 3>& 
   return !(glm::length(glm::cross(e0, e1)) > 1e-12 * longest);
 }
 
-}  // namespace
-
-TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report) {
-  const std::string file = path.string();
+MeshFormat format_of(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  MeshFormat format;
-  if (ext == ".off")
-    format = MeshFormat::kOff;
-  else if (ext == ".obj")
-    format = MeshFormat::kObj;
-  else if (ext == ".ply")
-    format = MeshFormat::kPly;
-  else
-    throw InputError(file, "", "unknown mesh format '" + ext + "' (expected .off, .obj or .ply)");
+  if (ext == ".off") return MeshFormat::kOff;
+  if (ext == ".obj") return MeshFormat::kObj;
+  if (ext == ".ply") return MeshFormat::kPly;
+  throw InputError(path.string(), "",
+                   "unknown mesh format '" + ext + "' (expected .off, .obj or .ply)");
+}
+
+}  // namespace
+
+MeshCounts declared_mesh_counts(const std::filesystem::path& path) {
+  const MeshFormat format = format_of(path);
   const std::uintmax_t size = require_regular_file(path);
-  {
-    std::ifstream probe(path);
-    if (!probe) throw InputError(file, "", "cannot open for reading");
-  }
+  RegularFile probe(path);  // the open a FIFO swapped in after the check would not pass
+  MeshCounts counts;
+  std::optional<detail::ScanProblem> problem;
+  if (format == MeshFormat::kOff) problem = detail::declared_off(path, size, &counts);
+  if (format == MeshFormat::kObj) problem = detail::declared_obj(path, &counts);
+  if (format == MeshFormat::kPly) problem = detail::declared_ply(path, &counts);
+  if (problem) throw InputError(path.string(), problem->place, problem->message);
+  return counts;
+}
+
+TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report) {
+  const std::string file = path.string();
+  const MeshFormat format = format_of(path);
+  const std::uintmax_t size = require_regular_file(path);
+  RegularFile{path};  // opens without blocking: refuses what the check let through
   // The file's structure and every declared count are checked before CGAL allocates for
   // them (mesh/mesh_scan.h).
   std::optional<detail::ScanProblem> problem;

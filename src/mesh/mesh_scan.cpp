@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <vector>
 
@@ -39,11 +40,42 @@ std::string coordinate_problem(const std::string& token) {
 
 std::string line_note(int64_t line) { return " (line " + std::to_string(line) + ")"; }
 
+// A line longer than kMaxLineBytes: found after reading that much of it, so that a file of
+// one endless line (a sparse file of zeros) costs bounded memory and time. The scans turn it
+// into a ScanProblem.
+struct LineTooLong {
+  int64_t line;
+};
+
+// std::getline with that cap. `line_no` counts the lines read.
+class LineReader {
+ public:
+  LineReader(std::istream& in, int64_t* line_no) : in_(in), no_(line_no) {}
+  bool next(std::string& line) {
+    in_.getline(buffer_.data(), std::streamsize(buffer_.size()));
+    const std::streamsize n = in_.gcount();
+    if (in_.fail() && !in_.eof()) throw LineTooLong{*no_ + 1};  // filled, no newline
+    if (n == 0) return false;                                   // the end
+    ++*no_;
+    line.assign(buffer_.data(), std::size_t(in_.eof() ? n : n - 1));  // without the newline
+    return true;
+  }
+
+ private:
+  std::istream& in_;
+  int64_t* no_;
+  std::vector<char> buffer_ = std::vector<char>(kMaxLineBytes + 1);
+};
+
+ScanProblem too_long(const LineTooLong& e) {
+  return {"line " + std::to_string(e.line),
+          "longer than " + std::to_string(kMaxLineBytes >> 20) + " MiB: not a text mesh file"};
+}
+
 // Reads the next line that holds a token (after removing '#' comments) into `tokens`.
-bool next_tokens(std::istream& in, int64_t* line_no, std::vector<std::string>* tokens) {
+bool next_tokens(LineReader& in, std::vector<std::string>* tokens) {
   std::string line;
-  while (std::getline(in, line)) {
-    ++*line_no;
+  while (in.next(line)) {
     if (const size_t hash = line.find('#'); hash != std::string::npos) line.resize(hash);
     tokens->clear();
     std::istringstream ss(line);
@@ -55,11 +87,16 @@ bool next_tokens(std::istream& in, int64_t* line_no, std::vector<std::string>* t
 
 }  // namespace
 
-std::optional<ScanProblem> scan_off(const std::filesystem::path& path, std::uintmax_t file_size) {
-  std::ifstream in(path, std::ios::binary);
+namespace {
+
+// scan_off, or with `header_only` its header alone (the counts into *header_only).
+std::optional<ScanProblem> scan_off_lines(const std::filesystem::path& path,
+                                          std::uintmax_t file_size, MeshCounts* header_only) {
+  std::ifstream file(path, std::ios::binary);
   int64_t no = 0;
+  LineReader in(file, &no);
   std::vector<std::string> tokens;
-  if (!next_tokens(in, &no, &tokens)) return ScanProblem{"", "empty file"};
+  if (!next_tokens(in, &tokens)) return ScanProblem{"", "empty file"};
   std::string& magic = tokens[0];
   if (magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0)
     return ScanProblem{"line " + std::to_string(no), "missing OFF header"};
@@ -75,7 +112,7 @@ std::optional<ScanProblem> scan_off(const std::filesystem::path& path, std::uint
   tokens.erase(tokens.begin());
   if (!tokens.empty() && tokens[0] == "BINARY")
     return ScanProblem{"header", "binary OFF is not supported"};
-  if (tokens.empty() && !next_tokens(in, &no, &tokens))
+  if (tokens.empty() && !next_tokens(in, &tokens))
     return ScanProblem{"header", "missing vertex and face counts"};
   long long nv = -1, nf = -1, ne = 0;
   if (tokens.size() < 2 || tokens.size() > 3 || !whole_integer(tokens[0], &nv) ||
@@ -88,9 +125,13 @@ std::optional<ScanProblem> scan_off(const std::filesystem::path& path, std::uint
     return ScanProblem{"header", "declares " + std::to_string(nv) + " vertices and " +
                                      std::to_string(nf) + " faces, more than a file of " +
                                      std::to_string(file_size) + " bytes can hold"};
+  if (header_only) {
+    *header_only = {nv, nf};  // a face as one triangle: the corners are not read here
+    return std::nullopt;
+  }
   for (long long v = 0; v < nv; ++v) {
     const std::string place = "vertex " + std::to_string(v);
-    if (!next_tokens(in, &no, &tokens))
+    if (!next_tokens(in, &tokens))
       return ScanProblem{place, "file ends after " + std::to_string(v) + " of " +
                                     std::to_string(nv) + " vertices"};
     if (tokens.size() < 3) return ScanProblem{place, "fewer than 3 coordinates" + line_note(no)};
@@ -104,7 +145,7 @@ std::optional<ScanProblem> scan_off(const std::filesystem::path& path, std::uint
   }
   for (long long f = 0; f < nf; ++f) {
     const std::string place = "face " + std::to_string(f);
-    if (!next_tokens(in, &no, &tokens))
+    if (!next_tokens(in, &tokens))
       return ScanProblem{
           place, "file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces"};
     long long n = 0;
@@ -134,19 +175,38 @@ std::optional<ScanProblem> scan_off(const std::filesystem::path& path, std::uint
                                       "' after the vertex indices" + line_note(no)};
     }
   }
-  if (next_tokens(in, &no, &tokens))
+  if (next_tokens(in, &tokens))
     return ScanProblem{"line " + std::to_string(no),
                        "unexpected '" + quote_for_message(tokens[0]) + "' after the last face"};
   return std::nullopt;
 }
 
-std::optional<ScanProblem> scan_obj(const std::filesystem::path& path) {
+}  // namespace
+
+std::optional<ScanProblem> scan_off(const std::filesystem::path& path, std::uintmax_t file_size) {
+  try {
+    return scan_off_lines(path, file_size, nullptr);
+  } catch (const LineTooLong& e) {
+    return too_long(e);
+  }
+}
+
+std::optional<ScanProblem> declared_off(const std::filesystem::path& path, std::uintmax_t file_size,
+                                        MeshCounts* counts) {
+  try {
+    return scan_off_lines(path, file_size, counts);
+  } catch (const LineTooLong& e) {
+    return too_long(e);
+  }
+}
+
+std::optional<ScanProblem> scan_obj(const std::filesystem::path& path) try {
   int64_t vertices = 0;
   {
-    std::ifstream in(path, std::ios::binary);
+    std::ifstream file(path, std::ios::binary);
     int64_t no = 0;
-    for (std::string line; std::getline(in, line);) {
-      ++no;
+    LineReader in(file, &no);
+    for (std::string line; in.next(line);) {
       std::istringstream ss(line);
       std::string tag;
       if (!(ss >> tag) || tag != "v") continue;
@@ -160,10 +220,10 @@ std::optional<ScanProblem> scan_obj(const std::filesystem::path& path) {
       ++vertices;
     }
   }
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream file(path, std::ios::binary);
   int64_t faces = 0, seen = 0, no = 0;  // seen: vertices so far; negative indices count back
-  for (std::string line; std::getline(in, line);) {
-    ++no;
+  LineReader in(file, &no);
+  for (std::string line; in.next(line);) {
     std::istringstream ss(line);
     std::string tag;
     if (!(ss >> tag)) continue;
@@ -192,6 +252,28 @@ std::optional<ScanProblem> scan_obj(const std::filesystem::path& path) {
   if (vertices == 0) return ScanProblem{"", "no vertices"};
   if (faces == 0) return ScanProblem{"", "no faces"};
   return std::nullopt;
+} catch (const LineTooLong& e) {
+  return too_long(e);
+}
+
+std::optional<ScanProblem> declared_obj(const std::filesystem::path& path, MeshCounts* counts) try {
+  std::ifstream file(path, std::ios::binary);
+  int64_t no = 0;
+  LineReader in(file, &no);
+  *counts = {};
+  for (std::string line; in.next(line);) {
+    std::istringstream ss(line);
+    std::string tag;
+    if (!(ss >> tag)) continue;
+    if (tag == "v") ++counts->vertices;
+    if (tag != "f") continue;
+    int64_t corners = 0;
+    for (std::string token; ss >> token;) ++corners;
+    counts->triangles += std::max<int64_t>(corners - 2, 0);  // a fan of the polygon
+  }
+  return std::nullopt;
+} catch (const LineTooLong& e) {
+  return too_long(e);
 }
 
 namespace {
@@ -231,13 +313,37 @@ int ply_type_size(const std::string& t, bool* is_signed = nullptr) {
 
 }  // namespace
 
-std::optional<ScanProblem> scan_ply(const std::filesystem::path& path, std::uintmax_t file_size) {
+std::optional<ScanProblem> declared_ply(const std::filesystem::path& path, MeshCounts* counts) try {
+  std::ifstream file(path, std::ios::binary);
+  int64_t no = 0;
+  LineReader lines(file, &no);
+  std::string line;
+  *counts = {};
+  if (!lines.next(line) || (line != "ply" && line != "ply\r"))
+    return ScanProblem{"header", "missing 'ply' magic"};
+  while (lines.next(line)) {
+    std::istringstream ss(line);
+    std::string word, name;
+    long long n = 0;
+    ss >> word;
+    if (word == "end_header") return std::nullopt;
+    if (word != "element" || !(ss >> name >> n) || n < 0) continue;  // scan_ply says what is wrong
+    if (name == "vertex") counts->vertices = n;
+    if (name == "face") counts->triangles = n;  // a face as one triangle: corners not read here
+  }
+  return ScanProblem{"header", "file ends before end_header"};
+} catch (const LineTooLong& e) {
+  return too_long(e);
+}
+
+std::optional<ScanProblem> scan_ply(const std::filesystem::path& path,
+                                    std::uintmax_t file_size) try {
   std::ifstream in(path, std::ios::binary);
   std::string line;
   int64_t no = 0;
+  LineReader lines(in, &no);
   auto header_line = [&]() {
-    if (!std::getline(in, line)) return false;
-    ++no;
+    if (!lines.next(line)) return false;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     return true;
   };
@@ -342,7 +448,13 @@ std::optional<ScanProblem> scan_ply(const std::filesystem::path& path, std::uint
       for (const PlyProperty& p : e.properties) {
         if (format == Format::kAscii) {
           std::string token;
-          if (!(in >> token)) return ScanProblem{place, "file ends in property '" + p.name + "'"};
+          // At most kMaxTokenBytes of a token: no number is longer, and a body of one endless
+          // token costs no more than that.
+          if (!(in >> std::setw(kMaxTokenBytes + 1) >> token))
+            return ScanProblem{place, "file ends in property '" + p.name + "'"};
+          if (token.size() >= kMaxTokenBytes)
+            return ScanProblem{place, "a value of more than " + std::to_string(kMaxTokenBytes) +
+                                          " bytes in property '" + p.name + "'"};
           left -= token.size() + 1;
           if (!p.count_size) {
             double x = 0;
@@ -396,6 +508,8 @@ std::optional<ScanProblem> scan_ply(const std::filesystem::path& path, std::uint
     }
   }
   return std::nullopt;
+} catch (const LineTooLong& e) {
+  return too_long(e);
 }
 
 }  // namespace glint::mesh::detail

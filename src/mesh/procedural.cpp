@@ -584,4 +584,35 @@ ProceduralMesh make_procedural(const SurfaceParams& s) {
   return out;
 }
 
+MeshCounts procedural_counts(const SurfaceParams& s) {
+  validate(s);
+  const int64_t nu = s.resolution_u, nv = s.resolution_v;
+  // tessellate_grid's loops, counted: cols x rows vertices (a periodic direction has no
+  // closing column or row; the poles replace the first and last row by one vertex each),
+  // two triangles per quad except one in each pole's fan.
+  const auto grid = [&](bool periodic_u, bool periodic_v, bool poles) {
+    const int64_t cols = periodic_u ? nu : nu + 1, rows = periodic_v ? nv : nv + 1;
+    if (poles) return MeshCounts{cols * (rows - 2) + 2, 2 * nu + 2 * nu * (nv - 2)};
+    return MeshCounts{cols * rows, 2 * nu * nv};
+  };
+  switch (s.kind) {
+    case SurfaceKind::kIcosphere: {  // each subdivision: 4x the faces, + one vertex per edge
+      const int64_t four = int64_t(1) << (2 * s.subdivisions);
+      return {10 * four + 2, 20 * four};
+    }
+    case SurfaceKind::kSphereUV:
+    case SurfaceKind::kEllipsoid:
+      return grid(true, false, true);
+    case SurfaceKind::kTorus:
+    case SurfaceKind::kTorusKnot:
+      return grid(true, true, false);
+    case SurfaceKind::kCylinder:
+      return grid(true, false, false);
+    case SurfaceKind::kPlane:
+    case SurfaceKind::kSaddle:
+      return grid(false, false, false);
+  }
+  return {};
+}
+
 }  // namespace glint::mesh

@@ -6,7 +6,7 @@ set(T ${CMAKE_BINARY_DIR}/test-scratch/hostile)
 file(MAKE_DIRECTORY ${T})
 
 # Memory: known before it is allocated, refused over the budget with exit 2.
-glint_cli_test(hostile-memory-16k-aovs 2 "glint render: this run needs about 22.4 GiB .*over the memory budget of 4.0 GiB \\(--max-memory\\)"
+glint_cli_test(hostile-memory-16k-aovs 2 "glint render: this run needs about 11.1 GiB .*over the memory budget of 4.0 GiB \\(--max-memory\\)"
   render ${S}/fig6_sphere_circle.json -o ${T}/x.exr --size 16384x16384 --aov Z,N,mask,highlight --threads 64 --max-memory 4G)
 add_test(NAME "cli: hostile-memory-default-budget"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/default_budget.sh $<TARGET_FILE:glint>
@@ -70,9 +70,13 @@ add_test(NAME "cli: golden-stale-temporaries"
 # Label measures-memory: it compares the peak resident set with glint's estimate, and under
 # ASan that set holds the shadow and the quarantine, which are not the program's memory;
 # tools/test.sh --sanitize excludes the label and says so.
-add_test(NAME "cli: hostile-memory-estimate-bounds-rss"
-         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/memory_estimate.sh $<TARGET_FILE:glint> ${D} ${T}/estimate)
-set_tests_properties("cli: hostile-memory-estimate-bounds-rss" PROPERTIES LABELS measures-memory)
+# Issue 26: within 25 % of the peak RSS on every kind of input that grows a run (image, a
+# procedural and a file mesh, highlights, a scene's JSON, a port's documents).
+add_test(NAME "cli: hostile-memory-estimate-within-25-percent-of-rss"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/memory_estimate.sh $<TARGET_FILE:glint>
+                 ${PROJECT_SOURCE_DIR} ${T}/estimate)
+set_tests_properties("cli: hostile-memory-estimate-within-25-percent-of-rss" PROPERTIES
+                     LABELS measures-memory TIMEOUT 300)
 glint_cli_test(hostile-bench-memory 2 "glint bench: this run needs about" bench ${D}/samples8_16k.json --frames 1 --max-memory 1G)
 # Within the memory budget but over the rasterizer's largest target (16384 a side) once
 # supersampled: bad input, refused before the frame allocates anything.
@@ -107,3 +111,18 @@ else()
                    -o ${T}/as.exr --size 16384x16384 --threads 1)
   set_tests_properties("cli: hostile-memory-address-space" PROPERTIES ENVIRONMENT "SOURCE=${PROJECT_SOURCE_DIR}")
 endif()
+
+# The mesh's memory is known from its counts before it is built (issue 26): a 140-byte scene
+# of a 4096 x 4096 sphere took 3.2 GB whatever --max-memory said; an icosphere of the allowed
+# 10 subdivisions with highlights ended in std::bad_alloc naming nothing. A 2 GB sparse .off
+# is refused from its first line.
+glint_cli_test(hostile-memory-sphere-4096 2 "glint render: this run needs about 3\\.[0-9] GiB .*geometry 3\\.[0-9] GiB for a mesh of 16773122 vertices and 33546240 triangles\\), over the memory budget of 512\\.0 MiB \\(--max-memory\\)"
+  render ${D}/sphere_4096.json -o ${T}/x.exr --max-memory 512M --threads 2)
+glint_cli_test(hostile-memory-icosphere-10-highlights 2 "geometry [0-9.]+ GiB for a mesh of 10485762 vertices and 20971520 triangles with highlights\\), over the memory budget of 4\\.0 GiB"
+  render ${D}/icosphere_10_highlights.json -o ${T}/x.exr --max-memory 4G --threads 2)
+add_test(NAME "cli: hostile-mesh-sparse-file"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/hostile_sparse.sh $<TARGET_FILE:glint> ${T}/sparse)
+file(MAKE_DIRECTORY ${T}/big-scenes)
+file(COPY_FILE ${D}/sphere_4096.json ${T}/big-scenes/sphere_4096.json)
+glint_cli_test(hostile-memory-golden-check 2 "glint golden: this run needs about 3\\.[0-9] GiB .*for a mesh of 16773122 vertices"
+  golden check --scenes ${T}/big-scenes --golden test-scratch/golden-cli/empty --max-memory 512M)

@@ -82,7 +82,7 @@ TEST_CASE("json_file: the size cap and the memory budget are checked before buil
         "doc.json: document of 15 bytes is larger than the limit of 10 bytes");
   JsonLimits budget;
   budget.max_memory = 1 << 20;
-  budget.memory_source = "--max-memory 1M";
+  budget.memory_source = "--max-memory 1M";  // the caller's words
   std::string flat = "[";
   for (int i = 0; i < 100000; ++i) flat += "[],";
   flat += "0]";
@@ -90,9 +90,10 @@ TEST_CASE("json_file: the size cap and the memory budget are checked before buil
     parse_json(flat, "flat.json", budget);
     FAIL("a document over the budget was built");
   } catch (const MemoryBudgetError& e) {
-    CHECK(std::string(e.what()).rfind(
-              "flat.json: reading this document would take more than 1.0 MiB", 0) == 0);
-    CHECK(std::string(e.what()).find("over --max-memory 1M") != std::string::npos);
+    // The whole need, not the first value over it.
+    CHECK(std::string(e.what()).rfind("flat.json: this document needs about ", 0) == 0);
+    CHECK(std::string(e.what()).find(" for its 100002 values), over --max-memory 1M") !=
+          std::string::npos);
   }
 }
 
@@ -108,11 +109,12 @@ TEST_CASE("json_file: the scan's estimate is the model's figure for the built do
     const JsonScan scan = scan_json(text, "doc.json", {});
     CHECK(scan.document_bytes == json_memory_estimate(parse_json(text, "doc.json", {})));
   }
-  // 2^20 elements of 16 bytes: a 16 MiB block, in whole 2 MiB pages.
+  // 2^20 elements of 16 bytes: a 16 MiB block, in whole 2 MiB pages, and the 8 MiB of the
+  // blocks it outgrew, which the allocator keeps.
   std::string big = "[0";
   for (int i = 1; i < (1 << 20); ++i) big += ",0";
   big += "]";
-  CHECK(scan_json(big, "big.json", {}).document_bytes == 32 + (std::uint64_t(16) << 20));
+  CHECK(scan_json(big, "big.json", {}).document_bytes == 32 + (std::uint64_t(24) << 20));
   CHECK(scan_json(big, "big.json", {}).values == (1u << 20) + 1);
 }
 

@@ -13,8 +13,10 @@
 //  - every number within double's range (1e999, a 400-digit integer);
 //  - the built document's heap, estimated from the scan's counts before it is built
 //    (json_memory_estimate: the allocations libstdc++'s map, vector and string make for it,
-//    with glibc's chunk sizes and the large-block rounding of src/core/large_pages), plus
-//    the text itself, within JsonLimits::max_memory.
+//    with glibc's chunk sizes and the large-block rounding of src/core/large_pages, and for
+//    an array past 256 KiB the blocks it outgrew, which glibc keeps), plus
+//    the text itself, within JsonLimits::max_memory (a file whose size alone is over it is
+//    refused before it is read; otherwise the message says what the whole document needs).
 // Errors: InputError(file, place, reason) with place "line L" for syntax and numbers, the
 // JSON pointer for depth and duplicate keys; MemoryBudgetError (an InputError: exit 2) over
 // max_memory, naming the file and what it would take. Sizes are in bytes.
@@ -34,7 +36,9 @@ struct JsonLimits {
   int max_depth = 64;
   // Text plus built document; the caller subtracts what the rest of its run holds.
   std::uint64_t max_memory = std::numeric_limits<std::uint64_t>::max();
-  std::string memory_source = "the memory budget";  // for the message: "--max-memory 512M"
+  // What max_memory is, for the message ("the memory budget of 512 MiB (--max-memory)");
+  // empty: "the limit of N".
+  std::string memory_source;
 };
 
 // The documented caps of each kind of document (bytes). Depth 64 is more than ten times the

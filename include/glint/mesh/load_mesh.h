@@ -39,4 +39,12 @@ struct MeshLoadReport {
 // *report, when given, says what was read and dropped.
 TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report = nullptr);
 
+// How big the mesh in `path` is, read before the mesh is (for the memory estimate a run is
+// refused by): OFF and PLY from their headers (a face counted as one triangle: a k-gon's
+// corners are not read here), OBJ from one streaming pass (a k-gon as k - 2 triangles).
+// Refuses, as load_mesh would, what is not a regular file, an unknown extension, a header
+// that cannot be read or declares more than the file can hold, and a line of more than
+// 16 MiB (a sparse file of zeros is refused after reading that much of it).
+MeshCounts declared_mesh_counts(const std::filesystem::path& path);
+
 }  // namespace glint::mesh

@@ -83,6 +83,10 @@ struct ProceduralMesh {
 // 2 tube_radius; sampled at 2,048 points).
 ProceduralMesh make_procedural(const SurfaceParams& params);
 
+// The vertex and triangle counts make_procedural(params) gives, without building anything
+// (the same checks first: the same InputError for parameters it refuses).
+MeshCounts procedural_counts(const SurfaceParams& params);
+
 // SurfaceParams for `kind` with that kind's default resolution: the torus knot gets
 // resolution 60 x 24 = 2,880 triangles (the paper's knot, docs/method.md Table 1), plane and
 // saddle 32 x 32; the others keep SurfaceParams' defaults.

@@ -20,6 +20,13 @@
 
 namespace glint::mesh {
 
+// How big a mesh is, known before it is built or read (procedural.h, load_mesh.h): what the
+// memory estimates of a run are made from.
+struct MeshCounts {
+  int64_t vertices = 0;
+  int64_t triangles = 0;
+};
+
 struct TriangleMesh {
   std::vector<glm::dvec3> positions;              // #V, object space
   std::vector<glm::dvec3> normals;                // #V, unit, outward (empty until computed)

@@ -1,0 +1,52 @@
+// The geometry's memory, from the mesh's counts (see memory_estimate.h for every figure).
+#include "glint/render/memory_estimate.h"
+
+#include <algorithm>
+#include <bit>
+
+#include "glint/mesh/load_mesh.h"
+#include "glint/mesh/procedural.h"
+
+namespace glint::render {
+
+namespace {
+
+// What the allocator keeps on top of the data: 10 %.
+std::uint64_t with_allocator(double bytes) { return std::uint64_t(bytes * 1.1); }
+
+}  // namespace
+
+std::uint64_t SceneMemory::peak() const {
+  return std::max({build, mesh + highlights, mesh + highlights_held + frame});
+}
+
+SceneMemory estimate_scene_memory(const scene::Scene& scene, int threads) {
+  SceneMemory m;
+  const bool procedural = scene.mesh.procedural.has_value();
+  m.counts = procedural ? mesh::procedural_counts(*scene.mesh.procedural)
+                        : mesh::declared_mesh_counts(scene.mesh.file);
+  const double V = double(m.counts.vertices), F = double(m.counts.triangles);
+  const double floor_v = double(std::bit_floor(std::uint64_t(m.counts.vertices)));
+  const double floor_f = double(std::bit_floor(std::uint64_t(m.counts.triangles)));
+  double build = 0;
+  if (!procedural) {
+    build = 100 * V + 100 * F;
+  } else if (scene.mesh.procedural->kind == mesh::SurfaceKind::kIcosphere) {
+    build = 130 * V + 80 * F;
+  } else {
+    // The grid's three moments: the frames' last growth; the triangles' last growth beside
+    // the frames and index; positions and normals beside everything.
+    build = std::max({240 * floor_v + 4 * V, 124 * V + 24 * floor_f, 172 * V + 12 * F});
+  }
+  m.build = with_allocator(build);
+  m.mesh = with_allocator(48 * V + 12 * F);
+  if (scene.highlights) {
+    m.highlights =
+        with_allocator(70 * V + 320 * F + double(std::max(threads, 1)) * (4 * V + 4 * F));
+    m.highlights_held = with_allocator(100 * V + 24 * F);
+  }
+  m.frame = with_allocator(45 * V + 20 * F);
+  return m;
+}
+
+}  // namespace glint::render
