@@ -1,12 +1,14 @@
 # Fuzzing (tests/fuzz/fuzz_targets.h). Always: fuzz_replay, built with the normal compiler,
 # which ctest runs over the seed corpora and the kept findings. With GLINT_FUZZ=ON (clang,
 # tools/fuzz.sh): one libFuzzer program per target, fuzz_<target>.
-set(fuzz_targets off obj ply scene image)
-set(fuzz_libs glint_mesh glint_scene glint_image)
+set(fuzz_targets off obj ply scene image compare_json report_part manifest projectors curvature)
+set(fuzz_libs glint_mesh glint_scene glint_image glint_golden)
 
 add_executable(fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/replay.cpp
                            ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_targets.cpp)
 target_link_libraries(fuzz_replay PRIVATE ${fuzz_libs} glint_large_pages)
+# The candidate-document targets judge against golden/fig7_knot_cartoon.
+target_compile_definitions(fuzz_replay PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(fuzz_replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 foreach(t ${fuzz_targets})
   set(paths ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
@@ -28,7 +30,8 @@ if(GLINT_FUZZ)
   foreach(t ${fuzz_targets})
     add_executable(fuzz_${t} ${CMAKE_CURRENT_SOURCE_DIR}/libfuzzer_main.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_targets.cpp)
-    target_compile_definitions(fuzz_${t} PRIVATE GLINT_FUZZ_TARGET=${t})
+    target_compile_definitions(fuzz_${t} PRIVATE GLINT_FUZZ_TARGET=${t}
+                                                 GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     target_link_libraries(fuzz_${t} PRIVATE ${fuzz_libs})
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
     set_target_properties(fuzz_${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
