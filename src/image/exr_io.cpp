@@ -92,6 +92,7 @@ std::vector<std::string> oiio_channel_order(std::vector<std::string> names) {
 struct ExrHeader {
   int min_x = 0, min_y = 0, width = 0, height = 0;
   bool tiled = false;
+  exr_compression_t compression = EXR_COMPRESSION_NONE;
   std::vector<std::string> channels;  // as stored (sorted by name)
 };
 
@@ -222,6 +223,7 @@ ExrHeader check_header(const fs::path& path, const detail::ImageFile& file) {
   h.min_x = dw.min.x, h.min_y = dw.min.y;
   h.width = static_cast<int>(w), h.height = static_cast<int>(ht);
   h.tiled = storage == EXR_STORAGE_TILED;
+  h.compression = compression;
   return h;
 }
 
@@ -232,7 +234,9 @@ ExrHeader check_header(const fs::path& path, const detail::ImageFile& file) {
 // checks offsets and sizes against the file; check_header bounded their number by the file's
 // size), and only then are the image's pixels allocated: a corrupt table costs no image-sized
 // allocation. Throws InputError with the core's message.
-void decode_pixels(const fs::path& path, const ExrHeader& h, Image& img) {
+// chunks_only: stop once the table is checked, allocating and decoding nothing (a DWA file's
+// pixels are then read by the OpenImageIO module, which allocates the image whole).
+void decode_pixels(const fs::path& path, const ExrHeader& h, Image& img, bool chunks_only) {
   const std::string name = path.string();
   CoreMessage message;
   exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
@@ -288,6 +292,7 @@ void decode_pixels(const fs::path& path, const ExrHeader& h, Image& img) {
     if (p.x < 0 || p.y < 0 || p.chunk.width < 1 || p.chunk.height < 1 ||
         p.x + p.chunk.width > h.width || p.y + p.chunk.height > h.height)
       throw InputError(name, "", "corrupt OpenEXR: a chunk outside the data window");
+  if (chunks_only) return;
   const std::size_t nc = img.channels.size();
   img.pixels.resize(std::size_t(h.width) * h.height * nc);
   const std::size_t pixel = nc * sizeof(float), line = std::size_t(h.width) * pixel;
@@ -329,7 +334,14 @@ namespace detail {
 ReadResult read_exr(const fs::path& path, const ImageFile& file) {
   const std::string name = path.string();
   const ExrHeader h = check_header(path, file);
+  // OpenEXR's C core cannot decode DWA ("DWA/A decompression not yet implemented in C"): such
+  // a file, its header checked above, is read through the OpenImageIO module as other formats
+  // are (issue 26), which gives the same channel order; its chunk table is checked first.
   ReadResult out;
+  if (h.compression == EXR_COMPRESSION_DWAA || h.compression == EXR_COMPRESSION_DWAB) {
+    decode_pixels(path, h, out.image, true);
+    return read_with_oiio(path, file);
+  }
   out.is_float = true;  // half or float: linear, alpha associated (EXR's convention)
   out.declared_linear = true;
   Image& img = out.image;
@@ -338,7 +350,7 @@ ReadResult read_exr(const fs::path& path, const ImageFile& file) {
   img.channels = oiio_channel_order(h.channels);
   // A file with a data window off the origin is read as OpenImageIO read it: the window's
   // pixels, row 0 its top row.
-  decode_pixels(path, h, img);
+  decode_pixels(path, h, img, false);
   return out;
 }
 

@@ -126,3 +126,8 @@ file(MAKE_DIRECTORY ${T}/big-scenes)
 file(COPY_FILE ${D}/sphere_4096.json ${T}/big-scenes/sphere_4096.json)
 glint_cli_test(hostile-memory-golden-check 2 "glint golden: this run needs about 3\\.[0-9] GiB .*for a mesh of 16773122 vertices"
   golden check --scenes ${T}/big-scenes --golden test-scratch/golden-cli/empty --max-memory 512M)
+
+# A DWA-compressed EXR is read through the OpenImageIO module (issue 26).
+add_test(NAME "cli: exr-dwa-through-oiio"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/exr_dwa.sh $<TARGET_FILE:glint> ${T}/dwa)
+set_tests_properties("cli: exr-dwa-through-oiio" PROPERTIES SKIP_RETURN_CODE 77)
