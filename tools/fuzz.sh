@@ -4,7 +4,10 @@
 # bounds are fuzzed too.
 #
 # Targets (tests/fuzz/fuzz_targets.h): off, obj, ply (load_mesh), scene (parse_scene),
-# image (read_image, as `glint diff` reads). The build is build-fuzz/ (clang, GLINT_FUZZ=ON,
+# image (read_image, as `glint diff` reads), and the JSON readers: compare_json (two documents,
+# as `glint diff A.json B.json`), report_part (read_report_part, as `glint report merge`),
+# manifest (load_manifest), projectors and curvature (a candidate's document as `glint port
+# check` judges it). The build is build-fuzz/ (clang, GLINT_FUZZ=ON,
 # ASan + UBSan). Each target starts from its seed corpus tests/fuzz/corpus/TARGET and its
 # kept findings tests/fuzz/regressions/TARGET, grows a working corpus in
 # build-fuzz/corpus/TARGET (never committed), and writes crashes, leaks, timeouts and
@@ -15,7 +18,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
-targets=${FUZZ_TARGETS:-off obj ply scene image}
+targets=${FUZZ_TARGETS:-off obj ply scene image compare_json report_part manifest projectors curvature}
 rss=${FUZZ_RSS_MB:-2048}
 build="$root/build-fuzz"
 
