@@ -87,7 +87,11 @@ JsonLimits document_limits() {
 // A candidate's document judged as port check judges it, against a golden scene that has
 // both documents.
 int candidate_document(const char* file, const uint8_t* data, size_t size) {
-  static const fs::path golden = fs::path(GLINT_SOURCE_DIR) / "golden";
+  // GLINT_FUZZ_GOLDEN: another golden folder (a long run keeps its own copy, so that the
+  // tree it was built from may change under it).
+  static const fs::path golden = std::getenv("GLINT_FUZZ_GOLDEN")
+                                     ? fs::path(std::getenv("GLINT_FUZZ_GOLDEN"))
+                                     : fs::path(GLINT_SOURCE_DIR) / "golden";
   static const golden::GoldenManifest manifest =
       golden::load_manifest(golden / "port-manifest.json");
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -26,7 +26,8 @@ int image(const uint8_t* data, size_t size);  // read_image: first byte even .ex
 // manifest: load_manifest on a manifest.json, then every scene's tolerances and to_json;
 // projectors, curvature: a candidate's projectors.json or curvature.json, read under
 //   candidate_json_limits (1 GiB of memory) and judged against golden/fig7_knot_cartoon as
-//   `glint port check` judges it (judge_outputs, no image).
+//   `glint port check` judges it (judge_outputs, no image); GLINT_FUZZ_GOLDEN names another
+//   golden folder holding port-manifest.json and fig7_knot_cartoon/.
 int compare_json(const uint8_t* data, size_t size);
 int report_part(const uint8_t* data, size_t size);
 int manifest(const uint8_t* data, size_t size);
