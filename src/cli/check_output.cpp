@@ -10,8 +10,10 @@
 #include <set>
 #include <sstream>
 
+#include "cli/version.h"
 #include "glint/core/atomic_file.h"
 #include "glint/core/input_file.h"
+#include "glint/core/error.h"
 #include "glint/golden/junit.h"
 
 extern char** environ;
@@ -69,6 +71,20 @@ golden::RunIdentity run_identity(const std::filesystem::path& golden,
   id.candidate = candidate;
   id.selection = selection;
   return id;
+}
+
+std::filesystem::path existing_folder(const Args& args, const std::string& option,
+                                      const std::string& fallback, const std::string& what) {
+  const std::filesystem::path folder = args.get_or(option, fallback);
+  if (std::filesystem::is_directory(folder)) return folder;
+  if (args.has(option)) throw InputError(folder.string(), "", "no such " + what + " folder");
+  std::error_code ec;
+  const std::filesystem::path here = std::filesystem::current_path(ec);
+  throw InputError(folder.string(), "",
+                   "no such " + what + " folder in the working folder " +
+                       (ec ? std::string("(unknown)") : here.string()) + " (" + fallback +
+                       "/ is looked up in the working folder; name another with " + option +
+                       " DIR)");
 }
 
 std::string command_line(const CommandSpec& spec, const Args& args) {
@@ -144,6 +160,8 @@ void print_scene(const golden::SceneCheck& c) {
       s << (timed ? ", " : "") << "max error " << c.image.max_error << ", "
         << c.image.pixels_over_fail << " pixels over " << c.tolerances.image.fail;
       if (c.structure_checked) s << ", largest cluster " << c.clusters.largest.pixels << " px";
+      if (c.flip_checked && c.flip.computed)
+        s << ", FLIP mean " << c.flip.figures.mean << ", p95 " << c.flip.figures.p95;
     }
     s << ")";
   }
@@ -151,7 +169,8 @@ void print_scene(const golden::SceneCheck& c) {
 }
 
 int finish_check(const Args& args, std::vector<golden::SceneCheck> checks,
-                 const golden::ReportContext& context, const std::string& junit_classname) {
+                 golden::ReportContext context, const std::string& junit_classname) {
+  context.glint = version_info();
   int failed = 0, warned = 0;
   for (const auto& c : checks) {
     failed += c.status != golden::SceneCheck::Status::kPass &&
@@ -181,8 +200,16 @@ int finish_check(const Args& args, std::vector<golden::SceneCheck> checks,
   OutputTransaction outputs;
   const auto report = args.get("--report");
   const auto junit = args.get("--junit");
-  const std::string junit_text =
-      junit ? golden::junit_xml(context.tool, junit_classname, checks) : "";
+  std::string junit_text;
+  if (junit) {
+    std::string libraries;
+    for (const auto& [name, v] : context.glint["libraries"].items())
+      libraries += (libraries.empty() ? "" : ", ") + name + " " + v.get<std::string>();
+    junit_text = golden::junit_xml(context.tool, junit_classname, checks,
+                                   {{"glint.version", version_line()},
+                                    {"glint.commit", context.glint["commit"].get<std::string>()},
+                                    {"glint.libraries", libraries}});
+  }
   if (report) golden::stage_golden_report(outputs, *report, std::move(checks), context);
   if (junit) outputs.stage_text(*junit, junit_text);
   outputs.commit();

@@ -2,10 +2,11 @@
 // (glint/golden/port_check.h; docs/porting.md, tier 3).
 //
 // Every golden scene (GOLDEN/NAME/image.exr) is checked, or those --only and --shard select:
-// CANDIDATE/NAME/{image.exr, projectors.json, curvature.json}, each optional, a scene with
-// none of them MISSING. Tolerances: --manifest FILE (default GOLDEN/port-manifest.json, the
-// shipped port tier). Exit 0 when every scene passes (or warns), 1 when any fails or is
-// missing, 2 for a usage error or bad input (no golden folder, a broken manifest).
+// CANDIDATE/NAME/{image.exr, projectors.json, curvature.json}, the documents optional, a
+// scene without its image MISSING. Tolerances: --manifest FILE (default
+// GOLDEN/port-manifest.json, the shipped port tier). Exit 0 when every scene passes (or
+// warns), 1 when any fails or is missing, 2 for a usage error or bad input (no golden folder,
+// a broken manifest, a candidate file that is a golden file: golden_aliases).
 #include <filesystem>
 #include <iostream>
 
@@ -13,6 +14,7 @@
 #include "cli/commands.h"
 #include "cli/memory_budget.h"
 #include "glint/core/error.h"
+#include "glint/core/parallel.h"
 #include "glint/golden/port_check.h"
 
 namespace glint::cli {
@@ -36,6 +38,7 @@ const CommandSpec kSpec{
         {"--only", "NAME", "only these scenes (repeatable, or comma-separated)", true},
         {"--max-memory", "BYTES",
          "refuse candidate documents needing more (512M, 8G; default 3/4 of the machine's)"},
+        {"--threads", "N", "worker threads for FLIP (default: all cores); results are the same"},
     }};
 
 int run(const Args& args) {
@@ -45,7 +48,7 @@ int run(const Args& args) {
   if (!candidate) throw UsageError("glint port check: --candidate DIR is required");
   if (!std::filesystem::is_directory(*candidate))
     throw UsageError("glint port check: --candidate " + *candidate + ": no such folder");
-  const std::filesystem::path golden = args.get_or("--golden", "golden");
+  const std::filesystem::path golden = existing_folder(args, "--golden", "golden", "golden");
   const std::filesystem::path manifest_path =
       args.get_or("--manifest", (golden / "port-manifest.json").string());
   if (!std::filesystem::exists(manifest_path))
@@ -55,6 +58,18 @@ int run(const Args& args) {
   const std::vector<golden::GoldenScene> scenes = select_scenes(
       args, golden::list_golden_scenes(golden), "glint port check", golden.string(), &selection);
 
+  // The goldens compared with themselves would pass with max error 0: refused before any
+  // scene is compared (exit 2, a refused comparison: docs/porting.md).
+  if (const auto aliases = golden::golden_aliases(*candidate, golden, scenes); !aliases.empty())
+    throw InputError(
+        aliases.front().file.string(), "",
+        aliases.front().reason +
+            ": a port check compares a port's outputs with the goldens, never "
+            "the goldens with themselves" +
+            (aliases.size() > 1 ? " (" + std::to_string(aliases.size() - 1) + " more such file(s))"
+                                : ""));
+  ThreadPool pool(args.get_int("--threads", 0, 1, 256));
+  warn_thread_shortfall(pool, "port check");
   // A candidate's documents are read within what the budget leaves of the images the
   // checks before it keep for the report (a document over it is exit 2, named).
   const MemoryBudget budget = memory_budget(args, "port check");
@@ -62,7 +77,7 @@ int run(const Args& args) {
   std::vector<golden::SceneCheck> checks;
   for (const auto& scene : scenes) {
     golden::SceneCheck c =
-        golden::check_candidate(scene.name, *candidate, golden, manifest,
+        golden::check_candidate(scene.name, *candidate, golden, manifest, &pool,
                                 json_limits(golden::candidate_json_limits(), budget, held));
     held += 4 * (c.rendered.pixels.size() + c.golden.pixels.size());
     print_scene(c);

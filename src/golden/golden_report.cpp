@@ -14,6 +14,7 @@
 #include "glint/core/json_file.h"
 #include "glint/diff/clusters.h"
 #include "glint/diff/diff_report.h"
+#include "glint/diff/flip_report.h"
 #include "glint/golden/junit.h"
 #include "glint/golden/report_part.h"
 #include "glint/image/heat_map.h"
@@ -191,6 +192,56 @@ std::string part_suffix(const json& report) {
          std::to_string(sh["count"].get<int>());
 }
 
+// "glint: 0.1 (commit ..., Release, GCC ...); OpenEXR 3.1.5, ...<br>" for the page's meta
+// block, or "" when the report does not say.
+std::string glint_line(const json& report) {
+  const json& g = report.contains("glint") ? report["glint"] : json(nullptr);
+  if (!g.is_object()) return "";
+  std::string libs;
+  if (g.contains("libraries"))
+    for (const auto& [name, v] : g["libraries"].items())
+      libs += (libs.empty() ? "" : ", ") + name + " " + (v.is_string() ? v.get<std::string>() : "");
+  return "glint: " +
+         html(g.value("version", std::string("?")) + " (commit " +
+                g.value("commit", std::string("?")) + ", " + g.value("build", std::string("?")) +
+                ", " + g.value("compiler", std::string("?")) + "); " + libs) +
+         "<br>";
+}
+
+// The overview's two FLIP cells of a scene ("-" where FLIP was not computed).
+std::string flip_cells(const json& scene) {
+  const json& f = scene.contains("flip") ? scene["flip"] : json(nullptr);
+  if (!f.is_object() || !f.value("computed", false)) return "<td>-</td><td>-</td>";
+  return "<td>" + html(num(f["mean"], 4)) + "</td><td>" + html(num(f["p95"], 4)) + "</td>";
+}
+
+// A scene's FLIP rows: how it was computed, then the figures.
+template <typename Row>
+void flip_rows(const json& scene, Row&& row) {
+  const json& f = scene.contains("flip") ? scene["flip"] : json(nullptr);
+  if (!f.is_object()) return;
+  std::string how = f.value("mode", std::string()) + ", " + num(f["ppd"]) + " ppd";
+  if (f.contains("exposures")) {
+    const json& e = f["exposures"];
+    how += ", exposures " + num(e["start"]) + " to " + num(e["stop"]) + " in " +
+           std::to_string(e["count"].get<int>()) + " (" +
+           (e.value("automatic", true) ? "automatic" : "given") +
+           (e.value("note", std::string()).empty() ? "" : "; " + e["note"].get<std::string>()) +
+           ")";
+  }
+  row("FLIP", how);
+  if (!f.value("computed", false)) {
+    row("FLIP not computed", f.value("reason", std::string()));
+    return;
+  }
+  row("FLIP mean / weighted median", num(f["mean"], 6) + " / " + num(f["weighted_median"], 6));
+  row("FLIP p95 / p99 / max",
+      num(f["p95"], 6) + " / " + num(f["p99"], 6) + " / " + num(f["max"], 6));
+  const json& t = f["thresholds"];
+  if (!t["mean"].is_null() || !t["p95"].is_null())
+    row("FLIP gates", "mean " + num(t["mean"], 6) + ", p95 " + num(t["p95"], 6));
+}
+
 // The page of a report document; image paths in it are relative to the page's folder.
 std::string render_html(const json& report, const std::vector<std::string>& problems) {
   const json& summary = report["summary"];
@@ -224,10 +275,12 @@ std::string render_html(const json& report, const std::vector<std::string>& prob
     page << (first ? "" : ", ") << it.value().get<int>() << " " << html(it.key());
     first = false;
   }
-  page << "; total render time " << num(summary["total_ms"]) << " ms. Figures: report"
-       << part_suffix(report) << ".json.</div>\n";
+  if (tool != "glint port check")
+    page << "; total render time " << num(summary["total_ms"]) << " ms";
+  page << ". Figures: report" << part_suffix(report) << ".json.</div>\n";
   for (const auto& p : problems) page << "<div class=\"message\">" << html(p) << "</div>\n";
-  page << "<div class=\"meta\">command: " << html(report.value("command", ""))
+  page << "<div class=\"meta\">" << glint_line(report)
+       << "command: " << html(report.value("command", ""))
        << "<br>commit: " << html(report.value("commit", "unknown"))
        << "<br>manifest: " << html(report.value("manifest", ""))
        << "<br>golden: " << html(report.value("golden", ""));
@@ -243,26 +296,38 @@ std::string render_html(const json& report, const std::vector<std::string>& prob
        << "\" alt=\"colour bar\"></span> 1e-7 (black) .. 1 (top), the same scale for every "
        << "scene; the largest failing cluster boxed in cyan</div>\n";
 
-  overview << "<table class=\"overview\"><tr><th>scene</th><th>status</th><th>render ms</th>"
+  // A port check renders nothing: no time column there. The reason column says in a word
+  // what failed or warned (SceneCheck::reasons), so the table alone tells a count from a
+  // cluster, a coverage, a JSON field or a missing file.
+  const bool timed = tool != "glint port check";
+  overview << "<table class=\"overview\"><tr><th>scene</th><th>status</th><th>reason</th>"
+           << (timed ? "<th>render ms</th>" : "")
            << "<th>max error</th><th>mean error</th><th>pixels over fail</th>"
-           << "<th>largest cluster</th></tr>\n";
+           << "<th>largest cluster</th>"
+           << "<th>FLIP mean</th><th>FLIP p95</th></tr>\n";
   int index = 0;
   for (const auto& s : report["scenes"]) {
     const std::string name = s["name"], st = html(s["status"]);
     const std::string anchor = "scene-" + std::to_string(index++);
     const json& im = s["image"];
     const bool fig = im.is_object() && im.contains("max_error");
+    std::string reasons;
+    if (s.contains("reasons"))
+      for (const auto& r : s["reasons"])
+        reasons += (reasons.empty() ? "" : ", ") + r.get<std::string>();
     overview << "<tr><td><a href=\"#" << anchor << "\">" << html(name)
              << "</a></td><td><span class=\"badge " << st << "\">" << st << "</span></td><td>"
-             << num(s["prepare_ms"].get<double>() + s["frame_ms"].get<double>()) << "</td><td>"
-             << (fig ? num(im["max_error"], 6) : "-") << "</td><td>"
+             << (reasons.empty() ? "-" : html(reasons)) << "</td><td>";
+    if (timed)
+      overview << num(s["prepare_ms"].get<double>() + s["frame_ms"].get<double>()) << "</td><td>";
+    overview << (fig ? num(im["max_error"], 6) : "-") << "</td><td>"
              << (fig ? num(im["mean_error"], 6) : "-") << "</td><td>"
              << (fig ? std::to_string(im["pixels_over"]["fail"].get<int64_t>()) : "-")
              << "</td><td>"
              << (s["structure"].is_object()
                      ? std::to_string(s["structure"]["largest_cluster"]["pixels"].get<int64_t>())
                      : "-")
-             << "</td></tr>\n";
+             << "</td>" << flip_cells(s) << "</tr>\n";
 
     const json& files = s["files"];
     body << "<section class=\"scene " << st << "\" id=\"" << anchor
@@ -294,13 +359,18 @@ std::string render_html(const json& report, const std::vector<std::string>& prob
            << url(report.value("colour_bar", ""))
            << "\" alt=\"\"></div><div class=\"ticks\"><span>1e-7</span><span>1e-5</span>"
            << "<span>1e-3</span><span>1e-1</span><span>1</span></div></figure>\n";
+    if (files.contains("flip_png"))
+      body << "<figure><img src=\"" << url(files["flip_png"])
+           << "\" alt=\"FLIP error map\">FLIP error (magma, 0 .. 1, colour bar under "
+           << "it)</figure>\n";
     body << "<table>\n";
     auto row = [&](const std::string& k, const std::string& v) {
       body << "<tr><th>" << html(k) << "</th><td>" << html(v) << "</td></tr>\n";
     };
-    row("render time", num(s["prepare_ms"].get<double>() + s["frame_ms"].get<double>()) +
-                           " ms (prepare " + num(s["prepare_ms"]) + ", frame " +
-                           num(s["frame_ms"]) + ")");
+    if (timed)
+      row("render time", num(s["prepare_ms"].get<double>() + s["frame_ms"].get<double>()) +
+                             " ms (prepare " + num(s["prepare_ms"]) + ", frame " +
+                             num(s["frame_ms"]) + ")");
     if (fig) {
       const json& t = s["tolerances"]["image"];
       row("size",
@@ -337,6 +407,7 @@ std::string render_html(const json& report, const std::vector<std::string>& prob
               std::to_string(s["structure"]["highlight_pixels"].get<int64_t>()) + " px over " +
               num(s["tolerances"]["structure"]["highlight_fail"]));
     }
+    flip_rows(s, row);
     for (const auto& d : s["documents"])
       row(d["file"], d["status"].get<std::string>() + ", max abs error " +
                          num(d["max_abs_error"], 6) + ", " +
@@ -438,11 +509,23 @@ void stage_golden_report(OutputTransaction& outputs, const fs::path& dir,
                       {"differences", differences},
                       {"max_abs_error", d.diff.max_abs_error},
                       {"max_rel_error", d.diff.max_rel_error},
-                      {"max_abs_pointer", printable_text(d.diff.max_abs_pointer, true)}});
+                      {"max_abs_pointer", printable_text(d.diff.max_abs_pointer, true)},
+                      {"max_tolerance_used", d.diff.max_tolerance_used},
+                      {"max_tolerance_pointer", printable_text(d.diff.max_tolerance_pointer, true)}});
     }
     json image = compared(c.image) || c.image.verdict == diff::DiffResult::Verdict::kMismatch
                      ? json::parse(diff::to_json(c.image, c.tolerances.image))
                      : json(nullptr);
+    json flip = nullptr;
+    if (c.flip_checked) {
+      flip = diff::flip::to_json(c.flip, {c.tolerances.flip.fail_mean, c.tolerances.flip.fail_p95});
+      if (c.flip.computed) {
+        outputs.stage(dir / folder / "flip.png", [&](const fs::path& temp) {
+          image::write_png(temp, diff::flip::heat_map(c.flip), image::PngEncoding::kDisplay);
+        });
+        files["flip_png"] = folder + "/flip.png";
+      }
+    }
     json structure = nullptr;
     if (c.structure_checked) {
       const diff::PixelCluster& b = c.clusters.largest;
@@ -455,14 +538,18 @@ void stage_golden_report(OutputTransaction& outputs, const fs::path& dir,
     }
     json not_provided = json::array();
     for (const auto& f : c.not_provided) not_provided.push_back(printable_text(f, true));
+    json reasons = json::array();
+    for (const auto& r : c.reasons) reasons.push_back(printable_text(r, true));
     json scene = {{"name", name},
                   {"status", status_name(c.status)},
                   {"message", printable_text(c.message, true)},
+                  {"reasons", reasons},
                   {"prepare_ms", c.prepare_ms},
                   {"frame_ms", c.frame_ms},
                   {"image", image},
                   {"channels", channels},
                   {"structure", structure},
+                  {"flip", flip},
                   {"documents", docs},
                   {"not_provided", not_provided},
                   {"figures", printable_lines(scene_figures(c))},
@@ -476,6 +563,7 @@ void stage_golden_report(OutputTransaction& outputs, const fs::path& dir,
   for (const auto& n : context.run.selection) selection.push_back(printable_text(n));
   json report = {{"version", kReportVersion},
                  {"tool", context.tool},
+                 {"glint", context.glint},
                  {"command", printable_text(context.command, true)},
                  {"commit", printable_text(context.commit, true)},
                  {"manifest", printable_text(context.manifest, true)},

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "glint/core/input_file.h"
+#include "glint/diff/flip_report.h"
 
 namespace glint::golden {
 namespace {
@@ -83,6 +84,14 @@ std::string scene_figures(const SceneCheck& c) {
         << " px over " << c.tolerances.structure.highlight_fail;
     s << "\n";
   }
+  if (c.flip_checked) {
+    const diff::flip::Figures& f = c.flip.figures;
+    if (c.flip.computed)
+      s << "FLIP mean " << f.mean << ", weighted median " << f.weighted_median << ", p95 " << f.p95
+        << ", p99 " << f.p99 << ", max " << f.max << " (" << diff::flip::describe(c.flip) << ")\n";
+    else
+      s << "FLIP not computed: " << c.flip.reason << "\n";
+  }
   for (const auto& d : c.documents) {
     s << d.file << ": " << document_status(d.status);
     if (d.status == DocumentCheck::Status::kPass || d.status == DocumentCheck::Status::kFail)
@@ -99,7 +108,8 @@ std::string scene_figures(const SceneCheck& c) {
 }
 
 std::string junit_xml(const std::string& suite, const std::string& classname,
-                      const std::vector<SceneCheck>& checks) {
+                      const std::vector<SceneCheck>& checks,
+                      const std::vector<std::pair<std::string, std::string>>& properties) {
   int failures = 0, errors = 0;
   double total = 0;
   for (const auto& c : checks) {
@@ -113,6 +123,12 @@ std::string junit_xml(const std::string& suite, const std::string& classname,
     << failures << "\" errors=\"" << errors << "\">\n"
     << "<testsuite name=\"" << xml(suite) << "\" tests=\"" << checks.size() << "\" failures=\""
     << failures << "\" errors=\"" << errors << "\" skipped=\"0\" time=\"" << total << "\">\n";
+  if (!properties.empty()) {
+    s << "  <properties>\n";
+    for (const auto& [name, value] : properties)
+      s << "    <property name=\"" << xml(name) << "\" value=\"" << xml(value) << "\"/>\n";
+    s << "  </properties>\n";
+  }
   for (const auto& c : checks) {
     s << "  <testcase classname=\"" << xml(classname) << "\" name=\"" << xml(printable_text(c.name))
       << "\" time=\"" << (c.prepare_ms + c.frame_ms) / 1000.0 << "\"";

@@ -116,7 +116,9 @@ class Check {
   }
 
   void tolerances(const json& t, const std::string& at) const {
-    object(t, at, {"image", "json"}, {"structure"});
+    // "flip" (the manifest's FLIP entry) is not shown: its type only.
+    object(t, at, {"image", "json"}, {"structure", "flip"});
+    if (t.contains("flip")) object(t["flip"], at + "/flip", {}, {}, true);
     const json& im = object(t["image"], at + "/image",
                             {"fail", "failrel", "failpercent", "hardfail", "warn", "warnrel",
                              "warnpercent", "hardwarn", "channels", "allow_nonfinite"});
@@ -125,7 +127,8 @@ class Check {
       threshold(im[k], at + "/image/" + k);
     strings(im["channels"], at + "/image/channels", 64);
     boolean(im["allow_nonfinite"], at + "/image/allow_nonfinite");
-    const json& js = object(t["json"], at + "/json", {"abs", "rel", "fields", "ignore"});
+    const json& js = object(t["json"], at + "/json", {"abs", "rel", "fields", "ignore"}, {"warn"});
+    if (js.contains("warn")) number(js["warn"], at + "/json/warn", 0, 1e308);
     threshold(js["abs"], at + "/json/abs");
     threshold(js["rel"], at + "/json/rel");
     object(js["fields"], at + "/json/fields", {}, {}, true);
@@ -139,7 +142,12 @@ class Check {
     strings(js["ignore"], at + "/json/ignore", 1000);
     if (t.contains("structure")) {
       const json& st = object(t["structure"], at + "/structure",
-                              {"max_cluster", "highlight_fail", "highlight_failpercent"});
+                              {"max_cluster", "highlight_fail", "highlight_failpercent"},
+                              {"warn_cluster", "highlight_warnpercent"});
+      if (st.contains("warn_cluster"))
+        integer(st["warn_cluster"], at + "/structure/warn_cluster", 0, kMaxCount);
+      if (st.contains("highlight_warnpercent"))
+        number(st["highlight_warnpercent"], at + "/structure/highlight_warnpercent", 0, 100);
       integer(st["max_cluster"], at + "/structure/max_cluster", 0, kMaxCount);
       number(st["highlight_fail"], at + "/structure/highlight_fail", -1, 1e300);
       number(st["highlight_failpercent"], at + "/structure/highlight_failpercent", 0, 100);
@@ -173,16 +181,62 @@ class Check {
     strings(im["channels"], at + "/channels", 1024);
   }
 
+  // FLIP's figures (diff/flip_report.h's to_json), or null where the manifest does not
+  // enable it: every field the page shows.
+  void flip(const json& f, const std::string& at) const {
+    if (f.is_null()) return;
+    object(f, at, {"metric", "mode", "ppd", "computed", "reason", "thresholds"},
+           {"exposures", "width", "height", "mean", "weighted_median", "p95", "p99", "max",
+            "max_at"});
+    choice(f["metric"], at + "/metric", {"flip"});
+    string(f["mode"], at + "/mode");
+    number(f["ppd"], at + "/ppd", 0, 1e6);
+    const bool computed = boolean(f["computed"], at + "/computed");
+    string(f["reason"], at + "/reason");
+    const json& t = object(f["thresholds"], at + "/thresholds", {"mean", "p95"});
+    number(t["mean"], at + "/thresholds/mean", 0, 1, true);
+    number(t["p95"], at + "/thresholds/p95", 0, 1, true);
+    if (f.contains("exposures")) {
+      const std::string e = at + "/exposures";
+      const json& x = object(f["exposures"], e, {"start", "stop", "count", "automatic", "note"},
+                             {"values"});
+      number(x["start"], e + "/start", -1e3, 1e3);
+      number(x["stop"], e + "/stop", -1e3, 1e3);
+      integer(x["count"], e + "/count", 0, 1000);
+      boolean(x["automatic"], e + "/automatic");
+      string(x["note"], e + "/note");
+      if (x.contains("values")) {
+        if (!x["values"].is_array() || x["values"].size() > 1000)
+          fail(e + "/values", "expected an array of at most 1000 numbers");
+        for (std::size_t i = 0; i < x["values"].size(); ++i)
+          number(x["values"][i], e + "/values/" + std::to_string(i), -1e3, 1e3);
+      }
+    }
+    if (!computed) return;
+    for (const char* k : {"width", "height", "mean", "weighted_median", "p95", "p99", "max",
+                          "max_at"})
+      if (!f.contains(k)) fail(at + "/" + k, "missing, though FLIP was computed");
+    integer(f["width"], at + "/width", 1, kMaxCoordinate);
+    integer(f["height"], at + "/height", 1, kMaxCoordinate);
+    for (const char* k : {"mean", "weighted_median", "p95", "p99", "max"})
+      number(f[k], at + "/" + k, 0, 1);
+    const json& m = object(f["max_at"], at + "/max_at", {"x", "y"});
+    integer(m["x"], at + "/max_at/x", -1, kMaxCoordinate);
+    integer(m["y"], at + "/max_at/y", -1, kMaxCoordinate);
+  }
+
   void scene(const json& s, const std::string& at, bool golden) const {
     object(s, at,
-           {"name", "status", "message", "prepare_ms", "frame_ms", "image", "channels", "structure",
-            "documents", "not_provided", "figures", "tolerances", "files"},
+           {"name", "status", "message", "reasons", "prepare_ms", "frame_ms", "image", "channels",
+            "structure", "flip", "documents", "not_provided", "figures", "tolerances", "files"},
            {"bless"});
     const std::string& name = string(s["name"], at + "/name");
     if (!is_shown_name(name))
       fail(at + "/name", "not a scene name as glint writes one (1 to 1024 printable bytes)");
     choice(s["status"], at + "/status", kStatuses);
     string(s["message"], at + "/message");
+    strings(s["reasons"], at + "/reasons", 64);
+    flip(s["flip"], at + "/flip");
     number(s["prepare_ms"], at + "/prepare_ms", 0, kMaxMs);
     number(s["frame_ms"], at + "/frame_ms", 0, kMaxMs);
     image(s["image"], at + "/image");
@@ -221,7 +275,8 @@ class Check {
       const std::string c = at + "/documents/" + std::to_string(i);
       const json& d = object(s["documents"][i], c,
                              {"file", "status", "difference_count", "differences", "max_abs_error",
-                              "max_rel_error", "max_abs_pointer"});
+                              "max_rel_error", "max_abs_pointer", "max_tolerance_used",
+                              "max_tolerance_pointer"});
       string(d["file"], c + "/file");
       choice(d["status"], c + "/status", {"PASS", "FAIL", "NO GOLDEN", "NOT PROVIDED"});
       integer(d["difference_count"], c + "/difference_count", 0, kMaxCount);
@@ -229,6 +284,8 @@ class Check {
       number(d["max_abs_error"], c + "/max_abs_error", 0, 1e308, true);
       number(d["max_rel_error"], c + "/max_rel_error", 0, 1e308, true);
       string(d["max_abs_pointer"], c + "/max_abs_pointer");
+      number(d["max_tolerance_used"], c + "/max_tolerance_used", 0, 1e308, true);
+      string(d["max_tolerance_pointer"], c + "/max_tolerance_pointer");
     }
     strings(s["not_provided"], at + "/not_provided", 64);
     string(s["figures"], at + "/figures");
@@ -238,9 +295,11 @@ class Check {
     const std::map<std::string, std::string> links = {{"new_exr", folder + "/new.exr"},
                                                       {"new_png", folder + "/new.png"},
                                                       {"golden_png", folder + "/golden.png"},
-                                                      {"heat_png", folder + "/heat.png"}};
-    const json& files = object(s["files"], at + "/files", {},
-                               {"golden", "new", "new_exr", "new_png", "golden_png", "heat_png"});
+                                                      {"heat_png", folder + "/heat.png"},
+                                                      {"flip_png", folder + "/flip.png"}};
+    const json& files =
+        object(s["files"], at + "/files", {},
+               {"golden", "new", "new_exr", "new_png", "golden_png", "heat_png", "flip_png"});
     for (auto it = files.begin(); it != files.end(); ++it) {
       const std::string& v = string(it.value(), at + "/files/" + it.key());
       if (links.count(it.key()) && v != links.at(it.key()))
@@ -294,8 +353,20 @@ ReportPart check_report_part(json document, const fs::path& file) {
                            ", not " + std::to_string(kReportVersion) +
                            " (version 1 parts carry no run identity: re-run the check)");
   c.object(document, "",
-           {"version", "tool", "command", "commit", "manifest", "golden", "candidate", "run",
-            "shard", "sharded", "selected", "colour_bar", "summary", "scenes"});
+           {"version", "tool", "glint", "command", "commit", "manifest", "golden", "candidate",
+            "run", "shard", "sharded", "selected", "colour_bar", "summary", "scenes"});
+  // The glint that wrote it (`glint --version`'s JSON), or null: what the page shows of it.
+  if (const json& g = document["glint"]; !g.is_null()) {
+    c.object(g, "/glint", {}, {}, true);
+    for (const char* k : {"version", "commit", "build", "compiler"})
+      if (g.contains(k)) c.string(g[k], std::string("/glint/") + k);
+    if (g.contains("libraries")) {
+      const json& l = c.object(g["libraries"], "/glint/libraries", {}, {}, true);
+      if (l.size() > 64) c.fail("/glint/libraries", "more than 64 entries");
+      for (auto it = l.begin(); it != l.end(); ++it)
+        c.string(it.value(), "/glint/libraries/" + quote_for_message(it.key()));
+    }
+  }
   ReportPart part;
   part.file = file;
   part.tool = c.choice(document["tool"], "/tool", kTools);

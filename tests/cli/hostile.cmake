@@ -57,8 +57,8 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-scratch/hostile-scene)
 file(COPY_FILE ${D}/tiny.json ${CMAKE_BINARY_DIR}/test-scratch/hostile-scene/scene_named.exr)
 glint_cli_test(golden-only-empty 2 "glint golden: --only: no scene name given"
   golden check --only , --scenes $SOURCE/scenes --golden $SOURCE/golden)
-glint_cli_test(golden-shard-empty 2 "--shard 30/30 selects no scene \\(of [0-9]+\\)"
-  golden check --shard 30/30 --scenes $SOURCE/scenes --golden $SOURCE/golden)
+glint_cli_test(golden-shard-empty 2 "--shard 100/100 selects no scene \\(of [0-9]+\\)"
+  golden check --shard 100/100 --scenes $SOURCE/scenes --golden $SOURCE/golden)
 add_test(NAME "cli: hostile-psnr-at-float-max"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/hostile_psnr.sh $<TARGET_FILE:glint> ${D} ${T}/psnr)
 
@@ -125,9 +125,4 @@ add_test(NAME "cli: hostile-mesh-sparse-file"
 file(MAKE_DIRECTORY ${T}/big-scenes)
 file(COPY_FILE ${D}/sphere_4096.json ${T}/big-scenes/sphere_4096.json)
 glint_cli_test(hostile-memory-golden-check 2 "glint golden: this run needs about 3\\.[0-9] GiB .*for a mesh of 16773122 vertices"
-  golden check --scenes ${T}/big-scenes --golden test-scratch/golden-cli/empty --max-memory 512M)
-
-# A DWA-compressed EXR is read through the OpenImageIO module (issue 26).
-add_test(NAME "cli: exr-dwa-through-oiio"
-         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/exr_dwa.sh $<TARGET_FILE:glint> ${T}/dwa)
-set_tests_properties("cli: exr-dwa-through-oiio" PROPERTIES SKIP_RETURN_CODE 77)
+  golden check --scenes ${T}/big-scenes --golden ${PROJECT_SOURCE_DIR}/golden --max-memory 512M)

@@ -9,8 +9,10 @@
 // It also writes the candidate folder the CLI tests use (tests/cli/golden.cmake).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <limits>
 
 #include "glint/diff/clusters.h"
@@ -62,6 +64,21 @@ void replace_region(image::Image& to, const image::Image& from, const std::vecto
           to.at(x, y, int(c)) = from.at(x, y, from.channel_index(to.channels[c]));
 }
 
+// table_knot's golden with its highlight region of `pixels` pixels replaced by the base
+// shading (the lost-highlight case).
+image::Image golden_with_region_lost(int64_t pixels) {
+  const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
+  std::vector<int32_t> labels;
+  const auto regions = highlight_regions("table_knot", &labels);
+  int id = -1;
+  for (size_t i = 0; i < regions.size(); ++i)
+    if (regions[i].pixels == pixels) id = int(i);
+  REQUIRE_MESSAGE(id >= 0, "no highlight region of " << pixels << " pixels in table_knot");
+  image::Image lost = golden;
+  replace_region(lost, base_shading("table_knot"), labels, id);
+  return lost;
+}
+
 // A candidate folder holding one scene (image and, when given, documents), checked.
 golden::SceneCheck judge(const std::string& case_name, const std::string& scene,
                          const image::Image& image,
@@ -95,19 +112,12 @@ TEST_CASE("port tier: the golden itself passes, with every document") {
 
 TEST_CASE("port tier: a lost highlight region fails (211 pixels, and 59)") {
   const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
-  const image::Image base = base_shading("table_knot");
-  std::vector<int32_t> labels;
-  const std::vector<diff::PixelCluster> regions = highlight_regions("table_knot", &labels);
   std::string sizes;
-  for (const auto& r : regions) sizes += std::to_string(r.pixels) + " ";
+  for (const auto& r : highlight_regions("table_knot", nullptr))
+    sizes += std::to_string(r.pixels) + " ";
   MESSAGE("table_knot highlight regions (pixels): " << sizes);
   for (const int64_t size : {211, 59}) {
-    int id = -1;
-    for (size_t i = 0; i < regions.size(); ++i)
-      if (regions[i].pixels == size) id = int(i);
-    REQUIRE_MESSAGE(id >= 0, "no highlight region of " << size << " pixels in table_knot");
-    image::Image lost = golden;
-    replace_region(lost, base, labels, id);
+    const image::Image lost = golden_with_region_lost(size);
     // Without the structure checks, the tier's pixel count alone lets it through.
     golden::GoldenTolerances plain = port_manifest().for_scene("table_knot");
     const diff::DiffResult counted = diff::diff_images(golden, lost, plain.image);
@@ -181,7 +191,7 @@ TEST_CASE("port tier: 36 scattered silhouette pixels off by 0.3 pass") {
   for (const auto& [x, y] : taken) edges.at(x, y, r) += 0.3f;
   const golden::SceneCheck c = judge("edges", "table_knot", edges);
   MESSAGE("36 edge pixels: " << c.message);
-  CHECK(c.status != golden::SceneCheck::Status::kFail);
+  CHECK(c.status == golden::SceneCheck::Status::kPass);  // 0.055 %: not even a WARN
   CHECK(c.image.pixels_over_fail == 36);
   CHECK(c.clusters.largest.pixels == 1);
 }
@@ -190,8 +200,149 @@ TEST_CASE("port tier: a 5e-4 bias on every value passes") {
   image::Image bias = image::read_image(kGolden / "table_knot" / "image.exr");
   for (float& v : bias.pixels) v += 5e-4f;
   const golden::SceneCheck c = judge("bias", "table_knot", bias);
-  CHECK(c.status != golden::SceneCheck::Status::kFail);
+  CHECK(c.status == golden::SceneCheck::Status::kPass);
   CHECK(c.image.pixels_over_fail == 0);
+}
+
+TEST_CASE("port tier: FLIP's figures are reported, and gate only where the manifest says") {
+  // The shipped manifest computes FLIP for every image and gates nothing on it: a lost
+  // highlight has a visible maximum, the golden itself none.
+  const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
+  const golden::SceneCheck same = judge("flip-golden", "table_knot", golden);
+  REQUIRE(same.flip_checked);
+  REQUIRE(same.flip.computed);
+  CHECK(same.flip.figures.max == 0);
+  const golden::SceneCheck c = judge("flip-lost", "table_knot", golden_with_region_lost(211));
+  REQUIRE(c.flip.computed);
+  CHECK(c.flip.figures.max > 0.5);
+  CHECK(c.message.find("FLIP") == std::string::npos);  // the tier fails it, FLIP does not gate
+  // A 5e-4 bias: the tier passes it; with a manifest gate on FLIP's mean it fails, naming it.
+  image::Image bias = golden;
+  for (float& v : bias.pixels) v += 5e-4f;
+  golden::SceneCheck gated;
+  gated.name = "table_knot";
+  gated.tolerances = port_manifest().for_scene("table_knot");
+  gated.tolerances.flip.fail_mean = 3e-4;
+  golden::CandidateOutputs candidate;
+  candidate.image = &bias;
+  ThreadPool pool(2);
+  golden::judge_outputs(gated, kGolden, candidate, true, &pool);
+  CHECK(gated.status == golden::SceneCheck::Status::kFail);
+  CHECK(gated.message.find("image: FLIP mean ") == 0);
+  CHECK(gated.message.find(" over 0.0003") != std::string::npos);
+}
+
+namespace {
+
+// Up to `count` pixels where `want` holds, in raster order, none touching another (each more
+// than 1 pixel, Chebyshev, from those taken before): scattered, so each is a cluster of one.
+std::vector<std::pair<int, int>> scattered(int w, int h, size_t count,
+                                           const std::function<bool(int, int)>& want) {
+  std::vector<std::pair<int, int>> taken;
+  std::vector<uint8_t> blocked(size_t(w) * size_t(h), 0);
+  for (int y = 0; y < h && taken.size() < count; ++y)
+    for (int x = 0; x < w && taken.size() < count; ++x) {
+      if (blocked[size_t(y) * size_t(w) + size_t(x)] || !want(x, y)) continue;
+      taken.emplace_back(x, y);
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          if (x + dx >= 0 && x + dx < w && y + dy >= 0 && y + dy < h)
+            blocked[size_t(y + dy) * size_t(w) + size_t(x + dx)] = 1;
+    }
+  return taken;
+}
+
+bool has_reason(const golden::SceneCheck& c, const std::string& reason) {
+  return std::find(c.reasons.begin(), c.reasons.end(), reason) != c.reasons.end();
+}
+
+}  // namespace
+
+// WARN levels (golden/port-manifest.json; docs/porting.md, "What WARN means"): each figure
+// one step over its level WARNs (a pass, listed, with the figure's name as its reason), one
+// step under it passes, and the fail threshold above it still fails.
+TEST_CASE("port tier: WARN when a figure is over its warn level, PASS just under it") {
+  const golden::GoldenTolerances t = port_manifest().for_scene("table_knot");
+  const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
+  const image::Image coverage = image::read_image(kGolden / "table_knot" / "highlight.exr");
+  const int w = golden.width, h = golden.height, r = golden.channel_index("R");
+  const auto outside = [&](int x, int y) { return !(coverage.at(x, y, 0) > 0); };
+
+  SUBCASE("the share of pixels over fail") {
+    // Over warnpercent of the pixels, scattered; the level is below the fail threshold.
+    REQUIRE(t.image.warn == t.image.fail);
+    REQUIRE(t.image.warnpercent < t.image.failpercent);
+    const int64_t level = int64_t(std::floor(t.image.warnpercent / 100 * double(w) * double(h)));
+    for (const int64_t n : {level, level + 1}) {
+      image::Image im = golden;
+      for (const auto& [x, y] : scattered(w, h, size_t(n), outside)) im.at(x, y, r) += 0.3f;
+      const golden::SceneCheck c = judge("warn-count-" + std::to_string(n), "table_knot", im);
+      MESSAGE(n << " scattered pixels: " << std::string(golden::status_name(c.status)) << " "
+                << c.message);
+      CHECK(c.image.pixels_over_fail == n);
+      CHECK(c.status ==
+            (n > level ? golden::SceneCheck::Status::kWarn : golden::SceneCheck::Status::kPass));
+      CHECK(has_reason(c, "count") == (n > level));
+    }
+  }
+  SUBCASE("the largest cluster") {
+    for (const int64_t n : {t.structure.warn_cluster, t.structure.warn_cluster + 1}) {
+      image::Image im = golden;  // a line of n pixels in the background's second row
+      for (int x = 2; x < 2 + n; ++x) im.at(x, 1, r) += 0.3f;
+      const golden::SceneCheck c = judge("warn-cluster-" + std::to_string(n), "table_knot", im);
+      MESSAGE(n << "-pixel line: " << std::string(golden::status_name(c.status)) << " "
+                << c.message);
+      CHECK(c.clusters.largest.pixels == n);
+      CHECK(c.status == (n > t.structure.warn_cluster ? golden::SceneCheck::Status::kWarn
+                                                      : golden::SceneCheck::Status::kPass));
+      CHECK(has_reason(c, "cluster") == (n > t.structure.warn_cluster));
+    }
+    image::Image im = golden;  // and over max_cluster it fails
+    for (int x = 2; x < 3 + t.structure.max_cluster; ++x) im.at(x, 1, r) += 0.3f;
+    CHECK(judge("fail-cluster", "table_knot", im).status == golden::SceneCheck::Status::kFail);
+  }
+  SUBCASE("the highlight coverage") {
+    // fig4_moved's highlights are small (808 covered pixels): the scattered pixels stay
+    // under the count's warn level.
+    const golden::GoldenTolerances ft = port_manifest().for_scene("fig4_moved");
+    const image::Image g4 = image::read_image(kGolden / "fig4_moved" / "image.exr");
+    const image::Image c4 = image::read_image(kGolden / "fig4_moved" / "highlight.exr");
+    const auto inside = [&](int x, int y) { return c4.at(x, y, 0) > 0; };
+    int64_t covered = 0;
+    for (int y = 0; y < c4.height; ++y)
+      for (int x = 0; x < c4.width; ++x) covered += inside(x, y);
+    const int64_t level =
+        int64_t(std::floor(ft.structure.highlight_warnpercent / 100 * double(covered)));
+    for (const int64_t n : {level, level + 1}) {
+      image::Image im = g4;
+      const auto picked = scattered(g4.width, g4.height, size_t(n), inside);
+      REQUIRE(int64_t(picked.size()) == n);
+      for (const auto& [x, y] : picked) im.at(x, y, g4.channel_index("G")) += 2e-3f;
+      const golden::SceneCheck c = judge("warn-coverage-" + std::to_string(n), "fig4_moved", im);
+      MESSAGE(n << " of " << covered << " covered pixels: "
+                << std::string(golden::status_name(c.status)) << " " << c.message);
+      CHECK(c.highlight_over == n);
+      CHECK(c.status ==
+            (n > level ? golden::SceneCheck::Status::kWarn : golden::SceneCheck::Status::kPass));
+      CHECK(has_reason(c, "coverage") == (n > level));
+    }
+  }
+  SUBCASE("a float's share of its tolerance") {
+    REQUIRE(t.json.warn > 0);
+    for (const double share : {t.json.warn - 0.02, t.json.warn + 0.02}) {
+      json projectors = read_json(kGolden / "table_knot" / "projectors.json");
+      json& v = projectors["projectors"][0]["normal"][0];
+      REQUIRE(std::abs(v.get<double>()) < 1);  // |v| < 1: the absolute tolerance is the looser
+      v = v.get<double>() + share * t.json.number.abs;
+      const golden::SceneCheck c =
+          judge("warn-json", "table_knot", golden, {{"projectors.json", projectors}});
+      MESSAGE("normal off by " << share << " of its tolerance: "
+                               << std::string(golden::status_name(c.status)) << " " << c.message);
+      CHECK(c.status == (share > t.json.warn ? golden::SceneCheck::Status::kWarn
+                                             : golden::SceneCheck::Status::kPass));
+      CHECK(has_reason(c, "projectors.json /projectors/0/normal/0") == (share > t.json.warn));
+    }
+  }
 }
 
 TEST_CASE("port tier: a lost projector fails, naming the light and the seed triangle") {
@@ -217,6 +368,24 @@ TEST_CASE("port tier: a scene the candidate lacks is MISSING, not skipped") {
   CHECK(c.status == golden::SceneCheck::Status::kMissing);
 }
 
+TEST_CASE("port tier: the documents without the image are MISSING, naming what was given") {
+  const fs::path dir = fs::path(GLINT_BINARY_DIR) / "test-scratch" / "port-cases" / "no-image";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "table_knot");
+  fs::copy_file(kGolden / "table_knot" / "projectors.json", dir / "table_knot" / "projectors.json");
+  const golden::SceneCheck c = golden::check_candidate("table_knot", dir, kGolden, port_manifest());
+  CHECK(c.status == golden::SceneCheck::Status::kMissing);
+  CHECK(c.message.find("image.exr not provided (the image is the main output; given: "
+                       "projectors.json)") != std::string::npos);
+  // A projectors.json that fails is said too, after the missing image.
+  json projectors = read_json(kGolden / "table_knot" / "projectors.json");
+  projectors["projectors"].erase(0);
+  std::ofstream(dir / "table_knot" / "projectors.json") << projectors.dump(2);
+  const golden::SceneCheck f = golden::check_candidate("table_knot", dir, kGolden, port_manifest());
+  CHECK(f.status == golden::SceneCheck::Status::kMissing);
+  CHECK(f.message.find("given: projectors.json); projectors.json: light 0:") != std::string::npos);
+}
+
 // The candidate folder of the CLI tests (tests/cli/golden.cmake, a CTest fixture): every
 // golden scene's image.exr and documents, except table_knot, whose 211-pixel highlight region
 // is replaced by the base shading; and for glint diff, a projectors document that lost its
@@ -231,15 +400,7 @@ TEST_CASE("write the port check CLI fixture") {
         fs::copy_file(kGolden / scene.name / f, dir / "candidate" / scene.name / f);
   }
   const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
-  std::vector<int32_t> labels;
-  const auto regions = highlight_regions("table_knot", &labels);
-  int id = -1;
-  for (size_t i = 0; i < regions.size(); ++i)
-    if (regions[i].pixels == 211) id = int(i);
-  REQUIRE(id >= 0);
-  image::Image lost = golden;
-  replace_region(lost, base_shading("table_knot"), labels, id);
-  image::write_exr(dir / "candidate" / "table_knot" / "image.exr", lost);
+  image::write_exr(dir / "candidate" / "table_knot" / "image.exr", golden_with_region_lost(211));
 
   json projectors = read_json(kGolden / "table_knot" / "projectors.json");
   auto& kept = projectors["projectors"][0]["triangles"];

@@ -4,19 +4,22 @@
 //
 // Files (PART is "" for a run without --shard, "-K-of-N" for shard K of N, so shards that
 // share DIR never overwrite each other's page or figures; their scene folders are disjoint):
-// DIR/report{PART}.json  {"version": 2, "tool", "command", "commit", "manifest", "golden",
-//                  "candidate", "run": the run's identity (run_identity.h: commit, golden
-//                  and manifest digests, candidate, the ordered selection), "shard":
-//                  {"index", "count"}, "sharded", "selected" (scenes before sharding),
-//                  "summary": {...}, "scenes": [...]}; each scene with "status",
-//                  "message", "prepare_ms", "frame_ms", "image" (diff_report's to_json),
-//                  "channels" (per channel: mean and max error and where), "structure"
-//                  (largest failing cluster, highlight coverage counts), "documents",
-//                  "not_provided", "tolerances", "bless" (the command that would re-bless it,
-//                  golden check only) and "files": every path the page shows, relative to
-//                  DIR ("new_exr", "new_png", "golden_png", "heat_png", in the scene's
-//                  folder, report_part.h's report_folder) and the compared files as given
-//                  ("golden", "new"). Names and messages are written as printable UTF-8
+// DIR/report{PART}.json  {"version": 2, "tool", "glint" (ReportContext::glint), "command",
+//                  "commit", "manifest", "golden", "candidate", "run": the run's identity
+//                  (run_identity.h: commit, golden and manifest digests, candidate, the
+//                  ordered selection), "shard": {"index", "count"}, "sharded", "selected"
+//                  (scenes before sharding), "summary": {...}, "scenes": [...]}; each scene
+//                  with "status", "message", "reasons" (what failed or warned, a word or two
+//                  each: golden_check.h, SceneCheck::reasons), "prepare_ms", "frame_ms",
+//                  "image" (diff_report's to_json), "channels" (per channel: mean and max
+//                  error and where), "structure" (largest failing cluster, highlight coverage
+//                  counts), "flip" (FLIP's figures where the manifest enables it:
+//                  diff/flip_report.h's to_json, else null), "documents", "not_provided",
+//                  "tolerances", "bless" (the command that would re-bless it, golden check
+//                  only) and "files": every path the page shows, relative to DIR ("new_exr",
+//                  "new_png", "golden_png", "heat_png", "flip_png", in the scene's folder,
+//                  report_part.h's report_folder) and the compared files as given ("golden",
+//                  "new"). Names and messages are written as printable UTF-8
 //                  (core/input_file.h, printable_text): a scene file name that is not
 //                  UTF-8 or holds a newline still gives valid JSON, HTML and XML.
 //                  `glint report merge` reads a part only after report_part.h's checks.
@@ -25,13 +28,16 @@
 //                  made from positions, never from names: summary line (counts per status;
 //                  "N of M scenes failed" or "all M passed", never for a partial run: a
 //                  shard's page says which shard it is), the command, commit, manifest and
-//                  shard that made it, an overview table, then one section per scene,
+//                  shard that made it, an overview table (status, reason, render time but
+//                  not in a port check, which renders nothing, and the figures), then one
+//                  section per scene,
 //                  failures first (ERROR, MISSING, FAIL, WARN, PASS; by name within one):
 //                  new and golden at full size with a flip toggle (a CSS checkbox), the heat
 //                  map on a FIXED scale (log10 of the per-pixel error from 1e-7 to 1, the
 //                  colour bar beside it, the largest failing cluster boxed in cyan), links to
-//                  the new EXR, the figures, and the bless hint.
-// DIR/FOLDER/new.exr, new.png, golden.png, heat.png; DIR/colour_bar.png.
+//                  the new EXR, the figures (FLIP's in the overview too), the FLIP error map
+//                  (magma, 0 .. 1, its colour bar under it) and the bless hint.
+// DIR/FOLDER/new.exr, new.png, golden.png, heat.png, flip.png; DIR/colour_bar.png.
 // All files of a report are committed together (core/atomic_file.h's OutputTransaction), or
 // none; DIR is created when missing.
 #pragma once
@@ -58,6 +64,9 @@ struct ReportContext {
   int selected = 0;                         // scenes selected before sharding
   bool bless_hint = true;                   // golden check: print `glint golden update --only`
   RunIdentity run;                          // what makes parts one run's (run_identity.h)
+  // The glint that made the report (`glint --version` as JSON: version, commit, build,
+  // compiler, libraries); null when unknown. Written as report.json's "glint" and on the page.
+  nlohmann::json glint;
 };
 
 // The heat-map scale of every report: log10 of the error, 1e-7 at the bottom, 1 at the top.

@@ -10,23 +10,31 @@
 //     "scenes": {"NAME": {"image": {...}, "json": {...}}, ...}
 //   }
 // "structure" holds the checks that a pixel count cannot make (StructureTolerances below:
-// max_cluster, highlight_fail, highlight_failpercent; absent = off).
+// max_cluster, highlight_fail, highlight_failpercent, and their WARN levels warn_cluster and
+// highlight_warnpercent; absent = off).
+// "flip" turns on FLIP (diff/flip.h) for every compared image: {"ppd": 67, "exposure":
+// [START, STOP, COUNT] (absent: HDR-FLIP's automatic range), "fail_mean": X, "fail_p95": Y}
+// (FlipTolerances below; without fail_* the figures are reported and gate nothing).
 // "image" holds DiffThresholds fields by name (fail, failrel, failpercent, hardfail, warn,
 // warnrel, warnpercent, hardwarn: numbers >= 0 or the string "inf"; channels: [names];
 // allow_nonfinite: bool). "json" holds {"abs": A, "rel": R, "fields": {"KEY": {"abs", "rel"}},
 // "ignore": ["KEY", ...]}
-// for the per-stage JSON documents (json_compare.h). A scene's entry overrides the default
-// field by field; a field absent everywhere keeps the built-in default below. NAME is the
-// scene file's stem (scenes/knot_gouraud.json -> "knot_gouraud"). Unknown keys are errors.
+// for the per-stage JSON documents (json_compare.h), and "warn": F (0 < F <= 1) to WARN
+// when a float uses more than F of its tolerance (JsonDiff::max_tolerance_used). A scene's entry
+// overrides the default field by field; a field absent everywhere keeps the built-in default below.
+// NAME is the scene file's stem (scenes/knot_gouraud.json -> "knot_gouraud"). Unknown keys are
+// errors.
 #pragma once
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "glint/diff/diff_images.h"
+#include "glint/diff/flip.h"
 #include "glint/golden/json_compare.h"
 
 namespace glint::golden {
@@ -42,7 +50,22 @@ struct StructureTolerances {
   // highlight_failpercent % of the covered pixels over fails. highlight_fail < 0 = off.
   double highlight_fail = -1;
   double highlight_failpercent = 0;
+  // WARN levels of the same two figures (docs/porting.md, "What WARN means"): a largest
+  // cluster of more than warn_cluster pixels (0 = off), more than highlight_warnpercent % of
+  // the covered pixels over highlight_fail (< 0 = off), each while within its fail threshold.
+  int64_t warn_cluster = 0;
+  double highlight_warnpercent = -1;
   bool enabled() const { return max_cluster > 0 || highlight_fail >= 0; }
+};
+
+// FLIP of the golden against the candidate image (HDR-FLIP: the goldens are linear EXRs). Off
+// by default; "flip": {...} in a manifest turns it on, and the gates only fail a scene when
+// given (fail_mean: the mean error over it fails; fail_p95: the 95th percentile over it).
+struct FlipTolerances {
+  bool enabled = false;
+  double ppd = 67;
+  std::optional<diff::flip::ExposureRange> exposure;  // none: automatic
+  std::optional<double> fail_mean, fail_p95;          // in [0, 1]
 };
 
 struct GoldenTolerances {
@@ -63,6 +86,7 @@ struct GoldenTolerances {
     return t;
   }();
   StructureTolerances structure;
+  FlipTolerances flip;
 };
 
 struct GoldenManifest {
