@@ -200,6 +200,8 @@ glint_module(render    DEPS glint_core glint_mesh glint_curvature glint_highligh
 glint_module(diff      DEPS glint_core glint_image)
 glint_module(golden    DEPS glint_core glint_curvature glint_highlight glint_image glint_scene
                             glint_render glint_diff nlohmann_json::nlohmann_json)
+# The port kit (include/glint/port): what every GPU port and `glint render --dump` share.
+glint_module(port      DEPS glint_core glint_highlight)
 # Test programs that make and inspect image files with OpenEXR and libpng directly
 # (tests/support/image_files.h), independently of the image module they test.
 foreach(t test_image test_diff)
@@ -228,8 +230,10 @@ if(NOT GLINT_SANITIZE AND NOT GLINT_FUZZ)
   target_link_options(glint PRIVATE -static-libstdc++ -static-libgcc)
 endif()
 
-# Tools outside the default test run's hot path (benchmarks against llvmpipe, studies).
-add_subdirectory(tools)
+# The ports (ports/<name>: clients of the library, held against the goldens in ctest), then
+# the studies and benchmarks outside the default test run (studies/).
+add_subdirectory(ports/gl)
+add_subdirectory(studies)
 
 enable_testing()
 # Command-line tests (exit codes, messages), golden checks and the graph's checks.

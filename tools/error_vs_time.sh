@@ -7,7 +7,7 @@
 # repetitions per configuration) and rewrites docs/error-vs-time.md, docs/error-vs-time/*.csv
 # and docs/error-vs-time/*.svg. Run it on an idle machine; it says the load on the page.
 # --quick: a reduced grid in under a minute, written to build/error-vs-time-quick/ (never to
-# docs/), then checked by tools/study/check.py; ctest runs this ("study: error_vs_time --quick").
+# docs/), then checked by studies/error_vs_time/check.py; ctest runs this ("study: error_vs_time --quick").
 # Environment: BUILD=build folder (default build/), REPS=repetitions (default 5).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -31,13 +31,13 @@ args=(--glint "$build/glint" --reps "${REPS:-5}")
 if [ "$quick" = 1 ]; then
   out=${out:-$build/error-vs-time-quick}
   rm -rf "$out"
-  python3 "$root/tools/study/error_vs_time.py" "${args[@]}" --quick --out "$out" --page "$out/error-vs-time.md"
-  python3 "$root/tools/study/check.py" "$out"
+  python3 "$root/studies/error_vs_time/error_vs_time.py" "${args[@]}" --quick --out "$out" --page "$out/error-vs-time.md"
+  python3 "$root/studies/error_vs_time/check.py" "$out"
 else
   out=${out:-$root/docs/error-vs-time}
   page="$root/docs/error-vs-time.md"
   [ "$out" = "$root/docs/error-vs-time" ] || page="$out/error-vs-time.md"
-  python3 "$root/tools/study/error_vs_time.py" "${args[@]}" --out "$out" --page "$page"
+  python3 "$root/studies/error_vs_time/error_vs_time.py" "${args[@]}" --out "$out" --page "$page"
   rm -rf "$out/.work"
-  python3 "$root/tools/study/check.py" "$out"
+  python3 "$root/studies/error_vs_time/check.py" "$out"
 fi

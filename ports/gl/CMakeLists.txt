@@ -1,68 +1,64 @@
-# tools/: programs outside the default test run (benchmarks against llvmpipe, studies).
-
-# frame_bench: the base pass of a procedural scene, timed, without writing images
-# (tools/perf/frame_bench.cpp). Linked with --as-needed so that it carries no OpenImageIO
-# at run time, for valgrind.
-add_executable(frame_bench perf/frame_bench.cpp)
-target_link_libraries(frame_bench PRIVATE glint_render glint_scene glint_shading glint_raster
-  glint_mesh glint_core)
-target_link_options(frame_bench PRIVATE -Wl,--as-needed)
-set_target_properties(frame_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
-
-# port_study: a port's error by kind of pixel (silhouette, texture border, interior), for
-# tools/port_study.sh and docs/porting.md. build/tools/port_study.
-add_executable(port_study glint_gl/port_study.cpp)
-set_target_properties(port_study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
-target_link_libraries(port_study PRIVATE glint_image glint_core nlohmann_json::nlohmann_json)
-
-# llvmpipe_bench needs EGL and desktop OpenGL (Debian: libegl-dev, libgl-dev, libegl-mesa0,
-# libgl1-mesa-dri). Without them the target is skipped with a message: the default build
-# never fails because of an optional benchmark's system libraries.
-find_package(OpenGL COMPONENTS OpenGL EGL)
-if(NOT TARGET OpenGL::OpenGL OR NOT TARGET OpenGL::EGL)
-  message(STATUS "tools: EGL/OpenGL not found, skipping llvmpipe_bench "
-                 "(install libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri)")
-  return()
-endif()
-add_executable(llvmpipe_bench
-  llvmpipe_bench/main.cpp
-  llvmpipe_bench/headless_gl.cpp
-  llvmpipe_bench/blinn_phong_pass.cpp
-  llvmpipe_bench/workload_scene.cpp)
-# build/tools/llvmpipe_bench, beside nothing of glint's own.
-set_target_properties(llvmpipe_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
-target_include_directories(llvmpipe_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# Core-profile entry points are exported by GLVND's libOpenGL, so prototypes suffice.
-target_compile_definitions(llvmpipe_bench PRIVATE GL_GLEXT_PROTOTYPES)
-target_link_libraries(llvmpipe_bench PRIVATE glint_scene glint_mesh glint_image glint_core
-  OpenGL::OpenGL OpenGL::EGL nlohmann_json::nlohmann_json glm::glm)
-
-# glint-gl: the GLSL port (OpenGL 4.5 core over EGL; docs/porting.md). It shares scene
-# loading, the prepared scene and each frame's projectors with glint (glint_render) and draws
-# everything itself: build/glint-gl. Each port bug the goldens must catch is built in as a
-# fault executable of its own, build/faults/glint-gl-<fault> (a compile definition, no run-time
-# hook), the way tests/golden/fault builds glint with one.
-# What no fault changes is compiled once.
-add_library(glint_gl_common OBJECT glint_gl/main.cpp glint_gl/egl_context.cpp glint_gl/gpu_points.cpp)
-function(glint_gl_target target)
-  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${target} PRIVATE GL_GLEXT_PROTOTYPES ${ARGN})
-  target_link_libraries(${target} PRIVATE glint_render glint_scene glint_image glint_core
-    OpenGL::OpenGL OpenGL::EGL nlohmann_json::nlohmann_json glm::glm)
-endfunction()
-glint_gl_target(glint_gl_common)
-function(glint_gl_executable name)
-  add_executable(${name} glint_gl/port_renderer.cpp glint_gl/port_projector.cpp)
-  glint_gl_target(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE glint_gl_common glint_large_pages)
-endfunction()
-glint_gl_executable(glint-gl)
-set_target_properties(glint-gl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# ports/gl: glint-gl, the GLSL port (OpenGL 4.5 core over EGL; docs/porting.md), a client of
+# the library like build/glint: it declares what it includes (glint_client, top-level
+# CMakeLists.txt; tools/check_module_graph.py holds it to that). Each port bug the goldens
+# must catch is built in as a fault executable of its own, build/faults/glint-gl-<fault> (a
+# compile definition, no run-time hook), the way tests/golden/fault builds glint with one.
+#
+# Needs EGL and desktop OpenGL (Debian: libegl-dev, libgl-dev, libegl-mesa0, libgl1-mesa-dri).
+# Without them nothing here is built, and tests/cli/port.cmake registers the port's tests as
+# skipped, by name, with the reason: the rest of the build and of the suite is unaffected.
 set(GLINT_GL_FAULTS half_pixel depth_range texel_centre noperspective v_not_flipped
   swap_frame half_width pass_order)
+set(GLINT_GL_FAULTS ${GLINT_GL_FAULTS} PARENT_SCOPE)  # tests/cli/port.cmake: one test each
+find_package(OpenGL COMPONENTS OpenGL EGL)
+if(NOT TARGET OpenGL::OpenGL OR NOT TARGET OpenGL::EGL)
+  message(STATUS "ports/gl: EGL/OpenGL not found, glint-gl and llvmpipe_bench are not built "
+                 "(install libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri)")
+  set(GLINT_GL_MISSING "no EGL/OpenGL at configure time (install libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri)"
+      PARENT_SCOPE)
+  return()
+endif()
+
+# What a GL program needs, shared with the llvmpipe benchmark peer (studies/llvmpipe_bench):
+# the headless context and the one program-building helper. Core-profile entry points are
+# exported by GLVND's libOpenGL, so prototypes suffice.
+add_library(glint_gl_kit STATIC egl_context.cpp)
+target_include_directories(glint_gl_kit PUBLIC ${PROJECT_SOURCE_DIR}/ports)
+target_compile_definitions(glint_gl_kit PUBLIC GL_GLEXT_PROTOTYPES)
+target_link_libraries(glint_gl_kit PUBLIC OpenGL::OpenGL OpenGL::EGL)
+
+# Faults of the port kit's own computation (src/port/projector.cpp, eqs. 7-8): the fault
+# executable links the kit's projector compiled with GLINT_PORT_FAULT_<NAME> as an object of
+# its own, which the linker takes in place of the archive's (the same symbols, defined first).
+set(GLINT_PORT_KIT_FAULTS swap_frame half_width)
+
+# What no fault changes is compiled once.
+add_library(glint_gl_common OBJECT main.cpp gpu_points.cpp)
+function(glint_gl_target target)
+  target_compile_definitions(${target} PRIVATE ${ARGN})
+  target_link_libraries(${target} PRIVATE glint_gl_kit glint_port glint_render glint_scene
+    glint_highlight glint_image glint_core nlohmann_json::nlohmann_json glm::glm)
+endfunction()
+glint_gl_target(glint_gl_common)
+function(glint_gl_executable name fault)
+  add_executable(${name} port_renderer.cpp)
+  if(fault)
+    string(TOUPPER ${fault} upper)
+    glint_gl_target(${name} GLINT_GL_FAULT_${upper})
+    if(fault IN_LIST GLINT_PORT_KIT_FAULTS)
+      add_library(glint_port_projector_${fault} OBJECT ${PROJECT_SOURCE_DIR}/src/port/projector.cpp)
+      target_compile_definitions(glint_port_projector_${fault} PRIVATE GLINT_PORT_FAULT_${upper})
+      target_link_libraries(glint_port_projector_${fault} PRIVATE glint_port)
+      target_sources(${name} PRIVATE $<TARGET_OBJECTS:glint_port_projector_${fault}>)
+    endif()
+  else()
+    glint_gl_target(${name})
+  endif()
+  target_link_libraries(${name} PRIVATE glint_gl_common glint_large_pages)
+endfunction()
+glint_gl_executable(glint-gl "")
+set_target_properties(glint-gl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 foreach(fault ${GLINT_GL_FAULTS})
-  string(TOUPPER ${fault} upper)
-  glint_gl_executable(glint-gl-${fault} GLINT_GL_FAULT_${upper})
+  glint_gl_executable(glint-gl-${fault} ${fault})
   set_target_properties(glint-gl-${fault} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/faults)
 endforeach()
-set(GLINT_GL_FAULTS ${GLINT_GL_FAULTS} PARENT_SCOPE)

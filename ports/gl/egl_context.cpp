@@ -1,5 +1,5 @@
-// glint_gl/egl_context.cpp -- EGL set-up and GL error checking (see the header).
-#include "glint_gl/egl_context.h"
+// ports/gl/egl_context.cpp -- EGL set-up and GL error checking (see the header).
+#include "gl/egl_context.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-// glint_gl/egl_context.h -- an OpenGL 4.5 core context with no window, for the GLSL port.
+// ports/gl/egl_context.h -- an OpenGL 4.5 core context with no window, for the GLSL port.
 //
 // Two EGL platforms:
 //  - kSurfaceless: Mesa's EGL_MESA_platform_surfaceless with llvmpipe forced

@@ -1,6 +1,6 @@
-// glint_gl/gpu_points.cpp -- the compute-shader point search and its CPU epilogue (see the
+// ports/gl/gpu_points.cpp -- the compute-shader point search and its CPU epilogue (see the
 // header).
-#include "glint_gl/gpu_points.h"
+#include "gl/gpu_points.h"
 
 #include <GL/glcorearb.h>
 

@@ -1,4 +1,4 @@
-// glint_gl/gpu_points.h -- the maximum specular points (docs/method.md §2, paper eqs. 4-6)
+// ports/gl/gpu_points.h -- the maximum specular points (docs/method.md §2, paper eqs. 4-6)
 // searched by a GLSL compute shader in float32, as a GPU port would (`glint-gl --gpu-points`).
 //
 // The compute stage takes one triangle per invocation: the halfway vector H_i at its three
@@ -17,10 +17,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "gl/egl_context.h"
 #include "glint/highlight/principal_frames.h"
 #include "glint/highlight/specular_points.h"
 #include "glint/mesh/triangle_mesh.h"
-#include "glint_gl/egl_context.h"
 
 namespace glint_gl {
 

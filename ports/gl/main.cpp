@@ -24,6 +24,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gl/egl_context.h"
+#include "gl/gpu_points.h"
+#include "gl/port_renderer.h"
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
 #include "glint/core/parallel.h"
@@ -32,9 +35,6 @@
 #include "glint/render/camera.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
-#include "glint_gl/egl_context.h"
-#include "glint_gl/gpu_points.h"
-#include "glint_gl/port_renderer.h"
 
 namespace {
 

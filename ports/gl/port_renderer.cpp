@@ -1,5 +1,5 @@
-// glint_gl/port_renderer.cpp -- GL objects, the frame's matrices, the draws (see the header).
-#include "glint_gl/port_renderer.h"
+// ports/gl/port_renderer.cpp -- GL objects, the frame's matrices, the draws (see the header).
+#include "gl/port_renderer.h"
 
 #include <GL/glcorearb.h>
 
@@ -14,8 +14,8 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
-#include "glint_gl/port_projector.h"
-#include "glint_gl/shaders.h"
+#include "gl/shaders.h"
+#include "glint/port/projector.h"
 
 namespace glint_gl {
 namespace {
@@ -282,7 +282,7 @@ void PortRenderer::draw_highlights(
   for (const auto& hp : projectors) {
     const size_t count = hp.triangles.size() * 3;
     if (count == 0) continue;
-    const glm::dmat4 projector = projector_clip_from_object(
+    const glm::dmat4 projector = glint::port::projector_clip_from_object(
         hp.point, light_params(scene_, *prepared_.highlights, size_t(hp.light)));
     const glm::vec3 tint = desc.color * light_colours[hp.light] * desc.intensity;
     glUniformMatrix4fv(at(highlight_program_, "projector_clip_from_object"), 1, GL_FALSE,

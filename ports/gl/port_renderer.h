@@ -1,4 +1,4 @@
-// glint_gl/port_renderer.h -- one scene's frames drawn with OpenGL 4.5 + GLSL.
+// ports/gl/port_renderer.h -- one scene's frames drawn with OpenGL 4.5 + GLSL.
 //
 // What is shared with glint's library, as the paper shares its set-up on the CPU: the scene
 // file (glint::scene::Scene), the prepared scene (mesh with its render normals, curvature field,
@@ -22,11 +22,11 @@
 
 #include <vector>
 
+#include "gl/egl_context.h"
 #include "glint/highlight/projector_set.h"
 #include "glint/image/image.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
-#include "glint_gl/egl_context.h"
 
 namespace glint_gl {
 

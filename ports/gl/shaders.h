@@ -1,4 +1,4 @@
-// glint_gl/shaders.h -- the port's GLSL (OpenGL 4.5 core), one string per stage.
+// ports/gl/shaders.h -- the port's GLSL (OpenGL 4.5 core), one string per stage.
 //
 // These re-state glint's shading (include/glint/shading/material.h, blinn_phong.h) in GLSL,
 // in float, in the same order of operations, as a GPU port of the method would:

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/args.h"
+#include "glint/core/args.h"
 #include "glint/golden/golden_check.h"
 #include "glint/golden/golden_report.h"
 

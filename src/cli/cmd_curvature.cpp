@@ -1,7 +1,7 @@
 // glint curvature -- principal curvatures of a mesh (docs/method.md §1), as numbers (summary, CSV,
 // PLY), as a picture (PNG: colour by mean curvature, short lines along e_max), and checked
 // against CGAL's jet fitting (--compare cgal); --json writes the numbers the error-against-time
-// study (tools/study/curvature.py) reads: times and errors against the exact surface.
+// study (studies/error_vs_time/curvature.py) reads: times and errors against the exact surface.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -428,7 +428,7 @@ int run(const Args& args) {
   // The outputs are renamed into place together, after all are written (core/atomic_file.h).
   OutputTransaction outputs;
   if (auto p = args.get("--json")) {
-    // The study's input (tools/study/curvature.py); "truth" only for procedural meshes.
+    // The study's input (studies/error_vs_time/curvature.py); "truth" only for procedural meshes.
     nlohmann::ordered_json j;
     j["version"] = 1;
     j["mesh"] = name;

@@ -1,10 +1,10 @@
 // src/cli/commands.h -- the glint commands. Each lives in its own cmd_<name>.cpp, parses its
-// own arguments with cli/args.h, and returns the process exit code:
+// own arguments with core/args.h, and returns the process exit code:
 //   0 success, 1 failure (a comparison failed), 2 bad input or usage (one line on stderr);
 //   `glint diff` adds 3 not comparable, 4 file error, 5 warn (README: exit codes).
 #pragma once
 
-#include "cli/args.h"
+#include "glint/core/args.h"
 
 namespace glint::cli {
 

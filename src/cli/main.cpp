@@ -43,13 +43,13 @@ int main(int argc, char** argv) {
   for (const Command* c : kCommands) {
     if (c->spec->name != name) continue;
     try {
-      auto args = glint::cli::Args::parse(*c->spec, argc, argv, 2);
+      auto args = glint::Args::parse(*c->spec, argc, argv, 2);
       if (args.help()) {
-        std::cout << glint::cli::help_text(*c->spec);
+        std::cout << glint::help_text(*c->spec);
         return 0;
       }
       return c->run(args);
-    } catch (const glint::cli::UsageError& e) {
+    } catch (const glint::UsageError& e) {
       std::cerr << e.what() << "\n";
       return 2;
     } catch (const glint::InputError& e) {

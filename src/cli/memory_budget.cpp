@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "cli/args.h"
+#include "glint/core/args.h"
 
 namespace glint::cli {
 

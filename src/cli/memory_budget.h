@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "glint/core/args.h"
+
 namespace glint::cli {
 
 struct RenderMemory {
@@ -38,7 +40,6 @@ std::uint64_t default_memory_budget();
 // "512M", "8G", "1048576" (bytes; K, M, G, T are powers of 1024); nothing when unreadable.
 std::optional<std::uint64_t> parse_memory_size(const std::string& text);
 
-class Args;
 // The budget from --max-memory when given (UsageError when unreadable or 0), else
 // default_memory_budget().
 std::uint64_t memory_budget(const Args& args, const std::string& command);

@@ -1,10 +1,10 @@
-#include "cli/args.h"
+#include "glint/core/args.h"
 
 #include <cctype>
 #include <charconv>
 #include <sstream>
 
-namespace glint::cli {
+namespace glint {
 
 namespace {
 const OptionSpec* find_option(const CommandSpec& spec, const std::string& name) {
@@ -32,7 +32,7 @@ bool parse_int(const std::string& text, long long& out) {
 Args Args::parse(const CommandSpec& spec, int argc, char** argv, int first) {
   Args args;
   args.spec_ = &spec;
-  const std::string prefix = "glint " + spec.name + ": ";
+  const std::string prefix = spec.title() + ": ";
   for (int i = first; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--help" || a == "-h") {
@@ -49,7 +49,7 @@ Args Args::parse(const CommandSpec& spec, int argc, char** argv, int first) {
       }
       const OptionSpec* o = find_option(spec, name);
       if (!o)
-        throw UsageError(prefix + "unknown option '" + name + "' (see glint " + spec.name +
+        throw UsageError(prefix + "unknown option '" + name + "' (see " + spec.title() +
                          " --help)");
       if (o->value.empty()) {
         if (inline_value) throw UsageError(prefix + name + " takes no value");
@@ -73,7 +73,7 @@ Args Args::parse(const CommandSpec& spec, int argc, char** argv, int first) {
   if (args.help_) return args;
   const int n = static_cast<int>(args.positional_.size());
   if (n < spec.min_positional)
-    throw UsageError(prefix + "missing argument (usage: glint " + spec.name + " " + spec.synopsis +
+    throw UsageError(prefix + "missing argument (usage: " + spec.title() + " " + spec.synopsis +
                      ")");
   if (n > spec.max_positional)
     throw UsageError(prefix + "unexpected argument '" + args.positional_[spec.max_positional] +
@@ -102,14 +102,14 @@ int Args::get_int(const std::string& name, int fallback, int min, int max) const
   if (!v) return fallback;
   long long x = 0;
   if (!parse_int(*v, x) || x < min || x > max)
-    throw UsageError("glint " + spec_->name + ": " + name + " must be an integer in [" +
+    throw UsageError(spec_->title() + ": " + name + " must be an integer in [" +
                      std::to_string(min) + ", " + std::to_string(max) + "], got '" + *v + "'");
   return static_cast<int>(x);
 }
 
 std::string help_text(const CommandSpec& spec) {
   std::ostringstream s;
-  s << "usage: glint " << spec.name << " " << spec.synopsis << "\n\n" << spec.summary << "\n";
+  s << "usage: " << spec.title() << " " << spec.synopsis << "\n\n" << spec.summary << "\n";
   if (!spec.options.empty()) s << "\noptions:\n";
   for (const auto& o : spec.options) {
     std::string left = "  " + o.name + (o.value.empty() ? "" : " " + o.value);
@@ -143,4 +143,4 @@ std::pair<int, int> parse_frame_range(const std::string& option, const std::stri
   return {static_cast<int>(a), static_cast<int>(b)};
 }
 
-}  // namespace glint::cli
+}  // namespace glint

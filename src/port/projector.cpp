@@ -1,19 +1,19 @@
-// glint_gl/port_projector.cpp -- eqs. 7-9's projector from the point's data (see the header).
-#include "glint_gl/port_projector.h"
+// src/port/projector.cpp -- eqs. 7-9's projector from the point's data (see the header).
+#include "glint/port/projector.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
-namespace glint_gl {
+namespace glint::port {
 namespace {
 
 // Eq. 8: the half-width of the thresholded region N.H >= s_t on a sphere of radius rho is
 // rho sin(acos s_t) = rho sqrt(1 - s_t^2); rho = min(1/|kappa|, r) keeps it finite.
 double half_size(double s_t, double kappa, double r, double scale) {
   const double rho = std::abs(kappa) > 0 ? std::min(1.0 / std::abs(kappa), r) : r;
-#ifdef GLINT_GL_FAULT_HALF_WIDTH
+#ifdef GLINT_PORT_FAULT_HALF_WIDTH
   return (1.0 - s_t) * rho / scale;
 #else
   return std::sqrt(std::max(0.0, 1.0 - s_t * s_t)) * rho / scale;
@@ -27,7 +27,7 @@ glm::dmat4 projector_clip_from_object(const glint::highlight::SpecularPoint& poi
   using glint::highlight::UpAxis;
   // e_min is not read: up = axis x right keeps the frame orthonormal (it is e_min up to
   // rounding).
-#ifdef GLINT_GL_FAULT_SWAP_FRAME
+#ifdef GLINT_PORT_FAULT_SWAP_FRAME
   const glm::dvec3 e_max = point.e_min;  // fault: the principal directions swapped
 #else
   const glm::dvec3 e_max = point.e_max;
@@ -75,4 +75,4 @@ glm::dmat4 projector_clip_from_object(const glint::highlight::SpecularPoint& poi
   return projection * view;
 }
 
-}  // namespace glint_gl
+}  // namespace glint::port

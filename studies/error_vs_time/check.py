@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""tools/study/check.py DIR -- checks the study's output folder (ctest runs it after
+"""studies/error_vs_time/check.py DIR -- checks the study's output folder (ctest runs it after
 `tools/error_vs_time.sh --quick`): every table of DIR/manifest.json exists as DIR/<t>.csv
 with exactly its columns; every configuration the grid expected has exactly one row (none
 missing, none extra); every value outside the key columns is a finite number; every plot

@@ -1,6 +1,6 @@
-"""tools/study/common.py -- what every part of the error-against-time study shares.
+"""studies/error_vs_time/common.py -- what every part of the error-against-time study shares.
 
-A part (tools/study/<part>.py) measures one knob family against a truth and returns a Part:
+A part (studies/error_vs_time/<part>.py) measures one knob family against a truth and returns a Part:
 its CSV tables, its plots and a Markdown section. The driver (error_vs_time.py) runs the
 parts, writes the files and the page. Everything here is deterministic except the times
 themselves: the configuration grid, the CSV column order, the number formatting and the SVG
@@ -52,7 +52,7 @@ class Table:
     """One CSV file: one row per configuration. `key` names the columns that identify a
     configuration; `expected` lists every configuration's key tuple, fixed by the grid before
     anything is measured, so that a configuration whose measurement went missing fails the
-    check (tools/study/check.py)."""
+    check (studies/error_vs_time/check.py)."""
     name: str                       # file name without .csv
     columns: list[str]              # all columns, in order
     key: list[str]                  # the identifying columns (a prefix of the row's meaning)

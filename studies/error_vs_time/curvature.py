@@ -1,4 +1,4 @@
-"""tools/study/curvature.py -- part 1 of the error-against-time study: principal curvatures.
+"""studies/error_vs_time/curvature.py -- part 1 of the error-against-time study: principal curvatures.
 
 Truth: the closed form of the procedural surfaces (include/glint/mesh/procedural.h) at every
 vertex. Configurations: the paper's ball and the exact ball (include/glint/curvature/

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""tools/study/error_vs_time.py -- the error-against-time study's driver (issue 20).
+"""studies/error_vs_time/error_vs_time.py -- the error-against-time study's driver (issue 20).
 
 Usage: error_vs_time.py --glint BIN --out DIR [--quick] [--parts a,b] [--reps N] [--page FILE]
 
-Runs each part (tools/study/<part>.py, a function `run(ctx) -> common.Part`), then writes
+Runs each part (studies/error_vs_time/<part>.py, a function `run(ctx) -> common.Part`), then writes
 into DIR one CSV per table (DIR/<table>.csv), one SVG per plot (DIR/<plot>.svg) and
 DIR/manifest.json (every table's columns and expected configurations, which check.py holds
 the CSVs to), and the page (--page, default: none) with the machine, the commit, the load

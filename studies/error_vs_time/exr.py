@@ -1,4 +1,4 @@
-"""tools/study/exr.py -- a small pure-Python reader for the EXR files glint writes.
+"""studies/error_vs_time/exr.py -- a small pure-Python reader for the EXR files glint writes.
 
 glint writes scanline OpenEXR files of float32 channels (R, G, B, A and the AOVs) with ZIP
 compression (src/image/write_image.cpp). The study needs their pixels (the `mask` and

@@ -1,4 +1,4 @@
-"""tools/study/footprint.py -- part 3 of the error-against-time study: the projected
+"""studies/error_vs_time/footprint.py -- part 3 of the error-against-time study: the projected
 circle's footprint against the thresholded Phong region it stands for.
 
 Truth: the `mask` AOV, per pixel N.H >= s_t with the normalised interpolated normal and

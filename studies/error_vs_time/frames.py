@@ -1,4 +1,4 @@
-"""tools/study/frames.py -- frame renders and frame times for the study's parts 3-5
+"""studies/error_vs_time/frames.py -- frame renders and frame times for the study's parts 3-5
 (footprint, image, work).
 
 A configuration is a scene (a Python dict written to the part's scratch folder as JSON) and

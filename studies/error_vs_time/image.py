@@ -1,4 +1,4 @@
-"""tools/study/image.py -- part 4 of the error-against-time study: supersampling (`samples`)
+"""studies/error_vs_time/image.py -- part 4 of the error-against-time study: supersampling (`samples`)
 against a 16 x 16 supersampled truth.
 
 glint's `samples` N renders the frame at N times the width and height (an ordered N x N grid

@@ -1,4 +1,4 @@
-"""tools/study/specular.py -- part 2 of the error-against-time study: maximum specular points.
+"""studies/error_vs_time/specular.py -- part 2 of the error-against-time study: maximum specular points.
 
 Truth: on an ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1 the outward normal at p is parallel to
 (x/a^2, y/b^2, z/c^2); under a directional light and an orthographic eye the halfway vector H
@@ -51,7 +51,7 @@ def scene(size: str, solve: str, iterations: int) -> dict:
     u, v = RESOLUTIONS[size]
     eye = norm(EYE)
     return {
-        "comment": "tools/study/specular.py: ellipsoid, orthographic eye, directional lights",
+        "comment": "studies/error_vs_time/specular.py: ellipsoid, orthographic eye, directional lights",
         "image": {"width": IMAGE, "height": IMAGE},
         "camera": {"projection": "orthographic", "position": [4 * x for x in eye],
                    "target": [0, 0, 0], "up": [0, 1, 0], "height": VIEW_HEIGHT},

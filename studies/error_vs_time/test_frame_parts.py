@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""tools/study/test_frame_parts.py GLINT -- checks of what the footprint, image and work
+"""studies/error_vs_time/test_frame_parts.py GLINT -- checks of what the footprint, image and work
 parts compute their errors with, against references that do not share their code:
 
 1. exr.py's fast reversal of OpenEXR ZIP's predictor and interleaving (big-integer prefix

@@ -1,4 +1,4 @@
-"""tools/study/work.py -- part 5 of the error-against-time study: frame time against work.
+"""studies/error_vs_time/work.py -- part 5 of the error-against-time study: frame time against work.
 
 No error here: what a frame costs as its work grows, each time `glint bench`'s median frame
 (frames.py), `ctx.reps` processes interleaved:

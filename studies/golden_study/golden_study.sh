@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tools/golden_study/golden_study.sh -- the measurements behind docs/porting.md's tolerances.
+# studies/golden_study/golden_study.sh -- the measurements behind docs/porting.md's tolerances.
 #
 # Renders every scene in scenes/ with variants of glint and compares each render with its
 # golden (golden/NAME/image.exr, made by the default -O2 GCC build) using `glint diff`,
@@ -15,7 +15,7 @@
 # renderer has no fault hooks. Not part of the test run: it builds three extra trees (reference, -O0, clang)
 # (minutes on two cores).
 #
-# usage: tools/golden_study/golden_study.sh [BUILD] [WORK]
+# usage: studies/golden_study/golden_study.sh [BUILD] [WORK]
 #   BUILD  the default build with glint and the goldens' binary (default: build)
 #   WORK   scratch folder for the copies and builds (default: /tmp/glint-study)
 # Output: one table row per variant and scene on stdout (also WORK/study.tsv).

@@ -3,7 +3,7 @@
 largest mean error, scenes with any difference, and the worst share of pixels over each
 threshold (percent of the scene's pixels). Markdown on stdout.
 
-usage: tools/golden_study/summarise.py /tmp/glint-study/study.tsv SCENES_DIR
+usage: studies/golden_study/summarise.py /tmp/glint-study/study.tsv SCENES_DIR
 """
 import json
 import pathlib

@@ -1,4 +1,4 @@
-// tools/perf/frame_bench.cpp -- the base pass of a procedural scene (vertex stage, setup,
+// studies/perf/frame_bench.cpp -- the base pass of a procedural scene (vertex stage, setup,
 // binning, tiles, Phong/Gouraud/cartoon shading) timed without the CLI and without
 // render_frame, so that it runs under valgrind --tool=callgrind: the glint binary links
 // OpenImageIO (libhwy's start-up executes an instruction valgrind lacks) and CGAL (its

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""tools/perf/startup_times.py BEFORE AFTER [--runs N] -- whole-process times of glint's
+"""studies/perf/startup_times.py BEFORE AFTER [--runs N] -- whole-process times of glint's
 everyday commands with two glint binaries (issue 17), beside OpenImageIO's idiff on the same
 diff pair. Runs from the source tree (scenes/, golden/, build/meshes/); writes its inputs and
 outputs under build/perf-startup/. Each command runs N times per binary, the binaries

@@ -23,7 +23,7 @@ glint_cli_test(curvature-solver-iterative 0 "signed dihedral, iterative eigensol
   curvature procedural:torus --solver iterative)
 glint_cli_test(curvature-bad-solver 2 "--solver takes 'direct' or 'iterative'"
   curvature procedural:torus --solver jacobi)
-# --json: the study's numbers (tools/study/curvature.py), checked by tests/cli/curvature_json.sh.
+# --json: the study's numbers (studies/error_vs_time/curvature.py), checked by tests/cli/curvature_json.sh.
 add_test(NAME "cli: curvature-json-against-truth"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/curvature_json.sh $<TARGET_FILE:glint>
                  ${CMAKE_BINARY_DIR}/test-out/curvature-json)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # curvature_json.sh GLINT OUTDIR -- `glint curvature --json` against the exact surface: the
-# per-vertex errors the study reads (tools/study/curvature.py) are finite and rank as known
+# per-vertex errors the study reads (studies/error_vs_time/curvature.py) are finite and rank as known
 # (the exact ball at least 30 % more accurate than the paper's ball at 3 edges on the ellipsoid (1, 0.7, 0.5)),
 # --param shapes the surface, --jet-degree keeps one CGAL degree, --margin drops boundary
 # vertices of the saddle.

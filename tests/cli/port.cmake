@@ -1,12 +1,22 @@
-# The GLSL port (tools/glint_gl) held against the goldens (docs/porting.md, "The GLSL port").
+# The GLSL port (ports/gl) held against the goldens (docs/porting.md, "The GLSL port").
 #  - "port: render": build/glint-gl renders every scene that has a golden into a candidate
 #    folder laid out like golden/ (a fixture);
 #  - "port: check": `glint port check` passes it under the shipped port tier
 #    (golden/port-manifest.json), structural checks included;
 #  - "port: fault NAME": each port bug built into build/faults/glint-gl-NAME must FAIL.
 # Where no OpenGL 4.5 context can be opened at all these report as skipped (exit 77), with
-# the reason, never as passed.
-if(TARGET glint-gl AND TARGET glint)
+# the reason, never as passed; where glint-gl could not be built (no EGL at configure time,
+# ports/gl/CMakeLists.txt) the same tests exist and skip, each saying why.
+if(NOT TARGET glint-gl)
+  foreach(name "render" "check" ${GLINT_GL_FAULTS})
+    if(NOT name STREQUAL "render" AND NOT name STREQUAL "check")
+      set(name "fault ${name}")
+    endif()
+    add_test(NAME "port: ${name}"
+             COMMAND bash -c "echo 'SKIP: glint-gl was not built: ${GLINT_GL_MISSING}' >&2; exit 77")
+    set_tests_properties("port: ${name}" PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+elseif(TARGET glint)
   set(P test-scratch/port)
   add_test(NAME "port: render"
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/render_candidate.sh

@@ -1,6 +1,6 @@
 # The error-against-time study (issue 20; tools/error_vs_time.sh, docs/error-vs-time.md).
 # "study: error_vs_time --quick" runs the reduced grid of every part into
-# <build>/error-vs-time-quick and fails when tools/study/check.py finds a table missing a
+# <build>/error-vs-time-quick and fails when studies/error_vs_time/check.py finds a table missing a
 # column or a configuration, or a figure that is not a finite number. Label "study": the
 # slowest test of the suite (about a minute on 2 loaded cores); `ctest -LE study` leaves it out.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -13,13 +13,13 @@ set_tests_properties("study: error_vs_time --quick" PROPERTIES LABELS "study" TI
 # check.py itself: a NaN, a missing configuration and a missing column each fail it.
 add_test(NAME "study: check.py refuses a NaN, a missing configuration, a missing column"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_refuses.sh
-                 ${PROJECT_SOURCE_DIR}/tools/study/check.py ${CMAKE_CURRENT_BINARY_DIR}/check)
+                 ${PROJECT_SOURCE_DIR}/studies/error_vs_time/check.py ${CMAKE_CURRENT_BINARY_DIR}/check)
 set_tests_properties("study: check.py refuses a NaN, a missing configuration, a missing column"
                      PROPERTIES LABELS "study")
 # What the footprint, image and work parts compute their errors with (exr.py's ZIP decoding,
 # the image part's figures against `glint diff --json`, IoU and the 2 x 2 box by hand).
 add_test(NAME "study: the frame parts' figures against glint diff and by hand"
-         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/study/test_frame_parts.py
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/studies/error_vs_time/test_frame_parts.py
                  $<TARGET_FILE:glint>
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties("study: the frame parts' figures against glint diff and by hand"

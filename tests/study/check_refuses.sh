@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# check_refuses.sh CHECK_PY DIR -- tools/study/check.py must pass a well-formed study folder
+# check_refuses.sh CHECK_PY DIR -- studies/error_vs_time/check.py must pass a well-formed study folder
 # and fail (exit 1, naming the fault) on one with a NaN error, a missing configuration or a
 # missing column. Each case is written into DIR/<case>/ (a manifest and one CSV).
 set -u

@@ -1,8 +1,10 @@
-// src/cli/args.h -- the command line's one argument parser.
+// glint/core/args.h -- the one argument parser of glint's command line and of every port's
+// (include/glint/port/command_line.h).
 //
 // Each command declares its options (name, whether it takes a value, help text); parse()
 // rejects unknown options and missing values with a UsageError (exit code 2). Options may be
 // given as "--name value" or "--name=value"; "-o" is the only short option glint uses.
+// Messages name the program and the command ("glint render: ...", "glint-gl: ...").
 #pragma once
 
 #include <map>
@@ -11,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace glint::cli {
+namespace glint {
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -28,11 +30,14 @@ struct OptionSpec {
 };
 
 struct CommandSpec {
-  std::string name;      // "render"
+  std::string name;      // "render"; empty for a program's one command (a port's render)
   std::string synopsis;  // "SCENE -o OUT.exr [options]"
   std::string summary;   // one line
   int min_positional = 0, max_positional = 0;
   std::vector<OptionSpec> options;
+  std::string program = "glint";  // in messages and help: "glint render", "glint-gl"
+
+  std::string title() const { return name.empty() ? program : program + " " + name; }
 };
 
 class Args {
@@ -62,4 +67,4 @@ std::pair<int, int> parse_size(const std::string& option, const std::string& tex
 // "A:B" (inclusive) or "K" -> {A, B}; throws UsageError.
 std::pair<int, int> parse_frame_range(const std::string& option, const std::string& text);
 
-}  // namespace glint::cli
+}  // namespace glint

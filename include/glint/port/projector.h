@@ -1,4 +1,4 @@
-// glint_gl/port_projector.h -- the port's own projector matrices, rebuilt from a maximum
+// glint/port/projector.h -- a port's own projector matrices, rebuilt from a maximum
 // specular point (docs/method.md §3-§6, paper eqs. 7-9), as a GPU port must: glint gives the
 // port the point (position, normal, e_max, e_min, kappa_max, kappa_min) and the controls,
 // never its matrices, so that a port's mistakes in the frame, the size or the projection
@@ -15,12 +15,12 @@
 #include "glint/highlight/projector.h"
 #include "glint/highlight/specular_points.h"
 
-namespace glint_gl {
+namespace glint::port {
 
 // clip_from_object of the projector at `point` under `params`. Fault builds change it here:
-// GLINT_GL_FAULT_SWAP_FRAME swaps e_max and e_min, GLINT_GL_FAULT_HALF_WIDTH takes the
+// GLINT_PORT_FAULT_SWAP_FRAME swaps e_max and e_min, GLINT_PORT_FAULT_HALF_WIDTH takes the
 // half-width from 1 - s_t instead of sqrt(1 - s_t^2).
 glm::dmat4 projector_clip_from_object(const glint::highlight::SpecularPoint& point,
                                       const glint::highlight::ProjectorParams& params);
 
-}  // namespace glint_gl
+}  // namespace glint::port

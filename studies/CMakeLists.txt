@@ -1,0 +1,32 @@
+# studies/: programs behind the measurements in the docs, outside the default test run
+# (their scripts are tools/*.sh).
+
+# frame_bench: the base pass of a procedural scene, timed, without writing images
+# (studies/perf/frame_bench.cpp). Linked with --as-needed so that it carries no OpenImageIO
+# at run time, for valgrind.
+add_executable(frame_bench perf/frame_bench.cpp)
+target_link_libraries(frame_bench PRIVATE glint_render glint_scene glint_shading glint_raster
+  glint_mesh glint_core)
+target_link_options(frame_bench PRIVATE -Wl,--as-needed)
+set_target_properties(frame_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+
+# port_study: a port's error by kind of pixel (silhouette, texture border, interior), for
+# tools/port_study.sh and docs/porting.md. build/tools/port_study.
+add_executable(port_study port_study/port_study.cpp)
+set_target_properties(port_study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+target_link_libraries(port_study PRIVATE glint_image glint_core nlohmann_json::nlohmann_json)
+
+# llvmpipe_bench: the benchmark peer (Mesa's llvmpipe drawing the same Blinn-Phong frame), on
+# the GL port's context (ports/gl's glint_gl_kit); not built where that is not.
+if(TARGET glint_gl_kit)
+  add_executable(llvmpipe_bench
+    llvmpipe_bench/main.cpp
+    llvmpipe_bench/headless_gl.cpp
+    llvmpipe_bench/blinn_phong_pass.cpp
+    llvmpipe_bench/workload_scene.cpp)
+  # build/tools/llvmpipe_bench, beside nothing of glint's own.
+  set_target_properties(llvmpipe_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+  target_include_directories(llvmpipe_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(llvmpipe_bench PRIVATE glint_gl_kit glint_scene glint_mesh glint_image
+    glint_core nlohmann_json::nlohmann_json glm::glm)
+endif()
