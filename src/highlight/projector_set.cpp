@@ -17,8 +17,9 @@ namespace glint::highlight {
 void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency,
                            const std::vector<SpecularPoint>& points, int32_t light_index,
                            const HighlightSettings& settings, ThreadPool& pool,
-                           RestrictionWorkspaces& workspaces,
-                           std::vector<HighlightProjector>* out) {
+                           RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
+                           ProjectorMaker make) {
+  if (make == nullptr) make = make_projector;
   const size_t first = out->size();
   out->resize(first + points.size());
   // The lists in projector order, here rather than in the tasks: with recycle_projectors'
@@ -28,7 +29,7 @@ void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjac
     HighlightProjector& hp = (*out)[first + size_t(k)];
     hp.light = light_index;
     hp.point = points[size_t(k)];
-    hp.projector = make_projector(hp.point, settings.projector);
+    hp.projector = make(hp.point, settings.projector);
     std::unique_ptr<RestrictionWorkspace> workspace = workspaces.take();
     hp.visited = restrict_projector(mesh, adjacency, hp.projector, hp.point.triangle,
                                     settings.restriction, *workspace, &hp.triangles);
@@ -111,8 +112,10 @@ void frame_projectors(const FrameProjectorInput& input, ThreadPool& pool,
   for (const FrameLight& fl : input.lights) {
     auto t0 = Clock::now();
     SpecularPointStats point_stats;
-    std::vector<SpecularPoint> points = find_specular_points(
-        mesh, *input.frames, fl.light, input.eye, fl.settings.points, pool, &point_stats);
+    std::vector<SpecularPoint> points =
+        input.hooks.find_points ? input.hooks.find_points(fl, input.eye)
+                                : find_specular_points(mesh, *input.frames, fl.light, input.eye,
+                                                       fl.settings.points, pool, &point_stats);
     s.specular_points_ms += ms_since(t0);
     s.halfway_ms += point_stats.halfway_ms;
     s.point_search_ms += point_stats.search_ms;
@@ -122,7 +125,7 @@ void frame_projectors(const FrameProjectorInput& input, ThreadPool& pool,
         orient_by_camera(mesh, *input.frames, *input.camera_reference, p);
     const size_t first = out->size();
     make_light_projectors(mesh, *input.adjacency, points, fl.index, fl.settings, pool, workspaces,
-                          out);
+                          out, input.hooks.make_projector);
     for (size_t k = first; k < out->size(); ++k) s.triangles_visited += (*out)[k].visited;
     if (input.one_per_region) keep_one_per_region(*out, first);
     s.projectors_ms += ms_since(t0);

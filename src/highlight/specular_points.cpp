@@ -389,104 +389,55 @@ void merge_ridges(const mesh::TriangleMesh& mesh, const std::vector<SpecularPoin
 
 }  // namespace
 
-std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
-                                                const PrincipalFrames& frames,
-                                                const ObjectLight& light, const ObjectEye& eye,
-                                                const SpecularPointOptions& options,
-                                                ThreadPool& pool, SpecularPointStats* stats) {
-  if (mesh.normals.size() != mesh.positions.size())
-    throw InputError(mesh.source, "normals", "the mesh needs one render normal per vertex");
-  validate_principal_frames(frames, mesh.vertex_count(), mesh.source);
+namespace {
 
-  // H_i once per vertex (a vertex is shared by ~6 triangles), then the solve per triangle.
-  const auto t_start = std::chrono::steady_clock::now();
-  const int64_t nv = mesh.vertex_count(), nf = mesh.triangle_count();
-  std::vector<glm::dvec3> halfway(static_cast<size_t>(nv));
-  parallel_for(pool, nv, 256, [&](int64_t begin, int64_t end) {
-    for (int64_t v = begin; v < end; ++v) halfway[v] = halfway_at(light, eye, mesh.positions[v]);
-  });
-  const auto t_halfway = std::chrono::steady_clock::now();
-  // Fixed chunks of triangles; each keeps its counters and its (few) solutions, in triangle
-  // order, so that the sequential pass below sees them in triangle order whatever the pool.
-  constexpr int64_t kChunk = 256;
-  struct ChunkResult {
-    SpecularPointStats counts;
-    std::vector<std::pair<int32_t, TriangleSolution>> solved;  // outcome kOk only
-  };
-  std::vector<ChunkResult> chunks(static_cast<size_t>((nf + kChunk - 1) / kChunk));
-  pool.run(int64_t(chunks.size()), [&](int64_t c) {
-    ChunkResult& r = chunks[size_t(c)];
-    for (int64_t t = c * kChunk; t < std::min(nf, (c + 1) * kChunk); ++t) {
-      const TriangleSolution s = solve_triangle(mesh, mesh.triangles[t], halfway, options);
-      switch (s.outcome) {
-        case Outcome::kDegenerate:
-          ++r.counts.degenerate_halfway;
-          break;
-        case Outcome::kRankDeficient:
-          ++r.counts.rank_deficient;
-          break;
-        case Outcome::kOutside:
-          ++r.counts.outside;
-          break;
-        case Outcome::kResidual:
-          ++r.counts.residual_rejected;
-          r.counts.residual_bound += s.culled;
-          break;
-        case Outcome::kNone:
-          break;
-        case Outcome::kOk:
-          r.solved.emplace_back(int32_t(t), s);
-          break;
-      }
-    }
-  });
-
+// finish_specular_points on frames already validated.
+std::vector<SpecularPoint> finish_candidates(const mesh::TriangleMesh& mesh,
+                                             const PrincipalFrames& frames,
+                                             const ObjectLight& light, const ObjectEye& eye,
+                                             const SpecularPointOptions& options,
+                                             const std::vector<PointCandidate>& candidates,
+                                             SpecularPointStats* stats) {
   SpecularPointStats st;
-  st.triangles = nf;
-  for (const ChunkResult& r : chunks) {
-    st.degenerate_halfway += r.counts.degenerate_halfway;
-    st.rank_deficient += r.counts.rank_deficient;
-    st.outside += r.counts.outside;
-    st.residual_rejected += r.counts.residual_rejected;
-    st.residual_bound += r.counts.residual_bound;
-  }
   std::vector<SpecularPoint> kept, ridge;
-  for (const ChunkResult& r : chunks) {
-    for (const auto& [t, s] : r.solved) {
-      ++st.candidates;
-      SpecularPoint p;
-      p.triangle = t;
-      p.alpha = s.alpha;
-      p.beta = s.beta;
-      p.gamma = 1.0 - s.alpha - s.beta;
-      p.relative_residual = s.relative_residual;
-      const auto& tri = mesh.triangles[t];
-      for (int k = 0; k < 3; ++k)
-        p.position += (k == 0 ? p.alpha : k == 1 ? p.beta : p.gamma) * mesh.positions[tri[k]];
-      if (s.ridge) {
-        ++st.ridge_candidates;
-        ridge.push_back(p);
-        continue;
-      }
-      // Merge with an earlier (lower-index) candidate of a triangle sharing a vertex.
-      bool merged = false;
-      const double edge_t = mean_edge_length(mesh, t);
-      for (SpecularPoint& q : kept) {
-        if (!share_vertex(mesh.triangles[q.triangle], tri)) continue;
-        const double tol =
-            options.merge_tolerance * 0.5 * (edge_t + mean_edge_length(mesh, q.triangle));
-        if (glm::distance(q.position, p.position) <= tol) {
-          ++q.merged;
-          merged = true;
-          break;
-        }
-      }
-      if (merged) {
-        ++st.merged_away;
-        continue;
-      }
-      kept.push_back(p);
+  int32_t previous = -1;
+  for (const PointCandidate& c : candidates) {
+    // A port's search hands them over: in range, one per triangle, in triangle order.
+    GLINT_CHECK(c.triangle > previous && c.triangle < mesh.triangle_count());
+    previous = c.triangle;
+    ++st.candidates;
+    SpecularPoint p;
+    p.triangle = c.triangle;
+    p.alpha = c.alpha;
+    p.beta = c.beta;
+    p.gamma = 1.0 - c.alpha - c.beta;
+    p.relative_residual = c.relative_residual;
+    const auto& tri = mesh.triangles[c.triangle];
+    for (int k = 0; k < 3; ++k)
+      p.position += (k == 0 ? p.alpha : k == 1 ? p.beta : p.gamma) * mesh.positions[tri[k]];
+    if (c.ridge) {
+      ++st.ridge_candidates;
+      ridge.push_back(p);
+      continue;
     }
+    // Merge with an earlier (lower-index) candidate of a triangle sharing a vertex.
+    bool merged = false;
+    const double edge_t = mean_edge_length(mesh, c.triangle);
+    for (SpecularPoint& q : kept) {
+      if (!share_vertex(mesh.triangles[q.triangle], tri)) continue;
+      const double tol =
+          options.merge_tolerance * 0.5 * (edge_t + mean_edge_length(mesh, q.triangle));
+      if (glm::distance(q.position, p.position) <= tol) {
+        ++q.merged;
+        merged = true;
+        break;
+      }
+    }
+    if (merged) {
+      ++st.merged_away;
+      continue;
+    }
+    kept.push_back(p);
   }
 
   if (!ridge.empty()) {
@@ -513,6 +464,93 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
     points.push_back(p);
   }
   st.points = static_cast<int64_t>(points.size());
+  if (stats) {
+    stats->candidates += st.candidates;
+    stats->ridge_candidates += st.ridge_candidates;
+    stats->merged_away += st.merged_away;
+    stats->facing_rejected += st.facing_rejected;
+    stats->points += st.points;
+  }
+  return points;
+}
+
+}  // namespace
+
+std::vector<SpecularPoint> finish_specular_points(const mesh::TriangleMesh& mesh,
+                                                  const PrincipalFrames& frames,
+                                                  const ObjectLight& light, const ObjectEye& eye,
+                                                  const SpecularPointOptions& options,
+                                                  const std::vector<PointCandidate>& candidates,
+                                                  SpecularPointStats* stats) {
+  validate_principal_frames(frames, mesh.vertex_count(), mesh.source);
+  return finish_candidates(mesh, frames, light, eye, options, candidates, stats);
+}
+
+std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
+                                                const PrincipalFrames& frames,
+                                                const ObjectLight& light, const ObjectEye& eye,
+                                                const SpecularPointOptions& options,
+                                                ThreadPool& pool, SpecularPointStats* stats) {
+  if (mesh.normals.size() != mesh.positions.size())
+    throw InputError(mesh.source, "normals", "the mesh needs one render normal per vertex");
+  validate_principal_frames(frames, mesh.vertex_count(), mesh.source);
+
+  // H_i once per vertex (a vertex is shared by ~6 triangles), then the solve per triangle.
+  const auto t_start = std::chrono::steady_clock::now();
+  const int64_t nv = mesh.vertex_count(), nf = mesh.triangle_count();
+  std::vector<glm::dvec3> halfway(static_cast<size_t>(nv));
+  parallel_for(pool, nv, 256, [&](int64_t begin, int64_t end) {
+    for (int64_t v = begin; v < end; ++v) halfway[v] = halfway_at(light, eye, mesh.positions[v]);
+  });
+  const auto t_halfway = std::chrono::steady_clock::now();
+  // Fixed chunks of triangles; each keeps its counters and its (few) solutions, in triangle
+  // order, so that the sequential pass below sees them in triangle order whatever the pool.
+  constexpr int64_t kChunk = 256;
+  struct ChunkResult {
+    SpecularPointStats counts;
+    std::vector<PointCandidate> solved;  // outcome kOk only
+  };
+  std::vector<ChunkResult> chunks(static_cast<size_t>((nf + kChunk - 1) / kChunk));
+  pool.run(int64_t(chunks.size()), [&](int64_t c) {
+    ChunkResult& r = chunks[size_t(c)];
+    for (int64_t t = c * kChunk; t < std::min(nf, (c + 1) * kChunk); ++t) {
+      const TriangleSolution s = solve_triangle(mesh, mesh.triangles[t], halfway, options);
+      switch (s.outcome) {
+        case Outcome::kDegenerate:
+          ++r.counts.degenerate_halfway;
+          break;
+        case Outcome::kRankDeficient:
+          ++r.counts.rank_deficient;
+          break;
+        case Outcome::kOutside:
+          ++r.counts.outside;
+          break;
+        case Outcome::kResidual:
+          ++r.counts.residual_rejected;
+          r.counts.residual_bound += s.culled;
+          break;
+        case Outcome::kNone:
+          break;
+        case Outcome::kOk:
+          r.solved.push_back({int32_t(t), s.alpha, s.beta, s.relative_residual, s.ridge});
+          break;
+      }
+    }
+  });
+
+  SpecularPointStats st;
+  st.triangles = nf;
+  std::vector<PointCandidate> candidates;
+  for (const ChunkResult& r : chunks) {
+    st.degenerate_halfway += r.counts.degenerate_halfway;
+    st.rank_deficient += r.counts.rank_deficient;
+    st.outside += r.counts.outside;
+    st.residual_rejected += r.counts.residual_rejected;
+    st.residual_bound += r.counts.residual_bound;
+    candidates.insert(candidates.end(), r.solved.begin(), r.solved.end());
+  }
+  std::vector<SpecularPoint> points =
+      finish_candidates(mesh, frames, light, eye, options, candidates, &st);
   const auto t_end = std::chrono::steady_clock::now();
   st.halfway_ms = std::chrono::duration<double, std::milli>(t_halfway - t_start).count();
   st.search_ms = std::chrono::duration<double, std::milli>(t_end - t_halfway).count();

@@ -41,6 +41,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "glint/core/function_ref.h"
 #include "glint/core/parallel.h"
 #include "glint/highlight/principal_frames.h"
 #include "glint/highlight/projector.h"
@@ -65,14 +66,19 @@ struct HighlightSettings {
   RestrictionOptions restriction;
 };
 
-// One projector per point, appended to *out in the points' order: make_projector and
-// restrict_projector, whose kept list comes from workspaces.take_list(). The points run side
-// by side on `pool`, one task each; each result depends on its own point only, so *out is the
-// same on any pool.
+// The projector at a point: make_projector, or a port's own re-derivation of eqs. 7-8
+// (port/projector.h), which glint's restriction walk then uses as it uses its own.
+using ProjectorMaker = Projector (*)(const SpecularPoint& point, const ProjectorParams& params);
+
+// One projector per point, appended to *out in the points' order: `make` (make_projector when
+// null) and restrict_projector, whose kept list comes from workspaces.take_list(). The points
+// run side by side on `pool`, one task each; each result depends on its own point only, so
+// *out is the same on any pool.
 void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency,
                            const std::vector<SpecularPoint>& points, int32_t light_index,
                            const HighlightSettings& settings, ThreadPool& pool,
-                           RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out);
+                           RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
+                           ProjectorMaker make = nullptr);
 
 // Empties *projectors, giving each one's kept list back to workspaces for the next frame's
 // walks (RestrictionWorkspaces::take_list), in an order that hands projector k's list to the
@@ -109,6 +115,15 @@ struct FrameLight {
   HighlightSettings settings;
 };
 
+// A port's own stages in place of glint's (docs/porting.md, "The port kit"); an empty member
+// keeps glint's. find_points: the points of one light, sorted by seed triangle, in place of
+// find_specular_points (a GPU search ends in finish_specular_points, as glint's does).
+struct FrameHooks {
+  FunctionRef<std::vector<SpecularPoint>(const FrameLight& light, const ObjectEye& eye)>
+      find_points;
+  ProjectorMaker make_projector = nullptr;
+};
+
 // Everything a frame's projectors depend on. The pointers are not owned and must outlive the
 // call; mesh needs #V render normals, adjacency is build_adjacency(*mesh), frames has #V
 // entries (highlight/principal_frames.h).
@@ -123,6 +138,7 @@ struct FrameProjectorInput {
   // directions (a scene that names its fallback reference wants that frame, unturned).
   std::optional<glm::dvec3> camera_reference;
   bool one_per_region = false;  // keep_one_per_region per light
+  FrameHooks hooks;             // the callables must outlive the frame_projectors call
 };
 
 // What a frame's projectors cost (milliseconds and counts, all lights together).
@@ -134,8 +150,9 @@ struct FrameProjectorStats {
 };
 
 // The frame's projectors, appended to *out light by light in input order; per light, in
-// increasing seed triangle order: find_specular_points, orient_by_camera (when
-// camera_reference is set), make_light_projectors, keep_one_per_region (when asked). Give
+// increasing seed triangle order: find_specular_points (or hooks.find_points),
+// orient_by_camera (when camera_reference is set), make_light_projectors (with
+// hooks.make_projector), keep_one_per_region (when asked). Give
 // the previous frame's projectors back first (recycle_projectors) and a frame like it
 // allocates no kept lists. The same *out on any pool. stats (if set) is added to.
 void frame_projectors(const FrameProjectorInput& input, ThreadPool& pool,

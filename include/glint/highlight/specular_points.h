@@ -149,10 +149,36 @@ glm::dvec3 to_eye(const ObjectEye& eye, const glm::dvec3& x);
 // Halfway vector normalize(L + V) at x; zero when L + V vanishes (light straight behind).
 glm::dvec3 halfway_at(const ObjectLight& light, const ObjectEye& eye, const glm::dvec3& x);
 
+// One triangle's solution that passed the per-triangle tests (rank, residual, barycentric):
+// a candidate point before the merge. What a GPU port's own search hands back per triangle.
+struct PointCandidate {
+  int32_t triangle = -1;
+  double alpha = 0, beta = 0;    // gamma = 1 - alpha - beta
+  double relative_residual = 0;  // |A x - b| / max_i |D_i|, in [0, 1]
+  bool ridge = false;            // rank 1, solved under SpecularPointOptions::ridges
+};
+
+// The seam of the search (docs/porting.md): the second half of find_specular_points, for any
+// search that produced candidates, glint's own or a port's (a compute shader). Candidates in
+// increasing triangle order: each merged into an earlier one of a triangle sharing a vertex
+// when closer than options.merge_tolerance mean edge lengths (ridge candidates: one point
+// per ridge), then the frame at each survivor (interpolated render normal, curvatures,
+// e_max as the vertices' line field), then the facing test (N.V > 0 and N.L > 0) and the
+// halfway vector. Output: the points sorted by seed triangle; stats (if not null) gets the
+// counters of these steps (candidates, ridge_candidates, merged_away, facing_rejected,
+// points) added. Throws InputError when the frames do not have #V entries.
+std::vector<SpecularPoint> finish_specular_points(const mesh::TriangleMesh& mesh,
+                                                  const PrincipalFrames& frames,
+                                                  const ObjectLight& light, const ObjectEye& eye,
+                                                  const SpecularPointOptions& options,
+                                                  const std::vector<PointCandidate>& candidates,
+                                                  SpecularPointStats* stats = nullptr);
+
 // Inputs: mesh (#V positions, #V unit render normals, #F triangles), frames (#V, object
 // space), light and eye in object space, options; pool: per-triangle solves run in fixed
 // chunks (the result does not depend on its size). Output: the points sorted by seed
-// triangle index, and the counters when `stats` is not null.
+// triangle index, and the counters when `stats` is not null. The solves give candidates,
+// which finish_specular_points turns into points.
 // Throws InputError when mesh.normals or the frames do not have #V entries.
 std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
                                                 const PrincipalFrames& frames,
