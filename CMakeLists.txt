@@ -20,7 +20,11 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 # -Wmissing-declarations: a function with external linkage has a declaration in a header (or
 # sits in an anonymous namespace), so no definition is reachable by accident from elsewhere.
-add_compile_options(-Wall -Wextra -Wpedantic -Wmissing-declarations -ffp-contract=off -fno-fast-math)
+# -Werror=switch: every switch over a closed set (shading model, light kind, blend, camera
+# kind, ...) names each value and has no default, so a new value is a compile error at every
+# place that must handle it (issue 25), not a silent fall to another branch.
+add_compile_options(-Wall -Wextra -Wpedantic -Wmissing-declarations -Werror=switch -ffp-contract=off
+                    -fno-fast-math)
 # Warnings as errors for CI (.ci/run, preset "ci"); off by default so a newer compiler's new
 # warning does not stop a user's build.
 option(GLINT_WERROR "Treat compiler warnings as errors" OFF)
@@ -200,8 +204,11 @@ glint_module(render    DEPS glint_core glint_mesh glint_curvature glint_highligh
 glint_module(diff      DEPS glint_core glint_image)
 glint_module(golden    DEPS glint_core glint_curvature glint_highlight glint_image glint_scene
                             glint_render glint_diff nlohmann_json::nlohmann_json)
-# The port kit (include/glint/port): what every GPU port and `glint render --dump` share.
-glint_module(port      DEPS glint_core glint_highlight)
+# The port kit (include/glint/port): what every GPU port and `glint render --dump` share --
+# the frame source with its hook for a port's point search, the dump schema's writer, the
+# port command line and its driver, the port's own projectors (eqs. 7-9).
+glint_module(port      DEPS glint_core glint_mesh glint_curvature glint_highlight glint_image
+                            glint_scene glint_render nlohmann_json::nlohmann_json)
 # Test programs that make and inspect image files with OpenEXR and libpng directly
 # (tests/support/image_files.h), independently of the image module they test.
 foreach(t test_image test_diff)
@@ -220,7 +227,7 @@ add_executable(glint ${cli_sources})
 glint_stage_headers(glint cli)
 target_link_libraries(glint PRIVATE glint_large_pages glint_core glint_mesh glint_curvature
   glint_raster glint_image glint_shading glint_highlight glint_scene glint_render glint_diff
-  glint_golden)
+  glint_golden glint_port)
 # The C++ runtime inside the executable: loading libstdc++.so and binding its ~5,000
 # relocations was most of what remained of `glint --help` (1.9 of 2.4 million instructions,
 # README "Start-up"). Safe beside the OpenImageIO module, which brings libstdc++.so, because

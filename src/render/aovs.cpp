@@ -41,19 +41,14 @@ bool wants(const std::vector<Aov>& aovs, Aov aov) {
 
 }  // namespace
 
-AovPasses::AovPasses(const scene::Scene& scene, const PreparedScene& prepared,
+AovPasses::AovPasses(const FrameInputs& inputs, const PreparedScene& prepared,
                      const shading::SurfaceUniforms& uniforms,
                      const raster::VertexShader& surface_vs, const std::vector<Aov>& aovs)
     : prepared_(prepared), surface_vs_(surface_vs), aovs_(aovs) {
-  if (!wants(aovs, Aov::kMask)) return;   // an RGBA frame allocates nothing here
-  mask_ps_.reserve(scene.lights.size());  // no reallocation after: calls point at them
-  for (size_t i = 0; i < scene.lights.size(); ++i) {
-    const double threshold =
-        scene.highlights
-            ? light_settings(*scene.highlights, i, *prepared.highlights).projector.threshold
-            : highlight::ProjectorParams{}.threshold;
-    mask_ps_.emplace_back(uniforms, int(i), float(threshold));
-  }
+  if (!wants(aovs, Aov::kMask)) return;    // an RGBA frame allocates nothing here
+  mask_ps_.reserve(inputs.lights.size());  // no reallocation after: calls point at them
+  for (size_t i = 0; i < inputs.lights.size(); ++i)
+    mask_ps_.emplace_back(uniforms, int(i), float(inputs.lights[i].settings.projector.threshold));
 }
 
 void AovPasses::append(const raster::DrawCall* highlight, std::vector<raster::DrawCall>& calls,

@@ -14,6 +14,7 @@
 #include "glint/highlight/restriction.h"
 #include "glint/raster/fixed_point.h"
 #include "glint/render/camera.h"
+#include "glint/render/frame_inputs.h"
 #include "glint/render/render_frame.h"
 #include "glint/shading/highlight_shaders.h"
 #include "glint/shading/surface_shaders.h"
@@ -29,7 +30,6 @@ using Clock = std::chrono::steady_clock;
 
 struct FrameRenderer::Buffers {
   highlight::RestrictionWorkspaces walks;
-  std::vector<highlight::FrameLight> frame_lights;  // find_projectors' input, reused
   // The highlight draw (collect_highlight_geometry): #V scratch, its vertex buffer, triangles
   // and per-projector projections.
   std::vector<int32_t> vertex_slot;
@@ -49,50 +49,10 @@ FrameRenderer::FrameRenderer(const scene::Scene& scene, const PreparedScene& pre
 
 FrameRenderer::~FrameRenderer() { delete buffers_; }
 
-// One light, two spaces (shading/material.h, highlight/specular_points.h): the kinds agree.
-static_assert(int(shading::LightKind::kDirectional) == int(highlight::LightKind::kDirectional) &&
-              int(shading::LightKind::kPoint) == int(highlight::LightKind::kPoint));
-
-void FrameRenderer::find_projectors(const glm::dmat4& world_from_object,
-                                    const CameraMatrices& camera) {
+void FrameRenderer::find_projectors(const FrameInputs& inputs) {
   FrameResult& result = result_;
-  const scene::HighlightDesc& desc = *scene_.highlights;
-  const HighlightResources& res = *prepared_.highlights;
-  const glm::dmat4 object_from_world = glm::inverse(world_from_object);
-  const glm::dmat3 object_from_world_dir(object_from_world);
-  highlight::FrameProjectorInput input;
-  input.mesh = &prepared_.mesh;
-  input.adjacency = &res.adjacency;
-  input.frames = &res.curvature;
-  input.eye.orthographic = camera.view_point.orthographic;
-  input.eye.position = glm::dvec3(object_from_world * glm::dvec4(camera.view_point.eye, 1.0));
-  input.eye.direction = glm::normalize(object_from_world_dir * camera.view_point.to_eye);
-  // The camera's right in object space at this frame (highlight::orient_by_camera), unless
-  // the scene named the fallback reference itself.
-  const scene::CameraDesc& c = scene_.camera;
-  if (!desc.fallback_reference_given)
-    input.camera_reference = glm::normalize(
-        object_from_world_dir * glm::normalize(glm::cross(c.target - c.position, c.up)));
-  input.one_per_region = desc.one_per_region;
-  std::vector<highlight::FrameLight>& lights = buffers_->frame_lights;
-  lights.clear();
-  for (size_t i = 0; i < scene_.lights.size(); ++i) {
-    if (!desc.light_enabled[i]) continue;
-    const shading::Light& l = scene_.lights[i];
-    highlight::FrameLight& fl = lights.emplace_back();
-    fl.index = int32_t(i);
-    if (l.kind == shading::LightKind::kPoint) {
-      fl.light.kind = highlight::LightKind::kPoint;
-      fl.light.position = glm::dvec3(object_from_world * glm::dvec4(l.position, 1.0));
-    } else {
-      fl.light.kind = highlight::LightKind::kDirectional;
-      fl.light.direction = glm::normalize(object_from_world_dir * l.direction);
-    }
-    fl.settings = light_settings(desc, i, res);
-  }
-  input.lights = lights;
   highlight::FrameProjectorStats stats;
-  highlight::frame_projectors(input, pool_, buffers_->walks, &result.projectors, &stats);
+  frame_projectors(inputs, prepared_, pool_, buffers_->walks, &result.projectors, &stats);
   result.times.specular_points += stats.specular_points_ms;
   result.times.halfway += stats.halfway_ms;
   result.times.point_search += stats.point_search_ms;
@@ -174,13 +134,13 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
                          std::to_string(raster::kMaxTargetSize) + " a side");
 
   // Frame set-up: camera, object placement, lights (host side, double precision).
-  const CameraMatrices camera = camera_matrices(scene.camera, width, height);
+  const FrameInputs inputs = frame_inputs(scene, prepared, request.frame, width, height);
   shading::SurfaceUniforms uniforms;
-  uniforms.world_from_object = world_from_object(scene.transform, scene.animation, request.frame);
-  uniforms.clip_from_world = camera.clip_from_world;
+  uniforms.world_from_object = inputs.world_from_object;
+  uniforms.clip_from_world = inputs.camera.clip_from_world;
   uniforms.material = scene.material;
   uniforms.lights = shading::to_shader_lights(scene.lights);
-  uniforms.view = camera.view_point;
+  uniforms.view = inputs.camera.view_point;
   FrameResult& result = result_;
   result.times = {};
   result.stats = {};
@@ -190,7 +150,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   highlight::recycle_projectors(&result.projectors, buf.walks);
 
   // Specular points and projectors in object space: they need only the geometry.
-  if (scene.highlights) find_projectors(uniforms.world_from_object, camera);
+  if (scene.highlights) find_projectors(inputs);
   if (!request.draw) {
     result.image = image::Image();
     result.times.total = ms_since(t_frame);
@@ -201,20 +161,10 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   // pass (one draw for every projector), then the AOVs' passes over the base pass's depth.
   // Each draw has its tile command; every tile runs the program in order.
   const raster::TargetClear base_clear{scene.image.background, 1.0f};
-  shading::SurfaceVertexShader surface_vs(prepared.mesh, uniforms);
-  shading::GouraudVertexShader gouraud_vs(prepared.mesh, uniforms);
-  shading::PhongPixelShader phong_ps(uniforms);
-  shading::CartoonPixelShader cartoon_ps(uniforms);
-  shading::VaryingColorPixelShader gouraud_ps;
-  const bool gouraud = scene.material.model == shading::ShadingModel::kGouraud;
-  const raster::PixelShader& base_ps = gouraud ? static_cast<const raster::PixelShader&>(gouraud_ps)
-                                       : scene.material.model == shading::ShadingModel::kCartoon
-                                           ? static_cast<const raster::PixelShader&>(cartoon_ps)
-                                           : static_cast<const raster::PixelShader&>(phong_ps);
+  const shading::BaseShading base(prepared.mesh, uniforms);
   raster::DrawCall base_call;
-  base_call.vertex_shader =
-      gouraud ? static_cast<const raster::VertexShader*>(&gouraud_vs) : &surface_vs;
-  base_call.pixel_shader = &base_ps;
+  base_call.vertex_shader = &base.vertex_shader();
+  base_call.pixel_shader = &base.pixel_shader();
   base_call.vertex_count = prepared.mesh.vertex_count();
   base_call.triangles = prepared.mesh.triangles.data();
   base_call.triangle_count = prepared.mesh.triangle_count();
@@ -234,7 +184,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
     calls.push_back(highlight_call(*highlight_vs, *highlight_ps, scene.highlights->blend));
     program.push_back(raster::TileCommand::draw(highlight, kColourTarget));
   }
-  AovPasses aov_passes(scene, prepared, uniforms, surface_vs, request.aovs);
+  AovPasses aov_passes(inputs, prepared, uniforms, base.surface_vertex_shader(), request.aovs);
   aov_passes.append(highlight >= 0 ? &calls[size_t(highlight)] : nullptr, calls, program);
 
   // Every pass tile by tile, in a tile-sized buffer per target, and each finished tile

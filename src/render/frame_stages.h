@@ -1,7 +1,6 @@
-// src/render/frame_stages.h -- the layers FrameRenderer::render (frame.cpp) calls: the
-// per-light highlight settings (scene_preparation.cpp), and the AOVs' passes and the tile
-// sinks, which resolve and pack the image tile by tile (aovs.cpp). Internal to the render
-// module.
+// src/render/frame_stages.h -- the layers FrameRenderer::render (frame.cpp) calls: the AOVs'
+// passes and the tile sinks, which resolve and pack the image tile by tile (aovs.cpp).
+// Internal to the render module.
 //
 // Tile targets (raster::TileCommand::target) of a frame: kColourTarget holds the base and
 // highlight passes; each AOV that needs a pass has a target of its own; every target shares
@@ -19,16 +18,12 @@
 #include "glint/highlight/projector_set.h"
 #include "glint/image/image.h"
 #include "glint/raster/pipeline.h"
+#include "glint/render/frame_inputs.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
 #include "glint/shading/surface_shaders.h"
 
 namespace glint::render {
-
-// The settings for light i: the scene-wide ones, its own projector parameters if it has
-// them, and the radius bound the scene chose (scene.h, HighlightDesc::RadiusBound).
-highlight::HighlightSettings light_settings(const scene::HighlightDesc& desc, size_t light,
-                                            const HighlightResources& res);
 
 enum TileTarget : int32_t {
   kColourTarget = 0,
@@ -46,7 +41,7 @@ static_assert(kCoverageTarget < raster::kMaxTileTargets);
 // drawn.
 class AovPasses {
  public:
-  AovPasses(const scene::Scene& scene, const PreparedScene& prepared,
+  AovPasses(const FrameInputs& inputs, const PreparedScene& prepared,
             const shading::SurfaceUniforms& uniforms, const raster::VertexShader& surface_vs,
             const std::vector<Aov>& aovs);
   void append(const raster::DrawCall* highlight, std::vector<raster::DrawCall>& calls,

@@ -1,5 +1,5 @@
 // Scene preparation: the one-time work of a scene (mesh; for highlight scenes adjacency,
-// curvature and texture) and the per-light highlight settings it implies.
+// curvature and texture).
 #include <algorithm>
 #include <chrono>
 #include <limits>
@@ -15,7 +15,6 @@
 #include "glint/render/precision.h"
 #include "glint/render/render_frame.h"
 #include "glint/shading/highlight_textures.h"
-#include "render/frame_stages.h"
 
 namespace glint::render {
 
@@ -28,11 +27,9 @@ using Clock = std::chrono::steady_clock;
 // projector's up is e_min = normal x e_max, so on a sphere the highlight's up is the camera's
 // up: a directional texture stands upright where curvature cannot orient it.
 glm::dvec3 default_fallback_reference(const scene::Scene& scene) {
-  const scene::CameraDesc& c = scene.camera;
-  const glm::dvec3 right = glm::normalize(glm::cross(c.target - c.position, c.up));
   const glm::dmat3 object_from_world =
       glm::inverse(glm::dmat3(world_from_object(scene.transform, scene.animation, 0)));
-  return glm::normalize(object_from_world * right);
+  return glm::normalize(object_from_world * camera_right(scene.camera));
 }
 
 HighlightResources prepare_highlights(const scene::Scene& scene, const mesh::TriangleMesh& mesh,
@@ -73,17 +70,6 @@ HighlightResources prepare_highlights(const scene::Scene& scene, const mesh::Tri
 }
 
 }  // namespace
-
-highlight::HighlightSettings light_settings(const scene::HighlightDesc& desc, size_t light,
-                                            const HighlightResources& res) {
-  highlight::HighlightSettings s = desc.settings;
-  if (desc.light_projector[light]) s.projector = *desc.light_projector[light];
-  if (desc.radius_bound == scene::HighlightDesc::RadiusBound::kMesh)
-    s.projector.radius_bound = res.mesh_radius;
-  if (desc.radius_bound == scene::HighlightDesc::RadiusBound::kBall)
-    s.projector.radius_bound = res.curvature.radius_used;
-  return s;
-}
 
 PreparedScene prepare_scene(const scene::Scene& scene, ThreadPool& pool) {
   PreparedScene prepared;

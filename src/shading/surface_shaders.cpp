@@ -19,12 +19,37 @@ std::vector<ShaderLight> to_shader_lights(const std::vector<Light>& lights) {
   out.reserve(lights.size());
   for (const Light& l : lights) {
     ShaderLight s;
-    s.point = l.kind == LightKind::kPoint;
-    s.vector = s.point ? glm::vec3(l.position) : glm::vec3(glm::normalize(l.direction));
+    switch (l.kind) {
+      case LightKind::kDirectional:
+        s.vector = glm::vec3(glm::normalize(l.direction));
+        break;
+      case LightKind::kPoint:
+        s.point = true;
+        s.vector = glm::vec3(l.position);
+        break;
+    }
     s.color = l.color;
     out.push_back(s);
   }
   return out;
+}
+
+BaseShading::BaseShading(const mesh::TriangleMesh& mesh, const SurfaceUniforms& uniforms)
+    : surface_vs_(mesh, uniforms) {
+  switch (uniforms.material.model) {
+    case ShadingModel::kPhong:
+      vs_ = &surface_vs_;
+      ps_ = &phong_ps_.emplace(uniforms);
+      break;
+    case ShadingModel::kGouraud:
+      vs_ = &gouraud_vs_.emplace(mesh, uniforms);
+      ps_ = &varying_ps_.emplace();
+      break;
+    case ShadingModel::kCartoon:
+      vs_ = &surface_vs_;
+      ps_ = &cartoon_ps_.emplace(uniforms);
+      break;
+  }
 }
 
 namespace {

@@ -44,23 +44,10 @@ int main(int argc, char** argv) {
   u.material = scene.material;
   u.lights = glint::shading::to_shader_lights(scene.lights);
   u.view = camera.view_point;
-  glint::shading::SurfaceVertexShader surface_vs(mesh, u);
-  glint::shading::GouraudVertexShader gouraud_vs(mesh, u);
-  glint::shading::PhongPixelShader phong_ps(u);
-  glint::shading::CartoonPixelShader cartoon_ps(u);
-  glint::shading::VaryingColorPixelShader gouraud_ps;
-  const auto model = scene.material.model;
-  const glint::raster::PixelShader& ps =
-      model == glint::shading::ShadingModel::kGouraud
-          ? static_cast<const glint::raster::PixelShader&>(gouraud_ps)
-      : model == glint::shading::ShadingModel::kCartoon
-          ? static_cast<const glint::raster::PixelShader&>(cartoon_ps)
-          : static_cast<const glint::raster::PixelShader&>(phong_ps);
+  const glint::shading::BaseShading base(mesh, u);
   glint::raster::DrawCall call;
-  call.vertex_shader = model == glint::shading::ShadingModel::kGouraud
-                           ? static_cast<const glint::raster::VertexShader*>(&gouraud_vs)
-                           : &surface_vs;
-  call.pixel_shader = &ps;
+  call.vertex_shader = &base.vertex_shader();
+  call.pixel_shader = &base.pixel_shader();
   call.vertex_count = mesh.vertex_count();
   call.triangles = mesh.triangles.data();
   call.triangle_count = mesh.triangle_count();

@@ -25,6 +25,9 @@ struct CameraMatrices {
 
 CameraMatrices camera_matrices(const scene::CameraDesc& camera, int width, int height);
 
+// The camera's right in world space, unit: normalize((target - position) x up).
+glm::dvec3 camera_right(const scene::CameraDesc& camera);
+
 // T * R(animation, frame) * R(rotate) * S (scene.h).
 glm::dmat4 world_from_object(const scene::ObjectTransform& transform,
                              const scene::Animation& animation, int frame);

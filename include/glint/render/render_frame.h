@@ -35,7 +35,7 @@ class HighlightPixelShader;
 
 namespace glint::render {
 
-struct CameraMatrices;
+struct FrameInputs;
 
 // What a scene with highlights needs once: adjacency for the walks, the curvature field in
 // object space (it holds under the object's rigid motion), and the highlight texture.
@@ -126,8 +126,8 @@ class FrameRenderer {
  private:
   struct Buffers;
   // Specular points and projectors of every light, in object space, into result_
-  // (highlight::frame_projectors).
-  void find_projectors(const glm::dmat4& world_from_object, const CameraMatrices& camera);
+  // (frame_inputs.h: frame_projectors).
+  void find_projectors(const FrameInputs& inputs);
   // The highlight draw's vertices and triangles (every projector of result_.projectors, in
   // order, over its kept triangles) into the buffers; false when there are none.
   bool collect_highlight_geometry(const shading::SurfaceUniforms& uniforms);

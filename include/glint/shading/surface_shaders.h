@@ -13,6 +13,7 @@
 //  - Pixel shaders write linear RGB with alpha 1 and never discard.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -101,6 +102,32 @@ class VaryingColorPixelShader final : public raster::PixelShader {
   void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color,
                     uint8_t* keep) const override;
 };
+
+// The base pass's shaders for uniforms.material.model, and only those: one exhaustive switch
+// over the shading models (-Werror=switch: a new model is a compile error here until it has
+// its shaders). The surface vertex shader is made for every model: the AOV passes draw with
+// it. Keeps references to `mesh` and `uniforms`. (Not in the precision study's double build,
+// whose PhongPixelShader is another class.)
+#if !defined(GLINT_BASE_PASS_DOUBLE)
+class BaseShading {
+ public:
+  BaseShading(const mesh::TriangleMesh& mesh, const SurfaceUniforms& uniforms);
+  BaseShading(const BaseShading&) = delete;
+  BaseShading& operator=(const BaseShading&) = delete;
+  const raster::VertexShader& vertex_shader() const { return *vs_; }
+  const raster::PixelShader& pixel_shader() const { return *ps_; }
+  const SurfaceVertexShader& surface_vertex_shader() const { return surface_vs_; }
+
+ private:
+  SurfaceVertexShader surface_vs_;
+  std::optional<GouraudVertexShader> gouraud_vs_;
+  std::optional<PhongPixelShader> phong_ps_;
+  std::optional<CartoonPixelShader> cartoon_ps_;
+  std::optional<VaryingColorPixelShader> varying_ps_;
+  const raster::VertexShader* vs_ = nullptr;
+  const raster::PixelShader* ps_ = nullptr;
+};
+#endif
 
 // AOV: the normalised world normal (surface varyings 3..5) as RGB, alpha 1.
 class NormalAovPixelShader final : public raster::PixelShader {
