@@ -21,7 +21,6 @@ target_link_libraries(port_study PRIVATE glint_image glint_core nlohmann_json::n
 if(TARGET glint_gl_kit)
   add_executable(llvmpipe_bench
     llvmpipe_bench/main.cpp
-    llvmpipe_bench/headless_gl.cpp
     llvmpipe_bench/blinn_phong_pass.cpp
     llvmpipe_bench/workload_scene.cpp)
   # build/tools/llvmpipe_bench, beside nothing of glint's own.

@@ -7,6 +7,8 @@
 #include <EGL/eglext.h>
 #include <GL/glcorearb.h>
 
+#include "glint/port/command_line.h"
+
 namespace glint_gl {
 namespace {
 
@@ -19,18 +21,11 @@ bool has_extension(const char* list, const std::string& name) {
 [[noreturn]] void unavailable(const std::string& what) {
   char hex[16];
   std::snprintf(hex, sizeof hex, "%04x", static_cast<unsigned>(eglGetError()));
-  throw GlUnavailable(what + " (EGL error 0x" + hex + ")");
-}
-
-void APIENTRY on_debug_message(GLenum, GLenum type, GLuint, GLenum, GLsizei length,
-                               const GLchar* message, const void* user) {
-  if (type != GL_DEBUG_TYPE_ERROR) return;
-  auto* self = static_cast<EglContext*>(const_cast<void*>(user));
-  self->errors_.emplace_back(message, size_t(length));
+  throw glint::port::DeviceUnavailable(what + " (EGL error 0x" + hex + ")");
 }
 
 // Makes an OpenGL 4.5 core context current on `display`; false when the display cannot.
-EGLContext make_context(EGLDisplay display) {
+EGLContext make_context(EGLDisplay display, bool debug) {
   EGLint major = 0, minor = 0;
   if (!eglInitialize(display, &major, &minor)) return EGL_NO_CONTEXT;
   const char* extensions = eglQueryString(display, EGL_EXTENSIONS);
@@ -50,7 +45,7 @@ EGLContext make_context(EGLDisplay display) {
                                        EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                        EGL_CONTEXT_OPENGL_DEBUG,
-                                       EGL_TRUE,
+                                       debug ? EGL_TRUE : EGL_FALSE,
                                        EGL_NONE};
   EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, context_attributes);
   if (context == EGL_NO_CONTEXT) return EGL_NO_CONTEXT;
@@ -68,7 +63,13 @@ std::string gl_string(GLenum name) {
 
 }  // namespace
 
-EglContext::EglContext(Platform platform) {
+void EglContext::on_debug_message(unsigned, unsigned type, unsigned, unsigned, int length,
+                                  const char* message, const void* self) {
+  if (type != GL_DEBUG_TYPE_ERROR) return;
+  static_cast<EglContext*>(const_cast<void*>(self))->errors_.emplace_back(message, size_t(length));
+}
+
+EglContext::EglContext(Platform platform, bool debug) : debug_(debug) {
   try {
     create(platform);
   } catch (...) {
@@ -88,7 +89,7 @@ void EglContext::create(Platform platform) {
       unavailable("EGL lacks EGL_MESA_platform_surfaceless (is libegl-mesa0 installed?)");
     display_ = eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display_ == EGL_NO_DISPLAY) unavailable("eglGetPlatformDisplay(surfaceless) failed");
-    context_ = make_context(display_);
+    context_ = make_context(display_, debug_);
     if (context_ == EGL_NO_CONTEXT)
       unavailable("no OpenGL 4.5 core context on EGL's surfaceless platform");
   } else {
@@ -104,7 +105,7 @@ void EglContext::create(Platform platform) {
     for (EGLint i = 0; i < count && context_ == EGL_NO_CONTEXT; ++i) {
       EGLDisplay d = eglGetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
       if (d == EGL_NO_DISPLAY) continue;
-      EGLContext c = make_context(d);
+      EGLContext c = make_context(d, debug_);
       if (c == EGL_NO_CONTEXT) {
         eglTerminate(d);
         continue;
@@ -125,9 +126,11 @@ void EglContext::create(Platform platform) {
   }
   renderer_ = gl_string(GL_RENDERER);
   version_ = gl_string(GL_VERSION);
-  glEnable(GL_DEBUG_OUTPUT);
-  glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);  // messages arrive inside the failing call
-  glDebugMessageCallback(on_debug_message, this);
+  if (debug_) {
+    glEnable(GL_DEBUG_OUTPUT);
+    glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);  // messages arrive inside the failing call
+    glDebugMessageCallback(on_debug_message, this);
+  }
   check("context set-up");
 }
 
@@ -140,6 +143,11 @@ void EglContext::check(const char* what) {
                         (errors_.empty() ? std::string("glGetError ") + hex : errors_.front());
   errors_.clear();
   throw GlError(message);
+}
+
+void EglContext::fail(const std::string& what) {
+  errors_.clear();
+  throw GlError(what);
 }
 
 EglContext::~EglContext() { release(); }

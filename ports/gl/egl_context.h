@@ -9,8 +9,8 @@
 // Rendering goes to framebuffer objects only. Every GL error is caught: a debug-output
 // callback (GL_KHR_debug, core in 4.3) records every message of type ERROR, and
 // check("what") throws GlError naming the first one (and glGetError's code) so that no call
-// fails silently. A missing platform, extension or GL 4.5 throws GlUnavailable: the caller's
-// one-line error and exit code 1.
+// fails silently. A missing platform, extension or GL 4.5 throws port::DeviceUnavailable:
+// the port's one-line error and exit code 1 (port/command_line.h).
 #pragma once
 
 #include <stdexcept>
@@ -21,9 +21,6 @@
 
 namespace glint_gl {
 
-struct GlUnavailable : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 struct GlError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -32,7 +29,9 @@ enum class Platform { kSurfaceless, kDevice };
 
 class EglContext {
  public:
-  explicit EglContext(Platform platform);
+  // debug false: no debug context and no callback, only glGetError (a benchmark's peer, timed
+  // as a plain context is).
+  explicit EglContext(Platform platform, bool debug = true);
   ~EglContext();
   EglContext(const EglContext&) = delete;
   EglContext& operator=(const EglContext&) = delete;
@@ -43,14 +42,18 @@ class EglContext {
   // Throws GlError when glGetError or the debug callback reported an error since the last
   // check; `what` names the step.
   void check(const char* what);
-
-  // For the debug callback (public so that the C callback can reach it).
-  std::vector<std::string> errors_;
+  // Throws GlError(what), dropping the messages recorded so far (a compiler's log says more).
+  [[noreturn]] void fail(const std::string& what);
 
  private:
   void create(Platform platform);
   void release();
+  // GLDEBUGPROC (GLenum, GLenum, GLuint, GLenum, GLsizei, const GLchar*, const void*).
+  static void on_debug_message(unsigned source, unsigned type, unsigned id, unsigned severity,
+                               int length, const char* message, const void* self);
 
+  bool debug_ = true;
+  std::vector<std::string> errors_;
   EGLDisplay display_ = EGL_NO_DISPLAY;
   EGLContext context_ = EGL_NO_CONTEXT;
   std::string renderer_, version_;

@@ -1,22 +1,18 @@
-// ports/gl/gpu_points.cpp -- the compute-shader point search and its CPU epilogue (see the
-// header).
+// ports/gl/gpu_points.cpp -- the compute-shader point search (see the header).
 #include "gl/gpu_points.h"
 
 #include <GL/glcorearb.h>
 
 #include <algorithm>
-#include <array>
-#include <cmath>
-#include <string>
 
-#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
-#include "glint/curvature/line_field.h"
+#include "gl/program.h"
 
 namespace glint_gl {
 namespace {
 
-const char* const kPointSearch = R"(#version 450 core
+const char* const kPointSearch = R"(
 layout(local_size_x = 64) in;
 layout(std430, binding = 0) readonly buffer Positions { vec4 position[]; };
 layout(std430, binding = 1) readonly buffer Normals { vec4 normal[]; };
@@ -83,54 +79,11 @@ uint32_t storage(const void* data, size_t bytes, GLbitfield flags) {
   return b;
 }
 
-double mean_edge_length(const glint::mesh::TriangleMesh& mesh, int32_t t) {
-  const auto& tri = mesh.triangles[size_t(t)];
-  const glm::dvec3 &a = mesh.positions[size_t(tri[0])], &b = mesh.positions[size_t(tri[1])],
-                   &c = mesh.positions[size_t(tri[2])];
-  return (glm::distance(a, b) + glm::distance(b, c) + glm::distance(c, a)) / 3.0;
-}
-
-bool share_vertex(const std::array<int32_t, 3>& s, const std::array<int32_t, 3>& t) {
-  for (int32_t a : s)
-    for (int32_t b : t)
-      if (a == b) return true;
-  return false;
-}
-
-glm::dvec3 unit_towards_light(const glint::highlight::ObjectLight& light, const glm::dvec3& x) {
-  using glint::highlight::LightKind;
-  const glm::dvec3 v = light.kind == LightKind::kPoint ? light.position - x : light.direction;
-  const double n = glm::length(v);
-  return n > 0 ? v / n : glm::dvec3(0.0);
-}
-
-glm::dvec3 unit_towards_eye(const glint::highlight::ObjectEye& eye, const glm::dvec3& x) {
-  const glm::dvec3 v = eye.orthographic ? eye.direction : eye.position - x;
-  const double n = glm::length(v);
-  return n > 0 ? v / n : glm::dvec3(0.0);
-}
-
 }  // namespace
 
 GpuPointSearch::GpuPointSearch(EglContext& gl, const glint::mesh::TriangleMesh& mesh)
-    : gl_(gl), mesh_(mesh) {
-  const GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
-  glShaderSource(shader, 1, &kPointSearch, nullptr);
-  glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[4096] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    gl.errors_.clear();
-    throw GlError(std::string("point-search compute shader: ") + log);
-  }
-  program_ = glCreateProgram();
-  glAttachShader(program_, shader);
-  glLinkProgram(program_);
-  glDeleteShader(shader);
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) throw GlError("point-search compute program failed to link");
+    : gl_(gl), triangles_count_(mesh.triangle_count()) {
+  program_ = build_program(gl, {{GL_COMPUTE_SHADER, kPointSearch}});
   std::vector<float> p, n;
   for (size_t v = 0; v < mesh.positions.size(); ++v)
     for (int k = 0; k < 4; ++k) {
@@ -153,15 +106,22 @@ GpuPointSearch::~GpuPointSearch() {
   glDeleteBuffers(4, buffers);
 }
 
-std::vector<glint::highlight::SpecularPoint> GpuPointSearch::find(
-    const glint::highlight::PrincipalFrames& frames, const glint::highlight::ObjectLight& light,
-    const glint::highlight::ObjectEye& eye, const glint::highlight::SpecularPointOptions& options) {
+void GpuPointSearch::find_candidates(const glint::highlight::ObjectLight& light,
+                                     const glint::highlight::ObjectEye& eye,
+                                     const glint::highlight::SpecularPointOptions& options,
+                                     std::vector<glint::highlight::PointCandidate>& out) {
   using glint::highlight::LightKind;
-  using glint::highlight::SpecularPoint;
-  const int32_t nf = mesh_.triangle_count();
+  const int32_t nf = triangles_count_;
   glUseProgram(program_);
   const auto at = [&](const char* name) { return glGetUniformLocation(program_, name); };
-  const bool point = light.kind == LightKind::kPoint;
+  bool point = false;
+  switch (light.kind) {
+    case LightKind::kDirectional:
+      break;
+    case LightKind::kPoint:
+      point = true;
+      break;
+  }
   const glm::vec3 lv(point ? light.position : light.direction);
   const glm::vec3 ev(eye.orthographic ? eye.direction : eye.position);
   glUniform1i(at("triangle_count"), nf);
@@ -181,73 +141,11 @@ std::vector<glint::highlight::SpecularPoint> GpuPointSearch::find(
   glGetNamedBufferSubData(results_, 0, GLsizeiptr(readback_.size() * sizeof(float)),
                           readback_.data());
   gl_.check("the point-search dispatch");
-
-  // Candidates in triangle order; merge with an earlier one of a triangle sharing a vertex.
-  std::vector<SpecularPoint> kept;
+  // The candidates in triangle order, as glint's solves hand them on.
   for (int32_t t = 0; t < nf; ++t) {
     const float* r = &readback_[size_t(t) * 4];
-    if (r[3] != 1.0f) continue;
-    SpecularPoint p;
-    p.triangle = t;
-    p.alpha = r[0];
-    p.beta = r[1];
-    p.gamma = 1.0 - p.alpha - p.beta;
-    p.relative_residual = r[2];
-    const auto& tri = mesh_.triangles[size_t(t)];
-    p.position = p.alpha * mesh_.positions[size_t(tri[0])] +
-                 p.beta * mesh_.positions[size_t(tri[1])] +
-                 p.gamma * mesh_.positions[size_t(tri[2])];
-    bool merged = false;
-    for (SpecularPoint& q : kept) {
-      if (!share_vertex(mesh_.triangles[size_t(q.triangle)], tri)) continue;
-      const double tol = options.merge_tolerance * 0.5 *
-                         (mean_edge_length(mesh_, t) + mean_edge_length(mesh_, q.triangle));
-      if (glm::distance(q.position, p.position) <= tol) {
-        ++q.merged;
-        merged = true;
-        break;
-      }
-    }
-    if (!merged) kept.push_back(p);
+    if (r[3] == 1.0f) out.push_back({t, r[0], r[1], r[2], false});
   }
-
-  // The frame at each point, then the facing test.
-  std::vector<SpecularPoint> points;
-  for (SpecularPoint& p : kept) {
-    const auto& tri = mesh_.triangles[size_t(p.triangle)];
-    const double w[3] = {p.alpha, p.beta, p.gamma};
-    glm::dvec3 nrm(0.0);
-    double kmax = 0, kmin = 0;
-    for (int k = 0; k < 3; ++k) {
-      nrm += w[k] * mesh_.normals[size_t(tri[k])];
-      kmax += w[k] * frames.kappa_max[size_t(tri[k])];
-      kmin += w[k] * frames.kappa_min[size_t(tri[k])];
-    }
-    const double ln = glm::length(nrm);
-    if (!(ln > 1e-12)) continue;
-    nrm /= ln;
-    const glm::dvec3 dirs[3] = {frames.e_max[size_t(tri[0])], frames.e_max[size_t(tri[1])],
-                                frames.e_max[size_t(tri[2])]};
-    glm::dvec3 e = glint::curvature::average_tangent_directions(dirs, w, nrm);
-    if (e == glm::dvec3(0.0)) {  // undefined: the heaviest vertex's, projected
-      const int k = (w[0] >= w[1] && w[0] >= w[2]) ? 0 : (w[1] >= w[2] ? 1 : 2);
-      e = frames.e_max[size_t(tri[k])] - glm::dot(frames.e_max[size_t(tri[k])], nrm) * nrm;
-      e = glm::normalize(e);
-    }
-    p.normal = nrm;
-    p.e_max = e;
-    p.e_min = glm::cross(nrm, e);
-    p.kappa_max = std::max(kmax, kmin);
-    p.kappa_min = std::min(kmax, kmin);
-    const glm::dvec3 v = unit_towards_eye(eye, p.position),
-                     l = unit_towards_light(light, p.position);
-    if (!(glm::dot(p.normal, v) > 0) || !(glm::dot(p.normal, l) > 0)) continue;
-    const glm::dvec3 s = l + v;
-    p.halfway = glm::length(s) > 0 ? s / glm::length(s) : glm::dvec3(0.0);
-    p.n_dot_h = glm::dot(p.normal, p.halfway);
-    points.push_back(p);
-  }
-  return points;
 }
 
 }  // namespace glint_gl

@@ -14,6 +14,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "gl/program.h"
 #include "gl/shaders.h"
 #include "glint/port/projector.h"
 
@@ -23,23 +24,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-uint32_t compile(EglContext& gl, GLenum stage, const std::string& source) {
-  const GLuint shader = glCreateShader(stage);
-  const char* text = source.c_str();
-  glShaderSource(shader, 1, &text, nullptr);
-  glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[4096] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    glDeleteShader(shader);
-    gl.errors_.clear();  // the compile log says more than the debug messages
-    throw GlError(std::string("GLSL compile failed: ") + log);
-  }
-  return shader;
 }
 
 // The fault builds' GLSL switches (compile definitions of the fault executables, never a
@@ -58,77 +42,53 @@ const char* const kFaultDefines =
     ;
 
 uint32_t link(EglContext& gl, const std::string& vertex, const std::string& fragment) {
-  const std::string head = std::string("#version 450 core\n") + kFaultDefines;
-  const GLuint vs = compile(gl, GL_VERTEX_SHADER, head + vertex);
-  const GLuint fs = compile(gl, GL_FRAGMENT_SHADER, head + fragment);
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = GL_FALSE;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[4096] = {};
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    glDeleteProgram(program);
-    gl.errors_.clear();
-    throw GlError(std::string("GLSL link failed: ") + log);
-  }
-  gl.check("linking a program");
-  return program;
+  return build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}},
+                       kFaultDefines);
 }
 
 GLint at(uint32_t program, const char* name) { return glGetUniformLocation(program, name); }
 
-// The port's own frame matrices (glint: render/camera.h), in double.
-glm::dmat4 world_from_object(const glint::scene::ObjectTransform& t,
-                             const glint::scene::Animation& a, int frame) {
-  glm::dmat4 m = glm::translate(glm::dmat4(1.0), t.translate);
-  const double spin = a.degrees_per_frame * frame;
-  if (spin != 0.0) m = glm::rotate(m, glm::radians(spin), a.axis);
-  if (t.rotate_degrees != 0.0) m = glm::rotate(m, glm::radians(t.rotate_degrees), t.rotate_axis);
-  return glm::scale(m, glm::dvec3(t.scale));
-}
-
-glm::dmat4 clip_from_world(const glint::scene::CameraDesc& c, int width, int height) {
-  const double aspect = double(width) / double(height);
-  const glm::dmat4 view = glm::lookAtRH(c.position, c.target, c.up);
-  if (c.projection == glint::scene::Projection::kPerspective)
-    return glm::perspectiveRH_ZO(glm::radians(c.fov_y_degrees), aspect, c.near, c.far) * view;
-  const double h = 0.5 * c.ortho_height, w = h * aspect;
-  return glm::orthoRH_ZO(-w, w, -h, h, c.near, c.far) * view;
-}
-
 }  // namespace
 
-void check_supported(const glint::scene::Scene& scene) {
+void check_supported(const glint::scene::Scene& scene, bool cpu_points) {
   const auto lacks = [&](const std::string& feature) {
-    return Unsupported(scene.path.string() + ": the port does not support " + feature);
+    return glint::port::Unsupported(scene.path.string() + ": the port does not support " + feature);
   };
   if (scene.lights.size() > size_t(kMaxLights))
     throw lacks("more than " + std::to_string(kMaxLights) + " lights");
   if (scene.material.ramp.thresholds.size() > size_t(kMaxRampLevels))
     throw lacks("a cartoon ramp of more than " + std::to_string(kMaxRampLevels) + " thresholds");
+  if (!scene.highlights || cpu_points) return;
+  const glint::highlight::SpecularPointOptions& points = scene.highlights->settings.points;
+  switch (points.solve) {
+    case glint::highlight::SpecularSolve::kLinear:
+      break;
+    case glint::highlight::SpecularSolve::kExact:
+      throw lacks("\"solve\": \"exact\" in its point search (--cpu-points uses glint's)");
+  }
+  if (points.ridges) throw lacks("ridges in its point search (--cpu-points uses glint's)");
 }
 
 PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
                            const glint::render::PreparedScene& prepared)
     : gl_(gl), scene_(scene), prepared_(prepared) {
-  check_supported(scene);
   const glint::mesh::TriangleMesh& mesh = prepared.mesh;
-  const glint::shading::ShadingModel model = scene.material.model;
   const std::string lighting = kLightingGlsl;
   const std::string clip = kClipPosition;
-  if (model == glint::shading::ShadingModel::kGouraud)
-    program_ = link(gl, clip + lighting + kGouraudVertex, kGouraudFragment);
-  else if (model == glint::shading::ShadingModel::kCartoon)
-    program_ = link(gl, clip + kSurfaceVertex, lighting + kCartoonFragment);
-  else
-    program_ = link(gl, clip + kSurfaceVertex, lighting + kPhongFragment);
+  switch (scene.material.model) {
+    case glint::shading::ShadingModel::kPhong:
+      program_ = link(gl, clip + kSurfaceVertex, lighting + kPhongFragment);
+      break;
+    case glint::shading::ShadingModel::kGouraud:
+      program_ = link(gl, clip + lighting + kGouraudVertex, kGouraudFragment);
+      break;
+    case glint::shading::ShadingModel::kCartoon:
+      program_ = link(gl, clip + kSurfaceVertex, lighting + kCartoonFragment);
+      break;
+  }
   resolve_program_ = link(gl, kFullScreenVertex, kResolveFragment);
   if (scene.highlights) {
+    points_ = std::make_unique<GpuPointSearch>(gl, mesh);
     highlight_program_ = link(gl, clip + kHighlightVertex, kHighlightFragment);
     // The highlight texture as glint prepared it: linear, premultiplied RGBA, row 0 at the
     // top, which is GL's t = 0 row as uploaded; eq. 9's v = 0 is that top row.
@@ -231,30 +191,12 @@ void PortRenderer::ensure_targets(int width, int height) {
   gl_.check("creating the frame's targets");
 }
 
-// The projector parameters of light `light` as the scene sets them (glint:
-// render_frame.cpp's light_settings): the light's own or the shared ones, and the radius
-// bound the scene chose.
-static glint::highlight::ProjectorParams light_params(const glint::scene::Scene& scene,
-                                                      const glint::render::HighlightResources& res,
-                                                      size_t light) {
-  const glint::scene::HighlightDesc& desc = *scene.highlights;
-  glint::highlight::ProjectorParams p = desc.settings.projector;
-  if (desc.light_projector[light]) p = *desc.light_projector[light];
-  if (desc.radius_bound == glint::scene::HighlightDesc::RadiusBound::kMesh)
-    p.radius_bound = res.mesh_radius;
-  if (desc.radius_bound == glint::scene::HighlightDesc::RadiusBound::kBall)
-    p.radius_bound = res.curvature.radius_used;
-  return p;
-}
-
-void PortRenderer::draw_highlights(
-    const std::vector<glint::highlight::HighlightProjector>& projectors,
-    const glm::vec3* light_colours) {
+void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
   const glint::scene::HighlightDesc& desc = *scene_.highlights;
   const glint::mesh::TriangleMesh& mesh = prepared_.mesh;
   // One index range per projector, its kept triangles in increasing order.
   highlight_indices_.clear();
-  for (const auto& hp : projectors)
+  for (const auto& hp : frame.projectors)
     for (int32_t t : hp.triangles)
       for (int k = 0; k < 3; ++k)
         highlight_indices_.push_back(uint32_t(mesh.triangles[size_t(t)][size_t(k)]));
@@ -274,17 +216,23 @@ void PortRenderer::draw_highlights(
   glDepthMask(GL_FALSE);
   glEnable(GL_BLEND);
   glBlendEquation(GL_FUNC_ADD);
-  if (desc.blend == glint::raster::BlendMode::kAdd)
-    glBlendFunc(GL_ONE, GL_ONE);
-  else  // premultiplied over: dst = src + (1 - src.a) dst, alpha included
-    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  switch (desc.blend) {
+    case glint::raster::BlendMode::kPremultipliedOver:  // dst = src + (1 - src.a) dst
+      glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+      break;
+    case glint::raster::BlendMode::kAdd:
+      glBlendFunc(GL_ONE, GL_ONE);
+      break;
+    case glint::raster::BlendMode::kReplace:
+      throw GlError("the highlight pass blends over or adds, never replaces");
+  }
   size_t first = 0;
-  for (const auto& hp : projectors) {
+  for (const auto& hp : frame.projectors) {
     const size_t count = hp.triangles.size() * 3;
     if (count == 0) continue;
-    const glm::dmat4 projector = glint::port::projector_clip_from_object(
-        hp.point, light_params(scene_, *prepared_.highlights, size_t(hp.light)));
-    const glm::vec3 tint = desc.color * light_colours[hp.light] * desc.intensity;
+    const glm::dmat4 projector = glint::port::clip_from_object(hp.projector);
+    const glm::vec3 tint =
+        desc.color * frame.inputs.lights[size_t(hp.light)].world.color * desc.intensity;
     glUniformMatrix4fv(at(highlight_program_, "projector_clip_from_object"), 1, GL_FALSE,
                        glm::value_ptr(glm::mat4(projector)));
     glUniform3fv(at(highlight_program_, "tint"), 1, glm::value_ptr(tint));
@@ -299,22 +247,15 @@ void PortRenderer::draw_highlights(
   gl_.check("the highlight passes");
 }
 
-glint::image::Image PortRenderer::render(
-    int frame, int width, int height,
-    const std::vector<glint::highlight::HighlightProjector>& projectors, PortTimes* times) {
-  const auto t0 = Clock::now();
-  ensure_targets(width, height);
-  const int ss = scene_.image.samples;
-
-  // Host set-up in double, handed on as float.
-  const glm::dmat4 world = world_from_object(scene_.transform, scene_.animation, frame);
-  const glm::dmat4 clip = clip_from_world(scene_.camera, width, height) * world;
-  const glm::dmat3 normal = glm::transpose(glm::inverse(glm::dmat3(world)));
+void PortRenderer::set_uniforms(const glint::port::Frame& frame) {
+  const glint::render::FrameInputs& in = frame.inputs;
+  [[maybe_unused]] const int ss = scene_.image.samples;  // the half-pixel fault's
+  // Host set-up in double (render/frame_inputs.h), handed on as float.
+  const glm::dmat4 clip = in.camera.clip_from_world * in.world_from_object;
+  const glm::dmat3 normal = glm::transpose(glm::inverse(glm::dmat3(in.world_from_object)));
   const glint::shading::Material& m = scene_.material;
-  const glint::scene::CameraDesc& c = scene_.camera;
-
 #ifdef GLINT_GL_FAULT_HALF_PIXEL
-  const glm::vec2 half_pixel(1.0f / float(width * ss), -1.0f / float(height * ss));
+  const glm::vec2 half_pixel(1.0f / float(in.width * ss), -1.0f / float(in.height * ss));
 #else
   const glm::vec2 half_pixel(0.0f);
 #endif
@@ -326,28 +267,32 @@ glint::image::Image PortRenderer::render(
     glUniform2fv(at(program, "half_pixel_fault"), 1, glm::value_ptr(half_pixel));
   }
   glUniformMatrix4fv(at(program_, "world_from_object"), 1, GL_FALSE,
-                     glm::value_ptr(glm::mat4(world)));
+                     glm::value_ptr(glm::mat4(in.world_from_object)));
   glUniformMatrix3fv(at(program_, "normal_from_object"), 1, GL_FALSE,
                      glm::value_ptr(glm::mat3(normal)));
-  const int lights = int(scene_.lights.size());
   std::vector<GLint> point(kMaxLights, 0);
   std::vector<glm::vec3> vec(kMaxLights), light_colour(kMaxLights);
-  for (int i = 0; i < lights; ++i) {
-    const glint::shading::Light& l = scene_.lights[size_t(i)];
-    point[size_t(i)] = l.kind == glint::shading::LightKind::kPoint;
-    vec[size_t(i)] =
-        point[size_t(i)] ? glm::vec3(l.position) : glm::vec3(glm::normalize(l.direction));
-    light_colour[size_t(i)] = l.color;
+  for (size_t i = 0; i < in.lights.size(); ++i) {
+    const glint::shading::Light& l = in.lights[i].world;
+    switch (l.kind) {
+      case glint::shading::LightKind::kDirectional:
+        vec[i] = glm::vec3(glm::normalize(l.direction));
+        break;
+      case glint::shading::LightKind::kPoint:
+        point[i] = 1;
+        vec[i] = glm::vec3(l.position);
+        break;
+    }
+    light_colour[i] = l.color;
   }
-  glUniform1i(at(program_, "light_count"), lights);
+  glUniform1i(at(program_, "light_count"), int(in.lights.size()));
   glUniform1iv(at(program_, "light_point"), kMaxLights, point.data());
   glUniform3fv(at(program_, "light_vector"), kMaxLights, glm::value_ptr(vec[0]));
   glUniform3fv(at(program_, "light_color"), kMaxLights, glm::value_ptr(light_colour[0]));
-  glUniform1i(at(program_, "orthographic"),
-              c.projection == glint::scene::Projection::kOrthographic);
-  glUniform3fv(at(program_, "eye_world"), 1, glm::value_ptr(glm::vec3(c.position)));
-  glUniform3fv(at(program_, "to_eye"), 1,
-               glm::value_ptr(glm::vec3(glm::normalize(c.position - c.target))));
+  const glint::shading::ViewPoint& view = in.camera.view_point;
+  glUniform1i(at(program_, "orthographic"), view.orthographic ? 1 : 0);
+  glUniform3fv(at(program_, "eye_world"), 1, glm::value_ptr(glm::vec3(view.eye)));
+  glUniform3fv(at(program_, "to_eye"), 1, glm::value_ptr(glm::vec3(view.to_eye)));
   glUniform3fv(at(program_, "albedo"), 1, glm::value_ptr(m.albedo));
   glUniform1f(at(program_, "k_a"), m.k_a);
   glUniform1f(at(program_, "k_d"), m.k_d);
@@ -362,6 +307,15 @@ glint::image::Image PortRenderer::render(
   glUniform1fv(at(program_, "ramp_level"), kMaxRampLevels + 1, levels.data());
   glUniform1i(at(program_, "cartoon_specular"), m.cartoon_specular ? 1 : 0);
   gl_.check("setting the base pass's uniforms");
+}
+
+glint::image::Image PortRenderer::draw(const glint::port::Frame& frame,
+                                       glint::port::DrawTimes* times) {
+  const auto t0 = Clock::now();
+  const int width = frame.inputs.width, height = frame.inputs.height;
+  ensure_targets(width, height);
+  const int ss = scene_.image.samples;
+  set_uniforms(frame);
 
   // Base pass into the (supersampled) target.
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
@@ -384,14 +338,14 @@ glint::image::Image PortRenderer::render(
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glBindVertexArray(vao_);
 #ifdef GLINT_GL_FAULT_PASS_ORDER  // fault: the highlight passes drawn before the base pass
-  if (scene_.highlights) draw_highlights(projectors, light_colour.data());
+  if (scene_.highlights) draw_highlights(frame);
   glUseProgram(program_);
   glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
   gl_.check("the base pass");
 #else
   glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
   gl_.check("the base pass");
-  if (scene_.highlights) draw_highlights(projectors, light_colour.data());
+  if (scene_.highlights) draw_highlights(frame);
 #endif
 
   GLuint out_fbo = fbo_;

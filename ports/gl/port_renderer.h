@@ -2,10 +2,9 @@
 //
 // What is shared with glint's library, as the paper shares its set-up on the CPU: the scene
 // file (glint::scene::Scene), the prepared scene (mesh with its render normals, curvature field,
-// highlight texture) and each frame's projectors with their kept triangles (the points and
-// the restriction walk). What is the port's own: the camera and object matrices (rebuilt here
-// from the scene, in double, handed to the shaders as float), each projector's matrices
-// (port_projector.h, from the point's data), every draw, and the read-back.
+// highlight texture) and each frame's inputs and restriction walks (port/frame_source.h).
+// What is the port's own: the point search (a compute shader, gpu_points.h), each
+// projector's frame, size and matrices (port/projector.h), every draw, and the read-back.
 //
 // GL conventions chosen to meet glint's (README "Conventions"):
 //  - glClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE): D3D/Vulkan clip space, z/w in [0, 1],
@@ -18,54 +17,43 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
-
 #include <vector>
 
 #include "gl/egl_context.h"
-#include "glint/highlight/projector_set.h"
-#include "glint/image/image.h"
+#include "gl/gpu_points.h"
+#include "glint/port/command_line.h"
+#include "glint/port/frame_source.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
 
 namespace glint_gl {
 
-// Why the port cannot draw a scene as glint would: thrown before any GL work, with the
-// feature's name (exit code 2).
-struct Unsupported : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// Throws port::Unsupported naming the first feature of `scene` the port lacks (before any GL
+// work); cpu_points: the compute-shader search will not be used.
+void check_supported(const glint::scene::Scene& scene, bool cpu_points);
 
-// Throws Unsupported when the scene uses a feature the port lacks.
-void check_supported(const glint::scene::Scene& scene);
-
-struct PortTimes {
-  double draw_ms = 0;      // clear, base pass, highlight passes, resolve, glFinish
-  double readback_ms = 0;  // glReadPixels of the resolved target into the image
-};
-
-class PortRenderer {
+class PortRenderer final : public glint::port::SceneRenderer {
  public:
   PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
                const glint::render::PreparedScene& prepared);
-  ~PortRenderer();
+  ~PortRenderer() override;
   PortRenderer(const PortRenderer&) = delete;
   PortRenderer& operator=(const PortRenderer&) = delete;
 
-  // Frame `frame` of the scene's animation at width x height pixels; `projectors` are that
-  // frame's (glint's FrameRenderer with FrameRequest::draw = false), empty without highlights.
-  glint::image::Image render(int frame, int width, int height,
-                             const std::vector<glint::highlight::HighlightProjector>& projectors,
-                             PortTimes* times = nullptr);
+  glint::port::PointSearch* point_search() override { return points_.get(); }
+  glint::image::Image draw(const glint::port::Frame& frame, glint::port::DrawTimes* times) override;
 
  private:
   void ensure_targets(int width, int height);
-  void draw_highlights(const std::vector<glint::highlight::HighlightProjector>& projectors,
-                       const glm::vec3* light_colours);
+  void set_uniforms(const glint::port::Frame& frame);
+  void draw_highlights(const glint::port::Frame& frame);
 
   EglContext& gl_;
   const glint::scene::Scene& scene_;
   const glint::render::PreparedScene& prepared_;
+  std::unique_ptr<GpuPointSearch> points_;  // scenes with highlights
   uint32_t program_ = 0, resolve_program_ = 0, highlight_program_ = 0, highlight_texture_ = 0;
   uint32_t highlight_index_buffer_ = 0;
   size_t highlight_index_capacity_ = 0;  // bytes

@@ -116,6 +116,7 @@ void print_scene(const golden::SceneCheck& c) {
     }
     s << ")";
   }
+  if (!c.stages.empty()) s << " [" << golden::stage_list(c) << "]";
   std::cout << s.str() << (c.message.empty() ? "" : ": " + c.message) << "\n";
 }
 

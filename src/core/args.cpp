@@ -143,4 +143,62 @@ std::pair<int, int> parse_frame_range(const std::string& option, const std::stri
   return {static_cast<int>(a), static_cast<int>(b)};
 }
 
+FramePattern parse_frame_pattern(const std::string& pattern, const std::string& option,
+                                 const std::string& command) {
+  const auto pos = pattern.find('%');
+  if (pos == std::string::npos || pattern.find('%', pos + 1) != std::string::npos)
+    throw UsageError(command + ": " + option +
+                     " must hold exactly one %d-style pattern with --frames");
+  size_t end = pos + 1;
+  FramePattern p;
+  if (end < pattern.size() && pattern[end] == '0') p.zero_pad = true, ++end;
+  const size_t digits = end;
+  while (end < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[end]))) ++end;
+  if (end >= pattern.size() || pattern[end] != 'd')
+    throw UsageError(command + ": " + option + ": expected %d or %0Nd");
+  // A file name holds at most 255 bytes: a wider field can only be a mistake.
+  if (end - digits > 3 || (end > digits && std::stoul(pattern.substr(digits, end - digits)) > 255))
+    throw UsageError(command + ": " + option + ": field width over 255");
+  p.width = end > digits ? std::stoul(pattern.substr(digits, end - digits)) : 0;
+  p.before = pattern.substr(0, pos);
+  p.after = pattern.substr(end + 1);
+  return p;
+}
+
+std::string frame_path(const FramePattern& p, int frame) {
+  std::string digits = std::to_string(frame);
+  if (digits.size() < p.width) digits.insert(0, p.width - digits.size(), p.zero_pad ? '0' : ' ');
+  return p.before + digits + p.after;
+}
+
+namespace {
+
+// A path as the file system will resolve it, for comparing outputs with each other and
+// with inputs (symbolic links in the existing part followed).
+std::filesystem::path resolved(const std::filesystem::path& p) {
+  std::error_code ec;
+  auto r = std::filesystem::weakly_canonical(std::filesystem::absolute(p), ec);
+  return ec ? std::filesystem::absolute(p).lexically_normal() : r;
+}
+
+}  // namespace
+
+void OutputNames::claim(const std::filesystem::path& p, const std::string& what) {
+  const auto [it, fresh] = outputs_.emplace(resolved(p), what);
+  if (!fresh)
+    throw UsageError(command_ + ": " + what + " and " + it->second + " are the same file " +
+                     p.string());
+  std::error_code ec;
+  if (std::filesystem::is_directory(p, ec))
+    throw UsageError(command_ + ": " + what + " " + p.string() + " is a directory");
+}
+
+void OutputNames::check_inputs(
+    const std::vector<std::pair<std::filesystem::path, std::string>>& inputs) const {
+  for (const auto& [p, what] : inputs)
+    if (auto it = outputs_.find(resolved(p)); it != outputs_.end())
+      throw UsageError(command_ + ": " + it->second + " would overwrite " + what + " " +
+                       p.string());
+}
+
 }  // namespace glint

@@ -309,6 +309,7 @@ std::string render_html(const json& report, const std::vector<std::string>& prob
         list += (list.empty() ? "" : ", ") + f.get<std::string>();
       row("not provided", list);
     }
+    for (const auto& st : s["stages"]) row(st[0].get<std::string>(), st[1].get<std::string>());
     body << "</table>\n</div>\n</section>\n";
   }
   overview << "</table>\n";
@@ -415,6 +416,7 @@ void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks,
                   {"structure", structure},
                   {"documents", docs},
                   {"not_provided", c.not_provided},
+                  {"stages", c.stages},
                   {"figures", scene_figures(c)},
                   {"tolerances", to_json(c.tolerances)},
                   {"files", files}};

@@ -47,6 +47,12 @@ const char* document_status(DocumentCheck::Status s) {
 
 }  // namespace
 
+std::string stage_list(const SceneCheck& c) {
+  std::string s;
+  for (const auto& [file, source] : c.stages) s += (s.empty() ? "" : ", ") + file + " " + source;
+  return s;
+}
+
 std::string scene_figures(const SceneCheck& c) {
   std::ostringstream s;
   s.precision(6);
@@ -84,6 +90,7 @@ std::string scene_figures(const SceneCheck& c) {
     for (const auto& f : c.not_provided) s << " " << f;
     s << "\n";
   }
+  if (!c.stages.empty()) s << "stages: " << stage_list(c) << "\n";
   return s.str();
 }
 

@@ -24,6 +24,43 @@ std::vector<GoldenScene> list_golden_scenes(const fs::path& golden_dir) {
   return scenes;
 }
 
+namespace {
+
+// SceneCheck::stages from FOLDER/port.json (port_check.h); its problems into `unreadable`.
+void stage_sources(const fs::path& folder, std::vector<std::pair<std::string, std::string>>& stages,
+                   std::vector<std::string>& unreadable) {
+  json declared = json::object();
+  const fs::path file = folder / "port.json";
+  if (fs::exists(file)) {
+    try {
+      std::ifstream in(file);
+      const json port = json::parse(in);
+      if (port.contains("stages") && port["stages"].is_object())
+        declared = port["stages"];
+      else
+        unreadable.push_back(file.string() + ": /stages: missing, or not an object");
+    } catch (const json::parse_error& e) {
+      unreadable.push_back(file.string() + ": not valid JSON: " + e.what());
+    }
+  }
+  for (const auto& f : port_files()) {
+    std::string source = "not provided";
+    if (fs::exists(folder / f)) {
+      const json said = declared.contains(f) ? declared[f] : json("port");
+      if (said == "port")
+        source = "computed by the port";
+      else if (said == "reference")
+        source = "taken from the reference";
+      else
+        unreadable.push_back(file.string() + ": /stages/" + f + ": " + said.dump() +
+                             " is neither \"port\" nor \"reference\"");
+    }
+    stages.emplace_back(f, source);
+  }
+}
+
+}  // namespace
+
 SceneCheck check_candidate(const std::string& name, const fs::path& candidate_dir,
                            const fs::path& golden_dir, const GoldenManifest& manifest) {
   SceneCheck c;
@@ -64,6 +101,7 @@ SceneCheck check_candidate(const std::string& name, const fs::path& candidate_di
       }
     }
     judge_outputs(c, golden_dir, candidate, true);
+    stage_sources(folder, c.stages, unreadable);
     if (!unreadable.empty()) {
       // Unreadable files were not "not provided": take them out of that list.
       for (const auto& f : port_files()) {

@@ -27,4 +27,14 @@ bool Image::is_consistent() const {
   return true;
 }
 
+Image select_channels(const Image& image, int first, int end) {
+  GLINT_CHECK(0 <= first && first <= end && end <= image.channel_count());
+  Image out(image.width, image.height,
+            std::vector<std::string>(image.channels.begin() + first, image.channels.begin() + end));
+  const size_t from = image.channels.size(), to = out.channels.size();
+  for (size_t i = 0; i < size_t(image.width) * size_t(image.height); ++i)
+    for (size_t c = 0; c < to; ++c) out.pixels[i * to + c] = image.pixels[i * from + first + c];
+  return out;
+}
+
 }  // namespace glint::image

@@ -22,57 +22,61 @@ double half_size(double s_t, double kappa, double r, double scale) {
 
 }  // namespace
 
-glm::dmat4 projector_clip_from_object(const glint::highlight::SpecularPoint& point,
-                                      const glint::highlight::ProjectorParams& params) {
-  using glint::highlight::UpAxis;
-  // e_min is not read: up = axis x right keeps the frame orthonormal (it is e_min up to
-  // rounding).
+highlight::Projector make_projector(const highlight::SpecularPoint& point,
+                                    const highlight::ProjectorParams& params) {
+  using highlight::UpAxis;
 #ifdef GLINT_PORT_FAULT_SWAP_FRAME
   const glm::dvec3 e_max = point.e_min;  // fault: the principal directions swapped
 #else
   const glm::dvec3 e_max = point.e_max;
 #endif
-  const double kappa_max = point.kappa_max, kappa_min = point.kappa_min;
   const glm::dvec3 axis = point.normal;
   const double along_max =
-      half_size(params.threshold, kappa_max, params.radius_bound, params.scale_max);
+      half_size(params.threshold, point.kappa_max, params.radius_bound, params.scale_max);
   const double along_min =
-      half_size(params.threshold, kappa_min, params.radius_bound, params.scale_min);
-  glm::dvec3 right, up;
-  double half_right, half_up;
-  if (params.up == UpAxis::kEMin) {
-    right = e_max;
-    half_right = along_max;
-    half_up = along_min;
-  } else {
-    right = glm::cross(e_max, axis);  // up = e_max, right x up = axis
-    half_right = along_min;
-    half_up = along_max;
+      half_size(params.threshold, point.kappa_min, params.radius_bound, params.scale_min);
+  highlight::Projector p;
+  glm::dvec3 right;
+  switch (params.up) {
+    case UpAxis::kEMin:
+      right = e_max;
+      p.half_right = along_max;
+      p.half_up = along_min;
+      break;
+    case UpAxis::kEMax:
+      right = glm::cross(e_max, axis);  // up = e_max, right x up = axis
+      p.half_right = along_min;
+      p.half_up = along_max;
+      break;
   }
   right = glm::normalize(right - glm::dot(right, axis) * axis);
-  up = glm::cross(axis, right);
+  const glm::dvec3 up = glm::cross(axis, right);
   // Section 3.4's controls: rotation about the axis, then translation in half-sizes.
   const double c = std::cos(params.rotation), s = std::sin(params.rotation);
-  const glm::dvec3 r = c * right + s * up, u = -s * right + c * up;
-  const double half_depth = params.depth_scale * std::max(half_right, half_up);
-  const glm::dvec3 centre =
-      point.position + params.translate_right * half_right * r + params.translate_up * half_up * u;
-  // Eq. 7: view (rows r, u, axis about the centre); eq. 9's projection: orthographic box.
-  glm::dmat4 view(1.0);
-  const glm::dvec3 rows[3] = {r, u, axis};
+  p.point = point.position;
+  p.right = c * right + s * up;
+  p.up = -s * right + c * up;
+  p.axis = axis;
+  p.half_depth = params.depth_scale * std::max(p.half_right, p.half_up);
+  p.centre = point.position + params.translate_right * p.half_right * p.right +
+             params.translate_up * p.half_up * p.up;
+  return p;
+}
+
+glm::dmat4 clip_from_object(const highlight::Projector& p) {
+  // Eq. 7's view (rows right, up, axis about the centre) and the orthographic box in one:
+  // clip_k = s_k . (x - c) + o_k, with s = right / half_right, up / half_up,
+  // -axis / (2 half_depth) and o = (0, 0, 0.5), so that z = 0 at the near face.
+  const glm::dvec3 s[3] = {p.right / p.half_right, p.up / p.half_up,
+                           p.axis * (-0.5 / p.half_depth)};
+  const double o[3] = {0.0, 0.0, 0.5};
+  glm::dmat4 m(0.0);
   for (int k = 0; k < 3; ++k) {
-    view[0][k] = rows[k].x;
-    view[1][k] = rows[k].y;
-    view[2][k] = rows[k].z;
-    view[3][k] = -glm::dot(rows[k], centre);
+    for (int j = 0; j < 3; ++j) m[j][k] = s[k][j];
+    m[3][k] = o[k] - glm::dot(s[k], p.centre);
   }
-  glm::dmat4 projection(0.0);
-  projection[0][0] = 1.0 / half_right;
-  projection[1][1] = 1.0 / half_up;
-  projection[2][2] = -0.5 / half_depth;
-  projection[3][2] = 0.5;
-  projection[3][3] = 1.0;
-  return projection * view;
+  m[3][3] = 1.0;
+  return m;
 }
 
 }  // namespace glint::port

@@ -406,4 +406,12 @@ Scene load_scene(const std::filesystem::path& path) {
   return parse_scene(read_regular_file(path, kMaxSceneBytes), path);
 }
 
+std::vector<std::pair<std::filesystem::path, std::string>> input_files(const Scene& scene) {
+  std::vector<std::pair<std::filesystem::path, std::string>> inputs = {{scene.path, "the scene"}};
+  if (!scene.mesh.file.empty()) inputs.push_back({scene.mesh.file, "the mesh"});
+  if (scene.highlights && !scene.highlights->texture.file.empty())
+    inputs.push_back({scene.highlights->texture.file, "the highlight texture"});
+  return inputs;
+}
+
 }  // namespace glint::scene

@@ -1,6 +1,8 @@
 // llvmpipe_bench/blinn_phong_pass.cpp -- GL objects, shaders and the draw (see the header).
 #include "llvmpipe_bench/blinn_phong_pass.h"
 
+#include "gl/program.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -15,7 +17,7 @@
 namespace llvmpipe_bench {
 namespace {
 
-const char* const kVertexShader = R"(#version 330 core
+const char* const kVertexShader = R"(
 layout(location = 0) in vec3 position_object;
 layout(location = 1) in vec3 normal_object;
 uniform mat4 world_from_object;
@@ -31,7 +33,7 @@ void main() {
 }
 )";
 
-const char* const kFragmentShader = R"(#version 330 core
+const char* const kFragmentShader = R"(
 in vec3 position_world;
 in vec3 normal_world;
 uniform vec3 eye_world;
@@ -53,41 +55,6 @@ void main() {
 }
 )";
 
-GLuint compile(GLenum stage, const char* source) {
-  const GLuint shader = glCreateShader(stage);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[4096] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    glDeleteShader(shader);
-    throw std::runtime_error(std::string("llvmpipe_bench: shader does not compile: ") + log);
-  }
-  return shader;
-}
-
-GLuint link(const char* vertex_source, const char* fragment_source) {
-  const GLuint vertex = compile(GL_VERTEX_SHADER, vertex_source);
-  const GLuint fragment = compile(GL_FRAGMENT_SHADER, fragment_source);
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, vertex);
-  glAttachShader(program, fragment);
-  glLinkProgram(program);
-  glDeleteShader(vertex);
-  glDeleteShader(fragment);
-  GLint ok = GL_FALSE;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[4096] = {};
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    glDeleteProgram(program);
-    throw std::runtime_error(std::string("llvmpipe_bench: program does not link: ") + log);
-  }
-  return program;
-}
-
 void check_gl(const char* where) {
   const GLenum error = glGetError();
   if (error != GL_NO_ERROR)
@@ -97,11 +64,13 @@ void check_gl(const char* where) {
 
 }  // namespace
 
-BlinnPhongPass::BlinnPhongPass(const glint::mesh::TriangleMesh& mesh, int width, int height)
+BlinnPhongPass::BlinnPhongPass(glint_gl::EglContext& gl, const glint::mesh::TriangleMesh& mesh,
+                               int width, int height)
     : width_(width), height_(height) {
   if (mesh.normals.size() != mesh.positions.size())
     throw std::runtime_error("llvmpipe_bench: mesh " + mesh.source + " has no vertex normals");
-  program_ = link(kVertexShader, kFragmentShader);
+  program_ = glint_gl::build_program(
+      gl, {{GL_VERTEX_SHADER, kVertexShader}, {GL_FRAGMENT_SHADER, kFragmentShader}});
 
   // Interleaved x, y, z, nx, ny, nz per vertex, float (what glint's vertex stage also uses).
   std::vector<float> vertices;

@@ -11,6 +11,7 @@
 //    [-1, 1]). Matrices are formed in double and handed to GL as float.
 //  - Fixed function: depth test GL_LESS, back faces culled, counter-clockwise is front (the
 //    mesh module's winding seen from outside).
+//  - Shaders: GLSL 4.50 core (ports/gl's program helper), else plain 3.3 core code.
 //  - Pixel stage, per pixel with the interpolated world position p and normal, glint's
 //    Blinn-Phong exactly as glint/shading/material.h defines it:
 //      N = normalize(normal), L = to_light (unit), V = normalize(eye - p), H = normalize(L + V)
@@ -19,7 +20,7 @@
 //    written unclamped with alpha 1. The clear leaves alpha 0, which is how coverage is
 //    counted; the clear colour costs the same whatever it is.
 // Not done here: timing, synchronisation (draw() only submits; the caller calls glFinish),
-// context creation (a current context must exist for the object's whole life).
+// context creation (a current context, gl, must exist for the object's whole life).
 #pragma once
 
 #include <cstdint>
@@ -29,6 +30,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "gl/egl_context.h"
 #include "glint/mesh/triangle_mesh.h"
 
 namespace llvmpipe_bench {
@@ -53,7 +55,8 @@ class BlinnPhongPass {
  public:
   // mesh: #V positions and #V unit normals (object space), #F CCW triangles. Throws
   // std::runtime_error when a GL object cannot be made (shader compile log included).
-  BlinnPhongPass(const glint::mesh::TriangleMesh& mesh, int width, int height);
+  BlinnPhongPass(glint_gl::EglContext& gl, const glint::mesh::TriangleMesh& mesh, int width,
+                 int height);
   ~BlinnPhongPass();
   BlinnPhongPass(const BlinnPhongPass&) = delete;
   BlinnPhongPass& operator=(const BlinnPhongPass&) = delete;

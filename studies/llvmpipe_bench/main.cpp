@@ -43,7 +43,6 @@
 #include "glint/mesh/load_mesh.h"
 #include "glint/mesh/procedural.h"
 #include "llvmpipe_bench/blinn_phong_pass.h"
-#include "llvmpipe_bench/headless_gl.h"
 #include "llvmpipe_bench/workload.h"
 
 namespace llvmpipe_bench {
@@ -279,8 +278,14 @@ int run(int argc, char** argv) {
   const Workload w = workload(o);
   const Camera& camera = w.camera;
 
-  HeadlessGL gl(3, 3);
-  BlinnPhongPass pass(w.mesh, w.width, w.height);
+  // The GL port's context, surfaceless llvmpipe, without its debug output (timed as a plain
+  // context is); a timing against any other renderer would compare nothing.
+  glint_gl::EglContext gl(glint_gl::Platform::kSurfaceless, false);
+  if (gl.renderer().find("llvmpipe") == std::string::npos)
+    throw std::runtime_error("llvmpipe_bench: GL_RENDERER is \"" + gl.renderer() +
+                             "\", not llvmpipe; refusing to time it (unset GALLIUM_DRIVER / "
+                             "LIBGL_ALWAYS_SOFTWARE overrides?)");
+  BlinnPhongPass pass(gl, w.mesh, w.width, w.height);
   pass.set_scene(w.world_from_object, camera, w.light, w.material);
 
   using Clock = std::chrono::steady_clock;

@@ -8,10 +8,11 @@
 # the reason, never as passed; where glint-gl could not be built (no EGL at configure time,
 # ports/gl/CMakeLists.txt) the same tests exist and skip, each saying why.
 if(NOT TARGET glint-gl)
-  foreach(name "render" "check" ${GLINT_GL_FAULTS})
-    if(NOT name STREQUAL "render" AND NOT name STREQUAL "check")
-      set(name "fault ${name}")
-    endif()
+  set(names "render" "check" "same dump as glint (table_knot)")
+  foreach(fault ${GLINT_GL_FAULTS})
+    list(APPEND names "fault ${fault}")
+  endforeach()
+  foreach(name ${names})
     add_test(NAME "port: ${name}"
              COMMAND bash -c "echo 'SKIP: glint-gl was not built: ${GLINT_GL_MISSING}' >&2; exit 77")
     set_tests_properties("port: ${name}" PROPERTIES SKIP_RETURN_CODE 77)
@@ -30,6 +31,12 @@ elseif(TARGET glint)
                    --report ${P}/report
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties("port: check" PROPERTIES FIXTURES_REQUIRED glint_gl_candidate)
+  # glint and the port write the same frame.json, and projectors.json within the port tier.
+  add_test(NAME "port: same dump as glint (table_knot)"
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/same_dump.sh $<TARGET_FILE:glint>
+                   $<TARGET_FILE:glint-gl> ${PROJECT_SOURCE_DIR} ${P}/same-dump table_knot
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties("port: same dump as glint (table_knot)" PROPERTIES SKIP_RETURN_CODE 77)
   # The scenes each fault is rendered on: the probe (which shows every fault) and two of the
   # paper's figures, so that a fault is caught on a real scene where it can be.
   foreach(fault ${GLINT_GL_FAULTS})

@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
-# tests/port/render_candidate.sh GLINT_GL SOURCE OUT [NAME...] -- renders every scene that has
-# a golden (or the NAMEs given) with the port GLINT_GL into OUT/NAME/image.exr, laid out as
-# golden/ is, for `glint port check --candidate OUT`; where the golden holds projectors.json,
-# the port's compute-shader point search writes its own (--gpu-points OUT/NAME/projectors.json)
-# and the image is drawn with those projectors. Exit 77 (ctest: skipped) when the port
-# cannot open an OpenGL 4.5 context at all, with the reason on stderr; 1 when a render fails.
+# tests/port/render_candidate.sh PORT SOURCE OUT [NAME...] -- renders every scene that has a
+# golden (or the NAMEs given) with the port PORT (any port: the contract is
+# include/glint/port/command_line.h) into OUT/NAME, laid out as golden/ is, for `glint port
+# check --candidate OUT`: `PORT scenes/NAME.json --dump OUT/NAME` writes image.exr and, for
+# scenes with highlights, the port's own projectors.json and curvature.json, with port.json
+# saying which stages it computed. Exit 77 (ctest: skipped) when `PORT info` cannot open the
+# port's device at all, with the reason on stderr; 1 when a render fails.
 set -u
 gl=$1 src=$2 out=$3
 shift 3
 if ! reason=$("$gl" info 2>&1); then
-  echo "SKIP: glint-gl cannot open OpenGL here: $reason" >&2
+  echo "SKIP: $(basename "$gl") cannot open its device here: $reason" >&2
   exit 77
 fi
 echo "port: $reason" >&2
@@ -25,9 +26,7 @@ mkdir -p "$out"
 status=0
 for n in "${names[@]}"; do
   mkdir -p "$out/$n"
-  points=()
-  [ -f "$src/golden/$n/projectors.json" ] && points=(--gpu-points "$out/$n/projectors.json")
-  if ! "$gl" "$src/scenes/$n.json" -o "$out/$n/image.exr" "${points[@]}" 2>"$out/$n/stderr.txt"; then
+  if ! "$gl" "$src/scenes/$n.json" --dump "$out/$n" 2>"$out/$n/stderr.txt"; then
     echo "render failed: $n: $(tail -n 1 "$out/$n/stderr.txt")" >&2
     status=1
   fi

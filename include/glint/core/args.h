@@ -7,6 +7,7 @@
 // Messages name the program and the command ("glint render: ...", "glint-gl: ...").
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -61,6 +62,35 @@ class Args {
 };
 
 std::string help_text(const CommandSpec& spec);
+
+// A printf pattern with one integer conversion (%d, %04d, %6d), checked once: the output
+// names of a frame range (--frames A:B).
+struct FramePattern {
+  std::string before, after;
+  bool zero_pad = false;
+  size_t width = 0;
+};
+// Throws UsageError("COMMAND: OPTION ...") unless `pattern` holds exactly one such conversion
+// (field width at most 255).
+FramePattern parse_frame_pattern(const std::string& pattern, const std::string& option,
+                                 const std::string& command);
+// The pattern with `frame` in it, never truncated (frames are >= 0).
+std::string frame_path(const FramePattern& pattern, int frame);
+
+// The outputs of one run, named before any work is done. claim() refuses (UsageError,
+// "COMMAND: ...") an output that is the same file as one claimed before (symbolic links in
+// the existing part of the path followed) or an existing directory; check_inputs() refuses
+// an output that would overwrite one of the run's inputs.
+class OutputNames {
+ public:
+  explicit OutputNames(std::string command) : command_(std::move(command)) {}
+  void claim(const std::filesystem::path& path, const std::string& what);
+  void check_inputs(const std::vector<std::pair<std::filesystem::path, std::string>>& inputs) const;
+
+ private:
+  std::string command_;
+  std::map<std::filesystem::path, std::string> outputs_;  // resolved path -> what it is
+};
 
 // "WxH" -> {W, H}; throws UsageError.
 std::pair<int, int> parse_size(const std::string& option, const std::string& text);

@@ -103,6 +103,10 @@ struct SceneCheck {
   std::string golden_file, new_file;
   // Files a port did not provide (port checks only): "projectors.json", ...
   std::vector<std::string> not_provided;
+  // Port checks: each of port_files() with where it came from, by the candidate's own word
+  // (port.json, port/dump.h): "computed by the port", "taken from the reference" or "not
+  // provided". In the scene's line, its figures (JUnit, report) and report.json's "stages".
+  std::vector<std::pair<std::string, std::string>> stages;
 };
 
 // The candidate side of a comparison: what a renderer (or a port) produced for one scene.

@@ -25,6 +25,10 @@ namespace glint::golden {
 // The figures of one scene as plain text, one per line (also the console's WARN lines).
 std::string scene_figures(const SceneCheck& check);
 
+// "image.exr computed by the port, projectors.json ..., curvature.json not provided" (port
+// checks; empty otherwise).
+std::string stage_list(const SceneCheck& check);
+
 std::string junit_xml(const std::string& suite, const std::string& classname,
                       const std::vector<SceneCheck>& checks);
 

@@ -11,6 +11,11 @@
 // the documents with compare_json plus the projectors' per-light seed triangles. Other files
 // in the folder (a dump's mesh.ply, frame.json, ...) are ignored. Nothing is rendered and
 // nothing is written here.
+//   CANDIDATE/NAME/port.json         optional: where each file's numbers come from,
+//                                    "stages": {"image.exr": "port" | "reference", ...}
+//                                    (port/dump.h); without it every file given counts as
+//                                    computed by the port. Reported per stage (SceneCheck::
+//                                    stages); a port.json that cannot be read FAILS, named.
 #pragma once
 
 #include <filesystem>

@@ -46,4 +46,7 @@ struct Image {
   bool is_consistent() const;
 };
 
+// The channels [first, end) of `image` (in its channel order) as an image of their own.
+Image select_channels(const Image& image, int first, int end);
+
 }  // namespace glint::image

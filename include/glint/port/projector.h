@@ -1,13 +1,21 @@
-// glint/port/projector.h -- a port's own projector matrices, rebuilt from a maximum
-// specular point (docs/method.md §3-§6, paper eqs. 7-9), as a GPU port must: glint gives the
-// port the point (position, normal, e_max, e_min, kappa_max, kappa_min) and the controls,
-// never its matrices, so that a port's mistakes in the frame, the size or the projection
-// show in its images.
+// glint/port/projector.h -- a port's own projector at a maximum specular point (docs/method.md
+// §3-§6, paper eqs. 7-9), re-derived apart from glint's highlight::make_projector on purpose:
+// a port writes projectors.json from this, so `glint port check` compares two derivations of
+// eqs. 7-8 and the frame's set-up, not glint's with itself, and a port that gets them wrong
+// shows it in the JSON as well as in its images.
 //
 // Conventions (glint/highlight/projector.h states the same): object space of the mesh;
-// frame right = e_max, up = e_min (or up = e_max, right = up x N), axis = N, right x up = axis;
-// half-sizes sqrt(1 - s_t^2) min(1/|kappa|, r) / scale; orthographic projection into
-// D3D-style clip space (x, y in [-1, 1], z in [0, 1], near face outside the surface).
+// frame right = e_max, up = axis x right (or up = e_max, right = e_max x axis), axis = the
+// point's normal, right x up = axis; e_min is not read (it is axis x e_max to rounding).
+// Half-sizes sqrt(1 - s_t^2) min(1/|kappa|, r) / scale along e_max (kappa_max) and e_min
+// (kappa_min), half_depth = depth_scale * max(half_right, half_up); section 3.4's controls:
+// rotation about the axis, then translation in half-sizes. Projection: orthographic into
+// D3D-style clip space, x, y in [-1, 1], z in [0, 1] (0 at the near face, outside the
+// surface), w = 1; eq. 9: u = 0.5 + 0.5 x, v = 0.5 - 0.5 y of it.
+//
+// Fault builds of a port change it here (compile definitions, no run-time hook):
+// GLINT_PORT_FAULT_SWAP_FRAME swaps e_max and e_min, GLINT_PORT_FAULT_HALF_WIDTH takes the
+// half-width from 1 - s_t instead of sqrt(1 - s_t^2).
 #pragma once
 
 #include <glm/mat4x4.hpp>
@@ -17,10 +25,11 @@
 
 namespace glint::port {
 
-// clip_from_object of the projector at `point` under `params`. Fault builds change it here:
-// GLINT_PORT_FAULT_SWAP_FRAME swaps e_max and e_min, GLINT_PORT_FAULT_HALF_WIDTH takes the
-// half-width from 1 - s_t instead of sqrt(1 - s_t^2).
-glm::dmat4 projector_clip_from_object(const glint::highlight::SpecularPoint& point,
-                                      const glint::highlight::ProjectorParams& params);
+// The projector at `point` under `params` (highlight::ProjectorMaker's signature).
+highlight::Projector make_projector(const highlight::SpecularPoint& point,
+                                    const highlight::ProjectorParams& params);
+
+// Eqs. 7 and 9's matrix: object space -> the projector's clip space (conventions above).
+glm::dmat4 clip_from_object(const highlight::Projector& projector);
 
 }  // namespace glint::port

@@ -108,6 +108,10 @@ struct Scene {
   std::optional<HighlightDesc> highlights;
 };
 
+// The files a scene reads besides itself (its mesh, its highlight texture), each with what it
+// is ("the mesh"), the scene first: what no output of a run may overwrite.
+std::vector<std::pair<std::filesystem::path, std::string>> input_files(const Scene& scene);
+
 // Reads and validates a scene file. Throws InputError naming the file and JSON pointer.
 Scene load_scene(const std::filesystem::path& path);
 // The same from text (tests); `name` stands for the file in messages and resolves paths.

@@ -1,0 +1,23 @@
+// ports/gl/program.h -- the one place GLSL is compiled and linked, for the port and for the
+// llvmpipe benchmark peer (studies/llvmpipe_bench).
+//
+// Every stage's source is "#version 450 core\n", then `defines` (the fault builds' switches:
+// lines of "#define NAME"), then the stage's text. A stage that does not compile, or a
+// program that does not link, throws GlError with the compiler's log (EglContext::fail).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gl/egl_context.h"
+
+namespace glint_gl {
+
+// stages: (GL_VERTEX_SHADER, source), (GL_FRAGMENT_SHADER, ...), or one GL_COMPUTE_SHADER.
+// Returns the linked program (the caller deletes it).
+uint32_t build_program(EglContext& gl, const std::vector<std::pair<uint32_t, std::string>>& stages,
+                       const std::string& defines = "");
+
+}  // namespace glint_gl

@@ -1,0 +1,164 @@
+// The dump schema's writer (see dump.h).
+#include "glint/port/dump.h"
+
+#include <cstdio>
+
+#include "glint/curvature/curvature_report.h"
+#include "glint/image/write_image.h"
+#include "glint/mesh/write_ply.h"
+
+namespace glint::port {
+namespace {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+json rows(const glm::dmat4& m) {  // row-major: rows[r][c] = m[c][r]
+  json out = json::array();
+  for (int r = 0; r < 4; ++r) out.push_back({m[0][r], m[1][r], m[2][r], m[3][r]});
+  return out;
+}
+
+json vec3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+
+std::string as_relative(const fs::path& p) {
+  return p.is_absolute() ? fs::proximate(p).generic_string() : p.generic_string();
+}
+
+const char* source_name(Source s) {
+  switch (s) {
+    case Source::kPort:
+      return "port";
+    case Source::kReference:
+      return "reference";
+  }
+  return "";
+}
+
+void write_mesh(const fs::path& path, const render::PreparedScene& prepared) {
+  std::vector<std::pair<std::string, std::vector<double>>> fields;
+  if (prepared.highlights) {
+    const curvature::CurvatureField& f = prepared.highlights->curvature;
+    auto component = [](const std::vector<glm::dvec3>& v, int k) {
+      std::vector<double> out(v.size());
+      for (size_t i = 0; i < v.size(); ++i) out[i] = v[i][k];
+      return out;
+    };
+    const char* axes[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k)
+      fields.emplace_back(std::string("curvature_n") + axes[k], component(f.normal, k));
+    fields.emplace_back("kappa_max", f.kappa_max);
+    fields.emplace_back("kappa_min", f.kappa_min);
+    for (int k = 0; k < 3; ++k)
+      fields.emplace_back(std::string("emax_") + axes[k], component(f.e_max, k));
+    for (int k = 0; k < 3; ++k)
+      fields.emplace_back(std::string("emin_") + axes[k], component(f.e_min, k));
+    fields.emplace_back("anisotropy_weight", f.anisotropy_weight);
+  }
+  mesh::write_ply(path, prepared.mesh, fields);
+}
+
+json light_json(const render::LightInputs& l, size_t index) {
+  json j = {{"light", index},
+            {"color", {l.world.color.r, l.world.color.g, l.world.color.b}},
+            {"highlights", l.highlights}};
+  switch (l.world.kind) {
+    case shading::LightKind::kDirectional:
+      j["kind"] = "directional";
+      j["direction"] = vec3(l.object.direction);
+      j["direction_world"] = vec3(l.world.direction);
+      break;
+    case shading::LightKind::kPoint:
+      j["kind"] = "point";
+      j["position"] = vec3(l.object.position);
+      j["position_world"] = vec3(l.world.position);
+      break;
+  }
+  return j;
+}
+
+}  // namespace
+
+std::string dump_name(const std::string& file, bool range, int frame) {
+  if (!range) return file;
+  const auto dot = file.rfind('.');
+  char digits[32];
+  std::snprintf(digits, sizeof digits, "_%04d", frame);
+  return file.substr(0, dot) + digits + file.substr(dot);
+}
+
+std::vector<fs::path> dump_paths(const fs::path& dir, int first, int last, bool range) {
+  std::vector<fs::path> paths = {dir / "mesh.ply", dir / "curvature.json", dir / "port.json"};
+  for (int f = first; f <= last; ++f)
+    for (const char* file : {"image.exr", "highlight.exr", "projectors.json", "frame.json"})
+      paths.push_back(dir / dump_name(file, range, f));
+  return paths;
+}
+
+void stage_scene_dump(OutputTransaction& outputs, const fs::path& dir,
+                      const render::PreparedScene& prepared, const Provenance& provenance) {
+  // A scene without highlights dumps what applies to it (mesh, frames), not an error.
+  outputs.stage(dir / "mesh.ply", [&](const fs::path& temp) { write_mesh(temp, prepared); });
+  json stages = {{"image.exr", source_name(provenance.image)}};
+  if (prepared.highlights) {
+    outputs.stage_text(dir / "curvature.json",
+                       curvature::curvature_summary(prepared.highlights->curvature).dump(2) + "\n");
+    stages["projectors.json"] = source_name(provenance.projectors);
+    stages["curvature.json"] = source_name(provenance.curvature);
+  }
+  const json port = {{"version", 1},
+                     {"program", provenance.program},
+                     {"device", provenance.device},
+                     {"stages", stages}};
+  outputs.stage_text(dir / "port.json", port.dump(2) + "\n");
+}
+
+void stage_frame_dump(OutputTransaction& outputs, const fs::path& dir, const scene::Scene& scene,
+                      const render::FrameInputs& inputs,
+                      const std::vector<highlight::HighlightProjector>& projectors,
+                      const image::Image& image, const image::Image* coverage, bool range) {
+  const int f = inputs.frame;
+  outputs.stage(dir / dump_name("image.exr", range, f),
+                [&](const fs::path& temp) { image::write_exr(temp, image); });
+  if (coverage)
+    outputs.stage(dir / dump_name("highlight.exr", range, f),
+                  [&](const fs::path& temp) { image::write_exr(temp, *coverage); });
+  if (scene.highlights)
+    outputs.stage_text(dir / dump_name("projectors.json", range, f),
+                       highlight::projectors_to_json(projectors).dump(2) + "\n");
+  outputs.stage_text(dir / dump_name("frame.json", range, f),
+                     frame_json(scene, inputs).dump(2) + "\n");
+}
+
+json frame_json(const scene::Scene& scene, const render::FrameInputs& in) {
+  const render::CameraMatrices& camera = in.camera;
+  json eye = {{"orthographic", in.eye.orthographic}};
+  if (in.eye.orthographic) {
+    eye["direction"] = vec3(in.eye.direction);
+    eye["direction_world"] = vec3(camera.view_point.to_eye);
+  } else {
+    eye["position"] = vec3(in.eye.position);
+    eye["position_world"] = vec3(camera.view_point.eye);
+  }
+  json lights = json::array();
+  for (size_t i = 0; i < in.lights.size(); ++i) lights.push_back(light_json(in.lights[i], i));
+  json j = {{"version", 1},
+            {"scene", as_relative(scene.path)},
+            {"frame", in.frame},
+            {"width", in.width},
+            {"height", in.height},
+            {"world_from_object", rows(in.world_from_object)},
+            {"object_from_world", rows(in.object_from_world)},
+            {"view_from_world", rows(camera.view_from_world)},
+            {"clip_from_view", rows(camera.clip_from_view)},
+            {"clip_from_world", rows(camera.clip_from_world)},
+            {"eye", eye},
+            {"lights", lights}};
+  if (scene.highlights) {
+    j["camera_right_object"] = vec3(in.camera_right);
+    j["mesh_radius"] = in.mesh_radius;
+  }
+  return j;
+}
+
+}  // namespace glint::port

@@ -1,0 +1,146 @@
+// port::port_main, the command line and driver every port shares, run with a fake port (a
+// device that draws a flat image, no GPU needed): the outputs, port.json's word on each
+// stage, the exit codes, all outputs or none; and the benchmark's frame times.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "glint/port/command_line.h"
+
+using namespace glint;
+namespace fs = std::filesystem;
+
+namespace {
+
+float g_value = 0.25f;    // what the fake device draws (NaN: a broken port)
+bool g_available = true;  // whether its device opens
+int g_searches = 0;       // calls of its point search
+
+class NoPoints final : public port::PointSearch {
+ public:
+  void find_candidates(const highlight::ObjectLight&, const highlight::ObjectEye&,
+                       const highlight::SpecularPointOptions&,
+                       std::vector<highlight::PointCandidate>&) override {
+    ++g_searches;
+  }
+};
+
+class FlatRenderer final : public port::SceneRenderer {
+ public:
+  port::PointSearch* point_search() override { return &search_; }
+  image::Image draw(const port::Frame& frame, port::DrawTimes* times) override {
+    image::Image im(frame.inputs.width, frame.inputs.height, {"R", "G", "B", "A"});
+    for (float& v : im.pixels) v = g_value;
+    if (times) *times = {1.0, 0.5};
+    return im;
+  }
+
+ private:
+  NoPoints search_;
+};
+
+class FlatDevice final : public port::Device {
+ public:
+  std::string description() const override { return "flat device 1.0"; }
+  std::unique_ptr<port::SceneRenderer> renderer(const scene::Scene&,
+                                                const render::PreparedScene&) override {
+    return std::make_unique<FlatRenderer>();
+  }
+};
+
+void check_supported(const scene::Scene& scene, bool) {
+  if (scene.image.samples > 1) throw port::Unsupported(scene.path.string() + ": no supersampling");
+}
+
+std::unique_ptr<port::Device> open(bool gpu) {
+  if (gpu || !g_available) throw port::DeviceUnavailable("no flat device here");
+  return std::make_unique<FlatDevice>();
+}
+
+int run(std::vector<std::string> args) {
+  args.insert(args.begin(), "glint-flat");
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  return port::port_main(int(argv.size()), argv.data(), {"glint-flat", &check_supported, &open});
+}
+
+const fs::path kDir = fs::path(GLINT_BINARY_DIR) / "test-scratch" / "port-kit";
+const std::string kScene = std::string(GLINT_SOURCE_DIR) + "/scenes/fig6_sphere_circle.json";
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST_CASE("port command line: --dump writes the candidate folder and says who made each stage") {
+  fs::remove_all(kDir);
+  g_value = 0.25f, g_available = true, g_searches = 0;
+  REQUIRE(run({kScene, "--size", "32x32", "--dump", (kDir / "own").string()}) == 0);
+  for (const char* f :
+       {"image.exr", "projectors.json", "curvature.json", "frame.json", "mesh.ply", "port.json"})
+    CHECK_MESSAGE(fs::exists(kDir / "own" / f), f);
+  CHECK_FALSE(fs::exists(kDir / "own" / "highlight.exr"));  // the fake has no coverage
+  CHECK(g_searches == 1);                                   // one light, one frame
+  const nlohmann::json port = read_json(kDir / "own" / "port.json");
+  CHECK(port["program"] == "glint-flat");
+  CHECK(port["device"] == "flat device 1.0");
+  CHECK(port["stages"]["image.exr"] == "port");
+  CHECK(port["stages"]["projectors.json"] == "port");
+  CHECK(port["stages"]["curvature.json"] == "reference");
+  // Its own search found nothing: no projectors (glint's would find one).
+  CHECK(read_json(kDir / "own" / "projectors.json")["projectors"].empty());
+  CHECK(read_json(kDir / "own" / "frame.json")["width"] == 32);
+
+  // --cpu-points: glint's search; the projectors document says so.
+  REQUIRE(run({kScene, "--size", "32x32", "--cpu-points", "--dump", (kDir / "cpu").string()}) == 0);
+  CHECK(read_json(kDir / "cpu" / "port.json")["stages"]["projectors.json"] == "reference");
+  CHECK(read_json(kDir / "cpu" / "projectors.json")["projectors"].size() == 1);
+  CHECK(g_searches == 1);
+}
+
+TEST_CASE("port command line: exit codes, and all outputs or none") {
+  fs::remove_all(kDir);
+  g_value = 0.25f, g_available = true;
+  CHECK(run({kScene}) == 2);                                                   // no -o, no --dump
+  CHECK(run({kScene, "-o", (kDir / "a.png").string()}) == 2);                  // -o names an EXR
+  CHECK(run({kScene, "-o", (kDir / "a.exr").string(), "--frame", "1"}) == 2);  // one frame only
+  const std::string ss = (kDir / "ss.json").string();
+  fs::create_directories(kDir);
+  std::ofstream(ss)
+      << R"({"image": {"width": 8, "height": 8, "samples": 2}, "mesh": {"procedural": "sphere"}})";
+  CHECK(run({ss, "-o", (kDir / "ss.exr").string()}) == 2);              // a feature the port lacks
+  CHECK(run({kScene, "--gpu", "-o", (kDir / "b.exr").string()}) == 1);  // no such device
+  CHECK(run({"info"}) == 0);
+  g_available = false;
+  CHECK(run({"info"}) == 1);
+  g_available = true;
+  // A frame the writer refuses (NaN) fails the run, and nothing of it is written.
+  g_value = std::nanf("");
+  CHECK(run({kScene, "--size", "16x16", "-o", (kDir / "nan.exr").string(), "--dump",
+             (kDir / "nan").string()}) == 1);
+  CHECK_FALSE(fs::exists(kDir / "nan.exr"));
+  CHECK_FALSE(fs::exists(kDir / "nan" / "port.json"));
+  g_value = 0.25f;
+  CHECK(run({kScene, "--size", "16x16", "-o", (kDir / "ok.exr").string()}) == 0);
+  CHECK(fs::exists(kDir / "ok.exr"));
+}
+
+TEST_CASE("port bench: every frame counted once, frame_ms the median of whole frames") {
+  port::BenchTimes times;
+  const double cpu[] = {3, 1, 2};
+  for (double c : cpu) times.add(c, {10 * c, 0.5});
+  CHECK(times.frames() == 3);
+  const auto j = times.summary();
+  CHECK(j["frame_ms"].get<double>() == doctest::Approx(2 + 20 + 0.5));
+  CHECK(j["draw_ms"].get<double>() == doctest::Approx(20));
+  CHECK(j["stages_ms"]["projectors_and_walk"].get<double>() == doctest::Approx(2));
+  CHECK(j["fps"].get<double>() == doctest::Approx(1000.0 / 22.5));
+}
