@@ -169,13 +169,15 @@ endfunction()
 #    modules' own option structs (SurfaceParams, CurvatureOptions, projector settings, the
 #    pipeline's state, materials), read and validated in one place.
 glint_module(core      DEPS glm::glm Threads::Threads)
-glint_module(mesh      DEPS glint_core CGAL::CGAL Eigen3::Eigen)
-glint_module(curvature DEPS glint_core glint_mesh Eigen3::Eigen nlohmann_json::nlohmann_json)
+glint_module(mesh      DEPS glint_core CGAL::CGAL Eigen3::Eigen glm::glm)
+glint_module(curvature DEPS glint_core glint_mesh CGAL::CGAL Eigen3::Eigen glm::glm
+                            nlohmann_json::nlohmann_json)
 # -O3 for the curvature module alone: Eigen's 3x3 eigensolver and the ball walk run 9 % faster
 # (glint curvature on the 51k-face torus, 0.046 -> 0.042 s); its CSVs are bit-identical.
 target_compile_options(glint_curvature PRIVATE $<$<CONFIG:Release>:-O3>)
-glint_module(highlight DEPS glint_core glint_mesh glint_curvature Eigen3::Eigen nlohmann_json::nlohmann_json)
-glint_module(raster    DEPS glint_core)
+glint_module(highlight DEPS glint_core glint_mesh glint_curvature Eigen3::Eigen glm::glm
+                            nlohmann_json::nlohmann_json)
+glint_module(raster    DEPS glint_core glm::glm)
 # EXR through OpenEXR's C core alone (src/image/exr_io.cpp says why not the C++ library).
 glint_module(image     DEPS glint_core glint_raster OpenEXR::OpenEXRCore PNG::PNG ${CMAKE_DL_LIBS})
 # The OpenImageIO module: a shared library the image module loads with dlopen when it meets
@@ -193,22 +195,22 @@ if(TARGET OpenImageIO::OpenImageIO)
 else()
   message(STATUS "OpenImageIO not found: glint reads EXR and PNG only (no glint_oiio module)")
 endif()
-glint_module(shading   DEPS glint_core glint_mesh glint_raster)
+glint_module(shading   DEPS glint_core glint_mesh glint_raster glm::glm)
 glint_module(scene     DEPS glint_core glint_mesh glint_curvature glint_highlight glint_raster
-                            glint_shading nlohmann_json::nlohmann_json)
+                            glint_shading glm::glm nlohmann_json::nlohmann_json)
 # The folder a scene's "$GLINT_MESH_DIR/" names when the environment does not set it.
 set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/scene/load_scene.cpp APPEND PROPERTY
   COMPILE_DEFINITIONS GLINT_DEFAULT_MESH_DIR="${GLINT_MESH_DIR}")
 glint_module(render    DEPS glint_core glint_mesh glint_curvature glint_highlight glint_raster
-                            glint_shading glint_image glint_scene)
-glint_module(diff      DEPS glint_core glint_image)
+                            glint_shading glint_image glint_scene glm::glm)
+glint_module(diff      DEPS glint_core glint_image nlohmann_json::nlohmann_json)
 glint_module(golden    DEPS glint_core glint_curvature glint_highlight glint_image glint_scene
                             glint_render glint_diff nlohmann_json::nlohmann_json)
 # The port kit (include/glint/port): what every GPU port and `glint render --dump` share --
 # the frame source with its hook for a port's point search, the dump schema's writer, the
 # port command line and its driver, the port's own projectors (eqs. 7-9).
 glint_module(port      DEPS glint_core glint_mesh glint_curvature glint_highlight glint_image
-                            glint_scene glint_render nlohmann_json::nlohmann_json)
+                            glint_scene glint_render glm::glm nlohmann_json::nlohmann_json)
 # Test programs that make and inspect image files with OpenEXR and libpng directly
 # (tests/support/image_files.h), independently of the image module they test.
 foreach(t test_image test_diff)
@@ -217,9 +219,6 @@ foreach(t test_image test_diff)
 endforeach()
 target_include_directories(test_image PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the readers' detail
 
-get_property(graph GLOBAL PROPERTY GLINT_MODULE_GRAPH)
-list(JOIN graph "\n" graph)
-file(WRITE ${CMAKE_BINARY_DIR}/module_graph.txt "${graph}\n")
 
 # The command line uses every module; its own headers are src/cli/*.h ("cli/args.h").
 file(GLOB cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
@@ -237,10 +236,27 @@ if(NOT GLINT_SANITIZE AND NOT GLINT_FUZZ)
   target_link_options(glint PRIVATE -static-libstdc++ -static-libgcc)
 endif()
 
+# glint_client(NAME DEPS ...): a port, ports/NAME, is a client of the library as build/glint
+# is: it declares the modules and external libraries it includes (and its targets link
+# exactly those: GLINT_CLIENT_DEPS, set in the caller's scope). The declaration goes into
+# build/module_graph.txt as "client NAME: ...", which tools/check_module_graph.py holds
+# ports/NAME's includes to, and docs/architecture.md draws. Declare it before anything that
+# may skip the port's build (a missing system library), so the graph does not depend on it.
+function(glint_client name)
+  cmake_parse_arguments(C "" "" "DEPS" ${ARGN})
+  list(JOIN C_DEPS " " deps)
+  set_property(GLOBAL APPEND PROPERTY GLINT_MODULE_GRAPH "client ${name}: ${deps}")
+  set(GLINT_CLIENT_DEPS ${C_DEPS} PARENT_SCOPE)
+endfunction()
+
 # The ports (ports/<name>: clients of the library, held against the goldens in ctest), then
 # the studies and benchmarks outside the default test run (studies/).
 add_subdirectory(ports/gl)
 add_subdirectory(studies)
+
+get_property(graph GLOBAL PROPERTY GLINT_MODULE_GRAPH)
+list(JOIN graph "\n" graph)
+file(WRITE ${CMAKE_BINARY_DIR}/module_graph.txt "${graph}\n")
 
 enable_testing()
 # Command-line tests (exit codes, messages), golden checks and the graph's checks.

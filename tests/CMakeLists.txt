@@ -43,6 +43,10 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME "graph: includes and docs/architecture.md match the declared graph"
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_module_graph.py
                  ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/module_graph.txt)
+# Its rules on libraries and clients (ports/<name>), on a tree made for them.
+add_test(NAME "graph: undeclared libraries and clients' includes are errors"
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/module_graph/check_rules_test.py
+                 ${PROJECT_SOURCE_DIR}/tools/check_module_graph.py)
 # Every "method.md §N" / "Table N" in the sources and docs names a part of docs/method.md.
 add_test(NAME "docs: method.md citations resolve"
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_method_citations.py

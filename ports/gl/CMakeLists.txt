@@ -7,6 +7,8 @@
 # Needs EGL and desktop OpenGL (Debian: libegl-dev, libgl-dev, libegl-mesa0, libgl1-mesa-dri).
 # Without them nothing here is built, and tests/cli/port.cmake registers the port's tests as
 # skipped, by name, with the reason: the rest of the build and of the suite is unaffected.
+glint_client(gl DEPS glint_port glint_render glint_scene glint_highlight glint_mesh glint_image
+  glint_raster glint_shading OpenGL::OpenGL OpenGL::EGL glm::glm)
 set(GLINT_GL_FAULTS half_pixel depth_range texel_centre noperspective v_not_flipped
   swap_frame half_width pass_order)
 set(GLINT_GL_FAULTS ${GLINT_GL_FAULTS} PARENT_SCOPE)  # tests/cli/port.cmake: one test each
@@ -36,8 +38,7 @@ set(GLINT_PORT_KIT_FAULTS swap_frame half_width)
 add_library(glint_gl_common OBJECT main.cpp gpu_points.cpp)
 function(glint_gl_target target)
   target_compile_definitions(${target} PRIVATE ${ARGN})
-  target_link_libraries(${target} PRIVATE glint_gl_kit glint_port glint_render glint_scene
-    glint_highlight glint_image glint_core nlohmann_json::nlohmann_json glm::glm)
+  target_link_libraries(${target} PRIVATE glint_gl_kit ${GLINT_CLIENT_DEPS})
 endfunction()
 glint_gl_target(glint_gl_common)
 function(glint_gl_executable name fault)

@@ -16,7 +16,11 @@
 
 #include "gl/program.h"
 #include "gl/shaders.h"
+#include "glint/highlight/projector_set.h"
 #include "glint/port/projector.h"
+#include "glint/raster/pipeline.h"
+#include "glint/raster/sampler.h"
+#include "glint/shading/material.h"
 
 namespace glint_gl {
 namespace {

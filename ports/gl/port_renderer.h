@@ -23,6 +23,7 @@
 
 #include "gl/egl_context.h"
 #include "gl/gpu_points.h"
+#include "glint/image/image.h"
 #include "glint/port/command_line.h"
 #include "glint/port/frame_source.h"
 #include "glint/render/render_frame.h"

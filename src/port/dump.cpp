@@ -62,14 +62,13 @@ json light_json(const render::LightInputs& l, size_t index) {
   json j = {{"light", index},
             {"color", {l.world.color.r, l.world.color.g, l.world.color.b}},
             {"highlights", l.highlights}};
+  j["kind"] = scene::format_name(l.world.kind);
   switch (l.world.kind) {
     case shading::LightKind::kDirectional:
-      j["kind"] = "directional";
       j["direction"] = vec3(l.object.direction);
       j["direction_world"] = vec3(l.world.direction);
       break;
     case shading::LightKind::kPoint:
-      j["kind"] = "point";
       j["position"] = vec3(l.object.position);
       j["position_world"] = vec3(l.world.position);
       break;

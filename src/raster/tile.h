@@ -58,8 +58,8 @@ struct TileJob {
   VectorIsa isa = VectorIsa::kBaseline;      // Renderer::isa(): which build of the batch loops
 };
 
-// Renders tile (tile_x, tile_y) of `job.target` from `bin` (after clearing the tile when
-// job.clear_first is set); returns the fragments shaded.
+// Renders tile (tile_x, tile_y) of the target job.pixels points into from `bin` (after
+// clearing the tile when job.clear_first is set); returns the fragments shaded.
 int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin);
 
 }  // namespace glint::raster::detail

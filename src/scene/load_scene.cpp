@@ -21,6 +21,15 @@ namespace {
 
 constexpr double kHuge = 1e12;
 
+// The value the scene file names `name` (format_name, scene.h): every value of E is tried, so
+// that a new one needs no edit here, only its name. E's underlying type holds 0..63.
+template <typename E>
+E from_name(const std::string& name) {
+  for (int i = 0; i < 64; ++i)
+    if (const char* n = format_name(E(i)); n != nullptr && name == n) return E(i);
+  throw std::logic_error("scene: \"" + name + "\" names no value");  // choice() checked it
+}
+
 // A mesh "file" that starts with this names a file in the folder of the meshes the build
 // extracted (CMakeLists.txt: GLINT_MESH_DIR), so that a scene in the source tree works with a
 // build configured in any folder. The environment's GLINT_MESH_DIR, when set and not empty,
@@ -49,9 +58,7 @@ void read_image(JsonReader& r, ImageDesc& image) {
 
 void read_camera(JsonReader& r, CameraDesc& c) {
   c.projection =
-      r.choice("projection", "perspective", {"perspective", "orthographic"}) == "perspective"
-          ? Projection::kPerspective
-          : Projection::kOrthographic;
+      from_name<Projection>(r.choice("projection", "perspective", {"perspective", "orthographic"}));
   c.position = r.vec3("position", c.position);
   c.target = r.vec3("target", c.target);
   c.up = unit(r, "up", c.up);
@@ -75,9 +82,7 @@ glm::vec3 rgb(JsonReader& r, const std::string& key, const glm::vec3& fallback) 
 }
 
 void read_light(JsonReader& r, shading::Light& l) {
-  l.kind = r.choice("type", "directional", {"directional", "point"}) == "point"
-               ? shading::LightKind::kPoint
-               : shading::LightKind::kDirectional;
+  l.kind = from_name<shading::LightKind>(r.choice("type", "directional", {"directional", "point"}));
   if (l.kind == shading::LightKind::kDirectional) {
     l.direction = unit(r, "direction", l.direction);
   } else {
@@ -88,9 +93,7 @@ void read_light(JsonReader& r, shading::Light& l) {
 
 void read_material(JsonReader& r, shading::Material& m) {
   const std::string s = r.choice("shading", "phong", {"phong", "gouraud", "cartoon"});
-  m.model = s == "phong"     ? shading::ShadingModel::kPhong
-            : s == "gouraud" ? shading::ShadingModel::kGouraud
-                             : shading::ShadingModel::kCartoon;
+  m.model = from_name<shading::ShadingModel>(s);
   m.albedo = rgb(r, "albedo", m.albedo);
   m.k_a = float(r.number("ka", m.k_a, 0, kHuge));
   m.k_d = float(r.number("kd", m.k_d, 0, kHuge));
@@ -209,9 +212,7 @@ void read_highlights(JsonReader& r, HighlightDesc& h, const std::filesystem::pat
   h.texture.size = r.integer("texture_size", h.texture.size, 8, 4096);
   h.color = rgb(r, "color", h.color);
   h.intensity = float(r.number("intensity", h.intensity, 0, kHuge));
-  h.blend = r.choice("blend", "over", {"over", "add"}) == "over"
-                ? raster::BlendMode::kPremultipliedOver
-                : raster::BlendMode::kAdd;
+  h.blend = from_name<raster::BlendMode>(r.choice("blend", "over", {"over", "add"}));
   if (r.is_string("radius_bound")) {
     h.radius_bound = r.choice("radius_bound", "mesh", {"mesh", "ball"}) == "mesh"
                          ? HighlightDesc::RadiusBound::kMesh
@@ -404,6 +405,50 @@ Scene load_scene(const std::filesystem::path& path) {
   // A scene is a small text; the cap bounds what a wrong file (a mesh, an image) can cost.
   constexpr std::uintmax_t kMaxSceneBytes = 64u << 20;
   return parse_scene(read_regular_file(path, kMaxSceneBytes), path);
+}
+
+const char* format_name(Projection p) {
+  switch (p) {
+    case Projection::kPerspective:
+      return "perspective";
+    case Projection::kOrthographic:
+      return "orthographic";
+  }
+  return nullptr;
+}
+
+const char* format_name(shading::LightKind k) {
+  switch (k) {
+    case shading::LightKind::kDirectional:
+      return "directional";
+    case shading::LightKind::kPoint:
+      return "point";
+  }
+  return nullptr;
+}
+
+const char* format_name(shading::ShadingModel m) {
+  switch (m) {
+    case shading::ShadingModel::kPhong:
+      return "phong";
+    case shading::ShadingModel::kGouraud:
+      return "gouraud";
+    case shading::ShadingModel::kCartoon:
+      return "cartoon";
+  }
+  return nullptr;
+}
+
+const char* format_name(raster::BlendMode b) {
+  switch (b) {
+    case raster::BlendMode::kPremultipliedOver:
+      return "over";
+    case raster::BlendMode::kAdd:
+      return "add";
+    case raster::BlendMode::kReplace:  // the base pass's, not a highlight's
+      return nullptr;
+  }
+  return nullptr;
 }
 
 std::vector<std::pair<std::filesystem::path, std::string>> input_files(const Scene& scene) {

@@ -52,8 +52,10 @@ struct CurvatureOptions {
   double default_radius_factor = 3.0;
   bool exact_ball = true;
   bool unsigned_dihedral = false;  // the paper's |beta| (saddles then come out isotropic)
-  // Fallback direction at umbilic/flat points, object space: the camera's up by default.
-  // It is projected on each tangent plane; see principal_frame.h.
+  // Fallback direction at umbilic/flat points (their e_max), object space, projected on each
+  // tangent plane (principal_frame.h). render::prepare_scene sets the camera's right at frame
+  // 0 unless the scene names one, so that the projector's up, e_min = N x e_max, is the
+  // camera's up; {0, 1, 0} is the default of other callers.
   glm::dvec3 fallback_reference{0, 1, 0};
   // Anisotropy q = |kappa_max - kappa_min| / (0.5 (|kappa_max| + |kappa_min|) + flat_scale / r)
   // blends from the fallback frame (q <= umbilic_low) to the curvature frame (q >= umbilic_high).

@@ -38,9 +38,8 @@ namespace glint::highlight {
 // The kind of an object-space light. The highlight module has its own light type because it
 // works in the mesh's object space and comes before shading in the graph: shading::Light
 // (shading/material.h) is the world-space light the shaders see, this one the same light as
-// the highlight stages see it (the render driver maps one to the other per frame,
-// render/frame.cpp). Both enums list the kinds in the same order, on the same underlying
-// type (a static_assert in render/frame.cpp holds it).
+// the highlight stages see it (render::frame_inputs maps one to the other per frame, by one
+// switch over the kinds: render/frame_inputs.h).
 enum class LightKind : uint8_t { kDirectional, kPoint };
 
 // A light in the mesh's object space.

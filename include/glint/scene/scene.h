@@ -108,6 +108,14 @@ struct Scene {
   std::optional<HighlightDesc> highlights;
 };
 
+// The scene file's name of each value of the closed sets it names (docs/scene-format.md),
+// null for a value it does not name (BlendMode::kReplace). One exhaustive switch each: a new
+// value is a compile error there until the format names it, and the reader then reads it.
+const char* format_name(Projection projection);
+const char* format_name(shading::LightKind kind);
+const char* format_name(shading::ShadingModel model);
+const char* format_name(raster::BlendMode blend);
+
 // The files a scene reads besides itself (its mesh, its highlight texture), each with what it
 // is ("the mesh"), the scene first: what no output of a run may overwrite.
 std::vector<std::pair<std::filesystem::path, std::string>> input_files(const Scene& scene);

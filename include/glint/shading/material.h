@@ -45,9 +45,8 @@ struct Material {
 
 // The kind of a world-space light, as the shaders see it. highlight::LightKind
 // (highlight/specular_points.h) is the same light in the mesh's object space, a type of its
-// own because highlight comes before shading in the graph (and may not include it); both
-// list the kinds in the same order, on the same underlying type (render/frame.cpp maps one
-// to the other per frame).
+// own because highlight comes before shading in the graph (and may not include it);
+// render::frame_inputs maps one to the other per frame (render/frame_inputs.h).
 enum class LightKind : uint8_t { kDirectional, kPoint };
 
 struct Light {
