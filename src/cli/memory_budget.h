@@ -4,7 +4,7 @@
 // pixels, the AOVs' channels; every frame is drawn tile by tile into it, a supersampled one
 // (s x s samples per pixel, the scene's "samples") in groups of s x s tiles with a group
 // buffer per thread, so no frame-sized buffer exists. estimate_render_memory() adds up what
-// render/frame.cpp sizes for one frame (buffers are reused from frame to frame) plus what
+// render/render_frame.cpp sizes for one frame (buffers are reused from frame to frame) plus what
 // writing the EXR and PNG copies; the mesh and its per-frame geometry are bounded by the
 // mesh file's size and not counted.
 // The command line compares the estimate with the budget (--max-memory, or

@@ -1,5 +1,7 @@
 // The AOVs of a frame (their names, passes and channels) and the frame's output stage: the
 // tile sinks, which resolve and pack the image tile by tile (see frame_stages.h).
+#include "glint/render/aovs.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>

@@ -1,4 +1,4 @@
-// src/render/frame_stages.h -- the layers FrameRenderer::render (frame.cpp) calls: the AOVs'
+// src/render/frame_stages.h -- the layers FrameRenderer::render (render_frame.cpp) calls: the AOVs'
 // passes and the tile sinks, which resolve and pack the image tile by tile (aovs.cpp).
 // Internal to the render module.
 //

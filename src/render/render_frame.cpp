@@ -1,5 +1,7 @@
 // The frame: FrameRenderer::render from top to bottom -- set-up, projectors, the draws and
 // their tile program, drawing tile by tile (each tile resolved and packed into the image).
+#include "glint/render/render_frame.h"
+
 #include <chrono>
 #include <optional>
 #include <string>
@@ -15,7 +17,6 @@
 #include "glint/raster/fixed_point.h"
 #include "glint/render/camera.h"
 #include "glint/render/frame_inputs.h"
-#include "glint/render/render_frame.h"
 #include "glint/shading/highlight_shaders.h"
 #include "glint/shading/surface_shaders.h"
 #include "render/frame_stages.h"

@@ -1,5 +1,6 @@
-// Scene preparation: the one-time work of a scene (mesh; for highlight scenes adjacency,
-// curvature and texture).
+// Scene preparation: the one-time work of a scene (see scene_preparation.h).
+#include "glint/render/scene_preparation.h"
+
 #include <algorithm>
 #include <chrono>
 #include <limits>
@@ -13,7 +14,6 @@
 #include "glint/mesh/procedural.h"
 #include "glint/render/camera.h"
 #include "glint/render/precision.h"
-#include "glint/render/render_frame.h"
 #include "glint/shading/highlight_textures.h"
 
 namespace glint::render {

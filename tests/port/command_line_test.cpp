@@ -70,7 +70,7 @@ int run(std::vector<std::string> args) {
   return port::port_main(int(argv.size()), argv.data(), {"glint-flat", &check_supported, &open});
 }
 
-const fs::path kDir = fs::path(GLINT_BINARY_DIR) / "test-scratch" / "port-kit";
+const fs::path kScratch = fs::path(GLINT_BINARY_DIR) / "test-scratch" / "port-kit";
 const std::string kScene = std::string(GLINT_SOURCE_DIR) + "/scenes/fig6_sphere_circle.json";
 
 nlohmann::json read_json(const fs::path& p) {
@@ -81,6 +81,7 @@ nlohmann::json read_json(const fs::path& p) {
 }  // namespace
 
 TEST_CASE("port command line: --dump writes the candidate folder and says who made each stage") {
+  const fs::path kDir = kScratch / "dump";  // one folder per test: ctest runs them at once
   fs::remove_all(kDir);
   g_value = 0.25f, g_available = true, g_searches = 0;
   REQUIRE(run({kScene, "--size", "32x32", "--dump", (kDir / "own").string()}) == 0);
@@ -107,6 +108,7 @@ TEST_CASE("port command line: --dump writes the candidate folder and says who ma
 }
 
 TEST_CASE("port command line: exit codes, and all outputs or none") {
+  const fs::path kDir = kScratch / "codes";
   fs::remove_all(kDir);
   g_value = 0.25f, g_available = true;
   CHECK(run({kScene}) == 2);                                                   // no -o, no --dump

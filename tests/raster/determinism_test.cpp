@@ -414,7 +414,7 @@ class GroupSink : public TileSink {
 }  // namespace
 
 TEST_CASE("draw_tiles: tile groups, one view per group of g x g tiles, the same pixels") {
-  // The supersampled frame's road (render/frame.cpp: g = the scene's samples): every group
+  // The supersampled frame's road (render/render_frame.cpp: g = the scene's samples): every group
   // whole by one thread, in a group-sized buffer. Triangles in the left half only, so that
   // the one-target frame hands groups no triangle reaches over as the clear.
   const RandomScene scene;

@@ -1,14 +1,12 @@
 // glint/render/render_frame.h -- one frame of a scene, top to bottom.
 //
-// prepare_scene() does the one-time work a scene needs (load or build the mesh; for scenes
-// with highlights: adjacency, curvature, textures); render_frame() then renders any frame of
-// it: projectors, then every pass (base, highlight, AOVs) tile by tile, each tile resolved
-// into the image as it is finished. A scene that does not ask for a stage does not run it.
-// Nothing is kept between frames except what prepare_scene() made.
-//
-// The code is split by layer: src/render/scene_preparation.cpp (prepare_scene), frame.cpp
-// (FrameRenderer::render: the frame from top to bottom), aovs.cpp (the AOVs' passes and the
-// tile sinks, which resolve and pack).
+// prepare_scene() (render/scene_preparation.h) does the one-time work a scene needs;
+// FrameRenderer::render() (render_frame.cpp) then renders any frame of it: its inputs
+// (render/frame_inputs.h), projectors, then every pass (base, highlight, the AOVs of
+// render/aovs.h) tile by tile, each tile resolved into the image as it is finished. A scene
+// that does not ask for a stage does not run it. Nothing is kept between frames except what
+// prepare_scene() made. The AOVs' passes and the tile sinks, which resolve and pack, are
+// aovs.cpp's (src/render/frame_stages.h).
 #pragma once
 
 #include <optional>
@@ -16,15 +14,11 @@
 #include <vector>
 
 #include "glint/core/parallel.h"
-#include "glint/curvature/curvature_tensor.h"
-#include "glint/highlight/principal_frames.h"
 #include "glint/highlight/projector_set.h"
 #include "glint/image/image.h"
-#include "glint/mesh/adjacency.h"
-#include "glint/mesh/load_mesh.h"
-#include "glint/mesh/triangle_mesh.h"
 #include "glint/raster/pipeline.h"
-#include "glint/raster/sampler.h"
+#include "glint/render/aovs.h"
+#include "glint/render/scene_preparation.h"
 #include "glint/scene/scene.h"
 
 namespace glint::shading {
@@ -36,42 +30,6 @@ class HighlightPixelShader;
 namespace glint::render {
 
 struct FrameInputs;
-
-// What a scene with highlights needs once: adjacency for the walks, the curvature field in
-// object space (it holds under the object's rigid motion), and the highlight texture.
-struct HighlightResources {
-  mesh::MeshAdjacency adjacency;
-  curvature::CurvatureField
-      curvature;  // also the highlight stages' frames (highlight/principal_frames.h)
-  raster::Texture texture;
-  double mesh_radius = 0;  // bounding-sphere radius about the bounding box's centre, object space
-  double adjacency_ms = 0, curvature_ms = 0, texture_ms = 0;
-};
-
-struct PreparedScene {
-  mesh::TriangleMesh mesh;
-  mesh::MeshLoadReport load_report;
-  std::optional<HighlightResources> highlights;  // only when the scene has highlights
-  double load_ms = 0;                            // reading or building the mesh
-  double preprocess_ms = 0;  // adjacency, curvature, textures (0 when not needed)
-};
-
-PreparedScene prepare_scene(const scene::Scene& scene, ThreadPool& pool);
-
-// The AOVs a frame may add to its RGBA, parsed once from their names (parse_aovs):
-//  kZ          "Z": view-space depth along -z, scene units (far where nothing is drawn);
-//              channel Z
-//  kN          "N": world normal, channels N.x N.y N.z (0 where nothing is drawn)
-//  kMask       "mask": 1 where the thresholded Blinn-Phong highlight N.H >= s_t of any light
-//              is, per pixel (the truth a circle highlight is measured against; s_t is that
-//              light's projector threshold); channel mask
-//  kHighlight  "highlight": the coverage (alpha) of the highlight passes alone; channel
-//              highlight
-enum class Aov : uint8_t { kZ, kN, kMask, kHighlight };
-
-// The AOVs named in `names`, in order. Throws InputError("--aov", name, ...) for a name that
-// is none of Z, N, mask, highlight.
-std::vector<Aov> parse_aovs(const std::vector<std::string>& names);
 
 struct FrameRequest {
   int frame = 0;
