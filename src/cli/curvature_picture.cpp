@@ -13,7 +13,7 @@
 #include <glm/vec4.hpp>
 
 #include "glint/image/image.h"
-#include "glint/raster/pipeline.h"
+#include "glint/raster/renderer.h"
 
 namespace glint::cli {
 namespace {

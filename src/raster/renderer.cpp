@@ -1,5 +1,7 @@
 // Renderer::draw and draw_tiles: the stages in order -- vertex shading, setup, binning, then
 // every tile's program (run_tile_program: the one road of both) -- and resolve_box.
+#include "glint/raster/renderer.h"
+
 #include <algorithm>
 #include <chrono>
 #include <limits>
@@ -11,7 +13,6 @@
 #include "glint/core/error.h"
 #include "glint/core/scratch_pool.h"
 #include "glint/core/stopwatch.h"
-#include "glint/raster/pipeline.h"
 #include "raster/setup.h"
 #include "raster/tile.h"
 

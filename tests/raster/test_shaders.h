@@ -9,6 +9,7 @@
 #include <glm/vec4.hpp>
 
 #include "glint/raster/pipeline.h"
+#include "glint/raster/renderer.h"
 
 namespace glint::raster::test {
 

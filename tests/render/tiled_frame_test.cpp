@@ -13,6 +13,7 @@
 #include <string>
 
 #include "glint/raster/pipeline.h"
+#include "glint/raster/renderer.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
 

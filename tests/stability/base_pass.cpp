@@ -3,6 +3,7 @@
 // PhongPixelShader names the double variant (glint::shading::base_pass_double::PhongPixelShader).
 #include "base_pass.h"
 
+#include "glint/raster/renderer.h"
 #include "glint/render/camera.h"
 #include "glint/shading/surface_shaders.h"
 

@@ -2,11 +2,13 @@
 // interpolation, depth test, pixel stage, output merge.
 //
 // This header is the contract between the raster module and everything that draws
-// (shading/, highlight/, render/). Its implementation lives in src/raster/, split as
-// llvmpipe splits it: setup (setup.cpp: assembly, clipping, viewport, snapping, culling),
+// (shading/, highlight/, render/): the shader interfaces and the data between the stages,
+// the pipeline state, the draw call, the framebuffer and the tile program. What runs it is
+// raster/renderer.h (Renderer, renderer.cpp), whose stages live in src/raster/, split as
+// llvmpipe splits them: setup (setup.cpp: assembly, clipping, viewport, snapping, culling),
 // binning (binning.cpp: tiles), rasterization (coverage.cpp: edge functions, fill rule,
 // coverage scans), and the fragment batch (fragment_batch.cpp: interpolation, depth, shading,
-// merge); renderer.cpp runs the stages in order.
+// merge).
 //
 // Conventions (fixed; golden images depend on them)
 //  - Clip space is Direct3D/Vulkan style: visible where -w <= x, y <= w and 0 <= z <= w.
@@ -36,12 +38,10 @@
 
 #include <array>
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include <glm/vec4.hpp>
 
-#include "glint/core/parallel.h"
 #include "glint/core/vector_isa.h"
 
 namespace glint::raster {
@@ -219,92 +219,5 @@ class TileSink {
   virtual ~TileSink() = default;
   virtual void tile_done(const TileView& tile) const = 0;
 };
-
-// Counters and per-stage times of the draws since the last reset (for glint bench).
-//  triangles_culled: dropped whole -- back/front-face culling, zero area after snapping,
-//    outside the view volume or the target, or a non-finite clip position;
-//  triangles_clipped: triangles that crossed a clip plane (near, far, w, guard band);
-//  triangles_rasterized: triangles that reached the rasterizer (a clipped triangle counts
-//    once per triangle of its fan); fragments_shaded: fragments given to the pixel shader
-//    (those that passed the early depth test, see src/raster/fragment_batch.cpp).
-struct DrawStats {
-  int64_t draws = 0, triangles_in = 0, triangles_culled = 0, triangles_clipped = 0,
-          triangles_rasterized = 0, fragments_shaded = 0;
-  double vertex_ms = 0, setup_ms = 0, raster_ms = 0;  // raster_ms: binning + tiles + shading
-
-  DrawStats& operator+=(const DrawStats& o) {
-    draws += o.draws, triangles_in += o.triangles_in, triangles_culled += o.triangles_culled;
-    triangles_clipped += o.triangles_clipped, triangles_rasterized += o.triangles_rasterized;
-    fragments_shaded += o.fragments_shaded;
-    vertex_ms += o.vertex_ms, setup_ms += o.setup_ms, raster_ms += o.raster_ms;
-    return *this;
-  }
-};
-
-// Executes draw calls on a ThreadPool the caller owns. Holds scratch memory reused across
-// draws (no allocation per triangle or pixel), and no state that changes the image.
-class Renderer {
- public:
-  explicit Renderer(ThreadPool& pool);
-  ~Renderer();
-  Renderer(const Renderer&) = delete;
-  Renderer& operator=(const Renderer&) = delete;
-
-  // Draws into `target` (the viewport is the whole target); complete on return.
-  // Throws std::out_of_range for a vertex index outside [0, vertex_count), std::logic_error
-  // (GLINT_CHECK) for missing shaders, a varying count outside [0, kMaxVaryings], or a target
-  // that is empty, inconsistent, or larger than kMaxTargetSize (raster/fixed_point.h) a side.
-  void draw(const DrawCall& call, Framebuffer& target);
-
-  // calls[0 .. call_count) drawn into a width x height target that is never stored whole:
-  // every tile runs `program` (TileCommand) in tile-sized buffers, one per colour target it
-  // names, and is then handed to `sink`; the buffers stay in the drawing core's cache. An
-  // empty program draws each call in turn into target 0. calls[0].clear_first must be set:
-  // it clears target 0 and the depth before calls[0] draws (put it first); any other target
-  // holds unspecified values until the program clears it. The same pixels, bit for bit, as
-  // running the program on frame-sized targets with Renderer::draw (every pixel sees the
-  // same fragments in the same order; tiles are independent). call_stats (if set):
-  // [call_count], each call's counters; the calls' vertex stages run together, then their
-  // setups, then their binning (one pool run each), and then the tiles, so those times all go
-  // to the first call's vertex_ms, setup_ms and raster_ms. The tile buffers (80 KiB for one
-  // target, 400 KiB for more) live on the stack of each thread that draws a tile, the calling
-  // thread included: call it from a thread with at least a MiB of stack (the main thread's
-  // and std::thread's defaults are megabytes).
-  // group (1 .. kMaxTileGroup): with g > 1 the sink is handed groups of g x g tiles instead
-  // (TileView), each group's tiles run by one thread, row by row, in place in a group-sized
-  // buffer per target (g * kTileSize a side, reused: a ScratchPool of at most one per
-  // thread): the same pixels again, since every tile is independent. A supersampled frame of
-  // g x g samples per pixel draws so that every group holds whole output pixels (kTileSize
-  // of them a side), which its sink resolves at once: no target is ever stored whole.
-  void draw_tiles(const DrawCall* calls, int call_count, int width, int height,
-                  const TileSink& sink, DrawStats* call_stats = nullptr,
-                  std::span<const TileCommand> program = {}, int group = 1);
-
-  // Sets every pixel of `target` to clear_color and its depth to clear_depth, on the pool
-  // (fixed chunks of pixels; the same result as std::fill, faster on a large target).
-  void clear(Framebuffer& target, glm::vec4 clear_color, float clear_depth = 1.0f);
-
-  // The instruction set of the batch loops: best_vector_isa() unless set (tests set
-  // kBaseline to check that both give the same image). A request the CPU cannot honour
-  // falls back to kBaseline.
-  VectorIsa isa() const { return isa_; }
-  void set_isa(VectorIsa isa) { isa_ = isa == VectorIsa::kAvx2 ? best_vector_isa() : isa; }
-
-  const DrawStats& stats() const { return stats_; }
-  void reset_stats() { stats_ = {}; }
-
- private:
-  struct Scratch;
-  ThreadPool& pool_;
-  Scratch* scratch_;
-  DrawStats stats_;
-  VectorIsa isa_ = best_vector_isa();
-};
-
-// Box-filters an N x N supersampled target (width and height multiples of `factor`) down to
-// one sample per pixel: the ordered-grid anti-aliasing resolve. Averages colour in linear
-// space (samples summed row by row, then divided by N^2); the resolved depth is the nearest
-// (smallest) sample's. Throws std::logic_error when the sizes are not multiples of factor.
-Framebuffer resolve_box(const Framebuffer& supersampled, int factor);
 
 }  // namespace glint::raster

@@ -16,7 +16,7 @@
 #include "glint/core/parallel.h"
 #include "glint/highlight/projector_set.h"
 #include "glint/image/image.h"
-#include "glint/raster/pipeline.h"
+#include "glint/raster/renderer.h"
 #include "glint/render/aovs.h"
 #include "glint/render/scene_preparation.h"
 #include "glint/scene/scene.h"
