@@ -68,19 +68,21 @@ def read_graph(path):
     return modules, clients, deps, external
 
 
+def sources(folder):
+    """The C++ files below folder, in name order."""
+    if not folder.is_dir():
+        return []
+    return [f for f in sorted(folder.rglob("*")) if f.suffix in (".h", ".cpp", ".inc") and f.is_file()]
+
+
 def external_includes(folder):
     """{library: first file} of the external libraries included by the files in folder."""
     found = {}
-    if not folder.is_dir():
-        return found
-    for f in sorted(folder.rglob("*")):
-        if f.suffix in (".h", ".cpp", ".inc") and f.is_file():
-            for kind, header in ANY_INCLUDE.findall(f.read_text(errors="replace")):
-                if kind != "<":
-                    continue
-                for pattern, lib in EXTERNAL:
-                    if pattern.search(header):
-                        found.setdefault(lib, f)
+    for f in sources(folder):
+        for kind, header in ANY_INCLUDE.findall(f.read_text(errors="replace")):
+            for pattern, lib in EXTERNAL if kind == "<" else []:
+                if pattern.search(header):
+                    found.setdefault(lib, f)
     return found
 
 
@@ -96,12 +98,9 @@ def closure(deps, name):
 
 def included_modules(folder):
     found = {}
-    if not folder.is_dir():
-        return found
-    for f in sorted(folder.rglob("*")):
-        if f.suffix in (".h", ".cpp", ".inc") and f.is_file():
-            for m in INCLUDE.findall(f.read_text(errors="replace")):
-                found.setdefault(m, f)
+    for f in sources(folder):
+        for m in INCLUDE.findall(f.read_text(errors="replace")):
+            found.setdefault(m, f)
     return found
 
 
@@ -173,9 +172,7 @@ def client_errors(src, modules, clients, deps, external):
             if lib not in external[c]:
                 errors.append(f"{f.relative_to(src)}: includes {lib}'s headers, which client {c} "
                               f"does not declare (glint_client({c} DEPS ...))")
-        for f in sorted(folder.rglob("*")):
-            if f.suffix not in (".h", ".cpp", ".inc") or not f.is_file():
-                continue
+        for f in sources(folder):
             text = f.read_text(errors="replace")
             for kind, header in ANY_INCLUDE.findall(text):
                 top = header.split("/")[0]

@@ -24,7 +24,7 @@ endif()
 # What a GL program needs, shared with the llvmpipe benchmark peer (studies/llvmpipe_bench):
 # the headless context and the one program-building helper. Core-profile entry points are
 # exported by GLVND's libOpenGL, so prototypes suffice.
-add_library(glint_gl_kit STATIC egl_context.cpp program.cpp)
+add_library(glint_gl_kit STATIC egl_context.cpp program.cpp mesh_buffers.cpp)
 target_include_directories(glint_gl_kit PUBLIC ${PROJECT_SOURCE_DIR}/ports)
 target_compile_definitions(glint_gl_kit PUBLIC GL_GLEXT_PROTOTYPES)
 target_link_libraries(glint_gl_kit PUBLIC glint_port OpenGL::OpenGL OpenGL::EGL)

@@ -75,7 +75,7 @@ void check_supported(const glint::scene::Scene& scene, bool cpu_points) {
 
 PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
                            const glint::render::PreparedScene& prepared)
-    : gl_(gl), scene_(scene), prepared_(prepared) {
+    : gl_(gl), scene_(scene), prepared_(prepared), mesh_(gl, prepared.mesh) {
   const glint::mesh::TriangleMesh& mesh = prepared.mesh;
   const std::string lighting = kLightingGlsl;
   const std::string clip = kClipPosition;
@@ -115,34 +115,6 @@ PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
     gl.check("creating the highlight texture");
   }
 
-  // Interleaved float positions and normals (the GPU's float; glint converts at its vertex
-  // stage too, after a double transform).
-  std::vector<float> vertices;
-  vertices.reserve(mesh.positions.size() * 6);
-  for (size_t i = 0; i < mesh.positions.size(); ++i) {
-    for (int k = 0; k < 3; ++k) vertices.push_back(float(mesh.positions[i][k]));
-    for (int k = 0; k < 3; ++k) vertices.push_back(float(mesh.normals[i][k]));
-  }
-  std::vector<uint32_t> indices;
-  indices.reserve(mesh.triangles.size() * 3);
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) indices.push_back(uint32_t(t[k]));
-  index_count_ = int32_t(indices.size());
-
-  glCreateVertexArrays(1, &vao_);
-  glCreateBuffers(1, &vertex_buffer_);
-  glCreateBuffers(1, &index_buffer_);
-  glNamedBufferStorage(vertex_buffer_, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(),
-                       0);
-  glNamedBufferStorage(index_buffer_, GLsizeiptr(indices.size() * sizeof(uint32_t)), indices.data(),
-                       0);
-  glVertexArrayVertexBuffer(vao_, 0, vertex_buffer_, 0, 6 * sizeof(float));
-  glVertexArrayElementBuffer(vao_, index_buffer_);
-  for (GLuint a = 0; a < 2; ++a) {
-    glEnableVertexArrayAttrib(vao_, a);
-    glVertexArrayAttribFormat(vao_, a, 3, GL_FLOAT, GL_FALSE, a * 3 * sizeof(float));
-    glVertexArrayAttribBinding(vao_, a, 0);
-  }
   glCreateVertexArrays(1, &empty_vao_);
   gl.check("creating the mesh buffers");
 }
@@ -153,10 +125,7 @@ PortRenderer::~PortRenderer() {
   glDeleteProgram(highlight_program_);
   glDeleteTextures(1, &highlight_texture_);
   glDeleteBuffers(1, &highlight_index_buffer_);
-  glDeleteVertexArrays(1, &vao_);
   glDeleteVertexArrays(1, &empty_vao_);
-  glDeleteBuffers(1, &vertex_buffer_);
-  glDeleteBuffers(1, &index_buffer_);
   glDeleteFramebuffers(1, &fbo_);
   glDeleteFramebuffers(1, &resolved_fbo_);
   glDeleteTextures(1, &colour_);
@@ -211,7 +180,7 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
     highlight_index_capacity_ = bytes;
   }
   glNamedBufferSubData(highlight_index_buffer_, 0, GLsizeiptr(bytes), highlight_indices_.data());
-  glVertexArrayElementBuffer(vao_, highlight_index_buffer_);
+  glVertexArrayElementBuffer(mesh_.vertex_array(), highlight_index_buffer_);
 
   glUseProgram(highlight_program_);
   glBindTextureUnit(0, highlight_texture_);
@@ -247,7 +216,7 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
-  glVertexArrayElementBuffer(vao_, index_buffer_);
+  glVertexArrayElementBuffer(mesh_.vertex_array(), mesh_.index_buffer());
   gl_.check("the highlight passes");
 }
 
@@ -340,14 +309,14 @@ glint::image::Image PortRenderer::draw(const glint::port::Frame& frame,
   glClearColor(bg.r, bg.g, bg.b, bg.a);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glBindVertexArray(vao_);
+  glBindVertexArray(mesh_.vertex_array());
 #ifdef GLINT_GL_FAULT_PASS_ORDER  // fault: the highlight passes drawn before the base pass
   if (scene_.highlights) draw_highlights(frame);
   glUseProgram(program_);
-  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_TRIANGLES, mesh_.index_count(), GL_UNSIGNED_INT, nullptr);
   gl_.check("the base pass");
 #else
-  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_TRIANGLES, mesh_.index_count(), GL_UNSIGNED_INT, nullptr);
   gl_.check("the base pass");
   if (scene_.highlights) draw_highlights(frame);
 #endif

@@ -23,6 +23,7 @@
 
 #include "gl/egl_context.h"
 #include "gl/gpu_points.h"
+#include "gl/mesh_buffers.h"
 #include "glint/image/image.h"
 #include "glint/port/command_line.h"
 #include "glint/port/frame_source.h"
@@ -59,8 +60,8 @@ class PortRenderer final : public glint::port::SceneRenderer {
   uint32_t highlight_index_buffer_ = 0;
   size_t highlight_index_capacity_ = 0;  // bytes
   std::vector<uint32_t> highlight_indices_;
-  uint32_t vao_ = 0, vertex_buffer_ = 0, index_buffer_ = 0, empty_vao_ = 0;
-  int32_t index_count_ = 0;
+  MeshBuffers mesh_;
+  uint32_t empty_vao_ = 0;
   // Targets: the (supersampled) base target and, with samples > 1, the resolved one.
   uint32_t fbo_ = 0, colour_ = 0, depth_ = 0, resolved_fbo_ = 0, resolved_colour_ = 0;
   int target_width_ = 0, target_height_ = 0;

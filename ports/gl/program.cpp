@@ -6,13 +6,19 @@
 namespace glint_gl {
 namespace {
 
-std::string info_log(GLuint object, bool program) {
+// Throws (EglContext::fail) with the object's log unless it compiled or linked; deletes
+// `also` first (the program a failed stage belonged to).
+void require(EglContext& gl, GLuint object, bool program, GLuint also) {
+  GLint ok = GL_FALSE;
+  program ? glGetProgramiv(object, GL_LINK_STATUS, &ok)
+          : glGetShaderiv(object, GL_COMPILE_STATUS, &ok);
+  if (ok == GL_TRUE) return;
   char log[4096] = {};
-  if (program)
-    glGetProgramInfoLog(object, sizeof log, nullptr, log);
-  else
-    glGetShaderInfoLog(object, sizeof log, nullptr, log);
-  return log;
+  program ? glGetProgramInfoLog(object, sizeof log, nullptr, log)
+          : glGetShaderInfoLog(object, sizeof log, nullptr, log);
+  program ? glDeleteProgram(object) : glDeleteShader(object);
+  if (also != 0) glDeleteProgram(also);
+  gl.fail(std::string(program ? "GLSL link failed: " : "GLSL compile failed: ") + log);
 }
 
 }  // namespace
@@ -26,25 +32,12 @@ uint32_t build_program(EglContext& gl, const std::vector<std::pair<uint32_t, std
     const GLuint shader = glCreateShader(stage);
     glShaderSource(shader, 1, &text, nullptr);
     glCompileShader(shader);
-    GLint ok = GL_FALSE;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (ok != GL_TRUE) {
-      const std::string log = info_log(shader, false);
-      glDeleteShader(shader);
-      glDeleteProgram(program);
-      gl.fail("GLSL compile failed: " + log);
-    }
+    require(gl, shader, false, program);
     glAttachShader(program, shader);
     glDeleteShader(shader);  // freed with the program
   }
   glLinkProgram(program);
-  GLint ok = GL_FALSE;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    const std::string log = info_log(program, true);
-    glDeleteProgram(program);
-    gl.fail("GLSL link failed: " + log);
-  }
+  require(gl, program, true, 0);
   gl.check("linking a program");
   return program;
 }

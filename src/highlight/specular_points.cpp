@@ -389,15 +389,13 @@ void merge_ridges(const mesh::TriangleMesh& mesh, const std::vector<SpecularPoin
 
 }  // namespace
 
-namespace {
-
-// finish_specular_points on frames already validated.
-std::vector<SpecularPoint> finish_candidates(const mesh::TriangleMesh& mesh,
-                                             const PrincipalFrames& frames,
-                                             const ObjectLight& light, const ObjectEye& eye,
-                                             const SpecularPointOptions& options,
-                                             const std::vector<PointCandidate>& candidates,
-                                             SpecularPointStats* stats) {
+std::vector<SpecularPoint> finish_specular_points(const mesh::TriangleMesh& mesh,
+                                                  const PrincipalFrames& frames,
+                                                  const ObjectLight& light, const ObjectEye& eye,
+                                                  const SpecularPointOptions& options,
+                                                  const std::vector<PointCandidate>& candidates,
+                                                  SpecularPointStats* stats) {
+  validate_principal_frames(frames, mesh.vertex_count(), mesh.source);
   SpecularPointStats st;
   std::vector<SpecularPoint> kept, ridge;
   int32_t previous = -1;
@@ -474,18 +472,6 @@ std::vector<SpecularPoint> finish_candidates(const mesh::TriangleMesh& mesh,
   return points;
 }
 
-}  // namespace
-
-std::vector<SpecularPoint> finish_specular_points(const mesh::TriangleMesh& mesh,
-                                                  const PrincipalFrames& frames,
-                                                  const ObjectLight& light, const ObjectEye& eye,
-                                                  const SpecularPointOptions& options,
-                                                  const std::vector<PointCandidate>& candidates,
-                                                  SpecularPointStats* stats) {
-  validate_principal_frames(frames, mesh.vertex_count(), mesh.source);
-  return finish_candidates(mesh, frames, light, eye, options, candidates, stats);
-}
-
 std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
                                                 const PrincipalFrames& frames,
                                                 const ObjectLight& light, const ObjectEye& eye,
@@ -550,7 +536,7 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
     candidates.insert(candidates.end(), r.solved.begin(), r.solved.end());
   }
   std::vector<SpecularPoint> points =
-      finish_candidates(mesh, frames, light, eye, options, candidates, &st);
+      finish_specular_points(mesh, frames, light, eye, options, candidates, &st);
   const auto t_end = std::chrono::steady_clock::now();
   st.halfway_ms = std::chrono::duration<double, std::milli>(t_halfway - t_start).count();
   st.search_ms = std::chrono::duration<double, std::milli>(t_end - t_halfway).count();

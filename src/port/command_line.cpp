@@ -15,6 +15,10 @@
 namespace glint::port {
 namespace {
 
+const OptionSpec kGpu{"--gpu", "", "a hardware device, not the software default"};
+const OptionSpec kCpuPoints{"--cpu-points", "", "glint's point search, not the port's own"};
+const OptionSpec kSize{"--size", "WxH", "override the scene's image size"};
+
 CommandSpec render_spec(const Port& port) {
   return {"",
           "SCENE (-o OUT.exr | --dump DIR) [options]",
@@ -26,12 +30,12 @@ CommandSpec render_spec(const Port& port) {
           1,
           {{"-o", "OUT.exr", "output EXR (float32 RGBA, ZIP)", false, ".exr"},
            {"--png", "OUT.png", "also write the sRGB-encoded 8-bit image", false, ".png"},
-           {"--size", "WxH", "override the scene's image size"},
+           kSize,
            {"--frame", "K", "animation frame to render (default 0)"},
            {"--frames", "A:B", "frames A..B inclusive (OUT and PNG hold a %04d-style pattern)"},
            {"--dump", "DIR", "write the port's outputs laid out like golden/NAME"},
-           {"--gpu", "", "a hardware device, not the software default"},
-           {"--cpu-points", "", "glint's point search, not the port's own"}},
+           kGpu,
+           kCpuPoints},
           port.program};
 }
 
@@ -44,9 +48,9 @@ CommandSpec bench_spec(const Port& port) {
           1,
           {{"--frames", "N", "timed frames (default 20)"},
            {"--warmup", "N", "frames drawn before timing (default 5)"},
-           {"--size", "WxH", "override the scene's image size"},
-           {"--gpu", "", "a hardware device, not the software default"},
-           {"--cpu-points", "", "glint's point search, not the port's own"}},
+           kSize,
+           kGpu,
+           kCpuPoints},
           port.program};
 }
 
@@ -56,7 +60,7 @@ CommandSpec info_spec(const Port& port) {
           "Open the device and print its name on one line (exit 1 when there is none).",
           0,
           0,
-          {{"--gpu", "", "a hardware device, not the software default"}},
+          {kGpu},
           port.program};
 }
 

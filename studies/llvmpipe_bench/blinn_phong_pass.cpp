@@ -2,6 +2,7 @@
 #include "llvmpipe_bench/blinn_phong_pass.h"
 
 #include "gl/program.h"
+#include "gl/shaders.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,22 +17,6 @@
 
 namespace llvmpipe_bench {
 namespace {
-
-const char* const kVertexShader = R"(
-layout(location = 0) in vec3 position_object;
-layout(location = 1) in vec3 normal_object;
-uniform mat4 world_from_object;
-uniform mat3 normal_from_object;  // inverse transpose of world_from_object's 3x3
-uniform mat4 clip_from_world;
-out vec3 position_world;
-out vec3 normal_world;
-void main() {
-  vec4 p = world_from_object * vec4(position_object, 1.0);
-  position_world = p.xyz;
-  normal_world = normal_from_object * normal_object;
-  gl_Position = clip_from_world * p;
-}
-)";
 
 const char* const kFragmentShader = R"(
 in vec3 position_world;
@@ -69,39 +54,14 @@ BlinnPhongPass::BlinnPhongPass(glint_gl::EglContext& gl, const glint::mesh::Tria
     : width_(width), height_(height) {
   if (mesh.normals.size() != mesh.positions.size())
     throw std::runtime_error("llvmpipe_bench: mesh " + mesh.source + " has no vertex normals");
+  // The port's surface vertex stage (ports/gl/shaders.h: world position and normal out,
+  // clip_from_object in), this pass's own Blinn-Phong fragment stage.
   program_ = glint_gl::build_program(
-      gl, {{GL_VERTEX_SHADER, kVertexShader}, {GL_FRAGMENT_SHADER, kFragmentShader}});
+      gl, {{GL_VERTEX_SHADER, std::string(glint_gl::kClipPosition) + glint_gl::kSurfaceVertex},
+           {GL_FRAGMENT_SHADER, kFragmentShader}});
 
-  // Interleaved x, y, z, nx, ny, nz per vertex, float (what glint's vertex stage also uses).
-  std::vector<float> vertices;
-  vertices.reserve(mesh.positions.size() * 6);
-  for (size_t v = 0; v < mesh.positions.size(); ++v) {
-    for (int k = 0; k < 3; ++k) vertices.push_back(static_cast<float>(mesh.positions[v][k]));
-    for (int k = 0; k < 3; ++k) vertices.push_back(static_cast<float>(mesh.normals[v][k]));
-  }
-  std::vector<uint32_t> indices;
-  indices.reserve(mesh.triangles.size() * 3);
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) indices.push_back(static_cast<uint32_t>(t[k]));
-  index_count_ = static_cast<GLsizei>(indices.size());
-
-  glGenVertexArrays(1, &vertex_array_);
-  glBindVertexArray(vertex_array_);
-  glGenBuffers(1, &vertex_buffer_);
-  glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
-               vertices.data(), GL_STATIC_DRAW);
-  glGenBuffers(1, &index_buffer_);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer_);  // recorded in the VAO
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)),
-               indices.data(), GL_STATIC_DRAW);
-  const GLsizei stride = 6 * sizeof(float);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<const void*>(3 * sizeof(float)));
-  check_gl("vertex upload");
+  mesh_ = std::make_unique<glint_gl::MeshBuffers>(gl, mesh);
+  glBindVertexArray(mesh_->vertex_array());
 
   glGenRenderbuffers(1, &colour_);
   glBindRenderbuffer(GL_RENDERBUFFER, colour_);
@@ -137,9 +97,6 @@ BlinnPhongPass::~BlinnPhongPass() {
   glDeleteFramebuffers(1, &framebuffer_);
   glDeleteRenderbuffers(1, &colour_);
   glDeleteRenderbuffers(1, &depth_);
-  glDeleteBuffers(1, &index_buffer_);
-  glDeleteBuffers(1, &vertex_buffer_);
-  glDeleteVertexArrays(1, &vertex_array_);
   glDeleteProgram(program_);
 }
 
@@ -150,7 +107,7 @@ void BlinnPhongPass::set_scene(const glm::dmat4& world_from_object, const Camera
   const glm::dmat4 clip_from_view =
       glm::perspective(glm::radians(camera.fov_y_degrees), static_cast<double>(width_) / height_,
                        camera.near, camera.far);
-  const glm::mat4 clip_from_world(clip_from_view * view_from_world);
+  const glm::dmat4 clip_from_world_d = clip_from_view * view_from_world;
   const glm::vec3 to_light(glm::normalize(light.to_light));
   const glm::mat4 world_from_object_f(world_from_object);
   const glm::mat3 normal_from_object(glm::transpose(glm::inverse(glm::dmat3(world_from_object))));
@@ -158,7 +115,9 @@ void BlinnPhongPass::set_scene(const glm::dmat4& world_from_object, const Camera
   const auto at = [&](const char* name) { return glGetUniformLocation(program_, name); };
   glUniformMatrix4fv(at("world_from_object"), 1, GL_FALSE, glm::value_ptr(world_from_object_f));
   glUniformMatrix3fv(at("normal_from_object"), 1, GL_FALSE, glm::value_ptr(normal_from_object));
-  glUniformMatrix4fv(at("clip_from_world"), 1, GL_FALSE, glm::value_ptr(clip_from_world));
+  glUniformMatrix4fv(at("clip_from_object"), 1, GL_FALSE,
+                     glm::value_ptr(glm::mat4(clip_from_world_d * world_from_object)));
+  glUniform2f(at("half_pixel_fault"), 0.0f, 0.0f);
   glUniform3fv(at("eye_world"), 1, glm::value_ptr(glm::vec3(camera.eye)));
   glUniform3fv(at("to_light_world"), 1, glm::value_ptr(to_light));
   glUniform3fv(at("light_radiance"), 1, glm::value_ptr(glm::vec3(light.radiance)));
@@ -172,7 +131,7 @@ void BlinnPhongPass::set_scene(const glm::dmat4& world_from_object, const Camera
 
 void BlinnPhongPass::draw() {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_TRIANGLES, mesh_->index_count(), GL_UNSIGNED_INT, nullptr);
 }
 
 std::vector<float> BlinnPhongPass::read_rgba() const {

@@ -3,8 +3,8 @@
 // The reference workload glint's frame time is compared against, in plain OpenGL 3.3 core:
 //  - Framebuffer: width x height, colour GL_RGBA32F, depth GL_DEPTH_COMPONENT32F, cleared to
 //    colour (0, 0, 0, 0) and depth 1 every frame.
-//  - Geometry: one interleaved VBO of float positions and normals (object space, converted
-//    from the mesh's doubles), one IBO of uint32 triangle indices; uploaded once.
+//  - Geometry: ports/gl's MeshBuffers (one interleaved buffer of float positions and normals,
+//    object space, converted from the mesh's doubles; one of uint32 indices); uploaded once.
 //  - Vertex stage: p_world = world_from_object * p_object, normal_world = inverse-transpose
 //    of world_from_object's 3x3 times the normal; clip = perspective(fov_y, width/height, near,
 //    far) * lookAt(eye, target, up), OpenGL's conventions (right-handed world, NDC z in
@@ -24,6 +24,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <GL/glcorearb.h>
@@ -31,6 +32,7 @@
 #include <glm/vec3.hpp>
 
 #include "gl/egl_context.h"
+#include "gl/mesh_buffers.h"
 #include "glint/mesh/triangle_mesh.h"
 
 namespace llvmpipe_bench {
@@ -75,8 +77,8 @@ class BlinnPhongPass {
 
  private:
   int width_ = 0, height_ = 0;
-  GLsizei index_count_ = 0;
-  GLuint program_ = 0, vertex_array_ = 0, vertex_buffer_ = 0, index_buffer_ = 0;
+  std::unique_ptr<glint_gl::MeshBuffers> mesh_;  // ports/gl's: the port's upload
+  GLuint program_ = 0;
   GLuint framebuffer_ = 0, colour_ = 0, depth_ = 0;
 };
 

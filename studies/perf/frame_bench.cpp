@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "glint/mesh/procedural.h"
-#include "glint/raster/pipeline.h"
+#include "glint/raster/renderer.h"
 #include "glint/render/camera.h"
 #include "glint/scene/scene.h"
 #include "glint/shading/surface_shaders.h"
