@@ -309,7 +309,13 @@ std::string render_html(const json& report, const std::vector<std::string>& prob
         list += (list.empty() ? "" : ", ") + f.get<std::string>();
       row("not provided", list);
     }
-    for (const auto& st : s["stages"]) row(st[0].get<std::string>(), st[1].get<std::string>());
+    if (!s["stages"].empty()) {  // where each file's numbers come from (port checks)
+      std::string list;
+      for (const auto& st : s["stages"])
+        list +=
+            (list.empty() ? "" : "; ") + st[0].get<std::string>() + " " + st[1].get<std::string>();
+      row("stages", list);
+    }
     body << "</table>\n</div>\n</section>\n";
   }
   overview << "</table>\n";
