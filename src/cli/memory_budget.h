@@ -4,7 +4,7 @@
 // pixels, the AOVs' channels; every frame is drawn tile by tile into it, a supersampled one
 // (s x s samples per pixel, the scene's "samples") in groups of s x s tiles with a group
 // buffer per thread, so no frame-sized buffer exists. estimate_render_memory() adds up what
-// render/frame.cpp sizes for one frame (buffers are reused from frame to frame) plus what
+// render/render_frame.cpp sizes for one frame (buffers are reused from frame to frame) plus what
 // writing the EXR and PNG copies; the mesh and its per-frame geometry are bounded by the
 // mesh file's size and not counted.
 // The command line compares the estimate with the budget (--max-memory, or
@@ -16,6 +16,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "glint/core/args.h"
 
 namespace glint::cli {
 
@@ -38,7 +40,6 @@ std::uint64_t default_memory_budget();
 // "512M", "8G", "1048576" (bytes; K, M, G, T are powers of 1024); nothing when unreadable.
 std::optional<std::uint64_t> parse_memory_size(const std::string& text);
 
-class Args;
 // The budget from --max-memory when given (UsageError when unreadable or 0), else
 // default_memory_budget().
 std::uint64_t memory_budget(const Args& args, const std::string& command);

@@ -37,6 +37,39 @@ bool inside(const fs::path& path, const fs::path& dir) {
   return true;
 }
 
+// SceneCheck::stages from FOLDER/port.json (port_check.h); its problems into `unreadable`.
+void stage_sources(const fs::path& folder, std::vector<std::pair<std::string, std::string>>& stages,
+                   std::vector<std::string>& unreadable) {
+  json declared = json::object();
+  const fs::path file = folder / "port.json";
+  if (fs::exists(file)) {
+    try {
+      std::ifstream in(file);
+      const json port = json::parse(in);
+      if (port.contains("stages") && port["stages"].is_object())
+        declared = port["stages"];
+      else
+        unreadable.push_back(file.string() + ": /stages: missing, or not an object");
+    } catch (const json::parse_error& e) {
+      unreadable.push_back(file.string() + ": not valid JSON: " + e.what());
+    }
+  }
+  for (const auto& f : port_files()) {
+    std::string source = "not provided";
+    if (fs::exists(folder / f)) {
+      const json said = declared.contains(f) ? declared[f] : json("port");
+      if (said == "port")
+        source = "computed by the port";
+      else if (said == "reference")
+        source = "taken from the reference";
+      else
+        unreadable.push_back(file.string() + ": /stages/" + f + ": " + said.dump() +
+                             " is neither \"port\" nor \"reference\"");
+    }
+    stages.emplace_back(f, source);
+  }
+}
+
 }  // namespace
 
 std::vector<GoldenAlias> golden_aliases(const fs::path& candidate_dir, const fs::path& golden_dir,
@@ -122,6 +155,7 @@ SceneCheck check_candidate(const std::string& name, const fs::path& candidate_di
       }
     }
     judge_outputs(c, golden_dir, candidate, true, pool);
+    stage_sources(folder, c.stages, unreadable);
     if (!fs::exists(image_path)) {
       // The image is the main output: documents alone (a port that wrote its JSON and then
       // refused to write a NaN image) are not a scene checked. The documents given are still
