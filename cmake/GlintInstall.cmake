@@ -6,8 +6,8 @@
 #     its own executable: src/image/oiio_module.cpp)
 #   LIBDIR/libglint_*.a and include/glint/<module>/*.h (every module: they link each other)
 #   LIBDIR/cmake/glint/glintConfig.cmake, glintConfigVersion.cmake, glintTargets*.cmake:
-#     find_package(glint CONFIG REQUIRED) gives glint::core .. glint::golden (glint::diff,
-#     glint::golden, glint::render are what a port's test harness links)
+#     find_package(glint CONFIG REQUIRED) gives glint::core .. glint::port (glint::diff,
+#     glint::golden, glint::render are what a port's test harness links; glint::port, the port kit)
 #   LIBDIR/pkgconfig/glint.pc
 # Tested by ctest "install: a consumer project builds against the installed tree" and
 # "install: the Debian package runs from a scratch root" (tests/install/).
@@ -20,7 +20,7 @@ set(GLINT_OIIO_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/glint)
 file(RELATIVE_PATH glint_bin_to_oiio /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${GLINT_OIIO_INSTALL_DIR})
 target_compile_definitions(glint_image PRIVATE GLINT_OIIO_INSTALL_SUBDIR="${glint_bin_to_oiio}")
 
-set(glint_libraries core mesh curvature highlight raster image shading scene render diff golden)
+set(glint_libraries core mesh curvature highlight raster image shading scene render diff golden port)
 set(glint_library_targets)
 foreach(m ${glint_libraries})
   set_target_properties(glint_${m} PROPERTIES EXPORT_NAME ${m})
@@ -59,7 +59,7 @@ install(FILES ${CMAKE_BINARY_DIR}/cmake/glintConfig.cmake
 # through their own .pc files where Debian ships one, the rest (CGAL's GMP and MPFR) by name;
 # the prefix is found from the .pc file's own place (${pcfiledir}), so the tree may move.
 set(glint_pc_libs "")
-foreach(m golden diff render scene shading image raster highlight curvature mesh core)
+foreach(m port golden diff render scene shading image raster highlight curvature mesh core)
   string(APPEND glint_pc_libs " -lglint_${m}")
 endforeach()
 file(RELATIVE_PATH glint_pc_to_prefix /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
