@@ -51,10 +51,12 @@ spec:
             - |
               set -euo pipefail
               k=$((JOB_COMPLETION_INDEX + 1))
-              work=$(mktemp -d)
-              "$GLINT_SOURCE/docs/ci/candidate.sh" "$GLINT_SOURCE" "$work/candidate" "$k/$SHARDS"
+              # Every pod names its candidate alike (a relative path in its own folder): the
+              # candidate as named is part of the run identity that lets the parts merge.
+              cd "$(mktemp -d)"
+              "$GLINT_SOURCE/docs/ci/candidate.sh" "$GLINT_SOURCE" candidate "$k/$SHARDS"
               mkdir -p "$REPORTS/junit"
-              glint port check --candidate "$work/candidate" --golden "$GLINT_SOURCE/golden" \
+              glint port check --candidate candidate --golden "$GLINT_SOURCE/golden" \
                 --shard "$k/$SHARDS" --report "$REPORTS/report" --junit "$REPORTS/junit/port-$k.xml"
           volumeMounts:
             - name: reports

@@ -12,8 +12,8 @@
 
 #include "cli/version.h"
 #include "glint/core/atomic_file.h"
-#include "glint/core/input_file.h"
 #include "glint/core/error.h"
+#include "glint/core/input_file.h"
 #include "glint/golden/junit.h"
 
 extern char** environ;
@@ -165,6 +165,7 @@ void print_scene(const golden::SceneCheck& c) {
     }
     s << ")";
   }
+  if (!c.stages.empty()) s << " [" << printable_text(golden::stage_list(c), true) << "]";
   std::cout << s.str() << (c.message.empty() ? "" : ": " + printable_text(c.message, true)) << "\n";
 }
 

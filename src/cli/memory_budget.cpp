@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <iostream>
 
-#include "cli/args.h"
+#include "glint/core/args.h"
 
 namespace glint::cli {
 

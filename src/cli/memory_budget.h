@@ -4,8 +4,8 @@
 // alone: W x H pixels, the AOVs' channels; every frame is drawn tile by tile into it, a
 // supersampled one (s x s samples per pixel, the scene's "samples") in groups of s x s tiles
 // with a group buffer per thread, so no frame-sized buffer exists. estimate_render_memory()
-// adds up what render/frame.cpp sizes for one frame (buffers are reused from frame to frame),
-// what writing the EXR and PNG copies, and the geometry: the mesh as it is built or read,
+// adds up what render/render_frame.cpp sizes for one frame (buffers are reused from frame to
+// frame), what writing the EXR and PNG copies, and the geometry: the mesh as it is built or read,
 // the highlights' adjacency and curvature, each frame's geometry buffers
 // (glint/render/memory_estimate.h, from the mesh's counts before it is read).
 // The command line compares the estimate with the budget (--max-memory, or
@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "glint/core/args.h"
 #include "glint/core/json_file.h"
 #include "glint/core/memory_budget.h"
 #include "glint/core/parallel.h"
@@ -40,8 +41,6 @@ struct RenderMemory {
 RenderMemory estimate_render_memory(int width, int height, int samples,
                                     const std::vector<std::string>& aovs, int threads,
                                     const render::SceneMemory& scene);
-
-class Args;
 
 // After a pool is made: one warning line on stderr when not every thread could start
 // ("glint render: warning: started 19 of 64 threads (Resource temporarily unavailable);

@@ -203,8 +203,8 @@ std::string glint_line(const json& report) {
       libs += (libs.empty() ? "" : ", ") + name + " " + (v.is_string() ? v.get<std::string>() : "");
   return "glint: " +
          html(g.value("version", std::string("?")) + " (commit " +
-                g.value("commit", std::string("?")) + ", " + g.value("build", std::string("?")) +
-                ", " + g.value("compiler", std::string("?")) + "); " + libs) +
+              g.value("commit", std::string("?")) + ", " + g.value("build", std::string("?")) +
+              ", " + g.value("compiler", std::string("?")) + "); " + libs) +
          "<br>";
 }
 
@@ -418,6 +418,13 @@ std::string render_html(const json& report, const std::vector<std::string>& prob
         list += (list.empty() ? "" : ", ") + f.get<std::string>();
       row("not provided", list);
     }
+    if (!s["stages"].empty()) {  // where each file's numbers come from (port checks)
+      std::string list;
+      for (const auto& st : s["stages"])
+        list +=
+            (list.empty() ? "" : "; ") + st[0].get<std::string>() + " " + st[1].get<std::string>();
+      row("stages", list);
+    }
     body << "</table>\n</div>\n</section>\n";
   }
   overview << "</table>\n";
@@ -503,15 +510,16 @@ void stage_golden_report(OutputTransaction& outputs, const fs::path& dir,
     for (const auto& d : c.documents) {
       json differences = json::array();
       for (const auto& line : d.diff.differences) differences.push_back(printable_text(line, true));
-      docs.push_back({{"file", printable_text(d.file, true)},
-                      {"status", document_status(d.status)},
-                      {"difference_count", d.diff.difference_count},
-                      {"differences", differences},
-                      {"max_abs_error", d.diff.max_abs_error},
-                      {"max_rel_error", d.diff.max_rel_error},
-                      {"max_abs_pointer", printable_text(d.diff.max_abs_pointer, true)},
-                      {"max_tolerance_used", d.diff.max_tolerance_used},
-                      {"max_tolerance_pointer", printable_text(d.diff.max_tolerance_pointer, true)}});
+      docs.push_back(
+          {{"file", printable_text(d.file, true)},
+           {"status", document_status(d.status)},
+           {"difference_count", d.diff.difference_count},
+           {"differences", differences},
+           {"max_abs_error", d.diff.max_abs_error},
+           {"max_rel_error", d.diff.max_rel_error},
+           {"max_abs_pointer", printable_text(d.diff.max_abs_pointer, true)},
+           {"max_tolerance_used", d.diff.max_tolerance_used},
+           {"max_tolerance_pointer", printable_text(d.diff.max_tolerance_pointer, true)}});
     }
     json image = compared(c.image) || c.image.verdict == diff::DiffResult::Verdict::kMismatch
                      ? json::parse(diff::to_json(c.image, c.tolerances.image))
@@ -538,6 +546,9 @@ void stage_golden_report(OutputTransaction& outputs, const fs::path& dir,
     }
     json not_provided = json::array();
     for (const auto& f : c.not_provided) not_provided.push_back(printable_text(f, true));
+    json stages = json::array();  // [file, where its numbers come from]
+    for (const auto& [f, source] : c.stages)
+      stages.push_back({printable_text(f, true), printable_text(source, true)});
     json reasons = json::array();
     for (const auto& r : c.reasons) reasons.push_back(printable_text(r, true));
     json scene = {{"name", name},
@@ -552,6 +563,7 @@ void stage_golden_report(OutputTransaction& outputs, const fs::path& dir,
                   {"flip", flip},
                   {"documents", docs},
                   {"not_provided", not_provided},
+                  {"stages", stages},
                   {"figures", printable_lines(scene_figures(c))},
                   {"tolerances", to_json(c.tolerances)},
                   {"files", files}};

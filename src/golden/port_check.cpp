@@ -4,7 +4,6 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 
 #include "glint/core/error.h"
@@ -36,6 +35,42 @@ bool inside(const fs::path& path, const fs::path& dir) {
   for (auto d = dir.begin(); d != dir.end(); ++d, ++p)
     if (p == path.end() || *p != *d) return false;
   return true;
+}
+
+// SceneCheck::stages from FOLDER/port.json (port_check.h), read as every JSON input is
+// (core/json_file.h, at most 16 MiB); its problems into `unreadable`.
+void stage_sources(const fs::path& folder, std::vector<std::pair<std::string, std::string>>& stages,
+                   std::vector<std::string>& unreadable, JsonLimits limits) {
+  json declared = json::object();
+  const fs::path file = folder / "port.json";
+  if (fs::exists(fs::symlink_status(file))) {
+    limits.max_bytes = std::min(limits.max_bytes, kManifestJsonBytes);
+    try {
+      const json port = read_json_file(file, limits);
+      if (port.is_object() && port.contains("stages") && port["stages"].is_object())
+        declared = port["stages"];
+      else
+        unreadable.push_back(file.string() + ": /stages: missing, or not an object");
+    } catch (const MemoryBudgetError&) {
+      throw;  // the run, not the port, is over its budget
+    } catch (const InputError& e) {
+      unreadable.push_back(e.what());
+    }
+  }
+  for (const auto& f : port_files()) {
+    std::string source = "not provided";
+    if (fs::exists(folder / f)) {
+      const json said = declared.contains(f) ? declared[f] : json("port");
+      if (said == "port")
+        source = "computed by the port";
+      else if (said == "reference")
+        source = "taken from the reference";
+      else
+        unreadable.push_back(file.string() + ": /stages/" + f + ": " + said.dump() +
+                             " is neither \"port\" nor \"reference\"");
+    }
+    stages.emplace_back(f, source);
+  }
 }
 
 }  // namespace
@@ -124,6 +159,7 @@ SceneCheck check_candidate(const std::string& name, const fs::path& candidate_di
       }
     }
     judge_outputs(c, golden_dir, candidate, true, pool);
+    stage_sources(folder, c.stages, unreadable, document_limits);
     if (!fs::exists(image_path)) {
       // The image is the main output: documents alone (a port that wrote its JSON and then
       // refused to write a NaN image) are not a scene checked. The documents given are still

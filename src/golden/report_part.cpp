@@ -185,9 +185,9 @@ class Check {
   // enable it: every field the page shows.
   void flip(const json& f, const std::string& at) const {
     if (f.is_null()) return;
-    object(f, at, {"metric", "mode", "ppd", "computed", "reason", "thresholds"},
-           {"exposures", "width", "height", "mean", "weighted_median", "p95", "p99", "max",
-            "max_at"});
+    object(
+        f, at, {"metric", "mode", "ppd", "computed", "reason", "thresholds"},
+        {"exposures", "width", "height", "mean", "weighted_median", "p95", "p99", "max", "max_at"});
     choice(f["metric"], at + "/metric", {"flip"});
     string(f["mode"], at + "/mode");
     number(f["ppd"], at + "/ppd", 0, 1e6);
@@ -198,8 +198,8 @@ class Check {
     number(t["p95"], at + "/thresholds/p95", 0, 1, true);
     if (f.contains("exposures")) {
       const std::string e = at + "/exposures";
-      const json& x = object(f["exposures"], e, {"start", "stop", "count", "automatic", "note"},
-                             {"values"});
+      const json& x =
+          object(f["exposures"], e, {"start", "stop", "count", "automatic", "note"}, {"values"});
       number(x["start"], e + "/start", -1e3, 1e3);
       number(x["stop"], e + "/stop", -1e3, 1e3);
       integer(x["count"], e + "/count", 0, 1000);
@@ -213,8 +213,8 @@ class Check {
       }
     }
     if (!computed) return;
-    for (const char* k : {"width", "height", "mean", "weighted_median", "p95", "p99", "max",
-                          "max_at"})
+    for (const char* k :
+         {"width", "height", "mean", "weighted_median", "p95", "p99", "max", "max_at"})
       if (!f.contains(k)) fail(at + "/" + k, "missing, though FLIP was computed");
     integer(f["width"], at + "/width", 1, kMaxCoordinate);
     integer(f["height"], at + "/height", 1, kMaxCoordinate);
@@ -228,7 +228,8 @@ class Check {
   void scene(const json& s, const std::string& at, bool golden) const {
     object(s, at,
            {"name", "status", "message", "reasons", "prepare_ms", "frame_ms", "image", "channels",
-            "structure", "flip", "documents", "not_provided", "figures", "tolerances", "files"},
+            "structure", "flip", "documents", "not_provided", "stages", "figures", "tolerances",
+            "files"},
            {"bless"});
     const std::string& name = string(s["name"], at + "/name");
     if (!is_shown_name(name))
@@ -273,10 +274,10 @@ class Check {
     if (s["documents"].size() > 64) fail(at + "/documents", "more than 64 entries");
     for (std::size_t i = 0; i < s["documents"].size(); ++i) {
       const std::string c = at + "/documents/" + std::to_string(i);
-      const json& d = object(s["documents"][i], c,
-                             {"file", "status", "difference_count", "differences", "max_abs_error",
-                              "max_rel_error", "max_abs_pointer", "max_tolerance_used",
-                              "max_tolerance_pointer"});
+      const json& d = object(
+          s["documents"][i], c,
+          {"file", "status", "difference_count", "differences", "max_abs_error", "max_rel_error",
+           "max_abs_pointer", "max_tolerance_used", "max_tolerance_pointer"});
       string(d["file"], c + "/file");
       choice(d["status"], c + "/status", {"PASS", "FAIL", "NO GOLDEN", "NOT PROVIDED"});
       integer(d["difference_count"], c + "/difference_count", 0, kMaxCount);
@@ -288,6 +289,16 @@ class Check {
       string(d["max_tolerance_pointer"], c + "/max_tolerance_pointer");
     }
     strings(s["not_provided"], at + "/not_provided", 64);
+    // Each stage as [file, where its numbers come from] (port_check.h's SceneCheck::stages).
+    if (!s["stages"].is_array() || s["stages"].size() > 64)
+      fail(at + "/stages", "expected an array of at most 64 [file, source] pairs");
+    for (std::size_t i = 0; i < s["stages"].size(); ++i) {
+      const std::string c = at + "/stages/" + std::to_string(i);
+      if (!s["stages"][i].is_array() || s["stages"][i].size() != 2)
+        fail(c, "expected a [file, source] pair");
+      string(s["stages"][i][0], c + "/0");
+      string(s["stages"][i][1], c + "/1");
+    }
     string(s["figures"], at + "/figures");
     tolerances(s["tolerances"], at + "/tolerances");
     // The links are the writer's own, to the scene's folder in the part's: nothing else.

@@ -114,6 +114,10 @@ struct SceneCheck {
   // its figures and error map; it fails the scene only over tolerances.flip's gates.
   diff::flip::Result flip;
   bool flip_checked = false;
+  // Port checks: each of port_files() with where it came from, by the candidate's own word
+  // (port.json, port/dump.h): "computed by the port", "taken from the reference" or "not
+  // provided". In the scene's line, its figures (JUnit, report) and report.json's "stages".
+  std::vector<std::pair<std::string, std::string>> stages;
 };
 
 // The candidate side of a comparison: what a renderer (or a port) produced for one scene.

@@ -1,0 +1,70 @@
+// ports/gl/port_renderer.h -- one scene's frames drawn with OpenGL 4.5 + GLSL.
+//
+// What is shared with glint's library, as the paper shares its set-up on the CPU: the scene
+// file (glint::scene::Scene), the prepared scene (mesh with its render normals, curvature field,
+// highlight texture) and each frame's inputs and restriction walks (port/frame_source.h).
+// What is the port's own: the point search (a compute shader, gpu_points.h), each
+// projector's frame, size and matrices (port/projector.h), every draw, and the read-back.
+//
+// GL conventions chosen to meet glint's (README "Conventions"):
+//  - glClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE): D3D/Vulkan clip space, z/w in [0, 1],
+//    NDC y = +1 at row 0 of the framebuffer, so glReadPixels returns rows top first, as
+//    glint's images store them;
+//  - counter-clockwise front faces, back faces culled, depth test LESS, cleared to 1;
+//  - a GL_RGBA32F colour target and GL_DEPTH_COMPONENT32F depth: float32 throughout;
+//  - N x N supersampling: the frame drawn at N times the size, then a box-filter pass.
+// Output: glint::image::Image with channels R, G, B, A, row 0 at the top.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gl/egl_context.h"
+#include "gl/gpu_points.h"
+#include "gl/mesh_buffers.h"
+#include "glint/image/image.h"
+#include "glint/port/command_line.h"
+#include "glint/port/frame_source.h"
+#include "glint/render/render_frame.h"
+#include "glint/scene/scene.h"
+
+namespace glint_gl {
+
+// Throws port::Unsupported naming the first feature of `scene` the port lacks (before any GL
+// work); cpu_points: the compute-shader search will not be used.
+void check_supported(const glint::scene::Scene& scene, bool cpu_points);
+
+class PortRenderer final : public glint::port::SceneRenderer {
+ public:
+  PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
+               const glint::render::PreparedScene& prepared);
+  ~PortRenderer() override;
+  PortRenderer(const PortRenderer&) = delete;
+  PortRenderer& operator=(const PortRenderer&) = delete;
+
+  glint::port::PointSearch* point_search() override { return points_.get(); }
+  glint::image::Image draw(const glint::port::Frame& frame, glint::port::DrawTimes* times) override;
+
+ private:
+  void ensure_targets(int width, int height);
+  void set_uniforms(const glint::port::Frame& frame);
+  void draw_highlights(const glint::port::Frame& frame);
+
+  EglContext& gl_;
+  const glint::scene::Scene& scene_;
+  const glint::render::PreparedScene& prepared_;
+  std::unique_ptr<GpuPointSearch> points_;  // scenes with highlights
+  uint32_t program_ = 0, resolve_program_ = 0, highlight_program_ = 0, highlight_texture_ = 0;
+  uint32_t highlight_index_buffer_ = 0;
+  size_t highlight_index_capacity_ = 0;  // bytes
+  std::vector<uint32_t> highlight_indices_;
+  MeshBuffers mesh_;
+  uint32_t empty_vao_ = 0;
+  // Targets: the (supersampled) base target and, with samples > 1, the resolved one.
+  uint32_t fbo_ = 0, colour_ = 0, depth_ = 0, resolved_fbo_ = 0, resolved_colour_ = 0;
+  int target_width_ = 0, target_height_ = 0;
+};
+
+}  // namespace glint_gl

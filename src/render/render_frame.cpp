@@ -1,0 +1,228 @@
+// The frame: FrameRenderer::render from top to bottom -- set-up, projectors, the draws and
+// their tile program, drawing tile by tile (each tile resolved and packed into the image).
+#include "glint/render/render_frame.h"
+
+#include <chrono>
+#include <optional>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "glint/core/error.h"
+#include "glint/core/stopwatch.h"
+#include "glint/highlight/projector.h"
+#include "glint/highlight/projector_set.h"
+#include "glint/highlight/restriction.h"
+#include "glint/raster/fixed_point.h"
+#include "glint/render/camera.h"
+#include "glint/render/frame_inputs.h"
+#include "glint/shading/highlight_shaders.h"
+#include "glint/shading/surface_shaders.h"
+#include "render/frame_stages.h"
+
+namespace glint::render {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+}  // namespace
+
+struct FrameRenderer::Buffers {
+  highlight::RestrictionWorkspaces walks;
+  // The highlight draw (collect_highlight_geometry): #V scratch, its vertex buffer, triangles
+  // and per-projector projections.
+  std::vector<int32_t> vertex_slot;
+  std::vector<shading::HighlightVertex> highlight_vertices;
+  std::vector<std::array<int32_t, 3>> highlight_triangles;
+  std::vector<shading::HighlightProjection> projections;
+  // The frame's draws and the tile program that runs them (raster::Renderer::draw_tiles).
+  std::vector<raster::DrawCall> calls;
+  std::vector<raster::TileCommand> program;
+  std::vector<raster::DrawStats> call_stats;
+  std::vector<int64_t> first_bad;  // the first non-finite value per output tile
+};
+
+FrameRenderer::FrameRenderer(const scene::Scene& scene, const PreparedScene& prepared,
+                             ThreadPool& pool)
+    : scene_(scene), prepared_(prepared), pool_(pool), renderer_(pool), buffers_(new Buffers) {}
+
+FrameRenderer::~FrameRenderer() { delete buffers_; }
+
+void FrameRenderer::find_projectors(const FrameInputs& inputs) {
+  FrameResult& result = result_;
+  highlight::FrameProjectorStats stats;
+  frame_projectors(inputs, prepared_, pool_, buffers_->walks, &result.projectors, &stats);
+  result.times.specular_points += stats.specular_points_ms;
+  result.times.halfway += stats.halfway_ms;
+  result.times.point_search += stats.point_search_ms;
+  result.times.projectors += stats.projectors_ms;
+  result.triangles_visited += stats.triangles_visited;
+}
+
+bool FrameRenderer::collect_highlight_geometry(const shading::SurfaceUniforms& uniforms) {
+  const scene::HighlightDesc& desc = *scene_.highlights;
+  const mesh::TriangleMesh& mesh = prepared_.mesh;
+  Buffers& buf = *buffers_;
+  // One draw for all projectors (shading/highlight_shaders.h): per projector, in order, the
+  // vertices of its kept triangles (each once) and then those triangles.
+  buf.vertex_slot.assign(size_t(mesh.vertex_count()), 0);
+  buf.highlight_vertices.clear();
+  buf.highlight_triangles.clear();
+  buf.projections.clear();
+  for (const highlight::HighlightProjector& hp : result_.projectors) {
+    if (hp.triangles.empty()) continue;
+    const int32_t projector = int32_t(buf.projections.size());
+    const glm::vec3 tint = desc.color * uniforms.lights[size_t(hp.light)].color * desc.intensity;
+    buf.projections.push_back({highlight::projector_clip_from_object(hp.projector), tint});
+    const size_t first_vertex = buf.highlight_vertices.size();
+    for (int32_t t : hp.triangles) {
+      std::array<int32_t, 3> local{};
+      for (int k = 0; k < 3; ++k) {
+        const int32_t v = mesh.triangles[size_t(t)][size_t(k)];
+        int32_t& slot = buf.vertex_slot[size_t(v)];  // index + 1 within this projector's
+        if (slot == 0) {
+          buf.highlight_vertices.push_back({v, projector});
+          slot = int32_t(buf.highlight_vertices.size() - first_vertex);
+        }
+        local[size_t(k)] = int32_t(first_vertex) + slot - 1;
+      }
+      buf.highlight_triangles.push_back(local);
+    }
+    for (size_t i = first_vertex; i < buf.highlight_vertices.size(); ++i)
+      buf.vertex_slot[size_t(buf.highlight_vertices[i].vertex)] = 0;
+  }
+  return !buf.highlight_triangles.empty();
+}
+
+raster::DrawCall FrameRenderer::highlight_call(const shading::HighlightVertexShader& vs,
+                                               const shading::HighlightPixelShader& ps,
+                                               raster::BlendMode blend) const {
+  const Buffers& buf = *buffers_;
+  raster::DrawCall call;
+  call.vertex_shader = &vs;
+  call.pixel_shader = &ps;
+  call.vertex_count = int32_t(buf.highlight_vertices.size());
+  call.triangles = buf.highlight_triangles.data();
+  call.triangle_count = int32_t(buf.highlight_triangles.size());
+  call.state.depth_test = raster::DepthTest::kLessEqual;
+  call.state.depth_write = false;
+  call.state.blend = blend;
+  return call;
+}
+
+FrameResult render_frame(const scene::Scene& scene, const PreparedScene& prepared,
+                         const FrameRequest& request, ThreadPool& pool) {
+  FrameRenderer renderer(scene, prepared, pool);
+  return renderer.render(request);
+}
+
+const FrameResult& FrameRenderer::render(const FrameRequest& request) {
+  const scene::Scene& scene = scene_;
+  const PreparedScene& prepared = prepared_;
+  Buffers& buf = *buffers_;
+  const auto t_frame = Clock::now();
+  const int width = request.width > 0 ? request.width : scene.image.width;
+  const int height = request.height > 0 ? request.height : scene.image.height;
+  const int ss = scene.image.samples;
+  // The supersampled target is what the rasterizer draws (fixed-point bounds, fixed_point.h).
+  if (int64_t(width) * ss > raster::kMaxTargetSize || int64_t(height) * ss > raster::kMaxTargetSize)
+    throw InputError(scene.path.string(), "image.samples",
+                     std::to_string(width) + " x " + std::to_string(height) + " pixels at " +
+                         std::to_string(ss) + " x " + std::to_string(ss) +
+                         " samples: the supersampled target exceeds " +
+                         std::to_string(raster::kMaxTargetSize) + " a side");
+
+  // Frame set-up: camera, object placement, lights (host side, double precision).
+  const FrameInputs inputs = frame_inputs(scene, prepared, request.frame, width, height);
+  shading::SurfaceUniforms uniforms;
+  uniforms.world_from_object = inputs.world_from_object;
+  uniforms.clip_from_world = inputs.camera.clip_from_world;
+  uniforms.material = scene.material;
+  uniforms.lights = shading::to_shader_lights(scene.lights);
+  uniforms.view = inputs.camera.view_point;
+  FrameResult& result = result_;
+  result.times = {};
+  result.stats = {};
+  result.highlight_stats = {};
+  result.triangles_visited = 0;
+  renderer_.reset_stats();
+  highlight::recycle_projectors(&result.projectors, buf.walks);
+
+  // Specular points and projectors in object space: they need only the geometry.
+  if (scene.highlights) find_projectors(inputs);
+  if (!request.draw) {
+    result.image = image::Image();
+    result.times.total = ms_since(t_frame);
+    return result;
+  }
+
+  // Shaders and draws, in order: the base pass (it clears each tile first), the highlight
+  // pass (one draw for every projector), then the AOVs' passes over the base pass's depth.
+  // Each draw has its tile command; every tile runs the program in order.
+  const raster::TargetClear base_clear{scene.image.background, 1.0f};
+  const shading::BaseShading base(prepared.mesh, uniforms);
+  raster::DrawCall base_call;
+  base_call.vertex_shader = &base.vertex_shader();
+  base_call.pixel_shader = &base.pixel_shader();
+  base_call.vertex_count = prepared.mesh.vertex_count();
+  base_call.triangles = prepared.mesh.triangles.data();
+  base_call.triangle_count = prepared.mesh.triangle_count();
+  base_call.clear_first = &base_clear;
+  std::vector<raster::DrawCall>& calls = buf.calls;
+  std::vector<raster::TileCommand>& program = buf.program;
+  calls.assign(1, base_call);
+  program.assign(1, raster::TileCommand::draw(0, kColourTarget));
+  std::optional<shading::HighlightVertexShader> highlight_vs;
+  std::optional<shading::HighlightPixelShader> highlight_ps;
+  int highlight = -1;  // the highlight draw's index in calls
+  if (scene.highlights && collect_highlight_geometry(uniforms)) {
+    highlight_vs.emplace(prepared.mesh, buf.highlight_vertices, buf.projections,
+                         uniforms.world_from_object, uniforms.clip_from_world);
+    highlight_ps.emplace(prepared.highlights->texture);
+    highlight = int(calls.size());
+    calls.push_back(highlight_call(*highlight_vs, *highlight_ps, scene.highlights->blend));
+    program.push_back(raster::TileCommand::draw(highlight, kColourTarget));
+  }
+  AovPasses aov_passes(inputs, prepared, uniforms, base.surface_vertex_shader(), request.aovs);
+  aov_passes.append(highlight >= 0 ? &calls[size_t(highlight)] : nullptr, calls, program);
+
+  // Every pass tile by tile, in a tile-sized buffer per target, and each finished tile
+  // straight into the image. A frame of ss x ss samples per pixel draws its tiles in groups
+  // of ss x ss (ss * kTileSize samples a side: whole output pixels, an output tile), each
+  // resolved into the image as it is finished, with the AOVs' channels; an RGBA frame of one
+  // sample per pixel is only copied.
+  auto t0 = Clock::now();
+  image::Image& image = result.image;
+  image.width = width;
+  image.height = height;
+  image.channels = image_channels(request.aovs);
+  image.pixels.resize(size_t(width) * height * image.channels.size());
+  const int tiles_x = (width + raster::kTileSize - 1) / raster::kTileSize;
+  const int tiles_y = (height + raster::kTileSize - 1) / raster::kTileSize;
+  buf.first_bad.assign(size_t(tiles_x) * tiles_y, -1);
+  buf.call_stats.resize(calls.size());
+  if (request.aovs.empty() && ss == 1)
+    renderer_.draw_tiles(calls.data(), int(calls.size()), width, height,
+                         ImageTileSink(image, buf.first_bad, renderer_.isa()),
+                         buf.call_stats.data(), program);
+  else
+    renderer_.draw_tiles(
+        calls.data(), int(calls.size()), width * ss, height * ss,
+        ResolveTileSink(scene, request.aovs, image, buf.first_bad, renderer_.isa()),
+        buf.call_stats.data(), program, ss);
+  result.stats = buf.call_stats[0];
+  if (highlight >= 0) result.highlight_stats = buf.call_stats[size_t(highlight)];
+  result.times.base_pass = ms_since(t0);
+
+  // The image's NaN and infinity check (no NaN reaches an output): the tiles' first bad
+  // values, the smallest of them named.
+  t0 = Clock::now();
+  throw_if_nonfinite(buf.first_bad, image, scene.path);
+  result.times.resolve = ms_since(t0);
+  result.times.total = ms_since(t_frame);
+  return result;
+}
+
+}  // namespace glint::render
