@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <bit>
 
+#include "glint/core/error.h"
 #include "glint/mesh/load_mesh.h"
 #include "glint/mesh/procedural.h"
 
@@ -23,8 +24,15 @@ std::uint64_t SceneMemory::peak() const {
 SceneMemory estimate_scene_memory(const scene::Scene& scene, int threads) {
   SceneMemory m;
   const bool procedural = scene.mesh.procedural.has_value();
-  m.counts = procedural ? mesh::procedural_counts(*scene.mesh.procedural)
-                        : mesh::declared_mesh_counts(scene.mesh.file);
+  if (procedural) {
+    try {
+      m.counts = mesh::procedural_counts(*scene.mesh.procedural);
+    } catch (const InputError& e) {  // name the scene, as prepare_scene does
+      throw InputError(scene.path.string(), "/mesh", e.what());
+    }
+  } else {
+    m.counts = mesh::declared_mesh_counts(scene.mesh.file);
+  }
   const double V = double(m.counts.vertices), F = double(m.counts.triangles);
   const double floor_v = double(std::bit_floor(std::uint64_t(m.counts.vertices)));
   const double floor_f = double(std::bit_floor(std::uint64_t(m.counts.triangles)));
