@@ -230,6 +230,8 @@ endif()
 
 # Tools outside the default test run's hot path (benchmarks against llvmpipe, studies).
 add_subdirectory(tools)
+# The Vulkan port (ports/vk: a client of the library, held against the goldens in ctest).
+add_subdirectory(ports/vk)
 
 enable_testing()
 # Command-line tests (exit codes, messages), golden checks and the graph's checks.

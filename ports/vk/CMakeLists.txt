@@ -1,0 +1,79 @@
+# ports/vk: glint-vk, the Vulkan 1.3 port (headless, SPIR-V; docs/porting.md), a client of the
+# library like build/glint. Its shaders (ports/vk/shaders) are compiled to SPIR-V by glslc at
+# build time and linked in as words (spirv.cpp). Each Vulkan-specific port bug the goldens or
+# the validation layer must catch is built as an executable of its own,
+# build/faults/glint-vk-<fault> (a compile definition of vk_renderer.cpp, no run-time hook).
+#
+# Needs the Vulkan loader and headers and glslc (Debian: libvulkan-dev glslc; at run time
+# mesa-vulkan-drivers for lavapipe and vulkan-validationlayers for the tests). Without them
+# nothing here is built, and tests/cli/port_vk.cmake registers the port's tests as skipped, by
+# name, with the reason: the rest of the build and of the suite is unaffected.
+find_package(Vulkan COMPONENTS glslc)
+set(missing "")
+if(NOT Vulkan_FOUND)
+  set(missing "no Vulkan loader or headers (install libvulkan-dev)")
+elseif(NOT TARGET Vulkan::glslc)
+  set(missing "no glslc to compile the shaders to SPIR-V (install glslc)")
+endif()
+if(missing)
+  message(STATUS "ports/vk: ${missing}: glint-vk is not built")
+  set(GLINT_VK_MISSING "${missing}" PARENT_SCOPE)
+  return()
+endif()
+
+# SPIR-V 1.6 for Vulkan 1.3, as a braced list of words (-mfmt=c) that spirv.cpp includes.
+# No -O: the SPIR-V says what the GLSL says, and the driver's compiler optimises it.
+set(spv_dir ${CMAKE_CURRENT_BINARY_DIR}/spirv)
+file(MAKE_DIRECTORY ${spv_dir})
+set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+file(GLOB shader_includes CONFIGURE_DEPENDS ${shader_dir}/*.glsl)
+set(spv_outputs "")
+foreach(s surface.vert phong.frag cartoon.frag gouraud.vert gouraud.frag highlight.vert
+          highlight.frag resolve.comp points.comp)
+  add_custom_command(
+    OUTPUT ${spv_dir}/${s}.spv.inc
+    COMMAND Vulkan::glslc --target-env=vulkan1.3 -Werror -mfmt=c -o ${spv_dir}/${s}.spv.inc
+            ${shader_dir}/${s}
+    DEPENDS ${shader_dir}/${s} ${shader_includes}
+    COMMENT "glslc ${s}"
+    VERBATIM)
+  list(APPEND spv_outputs ${spv_dir}/${s}.spv.inc)
+endforeach()
+add_custom_target(glint_vk_spirv DEPENDS ${spv_outputs})
+
+# What no fault changes is compiled once. INTERIM until the port kit is merged: the command
+# line's parser (src/cli/args.cpp) and the GL port's projector (eqs. 7-9) are compiled in
+# here rather than copied; the kit makes both public.
+add_library(glint_vk_common OBJECT main.cpp vk_context.cpp vk_memory.cpp spirv.cpp
+  interim_frame.cpp ${PROJECT_SOURCE_DIR}/src/cli/args.cpp
+  ${PROJECT_SOURCE_DIR}/tools/glint_gl/port_projector.cpp)
+add_dependencies(glint_vk_common glint_vk_spirv)
+target_include_directories(glint_vk_common PRIVATE ${spv_dir})
+function(glint_vk_target target)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/ports ${PROJECT_SOURCE_DIR}/src
+                                               ${PROJECT_SOURCE_DIR}/tools)
+  target_compile_definitions(${target} PRIVATE ${ARGN})
+  # Vulkan's idiom `VkXxxCreateInfo info{VK_STRUCTURE_TYPE_...};` names sType and zeroes the
+  # rest on purpose; -Wextra would flag every one.
+  target_compile_options(${target} PRIVATE -Wno-missing-field-initializers)
+  target_link_libraries(${target} PRIVATE glint_render glint_scene glint_highlight glint_image
+    glint_core Vulkan::Vulkan nlohmann_json::nlohmann_json glm::glm)
+endfunction()
+glint_vk_target(glint_vk_common)
+function(glint_vk_executable name)
+  add_executable(${name} vk_renderer.cpp)
+  glint_vk_target(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE glint_vk_common glint_large_pages)
+endfunction()
+glint_vk_executable(glint-vk)
+set_target_properties(glint-vk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The Vulkan-specific port bugs (docs/porting.md, "Vulkan: the port author's checklist").
+set(GLINT_VK_FAULTS y_flip_twice viewport_origin depth_range front_face missing_barrier
+  barrier_stage write_mask straight_alpha mat3_packing srgb_texture)
+foreach(fault ${GLINT_VK_FAULTS})
+  string(TOUPPER ${fault} upper)
+  glint_vk_executable(glint-vk-${fault} GLINT_VK_FAULT_${upper})
+  set_target_properties(glint-vk-${fault} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/faults)
+endforeach()
+set(GLINT_VK_FAULTS ${GLINT_VK_FAULTS} PARENT_SCOPE)

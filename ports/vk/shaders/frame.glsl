@@ -1,0 +1,29 @@
+// ports/vk/shaders/frame.glsl -- what every surface stage of the Vulkan port shares: the
+// frame's uniform block (set 0, binding 0, std140; its C++ side is ports/vk/frame_uniforms.h,
+// checked member by member against this SPIR-V by ctest "vk: uniform layouts") and the
+// clip-space position.
+//
+// The block has no instance name, so its members read as the GL port's uniforms do
+// (ports/gl/shaders.h) and the lighting below is the GL port's, statement for statement.
+// std140 gives every element of a scalar or vec3 array a 16-byte stride and a mat3 three
+// 16-byte columns: the C++ side pads them (frame_uniforms.h).
+const int kMaxLights = 16;
+const int kMaxRamp = 8;
+layout(set = 0, binding = 0, std140) uniform Frame {
+  mat4 clip_from_object;
+  mat4 world_from_object;
+  mat3 normal_from_object;  // inverse transpose of world_from_object's 3x3
+  int light_count;
+  int light_point[kMaxLights];  // 1: `light_vector` is a position; 0: it is L
+  vec3 light_vector[kMaxLights];
+  vec3 light_color[kMaxLights];
+  int orthographic;  // 1: V is the constant `to_eye`
+  vec3 eye_world;
+  vec3 to_eye;
+  vec3 albedo;
+  float k_a, k_d, k_s, shininess;
+  int ramp_count;  // thresholds; levels has ramp_count + 1
+  float ramp_threshold[kMaxRamp];
+  float ramp_level[kMaxRamp + 1];
+  int cartoon_specular;
+};

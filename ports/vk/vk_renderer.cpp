@@ -1,0 +1,694 @@
+// ports/vk/vk_renderer.cpp -- pipelines, descriptors, the frame's commands and barriers (see
+// the header). Fault builds (build/faults/glint-vk-NAME, ports/vk/CMakeLists.txt) change one
+// thing each, under GLINT_VK_FAULT_<NAME>; nothing here is a run-time option.
+#include "vk/vk_renderer.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include "glint/render/camera.h"
+#include "vk/interim_frame.h"
+#include "vk/spirv.h"
+
+namespace glint_vk {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+constexpr VkFormat kColourFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+#ifdef GLINT_VK_FAULT_SRGB_TEXTURE  // fault: the highlight texture in an 8-bit sRGB format
+constexpr VkFormat kTextureFormat = VK_FORMAT_R8G8B8A8_SRGB;
+#else
+constexpr VkFormat kTextureFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+#endif
+constexpr uint32_t kResolveGroup = 8;  // resolve.comp's local size, each way
+
+VkShaderModule shader_module(VulkanContext& vk, Shader shader) {
+  const std::span<const uint32_t> words = spirv(shader);
+  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  info.codeSize = words.size_bytes();
+  info.pCode = words.data();
+  VkShaderModule module = VK_NULL_HANDLE;
+  vk.ok(vkCreateShaderModule(vk.device(), &info, nullptr, &module), shader_file(shader));
+  return module;
+}
+
+// One image memory barrier of the whole image (one level, one layer).
+VkImageMemoryBarrier2 image_barrier(const Image& image, VkPipelineStageFlags2 src_stage,
+                                    VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
+                                    VkAccessFlags2 dst_access, VkImageLayout from,
+                                    VkImageLayout to) {
+  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+  b.srcStageMask = src_stage;
+  b.srcAccessMask = src_access;
+  b.dstStageMask = dst_stage;
+  b.dstAccessMask = dst_access;
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image.handle();
+  b.subresourceRange = {image.aspect(), 0, 1, 0, 1};
+  return b;
+}
+
+void barriers(VkCommandBuffer cb, const std::vector<VkImageMemoryBarrier2>& images,
+              const VkMemoryBarrier2* memory = nullptr) {
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.imageMemoryBarrierCount = uint32_t(images.size());
+  dep.pImageMemoryBarriers = images.data();
+  dep.memoryBarrierCount = memory != nullptr ? 1 : 0;
+  dep.pMemoryBarriers = memory;
+  vkCmdPipelineBarrier2(cb, &dep);
+}
+
+glm::vec4 column(const glm::dmat3& m, int c) { return glm::vec4(glm::vec3(m[c]), 0.0f); }
+
+}  // namespace
+
+void check_supported(const glint::scene::Scene& scene) {
+  const auto lacks = [&](const std::string& feature) {
+    return Unsupported(scene.path.string() + ": the port does not support " + feature);
+  };
+  if (scene.lights.size() > size_t(kMaxLights))
+    throw lacks("more than " + std::to_string(kMaxLights) + " lights");
+  if (scene.material.ramp.thresholds.size() > size_t(kMaxRampLevels))
+    throw lacks("a cartoon ramp of more than " + std::to_string(kMaxRampLevels) + " thresholds");
+  if (scene.highlights) switch (scene.highlights->blend) {
+      case glint::raster::BlendMode::kPremultipliedOver:
+      case glint::raster::BlendMode::kAdd:
+        break;
+      case glint::raster::BlendMode::kReplace:
+        throw lacks("highlights blended by replacing");
+    }
+}
+
+VkRenderer::VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
+                       const glint::render::PreparedScene& prepared)
+    : vk_(vk), scene_(scene), prepared_(prepared), commands_(vk) {
+  check_supported(scene);
+  vk.require_format(kColourFormat,
+                    VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
+                        VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
+                        VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT,
+                    "the blended float colour target");
+  vk.require_format(kDepthFormat, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                    "the float depth target");
+  if (scene.highlights)
+    vk.require_format(kTextureFormat,
+                      VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT |
+                          VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT |
+                          VK_FORMAT_FEATURE_TRANSFER_DST_BIT,
+                      "the bilinear float highlight texture");
+  create_layouts();
+  create_pipelines();
+  upload_mesh();
+  uniforms_ = Buffer::host(vk, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+  VkDescriptorBufferInfo ubo{uniforms_.handle(), 0, sizeof(FrameUniforms)};
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstSet = frame_set_;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  write.pBufferInfo = &ubo;
+  vkUpdateDescriptorSets(vk.device(), 1, &write, 0, nullptr);
+  if (scene.highlights) upload_texture();
+  vk.check("setting up the renderer");
+}
+
+VkRenderer::~VkRenderer() {
+  const VkDevice d = vk_.device();
+  vkDeviceWaitIdle(d);
+  for (VkPipeline p : {base_, highlight_, resolve_}) vkDestroyPipeline(d, p, nullptr);
+  vkDestroyPipelineLayout(d, graphics_layout_, nullptr);
+  vkDestroyPipelineLayout(d, resolve_layout_, nullptr);
+  vkDestroyDescriptorPool(d, pool_, nullptr);  // frees the sets
+  for (VkDescriptorSetLayout l : {frame_set_layout_, texture_set_layout_, resolve_set_layout_})
+    vkDestroyDescriptorSetLayout(d, l, nullptr);
+  vkDestroySampler(d, highlight_sampler_, nullptr);
+  vkDestroySampler(d, fetch_sampler_, nullptr);
+}
+
+// Descriptor layout (docs/porting.md, the checklist): set 0 the frame's uniforms (every
+// graphics stage), set 1 the highlight texture (the highlight pass's fragment stage); one
+// pipeline layout for every graphics pipeline, so that set 0 stays bound from the base pass
+// to the highlight passes (layouts must be identical up to a set, push-constant ranges
+// included, for its binding to survive a pipeline change). The resolve has its own.
+void VkRenderer::create_layouts() {
+  const VkDevice d = vk_.device();
+  const auto set_layout = [&](std::vector<VkDescriptorSetLayoutBinding> bindings) {
+    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    info.bindingCount = uint32_t(bindings.size());
+    info.pBindings = bindings.data();
+    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+    vk_.ok(vkCreateDescriptorSetLayout(d, &info, nullptr, &layout), "a descriptor set layout");
+    return layout;
+  };
+  frame_set_layout_ =
+      set_layout({{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
+  texture_set_layout_ = set_layout(
+      {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
+  resolve_set_layout_ = set_layout(
+      {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}});
+
+  const VkDescriptorSetLayout graphics_sets[] = {frame_set_layout_, texture_set_layout_};
+  const VkPushConstantRange projector{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                      sizeof(ProjectorPush)};
+  VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  info.setLayoutCount = 2;
+  info.pSetLayouts = graphics_sets;
+  info.pushConstantRangeCount = 1;
+  info.pPushConstantRanges = &projector;
+  vk_.ok(vkCreatePipelineLayout(d, &info, nullptr, &graphics_layout_), "the graphics layout");
+  const VkPushConstantRange resolve{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(ResolvePush)};
+  info.setLayoutCount = 1;
+  info.pSetLayouts = &resolve_set_layout_;
+  info.pPushConstantRanges = &resolve;
+  vk_.ok(vkCreatePipelineLayout(d, &info, nullptr, &resolve_layout_), "the resolve layout");
+
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2},
+                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
+  VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pool.maxSets = 3;
+  pool.poolSizeCount = 3;
+  pool.pPoolSizes = sizes;
+  vk_.ok(vkCreateDescriptorPool(d, &pool, nullptr, &pool_), "the descriptor pool");
+  const VkDescriptorSetLayout layouts[] = {frame_set_layout_, texture_set_layout_,
+                                           resolve_set_layout_};
+  VkDescriptorSet sets[3];
+  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  alloc.descriptorPool = pool_;
+  alloc.descriptorSetCount = 3;
+  alloc.pSetLayouts = layouts;
+  vk_.ok(vkAllocateDescriptorSets(d, &alloc, sets), "allocating descriptor sets");
+  frame_set_ = sets[0];
+  texture_set_ = sets[1];
+  resolve_set_ = sets[2];
+
+  // The highlight texture's sampler: bilinear, one level, clamped to a transparent black
+  // border (GL_CLAMP_TO_BORDER with border 0), normalized coordinates with texel centres at
+  // (i + 0.5) / size, as glint's sampler (raster/sampler.h) and D3D's.
+  VkSamplerCreateInfo s{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  s.magFilter = VK_FILTER_LINEAR;
+  s.minFilter = VK_FILTER_LINEAR;
+  s.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  s.addressModeU = s.addressModeV = s.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+  s.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
+  s.minLod = s.maxLod = 0.0f;
+  vk_.ok(vkCreateSampler(d, &s, nullptr, &highlight_sampler_), "the highlight sampler");
+  // The resolve reads texels by texelFetch, which no sampler state changes.
+  s.magFilter = s.minFilter = VK_FILTER_NEAREST;
+  s.addressModeU = s.addressModeV = s.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  vk_.ok(vkCreateSampler(d, &s, nullptr, &fetch_sampler_), "the resolve's sampler");
+}
+
+// The graphics pipeline state that glint's PipelineState fixes (raster/pipeline.h): fill,
+// back faces culled, counter-clockwise front, depth LESS with writes for the base pass,
+// LESS_OR_EQUAL without writes and the scene's blend for the highlight passes. Viewport and
+// scissor are dynamic (the size can change between frames).
+VkPipeline VkRenderer::graphics_pipeline(VkShaderModule vs, VkShaderModule fs, bool highlight) {
+  const VkPipelineShaderStageCreateInfo stages[] = {
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT,
+       vs, "main", nullptr},
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
+       VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main", nullptr}};
+  // Interleaved float positions and normals; the highlight pass reads the positions only.
+  const VkVertexInputBindingDescription binding{0, 6 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX};
+  const VkVertexInputAttributeDescription attributes[] = {
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 3 * sizeof(float)}};
+  VkPipelineVertexInputStateCreateInfo input{
+      VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  input.vertexBindingDescriptionCount = 1;
+  input.pVertexBindingDescriptions = &binding;
+  input.vertexAttributeDescriptionCount = highlight ? 1 : 2;
+  input.pVertexAttributeDescriptions = attributes;
+  VkPipelineInputAssemblyStateCreateInfo assembly{
+      VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  viewport.viewportCount = 1;
+  viewport.scissorCount = 1;
+  VkPipelineRasterizationStateCreateInfo raster{
+      VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = VK_CULL_MODE_BACK_BIT;
+#ifdef GLINT_VK_FAULT_FRONT_FACE  // fault: "the y flip reverses the winding", so clockwise
+  raster.frontFace = VK_FRONT_FACE_CLOCKWISE;
+#else
+  raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+#endif
+  raster.lineWidth = 1.0f;
+  VkPipelineMultisampleStateCreateInfo multisample{
+      VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  VkPipelineDepthStencilStateCreateInfo depth{
+      VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  depth.depthTestEnable = VK_TRUE;
+  depth.depthWriteEnable = highlight ? VK_FALSE : VK_TRUE;
+  depth.depthCompareOp = highlight ? VK_COMPARE_OP_LESS_OR_EQUAL : VK_COMPARE_OP_LESS;
+  // Vulkan's blend state starts all zero, and a zero colorWriteMask writes nothing: every
+  // channel is named.
+  VkPipelineColorBlendAttachmentState blend{};
+  blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                         VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  if (highlight) {
+#ifdef GLINT_VK_FAULT_WRITE_MASK  // fault: the highlight pipeline's mask left at its zero
+    blend.colorWriteMask = 0;
+#endif
+    blend.blendEnable = VK_TRUE;
+    blend.colorBlendOp = blend.alphaBlendOp = VK_BLEND_OP_ADD;
+    blend.srcColorBlendFactor = blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    switch (scene_.highlights->blend) {
+      case glint::raster::BlendMode::kAdd:
+        blend.dstColorBlendFactor = blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        break;
+      case glint::raster::BlendMode::kPremultipliedOver:  // dst = src + (1 - src.a) dst
+#ifdef GLINT_VK_FAULT_STRAIGHT_ALPHA  // fault: over for straight alpha on a premultiplied texture
+        blend.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+#endif
+        blend.dstColorBlendFactor = blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        break;
+      case glint::raster::BlendMode::kReplace:
+        break;  // refused by check_supported
+    }
+  }
+  VkPipelineColorBlendStateCreateInfo colour{
+      VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  colour.attachmentCount = 1;
+  colour.pAttachments = &blend;
+  const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  dynamic.dynamicStateCount = 2;
+  dynamic.pDynamicStates = dynamic_states;
+  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachmentFormats = &kColourFormat;
+  rendering.depthAttachmentFormat = kDepthFormat;
+
+  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+  info.pNext = &rendering;
+  info.stageCount = 2;
+  info.pStages = stages;
+  info.pVertexInputState = &input;
+  info.pInputAssemblyState = &assembly;
+  info.pViewportState = &viewport;
+  info.pRasterizationState = &raster;
+  info.pMultisampleState = &multisample;
+  info.pDepthStencilState = &depth;
+  info.pColorBlendState = &colour;
+  info.pDynamicState = &dynamic;
+  info.layout = graphics_layout_;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  vk_.ok(vkCreateGraphicsPipelines(vk_.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
+         highlight ? "the highlight pipeline" : "the base pipeline");
+  return pipeline;
+}
+
+void VkRenderer::create_pipelines() {
+  Shader vs = Shader::kSurfaceVert, fs = Shader::kPhongFrag;
+  switch (scene_.material.model) {
+    case glint::shading::ShadingModel::kPhong:
+      break;
+    case glint::shading::ShadingModel::kGouraud:
+      vs = Shader::kGouraudVert;
+      fs = Shader::kGouraudFrag;
+      break;
+    case glint::shading::ShadingModel::kCartoon:
+      fs = Shader::kCartoonFrag;
+      break;
+  }
+  std::vector<VkShaderModule> modules;
+  const auto module = [&](Shader s) { return modules.emplace_back(shader_module(vk_, s)); };
+  try {
+    base_ = graphics_pipeline(module(vs), module(fs), false);
+    if (scene_.highlights)
+      highlight_ =
+          graphics_pipeline(module(Shader::kHighlightVert), module(Shader::kHighlightFrag), true);
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                  nullptr,
+                  0,
+                  VK_SHADER_STAGE_COMPUTE_BIT,
+                  module(Shader::kResolveComp),
+                  "main",
+                  nullptr};
+    info.layout = resolve_layout_;
+    vk_.ok(vkCreateComputePipelines(vk_.device(), VK_NULL_HANDLE, 1, &info, nullptr, &resolve_),
+           "the resolve pipeline");
+  } catch (...) {
+    for (VkShaderModule m : modules) vkDestroyShaderModule(vk_.device(), m, nullptr);
+    throw;
+  }
+  for (VkShaderModule m : modules) vkDestroyShaderModule(vk_.device(), m, nullptr);
+}
+
+void VkRenderer::upload_mesh() {
+  const glint::mesh::TriangleMesh& mesh = prepared_.mesh;
+  // Float positions and normals (the GPU's float; glint converts at its vertex stage too,
+  // after a double transform).
+  std::vector<float> vertices;
+  vertices.reserve(mesh.positions.size() * 6);
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    for (int k = 0; k < 3; ++k) vertices.push_back(float(mesh.positions[i][k]));
+    for (int k = 0; k < 3; ++k) vertices.push_back(float(mesh.normals[i][k]));
+  }
+  std::vector<uint32_t> indices;
+  indices.reserve(mesh.triangles.size() * 3);
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) indices.push_back(uint32_t(t[k]));
+  index_count_ = uint32_t(indices.size());
+  vertices_ = Buffer::device_local(vk_, vertices.data(), vertices.size() * sizeof(float),
+                                   VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  indices_ = Buffer::device_local(vk_, indices.data(), indices.size() * sizeof(uint32_t),
+                                  VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+}
+
+// The highlight texture as glint prepared it: linear, premultiplied RGBA, row 0 at the top,
+// copied into the image row 0 first, which is Vulkan's v = 0; eq. 9's v = 0 is that top row.
+void VkRenderer::upload_texture() {
+  const glint::raster::Texture& t = prepared_.highlights->texture;
+  const size_t n = size_t(t.width) * size_t(t.height);
+  std::vector<float> texels(n * 4);
+  for (size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 4; ++k)
+      texels[i * 4 + size_t(k)] = t.gray.empty() ? t.texels[i][k] : t.gray[i];
+#ifdef GLINT_VK_FAULT_SRGB_TEXTURE
+  std::vector<uint8_t> bytes(n * 4);
+  for (size_t i = 0; i < n * 4; ++i)
+    bytes[i] = uint8_t(std::lround(std::clamp(texels[i], 0.0f, 1.0f) * 255.0f));
+  Buffer staging = Buffer::host(vk_, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  std::memcpy(staging.mapped(), bytes.data(), bytes.size());
+#else
+  Buffer staging =
+      Buffer::host(vk_, texels.size() * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  std::memcpy(staging.mapped(), texels.data(), texels.size() * sizeof(float));
+#endif
+  staging.flush();
+  texture_ = Image(vk_, uint32_t(t.width), uint32_t(t.height), kTextureFormat,
+                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                   VK_IMAGE_ASPECT_COLOR_BIT);
+  Commands commands(vk_);
+  VkCommandBuffer cb = commands.begin();
+  barriers(cb, {image_barrier(texture_, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                              VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                              VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL)});
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {uint32_t(t.width), uint32_t(t.height), 1};
+  vkCmdCopyBufferToImage(cb, staging.handle(), texture_.handle(),
+                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+  barriers(cb,
+           {image_barrier(texture_, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)});
+  commands.submit_and_wait("uploading the highlight texture");
+
+  VkDescriptorImageInfo image{highlight_sampler_, texture_.view(),
+                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstSet = texture_set_;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  write.pImageInfo = &image;
+  vkUpdateDescriptorSets(vk_.device(), 1, &write, 0, nullptr);
+  highlight_index_buffer_ = Buffer::host(vk_, 4096, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+}
+
+void VkRenderer::ensure_targets(int width, int height) {
+  if (width == width_ && height == height_) return;
+  const uint32_t ss = uint32_t(scene_.image.samples);
+  colour_ = Image(vk_, uint32_t(width) * ss, uint32_t(height) * ss, kColourFormat,
+                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                  VK_IMAGE_ASPECT_COLOR_BIT);
+  depth_ = Image(vk_, uint32_t(width) * ss, uint32_t(height) * ss, kDepthFormat,
+                 VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+  readback_ = Buffer::host(vk_, VkDeviceSize(width) * VkDeviceSize(height) * 4 * sizeof(float),
+                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  VkDescriptorImageInfo image{fetch_sampler_, colour_.view(),
+                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkDescriptorBufferInfo pixels{readback_.handle(), 0, VK_WHOLE_SIZE};
+  VkWriteDescriptorSet writes[2] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
+                                    {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
+  writes[0].dstSet = writes[1].dstSet = resolve_set_;
+  writes[0].descriptorCount = writes[1].descriptorCount = 1;
+  writes[0].dstBinding = 0;
+  writes[0].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  writes[0].pImageInfo = &image;
+  writes[1].dstBinding = 1;
+  writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  writes[1].pBufferInfo = &pixels;
+  vkUpdateDescriptorSets(vk_.device(), 2, writes, 0, nullptr);
+  width_ = width;
+  height_ = height;
+  vk_.check("creating the frame's targets");
+}
+
+// The frame's uniforms. Host set-up in double (glint's camera and object matrices), handed on
+// as float.
+void VkRenderer::fill_uniforms(int frame, int width, int height) {
+  const glm::dmat4 world =
+      glint::render::world_from_object(scene_.transform, scene_.animation, frame);
+  glm::dmat4 clip_from_world =
+      glint::render::camera_matrices(scene_.camera, width, height).clip_from_world;
+#ifdef GLINT_VK_FAULT_DEPTH_RANGE  // fault: OpenGL's clip depth, z/w in [-1, 1]
+  glm::dmat4 gl_depth(1.0);
+  gl_depth[2][2] = 2.0;
+  gl_depth[3][2] = -1.0;
+  clip_from_world = gl_depth * clip_from_world;
+#endif
+#ifdef GLINT_VK_FAULT_Y_FLIP_TWICE  // fault: y flipped in the projection too, not only by the
+                                    // viewport
+  glm::dmat4 flip(1.0);
+  flip[1][1] = -1.0;
+  clip_from_world = flip * clip_from_world;
+#endif
+  const glm::dmat3 normal = glm::transpose(glm::inverse(glm::dmat3(world)));
+  const glint::shading::Material& m = scene_.material;
+  const glint::scene::CameraDesc& c = scene_.camera;
+  FrameUniforms& u = frame_uniforms_;
+  u = FrameUniforms{};
+  u.clip_from_object = glm::mat4(clip_from_world * world);
+  u.world_from_object = glm::mat4(world);
+  for (int k = 0; k < 3; ++k) u.normal_from_object[k] = column(normal, k);
+  u.light_count = int32_t(scene_.lights.size());
+  for (size_t i = 0; i < scene_.lights.size(); ++i) {
+    const glint::shading::Light& l = scene_.lights[i];
+    switch (l.kind) {
+      case glint::shading::LightKind::kPoint:
+        u.light_point[i].value = 1;
+        u.light_vector[i].value = glm::vec3(l.position);
+        break;
+      case glint::shading::LightKind::kDirectional:
+        u.light_vector[i].value = glm::vec3(glm::normalize(l.direction));
+        break;
+    }
+    u.light_color[i].value = l.color;
+  }
+  switch (c.projection) {
+    case glint::scene::Projection::kPerspective:
+      u.orthographic = 0;
+      break;
+    case glint::scene::Projection::kOrthographic:
+      u.orthographic = 1;
+      break;
+  }
+  u.eye_world = glm::vec3(c.position);
+  u.to_eye = glm::vec3(glm::normalize(c.position - c.target));
+  u.albedo = m.albedo;
+  u.k_a = m.k_a;
+  u.k_d = m.k_d;
+  u.k_s = m.k_s;
+  u.shininess = m.shininess;
+  u.ramp_count = int32_t(m.ramp.thresholds.size());
+  for (size_t i = 0; i < m.ramp.thresholds.size(); ++i)
+    u.ramp_threshold[i].value = m.ramp.thresholds[i];
+  for (int i = 0; i <= kMaxRampLevels; ++i)
+    u.ramp_level[i].value = size_t(i) < m.ramp.levels.size() ? m.ramp.levels[size_t(i)] : 1.0f;
+  u.cartoon_specular = m.cartoon_specular ? 1 : 0;
+#ifdef GLINT_VK_FAULT_MAT3_PACKING  // fault: glm::mat3's 36 bytes where std140 wants 48
+  const glm::mat3 packed(normal);
+  std::memcpy(u.normal_from_object, &packed, sizeof packed);
+  std::memset(reinterpret_cast<char*>(u.normal_from_object) + sizeof packed, 0,
+              sizeof u.normal_from_object - sizeof packed);
+#endif
+  std::memcpy(uniforms_.mapped(), &u, sizeof u);
+  uniforms_.flush();
+}
+
+void VkRenderer::collect_highlight_indices(
+    const std::vector<glint::highlight::HighlightProjector>& projectors) {
+  const glint::mesh::TriangleMesh& mesh = prepared_.mesh;
+  highlight_indices_.clear();
+  for (const auto& hp : projectors)
+    for (int32_t t : hp.triangles)
+      for (int k = 0; k < 3; ++k)
+        highlight_indices_.push_back(uint32_t(mesh.triangles[size_t(t)][size_t(k)]));
+  const VkDeviceSize bytes = highlight_indices_.size() * sizeof(uint32_t);
+  if (bytes > highlight_index_buffer_.size())
+    highlight_index_buffer_ = Buffer::host(vk_, bytes * 2, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  if (bytes > 0) std::memcpy(highlight_index_buffer_.mapped(), highlight_indices_.data(), bytes);
+  highlight_index_buffer_.flush();
+}
+
+// The frame's commands, top to bottom: the targets into attachment layouts, one dynamic
+// rendering instance for the base pass and every highlight pass (no barrier between them:
+// attachment writes in one instance are ordered by rasterization order), the colour target
+// into a sampled layout, the resolve into the read-back buffer, the buffer made visible to
+// the host. Host writes of the uniforms and indices need no barrier: vkQueueSubmit makes them
+// visible.
+void VkRenderer::record(VkCommandBuffer cb, int width, int height,
+                        const std::vector<glint::highlight::HighlightProjector>& projectors) {
+  const uint32_t ss = uint32_t(scene_.image.samples);
+  const uint32_t tw = uint32_t(width) * ss, th = uint32_t(height) * ss;
+  // The previous frame's contents are not kept (UNDEFINED: the targets are cleared); its
+  // resolve read the colour target and its depth tests used the depth target, so both wait
+  // for those stages (write after read, write after write).
+  barriers(
+      cb,
+      {image_barrier(colour_, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                     VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL),
+       image_barrier(depth_,
+                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
+                         VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
+                         VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                     VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL)});
+
+  const glm::vec4 bg = scene_.image.background;
+  VkRenderingAttachmentInfo colour{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  colour.imageView = colour_.view();
+  colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  colour.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  colour.clearValue.color = {{bg.r, bg.g, bg.b, bg.a}};
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = depth_.view();
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, {tw, th}};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachments = &colour;
+  rendering.pDepthAttachment = &depth;
+  vkCmdBeginRendering(cb, &rendering);
+
+  // The one y flip: NDC y = +1 (glint's top) lands on framebuffer row 0. Pixel centres are at
+  // half-integers in Vulkan as in glint and D3D10+; the sub-pixel grid is the device's
+  // (subPixelPrecisionBits; lavapipe's 8 are glint's 16.8).
+#if defined(GLINT_VK_FAULT_VIEWPORT_ORIGIN)  // fault: negative height without moving the origin
+  const VkViewport viewport{0.0f, 0.0f, float(tw), -float(th), 0.0f, 1.0f};
+#else
+  const VkViewport viewport{0.0f, float(th), float(tw), -float(th), 0.0f, 1.0f};
+#endif
+  const VkRect2D scissor{{0, 0}, {tw, th}};
+  vkCmdSetViewport(cb, 0, 1, &viewport);
+  vkCmdSetScissor(cb, 0, 1, &scissor);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, graphics_layout_, 0, 1, &frame_set_,
+                          0, nullptr);
+  const VkDeviceSize zero = 0;
+  const VkBuffer vertex_buffer = vertices_.handle();
+  vkCmdBindVertexBuffers(cb, 0, 1, &vertex_buffer, &zero);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, base_);
+  vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(cb, index_count_, 1, 0, 0, 0);
+
+  if (scene_.highlights && !highlight_indices_.empty()) {
+    const glint::scene::HighlightDesc& desc = *scene_.highlights;
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, highlight_);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, graphics_layout_, 1, 1,
+                            &texture_set_, 0, nullptr);
+    vkCmdBindIndexBuffer(cb, highlight_index_buffer_.handle(), 0, VK_INDEX_TYPE_UINT32);
+    uint32_t first = 0;
+    for (const auto& hp : projectors) {
+      const uint32_t count = uint32_t(hp.triangles.size() * 3);
+      if (count == 0) continue;
+      ProjectorPush push;
+      push.projector_clip_from_object = glm::mat4(projector_clip_from_object(
+          hp.point, light_projector_params(scene_, prepared_, size_t(hp.light))));
+      push.tint =
+          glm::vec4(desc.color * scene_.lights[size_t(hp.light)].color * desc.intensity, 1.0f);
+      vkCmdPushConstants(cb, graphics_layout_,
+                         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push,
+                         &push);
+      vkCmdDrawIndexed(cb, count, 1, first, 0, 0);
+      first += count;
+    }
+  }
+  vkCmdEndRendering(cb);
+
+  // Colour attachment writes before the resolve's sampled reads, and the layout they need.
+#if defined(GLINT_VK_FAULT_MISSING_BARRIER)
+  // fault: no barrier: the target is read while still in COLOR_ATTACHMENT_OPTIMAL
+#elif defined(GLINT_VK_FAULT_BARRIER_STAGE)
+  // fault: the right layouts, but no stage waited for: the transition and the reads race the
+  // attachment writes
+  barriers(
+      cb, {image_barrier(
+              colour_, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+              VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)});
+#else
+  barriers(cb, {image_barrier(
+                   colour_, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                   VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)});
+#endif
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_layout_, 0, 1, &resolve_set_,
+                          0, nullptr);
+  const ResolvePush resolve{int32_t(width), int32_t(height), int32_t(ss), 0};
+  vkCmdPushConstants(cb, resolve_layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof resolve, &resolve);
+  vkCmdDispatch(cb, (uint32_t(width) + kResolveGroup - 1) / kResolveGroup,
+                (uint32_t(height) + kResolveGroup - 1) / kResolveGroup, 1);
+  // The resolve's writes made available to the host before the fence is signalled.
+  VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  to_host.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+  to_host.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+  to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+  to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+  barriers(cb, {}, &to_host);
+}
+
+glint::image::Image VkRenderer::render(
+    int frame, int width, int height,
+    const std::vector<glint::highlight::HighlightProjector>& projectors, PortTimes* times) {
+  const auto t0 = Clock::now();
+  ensure_targets(width, height);
+  fill_uniforms(frame, width, height);
+  if (scene_.highlights) collect_highlight_indices(projectors);
+  VkCommandBuffer cb = commands_.begin();
+  record(cb, width, height, projectors);
+  commands_.submit_and_wait("drawing the frame");
+  const auto t1 = Clock::now();
+
+  glint::image::Image image(width, height, {"R", "G", "B", "A"});
+  readback_.invalidate();
+  std::memcpy(image.pixels.data(), readback_.mapped(), image.pixels.size() * sizeof(float));
+  const auto t2 = Clock::now();
+  if (times != nullptr) *times = {ms_between(t0, t1), ms_between(t1, t2)};
+  return image;
+}
+
+}  // namespace glint_vk

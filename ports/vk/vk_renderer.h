@@ -1,0 +1,107 @@
+// ports/vk/vk_renderer.h -- one scene's frames drawn with Vulkan 1.3 and SPIR-V.
+//
+// What is shared with glint's library, as the paper shares its set-up on the CPU: the scene
+// file, the prepared scene (mesh with its render normals, curvature field, highlight
+// texture) and each frame's projectors with their kept triangles. What is the port's own:
+// each projector's matrices (eqs. 7-9, from the point's data), every pipeline, draw, barrier
+// and the read-back.
+//
+// Vulkan conventions chosen to meet glint's (README "Conventions"; docs/porting.md, "Vulkan:
+// the port author's checklist", says why each is so):
+//  - clip space is glint's (z/w in [0, 1], NDC y = +1 at the top row): the matrices are
+//    glint's, and the one y flip is a viewport of negative height (y = height, height =
+//    -height; core since Vulkan 1.1), so row 0 of the colour target is the picture's top;
+//  - counter-clockwise front faces (Vulkan decides facing in framebuffer coordinates, where
+//    the flipped viewport keeps glint's on-screen orientation), back faces culled, depth test
+//    LESS into D32_SFLOAT cleared to 1, the highlight passes LESS_OR_EQUAL without writes;
+//  - an R32G32B32A32_SFLOAT colour target (no sRGB format anywhere: the EXR is linear);
+//  - N x N supersampling: the frame drawn at N times the size, resolved by a compute pass in
+//    raster::resolve_box's order straight into a host-visible buffer;
+//  - dynamic rendering (no render pass objects) and synchronization2 barriers; each image
+//    layout transition is recorded where the image changes use (vk_renderer.cpp).
+// Output: glint::image::Image with channels R, G, B, A, row 0 at the top.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "glint/highlight/projector_set.h"
+#include "glint/image/image.h"
+#include "glint/render/render_frame.h"
+#include "glint/scene/scene.h"
+#include "vk/frame_uniforms.h"
+#include "vk/vk_context.h"
+#include "vk/vk_memory.h"
+
+namespace glint_vk {
+
+// Why the port cannot draw a scene as glint would: thrown before any Vulkan work, with the
+// feature's name (exit code 2).
+struct Unsupported : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Throws Unsupported when the scene uses a feature the port lacks.
+void check_supported(const glint::scene::Scene& scene);
+
+struct PortTimes {
+  double draw_ms = 0;      // recording, base pass, highlight passes, resolve, the fence
+  double readback_ms = 0;  // the read-back buffer copied into the image
+};
+
+class VkRenderer {
+ public:
+  VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
+             const glint::render::PreparedScene& prepared);
+  ~VkRenderer();
+  VkRenderer(const VkRenderer&) = delete;
+  VkRenderer& operator=(const VkRenderer&) = delete;
+
+  // Frame `frame` of the scene's animation at width x height pixels; `projectors` are that
+  // frame's, empty without highlights.
+  glint::image::Image render(int frame, int width, int height,
+                             const std::vector<glint::highlight::HighlightProjector>& projectors,
+                             PortTimes* times = nullptr);
+
+ private:
+  void create_layouts();
+  void create_pipelines();
+  void upload_mesh();
+  void upload_texture();
+  void ensure_targets(int width, int height);
+  void fill_uniforms(int frame, int width, int height);
+  // The kept triangles' indices of every projector, in order, into highlight_indices_.
+  void collect_highlight_indices(
+      const std::vector<glint::highlight::HighlightProjector>& projectors);
+  void record(VkCommandBuffer cb, int width, int height,
+              const std::vector<glint::highlight::HighlightProjector>& projectors);
+  VkPipeline graphics_pipeline(VkShaderModule vs, VkShaderModule fs, bool highlight);
+
+  VulkanContext& vk_;
+  const glint::scene::Scene& scene_;
+  const glint::render::PreparedScene& prepared_;
+  Commands commands_;
+
+  VkDescriptorSetLayout frame_set_layout_ = VK_NULL_HANDLE;    // uniforms
+  VkDescriptorSetLayout texture_set_layout_ = VK_NULL_HANDLE;  // highlight texture
+  VkDescriptorSetLayout resolve_set_layout_ = VK_NULL_HANDLE;  // target + read-back
+  VkPipelineLayout graphics_layout_ = VK_NULL_HANDLE, resolve_layout_ = VK_NULL_HANDLE;
+  VkPipeline base_ = VK_NULL_HANDLE, highlight_ = VK_NULL_HANDLE, resolve_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  VkDescriptorSet frame_set_ = VK_NULL_HANDLE, texture_set_ = VK_NULL_HANDLE,
+                  resolve_set_ = VK_NULL_HANDLE;
+  VkSampler highlight_sampler_ = VK_NULL_HANDLE, fetch_sampler_ = VK_NULL_HANDLE;
+
+  Buffer vertices_, indices_, uniforms_, highlight_index_buffer_, readback_;
+  Image texture_, colour_, depth_;
+  uint32_t index_count_ = 0;
+  std::vector<uint32_t> highlight_indices_;
+  int width_ = 0, height_ = 0;  // of the output; the targets are samples times that
+  FrameUniforms frame_uniforms_;
+};
+
+}  // namespace glint_vk
