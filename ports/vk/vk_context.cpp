@@ -224,11 +224,10 @@ void VulkanContext::create_device() {
   vkGetPhysicalDeviceFeatures2(physical_, &have);
   // maintenance4: glslc's SPIR-V 1.6 gives compute shaders their local size by LocalSizeId,
   // which needs it (VUID-RuntimeSpirv-LocalSizeId-06434); every 1.3 device has it.
-  if (!v13.dynamicRendering || !v13.synchronization2 || !v13.maintenance4)
+  if (!v13.synchronization2 || !v13.maintenance4)
     throw VkUnavailable(std::string(properties_.deviceName) +
-                        " lacks dynamicRendering, synchronization2 or maintenance4");
+                        " lacks synchronization2 or maintenance4");
   VkPhysicalDeviceVulkan13Features want13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  want13.dynamicRendering = VK_TRUE;
   want13.synchronization2 = VK_TRUE;
   want13.maintenance4 = VK_TRUE;
   VkPhysicalDeviceFeatures2 want{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};

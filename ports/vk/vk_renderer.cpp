@@ -3,6 +3,7 @@
 // thing each, under GLINT_VK_FAULT_<NAME>; nothing here is a run-time option.
 #include "vk/vk_renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -110,6 +111,7 @@ VkRenderer::VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
                           VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT |
                           VK_FORMAT_FEATURE_TRANSFER_DST_BIT,
                       "the bilinear float highlight texture");
+  create_render_pass();
   create_layouts();
   create_pipelines();
   upload_mesh();
@@ -129,6 +131,8 @@ VkRenderer::~VkRenderer() {
   const VkDevice d = vk_.device();
   vkDeviceWaitIdle(d);
   for (VkPipeline p : {base_, highlight_, resolve_}) vkDestroyPipeline(d, p, nullptr);
+  vkDestroyFramebuffer(d, framebuffer_, nullptr);
+  vkDestroyRenderPass(d, render_pass_, nullptr);
   vkDestroyPipelineLayout(d, graphics_layout_, nullptr);
   vkDestroyPipelineLayout(d, resolve_layout_, nullptr);
   vkDestroyDescriptorPool(d, pool_, nullptr);  // frees the sets
@@ -136,6 +140,41 @@ VkRenderer::~VkRenderer() {
     vkDestroyDescriptorSetLayout(d, l, nullptr);
   vkDestroySampler(d, highlight_sampler_, nullptr);
   vkDestroySampler(d, fetch_sampler_, nullptr);
+}
+
+// The base and highlight passes' one subpass: the colour target cleared to the background and
+// stored, the depth target cleared to 1 and not stored. The attachments begin and end in their
+// attachment layouts (the frame's barriers move them there and on, record()), so the render
+// pass makes no transition of its own; its implicit external dependencies order nothing that
+// the barriers do not.
+void VkRenderer::create_render_pass() {
+  VkAttachmentDescription attachments[2] = {};
+  attachments[0].format = kColourFormat;
+  attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
+  attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  attachments[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  attachments[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  attachments[0].initialLayout = attachments[0].finalLayout =
+      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  attachments[1] = attachments[0];
+  attachments[1].format = kDepthFormat;
+  attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  attachments[1].initialLayout = attachments[1].finalLayout =
+      VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  const VkAttachmentReference colour{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  const VkAttachmentReference depth{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+  VkSubpassDescription subpass{};
+  subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  subpass.colorAttachmentCount = 1;
+  subpass.pColorAttachments = &colour;
+  subpass.pDepthStencilAttachment = &depth;
+  VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+  info.attachmentCount = 2;
+  info.pAttachments = attachments;
+  info.subpassCount = 1;
+  info.pSubpasses = &subpass;
+  vk_.ok(vkCreateRenderPass(vk_.device(), &info, nullptr, &render_pass_), "the render pass");
 }
 
 // Descriptor layout (docs/porting.md, the checklist): set 0 the frame's uniforms (every
@@ -292,13 +331,10 @@ VkPipeline VkRenderer::graphics_pipeline(VkShaderModule vs, VkShaderModule fs, b
   VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
   dynamic.dynamicStateCount = 2;
   dynamic.pDynamicStates = dynamic_states;
-  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachmentFormats = &kColourFormat;
-  rendering.depthAttachmentFormat = kDepthFormat;
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-  info.pNext = &rendering;
+  info.renderPass = render_pass_;
+  info.subpass = 0;
   info.stageCount = 2;
   info.pStages = stages;
   info.pVertexInputState = &input;
@@ -435,6 +471,16 @@ void VkRenderer::ensure_targets(int width, int height) {
                   VK_IMAGE_ASPECT_COLOR_BIT);
   depth_ = Image(vk_, uint32_t(width) * ss, uint32_t(height) * ss, kDepthFormat,
                  VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+  vkDestroyFramebuffer(vk_.device(), framebuffer_, nullptr);
+  const VkImageView views[] = {colour_.view(), depth_.view()};
+  VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+  fb.renderPass = render_pass_;
+  fb.attachmentCount = 2;
+  fb.pAttachments = views;
+  fb.width = colour_.width();
+  fb.height = colour_.height();
+  fb.layers = 1;
+  vk_.ok(vkCreateFramebuffer(vk_.device(), &fb, nullptr, &framebuffer_), "the framebuffer");
   readback_ = Buffer::host(vk_, VkDeviceSize(width) * VkDeviceSize(height) * 4 * sizeof(float),
                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   VkDescriptorImageInfo image{fetch_sampler_, colour_.view(),
@@ -543,9 +589,9 @@ void VkRenderer::collect_highlight_indices(
   highlight_index_buffer_.flush();
 }
 
-// The frame's commands, top to bottom: the targets into attachment layouts, one dynamic
-// rendering instance for the base pass and every highlight pass (no barrier between them:
-// attachment writes in one instance are ordered by rasterization order), the colour target
+// The frame's commands, top to bottom: the targets into attachment layouts, one render pass
+// for the base pass and every highlight pass (no barrier between them: attachment writes in
+// one subpass are ordered by rasterization order), the colour target
 // into a sampled layout, the resolve into the read-back buffer, the buffer made visible to
 // the host. Host writes of the uniforms and indices need no barrier: vkQueueSubmit makes them
 // visible.
@@ -570,28 +616,19 @@ void VkRenderer::record(VkCommandBuffer cb, int width, int height,
                          VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
                          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                     VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL)});
+                     VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL)});
 
   const glm::vec4 bg = scene_.image.background;
-  VkRenderingAttachmentInfo colour{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  colour.imageView = colour_.view();
-  colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  colour.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  colour.clearValue.color = {{bg.r, bg.g, bg.b, bg.a}};
-  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = depth_.view();
-  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  depth.clearValue.depthStencil = {1.0f, 0};
-  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = {{0, 0}, {tw, th}};
-  rendering.layerCount = 1;
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachments = &colour;
-  rendering.pDepthAttachment = &depth;
-  vkCmdBeginRendering(cb, &rendering);
+  VkClearValue clear[2];
+  clear[0].color = {{bg.r, bg.g, bg.b, bg.a}};
+  clear[1].depthStencil = {1.0f, 0};
+  VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  begin.renderPass = render_pass_;
+  begin.framebuffer = framebuffer_;
+  begin.renderArea = {{0, 0}, {tw, th}};
+  begin.clearValueCount = 2;
+  begin.pClearValues = clear;
+  vkCmdBeginRenderPass(cb, &begin, VK_SUBPASS_CONTENTS_INLINE);
 
   // The one y flip: NDC y = +1 (glint's top) lands on framebuffer row 0. Pixel centres are at
   // half-integers in Vulkan as in glint and D3D10+; the sub-pixel grid is the device's
@@ -635,7 +672,7 @@ void VkRenderer::record(VkCommandBuffer cb, int width, int height,
       first += count;
     }
   }
-  vkCmdEndRendering(cb);
+  vkCmdEndRenderPass(cb);
 
   // Colour attachment writes before the resolve's sampled reads, and the layout they need.
 #if defined(GLINT_VK_FAULT_MISSING_BARRIER)

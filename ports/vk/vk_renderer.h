@@ -17,8 +17,12 @@
 //  - an R32G32B32A32_SFLOAT colour target (no sRGB format anywhere: the EXR is linear);
 //  - N x N supersampling: the frame drawn at N times the size, resolved by a compute pass in
 //    raster::resolve_box's order straight into a host-visible buffer;
-//  - dynamic rendering (no render pass objects) and synchronization2 barriers; each image
-//    layout transition is recorded where the image changes use (vk_renderer.cpp).
+//  - one render pass of one subpass for the base and highlight passes, whose attachments stay
+//    in their attachment layouts: every layout transition is a synchronization2 barrier
+//    recorded where the image changes use (vk_renderer.cpp). A render pass object rather
+//    than dynamic rendering, because the synchronization validation of Debian 12's layer
+//    (1.3.239) does not see dynamic rendering's attachment accesses, and the port's barriers
+//    are to be checked by it.
 // Output: glint::image::Image with channels R, G, B, A, row 0 at the top.
 #pragma once
 
@@ -68,6 +72,7 @@ class VkRenderer {
                              PortTimes* times = nullptr);
 
  private:
+  void create_render_pass();
   void create_layouts();
   void create_pipelines();
   void upload_mesh();
@@ -91,6 +96,8 @@ class VkRenderer {
   VkDescriptorSetLayout resolve_set_layout_ = VK_NULL_HANDLE;  // target + read-back
   VkPipelineLayout graphics_layout_ = VK_NULL_HANDLE, resolve_layout_ = VK_NULL_HANDLE;
   VkPipeline base_ = VK_NULL_HANDLE, highlight_ = VK_NULL_HANDLE, resolve_ = VK_NULL_HANDLE;
+  VkRenderPass render_pass_ = VK_NULL_HANDLE;
+  VkFramebuffer framebuffer_ = VK_NULL_HANDLE;  // of the current targets
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkDescriptorSet frame_set_ = VK_NULL_HANDLE, texture_set_ = VK_NULL_HANDLE,
                   resolve_set_ = VK_NULL_HANDLE;
