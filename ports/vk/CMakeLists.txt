@@ -41,22 +41,18 @@ foreach(s surface.vert phong.frag cartoon.frag gouraud.vert gouraud.frag highlig
 endforeach()
 add_custom_target(glint_vk_spirv DEPENDS ${spv_outputs})
 
-# What no fault changes is compiled once. INTERIM until the port kit is merged: the command
-# line's parser (src/cli/args.cpp) and the GL port's projector (eqs. 7-9) are compiled in
-# here rather than copied; the kit makes both public.
+# What no fault changes is compiled once.
 add_library(glint_vk_common OBJECT main.cpp vk_context.cpp vk_memory.cpp spirv.cpp
-  interim_frame.cpp ${PROJECT_SOURCE_DIR}/src/cli/args.cpp
-  ${PROJECT_SOURCE_DIR}/tools/glint_gl/port_projector.cpp)
+  interim_frame.cpp)
 add_dependencies(glint_vk_common glint_vk_spirv)
 target_include_directories(glint_vk_common PRIVATE ${spv_dir})
 function(glint_vk_target target)
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/ports ${PROJECT_SOURCE_DIR}/src
-                                               ${PROJECT_SOURCE_DIR}/tools)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/ports)
   target_compile_definitions(${target} PRIVATE ${ARGN})
   # Vulkan's idiom `VkXxxCreateInfo info{VK_STRUCTURE_TYPE_...};` names sType and zeroes the
   # rest on purpose; -Wextra would flag every one.
   target_compile_options(${target} PRIVATE -Wno-missing-field-initializers)
-  target_link_libraries(${target} PRIVATE glint_render glint_scene glint_highlight glint_image
+  target_link_libraries(${target} PRIVATE glint_port glint_render glint_scene glint_highlight glint_image
     glint_core Vulkan::Vulkan nlohmann_json::nlohmann_json glm::glm)
 endfunction()
 glint_vk_target(glint_vk_common)

@@ -5,8 +5,8 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "glint/port/projector.h"
 #include "glint/render/camera.h"
-#include "glint_gl/port_projector.h"
 
 namespace glint_vk {
 
@@ -31,7 +31,7 @@ glint::highlight::ProjectorParams light_projector_params(
 
 glm::dmat4 projector_clip_from_object(const glint::highlight::SpecularPoint& point,
                                       const glint::highlight::ProjectorParams& params) {
-  return glint_gl::projector_clip_from_object(point, params);
+  return glint::port::projector_clip_from_object(point, params);
 }
 
 FrameSource::FrameSource(const glint::scene::Scene& scene)

@@ -19,7 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/args.h"
+#include "glint/core/args.h"
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
 #include "glint/image/write_image.h"
@@ -30,11 +30,11 @@
 
 namespace {
 
-using glint::cli::Args;
-using glint::cli::CommandSpec;
-using glint::cli::UsageError;
+using glint::Args;
+using glint::CommandSpec;
+using glint::UsageError;
 
-const CommandSpec kRender{"vk",
+const CommandSpec kRender{"",
                           "SCENE -o OUT.exr [options]",
                           "render a scene's frame with the Vulkan port",
                           1,
@@ -44,8 +44,9 @@ const CommandSpec kRender{"vk",
                            {"--size", "WxH", "override the scene's size"},
                            {"--frame", "K", "frame K of the animation (default 0)"},
                            {"--gpu", "", "the first non-CPU Vulkan device instead of lavapipe"},
-                           {"--no-validation", "", "without the Khronos validation layer"}}};
-const CommandSpec kBench{"vk bench",
+                           {"--no-validation", "", "without the Khronos validation layer"}},
+                          "glint-vk"};
+const CommandSpec kBench{"bench",
                          "SCENE [options]",
                          "time the port's frames (JSON on stdout)",
                          1,
@@ -54,14 +55,16 @@ const CommandSpec kBench{"vk bench",
                           {"--warmup", "N", "untimed frames first (default 5)"},
                           {"--size", "WxH", "override the scene's size"},
                           {"--gpu", "", "the first non-CPU Vulkan device"},
-                          {"--validation", "", "time with the validation layer on"}}};
-const CommandSpec kInfo{"vk info",
+                          {"--validation", "", "time with the validation layer on"}},
+                         "glint-vk"};
+const CommandSpec kInfo{"info",
                         "[options]",
                         "open the device and print it",
                         0,
                         0,
                         {{"--gpu", "", "the first non-CPU Vulkan device"},
-                         {"--no-validation", "", "without the Khronos validation layer"}}};
+                         {"--no-validation", "", "without the Khronos validation layer"}},
+                        "glint-vk"};
 
 glint_vk::ContextOptions context_options(const Args& a, bool validation) {
   glint_vk::ContextOptions o;
@@ -79,13 +82,13 @@ double median(std::vector<double> v) {
 
 int render(int argc, char** argv) {
   const Args a = Args::parse(kRender, argc, argv, 1);
-  if (a.help()) return std::cout << glint::cli::help_text(kRender), 0;
+  if (a.help()) return std::cout << glint::help_text(kRender), 0;
   if (!a.has("-o")) throw UsageError("glint-vk: missing -o OUT.exr");
   const glint::scene::Scene scene = glint::scene::load_scene(a.positional()[0]);
   glint_vk::check_supported(scene);
   const int frame = a.get_int("--frame", 0, 0, scene.animation.frames - 1);
   int width = scene.image.width, height = scene.image.height;
-  if (auto s = a.get("--size")) std::tie(width, height) = glint::cli::parse_size("--size", *s);
+  if (auto s = a.get("--size")) std::tie(width, height) = glint::parse_size("--size", *s);
 
   glint_vk::FrameSource cpu(scene);
   glint::image::Image image;
@@ -106,13 +109,13 @@ int render(int argc, char** argv) {
 
 int bench(int argc, char** argv) {
   const Args a = Args::parse(kBench, argc, argv, 2);
-  if (a.help()) return std::cout << glint::cli::help_text(kBench), 0;
+  if (a.help()) return std::cout << glint::help_text(kBench), 0;
   const glint::scene::Scene scene = glint::scene::load_scene(a.positional()[0]);
   glint_vk::check_supported(scene);
   const int frames = a.get_int("--frames", 20, 1, 100000);
   const int warmup = a.get_int("--warmup", 5, 0, 100000);
   int width = scene.image.width, height = scene.image.height;
-  if (auto s = a.get("--size")) std::tie(width, height) = glint::cli::parse_size("--size", *s);
+  if (auto s = a.get("--size")) std::tie(width, height) = glint::parse_size("--size", *s);
   glint_vk::FrameSource cpu(scene);
   glint_vk::VulkanContext vk(context_options(a, a.has("--validation")));
   std::cerr << "glint-vk: " << vk.description() << "\n";
@@ -152,7 +155,7 @@ int bench(int argc, char** argv) {
 
 int info(int argc, char** argv) {
   const Args a = Args::parse(kInfo, argc, argv, 2);
-  if (a.help()) return std::cout << glint::cli::help_text(kInfo), 0;
+  if (a.help()) return std::cout << glint::help_text(kInfo), 0;
   glint_vk::VulkanContext vk(context_options(a, !a.has("--no-validation")));
   const std::string d = vk.description();
   vk.close();
@@ -169,7 +172,7 @@ int main(int argc, char** argv) {
     if (first == "info") return info(argc, argv);
     return render(argc, argv);
   } catch (const UsageError& e) {
-    std::cerr << e.what() << "\n" << glint::cli::help_text(kRender);
+    std::cerr << e.what() << "\n" << glint::help_text(kRender);
     return 2;
   } catch (const glint_vk::Unsupported& e) {
     std::cerr << "glint-vk: " << e.what() << "\n";
