@@ -43,7 +43,7 @@ add_custom_target(glint_vk_spirv DEPENDS ${spv_outputs})
 
 # What no fault changes is compiled once.
 add_library(glint_vk_common OBJECT main.cpp vk_context.cpp vk_memory.cpp spirv.cpp
-  interim_frame.cpp)
+  interim_frame.cpp vk_points.cpp)
 add_dependencies(glint_vk_common glint_vk_spirv)
 target_include_directories(glint_vk_common PRIVATE ${spv_dir})
 function(glint_vk_target target)
@@ -73,3 +73,13 @@ foreach(fault ${GLINT_VK_FAULTS})
   set_target_properties(glint-vk-${fault} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/faults)
 endforeach()
 set(GLINT_VK_FAULTS ${GLINT_VK_FAULTS} PARENT_SCOPE)
+
+# The shader interfaces against their C++ side, read out of the SPIR-V (tests/vk; ctest
+# "vk: ..."): needs no device.
+add_executable(test_vk ${PROJECT_SOURCE_DIR}/tests/vk/uniform_layout_test.cpp spirv.cpp
+  ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp)
+add_dependencies(test_vk glint_vk_spirv)
+set_target_properties(test_vk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+target_include_directories(test_vk PRIVATE ${PROJECT_SOURCE_DIR}/ports ${spv_dir})
+target_link_libraries(test_vk PRIVATE doctest::doctest glm::glm glint_large_pages)
+doctest_discover_tests(test_vk TEST_PREFIX "vk: " WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

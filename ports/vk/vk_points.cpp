@@ -1,0 +1,145 @@
+// ports/vk/vk_points.cpp -- the compute-shader point search (see the header).
+#include "vk/vk_points.h"
+
+#include <glm/vec4.hpp>
+
+#include "vk/frame_uniforms.h"
+#include "vk/spirv.h"
+
+namespace glint_vk {
+
+namespace {
+constexpr uint32_t kGroup = 64;  // points.comp's local size
+}  // namespace
+
+VkPointSearch::VkPointSearch(VulkanContext& vk, const glint::mesh::TriangleMesh& mesh)
+    : vk_(vk), triangles_(mesh.triangle_count()), commands_(vk) {
+  std::vector<glm::vec4> p, n;
+  for (size_t v = 0; v < mesh.positions.size(); ++v) {
+    p.emplace_back(glm::vec3(mesh.positions[v]), 1.0f);
+    n.emplace_back(glm::vec3(mesh.normals[v]), 0.0f);
+  }
+  std::vector<int32_t> t;
+  for (const auto& tri : mesh.triangles) t.insert(t.end(), {tri[0], tri[1], tri[2], 0});
+  const VkBufferUsageFlags ssbo = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  positions_ = Buffer::device_local(vk, p.data(), p.size() * sizeof(glm::vec4), ssbo);
+  normals_ = Buffer::device_local(vk, n.data(), n.size() * sizeof(glm::vec4), ssbo);
+  indices_ = Buffer::device_local(vk, t.data(), t.size() * sizeof(int32_t), ssbo);
+  results_ = Buffer::host(vk, VkDeviceSize(triangles_) * sizeof(glm::vec4), ssbo);
+
+  const VkDevice d = vk.device();
+  VkDescriptorSetLayoutBinding bindings[4];
+  for (uint32_t b = 0; b < 4; ++b)
+    bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  set_info.bindingCount = 4;
+  set_info.pBindings = bindings;
+  vk.ok(vkCreateDescriptorSetLayout(d, &set_info, nullptr, &set_layout_), "the search's set");
+  const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(SearchPush)};
+  VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layout.setLayoutCount = 1;
+  layout.pSetLayouts = &set_layout_;
+  layout.pushConstantRangeCount = 1;
+  layout.pPushConstantRanges = &push;
+  vk.ok(vkCreatePipelineLayout(d, &layout, nullptr, &layout_), "the search's layout");
+
+  const std::span<const uint32_t> words = spirv(Shader::kPointsComp);
+  VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  module_info.codeSize = words.size_bytes();
+  module_info.pCode = words.data();
+  VkShaderModule module = VK_NULL_HANDLE;
+  vk.ok(vkCreateShaderModule(d, &module_info, nullptr, &module), "points.comp");
+  VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                nullptr,
+                0,
+                VK_SHADER_STAGE_COMPUTE_BIT,
+                module,
+                "main",
+                nullptr};
+  info.layout = layout_;
+  const VkResult r = vkCreateComputePipelines(d, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
+  vkDestroyShaderModule(d, module, nullptr);
+  vk.ok(r, "the search's pipeline");
+
+  const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4};
+  VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pool.maxSets = 1;
+  pool.poolSizeCount = 1;
+  pool.pPoolSizes = &size;
+  vk.ok(vkCreateDescriptorPool(d, &pool, nullptr, &pool_), "the search's descriptor pool");
+  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  alloc.descriptorPool = pool_;
+  alloc.descriptorSetCount = 1;
+  alloc.pSetLayouts = &set_layout_;
+  vk.ok(vkAllocateDescriptorSets(d, &alloc, &set_), "the search's descriptor set");
+  const Buffer* buffers[4] = {&positions_, &normals_, &indices_, &results_};
+  VkDescriptorBufferInfo infos[4];
+  VkWriteDescriptorSet writes[4];
+  for (uint32_t b = 0; b < 4; ++b) {
+    infos[b] = {buffers[b]->handle(), 0, VK_WHOLE_SIZE};
+    writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    writes[b].dstSet = set_;
+    writes[b].dstBinding = b;
+    writes[b].descriptorCount = 1;
+    writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[b].pBufferInfo = &infos[b];
+  }
+  vkUpdateDescriptorSets(d, 4, writes, 0, nullptr);
+  vk.check("setting up the point search");
+}
+
+VkPointSearch::~VkPointSearch() {
+  const VkDevice d = vk_.device();
+  vkDeviceWaitIdle(d);
+  vkDestroyPipeline(d, pipeline_, nullptr);
+  vkDestroyPipelineLayout(d, layout_, nullptr);
+  vkDestroyDescriptorPool(d, pool_, nullptr);
+  vkDestroyDescriptorSetLayout(d, set_layout_, nullptr);
+}
+
+std::vector<Candidate> VkPointSearch::candidates(
+    const glint::highlight::ObjectLight& light, const glint::highlight::ObjectEye& eye,
+    const glint::highlight::SpecularPointOptions& options) {
+  SearchPush push;
+  switch (light.kind) {
+    case glint::highlight::LightKind::kPoint:
+      push.light_vector = glm::vec4(glm::vec3(light.position), 1.0f);
+      break;
+    case glint::highlight::LightKind::kDirectional:
+      push.light_vector = glm::vec4(glm::vec3(light.direction), 0.0f);
+      break;
+  }
+  push.eye_vector = eye.orthographic ? glm::vec4(glm::vec3(eye.direction), 1.0f)
+                                     : glm::vec4(glm::vec3(eye.position), 0.0f);
+  push.limits = glm::vec4(float(options.barycentric_eps), float(options.max_relative_residual),
+                          float(options.rank_threshold), 0.0f);
+  push.triangle_count = triangles_;
+
+  VkCommandBuffer cb = commands_.begin();
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
+  vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+  vkCmdDispatch(cb, (uint32_t(triangles_) + kGroup - 1) / kGroup, 1, 1);
+  // The results made available to the host before the fence (and the next dispatch's writes
+  // ordered after this one's host reads by the fence wait itself).
+  VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  to_host.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+  to_host.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+  to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+  to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.memoryBarrierCount = 1;
+  dep.pMemoryBarriers = &to_host;
+  vkCmdPipelineBarrier2(cb, &dep);
+  commands_.submit_and_wait("the point-search dispatch");
+  results_.invalidate();
+
+  std::vector<Candidate> out;
+  const auto* r = static_cast<const glm::vec4*>(results_.mapped());
+  for (int32_t t = 0; t < triangles_; ++t)
+    if (r[t].w == 1.0f) out.push_back({t, r[t].x, r[t].y, r[t].z});
+  return out;
+}
+
+}  // namespace glint_vk
