@@ -8,6 +8,12 @@
 # mesa-vulkan-drivers for lavapipe and vulkan-validationlayers for the tests). Without them
 # nothing here is built, and tests/cli/port_vk.cmake registers the port's tests as skipped, by
 # name, with the reason: the rest of the build and of the suite is unaffected.
+
+# The Vulkan-specific port bugs (docs/porting.md, "Vulkan: the port author's checklist"),
+# named here so that tests/cli/port_vk.cmake registers one test each, built or not.
+set(GLINT_VK_FAULTS y_flip_twice viewport_origin depth_range front_face missing_barrier
+  barrier_stage write_mask straight_alpha mat3_packing srgb_texture)
+set(GLINT_VK_FAULTS ${GLINT_VK_FAULTS} PARENT_SCOPE)
 find_package(Vulkan COMPONENTS glslc)
 set(missing "")
 if(NOT Vulkan_FOUND)
@@ -64,15 +70,11 @@ endfunction()
 glint_vk_executable(glint-vk)
 set_target_properties(glint-vk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-# The Vulkan-specific port bugs (docs/porting.md, "Vulkan: the port author's checklist").
-set(GLINT_VK_FAULTS y_flip_twice viewport_origin depth_range front_face missing_barrier
-  barrier_stage write_mask straight_alpha mat3_packing srgb_texture)
 foreach(fault ${GLINT_VK_FAULTS})
   string(TOUPPER ${fault} upper)
   glint_vk_executable(glint-vk-${fault} GLINT_VK_FAULT_${upper})
   set_target_properties(glint-vk-${fault} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/faults)
 endforeach()
-set(GLINT_VK_FAULTS ${GLINT_VK_FAULTS} PARENT_SCOPE)
 
 # The shader interfaces against their C++ side, read out of the SPIR-V (tests/vk; ctest
 # "vk: ..."): needs no device.

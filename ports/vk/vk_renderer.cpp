@@ -467,7 +467,8 @@ void VkRenderer::ensure_targets(int width, int height) {
   if (width == width_ && height == height_) return;
   const uint32_t ss = uint32_t(scene_.image.samples);
   colour_ = Image(vk_, uint32_t(width) * ss, uint32_t(height) * ss, kColourFormat,
-                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                      VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                   VK_IMAGE_ASPECT_COLOR_BIT);
   depth_ = Image(vk_, uint32_t(width) * ss, uint32_t(height) * ss, kDepthFormat,
                  VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
@@ -482,7 +483,7 @@ void VkRenderer::ensure_targets(int width, int height) {
   fb.layers = 1;
   vk_.ok(vkCreateFramebuffer(vk_.device(), &fb, nullptr, &framebuffer_), "the framebuffer");
   readback_ = Buffer::host(vk_, VkDeviceSize(width) * VkDeviceSize(height) * 4 * sizeof(float),
-                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
   VkDescriptorImageInfo image{fetch_sampler_, colour_.view(),
                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   VkDescriptorBufferInfo pixels{readback_.handle(), 0, VK_WHOLE_SIZE};
@@ -599,12 +600,24 @@ void VkRenderer::record(VkCommandBuffer cb, int width, int height,
                         const std::vector<glint::highlight::HighlightProjector>& projectors) {
   const uint32_t ss = uint32_t(scene_.image.samples);
   const uint32_t tw = uint32_t(width) * ss, th = uint32_t(height) * ss;
+  // Who reads the colour target after the passes: the copy (one sample per pixel: a lavapipe
+  // compute pass costs more than the frame's draws at 512 x 512) or the resolve.
+  struct Reader {
+    VkPipelineStageFlags2 stage;
+    VkAccessFlags2 access;
+    VkImageLayout layout;
+  };
+  const Reader reader =
+      ss == 1 ? Reader{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL}
+              : Reader{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   // The previous frame's contents are not kept (UNDEFINED: the targets are cleared); its
-  // resolve read the colour target and its depth tests used the depth target, so both wait
+  // reader read the colour target and its depth tests used the depth target, so both wait
   // for those stages (write after read, write after write).
   barriers(
       cb,
-      {image_barrier(colour_, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE,
+      {image_barrier(colour_, reader.stage, VK_ACCESS_2_NONE,
                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                      VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                      VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL),
@@ -674,35 +687,43 @@ void VkRenderer::record(VkCommandBuffer cb, int width, int height,
   }
   vkCmdEndRenderPass(cb);
 
-  // Colour attachment writes before the resolve's sampled reads, and the layout they need.
+  // The frame into the read-back buffer: one sample per pixel is a copy, N x N samples the
+  // compute resolve. Either way the colour target's attachment writes come first, and the
+  // layout its reader needs.
 #if defined(GLINT_VK_FAULT_MISSING_BARRIER)
   // fault: no barrier: the target is read while still in COLOR_ATTACHMENT_OPTIMAL
 #elif defined(GLINT_VK_FAULT_BARRIER_STAGE)
   // fault: the right layouts, but no stage waited for: the transition and the reads race the
   // attachment writes
-  barriers(
-      cb, {image_barrier(
-              colour_, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
-              VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)});
+  barriers(cb,
+           {image_barrier(colour_, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, reader.stage,
+                          reader.access, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, reader.layout)});
 #else
-  barriers(cb, {image_barrier(
-                   colour_, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                   VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)});
+  barriers(cb, {image_barrier(colour_, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                              VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, reader.stage, reader.access,
+                              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, reader.layout)});
 #endif
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_);
-  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_layout_, 0, 1, &resolve_set_,
-                          0, nullptr);
-  const ResolvePush resolve{int32_t(width), int32_t(height), int32_t(ss), 0};
-  vkCmdPushConstants(cb, resolve_layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof resolve, &resolve);
-  vkCmdDispatch(cb, (uint32_t(width) + kResolveGroup - 1) / kResolveGroup,
-                (uint32_t(height) + kResolveGroup - 1) / kResolveGroup, 1);
-  // The resolve's writes made available to the host before the fence is signalled.
   VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  to_host.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-  to_host.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+  to_host.srcStageMask = reader.stage;
+  if (ss == 1) {
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {uint32_t(width), uint32_t(height), 1};
+    vkCmdCopyImageToBuffer(cb, colour_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           readback_.handle(), 1, &region);
+    to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  } else {
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_layout_, 0, 1,
+                            &resolve_set_, 0, nullptr);
+    const ResolvePush resolve{int32_t(width), int32_t(height), int32_t(ss), 0};
+    vkCmdPushConstants(cb, resolve_layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof resolve,
+                       &resolve);
+    vkCmdDispatch(cb, (uint32_t(width) + kResolveGroup - 1) / kResolveGroup,
+                  (uint32_t(height) + kResolveGroup - 1) / kResolveGroup, 1);
+    to_host.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+  }
+  // The read-back buffer's writes made available to the host before the fence is signalled.
   to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
   to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
   barriers(cb, {}, &to_host);
