@@ -12,7 +12,7 @@
 # The Vulkan-specific port bugs (docs/porting.md, "Vulkan: the port author's checklist"),
 # named here so that tests/cli/port_vk.cmake registers one test each, built or not.
 set(GLINT_VK_FAULTS y_flip_twice viewport_origin depth_range front_face missing_barrier
-  barrier_stage write_mask straight_alpha mat3_packing srgb_texture)
+  barrier_stage object_leak write_mask straight_alpha mat3_packing srgb_texture)
 set(GLINT_VK_FAULTS ${GLINT_VK_FAULTS} PARENT_SCOPE)
 find_package(Vulkan COMPONENTS glslc)
 set(missing "")

@@ -139,7 +139,9 @@ VkRenderer::~VkRenderer() {
   for (VkDescriptorSetLayout l : {frame_set_layout_, texture_set_layout_, resolve_set_layout_})
     vkDestroyDescriptorSetLayout(d, l, nullptr);
   vkDestroySampler(d, highlight_sampler_, nullptr);
+#ifndef GLINT_VK_FAULT_OBJECT_LEAK  // fault: an object left alive when the device goes
   vkDestroySampler(d, fetch_sampler_, nullptr);
+#endif
 }
 
 // The base and highlight passes' one subpass: the colour target cleared to the background and
@@ -466,13 +468,14 @@ void VkRenderer::upload_texture() {
 void VkRenderer::ensure_targets(int width, int height) {
   if (width == width_ && height == height_) return;
   const uint32_t ss = uint32_t(scene_.image.samples);
+  vkDestroyFramebuffer(vk_.device(), framebuffer_, nullptr);  // before the views it names
+  framebuffer_ = VK_NULL_HANDLE;
   colour_ = Image(vk_, uint32_t(width) * ss, uint32_t(height) * ss, kColourFormat,
                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                       VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                   VK_IMAGE_ASPECT_COLOR_BIT);
   depth_ = Image(vk_, uint32_t(width) * ss, uint32_t(height) * ss, kDepthFormat,
                  VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
-  vkDestroyFramebuffer(vk_.device(), framebuffer_, nullptr);
   const VkImageView views[] = {colour_.view(), depth_.view()};
   VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
   fb.renderPass = render_pass_;
