@@ -76,12 +76,5 @@ foreach(fault ${GLINT_VK_FAULTS})
   set_target_properties(glint-vk-${fault} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/faults)
 endforeach()
 
-# The shader interfaces against their C++ side, read out of the SPIR-V (tests/vk; ctest
-# "vk: ..."): needs no device.
-add_executable(test_vk ${PROJECT_SOURCE_DIR}/tests/vk/uniform_layout_test.cpp spirv.cpp
-  ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp)
-add_dependencies(test_vk glint_vk_spirv)
-set_target_properties(test_vk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-target_include_directories(test_vk PRIVATE ${PROJECT_SOURCE_DIR}/ports ${spv_dir})
-target_link_libraries(test_vk PRIVATE doctest::doctest glm::glm glint_large_pages)
-doctest_discover_tests(test_vk TEST_PREFIX "vk: " WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+# For tests/cli/port_vk.cmake, which builds the layout test (tests/vk) on the SPIR-V.
+set(GLINT_VK_SPIRV_DIR ${spv_dir} PARENT_SCOPE)

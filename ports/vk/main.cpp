@@ -2,6 +2,7 @@
 // `glint port check` judges against glint's goldens (docs/porting.md).
 //
 //   glint-vk SCENE -o OUT.exr [--png OUT.png] [--size WxH] [--frame K] [--gpu] [--no-validation]
+//            [--gpu-points PROJECTORS.json]
 //   glint-vk bench SCENE [--frames N] [--warmup N] [--size WxH] [--gpu] [--validation]
 //   glint-vk info [--gpu] [--no-validation]   (opens the device, prints it; exit 1 if it cannot)
 //
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,18 +36,21 @@ using glint::Args;
 using glint::CommandSpec;
 using glint::UsageError;
 
-const CommandSpec kRender{"",
-                          "SCENE -o OUT.exr [options]",
-                          "render a scene's frame with the Vulkan port",
-                          1,
-                          1,
-                          {{"-o", "OUT.exr", "the frame, float32 RGBA EXR", false, ".exr"},
-                           {"--png", "OUT.png", "also an sRGB PNG", false, ".png"},
-                           {"--size", "WxH", "override the scene's size"},
-                           {"--frame", "K", "frame K of the animation (default 0)"},
-                           {"--gpu", "", "the first non-CPU Vulkan device instead of lavapipe"},
-                           {"--no-validation", "", "without the Khronos validation layer"}},
-                          "glint-vk"};
+const CommandSpec kRender{
+    "",
+    "SCENE -o OUT.exr [options]",
+    "render a scene's frame with the Vulkan port",
+    1,
+    1,
+    {{"-o", "OUT.exr", "the frame, float32 RGBA EXR", false, ".exr"},
+     {"--png", "OUT.png", "also an sRGB PNG", false, ".png"},
+     {"--size", "WxH", "override the scene's size"},
+     {"--frame", "K", "frame K of the animation (default 0)"},
+     {"--gpu", "", "the first non-CPU Vulkan device instead of lavapipe"},
+     {"--gpu-points", "PROJECTORS.json",
+      "the points from the port's compute shader; their projectors as JSON", false, ".json"},
+     {"--no-validation", "", "without the Khronos validation layer"}},
+    "glint-vk"};
 const CommandSpec kBench{"bench",
                          "SCENE [options]",
                          "time the port's frames (JSON on stdout)",
@@ -90,19 +95,35 @@ int render(int argc, char** argv) {
   int width = scene.image.width, height = scene.image.height;
   if (auto s = a.get("--size")) std::tie(width, height) = glint::parse_size("--size", *s);
 
+  const auto points_json = a.get("--gpu-points");
+  if (points_json) {
+    if (!scene.highlights) throw UsageError("glint-vk: --gpu-points: the scene has no highlights");
+    const glint::highlight::SpecularPointOptions& o = scene.highlights->settings.points;
+    if (o.solve != glint::highlight::SpecularSolve::kLinear || o.ridges)
+      throw glint_vk::Unsupported(scene.path.string() +
+                                  ": --gpu-points supports the linear solve without ridges only");
+  }
+
   glint_vk::FrameSource cpu(scene);
   glint::image::Image image;
+  std::string projectors;
   glint_vk::VulkanContext vk(context_options(a, !a.has("--no-validation")));
   std::cerr << "glint-vk: " << vk.description() << "\n";
   {
+    std::optional<glint_vk::VkPointSearch> search;
+    if (points_json) cpu.use_point_search(&search.emplace(vk, cpu.prepared.mesh));
     glint_vk::VkRenderer renderer(vk, scene, cpu.prepared);
-    image = renderer.render(frame, width, height, cpu.frame(frame));
+    const auto& frame_projectors = cpu.frame(frame);
+    image = renderer.render(frame, width, height, frame_projectors);
+    if (points_json)
+      projectors = glint::highlight::projectors_to_json(frame_projectors).dump(2) + "\n";
   }
   vk.close();  // a validation message on the way out fails the run before anything is written
   glint::OutputTransaction outputs;
   outputs.stage(*a.get("-o"), [&](const auto& p) { glint::image::write_exr(p, image); });
   if (auto png = a.get("--png"))
     outputs.stage(*png, [&](const auto& p) { glint::image::write_png(p, image); });
+  if (points_json) outputs.stage_text(*points_json, projectors);
   outputs.commit();
   return 0;
 }

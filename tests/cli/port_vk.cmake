@@ -1,0 +1,76 @@
+# The Vulkan port (ports/vk) held against the goldens under the validation layer (docs/
+# porting.md, "The Vulkan port"). glint-vk runs with VK_LAYER_KHRONOS_validation and
+# synchronization validation unless told otherwise, and any message of the layer fails the
+# run, so every render below is also a validation run.
+#  - "vk: render": build/glint-vk renders every scene that has a golden into a candidate
+#    folder laid out like golden/, with its own compute-shader point search where the golden
+#    holds projectors.json (a fixture);
+#  - "vk: check": `glint port check` passes it under the shipped port tier;
+#  - "vk: unseen scenes": two scenes no golden holds, glint's render the reference, passed with
+#    every figure at most a third of its threshold (tests/port/unseen_scenes.sh);
+#  - "vk: fault NAME": each Vulkan-specific port bug built into build/faults/glint-vk-NAME must
+#    FAIL: by the images (glint port check exits 1) or, for the barriers, which change no
+#    pixel on lavapipe, by a validation message that fails the render;
+#  - "vk: ..." doctest cases (tests/vk): the shader interfaces against their C++ side.
+# Where no Vulkan device (or no validation layer) can be opened these report as skipped (exit
+# 77) with the reason, never as passed; where glint-vk could not be built (no Vulkan headers or
+# glslc at configure time, ports/vk/CMakeLists.txt) the same tests exist and skip, each saying
+# why.
+set(GLINT_VK_VALIDATION_FAULTS missing_barrier barrier_stage object_leak)
+if(NOT TARGET glint-vk)
+  foreach(name "render" "check" "unseen scenes" "uniform layouts")
+    add_test(NAME "vk: ${name}"
+             COMMAND bash -c "echo 'SKIP: glint-vk was not built: ${GLINT_VK_MISSING}' >&2; exit 77")
+    set_tests_properties("vk: ${name}" PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+  foreach(fault ${GLINT_VK_FAULTS})
+    add_test(NAME "vk: fault ${fault}"
+             COMMAND bash -c "echo 'SKIP: glint-vk was not built: ${GLINT_VK_MISSING}' >&2; exit 77")
+    set_tests_properties("vk: fault ${fault}" PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+elseif(TARGET glint)
+  # The shader interfaces against their C++ side, read out of the SPIR-V: needs no device.
+  add_executable(test_vk ${PROJECT_SOURCE_DIR}/tests/vk/uniform_layout_test.cpp
+    ${PROJECT_SOURCE_DIR}/ports/vk/spirv.cpp ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp)
+  add_dependencies(test_vk glint_vk_spirv)
+  set_target_properties(test_vk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_include_directories(test_vk PRIVATE ${PROJECT_SOURCE_DIR}/ports ${GLINT_VK_SPIRV_DIR})
+  target_link_libraries(test_vk PRIVATE doctest::doctest glm::glm glint_large_pages)
+  doctest_discover_tests(test_vk TEST_PREFIX "vk: " WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set(P test-scratch/vk)
+  add_test(NAME "vk: render"
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/render_candidate.sh
+                   $<TARGET_FILE:glint-vk> ${PROJECT_SOURCE_DIR} ${P}/candidate
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties("vk: render" PROPERTIES FIXTURES_SETUP glint_vk_candidate
+                       SKIP_RETURN_CODE 77)
+  add_test(NAME "vk: check"
+           COMMAND $<TARGET_FILE:glint> port check --candidate ${P}/candidate
+                   --golden ${PROJECT_SOURCE_DIR}/golden --junit ${P}/junit.xml
+                   --report ${P}/report
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties("vk: check" PROPERTIES FIXTURES_REQUIRED glint_vk_candidate)
+  add_test(NAME "vk: unseen scenes"
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/unseen_scenes.sh $<TARGET_FILE:glint>
+                   $<TARGET_FILE:glint-vk> ${PROJECT_SOURCE_DIR} ${P}/unseen
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties("vk: unseen scenes" PROPERTIES SKIP_RETURN_CODE 77)
+  # The scenes each fault is rendered on, as the GL port's: the probe and two of the paper's
+  # figures.
+  foreach(fault ${GLINT_VK_FAULTS})
+    if(fault IN_LIST GLINT_VK_VALIDATION_FAULTS)
+      add_test(NAME "vk: fault ${fault}"
+               COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/expect_validation_fault.sh
+                       $<TARGET_FILE:glint-vk-${fault}> ${PROJECT_SOURCE_DIR} ${P}/fault-${fault}
+                       port_probe fig6_sphere_exclamation table_knot
+               WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    else()
+      add_test(NAME "vk: fault ${fault}"
+               COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/expect_fault.sh
+                       $<TARGET_FILE:glint> $<TARGET_FILE:glint-vk-${fault}> ${PROJECT_SOURCE_DIR}
+                       ${P}/fault-${fault} port_probe fig6_sphere_exclamation table_knot
+               WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    endif()
+    set_tests_properties("vk: fault ${fault}" PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
