@@ -55,9 +55,9 @@ for f in "$build"/faults/glint-vk-*; do
   dir=$out/fault-$name
   bash "$root/tests/port/render_candidate.sh" "$f" "$root" "$dir" 2>"$dir.stderr" || true
   message=$(grep -ho 'Vulkan validation [a-z]* \[[^]]*\]' "$dir"/*/stderr.txt 2>/dev/null |
-    sort | uniq -c | sort -rn | head -n 1 | sed 's/^ *[0-9]* //')
+    sort | uniq -c | sort -rn | head -n 1 | sed 's/^ *[0-9]* //' || true)
   if [ -n "$message" ]; then
-    failed=$(grep -l 'Vulkan validation' "$dir"/*/stderr.txt | wc -l)
+    failed=$(grep -l 'Vulkan validation' "$dir"/*/stderr.txt | wc -l || true)
     echo "| \`$name\` | the layer: \`${message#Vulkan validation error }\`, the render fails | $failed of $scenes | no image |"
     continue
   fi
