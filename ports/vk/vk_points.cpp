@@ -98,9 +98,10 @@ VkPointSearch::~VkPointSearch() {
   vkDestroyDescriptorSetLayout(d, set_layout_, nullptr);
 }
 
-std::vector<Candidate> VkPointSearch::candidates(
-    const glint::highlight::ObjectLight& light, const glint::highlight::ObjectEye& eye,
-    const glint::highlight::SpecularPointOptions& options) {
+void VkPointSearch::find_candidates(const glint::highlight::ObjectLight& light,
+                                    const glint::highlight::ObjectEye& eye,
+                                    const glint::highlight::SpecularPointOptions& options,
+                                    std::vector<glint::highlight::PointCandidate>& out) {
   SearchPush push;
   switch (light.kind) {
     case glint::highlight::LightKind::kPoint:
@@ -135,11 +136,9 @@ std::vector<Candidate> VkPointSearch::candidates(
   commands_.submit_and_wait("the point-search dispatch");
   results_.invalidate();
 
-  std::vector<Candidate> out;
   const auto* r = static_cast<const glm::vec4*>(results_.mapped());
   for (int32_t t = 0; t < triangles_; ++t)
-    if (r[t].w == 1.0f) out.push_back({t, r[t].x, r[t].y, r[t].z});
-  return out;
+    if (r[t].w == 1.0f) out.push_back({t, r[t].x, r[t].y, r[t].z, false});
 }
 
 }  // namespace glint_vk

@@ -6,8 +6,8 @@
 // QR of the 3x2 system, the rank, residual and barycentric tests; the triangles that pass come
 // back as candidates, in increasing triangle order. What is sequential by nature (the merge
 // of candidates from triangles that share a vertex, the frame at each point, the facing test)
-// is glint's seam of the search, run on the CPU as glint runs it. Object space throughout,
-// like glint's points.
+// is glint's seam of the search (highlight::finish_specular_points), run on the CPU as glint
+// runs it (port/frame_source.h). Object space throughout, like glint's points.
 // Not supported (the caller refuses the scene, exit 2): "solve": "exact" and "ridges".
 #pragma once
 
@@ -18,28 +18,24 @@
 
 #include "glint/highlight/specular_points.h"
 #include "glint/mesh/triangle_mesh.h"
+#include "glint/port/frame_source.h"
 #include "vk/vk_context.h"
 #include "vk/vk_memory.h"
 
 namespace glint_vk {
 
-// One triangle's solution that passed its tests.
-struct Candidate {
-  int32_t triangle = -1;
-  double alpha = 0, beta = 0, relative_residual = 0;
-};
-
-class VkPointSearch {
+class VkPointSearch final : public glint::port::PointSearch {
  public:
   VkPointSearch(VulkanContext& vk, const glint::mesh::TriangleMesh& mesh);
-  ~VkPointSearch();
+  ~VkPointSearch() override;
   VkPointSearch(const VkPointSearch&) = delete;
   VkPointSearch& operator=(const VkPointSearch&) = delete;
 
-  // The candidates of one light, in increasing triangle order.
-  std::vector<Candidate> candidates(const glint::highlight::ObjectLight& light,
-                                    const glint::highlight::ObjectEye& eye,
-                                    const glint::highlight::SpecularPointOptions& options);
+  // The candidates of one light, appended to `out` in increasing triangle order.
+  void find_candidates(const glint::highlight::ObjectLight& light,
+                       const glint::highlight::ObjectEye& eye,
+                       const glint::highlight::SpecularPointOptions& options,
+                       std::vector<glint::highlight::PointCandidate>& out) override;
 
  private:
   VulkanContext& vk_;

@@ -13,8 +13,8 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "glint/port/projector.h"
 #include "glint/render/camera.h"
-#include "vk/interim_frame.h"
 #include "vk/spirv.h"
 
 namespace glint_vk {
@@ -77,27 +77,37 @@ glm::vec4 column(const glm::dmat3& m, int c) { return glm::vec4(glm::vec3(m[c]),
 
 }  // namespace
 
-void check_supported(const glint::scene::Scene& scene) {
+void check_supported(const glint::scene::Scene& scene, bool cpu_points) {
   const auto lacks = [&](const std::string& feature) {
-    return Unsupported(scene.path.string() + ": the port does not support " + feature);
+    return glint::port::Unsupported(scene.path.string() + ": the port does not support " + feature);
   };
   if (scene.lights.size() > size_t(kMaxLights))
     throw lacks("more than " + std::to_string(kMaxLights) + " lights");
   if (scene.material.ramp.thresholds.size() > size_t(kMaxRampLevels))
     throw lacks("a cartoon ramp of more than " + std::to_string(kMaxRampLevels) + " thresholds");
-  if (scene.highlights) switch (scene.highlights->blend) {
-      case glint::raster::BlendMode::kPremultipliedOver:
-      case glint::raster::BlendMode::kAdd:
-        break;
-      case glint::raster::BlendMode::kReplace:
-        throw lacks("highlights blended by replacing");
-    }
+  if (!scene.highlights) return;
+  switch (scene.highlights->blend) {
+    case glint::raster::BlendMode::kPremultipliedOver:
+    case glint::raster::BlendMode::kAdd:
+      break;
+    case glint::raster::BlendMode::kReplace:
+      throw lacks("highlights blended by replacing");
+  }
+  if (cpu_points) return;
+  const glint::highlight::SpecularPointOptions& points = scene.highlights->settings.points;
+  switch (points.solve) {
+    case glint::highlight::SpecularSolve::kLinear:
+      break;
+    case glint::highlight::SpecularSolve::kExact:
+      throw lacks("\"solve\": \"exact\" in its point search (--cpu-points uses glint's)");
+  }
+  if (points.ridges) throw lacks("ridges in its point search (--cpu-points uses glint's)");
 }
 
 VkRenderer::VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
                        const glint::render::PreparedScene& prepared)
     : vk_(vk), scene_(scene), prepared_(prepared), commands_(vk) {
-  check_supported(scene);
+  check_supported(scene, true);
   vk.require_format(kColourFormat,
                     VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
                         VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
@@ -123,7 +133,10 @@ VkRenderer::VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
   write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
   write.pBufferInfo = &ubo;
   vkUpdateDescriptorSets(vk.device(), 1, &write, 0, nullptr);
-  if (scene.highlights) upload_texture();
+  if (scene.highlights) {
+    upload_texture();
+    points_ = std::make_unique<VkPointSearch>(vk, prepared.mesh);
+  }
   vk.check("setting up the renderer");
 }
 
@@ -508,11 +521,9 @@ void VkRenderer::ensure_targets(int width, int height) {
 
 // The frame's uniforms. Host set-up in double (glint's camera and object matrices), handed on
 // as float.
-void VkRenderer::fill_uniforms(int frame, int width, int height) {
-  const glm::dmat4 world =
-      glint::render::world_from_object(scene_.transform, scene_.animation, frame);
-  glm::dmat4 clip_from_world =
-      glint::render::camera_matrices(scene_.camera, width, height).clip_from_world;
+void VkRenderer::fill_uniforms(const glint::render::FrameInputs& in) {
+  const glm::dmat4& world = in.world_from_object;
+  glm::dmat4 clip_from_world = in.camera.clip_from_world;
 #ifdef GLINT_VK_FAULT_DEPTH_RANGE  // fault: OpenGL's clip depth, z/w in [-1, 1]
   glm::dmat4 gl_depth(1.0);
   gl_depth[2][2] = 2.0;
@@ -527,15 +538,15 @@ void VkRenderer::fill_uniforms(int frame, int width, int height) {
 #endif
   const glm::dmat3 normal = glm::transpose(glm::inverse(glm::dmat3(world)));
   const glint::shading::Material& m = scene_.material;
-  const glint::scene::CameraDesc& c = scene_.camera;
+  const glint::shading::ViewPoint& view = in.camera.view_point;
   FrameUniforms& u = frame_uniforms_;
   u = FrameUniforms{};
   u.clip_from_object = glm::mat4(clip_from_world * world);
   u.world_from_object = glm::mat4(world);
   for (int k = 0; k < 3; ++k) u.normal_from_object[k] = column(normal, k);
-  u.light_count = int32_t(scene_.lights.size());
-  for (size_t i = 0; i < scene_.lights.size(); ++i) {
-    const glint::shading::Light& l = scene_.lights[i];
+  u.light_count = int32_t(in.lights.size());
+  for (size_t i = 0; i < in.lights.size(); ++i) {
+    const glint::shading::Light& l = in.lights[i].world;
     switch (l.kind) {
       case glint::shading::LightKind::kPoint:
         u.light_point[i].value = 1;
@@ -547,16 +558,9 @@ void VkRenderer::fill_uniforms(int frame, int width, int height) {
     }
     u.light_color[i].value = l.color;
   }
-  switch (c.projection) {
-    case glint::scene::Projection::kPerspective:
-      u.orthographic = 0;
-      break;
-    case glint::scene::Projection::kOrthographic:
-      u.orthographic = 1;
-      break;
-  }
-  u.eye_world = glm::vec3(c.position);
-  u.to_eye = glm::vec3(glm::normalize(c.position - c.target));
+  u.orthographic = view.orthographic ? 1 : 0;
+  u.eye_world = glm::vec3(view.eye);
+  u.to_eye = glm::vec3(view.to_eye);
   u.albedo = m.albedo;
   u.k_a = m.k_a;
   u.k_d = m.k_d;
@@ -599,8 +603,8 @@ void VkRenderer::collect_highlight_indices(
 // into a sampled layout, the resolve into the read-back buffer, the buffer made visible to
 // the host. Host writes of the uniforms and indices need no barrier: vkQueueSubmit makes them
 // visible.
-void VkRenderer::record(VkCommandBuffer cb, int width, int height,
-                        const std::vector<glint::highlight::HighlightProjector>& projectors) {
+void VkRenderer::record(VkCommandBuffer cb, const glint::port::Frame& frame) {
+  const int width = frame.inputs.width, height = frame.inputs.height;
   const uint32_t ss = uint32_t(scene_.image.samples);
   const uint32_t tw = uint32_t(width) * ss, th = uint32_t(height) * ss;
   // Who reads the colour target after the passes: the copy (one sample per pixel: a lavapipe
@@ -673,14 +677,13 @@ void VkRenderer::record(VkCommandBuffer cb, int width, int height,
                             &texture_set_, 0, nullptr);
     vkCmdBindIndexBuffer(cb, highlight_index_buffer_.handle(), 0, VK_INDEX_TYPE_UINT32);
     uint32_t first = 0;
-    for (const auto& hp : projectors) {
+    for (const auto& hp : frame.projectors) {
       const uint32_t count = uint32_t(hp.triangles.size() * 3);
       if (count == 0) continue;
       ProjectorPush push;
-      push.projector_clip_from_object = glm::mat4(projector_clip_from_object(
-          hp.point, light_projector_params(scene_, prepared_, size_t(hp.light))));
-      push.tint =
-          glm::vec4(desc.color * scene_.lights[size_t(hp.light)].color * desc.intensity, 1.0f);
+      push.projector_clip_from_object = glm::mat4(glint::port::clip_from_object(hp.projector));
+      push.tint = glm::vec4(
+          desc.color * frame.inputs.lights[size_t(hp.light)].world.color * desc.intensity, 1.0f);
       vkCmdPushConstants(cb, graphics_layout_,
                          VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push,
                          &push);
@@ -732,15 +735,15 @@ void VkRenderer::record(VkCommandBuffer cb, int width, int height,
   barriers(cb, {}, &to_host);
 }
 
-glint::image::Image VkRenderer::render(
-    int frame, int width, int height,
-    const std::vector<glint::highlight::HighlightProjector>& projectors, PortTimes* times) {
+glint::image::Image VkRenderer::draw(const glint::port::Frame& frame,
+                                     glint::port::DrawTimes* times) {
   const auto t0 = Clock::now();
+  const int width = frame.inputs.width, height = frame.inputs.height;
   ensure_targets(width, height);
-  fill_uniforms(frame, width, height);
-  if (scene_.highlights) collect_highlight_indices(projectors);
+  fill_uniforms(frame.inputs);
+  if (scene_.highlights) collect_highlight_indices(frame.projectors);
   VkCommandBuffer cb = commands_.begin();
-  record(cb, width, height, projectors);
+  record(cb, frame);
   commands_.submit_and_wait("drawing the frame");
   const auto t1 = Clock::now();
 

@@ -2,8 +2,9 @@
 //
 // What is shared with glint's library, as the paper shares its set-up on the CPU: the scene
 // file, the prepared scene (mesh with its render normals, curvature field, highlight
-// texture) and each frame's projectors with their kept triangles. What is the port's own:
-// each projector's matrices (eqs. 7-9, from the point's data), every pipeline, draw, barrier
+// texture), each frame's inputs and projectors with their kept triangles (port/
+// frame_source.h). What is the port's own: the point search (vk_points.h), each projector's
+// frame and matrices (the kit's eqs. 7-9, port/projector.h), every pipeline, draw, barrier
 // and the read-back.
 //
 // Vulkan conventions chosen to meet glint's (README "Conventions"; docs/porting.md, "Vulkan:
@@ -16,7 +17,8 @@
 //    LESS into D32_SFLOAT cleared to 1, the highlight passes LESS_OR_EQUAL without writes;
 //  - an R32G32B32A32_SFLOAT colour target (no sRGB format anywhere: the EXR is linear);
 //  - N x N supersampling: the frame drawn at N times the size, resolved by a compute pass in
-//    raster::resolve_box's order straight into a host-visible buffer;
+//    raster::resolve_box's order straight into a host-visible buffer (one sample per pixel:
+//    a copy);
 //  - one render pass of one subpass for the base and highlight passes, whose attachments stay
 //    in their attachment layouts: every layout transition is a synchronization2 barrier
 //    recorded where the image changes use (vk_renderer.cpp). A render pass object rather
@@ -29,47 +31,37 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
-#include <stdexcept>
-#include <string>
+#include <memory>
 #include <vector>
 
-#include "glint/highlight/projector_set.h"
 #include "glint/image/image.h"
+#include "glint/port/command_line.h"
+#include "glint/port/frame_source.h"
+#include "glint/render/frame_inputs.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
 #include "vk/frame_uniforms.h"
 #include "vk/vk_context.h"
 #include "vk/vk_memory.h"
+#include "vk/vk_points.h"
 
 namespace glint_vk {
 
-// Why the port cannot draw a scene as glint would: thrown before any Vulkan work, with the
-// feature's name (exit code 2).
-struct Unsupported : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// Throws port::Unsupported naming the first feature of `scene` the port lacks (before any
+// Vulkan work); cpu_points: the compute-shader search will not be used.
+void check_supported(const glint::scene::Scene& scene, bool cpu_points);
 
-// Throws Unsupported when the scene uses a feature the port lacks.
-void check_supported(const glint::scene::Scene& scene);
-
-struct PortTimes {
-  double draw_ms = 0;      // recording, base pass, highlight passes, resolve, the fence
-  double readback_ms = 0;  // the read-back buffer copied into the image
-};
-
-class VkRenderer {
+class VkRenderer final : public glint::port::SceneRenderer {
  public:
   VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
              const glint::render::PreparedScene& prepared);
-  ~VkRenderer();
+  ~VkRenderer() override;
   VkRenderer(const VkRenderer&) = delete;
   VkRenderer& operator=(const VkRenderer&) = delete;
 
-  // Frame `frame` of the scene's animation at width x height pixels; `projectors` are that
-  // frame's, empty without highlights.
-  glint::image::Image render(int frame, int width, int height,
-                             const std::vector<glint::highlight::HighlightProjector>& projectors,
-                             PortTimes* times = nullptr);
+  glint::port::PointSearch* point_search() override { return points_.get(); }
+  // The frame at frame.inputs' width and height.
+  glint::image::Image draw(const glint::port::Frame& frame, glint::port::DrawTimes* times) override;
 
  private:
   void create_render_pass();
@@ -78,18 +70,18 @@ class VkRenderer {
   void upload_mesh();
   void upload_texture();
   void ensure_targets(int width, int height);
-  void fill_uniforms(int frame, int width, int height);
+  void fill_uniforms(const glint::render::FrameInputs& in);
   // The kept triangles' indices of every projector, in order, into highlight_indices_.
   void collect_highlight_indices(
       const std::vector<glint::highlight::HighlightProjector>& projectors);
-  void record(VkCommandBuffer cb, int width, int height,
-              const std::vector<glint::highlight::HighlightProjector>& projectors);
+  void record(VkCommandBuffer cb, const glint::port::Frame& frame);
   VkPipeline graphics_pipeline(VkShaderModule vs, VkShaderModule fs, bool highlight);
 
   VulkanContext& vk_;
   const glint::scene::Scene& scene_;
   const glint::render::PreparedScene& prepared_;
   Commands commands_;
+  std::unique_ptr<VkPointSearch> points_;  // scenes with highlights
 
   VkDescriptorSetLayout frame_set_layout_ = VK_NULL_HANDLE;    // uniforms
   VkDescriptorSetLayout texture_set_layout_ = VK_NULL_HANDLE;  // highlight texture

@@ -123,7 +123,7 @@ int run_render(const Args& args, const Port& port) {
 
   ThreadPool pool(0);
   FrameSource source(scene, pool);
-  const OnDevice on = open_device(args, port, source);
+  OnDevice on = open_device(args, port, source);
   // Every output is staged and renamed into place together after the last frame.
   OutputTransaction outputs;
   if (dump) {
@@ -146,6 +146,8 @@ int run_render(const Args& args, const Port& port) {
                        range);
     if (range) std::cerr << command << ": frame " << f << " of " << first << ".." << last << "\n";
   }
+  on.renderer.reset();
+  on.device->finish();
   outputs.commit();
   return 0;
 }
@@ -157,7 +159,7 @@ int run_bench(const Args& args, const Port& port) {
   const auto [width, height] = image_size(args, scene);
   ThreadPool pool(0);
   FrameSource source(scene, pool);
-  const OnDevice on = open_device(args, port, source);
+  OnDevice on = open_device(args, port, source);
   BenchTimes times;
   for (int i = -warmup; i < frames; ++i) {
     const Stopwatch watch;
@@ -167,9 +169,12 @@ int run_bench(const Args& args, const Port& port) {
     on.renderer->draw(frame, &t);
     if (i >= 0) times.add(cpu_ms, t);
   }
+  const std::string renderer = on.device->description();
+  on.renderer.reset();
+  on.device->finish();
   nlohmann::ordered_json j;
   j["scene"] = scene.path.string();
-  j["renderer"] = on.device->description();
+  j["renderer"] = renderer;
   j["width"] = width;
   j["height"] = height;
   j["frames"] = frames;
@@ -182,7 +187,10 @@ int run_bench(const Args& args, const Port& port) {
 }
 
 int run_info(const Args& args, const Port& port) {
-  std::cout << port.open(args.has("--gpu"))->description() << "\n";
+  const std::unique_ptr<Device> device = port.open(args.has("--gpu"));
+  const std::string description = device->description();
+  device->finish();
+  std::cout << description << "\n";
   return 0;
 }
 

@@ -3,9 +3,11 @@
 # synchronization validation unless told otherwise, and any message of the layer fails the
 # run, so every render below is also a validation run.
 #  - "vk: render": build/glint-vk renders every scene that has a golden into a candidate
-#    folder laid out like golden/, with its own compute-shader point search where the golden
-#    holds projectors.json (a fixture);
+#    folder laid out like golden/ (`--dump`: the image, its own compute-shader points and
+#    projectors; tests/port/render_candidate.sh, the GL port's too; a fixture);
 #  - "vk: check": `glint port check` passes it under the shipped port tier;
+#  - "vk: same dump as glint (table_knot)": glint-vk's --dump of table_knot and `glint render --dump`'s agree
+#    (frame.json identical, projectors.json within the tier: tests/port/same_dump.sh);
 #  - "vk: unseen scenes": two scenes no golden holds, glint's render the reference, passed with
 #    every figure at most a third of its threshold (tests/port/unseen_scenes.sh);
 #  - "vk: fault NAME": each Vulkan-specific port bug built into build/faults/glint-vk-NAME must
@@ -18,7 +20,7 @@
 # why.
 set(GLINT_VK_VALIDATION_FAULTS missing_barrier barrier_stage object_leak)
 if(NOT TARGET glint-vk)
-  foreach(name "render" "check" "unseen scenes" "uniform layouts")
+  foreach(name "render" "check" "same dump as glint (table_knot)" "unseen scenes" "uniform layouts")
     add_test(NAME "vk: ${name}"
              COMMAND bash -c "echo 'SKIP: glint-vk was not built: ${GLINT_VK_MISSING}' >&2; exit 77")
     set_tests_properties("vk: ${name}" PROPERTIES SKIP_RETURN_CODE 77)
@@ -50,6 +52,11 @@ elseif(TARGET glint)
                    --report ${P}/report
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties("vk: check" PROPERTIES FIXTURES_REQUIRED glint_vk_candidate)
+  add_test(NAME "vk: same dump as glint (table_knot)"
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/same_dump.sh $<TARGET_FILE:glint>
+                   $<TARGET_FILE:glint-vk> ${PROJECT_SOURCE_DIR} ${P}/same-dump table_knot
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties("vk: same dump as glint (table_knot)" PROPERTIES SKIP_RETURN_CODE 77)
   add_test(NAME "vk: unseen scenes"
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/unseen_scenes.sh $<TARGET_FILE:glint>
                    $<TARGET_FILE:glint-vk> ${PROJECT_SOURCE_DIR} ${P}/unseen

@@ -2,7 +2,7 @@
 # tests/port/unseen_scenes.sh GLINT PORT SOURCE OUT -- a port held against scenes it has never
 # seen: two scenes that no golden holds, written here into OUT/scenes (not scenes/), rendered
 # by glint as the reference (`glint render --dump`, the layout port check reads) and by the
-# port (with its own point search where the scene has highlights), then `glint port check`
+# port (`PORT SCENE --dump`: its own point search and projectors), then `glint port check`
 # under the shipped port tier, and every figure at most a third of its threshold (issue 24's
 # margin for a correct port; tools/port_margins.py). Between them the two scenes take what
 # the goldens use least: an open mesh, an orthographic camera, a point light and a coloured
@@ -62,8 +62,8 @@ for scene in "$out"/scenes/*.json; do
     echo "glint failed on $n: $(tail -n 1 "$out/reference-$n.stderr")" >&2
     exit 1
   fi
-  if ! "$port" "$scene" -o "$out/candidate/$n/image.exr" --frame $frame \
-      --gpu-points "$out/candidate/$n/projectors.json" 2>"$out/candidate/$n/stderr.txt"; then
+  if ! "$port" "$scene" --dump "$out/candidate/$n" --frame $frame \
+      2>"$out/candidate/$n/stderr.txt"; then
     echo "$(basename "$port") failed on $n: $(tail -n 1 "$out/candidate/$n/stderr.txt")" >&2
     status=1
   fi

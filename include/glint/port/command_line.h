@@ -63,6 +63,10 @@ class Device {
   virtual std::string description() const = 0;  // the renderer's name and version
   virtual std::unique_ptr<SceneRenderer> renderer(const scene::Scene& scene,
                                                   const render::PreparedScene& prepared) = 0;
+  // Called once every renderer is gone and before the run's outputs are committed: a device
+  // whose errors surface only when it closes (a Vulkan validation layer reporting objects left
+  // alive) closes here and throws, so that such a run writes nothing.
+  virtual void finish() {}
 };
 
 struct Port {
