@@ -4,7 +4,7 @@
 #
 # For the knot, head and mannequin table scenes, at 512x512 and 1024x1024, the base pass alone
 # (the scene without its "highlights" section) and with highlights: `glint bench --threads 2`,
-# `glint-gl bench` and `glint-vk bench` (validation off, its bench's default) with
+# `glint-gl bench` and `glint-vk bench` (GLINT_VK_VALIDATION=off: no validation layer) with
 # LP_NUM_THREADS=2, REPS (default 5) alternating runs (glint, glint-gl, glint-vk, glint, ...)
 # of FRAMES (default 20) frames each; the median of the runs' frame_ms medians, and glint /
 # port for each port, from the same runs. glint's goal: at most half of a port's frame time in
@@ -50,7 +50,7 @@ for name in ${SCENES:-table_knot table_head table_mannequin}; do
         echo "port_timing: $name ${size}^2 $mode run $((r + 1))/$reps" >&2
         g+=("$("$glint" bench "$scene" --size ${size}x${size} --threads 2 --frames "$frames" | frame_ms)")
         p+=("$(LP_NUM_THREADS=2 "$port" bench "$scene" --size ${size}x${size} --frames "$frames" 2>/dev/null | frame_ms)")
-        v+=("$(LP_NUM_THREADS=2 "$vk" bench "$scene" --size ${size}x${size} --frames "$frames" 2>/dev/null | frame_ms)")
+        v+=("$(GLINT_VK_VALIDATION=off LP_NUM_THREADS=2 "$vk" bench "$scene" --size ${size}x${size} --frames "$frames" 2>/dev/null | frame_ms)")
       done
       gm=$(median "${g[@]}")
       pm=$(median "${p[@]}")

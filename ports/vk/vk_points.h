@@ -1,6 +1,6 @@
 // ports/vk/vk_points.h -- the maximum specular points' per-triangle solve (docs/method.md §2,
 // paper eqs. 4-6) as a Vulkan compute shader in float32 (shaders/points.comp), as a GPU port
-// would run it (`glint-vk --gpu-points`).
+// would run it (glint-vk's points unless --cpu-points).
 //
 // One invocation per triangle: the halfway vectors at its vertices, the scaled column-pivoted
 // QR of the 3x2 system, the rank, residual and barycentric tests; the triangles that pass come

@@ -6,8 +6,8 @@
 #    folder laid out like golden/ (`--dump`: the image, its own compute-shader points and
 #    projectors; tests/port/render_candidate.sh, the GL port's too; a fixture);
 #  - "vk: check": `glint port check` passes it under the shipped port tier;
-#  - "vk: same dump as glint (table_knot)": glint-vk's --dump of table_knot and `glint render --dump`'s agree
-#    (frame.json identical, projectors.json within the tier: tests/port/same_dump.sh);
+#  - "vk: same dump as glint (table_knot)": glint-vk's --dump and `glint render --dump`'s
+#    agree (frame.json identical, projectors.json within the tier: tests/port/same_dump.sh);
 #  - "vk: unseen scenes": two scenes no golden holds, glint's render the reference, passed with
 #    every figure at most a third of its threshold (tests/port/unseen_scenes.sh);
 #  - "vk: fault NAME": each Vulkan-specific port bug built into build/faults/glint-vk-NAME must
