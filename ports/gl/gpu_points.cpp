@@ -7,6 +7,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "gl/glsl_library.h"
 #include "gl/program.h"
 
 namespace glint_gl {
@@ -29,46 +30,13 @@ uniform float eps, max_relative_residual, rank_threshold;
 void main() {
   int t = int(gl_GlobalInvocationID.x);
   if (t >= triangle_count) return;
-  result[t] = vec4(0.0);
-  vec3 d[3];
-  float d_max = 0.0;
+  vec3 x[3], n[3];
   for (int k = 0; k < 3; ++k) {
-    int v = triangle[t][k];
-    vec3 x = position[v].xyz;
-    vec3 l = light_point != 0 ? normalize(light_vector - x) : normalize(light_vector);
-    vec3 e = eye_orthographic != 0 ? normalize(eye_vector) : normalize(eye_vector - x);
-    vec3 s = l + e;
-    if (length(s) < 1e-6) return;  // H undefined: the light straight behind
-    d[k] = normal[v].xyz - normalize(s);
-    d_max = max(d_max, length(d[k]));
+    x[k] = position[triangle[t][k]].xyz;
+    n[k] = normal[triangle[t][k]].xyz;
   }
-  vec3 a0 = d[0] - d[2], a1 = d[1] - d[2], b = -d[2];
-  float scale = max(length(a0), length(a1));
-  if (!(scale > 1e-6)) return;
-  a0 /= scale;
-  a1 /= scale;
-  vec3 bs = b / scale;
-  // Column-pivoted QR of [a0 a1]: the longer column first.
-  bool swapped = length(a1) > length(a0);
-  vec3 c0 = swapped ? a1 : a0, c1 = swapped ? a0 : a1;
-  float r00 = length(c0);
-  vec3 q0 = c0 / r00;
-  float r01 = dot(q0, c1);
-  vec3 w = c1 - r01 * q0;
-  float r11 = length(w);
-  if (!(r11 > rank_threshold * r00)) return;
-  vec3 q1 = w / r11;
-  float y1 = dot(q1, bs) / r11;
-  float y0 = (dot(q0, bs) - r01 * y1) / r00;
-  float alpha = swapped ? y1 : y0, beta = swapped ? y0 : y1;
-  float residual = length(alpha * (d[0] - d[2]) + beta * (d[1] - d[2]) - b);
-  float relative = d_max > 0.0 ? residual / d_max : 0.0;
-  if (isnan(alpha) || isnan(beta) || isinf(alpha) || isinf(beta)) return;
-  if (relative > max_relative_residual) return;
-  float gamma = 1.0 - alpha - beta;
-  float lo = -eps, hi = 1.0 + eps;
-  if (alpha < lo || beta < lo || gamma < lo || alpha > hi || beta > hi || gamma > hi) return;
-  result[t] = vec4(alpha, beta, relative, 1.0);
+  result[t] = point_candidate(x, n, light_point != 0, light_vector, eye_orthographic != 0,
+                              eye_vector, eps, max_relative_residual, rank_threshold);
 }
 )";
 
@@ -83,7 +51,8 @@ uint32_t storage(const void* data, size_t bytes, GLbitfield flags) {
 
 GpuPointSearch::GpuPointSearch(EglContext& gl, const glint::mesh::TriangleMesh& mesh)
     : gl_(gl), triangles_count_(mesh.triangle_count()) {
-  program_ = build_program(gl, {{GL_COMPUTE_SHADER, kPointSearch}});
+  program_ =
+      build_program(gl, {{GL_COMPUTE_SHADER, std::string(kSharedPointSearch) + kPointSearch}});
   std::vector<float> p, n;
   for (size_t v = 0; v < mesh.positions.size(); ++v)
     for (int k = 0; k < 4; ++k) {

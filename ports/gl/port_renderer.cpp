@@ -14,6 +14,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "gl/glsl_library.h"
 #include "gl/program.h"
 #include "gl/shaders.h"
 #include "glint/port/projector.h"
@@ -73,7 +74,7 @@ PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
                            const glint::render::PreparedScene& prepared)
     : gl_(gl), scene_(scene), prepared_(prepared) {
   const glint::mesh::TriangleMesh& mesh = prepared.mesh;
-  const std::string lighting = kLightingGlsl;
+  const std::string lighting = std::string(kLightingGlsl) + kSharedLighting;
   const std::string clip = kClipPosition;
   switch (scene.material.model) {
     case glint::shading::ShadingModel::kPhong:

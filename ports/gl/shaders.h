@@ -19,7 +19,8 @@ namespace glint_gl {
 inline constexpr int kMaxLights = 16;
 inline constexpr int kMaxRampLevels = 8;  // thresholds; levels has one more
 
-// The declarations every lighting stage shares (prepended to the stages that light).
+// The declarations every lighting stage shares (prepended to the stages that light, with
+// ports/glsl/lighting.glsl's functions, kSharedLighting, which read them).
 inline const char* const kLightingGlsl = R"(
 const int kMaxLights = 16;
 const int kMaxRamp = 8;
@@ -37,44 +38,6 @@ uniform float ramp_threshold[kMaxRamp];
 uniform float ramp_level[kMaxRamp + 1];
 uniform int cartoon_specular;
 
-vec3 light_direction(int i, vec3 p) {
-  return light_point[i] != 0 ? normalize(light_vector[i] - p) : light_vector[i];
-}
-vec3 view_direction(vec3 p) {
-  return orthographic != 0 ? to_eye : normalize(eye_world - p);
-}
-vec3 blinn_phong(vec3 p, vec3 n) {
-  vec3 v = k_s != 0.0 ? view_direction(p) : vec3(0.0);
-  vec3 c = k_a * albedo;
-  for (int i = 0; i < light_count; ++i) {
-    vec3 l = light_direction(i, p);
-    float n_dot_l = dot(n, l);
-    if (n_dot_l <= 0.0) continue;
-    float spec = k_s;
-    if (k_s != 0.0) {
-      vec3 h = normalize(l + v);
-      spec = k_s * pow(max(dot(n, h), 0.0), shininess);
-    }
-    c += light_color[i] * (k_d * n_dot_l * albedo + vec3(spec));
-  }
-  return c;
-}
-vec3 cartoon(vec3 p, vec3 n) {
-  vec3 v = view_direction(p);
-  vec3 c = k_a * albedo;
-  for (int i = 0; i < light_count; ++i) {
-    vec3 l = light_direction(i, p);
-    float n_dot_l = dot(n, l);
-    int band = 0;
-    while (band < ramp_count && n_dot_l >= ramp_threshold[band]) ++band;
-    c += light_color[i] * (k_d * ramp_level[band] * albedo);
-    if (cartoon_specular != 0 && n_dot_l > 0.0) {
-      vec3 h = normalize(l + v);
-      if (pow(max(dot(n, h), 0.0), shininess) >= 0.5) c += light_color[i] * vec3(k_s);
-    }
-  }
-  return c;
-}
 )";
 
 // Every stage that draws the surface declares gl_Position invariant and computes it by the

@@ -32,14 +32,17 @@ endif()
 set(spv_dir ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${spv_dir})
 set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
-file(GLOB shader_includes CONFIGURE_DEPENDS ${shader_dir}/*.glsl)
+# What the stages include: their own (shaders/*.glsl) and the GLSL both ports share
+# (ports/glsl: the lighting, the point search's per-triangle solve).
+set(shared_glsl ${PROJECT_SOURCE_DIR}/ports/glsl)
+file(GLOB shader_includes CONFIGURE_DEPENDS ${shader_dir}/*.glsl ${shared_glsl}/*.glsl)
 set(spv_outputs "")
 foreach(s surface.vert phong.frag cartoon.frag gouraud.vert gouraud.frag highlight.vert
           highlight.frag resolve.comp points.comp)
   add_custom_command(
     OUTPUT ${spv_dir}/${s}.spv.inc
-    COMMAND Vulkan::glslc --target-env=vulkan1.3 -Werror -mfmt=c -o ${spv_dir}/${s}.spv.inc
-            ${shader_dir}/${s}
+    COMMAND Vulkan::glslc --target-env=vulkan1.3 -Werror -mfmt=c -I ${shared_glsl}
+            -o ${spv_dir}/${s}.spv.inc ${shader_dir}/${s}
     DEPENDS ${shader_dir}/${s} ${shader_includes}
     COMMENT "glslc ${s}"
     VERBATIM)
