@@ -24,8 +24,6 @@ class GpuPointSearch final : public glint::port::PointSearch {
  public:
   GpuPointSearch(EglContext& gl, const glint::mesh::TriangleMesh& mesh);
   ~GpuPointSearch() override;
-  GpuPointSearch(const GpuPointSearch&) = delete;
-  GpuPointSearch& operator=(const GpuPointSearch&) = delete;
 
   void find_candidates(const glint::highlight::ObjectLight& light,
                        const glint::highlight::ObjectEye& eye,

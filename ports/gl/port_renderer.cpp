@@ -17,6 +17,7 @@
 #include "gl/glsl_library.h"
 #include "gl/program.h"
 #include "gl/shaders.h"
+#include "glint/port/device_data.h"
 #include "glint/port/projector.h"
 
 namespace glint_gl {
@@ -51,25 +52,6 @@ GLint at(uint32_t program, const char* name) { return glGetUniformLocation(progr
 
 }  // namespace
 
-void check_supported(const glint::scene::Scene& scene, bool cpu_points) {
-  const auto lacks = [&](const std::string& feature) {
-    return glint::port::Unsupported(scene.path.string() + ": the port does not support " + feature);
-  };
-  if (scene.lights.size() > size_t(kMaxLights))
-    throw lacks("more than " + std::to_string(kMaxLights) + " lights");
-  if (scene.material.ramp.thresholds.size() > size_t(kMaxRampLevels))
-    throw lacks("a cartoon ramp of more than " + std::to_string(kMaxRampLevels) + " thresholds");
-  if (!scene.highlights || cpu_points) return;
-  const glint::highlight::SpecularPointOptions& points = scene.highlights->settings.points;
-  switch (points.solve) {
-    case glint::highlight::SpecularSolve::kLinear:
-      break;
-    case glint::highlight::SpecularSolve::kExact:
-      throw lacks("\"solve\": \"exact\" in its point search (--cpu-points uses glint's)");
-  }
-  if (points.ridges) throw lacks("ridges in its point search (--cpu-points uses glint's)");
-}
-
 PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
                            const glint::render::PreparedScene& prepared)
     : gl_(gl), scene_(scene), prepared_(prepared) {
@@ -94,10 +76,7 @@ PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
     // The highlight texture as glint prepared it: linear, premultiplied RGBA, row 0 at the
     // top, which is GL's t = 0 row as uploaded; eq. 9's v = 0 is that top row.
     const glint::raster::Texture& t = prepared.highlights->texture;
-    std::vector<float> texels(size_t(t.width) * size_t(t.height) * 4);
-    for (size_t i = 0; i < size_t(t.width) * size_t(t.height); ++i)
-      for (int k = 0; k < 4; ++k)
-        texels[i * 4 + size_t(k)] = t.gray.empty() ? t.texels[i][k] : t.gray[i];
+    const std::vector<float> texels = glint::port::highlight_texels(prepared);
     glCreateTextures(GL_TEXTURE_2D, 1, &highlight_texture_);
     glTextureStorage2D(highlight_texture_, 1, GL_RGBA32F, t.width, t.height);
     glTextureSubImage2D(highlight_texture_, 0, 0, 0, t.width, t.height, GL_RGBA, GL_FLOAT,
@@ -112,18 +91,9 @@ PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
     gl.check("creating the highlight texture");
   }
 
-  // Interleaved float positions and normals (the GPU's float; glint converts at its vertex
-  // stage too, after a double transform).
-  std::vector<float> vertices;
-  vertices.reserve(mesh.positions.size() * 6);
-  for (size_t i = 0; i < mesh.positions.size(); ++i) {
-    for (int k = 0; k < 3; ++k) vertices.push_back(float(mesh.positions[i][k]));
-    for (int k = 0; k < 3; ++k) vertices.push_back(float(mesh.normals[i][k]));
-  }
-  std::vector<uint32_t> indices;
-  indices.reserve(mesh.triangles.size() * 3);
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) indices.push_back(uint32_t(t[k]));
+  // Interleaved float positions and normals (port/device_data.h).
+  const std::vector<float> vertices = glint::port::mesh_vertices(mesh);
+  const std::vector<uint32_t> indices = glint::port::mesh_indices(mesh);
   index_count_ = int32_t(indices.size());
 
   glCreateVertexArrays(1, &vao_);
@@ -196,11 +166,7 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
   const glint::scene::HighlightDesc& desc = *scene_.highlights;
   const glint::mesh::TriangleMesh& mesh = prepared_.mesh;
   // One index range per projector, its kept triangles in increasing order.
-  highlight_indices_.clear();
-  for (const auto& hp : frame.projectors)
-    for (int32_t t : hp.triangles)
-      for (int k = 0; k < 3; ++k)
-        highlight_indices_.push_back(uint32_t(mesh.triangles[size_t(t)][size_t(k)]));
+  glint::port::highlight_indices(mesh, frame.projectors, &highlight_indices_);
   if (highlight_indices_.empty()) return;
   const size_t bytes = highlight_indices_.size() * sizeof(uint32_t);
   if (bytes > highlight_index_capacity_) {

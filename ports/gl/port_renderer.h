@@ -30,17 +30,11 @@
 
 namespace glint_gl {
 
-// Throws port::Unsupported naming the first feature of `scene` the port lacks (before any GL
-// work); cpu_points: the compute-shader search will not be used.
-void check_supported(const glint::scene::Scene& scene, bool cpu_points);
-
 class PortRenderer final : public glint::port::SceneRenderer {
  public:
   PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
                const glint::render::PreparedScene& prepared);
   ~PortRenderer() override;
-  PortRenderer(const PortRenderer&) = delete;
-  PortRenderer& operator=(const PortRenderer&) = delete;
 
   glint::port::PointSearch* point_search() override { return points_.get(); }
   glint::image::Image draw(const glint::port::Frame& frame, glint::port::DrawTimes* times) override;

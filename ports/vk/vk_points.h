@@ -28,8 +28,6 @@ class VkPointSearch final : public glint::port::PointSearch {
  public:
   VkPointSearch(VulkanContext& vk, const glint::mesh::TriangleMesh& mesh);
   ~VkPointSearch() override;
-  VkPointSearch(const VkPointSearch&) = delete;
-  VkPointSearch& operator=(const VkPointSearch&) = delete;
 
   // The candidates of one light, appended to `out` in increasing triangle order.
   void find_candidates(const glint::highlight::ObjectLight& light,

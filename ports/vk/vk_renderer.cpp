@@ -13,6 +13,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "glint/port/device_data.h"
 #include "glint/port/projector.h"
 #include "glint/render/camera.h"
 #include "vk/spirv.h"
@@ -77,37 +78,9 @@ glm::vec4 column(const glm::dmat3& m, int c) { return glm::vec4(glm::vec3(m[c]),
 
 }  // namespace
 
-void check_supported(const glint::scene::Scene& scene, bool cpu_points) {
-  const auto lacks = [&](const std::string& feature) {
-    return glint::port::Unsupported(scene.path.string() + ": the port does not support " + feature);
-  };
-  if (scene.lights.size() > size_t(kMaxLights))
-    throw lacks("more than " + std::to_string(kMaxLights) + " lights");
-  if (scene.material.ramp.thresholds.size() > size_t(kMaxRampLevels))
-    throw lacks("a cartoon ramp of more than " + std::to_string(kMaxRampLevels) + " thresholds");
-  if (!scene.highlights) return;
-  switch (scene.highlights->blend) {
-    case glint::raster::BlendMode::kPremultipliedOver:
-    case glint::raster::BlendMode::kAdd:
-      break;
-    case glint::raster::BlendMode::kReplace:
-      throw lacks("highlights blended by replacing");
-  }
-  if (cpu_points) return;
-  const glint::highlight::SpecularPointOptions& points = scene.highlights->settings.points;
-  switch (points.solve) {
-    case glint::highlight::SpecularSolve::kLinear:
-      break;
-    case glint::highlight::SpecularSolve::kExact:
-      throw lacks("\"solve\": \"exact\" in its point search (--cpu-points uses glint's)");
-  }
-  if (points.ridges) throw lacks("ridges in its point search (--cpu-points uses glint's)");
-}
-
 VkRenderer::VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
                        const glint::render::PreparedScene& prepared)
     : vk_(vk), scene_(scene), prepared_(prepared), commands_(vk) {
-  check_supported(scene, true);
   vk.require_format(kColourFormat,
                     VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
                         VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
@@ -406,19 +379,8 @@ void VkRenderer::create_pipelines() {
 }
 
 void VkRenderer::upload_mesh() {
-  const glint::mesh::TriangleMesh& mesh = prepared_.mesh;
-  // Float positions and normals (the GPU's float; glint converts at its vertex stage too,
-  // after a double transform).
-  std::vector<float> vertices;
-  vertices.reserve(mesh.positions.size() * 6);
-  for (size_t i = 0; i < mesh.positions.size(); ++i) {
-    for (int k = 0; k < 3; ++k) vertices.push_back(float(mesh.positions[i][k]));
-    for (int k = 0; k < 3; ++k) vertices.push_back(float(mesh.normals[i][k]));
-  }
-  std::vector<uint32_t> indices;
-  indices.reserve(mesh.triangles.size() * 3);
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) indices.push_back(uint32_t(t[k]));
+  const std::vector<float> vertices = glint::port::mesh_vertices(prepared_.mesh);
+  const std::vector<uint32_t> indices = glint::port::mesh_indices(prepared_.mesh);
   index_count_ = uint32_t(indices.size());
   vertices_ = Buffer::device_local(vk_, vertices.data(), vertices.size() * sizeof(float),
                                    VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
@@ -430,14 +392,10 @@ void VkRenderer::upload_mesh() {
 // copied into the image row 0 first, which is Vulkan's v = 0; eq. 9's v = 0 is that top row.
 void VkRenderer::upload_texture() {
   const glint::raster::Texture& t = prepared_.highlights->texture;
-  const size_t n = size_t(t.width) * size_t(t.height);
-  std::vector<float> texels(n * 4);
-  for (size_t i = 0; i < n; ++i)
-    for (int k = 0; k < 4; ++k)
-      texels[i * 4 + size_t(k)] = t.gray.empty() ? t.texels[i][k] : t.gray[i];
+  const std::vector<float> texels = glint::port::highlight_texels(prepared_);
 #ifdef GLINT_VK_FAULT_SRGB_TEXTURE
-  std::vector<uint8_t> bytes(n * 4);
-  for (size_t i = 0; i < n * 4; ++i)
+  std::vector<uint8_t> bytes(texels.size());
+  for (size_t i = 0; i < texels.size(); ++i)
     bytes[i] = uint8_t(std::lround(std::clamp(texels[i], 0.0f, 1.0f) * 255.0f));
   Buffer staging = Buffer::host(vk_, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   std::memcpy(staging.mapped(), bytes.data(), bytes.size());
@@ -584,12 +542,7 @@ void VkRenderer::fill_uniforms(const glint::render::FrameInputs& in) {
 
 void VkRenderer::collect_highlight_indices(
     const std::vector<glint::highlight::HighlightProjector>& projectors) {
-  const glint::mesh::TriangleMesh& mesh = prepared_.mesh;
-  highlight_indices_.clear();
-  for (const auto& hp : projectors)
-    for (int32_t t : hp.triangles)
-      for (int k = 0; k < 3; ++k)
-        highlight_indices_.push_back(uint32_t(mesh.triangles[size_t(t)][size_t(k)]));
+  glint::port::highlight_indices(prepared_.mesh, projectors, &highlight_indices_);
   const VkDeviceSize bytes = highlight_indices_.size() * sizeof(uint32_t);
   if (bytes > highlight_index_buffer_.size())
     highlight_index_buffer_ = Buffer::host(vk_, bytes * 2, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);

@@ -47,17 +47,11 @@
 
 namespace glint_vk {
 
-// Throws port::Unsupported naming the first feature of `scene` the port lacks (before any
-// Vulkan work); cpu_points: the compute-shader search will not be used.
-void check_supported(const glint::scene::Scene& scene, bool cpu_points);
-
 class VkRenderer final : public glint::port::SceneRenderer {
  public:
   VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
              const glint::render::PreparedScene& prepared);
   ~VkRenderer() override;
-  VkRenderer(const VkRenderer&) = delete;
-  VkRenderer& operator=(const VkRenderer&) = delete;
 
   glint::port::PointSearch* point_search() override { return points_.get(); }
   // The frame at frame.inputs' width and height.

@@ -68,7 +68,8 @@ std::pair<int, int> image_size(const Args& args, const scene::Scene& scene) {
 // The scene, checked for what the port supports before any work.
 scene::Scene load_supported(const Args& args, const Port& port) {
   scene::Scene scene = scene::load_scene(args.positional()[0]);
-  port.check_supported(scene, args.has("--cpu-points"));
+  check_limits(scene, port.limits, args.has("--cpu-points"));
+  if (port.check_supported != nullptr) port.check_supported(scene, args.has("--cpu-points"));
   return scene;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,9 +19,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-float g_value = 0.25f;    // what the fake device draws (NaN: a broken port)
-bool g_available = true;  // whether its device opens
-int g_searches = 0;       // calls of its point search
+float g_value = 0.25f;        // what the fake device draws (NaN: a broken port)
+bool g_available = true;      // whether its device opens
+int g_searches = 0;           // calls of its point search
+bool g_finish_fails = false;  // whether its device reports an error when it closes
+int g_renderers = 0;          // renderers alive
+int g_finished = 0;           // finish() calls, each with no renderer alive
 
 class NoPoints final : public port::PointSearch {
  public:
@@ -33,6 +37,8 @@ class NoPoints final : public port::PointSearch {
 
 class FlatRenderer final : public port::SceneRenderer {
  public:
+  FlatRenderer() { ++g_renderers; }
+  ~FlatRenderer() override { --g_renderers; }
   port::PointSearch* point_search() override { return &search_; }
   image::Image draw(const port::Frame& frame, port::DrawTimes* times) override {
     image::Image im(frame.inputs.width, frame.inputs.height, {"R", "G", "B", "A"});
@@ -52,6 +58,11 @@ class FlatDevice final : public port::Device {
                                                 const render::PreparedScene&) override {
     return std::make_unique<FlatRenderer>();
   }
+  // As a Vulkan device under its validation layer: what it says on closing fails the run.
+  void finish() override {
+    if (g_renderers == 0) ++g_finished;
+    if (g_finish_fails) throw std::runtime_error("flat device: an object left alive");
+  }
 };
 
 void check_supported(const scene::Scene& scene, bool) {
@@ -63,11 +74,12 @@ std::unique_ptr<port::Device> open(bool gpu) {
   return std::make_unique<FlatDevice>();
 }
 
-int run(std::vector<std::string> args) {
+int run(std::vector<std::string> args, port::ShaderLimits limits = {}) {
   args.insert(args.begin(), "glint-flat");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
-  return port::port_main(int(argv.size()), argv.data(), {"glint-flat", &check_supported, &open});
+  return port::port_main(int(argv.size()), argv.data(),
+                         {"glint-flat", &check_supported, &open, limits});
 }
 
 const fs::path kDir = fs::path(GLINT_BINARY_DIR) / "test-scratch" / "port-kit";
@@ -117,6 +129,7 @@ TEST_CASE("port command line: exit codes, and all outputs or none") {
   std::ofstream(ss)
       << R"({"image": {"width": 8, "height": 8, "samples": 2}, "mesh": {"procedural": "sphere"}})";
   CHECK(run({ss, "-o", (kDir / "ss.exr").string()}) == 2);              // a feature the port lacks
+  CHECK(run({kScene, "-o", (kDir / "l.exr").string()}, {0, 8}) == 2);   // beyond its shaders
   CHECK(run({kScene, "--gpu", "-o", (kDir / "b.exr").string()}) == 1);  // no such device
   CHECK(run({"info"}) == 0);
   g_available = false;
@@ -131,6 +144,23 @@ TEST_CASE("port command line: exit codes, and all outputs or none") {
   g_value = 0.25f;
   CHECK(run({kScene, "--size", "16x16", "-o", (kDir / "ok.exr").string()}) == 0);
   CHECK(fs::exists(kDir / "ok.exr"));
+}
+
+TEST_CASE("port command line: the device closes before the outputs are committed") {
+  fs::remove_all(kDir);
+  g_value = 0.25f, g_available = true, g_finish_fails = false, g_finished = 0;
+  REQUIRE(run({kScene, "--size", "16x16", "-o", (kDir / "a.exr").string()}) == 0);
+  CHECK(g_finished == 1);  // once, after the renderer was gone
+  CHECK(fs::exists(kDir / "a.exr"));
+  // An error the device reports only as it closes fails the run, and nothing is written.
+  g_finish_fails = true;
+  CHECK(run({kScene, "--size", "16x16", "-o", (kDir / "b.exr").string(), "--dump",
+             (kDir / "b").string()}) == 1);
+  CHECK_FALSE(fs::exists(kDir / "b.exr"));
+  CHECK_FALSE(fs::exists(kDir / "b" / "port.json"));
+  CHECK(run({"info"}) == 1);
+  CHECK(run({"bench", kScene, "--size", "16x16", "--frames", "1", "--warmup", "0"}) == 1);
+  g_finish_fails = false;
 }
 
 TEST_CASE("port bench: every frame counted once, frame_ms the median of whole frames") {

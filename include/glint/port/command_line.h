@@ -31,6 +31,7 @@
 
 #include "glint/image/image.h"
 #include "glint/port/frame_source.h"
+#include "glint/port/limits.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
 
@@ -49,6 +50,9 @@ struct DrawTimes {
 // One scene drawn on a device.
 class SceneRenderer {
  public:
+  SceneRenderer() = default;
+  SceneRenderer(const SceneRenderer&) = delete;  // a renderer owns device objects
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
   virtual ~SceneRenderer() = default;
   // The port's own point search, or null for glint's (FrameSource::use_point_search).
   virtual PointSearch* point_search() { return nullptr; }
@@ -71,12 +75,16 @@ class Device {
 
 struct Port {
   std::string program;  // "glint-gl": messages, help, port.json
-  // Throws Unsupported naming the first scene feature the port lacks; run before any device
-  // work. cpu_points: the port's own point search will not be used.
+  // Throws Unsupported naming the first scene feature the port lacks beyond those every port
+  // lacks (`limits`); may be null. Run before any device work. cpu_points: the port's own
+  // point search will not be used.
   void (*check_supported)(const scene::Scene& scene, bool cpu_points) = nullptr;
   // Opens the device: a hardware one with gpu, else the software default; throws
   // DeviceUnavailable.
   std::unique_ptr<Device> (*open)(bool gpu) = nullptr;
+  // What its shaders hold: port_main refuses a scene beyond them, or beyond the ports'
+  // compute search, by name before any device work (port/limits.h, check_limits).
+  ShaderLimits limits = {};
 };
 
 int port_main(int argc, char** argv, const Port& port);

@@ -38,6 +38,9 @@ struct Unsupported : std::runtime_error {
 // `out` in increasing triangle order. Lights and eye in object space.
 class PointSearch {
  public:
+  PointSearch() = default;
+  PointSearch(const PointSearch&) = delete;  // a search owns device objects
+  PointSearch& operator=(const PointSearch&) = delete;
   virtual ~PointSearch() = default;
   virtual void find_candidates(const highlight::ObjectLight& light, const highlight::ObjectEye& eye,
                                const highlight::SpecularPointOptions& options,

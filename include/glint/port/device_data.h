@@ -1,0 +1,33 @@
+// glint/port/device_data.h -- what every port uploads to its device, in the layouts both
+// ports draw from: the arrays are the same whatever the API, so they are made once here.
+//
+// Conventions: float32 on the device (glint converts to float at its vertex stage too, after
+// a double transform); object space; triangle ids and vertex indices as the mesh numbers them
+// (mesh.ply's face k is triangle k); rows of the texture top first, as glint prepared it
+// (linear, premultiplied RGBA), which is both APIs' texture coordinate v = 0 as uploaded.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "glint/highlight/projector_set.h"
+#include "glint/mesh/triangle_mesh.h"
+#include "glint/render/render_frame.h"
+
+namespace glint::port {
+
+// Per vertex x, y, z, then the render normal's x, y, z (6 floats, interleaved).
+std::vector<float> mesh_vertices(const mesh::TriangleMesh& mesh);
+// Per triangle its three vertex indices, in triangle order.
+std::vector<uint32_t> mesh_indices(const mesh::TriangleMesh& mesh);
+// The highlight passes' index buffer: every projector's kept triangles, projector by
+// projector, each in increasing order, three vertex indices each, into *out (cleared first;
+// reused from frame to frame). Projector k's range starts after those of 0..k-1.
+void highlight_indices(const mesh::TriangleMesh& mesh,
+                       const std::vector<highlight::HighlightProjector>& projectors,
+                       std::vector<uint32_t>* out);
+// The highlight texture of a scene with highlights as RGBA float texels, row by row (a
+// built-in one-channel texture g expanded to g, g, g, g).
+std::vector<float> highlight_texels(const render::PreparedScene& prepared);
+
+}  // namespace glint::port
