@@ -52,7 +52,7 @@ add_custom_target(glint_vk_spirv DEPENDS ${spv_outputs})
 
 # What no fault changes is compiled once.
 add_library(glint_vk_common OBJECT main.cpp vk_context.cpp vk_memory.cpp spirv.cpp
-  vk_points.cpp)
+  vk_points.cpp vk_sync.cpp)
 add_dependencies(glint_vk_common glint_vk_spirv)
 target_include_directories(glint_vk_common PRIVATE ${spv_dir})
 function(glint_vk_target target)

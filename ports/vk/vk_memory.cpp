@@ -4,6 +4,8 @@
 #include <cstring>
 #include <utility>
 
+#include "vk/vk_sync.h"
+
 namespace glint_vk {
 namespace {
 
@@ -74,15 +76,8 @@ Buffer Buffer::device_local(VulkanContext& vk, const void* data, VkDeviceSize by
   vkCmdCopyBuffer(cb, staging.handle(), b.buffer_, 1, &region);
   // The copy before any later use (vertex input, index reads, shader reads): the queue's
   // next submissions wait for it through this barrier's second scope.
-  VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  barrier.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-  barrier.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
-  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.memoryBarrierCount = 1;
-  dep.pMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cb, &dep);
+  barrier(cb, {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+          {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT});
   commands.submit_and_wait("uploading a buffer");
   return b;
 }
@@ -175,6 +170,30 @@ void Image::reset() {
   image_ = VK_NULL_HANDLE;
   view_ = VK_NULL_HANDLE;
   memory_ = VK_NULL_HANDLE;
+}
+
+void write_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                      const Buffer& buffer) {
+  const VkDescriptorBufferInfo info{buffer.handle(), 0, VK_WHOLE_SIZE};
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstSet = set;
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = type;
+  write.pBufferInfo = &info;
+  vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+}
+
+void write_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkSampler sampler,
+                      VkImageView view, VkImageLayout layout) {
+  const VkDescriptorImageInfo info{sampler, view, layout};
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstSet = set;
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  write.pImageInfo = &info;
+  vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
 }
 
 Commands::Commands(VulkanContext& vk) : vk_(vk) {

@@ -79,6 +79,13 @@ class Image {
   VkImageAspectFlags aspect_ = 0;
 };
 
+// Points binding `binding` of `set` at the whole of `buffer` (a uniform or storage buffer
+// descriptor), or at `view` sampled by `sampler` in `layout` (a combined image sampler).
+void write_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                      const Buffer& buffer);
+void write_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkSampler sampler,
+                      VkImageView view, VkImageLayout layout);
+
 // A primary command buffer from the context's pool, freed with the object; begin() resets and
 // begins it for one submission.
 class Commands {

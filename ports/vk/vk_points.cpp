@@ -5,6 +5,7 @@
 
 #include "vk/frame_uniforms.h"
 #include "vk/spirv.h"
+#include "vk/vk_sync.h"
 
 namespace glint_vk {
 
@@ -74,18 +75,8 @@ VkPointSearch::VkPointSearch(VulkanContext& vk, const glint::mesh::TriangleMesh&
   alloc.pSetLayouts = &set_layout_;
   vk.ok(vkAllocateDescriptorSets(d, &alloc, &set_), "the search's descriptor set");
   const Buffer* buffers[4] = {&positions_, &normals_, &indices_, &results_};
-  VkDescriptorBufferInfo infos[4];
-  VkWriteDescriptorSet writes[4];
-  for (uint32_t b = 0; b < 4; ++b) {
-    infos[b] = {buffers[b]->handle(), 0, VK_WHOLE_SIZE};
-    writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[b].dstSet = set_;
-    writes[b].dstBinding = b;
-    writes[b].descriptorCount = 1;
-    writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[b].pBufferInfo = &infos[b];
-  }
-  vkUpdateDescriptorSets(d, 4, writes, 0, nullptr);
+  for (uint32_t b = 0; b < 4; ++b)
+    write_descriptor(d, set_, b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *buffers[b]);
   vk.check("setting up the point search");
 }
 
@@ -124,15 +115,8 @@ void VkPointSearch::find_candidates(const glint::highlight::ObjectLight& light,
   vkCmdDispatch(cb, (uint32_t(triangles_) + kGroup - 1) / kGroup, 1, 1);
   // The results made available to the host before the fence (and the next dispatch's writes
   // ordered after this one's host reads by the fence wait itself).
-  VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  to_host.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-  to_host.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-  to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-  to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.memoryBarrierCount = 1;
-  dep.pMemoryBarriers = &to_host;
-  vkCmdPipelineBarrier2(cb, &dep);
+  barrier(cb, {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
+          {VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT});
   commands_.submit_and_wait("the point-search dispatch");
   results_.invalidate();
 

@@ -17,6 +17,7 @@
 #include "glint/port/projector.h"
 #include "glint/render/camera.h"
 #include "vk/spirv.h"
+#include "vk/vk_sync.h"
 
 namespace glint_vk {
 namespace {
@@ -45,35 +46,6 @@ VkShaderModule shader_module(VulkanContext& vk, Shader shader) {
   return module;
 }
 
-// One image memory barrier of the whole image (one level, one layer).
-VkImageMemoryBarrier2 image_barrier(const Image& image, VkPipelineStageFlags2 src_stage,
-                                    VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
-                                    VkAccessFlags2 dst_access, VkImageLayout from,
-                                    VkImageLayout to) {
-  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.srcStageMask = src_stage;
-  b.srcAccessMask = src_access;
-  b.dstStageMask = dst_stage;
-  b.dstAccessMask = dst_access;
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image.handle();
-  b.subresourceRange = {image.aspect(), 0, 1, 0, 1};
-  return b;
-}
-
-void barriers(VkCommandBuffer cb, const std::vector<VkImageMemoryBarrier2>& images,
-              const VkMemoryBarrier2* memory = nullptr) {
-  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.imageMemoryBarrierCount = uint32_t(images.size());
-  dep.pImageMemoryBarriers = images.data();
-  dep.memoryBarrierCount = memory != nullptr ? 1 : 0;
-  dep.pMemoryBarriers = memory;
-  vkCmdPipelineBarrier2(cb, &dep);
-}
-
 glm::vec4 column(const glm::dmat3& m, int c) { return glm::vec4(glm::vec3(m[c]), 0.0f); }
 
 }  // namespace
@@ -99,13 +71,7 @@ VkRenderer::VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
   create_pipelines();
   upload_mesh();
   uniforms_ = Buffer::host(vk, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
-  VkDescriptorBufferInfo ubo{uniforms_.handle(), 0, sizeof(FrameUniforms)};
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = frame_set_;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-  write.pBufferInfo = &ubo;
-  vkUpdateDescriptorSets(vk.device(), 1, &write, 0, nullptr);
+  write_descriptor(vk.device(), frame_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms_);
   if (scene.highlights) {
     upload_texture();
     points_ = std::make_unique<VkPointSearch>(vk, prepared.mesh);
@@ -410,29 +376,22 @@ void VkRenderer::upload_texture() {
                    VK_IMAGE_ASPECT_COLOR_BIT);
   Commands commands(vk_);
   VkCommandBuffer cb = commands.begin();
-  barriers(cb, {image_barrier(texture_, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
-                              VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                              VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL)});
+  barrier(cb,
+          {transition(texture_, {}, {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                      VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL)});
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {uint32_t(t.width), uint32_t(t.height), 1};
   vkCmdCopyBufferToImage(cb, staging.handle(), texture_.handle(),
                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-  barriers(cb,
-           {image_barrier(texture_, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                          VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)});
+  barrier(cb, {transition(
+                  texture_, {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                  {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
+                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)});
   commands.submit_and_wait("uploading the highlight texture");
 
-  VkDescriptorImageInfo image{highlight_sampler_, texture_.view(),
-                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = texture_set_;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  write.pImageInfo = &image;
-  vkUpdateDescriptorSets(vk_.device(), 1, &write, 0, nullptr);
+  write_descriptor(vk_.device(), texture_set_, 0, highlight_sampler_, texture_.view(),
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
   highlight_index_buffer_ = Buffer::host(vk_, 4096, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
 }
 
@@ -458,20 +417,9 @@ void VkRenderer::ensure_targets(int width, int height) {
   vk_.ok(vkCreateFramebuffer(vk_.device(), &fb, nullptr, &framebuffer_), "the framebuffer");
   readback_ = Buffer::host(vk_, VkDeviceSize(width) * VkDeviceSize(height) * 4 * sizeof(float),
                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-  VkDescriptorImageInfo image{fetch_sampler_, colour_.view(),
-                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkDescriptorBufferInfo pixels{readback_.handle(), 0, VK_WHOLE_SIZE};
-  VkWriteDescriptorSet writes[2] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
-                                    {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
-  writes[0].dstSet = writes[1].dstSet = resolve_set_;
-  writes[0].descriptorCount = writes[1].descriptorCount = 1;
-  writes[0].dstBinding = 0;
-  writes[0].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  writes[0].pImageInfo = &image;
-  writes[1].dstBinding = 1;
-  writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  writes[1].pBufferInfo = &pixels;
-  vkUpdateDescriptorSets(vk_.device(), 2, writes, 0, nullptr);
+  write_descriptor(vk_.device(), resolve_set_, 0, fetch_sampler_, colour_.view(),
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+  write_descriptor(vk_.device(), resolve_set_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, readback_);
   width_ = width;
   height_ = height;
   vk_.check("creating the frame's targets");
@@ -562,34 +510,26 @@ void VkRenderer::record(VkCommandBuffer cb, const glint::port::Frame& frame) {
   const uint32_t tw = uint32_t(width) * ss, th = uint32_t(height) * ss;
   // Who reads the colour target after the passes: the copy (one sample per pixel: a lavapipe
   // compute pass costs more than the frame's draws at 512 x 512) or the resolve.
-  struct Reader {
-    VkPipelineStageFlags2 stage;
-    VkAccessFlags2 access;
-    VkImageLayout layout;
-  };
-  const Reader reader =
-      ss == 1 ? Reader{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
-                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL}
-              : Reader{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  const bool copy = ss == 1;
+  const Scope reader =
+      copy ? Scope{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT}
+           : Scope{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+  [[maybe_unused]] const VkImageLayout read_layout =  // (not in the missing_barrier fault)
+      copy ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+  const Scope depth_tests{
+      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
   // The previous frame's contents are not kept (UNDEFINED: the targets are cleared); its
   // reader read the colour target and its depth tests used the depth target, so both wait
   // for those stages (write after read, write after write).
-  barriers(
-      cb,
-      {image_barrier(colour_, reader.stage, VK_ACCESS_2_NONE,
-                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                     VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                     VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL),
-       image_barrier(depth_,
-                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
-                         VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
-                         VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                     VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL)});
+  barrier(cb, {transition(
+                   colour_, {reader.stage, VK_ACCESS_2_NONE},
+                   {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+                   VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL),
+               transition(depth_, depth_tests, depth_tests, VK_IMAGE_LAYOUT_UNDEFINED,
+                          VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL)});
 
   const glm::vec4 bg = scene_.image.background;
   VkClearValue clear[2];
@@ -654,23 +594,22 @@ void VkRenderer::record(VkCommandBuffer cb, const glint::port::Frame& frame) {
 #elif defined(GLINT_VK_FAULT_BARRIER_STAGE)
   // fault: the right layouts, but no stage waited for: the transition and the reads race the
   // attachment writes
-  barriers(cb,
-           {image_barrier(colour_, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, reader.stage,
-                          reader.access, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, reader.layout)});
+  barrier(cb,
+          {transition(colour_, {}, reader, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, read_layout)});
 #else
-  barriers(cb, {image_barrier(colour_, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                              VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, reader.stage, reader.access,
-                              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, reader.layout)});
+  barrier(cb, {transition(colour_,
+                          {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+                          reader, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, read_layout)});
 #endif
-  VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  to_host.srcStageMask = reader.stage;
-  if (ss == 1) {
+  Scope written{reader.stage, VK_ACCESS_2_NONE};  // the read-back buffer's writer
+  if (copy) {
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {uint32_t(width), uint32_t(height), 1};
     vkCmdCopyImageToBuffer(cb, colour_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                            readback_.handle(), 1, &region);
-    to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    written.access = VK_ACCESS_2_TRANSFER_WRITE_BIT;
   } else {
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_);
     vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_layout_, 0, 1,
@@ -680,12 +619,10 @@ void VkRenderer::record(VkCommandBuffer cb, const glint::port::Frame& frame) {
                        &resolve);
     vkCmdDispatch(cb, (uint32_t(width) + kResolveGroup - 1) / kResolveGroup,
                   (uint32_t(height) + kResolveGroup - 1) / kResolveGroup, 1);
-    to_host.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+    written.access = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
   }
   // The read-back buffer's writes made available to the host before the fence is signalled.
-  to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-  to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-  barriers(cb, {}, &to_host);
+  barrier(cb, written, {VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT});
 }
 
 glint::image::Image VkRenderer::draw(const glint::port::Frame& frame,

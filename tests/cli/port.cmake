@@ -7,44 +7,65 @@
 # Where no OpenGL 4.5 context can be opened at all these report as skipped (exit 77), with
 # the reason, never as passed; where glint-gl could not be built (no EGL at configure time,
 # ports/gl/CMakeLists.txt) the same tests exist and skip, each saying why.
-if(NOT TARGET glint-gl)
-  set(names "render" "check" "same dump as glint (table_knot)")
-  foreach(fault ${GLINT_GL_FAULTS})
-    list(APPEND names "fault ${fault}")
-  endforeach()
-  foreach(name ${names})
-    add_test(NAME "port: ${name}"
-             COMMAND bash -c "echo 'SKIP: glint-gl was not built: ${GLINT_GL_MISSING}' >&2; exit 77")
-    set_tests_properties("port: ${name}" PROPERTIES SKIP_RETURN_CODE 77)
-  endforeach()
-elseif(TARGET glint)
-  set(P test-scratch/port)
-  add_test(NAME "port: render"
+# glint_port_tests(PREFIX P TARGET T MISSING REASON FAULTS F... [VALIDATION_FAULTS V...]
+#                  [SKIPPED_NAMES N...]): the tests every port gets (glint-vk's too,
+# tests/cli/port_vk.cmake), named "P: ...": render (every golden scene into
+# test-scratch/P/candidate, a fixture), check, same dump as glint (table_knot), and one
+# "fault F" per fault build build/faults/T-F rendered on the probe and two of the paper's
+# figures (the probe shows every fault; the figures show whether a real scene does): caught by
+# the images (expect_fault.sh), or for the VALIDATION_FAULTS by a validation message that
+# fails the render (expect_validation_fault.sh). Where T was not built, the same names (and
+# SKIPPED_NAMES, the port's own tests) are registered and skip, saying REASON.
+function(glint_port_tests)
+  cmake_parse_arguments(A "" "PREFIX;TARGET;MISSING" "FAULTS;VALIDATION_FAULTS;SKIPPED_NAMES"
+                        ${ARGN})
+  if(NOT TARGET ${A_TARGET})
+    set(names "render" "check" "same dump as glint (table_knot)" ${A_SKIPPED_NAMES})
+    foreach(fault ${A_FAULTS})
+      list(APPEND names "fault ${fault}")
+    endforeach()
+    foreach(name ${names})
+      add_test(NAME "${A_PREFIX}: ${name}"
+               COMMAND bash -c "echo 'SKIP: ${A_TARGET} was not built: ${A_MISSING}' >&2; exit 77")
+      set_tests_properties("${A_PREFIX}: ${name}" PROPERTIES SKIP_RETURN_CODE 77)
+    endforeach()
+    return()
+  endif()
+  set(P test-scratch/${A_PREFIX})
+  add_test(NAME "${A_PREFIX}: render"
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/render_candidate.sh
-                   $<TARGET_FILE:glint-gl> ${PROJECT_SOURCE_DIR} ${P}/candidate
+                   $<TARGET_FILE:${A_TARGET}> ${PROJECT_SOURCE_DIR} ${P}/candidate
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties("port: render" PROPERTIES FIXTURES_SETUP glint_gl_candidate
+  set_tests_properties("${A_PREFIX}: render" PROPERTIES FIXTURES_SETUP ${A_TARGET}_candidate
                        SKIP_RETURN_CODE 77)
-  add_test(NAME "port: check"
+  add_test(NAME "${A_PREFIX}: check"
            COMMAND $<TARGET_FILE:glint> port check --candidate ${P}/candidate
                    --golden ${PROJECT_SOURCE_DIR}/golden --junit ${P}/junit.xml
                    --report ${P}/report
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties("port: check" PROPERTIES FIXTURES_REQUIRED glint_gl_candidate)
+  set_tests_properties("${A_PREFIX}: check" PROPERTIES FIXTURES_REQUIRED ${A_TARGET}_candidate)
   # glint and the port write the same frame.json, and projectors.json within the port tier.
-  add_test(NAME "port: same dump as glint (table_knot)"
+  add_test(NAME "${A_PREFIX}: same dump as glint (table_knot)"
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/same_dump.sh $<TARGET_FILE:glint>
-                   $<TARGET_FILE:glint-gl> ${PROJECT_SOURCE_DIR} ${P}/same-dump table_knot
+                   $<TARGET_FILE:${A_TARGET}> ${PROJECT_SOURCE_DIR} ${P}/same-dump table_knot
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties("port: same dump as glint (table_knot)" PROPERTIES SKIP_RETURN_CODE 77)
-  # The scenes each fault is rendered on: the probe (which shows every fault) and two of the
-  # paper's figures, so that a fault is caught on a real scene where it can be.
-  foreach(fault ${GLINT_GL_FAULTS})
-    add_test(NAME "port: fault ${fault}"
-             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/expect_fault.sh
-                     $<TARGET_FILE:glint> $<TARGET_FILE:glint-gl-${fault}> ${PROJECT_SOURCE_DIR}
-                     ${P}/fault-${fault} port_probe fig6_sphere_exclamation table_knot
+  set_tests_properties("${A_PREFIX}: same dump as glint (table_knot)" PROPERTIES
+                       SKIP_RETURN_CODE 77)
+  foreach(fault ${A_FAULTS})
+    if(fault IN_LIST A_VALIDATION_FAULTS)
+      set(script expect_validation_fault.sh)
+      set(before "")
+    else()
+      set(script expect_fault.sh)
+      set(before $<TARGET_FILE:glint>)
+    endif()
+    add_test(NAME "${A_PREFIX}: fault ${fault}"
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/${script} ${before}
+                     $<TARGET_FILE:${A_TARGET}-${fault}> ${PROJECT_SOURCE_DIR} ${P}/fault-${fault}
+                     port_probe fig6_sphere_exclamation table_knot
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-    set_tests_properties("port: fault ${fault}" PROPERTIES SKIP_RETURN_CODE 77)
+    set_tests_properties("${A_PREFIX}: fault ${fault}" PROPERTIES SKIP_RETURN_CODE 77)
   endforeach()
-endif()
+endfunction()
+
+glint_port_tests(PREFIX port TARGET glint-gl MISSING "${GLINT_GL_MISSING}" FAULTS ${GLINT_GL_FAULTS})

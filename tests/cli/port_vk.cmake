@@ -18,19 +18,11 @@
 # 77) with the reason, never as passed; where glint-vk could not be built (no Vulkan headers or
 # glslc at configure time, ports/vk/CMakeLists.txt) the same tests exist and skip, each saying
 # why.
-set(GLINT_VK_VALIDATION_FAULTS missing_barrier barrier_stage object_leak)
-if(NOT TARGET glint-vk)
-  foreach(name "render" "check" "same dump as glint (table_knot)" "unseen scenes" "uniform layouts")
-    add_test(NAME "vk: ${name}"
-             COMMAND bash -c "echo 'SKIP: glint-vk was not built: ${GLINT_VK_MISSING}' >&2; exit 77")
-    set_tests_properties("vk: ${name}" PROPERTIES SKIP_RETURN_CODE 77)
-  endforeach()
-  foreach(fault ${GLINT_VK_FAULTS})
-    add_test(NAME "vk: fault ${fault}"
-             COMMAND bash -c "echo 'SKIP: glint-vk was not built: ${GLINT_VK_MISSING}' >&2; exit 77")
-    set_tests_properties("vk: fault ${fault}" PROPERTIES SKIP_RETURN_CODE 77)
-  endforeach()
-elseif(TARGET glint)
+# (glint_port_tests is tests/cli/port.cmake's, included before this file.)
+glint_port_tests(PREFIX vk TARGET glint-vk MISSING "${GLINT_VK_MISSING}" FAULTS ${GLINT_VK_FAULTS}
+                 VALIDATION_FAULTS missing_barrier barrier_stage object_leak
+                 SKIPPED_NAMES "unseen scenes" "uniform layouts")
+if(TARGET glint-vk)
   # The shader interfaces against their C++ side, read out of the SPIR-V: needs no device.
   add_executable(test_vk ${PROJECT_SOURCE_DIR}/tests/vk/uniform_layout_test.cpp
     ${PROJECT_SOURCE_DIR}/ports/vk/spirv.cpp ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp)
@@ -39,45 +31,9 @@ elseif(TARGET glint)
   target_include_directories(test_vk PRIVATE ${PROJECT_SOURCE_DIR}/ports ${GLINT_VK_SPIRV_DIR})
   target_link_libraries(test_vk PRIVATE doctest::doctest glm::glm glint_large_pages)
   doctest_discover_tests(test_vk TEST_PREFIX "vk: " WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set(P test-scratch/vk)
-  add_test(NAME "vk: render"
-           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/render_candidate.sh
-                   $<TARGET_FILE:glint-vk> ${PROJECT_SOURCE_DIR} ${P}/candidate
-           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties("vk: render" PROPERTIES FIXTURES_SETUP glint_vk_candidate
-                       SKIP_RETURN_CODE 77)
-  add_test(NAME "vk: check"
-           COMMAND $<TARGET_FILE:glint> port check --candidate ${P}/candidate
-                   --golden ${PROJECT_SOURCE_DIR}/golden --junit ${P}/junit.xml
-                   --report ${P}/report
-           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties("vk: check" PROPERTIES FIXTURES_REQUIRED glint_vk_candidate)
-  add_test(NAME "vk: same dump as glint (table_knot)"
-           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/same_dump.sh $<TARGET_FILE:glint>
-                   $<TARGET_FILE:glint-vk> ${PROJECT_SOURCE_DIR} ${P}/same-dump table_knot
-           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties("vk: same dump as glint (table_knot)" PROPERTIES SKIP_RETURN_CODE 77)
   add_test(NAME "vk: unseen scenes"
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/unseen_scenes.sh $<TARGET_FILE:glint>
-                   $<TARGET_FILE:glint-vk> ${PROJECT_SOURCE_DIR} ${P}/unseen
+                   $<TARGET_FILE:glint-vk> ${PROJECT_SOURCE_DIR} test-scratch/vk/unseen
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties("vk: unseen scenes" PROPERTIES SKIP_RETURN_CODE 77)
-  # The scenes each fault is rendered on, as the GL port's: the probe and two of the paper's
-  # figures.
-  foreach(fault ${GLINT_VK_FAULTS})
-    if(fault IN_LIST GLINT_VK_VALIDATION_FAULTS)
-      add_test(NAME "vk: fault ${fault}"
-               COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/expect_validation_fault.sh
-                       $<TARGET_FILE:glint-vk-${fault}> ${PROJECT_SOURCE_DIR} ${P}/fault-${fault}
-                       port_probe fig6_sphere_exclamation table_knot
-               WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-    else()
-      add_test(NAME "vk: fault ${fault}"
-               COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/expect_fault.sh
-                       $<TARGET_FILE:glint> $<TARGET_FILE:glint-vk-${fault}> ${PROJECT_SOURCE_DIR}
-                       ${P}/fault-${fault} port_probe fig6_sphere_exclamation table_knot
-               WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-    endif()
-    set_tests_properties("vk: fault ${fault}" PROPERTIES SKIP_RETURN_CODE 77)
-  endforeach()
 endif()
