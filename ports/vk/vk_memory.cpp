@@ -172,28 +172,32 @@ void Image::reset() {
   memory_ = VK_NULL_HANDLE;
 }
 
-void write_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
-                      const Buffer& buffer) {
-  const VkDescriptorBufferInfo info{buffer.handle(), 0, VK_WHOLE_SIZE};
+namespace {
+
+void write_one(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+               const VkDescriptorBufferInfo* buffer, const VkDescriptorImageInfo* image) {
   VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   write.dstSet = set;
   write.dstBinding = binding;
   write.descriptorCount = 1;
   write.descriptorType = type;
-  write.pBufferInfo = &info;
+  write.pBufferInfo = buffer;
+  write.pImageInfo = image;
   vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+}
+
+}  // namespace
+
+void write_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                      const Buffer& buffer) {
+  const VkDescriptorBufferInfo info{buffer.handle(), 0, VK_WHOLE_SIZE};
+  write_one(device, set, binding, type, &info, nullptr);
 }
 
 void write_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkSampler sampler,
                       VkImageView view, VkImageLayout layout) {
   const VkDescriptorImageInfo info{sampler, view, layout};
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = set;
-  write.dstBinding = binding;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  write.pImageInfo = &info;
-  vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+  write_one(device, set, binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &info);
 }
 
 Commands::Commands(VulkanContext& vk) : vk_(vk) {
