@@ -26,9 +26,9 @@ endif()
 # exported by GLVND's libOpenGL, so prototypes suffice.
 add_library(glint_gl_kit STATIC egl_context.cpp program.cpp)
 target_include_directories(glint_gl_kit PUBLIC ${PROJECT_SOURCE_DIR}/ports)
-# The GLSL both ports share (ports/glsl: the lighting, the point search's per-triangle solve),
-# as strings in gl/glsl_library.h, remade when a .glsl file changes.
-set(shared_glsl ${PROJECT_SOURCE_DIR}/ports/glsl)
+# The GLSL both ports share (include/glint/port/glsl: the lighting, the point search's
+# per-triangle solve), as strings in gl/glsl_library.h, remade when a .glsl file changes.
+set(shared_glsl ${PROJECT_SOURCE_DIR}/include/glint/port/glsl)
 file(READ ${shared_glsl}/lighting.glsl GLINT_GLSL_LIGHTING)
 file(READ ${shared_glsl}/point_search.glsl GLINT_GLSL_POINT_SEARCH)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${shared_glsl}/lighting.glsl

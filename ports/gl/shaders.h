@@ -20,7 +20,7 @@ inline constexpr int kMaxLights = 16;
 inline constexpr int kMaxRampLevels = 8;  // thresholds; levels has one more
 
 // The declarations every lighting stage shares (prepended to the stages that light, with
-// ports/glsl/lighting.glsl's functions, kSharedLighting, which read them).
+// include/glint/port/glsl/lighting.glsl's functions, kSharedLighting, which read them).
 inline const char* const kLightingGlsl = R"(
 const int kMaxLights = 16;
 const int kMaxRamp = 8;

@@ -8,6 +8,8 @@
 # mesa-vulkan-drivers for lavapipe and vulkan-validationlayers for the tests). Without them
 # nothing here is built, and tests/cli/port_vk.cmake registers the port's tests as skipped, by
 # name, with the reason: the rest of the build and of the suite is unaffected.
+glint_client(vk DEPS glint_port glint_render glint_scene glint_highlight glint_mesh glint_image
+  glint_raster glint_shading Vulkan::Vulkan glm::glm)
 
 # The Vulkan-specific port bugs (docs/porting.md, "Vulkan: the port author's checklist"),
 # named here so that tests/cli/port_vk.cmake registers one test each, built or not.
@@ -33,8 +35,8 @@ set(spv_dir ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${spv_dir})
 set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 # What the stages include: their own (shaders/*.glsl) and the GLSL both ports share
-# (ports/glsl: the lighting, the point search's per-triangle solve).
-set(shared_glsl ${PROJECT_SOURCE_DIR}/ports/glsl)
+# (include/glint/port/glsl: the lighting, the point search's per-triangle solve).
+set(shared_glsl ${PROJECT_SOURCE_DIR}/include/glint/port/glsl)
 file(GLOB shader_includes CONFIGURE_DEPENDS ${shader_dir}/*.glsl ${shared_glsl}/*.glsl)
 set(spv_outputs "")
 foreach(s surface.vert phong.frag cartoon.frag gouraud.vert gouraud.frag highlight.vert
@@ -61,8 +63,7 @@ function(glint_vk_target target)
   # Vulkan's idiom `VkXxxCreateInfo info{VK_STRUCTURE_TYPE_...};` names sType and zeroes the
   # rest on purpose; -Wextra would flag every one.
   target_compile_options(${target} PRIVATE -Wno-missing-field-initializers)
-  target_link_libraries(${target} PRIVATE glint_port glint_render glint_scene glint_highlight glint_image
-    glint_core Vulkan::Vulkan nlohmann_json::nlohmann_json glm::glm)
+  target_link_libraries(${target} PRIVATE ${GLINT_CLIENT_DEPS})
 endfunction()
 glint_vk_target(glint_vk_common)
 function(glint_vk_executable name)

@@ -15,7 +15,11 @@
 
 #include "glint/port/device_data.h"
 #include "glint/port/projector.h"
+#include "glint/raster/pipeline.h"
+#include "glint/raster/sampler.h"
 #include "glint/render/camera.h"
+#include "glint/render/frame_inputs.h"
+#include "glint/shading/material.h"
 #include "vk/spirv.h"
 #include "vk/vk_sync.h"
 

@@ -149,6 +149,7 @@ TEST_CASE("port command line: exit codes, and all outputs or none") {
 }
 
 TEST_CASE("port command line: the device closes before the outputs are committed") {
+  const fs::path kDir = kScratch / "finish";
   fs::remove_all(kDir);
   g_value = 0.25f, g_available = true, g_finish_fails = false, g_finished = 0;
   REQUIRE(run({kScene, "--size", "16x16", "-o", (kDir / "a.exr").string()}) == 0);

@@ -4,7 +4,7 @@
 //  - lights and cartoon thresholds: the shaders' uniforms are fixed arrays;
 //  - the highlight blend: premultiplied over or add (a switch over the closed set);
 //  - the point search, unless the port uses glint's (cpu_points): the ports' compute shader
-//    (ports/glsl/point_search.glsl) is the paper's linear solve, without ridges.
+//    (include/glint/port/glsl/point_search.glsl) is the paper's linear solve, without ridges.
 #pragma once
 
 #include "glint/scene/scene.h"

@@ -4,7 +4,8 @@
 // clip-space position.
 //
 // The block has no instance name, so its members read as the GL port's uniforms do
-// (ports/gl/shaders.h), and ports/glsl/lighting.glsl, which both ports compile, reads them.
+// (ports/gl/shaders.h), and include/glint/port/glsl/lighting.glsl, which both ports compile,
+// reads them.
 // std140 gives every element of a scalar or vec3 array a 16-byte stride and a mat3 three
 // 16-byte columns: the C++ side pads them (frame_uniforms.h).
 const int kMaxLights = 16;

@@ -1,7 +1,7 @@
 #version 450
 // ports/vk/shaders/points.comp -- the maximum specular points' per-triangle solve, one
-// triangle per invocation (ports/glsl/point_search.glsl, the GL port's too), the GL port's
-// uniforms as push constants.
+// triangle per invocation (include/glint/port/glsl/point_search.glsl, the GL port's too), the
+// GL port's uniforms as push constants.
 #extension GL_GOOGLE_include_directive : require
 #include "point_search.glsl"
 layout(local_size_x = 64) in;

@@ -1,4 +1,4 @@
-// ports/glsl/lighting.glsl -- glint's shading (include/glint/shading/material.h,
+// include/glint/port/glsl/lighting.glsl -- glint's shading (include/glint/shading/material.h,
 // blinn_phong.h) in GLSL, in float, in the same order of operations: the one copy both ports
 // compile (glint-vk's shaders include it through glslc; glint-gl's program builder prepends
 // it as text, ports/gl/CMakeLists.txt). Each port declares the names it reads, with these
