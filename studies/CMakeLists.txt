@@ -29,3 +29,9 @@ if(TARGET glint_gl_kit)
   target_link_libraries(llvmpipe_bench PRIVATE glint_gl_kit glint_scene glint_mesh glint_image
     glint_core nlohmann_json::nlohmann_json glm::glm)
 endif()
+
+# scene_coverage: which features of the scene format the goldens judge (docs/porting.md, "What
+# the goldens cover"; ctest "golden: every scene feature in two goldens"). build/tools/scene_coverage.
+add_executable(scene_coverage coverage/scene_coverage.cpp)
+target_link_libraries(scene_coverage PRIVATE glint_scene glint_core nlohmann_json::nlohmann_json)
+set_target_properties(scene_coverage PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)

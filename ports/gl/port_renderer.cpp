@@ -58,7 +58,7 @@ GLint at(uint32_t program, const char* name) { return glGetUniformLocation(progr
 
 PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
                            const glint::render::PreparedScene& prepared)
-    : gl_(gl), scene_(scene), prepared_(prepared) {
+    : gl_(gl), scene_(scene), prepared_(prepared), mesh_(gl, prepared.mesh) {
   const glint::mesh::TriangleMesh& mesh = prepared.mesh;
   const std::string lighting = std::string(kLightingGlsl) + kSharedLighting;
   const std::string clip = kClipPosition;
@@ -95,25 +95,6 @@ PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
     gl.check("creating the highlight texture");
   }
 
-  // Interleaved float positions and normals (port/device_data.h).
-  const std::vector<float> vertices = glint::port::mesh_vertices(mesh);
-  const std::vector<uint32_t> indices = glint::port::mesh_indices(mesh);
-  index_count_ = int32_t(indices.size());
-
-  glCreateVertexArrays(1, &vao_);
-  glCreateBuffers(1, &vertex_buffer_);
-  glCreateBuffers(1, &index_buffer_);
-  glNamedBufferStorage(vertex_buffer_, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(),
-                       0);
-  glNamedBufferStorage(index_buffer_, GLsizeiptr(indices.size() * sizeof(uint32_t)), indices.data(),
-                       0);
-  glVertexArrayVertexBuffer(vao_, 0, vertex_buffer_, 0, 6 * sizeof(float));
-  glVertexArrayElementBuffer(vao_, index_buffer_);
-  for (GLuint a = 0; a < 2; ++a) {
-    glEnableVertexArrayAttrib(vao_, a);
-    glVertexArrayAttribFormat(vao_, a, 3, GL_FLOAT, GL_FALSE, a * 3 * sizeof(float));
-    glVertexArrayAttribBinding(vao_, a, 0);
-  }
   glCreateVertexArrays(1, &empty_vao_);
   gl.check("creating the mesh buffers");
 }
@@ -124,10 +105,7 @@ PortRenderer::~PortRenderer() {
   glDeleteProgram(highlight_program_);
   glDeleteTextures(1, &highlight_texture_);
   glDeleteBuffers(1, &highlight_index_buffer_);
-  glDeleteVertexArrays(1, &vao_);
   glDeleteVertexArrays(1, &empty_vao_);
-  glDeleteBuffers(1, &vertex_buffer_);
-  glDeleteBuffers(1, &index_buffer_);
   glDeleteFramebuffers(1, &fbo_);
   glDeleteFramebuffers(1, &resolved_fbo_);
   glDeleteTextures(1, &colour_);
@@ -178,7 +156,7 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
     highlight_index_capacity_ = bytes;
   }
   glNamedBufferSubData(highlight_index_buffer_, 0, GLsizeiptr(bytes), highlight_indices_.data());
-  glVertexArrayElementBuffer(vao_, highlight_index_buffer_);
+  glVertexArrayElementBuffer(mesh_.vertex_array(), highlight_index_buffer_);
 
   glUseProgram(highlight_program_);
   glBindTextureUnit(0, highlight_texture_);
@@ -214,7 +192,7 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
-  glVertexArrayElementBuffer(vao_, index_buffer_);
+  glVertexArrayElementBuffer(mesh_.vertex_array(), mesh_.index_buffer());
   gl_.check("the highlight passes");
 }
 
@@ -307,14 +285,14 @@ glint::image::Image PortRenderer::draw(const glint::port::Frame& frame,
   glClearColor(bg.r, bg.g, bg.b, bg.a);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glBindVertexArray(vao_);
+  glBindVertexArray(mesh_.vertex_array());
 #ifdef GLINT_GL_FAULT_PASS_ORDER  // fault: the highlight passes drawn before the base pass
   if (scene_.highlights) draw_highlights(frame);
   glUseProgram(program_);
-  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_TRIANGLES, mesh_.index_count(), GL_UNSIGNED_INT, nullptr);
   gl_.check("the base pass");
 #else
-  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_TRIANGLES, mesh_.index_count(), GL_UNSIGNED_INT, nullptr);
   gl_.check("the base pass");
   if (scene_.highlights) draw_highlights(frame);
 #endif

@@ -93,6 +93,11 @@ struct Reader {
           if (!k.is_string()) fail(place + "/ignore", "expected an array of keys");
           t.ignore.insert(k.get<std::string>());
         }
+      } else if (it.key() == "warn") {
+        const double f = threshold(it.value(), place + "/warn");
+        if (!(f > 0 && f <= 1))
+          fail(place + "/warn", "expected a fraction of the tolerance in (0, 1]");
+        t.warn = f;
       } else if (it.key() == "fields") {
         require_object(it.value(), place + "/fields");
         for (auto f = it.value().begin(); f != it.value().end(); ++f) {
@@ -119,10 +124,57 @@ struct Reader {
       } else if (it.key() == "highlight_failpercent") {
         t.highlight_failpercent = threshold(it.value(), p);
         if (t.highlight_failpercent > 100) fail(p, "expected a percentage in [0, 100]");
+      } else if (it.key() == "warn_cluster") {
+        if (!it.value().is_number_integer() || it.value().get<int64_t>() < 0)
+          fail(p, "expected an integer >= 0 (pixels; 0 = off)");
+        t.warn_cluster = it.value().get<int64_t>();
+      } else if (it.key() == "highlight_warnpercent") {
+        t.highlight_warnpercent = threshold(it.value(), p);
+        if (t.highlight_warnpercent > 100) fail(p, "expected a percentage in [0, 100]");
       } else {
         fail(p,
              "unknown structure tolerance (max_cluster, highlight_fail, "
-             "highlight_failpercent)");
+             "highlight_failpercent, warn_cluster, highlight_warnpercent)");
+      }
+    }
+  }
+
+  double fraction(const json& j, const std::string& place) const {
+    if (!j.is_number() || !(j.get<double>() >= 0 && j.get<double>() <= 1))
+      fail(place, "expected a FLIP error in [0, 1]");
+    return j.get<double>();
+  }
+
+  void apply_flip(const json& j, const std::string& place, FlipTolerances& t) const {
+    require_object(j, place);
+    t.enabled = true;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const std::string p = place + "/" + it.key();
+      if (it.key() == "ppd") {
+        if (!it.value().is_number() || !(it.value().get<double>() >= diff::flip::kMinPpd &&
+                                         it.value().get<double>() <= diff::flip::kMaxPpd))
+          fail(p, "expected pixels per degree in [1, 1000]");
+        t.ppd = it.value().get<double>();
+      } else if (it.key() == "exposure") {
+        const json& e = it.value();
+        if (!e.is_array() || e.size() != 3 || !e[0].is_number() || !e[1].is_number() ||
+            !e[2].is_number_integer())
+          fail(p, "expected [START, STOP, COUNT] (COUNT an integer)");
+        diff::flip::ExposureRange r{e[0].get<double>(), e[1].get<double>(), 0};
+        const int64_t count = e[2].get<int64_t>();
+        r.count = count < 1 || count > diff::flip::kMaxCount ? 0 : int(count);
+        try {
+          diff::flip::validate(r);
+        } catch (const std::invalid_argument& x) {
+          fail(p, x.what());
+        }
+        t.exposure = r;
+      } else if (it.key() == "fail_mean") {
+        t.fail_mean = fraction(it.value(), p);
+      } else if (it.key() == "fail_p95") {
+        t.fail_p95 = fraction(it.value(), p);
+      } else {
+        fail(p, "unknown FLIP tolerance (ppd, exposure, fail_mean, fail_p95)");
       }
     }
   }
@@ -136,8 +188,10 @@ struct Reader {
         apply_json(it.value(), place + "/json", t.json);
       else if (it.key() == "structure")
         apply_structure(it.value(), place + "/structure", t.structure);
+      else if (it.key() == "flip")
+        apply_flip(it.value(), place + "/flip", t.flip);
       else if (it.key() != "comment")
-        fail(place + "/" + it.key(), "unknown key (image, json, structure, comment)");
+        fail(place + "/" + it.key(), "unknown key (image, json, structure, flip, comment)");
     }
   }
 };
@@ -213,10 +267,25 @@ nlohmann::json to_json(const GoldenTolerances& t) {
                 {"rel", threshold_json(t.json.number.rel)},
                 {"fields", fields},
                 {"ignore", t.json.ignore}}}};
-  if (t.structure.enabled())
+  if (t.json.warn > 0) out["json"]["warn"] = t.json.warn;
+  if (t.structure.enabled()) {
     out["structure"] = {{"max_cluster", t.structure.max_cluster},
                         {"highlight_fail", t.structure.highlight_fail},
                         {"highlight_failpercent", t.structure.highlight_failpercent}};
+    if (t.structure.warn_cluster > 0) out["structure"]["warn_cluster"] = t.structure.warn_cluster;
+    if (t.structure.highlight_warnpercent >= 0)
+      out["structure"]["highlight_warnpercent"] = t.structure.highlight_warnpercent;
+  }
+  if (t.flip.enabled) {
+    auto optional = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+    out["flip"] = {
+        {"ppd", t.flip.ppd},
+        {"exposure", t.flip.exposure ? json::array({t.flip.exposure->start, t.flip.exposure->stop,
+                                                    t.flip.exposure->count})
+                                     : json("automatic")},
+        {"fail_mean", optional(t.flip.fail_mean)},
+        {"fail_p95", optional(t.flip.fail_p95)}};
+  }
   return out;
 }
 

@@ -1,8 +1,11 @@
 // A port's outputs against the goldens (see port_check.h).
 #include "glint/golden/port_check.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <fstream>
+#include <map>
 
 #include "glint/core/error.h"
 #include "glint/image/read_image.h"
@@ -25,6 +28,14 @@ std::vector<GoldenScene> list_golden_scenes(const fs::path& golden_dir) {
 }
 
 namespace {
+
+// Whether `path` is `dir` or lies inside it; both absolute and canonical.
+bool inside(const fs::path& path, const fs::path& dir) {
+  auto p = path.begin();
+  for (auto d = dir.begin(); d != dir.end(); ++d, ++p)
+    if (p == path.end() || *p != *d) return false;
+  return true;
+}
 
 // SceneCheck::stages from FOLDER/port.json (port_check.h); its problems into `unreadable`.
 void stage_sources(const fs::path& folder, std::vector<std::pair<std::string, std::string>>& stages,
@@ -61,24 +72,65 @@ void stage_sources(const fs::path& folder, std::vector<std::pair<std::string, st
 
 }  // namespace
 
+std::vector<GoldenAlias> golden_aliases(const fs::path& candidate_dir, const fs::path& golden_dir,
+                                        const std::vector<GoldenScene>& scenes) {
+  std::vector<GoldenAlias> aliases;
+  const fs::path golden = fs::canonical(golden_dir);
+  const std::string where = ", inside the golden folder " + golden_dir.string();
+  if (const fs::path candidate = fs::canonical(candidate_dir); inside(candidate, golden)) {
+    aliases.push_back(
+        {candidate_dir, (candidate == golden ? "is the golden folder"
+                                             : "resolves to " + candidate.string() + where)});
+    return aliases;
+  }
+  // Every golden file by device and inode, for hard links (which have no path to resolve).
+  std::map<std::pair<dev_t, ino_t>, fs::path> golden_names;
+  for (const auto& folder : fs::directory_iterator(golden_dir)) {
+    if (!folder.is_directory()) continue;
+    for (const auto& f : fs::directory_iterator(folder.path())) {
+      struct stat st {};
+      if (f.is_regular_file() && ::stat(f.path().c_str(), &st) == 0)
+        golden_names.emplace(std::pair{st.st_dev, st.st_ino}, f.path());
+    }
+  }
+  for (const auto& scene : scenes)
+    for (const auto& name : port_files()) {
+      const fs::path file = candidate_dir / scene.name / name;
+      std::error_code ec;
+      if (!fs::exists(file, ec)) continue;
+      if (const fs::path real = fs::canonical(file, ec); !ec && inside(real, golden)) {
+        aliases.push_back({file, "resolves to " + real.string() + where});
+        continue;
+      }
+      struct stat st {};
+      if (::stat(file.c_str(), &st) != 0) continue;
+      if (const auto it = golden_names.find({st.st_dev, st.st_ino}); it != golden_names.end())
+        aliases.push_back({file, "is the same file as " + it->second.string() + " (a hard link)"});
+    }
+  return aliases;
+}
+
 SceneCheck check_candidate(const std::string& name, const fs::path& candidate_dir,
-                           const fs::path& golden_dir, const GoldenManifest& manifest) {
+                           const fs::path& golden_dir, const GoldenManifest& manifest,
+                           ThreadPool* pool) {
   SceneCheck c;
   c.name = name;
   c.image.verdict = diff::DiffResult::Verdict::kFileError;
   const fs::path folder = candidate_dir / name;
   try {
     c.tolerances = manifest.for_scene(name);
-    bool any = false;
-    for (const auto& f : port_files()) any = any || fs::exists(folder / f);
-    if (!any) {
+    std::vector<std::string> given;
+    for (const auto& f : port_files())
+      if (fs::exists(folder / f)) given.push_back(f);
+    if (given.empty()) {
       c.status = SceneCheck::Status::kMissing;
       c.message = "the candidate has none of " + (folder / "image.exr").string() +
                   ", projectors.json, curvature.json";
+      c.reasons = {"missing image.exr"};
       return c;
     }
     // A candidate file that cannot be read is the port's fault: FAIL, naming the file.
-    std::vector<std::string> unreadable;
+    std::vector<std::string> unreadable, unreadable_files;
     image::Image image;
     CandidateOutputs candidate;
     const fs::path image_path = folder / "image.exr";
@@ -89,6 +141,7 @@ SceneCheck check_candidate(const std::string& name, const fs::path& candidate_di
         candidate.image = &image;
       } catch (const InputError& e) {
         unreadable.push_back(e.what());
+        unreadable_files.push_back("unreadable image.exr");
       }
     }
     for (const auto& f : port_files()) {
@@ -98,10 +151,28 @@ SceneCheck check_candidate(const std::string& name, const fs::path& candidate_di
         candidate.documents[f] = json::parse(in);
       } catch (const json::parse_error& e) {
         unreadable.push_back((folder / f).string() + ": not valid JSON: " + e.what());
+        unreadable_files.push_back("unreadable " + f);
       }
     }
-    judge_outputs(c, golden_dir, candidate, true);
+    judge_outputs(c, golden_dir, candidate, true, pool);
     stage_sources(folder, c.stages, unreadable);
+    if (!fs::exists(image_path)) {
+      // The image is the main output: documents alone (a port that wrote its JSON and then
+      // refused to write a NaN image) are not a scene checked. The documents given are still
+      // judged, and their problems said after this.
+      std::string list;
+      for (const auto& f : given) list += (list.empty() ? "" : ", ") + f;
+      std::string problems;
+      for (const auto& u : unreadable) problems += "; " + u;
+      if (c.status == SceneCheck::Status::kFail) problems += "; " + c.message;
+      if (c.status != SceneCheck::Status::kFail) c.reasons.clear();  // no warnings here
+      c.reasons.insert(c.reasons.begin(), unreadable_files.begin(), unreadable_files.end());
+      c.reasons.insert(c.reasons.begin(), "missing image.exr");
+      c.status = SceneCheck::Status::kMissing;
+      c.message = image_path.string() +
+                  " not provided (the image is the main output; given: " + list + ")" + problems;
+      return c;
+    }
     if (!unreadable.empty()) {
       // Unreadable files were not "not provided": take them out of that list.
       for (const auto& f : port_files()) {
@@ -113,12 +184,15 @@ SceneCheck check_candidate(const std::string& name, const fs::path& candidate_di
       }
       std::string m;
       for (const auto& u : unreadable) m += (m.empty() ? "" : "; ") + u;
+      if (c.status != SceneCheck::Status::kFail) c.reasons.clear();  // no warnings here
+      c.reasons.insert(c.reasons.begin(), unreadable_files.begin(), unreadable_files.end());
       c.status = SceneCheck::Status::kFail;
       c.message = m + (c.message.empty() ? "" : "; " + c.message);
     }
   } catch (const std::exception& e) {
     c.status = SceneCheck::Status::kError;
     c.message = e.what();
+    c.reasons = {"error"};
   }
   return c;
 }

@@ -30,6 +30,10 @@ highlight::HighlightSettings light_settings(const scene::HighlightDesc& desc, si
                                             const HighlightResources& res) {
   highlight::HighlightSettings s = desc.settings;
   if (desc.light_projector[light]) s.projector = *desc.light_projector[light];
+  // A light's own radius bound stands; the scene's "mesh" or "ball" bounds the others (it
+  // once overwrote a light's number too, so a per-light radius_bound did nothing unless the
+  // scene gave a number as well).
+  if (light < desc.light_radius_bound.size() && desc.light_radius_bound[light]) return s;
   switch (desc.radius_bound) {
     case scene::HighlightDesc::RadiusBound::kMesh:
       s.projector.radius_bound = res.mesh_radius;

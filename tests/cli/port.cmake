@@ -7,15 +7,17 @@
 # Where no OpenGL 4.5 context can be opened at all these report as skipped (exit 77), with
 # the reason, never as passed; where glint-gl could not be built (no EGL at configure time,
 # ports/gl/CMakeLists.txt) the same tests exist and skip, each saying why.
+
 # glint_port_tests(PREFIX P TARGET T MISSING REASON FAULTS F... [VALIDATION_FAULTS V...]
 #                  [SKIPPED_NAMES N...]): the tests every port gets (glint-vk's too,
 # tests/cli/port_vk.cmake), named "P: ...": render (every golden scene into
-# test-scratch/P/candidate, a fixture), check, same dump as glint (table_knot), and one
-# "fault F" per fault build build/faults/T-F rendered on the probe and two of the paper's
+# test-scratch/P/candidate, a fixture), check (no WARN), same dump as glint (table_knot), and
+# one "fault F" per fault build build/faults/T-F rendered on the probe and two of the paper's
 # figures (the probe shows every fault; the figures show whether a real scene does): caught by
 # the images (expect_fault.sh), or for the VALIDATION_FAULTS by a validation message that
-# fails the render (expect_validation_fault.sh). Where T was not built, the same names (and
-# SKIPPED_NAMES, the port's own tests) are registered and skip, saying REASON.
+# fails the render (expect_validation_fault.sh). "P: scratch" empties test-scratch/P first (a
+# fixture, T_scratch, for every test that writes there). Where T was not built, the same names
+# (and SKIPPED_NAMES, the port's own tests) are registered and skip, saying REASON.
 function(glint_port_tests)
   cmake_parse_arguments(A "" "PREFIX;TARGET;MISSING" "FAULTS;VALIDATION_FAULTS;SKIPPED_NAMES"
                         ${ARGN})
@@ -31,26 +33,37 @@ function(glint_port_tests)
     endforeach()
     return()
   endif()
+  if(NOT TARGET glint)
+    return()
+  endif()
   set(P test-scratch/${A_PREFIX})
+  # The scratch folder is the build's own: emptied before the port's renders, since
+  # render_candidate.sh refuses (never deletes) a non-empty folder it did not mark as its own.
+  add_test(NAME "${A_PREFIX}: scratch" COMMAND ${CMAKE_COMMAND} -E rm -rf ${P}
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties("${A_PREFIX}: scratch" PROPERTIES FIXTURES_SETUP ${A_TARGET}_scratch)
   add_test(NAME "${A_PREFIX}: render"
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/render_candidate.sh
                    $<TARGET_FILE:${A_TARGET}> ${PROJECT_SOURCE_DIR} ${P}/candidate
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties("${A_PREFIX}: render" PROPERTIES FIXTURES_SETUP ${A_TARGET}_candidate
-                       SKIP_RETURN_CODE 77)
+                       FIXTURES_REQUIRED ${A_TARGET}_scratch SKIP_RETURN_CODE 77)
   add_test(NAME "${A_PREFIX}: check"
            COMMAND $<TARGET_FILE:glint> port check --candidate ${P}/candidate
                    --golden ${PROJECT_SOURCE_DIR}/golden --junit ${P}/junit.xml
                    --report ${P}/report
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties("${A_PREFIX}: check" PROPERTIES FIXTURES_REQUIRED ${A_TARGET}_candidate)
+  # A correct port must pass without a WARN: a WARN says a figure is worse than the correct
+  # ports' worst (docs/porting.md, "What WARN means").
+  set_tests_properties("${A_PREFIX}: check" PROPERTIES FIXTURES_REQUIRED ${A_TARGET}_candidate
+                       FAIL_REGULAR_EXPRESSION "with warnings|^WARN ")
   # glint and the port write the same frame.json, and projectors.json within the port tier.
   add_test(NAME "${A_PREFIX}: same dump as glint (table_knot)"
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/same_dump.sh $<TARGET_FILE:glint>
                    $<TARGET_FILE:${A_TARGET}> ${PROJECT_SOURCE_DIR} ${P}/same-dump table_knot
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties("${A_PREFIX}: same dump as glint (table_knot)" PROPERTIES
-                       SKIP_RETURN_CODE 77)
+                       SKIP_RETURN_CODE 77 FIXTURES_REQUIRED ${A_TARGET}_scratch)
   foreach(fault ${A_FAULTS})
     if(fault IN_LIST A_VALIDATION_FAULTS)
       set(script expect_validation_fault.sh)
@@ -64,8 +77,34 @@ function(glint_port_tests)
                      $<TARGET_FILE:${A_TARGET}-${fault}> ${PROJECT_SOURCE_DIR} ${P}/fault-${fault}
                      port_probe fig6_sphere_exclamation table_knot
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-    set_tests_properties("${A_PREFIX}: fault ${fault}" PROPERTIES SKIP_RETURN_CODE 77)
+    set_tests_properties("${A_PREFIX}: fault ${fault}" PROPERTIES SKIP_RETURN_CODE 77
+                         FIXTURES_REQUIRED ${A_TARGET}_scratch)
   endforeach()
 endfunction()
 
 glint_port_tests(PREFIX port TARGET glint-gl MISSING "${GLINT_GL_MISSING}" FAULTS ${GLINT_GL_FAULTS})
+
+# The correct port's table_knot as a half-float EXR (oiiotool converts it) passes too.
+if(TARGET glint-gl AND TARGET glint)
+  add_test(NAME "port: half-float candidate"
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/half_candidate.sh $<TARGET_FILE:glint>
+                   ${PROJECT_SOURCE_DIR} test-scratch/port/candidate test-scratch/port/half
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties("port: half-float candidate" PROPERTIES FIXTURES_REQUIRED glint-gl_candidate
+                       SKIP_RETURN_CODE 77)
+endif()
+
+# tests/port/render_candidate.sh never deletes a folder it did not make (needs no OpenGL).
+add_test(NAME "port: render_candidate refuses a folder it did not make"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/render_candidate_refuses.sh
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-scratch/render-candidate-refuses
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The README's "Checking a port" commands, as written, on one scene.
+if(TARGET glint-gl AND TARGET glint)
+  add_test(NAME "port: README quick start"
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/readme_port.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-scratch/readme-port
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties("port: README quick start" PROPERTIES SKIP_RETURN_CODE 77)
+endif()

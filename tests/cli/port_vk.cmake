@@ -35,5 +35,6 @@ if(TARGET glint-vk)
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/unseen_scenes.sh $<TARGET_FILE:glint>
                    $<TARGET_FILE:glint-vk> ${PROJECT_SOURCE_DIR} test-scratch/vk/unseen
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties("vk: unseen scenes" PROPERTIES SKIP_RETURN_CODE 77)
+  set_tests_properties("vk: unseen scenes" PROPERTIES SKIP_RETURN_CODE 77
+                       FIXTURES_REQUIRED glint-vk_scratch)
 endif()

@@ -36,8 +36,9 @@ struct LightInputs {
   highlight::ObjectLight object;  // the same light in object space at this frame
   bool highlights = false;        // it gets projectors (the scene's highlights, light enabled)
   // Its highlight settings: the scene-wide ones, its own projector parameters if it has them,
-  // the radius bound the scene chose (scene.h, HighlightDesc::RadiusBound) resolved to a
-  // length. The defaults when the scene has no highlights.
+  // its own radius bound if it gave one, else the one the scene chose (scene.h,
+  // HighlightDesc::RadiusBound) resolved to a length. The defaults when the scene has no
+  // highlights.
   highlight::HighlightSettings settings;
 };
 
