@@ -3,9 +3,10 @@
 # Recommends from the binaries it holds, as Debian computes them (dpkg-shlibdeps: the package
 # owning each shared library a binary loads, at the version its symbols need).
 #   Depends     what bin/glint needs;
-#   Recommends  what the OpenImageIO module and the GLSL port need beyond that (glint reads
-#               EXR and PNG and checks ports without them), and Mesa's EGL and GL drivers,
-#               which the port loads through libglvnd at run time.
+#   Recommends  what the OpenImageIO module and the ports need beyond that (glint reads
+#               EXR and PNG and checks ports without them), Mesa's EGL and GL drivers, which
+#               the GLSL port loads through libglvnd at run time, and Mesa's Vulkan drivers
+#               (lavapipe), which the Vulkan port's loader finds by their ICD files.
 cmake_policy(SET CMP0057 NEW)  # IN_LIST: cpack reads this file without a project
 include(${CPACK_GLINT_BINARIES_FILE})
 
@@ -42,6 +43,11 @@ if(GLINT_CPACK_OPTIONAL_BINARIES)
   endforeach()
   if(GLINT_CPACK_OPTIONAL_BINARIES MATCHES "glint-gl")
     list(APPEND recommends libegl-mesa0 libgl1-mesa-dri)
+  endif()
+  # The Vulkan port's device when there is no GPU: lavapipe, which the loader finds by its ICD
+  # file at run time (not a shared library the binary names).
+  if(GLINT_CPACK_OPTIONAL_BINARIES MATCHES "glint-vk")
+    list(APPEND recommends mesa-vulkan-drivers)
   endif()
 endif()
 list(JOIN recommends ", " CPACK_DEBIAN_PACKAGE_RECOMMENDS)

@@ -1,7 +1,7 @@
 # cmake/GlintInstall.cmake -- `cmake --install` and `cpack -G DEB` (README, "Installing").
 #
 # Installs:
-#   bin/glint, bin/glint-gl (the GLSL port, when built)
+#   bin/glint, bin/glint-gl (the GLSL port) and bin/glint-vk (the Vulkan port), each when built
 #   LIBDIR/glint/glint_oiio.so (the OpenImageIO module; glint finds it there, relative to
 #     its own executable: src/image/oiio_module.cpp)
 #   LIBDIR/libglint_*.a and include/glint/<module>/*.h (every module: they link each other)
@@ -34,9 +34,11 @@ if(GLINT_SANITIZE)
 endif()
 
 install(TARGETS glint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-if(TARGET glint-gl)
-  install(TARGETS glint-gl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endif()
+foreach(port glint-gl glint-vk)
+  if(TARGET ${port})
+    install(TARGETS ${port} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+endforeach()
 if(TARGET glint_oiio)
   install(TARGETS glint_oiio LIBRARY DESTINATION ${GLINT_OIIO_INSTALL_DIR})
 endif()
@@ -89,9 +91,11 @@ set(GLINT_CPACK_OPTIONAL_BINARIES "")
 if(TARGET glint_oiio)
   list(APPEND GLINT_CPACK_OPTIONAL_BINARIES $<TARGET_FILE:glint_oiio>)
 endif()
-if(TARGET glint-gl)
-  list(APPEND GLINT_CPACK_OPTIONAL_BINARIES $<TARGET_FILE:glint-gl>)
-endif()
+foreach(port glint-gl glint-vk)
+  if(TARGET ${port})
+    list(APPEND GLINT_CPACK_OPTIONAL_BINARIES $<TARGET_FILE:${port}>)
+  endif()
+endforeach()
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/cmake/GlintCPackBinaries.cmake CONTENT
 "set(GLINT_CPACK_MAIN_BINARIES \"${GLINT_CPACK_MAIN_BINARIES}\")
 set(GLINT_CPACK_OPTIONAL_BINARIES \"${GLINT_CPACK_OPTIONAL_BINARIES}\")

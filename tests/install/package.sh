@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # tests/install/package.sh BUILD SOURCE SCRATCH -- `cpack -G DEB` of BUILD, its control fields
 # (Depends: the packages of the libraries glint loads; the OpenImageIO module's and the GLSL
-# port's in Recommends, not in Depends), and the package unpacked into a scratch root with
+# ports' in Recommends, not in Depends), and the package unpacked into a scratch root with
 # `dpkg -x` (no root, no dpkg database): from there glint --help, --version, glint diff of two
 # EXRs per value and by FLIP, and where the module was built, a TIFF pair read through
 # the module from the unpacked tree's lib/glint/ (the dynamic loader's log says which file).
@@ -31,6 +31,10 @@ fi
 if [ -x "$build/glint-gl" ]; then
   grep -q libegl <<<"$recommends" || fail "Recommends lacks EGL (the GLSL port)"
 fi
+if [ -x "$build/glint-vk" ]; then
+  grep -q libvulkan <<<"$recommends" || fail "Recommends lacks the Vulkan loader (the Vulkan port)"
+  grep -q libvulkan <<<"$depends" && fail "the Vulkan loader is in Depends: glint runs without it"
+fi
 
 root=$scratch/root
 dpkg -x "$deb" "$root"
@@ -42,6 +46,12 @@ exr=$src/golden/table_knot/image.exr
 "$glint" diff "$exr" "$exr" | grep -q "^PASS" || fail "glint diff from the package"
 "$glint" diff "$exr" "$exr" --metric flip | grep -q "mean: *0$" || fail "glint diff --metric flip"
 [ -f "$root/usr/lib/cmake/glint/glintConfig.cmake" ] || fail "no CMake package in the .deb"
+for port in glint-gl glint-vk; do
+  if [ -x "$build/$port" ]; then
+    [ -x "$root/usr/bin/$port" ] || fail "no usr/bin/$port in the package"
+    "$root/usr/bin/$port" --help 2>&1 | grep -q "$port" || fail "$port --help from the package"
+  fi
+done
 if [ $oiio = yes ] && command -v oiiotool >/dev/null; then
   [ -f "$root/usr/lib/glint/glint_oiio.so" ] || fail "no lib/glint/glint_oiio.so in the package"
   oiiotool "$exr" --ch R,G,B -d uint8 -o "$scratch/a.tif"
