@@ -72,7 +72,8 @@ std::pair<int, int> image_size(const Args& args, const scene::Scene& scene) {
 // The scene, checked for what the port supports before any work.
 scene::Scene load_supported(const Args& args, const Port& port) {
   scene::Scene scene = scene::load_scene(args.positional()[0]);
-  port.check_supported(scene, args.has("--cpu-points"));
+  check_limits(scene, port.limits, args.has("--cpu-points"));
+  if (port.check_supported != nullptr) port.check_supported(scene, args.has("--cpu-points"));
   return scene;
 }
 
@@ -127,7 +128,7 @@ int run_render(const Args& args, const Port& port) {
 
   ThreadPool pool(0);
   FrameSource source(scene, pool);
-  const OnDevice on = open_device(args, port, source);
+  OnDevice on = open_device(args, port, source);
   // Every output is staged and renamed into place together after the last frame.
   OutputTransaction outputs;
   if (dump) {
@@ -150,6 +151,8 @@ int run_render(const Args& args, const Port& port) {
                        range);
     if (range) std::cerr << command << ": frame " << f << " of " << first << ".." << last << "\n";
   }
+  on.renderer.reset();
+  on.device->finish();
   outputs.commit();
   return 0;
 }
@@ -161,7 +164,7 @@ int run_bench(const Args& args, const Port& port) {
   const auto [width, height] = image_size(args, scene);
   ThreadPool pool(0);
   FrameSource source(scene, pool);
-  const OnDevice on = open_device(args, port, source);
+  OnDevice on = open_device(args, port, source);
   BenchTimes times;
   for (int i = -warmup; i < frames; ++i) {
     const Stopwatch watch;
@@ -171,9 +174,12 @@ int run_bench(const Args& args, const Port& port) {
     on.renderer->draw(frame, &t);
     if (i >= 0) times.add(cpu_ms, t);
   }
+  const std::string renderer = on.device->description();
+  on.renderer.reset();
+  on.device->finish();
   nlohmann::ordered_json j;
   j["scene"] = scene.path.string();
-  j["renderer"] = on.device->description();
+  j["renderer"] = renderer;
   j["width"] = width;
   j["height"] = height;
   j["frames"] = frames;
@@ -186,7 +192,10 @@ int run_bench(const Args& args, const Port& port) {
 }
 
 int run_info(const Args& args, const Port& port) {
-  std::cout << port.open(args.has("--gpu"))->description() << "\n";
+  const std::unique_ptr<Device> device = port.open(args.has("--gpu"));
+  const std::string description = device->description();
+  device->finish();
+  std::cout << description << "\n";
   return 0;
 }
 
