@@ -57,7 +57,7 @@ const CommandSpec kSpec{
       "from every boundary vertex (default 0: all vertices)"},
      {"--param", "NAME=VALUE",
       "a procedural:KIND parameter as in the scene format (radius, radii=X,Y,Z, major_radius, "
-      "minor_radius, height, size, saddle_scale, tube_radius); repeatable",
+      "minor_radius, height, size, saddle_scale, tube_radius, jitter); repeatable",
       true},
      {"--csv", "OUT.csv", "one row per vertex (mesh coordinates)", false, ".csv"},
      {"--ply", "OUT.ply", "the mesh with the fields as vertex properties", false, ".ply"},
@@ -108,11 +108,12 @@ void set_param(const std::string& param, mesh::SurfaceParams* p) {
                    : key == "size"         ? &p->size
                    : key == "saddle_scale" ? &p->saddle_scale
                    : key == "tube_radius"  ? &p->tube_radius
+                   : key == "jitter"       ? &p->jitter
                                            : nullptr;
   if (!target || eq == std::string::npos)
     throw UsageError(
         "glint curvature: --param takes NAME=VALUE with NAME one of radius, radii, "
-        "major_radius, minor_radius, height, size, saddle_scale, tube_radius; got '" +
+        "major_radius, minor_radius, height, size, saddle_scale, tube_radius, jitter; got '" +
         param + "'");
   *target = parse_number(option, value);
 }

@@ -225,8 +225,23 @@ struct Checker {
 // A (nu x nv)-quad grid over [0,1]^2. A periodic direction wraps its last column onto the
 // first (one shared seam vertex, so the mesh is watertight there). poles: v = 0 and v = 1
 // are single vertices (sphere-like), joined by triangle fans.
+// A number in [-1/2, 1/2) from a grid index and a stream: a fixed integer hash (splitmix64's
+// finaliser), so an irregular tessellation is the same on every machine and run.
+double grid_noise(int64_t i, int64_t j, uint64_t stream) {
+  uint64_t z = uint64_t(i) * 0x9E3779B97F4A7C15ull ^ uint64_t(j) * 0xC2B2AE3D27D4EB4Full ^
+               (stream + 1) * 0x165667B19E3779F9ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return double(z >> 11) * 0x1p-53 - 0.5;
+}
+
+// jitter > 0: an irregular tessellation of the same surface (SurfaceParams::jitter): each
+// grid vertex off a boundary or pole moves by up to jitter cells in u and in v (its truth is
+// the chart's at the moved (u, v), so it stays exact), and each cell's diagonal is picked by
+// the hash (valences 4 to 8, as a scan's).
 ProceduralMesh tessellate_grid(const FrameFn& frame, int nu, int nv, bool periodic_u,
-                               bool periodic_v, bool poles) {
+                               bool periodic_v, bool poles, double jitter = 0) {
   ProceduralMesh out;
   const int cols = periodic_u ? nu : nu + 1;
   const int rows_v = periodic_v ? nv : nv + 1;
@@ -239,9 +254,16 @@ ProceduralMesh tessellate_grid(const FrameFn& frame, int nu, int nv, bool period
   if (poles) north = add(0.0, 0.0);
   for (int j = 0; j < rows_v; ++j) {
     if (poles && (j == 0 || j == nv)) continue;
-    for (int i = 0; i < cols; ++i)
-      index[static_cast<size_t>(j) * cols + i] =
-          add(static_cast<double>(i) / nu, static_cast<double>(j) / nv);
+    for (int i = 0; i < cols; ++i) {
+      double u = static_cast<double>(i) / nu, v = static_cast<double>(j) / nv;
+      const bool moves_u = periodic_u || (i > 0 && i < nu),
+                 moves_v = periodic_v || (j > 0 && j < nv);
+      if (jitter > 0 && moves_u && moves_v) {
+        u += jitter * grid_noise(i, j, 0) / nu;
+        v += jitter * grid_noise(i, j, 1) / nv;
+      }
+      index[static_cast<size_t>(j) * cols + i] = add(u, v);
+    }
   }
   if (poles) south = add(0.0, 1.0);
   auto at = [&](int i, int j) -> int32_t {
@@ -259,6 +281,9 @@ ProceduralMesh tessellate_grid(const FrameFn& frame, int nu, int nv, bool period
         tris.push_back({a, c, d});  // fan around the north pole (a == b)
       } else if (poles && j == nv - 1) {
         tris.push_back({a, b, c});  // fan around the south pole (c == d)
+      } else if (jitter > 0 && grid_noise(i, j, 2) < 0) {
+        tris.push_back({a, b, d});  // the other diagonal
+        tris.push_back({b, c, d});
       } else {
         tris.push_back({a, b, c});
         tris.push_back({a, c, d});
@@ -421,6 +446,10 @@ static FrameFn frame_function(const SurfaceParams& s) {
 static void validate(const SurfaceParams& s) {
   const Checker check{describe(s)};
   const int64_t nu = s.resolution_u, nv = s.resolution_v;
+  if (!(s.jitter >= 0 && s.jitter < 0.5))
+    throw InputError(check.file, "jitter", "must be in [0, 0.5) grid cells");
+  if (s.kind == SurfaceKind::kIcosphere && s.jitter != 0)
+    throw InputError(check.file, "jitter", "applies to the (u, v) grids, not the icosphere");
   switch (s.kind) {
     case SurfaceKind::kSphereUV:
       check.positive(s.radius, "radius");
@@ -559,18 +588,18 @@ ProceduralMesh make_procedural(const SurfaceParams& s) {
       break;
     case SurfaceKind::kSphereUV:
     case SurfaceKind::kEllipsoid:
-      out = tessellate_grid(frame_function(s), nu, nv, true, false, true);
+      out = tessellate_grid(frame_function(s), nu, nv, true, false, true, s.jitter);
       break;
     case SurfaceKind::kTorus:
     case SurfaceKind::kTorusKnot:
-      out = tessellate_grid(frame_function(s), nu, nv, true, true, false);
+      out = tessellate_grid(frame_function(s), nu, nv, true, true, false, s.jitter);
       break;
     case SurfaceKind::kCylinder:
-      out = tessellate_grid(frame_function(s), nu, nv, true, false, false);
+      out = tessellate_grid(frame_function(s), nu, nv, true, false, false, s.jitter);
       break;
     case SurfaceKind::kPlane:
     case SurfaceKind::kSaddle:
-      out = tessellate_grid(frame_function(s), nu, nv, false, false, false);
+      out = tessellate_grid(frame_function(s), nu, nv, false, false, false, s.jitter);
       break;
   }
   orient_outward(&out);

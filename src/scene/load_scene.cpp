@@ -147,6 +147,7 @@ void read_mesh(JsonReader& r, MeshSource& mesh, const std::filesystem::path& sce
   p.knot_p = r.integer("p", p.knot_p, 1, 64);
   p.knot_q = r.integer("q", p.knot_q, 1, 64);
   p.tube_radius = r.number("tube_radius", p.tube_radius, 1e-12, kHuge);
+  p.jitter = r.number("jitter", p.jitter, 0, 0.49);
   p.resolution_u = r.integer("resolution_u", p.resolution_u, 1, 1 << 16);
   p.resolution_v = r.integer("resolution_v", p.resolution_v, 1, 1 << 16);
   p.subdivisions = r.integer("subdivisions", p.subdivisions, 0, 10);

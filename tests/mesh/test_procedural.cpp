@@ -389,3 +389,68 @@ TEST_CASE("procedural: a torus knot whose strands would touch is refused") {
   p.tube_radius = 0.34;
   CHECK(error_of(p) == "(no error)");
 }
+
+TEST_CASE("procedural: jitter makes an irregular tessellation of the same exact surface") {
+  for (mesh::SurfaceKind kind : {mesh::SurfaceKind::kTorus, mesh::SurfaceKind::kEllipsoid,
+                                 mesh::SurfaceKind::kSaddle, mesh::SurfaceKind::kCylinder}) {
+    mesh::SurfaceParams p = mesh::default_surface_params(kind);
+    p.resolution_u = 24;
+    p.resolution_v = 12;
+    p.radii = glm::dvec3(1.0, 0.7, 0.5);
+    const mesh::ProceduralMesh regular = mesh::make_procedural(p);
+    p.jitter = 0.35;
+    const mesh::ProceduralMesh jittered = mesh::make_procedural(p);
+    INFO(mesh::surface_kind_name(kind));
+    REQUIRE(jittered.mesh.vertex_count() == regular.mesh.vertex_count());
+    CHECK(jittered.mesh.triangle_count() == regular.mesh.triangle_count());
+    const Topology a = topology(regular.mesh), b = topology(jittered.mesh);
+    CHECK(b.boundary_edges == a.boundary_edges);
+    CHECK(b.nonmanifold_edges == 0);
+    CHECK(b.inconsistent == 0);
+    CHECK(b.euler == a.euler);
+    check_frames(jittered);
+    check_face_normals(jittered);
+    // Vertices off the boundary moved (by at most 0.35 of a cell), boundary ones did not.
+    std::vector<int> valence(jittered.mesh.vertex_count(), 0);
+    for (const auto& t : jittered.mesh.triangles)
+      for (int32_t v : t) ++valence[v];
+    std::vector<bool> on_boundary(jittered.mesh.vertex_count(), false);
+    {
+      std::map<std::pair<int32_t, int32_t>, int> edges;
+      for (const auto& t : jittered.mesh.triangles)
+        for (int k = 0; k < 3; ++k) ++edges[std::minmax(t[k], t[(k + 1) % 3])];
+      for (const auto& [e, n] : edges)
+        if (n == 1) on_boundary[e.first] = on_boundary[e.second] = true;
+    }
+    int moved = 0, interior = 0, irregular = 0;
+    for (int32_t v = 0; v < jittered.mesh.vertex_count(); ++v) {
+      const bool same = jittered.mesh.positions[v] == regular.mesh.positions[v];
+      if (on_boundary[v]) CHECK(same);
+      if (!on_boundary[v]) {
+        ++interior;
+        moved += !same;
+        irregular += valence[v] != 6;
+      }
+    }
+    CHECK(moved >= interior - 2);  // all but the poles
+    CHECK(irregular > interior / 4);
+  }
+  // The truth moves with the vertex: on the torus, every vertex lies on the surface and its
+  // kappa along the tube is cos(psi) / (R + r cos(psi)) at its own psi.
+  mesh::SurfaceParams t = mesh::default_surface_params(mesh::SurfaceKind::kTorus);
+  t.jitter = 0.45;
+  const mesh::ProceduralMesh pm = mesh::make_procedural(t);
+  for (const mesh::SurfaceFrame& f : pm.truth) {
+    const double rho = std::hypot(f.position.x, f.position.z) - t.major_radius;
+    CHECK(std::abs(std::hypot(rho, f.position.y) - t.minor_radius) < 1e-12);
+    const double cos_psi = rho / t.minor_radius;
+    const double along = cos_psi / (t.major_radius + t.minor_radius * cos_psi);
+    CHECK(std::min(std::abs(f.kappa_min - along), std::abs(f.kappa_max - along)) < 1e-9);
+  }
+  CHECK(mesh::make_procedural(t).mesh.positions == pm.mesh.positions);  // deterministic
+  t.jitter = 0.5;
+  CHECK(error_of(t).rfind("procedural torus: jitter: must be in [0, 0.5)", 0) == 0);
+  mesh::SurfaceParams ico = mesh::default_surface_params(mesh::SurfaceKind::kIcosphere);
+  ico.jitter = 0.1;
+  CHECK(error_of(ico).rfind("procedural icosphere: jitter:", 0) == 0);
+}

@@ -61,6 +61,11 @@ struct SurfaceParams {
   int knot_p = 2, knot_q = 3;
   double tube_radius = 0.25;
   int resolution_u = 64, resolution_v = 32, subdivisions = 4;
+  // An irregular tessellation, as a scan's: 0 (the default) is the regular grid; in (0, 0.5)
+  // every grid vertex off a boundary or pole moves by up to `jitter` cells in u and in v,
+  // keeping its exact truth, and each cell's diagonal is chosen by a fixed hash (valences 4
+  // to 8). Not for the icosphere. Deterministic: the same mesh on every run.
+  double jitter = 0;
 };
 
 struct SurfaceFrame {
