@@ -34,15 +34,17 @@ namespace {
 
 const CommandSpec kSpec{
     "curvature",
-    "MESH [--radius R] [--ball paper|exact] [--unsigned] [--compare cgal] [--csv OUT] [--ply OUT] "
+    "MESH [--radius R] [--ball paper|exact|balanced] [--unsigned] [--compare cgal] [--csv OUT] "
+    "[--ply OUT] "
     "[--png OUT] [--json OUT]",
     "principal curvatures per vertex: summary, CSV/PLY fields, a picture, CGAL cross-check",
     1,
     1,
     {{"--radius", "R", "ball radius in mesh units (default: 3 mean edge lengths)"},
-     {"--ball", "paper|exact",
-      "the exact ball (edges clipped by the sphere, partial triangle areas; the default) or the "
-      "paper's ball (whole triangles)"},
+     {"--ball", "paper|exact|balanced",
+      "the exact ball (edges clipped by the sphere, partial triangle areas; the default), the "
+      "paper's ball (whole triangles and edges) or the balanced ball (whole triangles, each "
+      "edge by the share of its faces in the ball)"},
      {"--exact", "", "the same as --ball exact"},
      {"--unsigned", "", "the paper's unsigned dihedral angle (default: signed)"},
      {"--solver", "direct|iterative",
@@ -324,14 +326,13 @@ int run(const Args& args) {
         !std::isfinite(options.radius))
       throw UsageError("glint curvature: --radius must be a positive length, got '" + *r + "'");
   }
-  const std::string ball = args.get_or(
-      "--ball",
-      args.has("--exact") || curvature::CurvatureOptions{}.exact_ball ? "exact" : "paper");
-  if (ball != "paper" && ball != "exact")
-    throw UsageError("glint curvature: --ball takes 'paper' or 'exact', got '" + ball + "'");
+  const std::string ball =
+      args.get_or("--ball", args.has("--exact") ? "exact" : curvature::ball_name(options.ball));
+  if (!curvature::parse_ball(ball, &options.ball))
+    throw UsageError("glint curvature: --ball takes 'paper', 'exact' or 'balanced', got '" + ball +
+                     "'");
   if (args.has("--exact") && ball != "exact")
     throw UsageError("glint curvature: --exact contradicts --ball " + ball);
-  options.exact_ball = ball == "exact";
   options.unsigned_dihedral = args.has("--unsigned");
   const std::string solver = args.get_or("--solver", "direct");
   if (solver != "direct" && solver != "iterative")

@@ -265,6 +265,75 @@ PaperBallMesh paper_ball_mesh(const mesh::TriangleMesh& mesh, const mesh::MeshAd
   return pb;
 }
 
+// The balanced ball's triangles (CurvatureOptions::Ball::kBalanced), one record of 64 bytes
+// each, so that a ball is one sum over its triangles with no per-edge work left:
+//  - m: half of the sum of the triangle's three edge terms |e| * beta ê êᵀ (xx xy xz yy yz zz),
+//    each as this face sees the edge (the sign of beta from its own orientation; a boundary
+//    edge, or one whose face across is degenerate, adds nothing). An edge inside B is then
+//    counted whole (half from each face), an edge on B's rim half.
+//  - area: the triangle's area (0 when degenerate, and then it never joins a ball).
+//  - half_edges: how many of its edges have a non-degenerate face across.
+//  - boundary: 1 when one of its edges has no face across.
+// Each face computes its own edges: the two sides of an edge compute the same atan2 arguments
+// bit for bit (PaperBallMesh checks it), so m is what a shared per-edge value would give.
+struct alignas(64) BalancedTriangle {
+  double m[6];
+  double area;
+  int32_t half_edges;
+  int32_t boundary;
+};
+
+struct BalancedBallMesh {
+  // Left uninitialised when allocated (every record is written once), as PaperBallMesh's.
+  std::unique_ptr<BalancedTriangle[]> triangle;  // #F
+  int64_t inconsistent_edges = 0;
+};
+
+BalancedBallMesh balanced_ball_mesh(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj,
+                                    const FaceData& fd, bool unsigned_dihedral, ThreadPool& pool) {
+  BalancedBallMesh bb;
+  const int64_t nf = mesh.triangle_count();
+  const auto& nb = adj.triangle_neighbors;
+  bb.triangle.reset(new BalancedTriangle[std::max<int64_t>(nf, 1)]);
+  const int64_t grain = 4096, chunks = (nf + grain - 1) / grain;
+  std::vector<int64_t> chunk_inconsistent(std::max<int64_t>(chunks, 0), 0);
+  parallel_for(pool, nf, grain, [&](int64_t begin, int64_t end) {
+    int64_t inconsistent = 0;
+    for (int64_t t = begin; t < end; ++t) {
+      BalancedTriangle& b = bb.triangle[t];
+      double sum[6] = {0, 0, 0, 0, 0, 0};
+      b.half_edges = 0;
+      b.boundary = 0;
+      b.area = fd.area[t];
+      const glm::dvec3 nt = fd.degenerate[t] ? glm::dvec3(0) : face_normal(mesh, t);
+      for (int k = 0; k < 3; ++k) {
+        const int32_t o = nb[t][k];
+        if (o < 0) {
+          b.boundary = 1;
+          continue;
+        }
+        if (fd.degenerate[t] || fd.degenerate[o]) continue;
+        ++b.half_edges;
+        const Dihedral d = dihedral(mesh, nt, face_normal(mesh, o), t, k, o, unsigned_dihedral);
+        inconsistent += d.same && o > t;
+        const double beta = beta_of(d);
+        double len;
+        glm::dvec3 u;
+        if (beta == 0 ||
+            !edge_unit(mesh, mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3], &len, &u))
+          continue;
+        const std::array<double, 6> e = edge_tensor(beta, u);
+        for (int i = 0; i < 6; ++i) sum[i] += len * e[i];
+      }
+      // Halving is exact (a power of two), so m is the sum of the halved terms bit for bit.
+      for (int i = 0; i < 6; ++i) b.m[i] = 0.5 * sum[i];
+    }
+    chunk_inconsistent[begin / grain] = inconsistent;
+  });
+  for (int64_t n : chunk_inconsistent) bb.inconsistent_edges += n;
+  return bb;
+}
+
 // Scratch for a run of vertices: stamps instead of clearing per vertex.
 struct Scratch {
   std::vector<int32_t> vertex_stamp, triangle_stamp;
@@ -295,9 +364,10 @@ struct VertexResult {
   bool skipped = false, boundary = false;
 };
 
-// The tensor from the ball's sums T (xx xy xz yy yz zz), or the reason it has none.
-void finish_tensor(int interior_edges, double area, std::array<double, 6> T, VertexResult& out) {
-  if (interior_edges < 3) {
+// The tensor from the ball's sums T (xx xy xz yy yz zz), or the reason it has none
+// (small_ball: fewer than 3 interior edges).
+void finish_tensor(bool small_ball, double area, std::array<double, 6> T, VertexResult& out) {
+  if (small_ball) {
     out.skipped = true;
     out.skip = SkipReason::kSmallBall;
     return;
@@ -393,7 +463,7 @@ VertexResult vertex_tensor(const mesh::TriangleMesh& mesh, const mesh::MeshAdjac
       for (int i = 0; i < 6; ++i) T[i] += len_in * m[i];
     }
   }
-  finish_tensor(interior_edges, area, T, out);
+  finish_tensor(interior_edges < 3, area, T, out);
   return out;
 }
 
@@ -492,11 +562,101 @@ VertexResult paper_ball_tensor(const mesh::TriangleMesh& mesh, const mesh::MeshA
     edge(2);
   }
   out.boundary = boundary;
-  finish_tensor(interior_edges, area, {T01[0], T01[1], T23[0], T23[1], T45[0], T45[1]}, out);
+  finish_tensor(interior_edges < 3, area, {T01[0], T01[1], T23[0], T23[1], T45[0], T45[1]}, out);
+  return out;
+}
+
+// The balanced ball's tensor: the paper ball's walk (the same triangles in the same order),
+// summing each member's BalancedTriangle as it joins.
+VertexResult balanced_ball_tensor(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj,
+                                  const FaceData& fd, const BalancedBallMesh& bb, int32_t v,
+                                  double radius, Scratch& s) {
+  VertexResult out;
+  const glm::dvec3* P = mesh.positions.data();
+  const glm::dvec3 center = P[v];
+  if (!all_finite(center)) {
+    out.skipped = true;
+    out.skip = SkipReason::kNonFinite;
+    return out;
+  }
+  const int32_t epoch = ++s.epoch;
+  const double r2 = radius * radius;
+  int32_t* vstamp = s.vertex_stamp.data();
+  int32_t* tstamp = s.triangle_stamp.data();
+  int32_t* queue = s.paper_queue.get();  // each vertex at most once: #V entries suffice
+  int32_t queued = 0, balled = 0;
+  queue[queued++] = v;
+  vstamp[v] = epoch;
+  const int32_t* offsets = adj.vertex_triangle_offsets.data();
+  const int32_t* incident = adj.vertex_triangles.data();
+  const uint8_t* degenerate = fd.degenerate.data();
+  const std::array<int32_t, 3>* tris = mesh.triangles.data();
+  const BalancedTriangle* records = bb.triangle.get();
+  // Lane-wise IEEE adds, the same as scalar sums.
+  typedef double Pair __attribute__((vector_size(16)));
+  Pair T01 = {0, 0}, T23 = {0, 0}, T45 = {0, 0};  // xx xy | xz yy | yz zz
+  double area = 0;
+  int64_t half_edges = 0;
+  int32_t boundary = 0;
+  for (int32_t qi = 0; qi < queued; ++qi) {
+    const int32_t u = queue[qi];
+    const int32_t fan_end = offsets[u + 1];
+    for (int32_t i = offsets[u]; i < fan_end; ++i) {
+      const int32_t t = incident[i];
+      if (tstamp[t] == epoch || degenerate[t]) continue;
+      tstamp[t] = epoch;
+      ++balled;
+      const BalancedTriangle& b = records[t];
+      T01 += *reinterpret_cast<const Pair*>(b.m);
+      T23 += *reinterpret_cast<const Pair*>(b.m + 2);
+      T45 += *reinterpret_cast<const Pair*>(b.m + 4);
+      area += b.area;
+      half_edges += b.half_edges;
+      boundary |= b.boundary;
+      const std::array<int32_t, 3> tri = tris[t];
+      for (int j = 0; j < 3; ++j) {
+        const int32_t w = tri[j];
+        if (vstamp[w] == epoch) continue;
+        vstamp[w] = epoch;
+        const glm::dvec3 d = P[w] - center;
+        if (glm::dot(d, d) <= r2) queue[queued++] = w;
+      }
+    }
+  }
+  if (balled == 0) {
+    out.skipped = true;
+    out.skip = SkipReason::kIsolated;
+    return out;
+  }
+  out.boundary = boundary != 0;
+  // An edge inside B has two member sides, a rim edge one: the half-edges are twice the edges'
+  // weight (inside 1, rim 1/2). Fewer than 3 is a ball of less than one and a half edges.
+  finish_tensor(half_edges < 3, area, {T01[0], T01[1], T23[0], T23[1], T45[0], T45[1]}, out);
   return out;
 }
 
 }  // namespace
+
+const char* ball_name(Ball ball) {
+  switch (ball) {
+    case Ball::kPaper:
+      return "paper";
+    case Ball::kExact:
+      return "exact";
+    case Ball::kBalanced:
+      return "balanced";
+  }
+  return "unknown";
+}
+
+bool parse_ball(const std::string& name, Ball* ball) {
+  for (Ball b : {Ball::kPaper, Ball::kExact, Ball::kBalanced})
+    if (name == ball_name(b)) {
+      if (ball) *ball = b;
+      return true;
+    }
+  return false;
+}
 
 const char* skip_reason_name(SkipReason reason) {
   switch (reason) {
@@ -546,10 +706,15 @@ CurvatureField compute(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency
   field.mean_edge_length = mesh_mean_edge_length(mesh, adj);
   field.radius_used =
       options.radius > 0 ? options.radius : options.default_radius_factor * field.mean_edge_length;
-  // The paper ball keeps its edges in PaperBallMesh; the exact ball (and the paper ball's
-  // reference, or should the compact layout ever refuse a mesh) walks FaceData's half-edges.
-  bool paper = !options.exact_ball && compact_walk;
-  FaceData fd = face_data(mesh, adj, options.unsigned_dihedral, !paper, pool);
+  // The paper ball keeps its edges in PaperBallMesh, the balanced ball its triangles in
+  // BalancedBallMesh; the exact ball (and the paper ball's reference, or should the compact
+  // layout ever refuse a mesh) walks FaceData's half-edges.
+  const bool balanced = options.ball == Ball::kBalanced;
+  const bool exact = options.ball == Ball::kExact;
+  bool paper = options.ball == Ball::kPaper && compact_walk;
+  FaceData fd = face_data(mesh, adj, options.unsigned_dihedral, !paper && !balanced, pool);
+  BalancedBallMesh bb;
+  if (balanced) bb = balanced_ball_mesh(mesh, adj, fd, options.unsigned_dihedral, pool);
   PaperBallMesh pb;
   if (paper) {
     pb = paper_ball_mesh(mesh, adj, fd, options.unsigned_dihedral, pool);
@@ -561,6 +726,7 @@ CurvatureField compute(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency
   }
   for (uint8_t d : fd.degenerate) field.degenerate_faces += d;
   if (paper) field.inconsistent_edges = pb.inconsistent_edges;
+  if (balanced) field.inconsistent_edges = bb.inconsistent_edges;
   for (size_t i = 0; i < fd.inconsistent.size(); ++i) {
     const int32_t o = adj.triangle_neighbors[i / 3][i % 3];
     if (fd.inconsistent[i] && static_cast<int32_t>(i / 3) < o) ++field.inconsistent_edges;
@@ -599,13 +765,13 @@ CurvatureField compute(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency
   const int64_t grain = std::max<int64_t>(1024, (int64_t{nv} + 31) / 32);
   parallel_for(pool, nv, grain, [&](int64_t begin, int64_t end) {
     std::unique_ptr<Scratch> scratch =
-        scratch_pool.take([&] { return make_scratch(nv, nt, paper); });
+        scratch_pool.take([&] { return make_scratch(nv, nt, paper || balanced); });
     Scratch& s = *scratch;
     for (int64_t v = begin; v < end; ++v) {
-      const VertexResult r =
-          paper ? paper_ball_tensor(mesh, adj, fd, pb, static_cast<int32_t>(v), radius, s)
-                : vertex_tensor(mesh, adj, fd, static_cast<int32_t>(v), radius, options.exact_ball,
-                                s);
+      const int32_t vi = static_cast<int32_t>(v);
+      const VertexResult r = balanced ? balanced_ball_tensor(mesh, adj, fd, bb, vi, radius, s)
+                             : paper  ? paper_ball_tensor(mesh, adj, fd, pb, vi, radius, s)
+                                      : vertex_tensor(mesh, adj, fd, vi, radius, exact, s);
       const std::array<double, 9> zero{};
       const PrincipalFrame f =
           principal_frame(r.skipped ? zero : r.tensor, vnormal[v], frame_options);

@@ -240,16 +240,20 @@ void read_highlights(JsonReader& r, HighlightDesc& h, const std::filesystem::pat
     auto& o = h.curvature;
     o.radius = c.number("radius", o.radius, 0, kHuge);
     o.default_radius_factor = c.number("radius_factor", o.default_radius_factor, 1e-3, 1e3);
-    // "ball": "paper" | "exact" names the ball (docs/error-vs-time.md chose the default);
-    // "exact": true/false is the older spelling of the same choice. Both given must agree.
+    // "ball": "paper" | "exact" | "balanced" names the ball (docs/error-vs-time.md chose the
+    // default); "exact": true/false is the older spelling of exact or paper. Both given must
+    // agree.
     const bool has_ball = c.has("ball"), has_exact = c.has("exact");
-    o.exact_ball = c.boolean("exact", o.exact_ball);
+    if (has_exact)
+      o.ball = c.boolean("exact", o.ball == curvature::Ball::kExact) ? curvature::Ball::kExact
+                                                                     : curvature::Ball::kPaper;
     if (has_ball) {
-      const bool exact =
-          c.choice("ball", o.exact_ball ? "exact" : "paper", {"paper", "exact"}) == "exact";
-      if (has_exact && exact != o.exact_ball)
-        c.fail("ball", "contradicts \"exact\": " + std::string(o.exact_ball ? "true" : "false"));
-      o.exact_ball = exact;
+      const curvature::Ball given = o.ball;
+      curvature::parse_ball(
+          c.choice("ball", curvature::ball_name(o.ball), {"paper", "exact", "balanced"}), &o.ball);
+      if (has_exact && o.ball != given)
+        c.fail("ball", std::string("contradicts \"exact\": ") +
+                           (given == curvature::Ball::kExact ? "true" : "false"));
     }
     o.unsigned_dihedral = c.boolean("unsigned", o.unsigned_dihedral);
     h.fallback_reference_given = c.has("fallback_reference");

@@ -234,7 +234,7 @@ TEST_CASE("scaled by 1e-6 and 1e6: curvature scales by exactly 1/s") {
   const auto s = surface(p);
   for (bool exact : {false, true}) {
     curvature::CurvatureOptions o;
-    o.exact_ball = exact;
+    o.ball = exact ? curvature::Ball::kExact : curvature::Ball::kPaper;
     const curvature::CurvatureField base = run(s.p.mesh, s.adj, o);
     for (double scale : {1e-6, 1e6}) {
       const curvature::CurvatureField f =

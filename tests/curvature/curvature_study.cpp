@@ -52,7 +52,7 @@ TEST_CASE("study: error versus radius and resolution" * doctest::skip()) {
         if (variant == 2 && c.kind != mesh::SurfaceKind::kSaddle) continue;
         curvature::CurvatureOptions o;
         o.default_radius_factor = factor;
-        o.exact_ball = variant == 1;
+        o.ball = variant == 1 ? curvature::Ball::kExact : curvature::Ball::kPaper;
         o.unsigned_dihedral = variant == 2;
         const auto t0 = std::chrono::steady_clock::now();
         const curvature::CurvatureField f = curvature::compute_curvature(s.p.mesh, s.adj, o, pool);

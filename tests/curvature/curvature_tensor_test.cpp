@@ -21,7 +21,7 @@ using test::surface;
 // (docs/error-vs-time.md), tested by "the default ball is the exact one".
 curvature::CurvatureOptions paper_ball() {
   curvature::CurvatureOptions o;
-  o.exact_ball = false;
+  o.ball = curvature::Ball::kPaper;
   return o;
 }
 
@@ -70,7 +70,7 @@ TEST_CASE("sphere: 1/R, umbilic everywhere, fallback directions") {
   CHECK(test::percentile(e, 0.95) < 0.12);
   // The exact ball removes the rim bias: 1 % measured.
   curvature::CurvatureOptions exact;
-  exact.exact_ball = true;
+  exact.ball = curvature::Ball::kExact;
   const curvature::CurvatureField fx = run(s, exact);
   std::vector<double> ex;
   for (int v = 0; v < s.p.mesh.vertex_count(); ++v)
@@ -124,7 +124,7 @@ TEST_CASE("deterministic: bit-identical for 1, 2 and 3 threads") {
   const auto s = surface(p);
   for (bool exact : {false, true}) {
     curvature::CurvatureOptions o;
-    o.exact_ball = exact;
+    o.ball = exact ? curvature::Ball::kExact : curvature::Ball::kPaper;
     const curvature::CurvatureField a = run(s, o, 1), b = run(s, o, 2), c = run(s, o, 3);
     const size_t n = a.normal.size();
     for (const curvature::CurvatureField* x : {&b, &c}) {
@@ -152,7 +152,7 @@ TEST_CASE("bad radius is an InputError") {
 }
 
 TEST_CASE("the default ball is the exact one (docs/error-vs-time.md, section 1)") {
-  CHECK(curvature::CurvatureOptions{}.exact_ball);
+  CHECK(curvature::CurvatureOptions{}.ball == curvature::Ball::kExact);
   CHECK(curvature::CurvatureOptions{}.default_radius_factor == 3.0);
   // And it is the more accurate one where the paper ball's bounds above are measured.
   mesh::SurfaceParams torus;

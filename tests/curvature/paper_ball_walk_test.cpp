@@ -22,9 +22,11 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
-// Every output of the two walks, compared as bits.
+// Every output of the two walks, compared as bits. Always the paper ball (o's other settings
+// kept): with the default ball both calls would run the same walk, and compare nothing.
 void check_identical(const mesh::TriangleMesh& m, curvature::CurvatureOptions o = {},
                      int threads = 1) {
+  o.ball = curvature::Ball::kPaper;
   const mesh::MeshAdjacency a = mesh::build_adjacency(m);
   ThreadPool pool(threads);
   const curvature::CurvatureField f = curvature::compute_curvature(m, a, o, pool);

@@ -142,24 +142,29 @@ TEST_CASE("edit distance") {
 }
 
 TEST_CASE("highlights.curvature.ball names the ball, exact is its older spelling") {
+  using curvature::Ball;
   const auto ball = [](const std::string& curvature) {
     const scene::Scene s = scene::parse_scene(
         R"({"mesh": {"procedural": "sphere"}, "highlights": {"curvature": )" + curvature + "}}",
         "scenes/a.json");
     REQUIRE(s.highlights.has_value());
-    return s.highlights->curvature.exact_ball;
+    return s.highlights->curvature.ball;
   };
-  CHECK(ball("{}") == curvature::CurvatureOptions{}.exact_ball);
-  CHECK(ball(R"({"ball": "paper"})") == false);
-  CHECK(ball(R"({"ball": "exact"})") == true);
-  CHECK(ball(R"({"exact": false})") == false);
-  CHECK(ball(R"({"exact": true})") == true);
-  CHECK(ball(R"({"ball": "exact", "exact": true})") == true);
+  CHECK(ball("{}") == curvature::CurvatureOptions{}.ball);
+  CHECK(ball(R"({"ball": "paper"})") == Ball::kPaper);
+  CHECK(ball(R"({"ball": "exact"})") == Ball::kExact);
+  CHECK(ball(R"({"ball": "balanced"})") == Ball::kBalanced);
+  CHECK(ball(R"({"exact": false})") == Ball::kPaper);
+  CHECK(ball(R"({"exact": true})") == Ball::kExact);
+  CHECK(ball(R"({"ball": "exact", "exact": true})") == Ball::kExact);
+  CHECK(ball(R"({"ball": "paper", "exact": false})") == Ball::kPaper);
   const auto error = [](const std::string& curvature) {
     return error_of(R"({"mesh": {"procedural": "sphere"}, "highlights": {"curvature": )" +
                     curvature + "}}");
   };
   CHECK(error(R"({"ball": "paper", "exact": true})").find("/highlights/curvature/ball") !=
+        std::string::npos);
+  CHECK(error(R"({"ball": "balanced", "exact": false})").find("/highlights/curvature/ball") !=
         std::string::npos);
   CHECK(error(R"({"ball": "round"})").find("\"paper\"") != std::string::npos);
 }

@@ -1,10 +1,12 @@
 """tools/study/curvature.py -- part 1 of the error-against-time study: principal curvatures.
 
 Truth: the closed form of the procedural surfaces (include/glint/mesh/procedural.h) at every
-vertex. Configurations: the paper's ball and the exact ball (include/glint/curvature/
-curvature_tensor.h) over ball radii of 1.5 to 6 mean edge lengths, and CGAL's jet fitting at
-degrees 2 and 4 (the peer, on the default ball's neighbourhood) as anchors; on a torus, an
-ellipsoid and a saddle at about 3k, 12k and 50k triangles. Every number comes from
+vertex. Configurations: the paper's ball, the exact ball and the balanced ball
+(include/glint/curvature/curvature_tensor.h) over ball radii of 1.5 to 6 mean edge lengths,
+and CGAL's jet fitting at degrees 2 and 4 (the peer, on a 3-edge ball's neighbourhood) as
+anchors; on a torus, an ellipsoid and a saddle at about 3k, 12k and 50k triangles, and the
+same three surfaces tessellated irregularly (`jitter` 0.35: moved vertices, mixed diagonals,
+as a scan's) at 12k. Every number comes from
 `glint curvature MESH --json OUT` (its "seconds": the estimation alone, glint's own timer;
 its "truth": the per-vertex errors); the whole process is timed around the same run.
 """
@@ -21,17 +23,30 @@ import common
 # ellipsoid radii (1, 0.7, 0.5); saddle y = x^2 - z^2 over [-1, 1]^2, errors only farther
 # than 0.5 from its boundary (the central quarter; the largest ball, 6 edges of the 3k mesh,
 # is 0.33 across), so that boundary-cut balls do not weigh on the comparison.
+# The irregular ones are the same surfaces with jitter 0.35 (procedural.h: vertices moved by
+# up to 0.35 cells along the surface, each cell's diagonal by a hash: valences 4 to 8), so
+# that the default is not chosen on regular grids alone, whose symmetry flatters small balls.
 SURFACES = {
     "torus": (["procedural:torus", "--param", "minor_radius=0.4"], 0.0),
     "ellipsoid": (["procedural:ellipsoid", "--param", "radii=1,0.7,0.5"], 0.0),
     "saddle": (["procedural:saddle"], 0.5),
+    "torus-irregular": (["procedural:torus", "--param", "minor_radius=0.4", "--param",
+                         "jitter=0.35"], 0.0),
+    "ellipsoid-irregular": (["procedural:ellipsoid", "--param", "radii=1,0.7,0.5", "--param",
+                             "jitter=0.35"], 0.0),
+    "saddle-irregular": (["procedural:saddle", "--param", "jitter=0.35"], 0.5),
 }
+REGULAR = ["torus", "ellipsoid", "saddle"]
+IRREGULAR_SIZES = ["12k"]  # the irregular surfaces at the size the default is chosen at
 # Tessellations of about 3k, 12k and 50k triangles (counts: procedural.h).
 RESOLUTIONS = {
     "torus": {"3k": (64, 24), "12k": (128, 48), "50k": (256, 96)},
     "ellipsoid": {"3k": (56, 28), "12k": (112, 54), "50k": (224, 112)},
     "saddle": {"3k": (40, 40), "12k": (80, 80), "50k": (160, 160)},
 }
+for _m in REGULAR:
+    RESOLUTIONS[_m + "-irregular"] = RESOLUTIONS[_m]
+BALLS = ("paper", "exact", "balanced")
 FACTORS = [1.5, 2, 2.5, 3, 4, 5, 6]
 QUICK_FACTORS = [2, 3]
 CGAL_FACTOR = 3.0         # the jets fit the vertices of the default-sized ball
@@ -42,8 +57,8 @@ COLUMNS = ["mesh", "size", "method", "radius_factor", "triangles", "vertices", "
            "estimate_ms_median", "estimate_ms_min", "estimate_ms_max",
            "process_ms_median", "process_ms_min", "process_ms_max"]
 KEY = ["mesh", "size", "method", "radius_factor"]
-METHOD_LABEL = {"paper": "paper ball", "exact": "exact ball", "cgal2": "CGAL jet, degree 2",
-                "cgal4": "CGAL jet, degree 4"}
+METHOD_LABEL = {"paper": "paper ball", "exact": "exact ball", "balanced": "balanced ball",
+                "cgal2": "CGAL jet, degree 2", "cgal4": "CGAL jet, degree 4"}
 
 
 def current_default(root: str) -> tuple[str, float]:
@@ -51,20 +66,20 @@ def current_default(root: str) -> tuple[str, float]:
     the page marks the default the measured binary has, not one this file remembers."""
     text = open(os.path.join(root, "include/glint/curvature/curvature_tensor.h")).read()
     factor = re.search(r"double default_radius_factor = ([0-9.]+);", text)
-    exact = re.search(r"bool exact_ball = (true|false);", text)
-    if not factor or not exact:
+    ball = re.search(r"Ball ball = Ball::k(Paper|Exact|Balanced);", text)
+    if not factor or not ball:
         raise RuntimeError("curvature: CurvatureOptions' defaults not found in curvature_tensor.h")
-    return ("exact" if exact.group(1) == "true" else "paper", float(factor.group(1)))
+    return (ball.group(1).lower(), float(factor.group(1)))
 
 
 def grid(quick: bool) -> list[tuple]:
     meshes = ["torus", "ellipsoid"] if quick else list(SURFACES)
-    sizes = ["3k"] if quick else ["3k", "12k", "50k"]
     factors = QUICK_FACTORS if quick else FACTORS
     out = []
     for m in meshes:
+        sizes = ["3k"] if quick else (IRREGULAR_SIZES if m not in REGULAR else ["3k", "12k", "50k"])
         for s in sizes:
-            for ball in ("paper", "exact"):
+            for ball in BALLS:
                 for f in factors:
                     out.append((m, s, ball, float(f)))
             for method in (["cgal2"] if quick else ["cgal2", "cgal4"]):
@@ -79,7 +94,7 @@ def args_for(ctx: common.Context, cfg: tuple, out_json: str) -> list[str]:
     a = ["curvature", *base, "--resolution", f"{u}x{v}", "--threads", str(ctx.threads), "--json", out_json]
     if margin > 0:
         a += ["--margin", str(margin)]
-    if method in ("paper", "exact"):
+    if method in BALLS:
         a += ["--ball", method]
     else:
         # The anchor: the tensor's own pass (the paper ball) gives the normals and the
@@ -108,8 +123,8 @@ def measure_all(ctx: common.Context, configs: list[tuple]) -> list[dict]:
         a += ["--radius", repr(factor * edges[cfg[:2]])]
         t = common.process_ms(ctx, a)
         d = json.load(open(path))
-        est = d["seconds"] * 1e3 if cfg[2] in ("paper", "exact") else d["cgal"][0]["seconds"] * 1e3
-        truth = d["truth"] if cfg[2] in ("paper", "exact") else d["cgal"][0]["truth"]
+        est = d["seconds"] * 1e3 if cfg[2] in BALLS else d["cgal"][0]["seconds"] * 1e3
+        truth = d["truth"] if cfg[2] in BALLS else d["cgal"][0]["truth"]
         if docs[i] is None:
             docs[i] = {"doc": d, "truth": truth, "est": [], "proc": []}
         elif docs[i]["truth"] != truth:  # deterministic: every repetition gives the same errors
@@ -145,9 +160,9 @@ def run(ctx: common.Context) -> common.Part:
 
 
 # ----------------------------------------------------------------------------------------
-# The page: the plots aggregate one size over the three surfaces (the mean of the three
-# medians, the mean of the three times), so that each configuration is one point and the
-# front compares configurations, not surfaces.
+# The page: the plots aggregate one size over its surfaces (the mean of the medians, the mean
+# of the times), so that each configuration is one point and the front compares
+# configurations, not surfaces.
 
 
 def aggregate(rows: dict, configs: list[tuple], size: str, column: str, time_col: str) -> dict:
@@ -161,7 +176,7 @@ def aggregate(rows: dict, configs: list[tuple], size: str, column: str, time_col
 
 def plot_for(name, title, ylabel, agg: dict, default: tuple) -> common.Plot:
     series = []
-    for ball in ("paper", "exact"):
+    for ball in BALLS:
         keys = sorted(k for k in agg if k[0] == ball)
         series.append(common.Series(METHOD_LABEL[ball] + " (label: r)", [agg[k] for k in keys], "config",
                                     [f"{k[1]:g}" for k in keys]))
@@ -181,7 +196,7 @@ def choose(agg_kmax: dict, agg_angle: dict) -> tuple[tuple, str]:
     fastest one whose kappa_max error is at most CGAL's degree-2 jet's (the peer's accuracy);
     when none is, the most accurate one. (The e_max angle is reported, not ruled on: the
     highlight's size follows kappa, its orientation only where the surface is anisotropic.)"""
-    balls = {k: v for k, v in agg_kmax.items() if k[0] in ("paper", "exact")}
+    balls = {k: v for k, v in agg_kmax.items() if k[0] in BALLS}
     pts = list(balls.values())
     front = [k for k, v in balls.items() if common.on_front(v, pts)]
     peer = agg_kmax.get(("cgal2", CGAL_FACTOR))
@@ -199,7 +214,7 @@ def other_fronts(default: tuple, kmin: dict, angle: dict) -> str:
     """The default's place on the kappa_min and e_max fronts (reported; the rule is kappa_max's)."""
     out = []
     for what, agg in (("kappa_min", kmin), ("e_max angle", angle)):
-        balls = {k: v for k, v in agg.items() if k[0] in ("paper", "exact")}
+        balls = {k: v for k, v in agg.items() if k[0] in BALLS}
         if default not in balls:
             continue
         d = balls[default]
@@ -221,29 +236,36 @@ def summarise(ctx, table, rows, configs) -> common.Part:
     kmax = aggregate(rows, configs, size, "kmax_median", t)
     kmin = aggregate(rows, configs, size, "kmin_median", t)
     angle = aggregate(rows, configs, size, "emax_deg_median", t)
+    meshes = sorted({c[0] for c in configs if c[1] == size}, key=list(SURFACES).index)
+    over = ", ".join(meshes)
     plots = [
-        plot_for("curvature-kmax", f"kappa_max, {size} meshes (mean over torus, ellipsoid, saddle)",
+        plot_for("curvature-kmax", f"kappa_max, {size} meshes (mean over {len(meshes)} surfaces)",
                  "median |kappa_max error| / |kappa|", kmax, default),
         plot_for("curvature-kmin", f"kappa_min, {size} meshes",
                  "median |kappa_min error| / max(|kappa_min|, s/10)", kmin, default),
         plot_for("curvature-emax", f"e_max direction, {size} meshes, anisotropic vertices",
                  "median e_max angle (degrees)", angle, default),
     ]
-    balls = [v for k, v in kmax.items() if k[0] in ("paper", "exact")]
+    balls = [v for k, v in kmax.items() if k[0] in BALLS]
     chosen, why = choose(kmax, angle)
     d_on = common.on_front(kmax[default], balls) if default in kmax else False
     md = []
     md.append("## 1. Curvature\n")
     md.append(
         "What is measured: the principal curvatures and directions of `glint curvature` "
-        "(docs/curvature.md) with the paper's ball (whole triangles) and the exact ball "
-        "(edges clipped by the sphere, partial triangle areas), each over ball radii of "
+        "(docs/curvature.md) with the paper's ball (whole triangles and edges), the exact ball "
+        "(edges clipped by the sphere, partial triangle areas) and the balanced ball (whole "
+        "triangles, each edge weighted by the share of its two faces in the ball: a rim edge "
+        "half; docs/method.md §1), each over ball radii of "
         f"{', '.join(f'{f:g}' for f in (QUICK_FACTORS if ctx.quick else FACTORS))} mean edge "
         "lengths, and CGAL's jet fitting (`Monge_via_jet_fitting`, degrees 2 and 4, on the "
         f"vertices of the {CGAL_FACTOR:g}-edge ball) as the peer. Surfaces: torus (R = 1, "
         "r = 0.4), ellipsoid (1, 0.7, 0.5), saddle y = x^2 - z^2 over [-1, 1]^2 (errors only "
         "at vertices farther than 0.5 from its boundary), at about 3k, 12k and 50k triangles "
-        "(the quick run: 3k only).\n")
+        "(the quick run: 3k only), and the same three tessellated irregularly at 12k "
+        "(`--param jitter=0.35`: every vertex moved by up to 0.35 grid cells along the "
+        "surface, each cell's diagonal chosen by a hash, valences 4 to 8, as a scan's; "
+        "docs/scene-format.md), so that no default is chosen on regular grids alone.\n")
     md.append(
         "Truth: the closed form of each procedural surface at every vertex "
         "(include/glint/mesh/procedural.h). Errors, per vertex, then the median and 95th "
@@ -255,13 +277,13 @@ def summarise(ctx, table, rows, configs) -> common.Part:
         "`glint curvature --json`: glint's timer around `compute_curvature`, or around CGAL's "
         "fit for the anchors, which also need the tensor's normals) and the whole "
         "`glint curvature` process (in the CSV file). Each point of the plots is the mean over "
-        f"the three {size} surfaces of the median error and of the median estimation time; "
+        f"the {len(meshes)} {size} surfaces ({over}) of the median error and of the median "
+        "estimation time; "
         "every mesh's own row is in [curvature.csv]({plots}/curvature.csv).\n")
     md.append(f"![kappa_max error against estimation time]({{plots}}/curvature-kmax.svg)\n")
     md.append(f"![kappa_min error against estimation time]({{plots}}/curvature-kmin.svg)\n")
     md.append(f"![e_max angle against estimation time]({{plots}}/curvature-emax.svg)\n")
     # Compact table: the size's configurations, per surface kappa_max median.
-    meshes = sorted({c[0] for c in configs}, key=list(SURFACES).index)
     hdr = ["method", "radius (edges)"] + [f"{m} kmax" for m in meshes] + \
         ["mean kmax", "mean kmin", "e_max deg", "estimate ms", "process ms"]
     trs = []
@@ -291,12 +313,12 @@ def summarise(ctx, table, rows, configs) -> common.Part:
                  + (" (The quick grid has the 3k meshes and two radii only: the full study "
                     "decides the default.)" if ctx.quick else ""))
               + " " + other_fronts(default, kmin, angle)
-              + " Curvature is computed once per scene (preprocessing, not per frame), so the "
-              "exact ball's extra time is paid once. What changed (issue 20): the default was the "
-              "paper's ball at 3 edges, on the front only as its cheap end, about 9 % off in "
-              "kappa_max at 12k triangles; it is now the exact ball at 3 edges "
-              "(`CurvatureOptions::exact_ball = true`), and every highlight scene's golden was "
-              "re-made with it (the circles grow or shrink by the paper ball's few-percent bias). "
-              "The paper's ball stays selectable by name: `glint curvature --ball paper`, scene "
-              "`\"curvature\": {\"ball\": \"paper\"}` (docs/scene-format.md).\n")
+              + " What changed: issue 20 made the exact ball at 3 edges the default (the paper's "
+              "ball was about 9 % off in kappa_max at 12k triangles); issue 27 added the balanced "
+              "ball, which removes the paper ball's rim bias by the edges' weights instead of by "
+              "clipping, at the paper ball's cost, and this study's rule picked the default "
+              "among all three balls and every radius (`CurvatureOptions::ball` and "
+              "`default_radius_factor`); every highlight scene's golden was re-made with it. "
+              "The other balls stay selectable by name: `glint curvature --ball paper|exact`, "
+              "scene `\"curvature\": {\"ball\": \"paper\"}` (docs/scene-format.md).\n")
     return common.Part("curvature", "\n".join(md), [table], plots)

@@ -35,22 +35,34 @@
 
 namespace glint::curvature {
 
+// Which triangles and edges make up B, and with what weight (docs/method.md §1).
+enum class Ball {
+  // The paper's: every triangle that touches a vertex within r whole, every edge of those
+  // triangles whole. The rim edges count whole while only their inner face's area is in |B|:
+  // a bias of about +(rim edges)/(all edges), +7 % at 3 mean edge lengths.
+  kPaper,
+  // Edges and triangles clipped by the sphere (|e ∩ B|, the exact partial areas).
+  kExact,
+  // The paper's triangles, each edge weighted by the share of its two faces that lie in B (1
+  // inside, 1/2 on the rim), so that the edges' sum and |B| cover the same triangles:
+  // T = 1/|B| * sum over t in B of 1/2 sum over the edges e of t of beta(e) |e| ê êᵀ. The
+  // paper ball's rim bias without its clipping: at the paper ball's cost.
+  kBalanced,
+};
+const char* ball_name(Ball ball);                      // "paper", "exact", "balanced"
+bool parse_ball(const std::string& name, Ball* ball);  // false when unknown
+
 struct CurvatureOptions {
   // Ball radius in object units; 0 = default_radius_factor * mean edge length.
   double radius = 0;
-  // 3 mean edge lengths (docs/curvature.md, error-versus-radius table; docs/error-vs-time.md
-  // for both balls and their times): with the paper's
-  // whole-triangle ball the values carry a bias of roughly +(rim edges)/(all edges), 12 % at 2
-  // edge lengths and 5-7 % at 3 on the torus, ellipsoid and sphere; above 3 the ball starts to
-  // smooth features (torus tube: minor radius 0.35 = 4 edge lengths at 64x32) and the e_max
-  // error grows; the run time grows as r^2.
-  // The exact ball (edges clipped by the sphere, partial triangle areas) by default: on the
-  // error-against-time study's curvature front (docs/error-vs-time.md, section 1) it is the
-  // fastest configuration as accurate as CGAL's degree-2 jet on kappa_max (about 2 % against
-  // the paper's ball's 9 % at 12k triangles, at ~8x the paper ball's time, once per scene).
-  // false = the paper's ball (whole triangles in, by their distance; scene `"ball": "paper"`).
+  // The default ball and radius are the error-against-time study's choice (docs/error-vs-time.md,
+  // section 1: the fastest configuration on the kappa_max front as accurate as CGAL's degree-2
+  // jet; docs/curvature.md for each ball's errors). The paper ball carries its rim bias at
+  // every radius (12 % at 2 edge lengths, 5-7 % at 3); the exact and balanced balls remove it,
+  // so their error grows with the radius as the ball smooths the surface; the run time grows
+  // as r^2.
   double default_radius_factor = 3.0;
-  bool exact_ball = true;
+  Ball ball = Ball::kExact;
   bool unsigned_dihedral = false;  // the paper's |beta| (saddles then come out isotropic)
   // Fallback direction at umbilic/flat points, object space: the camera's up by default.
   // It is projected on each tangent plane; see principal_frame.h.
