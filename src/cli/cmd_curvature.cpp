@@ -368,12 +368,12 @@ int run(const Args& args) {
   }
   Input in = load(name, args);
   mesh::TriangleMesh& mesh = in.mesh;
-  mesh::MeshAdjacency adj = mesh::build_adjacency(mesh);
+  mesh::MeshAdjacency adj = mesh::build_adjacency(mesh, pool);
   const curvature::OrientationRepair repair = curvature::orient_consistently(mesh, adj);
   if (!repair.message.empty()) std::cout << "orientation: " << repair.message << "\n";
   if (repair.changed) {
     mesh.normals = mesh::angle_weighted_normals(mesh);
-    adj = mesh::build_adjacency(mesh);
+    adj = mesh::build_adjacency(mesh, pool);
   }
 
   const Stopwatch tensor;

@@ -1,13 +1,12 @@
 #include "glint/mesh/adjacency.h"
 
-#include <algorithm>
 #include <string>
 
 #include "glint/core/error.h"
 
 namespace glint::mesh {
 
-MeshAdjacency build_adjacency(const TriangleMesh& mesh) {
+MeshAdjacency build_adjacency(const TriangleMesh& mesh, ThreadPool& pool) {
   const int32_t nv = mesh.vertex_count();
   const int32_t nf = mesh.triangle_count();
   MeshAdjacency adj;
@@ -41,39 +40,46 @@ MeshAdjacency build_adjacency(const TriangleMesh& mesh) {
     }
   }
 
-  // triangle -> neighbours: sort the undirected edges, then every run of exactly two
-  // entries from two different triangles is a manifold interior edge. O(F log F), and the
-  // order (key, triangle, slot) is total, so the result does not depend on the sort.
-  struct HalfEdge {
-    int32_t lo, hi, tri, slot;
-  };
-  std::vector<HalfEdge> edges;
-  edges.reserve(mesh.triangles.size() * 3);
-  for (int32_t t = 0; t < nf; ++t) {
-    const auto& tri = mesh.triangles[t];
-    for (int k = 0; k < 3; ++k) {
-      const int32_t a = tri[k], b = tri[(k + 1) % 3];
-      if (a == b) continue;  // collapsed edge of a degenerate triangle: crosses to nothing
-      edges.push_back({std::min(a, b), std::max(a, b), t, k});
+  // triangle -> neighbours. Edge k of t joins a and b. Every triangle holding both a and b is
+  // in a's row, so the half-edges with the same two ends are found there: the edge is a
+  // manifold interior edge when there are exactly two, of two different triangles (a
+  // non-manifold edge has more; a triangle listing a vertex twice can hold both). Each
+  // triangle writes only its own entry.
+  adj.triangle_neighbors.resize(size_t(nf));
+  const auto* tris = mesh.triangles.data();
+  const int32_t* offsets = adj.vertex_triangle_offsets.data();
+  const int32_t* incident = adj.vertex_triangles.data();
+  parallel_for(pool, nf, 4096, [&](int64_t begin, int64_t end) {
+    for (int64_t t = begin; t < end; ++t) {
+      const std::array<int32_t, 3> tri = tris[t];
+      std::array<int32_t, 3>& across = adj.triangle_neighbors[size_t(t)];
+      for (int k = 0; k < 3; ++k) {
+        const int32_t a = tri[k], b = tri[(k + 1) % 3];
+        across[k] = -1;
+        if (a == b) continue;  // collapsed edge of a degenerate triangle: crosses to nothing
+        int sides = 0;
+        int32_t other = -1;
+        for (int32_t i = offsets[a]; i < offsets[a + 1]; ++i) {
+          const int32_t u = incident[i];
+          const std::array<int32_t, 3> ut = tris[u];
+          for (int m = 0; m < 3; ++m) {
+            const int32_t x = ut[m], y = ut[(m + 1) % 3];
+            if ((x == a && y == b) || (x == b && y == a)) {
+              ++sides;
+              if (u != t) other = u;
+            }
+          }
+        }
+        if (sides == 2 && other >= 0) across[k] = other;
+      }
     }
-  }
-  std::sort(edges.begin(), edges.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    if (x.lo != y.lo) return x.lo < y.lo;
-    if (x.hi != y.hi) return x.hi < y.hi;
-    if (x.tri != y.tri) return x.tri < y.tri;
-    return x.slot < y.slot;
   });
-  adj.triangle_neighbors.assign(nf, {-1, -1, -1});
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i + 1;
-    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
-    if (j - i == 2 && edges[i].tri != edges[i + 1].tri) {
-      adj.triangle_neighbors[edges[i].tri][edges[i].slot] = edges[i + 1].tri;
-      adj.triangle_neighbors[edges[i + 1].tri][edges[i + 1].slot] = edges[i].tri;
-    }
-    i = j;
-  }
   return adj;
+}
+
+MeshAdjacency build_adjacency(const TriangleMesh& mesh) {
+  ThreadPool pool(1);
+  return build_adjacency(mesh, pool);
 }
 
 }  // namespace glint::mesh

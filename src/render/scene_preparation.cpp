@@ -40,7 +40,7 @@ HighlightResources prepare_highlights(const scene::Scene& scene, const mesh::Tri
   const scene::HighlightDesc& desc = *scene.highlights;
   HighlightResources h;
   auto t0 = Clock::now();
-  h.adjacency = mesh::build_adjacency(mesh);
+  h.adjacency = mesh::build_adjacency(mesh, pool);
   h.adjacency_ms = ms_since(t0);
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
   for (const glm::dvec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);

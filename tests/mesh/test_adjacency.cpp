@@ -1,5 +1,8 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <random>
+
 #include "glint/core/error.h"
 #include "glint/mesh/adjacency.h"
 #include "glint/mesh/procedural.h"
@@ -27,7 +30,74 @@ mesh::TriangleMesh square() {
   return m;
 }
 
+// The definition, as the sort it used to be built by: every undirected edge's half-edges
+// sorted by (ends, triangle, slot); a run of exactly two from two different triangles is a
+// manifold interior edge.
+std::vector<std::array<int32_t, 3>> neighbours_by_sorting(const mesh::TriangleMesh& m) {
+  struct HalfEdge {
+    int32_t lo, hi, tri, slot;
+  };
+  std::vector<HalfEdge> edges;
+  for (int32_t t = 0; t < m.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int32_t a = m.triangles[t][k], b = m.triangles[t][(k + 1) % 3];
+      if (a != b) edges.push_back({std::min(a, b), std::max(a, b), t, k});
+    }
+  std::sort(edges.begin(), edges.end(), [](const HalfEdge& x, const HalfEdge& y) {
+    return std::tie(x.lo, x.hi, x.tri, x.slot) < std::tie(y.lo, y.hi, y.tri, y.slot);
+  });
+  std::vector<std::array<int32_t, 3>> out(m.triangles.size(), {-1, -1, -1});
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i + 1;
+    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
+    if (j - i == 2 && edges[i].tri != edges[i + 1].tri) {
+      out[edges[i].tri][edges[i].slot] = edges[i + 1].tri;
+      out[edges[i + 1].tri][edges[i + 1].slot] = edges[i].tri;
+    }
+    i = j;
+  }
+  return out;
+}
+
 }  // namespace
+
+TEST_CASE("adjacency: the triangle across each edge is the sorted edges' pair, any pool") {
+  // A torus with random damage: flipped faces (neighbours all the same), fins on edges
+  // (non-manifold: three or four faces), faces listing a vertex twice, duplicated faces.
+  mesh::SurfaceParams p = mesh::default_surface_params(mesh::SurfaceKind::kTorus);
+  p.resolution_u = 40;
+  p.resolution_v = 20;
+  p.jitter = 0.3;
+  mesh::TriangleMesh m = mesh::make_procedural(p).mesh;
+  std::mt19937 rng(7);
+  const int32_t nf = m.triangle_count(), nv = m.vertex_count();
+  for (int i = 0; i < 60; ++i) {
+    const int32_t t = int32_t(rng() % uint32_t(nf));
+    switch (i % 4) {
+      case 0:
+        std::swap(m.triangles[t][0], m.triangles[t][1]);
+        break;
+      case 1:
+        m.triangles.push_back({m.triangles[t][0], m.triangles[t][1], int32_t(rng() % nv)});
+        break;
+      case 2:
+        m.triangles.push_back({m.triangles[t][1], m.triangles[t][2], m.triangles[t][1]});
+        break;
+      case 3:
+        m.triangles.push_back(m.triangles[t]);
+        break;
+    }
+  }
+  const auto expected = neighbours_by_sorting(m);
+  int crossed = 0;
+  for (const auto& n : expected) crossed += (n[0] >= 0) + (n[1] >= 0) + (n[2] >= 0);
+  CHECK(crossed > 2 * nf);  // most edges still pair
+  for (int threads : {1, 2, 3}) {
+    ThreadPool pool(threads);
+    CHECK(mesh::build_adjacency(m, pool).triangle_neighbors == expected);
+  }
+  CHECK(mesh::build_adjacency(m).triangle_neighbors == expected);
+}
 
 TEST_CASE("adjacency: closed icosphere, every edge has a symmetric neighbour") {
   mesh::SurfaceParams p = mesh::default_surface_params(mesh::SurfaceKind::kIcosphere);

@@ -9,14 +9,19 @@
 //    A collapsed edge of a degenerate triangle (both ends the same vertex) is -1 too, and a
 //    triangle never neighbours itself. Two triangles sharing an edge are neighbours whether
 //    or not their windings agree (orientation checks belong to the curvature module).
-//  - Deterministic: sorted edges, O(F log F); the result depends on the mesh only.
-// Throws InputError (file = mesh.source, place = "triangle t") on an out-of-range index.
+//  - Deterministic: the result depends on the mesh only, never on the pool. The vertex rows
+//    by a counting sort; the triangle across an edge by a search of the edge's first
+//    vertex's row (each triangle that holds both ends of the edge is in it), one triangle
+//    after another in fixed chunks on the pool: O(F * valence), no global sort.
+// Throws InputError (file = mesh.source, place = "triangle t") on an out-of-range index (the
+// first such triangle).
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
+#include "glint/core/parallel.h"
 #include "glint/mesh/triangle_mesh.h"
 
 namespace glint::mesh {
@@ -27,6 +32,7 @@ struct MeshAdjacency {
   std::vector<std::array<int32_t, 3>> triangle_neighbors;  // #F, -1 across boundary/non-manifold
 };
 
-MeshAdjacency build_adjacency(const TriangleMesh& mesh);
+MeshAdjacency build_adjacency(const TriangleMesh& mesh, ThreadPool& pool);
+MeshAdjacency build_adjacency(const TriangleMesh& mesh);  // on the calling thread
 
 }  // namespace glint::mesh
