@@ -40,11 +40,11 @@ const CommandSpec kSpec{
     "principal curvatures per vertex: summary, CSV/PLY fields, a picture, CGAL cross-check",
     1,
     1,
-    {{"--radius", "R", "ball radius in mesh units (default: 3 mean edge lengths)"},
+    {{"--radius", "R", "ball radius in mesh units (default: 1.5 mean edge lengths)"},
      {"--ball", "paper|exact|balanced",
-      "the exact ball (edges clipped by the sphere, partial triangle areas; the default), the "
-      "paper's ball (whole triangles and edges) or the balanced ball (whole triangles, each "
-      "edge by the share of its faces in the ball)"},
+      "the balanced ball (whole triangles, each edge by the share of its faces in the ball; the "
+      "default), the paper's ball (whole triangles and edges) or the exact ball (edges clipped "
+      "by the sphere, partial triangle areas)"},
      {"--exact", "", "the same as --ball exact"},
      {"--unsigned", "", "the paper's unsigned dihedral angle (default: signed)"},
      {"--solver", "direct|iterative",

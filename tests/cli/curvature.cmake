@@ -28,7 +28,7 @@ add_test(NAME "cli: curvature-json-against-truth"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/curvature_json.sh $<TARGET_FILE:glint>
                  ${CMAKE_BINARY_DIR}/test-out/curvature-json)
 glint_cli_test(curvature-ball-exact 0 "exact ball, signed dihedral" curvature procedural:torus --ball exact)
-glint_cli_test(curvature-bad-ball 2 "--ball takes 'paper' or 'exact'" curvature procedural:torus --ball round)
+glint_cli_test(curvature-bad-ball 2 "--ball takes 'paper', 'exact' or 'balanced'" curvature procedural:torus --ball round)
 glint_cli_test(curvature-ball-contradiction 2 "--exact contradicts --ball paper"
   curvature procedural:torus --exact --ball paper)
 glint_cli_test(curvature-bad-radii 2 "--param radii takes X,Y,Z"

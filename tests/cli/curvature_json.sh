@@ -1,36 +1,43 @@
 #!/usr/bin/env bash
 # curvature_json.sh GLINT OUTDIR -- `glint curvature --json` against the exact surface: the
 # per-vertex errors the study reads (tools/study/curvature.py) are finite and rank as known
-# (the exact ball at least 30 % more accurate than the paper's ball at 3 edges on the ellipsoid (1, 0.7, 0.5)),
+# (the exact ball at least 30 % more accurate than the paper's ball at 3 edges on the ellipsoid
+# (1, 0.7, 0.5), the default (the balanced ball at 1.5 edges) more accurate than both),
 # --param shapes the surface, --jet-degree keeps one CGAL degree, --margin drops boundary
 # vertices of the saddle.
 set -eu
 glint=$1 out=$2
 mkdir -p "$out"
 e="procedural:ellipsoid --param radii=1,0.7,0.5 --resolution 56x28 --threads 2"
-$glint curvature $e --ball paper --json "$out/cj_paper.json" > /dev/null
-$glint curvature $e --ball exact --compare cgal --jet-degree 2 --json "$out/cj_exact.json" > /dev/null
+$glint curvature $e --json "$out/cj_default.json" > /dev/null
+# The paper and exact balls at 3 mean edges (the default radius is the balanced ball's).
+r=$(python3 -c "import json; print(repr(3 * json.load(open('$out/cj_default.json'))['mean_edge']))")
+$glint curvature $e --ball paper --radius $r --json "$out/cj_paper.json" > /dev/null
+$glint curvature $e --ball exact --radius $r --compare cgal --jet-degree 2 --json "$out/cj_exact.json" > /dev/null
 # The paper's ball: its balls cut by the boundary are the worst vertices (the p95 check below).
 $glint curvature procedural:saddle --ball paper --json "$out/cj_saddle_all.json" > /dev/null
 $glint curvature procedural:saddle --ball paper --margin 0.5 --json "$out/cj_saddle_inner.json" > /dev/null
 python3 - "$out" <<'PY'
 import json, math, sys
 d = sys.argv[1]
-p, x = (json.load(open(f"{d}/cj_{n}.json")) for n in ("paper", "exact"))
+p, x, b = (json.load(open(f"{d}/cj_{n}.json")) for n in ("paper", "exact", "default"))
 s_all, s_in = (json.load(open(f"{d}/cj_saddle_{n}.json")) for n in ("all", "inner"))
 bad = []
 def check(cond, what):
     if not cond: bad.append(what)
-for doc in (p, x, s_all, s_in):
+for doc in (p, x, b, s_all, s_in):
     for k, v in doc["truth"].items():
         check(isinstance(v, (int, float)) and math.isfinite(v), f"{doc['mesh']} truth {k} = {v}")
-check(p["ball"] == "paper" and x["ball"] == "exact", "ball names")
+check(p["ball"] == "paper" and x["ball"] == "exact" and b["ball"] == "balanced", "ball names")
 check(abs(p["radius_factor"] - 3) < 1e-9, f"radius factor {p['radius_factor']}")
+check(abs(b["radius_factor"] - 1.5) < 1e-9, f"default radius factor {b['radius_factor']}")
 # A sphere of radius 1 at 56x28 has a mean edge near 0.1; the (1, 0.7, 0.5) ellipsoid's is smaller.
 check(p["mean_edge"] < 0.09, f"--param radii ignored? mean edge {p['mean_edge']}")
 check(x["truth"]["kappa_max_median"] < 0.7 * p["truth"]["kappa_max_median"],
       f"exact ball {x['truth']['kappa_max_median']} not below 0.7 x the paper's {p['truth']['kappa_max_median']}")
 check(x["truth"]["kappa_max_median"] < 0.08, f"exact ball kappa_max median {x['truth']['kappa_max_median']}")
+check(b["truth"]["kappa_max_median"] < x["truth"]["kappa_max_median"],
+      f"default {b['truth']['kappa_max_median']} not below the exact ball's {x['truth']['kappa_max_median']}")
 check([c["degree"] for c in x["cgal"]] == [2] and "truth" in x["cgal"][0], f"cgal {x['cgal']}")
 check(p["cgal"] == [], "no --compare: no cgal entries")
 check(0 < s_in["truth"]["vertices"] < 0.5 * s_all["truth"]["vertices"],

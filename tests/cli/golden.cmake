@@ -40,7 +40,7 @@ add_test(NAME "golden: update rewrites nothing"
 set_tests_properties("golden: update rewrites nothing" PROPERTIES TIMEOUT 120)
 
 # glint port check on the candidate folder written by test_golden's "write the port check CLI
-# fixture" (every golden scene, table_knot with its 211-pixel highlight region replaced by
+# fixture" (every golden scene, table_knot with its 103-pixel highlight region replaced by
 # the base shading).
 add_test(NAME "cli: port fixture"
          COMMAND test_golden "--test-case=write the port check CLI fixture"
@@ -52,7 +52,7 @@ function(glint_port_test name code regex)
   set_tests_properties("cli: port-${name}" PROPERTIES FIXTURES_REQUIRED glint_port_candidate)
 endfunction()
 glint_port_test(lost-highlight 1
-                "FAIL table_knot .*211 failing pixels touch each other"
+                "FAIL table_knot .*103 failing pixels touch each other"
                 port check --candidate ${P}/candidate --golden $SOURCE/golden)
 glint_port_test(others-pass 0 "^ok: 2 of 2 scenes passed"
                 port check --candidate ${P}/candidate --golden $SOURCE/golden

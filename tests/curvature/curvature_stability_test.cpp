@@ -232,9 +232,10 @@ TEST_CASE("scaled by 1e-6 and 1e6: curvature scales by exactly 1/s") {
   p.resolution_u = 32;
   p.resolution_v = 16;
   const auto s = surface(p);
-  for (bool exact : {false, true}) {
+  for (curvature::Ball ball :
+       {curvature::Ball::kPaper, curvature::Ball::kExact, curvature::Ball::kBalanced}) {
     curvature::CurvatureOptions o;
-    o.ball = exact ? curvature::Ball::kExact : curvature::Ball::kPaper;
+    o.ball = ball;
     const curvature::CurvatureField base = run(s.p.mesh, s.adj, o);
     for (double scale : {1e-6, 1e6}) {
       const curvature::CurvatureField f =

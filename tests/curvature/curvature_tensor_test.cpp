@@ -16,12 +16,13 @@ using test::errors;
 using test::interior;
 using test::surface;
 
-// The paper's ball unless a test says otherwise: the bounds below (docs/curvature.md, "Bounds
-// asserted by the tests") are the paper ball's; the library's default is the exact ball
-// (docs/error-vs-time.md), tested by "the default ball is the exact one".
+// The paper's ball at 3 mean edges unless a test says otherwise: the bounds below
+// (docs/curvature.md, "Bounds asserted by the tests") are the paper ball's; the library's
+// default is the balanced ball at 1.5 (docs/error-vs-time.md), tested by "the default".
 curvature::CurvatureOptions paper_ball() {
   curvature::CurvatureOptions o;
   o.ball = curvature::Ball::kPaper;
+  o.default_radius_factor = 3;
   return o;
 }
 
@@ -71,6 +72,7 @@ TEST_CASE("sphere: 1/R, umbilic everywhere, fallback directions") {
   // The exact ball removes the rim bias: 1 % measured.
   curvature::CurvatureOptions exact;
   exact.ball = curvature::Ball::kExact;
+  exact.default_radius_factor = 3;
   const curvature::CurvatureField fx = run(s, exact);
   std::vector<double> ex;
   for (int v = 0; v < s.p.mesh.vertex_count(); ++v)
@@ -122,9 +124,10 @@ TEST_CASE("deterministic: bit-identical for 1, 2 and 3 threads") {
   p.resolution_u = 48;
   p.resolution_v = 24;
   const auto s = surface(p);
-  for (bool exact : {false, true}) {
+  for (curvature::Ball ball :
+       {curvature::Ball::kPaper, curvature::Ball::kExact, curvature::Ball::kBalanced}) {
     curvature::CurvatureOptions o;
-    o.ball = exact ? curvature::Ball::kExact : curvature::Ball::kPaper;
+    o.ball = ball;
     const curvature::CurvatureField a = run(s, o, 1), b = run(s, o, 2), c = run(s, o, 3);
     const size_t n = a.normal.size();
     for (const curvature::CurvatureField* x : {&b, &c}) {
@@ -151,20 +154,27 @@ TEST_CASE("bad radius is an InputError") {
   CHECK_THROWS_AS(run(s, o), InputError);
 }
 
-TEST_CASE("the default ball is the exact one (docs/error-vs-time.md, section 1)") {
-  CHECK(curvature::CurvatureOptions{}.ball == curvature::Ball::kExact);
-  CHECK(curvature::CurvatureOptions{}.default_radius_factor == 3.0);
-  // And it is the more accurate one where the paper ball's bounds above are measured.
+TEST_CASE("the default: the balanced ball at 1.5 mean edges (docs/error-vs-time.md, section 1)") {
+  CHECK(curvature::CurvatureOptions{}.ball == curvature::Ball::kBalanced);
+  CHECK(curvature::CurvatureOptions{}.default_radius_factor == 1.5);
+  // And it is the more accurate one where the paper ball's bounds above are measured: 0.67 %
+  // (the exact ball at its former default of 3 edges: 0.65 %; the paper ball 4.6 %).
   mesh::SurfaceParams torus;
   torus.kind = mesh::SurfaceKind::kTorus;
   torus.resolution_u = 64;
   torus.resolution_v = 32;
   const auto st = surface(torus);
   const auto paper = errors(run(st), st.p.truth);
-  const auto exact = errors(run(st, curvature::CurvatureOptions{}), st.p.truth);
-  MESSAGE("torus 64x32 kmax median: paper ", paper.median_max, ", default (exact) ",
-          exact.median_max);
-  CHECK(exact.median_max < 0.5 * paper.median_max);
+  const auto balanced = errors(run(st, curvature::CurvatureOptions{}), st.p.truth);
+  curvature::CurvatureOptions exact;
+  exact.ball = curvature::Ball::kExact;
+  exact.default_radius_factor = 3;
+  const auto exact3 = errors(run(st, exact), st.p.truth);
+  MESSAGE("torus 64x32 kmax median: paper ", paper.median_max, ", exact at 3 ", exact3.median_max,
+          ", default (balanced at 1.5) ", balanced.median_max);
+  CHECK(balanced.median_max < 0.2 * paper.median_max);
+  CHECK(balanced.median_max < 0.01);
+  CHECK(balanced.median_max < 1.5 * exact3.median_max);
 }
 
 }  // namespace glint

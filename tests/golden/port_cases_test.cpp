@@ -2,7 +2,7 @@
 // the committed goldens (never made by eye), judged by check_candidate under the shipped
 // golden/port-manifest.json.
 //   must FAIL: table_knot with one whole highlight region replaced by the base shading (the
-//              211-pixel one), a 59-pixel region likewise, the image shifted by half a pixel,
+//              103-pixel one), a 43-pixel region likewise, the image shifted by half a pixel,
 //              one NaN, a projectors.json that lost one projector;
 //   must PASS: the golden itself, 36 scattered silhouette pixels off by 0.3, a 5e-4 bias on
 //              every value.
@@ -93,7 +93,7 @@ TEST_CASE("port tier: the golden itself passes, with every document") {
   CHECK(c.highlight_pixels > 0);
 }
 
-TEST_CASE("port tier: a lost highlight region fails (211 pixels, and 59)") {
+TEST_CASE("port tier: a lost highlight region fails (103 pixels, and 43)") {
   const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
   const image::Image base = base_shading("table_knot");
   std::vector<int32_t> labels;
@@ -101,7 +101,9 @@ TEST_CASE("port tier: a lost highlight region fails (211 pixels, and 59)") {
   std::string sizes;
   for (const auto& r : regions) sizes += std::to_string(r.pixels) + " ";
   MESSAGE("table_knot highlight regions (pixels): " << sizes);
-  for (const int64_t size : {211, 59}) {
+  // The two small regions of the golden (its others, over 1,000 pixels each, fail the pixel
+  // count itself): both just over the structure's cluster limit of 40.
+  for (const int64_t size : {103, 43}) {
     int id = -1;
     for (size_t i = 0; i < regions.size(); ++i)
       if (regions[i].pixels == size) id = int(i);
@@ -218,7 +220,7 @@ TEST_CASE("port tier: a scene the candidate lacks is MISSING, not skipped") {
 }
 
 // The candidate folder of the CLI tests (tests/cli/golden.cmake, a CTest fixture): every
-// golden scene's image.exr and documents, except table_knot, whose 211-pixel highlight region
+// golden scene's image.exr and documents, except table_knot, whose 103-pixel highlight region
 // is replaced by the base shading; and for glint diff, a projectors document that lost its
 // first projector's kept triangle, and an sRGB PNG of a golden.
 TEST_CASE("write the port check CLI fixture") {
@@ -235,7 +237,7 @@ TEST_CASE("write the port check CLI fixture") {
   const auto regions = highlight_regions("table_knot", &labels);
   int id = -1;
   for (size_t i = 0; i < regions.size(); ++i)
-    if (regions[i].pixels == 211) id = int(i);
+    if (regions[i].pixels == 103) id = int(i);
   REQUIRE(id >= 0);
   image::Image lost = golden;
   replace_region(lost, base_shading("table_knot"), labels, id);

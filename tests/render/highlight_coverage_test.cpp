@@ -57,23 +57,27 @@ Coverage measure(const std::string& mesh_json, double threshold, const std::stri
 
 TEST_CASE("circle highlight covers the thresholded Phong region: sphere") {
   const std::string sphere = R"({"procedural": "sphere", "resolution_u": 96, "resolution_v": 48})";
-  // The paper's ball overestimates curvature by about 6 % here (docs/curvature.md), so the
-  // circle comes out about 12 % too small in area: IoU 0.78.
-  const Coverage paper = measure(sphere, 0.9, R"(, "curvature": {"ball": "paper"})");
+  // The paper's ball at 3 mean edges overestimates curvature by about 6 % here
+  // (docs/curvature.md), so the circle comes out about 12 % too small in area: IoU 0.78.
+  const Coverage paper =
+      measure(sphere, 0.9, R"(, "curvature": {"ball": "paper", "radius_factor": 3})");
   CHECK(paper.mask > 500);
   CHECK(paper.iou > 0.75);
   CHECK(paper.highlight < paper.mask);
-  // With the exact ball (the default, docs/error-vs-time.md) the curvature is within ~1 % and
-  // the circle matches the cap.
-  const Coverage exact = measure(sphere, 0.9);
-  CHECK(exact.iou > paper.iou);
+  // With the default (the balanced ball at 1.5 mean edges, docs/error-vs-time.md) or the exact
+  // ball the curvature is within ~1 % and the circle matches the cap.
+  const Coverage balanced = measure(sphere, 0.9);
+  CHECK(balanced.iou > paper.iou);
+  CHECK(balanced.iou > 0.95);
+  const Coverage exact =
+      measure(sphere, 0.9, R"(, "curvature": {"ball": "exact", "radius_factor": 3})");
   CHECK(exact.iou > 0.95);
 }
 
 TEST_CASE("circle highlight covers the thresholded Phong region: ellipsoid") {
   const Coverage c = measure(
       R"({"procedural": "ellipsoid", "radii": [1.3, 0.9, 0.7], "resolution_u": 96, "resolution_v": 48})",
-      0.9, R"(, "curvature": {"ball": "paper"})");  // docs/highlights.md's row: the paper ball
+      0.9, R"(, "curvature": {"ball": "paper", "radius_factor": 3})");  // docs/highlights.md's row
   CHECK(c.mask > 300);
   CHECK(c.iou > 0.58);
 }
@@ -81,7 +85,7 @@ TEST_CASE("circle highlight covers the thresholded Phong region: ellipsoid") {
 TEST_CASE("circle highlight covers the thresholded Phong region: torus") {
   const Coverage c = measure(
       R"({"procedural": "torus", "major_radius": 1.0, "minor_radius": 0.45, "resolution_u": 96, "resolution_v": 48})",
-      0.9, R"(, "curvature": {"ball": "paper"})");  // docs/highlights.md's row: the paper ball
+      0.9, R"(, "curvature": {"ball": "paper", "radius_factor": 3})");  // docs/highlights.md's row
   CHECK(c.mask > 200);
   CHECK(c.iou > 0.8);
 }

@@ -125,14 +125,14 @@ TEST_CASE("geometry: sphere: umbilic everywhere, no spin as the light moves, IoU
         std::max(spin, angle_between(pr.right, curvature::fallback_direction(pr.axis, reference)));
     ++count;
   }
-  // IoU of the projected circle against the thresholded Phong region (exact ball).
+  // IoU of the projected circle against the thresholded Phong region (the default ball).
   const Rendered r = render_text(R"({
     "image": {"width": 128, "height": 128},
     "camera": {"projection": "orthographic", "position": [0, 0, 6], "height": 3.2},
     "lights": [{"type": "directional", "direction": [0.5, 0.6, 1.0]}],
     "material": {"ks": 0},
     "mesh": {"procedural": "sphere", "resolution_u": 64, "resolution_v": 32},
-    "highlights": {"texture": "circle", "threshold": 0.9, "curvature": {"exact": true}}})",
+    "highlights": {"texture": "circle", "threshold": 0.9}})",
                                  {"mask", "highlight"});
   REQUIRE(image_finite(r.result.image));
   const image::Image& im = r.result.image;

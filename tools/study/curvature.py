@@ -48,7 +48,7 @@ for _m in REGULAR:
     RESOLUTIONS[_m + "-irregular"] = RESOLUTIONS[_m]
 BALLS = ("paper", "exact", "balanced")
 FACTORS = [1.5, 2, 2.5, 3, 4, 5, 6]
-QUICK_FACTORS = [2, 3]
+QUICK_FACTORS = [1.5, 3]  # the default (1.5) and the former one (3)
 CGAL_FACTOR = 3.0         # the jets fit the vertices of the default-sized ball
 
 COLUMNS = ["mesh", "size", "method", "radius_factor", "triangles", "vertices", "counted",

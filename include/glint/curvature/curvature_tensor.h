@@ -57,12 +57,15 @@ struct CurvatureOptions {
   double radius = 0;
   // The default ball and radius are the error-against-time study's choice (docs/error-vs-time.md,
   // section 1: the fastest configuration on the kappa_max front as accurate as CGAL's degree-2
-  // jet; docs/curvature.md for each ball's errors). The paper ball carries its rim bias at
-  // every radius (12 % at 2 edge lengths, 5-7 % at 3); the exact and balanced balls remove it,
-  // so their error grows with the radius as the ball smooths the surface; the run time grows
-  // as r^2.
-  double default_radius_factor = 3.0;
-  Ball ball = Ball::kExact;
+  // jet, on regular and irregular tessellations; docs/curvature.md for each ball's errors): the
+  // balanced ball at 1.5 mean edge lengths (kappa_max 0.8 % at 12k triangles, the exact ball's
+  // best 1.6 %, CGAL's degree-2 jet 2.1 %). The paper ball carries its rim bias at every
+  // radius (12 % at 2 edge lengths, 5-7 % at 3); the exact and balanced balls remove it, so
+  // their error grows with the radius as the ball smooths the surface; the run time grows as
+  // r^2. A ball of 1.5 edges holds the vertex's whole 1-ring: the walk always takes every
+  // triangle at v, however long its edges.
+  double default_radius_factor = 1.5;
+  Ball ball = Ball::kBalanced;
   bool unsigned_dihedral = false;  // the paper's |beta| (saddles then come out isotropic)
   // Fallback direction at umbilic/flat points, object space: the camera's up by default.
   // It is projected on each tangent plane; see principal_frame.h.
