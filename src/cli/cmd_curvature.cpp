@@ -120,7 +120,7 @@ void set_param(const std::string& param, mesh::SurfaceParams* p) {
   *target = parse_number(option, value);
 }
 
-Input load(const std::string& name, const Args& args) {
+Input load(const std::string& name, const Args& args, ThreadPool& pool) {
   Input in;
   const std::string prefix = "procedural:";
   if (name.rfind(prefix, 0) == 0) {
@@ -136,7 +136,7 @@ Input load(const std::string& name, const Args& args) {
       p.resolution_u = u;
       p.resolution_v = v;
     }
-    mesh::ProceduralMesh pm = mesh::make_procedural(p);
+    mesh::ProceduralMesh pm = mesh::make_procedural(p, pool);
     in.mesh = std::move(pm.mesh);
     in.truth = std::move(pm.truth);
     return in;
@@ -366,7 +366,7 @@ int run(const Args& args) {
       throw UsageError(std::string("glint curvature: ") + option + " " + *p +
                        " would overwrite the input mesh");
   }
-  Input in = load(name, args);
+  Input in = load(name, args, pool);
   mesh::TriangleMesh& mesh = in.mesh;
   mesh::MeshAdjacency adj = mesh::build_adjacency(mesh, pool);
   const curvature::OrientationRepair repair = curvature::orient_consistently(mesh, adj);

@@ -222,9 +222,6 @@ struct Checker {
 
 // ---- tessellation -------------------------------------------------------------------------
 
-// A (nu x nv)-quad grid over [0,1]^2. A periodic direction wraps its last column onto the
-// first (one shared seam vertex, so the mesh is watertight there). poles: v = 0 and v = 1
-// are single vertices (sphere-like), joined by triangle fans.
 // A number in [-1/2, 1/2) from a grid index and a stream: a fixed integer hash (splitmix64's
 // finaliser), so an irregular tessellation is the same on every machine and run.
 double grid_noise(int64_t i, int64_t j, uint64_t stream) {
@@ -236,18 +233,29 @@ double grid_noise(int64_t i, int64_t j, uint64_t stream) {
   return double(z >> 11) * 0x1p-53 - 0.5;
 }
 
+// A grid tessellation before its surface: every vertex's chart parameters (u, v), in index
+// order, and the triangles.
+struct GridLayout {
+  std::vector<glm::dvec2> uv;
+  std::vector<std::array<int32_t, 3>> triangles;
+};
+
+// A (nu x nv)-quad grid over [0,1]^2. A periodic direction wraps its last column onto the
+// first (one shared seam vertex, so the mesh is watertight there). poles: v = 0 and v = 1
+// are single vertices (sphere-like), joined by triangle fans.
 // jitter > 0: an irregular tessellation of the same surface (SurfaceParams::jitter): each
 // grid vertex off a boundary or pole moves by up to jitter cells in u and in v (its truth is
 // the chart's at the moved (u, v), so it stays exact), and each cell's diagonal is picked by
 // the hash (valences 4 to 8, as a scan's).
-ProceduralMesh tessellate_grid(const FrameFn& frame, int nu, int nv, bool periodic_u,
-                               bool periodic_v, bool poles, double jitter = 0) {
-  ProceduralMesh out;
+GridLayout grid_layout(int nu, int nv, bool periodic_u, bool periodic_v, bool poles,
+                       double jitter) {
+  GridLayout out;
   const int cols = periodic_u ? nu : nu + 1;
   const int rows_v = periodic_v ? nv : nv + 1;
+  out.uv.reserve(size_t(cols) * size_t(rows_v) + 2);
   auto add = [&](double u, double v) {
-    out.truth.push_back(frame(u, v));
-    return static_cast<int32_t>(out.truth.size() - 1);
+    out.uv.emplace_back(u, v);
+    return static_cast<int32_t>(out.uv.size() - 1);
   };
   std::vector<int32_t> index(static_cast<size_t>(cols) * rows_v, -1);
   int32_t north = -1, south = -1;
@@ -273,7 +281,8 @@ ProceduralMesh tessellate_grid(const FrameFn& frame, int nu, int nv, bool period
     if (periodic_v) j %= nv;
     return index[static_cast<size_t>(j) * cols + i];
   };
-  auto& tris = out.mesh.triangles;
+  auto& tris = out.triangles;
+  tris.reserve(2 * size_t(nu) * size_t(nv));
   for (int j = 0; j < nv; ++j) {
     for (int i = 0; i < nu; ++i) {
       const int32_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
@@ -343,19 +352,16 @@ ProceduralMesh tessellate_icosphere(double R, int subdivisions) {
   return out;
 }
 
-// Orients a grid tessellation outward: the (u, v) chart of some surfaces runs clockwise,
-// which one global decision fixes (sum over all faces, so no single sliver decides).
-void orient_outward(ProceduralMesh* m) {
+// Orients a tessellation outward: the (u, v) chart of some surfaces runs clockwise, which one
+// global decision fixes (sum over all faces in their order, so no single sliver decides).
+void orient_outward(const std::vector<glm::dvec3>& position, const std::vector<glm::dvec3>& normal,
+                    std::vector<std::array<int32_t, 3>>* triangles) {
   double score = 0.0;
-  for (const auto& t : m->mesh.triangles) {
-    const auto& a = m->truth[t[0]];
-    const auto& b = m->truth[t[1]];
-    const auto& c = m->truth[t[2]];
-    score += glm::dot(glm::cross(b.position - a.position, c.position - a.position),
-                      a.normal + b.normal + c.normal);
-  }
+  for (const auto& t : *triangles)
+    score += glm::dot(glm::cross(position[t[1]] - position[t[0]], position[t[2]] - position[t[0]]),
+                      normal[t[0]] + normal[t[1]] + normal[t[2]]);
   if (score < 0.0)
-    for (auto& t : m->mesh.triangles) std::swap(t[1], t[2]);
+    for (auto& t : *triangles) std::swap(t[1], t[2]);
 }
 
 std::string describe(const SurfaceParams& s) {
@@ -578,39 +584,62 @@ SurfaceFrame surface_frame_at(const SurfaceParams& params, double u, double v) {
   return frame_function(params)(u, v);
 }
 
-ProceduralMesh make_procedural(const SurfaceParams& s) {
+namespace {
+
+// The procedural surface of s, its frames evaluated on the pool (each vertex on its own: the
+// result does not depend on the pool); the truth kept when `truth` is given.
+TriangleMesh generate(const SurfaceParams& s, ThreadPool& pool, std::vector<SurfaceFrame>* truth) {
   validate(s);
-  ProceduralMesh out;
+  TriangleMesh mesh;
   const int nu = s.resolution_u, nv = s.resolution_v;
-  switch (s.kind) {
-    case SurfaceKind::kIcosphere:
-      out = tessellate_icosphere(s.radius, s.subdivisions);
-      break;
-    case SurfaceKind::kSphereUV:
-    case SurfaceKind::kEllipsoid:
-      out = tessellate_grid(frame_function(s), nu, nv, true, false, true, s.jitter);
-      break;
-    case SurfaceKind::kTorus:
-    case SurfaceKind::kTorusKnot:
-      out = tessellate_grid(frame_function(s), nu, nv, true, true, false, s.jitter);
-      break;
-    case SurfaceKind::kCylinder:
-      out = tessellate_grid(frame_function(s), nu, nv, true, false, false, s.jitter);
-      break;
-    case SurfaceKind::kPlane:
-    case SurfaceKind::kSaddle:
-      out = tessellate_grid(frame_function(s), nu, nv, false, false, false, s.jitter);
-      break;
+  if (s.kind == SurfaceKind::kIcosphere) {
+    ProceduralMesh ico = tessellate_icosphere(s.radius, s.subdivisions);
+    mesh.triangles = std::move(ico.mesh.triangles);
+    for (const SurfaceFrame& f : ico.truth) {
+      mesh.positions.push_back(f.position);
+      mesh.normals.push_back(f.normal);
+    }
+    if (truth) *truth = std::move(ico.truth);
+  } else {
+    const bool periodic_v = s.kind == SurfaceKind::kTorus || s.kind == SurfaceKind::kTorusKnot;
+    const bool periodic_u = s.kind != SurfaceKind::kPlane && s.kind != SurfaceKind::kSaddle;
+    const bool poles = s.kind == SurfaceKind::kSphereUV || s.kind == SurfaceKind::kEllipsoid;
+    GridLayout grid = grid_layout(nu, nv, periodic_u, periodic_v, poles, s.jitter);
+    const FrameFn frame = frame_function(s);
+    const size_t n = grid.uv.size();
+    mesh.positions.resize(n);
+    mesh.normals.resize(n);
+    if (truth) truth->resize(n);
+    parallel_for(pool, int64_t(n), 2048, [&](int64_t begin, int64_t end) {
+      for (int64_t i = begin; i < end; ++i) {
+        const SurfaceFrame f = frame(grid.uv[size_t(i)].x, grid.uv[size_t(i)].y);
+        mesh.positions[size_t(i)] = f.position;
+        mesh.normals[size_t(i)] = f.normal;
+        if (truth) (*truth)[size_t(i)] = f;
+      }
+    });
+    mesh.triangles = std::move(grid.triangles);
   }
-  orient_outward(&out);
-  out.mesh.positions.reserve(out.truth.size());
-  out.mesh.normals.reserve(out.truth.size());
-  for (const auto& f : out.truth) {
-    out.mesh.positions.push_back(f.position);
-    out.mesh.normals.push_back(f.normal);
-  }
-  out.mesh.source = describe(s);
+  orient_outward(mesh.positions, mesh.normals, &mesh.triangles);
+  mesh.source = describe(s);
+  return mesh;
+}
+
+}  // namespace
+
+ProceduralMesh make_procedural(const SurfaceParams& s, ThreadPool& pool) {
+  ProceduralMesh out;
+  out.mesh = generate(s, pool, &out.truth);
   return out;
+}
+
+ProceduralMesh make_procedural(const SurfaceParams& s) {
+  ThreadPool pool(1);
+  return make_procedural(s, pool);
+}
+
+TriangleMesh make_procedural_mesh(const SurfaceParams& s, ThreadPool& pool) {
+  return generate(s, pool, nullptr);
 }
 
 }  // namespace glint::mesh

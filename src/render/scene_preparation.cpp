@@ -90,7 +90,7 @@ PreparedScene prepare_scene(const scene::Scene& scene, ThreadPool& pool) {
   const auto t0 = Clock::now();
   if (scene.mesh.procedural) {
     try {
-      prepared.mesh = mesh::make_procedural(*scene.mesh.procedural).mesh;
+      prepared.mesh = mesh::make_procedural_mesh(*scene.mesh.procedural, pool);
     } catch (const InputError& e) {  // name the scene, not only the surface
       throw InputError(scene.path.string(), "/mesh", e.what());
     }

@@ -454,3 +454,36 @@ TEST_CASE("procedural: jitter makes an irregular tessellation of the same exact 
   ico.jitter = 0.1;
   CHECK(error_of(ico).rfind("procedural icosphere: jitter:", 0) == 0);
 }
+
+TEST_CASE("procedural: on a pool, and the mesh alone, bit-identical to the serial generator") {
+  for (mesh::SurfaceKind kind :
+       {mesh::SurfaceKind::kSphereUV, mesh::SurfaceKind::kIcosphere, mesh::SurfaceKind::kEllipsoid,
+        mesh::SurfaceKind::kTorus, mesh::SurfaceKind::kCylinder, mesh::SurfaceKind::kSaddle,
+        mesh::SurfaceKind::kTorusKnot}) {
+    mesh::SurfaceParams p = mesh::default_surface_params(kind);
+    if (kind != mesh::SurfaceKind::kIcosphere) {
+      p.resolution_u = 96;  // several chunks of the pool's grain
+      p.resolution_v = 48;
+      p.jitter = 0.2;
+    }
+    INFO(mesh::surface_kind_name(kind));
+    const mesh::ProceduralMesh serial = mesh::make_procedural(p);
+    for (int threads : {2, 3}) {
+      ThreadPool pool(threads);
+      const mesh::ProceduralMesh pooled = mesh::make_procedural(p, pool);
+      CHECK(pooled.mesh.positions == serial.mesh.positions);
+      CHECK(pooled.mesh.normals == serial.mesh.normals);
+      CHECK(pooled.mesh.triangles == serial.mesh.triangles);
+      REQUIRE(pooled.truth.size() == serial.truth.size());
+      for (size_t i = 0; i < serial.truth.size(); ++i) {
+        CHECK(pooled.truth[i].kappa_max == serial.truth[i].kappa_max);
+        CHECK(pooled.truth[i].e_max == serial.truth[i].e_max);
+      }
+      const mesh::TriangleMesh alone = mesh::make_procedural_mesh(p, pool);
+      CHECK(alone.positions == serial.mesh.positions);
+      CHECK(alone.normals == serial.mesh.normals);
+      CHECK(alone.triangles == serial.mesh.triangles);
+      CHECK(alone.source == serial.mesh.source);
+    }
+  }
+}

@@ -37,6 +37,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "glint/core/parallel.h"
 #include "glint/mesh/triangle_mesh.h"
 
 namespace glint::mesh {
@@ -87,6 +88,11 @@ struct ProceduralMesh {
 // or meets itself (two strands, more than 2 pi tube_radius apart along the curve, closer than
 // 2 tube_radius; sampled at 2,048 points).
 ProceduralMesh make_procedural(const SurfaceParams& params);
+// The same, each vertex's frame evaluated on the pool (the result does not depend on it).
+ProceduralMesh make_procedural(const SurfaceParams& params, ThreadPool& pool);
+// The mesh alone (positions, exact normals, triangles), without the truth: what a renderer
+// needs. Bit-identical to make_procedural(params).mesh.
+TriangleMesh make_procedural_mesh(const SurfaceParams& params, ThreadPool& pool);
 
 // SurfaceParams for `kind` with that kind's default resolution: the torus knot gets
 // resolution 60 x 24 = 2,880 triangles (the paper's knot, docs/method.md Table 1), plane and
