@@ -236,7 +236,7 @@ __attribute__((target("avx2,popcnt"))) void scan_small_box(
 
 }  // namespace
 
-int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) {
+int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& bin) {
   const TilePixels& pix = job.pixels;
   const int32_t tx0 = tile_x * kTileSize, ty0 = tile_y * kTileSize;
   const int32_t tx1 = std::min(tx0 + kTileSize, job.width) - 1;
@@ -250,8 +250,14 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin) 
   }
   int64_t shaded = 0;
   Candidates c;
-  for (const SetupTriangle* tp : bin) {
-    const SetupTriangle& t = *tp;
+  // The tile's triangles, group after group (submission order).
+  int group = 0;
+  int32_t next = bin.group_count > 0 ? bin.groups[0].first[bin.tile] : 0;
+  for (;;) {
+    while (group < bin.group_count && next >= bin.groups[group].first[bin.tile + 1])
+      if (++group < bin.group_count) next = bin.groups[group].first[bin.tile];
+    if (group == bin.group_count) break;
+    const SetupTriangle& t = *bin.groups[group].triangles[size_t(next++)];
     const int32_t x0 = std::max(t.bbox[0], tx0), x1 = std::min(t.bbox[2], tx1);
     const int32_t y0 = std::max(t.bbox[1], ty0), y1 = std::min(t.bbox[3], ty1);
     if (x0 > x1 || y0 > y1) continue;

@@ -21,6 +21,10 @@ namespace glint::raster {
 namespace {
 constexpr int64_t kVertexChunk = 256;
 constexpr int64_t kSetupChunk = 256;
+// A draw's setup chunks run (and are binned) in at most this many groups of consecutive
+// chunks: enough tasks to balance two to a few threads, few enough that a tile's walk over
+// the groups' bins stays short.
+constexpr int64_t kMaxBinGroups = 64;
 }  // namespace
 
 // Memory reused across draws: it only grows, so steady-state draws allocate nothing. One per
@@ -30,13 +34,14 @@ struct CallScratch {
   std::vector<float> varyings;  // [vertex_count * kMaxVaryings]
   detail::PostVertices post;    // [vertex_count] window data
   std::vector<detail::SetupChunk> chunks;
-  std::vector<detail::Bin> bins;        // [tiles]
-  std::vector<int64_t> tile_fragments;  // [tiles]
+  std::vector<detail::BinGroup> groups;  // [bin_groups]: groups of chunks_per_group chunks
+  std::vector<int64_t> tile_fragments;   // [tiles]
   VaryingLayout layout;
   detail::TileJob job;
-  // prepare_calls: this call's first chunk in the shared vertex and setup runs, its number
-  // of setup chunks, and its setup context.
-  int64_t first_vertex_chunk = 0, first_setup_chunk = 0, setup_chunks = 0;
+  // prepare_calls: this call's first chunk in the shared vertex run and first group in the
+  // shared setup run, its number of setup chunks and groups, and its setup context.
+  int64_t first_vertex_chunk = 0, first_group = 0, setup_chunks = 0;
+  int64_t bin_groups = 0, chunks_per_group = 1;
   detail::SetupContext setup;
 };
 
@@ -67,22 +72,21 @@ void check_call(const DrawCall& call, int W, int H) {
   GLINT_CHECK(W > 0 && H > 0 && W <= kMaxTargetSize && H <= kMaxTargetSize);
   const VaryingLayout layout = call.vertex_shader->varyings();
   GLINT_CHECK(layout.count >= 0 && layout.count <= kMaxVaryings);
-  for (int32_t i = 0; i < call.triangle_count; ++i)
-    for (int32_t v : call.triangles[i])
-      if (v < 0 || v >= call.vertex_count)
-        throw std::out_of_range("glint::raster::Renderer::draw: triangle " + std::to_string(i) +
-                                " has vertex index " + std::to_string(v) + " out of range");
+  // Each triangle's vertex indices are checked by setup, on the pool (prepare_calls).
 }
 
 // Vertex stage, setup and binning of calls[0 .. n) for a W x H target, into s[0 .. n); each
 // s[c].job is then ready for render_tile but for its pixels. Every call's vertices go in one
-// pool run, every call's setup chunks in the next, and every call's binning in a third (one
-// task per call), so a second call adds no join of its own. Chunks are fixed per call: the
-// same work goes together whatever the other calls. The shared runs' times go to stats[0].
+// pool run, and every call's setup in the next, in groups of consecutive setup chunks, each
+// group binned by the task that set it up: a second call adds no join of its own, and no
+// stage of a draw runs on one thread alone. Chunks and groups are fixed per call (by its
+// triangle count): the same work goes together whatever the other calls and the pool. The
+// shared runs' times go to stats[0].
 void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H, VectorIsa isa,
                    CallScratch* s, DrawStats* stats) {
   const GuardBand guard = guard_band(W, H);
-  int64_t vertex_chunks = 0, setup_chunks = 0;  // of all calls
+  int64_t vertex_chunks = 0, bin_groups = 0;  // of all calls
+  const int tiles_x = (W + kTileSize - 1) / kTileSize, tiles_y = (H + kTileSize - 1) / kTileSize;
   for (int c = 0; c < n; ++c) {
     CallScratch& sc = s[c];
     ++stats[c].draws;
@@ -94,9 +98,13 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
     if (sc.post.X.size() < nv) sc.post.resize(nv);
     sc.setup_chunks = (calls[c].triangle_count + kSetupChunk - 1) / kSetupChunk;
     if (int64_t(sc.chunks.size()) < sc.setup_chunks) sc.chunks.resize(size_t(sc.setup_chunks));
-    sc.first_vertex_chunk = vertex_chunks, sc.first_setup_chunk = setup_chunks;
+    sc.chunks_per_group =
+        std::max<int64_t>(1, (sc.setup_chunks + kMaxBinGroups - 1) / kMaxBinGroups);
+    sc.bin_groups = (sc.setup_chunks + sc.chunks_per_group - 1) / sc.chunks_per_group;
+    if (int64_t(sc.groups.size()) < sc.bin_groups) sc.groups.resize(size_t(sc.bin_groups));
+    sc.first_vertex_chunk = vertex_chunks, sc.first_group = bin_groups;
     vertex_chunks += (calls[c].vertex_count + kVertexChunk - 1) / kVertexChunk;
-    setup_chunks += sc.setup_chunks;
+    bin_groups += sc.bin_groups;
     detail::SetupContext& x = sc.setup;
     x.width = W, x.height = H, x.guard = guard, x.state = calls[c].state;
     x.layout = sc.layout;
@@ -128,14 +136,28 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
   });
   stats[0].vertex_ms += ms_since(t0);
 
-  // Setup, one fixed chunk of one call's triangles per task.
+  // Setup and binning, one group of one call's setup chunks per task. A triangle's vertex
+  // indices are checked here, before setup reads them (in parallel; the pool rethrows the
+  // lowest group's error, so the message names the draw's first bad triangle).
   t0 = std::chrono::steady_clock::now();
-  pool.run(setup_chunks, [&](int64_t g) {
-    const int c = call_of(g, &CallScratch::first_setup_chunk);
-    const int64_t k = g - s[c].first_setup_chunk;
-    const int32_t begin = int32_t(k * kSetupChunk);
-    const int32_t end = int32_t(std::min<int64_t>(calls[c].triangle_count, begin + kSetupChunk));
-    detail::setup_triangles(s[c].setup, calls[c].triangles, begin, end, s[c].chunks[size_t(k)]);
+  pool.run(bin_groups, [&](int64_t g) {
+    const int c = call_of(g, &CallScratch::first_group);
+    CallScratch& sc = s[c];
+    const int64_t j = g - sc.first_group;
+    const int64_t k0 = j * sc.chunks_per_group;
+    const int64_t k1 = std::min(sc.setup_chunks, k0 + sc.chunks_per_group);
+    const int32_t count = calls[c].triangle_count;
+    for (int64_t i = k0 * kSetupChunk, e = std::min<int64_t>(count, k1 * kSetupChunk); i < e; ++i)
+      for (int32_t v : calls[c].triangles[i])
+        if (v < 0 || v >= calls[c].vertex_count)
+          throw std::out_of_range("glint::raster::Renderer::draw: triangle " + std::to_string(i) +
+                                  " has vertex index " + std::to_string(v) + " out of range");
+    for (int64_t k = k0; k < k1; ++k) {
+      const int32_t begin = int32_t(k * kSetupChunk);
+      const int32_t end = int32_t(std::min<int64_t>(count, begin + kSetupChunk));
+      detail::setup_triangles(sc.setup, calls[c].triangles, begin, end, sc.chunks[size_t(k)]);
+    }
+    detail::bin_group(sc.chunks.data() + k0, int(k1 - k0), tiles_x, tiles_y, sc.groups[size_t(j)]);
   });
   for (int c = 0; c < n; ++c) {
     for (int64_t k = 0; k < s[c].setup_chunks; ++k) {
@@ -147,12 +169,7 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
   }
   stats[0].setup_ms += ms_since(t0);
 
-  // Binning, each call's in submission order (counted with the tiles, in raster_ms).
   t0 = std::chrono::steady_clock::now();
-  const int tiles_x = (W + kTileSize - 1) / kTileSize, tiles_y = (H + kTileSize - 1) / kTileSize;
-  pool.run(n, [&](int64_t c) {
-    detail::bin_triangles(s[c].chunks, int(s[c].setup_chunks), tiles_x, tiles_y, s[c].bins);
-  });
   for (int c = 0; c < n; ++c) {
     CallScratch& sc = s[c];
     sc.tile_fragments.assign(size_t(tiles_x) * tiles_y, 0);
@@ -198,7 +215,7 @@ void run_tile_program(const DrawCall* calls, CallScratch* s, const TileCommand* 
     switch (cmd.op) {
       case TileCommand::Op::kDraw: {
         CallScratch& sc = s[cmd.call];
-        const detail::Bin& bin = sc.bins[size_t(tile)];
+        const detail::TileBin bin{sc.groups.data(), int(sc.bin_groups), size_t(tile)};
         if (bin.empty() && !calls[cmd.call].clear_first) break;
         detail::TileJob job = sc.job;
         job.pixels = {t.color[cmd.target], t.depth, t.stride, t.x0, t.y0};
@@ -298,7 +315,10 @@ void Renderer::draw_tiles(const DrawCall* calls, int call_count, int width, int 
   auto reached = [&](int tx, int ty) {
     const size_t tile = size_t(ty) * size_t(tiles_x) + size_t(tx);
     for (int c = 0; c < call_count; ++c)
-      if (!sc.calls[size_t(c)].bins[tile].empty()) return true;
+      if (!detail::TileBin{sc.calls[size_t(c)].groups.data(), int(sc.calls[size_t(c)].bin_groups),
+                           tile}
+               .empty())
+        return true;
     return false;
   };
   if (group > 1) {

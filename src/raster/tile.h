@@ -2,11 +2,12 @@
 // coverage scans (coverage.cpp) feeding the fragment batch's interpolation, depth test, pixel
 // shading and output merge (fragment_batch.h). Internal to the raster module.
 //
-// Binning walks the setup chunks in order, so every tile's bin lists its triangles in
-// submission order. A tile is then rendered whole by one thread: for each triangle of its bin,
-// in order, the pixels of the triangle's bounding box inside the tile are tested with
-// incremental 64-bit edge functions (Direct3D 11 top-left rule; a wide box finds each row's
-// span from the edges' crossings, exactly), gathered into batches of up to kFragmentBatch,
+// Binning runs with setup, one group of consecutive setup chunks per task, and each tile then
+// takes its triangles from the groups in order, so every tile lists its triangles in
+// submission order whatever the pool did. A tile is then rendered whole by one thread: for each
+// triangle of its bin, in order, the pixels of the triangle's bounding box inside the tile are
+// tested with incremental 64-bit edge functions (Direct3D 11 top-left rule; a wide box finds each
+// row's span from the edges' crossings, exactly), gathered into batches of up to kFragmentBatch,
 // depth-tested, shaded, and merged. Varyings reach the shader AoS or SoA, as it asks.
 // Shortcuts that change no result: a row span whose stored depths all lie in front of the
 // triangle is skipped before its fragments are made; spans whose edge values fit in int32
@@ -17,6 +18,7 @@
 // fragments, in the same order, less some that the depth test would have rejected.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "raster/setup.h"
@@ -29,12 +31,29 @@
 
 namespace glint::raster::detail {
 
-using Bin = std::vector<const SetupTriangle*>;
+// One group of consecutive setup chunks binned (bin_group, run with the group's setup on the
+// pool): its triangles sorted by tile, each tile's in submission order.
+struct BinGroup {
+  std::vector<const SetupTriangle*> triangles;
+  std::vector<int32_t> first;  // [tiles + 1]: tile t's triangles are [first[t], first[t + 1])
+  std::vector<std::pair<int32_t, const SetupTriangle*>> staged;  // bin_group's scratch
+};
 
-// Appends every triangle of `chunks` (in order) to the bins of the tiles it may cover.
-// bins: [tiles_x * tiles_y], row-major, cleared first.
-void bin_triangles(const std::vector<SetupChunk>& chunks, int chunk_count, int tiles_x, int tiles_y,
-                   std::vector<Bin>& bins);
+// Bins the triangles of chunks[0 .. chunk_count) (in order) into the tiles they may cover.
+// Every output is overwritten: the group's buffers are reused from draw to draw.
+void bin_group(const SetupChunk* chunks, int chunk_count, int tiles_x, int tiles_y, BinGroup& out);
+
+// A tile's triangles over a draw's groups in group order: the draw's submission order.
+struct TileBin {
+  const BinGroup* groups = nullptr;
+  int group_count = 0;
+  size_t tile = 0;
+  bool empty() const {
+    for (int g = 0; g < group_count; ++g)
+      if (groups[g].first[tile + 1] > groups[g].first[tile]) return false;
+    return true;
+  }
+};
 
 // Where the pixels of the tile being rendered live: the whole target (origin 0, stride =
 // its width) or a tile-sized buffer (origin = the tile's top-left pixel, stride kTileSize).
@@ -60,6 +79,6 @@ struct TileJob {
 
 // Renders tile (tile_x, tile_y) of `job.target` from `bin` (after clearing the tile when
 // job.clear_first is set); returns the fragments shaded.
-int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const Bin& bin);
+int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& bin);
 
 }  // namespace glint::raster::detail

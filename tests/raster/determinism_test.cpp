@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include <glm/common.hpp>
 
@@ -35,7 +37,7 @@ class WavyShader : public PixelShader {
 struct RandomScene {
   ArrayVertexShader vs;
   std::vector<std::array<int32_t, 3>> tris;
-  RandomScene() {
+  explicit RandomScene(int count = 4000) {
     std::mt19937 rng(2006);
     std::uniform_real_distribution<float> pos(-1.3f, 1.3f), depth(-0.2f, 1.1f), wv(0.3f, 3.0f),
         val(0.0f, 1.0f), size(0.005f, 0.3f);
@@ -43,7 +45,7 @@ struct RandomScene {
     vs.layout.modes[0] = Interpolation::kPerspective;
     vs.layout.modes[1] = Interpolation::kNoPerspective;
     vs.layout.modes[2] = Interpolation::kFlat;
-    for (int t = 0; t < 4000; ++t) {
+    for (int t = 0; t < count; ++t) {
       const float cx = pos(rng), cy = pos(rng), s = t % 50 == 0 ? 3.0f : size(rng);
       for (int k = 0; k < 3; ++k) {
         const float w = wv(rng);
@@ -118,6 +120,54 @@ TEST_CASE("determinism: thousands of random triangles, thread counts 1, 2, 3, 8"
     CHECK(same_bits(results[i], results[0]));
     CHECK(stats[i].fragments_shaded == stats[0].fragments_shaded);
     CHECK(stats[i].triangles_rasterized == stats[0].triangles_rasterized);
+  }
+}
+
+TEST_CASE("determinism: 40,000 triangles set up and binned in groups of chunks, in order") {
+  // 157 setup chunks of 256: a draw sets them up and bins them in 53 groups of 3 (at most 64
+  // groups), on the pool. Blending over, order-dependent: one draw of all the triangles must
+  // give the bits of two draws of 20,000 each (40 groups of 2 each), for any pool.
+  const RandomScene scene(40000);
+  WavyShader ps;
+  std::vector<Framebuffer> results;
+  for (int threads : {1, 2, 3}) {
+    for (int halves : {1, 2}) {
+      ThreadPool pool(threads);
+      Renderer renderer(pool);
+      Framebuffer fb(300, 200, glm::vec4(0.1f, 0.2f, 0.3f, 1));
+      DrawCall call = make_call(scene.vs, ps, scene.tris, int32_t(scene.vs.clip.size()));
+      call.state.cull = CullMode::kNone;
+      call.state.blend = BlendMode::kPremultipliedOver;
+      call.state.depth_test = DepthTest::kAlways;
+      call.triangle_count = 40000 / halves;
+      for (int h = 0; h < halves; ++h) {
+        call.triangles = scene.tris.data() + h * call.triangle_count;
+        renderer.draw(call, fb);
+      }
+      results.push_back(std::move(fb));
+    }
+  }
+  for (size_t i = 1; i < results.size(); ++i) CHECK(same_bits(results[i], results[0]));
+}
+
+TEST_CASE("a triangle's vertex index out of range: the draw's first such triangle named") {
+  const RandomScene scene(40000);
+  WavyShader ps;
+  std::vector<std::array<int32_t, 3>> tris = scene.tris;
+  tris[35000][1] = -1;                             // a later group (groups of 768)
+  tris[30001][2] = int32_t(scene.vs.clip.size());  // the first bad one
+  for (int threads : {1, 2, 3}) {
+    ThreadPool pool(threads);
+    Renderer renderer(pool);
+    Framebuffer fb(64, 64);
+    DrawCall call = make_call(scene.vs, ps, tris, int32_t(scene.vs.clip.size()));
+    try {
+      renderer.draw(call, fb);
+      FAIL("no throw");
+    } catch (const std::out_of_range& e) {
+      CHECK(std::string(e.what()) ==
+            "glint::raster::Renderer::draw: triangle 30001 has vertex index 120000 out of range");
+    }
   }
 }
 
