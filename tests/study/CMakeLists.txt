@@ -24,3 +24,11 @@ add_test(NAME "study: the frame parts' figures against glint diff and by hand"
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties("study: the frame parts' figures against glint diff and by hand"
                      PROPERTIES LABELS "study")
+# tools/perf/speed_table.py, the command behind docs/performance.md's tables and plots (issue
+# 27), runs every part on tiny inputs and prints finite figures (about 15 s on 2 loaded cores;
+# its numbers mean nothing: the page's come from a full run on an idle machine).
+add_test(NAME "perf: speed_table --quick"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_table_quick.sh $<TARGET_FILE:glint>
+                 ${CMAKE_CURRENT_BINARY_DIR}/speed-table-quick
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties("perf: speed_table --quick" PROPERTIES LABELS "study" TIMEOUT 300)

@@ -1,0 +1,497 @@
+#!/usr/bin/env python3
+"""tools/perf/speed_table.py -- every figure of issue 27 ("fast where it is slow today"), from one
+command: the tables docs/performance.md shows, and its log-log plots.
+
+    python3 tools/perf/speed_table.py [--glint build/glint] [--baseline OLD_GLINT] [--runs 5]
+        [--parts curvature,first-image,frames,shared,scale] [--out docs/performance] [--quick]
+
+Parts (each a Markdown section on stdout; progress on stderr):
+  curvature    `glint curvature MESH --compare cgal --jet-degree 2 --threads 2` on the scanned
+               models (armadillo, bunny00, mannequin-devil: build/meshes): glint's estimate,
+               CGAL's degree-2 jet fit and their ratio, per run; the 1M-face torus's estimate
+               and whole process.
+  first-image  `glint render` of the 1M-face torus knot with highlights at 1024 x 1024, whole
+               process (load or generation, adjacency, curvature, first frame, the EXR written),
+               wall time and peak memory; procedural and read from an OFF file; and the stages
+               of `glint bench --frames 1`.
+  frames       `glint bench --threads 2` on the paper's timing-table scenes at 512 x 512 (FPS
+               against the paper's GeForce 7800), the sphere at 128 x 128, and CGAL's knot1.off
+               at 1024 x 1024 against Mesa llvmpipe's frame (tools/llvmpipe_bench, 2 threads).
+  shared       the 1M-face torus at 1024 x 1024 (base pass, 2 threads) with one core taken by
+               another process (a busy loop) against the same frame without it, glint and
+               llvmpipe, runs alternating.
+  scale        frame time, preprocessing time and peak memory against faces (the torus knot,
+               2,880 to 1,000,000 faces, 1024 x 1024) and pixels (256^2 to 4096^2, 46,080
+               faces), beside llvmpipe's frame; least-squares growth exponents; SVG plots.
+
+Every timing is the median of --runs runs (ranges beside), runs of the things compared
+alternating (glint, baseline, llvmpipe, ...) so that the machine's swings hit all alike; the
+load average is printed with every table. With --baseline, the same measurements of an older
+build run in the same alternation and each table gains its column and the paired ratio.
+--quick: one run, small meshes and sizes, for the smoke test (ctest "perf: speed_table
+--quick"); its numbers mean nothing.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "tools", "study"))
+sys.path.insert(0, HERE)
+import common  # noqa: E402  (tools/study/common.py: Markdown tables, log-log SVG)
+import bench_meshes  # noqa: E402
+
+# The paper's Table 1 (GeForce 7800): frames per second (docs/highlights.md, "Timing table").
+PAPER_FPS = {"sphere": 2164, "knot6": 808, "knot": 750, "head": 418, "head2": 418, "mannequin": 147}
+
+
+def log(msg: str) -> None:
+    print(f"speed_table: {msg}", file=sys.stderr, flush=True)
+
+
+def load() -> str:
+    return " ".join(open("/proc/loadavg").read().split()[:3])
+
+
+def run_process(cmd: list[str], env: dict | None = None) -> tuple[float, float, str]:
+    """(wall seconds, 0, stdout) of one process; raises with its stderr when it fails."""
+    t0 = time.perf_counter()
+    p = subprocess.run(cmd, capture_output=True, text=True, env={**os.environ, **(env or {})})
+    wall = time.perf_counter() - t0
+    if p.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()[:400]}")
+    return wall, 0.0, p.stdout
+
+
+def run_measured(cmd: list[str], env: dict | None = None) -> tuple[float, float, str]:
+    """Like run_process, with the child's peak resident set (ru_maxrss of wait4)."""
+    t0 = time.perf_counter()
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True,
+                         env={**os.environ, **(env or {})})
+    out = p.stdout.read()
+    _, status, usage = os.wait4(p.pid, 0)
+    wall = time.perf_counter() - t0
+    p.returncode = os.waitstatus_to_exitcode(status)
+    if p.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} exited {p.returncode}")
+    return wall, usage.ru_maxrss / 1024.0, out
+
+
+def med(v: list[float]) -> float:
+    return statistics.median(v) if v else float("nan")
+
+
+def rng(v: list[float], f: str = "{:.3f}") -> str:
+    return (f.format(min(v)) + "-" + f.format(max(v))) if v else ""
+
+
+def fmt_ms(v: list[float]) -> str:
+    return f"{med(v):.3f} ({rng(v)})"
+
+
+def slope(xs: list[float], ys: list[float]) -> float:
+    """Least-squares slope of log y against log x: the growth exponent."""
+    lx = [math.log(x) for x in xs]
+    ly = [math.log(y) for y in ys]
+    mx, my = statistics.fmean(lx), statistics.fmean(ly)
+    sxx = sum((a - mx) ** 2 for a in lx)
+    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sxx if sxx > 0 else float("nan")
+
+
+class Hog:
+    """Another process taking one core: a busy loop, started and stopped around a run."""
+
+    def __enter__(self):
+        self.p = subprocess.Popen([sys.executable, "-c", "while True: pass"])
+        time.sleep(0.3)  # let it reach its loop
+        return self
+
+    def __exit__(self, *exc):
+        self.p.kill()
+        self.p.wait()
+
+
+class Ctx:
+    def __init__(self, a):
+        self.glint = os.path.abspath(a.glint)
+        self.baseline = os.path.abspath(a.baseline) if a.baseline else None
+        self.runs = 1 if a.quick else a.runs
+        self.quick = a.quick
+        self.build = os.path.dirname(self.glint)
+        self.meshes = os.path.join(self.build, "meshes")
+        self.llvmpipe = os.path.join(self.build, "tools", "llvmpipe_bench")
+        if not os.access(self.llvmpipe, os.X_OK):
+            self.llvmpipe = None
+        self.work = tempfile.mkdtemp(prefix="speed_table.")
+        self.bench_meshes = os.path.join(self.build, "bench-meshes")
+
+    def bins(self) -> list[tuple[str, str]]:
+        return [("glint", self.glint)] + ([("baseline", self.baseline)] if self.baseline else [])
+
+    def scene(self, name: str, d: dict) -> str:
+        path = os.path.join(self.work, name + ".json")
+        with open(path, "w") as f:
+            json.dump(d, f)
+        return path
+
+    def bench(self, binary: str, scene: str, size: str | None = None, frames: int = 20,
+              warmup_ms: int = 300, threads: int = 2) -> dict:
+        cmd = [binary, "bench", scene, "--threads", str(threads), "--frames",
+               str(2 if self.quick else frames), "--warmup-ms", str(0 if self.quick else warmup_ms)]
+        if size:
+            cmd += ["--size", size]
+        return json.loads(run_process(cmd)[2])
+
+    def llvmpipe_ms(self, scene: str, size: str, frames: int = 20) -> float | None:
+        if not self.llvmpipe:
+            return None
+        cmd = [self.llvmpipe, "--scene", scene, "--size", size, "--frames", str(2 if self.quick else frames)]
+        out = run_process(cmd, env={"LP_NUM_THREADS": "2"})[2]
+        return json.loads(out)["frame_ms"]
+
+
+# Scenes ------------------------------------------------------------------------------------
+
+CAMERA_KNOT = {"position": [0, 0, 5.2], "fov": 45}
+LIGHTS = [{"type": "directional", "direction": [1, 1, 1]}]
+PHONG_HL = {"shading": "phong", "albedo": [0.8, 0.3, 0.2], "ka": 0.1, "kd": 0.7, "ks": 0.0}
+PHONG = {"shading": "phong", "albedo": [0.8, 0.3, 0.2], "ka": 0.1, "kd": 0.7, "ks": 0.5,
+         "shininess": 40}
+
+
+def knot_scene(u: int, v: int, highlights: bool, mesh: dict | None = None) -> dict:
+    d = {"image": {"width": 1024, "height": 1024}, "camera": CAMERA_KNOT, "lights": LIGHTS,
+         "material": PHONG_HL if highlights else PHONG,
+         "mesh": mesh or {"procedural": "torus_knot", "resolution_u": u, "resolution_v": v}}
+    if highlights:
+        d["highlights"] = {"texture": "circle"}
+    return d
+
+
+def torus_scene(u: int, v: int) -> dict:
+    return {"image": {"width": 1024, "height": 1024},
+            "camera": {"position": [0, 1.5, 3], "target": [0, 0, 0], "up": [0, 1, 0], "fov": 45},
+            "lights": LIGHTS, "material": PHONG,
+            "mesh": {"procedural": "torus", "resolution_u": u, "resolution_v": v}}
+
+
+# Parts ----------------------------------------------------------------------------------------
+
+def part_curvature(ctx: Ctx) -> str:
+    meshes = ["armadillo.off"] if ctx.quick else ["armadillo.off", "bunny00.off", "mannequin-devil.off"]
+    rows = []
+    start = load()
+    for m in meshes:
+        path = os.path.join(ctx.meshes, m)
+        res = {name: {"glint": [], "cgal": [], "ratio": []} for name, _ in ctx.bins()}
+        faces = ""
+        for r in range(ctx.runs):
+            for name, b in ctx.bins():
+                log(f"curvature {m} {name} run {r + 1}/{ctx.runs}")
+                out = run_process([b, "curvature", path, "--compare", "cgal", "--jet-degree", "2",
+                                   "--threads", "2"])[2]
+                g = float(re.search(r"glint tensor: ([0-9.]+) s", out).group(1))
+                c = float(re.search(r"degree 2: ([0-9.]+) s", out).group(1))
+                faces = re.search(r"vertices, ([0-9]+) triangles", out).group(1)
+                res[name]["glint"].append(g)
+                res[name]["cgal"].append(c)
+                res[name]["ratio"].append(c / g)
+        row = [m, f"{int(faces):,}", fmt_ms(res["glint"]["glint"]), fmt_ms(res["glint"]["cgal"]),
+               f"{med(res['glint']['ratio']):.1f} ({rng(res['glint']['ratio'], '{:.1f}')})"]
+        if ctx.baseline:
+            b = res["baseline"]
+            row += [fmt_ms(b["glint"]), f"{med(b['ratio']):.1f}",
+                    f"{med([x / y for x, y in zip(res['glint']['glint'], b['glint'])]):.3f}"]
+        rows.append(row)
+    hdr = ["mesh", "faces", "glint estimate s", "CGAL degree 2 s", "CGAL / glint"]
+    if ctx.baseline:
+        hdr += ["baseline estimate s", "baseline CGAL / glint", "glint / baseline (paired)"]
+    md = [f"### Curvature against CGAL (load {start} at the start, {load()} at the end)\n",
+          f"`glint curvature MESH --compare cgal --jet-degree 2 --threads 2`, {ctx.runs} runs each; "
+          "times from glint's own timers around the estimate and around CGAL's fit, one process "
+          "for both (median, range); ratios per run.\n", common.md_table(hdr, rows)]
+    # The 1M-face torus: estimate and whole process.
+    u, v = (100, 50) if ctx.quick else (1000, 500)
+    res = {name: {"est": [], "wall": []} for name, _ in ctx.bins()}
+    for r in range(ctx.runs):
+        for name, b in ctx.bins():
+            log(f"curvature torus {u}x{v} {name} run {r + 1}/{ctx.runs}")
+            wall, _, out = run_process([b, "curvature", "procedural:torus", "--resolution", f"{u}x{v}",
+                                        "--threads", "2"])
+            res[name]["est"].append(float(re.search(r", ([0-9.]+) s on 2 threads", out).group(1)))
+            res[name]["wall"].append(wall)
+    hdr = ["mesh", "faces", "glint estimate s", "whole `glint curvature` s"]
+    row = [f"procedural:torus {u}x{v}", f"{2 * u * v:,}", fmt_ms(res["glint"]["est"]),
+           fmt_ms(res["glint"]["wall"])]
+    if ctx.baseline:
+        hdr += ["baseline estimate s", "baseline whole s"]
+        row += [fmt_ms(res["baseline"]["est"]), fmt_ms(res["baseline"]["wall"])]
+    md += [f"\nThe torus (load {load()}):\n", common.md_table(hdr, [row])]
+    return "\n".join(md)
+
+
+def part_first_image(ctx: Ctx) -> str:
+    u, v = (100, 50) if ctx.quick else (1000, 500)
+    start = load()
+    proc = ctx.scene("knot-first", knot_scene(u, v, True))
+    off = bench_meshes.make(ctx.glint, f"torus_knot-{u}x{v}", ctx.bench_meshes)
+    from_file = ctx.scene("knot-first-off", knot_scene(u, v, True, {"file": off}))
+    rows = []
+    for label, scene in (("procedural", proc), ("OFF file", from_file)):
+        res = {name: {"wall": [], "rss": []} for name, _ in ctx.bins()}
+        for r in range(ctx.runs):
+            for name, b in ctx.bins():
+                log(f"first image {label} {name} run {r + 1}/{ctx.runs}")
+                wall, rss, _ = run_measured([b, "render", scene, "-o",
+                                             os.path.join(ctx.work, "first.exr"), "--threads", "2"])
+                res[name]["wall"].append(wall)
+                res[name]["rss"].append(rss)
+        row = [label, f"{2 * u * v:,}", fmt_ms(res["glint"]["wall"]), f"{med(res['glint']['rss']):.0f}"]
+        if ctx.baseline:
+            row += [fmt_ms(res["baseline"]["wall"]), f"{med(res['baseline']['rss']):.0f}"]
+        rows.append(row)
+    hdr = ["mesh", "faces", "glint render s (to the EXR)", "peak MiB"]
+    if ctx.baseline:
+        hdr += ["baseline s", "baseline peak MiB"]
+    # The stages, from one bench run each.
+    stages = []
+    for name, b in ctx.bins():
+        for label, scene in (("procedural", proc), ("OFF file", from_file)):
+            d = json.loads(run_process([b, "bench", scene, "--threads", "2", "--frames", "1",
+                                        "--warmup-ms", "0"])[2])
+            ps = d.get("preprocess_stages_ms", {})
+            stages.append([name, label, f"{d['load_ms']:.0f}", f"{ps.get('adjacency', 0):.0f}",
+                           f"{ps.get('curvature', 0):.0f}", f"{d['frame_ms']:.0f}"])
+    return "\n".join([
+        f"### Time to the first image (load {start} at the start, {load()} at the end)\n",
+        f"`glint render KNOT.json -o OUT.exr --threads 2`: the (2, 3) torus knot at {u} x {v} x 2 "
+        "faces with circle highlights, 1024 x 1024; the whole process (the mesh generated, or "
+        "read from an OFF file that tools/perf/bench_meshes.py writes; adjacency; curvature; the "
+        f"first frame; the EXR written), {ctx.runs} runs; peak memory: the process's maximum "
+        "resident set.\n",
+        common.md_table(hdr, rows),
+        "\nStages (`glint bench --frames 1 --warmup-ms 0`, one run; ms):\n",
+        common.md_table(["build", "mesh", "load", "adjacency", "curvature", "frame (the first)"], stages)])
+
+
+def part_frames(ctx: Ctx) -> str:
+    start = load()
+    scenes = ["sphere"] if ctx.quick else ["sphere", "knot6", "knot", "head", "head2", "mannequin"]
+    cases = [(s, os.path.join(ROOT, "scenes", f"table_{s}.json"), "512x512") for s in scenes]
+    cases.append(("sphere", os.path.join(ROOT, "scenes", "table_sphere.json"), "128x128"))
+    res: dict = {}
+    for r in range(ctx.runs):
+        for name, b in ctx.bins():
+            for label, scene, size in cases:
+                log(f"frames {label} {size} {name} run {r + 1}/{ctx.runs}")
+                res.setdefault((label, size, name), []).append(ctx.bench(b, scene, size, frames=50)["frame_ms"])
+    rows = []
+    for label, _, size in cases:
+        v = res[(label, size, "glint")]
+        paper = PAPER_FPS[label]
+        row = [label, size, fmt_ms(v), f"{1000 / med(v):.0f}",
+               f"{paper}" if size == "512x512" else "",
+               f"{sum(1000 / x > paper for x in v)} of {len(v)}" if size == "512x512" else ""]
+        if ctx.baseline:
+            bv = res[(label, size, "baseline")]
+            row += [fmt_ms(bv), f"{med([x / y for x, y in zip(v, bv)]):.3f}"]
+        rows.append(row)
+    hdr = ["scene", "size", "frame ms", "FPS", "paper FPS", "runs beating it"]
+    if ctx.baseline:
+        hdr += ["baseline ms", "glint / baseline (paired)"]
+    md = [f"### Frame time: the paper's table and the fixed cost (load {start} at the start, {load()} at the end)\n",
+          f"`glint bench SCENE --size S --threads 2 --frames 50 --warmup-ms 300`, {ctx.runs} runs "
+          "(median of each run's median frame; range of the runs).\n", common.md_table(hdr, rows)]
+    # CGAL's knot1.off at 1024 x 1024 against llvmpipe.
+    knot1 = ctx.scene("knot1", {"image": {"width": 1024, "height": 1024},
+                                "camera": {"position": [0, 0, 2.2], "target": [0, 0, 0], "up": [0, 1, 0],
+                                           "fov": 45, "near": 0.1, "far": 100},
+                                "lights": LIGHTS, "material": PHONG,
+                                "mesh": {"file": os.path.join(ctx.meshes, "knot1.off")}})
+    if ctx.llvmpipe:
+        g, l, ratio = [], [], []
+        for r in range(ctx.runs):
+            log(f"knot1.off against llvmpipe run {r + 1}/{ctx.runs}")
+            lp = ctx.llvmpipe_ms(knot1, "1024x1024")
+            gl = ctx.bench(ctx.glint, knot1, "1024x1024")["frame_ms"]
+            g.append(gl)
+            l.append(lp)
+            ratio.append(gl / lp)
+        md += [f"\nknot1.off (CGAL's, 6,400 faces), 1024 x 1024, base pass (Blinn-Phong), 2 threads "
+               f"(`LP_NUM_THREADS=2` for llvmpipe), {ctx.runs} alternating runs (load {load()}):\n",
+               common.md_table(["glint frame ms", "llvmpipe frame ms", "glint / llvmpipe (per run)"],
+                               [[fmt_ms(g), fmt_ms(l), f"{med(ratio):.3f} ({rng(ratio)})"]])]
+    return "\n".join(md)
+
+
+def part_shared(ctx: Ctx) -> str:
+    u, v = (100, 50) if ctx.quick else (1000, 500)
+    scene = ctx.scene("torus-shared", torus_scene(u, v))
+    start = load()
+    res = {k: [] for k in ("glint idle", "glint hog", "llvmpipe idle", "llvmpipe hog")}
+    for r in range(ctx.runs):
+        log(f"shared run {r + 1}/{ctx.runs}")
+        res["glint idle"].append(ctx.bench(ctx.glint, scene, frames=20)["frame_ms"])
+        with Hog():
+            res["glint hog"].append(ctx.bench(ctx.glint, scene, frames=20)["frame_ms"])
+        if ctx.llvmpipe:
+            res["llvmpipe idle"].append(ctx.llvmpipe_ms(scene, "1024x1024"))
+            with Hog():
+                res["llvmpipe hog"].append(ctx.llvmpipe_ms(scene, "1024x1024"))
+    rows = []
+    for who in ("glint", "llvmpipe"):
+        a, b = res[f"{who} idle"], res[f"{who} hog"]
+        if a:
+            rows.append([who, fmt_ms(a), fmt_ms(b), f"{med(b) / med(a):.2f}",
+                         f"{med([y / x for x, y in zip(a, b)]):.2f} ({rng([y / x for x, y in zip(a, b)], '{:.2f}')})"])
+    return "\n".join([
+        f"### A shared machine (load {start} at the start, {load()} at the end)\n",
+        f"The torus at {u} x {v} x 2 faces, 1024 x 1024, base pass, 2 threads; each run without "
+        "and then with another process taking one core (`python3 -c 'while True: pass'`, "
+        f"unpinned), {ctx.runs} runs.\n",
+        common.md_table(["renderer", "frame ms", "frame ms, one core taken", "ratio of medians",
+                         "ratio per run"], rows)])
+
+
+def part_scale(ctx: Ctx, out_dir: str | None) -> str:
+    start = load()
+    ladder = [(60, 24), (120, 48)] if ctx.quick else [(60, 24), (120, 48), (240, 96), (480, 192), (1000, 500)]
+    sizes = [256, 512] if ctx.quick else [256, 512, 1024, 2048, 4096]
+    fixed = (120, 48) if ctx.quick else (240, 96)
+    rows_f, rows_p = [], []
+    data_f, data_p = [], []
+    for (u, v) in ladder:
+        hl = ctx.scene(f"scale-hl-{u}", knot_scene(u, v, True))
+        base = ctx.scene(f"scale-base-{u}", knot_scene(u, v, False))
+        fr, fb, pre, rss, lp = [], [], [], [], []
+        for r in range(ctx.runs):
+            log(f"scale faces {2 * u * v} run {r + 1}/{ctx.runs}")
+            d = ctx.bench(ctx.glint, hl, frames=10)
+            fr.append(d["frame_ms"])
+            pre.append(d["preprocess_ms"])
+            fb.append(ctx.bench(ctx.glint, base, frames=10)["frame_ms"])
+            rss.append(run_measured([ctx.glint, "render", hl, "-o", os.path.join(ctx.work, "s.exr"),
+                                     "--threads", "2"])[1])
+            l = ctx.llvmpipe_ms(base, "1024x1024", frames=10)
+            if l is not None:
+                lp.append(l)
+        faces = 2 * u * v
+        data_f.append((faces, med(fr), med(fb), med(pre), med(rss), med(lp) if lp else None))
+        rows_f.append([f"{faces:,}", fmt_ms(fr), fmt_ms(fb), fmt_ms(lp) if lp else "", fmt_ms(pre),
+                       f"{med(rss):.0f}"])
+    for s in sizes:
+        hl = ctx.scene(f"px-hl-{s}", knot_scene(*fixed, True))
+        base = ctx.scene(f"px-base-{s}", knot_scene(*fixed, False))
+        size = f"{s}x{s}"
+        fr, fb, rss, lp = [], [], [], []
+        for r in range(ctx.runs):
+            log(f"scale pixels {size} run {r + 1}/{ctx.runs}")
+            fr.append(ctx.bench(ctx.glint, hl, size, frames=10)["frame_ms"])
+            fb.append(ctx.bench(ctx.glint, base, size, frames=10)["frame_ms"])
+            rss.append(run_measured([ctx.glint, "bench", hl, "--size", size, "--frames", "1",
+                                     "--warmup-ms", "0", "--threads", "2"])[1])
+            l = ctx.llvmpipe_ms(base, size, frames=10)
+            if l is not None:
+                lp.append(l)
+        data_p.append((s * s, med(fr), med(fb), None, med(rss), med(lp) if lp else None))
+        rows_p.append([size, fmt_ms(fr), fmt_ms(fb), fmt_ms(lp) if lp else "", f"{med(rss):.0f}"])
+
+    def exps(data, cols):
+        out = []
+        for name, i in cols:
+            pts = [(d[0], d[i]) for d in data if d[i] is not None and d[i] > 0]
+            if len(pts) >= 2:
+                out.append(f"{name} ~ x^{slope([p[0] for p in pts], [p[1] for p in pts]):.2f}")
+        return "; ".join(out)
+
+    ef = exps(data_f, [("glint frame (highlights)", 1), ("glint frame (base)", 2),
+                       ("llvmpipe frame", 5), ("preprocessing", 3), ("peak memory", 4)])
+    ep = exps(data_p, [("glint frame (highlights)", 1), ("glint frame (base)", 2),
+                       ("llvmpipe frame", 5), ("peak memory", 4)])
+    if out_dir:
+        os.makedirs(out_dir, exist_ok=True)
+
+        def series(data, i, label, kind="config"):
+            return common.Series(label, [(d[0], d[i]) for d in data if d[i]], kind)
+        common.write_svg(os.path.join(out_dir, "scale-faces.svg"), common.Plot(
+            "scale-faces", "against faces (torus knot, 1024 x 1024, 2 threads)", "faces",
+            "ms (frame, preprocessing) and MiB (peak memory)",
+            [series(data_f, 1, "glint frame, highlights (ms)"), series(data_f, 2, "glint frame, base (ms)"),
+             series(data_f, 5, "llvmpipe frame, base (ms)", "anchor"),
+             series(data_f, 3, "glint preprocessing (ms)"), series(data_f, 4, "glint peak memory (MiB)")],
+            front=False))
+        common.write_svg(os.path.join(out_dir, "scale-pixels.svg"), common.Plot(
+            "scale-pixels", f"against pixels (torus knot, {2 * fixed[0] * fixed[1]:,} faces, 2 threads)",
+            "pixels", "ms (frame) and MiB (peak memory)",
+            [series(data_p, 1, "glint frame, highlights (ms)"), series(data_p, 2, "glint frame, base (ms)"),
+             series(data_p, 5, "llvmpipe frame, base (ms)", "anchor"),
+             series(data_p, 4, "glint peak memory (MiB)")], front=False))
+    return "\n".join([
+        f"### Scale (load {start} at the start, {load()} at the end)\n",
+        "Against faces: the (2, 3) torus knot (`procedural: torus_knot`) from 2,880 to "
+        f"{2 * ladder[-1][0] * ladder[-1][1]:,} faces, 1024 x 1024, 2 threads. Frame: `glint bench` with "
+        "circle highlights and without (the base pass, Blinn-Phong, as llvmpipe draws it: "
+        "tools/llvmpipe_bench on the same scene, `LP_NUM_THREADS=2`); preprocessing: bench's "
+        "adjacency, curvature and texture; peak memory: the maximum resident set of `glint "
+        f"render` with highlights. {ctx.runs} runs each, medians (ranges).\n",
+        common.md_table(["faces", "glint frame ms", "glint base frame ms", "llvmpipe frame ms",
+                         "preprocessing ms", "peak MiB"], rows_f),
+        f"\nGrowth with faces (least-squares slope of log against log): {ef}.\n",
+        f"Against pixels: the knot at {2 * fixed[0] * fixed[1]:,} faces from 256 x 256 to "
+        f"{sizes[-1]} x {sizes[-1]}; peak memory of a one-frame `glint bench`.\n",
+        common.md_table(["size", "glint frame ms", "glint base frame ms", "llvmpipe frame ms", "peak MiB"],
+                        rows_p),
+        f"\nGrowth with pixels: {ep}.\n"])
+
+
+PARTS = ["curvature", "first-image", "frames", "shared", "scale"]
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--glint", default=os.path.join(ROOT, "build", "glint"))
+    ap.add_argument("--baseline")
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--parts", default=",".join(PARTS))
+    ap.add_argument("--out", help="folder for the plots (default: none; docs/performance for the page)")
+    ap.add_argument("--quick", action="store_true")
+    a = ap.parse_args()
+    parts = [p for p in a.parts.split(",") if p]
+    bad = [p for p in parts if p not in PARTS]
+    if bad:
+        print(f"speed_table: unknown part(s) {bad}; parts: {PARTS}", file=sys.stderr)
+        return 2
+    ctx = Ctx(a)
+    try:
+        cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
+        print(f"## Measured by `tools/perf/speed_table.py` ({cpu}, {os.cpu_count()} logical cores; "
+              f"glint {ctx.glint}" + (f", baseline {ctx.baseline}" if ctx.baseline else "") +
+              f"; load {load()} at the start)\n")
+        t0 = time.time()
+        for p in parts:
+            log(f"part {p}")
+            md = {"curvature": lambda: part_curvature(ctx),
+                  "first-image": lambda: part_first_image(ctx),
+                  "frames": lambda: part_frames(ctx),
+                  "shared": lambda: part_shared(ctx),
+                  "scale": lambda: part_scale(ctx, a.out)}[p]()
+            print(md + "\n", flush=True)
+        print(f"(took {time.time() - t0:.0f} s; load {load()} at the end)")
+    finally:
+        shutil.rmtree(ctx.work, ignore_errors=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
