@@ -130,8 +130,12 @@ raster::DrawCall make_call(const raster::VertexShader& vs, int32_t vertex_count,
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
+  // The element a full sort would put there (nth_element: linear, not n log n; a 1M-face
+  // mesh's summary took six sorts of 500k values).
+  const auto k =
+      v.begin() + std::ptrdiff_t(std::min(v.size() - 1, size_t(q * (v.size() - 1) + 0.5)));
+  std::nth_element(v.begin(), k, v.end());
+  return *k;
 }
 
 CurvaturePicture draw_curvature_picture(const mesh::TriangleMesh& mesh,
