@@ -338,23 +338,23 @@ BalancedBallMesh balanced_ball_mesh(const mesh::TriangleMesh& mesh, const mesh::
 struct Scratch {
   std::vector<int32_t> vertex_stamp, triangle_stamp;
   std::vector<int32_t> queue, ball;
-  // The paper ball's queue and ball: #V and #F entries, left uninitialised (only the first
-  // few hundred are ever touched).
+  // walk_paper_ball's queue (#V entries) and the paper ball's member list (#F), left
+  // uninitialised (only the first few hundred are ever touched).
   std::unique_ptr<int32_t[]> paper_queue, paper_ball;
   int32_t epoch = 0;
 };
 
-// A new Scratch: stamps for every vertex and triangle (and, for the paper ball, its queue and
-// ball buffers). One per worker (core/scratch_pool.h): its contents never reach a result,
-// the stamps only have to be unique per Scratch.
-std::unique_ptr<Scratch> make_scratch(int32_t vertices, int32_t triangles, bool paper_ball) {
+// A new Scratch: stamps for every vertex and triangle, and the buffers of the paper ball's walk
+// (walk: the paper and balanced balls) and of its member list (members: the paper ball's). One
+// per worker (core/scratch_pool.h): its contents never reach a result, the stamps only have to
+// be unique per Scratch.
+std::unique_ptr<Scratch> make_scratch(int32_t vertices, int32_t triangles, bool walk,
+                                      bool members) {
   auto s = std::make_unique<Scratch>();
   s->vertex_stamp.assign(vertices, 0);
   s->triangle_stamp.assign(triangles, 0);
-  if (paper_ball) {
-    s->paper_queue.reset(new int32_t[std::max(vertices, 1)]);
-    s->paper_ball.reset(new int32_t[std::max(triangles, 1)]);
-  }
+  if (walk) s->paper_queue.reset(new int32_t[std::max(vertices, 1)]);
+  if (members) s->paper_ball.reset(new int32_t[std::max(triangles, 1)]);
   return s;
 }
 
@@ -467,36 +467,30 @@ VertexResult vertex_tensor(const mesh::TriangleMesh& mesh, const mesh::MeshAdjac
   return out;
 }
 
-// vertex_tensor for the paper's ball (exact = false) with PaperBallMesh's edges: the same
-// walk, the same sums in the same order, bit for bit.
-VertexResult paper_ball_tensor(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj,
-                               const FaceData& fd, const PaperBallMesh& pb, int32_t v,
-                               double radius, Scratch& s) {
-  VertexResult out;
+// The paper ball's walk, which the balanced ball shares: from v, over the vertices within
+// radius of it. Every queued vertex is inside, so each of its non-degenerate triangles joins B
+// (in the adjacency's order); their corners are tested once per ball (the stamp), in each
+// triangle's corner order, and queued when inside. join(t) is called for each member as it
+// joins. Returns the number of members, or -1 (and joins none) when v's position is not
+// finite.
+template <class Join>
+int32_t walk_paper_ball(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj,
+                        const FaceData& fd, int32_t v, double radius, Scratch& s, Join&& join) {
   const glm::dvec3* P = mesh.positions.data();
   const glm::dvec3 center = P[v];
-  if (!all_finite(center)) {
-    out.skipped = true;
-    out.skip = SkipReason::kNonFinite;
-    return out;
-  }
+  if (!all_finite(center)) return -1;
   const int32_t epoch = ++s.epoch;
   const double r2 = radius * radius;
   int32_t* vstamp = s.vertex_stamp.data();
   int32_t* tstamp = s.triangle_stamp.data();
-  // The queue holds each vertex at most once and the ball each triangle at most once, so
-  // arrays of #V and #F entries never overflow.
+  // The queue holds each vertex at most once, so #V entries never overflow.
   int32_t* queue = s.paper_queue.get();
-  int32_t* ball = s.paper_ball.get();
   int32_t queued = 0, balled = 0;
   queue[queued++] = v;
   vstamp[v] = epoch;
   const int32_t* offsets = adj.vertex_triangle_offsets.data();
   const int32_t* incident = adj.vertex_triangles.data();
   const uint8_t* degenerate = fd.degenerate.data();
-  // Every queued vertex is inside, so each of its non-degenerate triangles joins B (in the
-  // adjacency's order); their corners are tested once per ball (the stamp), in each
-  // triangle's corner order, and queued when inside.
   const std::array<int32_t, 3>* tris = mesh.triangles.data();
   for (int32_t qi = 0; qi < queued; ++qi) {
     const int32_t u = queue[qi];
@@ -505,7 +499,8 @@ VertexResult paper_ball_tensor(const mesh::TriangleMesh& mesh, const mesh::MeshA
       const int32_t t = incident[i];
       if (tstamp[t] == epoch || degenerate[t]) continue;
       tstamp[t] = epoch;
-      ball[balled++] = t;
+      ++balled;
+      join(t);
       const std::array<int32_t, 3> tri = tris[t];
       for (int j = 0; j < 3; ++j) {
         const int32_t w = tri[j];
@@ -516,11 +511,30 @@ VertexResult paper_ball_tensor(const mesh::TriangleMesh& mesh, const mesh::MeshA
       }
     }
   }
-  if (balled == 0) {
-    out.skipped = true;
-    out.skip = SkipReason::kIsolated;
-    return out;
-  }
+  return balled;
+}
+
+// The outcome of a walk that found nothing to sum: false (and out set) when it did.
+bool walked(int32_t balled, VertexResult& out) {
+  if (balled > 0) return true;
+  out.skipped = true;
+  out.skip = balled < 0 ? SkipReason::kNonFinite : SkipReason::kIsolated;
+  return false;
+}
+
+// vertex_tensor for the paper's ball (exact = false) with PaperBallMesh's edges: the same
+// walk, the same sums in the same order, bit for bit.
+VertexResult paper_ball_tensor(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adj,
+                               const FaceData& fd, const PaperBallMesh& pb, int32_t v,
+                               double radius, Scratch& s) {
+  VertexResult out;
+  // The ball each triangle at most once: #F entries never overflow.
+  int32_t* ball = s.paper_ball.get();
+  const int32_t balled = walk_paper_ball(mesh, adj, fd, v, radius, s,
+                                         [ball, n = 0](int32_t t) mutable { ball[n++] = t; });
+  if (!walked(balled, out)) return out;
+  const int32_t epoch = s.epoch;
+  const int32_t* tstamp = s.triangle_stamp.data();
   // Three pairs of lanes; lane-wise IEEE adds, the same as six scalar sums.
   typedef double Pair __attribute__((vector_size(16), aligned(8)));
   bool boundary = false;
@@ -572,25 +586,6 @@ VertexResult balanced_ball_tensor(const mesh::TriangleMesh& mesh, const mesh::Me
                                   const FaceData& fd, const BalancedBallMesh& bb, int32_t v,
                                   double radius, Scratch& s) {
   VertexResult out;
-  const glm::dvec3* P = mesh.positions.data();
-  const glm::dvec3 center = P[v];
-  if (!all_finite(center)) {
-    out.skipped = true;
-    out.skip = SkipReason::kNonFinite;
-    return out;
-  }
-  const int32_t epoch = ++s.epoch;
-  const double r2 = radius * radius;
-  int32_t* vstamp = s.vertex_stamp.data();
-  int32_t* tstamp = s.triangle_stamp.data();
-  int32_t* queue = s.paper_queue.get();  // each vertex at most once: #V entries suffice
-  int32_t queued = 0, balled = 0;
-  queue[queued++] = v;
-  vstamp[v] = epoch;
-  const int32_t* offsets = adj.vertex_triangle_offsets.data();
-  const int32_t* incident = adj.vertex_triangles.data();
-  const uint8_t* degenerate = fd.degenerate.data();
-  const std::array<int32_t, 3>* tris = mesh.triangles.data();
   const BalancedTriangle* records = bb.triangle.get();
   // Lane-wise IEEE adds, the same as scalar sums.
   typedef double Pair __attribute__((vector_size(16)));
@@ -598,36 +593,16 @@ VertexResult balanced_ball_tensor(const mesh::TriangleMesh& mesh, const mesh::Me
   double area = 0;
   int64_t half_edges = 0;
   int32_t boundary = 0;
-  for (int32_t qi = 0; qi < queued; ++qi) {
-    const int32_t u = queue[qi];
-    const int32_t fan_end = offsets[u + 1];
-    for (int32_t i = offsets[u]; i < fan_end; ++i) {
-      const int32_t t = incident[i];
-      if (tstamp[t] == epoch || degenerate[t]) continue;
-      tstamp[t] = epoch;
-      ++balled;
-      const BalancedTriangle& b = records[t];
-      T01 += *reinterpret_cast<const Pair*>(b.m);
-      T23 += *reinterpret_cast<const Pair*>(b.m + 2);
-      T45 += *reinterpret_cast<const Pair*>(b.m + 4);
-      area += b.area;
-      half_edges += b.half_edges;
-      boundary |= b.boundary;
-      const std::array<int32_t, 3> tri = tris[t];
-      for (int j = 0; j < 3; ++j) {
-        const int32_t w = tri[j];
-        if (vstamp[w] == epoch) continue;
-        vstamp[w] = epoch;
-        const glm::dvec3 d = P[w] - center;
-        if (glm::dot(d, d) <= r2) queue[queued++] = w;
-      }
-    }
-  }
-  if (balled == 0) {
-    out.skipped = true;
-    out.skip = SkipReason::kIsolated;
-    return out;
-  }
+  const int32_t balled = walk_paper_ball(mesh, adj, fd, v, radius, s, [&](int32_t t) {
+    const BalancedTriangle& b = records[t];
+    T01 += *reinterpret_cast<const Pair*>(b.m);
+    T23 += *reinterpret_cast<const Pair*>(b.m + 2);
+    T45 += *reinterpret_cast<const Pair*>(b.m + 4);
+    area += b.area;
+    half_edges += b.half_edges;
+    boundary |= b.boundary;
+  });
+  if (!walked(balled, out)) return out;
   out.boundary = boundary != 0;
   // An edge inside B has two member sides, a rim edge one: the half-edges are twice the edges'
   // weight (inside 1, rim 1/2). Fewer than 3 is a ball of less than one and a half edges.
@@ -765,7 +740,7 @@ CurvatureField compute(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency
   const int64_t grain = std::max<int64_t>(1024, (int64_t{nv} + 31) / 32);
   parallel_for(pool, nv, grain, [&](int64_t begin, int64_t end) {
     std::unique_ptr<Scratch> scratch =
-        scratch_pool.take([&] { return make_scratch(nv, nt, paper || balanced); });
+        scratch_pool.take([&] { return make_scratch(nv, nt, paper || balanced, paper); });
     Scratch& s = *scratch;
     for (int64_t v = begin; v < end; ++v) {
       const int32_t vi = static_cast<int32_t>(v);

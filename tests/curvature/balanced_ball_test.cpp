@@ -18,6 +18,7 @@ namespace glint {
 namespace {
 
 using curvature::Ball;
+using test::params;
 using test::surface;
 
 bool degenerate(const mesh::TriangleMesh& m, int32_t t) {
@@ -132,13 +133,6 @@ void check_against_reference(const mesh::TriangleMesh& m, curvature::CurvatureOp
     worst = std::max(worst, std::abs(f.kappa_min[v] - ref.frame[v].kappa_min) / scale);
   }
   CHECK(worst < 1e-12);
-}
-
-mesh::SurfaceParams params(mesh::SurfaceKind kind, int u = 0, int v = 0) {
-  mesh::SurfaceParams p = mesh::default_surface_params(kind);
-  if (u) p.resolution_u = u;
-  if (v) p.resolution_v = v;
-  return p;
 }
 
 }  // namespace

@@ -25,6 +25,14 @@ inline Surface surface(const mesh::SurfaceParams& params) {
   return s;
 }
 
+// A kind's default parameters (default_surface_params) at resolution u x v (0: the default).
+inline mesh::SurfaceParams params(mesh::SurfaceKind kind, int u = 0, int v = 0) {
+  mesh::SurfaceParams p = mesh::default_surface_params(kind);
+  if (u) p.resolution_u = u;
+  if (v) p.resolution_v = v;
+  return p;
+}
+
 inline double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());

@@ -15,6 +15,7 @@
 namespace glint {
 namespace {
 
+using test::params;
 using test::surface;
 
 template <class T>
@@ -43,13 +44,6 @@ void check_identical(const mesh::TriangleMesh& m, curvature::CurvatureOptions o 
   CHECK(f.degenerate_faces == g.degenerate_faces);
   CHECK(f.inconsistent_edges == g.inconsistent_edges);
   CHECK(f.boundary_vertices == g.boundary_vertices);
-}
-
-mesh::SurfaceParams params(mesh::SurfaceKind kind, int u = 0, int v = 0) {
-  mesh::SurfaceParams p = mesh::default_surface_params(kind);
-  if (u) p.resolution_u = u;
-  if (v) p.resolution_v = v;
-  return p;
 }
 
 }  // namespace
