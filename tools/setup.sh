@@ -10,7 +10,8 @@ build="$root/build"
 
 packages=(cmake ninja-build g++ pkg-config libcgal-dev libeigen3-dev libopenimageio-dev
   openimageio-tools libopenexr-dev libpng-dev libglm-dev nlohmann-json3-dev doctest-dev libcgal-demo
-  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri python3)
+  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri python3
+  time)  # GNU time: the peak memory tools/perf/speed_table.py reports
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

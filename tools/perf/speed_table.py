@@ -4,6 +4,7 @@ command: the tables docs/performance.md shows, and its log-log plots.
 
     python3 tools/perf/speed_table.py [--glint build/glint] [--baseline OLD_GLINT] [--runs 5]
         [--parts curvature,first-image,frames,shared,scale] [--out docs/performance] [--quick]
+        [--build DIR]   (meshes/ and tools/llvmpipe_bench; default: the folder of --glint)
 
 Parts (each a Markdown section on stdout; progress on stderr):
   curvature    `glint curvature MESH --compare cgal --jet-degree 2 --threads 2` on the scanned
@@ -48,9 +49,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "tools", "study"))
-sys.path.insert(0, HERE)
 import common  # noqa: E402  (tools/study/common.py: Markdown tables, log-log SVG)
-import bench_meshes  # noqa: E402
 
 # The paper's Table 1 (GeForce 7800): frames per second (docs/highlights.md, "Timing table").
 PAPER_FPS = {"sphere": 2164, "knot6": 808, "knot": 750, "head": 418, "head2": 418, "mannequin": 147}
@@ -75,17 +74,20 @@ def run_process(cmd: list[str], env: dict | None = None) -> tuple[float, float, 
 
 
 def run_measured(cmd: list[str], env: dict | None = None) -> tuple[float, float, str]:
-    """Like run_process, with the child's peak resident set (ru_maxrss of wait4)."""
+    """Like run_process, with the process's peak resident set in MiB, as GNU time reports it
+    (/usr/bin/time -f %M): not this script's own ru_maxrss of the child, which Linux carries
+    over exec from the forking process (this script's own peak, once it has read a large
+    mesh)."""
     t0 = time.perf_counter()
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True,
-                         env={**os.environ, **(env or {})})
-    out = p.stdout.read()
-    _, status, usage = os.wait4(p.pid, 0)
+    p = subprocess.run(["/usr/bin/time", "-f", "glint-peak-kb %M", *cmd], capture_output=True,
+                       text=True, env={**os.environ, **(env or {})})
     wall = time.perf_counter() - t0
-    p.returncode = os.waitstatus_to_exitcode(status)
     if p.returncode != 0:
-        raise RuntimeError(f"{' '.join(cmd)} exited {p.returncode}")
-    return wall, usage.ru_maxrss / 1024.0, out
+        raise RuntimeError(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()[:400]}")
+    kb = re.findall(r"glint-peak-kb ([0-9]+)", p.stderr)
+    if not kb:
+        raise RuntimeError(f"/usr/bin/time gave no peak for {' '.join(cmd)}")
+    return wall, int(kb[-1]) / 1024.0, p.stdout
 
 
 def med(v: list[float]) -> float:
@@ -128,7 +130,7 @@ class Ctx:
         self.baseline = os.path.abspath(a.baseline) if a.baseline else None
         self.runs = 1 if a.quick else a.runs
         self.quick = a.quick
-        self.build = os.path.dirname(self.glint)
+        self.build = os.path.abspath(a.build) if a.build else os.path.dirname(self.glint)
         self.meshes = os.path.join(self.build, "meshes")
         self.llvmpipe = os.path.join(self.build, "tools", "llvmpipe_bench")
         if not os.access(self.llvmpipe, os.X_OK):
@@ -245,7 +247,9 @@ def part_first_image(ctx: Ctx) -> str:
     u, v = (100, 50) if ctx.quick else (1000, 500)
     start = load()
     proc = ctx.scene("knot-first", knot_scene(u, v, True))
-    off = bench_meshes.make(ctx.glint, f"torus_knot-{u}x{v}", ctx.bench_meshes)
+    # In a process of its own: reading the mesh back would grow this one by hundreds of MiB.
+    off = run_process([sys.executable, os.path.join(HERE, "bench_meshes.py"), "--glint", ctx.glint,
+                       "--out", ctx.bench_meshes, f"torus_knot-{u}x{v}"])[2].strip()
     from_file = ctx.scene("knot-first-off", knot_scene(u, v, True, {"file": off}))
     rows = []
     for label, scene in (("procedural", proc), ("OFF file", from_file)):
@@ -462,6 +466,8 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--glint", default=os.path.join(ROOT, "build", "glint"))
     ap.add_argument("--baseline")
+    ap.add_argument("--build", help="build folder with meshes/ and tools/llvmpipe_bench "
+                    "(default: the folder of --glint)")
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--parts", default=",".join(PARTS))
     ap.add_argument("--out", help="folder for the plots (default: none; docs/performance for the page)")
