@@ -14,7 +14,7 @@
 #include <optional>
 #include <string>
 
-#include "cli/args.h"
+#include "glint/core/args.h"
 #include "glint/image/image.h"
 
 namespace glint::cli {

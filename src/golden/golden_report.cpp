@@ -380,6 +380,13 @@ std::string render_html(const json& report, const std::vector<std::string>& prob
         list += (list.empty() ? "" : ", ") + f.get<std::string>();
       row("not provided", list);
     }
+    if (!s["stages"].empty()) {  // where each file's numbers come from (port checks)
+      std::string list;
+      for (const auto& st : s["stages"])
+        list +=
+            (list.empty() ? "" : "; ") + st[0].get<std::string>() + " " + st[1].get<std::string>();
+      row("stages", list);
+    }
     body << "</table>\n</div>\n</section>\n";
   }
   overview << "</table>\n";
@@ -499,6 +506,7 @@ void write_golden_report(const fs::path& dir, std::vector<SceneCheck> checks,
                   {"flip", flip},
                   {"documents", docs},
                   {"not_provided", c.not_provided},
+                  {"stages", c.stages},
                   {"figures", scene_figures(c)},
                   {"tolerances", to_json(c.tolerances)},
                   {"files", files}};

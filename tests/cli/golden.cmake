@@ -123,7 +123,7 @@ else()
                        ENVIRONMENT "SOURCE=${PROJECT_SOURCE_DIR}")
 endif()
 # FLIP's figures in the console line (the shipped port manifest computes it; nothing gated).
-glint_port_test(flip-figures 0 "^PASS sphere_phong \\(max error 0, 0 pixels over 0.001, largest cluster 0 px, FLIP mean 0, p95 0\\)$"
+glint_port_test(flip-figures 0 "^PASS sphere_phong \\(max error 0, 0 pixels over 0.001, largest cluster 0 px, FLIP mean 0, p95 0\\) \\[image.exr computed by the port, projectors.json not provided, curvature.json not provided\\]$"
                 port check --candidate ${P}/candidate --golden $SOURCE/golden --only sphere_phong)
 add_test(NAME "cli: port check reports name the glint that made them"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/report_identity.sh $<TARGET_FILE:glint>

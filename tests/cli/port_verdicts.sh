@@ -32,7 +32,7 @@ expect() {
 c=$scratch/no-image
 mkdir -p "$c/table_knot"
 cp "$golden/table_knot/projectors.json" "$golden/table_knot/curvature.json" "$c/table_knot/"
-expect no-image 1 "^MISSING table_knot: .*table_knot/image.exr not provided \(the image is the main output; given: projectors.json, curvature.json\)" \
+expect no-image 1 "^MISSING table_knot \[image.exr not provided, projectors.json computed by the port, curvature.json computed by the port\]: .*table_knot/image.exr not provided \(the image is the main output; given: projectors.json, curvature.json\)" \
   port check --candidate "$c" --golden "$golden" --only table_knot --junit "$scratch/no-image.xml" \
   --report "$scratch/no-image-report"
 grep -q '<failure type="MISSING" message="[^"]*given: projectors.json, curvature.json' \

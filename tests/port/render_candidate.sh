@@ -1,14 +1,13 @@
 #!/usr/bin/env bash
-# tests/port/render_candidate.sh GLINT_GL SOURCE OUT [NAME...] -- renders every scene that has
-# a golden (or the NAMEs given) with the port GLINT_GL into OUT/NAME/image.exr, laid out as
-# golden/ is, for `glint port check --candidate OUT`; where the golden holds projectors.json,
-# the port's compute-shader point search writes its own (--gpu-points OUT/NAME/projectors.json)
-# and the image is drawn with those projectors (where the search does not support the scene,
-# with glint's, and no projectors.json). OUT is emptied first only when this script
-# made it (its marker file OUT/.glint-candidate says so) or it is empty: a folder that holds
-# anything else is refused, untouched (exit 2), never deleted. Exit 77 (ctest: skipped) when
-# the port cannot open an OpenGL 4.5 context at all, with the reason on stderr; 1 when a
-# render fails.
+# tests/port/render_candidate.sh PORT SOURCE OUT [NAME...] -- renders every scene that has a
+# golden (or the NAMEs given) with the port PORT (any port: the contract is
+# include/glint/port/command_line.h) into OUT/NAME, laid out as golden/ is, for `glint port
+# check --candidate OUT`: `PORT scenes/NAME.json --dump OUT/NAME` writes image.exr and, for
+# scenes with highlights, the port's own projectors.json and curvature.json, with port.json
+# saying which stages it computed. OUT is emptied first only when this script made it (its
+# marker file OUT/.glint-candidate says so) or it is empty: a folder that holds anything else
+# is refused, untouched (exit 2), never deleted. Exit 77 (ctest: skipped) when `PORT info`
+# cannot open the port's device at all, with the reason on stderr; 1 when a render fails.
 set -u
 gl=$1 src=$2 out=$3
 shift 3
@@ -23,7 +22,7 @@ if [ -d "$out" ] && [ -n "$(ls -A "$out")" ] && [ ! -f "$out/$marker" ]; then
   exit 2
 fi
 if ! reason=$("$gl" info 2>&1); then
-  echo "SKIP: glint-gl cannot open OpenGL here: $reason" >&2
+  echo "SKIP: $(basename "$gl") cannot open its device here: $reason" >&2
   exit 77
 fi
 echo "port: $reason" >&2
@@ -40,17 +39,13 @@ mkdir -p "$out" && echo "made by tests/port/render_candidate.sh; emptied by its 
 status=0
 for n in "${names[@]}"; do
   mkdir -p "$out/$n"
-  points=()
-  [ -f "$src/golden/$n/projectors.json" ] && points=(--gpu-points "$out/$n/projectors.json")
-  "$gl" "$src/scenes/$n.json" -o "$out/$n/image.exr" "${points[@]}" 2>"$out/$n/stderr.txt"
+  "$gl" "$src/scenes/$n.json" --dump "$out/$n" 2>"$out/$n/stderr.txt"
   rc=$?
-  # A scene the port's compute-shader point search does not support ("solve": "exact",
-  # "ridges"): drawn with glint's CPU projectors instead, so the port writes no
-  # projectors.json there (port check lists it as not provided).
-  if [ $rc -eq 2 ] && [ ${#points[@]} -gt 0 ] && grep -q -- "--gpu-points does not support" "$out/$n/stderr.txt"; then
-    echo "port: $n: $(tail -n 1 "$out/$n/stderr.txt"); drawn with glint's projectors" >&2
-    rm -f "$out/$n/projectors.json"
-    "$gl" "$src/scenes/$n.json" -o "$out/$n/image.exr" 2>>"$out/$n/stderr.txt"
+  # A scene the port's own point search does not support ("solve": "exact", "ridges"): drawn
+  # with glint's CPU search instead (--cpu-points), which port.json then says ("reference").
+  if [ $rc -eq 2 ] && grep -q -- "(--cpu-points uses glint's)" "$out/$n/stderr.txt"; then
+    echo "port: $n: $(tail -n 1 "$out/$n/stderr.txt"); drawn with --cpu-points" >&2
+    "$gl" "$src/scenes/$n.json" --dump "$out/$n" --cpu-points 2>>"$out/$n/stderr.txt"
     rc=$?
   fi
   if [ $rc -ne 0 ]; then

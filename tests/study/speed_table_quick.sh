@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# speed_table_quick.sh GLINT OUTDIR -- tools/perf/speed_table.py --quick runs every part (tiny
+# speed_table_quick.sh GLINT OUTDIR -- studies/perf/speed_table.py --quick runs every part (tiny
 # meshes and sizes, one run: the numbers mean nothing) and prints every table with finite
 # figures: the command that makes docs/performance.md's tables still works.
 set -eu
 glint=$1 out=$2
 rm -rf "$out"; mkdir -p "$out"
 root=$(cd "$(dirname "$0")/../.." && pwd)
-python3 "$root/tools/perf/speed_table.py" --quick --glint "$glint" --out "$out" >"$out/tables.md" 2>"$out/log"
+python3 "$root/studies/perf/speed_table.py" --quick --glint "$glint" --out "$out" >"$out/tables.md" 2>"$out/log"
 python3 - "$out" <<'PY'
 import os, re, sys
 d = sys.argv[1]

@@ -1,0 +1,65 @@
+# ports/gl: glint-gl, the GLSL port (OpenGL 4.5 core over EGL; docs/porting.md), a client of
+# the library like build/glint: it declares what it includes (glint_client, top-level
+# CMakeLists.txt; tools/check_module_graph.py holds it to that). Each port bug the goldens
+# must catch is built in as a fault executable of its own, build/faults/glint-gl-<fault> (a
+# compile definition, no run-time hook), the way tests/golden/fault builds glint with one.
+#
+# Needs EGL and desktop OpenGL (Debian: libegl-dev, libgl-dev, libegl-mesa0, libgl1-mesa-dri).
+# Without them nothing here is built, and tests/cli/port.cmake registers the port's tests as
+# skipped, by name, with the reason: the rest of the build and of the suite is unaffected.
+glint_client(gl DEPS glint_port glint_render glint_scene glint_highlight glint_mesh glint_image
+  glint_raster glint_shading OpenGL::OpenGL OpenGL::EGL glm::glm)
+set(GLINT_GL_FAULTS half_pixel depth_range texel_centre noperspective v_not_flipped
+  swap_frame half_width pass_order)
+set(GLINT_GL_FAULTS ${GLINT_GL_FAULTS} PARENT_SCOPE)  # tests/cli/port.cmake: one test each
+find_package(OpenGL COMPONENTS OpenGL EGL)
+if(NOT TARGET OpenGL::OpenGL OR NOT TARGET OpenGL::EGL)
+  message(STATUS "ports/gl: EGL/OpenGL not found, glint-gl and llvmpipe_bench are not built "
+                 "(install libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri)")
+  set(GLINT_GL_MISSING "no EGL/OpenGL at configure time (install libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri)"
+      PARENT_SCOPE)
+  return()
+endif()
+
+# What a GL program needs, shared with the llvmpipe benchmark peer (studies/llvmpipe_bench):
+# the headless context and the one program-building helper. Core-profile entry points are
+# exported by GLVND's libOpenGL, so prototypes suffice.
+add_library(glint_gl_kit STATIC egl_context.cpp program.cpp mesh_buffers.cpp)
+target_include_directories(glint_gl_kit PUBLIC ${PROJECT_SOURCE_DIR}/ports)
+target_compile_definitions(glint_gl_kit PUBLIC GL_GLEXT_PROTOTYPES)
+target_link_libraries(glint_gl_kit PUBLIC glint_port OpenGL::OpenGL OpenGL::EGL)
+
+# Faults of the port kit's own computation (src/port/projector.cpp, eqs. 7-8): the fault
+# executable links the kit's projector compiled with GLINT_PORT_FAULT_<NAME> as an object of
+# its own, which the linker takes in place of the archive's (the same symbols, defined first).
+set(GLINT_PORT_KIT_FAULTS swap_frame half_width)
+
+# What no fault changes is compiled once.
+add_library(glint_gl_common OBJECT main.cpp gpu_points.cpp)
+function(glint_gl_target target)
+  target_compile_definitions(${target} PRIVATE ${ARGN})
+  target_link_libraries(${target} PRIVATE glint_gl_kit ${GLINT_CLIENT_DEPS})
+endfunction()
+glint_gl_target(glint_gl_common)
+function(glint_gl_executable name fault)
+  add_executable(${name} port_renderer.cpp)
+  if(fault)
+    string(TOUPPER ${fault} upper)
+    glint_gl_target(${name} GLINT_GL_FAULT_${upper})
+    if(fault IN_LIST GLINT_PORT_KIT_FAULTS)
+      add_library(glint_port_projector_${fault} OBJECT ${PROJECT_SOURCE_DIR}/src/port/projector.cpp)
+      target_compile_definitions(glint_port_projector_${fault} PRIVATE GLINT_PORT_FAULT_${upper})
+      target_link_libraries(glint_port_projector_${fault} PRIVATE glint_port)
+      target_sources(${name} PRIVATE $<TARGET_OBJECTS:glint_port_projector_${fault}>)
+    endif()
+  else()
+    glint_gl_target(${name})
+  endif()
+  target_link_libraries(${name} PRIVATE glint_gl_common glint_large_pages)
+endfunction()
+glint_gl_executable(glint-gl "")
+set_target_properties(glint-gl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+foreach(fault ${GLINT_GL_FAULTS})
+  glint_gl_executable(glint-gl-${fault} ${fault})
+  set_target_properties(glint-gl-${fault} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/faults)
+endforeach()
