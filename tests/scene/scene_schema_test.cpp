@@ -135,8 +135,7 @@ TEST_CASE("scene schema: the enumerated values of a key read as distinct setting
       {"/highlights/solve", [](const S& s) { return int(s.highlights->settings.points.solve); }},
       {"/highlights/box_test",
        [](const S& s) { return int(s.highlights->settings.restriction.box_test); }},
-      {"/highlights/curvature/ball",
-       [](const S& s) { return int(s.highlights->curvature.ball); }},
+      {"/highlights/curvature/ball", [](const S& s) { return int(s.highlights->curvature.ball); }},
   };
   for (const auto& key : scene::scene_keys()) {
     if (key.kind != K::kChoice) continue;
