@@ -5,19 +5,14 @@
 
 #include <vector>
 
+#include "glint/port/device_data.h"
+
 namespace glint_gl {
 
 MeshBuffers::MeshBuffers(EglContext& gl, const glint::mesh::TriangleMesh& mesh) {
-  std::vector<float> vertices;
-  vertices.reserve(mesh.positions.size() * 6);
-  for (size_t i = 0; i < mesh.positions.size(); ++i) {
-    for (int k = 0; k < 3; ++k) vertices.push_back(float(mesh.positions[i][k]));
-    for (int k = 0; k < 3; ++k) vertices.push_back(float(mesh.normals[i][k]));
-  }
-  std::vector<uint32_t> indices;
-  indices.reserve(mesh.triangles.size() * 3);
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) indices.push_back(uint32_t(t[k]));
+  // Interleaved float positions and normals, the triangles' indices (port/device_data.h).
+  const std::vector<float> vertices = glint::port::mesh_vertices(mesh);
+  const std::vector<uint32_t> indices = glint::port::mesh_indices(mesh);
   index_count_ = int32_t(indices.size());
   glCreateVertexArrays(1, &vertex_array_);
   glCreateBuffers(1, &vertices_);

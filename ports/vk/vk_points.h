@@ -1,0 +1,50 @@
+// ports/vk/vk_points.h -- the maximum specular points' per-triangle solve (docs/method.md §2,
+// paper eqs. 4-6) as a Vulkan compute shader in float32 (shaders/points.comp), as a GPU port
+// would run it (glint-vk's points unless --cpu-points).
+//
+// One invocation per triangle: the halfway vectors at its vertices, the scaled column-pivoted
+// QR of the 3x2 system, the rank, residual and barycentric tests; the triangles that pass come
+// back as candidates, in increasing triangle order. What is sequential by nature (the merge
+// of candidates from triangles that share a vertex, the frame at each point, the facing test)
+// is glint's seam of the search (highlight::finish_specular_points), run on the CPU as glint
+// runs it (port/frame_source.h). Object space throughout, like glint's points.
+// Not supported (the caller refuses the scene, exit 2): "solve": "exact" and "ridges".
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "glint/highlight/specular_points.h"
+#include "glint/mesh/triangle_mesh.h"
+#include "glint/port/frame_source.h"
+#include "vk/vk_context.h"
+#include "vk/vk_memory.h"
+
+namespace glint_vk {
+
+class VkPointSearch final : public glint::port::PointSearch {
+ public:
+  VkPointSearch(VulkanContext& vk, const glint::mesh::TriangleMesh& mesh);
+  ~VkPointSearch() override;
+
+  // The candidates of one light, appended to `out` in increasing triangle order.
+  void find_candidates(const glint::highlight::ObjectLight& light,
+                       const glint::highlight::ObjectEye& eye,
+                       const glint::highlight::SpecularPointOptions& options,
+                       std::vector<glint::highlight::PointCandidate>& out) override;
+
+ private:
+  VulkanContext& vk_;
+  int32_t triangles_ = 0;
+  Commands commands_;
+  Buffer positions_, normals_, indices_, results_;
+  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+};
+
+}  // namespace glint_vk
