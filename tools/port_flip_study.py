@@ -52,7 +52,7 @@ def tables(out, labels):
     data = {label: load(out, label) for label in labels}
     correct = [l for l in labels if l == "correct" or l.startswith("variant:")]
     faults = [l for l in labels if l.startswith("fault:")]
-    order = ["golden", "edges", "bias", "lost-211", "lost-59", "shift", "lost-projector"]
+    order = ["golden", "edges", "bias", "lost-103", "lost-43", "shift", "lost-projector"]
     cases = sorted((l for l in labels if l.startswith("case:")),
                    key=lambda l: (order.index(l[5:]) if l[5:] in order else len(order), l))
     names = sorted(data["correct"])

@@ -35,15 +35,17 @@ namespace {
 
 const CommandSpec kSpec{
     "curvature",
-    "MESH [--radius R] [--ball paper|exact] [--unsigned] [--compare cgal] [--csv OUT] [--ply OUT] "
+    "MESH [--radius R] [--ball paper|exact|balanced] [--unsigned] [--compare cgal] [--csv OUT] "
+    "[--ply OUT] "
     "[--png OUT] [--json OUT]",
     "principal curvatures per vertex: summary, CSV/PLY fields, a picture, CGAL cross-check",
     1,
     1,
-    {{"--radius", "R", "ball radius in mesh units (default: 3 mean edge lengths)"},
-     {"--ball", "paper|exact",
-      "the exact ball (edges clipped by the sphere, partial triangle areas; the default) or the "
-      "paper's ball (whole triangles)"},
+    {{"--radius", "R", "ball radius in mesh units (default: 1.5 mean edge lengths)"},
+     {"--ball", "paper|exact|balanced",
+      "the balanced ball (whole triangles, each edge by the share of its faces in the ball; the "
+      "default), the paper's ball (whole triangles and edges) or the exact ball (edges clipped "
+      "by the sphere, partial triangle areas)"},
      {"--exact", "", "the same as --ball exact"},
      {"--unsigned", "", "the paper's unsigned dihedral angle (default: signed)"},
      {"--solver", "direct|iterative",
@@ -58,7 +60,7 @@ const CommandSpec kSpec{
       "from every boundary vertex (default 0: all vertices)"},
      {"--param", "NAME=VALUE",
       "a procedural:KIND parameter as in the scene format (radius, radii=X,Y,Z, major_radius, "
-      "minor_radius, height, size, saddle_scale, tube_radius); repeatable",
+      "minor_radius, height, size, saddle_scale, tube_radius, jitter); repeatable",
       true},
      {"--csv", "OUT.csv", "one row per vertex (mesh coordinates)", false, ".csv"},
      {"--ply", "OUT.ply", "the mesh with the fields as vertex properties", false, ".ply"},
@@ -109,16 +111,17 @@ void set_param(const std::string& param, mesh::SurfaceParams* p) {
                    : key == "size"         ? &p->size
                    : key == "saddle_scale" ? &p->saddle_scale
                    : key == "tube_radius"  ? &p->tube_radius
+                   : key == "jitter"       ? &p->jitter
                                            : nullptr;
   if (!target || eq == std::string::npos)
     throw UsageError(
         "glint curvature: --param takes NAME=VALUE with NAME one of radius, radii, "
-        "major_radius, minor_radius, height, size, saddle_scale, tube_radius; got '" +
+        "major_radius, minor_radius, height, size, saddle_scale, tube_radius, jitter; got '" +
         param + "'");
   *target = parse_number(option, value);
 }
 
-Input load(const std::string& name, const Args& args) {
+Input load(const std::string& name, const Args& args, ThreadPool& pool) {
   Input in;
   const std::string prefix = "procedural:";
   if (name.rfind(prefix, 0) == 0) {
@@ -134,7 +137,7 @@ Input load(const std::string& name, const Args& args) {
       p.resolution_u = u;
       p.resolution_v = v;
     }
-    mesh::ProceduralMesh pm = mesh::make_procedural(p);
+    mesh::ProceduralMesh pm = mesh::make_procedural(p, pool);
     in.mesh = std::move(pm.mesh);
     in.truth = std::move(pm.truth);
     return in;
@@ -324,14 +327,13 @@ int run(const Args& args) {
         !std::isfinite(options.radius))
       throw UsageError("glint curvature: --radius must be a positive length, got '" + *r + "'");
   }
-  const std::string ball = args.get_or(
-      "--ball",
-      args.has("--exact") || curvature::CurvatureOptions{}.exact_ball ? "exact" : "paper");
-  if (ball != "paper" && ball != "exact")
-    throw UsageError("glint curvature: --ball takes 'paper' or 'exact', got '" + ball + "'");
+  const std::string ball =
+      args.get_or("--ball", args.has("--exact") ? "exact" : curvature::ball_name(options.ball));
+  if (!curvature::parse_ball(ball, &options.ball))
+    throw UsageError("glint curvature: --ball takes 'paper', 'exact' or 'balanced', got '" + ball +
+                     "'");
   if (args.has("--exact") && ball != "exact")
     throw UsageError("glint curvature: --exact contradicts --ball " + ball);
-  options.exact_ball = ball == "exact";
   options.unsigned_dihedral = args.has("--unsigned");
   const std::string solver = args.get_or("--solver", "direct");
   if (solver != "direct" && solver != "iterative")
@@ -366,14 +368,14 @@ int run(const Args& args) {
       throw UsageError(std::string("glint curvature: ") + option + " " + *p +
                        " would overwrite the input mesh");
   }
-  Input in = load(name, args);
+  Input in = load(name, args, pool);
   mesh::TriangleMesh& mesh = in.mesh;
-  mesh::MeshAdjacency adj = mesh::build_adjacency(mesh);
+  mesh::MeshAdjacency adj = mesh::build_adjacency(mesh, pool);
   const curvature::OrientationRepair repair = curvature::orient_consistently(mesh, adj);
   if (!repair.message.empty()) std::cout << "orientation: " << repair.message << "\n";
   if (repair.changed) {
     mesh.normals = mesh::angle_weighted_normals(mesh);
-    adj = mesh::build_adjacency(mesh);
+    adj = mesh::build_adjacency(mesh, pool);
   }
 
   const Stopwatch tensor;

@@ -222,26 +222,56 @@ struct Checker {
 
 // ---- tessellation -------------------------------------------------------------------------
 
+// A number in [-1/2, 1/2) from a grid index and a stream: a fixed integer hash (splitmix64's
+// finaliser), so an irregular tessellation is the same on every machine and run.
+double grid_noise(int64_t i, int64_t j, uint64_t stream) {
+  uint64_t z = uint64_t(i) * 0x9E3779B97F4A7C15ull ^ uint64_t(j) * 0xC2B2AE3D27D4EB4Full ^
+               (stream + 1) * 0x165667B19E3779F9ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return double(z >> 11) * 0x1p-53 - 0.5;
+}
+
+// A grid tessellation before its surface: every vertex's chart parameters (u, v), in index
+// order, and the triangles.
+struct GridLayout {
+  std::vector<glm::dvec2> uv;
+  std::vector<std::array<int32_t, 3>> triangles;
+};
+
 // A (nu x nv)-quad grid over [0,1]^2. A periodic direction wraps its last column onto the
 // first (one shared seam vertex, so the mesh is watertight there). poles: v = 0 and v = 1
 // are single vertices (sphere-like), joined by triangle fans.
-ProceduralMesh tessellate_grid(const FrameFn& frame, int nu, int nv, bool periodic_u,
-                               bool periodic_v, bool poles) {
-  ProceduralMesh out;
+// jitter > 0: an irregular tessellation of the same surface (SurfaceParams::jitter): each
+// grid vertex off a boundary or pole moves by up to jitter cells in u and in v (its truth is
+// the chart's at the moved (u, v), so it stays exact), and each cell's diagonal is picked by
+// the hash (valences 4 to 8, as a scan's).
+GridLayout grid_layout(int nu, int nv, bool periodic_u, bool periodic_v, bool poles,
+                       double jitter) {
+  GridLayout out;
   const int cols = periodic_u ? nu : nu + 1;
   const int rows_v = periodic_v ? nv : nv + 1;
+  out.uv.reserve(size_t(cols) * size_t(rows_v) + 2);
   auto add = [&](double u, double v) {
-    out.truth.push_back(frame(u, v));
-    return static_cast<int32_t>(out.truth.size() - 1);
+    out.uv.emplace_back(u, v);
+    return static_cast<int32_t>(out.uv.size() - 1);
   };
   std::vector<int32_t> index(static_cast<size_t>(cols) * rows_v, -1);
   int32_t north = -1, south = -1;
   if (poles) north = add(0.0, 0.0);
   for (int j = 0; j < rows_v; ++j) {
     if (poles && (j == 0 || j == nv)) continue;
-    for (int i = 0; i < cols; ++i)
-      index[static_cast<size_t>(j) * cols + i] =
-          add(static_cast<double>(i) / nu, static_cast<double>(j) / nv);
+    for (int i = 0; i < cols; ++i) {
+      double u = static_cast<double>(i) / nu, v = static_cast<double>(j) / nv;
+      const bool moves_u = periodic_u || (i > 0 && i < nu),
+                 moves_v = periodic_v || (j > 0 && j < nv);
+      if (jitter > 0 && moves_u && moves_v) {
+        u += jitter * grid_noise(i, j, 0) / nu;
+        v += jitter * grid_noise(i, j, 1) / nv;
+      }
+      index[static_cast<size_t>(j) * cols + i] = add(u, v);
+    }
   }
   if (poles) south = add(0.0, 1.0);
   auto at = [&](int i, int j) -> int32_t {
@@ -251,7 +281,8 @@ ProceduralMesh tessellate_grid(const FrameFn& frame, int nu, int nv, bool period
     if (periodic_v) j %= nv;
     return index[static_cast<size_t>(j) * cols + i];
   };
-  auto& tris = out.mesh.triangles;
+  auto& tris = out.triangles;
+  tris.reserve(2 * size_t(nu) * size_t(nv));
   for (int j = 0; j < nv; ++j) {
     for (int i = 0; i < nu; ++i) {
       const int32_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
@@ -259,6 +290,9 @@ ProceduralMesh tessellate_grid(const FrameFn& frame, int nu, int nv, bool period
         tris.push_back({a, c, d});  // fan around the north pole (a == b)
       } else if (poles && j == nv - 1) {
         tris.push_back({a, b, c});  // fan around the south pole (c == d)
+      } else if (jitter > 0 && grid_noise(i, j, 2) < 0) {
+        tris.push_back({a, b, d});  // the other diagonal
+        tris.push_back({b, c, d});
       } else {
         tris.push_back({a, b, c});
         tris.push_back({a, c, d});
@@ -318,19 +352,16 @@ ProceduralMesh tessellate_icosphere(double R, int subdivisions) {
   return out;
 }
 
-// Orients a grid tessellation outward: the (u, v) chart of some surfaces runs clockwise,
-// which one global decision fixes (sum over all faces, so no single sliver decides).
-void orient_outward(ProceduralMesh* m) {
+// Orients a tessellation outward: the (u, v) chart of some surfaces runs clockwise, which one
+// global decision fixes (sum over all faces in their order, so no single sliver decides).
+void orient_outward(const std::vector<glm::dvec3>& position, const std::vector<glm::dvec3>& normal,
+                    std::vector<std::array<int32_t, 3>>* triangles) {
   double score = 0.0;
-  for (const auto& t : m->mesh.triangles) {
-    const auto& a = m->truth[t[0]];
-    const auto& b = m->truth[t[1]];
-    const auto& c = m->truth[t[2]];
-    score += glm::dot(glm::cross(b.position - a.position, c.position - a.position),
-                      a.normal + b.normal + c.normal);
-  }
+  for (const auto& t : *triangles)
+    score += glm::dot(glm::cross(position[t[1]] - position[t[0]], position[t[2]] - position[t[0]]),
+                      normal[t[0]] + normal[t[1]] + normal[t[2]]);
   if (score < 0.0)
-    for (auto& t : m->mesh.triangles) std::swap(t[1], t[2]);
+    for (auto& t : *triangles) std::swap(t[1], t[2]);
 }
 
 std::string describe(const SurfaceParams& s) {
@@ -421,6 +452,10 @@ static FrameFn frame_function(const SurfaceParams& s) {
 static void validate(const SurfaceParams& s) {
   const Checker check{describe(s)};
   const int64_t nu = s.resolution_u, nv = s.resolution_v;
+  if (!(s.jitter >= 0 && s.jitter < 0.5))
+    throw InputError(check.file, "jitter", "must be in [0, 0.5) grid cells");
+  if (s.kind == SurfaceKind::kIcosphere && s.jitter != 0)
+    throw InputError(check.file, "jitter", "applies to the (u, v) grids, not the icosphere");
   switch (s.kind) {
     case SurfaceKind::kSphereUV:
       check.positive(s.radius, "radius");
@@ -549,38 +584,52 @@ SurfaceFrame surface_frame_at(const SurfaceParams& params, double u, double v) {
   return frame_function(params)(u, v);
 }
 
-ProceduralMesh make_procedural(const SurfaceParams& s) {
+namespace {
+
+// The procedural surface of s, its frames evaluated on the pool (each vertex on its own: the
+// result does not depend on the pool); the truth kept when `truth` is given.
+TriangleMesh generate(const SurfaceParams& s, ThreadPool& pool, std::vector<SurfaceFrame>* truth) {
   validate(s);
-  ProceduralMesh out;
+  TriangleMesh mesh;
   const int nu = s.resolution_u, nv = s.resolution_v;
-  switch (s.kind) {
-    case SurfaceKind::kIcosphere:
-      out = tessellate_icosphere(s.radius, s.subdivisions);
-      break;
-    case SurfaceKind::kSphereUV:
-    case SurfaceKind::kEllipsoid:
-      out = tessellate_grid(frame_function(s), nu, nv, true, false, true);
-      break;
-    case SurfaceKind::kTorus:
-    case SurfaceKind::kTorusKnot:
-      out = tessellate_grid(frame_function(s), nu, nv, true, true, false);
-      break;
-    case SurfaceKind::kCylinder:
-      out = tessellate_grid(frame_function(s), nu, nv, true, false, false);
-      break;
-    case SurfaceKind::kPlane:
-    case SurfaceKind::kSaddle:
-      out = tessellate_grid(frame_function(s), nu, nv, false, false, false);
-      break;
+  if (s.kind == SurfaceKind::kIcosphere) {
+    ProceduralMesh ico = tessellate_icosphere(s.radius, s.subdivisions);
+    mesh.triangles = std::move(ico.mesh.triangles);
+    for (const SurfaceFrame& f : ico.truth) {
+      mesh.positions.push_back(f.position);
+      mesh.normals.push_back(f.normal);
+    }
+    if (truth) *truth = std::move(ico.truth);
+  } else {
+    const bool periodic_v = s.kind == SurfaceKind::kTorus || s.kind == SurfaceKind::kTorusKnot;
+    const bool periodic_u = s.kind != SurfaceKind::kPlane && s.kind != SurfaceKind::kSaddle;
+    const bool poles = s.kind == SurfaceKind::kSphereUV || s.kind == SurfaceKind::kEllipsoid;
+    GridLayout grid = grid_layout(nu, nv, periodic_u, periodic_v, poles, s.jitter);
+    const FrameFn frame = frame_function(s);
+    const size_t n = grid.uv.size();
+    mesh.positions.resize(n);
+    mesh.normals.resize(n);
+    if (truth) truth->resize(n);
+    parallel_for(pool, int64_t(n), 2048, [&](int64_t begin, int64_t end) {
+      for (int64_t i = begin; i < end; ++i) {
+        const SurfaceFrame f = frame(grid.uv[size_t(i)].x, grid.uv[size_t(i)].y);
+        mesh.positions[size_t(i)] = f.position;
+        mesh.normals[size_t(i)] = f.normal;
+        if (truth) (*truth)[size_t(i)] = f;
+      }
+    });
+    mesh.triangles = std::move(grid.triangles);
   }
-  orient_outward(&out);
-  out.mesh.positions.reserve(out.truth.size());
-  out.mesh.normals.reserve(out.truth.size());
-  for (const auto& f : out.truth) {
-    out.mesh.positions.push_back(f.position);
-    out.mesh.normals.push_back(f.normal);
-  }
-  out.mesh.source = describe(s);
+  orient_outward(mesh.positions, mesh.normals, &mesh.triangles);
+  mesh.source = describe(s);
+  return mesh;
+}
+
+}  // namespace
+
+ProceduralMesh make_procedural(const SurfaceParams& s, ThreadPool& pool) {
+  ProceduralMesh out;
+  out.mesh = generate(s, pool, &out.truth);
   return out;
 }
 
@@ -613,6 +662,15 @@ MeshCounts procedural_counts(const SurfaceParams& s) {
       return grid(false, false, false);
   }
   return {};
+}
+
+ProceduralMesh make_procedural(const SurfaceParams& s) {
+  ThreadPool pool(1);
+  return make_procedural(s, pool);
+}
+
+TriangleMesh make_procedural_mesh(const SurfaceParams& s, ThreadPool& pool) {
+  return generate(s, pool, nullptr);
 }
 
 }  // namespace glint::mesh

@@ -2,7 +2,6 @@
 #include "glint/render/memory_estimate.h"
 
 #include <algorithm>
-#include <bit>
 
 #include "glint/core/error.h"
 #include "glint/mesh/load_mesh.h"
@@ -34,23 +33,25 @@ SceneMemory estimate_scene_memory(const scene::Scene& scene, int threads) {
     m.counts = mesh::declared_mesh_counts(scene.mesh.file);
   }
   const double V = double(m.counts.vertices), F = double(m.counts.triangles);
-  const double floor_v = double(std::bit_floor(std::uint64_t(m.counts.vertices)));
-  const double floor_f = double(std::bit_floor(std::uint64_t(m.counts.triangles)));
   double build = 0;
   if (!procedural) {
     build = 100 * V + 100 * F;
   } else if (scene.mesh.procedural->kind == mesh::SurfaceKind::kIcosphere) {
     build = 130 * V + 80 * F;
   } else {
-    // The grid's three moments: the frames' last growth; the triangles' last growth beside
-    // the frames and index; positions and normals beside everything.
-    build = std::max({240 * floor_v + 4 * V, 124 * V + 24 * floor_f, 172 * V + 12 * F});
+    // The grid's layout (uv and its index) and its triangles, each reserved at its final
+    // size, beside the positions and normals evaluated into place on the pool
+    // (mesh::make_procedural_mesh keeps no truth for a renderer).
+    build = 68 * V + 12 * F;
   }
   m.build = with_allocator(build);
   m.mesh = with_allocator(48 * V + 12 * F);
   if (scene.highlights) {
+    // Adjacency, curvature (the balanced ball's walk) and the projectors' per-thread scratch;
+    // the coefficients follow the measured peak of procedural spheres of 16k to 1M vertices
+    // (tests/cli/memory_estimate.sh), after the adjacency build lost its global sort.
     m.highlights =
-        with_allocator(70 * V + 320 * F + double(std::max(threads, 1)) * (4 * V + 4 * F));
+        with_allocator(70 * V + 100 * F + double(std::max(threads, 1)) * (4 * V + 4 * F));
     m.highlights_held = with_allocator(100 * V + 24 * F);
   }
   m.frame = with_allocator(45 * V + 20 * F);

@@ -37,7 +37,7 @@ HighlightResources prepare_highlights(const scene::Scene& scene, const mesh::Tri
   const scene::HighlightDesc& desc = *scene.highlights;
   HighlightResources h;
   auto t0 = Clock::now();
-  h.adjacency = mesh::build_adjacency(mesh);
+  h.adjacency = mesh::build_adjacency(mesh, pool);
   h.adjacency_ms = ms_since(t0);
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
   for (const glm::dvec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
@@ -76,7 +76,7 @@ PreparedScene prepare_scene(const scene::Scene& scene, ThreadPool& pool) {
   const auto t0 = Clock::now();
   if (scene.mesh.procedural) {
     try {
-      prepared.mesh = mesh::make_procedural(*scene.mesh.procedural).mesh;
+      prepared.mesh = mesh::make_procedural_mesh(*scene.mesh.procedural, pool);
     } catch (const InputError& e) {  // name the scene, not only the surface
       throw InputError(scene.path.string(), "/mesh", e.what());
     }

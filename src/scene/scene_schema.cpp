@@ -83,6 +83,7 @@ std::vector<SceneKey> make_keys() {
       {"/mesh/resolution_u", K::kInteger, {}, nullptr, ""},
       {"/mesh/resolution_v", K::kInteger, {}, nullptr, ""},
       {"/mesh/subdivisions", K::kInteger, {}, nullptr, ""},
+      {"/mesh/jitter", K::kNumber, {}, 0, ""},
       {"/transform/translate", K::kVector, {}, json::array({0, 0, 0}), ""},
       {"/transform/rotate/axis", K::kVector, {}, json::array({0, 1, 0}), ""},
       {"/transform/rotate/degrees", K::kNumber, {}, 0, ""},
@@ -112,9 +113,10 @@ std::vector<SceneKey> make_keys() {
       {"/highlights/facing_threshold", K::kNumber, {}, 0, ""},
       {"/highlights/box_test", K::kChoice, {"sat", "bbox"}, "sat", ""},
       {"/highlights/curvature/radius", K::kNumber, {}, 0, ""},
-      {"/highlights/curvature/radius_factor", K::kNumber, {}, 3, ""},
-      {"/highlights/curvature/ball", K::kChoice, {"exact", "paper"}, "exact", ""},
-      {"/highlights/curvature/exact", K::kBoolean, {}, true, ""},
+      {"/highlights/curvature/radius_factor", K::kNumber, {}, 1.5, ""},
+      {"/highlights/curvature/ball", K::kChoice, {"balanced", "exact", "paper"}, "balanced", ""},
+      // The older spelling of "ball" (exact or paper): no default, "ball"'s stands without it.
+      {"/highlights/curvature/exact", K::kBoolean, {}, nullptr, ""},
       {"/highlights/curvature/unsigned", K::kBoolean, {}, false, ""},
       {"/highlights/curvature/fallback_reference", K::kVector, {}, nullptr, ""},
   };

@@ -140,7 +140,7 @@ std::map<std::string, std::function<std::vector<std::string>(const Golden&)>> ch
   };
   r["/highlights/curvature/ball"] = [hl](const Golden& g) -> std::vector<std::string> {
     if (!hl(g)) return {};
-    return {g.scene.highlights->curvature.exact_ball ? "exact" : "paper"};
+    return {glint::curvature::ball_name(g.scene.highlights->curvature.ball)};
   };
   return r;
 }

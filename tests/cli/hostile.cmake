@@ -116,13 +116,13 @@ endif()
 # of a 4096 x 4096 sphere took 3.2 GB whatever --max-memory said; an icosphere of the allowed
 # 10 subdivisions with highlights ended in std::bad_alloc naming nothing. A 2 GB sparse .off
 # is refused from its first line.
-glint_cli_test(hostile-memory-sphere-4096 2 "glint render: this run needs about 3\\.[0-9] GiB .*geometry 3\\.[0-9] GiB for a mesh of 16773122 vertices and 33546240 triangles\\), over the memory budget of 512\\.0 MiB \\(--max-memory\\)"
+glint_cli_test(hostile-memory-sphere-4096 2 "glint render: this run needs about [23]\\.[0-9] GiB .*geometry [23]\\.[0-9] GiB for a mesh of 16773122 vertices and 33546240 triangles\\), over the memory budget of 512\\.0 MiB \\(--max-memory\\)"
   render ${D}/sphere_4096.json -o ${T}/x.exr --max-memory 512M --threads 2)
-glint_cli_test(hostile-memory-icosphere-10-highlights 2 "geometry [0-9.]+ GiB for a mesh of 10485762 vertices and 20971520 triangles with highlights\\), over the memory budget of 4\\.0 GiB"
-  render ${D}/icosphere_10_highlights.json -o ${T}/x.exr --max-memory 4G --threads 2)
+glint_cli_test(hostile-memory-icosphere-10-highlights 2 "geometry [0-9.]+ GiB for a mesh of 10485762 vertices and 20971520 triangles with highlights\\), over the memory budget of 2\\.0 GiB"
+  render ${D}/icosphere_10_highlights.json -o ${T}/x.exr --max-memory 2G --threads 2)
 add_test(NAME "cli: hostile-mesh-sparse-file"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/hostile_sparse.sh $<TARGET_FILE:glint> ${T}/sparse)
 file(MAKE_DIRECTORY ${T}/big-scenes)
 file(COPY_FILE ${D}/sphere_4096.json ${T}/big-scenes/sphere_4096.json)
-glint_cli_test(hostile-memory-golden-check 2 "glint golden: this run needs about 3\\.[0-9] GiB .*for a mesh of 16773122 vertices"
+glint_cli_test(hostile-memory-golden-check 2 "glint golden: this run needs about [23]\\.[0-9] GiB .*for a mesh of 16773122 vertices"
   golden check --scenes ${T}/big-scenes --golden ${PROJECT_SOURCE_DIR}/golden --max-memory 512M)

@@ -15,6 +15,7 @@
 namespace glint {
 namespace {
 
+using test::params;
 using test::surface;
 
 template <class T>
@@ -22,9 +23,11 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
-// Every output of the two walks, compared as bits.
+// Every output of the two walks, compared as bits. Always the paper ball (o's other settings
+// kept): with the default ball both calls would run the same walk, and compare nothing.
 void check_identical(const mesh::TriangleMesh& m, curvature::CurvatureOptions o = {},
                      int threads = 1) {
+  o.ball = curvature::Ball::kPaper;
   const mesh::MeshAdjacency a = mesh::build_adjacency(m);
   ThreadPool pool(threads);
   const curvature::CurvatureField f = curvature::compute_curvature(m, a, o, pool);
@@ -41,13 +44,6 @@ void check_identical(const mesh::TriangleMesh& m, curvature::CurvatureOptions o 
   CHECK(f.degenerate_faces == g.degenerate_faces);
   CHECK(f.inconsistent_edges == g.inconsistent_edges);
   CHECK(f.boundary_vertices == g.boundary_vertices);
-}
-
-mesh::SurfaceParams params(mesh::SurfaceKind kind, int u = 0, int v = 0) {
-  mesh::SurfaceParams p = mesh::default_surface_params(kind);
-  if (u) p.resolution_u = u;
-  if (v) p.resolution_v = v;
-  return p;
 }
 
 }  // namespace

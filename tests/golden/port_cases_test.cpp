@@ -2,7 +2,7 @@
 // the committed goldens (never made by eye), judged by check_candidate under the shipped
 // golden/port-manifest.json.
 //   must FAIL: table_knot with one whole highlight region replaced by the base shading (the
-//              211-pixel one), a 59-pixel region likewise, the image shifted by half a pixel,
+//              103-pixel one), a 43-pixel region likewise, the image shifted by half a pixel,
 //              one NaN, a projectors.json that lost one projector;
 //   must PASS: the golden itself, 36 scattered silhouette pixels off by 0.3, a 5e-4 bias on
 //              every value.
@@ -110,13 +110,15 @@ TEST_CASE("port tier: the golden itself passes, with every document") {
   CHECK(c.highlight_pixels > 0);
 }
 
-TEST_CASE("port tier: a lost highlight region fails (211 pixels, and 59)") {
+TEST_CASE("port tier: a lost highlight region fails (103 pixels, and 43)") {
   const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
   std::string sizes;
   for (const auto& r : highlight_regions("table_knot", nullptr))
     sizes += std::to_string(r.pixels) + " ";
   MESSAGE("table_knot highlight regions (pixels): " << sizes);
-  for (const int64_t size : {211, 59}) {
+  // The two small regions of the golden (its others, over 1,000 pixels each, fail the pixel
+  // count itself): both just over the structure's cluster limit of 40.
+  for (const int64_t size : {103, 43}) {
     const image::Image lost = golden_with_region_lost(size);
     // Without the structure checks, the tier's pixel count alone lets it through.
     golden::GoldenTolerances plain = port_manifest().for_scene("table_knot");
@@ -212,7 +214,7 @@ TEST_CASE("port tier: FLIP's figures are reported, and gate only where the manif
   REQUIRE(same.flip_checked);
   REQUIRE(same.flip.computed);
   CHECK(same.flip.figures.max == 0);
-  const golden::SceneCheck c = judge("flip-lost", "table_knot", golden_with_region_lost(211));
+  const golden::SceneCheck c = judge("flip-lost", "table_knot", golden_with_region_lost(103));
   REQUIRE(c.flip.computed);
   CHECK(c.flip.figures.max > 0.5);
   CHECK(c.message.find("FLIP") == std::string::npos);  // the tier fails it, FLIP does not gate
@@ -387,7 +389,7 @@ TEST_CASE("port tier: the documents without the image are MISSING, naming what w
 }
 
 // The candidate folder of the CLI tests (tests/cli/golden.cmake, a CTest fixture): every
-// golden scene's image.exr and documents, except table_knot, whose 211-pixel highlight region
+// golden scene's image.exr and documents, except table_knot, whose 103-pixel highlight region
 // is replaced by the base shading; and for glint diff, a projectors document that lost its
 // first projector's kept triangle, and an sRGB PNG of a golden.
 TEST_CASE("write the port check CLI fixture") {
@@ -400,7 +402,7 @@ TEST_CASE("write the port check CLI fixture") {
         fs::copy_file(kGolden / scene.name / f, dir / "candidate" / scene.name / f);
   }
   const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
-  image::write_exr(dir / "candidate" / "table_knot" / "image.exr", golden_with_region_lost(211));
+  image::write_exr(dir / "candidate" / "table_knot" / "image.exr", golden_with_region_lost(103));
 
   json projectors = read_json(kGolden / "table_knot" / "projectors.json");
   auto& kept = projectors["projectors"][0]["triangles"];

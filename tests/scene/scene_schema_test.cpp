@@ -40,6 +40,7 @@ json example(const scene::SceneKey& key) {
       {"/lights/*/highlight/scale", json::array({1, 2})},
       {"/lights/*/highlight/up", "e_max"},
       {"/highlights/curvature/fallback_reference", json::array({0, 1, 0})},
+      {"/highlights/curvature/exact", false},
   };
   if (auto it = examples.find(key.pointer); it != examples.end()) return it->second;
   if (key.kind == K::kVector) return json::array({1, 0, 0});
@@ -134,8 +135,7 @@ TEST_CASE("scene schema: the enumerated values of a key read as distinct setting
       {"/highlights/solve", [](const S& s) { return int(s.highlights->settings.points.solve); }},
       {"/highlights/box_test",
        [](const S& s) { return int(s.highlights->settings.restriction.box_test); }},
-      {"/highlights/curvature/ball",
-       [](const S& s) { return int(s.highlights->curvature.exact_ball); }},
+      {"/highlights/curvature/ball", [](const S& s) { return int(s.highlights->curvature.ball); }},
   };
   for (const auto& key : scene::scene_keys()) {
     if (key.kind != K::kChoice) continue;

@@ -37,6 +37,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "glint/core/parallel.h"
 #include "glint/mesh/triangle_mesh.h"
 
 namespace glint::mesh {
@@ -61,6 +62,11 @@ struct SurfaceParams {
   int knot_p = 2, knot_q = 3;
   double tube_radius = 0.25;
   int resolution_u = 64, resolution_v = 32, subdivisions = 4;
+  // An irregular tessellation, as a scan's: 0 (the default) is the regular grid; in (0, 0.5)
+  // every grid vertex off a boundary or pole moves by up to `jitter` cells in u and in v,
+  // keeping its exact truth, and each cell's diagonal is chosen by a fixed hash (valences 4
+  // to 8). Not for the icosphere. Deterministic: the same mesh on every run.
+  double jitter = 0;
 };
 
 struct SurfaceFrame {
@@ -82,6 +88,11 @@ struct ProceduralMesh {
 // or meets itself (two strands, more than 2 pi tube_radius apart along the curve, closer than
 // 2 tube_radius; sampled at 2,048 points).
 ProceduralMesh make_procedural(const SurfaceParams& params);
+// The same, each vertex's frame evaluated on the pool (the result does not depend on it).
+ProceduralMesh make_procedural(const SurfaceParams& params, ThreadPool& pool);
+// The mesh alone (positions, exact normals, triangles), without the truth: what a renderer
+// needs. Bit-identical to make_procedural(params).mesh.
+TriangleMesh make_procedural_mesh(const SurfaceParams& params, ThreadPool& pool);
 
 // The vertex and triangle counts make_procedural(params) gives, without building anything
 // (the same checks first: the same InputError for parameters it refuses).
