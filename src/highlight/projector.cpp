@@ -26,6 +26,9 @@ void validate_projector_params(const ProjectorParams& p, const std::string& file
   if (!(p.scale_min > 0.0) || !std::isfinite(p.scale_min)) bad("scale_min", "must be positive");
   if (!(p.depth_scale > 0.0) || !std::isfinite(p.depth_scale))
     bad("depth_scale", "must be positive");
+  if (p.footprint_rays < 4 || p.footprint_rays > kMaxFootprintRays || p.footprint_rays % 4 != 0)
+    bad("footprint_rays",
+        "must be a multiple of 4 in [4, " + std::to_string(kMaxFootprintRays) + "]");
 }
 
 namespace {
@@ -39,34 +42,54 @@ double half_size(double threshold, double kappa, double radius_bound, double sca
 
 }  // namespace
 
+Footprint paper_footprint(const SpecularPoint& point, const ProjectorParams& params) {
+  Footprint f;
+  f.half_max = half_size(params.threshold, point.kappa_max, params.radius_bound, params.scale_max);
+  f.half_min = half_size(params.threshold, point.kappa_min, params.radius_bound, params.scale_min);
+  return f;
+}
+
 Projector make_projector(const SpecularPoint& point, const ProjectorParams& params) {
+  return make_projector(point, params, paper_footprint(point, params));
+}
+
+Projector make_projector(const SpecularPoint& point, const ProjectorParams& params,
+                         const Footprint& footprint) {
   Projector pr;
   pr.point = point.position;
   pr.axis = point.normal;
-  const double along_max =
-      half_size(params.threshold, point.kappa_max, params.radius_bound, params.scale_max);
-  const double along_min =
-      half_size(params.threshold, point.kappa_min, params.radius_bound, params.scale_min);
   glm::dvec3 right, up;
   if (params.up == UpAxis::kEMin) {
     right = point.e_max;
     up = point.e_min;
-    pr.half_right = along_max;
-    pr.half_up = along_min;
+    pr.half_right = footprint.half_max;
+    pr.half_up = footprint.half_min;
   } else {
     up = point.e_max;
     right = glm::cross(up, point.normal);  // right x up = axis
-    pr.half_right = along_min;
-    pr.half_up = along_max;
+    pr.half_right = footprint.half_min;
+    pr.half_up = footprint.half_max;
   }
   // Re-orthonormalise (the point's frame is unit to rounding; keep the matrices exact-ish).
   right = glm::normalize(right - glm::dot(right, pr.axis) * pr.axis);
   up = glm::cross(pr.axis, right);
+  // The footprint's centre. The paper's has no offset, and adding zero vectors would still
+  // change a -0.0 to 0.0 in the dump: p stays p there.
+  glm::dvec3 base = pr.point;
+  double offset = 0;
+  if (footprint.offset_max != 0 || footprint.offset_min != 0) {
+    const glm::dvec3 e_max = params.up == UpAxis::kEMin ? right : up;
+    const glm::dvec3 e_min = glm::cross(pr.axis, e_max);
+    base += footprint.offset_max * e_max + footprint.offset_min * e_min;
+    offset = std::hypot(footprint.offset_max, footprint.offset_min);
+  }
   const double c = std::cos(params.rotation), s = std::sin(params.rotation);
   pr.right = c * right + s * up;
   pr.up = -s * right + c * up;
   pr.half_depth = params.depth_scale * std::max(pr.half_right, pr.half_up);
-  pr.centre = pr.point + params.translate_right * pr.half_right * pr.right +
+  if (offset != 0)
+    pr.half_depth = params.depth_scale * (std::max(pr.half_right, pr.half_up) + offset);
+  pr.centre = base + params.translate_right * pr.half_right * pr.right +
               params.translate_up * pr.half_up * pr.up;
   return pr;
 }

@@ -15,10 +15,11 @@
 namespace glint::highlight {
 
 void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency,
-                           const std::vector<SpecularPoint>& points, int32_t light_index,
-                           const HighlightSettings& settings, ThreadPool& pool,
+                           const std::vector<SpecularPoint>& points, const FrameLight& light,
+                           const ObjectEye& eye, ThreadPool& pool,
                            RestrictionWorkspaces& workspaces,
                            std::vector<HighlightProjector>* out) {
+  const HighlightSettings& settings = light.settings;
   const size_t first = out->size();
   out->resize(first + points.size());
   // The lists in projector order, here rather than in the tasks: with recycle_projectors'
@@ -26,9 +27,17 @@ void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjac
   for (size_t k = 0; k < points.size(); ++k) (*out)[first + k].triangles = workspaces.take_list();
   pool.run(int64_t(points.size()), [&](int64_t k) {
     HighlightProjector& hp = (*out)[first + size_t(k)];
-    hp.light = light_index;
+    hp.light = light.index;
     hp.point = points[size_t(k)];
-    hp.projector = make_projector(hp.point, settings.projector);
+    if (settings.projector.footprint == FootprintKind::kTraced) {
+      const TracedFootprint traced =
+          trace_footprint(mesh, adjacency, hp.point, light.light, eye, settings.projector);
+      hp.trace = traced.trace;
+      hp.projector = make_projector(hp.point, settings.projector, traced.footprint);
+    } else {
+      hp.trace = FootprintTrace{};
+      hp.projector = make_projector(hp.point, settings.projector);
+    }
     std::unique_ptr<RestrictionWorkspace> workspace = workspaces.take();
     hp.visited = restrict_projector(mesh, adjacency, hp.projector, hp.point.triangle,
                                     settings.restriction, *workspace, &hp.triangles);
@@ -121,8 +130,7 @@ void frame_projectors(const FrameProjectorInput& input, ThreadPool& pool,
       for (SpecularPoint& p : points)
         orient_by_camera(mesh, *input.frames, *input.camera_reference, p);
     const size_t first = out->size();
-    make_light_projectors(mesh, *input.adjacency, points, fl.index, fl.settings, pool, workspaces,
-                          out);
+    make_light_projectors(mesh, *input.adjacency, points, fl, input.eye, pool, workspaces, out);
     for (size_t k = first; k < out->size(); ++k) s.triangles_visited += (*out)[k].visited;
     if (input.one_per_region) keep_one_per_region(*out, first);
     s.projectors_ms += ms_since(t0);
@@ -165,6 +173,18 @@ nlohmann::json projectors_to_json(const std::vector<HighlightProjector>& project
     j["up"] = vec3(pr.up);
     j["axis"] = vec3(pr.axis);
     j["half_sizes"] = nlohmann::json::array({pr.half_right, pr.half_up, pr.half_depth});
+    if (hp.trace.rays > 0) {
+      const FootprintTrace& t = hp.trace;
+      nlohmann::json extents = nlohmann::json::array(), ends = nlohmann::json::array();
+      for (int32_t k = 0; k < t.rays; ++k) {
+        extents.push_back(t.extent[size_t(k)]);
+        ends.push_back(ray_end_name(t.end[size_t(k)]));
+      }
+      j["traced"] = {{"rays", t.rays},
+                     {"extents", std::move(extents)},
+                     {"ends", std::move(ends)},
+                     {"fitted", t.fitted}};
+    }
     j["triangles"] = hp.triangles;
     j["visited"] = hp.visited;
     list.push_back(std::move(j));

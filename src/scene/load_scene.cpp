@@ -191,6 +191,12 @@ void read_projector_params(JsonReader& r, highlight::ProjectorParams& p) {
     p.scale_min = k[1];
   }
   p.depth_scale = r.number("depth_scale", p.depth_scale, 1e-6, kHuge);
+  p.footprint =
+      r.choice("footprint", p.footprint == highlight::FootprintKind::kPaper ? "paper" : "traced",
+               {"paper", "traced"}) == "paper"
+          ? highlight::FootprintKind::kPaper
+          : highlight::FootprintKind::kTraced;
+  p.footprint_rays = r.integer("footprint_rays", p.footprint_rays, 4, highlight::kMaxFootprintRays);
   highlight::validate_projector_params(p, r.file(), r.pointer());
 }
 

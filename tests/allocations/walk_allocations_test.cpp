@@ -44,7 +44,8 @@ struct TwoRegions {
   HighlightSettings settings;
   std::vector<SpecularPoint> points;
 
-  explicit TwoRegions(ThreadPool& pool) {
+  explicit TwoRegions(ThreadPool& pool, FootprintKind footprint = FootprintKind::kPaper) {
+    settings.projector.footprint = footprint;
     ObjectEye eye;
     eye.orthographic = true;
     eye.direction = {0, 0, 1};
@@ -60,7 +61,8 @@ struct TwoRegions {
   long frame(ThreadPool& pool, RestrictionWorkspaces& workspaces,
              std::vector<HighlightProjector>* out) const {
     const long before = g_allocations.load();
-    make_light_projectors(pm.mesh, adjacency, points, 0, settings, pool, workspaces, out);
+    make_light_projectors(pm.mesh, adjacency, points, FrameLight{0, {}, settings}, ObjectEye{},
+                          pool, workspaces, out);
     return g_allocations.load() - before;
   }
 };
@@ -68,24 +70,29 @@ struct TwoRegions {
 }  // namespace
 
 TEST_CASE("the restriction walks of a frame like the one before allocate nothing") {
-  // One thread: the count of workspaces (one per walk running at once) is then fixed.
-  ThreadPool pool(1);
-  const TwoRegions scene(pool);
-  REQUIRE(scene.points.size() == 2);
-  RestrictionWorkspaces workspaces;
-  std::vector<HighlightProjector> projectors;
-  CHECK(scene.frame(pool, workspaces, &projectors) > 2);  // the first frame's lists: counted
-  std::vector<std::vector<int32_t>> kept;
-  for (const HighlightProjector& hp : projectors) kept.push_back(hp.triangles);
-  REQUIRE(kept.size() == 2);
-  REQUIRE(kept[1].size() > 2 * kept[0].size());  // 467 and 196 triangles
-  for (int frame = 1; frame <= 3; ++frame) {
-    CAPTURE(frame);
-    recycle_projectors(&projectors, workspaces);
-    CHECK(projectors.empty());
-    CHECK(scene.frame(pool, workspaces, &projectors) == 0);
-    REQUIRE(projectors.size() == kept.size());
-    for (size_t k = 0; k < kept.size(); ++k) CHECK(projectors[k].triangles == kept[k]);
+  // One thread: the count of workspaces (one per walk running at once) is then fixed. The
+  // traced footprint's walks (highlight/traced_footprint.h) keep their rays in fixed arrays.
+  for (const FootprintKind footprint : {FootprintKind::kPaper, FootprintKind::kTraced}) {
+    CAPTURE(int(footprint));
+    ThreadPool pool(1);
+    const TwoRegions scene(pool, footprint);
+    REQUIRE(scene.points.size() == 2);
+    RestrictionWorkspaces workspaces;
+    std::vector<HighlightProjector> projectors;
+    CHECK(scene.frame(pool, workspaces, &projectors) > 2);  // the first frame's lists: counted
+    std::vector<std::vector<int32_t>> kept;
+    for (const HighlightProjector& hp : projectors) kept.push_back(hp.triangles);
+    REQUIRE(kept.size() == 2);
+    REQUIRE(kept[1].size() > 2 * kept[0].size());  // paper: 467 and 196 triangles
+    CHECK(projectors[0].trace.rays == (footprint == FootprintKind::kTraced ? 16 : 0));
+    for (int frame = 1; frame <= 3; ++frame) {
+      CAPTURE(frame);
+      recycle_projectors(&projectors, workspaces);
+      CHECK(projectors.empty());
+      CHECK(scene.frame(pool, workspaces, &projectors) == 0);
+      REQUIRE(projectors.size() == kept.size());
+      for (size_t k = 0; k < kept.size(); ++k) CHECK(projectors[k].triangles == kept[k]);
+    }
   }
 }
 

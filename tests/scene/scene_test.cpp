@@ -163,3 +163,37 @@ TEST_CASE("highlights.curvature.ball names the ball, exact is its older spelling
         std::string::npos);
   CHECK(error(R"({"ball": "round"})").find("\"paper\"") != std::string::npos);
 }
+
+TEST_CASE("highlights.footprint: paper by default, traced selectable, per light too") {
+  const auto parse = [](const std::string& highlights, const std::string& light = "") {
+    return scene::parse_scene(R"({"mesh": {"procedural": "sphere"}, "lights": [{"type": )"
+                              R"("directional", "direction": [1, 1, 1])" +
+                                  light +
+                                  R"(}, {"type": "point", "position": [0, 3, 3]}],)"
+                                  R"( "highlights": )" +
+                                  highlights + "}",
+                              "scenes/a.json");
+  };
+  using highlight::FootprintKind;
+  scene::Scene s = parse("{}");
+  CHECK(s.highlights->settings.projector.footprint == FootprintKind::kPaper);
+  CHECK(s.highlights->settings.projector.footprint_rays == 16);
+  s = parse(R"({"footprint": "traced", "footprint_rays": 8})");
+  CHECK(s.highlights->settings.projector.footprint == FootprintKind::kTraced);
+  CHECK(s.highlights->settings.projector.footprint_rays == 8);
+  // A light's own "footprint" overrides the scene's; the other light keeps the scene's.
+  s = parse(R"({"footprint": "traced"})", R"(, "highlight": {"footprint": "paper"})");
+  REQUIRE(s.highlights->light_projector[0].has_value());
+  CHECK(s.highlights->light_projector[0]->footprint == FootprintKind::kPaper);
+  CHECK_FALSE(s.highlights->light_projector[1].has_value());
+  s = parse("{}", R"(, "highlight": {"footprint": "traced", "footprint_rays": 32})");
+  CHECK(s.highlights->light_projector[0]->footprint == FootprintKind::kTraced);
+  CHECK(s.highlights->light_projector[0]->footprint_rays == 32);
+  const auto error = [](const std::string& highlights) {
+    return error_of(R"({"mesh": {"procedural": "sphere"}, "highlights": )" + highlights + "}");
+  };
+  CHECK(error(R"({"footprint": "walk"})").find("/highlights/footprint") != std::string::npos);
+  CHECK(error(R"({"footprint": "walk"})").find("\"traced\"") != std::string::npos);
+  CHECK(error(R"({"footprint_rays": 6})").find("multiple of 4") != std::string::npos);
+  CHECK(error(R"({"footprint_rays": 64})").find("/highlights/footprint_rays") != std::string::npos);
+}

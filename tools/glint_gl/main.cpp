@@ -203,8 +203,8 @@ class FrameSetUp {
         for (highlight::SpecularPoint& p : points)
           highlight::orient_by_camera(prepared.mesh, res.curvature, *in.camera_reference, p);
       const size_t first = out_.size();
-      highlight::make_light_projectors(prepared.mesh, res.adjacency, points, fl.index, fl.settings,
-                                       pool, walks_, &out_);
+      highlight::make_light_projectors(prepared.mesh, res.adjacency, points, fl, in.eye, pool,
+                                       walks_, &out_);
       if (in.one_per_region) highlight::keep_one_per_region(out_, first);
     }
     return out_;

@@ -17,6 +17,12 @@
 //    texture's top row is at +up. Outside [0, 1]^2 the texture reads transparent (the
 //    shading module's sampler clamps to a transparent border).
 //
+//  - The footprint (Footprint): the ellipse the box is fitted to, in the tangent plane at the
+//    point, in the principal frame (e_max, e_min) before the up choice and the controls. Eq. 8
+//    gives the paper's, centred at the point (paper_footprint); the traced footprint
+//    (highlight/traced_footprint.h) may be off-centre. make_projector then applies the up
+//    choice, the rotation and the translation to it, whichever footprint it is.
+//
 // What it does not do: no rendering, no restriction (highlight/restriction.h), no tracking.
 #pragma once
 
@@ -32,6 +38,11 @@
 namespace glint::highlight {
 
 enum class UpAxis : uint8_t { kEMin, kEMax };
+
+// Which footprint sizes the box: eq. 8 (the paper), or the region N^.H^ >= s_t traced across
+// the mesh (a deviation beyond the paper, issue 28: highlight/traced_footprint.h).
+enum class FootprintKind : uint8_t { kPaper, kTraced };
+constexpr int kMaxFootprintRays = 32;
 
 // Every field is a scene parameter (material or light level, as the scene format decides).
 struct ProjectorParams {
@@ -54,6 +65,10 @@ struct ProjectorParams {
   // > 0: half_depth = depth_scale * max(half_right, half_up). The depth range only has to
   // enclose the surface near the point (the sagitta of a cap is below its half-width).
   double depth_scale = 1.0;
+  FootprintKind footprint = FootprintKind::kPaper;
+  // kTraced: rays traced from the point, evenly spaced in angle from e_max towards e_min; a
+  // multiple of 4 in [4, kMaxFootprintRays] (traced_footprint.h).
+  int footprint_rays = 16;
 };
 
 // Throws InputError(file, place + "/<field>", ...) naming the first field out of range.
@@ -61,14 +76,36 @@ void validate_projector_params(const ProjectorParams& params, const std::string&
                                const std::string& place);
 
 struct Projector {
-  glm::dvec3 point{0.0};   // the maximum specular point p (object space)
-  glm::dvec3 centre{0.0};  // c = p + translate_right half_right right + translate_up half_up up
+  glm::dvec3 point{0.0};  // the maximum specular point p (object space)
+  // c = p + the footprint's offset + translate_right half_right right + translate_up half_up up
+  glm::dvec3 centre{0.0};
   glm::dvec3 right{1, 0, 0}, up{0, 1, 0}, axis{0, 0, 1};  // unit, right x up = axis
   double half_right = 1, half_up = 1, half_depth = 1;     // scene units, > 0
 };
 
-// The projector at a point (its normal, e_max, e_min, kappa_max, kappa_min) under params.
+// The ellipse a projector's box is fitted to: in the tangent plane at the point p, along the
+// point's principal directions (e_max, e_min, orthonormalised against the normal), before the
+// up choice, the rotation and the translation. Scene units.
+struct Footprint {
+  double offset_max = 0, offset_min = 0;  // the ellipse's centre minus p, along e_max, e_min
+  double half_max = 1, half_min = 1;      // its semi-axes along e_max, e_min (> 0)
+};
+
+// Eq. 8: centred at p, half_max = sqrt(1 - s_t^2) min(1/|kappa_max|, r) / scale_max, half_min
+// likewise with kappa_min and scale_min.
+Footprint paper_footprint(const SpecularPoint& point, const ProjectorParams& params);
+
+// The projector at a point (its normal, e_max, e_min, kappa_max, kappa_min) under params, with
+// eq. 8's footprint (paper_footprint) whatever params.footprint says: the traced one needs the
+// mesh (make_light_projectors, highlight/projector_set.h, chooses).
 Projector make_projector(const SpecularPoint& point, const ProjectorParams& params);
+// The same with the given footprint: the frame (up choice, then the rotation about the axis
+// through the footprint's centre), the half-sizes from its semi-axes, the centre = p + its
+// offset + the translation control; half_depth = depth_scale * (max(half_right, half_up) +
+// |offset|), so the box still encloses the surface out to the far side of an off-centre
+// ellipse (the paper's footprint has no offset: the formula of eq. 8's box).
+Projector make_projector(const SpecularPoint& point, const ProjectorParams& params,
+                         const Footprint& footprint);
 
 // Object -> projector space: rows right, up, axis; translation -(right.c, up.c, axis.c).
 // glm matrices are column-major: m[column][row].

@@ -46,6 +46,7 @@
 #include "glint/highlight/projector.h"
 #include "glint/highlight/restriction.h"
 #include "glint/highlight/specular_points.h"
+#include "glint/highlight/traced_footprint.h"
 #include "glint/mesh/adjacency.h"
 #include "glint/mesh/triangle_mesh.h"
 
@@ -55,6 +56,7 @@ struct HighlightProjector {
   int32_t light = 0;
   SpecularPoint point;
   Projector projector;
+  FootprintTrace trace;            // the traced footprint's rays (rays == 0: the paper's)
   std::vector<int32_t> triangles;  // kept by the restriction walk, increasing
   int64_t visited = 0;
 };
@@ -64,15 +66,6 @@ struct HighlightSettings {
   ProjectorParams projector;
   RestrictionOptions restriction;
 };
-
-// One projector per point, appended to *out in the points' order: make_projector and
-// restrict_projector, whose kept list comes from workspaces.take_list(). The points run side
-// by side on `pool`, one task each; each result depends on its own point only, so *out is the
-// same on any pool.
-void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency,
-                           const std::vector<SpecularPoint>& points, int32_t light_index,
-                           const HighlightSettings& settings, ThreadPool& pool,
-                           RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out);
 
 // Empties *projectors, giving each one's kept list back to workspaces for the next frame's
 // walks (RestrictionWorkspaces::take_list), in an order that hands projector k's list to the
@@ -108,6 +101,16 @@ struct FrameLight {
   ObjectLight light;
   HighlightSettings settings;
 };
+
+// One projector per point of `light`, appended to *out in the points' order: make_projector
+// (with the traced footprint, trace_footprint, where light.settings.projector.footprint asks
+// for it; eye and light in object space) and restrict_projector, whose kept list comes from
+// workspaces.take_list(). The points run side by side on `pool`, one task each; each result
+// depends on its own point only, so *out is the same on any pool.
+void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency,
+                           const std::vector<SpecularPoint>& points, const FrameLight& light,
+                           const ObjectEye& eye, ThreadPool& pool,
+                           RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out);
 
 // Everything a frame's projectors depend on. The pointers are not owned and must outlive the
 // call; mesh needs #V render normals, adjacency is build_adjacency(*mesh), frames has #V

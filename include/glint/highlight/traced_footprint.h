@@ -1,0 +1,87 @@
+// glint/highlight/traced_footprint.h -- beyond the paper (issue 28): the projector's footprint
+// traced across the mesh to where the interpolated N^.H^ falls to s_t, instead of eq. 8's
+// ellipse from the two curvatures at the point alone.
+//
+// Eq. 8 takes H constant and the curvature at the maximum point p as the curvature of the
+// whole highlight. Where the curvature changes across the region (an ellipsoid), the region
+// is larger on the flatter side and not centred on p; on a coarse mesh the interpolated
+// normals, which the Phong region is made of, turn at another rate than the curvature
+// estimate says. The traced footprint measures the region itself, on the same interpolated
+// normals and halfway vectors the `mask` AOV thresholds, and fits the box's ellipse to it:
+//
+//  1. Rays. K rays (ProjectorParams::footprint_rays) leave p in the tangent plane, evenly
+//     spaced in the parametric angle theta_k = 2 pi k / K of eq. 8's ellipse at scale 1
+//     (semi-axes a0 = sqrt(1 - s_t^2) min(1/|kappa_max|, r) along e_max, b0 likewise with
+//     kappa_min along e_min): d_k = normalize(a0 cos theta_k e_max + b0 sin theta_k e_min),
+//     e_max orthonormalised against the point's normal N_p, e_min = N_p x e_max. (So a long
+//     highlight gets as many rays near its tips as a round one does around it.)
+//  2. Walks. Each ray follows the mesh's section by the plane through p spanned by N_p and d_k
+//     (the surface points whose projection along N_p falls on the ray: the projector's own
+//     view), triangle by triangle across shared edges, outwards (increasing s = (x - p).d_k),
+//     from the triangle holding p (the seed, or the neighbour p lies in when it is up to
+//     barycentric_eps outside its seed). Along it, the mask AOV's predicate: inside where
+//     N^.L^ > 0 and N^.H^ >= s_t, N^ the normalised affine interpolation of the vertices'
+//     render normals, L^ and H^ exact at x (to_light, halfway_at). The ray's extent s_k is s
+//     at the first point not inside (bisection of the segment where that happens, 52
+//     halvings; RayEnd::kThreshold). Other ends, each counted in the dump, keep the extent
+//     where the walk stopped: a boundary or non-manifold edge (kBoundary: the surface ends);
+//     a triangle facing away from the eye, face normal . V^ <= 0 at its entry (kSilhouette:
+//     the visible region ends); s past the radius bound r (kRadiusBound: s_k = r, the bound
+//     that keeps eq. 8 finite); the section turning back (s decreasing), missing the start
+//     triangle, or more than #F triangles crossed (kStalled).
+//  3. The ellipse. The K end points, read as a star-shaped region around p (radius s_k / |
+//     (a0 cos theta_k, b0 sin theta_k)| at angle theta_k in the coordinates (u / a0, v / b0)),
+//     give its area and first and second moments by the trapezoid rule in theta (spectrally
+//     accurate for a smooth boundary). The footprint is the ellipse with the same centroid
+//     (the offset from p) and the same variances along e_max and e_min (semi-axis = 2 sqrt
+//     (variance): exact for an ellipse), mapped back by a0, b0. Its axes stay the principal
+//     directions, so the texture's orientation is the paper's. The scale controls then divide
+//     the offset and the semi-axes (the ellipse scales about p, as a larger curvature would
+//     shrink the region). Where the moments make no ellipse (no area: every ray ended at p;
+//     or an aspect ratio above 1000) the footprint is eq. 8's whole (fitted = false).
+//
+// Conventions: object space of the mesh, scene units; mesh needs #V unit render normals; the
+// point is a find_specular_points result (barycentrics in its seed triangle). Deterministic:
+// the result depends on the inputs only; no allocation (fixed arrays of kMaxFootprintRays).
+// What it does not do: no occlusion test (a walk passes under another part of the mesh).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "glint/highlight/projector.h"
+#include "glint/highlight/specular_points.h"
+#include "glint/mesh/adjacency.h"
+#include "glint/mesh/triangle_mesh.h"
+
+namespace glint::highlight {
+
+// How a ray's walk ended (see 2. above).
+enum class RayEnd : uint8_t { kThreshold, kBoundary, kSilhouette, kRadiusBound, kStalled };
+
+// "threshold", "boundary", "silhouette", "radius_bound", "stalled" (projectors.json).
+const char* ray_end_name(RayEnd end);
+
+// What the rays found, for projectors.json and tests. rays == 0: not traced (paper).
+struct FootprintTrace {
+  int32_t rays = 0;
+  std::array<double, kMaxFootprintRays> extent{};  // s_k, scene units, the value fitted
+  std::array<RayEnd, kMaxFootprintRays> end{};
+  bool fitted = false;            // the ellipse came from the rays; false: eq. 8's footprint whole
+  int64_t triangles_crossed = 0;  // by all rays together (the walks' cost)
+};
+
+struct TracedFootprint {
+  Footprint footprint;  // after the scale controls
+  FootprintTrace trace;
+};
+
+// The traced footprint of `point` (see above) for params.threshold, radius_bound,
+// footprint_rays, scale_max and scale_min. Light and eye in object space, as for
+// find_specular_points.
+TracedFootprint trace_footprint(const mesh::TriangleMesh& mesh,
+                                const mesh::MeshAdjacency& adjacency, const SpecularPoint& point,
+                                const ObjectLight& light, const ObjectEye& eye,
+                                const ProjectorParams& params);
+
+}  // namespace glint::highlight

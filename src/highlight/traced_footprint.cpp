@@ -1,0 +1,370 @@
+// The traced footprint (issue 28): rays walked across the mesh to the thresholded region's
+// edge, and the ellipse of their moments (highlight/traced_footprint.h).
+#include "glint/highlight/traced_footprint.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
+namespace glint::highlight {
+
+const char* ray_end_name(RayEnd end) {
+  switch (end) {
+    case RayEnd::kThreshold:
+      return "threshold";
+    case RayEnd::kBoundary:
+      return "boundary";
+    case RayEnd::kSilhouette:
+      return "silhouette";
+    case RayEnd::kRadiusBound:
+      return "radius_bound";
+    case RayEnd::kStalled:
+      return "stalled";
+  }
+  return "?";
+}
+
+namespace {
+
+// eq. 8's half-size at scale 1: sqrt(1 - s_t^2) min(1/|kappa|, r).
+double paper_half(double threshold, double kappa, double radius_bound) {
+  const double rho =
+      std::abs(kappa) > 0 ? std::min(1.0 / std::abs(kappa), radius_bound) : radius_bound;
+  return std::sqrt(std::max(0.0, 1.0 - threshold * threshold)) * rho;
+}
+
+// A point of the section: its position and the affine (unnormalised) interpolation of the
+// render normals there.
+struct SectionPoint {
+  glm::dvec3 x{0.0}, n{0.0};
+};
+
+struct Walk {
+  Walk(const mesh::TriangleMesh& mesh_, const mesh::MeshAdjacency& adjacency_,
+       const ObjectLight& light_, const ObjectEye& eye_, double threshold_, double radius_bound_,
+       const glm::dvec3& p_)
+      : mesh(mesh_),
+        adjacency(adjacency_),
+        light(light_),
+        eye(eye_),
+        threshold(threshold_),
+        radius_bound(radius_bound_),
+        p(p_) {
+    // A directional light and an orthographic eye make L, V and H the same everywhere.
+    constant = light.kind == LightKind::kDirectional && eye.orthographic;
+    if (constant) {
+      l_const = to_light(light, p);
+      h_const = halfway_at(light, eye, p);
+    }
+  }
+
+  const mesh::TriangleMesh& mesh;
+  const mesh::MeshAdjacency& adjacency;
+  const ObjectLight& light;
+  const ObjectEye& eye;
+  double threshold;
+  double radius_bound;
+  glm::dvec3 p;
+  bool constant = false;
+  glm::dvec3 l_const{0.0}, h_const{0.0};  // when constant
+
+  // The mask's predicate (shading/surface_shaders.cpp, SpecularMaskPixelShader) at q: inside
+  // where nh = N^.H^ - s_t >= 0 and nl = N^.L^ > 0, N^ = q.n / |q.n|, L^ and V^ exact at q.x,
+  // H^ their normalised sum (undefined, so outside, where |L^ + V^| <= 1e-9, as halfway_at
+  // says; so is a zero normal). Both are smooth along a segment. (One division and four
+  // square roots: the walk's inner loop; the values of to_light, to_eye, halfway_at to
+  // rounding.)
+  struct Margin {
+    double nh = -1, nl = -1;
+    bool defined = false;
+    bool inside() const { return defined && nh >= 0 && nl > 0; }
+  };
+  Margin margin(const SectionPoint& q) const {
+    Margin m;
+    const double nn = glm::dot(q.n, q.n);
+    if (!(nn > 0)) return m;
+    glm::dvec3 lq = l_const, hq = h_const;
+    if (!constant) {
+      const glm::dvec3 lx =
+          light.kind == LightKind::kPoint ? light.position - q.x : light.direction;
+      const glm::dvec3 vx = eye.orthographic ? eye.direction : eye.position - q.x;
+      const double ll = glm::dot(lx, lx), vv = glm::dot(vx, vx);
+      if (!(ll > 0 && vv > 0)) return m;
+      lq = lx * (1.0 / std::sqrt(ll));
+      hq = lq + vx * (1.0 / std::sqrt(vv));
+      const double hh = glm::dot(hq, hq);
+      if (!(hh > 1e-18)) return m;
+      hq *= 1.0 / std::sqrt(hh);
+    } else if (hq == glm::dvec3(0.0)) {
+      return m;
+    }
+    const double inv_n = 1.0 / std::sqrt(nn);
+    m.nh = glm::dot(q.n, hq) * inv_n - threshold;
+    m.nl = glm::dot(q.n, lq) * inv_n;
+    m.defined = true;
+    return m;
+  }
+
+  // Facing away from the eye at x (the silhouette): face normal . V <= 0. A triangle of zero
+  // area has no facing and never stops a walk.
+  bool faces_away(int32_t t, const glm::dvec3& x) const {
+    const std::array<int32_t, 3>& v = mesh.triangles[size_t(t)];
+    const glm::dvec3& a = mesh.positions[size_t(v[0])];
+    const glm::dvec3 face =
+        glm::cross(mesh.positions[size_t(v[1])] - a, mesh.positions[size_t(v[2])] - a);
+    if (!(glm::dot(face, face) > 0)) return false;
+    return glm::dot(face, eye.orthographic ? eye.direction : eye.position - x) <= 0;
+  }
+
+  // Where the section plane (normal `plane`, through p) crosses the edge (i, j) whose ends lie
+  // on opposite sides: taken from the lower vertex id, so both triangles of the edge get the
+  // same bits.
+  SectionPoint crossing(int32_t i, int32_t j, const glm::dvec3& plane) const {
+    if (j < i) std::swap(i, j);
+    const glm::dvec3 &xi = mesh.positions[size_t(i)], &xj = mesh.positions[size_t(j)];
+    const double si = glm::dot(xi - p, plane), sj = glm::dot(xj - p, plane);
+    const double t = si / (si - sj);
+    const glm::dvec3 &ni = mesh.normals[size_t(i)], &nj = mesh.normals[size_t(j)];
+    return {xi + t * (xj - xi), ni + t * (nj - ni)};
+  }
+
+  // The section plane's side of vertex v: sigma >= 0 counts as the positive side, so a
+  // vertex on the plane belongs to one side and a triangle has 0 or 2 crossed edges.
+  bool side(int32_t v, const glm::dvec3& plane) const {
+    return glm::dot(mesh.positions[size_t(v)] - p, plane) >= 0;
+  }
+  bool crossed(int32_t t, int k, const glm::dvec3& plane) const {
+    const std::array<int32_t, 3>& v = mesh.triangles[size_t(t)];
+    return side(v[size_t(k)], plane) != side(v[size_t((k + 1) % 3)], plane);
+  }
+
+  // Barycentrics of p's projection on triangle t's plane; false when t has no area.
+  bool barycentrics(int32_t t, glm::dvec3* out) const {
+    const std::array<int32_t, 3>& v = mesh.triangles[size_t(t)];
+    const glm::dvec3& x0 = mesh.positions[size_t(v[0])];
+    const glm::dvec3 e1 = mesh.positions[size_t(v[1])] - x0, e2 = mesh.positions[size_t(v[2])] - x0,
+                     q = p - x0;
+    const double d11 = glm::dot(e1, e1), d12 = glm::dot(e1, e2), d22 = glm::dot(e2, e2);
+    const double det = d11 * d22 - d12 * d12;
+    if (!(det > 0)) return false;
+    const double q1 = glm::dot(q, e1), q2 = glm::dot(q, e2);
+    const double beta = (d22 * q1 - d12 * q2) / det, gamma = (d11 * q2 - d12 * q1) / det;
+    *out = {1.0 - beta - gamma, beta, gamma};
+    return true;
+  }
+
+  // The triangle the walks start in. The point may lie up to barycentric_eps outside its seed
+  // (specular_points.h), and a section plane through a point outside a triangle may miss it:
+  // step across the edge of the most negative barycentric while that brings p nearer the
+  // inside (at most 4 steps).
+  int32_t locate_start(const SpecularPoint& point, glm::dvec3* bary) const {
+    int32_t t = point.triangle;
+    *bary = {point.alpha, point.beta, point.gamma};
+    for (int step = 0; step < 4; ++step) {
+      int k = 0;
+      for (int i = 1; i < 3; ++i)
+        if ((*bary)[i] < (*bary)[k]) k = i;
+      if ((*bary)[k] >= 0) break;
+      const int32_t next = adjacency.triangle_neighbors[size_t(t)][size_t((k + 1) % 3)];
+      glm::dvec3 b;
+      if (next < 0 || !barycentrics(next, &b) || std::min({b[0], b[1], b[2]}) <= (*bary)[k]) break;
+      t = next;
+      *bary = b;
+    }
+    return t;
+  }
+
+  // Where segment a -> b (inside at a, not at b) leaves the region: the first root in t of
+  // the condition that fails at b (nh, or nl, or both: the nearer root), each by regula falsi
+  // with the Illinois rule (superlinear on a smooth function) until the bracket is below
+  // 1e-10 of the segment or 64 steps, the end that is not inside; t = 1 where b's margin is
+  // undefined. Returns s there.
+  double first_outside(const SectionPoint& a, const Margin& ma, const SectionPoint& b,
+                       const Margin& mb, const glm::dvec3& d) const {
+    auto root = [&](double Margin::*part, double g0, double g1) {
+      double t0 = 0, t1 = 1;
+      int side = 0;
+      for (int i = 0; i < 64 && t1 - t0 > 1e-9 && g0 - g1 > 0; ++i) {
+        double t = (t0 * g1 - t1 * g0) / (g1 - g0);
+        if (!(t > t0 && t < t1)) t = 0.5 * (t0 + t1);
+        const Margin m = margin({a.x + t * (b.x - a.x), a.n + t * (b.n - a.n)});
+        const double g = m.defined ? m.*part : -1;
+        if (std::abs(g) <= 1e-9) {  // at the root (1e-9 of a cosine)
+          t1 = t;
+          break;
+        }
+        // nh >= 0 is inside, nl > 0 is: a zero of nl is outside, of nh inside.
+        const bool in = part == &Margin::nh ? g >= 0 : g > 0;
+        if (in) {
+          t0 = t, g0 = std::max(g, 0.0);
+          if (side == 1) g1 *= 0.5;
+          side = 1;
+        } else {
+          t1 = t, g1 = std::min(g, 0.0);
+          if (side == -1) g0 *= 0.5;
+          side = -1;
+        }
+      }
+      return t1;
+    };
+    double t = 1;
+    if (mb.defined) {
+      if (mb.nh < 0) t = std::min(t, root(&Margin::nh, std::max(ma.nh, 0.0), mb.nh));
+      if (mb.nl <= 0) t = std::min(t, root(&Margin::nl, std::max(ma.nl, 0.0), mb.nl));
+    }
+    return glm::dot(a.x + t * (b.x - a.x) - p, d);
+  }
+
+  // One ray from p, which lies in triangle `start` (locate_start), along d (tangent at p);
+  // normal N_p.
+  // `at_p` is p with its normal interpolated in `start`, `margin_p` its margin.
+  RayEnd trace(int32_t start, const SectionPoint& at_p, const Margin& margin_p,
+               const glm::dvec3& normal, const glm::dvec3& d, double* extent,
+               int64_t* crossed_count) const {
+    const glm::dvec3 plane = glm::cross(normal, d);
+    int32_t t = start;
+    const std::array<int32_t, 3>& sv = mesh.triangles[size_t(t)];
+    SectionPoint a = at_p;
+    double s_a = 0;
+    *extent = 0;
+    Margin ma = margin_p;
+    if (!ma.inside()) return RayEnd::kThreshold;
+    if (faces_away(t, p)) return RayEnd::kSilhouette;
+    // The seed: leave through the crossed edge whose crossing lies further along d.
+    int exit = -1;
+    SectionPoint b;
+    double s_b = 0;
+    for (int k = 0; k < 3; ++k) {
+      if (!crossed(t, k, plane)) continue;
+      const SectionPoint q = crossing(sv[size_t(k)], sv[size_t((k + 1) % 3)], plane);
+      const double s = glm::dot(q.x - p, d);
+      if (exit < 0 || s > s_b) exit = k, b = q, s_b = s;
+    }
+    if (exit < 0) return RayEnd::kStalled;  // p lies outside `start` and the plane misses it
+    const int64_t limit = mesh.triangle_count();
+    for (int64_t steps = 0;; ++steps) {
+      if (s_b > s_a || steps > 0) {  // (p may lie just outside the seed, past its exit)
+        if (s_b < s_a) return *extent = std::max(s_a, 0.0), RayEnd::kStalled;  // turns back
+        const Margin mb = margin(b);
+        if (!mb.inside()) {
+          *extent = first_outside(a, ma, b, mb, d);
+          if (*extent <= radius_bound) return RayEnd::kThreshold;
+          *extent = radius_bound;
+          return RayEnd::kRadiusBound;
+        }
+        if (s_b > radius_bound) return *extent = radius_bound, RayEnd::kRadiusBound;
+        ma = mb;
+      }
+      // Across the exit edge into the next triangle.
+      const std::array<int32_t, 3>& tv = mesh.triangles[size_t(t)];
+      const int32_t u = tv[size_t(exit)], w = tv[size_t((exit + 1) % 3)];
+      const int32_t next = adjacency.triangle_neighbors[size_t(t)][size_t(exit)];
+      if (next < 0) return *extent = std::max(s_b, 0.0), RayEnd::kBoundary;
+      if (steps >= limit) return *extent = std::max(s_b, 0.0), RayEnd::kStalled;
+      ++*crossed_count;
+      t = next;
+      a = b;
+      s_a = s_b;
+      if (faces_away(t, a.x)) return *extent = std::max(s_a, 0.0), RayEnd::kSilhouette;
+      // The other crossed edge of the next triangle is the exit.
+      const std::array<int32_t, 3>& nv = mesh.triangles[size_t(t)];
+      exit = -1;
+      for (int k = 0; k < 3; ++k) {
+        const int32_t x0 = nv[size_t(k)], x1 = nv[size_t((k + 1) % 3)];
+        const bool entry = (x0 == u && x1 == w) || (x0 == w && x1 == u);
+        if (!entry && crossed(t, k, plane)) {
+          exit = k;
+          break;
+        }
+      }
+      if (exit < 0) return *extent = std::max(s_a, 0.0), RayEnd::kStalled;  // degenerate
+      b = crossing(nv[size_t(exit)], nv[size_t((exit + 1) % 3)], plane);
+      s_b = glm::dot(b.x - p, d);
+    }
+  }
+};
+
+}  // namespace
+
+TracedFootprint trace_footprint(const mesh::TriangleMesh& mesh,
+                                const mesh::MeshAdjacency& adjacency, const SpecularPoint& point,
+                                const ObjectLight& light, const ObjectEye& eye,
+                                const ProjectorParams& params) {
+  TracedFootprint out;
+  FootprintTrace& tr = out.trace;
+  const int rays = params.footprint_rays;
+  tr.rays = rays;
+  const glm::dvec3 normal = point.normal;
+  const glm::dvec3 e_max = glm::normalize(point.e_max - glm::dot(point.e_max, normal) * normal);
+  const glm::dvec3 e_min = glm::cross(normal, e_max);
+  const double a0 = paper_half(params.threshold, point.kappa_max, params.radius_bound);
+  const double b0 = paper_half(params.threshold, point.kappa_min, params.radius_bound);
+  const Walk walk{mesh,          adjacency, light, eye, params.threshold, params.radius_bound,
+                  point.position};
+  glm::dvec3 bary;
+  const int32_t start = walk.locate_start(point, &bary);
+  const std::array<int32_t, 3>& sv = mesh.triangles[size_t(start)];
+  const SectionPoint at_p{point.position, bary[0] * mesh.normals[size_t(sv[0])] +
+                                              bary[1] * mesh.normals[size_t(sv[1])] +
+                                              bary[2] * mesh.normals[size_t(sv[2])]};
+  const Walk::Margin margin_p = walk.margin(at_p);
+  // Rays evenly spaced in the parametric angle theta of eq. 8's ellipse (scale 1, semi-axes
+  // a0, b0): in the coordinates (u / a0, v / b0) that make it a circle they are evenly spaced
+  // in angle, and so is the trapezoid rule of the moments below. (Evenly spaced in the true
+  // angle, a long highlight's tips fall between rays: 16 such rays gave the paper's knot, where
+  // a0 / b0 is about 1/4, an IoU of 0.81 against 0.83 at s_t = 0.9.)
+  std::array<double, kMaxFootprintRays> cs{}, sn{};  // cos, sin theta_k
+  std::array<double, kMaxFootprintRays> scaled{};    // extent / eq. 8's radius along the ray
+  for (int k = 0; k < rays; ++k) {
+    const double theta = 2.0 * std::numbers::pi * k / rays;
+    cs[size_t(k)] = std::cos(theta);
+    sn[size_t(k)] = std::sin(theta);
+    const double du = a0 * cs[size_t(k)], dv = b0 * sn[size_t(k)];
+    const double len = std::hypot(du, dv);  // eq. 8's radius along the ray
+    const glm::dvec3 d = (du / len) * e_max + (dv / len) * e_min;
+    double s = 0;
+    tr.end[size_t(k)] = walk.trace(start, at_p, margin_p, normal, d, &s, &tr.triangles_crossed);
+    tr.extent[size_t(k)] = s;
+    scaled[size_t(k)] = s / len;
+  }
+  // Moments of the star-shaped region whose boundary is at scaled radius scaled_k at angle
+  // theta_k, in the scaled coordinates, by the trapezoid rule (the common factor 2 pi / K
+  // cancels): area A = sum r^2 / 2, first moments sum r^3 / 3 (cos, sin), second moments
+  // sum r^4 / 4 (cos^2, sin^2). For an ellipse the variance along an axis is a^2 / 4.
+  double area = 0, mu = 0, mv = 0, muu = 0, mvv = 0;
+  for (int k = 0; k < rays; ++k) {
+    const double r = scaled[size_t(k)], c = cs[size_t(k)], n = sn[size_t(k)];
+    const double r2 = r * r, r3 = r2 * r, r4 = r2 * r2;
+    area += 0.5 * r2;
+    mu += r3 / 3 * c;
+    mv += r3 / 3 * n;
+    muu += r4 / 4 * c * c;
+    mvv += r4 / 4 * n * n;
+  }
+  Footprint& f = out.footprint;
+  if (area > 0) {
+    const double uc = mu / area, vc = mv / area;
+    const double var_u = muu / area - uc * uc, var_v = mvv / area - vc * vc;
+    f.offset_max = a0 * uc;
+    f.offset_min = b0 * vc;
+    f.half_max = 2 * a0 * std::sqrt(std::max(0.0, var_u));
+    f.half_min = 2 * b0 * std::sqrt(std::max(0.0, var_v));
+    // A region that is a sliver at p (most rays ended where they started: p on the region's
+    // edge, a seed facing away) makes no box: aspect ratio at most 1000.
+    tr.fitted = std::isfinite(f.offset_max + f.offset_min + f.half_max + f.half_min) &&
+                std::min(f.half_max, f.half_min) >= 1e-3 * std::max(f.half_max, f.half_min);
+  }
+  if (!tr.fitted) {
+    f = paper_footprint(point, params);
+    return out;
+  }
+  f.offset_max /= params.scale_max;
+  f.half_max /= params.scale_max;
+  f.offset_min /= params.scale_min;
+  f.half_min /= params.scale_min;
+  return out;
+}
+
+}  // namespace glint::highlight

@@ -1,0 +1,260 @@
+// The traced footprint (issue 28, highlight/traced_footprint.h): the walks, their ends and the
+// fitted ellipse on surfaces whose thresholded region is known in closed form. The footprint's
+// IoU against the rendered mask is tests/render/traced_footprint_test.cpp.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "glint/highlight/projector_set.h"
+#include "glint/highlight/traced_footprint.h"
+#include "glint/mesh/adjacency.h"
+#include "support.h"
+
+using namespace glint;
+using namespace glint::highlight;
+using namespace glint::highlight::test;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+ProjectorParams traced_params(double threshold, int rays = 16) {
+  ProjectorParams p;
+  p.threshold = threshold;
+  p.footprint = FootprintKind::kTraced;
+  p.footprint_rays = rays;
+  p.radius_bound = 10;
+  return p;
+}
+
+ObjectEye ortho_eye(glm::dvec3 towards) {
+  ObjectEye e;
+  e.orthographic = true;
+  e.direction = towards;
+  return e;
+}
+
+ObjectLight directional(glm::dvec3 towards) {
+  ObjectLight l;
+  l.direction = towards;
+  return l;
+}
+
+// The single maximum specular point of `light` and `eye` on the mesh (exact frames).
+SpecularPoint the_point(const mesh::ProceduralMesh& pm, const ObjectLight& light,
+                        const ObjectEye& eye) {
+  ThreadPool pool(1);
+  const std::vector<SpecularPoint> points =
+      find_specular_points(pm.mesh, frames_from_truth(pm), light, eye, {}, pool);
+  REQUIRE(points.size() == 1);
+  return points[0];
+}
+
+// The point's frame turned so that e_max is the tangent-plane projection of `towards`.
+void aim_e_max(SpecularPoint& p, glm::dvec3 towards) {
+  p.e_max = glm::normalize(towards - glm::dot(towards, p.normal) * p.normal);
+  p.e_min = glm::cross(p.normal, p.e_max);
+}
+
+}  // namespace
+
+TEST_CASE("traced footprint: a sphere's cap, as eq. 8 gives it (within 1 %), centred on p") {
+  // On a sphere eq. 8 is exact: the region N.H >= s_t is a cap of half-angle acos(s_t), whose
+  // orthographic footprint on the tangent plane is a circle of radius R sqrt(1 - s_t^2).
+  const double R = 1.5;
+  const mesh::ProceduralMesh pm = sphere(R, 64, 32);
+  const mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
+  const ObjectLight light = directional({1, 2, 3});
+  const ObjectEye eye = ortho_eye({0, 0, 1});
+  const SpecularPoint p = the_point(pm, light, eye);
+  const double edge = mean_edge(pm.mesh);
+  for (const double s_t : {0.8, 0.9, 0.95}) {
+    const TracedFootprint t =
+        trace_footprint(pm.mesh, adjacency, p, light, eye, traced_params(s_t));
+    const double expected = R * std::sqrt(1 - s_t * s_t);
+    CHECK(t.trace.fitted);
+    for (int k = 0; k < t.trace.rays; ++k) {
+      CHECK(t.trace.end[size_t(k)] == RayEnd::kThreshold);
+      CHECK(t.trace.extent[size_t(k)] == doctest::Approx(expected).epsilon(0.01));
+    }
+    CHECK(t.footprint.half_max == doctest::Approx(expected).epsilon(0.01));
+    CHECK(t.footprint.half_min == doctest::Approx(expected).epsilon(0.01));
+    CHECK(std::hypot(t.footprint.offset_max, t.footprint.offset_min) < 0.02 * edge);
+    MESSAGE("sphere s_t " << s_t << ": half " << t.footprint.half_max << " x "
+                          << t.footprint.half_min << " (eq. 8: " << expected << "), offset "
+                          << std::hypot(t.footprint.offset_max, t.footprint.offset_min) / edge
+                          << " edges");
+  }
+}
+
+TEST_CASE("traced footprint: an ellipsoid's region is off-centre, towards its flatter side") {
+  // The maximum of N.H on the ellipsoid (1, 0.7, 0.5) lies where the curvature changes across
+  // the region: eq. 8 centres its ellipse on p, the region is not centred there.
+  const mesh::ProceduralMesh pm = ellipsoid({1.0, 0.7, 0.5}, 96, 48);
+  const mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
+  const ObjectLight light = directional({0.4, 0.8, 0.5});
+  const ObjectEye eye = ortho_eye({0.3, 0.2, 1});
+  const SpecularPoint p = the_point(pm, light, eye);
+  const TracedFootprint t = trace_footprint(pm.mesh, adjacency, p, light, eye, traced_params(0.9));
+  CHECK(t.trace.fitted);
+  const double edge = mean_edge(pm.mesh);
+  const double offset = std::hypot(t.footprint.offset_max, t.footprint.offset_min);
+  CHECK(offset > 1.0 * edge);
+  // The footprint's centre lies where the region's points are on average: the opposite
+  // rays' extents differ by about twice the offset along each axis.
+  const int K = t.trace.rays;
+  const double along_max = t.trace.extent[0] - t.trace.extent[size_t(K / 2)];
+  CHECK(along_max * t.footprint.offset_max > 0);
+  MESSAGE("ellipsoid: offset " << offset / edge << " edges, half " << t.footprint.half_max << " x "
+                               << t.footprint.half_min);
+}
+
+TEST_CASE("traced footprint: a walk that reaches the mesh's boundary stops there (open mesh)") {
+  // The plane y = 0, 2 x 2, under a point light and a perspective eye: N.H is 0.73 or more
+  // everywhere on it, so at s_t = 0.6 the whole plane is inside and every ray ends at the
+  // boundary, at the distance from p to the square's edge along the ray (the plane is flat:
+  // the section is a straight line). Eq. 8 (kappa = 0) would give r sqrt(1 - s_t^2) instead.
+  const mesh::ProceduralMesh pm = plane(2.0, 10);
+  const mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
+  ObjectLight light;
+  light.kind = LightKind::kPoint;
+  light.position = {0.3, 1, 0.2};
+  ObjectEye eye;
+  eye.position = {-0.4, 2, 0.1};
+  SpecularPoint p = the_point(pm, light, eye);
+  const TracedFootprint t =
+      trace_footprint(pm.mesh, adjacency, p, light, eye, traced_params(0.6, 32));
+  glm::dvec3 e_max = glm::normalize(p.e_max - glm::dot(p.e_max, p.normal) * p.normal);
+  const glm::dvec3 e_min = glm::cross(p.normal, e_max);
+  for (int k = 0; k < t.trace.rays; ++k) {
+    // Eq. 8's ellipse is a circle here (kappa = 0 on both axes): rays evenly spaced in angle.
+    const double theta = 2 * kPi * k / t.trace.rays;
+    const glm::dvec3 d = std::cos(theta) * e_max + std::sin(theta) * e_min;
+    double to_edge = 1e300;  // to the square |x| <= 1, |z| <= 1 along d
+    for (int axis : {0, 2})
+      if (d[axis] != 0)
+        to_edge = std::min(to_edge, ((d[axis] > 0 ? 1.0 : -1.0) - p.position[axis]) / d[axis]);
+    CHECK(t.trace.end[size_t(k)] == RayEnd::kBoundary);
+    CHECK(t.trace.extent[size_t(k)] == doctest::Approx(to_edge).epsilon(1e-9));
+  }
+  CHECK(t.trace.fitted);
+}
+
+TEST_CASE("traced footprint: a region cut by the silhouette and by the terminator") {
+  // Unit sphere, orthographic eye +z, light at 2 alpha from the eye in the xz plane, so H is
+  // at alpha from the eye. Along the great circle through V and H, the silhouette (N.V = 0)
+  // lies 90 - alpha beyond H (towards the light) and the terminator (N.L = 0) 90 - alpha
+  // before it (towards the eye): a cap of half-angle acos(s_t) > 90 - alpha is cut on both
+  // sides, at the tangent-plane distance sin(90 - alpha) = cos(alpha). The ray towards the
+  // light ends at the silhouette (the first triangle facing away), the one towards the eye at
+  // N.L = 0 (the mask's own edge: a threshold end). alpha = 85 degrees is the grazing case.
+  const mesh::ProceduralMesh pm = sphere(1.0, 96, 48);
+  const mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
+  const double edge = mean_edge(pm.mesh);
+  for (const double alpha_deg : {50.0, 85.0}) {
+    const double alpha = alpha_deg * kPi / 180;
+    const ObjectLight light = directional({std::sin(2 * alpha), 0, std::cos(2 * alpha)});
+    const ObjectEye eye = ortho_eye({0, 0, 1});
+    SpecularPoint p = the_point(pm, light, eye);
+    aim_e_max(p, {1, 0, 0});  // ray 0 towards the light, ray K/2 towards the eye
+    const double s_t = std::cos(kPi / 2 - alpha) - 0.2;  // the cap reaches past both edges
+    const TracedFootprint t =
+        trace_footprint(pm.mesh, adjacency, p, light, eye, traced_params(s_t, 32));
+    const int K = t.trace.rays;
+    CAPTURE(alpha_deg);
+    CHECK(t.trace.end[0] == RayEnd::kSilhouette);
+    CHECK(t.trace.end[size_t(K / 2)] == RayEnd::kThreshold);
+    CHECK(std::abs(t.trace.extent[0] - std::cos(alpha)) < edge);
+    CHECK(std::abs(t.trace.extent[size_t(K / 2)] - std::cos(alpha)) < 0.1 * edge);
+    CHECK(t.trace.fitted);
+    CHECK((std::isfinite(t.footprint.half_max) && t.footprint.half_max > 0));
+    CHECK((std::isfinite(t.footprint.half_min) && t.footprint.half_min > 0));
+    // Cut on both sides along e_max, not across it: narrower along e_max.
+    CHECK(t.footprint.half_max < t.footprint.half_min);
+    MESSAGE("alpha " << alpha_deg << ": extents " << t.trace.extent[0] << " (silhouette), "
+                     << t.trace.extent[size_t(K / 2)] << " (N.L = 0), cos alpha " << std::cos(alpha)
+                     << ", edge " << edge);
+  }
+}
+
+TEST_CASE("traced footprint: the scale controls scale the traced ellipse about p") {
+  const mesh::ProceduralMesh pm = ellipsoid({1.0, 0.7, 0.5}, 48, 24);
+  const mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
+  const ObjectLight light = directional({0.4, 0.8, 0.5});
+  const ObjectEye eye = ortho_eye({0.3, 0.2, 1});
+  const SpecularPoint p = the_point(pm, light, eye);
+  ProjectorParams params = traced_params(0.9);
+  const Footprint one = trace_footprint(pm.mesh, adjacency, p, light, eye, params).footprint;
+  params.scale_max = 2;
+  params.scale_min = 0.5;
+  const Footprint two = trace_footprint(pm.mesh, adjacency, p, light, eye, params).footprint;
+  CHECK(two.half_max == doctest::Approx(one.half_max / 2));
+  CHECK(two.offset_max == doctest::Approx(one.offset_max / 2));
+  CHECK(two.half_min == doctest::Approx(one.half_min * 2));
+  CHECK(two.offset_min == doctest::Approx(one.offset_min * 2));
+}
+
+TEST_CASE("traced footprint: where the point is outside its own region, eq. 8's whole") {
+  // A point far from the highlight (N.H < s_t there): every ray ends where it starts, the
+  // moments have no area, and the footprint is eq. 8's, to the bit.
+  const mesh::ProceduralMesh pm = sphere(1.0, 32, 16);
+  const mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
+  const ObjectLight light = directional({0, 0, 1});
+  const ObjectEye eye = ortho_eye({0, 0, 1});
+  SpecularPoint p = the_point(pm, light, eye);
+  p.triangle = 0;  // elsewhere on the sphere, its frame kept
+  const std::array<int32_t, 3>& v = pm.mesh.triangles[0];
+  p.alpha = p.beta = p.gamma = 1.0 / 3;
+  p.position = (pm.mesh.positions[size_t(v[0])] + pm.mesh.positions[size_t(v[1])] +
+                pm.mesh.positions[size_t(v[2])]) /
+               3.0;
+  p.normal = glm::normalize(pm.mesh.normals[size_t(v[0])] + pm.mesh.normals[size_t(v[1])] +
+                            pm.mesh.normals[size_t(v[2])]);
+  aim_e_max(p, {1, 0, 0});
+  const ProjectorParams params = traced_params(0.9);
+  const TracedFootprint t = trace_footprint(pm.mesh, adjacency, p, light, eye, params);
+  CHECK_FALSE(t.trace.fitted);
+  for (int k = 0; k < t.trace.rays; ++k) CHECK(t.trace.extent[size_t(k)] == 0);
+  const Footprint paper = paper_footprint(p, params);
+  CHECK(t.footprint.half_max == paper.half_max);
+  CHECK(t.footprint.half_min == paper.half_min);
+  CHECK(t.footprint.offset_max == 0);
+  CHECK(t.footprint.offset_min == 0);
+}
+
+TEST_CASE("traced footprint: in the frame's projectors and their JSON; the same on any pool") {
+  const mesh::ProceduralMesh pm = ellipsoid({1.0, 0.7, 0.5}, 48, 24);
+  const mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
+  const PrincipalFrames frames = frames_from_truth(pm);
+  HighlightSettings settings;
+  settings.projector = traced_params(0.9, 8);
+  const std::vector<ObjectLight> lights = {directional({0.4, 0.8, 0.5}),
+                                           directional({-0.6, 0.3, 0.8})};
+  const ObjectEye eye = ortho_eye({0.3, 0.2, 1});
+  RestrictionWorkspaces w1, w3;
+  ThreadPool one(1), three(3);
+  const auto a = all_projectors(pm.mesh, adjacency, frames, lights, eye, settings, one, w1);
+  const auto b = all_projectors(pm.mesh, adjacency, frames, lights, eye, settings, three, w3);
+  REQUIRE(a.size() == 2);
+  const nlohmann::json ja = projectors_to_json(a), jb = projectors_to_json(b);
+  CHECK(ja.dump() == jb.dump());
+  const nlohmann::json& traced = ja["projectors"][0]["traced"];
+  CHECK(traced["rays"] == 8);
+  CHECK(traced["extents"].size() == 8);
+  CHECK(traced["ends"].size() == 8);
+  CHECK(traced["ends"][0] == "threshold");
+  CHECK(traced["fitted"] == true);
+  // The projector's box is the traced ellipse: its centre is p moved by the offset.
+  const Projector& pr = a[0].projector;
+  CHECK(glm::distance(pr.centre, a[0].point.position) > 0);
+  CHECK(pr.half_depth == doctest::Approx(std::max(pr.half_right, pr.half_up) +
+                                         glm::distance(pr.centre, a[0].point.position)));
+  // The paper's projectors have no "traced" entry: their JSON is what it was.
+  settings.projector.footprint = FootprintKind::kPaper;
+  const auto c = all_projectors(pm.mesh, adjacency, frames, lights, eye, settings, one, w1);
+  CHECK_FALSE(projectors_to_json(c)["projectors"][0].contains("traced"));
+  CHECK(c[0].trace.rays == 0);
+}
