@@ -20,10 +20,42 @@ double half_size(double s_t, double kappa, double r, double scale) {
 #endif
 }
 
+// The traced footprint's ellipse from its rays' extents (glint/highlight/traced_footprint.h,
+// step 3, re-derived): the rays' directions from eq. 8's semi-axes a0, b0 at scale 1, the
+// moments of the star-shaped region by the trapezoid rule, the ellipse of the same centroid
+// and variances. False where that makes no ellipse (then eq. 8, as glint does).
+bool traced_ellipse(const glint::highlight::SpecularPoint& point,
+                    const glint::highlight::ProjectorParams& params,
+                    const glint::highlight::FootprintTrace& trace, double* offset_max,
+                    double* offset_min, double* half_max, double* half_min) {
+  const double a0 = half_size(params.threshold, point.kappa_max, params.radius_bound, 1.0);
+  const double b0 = half_size(params.threshold, point.kappa_min, params.radius_bound, 1.0);
+  double area = 0, mu = 0, mv = 0, muu = 0, mvv = 0;
+  for (int k = 0; k < trace.rays; ++k) {
+    const double theta = 2.0 * M_PI * k / trace.rays, c = std::cos(theta), n = std::sin(theta);
+    const double r = trace.extent[size_t(k)] / std::hypot(a0 * c, b0 * n);
+    area += 0.5 * r * r;
+    mu += r * r * r / 3 * c;
+    mv += r * r * r / 3 * n;
+    muu += r * r * r * r / 4 * c * c;
+    mvv += r * r * r * r / 4 * n * n;
+  }
+  if (!(area > 0)) return false;
+  const double uc = mu / area, vc = mv / area;
+  *offset_max = a0 * uc / params.scale_max;
+  *offset_min = b0 * vc / params.scale_min;
+  *half_max = 2 * a0 * std::sqrt(std::max(0.0, muu / area - uc * uc)) / params.scale_max;
+  *half_min = 2 * b0 * std::sqrt(std::max(0.0, mvv / area - vc * vc)) / params.scale_min;
+  const double lo = std::min(*half_max * params.scale_max, *half_min * params.scale_min),
+               hi = std::max(*half_max * params.scale_max, *half_min * params.scale_min);
+  return std::isfinite(*offset_max + *offset_min + *half_max + *half_min) && lo >= 1e-3 * hi;
+}
+
 }  // namespace
 
 glm::dmat4 projector_clip_from_object(const glint::highlight::SpecularPoint& point,
-                                      const glint::highlight::ProjectorParams& params) {
+                                      const glint::highlight::ProjectorParams& params,
+                                      const glint::highlight::FootprintTrace& trace) {
   using glint::highlight::UpAxis;
   // e_min is not read: up = axis x right keeps the frame orthonormal (it is e_min up to
   // rounding).
@@ -34,10 +66,16 @@ glm::dmat4 projector_clip_from_object(const glint::highlight::SpecularPoint& poi
 #endif
   const double kappa_max = point.kappa_max, kappa_min = point.kappa_min;
   const glm::dvec3 axis = point.normal;
-  const double along_max =
-      half_size(params.threshold, kappa_max, params.radius_bound, params.scale_max);
-  const double along_min =
-      half_size(params.threshold, kappa_min, params.radius_bound, params.scale_min);
+  double along_max = half_size(params.threshold, kappa_max, params.radius_bound, params.scale_max);
+  double along_min = half_size(params.threshold, kappa_min, params.radius_bound, params.scale_min);
+  // The traced footprint: its ellipse may be off-centre (glint/highlight/projector.h).
+  double offset_max = 0, offset_min = 0, om, on, hm, hn;
+  if (trace.rays > 0 && traced_ellipse(point, params, trace, &om, &on, &hm, &hn)) {
+    offset_max = om;
+    offset_min = on;
+    along_max = hm;
+    along_min = hn;
+  }
   glm::dvec3 right, up;
   double half_right, half_up;
   if (params.up == UpAxis::kEMin) {
@@ -54,9 +92,13 @@ glm::dmat4 projector_clip_from_object(const glint::highlight::SpecularPoint& poi
   // Section 3.4's controls: rotation about the axis, then translation in half-sizes.
   const double c = std::cos(params.rotation), s = std::sin(params.rotation);
   const glm::dvec3 r = c * right + s * up, u = -s * right + c * up;
-  const double half_depth = params.depth_scale * std::max(half_right, half_up);
+  const glm::dvec3 along_e_max = params.up == UpAxis::kEMin ? right : up;
+  const glm::dvec3 base =
+      point.position + offset_max * along_e_max + offset_min * glm::cross(axis, along_e_max);
+  const double half_depth =
+      params.depth_scale * (std::max(half_right, half_up) + std::hypot(offset_max, offset_min));
   const glm::dvec3 centre =
-      point.position + params.translate_right * half_right * r + params.translate_up * half_up * u;
+      base + params.translate_right * half_right * r + params.translate_up * half_up * u;
   // Eq. 7: view (rows r, u, axis about the centre); eq. 9's projection: orthographic box.
   glm::dmat4 view(1.0);
   const glm::dvec3 rows[3] = {r, u, axis};

@@ -14,13 +14,18 @@
 
 #include "glint/highlight/projector.h"
 #include "glint/highlight/specular_points.h"
+#include "glint/highlight/traced_footprint.h"
 
 namespace glint_gl {
 
 // clip_from_object of the projector at `point` under `params`. Fault builds change it here:
 // GLINT_GL_FAULT_SWAP_FRAME swaps e_max and e_min, GLINT_GL_FAULT_HALF_WIDTH takes the
-// half-width from 1 - s_t instead of sqrt(1 - s_t^2).
+// half-width from 1 - s_t instead of sqrt(1 - s_t^2). With `"footprint": "traced"` (trace.rays
+// > 0) the port takes the rays' extents from glint's walks, as it takes the kept triangles,
+// and fits the ellipse itself (docs/porting.md, "The traced footprint"); the walks are not
+// re-derived here.
 glm::dmat4 projector_clip_from_object(const glint::highlight::SpecularPoint& point,
-                                      const glint::highlight::ProjectorParams& params);
+                                      const glint::highlight::ProjectorParams& params,
+                                      const glint::highlight::FootprintTrace& trace);
 
 }  // namespace glint_gl

@@ -283,7 +283,7 @@ void PortRenderer::draw_highlights(
     const size_t count = hp.triangles.size() * 3;
     if (count == 0) continue;
     const glm::dmat4 projector = projector_clip_from_object(
-        hp.point, light_params(scene_, *prepared_.highlights, size_t(hp.light)));
+        hp.point, light_params(scene_, *prepared_.highlights, size_t(hp.light)), hp.trace);
     const glm::vec3 tint = desc.color * light_colours[hp.light] * desc.intensity;
     glUniformMatrix4fv(at(highlight_program_, "projector_clip_from_object"), 1, GL_FALSE,
                        glm::value_ptr(glm::mat4(projector)));
