@@ -52,12 +52,12 @@ struct Walk {
         threshold(threshold_),
         radius_bound(radius_bound_),
         p(p_) {
-    // A directional light and an orthographic eye make L, V and H the same everywhere.
-    constant = light.kind == LightKind::kDirectional && eye.orthographic;
-    if (constant) {
-      l_const = to_light(light, p);
-      h_const = halfway_at(light, eye, p);
-    }
+    // A directional light makes L the same everywhere, an orthographic eye V; both, H.
+    l_constant = light.kind == LightKind::kDirectional;
+    v_constant = eye.orthographic;
+    if (l_constant) l_unit = to_light(light, p);
+    if (v_constant) v_unit = to_eye(eye, p);
+    if (l_constant && v_constant) h_const = halfway_at(light, eye, p);
   }
 
   const mesh::TriangleMesh& mesh;
@@ -67,42 +67,52 @@ struct Walk {
   double threshold;
   double radius_bound;
   glm::dvec3 p;
-  bool constant = false;
-  glm::dvec3 l_const{0.0}, h_const{0.0};  // when constant
+  bool l_constant = false, v_constant = false;
+  glm::dvec3 l_unit{0.0}, v_unit{0.0}, h_const{0.0};  // where constant
 
   // The mask's predicate (shading/surface_shaders.cpp, SpecularMaskPixelShader) at q: inside
   // where nh = N^.H^ - s_t >= 0 and nl = N^.L^ > 0, N^ = q.n / |q.n|, L^ and V^ exact at q.x,
   // H^ their normalised sum (undefined, so outside, where |L^ + V^| <= 1e-9, as halfway_at
-  // says; so is a zero normal). Both are smooth along a segment. (One division and four
-  // square roots: the walk's inner loop; the values of to_light, to_eye, halfway_at to
+  // says; so is a zero normal). Both are smooth along a segment. (A division and up to four
+  // square roots: the walk's inner loop; the values of to_light, to_eye and halfway_at to
   // rounding.)
   struct Margin {
     double nh = -1, nl = -1;
     bool defined = false;
+    glm::dvec3 l{0.0}, h{0.0};  // L^ and H^ at q
     bool inside() const { return defined && nh >= 0 && nl > 0; }
   };
   Margin margin(const SectionPoint& q) const {
     Margin m;
     const double nn = glm::dot(q.n, q.n);
     if (!(nn > 0)) return m;
-    glm::dvec3 lq = l_const, hq = h_const;
-    if (!constant) {
-      const glm::dvec3 lx =
-          light.kind == LightKind::kPoint ? light.position - q.x : light.direction;
-      const glm::dvec3 vx = eye.orthographic ? eye.direction : eye.position - q.x;
-      const double ll = glm::dot(lx, lx), vv = glm::dot(vx, vx);
-      if (!(ll > 0 && vv > 0)) return m;
-      lq = lx * (1.0 / std::sqrt(ll));
-      hq = lq + vx * (1.0 / std::sqrt(vv));
-      const double hh = glm::dot(hq, hq);
+    if (l_constant) {
+      m.l = l_unit;
+    } else {
+      const glm::dvec3 lx = light.position - q.x;
+      const double ll = glm::dot(lx, lx);
+      if (!(ll > 0)) return m;
+      m.l = lx * (1.0 / std::sqrt(ll));
+    }
+    if (l_constant && v_constant) {
+      m.h = h_const;
+      if (m.h == glm::dvec3(0.0)) return m;
+    } else {
+      glm::dvec3 v = v_unit;
+      if (!v_constant) {
+        const glm::dvec3 vx = eye.position - q.x;
+        const double vv = glm::dot(vx, vx);
+        if (!(vv > 0)) return m;
+        v = vx * (1.0 / std::sqrt(vv));
+      }
+      m.h = m.l + v;
+      const double hh = glm::dot(m.h, m.h);
       if (!(hh > 1e-18)) return m;
-      hq *= 1.0 / std::sqrt(hh);
-    } else if (hq == glm::dvec3(0.0)) {
-      return m;
+      m.h *= 1.0 / std::sqrt(hh);
     }
     const double inv_n = 1.0 / std::sqrt(nn);
-    m.nh = glm::dot(q.n, hq) * inv_n - threshold;
-    m.nl = glm::dot(q.n, lq) * inv_n;
+    m.nh = glm::dot(q.n, m.h) * inv_n - threshold;
+    m.nl = glm::dot(q.n, m.l) * inv_n;
     m.defined = true;
     return m;
   }
@@ -177,42 +187,75 @@ struct Walk {
   }
 
   // Where segment a -> b (inside at a, not at b) leaves the region: the first root in t of
-  // the condition that fails at b (nh, or nl, or both: the nearer root), each by regula falsi
-  // with the Illinois rule (superlinear on a smooth function) until the bracket is below
-  // 1e-10 of the segment or 64 steps, the end that is not inside; t = 1 where b's margin is
-  // undefined. Returns s there.
+  // the condition that fails at b (nh, or nl, or both: the nearer root); t = 1 where b's
+  // margin is undefined. Returns s there.
   double first_outside(const SectionPoint& a, const Margin& ma, const SectionPoint& b,
                        const Margin& mb, const glm::dvec3& d) const {
-    auto root = [&](double Margin::*part, double g0, double g1) {
-      double t0 = 0, t1 = 1;
-      int side = 0;
-      for (int i = 0; i < 64 && t1 - t0 > 1e-9 && g0 - g1 > 0; ++i) {
-        double t = (t0 * g1 - t1 * g0) / (g1 - g0);
-        if (!(t > t0 && t < t1)) t = 0.5 * (t0 + t1);
-        const Margin m = margin({a.x + t * (b.x - a.x), a.n + t * (b.n - a.n)});
-        const double g = m.defined ? m.*part : -1;
-        if (std::abs(g) <= 1e-9) {  // at the root (1e-9 of a cosine)
-          t1 = t;
-          break;
+    // The first trial point: the root with L^ and H^ held at the normalised mean of their
+    // values at the ends, where the normal alone varies, affinely: for nl a linear equation,
+    // for nh the quadratic (n(t).h)^2 = s_t^2 |n(t)|^2 on its branch n(t).h >= 0. Exact where
+    // L^ and H^ are constant (a directional light, an orthographic eye).
+    const glm::dvec3 dn = b.n - a.n;
+    auto guess = [&](bool for_nh) {
+      const glm::dvec3 dir = for_nh ? ma.h + mb.h : ma.l + mb.l;
+      const double len = glm::length(dir);
+      if (!(len > 0)) return -1.0;
+      const glm::dvec3 u = dir / len;
+      const double a0 = glm::dot(a.n, u), b0 = glm::dot(dn, u);
+      if (!for_nh) return b0 != 0 ? -a0 / b0 : -1.0;
+      const double s2 = threshold * threshold;
+      const double qa = b0 * b0 - s2 * glm::dot(dn, dn), qb = a0 * b0 - s2 * glm::dot(a.n, dn),
+                   qc = a0 * a0 - s2 * glm::dot(a.n, a.n);
+      double best = -1;
+      auto take = [&](double t) {
+        if (t > 0 && t < 1 && a0 + b0 * t >= 0 && (best < 0 || t < best)) best = t;
+      };
+      if (std::abs(qa) > 1e-300) {
+        const double disc = qb * qb - qa * qc;
+        if (disc >= 0) {
+          const double r = std::sqrt(disc);
+          take((-qb - r) / qa);
+          take((-qb + r) / qa);
         }
-        // nh >= 0 is inside, nl > 0 is: a zero of nl is outside, of nh inside.
-        const bool in = part == &Margin::nh ? g >= 0 : g > 0;
-        if (in) {
-          t0 = t, g0 = std::max(g, 0.0);
-          if (side == 1) g1 *= 0.5;
-          side = 1;
-        } else {
-          t1 = t, g1 = std::min(g, 0.0);
-          if (side == -1) g0 *= 0.5;
-          side = -1;
-        }
+      } else if (qb != 0) {
+        take(-qc / (2 * qb));
       }
-      return t1;
+      return best;
+    };
+    // The root of one part (nh or nl) on [0, 1], inside at 0 (margin g0 >= 0), outside at 1
+    // (g1 <= 0): secant steps from the guess and a point 1e-6 of the segment beside it, each
+    // kept inside the bracket the signs so far allow (else its midpoint), until the margin is
+    // within 1e-9 of zero or the bracket below 1e-9 (then its end that is not inside), 64
+    // steps at most.
+    auto root = [&](double Margin::*part, double g0, double g1, double first) {
+      double lo = 0, hi = 1;  // inside at lo, not at hi
+      auto eval = [&](double t, double* g) {
+        const Margin m = margin({a.x + t * (b.x - a.x), a.n + t * (b.n - a.n)});
+        *g = m.defined ? m.*part : -1;
+        // nh >= 0 is inside, nl > 0 is: a zero of nl is outside, of nh inside.
+        return part == &Margin::nh ? *g >= 0 : *g > 0;
+      };
+      double xa = 0, ga = g0, xb = 1, gb = g1;  // the last two points, for the secant
+      double x = first > 0 && first < 1 ? first : g0 / (g0 - g1);
+      for (int i = 0; i < 64 && hi - lo > 1e-9; ++i) {
+        if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+        double g;
+        const bool in = eval(x, &g);
+        if (std::abs(g) <= 1e-9) return x;  // at the root (1e-9 of a cosine)
+        (in ? lo : hi) = x;
+        xa = xb, ga = gb, xb = x, gb = g;
+        if (i == 0 && first > 0) {  // a second point beside the guess, towards the root
+          x += in ? 1e-6 : -1e-6;
+          continue;
+        }
+        x = gb != ga ? xb - gb * (xb - xa) / (gb - ga) : 0.5 * (lo + hi);
+      }
+      return hi;
     };
     double t = 1;
     if (mb.defined) {
-      if (mb.nh < 0) t = std::min(t, root(&Margin::nh, std::max(ma.nh, 0.0), mb.nh));
-      if (mb.nl <= 0) t = std::min(t, root(&Margin::nl, std::max(ma.nl, 0.0), mb.nl));
+      if (mb.nh < 0) t = std::min(t, root(&Margin::nh, std::max(ma.nh, 0.0), mb.nh, guess(true)));
+      if (mb.nl <= 0) t = std::min(t, root(&Margin::nl, std::max(ma.nl, 0.0), mb.nl, guess(false)));
     }
     return glm::dot(a.x + t * (b.x - a.x) - p, d);
   }
@@ -268,18 +311,16 @@ struct Walk {
       a = b;
       s_a = s_b;
       if (faces_away(t, a.x)) return *extent = std::max(s_a, 0.0), RayEnd::kSilhouette;
-      // The other crossed edge of the next triangle is the exit.
+      // The other crossed edge of the next triangle is the exit: the one joining its third
+      // vertex z to whichever entry vertex lies on the other side of the plane from z.
       const std::array<int32_t, 3>& nv = mesh.triangles[size_t(t)];
-      exit = -1;
-      for (int k = 0; k < 3; ++k) {
-        const int32_t x0 = nv[size_t(k)], x1 = nv[size_t((k + 1) % 3)];
-        const bool entry = (x0 == u && x1 == w) || (x0 == w && x1 == u);
-        if (!entry && crossed(t, k, plane)) {
-          exit = k;
-          break;
-        }
-      }
-      if (exit < 0) return *extent = std::max(s_a, 0.0), RayEnd::kStalled;  // degenerate
+      int kz = -1;
+      for (int k = 0; k < 3; ++k)
+        if (nv[size_t(k)] != u && nv[size_t(k)] != w) kz = k;
+      if (kz < 0) return *extent = std::max(s_a, 0.0), RayEnd::kStalled;  // degenerate
+      const int32_t z = nv[size_t(kz)];
+      const int32_t other = side(z, plane) != side(u, plane) ? u : w;
+      exit = nv[size_t((kz + 1) % 3)] == other ? kz : (kz + 2) % 3;  // edge (z, other)
       b = crossing(nv[size_t(exit)], nv[size_t((exit + 1) % 3)], plane);
       s_b = glm::dot(b.x - p, d);
     }
