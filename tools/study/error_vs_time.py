@@ -17,6 +17,7 @@ import importlib
 import json
 import os
 import platform
+import re
 import subprocess
 import sys
 import time
@@ -63,6 +64,48 @@ def load() -> str:
         return "unknown"
 
 
+def previous(out: str, page: str | None, quick: bool) -> dict | None:
+    """What a run of some parts keeps: the folder's manifest, each part's run record and the
+    page's sections (between the <!-- part: NAME --> markers; a page written before the
+    markers: its "## " sections in PARTS order, the run of its header for every part)."""
+    try:
+        manifest = json.load(open(os.path.join(out, "manifest.json")))
+    except (OSError, ValueError):
+        return None
+    if manifest.get("quick") != quick:
+        return None
+    text = open(page).read() if page and os.path.exists(page) else ""
+    sections: dict[str, str] = {}
+    runs = manifest.get("runs") or {}
+    plots_by_part = manifest.get("plots_by_part") or {}
+    if "<!-- part: " in text:
+        for name in PARTS:
+            a, b = f"<!-- part: {name} -->\n", f"\n<!-- /part: {name} -->"
+            if a in text and b in text:
+                sections[name] = text[text.index(a) + len(a):text.index(b)]
+    elif text:
+        chunks = re.split(r"(?m)^(?=## )", text)
+        body = [c for c in chunks if c.startswith("## ")]
+        if len(body) != len(manifest.get("parts", [])):
+            sys.exit(f"error_vs_time: {page} has {len(body)} sections for {len(manifest.get('parts', []))} "
+                     "parts: run the whole study (no --parts)")
+        for name, c in zip(manifest["parts"], body):
+            sections[name] = c
+        m = re.search(r"Commit: (\S+?);? run on (\S+)", text)
+        l = re.search(r"Load average at start: ([^;]+); at end: ([^;]+); the study took (\d+) s", text)
+        r = re.search(r"median of (\d+) runs.*?; (\d+) worker threads", text)
+        legacy = {"commit": m.group(1) if m else "unknown", "date": m.group(2) if m else "unknown",
+                  "load_start": l.group(1) if l else "unknown", "load_end": l.group(2) if l else "unknown",
+                  "seconds": int(l.group(3)) if l else 0, "reps": int(r.group(1)) if r else manifest.get("reps"),
+                  "threads": int(r.group(2)) if r else 0}
+        for name in manifest.get("parts", []):
+            runs.setdefault(name, legacy)
+        if not plots_by_part:  # plots named after their part
+            for p in manifest.get("plots", []):
+                plots_by_part.setdefault(p.split("-")[0], []).append(p)
+    return {"manifest": manifest, "runs": runs, "sections": sections, "plots_by_part": plots_by_part}
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--glint", required=True)
@@ -96,43 +139,80 @@ def main() -> int:
         part = mod.run(ctx)
         results.append(part)
         print(f"error_vs_time: part {name} done in {time.time() - t0:.1f} s", file=sys.stderr)
-    manifest = {"quick": a.quick, "reps": a.reps, "parts": parts, "tables": {}, "plots": []}
-    for part in results:
-        for t in part.tables:
-            common.write_csv(os.path.join(out, t.name + ".csv"), t)
-            manifest["tables"][t.name] = {"part": part.name, "columns": t.columns, "key": t.key,
-                                          "expected": [list(map(common.fmt, k)) for k in t.expected]}
-        for p in part.plots:
-            common.write_svg(os.path.join(out, p.name + ".svg"), p)
-            manifest["plots"].append(p.name)
+    elapsed = time.time() - started
+    run = {"commit": commit(root), "date": datetime.date.today().isoformat(), "load_start": load_start,
+           "load_end": load(), "seconds": round(elapsed), "reps": a.reps, "threads": a.threads}
+    # A run of some parts (--parts) keeps the others' tables, plots, page sections and run
+    # records from the folder's manifest and the page; a full run replaces everything.
+    old = previous(out, a.page, a.quick) if set(parts) != set(PARTS) else None
+    manifest = {"quick": a.quick, "reps": a.reps, "parts": [], "tables": {}, "plots": [], "runs": {},
+                "plots_by_part": {}}
+    sections = {}
+    for name in PARTS:
+        part = next((p for p in results if p.name == name), None)
+        if part is not None:
+            for t in part.tables:
+                common.write_csv(os.path.join(out, t.name + ".csv"), t)
+                manifest["tables"][t.name] = {"part": part.name, "columns": t.columns, "key": t.key,
+                                              "expected": [list(map(common.fmt, k)) for k in t.expected]}
+            for p in part.plots:
+                common.write_svg(os.path.join(out, p.name + ".svg"), p)
+            manifest["plots_by_part"][name] = [p.name for p in part.plots]
+            manifest["runs"][name] = run
+            sections[name] = part.markdown
+        elif old is not None and name in old["runs"]:
+            for t, spec in old["manifest"]["tables"].items():
+                if spec["part"] == name:
+                    manifest["tables"][t] = spec
+            manifest["plots_by_part"][name] = old["plots_by_part"].get(name, [])
+            manifest["runs"][name] = old["runs"][name]
+            sections[name] = old["sections"].get(name)
+        else:
+            continue
+        manifest["parts"].append(name)
+        manifest["plots"] += manifest["plots_by_part"][name]
     with open(os.path.join(out, "manifest.json"), "w") as f:
         json.dump(manifest, f, indent=1)
         f.write("\n")
-    elapsed = time.time() - started
     if a.page:
         rel = os.path.relpath(out, os.path.dirname(os.path.abspath(a.page)))
+        distinct = []
+        for name in manifest["parts"]:
+            r = manifest["runs"][name]
+            for d in distinct:
+                if d[0] == r:
+                    d[1].append(name)
+                    break
+            else:
+                distinct.append((r, [name]))
         head = [
             "# Error against run time: what each knob buys and what it costs",
             "",
             "Generated by `tools/error_vs_time.sh` (do not edit by hand: the next run rewrites this",
-            "page, its CSV files and its plots). Every error and every time on this page was measured",
-            "in the same run. Each plot is error (log) against time (log), one point per",
+            "page, its CSV files and its plots; `--parts a,b` rewrites those parts' sections and",
+            "keeps the others'). Every error and every time of a section was measured in the same",
+            "run (the runs below). Each plot is error (log) against time (log), one point per",
             "configuration; the dashed line is the Pareto front (no other configuration is both",
             "faster and more accurate), the ringed red point is the current default, squares and",
             "triangles are anchors (the peer library, the paper).",
             "",
             f"- Machine: {machine()}",
-            f"- Commit: {commit(root)}; run on {datetime.date.today().isoformat()}",
-            f"- Load average at start: {load_start}; at end: {load()}; the study took {elapsed:.0f} s",
-            f"- Repetitions: every time is the median of {a.reps} runs (range in the CSV files), "
-            f"configurations interleaved; {a.threads} worker threads",
-            f"- Tables: {', '.join(f'[{t}.csv]({rel}/{t}.csv)' for t in manifest['tables'])}",
-            "",
         ]
+        for r, names in distinct:
+            head.append(f"- {', '.join(names)}: commit {r['commit']}, run on {r['date']}; load average "
+                        f"at start {r['load_start']}, at end {r['load_end']}; took {r['seconds']} s; every "
+                        f"time the median of {r['reps']} runs (range in the CSV files), configurations "
+                        f"interleaved; {r['threads']} worker threads")
+        head += [f"- Tables: {', '.join(f'[{t}.csv]({rel}/{t}.csv)' for t in manifest['tables'])}", ""]
         with open(a.page, "w") as f:
             f.write("\n".join(head) + "\n")
-            for part in results:
-                f.write(part.markdown.replace("{plots}", rel).rstrip() + "\n\n")
+            for name in manifest["parts"]:
+                text = sections[name]
+                if text is None:
+                    continue
+                if name in {p.name for p in results}:
+                    text = text.replace("{plots}", rel)
+                f.write(f"<!-- part: {name} -->\n" + text.rstrip() + f"\n<!-- /part: {name} -->\n\n")
     print(f"error_vs_time: wrote {out} in {elapsed:.1f} s", file=sys.stderr)
     return 0
 

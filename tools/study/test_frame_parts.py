@@ -8,7 +8,9 @@ parts compute their errors with, against references that do not share their code
    absolute error over R, G, B, the number of pixels over 1/255 and the largest error with
    its place must agree (so the reader's rows, channels and values are glint's), and
    image.errors (the image part's figures) must give the same three numbers;
-3. footprint.iou and image.box_2x2 on hand-made images whose answers are counted by hand.
+3. footprint.iou and image.box_2x2 on hand-made images whose answers are counted by hand;
+4. regions.py (components, uncovered regions, the ellipse bound, the tangent-plane centroid)
+   and loop_subdivision.py on cases whose answers are known in closed form.
 
 Exit 0 when all pass, 1 otherwise (each failure printed)."""
 from __future__ import annotations
@@ -25,6 +27,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import exr  # noqa: E402
 import footprint  # noqa: E402
 import image  # noqa: E402
+import loop_subdivision  # noqa: E402
+import regions  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 failures: list[str] = []
@@ -83,12 +87,62 @@ def test_counts() -> None:
     check(image.box_2x2(v, 2, 2) == [2.5, 4.5, 10.5, 12.5], f"box_2x2 {image.box_2x2(v, 2, 2)}")
 
 
+def test_regions() -> None:
+    # Two blobs joined only diagonally are one 8-connected component; a third apart.
+    w, h = 6, 4
+    on = {(0, 0), (1, 0), (2, 1), (5, 3), (5, 2)}
+    mask = [(i % w, i // w) in on for i in range(w * h)]
+    comps = regions.components(mask, w, h)
+    check(sorted(len(c) for c in comps) == [2, 3], f"components {comps}")
+    hl = [(i % w, i // w) == (1, 0) for i in range(w * h)]
+    check(regions.uncovered(mask, hl, w, h) == (1, 2), f"uncovered {regions.uncovered(mask, hl, w, h)}")
+    # A rasterised ellipse (pixel centres inside) is its own best ellipse, to the pixels on
+    # its edge.
+    w = h = 64
+    e = regions._ellipse_pixels((30.3, 33.7, 20.0, 9.0, 0.4), w, h)
+    mask = [i in e for i in range(w * h)]
+    m0, m1 = regions.ellipse_bound(mask, w, h)
+    check(m0 > 0.95 and m1 >= m0 - 1e-12, f"ellipse bound {m0}, {m1} for an ellipse")
+    # A flat square facing the camera: the tangent-plane centroid is its centre, whatever the
+    # depth; the plane z = 1 at the point p = (0.1, 0, 1), e_max = x, e_min = y.
+    w = h = 32
+    px = [y * w + x for y in range(8, 16) for x in range(20, 28)]
+    z = [5.0] * (w * h)  # eye at z = 6
+    one, zero = [1.0] * (w * h), [0.0] * (w * h)
+    cu, cv = regions.tangent_centroid(px, w, h, 3.2, 6.0, z, zero, zero, one, (0.1, 0.0, 1.0),
+                                      (0, 0, 1), (1, 0, 0), (0, 1, 0))
+    ex = (24 / w) * 3.2 - 1.6 - 0.1
+    ey = 1.6 - (12 / h) * 3.2
+    check(abs(cu - ex) < 1e-12 and abs(cv - ey) < 1e-12, f"centroid {cu, cv}, expected {ex, ey}")
+
+
+def test_loop() -> None:
+    # A tetrahedron: 4 + 6 vertices, 16 faces, closed (every edge twice), centroid kept.
+    v = [(1, 1, 1), (1, -1, -1), (-1, 1, -1), (-1, -1, 1)]
+    f = [(0, 1, 2), (0, 3, 1), (0, 2, 3), (1, 3, 2)]
+    v2, f2 = loop_subdivision.subdivide(v, f)
+    check((len(v2), len(f2)) == (10, 16), f"tetrahedron subdivided: {len(v2)} vertices, {len(f2)} faces")
+    edges = {}
+    for t in f2:
+        for k in range(3):
+            a, b = t[k], t[(k + 1) % 3]
+            edges[(min(a, b), max(a, b))] = edges.get((min(a, b), max(a, b)), 0) + 1
+    check(all(c == 2 for c in edges.values()), "the subdivided tetrahedron is not closed")
+    c = [sum(p[k] for p in v2[:4]) for k in range(3)]
+    check(all(abs(x) < 1e-12 for x in c), f"old vertices' centroid moved: {c}")
+    # Valence 3: beta = (5/8 - (3/8 + cos(2 pi / 3) / 4)^2) / 3 = 3/16, so (1, 1, 1), whose
+    # neighbours sum to (-1, -1, -1), moves to (1 - 9/16) - 3/16 = 1/4 on every axis.
+    check(all(abs(x - 0.25) < 1e-12 for x in v2[0]), f"the valence-3 rule moved (1, 1, 1) to {v2[0]}")
+
+
 def main() -> int:
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     test_predictor()
     test_against_glint_diff(os.path.abspath(sys.argv[1]))
     test_counts()
+    test_regions()
+    test_loop()
     print(f"test_frame_parts: {'FAIL' if failures else 'ok'} ({len(failures)} failures)")
     return 1 if failures else 0
 
