@@ -57,8 +57,9 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-scratch/hostile-scene)
 file(COPY_FILE ${D}/tiny.json ${CMAKE_BINARY_DIR}/test-scratch/hostile-scene/scene_named.exr)
 glint_cli_test(golden-only-empty 2 "glint golden: --only: no scene name given"
   golden check --only , --scenes $SOURCE/scenes --golden $SOURCE/golden)
-glint_cli_test(golden-shard-empty 2 "--shard 30/30 selects no scene \\(of [0-9]+\\)"
-  golden check --shard 30/30 --scenes $SOURCE/scenes --golden $SOURCE/golden)
+# (a shard count far above the number of scenes, so that new goldens do not fill shard K)
+glint_cli_test(golden-shard-empty 2 "--shard 1000/1000 selects no scene \\(of [0-9]+\\)"
+  golden check --shard 1000/1000 --scenes $SOURCE/scenes --golden $SOURCE/golden)
 add_test(NAME "cli: hostile-psnr-at-float-max"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/hostile_psnr.sh $<TARGET_FILE:glint> ${D} ${T}/psnr)
 
