@@ -74,6 +74,7 @@ TABLE_SCENES = ["table_sphere", "table_knot", "table_knot6", "table_head", "tabl
 GOAL_IOU = {"sphere": 0.95, "ellipsoid": 0.9, "torus": 0.9, "knot": 0.85, "head": 0.85}
 GOAL_CENTRE_EDGES = 0.1
 GOAL_FRAME_RATIO = 1.10
+TABLE_REPS = 11  # repetitions of the table scenes' paired timing (full study)
 
 Config = collections.namedtuple("Config", "surface resolution footprint threshold radius_bound rays")
 
@@ -242,7 +243,8 @@ def _measure(ctx: common.Context, c: Config, name: str, size: int) -> dict:
     return r
 
 
-def _bench(ctx: common.Context, paths: list[tuple[str, tuple[int, int] | None]]) -> list[dict]:
+def _bench(ctx: common.Context, paths: list[tuple[str, tuple[int, int] | None]],
+           reps: int | None = None) -> list[dict]:
     """Every path timed ctx.reps times, interleaved: per configuration the frame's median,
     min, max, the projectors stage's median, the paired samples (in repetition order) and the
     last repetition's bench JSON."""
@@ -255,7 +257,7 @@ def _bench(ctx: common.Context, paths: list[tuple[str, tuple[int, int] | None]])
         stage[i].append(float(j["stages_ms"]["projectors_and_walk"]))
         return float(j["frame_ms"])
 
-    samples = common.interleaved(list(range(len(paths))), ctx.reps, measure)
+    samples = common.interleaved(list(range(len(paths))), reps or ctx.reps, measure)
     out = []
     for i, s in enumerate(samples):
         d = common.summarize(s)
@@ -276,7 +278,9 @@ def _table_scenes(ctx: common.Context) -> list[dict]:
         for f in ("paper", "traced"):
             s["highlights"]["footprint"] = f
             paths.append((frames.write_scene(ctx, f"footprint-table-{n}-{f}", s), size))
-    times = _bench(ctx, paths)
+    # More repetitions than the grid's: the ratio is a goal's measure, and a loaded machine's
+    # pairs scatter.
+    times = _bench(ctx, paths, reps=ctx.reps if ctx.quick else max(ctx.reps, TABLE_REPS))
     rows = []
     for k, n in enumerate(names):
         a, b = times[2 * k], times[2 * k + 1]
@@ -286,7 +290,8 @@ def _table_scenes(ctx: common.Context) -> list[dict]:
                              regions=float(t["last"]["highlight_regions"]), frame_ms=t["median"],
                              frame_ms_min=t["min"], frame_ms_max=t["max"],
                              projectors_ms=t["projectors_ms"],
-                             paired_ratio=statistics.median(ratios) if f == "traced" else 1.0))
+                             paired_ratio=statistics.median(ratios) if f == "traced" else 1.0,
+                             stage_share=(t["projectors_ms"] - a["projectors_ms"]) / a["median"]))
     return rows
 
 
@@ -362,7 +367,7 @@ def run(ctx: common.Context) -> common.Part:
     frames_table = common.Table(
         name="footprint-frames",
         columns=["scene", "footprint", "size", "regions", "frame_ms", "frame_ms_min",
-                 "frame_ms_max", "projectors_ms", "paired_ratio"],
+                 "frame_ms_max", "projectors_ms", "paired_ratio", "stage_share"],
         key=["scene", "footprint", "size"],
         expected=[(n, f, "128x128" if ctx.quick else "512x512")
                   for n in (["table_knot"] if ctx.quick else TABLE_SCENES) for f in ("paper", "traced")])
@@ -683,7 +688,9 @@ def _frames_md(table_rows) -> list[str]:
           "The timing table's scenes (docs/highlights.md) as they are (`\"footprint\": \"paper\"`) "
           "and with `\"footprint\": \"traced\"`, timed in alternation (paper, traced, paper, ...), "
           f"at {table_rows[0]['size']}; the paired ratio is the median over the repetitions of "
-          "traced / paper, each pair timed back to back:", ""]
+          "traced / paper, each pair timed back to back; the stage's share is the traced "
+          "projectors stage's extra time over the paper's, as a share of the paper's frame (the "
+          "footprint's own cost, which the machine's load scatters less than whole frames):", ""]
     trs = []
     names = []
     for r in table_rows:
@@ -693,9 +700,11 @@ def _frames_md(table_rows) -> list[str]:
         a = [r for r in table_rows if r["scene"] == n and r["footprint"] == "paper"][0]
         b = [r for r in table_rows if r["scene"] == n and r["footprint"] == "traced"][0]
         trs.append([n, f"{a['regions']:g}", f"{a['frame_ms']:.3f}", f"{b['frame_ms']:.3f}",
-                    f"{b['paired_ratio']:.3f}", f"{a['projectors_ms']:.3f}", f"{b['projectors_ms']:.3f}"])
+                    f"{b['paired_ratio']:.3f}", f"{a['projectors_ms']:.3f}", f"{b['projectors_ms']:.3f}",
+                    f"{100 * b['stage_share']:.1f} %"])
     md.append(common.md_table(["scene", "regions", "paper frame ms", "traced frame ms",
-                               "paired ratio", "paper projectors ms", "traced projectors ms"], trs))
+                               "paired ratio", "paper projectors ms", "traced projectors ms",
+                               "stage's share"], trs))
     return md
 
 
@@ -745,7 +754,8 @@ def _goals_md(ctx, rows, facets, table_rows, coherence, surfaces, cell, thr) -> 
                   f"{(GOAL_FRAME_RATIO - 1) * 100:.0f} % above eq. 8's: "
                   f"**{'met' if worst['paired_ratio'] <= GOAL_FRAME_RATIO else 'not met'}** "
                   "(paired ratios " + ", ".join(f"{r['scene']} {r['paired_ratio']:.3f}" for r in ratios)
-                  + ")")
+                  + "; the projectors stage's extra time "
+                  + ", ".join(f"{100 * r['stage_share']:.1f} %" for r in ratios) + " of the frame)")
     if len(coherence) == 2:
         p, t = coherence
         new = {k: t[k] - p[k] for k in ("appeared", "vanished", "split", "merged")}
