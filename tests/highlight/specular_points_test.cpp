@@ -16,20 +16,6 @@ using namespace glint::highlight::test;
 
 namespace {
 
-ObjectLight directional(glm::dvec3 d) {
-  ObjectLight l;
-  l.kind = LightKind::kDirectional;
-  l.direction = d;
-  return l;
-}
-
-ObjectEye orthographic(glm::dvec3 d) {
-  ObjectEye e;
-  e.orthographic = true;
-  e.direction = d;
-  return e;
-}
-
 // Closed-form error of the single point found, in mean edge lengths: the whole distance
 // (which includes the flat triangle's distance below the curved surface, the same for every
 // solver) and its part tangent to the surface at the expected point (what the solver

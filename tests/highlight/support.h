@@ -95,6 +95,21 @@ inline mesh::ProceduralMesh plane(double size, int res) {
   return mesh::make_procedural(p);
 }
 
+// A directional light towards d, an orthographic eye towards d (object space, need not be unit).
+inline ObjectLight directional(glm::dvec3 d) {
+  ObjectLight l;
+  l.kind = LightKind::kDirectional;
+  l.direction = d;
+  return l;
+}
+
+inline ObjectEye orthographic(glm::dvec3 d) {
+  ObjectEye e;
+  e.orthographic = true;
+  e.direction = d;
+  return e;
+}
+
 inline bool finite3(const glm::dvec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -30,19 +31,6 @@ ProjectorParams traced_params(double threshold, int rays = 16) {
   return p;
 }
 
-ObjectEye ortho_eye(glm::dvec3 towards) {
-  ObjectEye e;
-  e.orthographic = true;
-  e.direction = towards;
-  return e;
-}
-
-ObjectLight directional(glm::dvec3 towards) {
-  ObjectLight l;
-  l.direction = towards;
-  return l;
-}
-
 // The single maximum specular point of `light` and `eye` on the mesh (exact frames).
 SpecularPoint the_point(const mesh::ProceduralMesh& pm, const ObjectLight& light,
                         const ObjectEye& eye) {
@@ -52,6 +40,24 @@ SpecularPoint the_point(const mesh::ProceduralMesh& pm, const ObjectLight& light
   REQUIRE(points.size() == 1);
   return points[0];
 }
+
+// A mesh lit by one light and seen by one eye, with its single maximum specular point.
+struct Lit {
+  Lit(mesh::ProceduralMesh pm_, const ObjectLight& light_, const ObjectEye& eye_)
+      : pm(std::move(pm_)),
+        adjacency(mesh::build_adjacency(pm.mesh)),
+        light(light_),
+        eye(eye_),
+        point(the_point(pm, light, eye)) {}
+  TracedFootprint trace(const ProjectorParams& params) const {
+    return trace_footprint(pm.mesh, adjacency, point, light, eye, params);
+  }
+  mesh::ProceduralMesh pm;
+  mesh::MeshAdjacency adjacency;
+  ObjectLight light;
+  ObjectEye eye;
+  SpecularPoint point;
+};
 
 // The point's frame turned so that e_max is the tangent-plane projection of `towards`.
 void aim_e_max(SpecularPoint& p, glm::dvec3 towards) {
@@ -65,15 +71,10 @@ TEST_CASE("traced footprint: a sphere's cap, as eq. 8 gives it (within 1 %), cen
   // On a sphere eq. 8 is exact: the region N.H >= s_t is a cap of half-angle acos(s_t), whose
   // orthographic footprint on the tangent plane is a circle of radius R sqrt(1 - s_t^2).
   const double R = 1.5;
-  const mesh::ProceduralMesh pm = sphere(R, 64, 32);
-  const mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
-  const ObjectLight light = directional({1, 2, 3});
-  const ObjectEye eye = ortho_eye({0, 0, 1});
-  const SpecularPoint p = the_point(pm, light, eye);
-  const double edge = mean_edge(pm.mesh);
+  const Lit lit(sphere(R, 64, 32), directional({1, 2, 3}), orthographic({0, 0, 1}));
+  const double edge = mean_edge(lit.pm.mesh);
   for (const double s_t : {0.8, 0.9, 0.95}) {
-    const TracedFootprint t =
-        trace_footprint(pm.mesh, adjacency, p, light, eye, traced_params(s_t));
+    const TracedFootprint t = lit.trace(traced_params(s_t));
     const double expected = R * std::sqrt(1 - s_t * s_t);
     CHECK(t.trace.fitted);
     for (int k = 0; k < t.trace.rays; ++k) {
@@ -93,14 +94,11 @@ TEST_CASE("traced footprint: a sphere's cap, as eq. 8 gives it (within 1 %), cen
 TEST_CASE("traced footprint: an ellipsoid's region is off-centre, towards its flatter side") {
   // The maximum of N.H on the ellipsoid (1, 0.7, 0.5) lies where the curvature changes across
   // the region: eq. 8 centres its ellipse on p, the region is not centred there.
-  const mesh::ProceduralMesh pm = ellipsoid({1.0, 0.7, 0.5}, 96, 48);
-  const mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
-  const ObjectLight light = directional({0.4, 0.8, 0.5});
-  const ObjectEye eye = ortho_eye({0.3, 0.2, 1});
-  const SpecularPoint p = the_point(pm, light, eye);
-  const TracedFootprint t = trace_footprint(pm.mesh, adjacency, p, light, eye, traced_params(0.9));
+  const Lit lit(ellipsoid({1.0, 0.7, 0.5}, 96, 48), directional({0.4, 0.8, 0.5}),
+                orthographic({0.3, 0.2, 1}));
+  const TracedFootprint t = lit.trace(traced_params(0.9));
   CHECK(t.trace.fitted);
-  const double edge = mean_edge(pm.mesh);
+  const double edge = mean_edge(lit.pm.mesh);
   const double offset = std::hypot(t.footprint.offset_max, t.footprint.offset_min);
   CHECK(offset > 1.0 * edge);
   // The footprint's centre lies where the region's points are on average: the opposite
@@ -157,7 +155,7 @@ TEST_CASE("traced footprint: a region cut by the silhouette and by the terminato
   for (const double alpha_deg : {50.0, 85.0}) {
     const double alpha = alpha_deg * kPi / 180;
     const ObjectLight light = directional({std::sin(2 * alpha), 0, std::cos(2 * alpha)});
-    const ObjectEye eye = ortho_eye({0, 0, 1});
+    const ObjectEye eye = orthographic({0, 0, 1});
     SpecularPoint p = the_point(pm, light, eye);
     aim_e_max(p, {1, 0, 0});  // ray 0 towards the light, ray K/2 towards the eye
     const double s_t = std::cos(kPi / 2 - alpha) - 0.2;  // the cap reaches past both edges
@@ -181,16 +179,13 @@ TEST_CASE("traced footprint: a region cut by the silhouette and by the terminato
 }
 
 TEST_CASE("traced footprint: the scale controls scale the traced ellipse about p") {
-  const mesh::ProceduralMesh pm = ellipsoid({1.0, 0.7, 0.5}, 48, 24);
-  const mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
-  const ObjectLight light = directional({0.4, 0.8, 0.5});
-  const ObjectEye eye = ortho_eye({0.3, 0.2, 1});
-  const SpecularPoint p = the_point(pm, light, eye);
+  const Lit lit(ellipsoid({1.0, 0.7, 0.5}, 48, 24), directional({0.4, 0.8, 0.5}),
+                orthographic({0.3, 0.2, 1}));
   ProjectorParams params = traced_params(0.9);
-  const Footprint one = trace_footprint(pm.mesh, adjacency, p, light, eye, params).footprint;
+  const Footprint one = lit.trace(params).footprint;
   params.scale_max = 2;
   params.scale_min = 0.5;
-  const Footprint two = trace_footprint(pm.mesh, adjacency, p, light, eye, params).footprint;
+  const Footprint two = lit.trace(params).footprint;
   CHECK(two.half_max == doctest::Approx(one.half_max / 2));
   CHECK(two.offset_max == doctest::Approx(one.offset_max / 2));
   CHECK(two.half_min == doctest::Approx(one.half_min * 2));
@@ -203,7 +198,7 @@ TEST_CASE("traced footprint: where the point is outside its own region, eq. 8's 
   const mesh::ProceduralMesh pm = sphere(1.0, 32, 16);
   const mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
   const ObjectLight light = directional({0, 0, 1});
-  const ObjectEye eye = ortho_eye({0, 0, 1});
+  const ObjectEye eye = orthographic({0, 0, 1});
   SpecularPoint p = the_point(pm, light, eye);
   p.triangle = 0;  // elsewhere on the sphere, its frame kept
   const std::array<int32_t, 3>& v = pm.mesh.triangles[0];
@@ -233,7 +228,7 @@ TEST_CASE("traced footprint: in the frame's projectors and their JSON; the same 
   settings.projector = traced_params(0.9, 8);
   const std::vector<ObjectLight> lights = {directional({0.4, 0.8, 0.5}),
                                            directional({-0.6, 0.3, 0.8})};
-  const ObjectEye eye = ortho_eye({0.3, 0.2, 1});
+  const ObjectEye eye = orthographic({0.3, 0.2, 1});
   RestrictionWorkspaces w1, w3;
   ThreadPool one(1), three(3);
   const auto a = all_projectors(pm.mesh, adjacency, frames, lights, eye, settings, one, w1);

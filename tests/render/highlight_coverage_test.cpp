@@ -6,6 +6,7 @@
 
 #include <cstdio>
 
+#include "footprint_scene.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
 
@@ -19,16 +20,7 @@ struct Coverage {
 };
 
 Coverage measure(const std::string& mesh_json, double threshold, const std::string& extra = "") {
-  const std::string text = R"({
-    "image": {"width": 256, "height": 256},
-    "camera": {"projection": "orthographic", "position": [0, 0, 6], "height": 3.2},
-    "lights": [{"type": "directional", "direction": [0.5, 0.6, 1.0]}],
-    "material": {"ks": 0},
-    "mesh": )" + mesh_json +
-                           R"(,
-    "highlights": {"texture": "circle", "threshold": )" +
-                           std::to_string(threshold) + extra + "}}";
-  const scene::Scene scene = scene::parse_scene(text, "coverage.json");
+  const scene::Scene scene = render::test::footprint_scene(mesh_json, threshold, extra);
   ThreadPool pool(2);
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);
   render::FrameRequest request;

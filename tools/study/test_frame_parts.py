@@ -133,6 +133,12 @@ def test_loop() -> None:
     # Valence 3: beta = (5/8 - (3/8 + cos(2 pi / 3) / 4)^2) / 3 = 3/16, so (1, 1, 1), whose
     # neighbours sum to (-1, -1, -1), moves to (1 - 9/16) - 3/16 = 1/4 on every axis.
     check(all(abs(x - 0.25) < 1e-12 for x in v2[0]), f"the valence-3 rule moved (1, 1, 1) to {v2[0]}")
+    # The new vertex of edge (0, 1): 3/8 of its ends plus 1/8 of the opposite vertices.
+    check(all(abs(x - y) < 1e-12 for x, y in zip(v2[4], (0.5, 0, 0))), f"edge vertex {v2[4]}")
+    # One triangle: every edge and vertex on the boundary (midpoints; 3/4 and 1/8, 1/8).
+    v3, f3 = loop_subdivision.subdivide([(0, 0, 0), (8, 0, 0), (0, 8, 0)], [(0, 1, 2)])
+    check(len(f3) == 4 and v3[0] == (1.0, 1.0, 0.0) and v3[3] == (4.0, 0.0, 0.0),
+          f"boundary rules: {v3[0]}, {v3[3]}")
 
 
 def main() -> int:
