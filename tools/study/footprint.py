@@ -251,9 +251,15 @@ def _bench(ctx: common.Context, paths: list[tuple[str, tuple[int, int] | None]],
     last: dict[int, dict] = {}
     stage: dict[int, list[float]] = collections.defaultdict(list)
 
+    runs = [0]
+    total = len(paths) * (reps or ctx.reps)
+
     def measure(i):
         j = frames.bench_once(ctx, *paths[i])
         last[i] = j
+        runs[0] += 1
+        if runs[0] % 200 == 0 or runs[0] == total:
+            print(f"error_vs_time: footprint: timed {runs[0]} of {total}", file=sys.stderr)
         stage[i].append(float(j["stages_ms"]["projectors_and_walk"]))
         return float(j["frame_ms"])
 
@@ -290,24 +296,30 @@ def _table_scenes(ctx: common.Context) -> list[dict]:
                              regions=float(t["last"]["highlight_regions"]), frame_ms=t["median"],
                              frame_ms_min=t["min"], frame_ms_max=t["max"],
                              projectors_ms=t["projectors_ms"],
+                             highlight_fragments=float(t["last"]["counts"]["highlight_fragments_shaded"]),
                              paired_ratio=statistics.median(ratios) if f == "traced" else 1.0,
                              stage_share=(t["projectors_ms"] - a["projectors_ms"]) / a["median"]))
     return rows
 
 
+COHERENCE_RUNS = [("paper", 2.0), ("traced", 2.0), ("traced", 3.0)]  # (footprint, tracker gate)
+
+
 def _coherence(ctx: common.Context) -> list[dict]:
-    """`glint coherence` of fig. 8's rotating knot over its period, paper and traced."""
+    """`glint coherence` of fig. 8's rotating knot over its period, paper and traced, at the
+    tracker's default gate (2 half-sizes), and traced at 3: the traced footprints are smaller
+    than eq. 8's, and the gate is counted in them."""
     frames_arg = "0:4" if ctx.quick else "0:89"
     s = json.load(open(os.path.join(ctx.root, "scenes", "fig8_knot_rotating.json")))
     s.pop("comment", None)
     rows = []
-    for f in ("paper", "traced"):
+    for f, gate in COHERENCE_RUNS:
         s["highlights"]["footprint"] = f
         path = frames.write_scene(ctx, f"footprint-fig8-{f}", s)
-        j = json.loads(ctx.run(["coherence", path, "--frames", frames_arg,
+        j = json.loads(ctx.run(["coherence", path, "--frames", frames_arg, "--gate", f"{gate:g}",
                                 "--threads", str(ctx.threads)]).stdout)
         ev = {k: sum(len(e[k]) for e in j["events"]) for k in ("appeared", "vanished", "split", "merged")}
-        rows.append(dict(footprint=f, frames=frames_arg,
+        rows.append(dict(footprint=f, frames=frames_arg, gate=gate,
                          projectors_mean=statistics.mean(j["projectors_per_frame"]),
                          tracks=len(j["tracks"]), frames_with_events=len(j["events"]), **ev,
                          max_rotation_deg=j["max_rotation_per_frame_deg"]))
@@ -367,7 +379,8 @@ def run(ctx: common.Context) -> common.Part:
     frames_table = common.Table(
         name="footprint-frames",
         columns=["scene", "footprint", "size", "regions", "frame_ms", "frame_ms_min",
-                 "frame_ms_max", "projectors_ms", "paired_ratio", "stage_share"],
+                 "frame_ms_max", "projectors_ms", "highlight_fragments", "paired_ratio",
+                 "stage_share"],
         key=["scene", "footprint", "size"],
         expected=[(n, f, "128x128" if ctx.quick else "512x512")
                   for n in (["table_knot"] if ctx.quick else TABLE_SCENES) for f in ("paper", "traced")])
@@ -376,10 +389,10 @@ def run(ctx: common.Context) -> common.Part:
     coherence = _coherence(ctx)
     coherence_table = common.Table(
         name="footprint-coherence",
-        columns=["footprint", "frames", "projectors_mean", "tracks", "frames_with_events",
+        columns=["footprint", "frames", "gate", "projectors_mean", "tracks", "frames_with_events",
                  "appeared", "vanished", "split", "merged", "max_rotation_deg"],
-        key=["footprint", "frames"],
-        expected=[(f, "0:4" if ctx.quick else "0:89") for f in ("paper", "traced")])
+        key=["footprint", "frames", "gate"],
+        expected=[(f, "0:4" if ctx.quick else "0:89", g) for f, g in COHERENCE_RUNS])
     for r in coherence:
         coherence_table.add(**r)
     return common.Part(name="footprint",
@@ -701,10 +714,16 @@ def _frames_md(table_rows) -> list[str]:
         b = [r for r in table_rows if r["scene"] == n and r["footprint"] == "traced"][0]
         trs.append([n, f"{a['regions']:g}", f"{a['frame_ms']:.3f}", f"{b['frame_ms']:.3f}",
                     f"{b['paired_ratio']:.3f}", f"{a['projectors_ms']:.3f}", f"{b['projectors_ms']:.3f}",
-                    f"{100 * b['stage_share']:.1f} %"])
+                    f"{100 * b['stage_share']:.1f} %",
+                    f"{a['highlight_fragments']:,.0f} / {b['highlight_fragments']:,.0f}"])
     md.append(common.md_table(["scene", "regions", "paper frame ms", "traced frame ms",
                                "paired ratio", "paper projectors ms", "traced projectors ms",
-                               "stage's share"], trs))
+                               "stage's share", "highlight fragments (paper / traced)"], trs))
+    md.append("The highlight fragments are counts, not times: where they differ the two "
+              "footprints paint different areas (the traced one the region's, up to the radius "
+              "bound r where eq. 8 stops at sqrt(1 - s_t^2) r), and the highlight pass's cost "
+              "differs with them.")
+    md.append("")
     return md
 
 
@@ -712,15 +731,18 @@ def _coherence_md(coherence) -> list[str]:
     if not coherence:
         return []
     md = ["### Coherence of the rotating knot (fig. 8)", "",
-          f"`glint coherence scenes/fig8_knot_rotating.json --frames {coherence[0]['frames']}`, the "
-          "scene as it is and with `\"footprint\": \"traced\"` (two lights, s_t 0.96). The points, "
-          "and so the projectors' existence, do not depend on the footprint; the tracker's gate is "
-          "2 highlight half-sizes, so smaller footprints are matched within a smaller distance.", ""]
-    trs = [[LABEL[c["footprint"]], f"{c['projectors_mean']:.2f}", c["tracks"], c["frames_with_events"],
-            c["appeared"], c["vanished"], c["split"], c["merged"], f"{c['max_rotation_deg']:.2f}"]
-           for c in coherence]
-    md.append(common.md_table(["footprint", "projectors per frame", "tracks", "frames with events",
-                               "appeared", "vanished", "split", "merged",
+          f"`glint coherence scenes/fig8_knot_rotating.json --frames {coherence[0]['frames']} --gate G`, "
+          "the scene as it is and with `\"footprint\": \"traced\"` (two lights, s_t 0.96). The points, "
+          "and so the projectors' existence and their frames, do not depend on the footprint; the "
+          "tracker matches projectors within G highlight half-sizes (2 by default), so the smaller "
+          "traced footprints are matched within a smaller distance (the row with G = 3), and it "
+          "measures the rotation of `up` on the screen at the projector's centre, which the traced "
+          "footprint moves.", ""]
+    trs = [[LABEL[c["footprint"]], f"{c['gate']:g}", f"{c['projectors_mean']:.2f}", c["tracks"],
+            c["frames_with_events"], c["appeared"], c["vanished"], c["split"], c["merged"],
+            f"{c['max_rotation_deg']:.2f}"] for c in coherence]
+    md.append(common.md_table(["footprint", "gate", "projectors per frame", "tracks",
+                               "frames with events", "appeared", "vanished", "split", "merged",
                                "largest rotation per frame (deg)"], trs))
     return md
 
@@ -756,16 +778,21 @@ def _goals_md(ctx, rows, facets, table_rows, coherence, surfaces, cell, thr) -> 
                   "(paired ratios " + ", ".join(f"{r['scene']} {r['paired_ratio']:.3f}" for r in ratios)
                   + "; the projectors stage's extra time "
                   + ", ".join(f"{100 * r['stage_share']:.1f} %" for r in ratios) + " of the frame)")
-    if len(coherence) == 2:
-        p, t = coherence
-        new = {k: t[k] - p[k] for k in ("appeared", "vanished", "split", "merged")}
-        events_ok = all(v <= 0 for v in new.values())
+    if len(coherence) == 3:
+        p, t, t3 = coherence
+        kinds = ("appeared", "vanished", "split", "merged")
+
+        def diff(x):
+            return ", ".join(f"{k} {x[k] - p[k]:+d}" for k in kinds)
+
+        events_ok = all(t[k] - p[k] <= 0 for k in kinds)
         rot_ok = t["max_rotation_deg"] <= p["max_rotation_deg"]
         md.append(f"- Fig. 8's coherence no worse with traced: events "
-                  f"**{'met' if events_ok else 'not met'}** (traced minus paper: "
-                  + ", ".join(f"{k} {v:+d}" for k, v in new.items())
-                  + f"); rotation per frame **{'met' if rot_ok else 'not met'}** (largest "
-                  f"{t['max_rotation_deg']:.2f} against {p['max_rotation_deg']:.2f} degrees)")
+                  f"**{'met' if events_ok else 'not met'}** at the tracker's default gate (traced "
+                  f"minus paper: {diff(t)}; with the gate at {t3['gate']:g} for the traced, smaller, "
+                  f"footprints: {diff(t3)}); rotation per frame "
+                  f"**{'met' if rot_ok else 'not met'}** (largest {t['max_rotation_deg']:.2f} "
+                  f"against {p['max_rotation_deg']:.2f} degrees)")
     md.append("")
     return md
 
@@ -810,6 +837,17 @@ def _defaults_md(rows, surfaces, cell) -> list[str]:
     if lines:
         md.append(f"**`footprint_rays`** {DEFAULT_RAYS} (IoU against the projectors stage's time, "
                   "s_t 0.9): " + "; ".join(lines) + ".")
+        loss = []
+        for s in surfaces:
+            a, b = cell(s, "traced", 0.9, rays=DEFAULT_RAYS), cell(s, "traced", 0.9, rays=DEFAULT_RAYS // 2)
+            if a and b:
+                loss.append((a["iou"] - b["iou"], s))
+        if loss:
+            worst = max(loss)
+            md.append(f"It stays {DEFAULT_RAYS}: {DEFAULT_RAYS // 2} rays save part of the walks' time "
+                      f"but lose up to {worst[0]:.3f} IoU (the {worst[1]}), where the region is least "
+                      "like an ellipse; where they are as good, the regions are nearly ellipses and "
+                      "the two counts differ by the walks' time alone.")
         md.append("")
     # radius_bound (eq. 8's, the default footprint).
     off, lines = [], []

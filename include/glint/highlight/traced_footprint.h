@@ -22,9 +22,9 @@
 //     barycentric_eps outside its seed). Along it, the mask AOV's predicate: inside where
 //     N^.L^ > 0 and N^.H^ >= s_t, N^ the normalised affine interpolation of the vertices'
 //     render normals, L^ and H^ exact at x (to_light, halfway_at). The ray's extent s_k is s
-//     at the first point not inside (bisection of the segment where that happens, 52
-//     halvings; RayEnd::kThreshold). Other ends, each counted in the dump, keep the extent
-//     where the walk stopped: a boundary or non-manifold edge (kBoundary: the surface ends);
+//     at the first point not inside, the root of the failing condition on the segment where
+//     it happens, to 1e-9 (RayEnd::kThreshold). Other ends, each counted in the dump, keep the
+//     extent where the walk stopped: a boundary or non-manifold edge (kBoundary: the surface ends);
 //     a triangle facing away from the eye, face normal . V^ <= 0 at its entry (kSilhouette:
 //     the visible region ends); s past the radius bound r (kRadiusBound: s_k = r, the bound
 //     that keeps eq. 8 finite); the section turning back (s decreasing), missing the start
