@@ -4,10 +4,11 @@
 // failed, was missing or could not be checked).
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
-#include "cli/args.h"
+#include "glint/core/args.h"
 #include "glint/golden/golden_check.h"
 #include "glint/golden/golden_report.h"
 
@@ -19,6 +20,14 @@ std::vector<golden::GoldenScene> select_scenes(const Args& args,
                                                std::vector<golden::GoldenScene> scenes,
                                                const std::string& command, const std::string& where,
                                                int* selected);
+
+// The folder `option` names, or `fallback` (a path relative to the working folder) when it
+// is not given. Throws InputError when it is not a folder; for the default, the message says
+// where it was looked up and how to name another ("golden: no such golden folder in the
+// working folder /home/x (golden/ is looked up in the working folder; name another with
+// --golden DIR)").
+std::filesystem::path existing_folder(const Args& args, const std::string& option,
+                                      const std::string& fallback, const std::string& what);
 
 // The command line as parsed, options in the spec's order ("glint port check --candidate
 // out ..."), for reports.
@@ -32,7 +41,8 @@ void print_scene(const golden::SceneCheck& check);
 
 // After the scene lines: every WARN scene with its figures, the summary line, then --junit
 // and --report when given. Returns the exit code.
+// The reports and the JUnit carry `glint --version` (version.h).
 int finish_check(const Args& args, std::vector<golden::SceneCheck> checks,
-                 const golden::ReportContext& context, const std::string& junit_classname);
+                 golden::ReportContext context, const std::string& junit_classname);
 
 }  // namespace glint::cli

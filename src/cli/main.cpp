@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/version.h"
 #include "glint/core/error.h"
 
 namespace {
@@ -18,7 +19,8 @@ const Command* const kCommands[] = {
 };
 
 void print_usage(std::ostream& out) {
-  out << "usage: glint COMMAND [options]   (glint COMMAND --help for its options)\n\n"
+  out << "usage: glint COMMAND [options]   (glint COMMAND --help for its options; "
+         "glint --version)\n\n"
          "glint is a deterministic CPU reference rasterizer for stylized specular highlights\n"
          "(Lee & Choi 2006).\n\ncommands:\n";
   for (const Command* c : kCommands) {
@@ -40,16 +42,20 @@ int main(int argc, char** argv) {
     print_usage(std::cout);
     return 0;
   }
+  if (name == "--version") {
+    std::cout << glint::cli::version_text();
+    return 0;
+  }
   for (const Command* c : kCommands) {
     if (c->spec->name != name) continue;
     try {
-      auto args = glint::cli::Args::parse(*c->spec, argc, argv, 2);
+      auto args = glint::Args::parse(*c->spec, argc, argv, 2);
       if (args.help()) {
-        std::cout << glint::cli::help_text(*c->spec);
+        std::cout << glint::help_text(*c->spec);
         return 0;
       }
       return c->run(args);
-    } catch (const glint::cli::UsageError& e) {
+    } catch (const glint::UsageError& e) {
       std::cerr << e.what() << "\n";
       return 2;
     } catch (const glint::InputError& e) {

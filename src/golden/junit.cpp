@@ -3,6 +3,8 @@
 
 #include <sstream>
 
+#include "glint/diff/flip_report.h"
+
 namespace glint::golden {
 namespace {
 
@@ -47,6 +49,12 @@ const char* document_status(DocumentCheck::Status s) {
 
 }  // namespace
 
+std::string stage_list(const SceneCheck& c) {
+  std::string s;
+  for (const auto& [file, source] : c.stages) s += (s.empty() ? "" : ", ") + file + " " + source;
+  return s;
+}
+
 std::string scene_figures(const SceneCheck& c) {
   std::ostringstream s;
   s.precision(6);
@@ -72,6 +80,14 @@ std::string scene_figures(const SceneCheck& c) {
         << " px over " << c.tolerances.structure.highlight_fail;
     s << "\n";
   }
+  if (c.flip_checked) {
+    const diff::flip::Figures& f = c.flip.figures;
+    if (c.flip.computed)
+      s << "FLIP mean " << f.mean << ", weighted median " << f.weighted_median << ", p95 " << f.p95
+        << ", p99 " << f.p99 << ", max " << f.max << " (" << diff::flip::describe(c.flip) << ")\n";
+    else
+      s << "FLIP not computed: " << c.flip.reason << "\n";
+  }
   for (const auto& d : c.documents) {
     s << d.file << ": " << document_status(d.status);
     if (d.status == DocumentCheck::Status::kPass || d.status == DocumentCheck::Status::kFail)
@@ -84,11 +100,13 @@ std::string scene_figures(const SceneCheck& c) {
     for (const auto& f : c.not_provided) s << " " << f;
     s << "\n";
   }
+  if (!c.stages.empty()) s << "stages: " << stage_list(c) << "\n";
   return s.str();
 }
 
 std::string junit_xml(const std::string& suite, const std::string& classname,
-                      const std::vector<SceneCheck>& checks) {
+                      const std::vector<SceneCheck>& checks,
+                      const std::vector<std::pair<std::string, std::string>>& properties) {
   int failures = 0, errors = 0;
   double total = 0;
   for (const auto& c : checks) {
@@ -102,6 +120,12 @@ std::string junit_xml(const std::string& suite, const std::string& classname,
     << failures << "\" errors=\"" << errors << "\">\n"
     << "<testsuite name=\"" << xml(suite) << "\" tests=\"" << checks.size() << "\" failures=\""
     << failures << "\" errors=\"" << errors << "\" skipped=\"0\" time=\"" << total << "\">\n";
+  if (!properties.empty()) {
+    s << "  <properties>\n";
+    for (const auto& [name, value] : properties)
+      s << "    <property name=\"" << xml(name) << "\" value=\"" << xml(value) << "\"/>\n";
+    s << "  </properties>\n";
+  }
   for (const auto& c : checks) {
     s << "  <testcase classname=\"" << xml(classname) << "\" name=\"" << xml(c.name) << "\" time=\""
       << (c.prepare_ms + c.frame_ms) / 1000.0 << "\"";

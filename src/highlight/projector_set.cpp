@@ -17,8 +17,8 @@ namespace glint::highlight {
 void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency,
                            const std::vector<SpecularPoint>& points, const FrameLight& light,
                            const ObjectEye& eye, ThreadPool& pool,
-                           RestrictionWorkspaces& workspaces,
-                           std::vector<HighlightProjector>* out) {
+                           RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
+                           ProjectorMaker make) {
   const HighlightSettings& settings = light.settings;
   const size_t first = out->size();
   out->resize(first + points.size());
@@ -33,10 +33,12 @@ void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjac
       const TracedFootprint traced =
           trace_footprint(mesh, adjacency, hp.point, light.light, eye, settings.projector);
       hp.trace = traced.trace;
-      hp.projector = make_projector(hp.point, settings.projector, traced.footprint);
+      hp.projector = make ? make(hp.point, settings.projector, hp.trace)
+                          : make_projector(hp.point, settings.projector, traced.footprint);
     } else {
       hp.trace = FootprintTrace{};
-      hp.projector = make_projector(hp.point, settings.projector);
+      hp.projector = make ? make(hp.point, settings.projector, hp.trace)
+                          : make_projector(hp.point, settings.projector);
     }
     std::unique_ptr<RestrictionWorkspace> workspace = workspaces.take();
     hp.visited = restrict_projector(mesh, adjacency, hp.projector, hp.point.triangle,
@@ -100,8 +102,13 @@ void keep_one_per_region(std::vector<HighlightProjector>& projectors, size_t fir
     if (b == SIZE_MAX || better(projectors[first + i], projectors[first + b])) b = i;
   }
   size_t out = first;
-  for (size_t i = 0; i < n; ++i)
-    if (best[regions.find(i)] == i) projectors[out++] = std::move(projectors[first + i]);
+  for (size_t i = 0; i < n; ++i) {
+    if (best[regions.find(i)] != i) continue;
+    // A survivor already in its place stays: moving a vector onto itself empties it (the
+    // first survivor of a light lost its kept triangles, and drew no highlight).
+    if (out != first + i) projectors[out] = std::move(projectors[first + i]);
+    ++out;
+  }
   projectors.resize(out);
 }
 
@@ -120,8 +127,10 @@ void frame_projectors(const FrameProjectorInput& input, ThreadPool& pool,
   for (const FrameLight& fl : input.lights) {
     auto t0 = Clock::now();
     SpecularPointStats point_stats;
-    std::vector<SpecularPoint> points = find_specular_points(
-        mesh, *input.frames, fl.light, input.eye, fl.settings.points, pool, &point_stats);
+    std::vector<SpecularPoint> points =
+        input.hooks.find_points ? input.hooks.find_points(fl, input.eye)
+                                : find_specular_points(mesh, *input.frames, fl.light, input.eye,
+                                                       fl.settings.points, pool, &point_stats);
     s.specular_points_ms += ms_since(t0);
     s.halfway_ms += point_stats.halfway_ms;
     s.point_search_ms += point_stats.search_ms;
@@ -130,7 +139,8 @@ void frame_projectors(const FrameProjectorInput& input, ThreadPool& pool,
       for (SpecularPoint& p : points)
         orient_by_camera(mesh, *input.frames, *input.camera_reference, p);
     const size_t first = out->size();
-    make_light_projectors(mesh, *input.adjacency, points, fl, input.eye, pool, workspaces, out);
+    make_light_projectors(mesh, *input.adjacency, points, fl, input.eye, pool, workspaces, out,
+                          input.hooks.make_projector);
     for (size_t k = first; k < out->size(); ++k) s.triangles_visited += (*out)[k].visited;
     if (input.one_per_region) keep_one_per_region(*out, first);
     s.projectors_ms += ms_since(t0);

@@ -14,12 +14,22 @@
 #include "glint/core/input_file.h"
 #include "glint/scene/json_reader.h"
 #include "glint/scene/scene.h"
+#include "glint/scene/scene_schema.h"
 
 namespace glint::scene {
 
 namespace {
 
 constexpr double kHuge = 1e12;
+
+// The value the scene file names `name` (format_name, scene.h): every value of E is tried, so
+// that a new one needs no edit here, only its name. E's underlying type holds 0..63.
+template <typename E>
+E from_name(const std::string& name) {
+  for (int i = 0; i < 64; ++i)
+    if (const char* n = format_name(E(i)); n != nullptr && name == n) return E(i);
+  throw std::logic_error("scene: \"" + name + "\" names no value");  // choice() checked it
+}
 
 // A mesh "file" that starts with this names a file in the folder of the meshes the build
 // extracted (CMakeLists.txt: GLINT_MESH_DIR), so that a scene in the source tree works with a
@@ -48,10 +58,7 @@ void read_image(JsonReader& r, ImageDesc& image) {
 }
 
 void read_camera(JsonReader& r, CameraDesc& c) {
-  c.projection =
-      r.choice("projection", "perspective", {"perspective", "orthographic"}) == "perspective"
-          ? Projection::kPerspective
-          : Projection::kOrthographic;
+  c.projection = from_name<Projection>(r.choice("projection", "perspective"));
   c.position = r.vec3("position", c.position);
   c.target = r.vec3("target", c.target);
   c.up = unit(r, "up", c.up);
@@ -75,9 +82,7 @@ glm::vec3 rgb(JsonReader& r, const std::string& key, const glm::vec3& fallback) 
 }
 
 void read_light(JsonReader& r, shading::Light& l) {
-  l.kind = r.choice("type", "directional", {"directional", "point"}) == "point"
-               ? shading::LightKind::kPoint
-               : shading::LightKind::kDirectional;
+  l.kind = from_name<shading::LightKind>(r.choice("type", "directional"));
   if (l.kind == shading::LightKind::kDirectional) {
     l.direction = unit(r, "direction", l.direction);
   } else {
@@ -87,10 +92,7 @@ void read_light(JsonReader& r, shading::Light& l) {
 }
 
 void read_material(JsonReader& r, shading::Material& m) {
-  const std::string s = r.choice("shading", "phong", {"phong", "gouraud", "cartoon"});
-  m.model = s == "phong"     ? shading::ShadingModel::kPhong
-            : s == "gouraud" ? shading::ShadingModel::kGouraud
-                             : shading::ShadingModel::kCartoon;
+  m.model = from_name<shading::ShadingModel>(r.choice("shading", "phong"));
   m.albedo = rgb(r, "albedo", m.albedo);
   m.k_a = float(r.number("ka", m.k_a, 0, kHuge));
   m.k_d = float(r.number("kd", m.k_d, 0, kHuge));
@@ -131,10 +133,12 @@ void read_mesh(JsonReader& r, MeshSource& mesh, const std::filesystem::path& sce
   }
   const std::string kind = r.string("procedural", "");
   mesh::SurfaceKind parsed{};
-  if (!mesh::parse_surface_kind(kind, &parsed))
-    r.fail("procedural", "\"" + kind +
-                             "\" is not one of \"sphere\", \"icosphere\", \"ellipsoid\", "
-                             "\"torus\", \"cylinder\", \"plane\", \"saddle\", \"torus_knot\"");
+  if (!mesh::parse_surface_kind(kind, &parsed)) {
+    std::string list;
+    for (const auto& v : value_names(*find_scene_key("/mesh/procedural")))
+      list += (list.empty() ? "\"" : ", \"") + v + "\"";
+    r.fail("procedural", "\"" + quote_for_message(kind) + "\" is not one of " + list);
+  }
   // Each kind's own defaults (the knot: the paper's 2,880 faces).
   mesh::SurfaceParams p = mesh::default_surface_params(parsed);
   p.radius = r.number("radius", p.radius, 1e-12, kHuge);
@@ -172,8 +176,7 @@ void read_projector_params(JsonReader& r, highlight::ProjectorParams& p) {
   p.threshold = r.number("threshold", p.threshold, 0.0, 0.999999);
   if (!r.is_string("radius_bound"))
     p.radius_bound = r.number("radius_bound", p.radius_bound, 1e-12, kHuge);
-  p.up = r.choice("up", p.up == highlight::UpAxis::kEMin ? "e_min" : "e_max", {"e_min", "e_max"}) ==
-                 "e_min"
+  p.up = r.choice("up", p.up == highlight::UpAxis::kEMin ? "e_min" : "e_max") == "e_min"
              ? highlight::UpAxis::kEMin
              : highlight::UpAxis::kEMax;
   p.rotation = r.number("rotate", p.rotation * 180.0 / M_PI, -kHuge, kHuge) * M_PI / 180.0;
@@ -192,8 +195,8 @@ void read_projector_params(JsonReader& r, highlight::ProjectorParams& p) {
   }
   p.depth_scale = r.number("depth_scale", p.depth_scale, 1e-6, kHuge);
   p.footprint =
-      r.choice("footprint", p.footprint == highlight::FootprintKind::kPaper ? "paper" : "traced",
-               {"paper", "traced"}) == "paper"
+      r.choice("footprint", p.footprint == highlight::FootprintKind::kPaper ? "paper" : "traced") ==
+              "paper"
           ? highlight::FootprintKind::kPaper
           : highlight::FootprintKind::kTraced;
   p.footprint_rays = r.integer("footprint_rays", p.footprint_rays, 4, highlight::kMaxFootprintRays);
@@ -215,20 +218,17 @@ void read_highlights(JsonReader& r, HighlightDesc& h, const std::filesystem::pat
   h.texture.size = r.integer("texture_size", h.texture.size, 8, 4096);
   h.color = rgb(r, "color", h.color);
   h.intensity = float(r.number("intensity", h.intensity, 0, kHuge));
-  h.blend = r.choice("blend", "over", {"over", "add"}) == "over"
-                ? raster::BlendMode::kPremultipliedOver
-                : raster::BlendMode::kAdd;
+  h.blend = from_name<raster::BlendMode>(r.choice("blend", "over"));
   if (r.is_string("radius_bound")) {
-    h.radius_bound = r.choice("radius_bound", "mesh", {"mesh", "ball"}) == "mesh"
-                         ? HighlightDesc::RadiusBound::kMesh
-                         : HighlightDesc::RadiusBound::kBall;
+    h.radius_bound = r.choice("radius_bound", "mesh") == "mesh" ? HighlightDesc::RadiusBound::kMesh
+                                                                : HighlightDesc::RadiusBound::kBall;
   } else if (r.has("radius_bound")) {
     h.radius_bound = HighlightDesc::RadiusBound::kGiven;
   }
   read_projector_params(r, h.settings.projector);
   auto& pts = h.settings.points;
-  pts.solve = r.choice("solve", "linear", {"linear", "exact"}) == "linear" ? SpecularSolve::kLinear
-                                                                           : SpecularSolve::kExact;
+  pts.solve =
+      r.choice("solve", "linear") == "linear" ? SpecularSolve::kLinear : SpecularSolve::kExact;
   pts.barycentric_eps = r.number("barycentric_eps", pts.barycentric_eps, 0, 1);
   pts.max_relative_residual = r.number("max_relative_residual", pts.max_relative_residual, 0, 1);
   pts.merge_tolerance = r.number("merge_tolerance", pts.merge_tolerance, 0, kHuge);
@@ -238,9 +238,8 @@ void read_highlights(JsonReader& r, HighlightDesc& h, const std::filesystem::pat
   h.one_per_region = r.boolean("one_per_region", h.one_per_region);
   auto& rest = h.settings.restriction;
   rest.facing_threshold = r.number("facing_threshold", rest.facing_threshold, -0.999999, 0.999999);
-  rest.box_test = r.choice("box_test", "sat", {"sat", "bbox"}) == "sat"
-                      ? highlight::BoxTest::kSeparatingAxis
-                      : highlight::BoxTest::kBoundingBox;
+  rest.box_test = r.choice("box_test", "sat") == "sat" ? highlight::BoxTest::kSeparatingAxis
+                                                       : highlight::BoxTest::kBoundingBox;
   r.object("curvature", [&](JsonReader& c) {
     auto& o = h.curvature;
     o.radius = c.number("radius", o.radius, 0, kHuge);
@@ -250,8 +249,7 @@ void read_highlights(JsonReader& r, HighlightDesc& h, const std::filesystem::pat
     const bool has_ball = c.has("ball"), has_exact = c.has("exact");
     o.exact_ball = c.boolean("exact", o.exact_ball);
     if (has_ball) {
-      const bool exact =
-          c.choice("ball", o.exact_ball ? "exact" : "paper", {"paper", "exact"}) == "exact";
+      const bool exact = c.choice("ball", o.exact_ball ? "exact" : "paper") == "exact";
       if (has_exact && exact != o.exact_ball)
         c.fail("ball", "contradicts \"exact\": " + std::string(o.exact_ball ? "true" : "false"));
       o.exact_ball = exact;
@@ -386,6 +384,7 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& name) {
     r.object("highlights", [&](JsonReader& c) { read_highlights(c, h, name); });
     h.light_projector.assign(scene.lights.size(), std::nullopt);
     h.light_enabled.assign(scene.lights.size(), true);
+    h.light_radius_bound.assign(scene.lights.size(), false);
     scene.highlights = h;
   }
   // Per-light overrides start from the scene-wide projector parameters.
@@ -398,6 +397,7 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& name) {
     JsonReader c(object, name.string(), light_highlight[i] + "/highlight");
     highlight::ProjectorParams p = scene.highlights->settings.projector;
     read_projector_params(c, p);
+    scene.highlights->light_radius_bound[i] = c.has("radius_bound");
     scene.highlights->light_enabled[i] = c.boolean("enabled", true);
     c.finish();
     scene.highlights->light_projector[i] = p;
@@ -410,6 +410,58 @@ Scene load_scene(const std::filesystem::path& path) {
   // A scene is a small text; the cap bounds what a wrong file (a mesh, an image) can cost.
   constexpr std::uintmax_t kMaxSceneBytes = 64u << 20;
   return parse_scene(read_regular_file(path, kMaxSceneBytes), path);
+}
+
+const char* format_name(Projection p) {
+  switch (p) {
+    case Projection::kPerspective:
+      return "perspective";
+    case Projection::kOrthographic:
+      return "orthographic";
+  }
+  return nullptr;
+}
+
+const char* format_name(shading::LightKind k) {
+  switch (k) {
+    case shading::LightKind::kDirectional:
+      return "directional";
+    case shading::LightKind::kPoint:
+      return "point";
+  }
+  return nullptr;
+}
+
+const char* format_name(shading::ShadingModel m) {
+  switch (m) {
+    case shading::ShadingModel::kPhong:
+      return "phong";
+    case shading::ShadingModel::kGouraud:
+      return "gouraud";
+    case shading::ShadingModel::kCartoon:
+      return "cartoon";
+  }
+  return nullptr;
+}
+
+const char* format_name(raster::BlendMode b) {
+  switch (b) {
+    case raster::BlendMode::kPremultipliedOver:
+      return "over";
+    case raster::BlendMode::kAdd:
+      return "add";
+    case raster::BlendMode::kReplace:  // the base pass's, not a highlight's
+      return nullptr;
+  }
+  return nullptr;
+}
+
+std::vector<std::pair<std::filesystem::path, std::string>> input_files(const Scene& scene) {
+  std::vector<std::pair<std::filesystem::path, std::string>> inputs = {{scene.path, "the scene"}};
+  if (!scene.mesh.file.empty()) inputs.push_back({scene.mesh.file, "the mesh"});
+  if (scene.highlights && !scene.highlights->texture.file.empty())
+    inputs.push_back({scene.highlights->texture.file, "the highlight texture"});
+  return inputs;
 }
 
 }  // namespace glint::scene

@@ -122,3 +122,32 @@ else()
   set_tests_properties("golden: fault pixel centre" PROPERTIES
                        ENVIRONMENT "SOURCE=${PROJECT_SOURCE_DIR}")
 endif()
+# FLIP's figures in the console line (the shipped port manifest computes it; nothing gated).
+glint_port_test(flip-figures 0 "^PASS sphere_phong \\(max error 0, 0 pixels over 0.001, largest cluster 0 px, FLIP mean 0, p95 0\\) \\[image.exr computed by the port, projectors.json not provided, curvature.json not provided\\]$"
+                port check --candidate ${P}/candidate --golden $SOURCE/golden --only sphere_phong)
+add_test(NAME "cli: port check reports name the glint that made them"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/report_identity.sh $<TARGET_FILE:glint>
+                 ${PROJECT_SOURCE_DIR}/golden ${P}/candidate test-scratch/report-identity
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties("cli: port check reports name the glint that made them" PROPERTIES
+                     FIXTURES_REQUIRED glint_port_candidate)
+
+# Issue 24's wrong verdicts of port check: documents without the image (MISSING), golden
+# files as candidate files (refused, exit 2), golden/ looked up in the working folder.
+add_test(NAME "cli: port verdicts"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/port_verdicts.sh $<TARGET_FILE:glint>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-scratch/port-verdicts
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# What the goldens cover (issue 24; docs/porting.md, "What the goldens cover"): every key of
+# the scene format, every enumerated value and every combination that takes a code path of
+# its own in at least two golden scenes (or listed with why none can judge it), and the
+# page's table the one build/tools/scene_coverage makes.
+add_test(NAME "golden: every scene feature in two goldens"
+         COMMAND $<TARGET_FILE:scene_coverage> --scenes ${PROJECT_SOURCE_DIR}/scenes
+                 --golden ${PROJECT_SOURCE_DIR}/golden --check
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME "golden: coverage table in docs/porting.md"
+         COMMAND $<TARGET_FILE:scene_coverage> --scenes ${PROJECT_SOURCE_DIR}/scenes
+                 --golden ${PROJECT_SOURCE_DIR}/golden --page ${PROJECT_SOURCE_DIR}/docs/porting.md
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

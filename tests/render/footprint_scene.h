@@ -1,4 +1,4 @@
-// The error-against-time study's footprint scene (tools/study/footprint.py, scene()): an
+// The error-against-time study's footprint scene (studies/error_vs_time/footprint.py, scene()): an
 // orthographic camera from +z over a view height of 3.2, one directional light (0.5, 0.6, 1),
 // no specular term in the base shading, the circle texture, 256 x 256; rendered with the AOVs
 // the IoU and the centre are measured on.

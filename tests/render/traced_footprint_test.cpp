@@ -1,7 +1,7 @@
 // The traced footprint (issue 28, highlight/traced_footprint.h) against the truth it stands
 // for: the thresholded Blinn-Phong region ("mask" AOV), as intersection over union of the
 // pixels, and the footprint's centre against the region's centroid. The scenes are the
-// error-against-time study's footprint part (tools/study/footprint.py: orthographic camera
+// error-against-time study's footprint part (studies/error_vs_time/footprint.py: orthographic camera
 // from +z, light (0.5, 0.6, 1), 256 x 256, the surfaces at their default tessellation), whose
 // run measures these figures (docs/error-vs-time.md); the bounds here are the issue's goals,
 // below the measured values.

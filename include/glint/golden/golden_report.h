@@ -4,26 +4,33 @@
 //
 // Files (PART is "" for a run without --shard, "-K-of-N" for shard K of N, so shards that
 // share DIR never overwrite each other's page or figures; their scene folders are disjoint):
-// DIR/report{PART}.json  {"version": 1, "tool", "command", "commit", "manifest", "golden",
+// DIR/report{PART}.json  {"version": 1, "tool", "glint" (ReportContext::glint), "command",
+//                  "commit", "manifest", "golden",
 //                  "candidate", "shard": {"index", "count"}, "selected" (scenes before
 //                  sharding), "summary": {...}, "scenes": [...]}; each scene with "status",
-//                  "message", "prepare_ms", "frame_ms", "image" (diff_report's to_json),
-//                  "channels" (per channel: mean and max error and where), "structure"
-//                  (largest failing cluster, highlight coverage counts), "documents",
+//                  "message", "reasons" (what failed or warned, a word or two each:
+//                  golden_check.h, SceneCheck::reasons), "prepare_ms", "frame_ms", "image"
+//                  (diff_report's to_json), "channels" (per channel: mean and max error and where),
+//                  "structure" (largest failing cluster, highlight coverage counts), "flip"
+//                  (FLIP's figures where the manifest enables it: diff/flip_report.h's to_json,
+//                  else null), "documents",
 //                  "not_provided", "tolerances", "bless" (the command that would re-bless it,
 //                  golden check only) and "files": every path the page shows, relative to
-//                  DIR ("new_exr", "new_png", "golden_png", "heat_png") and the compared
-//                  files as given ("golden", "new").
+//                  DIR ("new_exr", "new_png", "golden_png", "heat_png", "flip_png") and the
+//                  compared files as given ("golden", "new").
 // DIR/index{PART}.html   plain HTML and CSS, no script: summary line (counts per status;
 //                  "N of M scenes failed" or "all M passed", never for a partial run: a
 //                  shard's page says which shard it is), the command, commit, manifest and
-//                  shard that made it, an overview table, then one section per scene,
+//                  shard that made it, an overview table (status, reason, render time but
+//                  not in a port check, which renders nothing, and the figures), then one
+//                  section per scene,
 //                  failures first (ERROR, MISSING, FAIL, WARN, PASS; by name within one):
 //                  new and golden at full size with a flip toggle (a CSS checkbox), the heat
 //                  map on a FIXED scale (log10 of the per-pixel error from 1e-7 to 1, the
 //                  colour bar beside it, the largest failing cluster boxed in cyan), links to
-//                  the new EXR, the figures, and the bless hint.
-// DIR/NAME/new.exr, new.png, golden.png, heat.png; DIR/colour_bar.png.
+//                  the new EXR, the figures (FLIP's in the overview too), the FLIP error map
+//                  (magma, 0 .. 1, its colour bar under it) and the bless hint.
+// DIR/NAME/new.exr, new.png, golden.png, heat.png, flip.png; DIR/colour_bar.png.
 // Every file is written atomically; DIR is created when missing.
 #pragma once
 
@@ -46,6 +53,9 @@ struct ReportContext {
   bool sharded = false;                     // --shard given
   int selected = 0;                         // scenes selected before sharding
   bool bless_hint = true;                   // golden check: print `glint golden update --only`
+  // The glint that made the report (`glint --version` as JSON: version, commit, build,
+  // compiler, libraries); null when unknown. Written as report.json's "glint" and on the page.
+  nlohmann::json glint;
 };
 
 // The heat-map scale of every report: log10 of the error, 1e-7 at the bottom, 1 at the top.

@@ -77,6 +77,9 @@ struct HighlightDesc {
   // for that light; empty optional = the shared ones. `enabled` false skips that light.
   std::vector<std::optional<highlight::ProjectorParams>> light_projector;
   std::vector<bool> light_enabled;
+  // Per light: it gave a radius bound of its own (a number), which stands whatever
+  // radius_bound the scene chose below.
+  std::vector<bool> light_radius_bound;
   // The bound r of rho = min(1/|kappa|, r) (docs/method.md §4). kMesh (default): the mesh's
   // bounding-sphere radius, object space. **Deviation:** the paper bounds by the radius of
   // the curvature ball B, a few edge lengths, which caps nearly every highlight at that size
@@ -107,6 +110,18 @@ struct Scene {
   Animation animation;
   std::optional<HighlightDesc> highlights;
 };
+
+// The scene file's name of each value of the closed sets it names (docs/scene-format.md),
+// null for a value it does not name (BlendMode::kReplace). One exhaustive switch each: a new
+// value is a compile error there until the format names it, and the reader then reads it.
+const char* format_name(Projection projection);
+const char* format_name(shading::LightKind kind);
+const char* format_name(shading::ShadingModel model);
+const char* format_name(raster::BlendMode blend);
+
+// The files a scene reads besides itself (its mesh, its highlight texture), each with what it
+// is ("the mesh"), the scene first: what no output of a run may overwrite.
+std::vector<std::pair<std::filesystem::path, std::string>> input_files(const Scene& scene);
 
 // Reads and validates a scene file. Throws InputError naming the file and JSON pointer.
 Scene load_scene(const std::filesystem::path& path);

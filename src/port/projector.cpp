@@ -1,0 +1,132 @@
+// src/port/projector.cpp -- eqs. 7-9's projector from the point's data (see the header).
+#include "glint/port/projector.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace glint::port {
+namespace {
+
+// Eq. 8: the half-width of the thresholded region N.H >= s_t on a sphere of radius rho is
+// rho sin(acos s_t) = rho sqrt(1 - s_t^2); rho = min(1/|kappa|, r) keeps it finite.
+double half_size(double s_t, double kappa, double r, double scale) {
+  const double rho = std::abs(kappa) > 0 ? std::min(1.0 / std::abs(kappa), r) : r;
+#ifdef GLINT_PORT_FAULT_HALF_WIDTH
+  return (1.0 - s_t) * rho / scale;
+#else
+  return std::sqrt(std::max(0.0, 1.0 - s_t * s_t)) * rho / scale;
+#endif
+}
+
+// The traced footprint's ellipse from its rays' extents (docs/porting.md, "The traced
+// footprint", step 4, re-derived): the rays' directions from eq. 8's semi-axes a0, b0 at
+// scale 1, the moments of the star-shaped region by the trapezoid rule in the coordinates
+// (u / a0, v / b0), the ellipse of the same centroid and variances; the scale controls divide
+// offsets and semi-axes. False where that makes no ellipse (then eq. 8, as glint does).
+struct Ellipse {
+  double offset_max = 0, offset_min = 0, half_max = 0, half_min = 0;
+};
+bool traced_ellipse(const highlight::SpecularPoint& point, const highlight::ProjectorParams& params,
+                    const highlight::FootprintTrace& trace, Ellipse* e) {
+  const double a0 = half_size(params.threshold, point.kappa_max, params.radius_bound, 1.0);
+  const double b0 = half_size(params.threshold, point.kappa_min, params.radius_bound, 1.0);
+  constexpr double kPi = 3.14159265358979323846;
+  double area = 0, mu = 0, mv = 0, muu = 0, mvv = 0;
+  for (int k = 0; k < trace.rays; ++k) {
+    const double theta = 2.0 * kPi * k / trace.rays, c = std::cos(theta), n = std::sin(theta);
+    const double r = trace.extent[size_t(k)] / std::hypot(a0 * c, b0 * n);
+    area += 0.5 * r * r;
+    mu += r * r * r / 3 * c;
+    mv += r * r * r / 3 * n;
+    muu += r * r * r * r / 4 * c * c;
+    mvv += r * r * r * r / 4 * n * n;
+  }
+  if (!(area > 0)) return false;
+  const double uc = mu / area, vc = mv / area;
+  const double half_max = 2 * a0 * std::sqrt(std::max(0.0, muu / area - uc * uc));
+  const double half_min = 2 * b0 * std::sqrt(std::max(0.0, mvv / area - vc * vc));
+  if (!(std::isfinite(a0 * uc + b0 * vc + half_max + half_min) &&
+        std::min(half_max, half_min) >= 1e-3 * std::max(half_max, half_min)))
+    return false;
+  *e = {a0 * uc / params.scale_max, b0 * vc / params.scale_min, half_max / params.scale_max,
+        half_min / params.scale_min};
+  return true;
+}
+
+}  // namespace
+
+highlight::Projector make_projector(const highlight::SpecularPoint& point,
+                                    const highlight::ProjectorParams& params,
+                                    const highlight::FootprintTrace& trace) {
+  using highlight::UpAxis;
+#ifdef GLINT_PORT_FAULT_SWAP_FRAME
+  const glm::dvec3 e_max = point.e_min;  // fault: the principal directions swapped
+#else
+  const glm::dvec3 e_max = point.e_max;
+#endif
+  const glm::dvec3 axis = point.normal;
+  double along_max =
+      half_size(params.threshold, point.kappa_max, params.radius_bound, params.scale_max);
+  double along_min =
+      half_size(params.threshold, point.kappa_min, params.radius_bound, params.scale_min);
+  // The traced footprint: its ellipse may be off-centre.
+  Ellipse traced;
+  const bool off_centre = trace.rays > 0 && traced_ellipse(point, params, trace, &traced);
+  if (off_centre) {
+    along_max = traced.half_max;
+    along_min = traced.half_min;
+  }
+  highlight::Projector p;
+  glm::dvec3 right;
+  switch (params.up) {
+    case UpAxis::kEMin:
+      right = e_max;
+      p.half_right = along_max;
+      p.half_up = along_min;
+      break;
+    case UpAxis::kEMax:
+      right = glm::cross(e_max, axis);  // up = e_max, right x up = axis
+      p.half_right = along_min;
+      p.half_up = along_max;
+      break;
+  }
+  right = glm::normalize(right - glm::dot(right, axis) * axis);
+  const glm::dvec3 up = glm::cross(axis, right);
+  // The footprint's centre: p, or p moved by the traced ellipse's offset along e_max (right or
+  // up, whichever the up choice made it) and axis x e_max.
+  const glm::dvec3 along_e_max = params.up == UpAxis::kEMin ? right : up;
+  const glm::dvec3 base = off_centre ? point.position + traced.offset_max * along_e_max +
+                                           traced.offset_min * glm::cross(axis, along_e_max)
+                                     : point.position;
+  const double offset = off_centre ? std::hypot(traced.offset_max, traced.offset_min) : 0.0;
+  // Section 3.4's controls: rotation about the axis, then translation in half-sizes.
+  const double c = std::cos(params.rotation), s = std::sin(params.rotation);
+  p.point = point.position;
+  p.right = c * right + s * up;
+  p.up = -s * right + c * up;
+  p.axis = axis;
+  p.half_depth = params.depth_scale * (std::max(p.half_right, p.half_up) + offset);
+  p.centre = base + params.translate_right * p.half_right * p.right +
+             params.translate_up * p.half_up * p.up;
+  return p;
+}
+
+glm::dmat4 clip_from_object(const highlight::Projector& p) {
+  // Eq. 7's view (rows right, up, axis about the centre) and the orthographic box in one:
+  // clip_k = s_k . (x - c) + o_k, with s = right / half_right, up / half_up,
+  // -axis / (2 half_depth) and o = (0, 0, 0.5), so that z = 0 at the near face.
+  const glm::dvec3 s[3] = {p.right / p.half_right, p.up / p.half_up,
+                           p.axis * (-0.5 / p.half_depth)};
+  const double o[3] = {0.0, 0.0, 0.5};
+  glm::dmat4 m(0.0);
+  for (int k = 0; k < 3; ++k) {
+    for (int j = 0; j < 3; ++j) m[j][k] = s[k][j];
+    m[3][k] = o[k] - glm::dot(s[k], p.centre);
+  }
+  m[3][3] = 1.0;
+  return m;
+}
+
+}  // namespace glint::port
