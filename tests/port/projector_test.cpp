@@ -30,6 +30,22 @@ highlight::SpecularPoint point_at(double angle) {
   return p;
 }
 
+// Every control of section 3.4 away from its default, the scales unequal.
+highlight::ProjectorParams controls(double threshold, double radius_bound, highlight::UpAxis up,
+                                    double rotation, double translate) {
+  highlight::ProjectorParams params;
+  params.threshold = threshold;
+  params.radius_bound = radius_bound;
+  params.up = up;
+  params.rotation = rotation;
+  params.translate_right = translate;
+  params.translate_up = -translate;
+  params.scale_max = 1.3;
+  params.scale_min = 0.7;
+  params.depth_scale = 2.0;
+  return params;
+}
+
 double distance(const glm::dmat4& a, const glm::dmat4& b) {
   double d = 0;
   for (int c = 0; c < 4; ++c)
@@ -45,16 +61,7 @@ TEST_CASE("port projector: eqs. 7-9 re-derived agree with glint's, every control
     for (double rotation : {0.0, 0.7, -2.1})
       for (double translate : {0.0, 0.5})
         for (double angle : {0.1, 1.3}) {
-          highlight::ProjectorParams params;
-          params.threshold = 0.8;
-          params.radius_bound = 1.5;
-          params.up = up;
-          params.rotation = rotation;
-          params.translate_right = translate;
-          params.translate_up = -translate;
-          params.scale_max = 1.3;
-          params.scale_min = 0.7;
-          params.depth_scale = 2.0;
+          const highlight::ProjectorParams params = controls(0.8, 1.5, up, rotation, translate);
           const highlight::SpecularPoint p = point_at(angle);
           const highlight::Projector ours = port::make_projector(p, params);
           const highlight::Projector glints = highlight::make_projector(p, params);
@@ -126,17 +133,8 @@ TEST_CASE("port projector: the traced footprint's ellipse from glint's walks agr
   for (highlight::UpAxis up : {highlight::UpAxis::kEMin, highlight::UpAxis::kEMax})
     for (double rotation : {0.0, 0.7})
       for (double translate : {0.0, 0.5}) {
-        highlight::ProjectorParams params;
-        params.threshold = 0.9;
-        params.radius_bound = 3;
+        highlight::ProjectorParams params = controls(0.9, 3, up, rotation, translate);
         params.footprint = highlight::FootprintKind::kTraced;
-        params.up = up;
-        params.rotation = rotation;
-        params.translate_right = translate;
-        params.translate_up = -translate;
-        params.scale_max = 1.3;
-        params.scale_min = 0.7;
-        params.depth_scale = 2.0;
         const highlight::TracedFootprint traced =
             highlight::trace_footprint(pm.mesh, adjacency, p, light, eye, params);
         REQUIRE(traced.trace.fitted);
