@@ -271,6 +271,7 @@ endfunction()
 # The ports (ports/<name>: clients of the library, held against the goldens in ctest), then
 # the studies and benchmarks outside the default test run (studies/).
 add_subdirectory(ports/gl)
+add_subdirectory(ports/vk)
 add_subdirectory(studies)
 
 get_property(graph GLOBAL PROPERTY GLINT_MODULE_GRAPH)

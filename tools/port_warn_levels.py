@@ -1,18 +1,22 @@
 #!/usr/bin/env python3
-"""tools/port_warn_levels.py REPORT.json [--manifest golden/port-manifest.json] [--markdown]
+"""tools/port_warn_levels.py REPORT.json... [--manifest golden/port-manifest.json] [--markdown]
 
-The port tier's WARN levels from data (docs/porting.md, "What WARN means"). REPORT.json is a
-`glint port check --report` of the correct port (ctest "port: check" writes one to
-build/test-scratch/port/report/report.json). For each figure the level is the larger of half
-its fail threshold and the worst the correct port reaches on any scene, rounded up to two
-significant digits (integers: the worst itself), so that the correct port shows no WARN and a
-port is warned only where it is both within 2x of failing and worse than the correct port.
+The port tier's WARN levels from data (docs/porting.md, "What WARN means"). Each REPORT.json
+is a `glint port check --report` of a correct port (ctest "port: check" writes glint-gl's to
+build/test-scratch/port/report/report.json, "vk: check" glint-vk's to
+build/test-scratch/vk/report/report.json). For each figure the level is the larger of half
+its fail threshold and the worst any correct port reaches on any scene, rounded up to two
+significant digits (integers: the worst itself), so that no correct port shows a WARN and a
+port is warned only where it is both within 2x of failing and worse than every correct port.
+A scene is named with its report's port (the folder above report/: port is glint-gl, vk
+glint-vk).
 Prints the table (--markdown: as docs/porting.md holds it) and exits 1 when the manifest's
 level for a figure is lower than the derived one (the correct port would WARN).
 """
 import argparse
 import json
 import math
+import os
 import sys
 
 
@@ -26,11 +30,14 @@ def up2(v):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("report")
+    ap.add_argument("report", nargs="+")
     ap.add_argument("--manifest", default="golden/port-manifest.json")
     ap.add_argument("--markdown", action="store_true")
     a = ap.parse_args()
-    report = json.load(open(a.report))
+    # ctest's scratch folders name the ports: test-scratch/port is glint-gl's, /vk glint-vk's.
+    ports = {"port": "glint-gl", "vk": "glint-vk"}
+    folder = lambda r: os.path.basename(os.path.dirname(os.path.dirname(os.path.abspath(r))))
+    reports = [(ports.get(folder(r), folder(r)), json.load(open(r))) for r in a.report]
     tier = json.load(open(a.manifest))["default"]
     im, st, js = tier["image"], tier["structure"], tier["json"]
 
@@ -40,8 +47,8 @@ def main():
         if v > worst[k][0]:
             worst[k] = (v, scene)
 
-    for s in report["scenes"]:
-        name = s["name"]
+    for port, s in ((p, s) for p, r in reports for s in r["scenes"]):
+        name = (port + " " if len(reports) > 1 else "") + s["name"]
         if s["image"]:
             keep("count", 100.0 * s["image"]["pixels_over"]["fail"] / s["image"]["pixels"], name)
         if s["structure"]:
@@ -60,7 +67,7 @@ def main():
         ("per-stage float, share of its tolerance", "json", 1.0, js.get("warn"), False),
     ]
     bad = []
-    out = ["| figure | fails over | half of it | correct port's worst (scene) | WARN over | manifest |",
+    out = ["| figure | fails over | half of it | correct ports' worst (scene) | WARN over | manifest |",
            "|---|---:|---:|---|---:|---:|"]
     for label, key, fail, given, integer in rows:
         w, scene = worst[key]
@@ -76,7 +83,7 @@ def main():
             bad.append("%s: the manifest's level %s is under %s" % (key, given, fmt(level)))
     print("\n".join(out))
     if not a.markdown:
-        print("scenes: %d" % len(report["scenes"]))
+        print("scenes: " + ", ".join("%s %d" % (p, len(r["scenes"])) for p, r in reports))
     for b in bad:
         print("port_warn_levels.py: " + b, file=sys.stderr)
     return 1 if bad else 0
