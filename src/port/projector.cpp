@@ -20,10 +20,46 @@ double half_size(double s_t, double kappa, double r, double scale) {
 #endif
 }
 
+// The traced footprint's ellipse from its rays' extents (docs/porting.md, "The traced
+// footprint", step 4, re-derived): the rays' directions from eq. 8's semi-axes a0, b0 at
+// scale 1, the moments of the star-shaped region by the trapezoid rule in the coordinates
+// (u / a0, v / b0), the ellipse of the same centroid and variances; the scale controls divide
+// offsets and semi-axes. False where that makes no ellipse (then eq. 8, as glint does).
+struct Ellipse {
+  double offset_max = 0, offset_min = 0, half_max = 0, half_min = 0;
+};
+bool traced_ellipse(const highlight::SpecularPoint& point, const highlight::ProjectorParams& params,
+                    const highlight::FootprintTrace& trace, Ellipse* e) {
+  const double a0 = half_size(params.threshold, point.kappa_max, params.radius_bound, 1.0);
+  const double b0 = half_size(params.threshold, point.kappa_min, params.radius_bound, 1.0);
+  constexpr double kPi = 3.14159265358979323846;
+  double area = 0, mu = 0, mv = 0, muu = 0, mvv = 0;
+  for (int k = 0; k < trace.rays; ++k) {
+    const double theta = 2.0 * kPi * k / trace.rays, c = std::cos(theta), n = std::sin(theta);
+    const double r = trace.extent[size_t(k)] / std::hypot(a0 * c, b0 * n);
+    area += 0.5 * r * r;
+    mu += r * r * r / 3 * c;
+    mv += r * r * r / 3 * n;
+    muu += r * r * r * r / 4 * c * c;
+    mvv += r * r * r * r / 4 * n * n;
+  }
+  if (!(area > 0)) return false;
+  const double uc = mu / area, vc = mv / area;
+  const double half_max = 2 * a0 * std::sqrt(std::max(0.0, muu / area - uc * uc));
+  const double half_min = 2 * b0 * std::sqrt(std::max(0.0, mvv / area - vc * vc));
+  if (!(std::isfinite(a0 * uc + b0 * vc + half_max + half_min) &&
+        std::min(half_max, half_min) >= 1e-3 * std::max(half_max, half_min)))
+    return false;
+  *e = {a0 * uc / params.scale_max, b0 * vc / params.scale_min, half_max / params.scale_max,
+        half_min / params.scale_min};
+  return true;
+}
+
 }  // namespace
 
 highlight::Projector make_projector(const highlight::SpecularPoint& point,
-                                    const highlight::ProjectorParams& params) {
+                                    const highlight::ProjectorParams& params,
+                                    const highlight::FootprintTrace& trace) {
   using highlight::UpAxis;
 #ifdef GLINT_PORT_FAULT_SWAP_FRAME
   const glm::dvec3 e_max = point.e_min;  // fault: the principal directions swapped
@@ -31,10 +67,17 @@ highlight::Projector make_projector(const highlight::SpecularPoint& point,
   const glm::dvec3 e_max = point.e_max;
 #endif
   const glm::dvec3 axis = point.normal;
-  const double along_max =
+  double along_max =
       half_size(params.threshold, point.kappa_max, params.radius_bound, params.scale_max);
-  const double along_min =
+  double along_min =
       half_size(params.threshold, point.kappa_min, params.radius_bound, params.scale_min);
+  // The traced footprint: its ellipse may be off-centre.
+  Ellipse traced;
+  const bool off_centre = trace.rays > 0 && traced_ellipse(point, params, trace, &traced);
+  if (off_centre) {
+    along_max = traced.half_max;
+    along_min = traced.half_min;
+  }
   highlight::Projector p;
   glm::dvec3 right;
   switch (params.up) {
@@ -51,14 +94,21 @@ highlight::Projector make_projector(const highlight::SpecularPoint& point,
   }
   right = glm::normalize(right - glm::dot(right, axis) * axis);
   const glm::dvec3 up = glm::cross(axis, right);
+  // The footprint's centre: p, or p moved by the traced ellipse's offset along e_max (right or
+  // up, whichever the up choice made it) and axis x e_max.
+  const glm::dvec3 along_e_max = params.up == UpAxis::kEMin ? right : up;
+  const glm::dvec3 base = off_centre ? point.position + traced.offset_max * along_e_max +
+                                           traced.offset_min * glm::cross(axis, along_e_max)
+                                     : point.position;
+  const double offset = off_centre ? std::hypot(traced.offset_max, traced.offset_min) : 0.0;
   // Section 3.4's controls: rotation about the axis, then translation in half-sizes.
   const double c = std::cos(params.rotation), s = std::sin(params.rotation);
   p.point = point.position;
   p.right = c * right + s * up;
   p.up = -s * right + c * up;
   p.axis = axis;
-  p.half_depth = params.depth_scale * std::max(p.half_right, p.half_up);
-  p.centre = point.position + params.translate_right * p.half_right * p.right +
+  p.half_depth = params.depth_scale * (std::max(p.half_right, p.half_up) + offset);
+  p.centre = base + params.translate_right * p.half_right * p.right +
              params.translate_up * p.half_up * p.up;
   return p;
 }

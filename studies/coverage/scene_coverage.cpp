@@ -93,6 +93,12 @@ std::map<std::string, std::function<std::vector<std::string>(const Golden&)>> ch
     for (const auto& u : given(g.raw, "/lights/*/highlight/up")) v.push_back(u.get<std::string>());
     return v;
   };
+  r["/lights/*/highlight/footprint"] = [](const Golden& g) {
+    std::vector<std::string> v;
+    for (const auto& f : given(g.raw, "/lights/*/highlight/footprint"))
+      v.push_back(f.get<std::string>());
+    return v;
+  };
   r["/material/shading"] = [](const Golden& g) -> std::vector<std::string> {
     const auto m = g.scene.material.model;
     return {m == glint::shading::ShadingModel::kPhong     ? "phong"
@@ -137,6 +143,13 @@ std::map<std::string, std::function<std::vector<std::string>(const Golden&)>> ch
                     glint::highlight::BoxTest::kSeparatingAxis
                 ? "sat"
                 : "bbox"};
+  };
+  r["/highlights/footprint"] = [hl](const Golden& g) -> std::vector<std::string> {
+    if (!hl(g)) return {};
+    return {g.scene.highlights->settings.projector.footprint ==
+                    glint::highlight::FootprintKind::kPaper
+                ? "paper"
+                : "traced"};
   };
   r["/highlights/curvature/ball"] = [hl](const Golden& g) -> std::vector<std::string> {
     if (!hl(g)) return {};

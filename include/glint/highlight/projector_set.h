@@ -47,6 +47,7 @@
 #include "glint/highlight/projector.h"
 #include "glint/highlight/restriction.h"
 #include "glint/highlight/specular_points.h"
+#include "glint/highlight/traced_footprint.h"
 #include "glint/mesh/adjacency.h"
 #include "glint/mesh/triangle_mesh.h"
 
@@ -56,6 +57,7 @@ struct HighlightProjector {
   int32_t light = 0;
   SpecularPoint point;
   Projector projector;
+  FootprintTrace trace;            // the traced footprint's rays (rays == 0: the paper's)
   std::vector<int32_t> triangles;  // kept by the restriction walk, increasing
   int64_t visited = 0;
 };
@@ -66,19 +68,12 @@ struct HighlightSettings {
   RestrictionOptions restriction;
 };
 
-// The projector at a point: make_projector, or a port's own re-derivation of eqs. 7-8
-// (port/projector.h), which glint's restriction walk then uses as it uses its own.
-using ProjectorMaker = Projector (*)(const SpecularPoint& point, const ProjectorParams& params);
-
-// One projector per point, appended to *out in the points' order: `make` (make_projector when
-// null) and restrict_projector, whose kept list comes from workspaces.take_list(). The points
-// run side by side on `pool`, one task each; each result depends on its own point only, so
-// *out is the same on any pool.
-void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency,
-                           const std::vector<SpecularPoint>& points, int32_t light_index,
-                           const HighlightSettings& settings, ThreadPool& pool,
-                           RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
-                           ProjectorMaker make = nullptr);
+// The projector at a point: make_projector (with the traced footprint's ellipse where
+// trace.rays > 0), or a port's own re-derivation of eqs. 7-8 and, for the traced footprint,
+// of its ellipse from glint's walks' extents (port/projector.h), which glint's restriction
+// walk then uses as it uses its own. `trace` has rays == 0 for the paper's footprint.
+using ProjectorMaker = Projector (*)(const SpecularPoint& point, const ProjectorParams& params,
+                                     const FootprintTrace& trace);
 
 // Empties *projectors, giving each one's kept list back to workspaces for the next frame's
 // walks (RestrictionWorkspaces::take_list), in an order that hands projector k's list to the
@@ -114,6 +109,18 @@ struct FrameLight {
   ObjectLight light;
   HighlightSettings settings;
 };
+
+// One projector per point of `light`, appended to *out in the points' order: `make`
+// (make_projector when null), given the traced footprint's rays (trace_footprint, where
+// light.settings.projector.footprint asks for it; eye and light in object space), and
+// restrict_projector, whose kept list comes from
+// workspaces.take_list(). The points run side by side on `pool`, one task each; each result
+// depends on its own point only, so *out is the same on any pool.
+void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency,
+                           const std::vector<SpecularPoint>& points, const FrameLight& light,
+                           const ObjectEye& eye, ThreadPool& pool,
+                           RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
+                           ProjectorMaker make = nullptr);
 
 // A port's own stages in place of glint's (docs/porting.md, "The port kit"); an empty member
 // keeps glint's. find_points: the points of one light, sorted by seed triangle, in place of

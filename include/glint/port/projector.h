@@ -9,9 +9,14 @@
 // point's normal, right x up = axis; e_min is not read (it is axis x e_max to rounding).
 // Half-sizes sqrt(1 - s_t^2) min(1/|kappa|, r) / scale along e_max (kappa_max) and e_min
 // (kappa_min), half_depth = depth_scale * max(half_right, half_up); section 3.4's controls:
-// rotation about the axis, then translation in half-sizes. Projection: orthographic into
-// D3D-style clip space, x, y in [-1, 1], z in [0, 1] (0 at the near face, outside the
-// surface), w = 1; eq. 9: u = 0.5 + 0.5 x, v = 0.5 - 0.5 y of it.
+// rotation about the axis, then translation in half-sizes. With the traced footprint (beyond
+// the paper, `trace.rays` > 0) the port takes the rays' extents from glint's walks, as it takes
+// the kept triangles, and re-derives the rest (docs/porting.md, "The traced footprint", steps
+// 4 and 5): the ellipse of the moments of the region the extents outline, off-centre by its
+// centroid, the controls about its centre, half_depth = depth_scale * (max(half_right,
+// half_up) + the offset's length); where the moments make no ellipse, eq. 8's. Projection:
+// orthographic into D3D-style clip space, x, y in [-1, 1], z in [0, 1] (0 at the near face, outside
+// the surface), w = 1; eq. 9: u = 0.5 + 0.5 x, v = 0.5 - 0.5 y of it.
 //
 // Fault builds of a port change it here (compile definitions, no run-time hook):
 // GLINT_PORT_FAULT_SWAP_FRAME swaps e_max and e_min, GLINT_PORT_FAULT_HALF_WIDTH takes the
@@ -22,12 +27,15 @@
 
 #include "glint/highlight/projector.h"
 #include "glint/highlight/specular_points.h"
+#include "glint/highlight/traced_footprint.h"
 
 namespace glint::port {
 
-// The projector at `point` under `params` (highlight::ProjectorMaker's signature).
+// The projector at `point` under `params` (highlight::ProjectorMaker's signature); `trace`:
+// the traced footprint's rays (rays == 0, the default: eq. 8's footprint).
 highlight::Projector make_projector(const highlight::SpecularPoint& point,
-                                    const highlight::ProjectorParams& params);
+                                    const highlight::ProjectorParams& params,
+                                    const highlight::FootprintTrace& trace = {});
 
 // Eqs. 7 and 9's matrix: object space -> the projector's clip space (conventions above).
 glm::dmat4 clip_from_object(const highlight::Projector& projector);
