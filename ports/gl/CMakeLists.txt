@@ -10,8 +10,18 @@
 glint_client(gl DEPS glint_port glint_render glint_scene glint_highlight glint_mesh glint_image
   glint_raster glint_shading OpenGL::OpenGL OpenGL::EGL glm::glm)
 set(GLINT_GL_FAULTS half_pixel depth_range texel_centre noperspective v_not_flipped
-  swap_frame half_width pass_order)
+  swap_frame half_width pass_order
+  # issue 24's classes: controls, blends, resolve, camera kinds, lights, shading models,
+  # texture sampling, precision of targets
+  rotation_sign intensity_ignored add_as_over resolve_first_sample ortho_view_negated
+  light_colour_ignored gouraud_noperspective filter_nearest target_rgba8)
 set(GLINT_GL_FAULTS ${GLINT_GL_FAULTS} PARENT_SCOPE)  # tests/cli/port.cmake: one test each
+# Correct-port variants (gl/shaders.h, docs/porting.md "Margins"): the port as real GPUs may
+# compute it within their specs, build/variants/glint-gl-<variant>, each a compile definition
+# GLINT_GL_VARIANT_<NAME>. snap4 is measured, not required to pass (Vulkan's minimum of 4
+# sub-pixel bits moves silhouettes by up to 1/32 pixel; glint snaps to 8).
+set(GLINT_GL_VARIANTS filter8 half_target spec_precision fma snap4)
+set(GLINT_GL_VARIANTS ${GLINT_GL_VARIANTS} PARENT_SCOPE)
 find_package(OpenGL COMPONENTS OpenGL EGL)
 if(NOT TARGET OpenGL::OpenGL OR NOT TARGET OpenGL::EGL)
   message(STATUS "ports/gl: EGL/OpenGL not found, glint-gl and llvmpipe_bench are not built "
@@ -32,7 +42,7 @@ target_link_libraries(glint_gl_kit PUBLIC glint_port OpenGL::OpenGL OpenGL::EGL)
 # Faults of the port kit's own computation (src/port/projector.cpp, eqs. 7-8): the fault
 # executable links the kit's projector compiled with GLINT_PORT_FAULT_<NAME> as an object of
 # its own, which the linker takes in place of the archive's (the same symbols, defined first).
-set(GLINT_PORT_KIT_FAULTS swap_frame half_width)
+set(GLINT_PORT_KIT_FAULTS swap_frame half_width rotation_sign)
 
 # What no fault changes is compiled once.
 add_library(glint_gl_common OBJECT main.cpp gpu_points.cpp)
@@ -43,7 +53,11 @@ endfunction()
 glint_gl_target(glint_gl_common)
 function(glint_gl_executable name fault)
   add_executable(${name} port_renderer.cpp)
-  if(fault)
+  if(fault MATCHES "^variant:")
+    string(SUBSTRING ${fault} 8 -1 variant)
+    string(TOUPPER ${variant} upper)
+    glint_gl_target(${name} GLINT_GL_VARIANT_${upper})
+  elseif(fault)
     string(TOUPPER ${fault} upper)
     glint_gl_target(${name} GLINT_GL_FAULT_${upper})
     if(fault IN_LIST GLINT_PORT_KIT_FAULTS)
@@ -62,4 +76,9 @@ set_target_properties(glint-gl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINAR
 foreach(fault ${GLINT_GL_FAULTS})
   glint_gl_executable(glint-gl-${fault} ${fault})
   set_target_properties(glint-gl-${fault} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/faults)
+endforeach()
+foreach(variant ${GLINT_GL_VARIANTS})
+  glint_gl_executable(glint-gl-variant-${variant} variant:${variant})
+  set_target_properties(glint-gl-variant-${variant} PROPERTIES
+    OUTPUT_NAME glint-gl-${variant} RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/variants)
 endforeach()

@@ -30,10 +30,22 @@ double ms_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-// The fault builds' GLSL switches (compile definitions of the fault executables, never a
-// run-time option).
+// The fault builds' and the correct-port variants' GLSL switches (compile definitions of
+// their executables, never a run-time option; gl/shaders.h says what each variant does).
 const char* const kFaultDefines =
     ""
+#ifdef GLINT_GL_VARIANT_FILTER8
+    "#define VARIANT_FILTER8\n"
+#endif
+#ifdef GLINT_GL_VARIANT_SPEC_PRECISION
+    "#define VARIANT_SPEC_PRECISION\n"
+#endif
+#ifdef GLINT_GL_VARIANT_FMA
+    "#define VARIANT_FMA\n"
+#endif
+#ifdef GLINT_GL_VARIANT_SNAP4
+    "#define VARIANT_SNAP4\n"
+#endif
 #ifdef GLINT_GL_FAULT_NOPERSPECTIVE
     "#define FAULT_NOPERSPECTIVE\n"
 #endif
@@ -43,6 +55,12 @@ const char* const kFaultDefines =
 #ifdef GLINT_GL_FAULT_TEXEL_CENTRE
     "#define FAULT_TEXEL_CENTRE\n"
 #endif
+#ifdef GLINT_GL_FAULT_GOURAUD_NOPERSPECTIVE
+    "#define FAULT_GOURAUD_NOPERSPECTIVE\n"
+#endif
+#ifdef GLINT_GL_FAULT_RESOLVE_FIRST_SAMPLE
+    "#define FAULT_RESOLVE_FIRST_SAMPLE\n"
+#endif
     ;
 
 uint32_t link(EglContext& gl, const std::string& vertex, const std::string& fragment) {
@@ -51,6 +69,17 @@ uint32_t link(EglContext& gl, const std::string& vertex, const std::string& frag
 }
 
 GLint at(uint32_t program, const char* name) { return glGetUniformLocation(program, name); }
+
+// The colour targets' format. GLINT_GL_VARIANT_HALF_TARGET: RGBA16F, as most GPU ports
+// render (every value rounded to half, blended and resolved there); read back as float, so
+// the image holds the target's half values exactly.
+#if defined(GLINT_GL_VARIANT_HALF_TARGET)
+constexpr GLenum kColourFormat = GL_RGBA16F;
+#elif defined(GLINT_GL_FAULT_TARGET_RGBA8)
+constexpr GLenum kColourFormat = GL_RGBA8;  // fault: an 8-bit UNORM target (clamped, 1/255)
+#else
+constexpr GLenum kColourFormat = GL_RGBA32F;
+#endif
 
 }  // namespace
 
@@ -105,8 +134,13 @@ PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
     glTextureStorage2D(highlight_texture_, 1, GL_RGBA32F, t.width, t.height);
     glTextureSubImage2D(highlight_texture_, 0, 0, 0, t.width, t.height, GL_RGBA, GL_FLOAT,
                         texels.data());
-    glTextureParameteri(highlight_texture_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTextureParameteri(highlight_texture_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+#ifdef GLINT_GL_FAULT_FILTER_NEAREST
+    const GLint filter = GL_NEAREST;  // fault: point sampling, not bilinear
+#else
+    const GLint filter = GL_LINEAR;
+#endif
+    glTextureParameteri(highlight_texture_, GL_TEXTURE_MIN_FILTER, filter);
+    glTextureParameteri(highlight_texture_, GL_TEXTURE_MAG_FILTER, filter);
     glTextureParameteri(highlight_texture_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
     glTextureParameteri(highlight_texture_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
     const float border[4] = {0, 0, 0, 0};
@@ -143,17 +177,17 @@ void PortRenderer::ensure_targets(int width, int height) {
   fbo_ = resolved_fbo_ = colour_ = depth_ = resolved_colour_ = 0;
   const int ss = scene_.image.samples;
   glCreateTextures(GL_TEXTURE_2D, 1, &colour_);
-  glTextureStorage2D(colour_, 1, GL_RGBA32F, width * ss, height * ss);
+  glTextureStorage2D(colour_, 1, kColourFormat, width * ss, height * ss);
   glCreateTextures(GL_TEXTURE_2D, 1, &depth_);
   glTextureStorage2D(depth_, 1, GL_DEPTH_COMPONENT32F, width * ss, height * ss);
   glCreateFramebuffers(1, &fbo_);
   glNamedFramebufferTexture(fbo_, GL_COLOR_ATTACHMENT0, colour_, 0);
   glNamedFramebufferTexture(fbo_, GL_DEPTH_ATTACHMENT, depth_, 0);
   if (glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw GlError("the RGBA32F + DEPTH32F framebuffer is incomplete");
+    throw GlError("the colour + DEPTH32F framebuffer is incomplete");
   if (ss > 1) {
     glCreateTextures(GL_TEXTURE_2D, 1, &resolved_colour_);
-    glTextureStorage2D(resolved_colour_, 1, GL_RGBA32F, width, height);
+    glTextureStorage2D(resolved_colour_, 1, kColourFormat, width, height);
     glCreateFramebuffers(1, &resolved_fbo_);
     glNamedFramebufferTexture(resolved_fbo_, GL_COLOR_ATTACHMENT0, resolved_colour_, 0);
     if (glCheckNamedFramebufferStatus(resolved_fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
@@ -194,7 +228,11 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
       glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
       break;
     case glint::raster::BlendMode::kAdd:
+#ifdef GLINT_GL_FAULT_ADD_AS_OVER
+      glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // fault: "add" drawn as over
+#else
       glBlendFunc(GL_ONE, GL_ONE);
+#endif
       break;
     case glint::raster::BlendMode::kReplace:
       throw GlError("the highlight pass blends over or adds, never replaces");
@@ -204,8 +242,12 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
     const size_t count = hp.triangles.size() * 3;
     if (count == 0) continue;
     const glm::dmat4 projector = glint::port::clip_from_object(hp.projector);
+#ifdef GLINT_GL_FAULT_INTENSITY_IGNORED
+    const glm::vec3 tint = desc.color * frame.inputs.lights[size_t(hp.light)].world.color;
+#else
     const glm::vec3 tint =
         desc.color * frame.inputs.lights[size_t(hp.light)].world.color * desc.intensity;
+#endif
     glUniformMatrix4fv(at(highlight_program_, "projector_clip_from_object"), 1, GL_FALSE,
                        glm::value_ptr(glm::mat4(projector)));
     glUniform3fv(at(highlight_program_, "tint"), 1, glm::value_ptr(tint));
@@ -232,12 +274,15 @@ void PortRenderer::set_uniforms(const glint::port::Frame& frame) {
 #else
   const glm::vec2 half_pixel(0.0f);
 #endif
+  const glm::vec2 target_size(float(in.width * scene_.image.samples),
+                              float(in.height * scene_.image.samples));
   for (uint32_t program : {highlight_program_, program_}) {
     if (program == 0) continue;
     glUseProgram(program);
     glUniformMatrix4fv(at(program, "clip_from_object"), 1, GL_FALSE,
                        glm::value_ptr(glm::mat4(clip)));
     glUniform2fv(at(program, "half_pixel_fault"), 1, glm::value_ptr(half_pixel));
+    glUniform2fv(at(program, "target_size"), 1, glm::value_ptr(target_size));
   }
   glUniformMatrix4fv(at(program_, "world_from_object"), 1, GL_FALSE,
                      glm::value_ptr(glm::mat4(in.world_from_object)));
@@ -256,7 +301,11 @@ void PortRenderer::set_uniforms(const glint::port::Frame& frame) {
         vec[i] = glm::vec3(l.position);
         break;
     }
+#ifdef GLINT_GL_FAULT_LIGHT_COLOUR_IGNORED
+    light_colour[i] = glm::vec3(1.0f);  // fault: every light white in the base pass
+#else
     light_colour[i] = l.color;
+#endif
   }
   glUniform1i(at(program_, "light_count"), int(in.lights.size()));
   glUniform1iv(at(program_, "light_point"), kMaxLights, point.data());
@@ -265,7 +314,11 @@ void PortRenderer::set_uniforms(const glint::port::Frame& frame) {
   const glint::shading::ViewPoint& view = in.camera.view_point;
   glUniform1i(at(program_, "orthographic"), view.orthographic ? 1 : 0);
   glUniform3fv(at(program_, "eye_world"), 1, glm::value_ptr(glm::vec3(view.eye)));
+#ifdef GLINT_GL_FAULT_ORTHO_VIEW_NEGATED
+  glUniform3fv(at(program_, "to_eye"), 1, glm::value_ptr(-glm::vec3(view.to_eye)));  // fault
+#else
   glUniform3fv(at(program_, "to_eye"), 1, glm::value_ptr(glm::vec3(view.to_eye)));
+#endif
   glUniform3fv(at(program_, "albedo"), 1, glm::value_ptr(m.albedo));
   glUniform1f(at(program_, "k_a"), m.k_a);
   glUniform1f(at(program_, "k_d"), m.k_d);

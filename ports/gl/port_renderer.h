@@ -11,7 +11,8 @@
 //    NDC y = +1 at row 0 of the framebuffer, so glReadPixels returns rows top first, as
 //    glint's images store them;
 //  - counter-clockwise front faces, back faces culled, depth test LESS, cleared to 1;
-//  - a GL_RGBA32F colour target and GL_DEPTH_COMPONENT32F depth: float32 throughout;
+//  - a GL_RGBA32F colour target and GL_DEPTH_COMPONENT32F depth: float32 throughout (the
+//    half_target variant, build/variants/glint-gl-half_target: an RGBA16F colour target);
 //  - N x N supersampling: the frame drawn at N times the size, then a box-filter pass.
 // Output: glint::image::Image with channels R, G, B, A, row 0 at the top.
 #pragma once

@@ -12,6 +12,20 @@
 //  - resolve: the N x N box filter of the supersampled target, summed row by row.
 // Up to kMaxLights lights and kMaxRampLevels cartoon levels: a scene with more is refused
 // by the port (exit 2, naming the feature), never drawn differently.
+//
+// Correct-port variants (docs/porting.md, "Margins"): builds of the port that stand in for
+// what real GPUs do within their specs, each a compile definition of its own executable
+// (build/variants/glint-gl-NAME, never the default), switched here by a VARIANT_* define:
+//  - VARIANT_FILTER8: bilinear weights with 8 fractional bits (D3D10+ samplers): the texel
+//    coordinate u size - 0.5 rounded to 1/256 before the weights are taken;
+//  - VARIANT_SPEC_PRECISION: pow as exp2(y log2(x)) with each at the worst error the
+//    Vulkan spec allows, always in the direction that raises the result: log2 3 ulp
+//    (2^-21 absolute inside [0.5, 2]), exp2 (3 + 2|x|) ulp;
+//  - VARIANT_FMA: the multiply-adds a GPU compiler contracts (dot products, matrix-vector
+//    products, the colour sums, eq. 9's texture coordinates) as fma();
+//  - VARIANT_SNAP4: vertex positions snapped to 4 sub-pixel bits (Vulkan's minimum) in the
+//    vertex stage; the rasterizer's own 8-bit snap then keeps them (1/16 is on its grid).
+//  (VARIANT_HALF_TARGET, an RGBA16F target, is host code: port_renderer.cpp.)
 #pragma once
 
 namespace glint_gl {
@@ -37,25 +51,54 @@ uniform float ramp_threshold[kMaxRamp];
 uniform float ramp_level[kMaxRamp + 1];
 uniform int cartoon_specular;
 
+#ifdef VARIANT_FMA
+float dot3(vec3 a, vec3 b) { return fma(a.z, b.z, fma(a.y, b.y, a.x * b.x)); }
+vec3 unit(vec3 v) { return v * inversesqrt(dot3(v, v)); }
+vec3 mad3(vec3 a, vec3 b, vec3 c) { return fma(a, b, c); }
+#else
+float dot3(vec3 a, vec3 b) { return dot(a, b); }
+vec3 unit(vec3 v) { return normalize(v); }
+vec3 mad3(vec3 a, vec3 b, vec3 c) { return a * b + c; }
+#endif
+#ifdef VARIANT_SPEC_PRECISION
+// k ulps towards +infinity (finite, non-zero r; 0 moves to the smallest denormals).
+float ulps_up(float r, int k) {
+  return r < 0.0 ? uintBitsToFloat(floatBitsToUint(r) - uint(k))
+                 : uintBitsToFloat(floatBitsToUint(r) + uint(k));
+}
+float worst_log2(float x) {
+  float r = log2(x);
+  if (isinf(r)) return r;
+  return x >= 0.5 && x <= 2.0 ? r + 4.76837158203125e-7 : ulps_up(r, 3);  // 2^-21
+}
+float worst_exp2(float x) {
+  float r = exp2(x);
+  return isinf(x) ? r : ulps_up(r, 3 + int(2.0 * abs(x)));
+}
+float spec_pow(float x, float y) { return worst_exp2(y * worst_log2(x)); }
+#else
+float spec_pow(float x, float y) { return pow(x, y); }
+#endif
+
 vec3 light_direction(int i, vec3 p) {
-  return light_point[i] != 0 ? normalize(light_vector[i] - p) : light_vector[i];
+  return light_point[i] != 0 ? unit(light_vector[i] - p) : light_vector[i];
 }
 vec3 view_direction(vec3 p) {
-  return orthographic != 0 ? to_eye : normalize(eye_world - p);
+  return orthographic != 0 ? to_eye : unit(eye_world - p);
 }
 vec3 blinn_phong(vec3 p, vec3 n) {
   vec3 v = k_s != 0.0 ? view_direction(p) : vec3(0.0);
   vec3 c = k_a * albedo;
   for (int i = 0; i < light_count; ++i) {
     vec3 l = light_direction(i, p);
-    float n_dot_l = dot(n, l);
+    float n_dot_l = dot3(n, l);
     if (n_dot_l <= 0.0) continue;
     float spec = k_s;
     if (k_s != 0.0) {
-      vec3 h = normalize(l + v);
-      spec = k_s * pow(max(dot(n, h), 0.0), shininess);
+      vec3 h = unit(l + v);
+      spec = k_s * spec_pow(max(dot3(n, h), 0.0), shininess);
     }
-    c += light_color[i] * (k_d * n_dot_l * albedo + vec3(spec));
+    c = mad3(light_color[i], mad3(vec3(k_d * n_dot_l), albedo, vec3(spec)), c);
   }
   return c;
 }
@@ -64,13 +107,13 @@ vec3 cartoon(vec3 p, vec3 n) {
   vec3 c = k_a * albedo;
   for (int i = 0; i < light_count; ++i) {
     vec3 l = light_direction(i, p);
-    float n_dot_l = dot(n, l);
+    float n_dot_l = dot3(n, l);
     int band = 0;
     while (band < ramp_count && n_dot_l >= ramp_threshold[band]) ++band;
-    c += light_color[i] * (k_d * ramp_level[band] * albedo);
+    c = mad3(light_color[i], k_d * ramp_level[band] * albedo, c);
     if (cartoon_specular != 0 && n_dot_l > 0.0) {
-      vec3 h = normalize(l + v);
-      if (pow(max(dot(n, h), 0.0), shininess) >= 0.5) c += light_color[i] * vec3(k_s);
+      vec3 h = unit(l + v);
+      if (spec_pow(max(dot3(n, h), 0.0), shininess) >= 0.5) c = mad3(light_color[i], vec3(k_s), c);
     }
   }
   return c;
@@ -81,13 +124,31 @@ vec3 cartoon(vec3 p, vec3 n) {
 // same expression, so the highlight pass's depth equals the base pass's bit for bit and its
 // LEQUAL test keeps exactly the visible surface (as glint's HighlightVertexShader does).
 // GLINT_GL_FAULT_HALF_PIXEL (a fault build): the projection shifted by half a pixel.
+// VARIANT_SNAP4: x and y snapped to 1/16 pixel of the target (`target_size`) where the vertex
+// lies in front of the eye (w > 0); a vertex the near plane clips is not (the rasterizer
+// snaps the clipped vertices, which a vertex stage cannot see).
 inline const char* const kClipPosition = R"(
 invariant gl_Position;
 uniform mat4 clip_from_object;
 uniform vec2 half_pixel_fault;  // (0, 0) except in the half-pixel fault build
+uniform vec2 target_size;       // pixels of the (supersampled) target
+vec4 transform(mat4 m, vec3 x) {
+#ifdef VARIANT_FMA
+  return fma(m[2], vec4(x.z), fma(m[1], vec4(x.y), fma(m[0], vec4(x.x), m[3])));
+#else
+  return m * vec4(x, 1.0);
+#endif
+}
 vec4 clip_position(vec3 x) {
-  vec4 c = clip_from_object * vec4(x, 1.0);
+  vec4 c = transform(clip_from_object, x);
   c.xy += half_pixel_fault * c.w;
+#ifdef VARIANT_SNAP4
+  if (c.w > 0.0) {
+    vec2 s = (c.xy / c.w * 0.5 + 0.5) * target_size;
+    s = floor(s * 16.0 + 0.5) / 16.0;
+    c.xy = (s / target_size * 2.0 - 1.0) * c.w;
+  }
+#endif
   return c;
 }
 )";
@@ -100,7 +161,7 @@ uniform mat3 normal_from_object;  // inverse transpose of world_from_object's 3x
 out vec3 position_world;
 out vec3 normal_world;
 void main() {
-  position_world = (world_from_object * vec4(position_object, 1.0)).xyz;
+  position_world = transform(world_from_object, position_object).xyz;
   normal_world = normal_from_object * normal_object;
   gl_Position = clip_position(position_object);
 }
@@ -110,14 +171,14 @@ inline const char* const kPhongFragment = R"(
 in vec3 position_world;
 in vec3 normal_world;
 layout(location = 0) out vec4 colour;
-void main() { colour = vec4(blinn_phong(position_world, normalize(normal_world)), 1.0); }
+void main() { colour = vec4(blinn_phong(position_world, unit(normal_world)), 1.0); }
 )";
 
 inline const char* const kCartoonFragment = R"(
 in vec3 position_world;
 in vec3 normal_world;
 layout(location = 0) out vec4 colour;
-void main() { colour = vec4(cartoon(position_world, normalize(normal_world)), 1.0); }
+void main() { colour = vec4(cartoon(position_world, unit(normal_world)), 1.0); }
 )";
 
 inline const char* const kGouraudVertex = R"(
@@ -125,16 +186,24 @@ layout(location = 0) in vec3 position_object;
 layout(location = 1) in vec3 normal_object;
 uniform mat4 world_from_object;
 uniform mat3 normal_from_object;
+#ifdef FAULT_GOURAUD_NOPERSPECTIVE
+noperspective out vec3 vertex_colour;
+#else
 out vec3 vertex_colour;
+#endif
 void main() {
-  vec3 p = (world_from_object * vec4(position_object, 1.0)).xyz;
-  vertex_colour = blinn_phong(p, normalize(normal_from_object * normal_object));
+  vec3 p = transform(world_from_object, position_object).xyz;
+  vertex_colour = blinn_phong(p, unit(normal_from_object * normal_object));
   gl_Position = clip_position(position_object);
 }
 )";
 
 inline const char* const kGouraudFragment = R"(
+#ifdef FAULT_GOURAUD_NOPERSPECTIVE
+noperspective in vec3 vertex_colour;
+#else
 in vec3 vertex_colour;
+#endif
 layout(location = 0) out vec4 colour;
 void main() { colour = vec4(vertex_colour, 1.0); }
 )";
@@ -154,9 +223,11 @@ noperspective out vec2 uv;
 out vec2 uv;
 #endif
 void main() {
-  vec4 q = projector_clip_from_object * vec4(position_object, 1.0);
+  vec4 q = transform(projector_clip_from_object, position_object);
 #ifdef FAULT_V_NOT_FLIPPED
   uv = vec2(0.5 + 0.5 * q.x / q.w, 0.5 + 0.5 * q.y / q.w);
+#elif defined(VARIANT_FMA)
+  uv = vec2(fma(0.5, q.x / q.w, 0.5), fma(-0.5, q.y / q.w, 0.5));
 #else
   uv = vec2(0.5 + 0.5 * q.x / q.w, 0.5 - 0.5 * q.y / q.w);
 #endif
@@ -173,6 +244,25 @@ in vec2 uv;
 uniform sampler2D highlight_texture;
 uniform vec3 tint;
 layout(location = 0) out vec4 colour;
+#ifdef VARIANT_FILTER8
+// GL_CLAMP_TO_BORDER with a transparent border, as the sampler's.
+vec4 texel(ivec2 i, ivec2 size) {
+  return all(greaterThanEqual(i, ivec2(0))) && all(lessThan(i, size))
+             ? texelFetch(highlight_texture, i, 0) : vec4(0.0);
+}
+vec4 sample_highlight(vec2 at) {
+  ivec2 size = textureSize(highlight_texture, 0);
+  vec2 x = floor((at * vec2(size) - 0.5) * 256.0 + 0.5) / 256.0;  // 8 fractional bits
+  vec2 x0 = floor(x);
+  vec2 f = x - x0;
+  ivec2 i = ivec2(x0);
+  vec4 top = mix(texel(i, size), texel(i + ivec2(1, 0), size), f.x);
+  vec4 bottom = mix(texel(i + ivec2(0, 1), size), texel(i + ivec2(1, 1), size), f.x);
+  return mix(top, bottom, f.y);
+}
+#else
+vec4 sample_highlight(vec2 at) { return texture(highlight_texture, at); }
+#endif
 void main() {
 #ifdef FAULT_TEXEL_CENTRE
   // A port that takes texel coordinates as u * size, not u * size - 0.5.
@@ -180,7 +270,7 @@ void main() {
 #else
   vec2 at = uv;
 #endif
-  colour = texture(highlight_texture, at) * vec4(tint, 1.0);
+  colour = sample_highlight(at) * vec4(tint, 1.0);
 }
 )";
 
@@ -198,10 +288,14 @@ uniform int factor;
 layout(location = 0) out vec4 colour;
 void main() {
   ivec2 base = ivec2(gl_FragCoord.xy) * factor;
+#ifdef FAULT_RESOLVE_FIRST_SAMPLE
+  colour = texelFetch(supersampled, base, 0);  // fault: one sample, not the box filter
+#else
   vec4 sum = vec4(0.0);
   for (int y = 0; y < factor; ++y)
     for (int x = 0; x < factor; ++x) sum += texelFetch(supersampled, base + ivec2(x, y), 0);
   colour = sum / float(factor * factor);
+#endif
 }
 )";
 

@@ -52,7 +52,11 @@ highlight::Projector make_projector(const highlight::SpecularPoint& point,
   right = glm::normalize(right - glm::dot(right, axis) * axis);
   const glm::dvec3 up = glm::cross(axis, right);
   // Section 3.4's controls: rotation about the axis, then translation in half-sizes.
+#ifdef GLINT_PORT_FAULT_ROTATION_SIGN
+  const double c = std::cos(params.rotation), s = -std::sin(params.rotation);  // fault
+#else
   const double c = std::cos(params.rotation), s = std::sin(params.rotation);
+#endif
   p.point = point.position;
   p.right = c * right + s * up;
   p.up = -s * right + c * up;

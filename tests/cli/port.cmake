@@ -3,7 +3,10 @@
 #    folder laid out like golden/ (a fixture);
 #  - "port: check": `glint port check` passes it under the shipped port tier
 #    (golden/port-manifest.json), structural checks included;
-#  - "port: fault NAME": each port bug built into build/faults/glint-gl-NAME must FAIL.
+#  - "port: fault NAME": each port bug built into build/faults/glint-gl-NAME must FAIL;
+#  - "port: variant NAME": each correct-port variant build/variants/glint-gl-NAME must PASS
+#    (or, on the scenes the tier falsely fails today, FAIL) and draw differently from the
+#    correct port;
 # Where no OpenGL 4.5 context can be opened at all these report as skipped (exit 77), with
 # the reason, never as passed; where glint-gl could not be built (no EGL at configure time,
 # ports/gl/CMakeLists.txt) the same tests exist and skip, each saying why.
@@ -11,6 +14,9 @@ if(NOT TARGET glint-gl)
   set(names "render" "check" "same dump as glint (table_knot)")
   foreach(fault ${GLINT_GL_FAULTS})
     list(APPEND names "fault ${fault}")
+  endforeach()
+  foreach(variant ${GLINT_GL_VARIANTS})
+    list(APPEND names "variant ${variant}")
   endforeach()
   foreach(name ${names})
     add_test(NAME "port: ${name}"
@@ -45,16 +51,53 @@ elseif(TARGET glint)
                    $<TARGET_FILE:glint-gl> ${PROJECT_SOURCE_DIR} ${P}/same-dump table_knot
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties("port: same dump as glint (table_knot)" PROPERTIES SKIP_RETURN_CODE 77)
-  # The scenes each fault is rendered on: the probe (which shows every fault) and two of the
-  # paper's figures, so that a fault is caught on a real scene where it can be.
+  # The scenes each fault is rendered on: the first eight on the probe (which shows each of
+  # them) and two of the paper's figures, so that a fault is caught on a real scene where it
+  # can be; the faults of issue 24's classes on two scenes that use the feature, each of
+  # which must FAIL (--each).
+  set(scenes_rotation_sign hl_three_lights_overrides hl_ortho_point_controls)
+  set(scenes_intensity_ignored hl_intensity_add hl_add_supersampled)
+  set(scenes_add_as_over hl_intensity_add hl_add_supersampled)
+  set(scenes_resolve_first_sample cover_cartoon_saddle_ortho_supersampled
+      cover_gouraud_cylinder_supersampled)
+  set(scenes_ortho_view_negated cover_ortho_phong_two_lights hl_ortho_point_controls)
+  set(scenes_light_colour_ignored cover_ortho_phong_two_lights cover_gouraud_plane_point)
+  set(scenes_gouraud_noperspective knot_gouraud fig7_knot_gouraud)
+  set(scenes_filter_nearest port_probe hl_intensity_add)
+  set(scenes_target_rgba8 port_probe table_knot)
   foreach(fault ${GLINT_GL_FAULTS})
+    if(DEFINED scenes_${fault})
+      set(each --each)
+      set(scenes ${scenes_${fault}})
+    else()
+      set(each "")
+      set(scenes port_probe fig6_sphere_exclamation table_knot)
+    endif()
     add_test(NAME "port: fault ${fault}"
-             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/expect_fault.sh
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/expect_fault.sh ${each}
                      $<TARGET_FILE:glint> $<TARGET_FILE:glint-gl-${fault}> ${PROJECT_SOURCE_DIR}
-                     ${P}/fault-${fault} port_probe fig6_sphere_exclamation table_knot
+                     ${P}/fault-${fault} ${scenes}
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
     set_tests_properties("port: fault ${fault}" PROPERTIES SKIP_RETURN_CODE 77
                          FIXTURES_REQUIRED glint_gl_scratch)
+  endforeach()
+  # Each variant on two scenes where it changes what is computed, which must PASS, and
+  # after --false-fail the worst scene the tier wrongly FAILS today (docs/porting.md,
+  # "Margins": the check change of issue 24 that is still to be made).
+  set(vscenes_filter8 table_knot fig6_sphere_exclamation --false-fail hl_intensity_add)
+  set(vscenes_half_target table_knot cover_ortho_phong_two_lights --false-fail hl_intensity_add)
+  set(vscenes_spec_precision cover_ortho_phong_two_lights cover_phong_plane_point)
+  set(vscenes_fma port_probe table_knot)
+  set(vscenes_snap4 fig6_sphere_circle cover_phong_plane_point --false-fail port_probe)
+  foreach(variant ${GLINT_GL_VARIANTS})
+    add_test(NAME "port: variant ${variant}"
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/expect_variant.sh
+                     $<TARGET_FILE:glint> $<TARGET_FILE:glint-gl-variant-${variant}>
+                     ${PROJECT_SOURCE_DIR} ${P}/candidate ${P}/variant-${variant}
+                     ${vscenes_${variant}}
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties("port: variant ${variant}" PROPERTIES SKIP_RETURN_CODE 77
+                         FIXTURES_REQUIRED glint_gl_candidate)
   endforeach()
 endif()
 

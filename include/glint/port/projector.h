@@ -15,7 +15,8 @@
 //
 // Fault builds of a port change it here (compile definitions, no run-time hook):
 // GLINT_PORT_FAULT_SWAP_FRAME swaps e_max and e_min, GLINT_PORT_FAULT_HALF_WIDTH takes the
-// half-width from 1 - s_t instead of sqrt(1 - s_t^2).
+// half-width from 1 - s_t instead of sqrt(1 - s_t^2), GLINT_PORT_FAULT_ROTATION_SIGN turns
+// section 3.4's rotation the other way.
 #pragma once
 
 #include <glm/mat4x4.hpp>
