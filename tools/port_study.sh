@@ -1,16 +1,35 @@
 #!/usr/bin/env bash
-# tools/port_study.sh [OUT] -- the GLSL port measured against glint, scene by scene
-# (docs/porting.md, "The GLSL port, measured").
+# tools/port_study.sh [--update] [--margins-only] [OUT] -- the GLSL port measured against
+# glint, scene by scene (docs/porting.md, "The GLSL port, measured" and "Margins").
 #
-# Renders every scene that has a golden with glint (with the Z and highlight AOVs, frame 0)
-# and with build/glint-gl, then build/tools/port_study classifies each pixel (silhouette,
-# texture border, interior) and counts the pixels over 1e-4, 1e-3, 1e-2 and 1e-1 per class.
-# Prints a markdown table on stdout; the images and JSON stay in OUT (default out/port_study).
+# 1. (not with --margins-only) Renders every scene that has a golden with glint (with the Z
+#    and highlight AOVs, frame 0) and with build/glint-gl, then build/tools/port_study
+#    classifies each pixel (silhouette, texture border, interior) and counts the pixels over
+#    1e-4, 1e-3, 1e-2 and 1e-1 per class: a markdown table on stdout.
+# 2. The margins: every build of the port (BUILD/glint-gl, each correct-port variant
+#    BUILD/variants/glint-gl-NAME, each fault BUILD/faults/glint-gl-NAME) renders every golden
+#    scene (tests/port/render_candidate.sh) and `glint port check` judges it under the shipped
+#    manifest; tools/port_margins.py writes each figure's ratio to its threshold to a CSV and
+#    prints the margins table. --update writes the CSV to studies/port_study/margins.csv
+#    (committed; ctest "port: margins table is the study's" holds docs/porting.md to it) and
+#    rewrites the page's generated section; without it the CSV goes to OUT.
+# JOBS=N renders N builds at a time; KEEP=1 keeps a build's report from an earlier run
+# into the same OUT (its candidate and report left as they are; a rebuilt port needs KEEP=0). The images, candidates and reports stay in OUT (default out/port_study). Progress on stderr.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD:-$root/build}
+update=0 classes=1
+while [ $# -gt 0 ]; do
+  case $1 in
+    --update) update=1 ;;
+    --margins-only) classes=0 ;;
+    *) break ;;
+  esac
+  shift
+done
 out=${1:-$root/out/port_study}
 mkdir -p "$out"
+if [ $classes -eq 1 ]; then
 echo "| scene | pixels | max error | > 1e-4 | > 1e-3 | > 1e-2 | silhouette > 1e-3 | texture border > 1e-3 | interior > 1e-3 | interior max |"
 echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
 for d in "$root"/golden/*/; do
@@ -34,3 +53,48 @@ print("| %s | %d | %.2e | %s | %s | %s | %d | %d | %d | %.1e |" % (
     j["interior"]["max_error"]))
 PY
 done
+fi
+
+# 2. The margins of every build.
+builds=("correct=$build/glint-gl")
+for kind in variants faults; do
+  for gl in "$build/$kind"/glint-gl-*; do
+    [ -x "$gl" ] || continue
+    builds+=("${kind%s}:${gl##*/glint-gl-}=$gl")
+  done
+done
+manifest=$root/golden/port-manifest.json
+# One build: render, check. JOBS (default 1) builds at a time.
+margins_one() {
+  local label=${1%%=*} gl=${1#*=}
+  local dir=$out/margins/${label//:/-} rc
+  if [ "${KEEP:-0}" = 1 ] && [ -f "$dir/report/report.json" ]; then
+    echo "port_study: margins: $label kept from an earlier run" >&2
+    return 0
+  fi
+  rm -rf "$dir/report"
+  mkdir -p "$dir"
+  echo "port_study: margins: $label ($gl)" >&2
+  bash "$root/tests/port/render_candidate.sh" "$gl" "$root" "$dir/candidate" 2>"$dir/render.log"
+  rc=$?
+  [ $rc -eq 77 ] && { cat "$dir/render.log" >&2; return 77; }
+  [ $rc -eq 0 ] || { echo "port_study: $label failed to render (see $dir/render.log)" >&2; return 1; }
+  # A fault's check fails (exit 1): that is the measurement, not an error.
+  "$build/glint" port check --candidate "$dir/candidate" --golden "$root/golden" \
+    --manifest "$manifest" --report "$dir/report" >"$dir/check.txt"
+  [ -f "$dir/report/report.json" ] || { echo "port_study: no report for $label" >&2; return 1; }
+  echo "port_study: margins: $label done" >&2
+}
+export -f margins_one
+export root build out manifest KEEP
+printf '%s\0' "${builds[@]}" | xargs -0 -n 1 -P "${JOBS:-1}" bash -c 'margins_one "$1" || exit 255' _
+labels=("${builds[@]%%=*}")
+csv=$out/margins.csv
+[ $update -eq 1 ] && csv=$root/studies/port_study/margins.csv
+python3 "$root/tools/port_margins.py" collect "$out/margins" "${labels[@]}" \
+  --manifest "$manifest" --csv "$csv"
+if [ $update -eq 1 ]; then
+  python3 "$root/tools/port_margins.py" table "$csv" --update "$root/docs/porting.md"
+else
+  python3 "$root/tools/port_margins.py" table "$csv"
+fi

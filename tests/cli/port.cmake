@@ -7,6 +7,8 @@
 #  - "port: variant NAME": each correct-port variant build/variants/glint-gl-NAME must PASS
 #    (or, on the scenes the tier falsely fails today, FAIL) and draw differently from the
 #    correct port;
+#  - "port: margins table is the study's": docs/porting.md's margins section is what
+#    studies/port_study/margins.csv (tools/port_study.sh --update) makes.
 # Where no OpenGL 4.5 context can be opened at all these report as skipped (exit 77), with
 # the reason, never as passed; where glint-gl could not be built (no EGL at configure time,
 # ports/gl/CMakeLists.txt) the same tests exist and skip, each saying why.
@@ -100,6 +102,12 @@ elseif(TARGET glint)
                          FIXTURES_REQUIRED glint_gl_candidate)
   endforeach()
 endif()
+
+# docs/porting.md's margins section is what the committed study CSV makes (no OpenGL needed).
+add_test(NAME "port: margins table is the study's"
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/port_margins.py table
+                 ${PROJECT_SOURCE_DIR}/studies/port_study/margins.csv
+                 --check ${PROJECT_SOURCE_DIR}/docs/porting.md)
 
 # The correct port's table_knot as a half-float EXR (oiiotool converts it) passes too.
 if(TARGET glint-gl AND TARGET glint)
