@@ -1,6 +1,6 @@
 """tools/doc_section.py -- the generated sections of the docs: text between a page's
 <!-- NAME:begin --> and <!-- NAME:end --> lines, rewritten by the command that made it
-(tools/port_flip_study.py, tools/flip_published.py, tools/port_margins.py)."""
+(tools/port_flip_study.py, tools/flip_published.py, tools/port_margins_table.py)."""
 import pathlib
 
 

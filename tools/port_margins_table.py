@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
-"""tools/port_margins.py -- the port tier's margins: each figure of `glint port check` as a
+"""tools/port_margins_table.py -- the port tier's margins: each figure of `glint port check` as a
 ratio to its fail threshold, for the correct port, its variants and the fault builds
 (docs/porting.md, "Margins").
 
-  port_margins.py collect OUT LABEL... --manifest M --csv CSV
+  port_margins_table.py collect OUT LABEL... --manifest M --csv CSV
       reads OUT/<label>/report/report.json (tools/port_study.sh writes them; a label is
       "correct", "variant:NAME" or "fault:NAME", its folder has '-' for ':') and writes CSV:
       one row per build and scene, each figure's ratio to the threshold it has there.
-  port_margins.py table CSV [--update DOC | --check DOC]
+  port_margins_table.py table CSV [--update DOC | --check DOC]
       prints the markdown made from CSV; --update rewrites DOC's port-margins section with
       it; --check exits 1 when DOC's section is not exactly that (ctest "port: margins table
       is the study's").
@@ -93,7 +93,7 @@ def collect(a):
         w = csv.writer(out, lineterminator="\n")
         w.writerow(["build", "scene", "status"] + FIGURES + VALUES + ["flip_mean"])
         w.writerows(rows)
-    print(f"port_margins.py: {len(rows)} rows -> {a.csv}", file=sys.stderr)
+    print(f"port_margins_table.py: {len(rows)} rows -> {a.csv}", file=sys.stderr)
 
 
 def fmt(v):
@@ -185,13 +185,13 @@ def table(a):
     if a.check:
         have = read_section(a.check, SECTION)
         if have != text:
-            print(f"port_margins.py: {a.check}: its {SECTION} section is not what {a.csv} "
+            print(f"port_margins_table.py: {a.check}: its {SECTION} section is not what {a.csv} "
                   "makes (run tools/port_study.sh --update)", file=sys.stderr)
             return 1
         print(f"ok: {a.check}'s {SECTION} section is {a.csv}'s table")
         return 0
     if a.update and not replace_section(a.update, SECTION, text):
-        print(f"port_margins.py: {a.update}: no {SECTION} section", file=sys.stderr)
+        print(f"port_margins_table.py: {a.update}: no {SECTION} section", file=sys.stderr)
         return 1
     sys.stdout.write(text)
     return 0

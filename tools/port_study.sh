@@ -9,7 +9,7 @@
 # 2. The margins: every build of the port (BUILD/glint-gl, each correct-port variant
 #    BUILD/variants/glint-gl-NAME, each fault BUILD/faults/glint-gl-NAME) renders every golden
 #    scene (tests/port/render_candidate.sh) and `glint port check` judges it under the shipped
-#    manifest; tools/port_margins.py writes each figure's ratio to its threshold to a CSV and
+#    manifest; tools/port_margins_table.py writes each figure's ratio to its threshold to a CSV and
 #    prints the margins table. --update writes the CSV to studies/port_study/margins.csv
 #    (committed; ctest "port: margins table is the study's" holds docs/porting.md to it) and
 #    rewrites the page's generated section; without it the CSV goes to OUT.
@@ -91,10 +91,10 @@ printf '%s\0' "${builds[@]}" | xargs -0 -n 1 -P "${JOBS:-1}" bash -c 'margins_on
 labels=("${builds[@]%%=*}")
 csv=$out/margins.csv
 [ $update -eq 1 ] && csv=$root/studies/port_study/margins.csv
-python3 "$root/tools/port_margins.py" collect "$out/margins" "${labels[@]}" \
+python3 "$root/tools/port_margins_table.py" collect "$out/margins" "${labels[@]}" \
   --manifest "$manifest" --csv "$csv"
 if [ $update -eq 1 ]; then
-  python3 "$root/tools/port_margins.py" table "$csv" --update "$root/docs/porting.md"
+  python3 "$root/tools/port_margins_table.py" table "$csv" --update "$root/docs/porting.md"
 else
-  python3 "$root/tools/port_margins.py" table "$csv"
+  python3 "$root/tools/port_margins_table.py" table "$csv"
 fi

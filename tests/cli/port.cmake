@@ -105,7 +105,7 @@ endif()
 
 # docs/porting.md's margins section is what the committed study CSV makes (no OpenGL needed).
 add_test(NAME "port: margins table is the study's"
-         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/port_margins.py table
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/port_margins_table.py table
                  ${PROJECT_SOURCE_DIR}/studies/port_study/margins.csv
                  --check ${PROJECT_SOURCE_DIR}/docs/porting.md)
 
