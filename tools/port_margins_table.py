@@ -87,7 +87,8 @@ def collect(a):
         for s in sorted(report["scenes"], key=lambda s: s["name"]):
             r = scene_ratios(s, thresholds(a.manifest, s["name"]))
             f = s.get("flip") or {}
-            rows.append([label, s["name"], s["status"]] + ["%.6g" % r[k] for k in FIGURES + VALUES] +
+            rows.append([label, s["name"], s["status"]] +
+                        ["%.6g" % r[k] for k in FIGURES + VALUES] +
                         ["%.6g" % f["mean"] if f.get("computed") else ""])
     with open(a.csv, "w", newline="") as out:
         w = csv.writer(out, lineterminator="\n")

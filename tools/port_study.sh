@@ -9,8 +9,8 @@
 # 2. The margins: every build of the port (BUILD/glint-gl, each correct-port variant
 #    BUILD/variants/glint-gl-NAME, each fault BUILD/faults/glint-gl-NAME) renders every golden
 #    scene (tests/port/render_candidate.sh) and `glint port check` judges it under the shipped
-#    manifest; tools/port_margins_table.py writes each figure's ratio to its threshold to a CSV and
-#    prints the margins table. --update writes the CSV to studies/port_study/margins.csv
+#    manifest; tools/port_margins_table.py writes each figure's ratio to its threshold to a
+#    CSV and prints the margins table. --update writes the CSV to studies/port_study/margins.csv
 #    (committed; ctest "port: margins table is the study's" holds docs/porting.md to it) and
 #    rewrites the page's generated section; without it the CSV goes to OUT.
 # JOBS=N renders N builds at a time; KEEP=1 keeps a build's report from an earlier run
@@ -78,7 +78,8 @@ margins_one() {
   bash "$root/tests/port/render_candidate.sh" "$gl" "$root" "$dir/candidate" 2>"$dir/render.log"
   rc=$?
   [ $rc -eq 77 ] && { cat "$dir/render.log" >&2; return 77; }
-  [ $rc -eq 0 ] || { echo "port_study: $label failed to render (see $dir/render.log)" >&2; return 1; }
+  [ $rc -eq 0 ] ||
+    { echo "port_study: $label failed to render (see $dir/render.log)" >&2; return 1; }
   # A fault's check fails (exit 1): that is the measurement, not an error.
   "$build/glint" port check --candidate "$dir/candidate" --golden "$root/golden" \
     --manifest "$manifest" --report "$dir/report" >"$dir/check.txt"
@@ -87,7 +88,8 @@ margins_one() {
 }
 export -f margins_one
 export root build out manifest KEEP
-printf '%s\0' "${builds[@]}" | xargs -0 -n 1 -P "${JOBS:-1}" bash -c 'margins_one "$1" || exit 255' _
+printf '%s\0' "${builds[@]}" |
+  xargs -0 -n 1 -P "${JOBS:-1}" bash -c 'margins_one "$1" || exit 255' _
 labels=("${builds[@]%%=*}")
 csv=$out/margins.csv
 [ $update -eq 1 ] && csv=$root/studies/port_study/margins.csv
