@@ -14,9 +14,11 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "gl/glsl_library.h"
 #include "gl/program.h"
 #include "gl/shaders.h"
 #include "glint/highlight/projector_set.h"
+#include "glint/port/device_data.h"
 #include "glint/port/projector.h"
 #include "glint/raster/pipeline.h"
 #include "glint/raster/sampler.h"
@@ -83,30 +85,11 @@ constexpr GLenum kColourFormat = GL_RGBA32F;
 
 }  // namespace
 
-void check_supported(const glint::scene::Scene& scene, bool cpu_points) {
-  const auto lacks = [&](const std::string& feature) {
-    return glint::port::Unsupported(scene.path.string() + ": the port does not support " + feature);
-  };
-  if (scene.lights.size() > size_t(kMaxLights))
-    throw lacks("more than " + std::to_string(kMaxLights) + " lights");
-  if (scene.material.ramp.thresholds.size() > size_t(kMaxRampLevels))
-    throw lacks("a cartoon ramp of more than " + std::to_string(kMaxRampLevels) + " thresholds");
-  if (!scene.highlights || cpu_points) return;
-  const glint::highlight::SpecularPointOptions& points = scene.highlights->settings.points;
-  switch (points.solve) {
-    case glint::highlight::SpecularSolve::kLinear:
-      break;
-    case glint::highlight::SpecularSolve::kExact:
-      throw lacks("\"solve\": \"exact\" in its point search (--cpu-points uses glint's)");
-  }
-  if (points.ridges) throw lacks("ridges in its point search (--cpu-points uses glint's)");
-}
-
 PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
                            const glint::render::PreparedScene& prepared)
     : gl_(gl), scene_(scene), prepared_(prepared), mesh_(gl, prepared.mesh) {
   const glint::mesh::TriangleMesh& mesh = prepared.mesh;
-  const std::string lighting = kLightingGlsl;
+  const std::string lighting = std::string(kLightingGlsl) + kSharedLighting;
   const std::string clip = kClipPosition;
   switch (scene.material.model) {
     case glint::shading::ShadingModel::kPhong:
@@ -126,10 +109,7 @@ PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
     // The highlight texture as glint prepared it: linear, premultiplied RGBA, row 0 at the
     // top, which is GL's t = 0 row as uploaded; eq. 9's v = 0 is that top row.
     const glint::raster::Texture& t = prepared.highlights->texture;
-    std::vector<float> texels(size_t(t.width) * size_t(t.height) * 4);
-    for (size_t i = 0; i < size_t(t.width) * size_t(t.height); ++i)
-      for (int k = 0; k < 4; ++k)
-        texels[i * 4 + size_t(k)] = t.gray.empty() ? t.texels[i][k] : t.gray[i];
+    const std::vector<float> texels = glint::port::highlight_texels(prepared);
     glCreateTextures(GL_TEXTURE_2D, 1, &highlight_texture_);
     glTextureStorage2D(highlight_texture_, 1, GL_RGBA32F, t.width, t.height);
     glTextureSubImage2D(highlight_texture_, 0, 0, 0, t.width, t.height, GL_RGBA, GL_FLOAT,
@@ -202,11 +182,7 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
   const glint::scene::HighlightDesc& desc = *scene_.highlights;
   const glint::mesh::TriangleMesh& mesh = prepared_.mesh;
   // One index range per projector, its kept triangles in increasing order.
-  highlight_indices_.clear();
-  for (const auto& hp : frame.projectors)
-    for (int32_t t : hp.triangles)
-      for (int k = 0; k < 3; ++k)
-        highlight_indices_.push_back(uint32_t(mesh.triangles[size_t(t)][size_t(k)]));
+  glint::port::highlight_indices(mesh, frame.projectors, &highlight_indices_);
   if (highlight_indices_.empty()) return;
   const size_t bytes = highlight_indices_.size() * sizeof(uint32_t);
   if (bytes > highlight_index_capacity_) {

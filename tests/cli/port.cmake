@@ -12,80 +12,112 @@
 # Where no OpenGL 4.5 context can be opened at all these report as skipped (exit 77), with
 # the reason, never as passed; where glint-gl could not be built (no EGL at configure time,
 # ports/gl/CMakeLists.txt) the same tests exist and skip, each saying why.
-if(NOT TARGET glint-gl)
-  set(names "render" "check" "same dump as glint (table_knot)")
-  foreach(fault ${GLINT_GL_FAULTS})
-    list(APPEND names "fault ${fault}")
-  endforeach()
-  foreach(variant ${GLINT_GL_VARIANTS})
-    list(APPEND names "variant ${variant}")
-  endforeach()
-  foreach(name ${names})
-    add_test(NAME "port: ${name}"
-             COMMAND bash -c "echo 'SKIP: glint-gl was not built: ${GLINT_GL_MISSING}' >&2; exit 77")
-    set_tests_properties("port: ${name}" PROPERTIES SKIP_RETURN_CODE 77)
-  endforeach()
-elseif(TARGET glint)
-  set(P test-scratch/port)
+
+# glint_port_tests(PREFIX P TARGET T MISSING REASON FAULTS F... [VALIDATION_FAULTS V...]
+#                  [SKIPPED_NAMES N...]): the tests every port gets (glint-vk's too,
+# tests/cli/port_vk.cmake), named "P: ...": render (every golden scene into
+# test-scratch/P/candidate, a fixture), check (no WARN), same dump as glint (table_knot), and
+# one "fault F" per fault build build/faults/T-F rendered on the probe and two of the paper's
+# figures (the probe shows every fault; the figures show whether a real scene does): caught by
+# the images (expect_fault.sh), or for the VALIDATION_FAULTS by a validation message that
+# fails the render (expect_validation_fault.sh). "P: scratch" empties test-scratch/P first (a
+# fixture, T_scratch, for every test that writes there). Where T was not built, the same names
+# (and SKIPPED_NAMES, the port's own tests) are registered and skip, saying REASON.
+function(glint_port_tests)
+  cmake_parse_arguments(A "" "PREFIX;TARGET;MISSING" "FAULTS;VALIDATION_FAULTS;SKIPPED_NAMES"
+                        ${ARGN})
+  if(NOT TARGET ${A_TARGET})
+    set(names "render" "check" "same dump as glint (table_knot)" ${A_SKIPPED_NAMES})
+    foreach(fault ${A_FAULTS})
+      list(APPEND names "fault ${fault}")
+    endforeach()
+    foreach(name ${names})
+      add_test(NAME "${A_PREFIX}: ${name}"
+               COMMAND bash -c "echo 'SKIP: ${A_TARGET} was not built: ${A_MISSING}' >&2; exit 77")
+      set_tests_properties("${A_PREFIX}: ${name}" PROPERTIES SKIP_RETURN_CODE 77)
+    endforeach()
+    return()
+  endif()
+  if(NOT TARGET glint)
+    return()
+  endif()
+  set(P test-scratch/${A_PREFIX})
   # The scratch folder is the build's own: emptied before the port's renders, since
   # render_candidate.sh refuses (never deletes) a non-empty folder it did not mark as its own.
-  add_test(NAME "port: scratch" COMMAND ${CMAKE_COMMAND} -E rm -rf ${P}
+  add_test(NAME "${A_PREFIX}: scratch" COMMAND ${CMAKE_COMMAND} -E rm -rf ${P}
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties("port: scratch" PROPERTIES FIXTURES_SETUP glint_gl_scratch)
-  add_test(NAME "port: render"
+  set_tests_properties("${A_PREFIX}: scratch" PROPERTIES FIXTURES_SETUP ${A_TARGET}_scratch)
+  add_test(NAME "${A_PREFIX}: render"
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/render_candidate.sh
-                   $<TARGET_FILE:glint-gl> ${PROJECT_SOURCE_DIR} ${P}/candidate
+                   $<TARGET_FILE:${A_TARGET}> ${PROJECT_SOURCE_DIR} ${P}/candidate
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties("port: render" PROPERTIES FIXTURES_SETUP glint_gl_candidate
-                       FIXTURES_REQUIRED glint_gl_scratch SKIP_RETURN_CODE 77)
-  add_test(NAME "port: check"
+  set_tests_properties("${A_PREFIX}: render" PROPERTIES FIXTURES_SETUP ${A_TARGET}_candidate
+                       FIXTURES_REQUIRED ${A_TARGET}_scratch SKIP_RETURN_CODE 77)
+  add_test(NAME "${A_PREFIX}: check"
            COMMAND $<TARGET_FILE:glint> port check --candidate ${P}/candidate
                    --golden ${PROJECT_SOURCE_DIR}/golden --junit ${P}/junit.xml
                    --report ${P}/report
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  # The correct port must pass without a WARN: a WARN says a figure is worse than the
-  # correct port's worst (docs/porting.md, "What WARN means").
-  set_tests_properties("port: check" PROPERTIES FIXTURES_REQUIRED glint_gl_candidate
+  # A correct port must pass without a WARN: a WARN says a figure is worse than the correct
+  # ports' worst (docs/porting.md, "What WARN means").
+  set_tests_properties("${A_PREFIX}: check" PROPERTIES FIXTURES_REQUIRED ${A_TARGET}_candidate
                        FAIL_REGULAR_EXPRESSION "with warnings|^WARN ")
   # glint and the port write the same frame.json, and projectors.json within the port tier.
-  add_test(NAME "port: same dump as glint (table_knot)"
+  add_test(NAME "${A_PREFIX}: same dump as glint (table_knot)"
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/same_dump.sh $<TARGET_FILE:glint>
-                   $<TARGET_FILE:glint-gl> ${PROJECT_SOURCE_DIR} ${P}/same-dump table_knot
+                   $<TARGET_FILE:${A_TARGET}> ${PROJECT_SOURCE_DIR} ${P}/same-dump table_knot
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties("port: same dump as glint (table_knot)" PROPERTIES SKIP_RETURN_CODE 77)
-  # The scenes each fault is rendered on: the first eight on the probe (which shows each of
-  # them) and two of the paper's figures, so that a fault is caught on a real scene where it
-  # can be; the faults of issue 24's classes on two scenes that use the feature, each of
-  # which must FAIL (--each).
-  set(scenes_rotation_sign hl_three_lights_overrides hl_ortho_point_controls)
-  set(scenes_intensity_ignored hl_intensity_add hl_add_supersampled)
-  set(scenes_add_as_over hl_intensity_add hl_add_supersampled)
-  set(scenes_resolve_first_sample cover_cartoon_saddle_ortho_supersampled
-      cover_gouraud_cylinder_supersampled)
-  set(scenes_ortho_view_negated cover_ortho_phong_two_lights hl_ortho_point_controls)
-  set(scenes_light_colour_ignored cover_ortho_phong_two_lights cover_gouraud_plane_point)
-  set(scenes_gouraud_noperspective knot_gouraud fig7_knot_gouraud)
-  set(scenes_filter_nearest port_probe hl_intensity_add)
-  set(scenes_target_rgba8 port_probe table_knot)
-  foreach(fault ${GLINT_GL_FAULTS})
-    if(DEFINED scenes_${fault})
+  set_tests_properties("${A_PREFIX}: same dump as glint (table_knot)" PROPERTIES
+                       SKIP_RETURN_CODE 77 FIXTURES_REQUIRED ${A_TARGET}_scratch)
+  foreach(fault ${A_FAULTS})
+    # A fault with its own scenes (the caller's PREFIX_scenes_FAULT: scenes that use the
+    # feature) must FAIL each of them (--each); the others are rendered on the probe and
+    # two of the paper's figures and must FAIL one.
+    set(scenes port_probe fig6_sphere_exclamation table_knot)
+    set(each "")
+    if(DEFINED ${A_PREFIX}_scenes_${fault})
+      set(scenes ${${A_PREFIX}_scenes_${fault}})
       set(each --each)
-      set(scenes ${scenes_${fault}})
-    else()
-      set(each "")
-      set(scenes port_probe fig6_sphere_exclamation table_knot)
     endif()
-    add_test(NAME "port: fault ${fault}"
-             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/expect_fault.sh ${each}
-                     $<TARGET_FILE:glint> $<TARGET_FILE:glint-gl-${fault}> ${PROJECT_SOURCE_DIR}
-                     ${P}/fault-${fault} ${scenes}
+    if(fault IN_LIST A_VALIDATION_FAULTS)
+      set(script expect_validation_fault.sh)
+      set(before "")
+    else()
+      set(script expect_fault.sh)
+      set(before ${each} $<TARGET_FILE:glint>)
+    endif()
+    add_test(NAME "${A_PREFIX}: fault ${fault}"
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/${script} ${before}
+                     $<TARGET_FILE:${A_TARGET}-${fault}> ${PROJECT_SOURCE_DIR} ${P}/fault-${fault}
+                     ${scenes}
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-    set_tests_properties("port: fault ${fault}" PROPERTIES SKIP_RETURN_CODE 77
-                         FIXTURES_REQUIRED glint_gl_scratch)
+    set_tests_properties("${A_PREFIX}: fault ${fault}" PROPERTIES SKIP_RETURN_CODE 77
+                         FIXTURES_REQUIRED ${A_TARGET}_scratch)
   endforeach()
-  # Each variant on two scenes where it changes what is computed, which must PASS, and
-  # after --false-fail the worst scene the tier wrongly FAILS today (docs/porting.md,
-  # "Margins": the check change of issue 24 that is still to be made).
+endfunction()
+
+# glint-gl's faults of issue 24's classes, each on two scenes that use its feature.
+set(port_scenes_rotation_sign hl_three_lights_overrides hl_ortho_point_controls)
+set(port_scenes_intensity_ignored hl_intensity_add hl_add_supersampled)
+set(port_scenes_add_as_over hl_intensity_add hl_add_supersampled)
+set(port_scenes_resolve_first_sample cover_cartoon_saddle_ortho_supersampled
+    cover_gouraud_cylinder_supersampled)
+set(port_scenes_ortho_view_negated cover_ortho_phong_two_lights hl_ortho_point_controls)
+set(port_scenes_light_colour_ignored cover_ortho_phong_two_lights cover_gouraud_plane_point)
+set(port_scenes_gouraud_noperspective knot_gouraud fig7_knot_gouraud)
+set(port_scenes_filter_nearest port_probe hl_intensity_add)
+set(port_scenes_target_rgba8 port_probe table_knot)
+set(variant_names "")
+foreach(variant ${GLINT_GL_VARIANTS})
+  list(APPEND variant_names "variant ${variant}")
+endforeach()
+glint_port_tests(PREFIX port TARGET glint-gl MISSING "${GLINT_GL_MISSING}" FAULTS ${GLINT_GL_FAULTS}
+                 SKIPPED_NAMES ${variant_names})
+
+# glint-gl's correct-port variants, each on two scenes where it changes what is computed,
+# which must PASS, and after --false-fail the worst scene the tier wrongly FAILS today
+# (docs/porting.md, "Margins": the check change of issue 24 that is still to be made).
+if(TARGET glint-gl AND TARGET glint)
   set(vscenes_filter8 table_knot fig6_sphere_exclamation --false-fail hl_intensity_add)
   set(vscenes_half_target table_knot cover_ortho_phong_two_lights --false-fail hl_intensity_add)
   set(vscenes_spec_precision cover_ortho_phong_two_lights cover_phong_plane_point)
@@ -95,11 +127,11 @@ elseif(TARGET glint)
     add_test(NAME "port: variant ${variant}"
              COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/expect_variant.sh
                      $<TARGET_FILE:glint> $<TARGET_FILE:glint-gl-variant-${variant}>
-                     ${PROJECT_SOURCE_DIR} ${P}/candidate ${P}/variant-${variant}
-                     ${vscenes_${variant}}
+                     ${PROJECT_SOURCE_DIR} test-scratch/port/candidate
+                     test-scratch/port/variant-${variant} ${vscenes_${variant}}
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
     set_tests_properties("port: variant ${variant}" PROPERTIES SKIP_RETURN_CODE 77
-                         FIXTURES_REQUIRED glint_gl_candidate)
+                         FIXTURES_REQUIRED glint-gl_candidate)
   endforeach()
 endif()
 
@@ -115,7 +147,7 @@ if(TARGET glint-gl AND TARGET glint)
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/half_candidate.sh $<TARGET_FILE:glint>
                    ${PROJECT_SOURCE_DIR} test-scratch/port/candidate test-scratch/port/half
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties("port: half-float candidate" PROPERTIES FIXTURES_REQUIRED glint_gl_candidate
+  set_tests_properties("port: half-float candidate" PROPERTIES FIXTURES_REQUIRED glint-gl_candidate
                        SKIP_RETURN_CODE 77)
 endif()
 
