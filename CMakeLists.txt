@@ -55,6 +55,13 @@ if(TARGET OpenImageIO::OpenImageIO)
   endforeach()
 endif()
 find_package(nlohmann_json 3 REQUIRED)
+# SHA-256 for the run identity of report parts (golden/run_identity.h): libmd (BSD licence,
+# Debian's libmd-dev), linked statically, so that no run maps one more shared library.
+find_library(GLINT_LIBMD_STATIC NAMES libmd.a REQUIRED)
+find_path(GLINT_LIBMD_INCLUDE sha2.h REQUIRED)
+add_library(libmd::libmd STATIC IMPORTED)
+set_target_properties(libmd::libmd PROPERTIES IMPORTED_LOCATION ${GLINT_LIBMD_STATIC}
+                                              INTERFACE_INCLUDE_DIRECTORIES ${GLINT_LIBMD_INCLUDE})
 find_package(doctest REQUIRED)
 include(doctest)
 
@@ -170,7 +177,7 @@ endfunction()
 #  - scene -> mesh, curvature, highlight, raster, shading: a scene file carries those
 #    modules' own option structs (SurfaceParams, CurvatureOptions, projector settings, the
 #    pipeline's state, materials), read and validated in one place.
-glint_module(core      DEPS glm::glm Threads::Threads)
+glint_module(core      DEPS glm::glm Threads::Threads nlohmann_json::nlohmann_json)
 glint_module(mesh      DEPS glint_core CGAL::CGAL Eigen3::Eigen glm::glm)
 glint_module(curvature DEPS glint_core glint_mesh CGAL::CGAL Eigen3::Eigen glm::glm
                             nlohmann_json::nlohmann_json)
@@ -212,7 +219,7 @@ glint_module(diff      DEPS glint_core glint_image nlohmann_json::nlohmann_json)
 set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/diff/flip.cpp APPEND PROPERTY COMPILE_OPTIONS
   $<$<CONFIG:Release>:-O3>)
 glint_module(golden    DEPS glint_core glint_curvature glint_highlight glint_image glint_scene
-                            glint_render glint_diff nlohmann_json::nlohmann_json)
+                            glint_render glint_diff nlohmann_json::nlohmann_json libmd::libmd)
 # The port kit (include/glint/port): what every GPU port and `glint render --dump` share --
 # the frame source with its hook for a port's point search, the dump schema's writer, the
 # port command line and its driver, the port's own projectors (eqs. 7-9).

@@ -1,6 +1,7 @@
 // Shared parts of the check commands (see check_output.h).
 #include "cli/check_output.h"
 
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,6 +13,7 @@
 #include "cli/version.h"
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
+#include "glint/core/input_file.h"
 #include "glint/golden/junit.h"
 
 extern char** environ;
@@ -21,7 +23,7 @@ namespace glint::cli {
 std::vector<golden::GoldenScene> select_scenes(const Args& args,
                                                std::vector<golden::GoldenScene> scenes,
                                                const std::string& command, const std::string& where,
-                                               int* selected) {
+                                               std::vector<std::string>* selection) {
   if (args.has("--only")) {
     std::set<std::string> wanted;
     for (const auto& value : args.all("--only")) {
@@ -37,7 +39,8 @@ std::vector<golden::GoldenScene> select_scenes(const Args& args,
       throw UsageError(command + ": --only: no scene named '" + *wanted.begin() + "' in " + where);
     scenes = kept;
   }
-  *selected = int(scenes.size());
+  selection->clear();
+  for (const auto& s : scenes) selection->push_back(s.name);
   if (auto shard = args.get("--shard")) {
     try {
       scenes = golden::select_shard(scenes, golden::parse_shard(*shard));
@@ -47,10 +50,27 @@ std::vector<golden::GoldenScene> select_scenes(const Args& args,
     // A check that checks nothing must not pass.
     if (scenes.empty())
       throw UsageError(command + ": --shard " + *shard + " selects no scene (of " +
-                       std::to_string(*selected) + "): a check that checks nothing must not pass");
+                       std::to_string(selection->size()) +
+                       "): a check that checks nothing must not pass");
   }
   if (scenes.empty()) throw UsageError(command + ": no scene selected in " + where);
   return scenes;
+}
+
+golden::RunIdentity run_identity(const std::filesystem::path& golden,
+                                 const std::filesystem::path& manifest,
+                                 const std::string& candidate,
+                                 const std::vector<std::string>& selection) {
+  golden::RunIdentity id;
+  id.commit = checkout_commit(golden.string());
+  id.golden_digest = golden::sha256_of_tree(golden);
+  std::error_code ec;
+  id.manifest_digest = std::filesystem::exists(std::filesystem::symlink_status(manifest, ec))
+                           ? golden::sha256_of_file(manifest)
+                           : "none";
+  id.candidate = candidate;
+  id.selection = selection;
+  return id;
 }
 
 std::filesystem::path existing_folder(const Args& args, const std::string& option,
@@ -96,8 +116,17 @@ std::string checkout_commit(const std::string& path) {
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // git starts with no signal blocked (main blocks SIGINT, SIGTERM and SIGHUP in glint's
+  // own threads: core/atomic_file.h).
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
   pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, "git", &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawnp(&pid, "git", &actions, &attributes, argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   close(fds[1]);
   std::string out;
@@ -117,7 +146,9 @@ std::string checkout_commit(const std::string& path) {
 void print_scene(const golden::SceneCheck& c) {
   std::ostringstream s;
   s.precision(4);
-  s << golden::status_name(c.status) << " " << c.name;
+  // Names and messages as printable text: a scene file's name may hold a newline, an escape
+  // sequence or bytes that are not UTF-8 (core/input_file.h).
+  s << golden::status_name(c.status) << " " << printable_text(c.name);
   const bool timed = c.prepare_ms + c.frame_ms > 0;
   const bool figures = c.image.verdict != diff::DiffResult::Verdict::kFileError &&
                        c.image.verdict != diff::DiffResult::Verdict::kMismatch;
@@ -134,8 +165,8 @@ void print_scene(const golden::SceneCheck& c) {
     }
     s << ")";
   }
-  if (!c.stages.empty()) s << " [" << golden::stage_list(c) << "]";
-  std::cout << s.str() << (c.message.empty() ? "" : ": " + c.message) << "\n";
+  if (!c.stages.empty()) s << " [" << printable_text(golden::stage_list(c), true) << "]";
+  std::cout << s.str() << (c.message.empty() ? "" : ": " + printable_text(c.message, true)) << "\n";
 }
 
 int finish_check(const Args& args, std::vector<golden::SceneCheck> checks,
@@ -152,9 +183,11 @@ int finish_check(const Args& args, std::vector<golden::SceneCheck> checks,
     std::cout << "warned: " << warned << " scene(s) passed with differences over warn:\n";
     for (const auto& c : checks) {
       if (c.status != golden::SceneCheck::Status::kWarn) continue;
-      std::cout << "  WARN " << c.name << ": " << c.message << "\n";
+      std::cout << "  WARN " << printable_text(c.name) << ": " << printable_text(c.message, true)
+                << "\n";
       std::istringstream figures(golden::scene_figures(c));
-      for (std::string line; std::getline(figures, line);) std::cout << "    " << line << "\n";
+      for (std::string line; std::getline(figures, line);)
+        std::cout << "    " << printable_text(line, true) << "\n";
     }
   }
   std::cout << (failed ? "FAILED: " : "ok: ") << checks.size() - size_t(failed) << " of "
@@ -164,25 +197,30 @@ int finish_check(const Args& args, std::vector<golden::SceneCheck> checks,
                                       std::to_string(context.shard.count) + ")"
                                 : "")
             << "\n";
-  if (auto junit = args.get("--junit")) {
+  // Every output of the check in one transaction, the JUnit verdict staged last.
+  OutputTransaction outputs;
+  const auto report = args.get("--report");
+  const auto junit = args.get("--junit");
+  std::string junit_text;
+  if (junit) {
     std::string libraries;
     for (const auto& [name, v] : context.glint["libraries"].items())
       libraries += (libraries.empty() ? "" : ", ") + name + " " + v.get<std::string>();
-    write_text_atomically(
-        *junit, golden::junit_xml(context.tool, junit_classname, checks,
-                                  {{"glint.version", version_line()},
-                                   {"glint.commit", context.glint["commit"].get<std::string>()},
-                                   {"glint.libraries", libraries}}));
-    std::cout << "junit: " << *junit << "\n";
+    junit_text = golden::junit_xml(context.tool, junit_classname, checks,
+                                   {{"glint.version", version_line()},
+                                    {"glint.commit", context.glint["commit"].get<std::string>()},
+                                    {"glint.libraries", libraries}});
   }
-  if (auto report = args.get("--report")) {
-    golden::write_golden_report(*report, std::move(checks), context);
+  if (report) golden::stage_golden_report(outputs, *report, std::move(checks), context);
+  if (junit) outputs.stage_text(*junit, junit_text);
+  outputs.commit();
+  if (report)
     std::cout << "report: " << *report << "/index"
               << (context.sharded ? "-" + std::to_string(context.shard.index) + "-of-" +
                                         std::to_string(context.shard.count)
                                   : "")
               << ".html\n";
-  }
+  if (junit) std::cout << "junit: " << *junit << "\n";
   return failed ? 1 : 0;
 }
 

@@ -18,10 +18,14 @@
 
 #include "cli/check_output.h"
 #include "cli/commands.h"
+#include "cli/memory_budget.h"
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
+#include "glint/core/input_file.h"
 #include "glint/golden/golden_check.h"
 #include "glint/golden/golden_report.h"
+#include "glint/render/memory_estimate.h"
+#include "glint/scene/scene.h"
 
 namespace glint::cli {
 namespace {
@@ -42,7 +46,30 @@ const CommandSpec kSpec{
         {"--only", "NAME", "only these scenes (repeatable, or comma-separated)", true},
         {"--failing", "", "update: only the scenes that check fails (over tolerance, missing)"},
         {"--threads", "N", "worker threads (default: all cores); output is identical for any N"},
+        {"--max-memory", "BYTES",
+         "refuse a scene needing more (512M, 8G; default 3/4 of the machine's memory)"},
     }};
+
+// A scene that would pass the budget is refused before it is rendered (exit 2), as `glint
+// render` refuses it; a scene that cannot be read is left to the check, which reports it.
+void require_scene_within_budget(const Args& args, const golden::GoldenScene& scene,
+                                 const ThreadPool& pool) {
+  const MemoryBudget budget = memory_budget(args, "golden");
+  scene::Scene s;
+  try {
+    s = scene::load_scene(scene.scene_file, json_limits(scene::scene_json_limits(), budget));
+  } catch (const MemoryBudgetError&) {
+    throw;
+  } catch (const InputError&) {
+    return;
+  }
+  // The check renders the frame, then its highlight coverage (one more channel).
+  require_within_budget(
+      "golden",
+      estimate_render_memory(s.image.width, s.image.height, s.image.samples, {"highlight"},
+                             pool.size(), render::estimate_scene_memory(s, pool.size())),
+      budget);
+}
 
 // Temporaries a killed run left in the golden folder (core/atomic_file.h names them).
 std::vector<std::filesystem::path> stale_temporaries(const std::filesystem::path& golden) {
@@ -55,16 +82,24 @@ std::vector<std::filesystem::path> stale_temporaries(const std::filesystem::path
   return found;
 }
 
-int check(const Args& args, const std::vector<golden::GoldenScene>& scenes, int selected,
-          ThreadPool& pool) {
+int check(const Args& args, const std::vector<golden::GoldenScene>& scenes,
+          const std::vector<std::string>& selection, ThreadPool& pool) {
   if (args.has("--failing")) throw UsageError("glint golden check: --failing is for update");
   const std::filesystem::path golden = args.get_or("--golden", "golden");
+  // A check against goldens that are not there is a mistake of the command line, not a
+  // run of MISSING scenes under default tolerances (port check says the same).
+  if (!std::filesystem::is_directory(golden))
+    throw InputError(golden.string(), "", "no such golden folder");
+  if (!std::filesystem::exists(golden / "manifest.json"))
+    throw InputError((golden / "manifest.json").string(), "",
+                     "no such manifest (a golden folder holds its tolerances there)");
   for (const auto& t : stale_temporaries(golden))
-    std::cout << "stale temporary " << t.string()
+    std::cout << "stale temporary " << printable_text(t.string())
               << " (left by a killed run; glint golden update removes it)\n";
   const golden::GoldenManifest manifest = golden::load_manifest(golden / "manifest.json");
   std::vector<golden::SceneCheck> checks;
   for (const auto& scene : scenes) {
+    require_scene_within_budget(args, scene, pool);
     golden::SceneCheck c = golden::check_scene(scene, golden, manifest, pool);
     print_scene(c);
     checks.push_back(std::move(c));
@@ -77,7 +112,10 @@ int check(const Args& args, const std::vector<golden::GoldenScene>& scenes, int 
   context.golden = golden.string();
   if (auto shard = args.get("--shard"))
     context.shard = golden::parse_shard(*shard), context.sharded = true;
-  context.selected = selected;
+  context.selected = int(selection.size());
+  if (args.has("--report"))
+    context.run = run_identity(golden, golden / "manifest.json", args.get_or("--scenes", "scenes"),
+                               selection);
   return finish_check(args, std::move(checks), context, "glint.golden");
 }
 
@@ -91,17 +129,18 @@ int update(const Args& args, const std::vector<golden::GoldenScene>& scenes, Thr
   for (const auto& t : stale_temporaries(golden)) {
     std::error_code ec;
     std::filesystem::remove(t, ec);
-    std::cout << (ec ? "cannot remove stale temporary " : "removed stale temporary ") << t.string()
-              << (ec ? ": " + ec.message() : "") << "\n";
+    std::cout << (ec ? "cannot remove stale temporary " : "removed stale temporary ")
+              << printable_text(t.string()) << (ec ? ": " + ec.message() : "") << "\n";
   }
   for (const auto& scene : scenes) {
+    require_scene_within_budget(args, scene, pool);
     if (args.has("--failing")) {
       const golden::SceneCheck c = golden::check_scene(scene, golden, manifest, pool);
       if (c.status != golden::SceneCheck::Status::kFail &&
           c.status != golden::SceneCheck::Status::kMissing) {
         if (c.status == golden::SceneCheck::Status::kError)
           throw std::runtime_error(scene.name + ": " + c.message);
-        std::cout << "within tolerance, kept: " << scene.name << " ("
+        std::cout << "within tolerance, kept: " << printable_text(scene.name) << " ("
                   << golden::status_name(c.status) << ")\n";
         ++skipped;
         continue;
@@ -111,16 +150,18 @@ int update(const Args& args, const std::vector<golden::GoldenScene>& scenes, Thr
     for (const auto& f : u.files) {
       switch (f.kind) {
         case golden::FileChange::Kind::kUnchanged:
-          std::cout << "unchanged " << f.file << "\n";
+          std::cout << "unchanged " << printable_text(f.file) << "\n";
           break;
         case golden::FileChange::Kind::kCreated:
-          std::cout << "created   " << f.file << "\n", ++written;
+          std::cout << "created   " << printable_text(f.file) << "\n", ++written;
           break;
         case golden::FileChange::Kind::kChanged:
-          std::cout << "changed   " << f.file << ": " << f.how_much << "\n", ++written;
+          std::cout << "changed   " << printable_text(f.file) << ": " << f.how_much << "\n",
+              ++written;
           break;
         case golden::FileChange::Kind::kRemoved:
-          std::cout << "removed   " << f.file << ": " << f.how_much << "\n", ++written;
+          std::cout << "removed   " << printable_text(f.file) << ": " << f.how_much << "\n",
+              ++written;
           break;
       }
     }
@@ -136,11 +177,12 @@ int run(const Args& args) {
   if (action != "check" && action != "update")
     throw UsageError("glint golden: expected 'check' or 'update', got '" + action + "'");
   const std::string scenes_dir = existing_folder(args, "--scenes", "scenes", "scene").string();
-  int selected = 0;
+  std::vector<std::string> selection;
   const std::vector<golden::GoldenScene> scenes =
-      select_scenes(args, golden::list_scenes(scenes_dir), "glint golden", scenes_dir, &selected);
+      select_scenes(args, golden::list_scenes(scenes_dir), "glint golden", scenes_dir, &selection);
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
-  return action == "check" ? check(args, scenes, selected, pool) : update(args, scenes, pool);
+  warn_thread_shortfall(pool, "golden");
+  return action == "check" ? check(args, scenes, selection, pool) : update(args, scenes, pool);
 }
 
 }  // namespace

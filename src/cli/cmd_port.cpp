@@ -12,6 +12,7 @@
 
 #include "cli/check_output.h"
 #include "cli/commands.h"
+#include "cli/memory_budget.h"
 #include "glint/core/error.h"
 #include "glint/core/parallel.h"
 #include "glint/golden/port_check.h"
@@ -35,6 +36,8 @@ const CommandSpec kSpec{
         {"--junit", "FILE", "write the JUnit XML (one testcase per scene)", false, ".xml"},
         {"--shard", "K/N", "only shard K of N (1 <= K <= N; every N-th scene in name order)"},
         {"--only", "NAME", "only these scenes (repeatable, or comma-separated)", true},
+        {"--max-memory", "BYTES",
+         "refuse candidate documents needing more (512M, 8G; default 3/4 of the machine's)"},
         {"--threads", "N", "worker threads for FLIP (default: all cores); results are the same"},
     }};
 
@@ -51,9 +54,9 @@ int run(const Args& args) {
   if (!std::filesystem::exists(manifest_path))
     throw InputError(manifest_path.string(), "", "no such manifest");
   const golden::GoldenManifest manifest = golden::load_manifest(manifest_path);
-  int selected = 0;
+  std::vector<std::string> selection;
   const std::vector<golden::GoldenScene> scenes = select_scenes(
-      args, golden::list_golden_scenes(golden), "glint port check", golden.string(), &selected);
+      args, golden::list_golden_scenes(golden), "glint port check", golden.string(), &selection);
 
   // The goldens compared with themselves would pass with max error 0: refused before any
   // scene is compared (exit 2, a refused comparison: docs/porting.md).
@@ -66,9 +69,17 @@ int run(const Args& args) {
             (aliases.size() > 1 ? " (" + std::to_string(aliases.size() - 1) + " more such file(s))"
                                 : ""));
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
+  warn_thread_shortfall(pool, "port check");
+  // A candidate's documents are read within what the budget leaves of the images the
+  // checks before it keep for the report (a document over it is exit 2, named).
+  const MemoryBudget budget = memory_budget(args, "port check");
+  std::uint64_t held = 8u << 20;  // the program, as in a render's estimate
   std::vector<golden::SceneCheck> checks;
   for (const auto& scene : scenes) {
-    golden::SceneCheck c = golden::check_candidate(scene.name, *candidate, golden, manifest, &pool);
+    golden::SceneCheck c =
+        golden::check_candidate(scene.name, *candidate, golden, manifest, &pool,
+                                json_limits(golden::candidate_json_limits(), budget, held));
+    held += 4 * (c.rendered.pixels.size() + c.golden.pixels.size());
     print_scene(c);
     checks.push_back(std::move(c));
   }
@@ -81,8 +92,10 @@ int run(const Args& args) {
   context.candidate = *candidate;
   if (auto shard = args.get("--shard"))
     context.shard = golden::parse_shard(*shard), context.sharded = true;
-  context.selected = selected;
+  context.selected = int(selection.size());
   context.bless_hint = false;  // a port's output is never blessed
+  if (args.has("--report"))
+    context.run = run_identity(golden, manifest_path, *candidate, selection);
   return finish_check(args, std::move(checks), context, "glint.port");
 }
 

@@ -14,6 +14,7 @@
 #include "glint/image/write_image.h"
 #include "glint/port/dump.h"
 #include "glint/render/frame_inputs.h"
+#include "glint/render/memory_estimate.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
 
@@ -52,7 +53,8 @@ std::vector<std::string> split(const std::string& s, char sep) {
 int run(const Args& args) {
   const auto out = args.get("-o");
   if (!out) throw UsageError("glint render: -o OUT.exr is required");
-  const scene::Scene scene = scene::load_scene(args.positional()[0]);
+  const scene::Scene scene = scene::load_scene(
+      args.positional()[0], json_limits(scene::scene_json_limits(), memory_budget(args, "render")));
   render::FrameRequest request;
   if (auto size = args.get("--size"))
     std::tie(request.width, request.height) = parse_size("--size", *size);
@@ -102,9 +104,11 @@ int run(const Args& args) {
   }
 
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
+
+  warn_thread_shortfall(pool, "render");
   // Refuse what would not fit before allocating any of it.
   {
-    const std::uint64_t budget = memory_budget(args, "render");
+    const MemoryBudget budget = memory_budget(args, "render");
     const int width = request.width > 0 ? request.width : scene.image.width;
     const int height = request.height > 0 ? request.height : scene.image.height;
     std::vector<std::string> estimated_aovs = aov_names;  // and the dump's coverage, below
@@ -113,8 +117,9 @@ int run(const Args& args) {
       estimated_aovs.push_back("highlight");
     require_within_budget(
         "render",
-        estimate_render_memory(width, height, scene.image.samples, estimated_aovs, pool.size()),
-        budget, args.has("--max-memory"));
+        estimate_render_memory(width, height, scene.image.samples, estimated_aovs, pool.size(),
+                               render::estimate_scene_memory(scene, pool.size())),
+        budget);
   }
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);
   if (!prepared.load_report.warning.empty())

@@ -6,7 +6,9 @@
 
 #include "cli/commands.h"
 #include "cli/version.h"
+#include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
+#include "glint/core/input_file.h"
 
 namespace {
 
@@ -17,6 +19,10 @@ const Command* const kCommands[] = {
     &glint::cli::kDiffCommand,   &glint::cli::kGoldenCommand, &glint::cli::kCoherenceCommand,
     &glint::cli::kPortCommand,   &glint::cli::kReportCommand,
 };
+
+// An error as one line of printable text: a file name may hold a newline, an escape sequence
+// or bytes that are not UTF-8 (core/input_file.h).
+std::string shown(const char* message) { return glint::printable_text(message, true); }
 
 void print_usage(std::ostream& out) {
   out << "usage: glint COMMAND [options]   (glint COMMAND --help for its options; "
@@ -33,6 +39,8 @@ void print_usage(std::ostream& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before any thread starts: SIGINT, SIGTERM and SIGHUP remove the run's temporaries.
+  glint::remove_temporaries_on_signal();
   if (argc < 2) {
     print_usage(std::cerr);
     return 2;
@@ -56,13 +64,13 @@ int main(int argc, char** argv) {
       }
       return c->run(args);
     } catch (const glint::UsageError& e) {
-      std::cerr << e.what() << "\n";
+      std::cerr << shown(e.what()) << "\n";
       return 2;
     } catch (const glint::InputError& e) {
-      std::cerr << "glint " << name << ": " << e.what() << "\n";
+      std::cerr << "glint " << name << ": " << shown(e.what()) << "\n";
       return 2;
     } catch (const std::exception& e) {
-      std::cerr << "glint " << name << ": error: " << e.what() << "\n";
+      std::cerr << "glint " << name << ": error: " << shown(e.what()) << "\n";
       return 1;
     }
   }

@@ -4,10 +4,10 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 
 #include "glint/core/error.h"
+#include "glint/core/json_file.h"
 #include "glint/image/read_image.h"
 
 namespace glint::golden {
@@ -37,21 +37,24 @@ bool inside(const fs::path& path, const fs::path& dir) {
   return true;
 }
 
-// SceneCheck::stages from FOLDER/port.json (port_check.h); its problems into `unreadable`.
+// SceneCheck::stages from FOLDER/port.json (port_check.h), read as every JSON input is
+// (core/json_file.h, at most 16 MiB); its problems into `unreadable`.
 void stage_sources(const fs::path& folder, std::vector<std::pair<std::string, std::string>>& stages,
-                   std::vector<std::string>& unreadable) {
+                   std::vector<std::string>& unreadable, JsonLimits limits) {
   json declared = json::object();
   const fs::path file = folder / "port.json";
-  if (fs::exists(file)) {
+  if (fs::exists(fs::symlink_status(file))) {
+    limits.max_bytes = std::min(limits.max_bytes, kManifestJsonBytes);
     try {
-      std::ifstream in(file);
-      const json port = json::parse(in);
-      if (port.contains("stages") && port["stages"].is_object())
+      const json port = read_json_file(file, limits);
+      if (port.is_object() && port.contains("stages") && port["stages"].is_object())
         declared = port["stages"];
       else
         unreadable.push_back(file.string() + ": /stages: missing, or not an object");
-    } catch (const json::parse_error& e) {
-      unreadable.push_back(file.string() + ": not valid JSON: " + e.what());
+    } catch (const MemoryBudgetError&) {
+      throw;  // the run, not the port, is over its budget
+    } catch (const InputError& e) {
+      unreadable.push_back(e.what());
     }
   }
   for (const auto& f : port_files()) {
@@ -112,7 +115,7 @@ std::vector<GoldenAlias> golden_aliases(const fs::path& candidate_dir, const fs:
 
 SceneCheck check_candidate(const std::string& name, const fs::path& candidate_dir,
                            const fs::path& golden_dir, const GoldenManifest& manifest,
-                           ThreadPool* pool) {
+                           ThreadPool* pool, const JsonLimits& document_limits) {
   SceneCheck c;
   c.name = name;
   c.image.verdict = diff::DiffResult::Verdict::kFileError;
@@ -146,16 +149,17 @@ SceneCheck check_candidate(const std::string& name, const fs::path& candidate_di
     }
     for (const auto& f : port_files()) {
       if (f == "image.exr" || !fs::exists(folder / f)) continue;
-      std::ifstream in(folder / f);
       try {
-        candidate.documents[f] = json::parse(in);
-      } catch (const json::parse_error& e) {
-        unreadable.push_back((folder / f).string() + ": not valid JSON: " + e.what());
+        candidate.documents[f] = read_json_file(folder / f, document_limits);
+      } catch (const MemoryBudgetError&) {
+        throw;  // not the port's fault: the run is over its budget (exit 2)
+      } catch (const InputError& e) {
+        unreadable.push_back(e.what());
         unreadable_files.push_back("unreadable " + f);
       }
     }
     judge_outputs(c, golden_dir, candidate, true, pool);
-    stage_sources(folder, c.stages, unreadable);
+    stage_sources(folder, c.stages, unreadable, document_limits);
     if (!fs::exists(image_path)) {
       // The image is the main output: documents alone (a port that wrote its JSON and then
       // refused to write a NaN image) are not a scene checked. The documents given are still
@@ -189,6 +193,8 @@ SceneCheck check_candidate(const std::string& name, const fs::path& candidate_di
       c.status = SceneCheck::Status::kFail;
       c.message = m + (c.message.empty() ? "" : "; " + c.message);
     }
+  } catch (const MemoryBudgetError&) {
+    throw;
   } catch (const std::exception& e) {
     c.status = SceneCheck::Status::kError;
     c.message = e.what();

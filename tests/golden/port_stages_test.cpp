@@ -52,7 +52,7 @@ TEST_CASE("port check: each stage computed by the port, taken from the reference
 TEST_CASE("port check: a port.json that cannot be read fails the scene, named") {
   const golden::SceneCheck junk = judge("junk", "{not json");
   CHECK(junk.status == golden::SceneCheck::Status::kFail);
-  CHECK(junk.message.find("port.json: not valid JSON") != std::string::npos);
+  CHECK(junk.message.find("port.json: line 1: invalid JSON") != std::string::npos);  // json_file.h
   const golden::SceneCheck odd = judge("odd", R"({"stages": {"image.exr": "borrowed"}})");
   CHECK(odd.status == golden::SceneCheck::Status::kFail);
   CHECK(odd.message.find("/stages/image.exr") != std::string::npos);

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "glint/core/json_file.h"
 #include "glint/golden/golden_check.h"
 #include "glint/golden/manifest.h"
 
@@ -42,6 +43,14 @@ inline const std::vector<std::string>& port_files() {
 // Every folder GOLDEN/NAME holding an image.exr, as GoldenScene (scene_file empty), sorted
 // by name. Throws InputError when GOLDEN is missing or holds no golden scene.
 std::vector<GoldenScene> list_golden_scenes(const std::filesystem::path& golden_dir);
+
+// The limits a candidate's documents are read under (core/json_file.h: 1 GiB of text, depth
+// 64); the command sets max_memory from its memory budget.
+inline JsonLimits candidate_json_limits() {
+  JsonLimits limits;
+  limits.max_bytes = kStageJsonBytes;
+  return limits;
+}
 
 // The candidate paths of `scenes` that are golden files, each with the reason ("resolves to
 // GOLDEN/table_knot/image.exr, inside the golden folder GOLDEN"): CANDIDATE itself when it is
@@ -58,10 +67,13 @@ std::vector<GoldenAlias> golden_aliases(const std::filesystem::path& candidate_d
 
 // Compares CANDIDATE/NAME with GOLDEN/NAME under manifest.for_scene(NAME) (FLIP, where the
 // manifest enables it, on `pool`; on the calling thread when null). Never throws for bad
-// candidate files: an unreadable image or document makes the scene FAIL with the file's name
-// and the reader's message.
+// candidate files: an unreadable image or document (not a regular file, not JSON, over a
+// limit of core/json_file.h) makes the scene FAIL with the file's name and the reader's
+// message. A document over document_limits.max_memory throws MemoryBudgetError: the run, not
+// the port, is over its budget.
 SceneCheck check_candidate(const std::string& name, const std::filesystem::path& candidate_dir,
                            const std::filesystem::path& golden_dir, const GoldenManifest& manifest,
-                           ThreadPool* pool = nullptr);
+                           ThreadPool* pool = nullptr,
+                           const JsonLimits& document_limits = candidate_json_limits());
 
 }  // namespace glint::golden
