@@ -3,7 +3,12 @@
 #    folder laid out like golden/ (a fixture);
 #  - "port: check": `glint port check` passes it under the shipped port tier
 #    (golden/port-manifest.json), structural checks included;
-#  - "port: fault NAME": each port bug built into build/faults/glint-gl-NAME must FAIL.
+#  - "port: fault NAME": each port bug built into build/faults/glint-gl-NAME must FAIL;
+#  - "port: variant NAME": each correct-port variant build/variants/glint-gl-NAME must PASS
+#    (or, on the scenes the tier falsely fails today, FAIL) and draw differently from the
+#    correct port;
+#  - "port: margins table is the study's": docs/porting.md's margins section is what
+#    studies/port_study/margins.csv (tools/port_study.sh --update) makes.
 # Where no OpenGL 4.5 context can be opened at all these report as skipped (exit 77), with
 # the reason, never as passed; where glint-gl could not be built (no EGL at configure time,
 # ports/gl/CMakeLists.txt) the same tests exist and skip, each saying why.
@@ -65,24 +70,76 @@ function(glint_port_tests)
   set_tests_properties("${A_PREFIX}: same dump as glint (table_knot)" PROPERTIES
                        SKIP_RETURN_CODE 77 FIXTURES_REQUIRED ${A_TARGET}_scratch)
   foreach(fault ${A_FAULTS})
+    # A fault with its own scenes (the caller's PREFIX_scenes_FAULT: scenes that use the
+    # feature) must FAIL each of them (--each); the others are rendered on the probe and
+    # two of the paper's figures and must FAIL one.
+    set(scenes port_probe fig6_sphere_exclamation table_knot)
+    set(each "")
+    if(DEFINED ${A_PREFIX}_scenes_${fault})
+      set(scenes ${${A_PREFIX}_scenes_${fault}})
+      set(each --each)
+    endif()
     if(fault IN_LIST A_VALIDATION_FAULTS)
       set(script expect_validation_fault.sh)
       set(before "")
     else()
       set(script expect_fault.sh)
-      set(before $<TARGET_FILE:glint>)
+      set(before ${each} $<TARGET_FILE:glint>)
     endif()
     add_test(NAME "${A_PREFIX}: fault ${fault}"
              COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/${script} ${before}
                      $<TARGET_FILE:${A_TARGET}-${fault}> ${PROJECT_SOURCE_DIR} ${P}/fault-${fault}
-                     port_probe fig6_sphere_exclamation table_knot
+                     ${scenes}
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
     set_tests_properties("${A_PREFIX}: fault ${fault}" PROPERTIES SKIP_RETURN_CODE 77
                          FIXTURES_REQUIRED ${A_TARGET}_scratch)
   endforeach()
 endfunction()
 
-glint_port_tests(PREFIX port TARGET glint-gl MISSING "${GLINT_GL_MISSING}" FAULTS ${GLINT_GL_FAULTS})
+# glint-gl's faults of issue 24's classes, each on two scenes that use its feature.
+set(port_scenes_rotation_sign hl_three_lights_overrides hl_ortho_point_controls)
+set(port_scenes_intensity_ignored hl_intensity_add hl_add_supersampled)
+set(port_scenes_add_as_over hl_intensity_add hl_add_supersampled)
+set(port_scenes_resolve_first_sample cover_cartoon_saddle_ortho_supersampled
+    cover_gouraud_cylinder_supersampled)
+set(port_scenes_ortho_view_negated cover_ortho_phong_two_lights hl_ortho_point_controls)
+set(port_scenes_light_colour_ignored cover_ortho_phong_two_lights cover_gouraud_plane_point)
+set(port_scenes_gouraud_noperspective knot_gouraud fig7_knot_gouraud)
+set(port_scenes_filter_nearest port_probe hl_intensity_add)
+set(port_scenes_target_rgba8 port_probe table_knot)
+set(variant_names "")
+foreach(variant ${GLINT_GL_VARIANTS})
+  list(APPEND variant_names "variant ${variant}")
+endforeach()
+glint_port_tests(PREFIX port TARGET glint-gl MISSING "${GLINT_GL_MISSING}" FAULTS ${GLINT_GL_FAULTS}
+                 SKIPPED_NAMES ${variant_names})
+
+# glint-gl's correct-port variants, each on two scenes where it changes what is computed,
+# which must PASS, and after --false-fail the worst scene the tier wrongly FAILS today
+# (docs/porting.md, "Margins": the check change of issue 24 that is still to be made).
+if(TARGET glint-gl AND TARGET glint)
+  set(vscenes_filter8 table_knot fig6_sphere_exclamation --false-fail hl_intensity_add)
+  set(vscenes_half_target table_knot cover_ortho_phong_two_lights --false-fail hl_intensity_add)
+  set(vscenes_spec_precision cover_ortho_phong_two_lights cover_phong_plane_point)
+  set(vscenes_fma port_probe table_knot)
+  set(vscenes_snap4 fig6_sphere_circle cover_phong_plane_point --false-fail port_probe)
+  foreach(variant ${GLINT_GL_VARIANTS})
+    add_test(NAME "port: variant ${variant}"
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/expect_variant.sh
+                     $<TARGET_FILE:glint> $<TARGET_FILE:glint-gl-variant-${variant}>
+                     ${PROJECT_SOURCE_DIR} test-scratch/port/candidate
+                     test-scratch/port/variant-${variant} ${vscenes_${variant}}
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties("port: variant ${variant}" PROPERTIES SKIP_RETURN_CODE 77
+                         FIXTURES_REQUIRED glint-gl_candidate)
+  endforeach()
+endif()
+
+# docs/porting.md's margins section is what the committed study CSV makes (no OpenGL needed).
+add_test(NAME "port: margins table is the study's"
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/port_margins_table.py table
+                 ${PROJECT_SOURCE_DIR}/studies/port_study/margins.csv
+                 --check ${PROJECT_SOURCE_DIR}/docs/porting.md)
 
 # The correct port's table_knot as a half-float EXR (oiiotool converts it) passes too.
 if(TARGET glint-gl AND TARGET glint)
