@@ -195,6 +195,58 @@ std::vector<std::string> projector_structure(const json& golden, const json& can
   return problems;
 }
 
+// A port's projectors with each principal frame turned to the golden's sign. The sign of
+// e_max is the line field's arbitrary choice (highlight/specular_points.cpp,
+// interpolate_frame: the average of the vertices' directions measured from vertex 0's), so
+// where that average lies near 90 degrees from vertex 0's direction, 1e-8 of float
+// barycentrics flips it: the same frame turned by pi about the normal (e_max, e_min, right
+// and up all negated, the traced footprint's rays renumbered by half a turn). That turn is
+// accepted, as one sign per projector; a reflection (one of e_max, e_min negated) is not,
+// and what the turn does to an asymmetric texture is the image's to judge.
+json frames_turned_to_golden(const json& golden, json candidate) {
+  auto vec = [](const json& p, const char* key) -> const json* {
+    if (!p.is_object() || !p.contains(key)) return nullptr;
+    const json& v = p[key];
+    if (!v.is_array() || v.size() != 3) return nullptr;
+    for (const auto& x : v)
+      if (!x.is_number()) return nullptr;
+    return &v;
+  };
+  auto dot = [](const json& a, const json& b) {
+    double s = 0;
+    for (size_t i = 0; i < 3; ++i) s += a[i].get<double>() * b[i].get<double>();
+    return s;
+  };
+  if (!golden.is_object() || !golden.contains("projectors") || !golden["projectors"].is_array() ||
+      !candidate.is_object() || !candidate.contains("projectors") ||
+      !candidate["projectors"].is_array())
+    return candidate;
+  const json& gp = golden["projectors"];
+  json& cp = candidate["projectors"];
+  for (size_t i = 0; i < std::min(gp.size(), cp.size()); ++i) {
+    const json *ge = vec(gp[i], "e_max"), *gn = vec(gp[i], "e_min");
+    const json *ce = vec(cp[i], "e_max"), *cn = vec(cp[i], "e_min");
+    if (!ge || !gn || !ce || !cn || !(dot(*ge, *ce) < 0 && dot(*gn, *cn) < 0)) continue;
+    for (const char* key : {"e_max", "e_min", "right", "up"})
+      if (vec(cp[i], key))
+        for (auto& x : cp[i][key]) x = -x.get<double>();
+    // The traced footprint's rays are numbered from e_max (docs/porting.md, "The traced
+    // footprint"): turned by pi, ray k is the golden's ray k + rays/2.
+    if (!cp[i].contains("traced")) continue;
+    if (json& traced = cp[i]["traced"];
+        traced.is_object() && traced.contains("rays") && traced["rays"].is_number_integer()) {
+      const int64_t n = traced["rays"].get<int64_t>();
+      for (auto& [key, v] : traced.items())
+        if (n > 0 && n % 2 == 0 && v.is_array() && int64_t(v.size()) == n) {
+          json turned = json::array();
+          for (int64_t k = 0; k < n; ++k) turned.push_back(v[size_t((k + n / 2) % n)]);
+          v = std::move(turned);
+        }
+    }
+  }
+  return candidate;
+}
+
 // What made an image comparison fail or warn, in a word (SceneCheck::reasons).
 std::string image_reason(const diff::DiffResult& r) {
   using V = diff::DiffResult::Verdict;
@@ -371,7 +423,11 @@ void judge_outputs(SceneCheck& c, const fs::path& golden_dir, const CandidateOut
       }
     } else {
       const json golden_doc = read_golden_document(folder / name);
-      d.diff = compare_json(golden_doc, it->second, c.tolerances.json);
+      d.diff = compare_json(golden_doc,
+                            port && name == "projectors.json"
+                                ? frames_turned_to_golden(golden_doc, it->second)
+                                : it->second,
+                            c.tolerances.json);
       d.status = d.diff.equal ? DocumentCheck::Status::kPass : DocumentCheck::Status::kFail;
       if (name == "projectors.json")
         for (auto& p : projector_structure(golden_doc, it->second)) {

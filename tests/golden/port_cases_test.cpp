@@ -362,6 +362,47 @@ TEST_CASE("port tier: a lost projector fails, naming the light and the seed tria
   CHECK(c.not_provided == std::vector<std::string>{"curvature.json"});
 }
 
+TEST_CASE("port tier: a principal frame turned by pi passes, a reflected one fails") {
+  // The sign of e_max is the line field's arbitrary choice (golden_check.cpp,
+  // frames_turned_to_golden): a port whose frame is the golden's turned by pi about the
+  // normal computed the same frame; one with e_max alone negated has the wrong handedness.
+  const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
+  const json projectors = read_json(kGolden / "table_knot" / "projectors.json");
+  auto negated = [](json doc, std::initializer_list<const char*> keys) {
+    for (const char* key : keys)
+      for (auto& x : doc["projectors"][0][key]) x = -x.get<double>();
+    return doc;
+  };
+  const golden::SceneCheck turned =
+      judge("frame-turned", "table_knot", golden,
+            {{"projectors.json", negated(projectors, {"e_max", "e_min", "right", "up"})}});
+  CHECK(turned.status == golden::SceneCheck::Status::kPass);
+  const golden::SceneCheck reflected = judge("frame-reflected", "table_knot", golden,
+                                             {{"projectors.json", negated(projectors, {"e_max"})}});
+  CHECK(reflected.status == golden::SceneCheck::Status::kFail);
+  CHECK(reflected.message.find("/projectors/0/e_max/") != std::string::npos);
+  // A traced footprint's rays are numbered from e_max: turned by pi, its ray k is the
+  // golden's ray k + rays/2 (footprint_knot: 32 rays); unrenumbered, they fail.
+  const image::Image knot = image::read_image(kGolden / "footprint_knot" / "image.exr");
+  json traced = negated(read_json(kGolden / "footprint_knot" / "projectors.json"),
+                        {"e_max", "e_min", "right", "up"});
+  json& t = traced["projectors"][0]["traced"];
+  const size_t n = t["rays"].get<size_t>();
+  REQUIRE(t["extents"].size() == n);
+  const json unrenumbered = traced;
+  for (const char* key : {"extents", "ends"}) {
+    json renumbered = json::array();
+    for (size_t k = 0; k < n; ++k) renumbered.push_back(t[key][(k + n / 2) % n]);
+    t[key] = renumbered;
+  }
+  CHECK(
+      judge("frame-turned-traced", "footprint_knot", knot, {{"projectors.json", traced}}).status ==
+      golden::SceneCheck::Status::kPass);
+  CHECK(
+      judge("frame-turned-traced-rays", "footprint_knot", knot, {{"projectors.json", unrenumbered}})
+          .status == golden::SceneCheck::Status::kFail);
+}
+
 TEST_CASE("port tier: a scene the candidate lacks is MISSING, not skipped") {
   const fs::path dir = fs::path(GLINT_BINARY_DIR) / "test-scratch" / "port-cases" / "empty";
   fs::remove_all(dir);
