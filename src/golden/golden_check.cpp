@@ -195,15 +195,18 @@ std::vector<std::string> projector_structure(const json& golden, const json& can
   return problems;
 }
 
-// A port's projectors with each principal frame turned to the golden's sign. The sign of
-// e_max is the line field's arbitrary choice (highlight/specular_points.cpp,
+// A port's principal frames turned to the golden's sign (turned_frames, frames_turned_to_golden).
+// The sign of e_max is the line field's arbitrary choice (highlight/specular_points.cpp,
 // interpolate_frame: the average of the vertices' directions measured from vertex 0's), so
 // where that average lies near 90 degrees from vertex 0's direction, 1e-8 of float
 // barycentrics flips it: the same frame turned by pi about the normal (e_max, e_min, right
 // and up all negated, the traced footprint's rays renumbered by half a turn). That turn is
 // accepted, as one sign per projector; a reflection (one of e_max, e_min negated) is not,
 // and what the turn does to an asymmetric texture is the image's to judge.
-json frames_turned_to_golden(const json& golden, json candidate) {
+// The projectors (by index) whose candidate frame is the golden's turned by pi: e_max and
+// e_min both point against the golden's. Read only, so that a document needing no turn is
+// not copied (a port's projectors.json may be tens of megabytes).
+std::vector<size_t> turned_frames(const json& golden, const json& candidate) {
   auto vec = [](const json& p, const char* key) -> const json* {
     if (!p.is_object() || !p.contains(key)) return nullptr;
     const json& v = p[key];
@@ -217,32 +220,41 @@ json frames_turned_to_golden(const json& golden, json candidate) {
     for (size_t i = 0; i < 3; ++i) s += a[i].get<double>() * b[i].get<double>();
     return s;
   };
+  std::vector<size_t> turned;
   if (!golden.is_object() || !golden.contains("projectors") || !golden["projectors"].is_array() ||
       !candidate.is_object() || !candidate.contains("projectors") ||
       !candidate["projectors"].is_array())
-    return candidate;
-  const json& gp = golden["projectors"];
-  json& cp = candidate["projectors"];
+    return turned;
+  const json &gp = golden["projectors"], &cp = candidate["projectors"];
   for (size_t i = 0; i < std::min(gp.size(), cp.size()); ++i) {
     const json *ge = vec(gp[i], "e_max"), *gn = vec(gp[i], "e_min");
     const json *ce = vec(cp[i], "e_max"), *cn = vec(cp[i], "e_min");
-    if (!ge || !gn || !ce || !cn || !(dot(*ge, *ce) < 0 && dot(*gn, *cn) < 0)) continue;
+    if (ge && gn && ce && cn && dot(*ge, *ce) < 0 && dot(*gn, *cn) < 0) turned.push_back(i);
+  }
+  return turned;
+}
+
+// `candidate` with the frames of projectors `turned` (turned_frames) turned back by pi.
+json frames_turned_to_golden(json candidate, const std::vector<size_t>& turned) {
+  for (const size_t i : turned) {
+    json& p = candidate["projectors"][i];
     for (const char* key : {"e_max", "e_min", "right", "up"})
-      if (vec(cp[i], key))
-        for (auto& x : cp[i][key]) x = -x.get<double>();
+      if (p.contains(key) && p[key].is_array())
+        for (auto& x : p[key])
+          if (x.is_number()) x = -x.get<double>();
     // The traced footprint's rays are numbered from e_max (docs/porting.md, "The traced
     // footprint"): turned by pi, ray k is the golden's ray k + rays/2.
-    if (!cp[i].contains("traced")) continue;
-    if (json& traced = cp[i]["traced"];
-        traced.is_object() && traced.contains("rays") && traced["rays"].is_number_integer()) {
-      const int64_t n = traced["rays"].get<int64_t>();
-      for (auto& [key, v] : traced.items())
-        if (n > 0 && n % 2 == 0 && v.is_array() && int64_t(v.size()) == n) {
-          json turned = json::array();
-          for (int64_t k = 0; k < n; ++k) turned.push_back(v[size_t((k + n / 2) % n)]);
-          v = std::move(turned);
-        }
-    }
+    if (!p.contains("traced")) continue;
+    json& traced = p["traced"];
+    if (!traced.is_object() || !traced.contains("rays") || !traced["rays"].is_number_integer())
+      continue;
+    const int64_t n = traced["rays"].get<int64_t>();
+    for (auto& [key, v] : traced.items())
+      if (n > 0 && n % 2 == 0 && v.is_array() && int64_t(v.size()) == n) {
+        json renumbered = json::array();
+        for (int64_t k = 0; k < n; ++k) renumbered.push_back(v[size_t((k + n / 2) % n)]);
+        v = std::move(renumbered);
+      }
   }
   return candidate;
 }
@@ -423,11 +435,13 @@ void judge_outputs(SceneCheck& c, const fs::path& golden_dir, const CandidateOut
       }
     } else {
       const json golden_doc = read_golden_document(folder / name);
-      d.diff = compare_json(golden_doc,
-                            port && name == "projectors.json"
-                                ? frames_turned_to_golden(golden_doc, it->second)
-                                : it->second,
-                            c.tolerances.json);
+      const std::vector<size_t> turned = port && name == "projectors.json"
+                                             ? turned_frames(golden_doc, it->second)
+                                             : std::vector<size_t>{};
+      d.diff = turned.empty()
+                   ? compare_json(golden_doc, it->second, c.tolerances.json)
+                   : compare_json(golden_doc, frames_turned_to_golden(it->second, turned),
+                                  c.tolerances.json);
       d.status = d.diff.equal ? DocumentCheck::Status::kPass : DocumentCheck::Status::kFail;
       if (name == "projectors.json")
         for (auto& p : projector_structure(golden_doc, it->second)) {
