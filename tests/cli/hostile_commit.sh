@@ -14,12 +14,7 @@ set -u
 glint=$1 src=$2 dir=$3
 rm -rf "$dir"; mkdir -p "$dir"
 cd "$dir" || exit 1
-failures=0
-fail() {
-  echo "hostile_commit.sh: FAILED: $*" >&2
-  failures=$((failures + 1))
-  [ -n "${KEEP_GOING:-}" ] || exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/fail_counting.sh"
 tiny=$src/tests/data/tiny.json
 rotating=$src/tests/data/rotating_sphere.json
 leftovers() { find "$@" -name '*glint-tmp*' 2>/dev/null; }

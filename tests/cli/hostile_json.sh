@@ -9,12 +9,7 @@ set -u
 glint=$1 src=$2 dir=$3
 rm -rf "$dir"; mkdir -p "$dir"
 # KEEP_GOING=1 runs every case and counts the failures (for before/after tables).
-failures=0
-fail() {
-  echo "hostile_json.sh: FAILED: $*" >&2
-  failures=$((failures + 1))
-  [ -n "${KEEP_GOING:-}" ] || exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/fail_counting.sh"
 expect() {  # CODE REGEX ARGS...
   local code=$1 regex=$2; shift 2
   out=$(timeout 20 "$glint" "$@" 2>&1); rc=$?

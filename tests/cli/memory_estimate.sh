@@ -14,12 +14,7 @@ set -u
 glint=$1 src=$2 dir=$3
 rm -rf "$dir"; mkdir -p "$dir"
 cd "$dir" || exit 1
-failures=0
-fail() {
-  echo "memory_estimate.sh: FAILED: $*" >&2
-  failures=$((failures + 1))
-  [ -n "${KEEP_GOING:-}" ] || exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/fail_counting.sh"
 peak() { /usr/bin/time -f "%M" -o peak.txt "$@" >/dev/null 2>&1; tail -1 peak.txt; }
 compare() {  # NAME ESTIMATE RSS_BYTES
   local ratio

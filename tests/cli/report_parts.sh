@@ -12,12 +12,7 @@ set -u
 glint=$1 dir=$2
 rm -rf "$dir"; mkdir -p "$dir"
 cd "$dir" || exit 1
-failures=0
-fail() {
-  echo "report_parts.sh: FAILED: $*" >&2
-  failures=$((failures + 1))
-  [ -n "${KEEP_GOING:-}" ] || exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/fail_counting.sh"
 expect() {  # CODE REGEX ARGS...
   local code=$1 regex=$2; shift 2
   out=$( { /usr/bin/time -f "peak %M KiB" timeout 20 "$glint" "$@"; } 2>&1); rc=$?

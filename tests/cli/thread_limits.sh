@@ -12,12 +12,7 @@ set -u
 glint=$1 src=$2 dir=$3
 rm -rf "$dir"; mkdir -p "$dir" && chmod 1777 "$dir"
 cd "$dir" || exit 1
-failures=0
-fail() {
-  echo "thread_limits.sh: FAILED: $*" >&2
-  failures=$((failures + 1))
-  [ -n "${KEEP_GOING:-}" ] || exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/fail_counting.sh"
 tiny=$src/tests/data/tiny.json
 "$glint" render "$tiny" -o all.exr --threads 2 || fail "the reference render"
 check() {  # NAME OUTPUT COMMAND...: runs within 60 s, exit 0, warns, same image
