@@ -64,6 +64,11 @@ set(glint_pc_libs "")
 foreach(m port golden diff render scene shading image raster highlight curvature mesh core)
   string(APPEND glint_pc_libs " -lglint_${m}")
 endforeach()
+# A sanitizer build's libraries need the sanitizers' runtimes at link time, as glint::core
+# carries them for CMake consumers.
+if(GLINT_SANITIZE)
+  string(APPEND glint_pc_libs " -fsanitize=address,undefined")
+endif()
 file(RELATIVE_PATH glint_pc_to_prefix /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/glint.pc.in ${CMAKE_BINARY_DIR}/glint.pc @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/glint.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

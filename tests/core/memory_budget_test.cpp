@@ -42,6 +42,12 @@ TEST_CASE("memory budget: cgroup files as the kernel writes them") {
 }
 
 TEST_CASE("memory budget: this process's address-space limit is read") {
+#if defined(__SANITIZE_ADDRESS__)
+  // ASan reserves terabytes of shadow address space: any RLIMIT_AS this test could set makes
+  // its next allocation fail (tools/test.sh --sanitize). Checked in the plain build.
+  MESSAGE("not under AddressSanitizer: its shadow does not fit an address-space limit");
+  return;
+#endif
   struct rlimit saved {};
   REQUIRE(getrlimit(RLIMIT_AS, &saved) == 0);
   if (saved.rlim_max != RLIM_INFINITY && saved.rlim_max < 64 * kGiB) return;  // cannot raise
