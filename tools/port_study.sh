@@ -14,7 +14,10 @@
 #    (committed; ctest "port: margins table is the study's" holds docs/porting.md to it) and
 #    rewrites the page's generated section; without it the CSV goes to OUT.
 # JOBS=N renders N builds at a time; KEEP=1 keeps a build's report from an earlier run
-# into the same OUT (its candidate and report left as they are; a rebuilt port needs KEEP=0). The images, candidates and reports stay in OUT (default out/port_study). Progress on stderr.
+# into the same OUT (its candidate and report left as they are; a rebuilt port needs KEEP=0);
+# RECHECK=1 keeps the candidates of an earlier run and checks them again (a changed check or
+# manifest); MANIFEST=FILE checks under FILE instead of golden/port-manifest.json (without
+# --update: how another tier would judge the same candidates). The images, candidates and reports stay in OUT (default out/port_study). Progress on stderr.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD:-$root/build}
@@ -63,7 +66,7 @@ for kind in variants faults; do
     builds+=("${kind%s}:${gl##*/glint-gl-}=$gl")
   done
 done
-manifest=$root/golden/port-manifest.json
+manifest=${MANIFEST:-$root/golden/port-manifest.json}
 # One build: render, check. JOBS (default 1) builds at a time.
 margins_one() {
   local label=${1%%=*} gl=${1#*=}
@@ -74,9 +77,14 @@ margins_one() {
   fi
   rm -rf "$dir/report"
   mkdir -p "$dir"
-  echo "port_study: margins: $label ($gl)" >&2
-  bash "$root/tests/port/render_candidate.sh" "$gl" "$root" "$dir/candidate" 2>"$dir/render.log"
-  rc=$?
+  if [ "${RECHECK:-0}" = 1 ] && [ -d "$dir/candidate" ]; then
+    echo "port_study: margins: $label: its earlier candidate checked again" >&2
+    rc=0
+  else
+    echo "port_study: margins: $label ($gl)" >&2
+    bash "$root/tests/port/render_candidate.sh" "$gl" "$root" "$dir/candidate" 2>"$dir/render.log"
+    rc=$?
+  fi
   [ $rc -eq 77 ] && { cat "$dir/render.log" >&2; return 77; }
   [ $rc -eq 0 ] ||
     { echo "port_study: $label failed to render (see $dir/render.log)" >&2; return 1; }
@@ -87,7 +95,7 @@ margins_one() {
   echo "port_study: margins: $label done" >&2
 }
 export -f margins_one
-export root build out manifest KEEP
+export root build out manifest KEEP RECHECK
 printf '%s\0' "${builds[@]}" |
   xargs -0 -n 1 -P "${JOBS:-1}" bash -c 'margins_one "$1" || exit 255' _
 labels=("${builds[@]%%=*}")

@@ -2,6 +2,7 @@
 #include "glint/golden/golden_check.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -134,6 +135,34 @@ GoldenOutputs render_golden_outputs(const scene::Scene& scene, ThreadPool& pool)
     for (int y = 0; y < frame.image.height; ++y)
       for (int x = 0; x < frame.image.width; ++x)
         out.highlight.at(x, y, 0) = frame.image.at(x, y, c);
+  }
+  return out;
+}
+
+image::Image position_tolerated(const image::Image& golden, const image::Image& candidate,
+                                const std::vector<std::string>& channels, double delta) {
+  image::Image out = candidate;
+  if (!(delta > 0) || golden.width != candidate.width || golden.height != candidate.height)
+    return out;
+  const std::vector<std::string>& names = channels.empty() ? golden.channels : channels;
+  const int w = golden.width, h = golden.height;
+  for (const std::string& name : names) {
+    const int gc = golden.channel_index(name), cc = candidate.channel_index(name);
+    if (gc < 0 || cc < 0) return candidate;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const double g = golden.at(x, y, gc), c = candidate.at(x, y, cc);
+        if (!std::isfinite(g) || !std::isfinite(c)) continue;
+        double slope = 0;  // G(p): the golden's largest step to a neighbour
+        for (int ny = std::max(y - 1, 0); ny <= std::min(y + 1, h - 1); ++ny)
+          for (int nx = std::max(x - 1, 0); nx <= std::min(x + 1, w - 1); ++nx) {
+            const double n = golden.at(nx, ny, gc);
+            if (std::isfinite(n)) slope = std::max(slope, std::fabs(n - g));
+          }
+        const double d = c - g, allowed = delta * slope;
+        out.at(x, y, cc) =
+            std::fabs(d) <= allowed ? float(g) : float(g + (d > 0 ? d - allowed : d + allowed));
+      }
   }
   return out;
 }
@@ -287,10 +316,15 @@ void judge_outputs(SceneCheck& c, const fs::path& golden_dir, const CandidateOut
   std::vector<std::string> warn_reasons;
   const fs::path image_path = folder / kImageFile;
   c.golden_file = image_path.string();
+  // What the figures are of: the candidate itself, or less a sub-pixel position error where
+  // the tolerances forgive one (the port tier); the report and FLIP keep the candidate.
+  image::Image judged;
   if (candidate.image) {
     c.rendered = *candidate.image;
     c.golden = image::read_image(image_path);
-    c.image = diff::diff_images(c.golden, c.rendered, c.tolerances.image);
+    judged = position_tolerated(c.golden, c.rendered, c.tolerances.image.channels,
+                                c.tolerances.structure.position);
+    c.image = diff::diff_images(c.golden, judged, c.tolerances.image);
     if (c.image.verdict != V::kPass && c.image.verdict != V::kWarn) {
       problems.push_back("image: " + c.image.reason);
       c.reasons.push_back(image_reason(c.image));
@@ -322,7 +356,7 @@ void judge_outputs(SceneCheck& c, const fs::path& golden_dir, const CandidateOut
     c.structure_checked = true;
     const diff::DiffThresholds& t = c.tolerances.image;
     const std::vector<uint8_t> over =
-        diff::over_mask(c.golden, c.rendered, c.image.channels, t.fail, t.failrel);
+        diff::over_mask(c.golden, judged, c.image.channels, t.fail, t.failrel);
     c.clusters = diff::find_clusters(over, c.golden.width, c.golden.height);
     const diff::PixelCluster& big = c.clusters.largest;
     const std::string where = " in (" + std::to_string(big.x0) + ", " + std::to_string(big.y0) +
@@ -344,7 +378,7 @@ void judge_outputs(SceneCheck& c, const fs::path& golden_dir, const CandidateOut
         throw InputError(coverage_path.string(), "", "size differs from image.exr");
       const int h = coverage.channel_index("highlight");
       const std::vector<uint8_t> tight =
-          diff::over_mask(c.golden, c.rendered, c.image.channels, st.highlight_fail, 0);
+          diff::over_mask(c.golden, judged, c.image.channels, st.highlight_fail, t.failrel);
       for (int y = 0; y < coverage.height; ++y)
         for (int x = 0; x < coverage.width; ++x) {
           if (!(coverage.at(x, y, h) > 0)) continue;

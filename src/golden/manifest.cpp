@@ -131,10 +131,13 @@ struct Reader {
       } else if (it.key() == "highlight_warnpercent") {
         t.highlight_warnpercent = threshold(it.value(), p);
         if (t.highlight_warnpercent > 100) fail(p, "expected a percentage in [0, 100]");
+      } else if (it.key() == "position") {
+        t.position = threshold(it.value(), p);
+        if (t.position > 1) fail(p, "expected a fraction of a pixel in [0, 1]");
       } else {
         fail(p,
              "unknown structure tolerance (max_cluster, highlight_fail, "
-             "highlight_failpercent, warn_cluster, highlight_warnpercent)");
+             "highlight_failpercent, warn_cluster, highlight_warnpercent, position)");
       }
     }
   }
@@ -271,6 +274,7 @@ nlohmann::json to_json(const GoldenTolerances& t) {
     if (t.structure.highlight_warnpercent >= 0)
       out["structure"]["highlight_warnpercent"] = t.structure.highlight_warnpercent;
   }
+  if (t.structure.position > 0) out["structure"]["position"] = t.structure.position;
   if (t.flip.enabled) {
     auto optional = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
     out["flip"] = {

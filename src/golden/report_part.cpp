@@ -143,7 +143,8 @@ class Check {
     if (t.contains("structure")) {
       const json& st = object(t["structure"], at + "/structure",
                               {"max_cluster", "highlight_fail", "highlight_failpercent"},
-                              {"warn_cluster", "highlight_warnpercent"});
+                              {"warn_cluster", "highlight_warnpercent", "position"});
+      if (st.contains("position")) number(st["position"], at + "/structure/position", 0, 1);
       if (st.contains("warn_cluster"))
         integer(st["warn_cluster"], at + "/structure/warn_cluster", 0, kMaxCount);
       if (st.contains("highlight_warnpercent"))

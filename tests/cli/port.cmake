@@ -104,7 +104,8 @@ set(port_scenes_resolve_first_sample cover_cartoon_saddle_ortho_supersampled
     cover_gouraud_cylinder_supersampled)
 set(port_scenes_ortho_view_negated cover_ortho_phong_two_lights hl_ortho_point_controls)
 set(port_scenes_light_colour_ignored cover_ortho_phong_two_lights cover_gouraud_plane_point)
-set(port_scenes_gouraud_noperspective knot_gouraud fig7_knot_gouraud)
+set(port_scenes_gouraud_noperspective knot_gouraud gouraud_slant_plane)
+set(port_scenes_depth_range port_probe near_cut_plane)
 set(port_scenes_filter_nearest port_probe hl_intensity_add)
 set(port_scenes_target_rgba8 port_probe table_knot)
 set(variant_names "")
@@ -114,12 +115,13 @@ endforeach()
 glint_port_tests(PREFIX port TARGET glint-gl MISSING "${GLINT_GL_MISSING}" FAULTS ${GLINT_GL_FAULTS}
                  SKIPPED_NAMES ${variant_names})
 
-# glint-gl's correct-port variants, each on two scenes where it changes what is computed,
-# which must PASS, and after --false-fail the worst scene the tier wrongly FAILS today
-# (docs/porting.md, "Margins": the check change of issue 24 that is still to be made).
+# glint-gl's correct-port variants, each on scenes where it changes what is computed, which
+# must PASS without a WARN: for filter8 and half_target also hl_intensity_add, which the tier
+# FAILED before it forgave a sub-pixel position error and half's relative rounding
+# (docs/porting.md, "Margins"); after --false-fail the scenes it still FAILS (snap4).
 if(TARGET glint-gl AND TARGET glint)
-  set(vscenes_filter8 table_knot fig6_sphere_exclamation --false-fail hl_intensity_add)
-  set(vscenes_half_target table_knot cover_ortho_phong_two_lights --false-fail hl_intensity_add)
+  set(vscenes_filter8 table_knot fig6_sphere_exclamation hl_intensity_add)
+  set(vscenes_half_target table_knot cover_ortho_phong_two_lights hl_intensity_add)
   set(vscenes_spec_precision cover_ortho_phong_two_lights cover_phong_plane_point)
   set(vscenes_fma port_probe table_knot)
   set(vscenes_snap4 fig6_sphere_circle cover_phong_plane_point --false-fail port_probe)

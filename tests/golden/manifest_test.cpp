@@ -145,6 +145,23 @@ TEST_CASE("WARN levels: read, layered per scene, and reported as written") {
   CHECK(off.structure.highlight_warnpercent < 0);
 }
 
+TEST_CASE("the sub-pixel position a port may be off by: read, reported, bounded") {
+  const golden::GoldenManifest m = golden::parse_manifest(
+      json::parse(R"({"default": {"structure": {"max_cluster": 40, "position": 0.125}},
+                      "scenes": {"a": {"structure": {"position": 0}}}})"),
+      "m.json");
+  CHECK(m.for_scene("other").structure.position == 0.125);
+  CHECK(m.for_scene("a").structure.position == 0);
+  CHECK(golden::to_json(m.for_scene("other"))["structure"]["position"] == 0.125);
+  CHECK(!golden::to_json(m.for_scene("a"))["structure"].contains("position"));
+  CHECK(golden::parse_manifest(json::parse("{}"), "m").for_scene("x").structure.position == 0);
+  CHECK(manifest_error(R"({"default": {"structure": {"position": 1.5}}})")
+            .find("/default/structure/position: expected a fraction of a pixel") !=
+        std::string::npos);
+  CHECK(manifest_error(R"({"default": {"structure": {"position": -0.1}}})")
+            .find("/default/structure/position") != std::string::npos);
+}
+
 TEST_CASE("compare_json: the largest share of its tolerance a float uses, and where") {
   golden::JsonTolerance t;
   t.number = {1e-4, 1e-4};

@@ -319,7 +319,9 @@ TEST_CASE("port tier: WARN when a figure is over its warn level, PASS just under
       image::Image im = g4;
       const auto picked = scattered(g4.width, g4.height, size_t(n), inside);
       REQUIRE(int64_t(picked.size()) == n);
-      for (const auto& [x, y] : picked) im.at(x, y, g4.channel_index("G")) += 2e-3f;
+      // 0.3: over 1e-3 also after the position tolerance forgives delta times the step to
+      // a neighbour (a highlight's border steps by up to about 1).
+      for (const auto& [x, y] : picked) im.at(x, y, g4.channel_index("G")) += 0.3f;
       const golden::SceneCheck c = judge("warn-coverage-" + std::to_string(n), "fig4_moved", im);
       MESSAGE(n << " of " << covered << " covered pixels: "
                 << std::string(golden::status_name(c.status)) << " " << c.message);
@@ -345,6 +347,139 @@ TEST_CASE("port tier: WARN when a figure is over its warn level, PASS just under
       CHECK(has_reason(c, "projectors.json /projectors/0/normal/0") == (share > t.json.warn));
     }
   }
+}
+
+TEST_CASE("port tier: position_tolerated forgives delta times the golden's steepest step") {
+  // One row: a step of 0.5 between pixels 0 and 1, flat after it, so G = 0.5, 0.5, 0.
+  image::Image golden(3, 1, {"R"});
+  golden.pixels = {0.0f, 0.5f, 0.5f};
+  image::Image near(3, 1, {"R"});
+  near.pixels = {0.05f, 0.55f, 0.5001f};  // within 1/8 of the step; the flat pixel is not
+  const image::Image a = golden::position_tolerated(golden, near, {}, 0.125);
+  CHECK(a.pixels == std::vector<float>{0.0f, 0.5f, 0.5001f});
+  image::Image far(3, 1, {"R"});
+  far.pixels = {0.1f, 0.4f, std::numeric_limits<float>::quiet_NaN()};
+  const image::Image b = golden::position_tolerated(golden, far, {}, 0.125);
+  CHECK(b.pixels[0] == doctest::Approx(0.0375).epsilon(1e-6));  // 0.1 less 0.0625
+  CHECK(b.pixels[1] == doctest::Approx(0.4625).epsilon(1e-6));
+  CHECK(std::isnan(b.pixels[2]));  // left for the comparison to fail
+  CHECK(golden::position_tolerated(golden, far, {}, 0).pixels[0] == 0.1f);
+  image::Image other(2, 1, {"R"});  // another size: unchanged, the comparison says why
+  other.pixels = {1.0f, 2.0f};
+  CHECK(golden::position_tolerated(golden, other, {}, 0.125).pixels == other.pixels);
+}
+
+namespace {
+// `scene`'s candidate judged in memory under `t` (the path check_candidate takes after
+// reading the files).
+golden::SceneCheck judge_in_memory(const std::string& scene, const image::Image& image,
+                                   const golden::GoldenTolerances& t,
+                                   const std::map<std::string, json>& documents = {}) {
+  golden::SceneCheck c;
+  c.name = scene;
+  c.tolerances = t;
+  golden::CandidateOutputs candidate;
+  candidate.image = &image;
+  candidate.documents = documents;
+  golden::judge_outputs(c, kGolden, candidate, true);
+  return c;
+}
+}  // namespace
+
+TEST_CASE("port tier: the golden seen half its position tolerance off passes, without it fails") {
+  // What a GPU's sampler and rasterizer do within their specs (8-bit filter weights, 8
+  // sub-pixel bits): the picture a small fraction of a pixel off. Sampled delta / 2 of a
+  // pixel to the right (linear between x and x + 1), table_knot's every edge and texture
+  // ramp moves; the raw per-pixel check fails it, the shipped one forgives it.
+  const golden::GoldenTolerances t = port_manifest().for_scene("table_knot");
+  const double delta = t.structure.position;
+  REQUIRE(delta > 0);
+  const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
+  image::Image moved = golden;
+  const float f = float(delta / 2);
+  for (int y = 0; y < golden.height; ++y)
+    for (int x = 0; x < golden.width; ++x)
+      for (size_t c = 0; c < golden.channels.size(); ++c) {
+        const float g = golden.at(x, y, int(c));
+        moved.at(x, y, int(c)) =
+            g + f * (golden.at(std::min(x + 1, golden.width - 1), y, int(c)) - g);
+      }
+  const golden::SceneCheck shipped = judge_in_memory("table_knot", moved, t);
+  MESSAGE("moved by delta/2 = " << delta / 2
+                                << " px: " << std::string(golden::status_name(shipped.status))
+                                << " " << shipped.message);
+  CHECK(shipped.status == golden::SceneCheck::Status::kPass);
+  CHECK(shipped.image.pixels_over_fail == 0);
+  golden::GoldenTolerances raw = t;
+  raw.structure.position = 0;
+  const golden::SceneCheck unforgiven = judge_in_memory("table_knot", moved, raw);
+  MESSAGE("without the position tolerance: " << unforgiven.message);
+  CHECK(unforgiven.status == golden::SceneCheck::Status::kFail);
+  // Moved by 3 delta, the forgiven share is a third: it still fails.
+  image::Image far = golden;
+  for (int y = 0; y < golden.height; ++y)
+    for (int x = 0; x < golden.width; ++x)
+      for (size_t c = 0; c < golden.channels.size(); ++c) {
+        const float g = golden.at(x, y, int(c));
+        far.at(x, y, int(c)) =
+            g + float(3 * delta) * (golden.at(std::min(x + 1, golden.width - 1), y, int(c)) - g);
+      }
+  CHECK(judge_in_memory("table_knot", far, t).status == golden::SceneCheck::Status::kFail);
+}
+
+TEST_CASE("port tier: a half-float target's rounding above 1 passes, a larger error fails") {
+  // An RGBA16F target rounds to 2^-11 relative; blended twice (base pass, additive highlight
+  // pass) that is up to 2^-10, which at hl_intensity_add's 2.37 is 2.3e-3, over the 1e-3.
+  const golden::GoldenTolerances t = port_manifest().for_scene("hl_intensity_add");
+  REQUIRE(t.image.failrel == doctest::Approx(std::ldexp(1.0, -10)));
+  REQUIRE(t.image.warnrel == t.image.failrel);
+  const image::Image golden = image::read_image(kGolden / "hl_intensity_add" / "image.exr");
+  auto scaled_above_1 = [&](double relative) {
+    image::Image im = golden;
+    int64_t n = 0;
+    for (float& v : im.pixels)
+      if (v > 1) v = float(double(v) * (1 + relative)), ++n;
+    REQUIRE(n > 0);
+    return im;
+  };
+  const golden::SceneCheck half =
+      judge_in_memory("hl_intensity_add", scaled_above_1(0.9 * t.image.failrel), t);
+  MESSAGE("values above 1 off by 0.9 of 2^-10: " << std::string(golden::status_name(half.status))
+                                                 << " " << half.message);
+  CHECK(half.status == golden::SceneCheck::Status::kPass);
+  golden::GoldenTolerances absolute = t;
+  absolute.image.failrel = absolute.image.warnrel = 0;
+  CHECK(
+      judge_in_memory("hl_intensity_add", scaled_above_1(0.9 * t.image.failrel), absolute).status ==
+      golden::SceneCheck::Status::kFail);
+  const golden::SceneCheck worse =
+      judge_in_memory("hl_intensity_add", scaled_above_1(3 * t.image.failrel), t);
+  MESSAGE("off by 3 times 2^-10: " << worse.message);
+  CHECK(worse.status == golden::SceneCheck::Status::kFail);
+}
+
+TEST_CASE("port tier: a float point search's barycentrics are judged at sqrt(float eps)") {
+  // The point of maximal N.H is where the objective is flat: float32 finds it only to about
+  // sqrt(2^-24) = 2.4e-4 of the triangle, while N.H there is second order (kept at 1e-4).
+  const golden::GoldenTolerances t = port_manifest().for_scene("table_knot");
+  const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
+  for (const double off : {3e-4, 3e-3}) {
+    json projectors = read_json(kGolden / "table_knot" / "projectors.json");
+    json& b = projectors["projectors"][0]["barycentric"];
+    b[0] = b[0].get<double>() + off;
+    b[1] = b[1].get<double>() - off;
+    const golden::SceneCheck c =
+        judge_in_memory("table_knot", golden, t, {{"projectors.json", projectors}});
+    MESSAGE("barycentric off by " << off << ": " << std::string(golden::status_name(c.status))
+                                  << " " << c.message);
+    CHECK(c.status ==
+          (off < 1e-3 ? golden::SceneCheck::Status::kPass : golden::SceneCheck::Status::kFail));
+  }
+  json projectors = read_json(kGolden / "table_knot" / "projectors.json");
+  json& v = projectors["projectors"][0]["n_dot_h"];
+  v = v.get<double>() - 5e-4;
+  CHECK(judge_in_memory("table_knot", golden, t, {{"projectors.json", projectors}}).status ==
+        golden::SceneCheck::Status::kFail);
 }
 
 TEST_CASE("port tier: a lost projector fails, naming the light and the seed triangle") {

@@ -137,6 +137,19 @@ struct CandidateOutputs {
 void judge_outputs(SceneCheck& c, const std::filesystem::path& golden_dir,
                    const CandidateOutputs& candidate, bool port, ThreadPool* pool = nullptr);
 
+// What a port's image is judged by when the tolerances allow a sub-pixel position error
+// (StructureTolerances::position = delta, in pixels): `candidate` with, per pixel p and
+// compared channel (`channels`, empty = all of the golden's), its difference d = c - g from
+// `golden` shrunk towards 0 by delta G(p), G(p) the largest |g(n) - g(p)| over p's 8
+// neighbours n inside the image (finite values only): a candidate that is the golden seen
+// delta pixels off differs by at most about delta G, which this forgives, while a wrong value
+// on a flat area keeps its whole error. A value within delta G of the golden becomes the
+// golden's exactly; a non-finite value on either side is left as it is (the comparison fails
+// it). Images of another size, or lacking a compared channel, come back unchanged (the
+// comparison says why they mismatch). delta = 0: `candidate` itself.
+image::Image position_tolerated(const image::Image& golden, const image::Image& candidate,
+                                const std::vector<std::string>& channels, double delta);
+
 const char* status_name(SceneCheck::Status status);  // "PASS", "WARN", "FAIL", ...
 
 // Renders `scene` and compares it with GOLDEN/NAME under the manifest's tolerances for it.

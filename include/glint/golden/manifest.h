@@ -11,7 +11,8 @@
 //   }
 // "structure" holds the checks that a pixel count cannot make (StructureTolerances below:
 // max_cluster, highlight_fail, highlight_failpercent, and their WARN levels warn_cluster and
-// highlight_warnpercent; absent = off).
+// highlight_warnpercent; absent = off) and the sub-pixel position a port may be off by
+// (position, in pixels; absent = 0: every figure of the image is of the raw difference).
 // "flip" turns on FLIP (diff/flip.h) for every compared image: {"ppd": 67, "exposure":
 // [START, STOP, COUNT] (absent: HDR-FLIP's automatic range), "fail_mean": X, "fail_p95": Y}
 // (FlipTolerances below; without fail_* the figures are reported and gate nothing).
@@ -55,6 +56,11 @@ struct StructureTolerances {
   // the covered pixels over highlight_fail (< 0 = off), each while within its fail threshold.
   int64_t warn_cluster = 0;
   double highlight_warnpercent = -1;
+  // A position error of up to `position` pixels (in [0, 1]) that every figure of the image
+  // forgives (golden_check.h, position_tolerated): a GPU's sampler and rasterizer place a
+  // texture ramp or an edge a fraction of a pixel off (8-bit filter weights: 1/(512 m) px on
+  // a texture magnified m times), which is not a fault. 0 = off: the raw difference.
+  double position = 0;
   bool enabled() const { return max_cluster > 0 || highlight_fail >= 0; }
 };
 
