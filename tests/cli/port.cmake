@@ -106,6 +106,7 @@ set(port_scenes_ortho_view_negated cover_ortho_phong_two_lights hl_ortho_point_c
 set(port_scenes_light_colour_ignored cover_ortho_phong_two_lights cover_gouraud_plane_point)
 set(port_scenes_gouraud_noperspective knot_gouraud gouraud_slant_plane)
 set(port_scenes_depth_range port_probe near_cut_plane)
+set(port_scenes_noperspective port_probe hl_coarse_slant)
 set(port_scenes_filter_nearest port_probe hl_intensity_add)
 set(port_scenes_target_rgba8 port_probe table_knot)
 set(variant_names "")
@@ -118,13 +119,14 @@ glint_port_tests(PREFIX port TARGET glint-gl MISSING "${GLINT_GL_MISSING}" FAULT
 # glint-gl's correct-port variants, each on scenes where it changes what is computed, which
 # must PASS without a WARN: for filter8 and half_target also hl_intensity_add, which the tier
 # FAILED before it forgave a sub-pixel position error and half's relative rounding
-# (docs/porting.md, "Margins"); after --false-fail the scenes it still FAILS (snap4).
+# (docs/porting.md, "Margins"); snap4 (4 sub-pixel bits) too, where it does not WARN. After
+# --false-fail (none now) the scenes the tier wrongly FAILS a variant on.
 if(TARGET glint-gl AND TARGET glint)
   set(vscenes_filter8 table_knot fig6_sphere_exclamation hl_intensity_add)
   set(vscenes_half_target table_knot cover_ortho_phong_two_lights hl_intensity_add)
   set(vscenes_spec_precision cover_ortho_phong_two_lights cover_phong_plane_point)
   set(vscenes_fma port_probe table_knot)
-  set(vscenes_snap4 fig6_sphere_circle cover_phong_plane_point --false-fail port_probe)
+  set(vscenes_snap4 fig6_sphere_circle cover_phong_plane_point port_probe)
   foreach(variant ${GLINT_GL_VARIANTS})
     add_test(NAME "port: variant ${variant}"
              COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/expect_variant.sh
