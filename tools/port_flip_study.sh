@@ -12,6 +12,9 @@
 # percentile separate the faults from the correct builds, against the tier's verdicts.
 # Prints the tables (markdown) on stdout; with --update, also rewrites the generated part of
 # docs/porting.md. The candidates and reports stay in OUT (default out/port_flip_study).
+# CANDIDATES=DIR takes each build's candidate from DIR/LABEL/candidate where there is one
+# (tools/port_study.sh's out/port_study/margins: the same builds rendering the same scenes)
+# instead of rendering it again; only the checks run.
 # Needs an OpenGL 4.5 context (llvmpipe does); exit 77 when none opens. Progress on stderr.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -38,9 +41,16 @@ for entry in "${builds[@]}"; do
   label=${entry%%=*} gl=${entry#*=}
   dir=$out/${label//:/-}
   echo "port_flip_study: $label ($gl)" >&2
+  candidate=$dir/candidate
   set +e
-  bash "$root/tests/port/render_candidate.sh" "$gl" "$root" "$dir/candidate" 2>"$dir.render.log"
-  rc=$?
+  if [ -n "${CANDIDATES:-}" ] && [ -d "$CANDIDATES/${label//:/-}/candidate" ]; then
+    candidate=$CANDIDATES/${label//:/-}/candidate
+    echo "port_flip_study: $label: candidate taken from $candidate" >&2
+    rc=0
+  else
+    bash "$root/tests/port/render_candidate.sh" "$gl" "$root" "$dir/candidate" 2>"$dir.render.log"
+    rc=$?
+  fi
   set -e
   if [ $rc -eq 77 ]; then
     cat "$dir.render.log" >&2
@@ -48,7 +58,7 @@ for entry in "${builds[@]}"; do
   fi
   [ $rc -eq 0 ] || { echo "port_flip_study: $label failed to render (see $dir.render.log)" >&2; exit 1; }
   # The check fails the faults (exit 1): that is the measurement, not an error.
-  "$build/glint" port check --candidate "$dir/candidate" --golden "$root/golden" \
+  "$build/glint" port check --candidate "$candidate" --golden "$root/golden" \
     --manifest "$manifest" --report "$dir/report" >"$dir.check.txt" || true
   [ -f "$dir/report/report.json" ] || { echo "port_flip_study: no report for $label" >&2; exit 1; }
 done
