@@ -85,7 +85,14 @@ struct Reader {
 
   void apply_json(const json& j, const std::string& place, JsonTolerance& t) const {
     require_object(j, place);
+    // The section's own abs and rel first, so that a field giving only one of them inherits
+    // the other from this section, not from the layer below (keys iterate in sorted order,
+    // "fields" before "rel").
     json plain = json::object();
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (it.key() != "ignore" && it.key() != "warn" && it.key() != "fields")
+        plain[it.key()] = it.value();
+    t.number = number(plain, place, t.number);
     for (auto it = j.begin(); it != j.end(); ++it) {
       if (it.key() == "ignore") {
         if (!it.value().is_array()) fail(place + "/ignore", "expected an array of keys");
@@ -104,11 +111,8 @@ struct Reader {
           const auto old = t.fields.count(f.key()) ? t.fields.at(f.key()) : t.number;
           t.fields[f.key()] = number(f.value(), place + "/fields/" + f.key(), old);
         }
-      } else {
-        plain[it.key()] = it.value();
       }
     }
-    t.number = number(plain, place, t.number);
   }
 
   void apply_structure(const json& j, const std::string& place, StructureTolerances& t) const {

@@ -47,6 +47,13 @@ TEST_CASE("a scene entry overrides the default field by field") {
   CHECK(other.json.number.abs == 1e-7);
   CHECK(other.json.fields.empty());
   CHECK(golden::to_json(knot)["image"]["hardfail"] == "inf");
+  // A field beside the section's own abs and rel inherits the section's, not the built-in.
+  const golden::GoldenTolerances same = golden::parse_manifest(json::parse(R"({"default":
+      {"json": {"abs": 1e-4, "rel": 1e-4, "fields": {"barycentric": {"abs": 1e-3}}}}})"),
+                                                               "m.json")
+                                            .for_scene("x");
+  CHECK(same.json.fields.at("barycentric").abs == 1e-3);
+  CHECK(same.json.fields.at("barycentric").rel == 1e-4);
 }
 
 TEST_CASE("bad manifests name the place") {
