@@ -14,12 +14,14 @@
 # out-of-memory inputs to build-fuzz/findings/TARGET/. Keep a fixed finding by copying it
 # to tests/fuzz/regressions/TARGET/, which ctest replays ("fuzz: replay TARGET"). Fork mode
 # (-fork=1, -ignore_*): a finding does not end the run, each target runs its whole time.
-# Environment: FUZZ_TARGETS="off obj" to run a subset; FUZZ_RSS_MB (default 2048).
+# Environment: FUZZ_TARGETS="off obj" to run a subset; FUZZ_RSS_MB (default 2048); FUZZ_NICE,
+# the fuzzers' niceness (default 19; 15 gives them a fairer share of a machine others load).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 targets=${FUZZ_TARGETS:-off obj ply scene image compare_json report_part manifest projectors curvature}
 rss=${FUZZ_RSS_MB:-2048}
+niceness=${FUZZ_NICE:-19}
 build="$root/build-fuzz"
 
 # clang's libFuzzer and sanitizer runtimes (Debian: clang-14, libclang-rt-14-dev).
@@ -51,7 +53,7 @@ for t in $targets; do
   seeds=("$root/tests/fuzz/corpus/$t")
   [ -d "$root/tests/fuzz/regressions/$t" ] && seeds+=("$root/tests/fuzz/regressions/$t")
   (cd "$build/findings/$t" &&
-    nice -n 19 "$build/fuzz/fuzz_$t" "$build/corpus/$t" "${seeds[@]}" \
+    nice -n "$niceness" "$build/fuzz/fuzz_$t" "$build/corpus/$t" "${seeds[@]}" \
       -max_total_time="$seconds" -rss_limit_mb="$rss" -timeout=10 -print_final_stats=1 \
       -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
       -artifact_prefix="$build/findings/$t/" >"$build/logs/$t.log" 2>&1) &
