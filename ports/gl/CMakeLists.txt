@@ -8,7 +8,7 @@
 # Without them nothing here is built, and tests/cli/port.cmake registers the port's tests as
 # skipped, by name, with the reason: the rest of the build and of the suite is unaffected.
 glint_client(gl DEPS glint_port glint_render glint_scene glint_highlight glint_mesh glint_image
-  glint_raster glint_shading OpenGL::OpenGL OpenGL::EGL glm::glm)
+  glint_raster glint_shading glint_core OpenGL::OpenGL OpenGL::EGL glm::glm)
 set(GLINT_GL_FAULTS half_pixel depth_range texel_centre noperspective v_not_flipped
   swap_frame half_width pass_order
   # issue 24's classes: controls, blends, resolve, camera kinds, lights, shading models,
@@ -36,13 +36,15 @@ endif()
 # exported by GLVND's libOpenGL, so prototypes suffice.
 add_library(glint_gl_kit STATIC egl_context.cpp program.cpp mesh_buffers.cpp)
 target_include_directories(glint_gl_kit PUBLIC ${PROJECT_SOURCE_DIR}/ports)
-# The GLSL both ports share (include/glint/port/glsl: the lighting, the point search's
-# per-triangle solve), as strings in gl/glsl_library.h, remade when a .glsl file changes.
+# The GLSL both ports share (include/glint/port/glsl: the frame's uniform block, the lighting,
+# the point search's per-triangle solve), as strings in gl/glsl_library.h, remade when a .glsl
+# file changes.
 set(shared_glsl ${PROJECT_SOURCE_DIR}/include/glint/port/glsl)
-file(READ ${shared_glsl}/lighting.glsl GLINT_GLSL_LIGHTING)
-file(READ ${shared_glsl}/point_search.glsl GLINT_GLSL_POINT_SEARCH)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${shared_glsl}/lighting.glsl
-  ${shared_glsl}/point_search.glsl)
+foreach(name frame lighting point_search)
+  string(TOUPPER ${name} upper)
+  file(READ ${shared_glsl}/${name}.glsl GLINT_GLSL_${upper})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${shared_glsl}/${name}.glsl)
+endforeach()
 configure_file(glsl_library.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/gl/glsl_library.h @ONLY)
 target_include_directories(glint_gl_kit PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(glint_gl_kit PUBLIC GL_GLEXT_PROTOTYPES)
@@ -60,21 +62,14 @@ function(glint_gl_target target)
   target_link_libraries(${target} PRIVATE glint_gl_kit ${GLINT_CLIENT_DEPS})
 endfunction()
 glint_gl_target(glint_gl_common)
-function(glint_gl_executable name fault)
+# One executable: the port (switch "") or one fault or variant build (switch FAULT_<NAME> or
+# VARIANT_<NAME>), which is GLINT_GL_<switch> to the host code and GLINT_GL_GLSL_SWITCH to the
+# GLSL: port_renderer.cpp gives every stage "#define <switch>", and the stages that do not
+# test it ignore it, so that no list of the GLSL's switches is kept anywhere but here.
+function(glint_gl_executable name switch)
   add_executable(${name} port_renderer.cpp)
-  if(fault MATCHES "^variant:")
-    string(SUBSTRING ${fault} 8 -1 variant)
-    string(TOUPPER ${variant} upper)
-    glint_gl_target(${name} GLINT_GL_VARIANT_${upper})
-  elseif(fault)
-    string(TOUPPER ${fault} upper)
-    glint_gl_target(${name} GLINT_GL_FAULT_${upper})
-    if(fault IN_LIST GLINT_PORT_KIT_FAULTS)
-      add_library(glint_port_projector_${fault} OBJECT ${PROJECT_SOURCE_DIR}/src/port/projector.cpp)
-      target_compile_definitions(glint_port_projector_${fault} PRIVATE GLINT_PORT_FAULT_${upper})
-      target_link_libraries(glint_port_projector_${fault} PRIVATE glint_port)
-      target_sources(${name} PRIVATE $<TARGET_OBJECTS:glint_port_projector_${fault}>)
-    endif()
+  if(switch)
+    glint_gl_target(${name} GLINT_GL_${switch} GLINT_GL_GLSL_SWITCH="${switch}")
   else()
     glint_gl_target(${name})
   endif()
@@ -83,11 +78,19 @@ endfunction()
 glint_gl_executable(glint-gl "")
 set_target_properties(glint-gl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 foreach(fault ${GLINT_GL_FAULTS})
-  glint_gl_executable(glint-gl-${fault} ${fault})
+  string(TOUPPER ${fault} upper)
+  glint_gl_executable(glint-gl-${fault} FAULT_${upper})
   set_target_properties(glint-gl-${fault} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/faults)
+  if(fault IN_LIST GLINT_PORT_KIT_FAULTS)
+    add_library(glint_port_projector_${fault} OBJECT ${PROJECT_SOURCE_DIR}/src/port/projector.cpp)
+    target_compile_definitions(glint_port_projector_${fault} PRIVATE GLINT_PORT_FAULT_${upper})
+    target_link_libraries(glint_port_projector_${fault} PRIVATE glint_port)
+    target_sources(glint-gl-${fault} PRIVATE $<TARGET_OBJECTS:glint_port_projector_${fault}>)
+  endif()
 endforeach()
 foreach(variant ${GLINT_GL_VARIANTS})
-  glint_gl_executable(glint-gl-variant-${variant} variant:${variant})
+  string(TOUPPER ${variant} upper)
+  glint_gl_executable(glint-gl-variant-${variant} VARIANT_${upper})
   set_target_properties(glint-gl-variant-${variant} PROPERTIES
     OUTPUT_NAME glint-gl-${variant} RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/variants)
 endforeach()

@@ -14,6 +14,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/vec4.hpp>
+
 #include "gl/egl_context.h"
 #include "glint/mesh/triangle_mesh.h"
 #include "glint/port/frame_source.h"
@@ -34,7 +36,8 @@ class GpuPointSearch final : public glint::port::PointSearch {
   EglContext& gl_;
   int32_t triangles_count_ = 0;
   uint32_t program_ = 0, positions_ = 0, normals_ = 0, triangles_ = 0, results_ = 0;
-  std::vector<float> readback_;
+  uint32_t search_ = 0;              // the uniform buffer of port::SearchUniforms
+  std::vector<glm::vec4> readback_;  // per triangle, port::append_candidates's layout
 };
 
 }  // namespace glint_gl

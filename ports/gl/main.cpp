@@ -7,7 +7,6 @@
 
 #include "gl/egl_context.h"
 #include "gl/port_renderer.h"
-#include "gl/shaders.h"
 #include "glint/port/command_line.h"
 
 namespace {
@@ -29,11 +28,9 @@ class GlDevice final : public glint::port::Device {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const glint::port::Port port{"glint-gl",
-                               nullptr,
+  const glint::port::Port port{"glint-gl", nullptr,
                                [](bool gpu) -> std::unique_ptr<glint::port::Device> {
                                  return std::make_unique<GlDevice>(gpu);
-                               },
-                               {glint_gl::kMaxLights, glint_gl::kMaxRampLevels}};
+                               }};
   return glint::port::port_main(argc, argv, port);
 }

@@ -3,7 +3,6 @@
 
 #include <GL/glcorearb.h>
 
-#include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -11,14 +10,14 @@
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
-#include <glm/mat3x3.hpp>
-#include <glm/matrix.hpp>
 
 #include "gl/glsl_library.h"
 #include "gl/program.h"
 #include "gl/shaders.h"
+#include "glint/core/stopwatch.h"
 #include "glint/highlight/projector_set.h"
 #include "glint/port/device_data.h"
+#include "glint/port/frame_uniforms.h"
 #include "glint/port/projector.h"
 #include "glint/raster/pipeline.h"
 #include "glint/raster/sampler.h"
@@ -27,47 +26,17 @@
 namespace glint_gl {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_between(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-// The fault builds' and the correct-port variants' GLSL switches (compile definitions of
-// their executables, never a run-time option; gl/shaders.h says what each variant does).
-const char* const kFaultDefines =
-    ""
-#ifdef GLINT_GL_VARIANT_FILTER8
-    "#define VARIANT_FILTER8\n"
+// This build's fault or variant (ports/gl/CMakeLists.txt) as a GLSL #define, the same in
+// every stage: a compile definition of its executable, never a run-time option.
+#ifdef GLINT_GL_GLSL_SWITCH
+const char* const kSwitchDefine = "#define " GLINT_GL_GLSL_SWITCH "\n";
+#else
+const char* const kSwitchDefine = "";
 #endif
-#ifdef GLINT_GL_VARIANT_SPEC_PRECISION
-    "#define VARIANT_SPEC_PRECISION\n"
-#endif
-#ifdef GLINT_GL_VARIANT_FMA
-    "#define VARIANT_FMA\n"
-#endif
-#ifdef GLINT_GL_VARIANT_SNAP4
-    "#define VARIANT_SNAP4\n"
-#endif
-#ifdef GLINT_GL_FAULT_NOPERSPECTIVE
-    "#define FAULT_NOPERSPECTIVE\n"
-#endif
-#ifdef GLINT_GL_FAULT_V_NOT_FLIPPED
-    "#define FAULT_V_NOT_FLIPPED\n"
-#endif
-#ifdef GLINT_GL_FAULT_TEXEL_CENTRE
-    "#define FAULT_TEXEL_CENTRE\n"
-#endif
-#ifdef GLINT_GL_FAULT_GOURAUD_NOPERSPECTIVE
-    "#define FAULT_GOURAUD_NOPERSPECTIVE\n"
-#endif
-#ifdef GLINT_GL_FAULT_RESOLVE_FIRST_SAMPLE
-    "#define FAULT_RESOLVE_FIRST_SAMPLE\n"
-#endif
-    ;
 
 uint32_t link(EglContext& gl, const std::string& vertex, const std::string& fragment) {
   return build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}},
-                       kFaultDefines);
+                       kSwitchDefine);
 }
 
 GLint at(uint32_t program, const char* name) { return glGetUniformLocation(program, name); }
@@ -89,14 +58,14 @@ PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
                            const glint::render::PreparedScene& prepared)
     : gl_(gl), scene_(scene), prepared_(prepared), mesh_(gl, prepared.mesh) {
   const glint::mesh::TriangleMesh& mesh = prepared.mesh;
-  const std::string lighting = std::string(kLightingGlsl) + kSharedLighting;
-  const std::string clip = kClipPosition;
+  const std::string frame = kSharedFrame, lighting = frame + kSharedLighting;
+  const std::string clip = frame + kClipPosition;
   switch (scene.material.model) {
     case glint::shading::ShadingModel::kPhong:
       program_ = link(gl, clip + kSurfaceVertex, lighting + kPhongFragment);
       break;
     case glint::shading::ShadingModel::kGouraud:
-      program_ = link(gl, clip + lighting + kGouraudVertex, kGouraudFragment);
+      program_ = link(gl, clip + kSharedLighting + kGouraudVertex, kGouraudFragment);
       break;
     case glint::shading::ShadingModel::kCartoon:
       program_ = link(gl, clip + kSurfaceVertex, lighting + kCartoonFragment);
@@ -130,31 +99,32 @@ PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
   }
 
   glCreateVertexArrays(1, &empty_vao_);
-  gl.check("creating the mesh buffers");
+  glCreateBuffers(1, &uniforms_);
+  glNamedBufferStorage(uniforms_, sizeof(glint::port::FrameUniforms), nullptr,
+                       GL_DYNAMIC_STORAGE_BIT);
+  gl.check("creating the frame's uniform buffer");
 }
 
 PortRenderer::~PortRenderer() {
-  glDeleteProgram(program_);
-  glDeleteProgram(resolve_program_);
-  glDeleteProgram(highlight_program_);
+  for (uint32_t p : {program_, resolve_program_, highlight_program_}) glDeleteProgram(p);
   glDeleteTextures(1, &highlight_texture_);
-  glDeleteBuffers(1, &highlight_index_buffer_);
+  const GLuint buffers[2] = {highlight_index_buffer_, uniforms_};
+  glDeleteBuffers(2, buffers);
   glDeleteVertexArrays(1, &empty_vao_);
-  glDeleteFramebuffers(1, &fbo_);
-  glDeleteFramebuffers(1, &resolved_fbo_);
-  glDeleteTextures(1, &colour_);
-  glDeleteTextures(1, &depth_);
-  glDeleteTextures(1, &resolved_colour_);
+  release_targets();
+}
+
+void PortRenderer::release_targets() {
+  const GLuint framebuffers[2] = {fbo_, resolved_fbo_},
+               textures[3] = {colour_, depth_, resolved_colour_};
+  glDeleteFramebuffers(2, framebuffers);
+  glDeleteTextures(3, textures);
+  fbo_ = resolved_fbo_ = colour_ = depth_ = resolved_colour_ = 0;
 }
 
 void PortRenderer::ensure_targets(int width, int height) {
   if (width == target_width_ && height == target_height_) return;
-  glDeleteFramebuffers(1, &fbo_);
-  glDeleteFramebuffers(1, &resolved_fbo_);
-  glDeleteTextures(1, &colour_);
-  glDeleteTextures(1, &depth_);
-  glDeleteTextures(1, &resolved_colour_);
-  fbo_ = resolved_fbo_ = colour_ = depth_ = resolved_colour_ = 0;
+  release_targets();
   const int ss = scene_.image.samples;
   glCreateTextures(GL_TEXTURE_2D, 1, &colour_);
   glTextureStorage2D(colour_, 1, kColourFormat, width * ss, height * ss);
@@ -238,82 +208,30 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
   gl_.check("the highlight passes");
 }
 
+// The frame's uniform block (the kit's, port/frame_uniforms.h), changed by two fault builds,
+// and the target's size, which only the snap4 variant and the half-pixel fault read.
 void PortRenderer::set_uniforms(const glint::port::Frame& frame) {
   const glint::render::FrameInputs& in = frame.inputs;
-  [[maybe_unused]] const int ss = scene_.image.samples;  // the half-pixel fault's
-  // Host set-up in double (render/frame_inputs.h), handed on as float.
-  const glm::dmat4 clip = in.camera.clip_from_world * in.world_from_object;
-  const glm::dmat3 normal = glm::transpose(glm::inverse(glm::dmat3(in.world_from_object)));
-  const glint::shading::Material& m = scene_.material;
-#ifdef GLINT_GL_FAULT_HALF_PIXEL
-  const glm::vec2 half_pixel(1.0f / float(in.width * ss), -1.0f / float(in.height * ss));
-#else
-  const glm::vec2 half_pixel(0.0f);
+  glint::port::FrameUniforms u = glint::port::frame_uniforms(scene_, in);
+#ifdef GLINT_GL_FAULT_LIGHT_COLOUR_IGNORED
+  for (auto& c : u.light_color) c.value = glm::vec3(1.0f);  // fault: every light white
 #endif
+#ifdef GLINT_GL_FAULT_ORTHO_VIEW_NEGATED
+  u.to_eye = -u.to_eye;  // fault: the orthographic view direction away from the eye
+#endif
+  glNamedBufferSubData(uniforms_, 0, sizeof u, &u);
+  glBindBufferBase(GL_UNIFORM_BUFFER, 0, uniforms_);
   const glm::vec2 target_size(float(in.width * scene_.image.samples),
                               float(in.height * scene_.image.samples));
-  for (uint32_t program : {highlight_program_, program_}) {
-    if (program == 0) continue;
-    glUseProgram(program);
-    glUniformMatrix4fv(at(program, "clip_from_object"), 1, GL_FALSE,
-                       glm::value_ptr(glm::mat4(clip)));
-    glUniform2fv(at(program, "half_pixel_fault"), 1, glm::value_ptr(half_pixel));
-    glUniform2fv(at(program, "target_size"), 1, glm::value_ptr(target_size));
-  }
-  glUniformMatrix4fv(at(program_, "world_from_object"), 1, GL_FALSE,
-                     glm::value_ptr(glm::mat4(in.world_from_object)));
-  glUniformMatrix3fv(at(program_, "normal_from_object"), 1, GL_FALSE,
-                     glm::value_ptr(glm::mat3(normal)));
-  std::vector<GLint> point(kMaxLights, 0);
-  std::vector<glm::vec3> vec(kMaxLights), light_colour(kMaxLights);
-  for (size_t i = 0; i < in.lights.size(); ++i) {
-    const glint::shading::Light& l = in.lights[i].world;
-    switch (l.kind) {
-      case glint::shading::LightKind::kDirectional:
-        vec[i] = glm::vec3(glm::normalize(l.direction));
-        break;
-      case glint::shading::LightKind::kPoint:
-        point[i] = 1;
-        vec[i] = glm::vec3(l.position);
-        break;
-    }
-#ifdef GLINT_GL_FAULT_LIGHT_COLOUR_IGNORED
-    light_colour[i] = glm::vec3(1.0f);  // fault: every light white in the base pass
-#else
-    light_colour[i] = l.color;
-#endif
-  }
-  glUniform1i(at(program_, "light_count"), int(in.lights.size()));
-  glUniform1iv(at(program_, "light_point"), kMaxLights, point.data());
-  glUniform3fv(at(program_, "light_vector"), kMaxLights, glm::value_ptr(vec[0]));
-  glUniform3fv(at(program_, "light_color"), kMaxLights, glm::value_ptr(light_colour[0]));
-  const glint::shading::ViewPoint& view = in.camera.view_point;
-  glUniform1i(at(program_, "orthographic"), view.orthographic ? 1 : 0);
-  glUniform3fv(at(program_, "eye_world"), 1, glm::value_ptr(glm::vec3(view.eye)));
-#ifdef GLINT_GL_FAULT_ORTHO_VIEW_NEGATED
-  glUniform3fv(at(program_, "to_eye"), 1, glm::value_ptr(-glm::vec3(view.to_eye)));  // fault
-#else
-  glUniform3fv(at(program_, "to_eye"), 1, glm::value_ptr(glm::vec3(view.to_eye)));
-#endif
-  glUniform3fv(at(program_, "albedo"), 1, glm::value_ptr(m.albedo));
-  glUniform1f(at(program_, "k_a"), m.k_a);
-  glUniform1f(at(program_, "k_d"), m.k_d);
-  glUniform1f(at(program_, "k_s"), m.k_s);
-  glUniform1f(at(program_, "shininess"), m.shininess);
-  std::vector<float> thresholds(kMaxRampLevels, 0.0f), levels(kMaxRampLevels + 1, 1.0f);
-  for (size_t i = 0; i < m.ramp.thresholds.size(); ++i) thresholds[i] = m.ramp.thresholds[i];
-  for (size_t i = 0; i < m.ramp.levels.size() && i < levels.size(); ++i)
-    levels[i] = m.ramp.levels[i];
-  glUniform1i(at(program_, "ramp_count"), int(m.ramp.thresholds.size()));
-  glUniform1fv(at(program_, "ramp_threshold"), kMaxRampLevels, thresholds.data());
-  glUniform1fv(at(program_, "ramp_level"), kMaxRampLevels + 1, levels.data());
-  glUniform1i(at(program_, "cartoon_specular"), m.cartoon_specular ? 1 : 0);
-  gl_.check("setting the base pass's uniforms");
+  for (uint32_t program : {highlight_program_, program_})
+    if (program != 0)
+      glProgramUniform2fv(program, at(program, "target_size"), 1, glm::value_ptr(target_size));
+  gl_.check("setting the frame's uniforms");
 }
 
 glint::image::Image PortRenderer::draw(const glint::port::Frame& frame,
                                        glint::port::DrawTimes* times) {
-  const auto t0 = Clock::now();
+  const glint::Stopwatch watch;
   const int width = frame.inputs.width, height = frame.inputs.height;
   ensure_targets(width, height);
   const int ss = scene_.image.samples;
@@ -341,12 +259,11 @@ glint::image::Image PortRenderer::draw(const glint::port::Frame& frame,
   glBindVertexArray(mesh_.vertex_array());
 #ifdef GLINT_GL_FAULT_PASS_ORDER  // fault: the highlight passes drawn before the base pass
   if (scene_.highlights) draw_highlights(frame);
+#endif
   glUseProgram(program_);
   glDrawElements(GL_TRIANGLES, mesh_.index_count(), GL_UNSIGNED_INT, nullptr);
   gl_.check("the base pass");
-#else
-  glDrawElements(GL_TRIANGLES, mesh_.index_count(), GL_UNSIGNED_INT, nullptr);
-  gl_.check("the base pass");
+#ifndef GLINT_GL_FAULT_PASS_ORDER
   if (scene_.highlights) draw_highlights(frame);
 #endif
 
@@ -366,19 +283,14 @@ glint::image::Image PortRenderer::draw(const glint::port::Frame& frame,
     out_fbo = resolved_fbo_;
   }
   glFinish();
-  const auto t1 = Clock::now();
+  const double draw_ms = watch.ms();
 
-  glint::image::Image image;
-  image.width = width;
-  image.height = height;
-  image.channels = {"R", "G", "B", "A"};
-  image.pixels.resize(size_t(width) * size_t(height) * 4);
+  glint::image::Image image(width, height, {"R", "G", "B", "A"});
   glBindFramebuffer(GL_READ_FRAMEBUFFER, out_fbo);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, image.pixels.data());
   gl_.check("reading the frame back");
-  const auto t2 = Clock::now();
-  if (times != nullptr) *times = {ms_between(t0, t1), ms_between(t1, t2)};
+  if (times != nullptr) *times = {draw_ms, watch.ms() - draw_ms};
   return image;
 }
 

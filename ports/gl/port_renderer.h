@@ -44,6 +44,7 @@ class PortRenderer final : public glint::port::SceneRenderer {
 
  private:
   void ensure_targets(int width, int height);
+  void release_targets();
   void set_uniforms(const glint::port::Frame& frame);
   void draw_highlights(const glint::port::Frame& frame);
 
@@ -52,8 +53,8 @@ class PortRenderer final : public glint::port::SceneRenderer {
   const glint::render::PreparedScene& prepared_;
   std::unique_ptr<GpuPointSearch> points_;  // scenes with highlights
   uint32_t program_ = 0, resolve_program_ = 0, highlight_program_ = 0, highlight_texture_ = 0;
-  uint32_t highlight_index_buffer_ = 0;
-  size_t highlight_index_capacity_ = 0;  // bytes
+  uint32_t highlight_index_buffer_ = 0, uniforms_ = 0;  // uniforms_: port::FrameUniforms
+  size_t highlight_index_capacity_ = 0;                 // bytes
   std::vector<uint32_t> highlight_indices_;
   MeshBuffers mesh_;
   uint32_t empty_vao_ = 0;

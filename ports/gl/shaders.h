@@ -1,17 +1,14 @@
 // ports/gl/shaders.h -- the port's GLSL (OpenGL 4.5 core), one string per stage.
 //
-// These re-state glint's shading (include/glint/shading/material.h, blinn_phong.h) in GLSL,
-// in float, in the same order of operations, as a GPU port of the method would:
+// The stages that draw the surface read the frame's uniform block, include/glint/port/glsl/
+// frame.glsl (kSharedFrame, both ports'; bound as uniform buffer 0), and light with glint's
+// shading re-stated in float, include/glint/port/glsl/lighting.glsl (kSharedLighting):
 //  - surface vertex stage: world position and world normal (not renormalised after
 //    interpolation; the fragment stage normalises), perspective-correct (GLSL's default);
-//  - Blinn-Phong: c = k_a albedo + sum_lights color (k_d max(N.L,0) albedo + k_s max(N.H,0)^n
-//    [N.L > 0]); with k_s = 0 the specular term is left out (H included);
-//  - Gouraud: the same function per vertex, its colour interpolated;
-//  - cartoon (Lake et al. 2000): the diffuse factor a step function of N.L, a hard specular
-//    step at (N.H)^n >= 0.5 when cartoon_specular is set;
+//  - Phong and cartoon per fragment; Gouraud per vertex, its colour interpolated;
 //  - resolve: the N x N box filter of the supersampled target, summed row by row.
-// Up to kMaxLights lights and kMaxRampLevels cartoon levels: a scene with more is refused
-// by the port (exit 2, naming the feature), never drawn differently.
+// Up to port::kMaxLights lights and port::kMaxRampThresholds cartoon thresholds: a scene with
+// more is refused by the port (exit 2, naming the feature), never drawn differently.
 //
 // Correct-port variants (docs/porting.md, "Margins"): builds of the port that stand in for
 // what real GPUs do within their specs, each a compile definition of its own executable
@@ -31,42 +28,16 @@
 
 namespace glint_gl {
 
-inline constexpr int kMaxLights = 16;
-inline constexpr int kMaxRampLevels = 8;  // thresholds; levels has one more
-
-// The declarations every lighting stage shares (prepended to the stages that light, with
-// include/glint/port/glsl/lighting.glsl's functions, kSharedLighting, which read them).
-inline const char* const kLightingGlsl = R"(
-const int kMaxLights = 16;
-const int kMaxRamp = 8;
-uniform int light_count;
-uniform int light_point[kMaxLights];   // 1: `light_vector` is a position; 0: it is L
-uniform vec3 light_vector[kMaxLights];
-uniform vec3 light_color[kMaxLights];
-uniform int orthographic;              // 1: V is the constant `to_eye`
-uniform vec3 eye_world;
-uniform vec3 to_eye;
-uniform vec3 albedo;
-uniform float k_a, k_d, k_s, shininess;
-uniform int ramp_count;                // thresholds; levels has ramp_count + 1
-uniform float ramp_threshold[kMaxRamp];
-uniform float ramp_level[kMaxRamp + 1];
-uniform int cartoon_specular;
-
-)";
-
 // Every stage that draws the surface declares gl_Position invariant and computes it by the
 // same expression, so the highlight pass's depth equals the base pass's bit for bit and its
 // LEQUAL test keeps exactly the visible surface (as glint's HighlightVertexShader does).
-// GLINT_GL_FAULT_HALF_PIXEL (a fault build): the projection shifted by half a pixel.
+// FAULT_HALF_PIXEL (a fault build): the projection shifted by half a pixel of the target.
 // VARIANT_SNAP4: x and y snapped to 1/16 pixel of the target (`target_size`) where the vertex
 // lies in front of the eye (w > 0); a vertex the near plane clips is not (the rasterizer
 // snaps the clipped vertices, which a vertex stage cannot see).
 inline const char* const kClipPosition = R"(
 invariant gl_Position;
-uniform mat4 clip_from_object;
-uniform vec2 half_pixel_fault;  // (0, 0) except in the half-pixel fault build
-uniform vec2 target_size;       // pixels of the (supersampled) target
+uniform vec2 target_size;  // pixels of the (supersampled) target
 vec4 transform(mat4 m, vec3 x) {
 #ifdef VARIANT_FMA
   return fma(m[2], vec4(x.z), fma(m[1], vec4(x.y), fma(m[0], vec4(x.x), m[3])));
@@ -76,7 +47,9 @@ vec4 transform(mat4 m, vec3 x) {
 }
 vec4 clip_position(vec3 x) {
   vec4 c = transform(clip_from_object, x);
-  c.xy += half_pixel_fault * c.w;
+#ifdef FAULT_HALF_PIXEL
+  c.xy += vec2(1.0, -1.0) / target_size * c.w;
+#endif
 #ifdef VARIANT_SNAP4
   if (c.w > 0.0) {
     vec2 s = (c.xy / c.w * 0.5 + 0.5) * target_size;
@@ -91,8 +64,6 @@ vec4 clip_position(vec3 x) {
 inline const char* const kSurfaceVertex = R"(
 layout(location = 0) in vec3 position_object;
 layout(location = 1) in vec3 normal_object;
-uniform mat4 world_from_object;
-uniform mat3 normal_from_object;  // inverse transpose of world_from_object's 3x3
 out vec3 position_world;
 out vec3 normal_world;
 void main() {
@@ -119,8 +90,6 @@ void main() { colour = vec4(cartoon(position_world, unit(normal_world)), 1.0); }
 inline const char* const kGouraudVertex = R"(
 layout(location = 0) in vec3 position_object;
 layout(location = 1) in vec3 normal_object;
-uniform mat4 world_from_object;
-uniform mat3 normal_from_object;
 #ifdef FAULT_GOURAUD_NOPERSPECTIVE
 noperspective out vec3 vertex_colour;
 #else

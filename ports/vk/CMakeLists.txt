@@ -9,7 +9,7 @@
 # nothing here is built, and tests/cli/port_vk.cmake registers the port's tests as skipped, by
 # name, with the reason: the rest of the build and of the suite is unaffected.
 glint_client(vk DEPS glint_port glint_render glint_scene glint_highlight glint_mesh glint_image
-  glint_raster glint_shading Vulkan::Vulkan glm::glm)
+  glint_raster glint_shading glint_core Vulkan::Vulkan glm::glm)
 
 # The Vulkan-specific port bugs (docs/porting.md, "Vulkan: the port author's checklist"),
 # named here so that tests/cli/port_vk.cmake registers one test each, built or not.

@@ -14,7 +14,6 @@
 #include <string>
 
 #include "glint/port/command_line.h"
-#include "vk/frame_uniforms.h"
 #include "vk/vk_context.h"
 #include "vk/vk_renderer.h"
 
@@ -53,7 +52,6 @@ std::unique_ptr<glint::port::Device> open_device(bool gpu) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const glint::port::Port port{
-      "glint-vk", nullptr, &open_device, {glint_vk::kMaxLights, glint_vk::kMaxRampLevels}};
+  const glint::port::Port port{"glint-vk", nullptr, &open_device};
   return glint::port::port_main(argc, argv, port);
 }

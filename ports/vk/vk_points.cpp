@@ -1,9 +1,7 @@
 // ports/vk/vk_points.cpp -- the compute-shader point search (see the header).
 #include "vk/vk_points.h"
 
-#include <glm/vec4.hpp>
-
-#include "vk/frame_uniforms.h"
+#include "glint/port/device_data.h"
 #include "vk/spirv.h"
 #include "vk/vk_sync.h"
 
@@ -15,17 +13,14 @@ constexpr uint32_t kGroup = 64;  // points.comp's local size
 
 VkPointSearch::VkPointSearch(VulkanContext& vk, const glint::mesh::TriangleMesh& mesh)
     : vk_(vk), triangles_(mesh.triangle_count()), commands_(vk) {
-  std::vector<glm::vec4> p, n;
-  for (size_t v = 0; v < mesh.positions.size(); ++v) {
-    p.emplace_back(glm::vec3(mesh.positions[v]), 1.0f);
-    n.emplace_back(glm::vec3(mesh.normals[v]), 0.0f);
-  }
-  std::vector<int32_t> t;
-  for (const auto& tri : mesh.triangles) t.insert(t.end(), {tri[0], tri[1], tri[2], 0});
+  const glint::port::SearchArrays a = glint::port::search_arrays(mesh);
   const VkBufferUsageFlags ssbo = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-  positions_ = Buffer::device_local(vk, p.data(), p.size() * sizeof(glm::vec4), ssbo);
-  normals_ = Buffer::device_local(vk, n.data(), n.size() * sizeof(glm::vec4), ssbo);
-  indices_ = Buffer::device_local(vk, t.data(), t.size() * sizeof(int32_t), ssbo);
+  const auto upload = [&](const auto& v) {
+    return Buffer::device_local(vk, v.data(), v.size() * sizeof(v[0]), ssbo);
+  };
+  positions_ = upload(a.positions);
+  normals_ = upload(a.normals);
+  indices_ = upload(a.triangles);
   results_ = Buffer::host(vk, VkDeviceSize(triangles_) * sizeof(glm::vec4), ssbo);
 
   const VkDevice d = vk.device();
@@ -36,7 +31,8 @@ VkPointSearch::VkPointSearch(VulkanContext& vk, const glint::mesh::TriangleMesh&
   set_info.bindingCount = 4;
   set_info.pBindings = bindings;
   vk.ok(vkCreateDescriptorSetLayout(d, &set_info, nullptr, &set_layout_), "the search's set");
-  const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(SearchPush)};
+  const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0,
+                                 sizeof(glint::port::SearchUniforms)};
   VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layout.setLayoutCount = 1;
   layout.pSetLayouts = &set_layout_;
@@ -93,20 +89,8 @@ void VkPointSearch::find_candidates(const glint::highlight::ObjectLight& light,
                                     const glint::highlight::ObjectEye& eye,
                                     const glint::highlight::SpecularPointOptions& options,
                                     std::vector<glint::highlight::PointCandidate>& out) {
-  SearchPush push;
-  switch (light.kind) {
-    case glint::highlight::LightKind::kPoint:
-      push.light_vector = glm::vec4(glm::vec3(light.position), 1.0f);
-      break;
-    case glint::highlight::LightKind::kDirectional:
-      push.light_vector = glm::vec4(glm::vec3(light.direction), 0.0f);
-      break;
-  }
-  push.eye_vector = eye.orthographic ? glm::vec4(glm::vec3(eye.direction), 1.0f)
-                                     : glm::vec4(glm::vec3(eye.position), 0.0f);
-  push.limits = glm::vec4(float(options.barycentric_eps), float(options.max_relative_residual),
-                          float(options.rank_threshold), 0.0f);
-  push.triangle_count = triangles_;
+  const glint::port::SearchUniforms push =
+      glint::port::search_uniforms(light, eye, options, triangles_);
 
   VkCommandBuffer cb = commands_.begin();
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
@@ -120,9 +104,7 @@ void VkPointSearch::find_candidates(const glint::highlight::ObjectLight& light,
   commands_.submit_and_wait("the point-search dispatch");
   results_.invalidate();
 
-  const auto* r = static_cast<const glm::vec4*>(results_.mapped());
-  for (int32_t t = 0; t < triangles_; ++t)
-    if (r[t].w == 1.0f) out.push_back({t, r[t].x, r[t].y, r[t].z, false});
+  glint::port::append_candidates(static_cast<const glm::vec4*>(results_.mapped()), triangles_, out);
 }
 
 }  // namespace glint_vk

@@ -4,7 +4,6 @@
 #include "vk/vk_renderer.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -13,6 +12,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "glint/core/stopwatch.h"
 #include "glint/port/device_data.h"
 #include "glint/port/projector.h"
 #include "glint/raster/pipeline.h"
@@ -25,11 +25,6 @@
 
 namespace glint_vk {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_between(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
 
 constexpr VkFormat kColourFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
@@ -49,8 +44,6 @@ VkShaderModule shader_module(VulkanContext& vk, Shader shader) {
   vk.ok(vkCreateShaderModule(vk.device(), &info, nullptr, &module), shader_file(shader));
   return module;
 }
-
-glm::vec4 column(const glm::dmat3& m, int c) { return glm::vec4(glm::vec3(m[c]), 0.0f); }
 
 }  // namespace
 
@@ -74,7 +67,8 @@ VkRenderer::VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
   create_layouts();
   create_pipelines();
   upload_mesh();
-  uniforms_ = Buffer::host(vk, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+  uniforms_ =
+      Buffer::host(vk, sizeof(glint::port::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
   write_descriptor(vk.device(), frame_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms_);
   if (scene.highlights) {
     upload_texture();
@@ -429,61 +423,25 @@ void VkRenderer::ensure_targets(int width, int height) {
   vk_.check("creating the frame's targets");
 }
 
-// The frame's uniforms. Host set-up in double (glint's camera and object matrices), handed on
-// as float.
+// The frame's uniforms (the kit's, port/frame_uniforms.h); the fault builds change the clip
+// matrix or the normal matrix's packing after the fact.
 void VkRenderer::fill_uniforms(const glint::render::FrameInputs& in) {
-  const glm::dmat4& world = in.world_from_object;
-  glm::dmat4 clip_from_world = in.camera.clip_from_world;
+  glint::port::FrameUniforms& u = frame_uniforms_;
+  u = glint::port::frame_uniforms(scene_, in);
 #ifdef GLINT_VK_FAULT_DEPTH_RANGE  // fault: OpenGL's clip depth, z/w in [-1, 1]
   glm::dmat4 gl_depth(1.0);
   gl_depth[2][2] = 2.0;
   gl_depth[3][2] = -1.0;
-  clip_from_world = gl_depth * clip_from_world;
+  u.clip_from_object = glm::mat4(gl_depth * in.camera.clip_from_world * in.world_from_object);
 #endif
 #ifdef GLINT_VK_FAULT_Y_FLIP_TWICE  // fault: y flipped in the projection too, not only by the
                                     // viewport
   glm::dmat4 flip(1.0);
   flip[1][1] = -1.0;
-  clip_from_world = flip * clip_from_world;
+  u.clip_from_object = glm::mat4(flip * in.camera.clip_from_world * in.world_from_object);
 #endif
-  const glm::dmat3 normal = glm::transpose(glm::inverse(glm::dmat3(world)));
-  const glint::shading::Material& m = scene_.material;
-  const glint::shading::ViewPoint& view = in.camera.view_point;
-  FrameUniforms& u = frame_uniforms_;
-  u = FrameUniforms{};
-  u.clip_from_object = glm::mat4(clip_from_world * world);
-  u.world_from_object = glm::mat4(world);
-  for (int k = 0; k < 3; ++k) u.normal_from_object[k] = column(normal, k);
-  u.light_count = int32_t(in.lights.size());
-  for (size_t i = 0; i < in.lights.size(); ++i) {
-    const glint::shading::Light& l = in.lights[i].world;
-    switch (l.kind) {
-      case glint::shading::LightKind::kPoint:
-        u.light_point[i].value = 1;
-        u.light_vector[i].value = glm::vec3(l.position);
-        break;
-      case glint::shading::LightKind::kDirectional:
-        u.light_vector[i].value = glm::vec3(glm::normalize(l.direction));
-        break;
-    }
-    u.light_color[i].value = l.color;
-  }
-  u.orthographic = view.orthographic ? 1 : 0;
-  u.eye_world = glm::vec3(view.eye);
-  u.to_eye = glm::vec3(view.to_eye);
-  u.albedo = m.albedo;
-  u.k_a = m.k_a;
-  u.k_d = m.k_d;
-  u.k_s = m.k_s;
-  u.shininess = m.shininess;
-  u.ramp_count = int32_t(m.ramp.thresholds.size());
-  for (size_t i = 0; i < m.ramp.thresholds.size(); ++i)
-    u.ramp_threshold[i].value = m.ramp.thresholds[i];
-  for (int i = 0; i <= kMaxRampLevels; ++i)
-    u.ramp_level[i].value = size_t(i) < m.ramp.levels.size() ? m.ramp.levels[size_t(i)] : 1.0f;
-  u.cartoon_specular = m.cartoon_specular ? 1 : 0;
 #ifdef GLINT_VK_FAULT_MAT3_PACKING  // fault: glm::mat3's 36 bytes where std140 wants 48
-  const glm::mat3 packed(normal);
+  const glm::mat3 packed(glm::transpose(glm::inverse(glm::dmat3(in.world_from_object))));
   std::memcpy(u.normal_from_object, &packed, sizeof packed);
   std::memset(reinterpret_cast<char*>(u.normal_from_object) + sizeof packed, 0,
               sizeof u.normal_from_object - sizeof packed);
@@ -631,7 +589,7 @@ void VkRenderer::record(VkCommandBuffer cb, const glint::port::Frame& frame) {
 
 glint::image::Image VkRenderer::draw(const glint::port::Frame& frame,
                                      glint::port::DrawTimes* times) {
-  const auto t0 = Clock::now();
+  const glint::Stopwatch watch;
   const int width = frame.inputs.width, height = frame.inputs.height;
   ensure_targets(width, height);
   fill_uniforms(frame.inputs);
@@ -639,13 +597,12 @@ glint::image::Image VkRenderer::draw(const glint::port::Frame& frame,
   VkCommandBuffer cb = commands_.begin();
   record(cb, frame);
   commands_.submit_and_wait("drawing the frame");
-  const auto t1 = Clock::now();
+  const double draw_ms = watch.ms();
 
   glint::image::Image image(width, height, {"R", "G", "B", "A"});
   readback_.invalidate();
   std::memcpy(image.pixels.data(), readback_.mapped(), image.pixels.size() * sizeof(float));
-  const auto t2 = Clock::now();
-  if (times != nullptr) *times = {ms_between(t0, t1), ms_between(t1, t2)};
+  if (times != nullptr) *times = {draw_ms, watch.ms() - draw_ms};
   return image;
 }
 

@@ -37,10 +37,11 @@
 #include "glint/image/image.h"
 #include "glint/port/command_line.h"
 #include "glint/port/frame_source.h"
+#include "glint/port/frame_uniforms.h"
 #include "glint/render/frame_inputs.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
-#include "vk/frame_uniforms.h"
+#include "vk/push_constants.h"
 #include "vk/vk_context.h"
 #include "vk/vk_memory.h"
 #include "vk/vk_points.h"
@@ -94,7 +95,7 @@ class VkRenderer final : public glint::port::SceneRenderer {
   uint32_t index_count_ = 0;
   std::vector<uint32_t> highlight_indices_;
   int width_ = 0, height_ = 0;  // of the output; the targets are samples times that
-  FrameUniforms frame_uniforms_;
+  glint::port::FrameUniforms frame_uniforms_;
 };
 
 }  // namespace glint_vk

@@ -40,4 +40,40 @@ std::vector<float> highlight_texels(const render::PreparedScene& prepared) {
   return texels;
 }
 
+SearchArrays search_arrays(const mesh::TriangleMesh& mesh) {
+  SearchArrays a;
+  for (size_t v = 0; v < mesh.positions.size(); ++v) {
+    a.positions.emplace_back(glm::vec3(mesh.positions[v]), 1.0f);
+    a.normals.emplace_back(glm::vec3(mesh.normals[v]), 0.0f);
+  }
+  for (const auto& t : mesh.triangles) a.triangles.emplace_back(t[0], t[1], t[2], 0);
+  return a;
+}
+
+SearchUniforms search_uniforms(const highlight::ObjectLight& light, const highlight::ObjectEye& eye,
+                               const highlight::SpecularPointOptions& options,
+                               int32_t triangle_count) {
+  SearchUniforms u;
+  switch (light.kind) {
+    case highlight::LightKind::kPoint:
+      u.light_vector = glm::vec4(glm::vec3(light.position), 1.0f);
+      break;
+    case highlight::LightKind::kDirectional:
+      u.light_vector = glm::vec4(glm::vec3(light.direction), 0.0f);
+      break;
+  }
+  u.eye_vector = eye.orthographic ? glm::vec4(glm::vec3(eye.direction), 1.0f)
+                                  : glm::vec4(glm::vec3(eye.position), 0.0f);
+  u.limits = glm::vec4(float(options.barycentric_eps), float(options.max_relative_residual),
+                       float(options.rank_threshold), 0.0f);
+  u.triangle_count = triangle_count;
+  return u;
+}
+
+void append_candidates(const glm::vec4* results, int32_t triangle_count,
+                       std::vector<highlight::PointCandidate>& out) {
+  for (int32_t t = 0; t < triangle_count; ++t)
+    if (results[t].w == 1.0f) out.push_back({t, results[t].x, results[t].y, results[t].z, false});
+}
+
 }  // namespace glint::port

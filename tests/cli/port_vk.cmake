@@ -29,7 +29,7 @@ if(TARGET glint-vk)
   add_dependencies(test_vk glint_vk_spirv)
   set_target_properties(test_vk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_include_directories(test_vk PRIVATE ${PROJECT_SOURCE_DIR}/ports ${GLINT_VK_SPIRV_DIR})
-  target_link_libraries(test_vk PRIVATE doctest::doctest glm::glm glint_large_pages)
+  target_link_libraries(test_vk PRIVATE doctest::doctest glint_port glint_large_pages)
   doctest_discover_tests(test_vk TEST_PREFIX "vk: " WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   add_test(NAME "vk: unseen scenes"
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/unseen_scenes.sh $<TARGET_FILE:glint>

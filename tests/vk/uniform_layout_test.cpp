@@ -1,9 +1,10 @@
 // tests/vk/uniform_layout_test.cpp -- the Vulkan port's shader interfaces against their C++
-// side (ports/vk/frame_uniforms.h), read out of the SPIR-V that glslc made: every member's
-// Offset, every array's ArrayStride and every matrix's MatrixStride of the frame's uniform
-// block and of each push-constant block, in every stage that declares them. std140 and
-// std430 are where a port's bytes and its shader's disagree without an error (docs/
-// porting.md, the port author's checklist); this is the check that they agree.
+// side (the kit's port/frame_uniforms.h and port/device_data.h, ports/vk/push_constants.h),
+// read out of the SPIR-V that glslc made: every member's Offset, every array's ArrayStride and
+// every matrix's MatrixStride of the frame's uniform block and of each push-constant block, in
+// every stage that declares them. std140 and std430 are where a port's bytes and its shader's
+// disagree without an error (docs/porting.md, the port author's checklist); this is the check
+// that they agree.
 #include <doctest/doctest.h>
 
 #include <cstddef>
@@ -13,7 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "vk/frame_uniforms.h"
+#include "glint/port/device_data.h"
+#include "glint/port/frame_uniforms.h"
+#include "vk/push_constants.h"
 #include "vk/spirv.h"
 
 namespace {
@@ -106,18 +109,18 @@ void check_block(Shader shader, const std::string& block, const std::vector<Expe
   }
 }
 
-#define AT(type, member) int64_t(offsetof(glint_vk::type, member))
+#define AT(type, member) int64_t(offsetof(type, member))
 
 std::vector<Expected> frame_block() {
-  using glint_vk::FrameUniforms;
+  using glint::port::FrameUniforms;
   return {{"clip_from_object", AT(FrameUniforms, clip_from_object), -1, 16},
           {"world_from_object", AT(FrameUniforms, world_from_object), -1, 16},
           {"normal_from_object", AT(FrameUniforms, normal_from_object), -1,
            int64_t(sizeof(FrameUniforms::normal_from_object[0]))},
           {"light_count", AT(FrameUniforms, light_count)},
-          {"light_point", AT(FrameUniforms, light_point), sizeof(glint_vk::Std140Int)},
-          {"light_vector", AT(FrameUniforms, light_vector), sizeof(glint_vk::Std140Vec3)},
-          {"light_color", AT(FrameUniforms, light_color), sizeof(glint_vk::Std140Vec3)},
+          {"light_point", AT(FrameUniforms, light_point), sizeof(glint::port::Std140Int)},
+          {"light_vector", AT(FrameUniforms, light_vector), sizeof(glint::port::Std140Vec3)},
+          {"light_color", AT(FrameUniforms, light_color), sizeof(glint::port::Std140Vec3)},
           {"orthographic", AT(FrameUniforms, orthographic)},
           {"eye_world", AT(FrameUniforms, eye_world)},
           {"to_eye", AT(FrameUniforms, to_eye)},
@@ -127,8 +130,8 @@ std::vector<Expected> frame_block() {
           {"k_s", AT(FrameUniforms, k_s)},
           {"shininess", AT(FrameUniforms, shininess)},
           {"ramp_count", AT(FrameUniforms, ramp_count)},
-          {"ramp_threshold", AT(FrameUniforms, ramp_threshold), sizeof(glint_vk::Std140Float)},
-          {"ramp_level", AT(FrameUniforms, ramp_level), sizeof(glint_vk::Std140Float)},
+          {"ramp_threshold", AT(FrameUniforms, ramp_threshold), sizeof(glint::port::Std140Float)},
+          {"ramp_level", AT(FrameUniforms, ramp_level), sizeof(glint::port::Std140Float)},
           {"cartoon_specular", AT(FrameUniforms, cartoon_specular)}};
 }
 
@@ -140,7 +143,10 @@ TEST_CASE("the frame's uniform block is FrameUniforms in every stage that reads 
     check_block(s, "Frame", frame_block());
 }
 
-TEST_CASE("the push-constant blocks are ProjectorPush, ResolvePush and SearchPush") {
+TEST_CASE("the push-constant blocks are ProjectorPush, ResolvePush and SearchUniforms") {
+  using glint::port::SearchUniforms;
+  using glint_vk::ProjectorPush;
+  using glint_vk::ResolvePush;
   const std::vector<Expected> projector = {
       {"projector_clip_from_object", AT(ProjectorPush, projector_clip_from_object), -1, 16},
       {"tint", AT(ProjectorPush, tint)}};
@@ -148,10 +154,10 @@ TEST_CASE("the push-constant blocks are ProjectorPush, ResolvePush and SearchPus
   check_block(Shader::kHighlightFrag, "Projector", projector);
   check_block(Shader::kResolveComp, "Resolve", {{"size", AT(ResolvePush, width)}});
   check_block(Shader::kPointsComp, "Search",
-              {{"light_vector", AT(SearchPush, light_vector)},
-               {"eye_vector", AT(SearchPush, eye_vector)},
-               {"limits", AT(SearchPush, limits)},
-               {"triangle_count", AT(SearchPush, triangle_count)}});
+              {{"light_vector", AT(SearchUniforms, light_vector)},
+               {"eye_vector", AT(SearchUniforms, eye_vector)},
+               {"limits", AT(SearchUniforms, limits)},
+               {"triangle_count", AT(SearchUniforms, triangle_count)}});
 }
 
 TEST_CASE("every shader is SPIR-V for Vulkan 1.3 (version 1.6)") {

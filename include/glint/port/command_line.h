@@ -82,8 +82,9 @@ struct Port {
   // Opens the device: a hardware one with gpu, else the software default; throws
   // DeviceUnavailable.
   std::unique_ptr<Device> (*open)(bool gpu) = nullptr;
-  // What its shaders hold: port_main refuses a scene beyond them, or beyond the ports'
-  // compute search, by name before any device work (port/limits.h, check_limits).
+  // What its shaders hold (by default the kit's uniform block, port/frame_uniforms.h):
+  // port_main refuses a scene beyond them, or beyond the ports' compute search, by name
+  // before any device work (port/limits.h, check_limits).
   ShaderLimits limits = {};
 };
 

@@ -5,12 +5,18 @@
 // a double transform); object space; triangle ids and vertex indices as the mesh numbers them
 // (mesh.ply's face k is triangle k); rows of the texture top first, as glint prepared it
 // (linear, premultiplied RGBA), which is both APIs' texture coordinate v = 0 as uploaded.
+// The point search's arrays and parameters are std430 (and, for SearchUniforms, std140 too:
+// the layouts agree for four 16-byte members), as include/glint/port/glsl/point_search.glsl's
+// callers declare them.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
+#include <glm/vec4.hpp>
+
 #include "glint/highlight/projector_set.h"
+#include "glint/highlight/specular_points.h"
 #include "glint/mesh/triangle_mesh.h"
 #include "glint/render/render_frame.h"
 
@@ -29,5 +35,31 @@ void highlight_indices(const mesh::TriangleMesh& mesh,
 // The highlight texture of a scene with highlights as RGBA float texels, row by row (a
 // built-in one-channel texture g expanded to g, g, g, g).
 std::vector<float> highlight_texels(const render::PreparedScene& prepared);
+
+// The point search's inputs: per vertex its position (w = 1) and render normal (w = 0), per
+// triangle its three vertex indices (w = 0).
+struct SearchArrays {
+  std::vector<glm::vec4> positions, normals;
+  std::vector<glm::ivec4> triangles;
+};
+SearchArrays search_arrays(const mesh::TriangleMesh& mesh);
+
+// One light's search parameters (glint-gl's uniform block Search, glint-vk's push constants).
+struct alignas(16) SearchUniforms {
+  glm::vec4 light_vector{0.0f};  // xyz; w = 1: a position, 0: the direction towards the light
+  glm::vec4 eye_vector{0.0f};    // xyz; w = 1 (orthographic): the direction towards the eye,
+                                 // 0: the eye's position
+  glm::vec4 limits{0.0f};        // barycentric eps, max relative residual, rank threshold
+  int32_t triangle_count = 0;
+};
+SearchUniforms search_uniforms(const highlight::ObjectLight& light, const highlight::ObjectEye& eye,
+                               const highlight::SpecularPointOptions& options,
+                               int32_t triangle_count);
+
+// The search's results, per triangle (alpha, beta, relative residual, 1 for a candidate, else
+// 0), appended to `out` as candidates in increasing triangle order, as glint's solves hand
+// them on (highlight::finish_specular_points).
+void append_candidates(const glm::vec4* results, int32_t triangle_count,
+                       std::vector<highlight::PointCandidate>& out);
 
 }  // namespace glint::port

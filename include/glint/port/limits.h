@@ -7,13 +7,14 @@
 //    (include/glint/port/glsl/point_search.glsl) is the paper's linear solve, without ridges.
 #pragma once
 
+#include "glint/port/frame_uniforms.h"
 #include "glint/scene/scene.h"
 
 namespace glint::port {
 
 struct ShaderLimits {
-  int max_lights = 16;
-  int max_ramp_thresholds = 8;  // the cartoon ramp's levels are one more
+  int max_lights = kMaxLights;                   // the kit's FrameUniforms
+  int max_ramp_thresholds = kMaxRampThresholds;  // the cartoon ramp's levels are one more
 };
 
 // Throws port::Unsupported ("<scene>: the port does not support <feature>") for the first

@@ -1,16 +1,20 @@
-// ports/vk/shaders/frame.glsl -- what every surface stage of the Vulkan port shares: the
-// frame's uniform block (set 0, binding 0, std140; its C++ side is ports/vk/frame_uniforms.h,
-// checked member by member against this SPIR-V by ctest "vk: uniform layouts") and the
-// clip-space position.
+// include/glint/port/glsl/frame.glsl -- the frame's uniform block that every surface stage of
+// both ports reads (std140; its C++ side is include/glint/port/frame_uniforms.h, checked
+// member by member against glint-vk's SPIR-V by ctest "vk: uniform layouts"): glint-vk's set
+// 0, binding 0 (VULKAN is defined when glslc compiles for Vulkan), glint-gl's uniform buffer
+// binding 0 (its program builder prepends this text, ports/gl/CMakeLists.txt).
 //
-// The block has no instance name, so its members read as the GL port's uniforms do
-// (ports/gl/shaders.h), and include/glint/port/glsl/lighting.glsl, which both ports compile,
-// reads them.
+// The block has no instance name, so its members read as plain names, and include/glint/port/
+// glsl/lighting.glsl reads them.
 // std140 gives every element of a scalar or vec3 array a 16-byte stride and a mat3 three
 // 16-byte columns: the C++ side pads them (frame_uniforms.h).
 const int kMaxLights = 16;
 const int kMaxRamp = 8;
+#ifdef VULKAN
 layout(set = 0, binding = 0, std140) uniform Frame {
+#else
+layout(binding = 0, std140) uniform Frame {
+#endif
   mat4 clip_from_object;
   mat4 world_from_object;
   mat3 normal_from_object;  // inverse transpose of world_from_object's 3x3
