@@ -36,14 +36,15 @@ endif()
 # exported by GLVND's libOpenGL, so prototypes suffice.
 add_library(glint_gl_kit STATIC egl_context.cpp program.cpp mesh_buffers.cpp)
 target_include_directories(glint_gl_kit PUBLIC ${PROJECT_SOURCE_DIR}/ports)
-# The GLSL both ports share (include/glint/port/glsl: the frame's uniform block, the lighting,
-# the point search's per-triangle solve), as strings in gl/glsl_library.h, remade when a .glsl
-# file changes.
-set(shared_glsl ${PROJECT_SOURCE_DIR}/include/glint/port/glsl)
-foreach(name frame lighting point_search)
-  string(TOUPPER ${name} upper)
-  file(READ ${shared_glsl}/${name}.glsl GLINT_GLSL_${upper})
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${shared_glsl}/${name}.glsl)
+# The GLSL both ports compile (include/glint/port/glsl: the stages and what they include), every
+# file as a string in gl/glsl_library.h, by name, remade when a file there changes.
+file(GLOB shared_glsl CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/glint/port/glsl/*)
+set(GLINT_GLSL_FILES "")
+foreach(path ${shared_glsl})
+  get_filename_component(name ${path} NAME)
+  file(READ ${path} text)
+  string(APPEND GLINT_GLSL_FILES "    {\"${name}\", R\"glsl(${text})glsl\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
 endforeach()
 configure_file(glsl_library.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/gl/glsl_library.h @ONLY)
 target_include_directories(glint_gl_kit PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)

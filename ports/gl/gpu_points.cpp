@@ -5,38 +5,11 @@
 
 #include <algorithm>
 
-#include "gl/glsl_library.h"
 #include "gl/program.h"
 #include "glint/port/device_data.h"
 
 namespace glint_gl {
 namespace {
-
-const char* const kPointSearch = R"(
-layout(local_size_x = 64) in;
-layout(std430, binding = 0) readonly buffer Positions { vec4 position[]; };
-layout(std430, binding = 1) readonly buffer Normals { vec4 normal[]; };
-layout(std430, binding = 2) readonly buffer Triangles { ivec4 triangle[]; };
-// Per triangle: alpha, beta, relative residual, 1 when it is a candidate (else 0).
-layout(std430, binding = 3) writeonly buffer Results { vec4 result[]; };
-layout(std140, binding = 1) uniform Search {  // port::SearchUniforms
-  vec4 light_vector;  // xyz; w = 1: a position, 0: the direction towards the light
-  vec4 eye_vector;    // xyz; w = 1 (orthographic): the direction towards the eye, 0: its position
-  vec4 limits;        // eps, max_relative_residual, rank_threshold
-  int triangle_count;
-};
-void main() {
-  int t = int(gl_GlobalInvocationID.x);
-  if (t >= triangle_count) return;
-  vec3 x[3], n[3];
-  for (int k = 0; k < 3; ++k) {
-    x[k] = position[triangle[t][k]].xyz;
-    n[k] = normal[triangle[t][k]].xyz;
-  }
-  result[t] = point_candidate(x, n, light_vector.w != 0.0, light_vector.xyz,
-                              eye_vector.w != 0.0, eye_vector.xyz, limits.x, limits.y, limits.z);
-}
-)";
 
 template <typename T>
 uint32_t storage(const std::vector<T>& data, GLbitfield flags = 0) {
@@ -51,8 +24,7 @@ uint32_t storage(const std::vector<T>& data, GLbitfield flags = 0) {
 
 GpuPointSearch::GpuPointSearch(EglContext& gl, const glint::mesh::TriangleMesh& mesh)
     : gl_(gl), triangles_count_(mesh.triangle_count()) {
-  program_ =
-      build_program(gl, {{GL_COMPUTE_SHADER, std::string(kSharedPointSearch) + kPointSearch}});
+  program_ = build_program(gl, {{GL_COMPUTE_SHADER, glsl_file("points.comp")}});
   const glint::port::SearchArrays a = glint::port::search_arrays(mesh);
   positions_ = storage(a.positions);
   normals_ = storage(a.normals);

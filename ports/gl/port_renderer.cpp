@@ -11,7 +11,6 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "gl/glsl_library.h"
 #include "gl/program.h"
 #include "gl/shaders.h"
 #include "glint/core/stopwatch.h"
@@ -38,6 +37,10 @@ uint32_t link(EglContext& gl, const std::string& vertex, const std::string& frag
   return build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}},
                        kSwitchDefine);
 }
+// A program of two of the kit's stages (include/glint/port/glsl).
+uint32_t link_files(EglContext& gl, const char* vertex, const char* fragment) {
+  return link(gl, glsl_file(vertex), glsl_file(fragment));
+}
 
 GLint at(uint32_t program, const char* name) { return glGetUniformLocation(program, name); }
 
@@ -58,23 +61,21 @@ PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
                            const glint::render::PreparedScene& prepared)
     : gl_(gl), scene_(scene), prepared_(prepared), mesh_(gl, prepared.mesh) {
   const glint::mesh::TriangleMesh& mesh = prepared.mesh;
-  const std::string frame = kSharedFrame, lighting = frame + kSharedLighting;
-  const std::string clip = frame + kClipPosition;
   switch (scene.material.model) {
     case glint::shading::ShadingModel::kPhong:
-      program_ = link(gl, clip + kSurfaceVertex, lighting + kPhongFragment);
+      program_ = link_files(gl, "surface.vert", "phong.frag");
       break;
     case glint::shading::ShadingModel::kGouraud:
-      program_ = link(gl, clip + kSharedLighting + kGouraudVertex, kGouraudFragment);
+      program_ = link_files(gl, "gouraud.vert", "gouraud.frag");
       break;
     case glint::shading::ShadingModel::kCartoon:
-      program_ = link(gl, clip + kSurfaceVertex, lighting + kCartoonFragment);
+      program_ = link_files(gl, "surface.vert", "cartoon.frag");
       break;
   }
   resolve_program_ = link(gl, kFullScreenVertex, kResolveFragment);
   if (scene.highlights) {
     points_ = std::make_unique<GpuPointSearch>(gl, mesh);
-    highlight_program_ = link(gl, clip + kHighlightVertex, kHighlightFragment);
+    highlight_program_ = link_files(gl, "highlight.vert", "highlight.frag");
     // The highlight texture as glint prepared it: linear, premultiplied RGBA, row 0 at the
     // top, which is GL's t = 0 row as uploaded; eq. 9's v = 0 is that top row.
     const glint::raster::Texture& t = prepared.highlights->texture;
@@ -164,7 +165,6 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
 
   glUseProgram(highlight_program_);
   glBindTextureUnit(0, highlight_texture_);
-  glUniform1i(at(highlight_program_, "highlight_texture"), 0);
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
   glEnable(GL_BLEND);
@@ -196,7 +196,7 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
 #endif
     glUniformMatrix4fv(at(highlight_program_, "projector_clip_from_object"), 1, GL_FALSE,
                        glm::value_ptr(glm::mat4(projector)));
-    glUniform3fv(at(highlight_program_, "tint"), 1, glm::value_ptr(tint));
+    glUniform4fv(at(highlight_program_, "tint"), 1, glm::value_ptr(glm::vec4(tint, 1.0f)));
     glDrawElements(GL_TRIANGLES, GLsizei(count), GL_UNSIGNED_INT,
                    reinterpret_cast<const void*>(first * sizeof(uint32_t)));
     first += count;
@@ -275,7 +275,6 @@ glint::image::Image PortRenderer::draw(const glint::port::Frame& frame,
     glDisable(GL_CULL_FACE);
     glUseProgram(resolve_program_);
     glBindTextureUnit(0, colour_);
-    glUniform1i(at(resolve_program_, "supersampled"), 0);
     glUniform1i(at(resolve_program_, "factor"), ss);
     glBindVertexArray(empty_vao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);

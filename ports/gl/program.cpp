@@ -3,7 +3,18 @@
 
 #include <GL/glcorearb.h>
 
+#include <sstream>
+
+#include "gl/glsl_library.h"
+
 namespace glint_gl {
+
+std::string glsl_file(const std::string& name) {
+  const auto file = kGlslLibrary.find(name);
+  if (file == kGlslLibrary.end()) throw GlError("GLSL: no " + name + " in include/glint/port/glsl");
+  return file->second;
+}
+
 namespace {
 
 // Throws (EglContext::fail) with the object's log unless it compiled or linked; deletes
@@ -21,13 +32,30 @@ void require(EglContext& gl, GLuint object, bool program, GLuint also) {
   gl.fail(std::string(program ? "GLSL link failed: " : "GLSL compile failed: ") + log);
 }
 
+// `text` with each #include "NAME" line replaced by the library's NAME (resolved the same way)
+// and the lines that only glslc reads, #version and the include extension, left out.
+std::string resolve_includes(const std::string& text) {
+  std::istringstream in(text);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    if (line.starts_with("#version") || line.starts_with("#extension GL_GOOGLE_include_directive"))
+      continue;
+    if (!line.starts_with("#include \"")) {
+      out += line + "\n";
+      continue;
+    }
+    out += resolve_includes(glsl_file(line.substr(10, line.find('"', 10) - 10)));
+  }
+  return out;
+}
+
 }  // namespace
 
 uint32_t build_program(EglContext& gl, const std::vector<std::pair<uint32_t, std::string>>& stages,
                        const std::string& defines) {
   const GLuint program = glCreateProgram();
   for (const auto& [stage, body] : stages) {
-    const std::string source = "#version 450 core\n" + defines + body;
+    const std::string source = "#version 450 core\n" + defines + resolve_includes(body);
     const char* text = source.c_str();
     const GLuint shader = glCreateShader(stage);
     glShaderSource(shader, 1, &text, nullptr);

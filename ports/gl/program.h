@@ -2,8 +2,11 @@
 // llvmpipe benchmark peer (studies/llvmpipe_bench).
 //
 // Every stage's source is "#version 450 core\n", then `defines` (the fault builds' switches:
-// lines of "#define NAME"), then the stage's text. A stage that does not compile, or a
-// program that does not link, throws GlError with the compiler's log (EglContext::fail).
+// lines of "#define NAME"), then the stage's text with its #include "NAME" lines replaced by
+// the kit's GLSL files of that name (include/glint/port/glsl, which glslc reads for glint-vk),
+// and the lines only glslc reads (#version, the include extension) left out. A stage that does
+// not compile, or a program that does not link, throws GlError with the compiler's log
+// (EglContext::fail).
 #pragma once
 
 #include <cstdint>
@@ -14,6 +17,9 @@
 #include "gl/egl_context.h"
 
 namespace glint_gl {
+
+// The text of include/glint/port/glsl/NAME ("phong.frag"); throws GlError for no such file.
+std::string glsl_file(const std::string& name);
 
 // stages: (GL_VERTEX_SHADER, source), (GL_FRAGMENT_SHADER, ...), or one GL_COMPUTE_SHADER.
 // Returns the linked program (the caller deletes it).

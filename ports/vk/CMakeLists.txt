@@ -1,8 +1,9 @@
 # ports/vk: glint-vk, the Vulkan 1.3 port (headless, SPIR-V; docs/porting.md), a client of the
-# library like build/glint. Its shaders (ports/vk/shaders) are compiled to SPIR-V by glslc at
-# build time and linked in as words (spirv.cpp). Each Vulkan-specific port bug the goldens or
-# the validation layer must catch is built as an executable of its own,
-# build/faults/glint-vk-<fault> (a compile definition of vk_renderer.cpp, no run-time hook).
+# library like build/glint. Its shaders (the kit's include/glint/port/glsl, and its own
+# shaders/resolve.comp) are compiled to SPIR-V by glslc at build time and linked in as words
+# (spirv.cpp). Each Vulkan-specific port bug the goldens or the validation layer must catch is
+# built as an executable of its own, build/faults/glint-vk-<fault> (a compile definition of
+# vk_renderer.cpp, no run-time hook).
 #
 # Needs the Vulkan loader and headers and glslc (Debian: libvulkan-dev glslc; at run time
 # mesa-vulkan-drivers for lavapipe and vulkan-validationlayers for the tests). Without them
@@ -33,19 +34,20 @@ endif()
 # No -O: the SPIR-V says what the GLSL says, and the driver's compiler optimises it.
 set(spv_dir ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${spv_dir})
-set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
-# What the stages include: their own (shaders/*.glsl) and the GLSL both ports share
-# (include/glint/port/glsl: the lighting, the point search's per-triangle solve).
+# The stages are the GLSL both ports compile (include/glint/port/glsl, with what they include),
+# but for the resolve, a compute pass of glint-vk's own (shaders/resolve.comp).
 set(shared_glsl ${PROJECT_SOURCE_DIR}/include/glint/port/glsl)
-file(GLOB shader_includes CONFIGURE_DEPENDS ${shader_dir}/*.glsl ${shared_glsl}/*.glsl)
+file(GLOB shader_includes CONFIGURE_DEPENDS ${shared_glsl}/*.glsl)
 set(spv_outputs "")
-foreach(s surface.vert phong.frag cartoon.frag gouraud.vert gouraud.frag highlight.vert
-          highlight.frag resolve.comp points.comp)
+foreach(source surface.vert phong.frag cartoon.frag gouraud.vert gouraud.frag highlight.vert
+        highlight.frag points.comp ${CMAKE_CURRENT_SOURCE_DIR}/shaders/resolve.comp)
+  get_filename_component(s ${source} NAME)
+  get_filename_component(source ${source} ABSOLUTE BASE_DIR ${shared_glsl})
   add_custom_command(
     OUTPUT ${spv_dir}/${s}.spv.inc
     COMMAND Vulkan::glslc --target-env=vulkan1.3 -Werror -mfmt=c -I ${shared_glsl}
-            -o ${spv_dir}/${s}.spv.inc ${shader_dir}/${s}
-    DEPENDS ${shader_dir}/${s} ${shader_includes}
+            -o ${spv_dir}/${s}.spv.inc ${source}
+    DEPENDS ${source} ${shader_includes}
     COMMENT "glslc ${s}"
     VERBATIM)
   list(APPEND spv_outputs ${spv_dir}/${s}.spv.inc)

@@ -1,6 +1,6 @@
-// ports/vk/spirv.h -- the Vulkan port's shaders (ports/vk/shaders/), compiled to SPIR-V 1.6
-// for Vulkan 1.3 by glslc at build time and linked into the program as words: nothing is read
-// or compiled at run time.
+// ports/vk/spirv.h -- the Vulkan port's shaders (include/glint/port/glsl, both ports'; shaders/
+// resolve.comp, its own), compiled to SPIR-V 1.6 for Vulkan 1.3 by glslc at build time and
+// linked into the program as words: nothing is read or compiled at run time.
 #pragma once
 
 #include <cstdint>

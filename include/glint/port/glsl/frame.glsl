@@ -2,7 +2,8 @@
 // both ports reads (std140; its C++ side is include/glint/port/frame_uniforms.h, checked
 // member by member against glint-vk's SPIR-V by ctest "vk: uniform layouts"): glint-vk's set
 // 0, binding 0 (VULKAN is defined when glslc compiles for Vulkan), glint-gl's uniform buffer
-// binding 0 (its program builder prepends this text, ports/gl/CMakeLists.txt).
+// binding 0. (Both ports resolve #include "NAME" from this folder: glslc for glint-vk, the
+// program builder for glint-gl, ports/gl/program.h.)
 //
 // The block has no instance name, so its members read as plain names, and include/glint/port/
 // glsl/lighting.glsl reads them.

@@ -1,11 +1,9 @@
 // include/glint/port/glsl/lighting.glsl -- glint's shading (include/glint/shading/material.h,
 // blinn_phong.h) in GLSL, in float, in the same order of operations: the one copy both ports
-// compile (glint-vk's shaders include it through glslc; glint-gl's program builder prepends
-// it as text, ports/gl/CMakeLists.txt). Each port declares the names it reads, with these
-// types: light_count, light_point[] (1: light_vector[i] is a position, 0: it is L),
-// light_vector[], light_color[], orthographic (1: V is the constant to_eye), eye_world,
-// to_eye, albedo, k_a, k_d, k_s, shininess, ramp_count, ramp_threshold[], ramp_level[],
-// cartoon_specular (loose uniforms in GL, a uniform block's members in Vulkan).
+// compile. It reads the frame's uniform block (frame.glsl, included before it): light_count,
+// light_point[] (1: light_vector[i] is a position, 0: it is L), light_vector[], light_color[],
+// orthographic (1: V is the constant to_eye), eye_world, to_eye, albedo, k_a, k_d, k_s,
+// shininess, ramp_count, ramp_threshold[], ramp_level[], cartoon_specular.
 //  - Blinn-Phong: c = k_a albedo + sum_lights color (k_d max(N.L,0) albedo + k_s max(N.H,0)^n
 //    [N.L > 0]); with k_s = 0 the specular term is left out (H included);
 //  - cartoon (Lake et al. 2000): the diffuse factor a step function of N.L, a hard specular

@@ -1,9 +1,9 @@
 #version 450
-// ports/vk/shaders/phong.frag -- per-pixel Blinn-Phong.
+// include/glint/port/glsl/phong.frag -- per-pixel Blinn-Phong.
 #extension GL_GOOGLE_include_directive : require
 #include "frame.glsl"
 #include "lighting.glsl"
 layout(location = 0) in vec3 position_world;
 layout(location = 1) in vec3 normal_world;
 layout(location = 0) out vec4 colour;
-void main() { colour = vec4(blinn_phong(position_world, normalize(normal_world)), 1.0); }
+void main() { colour = vec4(blinn_phong(position_world, unit(normal_world)), 1.0); }

@@ -1,11 +1,10 @@
 // include/glint/port/glsl/point_search.glsl -- one triangle's maximum specular point
 // (docs/method.md §2, paper eqs. 4-6) in float32, the per-invocation work of both ports'
-// compute-shader search (glint-gl's gpu_points.cpp, glint-vk's shaders/points.comp): the
-// halfway vector H_i at its three vertices (positions x[i], render normals n[i]),
-// D_i = N_i - H_i, the 3x2 least-squares solve of alpha (D_0 - D_2) + beta (D_1 - D_2) = -D_2
-// by a column-pivoted QR (columns scaled so the larger is unit; rank test
-// |R_11| > rank_threshold |R_00|), the residual test |A x - b| <= max_relative_residual
-// max_i |D_i| and the barycentric test (eps).
+// compute-shader search (points.comp): the halfway vector H_i at its three vertices (positions
+// x[i], render normals n[i]), D_i = N_i - H_i, the 3x2 least-squares solve of
+// alpha (D_0 - D_2) + beta (D_1 - D_2) = -D_2 by a column-pivoted QR (columns scaled so the
+// larger is unit; rank test |R_11| > rank_threshold |R_00|), the residual test
+// |A x - b| <= max_relative_residual max_i |D_i| and the barycentric test (eps).
 // Returns (alpha, beta, relative residual, 1) for a candidate, else vec4(0). Light: a
 // position (light_point) or the direction towards it; eye: a position, or (orthographic) the
 // direction towards it. Object space.

@@ -1,21 +1,28 @@
 #version 450
-// ports/vk/shaders/points.comp -- the maximum specular points' per-triangle solve, one
-// triangle per invocation (include/glint/port/glsl/point_search.glsl, the GL port's too), the
-// GL port's uniforms as push constants.
+// include/glint/port/glsl/points.comp -- the maximum specular points' per-triangle solve, one
+// triangle per invocation (point_search.glsl), both ports' compute stage. Its parameters are
+// port::SearchUniforms (port/device_data.h): glint-vk's push constants, glint-gl's uniform
+// buffer 1 (std140 and std430 lay these four members out alike).
 #extension GL_GOOGLE_include_directive : require
 #include "point_search.glsl"
 layout(local_size_x = 64) in;
-layout(set = 0, binding = 0, std430) readonly buffer Positions { vec4 position[]; };
-layout(set = 0, binding = 1, std430) readonly buffer Normals { vec4 normal[]; };
-layout(set = 0, binding = 2, std430) readonly buffer Triangles { ivec4 triangle[]; };
-// Per triangle: alpha, beta, relative residual, 1 when it is a candidate (else 0).
-layout(set = 0, binding = 3, std430) writeonly buffer Results { vec4 result[]; };
+#ifdef VULKAN
+#define SEARCH_BUFFER(n) layout(set = 0, binding = n, std430)
 layout(push_constant, std430) uniform Search {
+#else
+#define SEARCH_BUFFER(n) layout(binding = n, std430)
+layout(binding = 1, std140) uniform Search {
+#endif
   vec4 light_vector;  // xyz; w = 1: a position, 0: the direction towards the light
   vec4 eye_vector;    // xyz; w = 1 (orthographic): the direction towards the eye, 0: its position
   vec4 limits;        // eps, max_relative_residual, rank_threshold
   int triangle_count;
 };
+SEARCH_BUFFER(0) readonly buffer Positions { vec4 position[]; };
+SEARCH_BUFFER(1) readonly buffer Normals { vec4 normal[]; };
+SEARCH_BUFFER(2) readonly buffer Triangles { ivec4 triangle[]; };
+// Per triangle: alpha, beta, relative residual, 1 when it is a candidate (else 0).
+SEARCH_BUFFER(3) writeonly buffer Results { vec4 result[]; };
 void main() {
   int t = int(gl_GlobalInvocationID.x);
   if (t >= triangle_count) return;

@@ -1,6 +1,6 @@
 #version 450
-// ports/vk/shaders/surface.vert -- Phong's and cartoon's vertex stage: world position and
-// world normal (not renormalised after interpolation; the fragment stage normalises),
+// include/glint/port/glsl/surface.vert -- Phong's and cartoon's vertex stage: world position
+// and world normal (not renormalised after interpolation; the fragment stage normalises),
 // interpolated perspective-correctly.
 #extension GL_GOOGLE_include_directive : require
 #include "frame.glsl"
@@ -10,7 +10,7 @@ layout(location = 1) in vec3 normal_object;
 layout(location = 0) out vec3 position_world;
 layout(location = 1) out vec3 normal_world;
 void main() {
-  position_world = (world_from_object * vec4(position_object, 1.0)).xyz;
+  position_world = transform(world_from_object, position_object).xyz;
   normal_world = normal_from_object * normal_object;
   gl_Position = clip_position(position_object);
 }
