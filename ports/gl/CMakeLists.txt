@@ -24,10 +24,9 @@ set(GLINT_GL_VARIANTS filter8 half_target spec_precision fma snap4)
 set(GLINT_GL_VARIANTS ${GLINT_GL_VARIANTS} PARENT_SCOPE)
 find_package(OpenGL COMPONENTS OpenGL EGL)
 if(NOT TARGET OpenGL::OpenGL OR NOT TARGET OpenGL::EGL)
-  message(STATUS "ports/gl: EGL/OpenGL not found, glint-gl and llvmpipe_bench are not built "
-                 "(install libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri)")
-  set(GLINT_GL_MISSING "no EGL/OpenGL at configure time (install libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri)"
-      PARENT_SCOPE)
+  set(missing "no EGL/OpenGL at configure time (install libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri)")
+  message(STATUS "ports/gl: ${missing}: glint-gl and llvmpipe_bench are not built")
+  set(GLINT_GL_MISSING "${missing}" PARENT_SCOPE)
   return()
 endif()
 

@@ -25,12 +25,13 @@ class GlDevice final : public glint::port::Device {
   glint_gl::EglContext gl_;
 };
 
+std::unique_ptr<glint::port::Device> open_device(bool gpu) {
+  return std::make_unique<GlDevice>(gpu);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const glint::port::Port port{"glint-gl", nullptr,
-                               [](bool gpu) -> std::unique_ptr<glint::port::Device> {
-                                 return std::make_unique<GlDevice>(gpu);
-                               }};
+  const glint::port::Port port{"glint-gl", nullptr, &open_device};
   return glint::port::port_main(argc, argv, port);
 }

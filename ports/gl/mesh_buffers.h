@@ -20,6 +20,7 @@ class MeshBuffers {
   MeshBuffers& operator=(const MeshBuffers&) = delete;
 
   uint32_t vertex_array() const { return vertex_array_; }
+  uint32_t vertex_buffer() const { return vertices_; }
   uint32_t index_buffer() const { return indices_; }  // the vertex array's element buffer
   int32_t index_count() const { return index_count_; }
 

@@ -3,12 +3,9 @@
 
 #include <GL/glcorearb.h>
 
-#include <cmath>
 #include <string>
 #include <vector>
 
-#include <glm/ext/matrix_clip_space.hpp>
-#include <glm/ext/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gl/program.h"
@@ -37,10 +34,6 @@ uint32_t link(EglContext& gl, const std::string& vertex, const std::string& frag
   return build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}},
                        kSwitchDefine);
 }
-// A program of two of the kit's stages (include/glint/port/glsl).
-uint32_t link_files(EglContext& gl, const char* vertex, const char* fragment) {
-  return link(gl, glsl_file(vertex), glsl_file(fragment));
-}
 
 GLint at(uint32_t program, const char* name) { return glGetUniformLocation(program, name); }
 
@@ -60,22 +53,21 @@ constexpr GLenum kColourFormat = GL_RGBA32F;
 PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
                            const glint::render::PreparedScene& prepared)
     : gl_(gl), scene_(scene), prepared_(prepared), mesh_(gl, prepared.mesh) {
-  const glint::mesh::TriangleMesh& mesh = prepared.mesh;
   switch (scene.material.model) {
     case glint::shading::ShadingModel::kPhong:
-      program_ = link_files(gl, "surface.vert", "phong.frag");
+      program_ = link(gl, glsl_file("surface.vert"), glsl_file("phong.frag"));
       break;
     case glint::shading::ShadingModel::kGouraud:
-      program_ = link_files(gl, "gouraud.vert", "gouraud.frag");
+      program_ = link(gl, glsl_file("gouraud.vert"), glsl_file("gouraud.frag"));
       break;
     case glint::shading::ShadingModel::kCartoon:
-      program_ = link_files(gl, "surface.vert", "cartoon.frag");
+      program_ = link(gl, glsl_file("surface.vert"), glsl_file("cartoon.frag"));
       break;
   }
   resolve_program_ = link(gl, kFullScreenVertex, kResolveFragment);
   if (scene.highlights) {
-    points_ = std::make_unique<GpuPointSearch>(gl, mesh);
-    highlight_program_ = link_files(gl, "highlight.vert", "highlight.frag");
+    points_ = std::make_unique<GpuPointSearch>(gl, mesh_);
+    highlight_program_ = link(gl, glsl_file("highlight.vert"), glsl_file("highlight.frag"));
     // The highlight texture as glint prepared it: linear, premultiplied RGBA, row 0 at the
     // top, which is GL's t = 0 row as uploaded; eq. 9's v = 0 is that top row.
     const glint::raster::Texture& t = prepared.highlights->texture;
@@ -89,10 +81,10 @@ PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
 #else
     const GLint filter = GL_LINEAR;
 #endif
-    glTextureParameteri(highlight_texture_, GL_TEXTURE_MIN_FILTER, filter);
-    glTextureParameteri(highlight_texture_, GL_TEXTURE_MAG_FILTER, filter);
-    glTextureParameteri(highlight_texture_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
-    glTextureParameteri(highlight_texture_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
+      glTextureParameteri(highlight_texture_, p, filter);
+    for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T})
+      glTextureParameteri(highlight_texture_, p, GL_CLAMP_TO_BORDER);
     const float border[4] = {0, 0, 0, 0};
     glTextureParameterfv(highlight_texture_, GL_TEXTURE_BORDER_COLOR, border);
     glCreateBuffers(1, &highlight_index_buffer_);
@@ -151,9 +143,8 @@ void PortRenderer::ensure_targets(int width, int height) {
 
 void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
   const glint::scene::HighlightDesc& desc = *scene_.highlights;
-  const glint::mesh::TriangleMesh& mesh = prepared_.mesh;
   // One index range per projector, its kept triangles in increasing order.
-  glint::port::highlight_indices(mesh, frame.projectors, &highlight_indices_);
+  glint::port::highlight_indices(prepared_.mesh, frame.projectors, &highlight_indices_);
   if (highlight_indices_.empty()) return;
   const size_t bytes = highlight_indices_.size() * sizeof(uint32_t);
   if (bytes > highlight_index_capacity_) {
@@ -181,7 +172,7 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
 #endif
       break;
     case glint::raster::BlendMode::kReplace:
-      throw GlError("the highlight pass blends over or adds, never replaces");
+      break;  // refused before any device work (port/limits.h)
   }
   size_t first = 0;
   for (const auto& hp : frame.projectors) {
@@ -267,7 +258,6 @@ glint::image::Image PortRenderer::draw(const glint::port::Frame& frame,
   if (scene_.highlights) draw_highlights(frame);
 #endif
 
-  GLuint out_fbo = fbo_;
   if (ss > 1) {
     glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo_);
     glViewport(0, 0, width, height);
@@ -279,13 +269,12 @@ glint::image::Image PortRenderer::draw(const glint::port::Frame& frame,
     glBindVertexArray(empty_vao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     gl_.check("the resolve pass");
-    out_fbo = resolved_fbo_;
   }
   glFinish();
   const double draw_ms = watch.ms();
 
   glint::image::Image image(width, height, {"R", "G", "B", "A"});
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, out_fbo);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, ss > 1 ? resolved_fbo_ : fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, image.pixels.data());
   gl_.check("reading the frame back");

@@ -1,8 +1,7 @@
-// ports/gl/shaders.h -- glint-gl's GLSL (OpenGL 4.5 core): the stages are the kit's,
-// include/glint/port/glsl (surface.vert, phong.frag, cartoon.frag, gouraud.vert,
-// gouraud.frag, highlight.vert, highlight.frag, points.comp), the GLSL glint-vk compiles too,
-// which states glint's shading in float and what each stage does; here only the resolve, a
-// pass of glint-gl's own: the N x N box filter of the supersampled target, summed row by row.
+// ports/gl/shaders.h -- glint-gl's GLSL (OpenGL 4.5 core): its stages are the kit's,
+// include/glint/port/glsl, the GLSL glint-vk compiles too, which states glint's shading in
+// float and what each stage does; here only the resolve, a pass of glint-gl's own: the N x N
+// box filter of the supersampled target, summed row by row.
 //
 // glint-gl's builds switch the kit's GLSL by one #define each (ports/gl/CMakeLists.txt; glint-vk
 // defines none). Correct-port variants (docs/porting.md, "Margins"): builds of the port that

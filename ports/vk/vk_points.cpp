@@ -11,24 +11,18 @@ namespace {
 constexpr uint32_t kGroup = 64;  // points.comp's local size
 }  // namespace
 
-VkPointSearch::VkPointSearch(VulkanContext& vk, const glint::mesh::TriangleMesh& mesh)
-    : vk_(vk), triangles_(mesh.triangle_count()), commands_(vk) {
-  const glint::port::SearchArrays a = glint::port::search_arrays(mesh);
-  const VkBufferUsageFlags ssbo = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-  const auto upload = [&](const auto& v) {
-    return Buffer::device_local(vk, v.data(), v.size() * sizeof(v[0]), ssbo);
-  };
-  positions_ = upload(a.positions);
-  normals_ = upload(a.normals);
-  indices_ = upload(a.triangles);
-  results_ = Buffer::host(vk, VkDeviceSize(triangles_) * sizeof(glm::vec4), ssbo);
+VkPointSearch::VkPointSearch(VulkanContext& vk, const Buffer& vertices, const Buffer& indices,
+                             int32_t triangle_count)
+    : vk_(vk), triangles_(triangle_count), commands_(vk) {
+  results_ = Buffer::host(vk, VkDeviceSize(triangles_) * sizeof(glm::vec4),
+                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 
   const VkDevice d = vk.device();
-  VkDescriptorSetLayoutBinding bindings[4];
-  for (uint32_t b = 0; b < 4; ++b)
+  VkDescriptorSetLayoutBinding bindings[3];
+  for (uint32_t b = 0; b < 3; ++b)
     bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
   VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = 4;
+  set_info.bindingCount = 3;
   set_info.pBindings = bindings;
   vk.ok(vkCreateDescriptorSetLayout(d, &set_info, nullptr, &set_layout_), "the search's set");
   const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0,
@@ -59,7 +53,7 @@ VkPointSearch::VkPointSearch(VulkanContext& vk, const glint::mesh::TriangleMesh&
   vkDestroyShaderModule(d, module, nullptr);
   vk.ok(r, "the search's pipeline");
 
-  const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4};
+  const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3};
   VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool.maxSets = 1;
   pool.poolSizeCount = 1;
@@ -70,8 +64,8 @@ VkPointSearch::VkPointSearch(VulkanContext& vk, const glint::mesh::TriangleMesh&
   alloc.descriptorSetCount = 1;
   alloc.pSetLayouts = &set_layout_;
   vk.ok(vkAllocateDescriptorSets(d, &alloc, &set_), "the search's descriptor set");
-  const Buffer* buffers[4] = {&positions_, &normals_, &indices_, &results_};
-  for (uint32_t b = 0; b < 4; ++b)
+  const Buffer* buffers[3] = {&vertices, &indices, &results_};
+  for (uint32_t b = 0; b < 3; ++b)
     write_descriptor(d, set_, b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *buffers[b]);
   vk.check("setting up the point search");
 }

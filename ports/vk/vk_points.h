@@ -1,11 +1,10 @@
 // ports/vk/vk_points.h -- the maximum specular points' per-triangle solve (docs/method.md §2,
-// paper eqs. 4-6) as a Vulkan compute shader in float32 (shaders/points.comp), as a GPU port
-// would run it (glint-vk's points unless --cpu-points).
+// paper eqs. 4-6) as a Vulkan compute shader in float32 (the kit's points.comp, glint-gl's
+// too), as a GPU port would run it (glint-vk's points unless --cpu-points).
 //
-// One invocation per triangle: the halfway vectors at its vertices, the scaled column-pivoted
-// QR of the 3x2 system, the rank, residual and barycentric tests; the triangles that pass come
-// back as candidates, in increasing triangle order. What is sequential by nature (the merge
-// of candidates from triangles that share a vertex, the frame at each point, the facing test)
+// One invocation per triangle (include/glint/port/glsl/point_search.glsl); the triangles that
+// pass come back as candidates, in increasing triangle order. What is sequential by nature (the
+// merge of candidates from triangles that share a vertex, the frame at each point, the facing test)
 // is glint's seam of the search (highlight::finish_specular_points), run on the CPU as glint
 // runs it (port/frame_source.h). Object space throughout, like glint's points.
 // Not supported (the caller refuses the scene, exit 2): "solve": "exact" and "ridges".
@@ -26,7 +25,10 @@ namespace glint_vk {
 
 class VkPointSearch final : public glint::port::PointSearch {
  public:
-  VkPointSearch(VulkanContext& vk, const glint::mesh::TriangleMesh& mesh);
+  // Reads the port's vertex and index buffers (port/device_data.h's layouts, made with
+  // VK_BUFFER_USAGE_STORAGE_BUFFER_BIT), which must outlive it.
+  VkPointSearch(VulkanContext& vk, const Buffer& vertices, const Buffer& indices,
+                int32_t triangle_count);
   ~VkPointSearch() override;
 
   // The candidates of one light, appended to `out` in increasing triangle order.
@@ -39,7 +41,7 @@ class VkPointSearch final : public glint::port::PointSearch {
   VulkanContext& vk_;
   int32_t triangles_ = 0;
   Commands commands_;
-  Buffer positions_, normals_, indices_, results_;
+  Buffer results_;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;

@@ -72,7 +72,7 @@ VkRenderer::VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
   write_descriptor(vk.device(), frame_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms_);
   if (scene.highlights) {
     upload_texture();
-    points_ = std::make_unique<VkPointSearch>(vk, prepared.mesh);
+    points_ = std::make_unique<VkPointSearch>(vk, vertices_, indices_, int32_t(index_count_ / 3));
   }
   vk.check("setting up the renderer");
 }
@@ -272,7 +272,7 @@ VkPipeline VkRenderer::graphics_pipeline(VkShaderModule vs, VkShaderModule fs, b
         blend.dstColorBlendFactor = blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
         break;
       case glint::raster::BlendMode::kReplace:
-        break;  // refused by check_supported
+        break;  // refused before any device work (port/limits.h)
     }
   }
   VkPipelineColorBlendStateCreateInfo colour{
@@ -346,10 +346,12 @@ void VkRenderer::upload_mesh() {
   const std::vector<float> vertices = glint::port::mesh_vertices(prepared_.mesh);
   const std::vector<uint32_t> indices = glint::port::mesh_indices(prepared_.mesh);
   index_count_ = uint32_t(indices.size());
-  vertices_ = Buffer::device_local(vk_, vertices.data(), vertices.size() * sizeof(float),
-                                   VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-  indices_ = Buffer::device_local(vk_, indices.data(), indices.size() * sizeof(uint32_t),
-                                  VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  vertices_ = Buffer::device_local(
+      vk_, vertices.data(), vertices.size() * sizeof(float),
+      VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);  // and the search's
+  indices_ =
+      Buffer::device_local(vk_, indices.data(), indices.size() * sizeof(uint32_t),
+                           VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 }
 
 // The highlight texture as glint prepared it: linear, premultiplied RGBA, row 0 at the top,

@@ -243,10 +243,7 @@ int port_main(int argc, char** argv, const Port& port) {
   } catch (const UsageError& e) {
     std::cerr << e.what() << "\n";
     return 2;
-  } catch (const Unsupported& e) {
-    std::cerr << port.program << ": " << e.what() << "\n";
-    return 2;
-  } catch (const InputError& e) {
+  } catch (const InputError& e) {  // Unsupported too
     std::cerr << port.program << ": " << e.what() << "\n";
     return 2;
   } catch (const DeviceUnavailable& e) {

@@ -40,16 +40,6 @@ std::vector<float> highlight_texels(const render::PreparedScene& prepared) {
   return texels;
 }
 
-SearchArrays search_arrays(const mesh::TriangleMesh& mesh) {
-  SearchArrays a;
-  for (size_t v = 0; v < mesh.positions.size(); ++v) {
-    a.positions.emplace_back(glm::vec3(mesh.positions[v]), 1.0f);
-    a.normals.emplace_back(glm::vec3(mesh.normals[v]), 0.0f);
-  }
-  for (const auto& t : mesh.triangles) a.triangles.emplace_back(t[0], t[1], t[2], 0);
-  return a;
-}
-
 SearchUniforms search_uniforms(const highlight::ObjectLight& light, const highlight::ObjectEye& eye,
                                const highlight::SpecularPointOptions& options,
                                int32_t triangle_count) {

@@ -39,20 +39,19 @@ void write_mesh(const fs::path& path, const render::PreparedScene& prepared) {
   std::vector<std::pair<std::string, std::vector<double>>> fields;
   if (prepared.highlights) {
     const curvature::CurvatureField& f = prepared.highlights->curvature;
-    auto component = [](const std::vector<glm::dvec3>& v, int k) {
-      std::vector<double> out(v.size());
-      for (size_t i = 0; i < v.size(); ++i) out[i] = v[i][k];
-      return out;
+    // A vector field as three scalar fields, PREFIXx, PREFIXy, PREFIXz.
+    auto add_xyz = [&](const std::string& prefix, const std::vector<glm::dvec3>& v) {
+      for (int k = 0; k < 3; ++k) {
+        std::vector<double> component(v.size());
+        for (size_t i = 0; i < v.size(); ++i) component[i] = v[i][k];
+        fields.emplace_back(prefix + "xyz"[k], std::move(component));
+      }
     };
-    const char* axes[3] = {"x", "y", "z"};
-    for (int k = 0; k < 3; ++k)
-      fields.emplace_back(std::string("curvature_n") + axes[k], component(f.normal, k));
+    add_xyz("curvature_n", f.normal);
     fields.emplace_back("kappa_max", f.kappa_max);
     fields.emplace_back("kappa_min", f.kappa_min);
-    for (int k = 0; k < 3; ++k)
-      fields.emplace_back(std::string("emax_") + axes[k], component(f.e_max, k));
-    for (int k = 0; k < 3; ++k)
-      fields.emplace_back(std::string("emin_") + axes[k], component(f.e_min, k));
+    add_xyz("emax_", f.e_max);
+    add_xyz("emin_", f.e_min);
     fields.emplace_back("anisotropy_weight", f.anisotropy_weight);
   }
   mesh::write_ply(path, prepared.mesh, fields);

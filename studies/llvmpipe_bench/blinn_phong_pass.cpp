@@ -2,7 +2,7 @@
 #include "llvmpipe_bench/blinn_phong_pass.h"
 
 #include "gl/program.h"
-#include "gl/shaders.h"
+#include "glint/port/frame_uniforms.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,24 +18,22 @@
 namespace llvmpipe_bench {
 namespace {
 
+// The port's frame block (include/glint/port/glsl/frame.glsl) with one directional light:
+// light_vector[0] the unit direction towards it, light_color[0] its radiance.
 const char* const kFragmentShader = R"(
-in vec3 position_world;
-in vec3 normal_world;
-uniform vec3 eye_world;
-uniform vec3 to_light_world;  // unit
-uniform vec3 light_radiance;
-uniform vec3 albedo;
-uniform float k_a, k_d, k_s, shininess;
+#include "frame.glsl"
+layout(location = 0) in vec3 position_world;
+layout(location = 1) in vec3 normal_world;
 layout(location = 0) out vec4 colour;
 void main() {
   vec3 N = normalize(normal_world);
-  vec3 L = to_light_world;
+  vec3 L = light_vector[0];
   vec3 V = normalize(eye_world - position_world);
   vec3 halfway = normalize(L + V);
   float n_dot_l = dot(N, L);
   // [N.L > 0]: no highlight on the unlit side (glint/shading/material.h).
   float specular = n_dot_l > 0.0 ? k_s * pow(max(dot(N, halfway), 0.0), shininess) : 0.0;
-  vec3 c = k_a * albedo + light_radiance * (k_d * albedo * max(n_dot_l, 0.0) + specular);
+  vec3 c = k_a * albedo + light_color[0] * (k_d * albedo * max(n_dot_l, 0.0) + specular);
   colour = vec4(c, 1.0);
 }
 )";
@@ -54,11 +52,14 @@ BlinnPhongPass::BlinnPhongPass(glint_gl::EglContext& gl, const glint::mesh::Tria
     : width_(width), height_(height) {
   if (mesh.normals.size() != mesh.positions.size())
     throw std::runtime_error("llvmpipe_bench: mesh " + mesh.source + " has no vertex normals");
-  // The port's surface vertex stage (ports/gl/shaders.h: world position and normal out,
-  // clip_from_object in), this pass's own Blinn-Phong fragment stage.
-  program_ = glint_gl::build_program(
-      gl, {{GL_VERTEX_SHADER, std::string(glint_gl::kClipPosition) + glint_gl::kSurfaceVertex},
-           {GL_FRAGMENT_SHADER, kFragmentShader}});
+  // The port's surface vertex stage (include/glint/port/glsl/surface.vert: world position and
+  // normal out, the frame block's matrices in), this pass's own Blinn-Phong fragment stage.
+  program_ = glint_gl::build_program(gl, {{GL_VERTEX_SHADER, glint_gl::glsl_file("surface.vert")},
+                                          {GL_FRAGMENT_SHADER, kFragmentShader}});
+  glCreateBuffers(1, &uniforms_);
+  glNamedBufferStorage(uniforms_, sizeof(glint::port::FrameUniforms), nullptr,
+                       GL_DYNAMIC_STORAGE_BIT);
+  glBindBufferBase(GL_UNIFORM_BUFFER, 0, uniforms_);
 
   mesh_ = std::make_unique<glint_gl::MeshBuffers>(gl, mesh);
   glBindVertexArray(mesh_->vertex_array());
@@ -98,6 +99,7 @@ BlinnPhongPass::~BlinnPhongPass() {
   glDeleteRenderbuffers(1, &colour_);
   glDeleteRenderbuffers(1, &depth_);
   glDeleteProgram(program_);
+  glDeleteBuffers(1, &uniforms_);
 }
 
 void BlinnPhongPass::set_scene(const glm::dmat4& world_from_object, const Camera& camera,
@@ -108,24 +110,21 @@ void BlinnPhongPass::set_scene(const glm::dmat4& world_from_object, const Camera
       glm::perspective(glm::radians(camera.fov_y_degrees), static_cast<double>(width_) / height_,
                        camera.near, camera.far);
   const glm::dmat4 clip_from_world_d = clip_from_view * view_from_world;
-  const glm::vec3 to_light(glm::normalize(light.to_light));
-  const glm::mat4 world_from_object_f(world_from_object);
-  const glm::mat3 normal_from_object(glm::transpose(glm::inverse(glm::dmat3(world_from_object))));
-
-  const auto at = [&](const char* name) { return glGetUniformLocation(program_, name); };
-  glUniformMatrix4fv(at("world_from_object"), 1, GL_FALSE, glm::value_ptr(world_from_object_f));
-  glUniformMatrix3fv(at("normal_from_object"), 1, GL_FALSE, glm::value_ptr(normal_from_object));
-  glUniformMatrix4fv(at("clip_from_object"), 1, GL_FALSE,
-                     glm::value_ptr(glm::mat4(clip_from_world_d * world_from_object)));
-  glUniform2f(at("half_pixel_fault"), 0.0f, 0.0f);
-  glUniform3fv(at("eye_world"), 1, glm::value_ptr(glm::vec3(camera.eye)));
-  glUniform3fv(at("to_light_world"), 1, glm::value_ptr(to_light));
-  glUniform3fv(at("light_radiance"), 1, glm::value_ptr(glm::vec3(light.radiance)));
-  glUniform3fv(at("albedo"), 1, glm::value_ptr(glm::vec3(material.albedo)));
-  glUniform1f(at("k_a"), static_cast<float>(material.k_a));
-  glUniform1f(at("k_d"), static_cast<float>(material.k_d));
-  glUniform1f(at("k_s"), static_cast<float>(material.k_s));
-  glUniform1f(at("shininess"), static_cast<float>(material.shininess));
+  const glm::dmat3 normal = glm::transpose(glm::inverse(glm::dmat3(world_from_object)));
+  glint::port::FrameUniforms u;
+  u.clip_from_object = glm::mat4(clip_from_world_d * world_from_object);
+  u.world_from_object = glm::mat4(world_from_object);
+  for (int k = 0; k < 3; ++k) u.normal_from_object[k] = glm::vec4(glm::vec3(normal[k]), 0.0f);
+  u.light_count = 1;
+  u.light_vector[0].value = glm::vec3(glm::normalize(light.to_light));
+  u.light_color[0].value = glm::vec3(light.radiance);
+  u.eye_world = glm::vec3(camera.eye);
+  u.albedo = glm::vec3(material.albedo);
+  u.k_a = static_cast<float>(material.k_a);
+  u.k_d = static_cast<float>(material.k_d);
+  u.k_s = static_cast<float>(material.k_s);
+  u.shininess = static_cast<float>(material.shininess);
+  glNamedBufferSubData(uniforms_, 0, sizeof u, &u);
   check_gl("uniforms");
 }
 

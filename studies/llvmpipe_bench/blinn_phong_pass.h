@@ -78,7 +78,7 @@ class BlinnPhongPass {
  private:
   int width_ = 0, height_ = 0;
   std::unique_ptr<glint_gl::MeshBuffers> mesh_;  // ports/gl's: the port's upload
-  GLuint program_ = 0;
+  GLuint program_ = 0, uniforms_ = 0;            // uniforms_: port::FrameUniforms, binding 0
   GLuint framebuffer_ = 0, colour_ = 0, depth_ = 0;
 };
 

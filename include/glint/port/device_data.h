@@ -5,9 +5,9 @@
 // a double transform); object space; triangle ids and vertex indices as the mesh numbers them
 // (mesh.ply's face k is triangle k); rows of the texture top first, as glint prepared it
 // (linear, premultiplied RGBA), which is both APIs' texture coordinate v = 0 as uploaded.
-// The point search's arrays and parameters are std430 (and, for SearchUniforms, std140 too:
-// the layouts agree for four 16-byte members), as include/glint/port/glsl/point_search.glsl's
-// callers declare them.
+// The point search (include/glint/port/glsl/points.comp) reads the same vertex and index
+// arrays as the draws, as std430 float and uint arrays; its parameters are std430 and std140
+// alike (the layouts agree for four 16-byte members).
 #pragma once
 
 #include <cstdint>
@@ -35,14 +35,6 @@ void highlight_indices(const mesh::TriangleMesh& mesh,
 // The highlight texture of a scene with highlights as RGBA float texels, row by row (a
 // built-in one-channel texture g expanded to g, g, g, g).
 std::vector<float> highlight_texels(const render::PreparedScene& prepared);
-
-// The point search's inputs: per vertex its position (w = 1) and render normal (w = 0), per
-// triangle its three vertex indices (w = 0).
-struct SearchArrays {
-  std::vector<glm::vec4> positions, normals;
-  std::vector<glm::ivec4> triangles;
-};
-SearchArrays search_arrays(const mesh::TriangleMesh& mesh);
 
 // One light's search parameters (glint-gl's uniform block Search, glint-vk's push constants).
 struct alignas(16) SearchUniforms {

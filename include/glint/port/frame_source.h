@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "glint/core/error.h"
 #include "glint/core/parallel.h"
 #include "glint/highlight/projector_set.h"
 #include "glint/highlight/specular_points.h"
@@ -28,9 +29,10 @@
 namespace glint::port {
 
 // A scene feature the port lacks, named ("scenes/x.json: the port does not support ..."):
-// thrown before any device work; the port exits 2 (port/command_line.h).
-struct Unsupported : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// thrown before any device work. Bad input for this port, so an InputError: the port exits 2
+// (port/command_line.h).
+struct Unsupported : InputError {
+  explicit Unsupported(const std::string& message) : InputError("", "", message) {}
 };
 
 // A port's own search for candidate points (docs/method.md §2, eqs. 4-6): for one light,

@@ -18,18 +18,20 @@ layout(binding = 1, std140) uniform Search {
   vec4 limits;        // eps, max_relative_residual, rank_threshold
   int triangle_count;
 };
-SEARCH_BUFFER(0) readonly buffer Positions { vec4 position[]; };
-SEARCH_BUFFER(1) readonly buffer Normals { vec4 normal[]; };
-SEARCH_BUFFER(2) readonly buffer Triangles { ivec4 triangle[]; };
+// The mesh as the port draws it (port/device_data.h, its vertex and index buffers): per vertex
+// x, y, z and the render normal's x, y, z; per triangle its three vertex indices.
+SEARCH_BUFFER(0) readonly buffer Vertices { float vertex[]; };
+SEARCH_BUFFER(1) readonly buffer Indices { uint index[]; };
 // Per triangle: alpha, beta, relative residual, 1 when it is a candidate (else 0).
-SEARCH_BUFFER(3) writeonly buffer Results { vec4 result[]; };
+SEARCH_BUFFER(2) writeonly buffer Results { vec4 result[]; };
 void main() {
   int t = int(gl_GlobalInvocationID.x);
   if (t >= triangle_count) return;
   vec3 x[3], n[3];
   for (int k = 0; k < 3; ++k) {
-    x[k] = position[triangle[t][k]].xyz;
-    n[k] = normal[triangle[t][k]].xyz;
+    uint v = 6u * index[3 * t + k];
+    x[k] = vec3(vertex[v], vertex[v + 1u], vertex[v + 2u]);
+    n[k] = vec3(vertex[v + 3u], vertex[v + 4u], vertex[v + 5u]);
   }
   result[t] = point_candidate(x, n, light_vector.w != 0.0, light_vector.xyz,
                               eye_vector.w != 0.0, eye_vector.xyz, limits.x, limits.y, limits.z);
