@@ -40,9 +40,17 @@ bool poll_for(std::chrono::microseconds limit, Done done) {
   }
 }
 
+// splitmix64: the perturbed schedule's generator.
+uint64_t next_random(uint64_t& state) {
+  uint64_t z = (state += 0x9e3779b97f4a7c15u);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+  return z ^ (z >> 31);
+}
+
 }  // namespace
 
-ThreadPool::ThreadPool(int threads) {
+ThreadPool::ThreadPool(int threads, SchedulePerturbation perturb) : perturb_(perturb) {
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
   if (threads <= 0) threads = cores;
   size_ = threads;
@@ -105,7 +113,7 @@ void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
     generation_.fetch_add(1, std::memory_order_release);
   }
   wake_.notify_all();
-  participate(0, task);
+  participate(0, generation_.load(std::memory_order_relaxed), task);
 
   // Every chunk was claimed before participate() returned; wait for the ones still running.
   const auto all_done = [&] { return finished_.load(std::memory_order_acquire) == chunks; };
@@ -136,13 +144,30 @@ void ThreadPool::execute(int64_t chunk, FunctionRef<void(int64_t)> task) {
   if (finished_.fetch_add(1, std::memory_order_acq_rel) + 1 == chunks_) finished_.notify_all();
 }
 
-void ThreadPool::participate(int self, FunctionRef<void(int64_t)> task) {
+void ThreadPool::perturbed_delay(uint64_t& state) const {
+  const uint64_t r = next_random(state);
+  const auto delay = std::chrono::microseconds(int64_t(r % uint64_t(perturb_.max_delay_us + 1)));
+  // One delay in eight gives the core up; the others spin (a sleep is at least the timer's
+  // slack, too coarse to reorder chunks of a few microseconds).
+  if ((r >> 40) % 8 == 0) {
+    std::this_thread::sleep_for(delay);
+    return;
+  }
+  const auto until = std::chrono::steady_clock::now() + delay;
+  while (std::chrono::steady_clock::now() < until) cpu_relax();
+}
+
+void ThreadPool::participate(int self, uint64_t generation, FunctionRef<void(int64_t)> task) {
+  const bool perturbed = perturb_.max_delay_us > 0;
+  uint64_t state = perturb_.seed ^ (generation * 0x9e3779b97f4a7c15u) ^ uint64_t(self) << 56;
   // Own block first, front to back.
   std::atomic<uint64_t>& mine = blocks_[self].range;
+  if (perturbed) perturbed_delay(state);
   uint64_t r = mine.load(std::memory_order_acquire);
   while (next_of(r) < end_of(r)) {
     if (mine.compare_exchange_weak(r, pack(uint64_t(next_of(r) + 1), uint64_t(end_of(r))),
                                    std::memory_order_acq_rel, std::memory_order_acquire)) {
+      if (perturbed) perturbed_delay(state);
       execute(next_of(r), task);
       r = mine.load(std::memory_order_acquire);
     }
@@ -154,6 +179,7 @@ void ThreadPool::participate(int self, FunctionRef<void(int64_t)> task) {
     while (next_of(r) < end_of(r)) {
       if (theirs.compare_exchange_weak(r, pack(uint64_t(next_of(r)), uint64_t(end_of(r) - 1)),
                                        std::memory_order_acq_rel, std::memory_order_acquire)) {
+        if (perturbed) perturbed_delay(state);
         execute(end_of(r) - 1, task);
         r = theirs.load(std::memory_order_acquire);
       }
@@ -178,7 +204,7 @@ void ThreadPool::worker_loop(int self) {
     active_.fetch_add(1, std::memory_order_relaxed);
     const FunctionRef<void(int64_t)> task = task_;
     lock.unlock();
-    participate(self, task);
+    participate(self, seen, task);
     active_.fetch_sub(1, std::memory_order_release);
   }
 }

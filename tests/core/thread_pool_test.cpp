@@ -34,6 +34,28 @@ TEST_CASE("ThreadPool::run runs every chunk exactly once, for any pool size and 
   }
 }
 
+TEST_CASE("ThreadPool::run on a perturbed schedule: every chunk exactly once, errors as ever") {
+  for (int threads : {2, 3, 7}) {
+    ThreadPool pool(threads, {uint64_t(threads), 30});
+    for (int64_t chunks : {1, 2, 7, 64, 257}) {
+      std::vector<std::atomic<int>> count(static_cast<size_t>(chunks));
+      pool.run(chunks, [&](int64_t c) { count[size_t(c)].fetch_add(1); });
+      for (int64_t c = 0; c < chunks; ++c) {
+        INFO("threads " << threads << ", chunks " << chunks << ", chunk " << c);
+        CHECK(count[size_t(c)].load() == 1);
+      }
+    }
+    try {
+      pool.run(40, [&](int64_t c) {
+        if (c == 33 || c == 12) throw std::runtime_error("chunk " + std::to_string(c));
+      });
+      FAIL("no exception");
+    } catch (const std::runtime_error& e) {
+      CHECK(std::string(e.what()) == "chunk 12");
+    }
+  }
+}
+
 TEST_CASE("ThreadPool::run: thousands of back-to-back runs, each sees only its own task") {
   ThreadPool pool(3);
   std::vector<int64_t> out(97);

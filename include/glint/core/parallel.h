@@ -33,13 +33,22 @@
 
 namespace glint {
 
+// A perturbed schedule, for tests: with max_delay_us > 0 every participant waits a
+// pseudo-random 0 to max_delay_us microseconds before each chunk it takes (drawn from seed,
+// the run and the participant), so that chunks finish in orders and on threads that an
+// unloaded machine rarely shows. Results must not change.
+struct SchedulePerturbation {
+  uint64_t seed = 0;
+  int max_delay_us = 0;
+};
+
 class ThreadPool {
  public:
   // threads: total workers including the caller; 0 means std::thread::hardware_concurrency().
   // A thread that cannot be started (a pids limit, RLIMIT_NPROC, no address space for its
   // stack) leaves the pool with the threads that did start, never a hang or a throw; size()
   // is then smaller and start_failure() says why.
-  explicit ThreadPool(int threads = 1);
+  explicit ThreadPool(int threads = 1, SchedulePerturbation perturb = {});
   ~ThreadPool();
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
@@ -64,13 +73,16 @@ class ThreadPool {
     std::atomic<uint64_t> range{0};
   };
 
-  void participate(int self, FunctionRef<void(int64_t)> task);
+  void participate(int self, uint64_t generation, FunctionRef<void(int64_t)> task);
   void execute(int64_t chunk, FunctionRef<void(int64_t)> task);
+  // perturb_: the delay before a participant's next chunk; `state` is its generator.
+  void perturbed_delay(uint64_t& state) const;
   void worker_loop(int self);
 
   int size_ = 1;
   std::string start_failure_;
   std::chrono::microseconds poll_{0};  // how long an idle thread polls before it sleeps
+  SchedulePerturbation perturb_;
   std::vector<std::thread> workers_;
   std::unique_ptr<Block[]> blocks_;                  // [size_]
   alignas(64) std::atomic<uint64_t> generation_{0};  // bumped when a run opens

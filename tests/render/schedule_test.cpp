@@ -1,0 +1,92 @@
+// The frame does not depend on the schedule: preparation (adjacency, curvature) and frames
+// (specular points, projectors, vertex stage, setup, binning, tiles, resolve) give the same
+// bits on 1, 2, 3 and 7 threads, and on pools whose participants wait a pseudo-random time
+// before each chunk (ThreadPool's SchedulePerturbation), so that chunks finish out of order
+// and on other threads than an unloaded machine shows. A result merged in the order chunks
+// finish, or kept per thread, fails here.
+#include <doctest/doctest.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "glint/core/parallel.h"
+#include "glint/render/render_frame.h"
+#include "glint/scene/scene.h"
+
+using namespace glint;
+
+namespace {
+
+// Every frame's image and counts, prepared and drawn on `pool`.
+struct Run {
+  std::vector<std::vector<float>> images;
+  std::vector<int64_t> counts;  // per frame: base and highlight fragments, triangles visited
+};
+
+Run render_all(const scene::Scene& scene, ThreadPool& pool, int frames) {
+  Run run;
+  const render::PreparedScene prepared = render::prepare_scene(scene, pool);
+  render::FrameRenderer renderer(scene, prepared, pool);
+  for (int f = 0; f < frames; ++f) {
+    render::FrameRequest request;
+    request.frame = f;
+    if (f % 2 == 1) request.aovs = {render::Aov::kZ, render::Aov::kN, render::Aov::kHighlight};
+    const render::FrameResult& r = renderer.render(request);
+    run.images.push_back(r.image.pixels);
+    run.counts.push_back(r.stats.fragments_shaded);
+    run.counts.push_back(r.highlight_stats.fragments_shaded);
+    run.counts.push_back(r.triangles_visited);
+  }
+  return run;
+}
+
+bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+std::string scene_text(int samples) {
+  return R"({"image": {"width": 192, "height": 160, "samples": )" + std::to_string(samples) +
+         R"(, "background": [0.1, 0.2, 0.3, 1]},
+    "camera": {"position": [0, 0.5, 4], "target": [0, 0, 0], "up": [0, 1, 0], "fov": 40},
+    "lights": [{"type": "directional", "direction": [0.5, 0.6, 1.0]},
+               {"type": "point", "position": [-2, 1, 3], "color": [0.5, 0.4, 0.3]}],
+    "material": {"shading": "phong", "albedo": [0.8, 0.3, 0.2], "ka": 0.1, "kd": 0.7,
+                 "ks": 0.3, "shininess": 20},
+    "mesh": {"procedural": "torus_knot", "resolution_u": 160, "resolution_v": 24},
+    "highlights": {"texture": "circle"},
+    "animation": {"frames": 4, "axis": [0, 1, 0], "degrees_per_frame": 25}})";
+}
+
+}  // namespace
+
+TEST_CASE("schedule: the same frames on 1, 2, 3, 7 threads and on perturbed schedules") {
+  for (int samples : {1, 2}) {
+    const scene::Scene scene = scene::parse_scene(scene_text(samples), "schedule.json");
+    constexpr int kFrames = 4;
+    ThreadPool one(1);
+    const Run reference = render_all(scene, one, kFrames);
+    int64_t highlight_fragments = 0;
+    for (size_t k = 1; k < reference.counts.size(); k += 3)
+      highlight_fragments += reference.counts[k];
+    REQUIRE(highlight_fragments > 100);  // the highlight pass draws
+    struct Case {
+      int threads;
+      SchedulePerturbation perturb;
+    };
+    const Case cases[] = {{2, {}}, {3, {}}, {7, {}}, {2, {1, 30}}, {3, {2, 30}}, {7, {3, 20}}};
+    for (const Case& c : cases) {
+      ThreadPool pool(c.threads, c.perturb);
+      REQUIRE(pool.size() == c.threads);
+      const Run run = render_all(scene, pool, kFrames);
+      INFO("samples " << samples << ", threads " << c.threads << ", perturbation seed "
+                      << c.perturb.seed);
+      REQUIRE(run.images.size() == reference.images.size());
+      for (size_t f = 0; f < run.images.size(); ++f) {
+        INFO("frame " << f);
+        CHECK(same_bits(run.images[f], reference.images[f]));
+      }
+      CHECK(run.counts == reference.counts);
+    }
+  }
+}
