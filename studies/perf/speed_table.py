@@ -317,6 +317,25 @@ def part_frames(ctx: Ctx) -> str:
     md = [f"### Frame time: the paper's table and the fixed cost (load {start} at the start, {load()} at the end)\n",
           f"`glint bench SCENE --size S --threads 2 --frames 50 --warmup-ms 300`, {ctx.runs} runs "
           "(median of each run's median frame; range of the runs).\n", common.md_table(hdr, rows)]
+    # Where the fixed cost goes: the 128 x 128 sphere's stages (`glint bench`'s stages_ms) on 1
+    # and 2 threads, runs alternating.
+    stages: dict = {}
+    sphere = os.path.join(ROOT, "scenes", "table_sphere.json")
+    for r in range(ctx.runs):
+        for threads in (1, 2):
+            log(f"fixed cost, {threads} thread(s), run {r + 1}/{ctx.runs}")
+            d = ctx.bench(ctx.glint, sphere, "128x128", frames=200, threads=threads)
+            stages.setdefault((threads, "frame"), []).append(d["frame_ms"])
+            for k, v in d["stages_ms"].items():
+                stages.setdefault((threads, k), []).append(v)
+    names = ["frame"] + [k for k in d["stages_ms"] if max(stages[(1, k)]) > 0.0005]
+    md += [f"\nWhere the sphere's frame at 128 x 128 goes (`glint bench scenes/table_sphere.json --size "
+           f"128x128 --frames 200 --threads T`, the stages `glint bench` times, ms a frame; "
+           f"{ctx.runs} alternating runs, load {load()}; specular_points holds halfway_per_vertex, "
+           "point_search and projectors_and_walk; base_pass holds vertex, setup and "
+           "raster_and_shade, which covers every pass's tiles):\n",
+           common.md_table(["stage", "1 thread ms", "2 threads ms"],
+                           [[k, fmt_ms(stages[(1, k)]), fmt_ms(stages[(2, k)])] for k in names])]
     # CGAL's knot1.off at 1024 x 1024 against llvmpipe.
     knot1 = ctx.scene("knot1", {"image": {"width": 1024, "height": 1024},
                                 "camera": {"position": [0, 0, 2.2], "target": [0, 0, 0], "up": [0, 1, 0],
@@ -343,18 +362,20 @@ def part_shared(ctx: Ctx) -> str:
     u, v = (100, 50) if ctx.quick else (1000, 500)
     scene = ctx.scene("torus-shared", torus_scene(u, v))
     start = load()
-    res = {k: [] for k in ("glint idle", "glint hog", "llvmpipe idle", "llvmpipe hog")}
+    who_all = [name for name, _ in ctx.bins()] + ["llvmpipe"]
+    res = {f"{w} {k}": [] for w in who_all for k in ("idle", "hog")}
     for r in range(ctx.runs):
         log(f"shared run {r + 1}/{ctx.runs}")
-        res["glint idle"].append(ctx.bench(ctx.glint, scene, frames=20)["frame_ms"])
-        with Hog():
-            res["glint hog"].append(ctx.bench(ctx.glint, scene, frames=20)["frame_ms"])
+        for name, b in ctx.bins():
+            res[f"{name} idle"].append(ctx.bench(b, scene, frames=20)["frame_ms"])
+            with Hog():
+                res[f"{name} hog"].append(ctx.bench(b, scene, frames=20)["frame_ms"])
         if ctx.llvmpipe:
             res["llvmpipe idle"].append(ctx.llvmpipe_ms(scene, "1024x1024"))
             with Hog():
                 res["llvmpipe hog"].append(ctx.llvmpipe_ms(scene, "1024x1024"))
     rows = []
-    for who in ("glint", "llvmpipe"):
+    for who in who_all:
         a, b = res[f"{who} idle"], res[f"{who} hog"]
         if a:
             rows.append([who, fmt_ms(a), fmt_ms(b), f"{med(b) / med(a):.2f}",
