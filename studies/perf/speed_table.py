@@ -111,6 +111,16 @@ def slope(xs: list[float], ys: list[float]) -> float:
     return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sxx if sxx > 0 else float("nan")
 
 
+def autogroup() -> str:
+    """How the kernel weighs the busy loop against the benchmark: with autogroups on, by
+    session, so one started in the benchmark's session shares its weight."""
+    try:
+        with open("/proc/sys/kernel/sched_autogroup_enabled") as f:
+            return "; the kernel's autogroups are " + ("on" if f.read().strip() == "1" else "off")
+    except OSError:
+        return ""
+
+
 class Hog:
     """Another process taking one core: a busy loop, started and stopped around a run."""
 
@@ -384,7 +394,7 @@ def part_shared(ctx: Ctx) -> str:
         f"### A shared machine (load {start} at the start, {load()} at the end)\n",
         f"The torus at {u} x {v} x 2 faces, 1024 x 1024, base pass, 2 threads; each run without "
         "and then with another process taking one core (`python3 -c 'while True: pass'`, "
-        f"unpinned), {ctx.runs} runs.\n",
+        f"unpinned, started by this script: in the benchmark's session{autogroup()}), {ctx.runs} runs.\n",
         common.md_table(["renderer", "frame ms", "frame ms, one core taken", "ratio of medians",
                          "ratio per run"], rows)])
 
