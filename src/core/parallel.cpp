@@ -7,8 +7,6 @@
 #include <string>
 #include <system_error>
 
-#include "glint/core/poll.h"
-
 namespace glint {
 
 namespace {
@@ -21,6 +19,26 @@ constexpr int64_t end_of(uint64_t range) { return int64_t(range >> 32); }
 // microseconds apart, and waking a sleeping thread took about 30 us per run on the VM glint is
 // measured on (ten runs a frame: 0.3 ms). Polling is bounded, so an idle pool costs nothing.
 constexpr std::chrono::microseconds kPoll(100);
+
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+// Polls done() until it holds or `limit` has passed; returns done().
+template <class Done>
+bool poll_for(std::chrono::microseconds limit, Done done) {
+  if (limit.count() == 0) return done();
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  for (;;) {
+    for (int i = 0; i < 64; ++i) {
+      if (done()) return true;
+      cpu_relax();
+    }
+    if (std::chrono::steady_clock::now() >= deadline) return done();
+  }
+}
 
 // splitmix64: the perturbed schedule's generator.
 uint64_t next_random(uint64_t& state) {
@@ -108,13 +126,9 @@ void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
     open_ = false;  // no worker joins from here on
   }
   // Workers that joined may still be looking for a chunk (there is none left); they must be
-  // out before the blocks are reused by the next run. One that lost its core there is waited
-  // for asleep (a caller that yielded would keep its core busy, and the worker would stay
-  // queued behind the other process).
-  while (!poll_for(poll_, [&] { return active_.load(std::memory_order_acquire) == 0; })) {
-    const int a = active_.load(std::memory_order_acquire);
-    if (a != 0) active_.wait(a, std::memory_order_acquire);
-  }
+  // out before the blocks are reused by the next run.
+  while (!poll_for(poll_, [&] { return active_.load(std::memory_order_acquire) == 0; }))
+    std::this_thread::yield();
   task_ = {};
   if (error_) std::rethrow_exception(error_);
 }
@@ -191,7 +205,7 @@ void ThreadPool::worker_loop(int self) {
     const FunctionRef<void(int64_t)> task = task_;
     lock.unlock();
     participate(self, seen, task);
-    if (active_.fetch_sub(1, std::memory_order_release) == 1) active_.notify_all();
+    active_.fetch_sub(1, std::memory_order_release);
   }
 }
 

@@ -15,12 +15,6 @@
 // took 0.84 ms, against 0.14 ms on one core. A participant that runs out of its own block
 // steals from the far end of another's, so a slow block never stalls the loop.
 //
-// On a shared machine (another process on one of the cores) a participant can lose its core
-// in the middle of a chunk. Every wait in the pool (an idle worker, the caller at the end of
-// a run) polls only while it keeps its core: a poll that finds it was descheduled (the clock
-// jumped between two checks) sleeps at once, so the kernel can give the idle core to the
-// participant that still holds a chunk instead of leaving it queued behind the other process.
-//
 // A ThreadPool is an explicit object passed down by the caller (no global pool). With
 // threads == 1 everything runs on the calling thread.
 #pragma once
