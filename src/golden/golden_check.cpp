@@ -211,15 +211,10 @@ std::vector<std::string> projector_structure(const json& golden, const json& can
     std::sort(a.begin(), a.end()), std::sort(b.begin(), b.end());
     std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(missing));
     std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(added));
-    auto list = [](const std::vector<int64_t>& v) {
-      std::string s;
-      for (const auto t : v) s += (s.empty() ? "" : ",") + std::to_string(t);
-      return "[" + s + "]";
-    };
     problems.push_back("projectors.json: light " + std::to_string(light) + ": " +
                        std::to_string(cs.size()) + " projector(s), golden " +
-                       std::to_string(gs.size()) + "; seed triangles missing " + list(missing) +
-                       ", added " + list(added));
+                       std::to_string(gs.size()) + "; seed triangles missing " + id_list(missing) +
+                       ", added " + id_list(added));
   }
   return problems;
 }

@@ -66,17 +66,12 @@ struct Walker {
     std::sort(sa.begin(), sa.end()), std::sort(sb.begin(), sb.end());
     std::set_difference(sa.begin(), sa.end(), sb.begin(), sb.end(), std::back_inserter(only_g));
     std::set_difference(sb.begin(), sb.end(), sa.begin(), sa.end(), std::back_inserter(only_c));
-    auto list = [](const std::vector<int64_t>& v) {
-      std::string s = "[";
-      for (size_t i = 0; i < v.size() && i < 20; ++i) s += (i ? ", " : "") + std::to_string(v[i]);
-      return s + (v.size() > 20 ? ", ... (" + std::to_string(v.size()) + " in all)]" : "]");
-    };
     std::string what = "integer list differs: golden " + std::to_string(g.size()) + ", new " +
                        std::to_string(c.size()) + " entries";
     if (only_g.empty() && only_c.empty())
       what += "; the same ids in another order or multiplicity";
     else
-      what += "; missing in new " + list(only_g) + ", added in new " + list(only_c);
+      what += "; missing in new " + id_list(only_g) + ", added in new " + id_list(only_c);
     note(pointer, what);
   }
 
@@ -146,6 +141,14 @@ struct Walker {
 };
 
 }  // namespace
+
+std::string id_list(const std::vector<int64_t>& ids) {
+  const size_t listed = std::min(ids.size(), size_t(JsonDiff::kMaxListed));
+  std::string s = "[";
+  for (size_t i = 0; i < listed; ++i) s += (i ? ", " : "") + std::to_string(ids[i]);
+  if (ids.size() > listed) s += ", ... (" + std::to_string(ids.size()) + " in all)";
+  return s + "]";
+}
 
 JsonDiff compare_json(const nlohmann::json& golden, const nlohmann::json& candidate,
                       const JsonTolerance& tolerance) {

@@ -497,6 +497,27 @@ TEST_CASE("port tier: a lost projector fails, naming the light and the seed tria
   CHECK(c.not_provided == std::vector<std::string>{"curvature.json"});
 }
 
+TEST_CASE("port tier: thousands of added seed triangles make a bounded line, with their count") {
+  // A hostile or broken projectors.json with 5,000 projectors more than the golden: the FAIL
+  // line names the first kMaxListed seeds and the count, not every one (it was 220 KB for a
+  // 119 MB candidate).
+  const image::Image golden = image::read_image(kGolden / "table_knot" / "image.exr");
+  json projectors = read_json(kGolden / "table_knot" / "projectors.json");
+  REQUIRE(!projectors["projectors"].empty());
+  const json first = projectors["projectors"][0];
+  for (int i = 0; i < 5000; ++i) {
+    json p = first;
+    p["triangle"] = 1000000 + i;
+    projectors["projectors"].push_back(p);
+  }
+  const golden::SceneCheck c =
+      judge("many-seeds", "table_knot", golden, {{"projectors.json", projectors}});
+  CHECK(c.status == golden::SceneCheck::Status::kFail);
+  CHECK(c.message.find("added [1000000, 1000001,") != std::string::npos);
+  CHECK(c.message.find("(5000 in all)") != std::string::npos);
+  CHECK(c.message.size() < 4000);
+}
+
 TEST_CASE("port tier: a principal frame turned by pi passes, a reflected one fails") {
   // The sign of e_max is the line field's arbitrary choice (golden_check.cpp,
   // frames_turned_to_golden): a port whose frame is the golden's turned by pi about the

@@ -63,6 +63,11 @@ struct JsonDiff {
   static constexpr int kMaxListed = 20;
 };
 
+// Ids (kept or seed triangles) for a message: "[3, 7, 9]", at most JsonDiff::kMaxListed of
+// them, then "... (N in all)", so that a hostile document's thousands of ids make a line of
+// bounded length, not one as long as the document.
+std::string id_list(const std::vector<int64_t>& ids);
+
 // Compares `candidate` with `golden` under `tolerance`.
 JsonDiff compare_json(const nlohmann::json& golden, const nlohmann::json& candidate,
                       const JsonTolerance& tolerance);
