@@ -233,6 +233,7 @@ foreach(t test_image test_diff)
   target_link_libraries(${t} PRIVATE OpenEXR::OpenEXR)
 endforeach()
 target_include_directories(test_image PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the readers' detail
+target_include_directories(test_mesh PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the readers' detail
 
 
 # The command line uses every module; its own headers are src/cli/*.h ("cli/args.h").

@@ -87,11 +87,14 @@ bool cgal_read_soup(const std::filesystem::path& path, MeshFormat format, Polygo
   soup->positions.clear();
   soup->positions.reserve(points.size());
   for (const Point& p : points) soup->positions.emplace_back(p.x(), p.y(), p.z());
-  soup->polygons.assign(polygons.size(), {});
-  for (size_t i = 0; i < polygons.size(); ++i)
-    for (std::size_t id : polygons[i])
-      soup->polygons[i].push_back(
-          static_cast<int64_t>(id));  // OBJ's negative refs wrap; caught later
+  soup->corners.clear();
+  soup->starts.assign(1, 0);
+  for (const auto& polygon : polygons) {
+    for (std::size_t id : polygon)
+      soup->corners.push_back(static_cast<int64_t>(id));  // OBJ's negative refs wrap; caught later
+    soup->starts.push_back(soup->corners.size());
+  }
+  if (polygons.empty()) soup->starts.clear();
   soup->normals.clear();
   if (normals.size() == points.size())
     for (const Vector& n : normals) soup->normals.emplace_back(n.x(), n.y(), n.z());

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <optional>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "glint/core/input_file.h"
 #include "glint/mesh/vertex_normals.h"
 #include "mesh/mesh_scan.h"
+#include "mesh/plain_off.h"
 #include "mesh/polygon_soup.h"
 
 namespace glint::mesh {
@@ -91,6 +93,7 @@ MeshCounts declared_mesh_counts(const std::filesystem::path& path) {
   if (format == MeshFormat::kObj) problem = detail::declared_obj(path, &counts);
   if (format == MeshFormat::kPly) problem = detail::declared_ply(path, &counts);
   if (problem) throw InputError(path.string(), problem->place, problem->message);
+  if (format == MeshFormat::kOff) counts.plain_off = detail::plain_off_header(path, size);
   return counts;
 }
 
@@ -99,19 +102,29 @@ TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report
   const MeshFormat format = format_of(path);
   const std::uintmax_t size = require_regular_file(path);
   RegularFile{path};  // opens without blocking: refuses what the check let through
-  // The file's structure and every declared count are checked before CGAL allocates for
-  // them (mesh/mesh_scan.h).
-  std::optional<detail::ScanProblem> problem;
-  if (format == MeshFormat::kOff) problem = detail::scan_off(path, size);
-  if (format == MeshFormat::kObj) problem = detail::scan_obj(path);
-  if (format == MeshFormat::kPly) problem = detail::scan_ply(path, size);
-  if (problem) throw InputError(file, problem->place, problem->message);
-
   PolygonSoup soup;
-  if (!detail::cgal_read_soup(path, format, &soup))
-    throw InputError(
-        file, "",
-        std::string("not a valid ") + format_name(format) + " file (CGAL's reader rejected it)");
+  // Plain ASCII OFF, the commonest large file, in one pass (mesh/plain_off.h); everything it
+  // declines, malformed files included, takes the checked CGAL path below.
+  const bool fast = format == MeshFormat::kOff && detail::read_plain_off(path, size, &soup);
+  if (!fast) {
+    // The file's structure and every declared count are checked before CGAL allocates for
+    // them (mesh/mesh_scan.h).
+    std::optional<detail::ScanProblem> problem;
+    if (format == MeshFormat::kOff) problem = detail::scan_off(path, size);
+    if (format == MeshFormat::kObj) problem = detail::scan_obj(path);
+    if (format == MeshFormat::kPly) problem = detail::scan_ply(path, size);
+    if (problem) throw InputError(file, problem->place, problem->message);
+
+    if (!detail::cgal_read_soup(path, format, &soup))
+      throw InputError(
+          file, "",
+          std::string("not a valid ") + format_name(format) + " file (CGAL's reader rejected it)");
+  }
+  const size_t polygon_count = soup.polygon_count();
+  auto polygon = [&](size_t f) {
+    return std::span<const int64_t>(soup.corners.data() + soup.starts[f],
+                                    soup.starts[f + 1] - soup.starts[f]);
+  };
 
   const int64_t nv = static_cast<int64_t>(soup.positions.size());
   if (nv > INT32_MAX) throw InputError(file, "", "too many vertices");
@@ -126,8 +139,8 @@ TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report
   }
   // OBJ counts from 1 in the file; say the index the way the user wrote it.
   const int64_t shown = format == MeshFormat::kObj ? 1 : 0;
-  for (size_t f = 0; f < soup.polygons.size(); ++f)
-    for (int64_t id : soup.polygons[f])
+  for (size_t f = 0; f < polygon_count; ++f)
+    for (int64_t id : polygon(f))
       if (id < 0 || id >= nv)
         throw InputError(file, "face " + std::to_string(f),
                          "vertex index " + std::to_string(id + shown) + " out of range (mesh has " +
@@ -138,7 +151,9 @@ TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report
   mesh.positions = std::move(soup.positions);
   int64_t dropped = 0;
   std::vector<glm::dvec3> loop;
-  for (const auto& poly : soup.polygons) {
+  mesh.triangles.reserve(soup.corners.size() / 3);  // exact for a triangle mesh
+  for (size_t f = 0; f < polygon_count; ++f) {
+    const std::span<const int64_t> poly = polygon(f);
     const size_t m = poly.size();
     if (m < 3) {
       ++dropped;
@@ -173,7 +188,10 @@ TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report
             static_cast<int32_t>(poly[t[2]])});
     }
   }
-  if (soup.polygons.empty()) throw InputError(file, "", "no faces");
+  // The polygons are triangles now: their memory goes before the normals take theirs.
+  soup.corners = {};
+  soup.starts = {};
+  if (polygon_count == 0) throw InputError(file, "", "no faces");
   if (mesh.triangles.empty())
     throw InputError(
         file, "", "no faces left after dropping " + std::to_string(dropped) + " degenerate faces");
@@ -205,9 +223,10 @@ TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report
   }
   if (dropped > 0) warn("dropped " + std::to_string(dropped) + " degenerate faces");
   if (report) {
-    report->polygons_read = static_cast<int64_t>(soup.polygons.size());
+    report->polygons_read = static_cast<int64_t>(polygon_count);
     report->degenerate_faces_dropped = dropped;
     report->normals_from_file = from_file;
+    report->reader = fast ? "plain OFF" : "CGAL";
     report->warning = warning;
   }
   return mesh;

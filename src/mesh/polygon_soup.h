@@ -15,9 +15,14 @@ namespace glint::mesh::detail {
 enum class MeshFormat { kOff, kObj, kPly };
 
 struct PolygonSoup {
-  std::vector<glm::dvec3> positions;           // #V as read, unchecked
-  std::vector<std::vector<int64_t>> polygons;  // 0-based indices as read, unchecked
-  std::vector<glm::dvec3> normals;             // #V when the file gave per-vertex normals
+  std::vector<glm::dvec3> positions;  // #V as read, unchecked
+  // Polygon f's 0-based indices as read, unchecked: corners[starts[f]] to
+  // corners[starts[f + 1] - 1]. One flat array: a million faces are not a million vectors.
+  std::vector<int64_t> corners;
+  std::vector<std::size_t> starts;  // #F + 1 entries (none when there are no polygons)
+  std::vector<glm::dvec3> normals;  // #V when the file gave per-vertex normals
+
+  std::size_t polygon_count() const { return starts.empty() ? 0 : starts.size() - 1; }
 };
 
 // Reads `path` with CGAL's reader for `format` (CGAL::IO::read_OFF / read_OBJ / read_PLY,

@@ -34,7 +34,13 @@ SceneMemory estimate_scene_memory(const scene::Scene& scene, int threads) {
   }
   const double V = double(m.counts.vertices), F = double(m.counts.triangles);
   double build = 0;
-  if (!procedural) {
+  if (!procedural && m.counts.plain_off) {
+    // The plain-OFF fast path (mesh/plain_off.h): positions, the faces' corners as 64-bit
+    // indices and their starts, then the triangles beside them. A file with that header
+    // which the fast path declines in its body (a comment, a face colour) takes CGAL's path
+    // below, and is underestimated by the difference (at most 76 V + 56 F).
+    build = 24 * V + 44 * F;
+  } else if (!procedural) {
     build = 100 * V + 100 * F;
   } else if (scene.mesh.procedural->kind == mesh::SurfaceKind::kIcosphere) {
     build = 130 * V + 80 * F;

@@ -32,6 +32,9 @@ struct MeshLoadReport {
   int64_t polygons_read = 0;
   int64_t degenerate_faces_dropped = 0;  // triangles (after triangulation) and short polygons
   bool normals_from_file = false;
+  // Which reader read the file: "plain OFF" (the fast path for plain ASCII OFF) or "CGAL"
+  // (every other file, after glint's structural scan).
+  std::string reader;
   std::string warning;  // one line, empty when nothing to say ("dropped 3 degenerate faces")
 };
 

@@ -25,6 +25,9 @@ namespace glint::mesh {
 struct MeshCounts {
   int64_t vertices = 0;
   int64_t triangles = 0;
+  // An OFF header that the plain-OFF fast path takes: the file will most likely be read by
+  // it, at its memory cost rather than CGAL's (load_mesh.h).
+  bool plain_off = false;
 };
 
 struct TriangleMesh {

@@ -11,7 +11,9 @@
 //               positions and normals (48 V); an icosphere adds its edge-midpoint maps and
 //               each level's triangles (measured: 130 V + 80 F); a file goes through CGAL's
 //               polygon soup and glint's (measured: 100 V + 100 F, within 6 % for OFF, PLY and
-//               OBJ).
+//               OBJ), or, for an OFF whose header the plain-OFF fast path takes
+//               (MeshCounts::plain_off), through that path's soup alone (positions, 64-bit
+//               corners and their starts, beside the triangles: 24 V + 44 F).
 //   mesh        the prepared mesh, held for the run: positions, normals, triangles, 48 V + 12 F.
 //   highlights  for a scene with highlights, the peak of their preparation above the mesh:
 //               adjacency (4 V + 24 F, and its edge list while built, 48 F), the curvature
