@@ -88,12 +88,13 @@ MeshCounts declared_mesh_counts(const std::filesystem::path& path) {
   const std::uintmax_t size = require_regular_file(path);
   RegularFile probe(path);  // the open a FIFO swapped in after the check would not pass
   MeshCounts counts;
+  // A header the fast path takes gives the counts without the scan's 16 MiB line buffer.
+  if (format == MeshFormat::kOff && detail::plain_off_header(path, size, &counts)) return counts;
   std::optional<detail::ScanProblem> problem;
   if (format == MeshFormat::kOff) problem = detail::declared_off(path, size, &counts);
   if (format == MeshFormat::kObj) problem = detail::declared_obj(path, &counts);
   if (format == MeshFormat::kPly) problem = detail::declared_ply(path, &counts);
   if (problem) throw InputError(path.string(), problem->place, problem->message);
-  if (format == MeshFormat::kOff) counts.plain_off = detail::plain_off_header(path, size);
   return counts;
 }
 

@@ -171,10 +171,12 @@ void read(const std::filesystem::path& path, std::uintmax_t file_size, PolygonSo
 
 }  // namespace
 
-bool plain_off_header(const std::filesystem::path& path, std::uintmax_t file_size) {
+bool plain_off_header(const std::filesystem::path& path, std::uintmax_t file_size,
+                      MeshCounts* counts) {
   try {
     Lines lines(path);
-    read_header(lines, file_size);
+    const Counts c = read_header(lines, file_size);
+    *counts = {c.nv, c.nf, true};
     return true;
   } catch (const Decline&) {
     return false;

@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <filesystem>
 
+#include "glint/mesh/triangle_mesh.h"
 #include "mesh/polygon_soup.h"
 
 namespace glint::mesh::detail {
@@ -41,8 +42,10 @@ constexpr std::size_t kPlainOffMaxLine = kPlainOffChunk;      // a longer line: 
 // reading the file fails.
 bool read_plain_off(const std::filesystem::path& path, std::uintmax_t file_size, PolygonSoup* soup);
 
-// Whether the header of `path` is one read_plain_off takes (the body is not read): the memory
-// estimate's guess of the path a file will take (MeshCounts::plain_off).
-bool plain_off_header(const std::filesystem::path& path, std::uintmax_t file_size);
+// Whether the header of `path` is one read_plain_off takes (the body is not read), with its
+// counts into *counts (plain_off set): the memory estimate's guess of the path a file will
+// take (MeshCounts::plain_off). A header it takes passes the scan's header checks too.
+bool plain_off_header(const std::filesystem::path& path, std::uintmax_t file_size,
+                      MeshCounts* counts);
 
 }  // namespace glint::mesh::detail
