@@ -90,6 +90,23 @@ def run_measured(cmd: list[str], env: dict | None = None) -> tuple[float, float,
     return wall, int(kb[-1]) / 1024.0, p.stdout
 
 
+def run_cpu_measured(cmd: list[str]) -> tuple[float, float, float]:
+    """(wall seconds, peak resident set MiB, CPU seconds: user + system) of one process, as
+    GNU time reports them. On a loaded machine the CPU time is the steadier figure: the wall
+    time counts the waits for a core."""
+    t0 = time.perf_counter()
+    p = subprocess.run(["/usr/bin/time", "-f", "glint-peak-kb %M cpu %U %S", *cmd],
+                       capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    if p.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()[:400]}")
+    m = re.findall(r"glint-peak-kb ([0-9]+) cpu ([0-9.]+) ([0-9.]+)", p.stderr)
+    if not m:
+        raise RuntimeError(f"/usr/bin/time gave no peak for {' '.join(cmd)}")
+    kb, user, system = m[-1]
+    return wall, int(kb) / 1024.0, float(user) + float(system)
+
+
 def med(v: list[float]) -> float:
     return statistics.median(v) if v else float("nan")
 
@@ -253,21 +270,27 @@ def part_first_image(ctx: Ctx) -> str:
     from_file = ctx.scene("knot-first-off", knot_scene(u, v, True, {"file": off}))
     rows = []
     for label, scene in (("procedural", proc), ("OFF file", from_file)):
-        res = {name: {"wall": [], "rss": []} for name, _ in ctx.bins()}
+        res = {name: {"wall": [], "rss": [], "cpu": []} for name, _ in ctx.bins()}
         for r in range(ctx.runs):
             for name, b in ctx.bins():
                 log(f"first image {label} {name} run {r + 1}/{ctx.runs}")
-                wall, rss, _ = run_measured([b, "render", scene, "-o",
-                                             os.path.join(ctx.work, "first.exr"), "--threads", "2"])
+                wall, rss, cpu = run_cpu_measured([b, "render", scene, "-o",
+                                                   os.path.join(ctx.work, "first.exr"), "--threads", "2"])
                 res[name]["wall"].append(wall)
                 res[name]["rss"].append(rss)
-        row = [label, f"{2 * u * v:,}", fmt_ms(res["glint"]["wall"]), f"{med(res['glint']['rss']):.0f}"]
+                res[name]["cpu"].append(cpu)
+        g = res["glint"]
+        row = [label, f"{2 * u * v:,}", fmt_ms(g["wall"]), fmt_ms(g["cpu"]), f"{med(g['rss']):.0f}"]
         if ctx.baseline:
-            row += [fmt_ms(res["baseline"]["wall"]), f"{med(res['baseline']['rss']):.0f}"]
+            b = res["baseline"]
+            row += [fmt_ms(b["wall"]), fmt_ms(b["cpu"]), f"{med(b['rss']):.0f}",
+                    f"{med([x / y for x, y in zip(g['wall'], b['wall'])]):.3f}",
+                    f"{med([x / y for x, y in zip(g['cpu'], b['cpu'])]):.3f}"]
         rows.append(row)
-    hdr = ["mesh", "faces", "glint render s (to the EXR)", "peak MiB"]
+    hdr = ["mesh", "faces", "glint render s (to the EXR)", "CPU s (user + sys)", "peak MiB"]
     if ctx.baseline:
-        hdr += ["baseline s", "baseline peak MiB"]
+        hdr += ["baseline s", "baseline CPU s", "baseline peak MiB", "glint / baseline s (paired)",
+                "glint / baseline CPU (paired)"]
     # The stages, from one bench run each.
     stages = []
     for name, b in ctx.bins():
@@ -282,8 +305,8 @@ def part_first_image(ctx: Ctx) -> str:
         f"`glint render KNOT.json -o OUT.exr --threads 2`: the (2, 3) torus knot at {u} x {v} x 2 "
         "faces with circle highlights, 1024 x 1024; the whole process (the mesh generated, or "
         "read from an OFF file that studies/perf/bench_meshes.py writes; adjacency; curvature; the "
-        f"first frame; the EXR written), {ctx.runs} runs; peak memory: the process's maximum "
-        "resident set.\n",
+        f"first frame; the EXR written), {ctx.runs} runs, glint and baseline alternating; CPU: the "
+        "process's user + system time; peak memory: its maximum resident set.\n",
         common.md_table(hdr, rows),
         "\nStages (`glint bench --frames 1 --warmup-ms 0`, one run; ms):\n",
         common.md_table(["build", "mesh", "load", "adjacency", "curvature", "frame (the first)"], stages)])
