@@ -78,25 +78,17 @@ def run_measured(cmd: list[str], env: dict | None = None) -> tuple[float, float,
     (/usr/bin/time -f %M): not this script's own ru_maxrss of the child, which Linux carries
     over exec from the forking process (this script's own peak, once it has read a large
     mesh)."""
-    t0 = time.perf_counter()
-    p = subprocess.run(["/usr/bin/time", "-f", "glint-peak-kb %M", *cmd], capture_output=True,
-                       text=True, env={**os.environ, **(env or {})})
-    wall = time.perf_counter() - t0
-    if p.returncode != 0:
-        raise RuntimeError(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()[:400]}")
-    kb = re.findall(r"glint-peak-kb ([0-9]+)", p.stderr)
-    if not kb:
-        raise RuntimeError(f"/usr/bin/time gave no peak for {' '.join(cmd)}")
-    return wall, int(kb[-1]) / 1024.0, p.stdout
+    wall, rss, _, out = run_timed(cmd, env)
+    return wall, rss, out
 
 
-def run_cpu_measured(cmd: list[str]) -> tuple[float, float, float]:
-    """(wall seconds, peak resident set MiB, CPU seconds: user + system) of one process, as
-    GNU time reports them. On a loaded machine the CPU time is the steadier figure: the wall
-    time counts the waits for a core."""
+def run_timed(cmd: list[str], env: dict | None = None) -> tuple[float, float, float, str]:
+    """(wall seconds, peak resident set MiB, CPU seconds: user + system, stdout) of one
+    process, the peak and CPU as GNU time reports them. On a loaded machine the CPU time is
+    the steadier figure: the wall time counts the waits for a core."""
     t0 = time.perf_counter()
     p = subprocess.run(["/usr/bin/time", "-f", "glint-peak-kb %M cpu %U %S", *cmd],
-                       capture_output=True, text=True)
+                       capture_output=True, text=True, env={**os.environ, **(env or {})})
     wall = time.perf_counter() - t0
     if p.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()[:400]}")
@@ -104,7 +96,7 @@ def run_cpu_measured(cmd: list[str]) -> tuple[float, float, float]:
     if not m:
         raise RuntimeError(f"/usr/bin/time gave no peak for {' '.join(cmd)}")
     kb, user, system = m[-1]
-    return wall, int(kb) / 1024.0, float(user) + float(system)
+    return wall, int(kb) / 1024.0, float(user) + float(system), p.stdout
 
 
 def med(v: list[float]) -> float:
@@ -274,8 +266,8 @@ def part_first_image(ctx: Ctx) -> str:
         for r in range(ctx.runs):
             for name, b in ctx.bins():
                 log(f"first image {label} {name} run {r + 1}/{ctx.runs}")
-                wall, rss, cpu = run_cpu_measured([b, "render", scene, "-o",
-                                                   os.path.join(ctx.work, "first.exr"), "--threads", "2"])
+                wall, rss, cpu, _ = run_timed([b, "render", scene, "-o",
+                                               os.path.join(ctx.work, "first.exr"), "--threads", "2"])
                 res[name]["wall"].append(wall)
                 res[name]["rss"].append(rss)
                 res[name]["cpu"].append(cpu)

@@ -13,33 +13,14 @@
 
 #include "glint/core/error.h"
 #include "glint/mesh/load_mesh.h"
+#include "scratch_dir.h"
 
 using namespace glint;
 namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh directory per test run under the system temp dir (not the build tree), removed
-// when the test program exits.
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("glint_test_mesh_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
-
-const fs::path& temp_dir() {
-  static const TempDir dir;
-  return dir.path;
-}
-
-fs::path write_file(const std::string& name, const std::string& text) {
-  const fs::path p = temp_dir() / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
+const test::ScratchDir scratch("mesh");
 
 std::string error_of(const fs::path& p) {
   try {
@@ -69,7 +50,7 @@ double signed_volume(const mesh::TriangleMesh& m) {
 
 TEST_CASE("load_mesh: OFF cube of quads is triangulated, wound outward, with normals") {
   mesh::MeshLoadReport report;
-  const mesh::TriangleMesh m = mesh::load_mesh(write_file("cube.off", kCubeOff), &report);
+  const mesh::TriangleMesh m = mesh::load_mesh(scratch.write("cube.off", kCubeOff), &report);
   CHECK(m.vertex_count() == 8);
   CHECK(m.triangle_count() == 12);
   CHECK(report.polygons_read == 6);
@@ -87,7 +68,7 @@ TEST_CASE("load_mesh: OFF cube of quads is triangulated, wound outward, with nor
 TEST_CASE("load_mesh: NOFF normals come from the file, normalised") {
   const std::string text = "NOFF\n3 1 0\n0 0 0 0 0 2\n1 0 0 0 0 1\n0 1 0 0 0.6 0.8\n3 0 1 2\n";
   mesh::MeshLoadReport report;
-  const mesh::TriangleMesh m = mesh::load_mesh(write_file("tri.off", text), &report);
+  const mesh::TriangleMesh m = mesh::load_mesh(scratch.write("tri.off", text), &report);
   CHECK(report.normals_from_file);
   CHECK(m.normals[0] == glm::dvec3(0, 0, 1));
   CHECK(glm::length(m.normals[2] - glm::dvec3(0, 0.6, 0.8)) < 1e-15);
@@ -101,7 +82,7 @@ TEST_CASE("load_mesh: OBJ with quads, slashes and comments") {
       "f 1//1 2//1 3//1 4//1\n"
       "f 2 5 3\n";
   mesh::MeshLoadReport report;
-  const mesh::TriangleMesh m = mesh::load_mesh(write_file("square.obj", text), &report);
+  const mesh::TriangleMesh m = mesh::load_mesh(scratch.write("square.obj", text), &report);
   CHECK(m.vertex_count() == 5);
   CHECK(m.triangle_count() == 3);
   CHECK(report.polygons_read == 2);
@@ -118,7 +99,7 @@ TEST_CASE("load_mesh: ASCII PLY with nx ny nz and a quad") {
       "0 0 0 0 0 1\n1 0 0 0 0.6 0.8\n1 1 0 0 0 1\n0 1 0 0 0 3\n"
       "4 0 1 2 3\n";
   mesh::MeshLoadReport report;
-  const mesh::TriangleMesh m = mesh::load_mesh(write_file("quad.ply", text), &report);
+  const mesh::TriangleMesh m = mesh::load_mesh(scratch.write("quad.ply", text), &report);
   CHECK(m.vertex_count() == 4);
   CHECK(m.triangle_count() == 2);
   CHECK(report.normals_from_file);
@@ -139,10 +120,10 @@ TEST_CASE("load_mesh: binary little-endian PLY; a NaN in it is caught after CGAL
     s.append(reinterpret_cast<const char*>(idx), sizeof idx);
     return s;
   };
-  const mesh::TriangleMesh m = mesh::load_mesh(write_file("bin.ply", make(0.0f)));
+  const mesh::TriangleMesh m = mesh::load_mesh(scratch.write("bin.ply", make(0.0f)));
   CHECK(m.triangle_count() == 1);
   CHECK(m.positions[1] == glm::dvec3(1, 0, 0));
-  const fs::path p = write_file("bin_nan.ply", make(std::nanf("")));
+  const fs::path p = scratch.write("bin_nan.ply", make(std::nanf("")));
   CHECK(error_of(p) == p.string() + ": vertex 2: coordinate is NaN");
 }
 
@@ -150,7 +131,7 @@ TEST_CASE("load_mesh: a non-convex polygon is triangulated inside its outline") 
   // An L-shaped hexagon in z = 0, area 3, listed from the corner next to the reflex one: a fan
   // from its first corner would put a triangle outside the outline.
   const std::string text = "OFF\n6 1 0\n2 1 0\n1 1 0\n1 2 0\n0 2 0\n0 0 0\n2 0 0\n6 0 1 2 3 4 5\n";
-  const mesh::TriangleMesh m = mesh::load_mesh(write_file("ell.off", text));
+  const mesh::TriangleMesh m = mesh::load_mesh(scratch.write("ell.off", text));
   REQUIRE(m.triangle_count() == 4);
   double area = 0;
   for (const auto& t : m.triangles) {
@@ -170,7 +151,7 @@ TEST_CASE("load_mesh: degenerate faces are dropped and counted") {
       "3 0 1 3\n"  // collinear: zero area
       "3 0 2 4\n";
   mesh::MeshLoadReport report;
-  const mesh::TriangleMesh m = mesh::load_mesh(write_file("degenerate.off", text), &report);
+  const mesh::TriangleMesh m = mesh::load_mesh(scratch.write("degenerate.off", text), &report);
   CHECK(m.triangle_count() == 2);
   CHECK(report.polygons_read == 4);
   CHECK(report.degenerate_faces_dropped == 2);
@@ -179,30 +160,30 @@ TEST_CASE("load_mesh: degenerate faces are dropped and counted") {
 }
 
 TEST_CASE("load_mesh: bad inputs throw InputError naming the file and the element") {
-  const fs::path missing = temp_dir() / "missing.off";
+  const fs::path missing = scratch.path() / "missing.off";
   CHECK(error_of(missing) == missing.string() + ": no such file");
 
-  const fs::path ext = write_file("mesh.stl", "solid x\n");
+  const fs::path ext = scratch.write("mesh.stl", "solid x\n");
   CHECK(error_of(ext).find("unknown mesh format '.stl'") != std::string::npos);
 
-  const fs::path nan_off = write_file("nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n");
+  const fs::path nan_off = scratch.write("nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n");
   CHECK(error_of(nan_off) == nan_off.string() + ": vertex 1: coordinate is NaN (line 4)");
 
-  const fs::path inf_obj = write_file("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n");
+  const fs::path inf_obj = scratch.write("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n");
   CHECK(error_of(inf_obj) == inf_obj.string() + ": vertex 2: coordinate is infinite (line 3)");
 
   const fs::path bad_index =
-      write_file("index.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 900\n");
+      scratch.write("index.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 900\n");
   CHECK(error_of(bad_index) ==
         bad_index.string() +
             ": face 1: vertex index 900 out of range (mesh has 3 vertices) (line 7)");
 
-  const fs::path bad_obj_index = write_file("index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+  const fs::path bad_obj_index = scratch.write("index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
   CHECK(error_of(bad_obj_index) ==
         bad_obj_index.string() +
             ": face 0: vertex index 9 out of range (mesh has 3 vertices) (line 4)");
 
-  const fs::path bad_ply_index = write_file(
+  const fs::path bad_ply_index = scratch.write(
       "index.ply",
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
@@ -210,25 +191,25 @@ TEST_CASE("load_mesh: bad inputs throw InputError naming the file and the elemen
   CHECK(error_of(bad_ply_index) ==
         bad_ply_index.string() + ": face 0: vertex index 7 out of range (mesh has 3 vertices)");
 
-  const fs::path no_faces = write_file("nofaces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
+  const fs::path no_faces = scratch.write("nofaces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
   CHECK(error_of(no_faces) == no_faces.string() + ": no faces");
 
   const fs::path all_degenerate =
-      write_file("alldeg.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n");
+      scratch.write("alldeg.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n");
   CHECK(error_of(all_degenerate) ==
         all_degenerate.string() + ": no faces left after dropping 1 degenerate faces");
 
-  const fs::path garbage = write_file("garbage.ply", "this is not a mesh\n\x01\x02\x03");
+  const fs::path garbage = scratch.write("garbage.ply", "this is not a mesh\n\x01\x02\x03");
   CHECK(error_of(garbage) == garbage.string() + ": header: missing 'ply' magic");
 
-  const fs::path garbage_off = write_file("garbage.off", "hello world\n");
+  const fs::path garbage_off = scratch.write("garbage.off", "hello world\n");
   CHECK(error_of(garbage_off) == garbage_off.string() + ": line 1: missing OFF header");
 
   const fs::path short_off =
-      write_file("short.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n\n\n\n\n\n\n\n\n\n\n");
+      scratch.write("short.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n\n\n\n\n\n\n\n\n\n\n");
   CHECK(error_of(short_off) == short_off.string() + ": vertex 2: file ends after 2 of 4 vertices");
 
-  const fs::path dir = temp_dir() / "adir.off";
+  const fs::path dir = scratch.path() / "adir.off";
   fs::create_directories(dir);
   CHECK(error_of(dir) == dir.string() + ": is a directory, not a regular file");
 }
@@ -236,7 +217,7 @@ TEST_CASE("load_mesh: bad inputs throw InputError naming the file and the elemen
 TEST_CASE("load_mesh: CGAL's head.off from the Debian archive (when installed)") {
   const char* archive = "/usr/share/doc/libcgal-dev/data.tar.gz";
   if (!fs::exists(archive)) return;
-  const fs::path dir = temp_dir() / "cgal";
+  const fs::path dir = scratch.path() / "cgal";
   fs::create_directories(dir);
   const std::string cmd = "tar -xzf " + std::string(archive) + " -C " + dir.string() +
                           " --strip-components=2 data/meshes/head.off 2>/dev/null";
@@ -252,11 +233,11 @@ TEST_CASE("load_mesh: CGAL's head.off from the Debian archive (when installed)")
 
 TEST_CASE("load_mesh: OBJ index one past the end and an OBJ with no faces") {
   // CGAL's OBJ reader lets index #V + 1 (1-based) through; glint's own range check stops it.
-  const fs::path past = write_file("past.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
+  const fs::path past = scratch.write("past.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
   CHECK(error_of(past) ==
         past.string() + ": face 0: vertex index 4 out of range (mesh has 3 vertices) (line 4)");
-  const fs::path none = write_file("none.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
+  const fs::path none = scratch.write("none.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
   CHECK(error_of(none) == none.string() + ": no faces");
-  const fs::path rel = write_file("rel.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
+  const fs::path rel = scratch.write("rel.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
   CHECK(mesh::load_mesh(rel).triangles[0] == std::array<int32_t, 3>{0, 1, 2});
 }

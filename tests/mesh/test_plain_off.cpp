@@ -16,32 +16,14 @@
 #include "mesh/mesh_scan.h"
 #include "mesh/plain_off.h"
 #include "mesh/polygon_soup.h"
+#include "scratch_dir.h"
 
 using namespace glint::mesh::detail;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path =
-      fs::temp_directory_path() / ("glint_test_plain_off_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
-
-const fs::path& temp_dir() {
-  static const TempDir dir;
-  return dir.path;
-}
-
-fs::path write_file(const std::string& name, const std::string& bytes) {
-  const fs::path p = temp_dir() / name;
-  std::ofstream(p, std::ios::binary) << bytes;
-  return p;
-}
+const glint::test::ScratchDir scratch("plain_off");
 
 bool fast(const fs::path& p, PolygonSoup* soup) {
   return read_plain_off(p, fs::file_size(p), soup);
@@ -82,6 +64,12 @@ const char* kCube =
     "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
     "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
 
+// A named file body.
+struct Case {
+  const char* name;
+  std::string text;
+};
+
 }  // namespace
 
 TEST_CASE("plain OFF: the fast path reads the benchmark and test meshes as CGAL does") {
@@ -110,7 +98,7 @@ TEST_CASE("plain OFF: the fast path reads the benchmark and test meshes as CGAL 
 TEST_CASE("plain OFF: every OFF of CGAL's data archive that it takes reads as CGAL reads it") {
   const char* archive = "/usr/share/doc/libcgal-dev/data.tar.gz";
   if (!fs::exists(archive)) return;  // configure requires it; a bare machine may not have it
-  const fs::path dir = temp_dir() / "cgal";
+  const fs::path dir = scratch.path() / "cgal";
   fs::create_directories(dir);
   const std::string cmd = "tar -xzf " + std::string(archive) + " -C " + dir.string() +
                           " --strip-components=2 --wildcards 'data/meshes/*.off' 2>/dev/null";
@@ -124,10 +112,6 @@ TEST_CASE("plain OFF: every OFF of CGAL's data archive that it takes reads as CG
 }
 
 TEST_CASE("plain OFF: the layouts it takes read as CGAL reads them") {
-  struct Case {
-    const char* name;
-    std::string text;
-  };
   const Case cases[] = {
       {"counts on the OFF line", std::string("OFF 8 6 0\n") + (kCube + 6)},
       {"comments and blank lines before the counts",
@@ -146,16 +130,12 @@ TEST_CASE("plain OFF: the layouts it takes read as CGAL reads them") {
   };
   for (const Case& c : cases) {
     INFO(std::string(c.name));
-    CHECK(same_as_cgal(write_file("taken.off", c.text)));
+    CHECK(same_as_cgal(scratch.write("taken.off", c.text)));
   }
 }
 
 TEST_CASE("plain OFF: what it does not fully understand is declined to the CGAL path") {
   const std::string tri = "0 0 0\n1 0 0\n0 1 0\n";
-  struct Case {
-    const char* name;
-    std::string text;
-  };
   const Case cases[] = {
       {"COFF", "COFF\n3 1 0\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n0 1 0 1 1 1 1\n3 0 1 2\n"},
       {"NOFF", "NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n"},
@@ -193,15 +173,15 @@ TEST_CASE("plain OFF: what it does not fully understand is declined to the CGAL 
   for (const Case& c : cases) {
     INFO(std::string(c.name));
     PolygonSoup soup;
-    CHECK_FALSE(fast(write_file("declined.off", c.text), &soup));
+    CHECK_FALSE(fast(scratch.write("declined.off", c.text), &soup));
     CHECK(soup.positions.empty());
     CHECK(soup.starts.empty());
   }
 }
 
 TEST_CASE("plain OFF: load_mesh reads plain OFF on the fast path, and the memory estimate knows") {
-  const fs::path plain = write_file("plain.off", std::string("OFF\n") + kCube);
-  const fs::path coff = write_file(
+  const fs::path plain = scratch.write("plain.off", std::string("OFF\n") + kCube);
+  const fs::path coff = scratch.write(
       "colour.off", "COFF\n3 1 0\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n0 1 0 1 1 1 1\n3 0 1 2\n");
   glint::mesh::MeshLoadReport report;
   const glint::mesh::TriangleMesh cube = glint::mesh::load_mesh(plain, &report);
