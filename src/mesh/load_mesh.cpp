@@ -98,7 +98,9 @@ MeshCounts declared_mesh_counts(const std::filesystem::path& path) {
   return counts;
 }
 
-TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report) {
+namespace {
+
+TriangleMesh load(const std::filesystem::path& path, MeshLoadReport* report, ThreadPool* pool) {
   const std::string file = path.string();
   const MeshFormat format = format_of(path);
   const std::uintmax_t size = require_regular_file(path);
@@ -217,7 +219,8 @@ TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report
   }
   if (!from_file) {
     std::vector<int32_t> fallback;
-    mesh.normals = angle_weighted_normals(mesh, &fallback);
+    mesh.normals = pool ? angle_weighted_normals(mesh, *pool, &fallback)
+                        : angle_weighted_normals(mesh, &fallback);
     if (!fallback.empty())
       warn(std::to_string(fallback.size()) + " vertices without a usable face (first: vertex " +
            std::to_string(fallback[0]) + ") got a fallback normal");
@@ -231,6 +234,17 @@ TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report
     report->warning = warning;
   }
   return mesh;
+}
+
+}  // namespace
+
+TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report) {
+  return load(path, report, nullptr);
+}
+
+TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report,
+                       ThreadPool& pool) {
+  return load(path, report, &pool);
 }
 
 }  // namespace glint::mesh

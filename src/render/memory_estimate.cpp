@@ -36,10 +36,12 @@ SceneMemory estimate_scene_memory(const scene::Scene& scene, int threads) {
   double build = 0;
   if (!procedural && m.counts.plain_off) {
     // The plain-OFF fast path (mesh/plain_off.h): positions, the faces' corners as 64-bit
-    // indices and their starts, then the triangles beside them. A file with that header
-    // which the fast path declines in its body (a comment, a face colour) takes CGAL's path
-    // below, and is underestimated by the difference (at most 76 V + 56 F).
-    build = 24 * V + 44 * F;
+    // indices and their starts, then the triangles beside them; then the normals' pass
+    // (positions and triangles, the corners' angles and two sums; then the normals beside
+    // the sums). A file with that header which the fast path declines in its body (a
+    // comment, a face colour) takes CGAL's path below, and is underestimated by the
+    // difference (at most 76 V + 56 F).
+    build = std::max({24 * V + 44 * F, 72 * V + 36 * F, 96 * V + 12 * F});
   } else if (!procedural) {
     build = 100 * V + 100 * F;
   } else if (scene.mesh.procedural->kind == mesh::SurfaceKind::kIcosphere) {

@@ -81,7 +81,7 @@ PreparedScene prepare_scene(const scene::Scene& scene, ThreadPool& pool) {
       throw InputError(scene.path.string(), "/mesh", e.what());
     }
   } else {
-    prepared.mesh = mesh::load_mesh(scene.mesh.file, &prepared.load_report);
+    prepared.mesh = mesh::load_mesh(scene.mesh.file, &prepared.load_report, pool);
   }
   prepared.load_ms = ms_since(t0);
   check_float_precision(scene, prepared.mesh);  // far from the origin: refuse, not garbage

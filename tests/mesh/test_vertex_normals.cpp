@@ -1,9 +1,14 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
+#include "glint/core/parallel.h"
+#include "glint/mesh/load_mesh.h"
 #include "glint/mesh/vertex_normals.h"
 
 using namespace glint;
@@ -45,4 +50,36 @@ TEST_CASE("vertex_normals: isolated and degenerate-only vertices get reported fa
   // vertex 1 has one real face and one zero-area face: no fallback, the real face's normal
   CHECK(glm::length(normals[1] - glm::dvec3(0, 0, 1)) < 1e-15);
   for (const auto& n : normals) CHECK(std::abs(glm::length(n) - 1.0) < 1e-15);
+}
+
+TEST_CASE("vertex_normals: the pooled angles give the serial normals bit for bit") {
+  // A scanned model with irregular triangles, a zero-area face and an isolated vertex (the
+  // fallbacks), on pools of 1, 2 and 3 threads: the same bits and the same fallback list.
+  mesh::TriangleMesh m = mesh::load_mesh(std::string(GLINT_BINARY_DIR) + "/meshes/bunny00.off");
+  m.positions.push_back(m.positions[0]);  // an isolated vertex
+  const auto a = m.triangles[0][0], b = m.triangles[0][1];
+  m.triangles.push_back({a, b, a});  // a repeated index: zero area
+  std::vector<int32_t> serial_fallback;
+  const std::vector<glm::dvec3> serial = mesh::angle_weighted_normals(m, &serial_fallback);
+  REQUIRE(serial_fallback.size() == 1);
+  for (int threads : {1, 2, 3}) {
+    INFO(threads);
+    ThreadPool pool(threads);
+    std::vector<int32_t> fallback;
+    const std::vector<glm::dvec3> pooled = mesh::angle_weighted_normals(m, pool, &fallback);
+    REQUIRE(pooled.size() == serial.size());
+    CHECK(std::memcmp(pooled.data(), serial.data(), serial.size() * sizeof(serial[0])) == 0);
+    CHECK(fallback == serial_fallback);
+  }
+}
+
+TEST_CASE("load_mesh: on a pool, the same mesh bit for bit") {
+  const std::string path = std::string(GLINT_BINARY_DIR) + "/meshes/armadillo.off";
+  const mesh::TriangleMesh serial = mesh::load_mesh(path);
+  ThreadPool pool(2);
+  const mesh::TriangleMesh pooled = mesh::load_mesh(path, nullptr, pool);
+  REQUIRE(pooled.normals.size() == serial.normals.size());
+  CHECK(std::memcmp(pooled.normals.data(), serial.normals.data(),
+                    serial.normals.size() * sizeof(serial.normals[0])) == 0);
+  CHECK(pooled.triangles == serial.triangles);
 }

@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <string>
 
+#include "glint/core/parallel.h"
 #include "glint/mesh/triangle_mesh.h"
 
 namespace glint::mesh {
@@ -41,6 +42,9 @@ struct MeshLoadReport {
 // Returns the mesh with #V unit normals. Throws InputError on a missing or malformed file;
 // *report, when given, says what was read and dropped.
 TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report = nullptr);
+// The same mesh, bit for bit, with the computed normals' per-corner angles on the pool's
+// threads (vertex_normals.h).
+TriangleMesh load_mesh(const std::filesystem::path& path, MeshLoadReport* report, ThreadPool& pool);
 
 // How big the mesh in `path` is, read before the mesh is (for the memory estimate a run is
 // refused by): OFF and PLY from their headers (a face counted as one triangle: a k-gon's

@@ -15,6 +15,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "glint/core/parallel.h"
 #include "glint/mesh/triangle_mesh.h"
 
 namespace glint::mesh {
@@ -29,6 +30,12 @@ namespace glint::mesh {
 // vertex index is appended, in increasing order, to *fallback_vertices when it is non-null
 // (the vector is cleared first).
 std::vector<glm::dvec3> angle_weighted_normals(const TriangleMesh& mesh,
+                                               std::vector<int32_t>* fallback_vertices = nullptr);
+
+// The same normals, bit for bit, with the corners' angles (three atan2 a triangle, most of
+// the cost) computed on the pool's threads beforehand (24 bytes a triangle while it runs); the
+// sums stay one pass in face order.
+std::vector<glm::dvec3> angle_weighted_normals(const TriangleMesh& mesh, ThreadPool& pool,
                                                std::vector<int32_t>* fallback_vertices = nullptr);
 
 }  // namespace glint::mesh

@@ -13,7 +13,8 @@
 //               polygon soup and glint's (measured: 100 V + 100 F, within 6 % for OFF, PLY and
 //               OBJ), or, for an OFF whose header the plain-OFF fast path takes
 //               (MeshCounts::plain_off), through that path's soup alone (positions, 64-bit
-//               corners and their starts, beside the triangles: 24 V + 44 F).
+//               corners and their starts, beside the triangles: 24 V + 44 F; then the
+//               normals' pass: 72 V + 36 F with the corners' angles, 96 V + 12 F after).
 //   mesh        the prepared mesh, held for the run: positions, normals, triangles, 48 V + 12 F.
 //   highlights  for a scene with highlights, the peak of their preparation above the mesh:
 //               adjacency (4 V + 24 F, and its edge list while built, 48 F), the curvature
