@@ -88,6 +88,16 @@ double coordinate(std::string_view t) {
   return v;
 }
 
+// A header's counts are a claim until the body backs them (a sparse file of zeros passes the
+// size check with any count): at most kReserveBytes of each array is reserved ahead of the
+// body, and a larger one grows as it is read.
+constexpr std::size_t kReserveBytes = std::size_t(32) << 20;
+
+template <class T>
+void reserve_ahead(std::vector<T>& v, long long n) {
+  v.reserve(std::min(static_cast<std::size_t>(n), kReserveBytes / sizeof(T)));
+}
+
 bool blank(std::string_view line) { return std::all_of(line.begin(), line.end(), space); }
 
 struct Counts {
@@ -139,7 +149,7 @@ void read(const std::filesystem::path& path, std::uintmax_t file_size, PolygonSo
       if (!lines.next(&line)) throw Decline{};
     while (blank(line));
   };
-  soup->positions.reserve(static_cast<std::size_t>(nv));
+  reserve_ahead(soup->positions, nv);
   for (long long v = 0; v < nv; ++v) {
     body_line();
     rest = line;
@@ -149,8 +159,8 @@ void read(const std::filesystem::path& path, std::uintmax_t file_size, PolygonSo
     if (!blank(rest)) throw Decline{};  // a fourth number, a comment
     soup->positions.emplace_back(x, y, z);
   }
-  soup->corners.reserve(static_cast<std::size_t>(3 * nf));
-  soup->starts.reserve(static_cast<std::size_t>(nf + 1));
+  reserve_ahead(soup->corners, 3 * nf);
+  reserve_ahead(soup->starts, nf + 1);
   soup->starts.push_back(0);
   for (long long f = 0; f < nf; ++f) {
     body_line();

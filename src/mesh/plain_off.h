@@ -20,8 +20,9 @@
 //     after them (no face colour);
 //   - nothing but white space after the last face;
 //   - lines of at most kPlainOffMaxLine bytes.
-// Memory: one read buffer of kPlainOffChunk bytes, and the soup, reserved for no more than
-// the file can hold.
+// Memory: one read buffer of kPlainOffChunk bytes, and the soup: reserved ahead for the
+// declared counts up to 32 MiB an array (a count is a claim until the body backs it), grown
+// beyond as the body is read.
 #pragma once
 
 #include <cstddef>

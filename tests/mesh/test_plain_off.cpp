@@ -192,3 +192,22 @@ TEST_CASE("plain OFF: load_mesh reads plain OFF on the fast path, and the memory
   CHECK(report.reader == "CGAL");
   CHECK_FALSE(glint::mesh::declared_mesh_counts(coff).plain_off);
 }
+
+TEST_CASE("plain OFF: a sparse file's huge declared count is not reserved ahead of the body") {
+  // 13 GB of zeros after a header of 2e9 vertices: the size check passes it, and the body's
+  // first endless line declines it. Reserving the count ahead (48 GB) threw std::bad_alloc.
+  const fs::path p = scratch.write("sparse.off", "OFF\n2000000000 1 0\n0 0 0\n");
+  fs::resize_file(p, 13000000000ULL);  // sparse: no disk space taken
+  PolygonSoup soup;
+  bool taken = true;
+  CHECK_NOTHROW(taken = fast(p, &soup));
+  CHECK_FALSE(taken);
+  std::string what;
+  try {
+    glint::mesh::load_mesh(p);
+  } catch (const std::exception& e) {
+    what = e.what();
+  }
+  CHECK(what.find("longer than 16 MiB") != std::string::npos);
+  fs::remove(p);
+}
