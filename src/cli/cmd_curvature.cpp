@@ -143,7 +143,7 @@ Input load(const std::string& name, const Args& args, ThreadPool& pool) {
     return in;
   }
   mesh::MeshLoadReport report;
-  in.mesh = mesh::load_mesh(name, &report);
+  in.mesh = mesh::load_mesh(name, &report, pool);
   if (!report.warning.empty()) std::cout << "mesh: " << report.warning << "\n";
   return in;
 }
