@@ -85,7 +85,14 @@ struct Reader {
 
   void apply_json(const json& j, const std::string& place, JsonTolerance& t) const {
     require_object(j, place);
+    // The section's own abs and rel first, so that a field giving only one of them inherits
+    // the other from this section, not from the layer below (keys iterate in sorted order,
+    // "fields" before "rel").
     json plain = json::object();
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (it.key() != "ignore" && it.key() != "warn" && it.key() != "fields")
+        plain[it.key()] = it.value();
+    t.number = number(plain, place, t.number);
     for (auto it = j.begin(); it != j.end(); ++it) {
       if (it.key() == "ignore") {
         if (!it.value().is_array()) fail(place + "/ignore", "expected an array of keys");
@@ -104,11 +111,8 @@ struct Reader {
           const auto old = t.fields.count(f.key()) ? t.fields.at(f.key()) : t.number;
           t.fields[f.key()] = number(f.value(), place + "/fields/" + f.key(), old);
         }
-      } else {
-        plain[it.key()] = it.value();
       }
     }
-    t.number = number(plain, place, t.number);
   }
 
   void apply_structure(const json& j, const std::string& place, StructureTolerances& t) const {
@@ -131,10 +135,13 @@ struct Reader {
       } else if (it.key() == "highlight_warnpercent") {
         t.highlight_warnpercent = threshold(it.value(), p);
         if (t.highlight_warnpercent > 100) fail(p, "expected a percentage in [0, 100]");
+      } else if (it.key() == "position") {
+        t.position = threshold(it.value(), p);
+        if (t.position > 1) fail(p, "expected a fraction of a pixel in [0, 1]");
       } else {
         fail(p,
              "unknown structure tolerance (max_cluster, highlight_fail, "
-             "highlight_failpercent, warn_cluster, highlight_warnpercent)");
+             "highlight_failpercent, warn_cluster, highlight_warnpercent, position)");
       }
     }
   }
@@ -271,6 +278,7 @@ nlohmann::json to_json(const GoldenTolerances& t) {
     if (t.structure.highlight_warnpercent >= 0)
       out["structure"]["highlight_warnpercent"] = t.structure.highlight_warnpercent;
   }
+  if (t.structure.position > 0) out["structure"]["position"] = t.structure.position;
   if (t.flip.enabled) {
     auto optional = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
     out["flip"] = {

@@ -47,6 +47,13 @@ TEST_CASE("a scene entry overrides the default field by field") {
   CHECK(other.json.number.abs == 1e-7);
   CHECK(other.json.fields.empty());
   CHECK(golden::to_json(knot)["image"]["hardfail"] == "inf");
+  // A field beside the section's own abs and rel inherits the section's, not the built-in.
+  const golden::GoldenTolerances same = golden::parse_manifest(json::parse(R"({"default":
+      {"json": {"abs": 1e-4, "rel": 1e-4, "fields": {"barycentric": {"abs": 1e-3}}}}})"),
+                                                               "m.json")
+                                            .for_scene("x");
+  CHECK(same.json.fields.at("barycentric").abs == 1e-3);
+  CHECK(same.json.fields.at("barycentric").rel == 1e-4);
 }
 
 TEST_CASE("bad manifests name the place") {
@@ -143,6 +150,23 @@ TEST_CASE("WARN levels: read, layered per scene, and reported as written") {
   CHECK(off.json.warn < 0);
   CHECK(off.structure.warn_cluster == 0);
   CHECK(off.structure.highlight_warnpercent < 0);
+}
+
+TEST_CASE("the sub-pixel position a port may be off by: read, reported, bounded") {
+  const golden::GoldenManifest m = golden::parse_manifest(
+      json::parse(R"({"default": {"structure": {"max_cluster": 40, "position": 0.125}},
+                      "scenes": {"a": {"structure": {"position": 0}}}})"),
+      "m.json");
+  CHECK(m.for_scene("other").structure.position == 0.125);
+  CHECK(m.for_scene("a").structure.position == 0);
+  CHECK(golden::to_json(m.for_scene("other"))["structure"]["position"] == 0.125);
+  CHECK(!golden::to_json(m.for_scene("a"))["structure"].contains("position"));
+  CHECK(golden::parse_manifest(json::parse("{}"), "m").for_scene("x").structure.position == 0);
+  CHECK(manifest_error(R"({"default": {"structure": {"position": 1.5}}})")
+            .find("/default/structure/position: expected a fraction of a pixel") !=
+        std::string::npos);
+  CHECK(manifest_error(R"({"default": {"structure": {"position": -0.1}}})")
+            .find("/default/structure/position") != std::string::npos);
 }
 
 TEST_CASE("compare_json: the largest share of its tolerance a float uses, and where") {
