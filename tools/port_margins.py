@@ -7,8 +7,10 @@ threshold, per scene:
   - the largest 8-connected cluster of failing pixels, against max_cluster;
   - the share of the golden's highlight coverage over highlight_fail, against
     highlight_failpercent;
-  - with --candidate and --golden: the worst float of each JSON document the two folders
-    hold, against its tolerance (compare_json's rule: it passes when |a - b| <= abs or
+  - the worst float of each JSON document against its tolerance, as the check measured it
+    (the report's documents[].max_tolerance_used, after its rules for the documents, e.g. a
+    principal frame turned by pi); for a report without it, with --candidate and --golden:
+    the worst float of each JSON document the two folders hold, against its tolerance (compare_json's rule: it passes when |a - b| <= abs or
     |a - b| <= rel max(|a|, |b|), so its figure is the smaller of |a - b| / abs and
     |a - b| / (rel max(|a|, |b|)); the tolerance looked up by the leaf's key, ignored keys
     skipped, integers not figures: they must be equal).
@@ -62,7 +64,15 @@ def scene_figures(s, candidate, golden):
         covered = st["highlight_pixels"]
         out.append(("coverage %", 100.0 * st["highlight_over"] / covered if covered else 0.0,
                     tol["structure"]["highlight_failpercent"]))
-    if candidate and golden:
+    documents = [d for d in s.get("documents", []) if "max_tolerance_used" in d]
+    if documents:
+        # The check's own figure: compare_json's after port check's rules for the documents
+        # (a principal frame turned by pi compared as turned back), which recomputing from the
+        # files below does not know.
+        for d in documents:
+            p = d.get("max_tolerance_pointer", "")
+            out.append((d["file"] + (" " + p if p else ""), d["max_tolerance_used"], 1.0))
+    elif candidate and golden:
         j = tol["json"]
         jt = {"number": {"abs": j.get("abs", 0), "rel": j.get("rel", 0)},
               "fields": j.get("fields", {}), "ignore": set(j.get("ignore", []))}
