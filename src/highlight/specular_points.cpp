@@ -9,6 +9,10 @@
 #include <cmath>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <Eigen/Dense>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -18,6 +22,36 @@
 
 namespace glint::highlight {
 
+namespace {
+
+// True when one of the n doubles at x is an infinity or a NaN (x - x is 0 for every finite x,
+// NaN otherwise). Two lanes at a time without a branch: the frames are scanned every frame,
+// and the per-vertex loop below, with its finiteness test per value, cost the 128 x 128
+// sphere's frame 4.5 %; only frames that fail this scan take that loop, to name the vertex.
+bool any_nonfinite(const double* x, size_t n) {
+  size_t i = 0;
+  bool bad = false;
+#if defined(__SSE2__)
+  __m128d unordered = _mm_setzero_pd();
+  for (; i + 2 <= n; i += 2) {
+    const __m128d v = _mm_loadu_pd(x + i), d = _mm_sub_pd(v, v);
+    unordered = _mm_or_pd(unordered, _mm_cmpunord_pd(d, d));
+  }
+  bad = _mm_movemask_pd(unordered) != 0;
+#endif
+  for (; i < n; ++i) bad |= !std::isfinite(x[i]);
+  return bad;
+}
+
+bool any_nonfinite(const std::vector<glm::dvec3>& v) {
+  static_assert(sizeof(glm::dvec3) == 3 * sizeof(double));
+  return any_nonfinite(&v.data()->x, 3 * v.size());
+}
+
+bool any_nonfinite(const std::vector<double>& v) { return any_nonfinite(v.data(), v.size()); }
+
+}  // namespace
+
 void validate_principal_frames(const PrincipalFrames& frames, int32_t vertex_count,
                                const std::string& source) {
   const size_t n = static_cast<size_t>(vertex_count);
@@ -26,6 +60,10 @@ void validate_principal_frames(const PrincipalFrames& frames, int32_t vertex_cou
       (!frames.anisotropy_weight.empty() && frames.anisotropy_weight.size() != n))
     throw InputError(source, "principal frames",
                      "expected " + std::to_string(vertex_count) + " entries per array");
+  if (!any_nonfinite(frames.normal) && !any_nonfinite(frames.e_max) &&
+      !any_nonfinite(frames.e_min) && !any_nonfinite(frames.kappa_max) &&
+      !any_nonfinite(frames.kappa_min) && !any_nonfinite(frames.anisotropy_weight))
+    return;
   for (size_t i = 0; i < n; ++i) {
     if (!all_finite(frames.normal[i]) || !all_finite(frames.e_max[i]) ||
         !all_finite(frames.e_min[i]) || !std::isfinite(frames.kappa_max[i]) ||
@@ -64,8 +102,10 @@ glm::dvec3 to_eye(const ObjectEye& eye, const glm::dvec3& x) {
   return len > 0 ? d / len : glm::dvec3(0.0);
 }
 
-glm::dvec3 halfway_at(const ObjectLight& light, const ObjectEye& eye, const glm::dvec3& x) {
-  const glm::dvec3 l = to_light(light, x), v = to_eye(eye, x);
+namespace {
+
+// normalize(l + v) for unit l, v; zero when either is zero or they are opposite.
+glm::dvec3 halfway_from(const glm::dvec3& l, const glm::dvec3& v) {
   if (l == glm::dvec3(0.0) || v == glm::dvec3(0.0)) return glm::dvec3(0.0);
   const glm::dvec3 h = l + v;
   const double len = glm::length(h);
@@ -73,7 +113,46 @@ glm::dvec3 halfway_at(const ObjectLight& light, const ObjectEye& eye, const glm:
   return len > 1e-9 ? h / len : glm::dvec3(0.0);
 }
 
+}  // namespace
+
+glm::dvec3 halfway_at(const ObjectLight& light, const ObjectEye& eye, const glm::dvec3& x) {
+  return halfway_from(to_light(light, x), to_eye(eye, x));
+}
+
 namespace {
+
+// What the per-triangle solve reads of each vertex, computed once per vertex (a vertex is
+// shared by about six triangles): H, and D = N - H with |D|^2 (negative when H is undefined,
+// |L + V| ~ 0). The bound that culls most triangles (residual_exceeds_everywhere) then reads
+// only d and dd, side by side.
+struct VertexTerms {
+  glm::dvec3 d{0.0};
+  double dd = -1;
+  glm::dvec3 h{0.0};
+};
+
+// halfway_at at every vertex, with what does not depend on the point (a directional light's
+// L, an orthographic eye's V) normalised once: the same operations on the same values, so the
+// same bits as halfway_at's.
+void vertex_terms(const mesh::TriangleMesh& mesh, const ObjectLight& light, const ObjectEye& eye,
+                  int64_t begin, int64_t end, VertexTerms* out) {
+  const bool fixed_l = light.kind == LightKind::kDirectional, fixed_v = eye.orthographic;
+  const glm::dvec3 l0 = fixed_l ? to_light(light, glm::dvec3(0.0)) : glm::dvec3(0.0);
+  const glm::dvec3 v0 = fixed_v ? to_eye(eye, glm::dvec3(0.0)) : glm::dvec3(0.0);
+  for (int64_t i = begin; i < end; ++i) {
+    const glm::dvec3& x = mesh.positions[size_t(i)];
+    const glm::dvec3 h =
+        halfway_from(fixed_l ? l0 : to_light(light, x), fixed_v ? v0 : to_eye(eye, x));
+    VertexTerms& t = out[i];
+    t.h = h;
+    if (h == glm::dvec3(0.0)) {
+      t.d = glm::dvec3(0.0), t.dd = -1;
+      continue;
+    }
+    t.d = mesh.normals[size_t(i)] - h;
+    t.dd = glm::dot(t.d, t.d);
+  }
+}
 
 enum class Outcome : uint8_t { kNone, kDegenerate, kRankDeficient, kOutside, kResidual, kOk };
 
@@ -200,20 +279,18 @@ void refine_exact(const Objective& obj, int iterations, double* alpha, double* b
 }
 
 TriangleSolution solve_triangle(const mesh::TriangleMesh& mesh, const std::array<int32_t, 3>& tri,
-                                const std::vector<glm::dvec3>& halfway,
-                                const SpecularPointOptions& options) {
+                                const VertexTerms* terms, const SpecularPointOptions& options) {
   TriangleSolution s;
-  glm::dvec3 n[3], h[3], d[3];
+  glm::dvec3 d[3];
   double d_max_squared = 0;
   for (int k = 0; k < 3; ++k) {
-    n[k] = mesh.normals[tri[k]];
-    h[k] = halfway[tri[k]];
-    if (h[k] == glm::dvec3(0.0)) {
+    const VertexTerms& t = terms[tri[k]];
+    if (t.dd < 0) {  // H undefined at the vertex
       s.outcome = Outcome::kDegenerate;
       return s;
     }
-    d[k] = n[k] - h[k];
-    d_max_squared = std::max(d_max_squared, glm::dot(d[k], d[k]));
+    d[k] = t.d;
+    d_max_squared = std::max(d_max_squared, t.dd);
   }
   if (options.cull_by_bound && options.solve == SpecularSolve::kLinear &&
       residual_exceeds_everywhere(d, d_max_squared, options)) {
@@ -221,6 +298,8 @@ TriangleSolution solve_triangle(const mesh::TriangleMesh& mesh, const std::array
     s.culled = true;
     return s;
   }
+  glm::dvec3 n[3], h[3];
+  for (int k = 0; k < 3; ++k) n[k] = mesh.normals[tri[k]], h[k] = terms[tri[k]].h;
   // max_k |D_k| (sqrt is monotonic and correctly rounded: the same as the max of the lengths).
   const double d_max = std::sqrt(d_max_squared);
   Eigen::Matrix<double, 3, 2> A;
@@ -389,13 +468,14 @@ void merge_ridges(const mesh::TriangleMesh& mesh, const std::vector<SpecularPoin
 
 }  // namespace
 
-std::vector<SpecularPoint> finish_specular_points(const mesh::TriangleMesh& mesh,
-                                                  const PrincipalFrames& frames,
-                                                  const ObjectLight& light, const ObjectEye& eye,
-                                                  const SpecularPointOptions& options,
-                                                  const std::vector<PointCandidate>& candidates,
-                                                  SpecularPointStats* stats) {
-  validate_principal_frames(frames, mesh.vertex_count(), mesh.source);
+namespace {
+
+// finish_specular_points on frames already validated (find_specular_points checked them).
+std::vector<SpecularPoint> finish_points(const mesh::TriangleMesh& mesh,
+                                         const PrincipalFrames& frames, const ObjectLight& light,
+                                         const ObjectEye& eye, const SpecularPointOptions& options,
+                                         const std::vector<PointCandidate>& candidates,
+                                         SpecularPointStats* stats) {
   SpecularPointStats st;
   std::vector<SpecularPoint> kept, ridge;
   int32_t previous = -1;
@@ -472,6 +552,18 @@ std::vector<SpecularPoint> finish_specular_points(const mesh::TriangleMesh& mesh
   return points;
 }
 
+}  // namespace
+
+std::vector<SpecularPoint> finish_specular_points(const mesh::TriangleMesh& mesh,
+                                                  const PrincipalFrames& frames,
+                                                  const ObjectLight& light, const ObjectEye& eye,
+                                                  const SpecularPointOptions& options,
+                                                  const std::vector<PointCandidate>& candidates,
+                                                  SpecularPointStats* stats) {
+  validate_principal_frames(frames, mesh.vertex_count(), mesh.source);
+  return finish_points(mesh, frames, light, eye, options, candidates, stats);
+}
+
 std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
                                                 const PrincipalFrames& frames,
                                                 const ObjectLight& light, const ObjectEye& eye,
@@ -484,9 +576,9 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
   // H_i once per vertex (a vertex is shared by ~6 triangles), then the solve per triangle.
   const auto t_start = std::chrono::steady_clock::now();
   const int64_t nv = mesh.vertex_count(), nf = mesh.triangle_count();
-  std::vector<glm::dvec3> halfway(static_cast<size_t>(nv));
+  std::vector<VertexTerms> terms(static_cast<size_t>(nv));
   parallel_for(pool, nv, 256, [&](int64_t begin, int64_t end) {
-    for (int64_t v = begin; v < end; ++v) halfway[v] = halfway_at(light, eye, mesh.positions[v]);
+    vertex_terms(mesh, light, eye, begin, end, terms.data());
   });
   const auto t_halfway = std::chrono::steady_clock::now();
   // Fixed chunks of triangles; each keeps its counters and its (few) solutions, in triangle
@@ -500,7 +592,7 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
   pool.run(int64_t(chunks.size()), [&](int64_t c) {
     ChunkResult& r = chunks[size_t(c)];
     for (int64_t t = c * kChunk; t < std::min(nf, (c + 1) * kChunk); ++t) {
-      const TriangleSolution s = solve_triangle(mesh, mesh.triangles[t], halfway, options);
+      const TriangleSolution s = solve_triangle(mesh, mesh.triangles[t], terms.data(), options);
       switch (s.outcome) {
         case Outcome::kDegenerate:
           ++r.counts.degenerate_halfway;
@@ -536,7 +628,7 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
     candidates.insert(candidates.end(), r.solved.begin(), r.solved.end());
   }
   std::vector<SpecularPoint> points =
-      finish_specular_points(mesh, frames, light, eye, options, candidates, &st);
+      finish_points(mesh, frames, light, eye, options, candidates, &st);
   const auto t_end = std::chrono::steady_clock::now();
   st.halfway_ms = std::chrono::duration<double, std::milli>(t_halfway - t_start).count();
   st.search_ms = std::chrono::duration<double, std::milli>(t_end - t_halfway).count();

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "glint/core/error.h"
@@ -493,6 +494,46 @@ TEST_CASE("bad input throws InputError") {
   CHECK_THROWS_AS(find_specular_points(pm.mesh, frames_from_truth(pm), directional({0, 1, 0}),
                                        orthographic({0, 0, 1}), {}, pool),
                   InputError);
+}
+
+TEST_CASE("a non-finite value anywhere in the frames is named by its vertex") {
+  // validate_principal_frames scans the arrays two values at a time before it looks for the
+  // vertex: every array, every component, the first and the last vertex (the scan's tail).
+  const mesh::ProceduralMesh pm = sphere(1.0, 8, 4);
+  const int32_t nv = pm.mesh.vertex_count();
+  const PrincipalFrames good = frames_from_truth(pm);
+  CHECK_NOTHROW(validate_principal_frames(good, nv, "m.off"));
+  const double bad_values[] = {std::nan(""), std::numeric_limits<double>::infinity(),
+                               -std::numeric_limits<double>::infinity()};
+  int cases = 0;
+  for (const int32_t vertex : {0, nv / 2, nv - 1})
+    for (const double bad : bad_values)
+      for (int field = 0; field < 12; ++field) {
+        PrincipalFrames f = good;
+        if (f.anisotropy_weight.empty()) f.anisotropy_weight.assign(size_t(nv), 1.0);
+        const size_t v = size_t(vertex);
+        if (field < 3)
+          f.normal[v][field] = bad;
+        else if (field < 6)
+          f.e_max[v][field - 3] = bad;
+        else if (field < 9)
+          f.e_min[v][field - 6] = bad;
+        else if (field == 9)
+          f.kappa_max[v] = bad;
+        else if (field == 10)
+          f.kappa_min[v] = bad;
+        else
+          f.anisotropy_weight[v] = bad;
+        try {
+          validate_principal_frames(f, nv, "m.off");
+          FAIL("no error for field " << field << " of vertex " << vertex);
+        } catch (const InputError& e) {
+          CHECK(e.file() == "m.off");
+          CHECK(e.place() == "principal frames: vertex " + std::to_string(vertex));
+          ++cases;
+        }
+      }
+  CHECK(cases == 3 * 3 * 12);
 }
 
 TEST_CASE("option validation names the field") {
