@@ -47,15 +47,28 @@ namespace {
   const PipelineState& st = job.state;
   const float area = float(t.area2);
 
+  // The per-fragment loops run over whole groups of eight (kLanes), padding included: a
+  // triangle of a few pixels gives a batch of four or five fragments, which a loop over n
+  // would leave entirely to the vectorized loops' scalar remainder (one division at a time).
+  // Every lane computes what it would alone, so the fragments [0, n) get the same bits; the
+  // padding lanes' results are never read (the shader gets count = m, the merge reads [0, m)).
+  // The candidates' padding is zeroed so that no uninitialized value reaches a lane (their
+  // NaNs, in the perspective weights, are as harmless: never read).
+  constexpr int kLanes = 8;
+  static_assert(kFragmentBatch % kLanes == 0, "a padded count stays within the batch's arrays");
+  auto padded = [](int count) { return (count + kLanes - 1) & ~(kLanes - 1); };
+  const int n_pad = padded(n);
+  for (int i = n; i < n_pad; ++i) c.e[0][i] = c.e[1][i] = c.e[2][i] = 0.0f;
+
   alignas(64) float b[3][kFragmentBatch];
   alignas(64) float z[kFragmentBatch];
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < n_pad; ++i) {
     b[0][i] = c.e[0][i] / area;
     b[1][i] = c.e[1][i] / area;
     b[2][i] = c.e[2][i] / area;
   }
   if (t.z[0] == t.z[1] && t.z[0] == t.z[2]) {
-    for (int i = 0; i < n; ++i) z[i] = t.z[0];
+    for (int i = 0; i < n_pad; ++i) z[i] = t.z[0];
   } else {
     int i = 0;
 #if defined(__SSE2__)
@@ -64,14 +77,14 @@ namespace {
     // and min(x, 1) = (1 < x ? 1 : x) is _mm_min_ps(1, x).
     const __m128 z0 = _mm_set1_ps(t.z[0]), z1 = _mm_set1_ps(t.z[1]), z2 = _mm_set1_ps(t.z[2]);
     const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-    for (; i + 4 <= n; i += 4) {
+    for (; i + 4 <= n_pad; i += 4) {
       const __m128 zi = _mm_add_ps(
           _mm_add_ps(_mm_mul_ps(_mm_load_ps(b[0] + i), z0), _mm_mul_ps(_mm_load_ps(b[1] + i), z1)),
           _mm_mul_ps(_mm_load_ps(b[2] + i), z2));
       _mm_store_ps(z + i, _mm_min_ps(one, _mm_max_ps(zero, zi)));
     }
 #endif
-    for (; i < n; ++i) {
+    for (; i < n_pad; ++i) {
       const float zi = (b[0][i] * t.z[0] + b[1][i] * t.z[1]) + b[2][i] * t.z[2];
       z[i] = std::min(std::max(zi, 0.0f), 1.0f);
     }
@@ -133,6 +146,7 @@ namespace {
   }
   if (m == 0) return;
 
+  const int m_pad = padded(m);  // the survivors' loops: [m, m_pad) hold finite stale values
   const VaryingLayout& layout = *job.layout;
   // AoS: var[i * kMaxVaryings + k]; SoA: var[k * kFragmentBatch + i]. The same values.
   alignas(64) float var[kFragmentBatch * kMaxVaryings];
@@ -143,7 +157,7 @@ namespace {
       any_perspective |= layout.modes[k] == Interpolation::kPerspective;
     alignas(64) float bp[3][kFragmentBatch];
     if (any_perspective) {
-      for (int i = 0; i < m; ++i) {
+      for (int i = 0; i < m_pad; ++i) {
         const float q0 = c.e[0][i] * t.inv_w[0], q1 = c.e[1][i] * t.inv_w[1],
                     q2 = c.e[2][i] * t.inv_w[2];
         const float s = (q0 + q1) + q2;
@@ -157,24 +171,25 @@ namespace {
       if (mode == Interpolation::kFlat) {
         const float v = t.flat[k];
         if (soa)
-          for (int i = 0; i < m; ++i) out[i] = v;
+          for (int i = 0; i < m_pad; ++i) out[i] = v;
         else
-          for (int i = 0; i < m; ++i) out[i * stride] = v;
+          for (int i = 0; i < m_pad; ++i) out[i * stride] = v;
         continue;
       }
       const float(*w)[kFragmentBatch] = mode == Interpolation::kPerspective ? bp : b;
       const float v0 = t.var[0][k], v1 = t.var[1][k], v2 = t.var[2][k];
       if (v0 == v1 && v0 == v2) {  // exactly constant (the weights' sum is only nearly 1)
         if (soa)
-          for (int i = 0; i < m; ++i) out[i] = v0;
+          for (int i = 0; i < m_pad; ++i) out[i] = v0;
         else
-          for (int i = 0; i < m; ++i) out[i * stride] = v0;
+          for (int i = 0; i < m_pad; ++i) out[i * stride] = v0;
         continue;
       }
       if (soa)
-        for (int i = 0; i < m; ++i) out[i] = (w[0][i] * v0 + w[1][i] * v1) + w[2][i] * v2;
+        for (int i = 0; i < m_pad; ++i) out[i] = (w[0][i] * v0 + w[1][i] * v1) + w[2][i] * v2;
       else
-        for (int i = 0; i < m; ++i) out[i * stride] = (w[0][i] * v0 + w[1][i] * v1) + w[2][i] * v2;
+        for (int i = 0; i < m_pad; ++i)
+          out[i * stride] = (w[0][i] * v0 + w[1][i] * v1) + w[2][i] * v2;
     }
   }
 
