@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #if defined(__SSE2__)
@@ -125,10 +126,12 @@ namespace {
 // shared by about six triangles): H, and D = N - H with |D|^2 (negative when H is undefined,
 // |L + V| ~ 0). The bound that culls most triangles (residual_exceeds_everywhere) then reads
 // only d and dd, side by side.
+// Left uninitialized (vertex_terms writes every member of every vertex): the search makes a
+// fresh array each frame; zeroing it first cost H per vertex 6 % (the 128 x 128 sphere).
 struct VertexTerms {
-  glm::dvec3 d{0.0};
-  double dd = -1;
-  glm::dvec3 h{0.0};
+  glm::dvec3 d;
+  double dd;
+  glm::dvec3 h;
 };
 
 // halfway_at at every vertex, with what does not depend on the point (a directional light's
@@ -576,9 +579,10 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
   // H_i once per vertex (a vertex is shared by ~6 triangles), then the solve per triangle.
   const auto t_start = std::chrono::steady_clock::now();
   const int64_t nv = mesh.vertex_count(), nf = mesh.triangle_count();
-  std::vector<VertexTerms> terms(static_cast<size_t>(nv));
+  const std::unique_ptr<VertexTerms[]> terms =
+      std::make_unique_for_overwrite<VertexTerms[]>(static_cast<size_t>(nv));
   parallel_for(pool, nv, 256, [&](int64_t begin, int64_t end) {
-    vertex_terms(mesh, light, eye, begin, end, terms.data());
+    vertex_terms(mesh, light, eye, begin, end, terms.get());
   });
   const auto t_halfway = std::chrono::steady_clock::now();
   // Fixed chunks of triangles; each keeps its counters and its (few) solutions, in triangle
@@ -592,7 +596,7 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
   pool.run(int64_t(chunks.size()), [&](int64_t c) {
     ChunkResult& r = chunks[size_t(c)];
     for (int64_t t = c * kChunk; t < std::min(nf, (c + 1) * kChunk); ++t) {
-      const TriangleSolution s = solve_triangle(mesh, mesh.triangles[t], terms.data(), options);
+      const TriangleSolution s = solve_triangle(mesh, mesh.triangles[t], terms.get(), options);
       switch (s.outcome) {
         case Outcome::kDegenerate:
           ++r.counts.degenerate_halfway;
