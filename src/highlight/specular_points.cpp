@@ -134,6 +134,71 @@ struct VertexTerms {
   glm::dvec3 h;
 };
 
+// One vertex's terms, from its L and V (to_light, to_eye) and render normal n.
+inline void terms_from(const glm::dvec3& l, const glm::dvec3& v, const glm::dvec3& n,
+                       VertexTerms& t) {
+  const glm::dvec3 h = halfway_from(l, v);
+  t.h = h;
+  if (h == glm::dvec3(0.0)) {
+    t.d = glm::dvec3(0.0), t.dd = -1;
+    return;
+  }
+  t.d = n - h;
+  t.dd = glm::dot(t.d, t.d);
+}
+
+#if defined(__SSE2__)
+// Two vertices at a time in SSE2 lanes, a vertex a lane: to_light or to_eye for a point light or
+// a perspective eye (normalize(p - x), zero when p = x), halfway_from and D, |D|^2 -- each lane
+// the scalar code's IEEE operations in its order (glm::dot is (x x + y y) + z z, glm's length
+// the square root of it, a vector over a scalar three divisions; no FMA), so the same bits.
+// The per-vertex terms are division and square-root bound (six divisions, two roots a
+// vertex), and two lanes are twice the throughput. A lane's branches are selects.
+struct Lanes3 {
+  __m128d x, y, z;
+};
+
+inline __m128d select(__m128d mask, __m128d a, __m128d b) {  // mask ? a : b
+  return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b));
+}
+
+inline Lanes3 load2(const glm::dvec3& a, const glm::dvec3& b) {
+  return {_mm_set_pd(b.x, a.x), _mm_set_pd(b.y, a.y), _mm_set_pd(b.z, a.z)};
+}
+
+inline Lanes3 broadcast(const glm::dvec3& a) {
+  return {_mm_set1_pd(a.x), _mm_set1_pd(a.y), _mm_set1_pd(a.z)};
+}
+
+inline __m128d dot2(const Lanes3& a, const Lanes3& b) {
+  return _mm_add_pd(_mm_add_pd(_mm_mul_pd(a.x, b.x), _mm_mul_pd(a.y, b.y)), _mm_mul_pd(a.z, b.z));
+}
+
+// v / |v| where |v| > min_length (> for the lane's comparison), else zero.
+inline Lanes3 normalized_or_zero(const Lanes3& v, __m128d min_length) {
+  const __m128d len = _mm_sqrt_pd(dot2(v, v)), ok = _mm_cmpgt_pd(len, min_length);
+  const __m128d zero = _mm_setzero_pd();
+  return {select(ok, _mm_div_pd(v.x, len), zero), select(ok, _mm_div_pd(v.y, len), zero),
+          select(ok, _mm_div_pd(v.z, len), zero)};
+}
+
+// Lanes where all three components are zero (v == dvec3(0.0): -0 counts as zero).
+inline __m128d is_zero(const Lanes3& v) {
+  const __m128d zero = _mm_setzero_pd();
+  return _mm_and_pd(_mm_and_pd(_mm_cmpeq_pd(v.x, zero), _mm_cmpeq_pd(v.y, zero)),
+                    _mm_cmpeq_pd(v.z, zero));
+}
+
+inline void store_lane(const Lanes3& h, const Lanes3& d, __m128d dd, int lane, VertexTerms& t) {
+  alignas(16) double hx[2], hy[2], hz[2], dx[2], dy[2], dz[2], dds[2];
+  _mm_store_pd(hx, h.x), _mm_store_pd(hy, h.y), _mm_store_pd(hz, h.z);
+  _mm_store_pd(dx, d.x), _mm_store_pd(dy, d.y), _mm_store_pd(dz, d.z), _mm_store_pd(dds, dd);
+  t.h = glm::dvec3(hx[lane], hy[lane], hz[lane]);
+  t.d = glm::dvec3(dx[lane], dy[lane], dz[lane]);
+  t.dd = dds[lane];
+}
+#endif
+
 // halfway_at at every vertex, with what does not depend on the point (a directional light's
 // L, an orthographic eye's V) normalised once: the same operations on the same values, so the
 // same bits as halfway_at's.
@@ -142,18 +207,39 @@ void vertex_terms(const mesh::TriangleMesh& mesh, const ObjectLight& light, cons
   const bool fixed_l = light.kind == LightKind::kDirectional, fixed_v = eye.orthographic;
   const glm::dvec3 l0 = fixed_l ? to_light(light, glm::dvec3(0.0)) : glm::dvec3(0.0);
   const glm::dvec3 v0 = fixed_v ? to_eye(eye, glm::dvec3(0.0)) : glm::dvec3(0.0);
-  for (int64_t i = begin; i < end; ++i) {
+  int64_t i = begin;
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd(), tiny = _mm_set1_pd(1e-9);
+  // A point light's position or a perspective eye's, for the lanes' p - x.
+  const Lanes3 light_at = broadcast(light.position), eye_at = broadcast(eye.position);
+  const Lanes3 fixed_l_lanes = broadcast(l0), fixed_v_lanes = broadcast(v0);
+  auto towards = [&](const Lanes3& p, const Lanes3& x) {
+    return normalized_or_zero(
+        Lanes3{_mm_sub_pd(p.x, x.x), _mm_sub_pd(p.y, x.y), _mm_sub_pd(p.z, x.z)}, zero);
+  };
+  for (; i + 2 <= end; i += 2) {
+    const Lanes3 x = load2(mesh.positions[size_t(i)], mesh.positions[size_t(i + 1)]);
+    const Lanes3 l = fixed_l ? fixed_l_lanes : towards(light_at, x);
+    const Lanes3 v = fixed_v ? fixed_v_lanes : towards(eye_at, x);
+    // halfway_from: zero where L or V is zero, else normalize(L + V) when |L + V| > 1e-9.
+    const __m128d undefined = _mm_or_pd(is_zero(l), is_zero(v));
+    Lanes3 h = normalized_or_zero(
+        Lanes3{_mm_add_pd(l.x, v.x), _mm_add_pd(l.y, v.y), _mm_add_pd(l.z, v.z)}, tiny);
+    h = {select(undefined, zero, h.x), select(undefined, zero, h.y), select(undefined, zero, h.z)};
+    const Lanes3 n = load2(mesh.normals[size_t(i)], mesh.normals[size_t(i + 1)]);
+    const __m128d none = is_zero(h);  // terms_from's H == 0: D zero, |D|^2 = -1
+    const Lanes3 d{select(none, zero, _mm_sub_pd(n.x, h.x)),
+                   select(none, zero, _mm_sub_pd(n.y, h.y)),
+                   select(none, zero, _mm_sub_pd(n.z, h.z))};
+    const __m128d dd = select(none, _mm_set1_pd(-1.0), dot2(d, d));
+    store_lane(h, d, dd, 0, out[i]);
+    store_lane(h, d, dd, 1, out[i + 1]);
+  }
+#endif
+  for (; i < end; ++i) {
     const glm::dvec3& x = mesh.positions[size_t(i)];
-    const glm::dvec3 h =
-        halfway_from(fixed_l ? l0 : to_light(light, x), fixed_v ? v0 : to_eye(eye, x));
-    VertexTerms& t = out[i];
-    t.h = h;
-    if (h == glm::dvec3(0.0)) {
-      t.d = glm::dvec3(0.0), t.dd = -1;
-      continue;
-    }
-    t.d = mesh.normals[size_t(i)] - h;
-    t.dd = glm::dot(t.d, t.d);
+    terms_from(fixed_l ? l0 : to_light(light, x), fixed_v ? v0 : to_eye(eye, x),
+               mesh.normals[size_t(i)], out[i]);
   }
 }
 
