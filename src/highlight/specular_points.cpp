@@ -283,6 +283,48 @@ bool residual_exceeds_everywhere(const glm::dvec3 d[3], double d_max_squared,
   return lower > 0 && lower * lower > t * t * d_max_squared * len_squared;
 }
 
+#if defined(__SSE2__)
+// residual_exceeds_everywhere for triangles a and b at once, a triangle an SSE2 lane, and
+// false where a vertex's H is undefined (solve_triangle's kDegenerate, left to it): bit k
+// set when triangle k (0: a, 1: b) is culled. Each lane does the scalar test's IEEE
+// operations in its order, and the minimum and maximum pick what std::min and std::max over
+// {c0, c1, c2} pick (minpd(x, m) is x < m ? x : m, maxpd(x, m) x > m ? x : m), so the
+// outcome is the scalar test's. Most of a mesh's triangles end here.
+int culled_pair(const VertexTerms* terms, const std::array<int32_t, 3>& a,
+                const std::array<int32_t, 3>& b, const SpecularPointOptions& options) {
+  const __m128d zero = _mm_setzero_pd();
+  __m128d dx[3], dy[3], dz[3], degenerate = zero, d_max_squared = zero;
+  for (int k = 0; k < 3; ++k) {
+    const VertexTerms &ta = terms[a[k]], &tb = terms[b[k]];
+    dx[k] = _mm_set_pd(tb.d.x, ta.d.x), dy[k] = _mm_set_pd(tb.d.y, ta.d.y);
+    dz[k] = _mm_set_pd(tb.d.z, ta.d.z);
+    const __m128d dd = _mm_set_pd(tb.dd, ta.dd);
+    degenerate = _mm_or_pd(degenerate, _mm_cmplt_pd(dd, zero));
+    d_max_squared = _mm_max_pd(dd, d_max_squared);  // std::max(d_max_squared, dd)
+  }
+  const __m128d sx = _mm_add_pd(_mm_add_pd(dx[0], dx[1]), dx[2]);
+  const __m128d sy = _mm_add_pd(_mm_add_pd(dy[0], dy[1]), dy[2]);
+  const __m128d sz = _mm_add_pd(_mm_add_pd(dz[0], dz[1]), dz[2]);
+  auto dot = [&](__m128d x, __m128d y, __m128d z) {
+    return _mm_add_pd(_mm_add_pd(_mm_mul_pd(sx, x), _mm_mul_pd(sy, y)), _mm_mul_pd(sz, z));
+  };
+  const __m128d len_squared = dot(sx, sy, sz);
+  const __m128d c0 = dot(dx[0], dy[0], dz[0]), c1 = dot(dx[1], dy[1], dz[1]),
+                c2 = dot(dx[2], dy[2], dz[2]);
+  const __m128d c_min = _mm_min_pd(c2, _mm_min_pd(c1, c0));
+  const __m128d c_max = _mm_max_pd(c2, _mm_max_pd(c1, c0));
+  const __m128d eps = _mm_set1_pd(options.barycentric_eps);
+  const __m128d lower =
+      _mm_sub_pd(_mm_mul_pd(_mm_add_pd(_mm_set1_pd(1.0), eps), c_min), _mm_mul_pd(eps, c_max));
+  const double t = options.max_relative_residual + 1e-9;
+  const __m128d bound = _mm_mul_pd(_mm_mul_pd(_mm_set1_pd(t * t), d_max_squared), len_squared);
+  const __m128d culled = _mm_and_pd(
+      _mm_and_pd(_mm_cmpgt_pd(len_squared, _mm_set1_pd(1e-24)), _mm_cmpgt_pd(lower, zero)),
+      _mm_cmpgt_pd(_mm_mul_pd(lower, lower), bound));
+  return _mm_movemask_pd(_mm_andnot_pd(degenerate, culled));
+}
+#endif
+
 // f(alpha, beta) = N^.H^ with N, H the affine interpolants (defined outside the triangle too),
 // and its gradient with respect to (alpha, beta).
 struct Objective {
@@ -679,9 +721,12 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
     std::vector<PointCandidate> solved;  // outcome kOk only
   };
   std::vector<ChunkResult> chunks(static_cast<size_t>((nf + kChunk - 1) / kChunk));
+  [[maybe_unused]] const bool cull = options.cull_by_bound && options.solve == SpecularSolve::kLinear;
   pool.run(int64_t(chunks.size()), [&](int64_t c) {
     ChunkResult& r = chunks[size_t(c)];
-    for (int64_t t = c * kChunk; t < std::min(nf, (c + 1) * kChunk); ++t) {
+    const int64_t first = c * kChunk, end = std::min(nf, (c + 1) * kChunk);
+    // Triangle t's outcome into r, in triangle order.
+    auto solve = [&](int64_t t) {
       const TriangleSolution s = solve_triangle(mesh, mesh.triangles[t], terms.get(), options);
       switch (s.outcome) {
         case Outcome::kDegenerate:
@@ -703,7 +748,27 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
           r.solved.push_back({int32_t(t), s.alpha, s.beta, s.relative_residual, s.ridge});
           break;
       }
+    };
+    int64_t t = first;
+#if defined(__SSE2__)
+    if (cull) {
+      // The bound two triangles at a time; the survivors solved as before (their bound,
+      // evaluated again by solve_triangle, gives the same answer).
+      for (; t + 2 <= end; t += 2) {
+        const int culled = culled_pair(terms.get(), mesh.triangles[size_t(t)],
+                                       mesh.triangles[size_t(t + 1)], options);
+        for (int k = 0; k < 2; ++k) {
+          if (culled >> k & 1) {
+            ++r.counts.residual_rejected;
+            ++r.counts.residual_bound;
+          } else {
+            solve(t + k);
+          }
+        }
+      }
     }
+#endif
+    for (; t < end; ++t) solve(t);
   });
 
   SpecularPointStats st;
