@@ -127,13 +127,7 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
     const int64_t end = std::min<int64_t>(calls[c].vertex_count, begin + kVertexChunk);
     calls[c].vertex_shader->shade_vertices(int32_t(begin), int32_t(end), sc.clip.data() + begin,
                                            sc.varyings.data() + begin * kMaxVaryings);
-    for (int64_t v = begin; v < end; ++v) {
-      const uint8_t code = detail::outcode(sc.clip[v], guard);
-      sc.post.outcode[v] = code;
-      if (code == 0)
-        detail::to_window(sc.clip[v], W, H, sc.post.X[v], sc.post.Y[v], sc.post.z[v],
-                          sc.post.inv_w[v]);
-    }
+    detail::window_vertices(sc.clip.data(), begin, end, guard, W, H, sc.post);
   });
   stats[0].vertex_ms += ms_since(t0);
 

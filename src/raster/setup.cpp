@@ -194,6 +194,17 @@ void to_window(const glm::vec4& clip, int width, int height, int32_t& X, int32_t
   z = std::clamp(clip.z * inv_w, 0.0f, 1.0f);
 }
 
+void window_vertices(const glm::vec4* clip, int64_t begin, int64_t end, GuardBand guard, int width,
+                     int height, PostVertices& post) {
+  for (int64_t v = begin; v < end; ++v) {
+    const uint8_t code = outcode(clip[v], guard);
+    post.outcode[size_t(v)] = code;
+    if (code == 0)
+      to_window(clip[v], width, height, post.X[size_t(v)], post.Y[size_t(v)], post.z[size_t(v)],
+                post.inv_w[size_t(v)]);
+  }
+}
+
 void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* triangles,
                      int32_t begin, int32_t end, SetupChunk& out) {
   out.triangles.clear();

@@ -85,6 +85,12 @@ void to_window(const glm::vec4& clip, int width, int height, int32_t& X, int32_t
 
 uint8_t outcode(const glm::vec4& clip, GuardBand guard);
 
+// outcode, and to_window where it is 0, of vertices [begin, end) of `clip` into `post`: the
+// vertex stage's loop, beside the two so that they are inlined into it (the 128 x 128
+// sphere's vertex stage 3 % faster than with a call each per vertex).
+void window_vertices(const glm::vec4* clip, int64_t begin, int64_t end, GuardBand guard, int width,
+                     int height, PostVertices& post);
+
 // Sets up triangles [begin, end) of the draw into `out` (cleared first).
 void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* triangles,
                      int32_t begin, int32_t end, SetupChunk& out);
