@@ -389,6 +389,37 @@ def part_shared(ctx: Ctx) -> str:
     start = load()
     who_all = [name for name, _ in ctx.bins()] + ["llvmpipe"]
     res = {f"{w} {k}": [] for w in who_all for k in ("idle", "hog")}
+    # The CPU time of a frame (user + system) and the cores it had: the difference of two runs
+    # of 10 and 40 frames under GNU time (the same start, load, warm-up and exit in both) over
+    # the 30 frames, and that over the frame time. A frame that is parallel throughout keeps
+    # its two threads busy (2 cores); with a third busy thread (the loop) on two cores a fair
+    # scheduler gives each thread 2/3 of a core, so such a frame gets 4/3 and takes 1.5x its
+    # idle time, while a frame that is partly serial loses less (its serial part shares no
+    # core). glint and llvmpipe.
+    few, many = 10, 40
+    cpu = {f"{w} {k}": [] for w in ("glint", "llvmpipe") for k in ("idle", "hog")}
+    cores = {k: [] for k in cpu}
+
+    def cpu_and_cores(who: str, key: str) -> None:
+        if who == "llvmpipe" and not ctx.llvmpipe:
+            return
+        c, f = [], 0.0
+        for frames in (few, many):
+            n = str(2 if ctx.quick else frames)
+            if who == "glint":
+                cmd = [ctx.glint, "bench", scene, "--threads", "2", "--frames", n,
+                       "--warmup-ms", str(0 if ctx.quick else 300)]
+                env = None
+            else:
+                cmd = [ctx.llvmpipe, "--scene", scene, "--size", "1024x1024", "--frames", n]
+                env = {"LP_NUM_THREADS": "2"}
+            _, _, seconds, out = run_timed(cmd, env)
+            c.append(seconds)
+            f = json.loads(out)["frame_ms"]
+        per_frame = 1000 * (c[1] - c[0]) / (1 if ctx.quick else many - few)
+        cpu[f"{who} {key}"].append(per_frame)
+        cores[f"{who} {key}"].append(per_frame / f)
+
     for r in range(ctx.runs):
         log(f"shared run {r + 1}/{ctx.runs}")
         for name, b in ctx.bins():
@@ -399,19 +430,35 @@ def part_shared(ctx: Ctx) -> str:
             res["llvmpipe idle"].append(ctx.llvmpipe_ms(scene, "1024x1024"))
             with Hog():
                 res["llvmpipe hog"].append(ctx.llvmpipe_ms(scene, "1024x1024"))
+        for who in ("glint", "llvmpipe"):
+            cpu_and_cores(who, "idle")
+            with Hog():
+                cpu_and_cores(who, "hog")
     rows = []
     for who in who_all:
         a, b = res[f"{who} idle"], res[f"{who} hog"]
         if a:
             rows.append([who, fmt_ms(a), fmt_ms(b), f"{med(b) / med(a):.2f}",
                          f"{med([y / x for x, y in zip(a, b)]):.2f} ({rng([y / x for x, y in zip(a, b)], '{:.2f}')})"])
+    cpu_rows = []
+    for who in ("glint", "llvmpipe"):
+        if cpu[f"{who} idle"]:
+            cpu_rows.append([who, fmt_ms(cpu[f"{who} idle"]),
+                             f"{med(cores[f'{who} idle']):.2f} ({rng(cores[f'{who} idle'], '{:.2f}')})",
+                             fmt_ms(cpu[f"{who} hog"]),
+                             f"{med(cores[f'{who} hog']):.2f} ({rng(cores[f'{who} hog'], '{:.2f}')})"])
     return "\n".join([
         f"### A shared machine (load {start} at the start, {load()} at the end)\n",
         f"The torus at {u} x {v} x 2 faces, 1024 x 1024, base pass, 2 threads; each run without "
         "and then with another process taking one core (`python3 -c 'while True: pass'`, "
         f"unpinned, started by this script: in the benchmark's session{autogroup()}), {ctx.runs} runs.\n",
         common.md_table(["renderer", "frame ms", "frame ms, one core taken", "ratio of medians",
-                         "ratio per run"], rows)])
+                         "ratio per run"], rows),
+        "",
+        f"The CPU time of a frame and the cores it had (GNU time's user + system over a {few}- and a "
+        f"{many}-frame run, the difference per frame; over the frame time), in the same runs:\n",
+        common.md_table(["renderer", "CPU ms a frame", "cores", "CPU ms a frame, one core taken",
+                         "cores, one core taken"], cpu_rows)])
 
 
 def part_scale(ctx: Ctx, out_dir: str | None) -> str:
