@@ -189,13 +189,17 @@ inline __m128d is_zero(const Lanes3& v) {
                     _mm_cmpeq_pd(v.z, zero));
 }
 
-inline void store_lane(const Lanes3& h, const Lanes3& d, __m128d dd, int lane, VertexTerms& t) {
-  alignas(16) double hx[2], hy[2], hz[2], dx[2], dy[2], dz[2], dds[2];
-  _mm_store_pd(hx, h.x), _mm_store_pd(hy, h.y), _mm_store_pd(hz, h.z);
-  _mm_store_pd(dx, d.x), _mm_store_pd(dy, d.y), _mm_store_pd(dz, d.z), _mm_store_pd(dds, dd);
-  t.h = glm::dvec3(hx[lane], hy[lane], hz[lane]);
-  t.d = glm::dvec3(dx[lane], dy[lane], dz[lane]);
-  t.dd = dds[lane];
+// Lane 0 (low) or 1 (high) of h, d and dd into t.
+template <int kLane>
+inline void store_lane(const Lanes3& h, const Lanes3& d, __m128d dd, VertexTerms& t) {
+  auto put = [](double* dst, __m128d v) {
+    if constexpr (kLane == 0)
+      _mm_storel_pd(dst, v);
+    else
+      _mm_storeh_pd(dst, v);
+  };
+  put(&t.h.x, h.x), put(&t.h.y, h.y), put(&t.h.z, h.z);
+  put(&t.d.x, d.x), put(&t.d.y, d.y), put(&t.d.z, d.z), put(&t.dd, dd);
 }
 #endif
 
@@ -232,8 +236,8 @@ void vertex_terms(const mesh::TriangleMesh& mesh, const ObjectLight& light, cons
                    select(none, zero, _mm_sub_pd(n.y, h.y)),
                    select(none, zero, _mm_sub_pd(n.z, h.z))};
     const __m128d dd = select(none, _mm_set1_pd(-1.0), dot2(d, d));
-    store_lane(h, d, dd, 0, out[i]);
-    store_lane(h, d, dd, 1, out[i + 1]);
+    store_lane<0>(h, d, dd, out[i]);
+    store_lane<1>(h, d, dd, out[i + 1]);
   }
 #endif
   for (; i < end; ++i) {
@@ -721,7 +725,8 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
     std::vector<PointCandidate> solved;  // outcome kOk only
   };
   std::vector<ChunkResult> chunks(static_cast<size_t>((nf + kChunk - 1) / kChunk));
-  [[maybe_unused]] const bool cull = options.cull_by_bound && options.solve == SpecularSolve::kLinear;
+  [[maybe_unused]] const bool cull =
+      options.cull_by_bound && options.solve == SpecularSolve::kLinear;
   pool.run(int64_t(chunks.size()), [&](int64_t c) {
     ChunkResult& r = chunks[size_t(c)];
     const int64_t first = c * kChunk, end = std::min(nf, (c + 1) * kChunk);
