@@ -357,7 +357,8 @@ def part_frames(ctx: Ctx) -> str:
     md += [f"\nWhere the sphere's frame at 128 x 128 goes (`glint bench scenes/table_sphere.json --size "
            f"128x128 --frames 200 --threads T`, the stages `glint bench` times, ms a frame; "
            f"{ctx.runs} alternating runs, load {load()}; specular_points holds halfway_per_vertex, "
-           "point_search and projectors_and_walk; base_pass holds vertex, setup and "
+           "point_search and the principal frames' check, projectors_and_walk follows it; "
+           "base_pass holds vertex, setup and "
            "raster_and_shade, which covers every pass's tiles):\n",
            common.md_table(["stage", "1 thread ms", "2 threads ms"],
                            [[k, fmt_ms(stages[(1, k)]), fmt_ms(stages[(2, k)])] for k in names])]
@@ -378,8 +379,10 @@ def part_frames(ctx: Ctx) -> str:
             ratio.append(gl / lp)
         md += [f"\nknot1.off (CGAL's, 6,400 faces), 1024 x 1024, base pass (Blinn-Phong), 2 threads "
                f"(`LP_NUM_THREADS=2` for llvmpipe), {ctx.runs} alternating runs (load {load()}):\n",
-               common.md_table(["glint frame ms", "llvmpipe frame ms", "glint / llvmpipe (per run)"],
-                               [[fmt_ms(g), fmt_ms(l), f"{med(ratio):.3f} ({rng(ratio)})"]])]
+               common.md_table(["glint frame ms", "llvmpipe frame ms", "glint / llvmpipe (per run)",
+                                "runs at most 1/3"],
+                               [[fmt_ms(g), fmt_ms(l), f"{med(ratio):.3f} ({rng(ratio)})",
+                                 f"{sum(x <= 1 / 3 for x in ratio)} of {len(ratio)}"]])]
     return "\n".join(md)
 
 
