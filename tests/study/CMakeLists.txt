@@ -32,3 +32,14 @@ add_test(NAME "perf: speed_table --quick"
                  ${CMAKE_CURRENT_BINARY_DIR}/speed-table-quick
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties("perf: speed_table --quick" PROPERTIES LABELS "study" TIMEOUT 300)
+# studies/perf/stage_ab.py, the paired A/B of two builds behind the figures of issue 27's steps:
+# it runs and prints a finite paired ratio for every stage asked (one run of two frames: the
+# figure means nothing).
+add_test(NAME "perf: stage_ab smoke"
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/studies/perf/stage_ab.py
+                 $<TARGET_FILE:glint> $<TARGET_FILE:glint> --scene
+                 ${PROJECT_SOURCE_DIR}/scenes/table_sphere.json --runs 1 --frames 2
+                 --stages frame_ms,point_search
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties("perf: stage_ab smoke" PROPERTIES LABELS "study"
+  PASS_REGULAR_EXPRESSION "\\| point_search \\| [0-9.]+ \\([0-9.-]+\\) \\| [0-9.]+ \\([0-9.-]+\\) \\| [0-9]+\\.[0-9]+ \\(")
