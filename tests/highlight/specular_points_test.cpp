@@ -498,42 +498,45 @@ TEST_CASE("bad input throws InputError") {
 
 TEST_CASE("a non-finite value anywhere in the frames is named by its vertex") {
   // validate_principal_frames scans the arrays two values at a time before it looks for the
-  // vertex: every array, every component, the first and the last vertex (the scan's tail).
-  const mesh::ProceduralMesh pm = sphere(1.0, 8, 4);
-  const int32_t nv = pm.mesh.vertex_count();
-  const PrincipalFrames good = frames_from_truth(pm);
-  CHECK_NOTHROW(validate_principal_frames(good, nv, "m.off"));
-  const double bad_values[] = {std::nan(""), std::numeric_limits<double>::infinity(),
-                               -std::numeric_limits<double>::infinity()};
+  // vertex: every array, every component, the first and the last vertex, with an even and an
+  // odd vertex count (the last value of an odd-length array is the scan's tail).
   int cases = 0;
-  for (const int32_t vertex : {0, nv / 2, nv - 1})
-    for (const double bad : bad_values)
-      for (int field = 0; field < 12; ++field) {
-        PrincipalFrames f = good;
-        if (f.anisotropy_weight.empty()) f.anisotropy_weight.assign(size_t(nv), 1.0);
-        const size_t v = size_t(vertex);
-        if (field < 3)
-          f.normal[v][field] = bad;
-        else if (field < 6)
-          f.e_max[v][field - 3] = bad;
-        else if (field < 9)
-          f.e_min[v][field - 6] = bad;
-        else if (field == 9)
-          f.kappa_max[v] = bad;
-        else if (field == 10)
-          f.kappa_min[v] = bad;
-        else
-          f.anisotropy_weight[v] = bad;
-        try {
-          validate_principal_frames(f, nv, "m.off");
-          FAIL("no error for field " << field << " of vertex " << vertex);
-        } catch (const InputError& e) {
-          CHECK(e.file() == "m.off");
-          CHECK(e.place() == "principal frames: vertex " + std::to_string(vertex));
-          ++cases;
+  for (const int u : {8, 7}) {
+    const mesh::ProceduralMesh pm = sphere(1.0, u, 4);
+    const int32_t nv = pm.mesh.vertex_count();
+    const PrincipalFrames good = frames_from_truth(pm);
+    CHECK_NOTHROW(validate_principal_frames(good, nv, "m.off"));
+    const double bad_values[] = {std::nan(""), std::numeric_limits<double>::infinity(),
+                                 -std::numeric_limits<double>::infinity()};
+    for (const int32_t vertex : {0, nv / 2, nv - 1})
+      for (const double bad : bad_values)
+        for (int field = 0; field < 12; ++field) {
+          PrincipalFrames f = good;
+          if (f.anisotropy_weight.empty()) f.anisotropy_weight.assign(size_t(nv), 1.0);
+          const size_t v = size_t(vertex);
+          if (field < 3)
+            f.normal[v][field] = bad;
+          else if (field < 6)
+            f.e_max[v][field - 3] = bad;
+          else if (field < 9)
+            f.e_min[v][field - 6] = bad;
+          else if (field == 9)
+            f.kappa_max[v] = bad;
+          else if (field == 10)
+            f.kappa_min[v] = bad;
+          else
+            f.anisotropy_weight[v] = bad;
+          try {
+            validate_principal_frames(f, nv, "m.off");
+            FAIL("no error for field " << field << " of vertex " << vertex);
+          } catch (const InputError& e) {
+            CHECK(e.file() == "m.off");
+            CHECK(e.place() == "principal frames: vertex " + std::to_string(vertex));
+            ++cases;
+          }
         }
-      }
-  CHECK(cases == 3 * 3 * 12);
+  }
+  CHECK(cases == 2 * 3 * 3 * 12);
 }
 
 TEST_CASE("option validation names the field") {
