@@ -69,11 +69,7 @@ int run(const Args& args) {
     if (!(tracking.gate > 0)) throw UsageError("glint coherence: --gate must be a positive number");
   }
   // As `glint render`, a frame past the animation's last is a usage error.
-  if (last >= scene.animation.frames)
-    throw UsageError("glint coherence: --frames: frame " + std::to_string(last) +
-                     " is past the scene's last frame (" + std::to_string(scene.animation.frames) +
-                     " frame" + (scene.animation.frames == 1 ? "" : "s") + ", 0 to " +
-                     std::to_string(scene.animation.frames - 1) + ")");
+  check_last_frame("glint coherence", "--frames", last, scene.animation.frames);
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
   warn_thread_shortfall(pool, "coherence");
   // Projectors only, no pass drawn: the geometry is the run's memory.

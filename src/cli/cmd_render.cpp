@@ -66,40 +66,20 @@ int run(const Args& args) {
       if (!seen.insert(a).second) throw UsageError("glint render: --aov: " + a + " given twice");
     request.aovs = render::parse_aovs(aov_names);
   }
-  int first = args.get_int("--frame", 0, 0, 1000000), last = first;
-  const bool range = args.has("--frames");
-  if (range) {
-    if (args.has("--frame")) throw UsageError("glint render: give --frame or --frames, not both");
-    std::tie(first, last) = parse_frame_range("--frames", *args.get("--frames"));
-  }
-  const auto png = args.get("--png");
+  const FrameRange frames = parse_frames(args, scene.animation.frames);
+  const auto png_name = args.get("--png");
   const auto dump = args.get("--dump");
 
   // Every output of the run, by frame, named and checked before any work: no two the same
   // file, none an input, none an existing directory.
-  std::optional<FramePattern> exr_pattern, png_pattern;
-  if (range) {
-    exr_pattern = parse_frame_pattern(*out, "-o", "glint render");
-    if (png) png_pattern = parse_frame_pattern(*png, "--png", "glint render");
-  }
-  if (last >= scene.animation.frames)
-    throw UsageError("glint render: " + std::string(range ? "--frames" : "--frame") + ": frame " +
-                     std::to_string(last) + " is past the scene's last frame (" +
-                     std::to_string(scene.animation.frames) + " frame" +
-                     (scene.animation.frames == 1 ? "" : "s") + ", 0 to " +
-                     std::to_string(scene.animation.frames - 1) + ")");
-  auto exr_name = [&](int f) { return range ? frame_path(*exr_pattern, f) : *out; };
-  auto png_name = [&](int f) { return range ? frame_path(*png_pattern, f) : *png; };
+  const FrameOutput exr(*out, "-o", frames, "glint render");
+  std::optional<FrameOutput> png;
+  if (png_name) png.emplace(*png_name, "--png", frames, "glint render");
   {
     OutputNames outputs("glint render");
-    for (int f = first; f <= last; ++f) {
-      const std::string frame = range ? " (frame " + std::to_string(f) + ")" : "";
-      outputs.claim(exr_name(f), "-o" + frame);
-      if (png) outputs.claim(png_name(f), "--png" + frame);
-    }
-    if (dump)
-      for (const auto& path : port::dump_paths(*dump, first, last, range))
-        outputs.claim(path, "--dump's " + path.filename().string());
+    outputs.claim(exr, frames);
+    if (png) outputs.claim(*png, frames);
+    if (dump) port::claim_dump(outputs, *dump, frames);
     outputs.check_inputs(scene::input_files(scene));
   }
 
@@ -145,17 +125,17 @@ int run(const Args& args) {
   }
   const bool split = coverage_channel == channels;
   render::FrameRenderer renderer(scene, prepared, pool);
-  for (int frame = first; frame <= last; ++frame) {
+  for (int frame = frames.first; frame <= frames.last; ++frame) {
     request.frame = frame;
     const render::FrameResult& result = renderer.render(request);
     const image::Image image =
         split ? image::select_channels(result.image, 0, channels) : image::Image();
     const image::Image& frame_image = split ? image : result.image;
-    const std::string exr = exr_name(frame);
-    outputs.stage(exr,
+    const std::string exr_path = exr.path(frame);
+    outputs.stage(exr_path,
                   [&](const std::filesystem::path& temp) { image::write_exr(temp, frame_image); });
     if (png)
-      outputs.stage(png_name(frame), [&](const std::filesystem::path& temp) {
+      outputs.stage(png->path(frame), [&](const std::filesystem::path& temp) {
         image::write_png(temp, frame_image);
       });
     if (dump) {
@@ -165,11 +145,12 @@ int run(const Args& args) {
           coverage ? image::select_channels(result.image, coverage_channel, coverage_channel + 1)
                    : image::Image();
       port::stage_frame_dump(outputs, *dump, scene, inputs, result.projectors, frame_image,
-                             coverage ? &highlight : nullptr, range);
+                             coverage ? &highlight : nullptr, frames.range);
     }
-    if (range)
-      std::cerr << "glint render: frame " << frame << " (" << frame - first + 1 << "/"
-                << last - first + 1 << ") " << result.times.total << " ms -> " << exr << "\n";
+    if (frames.range)
+      std::cerr << "glint render: frame " << frame << " (" << frame - frames.first + 1 << "/"
+                << frames.last - frames.first + 1 << ") " << result.times.total << " ms -> "
+                << exr_path << "\n";
   }
   outputs.commit();
   return 0;

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <charconv>
 #include <sstream>
+#include <tuple>
 
 namespace glint {
 
@@ -165,6 +166,35 @@ FramePattern parse_frame_pattern(const std::string& pattern, const std::string& 
   return p;
 }
 
+FrameRange parse_frames(const Args& args, int frame_count) {
+  const std::string command = args.title();
+  FrameRange frames;
+  frames.range = args.has("--frames");
+  if (frames.range) {
+    if (args.has("--frame")) throw UsageError(command + ": give --frame or --frames, not both");
+    std::tie(frames.first, frames.last) = parse_frame_range("--frames", *args.get("--frames"));
+  } else {
+    frames.first = frames.last = args.get_int("--frame", 0, 0, 1000000);
+  }
+  check_last_frame(command, frames.range ? "--frames" : "--frame", frames.last, frame_count);
+  return frames;
+}
+
+void check_last_frame(const std::string& command, const std::string& option, int last,
+                      int frame_count) {
+  if (last < frame_count) return;
+  throw UsageError(command + ": " + option + ": frame " + std::to_string(last) +
+                   " is past the scene's last frame (" + std::to_string(frame_count) + " frame" +
+                   (frame_count == 1 ? "" : "s") + ", 0 to " + std::to_string(frame_count - 1) +
+                   ")");
+}
+
+FrameOutput::FrameOutput(const std::string& name, const std::string& option,
+                         const FrameRange& frames, const std::string& command)
+    : name_(name), option_(option) {
+  if (frames.range) pattern_ = parse_frame_pattern(name, option, command);
+}
+
 std::string frame_path(const FramePattern& p, int frame) {
   std::string digits = std::to_string(frame);
   if (digits.size() < p.width) digits.insert(0, p.width - digits.size(), p.zero_pad ? '0' : ' ');
@@ -191,6 +221,12 @@ void OutputNames::claim(const std::filesystem::path& p, const std::string& what)
   std::error_code ec;
   if (std::filesystem::is_directory(p, ec))
     throw UsageError(command_ + ": " + what + " " + p.string() + " is a directory");
+}
+
+void OutputNames::claim(const FrameOutput& output, const FrameRange& frames) {
+  for (int f = frames.first; f <= frames.last; ++f)
+    claim(output.path(f),
+          frames.range ? output.option() + " (frame " + std::to_string(f) + ")" : output.option());
 }
 
 void OutputNames::check_inputs(

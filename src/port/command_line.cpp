@@ -95,34 +95,19 @@ OnDevice open_device(const Args& args, const Port& port, FrameSource& source) {
 
 int run_render(const Args& args, const Port& port) {
   const std::string command = port.program;
-  const auto out = args.get("-o"), png = args.get("--png"), dump = args.get("--dump");
+  const auto out = args.get("-o"), png_name = args.get("--png"), dump = args.get("--dump");
   if (!out && !dump) throw UsageError(command + ": give -o OUT.exr or --dump DIR");
   const scene::Scene scene = load_supported(args, port);
-  int first = args.get_int("--frame", 0, 0, 1000000), last = first;
-  const bool range = args.has("--frames");
-  if (range) {
-    if (args.has("--frame")) throw UsageError(command + ": give --frame or --frames, not both");
-    std::tie(first, last) = parse_frame_range("--frames", *args.get("--frames"));
-  }
-  if (last >= scene.animation.frames)
-    throw UsageError(command + ": frame " + std::to_string(last) + " is past the scene's last (" +
-                     std::to_string(scene.animation.frames - 1) + ")");
+  const FrameRange frames = parse_frames(args, scene.animation.frames);
   const auto [width, height] = image_size(args, scene);
-  std::optional<FramePattern> exr_pattern, png_pattern;
-  if (range && out) exr_pattern = parse_frame_pattern(*out, "-o", command);
-  if (range && png) png_pattern = parse_frame_pattern(*png, "--png", command);
-  auto name = [&](const std::optional<FramePattern>& p, const std::string& plain, int f) {
-    return p ? frame_path(*p, f) : plain;
-  };
+  std::optional<FrameOutput> exr, png;
+  if (out) exr.emplace(*out, "-o", frames, command);
+  if (png_name) png.emplace(*png_name, "--png", frames, command);
   {
     OutputNames outputs(command);
-    for (int f = first; f <= last; ++f) {
-      if (out) outputs.claim(name(exr_pattern, *out, f), "-o");
-      if (png) outputs.claim(name(png_pattern, *png, f), "--png");
-    }
-    if (dump)
-      for (const auto& path : dump_paths(*dump, first, last, range))
-        outputs.claim(path, "--dump's " + path.filename().string());
+    if (exr) outputs.claim(*exr, frames);
+    if (png) outputs.claim(*png, frames);
+    if (dump) claim_dump(outputs, *dump, frames);
     outputs.check_inputs(scene::input_files(scene));
   }
 
@@ -137,19 +122,21 @@ int run_render(const Args& args, const Port& port) {
         outputs, *dump, source.prepared(),
         {port.program, on.device->description(), Source::kPort, points, Source::kReference});
   }
-  for (int f = first; f <= last; ++f) {
+  for (int f = frames.first; f <= frames.last; ++f) {
     const Frame& frame = source.frame(f, width, height);
     const image::Image image = on.renderer->draw(frame, nullptr);
-    if (out)
-      outputs.stage(name(exr_pattern, *out, f),
+    if (exr)
+      outputs.stage(exr->path(f),
                     [&](const std::filesystem::path& temp) { image::write_exr(temp, image); });
     if (png)
-      outputs.stage(name(png_pattern, *png, f),
+      outputs.stage(png->path(f),
                     [&](const std::filesystem::path& temp) { image::write_png(temp, image); });
     if (dump)
       stage_frame_dump(outputs, *dump, scene, frame.inputs, frame.projectors, image, nullptr,
-                       range);
-    if (range) std::cerr << command << ": frame " << f << " of " << first << ".." << last << "\n";
+                       frames.range);
+    if (frames.range)
+      std::cerr << command << ": frame " << f << " of " << frames.first << ".." << frames.last
+                << "\n";
   }
   on.renderer.reset();
   on.device->finish();

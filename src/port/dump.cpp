@@ -85,12 +85,12 @@ std::string dump_name(const std::string& file, bool range, int frame) {
   return file.substr(0, dot) + digits + file.substr(dot);
 }
 
-std::vector<fs::path> dump_paths(const fs::path& dir, int first, int last, bool range) {
-  std::vector<fs::path> paths = {dir / "mesh.ply", dir / "curvature.json", dir / "port.json"};
-  for (int f = first; f <= last; ++f)
+void claim_dump(OutputNames& outputs, const fs::path& dir, const FrameRange& frames) {
+  std::vector<std::string> files = {"mesh.ply", "curvature.json", "port.json"};
+  for (int f = frames.first; f <= frames.last; ++f)
     for (const char* file : {"image.exr", "highlight.exr", "projectors.json", "frame.json"})
-      paths.push_back(dir / dump_name(file, range, f));
-  return paths;
+      files.push_back(dump_name(file, frames.range, f));
+  for (const std::string& file : files) outputs.claim(dir / file, "--dump's " + file);
 }
 
 void stage_scene_dump(OutputTransaction& outputs, const fs::path& dir,

@@ -19,7 +19,7 @@ glint_cli_test(render-bad-index 2 "bad_index.off: face 0: vertex index 9 out of 
 glint_cli_test(render-garbage-mesh 2 "garbage.off" render ${D}/garbage_mesh.json -o ${T}/x.exr)
 glint_cli_test(render-bad-procedural 2 "bad_procedural.json: /mesh: " render ${D}/bad_procedural.json -o ${T}/x.exr)
 glint_cli_test(render-unknown-aov 2 "unknown AOV" render ${D}/tiny.json -o ${T}/x.exr --aov Q)
-glint_cli_test(render-frames-needs-pattern 2 "%d-style pattern" render ${D}/tiny.json -o ${T}/x.exr --frames 0:1)
+glint_cli_test(render-frames-needs-pattern 2 "%d-style pattern" render ${D}/tiny.json -o ${T}/x.exr --frames 0:0)
 glint_cli_test(render-ok 0 "^" render ${D}/tiny.json -o ${T}/ok.exr --png ${T}/ok.png --aov Z,N)
 glint_cli_test(bench-ok 0 "\"frame_ms\": [0-9]" bench ${D}/tiny.json --frames 2 --threads 2)
 glint_cli_test(bench-reports-draw 0 "\"draw_ms\": [0-9]" bench ${D}/tiny.json --frames 2 --threads 2)

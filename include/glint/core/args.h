@@ -53,6 +53,7 @@ class Args {
   std::string get_or(const std::string& name, const std::string& fallback) const;
   int get_int(const std::string& name, int fallback, int min, int max) const;
   const std::vector<std::string>& positional() const { return positional_; }
+  std::string title() const { return spec_ ? spec_->title() : "glint"; }  // in messages
 
  private:
   const CommandSpec* spec_ = nullptr;
@@ -77,6 +78,33 @@ FramePattern parse_frame_pattern(const std::string& pattern, const std::string& 
 // The pattern with `frame` in it, never truncated (frames are >= 0).
 std::string frame_path(const FramePattern& pattern, int frame);
 
+// The frames of a run: --frame K (default 0) or --frames A:B (inclusive), never both, within
+// a scene of `frame_count` frames. Throws UsageError ("glint render: --frames: frame 95 is
+// past the scene's last frame (90 frames, 0 to 89)").
+struct FrameRange {
+  int first = 0, last = 0;
+  bool range = false;  // --frames given: each output's name holds the frame (FrameOutput)
+};
+FrameRange parse_frames(const Args& args, int frame_count);
+// The UsageError above unless frame `last` is within `frame_count` frames.
+void check_last_frame(const std::string& command, const std::string& option, int last,
+                      int frame_count);
+
+// An output that every frame of a run writes: named as given, or, with a range, a pattern
+// (parse_frame_pattern) that the frame goes into.
+class FrameOutput {
+ public:
+  // Throws UsageError("COMMAND: OPTION ...") for a range's name that is no pattern.
+  FrameOutput(const std::string& name, const std::string& option, const FrameRange& frames,
+              const std::string& command);
+  const std::string& option() const { return option_; }
+  std::string path(int frame) const { return pattern_ ? frame_path(*pattern_, frame) : name_; }
+
+ private:
+  std::string name_, option_;
+  std::optional<FramePattern> pattern_;
+};
+
 // The outputs of one run, named before any work is done. claim() refuses (UsageError,
 // "COMMAND: ...") an output that is the same file as one claimed before (symbolic links in
 // the existing part of the path followed) or an existing directory; check_inputs() refuses
@@ -85,6 +113,8 @@ class OutputNames {
  public:
   explicit OutputNames(std::string command) : command_(std::move(command)) {}
   void claim(const std::filesystem::path& path, const std::string& what);
+  // Every frame's path of `output` ("-o (frame 3)" in a range's messages).
+  void claim(const FrameOutput& output, const FrameRange& frames);
   void check_inputs(const std::vector<std::pair<std::filesystem::path, std::string>>& inputs) const;
 
  private:

@@ -32,6 +32,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glint/core/args.h"
 #include "glint/core/atomic_file.h"
 #include "glint/highlight/projector_set.h"
 #include "glint/image/image.h"
@@ -53,9 +54,9 @@ struct Provenance {
 // "name.ext", or with a frame range "name_%04d.ext" of `frame`.
 std::string dump_name(const std::string& file, bool range, int frame);
 
-// Every path a dump of frames first..last writes into `dir` (to check outputs before work).
-std::vector<std::filesystem::path> dump_paths(const std::filesystem::path& dir, int first, int last,
-                                              bool range);
+// Claims every path a dump of `frames` writes into `dir` ("--dump's frame.json"), to check
+// the run's outputs before any work.
+void claim_dump(OutputNames& outputs, const std::filesystem::path& dir, const FrameRange& frames);
 
 // Stages the frame-independent files (mesh.ply, curvature.json, port.json) into `outputs`.
 void stage_scene_dump(OutputTransaction& outputs, const std::filesystem::path& dir,
