@@ -6,7 +6,6 @@
 #include <algorithm>
 
 #include "gl/program.h"
-#include "glint/port/device_data.h"
 
 namespace glint_gl {
 namespace {
@@ -21,9 +20,9 @@ uint32_t storage(size_t bytes) {
 }  // namespace
 
 GpuPointSearch::GpuPointSearch(EglContext& gl, const MeshBuffers& mesh)
-    : gl_(gl), triangles_count_(mesh.index_count() / 3), mesh_(mesh) {
+    : DevicePointSearch(mesh.index_count() / 3), gl_(gl), mesh_(mesh) {
   program_ = build_program(gl, {{GL_COMPUTE_SHADER, glsl_file("points.comp")}});
-  readback_.resize(size_t(triangles_count_));
+  readback_.resize(size_t(triangle_count()));
   results_ = storage(readback_.size() * sizeof(glm::vec4));
   search_ = storage(sizeof(glint::port::SearchUniforms));
   gl.check("creating the point search's buffers");
@@ -35,24 +34,19 @@ GpuPointSearch::~GpuPointSearch() {
   glDeleteBuffers(2, buffers);
 }
 
-void GpuPointSearch::find_candidates(const glint::highlight::ObjectLight& light,
-                                     const glint::highlight::ObjectEye& eye,
-                                     const glint::highlight::SpecularPointOptions& options,
-                                     std::vector<glint::highlight::PointCandidate>& out) {
-  const glint::port::SearchUniforms u =
-      glint::port::search_uniforms(light, eye, options, triangles_count_);
-  glNamedBufferSubData(search_, 0, sizeof u, &u);
+const glm::vec4* GpuPointSearch::dispatch(const glint::port::SearchUniforms& search) {
+  glNamedBufferSubData(search_, 0, sizeof search, &search);
   glUseProgram(program_);
   glBindBufferBase(GL_UNIFORM_BUFFER, 1, search_);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, mesh_.vertex_buffer());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mesh_.index_buffer());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, results_);
-  glDispatchCompute(GLuint((triangles_count_ + 63) / 64), 1, 1);
+  glDispatchCompute(GLuint((triangle_count() + 63) / 64), 1, 1);
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   glGetNamedBufferSubData(results_, 0, GLsizeiptr(readback_.size() * sizeof(glm::vec4)),
                           readback_.data());
   gl_.check("the point-search dispatch");
-  glint::port::append_candidates(readback_.data(), triangles_count_, out);
+  return readback_.data();
 }
 
 }  // namespace glint_gl

@@ -1,6 +1,6 @@
 // ports/gl/gpu_points.h -- the candidate maximum specular points (docs/method.md §2, paper
 // eqs. 4-6) searched by a GLSL compute shader in float32, as a GPU port would: the port's own
-// point search (port::PointSearch), whose candidates glint finishes as it finishes its own
+// point search (port::DevicePointSearch), whose candidates glint finishes as it finishes its own
 // (highlight::finish_specular_points: merge, frame at each point, facing test).
 //
 // The compute stage is the kit's points.comp (include/glint/port/glsl, glint-vk's too; its
@@ -16,28 +16,24 @@
 
 #include "gl/egl_context.h"
 #include "gl/mesh_buffers.h"
-#include "glint/port/frame_source.h"
+#include "glint/port/device_data.h"
 
 namespace glint_gl {
 
-class GpuPointSearch final : public glint::port::PointSearch {
+class GpuPointSearch final : public glint::port::DevicePointSearch {
  public:
-  // Reads `mesh`'s vertex and index buffers, which must outlive it.
+  // Reads `mesh`'s vertex and index buffers, which must live while it searches.
   GpuPointSearch(EglContext& gl, const MeshBuffers& mesh);
   ~GpuPointSearch() override;
 
-  void find_candidates(const glint::highlight::ObjectLight& light,
-                       const glint::highlight::ObjectEye& eye,
-                       const glint::highlight::SpecularPointOptions& options,
-                       std::vector<glint::highlight::PointCandidate>& out) override;
-
  private:
+  const glm::vec4* dispatch(const glint::port::SearchUniforms& search) override;
+
   EglContext& gl_;
-  int32_t triangles_count_ = 0;
   const MeshBuffers& mesh_;
   uint32_t program_ = 0, results_ = 0;
   uint32_t search_ = 0;              // the uniform buffer of port::SearchUniforms
-  std::vector<glm::vec4> readback_;  // per triangle, port::append_candidates's layout
+  std::vector<glm::vec4> readback_;  // per triangle
 };
 
 }  // namespace glint_gl

@@ -10,7 +10,6 @@
 
 #include "gl/program.h"
 #include "gl/shaders.h"
-#include "glint/core/stopwatch.h"
 #include "glint/highlight/projector_set.h"
 #include "glint/port/device_data.h"
 #include "glint/port/frame_uniforms.h"
@@ -52,7 +51,7 @@ constexpr GLenum kColourFormat = GL_RGBA32F;
 
 PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
                            const glint::render::PreparedScene& prepared)
-    : gl_(gl), scene_(scene), prepared_(prepared), mesh_(gl, prepared.mesh) {
+    : SceneRenderer(scene, prepared), gl_(gl), mesh_(gl, prepared.mesh) {
   switch (scene.material.model) {
     case glint::shading::ShadingModel::kPhong:
       program_ = link(gl, glsl_file("surface.vert"), glsl_file("phong.frag"));
@@ -66,7 +65,7 @@ PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
   }
   resolve_program_ = link(gl, kFullScreenVertex, kResolveFragment);
   if (scene.highlights) {
-    points_ = std::make_unique<GpuPointSearch>(gl, mesh_);
+    adopt_point_search(std::make_unique<GpuPointSearch>(gl, mesh_));
     highlight_program_ = link(gl, glsl_file("highlight.vert"), glsl_file("highlight.frag"));
     // The highlight texture as glint prepared it: linear, premultiplied RGBA, row 0 at the
     // top, which is GL's t = 0 row as uploaded; eq. 9's v = 0 is that top row.
@@ -118,7 +117,7 @@ void PortRenderer::release_targets() {
 void PortRenderer::ensure_targets(int width, int height) {
   if (width == target_width_ && height == target_height_) return;
   release_targets();
-  const int ss = scene_.image.samples;
+  const int ss = scene().image.samples;
   glCreateTextures(GL_TEXTURE_2D, 1, &colour_);
   glTextureStorage2D(colour_, 1, kColourFormat, width * ss, height * ss);
   glCreateTextures(GL_TEXTURE_2D, 1, &depth_);
@@ -142,9 +141,9 @@ void PortRenderer::ensure_targets(int width, int height) {
 }
 
 void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
-  const glint::scene::HighlightDesc& desc = *scene_.highlights;
+  const glint::scene::HighlightDesc& desc = *scene().highlights;
   // One index range per projector, its kept triangles in increasing order.
-  glint::port::highlight_indices(prepared_.mesh, frame.projectors, &highlight_indices_);
+  glint::port::highlight_indices(prepared().mesh, frame.projectors, &highlight_indices_);
   if (highlight_indices_.empty()) return;
   const size_t bytes = highlight_indices_.size() * sizeof(uint32_t);
   if (bytes > highlight_index_capacity_) {
@@ -203,7 +202,7 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
 // and the target's size, which only the snap4 variant and the half-pixel fault read.
 void PortRenderer::set_uniforms(const glint::port::Frame& frame) {
   const glint::render::FrameInputs& in = frame.inputs;
-  glint::port::FrameUniforms u = glint::port::frame_uniforms(scene_, in);
+  glint::port::FrameUniforms u = glint::port::frame_uniforms(scene(), in);
 #ifdef GLINT_GL_FAULT_LIGHT_COLOUR_IGNORED
   for (auto& c : u.light_color) c.value = glm::vec3(1.0f);  // fault: every light white
 #endif
@@ -212,20 +211,18 @@ void PortRenderer::set_uniforms(const glint::port::Frame& frame) {
 #endif
   glNamedBufferSubData(uniforms_, 0, sizeof u, &u);
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, uniforms_);
-  const glm::vec2 target_size(float(in.width * scene_.image.samples),
-                              float(in.height * scene_.image.samples));
+  const glm::vec2 target_size(float(in.width * scene().image.samples),
+                              float(in.height * scene().image.samples));
   for (uint32_t program : {highlight_program_, program_})
     if (program != 0)
       glProgramUniform2fv(program, at(program, "target_size"), 1, glm::value_ptr(target_size));
   gl_.check("setting the frame's uniforms");
 }
 
-glint::image::Image PortRenderer::draw(const glint::port::Frame& frame,
-                                       glint::port::DrawTimes* times) {
-  const glint::Stopwatch watch;
+void PortRenderer::render(const glint::port::Frame& frame) {
   const int width = frame.inputs.width, height = frame.inputs.height;
   ensure_targets(width, height);
-  const int ss = scene_.image.samples;
+  const int ss = scene().image.samples;
   set_uniforms(frame);
 
   // Base pass into the (supersampled) target.
@@ -243,19 +240,19 @@ glint::image::Image PortRenderer::draw(const glint::port::Frame& frame,
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
   glDisable(GL_BLEND);
-  const glm::vec4 bg = scene_.image.background;
+  const glm::vec4 bg = scene().image.background;
   glClearColor(bg.r, bg.g, bg.b, bg.a);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glBindVertexArray(mesh_.vertex_array());
 #ifdef GLINT_GL_FAULT_PASS_ORDER  // fault: the highlight passes drawn before the base pass
-  if (scene_.highlights) draw_highlights(frame);
+  if (scene().highlights) draw_highlights(frame);
 #endif
   glUseProgram(program_);
   glDrawElements(GL_TRIANGLES, mesh_.index_count(), GL_UNSIGNED_INT, nullptr);
   gl_.check("the base pass");
 #ifndef GLINT_GL_FAULT_PASS_ORDER
-  if (scene_.highlights) draw_highlights(frame);
+  if (scene().highlights) draw_highlights(frame);
 #endif
 
   if (ss > 1) {
@@ -271,15 +268,13 @@ glint::image::Image PortRenderer::draw(const glint::port::Frame& frame,
     gl_.check("the resolve pass");
   }
   glFinish();
-  const double draw_ms = watch.ms();
+}
 
-  glint::image::Image image(width, height, {"R", "G", "B", "A"});
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, ss > 1 ? resolved_fbo_ : fbo_);
+void PortRenderer::read_back(glint::image::Image& image) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, scene().image.samples > 1 ? resolved_fbo_ : fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, image.pixels.data());
+  glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_FLOAT, image.pixels.data());
   gl_.check("reading the frame back");
-  if (times != nullptr) *times = {draw_ms, watch.ms() - draw_ms};
-  return image;
 }
 
 }  // namespace glint_gl

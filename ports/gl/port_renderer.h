@@ -38,19 +38,15 @@ class PortRenderer final : public glint::port::SceneRenderer {
                const glint::render::PreparedScene& prepared);
   ~PortRenderer() override;
 
-  glint::port::PointSearch* point_search() override { return points_.get(); }
-  glint::image::Image draw(const glint::port::Frame& frame, glint::port::DrawTimes* times) override;
-
  private:
+  void render(const glint::port::Frame& frame) override;
+  void read_back(glint::image::Image& image) override;
   void ensure_targets(int width, int height);
   void release_targets();
   void set_uniforms(const glint::port::Frame& frame);
   void draw_highlights(const glint::port::Frame& frame);
 
   EglContext& gl_;
-  const glint::scene::Scene& scene_;
-  const glint::render::PreparedScene& prepared_;
-  std::unique_ptr<GpuPointSearch> points_;  // scenes with highlights
   uint32_t program_ = 0, resolve_program_ = 0, highlight_program_ = 0, highlight_texture_ = 0;
   uint32_t highlight_index_buffer_ = 0, uniforms_ = 0;  // uniforms_: port::FrameUniforms
   size_t highlight_index_capacity_ = 0;                 // bytes

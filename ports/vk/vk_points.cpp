@@ -1,7 +1,6 @@
 // ports/vk/vk_points.cpp -- the compute-shader point search (see the header).
 #include "vk/vk_points.h"
 
-#include "glint/port/device_data.h"
 #include "vk/spirv.h"
 #include "vk/vk_sync.h"
 
@@ -13,8 +12,8 @@ constexpr uint32_t kGroup = 64;  // points.comp's local size
 
 VkPointSearch::VkPointSearch(VulkanContext& vk, const Buffer& vertices, const Buffer& indices,
                              int32_t triangle_count)
-    : vk_(vk), triangles_(triangle_count), commands_(vk) {
-  results_ = Buffer::host(vk, VkDeviceSize(triangles_) * sizeof(glm::vec4),
+    : DevicePointSearch(triangle_count), vk_(vk), commands_(vk) {
+  results_ = Buffer::host(vk, VkDeviceSize(triangle_count) * sizeof(glm::vec4),
                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 
   const VkDevice d = vk.device();
@@ -79,26 +78,19 @@ VkPointSearch::~VkPointSearch() {
   vkDestroyDescriptorSetLayout(d, set_layout_, nullptr);
 }
 
-void VkPointSearch::find_candidates(const glint::highlight::ObjectLight& light,
-                                    const glint::highlight::ObjectEye& eye,
-                                    const glint::highlight::SpecularPointOptions& options,
-                                    std::vector<glint::highlight::PointCandidate>& out) {
-  const glint::port::SearchUniforms push =
-      glint::port::search_uniforms(light, eye, options, triangles_);
-
+const glm::vec4* VkPointSearch::dispatch(const glint::port::SearchUniforms& search) {
   VkCommandBuffer cb = commands_.begin();
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
-  vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-  vkCmdDispatch(cb, (uint32_t(triangles_) + kGroup - 1) / kGroup, 1, 1);
+  vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof search, &search);
+  vkCmdDispatch(cb, (uint32_t(triangle_count()) + kGroup - 1) / kGroup, 1, 1);
   // The results made available to the host before the fence (and the next dispatch's writes
   // ordered after this one's host reads by the fence wait itself).
   barrier(cb, {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
           {VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT});
   commands_.submit_and_wait("the point-search dispatch");
   results_.invalidate();
-
-  glint::port::append_candidates(static_cast<const glm::vec4*>(results_.mapped()), triangles_, out);
+  return static_cast<const glm::vec4*>(results_.mapped());
 }
 
 }  // namespace glint_vk

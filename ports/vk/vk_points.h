@@ -17,29 +17,24 @@
 
 #include "glint/highlight/specular_points.h"
 #include "glint/mesh/triangle_mesh.h"
-#include "glint/port/frame_source.h"
+#include "glint/port/device_data.h"
 #include "vk/vk_context.h"
 #include "vk/vk_memory.h"
 
 namespace glint_vk {
 
-class VkPointSearch final : public glint::port::PointSearch {
+class VkPointSearch final : public glint::port::DevicePointSearch {
  public:
   // Reads the port's vertex and index buffers (port/device_data.h's layouts, made with
-  // VK_BUFFER_USAGE_STORAGE_BUFFER_BIT), which must outlive it.
+  // VK_BUFFER_USAGE_STORAGE_BUFFER_BIT), which must live while it searches.
   VkPointSearch(VulkanContext& vk, const Buffer& vertices, const Buffer& indices,
                 int32_t triangle_count);
   ~VkPointSearch() override;
 
-  // The candidates of one light, appended to `out` in increasing triangle order.
-  void find_candidates(const glint::highlight::ObjectLight& light,
-                       const glint::highlight::ObjectEye& eye,
-                       const glint::highlight::SpecularPointOptions& options,
-                       std::vector<glint::highlight::PointCandidate>& out) override;
-
  private:
+  const glm::vec4* dispatch(const glint::port::SearchUniforms& search) override;
+
   VulkanContext& vk_;
-  int32_t triangles_ = 0;
   Commands commands_;
   Buffer results_;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;

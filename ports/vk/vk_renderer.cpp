@@ -12,7 +12,6 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
-#include "glint/core/stopwatch.h"
 #include "glint/port/device_data.h"
 #include "glint/port/projector.h"
 #include "glint/raster/pipeline.h"
@@ -49,7 +48,7 @@ VkShaderModule shader_module(VulkanContext& vk, Shader shader) {
 
 VkRenderer::VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
                        const glint::render::PreparedScene& prepared)
-    : vk_(vk), scene_(scene), prepared_(prepared), commands_(vk) {
+    : SceneRenderer(scene, prepared), vk_(vk), commands_(vk) {
   vk.require_format(kColourFormat,
                     VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
                         VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
@@ -72,7 +71,8 @@ VkRenderer::VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
   write_descriptor(vk.device(), frame_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms_);
   if (scene.highlights) {
     upload_texture();
-    points_ = std::make_unique<VkPointSearch>(vk, vertices_, indices_, int32_t(index_count_ / 3));
+    adopt_point_search(
+        std::make_unique<VkPointSearch>(vk, vertices_, indices_, int32_t(index_count_ / 3)));
   }
   vk.check("setting up the renderer");
 }
@@ -261,7 +261,7 @@ VkPipeline VkRenderer::graphics_pipeline(VkShaderModule vs, VkShaderModule fs, b
     blend.blendEnable = VK_TRUE;
     blend.colorBlendOp = blend.alphaBlendOp = VK_BLEND_OP_ADD;
     blend.srcColorBlendFactor = blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-    switch (scene_.highlights->blend) {
+    switch (scene().highlights->blend) {
       case glint::raster::BlendMode::kAdd:
         blend.dstColorBlendFactor = blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
         break;
@@ -306,7 +306,7 @@ VkPipeline VkRenderer::graphics_pipeline(VkShaderModule vs, VkShaderModule fs, b
 
 void VkRenderer::create_pipelines() {
   Shader vs = Shader::kSurfaceVert, fs = Shader::kPhongFrag;
-  switch (scene_.material.model) {
+  switch (scene().material.model) {
     case glint::shading::ShadingModel::kPhong:
       break;
     case glint::shading::ShadingModel::kGouraud:
@@ -321,7 +321,7 @@ void VkRenderer::create_pipelines() {
   const auto module = [&](Shader s) { return modules.emplace_back(shader_module(vk_, s)); };
   try {
     base_ = graphics_pipeline(module(vs), module(fs), false);
-    if (scene_.highlights)
+    if (scene().highlights)
       highlight_ =
           graphics_pipeline(module(Shader::kHighlightVert), module(Shader::kHighlightFrag), true);
     VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
@@ -343,8 +343,8 @@ void VkRenderer::create_pipelines() {
 }
 
 void VkRenderer::upload_mesh() {
-  const std::vector<float> vertices = glint::port::mesh_vertices(prepared_.mesh);
-  const std::vector<uint32_t> indices = glint::port::mesh_indices(prepared_.mesh);
+  const std::vector<float> vertices = glint::port::mesh_vertices(prepared().mesh);
+  const std::vector<uint32_t> indices = glint::port::mesh_indices(prepared().mesh);
   index_count_ = uint32_t(indices.size());
   vertices_ = Buffer::device_local(
       vk_, vertices.data(), vertices.size() * sizeof(float),
@@ -357,8 +357,8 @@ void VkRenderer::upload_mesh() {
 // The highlight texture as glint prepared it: linear, premultiplied RGBA, row 0 at the top,
 // copied into the image row 0 first, which is Vulkan's v = 0; eq. 9's v = 0 is that top row.
 void VkRenderer::upload_texture() {
-  const glint::raster::Texture& t = prepared_.highlights->texture;
-  const std::vector<float> texels = glint::port::highlight_texels(prepared_);
+  const glint::raster::Texture& t = prepared().highlights->texture;
+  const std::vector<float> texels = glint::port::highlight_texels(prepared());
 #ifdef GLINT_VK_FAULT_SRGB_TEXTURE
   std::vector<uint8_t> bytes(texels.size());
   for (size_t i = 0; i < texels.size(); ++i)
@@ -397,7 +397,7 @@ void VkRenderer::upload_texture() {
 
 void VkRenderer::ensure_targets(int width, int height) {
   if (width == width_ && height == height_) return;
-  const uint32_t ss = uint32_t(scene_.image.samples);
+  const uint32_t ss = uint32_t(scene().image.samples);
   vkDestroyFramebuffer(vk_.device(), framebuffer_, nullptr);  // before the views it names
   framebuffer_ = VK_NULL_HANDLE;
   colour_ = Image(vk_, uint32_t(width) * ss, uint32_t(height) * ss, kColourFormat,
@@ -429,7 +429,7 @@ void VkRenderer::ensure_targets(int width, int height) {
 // matrix or the normal matrix's packing after the fact.
 void VkRenderer::fill_uniforms(const glint::render::FrameInputs& in) {
   glint::port::FrameUniforms& u = frame_uniforms_;
-  u = glint::port::frame_uniforms(scene_, in);
+  u = glint::port::frame_uniforms(scene(), in);
 #ifdef GLINT_VK_FAULT_DEPTH_RANGE  // fault: OpenGL's clip depth, z/w in [-1, 1]
   glm::dmat4 gl_depth(1.0);
   gl_depth[2][2] = 2.0;
@@ -454,7 +454,7 @@ void VkRenderer::fill_uniforms(const glint::render::FrameInputs& in) {
 
 void VkRenderer::collect_highlight_indices(
     const std::vector<glint::highlight::HighlightProjector>& projectors) {
-  glint::port::highlight_indices(prepared_.mesh, projectors, &highlight_indices_);
+  glint::port::highlight_indices(prepared().mesh, projectors, &highlight_indices_);
   const VkDeviceSize bytes = highlight_indices_.size() * sizeof(uint32_t);
   if (bytes > highlight_index_buffer_.size())
     highlight_index_buffer_ = Buffer::host(vk_, bytes * 2, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
@@ -470,7 +470,7 @@ void VkRenderer::collect_highlight_indices(
 // visible.
 void VkRenderer::record(VkCommandBuffer cb, const glint::port::Frame& frame) {
   const int width = frame.inputs.width, height = frame.inputs.height;
-  const uint32_t ss = uint32_t(scene_.image.samples);
+  const uint32_t ss = uint32_t(scene().image.samples);
   const uint32_t tw = uint32_t(width) * ss, th = uint32_t(height) * ss;
   // Who reads the colour target after the passes: the copy (one sample per pixel: a lavapipe
   // compute pass costs more than the frame's draws at 512 x 512) or the resolve.
@@ -495,7 +495,7 @@ void VkRenderer::record(VkCommandBuffer cb, const glint::port::Frame& frame) {
                transition(depth_, depth_tests, depth_tests, VK_IMAGE_LAYOUT_UNDEFINED,
                           VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL)});
 
-  const glm::vec4 bg = scene_.image.background;
+  const glm::vec4 bg = scene().image.background;
   VkClearValue clear[2];
   clear[0].color = {{bg.r, bg.g, bg.b, bg.a}};
   clear[1].depthStencil = {1.0f, 0};
@@ -527,8 +527,8 @@ void VkRenderer::record(VkCommandBuffer cb, const glint::port::Frame& frame) {
   vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexed(cb, index_count_, 1, 0, 0, 0);
 
-  if (scene_.highlights && !highlight_indices_.empty()) {
-    const glint::scene::HighlightDesc& desc = *scene_.highlights;
+  if (scene().highlights && !highlight_indices_.empty()) {
+    const glint::scene::HighlightDesc& desc = *scene().highlights;
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, highlight_);
     vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, graphics_layout_, 1, 1,
                             &texture_set_, 0, nullptr);
@@ -589,23 +589,18 @@ void VkRenderer::record(VkCommandBuffer cb, const glint::port::Frame& frame) {
   barrier(cb, written, {VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT});
 }
 
-glint::image::Image VkRenderer::draw(const glint::port::Frame& frame,
-                                     glint::port::DrawTimes* times) {
-  const glint::Stopwatch watch;
-  const int width = frame.inputs.width, height = frame.inputs.height;
-  ensure_targets(width, height);
+void VkRenderer::render(const glint::port::Frame& frame) {
+  ensure_targets(frame.inputs.width, frame.inputs.height);
   fill_uniforms(frame.inputs);
-  if (scene_.highlights) collect_highlight_indices(frame.projectors);
+  if (scene().highlights) collect_highlight_indices(frame.projectors);
   VkCommandBuffer cb = commands_.begin();
   record(cb, frame);
   commands_.submit_and_wait("drawing the frame");
-  const double draw_ms = watch.ms();
+}
 
-  glint::image::Image image(width, height, {"R", "G", "B", "A"});
+void VkRenderer::read_back(glint::image::Image& image) {
   readback_.invalidate();
   std::memcpy(image.pixels.data(), readback_.mapped(), image.pixels.size() * sizeof(float));
-  if (times != nullptr) *times = {draw_ms, watch.ms() - draw_ms};
-  return image;
 }
 
 }  // namespace glint_vk

@@ -54,11 +54,9 @@ class VkRenderer final : public glint::port::SceneRenderer {
              const glint::render::PreparedScene& prepared);
   ~VkRenderer() override;
 
-  glint::port::PointSearch* point_search() override { return points_.get(); }
-  // The frame at frame.inputs' width and height.
-  glint::image::Image draw(const glint::port::Frame& frame, glint::port::DrawTimes* times) override;
-
  private:
+  void render(const glint::port::Frame& frame) override;
+  void read_back(glint::image::Image& image) override;
   void create_render_pass();
   void create_layouts();
   void create_pipelines();
@@ -73,10 +71,7 @@ class VkRenderer final : public glint::port::SceneRenderer {
   VkPipeline graphics_pipeline(VkShaderModule vs, VkShaderModule fs, bool highlight);
 
   VulkanContext& vk_;
-  const glint::scene::Scene& scene_;
-  const glint::render::PreparedScene& prepared_;
   Commands commands_;
-  std::unique_ptr<VkPointSearch> points_;  // scenes with highlights
 
   VkDescriptorSetLayout frame_set_layout_ = VK_NULL_HANDLE;    // uniforms
   VkDescriptorSetLayout texture_set_layout_ = VK_NULL_HANDLE;  // highlight texture

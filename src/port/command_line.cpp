@@ -195,6 +195,16 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
+image::Image SceneRenderer::draw(const Frame& frame, DrawTimes* times) {
+  const Stopwatch watch;
+  render(frame);
+  const double draw_ms = watch.ms();
+  image::Image image(frame.inputs.width, frame.inputs.height, {"R", "G", "B", "A"});
+  read_back(image);
+  if (times != nullptr) *times = {draw_ms, watch.ms() - draw_ms};
+  return image;
+}
+
 void BenchTimes::add(double cpu_ms, const DrawTimes& draw) {
   cpu_.push_back(cpu_ms);
   draw_.push_back(draw.draw_ms);

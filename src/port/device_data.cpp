@@ -40,9 +40,10 @@ std::vector<float> highlight_texels(const render::PreparedScene& prepared) {
   return texels;
 }
 
-SearchUniforms search_uniforms(const highlight::ObjectLight& light, const highlight::ObjectEye& eye,
-                               const highlight::SpecularPointOptions& options,
-                               int32_t triangle_count) {
+void DevicePointSearch::find_candidates(const highlight::ObjectLight& light,
+                                        const highlight::ObjectEye& eye,
+                                        const highlight::SpecularPointOptions& options,
+                                        std::vector<highlight::PointCandidate>& out) {
   SearchUniforms u;
   switch (light.kind) {
     case highlight::LightKind::kPoint:
@@ -56,13 +57,9 @@ SearchUniforms search_uniforms(const highlight::ObjectLight& light, const highli
                                   : glm::vec4(glm::vec3(eye.position), 0.0f);
   u.limits = glm::vec4(float(options.barycentric_eps), float(options.max_relative_residual),
                        float(options.rank_threshold), 0.0f);
-  u.triangle_count = triangle_count;
-  return u;
-}
-
-void append_candidates(const glm::vec4* results, int32_t triangle_count,
-                       std::vector<highlight::PointCandidate>& out) {
-  for (int32_t t = 0; t < triangle_count; ++t)
+  u.triangle_count = triangle_count_;
+  const glm::vec4* results = dispatch(u);
+  for (int32_t t = 0; t < triangle_count_; ++t)
     if (results[t].w == 1.0f) out.push_back({t, results[t].x, results[t].y, results[t].z, false});
 }
 

@@ -37,26 +37,26 @@ class NoPoints final : public port::PointSearch {
 
 class FlatRenderer final : public port::SceneRenderer {
  public:
-  FlatRenderer() { ++g_renderers; }
-  ~FlatRenderer() override { --g_renderers; }
-  port::PointSearch* point_search() override { return &search_; }
-  image::Image draw(const port::Frame& frame, port::DrawTimes* times) override {
-    image::Image im(frame.inputs.width, frame.inputs.height, {"R", "G", "B", "A"});
-    for (float& v : im.pixels) v = g_value;
-    if (times) *times = {1.0, 0.5};
-    return im;
+  FlatRenderer(const scene::Scene& scene, const render::PreparedScene& prepared)
+      : SceneRenderer(scene, prepared) {
+    adopt_point_search(std::make_unique<NoPoints>());
+    ++g_renderers;
   }
+  ~FlatRenderer() override { --g_renderers; }
 
  private:
-  NoPoints search_;
+  void render(const port::Frame&) override {}
+  void read_back(image::Image& image) override {
+    for (float& v : image.pixels) v = g_value;
+  }
 };
 
 class FlatDevice final : public port::Device {
  public:
   std::string description() const override { return "flat device 1.0"; }
-  std::unique_ptr<port::SceneRenderer> renderer(const scene::Scene&,
-                                                const render::PreparedScene&) override {
-    return std::make_unique<FlatRenderer>();
+  std::unique_ptr<port::SceneRenderer> renderer(const scene::Scene& scene,
+                                                const render::PreparedScene& prepared) override {
+    return std::make_unique<FlatRenderer>(scene, prepared);
   }
   // As a Vulkan device under its validation layer: what it says on closing fails the run.
   void finish() override {

@@ -70,7 +70,26 @@ TEST_CASE("port kit: the frame's uniform block from the frame's inputs") {
   for (int i = 0; i <= port::kMaxRampThresholds; ++i) CHECK(u.ramp_level[i].value == levels[i]);
 }
 
-TEST_CASE("port kit: the point search's parameters, and its results as candidates") {
+namespace {
+
+// A device search that hands the kit fixed results and keeps the parameters it was given.
+class FakeDeviceSearch final : public port::DevicePointSearch {
+ public:
+  explicit FakeDeviceSearch(std::vector<glm::vec4> results)
+      : DevicePointSearch(int32_t(results.size())), results_(std::move(results)) {}
+  std::vector<port::SearchUniforms> given;
+
+ private:
+  const glm::vec4* dispatch(const port::SearchUniforms& search) override {
+    given.push_back(search);
+    return results_.data();
+  }
+  std::vector<glm::vec4> results_;
+};
+
+}  // namespace
+
+TEST_CASE("port kit: a device search's parameters, and its results as candidates") {
   highlight::ObjectLight point;
   point.kind = highlight::LightKind::kPoint;
   point.position = {1, 2, 3};
@@ -86,26 +105,30 @@ TEST_CASE("port kit: the point search's parameters, and its results as candidate
   options.max_relative_residual = 0.25;
   options.rank_threshold = 0.5;
 
-  const port::SearchUniforms a = port::search_uniforms(point, eye, options, 7);
+  // Per triangle (alpha, beta, relative residual, 1 for a candidate): the candidates in
+  // triangle order, the others left out.
+  FakeDeviceSearch search(
+      {{0.1f, 0.2f, 0.01f, 1}, {0, 0, 0, 0}, {0.5f, 0.25f, 0, 0}, {0.3f, 0.3f, 0.02f, 1}});
+  std::vector<highlight::PointCandidate> out = {{9, 0, 0, 0, false}};  // appended to
+  search.find_candidates(point, eye, options, out);
+  search.find_candidates(directional, orthographic, options, out);
+
+  REQUIRE(search.given.size() == 2);
+  const port::SearchUniforms& a = search.given[0];
   CHECK(a.light_vector == glm::vec4(1, 2, 3, 1));  // w = 1: a position
   CHECK(a.eye_vector == glm::vec4(4, 5, 6, 0));    // w = 0: the eye's position
   CHECK(a.limits == glm::vec4(0.125f, 0.25f, 0.5f, 0));
-  CHECK(a.triangle_count == 7);
-  const port::SearchUniforms b = port::search_uniforms(directional, orthographic, options, 7);
+  CHECK(a.triangle_count == 4);
+  const port::SearchUniforms& b = search.given[1];
   CHECK(b.light_vector == glm::vec4(0, 0.6f, 0.8f, 0));  // w = 0: the direction to the light
   CHECK(b.eye_vector == glm::vec4(0, 0, 1, 1));          // w = 1: the direction to the eye
 
-  // Per triangle (alpha, beta, relative residual, 1 for a candidate): the candidates in
-  // triangle order, the others left out.
-  const glm::vec4 results[4] = {
-      {0.1f, 0.2f, 0.01f, 1}, {0, 0, 0, 0}, {0.5f, 0.25f, 0, 0}, {0.3f, 0.3f, 0.02f, 1}};
-  std::vector<highlight::PointCandidate> out = {{9, 0, 0, 0, false}};  // appended to
-  port::append_candidates(results, 4, out);
-  REQUIRE(out.size() == 3);
+  REQUIRE(out.size() == 5);
   CHECK(out[1].triangle == 0);
   CHECK(out[1].alpha == double(0.1f));
   CHECK(out[1].beta == double(0.2f));
   CHECK(out[1].relative_residual == double(0.01f));
   CHECK(out[2].triangle == 3);
   CHECK_FALSE(out[2].ridge);
+  CHECK(out[4].triangle == 3);
 }

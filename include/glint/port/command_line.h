@@ -47,18 +47,37 @@ struct DrawTimes {
   double readback_ms = 0;  // the image back into host memory
 };
 
-// One scene drawn on a device.
+// One scene drawn on a device: the scene and its preparation (FrameSource's, which outlive
+// the renderer), the port's own point search if it has one, and the frame's draws.
 class SceneRenderer {
  public:
-  SceneRenderer() = default;
+  SceneRenderer(const scene::Scene& scene, const render::PreparedScene& prepared)
+      : scene_(scene), prepared_(prepared) {}
   SceneRenderer(const SceneRenderer&) = delete;  // a renderer owns device objects
   SceneRenderer& operator=(const SceneRenderer&) = delete;
   virtual ~SceneRenderer() = default;
   // The port's own point search, or null for glint's (FrameSource::use_point_search).
-  virtual PointSearch* point_search() { return nullptr; }
+  PointSearch* point_search() const { return points_.get(); }
   // The frame: channels R, G, B, A (linear, premultiplied), row 0 at the top, at
-  // frame.inputs' width and height.
-  virtual image::Image draw(const Frame& frame, DrawTimes* times) = 0;
+  // frame.inputs' width and height. `times` (may be null): render() and read_back() apart.
+  image::Image draw(const Frame& frame, DrawTimes* times);
+
+ protected:
+  const scene::Scene& scene() const { return scene_; }
+  const render::PreparedScene& prepared() const { return prepared_; }
+  // Called by a renderer's constructor with its own search. The search outlives the
+  // renderer's own members: it may read their buffers only while searching.
+  void adopt_point_search(std::unique_ptr<PointSearch> search) { points_ = std::move(search); }
+
+ private:
+  // Every pass of the frame, finished on the device.
+  virtual void render(const Frame& frame) = 0;
+  // The frame render() drew, into `image` (allocated at its size, channels R, G, B, A).
+  virtual void read_back(image::Image& image) = 0;
+
+  const scene::Scene& scene_;
+  const render::PreparedScene& prepared_;
+  std::unique_ptr<PointSearch> points_;
 };
 
 class Device {

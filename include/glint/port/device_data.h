@@ -18,6 +18,7 @@
 #include "glint/highlight/projector_set.h"
 #include "glint/highlight/specular_points.h"
 #include "glint/mesh/triangle_mesh.h"
+#include "glint/port/frame_source.h"
 #include "glint/render/render_frame.h"
 
 namespace glint::port {
@@ -44,14 +45,25 @@ struct alignas(16) SearchUniforms {
   glm::vec4 limits{0.0f};        // barycentric eps, max relative residual, rank threshold
   int32_t triangle_count = 0;
 };
-SearchUniforms search_uniforms(const highlight::ObjectLight& light, const highlight::ObjectEye& eye,
-                               const highlight::SpecularPointOptions& options,
-                               int32_t triangle_count);
 
-// The search's results, per triangle (alpha, beta, relative residual, 1 for a candidate, else
-// 0), appended to `out` as candidates in increasing triangle order, as glint's solves hand
-// them on (highlight::finish_specular_points).
-void append_candidates(const glm::vec4* results, int32_t triangle_count,
-                       std::vector<highlight::PointCandidate>& out);
+// The ports' compute search (points.comp) as the kit drives it: one light's query becomes its
+// SearchUniforms, the port dispatches one invocation per triangle, and the results (per
+// triangle alpha, beta, relative residual, 1 for a candidate, else 0) become candidates in
+// increasing triangle order, as glint's solves hand them on (highlight::finish_specular_points).
+class DevicePointSearch : public PointSearch {
+ public:
+  explicit DevicePointSearch(int32_t triangle_count) : triangle_count_(triangle_count) {}
+  void find_candidates(const highlight::ObjectLight& light, const highlight::ObjectEye& eye,
+                       const highlight::SpecularPointOptions& options,
+                       std::vector<highlight::PointCandidate>& out) final;
+
+ protected:
+  int32_t triangle_count() const { return triangle_count_; }
+
+ private:
+  // Runs points.comp on the device; the results, one per triangle, valid until the next call.
+  virtual const glm::vec4* dispatch(const SearchUniforms& search) = 0;
+  int32_t triangle_count_;
+};
 
 }  // namespace glint::port
