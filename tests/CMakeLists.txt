@@ -47,6 +47,13 @@ add_test(NAME "graph: includes and docs/architecture.md match the declared graph
 add_test(NAME "graph: undeclared libraries and clients' includes are errors"
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/module_graph/check_rules_test.py
                  ${PROJECT_SOURCE_DIR}/tools/check_module_graph.py)
+# A value added to each closed set (shading model, light kind, blend, camera kind) is a compile
+# error at every place tools/exhaustive_switches.txt lists, and nowhere else (issue 25).
+add_test(NAME "graph: a new value of a closed set fails to compile at each of its switches"
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_exhaustive.py
+                 ${CMAKE_BINARY_DIR} --expect ${PROJECT_SOURCE_DIR}/tools/exhaustive_switches.txt)
+set_tests_properties("graph: a new value of a closed set fails to compile at each of its switches"
+                     PROPERTIES PROCESSORS 2)
 # Every "method.md §N" / "Table N" in the sources and docs names a part of docs/method.md.
 add_test(NAME "docs: method.md citations resolve"
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_method_citations.py
