@@ -15,6 +15,7 @@
 #include <glm/vec4.hpp>
 
 #include "gl/egl_context.h"
+#include "gl/gl_object.h"
 #include "gl/mesh_buffers.h"
 #include "glint/port/device_data.h"
 
@@ -24,15 +25,14 @@ class GpuPointSearch final : public glint::port::DevicePointSearch {
  public:
   // Reads `mesh`'s vertex and index buffers, which must live while it searches.
   GpuPointSearch(EglContext& gl, const MeshBuffers& mesh);
-  ~GpuPointSearch() override;
 
  private:
   const glm::vec4* dispatch(const glint::port::SearchUniforms& search) override;
 
   EglContext& gl_;
   const MeshBuffers& mesh_;
-  uint32_t program_ = 0, results_ = 0;
-  uint32_t search_ = 0;              // the uniform buffer of port::SearchUniforms
+  GlProgram program_;
+  GlBuffer results_, search_;        // search_: the uniform buffer of port::SearchUniforms
   std::vector<glm::vec4> readback_;  // per triangle
 };
 

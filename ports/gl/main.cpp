@@ -17,8 +17,8 @@ class GlDevice final : public glint::port::Device {
       : gl_(gpu ? glint_gl::Platform::kDevice : glint_gl::Platform::kSurfaceless) {}
   std::string description() const override { return gl_.renderer() + " (" + gl_.version() + ")"; }
   std::unique_ptr<glint::port::SceneRenderer> renderer(
-      const glint::scene::Scene& scene, const glint::render::PreparedScene& prepared) override {
-    return std::make_unique<glint_gl::PortRenderer>(gl_, scene, prepared);
+      const glint::port::FrameSource& source) override {
+    return std::make_unique<glint_gl::PortRenderer>(gl_, source);
   }
 
  private:

@@ -14,25 +14,19 @@ MeshBuffers::MeshBuffers(EglContext& gl, const glint::mesh::TriangleMesh& mesh) 
   const std::vector<float> vertices = glint::port::mesh_vertices(mesh);
   const std::vector<uint32_t> indices = glint::port::mesh_indices(mesh);
   index_count_ = int32_t(indices.size());
-  glCreateVertexArrays(1, &vertex_array_);
-  glCreateBuffers(1, &vertices_);
-  glCreateBuffers(1, &indices_);
-  glNamedBufferStorage(vertices_, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(), 0);
-  glNamedBufferStorage(indices_, GLsizeiptr(indices.size() * sizeof(uint32_t)), indices.data(), 0);
-  glVertexArrayVertexBuffer(vertex_array_, 0, vertices_, 0, 6 * sizeof(float));
-  glVertexArrayElementBuffer(vertex_array_, indices_);
+  const GLuint array = vertex_array_.get();
+  glNamedBufferStorage(vertex_buffer(), GLsizeiptr(vertices.size() * sizeof(float)),
+                       vertices.data(), 0);
+  glNamedBufferStorage(index_buffer(), GLsizeiptr(indices.size() * sizeof(uint32_t)),
+                       indices.data(), 0);
+  glVertexArrayVertexBuffer(array, 0, vertex_buffer(), 0, 6 * sizeof(float));
+  glVertexArrayElementBuffer(array, index_buffer());
   for (GLuint a = 0; a < 2; ++a) {
-    glEnableVertexArrayAttrib(vertex_array_, a);
-    glVertexArrayAttribFormat(vertex_array_, a, 3, GL_FLOAT, GL_FALSE, a * 3 * sizeof(float));
-    glVertexArrayAttribBinding(vertex_array_, a, 0);
+    glEnableVertexArrayAttrib(array, a);
+    glVertexArrayAttribFormat(array, a, 3, GL_FLOAT, GL_FALSE, a * 3 * sizeof(float));
+    glVertexArrayAttribBinding(array, a, 0);
   }
   gl.check("creating the mesh buffers");
-}
-
-MeshBuffers::~MeshBuffers() {
-  glDeleteVertexArrays(1, &vertex_array_);
-  const GLuint buffers[2] = {vertices_, indices_};
-  glDeleteBuffers(2, buffers);
 }
 
 }  // namespace glint_gl

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "gl/egl_context.h"
+#include "gl/gl_object.h"
 #include "glint/mesh/triangle_mesh.h"
 
 namespace glint_gl {
@@ -15,17 +16,17 @@ namespace glint_gl {
 class MeshBuffers {
  public:
   MeshBuffers(EglContext& gl, const glint::mesh::TriangleMesh& mesh);
-  ~MeshBuffers();
-  MeshBuffers(const MeshBuffers&) = delete;
+  MeshBuffers(const MeshBuffers&) = delete;  // nor moved: a point search holds it by reference
   MeshBuffers& operator=(const MeshBuffers&) = delete;
 
-  uint32_t vertex_array() const { return vertex_array_; }
-  uint32_t vertex_buffer() const { return vertices_; }
-  uint32_t index_buffer() const { return indices_; }  // the vertex array's element buffer
+  uint32_t vertex_array() const { return vertex_array_.get(); }
+  uint32_t vertex_buffer() const { return vertices_.get(); }
+  uint32_t index_buffer() const { return indices_.get(); }  // the vertex array's element buffer
   int32_t index_count() const { return index_count_; }
 
  private:
-  uint32_t vertex_array_ = 0, vertices_ = 0, indices_ = 0;
+  GlVertexArray vertex_array_{glCreateVertexArrays};
+  GlBuffer vertices_{glCreateBuffers}, indices_{glCreateBuffers};
   int32_t index_count_ = 0;
 };
 

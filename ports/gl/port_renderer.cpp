@@ -3,11 +3,13 @@
 
 #include <GL/glcorearb.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "gl/gpu_points.h"
 #include "gl/program.h"
 #include "gl/shaders.h"
 #include "glint/highlight/projector_set.h"
@@ -29,12 +31,12 @@ const char* const kSwitchDefine = "#define " GLINT_GL_GLSL_SWITCH "\n";
 const char* const kSwitchDefine = "";
 #endif
 
-uint32_t link(EglContext& gl, const std::string& vertex, const std::string& fragment) {
-  return build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}},
-                       kSwitchDefine);
+GlProgram link(EglContext& gl, const std::string& vertex, const std::string& fragment) {
+  return GlProgram(build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}},
+                                 kSwitchDefine));
 }
 
-GLint at(uint32_t program, const char* name) { return glGetUniformLocation(program, name); }
+GLint at(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
 
 // The colour targets' format. GLINT_GL_VARIANT_HALF_TARGET: RGBA16F, as most GPU ports
 // render (every value rounded to half, blended and resolved there); read back as float, so
@@ -49,10 +51,9 @@ constexpr GLenum kColourFormat = GL_RGBA32F;
 
 }  // namespace
 
-PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
-                           const glint::render::PreparedScene& prepared)
-    : SceneRenderer(scene, prepared), gl_(gl), mesh_(gl, prepared.mesh) {
-  switch (scene.material.model) {
+PortRenderer::PortRenderer(EglContext& gl, const glint::port::FrameSource& source)
+    : SceneRenderer(source), gl_(gl), mesh_(gl, source.prepared().mesh) {
+  switch (scene().material.model) {
     case glint::shading::ShadingModel::kPhong:
       program_ = link(gl, glsl_file("surface.vert"), glsl_file("phong.frag"));
       break;
@@ -64,16 +65,16 @@ PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
       break;
   }
   resolve_program_ = link(gl, kFullScreenVertex, kResolveFragment);
-  if (scene.highlights) {
+  if (scene().highlights) {
     adopt_point_search(std::make_unique<GpuPointSearch>(gl, mesh_));
     highlight_program_ = link(gl, glsl_file("highlight.vert"), glsl_file("highlight.frag"));
     // The highlight texture as glint prepared it: linear, premultiplied RGBA, row 0 at the
     // top, which is GL's t = 0 row as uploaded; eq. 9's v = 0 is that top row.
-    const glint::raster::Texture& t = prepared.highlights->texture;
-    const std::vector<float> texels = glint::port::highlight_texels(prepared);
-    glCreateTextures(GL_TEXTURE_2D, 1, &highlight_texture_);
-    glTextureStorage2D(highlight_texture_, 1, GL_RGBA32F, t.width, t.height);
-    glTextureSubImage2D(highlight_texture_, 0, 0, 0, t.width, t.height, GL_RGBA, GL_FLOAT,
+    const glint::raster::Texture& t = prepared().highlights->texture;
+    const std::vector<float> texels = glint::port::highlight_texels(prepared());
+    highlight_texture_ = GlTexture(create_texture_2d);
+    glTextureStorage2D(highlight_texture_.get(), 1, GL_RGBA32F, t.width, t.height);
+    glTextureSubImage2D(highlight_texture_.get(), 0, 0, 0, t.width, t.height, GL_RGBA, GL_FLOAT,
                         texels.data());
 #ifdef GLINT_GL_FAULT_FILTER_NEAREST
     const GLint filter = GL_NEAREST;  // fault: point sampling, not bilinear
@@ -81,58 +82,40 @@ PortRenderer::PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
     const GLint filter = GL_LINEAR;
 #endif
     for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
-      glTextureParameteri(highlight_texture_, p, filter);
+      glTextureParameteri(highlight_texture_.get(), p, filter);
     for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T})
-      glTextureParameteri(highlight_texture_, p, GL_CLAMP_TO_BORDER);
+      glTextureParameteri(highlight_texture_.get(), p, GL_CLAMP_TO_BORDER);
     const float border[4] = {0, 0, 0, 0};
-    glTextureParameterfv(highlight_texture_, GL_TEXTURE_BORDER_COLOR, border);
-    glCreateBuffers(1, &highlight_index_buffer_);
+    glTextureParameterfv(highlight_texture_.get(), GL_TEXTURE_BORDER_COLOR, border);
+    highlight_index_buffer_ = GlBuffer(glCreateBuffers);
     gl.check("creating the highlight texture");
   }
 
-  glCreateVertexArrays(1, &empty_vao_);
-  glCreateBuffers(1, &uniforms_);
-  glNamedBufferStorage(uniforms_, sizeof(glint::port::FrameUniforms), nullptr,
+  uniforms_ = GlBuffer(glCreateBuffers);
+  glNamedBufferStorage(uniforms_.get(), sizeof(glint::port::FrameUniforms), nullptr,
                        GL_DYNAMIC_STORAGE_BIT);
   gl.check("creating the frame's uniform buffer");
 }
 
-PortRenderer::~PortRenderer() {
-  for (uint32_t p : {program_, resolve_program_, highlight_program_}) glDeleteProgram(p);
-  glDeleteTextures(1, &highlight_texture_);
-  const GLuint buffers[2] = {highlight_index_buffer_, uniforms_};
-  glDeleteBuffers(2, buffers);
-  glDeleteVertexArrays(1, &empty_vao_);
-  release_targets();
-}
-
-void PortRenderer::release_targets() {
-  const GLuint framebuffers[2] = {fbo_, resolved_fbo_},
-               textures[3] = {colour_, depth_, resolved_colour_};
-  glDeleteFramebuffers(2, framebuffers);
-  glDeleteTextures(3, textures);
-  fbo_ = resolved_fbo_ = colour_ = depth_ = resolved_colour_ = 0;
-}
-
 void PortRenderer::ensure_targets(int width, int height) {
   if (width == target_width_ && height == target_height_) return;
-  release_targets();
   const int ss = scene().image.samples;
-  glCreateTextures(GL_TEXTURE_2D, 1, &colour_);
-  glTextureStorage2D(colour_, 1, kColourFormat, width * ss, height * ss);
-  glCreateTextures(GL_TEXTURE_2D, 1, &depth_);
-  glTextureStorage2D(depth_, 1, GL_DEPTH_COMPONENT32F, width * ss, height * ss);
-  glCreateFramebuffers(1, &fbo_);
-  glNamedFramebufferTexture(fbo_, GL_COLOR_ATTACHMENT0, colour_, 0);
-  glNamedFramebufferTexture(fbo_, GL_DEPTH_ATTACHMENT, depth_, 0);
-  if (glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+  colour_ = GlTexture(create_texture_2d);
+  glTextureStorage2D(colour_.get(), 1, kColourFormat, width * ss, height * ss);
+  depth_ = GlTexture(create_texture_2d);
+  glTextureStorage2D(depth_.get(), 1, GL_DEPTH_COMPONENT32F, width * ss, height * ss);
+  fbo_ = GlFramebuffer(glCreateFramebuffers);
+  glNamedFramebufferTexture(fbo_.get(), GL_COLOR_ATTACHMENT0, colour_.get(), 0);
+  glNamedFramebufferTexture(fbo_.get(), GL_DEPTH_ATTACHMENT, depth_.get(), 0);
+  if (glCheckNamedFramebufferStatus(fbo_.get(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw GlError("the colour + DEPTH32F framebuffer is incomplete");
   if (ss > 1) {
-    glCreateTextures(GL_TEXTURE_2D, 1, &resolved_colour_);
-    glTextureStorage2D(resolved_colour_, 1, kColourFormat, width, height);
-    glCreateFramebuffers(1, &resolved_fbo_);
-    glNamedFramebufferTexture(resolved_fbo_, GL_COLOR_ATTACHMENT0, resolved_colour_, 0);
-    if (glCheckNamedFramebufferStatus(resolved_fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    resolved_colour_ = GlTexture(create_texture_2d);
+    glTextureStorage2D(resolved_colour_.get(), 1, kColourFormat, width, height);
+    resolved_fbo_ = GlFramebuffer(glCreateFramebuffers);
+    glNamedFramebufferTexture(resolved_fbo_.get(), GL_COLOR_ATTACHMENT0, resolved_colour_.get(), 0);
+    if (glCheckNamedFramebufferStatus(resolved_fbo_.get(), GL_FRAMEBUFFER) !=
+        GL_FRAMEBUFFER_COMPLETE)
       throw GlError("the resolve framebuffer is incomplete");
   }
   target_width_ = width;
@@ -147,14 +130,15 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
   if (highlight_indices_.empty()) return;
   const size_t bytes = highlight_indices_.size() * sizeof(uint32_t);
   if (bytes > highlight_index_capacity_) {
-    glNamedBufferData(highlight_index_buffer_, GLsizeiptr(bytes), nullptr, GL_STREAM_DRAW);
+    glNamedBufferData(highlight_index_buffer_.get(), GLsizeiptr(bytes), nullptr, GL_STREAM_DRAW);
     highlight_index_capacity_ = bytes;
   }
-  glNamedBufferSubData(highlight_index_buffer_, 0, GLsizeiptr(bytes), highlight_indices_.data());
-  glVertexArrayElementBuffer(mesh_.vertex_array(), highlight_index_buffer_);
+  glNamedBufferSubData(highlight_index_buffer_.get(), 0, GLsizeiptr(bytes),
+                       highlight_indices_.data());
+  glVertexArrayElementBuffer(mesh_.vertex_array(), highlight_index_buffer_.get());
 
-  glUseProgram(highlight_program_);
-  glBindTextureUnit(0, highlight_texture_);
+  glUseProgram(highlight_program_.get());
+  glBindTextureUnit(0, highlight_texture_.get());
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
   glEnable(GL_BLEND);
@@ -184,9 +168,9 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
     const glm::vec3 tint =
         desc.color * frame.inputs.lights[size_t(hp.light)].world.color * desc.intensity;
 #endif
-    glUniformMatrix4fv(at(highlight_program_, "projector_clip_from_object"), 1, GL_FALSE,
+    glUniformMatrix4fv(at(highlight_program_.get(), "projector_clip_from_object"), 1, GL_FALSE,
                        glm::value_ptr(glm::mat4(projector)));
-    glUniform4fv(at(highlight_program_, "tint"), 1, glm::value_ptr(glm::vec4(tint, 1.0f)));
+    glUniform4fv(at(highlight_program_.get(), "tint"), 1, glm::value_ptr(glm::vec4(tint, 1.0f)));
     glDrawElements(GL_TRIANGLES, GLsizei(count), GL_UNSIGNED_INT,
                    reinterpret_cast<const void*>(first * sizeof(uint32_t)));
     first += count;
@@ -209,11 +193,11 @@ void PortRenderer::set_uniforms(const glint::port::Frame& frame) {
 #ifdef GLINT_GL_FAULT_ORTHO_VIEW_NEGATED
   u.to_eye = -u.to_eye;  // fault: the orthographic view direction away from the eye
 #endif
-  glNamedBufferSubData(uniforms_, 0, sizeof u, &u);
-  glBindBufferBase(GL_UNIFORM_BUFFER, 0, uniforms_);
+  glNamedBufferSubData(uniforms_.get(), 0, sizeof u, &u);
+  glBindBufferBase(GL_UNIFORM_BUFFER, 0, uniforms_.get());
   const glm::vec2 target_size(float(in.width * scene().image.samples),
                               float(in.height * scene().image.samples));
-  for (uint32_t program : {highlight_program_, program_})
+  for (uint32_t program : {highlight_program_.get(), program_.get()})
     if (program != 0)
       glProgramUniform2fv(program, at(program, "target_size"), 1, glm::value_ptr(target_size));
   gl_.check("setting the frame's uniforms");
@@ -226,7 +210,7 @@ void PortRenderer::render(const glint::port::Frame& frame) {
   set_uniforms(frame);
 
   // Base pass into the (supersampled) target.
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
   glViewport(0, 0, width * ss, height * ss);
 #ifdef GLINT_GL_FAULT_DEPTH_RANGE
   glClipControl(GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // fault: OpenGL's default depth range
@@ -248,7 +232,7 @@ void PortRenderer::render(const glint::port::Frame& frame) {
 #ifdef GLINT_GL_FAULT_PASS_ORDER  // fault: the highlight passes drawn before the base pass
   if (scene().highlights) draw_highlights(frame);
 #endif
-  glUseProgram(program_);
+  glUseProgram(program_.get());
   glDrawElements(GL_TRIANGLES, mesh_.index_count(), GL_UNSIGNED_INT, nullptr);
   gl_.check("the base pass");
 #ifndef GLINT_GL_FAULT_PASS_ORDER
@@ -256,14 +240,14 @@ void PortRenderer::render(const glint::port::Frame& frame) {
 #endif
 
   if (ss > 1) {
-    glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo_.get());
     glViewport(0, 0, width, height);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
-    glUseProgram(resolve_program_);
-    glBindTextureUnit(0, colour_);
-    glUniform1i(at(resolve_program_, "factor"), ss);
-    glBindVertexArray(empty_vao_);
+    glUseProgram(resolve_program_.get());
+    glBindTextureUnit(0, colour_.get());
+    glUniform1i(at(resolve_program_.get(), "factor"), ss);
+    glBindVertexArray(empty_vao_.get());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     gl_.check("the resolve pass");
   }
@@ -271,7 +255,8 @@ void PortRenderer::render(const glint::port::Frame& frame) {
 }
 
 void PortRenderer::read_back(glint::image::Image& image) {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, scene().image.samples > 1 ? resolved_fbo_ : fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER,
+                    scene().image.samples > 1 ? resolved_fbo_.get() : fbo_.get());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_FLOAT, image.pixels.data());
   gl_.check("reading the frame back");

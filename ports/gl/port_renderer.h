@@ -18,43 +18,39 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "gl/egl_context.h"
-#include "gl/gpu_points.h"
+#include "gl/gl_object.h"
 #include "gl/mesh_buffers.h"
 #include "glint/image/image.h"
 #include "glint/port/command_line.h"
 #include "glint/port/frame_source.h"
-#include "glint/render/render_frame.h"
-#include "glint/scene/scene.h"
 
 namespace glint_gl {
 
 class PortRenderer final : public glint::port::SceneRenderer {
  public:
-  PortRenderer(EglContext& gl, const glint::scene::Scene& scene,
-               const glint::render::PreparedScene& prepared);
-  ~PortRenderer() override;
+  PortRenderer(EglContext& gl, const glint::port::FrameSource& source);
 
  private:
   void render(const glint::port::Frame& frame) override;
   void read_back(glint::image::Image& image) override;
   void ensure_targets(int width, int height);
-  void release_targets();
   void set_uniforms(const glint::port::Frame& frame);
   void draw_highlights(const glint::port::Frame& frame);
 
   EglContext& gl_;
-  uint32_t program_ = 0, resolve_program_ = 0, highlight_program_ = 0, highlight_texture_ = 0;
-  uint32_t highlight_index_buffer_ = 0, uniforms_ = 0;  // uniforms_: port::FrameUniforms
-  size_t highlight_index_capacity_ = 0;                 // bytes
+  GlProgram program_, resolve_program_, highlight_program_;
+  GlTexture highlight_texture_;
+  GlBuffer highlight_index_buffer_, uniforms_;  // uniforms_: port::FrameUniforms
+  size_t highlight_index_capacity_ = 0;         // bytes
   std::vector<uint32_t> highlight_indices_;
   MeshBuffers mesh_;
-  uint32_t empty_vao_ = 0;
+  GlVertexArray empty_vao_{glCreateVertexArrays};
   // Targets: the (supersampled) base target and, with samples > 1, the resolved one.
-  uint32_t fbo_ = 0, colour_ = 0, depth_ = 0, resolved_fbo_ = 0, resolved_colour_ = 0;
+  GlFramebuffer fbo_, resolved_fbo_;
+  GlTexture colour_, depth_, resolved_colour_;
   int target_width_ = 0, target_height_ = 0;
 };
 

@@ -29,8 +29,8 @@ class VulkanDevice final : public glint::port::Device {
   explicit VulkanDevice(const glint_vk::ContextOptions& options) : vk_(options) {}
   std::string description() const override { return vk_.description(); }
   std::unique_ptr<glint::port::SceneRenderer> renderer(
-      const glint::scene::Scene& scene, const glint::render::PreparedScene& prepared) override {
-    return std::make_unique<glint_vk::VkRenderer>(vk_, scene, prepared);
+      const glint::port::FrameSource& source) override {
+    return std::make_unique<glint_vk::VkRenderer>(vk_, source);
   }
   void finish() override { vk_.close(); }
 

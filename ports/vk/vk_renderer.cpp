@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "glint/render/frame_inputs.h"
 #include "glint/shading/material.h"
 #include "vk/spirv.h"
+#include "vk/vk_points.h"
 #include "vk/vk_sync.h"
 
 namespace glint_vk {
@@ -46,9 +48,8 @@ VkShaderModule shader_module(VulkanContext& vk, Shader shader) {
 
 }  // namespace
 
-VkRenderer::VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
-                       const glint::render::PreparedScene& prepared)
-    : SceneRenderer(scene, prepared), vk_(vk), commands_(vk) {
+VkRenderer::VkRenderer(VulkanContext& vk, const glint::port::FrameSource& source)
+    : SceneRenderer(source), vk_(vk), commands_(vk) {
   vk.require_format(kColourFormat,
                     VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
                         VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
@@ -56,7 +57,7 @@ VkRenderer::VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
                     "the blended float colour target");
   vk.require_format(kDepthFormat, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT,
                     "the float depth target");
-  if (scene.highlights)
+  if (scene().highlights)
     vk.require_format(kTextureFormat,
                       VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT |
                           VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT |
@@ -69,7 +70,7 @@ VkRenderer::VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
   uniforms_ =
       Buffer::host(vk, sizeof(glint::port::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
   write_descriptor(vk.device(), frame_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms_);
-  if (scene.highlights) {
+  if (scene().highlights) {
     upload_texture();
     adopt_point_search(
         std::make_unique<VkPointSearch>(vk, vertices_, indices_, int32_t(index_count_ / 3)));

@@ -31,7 +31,6 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "glint/image/image.h"
@@ -39,19 +38,15 @@
 #include "glint/port/frame_source.h"
 #include "glint/port/frame_uniforms.h"
 #include "glint/render/frame_inputs.h"
-#include "glint/render/render_frame.h"
-#include "glint/scene/scene.h"
 #include "vk/push_constants.h"
 #include "vk/vk_context.h"
 #include "vk/vk_memory.h"
-#include "vk/vk_points.h"
 
 namespace glint_vk {
 
 class VkRenderer final : public glint::port::SceneRenderer {
  public:
-  VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
-             const glint::render::PreparedScene& prepared);
+  VkRenderer(VulkanContext& vk, const glint::port::FrameSource& source);
   ~VkRenderer() override;
 
  private:

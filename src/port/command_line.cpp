@@ -87,7 +87,7 @@ OnDevice open_device(const Args& args, const Port& port, FrameSource& source) {
   OnDevice d;
   d.device = port.open(args.has("--gpu"));
   std::cerr << port.program << ": " << d.device->description() << "\n";
-  d.renderer = d.device->renderer(source.scene(), source.prepared());
+  d.renderer = d.device->renderer(source);
   if (!args.has("--cpu-points") && source.scene().highlights)
     source.use_point_search(d.renderer->point_search());
   return d;

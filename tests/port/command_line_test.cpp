@@ -37,8 +37,7 @@ class NoPoints final : public port::PointSearch {
 
 class FlatRenderer final : public port::SceneRenderer {
  public:
-  FlatRenderer(const scene::Scene& scene, const render::PreparedScene& prepared)
-      : SceneRenderer(scene, prepared) {
+  explicit FlatRenderer(const port::FrameSource& source) : SceneRenderer(source) {
     adopt_point_search(std::make_unique<NoPoints>());
     ++g_renderers;
   }
@@ -54,9 +53,8 @@ class FlatRenderer final : public port::SceneRenderer {
 class FlatDevice final : public port::Device {
  public:
   std::string description() const override { return "flat device 1.0"; }
-  std::unique_ptr<port::SceneRenderer> renderer(const scene::Scene& scene,
-                                                const render::PreparedScene& prepared) override {
-    return std::make_unique<FlatRenderer>(scene, prepared);
+  std::unique_ptr<port::SceneRenderer> renderer(const port::FrameSource& source) override {
+    return std::make_unique<FlatRenderer>(source);
   }
   // As a Vulkan device under its validation layer: what it says on closing fails the run.
   void finish() override {

@@ -47,12 +47,11 @@ struct DrawTimes {
   double readback_ms = 0;  // the image back into host memory
 };
 
-// One scene drawn on a device: the scene and its preparation (FrameSource's, which outlive
-// the renderer), the port's own point search if it has one, and the frame's draws.
+// One scene drawn on a device: the frames of a FrameSource (which outlives the renderer), with
+// the port's own point search if it has one.
 class SceneRenderer {
  public:
-  SceneRenderer(const scene::Scene& scene, const render::PreparedScene& prepared)
-      : scene_(scene), prepared_(prepared) {}
+  explicit SceneRenderer(const FrameSource& source) : source_(source) {}
   SceneRenderer(const SceneRenderer&) = delete;  // a renderer owns device objects
   SceneRenderer& operator=(const SceneRenderer&) = delete;
   virtual ~SceneRenderer() = default;
@@ -63,8 +62,8 @@ class SceneRenderer {
   image::Image draw(const Frame& frame, DrawTimes* times);
 
  protected:
-  const scene::Scene& scene() const { return scene_; }
-  const render::PreparedScene& prepared() const { return prepared_; }
+  const scene::Scene& scene() const { return source_.scene(); }
+  const render::PreparedScene& prepared() const { return source_.prepared(); }
   // Called by a renderer's constructor with its own search. The search outlives the
   // renderer's own members: it may read their buffers only while searching.
   void adopt_point_search(std::unique_ptr<PointSearch> search) { points_ = std::move(search); }
@@ -75,8 +74,7 @@ class SceneRenderer {
   // The frame render() drew, into `image` (allocated at its size, channels R, G, B, A).
   virtual void read_back(image::Image& image) = 0;
 
-  const scene::Scene& scene_;
-  const render::PreparedScene& prepared_;
+  const FrameSource& source_;
   std::unique_ptr<PointSearch> points_;
 };
 
@@ -84,8 +82,7 @@ class Device {
  public:
   virtual ~Device() = default;
   virtual std::string description() const = 0;  // the renderer's name and version
-  virtual std::unique_ptr<SceneRenderer> renderer(const scene::Scene& scene,
-                                                  const render::PreparedScene& prepared) = 0;
+  virtual std::unique_ptr<SceneRenderer> renderer(const FrameSource& source) = 0;
   // Called once every renderer is gone and before the run's outputs are committed: a device
   // whose errors surface only when it closes (a Vulkan validation layer reporting objects left
   // alive) closes here and throws, so that such a run writes nothing.
