@@ -57,20 +57,31 @@ std::vector<golden::GoldenScene> select_scenes(const Args& args,
   return scenes;
 }
 
-golden::RunIdentity run_identity(const std::filesystem::path& golden,
-                                 const std::filesystem::path& manifest,
-                                 const std::string& candidate,
-                                 const std::vector<std::string>& selection) {
-  golden::RunIdentity id;
-  id.commit = checkout_commit(golden.string());
+golden::ReportContext check_context(const CommandSpec& spec, const Args& args,
+                                    const std::string& tool, const std::filesystem::path& golden,
+                                    const std::filesystem::path& manifest,
+                                    const std::string& judged,
+                                    const std::vector<std::string>& selection) {
+  golden::ReportContext context;
+  context.tool = tool;
+  context.command = command_line(spec, args);
+  context.commit = checkout_commit(golden.string());
+  context.manifest = manifest.string();
+  context.golden = golden.string();
+  if (auto shard = args.get("--shard"))
+    context.shard = golden::parse_shard(*shard), context.sharded = true;
+  context.selected = int(selection.size());
+  if (!args.has("--report")) return context;
+  golden::RunIdentity& id = context.run;
+  id.commit = context.commit;
   id.golden_digest = golden::sha256_of_tree(golden);
   std::error_code ec;
   id.manifest_digest = std::filesystem::exists(std::filesystem::symlink_status(manifest, ec))
                            ? golden::sha256_of_file(manifest)
                            : "none";
-  id.candidate = candidate;
+  id.candidate = judged;
   id.selection = selection;
-  return id;
+  return context;
 }
 
 std::filesystem::path existing_folder(const Args& args, const std::string& option,

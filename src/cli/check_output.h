@@ -22,12 +22,15 @@ std::vector<golden::GoldenScene> select_scenes(const Args& args,
                                                const std::string& command, const std::string& where,
                                                std::vector<std::string>* selection);
 
-// The run identity of a check (golden/run_identity.h), for --report: the golden folder's
-// commit and digest, the manifest's digest ("none" when absent), what was judged.
-golden::RunIdentity run_identity(const std::filesystem::path& golden,
-                                 const std::filesystem::path& manifest,
-                                 const std::string& candidate,
-                                 const std::vector<std::string>& selection);
+// The report's context of a check: `tool` ("glint port check"), the command line as parsed,
+// the golden folder's commit, the manifest, the shard, how many scenes --only selected, and
+// with --report the run identity (golden/run_identity.h: the golden folder's commit and
+// digest, the manifest's digest, "none" when absent, and `judged`, what was checked).
+golden::ReportContext check_context(const CommandSpec& spec, const Args& args,
+                                    const std::string& tool, const std::filesystem::path& golden,
+                                    const std::filesystem::path& manifest,
+                                    const std::string& judged,
+                                    const std::vector<std::string>& selection);
 
 // The folder `option` names, or `fallback` (a path relative to the working folder) when it
 // is not given. Throws InputError when it is not a folder; for the default, the message says

@@ -104,18 +104,9 @@ int check(const Args& args, const std::vector<golden::GoldenScene>& scenes,
     print_scene(c);
     checks.push_back(std::move(c));
   }
-  golden::ReportContext context;
-  context.tool = "glint golden check";
-  context.command = command_line(kSpec, args);
-  context.commit = checkout_commit(golden.string());
-  context.manifest = (golden / "manifest.json").string();
-  context.golden = golden.string();
-  if (auto shard = args.get("--shard"))
-    context.shard = golden::parse_shard(*shard), context.sharded = true;
-  context.selected = int(selection.size());
-  if (args.has("--report"))
-    context.run = run_identity(golden, golden / "manifest.json", args.get_or("--scenes", "scenes"),
-                               selection);
+  golden::ReportContext context =
+      check_context(kSpec, args, "glint golden check", golden, golden / "manifest.json",
+                    args.get_or("--scenes", "scenes"), selection);
   return finish_check(args, std::move(checks), context, "glint.golden");
 }
 

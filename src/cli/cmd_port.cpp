@@ -83,19 +83,10 @@ int run(const Args& args) {
     print_scene(c);
     checks.push_back(std::move(c));
   }
-  golden::ReportContext context;
-  context.tool = "glint port check";
-  context.command = command_line(kSpec, args);
-  context.commit = checkout_commit(golden.string());
-  context.manifest = manifest_path.string();
-  context.golden = golden.string();
+  golden::ReportContext context =
+      check_context(kSpec, args, "glint port check", golden, manifest_path, *candidate, selection);
   context.candidate = *candidate;
-  if (auto shard = args.get("--shard"))
-    context.shard = golden::parse_shard(*shard), context.sharded = true;
-  context.selected = int(selection.size());
   context.bless_hint = false;  // a port's output is never blessed
-  if (args.has("--report"))
-    context.run = run_identity(golden, manifest_path, *candidate, selection);
   return finish_check(args, std::move(checks), context, "glint.port");
 }
 
