@@ -16,7 +16,8 @@ switch does not handle the new value. Nothing in the tree is changed.
 FILE (tools/exhaustive_switches.txt) holds one line per place, "SET | PATH | FUNCTION" (no line
 numbers, so that edits elsewhere in a file do not change it). A switch that gains a `default:`,
 or becomes an if-chain, drops its place and fails the check; so does any other compile error
-the probe causes. Progress on stderr; about 20 s on two cores.
+the probe causes; --expect compiles only the files FILE names. Progress on stderr; about 20 s
+on two cores (the 11 files of --expect: about 15 s).
 """
 import argparse
 import concurrent.futures
@@ -134,6 +135,9 @@ def main():
     found, failures = [], []
     types = re.compile(r"\b(" + "|".join(sorted({e for _, _, e, _ in SETS})) + r")\b")
     jobs = [(p, e) for p, e in entries if types.search(open(os.path.join(root, p)).read())]
+    if args.expect:  # only the files it lists: the check is of those places
+        listed = {l.split(" | ")[1] for l in open(args.expect) if " | " in l}
+        jobs = [(p, e) for p, e in jobs if p in listed]
     with tempfile.TemporaryDirectory(prefix="check_exhaustive.") as overlay:
         probe_headers(root, overlay)
         print(f"check_exhaustive: {len(SETS)} sets, {len(jobs)} translation units",

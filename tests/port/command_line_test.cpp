@@ -175,3 +175,41 @@ TEST_CASE("port bench: every frame counted once, frame_ms the median of whole fr
   CHECK(j["stages_ms"]["projectors_and_walk"].get<double>() == doctest::Approx(2));
   CHECK(j["fps"].get<double>() == doctest::Approx(1000.0 / 22.5));
 }
+
+namespace {
+
+// Records what the kit's draw asks of it, in order.
+class RecordingRenderer final : public port::SceneRenderer {
+ public:
+  using SceneRenderer::SceneRenderer;
+  std::vector<std::string> calls;
+
+ private:
+  void render(const port::Frame& frame) override {
+    calls.push_back("render " + std::to_string(frame.inputs.width));
+  }
+  void read_back(image::Image& image) override {
+    calls.push_back("read_back " + std::to_string(image.width) + "x" +
+                    std::to_string(image.height) + " " + std::to_string(image.channels.size()));
+    for (float& v : image.pixels) v = 0.5f;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("port renderer: draw renders, then reads back into the frame's RGBA image, timed") {
+  const scene::Scene scene = scene::load_scene(kScene);
+  ThreadPool pool(1);
+  port::FrameSource source(scene, pool);
+  RecordingRenderer renderer(source);
+  const port::Frame& frame = source.frame(0, 24, 16);
+  port::DrawTimes times{-1, -1};
+  const image::Image image = renderer.draw(frame, &times);
+  CHECK(renderer.calls == std::vector<std::string>{"render 24", "read_back 24x16 4"});
+  CHECK(image.channels == std::vector<std::string>{"R", "G", "B", "A"});
+  CHECK(image.pixels == std::vector<float>(24 * 16 * 4, 0.5f));
+  CHECK(times.draw_ms >= 0);
+  CHECK(times.readback_ms >= 0);
+  renderer.draw(frame, nullptr);  // no times asked for
+  CHECK(renderer.calls.size() == 4);
+}
