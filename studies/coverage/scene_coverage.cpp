@@ -40,7 +40,8 @@ using glint::scene::SceneKey;
 
 namespace {
 
-constexpr const char* kBegin = "<!-- scene_coverage: begin (build/tools/scene_coverage --write docs/porting.md) -->";
+constexpr const char* kBegin =
+    "<!-- scene_coverage: begin (build/tools/scene_coverage --write docs/porting.md) -->";
 constexpr const char* kEnd = "<!-- scene_coverage: end -->";
 
 struct Golden {
@@ -72,20 +73,24 @@ std::vector<json> given(const json& raw, const std::string& pattern) {
   return out;
 }
 
+// A closed set's value by the reader's own name (scene::format_name, where a new value is a
+// compile error); null, a value no scene file names, cannot have been read.
+std::string name(const char* format_name) {
+  return format_name != nullptr ? format_name : "(unnamed)";
+}
+
 // The enumerated values a scene uses, as the reader read it (defaults included where their
 // section is there). One function per choice key; a choice key without one is an error.
 std::map<std::string, std::function<std::vector<std::string>(const Golden&)>> choice_readers() {
-  using glint::scene::Projection;
-  using Kind = glint::shading::LightKind;
+  using glint::scene::format_name;
   auto hl = [](const Golden& g) { return g.scene.highlights.has_value(); };
   std::map<std::string, std::function<std::vector<std::string>(const Golden&)>> r;
   r["/camera/projection"] = [](const Golden& g) -> std::vector<std::string> {
-    return {g.scene.camera.projection == Projection::kPerspective ? "perspective"
-                                                                  : "orthographic"};
+    return {name(format_name(g.scene.camera.projection))};
   };
   r["/lights/*/type"] = [](const Golden& g) {
     std::vector<std::string> v;
-    for (const auto& l : g.scene.lights) v.push_back(l.kind == Kind::kPoint ? "point" : "directional");
+    for (const auto& l : g.scene.lights) v.push_back(name(format_name(l.kind)));
     return v;
   };
   r["/lights/*/highlight/up"] = [](const Golden& g) {
@@ -100,10 +105,7 @@ std::map<std::string, std::function<std::vector<std::string>(const Golden&)>> ch
     return v;
   };
   r["/material/shading"] = [](const Golden& g) -> std::vector<std::string> {
-    const auto m = g.scene.material.model;
-    return {m == glint::shading::ShadingModel::kPhong     ? "phong"
-            : m == glint::shading::ShadingModel::kGouraud ? "gouraud"
-                                                          : "cartoon"};
+    return {name(format_name(g.scene.material.model))};
   };
   r["/mesh/procedural"] = [](const Golden& g) {
     std::vector<std::string> v;
@@ -118,7 +120,7 @@ std::map<std::string, std::function<std::vector<std::string>(const Golden&)>> ch
   };
   r["/highlights/blend"] = [hl](const Golden& g) -> std::vector<std::string> {
     if (!hl(g)) return {};
-    return {g.scene.highlights->blend == glint::raster::BlendMode::kAdd ? "add" : "over"};
+    return {name(format_name(g.scene.highlights->blend))};
   };
   r["/highlights/radius_bound"] = [hl](const Golden& g) -> std::vector<std::string> {
     if (!hl(g)) return {};
@@ -129,7 +131,7 @@ std::map<std::string, std::function<std::vector<std::string>(const Golden&)>> ch
   r["/highlights/up"] = [hl](const Golden& g) -> std::vector<std::string> {
     if (!hl(g)) return {};
     return {g.scene.highlights->settings.projector.up == glint::highlight::UpAxis::kEMin ? "e_min"
-                                                                                        : "e_max"};
+                                                                                         : "e_max"};
   };
   r["/highlights/solve"] = [hl](const Golden& g) -> std::vector<std::string> {
     if (!hl(g)) return {};
@@ -269,12 +271,18 @@ int run(int argc, char** argv) {
       if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
       return argv[++i];
     };
-    if (a == "--scenes") scenes_dir = value();
-    else if (a == "--golden") golden_dir = value();
-    else if (a == "--check") check = true;
-    else if (a == "--page") page = value();
-    else if (a == "--write") write = value();
-    else throw std::invalid_argument("unknown option " + a);
+    if (a == "--scenes")
+      scenes_dir = value();
+    else if (a == "--golden")
+      golden_dir = value();
+    else if (a == "--check")
+      check = true;
+    else if (a == "--page")
+      page = value();
+    else if (a == "--write")
+      write = value();
+    else
+      throw std::invalid_argument("unknown option " + a);
   }
   std::vector<Golden> goldens;
   std::vector<fs::path> files;
@@ -295,7 +303,8 @@ int run(int argc, char** argv) {
     Row row{"`" + k.pointer + "`", "", {}, k.unjudged};
     for (const auto& g : goldens) {
       const auto v = given(g.raw, k.pointer);
-      if (std::any_of(v.begin(), v.end(), [&](const json& x) { return k.fallback.is_null() || x != k.fallback; }))
+      if (std::any_of(v.begin(), v.end(),
+                      [&](const json& x) { return k.fallback.is_null() || x != k.fallback; }))
         row.scenes.push_back(g.name);
     }
     row.detail = k.fallback.is_null() ? "given" : "not " + k.fallback.dump();
@@ -305,7 +314,10 @@ int run(int argc, char** argv) {
     if (it == readers.end())
       throw std::logic_error(k.pointer + ": an enumerated key scene_coverage does not read");
     for (const auto& name : k.values) {
-      Row vr{"`" + k.pointer + "`: " + (name.front() == '<' ? name : "\"" + name + "\""), "", {}, k.unjudged};
+      Row vr{"`" + k.pointer + "`: " + (name.front() == '<' ? name : "\"" + name + "\""),
+             "",
+             {},
+             k.unjudged};
       for (const auto& g : goldens) {
         const auto used = it->second(g);
         if (std::find(used.begin(), used.end(), name) != used.end()) vr.scenes.push_back(g.name);
@@ -328,7 +340,8 @@ int run(int argc, char** argv) {
       << " included where their section is there):\n\n"
       << table(values, "value") << "\nCombinations that take a code path of their own (where"
       << " the code branches):\n\n"
-      << table(combos, "combination") << "\n" << kEnd << "\n";
+      << table(combos, "combination") << "\n"
+      << kEnd << "\n";
   const std::string text = doc.str();
   std::cout << text;
 
