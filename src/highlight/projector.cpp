@@ -83,9 +83,7 @@ Projector make_projector(const SpecularPoint& point, const ProjectorParams& para
     base += footprint.offset_max * e_max + footprint.offset_min * e_min;
     offset = std::hypot(footprint.offset_max, footprint.offset_min);
   }
-  const double rotation =
-      footprint.angle != 0 ? params.rotation + footprint.angle : params.rotation;
-  const double c = std::cos(rotation), s = std::sin(rotation);
+  const double c = std::cos(params.rotation), s = std::sin(params.rotation);
   pr.right = c * right + s * up;
   pr.up = -s * right + c * up;
   pr.half_depth = params.depth_scale * std::max(pr.half_right, pr.half_up);

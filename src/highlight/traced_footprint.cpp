@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <numbers>
 
 #include <glm/geometric.hpp>
@@ -359,13 +358,6 @@ TracedFootprint trace_footprint(const mesh::TriangleMesh& mesh,
   // a0 / b0 is about 1/4, an IoU of 0.81 against 0.83 at s_t = 0.9.)
   std::array<double, kMaxFootprintRays> cs{}, sn{};  // cos, sin theta_k
   std::array<double, kMaxFootprintRays> scaled{};    // extent / eq. 8's radius along the ray
-  // EXPERIMENT (issue 28, session 13; reverted in the next commit): the fit variants that
-  // studies/error_vs_time/fit_variants.py measures, picked by GLINT_TRACE_VARIANT's bits:
-  // 1 area-matched, 2 full covariance (orientation), 4 radius-bound rays at eq. 8's radius,
-  // 8 orientation blended to the principal frame (GLINT_TRACE_P, GLINT_TRACE_E0), 16 polygon
-  // moments. 0 (unset): the committed fit.
-  const char* var_env = std::getenv("GLINT_TRACE_VARIANT");
-  const int variant = var_env ? std::atoi(var_env) : 0;
   for (int k = 0; k < rays; ++k) {
     const double theta = 2.0 * std::numbers::pi * k / rays;
     cs[size_t(k)] = std::cos(theta);
@@ -375,11 +367,14 @@ TracedFootprint trace_footprint(const mesh::TriangleMesh& mesh,
     const glm::dvec3 d = (du / len) * e_max + (dv / len) * e_min;
     double s = 0;
     tr.end[size_t(k)] = walk.trace(start, at_p, margin_p, normal, d, &s, &tr.triangles_crossed);
-    if ((variant & 4) && tr.end[size_t(k)] == RayEnd::kRadiusBound) s = std::min(s, len);
     tr.extent[size_t(k)] = s;
     scaled[size_t(k)] = s / len;
   }
-  double area = 0, mu = 0, mv = 0, muu = 0, mvv = 0, muv = 0;
+  // Moments of the star-shaped region whose boundary is at scaled radius scaled_k at angle
+  // theta_k, in the scaled coordinates, by the trapezoid rule (the common factor 2 pi / K
+  // cancels): area A = sum r^2 / 2, first moments sum r^3 / 3 (cos, sin), second moments
+  // sum r^4 / 4 (cos^2, sin^2). For an ellipse the variance along an axis is a^2 / 4.
+  double area = 0, mu = 0, mv = 0, muu = 0, mvv = 0;
   for (int k = 0; k < rays; ++k) {
     const double r = scaled[size_t(k)], c = cs[size_t(k)], n = sn[size_t(k)];
     const double r2 = r * r, r3 = r2 * r, r4 = r2 * r2;
@@ -388,230 +383,17 @@ TracedFootprint trace_footprint(const mesh::TriangleMesh& mesh,
     mv += r3 / 3 * n;
     muu += r4 / 4 * c * c;
     mvv += r4 / 4 * n * n;
-    muv += r4 / 4 * c * n;
-  }
-  if (variant & 16) {  // polygon (triangle fan) moments, corrected to a circle's
-    area = mu = mv = muu = mvv = muv = 0;
-    const double dth = 2.0 * std::numbers::pi / rays;
-    for (int k = 0; k < rays; ++k) {
-      const int j = (k + 1) % rays;
-      const double ax = scaled[size_t(k)] * cs[size_t(k)], ay = scaled[size_t(k)] * sn[size_t(k)];
-      const double bx = scaled[size_t(j)] * cs[size_t(j)], by = scaled[size_t(j)] * sn[size_t(j)];
-      const double a = 0.5 * (ax * by - ay * bx);
-      area += a;
-      mu += a * (ax + bx) / 3;
-      mv += a * (ay + by) / 3;
-      muu += a / 12 * (ax * ax + bx * bx + (ax + bx) * (ax + bx));
-      mvv += a / 12 * (ay * ay + by * by + (ay + by) * (ay + by));
-      muv += a / 12 * (ax * ay + bx * by + (ax + bx) * (ay + by));
-    }
-    const double corr = 3.0 / (2.0 + std::cos(dth));  // variance ratio circle / inscribed K-gon
-    // make it look like the trapezoid sums' scale: area in units of dth
-    const double acorr = dth * rays / (rays * std::sin(dth));
-    area = area * acorr / dth;
-    mu = mu * acorr / dth;
-    mv = mv * acorr / dth;
-    muu = muu * acorr * corr / dth;
-    mvv = mvv * acorr * corr / dth;
-    muv = muv * acorr * corr / dth;
   }
   Footprint& f = out.footprint;
   if (area > 0) {
     const double uc = mu / area, vc = mv / area;
-    const double cuu = a0 * a0 * (muu / area - uc * uc), cvv = b0 * b0 * (mvv / area - vc * vc);
-    const double cuv = (variant & 2) ? a0 * b0 * (muv / area - uc * vc) : 0.0;
+    const double var_u = muu / area - uc * uc, var_v = mvv / area - vc * vc;
     f.offset_max = a0 * uc;
     f.offset_min = b0 * vc;
-    double phi = 0;
-    if (variant & 2) {
-      phi = 0.5 * std::atan2(2 * cuv, cuu - cvv);
-      if (phi > std::numbers::pi / 4) phi -= std::numbers::pi / 2;
-      if (phi < -std::numbers::pi / 4) phi += std::numbers::pi / 2;
-      if (variant & 8) {
-        const double e = std::hypot(cuu - cvv, 2 * cuv) / (cuu + cvv);
-        const double c2 = std::cos(2 * phi);
-        const char* pe = std::getenv("GLINT_TRACE_P");
-        const char* ee = std::getenv("GLINT_TRACE_E0");
-        const double pw = pe ? std::atof(pe) : 2.0, e0 = ee ? std::atof(ee) : 0.2;
-        const double x = std::min(1.0, e / e0);
-        phi *= x * x * (3 - 2 * x) * std::pow(std::abs(c2), pw);
-      }
-    }
-    const double c = std::cos(phi), sn_ = std::sin(phi);
-    const double var_a = cuu * c * c + 2 * cuv * c * sn_ + cvv * sn_ * sn_;
-    const double var_b = cuu * sn_ * sn_ - 2 * cuv * c * sn_ + cvv * c * c;
-    f.half_max = 2 * std::sqrt(std::max(0.0, var_a));
-    f.half_min = 2 * std::sqrt(std::max(0.0, var_b));
-    f.angle = phi;
-    if (!(variant & 2)) {  // the committed fit, bit for bit
-      f.half_max = 2 * a0 * std::sqrt(std::max(0.0, muu / area - uc * uc));
-      f.half_min = 2 * b0 * std::sqrt(std::max(0.0, mvv / area - vc * vc));
-    }
-    if ((variant & 1) && f.half_max * f.half_min > 0) {
-      const double region = a0 * b0 * area * 2 * std::numbers::pi / rays;
-      const double k = std::sqrt(region / (std::numbers::pi * f.half_max * f.half_min));
-      f.half_max *= k;
-      f.half_min *= k;
-    }
-    if ((variant & 256) && !(variant & 2) && f.half_max > 0 && f.half_min > 0) {
-      // Polish the semi-axes (centre fixed): 2-d Nelder-Mead in (log A, log B).
-      const double cu = f.offset_max / a0, cv = f.offset_min / b0;
-      auto neg_iou = [&](double la, double lb) {
-        const double ia = std::exp(-2 * la), ib = std::exp(-2 * lb);  // 1/A^2, 1/B^2
-        const double c0 = cu * cu * ia + cv * cv * ib - 1;
-        if (!(c0 < 0)) return 1.0;
-        double inter = 0, uni = 0;
-        for (int k = 0; k < rays; ++k) {
-          const double c = cs[size_t(k)], n = sn[size_t(k)];
-          const double qa = c * c * ia + n * n * ib, qb = c * cu * ia + n * cv * ib;
-          const double rho = (qb + std::sqrt(qb * qb - qa * c0)) / qa;
-          const double r = scaled[size_t(k)];
-          const double lo = std::min(r, rho), hi = std::max(r, rho);
-          inter += lo * lo;
-          uni += hi * hi;
-        }
-        return uni > 0 ? -inter / uni : 1.0;
-      };
-      const char* ie = std::getenv("GLINT_TRACE_IT");
-      const int iters = ie ? std::atoi(ie) : 40;
-      std::array<double, 3> X = {std::log(f.half_max / a0), 0, 0}, Y = {std::log(f.half_min / b0), 0, 0}, F{};
-      X[1] = X[0] + 0.1, Y[1] = Y[0];
-      X[2] = X[0], Y[2] = Y[0] + 0.1;
-      for (int i = 0; i < 3; ++i) F[size_t(i)] = neg_iou(X[size_t(i)], Y[size_t(i)]);
-      const double start = F[0];
-      for (int it = 0; it < iters; ++it) {
-        // order: best 0, worst 2 (ties by index: deterministic)
-        for (int i = 0; i < 2; ++i)
-          for (int j = 0; j < 2 - i; ++j)
-            if (F[size_t(j + 1)] < F[size_t(j)]) std::swap(F[size_t(j)], F[size_t(j + 1)]), std::swap(X[size_t(j)], X[size_t(j + 1)]), std::swap(Y[size_t(j)], Y[size_t(j + 1)]);
-        if (F[2] - F[0] <= 1e-7) break;
-        const double cx = 0.5 * (X[0] + X[1]), cy = 0.5 * (Y[0] + Y[1]);
-        const double rx = 2 * cx - X[2], ry = 2 * cy - Y[2], fr = neg_iou(rx, ry);
-        if (fr < F[0]) {
-          const double ex = 3 * cx - 2 * X[2], ey = 3 * cy - 2 * Y[2], fe = neg_iou(ex, ey);
-          if (fe < fr) X[2] = ex, Y[2] = ey, F[2] = fe; else X[2] = rx, Y[2] = ry, F[2] = fr;
-        } else if (fr < F[1]) {
-          X[2] = rx, Y[2] = ry, F[2] = fr;
-        } else {
-          const double kx = 0.5 * (cx + X[2]), ky = 0.5 * (cy + Y[2]), fk = neg_iou(kx, ky);
-          if (fk < F[2]) {
-            X[2] = kx, Y[2] = ky, F[2] = fk;
-          } else {
-            for (int i = 1; i < 3; ++i) X[size_t(i)] = 0.5 * (X[0] + X[size_t(i)]), Y[size_t(i)] = 0.5 * (Y[0] + Y[size_t(i)]), F[size_t(i)] = neg_iou(X[size_t(i)], Y[size_t(i)]);
-          }
-        }
-      }
-      int b = 0;
-      for (int i = 1; i < 3; ++i) if (F[size_t(i)] < F[size_t(b)]) b = i;
-      if (F[size_t(b)] < start) f.half_max = a0 * std::exp(X[size_t(b)]), f.half_min = b0 * std::exp(Y[size_t(b)]);
-    }
-    if ((variant & 128) && !(variant & 2) && f.half_max > 0 && f.half_min > 0) {
-      // Polish the scale only: the ellipse's semi-axes times t, centre fixed, t of largest
-      // star-shaped IoU by golden-section search on [0.5, 1.5].
-      const double cu = f.offset_max / a0, cv = f.offset_min / b0;
-      const double A0 = f.half_max / a0, B0 = f.half_min / b0;
-      const double d0 = cu * cu / (A0 * A0) + cv * cv / (B0 * B0);
-      std::array<double, kMaxFootprintRays> qa{}, qb{};
-      for (int k = 0; k < rays; ++k) {
-        qa[size_t(k)] = cs[size_t(k)] * cs[size_t(k)] / (A0 * A0) + sn[size_t(k)] * sn[size_t(k)] / (B0 * B0);
-        qb[size_t(k)] = cs[size_t(k)] * cu / (A0 * A0) + sn[size_t(k)] * cv / (B0 * B0);
-      }
-      auto neg_iou = [&](double t) {
-        if (!(t * t > d0)) return 1.0;
-        double inter = 0, uni = 0;
-        for (int k = 0; k < rays; ++k) {
-          const double rho = (qb[size_t(k)] + std::sqrt(qb[size_t(k)] * qb[size_t(k)] - qa[size_t(k)] * (d0 - t * t))) / qa[size_t(k)];
-          const double r = scaled[size_t(k)];
-          inter += std::min(r, rho) * std::min(r, rho);
-          uni += std::max(r, rho) * std::max(r, rho);
-        }
-        return uni > 0 ? -inter / uni : 1.0;
-      };
-      const double g = 0.5 * (std::sqrt(5.0) - 1);
-      double lo = 0.5, hi = 1.5;
-      double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = neg_iou(x1), f2 = neg_iou(x2);
-      for (int it = 0; it < 24; ++it) {
-        if (f1 <= f2) hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = neg_iou(x1);
-        else lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = neg_iou(x2);
-      }
-      const double t = f1 <= f2 ? x1 : x2;
-      if (std::min(f1, f2) < neg_iou(1.0)) f.half_max *= t, f.half_min *= t;
-    }
-    if ((variant & 32) && !(variant & 2) && f.half_max > 0 && f.half_min > 0) {
-      // Polish: the axis-aligned ellipse (scaled coordinates) of largest star-shaped IoU with
-      // the rays' region, Nelder-Mead from the moments' ellipse.
-      const double cu0 = f.offset_max / a0, cv0 = f.offset_min / b0;
-      const bool sizes_only = variant & 64;
-      auto neg_iou = [&](const std::array<double, 4>& q) {
-        const double cu = sizes_only ? cu0 : q[0], cv = sizes_only ? cv0 : q[1], A = q[2], B = q[3];
-        if (!(A > 0 && B > 0)) return 1.0;
-        const double c0 = cu * cu / (A * A) + cv * cv / (B * B) - 1;
-        if (!(c0 < 0)) return 1.0;  // p outside
-        double inter = 0, uni = 0;
-        for (int k = 0; k < rays; ++k) {
-          const double c = cs[size_t(k)], n = sn[size_t(k)];
-          const double qa = c * c / (A * A) + n * n / (B * B);
-          const double qb = c * cu / (A * A) + n * cv / (B * B);
-          const double rho = (qb + std::sqrt(qb * qb - qa * c0)) / qa;
-          const double r = scaled[size_t(k)];
-          inter += std::min(r, rho) * std::min(r, rho);
-          uni += std::max(r, rho) * std::max(r, rho);
-        }
-        return uni > 0 ? -inter / uni : 1.0;
-      };
-      std::array<std::array<double, 4>, 5> simplex{};
-      std::array<double, 5> val{};
-      simplex[0] = {f.offset_max / a0, f.offset_min / b0, f.half_max / a0, f.half_min / b0};
-      const std::array<double, 4> step = {0.05 * simplex[0][2], 0.05 * simplex[0][3],
-                                          0.1 * simplex[0][2], 0.1 * simplex[0][3]};
-      for (int i = 1; i < 5; ++i) {
-        simplex[size_t(i)] = simplex[0];
-        simplex[size_t(i)][size_t(i - 1)] += step[size_t(i - 1)];
-      }
-      for (int i = 0; i < 5; ++i) val[size_t(i)] = neg_iou(simplex[size_t(i)]);
-      const double start_val = val[0];
-      for (int it = 0; it < 120; ++it) {
-        std::array<int, 5> o = {0, 1, 2, 3, 4};
-        std::stable_sort(o.begin(), o.end(), [&](int x, int y) { return val[size_t(x)] < val[size_t(y)]; });
-        std::array<std::array<double, 4>, 5> s2;
-        std::array<double, 5> v2;
-        for (int i = 0; i < 5; ++i) s2[size_t(i)] = simplex[size_t(o[size_t(i)])], v2[size_t(i)] = val[size_t(o[size_t(i)])];
-        simplex = s2;
-        val = v2;
-        std::array<double, 4> cen{}, xr{}, xe{}, xc{};
-        for (int i = 0; i < 4; ++i)
-          for (int j = 0; j < 4; ++j) cen[size_t(j)] += simplex[size_t(i)][size_t(j)] / 4;
-        for (int j = 0; j < 4; ++j) xr[size_t(j)] = 2 * cen[size_t(j)] - simplex[4][size_t(j)];
-        const double fr = neg_iou(xr);
-        if (fr < val[0]) {
-          for (int j = 0; j < 4; ++j) xe[size_t(j)] = 3 * cen[size_t(j)] - 2 * simplex[4][size_t(j)];
-          const double fe = neg_iou(xe);
-          if (fe < fr) simplex[4] = xe, val[4] = fe; else simplex[4] = xr, val[4] = fr;
-        } else if (fr < val[3]) {
-          simplex[4] = xr, val[4] = fr;
-        } else {
-          for (int j = 0; j < 4; ++j) xc[size_t(j)] = 0.5 * (cen[size_t(j)] + simplex[4][size_t(j)]);
-          const double fc = neg_iou(xc);
-          if (fc < val[4]) {
-            simplex[4] = xc, val[4] = fc;
-          } else {
-            for (int i = 1; i < 5; ++i) {
-              for (int j = 0; j < 4; ++j)
-                simplex[size_t(i)][size_t(j)] = 0.5 * (simplex[0][size_t(j)] + simplex[size_t(i)][size_t(j)]);
-              val[size_t(i)] = neg_iou(simplex[size_t(i)]);
-            }
-          }
-        }
-      }
-      int best = 0;
-      for (int i = 1; i < 5; ++i) if (val[size_t(i)] < val[size_t(best)]) best = i;
-      if (val[size_t(best)] < start_val) {
-        const auto& q = simplex[size_t(best)];
-        if (!sizes_only) f.offset_max = a0 * q[0], f.offset_min = b0 * q[1];
-        f.half_max = a0 * q[2];
-        f.half_min = b0 * q[3];
-      }
-    }
+    f.half_max = 2 * a0 * std::sqrt(std::max(0.0, var_u));
+    f.half_min = 2 * b0 * std::sqrt(std::max(0.0, var_v));
+    // A region that is a sliver at p (most rays ended where they started: p on the region's
+    // edge, a seed facing away) makes no box: aspect ratio at most 1000.
     tr.fitted = std::isfinite(f.offset_max + f.offset_min + f.half_max + f.half_min) &&
                 std::min(f.half_max, f.half_min) >= 1e-3 * std::max(f.half_max, f.half_min);
   }

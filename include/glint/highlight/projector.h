@@ -89,7 +89,6 @@ struct Projector {
 struct Footprint {
   double offset_max = 0, offset_min = 0;  // the ellipse's centre minus p, along e_max, e_min
   double half_max = 1, half_min = 1;      // its semi-axes along e_max, e_min (> 0)
-  double angle = 0;
 };
 
 // Eq. 8: centred at p, half_max = sqrt(1 - s_t^2) min(1/|kappa_max|, r) / scale_max, half_min
