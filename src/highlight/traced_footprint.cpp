@@ -327,6 +327,89 @@ struct Walk {
   }
 };
 
+// Step 4, the polish: the semi-axes (A, B) of the ellipse centred at (uc, vc), in the scaled
+// coordinates (u / a0, v / b0) where the rays are evenly spaced, of the largest IoU with the
+// rays' star-shaped region, the intersection and the union of the two star-shaped regions
+// around p taken by the same trapezoid rule as the moments: sum min(r_k, rho_k)^2 over
+// sum max(r_k, rho_k)^2, rho_k the ellipse's radius from p along ray k. Nelder-Mead in
+// (ln A, ln B) (so both stay positive) from the moments' ellipse, steps 0.1, at most
+// kPolishSteps steps, stopping once the simplex's values agree to 1e-7; the moments' semi-axes
+// stay where nothing beats them or p is not inside them. Why: the moments' ellipse is the
+// region's where the region is an ellipse; where it is not (a spike along a ridge, a flat
+// side on a facet), its second moments weigh the far rays as r^4 and overshoot, and the IoU
+// itself is what the footprint is judged by. The centre stays the centroid (the study's
+// centre goal; a polished centre moved it up to 0.12 mean edges off on the torus).
+constexpr int kPolishSteps = 40;
+
+void polish_semi_axes(int rays, const std::array<double, kMaxFootprintRays>& cs,
+                      const std::array<double, kMaxFootprintRays>& sn,
+                      const std::array<double, kMaxFootprintRays>& scaled, double uc, double vc,
+                      double* A, double* B) {
+  // -IoU at (ln A, ln B); 1 (worse than any IoU) where p is not inside the ellipse.
+  auto cost = [&](double la, double lb) {
+    const double ia = std::exp(-2 * la), ib = std::exp(-2 * lb);  // 1 / A^2, 1 / B^2
+    const double c0 = uc * uc * ia + vc * vc * ib - 1;
+    if (!(c0 < 0)) return 1.0;
+    double inter = 0, uni = 0;
+    for (int k = 0; k < rays; ++k) {
+      const double c = cs[size_t(k)], n = sn[size_t(k)];
+      // rho: the positive root of qa rho^2 - 2 qb rho + c0 = 0 (c0 < 0: one of each sign).
+      const double qa = c * c * ia + n * n * ib, qb = c * uc * ia + n * vc * ib;
+      const double rho = (qb + std::sqrt(qb * qb - qa * c0)) / qa;
+      const double lo = std::min(scaled[size_t(k)], rho), hi = std::max(scaled[size_t(k)], rho);
+      inter += lo * lo;
+      uni += hi * hi;
+    }
+    return uni > 0 ? -inter / uni : 1.0;
+  };
+  std::array<double, 3> x = {std::log(*A), std::log(*A) + 0.1, std::log(*A)};
+  std::array<double, 3> y = {std::log(*B), std::log(*B), std::log(*B) + 0.1};
+  std::array<double, 3> f{};
+  for (size_t i = 0; i < 3; ++i) f[i] = cost(x[i], y[i]);
+  const double start = f[0];
+  for (int step = 0; step < kPolishSteps; ++step) {
+    // Best first, worst last (a stable order: ties keep their places).
+    for (size_t i = 0; i < 2; ++i)
+      for (size_t j = 0; j + 1 < 3 - i; ++j)
+        if (f[j + 1] < f[j]) {
+          std::swap(f[j], f[j + 1]);
+          std::swap(x[j], x[j + 1]);
+          std::swap(y[j], y[j + 1]);
+        }
+    if (f[2] - f[0] <= 1e-7) break;
+    const double cx = 0.5 * (x[0] + x[1]), cy = 0.5 * (y[0] + y[1]);
+    const double rx = 2 * cx - x[2], ry = 2 * cy - y[2], fr = cost(rx, ry);
+    if (fr < f[0]) {  // reflected past the best: try twice as far
+      const double ex = 3 * cx - 2 * x[2], ey = 3 * cy - 2 * y[2], fe = cost(ex, ey);
+      if (fe < fr) {
+        x[2] = ex, y[2] = ey, f[2] = fe;
+      } else {
+        x[2] = rx, y[2] = ry, f[2] = fr;
+      }
+    } else if (fr < f[1]) {
+      x[2] = rx, y[2] = ry, f[2] = fr;
+    } else {  // contract towards the centroid, else shrink towards the best
+      const double kx = 0.5 * (cx + x[2]), ky = 0.5 * (cy + y[2]), fk = cost(kx, ky);
+      if (fk < f[2]) {
+        x[2] = kx, y[2] = ky, f[2] = fk;
+      } else {
+        for (size_t i = 1; i < 3; ++i) {
+          x[i] = 0.5 * (x[0] + x[i]);
+          y[i] = 0.5 * (y[0] + y[i]);
+          f[i] = cost(x[i], y[i]);
+        }
+      }
+    }
+  }
+  size_t best = 0;
+  for (size_t i = 1; i < 3; ++i)
+    if (f[i] < f[best]) best = i;
+  if (f[best] < start) {
+    *A = std::exp(x[best]);
+    *B = std::exp(y[best]);
+  }
+}
+
 }  // namespace
 
 TracedFootprint trace_footprint(const mesh::TriangleMesh& mesh,
@@ -390,8 +473,10 @@ TracedFootprint trace_footprint(const mesh::TriangleMesh& mesh,
     const double var_u = muu / area - uc * uc, var_v = mvv / area - vc * vc;
     f.offset_max = a0 * uc;
     f.offset_min = b0 * vc;
-    f.half_max = 2 * a0 * std::sqrt(std::max(0.0, var_u));
-    f.half_min = 2 * b0 * std::sqrt(std::max(0.0, var_v));
+    double A = 2 * std::sqrt(std::max(0.0, var_u)), B = 2 * std::sqrt(std::max(0.0, var_v));
+    if (A > 0 && B > 0) polish_semi_axes(rays, cs, sn, scaled, uc, vc, &A, &B);
+    f.half_max = a0 * A;
+    f.half_min = b0 * B;
     // A region that is a sliver at p (most rays ended where they started: p on the region's
     // edge, a seed facing away) makes no box: aspect ratio at most 1000.
     tr.fitted = std::isfinite(f.offset_max + f.offset_min + f.half_max + f.half_min) &&

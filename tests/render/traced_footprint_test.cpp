@@ -1,9 +1,9 @@
 // The traced footprint (issue 28, highlight/traced_footprint.h) against the truth it stands
 // for: the thresholded Blinn-Phong region ("mask" AOV), as intersection over union of the
 // pixels, and the footprint's centre against the region's centroid. The scenes are the
-// error-against-time study's footprint part (studies/error_vs_time/footprint.py: orthographic camera
-// from +z, light (0.5, 0.6, 1), 256 x 256, the surfaces at their default tessellation), whose
-// run measures these figures (docs/error-vs-time.md); the bounds here are the issue's goals,
+// error-against-time study's footprint part (studies/error_vs_time/footprint.py: orthographic
+// camera from +z, light (0.5, 0.6, 1), 256 x 256, the surfaces at their default tessellation),
+// whose run measures these figures (docs/error-vs-time.md); the bounds here are the issue's goals,
 // below the measured values.
 #include <doctest/doctest.h>
 
@@ -35,9 +35,12 @@ struct Measured {
   highlight::FootprintTrace trace;
 };
 
-Measured measure(const std::string& mesh_json, double threshold, const std::string& footprint) {
+// `view_height` and `top` as footprint_scene's; the centre is measured only without `top`
+// (object space = world space).
+Measured measure(const std::string& mesh_json, double threshold, const std::string& footprint,
+                 double view_height = 3.2, const std::string& top = "") {
   const scene::Scene scene = render::test::footprint_scene(
-      mesh_json, threshold, R"(, "footprint": ")" + footprint + R"(")");
+      mesh_json, threshold, R"(, "footprint": ")" + footprint + R"(")", view_height, top);
   ThreadPool pool(2);
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);
   render::FrameRequest request;
@@ -67,12 +70,13 @@ Measured measure(const std::string& mesh_json, double threshold, const std::stri
       either += in_mask || in_hl;
       out.mask += in_mask;
       out.highlight += in_hl;
-      if (!in_mask) continue;
+      if (!in_mask || !top.empty()) continue;
       // The pixel's surface point (orthographic camera at z = 6 looking down -z, object
       // space = world space), weighted by the area its surface patch projects to on the
       // tangent plane: |n . N_p| / |n . V|.
-      const glm::dvec3 xw((x + 0.5) / im.width * 3.2 - 1.6, 1.6 - (y + 0.5) / im.height * 3.2,
-                          6.0 - im.at(x, y, z));
+      const double hv = view_height / 2;
+      const glm::dvec3 xw((x + 0.5) / im.width * view_height - hv,
+                          hv - (y + 0.5) / im.height * view_height, 6.0 - im.at(x, y, z));
       const glm::dvec3 n(im.at(x, y, nx), im.at(x, y, nx + 1), im.at(x, y, nx + 2));
       if (glm::dot(xw - p, n_p) < -0.5) continue;  // another part of the mesh
       const double w = std::abs(glm::dot(n, n_p)) / std::max(1e-6, std::abs(n.z));
@@ -81,6 +85,12 @@ Measured measure(const std::string& mesh_json, double threshold, const std::stri
       cv += w * glm::dot(xw - p, e_min);
     }
   out.iou = either ? double(both) / double(either) : 0.0;
+  if (!top.empty()) {
+    std::printf("footprint %s %s s_t %.2f: IoU %.3f (mask %lld px, highlight %lld px)\n",
+                footprint.c_str(), mesh_json.c_str(), threshold, out.iou, (long long)out.mask,
+                (long long)out.highlight);
+    return out;
+  }
   REQUIRE(w_sum > 0);
   cu /= w_sum;
   cv /= w_sum;
@@ -128,4 +138,17 @@ TEST_CASE("traced footprint: torus, IoU at least 0.9 and the centre within 0.1 e
     CHECK(traced.iou >= 0.9);
     CHECK(traced.centre_error_edges <= 0.1);
   }
+}
+
+TEST_CASE("traced footprint: CGAL's head, the polished semi-axes' IoU (study: 0.627 at s_t 0.8)") {
+  // The study's head (studies/error_vs_time/footprint.py: head.off placed as
+  // scenes/table_head.json, view height 2). Its regions are not ellipses (spikes along ridges,
+  // flat sides on facets): the moments' ellipse alone reached 0.564 at s_t 0.8; the polish of
+  // its semi-axes on the rays' own IoU (traced_footprint.h, step 4) reaches 0.627.
+  const char* const kHead = R"({"file": "$GLINT_MESH_DIR/head.off"})";
+  const char* const kPlaced =
+      R"(, "transform": {"translate": [0, -0.87, 0], "scale": 0.1, "rotate": {"axis": [0, 1, 0], "degrees": -60}})";
+  const Measured traced = measure(kHead, 0.8, "traced", 2.0, kPlaced);
+  CHECK(traced.mask > 5000);
+  CHECK(traced.iou >= 0.6);
 }

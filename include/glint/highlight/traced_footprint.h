@@ -35,8 +35,15 @@
 //     accurate for a smooth boundary). The footprint is the ellipse with the same centroid
 //     (the offset from p) and the same variances along e_max and e_min (semi-axis = 2 sqrt
 //     (variance): exact for an ellipse), mapped back by a0, b0. Its axes stay the principal
-//     directions, so the texture's orientation is the paper's. The scale controls then divide
-//     the offset and the semi-axes (the ellipse scales about p, as a larger curvature would
+//     directions, so the texture's orientation is the paper's.
+//  4. The polish. The semi-axes are then those of the largest IoU, centre held, between the
+//     ellipse and the rays' region, both read ray by ray around p in the scaled coordinates
+//     (sum min(r_k, rho_k)^2 / sum max(r_k, rho_k)^2, rho_k the ellipse's radius along ray
+//     k): Nelder-Mead over their logarithms from the moments' values, at most 40 steps. The
+//     moments weigh a ray as r^4, so one ray along a ridge or a facet's flat side stretches
+//     their ellipse past the region; the IoU is what the footprint is judged by (CGAL's head,
+//     s_t 0.8: 0.564 -> 0.627; docs/highlights.md). The scale controls then divide the
+//     offset and the semi-axes (the ellipse scales about p, as a larger curvature would
 //     shrink the region). Where the moments make no ellipse (no area: every ray ended at p;
 //     or an aspect ratio above 1000) the footprint is eq. 8's whole (fitted = false).
 //
