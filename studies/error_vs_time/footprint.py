@@ -234,6 +234,8 @@ def _measure(ctx: common.Context, c: Config, name: str, size: int) -> dict:
     r = dict(path=path, iou=v, mask_px=nm, circle_px=nh, uncovered_regions=n_unc,
              uncovered_px=px_unc, ends=dict(ends), unfitted=unfitted, mask=mask,
              projectors=len(projectors), edge=edge)
+    if c.surface in FACETED and c.footprint == "traced":  # the faceting bound's regions
+        r["highlight"] = hl
     if SURFACES[c.surface][3] and projectors:
         r["centre_error_edges"], r["centroid_offset_edges"] = _centre(c, im, projectors, edge, size)
     os.remove(out)
@@ -359,8 +361,8 @@ def run(ctx: common.Context) -> common.Part:
                    unfitted=m["unfitted"], frame_ms=tm["median"], frame_ms_min=tm["min"],
                    frame_ms_max=tm["max"], projectors_ms=tm["projectors_ms"])
         table.add(**row)
-        row = dict(row, mask=m["mask"], **{k: m[k] for k in ("centre_error_edges", "centroid_offset_edges")
-                                           if k in m})
+        row = dict(row, mask=m["mask"], **{k: m[k] for k in ("centre_error_edges", "centroid_offset_edges",
+                                                             "highlight") if k in m})
         rows.append(row)
         if SURFACES[c.surface][3]:
             centre_table.add(**dict(zip(cols, c)), centre_error_edges=m["centre_error_edges"],
@@ -369,7 +371,8 @@ def run(ctx: common.Context) -> common.Part:
     facet_table = common.Table(
         name="footprint-faceting",
         columns=["surface", "threshold", "coarse_faces", "fine_faces", "mask_iou_coarse_fine",
-                 "ellipse_bound_moments", "ellipse_bound_polished", "uncovered_px", "mask_px",
+                 "ellipse_bound_moments", "ellipse_bound_polished", "projector_bound_moments",
+                 "projector_bound_polished", "uncovered_px", "mask_px",
                  "traced_iou_coarse", "traced_iou_fine", "paper_iou_coarse"],
         key=["surface", "threshold"],
         expected=[(s, t) for s, t in _facet_keys(ctx.quick)])
@@ -425,19 +428,14 @@ def _faceting(ctx: common.Context, rows: list[dict], size: int) -> list[dict]:
         both = sum(x and y for x, y in zip(a, b))
         either = sum(x or y for x, y in zip(a, b))
         if ctx.quick:  # the moments only: the polish is the full study's
-            m0 = m1 = 0.0
-            comps = regions.components(a, size, size)
-            inter = union = 0
-            for px in comps:
-                e = regions._ellipse_pixels(regions.moment_ellipse(px, size), size, size)
-                inter += len(set(px) & e)
-                union += len(set(px) | e)
-            m0 = m1 = inter / union if union else 0.0
+            m0, _, p0, _ = regions.ellipse_bound(a, size, size, tc["highlight"], iterations=0)
+            m1, p1 = m0, p0
         else:
-            m0, m1 = regions.ellipse_bound(a, size, size)
+            m0, m1, p0, p1 = regions.ellipse_bound(a, size, size, tc["highlight"])
         out.append(dict(surface=s, threshold=t, coarse_faces=coarse["faces"], fine_faces=fine["faces"],
                         mask_iou_coarse_fine=both / either if either else 0.0,
                         ellipse_bound_moments=m0, ellipse_bound_polished=m1,
+                        projector_bound_moments=p0, projector_bound_polished=p1,
                         uncovered_px=tc["uncovered_px"], mask_px=coarse["mask_px"],
                         traced_iou_coarse=tc["iou"], traced_iou_fine=tf["iou"],
                         paper_iou_coarse=coarse["iou"]))
@@ -679,16 +677,20 @@ def _faceting_md(facets) -> list[str]:
           "against the coarse mask); the best one ellipse per mask region can do against the coarse "
           "mask (the regions' moment ellipses on the screen, then polished by Nelder-Mead on the "
           "IoU itself: what any one-ellipse-per-region footprint can reach, whichever way it is "
-          "computed); the mask pixels in regions the highlight does not touch at all (regions "
-          "with no maximum specular point: no projector, no footprint covers them); and what the "
-          "footprints reach on the coarse and on the fine mesh.", ""]
+          "computed); the same over the regions the traced highlight touches, each region it does "
+          "not touch counted whole in the union (what a footprint with one ellipse per projector "
+          "can reach: the bound the traced footprint is measured against); the mask pixels in "
+          "those regions (no maximum specular point: no projector, no footprint covers them); "
+          "and what the footprints reach on the coarse and on the fine mesh.", ""]
     trs = [[f["surface"], f"{f['threshold']:g}", f"{f['coarse_faces']:,}", f"{f['fine_faces']:,}",
             _f3(f["mask_iou_coarse_fine"]), f"{_f3(f['ellipse_bound_moments'])} / "
-            f"{_f3(f['ellipse_bound_polished'])}", f"{f['uncovered_px']} of {f['mask_px']}",
+            f"{_f3(f['ellipse_bound_polished'])}", f"{_f3(f['projector_bound_moments'])} / "
+            f"{_f3(f['projector_bound_polished'])}", f"{f['uncovered_px']} of {f['mask_px']}",
             _f3(f["paper_iou_coarse"]), _f3(f["traced_iou_coarse"]), _f3(f["traced_iou_fine"])]
            for f in facets]
     md.append(common.md_table(["surface", "s_t", "faces", "finer mesh's faces",
                                "coarse mask against fine mask", "best ellipses (moments / polished)",
+                               "best ellipses, regions with a projector (moments / polished)",
                                "mask px with no projector", "eq. 8 IoU", "traced IoU",
                                "traced IoU, finer mesh"], trs))
     return md
@@ -747,6 +749,20 @@ def _coherence_md(coherence) -> list[str]:
     return md
 
 
+def _bound_note(s, facets, goal_t) -> str:
+    """The faceting bounds beside a faceted surface's goal line."""
+    f = {x["threshold"]: x for x in facets if x["surface"] == s}
+    if not all(t in f for t in goal_t):
+        return ""
+    above = [t for t in goal_t if f[t]["projector_bound_polished"] < GOAL_IOU[s]]
+    return ("; the best one ellipse per projector reaches "
+            + ", ".join(_f3(f[t]["projector_bound_polished"]) for t in goal_t)
+            + ", one per region with or without a projector "
+            + ", ".join(_f3(f[t]["ellipse_bound_polished"]) for t in goal_t)
+            + (f": {GOAL_IOU[s]:g} is out of reach of any one-ellipse-per-projector footprint at "
+               "s_t " + ", ".join(f"{t:g}" for t in above) if above else ""))
+
+
 def _goals_md(ctx, rows, facets, table_rows, coherence, surfaces, cell, thr) -> list[str]:
     md = ["### The issue's goals (issue 28), measured", ""]
     goal_t = [t for t in GOAL_THRESHOLDS if t in thr]
@@ -761,7 +777,7 @@ def _goals_md(ctx, rows, facets, table_rows, coherence, surfaces, cell, thr) -> 
                   f"{', '.join(f'{t:g}' for t in goal_t)}: **{'met' if met else 'not met'}** "
                   f"(traced: {', '.join(_f3(v['iou']) for v in vals)}; eq. 8: "
                   + ", ".join(_f3(cell(s, 'paper', t)['iou']) for t in goal_t if cell(s, 'paper', t))
-                  + ")")
+                  + ")" + _bound_note(s, facets, goal_t))
     errs = [cell(s, "traced", t).get("centre_error_edges") for s in surfaces if SURFACES[s][3]
             for t in goal_t if cell(s, "traced", t)]
     errs = [e for e in errs if e is not None]

@@ -8,7 +8,8 @@ beyond the IoU (studies/error_vs_time/footprint.py):
   (centroid, covariance: semi-axes 2 sqrt(eigenvalue)), then polished by Nelder-Mead on the
   IoU itself: an estimate of the best IoU one ellipse per region can reach against the mask,
   whatever the method (a projected circle is an ellipse on the tangent plane, nearly one on
-  the screen);
+  the screen); and the same over the regions a footprint touches, the others left uncovered
+  (the best a footprint with one ellipse per projector can reach);
 - tangent_centroid: the centroid of a region's surface points (lifted from the pixels by the
   Z AOV, orthographic camera) projected on the tangent plane at a point, each pixel weighted
   by the area its surface patch projects to there: |n . N_p| / |n . V| (n the N AOV).
@@ -131,17 +132,29 @@ def best_ellipse(px: list[int], w: int, h: int, iterations: int = 150):
     return p0, simplex[best] if vals[best] < f(p0) else p0
 
 
-def ellipse_bound(mask: list[bool], w: int, h: int) -> tuple[float, float]:
+def ellipse_bound(mask: list[bool], w: int, h: int, highlight: list[bool] | None = None,
+                  iterations: int = 150) -> tuple[float, ...]:
     """One ellipse per region of the mask: the IoU over all regions together (intersections
-    and unions summed region by region) of the moment ellipses and of the polished ones."""
-    sums = [[0, 0], [0, 0]]  # [moment, polished] x [intersection, union]
+    and unions summed region by region) of the moment ellipses and of the polished ones.
+    Given the highlight, also the same two over the regions it touches, each region it does
+    not touch (no projector there: no per-projector footprint covers it) counted whole in the
+    union and not in the intersection: what a footprint with one ellipse per projector can
+    reach. Returns (moments, polished) or (moments, polished, moments with a projector,
+    polished with a projector); `iterations`: best_ellipse's polish (0: the moments only,
+    the polished figures then meaningless)."""
+    sums = [[0, 0] for _ in range(4)]  # [moment, polished, ...] x [intersection, union]
     for px in components(mask, w, h):
         region = set(px)
-        for k, params in enumerate(best_ellipse(px, w, h)):
+        reached = highlight is None or any(highlight[i] for i in px)
+        for k, params in enumerate(best_ellipse(px, w, h, iterations)):
             e = _ellipse_pixels(params, w, h)
-            sums[k][0] += len(region & e)
-            sums[k][1] += len(region | e)
-    return tuple(a / b if b else 0.0 for a, b in sums)
+            inter, union = len(region & e), len(region | e)
+            sums[k][0] += inter
+            sums[k][1] += union
+            sums[k + 2][0] += inter if reached else 0
+            sums[k + 2][1] += union if reached else len(region)
+    out = tuple(a / b if b else 0.0 for a, b in sums)
+    return out if highlight is not None else out[:2]
 
 
 def tangent_centroid(px: list[int], w: int, h: int, view_height: float, eye_z: float,

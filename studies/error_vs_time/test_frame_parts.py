@@ -103,6 +103,20 @@ def test_regions() -> None:
     mask = [i in e for i in range(w * h)]
     m0, m1 = regions.ellipse_bound(mask, w, h)
     check(m0 > 0.95 and m1 >= m0 - 1e-12, f"ellipse bound {m0}, {m1} for an ellipse")
+    # Beside it a 4 x 4 square the highlight does not touch: with the highlight given, the
+    # bounds over the regions a projector reaches count the square's 16 pixels in the union
+    # only (its own best ellipse not at all); the bounds over every region do not depend on
+    # the highlight.
+    square = {(x, y) for x in range(2, 6) for y in range(2, 6)}
+    mask2 = [mask[i] or (i % w, i // w) in square for i in range(w * h)]
+    b = regions.ellipse_bound(mask2, w, h, mask)  # the highlight: the ellipse's pixels
+    check(len(b) == 4 and b[:2] == regions.ellipse_bound(mask2, w, h),
+          f"ellipse bounds {b}: the first two must not depend on the highlight")
+    px = [i for i in range(w * h) if mask[i]]
+    for k, params in enumerate(regions.best_ellipse(px, w, h)):
+        pe = regions._ellipse_pixels(params, w, h)
+        expect = len(set(px) & pe) / (len(set(px) | pe) + len(square))
+        check(abs(b[2 + k] - expect) < 1e-12, f"projector bound {k}: {b[2 + k]}, expected {expect}")
     # A flat square facing the camera: the tangent-plane centroid is its centre, whatever the
     # depth; the plane z = 1 at the point p = (0.1, 0, 1), e_max = x, e_min = y.
     w = h = 32
