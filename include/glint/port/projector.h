@@ -13,8 +13,9 @@
 // the paper, `trace.rays` > 0) the port takes the rays' extents from glint's walks, as it takes
 // the kept triangles, and re-derives the rest (docs/porting.md, "The traced footprint", steps
 // 4 and 5): the ellipse of the moments of the region the extents outline, off-centre by its
-// centroid, the controls about its centre, half_depth = depth_scale * (max(half_right,
-// half_up) + the offset's length); where the moments make no ellipse, eq. 8's. Projection:
+// centroid, its semi-axes polished on the rays' IoU, the controls about its centre,
+// half_depth = depth_scale * (max(half_right, half_up) + the offset's length); where the
+// moments make no ellipse, eq. 8's. Projection:
 // orthographic into D3D-style clip space, x, y in [-1, 1], z in [0, 1] (0 at the near face, outside
 // the surface), w = 1; eq. 9: u = 0.5 + 0.5 x, v = 0.5 - 0.5 y of it.
 //
