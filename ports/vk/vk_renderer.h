@@ -31,7 +31,6 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "glint/image/image.h"
@@ -39,26 +38,20 @@
 #include "glint/port/frame_source.h"
 #include "glint/port/frame_uniforms.h"
 #include "glint/render/frame_inputs.h"
-#include "glint/render/render_frame.h"
-#include "glint/scene/scene.h"
 #include "vk/push_constants.h"
 #include "vk/vk_context.h"
 #include "vk/vk_memory.h"
-#include "vk/vk_points.h"
 
 namespace glint_vk {
 
 class VkRenderer final : public glint::port::SceneRenderer {
  public:
-  VkRenderer(VulkanContext& vk, const glint::scene::Scene& scene,
-             const glint::render::PreparedScene& prepared);
+  VkRenderer(VulkanContext& vk, const glint::port::FrameSource& source);
   ~VkRenderer() override;
 
-  glint::port::PointSearch* point_search() override { return points_.get(); }
-  // The frame at frame.inputs' width and height.
-  glint::image::Image draw(const glint::port::Frame& frame, glint::port::DrawTimes* times) override;
-
  private:
+  void render(const glint::port::Frame& frame) override;
+  void read_back(glint::image::Image& image) override;
   void create_render_pass();
   void create_layouts();
   void create_pipelines();
@@ -73,10 +66,7 @@ class VkRenderer final : public glint::port::SceneRenderer {
   VkPipeline graphics_pipeline(VkShaderModule vs, VkShaderModule fs, bool highlight);
 
   VulkanContext& vk_;
-  const glint::scene::Scene& scene_;
-  const glint::render::PreparedScene& prepared_;
   Commands commands_;
-  std::unique_ptr<VkPointSearch> points_;  // scenes with highlights
 
   VkDescriptorSetLayout frame_set_layout_ = VK_NULL_HANDLE;    // uniforms
   VkDescriptorSetLayout texture_set_layout_ = VK_NULL_HANDLE;  // highlight texture

@@ -37,26 +37,24 @@ class NoPoints final : public port::PointSearch {
 
 class FlatRenderer final : public port::SceneRenderer {
  public:
-  FlatRenderer() { ++g_renderers; }
-  ~FlatRenderer() override { --g_renderers; }
-  port::PointSearch* point_search() override { return &search_; }
-  image::Image draw(const port::Frame& frame, port::DrawTimes* times) override {
-    image::Image im(frame.inputs.width, frame.inputs.height, {"R", "G", "B", "A"});
-    for (float& v : im.pixels) v = g_value;
-    if (times) *times = {1.0, 0.5};
-    return im;
+  explicit FlatRenderer(const port::FrameSource& source) : SceneRenderer(source) {
+    adopt_point_search(std::make_unique<NoPoints>());
+    ++g_renderers;
   }
+  ~FlatRenderer() override { --g_renderers; }
 
  private:
-  NoPoints search_;
+  void render(const port::Frame&) override {}
+  void read_back(image::Image& image) override {
+    for (float& v : image.pixels) v = g_value;
+  }
 };
 
 class FlatDevice final : public port::Device {
  public:
   std::string description() const override { return "flat device 1.0"; }
-  std::unique_ptr<port::SceneRenderer> renderer(const scene::Scene&,
-                                                const render::PreparedScene&) override {
-    return std::make_unique<FlatRenderer>();
+  std::unique_ptr<port::SceneRenderer> renderer(const port::FrameSource& source) override {
+    return std::make_unique<FlatRenderer>(source);
   }
   // As a Vulkan device under its validation layer: what it says on closing fails the run.
   void finish() override {
@@ -176,4 +174,42 @@ TEST_CASE("port bench: every frame counted once, frame_ms the median of whole fr
   CHECK(j["draw_ms"].get<double>() == doctest::Approx(20));
   CHECK(j["stages_ms"]["projectors_and_walk"].get<double>() == doctest::Approx(2));
   CHECK(j["fps"].get<double>() == doctest::Approx(1000.0 / 22.5));
+}
+
+namespace {
+
+// Records what the kit's draw asks of it, in order.
+class RecordingRenderer final : public port::SceneRenderer {
+ public:
+  using SceneRenderer::SceneRenderer;
+  std::vector<std::string> calls;
+
+ private:
+  void render(const port::Frame& frame) override {
+    calls.push_back("render " + std::to_string(frame.inputs.width));
+  }
+  void read_back(image::Image& image) override {
+    calls.push_back("read_back " + std::to_string(image.width) + "x" +
+                    std::to_string(image.height) + " " + std::to_string(image.channels.size()));
+    for (float& v : image.pixels) v = 0.5f;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("port renderer: draw renders, then reads back into the frame's RGBA image, timed") {
+  const scene::Scene scene = scene::load_scene(kScene);
+  ThreadPool pool(1);
+  port::FrameSource source(scene, pool);
+  RecordingRenderer renderer(source);
+  const port::Frame& frame = source.frame(0, 24, 16);
+  port::DrawTimes times{-1, -1};
+  const image::Image image = renderer.draw(frame, &times);
+  CHECK(renderer.calls == std::vector<std::string>{"render 24", "read_back 24x16 4"});
+  CHECK(image.channels == std::vector<std::string>{"R", "G", "B", "A"});
+  CHECK(image.pixels == std::vector<float>(24 * 16 * 4, 0.5f));
+  CHECK(times.draw_ms >= 0);
+  CHECK(times.readback_ms >= 0);
+  renderer.draw(frame, nullptr);  // no times asked for
+  CHECK(renderer.calls.size() == 4);
 }
