@@ -92,9 +92,27 @@ void validate_specular_point_options(const SpecularPointOptions& o, const std::s
 }
 
 glm::dvec3 to_light(const ObjectLight& light, const glm::dvec3& x) {
-  const glm::dvec3 d = light.kind == LightKind::kPoint ? light.position - x : light.direction;
+  glm::dvec3 d(0.0);
+  switch (light.kind) {
+    case LightKind::kDirectional:
+      d = light.direction;
+      break;
+    case LightKind::kPoint:
+      d = light.position - x;
+      break;
+  }
   const double len = glm::length(d);
   return len > 0 ? d / len : glm::dvec3(0.0);
+}
+
+bool light_direction_constant(LightKind kind) {
+  switch (kind) {
+    case LightKind::kDirectional:
+      return true;
+    case LightKind::kPoint:
+      return false;
+  }
+  return false;
 }
 
 glm::dvec3 to_eye(const ObjectEye& eye, const glm::dvec3& x) {
@@ -208,7 +226,7 @@ inline void store_lane(const Lanes3& h, const Lanes3& d, __m128d dd, VertexTerms
 // same bits as halfway_at's.
 void vertex_terms(const mesh::TriangleMesh& mesh, const ObjectLight& light, const ObjectEye& eye,
                   int64_t begin, int64_t end, VertexTerms* out) {
-  const bool fixed_l = light.kind == LightKind::kDirectional, fixed_v = eye.orthographic;
+  const bool fixed_l = light_direction_constant(light.kind), fixed_v = eye.orthographic;
   const glm::dvec3 l0 = fixed_l ? to_light(light, glm::dvec3(0.0)) : glm::dvec3(0.0);
   const glm::dvec3 v0 = fixed_v ? to_eye(eye, glm::dvec3(0.0)) : glm::dvec3(0.0);
   int64_t i = begin;

@@ -53,7 +53,7 @@ struct Walk {
         radius_bound(radius_bound_),
         p(p_) {
     // A directional light makes L the same everywhere, an orthographic eye V; both, H.
-    l_constant = light.kind == LightKind::kDirectional;
+    l_constant = light_direction_constant(light.kind);
     v_constant = eye.orthographic;
     if (l_constant) l_unit = to_light(light, p);
     if (v_constant) v_unit = to_eye(eye, p);

@@ -41,6 +41,18 @@ bool wants(const std::vector<Aov>& aovs, Aov aov) {
   return std::find(aovs.begin(), aovs.end(), aov) != aovs.end();
 }
 
+// Whether depth is linear in view space (an orthographic camera) for the Z AOV's resolve: one
+// exhaustive switch, so that a new camera kind is a compile error here, not a perspective one.
+bool orthographic(scene::Projection projection) {
+  switch (projection) {
+    case scene::Projection::kPerspective:
+      return false;
+    case scene::Projection::kOrthographic:
+      return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 AovPasses::AovPasses(const FrameInputs& inputs, const PreparedScene& prepared,
@@ -162,7 +174,7 @@ ResolveTileSink::ResolveTileSink(const scene::Scene& scene, const std::vector<Ao
       tiles_x_((image.width + raster::kTileSize - 1) / raster::kTileSize),
       near_(scene.camera.near),
       far_(scene.camera.far),
-      ortho_(scene.camera.projection == scene::Projection::kOrthographic),
+      ortho_(orthographic(scene.camera.projection)),
       isa_(isa) {}
 
 void ResolveTileSink::tile_done(const raster::TileView& t) const {

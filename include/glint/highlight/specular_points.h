@@ -145,6 +145,11 @@ void validate_specular_point_options(const SpecularPointOptions& options, const 
 glm::dvec3 to_light(const ObjectLight& light, const glm::dvec3& x);
 glm::dvec3 to_eye(const ObjectEye& eye, const glm::dvec3& x);
 
+// Whether L is the same at every point (a directional light), by one exhaustive switch over
+// the kinds, as to_light is: a new kind is then a compile error in both, never a light that
+// the point search and the traced footprint silently take for a directional one.
+bool light_direction_constant(LightKind kind);
+
 // Halfway vector normalize(L + V) at x; zero when L + V vanishes (light straight behind).
 glm::dvec3 halfway_at(const ObjectLight& light, const ObjectEye& eye, const glm::dvec3& x);
 
