@@ -264,21 +264,10 @@ if(NOT GLINT_SANITIZE AND NOT GLINT_FUZZ)
   target_link_options(glint PRIVATE -static-libstdc++ -static-libgcc)
 endif()
 
-# glint_client(NAME DEPS ...): a port, ports/NAME, is a client of the library as build/glint
-# is: it declares the modules and external libraries it includes (and its targets link
-# exactly those: GLINT_CLIENT_DEPS, set in the caller's scope). The declaration goes into
-# build/module_graph.txt as "client NAME: ...", which tools/check_module_graph.py holds
-# ports/NAME's includes to, and docs/architecture.md draws. Declare it before anything that
-# may skip the port's build (a missing system library), so the graph does not depend on it.
-function(glint_client name)
-  cmake_parse_arguments(C "" "" "DEPS" ${ARGN})
-  list(JOIN C_DEPS " " deps)
-  set_property(GLOBAL APPEND PROPERTY GLINT_MODULE_GRAPH "client ${name}: ${deps}")
-  set(GLINT_CLIENT_DEPS ${C_DEPS} PARENT_SCOPE)
-endfunction()
-
-# The ports (ports/<name>: clients of the library, held against the goldens in ctest), then
-# the studies and benchmarks outside the default test run (studies/).
+# The ports (ports/<name>: clients of the library, held against the goldens in ctest; what a
+# port's build is: cmake/GlintPort.cmake), then the studies and benchmarks outside the default
+# test run (studies/).
+include(cmake/GlintPort.cmake)
 add_subdirectory(ports/gl)
 add_subdirectory(ports/vk)
 add_subdirectory(studies)

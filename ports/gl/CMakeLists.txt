@@ -1,8 +1,7 @@
 # ports/gl: glint-gl, the GLSL port (OpenGL 4.5 core over EGL; docs/porting.md), a client of
-# the library like build/glint: it declares what it includes (glint_client, top-level
-# CMakeLists.txt; tools/check_module_graph.py holds it to that). Each port bug the goldens
-# must catch is built in as a fault executable of its own, build/faults/glint-gl-<fault> (a
-# compile definition, no run-time hook), the way tests/golden/fault builds glint with one.
+# the library like build/glint: it declares what it includes (glint_client;
+# tools/check_module_graph.py holds it to that) and is built with its fault and variant
+# executables (glint_port_builds; both in cmake/GlintPort.cmake).
 #
 # Needs EGL and desktop OpenGL (Debian: libegl-dev, libgl-dev, libegl-mesa0, libgl1-mesa-dri).
 # Without them nothing here is built, and tests/cli/port.cmake registers the port's tests as
@@ -16,10 +15,9 @@ set(GLINT_GL_FAULTS half_pixel depth_range texel_centre noperspective v_not_flip
   rotation_sign intensity_ignored add_as_over resolve_first_sample ortho_view_negated
   light_colour_ignored gouraud_noperspective filter_nearest target_rgba8)
 set(GLINT_GL_FAULTS ${GLINT_GL_FAULTS} PARENT_SCOPE)  # tests/cli/port.cmake: one test each
-# Correct-port variants (gl/shaders.h, docs/porting.md "Margins"): the port as real GPUs may
-# compute it within their specs, build/variants/glint-gl-<variant>, each a compile definition
-# GLINT_GL_VARIANT_<NAME>. snap4 is measured, not required to pass (Vulkan's minimum of 4
-# sub-pixel bits moves silhouettes by up to 1/32 pixel; glint snaps to 8).
+# Correct-port variants (gl/shaders.h, docs/porting.md "Margins"). snap4 is measured, not
+# required to pass (Vulkan's minimum of 4 sub-pixel bits moves silhouettes by up to 1/32 pixel;
+# glint snaps to 8).
 set(GLINT_GL_VARIANTS filter8 half_target spec_precision fma snap4)
 set(GLINT_GL_VARIANTS ${GLINT_GL_VARIANTS} PARENT_SCOPE)
 find_package(OpenGL COMPONENTS OpenGL EGL)
@@ -50,47 +48,7 @@ target_include_directories(glint_gl_kit PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/gener
 target_compile_definitions(glint_gl_kit PUBLIC GL_GLEXT_PROTOTYPES)
 target_link_libraries(glint_gl_kit PUBLIC glint_port OpenGL::OpenGL OpenGL::EGL)
 
-# Faults of the port kit's own computation (src/port/projector.cpp, eqs. 7-8): the fault
-# executable links the kit's projector compiled with GLINT_PORT_FAULT_<NAME> as an object of
-# its own, which the linker takes in place of the archive's (the same symbols, defined first).
-set(GLINT_PORT_KIT_FAULTS swap_frame half_width rotation_sign)
-
-# What no fault changes is compiled once.
-add_library(glint_gl_common OBJECT main.cpp gpu_points.cpp)
-function(glint_gl_target target)
-  target_compile_definitions(${target} PRIVATE ${ARGN})
-  target_link_libraries(${target} PRIVATE glint_gl_kit ${GLINT_CLIENT_DEPS})
-endfunction()
-glint_gl_target(glint_gl_common)
-# One executable: the port (switch "") or one fault or variant build (switch FAULT_<NAME> or
-# VARIANT_<NAME>), which is GLINT_GL_<switch> to the host code and GLINT_GL_GLSL_SWITCH to the
-# GLSL: port_renderer.cpp gives every stage "#define <switch>", and the stages that do not
-# test it ignore it, so that no list of the GLSL's switches is kept anywhere but here.
-function(glint_gl_executable name switch)
-  add_executable(${name} port_renderer.cpp)
-  if(switch)
-    glint_gl_target(${name} GLINT_GL_${switch} GLINT_GL_GLSL_SWITCH="${switch}")
-  else()
-    glint_gl_target(${name})
-  endif()
-  target_link_libraries(${name} PRIVATE glint_gl_common glint_large_pages)
-endfunction()
-glint_gl_executable(glint-gl "")
-set_target_properties(glint-gl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-foreach(fault ${GLINT_GL_FAULTS})
-  string(TOUPPER ${fault} upper)
-  glint_gl_executable(glint-gl-${fault} FAULT_${upper})
-  set_target_properties(glint-gl-${fault} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/faults)
-  if(fault IN_LIST GLINT_PORT_KIT_FAULTS)
-    add_library(glint_port_projector_${fault} OBJECT ${PROJECT_SOURCE_DIR}/src/port/projector.cpp)
-    target_compile_definitions(glint_port_projector_${fault} PRIVATE GLINT_PORT_FAULT_${upper})
-    target_link_libraries(glint_port_projector_${fault} PRIVATE glint_port)
-    target_sources(glint-gl-${fault} PRIVATE $<TARGET_OBJECTS:glint_port_projector_${fault}>)
-  endif()
-endforeach()
-foreach(variant ${GLINT_GL_VARIANTS})
-  string(TOUPPER ${variant} upper)
-  glint_gl_executable(glint-gl-variant-${variant} VARIANT_${upper})
-  set_target_properties(glint-gl-variant-${variant} PROPERTIES
-    OUTPUT_NAME glint-gl-${variant} RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/variants)
-endforeach()
+# The port, then a build per fault and per variant of port_renderer.cpp, which gives every
+# GLSL stage "#define <switch>" (GLINT_PORT_SWITCH); the stages that do not test it ignore it.
+glint_port_builds(gl RENDERER port_renderer.cpp COMMON main.cpp gpu_points.cpp LINK glint_gl_kit
+                  FAULTS ${GLINT_GL_FAULTS} VARIANTS ${GLINT_GL_VARIANTS})

@@ -23,10 +23,10 @@
 namespace glint_gl {
 namespace {
 
-// This build's fault or variant (ports/gl/CMakeLists.txt) as a GLSL #define, the same in
+// This build's fault or variant (cmake/GlintPort.cmake) as a GLSL #define, the same in
 // every stage: a compile definition of its executable, never a run-time option.
-#ifdef GLINT_GL_GLSL_SWITCH
-const char* const kSwitchDefine = "#define " GLINT_GL_GLSL_SWITCH "\n";
+#ifdef GLINT_PORT_SWITCH
+const char* const kSwitchDefine = "#define " GLINT_PORT_SWITCH "\n";
 #else
 const char* const kSwitchDefine = "";
 #endif

@@ -2,8 +2,8 @@
 # library like build/glint. Its shaders (the kit's include/glint/port/glsl, and its own
 # shaders/resolve.comp) are compiled to SPIR-V by glslc at build time and linked in as words
 # (spirv.cpp). Each Vulkan-specific port bug the goldens or the validation layer must catch is
-# built as an executable of its own, build/faults/glint-vk-<fault> (a compile definition of
-# vk_renderer.cpp, no run-time hook).
+# built as an executable of its own, build/faults/glint-vk-<fault> (glint_port_builds,
+# cmake/GlintPort.cmake).
 #
 # Needs the Vulkan loader and headers and glslc (Debian: libvulkan-dev glslc; at run time
 # mesa-vulkan-drivers for lavapipe and vulkan-validationlayers for the tests). Without them
@@ -54,33 +54,13 @@ foreach(source surface.vert phong.frag cartoon.frag gouraud.vert gouraud.frag hi
 endforeach()
 add_custom_target(glint_vk_spirv DEPENDS ${spv_outputs})
 
-# What no fault changes is compiled once.
-add_library(glint_vk_common OBJECT main.cpp vk_context.cpp vk_memory.cpp spirv.cpp
-  vk_points.cpp vk_sync.cpp)
-add_dependencies(glint_vk_common glint_vk_spirv)
-target_include_directories(glint_vk_common PRIVATE ${spv_dir})
-function(glint_vk_target target)
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/ports)
-  target_compile_definitions(${target} PRIVATE ${ARGN})
-  # Vulkan's idiom `VkXxxCreateInfo info{VK_STRUCTURE_TYPE_...};` names sType and zeroes the
-  # rest on purpose; -Wextra would flag every one.
-  target_compile_options(${target} PRIVATE -Wno-missing-field-initializers)
-  target_link_libraries(${target} PRIVATE ${GLINT_CLIENT_DEPS})
-endfunction()
-glint_vk_target(glint_vk_common)
-function(glint_vk_executable name)
-  add_executable(${name} vk_renderer.cpp)
-  glint_vk_target(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE glint_vk_common glint_large_pages)
-endfunction()
-glint_vk_executable(glint-vk)
-set_target_properties(glint-vk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-
-foreach(fault ${GLINT_VK_FAULTS})
-  string(TOUPPER ${fault} upper)
-  glint_vk_executable(glint-vk-${fault} GLINT_VK_FAULT_${upper})
-  set_target_properties(glint-vk-${fault} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/faults)
-endforeach()
-
-# For tests/cli/port_vk.cmake, which builds the layout test (tests/vk) on the SPIR-V.
-set(GLINT_VK_SPIRV_DIR ${spv_dir} PARENT_SCOPE)
+# What every glint-vk translation unit (and tests/vk's, on the SPIR-V) compiles with: the ports' folder, the SPIR-V words, and
+# one warning off: Vulkan's idiom `VkXxxCreateInfo info{VK_STRUCTURE_TYPE_...};` names sType
+# and zeroes the rest on purpose; -Wextra would flag every one.
+add_library(glint_vk_build INTERFACE)
+add_dependencies(glint_vk_build glint_vk_spirv)
+target_include_directories(glint_vk_build INTERFACE ${PROJECT_SOURCE_DIR}/ports ${spv_dir})
+target_compile_options(glint_vk_build INTERFACE -Wno-missing-field-initializers)
+# The port, then a build per fault of vk_renderer.cpp (cmake/GlintPort.cmake).
+glint_port_builds(vk RENDERER vk_renderer.cpp LINK glint_vk_build FAULTS ${GLINT_VK_FAULTS}
+                  COMMON main.cpp vk_context.cpp vk_memory.cpp spirv.cpp vk_points.cpp vk_sync.cpp)

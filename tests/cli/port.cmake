@@ -114,7 +114,7 @@ foreach(variant ${GLINT_GL_VARIANTS})
   list(APPEND variant_names "variant ${variant}")
 endforeach()
 glint_port_tests(PREFIX port TARGET glint-gl MISSING "${GLINT_GL_MISSING}" FAULTS ${GLINT_GL_FAULTS}
-                 SKIPPED_NAMES ${variant_names})
+                 SKIPPED_NAMES ${variant_names} "half-float candidate" "README quick start")
 
 # glint-gl's correct-port variants, each on scenes where it changes what is computed, which
 # must PASS without a WARN: for filter8 and half_target also hl_intensity_add, which the tier

@@ -26,10 +26,8 @@ if(TARGET glint-vk)
   # The shader interfaces against their C++ side, read out of the SPIR-V: needs no device.
   add_executable(test_vk ${PROJECT_SOURCE_DIR}/tests/vk/uniform_layout_test.cpp
     ${PROJECT_SOURCE_DIR}/ports/vk/spirv.cpp ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp)
-  add_dependencies(test_vk glint_vk_spirv)
   set_target_properties(test_vk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  target_include_directories(test_vk PRIVATE ${PROJECT_SOURCE_DIR}/ports ${GLINT_VK_SPIRV_DIR})
-  target_link_libraries(test_vk PRIVATE doctest::doctest glint_port glint_large_pages)
+  target_link_libraries(test_vk PRIVATE glint_vk_build doctest::doctest glint_port glint_large_pages)
   doctest_discover_tests(test_vk TEST_PREFIX "vk: " WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   add_test(NAME "vk: unseen scenes"
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/unseen_scenes.sh $<TARGET_FILE:glint>
