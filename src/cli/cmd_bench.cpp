@@ -1,5 +1,4 @@
 // glint bench -- per-stage median milliseconds per frame, as JSON on stdout.
-#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -36,12 +35,6 @@ const CommandSpec kSpec{
         {"--max-memory", "BYTES",
          "refuse a run needing more (512M, 8G; default 3/4 of the machine's memory)"},
     }};
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 int run(const Args& args) {
   const scene::Scene scene = scene::load_scene(

@@ -1,7 +1,6 @@
 // A port's command line and its one driver (see command_line.h).
 #include "glint/port/command_line.h"
 
-#include <algorithm>
 #include <iostream>
 #include <optional>
 
@@ -184,13 +183,6 @@ int run_info(const Args& args, const Port& port) {
   device->finish();
   std::cout << description << "\n";
   return 0;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // The small helpers every module shares: union-find, finite checks, scratch pool, number
-// formatting, stopwatch.
+// formatting, stopwatch and median.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -87,6 +87,13 @@ TEST_CASE("Stopwatch: time since start, never negative, restart goes back to zer
   watch.restart();
   CHECK(watch.ms() >= 0);
   CHECK(ms_since(Stopwatch::Clock::now()) >= 0);
+}
+
+TEST_CASE("median: the middle timing, or the mean of the middle two, in any order, 0 for none") {
+  CHECK(median({}) == 0.0);
+  CHECK(median({4.0}) == 4.0);
+  CHECK(median({9.0, 1.0, 5.0}) == 5.0);
+  CHECK(median({8.0, 2.0, 6.0, 4.0}) == 5.0);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// glint/core/stopwatch.h -- wall-clock time of a stage, for reports and `glint bench`.
+// glint/core/stopwatch.h -- wall-clock time of a stage, for reports and the benchmarks (`glint
+// bench`, a port's `bench`), and the median they report.
 //
 // Conventions
 //  - std::chrono::steady_clock (monotonic: never goes back when the system clock is set).
@@ -6,7 +7,9 @@
 //    on them (determinism).
 #pragma once
 
+#include <algorithm>
 #include <chrono>
+#include <vector>
 
 namespace glint {
 
@@ -30,6 +33,13 @@ class Stopwatch {
 // Milliseconds from t0 to now, for code that keeps time points of its own.
 inline double ms_since(Stopwatch::Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Stopwatch::Clock::now() - t0).count();
+}
+
+// The median of a run's timings: the middle one, or the mean of the middle two; 0 for none.
+inline double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 }  // namespace glint
