@@ -18,10 +18,14 @@ bool has_extension(const char* list, const std::string& name) {
   return all.find(" " + name + " ") != std::string::npos;
 }
 
+std::string hex(unsigned code) {
+  char text[16];
+  std::snprintf(text, sizeof text, "0x%04x", code);
+  return text;
+}
+
 [[noreturn]] void unavailable(const std::string& what) {
-  char hex[16];
-  std::snprintf(hex, sizeof hex, "%04x", static_cast<unsigned>(eglGetError()));
-  throw glint::port::DeviceUnavailable(what + " (EGL error 0x" + hex + ")");
+  throw glint::port::DeviceUnavailable(what + " (EGL error " + hex(unsigned(eglGetError())) + ")");
 }
 
 // Makes an OpenGL 4.5 core context current on `display`; false when the display cannot.
@@ -103,23 +107,13 @@ void EglContext::create(Platform platform) {
     if (query_devices == nullptr || !query_devices(16, devices, &count) || count < 1)
       unavailable("EGL enumerates no device");
     for (EGLint i = 0; i < count && context_ == EGL_NO_CONTEXT; ++i) {
-      EGLDisplay d = eglGetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
-      if (d == EGL_NO_DISPLAY) continue;
-      EGLContext c = make_context(d, debug_);
-      if (c == EGL_NO_CONTEXT) {
-        eglTerminate(d);
-        continue;
-      }
-      const std::string name = gl_string(GL_RENDERER);
-      if (name.find("llvmpipe") != std::string::npos ||
-          name.find("softpipe") != std::string::npos) {  // a software device is not --gpu
-        eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-        eglDestroyContext(d, c);
-        eglTerminate(d);
-        continue;
-      }
-      display_ = d;
-      context_ = c;
+      display_ = eglGetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
+      context_ = display_ != EGL_NO_DISPLAY ? make_context(display_, debug_) : EGL_NO_CONTEXT;
+      const std::string name = context_ != EGL_NO_CONTEXT ? gl_string(GL_RENDERER) : "";
+      // None here, or a software device, which is not --gpu: the next.
+      if (name.empty() || name.find("llvmpipe") != std::string::npos ||
+          name.find("softpipe") != std::string::npos)
+        release();
     }
     if (context_ == EGL_NO_CONTEXT)
       unavailable("no EGL device gives a hardware OpenGL 4.5 core context");
@@ -137,10 +131,8 @@ void EglContext::create(Platform platform) {
 void EglContext::check(const char* what) {
   const GLenum code = glGetError();
   if (code == GL_NO_ERROR && errors_.empty()) return;
-  char hex[16];
-  std::snprintf(hex, sizeof hex, "0x%04x", static_cast<unsigned>(code));
   std::string message = std::string("GL error in ") + what + ": " +
-                        (errors_.empty() ? std::string("glGetError ") + hex : errors_.front());
+                        (errors_.empty() ? "glGetError " + hex(code) : errors_.front());
   errors_.clear();
   throw GlError(message);
 }

@@ -11,9 +11,10 @@
 
 namespace glint_gl {
 
-// Delete: glDelete* of one name. Made from a name (build_program's), or by `create`, a glCreate*
-// of GL 4.5's direct state access (glCreateBuffers, create_texture_2d, ...).
-template <void (*Delete)(GLuint)>
+// Delete: its kind's glDelete* (glDeleteBuffers(n, names) and the like; a program's through
+// delete_program). Made from a name (build_program's), or by `create`, a glCreate* of GL
+// 4.5's direct state access (glCreateBuffers, create_texture_2d, ...).
+template <void (*Delete)(GLsizei, const GLuint*)>
 class GlObject {
  public:
   GlObject() = default;
@@ -25,7 +26,7 @@ class GlObject {
     return *this;
   }
   ~GlObject() {
-    if (name_ != 0) Delete(name_);
+    if (name_ != 0) Delete(1, &name_);
   }
   GLuint get() const { return name_; }
 
@@ -33,19 +34,13 @@ class GlObject {
   GLuint name_ = 0;
 };
 
-namespace detail {
-inline void delete_buffer(GLuint n) { glDeleteBuffers(1, &n); }
-inline void delete_texture(GLuint n) { glDeleteTextures(1, &n); }
-inline void delete_framebuffer(GLuint n) { glDeleteFramebuffers(1, &n); }
-inline void delete_vertex_array(GLuint n) { glDeleteVertexArrays(1, &n); }
-inline void delete_program(GLuint n) { glDeleteProgram(n); }
-}  // namespace detail
+inline void delete_program(GLsizei, const GLuint* name) { glDeleteProgram(*name); }
 
-using GlBuffer = GlObject<detail::delete_buffer>;
-using GlTexture = GlObject<detail::delete_texture>;
-using GlFramebuffer = GlObject<detail::delete_framebuffer>;
-using GlVertexArray = GlObject<detail::delete_vertex_array>;
-using GlProgram = GlObject<detail::delete_program>;
+using GlBuffer = GlObject<glDeleteBuffers>;
+using GlTexture = GlObject<glDeleteTextures>;
+using GlFramebuffer = GlObject<glDeleteFramebuffers>;
+using GlVertexArray = GlObject<glDeleteVertexArrays>;
+using GlProgram = GlObject<delete_program>;
 
 inline void create_texture_2d(GLsizei count, GLuint* names) {
   glCreateTextures(GL_TEXTURE_2D, count, names);

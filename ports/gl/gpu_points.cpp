@@ -21,7 +21,7 @@ GlBuffer storage(size_t bytes) {
 
 GpuPointSearch::GpuPointSearch(EglContext& gl, const MeshBuffers& mesh)
     : DevicePointSearch(mesh.index_count() / 3), gl_(gl), mesh_(mesh) {
-  program_ = GlProgram(build_program(gl, {{GL_COMPUTE_SHADER, glsl_file("points.comp")}}));
+  program_ = build_program(gl, {{GL_COMPUTE_SHADER, glsl_file("points.comp")}});
   readback_.resize(size_t(triangle_count()));
   results_ = storage(readback_.size() * sizeof(glm::vec4));
   search_ = storage(sizeof(glint::port::SearchUniforms));

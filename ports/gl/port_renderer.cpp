@@ -32,8 +32,8 @@ const char* const kSwitchDefine = "";
 #endif
 
 GlProgram link(EglContext& gl, const std::string& vertex, const std::string& fragment) {
-  return GlProgram(build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}},
-                                 kSwitchDefine));
+  return build_program(gl, {{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}},
+                       kSwitchDefine);
 }
 
 GLint at(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
@@ -128,13 +128,10 @@ void PortRenderer::draw_highlights(const glint::port::Frame& frame) {
   // One index range per projector, its kept triangles in increasing order.
   glint::port::highlight_indices(prepared().mesh, frame.projectors, &highlight_indices_);
   if (highlight_indices_.empty()) return;
-  const size_t bytes = highlight_indices_.size() * sizeof(uint32_t);
-  if (bytes > highlight_index_capacity_) {
-    glNamedBufferData(highlight_index_buffer_.get(), GLsizeiptr(bytes), nullptr, GL_STREAM_DRAW);
-    highlight_index_capacity_ = bytes;
-  }
-  glNamedBufferSubData(highlight_index_buffer_.get(), 0, GLsizeiptr(bytes),
-                       highlight_indices_.data());
+  // New storage every frame, of its size (streaming: the driver keeps the old until drawn).
+  glNamedBufferData(highlight_index_buffer_.get(),
+                    GLsizeiptr(highlight_indices_.size() * sizeof(uint32_t)),
+                    highlight_indices_.data(), GL_STREAM_DRAW);
   glVertexArrayElementBuffer(mesh_.vertex_array(), highlight_index_buffer_.get());
 
   glUseProgram(highlight_program_.get());

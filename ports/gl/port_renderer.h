@@ -44,7 +44,6 @@ class PortRenderer final : public glint::port::SceneRenderer {
   GlProgram program_, resolve_program_, highlight_program_;
   GlTexture highlight_texture_;
   GlBuffer highlight_index_buffer_, uniforms_;  // uniforms_: port::FrameUniforms
-  size_t highlight_index_capacity_ = 0;         // bytes
   std::vector<uint32_t> highlight_indices_;
   MeshBuffers mesh_;
   GlVertexArray empty_vao_{glCreateVertexArrays};

@@ -17,9 +17,8 @@ std::string glsl_file(const std::string& name) {
 
 namespace {
 
-// Throws (EglContext::fail) with the object's log unless it compiled or linked; deletes
-// `also` first (the program a failed stage belonged to).
-void require(EglContext& gl, GLuint object, bool program, GLuint also) {
+// Throws (EglContext::fail) with the object's log unless it compiled or linked.
+void require(EglContext& gl, GLuint object, bool program) {
   GLint ok = GL_FALSE;
   program ? glGetProgramiv(object, GL_LINK_STATUS, &ok)
           : glGetShaderiv(object, GL_COMPILE_STATUS, &ok);
@@ -27,8 +26,6 @@ void require(EglContext& gl, GLuint object, bool program, GLuint also) {
   char log[4096] = {};
   program ? glGetProgramInfoLog(object, sizeof log, nullptr, log)
           : glGetShaderInfoLog(object, sizeof log, nullptr, log);
-  program ? glDeleteProgram(object) : glDeleteShader(object);
-  if (also != 0) glDeleteProgram(also);
   gl.fail(std::string(program ? "GLSL link failed: " : "GLSL compile failed: ") + log);
 }
 
@@ -51,21 +48,22 @@ std::string resolve_includes(const std::string& text) {
 
 }  // namespace
 
-uint32_t build_program(EglContext& gl, const std::vector<std::pair<uint32_t, std::string>>& stages,
-                       const std::string& defines) {
-  const GLuint program = glCreateProgram();
+GlProgram build_program(EglContext& gl, const std::vector<std::pair<uint32_t, std::string>>& stages,
+                        const std::string& defines) {
+  GlProgram program(glCreateProgram());
   for (const auto& [stage, body] : stages) {
     const std::string source = "#version 450 core\n" + defines + resolve_includes(body);
     const char* text = source.c_str();
     const GLuint shader = glCreateShader(stage);
     glShaderSource(shader, 1, &text, nullptr);
     glCompileShader(shader);
-    require(gl, shader, false, program);
-    glAttachShader(program, shader);
-    glDeleteShader(shader);  // freed with the program
+    // Attached, the shader goes with the program, also when it did not compile (a throw).
+    glAttachShader(program.get(), shader);
+    glDeleteShader(shader);
+    require(gl, shader, false);
   }
-  glLinkProgram(program);
-  require(gl, program, true, 0);
+  glLinkProgram(program.get());
+  require(gl, program.get(), true);
   gl.check("linking a program");
   return program;
 }

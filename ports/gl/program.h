@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gl/egl_context.h"
+#include "gl/gl_object.h"
 
 namespace glint_gl {
 
@@ -22,8 +23,7 @@ namespace glint_gl {
 std::string glsl_file(const std::string& name);
 
 // stages: (GL_VERTEX_SHADER, source), (GL_FRAGMENT_SHADER, ...), or one GL_COMPUTE_SHADER.
-// Returns the linked program (the caller deletes it).
-uint32_t build_program(EglContext& gl, const std::vector<std::pair<uint32_t, std::string>>& stages,
-                       const std::string& defines = "");
+GlProgram build_program(EglContext& gl, const std::vector<std::pair<uint32_t, std::string>>& stages,
+                        const std::string& defines = "");
 
 }  // namespace glint_gl

@@ -90,7 +90,7 @@ BlinnPhongPass::BlinnPhongPass(glint_gl::EglContext& gl, const glint::mesh::Tria
   glDisable(GL_DITHER);
   glClearColor(0, 0, 0, 0);
   glClearDepth(1.0);
-  glUseProgram(program_);
+  glUseProgram(program_.get());
   check_gl("state");
 }
 
@@ -98,7 +98,6 @@ BlinnPhongPass::~BlinnPhongPass() {
   glDeleteFramebuffers(1, &framebuffer_);
   glDeleteRenderbuffers(1, &colour_);
   glDeleteRenderbuffers(1, &depth_);
-  glDeleteProgram(program_);
   glDeleteBuffers(1, &uniforms_);
 }
 

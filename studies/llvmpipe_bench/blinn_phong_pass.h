@@ -32,6 +32,7 @@
 #include <glm/vec3.hpp>
 
 #include "gl/egl_context.h"
+#include "gl/gl_object.h"
 #include "gl/mesh_buffers.h"
 #include "glint/mesh/triangle_mesh.h"
 
@@ -78,7 +79,8 @@ class BlinnPhongPass {
  private:
   int width_ = 0, height_ = 0;
   std::unique_ptr<glint_gl::MeshBuffers> mesh_;  // ports/gl's: the port's upload
-  GLuint program_ = 0, uniforms_ = 0;            // uniforms_: port::FrameUniforms, binding 0
+  glint_gl::GlProgram program_;
+  GLuint uniforms_ = 0;  // port::FrameUniforms, binding 0
   GLuint framebuffer_ = 0, colour_ = 0, depth_ = 0;
 };
 
