@@ -1,8 +1,6 @@
 // The dump schema's writer (see dump.h).
 #include "glint/port/dump.h"
 
-#include <cstdio>
-
 #include "glint/curvature/curvature_report.h"
 #include "glint/image/write_image.h"
 #include "glint/mesh/write_ply.h"
@@ -80,9 +78,7 @@ json light_json(const render::LightInputs& l, size_t index) {
 std::string dump_name(const std::string& file, bool range, int frame) {
   if (!range) return file;
   const auto dot = file.rfind('.');
-  char digits[32];
-  std::snprintf(digits, sizeof digits, "_%04d", frame);
-  return file.substr(0, dot) + digits + file.substr(dot);
+  return frame_path({file.substr(0, dot) + "_", file.substr(dot), true, 4}, frame);  // _%04d
 }
 
 void claim_dump(OutputNames& outputs, const fs::path& dir, const FrameRange& frames) {

@@ -1,7 +1,6 @@
 // A port's frame: glint's inputs and walks, the port's points and projectors (see the header).
 #include "glint/port/frame_source.h"
 
-#include "glint/core/stopwatch.h"
 #include "glint/port/projector.h"
 
 namespace glint::port {
@@ -12,7 +11,6 @@ FrameSource::FrameSource(const scene::Scene& scene, ThreadPool& pool)
 FrameSource::~FrameSource() { highlight::recycle_projectors(&frame_.projectors, walks_); }
 
 const Frame& FrameSource::frame(int frame, int width, int height) {
-  const Stopwatch watch;
   highlight::recycle_projectors(&frame_.projectors, walks_);
   frame_.inputs = render::frame_inputs(scene_, prepared_, frame, width, height);
   if (scene_.highlights) {
@@ -29,7 +27,6 @@ const Frame& FrameSource::frame(int frame, int width, int height) {
     render::frame_projectors(frame_.inputs, prepared_, pool_, walks_, &frame_.projectors, nullptr,
                              hooks);
   }
-  frame_.projectors_ms = watch.ms();
   return frame_;
 }
 

@@ -53,7 +53,6 @@ class PointSearch {
 struct Frame {
   render::FrameInputs inputs;
   std::vector<highlight::HighlightProjector> projectors;  // empty without highlights
-  double projectors_ms = 0;  // the CPU's part: points (finished), projectors, walks
 };
 
 class FrameSource {
