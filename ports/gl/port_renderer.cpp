@@ -87,11 +87,9 @@ PortRenderer::PortRenderer(EglContext& gl, const glint::port::FrameSource& sourc
       glTextureParameteri(highlight_texture_.get(), p, GL_CLAMP_TO_BORDER);
     const float border[4] = {0, 0, 0, 0};
     glTextureParameterfv(highlight_texture_.get(), GL_TEXTURE_BORDER_COLOR, border);
-    highlight_index_buffer_ = GlBuffer(glCreateBuffers);
     gl.check("creating the highlight texture");
   }
 
-  uniforms_ = GlBuffer(glCreateBuffers);
   glNamedBufferStorage(uniforms_.get(), sizeof(glint::port::FrameUniforms), nullptr,
                        GL_DYNAMIC_STORAGE_BIT);
   gl.check("creating the frame's uniform buffer");

@@ -43,7 +43,8 @@ class PortRenderer final : public glint::port::SceneRenderer {
   EglContext& gl_;
   GlProgram program_, resolve_program_, highlight_program_;
   GlTexture highlight_texture_;
-  GlBuffer highlight_index_buffer_, uniforms_;  // uniforms_: port::FrameUniforms
+  GlBuffer highlight_index_buffer_{glCreateBuffers};
+  GlBuffer uniforms_{glCreateBuffers};  // port::FrameUniforms
   std::vector<uint32_t> highlight_indices_;
   MeshBuffers mesh_;
   GlVertexArray empty_vao_{glCreateVertexArrays};
