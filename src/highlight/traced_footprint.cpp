@@ -6,7 +6,13 @@
 #include <cmath>
 #include <numbers>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <glm/geometric.hpp>
+
+#include "glint/core/nelder_mead.h"
 
 namespace glint::highlight {
 
@@ -332,81 +338,87 @@ struct Walk {
 // rays' star-shaped region, the intersection and the union of the two star-shaped regions
 // around p taken by the same trapezoid rule as the moments: sum min(r_k, rho_k)^2 over
 // sum max(r_k, rho_k)^2, rho_k the ellipse's radius from p along ray k. Nelder-Mead in
-// (ln A, ln B) (so both stay positive) from the moments' ellipse, steps 0.1, at most
-// kPolishSteps steps, stopping once the simplex's values agree to 1e-7; the moments' semi-axes
-// stay where nothing beats them or p is not inside them. Why: the moments' ellipse is the
-// region's where the region is an ellipse; where it is not (a spike along a ridge, a flat
-// side on a facet), its second moments weigh the far rays as r^4 and overshoot, and the IoU
-// itself is what the footprint is judged by. The centre stays the centroid (the study's
-// centre goal; a polished centre moved it up to 0.12 mean edges off on the torus).
+// (ln A, ln B) (so both stay positive; core/nelder_mead.h) from the moments' ellipse, steps
+// 0.1, at most kPolishSteps steps, stopping once the simplex's values agree to 1e-7; the
+// moments' semi-axes stay where nothing beats them or p is not inside them. Why: the moments'
+// ellipse is the region's where the region is an ellipse; where it is not (a spike along a
+// ridge, a flat side on a facet), its second moments weigh the far rays as r^4 and overshoot,
+// and the IoU itself is what the footprint is judged by. The centre stays the centroid (the
+// study's centre goal; a polished centre moved it up to 0.12 mean edges off on the torus).
 constexpr int kPolishSteps = 40;
+
+// The objective's per-ray terms, which the centre fixes: computed once per polish, not once
+// per evaluation (the products are the ones the evaluation would form, so the bits are the
+// same: c^2, n^2, c uc and n vc, each multiplied by 1/A^2 or 1/B^2 there).
+struct PolishRays {
+  int rays = 0;
+  double uc = 0, vc = 0;
+  alignas(16) std::array<double, kMaxFootprintRays> cc{}, nn{}, cu{}, nv{}, r{};
+};
+
+// -IoU at (ln A, ln B); 1 (worse than any IoU) where p is not inside the ellipse. Each ray's
+// rho (the positive root of qa rho^2 - 2 qb rho + c0 = 0; c0 < 0: one root of each sign) and
+// its min and max with r_k squared, two rays to an SSE2 register (the same IEEE operations as
+// the scalar lines, lane by lane); the sums then in ray order, so the value is the scalar
+// loop's to the bit.
+double negative_iou(const PolishRays& p, double la, double lb) {
+  const double ia = std::exp(-2 * la), ib = std::exp(-2 * lb);  // 1 / A^2, 1 / B^2
+  const double c0 = p.uc * p.uc * ia + p.vc * p.vc * ib - 1;
+  if (!(c0 < 0)) return 1.0;
+  alignas(16) std::array<double, kMaxFootprintRays> lo2{}, hi2{};
+  int k = 0;
+#if defined(__SSE2__)
+  const __m128d via = _mm_set1_pd(ia), vib = _mm_set1_pd(ib), vc0 = _mm_set1_pd(c0);
+  for (; k + 2 <= p.rays; k += 2) {
+    const __m128d qa = _mm_add_pd(_mm_mul_pd(_mm_load_pd(&p.cc[size_t(k)]), via),
+                                  _mm_mul_pd(_mm_load_pd(&p.nn[size_t(k)]), vib));
+    const __m128d qb = _mm_add_pd(_mm_mul_pd(_mm_load_pd(&p.cu[size_t(k)]), via),
+                                  _mm_mul_pd(_mm_load_pd(&p.nv[size_t(k)]), vib));
+    const __m128d disc = _mm_sub_pd(_mm_mul_pd(qb, qb), _mm_mul_pd(qa, vc0));
+    const __m128d rho = _mm_div_pd(_mm_add_pd(qb, _mm_sqrt_pd(disc)), qa);
+    const __m128d r = _mm_load_pd(&p.r[size_t(k)]);
+    const __m128d lo = _mm_min_pd(rho, r), hi = _mm_max_pd(rho, r);  // std::min(r, rho), max
+    _mm_store_pd(&lo2[size_t(k)], _mm_mul_pd(lo, lo));
+    _mm_store_pd(&hi2[size_t(k)], _mm_mul_pd(hi, hi));
+  }
+#endif
+  for (; k < p.rays; ++k) {
+    const size_t i = size_t(k);
+    const double qa = p.cc[i] * ia + p.nn[i] * ib, qb = p.cu[i] * ia + p.nv[i] * ib;
+    const double rho = (qb + std::sqrt(qb * qb - qa * c0)) / qa;
+    const double lo = std::min(p.r[i], rho), hi = std::max(p.r[i], rho);
+    lo2[i] = lo * lo;
+    hi2[i] = hi * hi;
+  }
+  double inter = 0, uni = 0;
+  for (size_t i = 0; i < size_t(p.rays); ++i) {
+    inter += lo2[i];
+    uni += hi2[i];
+  }
+  return uni > 0 ? -inter / uni : 1.0;
+}
 
 void polish_semi_axes(int rays, const std::array<double, kMaxFootprintRays>& cs,
                       const std::array<double, kMaxFootprintRays>& sn,
                       const std::array<double, kMaxFootprintRays>& scaled, double uc, double vc,
                       double* A, double* B) {
-  // -IoU at (ln A, ln B); 1 (worse than any IoU) where p is not inside the ellipse.
-  auto cost = [&](double la, double lb) {
-    const double ia = std::exp(-2 * la), ib = std::exp(-2 * lb);  // 1 / A^2, 1 / B^2
-    const double c0 = uc * uc * ia + vc * vc * ib - 1;
-    if (!(c0 < 0)) return 1.0;
-    double inter = 0, uni = 0;
-    for (int k = 0; k < rays; ++k) {
-      const double c = cs[size_t(k)], n = sn[size_t(k)];
-      // rho: the positive root of qa rho^2 - 2 qb rho + c0 = 0 (c0 < 0: one of each sign).
-      const double qa = c * c * ia + n * n * ib, qb = c * uc * ia + n * vc * ib;
-      const double rho = (qb + std::sqrt(qb * qb - qa * c0)) / qa;
-      const double lo = std::min(scaled[size_t(k)], rho), hi = std::max(scaled[size_t(k)], rho);
-      inter += lo * lo;
-      uni += hi * hi;
-    }
-    return uni > 0 ? -inter / uni : 1.0;
-  };
-  std::array<double, 3> x = {std::log(*A), std::log(*A) + 0.1, std::log(*A)};
-  std::array<double, 3> y = {std::log(*B), std::log(*B), std::log(*B) + 0.1};
-  std::array<double, 3> f{};
-  for (size_t i = 0; i < 3; ++i) f[i] = cost(x[i], y[i]);
-  const double start = f[0];
-  for (int step = 0; step < kPolishSteps; ++step) {
-    // Best first, worst last (a stable order: ties keep their places).
-    for (size_t i = 0; i < 2; ++i)
-      for (size_t j = 0; j + 1 < 3 - i; ++j)
-        if (f[j + 1] < f[j]) {
-          std::swap(f[j], f[j + 1]);
-          std::swap(x[j], x[j + 1]);
-          std::swap(y[j], y[j + 1]);
-        }
-    if (f[2] - f[0] <= 1e-7) break;
-    const double cx = 0.5 * (x[0] + x[1]), cy = 0.5 * (y[0] + y[1]);
-    const double rx = 2 * cx - x[2], ry = 2 * cy - y[2], fr = cost(rx, ry);
-    if (fr < f[0]) {  // reflected past the best: try twice as far
-      const double ex = 3 * cx - 2 * x[2], ey = 3 * cy - 2 * y[2], fe = cost(ex, ey);
-      if (fe < fr) {
-        x[2] = ex, y[2] = ey, f[2] = fe;
-      } else {
-        x[2] = rx, y[2] = ry, f[2] = fr;
-      }
-    } else if (fr < f[1]) {
-      x[2] = rx, y[2] = ry, f[2] = fr;
-    } else {  // contract towards the centroid, else shrink towards the best
-      const double kx = 0.5 * (cx + x[2]), ky = 0.5 * (cy + y[2]), fk = cost(kx, ky);
-      if (fk < f[2]) {
-        x[2] = kx, y[2] = ky, f[2] = fk;
-      } else {
-        for (size_t i = 1; i < 3; ++i) {
-          x[i] = 0.5 * (x[0] + x[i]);
-          y[i] = 0.5 * (y[0] + y[i]);
-          f[i] = cost(x[i], y[i]);
-        }
-      }
-    }
+  PolishRays p;
+  p.rays = rays;
+  p.uc = uc;
+  p.vc = vc;
+  for (size_t k = 0; k < size_t(rays); ++k) {
+    p.cc[k] = cs[k] * cs[k];
+    p.nn[k] = sn[k] * sn[k];
+    p.cu[k] = cs[k] * uc;
+    p.nv[k] = sn[k] * vc;
+    p.r[k] = scaled[k];
   }
-  size_t best = 0;
-  for (size_t i = 1; i < 3; ++i)
-    if (f[i] < f[best]) best = i;
-  if (f[best] < start) {
-    *A = std::exp(x[best]);
-    *B = std::exp(y[best]);
+  const NelderMeadResult best =
+      nelder_mead_2d([&](double la, double lb) { return negative_iou(p, la, lb); }, std::log(*A),
+                     std::log(*B), {.step = 0.1, .max_steps = kPolishSteps, .tolerance = 1e-7});
+  if (best.improved()) {
+    *A = std::exp(best.x);
+    *B = std::exp(best.y);
   }
 }
 

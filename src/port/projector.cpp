@@ -6,6 +6,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "glint/core/nelder_mead.h"
+
 namespace glint::port {
 namespace {
 
@@ -24,63 +26,23 @@ double half_size(double s_t, double kappa, double r, double scale) {
 // 4): in the scaled coordinates, with the centre held at the centroid (uc, vc), the semi-axes
 // (A, B) of the largest IoU between the ellipse and the rays' star-shaped region, both taken
 // ray by ray around p (sum of min(r, rho)^2 over sum of max(r, rho)^2, rho the ellipse's
-// radius from p along the ray), by Nelder-Mead over (ln A, ln B): start at the moments'
+// radius from p along the ray), by core's Nelder-Mead over (ln A, ln B): start at the moments'
 // ellipse with steps of 0.1, at most 40 steps, stop when the three values agree to 1e-7, keep
 // the start unless a vertex beats it. The arithmetic follows the definition's order, so that
-// a port lands on glint's simplex step for step.
-double negative_iou(int rays, const double* r, double uc, double vc, double log_a, double log_b) {
-  constexpr double kPi = 3.14159265358979323846;
+// a port lands on glint's simplex step for step. c, n: each ray's cos and sin theta.
+double negative_iou(int rays, const double* r, const double* c, const double* n, double uc,
+                    double vc, double log_a, double log_b) {
   const double ia = std::exp(-2 * log_a), ib = std::exp(-2 * log_b);
   const double c0 = uc * uc * ia + vc * vc * ib - 1;
   if (!(c0 < 0)) return 1.0;  // p outside the ellipse: worse than any IoU
   double inter = 0, uni = 0;
   for (int k = 0; k < rays; ++k) {
-    const double theta = 2.0 * kPi * k / rays, c = std::cos(theta), n = std::sin(theta);
-    const double qa = c * c * ia + n * n * ib, qb = c * uc * ia + n * vc * ib;
+    const double qa = c[k] * c[k] * ia + n[k] * n[k] * ib, qb = c[k] * uc * ia + n[k] * vc * ib;
     const double rho = (qb + std::sqrt(qb * qb - qa * c0)) / qa;
     inter += std::min(r[k], rho) * std::min(r[k], rho);
     uni += std::max(r[k], rho) * std::max(r[k], rho);
   }
   return uni > 0 ? -inter / uni : 1.0;
-}
-
-void polish(int rays, const double* r, double uc, double vc, double* a, double* b) {
-  struct Vertex {
-    double x, y, f;
-  };
-  auto at = [&](double x, double y) { return Vertex{x, y, negative_iou(rays, r, uc, vc, x, y)}; };
-  Vertex v[3] = {at(std::log(*a), std::log(*b)), at(std::log(*a) + 0.1, std::log(*b)),
-                 at(std::log(*a), std::log(*b) + 0.1)};
-  const double start = v[0].f;
-  for (int step = 0; step < 40; ++step) {
-    if (v[1].f < v[0].f) std::swap(v[0], v[1]);
-    if (v[2].f < v[1].f) std::swap(v[1], v[2]);
-    if (v[1].f < v[0].f) std::swap(v[0], v[1]);
-    if (v[2].f - v[0].f <= 1e-7) break;
-    const double mx = 0.5 * (v[0].x + v[1].x), my = 0.5 * (v[0].y + v[1].y);
-    const Vertex reflected = at(2 * mx - v[2].x, 2 * my - v[2].y);
-    if (reflected.f < v[0].f) {
-      const Vertex expanded = at(3 * mx - 2 * v[2].x, 3 * my - 2 * v[2].y);
-      v[2] = expanded.f < reflected.f ? expanded : reflected;
-    } else if (reflected.f < v[1].f) {
-      v[2] = reflected;
-    } else {
-      const Vertex contracted = at(0.5 * (mx + v[2].x), 0.5 * (my + v[2].y));
-      if (contracted.f < v[2].f) {
-        v[2] = contracted;
-      } else {
-        v[1] = at(0.5 * (v[0].x + v[1].x), 0.5 * (v[0].y + v[1].y));
-        v[2] = at(0.5 * (v[0].x + v[2].x), 0.5 * (v[0].y + v[2].y));
-      }
-    }
-  }
-  int best = 0;
-  for (int i = 1; i < 3; ++i)
-    if (v[i].f < v[best].f) best = i;
-  if (v[best].f < start) {
-    *a = std::exp(v[best].x);
-    *b = std::exp(v[best].y);
-  }
 }
 
 // The traced footprint's ellipse from its rays' extents (docs/porting.md, "The traced
@@ -97,23 +59,34 @@ bool traced_ellipse(const highlight::SpecularPoint& point, const highlight::Proj
   const double a0 = half_size(params.threshold, point.kappa_max, params.radius_bound, 1.0);
   const double b0 = half_size(params.threshold, point.kappa_min, params.radius_bound, 1.0);
   constexpr double kPi = 3.14159265358979323846;
-  double r[highlight::kMaxFootprintRays] = {};
+  double r[highlight::kMaxFootprintRays] = {}, c[highlight::kMaxFootprintRays] = {},
+         n[highlight::kMaxFootprintRays] = {};
   double area = 0, mu = 0, mv = 0, muu = 0, mvv = 0;
   for (int k = 0; k < trace.rays; ++k) {
-    const double theta = 2.0 * kPi * k / trace.rays, c = std::cos(theta), n = std::sin(theta);
-    r[k] = trace.extent[size_t(k)] / std::hypot(a0 * c, b0 * n);
+    const double theta = 2.0 * kPi * k / trace.rays;
+    c[k] = std::cos(theta);
+    n[k] = std::sin(theta);
+    r[k] = trace.extent[size_t(k)] / std::hypot(a0 * c[k], b0 * n[k]);
     const double r2 = r[k] * r[k];
     area += 0.5 * r2;
-    mu += r2 * r[k] / 3 * c;
-    mv += r2 * r[k] / 3 * n;
-    muu += r2 * r2 / 4 * c * c;
-    mvv += r2 * r2 / 4 * n * n;
+    mu += r2 * r[k] / 3 * c[k];
+    mv += r2 * r[k] / 3 * n[k];
+    muu += r2 * r2 / 4 * c[k] * c[k];
+    mvv += r2 * r2 / 4 * n[k] * n[k];
   }
   if (!(area > 0)) return false;
   const double uc = mu / area, vc = mv / area;
   double a = 2 * std::sqrt(std::max(0.0, muu / area - uc * uc));
   double b = 2 * std::sqrt(std::max(0.0, mvv / area - vc * vc));
-  if (a > 0 && b > 0) polish(trace.rays, r, uc, vc, &a, &b);
+  if (a > 0 && b > 0) {
+    const NelderMeadResult best = nelder_mead_2d(
+        [&](double x, double y) { return negative_iou(trace.rays, r, c, n, uc, vc, x, y); },
+        std::log(a), std::log(b), {.step = 0.1, .max_steps = 40, .tolerance = 1e-7});
+    if (best.improved()) {
+      a = std::exp(best.x);
+      b = std::exp(best.y);
+    }
+  }
   const double half_max = a0 * a, half_min = b0 * b;
   if (!(std::isfinite(a0 * uc + b0 * vc + half_max + half_min) &&
         std::min(half_max, half_min) >= 1e-3 * std::max(half_max, half_min)))
