@@ -144,8 +144,10 @@ TEST_CASE("port projector: the traced footprint's ellipse from glint's walks agr
         CHECK(glm::distance(ours.centre, glints.centre) < 1e-12);
         CHECK(glm::distance(ours.right, glints.right) < 1e-12);
         CHECK(glm::distance(ours.up, glints.up) < 1e-12);
-        CHECK(ours.half_right == doctest::Approx(glints.half_right).epsilon(1e-12));
-        CHECK(ours.half_up == doctest::Approx(glints.half_up).epsilon(1e-12));
+        // The same objective's arithmetic in the same order (glint's two rays to an SSE2
+        // register, the kit's one by one) and the one search: the same bits.
+        CHECK(ours.half_right == glints.half_right);
+        CHECK(ours.half_up == glints.half_up);
         CHECK(ours.half_depth == doctest::Approx(glints.half_depth).epsilon(1e-12));
         // Not eq. 8's: the traced box is off p and of other half-sizes.
         const highlight::Projector paper = port::make_projector(p, params);
