@@ -808,7 +808,11 @@ def _goals_md(ctx, rows, facets, table_rows, coherence, surfaces, cell, thr) -> 
                   f"minus paper: {diff(t)}; with the gate at {t3['gate']:g} for the traced, smaller, "
                   f"footprints: {diff(t3)}); rotation per frame "
                   f"**{'met' if rot_ok else 'not met'}** (largest {t['max_rotation_deg']:.2f} "
-                  f"against {p['max_rotation_deg']:.2f} degrees)")
+                  f"against {p['max_rotation_deg']:.2f} degrees). The footprint does not change "
+                  "which projectors exist: where the events differ, a maximum point is born or "
+                  "dies within paper's gate of a neighbour and beyond the traced one's, which "
+                  "counts in the traced footprint's smaller half-sizes "
+                  "(`python3 studies/error_vs_time/coherence_events.py`; docs/highlights.md)")
     md.append("")
     return md
 
