@@ -128,9 +128,11 @@ void frame_projectors(const FrameProjectorInput& input, ThreadPool& pool,
     auto t0 = Clock::now();
     SpecularPointStats point_stats;
     std::vector<SpecularPoint> points =
-        input.hooks.find_points ? input.hooks.find_points(fl, input.eye)
-                                : find_specular_points(mesh, *input.frames, fl.light, input.eye,
-                                                       fl.settings.points, pool, &point_stats);
+        input.hooks.find_points
+            ? input.hooks.find_points(fl, input.eye)
+            : find_specular_points(
+                  mesh, *input.frames, fl.light, input.eye, fl.settings.points, pool, &point_stats,
+                  input.frames_validated ? FramesCheck::kSizesOnly : FramesCheck::kFull);
     s.specular_points_ms += ms_since(t0);
     s.halfway_ms += point_stats.halfway_ms;
     s.point_search_ms += point_stats.search_ms;

@@ -54,13 +54,14 @@ bool any_nonfinite(const std::vector<double>& v) { return any_nonfinite(v.data()
 }  // namespace
 
 void validate_principal_frames(const PrincipalFrames& frames, int32_t vertex_count,
-                               const std::string& source) {
+                               const std::string& source, FramesCheck check) {
   const size_t n = static_cast<size_t>(vertex_count);
   if (frames.normal.size() != n || frames.e_max.size() != n || frames.e_min.size() != n ||
       frames.kappa_max.size() != n || frames.kappa_min.size() != n ||
       (!frames.anisotropy_weight.empty() && frames.anisotropy_weight.size() != n))
     throw InputError(source, "principal frames",
                      "expected " + std::to_string(vertex_count) + " entries per array");
+  if (check == FramesCheck::kSizesOnly) return;
   if (!any_nonfinite(frames.normal) && !any_nonfinite(frames.e_max) &&
       !any_nonfinite(frames.e_min) && !any_nonfinite(frames.kappa_max) &&
       !any_nonfinite(frames.kappa_min) && !any_nonfinite(frames.anisotropy_weight))
@@ -721,10 +722,11 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
                                                 const PrincipalFrames& frames,
                                                 const ObjectLight& light, const ObjectEye& eye,
                                                 const SpecularPointOptions& options,
-                                                ThreadPool& pool, SpecularPointStats* stats) {
+                                                ThreadPool& pool, SpecularPointStats* stats,
+                                                FramesCheck frames_check) {
   if (mesh.normals.size() != mesh.positions.size())
     throw InputError(mesh.source, "normals", "the mesh needs one render normal per vertex");
-  validate_principal_frames(frames, mesh.vertex_count(), mesh.source);
+  validate_principal_frames(frames, mesh.vertex_count(), mesh.source, frames_check);
 
   // H_i once per vertex (a vertex is shared by ~6 triangles), then the solve per triangle.
   const auto t_start = std::chrono::steady_clock::now();

@@ -96,6 +96,7 @@ void frame_projectors(const FrameInputs& inputs, const PreparedScene& prepared, 
   input.eye = inputs.eye;
   input.camera_reference = inputs.camera_reference;
   input.one_per_region = inputs.one_per_region;
+  input.frames_validated = true;  // by prepare_highlights, once for every frame
   input.hooks = hooks;
   highlight::frame_projectors(input, pool, workspaces, out, stats);
 }

@@ -10,6 +10,7 @@
 
 #include "glint/core/error.h"
 #include "glint/core/stopwatch.h"
+#include "glint/highlight/principal_frames.h"
 #include "glint/image/load_texture.h"
 #include "glint/mesh/procedural.h"
 #include "glint/render/camera.h"
@@ -49,6 +50,9 @@ HighlightResources prepare_highlights(const scene::Scene& scene, const mesh::Tri
   if (!desc.fallback_reference_given)
     options.fallback_reference = default_fallback_reference(scene);
   h.curvature = curvature::compute_curvature(mesh, h.adjacency, options, pool);
+  // Once here rather than in every frame's search (frame_projectors passes the frames as
+  // validated): a non-finite value is named by its vertex before the first frame.
+  highlight::validate_principal_frames(h.curvature, mesh.vertex_count(), mesh.source);
   h.curvature_ms = ms_since(t0);
 
   t0 = Clock::now();

@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "glint/core/error.h"
 #include "glint/curvature/principal_frame.h"
 #include "glint/highlight/projector_set.h"
 #include "glint/mesh/adjacency.h"
@@ -153,4 +154,54 @@ TEST_CASE("frame_projectors: light indices, camera orientation and the region fi
   std::vector<HighlightProjector> filtered;
   frame_projectors(input, pool, ws, &filtered);
   CHECK(filtered.size() == 2);  // per light, not across lights
+}
+
+TEST_CASE("frame_projectors scans the frames unless the caller validated them") {
+  // A prepared scene's frames are validated once, when it is prepared, and its frames pass
+  // frames_validated: the search then checks only the sizes. Any other caller gets the full
+  // check, which names the vertex.
+  const mesh::ProceduralMesh pm = sphere(1.0, 32, 16);
+  const mesh::MeshAdjacency adj = mesh::build_adjacency(pm.mesh);
+  const PrincipalFrames good = frames_from_truth(pm);
+  ThreadPool pool(2);
+  RestrictionWorkspaces ws;
+  std::vector<FrameLight> lights(1);
+  lights[0].light.direction = {0, 0.3, 1};
+  FrameProjectorInput input;
+  input.mesh = &pm.mesh;
+  input.adjacency = &adj;
+  input.lights = lights;
+  input.eye.orthographic = true;
+  input.eye.direction = {0, 0, 1};
+  input.frames = &good;
+  std::vector<HighlightProjector> clean;
+  frame_projectors(input, pool, ws, &clean);
+  REQUIRE(clean.size() == 1);
+
+  // A NaN on the far side of the sphere, away from the highlight.
+  int32_t far = -1;
+  for (int32_t v = 0; v < pm.mesh.vertex_count() && far < 0; ++v)
+    if (pm.mesh.positions[size_t(v)].z < -0.9) far = v;
+  REQUIRE(far >= 0);
+  PrincipalFrames bad = good;
+  bad.kappa_min[size_t(far)] = std::nan("");
+  input.frames = &bad;
+  std::vector<HighlightProjector> out;
+  try {
+    frame_projectors(input, pool, ws, &out);
+    FAIL("frames not validated by the caller were not scanned");
+  } catch (const InputError& e) {
+    CHECK(e.place() == "principal frames: vertex " + std::to_string(far));
+  }
+
+  // Validated (the caller's promise): not scanned again, the same projectors as the clean
+  // frames'; the sizes are still checked.
+  input.frames_validated = true;
+  out.clear();
+  frame_projectors(input, pool, ws, &out);
+  REQUIRE(out.size() == 1);
+  CHECK(out[0].point.position == clean[0].point.position);
+  CHECK(out[0].triangles == clean[0].triangles);
+  bad.kappa_max.pop_back();
+  CHECK_THROWS_AS(frame_projectors(input, pool, ws, &out), InputError);
 }

@@ -34,10 +34,18 @@ namespace glint::highlight {
 
 using PrincipalFrames = curvature::CurvatureField;
 
+// How much of the check below a search repeats on the frames it is given. kFull: all of it.
+// kSizesOnly: the array sizes, for frames the caller validated in full before and has not
+// changed since (a prepared scene's curvature, validated once when the scene is prepared,
+// render/scene_preparation.h): the finiteness scan of 11 doubles a vertex, every frame, cost
+// the 128 x 128 sphere's frame about 2.5 %.
+enum class FramesCheck { kFull, kSizesOnly };
+
 // Throws InputError(source, "principal frames", ...) unless normal, e_max, e_min, kappa_max
-// and kappa_min have `vertex_count` entries, anisotropy_weight has 0 or `vertex_count`, and
-// every value is finite.
+// and kappa_min have `vertex_count` entries and anisotropy_weight has 0 or `vertex_count`;
+// with kFull, also InputError(source, "principal frames: vertex I", ...) unless every value
+// is finite, I the first vertex with a value that is not.
 void validate_principal_frames(const PrincipalFrames& frames, int32_t vertex_count,
-                               const std::string& source);
+                               const std::string& source, FramesCheck check = FramesCheck::kFull);
 
 }  // namespace glint::highlight

@@ -145,7 +145,10 @@ struct FrameProjectorInput {
   // directions (a scene that names its fallback reference wants that frame, unturned).
   std::optional<glm::dvec3> camera_reference;
   bool one_per_region = false;  // keep_one_per_region per light
-  FrameHooks hooks;             // the callables must outlive the frame_projectors call
+  // The caller ran validate_principal_frames(*frames, ...) in full and has not changed the
+  // frames since (a prepared scene's curvature): glint's search checks only their sizes.
+  bool frames_validated = false;
+  FrameHooks hooks;  // the callables must outlive the frame_projectors call
 };
 
 // What a frame's projectors cost (milliseconds and counts, all lights together).

@@ -183,12 +183,11 @@ std::vector<SpecularPoint> finish_specular_points(const mesh::TriangleMesh& mesh
 // chunks (the result does not depend on its size). Output: the points sorted by seed
 // triangle index, and the counters when `stats` is not null. The solves give candidates,
 // which finish_specular_points turns into points.
-// Throws InputError when mesh.normals or the frames do not have #V entries.
-std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
-                                                const PrincipalFrames& frames,
-                                                const ObjectLight& light, const ObjectEye& eye,
-                                                const SpecularPointOptions& options,
-                                                ThreadPool& pool,
-                                                SpecularPointStats* stats = nullptr);
+// Throws InputError when mesh.normals or the frames do not have #V entries, and (unless
+// frames_check is kSizesOnly: frames validated before) when a frame's value is not finite.
+std::vector<SpecularPoint> find_specular_points(
+    const mesh::TriangleMesh& mesh, const PrincipalFrames& frames, const ObjectLight& light,
+    const ObjectEye& eye, const SpecularPointOptions& options, ThreadPool& pool,
+    SpecularPointStats* stats = nullptr, FramesCheck frames_check = FramesCheck::kFull);
 
 }  // namespace glint::highlight
