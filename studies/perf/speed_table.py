@@ -40,6 +40,7 @@ import math
 import os
 import re
 import shutil
+import signal
 import statistics
 import subprocess
 import sys
@@ -131,15 +132,24 @@ def autogroup() -> str:
 
 
 class Hog:
-    """Another process taking one core: a busy loop, started and stopped around a run."""
+    """Another process taking one core: a busy loop, started and stopped around a run, and
+    under `timeout`, so that it ends within two minutes even if this script is killed."""
 
     def __enter__(self):
-        self.p = subprocess.Popen([sys.executable, "-c", "while True: pass"])
+        # Its own process group, not its own session (with the kernel's autogroups a new
+        # session would weigh the loop against all of the benchmark's threads together, not
+        # against each): killing the group ends `timeout` and the loop alike, where killing
+        # `timeout` alone would leave the loop running.
+        self.p = subprocess.Popen(["timeout", "120", sys.executable, "-c", "while True: pass"],
+                                  process_group=0)
         time.sleep(0.3)  # let it reach its loop
         return self
 
     def __exit__(self, *exc):
-        self.p.kill()
+        try:
+            os.killpg(self.p.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
         self.p.wait()
 
 
@@ -149,6 +159,7 @@ class Ctx:
         self.baseline = os.path.abspath(a.baseline) if a.baseline else None
         self.runs = 1 if a.quick else a.runs
         self.quick = a.quick
+        self.oversubscribe = [int(t) for t in a.oversubscribe.split(",") if t]
         self.build = os.path.abspath(a.build) if a.build else os.path.dirname(self.glint)
         self.meshes = os.path.join(self.build, "meshes")
         self.llvmpipe = os.path.join(self.build, "tools", "llvmpipe_bench")
@@ -390,7 +401,12 @@ def part_shared(ctx: Ctx) -> str:
     u, v = (100, 50) if ctx.quick else (1000, 500)
     scene = ctx.scene("torus-shared", torus_scene(u, v))
     start = load()
-    who_all = [name for name, _ in ctx.bins()] + ["llvmpipe"]
+    # glint with more threads than cores as well (--oversubscribe): with the loop, T threads
+    # of glint and the loop share two cores, so a fair scheduler gives glint 2 T / (T + 1)
+    # cores instead of 4/3 -- 1.5 at T = 3, 1.6 at T = 4 -- if the chunks, handed out
+    # dynamically, keep every thread busy; idle, the extra threads cost their switches.
+    extra = [f"glint {t} threads" for t in ctx.oversubscribe]
+    who_all = [name for name, _ in ctx.bins()] + extra + ["llvmpipe"]
     res = {f"{w} {k}": [] for w in who_all for k in ("idle", "hog")}
     # The CPU time of a frame (user + system) and the cores it had: the difference of two runs
     # of 10 and 40 frames under GNU time (the same start, load, warm-up and exit in both) over
@@ -429,6 +445,11 @@ def part_shared(ctx: Ctx) -> str:
             res[f"{name} idle"].append(ctx.bench(b, scene, frames=20)["frame_ms"])
             with Hog():
                 res[f"{name} hog"].append(ctx.bench(b, scene, frames=20)["frame_ms"])
+        for t, name in zip(ctx.oversubscribe, extra):
+            res[f"{name} idle"].append(ctx.bench(ctx.glint, scene, frames=20, threads=t)["frame_ms"])
+            with Hog():
+                res[f"{name} hog"].append(
+                    ctx.bench(ctx.glint, scene, frames=20, threads=t)["frame_ms"])
         if ctx.llvmpipe:
             res["llvmpipe idle"].append(ctx.llvmpipe_ms(scene, "1024x1024"))
             with Hog():
@@ -438,11 +459,16 @@ def part_shared(ctx: Ctx) -> str:
             with Hog():
                 cpu_and_cores(who, "hog")
     rows = []
+    two = res["glint idle"]  # goal 4's reference: glint's idle frame at the 2 threads asked for
     for who in who_all:
         a, b = res[f"{who} idle"], res[f"{who} hog"]
         if a:
+            per_run = [y / x for x, y in zip(a, b)]
+            against_two = [y / x for x, y in zip(two, b)]
             rows.append([who, fmt_ms(a), fmt_ms(b), f"{med(b) / med(a):.2f}",
-                         f"{med([y / x for x, y in zip(a, b)]):.2f} ({rng([y / x for x, y in zip(a, b)], '{:.2f}')})"])
+                         f"{med(per_run):.2f} ({rng(per_run, '{:.2f}')})",
+                         f"{med(against_two):.2f} ({rng(against_two, '{:.2f}')})"
+                         if who.startswith("glint") else ""])
     cpu_rows = []
     for who in ("glint", "llvmpipe"):
         if cpu[f"{who} idle"]:
@@ -452,11 +478,14 @@ def part_shared(ctx: Ctx) -> str:
                              f"{med(cores[f'{who} hog']):.2f} ({rng(cores[f'{who} hog'], '{:.2f}')})"])
     return "\n".join([
         f"### A shared machine (load {start} at the start, {load()} at the end)\n",
-        f"The torus at {u} x {v} x 2 faces, 1024 x 1024, base pass, 2 threads; each run without "
+        f"The torus at {u} x {v} x 2 faces, 1024 x 1024, base pass, 2 threads (glint also at "
+        f"{', '.join(map(str, ctx.oversubscribe)) or 'no other count'} threads on the same 2 "
+        "cores); each run without "
         "and then with another process taking one core (`python3 -c 'while True: pass'`, "
         f"unpinned, started by this script: in the benchmark's session{autogroup()}), {ctx.runs} runs.\n",
         common.md_table(["renderer", "frame ms", "frame ms, one core taken", "ratio of medians",
-                         "ratio per run"], rows),
+                         "ratio per run", "one core taken / glint idle at 2 threads (per run)"],
+                        rows),
         "",
         f"The CPU time of a frame and the cores it had (GNU time's user + system over a {few}- and a "
         f"{many}-frame run, the difference per frame; over the frame time), in the same runs:\n",
@@ -568,6 +597,8 @@ def main() -> int:
     ap.add_argument("--parts", default=",".join(PARTS))
     ap.add_argument("--out", help="folder for the plots (default: none; docs/performance for the page)")
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--oversubscribe", default="3,4",
+                    help="the shared part's extra thread counts for glint (more than the cores)")
     a = ap.parse_args()
     parts = [p for p in a.parts.split(",") if p]
     bad = [p for p in parts if p not in PARTS]
