@@ -225,19 +225,22 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
       continue;
     }
     if ((c0 | c1 | c2) == 0) {  // the common case: no clipping
-      WindowVertex w[3];
-      for (int i = 0; i < 3; ++i) {
-        const int32_t v = tri[i];
-        w[i] = {
-            post.X[v], post.Y[v], post.z[v], post.inv_w[v], ctx.varyings + size_t(v) * kMaxVaryings,
-            0};
-      }
-      const int32_t X[3] = {w[0].X, w[1].X, w[2].X}, Y[3] = {w[0].Y, w[1].Y, w[2].Y};
+      // The facing from the snapped positions straight from the vertex arrays, and the
+      // vertices gathered only for a triangle that survives it: about half of a closed mesh's
+      // triangles face away, and gathering first (to the stack, then reading X and Y back)
+      // cost the 128 x 128 sphere's setup a store-forwarding stall a triangle.
+      const int32_t X[3] = {post.X[tri[0]], post.X[tri[1]], post.X[tri[2]]},
+                    Y[3] = {post.Y[tri[0]], post.Y[tri[1]], post.Y[tri[2]]};
       const int64_t area2 = area2_of(X, Y);
       const bool front = is_front(area2, ctx.state.front_face);
       if (area2 == 0 || is_culled(front, ctx.state.cull)) {
         ++out.culled;
         continue;
+      }
+      WindowVertex w[3];
+      for (int i = 0; i < 3; ++i) {
+        const int32_t v = tri[i];
+        w[i] = {X[i], Y[i], post.z[v], post.inv_w[v], ctx.varyings + size_t(v) * kMaxVaryings, 0};
       }
       const size_t before = out.triangles.size();
       emit(w[0], w[1], w[2], area2, front, prim, flat, W, H, fixups, out);
