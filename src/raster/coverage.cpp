@@ -262,8 +262,11 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
     const int32_t y0 = std::max(t.bbox[1], ty0), y1 = std::min(t.bbox[3], ty1);
     if (x0 > x1 || y0 > y1) continue;
     const int64_t px = pixel_centre(x0), py = pixel_centre(y0);
-    const Edge e0 = triangle_edge(t, 0, px, py), e1 = triangle_edge(t, 1, px, py),
-               e2 = triangle_edge(t, 2, px, py);
+    // One array that the small-box test and scan take by reference: a braced {e0, e1, e2}
+    // there was a copy of the three edges to the stack for each call, every triangle.
+    const Edge e[3] = {triangle_edge(t, 0, px, py), triangle_edge(t, 1, px, py),
+                       triangle_edge(t, 2, px, py)};
+    const Edge &e0 = e[0], &e1 = e[1], &e2 = e[2];
     const Edge* edges[3] = {&e0, &e1, &e2};
     const int32_t n = x1 - x0 + 1;  // pixels of the box in a row
     // A pixel whose stored depth is below the triangle's smallest vertex depth (less a margin
@@ -274,8 +277,8 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
     const bool occlusion_test = job.state.depth_test != DepthTest::kAlways;
     const float z_floor = std::min({t.z[0], t.z[1], t.z[2]}) - 1e-6f;
 #if defined(GLINT_HAVE_AVX2_PATH)
-    if (job.isa == VectorIsa::kAvx2 && small_box_fits(t, {e0, e1, e2}, n, y1 - y0 + 1)) {
-      scan_small_box(job, t, {e0, e1, e2}, x0, y0, x1, y1, occlusion_test, z_floor, c, shaded);
+    if (job.isa == VectorIsa::kAvx2 && small_box_fits(t, e, n, y1 - y0 + 1)) {
+      scan_small_box(job, t, e, x0, y0, x1, y1, occlusion_test, z_floor, c, shaded);
       continue;
     }
 #endif
