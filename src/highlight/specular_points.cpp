@@ -26,9 +26,10 @@ namespace glint::highlight {
 namespace {
 
 // True when one of the n doubles at x is an infinity or a NaN (x - x is 0 for every finite x,
-// NaN otherwise). Two lanes at a time without a branch: the frames are scanned every frame,
-// and the per-vertex loop below, with its finiteness test per value, cost the 128 x 128
-// sphere's frame 4.5 %; only frames that fail this scan take that loop, to name the vertex.
+// NaN otherwise). Two lanes at a time without a branch: the frames were scanned every frame
+// (a prepared scene's are now scanned once, FramesCheck), and the per-vertex loop below, with
+// its finiteness test per value, cost the 128 x 128 sphere's frame 4.5 %; only frames that
+// fail this scan take that loop, to name the vertex.
 bool any_nonfinite(const double* x, size_t n) {
   size_t i = 0;
   bool bad = false;
