@@ -24,8 +24,11 @@ std::string hex(unsigned code) {
   return text;
 }
 
-[[noreturn]] void unavailable(const std::string& what) {
-  throw glint::port::DeviceUnavailable(what + " (EGL error " + hex(unsigned(eglGetError())) + ")");
+// EGL's error is named where an EGL call failed; a refusal of glint's own (a software device
+// for --gpu) has none, and eglGetError would only report the teardown's EGL_SUCCESS.
+[[noreturn]] void unavailable(const std::string& what, bool egl_failed = true) {
+  throw glint::port::DeviceUnavailable(
+      egl_failed ? what + " (EGL error " + hex(unsigned(eglGetError())) + ")" : what);
 }
 
 // Makes an OpenGL 4.5 core context current on `display`; false when the display cannot.
@@ -116,7 +119,7 @@ void EglContext::create(Platform platform) {
         release();
     }
     if (context_ == EGL_NO_CONTEXT)
-      unavailable("no EGL device gives a hardware OpenGL 4.5 core context");
+      unavailable("no EGL device gives a hardware OpenGL 4.5 core context", false);
   }
   renderer_ = gl_string(GL_RENDERER);
   version_ = gl_string(GL_VERSION);

@@ -114,7 +114,8 @@ foreach(variant ${GLINT_GL_VARIANTS})
   list(APPEND variant_names "variant ${variant}")
 endforeach()
 glint_port_tests(PREFIX port TARGET glint-gl MISSING "${GLINT_GL_MISSING}" FAULTS ${GLINT_GL_FAULTS}
-                 SKIPPED_NAMES ${variant_names} "half-float candidate" "README quick start")
+                 SKIPPED_NAMES ${variant_names} "half-float candidate" "README quick start"
+                               "info --gpu refuses a software device")
 
 # glint-gl's correct-port variants, each on scenes where it changes what is computed, which
 # must PASS without a WARN: for filter8 and half_target also hl_intensity_add, which the tier
@@ -160,6 +161,13 @@ add_test(NAME "port: render_candidate refuses a folder it did not make"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/render_candidate_refuses.sh
                  ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-scratch/render-candidate-refuses
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# --gpu where only llvmpipe exists: glint-gl's own one-line refusal (skipped on a GPU machine).
+if(TARGET glint-gl)
+  add_test(NAME "port: info --gpu refuses a software device"
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/info_gpu.sh $<TARGET_FILE:glint-gl>)
+  set_tests_properties("port: info --gpu refuses a software device" PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 
 # The README's "Checking a port" commands, as written, on one scene.
 if(TARGET glint-gl AND TARGET glint)
