@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# tools/port_study.sh [--update] [--margins-only] [OUT] -- the GLSL port measured against
+# tools/port_study.sh [--update] [--margins-only | --classes-only] [OUT] -- the GLSL port measured against
 # glint, scene by scene (docs/porting.md, "The GLSL port, measured" and "Margins").
 #
 # 1. (not with --margins-only) Renders every scene that has a golden with glint (with the Z
 #    and highlight AOVs, frame 0) and with build/glint-gl, then build/tools/port_study
 #    classifies each pixel (silhouette, texture border, interior) and counts the pixels over
-#    1e-4, 1e-3, 1e-2 and 1e-1 per class: a markdown table on stdout.
+#    1e-4, 1e-3, 1e-2 and 1e-1 per class: a markdown table on stdout (and in OUT/gl-classes.md;
+#    --update rewrites the page's gl-classes section with it).
 # 2. The margins: every build of the port (BUILD/glint-gl, each correct-port variant
 #    BUILD/variants/glint-gl-NAME, each fault BUILD/faults/glint-gl-NAME) renders every golden
 #    scene (tests/port/render_candidate.sh) and `glint port check` judges it under the shipped
@@ -21,11 +22,12 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD:-$root/build}
-update=0 classes=1
+update=0 classes=1 margins=1
 while [ $# -gt 0 ]; do
   case $1 in
     --update) update=1 ;;
     --margins-only) classes=0 ;;
+    --classes-only) margins=0 ;;
     *) break ;;
   esac
   shift
@@ -33,17 +35,29 @@ done
 out=${1:-$root/out/port_study}
 mkdir -p "$out"
 if [ $classes -eq 1 ]; then
+table=$out/gl-classes.md
+{
+echo "Made by \`tools/port_study.sh --update\` (part 1) at $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo '?'); do not edit by hand."
+echo
 echo "| scene | pixels | max error | > 1e-4 | > 1e-3 | > 1e-2 | silhouette > 1e-3 | texture border > 1e-3 | interior > 1e-3 | interior max |"
 echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+} >"$table"
 for d in "$root"/golden/*/; do
   n=$(basename "$d")
   scene=$root/scenes/$n.json
   [ -f "$scene" ] || continue
   echo "port_study: $n" >&2
   "$build/glint" render "$scene" -o "$out/$n.glint.exr" --aov Z,highlight >/dev/null
-  "$build/glint-gl" "$scene" -o "$out/$n.port.exr" 2>/dev/null
+  # A scene whose point search the port refuses is drawn with glint's (--cpu-points), as
+  # tests/port/render_candidate.sh does, and named so in the table.
+  label=$n
+  if ! "$build/glint-gl" "$scene" -o "$out/$n.port.exr" 2>"$out/$n.stderr.txt"; then
+    grep -q -- "(--cpu-points uses glint's)" "$out/$n.stderr.txt" || { cat "$out/$n.stderr.txt" >&2; exit 1; }
+    "$build/glint-gl" "$scene" -o "$out/$n.port.exr" --cpu-points
+    label="$n (--cpu-points)"
+  fi
   "$build/tools/port_study" "$out/$n.glint.exr" "$out/$n.port.exr" >"$out/$n.json"
-  python3 - "$n" "$out/$n.json" <<'PY'
+  python3 - "$label" "$out/$n.json" <<'PY'
 import json, sys
 name, j = sys.argv[1], json.load(open(sys.argv[2]))
 cls = ["silhouette", "texture_border", "interior"]
@@ -55,8 +69,31 @@ print("| %s | %d | %.2e | %s | %s | %s | %d | %d | %d | %.1e |" % (
     j["silhouette"]["over_1e-3"], j["texture_border"]["over_1e-3"], j["interior"]["over_1e-3"],
     j["interior"]["max_error"]))
 PY
-done
+done >>"$table"
+python3 - "$table" <<'PY' >>"$table"
+# The summary the page's prose reads: the scenes, and where each class's worst pixel is.
+import sys
+rows = [l.split("|")[1:-1] for l in open(sys.argv[1]) if l.startswith("| ") and
+        not l.startswith("| scene")]
+worst = lambda col: max(rows, key=lambda r: float(r[col]))
+sil, inner = worst(6), worst(9)
+print("\n%d scenes. Silhouette pixels over 1e-3: at most %s in a scene (%s); interior: "
+      "within %s (%s)." % (len(rows), sil[6].strip(), sil[0].strip(), inner[9].strip(),
+                           inner[0].strip()))
+PY
+cat "$table"
+if [ $update -eq 1 ]; then
+  python3 - "$root" "$table" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[1] + "/tools")
+from doc_section import replace_section
+if not replace_section(sys.argv[1] + "/docs/porting.md", "gl-classes", open(sys.argv[2]).read()):
+    sys.exit("port_study.sh: docs/porting.md has no gl-classes section")
+PY
+  echo "port_study: docs/porting.md's per-scene table rewritten" >&2
 fi
+fi
+[ $margins -eq 1 ] || exit 0
 
 # 2. The margins of every build.
 builds=("correct=$build/glint-gl")
