@@ -19,6 +19,12 @@ constexpr int64_t end_of(uint64_t range) { return int64_t(range >> 32); }
 // microseconds apart, and waking a sleeping thread took about 30 us per run on the VM glint is
 // measured on (ten runs a frame: 0.3 ms). Polling is bounded, so an idle pool costs nothing.
 constexpr std::chrono::microseconds kPoll(100);
+// The first part of a poll spins on the core (a run that opens within it is seen within
+// nanoseconds); the rest yields the core between checks (sched_yield), which costs nothing
+// when no other thread is runnable there and otherwise lets that thread run: with more threads
+// than cores, or another process on the machine, it may be the worker whose chunk everyone
+// waits for.
+constexpr std::chrono::microseconds kSpin(20);
 
 inline void cpu_relax() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -26,16 +32,25 @@ inline void cpu_relax() {
 #endif
 }
 
-// Polls done() until it holds or `limit` has passed; returns done().
+// Polls done() until it holds or `limit` has passed, spinning for the first kSpin of it and
+// yielding the core after; returns done().
 template <class Done>
 bool poll_for(std::chrono::microseconds limit, Done done) {
-  if (limit.count() == 0) return done();
-  const auto deadline = std::chrono::steady_clock::now() + limit;
+  const auto start = std::chrono::steady_clock::now();
+  const auto spin_until = start + std::min(limit, kSpin);
+  const auto deadline = start + limit;
   for (;;) {
     for (int i = 0; i < 64; ++i) {
       if (done()) return true;
       cpu_relax();
     }
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) return done();
+    if (now >= spin_until) break;
+  }
+  for (;;) {
+    if (done()) return true;
+    std::this_thread::yield();
     if (std::chrono::steady_clock::now() >= deadline) return done();
   }
 }
@@ -54,9 +69,11 @@ ThreadPool::ThreadPool(int threads, SchedulePerturbation perturb) : perturb_(per
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
   if (threads <= 0) threads = cores;
   size_ = threads;
-  // More threads than cores: a polling thread would take the core from one that has work.
+  // The same with more threads than cores: past kSpin a poll gives the core to any thread
+  // that has work there, where a wait that slept at once paid a wake-up per run (the 128^2
+  // sphere took 0.23 ms a frame at 3 threads on 2 cores against 0.17 at 2).
   // (Set before any worker starts, which reads it at once.)
-  poll_ = threads <= cores ? kPoll : std::chrono::microseconds(0);
+  poll_ = kPoll;
   blocks_.reset(new Block[size_]);
   for (int i = 1; i < threads; ++i) {
     try {

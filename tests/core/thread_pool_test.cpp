@@ -3,6 +3,9 @@
 // blocks are reused by each run, so a worker left over from the previous run would show).
 #include <doctest/doctest.h>
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <stdexcept>
@@ -66,6 +69,44 @@ TEST_CASE("ThreadPool::run: thousands of back-to-back runs, each sees only its o
     for (int64_t c = 0; c < chunks; ++c) ok = ok && out[size_t(c)] == run * 1000 + c;
     REQUIRE_MESSAGE(ok, "run " << run);
   }
+}
+
+TEST_CASE(
+    "ThreadPool: with more threads than cores, the waits between back-to-back runs do not sleep") {
+  // A pool with one thread more than the cores, as a default that oversubscribes would make.
+  // Its idle threads poll for a while (yielding the core) before they sleep, as a pool of at
+  // most one thread a core does: a pool whose waits slept at once paid a wake-up a run, and
+  // every worker's sleep is a voluntary context switch of this process (getrusage's ru_nvcsw;
+  // a yield is not one). Back to back, the runs come microseconds apart, so only a thread
+  // that lost its core for the whole poll sleeps; before, 2000 runs made about 2000 (T - 1).
+  const int threads = int(std::max(1u, std::thread::hardware_concurrency())) + 1;
+  ThreadPool pool(threads);
+  REQUIRE(pool.size() == threads);
+  const auto voluntary_switches = [] {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return int64_t(u.ru_nvcsw);
+  };
+  // Chunks of a few microseconds each, so that every worker joins the run before it ends
+  // (with empty chunks the caller ran them all while the workers were still waking, and a
+  // worker that never caught a run open never waited long enough to sleep either).
+  const int64_t chunks = 4 * threads;
+  std::vector<std::atomic<int64_t>> out(static_cast<size_t>(chunks));
+  const auto run_once = [&](int run) {
+    pool.run(chunks, [&](int64_t c) {
+      const auto t0 = std::chrono::steady_clock::now();
+      while (std::chrono::steady_clock::now() - t0 < std::chrono::microseconds(2)) {
+      }
+      out[size_t(c)].fetch_add(run, std::memory_order_relaxed);
+    });
+  };
+  for (int run = 0; run < 100; ++run) run_once(run);  // every worker has started and joined
+  const int runs = 2000;
+  const int64_t before = voluntary_switches();
+  for (int run = 0; run < runs; ++run) run_once(run);
+  const int64_t slept = voluntary_switches() - before;
+  INFO(threads << " threads, " << runs << " runs: " << slept << " voluntary context switches");
+  CHECK(slept < runs / 4);
 }
 
 TEST_CASE("ThreadPool::run: a participant takes its own contiguous block front to back") {
