@@ -3,7 +3,7 @@
 more workers than cores keep a frame near its idle time when another process takes a core?
 
     python3 studies/perf/shared_threads.py [--glint build/glint] [--threads 2,3,4] [--runs 5]
-        [--frames 20] [--perf-stat]
+        [--frames 20] [--perf-stat] [--baseline OLD_GLINT] [--hog-log FILE]
 
 The 1M-face torus of speed_table.py's "shared" part (1024 x 1024, base pass) is benched with each
 thread count of --threads, without and then with a busy loop taking one core, the thread counts
@@ -11,7 +11,9 @@ alternating run by run. Printed: per thread count, the frame's median and range 
 loop, its own slow-down (loop / idle, per run) and the one that goal 4 asks for: the frame with
 the loop against the idle frame of the first thread count (the user's, per run). With --perf-stat
 each bench runs under `perf stat` and the table gains the cores a run had (task-clock over wall)
-and its context switches.
+and its context switches. With --baseline, that build runs too, at the first thread count, in
+the same alternation (its row is the reference of the last column then: the old build at the
+user's thread count); --hog-log appends each busy loop's window to FILE ("START END UTC").
 
 The busy loop is speed_table.py's (under `timeout`, killed with its process group when each
 measurement ends, also on error). speed_table.py's shared part gives the same frame times at 3 and
@@ -72,41 +74,47 @@ def main() -> int:
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--frames", type=int, default=20)
     ap.add_argument("--perf-stat", action="store_true")
+    ap.add_argument("--baseline")
+    ap.add_argument("--hog-log")
     a = ap.parse_args()
     counts = [int(t) for t in a.threads.split(",") if t]
+    # (label, binary, threads): the baseline first, at the first count
+    who = ([(f"baseline {counts[0]}", a.baseline, counts[0])] if a.baseline else []) + \
+        [(str(t), a.glint, t) for t in counts]
     work = tempfile.mkdtemp(prefix="shared_threads.")
     scene = os.path.join(work, "torus.json")
     with open(scene, "w") as f:
         json.dump(torus_scene(1000, 500), f)
-    got = {(t, k): [] for t in counts for k in ("idle", "hog")}
+    got = {(w, k): [] for w, _, _ in who for k in ("idle", "hog")}
     start = load()
     for r in range(a.runs):
         print(f"shared_threads: run {r + 1}/{a.runs} (load {load()})", file=sys.stderr, flush=True)
-        for t in counts:
-            got[(t, "idle")].append(bench(a.glint, scene, t, a.frames, a.perf_stat))
-            with Hog():
-                got[(t, "hog")].append(bench(a.glint, scene, t, a.frames, a.perf_stat))
-    base = [d["frame_ms"] for d in got[(counts[0], "idle")]]
+        for w, b, t in who:
+            got[(w, "idle")].append(bench(b, scene, t, a.frames, a.perf_stat))
+            with Hog(a.hog_log):
+                got[(w, "hog")].append(bench(b, scene, t, a.frames, a.perf_stat))
+    ref = who[0][0]
+    base = [d["frame_ms"] for d in got[(ref, "idle")]]
     print(f"The torus at 1000 x 500 x 2 faces, 1024 x 1024, base pass, `glint bench --frames "
           f"{a.frames} --warmup-ms 300`; each thread count without and then with a busy loop "
           f"taking one core, {a.runs} alternating runs; {os.cpu_count()} logical cores; load "
           f"{start} at the start, {load()} at the end.\n")
     head = ["threads", "frame ms", "frame ms, one core taken", "taken / idle (per run)",
-            f"taken / idle at {counts[0]} threads (per run)"]
+            f"taken / idle of {'the baseline at ' if a.baseline else ''}{counts[0]} threads (per run)"]
     if a.perf_stat:
         head += ["cores idle", "cores taken", "context switches idle", "taken"]
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
-    for t in counts:
-        idle = [d["frame_ms"] for d in got[(t, "idle")]]
-        hog = [d["frame_ms"] for d in got[(t, "hog")]]
-        row = [str(t), cell(idle, "{:.1f}"), cell(hog, "{:.1f}"),
+    for w, _, _ in who:
+        idle = [d["frame_ms"] for d in got[(w, "idle")]]
+        hog = [d["frame_ms"] for d in got[(w, "hog")]]
+        row = [w, cell(idle, "{:.1f}"), cell(hog, "{:.1f}"),
                cell([y / x for x, y in zip(idle, hog)]), cell([y / x for x, y in zip(base, hog)])]
         if a.perf_stat:
             for k in ("idle", "hog"):
-                row.append(cell([d["cores"] for d in got[(t, k)]]))
+                row.append(cell([d["cores"] for d in got[(w, k)]]))
             for k in ("idle", "hog"):
-                row.append(cell([d.get("context-switches", 0.0) for d in got[(t, k)]], "{:.0f}"))
+                row.append(cell([d.get("context-switches", 0.0) for d in got[(w, k)]], "{:.0f}"))
         print("| " + " | ".join(row) + " |")
     return 0
 

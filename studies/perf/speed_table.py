@@ -133,9 +133,19 @@ def autogroup() -> str:
 
 class Hog:
     """Another process taking one core: a busy loop, started and stopped around a run, and
-    under `timeout`, so that it ends within two minutes even if this script is killed."""
+    under `timeout`, so that it ends within two minutes even if this script is killed. With
+    `log`, each window is appended to that file as a line "START END UTC" (ISO times), so that
+    others measuring on the same machine can discard what they timed meanwhile."""
+
+    def __init__(self, log: str | None = None):
+        self.log = log
+
+    @staticmethod
+    def utc() -> str:
+        return time.strftime("%Y-%m-%dT%H:%M:%S", time.gmtime())
 
     def __enter__(self):
+        self.start = self.utc()
         # Its own process group, not its own session (with the kernel's autogroups a new
         # session would weigh the loop against all of the benchmark's threads together, not
         # against each): killing the group ends `timeout` and the loop alike, where killing
@@ -151,6 +161,9 @@ class Hog:
         except ProcessLookupError:
             pass
         self.p.wait()
+        if self.log:
+            with open(self.log, "a") as f:
+                f.write(f"{self.start} {self.utc()} UTC\n")
 
 
 class Ctx:
@@ -160,6 +173,7 @@ class Ctx:
         self.runs = 1 if a.quick else a.runs
         self.quick = a.quick
         self.oversubscribe = [int(t) for t in a.oversubscribe.split(",") if t]
+        self.hog_log = a.hog_log
         self.build = os.path.abspath(a.build) if a.build else os.path.dirname(self.glint)
         self.meshes = os.path.join(self.build, "meshes")
         self.llvmpipe = os.path.join(self.build, "tools", "llvmpipe_bench")
@@ -443,20 +457,20 @@ def part_shared(ctx: Ctx) -> str:
         log(f"shared run {r + 1}/{ctx.runs}")
         for name, b in ctx.bins():
             res[f"{name} idle"].append(ctx.bench(b, scene, frames=20)["frame_ms"])
-            with Hog():
+            with Hog(ctx.hog_log):
                 res[f"{name} hog"].append(ctx.bench(b, scene, frames=20)["frame_ms"])
         for t, name in zip(ctx.oversubscribe, extra):
             res[f"{name} idle"].append(ctx.bench(ctx.glint, scene, frames=20, threads=t)["frame_ms"])
-            with Hog():
+            with Hog(ctx.hog_log):
                 res[f"{name} hog"].append(
                     ctx.bench(ctx.glint, scene, frames=20, threads=t)["frame_ms"])
         if ctx.llvmpipe:
             res["llvmpipe idle"].append(ctx.llvmpipe_ms(scene, "1024x1024"))
-            with Hog():
+            with Hog(ctx.hog_log):
                 res["llvmpipe hog"].append(ctx.llvmpipe_ms(scene, "1024x1024"))
         for who in ("glint", "llvmpipe"):
             cpu_and_cores(who, "idle")
-            with Hog():
+            with Hog(ctx.hog_log):
                 cpu_and_cores(who, "hog")
     rows = []
     two = res["glint idle"]  # goal 4's reference: glint's idle frame at the 2 threads asked for
@@ -597,6 +611,7 @@ def main() -> int:
     ap.add_argument("--parts", default=",".join(PARTS))
     ap.add_argument("--out", help="folder for the plots (default: none; docs/performance for the page)")
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--hog-log", help="append each busy loop's window (\"START END UTC\") to this file")
     ap.add_argument("--oversubscribe", default="3,4",
                     help="the shared part's extra thread counts for glint (more than the cores)")
     a = ap.parse_args()

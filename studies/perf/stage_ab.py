@@ -5,11 +5,12 @@ figures of docs/performance.md's "what each step bought" and of the commit messa
 steps come from it, with A the build before a step and B the build after it.
 
     python3 studies/perf/stage_ab.py A_GLINT B_GLINT [--scene scenes/table_sphere.json]
-        [--size 128x128] [--threads 1] [--frames 1000] [--runs 9]
+        [--size 128x128] [--threads 1] [--threads-b N] [--frames 1000] [--runs 9]
         [--stages frame_ms,base_pass,specular_points]
 
 Stages are the keys of `glint bench`'s "stages_ms" (vertex, setup, raster_and_shade, base_pass,
-specular_points, halfway_per_vertex, point_search, projectors_and_walk, ...) or frame_ms. The load
+specular_points, halfway_per_vertex, point_search, projectors_and_walk, ...) or frame_ms. --threads-b runs B
+at another thread count than A (a default thread count against the old one). The load
 average is printed before and after: on a shared machine read the paired ratio, not the times.
 """
 from __future__ import annotations
@@ -25,8 +26,8 @@ def load() -> str:
     return " ".join(open("/proc/loadavg").read().split()[:3])
 
 
-def bench(binary: str, a: argparse.Namespace) -> dict:
-    cmd = [binary, "bench", a.scene, "--size", a.size, "--threads", str(a.threads), "--frames",
+def bench(binary: str, threads: int, a: argparse.Namespace) -> dict:
+    cmd = [binary, "bench", a.scene, "--size", a.size, "--threads", str(threads), "--frames",
            str(a.frames)]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
@@ -49,20 +50,24 @@ def main() -> int:
     ap.add_argument("--scene", default="scenes/table_sphere.json")
     ap.add_argument("--size", default="128x128")
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--threads-b", type=int, help="B's thread count (default: --threads)")
     ap.add_argument("--frames", type=int, default=1000)
     ap.add_argument("--runs", type=int, default=9)
     ap.add_argument("--stages", default="frame_ms,base_pass,specular_points")
     a = ap.parse_args()
+    threads = {"A": a.threads, "B": a.threads if a.threads_b is None else a.threads_b}
     stages = [s for s in a.stages.split(",") if s]
     got = {(who, s): [] for who in ("A", "B") for s in stages}
     start = load()
     for r in range(a.runs):
         print(f"stage_ab: run {r + 1}/{a.runs}", file=sys.stderr, flush=True)
         for who, binary in (("A", a.a), ("B", a.b)):
-            d = bench(binary, a)
+            d = bench(binary, threads[who], a)
             for s in stages:
                 got[(who, s)].append(value(d, s))
-    print(f"{a.scene} at {a.size}, {a.threads} thread(s), {a.frames} frames a run, {a.runs} "
+    counts = (f"{a.threads} thread(s)" if threads["A"] == threads["B"]
+              else f"A {threads['A']} thread(s), B {threads['B']}")
+    print(f"{a.scene} at {a.size}, {counts}, {a.frames} frames a run, {a.runs} "
           f"alternating runs; load {start} at the start, {load()} at the end")
     print("| stage | A ms | B ms | B / A (paired) |")
     print("|---|---|---|---|")
