@@ -5,6 +5,7 @@ command: the tables docs/performance.md shows, and its log-log plots.
     python3 studies/perf/speed_table.py [--glint build/glint] [--baseline OLD_GLINT] [--runs 5]
         [--parts curvature,first-image,frames,shared,scale] [--out docs/performance] [--quick]
         [--build DIR]   (meshes/ and tools/llvmpipe_bench; default: the folder of --glint)
+        [--oversubscribe 3,4] [--hog-log FILE]   (the shared part: see below)
 
 Parts (each a Markdown section on stdout; progress on stderr):
   curvature    `glint curvature MESH --compare cgal --jet-degree 2 --threads 2` on the scanned
@@ -20,7 +21,9 @@ Parts (each a Markdown section on stdout; progress on stderr):
                at 1024 x 1024 against Mesa llvmpipe's frame (tools/llvmpipe_bench, 2 threads).
   shared       the 1M-face torus at 1024 x 1024 (base pass, 2 threads) with one core taken by
                another process (a busy loop) against the same frame without it, glint and
-               llvmpipe, runs alternating.
+               llvmpipe, runs alternating; glint also at the --oversubscribe thread
+               counts. --hog-log appends each busy loop's window to FILE ("START END UTC"),
+               for others measuring on the same machine.
   scale        frame time, preprocessing time and peak memory against faces (the torus knot,
                2,880 to 1,000,000 faces, 1024 x 1024) and pixels (256^2 to 4096^2, 46,080
                faces), beside llvmpipe's frame; least-squares growth exponents; SVG plots.

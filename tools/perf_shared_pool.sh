@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# tools/perf_shared_pool.sh -- every figure of the pool's shared-machine step (issue 27, goal 4):
+# the pool's waits that yield the core, and what a thread count above the cores would cost or buy.
+#
+# usage: tools/perf_shared_pool.sh OLD_GLINT NEW_GLINT [--runs N] [--hog-log FILE] [--meshes DIR]
+#
+# 1. Idle small frames, `studies/perf/stage_ab.py OLD NEW` (alternating runs, paired ratios):
+#    the sphere at 128 x 128 at 2 threads each, at 3 threads each (more threads than the cores:
+#    where the old pool's waits slept), and OLD at 2 against NEW at 3 (what a default of one
+#    thread more than the cores would do to the user's frame); the sphere at 512 x 512 and
+#    CGAL's knot1.off at 1024 x 1024, OLD at 2 against NEW at 3.
+# 2. The 1M-face torus at 1024 x 1024 with one core taken by a busy loop,
+#    `studies/perf/shared_threads.py --baseline OLD` (OLD at 2 threads; NEW at 2, 3 and 4).
+# Each table states the load average; on a shared machine read the paired ratios, and the
+# fastest runs (the range's low end) for what an idle machine gives. Every busy loop runs under
+# `timeout` in its own process group and is killed when its measurement ends, also on error;
+# --hog-log appends each loop's window ("START END UTC") to FILE. About 4 minutes at --runs 9.
+# knot1.off comes from --meshes (default: build/meshes, which CMake extracts).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+[ $# -ge 2 ] || { echo "usage: $0 OLD_GLINT NEW_GLINT [--runs N] [--hog-log FILE] [--meshes DIR]" >&2; exit 2; }
+old=$(realpath "$1") new=$(realpath "$2")
+shift 2
+runs=9 hog_log=() meshes="$root/build/meshes"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --runs) runs=$2; shift 2 ;;
+    --hog-log) hog_log=(--hog-log "$2"); shift 2 ;;
+    --meshes) meshes=$2; shift 2 ;;
+    *) echo "$0: unknown argument $1" >&2; exit 2 ;;
+  esac
+done
+for b in "$old" "$new"; do [ -x "$b" ] || { echo "$0: $b: not an executable" >&2; exit 2; }; done
+knot1=$(realpath -m "$meshes/knot1.off")
+[ -f "$knot1" ] || { echo "$0: $knot1: no such mesh (--meshes)" >&2; exit 2; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cat >"$work/knot1.json" <<EOF
+{"image": {"width": 1024, "height": 1024},
+ "camera": {"position": [0, 0, 2.2], "target": [0, 0, 0], "up": [0, 1, 0], "fov": 45,
+            "near": 0.1, "far": 100},
+ "lights": [{"type": "directional", "direction": [1, 1, 1]}],
+ "material": {"shading": "phong", "albedo": [0.8, 0.3, 0.2], "ka": 0.1, "kd": 0.7, "ks": 0.5,
+              "shininess": 40},
+ "mesh": {"file": "$knot1"}}
+EOF
+ab() { python3 "$root/studies/perf/stage_ab.py" "$old" "$new" --runs "$runs" --stages frame_ms "$@"; echo; }
+cd "$root"
+echo "## Idle small frames (A = OLD, B = NEW)"; echo
+ab --size 128x128 --threads 2
+ab --size 128x128 --threads 3
+ab --size 128x128 --threads 2 --threads-b 3
+ab --size 512x512 --frames 500 --threads 2 --threads-b 3
+ab --scene "$work/knot1.json" --size 1024x1024 --frames 200 --threads 2 --threads-b 3
+echo "## One core taken"; echo
+python3 "$root/studies/perf/shared_threads.py" --glint "$new" --baseline "$old" --threads 2,3,4 \
+  --runs $(( runs < 5 ? runs : 5 )) "${hog_log[@]}"
