@@ -58,15 +58,18 @@ def main() -> int:
     threads = {"A": a.threads, "B": a.threads if a.threads_b is None else a.threads_b}
     stages = [s for s in a.stages.split(",") if s]
     got = {(who, s): [] for who in ("A", "B") for s in stages}
+    ran = {"A": set(), "B": set()}  # the thread counts `glint bench` reports it ran with
     start = load()
     for r in range(a.runs):
         print(f"stage_ab: run {r + 1}/{a.runs}", file=sys.stderr, flush=True)
         for who, binary in (("A", a.a), ("B", a.b)):
             d = bench(binary, threads[who], a)
+            ran[who].add(int(d["threads"]))
             for s in stages:
                 got[(who, s)].append(value(d, s))
-    counts = (f"{a.threads} thread(s)" if threads["A"] == threads["B"]
-              else f"A {threads['A']} thread(s), B {threads['B']}")
+    reported = {who: "/".join(map(str, sorted(ran[who]))) for who in ran}
+    counts = (f"{reported['A']} thread(s)" if reported["A"] == reported["B"]
+              else f"A {reported['A']} thread(s), B {reported['B']}")
     print(f"{a.scene} at {a.size}, {counts}, {a.frames} frames a run, {a.runs} "
           f"alternating runs; load {start} at the start, {load()} at the end")
     print("| stage | A ms | B ms | B / A (paired) |")

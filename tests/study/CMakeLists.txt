@@ -43,6 +43,24 @@ add_test(NAME "perf: stage_ab smoke"
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties("perf: stage_ab smoke" PROPERTIES LABELS "study"
   PASS_REGULAR_EXPRESSION "\\| point_search \\| [0-9.]+ \\([0-9.-]+\\) \\| [0-9.]+ \\([0-9.-]+\\) \\| [0-9]+\\.[0-9]+ \\(")
+# stage_ab.py --threads-b runs B at another thread count: the header names the counts that
+# `glint bench` reports each side ran with (a B run at A's count fails the pattern).
+add_test(NAME "perf: stage_ab --threads-b"
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/studies/perf/stage_ab.py
+                 $<TARGET_FILE:glint> $<TARGET_FILE:glint> --scene
+                 ${PROJECT_SOURCE_DIR}/scenes/table_sphere.json --runs 1 --frames 2
+                 --threads 1 --threads-b 2 --stages frame_ms
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties("perf: stage_ab --threads-b" PROPERTIES LABELS "study"
+  PASS_REGULAR_EXPRESSION "A 1 thread\\(s\\), B 2, ")
+# studies/perf/knot1_state.py (the knot1.off row): runs both programs round by round and prints
+# finite rank correlations (two short rounds: the figures mean nothing).
+add_test(NAME "perf: knot1_state smoke"
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/studies/perf/knot1_state.py
+                 --glint $<TARGET_FILE:glint> --build ${CMAKE_BINARY_DIR} --rounds 2 --frames 12
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties("perf: knot1_state smoke" PROPERTIES LABELS "study" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "glint's frame [+-][0-9.]+, llvmpipe's [+-][0-9.]+, the ratio [+-][0-9.]+")
 # studies/error_vs_time/coherence_events.py (issue 28's coherence events): on fig. 8's frames
 # 17:18 both footprints give the same projectors, and the two maximum points born at frame 18
 # lie within paper's gate of projector 4 (a split) and beyond the traced one's (appeared).

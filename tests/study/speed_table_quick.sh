@@ -6,7 +6,8 @@ set -eu
 glint=$1 out=$2
 rm -rf "$out"; mkdir -p "$out"
 root=$(cd "$(dirname "$0")/../.." && pwd)
-python3 "$root/studies/perf/speed_table.py" --quick --glint "$glint" --out "$out" >"$out/tables.md" 2>"$out/log"
+python3 "$root/studies/perf/speed_table.py" --quick --glint "$glint" --out "$out" \
+  --hog-log "$out/hog.log" >"$out/tables.md" 2>"$out/log"
 python3 - "$out" <<'PY'
 import os, re, sys
 d = sys.argv[1]
@@ -24,6 +25,12 @@ for svg in ("scale-faces.svg", "scale-pixels.svg"):
     p = os.path.join(d, svg)
     if not os.path.exists(p) or "<circle" not in open(p).read():
         bad.append(f"{svg} missing or empty")
+# --hog-log: one line "START END UTC" for each busy loop the shared part ran (five or six at
+# --quick: one without llvmpipe).
+hog = open(os.path.join(d, "hog.log")).read().splitlines() if os.path.exists(os.path.join(d, "hog.log")) else []
+stamp = r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d"
+if len(hog) < 5 or not all(re.fullmatch(f"{stamp} {stamp} UTC", h) for h in hog):
+    bad.append(f"--hog-log wrote {len(hog)} lines, not five or more of START END UTC")
 for b in bad:
     print("speed_table_quick:", b)
 print("speed_table_quick:", "FAIL" if bad else "ok")
