@@ -19,12 +19,10 @@ constexpr int64_t end_of(uint64_t range) { return int64_t(range >> 32); }
 // microseconds apart, and waking a sleeping thread took about 30 us per run on the VM glint is
 // measured on (ten runs a frame: 0.3 ms). Polling is bounded, so an idle pool costs nothing.
 constexpr std::chrono::microseconds kPoll(100);
-// The first part of a poll spins on the core (a run that opens within it is seen within
-// nanoseconds); the rest yields the core between checks (sched_yield), which costs nothing
-// when no other thread is runnable there and otherwise lets that thread run: with more threads
-// than cores, or another process on the machine, it may be the worker whose chunk everyone
-// waits for.
-constexpr std::chrono::microseconds kSpin(20);
+// With more threads than cores, a poll yields the core between checks (sched_yield) instead
+// of spinning: that costs nothing when no other thread is runnable there and otherwise lets it
+// run, quite possibly the worker whose chunk everyone waits for. With at most one thread a
+// core a poll spins throughout: yielding there would hand the core to another process.
 
 inline void cpu_relax() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -32,26 +30,23 @@ inline void cpu_relax() {
 #endif
 }
 
-// Polls done() until it holds or `limit` has passed, spinning for the first kSpin of it and
+// Polls done() until it holds or `limit` has passed, spinning for the first `spin` of it and
 // yielding the core after; returns done().
 template <class Done>
-bool poll_for(std::chrono::microseconds limit, Done done) {
+bool poll_for(std::chrono::microseconds spin, std::chrono::microseconds limit, Done done) {
   const auto start = std::chrono::steady_clock::now();
-  const auto spin_until = start + std::min(limit, kSpin);
+  const auto spin_until = start + std::min(limit, spin);
   const auto deadline = start + limit;
-  for (;;) {
+  while (std::chrono::steady_clock::now() < spin_until) {
     for (int i = 0; i < 64; ++i) {
       if (done()) return true;
       cpu_relax();
     }
-    const auto now = std::chrono::steady_clock::now();
-    if (now >= deadline) return done();
-    if (now >= spin_until) break;
   }
   for (;;) {
     if (done()) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
     std::this_thread::yield();
-    if (std::chrono::steady_clock::now() >= deadline) return done();
   }
 }
 
@@ -69,11 +64,10 @@ ThreadPool::ThreadPool(int threads, SchedulePerturbation perturb) : perturb_(per
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
   if (threads <= 0) threads = cores;
   size_ = threads;
-  // The same with more threads than cores: past kSpin a poll gives the core to any thread
-  // that has work there, where a wait that slept at once paid a wake-up per run (the 128^2
-  // sphere took 0.23 ms a frame at 3 threads on 2 cores against 0.17 at 2).
-  // (Set before any worker starts, which reads it at once.)
-  poll_ = kPoll;
+  // More threads than cores: the waits yield the core from the start, where before they slept
+  // at once and paid a wake-up per run (the 128^2 sphere: 0.23 ms a frame at 3 threads on 2
+  // cores against 0.17 at 2). (Set before any worker starts, which reads it at once.)
+  poll_ = threads <= cores ? kPoll : std::chrono::microseconds(0);
   blocks_.reset(new Block[size_]);
   for (int i = 1; i < threads; ++i) {
     try {
@@ -134,7 +128,7 @@ void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
 
   // Every chunk was claimed before participate() returned; wait for the ones still running.
   const auto all_done = [&] { return finished_.load(std::memory_order_acquire) == chunks; };
-  while (!poll_for(poll_, all_done)) {
+  while (!poll_for(poll_, kPoll, all_done)) {
     const int64_t f = finished_.load(std::memory_order_acquire);
     if (f != chunks) finished_.wait(f, std::memory_order_acquire);
   }
@@ -144,7 +138,7 @@ void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
   }
   // Workers that joined may still be looking for a chunk (there is none left); they must be
   // out before the blocks are reused by the next run.
-  while (!poll_for(poll_, [&] { return active_.load(std::memory_order_acquire) == 0; }))
+  while (!poll_for(poll_, kPoll, [&] { return active_.load(std::memory_order_acquire) == 0; }))
     std::this_thread::yield();
   task_ = {};
   if (error_) std::rethrow_exception(error_);
@@ -209,7 +203,7 @@ void ThreadPool::worker_loop(int self) {
   for (;;) {
     const auto news = [&] { return generation_.load(std::memory_order_acquire) != seen; };
     std::unique_lock lock(mutex_, std::defer_lock);
-    if (!poll_for(poll_, news)) {
+    if (!poll_for(poll_, kPoll, news)) {
       lock.lock();
       wake_.wait(lock, news);
     } else {

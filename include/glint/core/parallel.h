@@ -81,7 +81,7 @@ class ThreadPool {
 
   int size_ = 1;
   std::string start_failure_;
-  std::chrono::microseconds poll_{0};  // how long an idle thread polls before it sleeps
+  std::chrono::microseconds poll_{0};  // how much of an idle poll spins; the rest yields
   SchedulePerturbation perturb_;
   std::vector<std::thread> workers_;
   std::unique_ptr<Block[]> blocks_;                  // [size_]
