@@ -35,15 +35,8 @@ knot1=$(realpath -m "$meshes/knot1.off")
 [ -f "$knot1" ] || { echo "$0: $knot1: no such mesh (--meshes)" >&2; exit 2; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cat >"$work/knot1.json" <<EOF
-{"image": {"width": 1024, "height": 1024},
- "camera": {"position": [0, 0, 2.2], "target": [0, 0, 0], "up": [0, 1, 0], "fov": 45,
-            "near": 0.1, "far": 100},
- "lights": [{"type": "directional", "direction": [1, 1, 1]}],
- "material": {"shading": "phong", "albedo": [0.8, 0.3, 0.2], "ka": 0.1, "kd": 0.7, "ks": 0.5,
-              "shininess": 40},
- "mesh": {"file": "$knot1"}}
-EOF
+python3 -c 'import json, sys; sys.path.insert(0, sys.argv[1]); from knot1_state import knot1_scene
+json.dump(knot1_scene(sys.argv[2]), open(sys.argv[3], "w"))' "$root/studies/perf" "$knot1" "$work/knot1.json"
 ab() { python3 "$root/studies/perf/stage_ab.py" "$old" "$new" --runs "$runs" --stages frame_ms "$@"; echo; }
 cd "$root"
 echo "## Idle small frames (A = OLD, B = NEW)"; echo

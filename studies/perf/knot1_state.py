@@ -76,6 +76,17 @@ def spearman(x: list[float], y: list[float]) -> float:
     return sxy / (sxx * syy) ** 0.5 if sxx > 0 and syy > 0 else float("nan")
 
 
+def knot1_scene(mesh: str) -> dict:
+    """speed_table.py's frames part's knot1.off scene (1024 x 1024, Phong, one light)."""
+    return {"image": {"width": 1024, "height": 1024},
+            "camera": {"position": [0, 0, 2.2], "target": [0, 0, 0], "up": [0, 1, 0],
+                       "fov": 45, "near": 0.1, "far": 100},
+            "lights": [{"type": "directional", "direction": [1, 1, 1]}],
+            "material": {"shading": "phong", "albedo": [0.8, 0.3, 0.2], "ka": 0.1, "kd": 0.7,
+                         "ks": 0.5, "shininess": 40},
+            "mesh": {"file": mesh}}
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--glint", default=os.path.join(ROOT, "build", "glint"))
@@ -92,15 +103,11 @@ def main() -> int:
             raise SystemExit(f"knot1_state: {path}: no such file")
     if a.frames <= 10:
         raise SystemExit("knot1_state: --frames must be above 10")
+    if a.rounds < 2:
+        raise SystemExit("knot1_state: --rounds must be 2 or more (a rank correlation)")
     scene = os.path.join(tempfile.mkdtemp(prefix="knot1_state."), "knot1.json")
     with open(scene, "w") as f:
-        json.dump({"image": {"width": 1024, "height": 1024},
-                   "camera": {"position": [0, 0, 2.2], "target": [0, 0, 0], "up": [0, 1, 0],
-                              "fov": 45, "near": 0.1, "far": 100},
-                   "lights": [{"type": "directional", "direction": [1, 1, 1]}],
-                   "material": {"shading": "phong", "albedo": [0.8, 0.3, 0.2], "ka": 0.1,
-                                "kd": 0.7, "ks": 0.5, "shininess": 40},
-                   "mesh": {"file": mesh}}, f)
+        json.dump(knot1_scene(mesh), f)
     lp_env = {"LP_NUM_THREADS": "2"}
 
     def glint_cmd(n: int) -> list[str]:
