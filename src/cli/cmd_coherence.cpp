@@ -1,6 +1,7 @@
 // glint coherence -- how smoothly highlights move across the frames of an animation
 // (paper Fig. 8, docs/method.md §9): projectors are matched frame to frame, chained into tracks,
 // and each track is measured in screen space.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -12,6 +13,7 @@
 #include "cli/memory_budget.h"
 #include "glint/core/atomic_file.h"
 #include "glint/core/error.h"
+#include "glint/core/stopwatch.h"
 #include "glint/highlight/tracking.h"
 #include "glint/render/camera.h"
 #include "glint/render/memory_estimate.h"
@@ -26,14 +28,15 @@ const CommandSpec kSpec{
     "SCENE --frames A:B [options]",
     "Track highlight projectors across frames: per track the trajectory smoothness (RMS second\n"
     "difference of the screen-space centre over the mean speed, pixels), the orientation change\n"
-    "per frame (degrees, modulo 180), and the frames where projectors appear, vanish, split or\n"
+    "per frame (degrees, modulo 180), how much the drawn box jumps per frame (size change, centre\n"
+    "and offset moves in half-sizes), and the frames where projectors appear, vanish, split or\n"
     "merge. JSON on stdout (or --json FILE).",
     1,
     1,
     {
         {"--frames", "A:B", "frames to analyse (required, at least 2)"},
         {"--threads", "N", "worker threads (default: all cores)"},
-        {"--gate", "G", "match radius in highlight half-sizes (default 2)"},
+        {"--gate", "G", "match radius in eq. 8's highlight half-sizes, any footprint (default 2)"},
         {"--json", "FILE", "write the report here instead of stdout"},
         {"--max-memory", "BYTES",
          "refuse a run needing more (512M, 8G; default 3/4 of the machine's memory)"},
@@ -41,9 +44,16 @@ const CommandSpec kSpec{
 
 struct Sample {
   int frame;
-  glm::dvec2 centre;     // pixels
-  double angle_degrees;  // of the projector's up on screen, modulo 180
+  glm::dvec2 centre;               // pixels
+  double angle_degrees;            // of the projector's up on screen, modulo 180
+  highlight::Projector projector;  // object space, for the box's jumps (footprint_step)
+  size_t index;                    // in the frame's projectors (as --dump's projectors.json)
 };
+
+// {"median", "max"} of a measure over steps (0 and 0 for none).
+nlohmann::ordered_json summary(const std::vector<double>& v) {
+  return {{"median", median(v)}, {"max", v.empty() ? 0.0 : *std::max_element(v.begin(), v.end())}};
+}
 
 double angle_difference_mod180(double a, double b) {
   double d = std::fmod(std::fabs(a - b), 180.0);
@@ -118,7 +128,7 @@ int run(const Args& args) {
       const glm::dvec2 u = to_screen(wfo, pr.centre + pr.half_up * pr.up) - c;
       double a = std::atan2(-u.y, u.x) * 180.0 / M_PI;  // screen y is down
       a = std::fmod(a + 360.0, 180.0);
-      tracks[ids[i]].push_back({frame, c, a});
+      tracks[ids[i]].push_back({frame, c, a, pr, i});
     }
     counts.push_back(int(current.size()));
     previous = current;
@@ -133,12 +143,16 @@ int run(const Args& args) {
   report["projectors_per_frame"] = counts;
   nlohmann::ordered_json per_track = nlohmann::ordered_json::array();
   double worst_rotation = 0;
+  std::vector<double> all_size, all_centre, all_offset;  // every continued step's jump
   for (const auto& [id, samples] : tracks) {
     nlohmann::ordered_json t;
     t["track"] = id;
     t["first_frame"] = samples.front().frame;
     t["last_frame"] = samples.back().frame;
     t["length"] = samples.size();
+    nlohmann::ordered_json index = nlohmann::ordered_json::array();
+    for (const Sample& s : samples) index.push_back(s.index);
+    t["projector_index"] = index;  // frame first_frame + k: that frame's projector index[k]
     double speed = 0, second = 0, rot_max = 0, rot_sum = 0;
     for (size_t k = 1; k < samples.size(); ++k) {
       speed += glm::length(samples[k].centre - samples[k - 1].centre);
@@ -160,11 +174,31 @@ int run(const Args& args) {
     t["rotation_per_frame_deg"] = {{"mean", steps ? rot_sum / double(steps) : 0.0},
                                    {"max", rot_max}};
     worst_rotation = std::max(worst_rotation, rot_max);
+    std::vector<double> size, centre, offset;
+    for (size_t k = 1; k < samples.size(); ++k) {
+      const highlight::FootprintStep j =
+          highlight::footprint_step(samples[k - 1].projector, samples[k].projector);
+      size.push_back(j.half_size_change);
+      centre.push_back(j.centre_move);
+      offset.push_back(j.offset_move);
+    }
+    t["footprint_jump"] = {{"half_size_change", summary(size)},
+                           {"centre_move_half_sizes", summary(centre)},
+                           {"offset_move_half_sizes", summary(offset)}};
+    all_size.insert(all_size.end(), size.begin(), size.end());
+    all_centre.insert(all_centre.end(), centre.begin(), centre.end());
+    all_offset.insert(all_offset.end(), offset.begin(), offset.end());
     per_track.push_back(t);
   }
   report["tracks"] = per_track;
   report["events"] = events;
   report["max_rotation_per_frame_deg"] = worst_rotation;
+  // Over every continued step of every track: how much the drawn box itself jumps, which the
+  // tracker's gate (eq. 8's size for any footprint) does not see.
+  report["footprint_jump"] = {{"steps", all_size.size()},
+                              {"half_size_change", summary(all_size)},
+                              {"centre_move_half_sizes", summary(all_centre)},
+                              {"offset_move_half_sizes", summary(all_offset)}};
   const std::string text = report.dump(2) + "\n";
   if (auto out = args.get("--json"))
     write_text_atomically(*out, text);

@@ -29,6 +29,8 @@ void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjac
     HighlightProjector& hp = (*out)[first + size_t(k)];
     hp.light = light.index;
     hp.point = points[size_t(k)];
+    const Footprint eq8 = paper_footprint(hp.point, settings.projector);
+    hp.tracking_size = std::max(eq8.half_max, eq8.half_min);
     if (settings.projector.footprint == FootprintKind::kTraced) {
       const TracedFootprint traced =
           trace_footprint(mesh, adjacency, hp.point, light.light, eye, settings.projector);

@@ -2,6 +2,7 @@
 #include "glint/highlight/tracking.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 
@@ -9,9 +10,8 @@ namespace glint::highlight {
 
 namespace {
 
-double size_of(const HighlightProjector& p) {
-  return std::max(p.projector.half_right, p.projector.half_up);
-}
+// Eq. 8's size, not the drawn box's: the gate's unit is the point's, for every footprint.
+double size_of(const HighlightProjector& p) { return p.tracking_size; }
 
 // Index of the nearest of `to` within the gate (same light), -1 when none; ties to the lower.
 int32_t nearest(const HighlightProjector& from, const std::vector<HighlightProjector>& to,
@@ -63,6 +63,21 @@ TrackingResult track_projectors(const std::vector<HighlightProjector>& previous,
     if (parents[i] >= 2) r.merged.push_back(static_cast<int32_t>(i));
   std::sort(r.continued.begin(), r.continued.end());
   return r;
+}
+
+FootprintStep footprint_step(const Projector& previous, const Projector& current) {
+  auto change = [](double a, double b) { return std::max(a, b) / std::min(a, b) - 1.0; };
+  auto in_half_sizes = [&](const glm::dvec3& d) {
+    return std::hypot(glm::dot(d, previous.right) / previous.half_right,
+                      glm::dot(d, previous.up) / previous.half_up);
+  };
+  FootprintStep s;
+  s.half_size_change = std::max(change(previous.half_right, current.half_right),
+                                change(previous.half_up, current.half_up));
+  s.centre_move = in_half_sizes(current.centre - previous.centre);
+  s.offset_move =
+      in_half_sizes((current.centre - current.point) - (previous.centre - previous.point));
+  return s;
 }
 
 void align_with_previous(const std::vector<HighlightProjector>& previous,

@@ -1,12 +1,14 @@
-"""studies/error_vs_time/coherence_events.py [--glint BIN] [--frames A:B] -- why fig. 8's rotating
-knot has other tracker events with "footprint": "traced" than with "paper" (issue 28's
-coherence goal): for every frame whose events differ, the projectors involved, the distance
-from each to its nearest projector of the other frame (same light), and that distance in
-each footprint's gate unit (the tracker matches within gate * the larger of the two
-projectors' largest half-sizes, gate 2; highlight/tracking.h). Checks first that both
-footprints give the same projectors (light, maximum point) in every frame, so that any
-difference is the gate's unit and not a point found or lost. Markdown on stdout, progress on
-stderr. About 20 s (2 x 90 renders of a 2,880-face knot with --dump, and two coherence runs)."""
+"""studies/error_vs_time/coherence_events.py [--glint BIN] [--frames A:B] -- fig. 8's rotating
+knot with "footprint": "paper" and "traced" (issue 28's coherence goal), on the tracker's one
+ruler: its gate counts in eq. 8's half-sizes for both footprints (highlight/tracking.h), so
+the events must be the same wherever the projectors are. Checks first that both footprints
+give the same projectors (light, maximum point) in every frame, then lists every frame whose
+events differ (none, unless a point is found or lost), with the distance from each projector
+involved to its nearest projector of the other frame in gate units; then how much each
+footprint's drawn box jumps between frames for the projectors the tracker continues (glint
+coherence's footprint_jump), which the gate does not see, and the tracks where traced's jumps
+most. Markdown on stdout, progress on stderr. About 20 s (2 x 90 renders of a 2,880-face
+knot with --dump, and two coherence runs)."""
 from __future__ import annotations
 
 import argparse
@@ -16,6 +18,7 @@ import os
 import subprocess
 import sys
 import tempfile
+from collections import Counter
 
 FOOTPRINTS = ("paper", "traced")
 GATE = 2.0  # glint coherence's default
@@ -33,6 +36,7 @@ def main() -> int:
     scene.pop("comment", None)
     proj: dict[str, list[list[dict]]] = {}
     events: dict[str, dict[int, dict]] = {}
+    report: dict[str, dict] = {}
     for f in FOOTPRINTS:
         scene["highlights"]["footprint"] = f
         path = os.path.join(work, f"fig8-{f}.json")
@@ -40,6 +44,7 @@ def main() -> int:
         j = json.loads(subprocess.run([a.glint, "coherence", path, "--frames", a.frames, "--gate",
                                        f"{GATE:g}", "--threads", "2"], check=True,
                                       capture_output=True, text=True).stdout)
+        report[f] = j
         events[f] = {e["frame"]: {k: e[k] for k in ("appeared", "vanished", "split", "merged")}
                      for e in j["events"]}
         proj[f] = []
@@ -59,6 +64,8 @@ def main() -> int:
         return 1
 
     def size(p: dict) -> float:
+        # The gate's unit: eq. 8's larger half-size, which is the paper projector's box (the
+        # projectors are the same in both runs, checked above).
         return max(p["half_sizes"][0], p["half_sizes"][1])
 
     def nearest(p: dict, others: list[dict]) -> tuple[int, float, float]:
@@ -76,26 +83,91 @@ def main() -> int:
         e = e or {}
         return ", ".join(f"{k} {e[k]}" for k in ("appeared", "vanished", "split", "merged") if e.get(k)) or "none"
 
-    print("| frame | paper's events | traced's events | projector | nearest in the other frame "
-          "(scene units) | over paper's gate | over traced's gate |")
-    print("|---|---|---|---|---|---|---|")
-    for k in range(first + 1, last + 1):
+    differ = [k for k in range(first + 1, last + 1)
+              if (events["paper"].get(k) or {}) != (events["traced"].get(k) or {})]
+    print(f"Frames whose events differ (gate {GATE:g} x eq. 8's half-sizes for both footprints): "
+          f"{', '.join(map(str, differ)) if differ else 'none'}.\n")
+    if differ:
+        print("| frame | paper's events | traced's events | projector | nearest in the other frame "
+              "(scene units) | over the gate |")
+        print("|---|---|---|---|---|---|")
+    for k in differ:
         ep, et = events["paper"].get(k), events["traced"].get(k)
-        if (ep or {}) == (et or {}):
-            continue
         i = k - first
-        # The projectors whose match differs: the current ones the traced run calls appeared,
-        # the previous ones it calls vanished (the indices are the same in both runs).
         rows = [("current", c) for c in (et or {}).get("appeared", []) + (ep or {}).get("appeared", [])]
         rows += [("previous", c) for c in (et or {}).get("vanished", []) + (ep or {}).get("vanished", [])]
         for side, c in sorted(set(rows)):
             here, there = (i, i - 1) if side == "current" else (i - 1, i)
-            r = {f: nearest(proj[f][here][c], proj[f][there]) for f in FOOTPRINTS}
-            print(f"| {k} | {fmt(ep)} | {fmt(et)} | {side} {c} | {r['paper'][1]:.3f} "
-                  f"({'previous' if side == 'current' else 'current'} {r['paper'][0]}) | "
-                  f"{r['paper'][2] / GATE:.2f} | {r['traced'][2] / GATE:.2f} |")
-    print(f"\n(Over a gate: the distance / ({GATE:g} x the larger of the two projectors' largest "
-          "half-sizes), with that footprint's half-sizes; above 1, no match.)")
+            p = proj["paper"][here][c]
+            j, dist, ratio = nearest(p, proj["paper"][there])
+            print(f"| {k} | {fmt(ep)} | {fmt(et)} | {side} {c} | {dist:.3f} "
+                  f"({'previous' if side == 'current' else 'current'} {j}) | {ratio / GATE:.2f} |")
+    if differ:
+        print(f"\n(Over the gate: the distance / ({GATE:g} x the larger of the two projectors' eq. 8 "
+              "half-sizes); above 1, no match.)\n")
+
+    print("How much the drawn box jumps per frame, over every continued step (`glint coherence`'s "
+          "footprint_jump: the larger half-size change as larger / smaller - 1; the centre's move "
+          "and its move relative to the maximum point, in the previous box's half-sizes):\n")
+    print("| footprint | steps | half-size change, median / max | centre move, median / max | "
+          "offset move, median / max | largest rotation per frame (deg) |")
+    print("|---|---|---|---|---|---|")
+    for f in FOOTPRINTS:
+        j = report[f]["footprint_jump"]
+        cells = [f"{j[m]['median']:.3f} / {j[m]['max']:.3f}"
+                 for m in ("half_size_change", "centre_move_half_sizes", "offset_move_half_sizes")]
+        print(f"| {f} | {j['steps']} | " + " | ".join(cells)
+              + f" | {report[f]['max_rotation_per_frame_deg']:.2f} |")
+    tracks = {f: {t["track"]: t for t in report[f]["tracks"]} for f in FOOTPRINTS}
+    if not differ and tracks["paper"].keys() == tracks["traced"].keys():
+        worst = sorted((t for t in tracks["traced"].values() if t["length"] > 1),
+                       key=lambda t: -t["footprint_jump"]["half_size_change"]["max"])[:5]
+        print("\nThe tracks where the traced box's size jumps most (the same tracks in both runs):\n")
+        print("| track | frames | traced: half-size change max / offset move max | "
+              "paper: half-size change max |")
+        print("|---|---|---|---|")
+        for t in worst:
+            p = tracks["paper"][t["track"]]["footprint_jump"]
+            tj = t["footprint_jump"]
+            print(f"| {t['track']} | {t['first_frame']}:{t['last_frame']} | "
+                  f"{tj['half_size_change']['max']:.3f} / {tj['offset_move_half_sizes']['max']:.3f} | "
+                  f"{p['half_size_change']['max']:.3f} |")
+
+    # Where traced's box more than doubles or halves in a step: is it a region the rays found
+    # nothing of (every ray ending within 1 % of eq. 8's size: unfitted, so eq. 8's box whole,
+    # or a sliver the moments still fit), and how did the other steps' rays end?
+    def change(p: dict, c: dict) -> float:  # footprint_step's half_size_change
+        return max(max(a, b) / min(a, b) - 1 for a, b in zip(p["half_sizes"][:2], c["half_sizes"][:2]))
+
+    def empty(f: int, i: int) -> bool:
+        q = proj["traced"][f][i]
+        return max(q["traced"]["extents"]) < 0.01 * size(proj["paper"][f][i])
+
+    big = {f: 0 for f in FOOTPRINTS}
+    empty_side, ends = 0, Counter()
+    for t in tracks["traced"].values():
+        idx = t["projector_index"]
+        for k in range(1, len(idx)):
+            fr = t["first_frame"] + k - first
+            for f in FOOTPRINTS:
+                pair = proj[f][fr - 1][idx[k - 1]], proj[f][fr][idx[k]]
+                if change(*pair) <= 1:
+                    continue
+                big[f] += 1
+                if f != "traced":
+                    continue
+                if empty(fr - 1, idx[k - 1]) or empty(fr, idx[k]):
+                    empty_side += 1
+                else:
+                    for q in pair:
+                        ends.update(q["traced"]["ends"])
+    steps = report["traced"]["footprint_jump"]["steps"]
+    print(f"\nSteps whose box more than doubles or halves (half-size change above 1): traced "
+          f"{big['traced']}, paper {big['paper']}, of {steps}. Of traced's, {empty_side} have on "
+          "one side a box whose rays all ended within 1 % of eq. 8's half-size of p (no region "
+          "traced: unfitted, so eq. 8's box whole, or a sliver the moments still fit); the rays of "
+          "both boxes of the other " + str(big["traced"] - empty_side) + " ended: "
+          + ", ".join(f"{k} {v}" for k, v in sorted(ends.items(), key=lambda x: -x[1])) + ".")
     return 0
 
 

@@ -304,13 +304,15 @@ def _table_scenes(ctx: common.Context) -> list[dict]:
     return rows
 
 
-COHERENCE_RUNS = [("paper", 2.0), ("traced", 2.0), ("traced", 3.0)]  # (footprint, tracker gate)
+# (footprint, tracker gate): the gate counts in eq. 8's half-sizes for both (tracking.h).
+COHERENCE_RUNS = [("paper", 2.0), ("traced", 2.0)]
+JUMPS = ("half_size_change", "centre_move_half_sizes", "offset_move_half_sizes")
 
 
 def _coherence(ctx: common.Context) -> list[dict]:
     """`glint coherence` of fig. 8's rotating knot over its period, paper and traced, at the
-    tracker's default gate (2 half-sizes), and traced at 3: the traced footprints are smaller
-    than eq. 8's, and the gate is counted in them."""
+    tracker's default gate (2 of eq. 8's half-sizes, for both footprints), with how much each
+    footprint's drawn box jumps between frames (footprint_jump), which the gate does not see."""
     frames_arg = "0:4" if ctx.quick else "0:89"
     s = json.load(open(os.path.join(ctx.root, "scenes", "fig8_knot_rotating.json")))
     s.pop("comment", None)
@@ -324,7 +326,9 @@ def _coherence(ctx: common.Context) -> list[dict]:
         rows.append(dict(footprint=f, frames=frames_arg, gate=gate,
                          projectors_mean=statistics.mean(j["projectors_per_frame"]),
                          tracks=len(j["tracks"]), frames_with_events=len(j["events"]), **ev,
-                         max_rotation_deg=j["max_rotation_per_frame_deg"]))
+                         max_rotation_deg=j["max_rotation_per_frame_deg"],
+                         **{f"{m}_{q}": j["footprint_jump"][m][q] for m in JUMPS
+                            for q in ("median", "max")}))
     return rows
 
 
@@ -393,7 +397,8 @@ def run(ctx: common.Context) -> common.Part:
     coherence_table = common.Table(
         name="footprint-coherence",
         columns=["footprint", "frames", "gate", "projectors_mean", "tracks", "frames_with_events",
-                 "appeared", "vanished", "split", "merged", "max_rotation_deg"],
+                 "appeared", "vanished", "split", "merged", "max_rotation_deg"]
+        + [f"{m}_{q}" for m in JUMPS for q in ("median", "max")],
         key=["footprint", "frames", "gate"],
         expected=[(f, "0:4" if ctx.quick else "0:89", g) for f, g in COHERENCE_RUNS])
     for r in coherence:
@@ -735,17 +740,22 @@ def _coherence_md(coherence) -> list[str]:
     md = ["### Coherence of the rotating knot (fig. 8)", "",
           f"`glint coherence scenes/fig8_knot_rotating.json --frames {coherence[0]['frames']} --gate G`, "
           "the scene as it is and with `\"footprint\": \"traced\"` (two lights, s_t 0.96). The points, "
-          "and so the projectors' existence and their frames, do not depend on the footprint; the "
-          "tracker matches projectors within G highlight half-sizes (2 by default), so the smaller "
-          "traced footprints are matched within a smaller distance (the row with G = 3), and it "
-          "measures the rotation of `up` on the screen at the projector's centre, which the traced "
-          "footprint moves.", ""]
+          "and so the projectors' existence and their frames, do not depend on the footprint, and "
+          "the tracker matches projectors within G of eq. 8's half-sizes whatever the footprint "
+          "(highlight/tracking.h): the events are counted on one ruler. What the footprint does "
+          "move is the drawn box: the rotation of `up` on the screen at the box's centre, and its "
+          "jumps between frames for the projectors the tracker continues: the larger half-size "
+          "change (larger / smaller - 1), the centre's move and its move relative to the maximum "
+          "point (the offset), in the previous box's half-sizes; median / max over every "
+          "continued step.", ""]
     trs = [[LABEL[c["footprint"]], f"{c['gate']:g}", f"{c['projectors_mean']:.2f}", c["tracks"],
             c["frames_with_events"], c["appeared"], c["vanished"], c["split"], c["merged"],
-            f"{c['max_rotation_deg']:.2f}"] for c in coherence]
+            f"{c['max_rotation_deg']:.2f}"]
+           + [f"{c[m + '_median']:.3f} / {c[m + '_max']:.3f}" for m in JUMPS] for c in coherence]
     md.append(common.md_table(["footprint", "gate", "projectors per frame", "tracks",
                                "frames with events", "appeared", "vanished", "split", "merged",
-                               "largest rotation per frame (deg)"], trs))
+                               "largest rotation per frame (deg)", "half-size change",
+                               "centre move (half-sizes)", "offset move (half-sizes)"], trs))
     return md
 
 
@@ -794,25 +804,28 @@ def _goals_md(ctx, rows, facets, table_rows, coherence, surfaces, cell, thr) -> 
                   "(paired ratios " + ", ".join(f"{r['scene']} {r['paired_ratio']:.3f}" for r in ratios)
                   + "; the projectors stage's extra time "
                   + ", ".join(f"{100 * r['stage_share']:.1f} %" for r in ratios) + " of the frame)")
-    if len(coherence) == 3:
-        p, t, t3 = coherence
+    if len(coherence) == 2:
+        p, t = coherence
         kinds = ("appeared", "vanished", "split", "merged")
-
-        def diff(x):
-            return ", ".join(f"{k} {x[k] - p[k]:+d}" for k in kinds)
-
         events_ok = all(t[k] - p[k] <= 0 for k in kinds)
         rot_ok = t["max_rotation_deg"] <= p["max_rotation_deg"]
+        larger = [m for m in JUMPS[:2] if t[m + "_median"] > p[m + "_median"]]
+        NAMES = {"half_size_change": "size", "centre_move_half_sizes": "centre"}
         md.append(f"- Fig. 8's coherence no worse with traced: events "
-                  f"**{'met' if events_ok else 'not met'}** at the tracker's default gate (traced "
-                  f"minus paper: {diff(t)}; with the gate at {t3['gate']:g} for the traced, smaller, "
-                  f"footprints: {diff(t3)}); rotation per frame "
+                  f"**{'met' if events_ok else 'not met'}** (traced minus paper: "
+                  + ", ".join(f"{k} {t[k] - p[k]:+d}" for k in kinds)
+                  + ", the gate in eq. 8's half-sizes for both); rotation per frame "
                   f"**{'met' if rot_ok else 'not met'}** (largest {t['max_rotation_deg']:.2f} "
-                  f"against {p['max_rotation_deg']:.2f} degrees). The footprint does not change "
-                  "which projectors exist: where the events differ, a maximum point is born or "
-                  "dies within paper's gate of a neighbour and beyond the traced one's, which "
-                  "counts in the traced footprint's smaller half-sizes "
-                  "(`python3 studies/error_vs_time/coherence_events.py`; docs/highlights.md)")
+                  f"against {p['max_rotation_deg']:.2f} degrees). The drawn box's jumps, which the "
+                  "gate does not see: half-size change median "
+                  f"{t['half_size_change_median']:.3f} against {p['half_size_change_median']:.3f} "
+                  f"(max {t['half_size_change_max']:.3f} against {p['half_size_change_max']:.3f}), "
+                  f"centre move {t['centre_move_half_sizes_median']:.3f} against "
+                  f"{p['centre_move_half_sizes_median']:.3f} half-sizes (max "
+                  f"{t['centre_move_half_sizes_max']:.3f} against {p['centre_move_half_sizes_max']:.3f})"
+                  + (f": traced's {' and '.join(NAMES[m] for m in larger)} jump more"
+                     if larger else ": traced's jump no more")
+                  + " (`python3 studies/error_vs_time/coherence_events.py`; docs/highlights.md)")
     md.append("")
     return md
 

@@ -53,6 +53,14 @@ assert len(c["tracks"]) == 1 and c["tracks"][0]["length"] == 13
 assert c["max_rotation_per_frame_deg"] < 0.01, c["max_rotation_per_frame_deg"]
 assert c["tracks"][0]["mean_speed_px"] < 0.1, c["tracks"][0]["mean_speed_px"]
 assert c["events"] == []
+# Nor may its box jump: 12 continued steps, the size still to 1 %; in object space (where the
+# light and eye turn by 4 degrees a frame) the centre moves with the point, evenly, 0.15 of
+# the box's half-size a frame, and eq. 8's box has no offset from it.
+j = c["footprint_jump"]
+assert j["steps"] == 12, j
+assert j["half_size_change"]["max"] < 0.01, j
+assert 0.14 < j["centre_move_half_sizes"]["median"] <= j["centre_move_half_sizes"]["max"] < 0.16, j
+assert j["offset_move_half_sizes"]["max"] == 0, j
 PY
 # The knot (paper Fig. 8): its vertex frames differ by up to ~90 degrees within a triangle
 # (2,880 faces); interpolated as a tangent line field, no projector may jump between frames

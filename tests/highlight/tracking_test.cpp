@@ -20,6 +20,7 @@ HighlightProjector at(glm::dvec3 p, int32_t light = 0, double half = 0.1) {
   hp.point.position = p;
   hp.projector.point = hp.projector.centre = p;
   hp.projector.half_right = hp.projector.half_up = half;
+  hp.tracking_size = half;
   return hp;
 }
 
@@ -41,6 +42,26 @@ TEST_CASE("tracking: continued, appeared, vanished, split, merged") {
   CHECK(r.vanished == std::vector<int32_t>{4});
   CHECK(r.split == std::vector<int32_t>{1});
   CHECK(r.merged == std::vector<int32_t>{3});
+}
+
+TEST_CASE("tracking: the gate counts in eq. 8's size, not in the drawn box's") {
+  // A traced box half eq. 8's size: the point moves 0.15, within 2 x eq. 8's 0.1 (the same
+  // highlight) but beyond 2 x the drawn 0.05. Both footprints must see one continued track.
+  std::vector<HighlightProjector> prev = {at({0, 0, 0})}, cur = {at({0.15, 0, 0})};
+  for (HighlightProjector* hp : {&prev[0], &cur[0]})
+    hp->projector.half_right = hp->projector.half_up = 0.05;
+  const TrackingResult r = track_projectors(prev, cur);
+  CHECK(r.continued == std::vector<std::pair<int32_t, int32_t>>{{0, 0}});
+  CHECK(r.appeared.empty());
+  CHECK(r.vanished.empty());
+  // And a box twice eq. 8's does not widen the gate: 0.25 is beyond 2 x 0.1.
+  cur = {at({0.25, 0, 0})};
+  for (HighlightProjector* hp : {&prev[0], &cur[0]})
+    hp->projector.half_right = hp->projector.half_up = 0.2;
+  const TrackingResult far = track_projectors(prev, cur);
+  CHECK(far.continued.empty());
+  CHECK(far.appeared == std::vector<int32_t>{0});
+  CHECK(far.vanished == std::vector<int32_t>{0});
 }
 
 TEST_CASE("tracking a highlight over a turning light on a sphere, with frame alignment") {
@@ -73,4 +94,27 @@ TEST_CASE("tracking a highlight over a turning light on a sphere, with frame ali
     }
     prev = cur;
   }
+}
+
+TEST_CASE("footprint_step: size change and centre moves in the previous box's half-sizes") {
+  Projector a;  // right x, up y, 0.2 by 0.1, centred on its point at the origin
+  a.half_right = 0.2;
+  a.half_up = 0.1;
+  Projector b = a;
+  b.point = {0.1, 0, 0};      // the maximum point moved 0.1 along right ...
+  b.centre = {0.1, 0.05, 0};  // ... and the box's centre 0.05 off it along up
+  b.half_right = 0.25;        // 1.25 times wider (0.25) ...
+  b.half_up = 0.05;           // ... and half as tall (1.0): the larger counts
+  b.right = -a.right;         // turned by 180 degrees: not a jump
+  b.up = -a.up;
+  const FootprintStep s = footprint_step(a, b);
+  CHECK(s.half_size_change == doctest::Approx(1.0));
+  CHECK(s.centre_move == doctest::Approx(std::sqrt(0.5)));  // (0.5, 0.5) half-sizes
+  CHECK(s.offset_move == doctest::Approx(0.5));             // 0.05 of half_up 0.1
+  // Shrinking by a factor counts as growing by it.
+  CHECK(footprint_step(b, a).half_size_change == doctest::Approx(1.0));
+  const FootprintStep still = footprint_step(a, a);
+  CHECK(still.half_size_change == 0);
+  CHECK(still.centre_move == 0);
+  CHECK(still.offset_move == 0);
 }

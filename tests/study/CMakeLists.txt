@@ -43,13 +43,16 @@ add_test(NAME "perf: stage_ab smoke"
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties("perf: stage_ab smoke" PROPERTIES LABELS "study"
   PASS_REGULAR_EXPRESSION "\\| point_search \\| [0-9.]+ \\([0-9.-]+\\) \\| [0-9.]+ \\([0-9.-]+\\) \\| [0-9]+\\.[0-9]+ \\(")
-# studies/error_vs_time/coherence_events.py (issue 28's coherence events): on fig. 8's frames
-# 17:18 both footprints give the same projectors, and the two maximum points born at frame 18
-# lie within paper's gate of projector 4 (a split) and beyond the traced one's (appeared).
-add_test(NAME "study: coherence_events, fig8's frame 18 births against both gates"
+# studies/error_vs_time/coherence_events.py (issue 28's coherence): on fig. 8's frames 17:18
+# both footprints give the same projectors and, the tracker's gate counting in eq. 8's
+# half-sizes for both (highlight/tracking.h), the same events (the two maximum points born at
+# frame 18 are paper's split of projector 4 in both runs; with the gate in the drawn box's
+# half-sizes traced called them appeared); and the drawn boxes' jumps (footprint_step) are
+# 09ab754's figures.
+add_test(NAME "study: coherence_events, fig8's frames 17:18 on one ruler"
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/studies/error_vs_time/coherence_events.py
                  --glint $<TARGET_FILE:glint> --frames 17:18
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-set_tests_properties("study: coherence_events, fig8's frame 18 births against both gates"
+set_tests_properties("study: coherence_events, fig8's frames 17:18 on one ruler"
   PROPERTIES LABELS "study" PASS_REGULAR_EXPRESSION
-  "every frame 17:18: yes.*\\| 18 \\| split \\[4\\] \\| appeared \\[6, 8\\] \\| current 6 \\| 0\\.793 \\(previous 4\\) \\| 0\\.99 \\| 1\\.3[0-9] \\|")
+  "every frame 17:18: yes.*events differ \\(gate 2 x eq. 8's half-sizes for both footprints\\): none\\..*\\| paper \\| 11 \\| 0\\.001 / 0\\.009 \\| 0\\.035 / 0\\.068 \\| 0\\.000 / 0\\.000 \\|.*\\| traced \\| 11 \\| 0\\.013 / 0\\.046 \\| 0\\.084 / 0\\.100 \\| 0\\.008 / 0\\.036 \\|")

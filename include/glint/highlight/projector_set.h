@@ -57,7 +57,12 @@ struct HighlightProjector {
   int32_t light = 0;
   SpecularPoint point;
   Projector projector;
-  FootprintTrace trace;            // the traced footprint's rays (rays == 0: the paper's)
+  FootprintTrace trace;  // the traced footprint's rays (rays == 0: the paper's)
+  // Eq. 8's larger half-size at the point, with the scale controls (max(half_max, half_min)
+  // of paper_footprint), whichever footprint the box has: the tracker's unit of distance
+  // (highlight/tracking.h), a property of the maximum point's curvature and the same ruler
+  // for every footprint. Scene units; 0 until make_light_projectors sets it.
+  double tracking_size = 0;
   std::vector<int32_t> triangles;  // kept by the restriction walk, increasing
   int64_t visited = 0;
 };

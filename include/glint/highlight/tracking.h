@@ -9,8 +9,12 @@
 //    highlight sizes) the two differ by the surface's bending only.
 //  - Only projectors of the same light are matched (HighlightProjector::light).
 //  - Gate: a previous and a current projector may match when their points are at most
-//    gate * max(half_right, half_up of either) apart: a highlight moves by less than its own
-//    size between frames in a smooth animation.
+//    gate * the larger tracking_size of the two apart (HighlightProjector::tracking_size: eq.
+//    8's larger half-size at the point, with the scale controls): a highlight moves by less
+//    than its own size between frames in a smooth animation. The gate measures how far a
+//    maximum point may move and still be the same highlight, a property of the point (its
+//    curvature scale), not of the box drawn around it: so it is eq. 8's size whatever the
+//    footprint ("paper" or "traced"), and two footprints' events are counted on one ruler.
 //  - Nearest-neighbour in both directions: every current projector's parent is its nearest
 //    previous one within the gate, every previous projector's child its nearest current one.
 //    continued: mutual pairs; appeared: no parent; vanished: no child; split: a previous
@@ -46,6 +50,22 @@ struct TrackingResult {
 TrackingResult track_projectors(const std::vector<HighlightProjector>& previous,
                                 const std::vector<HighlightProjector>& current,
                                 const TrackingOptions& options = {});
+
+// How much a continued projector's drawn box jumps between two frames, in its own units: the
+// tracker's gate is eq. 8's size (above), so this is what tells footprints apart.
+//   half_size_change: the larger of the two half-sizes' changes, each the larger over the
+//     smaller minus 1 (0: the same size; growing and shrinking by a factor count alike).
+//   centre_move: |c' - c| in the previous box's half-sizes, along its right and up:
+//     sqrt((d.right / half_right)^2 + (d.up / half_up)^2), d = c' - c (1: to its rim).
+//   offset_move: the same for the centre's move relative to the maximum point, d = (c' - p')
+//     - (c - p): what the footprint adds to the point's own motion (0 for eq. 8's centred
+//     box without the translation control).
+// Right and up may be turned by 180 degrees between the two (align_with_previous): the
+// measures do not see it. Half-sizes must be > 0.
+struct FootprintStep {
+  double half_size_change = 0, centre_move = 0, offset_move = 0;
+};
+FootprintStep footprint_step(const Projector& previous, const Projector& current);
 
 // Principal directions are line fields, so a projector's (right, up) may come out turned by
 // 180 degrees from one frame to the next (another seed triangle, another sign from the
