@@ -220,7 +220,8 @@ TEST_CASE("traced footprint: where the point is outside its own region, eq. 8's 
   CHECK(t.footprint.offset_min == 0);
 }
 
-TEST_CASE("traced footprint: in the frame's projectors and their JSON; the same on any pool") {
+TEST_CASE(
+    "traced footprint: in the frame's projectors and JSON (any pool) with eq. 8's tracking size") {
   const mesh::ProceduralMesh pm = ellipsoid({1.0, 0.7, 0.5}, 48, 24);
   const mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
   const PrincipalFrames frames = frames_from_truth(pm);
@@ -252,34 +253,23 @@ TEST_CASE("traced footprint: in the frame's projectors and their JSON; the same 
   const auto c = all_projectors(pm.mesh, adjacency, frames, lights, eye, settings, one, w1);
   CHECK_FALSE(projectors_to_json(c)["projectors"][0].contains("traced"));
   CHECK(c[0].trace.rays == 0);
-}
 
-TEST_CASE("traced footprint: the tracker's size is eq. 8's, the same for both footprints") {
-  // highlight/tracking.h: the gate is the maximum point's, so a traced projector carries the
-  // paper projector's larger half-size (with the scale controls), not its own box's.
-  const mesh::ProceduralMesh pm = ellipsoid({1.0, 0.7, 0.5}, 48, 24);
-  const mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
-  const PrincipalFrames frames = frames_from_truth(pm);
-  HighlightSettings settings;
-  settings.projector = traced_params(0.9, 16);
+  // The tracker's unit (highlight/tracking.h): the gate is the maximum point's, so a traced
+  // projector carries the paper projector's larger half-size, scale controls and all, not its
+  // own box's.
   settings.projector.scale_max = 1.5;
   settings.projector.scale_min = 0.8;
-  const std::vector<ObjectLight> lights = {directional({0.4, 0.8, 0.5}),
-                                           directional({-0.6, 0.3, 0.8})};
-  const ObjectEye eye = orthographic({0.3, 0.2, 1});
-  RestrictionWorkspaces ws;
-  ThreadPool pool(1);
-  const auto traced = all_projectors(pm.mesh, adjacency, frames, lights, eye, settings, pool, ws);
-  settings.projector.footprint = FootprintKind::kPaper;
-  const auto paper = all_projectors(pm.mesh, adjacency, frames, lights, eye, settings, pool, ws);
-  REQUIRE(traced.size() == 2);
+  const auto paper = all_projectors(pm.mesh, adjacency, frames, lights, eye, settings, one, w1);
+  settings.projector.footprint = FootprintKind::kTraced;
+  const auto scaled = all_projectors(pm.mesh, adjacency, frames, lights, eye, settings, one, w1);
   REQUIRE(paper.size() == 2);
+  REQUIRE(scaled.size() == 2);
   for (size_t i = 0; i < 2; ++i) {
-    const Projector& p = paper[i].projector;
-    CHECK(paper[i].tracking_size == std::max(p.half_right, p.half_up));
-    CHECK(traced[i].tracking_size == paper[i].tracking_size);
+    const Projector& q = paper[i].projector;
+    CHECK(paper[i].tracking_size == std::max(q.half_right, q.half_up));
+    CHECK(scaled[i].tracking_size == paper[i].tracking_size);
     // The traced box differs from eq. 8's, so the check above tells the two apart.
-    CHECK(std::max(traced[i].projector.half_right, traced[i].projector.half_up) !=
+    CHECK(std::max(scaled[i].projector.half_right, scaled[i].projector.half_up) !=
           doctest::Approx(paper[i].tracking_size).epsilon(0.01));
   }
 }
