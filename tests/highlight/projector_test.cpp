@@ -41,7 +41,7 @@ bool near(glm::dvec3 a, glm::dvec3 b, double tol = 1e-12) { return glm::distance
 
 }  // namespace
 
-TEST_CASE("frame: right = e_max, up = e_min, right-handed; up = e_max selectable") {
+TEST_CASE("frame: right = e_max, up = e_min, right-handed, up = e_max selectable") {
   const SpecularPoint s = point_at({1, 2, 3}, 2.0, 0.5);
   ProjectorParams p;
   Projector pr = make_projector(s, p);

@@ -214,7 +214,7 @@ TEST_CASE("translated projector: the walk reaches a box that misses the seed") {
   CHECK(kept == direct);
 }
 
-TEST_CASE("a seed that fails the tests keeps nothing; out-of-range seed too") {
+TEST_CASE("a seed that fails the tests keeps nothing, out-of-range seed too") {
   const mesh::ProceduralMesh pm = sphere(1.0, 16, 8);
   const mesh::MeshAdjacency adj = mesh::build_adjacency(pm.mesh);
   RestrictionWorkspace ws;

@@ -284,7 +284,7 @@ TEST_CASE("exact maximum versus linear solve on coarse meshes") {
   }
 }
 
-TEST_CASE("frame at the point: unit, orthogonal, right-handed, finite; curvature of the sphere") {
+TEST_CASE("frame at the point: unit, orthogonal, right-handed, finite, curvature of the sphere") {
   const mesh::ProceduralMesh pm = sphere(2.0, 32, 16);
   ThreadPool pool(1);
   const glm::dvec3 L = glm::normalize(glm::dvec3(-1, 1, 2)), V(0, 0, 1);
