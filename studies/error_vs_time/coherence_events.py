@@ -25,13 +25,18 @@ GATE = 2.0  # glint coherence's default
 
 
 def main() -> int:
+    # The 2 x 90 dumps (about 2 MB) go in a scratch folder that is removed at the end.
+    with tempfile.TemporaryDirectory(prefix="coherence-events-") as work:
+        return study(work)
+
+
+def study(work: str) -> int:
     root = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
     ap = argparse.ArgumentParser()
     ap.add_argument("--glint", default=os.path.join(root, "build", "glint"))
     ap.add_argument("--frames", default="0:89")
     a = ap.parse_args()
     first, last = (int(x) for x in a.frames.split(":"))
-    work = tempfile.mkdtemp(prefix="coherence-events-")
     scene = json.load(open(os.path.join(root, "scenes", "fig8_knot_rotating.json")))
     scene.pop("comment", None)
     proj: dict[str, list[list[dict]]] = {}
