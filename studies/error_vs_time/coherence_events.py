@@ -173,6 +173,16 @@ def study(work: str) -> int:
           "traced: unfitted, so eq. 8's box whole, or a sliver the moments still fit); the rays of "
           "both boxes of the other " + str(big["traced"] - empty_side) + " ended: "
           + ", ".join(f"{k} {v}" for k, v in sorted(ends.items(), key=lambda x: -x[1])) + ".")
+    # The boxes whose every ray ended at p (no area: unfitted, so eq. 8's whole box), by how:
+    # the point outside its own region (N.H below s_t, or N.L <= 0: every ray's end is
+    # "threshold" at 0), or its seed facing away from the eye ("silhouette").
+    at_p = Counter(q["traced"]["ends"][0] for frame in proj["traced"] for q in frame
+                   if max(q["traced"]["extents"]) == 0)
+    total = sum(len(frame) for frame in proj["traced"])
+    print(f"\nTraced boxes whose every ray ended at p (drawn as eq. 8's whole box): "
+          f"{sum(at_p.values())} of {total} projectors; the point outside its own region "
+          f"{at_p['threshold']}, its seed facing away {at_p['silhouette']}, other "
+          f"{sum(at_p.values()) - at_p['threshold'] - at_p['silhouette']}.")
     return 0
 
 
