@@ -147,6 +147,15 @@ function(glint_stage_headers target name)
   target_include_directories(${target} PRIVATE ${private})
 endfunction()
 
+# glint_doctest(TARGET PREFIX): every doctest case of TARGET as its own ctest test, named
+# PREFIX + the case's name, run in the build folder; TARGET is listed for the test that holds
+# case names to what ctest can pass back (tests/doctest_case_names.sh: a ';' in a name splits
+# it, and the case then runs nothing and passes).
+function(glint_doctest target prefix)
+  doctest_discover_tests(${target} TEST_PREFIX "${prefix}" WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_property(GLOBAL APPEND PROPERTY GLINT_DOCTEST_TARGETS ${target})
+endfunction()
+
 # glint_module(NAME DEPS ...): the static library glint_NAME from src/NAME/*.cpp, public
 # headers include/glint/NAME, linking exactly DEPS (other glint_ modules and external
 # libraries); and the test executable test_NAME from tests/NAME/*.cpp, which sees what
@@ -166,8 +175,7 @@ function(glint_module name)
   target_link_libraries(test_${name} PRIVATE glint_${name} doctest::doctest glint_large_pages)
   target_compile_definitions(test_${name} PRIVATE
     GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLINT_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  doctest_discover_tests(test_${name} TEST_PREFIX "${name}: "
-    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  glint_doctest(test_${name} "${name}: ")
 endfunction()
 
 # The graph, in the data's order; each module depends only on modules before it. A module

@@ -24,8 +24,7 @@ if(allocation_tests)
   set_target_properties(test_allocations PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_include_directories(test_allocations PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(test_allocations PRIVATE glint_highlight doctest::doctest)
-  doctest_discover_tests(test_allocations TEST_PREFIX "allocations: "
-    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  glint_doctest(test_allocations "allocations: ")
 endif()
 
 # The module graph (top-level CMakeLists.txt, glint_module): two probes compiled as code that
@@ -80,8 +79,7 @@ target_link_libraries(test_stability PRIVATE glint_render glint_diff doctest::do
   glint_large_pages)
 target_compile_definitions(test_stability PRIVATE
   GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLINT_BINARY_DIR="${CMAKE_BINARY_DIR}")
-doctest_discover_tests(test_stability TEST_PREFIX "stability: "
-  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+glint_doctest(test_stability "stability: ")
 # The page and the suite name the same cases (tests/stability/page_matches_suite.sh).
 add_test(NAME "stability page: docs/stability.md lists exactly the suite's cases"
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/stability/page_matches_suite.sh
@@ -123,3 +121,14 @@ foreach(ci "github GitHub-Actions github-actions.yml" "gitlab GitLab-CI gitlab-c
   set_tests_properties("ci: ${title} (docs/ci/${file}) runs with 3 shards" PROPERTIES
                        FIXTURES_REQUIRED glint_ci_package)
 endforeach()
+
+# Every doctest program's case names as ctest can run them: doctest_discover_tests keeps a
+# case's name in a CMake list, so a ';' splits it, the case's ctest test filters on a name no
+# case has, runs nothing and passes.
+get_property(doctest_targets GLOBAL PROPERTY GLINT_DOCTEST_TARGETS)
+set(doctest_files)
+foreach(t ${doctest_targets})
+  list(APPEND doctest_files $<TARGET_FILE:${t}>)
+endforeach()
+add_test(NAME "tests: every doctest case runs as its own ctest test"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/doctest_case_names.sh ${doctest_files})

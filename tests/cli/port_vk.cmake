@@ -28,7 +28,7 @@ if(TARGET glint-vk)
     ${PROJECT_SOURCE_DIR}/ports/vk/spirv.cpp ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp)
   set_target_properties(test_vk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_link_libraries(test_vk PRIVATE glint_vk_build doctest::doctest glint_port glint_large_pages)
-  doctest_discover_tests(test_vk TEST_PREFIX "vk: " WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  glint_doctest(test_vk "vk: ")
   add_test(NAME "vk: unseen scenes"
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/port/unseen_scenes.sh $<TARGET_FILE:glint>
                    $<TARGET_FILE:glint-vk> ${PROJECT_SOURCE_DIR} test-scratch/vk/unseen

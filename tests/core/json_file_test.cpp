@@ -118,7 +118,7 @@ TEST_CASE("json_file: the scan's estimate is the model's figure for the built do
   CHECK(scan_json(big, "big.json", {}).values == (1u << 20) + 1);
 }
 
-TEST_CASE("json_file: only regular files are read; a FIFO is refused without waiting") {
+TEST_CASE("json_file: only regular files are read, a FIFO is refused without waiting") {
   const fs::path fifo = scratch("fifo.json");
   fs::remove(fifo);
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);

@@ -174,7 +174,7 @@ TEST_CASE("NaN in one image fails (idiff passes it)") {
   CHECK(diff(b, a, t).verdict == Verdict::kFail);
 }
 
-TEST_CASE("Inf fails; matched NaN/Inf pass only with allow_nonfinite") {
+TEST_CASE("Inf fails, matched NaN/Inf pass only with allow_nonfinite") {
   const Image a0 = reference();
   Image a = a0, b = a0;
   a.at(0, 0, 0) = kInf, b.at(0, 0, 0) = kInf;

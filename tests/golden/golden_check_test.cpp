@@ -44,7 +44,7 @@ fs::path scratch(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("list_scenes takes every *.json in name order; shards split them exactly once") {
+TEST_CASE("list_scenes takes every *.json in name order, shards split them exactly once") {
   const fs::path dir = scratch("list");
   write_file(dir / "scenes" / "0_first.json", sphere_scene(8, "[1, 1, 1]"));
   const auto scenes = golden::list_scenes(dir / "scenes");
@@ -80,7 +80,7 @@ TEST_CASE("a missing golden is not a pass: it says how to create it") {
   CHECK(c.rendered.width == 24);
 }
 
-TEST_CASE("update creates, then rewrites nothing; check passes; a one-pixel change fails") {
+TEST_CASE("update creates, then rewrites nothing, check passes, a one-pixel change fails") {
   const fs::path dir = scratch("update");
   ThreadPool pool(2);
   const auto scenes = golden::list_scenes(dir / "scenes");
@@ -128,7 +128,7 @@ TEST_CASE("update creates, then rewrites nothing; check passes; a one-pixel chan
         golden::SceneCheck::Status::kPass);
 }
 
-TEST_CASE("the manifest's per-scene tolerance decides; a changed scene fails") {
+TEST_CASE("the manifest's per-scene tolerance decides, a changed scene fails") {
   const fs::path dir = scratch("manifest");
   ThreadPool pool(1);
   const auto scenes = golden::list_scenes(dir / "scenes");
@@ -148,7 +148,7 @@ TEST_CASE("the manifest's per-scene tolerance decides; a changed scene fails") {
   CHECK(c.message.find("size differs") != std::string::npos);
 }
 
-TEST_CASE("a golden document the renderer does not provide fails; update removes it") {
+TEST_CASE("a golden document the renderer does not provide fails, update removes it") {
   const fs::path dir = scratch("documents");
   ThreadPool pool(1);
   const auto scenes = golden::list_scenes(dir / "scenes");

@@ -120,7 +120,7 @@ TEST_CASE("structure must be identical: length, keys and types") {
   CHECK_FALSE(compare_json(projectors(), b, loose).equal);
 }
 
-TEST_CASE("strings, booleans and null compare exactly; a curvature-summary shape") {
+TEST_CASE("strings, booleans and null compare exactly, a curvature-summary shape") {
   const json a = {
       {"mesh", "torus"}, {"closed", true}, {"kappa_max", {{"median", 2.5}}}, {"note", nullptr}};
   json b = a;

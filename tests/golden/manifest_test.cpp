@@ -83,7 +83,7 @@ TEST_CASE("the committed golden/manifest.json is valid") {
   CHECK(m.for_scene("sphere_phong").image.fail > 0);
 }
 
-TEST_CASE("a manifest's flip entry turns FLIP on, with its gates; bad values name the place") {
+TEST_CASE("a manifest's flip entry turns FLIP on, with its gates, bad values name the place") {
   const auto m = golden::parse_manifest(json::parse(R"({
     "default": {"flip": {"ppd": 40}},
     "scenes": {"knot": {"flip": {"exposure": [-1, 3, 5], "fail_mean": 0.01, "fail_p95": 0.1}}}

@@ -263,7 +263,7 @@ TEST_CASE("EXR: a tiled file with mip levels and a data window off the origin re
 }
 
 // glint diff reads its two files at once; a failure must read as reading A, then B, did.
-TEST_CASE("read_image_pair: both images as read_image reads them; A's error before B's") {
+TEST_CASE("read_image_pair: both images as read_image reads them, A's error before B's") {
   const fs::path a = scratch("pair-a.exr"), b = scratch("pair-b.png");
   glint::image::write_exr(a, sample_image(5, 3, {"R", "G", "B", "A", "Z"}));
   glint::image::write_png(b, sample_image(4, 2, {"R", "G", "B"}));

@@ -107,7 +107,7 @@ TEST_CASE("load_mesh: ASCII PLY with nx ny nz and a quad") {
   CHECK(glm::length(m.normals[3] - glm::dvec3(0, 0, 1)) < 1e-15);
 }
 
-TEST_CASE("load_mesh: binary little-endian PLY; a NaN in it is caught after CGAL") {
+TEST_CASE("load_mesh: binary little-endian PLY, a NaN in it is caught after CGAL") {
   auto make = [](float bad) {
     std::string s =
         "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"

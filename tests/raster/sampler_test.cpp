@@ -94,7 +94,7 @@ TEST_CASE("sampler: wrap with negative and large coordinates") {
   CHECK(std::isfinite(huge.r));
 }
 
-TEST_CASE("sampler: nearest picks floor(u size); a texel boundary goes to the higher texel") {
+TEST_CASE("sampler: nearest picks floor(u size), a texel boundary goes to the higher texel") {
   const Texture r = ramp(4);
   const SamplerState c = state(Filter::kNearest, AddressMode::kClamp);
   CHECK(sample(r, c, {0.375f, 0.5f}).r == 1.0f);  // centre of texel 1

@@ -14,7 +14,7 @@ using namespace glint;
 // default) or "ball" replaced it, so "radius_bound" in a light's "highlight" did nothing.
 // half_right = sqrt(1 - s_t^2) * min(1 / |kappa_max|, r) (projector.h, up = e_min): r = 0.3
 // for light 0, the scene's bound for light 1.
-TEST_CASE("a light's own radius bound stands; the other lights get the scene's") {
+TEST_CASE("a light's own radius bound stands, the other lights get the scene's") {
   for (const std::string bound : {"\"mesh\"", "\"ball\"", "2"}) {
     const std::string text = R"({"image": {"width": 16, "height": 16},
       "camera": {"position": [0, 0, 4]},
