@@ -6,7 +6,6 @@
 #include <chrono>
 #include <limits>
 #include <memory>
-#include <string>
 
 #include <glm/common.hpp>
 
@@ -73,7 +72,7 @@ void check_call(const DrawCall& call, int W, int H) {
   GLINT_CHECK(W > 0 && H > 0 && W <= kMaxTargetSize && H <= kMaxTargetSize);
   const VaryingLayout layout = call.vertex_shader->varyings();
   GLINT_CHECK(layout.count >= 0 && layout.count <= kMaxVaryings);
-  // Each triangle's vertex indices are checked by setup, on the pool (prepare_calls).
+  // Each triangle's vertex indices are checked by setup, on the pool (setup_triangles).
 }
 
 // Vertex stage, setup and binning of calls[0 .. n) for a W x H target, into s[0 .. n); each
@@ -109,6 +108,7 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
     detail::SetupContext& x = sc.setup;
     x.width = W, x.height = H, x.guard = guard, x.state = calls[c].state;
     x.layout = sc.layout;
+    x.vertex_count = calls[c].vertex_count;
     x.clip = sc.clip.data(), x.varyings = sc.varyings.data(), x.post = &sc.post;
   }
   // The call that holds chunk g of a shared run (the last whose first chunk is <= g).
@@ -131,9 +131,10 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
   });
   stats[0].vertex_ms += ms_since(t0);
 
-  // Setup and binning, one group of one call's setup chunks per task. A triangle's vertex
-  // indices are checked here, before setup reads them (in parallel; the pool rethrows the
-  // lowest group's error, so the message names the draw's first bad triangle).
+  // Setup and binning, one group of one call's setup chunks per task. Setup checks each
+  // triangle's vertex indices before it reads them (the pool rethrows the lowest group's
+  // error, and a group's chunks run in order, so the message names the draw's first bad
+  // triangle).
   t0 = std::chrono::steady_clock::now();
   pool.run(bin_groups, [&](int64_t g) {
     const int c = call_of(g, &CallScratch::first_group);
@@ -142,11 +143,6 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
     const int64_t k0 = j * sc.chunks_per_group;
     const int64_t k1 = std::min(sc.setup_chunks, k0 + sc.chunks_per_group);
     const int32_t count = calls[c].triangle_count;
-    for (int64_t i = k0 * kSetupChunk, e = std::min<int64_t>(count, k1 * kSetupChunk); i < e; ++i)
-      for (int32_t v : calls[c].triangles[i])
-        if (v < 0 || v >= calls[c].vertex_count)
-          throw std::out_of_range("glint::raster::Renderer::draw: triangle " + std::to_string(i) +
-                                  " has vertex index " + std::to_string(v) + " out of range");
     for (int64_t k = k0; k < k1; ++k) {
       const int32_t begin = int32_t(k * kSetupChunk);
       const int32_t end = int32_t(std::min<int64_t>(count, begin + kSetupChunk));

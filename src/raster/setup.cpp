@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace glint::raster::detail {
 namespace {
@@ -205,6 +207,23 @@ void window_vertices(const glm::vec4* clip, int64_t begin, int64_t end, GuardBan
   }
 }
 
+namespace {
+
+[[noreturn, gnu::noinline, gnu::cold]] void throw_bad_index(int32_t prim,
+                                                            const std::array<int32_t, 3>& tri,
+                                                            int32_t vertex_count) {
+  int32_t v = tri[0];
+  for (int32_t k : tri)
+    if (k < 0 || k >= vertex_count) {
+      v = k;
+      break;
+    }
+  throw std::out_of_range("glint::raster::Renderer::draw: triangle " + std::to_string(prim) +
+                          " has vertex index " + std::to_string(v) + " out of range");
+}
+
+}  // namespace
+
 void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* triangles,
                      int32_t begin, int32_t end, SetupChunk& out) {
   out.triangles.clear();
@@ -216,8 +235,14 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
   const int nvar = ctx.layout.count;
   const int W = ctx.width, H = ctx.height;
 
+  // The indices checked where they are read, one never-taken branch a triangle: a separate
+  // pass over the draw's indices before setup was 1.6 % of the 128 x 128 sphere's one-thread
+  // frame (perf samples).
+  const uint32_t nv = uint32_t(ctx.vertex_count);
   for (int32_t prim = begin; prim < end; ++prim) {
     const std::array<int32_t, 3>& tri = triangles[prim];
+    if ((uint32_t(tri[0]) >= nv) | (uint32_t(tri[1]) >= nv) | (uint32_t(tri[2]) >= nv)) [[unlikely]]
+      throw_bad_index(prim, tri, ctx.vertex_count);
     const uint8_t c0 = post.outcode[tri[0]], c1 = post.outcode[tri[1]], c2 = post.outcode[tri[2]];
     const float* flat = ctx.varyings + size_t(tri[0]) * kMaxVaryings;  // provoking vertex
     if (((c0 | c1 | c2) & kOutNonFinite) || (c0 & c1 & c2)) {  // bad, or all outside one plane

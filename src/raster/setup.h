@@ -72,6 +72,7 @@ struct SetupContext {
   GuardBand guard;
   PipelineState state;
   VaryingLayout layout;
+  int32_t vertex_count = 0;         // the draw's; setup_triangles checks each index against it
   const glm::vec4* clip = nullptr;  // [vertex_count]
   const float* varyings = nullptr;  // [vertex_count * kMaxVaryings]
   const PostVertices* post = nullptr;
@@ -91,7 +92,9 @@ uint8_t outcode(const glm::vec4& clip, GuardBand guard);
 void window_vertices(const glm::vec4* clip, int64_t begin, int64_t end, GuardBand guard, int width,
                      int height, PostVertices& post);
 
-// Sets up triangles [begin, end) of the draw into `out` (cleared first).
+// Sets up triangles [begin, end) of the draw into `out` (cleared first). A triangle's vertex
+// index outside [0, vertex_count) throws std::out_of_range naming the triangle and the index
+// (the first in [begin, end) and in corner order), before anything reads that vertex.
 void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* triangles,
                      int32_t begin, int32_t end, SetupChunk& out);
 
