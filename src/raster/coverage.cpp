@@ -1,15 +1,18 @@
 // Per-tile rasterization: the tile's clear, then each triangle's coverage scan -- per pixel
 // (narrow boxes), per row span (wide boxes) or, with AVX2, eight pixels at a time (small
 // boxes) -- feeding the fragment batch (see tile.h, fragment_batch.h).
-#include "raster/tile.h"
 
 // Written to vectorize. GCC's -O2 uses only its "very cheap" vectorizer model, which leaves
 // such loops scalar; ask for the normal one here. Safe for determinism: without -ffast-math
 // the vectorizer does not reassociate float operations, so each lane computes exactly what the
-// scalar code would.
+// scalar code would. Before every include: GCC does not inline a function defined before the
+// pragma (other optimization options) into one after it, and with the pragma below tile.h
+// render_tile called std::min and std::max out of line, twelve calls a triangle.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("tree-vectorize")
 #endif
+
+#include "raster/tile.h"
 
 #include <algorithm>
 

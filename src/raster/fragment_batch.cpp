@@ -1,13 +1,15 @@
 // The fragment batch: interpolation, depth test, shading and merge (see fragment_batch.h).
-#include "raster/fragment_batch.h"
 
 // Written to vectorize. GCC's -O2 uses only its "very cheap" vectorizer model, which leaves
 // such loops scalar; ask for the normal one here. Safe for determinism: without -ffast-math
 // the vectorizer does not reassociate float operations, so each lane computes exactly what the
-// scalar code would.
+// scalar code would. Before every include, as in coverage.cpp: a header's function defined
+// before the pragma is not inlined into the code after it.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("tree-vectorize")
 #endif
+
+#include "raster/fragment_batch.h"
 
 #include <algorithm>
 
