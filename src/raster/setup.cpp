@@ -6,6 +6,10 @@
 #include <stdexcept>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace glint::raster::detail {
 namespace {
 
@@ -186,13 +190,26 @@ void to_window(const glm::vec4& clip, int width, int height, int32_t& X, int32_t
   inv_w = 1.0f / clip.w;
   const float xw = (clip.x * inv_w * 0.5f + 0.5f) * float(width);
   const float yw = (0.5f - clip.y * inv_w * 0.5f) * float(height);
-  // Scaling by 256 is exact; nearbyint rounds to nearest even in the default mode.
+  // Scaling by 256 is exact; the rounding is to nearest even in the default mode.
+#if defined(__SSE2__)
+  // Clamped, then rounded by cvtss2si in the current (MXCSR) mode, as nearbyint rounds: the
+  // bounds are integers, so clamping before rounding gives what clamping after does, and the
+  // clamped value converts exactly. Without SSE4.1 GCC makes nearbyint a libm call, two a
+  // vertex (3 % of the 128 x 128 sphere's one-thread frame in them and to_window). The
+  // caller's vertex is finite (its outcode has no kOutNonFinite), so no NaN reaches this.
+  auto snap = [](float v) {
+    return _mm_cvtss_si32(_mm_set_ss(std::clamp(v, -float(kMaxFixed), float(kMaxFixed))));
+  };
+  X = snap(xw * float(kSubpixelScale));
+  Y = snap(yw * float(kSubpixelScale));
+#else
   const float fx =
       std::clamp(std::nearbyint(xw * float(kSubpixelScale)), -float(kMaxFixed), float(kMaxFixed));
   const float fy =
       std::clamp(std::nearbyint(yw * float(kSubpixelScale)), -float(kMaxFixed), float(kMaxFixed));
   X = int32_t(fx);
   Y = int32_t(fy);
+#endif
   z = std::clamp(clip.z * inv_w, 0.0f, 1.0f);
 }
 

@@ -208,3 +208,56 @@ TEST_CASE("fill rule: a grid of sub-pixel triangles still covers every pixel onc
   // Most of the tiny triangles contain no pixel centre and are rasterized to nothing.
   CHECK(renderer.stats().fragments_shaded == W * H);
 }
+
+TEST_CASE("snapping: window positions round to the nearest 1/256 pixel, ties to even") {
+  // A rectangle's edges at window positions s / 256 (s in subpixels, quarters: ties and not)
+  // around pixel centres (256 i + 128), in a 256 x 256 target, where every step from the
+  // clip position to s is exact in float. Its snapped edge is nearbyint(s), so the pixels it
+  // covers in a row (left and top edges in, right and bottom out) tell the rounding apart
+  // from truncation (x.25, x.75) and from ties away from zero (x.5 with x even).
+  ThreadPool pool(1);
+  Renderer renderer(pool);
+  const int W = 256, H = 256;
+  // Clip x of window x = s / 256 px (w = 1): s / 32768 - 1; clip y = 1 - s / 32768.
+  auto clip_of = [](double s) {
+    const double c = s / 32768.0 - 1.0;
+    REQUIRE(double(float(c)) == c);
+    return float(c);
+  };
+  auto covered = [](double lo, double hi) {  // centres c with nearbyint(lo) <= c < nearbyint(hi)
+    int n = 0;
+    for (int i = 0; i < 256; ++i) {
+      const double c = 256.0 * i + 128.0;
+      n += std::nearbyint(lo) <= c && c < std::nearbyint(hi);
+    }
+    return n;
+  };
+  const double centre = 256.0 * 10 + 128.0;  // pixel 10's
+  for (const double d : {-1.5, -0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.5, 256.5, 257.5}) {
+    for (int edge = 0; edge < 4; ++edge) {
+      // axis 0: the edge at centre + d is the rectangle's left (edge 0) or right (1), the
+      // other a quarter pixel from any centre; axis 1: its top (2) or bottom (3). Across
+      // the edge's axis, pixels 2 to 5 whole.
+      const int axis = edge / 2;
+      const double near_s = edge % 2 == 0 ? centre + d : centre - 2048.0 + 64.0;
+      const double far_s = edge % 2 == 0 ? centre + 2048.0 + 64.0 : centre + d;
+      const float a0 = clip_of(near_s), a1 = clip_of(far_s);
+      const float b0 = clip_of(2.0 * 256.0), b1 = clip_of(6.0 * 256.0);
+      ArrayVertexShader vs;
+      auto add = [&](float along, float across) {
+        // axis 0: along is x; axis 1: along is y (clip y = -(clip x) for the same s).
+        vs.clip.emplace_back(axis == 0 ? along : across, axis == 0 ? -across : -along, 0.5f, 1.0f);
+      };
+      add(a0, b0), add(a1, b0), add(a0, b1), add(a1, b1);
+      const std::vector<std::array<int32_t, 3>> tris = {{0, 1, 2}, {1, 3, 2}};
+      ConstantPixelShader ps(glm::vec4(1));
+      DrawCall call = make_call(vs, ps, tris, 4);
+      call.state = counting_state();
+      Framebuffer fb(W, H);
+      renderer.draw(call, fb);
+      int n = 0;  // covered pixels in the row (column) through pixel 3 across
+      for (int k = 0; k < 256; ++k) n += (axis == 0 ? fb.at(k, 3) : fb.at(3, k)).r == 1.0f;
+      CHECK_MESSAGE(n == covered(near_s, far_s), "edge " << edge << " at centre + " << d);
+    }
+  }
+}
