@@ -10,6 +10,12 @@ target_link_libraries(frame_bench PRIVATE glint_render glint_scene glint_shading
 target_link_options(frame_bench PRIVATE -Wl,--as-needed)
 set_target_properties(frame_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
 
+# pool_handoff: one ThreadPool::run's cost beside its chunks (studies/perf/pool_handoff.cpp), for
+# studies/perf/frame_overheads.py. build/tools/pool_handoff.
+add_executable(pool_handoff perf/pool_handoff.cpp)
+target_link_libraries(pool_handoff PRIVATE glint_core)
+set_target_properties(pool_handoff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+
 # port_study: a port's error by kind of pixel (silhouette, texture border, interior), for
 # tools/port_study.sh and docs/porting.md. build/tools/port_study.
 add_executable(port_study port_study/port_study.cpp)

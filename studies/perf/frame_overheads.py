@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """studies/perf/frame_overheads.py -- issue 27's goal 3: what a frame costs beside its work. Counts,
 per frame of `glint bench`, the pool runs and the chunks of each, the heap allocations and the
-context switches:
+context switches, then times an empty run's hand-off and join (build/tools/pool_handoff, at the
+same thread count):
 
     python3 studies/perf/frame_overheads.py [--glint build/glint] [--scene scenes/table_sphere.json]
-        [--size 128x128] [--threads 2] [--frames 1000]
+        [--size 128x128] [--threads 2] [--frames 1000] [--handoff build/tools/pool_handoff]
 
 Each count is the difference between a bench of 2 * FRAMES and one of FRAMES timed frames (both
 with `--warmup-ms 0`, so the same two warm-up frames and the same preparation) over FRAMES: exact
@@ -13,7 +14,8 @@ uprobes on glint::ThreadPool::run (its first argument, the chunk count, recorded
 malloc, so the study needs perf and the rights to add uprobes (root, or perf_event_paranoid -1);
 the probes are removed at the end, also on error. Context switches come from `perf stat`. A run
 of one chunk executes inline on the caller (parallel.cpp), so it is counted apart. The figures are
-counts, not timings: the load does not change them.
+counts, not timings: the load does not change them, but for the context switches (a worker that
+loses its core sleeps past its poll). The hand-off times are timings: state the load with them.
 """
 from __future__ import annotations
 
@@ -60,6 +62,7 @@ def main() -> int:
     ap.add_argument("--size", default="128x128")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--frames", type=int, default=1000)
+    ap.add_argument("--handoff", default="build/tools/pool_handoff")
     a = ap.parse_args()
 
     nm = sh(["nm", a.glint]).stdout
@@ -104,6 +107,10 @@ def main() -> int:
           ", ".join(f"{c} ({n:.2f})" for c, n in runs.items()) + " |")
     print(f"| heap allocations (malloc) | {counts[probes[1]]:.2f} |")
     print(f"| context switches (all threads; counted without the probes) | {switches:.3f} |")
+    if a.threads > 1:
+        print("\nAn empty run's hand-off and join (pool_handoff; load "
+              f"{' '.join(open('/proc/loadavg').read().split()[:3])}):\n")
+        print(sh([a.handoff, str(a.threads), "100000", "7"]).stdout, end="")
     return 0
 
 
