@@ -54,6 +54,14 @@ add_test(NAME "graph: a new value of a closed set fails to compile at each of it
                  ${CMAKE_BINARY_DIR} --expect ${PROJECT_SOURCE_DIR}/tools/exhaustive_switches.txt)
 set_tests_properties("graph: a new value of a closed set fails to compile at each of its switches"
                      PROPERTIES PROCESSORS 2)
+# The raster stage's hot files call no std::min, std::max or std::fill out of line, and
+# snapping no nearbyint (issue 27's steps; tests/raster/check_inlined.py reads the archive's
+# x86-64 relocations, so GCC on x86-64 only, where the pragma and the SSE2 path are).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_test(NAME "raster: the hot files call no min, max, fill or nearbyint out of line"
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/raster/check_inlined.py
+                   $<TARGET_FILE:glint_raster>)
+endif()
 # Every "method.md §N" / "Table N" in the sources and docs names a part of docs/method.md.
 add_test(NAME "docs: method.md citations resolve"
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_method_citations.py
