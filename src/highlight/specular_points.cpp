@@ -3,6 +3,7 @@
 #include "glint/highlight/specular_points.h"
 #include "glint/core/finite.h"
 #include "glint/core/union_find.h"
+#include "glint/core/vector_isa.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,6 +13,7 @@
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#include <immintrin.h>
 #endif
 
 #include <Eigen/Dense>
@@ -223,16 +225,114 @@ inline void store_lane(const Lanes3& h, const Lanes3& d, __m128d dd, VertexTerms
 }
 #endif
 
+#if defined(__SSE2__)
+// The same per-vertex terms four vertices at a time in AVX lanes: every operation the SSE2
+// loop's, a lane a vertex (the comparisons the same predicates: greater-than and equal, false
+// on NaN), so the same bits. Returns the first vertex it left to the caller. (The pragma, not
+// an attribute, so that the lambdas inside are compiled for AVX2 too.)
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace avx2 {
+
+struct L4 {
+  __m256d x, y, z;
+};
+
+inline __m256d select(__m256d mask, __m256d a, __m256d b) {  // mask ? a : b
+  return _mm256_or_pd(_mm256_and_pd(mask, a), _mm256_andnot_pd(mask, b));
+}
+
+inline L4 broadcast(const glm::dvec3& a) {
+  return {_mm256_set1_pd(a.x), _mm256_set1_pd(a.y), _mm256_set1_pd(a.z)};
+}
+
+inline L4 load4(const glm::dvec3* a) {
+  return {_mm256_set_pd(a[3].x, a[2].x, a[1].x, a[0].x),
+          _mm256_set_pd(a[3].y, a[2].y, a[1].y, a[0].y),
+          _mm256_set_pd(a[3].z, a[2].z, a[1].z, a[0].z)};
+}
+
+inline __m256d dot(const L4& a, const L4& b) {
+  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(a.x, b.x), _mm256_mul_pd(a.y, b.y)),
+                       _mm256_mul_pd(a.z, b.z));
+}
+
+// v / |v| where |v| > min_length (greater-than, false on NaN, as cmpgtpd), else zero.
+inline L4 normalized_or_zero(const L4& v, __m256d min_length) {
+  const __m256d len = _mm256_sqrt_pd(dot(v, v));
+  const __m256d ok = _mm256_cmp_pd(len, min_length, _CMP_GT_OS), zero = _mm256_setzero_pd();
+  return {select(ok, _mm256_div_pd(v.x, len), zero), select(ok, _mm256_div_pd(v.y, len), zero),
+          select(ok, _mm256_div_pd(v.z, len), zero)};
+}
+
+// Lanes where all three components are zero (equal, false on NaN, as cmpeqpd).
+inline __m256d is_zero(const L4& v) {
+  const __m256d zero = _mm256_setzero_pd();
+  return _mm256_and_pd(
+      _mm256_and_pd(_mm256_cmp_pd(v.x, zero, _CMP_EQ_OQ), _mm256_cmp_pd(v.y, zero, _CMP_EQ_OQ)),
+      _mm256_cmp_pd(v.z, zero, _CMP_EQ_OQ));
+}
+
+// normalize(p - x), zero when p = x.
+inline L4 towards(const L4& p, const L4& x) {
+  return normalized_or_zero(
+      {_mm256_sub_pd(p.x, x.x), _mm256_sub_pd(p.y, x.y), _mm256_sub_pd(p.z, x.z)},
+      _mm256_setzero_pd());
+}
+
+int64_t vertex_terms(const mesh::TriangleMesh& mesh, const ObjectLight& light, const ObjectEye& eye,
+                     bool fixed_l, bool fixed_v, const glm::dvec3& l0, const glm::dvec3& v0,
+                     int64_t begin, int64_t end, VertexTerms* out) {
+  const __m256d zero = _mm256_setzero_pd(), tiny = _mm256_set1_pd(1e-9);
+  const L4 light_at = broadcast(light.position), eye_at = broadcast(eye.position);
+  const L4 fixed_l_lanes = broadcast(l0), fixed_v_lanes = broadcast(v0);
+  int64_t i = begin;
+  for (; i + 4 <= end; i += 4) {
+    const L4 x = load4(&mesh.positions[size_t(i)]);
+    const L4 l = fixed_l ? fixed_l_lanes : towards(light_at, x);
+    const L4 v = fixed_v ? fixed_v_lanes : towards(eye_at, x);
+    const __m256d undefined = _mm256_or_pd(is_zero(l), is_zero(v));
+    L4 h = normalized_or_zero(
+        L4{_mm256_add_pd(l.x, v.x), _mm256_add_pd(l.y, v.y), _mm256_add_pd(l.z, v.z)}, tiny);
+    h = {select(undefined, zero, h.x), select(undefined, zero, h.y), select(undefined, zero, h.z)};
+    const L4 n = load4(&mesh.normals[size_t(i)]);
+    const __m256d none = is_zero(h);
+    const L4 d{select(none, zero, _mm256_sub_pd(n.x, h.x)),
+               select(none, zero, _mm256_sub_pd(n.y, h.y)),
+               select(none, zero, _mm256_sub_pd(n.z, h.z))};
+    const __m256d dd = select(none, _mm256_set1_pd(-1.0), dot(d, d));
+    alignas(32) double lanes[7][4];
+    _mm256_store_pd(lanes[0], h.x), _mm256_store_pd(lanes[1], h.y);
+    _mm256_store_pd(lanes[2], h.z), _mm256_store_pd(lanes[3], d.x);
+    _mm256_store_pd(lanes[4], d.y), _mm256_store_pd(lanes[5], d.z);
+    _mm256_store_pd(lanes[6], dd);
+    for (int k = 0; k < 4; ++k) {
+      VertexTerms& t = out[i + k];
+      t.h = glm::dvec3(lanes[0][k], lanes[1][k], lanes[2][k]);
+      t.d = glm::dvec3(lanes[3][k], lanes[4][k], lanes[5][k]);
+      t.dd = lanes[6][k];
+    }
+  }
+  return i;
+}
+
+}  // namespace avx2
+#pragma GCC pop_options
+#endif
+
 // halfway_at at every vertex, with what does not depend on the point (a directional light's
 // L, an orthographic eye's V) normalised once: the same operations on the same values, so the
 // same bits as halfway_at's.
+// avx2_lanes: four vertices a time where the CPU has AVX2 (SpecularPointOptions::isa).
 void vertex_terms(const mesh::TriangleMesh& mesh, const ObjectLight& light, const ObjectEye& eye,
-                  int64_t begin, int64_t end, VertexTerms* out) {
+                  [[maybe_unused]] bool avx2_lanes, int64_t begin, int64_t end, VertexTerms* out) {
   const bool fixed_l = light_direction_constant(light.kind), fixed_v = eye.orthographic;
   const glm::dvec3 l0 = fixed_l ? to_light(light, glm::dvec3(0.0)) : glm::dvec3(0.0);
   const glm::dvec3 v0 = fixed_v ? to_eye(eye, glm::dvec3(0.0)) : glm::dvec3(0.0);
   int64_t i = begin;
 #if defined(__SSE2__)
+  if (avx2_lanes)
+    i = avx2::vertex_terms(mesh, light, eye, fixed_l, fixed_v, l0, v0, begin, end, out);
   const __m128d zero = _mm_setzero_pd(), tiny = _mm_set1_pd(1e-9);
   // A point light's position or a perspective eye's, for the lanes' p - x.
   const Lanes3 light_at = broadcast(light.position), eye_at = broadcast(eye.position);
@@ -732,10 +832,11 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
   // H_i once per vertex (a vertex is shared by ~6 triangles), then the solve per triangle.
   const auto t_start = std::chrono::steady_clock::now();
   const int64_t nv = mesh.vertex_count(), nf = mesh.triangle_count();
+  const bool avx2_lanes = options.isa == VectorIsa::kAvx2 && best_vector_isa() == VectorIsa::kAvx2;
   const std::unique_ptr<VertexTerms[]> terms =
       std::make_unique_for_overwrite<VertexTerms[]>(static_cast<size_t>(nv));
   parallel_for(pool, nv, 256, [&](int64_t begin, int64_t end) {
-    vertex_terms(mesh, light, eye, begin, end, terms.get());
+    vertex_terms(mesh, light, eye, avx2_lanes, begin, end, terms.get());
   });
   const auto t_halfway = std::chrono::steady_clock::now();
   // Fixed chunks of triangles; each keeps its counters and its (few) solutions, in triangle

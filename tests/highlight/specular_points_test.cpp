@@ -8,6 +8,7 @@
 #include <string>
 
 #include "glint/core/error.h"
+#include "glint/core/vector_isa.h"
 #include "glint/highlight/specular_points.h"
 #include "support.h"
 
@@ -429,6 +430,69 @@ TEST_CASE("the residual bound skips solves without changing a single point") {
   CHECK(points >= 40);                 // the comparison saw points
   CHECK(culled > triangles * 7 / 10);  // and the bound does its job
   MESSAGE("bound culled " << culled << " of " << triangles << " triangles");
+}
+
+TEST_CASE("the per-vertex terms four lanes wide (AVX2) give the two-lane search's bits") {
+  // The same searches with SpecularPointOptions::isa kAvx2 and kBaseline: every counter and
+  // every point the same, on meshes whose vertex counts leave 0 to 3 vertices after the last
+  // four (the SSE2 pair and the scalar tail then finish them), under directional and point
+  // lights and orthographic and perspective eyes, with every triangle solved (the bound off:
+  // each triangle's solve reads its three vertices' D and |D|^2) and with the bound on.
+  if (best_vector_isa() != VectorIsa::kAvx2) {
+    MESSAGE("skipped: this CPU has no AVX2");
+    return;
+  }
+  // 62, 80, 107, 482 and 1277 vertices.
+  const mesh::ProceduralMesh meshes[] = {sphere(1.0, 12, 6), sphere(1.0, 13, 7), sphere(1.0, 15, 8),
+                                         sphere(1.0, 32, 16), ellipsoid({1, 0.7, 0.5}, 51, 26)};
+  ThreadPool pool(2);
+  int64_t points = 0;
+  int remainders = 0;  // bit r set: a mesh with #V mod 4 == r
+  for (const mesh::ProceduralMesh& pm : meshes) {
+    remainders |= 1 << (pm.mesh.vertex_count() % 4);
+    for (int config = 0; config < 8; ++config) {
+      const glm::dvec3 dir =
+          glm::normalize(glm::dvec3(std::cos(1.3 * config), 0.6 - 0.2 * config, 1.0));
+      ObjectLight l = directional(dir);
+      if (config % 2) {
+        l.kind = LightKind::kPoint;
+        l.position = 4.0 * dir;
+      }
+      ObjectEye e = orthographic(glm::normalize(glm::dvec3(0.2, -0.1 * config, 1)));
+      if (config % 4 >= 2) {
+        e.orthographic = false;
+        e.position = {0.3, 0.2 * config - 0.5, 4};
+      }
+      SpecularPointOptions two;
+      two.isa = VectorIsa::kBaseline;
+      two.cull_by_bound = config < 4 ? false : true;
+      two.max_relative_residual = 0.05;
+      SpecularPointOptions four = two;
+      four.isa = VectorIsa::kAvx2;
+      SpecularPointStats st_two, st_four;
+      const auto a = find_specular_points(pm.mesh, frames_from_truth(pm), l, e, two, pool, &st_two);
+      const auto b =
+          find_specular_points(pm.mesh, frames_from_truth(pm), l, e, four, pool, &st_four);
+      CHECK(st_two.degenerate_halfway == st_four.degenerate_halfway);
+      CHECK(st_two.rank_deficient == st_four.rank_deficient);
+      CHECK(st_two.outside == st_four.outside);
+      CHECK(st_two.residual_rejected == st_four.residual_rejected);
+      CHECK(st_two.residual_bound == st_four.residual_bound);
+      CHECK(st_two.candidates == st_four.candidates);
+      REQUIRE(a.size() == b.size());
+      for (size_t i = 0; i < a.size(); ++i) {
+        CHECK(a[i].triangle == b[i].triangle);
+        CHECK(a[i].alpha == b[i].alpha);
+        CHECK(a[i].beta == b[i].beta);
+        CHECK(a[i].relative_residual == b[i].relative_residual);
+        CHECK(a[i].position == b[i].position);
+        CHECK(a[i].halfway == b[i].halfway);
+      }
+      points += int64_t(a.size());
+    }
+  }
+  CHECK(remainders == 0xf);  // every tail length was exercised
+  CHECK(points >= 20);       // and the comparison saw points
 }
 
 TEST_CASE("cylinder (a ridge of maxima): rank-deficient everywhere, no point, no NaN") {

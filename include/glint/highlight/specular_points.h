@@ -30,6 +30,7 @@
 #include <glm/vec3.hpp>
 
 #include "glint/core/parallel.h"
+#include "glint/core/vector_isa.h"
 #include "glint/highlight/principal_frames.h"
 #include "glint/mesh/triangle_mesh.h"
 
@@ -100,6 +101,10 @@ struct SpecularPointOptions {
   // counters differ (such a triangle counts as residual-rejected, never as outside or
   // rank-deficient). Far from the highlight nearly every triangle is culled this way.
   bool cull_by_bound = true;
+  // The widest lanes the per-vertex terms (H, D = N - H, |D|^2) may use: kAvx2 runs them four
+  // vertices a time where the CPU has AVX2 (best_vector_isa), kBaseline two (SSE2). Both give
+  // the same bits (each lane the scalar code's IEEE operations); a test compares them.
+  VectorIsa isa = VectorIsa::kAvx2;
 };
 
 // One maximum specular point.
