@@ -170,152 +170,53 @@ inline void terms_from(const glm::dvec3& l, const glm::dvec3& v, const glm::dvec
 }
 
 #if defined(__SSE2__)
-// Two vertices at a time in SSE2 lanes, a vertex a lane: to_light or to_eye for a point light or
-// a perspective eye (normalize(p - x), zero when p = x), halfway_from and D, |D|^2 -- each lane
-// the scalar code's IEEE operations in its order (glm::dot is (x x + y y) + z z, glm's length
-// the square root of it, a vector over a scalar three divisions; no FMA), so the same bits.
-// The per-vertex terms are division and square-root bound (six divisions, two roots a
-// vertex), and two lanes are twice the throughput. A lane's branches are selects.
-struct Lanes3 {
-  __m128d x, y, z;
-};
+// The per-vertex terms two vertices at a time in SSE2 lanes and, where the CPU has AVX2, four
+// in AVX lanes: specular_points_terms.inc written once, included for each width. They are
+// division and square-root bound (six divisions, two roots a vertex): two lanes are twice the
+// scalar loop's throughput and four 1.7 times two's (halfway_per_vertex 0.0184 -> 0.0109 ms
+// on the 128 x 128 sphere).
+namespace sse2 {
+using V = __m128d;
+constexpr int kLanes = 2;
+inline V set1(double a) { return _mm_set1_pd(a); }
+inline V add(V a, V b) { return _mm_add_pd(a, b); }
+inline V sub(V a, V b) { return _mm_sub_pd(a, b); }
+inline V mul(V a, V b) { return _mm_mul_pd(a, b); }
+inline V div(V a, V b) { return _mm_div_pd(a, b); }
+inline V sqrt_lanes(V a) { return _mm_sqrt_pd(a); }
+inline V greater(V a, V b) { return _mm_cmpgt_pd(a, b); }
+inline V equal(V a, V b) { return _mm_cmpeq_pd(a, b); }
+inline V and_lanes(V a, V b) { return _mm_and_pd(a, b); }
+inline V or_lanes(V a, V b) { return _mm_or_pd(a, b); }
+inline V andnot(V a, V b) { return _mm_andnot_pd(a, b); }
+inline V gather(const glm::dvec3* p, int c) { return _mm_set_pd(p[1][c], p[0][c]); }
+inline void store(double* dst, V v) { _mm_storeu_pd(dst, v); }
+#include "specular_points_terms.inc"
+}  // namespace sse2
 
-inline __m128d select(__m128d mask, __m128d a, __m128d b) {  // mask ? a : b
-  return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b));
-}
-
-inline Lanes3 load2(const glm::dvec3& a, const glm::dvec3& b) {
-  return {_mm_set_pd(b.x, a.x), _mm_set_pd(b.y, a.y), _mm_set_pd(b.z, a.z)};
-}
-
-inline Lanes3 broadcast(const glm::dvec3& a) {
-  return {_mm_set1_pd(a.x), _mm_set1_pd(a.y), _mm_set1_pd(a.z)};
-}
-
-inline __m128d dot2(const Lanes3& a, const Lanes3& b) {
-  return _mm_add_pd(_mm_add_pd(_mm_mul_pd(a.x, b.x), _mm_mul_pd(a.y, b.y)), _mm_mul_pd(a.z, b.z));
-}
-
-// v / |v| where |v| > min_length (> for the lane's comparison), else zero.
-inline Lanes3 normalized_or_zero(const Lanes3& v, __m128d min_length) {
-  const __m128d len = _mm_sqrt_pd(dot2(v, v)), ok = _mm_cmpgt_pd(len, min_length);
-  const __m128d zero = _mm_setzero_pd();
-  return {select(ok, _mm_div_pd(v.x, len), zero), select(ok, _mm_div_pd(v.y, len), zero),
-          select(ok, _mm_div_pd(v.z, len), zero)};
-}
-
-// Lanes where all three components are zero (v == dvec3(0.0): -0 counts as zero).
-inline __m128d is_zero(const Lanes3& v) {
-  const __m128d zero = _mm_setzero_pd();
-  return _mm_and_pd(_mm_and_pd(_mm_cmpeq_pd(v.x, zero), _mm_cmpeq_pd(v.y, zero)),
-                    _mm_cmpeq_pd(v.z, zero));
-}
-
-// Lane 0 (low) or 1 (high) of h, d and dd into t.
-template <int kLane>
-inline void store_lane(const Lanes3& h, const Lanes3& d, __m128d dd, VertexTerms& t) {
-  auto put = [](double* dst, __m128d v) {
-    if constexpr (kLane == 0)
-      _mm_storel_pd(dst, v);
-    else
-      _mm_storeh_pd(dst, v);
-  };
-  put(&t.h.x, h.x), put(&t.h.y, h.y), put(&t.h.z, h.z);
-  put(&t.d.x, d.x), put(&t.d.y, d.y), put(&t.d.z, d.z), put(&t.dd, dd);
-}
-#endif
-
-#if defined(__SSE2__)
-// The same per-vertex terms four vertices at a time in AVX lanes: every operation the SSE2
-// loop's, a lane a vertex (the comparisons the same predicates: greater-than and equal, false
-// on NaN), so the same bits. Returns the first vertex it left to the caller. (The pragma, not
-// an attribute, so that the lambdas inside are compiled for AVX2 too.)
+// (The pragma, not an attribute, so that every function of the included file is compiled for
+// AVX2.)
 #pragma GCC push_options
 #pragma GCC target("avx2")
 namespace avx2 {
-
-struct L4 {
-  __m256d x, y, z;
-};
-
-inline __m256d select(__m256d mask, __m256d a, __m256d b) {  // mask ? a : b
-  return _mm256_or_pd(_mm256_and_pd(mask, a), _mm256_andnot_pd(mask, b));
+using V = __m256d;
+constexpr int kLanes = 4;
+inline V set1(double a) { return _mm256_set1_pd(a); }
+inline V add(V a, V b) { return _mm256_add_pd(a, b); }
+inline V sub(V a, V b) { return _mm256_sub_pd(a, b); }
+inline V mul(V a, V b) { return _mm256_mul_pd(a, b); }
+inline V div(V a, V b) { return _mm256_div_pd(a, b); }
+inline V sqrt_lanes(V a) { return _mm256_sqrt_pd(a); }
+inline V greater(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GT_OS); }  // as cmpgtpd
+inline V equal(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }    // as cmpeqpd
+inline V and_lanes(V a, V b) { return _mm256_and_pd(a, b); }
+inline V or_lanes(V a, V b) { return _mm256_or_pd(a, b); }
+inline V andnot(V a, V b) { return _mm256_andnot_pd(a, b); }
+inline V gather(const glm::dvec3* p, int c) {
+  return _mm256_set_pd(p[3][c], p[2][c], p[1][c], p[0][c]);
 }
-
-inline L4 broadcast(const glm::dvec3& a) {
-  return {_mm256_set1_pd(a.x), _mm256_set1_pd(a.y), _mm256_set1_pd(a.z)};
-}
-
-inline L4 load4(const glm::dvec3* a) {
-  return {_mm256_set_pd(a[3].x, a[2].x, a[1].x, a[0].x),
-          _mm256_set_pd(a[3].y, a[2].y, a[1].y, a[0].y),
-          _mm256_set_pd(a[3].z, a[2].z, a[1].z, a[0].z)};
-}
-
-inline __m256d dot(const L4& a, const L4& b) {
-  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(a.x, b.x), _mm256_mul_pd(a.y, b.y)),
-                       _mm256_mul_pd(a.z, b.z));
-}
-
-// v / |v| where |v| > min_length (greater-than, false on NaN, as cmpgtpd), else zero.
-inline L4 normalized_or_zero(const L4& v, __m256d min_length) {
-  const __m256d len = _mm256_sqrt_pd(dot(v, v));
-  const __m256d ok = _mm256_cmp_pd(len, min_length, _CMP_GT_OS), zero = _mm256_setzero_pd();
-  return {select(ok, _mm256_div_pd(v.x, len), zero), select(ok, _mm256_div_pd(v.y, len), zero),
-          select(ok, _mm256_div_pd(v.z, len), zero)};
-}
-
-// Lanes where all three components are zero (equal, false on NaN, as cmpeqpd).
-inline __m256d is_zero(const L4& v) {
-  const __m256d zero = _mm256_setzero_pd();
-  return _mm256_and_pd(
-      _mm256_and_pd(_mm256_cmp_pd(v.x, zero, _CMP_EQ_OQ), _mm256_cmp_pd(v.y, zero, _CMP_EQ_OQ)),
-      _mm256_cmp_pd(v.z, zero, _CMP_EQ_OQ));
-}
-
-// normalize(p - x), zero when p = x.
-inline L4 towards(const L4& p, const L4& x) {
-  return normalized_or_zero(
-      {_mm256_sub_pd(p.x, x.x), _mm256_sub_pd(p.y, x.y), _mm256_sub_pd(p.z, x.z)},
-      _mm256_setzero_pd());
-}
-
-int64_t vertex_terms(const mesh::TriangleMesh& mesh, const ObjectLight& light, const ObjectEye& eye,
-                     bool fixed_l, bool fixed_v, const glm::dvec3& l0, const glm::dvec3& v0,
-                     int64_t begin, int64_t end, VertexTerms* out) {
-  const __m256d zero = _mm256_setzero_pd(), tiny = _mm256_set1_pd(1e-9);
-  const L4 light_at = broadcast(light.position), eye_at = broadcast(eye.position);
-  const L4 fixed_l_lanes = broadcast(l0), fixed_v_lanes = broadcast(v0);
-  int64_t i = begin;
-  for (; i + 4 <= end; i += 4) {
-    const L4 x = load4(&mesh.positions[size_t(i)]);
-    const L4 l = fixed_l ? fixed_l_lanes : towards(light_at, x);
-    const L4 v = fixed_v ? fixed_v_lanes : towards(eye_at, x);
-    const __m256d undefined = _mm256_or_pd(is_zero(l), is_zero(v));
-    L4 h = normalized_or_zero(
-        L4{_mm256_add_pd(l.x, v.x), _mm256_add_pd(l.y, v.y), _mm256_add_pd(l.z, v.z)}, tiny);
-    h = {select(undefined, zero, h.x), select(undefined, zero, h.y), select(undefined, zero, h.z)};
-    const L4 n = load4(&mesh.normals[size_t(i)]);
-    const __m256d none = is_zero(h);
-    const L4 d{select(none, zero, _mm256_sub_pd(n.x, h.x)),
-               select(none, zero, _mm256_sub_pd(n.y, h.y)),
-               select(none, zero, _mm256_sub_pd(n.z, h.z))};
-    const __m256d dd = select(none, _mm256_set1_pd(-1.0), dot(d, d));
-    alignas(32) double lanes[7][4];
-    _mm256_store_pd(lanes[0], h.x), _mm256_store_pd(lanes[1], h.y);
-    _mm256_store_pd(lanes[2], h.z), _mm256_store_pd(lanes[3], d.x);
-    _mm256_store_pd(lanes[4], d.y), _mm256_store_pd(lanes[5], d.z);
-    _mm256_store_pd(lanes[6], dd);
-    for (int k = 0; k < 4; ++k) {
-      VertexTerms& t = out[i + k];
-      t.h = glm::dvec3(lanes[0][k], lanes[1][k], lanes[2][k]);
-      t.d = glm::dvec3(lanes[3][k], lanes[4][k], lanes[5][k]);
-      t.dd = lanes[6][k];
-    }
-  }
-  return i;
-}
-
+inline void store(double* dst, V v) { _mm256_storeu_pd(dst, v); }
+#include "specular_points_terms.inc"
 }  // namespace avx2
 #pragma GCC pop_options
 #endif
@@ -331,34 +232,8 @@ void vertex_terms(const mesh::TriangleMesh& mesh, const ObjectLight& light, cons
   const glm::dvec3 v0 = fixed_v ? to_eye(eye, glm::dvec3(0.0)) : glm::dvec3(0.0);
   int64_t i = begin;
 #if defined(__SSE2__)
-  if (avx2_lanes)
-    i = avx2::vertex_terms(mesh, light, eye, fixed_l, fixed_v, l0, v0, begin, end, out);
-  const __m128d zero = _mm_setzero_pd(), tiny = _mm_set1_pd(1e-9);
-  // A point light's position or a perspective eye's, for the lanes' p - x.
-  const Lanes3 light_at = broadcast(light.position), eye_at = broadcast(eye.position);
-  const Lanes3 fixed_l_lanes = broadcast(l0), fixed_v_lanes = broadcast(v0);
-  auto towards = [&](const Lanes3& p, const Lanes3& x) {
-    return normalized_or_zero(
-        Lanes3{_mm_sub_pd(p.x, x.x), _mm_sub_pd(p.y, x.y), _mm_sub_pd(p.z, x.z)}, zero);
-  };
-  for (; i + 2 <= end; i += 2) {
-    const Lanes3 x = load2(mesh.positions[size_t(i)], mesh.positions[size_t(i + 1)]);
-    const Lanes3 l = fixed_l ? fixed_l_lanes : towards(light_at, x);
-    const Lanes3 v = fixed_v ? fixed_v_lanes : towards(eye_at, x);
-    // halfway_from: zero where L or V is zero, else normalize(L + V) when |L + V| > 1e-9.
-    const __m128d undefined = _mm_or_pd(is_zero(l), is_zero(v));
-    Lanes3 h = normalized_or_zero(
-        Lanes3{_mm_add_pd(l.x, v.x), _mm_add_pd(l.y, v.y), _mm_add_pd(l.z, v.z)}, tiny);
-    h = {select(undefined, zero, h.x), select(undefined, zero, h.y), select(undefined, zero, h.z)};
-    const Lanes3 n = load2(mesh.normals[size_t(i)], mesh.normals[size_t(i + 1)]);
-    const __m128d none = is_zero(h);  // terms_from's H == 0: D zero, |D|^2 = -1
-    const Lanes3 d{select(none, zero, _mm_sub_pd(n.x, h.x)),
-                   select(none, zero, _mm_sub_pd(n.y, h.y)),
-                   select(none, zero, _mm_sub_pd(n.z, h.z))};
-    const __m128d dd = select(none, _mm_set1_pd(-1.0), dot2(d, d));
-    store_lane<0>(h, d, dd, out[i]);
-    store_lane<1>(h, d, dd, out[i + 1]);
-  }
+  if (avx2_lanes) i = avx2::vertex_terms(mesh, light, eye, fixed_l, fixed_v, l0, v0, i, end, out);
+  i = sse2::vertex_terms(mesh, light, eye, fixed_l, fixed_v, l0, v0, i, end, out);
 #endif
   for (; i < end; ++i) {
     const glm::dvec3& x = mesh.positions[size_t(i)];

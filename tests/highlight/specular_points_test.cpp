@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "glint/core/error.h"
 #include "glint/core/vector_isa.h"
@@ -41,6 +42,24 @@ Error closed_form_error(const mesh::ProceduralMesh& pm, const ObjectLight& l, co
 }
 
 std::string name(SpecularSolve s) { return s == SpecularSolve::kLinear ? "linear" : "exact"; }
+
+// A light and an eye per config: directional (even) or point (odd) light, orthographic
+// (config % 4 < 2) or perspective eye, their directions turning with the config.
+std::pair<ObjectLight, ObjectEye> light_and_eye(int config) {
+  const glm::dvec3 dir =
+      glm::normalize(glm::dvec3(std::cos(1.3 * config), 0.6 - 0.2 * config, 1.0));
+  ObjectLight l = directional(dir);
+  if (config % 2) {
+    l.kind = LightKind::kPoint;
+    l.position = 4.0 * dir;
+  }
+  ObjectEye e = orthographic(glm::normalize(glm::dvec3(0.2, -0.1 * config, 1)));
+  if (config % 4 >= 2) {
+    e.orthographic = false;
+    e.position = {0.3, 0.2 * config - 0.5, 4};
+  }
+  return {l, e};
+}
 
 glm::dvec3 ellipsoid_point(glm::dvec3 r, glm::dvec3 h) {
   const glm::dvec3 r2 = r * r;
@@ -383,18 +402,7 @@ TEST_CASE("the residual bound skips solves without changing a single point") {
   int64_t triangles = 0, culled = 0, points = 0;
   for (const mesh::ProceduralMesh& pm : meshes) {
     for (int config = 0; config < 24; ++config) {
-      const glm::dvec3 dir =
-          glm::normalize(glm::dvec3(std::cos(1.3 * config), 0.6 - 0.2 * config, 1.0));
-      ObjectLight l = directional(dir);
-      if (config % 2) {
-        l.kind = LightKind::kPoint;
-        l.position = 4.0 * dir;
-      }
-      ObjectEye e = orthographic(glm::normalize(glm::dvec3(0.2, -0.1 * config, 1)));
-      if (config % 4 >= 2) {
-        e.orthographic = false;
-        e.position = {0.3, 0.2 * config - 0.5, 4};
-      }
+      const auto [l, e] = light_and_eye(config);
       SpecularPointOptions full;
       full.cull_by_bound = false;
       full.ridges = config % 8 >= 4;
@@ -451,18 +459,7 @@ TEST_CASE("the per-vertex terms four lanes wide (AVX2) give the two-lane search'
   for (const mesh::ProceduralMesh& pm : meshes) {
     remainders |= 1 << (pm.mesh.vertex_count() % 4);
     for (int config = 0; config < 8; ++config) {
-      const glm::dvec3 dir =
-          glm::normalize(glm::dvec3(std::cos(1.3 * config), 0.6 - 0.2 * config, 1.0));
-      ObjectLight l = directional(dir);
-      if (config % 2) {
-        l.kind = LightKind::kPoint;
-        l.position = 4.0 * dir;
-      }
-      ObjectEye e = orthographic(glm::normalize(glm::dvec3(0.2, -0.1 * config, 1)));
-      if (config % 4 >= 2) {
-        e.orthographic = false;
-        e.position = {0.3, 0.2 * config - 0.5, 4};
-      }
+      const auto [l, e] = light_and_eye(config);
       SpecularPointOptions two;
       two.isa = VectorIsa::kBaseline;
       two.cull_by_bound = config < 4 ? false : true;

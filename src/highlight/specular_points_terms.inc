@@ -1,0 +1,77 @@
+// The per-vertex terms of the specular-point search (specular_points.cpp's vertex_terms), a
+// vertex a lane, written once for every lane width: included into a namespace that defines
+// V (kLanes doubles), kLanes and the lane operations set1, add, sub, mul, div, sqrt_lanes,
+// greater (a > b, false on NaN), equal (a == b, false on NaN), and_lanes, or_lanes, andnot
+// (~a & b), gather(p, component) (component 0, 1, 2 of p[0 .. kLanes)) and store (kLanes
+// doubles to memory). Each lane does the scalar code's IEEE operations in its order
+// (glm::dot is (x x + y y) + z z, glm's length the square root of it, a vector over a scalar
+// three divisions; no FMA), so every width gives the same bits; a lane's branches are
+// selects.
+
+struct Lanes3 {
+  V x, y, z;
+};
+
+inline V select(V mask, V a, V b) { return or_lanes(and_lanes(mask, a), andnot(mask, b)); }
+
+inline Lanes3 broadcast(const glm::dvec3& a) { return {set1(a.x), set1(a.y), set1(a.z)}; }
+
+inline Lanes3 load(const glm::dvec3* a) { return {gather(a, 0), gather(a, 1), gather(a, 2)}; }
+
+inline V dot(const Lanes3& a, const Lanes3& b) {
+  return add(add(mul(a.x, b.x), mul(a.y, b.y)), mul(a.z, b.z));
+}
+
+// v / |v| where |v| > min_length, else zero.
+inline Lanes3 normalized_or_zero(const Lanes3& v, V min_length) {
+  const V len = sqrt_lanes(dot(v, v)), ok = greater(len, min_length), zero = set1(0.0);
+  return {select(ok, div(v.x, len), zero), select(ok, div(v.y, len), zero),
+          select(ok, div(v.z, len), zero)};
+}
+
+// Lanes where all three components are zero (v == dvec3(0.0): -0 counts as zero).
+inline V is_zero(const Lanes3& v) {
+  const V zero = set1(0.0);
+  return and_lanes(and_lanes(equal(v.x, zero), equal(v.y, zero)), equal(v.z, zero));
+}
+
+// normalize(p - x), zero when p = x (to_light for a point light, to_eye for a perspective eye).
+inline Lanes3 towards(const Lanes3& p, const Lanes3& x) {
+  return normalized_or_zero({sub(p.x, x.x), sub(p.y, x.y), sub(p.z, x.z)}, set1(0.0));
+}
+
+// The terms of vertices [begin, begin + kLanes k) for the largest k that fits in [begin, end);
+// returns the first vertex left to the caller. l0, v0: a directional light's L and an
+// orthographic eye's V (fixed_l, fixed_v), normalised once.
+int64_t vertex_terms(const mesh::TriangleMesh& mesh, const ObjectLight& light,
+                     const ObjectEye& eye, bool fixed_l, bool fixed_v, const glm::dvec3& l0,
+                     const glm::dvec3& v0, int64_t begin, int64_t end, VertexTerms* out) {
+  const V zero = set1(0.0), tiny = set1(1e-9);
+  const Lanes3 light_at = broadcast(light.position), eye_at = broadcast(eye.position);
+  const Lanes3 fixed_l_lanes = broadcast(l0), fixed_v_lanes = broadcast(v0);
+  int64_t i = begin;
+  for (; i + kLanes <= end; i += kLanes) {
+    const Lanes3 x = load(&mesh.positions[size_t(i)]);
+    const Lanes3 l = fixed_l ? fixed_l_lanes : towards(light_at, x);
+    const Lanes3 v = fixed_v ? fixed_v_lanes : towards(eye_at, x);
+    // halfway_from: zero where L or V is zero, else normalize(L + V) when |L + V| > 1e-9.
+    const V undefined = or_lanes(is_zero(l), is_zero(v));
+    Lanes3 h = normalized_or_zero({add(l.x, v.x), add(l.y, v.y), add(l.z, v.z)}, tiny);
+    h = {select(undefined, zero, h.x), select(undefined, zero, h.y), select(undefined, zero, h.z)};
+    const Lanes3 n = load(&mesh.normals[size_t(i)]);
+    const V none = is_zero(h);  // terms_from's H == 0: D zero, |D|^2 = -1
+    const Lanes3 d{select(none, zero, sub(n.x, h.x)), select(none, zero, sub(n.y, h.y)),
+                   select(none, zero, sub(n.z, h.z))};
+    const V dd = select(none, set1(-1.0), dot(d, d));
+    alignas(32) double lanes[7][kLanes];
+    store(lanes[0], h.x), store(lanes[1], h.y), store(lanes[2], h.z);
+    store(lanes[3], d.x), store(lanes[4], d.y), store(lanes[5], d.z), store(lanes[6], dd);
+    for (int k = 0; k < kLanes; ++k) {
+      VertexTerms& t = out[i + k];
+      t.h = glm::dvec3(lanes[0][k], lanes[1][k], lanes[2][k]);
+      t.d = glm::dvec3(lanes[3][k], lanes[4][k], lanes[5][k]);
+      t.dd = lanes[6][k];
+    }
+  }
+  return i;
+}
