@@ -7,7 +7,9 @@
 // the vectorizer does not reassociate float operations, so each lane computes exactly what the
 // scalar code would. Before every include: GCC does not inline a function defined before the
 // pragma (other optimization options) into one after it, and with the pragma below tile.h
-// render_tile called std::min and std::max out of line, twelve calls a triangle.
+// render_tile called std::min and std::max out of line (14 call sites, four a triangle) and
+// the tile clear's std::fill (ctest "raster: the hot files call no min, max, fill or
+// nearbyint out of line" holds it).
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("tree-vectorize")
 #endif
