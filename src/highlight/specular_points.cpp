@@ -170,11 +170,12 @@ inline void terms_from(const glm::dvec3& l, const glm::dvec3& v, const glm::dvec
 }
 
 #if defined(__SSE2__)
-// The per-vertex terms two vertices at a time in SSE2 lanes and, where the CPU has AVX2, four
-// in AVX lanes: specular_points_terms.inc written once, included for each width. They are
-// division and square-root bound (six divisions, two roots a vertex): two lanes are twice the
-// scalar loop's throughput and four 1.7 times two's (halfway_per_vertex 0.0184 -> 0.0109 ms
-// on the 128 x 128 sphere).
+// The per-vertex terms and the residual bound's cull two vertices or triangles at a time in
+// SSE2 lanes and, where the CPU has AVX2, four in AVX lanes: specular_points_terms.inc written
+// once, included for each width. The terms are division and square-root bound (six divisions,
+// two roots a vertex): two lanes are twice the scalar loop's throughput and four 1.7 times
+// two's (halfway_per_vertex 0.0184 -> 0.0109 ms on the 128 x 128 sphere); the cull four
+// triangles a time 1.27 times two's (point_search 0.0249 -> 0.0195 ms).
 namespace sse2 {
 using V = __m128d;
 constexpr int kLanes = 2;
@@ -191,6 +192,16 @@ inline V or_lanes(V a, V b) { return _mm_or_pd(a, b); }
 inline V andnot(V a, V b) { return _mm_andnot_pd(a, b); }
 inline V gather(const glm::dvec3* p, int c) { return _mm_set_pd(p[1][c], p[0][c]); }
 inline void store(double* dst, V v) { _mm_storeu_pd(dst, v); }
+inline V min_lanes(V a, V b) { return _mm_min_pd(a, b); }
+inline V max_lanes(V a, V b) { return _mm_max_pd(a, b); }
+inline int movemask(V a) { return _mm_movemask_pd(a); }
+// Corner k's D and |D|^2 of triangles tris[0 .. 2), a triangle a lane.
+inline void gather_terms(const VertexTerms* terms, const std::array<int32_t, 3>* tris, int k, V& x,
+                         V& y, V& z, V& dd) {
+  const VertexTerms &a = terms[tris[0][size_t(k)]], &b = terms[tris[1][size_t(k)]];
+  x = _mm_set_pd(b.d.x, a.d.x), y = _mm_set_pd(b.d.y, a.d.y), z = _mm_set_pd(b.d.z, a.d.z);
+  dd = _mm_set_pd(b.dd, a.dd);
+}
 #include "specular_points_terms.inc"
 }  // namespace sse2
 
@@ -216,6 +227,17 @@ inline V gather(const glm::dvec3* p, int c) {
   return _mm256_set_pd(p[3][c], p[2][c], p[1][c], p[0][c]);
 }
 inline void store(double* dst, V v) { _mm256_storeu_pd(dst, v); }
+inline V min_lanes(V a, V b) { return _mm256_min_pd(a, b); }
+inline V max_lanes(V a, V b) { return _mm256_max_pd(a, b); }
+inline int movemask(V a) { return _mm256_movemask_pd(a); }
+// Corner k's D and |D|^2 of triangles tris[0 .. 4), a triangle a lane.
+inline void gather_terms(const VertexTerms* terms, const std::array<int32_t, 3>* tris, int k, V& x,
+                         V& y, V& z, V& dd) {
+  const VertexTerms &a = terms[tris[0][size_t(k)]], &b = terms[tris[1][size_t(k)]],
+                    &c = terms[tris[2][size_t(k)]], &d = terms[tris[3][size_t(k)]];
+  x = _mm256_set_pd(d.d.x, c.d.x, b.d.x, a.d.x), y = _mm256_set_pd(d.d.y, c.d.y, b.d.y, a.d.y);
+  z = _mm256_set_pd(d.d.z, c.d.z, b.d.z, a.d.z), dd = _mm256_set_pd(d.dd, c.dd, b.dd, a.dd);
+}
 #include "specular_points_terms.inc"
 }  // namespace avx2
 #pragma GCC pop_options
@@ -224,7 +246,7 @@ inline void store(double* dst, V v) { _mm256_storeu_pd(dst, v); }
 // halfway_at at every vertex, with what does not depend on the point (a directional light's
 // L, an orthographic eye's V) normalised once: the same operations on the same values, so the
 // same bits as halfway_at's.
-// avx2_lanes: four vertices a time where the CPU has AVX2 (SpecularPointOptions::isa).
+// avx2_lanes: four vertices a time (SpecularPointOptions::isa, where the CPU has AVX2).
 void vertex_terms(const mesh::TriangleMesh& mesh, const ObjectLight& light, const ObjectEye& eye,
                   [[maybe_unused]] bool avx2_lanes, int64_t begin, int64_t end, VertexTerms* out) {
   const bool fixed_l = light_direction_constant(light.kind), fixed_v = eye.orthographic;
@@ -281,48 +303,6 @@ bool residual_exceeds_everywhere(const glm::dvec3 d[3], double d_max_squared,
   const double t = options.max_relative_residual + 1e-9;
   return lower > 0 && lower * lower > t * t * d_max_squared * len_squared;
 }
-
-#if defined(__SSE2__)
-// residual_exceeds_everywhere for triangles a and b at once, a triangle an SSE2 lane, and
-// false where a vertex's H is undefined (solve_triangle's kDegenerate, left to it): bit k
-// set when triangle k (0: a, 1: b) is culled. Each lane does the scalar test's IEEE
-// operations in its order, and the minimum and maximum pick what std::min and std::max over
-// {c0, c1, c2} pick (minpd(x, m) is x < m ? x : m, maxpd(x, m) x > m ? x : m), so the
-// outcome is the scalar test's. Most of a mesh's triangles end here.
-int culled_pair(const VertexTerms* terms, const std::array<int32_t, 3>& a,
-                const std::array<int32_t, 3>& b, const SpecularPointOptions& options) {
-  const __m128d zero = _mm_setzero_pd();
-  __m128d dx[3], dy[3], dz[3], degenerate = zero, d_max_squared = zero;
-  for (int k = 0; k < 3; ++k) {
-    const VertexTerms &ta = terms[a[k]], &tb = terms[b[k]];
-    dx[k] = _mm_set_pd(tb.d.x, ta.d.x), dy[k] = _mm_set_pd(tb.d.y, ta.d.y);
-    dz[k] = _mm_set_pd(tb.d.z, ta.d.z);
-    const __m128d dd = _mm_set_pd(tb.dd, ta.dd);
-    degenerate = _mm_or_pd(degenerate, _mm_cmplt_pd(dd, zero));
-    d_max_squared = _mm_max_pd(dd, d_max_squared);  // std::max(d_max_squared, dd)
-  }
-  const __m128d sx = _mm_add_pd(_mm_add_pd(dx[0], dx[1]), dx[2]);
-  const __m128d sy = _mm_add_pd(_mm_add_pd(dy[0], dy[1]), dy[2]);
-  const __m128d sz = _mm_add_pd(_mm_add_pd(dz[0], dz[1]), dz[2]);
-  auto dot = [&](__m128d x, __m128d y, __m128d z) {
-    return _mm_add_pd(_mm_add_pd(_mm_mul_pd(sx, x), _mm_mul_pd(sy, y)), _mm_mul_pd(sz, z));
-  };
-  const __m128d len_squared = dot(sx, sy, sz);
-  const __m128d c0 = dot(dx[0], dy[0], dz[0]), c1 = dot(dx[1], dy[1], dz[1]),
-                c2 = dot(dx[2], dy[2], dz[2]);
-  const __m128d c_min = _mm_min_pd(c2, _mm_min_pd(c1, c0));
-  const __m128d c_max = _mm_max_pd(c2, _mm_max_pd(c1, c0));
-  const __m128d eps = _mm_set1_pd(options.barycentric_eps);
-  const __m128d lower =
-      _mm_sub_pd(_mm_mul_pd(_mm_add_pd(_mm_set1_pd(1.0), eps), c_min), _mm_mul_pd(eps, c_max));
-  const double t = options.max_relative_residual + 1e-9;
-  const __m128d bound = _mm_mul_pd(_mm_mul_pd(_mm_set1_pd(t * t), d_max_squared), len_squared);
-  const __m128d culled = _mm_and_pd(
-      _mm_and_pd(_mm_cmpgt_pd(len_squared, _mm_set1_pd(1e-24)), _mm_cmpgt_pd(lower, zero)),
-      _mm_cmpgt_pd(_mm_mul_pd(lower, lower), bound));
-  return _mm_movemask_pd(_mm_andnot_pd(degenerate, culled));
-}
-#endif
 
 // f(alpha, beta) = N^.H^ with N, H the affine interpolants (defined outside the triangle too),
 // and its gradient with respect to (alpha, beta).
@@ -754,12 +734,11 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
     int64_t t = first;
 #if defined(__SSE2__)
     if (cull) {
-      // The bound two triangles at a time; the survivors solved as before (their bound,
-      // evaluated again by solve_triangle, gives the same answer).
-      for (; t + 2 <= end; t += 2) {
-        const int culled = culled_pair(terms.get(), mesh.triangles[size_t(t)],
-                                       mesh.triangles[size_t(t + 1)], options);
-        for (int k = 0; k < 2; ++k) {
+      // The bound four (AVX2) or two triangles at a time; the survivors solved as before,
+      // in triangle order (their bound, evaluated again by solve_triangle, gives the same
+      // answer).
+      auto lanes = [&](int k_lanes, int culled) {
+        for (int k = 0; k < k_lanes; ++k) {
           if (culled >> k & 1) {
             ++r.counts.residual_rejected;
             ++r.counts.residual_bound;
@@ -767,7 +746,12 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
             solve(t + k);
           }
         }
-      }
+      };
+      if (avx2_lanes)
+        for (; t + 4 <= end; t += 4)
+          lanes(4, avx2::culled_lanes(terms.get(), &mesh.triangles[size_t(t)], options));
+      for (; t + 2 <= end; t += 2)
+        lanes(2, sse2::culled_lanes(terms.get(), &mesh.triangles[size_t(t)], options));
     }
 #endif
     for (; t < end; ++t) solve(t);

@@ -1,9 +1,12 @@
-// The per-vertex terms of the specular-point search (specular_points.cpp's vertex_terms), a
-// vertex a lane, written once for every lane width: included into a namespace that defines
-// V (kLanes doubles), kLanes and the lane operations set1, add, sub, mul, div, sqrt_lanes,
-// greater (a > b, false on NaN), equal (a == b, false on NaN), and_lanes, or_lanes, andnot
-// (~a & b), gather(p, component) (component 0, 1, 2 of p[0 .. kLanes)) and store (kLanes
-// doubles to memory). Each lane does the scalar code's IEEE operations in its order
+// The specular-point search's lane kernels, written once for every lane width: the per-vertex
+// terms (specular_points.cpp's vertex_terms), a vertex a lane, and the residual bound's cull,
+// a triangle a lane. Included into a namespace that defines V (kLanes doubles), kLanes and the
+// lane operations set1, add, sub, mul, div, sqrt_lanes, greater (a > b, false on NaN), equal
+// (a == b, false on NaN), and_lanes, or_lanes, andnot (~a & b), min_lanes and max_lanes (as
+// minpd and maxpd), movemask, gather(p, component) (component 0, 1, 2 of p[0 .. kLanes)),
+// store (kLanes doubles to memory) and gather_terms (a corner's D and |D|^2 of kLanes
+// triangles; set from the terms, not loaded from a stack array, which would stall on store
+// forwarding: the cull was 1.6 times slower so). Each lane does the scalar code's IEEE operations in its order
 // (glm::dot is (x x + y y) + z z, glm's length the square root of it, a vector over a scalar
 // three divisions; no FMA), so every width gives the same bits; a lane's branches are
 // selects.
@@ -74,4 +77,38 @@ int64_t vertex_terms(const mesh::TriangleMesh& mesh, const ObjectLight& light,
     }
   }
   return i;
+}
+
+// residual_exceeds_everywhere for the kLanes triangles tris[0 .. kLanes) at once, a triangle a
+// lane, and false where a vertex's H is undefined (solve_triangle's kDegenerate, left to it):
+// bit k set when triangle k is culled. Each lane does the scalar test's IEEE operations in its
+// order, and min_lanes and max_lanes pick what std::min and std::max over {c0, c1, c2} pick
+// (min_lanes(x, m) is x < m ? x : m, max_lanes(x, m) x > m ? x : m), so the outcome is the
+// scalar test's. Most of a mesh's triangles end here.
+int culled_lanes(const VertexTerms* terms, const std::array<int32_t, 3>* tris,
+                 const SpecularPointOptions& options) {
+  const V zero = set1(0.0);
+  V dx[3], dy[3], dz[3], degenerate = zero, d_max_squared = zero;
+  for (int k = 0; k < 3; ++k) {
+    V dd;
+    gather_terms(terms, tris, k, dx[k], dy[k], dz[k], dd);
+    degenerate = or_lanes(degenerate, greater(zero, dd));  // dd < 0
+    d_max_squared = max_lanes(dd, d_max_squared);          // std::max(d_max_squared, dd)
+  }
+  const V sx = add(add(dx[0], dx[1]), dx[2]);
+  const V sy = add(add(dy[0], dy[1]), dy[2]);
+  const V sz = add(add(dz[0], dz[1]), dz[2]);
+  auto dot_s = [&](V x, V y, V z) { return add(add(mul(sx, x), mul(sy, y)), mul(sz, z)); };
+  const V len_squared = dot_s(sx, sy, sz);
+  const V c0 = dot_s(dx[0], dy[0], dz[0]), c1 = dot_s(dx[1], dy[1], dz[1]),
+          c2 = dot_s(dx[2], dy[2], dz[2]);
+  const V c_min = min_lanes(c2, min_lanes(c1, c0));
+  const V c_max = max_lanes(c2, max_lanes(c1, c0));
+  const V eps = set1(options.barycentric_eps);
+  const V lower = sub(mul(add(set1(1.0), eps), c_min), mul(eps, c_max));
+  const double t = options.max_relative_residual + 1e-9;
+  const V bound = mul(mul(set1(t * t), d_max_squared), len_squared);
+  const V culled = and_lanes(and_lanes(greater(len_squared, set1(1e-24)), greater(lower, zero)),
+                             greater(mul(lower, lower), bound));
+  return movemask(andnot(degenerate, culled));
 }

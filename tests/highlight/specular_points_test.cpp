@@ -440,12 +440,13 @@ TEST_CASE("the residual bound skips solves without changing a single point") {
   MESSAGE("bound culled " << culled << " of " << triangles << " triangles");
 }
 
-TEST_CASE("the per-vertex terms four lanes wide (AVX2) give the two-lane search's bits") {
+TEST_CASE("the search's lanes four wide (AVX2) give the two-lane search's bits") {
   // The same searches with SpecularPointOptions::isa kAvx2 and kBaseline: every counter and
   // every point the same, on meshes whose vertex counts leave 0 to 3 vertices after the last
   // four (the SSE2 pair and the scalar tail then finish them), under directional and point
   // lights and orthographic and perspective eyes, with every triangle solved (the bound off:
-  // each triangle's solve reads its three vertices' D and |D|^2) and with the bound on.
+  // each triangle's solve reads its three vertices' D and |D|^2) and with the bound on (its
+  // cull four or two triangles a time: residual_bound counts the culled).
   if (best_vector_isa() != VectorIsa::kAvx2) {
     MESSAGE("skipped: this CPU has no AVX2");
     return;

@@ -101,9 +101,10 @@ struct SpecularPointOptions {
   // counters differ (such a triangle counts as residual-rejected, never as outside or
   // rank-deficient). Far from the highlight nearly every triangle is culled this way.
   bool cull_by_bound = true;
-  // The widest lanes the per-vertex terms (H, D = N - H, |D|^2) may use: kAvx2 runs them four
-  // vertices a time where the CPU has AVX2 (best_vector_isa), kBaseline two (SSE2). Both give
-  // the same bits (each lane the scalar code's IEEE operations); a test compares them.
+  // The widest lanes the per-vertex terms (H, D = N - H, |D|^2) and the residual bound's cull
+  // may use: kAvx2 runs them four vertices or triangles a time where the CPU has AVX2
+  // (best_vector_isa), kBaseline two (SSE2). Both give the same bits (each lane the scalar
+  // code's IEEE operations); a test compares them.
   VectorIsa isa = VectorIsa::kAvx2;
 };
 
