@@ -3,6 +3,7 @@
 #include "glint/highlight/specular_points.h"
 #include "glint/core/finite.h"
 #include "glint/core/union_find.h"
+#include "glint/core/vector_isa.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,6 +13,7 @@
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#include <immintrin.h>
 #endif
 
 #include <Eigen/Dense>
@@ -168,97 +170,92 @@ inline void terms_from(const glm::dvec3& l, const glm::dvec3& v, const glm::dvec
 }
 
 #if defined(__SSE2__)
-// Two vertices at a time in SSE2 lanes, a vertex a lane: to_light or to_eye for a point light or
-// a perspective eye (normalize(p - x), zero when p = x), halfway_from and D, |D|^2 -- each lane
-// the scalar code's IEEE operations in its order (glm::dot is (x x + y y) + z z, glm's length
-// the square root of it, a vector over a scalar three divisions; no FMA), so the same bits.
-// The per-vertex terms are division and square-root bound (six divisions, two roots a
-// vertex), and two lanes are twice the throughput. A lane's branches are selects.
-struct Lanes3 {
-  __m128d x, y, z;
-};
-
-inline __m128d select(__m128d mask, __m128d a, __m128d b) {  // mask ? a : b
-  return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b));
+// The per-vertex terms and the residual bound's cull two vertices or triangles at a time in
+// SSE2 lanes and, where the CPU has AVX2, four in AVX lanes: specular_points_terms.inc written
+// once, included for each width. The terms are division and square-root bound (six divisions,
+// two roots a vertex): two lanes are twice the scalar loop's throughput and four 1.7 times
+// two's (halfway_per_vertex 0.0184 -> 0.0109 ms on the 128 x 128 sphere); the cull four
+// triangles a time 1.27 times two's (point_search 0.0249 -> 0.0195 ms).
+namespace sse2 {
+using V = __m128d;
+constexpr int kLanes = 2;
+inline V set1(double a) { return _mm_set1_pd(a); }
+inline V add(V a, V b) { return _mm_add_pd(a, b); }
+inline V sub(V a, V b) { return _mm_sub_pd(a, b); }
+inline V mul(V a, V b) { return _mm_mul_pd(a, b); }
+inline V div(V a, V b) { return _mm_div_pd(a, b); }
+inline V sqrt_lanes(V a) { return _mm_sqrt_pd(a); }
+inline V greater(V a, V b) { return _mm_cmpgt_pd(a, b); }
+inline V equal(V a, V b) { return _mm_cmpeq_pd(a, b); }
+inline V and_lanes(V a, V b) { return _mm_and_pd(a, b); }
+inline V or_lanes(V a, V b) { return _mm_or_pd(a, b); }
+inline V andnot(V a, V b) { return _mm_andnot_pd(a, b); }
+inline V gather(const glm::dvec3* p, int c) { return _mm_set_pd(p[1][c], p[0][c]); }
+inline void store(double* dst, V v) { _mm_storeu_pd(dst, v); }
+inline V min_lanes(V a, V b) { return _mm_min_pd(a, b); }
+inline V max_lanes(V a, V b) { return _mm_max_pd(a, b); }
+inline int movemask(V a) { return _mm_movemask_pd(a); }
+// Corner k's D and |D|^2 of triangles tris[0 .. 2), a triangle a lane.
+inline void gather_terms(const VertexTerms* terms, const std::array<int32_t, 3>* tris, int k, V& x,
+                         V& y, V& z, V& dd) {
+  const VertexTerms &a = terms[tris[0][size_t(k)]], &b = terms[tris[1][size_t(k)]];
+  x = _mm_set_pd(b.d.x, a.d.x), y = _mm_set_pd(b.d.y, a.d.y), z = _mm_set_pd(b.d.z, a.d.z);
+  dd = _mm_set_pd(b.dd, a.dd);
 }
+#include "specular_points_terms.inc"
+}  // namespace sse2
 
-inline Lanes3 load2(const glm::dvec3& a, const glm::dvec3& b) {
-  return {_mm_set_pd(b.x, a.x), _mm_set_pd(b.y, a.y), _mm_set_pd(b.z, a.z)};
+// (The pragma, not an attribute, so that every function of the included file is compiled for
+// AVX2.)
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace avx2 {
+using V = __m256d;
+constexpr int kLanes = 4;
+inline V set1(double a) { return _mm256_set1_pd(a); }
+inline V add(V a, V b) { return _mm256_add_pd(a, b); }
+inline V sub(V a, V b) { return _mm256_sub_pd(a, b); }
+inline V mul(V a, V b) { return _mm256_mul_pd(a, b); }
+inline V div(V a, V b) { return _mm256_div_pd(a, b); }
+inline V sqrt_lanes(V a) { return _mm256_sqrt_pd(a); }
+inline V greater(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GT_OS); }  // as cmpgtpd
+inline V equal(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }    // as cmpeqpd
+inline V and_lanes(V a, V b) { return _mm256_and_pd(a, b); }
+inline V or_lanes(V a, V b) { return _mm256_or_pd(a, b); }
+inline V andnot(V a, V b) { return _mm256_andnot_pd(a, b); }
+inline V gather(const glm::dvec3* p, int c) {
+  return _mm256_set_pd(p[3][c], p[2][c], p[1][c], p[0][c]);
 }
-
-inline Lanes3 broadcast(const glm::dvec3& a) {
-  return {_mm_set1_pd(a.x), _mm_set1_pd(a.y), _mm_set1_pd(a.z)};
+inline void store(double* dst, V v) { _mm256_storeu_pd(dst, v); }
+inline V min_lanes(V a, V b) { return _mm256_min_pd(a, b); }
+inline V max_lanes(V a, V b) { return _mm256_max_pd(a, b); }
+inline int movemask(V a) { return _mm256_movemask_pd(a); }
+// Corner k's D and |D|^2 of triangles tris[0 .. 4), a triangle a lane.
+inline void gather_terms(const VertexTerms* terms, const std::array<int32_t, 3>* tris, int k, V& x,
+                         V& y, V& z, V& dd) {
+  const VertexTerms &a = terms[tris[0][size_t(k)]], &b = terms[tris[1][size_t(k)]],
+                    &c = terms[tris[2][size_t(k)]], &d = terms[tris[3][size_t(k)]];
+  x = _mm256_set_pd(d.d.x, c.d.x, b.d.x, a.d.x), y = _mm256_set_pd(d.d.y, c.d.y, b.d.y, a.d.y);
+  z = _mm256_set_pd(d.d.z, c.d.z, b.d.z, a.d.z), dd = _mm256_set_pd(d.dd, c.dd, b.dd, a.dd);
 }
-
-inline __m128d dot2(const Lanes3& a, const Lanes3& b) {
-  return _mm_add_pd(_mm_add_pd(_mm_mul_pd(a.x, b.x), _mm_mul_pd(a.y, b.y)), _mm_mul_pd(a.z, b.z));
-}
-
-// v / |v| where |v| > min_length (> for the lane's comparison), else zero.
-inline Lanes3 normalized_or_zero(const Lanes3& v, __m128d min_length) {
-  const __m128d len = _mm_sqrt_pd(dot2(v, v)), ok = _mm_cmpgt_pd(len, min_length);
-  const __m128d zero = _mm_setzero_pd();
-  return {select(ok, _mm_div_pd(v.x, len), zero), select(ok, _mm_div_pd(v.y, len), zero),
-          select(ok, _mm_div_pd(v.z, len), zero)};
-}
-
-// Lanes where all three components are zero (v == dvec3(0.0): -0 counts as zero).
-inline __m128d is_zero(const Lanes3& v) {
-  const __m128d zero = _mm_setzero_pd();
-  return _mm_and_pd(_mm_and_pd(_mm_cmpeq_pd(v.x, zero), _mm_cmpeq_pd(v.y, zero)),
-                    _mm_cmpeq_pd(v.z, zero));
-}
-
-// Lane 0 (low) or 1 (high) of h, d and dd into t.
-template <int kLane>
-inline void store_lane(const Lanes3& h, const Lanes3& d, __m128d dd, VertexTerms& t) {
-  auto put = [](double* dst, __m128d v) {
-    if constexpr (kLane == 0)
-      _mm_storel_pd(dst, v);
-    else
-      _mm_storeh_pd(dst, v);
-  };
-  put(&t.h.x, h.x), put(&t.h.y, h.y), put(&t.h.z, h.z);
-  put(&t.d.x, d.x), put(&t.d.y, d.y), put(&t.d.z, d.z), put(&t.dd, dd);
-}
+#include "specular_points_terms.inc"
+}  // namespace avx2
+#pragma GCC pop_options
 #endif
 
 // halfway_at at every vertex, with what does not depend on the point (a directional light's
 // L, an orthographic eye's V) normalised once: the same operations on the same values, so the
 // same bits as halfway_at's.
+// avx2_lanes: four vertices a time (SpecularPointOptions::isa, where the CPU has AVX2).
 void vertex_terms(const mesh::TriangleMesh& mesh, const ObjectLight& light, const ObjectEye& eye,
-                  int64_t begin, int64_t end, VertexTerms* out) {
+                  [[maybe_unused]] bool avx2_lanes, int64_t begin, int64_t end, VertexTerms* out) {
   const bool fixed_l = light_direction_constant(light.kind), fixed_v = eye.orthographic;
   const glm::dvec3 l0 = fixed_l ? to_light(light, glm::dvec3(0.0)) : glm::dvec3(0.0);
   const glm::dvec3 v0 = fixed_v ? to_eye(eye, glm::dvec3(0.0)) : glm::dvec3(0.0);
   int64_t i = begin;
 #if defined(__SSE2__)
-  const __m128d zero = _mm_setzero_pd(), tiny = _mm_set1_pd(1e-9);
-  // A point light's position or a perspective eye's, for the lanes' p - x.
-  const Lanes3 light_at = broadcast(light.position), eye_at = broadcast(eye.position);
-  const Lanes3 fixed_l_lanes = broadcast(l0), fixed_v_lanes = broadcast(v0);
-  auto towards = [&](const Lanes3& p, const Lanes3& x) {
-    return normalized_or_zero(
-        Lanes3{_mm_sub_pd(p.x, x.x), _mm_sub_pd(p.y, x.y), _mm_sub_pd(p.z, x.z)}, zero);
-  };
-  for (; i + 2 <= end; i += 2) {
-    const Lanes3 x = load2(mesh.positions[size_t(i)], mesh.positions[size_t(i + 1)]);
-    const Lanes3 l = fixed_l ? fixed_l_lanes : towards(light_at, x);
-    const Lanes3 v = fixed_v ? fixed_v_lanes : towards(eye_at, x);
-    // halfway_from: zero where L or V is zero, else normalize(L + V) when |L + V| > 1e-9.
-    const __m128d undefined = _mm_or_pd(is_zero(l), is_zero(v));
-    Lanes3 h = normalized_or_zero(
-        Lanes3{_mm_add_pd(l.x, v.x), _mm_add_pd(l.y, v.y), _mm_add_pd(l.z, v.z)}, tiny);
-    h = {select(undefined, zero, h.x), select(undefined, zero, h.y), select(undefined, zero, h.z)};
-    const Lanes3 n = load2(mesh.normals[size_t(i)], mesh.normals[size_t(i + 1)]);
-    const __m128d none = is_zero(h);  // terms_from's H == 0: D zero, |D|^2 = -1
-    const Lanes3 d{select(none, zero, _mm_sub_pd(n.x, h.x)),
-                   select(none, zero, _mm_sub_pd(n.y, h.y)),
-                   select(none, zero, _mm_sub_pd(n.z, h.z))};
-    const __m128d dd = select(none, _mm_set1_pd(-1.0), dot2(d, d));
-    store_lane<0>(h, d, dd, out[i]);
-    store_lane<1>(h, d, dd, out[i + 1]);
-  }
+  if (avx2_lanes) i = avx2::vertex_terms(mesh, light, eye, fixed_l, fixed_v, l0, v0, i, end, out);
+  i = sse2::vertex_terms(mesh, light, eye, fixed_l, fixed_v, l0, v0, i, end, out);
 #endif
   for (; i < end; ++i) {
     const glm::dvec3& x = mesh.positions[size_t(i)];
@@ -306,48 +303,6 @@ bool residual_exceeds_everywhere(const glm::dvec3 d[3], double d_max_squared,
   const double t = options.max_relative_residual + 1e-9;
   return lower > 0 && lower * lower > t * t * d_max_squared * len_squared;
 }
-
-#if defined(__SSE2__)
-// residual_exceeds_everywhere for triangles a and b at once, a triangle an SSE2 lane, and
-// false where a vertex's H is undefined (solve_triangle's kDegenerate, left to it): bit k
-// set when triangle k (0: a, 1: b) is culled. Each lane does the scalar test's IEEE
-// operations in its order, and the minimum and maximum pick what std::min and std::max over
-// {c0, c1, c2} pick (minpd(x, m) is x < m ? x : m, maxpd(x, m) x > m ? x : m), so the
-// outcome is the scalar test's. Most of a mesh's triangles end here.
-int culled_pair(const VertexTerms* terms, const std::array<int32_t, 3>& a,
-                const std::array<int32_t, 3>& b, const SpecularPointOptions& options) {
-  const __m128d zero = _mm_setzero_pd();
-  __m128d dx[3], dy[3], dz[3], degenerate = zero, d_max_squared = zero;
-  for (int k = 0; k < 3; ++k) {
-    const VertexTerms &ta = terms[a[k]], &tb = terms[b[k]];
-    dx[k] = _mm_set_pd(tb.d.x, ta.d.x), dy[k] = _mm_set_pd(tb.d.y, ta.d.y);
-    dz[k] = _mm_set_pd(tb.d.z, ta.d.z);
-    const __m128d dd = _mm_set_pd(tb.dd, ta.dd);
-    degenerate = _mm_or_pd(degenerate, _mm_cmplt_pd(dd, zero));
-    d_max_squared = _mm_max_pd(dd, d_max_squared);  // std::max(d_max_squared, dd)
-  }
-  const __m128d sx = _mm_add_pd(_mm_add_pd(dx[0], dx[1]), dx[2]);
-  const __m128d sy = _mm_add_pd(_mm_add_pd(dy[0], dy[1]), dy[2]);
-  const __m128d sz = _mm_add_pd(_mm_add_pd(dz[0], dz[1]), dz[2]);
-  auto dot = [&](__m128d x, __m128d y, __m128d z) {
-    return _mm_add_pd(_mm_add_pd(_mm_mul_pd(sx, x), _mm_mul_pd(sy, y)), _mm_mul_pd(sz, z));
-  };
-  const __m128d len_squared = dot(sx, sy, sz);
-  const __m128d c0 = dot(dx[0], dy[0], dz[0]), c1 = dot(dx[1], dy[1], dz[1]),
-                c2 = dot(dx[2], dy[2], dz[2]);
-  const __m128d c_min = _mm_min_pd(c2, _mm_min_pd(c1, c0));
-  const __m128d c_max = _mm_max_pd(c2, _mm_max_pd(c1, c0));
-  const __m128d eps = _mm_set1_pd(options.barycentric_eps);
-  const __m128d lower =
-      _mm_sub_pd(_mm_mul_pd(_mm_add_pd(_mm_set1_pd(1.0), eps), c_min), _mm_mul_pd(eps, c_max));
-  const double t = options.max_relative_residual + 1e-9;
-  const __m128d bound = _mm_mul_pd(_mm_mul_pd(_mm_set1_pd(t * t), d_max_squared), len_squared);
-  const __m128d culled = _mm_and_pd(
-      _mm_and_pd(_mm_cmpgt_pd(len_squared, _mm_set1_pd(1e-24)), _mm_cmpgt_pd(lower, zero)),
-      _mm_cmpgt_pd(_mm_mul_pd(lower, lower), bound));
-  return _mm_movemask_pd(_mm_andnot_pd(degenerate, culled));
-}
-#endif
 
 // f(alpha, beta) = N^.H^ with N, H the affine interpolants (defined outside the triangle too),
 // and its gradient with respect to (alpha, beta).
@@ -732,10 +687,11 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
   // H_i once per vertex (a vertex is shared by ~6 triangles), then the solve per triangle.
   const auto t_start = std::chrono::steady_clock::now();
   const int64_t nv = mesh.vertex_count(), nf = mesh.triangle_count();
+  const bool avx2_lanes = options.isa == VectorIsa::kAvx2 && best_vector_isa() == VectorIsa::kAvx2;
   const std::unique_ptr<VertexTerms[]> terms =
       std::make_unique_for_overwrite<VertexTerms[]>(static_cast<size_t>(nv));
   parallel_for(pool, nv, 256, [&](int64_t begin, int64_t end) {
-    vertex_terms(mesh, light, eye, begin, end, terms.get());
+    vertex_terms(mesh, light, eye, avx2_lanes, begin, end, terms.get());
   });
   const auto t_halfway = std::chrono::steady_clock::now();
   // Fixed chunks of triangles; each keeps its counters and its (few) solutions, in triangle
@@ -778,12 +734,11 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
     int64_t t = first;
 #if defined(__SSE2__)
     if (cull) {
-      // The bound two triangles at a time; the survivors solved as before (their bound,
-      // evaluated again by solve_triangle, gives the same answer).
-      for (; t + 2 <= end; t += 2) {
-        const int culled = culled_pair(terms.get(), mesh.triangles[size_t(t)],
-                                       mesh.triangles[size_t(t + 1)], options);
-        for (int k = 0; k < 2; ++k) {
+      // The bound four (AVX2) or two triangles at a time; the survivors solved as before,
+      // in triangle order (their bound, evaluated again by solve_triangle, gives the same
+      // answer).
+      auto lanes = [&](int k_lanes, int culled) {
+        for (int k = 0; k < k_lanes; ++k) {
           if (culled >> k & 1) {
             ++r.counts.residual_rejected;
             ++r.counts.residual_bound;
@@ -791,7 +746,12 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
             solve(t + k);
           }
         }
-      }
+      };
+      if (avx2_lanes)
+        for (; t + 4 <= end; t += 4)
+          lanes(4, avx2::culled_lanes(terms.get(), &mesh.triangles[size_t(t)], options));
+      for (; t + 2 <= end; t += 2)
+        lanes(2, sse2::culled_lanes(terms.get(), &mesh.triangles[size_t(t)], options));
     }
 #endif
     for (; t < end; ++t) solve(t);

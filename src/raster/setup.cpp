@@ -3,6 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace glint::raster::detail {
 namespace {
@@ -184,13 +190,26 @@ void to_window(const glm::vec4& clip, int width, int height, int32_t& X, int32_t
   inv_w = 1.0f / clip.w;
   const float xw = (clip.x * inv_w * 0.5f + 0.5f) * float(width);
   const float yw = (0.5f - clip.y * inv_w * 0.5f) * float(height);
-  // Scaling by 256 is exact; nearbyint rounds to nearest even in the default mode.
+  // Scaling by 256 is exact; the rounding is to nearest even in the default mode.
+#if defined(__SSE2__)
+  // Clamped, then rounded by cvtss2si in the current (MXCSR) mode, as nearbyint rounds: the
+  // bounds are integers, so clamping before rounding gives what clamping after does, and the
+  // clamped value converts exactly. Without SSE4.1 GCC makes nearbyint a libm call, two a
+  // vertex (3 % of the 128 x 128 sphere's one-thread frame in them and to_window). The
+  // caller's vertex is finite (its outcode has no kOutNonFinite), so no NaN reaches this.
+  auto snap = [](float v) {
+    return _mm_cvtss_si32(_mm_set_ss(std::clamp(v, -float(kMaxFixed), float(kMaxFixed))));
+  };
+  X = snap(xw * float(kSubpixelScale));
+  Y = snap(yw * float(kSubpixelScale));
+#else
   const float fx =
       std::clamp(std::nearbyint(xw * float(kSubpixelScale)), -float(kMaxFixed), float(kMaxFixed));
   const float fy =
       std::clamp(std::nearbyint(yw * float(kSubpixelScale)), -float(kMaxFixed), float(kMaxFixed));
   X = int32_t(fx);
   Y = int32_t(fy);
+#endif
   z = std::clamp(clip.z * inv_w, 0.0f, 1.0f);
 }
 
@@ -205,6 +224,23 @@ void window_vertices(const glm::vec4* clip, int64_t begin, int64_t end, GuardBan
   }
 }
 
+namespace {
+
+[[noreturn, gnu::noinline, gnu::cold]] void throw_bad_index(int32_t prim,
+                                                            const std::array<int32_t, 3>& tri,
+                                                            int32_t vertex_count) {
+  int32_t v = tri[0];
+  for (int32_t k : tri)
+    if (k < 0 || k >= vertex_count) {
+      v = k;
+      break;
+    }
+  throw std::out_of_range("glint::raster::Renderer::draw: triangle " + std::to_string(prim) +
+                          " has vertex index " + std::to_string(v) + " out of range");
+}
+
+}  // namespace
+
 void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* triangles,
                      int32_t begin, int32_t end, SetupChunk& out) {
   out.triangles.clear();
@@ -216,8 +252,14 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
   const int nvar = ctx.layout.count;
   const int W = ctx.width, H = ctx.height;
 
+  // The indices checked where they are read, one never-taken branch a triangle: a separate
+  // pass over the draw's indices before setup was 1.6 % of the 128 x 128 sphere's one-thread
+  // frame (perf samples).
+  const uint32_t nv = uint32_t(ctx.vertex_count);
   for (int32_t prim = begin; prim < end; ++prim) {
     const std::array<int32_t, 3>& tri = triangles[prim];
+    if ((uint32_t(tri[0]) >= nv) | (uint32_t(tri[1]) >= nv) | (uint32_t(tri[2]) >= nv)) [[unlikely]]
+      throw_bad_index(prim, tri, ctx.vertex_count);
     const uint8_t c0 = post.outcode[tri[0]], c1 = post.outcode[tri[1]], c2 = post.outcode[tri[2]];
     const float* flat = ctx.varyings + size_t(tri[0]) * kMaxVaryings;  // provoking vertex
     if (((c0 | c1 | c2) & kOutNonFinite) || (c0 & c1 & c2)) {  // bad, or all outside one plane
