@@ -55,11 +55,19 @@ set_tests_properties("graph: a new value of a closed set fails to compile at eac
                      PROPERTIES PROCESSORS 2)
 # The raster stage's hot files call no std::min, std::max or std::fill out of line, and
 # snapping no nearbyint (issue 27's steps; tests/raster/check_inlined.py reads the archive's
-# x86-64 relocations, so GCC on x86-64 only, where the pragma and the SSE2 path are).
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  add_test(NAME "raster: the hot files call no min, max, fill or nearbyint out of line"
+# x86-64 relocations, so GCC on x86-64 only, where the pragma and the SSE2 path are; and an
+# optimised build without sanitizers, since -O0 and the sanitizers' instrumentation keep calls
+# out of line on purpose: elsewhere the test skips, saying why).
+set(inlined_test "raster: the hot files call no min, max, fill or nearbyint out of line")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
+   AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$" AND NOT GLINT_SANITIZE)
+  add_test(NAME "${inlined_test}"
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/raster/check_inlined.py
                    $<TARGET_FILE:glint_raster>)
+else()
+  add_test(NAME "${inlined_test}"
+           COMMAND bash -c "echo 'skipped: needs GCC on x86-64, a Release or RelWithDebInfo build, no sanitizers (this build: ${CMAKE_CXX_COMPILER_ID} ${CMAKE_SYSTEM_PROCESSOR} ${CMAKE_BUILD_TYPE}, GLINT_SANITIZE=${GLINT_SANITIZE})'; exit 77")
+  set_tests_properties("${inlined_test}" PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 # Every "method.md §N" / "Table N" in the sources and docs names a part of docs/method.md.
 add_test(NAME "docs: method.md citations resolve"
