@@ -2,6 +2,7 @@
 // their tile program, drawing tile by tile (each tile resolved and packed into the image).
 #include "glint/render/render_frame.h"
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <string>
@@ -31,9 +32,17 @@ using Clock = std::chrono::steady_clock;
 
 struct FrameRenderer::Buffers {
   highlight::RestrictionWorkspaces walks;
-  // The highlight draw (collect_highlight_geometry): #V scratch, its vertex buffer, triangles
-  // and per-projector projections.
+  // Where the highlight texture can paint (made once, from the prepared scene's texture).
+  std::optional<shading::HighlightTextureSupport> support;
+  // The highlight draw (collect_highlight_geometry): #V scratch (vertex slots; each vertex's
+  // eq. 9 (u, v) under the current projector and its outcode against the texture's support,
+  // valid where uv_stamp is stamp), its vertex buffer, triangles and per-projector
+  // projections.
   std::vector<int32_t> vertex_slot;
+  std::vector<glm::vec2> uv;
+  std::vector<uint8_t> outcode;
+  std::vector<uint32_t> uv_stamp;
+  uint32_t stamp = 0;
   std::vector<shading::HighlightVertex> highlight_vertices;
   std::vector<std::array<int32_t, 3>> highlight_triangles;
   std::vector<shading::HighlightProjection> projections;
@@ -46,7 +55,9 @@ struct FrameRenderer::Buffers {
 
 FrameRenderer::FrameRenderer(const scene::Scene& scene, const PreparedScene& prepared,
                              ThreadPool& pool)
-    : scene_(scene), prepared_(prepared), pool_(pool), renderer_(pool), buffers_(new Buffers) {}
+    : scene_(scene), prepared_(prepared), pool_(pool), renderer_(pool), buffers_(new Buffers) {
+  if (prepared.highlights) buffers_->support.emplace(prepared.highlights->texture);
+}
 
 FrameRenderer::~FrameRenderer() { delete buffers_; }
 
@@ -65,33 +76,58 @@ bool FrameRenderer::collect_highlight_geometry(const shading::SurfaceUniforms& u
   const scene::HighlightDesc& desc = *scene_.highlights;
   const mesh::TriangleMesh& mesh = prepared_.mesh;
   Buffers& buf = *buffers_;
+  const shading::HighlightTextureSupport& support = *buf.support;
   // One draw for all projectors (shading/highlight_shaders.h): per projector, in order, the
-  // vertices of its kept triangles (each once) and then those triangles.
-  buf.vertex_slot.assign(size_t(mesh.vertex_count()), 0);
+  // vertices of its kept triangles (each once) and then those triangles. Of the restriction's
+  // triangles, only those whose (u, v) reach the texture's support: the others' fragments all
+  // sample zero alpha and write nothing, and a traced box's corners hold many of them.
+  const size_t nv = size_t(mesh.vertex_count());
+  buf.vertex_slot.assign(nv, 0);
+  buf.uv.resize(nv);
+  buf.outcode.resize(nv);
+  buf.uv_stamp.resize(nv, 0);
   buf.highlight_vertices.clear();
   buf.highlight_triangles.clear();
   buf.projections.clear();
   for (const highlight::HighlightProjector& hp : result_.projectors) {
     if (hp.triangles.empty()) continue;
     const int32_t projector = int32_t(buf.projections.size());
-    const glm::vec3 tint = desc.color * uniforms.lights[size_t(hp.light)].color * desc.intensity;
-    buf.projections.push_back({highlight::projector_clip_from_object(hp.projector), tint});
+    const glm::dmat4 clip_from_object = highlight::projector_clip_from_object(hp.projector);
+    if (++buf.stamp == 0) {  // wrapped: forget every old stamp
+      std::fill(buf.uv_stamp.begin(), buf.uv_stamp.end(), 0u);
+      buf.stamp = 1;
+    }
+    auto outcode_of = [&](int32_t v) {  // and (u, v), in buf.uv
+      if (buf.uv_stamp[size_t(v)] != buf.stamp) {
+        buf.uv_stamp[size_t(v)] = buf.stamp;
+        const glm::vec2 uv =
+            glm::vec2(highlight::projector_texcoord(clip_from_object, mesh.positions[size_t(v)]));
+        buf.uv[size_t(v)] = uv;
+        buf.outcode[size_t(v)] = support.outcode(uv);
+      }
+      return buf.outcode[size_t(v)];
+    };
     const size_t first_vertex = buf.highlight_vertices.size();
     for (int32_t t : hp.triangles) {
+      const std::array<int32_t, 3>& tri = mesh.triangles[size_t(t)];
+      if (!support.may_paint(outcode_of(tri[0]), outcode_of(tri[1]), outcode_of(tri[2]))) continue;
       std::array<int32_t, 3> local{};
       for (int k = 0; k < 3; ++k) {
-        const int32_t v = mesh.triangles[size_t(t)][size_t(k)];
+        const int32_t v = tri[size_t(k)];
         int32_t& slot = buf.vertex_slot[size_t(v)];  // index + 1 within this projector's
         if (slot == 0) {
-          buf.highlight_vertices.push_back({v, projector});
+          buf.highlight_vertices.push_back({v, projector, buf.uv[size_t(v)]});
           slot = int32_t(buf.highlight_vertices.size() - first_vertex);
         }
         local[size_t(k)] = int32_t(first_vertex) + slot - 1;
       }
       buf.highlight_triangles.push_back(local);
     }
+    if (buf.highlight_vertices.size() == first_vertex) continue;  // paints nothing
     for (size_t i = first_vertex; i < buf.highlight_vertices.size(); ++i)
       buf.vertex_slot[size_t(buf.highlight_vertices[i].vertex)] = 0;
+    const glm::vec3 tint = desc.color * uniforms.lights[size_t(hp.light)].color * desc.intensity;
+    buf.projections.push_back({clip_from_object, tint});
   }
   return !buf.highlight_triangles.empty();
 }

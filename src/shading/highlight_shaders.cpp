@@ -1,5 +1,8 @@
 #include "glint/shading/highlight_shaders.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace glint::shading {
 
 HighlightVertexShader::HighlightVertexShader(const mesh::TriangleMesh& mesh,
@@ -28,12 +31,42 @@ void HighlightVertexShader::shade_vertices(int32_t begin, int32_t end, glm::vec4
     const HighlightProjection& proj = projections_[size_t(hv.projector)];
     const glm::dvec4 p(mesh_.positions[size_t(hv.vertex)], 1.0);
     clip[i - begin] = glm::vec4(clip_from_object_ * p);
-    const glm::dvec4 q = proj.clip_from_object * p;  // orthographic: q.w = 1, kept for eq. 9
     float* out = varyings + size_t(i - begin) * raster::kMaxVaryings;
-    out[0] = float(0.5 + 0.5 * q.x / q.w);
-    out[1] = float(0.5 - 0.5 * q.y / q.w);
+    out[0] = hv.uv.x, out[1] = hv.uv.y;  // eq. 9, computed when the draw was assembled
     out[2] = proj.tint.r, out[3] = proj.tint.g, out[4] = proj.tint.b;
   }
+}
+
+HighlightTextureSupport::HighlightTextureSupport(const raster::Texture& texture)
+    : any_texels_(texture.width > 0 && texture.height > 0),
+      width_(texture.width),
+      height_(texture.height) {
+  // No texel of non-zero alpha: lo > hi on every side, so every vertex is beyond all of them.
+  for (int k = 0; k < 4; ++k) lo_[k] = INFINITY, hi_[k] = -INFINITY;
+  for (int y = 0; y < texture.height; ++y)
+    for (int x = 0; x < texture.width; ++x) {
+      const size_t i = size_t(y) * size_t(texture.width) + size_t(x);
+      const float alpha = texture.gray.empty() ? texture.texels[i].a : texture.gray[i];
+      if (alpha == 0.0f) continue;
+      const double c[4] = {double(x), double(y), double(x + y), double(x - y)};
+      for (int k = 0; k < 4; ++k) lo_[k] = std::min(lo_[k], c[k]), hi_[k] = std::max(hi_[k], c[k]);
+    }
+  // Texel (i, j) is read from [i - 1, i + 1) x [j - 1, j + 1), whose x + y and x - y span
+  // +-2 about i + j and i - j.
+  const double reach[4] = {1.0, 1.0, 2.0, 2.0};
+  for (int k = 0; k < 4; ++k) lo_[k] -= reach[k] + kMargin, hi_[k] += reach[k] + kMargin;
+}
+
+uint8_t HighlightTextureSupport::outcode(glm::vec2 uv) const {
+  const double x = double(uv.x) * width_ - 0.5, y = double(uv.y) * height_ - 0.5;  // exact
+  // Not NaN, not huge (and so every bit below well defined); a texture without texels
+  // decides nothing.
+  if (!(std::abs(x) <= kMaxTexels && std::abs(y) <= kMaxTexels) || !any_texels_) return 0;
+  const double c[4] = {x, y, x + y, x - y};
+  unsigned code = 0;
+  for (int k = 0; k < 4; ++k)
+    code |= unsigned(c[k] < lo_[k]) << (2 * k) | unsigned(c[k] > hi_[k]) << (2 * k + 1);
+  return uint8_t(code);
 }
 
 HighlightPixelShader::HighlightPixelShader(const raster::Texture& texture) : texture_(texture) {

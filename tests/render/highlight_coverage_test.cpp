@@ -7,8 +7,10 @@
 #include <cstdio>
 
 #include "footprint_scene.h"
+#include "glint/highlight/projector.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
+#include "glint/shading/highlight_shaders.h"
 
 using namespace glint;
 
@@ -92,4 +94,35 @@ TEST_CASE("a scene without highlights computes no curvature and draws no highlig
   const render::FrameResult r = render::render_frame(scene, prepared, render::FrameRequest{}, pool);
   CHECK(r.projectors.empty());
   CHECK(r.times.highlight_passes == 0.0);
+}
+
+TEST_CASE("the highlight draw leaves out the kept triangles whose (u, v) miss the texture") {
+  // The restriction keeps every triangle that overlaps a projector's box; those whose eq. 9
+  // coordinates cannot reach a texel of the circle (the box's corners, beyond its square) are
+  // not drawn. The traced ellipsoid's box is the case the change was made for. Which
+  // triangles are drawn is recomputed here from the projectors; that leaving them out
+  // changes no fragment is shading's test of HighlightTextureSupport and every golden image.
+  const scene::Scene scene = render::test::footprint_scene(
+      R"({"procedural": "ellipsoid", "radii": [1.3, 0.9, 0.7], "resolution_u": 96, "resolution_v": 48})",
+      0.9, R"(, "footprint": "traced")");
+  ThreadPool pool(2);
+  const render::PreparedScene prepared = render::prepare_scene(scene, pool);
+  const render::FrameResult r = render::render_frame(scene, prepared, {}, pool);
+  const shading::HighlightTextureSupport support(prepared.highlights->texture);
+  int64_t kept = 0, may_paint = 0;
+  for (const highlight::HighlightProjector& hp : r.projectors) {
+    const glm::dmat4 m = highlight::projector_clip_from_object(hp.projector);
+    for (int32_t t : hp.triangles) {
+      glm::vec2 uv[3];
+      for (int k = 0; k < 3; ++k)
+        uv[k] = glm::vec2(highlight::projector_texcoord(
+            m, prepared.mesh.positions[size_t(prepared.mesh.triangles[size_t(t)][size_t(k)])]));
+      may_paint += support.triangle_may_paint(uv);
+      ++kept;
+    }
+  }
+  MESSAGE(kept, " kept by the restriction, ", may_paint, " drawn");
+  CHECK(r.highlight_stats.triangles_in == may_paint);
+  CHECK(may_paint > 0);
+  CHECK(may_paint < kept);
 }
