@@ -74,3 +74,13 @@ add_test(NAME "study: coherence_events, fig8's frames 17:18 on one ruler"
 set_tests_properties("study: coherence_events, fig8's frames 17:18 on one ruler"
   PROPERTIES LABELS "study" PASS_REGULAR_EXPRESSION
   "every frame 17:18: yes.*events differ \\(gate 2 x eq. 8's half-sizes for both footprints\\): none\\..*\\| paper \\| 11 \\| 0\\.001 / 0\\.009 \\| 0\\.035 / 0\\.068 \\| 0\\.000 / 0\\.000 \\|.*\\| traced \\| 11 \\| 0\\.013 / 0\\.046 \\| 0\\.084 / 0\\.100 \\| 0\\.008 / 0\\.036 \\|")
+# studies/error_vs_time/footprint_ab.py --paper (issue 28's frame-time goal, traced against
+# paper on each build): one short pair on table_head, the build against itself; it must print
+# both builds' paired traced / paper ratio with its range and the highlight fragment counts.
+add_test(NAME "study: footprint_ab --paper smoke"
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/studies/error_vs_time/footprint_ab.py
+                 --before $<TARGET_FILE:glint> --after $<TARGET_FILE:glint> --reps 1 --quick --paper
+                 --scenes table_head --meshes ${CMAKE_BINARY_DIR}/meshes
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties("study: footprint_ab --paper smoke" PROPERTIES LABELS "study" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "table_head: frame after / before [0-9.]+ \\(paired median of 1, [0-9.]+-[0-9.]+\\).*table_head: before: traced / paper [0-9.]+ \\([0-9.]+-[0-9.]+\\).*highlight fragments [0-9]+ / [0-9]+.*table_head: after: traced / paper ")
