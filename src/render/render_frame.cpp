@@ -127,7 +127,7 @@ bool FrameRenderer::collect_highlight_geometry(const shading::SurfaceUniforms& u
     for (size_t i = first_vertex; i < buf.highlight_vertices.size(); ++i)
       buf.vertex_slot[size_t(buf.highlight_vertices[i].vertex)] = 0;
     const glm::vec3 tint = desc.color * uniforms.lights[size_t(hp.light)].color * desc.intensity;
-    buf.projections.push_back({clip_from_object, tint});
+    buf.projections.push_back({tint});
   }
   return !buf.highlight_triangles.empty();
 }

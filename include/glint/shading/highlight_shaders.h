@@ -36,10 +36,9 @@
 
 namespace glint::shading {
 
-// What the highlight draw projects with, per projector.
+// What the highlight draw needs per projector beyond its vertices' (u, v).
 struct HighlightProjection {
-  glm::dmat4 clip_from_object;  // the projector's (highlight/projector.h)
-  glm::vec3 tint{1.0f};         // linear RGB: colour * light colour * intensity
+  glm::vec3 tint{1.0f};  // linear RGB: colour * light colour * intensity
 };
 
 // One entry of the highlight draw's vertex buffer.
