@@ -53,12 +53,13 @@ add_test(NAME "graph: a new value of a closed set fails to compile at each of it
                  ${CMAKE_BINARY_DIR} --expect ${PROJECT_SOURCE_DIR}/tools/exhaustive_switches.txt)
 set_tests_properties("graph: a new value of a closed set fails to compile at each of its switches"
                      PROPERTIES PROCESSORS 2)
-# The raster stage's hot files call no std::min, std::max or std::fill out of line, and
-# snapping no nearbyint (issue 27's steps; tests/raster/check_inlined.py reads the archive's
+# The raster stage's hot files call no std::min, std::max or std::fill out of line, the
+# fragment batch no memset, snapping no nearbyint and the vertex loop neither outcode nor
+# to_window (issue 27's steps; tests/raster/check_inlined.py reads the archive's
 # x86-64 relocations, so GCC on x86-64 only, where the pragma and the SSE2 path are; and an
 # optimised build without sanitizers, since -O0 and the sanitizers' instrumentation keep calls
 # out of line on purpose: elsewhere the test skips, saying why).
-set(inlined_test "raster: the hot files call no min, max, fill or nearbyint out of line")
+set(inlined_test "raster: the hot files call no min, max, fill, memset, nearbyint, outcode or to_window out of line")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
    AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$" AND NOT GLINT_SANITIZE)
   add_test(NAME "${inlined_test}"

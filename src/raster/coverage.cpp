@@ -8,8 +8,8 @@
 // scalar code would. Before every include: GCC does not inline a function defined before the
 // pragma (other optimization options) into one after it, and with the pragma below tile.h
 // render_tile called std::min and std::max out of line (14 call sites, four a triangle) and
-// the tile clear's std::fill (ctest "raster: the hot files call no min, max, fill or
-// nearbyint out of line" holds it).
+// the tile clear's std::fill (ctest "raster: the hot files call no min, max, fill, memset,
+// nearbyint, outcode or to_window out of line" holds it).
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("tree-vectorize")
 #endif
@@ -254,7 +254,7 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
     }
   }
   int64_t shaded = 0;
-  Candidates c;
+  Candidates c{};  // zeroed once a tile: flush reads the padding lanes (fragment_batch.h)
   // The tile's triangles, group after group (submission order).
   int group = 0;
   int32_t next = bin.group_count > 0 ? bin.groups[0].first[bin.tile] : 0;

@@ -54,13 +54,15 @@ namespace {
   // would leave entirely to the vectorized loops' scalar remainder (one division at a time).
   // Every lane computes what it would alone, so the fragments [0, n) get the same bits; the
   // padding lanes' results are never read (the shader gets count = m, the merge reads [0, m)).
-  // The candidates' padding is zeroed so that no uninitialized value reaches a lane (their
-  // NaNs, in the perspective weights, are as harmless: never read).
+  // The padding holds what an earlier scan or batch left there, or the zeros render_tile
+  // starts the candidates with (fragment_batch.h): integer-valued floats, never uninitialized,
+  // never subnormal. It is not zeroed here: that was three memset calls a batch, and their
+  // small stores, under the barycentrics' 32-byte loads, stalled store forwarding (about 15 %
+  // of this function's samples on the 128 x 128 sphere).
   constexpr int kLanes = 8;
   static_assert(kFragmentBatch % kLanes == 0, "a padded count stays within the batch's arrays");
   auto padded = [](int count) { return (count + kLanes - 1) & ~(kLanes - 1); };
   const int n_pad = padded(n);
-  for (int i = n; i < n_pad; ++i) c.e[0][i] = c.e[1][i] = c.e[2][i] = 0.0f;
 
   alignas(64) float b[3][kFragmentBatch];
   alignas(64) float z[kFragmentBatch];

@@ -174,7 +174,13 @@ void emit(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c, i
 
 }  // namespace
 
-uint8_t outcode(const glm::vec4& clip, GuardBand guard) {
+namespace {
+
+// outcode and to_window, forced inline: window_vertices calls them once a vertex, and GCC
+// kept both out of line (4 % of the 128 x 128 sphere's one-thread frame in their own
+// symbols, perf cpu-clock samples), the calls and their spills of the by-reference outputs
+// included. The exported functions below are these.
+[[gnu::always_inline]] inline uint8_t outcode_of(const glm::vec4& clip, GuardBand guard) {
   if (!std::isfinite(clip.x) || !std::isfinite(clip.y) || !std::isfinite(clip.z) ||
       !std::isfinite(clip.w))
     return kOutNonFinite;
@@ -185,8 +191,8 @@ uint8_t outcode(const glm::vec4& clip, GuardBand guard) {
   return code;
 }
 
-void to_window(const glm::vec4& clip, int width, int height, int32_t& X, int32_t& Y, float& z,
-               float& inv_w) {
+[[gnu::always_inline]] inline void window_of(const glm::vec4& clip, int width, int height,
+                                             int32_t& X, int32_t& Y, float& z, float& inv_w) {
   inv_w = 1.0f / clip.w;
   const float xw = (clip.x * inv_w * 0.5f + 0.5f) * float(width);
   const float yw = (0.5f - clip.y * inv_w * 0.5f) * float(height);
@@ -213,13 +219,22 @@ void to_window(const glm::vec4& clip, int width, int height, int32_t& X, int32_t
   z = std::clamp(clip.z * inv_w, 0.0f, 1.0f);
 }
 
+}  // namespace
+
+uint8_t outcode(const glm::vec4& clip, GuardBand guard) { return outcode_of(clip, guard); }
+
+void to_window(const glm::vec4& clip, int width, int height, int32_t& X, int32_t& Y, float& z,
+               float& inv_w) {
+  window_of(clip, width, height, X, Y, z, inv_w);
+}
+
 void window_vertices(const glm::vec4* clip, int64_t begin, int64_t end, GuardBand guard, int width,
                      int height, PostVertices& post) {
   for (int64_t v = begin; v < end; ++v) {
-    const uint8_t code = outcode(clip[v], guard);
+    const uint8_t code = outcode_of(clip[v], guard);
     post.outcode[size_t(v)] = code;
     if (code == 0)
-      to_window(clip[v], width, height, post.X[size_t(v)], post.Y[size_t(v)], post.z[size_t(v)],
+      window_of(clip[v], width, height, post.X[size_t(v)], post.Y[size_t(v)], post.z[size_t(v)],
                 post.inv_w[size_t(v)]);
   }
 }
