@@ -260,7 +260,10 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
                      int32_t begin, int32_t end, SetupChunk& out) {
   out.triangles.clear();
   out.clip_varyings.clear();
-  out.culled = out.clipped = 0;
+  // Counted in locals, stored once at the end: `out` shares no cache line with another
+  // chunk's (SetupChunk is cache-line aligned), but an increment through it a triangle is a
+  // load and a store the compiler cannot keep in a register (SetupTriangle::area2 may alias).
+  int64_t culled = 0, clipped = 0;
   std::vector<std::pair<int64_t, int64_t>>& fixups = out.fixups;
   fixups.clear();
   const PostVertices& post = *ctx.post;
@@ -278,7 +281,7 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
     const uint8_t c0 = post.outcode[tri[0]], c1 = post.outcode[tri[1]], c2 = post.outcode[tri[2]];
     const float* flat = ctx.varyings + size_t(tri[0]) * kMaxVaryings;  // provoking vertex
     if (((c0 | c1 | c2) & kOutNonFinite) || (c0 & c1 & c2)) {  // bad, or all outside one plane
-      ++out.culled;
+      ++culled;
       continue;
     }
     if ((c0 | c1 | c2) == 0) {  // the common case: no clipping
@@ -291,7 +294,7 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
       const int64_t area2 = area2_of(X, Y);
       const bool front = is_front(area2, ctx.state.front_face);
       if (area2 == 0 || is_culled(front, ctx.state.cull)) {
-        ++out.culled;
+        ++culled;
         continue;
       }
       WindowVertex w[3];
@@ -301,12 +304,12 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
       }
       const size_t before = out.triangles.size();
       emit(w[0], w[1], w[2], area2, front, prim, flat, W, H, fixups, out);
-      if (out.triangles.size() == before) ++out.culled;  // off-screen
+      if (out.triangles.size() == before) ++culled;  // off-screen
       continue;
     }
 
     // Clip the triangle as a polygon against the planes its vertices are outside of.
-    ++out.clipped;
+    ++clipped;
     ClipVertex buf[2][kMaxPolygon]{};  // zeroed: unused varyings are copied too
     int n = 3;
     for (int i = 0; i < 3; ++i) {
@@ -325,7 +328,7 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
       cur = 1 - cur;
     }
     if (n < 3) {
-      ++out.culled;
+      ++culled;
       continue;
     }
     WindowVertex w[kMaxPolygon];
@@ -355,7 +358,7 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
     }
     const bool front = is_front(total, ctx.state.front_face);
     if (total == 0 || is_culled(front, ctx.state.cull)) {
-      ++out.culled;
+      ++culled;
       continue;
     }
     const size_t before = out.triangles.size();
@@ -363,10 +366,11 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
       if (areas[i] == 0 || (areas[i] < 0) != (total < 0)) continue;
       emit(w[0], w[i], w[i + 1], areas[i], front, prim, flat, W, H, fixups, out);
     }
-    if (out.triangles.size() == before) ++out.culled;
+    if (out.triangles.size() == before) ++culled;
   }
   for (const auto& [slot, offset] : fixups)
     out.triangles[slot / 3].var[slot % 3] = out.clip_varyings.data() + offset;
+  out.culled = culled, out.clipped = clipped;
 }
 
 }  // namespace glint::raster::detail

@@ -58,7 +58,10 @@ struct SetupTriangle {
 };
 
 // One setup chunk's output. Clipped triangles' new vertices keep their varyings here.
-struct SetupChunk {
+// Cache-line aligned: the chunks of a draw lie side by side in one array and the pool's
+// threads set up neighbouring chunks at once, each growing its own vectors (their end
+// pointers are written a triangle); unaligned, two chunks shared a line.
+struct alignas(64) SetupChunk {
   std::vector<SetupTriangle> triangles;
   std::vector<float> clip_varyings;  // [n * kMaxVaryings]
   // (triangle * 3 + corner, offset in clip_varyings): patched into SetupTriangle::var once

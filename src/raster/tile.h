@@ -32,8 +32,9 @@
 namespace glint::raster::detail {
 
 // One group of consecutive setup chunks binned (bin_group, run with the group's setup on the
-// pool): its triangles sorted by tile, each tile's in submission order.
-struct BinGroup {
+// pool): its triangles sorted by tile, each tile's in submission order. Cache-line aligned,
+// as SetupChunk is: neighbouring groups are binned by different threads at once.
+struct alignas(64) BinGroup {
   std::vector<const SetupTriangle*> triangles;
   std::vector<int32_t> first;  // [tiles + 1]: tile t's triangles are [first[t], first[t + 1])
   std::vector<std::pair<int32_t, const SetupTriangle*>> staged;  // bin_group's scratch
