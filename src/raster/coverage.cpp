@@ -49,14 +49,52 @@ inline bool span_occluded(const float* depth, int32_t n, float z) {
   return true;
 }
 
+// A tile's fragment batches, flushed one triangle late: a triangle's batch waits until the
+// next triangle with fragments has been scanned (into the other buffer), so that flush's
+// loads of the candidates do not meet the scan's stores still in flight. Straight after the
+// scan they did: a batch's 32-byte loads overlap several of the scan's stores, which cannot
+// be forwarded, and flush waited for them to drain (about 15 % of flush's samples on the
+// 128 x 128 sphere, on the first load). Exact: batches are still flushed in submission
+// order, and the occlusion tests of the scan in between read a stored depth that the pending
+// batch has not yet lowered: they drop fewer fragments, never one that would pass (a stored
+// depth only falls under the tests they are made for), and flush's depth test rejects the rest.
+class BatchQueue {
+ public:
+  // The buffer the triangle being scanned appends to.
+  Candidates& current() { return c_[cur_]; }
+  // The current buffer holds a full batch of t: the pending batch goes first, then this one.
+  void flush_full(const TileJob& job, const SetupTriangle& t, int64_t& shaded) {
+    flush_pending(job, shaded);
+    flush(job, t, c_[cur_], shaded);
+  }
+  // t's scan is done: its last batch, if any, is pending (the one before it flushed first),
+  // and the next triangle scans into the other buffer.
+  void end_triangle(const TileJob& job, const SetupTriangle& t, int64_t& shaded) {
+    if (c_[cur_].n == 0) return;
+    flush_pending(job, shaded);
+    pending_ = &t;
+    cur_ = 1 - cur_;
+  }
+  void flush_pending(const TileJob& job, int64_t& shaded) {
+    if (pending_) flush(job, *pending_, c_[1 - cur_], shaded);
+    pending_ = nullptr;
+  }
+
+ private:
+  Candidates c_[2]{};  // zeroed: flush reads the padding lanes (fragment_batch.h)
+  int cur_ = 0;
+  const SetupTriangle* pending_ = nullptr;  // the triangle of the batch in c_[1 - cur_]
+};
+
 // Appends fragments x .. x + count - 1 of row y to `c`, whose unbiased edge functions are
 // start[j] + k step[j] at x + k, and flushes every full batch. Where the span's values, and
 // four steps, fit in int32 lanes (kLaneEdgeLimit; they are linear: both ends are checked) they are
 // made four at a time in int32 lanes; cvtdq2ps rounds an integer to float exactly as cvtsi2ss does,
 // so the floats are those of the scalar int64 path.
-void append_span(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& shaded,
+void append_span(const TileJob& job, const SetupTriangle& t, BatchQueue& queue, int64_t& shaded,
                  int32_t x, int32_t y, int32_t count, const int64_t start[3],
                  const int64_t step[3]) {
+  Candidates& c = queue.current();
   int64_t v[3] = {start[0], start[1], start[2]};
 #if defined(__SSE2__)
   bool fits = true;
@@ -95,7 +133,7 @@ void append_span(const TileJob& job, const SetupTriangle& t, Candidates& c, int6
       }
       for (int j = 0; j < 3; ++j) v[j] += int64_t(m) * step[j];
       c.n += m, x += m, count -= m;
-      if (c.n == kFragmentBatch) flush(job, t, c, shaded);
+      if (c.n == kFragmentBatch) queue.flush_full(job, t, shaded);
     }
     return;
   }
@@ -109,7 +147,7 @@ void append_span(const TileJob& job, const SetupTriangle& t, Candidates& c, int6
       v[0] += step[0], v[1] += step[1], v[2] += step[2];
     }
     c.n += m, x += m, count -= m;
-    if (c.n == kFragmentBatch) flush(job, t, c, shaded);
+    if (c.n == kFragmentBatch) queue.flush_full(job, t, shaded);
   }
 }
 
@@ -168,10 +206,14 @@ inline bool small_box_fits(const SetupTriangle& t, const Edge (&e)[3], int32_t n
 // dropped: its fragment would fail the LESS, LESS_EQUAL or EQUAL test (see render_tile). The
 // kept lanes are compacted to the end of the candidates, whose slack takes a batch's overflow
 // until it is flushed.
-__attribute__((target("avx2,popcnt"))) void scan_small_box(
-    const TileJob& job, const SetupTriangle& t, const Edge (&e)[3], int32_t x0, int32_t y0,
-    int32_t x1, int32_t y1, bool occlusion_test, float z_floor, Candidates& c, int64_t& shaded) {
+__attribute__((target("avx2,popcnt"))) void scan_small_box(const TileJob& job,
+                                                           const SetupTriangle& t,
+                                                           const Edge (&e)[3], int32_t x0,
+                                                           int32_t y0, int32_t x1, int32_t y1,
+                                                           bool occlusion_test, float z_floor,
+                                                           BatchQueue& queue, int64_t& shaded) {
   const TilePixels& pix = job.pixels;
+  Candidates& c = queue.current();
   // Every value a vector, stepped by adds: no broadcast inside the loops.
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256i eight = _mm256_set1_epi32(8), end_x = _mm256_set1_epi32(x1 + 1);
@@ -218,7 +260,7 @@ __attribute__((target("avx2,popcnt"))) void scan_small_box(
       n = total;
       if (total >= kFragmentBatch) {  // a full batch; then the overflow, in the slack, to the front
         c.n = kFragmentBatch;
-        flush(job, t, c, shaded);  // reads and reorders only [0, kFragmentBatch)
+        queue.flush_full(job, t, shaded);  // reads and reorders only [0, kFragmentBatch)
         for (int i = kFragmentBatch; i < total; ++i) {
           const int k = i - kFragmentBatch;
           c.x[k] = c.x[i], c.y[k] = c.y[i];
@@ -235,7 +277,7 @@ __attribute__((target("avx2,popcnt"))) void scan_small_box(
     ys = _mm256_add_epi32(ys, _mm256_set1_epi32(1));
   }
   c.n = n;
-  if (c.n > 0) flush(job, t, c, shaded);
+  queue.end_triangle(job, t, shaded);
 }
 #endif
 
@@ -254,7 +296,7 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
     }
   }
   int64_t shaded = 0;
-  Candidates c{};  // zeroed once a tile: flush reads the padding lanes (fragment_batch.h)
+  BatchQueue queue;
   // The tile's triangles, group after group (submission order).
   int group = 0;
   int32_t next = bin.group_count > 0 ? bin.groups[0].first[bin.tile] : 0;
@@ -283,11 +325,12 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
     const float z_floor = std::min({t.z[0], t.z[1], t.z[2]}) - 1e-6f;
 #if defined(GLINT_HAVE_AVX2_PATH)
     if (job.isa == VectorIsa::kAvx2 && small_box_fits(t, e, n, y1 - y0 + 1)) {
-      scan_small_box(job, t, e, x0, y0, x1, y1, occlusion_test, z_floor, c, shaded);
+      scan_small_box(job, t, e, x0, y0, x1, y1, occlusion_test, z_floor, queue, shaded);
       continue;
     }
 #endif
     int64_t r[3] = {e0.value, e1.value, e2.value};
+    Candidates& c = queue.current();
     if (n <= kScanWidth) {
       // A narrow box: test every pixel (cheaper than finding the crossings).
       for (int32_t y = y0; y <= y1; ++y) {
@@ -301,7 +344,7 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
             c.e[0][i] = float(v0 + e0.bias);
             c.e[1][i] = float(v1 + e1.bias);
             c.e[2][i] = float(v2 + e2.bias);
-            if (c.n == kFragmentBatch) flush(job, t, c, shaded);
+            if (c.n == kFragmentBatch) queue.flush_full(job, t, shaded);
           } else if (entered) {
             break;  // a triangle is convex: its pixels in a row are one span
           }
@@ -309,7 +352,7 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
         }
         r[0] += e0.step_y, r[1] += e1.step_y, r[2] += e2.step_y;
       }
-      if (c.n > 0) flush(job, t, c, shaded);
+      queue.end_triangle(job, t, shaded);
       continue;
     }
     const int64_t steps[3] = {e0.step_x, e1.step_x, e2.step_x};
@@ -354,12 +397,13 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
         const int64_t unbiased[3] = {r[0] + lo * e0.step_x + e0.bias,
                                      r[1] + lo * e1.step_x + e1.bias,
                                      r[2] + lo * e2.step_x + e2.bias};
-        append_span(job, t, c, shaded, x0 + lo, y, hi - lo + 1, unbiased, steps);
+        append_span(job, t, queue, shaded, x0 + lo, y, hi - lo + 1, unbiased, steps);
       }
       r[0] += e0.step_y, r[1] += e1.step_y, r[2] += e2.step_y;
     }
-    if (c.n > 0) flush(job, t, c, shaded);
+    queue.end_triangle(job, t, shaded);
   }
+  queue.flush_pending(job, shaded);
   return shaded;
 }
 

@@ -55,10 +55,10 @@ namespace {
   // Every lane computes what it would alone, so the fragments [0, n) get the same bits; the
   // padding lanes' results are never read (the shader gets count = m, the merge reads [0, m)).
   // The padding holds what an earlier scan or batch left there, or the zeros render_tile
-  // starts the candidates with (fragment_batch.h): integer-valued floats, never uninitialized,
-  // never subnormal. It is not zeroed here: that was three memset calls a batch, and their
-  // small stores, under the barycentrics' 32-byte loads, stalled store forwarding (about 15 %
-  // of this function's samples on the 128 x 128 sphere).
+  // starts the candidates with (coverage.cpp's BatchQueue, fragment_batch.h): integer-valued
+  // floats, never uninitialized, never subnormal. It is not zeroed here: that was three memset
+  // calls a batch, and their small stores, under the barycentrics' 32-byte loads, stalled store
+  // forwarding (about 15 % of this function's samples on the 128 x 128 sphere).
   constexpr int kLanes = 8;
   static_assert(kFragmentBatch % kLanes == 0, "a padded count stays within the batch's arrays");
   auto padded = [](int count) { return (count + kLanes - 1) & ~(kLanes - 1); };

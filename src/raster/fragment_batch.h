@@ -12,10 +12,10 @@
 
 namespace glint::raster::detail {
 
-// Fragments of one triangle gathered for a batch (before the depth test). Made zeroed
-// (`Candidates c{}`), and every scan writes only integer-valued floats and pixel positions,
-// the slack lanes included: so every entry, [c.n, kFragmentBatch + 7) too, always holds a
-// finite value, and flush reads its padding lanes without clearing them first.
+// Fragments of one triangle gathered for a batch (before the depth test). Made zeroed (a
+// tile's BatchQueue in coverage.cpp), and every scan writes only integer-valued floats and pixel
+// positions, the slack lanes included: so every entry, [c.n, kFragmentBatch + 7) too, always holds
+// a finite value, and flush reads its padding lanes without clearing them first.
 struct Candidates {
   int n = 0;
   // Seven entries of slack after the batch: fragments are appended up to eight at a time.

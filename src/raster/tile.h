@@ -8,14 +8,16 @@
 // triangle of its bin, in order, the pixels of the triangle's bounding box inside the tile are
 // tested with incremental 64-bit edge functions (Direct3D 11 top-left rule; a wide box finds each
 // row's span from the edges' crossings, exactly), gathered into batches of up to kFragmentBatch,
-// depth-tested, shaded, and merged. Varyings reach the shader AoS or SoA, as it asks.
-// Shortcuts that change no result: a row span whose stored depths all lie in front of the
-// triangle is skipped before its fragments are made; spans whose edge values fit in int32
-// lanes (raster/fixed_point.h, kLaneEdgeLimit) are made four fragments at a time; the depth test
-// runs four at a time into a bit mask. With VectorIsa::kAvx2, a box whose edge values fit in int32
-// lanes (every triangle of a few dozen pixels) is instead scanned eight pixels at a time in int32
-// lanes, dropping each covered pixel whose stored depth lies in front of the triangle: the same
-// fragments, in the same order, less some that the depth test would have rejected.
+// depth-tested, shaded, and merged, in submission order (a triangle's last batch waits until
+// the next triangle with fragments is scanned: coverage.cpp's BatchQueue). Varyings reach the
+// shader AoS or SoA, as it asks. Shortcuts that change no result: a row span whose stored depths
+// all lie in front of the triangle is skipped before its fragments are made; spans whose edge
+// values fit in int32 lanes (raster/fixed_point.h, kLaneEdgeLimit) are made four fragments at a
+// time; the depth test runs four at a time into a bit mask. With VectorIsa::kAvx2, a box whose edge
+// values fit in int32 lanes (every triangle of a few dozen pixels) is instead scanned eight pixels
+// at a time in int32 lanes, dropping each covered pixel whose stored depth lies in front of the
+// triangle: the same fragments, in the same order, less some that the depth test would have
+// rejected.
 #pragma once
 
 #include <utility>

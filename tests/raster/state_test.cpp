@@ -291,3 +291,54 @@ TEST_CASE("clear_first: a draw that clears first equals Renderer::clear then the
     CHECK(actual.color.back() == clear.color);
   }
 }
+
+TEST_CASE("order: one draw merges overlapping triangles as one draw each would, small and large") {
+  // In one 32 x 32 tile, in this order: a small triangle; a large one over it (more than a
+  // batch of fragments: a full batch flushed mid-scan, holding the first one's pixels, while
+  // the first one's batch may still be waiting); a small one apart; and a small one
+  // behind that (its occlusion test runs while the one before is still to be merged). Under
+  // LESS at equal depths the first drawn wins, so any reordering of the batches shows. The
+  // reference draws each triangle in a draw of its own, one after another.
+  ArrayVertexShader vs;
+  vs.layout.count = 1;
+  std::vector<std::array<int32_t, 3>> tris;
+  auto add = [&](glm::vec2 a, glm::vec2 b, glm::vec2 c, float z, float value) {
+    const int32_t i = vs.add_window(a.x, a.y, z, kW, kH, 1.0f, {value});
+    vs.add_window(b.x, b.y, z, kW, kH, 1.0f, {value});
+    vs.add_window(c.x, c.y, z, kW, kH, 1.0f, {value});
+    tris.push_back({i, i + 1, i + 2});
+  };
+  add({4.2f, 1.6f}, {4.3f, 7.7f}, {9.6f, 1.7f}, 0.5f, 0.25f);        // small, in the first batch
+  add({1.1f, 1.3f}, {1.2f, 24.8f}, {24.7f, 1.4f}, 0.5f, 0.5f);       // large, over it
+  add({22.2f, 22.1f}, {22.3f, 29.7f}, {29.6f, 22.4f}, 0.5f, 0.75f);  // small, apart
+  add({21.1f, 21.3f}, {21.2f, 30.8f}, {30.7f, 21.4f}, 0.7f, 1.0f);   // behind the one before
+  VaryingPixelShader ps(1);
+  const int32_t nv = int32_t(vs.clip.size());
+  for (VectorIsa isa : {VectorIsa::kBaseline, VectorIsa::kAvx2}) {
+    for (int threads : {1, 2}) {
+      CAPTURE(int(isa));
+      CAPTURE(threads);
+      ThreadPool pool(threads);
+      Renderer r(pool);
+      r.set_isa(isa);
+      Framebuffer one(kW, kH), each(kW, kH);
+      r.draw(make_call(vs, ps, tris, nv), one);
+      const int64_t shaded_one = r.stats().fragments_shaded;
+      r.reset_stats();
+      for (const std::array<int32_t, 3>& t : tris) {
+        const std::vector<std::array<int32_t, 3>> single = {t};
+        r.draw(make_call(vs, ps, single, nv), each);
+      }
+      CHECK(one.color == each.color);
+      CHECK(one.depth == each.depth);
+      CHECK(shaded_one == r.stats().fragments_shaded);
+      int first = 0, large = 0, behind = 0;
+      for (const glm::vec4& p : one.color) {
+        first += p.r == 0.25f, large += p.r == 0.5f, behind += p.r == 1.0f;
+      }
+      CHECK(first > 10);   // the first triangle keeps its pixels under the large one
+      CHECK(large > 200);  // the large one is drawn, a few batches
+      CHECK(behind > 0);   // the one behind shows only outside the one in front of it
+    }
+  }
+}
