@@ -281,6 +281,31 @@ __attribute__((target("avx2,popcnt"))) void scan_small_box(const TileJob& job,
 }
 #endif
 
+#if defined(GLINT_HAVE_AVX2_PATH)
+// The tile's clear, 32 bytes a store (two colours, eight depths): the baseline build's fill
+// stores 16 bytes a pixel, and the clear was a fifth of render_tile's samples on the 128 x 128
+// sphere (a 64 x 64 tile is 80 KiB of colour and depth). The same values, bit for bit.
+__attribute__((target("avx2"))) void clear_tile_avx2(const TilePixels& pix, int32_t x0, int32_t y0,
+                                                     int32_t x1, int32_t y1,
+                                                     const TargetClear& clear) {
+  const __m128 c4 = _mm_loadu_ps(&clear.color.x);
+  const __m256 c8 = _mm256_insertf128_ps(_mm256_castps128_ps256(c4), c4, 1);
+  const __m256 d8 = _mm256_set1_ps(clear.depth);
+  const int32_t n = x1 - x0 + 1;
+  for (int32_t y = y0; y <= y1; ++y) {
+    const size_t row = pix.index(x0, y);
+    float* color = &pix.color[row].x;
+    float* depth = pix.depth + row;
+    int32_t i = 0;
+    for (; i + 2 <= n; i += 2) _mm256_storeu_ps(color + 4 * i, c8);
+    if (i < n) _mm_storeu_ps(color + 4 * i, c4);
+    i = 0;
+    for (; i + 8 <= n; i += 8) _mm256_storeu_ps(depth + i, d8);
+    for (; i < n; ++i) depth[i] = clear.depth;
+  }
+}
+#endif
+
 }  // namespace
 
 int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& bin) {
@@ -288,7 +313,13 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
   const int32_t tx0 = tile_x * kTileSize, ty0 = tile_y * kTileSize;
   const int32_t tx1 = std::min(tx0 + kTileSize, job.width) - 1;
   const int32_t ty1 = std::min(ty0 + kTileSize, job.height) - 1;
+#if defined(GLINT_HAVE_AVX2_PATH)
+  if (job.clear_first && job.isa == VectorIsa::kAvx2) {
+    clear_tile_avx2(pix, tx0, ty0, tx1, ty1, *job.clear_first);
+  } else if (job.clear_first) {
+#else
   if (job.clear_first) {
+#endif
     for (int32_t y = ty0; y <= ty1; ++y) {
       const size_t row = pix.index(tx0, y);
       std::fill(pix.color + row, pix.color + row + (tx1 - tx0 + 1), job.clear_first->color);

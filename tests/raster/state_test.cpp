@@ -1,6 +1,8 @@
 // Fixed-function state: depth tests, depth writes, blending, culling; resolve_box; stats.
 #include <doctest/doctest.h>
 
+#include <tuple>
+
 #include "test_shaders.h"
 
 using namespace glint;
@@ -266,30 +268,39 @@ TEST_CASE("clear: Renderer::clear sets every colour and depth, on any pool size"
 
 TEST_CASE("clear_first: a draw that clears first equals Renderer::clear then the draw") {
   // A small triangle (so that most tiles have an empty bin and must still be cleared) on a
-  // target whose size is not a multiple of the tile size, over stale contents.
+  // target whose size is not a multiple of the tile size, over stale contents: widths whose
+  // last tile is an even (22) and an odd (3) number of pixels, since the AVX2 clear stores two
+  // colours and eight depths at a time, then the rest.
   const TargetClear clear{glm::vec4(0.25f, -0.5f, 1.5f, 1.0f), 0.75f};
-  for (int threads : {1, 2, 3}) {
-    ThreadPool pool(threads);
-    Renderer renderer(pool);
-    ArrayVertexShader vs;
-    vs.clip = {glm::vec4(-0.2f, -0.2f, 0.5f, 1), glm::vec4(0.3f, -0.2f, 0.5f, 1),
-               glm::vec4(0.0f, 0.4f, 0.5f, 1)};
-    const std::vector<std::array<int32_t, 3>> tris = {{0, 1, 2}};
-    ConstantPixelShader ps(glm::vec4(0, 1, 0, 1));
-    Framebuffer expected(150, 97, glm::vec4(7), 0.1f), actual(150, 97, glm::vec4(7), 0.1f);
-    renderer.clear(expected, clear.color, clear.depth);
-    renderer.draw(make_call(vs, ps, tris, 3), expected);
-    DrawCall call = make_call(vs, ps, tris, 3);
-    call.clear_first = &clear;
-    renderer.draw(call, actual);
-    CHECK(actual.color == expected.color);
-    CHECK(actual.depth == expected.depth);
-    int drawn = 0;
-    for (const glm::vec4& p : actual.color) drawn += p == glm::vec4(0, 1, 0, 1);
-    CHECK(drawn > 100);  // the triangle is there, on a cleared background
-    CHECK(actual.color.front() == clear.color);
-    CHECK(actual.color.back() == clear.color);
-  }
+  for (const auto [width, height, isa] :
+       {std::tuple{150, 97, VectorIsa::kAvx2}, std::tuple{131, 67, VectorIsa::kAvx2},
+        std::tuple{131, 67, VectorIsa::kBaseline}})
+    for (int threads : {1, 2, 3}) {
+      CAPTURE(width);
+      CAPTURE(int(isa));
+      ThreadPool pool(threads);
+      Renderer renderer(pool);
+      renderer.set_isa(isa);
+      ArrayVertexShader vs;
+      vs.clip = {glm::vec4(-0.2f, -0.2f, 0.5f, 1), glm::vec4(0.3f, -0.2f, 0.5f, 1),
+                 glm::vec4(0.0f, 0.4f, 0.5f, 1)};
+      const std::vector<std::array<int32_t, 3>> tris = {{0, 1, 2}};
+      ConstantPixelShader ps(glm::vec4(0, 1, 0, 1));
+      Framebuffer expected(width, height, glm::vec4(7), 0.1f),
+          actual(width, height, glm::vec4(7), 0.1f);
+      renderer.clear(expected, clear.color, clear.depth);
+      renderer.draw(make_call(vs, ps, tris, 3), expected);
+      DrawCall call = make_call(vs, ps, tris, 3);
+      call.clear_first = &clear;
+      renderer.draw(call, actual);
+      CHECK(actual.color == expected.color);
+      CHECK(actual.depth == expected.depth);
+      int drawn = 0;
+      for (const glm::vec4& p : actual.color) drawn += p == glm::vec4(0, 1, 0, 1);
+      CHECK(drawn > 100);  // the triangle is there, on a cleared background
+      CHECK(actual.color.front() == clear.color);
+      CHECK(actual.color.back() == clear.color);
+    }
 }
 
 TEST_CASE("order: one draw merges overlapping triangles as one draw each would, small and large") {
