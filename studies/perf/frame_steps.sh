@@ -4,7 +4,8 @@
 # `git archive` into a temporary folder under build/, removed at the end), then
 #   1. each step against the one before it: `studies/perf/stage_ab.py BEFORE AFTER --threads 1`
 #      on the 128 x 128 sphere (alternating runs, paired ratios per stage);
-#   2. the last against the first, at 1 and at 2 threads;
+#   2. the last against the first, at 1 and at 2 threads, and at 512 x 512 (the sphere and the
+#      knot, 1 thread);
 #   3. where the 2-thread setup goes: `perf record -e cpu-clock` of the last build's 2-thread
 #      frame, setup's samples per thread (the caller and the pool's worker), and the share of
 #      the emitter's samples on its first store into a record (the stall on cache lines the
@@ -61,6 +62,12 @@ first=${bins[0]} last=${bins[${#bins[@]}-1]}
 for t in 1 2; do
   echo "## All the steps: $(basename "$first") -> $(basename "$last"), $t thread(s)"
   ab "$first" "$last" --threads "$t" --stages $stages
+done
+for sc in table_sphere table_knot; do
+  echo "## All the steps at 512 x 512, $sc, 1 thread"
+  python3 "$root/studies/perf/stage_ab.py" "$first" "$last" --scene "$root/scenes/$sc.json" \
+    --size 512x512 --threads 1 --runs "$runs" --frames 300 --stages frame_ms,raster_and_shade
+  echo
 done
 echo "## Setup's samples per thread (perf record -e cpu-clock, $(basename "$last"))"
 echo
