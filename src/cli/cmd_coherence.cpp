@@ -3,6 +3,7 @@
 // and each track is measured in screen space.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <map>
 
@@ -29,8 +30,9 @@ const CommandSpec kSpec{
     "Track highlight projectors across frames: per track the trajectory smoothness (RMS second\n"
     "difference of the screen-space centre over the mean speed, pixels), the orientation change\n"
     "per frame (degrees, modulo 180), how much the drawn box jumps per frame (size change, centre\n"
-    "and offset moves in half-sizes), and the frames where projectors appear, vanish, split or\n"
-    "merge. JSON on stdout (or --json FILE).",
+    "and offset moves in half-sizes; steps where a traced box starts or stops drawing counted\n"
+    "apart), and the frames where projectors appear, vanish, split or merge. JSON on stdout (or\n"
+    "--json FILE).",
     1,
     1,
     {
@@ -45,7 +47,7 @@ const CommandSpec kSpec{
 struct Sample {
   int frame;
   glm::dvec2 centre;               // pixels
-  double angle_degrees;            // of the projector's up on screen, modulo 180
+  double angle_degrees;            // of the projector's up on screen, modulo 180 (drawn only)
   highlight::Projector projector;  // object space, for the box's jumps (footprint_step)
   size_t index;                    // in the frame's projectors (as --dump's projectors.json)
 };
@@ -54,6 +56,49 @@ struct Sample {
 nlohmann::ordered_json summary(const std::vector<double>& v) {
   return {{"median", median(v)}, {"max", v.empty() ? 0.0 : *std::max_element(v.begin(), v.end())}};
 }
+
+// The footprint_jump of a set of steps: how many, how many of them with both boxes drawn, how
+// many start or stop drawing (footprint_step: a traced box may be the empty one), and the
+// three measures' median and maximum over the steps with both drawn (undefined for the rest).
+struct Jumps {
+  std::vector<double> size, centre, offset;
+  int64_t steps = 0, starts = 0, stops = 0, neither = 0;
+  void add(const highlight::FootprintStep& j) {
+    ++steps;
+    switch (j.drawing) {
+      case highlight::StepDrawing::kBoth:
+        size.push_back(j.half_size_change);
+        centre.push_back(j.centre_move);
+        offset.push_back(j.offset_move);
+        break;
+      case highlight::StepDrawing::kStarts:
+        ++starts;
+        break;
+      case highlight::StepDrawing::kStops:
+        ++stops;
+        break;
+      case highlight::StepDrawing::kNeither:
+        ++neither;
+        break;
+    }
+  }
+  void add(const Jumps& o) {
+    steps += o.steps, starts += o.starts, stops += o.stops, neither += o.neither;
+    size.insert(size.end(), o.size.begin(), o.size.end());
+    centre.insert(centre.end(), o.centre.begin(), o.centre.end());
+    offset.insert(offset.end(), o.offset.begin(), o.offset.end());
+  }
+  nlohmann::ordered_json json() const {
+    return {{"steps", steps},
+            {"drawn_steps", size.size()},
+            {"starts_drawing", starts},
+            {"stops_drawing", stops},
+            {"draws_neither", neither},
+            {"half_size_change", summary(size)},
+            {"centre_move_half_sizes", summary(centre)},
+            {"offset_move_half_sizes", summary(offset)}};
+  }
+};
 
 double angle_difference_mod180(double a, double b) {
   double d = std::fmod(std::fabs(a - b), 180.0);
@@ -125,9 +170,14 @@ int run(const Args& args) {
       if (ids[i] < 0) ids[i] = next_id++;
       const highlight::Projector& pr = current[i].projector;
       const glm::dvec2 c = to_screen(wfo, pr.centre);
-      const glm::dvec2 u = to_screen(wfo, pr.centre + pr.half_up * pr.up) - c;
-      double a = std::atan2(-u.y, u.x) * 180.0 / M_PI;  // screen y is down
-      a = std::fmod(a + 360.0, 180.0);
+      // An empty box (nothing drawn) has no orientation on screen: its steps' rotation is
+      // not counted (below).
+      double a = 0;
+      if (highlight::draws(pr)) {
+        const glm::dvec2 u = to_screen(wfo, pr.centre + pr.half_up * pr.up) - c;
+        a = std::atan2(-u.y, u.x) * 180.0 / M_PI;  // screen y is down
+        a = std::fmod(a + 360.0, 180.0);
+      }
       tracks[ids[i]].push_back({frame, c, a, pr, i});
     }
     counts.push_back(int(current.size()));
@@ -143,7 +193,7 @@ int run(const Args& args) {
   report["projectors_per_frame"] = counts;
   nlohmann::ordered_json per_track = nlohmann::ordered_json::array();
   double worst_rotation = 0;
-  std::vector<double> all_size, all_centre, all_offset;  // every continued step's jump
+  Jumps all;  // every continued step's jump
   for (const auto& [id, samples] : tracks) {
     nlohmann::ordered_json t;
     t["track"] = id;
@@ -154,12 +204,16 @@ int run(const Args& args) {
     for (const Sample& s : samples) index.push_back(s.index);
     t["projector_index"] = index;  // frame first_frame + k: that frame's projector index[k]
     double speed = 0, second = 0, rot_max = 0, rot_sum = 0;
+    int64_t rot_steps = 0;  // steps with both boxes drawn: the others have no orientation
     for (size_t k = 1; k < samples.size(); ++k) {
       speed += glm::length(samples[k].centre - samples[k - 1].centre);
+      if (!highlight::draws(samples[k].projector) || !highlight::draws(samples[k - 1].projector))
+        continue;
       const double r =
           angle_difference_mod180(samples[k].angle_degrees, samples[k - 1].angle_degrees);
       rot_max = std::max(rot_max, r);
       rot_sum += r;
+      ++rot_steps;
     }
     for (size_t k = 2; k < samples.size(); ++k) {
       const glm::dvec2 d2 = samples[k].centre - 2.0 * samples[k - 1].centre + samples[k - 2].centre;
@@ -171,23 +225,14 @@ int run(const Args& args) {
     t["mean_speed_px"] = mean_speed;
     t["rms_second_difference_px"] = rms2;
     t["smoothness"] = mean_speed > 0 ? rms2 / mean_speed : 0.0;  // 0 = perfectly uniform motion
-    t["rotation_per_frame_deg"] = {{"mean", steps ? rot_sum / double(steps) : 0.0},
+    t["rotation_per_frame_deg"] = {{"mean", rot_steps ? rot_sum / double(rot_steps) : 0.0},
                                    {"max", rot_max}};
     worst_rotation = std::max(worst_rotation, rot_max);
-    std::vector<double> size, centre, offset;
-    for (size_t k = 1; k < samples.size(); ++k) {
-      const highlight::FootprintStep j =
-          highlight::footprint_step(samples[k - 1].projector, samples[k].projector);
-      size.push_back(j.half_size_change);
-      centre.push_back(j.centre_move);
-      offset.push_back(j.offset_move);
-    }
-    t["footprint_jump"] = {{"half_size_change", summary(size)},
-                           {"centre_move_half_sizes", summary(centre)},
-                           {"offset_move_half_sizes", summary(offset)}};
-    all_size.insert(all_size.end(), size.begin(), size.end());
-    all_centre.insert(all_centre.end(), centre.begin(), centre.end());
-    all_offset.insert(all_offset.end(), offset.begin(), offset.end());
+    Jumps jumps;
+    for (size_t k = 1; k < samples.size(); ++k)
+      jumps.add(highlight::footprint_step(samples[k - 1].projector, samples[k].projector));
+    t["footprint_jump"] = jumps.json();
+    all.add(jumps);
     per_track.push_back(t);
   }
   report["tracks"] = per_track;
@@ -195,10 +240,7 @@ int run(const Args& args) {
   report["max_rotation_per_frame_deg"] = worst_rotation;
   // Over every continued step of every track: how much the drawn box itself jumps, which the
   // tracker's gate (eq. 8's size for any footprint) does not see.
-  report["footprint_jump"] = {{"steps", all_size.size()},
-                              {"half_size_change", summary(all_size)},
-                              {"centre_move_half_sizes", summary(all_centre)},
-                              {"offset_move_half_sizes", summary(all_offset)}};
+  report["footprint_jump"] = all.json();
   const std::string text = report.dump(2) + "\n";
   if (auto out = args.get("--json"))
     write_text_atomically(*out, text);

@@ -42,6 +42,9 @@ void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjac
       hp.projector = make ? make(hp.point, settings.projector, hp.trace)
                           : make_projector(hp.point, settings.projector);
     }
+    hp.triangles.clear();
+    hp.visited = 0;
+    if (!draws(hp.projector)) return;  // the empty box (traced, no region): keeps nothing
     std::unique_ptr<RestrictionWorkspace> workspace = workspaces.take();
     hp.visited = restrict_projector(mesh, adjacency, hp.projector, hp.point.triangle,
                                     settings.restriction, *workspace, &hp.triangles);

@@ -494,8 +494,12 @@ TracedFootprint trace_footprint(const mesh::TriangleMesh& mesh,
     tr.fitted = std::isfinite(f.offset_max + f.offset_min + f.half_max + f.half_min) &&
                 std::min(f.half_max, f.half_min) >= 1e-3 * std::max(f.half_max, f.half_min);
   }
+  // No region (every ray ended at p, or the moments make no ellipse): the empty footprint,
+  // which draws nothing. Not eq. 8's box: the region is empty, and a fitted box shrinks
+  // towards nothing as N.H at p falls to s_t, so nothing is the limit where eq. 8's whole box
+  // was a jump (fig. 8's knot: docs/highlights.md, coherence).
   if (!tr.fitted) {
-    f = paper_footprint(point, params);
+    f = Footprint{.offset_max = 0, .offset_min = 0, .half_max = 0, .half_min = 0};
     return out;
   }
   f.offset_max /= params.scale_max;

@@ -72,6 +72,11 @@ FootprintStep footprint_step(const Projector& previous, const Projector& current
                       glm::dot(d, previous.up) / previous.half_up);
   };
   FootprintStep s;
+  const bool was = draws(previous), is = draws(current);
+  if (!was || !is) {
+    s.drawing = was ? StepDrawing::kStops : is ? StepDrawing::kStarts : StepDrawing::kNeither;
+    return s;
+  }
   s.half_size_change = std::max(change(previous.half_right, current.half_right),
                                 change(previous.half_up, current.half_up));
   s.centre_move = in_half_sizes(current.centre - previous.centre);

@@ -50,7 +50,7 @@ double negative_iou(int rays, const double* r, const double* c, const double* n,
 // scale 1, the moments of the star-shaped region by the trapezoid rule in the coordinates
 // (u / a0, v / b0), the ellipse of the same centroid and variances, its semi-axes polished
 // (above); the scale controls divide offsets and semi-axes. False where that makes no ellipse
-// (then eq. 8, as glint does).
+// (then the empty box, half-sizes 0 at p, which draws nothing, as glint's).
 struct Ellipse {
   double offset_max = 0, offset_min = 0, half_max = 0, half_min = 0;
 };
@@ -115,9 +115,9 @@ highlight::Projector make_projector(const highlight::SpecularPoint& point,
   // The traced footprint: its ellipse may be off-centre.
   Ellipse traced;
   const bool off_centre = trace.rays > 0 && traced_ellipse(point, params, trace, &traced);
-  if (off_centre) {
-    along_max = traced.half_max;
-    along_min = traced.half_min;
+  if (trace.rays > 0) {
+    along_max = off_centre ? traced.half_max : 0.0;
+    along_min = off_centre ? traced.half_min : 0.0;
   }
   highlight::Projector p;
   glm::dvec3 right;

@@ -6,8 +6,9 @@ give the same projectors (light, maximum point) in every frame, then lists every
 events differ (none, unless a point is found or lost), with the distance from each projector
 involved to its nearest projector of the other frame in gate units; then how much each
 footprint's drawn box jumps between frames for the projectors the tracker continues (glint
-coherence's footprint_jump), which the gate does not see, and the tracks where traced's jumps
-most. Markdown on stdout, progress on stderr. About 20 s (2 x 90 renders of a 2,880-face
+coherence's footprint_jump; a step where a traced box starts or stops drawing, its rays
+finding no region, is counted apart), which the gate does not see, and the tracks where
+traced's jumps most. Markdown on stdout, progress on stderr. About 20 s (2 x 90 renders of a 2,880-face
 knot with --dump, and two coherence runs)."""
 from __future__ import annotations
 
@@ -113,15 +114,19 @@ def study(work: str) -> int:
 
     print("How much the drawn box jumps per frame, over every continued step (`glint coherence`'s "
           "footprint_jump: the larger half-size change as larger / smaller - 1; the centre's move "
-          "and its move relative to the maximum point, in the previous box's half-sizes):\n")
-    print("| footprint | steps | half-size change, median / max | centre move, median / max | "
+          "and its move relative to the maximum point, in the previous box's half-sizes; over the "
+          "steps with both boxes drawn: a traced box whose rays find no region draws nothing, and a "
+          "step that starts or stops drawing, or draws in neither frame, has no size change):\n")
+    print("| footprint | steps | both drawn | starts / stops drawing | neither drawn | "
+          "half-size change, median / max | centre move, median / max | "
           "offset move, median / max | largest rotation per frame (deg) |")
-    print("|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|")
     for f in FOOTPRINTS:
         j = report[f]["footprint_jump"]
         cells = [f"{j[m]['median']:.3f} / {j[m]['max']:.3f}"
                  for m in ("half_size_change", "centre_move_half_sizes", "offset_move_half_sizes")]
-        print(f"| {f} | {j['steps']} | " + " | ".join(cells)
+        print(f"| {f} | {j['steps']} | {j['drawn_steps']} | {j['starts_drawing']} / "
+              f"{j['stops_drawing']} | {j['draws_neither']} | " + " | ".join(cells)
               + f" | {report[f]['max_rotation_per_frame_deg']:.2f} |")
     tracks = {f: {t["track"]: t for t in report[f]["tracks"]} for f in FOOTPRINTS}
     if not differ and tracks["paper"].keys() == tracks["traced"].keys():
@@ -138,10 +143,16 @@ def study(work: str) -> int:
                   f"{tj['half_size_change']['max']:.3f} / {tj['offset_move_half_sizes']['max']:.3f} | "
                   f"{p['half_size_change']['max']:.3f} |")
 
-    # Where traced's box more than doubles or halves in a step: is it a region the rays found
-    # nothing of (every ray ending within 1 % of eq. 8's size: unfitted, so eq. 8's box whole,
-    # or a sliver the moments still fit), and how did the other steps' rays end?
+    # Where a box drawn in both frames more than doubles or halves in a step: is it a region
+    # the rays found almost nothing of (every ray ending within 1 % of eq. 8's size: a sliver
+    # the moments still fit), and how did the other steps' rays end? (Steps with a box that
+    # draws nothing, half-sizes 0, have no size change: counted above.)
+    def drawn(p: dict) -> bool:
+        return p["half_sizes"][0] > 0 and p["half_sizes"][1] > 0
+
     def change(p: dict, c: dict) -> float:  # footprint_step's half_size_change
+        if not (drawn(p) and drawn(c)):
+            return 0.0
         return max(max(a, b) / min(a, b) - 1 for a, b in zip(p["half_sizes"][:2], c["half_sizes"][:2]))
 
     def empty(f: int, i: int) -> bool:
@@ -167,22 +178,25 @@ def study(work: str) -> int:
                     for q in pair:
                         ends.update(q["traced"]["ends"])
     steps = report["traced"]["footprint_jump"]["steps"]
-    print(f"\nSteps whose box more than doubles or halves (half-size change above 1): traced "
-          f"{big['traced']}, paper {big['paper']}, of {steps}. Of traced's, {empty_side} have on "
-          "one side a box whose rays all ended within 1 % of eq. 8's half-size of p (no region "
-          "traced: unfitted, so eq. 8's box whole, or a sliver the moments still fit); the rays of "
-          "both boxes of the other " + str(big["traced"] - empty_side) + " ended: "
-          + ", ".join(f"{k} {v}" for k, v in sorted(ends.items(), key=lambda x: -x[1])) + ".")
-    # The boxes whose every ray ended at p (no area: unfitted, so eq. 8's whole box), by how:
+    print(f"\nSteps whose box, drawn in both frames, more than doubles or halves (half-size "
+          f"change above 1): traced {big['traced']}, paper {big['paper']}, of {steps}. Of "
+          f"traced's, {empty_side} have on one side a box whose rays all ended within 1 % of eq. "
+          "8's half-size of p (a sliver the moments still fit); the rays of both boxes of the "
+          "other " + str(big["traced"] - empty_side) + " ended: "
+          + (", ".join(f"{k} {v}" for k, v in sorted(ends.items(), key=lambda x: -x[1])) or "-")
+          + ".")
+    # The boxes that draw nothing (not fitted: the empty box), by why: every ray ended at p,
     # the point outside its own region (N.H below s_t, or N.L <= 0: every ray's end is
-    # "threshold" at 0), or its seed facing away from the eye ("silhouette").
-    at_p = Counter(q["traced"]["ends"][0] for frame in proj["traced"] for q in frame
-                   if max(q["traced"]["extents"]) == 0)
+    # "threshold" at 0) or its seed facing away from the eye ("silhouette"); or the rays
+    # reached past p but the moments made no ellipse (the aspect-ratio test).
+    unfitted = [q for frame in proj["traced"] for q in frame if not q["traced"]["fitted"]]
+    at_p = Counter(q["traced"]["ends"][0] for q in unfitted if max(q["traced"]["extents"]) == 0)
     total = sum(len(frame) for frame in proj["traced"])
-    print(f"\nTraced boxes whose every ray ended at p (drawn as eq. 8's whole box): "
-          f"{sum(at_p.values())} of {total} projectors; the point outside its own region "
-          f"{at_p['threshold']}, its seed facing away {at_p['silhouette']}, other "
-          f"{sum(at_p.values()) - at_p['threshold'] - at_p['silhouette']}.")
+    print(f"\nTraced boxes that draw nothing (their rays found no region): {len(unfitted)} of "
+          f"{total} projectors; every ray ended at p {sum(at_p.values())} (the point outside its "
+          f"own region {at_p['threshold']}, its seed facing away {at_p['silhouette']}, other "
+          f"{sum(at_p.values()) - at_p['threshold'] - at_p['silhouette']}), the moments made no "
+          f"ellipse {len(unfitted) - sum(at_p.values())}.")
     return 0
 
 

@@ -636,7 +636,7 @@ def markdown(ctx, rows, facets, table_rows, coherence, size) -> str:
               "and is counted in projectors.json):")
     md.append("")
     md.append(common.md_table(["surface", "projectors", "threshold", "boundary", "silhouette",
-                               "radius bound", "stalled", "unfitted (eq. 8 whole)"], trs))
+                               "radius bound", "stalled", "unfitted (draws nothing)"], trs))
     # Rays.
     trs = []
     for s in surfaces:

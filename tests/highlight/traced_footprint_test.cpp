@@ -192,9 +192,11 @@ TEST_CASE("traced footprint: the scale controls scale the traced ellipse about p
   CHECK(two.offset_min == doctest::Approx(one.offset_min * 2));
 }
 
-TEST_CASE("traced footprint: where the point is outside its own region, eq. 8's whole") {
+TEST_CASE("traced footprint: where the point is outside its own region, it draws nothing") {
   // A point far from the highlight (N.H < s_t there): every ray ends where it starts, the
-  // moments have no area, and the footprint is eq. 8's, to the bit.
+  // moments have no area, and the footprint is the empty one (highlight/projector.h), not eq.
+  // 8's box: the region is empty. The projector still exists, with eq. 8's tracking size, and
+  // its record says it draws nothing: not fitted, half-sizes 0 at p, no triangles kept.
   const mesh::ProceduralMesh pm = sphere(1.0, 32, 16);
   const mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
   const ObjectLight light = directional({0, 0, 1});
@@ -209,15 +211,50 @@ TEST_CASE("traced footprint: where the point is outside its own region, eq. 8's 
   p.normal = glm::normalize(pm.mesh.normals[size_t(v[0])] + pm.mesh.normals[size_t(v[1])] +
                             pm.mesh.normals[size_t(v[2])]);
   aim_e_max(p, {1, 0, 0});
-  const ProjectorParams params = traced_params(0.9);
+  ProjectorParams params = traced_params(0.9);
+  params.translate_right = 0.5;  // the controls move and turn nothing that is not there
+  params.rotation = 0.3;
   const TracedFootprint t = trace_footprint(pm.mesh, adjacency, p, light, eye, params);
   CHECK_FALSE(t.trace.fitted);
   for (int k = 0; k < t.trace.rays; ++k) CHECK(t.trace.extent[size_t(k)] == 0);
-  const Footprint paper = paper_footprint(p, params);
-  CHECK(t.footprint.half_max == paper.half_max);
-  CHECK(t.footprint.half_min == paper.half_min);
+  CHECK(t.footprint.half_max == 0);
+  CHECK(t.footprint.half_min == 0);
   CHECK(t.footprint.offset_max == 0);
   CHECK(t.footprint.offset_min == 0);
+
+  // In a frame's projectors: listed, tracked by eq. 8's size, drawing nothing.
+  HighlightSettings settings;
+  settings.projector = params;
+  const FrameLight fl{.index = 0, .light = light, .settings = settings};
+  ThreadPool pool(1);
+  RestrictionWorkspaces workspaces;
+  std::vector<HighlightProjector> out;
+  make_light_projectors(pm.mesh, adjacency, {p}, fl, eye, pool, workspaces, &out);
+  REQUIRE(out.size() == 1);
+  const HighlightProjector& hp = out[0];
+  CHECK_FALSE(draws(hp.projector));
+  CHECK(hp.projector.half_right == 0);
+  CHECK(hp.projector.half_up == 0);
+  CHECK(hp.projector.half_depth == 0);
+  CHECK(hp.projector.centre == p.position);
+  CHECK(hp.triangles.empty());
+  CHECK(hp.visited == 0);
+  const Footprint paper = paper_footprint(p, params);
+  CHECK(hp.tracking_size == std::max(paper.half_max, paper.half_min));
+  CHECK(hp.tracking_size > 0);
+  const nlohmann::json j = projectors_to_json(out)["projectors"][0];
+  CHECK(j["traced"]["fitted"] == false);
+  CHECK(j["half_sizes"] == nlohmann::json::array({0.0, 0.0, 0.0}));
+  CHECK(j["triangles"].empty());
+  // The same point under the paper's footprint draws eq. 8's box there (the sphere's
+  // restriction keeps its triangles): the traced one's emptiness is the footprint's.
+  settings.projector.footprint = FootprintKind::kPaper;
+  const FrameLight paper_light{.index = 0, .light = light, .settings = settings};
+  std::vector<HighlightProjector> paper_out;
+  make_light_projectors(pm.mesh, adjacency, {p}, paper_light, eye, pool, workspaces, &paper_out);
+  REQUIRE(paper_out.size() == 1);
+  CHECK(draws(paper_out[0].projector));
+  CHECK_FALSE(paper_out[0].triangles.empty());
 }
 
 TEST_CASE(

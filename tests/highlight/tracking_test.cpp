@@ -117,4 +117,29 @@ TEST_CASE("footprint_step: size change and centre moves in the previous box's ha
   CHECK(still.half_size_change == 0);
   CHECK(still.centre_move == 0);
   CHECK(still.offset_move == 0);
+  CHECK(s.drawing == StepDrawing::kBoth);
+  CHECK(still.drawing == StepDrawing::kBoth);
+}
+
+TEST_CASE("footprint_step: a step to or from a box that draws nothing is counted as such") {
+  // The traced footprint's empty box (half-sizes 0 at its point, highlight/projector.h): its
+  // size change is undefined, not infinite; the step starts or stops drawing.
+  Projector drawn;
+  drawn.half_right = 0.2;
+  drawn.half_up = 0.1;
+  Projector empty;
+  empty.point = empty.centre = {0.01, 0, 0};
+  empty.half_right = empty.half_up = empty.half_depth = 0;
+  REQUIRE(draws(drawn));
+  REQUIRE_FALSE(draws(empty));
+  const FootprintStep stops = footprint_step(drawn, empty), starts = footprint_step(empty, drawn),
+                      neither = footprint_step(empty, empty);
+  CHECK(stops.drawing == StepDrawing::kStops);
+  CHECK(starts.drawing == StepDrawing::kStarts);
+  CHECK(neither.drawing == StepDrawing::kNeither);
+  for (const FootprintStep& s : {stops, starts, neither}) {
+    CHECK(s.half_size_change == 0);
+    CHECK(s.centre_move == 0);
+    CHECK(s.offset_move == 0);
+  }
 }

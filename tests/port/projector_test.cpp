@@ -156,3 +156,33 @@ TEST_CASE("port projector: the traced footprint's ellipse from glint's walks agr
       }
   CHECK(cases == 8);
 }
+
+TEST_CASE("port projector: traced rays that find no region give the empty box, as glint's") {
+  // Every ray ended at p (the point outside its own region): no ellipse, so the box is empty,
+  // half-sizes 0 at p whatever the controls (docs/porting.md, step 4), as glint's
+  // trace_footprint and make_projector give it; the paper's footprint still draws eq. 8's.
+  highlight::SpecularPoint p;
+  p.position = {0.1, 0.2, 0.3};
+  p.normal = {0, 0, 1};
+  p.e_max = {1, 0, 0};
+  p.e_min = {0, 1, 0};
+  p.kappa_max = 2.5;
+  p.kappa_min = 1.0;
+  highlight::ProjectorParams params = controls(0.9, 3, highlight::UpAxis::kEMax, 0.7, 0.5);
+  params.footprint = highlight::FootprintKind::kTraced;
+  highlight::FootprintTrace trace;
+  trace.rays = 16;  // extents all 0, as the walks leave them at p
+  const highlight::Projector ours = port::make_projector(p, params, trace);
+  CHECK_FALSE(highlight::draws(ours));
+  CHECK(ours.half_right == 0);
+  CHECK(ours.half_up == 0);
+  CHECK(ours.half_depth == 0);
+  CHECK(ours.centre == p.position);
+  const highlight::Footprint empty{.offset_max = 0, .offset_min = 0, .half_max = 0, .half_min = 0};
+  const highlight::Projector glints = highlight::make_projector(p, params, empty);
+  CHECK(ours.half_right == glints.half_right);
+  CHECK(ours.half_depth == glints.half_depth);
+  CHECK(glm::distance(ours.centre, glints.centre) < 1e-12);
+  CHECK(glm::distance(ours.right, glints.right) < 1e-12);
+  CHECK(highlight::draws(port::make_projector(p, params)));
+}

@@ -22,6 +22,13 @@
 //    gives the paper's, centred at the point (paper_footprint); the traced footprint
 //    (highlight/traced_footprint.h) may be off-centre. make_projector then applies the up
 //    choice, the rotation and the translation to it, whichever footprint it is.
+//  - The empty box: a traced footprint whose rays find no region around the point (every ray
+//    ends at p: the point outside its own region, or its seed facing away; or the moments make
+//    no ellipse) is the empty footprint, half-sizes 0 and no offset, and so is its projector:
+//    half_right = half_up = half_depth = 0, centre = p (moved by no control), the frame as any
+//    other's. It draws nothing (draws() is false; no triangles are kept for it): the region it
+//    would cover is empty, and the limit of a fitted box as N.H at p falls to s_t. Only the
+//    traced footprint makes one; the projector still exists (tracked, listed, dumped).
 //
 // What it does not do: no rendering, no restriction (highlight/restriction.h), no tracking.
 #pragma once
@@ -80,15 +87,21 @@ struct Projector {
   // c = p + the footprint's offset + translate_right half_right right + translate_up half_up up
   glm::dvec3 centre{0.0};
   glm::dvec3 right{1, 0, 0}, up{0, 1, 0}, axis{0, 0, 1};  // unit, right x up = axis
-  double half_right = 1, half_up = 1, half_depth = 1;     // scene units, > 0
+  double half_right = 1, half_up = 1, half_depth = 1;     // scene units, > 0; all 0: empty
 };
+
+// False for the empty box (conventions above): nothing to restrict, project or draw.
+inline bool draws(const Projector& projector) {
+  return projector.half_right > 0 && projector.half_up > 0;
+}
 
 // The ellipse a projector's box is fitted to: in the tangent plane at the point p, along the
 // point's principal directions (e_max, e_min, orthonormalised against the normal), before the
 // up choice, the rotation and the translation. Scene units.
 struct Footprint {
   double offset_max = 0, offset_min = 0;  // the ellipse's centre minus p, along e_max, e_min
-  double half_max = 1, half_min = 1;      // its semi-axes along e_max, e_min (> 0)
+  double half_max = 1, half_min = 1;      // its semi-axes along e_max, e_min (> 0; both 0 and
+                                          // no offset: the empty footprint, conventions above)
 };
 
 // Eq. 8: centred at p, half_max = sqrt(1 - s_t^2) min(1/|kappa_max|, r) / scale_max, half_min

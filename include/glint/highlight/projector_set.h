@@ -102,7 +102,8 @@ void orient_by_camera(const mesh::TriangleMesh& mesh, const PrincipalFrames& fra
 // One projector per highlight region (FrameProjectorInput::one_per_region): among
 // projectors[first, end) (one light's), those whose kept triangles overlap (directly or
 // through others) form a region, and only each region's best survives: the highest
-// point.n_dot_h, on a tie the lower seed triangle. The survivors keep their order. Kept lists
+// point.n_dot_h, on a tie the lower seed triangle (a projector that draws nothing keeps no
+// triangles, so it overlaps none and stays, alone). The survivors keep their order. Kept lists
 // must be increasing (as restrict_projector makes them). The dropped projectors' lists are
 // freed, not recycled.
 void keep_one_per_region(std::vector<HighlightProjector>& projectors, size_t first);
@@ -119,8 +120,9 @@ struct FrameLight {
 // (make_projector when null), given the traced footprint's rays (trace_footprint, where
 // light.settings.projector.footprint asks for it; eye and light in object space), and
 // restrict_projector, whose kept list comes from
-// workspaces.take_list(). The points run side by side on `pool`, one task each; each result
-// depends on its own point only, so *out is the same on any pool.
+// workspaces.take_list() (left empty, visited 0, for a projector that draws nothing: the
+// traced footprint's empty box, highlight/projector.h). The points run side by side on `pool`, one
+// task each; each result depends on its own point only, so *out is the same on any pool.
 void make_light_projectors(const mesh::TriangleMesh& mesh, const mesh::MeshAdjacency& adjacency,
                            const std::vector<SpecularPoint>& points, const FrameLight& light,
                            const ObjectEye& eye, ThreadPool& pool,

@@ -45,7 +45,11 @@
 //     s_t 0.8: 0.564 -> 0.627; docs/highlights.md). The scale controls then divide the
 //     offset and the semi-axes (the ellipse scales about p, as a larger curvature would
 //     shrink the region). Where the moments make no ellipse (no area: every ray ended at p;
-//     or an aspect ratio above 1000) the footprint is eq. 8's whole (fitted = false).
+//     or an aspect ratio above 1000) the footprint is the empty one (fitted = false; half-sizes
+//     0, no offset: the projector draws nothing, highlight/projector.h). Not eq. 8's whole
+//     box: the region is empty, and as N.H at p falls to s_t the fitted box shrinks towards
+//     nothing, so nothing is the limit, where eq. 8's box made the drawn box jump (fig. 8's
+//     knot: 191 of 1,316 projectors, 46 of traced's 90 steps that doubled or halved the box).
 //
 // Conventions: object space of the mesh, scene units; mesh needs #V unit render normals; the
 // point is a find_specular_points result (barycentrics in its seed triangle). Deterministic:
@@ -74,7 +78,7 @@ struct FootprintTrace {
   int32_t rays = 0;
   std::array<double, kMaxFootprintRays> extent{};  // s_k, scene units, the value fitted
   std::array<RayEnd, kMaxFootprintRays> end{};
-  bool fitted = false;            // the ellipse came from the rays; false: eq. 8's footprint whole
+  bool fitted = false;            // the ellipse came from the rays; false: the empty footprint
   int64_t triangles_crossed = 0;  // by all rays together (the walks' cost)
 };
 

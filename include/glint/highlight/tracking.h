@@ -61,9 +61,15 @@ TrackingResult track_projectors(const std::vector<HighlightProjector>& previous,
 //     - (c - p): what the footprint adds to the point's own motion (0 for eq. 8's centred
 //     box without the translation control).
 // Right and up may be turned by 180 degrees between the two (align_with_previous): the
-// measures do not see it. Half-sizes must be > 0.
+// measures do not see it. Where either box is the empty one (draws() false: a traced
+// footprint whose rays found no region, highlight/projector.h) the step is counted by
+// `drawing` instead (it starts or stops drawing, or neither frame draws) and the three
+// measures are undefined, left 0: not a size change of infinity, which would say a drawn box
+// jumped.
+enum class StepDrawing : uint8_t { kBoth, kStarts, kStops, kNeither };
 struct FootprintStep {
-  double half_size_change = 0, centre_move = 0, offset_move = 0;
+  StepDrawing drawing = StepDrawing::kBoth;
+  double half_size_change = 0, centre_move = 0, offset_move = 0;  // kBoth only
 };
 FootprintStep footprint_step(const Projector& previous, const Projector& current);
 
