@@ -293,37 +293,41 @@ struct Walk {
     }
     if (exit < 0) return RayEnd::kStalled;  // p lies outside `start` and the plane misses it
     const int64_t limit = mesh.triangle_count();
+    // The reach: the largest s of the section's inside points so far. Where the section turns
+    // back (s decreasing: a fold, faces turned far from N_p) the walk goes on along it, and
+    // the extent is the reach where it leaves the region: continuous as the fold forms.
+    double reach = 0;
     for (int64_t steps = 0;; ++steps) {
       if (s_b > s_a || steps > 0) {  // (p may lie just outside the seed, past its exit)
-        if (s_b < s_a) return *extent = std::max(s_a, 0.0), RayEnd::kStalled;  // turns back
         const Margin mb = margin(b);
         if (!mb.inside()) {
-          *extent = first_outside(a, ma, b, mb, d);
+          *extent = std::max(reach, first_outside(a, ma, b, mb, d));
           if (*extent <= radius_bound) return RayEnd::kThreshold;
           *extent = radius_bound;
           return RayEnd::kRadiusBound;
         }
         if (s_b > radius_bound) return *extent = radius_bound, RayEnd::kRadiusBound;
         ma = mb;
+        reach = std::max(reach, s_b);
       }
       // Across the exit edge into the next triangle.
       const std::array<int32_t, 3>& tv = mesh.triangles[size_t(t)];
       const int32_t u = tv[size_t(exit)], w = tv[size_t((exit + 1) % 3)];
       const int32_t next = adjacency.triangle_neighbors[size_t(t)][size_t(exit)];
-      if (next < 0) return *extent = std::max(s_b, 0.0), RayEnd::kBoundary;
-      if (steps >= limit) return *extent = std::max(s_b, 0.0), RayEnd::kStalled;
+      if (next < 0) return *extent = reach, RayEnd::kBoundary;
+      if (steps >= limit) return *extent = reach, RayEnd::kStalled;
       ++*crossed_count;
       t = next;
       a = b;
       s_a = s_b;
-      if (faces_away(t, a.x)) return *extent = std::max(s_a, 0.0), RayEnd::kSilhouette;
+      if (faces_away(t, a.x)) return *extent = reach, RayEnd::kSilhouette;
       // The other crossed edge of the next triangle is the exit: the one joining its third
       // vertex z to whichever entry vertex lies on the other side of the plane from z.
       const std::array<int32_t, 3>& nv = mesh.triangles[size_t(t)];
       int kz = -1;
       for (int k = 0; k < 3; ++k)
         if (nv[size_t(k)] != u && nv[size_t(k)] != w) kz = k;
-      if (kz < 0) return *extent = std::max(s_a, 0.0), RayEnd::kStalled;  // degenerate
+      if (kz < 0) return *extent = reach, RayEnd::kStalled;  // degenerate
       const int32_t z = nv[size_t(kz)];
       const int32_t other = side(z, plane) != side(u, plane) ? u : w;
       exit = nv[size_t((kz + 1) % 3)] == other ? kz : (kz + 2) % 3;  // edge (z, other)

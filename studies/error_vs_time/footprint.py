@@ -307,6 +307,9 @@ def _table_scenes(ctx: common.Context) -> list[dict]:
 # (footprint, tracker gate): the gate counts in eq. 8's half-sizes for both (tracking.h).
 COHERENCE_RUNS = [("paper", 2.0), ("traced", 2.0)]
 JUMPS = ("half_size_change", "centre_move_half_sizes", "offset_move_half_sizes")
+# The continued steps by what is drawn (a traced box whose rays find no region draws nothing:
+# its steps have no size change and are counted apart).
+DRAWING = ("steps", "drawn_steps", "starts_drawing", "stops_drawing", "draws_neither")
 
 
 def _coherence(ctx: common.Context) -> list[dict]:
@@ -327,6 +330,7 @@ def _coherence(ctx: common.Context) -> list[dict]:
                          projectors_mean=statistics.mean(j["projectors_per_frame"]),
                          tracks=len(j["tracks"]), frames_with_events=len(j["events"]), **ev,
                          max_rotation_deg=j["max_rotation_per_frame_deg"],
+                         **{k: j["footprint_jump"][k] for k in DRAWING},
                          **{f"{m}_{q}": j["footprint_jump"][m][q] for m in JUMPS
                             for q in ("median", "max")}))
     return rows
@@ -397,7 +401,7 @@ def run(ctx: common.Context) -> common.Part:
     coherence_table = common.Table(
         name="footprint-coherence",
         columns=["footprint", "frames", "gate", "projectors_mean", "tracks", "frames_with_events",
-                 "appeared", "vanished", "split", "merged", "max_rotation_deg"]
+                 "appeared", "vanished", "split", "merged", "max_rotation_deg", *DRAWING]
         + [f"{m}_{q}" for m in JUMPS for q in ("median", "max")],
         key=["footprint", "frames", "gate"],
         expected=[(f, "0:4" if ctx.quick else "0:89", g) for f, g in COHERENCE_RUNS])
@@ -747,14 +751,19 @@ def _coherence_md(coherence) -> list[str]:
           "jumps between frames for the projectors the tracker continues: the larger half-size "
           "change (larger / smaller - 1), the centre's move and its move relative to the maximum "
           "point (the offset), in the previous box's half-sizes; median / max over every "
-          "continued step.", ""]
+          "continued step with both boxes drawn. A traced box whose rays find no region draws "
+          "nothing (traced_footprint.h): a step that starts or stops drawing, or draws in "
+          "neither frame, has no size change and is counted apart.", ""]
     trs = [[LABEL[c["footprint"]], f"{c['gate']:g}", f"{c['projectors_mean']:.2f}", c["tracks"],
             c["frames_with_events"], c["appeared"], c["vanished"], c["split"], c["merged"],
-            f"{c['max_rotation_deg']:.2f}"]
+            f"{c['max_rotation_deg']:.2f}", c["steps"], c["drawn_steps"],
+            f"{c['starts_drawing']} / {c['stops_drawing']}", c["draws_neither"]]
            + [f"{c[m + '_median']:.3f} / {c[m + '_max']:.3f}" for m in JUMPS] for c in coherence]
     md.append(common.md_table(["footprint", "gate", "projectors per frame", "tracks",
                                "frames with events", "appeared", "vanished", "split", "merged",
-                               "largest rotation per frame (deg)", "half-size change",
+                               "largest rotation per frame (deg)", "continued steps",
+                               "both drawn", "starts / stops drawing", "neither drawn",
+                               "half-size change",
                                "centre move (half-sizes)", "offset move (half-sizes)"], trs))
     return md
 
@@ -825,6 +834,9 @@ def _goals_md(ctx, rows, facets, table_rows, coherence, surfaces, cell, thr) -> 
                   f"{t['centre_move_half_sizes_max']:.3f} against {p['centre_move_half_sizes_max']:.3f})"
                   + (f": traced's {' and '.join(NAMES[m] for m in larger)} jump more"
                      if larger else ": traced's jump no more")
+                  + f", over the steps with both boxes drawn ({t['drawn_steps']} of traced's "
+                  f"{t['steps']}; {t['starts_drawing']} start and {t['stops_drawing']} stop "
+                  f"drawing, {t['draws_neither']} draw in neither frame)"
                   + " (`python3 studies/error_vs_time/coherence_events.py`; docs/highlights.md)")
     md.append("")
     return md

@@ -141,6 +141,48 @@ TEST_CASE("traced footprint: a walk that reaches the mesh's boundary stops there
   CHECK(t.trace.fitted);
 }
 
+TEST_CASE("traced footprint: a walk goes on through a fold, where the section turns back") {
+  // A strip |y| <= 1 whose profile in the xz plane runs forward to x = 2, back to x = 1.5
+  // (rising) and forward again to its end at x = 3: every face faces the oblique eye, and the
+  // render normals are all +z = H, so the whole strip is inside. The ray along +x from p =
+  // (0.5, 0, 0) follows the section y = 0 through the fold, where x falls from 2 to 1.5, and
+  // ends at the boundary with the reach, the largest s = x - 0.5: 2.5. (A walk that stopped
+  // where the section turned back ended "stalled" at 1.5; on fig. 8's knot, whose coarse faces
+  // turn far from the render normals, such ends jumped from frame to frame.)
+  mesh::TriangleMesh m;
+  const double xs[] = {0, 1, 2, 1.5, 3}, zs[] = {0, 0, 0, 0.5, 1};
+  for (int c = 0; c < 5; ++c)
+    for (double y : {-1.0, 1.0}) {
+      m.positions.push_back({xs[c], y, zs[c]});
+      m.normals.push_back({0, 0, 1});
+    }
+  for (int32_t c = 0; c < 4; ++c) {  // columns c, c + 1: vertices 2c (y -1), 2c + 1 (y +1)
+    const int32_t a0 = 2 * c, a1 = 2 * c + 1, b0 = 2 * c + 2, b1 = 2 * c + 3;
+    m.triangles.push_back({a0, b0, b1});
+    m.triangles.push_back({a0, b1, a1});
+  }
+  const mesh::MeshAdjacency adjacency = mesh::build_adjacency(m);
+  const glm::dvec3 v = glm::normalize(glm::dvec3(-1, 0, 0.2)), n{0, 0, 1};
+  const ObjectLight light = directional(2 * glm::dot(n, v) * n - v);  // H = +z
+  const ObjectEye eye = orthographic(v);
+  SpecularPoint p;
+  p.triangle = 0;  // (0,-1,0), (1,-1,0), (1,1,0): (0.5, 0, 0) = 0.5 a0 + 0.25 b0 + 0.25 b1
+  p.alpha = 0.5;
+  p.beta = p.gamma = 0.25;
+  p.position = {0.5, 0, 0};
+  p.normal = n;
+  p.e_max = {1, 0, 0};
+  p.e_min = {0, 1, 0};
+  p.kappa_max = p.kappa_min = 1;
+  const TracedFootprint t = trace_footprint(m, adjacency, p, light, eye, traced_params(0.9));
+  CHECK(t.trace.end[0] == RayEnd::kBoundary);
+  CHECK(t.trace.extent[0] == doctest::Approx(2.5));  // x = 3
+  const size_t back = size_t(t.trace.rays / 2);      // along -x: the strip's start
+  CHECK(t.trace.end[back] == RayEnd::kBoundary);
+  CHECK(t.trace.extent[back] == doctest::Approx(0.5));
+  CHECK(t.trace.fitted);
+}
+
 TEST_CASE("traced footprint: a region cut by the silhouette and by the terminator") {
   // Unit sphere, orthographic eye +z, light at 2 alpha from the eye in the xz plane, so H is
   // at alpha from the eye. Along the great circle through V and H, the silhouette (N.V = 0)

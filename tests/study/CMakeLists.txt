@@ -65,15 +65,17 @@ set_tests_properties("perf: knot1_state smoke" PROPERTIES LABELS "study" TIMEOUT
 # both footprints give the same projectors and, the tracker's gate counting in eq. 8's
 # half-sizes for both (highlight/tracking.h), the same events (the two maximum points born at
 # frame 18 are paper's split of projector 4 in both runs; with the gate in the drawn box's
-# half-sizes traced called them appeared); the drawn boxes' jumps (footprint_step) are the
-# figures of 942d3c7 plus the empty box: a traced projector whose rays find no region draws
-# nothing (6 of 48 here), so one step stops drawing (frame 17), one starts (19) and 3 draw in
-# neither frame, counted apart from the size changes. (With eq. 8's whole box in their place,
-# as to 942d3c7, the traced row reads 35 steps all drawn and a largest size change of 5.937.)
+# half-sizes traced called them appeared); the drawn boxes' jumps (footprint_step) with the
+# empty box: a traced projector whose rays find no region draws nothing (6 of 48 here), so one
+# step stops drawing (frame 17), one starts (19) and 3 draw in neither frame, counted apart
+# from the size changes (with eq. 8's whole box in their place, as to 942d3c7, the traced row
+# reads 35 steps all drawn and a largest size change of 5.937); and the walks go on through a
+# fold (with the walks stopping where the section turns back, as to 5a18448: 0.013 / 0.403,
+# 0.088 / 0.488, 0.016 / 0.526).
 add_test(NAME "study: coherence_events, fig8's frames 16:19 on one ruler"
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/studies/error_vs_time/coherence_events.py
                  --glint $<TARGET_FILE:glint> --frames 16:19
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties("study: coherence_events, fig8's frames 16:19 on one ruler"
   PROPERTIES LABELS "study" PASS_REGULAR_EXPRESSION
-  "every frame 16:19: yes.*events differ \\(gate 2 x eq. 8's half-sizes for both footprints\\): none\\..*\\| paper \\| 35 \\| 35 \\| 0 / 0 \\| 0 \\| 0\\.001 / 0\\.010 \\| 0\\.036 / 0\\.104 \\| 0\\.000 / 0\\.000 \\|.*\\| traced \\| 35 \\| 30 \\| 1 / 1 \\| 3 \\| 0\\.013 / 0\\.403 \\| 0\\.088 / 0\\.488 \\| 0\\.016 / 0\\.526 \\|.*draw nothing \\(their rays found no region\\): 6 of 48 projectors")
+  "every frame 16:19: yes.*events differ \\(gate 2 x eq. 8's half-sizes for both footprints\\): none\\..*\\| paper \\| 35 \\| 35 \\| 0 / 0 \\| 0 \\| 0\\.001 / 0\\.010 \\| 0\\.036 / 0\\.104 \\| 0\\.000 / 0\\.000 \\|.*\\| traced \\| 35 \\| 30 \\| 1 / 1 \\| 3 \\| 0\\.013 / 0\\.327 \\| 0\\.089 / 0\\.475 \\| 0\\.015 / 0\\.505 \\|.*draw nothing \\(their rays found no region\\): 6 of 48 projectors")

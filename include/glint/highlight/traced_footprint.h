@@ -21,14 +21,18 @@
 //     from the triangle holding p (the seed, or the neighbour p lies in when it is up to
 //     barycentric_eps outside its seed). Along it, the mask AOV's predicate: inside where
 //     N^.L^ > 0 and N^.H^ >= s_t, N^ the normalised affine interpolation of the vertices'
-//     render normals, L^ and H^ exact at x (to_light, halfway_at). The ray's extent s_k is s
-//     at the first point not inside, the root of the failing condition on the segment where
-//     it happens, to 1e-9 (RayEnd::kThreshold). Other ends, each counted in the dump, keep the
-//     extent where the walk stopped: a boundary or non-manifold edge (kBoundary: the surface ends);
-//     a triangle facing away from the eye, face normal . V^ <= 0 at its entry (kSilhouette:
-//     the visible region ends); s past the radius bound r (kRadiusBound: s_k = r, the bound
-//     that keeps eq. 8 finite); the section turning back (s decreasing), missing the start
-//     triangle, or more than #F triangles crossed (kStalled).
+//     render normals, L^ and H^ exact at x (to_light, halfway_at). Where the section turns
+//     back (s decreasing: a fold, faces turned far from N_p, as on the coarse knot's bends)
+//     the walk goes on along it. The ray's extent s_k is its reach: the largest s of an
+//     inside point of the walk, and at the end the s of the first point not inside, the root
+//     of the failing condition on the segment where it happens, to 1e-9 (RayEnd::kThreshold).
+//     Other ends, each counted in the dump, keep the reach where the walk stopped: a boundary
+//     or non-manifold edge (kBoundary: the surface ends); a triangle facing away from the eye,
+//     face normal . V^ <= 0 at its entry (kSilhouette: the visible region ends); s past the
+//     radius bound r (kRadiusBound: s_k = r, the bound that keeps eq. 8 finite); missing the
+//     start triangle, or more than #F triangles crossed (kStalled). (To 5a18448 a section
+//     that turned back ended the walk, kStalled, at the s reached: fig. 8's knot, 90 frames,
+//     then had 49 steps that doubled or halved a drawn box, 42 since.)
 //  3. The ellipse. The K end points, read as a star-shaped region around p (radius s_k / |
 //     (a0 cos theta_k, b0 sin theta_k)| at angle theta_k in the coordinates (u / a0, v / b0)),
 //     give its area and first and second moments by the trapezoid rule in theta (spectrally
