@@ -42,27 +42,30 @@ struct TwoRegions {
   mesh::MeshAdjacency adjacency = mesh::build_adjacency(pm.mesh);
   PrincipalFrames frames = test::frames_from_truth(pm);
   HighlightSettings settings;
-  std::vector<SpecularPoint> points;
+  ObjectEye eye;
+  std::vector<FrameLight> lights;
+  std::vector<std::vector<SpecularPoint>> points;  // per light
+  size_t point_count() const { return points[0].size() + points[1].size(); }
 
   explicit TwoRegions(ThreadPool& pool, FootprintKind footprint = FootprintKind::kPaper) {
     settings.projector.footprint = footprint;
-    ObjectEye eye;
     eye.orthographic = true;
     eye.direction = {0, 0, 1};
     for (const glm::dvec3 direction : {glm::dvec3(1.0, 0.0, -0.7), glm::dvec3(0.0, 0.05, 1.0)}) {
       ObjectLight light;
       light.direction = direction;
-      for (const SpecularPoint& p :
-           find_specular_points(pm.mesh, frames, light, eye, settings.points, pool))
-        points.push_back(p);
+      lights.push_back({int32_t(lights.size()), light, settings});
+      points.push_back(find_specular_points(pm.mesh, frames, light, eye, settings.points, pool));
     }
   }
-  // One frame's projectors into *out, and the operator new calls it made.
+  // One frame's projectors into *out, light by light with each point's own light and the eye
+  // (the traced footprint walks under them: under another light its points would lie outside
+  // their regions and draw nothing), and the operator new calls it made.
   long frame(ThreadPool& pool, RestrictionWorkspaces& workspaces,
              std::vector<HighlightProjector>* out) const {
     const long before = g_allocations.load();
-    make_light_projectors(pm.mesh, adjacency, points, FrameLight{0, {}, settings}, ObjectEye{},
-                          pool, workspaces, out);
+    for (size_t l = 0; l < lights.size(); ++l)
+      make_light_projectors(pm.mesh, adjacency, points[l], lights[l], eye, pool, workspaces, out);
     return g_allocations.load() - before;
   }
 };
@@ -76,7 +79,7 @@ TEST_CASE("the restriction walks of a frame like the one before allocate nothing
     CAPTURE(int(footprint));
     ThreadPool pool(1);
     const TwoRegions scene(pool, footprint);
-    REQUIRE(scene.points.size() == 2);
+    REQUIRE(scene.point_count() == 2);
     RestrictionWorkspaces workspaces;
     std::vector<HighlightProjector> projectors;
     CHECK(scene.frame(pool, workspaces, &projectors) > 2);  // the first frame's lists: counted
