@@ -21,14 +21,18 @@
 //     from the triangle holding p (the seed, or the neighbour p lies in when it is up to
 //     barycentric_eps outside its seed). Along it, the mask AOV's predicate: inside where
 //     N^.L^ > 0 and N^.H^ >= s_t, N^ the normalised affine interpolation of the vertices'
-//     render normals, L^ and H^ exact at x (to_light, halfway_at). The ray's extent s_k is s
-//     at the first point not inside, the root of the failing condition on the segment where
-//     it happens, to 1e-9 (RayEnd::kThreshold). Other ends, each counted in the dump, keep the
-//     extent where the walk stopped: a boundary or non-manifold edge (kBoundary: the surface ends);
-//     a triangle facing away from the eye, face normal . V^ <= 0 at its entry (kSilhouette:
-//     the visible region ends); s past the radius bound r (kRadiusBound: s_k = r, the bound
-//     that keeps eq. 8 finite); the section turning back (s decreasing), missing the start
-//     triangle, or more than #F triangles crossed (kStalled).
+//     render normals, L^ and H^ exact at x (to_light, halfway_at). Where the section turns
+//     back (s decreasing: a fold, faces turned far from N_p, as on the coarse knot's bends)
+//     the walk goes on along it. The ray's extent s_k is its reach: the largest s of an
+//     inside point of the walk, and at the end the s of the first point not inside, the root
+//     of the failing condition on the segment where it happens, to 1e-9 (RayEnd::kThreshold).
+//     Other ends, each counted in the dump, keep the reach where the walk stopped: a boundary
+//     or non-manifold edge (kBoundary: the surface ends); a triangle facing away from the eye,
+//     face normal . V^ <= 0 at its entry (kSilhouette: the visible region ends); s past the
+//     radius bound r (kRadiusBound: s_k = r, the bound that keeps eq. 8 finite); missing the
+//     start triangle, or more than #F triangles crossed (kStalled). (To 5a18448 a section
+//     that turned back ended the walk, kStalled, at the s reached: fig. 8's knot, 90 frames,
+//     then had 49 steps that doubled or halved a drawn box, 42 since.)
 //  3. The ellipse. The K end points, read as a star-shaped region around p (radius s_k / |
 //     (a0 cos theta_k, b0 sin theta_k)| at angle theta_k in the coordinates (u / a0, v / b0)),
 //     give its area and first and second moments by the trapezoid rule in theta (spectrally
@@ -45,7 +49,11 @@
 //     s_t 0.8: 0.564 -> 0.627; docs/highlights.md). The scale controls then divide the
 //     offset and the semi-axes (the ellipse scales about p, as a larger curvature would
 //     shrink the region). Where the moments make no ellipse (no area: every ray ended at p;
-//     or an aspect ratio above 1000) the footprint is eq. 8's whole (fitted = false).
+//     or an aspect ratio above 1000) the footprint is the empty one (fitted = false; half-sizes
+//     0, no offset: the projector draws nothing, highlight/projector.h). Not eq. 8's whole
+//     box: the region is empty, and as N.H at p falls to s_t the fitted box shrinks towards
+//     nothing, so nothing is the limit, where eq. 8's box made the drawn box jump (fig. 8's
+//     knot: 191 of 1,316 projectors, 46 of traced's 90 steps that doubled or halved the box).
 //
 // Conventions: object space of the mesh, scene units; mesh needs #V unit render normals; the
 // point is a find_specular_points result (barycentrics in its seed triangle). Deterministic:
@@ -74,7 +82,7 @@ struct FootprintTrace {
   int32_t rays = 0;
   std::array<double, kMaxFootprintRays> extent{};  // s_k, scene units, the value fitted
   std::array<RayEnd, kMaxFootprintRays> end{};
-  bool fitted = false;            // the ellipse came from the rays; false: eq. 8's footprint whole
+  bool fitted = false;            // the ellipse came from the rays; false: the empty footprint
   int64_t triangles_crossed = 0;  // by all rays together (the walks' cost)
 };
 
