@@ -52,8 +52,8 @@ int run(const Args& args) {
       "bench",
       estimate_render_memory(request.width > 0 ? request.width : scene.image.width,
                              request.height > 0 ? request.height : scene.image.height,
-                             scene.image.samples, {}, pool.size(),  // bench draws no AOV
-                             render::estimate_scene_memory(scene, pool.size())),
+                             scene.image.samples, {}, pool.max_size(),  // bench draws no AOV
+                             render::estimate_scene_memory(scene, pool.max_size())),
       memory_budget(args, "bench"));
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);
 

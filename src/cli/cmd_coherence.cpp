@@ -85,10 +85,11 @@ int run(const Args& args) {
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
   warn_thread_shortfall(pool, "coherence");
   // Projectors only, no pass drawn: the geometry is the run's memory.
-  require_within_budget("coherence",
-                        estimate_render_memory(0, 0, 1, {}, pool.size(),
-                                               render::estimate_scene_memory(scene, pool.size())),
-                        memory_budget(args, "coherence"));
+  require_within_budget(
+      "coherence",
+      estimate_render_memory(0, 0, 1, {}, pool.max_size(),
+                             render::estimate_scene_memory(scene, pool.max_size())),
+      memory_budget(args, "coherence"));
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);
   render::FrameRenderer renderer(scene, prepared, pool);
   const int w = scene.image.width, h = scene.image.height;

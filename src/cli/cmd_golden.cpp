@@ -69,7 +69,7 @@ void require_scene_within_budget(const Args& args, const golden::GoldenScene& sc
   require_within_budget(
       "golden",
       estimate_render_memory(s.image.width, s.image.height, s.image.samples, {"highlight"},
-                             pool.size(), render::estimate_scene_memory(s, pool.size())),
+                             pool.max_size(), render::estimate_scene_memory(s, pool.max_size())),
       budget);
 }
 

@@ -99,8 +99,8 @@ int run(const Args& args) {
       estimated_aovs.push_back("highlight");
     require_within_budget(
         "render",
-        estimate_render_memory(width, height, scene.image.samples, estimated_aovs, pool.size(),
-                               render::estimate_scene_memory(scene, pool.size())),
+        estimate_render_memory(width, height, scene.image.samples, estimated_aovs, pool.max_size(),
+                               render::estimate_scene_memory(scene, pool.max_size())),
         budget);
   }
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);
