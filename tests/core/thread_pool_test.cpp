@@ -19,6 +19,22 @@
 
 using glint::ThreadPool;
 
+namespace {
+
+// Two of 40 chunks throw: run() rethrows the lower one's exception.
+void check_lowest_error(ThreadPool& pool) {
+  try {
+    pool.run(40, [&](int64_t c) {
+      if (c == 33 || c == 12) throw std::runtime_error("chunk " + std::to_string(c));
+    });
+    FAIL("no exception");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()) == "chunk 12");
+  }
+}
+
+}  // namespace
+
 TEST_CASE("ThreadPool::run runs every chunk exactly once, for any pool size and chunk count") {
   for (int threads : {1, 2, 3, 5}) {
     ThreadPool pool(threads);
@@ -50,14 +66,7 @@ TEST_CASE("ThreadPool::run on a perturbed schedule: every chunk exactly once, er
         CHECK(count[size_t(c)].load() == 1);
       }
     }
-    try {
-      pool.run(40, [&](int64_t c) {
-        if (c == 33 || c == 12) throw std::runtime_error("chunk " + std::to_string(c));
-      });
-      FAIL("no exception");
-    } catch (const std::runtime_error& e) {
-      CHECK(std::string(e.what()) == "chunk 12");
-    }
+    check_lowest_error(pool);
   }
 }
 
@@ -251,14 +260,7 @@ TEST_CASE("ThreadPool: a schedule whose thread count changes run by run runs eve
     // The standby workers took part (more threads ran chunks than a run of size() has).
     CHECK(int(seen.size()) > threads);
     CHECK(int(seen.size()) <= pool.max_size());
-    try {
-      pool.run(40, [&](int64_t c) {
-        if (c == 33 || c == 12) throw std::runtime_error("chunk " + std::to_string(c));
-      });
-      FAIL("no exception");
-    } catch (const std::runtime_error& e) {
-      CHECK(std::string(e.what()) == "chunk 12");
-    }
+    check_lowest_error(pool);
   }
 }
 
