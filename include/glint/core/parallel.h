@@ -21,17 +21,18 @@
 // kMaxStandby standby workers more while other processes keep cores busy. On a fair
 // scheduler two threads beside one busy process on two cores get 4/3 of a core, so a frame
 // that is parallel throughout takes 1.5x its idle time whatever the hand-out; with four
-// threads they get 8/5 (1.25x). The extra threads cost idle frames 3-7 % (three busy threads
-// time-share two cores), so they run only while a core is taken. The pool sees that from
-// the kernel's own accounts: every 20 ms at most, at the start of a run, the caller reads
-// each worker's /proc/thread-self/schedstat (time on a core, time runnable but waiting for
-// one; one pread each), and from the share of a core the workers got while runnable (a) and
-// the participants the runs used (N) estimates the other runnable threads, cores / a - N
-// (adaptive_extra below). Between samples a run costs one steady_clock read (vDSO). Standby
-// workers sleep on their own condition variable, so an idle machine's runs never wake them.
-// Where schedstat cannot be read (a kernel without CONFIG_SCHED_INFO) or on one core, the
-// default pool stays at one participant a core. Chunk boundaries never depend on any of this
-// (above), so the output is the same bits whatever the pool decides, run by run.
+// threads they get 8/5 (1.25x). Idle, extra threads cost small frames 3-7 % (share5
+// measured 3 threads on 2 cores: three busy threads time-share two cores), so they run only
+// while a core is taken; `--threads N` (a fixed pool) turns the adaptation off. The pool sees that
+// from the kernel's own accounts: every 20 ms at most, at the start of a run, the caller reads each
+// worker's /proc/thread-self/schedstat (time on a core, time runnable but waiting for one; one
+// pread each), and from the share of a core the workers got while runnable (a) and the participants
+// the runs used (N) estimates the other runnable threads, cores / a - N (adaptive_extra below).
+// Between samples a run costs one steady_clock read (vDSO). Standby workers sleep on their own
+// condition variable, so an idle machine's runs never wake them. Where schedstat cannot be read (a
+// kernel without CONFIG_SCHED_INFO) or on one core, the default pool stays at one participant a
+// core. Chunk boundaries never depend on any of this (above), so the output is the same bits
+// whatever the pool decides, run by run.
 //
 // A ThreadPool is an explicit object passed down by the caller (no global pool). With
 // threads == 1 everything runs on the calling thread.
