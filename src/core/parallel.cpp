@@ -27,6 +27,9 @@ constexpr std::chrono::microseconds kPoll(100);
 // How often the adaptive pool samples the workers' schedstat: long enough to span several of
 // the scheduler's slices (3-4 ms here), short enough to follow a process that starts or stops.
 constexpr std::chrono::milliseconds kSampleEvery(20);
+// With standby workers running, how often one window goes back to one participant a core to
+// see whether the other processes are still there (next_run_size): 1 window in 25.
+constexpr std::chrono::milliseconds kProbeEvery(500);
 // Too little runnable time in a window to judge: below it the decision stays as it was.
 constexpr double kMinRunnableNs = 5e6;
 // With more threads than cores, a poll yields the core between checks (sched_yield) instead
@@ -172,25 +175,36 @@ int ThreadPool::next_run_size() {
   const auto now = std::chrono::steady_clock::now();
   if (now < next_sample_) return target_.load(std::memory_order_relaxed);
   next_sample_ = now + kSampleEvery;
-  // The workers' time on a core and runnable off one since the last sample, summed; halved
-  // each window, so a sample weighs the last few windows.
+  // The workers' time on a core and runnable off one since the last sample, summed over the
+  // workers that run at one participant a core.
   double run = 0, wait = 0;
   for (int w = 1; w < max_size_; ++w) {
     SchedStat& s = stats_[w];
     const int fd = s.fd.load(std::memory_order_acquire);
     uint64_t r = 0, q = 0;
     if (fd < 0 || !read_schedstat(fd, r, q)) continue;
-    if (s.read && r >= s.run_ns && q >= s.wait_ns) {
+    // Only the workers of a run at one participant a core count (below); the others' readings
+    // are kept for the next window.
+    if (w < size_ && s.read && r >= s.run_ns && q >= s.wait_ns) {
       run += double(r - s.run_ns);
       wait += double(q - s.wait_ns);
     }
     s.run_ns = r, s.wait_ns = q, s.read = true;
   }
-  window_run_ns_ = window_run_ns_ / 2 + run;
-  window_wait_ns_ = window_wait_ns_ / 2 + wait;
-  const int active = target_.load(std::memory_order_relaxed);
-  extra_ =
-      adaptive_extra(cores_, max_size_ - size_, extra_, active, window_run_ns_, window_wait_ns_);
+  // Only a window run at one participant a core measures the others: there every idle worker
+  // spins on its core, so its waits for a core are other processes' doing. With standby
+  // workers in the runs the idle ones yield to each other and wait by design (a worker of
+  // four on two cores waits most of the time though nothing else runs). So while they run,
+  // the pool goes back to one a core for one window every kProbeEvery and decides there.
+  if (extra_ == 0 || probing_) {
+    extra_ = adaptive_extra(cores_, max_size_ - size_, extra_, size_, run, wait);
+    probing_ = false;
+    next_probe_ = now + kProbeEvery;
+  } else if (now >= next_probe_) {
+    probing_ = true;
+    set_target(size_);
+    return size_;
+  }
   set_target(size_ + extra_);
   return target_.load(std::memory_order_relaxed);
 }

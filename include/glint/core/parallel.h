@@ -28,11 +28,15 @@
 // worker's /proc/thread-self/schedstat (time on a core, time runnable but waiting for one; one
 // pread each), and from the share of a core the workers got while runnable (a) and the participants
 // the runs used (N) estimates the other runnable threads, cores / a - N (adaptive_extra below).
-// Between samples a run costs one steady_clock read (vDSO). Standby workers sleep on their own
-// condition variable, so an idle machine's runs never wake them. Where schedstat cannot be read (a
-// kernel without CONFIG_SCHED_INFO) or on one core, the default pool stays at one participant a
-// core. Chunk boundaries never depend on any of this (above), so the output is the same bits
-// whatever the pool decides, run by run.
+// That holds only in a window run at one participant a core, where an idle worker spins on its
+// core: with standby workers in the runs the idle ones yield to each other and wait though
+// nothing else runs. So while they run, one 20 ms window in every 500 ms goes back to one
+// participant a core and the pool decides there (about 1 % of a loaded frame). Between samples a
+// run costs one steady_clock read (vDSO). Standby workers sleep on their own condition variable, so
+// an idle machine's runs never wake them. Where schedstat cannot be read (a kernel without
+// CONFIG_SCHED_INFO) or on one core, the default pool stays at one participant a core. Chunk
+// boundaries never depend on any of this (above), so the output is the same bits whatever the pool
+// decides, run by run.
 //
 // A ThreadPool is an explicit object passed down by the caller (no global pool). With
 // threads == 1 everything runs on the calling thread.
@@ -142,16 +146,16 @@ class ThreadPool {
   SchedulePerturbation perturb_;
   std::vector<std::thread> workers_;
   std::unique_ptr<Block[]> blocks_;  // [max_size_]
-  // The adaptive pool's samples (caller only): each worker's schedstat (-1: none), the last
-  // reading of it, and the smoothed window sums.
+  // The adaptive pool's samples (caller only): each worker's schedstat (-1: none) and the
+  // last reading of it.
   struct SchedStat {
     std::atomic<int> fd{-1};
     uint64_t run_ns = 0, wait_ns = 0;
     bool read = false;
   };
   std::unique_ptr<SchedStat[]> stats_;  // [max_size_]; [0], the caller, unused
-  std::chrono::steady_clock::time_point next_sample_{};
-  double window_run_ns_ = 0, window_wait_ns_ = 0;
+  std::chrono::steady_clock::time_point next_sample_{}, next_probe_{};
+  bool probing_ = false;  // this window runs at one participant a core, to measure
   int extra_ = 0;
   Use use_;
   // The next run's participants: a worker with self >= target_ sleeps on standby_wake_.
