@@ -27,9 +27,6 @@ constexpr std::chrono::microseconds kPoll(100);
 // How often the adaptive pool samples the workers' schedstat: long enough to span several of
 // the scheduler's slices (3-4 ms here), short enough to follow a process that starts or stops.
 constexpr std::chrono::milliseconds kSampleEvery(20);
-// With standby workers running, how often one window goes back to one participant a core to
-// see whether the other processes are still there (next_run_size): 1 window in 25.
-constexpr std::chrono::milliseconds kProbeEvery(500);
 // Too little runnable time in a window to judge: below it the decision stays as it was.
 constexpr double kMinRunnableNs = 5e6;
 // With more threads than cores, a poll yields the core between checks (sched_yield) instead
@@ -97,6 +94,19 @@ int adaptive_extra(int cores, int max_extra, int extra, int active, double run_n
   if (others < 0.2) return 0;
   if (others < 0.4) return extra;
   return int(std::clamp<long>(std::lround(2.0 * others), 1, max_extra));
+}
+
+int AdaptiveSchedule::step(int cores, int size, int max_extra, int64_t now_ms, double run_ns,
+                           double wait_ns) {
+  if (extra == 0 || probing) {
+    extra = adaptive_extra(cores, max_extra, extra, size, run_ns, wait_ns);
+    probing = false;
+    next_probe_ms = now_ms + kProbeEvery;
+  } else if (now_ms >= next_probe_ms) {
+    probing = true;
+    return size;
+  }
+  return size + extra;
 }
 
 ThreadPool::ThreadPool(int threads, SchedulePerturbation perturb) : perturb_(perturb) {
@@ -195,17 +205,11 @@ int ThreadPool::next_run_size() {
   // spins on its core, so its waits for a core are other processes' doing. With standby
   // workers in the runs the idle ones yield to each other and wait by design (a worker of
   // four on two cores waits most of the time though nothing else runs). So while they run,
-  // the pool goes back to one a core for one window every kProbeEvery and decides there.
-  if (extra_ == 0 || probing_) {
-    extra_ = adaptive_extra(cores_, max_size_ - size_, extra_, size_, run, wait);
-    probing_ = false;
-    next_probe_ = now + kProbeEvery;
-  } else if (now >= next_probe_) {
-    probing_ = true;
-    set_target(size_);
-    return size_;
-  }
-  set_target(size_ + extra_);
+  // the pool goes back to one a core for one window every AdaptiveSchedule::kProbeEvery ms
+  // and decides there.
+  const int64_t now_ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count();
+  set_target(schedule_.step(cores_, size_, max_size_ - size_, now_ms, run, wait));
   return target_.load(std::memory_order_relaxed);
 }
 

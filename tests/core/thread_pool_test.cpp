@@ -289,3 +289,30 @@ TEST_CASE("adaptive_extra: standby workers while other processes take cores, non
   // Many cores, one busy process beside 16 participants: others 1, two standby workers.
   CHECK(adaptive_extra(16, 2, 0, 16, 16 * 40 * ms * 16 / 17, 16 * 40 * ms / 17) == 2);
 }
+
+TEST_CASE(
+    "AdaptiveSchedule: standby workers join while a core is taken and leave once it is free") {
+  // A simulated machine, a sample every 20 ms: what a window reads depends on how many
+  // participants ran in it. At 2 (one a core) the worker waits only for other processes: 1/3
+  // of the time with one busy process, never without. At 4 its idle time is spent yielding to
+  // the other workers, so it reads as waiting most of the time either way.
+  glint::AdaptiveSchedule s;
+  const double ms = 1e6;
+  int n = 2;
+  int at4_loaded = 0, loaded = 0, back_at = -1;
+  for (int64_t t = 0; t < 4000; t += 20) {
+    const bool busy_process = t >= 400 && t < 2000;
+    const double run = n == 2 ? (busy_process ? 13.3 : 20.0) * ms : 1.0 * ms;
+    const double wait = n == 2 ? (busy_process ? 6.7 : 0.0) * ms : 30.0 * ms;
+    n = s.step(2, 2, 2, t, run, wait);
+    REQUIRE((n == 2 || n == 4));
+    if (t < 400) CHECK(n == 2);  // idle: one a core
+    if (busy_process && t >= 440) ++loaded, at4_loaded += n == 4;
+    if (t >= 2000 && n == 2 && back_at < 0) back_at = int(t);
+    if (back_at >= 0) CHECK(n == 2);  // once back, it stays
+  }
+  INFO(at4_loaded << " of " << loaded << " loaded windows at 4; back at 2 at " << back_at);
+  CHECK(at4_loaded >= loaded * 9 / 10);  // the probes: 1 window in 25
+  CHECK(back_at >= 2000);
+  CHECK(back_at <= 2000 + glint::AdaptiveSchedule::kProbeEvery + 40);
+}

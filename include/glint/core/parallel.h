@@ -82,6 +82,20 @@ constexpr int kMaxStandby = 2;
 // or when the workers were runnable for less than 5 ms (too little seen to judge).
 int adaptive_extra(int cores, int max_extra, int extra, int active, double run_ns, double wait_ns);
 
+// The adaptive pool's decisions over time (ThreadPool::run calls step() once a sample, every
+// 20 ms at most): a window at one participant a core (extra == 0, or a probe) decides by
+// adaptive_extra; while standby workers run, the windows say nothing (their idle workers
+// yield to each other), and the first sample kProbeEvery after the last decision starts a
+// probe: one window back at one participant a core. now_ms: any monotonic clock, in ms.
+struct AdaptiveSchedule {
+  static constexpr int64_t kProbeEvery = 500;  // ms: 1 window in 25 at one a core, loaded
+  int extra = 0;                               // the standby workers the runs use
+  bool probing = false;
+  int64_t next_probe_ms = 0;
+  // The participants of the next runs, from this window's readings (adaptive_extra's).
+  int step(int cores, int size, int max_extra, int64_t now_ms, double run_ns, double wait_ns);
+};
+
 class ThreadPool {
  public:
   // threads: total workers including the caller, a fixed pool; 0 (the default of every
@@ -154,9 +168,8 @@ class ThreadPool {
     bool read = false;
   };
   std::unique_ptr<SchedStat[]> stats_;  // [max_size_]; [0], the caller, unused
-  std::chrono::steady_clock::time_point next_sample_{}, next_probe_{};
-  bool probing_ = false;  // this window runs at one participant a core, to measure
-  int extra_ = 0;
+  std::chrono::steady_clock::time_point next_sample_{};
+  AdaptiveSchedule schedule_;
   Use use_;
   // The next run's participants: a worker with self >= target_ sleeps on standby_wake_.
   std::atomic<int> target_{1};
