@@ -1,6 +1,8 @@
 // Fixed-function state: depth tests, depth writes, blending, culling; resolve_box; stats.
 #include <doctest/doctest.h>
 
+#include <tuple>
+
 #include "test_shaders.h"
 
 using namespace glint;
@@ -266,28 +268,88 @@ TEST_CASE("clear: Renderer::clear sets every colour and depth, on any pool size"
 
 TEST_CASE("clear_first: a draw that clears first equals Renderer::clear then the draw") {
   // A small triangle (so that most tiles have an empty bin and must still be cleared) on a
-  // target whose size is not a multiple of the tile size, over stale contents.
+  // target whose size is not a multiple of the tile size, over stale contents: widths whose
+  // last tile is an even (22) and an odd (3) number of pixels, since the AVX2 clear stores two
+  // colours and eight depths at a time, then the rest.
   const TargetClear clear{glm::vec4(0.25f, -0.5f, 1.5f, 1.0f), 0.75f};
-  for (int threads : {1, 2, 3}) {
-    ThreadPool pool(threads);
-    Renderer renderer(pool);
-    ArrayVertexShader vs;
-    vs.clip = {glm::vec4(-0.2f, -0.2f, 0.5f, 1), glm::vec4(0.3f, -0.2f, 0.5f, 1),
-               glm::vec4(0.0f, 0.4f, 0.5f, 1)};
-    const std::vector<std::array<int32_t, 3>> tris = {{0, 1, 2}};
-    ConstantPixelShader ps(glm::vec4(0, 1, 0, 1));
-    Framebuffer expected(150, 97, glm::vec4(7), 0.1f), actual(150, 97, glm::vec4(7), 0.1f);
-    renderer.clear(expected, clear.color, clear.depth);
-    renderer.draw(make_call(vs, ps, tris, 3), expected);
-    DrawCall call = make_call(vs, ps, tris, 3);
-    call.clear_first = &clear;
-    renderer.draw(call, actual);
-    CHECK(actual.color == expected.color);
-    CHECK(actual.depth == expected.depth);
-    int drawn = 0;
-    for (const glm::vec4& p : actual.color) drawn += p == glm::vec4(0, 1, 0, 1);
-    CHECK(drawn > 100);  // the triangle is there, on a cleared background
-    CHECK(actual.color.front() == clear.color);
-    CHECK(actual.color.back() == clear.color);
+  for (const auto [width, height, isa] :
+       {std::tuple{150, 97, VectorIsa::kAvx2}, std::tuple{131, 67, VectorIsa::kAvx2},
+        std::tuple{131, 67, VectorIsa::kBaseline}})
+    for (int threads : {1, 2, 3}) {
+      CAPTURE(width);
+      CAPTURE(int(isa));
+      ThreadPool pool(threads);
+      Renderer renderer(pool);
+      renderer.set_isa(isa);
+      ArrayVertexShader vs;
+      vs.clip = {glm::vec4(-0.2f, -0.2f, 0.5f, 1), glm::vec4(0.3f, -0.2f, 0.5f, 1),
+                 glm::vec4(0.0f, 0.4f, 0.5f, 1)};
+      const std::vector<std::array<int32_t, 3>> tris = {{0, 1, 2}};
+      ConstantPixelShader ps(glm::vec4(0, 1, 0, 1));
+      Framebuffer expected(width, height, glm::vec4(7), 0.1f),
+          actual(width, height, glm::vec4(7), 0.1f);
+      renderer.clear(expected, clear.color, clear.depth);
+      renderer.draw(make_call(vs, ps, tris, 3), expected);
+      DrawCall call = make_call(vs, ps, tris, 3);
+      call.clear_first = &clear;
+      renderer.draw(call, actual);
+      CHECK(actual.color == expected.color);
+      CHECK(actual.depth == expected.depth);
+      int drawn = 0;
+      for (const glm::vec4& p : actual.color) drawn += p == glm::vec4(0, 1, 0, 1);
+      CHECK(drawn > 100);  // the triangle is there, on a cleared background
+      CHECK(actual.color.front() == clear.color);
+      CHECK(actual.color.back() == clear.color);
+    }
+}
+
+TEST_CASE("order: one draw merges overlapping triangles as one draw each would, small and large") {
+  // In one 32 x 32 tile, in this order: a small triangle; a large one over it (more than a
+  // batch of fragments: a full batch flushed mid-scan, holding the first one's pixels, while
+  // the first one's batch may still be waiting); a small one apart; and a small one
+  // behind that (its occlusion test runs while the one before is still to be merged). Under
+  // LESS at equal depths the first drawn wins, so any reordering of the batches shows. The
+  // reference draws each triangle in a draw of its own, one after another.
+  ArrayVertexShader vs;
+  vs.layout.count = 1;
+  std::vector<std::array<int32_t, 3>> tris;
+  auto add = [&](glm::vec2 a, glm::vec2 b, glm::vec2 c, float z, float value) {
+    const int32_t i = vs.add_window(a.x, a.y, z, kW, kH, 1.0f, {value});
+    vs.add_window(b.x, b.y, z, kW, kH, 1.0f, {value});
+    vs.add_window(c.x, c.y, z, kW, kH, 1.0f, {value});
+    tris.push_back({i, i + 1, i + 2});
+  };
+  add({4.2f, 1.6f}, {4.3f, 7.7f}, {9.6f, 1.7f}, 0.5f, 0.25f);        // small, in the first batch
+  add({1.1f, 1.3f}, {1.2f, 24.8f}, {24.7f, 1.4f}, 0.5f, 0.5f);       // large, over it
+  add({22.2f, 22.1f}, {22.3f, 29.7f}, {29.6f, 22.4f}, 0.5f, 0.75f);  // small, apart
+  add({21.1f, 21.3f}, {21.2f, 30.8f}, {30.7f, 21.4f}, 0.7f, 1.0f);   // behind the one before
+  VaryingPixelShader ps(1);
+  const int32_t nv = int32_t(vs.clip.size());
+  for (VectorIsa isa : {VectorIsa::kBaseline, VectorIsa::kAvx2}) {
+    for (int threads : {1, 2}) {
+      CAPTURE(int(isa));
+      CAPTURE(threads);
+      ThreadPool pool(threads);
+      Renderer r(pool);
+      r.set_isa(isa);
+      Framebuffer one(kW, kH), each(kW, kH);
+      r.draw(make_call(vs, ps, tris, nv), one);
+      const int64_t shaded_one = r.stats().fragments_shaded;
+      r.reset_stats();
+      for (const std::array<int32_t, 3>& t : tris) {
+        const std::vector<std::array<int32_t, 3>> single = {t};
+        r.draw(make_call(vs, ps, single, nv), each);
+      }
+      CHECK(one.color == each.color);
+      CHECK(one.depth == each.depth);
+      CHECK(shaded_one == r.stats().fragments_shaded);
+      int first = 0, large = 0, behind = 0;
+      for (const glm::vec4& p : one.color) {
+        first += p.r == 0.25f, large += p.r == 0.5f, behind += p.r == 1.0f;
+      }
+      CHECK(first > 10);   // the first triangle keeps its pixels under the large one
+      CHECK(large > 200);  // the large one is drawn, a few batches
+      CHECK(behind > 0);   // the one behind shows only outside the one in front of it
+    }
   }
 }
