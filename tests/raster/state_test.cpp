@@ -272,7 +272,7 @@ TEST_CASE("clear_first: a draw that clears first equals Renderer::clear then the
   // last tile is an even (22) and an odd (3) number of pixels, since the AVX2 clear stores two
   // colours and eight depths at a time, then the rest.
   const TargetClear clear{glm::vec4(0.25f, -0.5f, 1.5f, 1.0f), 0.75f};
-  for (const auto [width, height, isa] :
+  for (const auto& [width, height, isa] :
        {std::tuple{150, 97, VectorIsa::kAvx2}, std::tuple{131, 67, VectorIsa::kAvx2},
         std::tuple{131, 67, VectorIsa::kBaseline}})
     for (int threads : {1, 2, 3}) {
