@@ -127,7 +127,7 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
     const int64_t end = std::min<int64_t>(calls[c].vertex_count, begin + kVertexChunk);
     calls[c].vertex_shader->shade_vertices(int32_t(begin), int32_t(end), sc.clip.data() + begin,
                                            sc.varyings.data() + begin * kMaxVaryings);
-    detail::window_vertices(sc.clip.data(), begin, end, guard, W, H, sc.post);
+    detail::window_vertices(sc.clip.data(), begin, end, guard, W, H, sc.post, isa);
   });
   stats[0].vertex_ms += ms_since(t0);
 

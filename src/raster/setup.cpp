@@ -3,11 +3,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
 #endif
 
 namespace glint::raster::detail {
@@ -228,8 +233,10 @@ void to_window(const glm::vec4& clip, int width, int height, int32_t& X, int32_t
   window_of(clip, width, height, X, Y, z, inv_w);
 }
 
-void window_vertices(const glm::vec4* clip, int64_t begin, int64_t end, GuardBand guard, int width,
-                     int height, PostVertices& post) {
+namespace {
+
+void window_vertices_scalar(const glm::vec4* clip, int64_t begin, int64_t end, GuardBand guard,
+                            int width, int height, PostVertices& post) {
   for (int64_t v = begin; v < end; ++v) {
     const uint8_t code = outcode_of(clip[v], guard);
     post.outcode[size_t(v)] = code;
@@ -237,6 +244,93 @@ void window_vertices(const glm::vec4* clip, int64_t begin, int64_t end, GuardBan
       window_of(clip[v], width, height, post.X[size_t(v)], post.Y[size_t(v)], post.z[size_t(v)],
                 post.inv_w[size_t(v)]);
   }
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// Four vertices a time, each lane the scalar loop's operations in its order: the plane
+// distances in double (vcvtps2pd is exact, and the add, subtract and multiply are the IEEE
+// ones, never contracted by intrinsics), the window position in float, rounded by cvtps2dq
+// in the current mode as cvtss2si is, and the clamps as min / max in the operand order that
+// gives std::clamp's result (fragment_batch.cpp's depth clamp does the same). The window data
+// is stored for every lane: PostVertices is valid only where the outcode is 0, and a lane
+// with another outcode (a non-finite one included: the float operations raise no trap)
+// leaves unread values. Returns the first vertex it did not do.
+__attribute__((target("avx2"))) int64_t window_vertices_avx2(const glm::vec4* clip, int64_t begin,
+                                                             int64_t end, GuardBand guard,
+                                                             int width, int height,
+                                                             PostVertices& post) {
+  const __m256d gx = _mm256_set1_pd(double(guard.x)), gy = _mm256_set1_pd(double(guard.y));
+  const __m256d min_w = _mm256_set1_pd(double(kMinClipW)), zero_d = _mm256_setzero_pd();
+  const __m128 inf = _mm_set1_ps(std::numeric_limits<float>::infinity());
+  const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+  const __m128 one = _mm_set1_ps(1.0f), half = _mm_set1_ps(0.5f), zero = _mm_setzero_ps();
+  const __m128 fw = _mm_set1_ps(float(width)), fh = _mm_set1_ps(float(height));
+  const __m128 scale = _mm_set1_ps(float(kSubpixelScale));
+  const __m128 lo = _mm_set1_ps(-float(kMaxFixed)), hi = _mm_set1_ps(float(kMaxFixed));
+  int64_t v = begin;
+  for (; v + 4 <= end; v += 4) {
+    __m128 x = _mm_loadu_ps(&clip[v].x), y = _mm_loadu_ps(&clip[v + 1].x);
+    __m128 z = _mm_loadu_ps(&clip[v + 2].x), w = _mm_loadu_ps(&clip[v + 3].x);
+    _MM_TRANSPOSE4_PS(x, y, z, w);  // now x = the four x, and so on
+    // Finite: |c| < inf for all four components (a NaN compares false).
+    const __m128 finite = _mm_and_ps(_mm_and_ps(_mm_cmplt_ps(_mm_and_ps(x, abs_mask), inf),
+                                                _mm_cmplt_ps(_mm_and_ps(y, abs_mask), inf)),
+                                     _mm_and_ps(_mm_cmplt_ps(_mm_and_ps(z, abs_mask), inf),
+                                                _mm_cmplt_ps(_mm_and_ps(w, abs_mask), inf)));
+    const __m256d xd = _mm256_cvtps_pd(x), yd = _mm256_cvtps_pd(y);
+    const __m256d zd = _mm256_cvtps_pd(z), wd = _mm256_cvtps_pd(w);
+    // plane_distance's expressions, plane by plane, each "< 0" its bit.
+    const __m256d d[kPlaneCount] = {
+        zd,                                        // kNear
+        _mm256_sub_pd(wd, zd),                     // kFar
+        _mm256_sub_pd(wd, min_w),                  // kW
+        _mm256_add_pd(xd, _mm256_mul_pd(gx, wd)),  // kLeft
+        _mm256_sub_pd(_mm256_mul_pd(gx, wd), xd),  // kRight
+        _mm256_sub_pd(_mm256_mul_pd(gy, wd), yd),  // kTop
+        _mm256_add_pd(yd, _mm256_mul_pd(gy, wd)),  // kBottom
+    };
+    // Each plane's "< 0" lanes (all ones in 64 bits) and its bit, OR-ed: the four codes in
+    // 64-bit lanes; a lane with a non-finite component gets kOutNonFinite alone.
+    __m256i codes = _mm256_setzero_si256();
+    for (int plane = 0; plane < kPlaneCount; ++plane)
+      codes = _mm256_or_si256(
+          codes, _mm256_and_si256(_mm256_castpd_si256(_mm256_cmp_pd(d[plane], zero_d, _CMP_LT_OQ)),
+                                  _mm256_set1_epi64x(int64_t(1) << plane)));
+    const __m256i finite64 = _mm256_cvtepi32_epi64(_mm_castps_si128(finite));
+    codes = _mm256_blendv_epi8(_mm256_set1_epi64x(kOutNonFinite), codes, finite64);
+    // The low 32 bits of each 64-bit lane together, then packed to bytes (each < 256).
+    const __m128i codes32 = _mm256_castsi256_si128(
+        _mm256_permutevar8x32_epi32(codes, _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
+    const __m128i codes8 = _mm_packus_epi16(_mm_packus_epi32(codes32, codes32), codes32);
+    const int32_t packed = _mm_cvtsi128_si32(codes8);
+    std::memcpy(post.outcode.data() + v, &packed, 4);
+    // window_of, four lanes.
+    const __m128 inv_w = _mm_div_ps(one, w);
+    const __m128 xw = _mm_mul_ps(_mm_add_ps(_mm_mul_ps(_mm_mul_ps(x, inv_w), half), half), fw);
+    const __m128 yw = _mm_mul_ps(_mm_sub_ps(half, _mm_mul_ps(_mm_mul_ps(y, inv_w), half)), fh);
+    auto snap = [&](__m128 t) __attribute__((target("avx2"))) {
+      return _mm_cvtps_epi32(_mm_min_ps(hi, _mm_max_ps(lo, _mm_mul_ps(t, scale))));
+    };
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(post.X.data() + v), snap(xw));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(post.Y.data() + v), snap(yw));
+    _mm_storeu_ps(post.z.data() + v, _mm_min_ps(one, _mm_max_ps(zero, _mm_mul_ps(z, inv_w))));
+    _mm_storeu_ps(post.inv_w.data() + v, inv_w);
+  }
+  return v;
+}
+#endif
+
+}  // namespace
+
+void window_vertices(const glm::vec4* clip, int64_t begin, int64_t end, GuardBand guard, int width,
+                     int height, PostVertices& post, VectorIsa isa) {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  if (isa == VectorIsa::kAvx2)
+    begin = window_vertices_avx2(clip, begin, end, guard, width, height, post);
+#else
+  (void)isa;
+#endif
+  window_vertices_scalar(clip, begin, end, guard, width, height, post);
 }
 
 namespace {

@@ -14,6 +14,7 @@
 
 #include <glm/vec4.hpp>
 
+#include "glint/core/vector_isa.h"
 #include "glint/raster/fixed_point.h"
 #include "glint/raster/pipeline.h"
 
@@ -91,9 +92,11 @@ uint8_t outcode(const glm::vec4& clip, GuardBand guard);
 
 // outcode, and to_window where it is 0, of vertices [begin, end) of `clip` into `post`: the
 // vertex stage's loop, beside the two so that they are inlined into it (the 128 x 128
-// sphere's vertex stage 3 % faster than with a call each per vertex).
+// sphere's vertex stage 3 % faster than with a call each per vertex). With kAvx2, four
+// vertices a time, the same outcodes and, where the outcode is 0, the same window data; where
+// it is not, the window data is left unspecified (the baseline leaves it untouched).
 void window_vertices(const glm::vec4* clip, int64_t begin, int64_t end, GuardBand guard, int width,
-                     int height, PostVertices& post);
+                     int height, PostVertices& post, VectorIsa isa = VectorIsa::kBaseline);
 
 // Sets up triangles [begin, end) of the draw into `out` (cleared first). A triangle's vertex
 // index outside [0, vertex_count) throws std::out_of_range naming the triangle and the index

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -188,6 +189,117 @@ TEST_CASE("determinism: the baseline (SSE2) and AVX2 batch loops give the same b
     CHECK(wide_stats.fragments_shaded == base_stats.fragments_shaded);
     CHECK(same_bits(base, wide));
   }
+}
+
+TEST_CASE("determinism: the baseline and AVX2 vertex loops give the same outcodes and windows") {
+  // The vertex stage's outcodes and window positions (setup.cpp's window_vertices, four lanes a
+  // time with AVX2) on hostile clip positions: components on and beside every clip plane (the
+  // guard band's included), w at and below kMinClipW, zero and negative, signed zeros, NaN and
+  // infinities, and window positions at snapping's rounding ties; 4,003 vertices, so the loop's
+  // scalar tail runs too. Any outcode that differs changes which triangles are culled and
+  // clipped (the stats), and any window position the image.
+  if (best_vector_isa() != VectorIsa::kAvx2)
+    MESSAGE("this CPU has no AVX2: both renders take the baseline loop");
+  const int W = 256, H = 192;
+  const GuardBand g = guard_band(W, H);
+  std::mt19937 rng(1977);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f), depth(0.0f, 1.0f), val(0.0f, 1.0f);
+  std::uniform_int_distribution<int> pick(0, 11), tie(0, 65535);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  auto component = [&](float w, float guard) {  // x or y for this w
+    switch (pick(rng)) {
+      case 0:
+        return guard * w;  // on the guard plane
+      case 1:
+        return -guard * w;
+      case 2:
+        return std::nextafter(guard * w, inf);  // beside it
+      case 3:
+        return std::nextafter(-guard * w, -inf);
+      case 4:
+        return (float(tie(rng)) + 0.5f) / 32768.0f - 1.0f;  // a snapping tie at w = 1
+      case 5:
+        return pick(rng) < 6 ? nan : (pick(rng) < 6 ? inf : -inf);
+      case 6:
+        return -0.0f;
+      default:
+        return unit(rng) * w;
+    }
+  };
+  ArrayVertexShader vs;
+  vs.layout.count = 2;
+  for (int v = 0; v < 4003; ++v) {
+    float w = 1.0f;
+    switch (pick(rng)) {
+      case 0:
+        w = kMinClipW;
+        break;
+      case 1:
+        w = std::nextafter(kMinClipW, 0.0f);
+        break;
+      case 2:
+        w = 0.0f;
+        break;
+      case 3:
+        w = -0.5f;
+        break;
+      case 4:
+        w = 0.25f + 2.0f * val(rng);
+        break;
+      default:
+        break;  // 1: the ties of case 4 below are ties at w = 1
+    }
+    float z = depth(rng) * w;
+    switch (pick(rng)) {
+      case 0:
+        z = 0.0f;
+        break;
+      case 1:
+        z = w;
+        break;
+      case 2:
+        z = -0.0f;
+        break;
+      case 3:
+        z = std::nextafter(0.0f, -1.0f);
+        break;
+      case 4:
+        z = std::nextafter(w, inf);
+        break;
+      default:
+        break;
+    }
+    vs.clip.emplace_back(component(w, g.x), component(w, g.y), z, w);
+    vs.values.insert(vs.values.end(), {val(rng), val(rng)});
+  }
+  std::vector<std::array<int32_t, 3>> tris;
+  std::uniform_int_distribution<int32_t> vertex(0, 4002);
+  for (int t = 0; t < 6000; ++t) tris.push_back({vertex(rng), vertex(rng), vertex(rng)});
+  const VaryingPixelShader ps(2);
+  auto render = [&](VectorIsa isa, DrawStats& stats) {
+    ThreadPool pool(2);
+    Renderer renderer(pool);
+    renderer.set_isa(isa);
+    Framebuffer fb(W, H, glm::vec4(0, 0, 0, 1));
+    DrawCall call = make_call(vs, ps, tris, int32_t(vs.clip.size()));
+    call.state.cull = CullMode::kNone;
+    call.state.depth_test = DepthTest::kLessEqual;
+    call.state.blend = BlendMode::kAdd;
+    renderer.draw(call, fb);
+    stats = renderer.stats();
+    return fb;
+  };
+  DrawStats base_stats, wide_stats;
+  const Framebuffer base = render(VectorIsa::kBaseline, base_stats);
+  const Framebuffer wide = render(VectorIsa::kAvx2, wide_stats);
+  CHECK(base_stats.triangles_clipped > 1000);  // the planes are reached
+  CHECK(base_stats.triangles_rasterized > 1000);
+  CHECK(wide_stats.triangles_culled == base_stats.triangles_culled);
+  CHECK(wide_stats.triangles_clipped == base_stats.triangles_clipped);
+  CHECK(wide_stats.triangles_rasterized == base_stats.triangles_rasterized);
+  CHECK(wide_stats.fragments_shaded == base_stats.fragments_shaded);
+  CHECK(same_bits(base, wide));
 }
 
 namespace {
