@@ -178,6 +178,7 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   uniforms.material = scene.material;
   uniforms.lights = shading::to_shader_lights(scene.lights);
   uniforms.view = inputs.camera.view_point;
+  uniforms.isa = renderer_.isa();
   FrameResult& result = result_;
   result.times = {};
   result.stats = {};

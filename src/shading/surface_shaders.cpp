@@ -7,6 +7,10 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#endif
+
 namespace glint::shading {
 
 using raster::FragmentBatch;
@@ -67,13 +71,86 @@ SurfaceVertexShader::SurfaceVertexShader(const mesh::TriangleMesh& mesh, const S
     : mesh_(mesh),
       clip_from_object_(u.clip_from_world * u.world_from_object),
       world_from_object_(u.world_from_object),
-      normal_from_object_(glm::transpose(glm::inverse(glm::dmat3(u.world_from_object)))) {}
+      normal_from_object_(glm::transpose(glm::inverse(glm::dmat3(u.world_from_object)))),
+      isa_(u.isa) {}
 
 VaryingLayout SurfaceVertexShader::varyings() const { return perspective_varyings(6); }
 
+namespace {
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// SurfaceVertexShader::shade_vertices four vertices a time: every value below is four
+// vertices' in a 4-lane double, made by the operations glm's scalar code does, in its order
+// (mat4 * vec4: (m0 x + m1 y) + (m2 z + m3 w); mat3 * vec3 per row: (a x + b y) + c z;
+// normalize: v * (1 / sqrt((x x + y y) + z z))), so each lane gives the scalar loop's bits
+// (intrinsics are never contracted into FMAs). Returns the first vertex it did not do.
+__attribute__((target("avx2"))) int32_t shade_vertices_avx2(
+    const glm::dmat4& clip_m, const glm::dmat4& world_m, const glm::dmat3& normal_m,
+    const glm::dvec3* positions, const glm::dvec3* normals, int32_t begin, int32_t end,
+    glm::vec4* clip, float* varyings) {
+  const __m256d one = _mm256_set1_pd(1.0);
+  auto lanes = [&](const glm::dvec3* v, int c) __attribute__((target("avx2"))) {
+    return _mm256_setr_pd(v[0][c], v[1][c], v[2][c], v[3][c]);
+  };
+  auto bc = [&](double v) __attribute__((target("avx2"))) { return _mm256_set1_pd(v); };
+  // Capturing lambdas: a captureless one also gets a function-pointer conversion, built
+  // without the target (GCC -Wpsabi). Row r of m * (x, y, z, 1), as glm's mat4 * vec4 makes it.
+  auto row4 = [&](const glm::dmat4& m, int r, __m256d x, __m256d y, __m256d z)
+      __attribute__((target("avx2"))) {
+    const __m256d a0 = _mm256_add_pd(_mm256_mul_pd(bc(m[0][r]), x), _mm256_mul_pd(bc(m[1][r]), y));
+    const __m256d a1 =
+        _mm256_add_pd(_mm256_mul_pd(bc(m[2][r]), z), _mm256_mul_pd(bc(m[3][r]), one));
+    return _mm256_add_pd(a0, a1);
+  };
+  int32_t i = begin;
+  for (; i + 4 <= end; i += 4) {
+    const __m256d x = lanes(positions + i, 0), y = lanes(positions + i, 1),
+                  z = lanes(positions + i, 2);
+    // Clip position: four rows, then transposed to the four vertices' vec4.
+    __m128 c0 = _mm256_cvtpd_ps(row4(clip_m, 0, x, y, z));
+    __m128 c1 = _mm256_cvtpd_ps(row4(clip_m, 1, x, y, z));
+    __m128 c2 = _mm256_cvtpd_ps(row4(clip_m, 2, x, y, z));
+    __m128 c3 = _mm256_cvtpd_ps(row4(clip_m, 3, x, y, z));
+    _MM_TRANSPOSE4_PS(c0, c1, c2, c3);
+    float* out_clip = &clip[i - begin].x;
+    _mm_storeu_ps(out_clip, c0), _mm_storeu_ps(out_clip + 4, c1);
+    _mm_storeu_ps(out_clip + 8, c2), _mm_storeu_ps(out_clip + 12, c3);
+    // World position and normal.
+    alignas(16) float v[6][4];
+    for (int r = 0; r < 3; ++r) _mm_store_ps(v[r], _mm256_cvtpd_ps(row4(world_m, r, x, y, z)));
+    const __m256d nx = lanes(normals + i, 0), ny = lanes(normals + i, 1),
+                  nz = lanes(normals + i, 2);
+    __m256d n[3];
+    for (int r = 0; r < 3; ++r)
+      n[r] = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(bc(normal_m[0][r]), nx),
+                                         _mm256_mul_pd(bc(normal_m[1][r]), ny)),
+                           _mm256_mul_pd(bc(normal_m[2][r]), nz));
+    const __m256d dot =
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(n[0], n[0]), _mm256_mul_pd(n[1], n[1])),
+                      _mm256_mul_pd(n[2], n[2]));
+    const __m256d inv = _mm256_div_pd(one, _mm256_sqrt_pd(dot));
+    for (int r = 0; r < 3; ++r) _mm_store_ps(v[3 + r], _mm256_cvtpd_ps(_mm256_mul_pd(n[r], inv)));
+    for (int k = 0; k < 4; ++k) {
+      float* out = varyings + size_t(i - begin + k) * kMaxVaryings;
+      for (int r = 0; r < 6; ++r) out[r] = v[r][k];
+    }
+  }
+  return i;
+}
+#endif
+
+}  // namespace
+
 void SurfaceVertexShader::shade_vertices(int32_t begin, int32_t end, glm::vec4* clip,
                                          float* varyings) const {
-  for (int32_t i = begin; i < end; ++i) {
+  int32_t i = begin;
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  if (isa_ == VectorIsa::kAvx2)
+    i = shade_vertices_avx2(clip_from_object_, world_from_object_, normal_from_object_,
+                            mesh_.positions.data(), mesh_.normals.data(), begin, end, clip,
+                            varyings);
+#endif
+  for (; i < end; ++i) {
     const glm::dvec4 p(mesh_.positions[i], 1.0);
     clip[i - begin] = glm::vec4(clip_from_object_ * p);
     const glm::dvec3 w = glm::dvec3(world_from_object_ * p);

@@ -17,6 +17,7 @@
 #include "glint/shading/surface_shaders.h"
 
 using namespace glint;
+using namespace glint::shading;
 
 namespace {
 
@@ -149,5 +150,69 @@ TEST_CASE("Phong with k_s = 0 has no specular term: an undefined H (L = -V) stay
       else
         CHECK(same_bits(ref, color[0]));
     }
+  }
+}
+
+TEST_CASE("surface vertex shader: the AVX2 vertex loop gives the baseline's bits") {
+  // Four vertices a time against one at a time: positions from 1e-6 to 1e6, normals of any
+  // length, zero (normalize's 0 / 0: NaN either way) and huge, a world transform with a
+  // rotation, scale and translation and a perspective projection, 1,003 vertices so that the
+  // scalar tail runs too; every output float compared bit for bit.
+  if (best_vector_isa() != VectorIsa::kAvx2)
+    MESSAGE("this CPU has no AVX2: both runs take the baseline loop");
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), e(-6.0, 6.0);
+  mesh::TriangleMesh mesh;
+  for (int i = 0; i < 1003; ++i) {
+    mesh.positions.push_back(glm::dvec3(u(rng), u(rng), u(rng)) * std::pow(10.0, e(rng)));
+    glm::dvec3 n(u(rng), u(rng), u(rng));
+    if (i % 97 == 0) n = glm::dvec3(0.0);
+    if (i % 89 == 0) n *= 1e150;
+    mesh.normals.push_back(n);
+  }
+  SurfaceUniforms uniforms;
+  uniforms.world_from_object =
+      glm::dmat4(0.8, 0.6, 0.0, 0.0, -0.6, 0.8, 0.0, 0.0, 0.0, 0.0, 2.5, 0.0, 0.3, -1.7, 4.1, 1.0);
+  uniforms.clip_from_world = glm::dmat4(1.2, 0.0, 0.0, 0.0, 0.0, 1.6, 0.0, 0.0, 0.0, 0.0, -1.002,
+                                        -1.0, 0.0, 0.0, -0.2002, 0.0);
+  auto shade = [&](VectorIsa isa, std::vector<glm::vec4>& clip, std::vector<float>& varyings) {
+    uniforms.isa = isa;
+    const SurfaceVertexShader vs(mesh, uniforms);
+    const int32_t n = int32_t(mesh.positions.size());
+    clip.assign(size_t(n), glm::vec4(0));
+    varyings.assign(size_t(n) * raster::kMaxVaryings, 0.0f);
+    vs.shade_vertices(0, 501, clip.data(), varyings.data());  // two calls: a tail in each
+    vs.shade_vertices(501, n, clip.data() + 501, varyings.data() + 501 * raster::kMaxVaryings);
+  };
+  std::vector<glm::vec4> clip_base, clip_wide;
+  std::vector<float> var_base, var_wide;
+  shade(VectorIsa::kBaseline, clip_base, var_base);
+  shade(VectorIsa::kAvx2, clip_wide, var_wide);
+  CHECK(std::memcmp(clip_base.data(), clip_wide.data(), clip_base.size() * sizeof(glm::vec4)) == 0);
+  CHECK(std::memcmp(var_base.data(), var_wide.data(), var_base.size() * sizeof(float)) == 0);
+  int nan_normals = 0;
+  for (size_t i = 0; i < mesh.positions.size(); ++i)
+    nan_normals += std::isnan(var_base[i * raster::kMaxVaryings + 3]);
+  CHECK(nan_normals == 11);  // the zero normals: the NaN path is compared too
+
+  // Through the float outputs an order of the double operations shows only where it moves a
+  // result across a float rounding boundary, which random inputs almost never do: here one
+  // row of the clip transform is built so that glm's (m0 x + m1 y) + (m2 z + m3 w) gives
+  // 1 + 2^-24 + 2^-52 (rounds up to 1 + 2^-23 in float) and ((m0 x + m1 y) + m2 z) + m3 w
+  // gives 1 + 2^-24 (a tie: rounds to 1). Five vertices: four in the lanes, one in the tail.
+  mesh::TriangleMesh one;
+  for (int i = 0; i < 5; ++i)
+    one.positions.push_back({1.0, 1.0, 1.0}), one.normals.push_back({0, 0, 1});
+  SurfaceUniforms tie;
+  tie.clip_from_world[1][0] = std::ldexp(1.0, -24);
+  tie.clip_from_world[2][0] = std::ldexp(1.0, -53);
+  tie.clip_from_world[3][0] = std::ldexp(1.0, -53);
+  for (const VectorIsa isa : {VectorIsa::kBaseline, VectorIsa::kAvx2}) {
+    tie.isa = isa;
+    const SurfaceVertexShader vs(one, tie);
+    std::vector<glm::vec4> clip(5);
+    std::vector<float> varyings(5 * raster::kMaxVaryings);
+    vs.shade_vertices(0, 5, clip.data(), varyings.data());
+    for (const glm::vec4& c : clip) CHECK(c.x == std::nextafter(1.0f, 2.0f));
   }
 }

@@ -32,6 +32,9 @@ struct SurfaceUniforms {
   Material material;
   std::vector<ShaderLight> lights;  // world space
   ViewPoint view;
+  // The vertex stage's build (SurfaceVertexShader): kAvx2 runs four vertices a time, with the
+  // same bits (each lane the scalar loop's double operations, in its order).
+  VectorIsa isa = VectorIsa::kBaseline;
 };
 
 std::vector<ShaderLight> to_shader_lights(const std::vector<Light>& lights);
@@ -47,6 +50,7 @@ class SurfaceVertexShader final : public raster::VertexShader {
   glm::dmat4 clip_from_object_;
   glm::dmat4 world_from_object_;
   glm::dmat3 normal_from_object_;
+  VectorIsa isa_;
 };
 
 class GouraudVertexShader final : public raster::VertexShader {
