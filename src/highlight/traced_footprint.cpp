@@ -7,7 +7,7 @@
 #include <numbers>
 
 #if defined(__SSE2__)
-#include <emmintrin.h>
+#include <immintrin.h>
 #endif
 
 #include <glm/geometric.hpp>
@@ -88,7 +88,7 @@ struct Walk {
     glm::dvec3 l{0.0}, h{0.0};  // L^ and H^ at q
     bool inside() const { return defined && nh >= 0 && nl > 0; }
   };
-  Margin margin(const SectionPoint& q) const {
+  [[gnu::always_inline]] Margin margin(const SectionPoint& q) const {
     Margin m;
     const double nn = glm::dot(q.n, q.n);
     if (!(nn > 0)) return m;
@@ -357,21 +357,49 @@ constexpr int kPolishSteps = 40;
 struct PolishRays {
   int rays = 0;
   double uc = 0, vc = 0;
-  alignas(16) std::array<double, kMaxFootprintRays> cc{}, nn{}, cu{}, nv{}, r{};
+  alignas(32) std::array<double, kMaxFootprintRays> cc{}, nn{}, cu{}, nv{}, r{};
 };
 
 // -IoU at (ln A, ln B); 1 (worse than any IoU) where p is not inside the ellipse. Each ray's
 // rho (the positive root of qa rho^2 - 2 qb rho + c0 = 0; c0 < 0: one root of each sign) and
-// its min and max with r_k squared, two rays to an SSE2 register (the same IEEE operations as
-// the scalar lines, lane by lane); the sums then in ray order, so the value is the scalar
-// loop's to the bit.
-double negative_iou(const PolishRays& p, double la, double lb) {
+// its min and max with r_k squared, two rays to an SSE2 register, or four to an AVX one where
+// the CPU has AVX2 (the same IEEE operations as the scalar lines, lane by lane, no FMA); the
+// sums then in ray order, so the value is the scalar loop's to the bit on either path. (The
+// division and the square root, one each a ray, are the evaluation's cost: 75 evaluations a
+// projector on table_head2, so the wider lanes; lo2 and hi2 are written before they are read,
+// ray by ray, so they are not zeroed.)
+#if defined(__SSE2__)
+#pragma GCC push_options
+#pragma GCC target("avx2")
+int iou_terms_avx2(const PolishRays& p, double ia, double ib, double c0, double* lo2, double* hi2) {
+  int k = 0;
+  const __m256d via = _mm256_set1_pd(ia), vib = _mm256_set1_pd(ib), vc0 = _mm256_set1_pd(c0);
+  for (; k + 4 <= p.rays; k += 4) {
+    const size_t i = size_t(k);
+    const __m256d qa = _mm256_add_pd(_mm256_mul_pd(_mm256_load_pd(&p.cc[i]), via),
+                                     _mm256_mul_pd(_mm256_load_pd(&p.nn[i]), vib));
+    const __m256d qb = _mm256_add_pd(_mm256_mul_pd(_mm256_load_pd(&p.cu[i]), via),
+                                     _mm256_mul_pd(_mm256_load_pd(&p.nv[i]), vib));
+    const __m256d disc = _mm256_sub_pd(_mm256_mul_pd(qb, qb), _mm256_mul_pd(qa, vc0));
+    const __m256d rho = _mm256_div_pd(_mm256_add_pd(qb, _mm256_sqrt_pd(disc)), qa);
+    const __m256d r = _mm256_load_pd(&p.r[i]);
+    const __m256d lo = _mm256_min_pd(rho, r), hi = _mm256_max_pd(rho, r);
+    _mm256_store_pd(&lo2[i], _mm256_mul_pd(lo, lo));
+    _mm256_store_pd(&hi2[i], _mm256_mul_pd(hi, hi));
+  }
+  return k;
+}
+#pragma GCC pop_options
+#endif
+
+double negative_iou(const PolishRays& p, bool avx2_lanes, double la, double lb) {
   const double ia = std::exp(-2 * la), ib = std::exp(-2 * lb);  // 1 / A^2, 1 / B^2
   const double c0 = p.uc * p.uc * ia + p.vc * p.vc * ib - 1;
   if (!(c0 < 0)) return 1.0;
-  alignas(16) std::array<double, kMaxFootprintRays> lo2{}, hi2{};
+  alignas(32) std::array<double, kMaxFootprintRays> lo2, hi2;
   int k = 0;
 #if defined(__SSE2__)
+  if (avx2_lanes) k = iou_terms_avx2(p, ia, ib, c0, lo2.data(), hi2.data());
   const __m128d via = _mm_set1_pd(ia), vib = _mm_set1_pd(ib), vc0 = _mm_set1_pd(c0);
   for (; k + 2 <= p.rays; k += 2) {
     const __m128d qa = _mm_add_pd(_mm_mul_pd(_mm_load_pd(&p.cc[size_t(k)]), via),
@@ -405,7 +433,7 @@ double negative_iou(const PolishRays& p, double la, double lb) {
 void polish_semi_axes(int rays, const std::array<double, kMaxFootprintRays>& cs,
                       const std::array<double, kMaxFootprintRays>& sn,
                       const std::array<double, kMaxFootprintRays>& scaled, double uc, double vc,
-                      double* A, double* B) {
+                      bool avx2_lanes, double* A, double* B) {
   PolishRays p;
   p.rays = rays;
   p.uc = uc;
@@ -417,9 +445,9 @@ void polish_semi_axes(int rays, const std::array<double, kMaxFootprintRays>& cs,
     p.nv[k] = sn[k] * vc;
     p.r[k] = scaled[k];
   }
-  const NelderMeadResult best =
-      nelder_mead_2d([&](double la, double lb) { return negative_iou(p, la, lb); }, std::log(*A),
-                     std::log(*B), {.step = 0.1, .max_steps = kPolishSteps, .tolerance = 1e-7});
+  const NelderMeadResult best = nelder_mead_2d(
+      [&](double la, double lb) { return negative_iou(p, avx2_lanes, la, lb); }, std::log(*A),
+      std::log(*B), {.step = 0.1, .max_steps = kPolishSteps, .tolerance = 1e-7});
   if (best.improved()) {
     *A = std::exp(best.x);
     *B = std::exp(best.y);
@@ -431,7 +459,7 @@ void polish_semi_axes(int rays, const std::array<double, kMaxFootprintRays>& cs,
 TracedFootprint trace_footprint(const mesh::TriangleMesh& mesh,
                                 const mesh::MeshAdjacency& adjacency, const SpecularPoint& point,
                                 const ObjectLight& light, const ObjectEye& eye,
-                                const ProjectorParams& params) {
+                                const ProjectorParams& params, VectorIsa isa) {
   TracedFootprint out;
   FootprintTrace& tr = out.trace;
   const int rays = params.footprint_rays;
@@ -490,7 +518,10 @@ TracedFootprint trace_footprint(const mesh::TriangleMesh& mesh,
     f.offset_max = a0 * uc;
     f.offset_min = b0 * vc;
     double A = 2 * std::sqrt(std::max(0.0, var_u)), B = 2 * std::sqrt(std::max(0.0, var_v));
-    if (A > 0 && B > 0) polish_semi_axes(rays, cs, sn, scaled, uc, vc, &A, &B);
+    if (A > 0 && B > 0) {
+      const bool avx2_lanes = isa == VectorIsa::kAvx2 && best_vector_isa() == VectorIsa::kAvx2;
+      polish_semi_axes(rays, cs, sn, scaled, uc, vc, avx2_lanes, &A, &B);
+    }
     f.half_max = a0 * A;
     f.half_min = b0 * B;
     // A region that is a sliver at p (most rays ended where they started: p on the region's

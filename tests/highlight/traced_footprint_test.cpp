@@ -352,3 +352,37 @@ TEST_CASE(
           doctest::Approx(paper[i].tracking_size).epsilon(0.01));
   }
 }
+
+TEST_CASE("traced footprint: the polish's AVX2 lanes give the SSE2 lanes' bits") {
+  // The polish's objective runs four rays a register where the CPU has AVX2, two otherwise;
+  // the footprint must not depend on which (determinism across machines). Off-centre regions
+  // whose polish moves the moments' semi-axes, at every ray count a scene may ask for.
+  if (best_vector_isa() != VectorIsa::kAvx2) {
+    WARN("no AVX2 on this CPU: the AVX2 lanes are not exercised");
+    return;
+  }
+  ObjectEye eye;
+  eye.position = {0.4, 0.3, 4.0};
+  const Lit lits[] = {
+      Lit(ellipsoid({1.0, 0.7, 0.5}, 96, 48), directional({0.4, 0.8, 0.5}),
+          orthographic({0.3, 0.2, 1})),
+      Lit(ellipsoid({1.3, 0.9, 0.7}, 48, 24), directional({-0.5, 0.6, 0.7}), eye),
+  };
+  for (const Lit& lit : lits)
+    for (const double s_t : {0.8, 0.9, 0.95})
+      for (int rays = 4; rays <= kMaxFootprintRays; rays += 4) {
+        const ProjectorParams params = traced_params(s_t, rays);
+        const TracedFootprint wide = trace_footprint(lit.pm.mesh, lit.adjacency, lit.point,
+                                                     lit.light, lit.eye, params, VectorIsa::kAvx2);
+        const TracedFootprint narrow =
+            trace_footprint(lit.pm.mesh, lit.adjacency, lit.point, lit.light, lit.eye, params,
+                            VectorIsa::kBaseline);
+        CAPTURE(s_t);
+        CAPTURE(rays);
+        REQUIRE(wide.trace.fitted);
+        CHECK(wide.footprint.half_max == narrow.footprint.half_max);  // to the bit
+        CHECK(wide.footprint.half_min == narrow.footprint.half_min);
+        CHECK(wide.footprint.offset_max == narrow.footprint.offset_max);
+        CHECK(wide.footprint.offset_min == narrow.footprint.offset_min);
+      }
+}

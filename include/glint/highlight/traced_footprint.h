@@ -64,6 +64,7 @@
 #include <array>
 #include <cstdint>
 
+#include "glint/core/vector_isa.h"
 #include "glint/highlight/projector.h"
 #include "glint/highlight/specular_points.h"
 #include "glint/mesh/adjacency.h"
@@ -93,10 +94,11 @@ struct TracedFootprint {
 
 // The traced footprint of `point` (see above) for params.threshold, radius_bound,
 // footprint_rays, scale_max and scale_min. Light and eye in object space, as for
-// find_specular_points.
+// find_specular_points. isa: the polish's lanes, kAvx2 four rays a register where the CPU has
+// AVX2 (best_vector_isa), kBaseline two (SSE2); both give the same bits.
 TracedFootprint trace_footprint(const mesh::TriangleMesh& mesh,
                                 const mesh::MeshAdjacency& adjacency, const SpecularPoint& point,
                                 const ObjectLight& light, const ObjectEye& eye,
-                                const ProjectorParams& params);
+                                const ProjectorParams& params, VectorIsa isa = VectorIsa::kAvx2);
 
 }  // namespace glint::highlight
