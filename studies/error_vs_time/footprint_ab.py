@@ -1,5 +1,5 @@
 """studies/error_vs_time/footprint_ab.py --before BIN --after BIN [--reps N] [--threads T]
-[--paper] [--scenes A,B] [--frames N] [--meshes DIR] [--quick] -- the traced footprint's frame cost, one glint build
+[--paper] [--cpu] [--scenes A,B] [--frames N] [--meshes DIR] [--quick] -- the traced footprint's frame cost, one glint build
 against another: the timing table's scenes with the most projectors (table_head, table_head2,
 table_mannequin) with "footprint": "traced", 512 x 512, 2 worker threads (--threads 1: the
 stages' cost on one thread), timed as the footprint part times them (frames.bench_once: glint
@@ -13,7 +13,11 @@ compares traced with paper instead.
 --paper also times each build with "footprint": "paper" just before its traced run and
 prints each build's traced / paper ratio, paired run by run: median (min-max) over the
 repetitions, and both builds' highlight fragment counts (issue 28's frame-time goal, traced at
-most 1.10 x paper, measured on one build and as what a change bought). --quick: bench's short
+most 1.10 x paper, measured on one build and as what a change bought). --cpu: instead of
+bench's median wall-clock frame, the process's CPU time (user + sys) per frame, from the
+difference between a run of N + 50 frames (--frames N, default 400) and one of 50, without
+warm-up (loading, preprocessing and the first frames cancel): steadier than wall time on a
+loaded machine, where preemption does not count but caches still suffer. --quick: bench's short
 runs (5 frames), for the smoke test only; the figures then mean nothing. Progress on
 stderr."""
 from __future__ import annotations
@@ -22,6 +26,7 @@ import argparse
 import json
 import os
 import statistics
+import subprocess
 import sys
 import tempfile
 
@@ -42,6 +47,7 @@ def main() -> int:
     ap.add_argument("--scenes", default=",".join(SCENES), help="comma-separated, of " + ", ".join(SCENES))
     ap.add_argument("--frames", type=int, default=0, help="frames per bench run (default: the study's 20)")
     ap.add_argument("--quick", action="store_true", help="short bench runs (smoke test)")
+    ap.add_argument("--cpu", action="store_true", help="per-frame CPU time instead of wall time")
     ap.add_argument("--meshes", help="GLINT_MESH_DIR for both builds (default: the environment's, "
                     "else this tree's build/meshes)")
     a = ap.parse_args()
@@ -73,7 +79,20 @@ def main() -> int:
                 ctx = common.Context(glint=b, root=root, build=os.path.join(root, "build"), work=work,
                                      quick=a.quick, reps=1, threads=a.threads)
                 for f in footprints:
-                    if a.frames > 0:
+                    if a.cpu:
+                        n_frames = (a.frames or 400) if not a.quick else 5
+                        used, j = {}, None
+                        for count in (50, 50 + n_frames):
+                            p = subprocess.Popen([b, "bench", paths[f], "--threads", str(a.threads), "--frames",
+                                                  str(count), "--warmup-ms", "0", "--size", "512x512"],
+                                                 stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, cwd=root)
+                            out = p.stdout.read()
+                            _, status, ru = os.wait4(p.pid, 0)
+                            if status != 0:
+                                raise SystemExit(f"footprint_ab: {b} bench {paths[f]} failed")
+                            used[count], j = ru.ru_utime + ru.ru_stime, json.loads(out)
+                        j["frame_ms"] = (used[50 + n_frames] - used[50]) / n_frames * 1e3
+                    elif a.frames > 0:
                         j = json.loads(ctx.run(["bench", paths[f], "--threads", str(a.threads), "--frames",
                                                 str(a.frames), "--warmup-ms", str(frames.warmup_ms(ctx)),
                                                 "--size", "512x512"]).stdout)
