@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
-# tools/perf_shared_pool.sh -- every figure of the pool's shared-machine step (issue 27, goal 4):
-# the pool's waits that yield the core, and what a thread count above the cores would cost or buy.
+# tools/perf_shared_pool.sh -- every figure of the pool's shared-machine steps (issue 27, goal 4):
+# the adaptive default pool (share6: standby workers that join while a core is taken), and
+# before it the waits that yield the core (share5).
 #
 # usage: tools/perf_shared_pool.sh OLD_GLINT NEW_GLINT [--runs N] [--hog-log FILE] [--meshes DIR]
+#        [--no-hog]
 #
-# 1. Idle small frames, `studies/perf/stage_ab.py OLD NEW` (alternating runs, paired ratios):
-#    the sphere at 128 x 128 at 2 threads each, at 3 threads each (more threads than the cores:
-#    where the old pool's waits slept), and OLD at 2 against NEW at 3 (what a default of one
-#    thread more than the cores would do to the user's frame); the sphere at 512 x 512 and
-#    CGAL's knot1.off at 1024 x 1024, OLD at 2 against NEW at 3.
+# 1. Idle small frames, `studies/perf/stage_ab.py OLD NEW --threads 0` (alternating runs, paired
+#    ratios; both at their default thread count, which for NEW is the adaptive pool): the
+#    sphere at 128 x 128 and 512 x 512 and CGAL's knot1.off at 1024 x 1024. Run it when no
+#    busy loop is running: on a loaded machine the adaptive pool rightly takes more threads.
 # 2. The 1M-face torus at 1024 x 1024 with one core taken by a busy loop,
-#    `studies/perf/shared_threads.py --baseline OLD` (OLD at 2 threads; NEW at 2, 3 and 4).
+#    `studies/perf/shared_threads.py --baseline OLD --threads default,2` (OLD at its default;
+#    NEW at its default and fixed at 2 threads). --no-hog leaves this half out.
 # Each table states the load average; on a shared machine read the paired ratios, and the
 # fastest runs (the range's low end) for what an idle machine gives. Every busy loop runs under
 # `timeout` in its own process group and is killed when its measurement ends, also on error;
@@ -18,15 +20,16 @@
 # knot1.off comes from --meshes (default: build/meshes, which CMake extracts).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-[ $# -ge 2 ] || { echo "usage: $0 OLD_GLINT NEW_GLINT [--runs N] [--hog-log FILE] [--meshes DIR]" >&2; exit 2; }
+[ $# -ge 2 ] || { echo "usage: $0 OLD_GLINT NEW_GLINT [--runs N] [--hog-log FILE] [--meshes DIR] [--no-hog]" >&2; exit 2; }
 old=$(realpath "$1") new=$(realpath "$2")
 shift 2
-runs=9 hog_log=() meshes="$root/build/meshes"
+runs=9 hog_log=() meshes="$root/build/meshes" hog=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --runs) runs=$2; shift 2 ;;
     --hog-log) hog_log=(--hog-log "$2"); shift 2 ;;
     --meshes) meshes=$2; shift 2 ;;
+    --no-hog) hog=0; shift ;;
     *) echo "$0: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -39,12 +42,11 @@ python3 -c 'import json, sys; sys.path.insert(0, sys.argv[1]); from knot1_state 
 json.dump(knot1_scene(sys.argv[2]), open(sys.argv[3], "w"))' "$root/studies/perf" "$knot1" "$work/knot1.json"
 ab() { python3 "$root/studies/perf/stage_ab.py" "$old" "$new" --runs "$runs" --stages frame_ms "$@"; echo; }
 cd "$root"
-echo "## Idle small frames (A = OLD, B = NEW)"; echo
-ab --size 128x128 --threads 2
-ab --size 128x128 --threads 3
-ab --size 128x128 --threads 2 --threads-b 3
-ab --size 512x512 --frames 500 --threads 2 --threads-b 3
-ab --scene "$work/knot1.json" --size 1024x1024 --frames 200 --threads 2 --threads-b 3
+echo "## Idle small frames, each build at its default thread count (A = OLD, B = NEW)"; echo
+ab --size 128x128 --threads 0
+ab --size 512x512 --frames 500 --threads 0
+ab --scene "$work/knot1.json" --size 1024x1024 --frames 200 --threads 0
+[ "$hog" = 1 ] || exit 0
 echo "## One core taken"; echo
-python3 "$root/studies/perf/shared_threads.py" --glint "$new" --baseline "$old" --threads 2,3,4 \
+python3 "$root/studies/perf/shared_threads.py" --glint "$new" --baseline "$old" --threads default,2 \
   --runs $(( runs < 5 ? runs : 5 )) "${hog_log[@]}"

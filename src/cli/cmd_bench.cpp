@@ -27,7 +27,9 @@ const CommandSpec kSpec{
          "frames to time (default 20), after untimed warm-up frames (see --warmup-ms)"},
         {"--warmup-ms", "MS",
          "untimed warm-up before the timed frames, at least 2 frames (default 750)"},
-        {"--threads", "N", "worker threads (default: all cores)"},
+        {"--threads", "N",
+         "worker threads, fixed (default: one a core, and up to 2 more while other processes "
+         "keep cores busy; threads_mean in the output says how many the runs used)"},
         {"--size", "WxH", "override the scene's image size"},
         {"--isa", "auto|sse2",
          "the per-fragment kernels' instruction set: the best the CPU has (default; AVX2 where "
@@ -50,8 +52,8 @@ int run(const Args& args) {
       "bench",
       estimate_render_memory(request.width > 0 ? request.width : scene.image.width,
                              request.height > 0 ? request.height : scene.image.height,
-                             scene.image.samples, {}, pool.size(),  // bench draws no AOV
-                             render::estimate_scene_memory(scene, pool.size())),
+                             scene.image.samples, {}, pool.max_size(),  // bench draws no AOV
+                             render::estimate_scene_memory(scene, pool.max_size())),
       memory_budget(args, "bench"));
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);
 
@@ -73,6 +75,7 @@ int run(const Args& args) {
   request.frame = 0;
   const Stopwatch warm_up;
   for (int w = 0; w < 2 || (warm_up.ms() < warmup_ms && w < 1000000); ++w) renderer.render(request);
+  const ThreadPool::Use use_before = pool.use();
   for (int i = 0; i < frames; ++i) {
     request.frame = i % scene.animation.frames;
     const render::FrameResult& r = renderer.render(request);
@@ -101,6 +104,15 @@ int run(const Args& args) {
   j["width"] = request.width ? request.width : scene.image.width;
   j["height"] = request.height ? request.height : scene.image.height;
   j["threads"] = pool.size();
+  // The adaptive pool's extra threads: the most a run may use, and the mean the timed frames'
+  // pooled runs used (threads when none ran pooled).
+  j["threads_max"] = pool.max_size();
+  {
+    const ThreadPool::Use u = pool.use();
+    const int64_t runs = u.runs - use_before.runs;
+    j["threads_mean"] = runs > 0 ? double(u.participants - use_before.participants) / double(runs)
+                                 : double(pool.size());
+  }
   j["vector_isa"] = renderer.isa() == VectorIsa::kAvx2 ? "avx2" : "sse2";
   j["frames"] = frames;
   j["triangles"] = prepared.mesh.triangle_count();

@@ -37,7 +37,9 @@ const CommandSpec kSpec{
     1,
     {
         {"--frames", "A:B", "frames to analyse (required, at least 2)"},
-        {"--threads", "N", "worker threads (default: all cores)"},
+        {"--threads", "N",
+         "worker threads, fixed (default: one a core, and up to 2 more while other processes keep "
+         "cores busy)"},
         {"--gate", "G", "match radius in eq. 8's highlight half-sizes, any footprint (default 2)"},
         {"--json", "FILE", "write the report here instead of stdout"},
         {"--max-memory", "BYTES",
@@ -128,10 +130,11 @@ int run(const Args& args) {
   ThreadPool pool(args.get_int("--threads", 0, 1, 256));
   warn_thread_shortfall(pool, "coherence");
   // Projectors only, no pass drawn: the geometry is the run's memory.
-  require_within_budget("coherence",
-                        estimate_render_memory(0, 0, 1, {}, pool.size(),
-                                               render::estimate_scene_memory(scene, pool.size())),
-                        memory_budget(args, "coherence"));
+  require_within_budget(
+      "coherence",
+      estimate_render_memory(0, 0, 1, {}, pool.max_size(),
+                             render::estimate_scene_memory(scene, pool.max_size())),
+      memory_budget(args, "coherence"));
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);
   render::FrameRenderer renderer(scene, prepared, pool);
   const int w = scene.image.width, h = scene.image.height;

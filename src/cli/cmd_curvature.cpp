@@ -66,7 +66,9 @@ const CommandSpec kSpec{
      {"--ply", "OUT.ply", "the mesh with the fields as vertex properties", false, ".ply"},
      {"--png", "OUT.png", "picture: colour by mean curvature, lines along e_max", false, ".png"},
      {"--resolution", "UxV", "tessellation of a procedural:KIND mesh"},
-     {"--threads", "N", "worker threads (default: all cores); results do not depend on it"}}};
+     {"--threads", "N",
+      "worker threads, fixed (default: one a core, and up to 2 more while other processes keep "
+      "cores busy); results do not depend on it"}}};
 
 std::string fmt(const char* f, double a) {
   char buf[64];

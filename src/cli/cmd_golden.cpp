@@ -45,7 +45,9 @@ const CommandSpec kSpec{
         {"--shard", "K/N", "only shard K of N (1 <= K <= N; every N-th scene in name order)"},
         {"--only", "NAME", "only these scenes (repeatable, or comma-separated)", true},
         {"--failing", "", "update: only the scenes that check fails (over tolerance, missing)"},
-        {"--threads", "N", "worker threads (default: all cores); output is identical for any N"},
+        {"--threads", "N",
+         "worker threads (default: one a core, and up to 2 more while other processes keep cores "
+         "busy); output is identical for any N"},
         {"--max-memory", "BYTES",
          "refuse a scene needing more (512M, 8G; default 3/4 of the machine's memory)"},
     }};
@@ -67,7 +69,7 @@ void require_scene_within_budget(const Args& args, const golden::GoldenScene& sc
   require_within_budget(
       "golden",
       estimate_render_memory(s.image.width, s.image.height, s.image.samples, {"highlight"},
-                             pool.size(), render::estimate_scene_memory(s, pool.size())),
+                             pool.max_size(), render::estimate_scene_memory(s, pool.max_size())),
       budget);
 }
 

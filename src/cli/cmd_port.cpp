@@ -38,7 +38,9 @@ const CommandSpec kSpec{
         {"--only", "NAME", "only these scenes (repeatable, or comma-separated)", true},
         {"--max-memory", "BYTES",
          "refuse candidate documents needing more (512M, 8G; default 3/4 of the machine's)"},
-        {"--threads", "N", "worker threads for FLIP (default: all cores); results are the same"},
+        {"--threads", "N",
+         "worker threads for FLIP (default: one a core, up to 2 more while cores are taken); "
+         "results are the same"},
     }};
 
 int run(const Args& args) {

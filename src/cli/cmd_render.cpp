@@ -31,7 +31,9 @@ const CommandSpec kSpec{
     {
         {"-o", "OUT.exr", "output EXR (float32 RGBA + AOV channels, ZIP)", false, ".exr"},
         {"--png", "OUT.png", "also write the sRGB-encoded 8-bit image", false, ".png"},
-        {"--threads", "N", "worker threads (default: all cores); output is identical for any N"},
+        {"--threads", "N",
+         "worker threads (default: one a core, and up to 2 more while other processes keep cores "
+         "busy); output is identical for any N"},
         {"--size", "WxH", "override the scene's image size"},
         {"--frame", "K", "animation frame to render (default 0)"},
         {"--frames", "A:B", "render frames A..B inclusive (progress on stderr)"},
@@ -97,8 +99,8 @@ int run(const Args& args) {
       estimated_aovs.push_back("highlight");
     require_within_budget(
         "render",
-        estimate_render_memory(width, height, scene.image.samples, estimated_aovs, pool.size(),
-                               render::estimate_scene_memory(scene, pool.size())),
+        estimate_render_memory(width, height, scene.image.samples, estimated_aovs, pool.max_size(),
+                               render::estimate_scene_memory(scene, pool.max_size())),
         budget);
   }
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);

@@ -2,11 +2,12 @@
 """studies/perf/shared_threads.py -- issue 27's goal 4 (a shared machine): does giving the pool
 more workers than cores keep a frame near its idle time when another process takes a core?
 
-    python3 studies/perf/shared_threads.py [--glint build/glint] [--threads 2,3,4] [--runs 5]
+    python3 studies/perf/shared_threads.py [--glint build/glint] [--threads default,2,3,4] [--runs 5]
         [--frames 20] [--perf-stat] [--baseline OLD_GLINT] [--hog-log FILE]
 
 The 1M-face torus of speed_table.py's "shared" part (1024 x 1024, base pass) is benched with each
-thread count of --threads, without and then with a busy loop taking one core, the thread counts
+thread count of --threads ("default": no --threads, the adaptive pool; the baseline's default
+then too), without and then with a busy loop taking one core, the thread counts
 alternating run by run. Printed: per thread count, the frame's median and range idle and with the
 loop, its own slow-down (loop / idle, per run) and the one that goal 4 asks for: the frame with
 the loop against the idle frame of the first thread count (the user's, per run). With --perf-stat
@@ -38,8 +39,9 @@ from speed_table import Hog, load, torus_scene  # noqa: E402  (the shared part's
 
 
 def bench(glint: str, scene: str, threads: int, frames: int, perf_stat: bool) -> dict:
-    cmd = [glint, "bench", scene, "--threads", str(threads), "--frames", str(frames),
-           "--warmup-ms", "300"]
+    # threads 0: the build's default (no --threads)
+    cmd = [glint, "bench", scene] + (["--threads", str(threads)] if threads else []) + [
+        "--frames", str(frames), "--warmup-ms", "300"]
     stat_file = None
     if perf_stat:
         fd, stat_file = tempfile.mkstemp(suffix=".perf")
@@ -51,7 +53,8 @@ def bench(glint: str, scene: str, threads: int, frames: int, perf_stat: bool) ->
     wall = time.monotonic() - t0
     if p.returncode != 0:
         raise SystemExit(f"shared_threads: {' '.join(cmd)} exited {p.returncode}: {p.stderr[-400:]}")
-    out = {"frame_ms": float(json.loads(p.stdout)["frame_ms"])}
+    d = json.loads(p.stdout)
+    out = {"frame_ms": float(d["frame_ms"]), "used": float(d.get("threads_mean", d["threads"]))}
     if stat_file:
         with open(stat_file) as f:
             for line in f:
@@ -70,17 +73,18 @@ def cell(v: list[float], f: str = "{:.2f}") -> str:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--glint", default=os.path.join(ROOT, "build", "glint"))
-    ap.add_argument("--threads", default="2,3,4")
+    ap.add_argument("--threads", default="default,2,3,4")
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--frames", type=int, default=20)
     ap.add_argument("--perf-stat", action="store_true")
     ap.add_argument("--baseline")
     ap.add_argument("--hog-log")
     a = ap.parse_args()
-    counts = [int(t) for t in a.threads.split(",") if t]
+    counts = [0 if t == "default" else int(t) for t in a.threads.split(",") if t]
+    name = lambda t: str(t) if t else "default"  # noqa: E731
     # (label, binary, threads): the baseline first, at the first count
-    who = ([(f"baseline {counts[0]}", a.baseline, counts[0])] if a.baseline else []) + \
-        [(str(t), a.glint, t) for t in counts]
+    who = ([(f"baseline {name(counts[0])}", a.baseline, counts[0])] if a.baseline else []) + \
+        [(name(t), a.glint, t) for t in counts]
     work = tempfile.mkdtemp(prefix="shared_threads.")
     scene = os.path.join(work, "torus.json")
     with open(scene, "w") as f:
@@ -100,7 +104,8 @@ def main() -> int:
           f"taking one core, {a.runs} alternating runs; {os.cpu_count()} logical cores; load "
           f"{start} at the start, {load()} at the end.\n")
     head = ["threads", "frame ms", "frame ms, one core taken", "taken / idle (per run)",
-            f"taken / idle of {'the baseline at ' if a.baseline else ''}{counts[0]} threads (per run)"]
+            f"taken / idle of {'the baseline at ' if a.baseline else ''}{name(counts[0])} (per run)",
+            "threads used, idle / taken"]
     if a.perf_stat:
         head += ["cores idle", "cores taken", "context switches idle", "taken"]
     print("| " + " | ".join(head) + " |")
@@ -109,7 +114,9 @@ def main() -> int:
         idle = [d["frame_ms"] for d in got[(w, "idle")]]
         hog = [d["frame_ms"] for d in got[(w, "hog")]]
         row = [w, cell(idle, "{:.1f}"), cell(hog, "{:.1f}"),
-               cell([y / x for x, y in zip(idle, hog)]), cell([y / x for x, y in zip(base, hog)])]
+               cell([y / x for x, y in zip(idle, hog)]), cell([y / x for x, y in zip(base, hog)]),
+               cell([d["used"] for d in got[(w, "idle")]]) + " / " +
+               cell([d["used"] for d in got[(w, "hog")]])]
         if a.perf_stat:
             for k in ("idle", "hog"):
                 row.append(cell([d["cores"] for d in got[(w, k)]]))

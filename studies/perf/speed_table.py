@@ -19,11 +19,14 @@ Parts (each a Markdown section on stdout; progress on stderr):
   frames       `glint bench --threads 2` on the paper's timing-table scenes at 512 x 512 (FPS
                against the paper's GeForce 7800), the sphere at 128 x 128, and CGAL's knot1.off
                at 1024 x 1024 against Mesa llvmpipe's frame (tools/llvmpipe_bench, 2 threads).
-  shared       the 1M-face torus at 1024 x 1024 (base pass, 2 threads) with one core taken by
-               another process (a busy loop) against the same frame without it, glint and
-               llvmpipe, runs alternating; glint also at the --oversubscribe thread
-               counts. --hog-log appends each busy loop's window to FILE ("START END UTC"),
-               for others measuring on the same machine.
+  shared       the 1M-face torus at 1024 x 1024 (base pass, each build's default thread count:
+               glint's adaptive pool, one thread a core idle) with one core taken by another
+               process (a busy loop) against the same frame without it, glint, baseline and
+               llvmpipe (2 threads), runs alternating; glint also fixed at 2 (`--threads 2`)
+               and at the --oversubscribe thread counts (default none); with each, the
+               threads its runs used (`glint bench`'s threads_mean). --hog-log appends each
+               busy loop's window to FILE ("START END UTC"), for others measuring on the
+               same machine.
   scale        frame time, preprocessing time and peak memory against faces (the torus knot,
                2,880 to 1,000,000 faces, 1024 x 1024) and pixels (256^2 to 4096^2, 46,080
                faces), beside llvmpipe's frame; least-squares growth exponents; SVG plots.
@@ -195,9 +198,11 @@ class Ctx:
         return path
 
     def bench(self, binary: str, scene: str, size: str | None = None, frames: int = 20,
-              warmup_ms: int = 300, threads: int = 2) -> dict:
-        cmd = [binary, "bench", scene, "--threads", str(threads), "--frames",
-               str(2 if self.quick else frames), "--warmup-ms", str(0 if self.quick else warmup_ms)]
+              warmup_ms: int = 300, threads: int | None = 2) -> dict:
+        # threads None: the binary's default (no --threads; since share6 an adaptive pool).
+        cmd = [binary, "bench", scene] + (["--threads", str(threads)] if threads else []) + [
+            "--frames", str(2 if self.quick else frames), "--warmup-ms",
+            str(0 if self.quick else warmup_ms)]
         if size:
             cmd += ["--size", size]
         return json.loads(run_process(cmd)[2])
@@ -418,20 +423,28 @@ def part_shared(ctx: Ctx) -> str:
     u, v = (100, 50) if ctx.quick else (1000, 500)
     scene = ctx.scene("torus-shared", torus_scene(u, v))
     start = load()
-    # glint with more threads than cores as well (--oversubscribe): with the loop, T threads
-    # of glint and the loop share two cores, so a fair scheduler gives glint 2 T / (T + 1)
-    # cores instead of 4/3 -- 1.5 at T = 3, 1.6 at T = 4 -- if the chunks, handed out
-    # dynamically, keep every thread busy; idle, the extra threads cost their switches.
-    extra = [f"glint {t} threads" for t in ctx.oversubscribe]
-    who_all = [name for name, _ in ctx.bins()] + extra + ["llvmpipe"]
-    res = {f"{w} {k}": [] for w in who_all for k in ("idle", "hog")}
+    # Goal 4 is the user's frame: each build at its default thread count (no --threads). On 2
+    # cores the baseline's (942d3c7's) default is 2 threads; glint's is the adaptive pool (one
+    # thread a core while the machine is idle, up to 2 standby threads more while a core is
+    # taken: include/glint/core/parallel.h). "glint, --threads 2" is the fixed pool at the
+    # cores, today's code path with --threads. With the loop, T threads of glint and the loop
+    # share two cores, so a fair scheduler gives glint 2 T / (T + 1) cores instead of 4/3 --
+    # 1.5 at T = 3, 1.6 at T = 4 -- if the chunks, handed out dynamically, keep every thread
+    # busy; idle, extra threads cost their switches. --oversubscribe adds fixed counts.
+    who_all = [("glint", ctx.glint, None)] + (
+        [("baseline", ctx.baseline, None)] if ctx.baseline else []) + [
+        ("glint, --threads 2", ctx.glint, 2)] + [
+        (f"glint, --threads {t}", ctx.glint, t) for t in ctx.oversubscribe]
+    names = [w for w, _, _ in who_all] + ["llvmpipe"]
+    res = {f"{w} {k}": [] for w in names for k in ("idle", "hog")}
+    used = {f"{w} {k}": [] for w, _, _ in who_all for k in ("idle", "hog")}  # threads_mean
     # The CPU time of a frame (user + system) and the cores it had: the difference of two runs
     # of 10 and 40 frames under GNU time (the same start, load, warm-up and exit in both) over
     # the 30 frames, and that over the frame time. A frame that is parallel throughout keeps
     # its two threads busy (2 cores); with a third busy thread (the loop) on two cores a fair
     # scheduler gives each thread 2/3 of a core, so such a frame gets 4/3 and takes 1.5x its
     # idle time, while a frame that is partly serial loses less (its serial part shares no
-    # core). glint and llvmpipe.
+    # core). glint (its default) and llvmpipe.
     few, many = 10, 40
     cpu = {f"{w} {k}": [] for w in ("glint", "llvmpipe") for k in ("idle", "hog")}
     cores = {k: [] for k in cpu}
@@ -443,7 +456,7 @@ def part_shared(ctx: Ctx) -> str:
         for frames in (few, many):
             n = str(2 if ctx.quick else frames)
             if who == "glint":
-                cmd = [ctx.glint, "bench", scene, "--threads", "2", "--frames", n,
+                cmd = [ctx.glint, "bench", scene, "--frames", n,
                        "--warmup-ms", str(0 if ctx.quick else 300)]
                 env = None
             else:
@@ -456,17 +469,17 @@ def part_shared(ctx: Ctx) -> str:
         cpu[f"{who} {key}"].append(per_frame)
         cores[f"{who} {key}"].append(per_frame / f)
 
+    def bench(name: str, binary: str, threads: int | None, key: str) -> None:
+        d = ctx.bench(binary, scene, frames=20, threads=threads)
+        res[f"{name} {key}"].append(d["frame_ms"])
+        used[f"{name} {key}"].append(float(d.get("threads_mean", d.get("threads", 0))))
+
     for r in range(ctx.runs):
-        log(f"shared run {r + 1}/{ctx.runs}")
-        for name, b in ctx.bins():
-            res[f"{name} idle"].append(ctx.bench(b, scene, frames=20)["frame_ms"])
+        log(f"shared run {r + 1}/{ctx.runs} (load {load()})")
+        for name, b, t in who_all:
+            bench(name, b, t, "idle")
             with Hog(ctx.hog_log):
-                res[f"{name} hog"].append(ctx.bench(b, scene, frames=20)["frame_ms"])
-        for t, name in zip(ctx.oversubscribe, extra):
-            res[f"{name} idle"].append(ctx.bench(ctx.glint, scene, frames=20, threads=t)["frame_ms"])
-            with Hog(ctx.hog_log):
-                res[f"{name} hog"].append(
-                    ctx.bench(ctx.glint, scene, frames=20, threads=t)["frame_ms"])
+                bench(name, b, t, "hog")
         if ctx.llvmpipe:
             res["llvmpipe idle"].append(ctx.llvmpipe_ms(scene, "1024x1024"))
             with Hog(ctx.hog_log):
@@ -476,16 +489,19 @@ def part_shared(ctx: Ctx) -> str:
             with Hog(ctx.hog_log):
                 cpu_and_cores(who, "hog")
     rows = []
-    two = res["glint idle"]  # goal 4's reference: glint's idle frame at the 2 threads asked for
-    for who in who_all:
+    ref = res["glint idle"]  # goal 4's reference: glint's idle frame at its default
+    for who in names:
         a, b = res[f"{who} idle"], res[f"{who} hog"]
         if a:
             per_run = [y / x for x, y in zip(a, b)]
-            against_two = [y / x for x, y in zip(two, b)]
+            against = [y / x for x, y in zip(ref, b)]
+            u_idle, u_hog = used.get(f"{who} idle"), used.get(f"{who} hog")
             rows.append([who, fmt_ms(a), fmt_ms(b), f"{med(b) / med(a):.2f}",
                          f"{med(per_run):.2f} ({rng(per_run, '{:.2f}')})",
-                         f"{med(against_two):.2f} ({rng(against_two, '{:.2f}')})"
-                         if who.startswith("glint") else ""])
+                         f"{med(against):.2f} ({rng(against, '{:.2f}')})"
+                         if who.startswith("glint") else "",
+                         f"{sum(x <= 1.4 for x in per_run)} of {len(per_run)}",
+                         f"{med(u_idle):.2f} / {med(u_hog):.2f}" if u_idle else ""])
     cpu_rows = []
     for who in ("glint", "llvmpipe"):
         if cpu[f"{who} idle"]:
@@ -495,17 +511,21 @@ def part_shared(ctx: Ctx) -> str:
                              f"{med(cores[f'{who} hog']):.2f} ({rng(cores[f'{who} hog'], '{:.2f}')})"])
     return "\n".join([
         f"### A shared machine (load {start} at the start, {load()} at the end)\n",
-        f"The torus at {u} x {v} x 2 faces, 1024 x 1024, base pass, 2 threads (glint also at "
-        f"{', '.join(map(str, ctx.oversubscribe)) or 'no other count'} threads on the same 2 "
-        "cores); each run without "
-        "and then with another process taking one core (`python3 -c 'while True: pass'`, "
-        f"unpinned, started by this script: in the benchmark's session{autogroup()}), {ctx.runs} runs.\n",
+        f"The torus at {u} x {v} x 2 faces, 1024 x 1024, base pass, `glint bench --frames 20 "
+        "--warmup-ms 300` at each build's default thread count (glint: the adaptive pool; the "
+        "baseline: one thread a core), glint also with the thread count fixed, llvmpipe at 2 "
+        "threads; each run without and then with another process taking one core (`python3 -c "
+        "'while True: pass'`, unpinned, started by this script: in the benchmark's "
+        f"session{autogroup()}), {ctx.runs} runs. Threads used: `glint bench`'s threads_mean, the "
+        "participants a pooled run of the timed frames had on average (median over runs), idle "
+        "/ one core taken.\n",
         common.md_table(["renderer", "frame ms", "frame ms, one core taken", "ratio of medians",
-                         "ratio per run", "one core taken / glint idle at 2 threads (per run)"],
-                        rows),
+                         "ratio per run", "one core taken / glint idle (per run)",
+                         "runs at most 1.4", "threads used"], rows),
         "",
         f"The CPU time of a frame and the cores it had (GNU time's user + system over a {few}- and a "
-        f"{many}-frame run, the difference per frame; over the frame time), in the same runs:\n",
+        f"{many}-frame run, the difference per frame; over the frame time), in the same runs "
+        "(glint at its default):\n",
         common.md_table(["renderer", "CPU ms a frame", "cores", "CPU ms a frame, one core taken",
                          "cores, one core taken"], cpu_rows)])
 
@@ -615,8 +635,8 @@ def main() -> int:
     ap.add_argument("--out", help="folder for the plots (default: none; docs/performance for the page)")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--hog-log", help="append each busy loop's window (\"START END UTC\") to this file")
-    ap.add_argument("--oversubscribe", default="3,4",
-                    help="the shared part's extra thread counts for glint (more than the cores)")
+    ap.add_argument("--oversubscribe", default="",
+                    help="the shared part's extra fixed thread counts for glint, e.g. 3,4")
     a = ap.parse_args()
     parts = [p for p in a.parts.split(",") if p]
     bad = [p for p in parts if p not in PARTS]

@@ -10,7 +10,8 @@ steps come from it, with A the build before a step and B the build after it.
 
 Stages are the keys of `glint bench`'s "stages_ms" (vertex, setup, raster_and_shade, base_pass,
 specular_points, halfway_per_vertex, point_search, projectors_and_walk, ...) or frame_ms. --threads-b runs B
-at another thread count than A (a default thread count against the old one). The load
+at another thread count than A (a default thread count against the old one); 0 is the build's
+default (no --threads: since share6 the adaptive pool, whose threads_mean is printed). The load
 average is printed before and after: on a shared machine read the paired ratio, not the times.
 """
 from __future__ import annotations
@@ -27,8 +28,8 @@ def load() -> str:
 
 
 def bench(binary: str, threads: int, a: argparse.Namespace) -> dict:
-    cmd = [binary, "bench", a.scene, "--size", a.size, "--threads", str(threads), "--frames",
-           str(a.frames)]
+    cmd = [binary, "bench", a.scene, "--size", a.size] + (
+        ["--threads", str(threads)] if threads else []) + ["--frames", str(a.frames)]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         raise SystemExit(f"stage_ab: {' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()[:400]}")
@@ -59,19 +60,24 @@ def main() -> int:
     stages = [s for s in a.stages.split(",") if s]
     got = {(who, s): [] for who in ("A", "B") for s in stages}
     ran = {"A": set(), "B": set()}  # the thread counts `glint bench` reports it ran with
+    used = {"A": [], "B": []}  # threads_mean: the participants of its pooled runs, where reported
     start = load()
     for r in range(a.runs):
         print(f"stage_ab: run {r + 1}/{a.runs}", file=sys.stderr, flush=True)
         for who, binary in (("A", a.a), ("B", a.b)):
             d = bench(binary, threads[who], a)
             ran[who].add(int(d["threads"]))
+            if "threads_mean" in d:
+                used[who].append(float(d["threads_mean"]))
             for s in stages:
                 got[(who, s)].append(value(d, s))
     reported = {who: "/".join(map(str, sorted(ran[who]))) for who in ran}
     counts = (f"{reported['A']} thread(s)" if reported["A"] == reported["B"]
               else f"A {reported['A']} thread(s), B {reported['B']}")
     print(f"{a.scene} at {a.size}, {counts}, {a.frames} frames a run, {a.runs} "
-          f"alternating runs; load {start} at the start, {load()} at the end")
+          f"alternating runs; load {start} at the start, {load()} at the end" +
+          "".join(f"; {w}'s runs used {statistics.median(v):.2f} threads ({min(v):.2f}-{max(v):.2f})"
+                  for w, v in used.items() if v))
     print("| stage | A ms | B ms | B / A (paired) |")
     print("|---|---|---|---|")
     for s in stages:

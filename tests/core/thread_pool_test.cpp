@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -16,6 +18,22 @@
 #include "glint/core/parallel.h"
 
 using glint::ThreadPool;
+
+namespace {
+
+// Two of 40 chunks throw: run() rethrows the lower one's exception.
+void check_lowest_error(ThreadPool& pool) {
+  try {
+    pool.run(40, [&](int64_t c) {
+      if (c == 33 || c == 12) throw std::runtime_error("chunk " + std::to_string(c));
+    });
+    FAIL("no exception");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()) == "chunk 12");
+  }
+}
+
+}  // namespace
 
 TEST_CASE("ThreadPool::run runs every chunk exactly once, for any pool size and chunk count") {
   for (int threads : {1, 2, 3, 5}) {
@@ -48,14 +66,7 @@ TEST_CASE("ThreadPool::run on a perturbed schedule: every chunk exactly once, er
         CHECK(count[size_t(c)].load() == 1);
       }
     }
-    try {
-      pool.run(40, [&](int64_t c) {
-        if (c == 33 || c == 12) throw std::runtime_error("chunk " + std::to_string(c));
-      });
-      FAIL("no exception");
-    } catch (const std::runtime_error& e) {
-      CHECK(std::string(e.what()) == "chunk 12");
-    }
+    check_lowest_error(pool);
   }
 }
 
@@ -187,4 +198,121 @@ TEST_CASE("parallel_for covers 0 .. n-1 in chunks whose boundaries depend on n a
         CHECK(ranges[size_t(b / 10)] == std::make_pair(b, std::min(n, b + 10)));
     }
   }
+}
+
+TEST_CASE("ThreadPool: the default pool keeps standby workers beside one thread a core") {
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  ThreadPool pool(0);
+  CHECK(pool.size() == cores);
+  CHECK(pool.adaptive() == (cores > 1));
+  CHECK(pool.max_size() == (cores > 1 ? cores + glint::kMaxStandby : 1));
+  ThreadPool fixed(2);  // --threads N: N and no more
+  CHECK(!fixed.adaptive());
+  CHECK(fixed.max_size() == 2);
+  // Whatever it decides run by run, every chunk runs once.
+  for (int run = 0; run < 200; ++run) {
+    std::vector<std::atomic<int>> count(37);
+    pool.run(37, [&](int64_t c) { count[size_t(c)].fetch_add(1); });
+    bool once = true;
+    for (auto& n : count) once = once && n.load() == 1;
+    REQUIRE_MESSAGE(once, "run " << run);
+  }
+  const ThreadPool::Use use = pool.use();
+  CHECK(use.runs == (cores > 1 ? 200 : 0));
+  CHECK(use.participants >= use.runs * cores);  // never fewer than one a core
+  CHECK(use.participants <= use.runs * pool.max_size());
+}
+
+TEST_CASE("ThreadPool: a schedule whose thread count changes run by run runs every chunk once") {
+  // SchedulePerturbation::resize draws each run's participants from 1 to max_size(): standby
+  // workers are woken for one run and sent back to sleep for the next, as the adaptive pool
+  // does when a core is taken and freed. Chunks of a few microseconds, so that every
+  // participant of a run joins it.
+  for (int threads : {2, 3}) {
+    ThreadPool pool(threads, {uint64_t(40 + threads), 10, true});
+    REQUIRE(pool.max_size() == threads + glint::kMaxStandby);
+    std::mutex mutex;
+    std::vector<std::thread::id> seen;
+    for (int run = 0; run < 300; ++run) {
+      const int64_t chunks = 1 + run % 61;
+      std::vector<std::atomic<int>> count(static_cast<size_t>(chunks));
+      pool.run(chunks, [&](int64_t c) {
+        const auto t0 = std::chrono::steady_clock::now();
+        while (std::chrono::steady_clock::now() - t0 < std::chrono::microseconds(3)) {
+        }
+        REQUIRE(c >= 0);
+        REQUIRE(c < chunks);
+        count[size_t(c)].fetch_add(1);
+        std::lock_guard lock(mutex);
+        if (std::find(seen.begin(), seen.end(), std::this_thread::get_id()) == seen.end())
+          seen.push_back(std::this_thread::get_id());
+      });
+      bool once = true;
+      for (auto& n : count) once = once && n.load() == 1;
+      REQUIRE_MESSAGE(once, "threads " << threads << ", run " << run);
+    }
+    const ThreadPool::Use use = pool.use();
+    INFO("threads " << threads << ": " << use.runs << " pooled runs, " << use.participants
+                    << " participants, " << seen.size() << " threads ran chunks");
+    // The sizes changed: some runs used fewer participants than the pool has, and some more.
+    CHECK(use.participants > use.runs * 1);
+    CHECK(use.participants < use.runs * pool.max_size());
+    // The standby workers took part (more threads ran chunks than a run of size() has).
+    CHECK(int(seen.size()) > threads);
+    CHECK(int(seen.size()) <= pool.max_size());
+    check_lowest_error(pool);
+  }
+}
+
+TEST_CASE("adaptive_extra: standby workers while other processes take cores, none while idle") {
+  using glint::adaptive_extra;
+  const double ms = 1e6;
+  // Two cores, two participants, the workers always on a core: idle.
+  CHECK(adaptive_extra(2, 2, 0, 2, 40 * ms, 0.1 * ms) == 0);
+  CHECK(adaptive_extra(2, 2, 2, 2, 40 * ms, 0.1 * ms) == 0);
+  // One busy process beside two participants: each gets 2/3 of a core (waits 1/3).
+  CHECK(adaptive_extra(2, 2, 0, 2, 26.7 * ms, 13.3 * ms) == 2);
+  // Four participants beside it: 2/5 each, still one other thread; without it 1/2, none.
+  CHECK(adaptive_extra(2, 2, 2, 4, 16 * ms, 24 * ms) == 2);
+  CHECK(adaptive_extra(2, 2, 2, 4, 20 * ms, 20 * ms) == 0);
+  // Three participants, half a core's worth of others (4/7 each): one standby worker.
+  CHECK(adaptive_extra(2, 2, 0, 3, 22.86 * ms, 17.14 * ms) == 1);
+  // Between 0.2 and 0.4 others: the decision stands (either way).
+  CHECK(adaptive_extra(2, 2, 0, 2, 34.5 * ms, 5.5 * ms) == 0);  // others 0.32
+  CHECK(adaptive_extra(2, 2, 2, 2, 34.5 * ms, 5.5 * ms) == 2);
+  // Too little seen (the pool was idle), or unreadable figures: the decision stands.
+  CHECK(adaptive_extra(2, 2, 2, 2, 3 * ms, 0) == 2);
+  CHECK(adaptive_extra(2, 2, 1, 2, std::nan(""), 1 * ms) == 1);
+  // Never more than max_extra, never any where none are kept.
+  CHECK(adaptive_extra(2, 2, 0, 2, 10 * ms, 30 * ms) == 2);  // others 6
+  CHECK(adaptive_extra(2, 0, 0, 2, 10 * ms, 30 * ms) == 0);
+  // Many cores, one busy process beside 16 participants: others 1, two standby workers.
+  CHECK(adaptive_extra(16, 2, 0, 16, 16 * 40 * ms * 16 / 17, 16 * 40 * ms / 17) == 2);
+}
+
+TEST_CASE(
+    "AdaptiveSchedule: standby workers join while a core is taken and leave once it is free") {
+  // A simulated machine, a sample every 20 ms: what a window reads depends on how many
+  // participants ran in it. At 2 (one a core) the worker waits only for other processes: 1/3
+  // of the time with one busy process, never without. At 4 its idle time is spent yielding to
+  // the other workers, so it reads as waiting most of the time either way.
+  glint::AdaptiveSchedule s;
+  const double ms = 1e6;
+  int n = 2;
+  int at4_loaded = 0, loaded = 0, back_at = -1;
+  for (int64_t t = 0; t < 4000; t += 20) {
+    const bool busy_process = t >= 400 && t < 2000;
+    const double run = n == 2 ? (busy_process ? 13.3 : 20.0) * ms : 1.0 * ms;
+    const double wait = n == 2 ? (busy_process ? 6.7 : 0.0) * ms : 30.0 * ms;
+    n = s.step(2, 2, 2, t, run, wait);
+    REQUIRE((n == 2 || n == 4));
+    if (t < 400) CHECK(n == 2);  // idle: one a core
+    if (busy_process && t >= 440) ++loaded, at4_loaded += n == 4;
+    if (t >= 2000 && n == 2 && back_at < 0) back_at = int(t);
+    if (back_at >= 0) CHECK(n == 2);  // once back, it stays
+  }
+  INFO(at4_loaded << " of " << loaded << " loaded windows at 4; back at 2 at " << back_at);
+  CHECK(at4_loaded >= loaded * 9 / 10);  // the probes: 1 window in 25
+  CHECK(back_at >= 2000);
+  CHECK(back_at <= 2000 + glint::AdaptiveSchedule::kProbeEvery + 40);
 }

@@ -2,8 +2,9 @@
 // (specular points, projectors, vertex stage, setup, binning, tiles, resolve) give the same
 // bits on 1, 2, 3 and 7 threads, and on pools whose participants wait a pseudo-random time
 // before each chunk (ThreadPool's SchedulePerturbation), so that chunks finish out of order
-// and on other threads than an unloaded machine shows. A result merged in the order chunks
-// finish, or kept per thread, fails here.
+// and on other threads than an unloaded machine shows, and on pools whose thread count
+// changes from one run to the next inside a frame, as the default pool's does on a shared
+// machine. A result merged in the order chunks finish, or kept per thread, fails here.
 #include <doctest/doctest.h>
 
 #include <cstring>
@@ -88,5 +89,37 @@ TEST_CASE("schedule: the same frames on 1, 2, 3, 7 threads and on perturbed sche
       }
       CHECK(run.counts == reference.counts);
     }
+  }
+}
+
+TEST_CASE("schedule: the same frames when the pool's thread count switches mid-frame") {
+  // SchedulePerturbation::resize: every run of the frame (each stage's, each draw's) uses a
+  // pseudo-random 1 to max_size() participants, waking standby workers and sending them back
+  // to sleep, with and without delays before chunks; and the default (adaptive) pool.
+  const scene::Scene scene = scene::parse_scene(scene_text(2), "schedule.json");
+  constexpr int kFrames = 4;
+  ThreadPool one(1);
+  const Run reference = render_all(scene, one, kFrames);
+  struct Case {
+    int threads;
+    SchedulePerturbation perturb;
+  };
+  const Case cases[] = {{2, {5, 0, true}}, {2, {6, 20, true}}, {3, {7, 10, true}}, {0, {}}};
+  for (const Case& c : cases) {
+    ThreadPool pool(c.threads, c.perturb);
+    const Run run = render_all(scene, pool, kFrames);
+    INFO("threads " << c.threads << ", seed " << c.perturb.seed << ", " << pool.use().participants
+                    << " participants in " << pool.use().runs << " pooled runs");
+    if (c.perturb.resize) {
+      // The count did change within the frames: runs of 1 and of more participants.
+      CHECK(pool.use().participants > pool.use().runs);
+      CHECK(pool.use().participants < pool.use().runs * pool.max_size());
+    }
+    REQUIRE(run.images.size() == reference.images.size());
+    for (size_t f = 0; f < run.images.size(); ++f) {
+      INFO("frame " << f);
+      CHECK(same_bits(run.images[f], reference.images[f]));
+    }
+    CHECK(run.counts == reference.counts);
   }
 }

@@ -25,12 +25,13 @@ for svg in ("scale-faces.svg", "scale-pixels.svg"):
     p = os.path.join(d, svg)
     if not os.path.exists(p) or "<circle" not in open(p).read():
         bad.append(f"{svg} missing or empty")
-# --hog-log: one line "START END UTC" for each busy loop the shared part ran (five or six at
-# --quick: one without llvmpipe).
+# --hog-log: one line "START END UTC" for each busy loop the shared part ran (at --quick: glint
+# at its default and at --threads 2, llvmpipe, and the CPU-time runs of glint and llvmpipe;
+# four without llvmpipe).
 hog = open(os.path.join(d, "hog.log")).read().splitlines() if os.path.exists(os.path.join(d, "hog.log")) else []
 stamp = r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d"
-if len(hog) < 5 or not all(re.fullmatch(f"{stamp} {stamp} UTC", h) for h in hog):
-    bad.append(f"--hog-log wrote {len(hog)} lines, not five or more of START END UTC")
+if len(hog) < 4 or not all(re.fullmatch(f"{stamp} {stamp} UTC", h) for h in hog):
+    bad.append(f"--hog-log wrote {len(hog)} lines, not four or more of START END UTC")
 for b in bad:
     print("speed_table_quick:", b)
 print("speed_table_quick:", "FAIL" if bad else "ok")

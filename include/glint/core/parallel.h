@@ -15,6 +15,29 @@
 // took 0.84 ms, against 0.14 ms on one core. A participant that runs out of its own block
 // steals from the far end of another's, so a slow block never stalls the loop.
 //
+// How many participants a run uses is performance state, never output state. A pool made with
+// threads > 0 always uses that many (a fixed pool). The default pool (threads == 0) adapts to
+// a shared machine: a run uses one participant a core while the machine is idle, and up to
+// kMaxStandby standby workers more while other processes keep cores busy. On a fair
+// scheduler two threads beside one busy process on two cores get 4/3 of a core, so a frame
+// that is parallel throughout takes 1.5x its idle time whatever the hand-out; with four
+// threads they get 8/5 (1.25x). Idle, extra threads cost small frames 3-7 % (share5
+// measured 3 threads on 2 cores: three busy threads time-share two cores), so they run only
+// while a core is taken; `--threads N` (a fixed pool) turns the adaptation off. The pool sees that
+// from the kernel's own accounts: every 20 ms at most, at the start of a run, the caller reads each
+// worker's /proc/thread-self/schedstat (time on a core, time runnable but waiting for one; one
+// pread each), and from the share of a core the workers got while runnable (a) and the participants
+// the runs used (N) estimates the other runnable threads, cores / a - N (adaptive_extra below).
+// That holds only in a window run at one participant a core, where an idle worker spins on its
+// core: with standby workers in the runs the idle ones yield to each other and wait though
+// nothing else runs. So while they run, one 20 ms window in every 500 ms goes back to one
+// participant a core and the pool decides there (about 1 % of a loaded frame). Between samples a
+// run costs one steady_clock read (vDSO). Standby workers sleep on their own condition variable, so
+// an idle machine's runs never wake them. Where schedstat cannot be read (a kernel without
+// CONFIG_SCHED_INFO) or on one core, the default pool stays at one participant a core. Chunk
+// boundaries never depend on any of this (above), so the output is the same bits whatever the pool
+// decides, run by run.
+//
 // A ThreadPool is an explicit object passed down by the caller (no global pool). With
 // threads == 1 everything runs on the calling thread.
 #pragma once
@@ -37,23 +60,67 @@ namespace glint {
 // pseudo-random 0 to max_delay_us microseconds before each chunk it takes (drawn from seed,
 // the run and the participant), so that chunks finish in orders and on threads that an
 // unloaded machine rarely shows. Results must not change.
+// With resize, each run uses a pseudo-random number of participants from 1 to max_size()
+// (drawn from seed and the run), as an adaptive pool that switches between and within frames
+// would: standby workers are woken and sent back to sleep from one run to the next.
 struct SchedulePerturbation {
   uint64_t seed = 0;
   int max_delay_us = 0;
+  bool resize = false;
+};
+
+// The most standby workers a default (adaptive) pool keeps beside its one thread a core.
+constexpr int kMaxStandby = 2;
+
+// The adaptive pool's decision, a pure function of one sample. Over the sample's window the
+// measured workers were runnable for run_ns + wait_ns (nanoseconds, summed over workers), on
+// a core for run_ns of it; the runs used `active` participants (cores <= active), `extra` of
+// them standby workers. A fair scheduler gives each of N runnable threads a share
+// a = cores / (N + others) of a core, so others = cores / a - active. Returns the standby
+// workers the next runs use, 0 to max_extra: 0 while others < 0.2, two a taken core
+// (rounded, at least 1) from others >= 0.4, and `extra` unchanged in between (hysteresis)
+// or when the workers were runnable for less than 5 ms (too little seen to judge).
+int adaptive_extra(int cores, int max_extra, int extra, int active, double run_ns, double wait_ns);
+
+// The adaptive pool's decisions over time (ThreadPool::run calls step() once a sample, every
+// 20 ms at most): a window at one participant a core (extra == 0, or a probe) decides by
+// adaptive_extra; while standby workers run, the windows say nothing (their idle workers
+// yield to each other), and the first sample kProbeEvery after the last decision starts a
+// probe: one window back at one participant a core. now_ms: any monotonic clock, in ms.
+struct AdaptiveSchedule {
+  static constexpr int64_t kProbeEvery = 500;  // ms: 1 window in 25 at one a core, loaded
+  int extra = 0;                               // the standby workers the runs use
+  bool probing = false;
+  int64_t next_probe_ms = 0;
+  // The participants of the next runs, from this window's readings (adaptive_extra's).
+  int step(int cores, int size, int max_extra, int64_t now_ms, double run_ns, double wait_ns);
 };
 
 class ThreadPool {
  public:
-  // threads: total workers including the caller; 0 means std::thread::hardware_concurrency().
-  // A thread that cannot be started (a pids limit, RLIMIT_NPROC, no address space for its
-  // stack) leaves the pool with the threads that did start, never a hang or a throw; size()
-  // is then smaller and start_failure() says why.
+  // threads: total workers including the caller, a fixed pool; 0 (the default of every
+  // command) means one a core (std::thread::hardware_concurrency()) and kMaxStandby standby
+  // workers, the adaptive pool above. A thread that cannot be started (a pids limit,
+  // RLIMIT_NPROC, no address space for its stack) leaves the pool with the threads that did
+  // start, never a hang or a throw; size() is then smaller and start_failure() says why (a
+  // standby worker that cannot start only lowers max_size()).
   explicit ThreadPool(int threads = 1, SchedulePerturbation perturb = {});
   ~ThreadPool();
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
 
+  // The participants of a run on an idle machine (a fixed pool's always).
   int size() const { return size_; }
+  // With the standby workers: the most participants a run may use.
+  int max_size() const { return max_size_; }
+  bool adaptive() const { return adaptive_; }
+  // Runs so far of more than one chunk on a pool with workers, and their participants summed:
+  // the mean is the thread count the runs used (a report, e.g. `glint bench`'s threads_mean).
+  struct Use {
+    int64_t runs = 0;
+    int64_t participants = 0;
+  };
+  Use use() const { return use_; }
   // "" when every requested thread started, else "started K of N threads (why)".
   const std::string& start_failure() const { return start_failure_; }
 
@@ -73,25 +140,51 @@ class ThreadPool {
     std::atomic<uint64_t> range{0};
   };
 
-  void participate(int self, uint64_t generation, FunctionRef<void(int64_t)> task);
+  // Participant `self` of a run of n: its own block, then the others'.
+  void participate(int self, int n, uint64_t generation, FunctionRef<void(int64_t)> task);
   void execute(int64_t chunk, FunctionRef<void(int64_t)> task);
   // perturb_: the delay before a participant's next chunk; `state` is its generator.
   void perturbed_delay(uint64_t& state) const;
-  void worker_loop(int self);
+  // measure: open this thread's schedstat for the adaptive pool's samples.
+  void worker_loop(int self, bool measure);
+  // The participants of the next run: the adaptive pool's sample (at most every 20 ms) or
+  // the perturbed schedule's draw; wakes standby workers it adds.
+  int next_run_size();
+  void set_target(int n);
 
   int size_ = 1;
+  int max_size_ = 1;
+  int cores_ = 1;
+  bool adaptive_ = false;
   std::string start_failure_;
-  std::chrono::microseconds poll_{0};  // how much of an idle poll spins; the rest yields
   SchedulePerturbation perturb_;
   std::vector<std::thread> workers_;
-  std::unique_ptr<Block[]> blocks_;                  // [size_]
+  std::unique_ptr<Block[]> blocks_;  // [max_size_]
+  // The adaptive pool's samples (caller only): each worker's schedstat (-1: none) and the
+  // last reading of it.
+  struct SchedStat {
+    std::atomic<int> fd{-1};
+    uint64_t run_ns = 0, wait_ns = 0;
+    bool read = false;
+  };
+  std::unique_ptr<SchedStat[]> stats_;  // [max_size_]; [0], the caller, unused
+  std::chrono::steady_clock::time_point next_sample_{};
+  AdaptiveSchedule schedule_;
+  Use use_;
+  // The next run's participants: a worker with self >= target_ sleeps on standby_wake_.
+  std::atomic<int> target_{1};
+  // How many microseconds an idle poll spins, the rest yields: kPoll with at most one thread
+  // a core, 0 above (set by run() for its participants; read by polling workers).
+  std::atomic<int> poll_us_{0};
   alignas(64) std::atomic<uint64_t> generation_{0};  // bumped when a run opens
   alignas(64) std::atomic<int64_t> finished_{0};     // chunks of the open run done
   std::atomic<int> active_{0};                       // workers inside the open run
   std::mutex mutex_;  // guards the fields below, joining a run, and the sleep of workers
   std::condition_variable wake_;
+  std::condition_variable standby_wake_;
   FunctionRef<void(int64_t)> task_;  // the open run's task
   int64_t chunks_ = 0;
+  int run_size_ = 1;   // the open run's participants
   bool open_ = false;  // a run is in progress and workers may join it
   bool stop_ = false;
   int64_t error_chunk_ = -1;
