@@ -1,12 +1,14 @@
 #include "glint/core/parallel.h"
 
 #include <fcntl.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -24,11 +26,9 @@ constexpr int64_t end_of(uint64_t range) { return int64_t(range >> 32); }
 // microseconds apart, and waking a sleeping thread took about 30 us per run on the VM glint is
 // measured on (ten runs a frame: 0.3 ms). Polling is bounded, so an idle pool costs nothing.
 constexpr std::chrono::microseconds kPoll(100);
-// How often the adaptive pool samples the workers' schedstat: long enough to span several of
-// the scheduler's slices (3-4 ms here), short enough to follow a process that starts or stops.
-constexpr std::chrono::milliseconds kSampleEvery(20);
-// Too little runnable time in a window to judge: below it the decision stays as it was.
-constexpr double kMinRunnableNs = 5e6;
+// How often the adaptive pool samples the machine's load: /proc/stat counts in ticks of 10 ms,
+// and a window of 200 ms on two cores holds 40 of them, so a tick's rounding is 0.05 of a core.
+constexpr std::chrono::milliseconds kSampleEvery(kSampleMs);
 // With more threads than cores, a poll yields the core between checks (sched_yield) instead
 // of spinning: that costs nothing when no other thread is runnable there and otherwise lets it
 // run, quite possibly the worker whose chunk everyone waits for. With at most one thread a
@@ -60,19 +60,34 @@ bool poll_for(std::chrono::microseconds spin, std::chrono::microseconds limit, D
   }
 }
 
-// A thread's /proc/thread-self/schedstat: "on-cpu-ns runqueue-wait-ns timeslices". false when
-// it cannot be read or parsed.
-bool read_schedstat(int fd, uint64_t& run_ns, uint64_t& wait_ns) {
-  char text[96];
+// /proc/stat's first line, "cpu user nice system idle iowait irq softirq steal ...", in ticks
+// of 1 / sysconf(_SC_CLK_TCK) s summed over the cores: idle + iowait + steal, the time no
+// process ran on a core of this machine (steal: the hypervisor ran another machine), in ns.
+// false when it cannot be read or parsed.
+bool read_idle_ns(int fd, double& idle_ns) {
+  char text[256];
   const ssize_t n = pread(fd, text, sizeof text - 1, 0);
   if (n <= 0) return false;
   text[n] = 0;
-  char* end = nullptr;
-  run_ns = std::strtoull(text, &end, 10);
-  if (end == text || *end != ' ') return false;
-  const char* second = end + 1;
-  wait_ns = std::strtoull(second, &end, 10);
-  return end != second;
+  if (std::strncmp(text, "cpu ", 4) != 0) return false;
+  const char* p = text + 4;
+  uint64_t field[8];
+  for (uint64_t& f : field) {
+    char* end = nullptr;
+    f = std::strtoull(p, &end, 10);
+    if (end == p) return false;
+    p = end;
+  }
+  static const double tick_ns = 1e9 / double(sysconf(_SC_CLK_TCK));
+  idle_ns = double(field[3] + field[4] + field[7]) * tick_ns;
+  return true;
+}
+
+// This process's CPU time, every thread's, in ns.
+double process_cpu_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e9 + double(t.tv_nsec);
 }
 
 // splitmix64: the perturbed schedule's generator.
@@ -85,28 +100,16 @@ uint64_t next_random(uint64_t& state) {
 
 }  // namespace
 
-int adaptive_extra(int cores, int max_extra, int extra, int active, double run_ns, double wait_ns) {
+int adaptive_extra(int max_extra, int extra, const LoadWindow& w) {
   if (max_extra <= 0) return 0;
-  const double runnable = run_ns + wait_ns;
-  if (!(runnable >= kMinRunnableNs)) return extra;
-  const double share = std::max(run_ns / runnable, 1e-3);
-  const double others = double(cores) / share - double(active);
-  if (others < 0.2) return 0;
-  if (others < 0.4) return extra;
-  return int(std::clamp<long>(std::lround(2.0 * others), 1, max_extra));
-}
-
-int AdaptiveSchedule::step(int cores, int size, int max_extra, int64_t now_ms, double run_ns,
-                           double wait_ns) {
-  if (extra == 0 || probing) {
-    extra = adaptive_extra(cores, max_extra, extra, size, run_ns, wait_ns);
-    probing = false;
-    next_probe_ms = now_ms + kProbeEvery;
-  } else if (now_ms >= next_probe_ms) {
-    probing = true;
-    return size;
-  }
-  return size + extra;
+  if (!(w.participants > 0) || !(w.wall_ns > 0) || !(w.own_ns >= 0.05 * w.wall_ns) ||
+      !std::isfinite(w.busy_ns) || !std::isfinite(w.own_ns))
+    return extra;
+  // A tick's rounding can make busy_ns a little less than own_ns: no others then.
+  const double k = w.participants * std::max(w.busy_ns - w.own_ns, 0.0) / w.own_ns;
+  if (k < 0.25) return 0;
+  if (k < 0.5) return extra;
+  return int(std::clamp<double>(std::lround(2.0 * k), 1, max_extra));
 }
 
 ThreadPool::ThreadPool(int threads, SchedulePerturbation perturb) : perturb_(perturb) {
@@ -122,11 +125,22 @@ ThreadPool::ThreadPool(int threads, SchedulePerturbation perturb) : perturb_(per
   // on 2 cores against 0.17 at 2). (Set before any worker starts, which reads it at once.)
   poll_us_.store(size_ <= cores_ ? int(kPoll.count()) : 0, std::memory_order_relaxed);
   blocks_.reset(new Block[max_size_]);
-  stats_.reset(new SchedStat[max_size_]);
-  const bool measure = adaptive_;
+  if (adaptive_) {
+    caller_.stat_fd = open("/proc/stat", O_RDONLY | O_CLOEXEC);
+    double idle = 0;
+    if (caller_.stat_fd < 0 || !read_idle_ns(caller_.stat_fd, idle)) {
+      // No load to read: one participant a core throughout, as a fixed pool.
+      if (caller_.stat_fd >= 0) close(caller_.stat_fd);
+      caller_.stat_fd = -1;
+      adaptive_ = false;
+      if (!perturb_.resize) max_size_ = threads;
+    }
+  }
   for (int i = 1; i < max_size_; ++i) {
     try {
-      workers_.emplace_back([this, i, measure] { worker_loop(i, measure); });
+      // Workers from `threads` on are the standby ones (the count asked for: size_ may still
+      // fall below it here, but only for workers that never start).
+      workers_.emplace_back([this, i, standby = i >= threads] { worker_loop(i, standby); });
     } catch (const std::system_error& e) {
       // A thread that cannot start (a pids or process limit, the address space for its
       // stack): run with those that did. Every result is the same for any thread count, so
@@ -147,7 +161,7 @@ ThreadPool::ThreadPool(int threads, SchedulePerturbation perturb) : perturb_(per
     }
   }
   if (max_size_ == size_) adaptive_ = false;
-  next_sample_ = std::chrono::steady_clock::now() + kSampleEvery;
+  if (adaptive_) sample(std::chrono::steady_clock::now());  // the first window opens here
 }
 
 ThreadPool::~ThreadPool() {
@@ -159,8 +173,7 @@ ThreadPool::~ThreadPool() {
   wake_.notify_all();
   standby_wake_.notify_all();
   for (auto& w : workers_) w.join();
-  for (int i = 0; i < max_size_; ++i)
-    if (const int fd = stats_[i].fd.load(std::memory_order_relaxed); fd >= 0) close(fd);
+  if (caller_.stat_fd >= 0) close(caller_.stat_fd);
 }
 
 void ThreadPool::set_target(int n) {
@@ -177,46 +190,44 @@ void ThreadPool::set_target(int n) {
 
 int ThreadPool::next_run_size() {
   if (perturb_.resize) {
-    uint64_t state = perturb_.seed ^ uint64_t(use_.runs) * 0x2545f4914f6cdd1du;
+    uint64_t state = perturb_.seed ^ uint64_t(caller_.use.runs) * 0x2545f4914f6cdd1du;
     set_target(1 + int(next_random(state) % uint64_t(max_size_)));
     return target_.load(std::memory_order_relaxed);
   }
   if (!adaptive_) return size_;
   const auto now = std::chrono::steady_clock::now();
-  if (now < next_sample_) return target_.load(std::memory_order_relaxed);
-  next_sample_ = now + kSampleEvery;
-  // The workers' time on a core and runnable off one since the last sample, summed over the
-  // workers that run at one participant a core.
-  double run = 0, wait = 0;
-  for (int w = 1; w < max_size_; ++w) {
-    SchedStat& s = stats_[w];
-    const int fd = s.fd.load(std::memory_order_acquire);
-    uint64_t r = 0, q = 0;
-    if (fd < 0 || !read_schedstat(fd, r, q)) continue;
-    // Only the workers of a run at one participant a core count (below); the others' readings
-    // are kept for the next window.
-    if (w < size_ && s.read && r >= s.run_ns && q >= s.wait_ns) {
-      run += double(r - s.run_ns);
-      wait += double(q - s.wait_ns);
-    }
-    s.run_ns = r, s.wait_ns = q, s.read = true;
+  if (now >= caller_.next_sample) sample(now);
+  return size_ + caller_.extra;
+}
+
+void ThreadPool::sample(std::chrono::steady_clock::time_point now) {
+  CallerState& c = caller_;
+  c.next_sample = now + kSampleEvery;
+  double idle = 0;
+  if (!read_idle_ns(c.stat_fd, idle)) return;  // this window says nothing
+  const double wall =
+      double(std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch()).count());
+  const double own = process_cpu_ns();
+  if (c.sampled) {
+    LoadWindow w;
+    w.wall_ns = wall - c.wall_ns;
+    w.own_ns = own - c.own_ns;
+    w.busy_ns = double(cores_) * w.wall_ns - (idle - c.idle_ns);
+    const int64_t runs = c.use.runs - c.use_at_sample.runs;
+    w.participants =
+        runs > 0 ? double(c.use.participants - c.use_at_sample.participants) / double(runs) : 0;
+    c.extra = adaptive_extra(max_size_ - size_, c.extra, w);
+    set_target(size_ + c.extra);
   }
-  // Only a window run at one participant a core measures the others: there every idle worker
-  // spins on its core, so its waits for a core are other processes' doing. With standby
-  // workers in the runs the idle ones yield to each other and wait by design (a worker of
-  // four on two cores waits most of the time though nothing else runs). So while they run,
-  // the pool goes back to one a core for one window every AdaptiveSchedule::kProbeEvery ms
-  // and decides there.
-  const int64_t now_ms =
-      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count();
-  set_target(schedule_.step(cores_, size_, max_size_ - size_, now_ms, run, wait));
-  return target_.load(std::memory_order_relaxed);
+  c.sampled = true;
+  c.wall_ns = wall, c.own_ns = own, c.idle_ns = idle;
+  c.use_at_sample = c.use;
 }
 
 void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
   if (chunks <= 0) return;
   const int n = chunks == 1 || workers_.empty() ? 1 : next_run_size();
-  if (chunks > 1 && !workers_.empty()) ++use_.runs, use_.participants += n;
+  if (chunks > 1 && !workers_.empty()) ++caller_.use.runs, caller_.use.participants += n;
   if (n == 1) {
     // As with workers: every chunk runs, then the lowest failing one's exception.
     std::exception_ptr first;
@@ -234,7 +245,10 @@ void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
     blocks_[w].range.store(pack(uint64_t(chunks * w / n), uint64_t(chunks * (w + 1) / n)),
                            std::memory_order_relaxed);
   const auto poll = n <= cores_ ? kPoll : std::chrono::microseconds(0);
-  poll_us_.store(int(poll.count()), std::memory_order_relaxed);
+  // Stored only when it changes: a fixed pool's never does, so its workers' copy of the line
+  // stays valid from run to run.
+  if (poll_us_.load(std::memory_order_relaxed) != int(poll.count()))
+    poll_us_.store(int(poll.count()), std::memory_order_relaxed);
   finished_.store(0, std::memory_order_relaxed);
   {
     std::lock_guard lock(mutex_);
@@ -322,15 +336,12 @@ void ThreadPool::participate(int self, int n, uint64_t generation,
   }
 }
 
-void ThreadPool::worker_loop(int self, bool measure) {
-  if (measure) {
-    // The adaptive pool's sample reads this thread's scheduler accounts (next_run_size).
-    const int fd = open("/proc/thread-self/schedstat", O_RDONLY | O_CLOEXEC);
-    stats_[self].fd.store(fd, std::memory_order_release);
-  }
+void ThreadPool::worker_loop(int self, bool standby) {
   uint64_t seen = 0;
   for (;;) {
-    if (self >= target_.load(std::memory_order_acquire)) {
+    // Only a standby worker ever sleeps on standby_wake_ (a fixed pool's workers never read
+    // target_); the others of a run that uses fewer (the perturbed schedule's) skip it below.
+    if (standby && self >= target_.load(std::memory_order_acquire)) {
       // Standby: asleep until a run wants this worker (or the pool stops).
       std::unique_lock lock(mutex_);
       standby_wake_.wait(lock,

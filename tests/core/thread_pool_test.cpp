@@ -264,55 +264,77 @@ TEST_CASE("ThreadPool: a schedule whose thread count changes run by run runs eve
   }
 }
 
+namespace {
+
+// One 200 ms window of a simulated fair scheduler: `participants` threads of this process,
+// each runnable a fraction `busy` of the time, and `others` threads of other processes,
+// always runnable, on `cores` cores; every runnable thread gets the same share of a core.
+glint::LoadWindow fair_window(int cores, double participants, double busy, double others) {
+  const double wall = 200e6, runnable = participants * busy + others;
+  const double share = runnable > cores ? cores / runnable : 1.0;  // of a core, each
+  glint::LoadWindow w;
+  w.wall_ns = wall;
+  w.own_ns = participants * busy * share * wall;
+  w.busy_ns = std::min(runnable, double(cores)) * wall;
+  w.participants = participants;
+  return w;
+}
+
+}  // namespace
+
 TEST_CASE("adaptive_extra: standby workers while other processes take cores, none while idle") {
   using glint::adaptive_extra;
-  const double ms = 1e6;
-  // Two cores, two participants, the workers always on a core: idle.
-  CHECK(adaptive_extra(2, 2, 0, 2, 40 * ms, 0.1 * ms) == 0);
-  CHECK(adaptive_extra(2, 2, 2, 2, 40 * ms, 0.1 * ms) == 0);
-  // One busy process beside two participants: each gets 2/3 of a core (waits 1/3).
-  CHECK(adaptive_extra(2, 2, 0, 2, 26.7 * ms, 13.3 * ms) == 2);
-  // Four participants beside it: 2/5 each, still one other thread; without it 1/2, none.
-  CHECK(adaptive_extra(2, 2, 2, 4, 16 * ms, 24 * ms) == 2);
-  CHECK(adaptive_extra(2, 2, 2, 4, 20 * ms, 20 * ms) == 0);
-  // Three participants, half a core's worth of others (4/7 each): one standby worker.
-  CHECK(adaptive_extra(2, 2, 0, 3, 22.86 * ms, 17.14 * ms) == 1);
-  // Between 0.2 and 0.4 others: the decision stands (either way).
-  CHECK(adaptive_extra(2, 2, 0, 2, 34.5 * ms, 5.5 * ms) == 0);  // others 0.32
-  CHECK(adaptive_extra(2, 2, 2, 2, 34.5 * ms, 5.5 * ms) == 2);
-  // Too little seen (the pool was idle), or unreadable figures: the decision stands.
-  CHECK(adaptive_extra(2, 2, 2, 2, 3 * ms, 0) == 2);
-  CHECK(adaptive_extra(2, 2, 1, 2, std::nan(""), 1 * ms) == 1);
+  using glint::LoadWindow;
+  // Two cores, two participants always runnable: idle, from either decision.
+  CHECK(adaptive_extra(2, 0, fair_window(2, 2, 1, 0)) == 0);
+  CHECK(adaptive_extra(2, 2, fair_window(2, 2, 1, 0)) == 0);
+  // Idle at four participants too: their waits for each other are not another process's.
+  CHECK(adaptive_extra(2, 2, fair_window(2, 4, 1, 0)) == 0);
+  // A tick's rounding puts the busy time below the process's own: no others.
+  CHECK(adaptive_extra(2, 2, LoadWindow{200e6, 400e6, 390e6, 2}) == 0);
+  // One busy process beside two participants: each gets 2/3 of a core, k = 1.
+  CHECK(adaptive_extra(2, 0, fair_window(2, 2, 1, 1)) == 2);
+  // Beside four: 2/5 each, still one other thread, so the standby workers stay.
+  CHECK(adaptive_extra(2, 2, fair_window(2, 4, 1, 1)) == 2);
+  // A frame half serial (its threads runnable half the time) beside the busy process: k > 1.
+  CHECK(adaptive_extra(2, 0, fair_window(2, 2, 0.5, 1)) == 2);
+  // A process runnable 0.6 of the time beside three participants: k = 0.6, one standby worker.
+  CHECK(adaptive_extra(2, 0, fair_window(2, 3, 1, 0.6)) == 1);
+  // k between 0.25 and 0.5 (here 0.35): the decision stands, either way.
+  const LoadWindow between{200e6, 340e6, 399.5e6, 2};
+  CHECK(adaptive_extra(2, 0, between) == 0);
+  CHECK(adaptive_extra(2, 2, between) == 2);
+  // No pooled run in the window, this process nearly absent, figures not finite: it stands.
+  CHECK(adaptive_extra(2, 2, LoadWindow{200e6, 400e6, 400e6, 0}) == 2);
+  CHECK(adaptive_extra(2, 1, LoadWindow{200e6, 5e6, 400e6, 2}) == 1);
+  CHECK(adaptive_extra(2, 1, LoadWindow{200e6, std::nan(""), 400e6, 2}) == 1);
+  CHECK(adaptive_extra(2, 0, LoadWindow{200e6, 300e6, HUGE_VAL, 2}) == 0);
   // Never more than max_extra, never any where none are kept.
-  CHECK(adaptive_extra(2, 2, 0, 2, 10 * ms, 30 * ms) == 2);  // others 6
-  CHECK(adaptive_extra(2, 0, 0, 2, 10 * ms, 30 * ms) == 0);
-  // Many cores, one busy process beside 16 participants: others 1, two standby workers.
-  CHECK(adaptive_extra(16, 2, 0, 16, 16 * 40 * ms * 16 / 17, 16 * 40 * ms / 17) == 2);
+  CHECK(adaptive_extra(2, 0, fair_window(2, 2, 1, 6)) == 2);
+  CHECK(adaptive_extra(0, 0, fair_window(2, 2, 1, 6)) == 0);
+  // Many cores, one busy process beside 16 participants: k = 1, two standby workers.
+  CHECK(adaptive_extra(2, 0, fair_window(16, 16, 1, 1)) == 2);
 }
 
 TEST_CASE(
-    "AdaptiveSchedule: standby workers join while a core is taken and leave once it is free") {
-  // A simulated machine, a sample every 20 ms: what a window reads depends on how many
-  // participants ran in it. At 2 (one a core) the worker waits only for other processes: 1/3
-  // of the time with one busy process, never without. At 4 its idle time is spent yielding to
-  // the other workers, so it reads as waiting most of the time either way.
-  glint::AdaptiveSchedule s;
-  const double ms = 1e6;
-  int n = 2;
-  int at4_loaded = 0, loaded = 0, back_at = -1;
-  for (int64_t t = 0; t < 4000; t += 20) {
-    const bool busy_process = t >= 400 && t < 2000;
-    const double run = n == 2 ? (busy_process ? 13.3 : 20.0) * ms : 1.0 * ms;
-    const double wait = n == 2 ? (busy_process ? 6.7 : 0.0) * ms : 30.0 * ms;
-    n = s.step(2, 2, 2, t, run, wait);
-    REQUIRE((n == 2 || n == 4));
-    if (t < 400) CHECK(n == 2);  // idle: one a core
-    if (busy_process && t >= 440) ++loaded, at4_loaded += n == 4;
-    if (t >= 2000 && n == 2 && back_at < 0) back_at = int(t);
-    if (back_at >= 0) CHECK(n == 2);  // once back, it stays
+    "adaptive_extra over time: standby workers join while a core is taken, leave once it "
+    "is free, and do not flap in between") {
+  // share6's pool read its workers' runqueue waits, which counted the standby workers' own
+  // waits for each other as another process; it had to go back to one participant a core
+  // every 500 ms to look. Read from the machine's accounts, the decision holds at four.
+  int extra = 0, first_loaded_at4 = -1, back_at = -1, flips = 0;
+  for (int t = 0; t < 100; ++t) {  // windows of 200 ms
+    const bool busy_process = t >= 10 && t < 60;
+    const int before = extra;
+    extra = glint::adaptive_extra(2, extra, fair_window(2, 2 + extra, 0.9, busy_process ? 1 : 0));
+    flips += extra != before;
+    if (t < 10) CHECK(extra == 0);
+    if (busy_process && extra == 2 && first_loaded_at4 < 0) first_loaded_at4 = t;
+    if (busy_process && first_loaded_at4 >= 0) CHECK(extra == 2);
+    if (t >= 60 && extra == 0 && back_at < 0) back_at = t;
+    if (back_at >= 0) CHECK(extra == 0);
   }
-  INFO(at4_loaded << " of " << loaded << " loaded windows at 4; back at 2 at " << back_at);
-  CHECK(at4_loaded >= loaded * 9 / 10);  // the probes: 1 window in 25
-  CHECK(back_at >= 2000);
-  CHECK(back_at <= 2000 + glint::AdaptiveSchedule::kProbeEvery + 40);
+  CHECK(first_loaded_at4 == 10);
+  CHECK(back_at == 60);
+  CHECK(flips == 2);
 }

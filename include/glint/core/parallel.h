@@ -16,27 +16,29 @@
 // steals from the far end of another's, so a slow block never stalls the loop.
 //
 // How many participants a run uses is performance state, never output state. A pool made with
-// threads > 0 always uses that many (a fixed pool). The default pool (threads == 0) adapts to
-// a shared machine: a run uses one participant a core while the machine is idle, and up to
-// kMaxStandby standby workers more while other processes keep cores busy. On a fair
-// scheduler two threads beside one busy process on two cores get 4/3 of a core, so a frame
-// that is parallel throughout takes 1.5x its idle time whatever the hand-out; with four
-// threads they get 8/5 (1.25x). Idle, extra threads cost small frames 3-7 % (share5
-// measured 3 threads on 2 cores: three busy threads time-share two cores), so they run only
-// while a core is taken; `--threads N` (a fixed pool) turns the adaptation off. The pool sees that
-// from the kernel's own accounts: every 20 ms at most, at the start of a run, the caller reads each
-// worker's /proc/thread-self/schedstat (time on a core, time runnable but waiting for one; one
-// pread each), and from the share of a core the workers got while runnable (a) and the participants
-// the runs used (N) estimates the other runnable threads, cores / a - N (adaptive_extra below).
-// That holds only in a window run at one participant a core, where an idle worker spins on its
-// core: with standby workers in the runs the idle ones yield to each other and wait though
-// nothing else runs. So while they run, one 20 ms window in every 500 ms goes back to one
-// participant a core and the pool decides there (about 1 % of a loaded frame). Between samples a
-// run costs one steady_clock read (vDSO). Standby workers sleep on their own condition variable, so
-// an idle machine's runs never wake them. Where schedstat cannot be read (a kernel without
-// CONFIG_SCHED_INFO) or on one core, the default pool stays at one participant a core. Chunk
-// boundaries never depend on any of this (above), so the output is the same bits whatever the pool
-// decides, run by run.
+// threads > 0 always uses that many (a fixed pool: `--threads N`, which is how to turn the
+// adaptation off). The default pool (threads == 0) adapts to a shared machine: a run uses one
+// participant a core while the machine is idle, and up to kMaxStandby standby workers more
+// while other processes keep cores busy. On a fair scheduler two threads beside one busy
+// process on two cores get 4/3 of a core, so a frame that is parallel throughout takes 1.5x
+// its idle time whatever the hand-out; with four threads they get 8/5 (1.25x). Idle, extra
+// threads cost small frames 3-7 % (three busy threads time-share two cores), so they run only
+// while a core is taken.
+//
+// The pool sees a taken core in the machine's accounts, not in its own threads' waits: every
+// kSampleMs at most, at the start of a run, the caller reads /proc/stat's first line (the
+// cores' idle, iowait and stolen time) and this process's CPU time (CLOCK_PROCESS_CPUTIME_ID).
+// The cores' busy time less this process's is what other processes ran (adaptive_extra
+// below). A thread's own runqueue wait (/proc/thread-self/schedstat, which share6's pool read)
+// does not tell: it sums every wake-up's latency, and a pool that sleeps and wakes several
+// times a frame at hundreds of frames a second read 4-13 ms of wait per 20 ms on an idle
+// machine. /proc/stat counts in ticks (10 ms), so a window spans kSampleMs = 200 ms, where a
+// tick's error is 0.05 of a core. Between samples a run costs one steady_clock read (vDSO);
+// a fixed pool reads nothing and writes nothing that its workers read, so its runs cost what
+// they did before the adaptation. Standby workers sleep on their own condition variable, so an
+// idle machine's runs never wake them. Where /proc/stat cannot be read, or on one core, the
+// default pool stays at one participant a core. Chunk boundaries never depend on any of this
+// (above), so the output is the same bits whatever the pool decides, run by run.
 //
 // A ThreadPool is an explicit object passed down by the caller (no global pool). With
 // threads == 1 everything runs on the calling thread.
@@ -72,29 +74,26 @@ struct SchedulePerturbation {
 // The most standby workers a default (adaptive) pool keeps beside its one thread a core.
 constexpr int kMaxStandby = 2;
 
-// The adaptive pool's decision, a pure function of one sample. Over the sample's window the
-// measured workers were runnable for run_ns + wait_ns (nanoseconds, summed over workers), on
-// a core for run_ns of it; the runs used `active` participants (cores <= active), `extra` of
-// them standby workers. A fair scheduler gives each of N runnable threads a share
-// a = cores / (N + others) of a core, so others = cores / a - active. Returns the standby
-// workers the next runs use, 0 to max_extra: 0 while others < 0.2, two a taken core
-// (rounded, at least 1) from others >= 0.4, and `extra` unchanged in between (hysteresis)
-// or when the workers were runnable for less than 5 ms (too little seen to judge).
-int adaptive_extra(int cores, int max_extra, int extra, int active, double run_ns, double wait_ns);
+// How often the adaptive pool samples the machine's load (parallel.h's opening comment).
+constexpr int kSampleMs = 200;
 
-// The adaptive pool's decisions over time (ThreadPool::run calls step() once a sample, every
-// 20 ms at most): a window at one participant a core (extra == 0, or a probe) decides by
-// adaptive_extra; while standby workers run, the windows say nothing (their idle workers
-// yield to each other), and the first sample kProbeEvery after the last decision starts a
-// probe: one window back at one participant a core. now_ms: any monotonic clock, in ms.
-struct AdaptiveSchedule {
-  static constexpr int64_t kProbeEvery = 500;  // ms: 1 window in 25 at one a core, loaded
-  int extra = 0;                               // the standby workers the runs use
-  bool probing = false;
-  int64_t next_probe_ms = 0;
-  // The participants of the next runs, from this window's readings (adaptive_extra's).
-  int step(int cores, int size, int max_extra, int64_t now_ms, double run_ns, double wait_ns);
+// One window of the adaptive pool's samples: its wall time, this process's CPU time, the
+// machine's busy time (every core's time less its idle, iowait and stolen time, summed over
+// the cores), all in nanoseconds, and the mean participants of the window's pooled runs (0:
+// none ran).
+struct LoadWindow {
+  double wall_ns = 0, own_ns = 0, busy_ns = 0, participants = 0;
 };
+
+// The adaptive pool's decision, a pure function of one window. Other processes ran
+// busy_ns - own_ns. A fair scheduler gives each runnable thread an equal share, so beside
+// `participants` threads of this process that ran own_ns, the others' time implies
+// k = participants (busy_ns - own_ns) / own_ns other runnable threads. Returns the standby
+// workers the next runs use, 0 to max_extra: 0 while k < 0.25, two a taken core (2 k
+// rounded, at least 1) from k >= 0.5, and `extra` unchanged in between (hysteresis), when no
+// pooled run was in the window, when this process ran less than a twentieth of it (too little
+// seen to judge) or on figures that are not finite.
+int adaptive_extra(int max_extra, int extra, const LoadWindow& w);
 
 class ThreadPool {
  public:
@@ -120,7 +119,7 @@ class ThreadPool {
     int64_t runs = 0;
     int64_t participants = 0;
   };
-  Use use() const { return use_; }
+  Use use() const { return caller_.use; }
   // "" when every requested thread started, else "started K of N threads (why)".
   const std::string& start_failure() const { return start_failure_; }
 
@@ -145,11 +144,14 @@ class ThreadPool {
   void execute(int64_t chunk, FunctionRef<void(int64_t)> task);
   // perturb_: the delay before a participant's next chunk; `state` is its generator.
   void perturbed_delay(uint64_t& state) const;
-  // measure: open this thread's schedstat for the adaptive pool's samples.
-  void worker_loop(int self, bool measure);
-  // The participants of the next run: the adaptive pool's sample (at most every 20 ms) or
-  // the perturbed schedule's draw; wakes standby workers it adds.
+  // standby: a worker beyond the threads asked for (the adaptive pool's, the resizing
+  // schedule's), which sleeps while target_ leaves it out.
+  void worker_loop(int self, bool standby);
+  // The participants of the next run: the adaptive pool's sample (at most every kSampleMs)
+  // or the perturbed schedule's draw; wakes standby workers it adds.
   int next_run_size();
+  // The adaptive pool's sample: reads the machine's load and decides (next_run_size).
+  void sample(std::chrono::steady_clock::time_point now);
   void set_target(int n);
 
   int size_ = 1;
@@ -160,21 +162,25 @@ class ThreadPool {
   SchedulePerturbation perturb_;
   std::vector<std::thread> workers_;
   std::unique_ptr<Block[]> blocks_;  // [max_size_]
-  // The adaptive pool's samples (caller only): each worker's schedstat (-1: none) and the
-  // last reading of it.
-  struct SchedStat {
-    std::atomic<int> fd{-1};
-    uint64_t run_ns = 0, wait_ns = 0;
-    bool read = false;
-  };
-  std::unique_ptr<SchedStat[]> stats_;  // [max_size_]; [0], the caller, unused
-  std::chrono::steady_clock::time_point next_sample_{};
-  AdaptiveSchedule schedule_;
-  Use use_;
-  // The next run's participants: a worker with self >= target_ sleeps on standby_wake_.
-  std::atomic<int> target_{1};
-  // How many microseconds an idle poll spins, the rest yields: kPoll with at most one thread
-  // a core, 0 above (set by run() for its participants; read by polling workers).
+  // The caller's own state, on cache lines of its own: run() writes it every run, and no
+  // worker reads it (were it beside what workers poll, each run would cost them a miss).
+  struct alignas(64) CallerState {
+    Use use;
+    // The adaptive pool's samples: /proc/stat (-1: none), when the next is due, the readings
+    // of the last one (ns: wall clock, this process's CPU time, the cores' idle time), the
+    // use at it, and the standby workers decided.
+    int stat_fd = -1;
+    std::chrono::steady_clock::time_point next_sample{};
+    bool sampled = false;
+    double wall_ns = 0, own_ns = 0, idle_ns = 0;
+    Use use_at_sample;
+    int extra = 0;
+  } caller_;
+  // Read by workers: the next run's participants (a standby worker with self >= target_
+  // sleeps on standby_wake_), and how many microseconds an idle poll spins,
+  // the rest yields (kPoll with at most one participant a core, 0 above). A fixed pool never
+  // writes them after its workers start.
+  alignas(64) std::atomic<int> target_{1};
   std::atomic<int> poll_us_{0};
   alignas(64) std::atomic<uint64_t> generation_{0};  // bumped when a run opens
   alignas(64) std::atomic<int64_t> finished_{0};     // chunks of the open run done
