@@ -1,18 +1,24 @@
 #!/usr/bin/env bash
 # tools/perf_shared_pool.sh -- every figure of the pool's shared-machine steps (issue 27, goal 4):
-# the adaptive default pool (share6: standby workers that join while a core is taken), and
-# before it the waits that yield the core (share5).
+# the adaptive default pool (share6's standby workers that join while a core is taken, share7's
+# detector that reads the machine's idle time), and before it the waits that yield the core
+# (share5).
 #
 # usage: tools/perf_shared_pool.sh OLD_GLINT NEW_GLINT [--runs N] [--hog-log FILE] [--meshes DIR]
 #        [--no-hog]
 #
-# 1. Idle small frames, `studies/perf/stage_ab.py OLD NEW --threads 0` (alternating runs, paired
+# 1. Idle frames, `studies/perf/stage_ab.py OLD NEW --threads 0` (alternating runs, paired
 #    ratios; both at their default thread count, which for NEW is the adaptive pool): the
-#    sphere at 128 x 128 and 512 x 512 and CGAL's knot1.off at 1024 x 1024. Run it when no
-#    busy loop is running: on a loaded machine the adaptive pool rightly takes more threads.
-# 2. The 1M-face torus at 1024 x 1024 with one core taken by a busy loop,
+#    sphere at 128 x 128 and 512 x 512, table_knot at 512 x 512 and CGAL's knot1.off at
+#    1024 x 1024. Run it when no busy loop is running: on a loaded machine the adaptive pool
+#    rightly takes more threads (the threads it used are printed).
+# 2. The fixed pool's path, `--threads 2` each: table_knot at 512 x 512 (frame and
+#    raster_and_shade) and the sphere at 128 x 128 (goal 3's row).
+# 3. What the detector reads (`studies/perf/shared_probe.py`, OLD's bench at 2 threads), idle
+#    and with one core taken.
+# 4. The 1M-face torus at 1024 x 1024 with one core taken by a busy loop,
 #    `studies/perf/shared_threads.py --baseline OLD --threads default,2` (OLD at its default;
-#    NEW at its default and fixed at 2 threads). --no-hog leaves this half out.
+#    NEW at its default and fixed at 2 threads). --no-hog leaves 3 and 4 out.
 # Each table states the load average; on a shared machine read the paired ratios, and the
 # fastest runs (the range's low end) for what an idle machine gives. Every busy loop runs under
 # `timeout` in its own process group and is killed when its measurement ends, also on error;
@@ -45,8 +51,14 @@ cd "$root"
 echo "## Idle small frames, each build at its default thread count (A = OLD, B = NEW)"; echo
 ab --size 128x128 --threads 0
 ab --size 512x512 --frames 500 --threads 0
+ab --scene scenes/table_knot.json --size 512x512 --frames 200 --threads 0
 ab --scene "$work/knot1.json" --size 1024x1024 --frames 200 --threads 0
+echo "## The fixed pool, --threads 2 (A = OLD, B = NEW)"; echo
+ab --scene scenes/table_knot.json --size 512x512 --threads 2 --stages frame_ms,raster_and_shade
+ab --size 128x128 --frames 2000 --threads 2
 [ "$hog" = 1 ] || exit 0
+echo "## What the detector reads"; echo
+python3 "$root/studies/perf/shared_probe.py" --glint "$old" --window-ms 200 "${hog_log[@]}"; echo
 echo "## One core taken"; echo
 python3 "$root/studies/perf/shared_threads.py" --glint "$new" --baseline "$old" --threads default,2 \
   --runs $(( runs < 5 ? runs : 5 )) "${hog_log[@]}"
