@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -16,6 +18,22 @@
 #include "glint/core/parallel.h"
 
 using glint::ThreadPool;
+
+namespace {
+
+// Two of 40 chunks throw: run() rethrows the lower one's exception.
+void check_lowest_error(ThreadPool& pool) {
+  try {
+    pool.run(40, [&](int64_t c) {
+      if (c == 33 || c == 12) throw std::runtime_error("chunk " + std::to_string(c));
+    });
+    FAIL("no exception");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()) == "chunk 12");
+  }
+}
+
+}  // namespace
 
 TEST_CASE("ThreadPool::run runs every chunk exactly once, for any pool size and chunk count") {
   for (int threads : {1, 2, 3, 5}) {
@@ -48,14 +66,7 @@ TEST_CASE("ThreadPool::run on a perturbed schedule: every chunk exactly once, er
         CHECK(count[size_t(c)].load() == 1);
       }
     }
-    try {
-      pool.run(40, [&](int64_t c) {
-        if (c == 33 || c == 12) throw std::runtime_error("chunk " + std::to_string(c));
-      });
-      FAIL("no exception");
-    } catch (const std::runtime_error& e) {
-      CHECK(std::string(e.what()) == "chunk 12");
-    }
+    check_lowest_error(pool);
   }
 }
 
@@ -187,4 +198,143 @@ TEST_CASE("parallel_for covers 0 .. n-1 in chunks whose boundaries depend on n a
         CHECK(ranges[size_t(b / 10)] == std::make_pair(b, std::min(n, b + 10)));
     }
   }
+}
+
+TEST_CASE("ThreadPool: the default pool keeps standby workers beside one thread a core") {
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  ThreadPool pool(0);
+  CHECK(pool.size() == cores);
+  CHECK(pool.adaptive() == (cores > 1));
+  CHECK(pool.max_size() == (cores > 1 ? cores + glint::kMaxStandby : 1));
+  ThreadPool fixed(2);  // --threads N: N and no more
+  CHECK(!fixed.adaptive());
+  CHECK(fixed.max_size() == 2);
+  // Whatever it decides run by run, every chunk runs once.
+  for (int run = 0; run < 200; ++run) {
+    std::vector<std::atomic<int>> count(37);
+    pool.run(37, [&](int64_t c) { count[size_t(c)].fetch_add(1); });
+    bool once = true;
+    for (auto& n : count) once = once && n.load() == 1;
+    REQUIRE_MESSAGE(once, "run " << run);
+  }
+  const ThreadPool::Use use = pool.use();
+  CHECK(use.runs == (cores > 1 ? 200 : 0));
+  CHECK(use.participants >= use.runs * cores);  // never fewer than one a core
+  CHECK(use.participants <= use.runs * pool.max_size());
+}
+
+TEST_CASE("ThreadPool: a schedule whose thread count changes run by run runs every chunk once") {
+  // SchedulePerturbation::resize draws each run's participants from 1 to max_size(): standby
+  // workers are woken for one run and sent back to sleep for the next, as the adaptive pool
+  // does when a core is taken and freed. Chunks of a few microseconds, so that every
+  // participant of a run joins it.
+  for (int threads : {2, 3}) {
+    ThreadPool pool(threads, {uint64_t(40 + threads), 10, true});
+    REQUIRE(pool.max_size() == threads + glint::kMaxStandby);
+    std::mutex mutex;
+    std::vector<std::thread::id> seen;
+    for (int run = 0; run < 300; ++run) {
+      const int64_t chunks = 1 + run % 61;
+      std::vector<std::atomic<int>> count(static_cast<size_t>(chunks));
+      pool.run(chunks, [&](int64_t c) {
+        const auto t0 = std::chrono::steady_clock::now();
+        while (std::chrono::steady_clock::now() - t0 < std::chrono::microseconds(3)) {
+        }
+        REQUIRE(c >= 0);
+        REQUIRE(c < chunks);
+        count[size_t(c)].fetch_add(1);
+        std::lock_guard lock(mutex);
+        if (std::find(seen.begin(), seen.end(), std::this_thread::get_id()) == seen.end())
+          seen.push_back(std::this_thread::get_id());
+      });
+      bool once = true;
+      for (auto& n : count) once = once && n.load() == 1;
+      REQUIRE_MESSAGE(once, "threads " << threads << ", run " << run);
+    }
+    const ThreadPool::Use use = pool.use();
+    INFO("threads " << threads << ": " << use.runs << " pooled runs, " << use.participants
+                    << " participants, " << seen.size() << " threads ran chunks");
+    // The sizes changed: some runs used fewer participants than the pool has, and some more.
+    CHECK(use.participants > use.runs * 1);
+    CHECK(use.participants < use.runs * pool.max_size());
+    // The standby workers took part (more threads ran chunks than a run of size() has).
+    CHECK(int(seen.size()) > threads);
+    CHECK(int(seen.size()) <= pool.max_size());
+    check_lowest_error(pool);
+  }
+}
+
+namespace {
+
+// One 200 ms window of a simulated fair scheduler: `participants` threads of this process,
+// each runnable a fraction `busy` of the time, and `others` threads of other processes,
+// always runnable, on `cores` cores; every runnable thread gets the same share of a core.
+glint::LoadWindow fair_window(int cores, double participants, double busy, double others) {
+  const double wall = 200e6, runnable = participants * busy + others;
+  const double share = runnable > cores ? cores / runnable : 1.0;  // of a core, each
+  glint::LoadWindow w;
+  w.wall_ns = wall;
+  w.own_ns = participants * busy * share * wall;
+  w.busy_ns = std::min(runnable, double(cores)) * wall;
+  w.participants = participants;
+  return w;
+}
+
+}  // namespace
+
+TEST_CASE("adaptive_extra: standby workers while other processes take cores, none while idle") {
+  using glint::adaptive_extra;
+  using glint::LoadWindow;
+  // Two cores, two participants always runnable: idle, from either decision.
+  CHECK(adaptive_extra(2, 0, fair_window(2, 2, 1, 0)) == 0);
+  CHECK(adaptive_extra(2, 2, fair_window(2, 2, 1, 0)) == 0);
+  // Idle at four participants too: their waits for each other are not another process's.
+  CHECK(adaptive_extra(2, 2, fair_window(2, 4, 1, 0)) == 0);
+  // A tick's rounding puts the busy time below the process's own: no others.
+  CHECK(adaptive_extra(2, 2, LoadWindow{200e6, 400e6, 390e6, 2}) == 0);
+  // One busy process beside two participants: each gets 2/3 of a core, k = 1.
+  CHECK(adaptive_extra(2, 0, fair_window(2, 2, 1, 1)) == 2);
+  // Beside four: 2/5 each, still one other thread, so the standby workers stay.
+  CHECK(adaptive_extra(2, 2, fair_window(2, 4, 1, 1)) == 2);
+  // A frame half serial (its threads runnable half the time) beside the busy process: k > 1.
+  CHECK(adaptive_extra(2, 0, fair_window(2, 2, 0.5, 1)) == 2);
+  // A process runnable 0.6 of the time beside three participants: k = 0.6, one standby worker.
+  CHECK(adaptive_extra(2, 0, fair_window(2, 3, 1, 0.6)) == 1);
+  // k between 0.25 and 0.5 (here 0.35): the decision stands, either way.
+  const LoadWindow between{200e6, 340e6, 399.5e6, 2};
+  CHECK(adaptive_extra(2, 0, between) == 0);
+  CHECK(adaptive_extra(2, 2, between) == 2);
+  // No pooled run in the window, this process nearly absent, figures not finite: it stands.
+  CHECK(adaptive_extra(2, 2, LoadWindow{200e6, 400e6, 400e6, 0}) == 2);
+  CHECK(adaptive_extra(2, 1, LoadWindow{200e6, 5e6, 400e6, 2}) == 1);
+  CHECK(adaptive_extra(2, 1, LoadWindow{200e6, std::nan(""), 400e6, 2}) == 1);
+  CHECK(adaptive_extra(2, 0, LoadWindow{200e6, 300e6, HUGE_VAL, 2}) == 0);
+  // Never more than max_extra, never any where none are kept.
+  CHECK(adaptive_extra(2, 0, fair_window(2, 2, 1, 6)) == 2);
+  CHECK(adaptive_extra(0, 0, fair_window(2, 2, 1, 6)) == 0);
+  // Many cores, one busy process beside 16 participants: k = 1, two standby workers.
+  CHECK(adaptive_extra(2, 0, fair_window(16, 16, 1, 1)) == 2);
+}
+
+TEST_CASE(
+    "adaptive_extra over time: standby workers join while a core is taken, leave once it "
+    "is free, and do not flap in between") {
+  // share6's pool read its workers' runqueue waits, which counted the standby workers' own
+  // waits for each other as another process; it had to go back to one participant a core
+  // every 500 ms to look. Read from the machine's accounts, the decision holds at four.
+  int extra = 0, first_loaded_at4 = -1, back_at = -1, flips = 0;
+  for (int t = 0; t < 100; ++t) {  // windows of 200 ms
+    const bool busy_process = t >= 10 && t < 60;
+    const int before = extra;
+    extra = glint::adaptive_extra(2, extra, fair_window(2, 2 + extra, 0.9, busy_process ? 1 : 0));
+    flips += extra != before;
+    if (t < 10) CHECK(extra == 0);
+    if (busy_process && extra == 2 && first_loaded_at4 < 0) first_loaded_at4 = t;
+    if (busy_process && first_loaded_at4 >= 0) CHECK(extra == 2);
+    if (t >= 60 && extra == 0 && back_at < 0) back_at = t;
+    if (back_at >= 0) CHECK(extra == 0);
+  }
+  CHECK(first_loaded_at4 == 10);
+  CHECK(back_at == 60);
+  CHECK(flips == 2);
 }

@@ -15,6 +15,31 @@
 // took 0.84 ms, against 0.14 ms on one core. A participant that runs out of its own block
 // steals from the far end of another's, so a slow block never stalls the loop.
 //
+// How many participants a run uses is performance state, never output state. A pool made with
+// threads > 0 always uses that many (a fixed pool: `--threads N`, which is how to turn the
+// adaptation off). The default pool (threads == 0) adapts to a shared machine: a run uses one
+// participant a core while the machine is idle, and up to kMaxStandby standby workers more
+// while other processes keep cores busy. On a fair scheduler two threads beside one busy
+// process on two cores get 4/3 of a core, so a frame that is parallel throughout takes 1.5x
+// its idle time whatever the hand-out; with four threads they get 8/5 (1.25x). Idle, extra
+// threads cost small frames 3-7 % (three busy threads time-share two cores), so they run only
+// while a core is taken.
+//
+// The pool sees a taken core in the machine's accounts, not in its own threads' waits: every
+// kSampleMs at most, at the start of a run, the caller reads /proc/stat's first line (the
+// cores' idle, iowait and stolen time) and this process's CPU time (CLOCK_PROCESS_CPUTIME_ID).
+// The cores' busy time less this process's is what other processes ran (adaptive_extra
+// below). A thread's own runqueue wait (/proc/thread-self/schedstat, which share6's pool read)
+// does not tell: it sums every wake-up's latency, and a pool that sleeps and wakes several
+// times a frame at hundreds of frames a second read 4-13 ms of wait per 20 ms on an idle
+// machine. /proc/stat counts in ticks (10 ms), so a window spans kSampleMs = 200 ms, where a
+// tick's error is 0.05 of a core. Between samples a run costs one steady_clock read (vDSO);
+// a fixed pool reads nothing and writes nothing that its workers read, so its runs cost what
+// they did before the adaptation. Standby workers sleep on their own condition variable, so an
+// idle machine's runs never wake them. Where /proc/stat cannot be read, or on one core, the
+// default pool stays at one participant a core. Chunk boundaries never depend on any of this
+// (above), so the output is the same bits whatever the pool decides, run by run.
+//
 // A ThreadPool is an explicit object passed down by the caller (no global pool). With
 // threads == 1 everything runs on the calling thread.
 #pragma once
@@ -37,23 +62,64 @@ namespace glint {
 // pseudo-random 0 to max_delay_us microseconds before each chunk it takes (drawn from seed,
 // the run and the participant), so that chunks finish in orders and on threads that an
 // unloaded machine rarely shows. Results must not change.
+// With resize, each run uses a pseudo-random number of participants from 1 to max_size()
+// (drawn from seed and the run), as an adaptive pool that switches between and within frames
+// would: standby workers are woken and sent back to sleep from one run to the next.
 struct SchedulePerturbation {
   uint64_t seed = 0;
   int max_delay_us = 0;
+  bool resize = false;
 };
+
+// The most standby workers a default (adaptive) pool keeps beside its one thread a core.
+constexpr int kMaxStandby = 2;
+
+// How often the adaptive pool samples the machine's load (parallel.h's opening comment).
+constexpr int kSampleMs = 200;
+
+// One window of the adaptive pool's samples: its wall time, this process's CPU time, the
+// machine's busy time (every core's time less its idle, iowait and stolen time, summed over
+// the cores), all in nanoseconds, and the mean participants of the window's pooled runs (0:
+// none ran).
+struct LoadWindow {
+  double wall_ns = 0, own_ns = 0, busy_ns = 0, participants = 0;
+};
+
+// The adaptive pool's decision, a pure function of one window. Other processes ran
+// busy_ns - own_ns. A fair scheduler gives each runnable thread an equal share, so beside
+// `participants` threads of this process that ran own_ns, the others' time implies
+// k = participants (busy_ns - own_ns) / own_ns other runnable threads. Returns the standby
+// workers the next runs use, 0 to max_extra: 0 while k < 0.25, two a taken core (2 k
+// rounded, at least 1) from k >= 0.5, and `extra` unchanged in between (hysteresis), when no
+// pooled run was in the window, when this process ran less than a twentieth of it (too little
+// seen to judge) or on figures that are not finite.
+int adaptive_extra(int max_extra, int extra, const LoadWindow& w);
 
 class ThreadPool {
  public:
-  // threads: total workers including the caller; 0 means std::thread::hardware_concurrency().
-  // A thread that cannot be started (a pids limit, RLIMIT_NPROC, no address space for its
-  // stack) leaves the pool with the threads that did start, never a hang or a throw; size()
-  // is then smaller and start_failure() says why.
+  // threads: total workers including the caller, a fixed pool; 0 (the default of every
+  // command) means one a core (std::thread::hardware_concurrency()) and kMaxStandby standby
+  // workers, the adaptive pool above. A thread that cannot be started (a pids limit,
+  // RLIMIT_NPROC, no address space for its stack) leaves the pool with the threads that did
+  // start, never a hang or a throw; size() is then smaller and start_failure() says why (a
+  // standby worker that cannot start only lowers max_size()).
   explicit ThreadPool(int threads = 1, SchedulePerturbation perturb = {});
   ~ThreadPool();
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
 
+  // The participants of a run on an idle machine (a fixed pool's always).
   int size() const { return size_; }
+  // With the standby workers: the most participants a run may use.
+  int max_size() const { return max_size_; }
+  bool adaptive() const { return adaptive_; }
+  // Runs so far of more than one chunk on a pool with workers, and their participants summed:
+  // the mean is the thread count the runs used (a report, e.g. `glint bench`'s threads_mean).
+  struct Use {
+    int64_t runs = 0;
+    int64_t participants = 0;
+  };
+  Use use() const { return caller_.use; }
   // "" when every requested thread started, else "started K of N threads (why)".
   const std::string& start_failure() const { return start_failure_; }
 
@@ -73,25 +139,58 @@ class ThreadPool {
     std::atomic<uint64_t> range{0};
   };
 
-  void participate(int self, uint64_t generation, FunctionRef<void(int64_t)> task);
+  // Participant `self` of a run of n: its own block, then the others'.
+  void participate(int self, int n, uint64_t generation, FunctionRef<void(int64_t)> task);
   void execute(int64_t chunk, FunctionRef<void(int64_t)> task);
   // perturb_: the delay before a participant's next chunk; `state` is its generator.
   void perturbed_delay(uint64_t& state) const;
-  void worker_loop(int self);
+  // standby: a worker beyond the threads asked for (the adaptive pool's, the resizing
+  // schedule's), which sleeps while target_ leaves it out.
+  void worker_loop(int self, bool standby);
+  // The participants of the next run: the adaptive pool's sample (at most every kSampleMs)
+  // or the perturbed schedule's draw; wakes standby workers it adds.
+  int next_run_size();
+  // The adaptive pool's sample: reads the machine's load and decides (next_run_size).
+  void sample(std::chrono::steady_clock::time_point now);
+  void set_target(int n);
 
   int size_ = 1;
+  int max_size_ = 1;
+  int cores_ = 1;
+  bool adaptive_ = false;
   std::string start_failure_;
-  std::chrono::microseconds poll_{0};  // how much of an idle poll spins; the rest yields
   SchedulePerturbation perturb_;
   std::vector<std::thread> workers_;
-  std::unique_ptr<Block[]> blocks_;                  // [size_]
+  std::unique_ptr<Block[]> blocks_;  // [max_size_]
+  // The caller's own state, on cache lines of its own: run() writes it every run, and no
+  // worker reads it (were it beside what workers poll, each run would cost them a miss).
+  struct alignas(64) CallerState {
+    Use use;
+    // The adaptive pool's samples: /proc/stat (-1: none), when the next is due, the readings
+    // of the last one (ns: wall clock, this process's CPU time, the cores' idle time), the
+    // use at it, and the standby workers decided.
+    int stat_fd = -1;
+    std::chrono::steady_clock::time_point next_sample{};
+    bool sampled = false;
+    double wall_ns = 0, own_ns = 0, idle_ns = 0;
+    Use use_at_sample;
+    int extra = 0;
+  } caller_;
+  // Read by workers: the next run's participants (a standby worker with self >= target_
+  // sleeps on standby_wake_), and how many microseconds an idle poll spins,
+  // the rest yields (kPoll with at most one participant a core, 0 above). A fixed pool never
+  // writes them after its workers start.
+  alignas(64) std::atomic<int> target_{1};
+  std::atomic<int> poll_us_{0};
   alignas(64) std::atomic<uint64_t> generation_{0};  // bumped when a run opens
   alignas(64) std::atomic<int64_t> finished_{0};     // chunks of the open run done
   std::atomic<int> active_{0};                       // workers inside the open run
   std::mutex mutex_;  // guards the fields below, joining a run, and the sleep of workers
   std::condition_variable wake_;
+  std::condition_variable standby_wake_;
   FunctionRef<void(int64_t)> task_;  // the open run's task
   int64_t chunks_ = 0;
+  int run_size_ = 1;   // the open run's participants
   bool open_ = false;  // a run is in progress and workers may join it
   bool stop_ = false;
   int64_t error_chunk_ = -1;
