@@ -250,6 +250,8 @@ void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
   if (poll_us_.load(std::memory_order_relaxed) != int(poll.count()))
     poll_us_.store(int(poll.count()), std::memory_order_relaxed);
   finished_.store(0, std::memory_order_relaxed);
+  if (trace_)
+    note(0, PoolTrace::Kind::kOpen, generation_.load(std::memory_order_relaxed) + 1, chunks);
   {
     std::lock_guard lock(mutex_);
     task_ = task;
@@ -261,7 +263,9 @@ void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
     generation_.fetch_add(1, std::memory_order_release);
   }
   wake_.notify_all();
-  participate(0, n, generation_.load(std::memory_order_relaxed), task);
+  const uint64_t generation = generation_.load(std::memory_order_relaxed);
+  if (trace_) note(0, PoolTrace::Kind::kJoin, generation, 0);
+  participate(0, n, generation, task);
 
   // Every chunk was claimed before participate() returned; wait for the ones still running.
   const auto all_done = [&] { return finished_.load(std::memory_order_acquire) == chunks; };
@@ -269,6 +273,7 @@ void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
     const int64_t f = finished_.load(std::memory_order_acquire);
     if (f != chunks) finished_.wait(f, std::memory_order_acquire);
   }
+  if (trace_) note(0, PoolTrace::Kind::kAllDone, generation, chunks);
   {
     std::lock_guard lock(mutex_);
     open_ = false;  // no worker joins from here on
@@ -277,6 +282,7 @@ void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
   // out before the blocks are reused by the next run.
   while (!poll_for(poll, kPoll, [&] { return active_.load(std::memory_order_acquire) == 0; }))
     std::this_thread::yield();
+  if (trace_) note(0, PoolTrace::Kind::kClose, generation, chunks);
   task_ = {};
   if (error_) std::rethrow_exception(error_);
 }
@@ -290,6 +296,13 @@ void ThreadPool::execute(int64_t chunk, FunctionRef<void(int64_t)> task) {
       error_chunk_ = chunk, error_ = std::current_exception();
   }
   if (finished_.fetch_add(1, std::memory_order_acq_rel) + 1 == chunks_) finished_.notify_all();
+}
+
+void ThreadPool::note(int self, PoolTrace::Kind kind, uint64_t run, int64_t chunk) const {
+  const auto now = std::chrono::steady_clock::now().time_since_epoch();
+  trace_->events[size_t(self)].push_back(
+      {int64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(now).count()), run, chunk, self,
+       kind});
 }
 
 void ThreadPool::perturbed_delay(uint64_t& state) const {
@@ -317,7 +330,9 @@ void ThreadPool::participate(int self, int n, uint64_t generation,
     if (mine.compare_exchange_weak(r, pack(uint64_t(next_of(r) + 1), uint64_t(end_of(r))),
                                    std::memory_order_acq_rel, std::memory_order_acquire)) {
       if (perturbed) perturbed_delay(state);
+      if (trace_) note(self, PoolTrace::Kind::kOwn, generation, next_of(r));
       execute(next_of(r), task);
+      if (trace_) note(self, PoolTrace::Kind::kChunkDone, generation, next_of(r));
       r = mine.load(std::memory_order_acquire);
     }
   }
@@ -329,11 +344,14 @@ void ThreadPool::participate(int self, int n, uint64_t generation,
       if (theirs.compare_exchange_weak(r, pack(uint64_t(next_of(r)), uint64_t(end_of(r) - 1)),
                                        std::memory_order_acq_rel, std::memory_order_acquire)) {
         if (perturbed) perturbed_delay(state);
+        if (trace_) note(self, PoolTrace::Kind::kStolen, generation, end_of(r) - 1);
         execute(end_of(r) - 1, task);
+        if (trace_) note(self, PoolTrace::Kind::kChunkDone, generation, end_of(r) - 1);
         r = theirs.load(std::memory_order_acquire);
       }
     }
   }
+  if (trace_) note(self, PoolTrace::Kind::kLeave, generation, 0);
 }
 
 void ThreadPool::worker_loop(int self, bool standby) {
@@ -351,8 +369,10 @@ void ThreadPool::worker_loop(int self, bool standby) {
     const auto news = [&] { return generation_.load(std::memory_order_acquire) != seen; };
     std::unique_lock lock(mutex_, std::defer_lock);
     const std::chrono::microseconds spin(poll_us_.load(std::memory_order_relaxed));
+    bool slept = false;
     if (!poll_for(spin, kPoll, news)) {
       lock.lock();
+      slept = !news();
       wake_.wait(lock, news);
     } else {
       lock.lock();
@@ -365,6 +385,7 @@ void ThreadPool::worker_loop(int self, bool standby) {
     const FunctionRef<void(int64_t)> task = task_;
     const int n = run_size_;
     lock.unlock();
+    if (trace_) note(self, PoolTrace::Kind::kJoin, seen, slept ? 1 : 0);
     participate(self, n, seen, task);
     active_.fetch_sub(1, std::memory_order_release);
   }

@@ -71,6 +71,33 @@ struct SchedulePerturbation {
   bool resize = false;
 };
 
+// A probe of the pool's runs, for studies/perf/pool_trace (how a frame's runs are handed out,
+// who waits where): off unless ThreadPool::set_trace is given one, and then each participant
+// appends to its own list only (no lock, no shared line), at steady_clock times in ns. A run
+// of one chunk, or on a pool without workers, runs inline and is not traced.
+struct PoolTrace {
+  enum class Kind : uint8_t {
+    kOpen,       // the caller opens run `run` (chunk: its chunk count, participant: its size)
+    kJoin,       // a participant starts on the run (chunk: 1 if the worker slept before it)
+    kOwn,        // it starts a chunk of its own block
+    kStolen,     // it starts a chunk stolen from another's block
+    kChunkDone,  // it finished that chunk
+    kLeave,      // it found no chunk left
+    kAllDone,    // the caller saw every chunk finished
+    kClose,      // the caller saw every worker out of the run (run() returns)
+  };
+  struct Event {
+    int64_t t_ns;
+    uint64_t run;  // the pool's generation: one per traced run, increasing
+    int64_t chunk;
+    int32_t participant;
+    Kind kind;
+  };
+  // [participant]: each participant's events in its order. Reserve before tracing: a push that
+  // reallocates times the allocation, not the pool.
+  std::vector<std::vector<Event>> events;
+};
+
 // The most standby workers a default (adaptive) pool keeps beside its one thread a core.
 constexpr int kMaxStandby = 2;
 
@@ -131,6 +158,10 @@ class ThreadPool {
   // call run() on the same pool.
   void run(int64_t chunks, FunctionRef<void(int64_t chunk)> task);
 
+  // Traces every later run into `trace` (nullptr: off, the default), which must outlive them and
+  // hold max_size() lists; only between runs.
+  void set_trace(PoolTrace* trace) { trace_ = trace; }
+
  private:
   // One participant's block, packed as (end << 32) | next, claimed by compare-and-swap: the
   // owner takes `next` from the front, a thief takes `end - 1` from the back. On its own
@@ -142,6 +173,8 @@ class ThreadPool {
   // Participant `self` of a run of n: its own block, then the others'.
   void participate(int self, int n, uint64_t generation, FunctionRef<void(int64_t)> task);
   void execute(int64_t chunk, FunctionRef<void(int64_t)> task);
+  // The probe's event (trace_ set).
+  void note(int self, PoolTrace::Kind kind, uint64_t run, int64_t chunk) const;
   // perturb_: the delay before a participant's next chunk; `state` is its generator.
   void perturbed_delay(uint64_t& state) const;
   // standby: a worker beyond the threads asked for (the adaptive pool's, the resizing
@@ -160,6 +193,7 @@ class ThreadPool {
   bool adaptive_ = false;
   std::string start_failure_;
   SchedulePerturbation perturb_;
+  PoolTrace* trace_ = nullptr;
   std::vector<std::thread> workers_;
   std::unique_ptr<Block[]> blocks_;  // [max_size_]
   // The caller's own state, on cache lines of its own: run() writes it every run, and no
