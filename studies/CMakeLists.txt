@@ -41,3 +41,9 @@ endif()
 add_executable(scene_coverage coverage/scene_coverage.cpp)
 target_link_libraries(scene_coverage PRIVATE glint_scene glint_core nlohmann_json::nlohmann_json)
 set_target_properties(scene_coverage PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+
+# pool_trace: a frame's pool runs, who ran which chunk and who waited where, from the pool's
+# probe (studies/perf/pool_trace.cpp; issue 27, goal 3). build/tools/pool_trace.
+add_executable(pool_trace perf/pool_trace.cpp)
+target_link_libraries(pool_trace PRIVATE glint_render glint_scene glint_core)
+set_target_properties(pool_trace PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
