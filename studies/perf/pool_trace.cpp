@@ -2,13 +2,15 @@
 // participants wait (issue 27, goal 3: why two threads buy only 1.35x at 128 x 128). Renders
 // FRAMES frames of SCENE after a warm-up, with the pool's probe on (glint/core/parallel.h,
 // PoolTrace), and prints per run of a frame (the runs come in the same order every frame) the
-// medians over frames of: the run's span (open to close), the worker's wake-up latency (open to
-// its first look at the run) and how often it slept before it, the chunks each participant ran
-// from its own block and stolen, the time each spent in chunks, the caller's wait at the end
-// (its last chunk to the last chunk finished, then to the last worker out), and how often a
-// chunk ran on another thread than in the frame before (the same thread frame after frame
-// keeps its records in that core's cache). Then the frame's serial time (the caller outside
-// any run). A probe, not a benchmark: the probe's clock reads cost about 20 ns each.
+// medians over frames of: the caller's serial work before it, the run's span (open to close), the
+// worker's wake-up latency (open to its first look at the run) and how often it slept before it,
+// the chunks each participant ran from its own block and stolen, the time each spent in chunks, the
+// caller's wait at the end (its last chunk to the last chunk finished, then to the last worker
+// out), and how often a chunk ran on another thread than in the frame before (the same thread frame
+// after frame keeps its records in that core's cache). Then the frame's serial time (the caller
+// outside any run), and each chunk's time in the short runs (the tiles, setup's groups). Every
+// frame, then the frames in which both threads kept their cores (what an idle machine shows: on a
+// loaded one, read those). A probe, not a benchmark: the probe's clock reads cost about 20 ns each.
 // Built by CMake: build/tools/pool_trace.
 //
 // usage: pool_trace SCENE [WIDTH HEIGHT THREADS FRAMES]   (default the scene's size, 2, 2000)
@@ -57,6 +59,7 @@ struct Run {
   std::vector<double> busy_ns;       // [participant] time in chunks
   std::vector<int> slept;            // [participant] the worker slept before joining
   std::vector<int> runner;           // [chunk] the participant that ran it
+  std::vector<double> chunk_ns;      // [chunk] its time
 };
 
 }  // namespace
@@ -121,6 +124,7 @@ int main(int argc, char** argv) {
         case Kind::kOpen:
           r.open = e.t_ns, r.chunks = e.chunk;
           r.runner.assign(size_t(e.chunk), -1);
+          r.chunk_ns.assign(size_t(e.chunk), 0);
           break;
         case Kind::kJoin:
           r.join[size_t(p)] = e.t_ns, r.slept[size_t(p)] = int(e.chunk);
@@ -134,6 +138,8 @@ int main(int argc, char** argv) {
           break;
         case Kind::kChunkDone:
           r.busy_ns[size_t(p)] += double(e.t_ns - chunk_start);
+          if (size_t(e.chunk) < r.chunk_ns.size())
+            r.chunk_ns[size_t(e.chunk)] = double(e.t_ns - chunk_start);
           break;
         case Kind::kLeave:
           r.leave[size_t(p)] = e.t_ns;
@@ -165,18 +171,20 @@ int main(int argc, char** argv) {
       "alike)\n\n",
       argv[1], request.width, request.height, pool.size(), frames, R, same, frames);
   // Every frame, then only those in which the worker joined every run within 20 us of its
-  // opening (it kept its core throughout: what an idle machine shows).
+  // opening and both ran chunks of each (both kept a core throughout: what an idle machine
+  // shows).
   auto table = [&](const std::vector<bool>& keep) {
     std::printf(
-        "| run | chunks | span us | worker joined | its join us (median, p90) | worker slept | "
+        "| run | chunks | caller alone before it us | span us | worker joined | its join us "
+        "(median, p90) | worker slept | "
         "caller own+stolen "
         "| worker own+stolen | caller busy us | worker busy us | caller waits at end us | then "
         "for the worker to leave us | chunks moved from the frame before |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     std::vector<double> frame_us, serial_us, runs_us;
     for (size_t k = 0; k < R; ++k) {
-      std::vector<double> span, join, joined, slept, co, cs, wo, ws, cb, wb, wait_end, wait_close,
-          moved;
+      std::vector<double> before, span, join, joined, slept, co, cs, wo, ws, cb, wb, wait_end,
+          wait_close, moved;
       const Run* prev = nullptr;
       for (size_t f = 0; f < per_frame.size(); ++f) {
         const auto& fr = per_frame[f];
@@ -186,6 +194,8 @@ int main(int argc, char** argv) {
         }
         const Run& r = *fr[k];
         span.push_back(double(r.close - r.open) / 1e3);
+        // The caller's serial work before the run: since the frame began or the last run closed.
+        before.push_back(double(r.open - (k == 0 ? frame_ns[f].first : fr[k - 1]->close)) / 1e3);
         double first_join = -1;
         for (int p = 1; p < P; ++p)
           if (r.join[size_t(p)] >= 0 && (first_join < 0 || r.join[size_t(p)] < first_join))
@@ -209,13 +219,14 @@ int main(int argc, char** argv) {
         prev = &r;
       }
       std::printf(
-          "| %zu | %lld | %.2f | %.0f %% | %.2f, %.2f | %.0f %% | %.1f+%.1f | %.1f+%.1f | %.2f | "
+          "| %zu | %lld | %.2f | %.2f | %.0f %% | %.2f, %.2f | %.0f %% | %.1f+%.1f | %.1f+%.1f | "
+          "%.2f | "
           "%.2f | %.2f "
           "| %.2f | %.2f of %lld |\n",
-          k + 1, (long long)per_frame[0][k]->chunks, median(span), 100 * mean(joined), median(join),
-          quantile(join, 0.9), 100 * mean(slept), median(co), median(cs), median(wo), median(ws),
-          median(cb), median(wb), median(wait_end), median(wait_close), mean(moved),
-          (long long)per_frame[0][k]->chunks);
+          k + 1, (long long)per_frame[0][k]->chunks, median(before), median(span),
+          100 * mean(joined), median(join), quantile(join, 0.9), 100 * mean(slept), median(co),
+          median(cs), median(wo), median(ws), median(cb), median(wb), median(wait_end),
+          median(wait_close), mean(moved), (long long)per_frame[0][k]->chunks);
     }
     for (int f = 0; f < frames; ++f) {
       const auto& fr = per_frame[size_t(f)];
@@ -235,14 +246,33 @@ int main(int argc, char** argv) {
   std::vector<bool> all(per_frame.size(), true), kept(per_frame.size(), true);
   for (size_t f = 0; f < per_frame.size(); ++f)
     for (const Run* r : per_frame[f]) {
+      // The worker in within 20 us and both at work: each ran a chunk (a caller preempted
+      // when it woke the worker runs none).
       bool on_time = false;
       for (int p = 1; p < P; ++p)
-        on_time |= r->join[size_t(p)] >= 0 && r->join[size_t(p)] - r->open < 20000;
-      if (!on_time) kept[f] = false;
+        on_time |= r->join[size_t(p)] >= 0 && r->join[size_t(p)] - r->open < 20000 &&
+                   r->own[size_t(p)] + r->stolen[size_t(p)] > 0;
+      if (!on_time || r->own[0] + r->stolen[0] == 0) kept[f] = false;
     }
   std::printf("Every frame:\n\n");
   table(all);
-  std::printf("The frames whose every run the worker joined within 20 us:\n\n");
+  std::printf(
+      "The frames whose every run the worker joined within 20 us, both running chunks:\n\n");
   table(kept);
+  // Each chunk's time in the runs of at most 20 chunks (a tile run's tiles, setup's groups), over
+  // every frame: how even a run's work is, and so how well it can split.
+  for (size_t k = 0; k < R; ++k) {
+    const int64_t chunks = per_frame[0][k]->chunks;
+    if (chunks > 20) continue;
+    std::printf("\nRun %zu, each chunk's us (median over the frames):", k + 1);
+    for (int64_t c = 0; c < chunks; ++c) {
+      std::vector<double> t;
+      for (const auto& fr : per_frame)
+        if (fr.size() == R && size_t(c) < fr[k]->chunk_ns.size())
+          t.push_back(fr[k]->chunk_ns[size_t(c)] / 1e3);
+      std::printf(" %.2f", median(t));
+    }
+    std::printf("\n");
+  }
   return 0;
 }
