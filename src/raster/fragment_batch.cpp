@@ -23,6 +23,125 @@
 namespace glint::raster::detail {
 namespace {
 
+#if defined(GLINT_HAVE_AVX2_PATH)
+// The AVX2 build's first pass over a batch, one loop over its groups of eight lanes where the
+// baseline makes three (barycentrics, depth, depth test): each group's b_i stay in registers
+// from the divisions to the depth (they are stored only when a no-perspective varying reads
+// them later), its stored depths are gathered by offsets made in int32 lanes (the baseline
+// computes each fragment's 64-bit index and builds the register a lane at a time), and the
+// divisions of one group overlap the gathers and compares of the one before. Every lane does
+// the baseline's IEEE operations in its order: the same z, the same pass bits
+// (tests/raster/determinism_test.cpp and state_test.cpp compare the two builds).
+// Out: z[0, n_pad), b (need_b), offset[0, n) = px.index(x_i, y_i) - base; returns the pass
+// mask.
+__attribute__((target("avx2"))) uint64_t interpolate_and_test_avx2(
+    const TilePixels& px, DepthTest test, const SetupTriangle& t, const Candidates& c, int n,
+    int n_pad, size_t base, bool need_b, float (*b)[kFragmentBatch], float* z, int32_t* offset) {
+  const __m256 area = _mm256_set1_ps(float(t.area2));
+  const bool flat_z = t.z[0] == t.z[1] && t.z[0] == t.z[2];
+  const __m256 z0 = _mm256_set1_ps(t.z[0]), z1 = _mm256_set1_ps(t.z[1]),
+               z2 = _mm256_set1_ps(t.z[2]);
+  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+  // The offsets from the pixel of index `base` (the batch's first fragment): a batch lies in
+  // one tile, so |dx|, |dy| < kTileSize and dy * stride + dx fits int32 (flush checks stride).
+  const int32_t bx = c.x[0], by = c.y[0];
+  const __m256i stride = _mm256_set1_epi32(int32_t(px.stride));
+  const __m256i bx8 = _mm256_set1_epi32(bx), by8 = _mm256_set1_epi32(by);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const float* depth = px.depth + base;
+  uint64_t pass = 0;
+  for (int i = 0; i < n_pad; i += 8) {
+    const __m256 b0 = _mm256_div_ps(_mm256_loadu_ps(c.e[0] + i), area);
+    const __m256 b1 = _mm256_div_ps(_mm256_loadu_ps(c.e[1] + i), area);
+    const __m256 b2 = _mm256_div_ps(_mm256_loadu_ps(c.e[2] + i), area);
+    if (need_b) {
+      _mm256_store_ps(b[0] + i, b0), _mm256_store_ps(b[1] + i, b1);
+      _mm256_store_ps(b[2] + i, b2);
+    }
+    // min(max(zi, 0), 1) as the baseline's _mm_min_ps(1, _mm_max_ps(0, zi)).
+    const __m256 zi =
+        flat_z ? z0
+               : _mm256_min_ps(
+                     one, _mm256_max_ps(zero, _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(b0, z0),
+                                                                          _mm256_mul_ps(b1, z1)),
+                                                            _mm256_mul_ps(b2, z2))));
+    _mm256_store_ps(z + i, zi);
+    const __m256i dx =
+        _mm256_sub_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(c.x + i)), bx8);
+    const __m256i dy =
+        _mm256_sub_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(c.y + i)), by8);
+    const __m256i off = _mm256_add_epi32(_mm256_mullo_epi32(dy, stride), dx);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(offset + i), off);
+    if (test == DepthTest::kAlways) continue;
+    // Only the lanes [i, n): the padding lanes' positions are stale, maybe outside the tile.
+    const __m256i live = _mm256_cmpgt_epi32(_mm256_set1_epi32(n - i), lane);
+    const __m256 d = _mm256_mask_i32gather_ps(zero, depth, off, _mm256_castsi256_ps(live), 4);
+    const __m256 ok = test == DepthTest::kLess        ? _mm256_cmp_ps(zi, d, _CMP_LT_OQ)
+                      : test == DepthTest::kLessEqual ? _mm256_cmp_ps(zi, d, _CMP_LE_OQ)
+                                                      : _mm256_cmp_ps(zi, d, _CMP_EQ_OQ);
+    pass |= uint64_t(uint32_t(_mm256_movemask_ps(_mm256_and_ps(ok, _mm256_castsi256_ps(live)))))
+            << i;
+  }
+  if (test == DepthTest::kAlways) pass = n == 64 ? ~uint64_t(0) : (uint64_t(1) << n) - 1;
+  return pass;
+}
+#endif
+
+#if defined(GLINT_HAVE_AVX2_PATH)
+// The AVX2 build's SoA varyings: the perspective weights b'_i of a group of eight survivors
+// made and used in registers, every varying of the group written before the next group (the
+// baseline stores b' for the batch, then makes each varying in a pass of its own). The same
+// operations per lane as the baseline's loops.
+__attribute__((target("avx2"))) void varyings_soa_avx2(const SetupTriangle& t,
+                                                       const VaryingLayout& layout,
+                                                       const Candidates& c, int m_pad,
+                                                       const float (*b)[kFragmentBatch],
+                                                       float* var) {
+  // Per varying: 0 a value (flat, or equal at the three vertices), 1 perspective, 2 not.
+  int kind[kMaxVaryings];
+  __m256 v0[kMaxVaryings], v1[kMaxVaryings], v2[kMaxVaryings];
+  bool any_perspective = false;
+  for (int k = 0; k < layout.count; ++k) {
+    const Interpolation mode = layout.modes[k];
+    const float a = t.var[0][k], e = t.var[1][k], f = t.var[2][k];
+    if (mode == Interpolation::kFlat) {
+      kind[k] = 0, v0[k] = _mm256_set1_ps(t.flat[k]);
+    } else if (a == e && a == f) {  // exactly constant (the weights' sum is only nearly 1)
+      kind[k] = 0, v0[k] = _mm256_set1_ps(a);
+    } else {
+      kind[k] = mode == Interpolation::kPerspective ? 1 : 2;
+      any_perspective |= kind[k] == 1;
+      v0[k] = _mm256_set1_ps(a), v1[k] = _mm256_set1_ps(e), v2[k] = _mm256_set1_ps(f);
+    }
+  }
+  const __m256 iw0 = _mm256_set1_ps(t.inv_w[0]), iw1 = _mm256_set1_ps(t.inv_w[1]),
+               iw2 = _mm256_set1_ps(t.inv_w[2]);
+  for (int i = 0; i < m_pad; i += 8) {
+    __m256 p0 = _mm256_setzero_ps(), p1 = p0, p2 = p0;
+    if (any_perspective) {
+      const __m256 q0 = _mm256_mul_ps(_mm256_loadu_ps(c.e[0] + i), iw0);
+      const __m256 q1 = _mm256_mul_ps(_mm256_loadu_ps(c.e[1] + i), iw1);
+      const __m256 q2 = _mm256_mul_ps(_mm256_loadu_ps(c.e[2] + i), iw2);
+      const __m256 sum = _mm256_add_ps(_mm256_add_ps(q0, q1), q2);
+      p0 = _mm256_div_ps(q0, sum), p1 = _mm256_div_ps(q1, sum), p2 = _mm256_div_ps(q2, sum);
+    }
+    for (int k = 0; k < layout.count; ++k) {
+      float* out = var + k * kFragmentBatch + i;
+      if (kind[k] == 0) {
+        _mm256_store_ps(out, v0[k]);
+        continue;
+      }
+      const __m256 w0 = kind[k] == 1 ? p0 : _mm256_load_ps(b[0] + i);
+      const __m256 w1 = kind[k] == 1 ? p1 : _mm256_load_ps(b[1] + i);
+      const __m256 w2 = kind[k] == 1 ? p2 : _mm256_load_ps(b[2] + i);
+      _mm256_store_ps(
+          out, _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(w0, v0[k]), _mm256_mul_ps(w1, v1[k])),
+                             _mm256_mul_ps(w2, v2[k])));
+    }
+  }
+}
+#endif
+
 // Interpolation, depth test, shading and merge of one batch of candidates.
 //
 // Barycentrics. Screen-space b_i = E_i / area2, a division, so that b_i is exactly 1 at
@@ -41,6 +160,10 @@ namespace {
 // (one triangle) and nothing else writes those pixels until the batch is merged, so the stored
 // depth it compares with is the one a late test would see; a fragment the shader then
 // discards (keep == 0) writes neither depth nor colour, exactly as after a late test.
+//
+// kWide: the AVX2 build, whose first pass and SoA varyings are the fused loops above and whose
+// merge addresses the pixels by the first pass's offsets; the baseline keeps the loops below.
+template <bool kWide>
 [[gnu::always_inline]] inline void flush_body(const TileJob& job, const SetupTriangle& t,
                                               Candidates& c, int64_t& shaded) {
   const int n = c.n;
@@ -64,67 +187,80 @@ namespace {
   auto padded = [](int count) { return (count + kLanes - 1) & ~(kLanes - 1); };
   const int n_pad = padded(n);
 
+  // b only when a no-perspective varying reads it after the depth test.
+  bool need_b = false;
+  for (int k = 0; k < job.layout->count; ++k)
+    need_b |= job.layout->modes[k] == Interpolation::kNoPerspective;
   alignas(64) float b[3][kFragmentBatch];
   alignas(64) float z[kFragmentBatch];
-  for (int i = 0; i < n_pad; ++i) {
-    b[0][i] = c.e[0][i] / area;
-    b[1][i] = c.e[1][i] / area;
-    b[2][i] = c.e[2][i] / area;
-  }
-  if (t.z[0] == t.z[1] && t.z[0] == t.z[2]) {
-    for (int i = 0; i < n_pad; ++i) z[i] = t.z[0];
-  } else {
-    int i = 0;
-#if defined(__SSE2__)
-    // min(max(zi, 0), 1) as std::min / std::max define it: max(zi, 0) = (zi < 0 ? 0 : zi) is
-    // _mm_max_ps(0, zi) (which returns its second operand for -0 and NaN, as std::max does),
-    // and min(x, 1) = (1 < x ? 1 : x) is _mm_min_ps(1, x).
-    const __m128 z0 = _mm_set1_ps(t.z[0]), z1 = _mm_set1_ps(t.z[1]), z2 = _mm_set1_ps(t.z[2]);
-    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-    for (; i + 4 <= n_pad; i += 4) {
-      const __m128 zi = _mm_add_ps(
-          _mm_add_ps(_mm_mul_ps(_mm_load_ps(b[0] + i), z0), _mm_mul_ps(_mm_load_ps(b[1] + i), z1)),
-          _mm_mul_ps(_mm_load_ps(b[2] + i), z2));
-      _mm_store_ps(z + i, _mm_min_ps(one, _mm_max_ps(zero, zi)));
-    }
-#endif
-    for (; i < n_pad; ++i) {
-      const float zi = (b[0][i] * t.z[0] + b[1][i] * t.z[1]) + b[2][i] * t.z[2];
-      z[i] = std::min(std::max(zi, 0.0f), 1.0f);
-    }
-  }
-
-  // Depth test, then compacting the survivors to the front of the arrays (skipped when all
-  // pass; b only when a no-perspective varying reads it after this point).
-  // pass: bit i set when fragment i passes (n <= 64 = kFragmentBatch).
-  static_assert(kFragmentBatch <= 64, "the depth test's pass mask is one 64-bit word");
   const float* depth = px.depth;
-  auto stored = [&](int i) { return depth[px.index(c.x[i], c.y[i])]; };
   const DepthTest test = st.depth_test;
-  uint64_t pass = 0;
-  int tested = 0;  // fragments [0, tested) have their bit in `pass`
-  if (test == DepthTest::kAlways) {
-    pass = n == 64 ? ~uint64_t(0) : (uint64_t(1) << n) - 1;
-    tested = n;
-  }
-#if defined(__SSE2__)
-  for (; tested + 4 <= n; tested += 4) {
-    const int q = tested;
-    const __m128 zq = _mm_load_ps(z + q);
-    const __m128 d = _mm_setr_ps(stored(q), stored(q + 1), stored(q + 2), stored(q + 3));
-    const __m128 ok = test == DepthTest::kLess        ? _mm_cmplt_ps(zq, d)
-                      : test == DepthTest::kLessEqual ? _mm_cmple_ps(zq, d)
-                                                      : _mm_cmpeq_ps(zq, d);
-    pass |= uint64_t(_mm_movemask_ps(ok)) << q;
-  }
+  uint64_t pass = 0;  // bit i set when fragment i passes (n <= 64 = kFragmentBatch)
+  static_assert(kFragmentBatch <= 64, "the depth test's pass mask is one 64-bit word");
+  // kWide: the pixel of fragment i is base + offset[i] (the batch's first fragment's pixel).
+  const size_t base = kWide ? px.index(c.x[0], c.y[0]) : 0;
+  alignas(64) int32_t offset[kFragmentBatch];
+#if defined(GLINT_HAVE_AVX2_PATH)
+  if constexpr (kWide) {
+    pass = interpolate_and_test_avx2(px, test, t, c, n, n_pad, base, need_b, b, z, offset);
+  } else
 #endif
-  for (; tested < n; ++tested) {
-    const int q = tested;
-    const float d = stored(q);
-    const bool ok = test == DepthTest::kLess        ? z[q] < d
-                    : test == DepthTest::kLessEqual ? z[q] <= d
-                                                    : z[q] == d;
-    pass |= uint64_t(ok) << q;
+  {
+    for (int i = 0; i < n_pad; ++i) {
+      b[0][i] = c.e[0][i] / area;
+      b[1][i] = c.e[1][i] / area;
+      b[2][i] = c.e[2][i] / area;
+    }
+    if (t.z[0] == t.z[1] && t.z[0] == t.z[2]) {
+      for (int i = 0; i < n_pad; ++i) z[i] = t.z[0];
+    } else {
+      int i = 0;
+#if defined(__SSE2__)
+      // min(max(zi, 0), 1) as std::min / std::max define it: max(zi, 0) = (zi < 0 ? 0 : zi) is
+      // _mm_max_ps(0, zi) (which returns its second operand for -0 and NaN, as std::max does),
+      // and min(x, 1) = (1 < x ? 1 : x) is _mm_min_ps(1, x).
+      const __m128 z0 = _mm_set1_ps(t.z[0]), z1 = _mm_set1_ps(t.z[1]), z2 = _mm_set1_ps(t.z[2]);
+      const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+      for (; i + 4 <= n_pad; i += 4) {
+        const __m128 zi = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_load_ps(b[0] + i), z0),
+                                                _mm_mul_ps(_mm_load_ps(b[1] + i), z1)),
+                                     _mm_mul_ps(_mm_load_ps(b[2] + i), z2));
+        _mm_store_ps(z + i, _mm_min_ps(one, _mm_max_ps(zero, zi)));
+      }
+#endif
+      for (; i < n_pad; ++i) {
+        const float zi = (b[0][i] * t.z[0] + b[1][i] * t.z[1]) + b[2][i] * t.z[2];
+        z[i] = std::min(std::max(zi, 0.0f), 1.0f);
+      }
+    }
+
+    // Depth test, then compacting the survivors to the front of the arrays (skipped when all
+    // pass).
+    auto stored = [&](int i) { return depth[px.index(c.x[i], c.y[i])]; };
+    int tested = 0;  // fragments [0, tested) have their bit in `pass`
+    if (test == DepthTest::kAlways) {
+      pass = n == 64 ? ~uint64_t(0) : (uint64_t(1) << n) - 1;
+      tested = n;
+    }
+#if defined(__SSE2__)
+    for (; tested + 4 <= n; tested += 4) {
+      const int q = tested;
+      const __m128 zq = _mm_load_ps(z + q);
+      const __m128 d = _mm_setr_ps(stored(q), stored(q + 1), stored(q + 2), stored(q + 3));
+      const __m128 ok = test == DepthTest::kLess        ? _mm_cmplt_ps(zq, d)
+                        : test == DepthTest::kLessEqual ? _mm_cmple_ps(zq, d)
+                                                        : _mm_cmpeq_ps(zq, d);
+      pass |= uint64_t(_mm_movemask_ps(ok)) << q;
+    }
+#endif
+    for (; tested < n; ++tested) {
+      const int q = tested;
+      const float d = stored(q);
+      const bool ok = test == DepthTest::kLess        ? z[q] < d
+                      : test == DepthTest::kLessEqual ? z[q] <= d
+                                                      : z[q] == d;
+      pass |= uint64_t(ok) << q;
+    }
   }
   // Population count of the mask (SWAR: __builtin_popcountll is a libgcc call without POPCNT).
   uint64_t bits = pass - ((pass >> 1) & 0x5555555555555555ull);
@@ -136,13 +272,11 @@ namespace {
   const int32_t* ys = c.y;
   if (m < n && m > 0) {
     xs = xs_kept, ys = ys_kept;
-    bool need_b = false;
-    for (int k = 0; k < job.layout->count; ++k)
-      need_b |= job.layout->modes[k] == Interpolation::kNoPerspective;
     int j = 0;
     for (int i = 0; i < n; ++i) {
       if (!((pass >> i) & 1)) continue;
       xs_kept[j] = c.x[i], ys_kept[j] = c.y[i], z[j] = z[i];
+      if constexpr (kWide) offset[j] = offset[i];
       c.e[0][j] = c.e[0][i], c.e[1][j] = c.e[1][i], c.e[2][j] = c.e[2][i];
       if (need_b) b[0][j] = b[0][i], b[1][j] = b[1][i], b[2][j] = b[2][i];
       ++j;
@@ -155,7 +289,12 @@ namespace {
   // AoS: var[i * kMaxVaryings + k]; SoA: var[k * kFragmentBatch + i]. The same values.
   alignas(64) float var[kFragmentBatch * kMaxVaryings];
   const bool soa = job.soa;
-  if (layout.count > 0) {
+#if defined(GLINT_HAVE_AVX2_PATH)
+  if (kWide && soa && layout.count > 0) {
+    varyings_soa_avx2(t, layout, c, m_pad, b, var);
+  } else
+#endif
+      if (layout.count > 0) {
     bool any_perspective = false;
     for (int k = 0; k < layout.count; ++k)
       any_perspective |= layout.modes[k] == Interpolation::kPerspective;
@@ -218,7 +357,7 @@ namespace {
   auto merge = [&](auto blend) {
     for (int i = 0; i < m; ++i) {
       if (!keep[i]) continue;
-      const size_t p = px.index(xs[i], ys[i]);
+      const size_t p = kWide ? base + size_t(ptrdiff_t(offset[i])) : px.index(xs[i], ys[i]);
       if (depth_out) depth_out[p] = z[i];
       blend(out[p], color[i]);
     }
@@ -245,12 +384,12 @@ namespace {
 // lane does the IEEE operations the scalar loop does, so both give the same bits
 // (tests/raster/determinism_test.cpp renders with both and compares).
 void flush_baseline(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& shaded) {
-  flush_body(job, t, c, shaded);
+  flush_body<false>(job, t, c, shaded);
 }
 #if defined(GLINT_HAVE_AVX2_PATH)
 __attribute__((target("avx2"))) void flush_avx2(const TileJob& job, const SetupTriangle& t,
                                                 Candidates& c, int64_t& shaded) {
-  flush_body(job, t, c, shaded);
+  flush_body<true>(job, t, c, shaded);
 }
 #endif
 
@@ -258,7 +397,10 @@ __attribute__((target("avx2"))) void flush_avx2(const TileJob& job, const SetupT
 
 void flush(const TileJob& job, const SetupTriangle& t, Candidates& c, int64_t& shaded) {
 #if defined(GLINT_HAVE_AVX2_PATH)
-  if (job.isa == VectorIsa::kAvx2) return flush_avx2(job, t, c, shaded);
+  // The AVX2 build's int32 pixel offsets need a row stride below 2^24 (a batch's rows are
+  // within kTileSize of its first, so every offset is then below 2^31 in magnitude).
+  if (job.isa == VectorIsa::kAvx2 && job.pixels.stride < (size_t(1) << 24))
+    return flush_avx2(job, t, c, shaded);
 #endif
   flush_baseline(job, t, c, shaded);
 }

@@ -1,6 +1,9 @@
 // Fixed-function state: depth tests, depth writes, blending, culling; resolve_box; stats.
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <cstring>
+#include <limits>
 #include <tuple>
 
 #include "test_shaders.h"
@@ -101,6 +104,69 @@ TEST_CASE("depth: EQUAL re-draw of the same perspective geometry passes at every
   CHECK(first > 500);
   CHECK(second == first);
   CHECK(red_left == 0);
+}
+
+TEST_CASE("depth: each test on hostile stored depths, pixel by pixel, baseline and AVX2") {
+  // A slanted, perspective quad (z and w differ at every corner) over several tiles, drawn
+  // once with ALWAYS to learn each pixel's z; then every pixel's stored depth is set to one
+  // of z, its neighbours one ulp either side, NaN, +-0, 1 and +inf, in a pattern that gives
+  // each of the batch's eight lanes every kind, and the quad is drawn again with LESS,
+  // LESS_EQUAL and EQUAL. A pixel is written exactly when the IEEE compare of z with its
+  // stored depth says so (NaN fails all three), and its depth is then z, else unchanged:
+  // the fragment batch's depth test (fragment_batch.cpp), whose AVX2 build gathers the stored
+  // depths by offsets from the batch's first pixel, and the scans' occlusion test before it.
+  const int W = 150, H = 110;
+  ArrayVertexShader vs;
+  vs.clip = {glm::vec4(-1.9f, -1.7f, 0.05f, 1.9f), glm::vec4(1.2f, -1.1f, 0.7f, 1.2f),
+             glm::vec4(2.6f, 2.4f, 2.3f, 2.7f), glm::vec4(-0.8f, 0.9f, 0.3f, 1.0f)};
+  const std::vector<std::array<int32_t, 3>> tris = {{0, 1, 2}, {0, 2, 3}};
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = INFINITY;
+  for (VectorIsa isa : {VectorIsa::kBaseline, best_vector_isa()}) {
+    CAPTURE(int(isa));
+    ThreadPool pool(2);
+    Renderer r(pool);
+    r.set_isa(isa);
+    ConstantPixelShader first(glm::vec4(1, 0, 0, 1)), second(glm::vec4(0, 0, 1, 1));
+    DrawCall call = make_call(vs, first, tris, 4);
+    call.state.cull = CullMode::kNone;
+    call.state.depth_test = DepthTest::kAlways;
+    Framebuffer z(W, H, glm::vec4(0), 1.0f);
+    r.draw(call, z);
+    int covered = 0;
+    for (const glm::vec4& c : z.color) covered += c.r == 1.0f;
+    REQUIRE(covered > W * H / 3);
+    for (DepthTest test : {DepthTest::kLess, DepthTest::kLessEqual, DepthTest::kEqual}) {
+      CAPTURE(int(test));
+      Framebuffer fb = z;
+      std::vector<float> stored(fb.depth.size());
+      for (size_t p = 0; p < stored.size(); ++p) {
+        const float zp = z.depth[p];
+        const float kinds[9] = {
+            zp, std::nextafter(zp, 2.0f), std::nextafter(zp, -1.0f), nan, 0.0f, -0.0f, 1.0f, inf,
+            zp};
+        stored[p] = kinds[(p + p / size_t(W) * 4) % 9];
+      }
+      fb.depth = stored;
+      call.pixel_shader = &second;
+      call.state.depth_test = test;
+      r.draw(call, fb);
+      int wrong = 0, passed = 0;
+      for (size_t p = 0; p < stored.size(); ++p) {
+        if (z.color[p].r != 1.0f) continue;  // not covered by the quad
+        const float zp = z.depth[p], d = stored[p];
+        const bool pass = test == DepthTest::kLess        ? zp < d
+                          : test == DepthTest::kLessEqual ? zp <= d
+                                                          : zp == d;
+        passed += pass;
+        const float want_depth = pass ? zp : d;
+        const bool ok = (fb.color[p].b == 1.0f) == pass &&
+                        std::memcmp(&fb.depth[p], &want_depth, sizeof(float)) == 0;
+        wrong += !ok;
+      }
+      CHECK(passed > covered / 9);
+      CHECK(wrong == 0);
+    }
+  }
 }
 
 TEST_CASE("depth: depth_write off tests but leaves the buffer") {
