@@ -154,10 +154,14 @@ void append_span(const TileJob& job, const SetupTriangle& t, BatchQueue& queue, 
 #if defined(GLINT_HAVE_AVX2_PATH)
 // The small-box rasterizer (AVX2): a triangle's box in the tile scanned eight pixels at a
 // time in int32 lanes, for boxes whose edge values all fit in them (small_box_fits). The
-// same fragments as the per-pixel and span scans above, in the same row-major order, less
-// those a per-pixel occlusion test proves to fail the depth test (below); nothing else
-// differs, since a fragment's interpolation, depth, shading and merge do not depend on which
-// others share its batch.
+// same fragments as the per-pixel scan above, in the same row-major order (the span scan
+// drops whole spans that its occlusion test proves hidden; nothing else differs, since a
+// fragment's interpolation, depth, shading and merge do not depend on which others share its
+// batch). It has no occlusion test of its own: a per-pixel one (a masked load of the stored
+// depths, a compare, before the compaction) cost more than the fragments it dropped saved
+// flush, whose AVX2 depth test is one gather a group of eight (fragment_batch.cpp): without
+// it the 512 x 512 sphere's frame was 0.969 of its time, table_knot's 0.999, table_head2's
+// 0.976, table_mannequin's 0.990 (docs/performance.md, "what each step bought").
 
 // kCompact[m]: the indices of the set bits of the 8-bit mask m, in increasing order, one per
 // byte from the lowest (unused bytes 0): the vpermd pattern that moves the kept lanes to the
@@ -202,17 +206,13 @@ inline bool small_box_fits(const SetupTriangle& t, const Edge (&e)[3], int32_t n
 
 // The box [x0, x1] x [y0, y1] (inside the tile) of triangle t, whose edges e are at (x0, y0).
 // Per row, eight lanes of E - bias; a lane is inside when all three are >= 0 (sign bits of
-// their OR clear). With occlusion_test, a covered lane whose stored depth is below z_floor is
-// dropped: its fragment would fail the LESS, LESS_EQUAL or EQUAL test (see render_tile). The
-// kept lanes are compacted to the end of the candidates, whose slack takes a batch's overflow
-// until it is flushed.
+// their OR clear). The covered lanes are compacted to the end of the candidates, whose slack
+// takes a batch's overflow until it is flushed.
 __attribute__((target("avx2,popcnt"))) void scan_small_box(const TileJob& job,
                                                            const SetupTriangle& t,
                                                            const Edge (&e)[3], int32_t x0,
                                                            int32_t y0, int32_t x1, int32_t y1,
-                                                           bool occlusion_test, float z_floor,
                                                            BatchQueue& queue, int64_t& shaded) {
-  const TilePixels& pix = job.pixels;
   Candidates& c = queue.current();
   // Every value a vector, stepped by adds: no broadcast inside the loops.
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
@@ -225,7 +225,6 @@ __attribute__((target("avx2,popcnt"))) void scan_small_box(const TileJob& job,
     row_step[j] = _mm256_set1_epi32(int32_t(e[j].step_y));
     bias[j] = _mm256_set1_epi32(int32_t(e[j].bias));
   }
-  const __m256 zf = _mm256_set1_ps(z_floor);
   const __m256i first_xs = _mm256_add_epi32(_mm256_set1_epi32(x0), lane);
   __m256i ys = _mm256_set1_epi32(y0);
   int n = c.n;  // in a register: the stores into c's int32 arrays could alias c.n
@@ -239,11 +238,7 @@ __attribute__((target("avx2,popcnt"))) void scan_small_box(const TileJob& job,
       const __m256i outside = _mm256_or_si256(_mm256_or_si256(ev0, ev1), ev2);
       const __m256i valid = _mm256_cmpgt_epi32(end_x, xs);
       const __m256i inside = _mm256_andnot_si256(_mm256_srai_epi32(outside, 31), valid);
-      uint32_t keep = uint32_t(_mm256_movemask_ps(_mm256_castsi256_ps(inside)));
-      if (occlusion_test) {  // the masked load reads only covered pixels
-        const __m256 stored = _mm256_maskload_ps(pix.depth + pix.index(x, y), inside);
-        keep &= ~uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(stored, zf, _CMP_LT_OQ)));
-      }
+      const uint32_t keep = uint32_t(_mm256_movemask_ps(_mm256_castsi256_ps(inside)));
       const __m256i perm = _mm256_cvtepu8_epi32(
           _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&kCompact.index[keep])));
       const int at = n;
@@ -349,14 +344,14 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
     const int32_t n = x1 - x0 + 1;  // pixels of the box in a row
     // A pixel whose stored depth is below the triangle's smallest vertex depth (less a margin
     // of 1e-6 for the rounding of the interpolation, z in [0, 1]) fails the depth test under
-    // LESS, LESS_EQUAL and EQUAL: the span scan below skips a row span of such pixels, and the
-    // small-box scan drops each one, before any fragment is made. Exact: those fragments would
-    // have been rejected before shading.
+    // LESS, LESS_EQUAL and EQUAL: the span scan below skips a row span of such pixels before
+    // any fragment is made (the small-box scan does not: see scan_small_box). Exact: those
+    // fragments would have been rejected before shading.
     const bool occlusion_test = job.state.depth_test != DepthTest::kAlways;
     const float z_floor = std::min({t.z[0], t.z[1], t.z[2]}) - 1e-6f;
 #if defined(GLINT_HAVE_AVX2_PATH)
     if (job.isa == VectorIsa::kAvx2 && small_box_fits(t, e, n, y1 - y0 + 1)) {
-      scan_small_box(job, t, e, x0, y0, x1, y1, occlusion_test, z_floor, queue, shaded);
+      scan_small_box(job, t, e, x0, y0, x1, y1, queue, shaded);
       continue;
     }
 #endif
