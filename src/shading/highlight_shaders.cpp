@@ -92,7 +92,8 @@ void HighlightPixelShader::shade_pixels(const raster::FragmentBatch& in, glm::ve
   const float w = float(texture_.width), h = float(texture_.height);
   alignas(16) float us[B], vs[B];
   int index[B], n = 0;
-  for (int i = 0; i < in.count; ++i) {
+  const int count = in.count;  // a local: the stores into keep may alias in.count
+  for (int i = 0; i < count; ++i) {
     const float x = v[i] * w - 0.5f, y = v[B + i] * h - 0.5f;
     keep[i] = 0;
     if (x < -1.0f || x >= w || y < -1.0f || y >= h) continue;

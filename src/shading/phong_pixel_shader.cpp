@@ -131,7 +131,11 @@ void PhongPixelShader::shade_pixels(const FragmentBatch& in, glm::vec4* color,
 #if defined(__SSE2__)
   if (in.varyings_soa) {
     shade_phong_soa(u_, in, color);
-    for (int i = 0; i < in.count; ++i) keep[i] = 1;
+    // The count in a local: keep's byte stores may alias in.count, which a loop bound of
+    // in.count reloaded after every store (one byte a cycle; 1 % of the 512 x 512 sphere's
+    // frame), where the local lets the loop be a few vector stores.
+    const int count = in.count;
+    for (int i = 0; i < count; ++i) keep[i] = 1;
     return;
   }
 #endif
