@@ -142,6 +142,40 @@ __attribute__((target("avx2"))) void varyings_soa_avx2(const SetupTriangle& t,
 }
 #endif
 
+// Output merge of the m shaded fragments; the state's switches hoisted out of the
+// per-fragment loop. Fragment i's pixel is base + offset[i] where offset is given (the AVX2
+// build), else px.index(xs[i], ys[i]). (Not part of the flush_body template, so that
+// tools/check_exhaustive.py names the function of the blend switch.)
+[[gnu::always_inline]] inline void merge(const TilePixels& px, const PipelineState& st, int m,
+                                         const uint8_t* keep, const glm::vec4* color,
+                                         const float* z, const int32_t* xs, const int32_t* ys,
+                                         const int32_t* offset, size_t base) {
+  float* depth_out = st.depth_write ? px.depth : nullptr;
+  glm::vec4* out = px.color;
+  auto each = [&](auto blend) {
+    for (int i = 0; i < m; ++i) {
+      if (!keep[i]) continue;
+      const size_t p = offset ? base + size_t(ptrdiff_t(offset[i])) : px.index(xs[i], ys[i]);
+      if (depth_out) depth_out[p] = z[i];
+      blend(out[p], color[i]);
+    }
+  };
+  switch (st.blend) {
+    case BlendMode::kReplace:
+      each([](glm::vec4& dst, const glm::vec4& src) { dst = src; });
+      break;
+    case BlendMode::kAdd:
+      each([](glm::vec4& dst, const glm::vec4& src) { dst = dst + src; });
+      break;
+    case BlendMode::kPremultipliedOver:
+      each([](glm::vec4& dst, const glm::vec4& src) {
+        const float f = 1.0f - src.a;
+        dst = glm::vec4(src.r + f * dst.r, src.g + f * dst.g, src.b + f * dst.b, src.a + f * dst.a);
+      });
+      break;
+  }
+}
+
 // Interpolation, depth test, shading and merge of one batch of candidates.
 //
 // Barycentrics. Screen-space b_i = E_i / area2, a division, so that b_i is exactly 1 at
@@ -351,31 +385,7 @@ template <bool kWide>
   job.shader->shade_pixels(batch, color, keep);
   shaded += m;
 
-  // Output merge; the state's switches hoisted out of the per-fragment loop.
-  float* depth_out = st.depth_write ? px.depth : nullptr;
-  glm::vec4* out = px.color;
-  auto merge = [&](auto blend) {
-    for (int i = 0; i < m; ++i) {
-      if (!keep[i]) continue;
-      const size_t p = kWide ? base + size_t(ptrdiff_t(offset[i])) : px.index(xs[i], ys[i]);
-      if (depth_out) depth_out[p] = z[i];
-      blend(out[p], color[i]);
-    }
-  };
-  switch (st.blend) {
-    case BlendMode::kReplace:
-      merge([](glm::vec4& dst, const glm::vec4& src) { dst = src; });
-      break;
-    case BlendMode::kAdd:
-      merge([](glm::vec4& dst, const glm::vec4& src) { dst = dst + src; });
-      break;
-    case BlendMode::kPremultipliedOver:
-      merge([](glm::vec4& dst, const glm::vec4& src) {
-        const float f = 1.0f - src.a;
-        dst = glm::vec4(src.r + f * dst.r, src.g + f * dst.g, src.b + f * dst.b, src.a + f * dst.a);
-      });
-      break;
-  }
+  merge(px, st, m, keep, color, z, xs, ys, kWide ? offset : nullptr, base);
 }
 
 // flush_body compiled twice: for the baseline x86-64 (SSE2) and, where the CPU has it, for
