@@ -89,3 +89,13 @@ add_test(NAME "study: footprint_ab --paper smoke"
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties("study: footprint_ab --paper smoke" PROPERTIES LABELS "study" TIMEOUT 120
   PASS_REGULAR_EXPRESSION "table_head: frame after / before [0-9.]+ \\(paired median of 1, [0-9.]+-[0-9.]+\\).*table_head: before: traced / paper [0-9.]+ \\([0-9.]+-[0-9.]+\\).*highlight fragments [0-9]+ / [0-9]+.*table_head: after: traced / paper ")
+# studies/error_vs_time/polish_replay.py replays the traced footprint's polish from dumped ray
+# extents (the figures of docs/highlights.md's session 18): it fails unless its replay at
+# glint's own stop gives glint's dumped half-sizes to 1e-9 (three procedural scenes, s_t 0.9).
+add_test(NAME "study: polish_replay reproduces glint's polish"
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/studies/error_vs_time/polish_replay.py
+                 --glint $<TARGET_FILE:glint> --meshes ${CMAKE_BINARY_DIR}/meshes
+                 --scenes footprint_torus,footprint_ellipsoid,footprint_knot --thresholds 0.9
+                 --tolerances 1e-5
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties("study: polish_replay reproduces glint's polish" PROPERTIES LABELS "study")
