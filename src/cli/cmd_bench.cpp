@@ -30,6 +30,10 @@ const CommandSpec kSpec{
         {"--threads", "N",
          "worker threads, fixed (default: one a core, and up to 2 more while other processes "
          "keep cores busy; threads_mean in the output says how many the runs used)"},
+        {"--pool-timing", "",
+         "also time the thread pool's runs: pool_wall_ms, their wall time a frame, and "
+         "pool_tail_ms, the part of it after the first thread found no work left (three clock "
+         "reads more a run)"},
         {"--size", "WxH", "override the scene's image size"},
         {"--isa", "auto|sse2",
          "the per-fragment kernels' instruction set: the best the CPU has (default; AVX2 where "
@@ -75,6 +79,7 @@ int run(const Args& args) {
   request.frame = 0;
   const Stopwatch warm_up;
   for (int w = 0; w < 2 || (warm_up.ms() < warmup_ms && w < 1000000); ++w) renderer.render(request);
+  pool.set_timing(args.has("--pool-timing"));
   const ThreadPool::Use use_before = pool.use();
   for (int i = 0; i < frames; ++i) {
     request.frame = i % scene.animation.frames;
@@ -112,6 +117,10 @@ int run(const Args& args) {
     const int64_t runs = u.runs - use_before.runs;
     j["threads_mean"] = runs > 0 ? double(u.participants - use_before.participants) / double(runs)
                                  : double(pool.size());
+    if (args.has("--pool-timing")) {
+      j["pool_wall_ms"] = (u.wall_ns - use_before.wall_ns) / 1e6 / frames;
+      j["pool_tail_ms"] = (u.tail_ns - use_before.tail_ns) / 1e6 / frames;
+    }
   }
   j["vector_isa"] = renderer.isa() == VectorIsa::kAvx2 ? "avx2" : "sse2";
   j["frames"] = frames;

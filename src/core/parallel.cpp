@@ -83,6 +83,12 @@ bool read_idle_ns(int fd, double& idle_ns) {
   return true;
 }
 
+int64_t steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
 // This process's CPU time, every thread's, in ns.
 double process_cpu_ns() {
   timespec t{};
@@ -250,6 +256,9 @@ void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
   if (poll_us_.load(std::memory_order_relaxed) != int(poll.count()))
     poll_us_.store(int(poll.count()), std::memory_order_relaxed);
   finished_.store(0, std::memory_order_relaxed);
+  const bool timing = timing_;
+  int64_t opened_ns = 0;
+  if (timing) tail_start_.store(0, std::memory_order_relaxed), opened_ns = steady_ns();
   {
     std::lock_guard lock(mutex_);
     task_ = task;
@@ -268,6 +277,12 @@ void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
   while (!poll_for(poll, kPoll, all_done)) {
     const int64_t f = finished_.load(std::memory_order_acquire);
     if (f != chunks) finished_.wait(f, std::memory_order_acquire);
+  }
+  if (timing) {
+    const int64_t end = steady_ns();
+    caller_.use.wall_ns += double(end - opened_ns);
+    // The caller's own participate() has returned, so tail_start_ is set (by it or before).
+    caller_.use.tail_ns += double(end - tail_start_.load(std::memory_order_relaxed));
   }
   {
     std::lock_guard lock(mutex_);
@@ -333,6 +348,11 @@ void ThreadPool::participate(int self, int n, uint64_t generation,
         r = theirs.load(std::memory_order_acquire);
       }
     }
+  }
+  // No chunk is left to take: the run's tail starts, if no participant got here before.
+  if (timing_ && tail_start_.load(std::memory_order_relaxed) == 0) {
+    int64_t none = 0;
+    tail_start_.compare_exchange_strong(none, steady_ns(), std::memory_order_relaxed);
   }
 }
 

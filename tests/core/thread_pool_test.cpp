@@ -162,6 +162,52 @@ TEST_CASE("ThreadPool::run: a slow block is finished by the other participants")
   CHECK(caller_block_by_others.load() > 0);
 }
 
+TEST_CASE("ThreadPool timing: a run's tail is the time after the first thread found no work") {
+  // The caller's block starts with chunk 0 (two participants, 8 chunks): it waits for the
+  // other seven, 10 ms each, which the worker runs (its own block, then the rest of the
+  // caller's), and then sleeps 60 ms. The worker has found no chunk left from the moment the
+  // seventh was done, so the run's tail is about those 60 ms, after the seven's 70.
+  ThreadPool pool(2);
+  const auto slow_last = [&] {
+    std::atomic<int> done{0};
+    pool.run(8, [&](int64_t c) {
+      if (c != 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        done.fetch_add(1);
+        return;
+      }
+      const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+      while (done.load() < 7 && std::chrono::steady_clock::now() < give_up)
+        std::this_thread::yield();
+      std::this_thread::sleep_for(std::chrono::milliseconds(60));
+    });
+  };
+  // Off (the default): nothing timed, the counts as ever.
+  slow_last();
+  CHECK(pool.use().runs == 1);
+  CHECK(pool.use().wall_ns == 0);
+  CHECK(pool.use().tail_ns == 0);
+  pool.set_timing(true);
+  slow_last();
+  const ThreadPool::Use u = pool.use();
+  CHECK(u.runs == 2);
+  CHECK(u.wall_ns >= 130e6);
+  // The worker may reach its end of the run late (descheduled), never before the seventh
+  // chunk: half the sleep at least, and the seven chunks before it are not in it.
+  CHECK(u.tail_ns >= 30e6);
+  CHECK(u.wall_ns - u.tail_ns >= 70e6);
+  // Every run's tail is counted afresh: one left over from the run before would start 60 ms
+  // before this run's end at least.
+  pool.run(64, [](int64_t) {});
+  const ThreadPool::Use v = pool.use();
+  CHECK(v.runs == 3);
+  CHECK(v.tail_ns - u.tail_ns <= v.wall_ns - u.wall_ns);
+  CHECK(v.tail_ns - u.tail_ns < 55e6);
+  pool.set_timing(false);
+  pool.run(64, [](int64_t) {});
+  CHECK(pool.use().wall_ns == v.wall_ns);
+}
+
 TEST_CASE("ThreadPool::run rethrows the lowest-numbered failing chunk's exception") {
   for (int threads : {1, 2, 4}) {
     ThreadPool pool(threads);

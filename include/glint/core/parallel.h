@@ -115,11 +115,22 @@ class ThreadPool {
   bool adaptive() const { return adaptive_; }
   // Runs so far of more than one chunk on a pool with workers, and their participants summed:
   // the mean is the thread count the runs used (a report, e.g. `glint bench`'s threads_mean).
+  // With timing on (set_timing), also those runs' wall time, from opening to the caller seeing
+  // every chunk done, and their tails: from the moment the first participant found no chunk
+  // left to take to that end, ns summed. A tail is where a run's participants wait for the
+  // chunks still running; on a machine where another process takes a core, for a chunk whose
+  // thread that process has descheduled (docs/performance.md, "A shared machine").
   struct Use {
     int64_t runs = 0;
     int64_t participants = 0;
+    double wall_ns = 0;
+    double tail_ns = 0;
   };
   Use use() const { return caller_.use; }
+  // Off by default: on, each pooled run reads the clock three times more (open, the first
+  // participant out of chunks, the end), which a 128^2 frame's ten runs would feel. Not while
+  // a run is in progress.
+  void set_timing(bool on) { timing_ = on; }
   // "" when every requested thread started, else "started K of N threads (why)".
   const std::string& start_failure() const { return start_failure_; }
 
@@ -158,6 +169,7 @@ class ThreadPool {
   int max_size_ = 1;
   int cores_ = 1;
   bool adaptive_ = false;
+  bool timing_ = false;  // set_timing; read by participants only inside a run
   std::string start_failure_;
   SchedulePerturbation perturb_;
   std::vector<std::thread> workers_;
@@ -185,6 +197,9 @@ class ThreadPool {
   alignas(64) std::atomic<uint64_t> generation_{0};  // bumped when a run opens
   alignas(64) std::atomic<int64_t> finished_{0};     // chunks of the open run done
   std::atomic<int> active_{0};                       // workers inside the open run
+  // With timing_: when the open run's first participant found no chunk left (steady_clock ns;
+  // 0 until then). Beside finished_, which every chunk writes anyway.
+  std::atomic<int64_t> tail_start_{0};
   std::mutex mutex_;  // guards the fields below, joining a run, and the sleep of workers
   std::condition_variable wake_;
   std::condition_variable standby_wake_;
