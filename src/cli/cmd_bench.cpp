@@ -28,7 +28,7 @@ const CommandSpec kSpec{
         {"--warmup-ms", "MS",
          "untimed warm-up before the timed frames, at least 2 frames (default 750)"},
         {"--threads", "N",
-         "worker threads, fixed (default: one a core, and up to 4 more while other processes "
+         "worker threads, fixed (default: one a core, and up to 2 more while other processes "
          "keep cores busy; threads_mean in the output says how many the runs used)"},
         {"--pool-timing", "",
          "also time the thread pool's runs: pool_wall_ms, their wall time a frame, and "

@@ -38,7 +38,7 @@ const CommandSpec kSpec{
     {
         {"--frames", "A:B", "frames to analyse (required, at least 2)"},
         {"--threads", "N",
-         "worker threads, fixed (default: one a core, and up to 4 more while other processes keep "
+         "worker threads, fixed (default: one a core, and up to 2 more while other processes keep "
          "cores busy)"},
         {"--gate", "G", "match radius in eq. 8's highlight half-sizes, any footprint (default 2)"},
         {"--json", "FILE", "write the report here instead of stdout"},

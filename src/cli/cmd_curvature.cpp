@@ -67,7 +67,7 @@ const CommandSpec kSpec{
      {"--png", "OUT.png", "picture: colour by mean curvature, lines along e_max", false, ".png"},
      {"--resolution", "UxV", "tessellation of a procedural:KIND mesh"},
      {"--threads", "N",
-      "worker threads, fixed (default: one a core, and up to 4 more while other processes keep "
+      "worker threads, fixed (default: one a core, and up to 2 more while other processes keep "
       "cores busy); results do not depend on it"}}};
 
 std::string fmt(const char* f, double a) {

@@ -72,7 +72,7 @@ const CommandSpec kSpec{
         {"--fail-flip-mean", "X", "FLIP: fail when the mean error is over X (in [0, 1])"},
         {"--fail-flip-p95", "Y", "FLIP: fail when the 95th percentile is over Y (in [0, 1])"},
         {"--threads", "N",
-         "FLIP: worker threads (default: one a core, up to 4 more while cores are taken); the "
+         "FLIP: worker threads (default: one a core, up to 2 more while cores are taken); the "
          "result is the same"},
         {"--abs", "A", "JSON: absolute tolerance of floats (default 0: exact)"},
         {"--rel", "R", "JSON: relative tolerance of floats, to max(|a|, |b|) (default 0)"},

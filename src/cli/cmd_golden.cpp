@@ -46,7 +46,7 @@ const CommandSpec kSpec{
         {"--only", "NAME", "only these scenes (repeatable, or comma-separated)", true},
         {"--failing", "", "update: only the scenes that check fails (over tolerance, missing)"},
         {"--threads", "N",
-         "worker threads (default: one a core, and up to 4 more while other processes keep cores "
+         "worker threads (default: one a core, and up to 2 more while other processes keep cores "
          "busy); output is identical for any N"},
         {"--max-memory", "BYTES",
          "refuse a scene needing more (512M, 8G; default 3/4 of the machine's memory)"},

@@ -39,7 +39,7 @@ const CommandSpec kSpec{
         {"--max-memory", "BYTES",
          "refuse candidate documents needing more (512M, 8G; default 3/4 of the machine's)"},
         {"--threads", "N",
-         "worker threads for FLIP (default: one a core, up to 4 more while cores are taken); "
+         "worker threads for FLIP (default: one a core, up to 2 more while cores are taken); "
          "results are the same"},
     }};
 

@@ -32,7 +32,7 @@ const CommandSpec kSpec{
         {"-o", "OUT.exr", "output EXR (float32 RGBA + AOV channels, ZIP)", false, ".exr"},
         {"--png", "OUT.png", "also write the sRGB-encoded 8-bit image", false, ".png"},
         {"--threads", "N",
-         "worker threads (default: one a core, and up to 4 more while other processes keep cores "
+         "worker threads (default: one a core, and up to 2 more while other processes keep cores "
          "busy); output is identical for any N"},
         {"--size", "WxH", "override the scene's image size"},
         {"--frame", "K", "animation frame to render (default 0)"},

@@ -115,7 +115,7 @@ int adaptive_extra(int max_extra, int extra, const LoadWindow& w) {
   const double k = w.participants * std::max(w.busy_ns - w.own_ns, 0.0) / w.own_ns;
   if (k < 0.25) return 0;
   if (k < 0.5) return extra;
-  return int(std::clamp<double>(std::lround(4.0 * k), 1, max_extra));
+  return int(std::clamp<double>(std::lround(2.0 * k), 1, max_extra));
 }
 
 ThreadPool::ThreadPool(int threads, SchedulePerturbation perturb) : perturb_(perturb) {

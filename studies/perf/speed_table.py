@@ -425,11 +425,11 @@ def part_shared(ctx: Ctx) -> str:
     start = load()
     # Goal 4 is the user's frame: each build at its default thread count (no --threads). On 2
     # cores the baseline's (942d3c7's) default is 2 threads; glint's is the adaptive pool (one
-    # thread a core while the machine is idle, up to 4 standby threads more while a core is
+    # thread a core while the machine is idle, up to 2 standby threads more while a core is
     # taken: include/glint/core/parallel.h). "glint, --threads 2" is the fixed pool at the
     # cores, today's code path with --threads. With the loop, T threads of glint and the loop
     # share two cores, so a fair scheduler gives glint 2 T / (T + 1) cores instead of 4/3 --
-    # 1.5 at T = 3, 1.6 at T = 4, 1.71 at T = 6 -- if the chunks, handed out dynamically, keep every thread
+    # 1.5 at T = 3, 1.6 at T = 4 -- if the chunks, handed out dynamically, keep every thread
     # busy; idle, extra threads cost their switches. --oversubscribe adds fixed counts.
     who_all = [("glint", ctx.glint, None)] + (
         [("baseline", ctx.baseline, None)] if ctx.baseline else []) + [

@@ -342,16 +342,10 @@ TEST_CASE("adaptive_extra: standby workers while other processes take cores, non
   CHECK(adaptive_extra(2, 0, fair_window(2, 2, 1, 1)) == 2);
   // Beside four: 2/5 each, still one other thread, so the standby workers stay.
   CHECK(adaptive_extra(2, 2, fair_window(2, 4, 1, 1)) == 2);
-  // With kMaxStandby of them kept, four join beside the busy process (six threads get 12/7 of
-  // a core, four 8/5), and stay at six: 2/7 each, k = 1 still.
-  CHECK(glint::kMaxStandby == 4);
-  CHECK(adaptive_extra(4, 0, fair_window(2, 2, 1, 1)) == 4);
-  CHECK(adaptive_extra(4, 4, fair_window(2, 6, 1, 1)) == 4);
   // A frame half serial (its threads runnable half the time) beside the busy process: k > 1.
   CHECK(adaptive_extra(2, 0, fair_window(2, 2, 0.5, 1)) == 2);
-  // A process runnable 0.6 of the time beside three participants: k = 0.6, 2.4 standby
-  // workers, rounded to 2.
-  CHECK(adaptive_extra(4, 0, fair_window(2, 3, 1, 0.6)) == 2);
+  // A process runnable 0.6 of the time beside three participants: k = 0.6, one standby worker.
+  CHECK(adaptive_extra(2, 0, fair_window(2, 3, 1, 0.6)) == 1);
   // k between 0.25 and 0.5 (here 0.35): the decision stands, either way.
   const LoadWindow between{200e6, 340e6, 399.5e6, 2};
   CHECK(adaptive_extra(2, 0, between) == 0);
@@ -364,8 +358,8 @@ TEST_CASE("adaptive_extra: standby workers while other processes take cores, non
   // Never more than max_extra, never any where none are kept.
   CHECK(adaptive_extra(2, 0, fair_window(2, 2, 1, 6)) == 2);
   CHECK(adaptive_extra(0, 0, fair_window(2, 2, 1, 6)) == 0);
-  // Many cores, one busy process beside 16 participants: k = 1, four standby workers.
-  CHECK(adaptive_extra(4, 0, fair_window(16, 16, 1, 1)) == 4);
+  // Many cores, one busy process beside 16 participants: k = 1, two standby workers.
+  CHECK(adaptive_extra(2, 0, fair_window(16, 16, 1, 1)) == 2);
 }
 
 TEST_CASE(
@@ -373,21 +367,20 @@ TEST_CASE(
     "is free, and do not flap in between") {
   // share6's pool read its workers' runqueue waits, which counted the standby workers' own
   // waits for each other as another process; it had to go back to one participant a core
-  // every 500 ms to look. Read from the machine's accounts, the decision holds at six.
-  int extra = 0, first_loaded = -1, back_at = -1, flips = 0;
+  // every 500 ms to look. Read from the machine's accounts, the decision holds at four.
+  int extra = 0, first_loaded_at4 = -1, back_at = -1, flips = 0;
   for (int t = 0; t < 100; ++t) {  // windows of 200 ms
     const bool busy_process = t >= 10 && t < 60;
     const int before = extra;
-    extra = glint::adaptive_extra(glint::kMaxStandby, extra,
-                                  fair_window(2, 2 + extra, 0.9, busy_process ? 1 : 0));
+    extra = glint::adaptive_extra(2, extra, fair_window(2, 2 + extra, 0.9, busy_process ? 1 : 0));
     flips += extra != before;
     if (t < 10) CHECK(extra == 0);
-    if (busy_process && extra == glint::kMaxStandby && first_loaded < 0) first_loaded = t;
-    if (busy_process && first_loaded >= 0) CHECK(extra == glint::kMaxStandby);
+    if (busy_process && extra == 2 && first_loaded_at4 < 0) first_loaded_at4 = t;
+    if (busy_process && first_loaded_at4 >= 0) CHECK(extra == 2);
     if (t >= 60 && extra == 0 && back_at < 0) back_at = t;
     if (back_at >= 0) CHECK(extra == 0);
   }
-  CHECK(first_loaded == 10);
+  CHECK(first_loaded_at4 == 10);
   CHECK(back_at == 60);
   CHECK(flips == 2);
 }

@@ -21,13 +21,9 @@
 // participant a core while the machine is idle, and up to kMaxStandby standby workers more
 // while other processes keep cores busy. On a fair scheduler two threads beside one busy
 // process on two cores get 4/3 of a core, so a frame that is parallel throughout takes 1.5x
-// its idle time whatever the hand-out; with four threads they get 8/5 (1.25x), with six 12/7
-// (1.17x). What a run loses besides is its tail: once no chunk is left to take, the chunks
-// still running on threads the other process has descheduled finish only when those threads
-// get their core back, a time slice later (Use::tail_ns measures it), and that costs a frame
-// of three runs about as much at six threads as at four, so the share is worth the threads.
-// Idle, extra threads cost small frames 3-7 % (three busy threads time-share two cores), so
-// they run only while a core is taken.
+// its idle time whatever the hand-out; with four threads they get 8/5 (1.25x). Idle, extra
+// threads cost small frames 3-7 % (three busy threads time-share two cores), so they run only
+// while a core is taken.
 //
 // The pool sees a taken core in the machine's accounts, not in its own threads' waits: every
 // kSampleMs at most, at the start of a run, the caller reads /proc/stat's first line (the
@@ -76,7 +72,7 @@ struct SchedulePerturbation {
 };
 
 // The most standby workers a default (adaptive) pool keeps beside its one thread a core.
-constexpr int kMaxStandby = 4;
+constexpr int kMaxStandby = 2;
 
 // How often the adaptive pool samples the machine's load (parallel.h's opening comment).
 constexpr int kSampleMs = 200;
@@ -93,7 +89,7 @@ struct LoadWindow {
 // busy_ns - own_ns. A fair scheduler gives each runnable thread an equal share, so beside
 // `participants` threads of this process that ran own_ns, the others' time implies
 // k = participants (busy_ns - own_ns) / own_ns other runnable threads. Returns the standby
-// workers the next runs use, 0 to max_extra: 0 while k < 0.25, four a taken core (4 k
+// workers the next runs use, 0 to max_extra: 0 while k < 0.25, two a taken core (2 k
 // rounded, at least 1) from k >= 0.5, and `extra` unchanged in between (hysteresis), when no
 // pooled run was in the window, when this process ran less than a twentieth of it (too little
 // seen to judge) or on figures that are not finite.
