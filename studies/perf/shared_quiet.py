@@ -41,7 +41,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from speed_table import load, torus_scene  # noqa: E402  (the shared part's torus)
+from speed_table import Hog, load, torus_scene  # noqa: E402  (the shared part's loop, torus)
 
 
 def stat_busy_s() -> float:
@@ -58,20 +58,10 @@ def children_cpu_s() -> float:
     return r.ru_utime + r.ru_stime
 
 
-class Loop:
-    """speed_table.py's busy loop, stopped so that its CPU time reaches this process's children
-    (SIGTERM to `timeout`, which passes it on and waits for the loop), then its process group
-    killed in any case."""
-
-    def __init__(self, log: str | None):
-        self.log = log
-
-    def __enter__(self):
-        self.start = time.strftime("%Y-%m-%dT%H:%M:%S", time.gmtime())
-        self.p = subprocess.Popen(["timeout", "120", sys.executable, "-c", "while True: pass"],
-                                  process_group=0)
-        time.sleep(0.3)
-        return self
+class Loop(Hog):
+    """speed_table.py's busy loop, stopped by SIGTERM first, so that its CPU time reaches this
+    process's children (`timeout` passes it on and waits for the loop); then Hog's own end (its
+    process group killed in any case, the window logged)."""
 
     def __exit__(self, *exc):
         try:
@@ -79,14 +69,7 @@ class Loop:
             self.p.wait(timeout=5)
         except Exception:
             pass
-        try:
-            os.killpg(self.p.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-        self.p.wait()
-        if self.log:
-            with open(self.log, "a") as f:
-                f.write(f"{self.start} {time.strftime('%Y-%m-%dT%H:%M:%S', time.gmtime())} UTC\n")
+        super().__exit__(*exc)
 
 
 def parse_config(text: str) -> tuple[str, str, int | None, dict]:
