@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/memory_budget.h"
+#include "glint/core/parallel.h"
 #include "glint/core/stopwatch.h"
 #include "glint/render/memory_estimate.h"
 #include "glint/render/render_frame.h"
@@ -32,8 +33,8 @@ const CommandSpec kSpec{
          "keep cores busy; threads_mean in the output says how many the runs used)"},
         {"--pool-timing", "",
          "also time the thread pool's runs: pool_wall_ms, their wall time a frame, and "
-         "pool_tail_ms, the part of it after the first thread found no work left (three clock "
-         "reads more a run)"},
+         "pool_tail_ms, the part of it after the first thread found no work left (the pool's "
+         "probe: two clock reads a chunk and a few a run)"},
         {"--size", "WxH", "override the scene's image size"},
         {"--isa", "auto|sse2",
          "the per-fragment kernels' instruction set: the best the CPU has (default; AVX2 where "
@@ -79,11 +80,31 @@ int run(const Args& args) {
   request.frame = 0;
   const Stopwatch warm_up;
   for (int w = 0; w < 2 || (warm_up.ms() < warmup_ms && w < 1000000); ++w) renderer.render(request);
-  pool.set_timing(args.has("--pool-timing"));
+  // --pool-timing: the pool's probe on every timed frame, its runs' times summed frame by frame
+  // (between frames, outside the frame's own timing); the lists sized first from one traced
+  // warm-up frame, their pages touched, so that no timed frame's event allocates.
+  const bool pool_timing = args.has("--pool-timing");
+  PoolTrace trace;
+  PoolTrace::Times pool_times;
+  if (pool_timing) {
+    trace.events.resize(size_t(pool.max_size()));
+    pool.set_trace(&trace);
+    renderer.render(request);
+    pool.set_trace(nullptr);
+    size_t per_frame = 0;
+    for (const auto& list : trace.events) per_frame += list.size();
+    for (auto& list : trace.events) list.resize(2 * per_frame + 4096), list.clear();
+  }
   const ThreadPool::Use use_before = pool.use();
   for (int i = 0; i < frames; ++i) {
     request.frame = i % scene.animation.frames;
+    if (pool_timing) trace.clear(), pool.set_trace(&trace);
     const render::FrameResult& r = renderer.render(request);
+    if (pool_timing) {
+      pool.set_trace(nullptr);
+      const PoolTrace::Times t = trace.times();
+      pool_times.runs += t.runs, pool_times.wall_ns += t.wall_ns, pool_times.tail_ns += t.tail_ns;
+    }
     total.push_back(r.times.total);
     draw.push_back(r.times.total - r.times.resolve);
     base.push_back(r.times.base_pass);
@@ -117,9 +138,9 @@ int run(const Args& args) {
     const int64_t runs = u.runs - use_before.runs;
     j["threads_mean"] = runs > 0 ? double(u.participants - use_before.participants) / double(runs)
                                  : double(pool.size());
-    if (args.has("--pool-timing")) {
-      j["pool_wall_ms"] = (u.wall_ns - use_before.wall_ns) / 1e6 / frames;
-      j["pool_tail_ms"] = (u.tail_ns - use_before.tail_ns) / 1e6 / frames;
+    if (pool_timing) {
+      j["pool_wall_ms"] = pool_times.wall_ns / 1e6 / frames;
+      j["pool_tail_ms"] = pool_times.tail_ns / 1e6 / frames;
     }
   }
   j["vector_isa"] = renderer.isa() == VectorIsa::kAvx2 ? "avx2" : "sse2";

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -83,12 +84,6 @@ bool read_idle_ns(int fd, double& idle_ns) {
   return true;
 }
 
-int64_t steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
 // This process's CPU time, every thread's, in ns.
 double process_cpu_ns() {
   timespec t{};
@@ -105,6 +100,35 @@ uint64_t next_random(uint64_t& state) {
 }
 
 }  // namespace
+
+PoolTrace::Times PoolTrace::times() const {
+  struct Span {
+    int64_t open = -1, all_done = -1, first_leave = -1;
+  };
+  std::map<uint64_t, Span> spans;  // by run
+  for (const std::vector<Event>& list : events)
+    for (const Event& e : list) {
+      Span& s = spans[e.run];
+      if (e.kind == Kind::kOpen) s.open = e.t_ns;
+      if (e.kind == Kind::kAllDone) s.all_done = e.t_ns;
+      if (e.kind == Kind::kLeave && (s.first_leave < 0 || e.t_ns < s.first_leave))
+        s.first_leave = e.t_ns;
+    }
+  Times t;
+  for (const auto& [run, s] : spans) {
+    if (s.open < 0 || s.all_done < 0) continue;  // not traced whole
+    ++t.runs;
+    t.wall_ns += double(s.all_done - s.open);
+    // The caller leaves before it sees every chunk done, so a whole run has a leave before its
+    // end; a worker that joins late leaves after it, never first.
+    if (s.first_leave >= 0) t.tail_ns += double(s.all_done - std::max(s.first_leave, s.open));
+  }
+  return t;
+}
+
+void PoolTrace::clear() {
+  for (std::vector<Event>& list : events) list.clear();
+}
 
 int adaptive_extra(int max_extra, int extra, const LoadWindow& w) {
   if (max_extra <= 0) return 0;
@@ -258,9 +282,6 @@ void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
   finished_.store(0, std::memory_order_relaxed);
   if (trace_)
     note(0, PoolTrace::Kind::kOpen, generation_.load(std::memory_order_relaxed) + 1, chunks);
-  const bool timing = timing_;
-  int64_t opened_ns = 0;
-  if (timing) tail_start_.store(0, std::memory_order_relaxed), opened_ns = steady_ns();
   {
     std::lock_guard lock(mutex_);
     task_ = task;
@@ -283,12 +304,6 @@ void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
     if (f != chunks) finished_.wait(f, std::memory_order_acquire);
   }
   if (trace_) note(0, PoolTrace::Kind::kAllDone, generation, chunks);
-  if (timing) {
-    const int64_t end = steady_ns();
-    caller_.use.wall_ns += double(end - opened_ns);
-    // The caller's own participate() has returned, so tail_start_ is set (by it or before).
-    caller_.use.tail_ns += double(end - tail_start_.load(std::memory_order_relaxed));
-  }
   {
     std::lock_guard lock(mutex_);
     open_ = false;  // no worker joins from here on
@@ -311,6 +326,13 @@ void ThreadPool::execute(int64_t chunk, FunctionRef<void(int64_t)> task) {
       error_chunk_ = chunk, error_ = std::current_exception();
   }
   if (finished_.fetch_add(1, std::memory_order_acq_rel) + 1 == chunks_) finished_.notify_all();
+}
+
+void ThreadPool::traced(int self, PoolTrace::Kind kind, uint64_t run, int64_t chunk,
+                        FunctionRef<void(int64_t)> task) {
+  note(self, kind, run, chunk);
+  execute(chunk, task);
+  note(self, PoolTrace::Kind::kChunkDone, run, chunk);
 }
 
 void ThreadPool::note(int self, PoolTrace::Kind kind, uint64_t run, int64_t chunk) const {
@@ -336,6 +358,8 @@ void ThreadPool::perturbed_delay(uint64_t& state) const {
 void ThreadPool::participate(int self, int n, uint64_t generation,
                              FunctionRef<void(int64_t)> task) {
   const bool perturbed = perturb_.max_delay_us > 0;
+  // The probe: off, one test a chunk (set only between runs, so read once).
+  const bool trace = trace_ != nullptr;
   uint64_t state = perturb_.seed ^ (generation * 0x9e3779b97f4a7c15u) ^ uint64_t(self) << 56;
   // Own block first, front to back.
   std::atomic<uint64_t>& mine = blocks_[self].range;
@@ -345,9 +369,10 @@ void ThreadPool::participate(int self, int n, uint64_t generation,
     if (mine.compare_exchange_weak(r, pack(uint64_t(next_of(r) + 1), uint64_t(end_of(r))),
                                    std::memory_order_acq_rel, std::memory_order_acquire)) {
       if (perturbed) perturbed_delay(state);
-      if (trace_) note(self, PoolTrace::Kind::kOwn, generation, next_of(r));
-      execute(next_of(r), task);
-      if (trace_) note(self, PoolTrace::Kind::kChunkDone, generation, next_of(r));
+      if (trace) [[unlikely]]
+        traced(self, PoolTrace::Kind::kOwn, generation, next_of(r), task);
+      else
+        execute(next_of(r), task);
       r = mine.load(std::memory_order_acquire);
     }
   }
@@ -359,19 +384,16 @@ void ThreadPool::participate(int self, int n, uint64_t generation,
       if (theirs.compare_exchange_weak(r, pack(uint64_t(next_of(r)), uint64_t(end_of(r) - 1)),
                                        std::memory_order_acq_rel, std::memory_order_acquire)) {
         if (perturbed) perturbed_delay(state);
-        if (trace_) note(self, PoolTrace::Kind::kStolen, generation, end_of(r) - 1);
-        execute(end_of(r) - 1, task);
-        if (trace_) note(self, PoolTrace::Kind::kChunkDone, generation, end_of(r) - 1);
+        if (trace) [[unlikely]]
+          traced(self, PoolTrace::Kind::kStolen, generation, end_of(r) - 1, task);
+        else
+          execute(end_of(r) - 1, task);
         r = theirs.load(std::memory_order_acquire);
       }
     }
   }
-  if (trace_) note(self, PoolTrace::Kind::kLeave, generation, 0);
   // No chunk is left to take: the run's tail starts, if no participant got here before.
-  if (timing_ && tail_start_.load(std::memory_order_relaxed) == 0) {
-    int64_t none = 0;
-    tail_start_.compare_exchange_strong(none, steady_ns(), std::memory_order_relaxed);
-  }
+  if (trace) note(self, PoolTrace::Kind::kLeave, generation, 0);
 }
 
 void ThreadPool::worker_loop(int self, bool standby) {

@@ -10,10 +10,13 @@
 // after frame keeps its records in that core's cache). Then the frame's serial time (the caller
 // outside any run), and each chunk's time in the short runs (the tiles, setup's groups). Every
 // frame, then the frames in which both threads kept their cores (what an idle machine shows: on a
-// loaded one, read those). A probe, not a benchmark: the probe's clock reads cost about 20 ns each.
+// loaded one, read those). Before them, the runs' wall time and tails a frame, as `glint bench
+// --pool-timing` reports them (PoolTrace::times). A probe, not a benchmark: the probe's clock
+// reads cost about 20 ns each.
 // Built by CMake: build/tools/pool_trace.
 //
-// usage: pool_trace SCENE [WIDTH HEIGHT THREADS FRAMES]   (default the scene's size, 2, 2000)
+// usage: pool_trace SCENE [WIDTH HEIGHT THREADS FRAMES]   (default the scene's size, 2, 2000;
+// THREADS 0: the default pool, which adds standby workers while other processes keep cores busy)
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -75,8 +78,8 @@ int main(int argc, char** argv) {
   request.height = argc > 3 ? std::atoi(argv[3]) : 0;
   const int threads = argc > 4 ? std::atoi(argv[4]) : 2;
   const int frames = argc > 5 ? std::atoi(argv[5]) : 2000;
-  if (threads < 2 || frames < 1 || request.width < 0 || request.height < 0) {
-    std::fprintf(stderr, "pool_trace: THREADS at least 2, FRAMES at least 1\n");
+  if ((threads != 0 && threads < 2) || frames < 1 || request.width < 0 || request.height < 0) {
+    std::fprintf(stderr, "pool_trace: THREADS 0 or at least 2, FRAMES at least 1\n");
     return 2;
   }
   glint::ThreadPool pool(threads);
@@ -175,16 +178,17 @@ int main(int argc, char** argv) {
   // shows).
   auto table = [&](const std::vector<bool>& keep) {
     std::printf(
-        "| run | chunks | caller alone before it us | span us | worker joined | its join us "
+        "| run | chunks | participants | caller alone before it us | span us | tail us | worker "
+        "joined | its join us "
         "(median, p90) | worker slept | "
         "caller own+stolen "
         "| worker own+stolen | caller busy us | worker busy us | caller waits at end us | then "
         "for the worker to leave us | chunks moved from the frame before |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     std::vector<double> frame_us, serial_us, runs_us;
     for (size_t k = 0; k < R; ++k) {
-      std::vector<double> before, span, join, joined, slept, co, cs, wo, ws, cb, wb, wait_end,
-          wait_close, moved;
+      std::vector<double> parts, tail, before, span, join, joined, slept, co, cs, wo, ws, cb, wb,
+          wait_end, wait_close, moved;
       const Run* prev = nullptr;
       for (size_t f = 0; f < per_frame.size(); ++f) {
         const auto& fr = per_frame[f];
@@ -194,6 +198,16 @@ int main(int argc, char** argv) {
         }
         const Run& r = *fr[k];
         span.push_back(double(r.close - r.open) / 1e3);
+        // Its tail (PoolTrace::times): the first participant out of chunks to every chunk done.
+        int64_t first_leave = r.leave[0];
+        int joined_n = 0;
+        for (int p = 0; p < P; ++p) {
+          joined_n += r.join[size_t(p)] >= 0;
+          if (r.leave[size_t(p)] >= 0 && r.leave[size_t(p)] < first_leave)
+            first_leave = r.leave[size_t(p)];
+        }
+        parts.push_back(joined_n);
+        tail.push_back(double(r.all_done - first_leave) / 1e3);
         // The caller's serial work before the run: since the frame began or the last run closed.
         before.push_back(double(r.open - (k == 0 ? frame_ns[f].first : fr[k - 1]->close)) / 1e3);
         double first_join = -1;
@@ -219,13 +233,14 @@ int main(int argc, char** argv) {
         prev = &r;
       }
       std::printf(
-          "| %zu | %lld | %.2f | %.2f | %.0f %% | %.2f, %.2f | %.0f %% | %.1f+%.1f | %.1f+%.1f | "
+          "| %zu | %lld | %.2f | %.2f | %.2f | %.2f | %.0f %% | %.2f, %.2f | %.0f %% | %.1f+%.1f | "
+          "%.1f+%.1f | "
           "%.2f | "
           "%.2f | %.2f "
           "| %.2f | %.2f of %lld |\n",
-          k + 1, (long long)per_frame[0][k]->chunks, median(before), median(span),
-          100 * mean(joined), median(join), quantile(join, 0.9), 100 * mean(slept), median(co),
-          median(cs), median(wo), median(ws), median(cb), median(wb), median(wait_end),
+          k + 1, (long long)per_frame[0][k]->chunks, mean(parts), median(before), median(span),
+          median(tail), 100 * mean(joined), median(join), quantile(join, 0.9), 100 * mean(slept),
+          median(co), median(cs), median(wo), median(ws), median(cb), median(wb), median(wait_end),
           median(wait_close), mean(moved), (long long)per_frame[0][k]->chunks);
     }
     for (int f = 0; f < frames; ++f) {
@@ -254,6 +269,12 @@ int main(int argc, char** argv) {
                    r->own[size_t(p)] + r->stolen[size_t(p)] > 0;
       if (!on_time || r->own[0] + r->stolen[0] == 0) kept[f] = false;
     }
+  // The figures `glint bench --pool-timing` reports, from the same probe's events.
+  const glint::PoolTrace::Times times = trace.times();
+  std::printf(
+      "The pooled runs' wall time a frame %.4f ms, their tails %.4f ms (PoolTrace::times: glint "
+      "bench --pool-timing's pool_wall_ms and pool_tail_ms), %lld runs.\n\n",
+      times.wall_ns / 1e6 / frames, times.tail_ns / 1e6 / frames, (long long)times.runs);
   std::printf("Every frame:\n\n");
   table(all);
   std::printf(

@@ -22,7 +22,7 @@ pairs, the idle frame, the loaded frame, loaded over idle per pair, loaded over 
 median idle frame (goal 4's ratio when the first config is the user's default), how many of those
 are at most 1.4, the threads the runs used, the others' cores measured and, for builds whose
 bench has --pool-timing, the share of the pooled runs' wall time that was their tails (from the first
-thread out of chunks to the run's end: include/glint/core/parallel.h, ThreadPool::Use); every
+thread out of chunks to the run's end: include/glint/core/parallel.h, PoolTrace::times); every
 pair, counted or not, is listed on stderr with its figures. Exits 1 when a config has no pair
 counted.
 """

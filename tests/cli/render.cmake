@@ -23,6 +23,9 @@ glint_cli_test(render-frames-needs-pattern 2 "%d-style pattern" render ${D}/tiny
 glint_cli_test(render-ok 0 "^" render ${D}/tiny.json -o ${T}/ok.exr --png ${T}/ok.png --aov Z,N)
 glint_cli_test(bench-ok 0 "\"frame_ms\": [0-9]" bench ${D}/tiny.json --frames 2 --threads 2)
 glint_cli_test(bench-reports-draw 0 "\"draw_ms\": [0-9]" bench ${D}/tiny.json --frames 2 --threads 2)
+# --pool-timing: the pool's runs' wall time and tails a frame, from its probe (PoolTrace::times):
+# the 128 x 128 sphere's five pooled runs a frame take time.
+glint_cli_test(bench-pool-timing 0 "\"pool_wall_ms\": (0\\.0*[1-9]|[1-9])" bench ${PROJECT_SOURCE_DIR}/scenes/table_sphere.json --size 128x128 --frames 3 --threads 2 --pool-timing)
 glint_cli_test(bench-bad-frames 2 "--frames must be an integer" bench ${D}/tiny.json --frames -3)
 
 # A failed run never replaces a good file: render a good image, then fail on bad input to

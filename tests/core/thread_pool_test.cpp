@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -162,7 +163,7 @@ TEST_CASE("ThreadPool::run: a slow block is finished by the other participants")
   CHECK(caller_block_by_others.load() > 0);
 }
 
-TEST_CASE("ThreadPool timing: a run's tail is the time after the first thread found no work") {
+TEST_CASE("PoolTrace::times: a run's tail is the time after the first thread found no work") {
   // The caller's block starts with chunk 0 (two participants, 8 chunks): it waits for the
   // other seven, 10 ms each, which the worker runs (its own block, then the rest of the
   // caller's), and then sleeps 60 ms. The worker has found no chunk left from the moment the
@@ -182,30 +183,124 @@ TEST_CASE("ThreadPool timing: a run's tail is the time after the first thread fo
       std::this_thread::sleep_for(std::chrono::milliseconds(60));
     });
   };
-  // Off (the default): nothing timed, the counts as ever.
+  glint::PoolTrace trace;
+  trace.events.resize(size_t(pool.max_size()));
+  // Off (the default): nothing traced, the counts as ever.
   slow_last();
   CHECK(pool.use().runs == 1);
-  CHECK(pool.use().wall_ns == 0);
-  CHECK(pool.use().tail_ns == 0);
-  pool.set_timing(true);
+  CHECK(trace.times().runs == 0);
+  pool.set_trace(&trace);
   slow_last();
-  const ThreadPool::Use u = pool.use();
-  CHECK(u.runs == 2);
+  const glint::PoolTrace::Times u = trace.times();
+  CHECK(pool.use().runs == 2);
+  CHECK(u.runs == 1);
   CHECK(u.wall_ns >= 130e6);
   // The worker may reach its end of the run late (descheduled), never before the seventh
   // chunk: half the sleep at least, and the seven chunks before it are not in it.
   CHECK(u.tail_ns >= 30e6);
   CHECK(u.wall_ns - u.tail_ns >= 70e6);
-  // Every run's tail is counted afresh: one left over from the run before would start 60 ms
-  // before this run's end at least.
+  // Every run's tail is its own: one taken from the run before would start 60 ms before this
+  // run's end at least.
   pool.run(64, [](int64_t) {});
-  const ThreadPool::Use v = pool.use();
-  CHECK(v.runs == 3);
+  const glint::PoolTrace::Times v = trace.times();
+  CHECK(v.runs == 2);
   CHECK(v.tail_ns - u.tail_ns <= v.wall_ns - u.wall_ns);
   CHECK(v.tail_ns - u.tail_ns < 55e6);
-  pool.set_timing(false);
+  pool.set_trace(nullptr);
   pool.run(64, [](int64_t) {});
-  CHECK(pool.use().wall_ns == v.wall_ns);
+  CHECK(trace.times().runs == 2);
+  CHECK(trace.times().wall_ns == v.wall_ns);
+  trace.clear();
+  CHECK(trace.times().runs == 0);
+  CHECK(trace.events.size() == size_t(pool.max_size()));
+}
+
+TEST_CASE("PoolTrace: every traced run opens, ends and closes once, each chunk run once") {
+  // The probe's events, per run: kOpen, kAllDone and kClose once each, by the caller, in that
+  // order; every chunk started once (kOwn or kStolen) and finished (kChunkDone) by the same
+  // participant, between its kJoin and its kLeave; on a perturbed schedule, so that chunks are
+  // stolen too.
+  for (int threads : {2, 3}) {
+    ThreadPool pool(threads, glint::SchedulePerturbation{7, 30, false});
+    glint::PoolTrace trace;
+    trace.events.resize(size_t(pool.max_size()));
+    pool.set_trace(&trace);
+    const int kRuns = 20, kChunks = 37;
+    for (int run = 0; run < kRuns; ++run) pool.run(kChunks, [](int64_t) {});
+    pool.run(1, [](int64_t) {});  // inline: not traced
+    pool.set_trace(nullptr);
+    using Kind = glint::PoolTrace::Kind;
+    struct Seen {
+      int open = 0, all_done = 0, close = 0, stolen = 0;
+      std::vector<int> started, finished;
+    };
+    std::map<uint64_t, Seen> runs;
+    for (size_t p = 0; p < trace.events.size(); ++p) {
+      int64_t running = -1;  // the chunk this participant is in
+      bool in_run = false;
+      for (const glint::PoolTrace::Event& e : trace.events[p]) {
+        CHECK(e.participant == int(p));
+        Seen& s = runs[e.run];
+        s.started.resize(kChunks), s.finished.resize(kChunks);
+        switch (e.kind) {
+          case Kind::kOpen:
+            CHECK(p == 0);
+            CHECK(e.chunk == kChunks);
+            CHECK(s.all_done + s.close == 0);
+            ++s.open;
+            break;
+          case Kind::kJoin:
+            CHECK(!in_run);
+            in_run = true;
+            break;
+          case Kind::kOwn:
+          case Kind::kStolen:
+            REQUIRE((e.chunk >= 0 && e.chunk < kChunks));
+            CHECK(in_run);
+            CHECK(running == -1);
+            running = e.chunk;
+            ++s.started[size_t(e.chunk)];
+            s.stolen += e.kind == Kind::kStolen;
+            break;
+          case Kind::kChunkDone:
+            CHECK(e.chunk == running);
+            if (running >= 0) ++s.finished[size_t(running)];
+            running = -1;
+            break;
+          case Kind::kLeave:
+            CHECK(in_run);
+            CHECK(running == -1);
+            in_run = false;
+            break;
+          case Kind::kAllDone:
+            CHECK(p == 0);
+            CHECK(s.open == 1);
+            ++s.all_done;
+            break;
+          case Kind::kClose:
+            CHECK(p == 0);
+            CHECK(s.all_done == 1);
+            ++s.close;
+            break;
+        }
+      }
+      CHECK(!in_run);
+    }
+    CHECK(runs.size() == size_t(kRuns));
+    int stolen = 0;
+    for (const auto& [g, s] : runs) {
+      CHECK(s.open == 1);
+      CHECK(s.all_done == 1);
+      CHECK(s.close == 1);
+      for (int c = 0; c < kChunks; ++c) {
+        CHECK(s.started[size_t(c)] == 1);
+        CHECK(s.finished[size_t(c)] == 1);
+      }
+      stolen += s.stolen;
+    }
+    CHECK(stolen > 0);  // the perturbed schedule makes thieves
+    CHECK(trace.times().runs == kRuns);
+  }
 }
 
 TEST_CASE("ThreadPool::run rethrows the lowest-numbered failing chunk's exception") {

@@ -71,13 +71,15 @@ struct SchedulePerturbation {
   bool resize = false;
 };
 
-// A probe of the pool's runs, for studies/perf/pool_trace (how a frame's runs are handed out,
-// who waits where): off unless ThreadPool::set_trace is given one, and then each participant
-// appends to its own list only (no lock, no shared line), at steady_clock times in ns. A run
-// of one chunk, or on a pool without workers, runs inline and is not traced.
+// The pool's one probe: off unless ThreadPool::set_trace is given one (then a chunk costs one
+// null test, and nothing else), and then each participant appends to its own list only (no
+// lock, no shared line), at steady_clock times in ns. Two tools read it: studies/perf/pool_trace
+// (how a frame's runs are handed out, who waits where) and `glint bench --pool-timing` (times()
+// below: the runs' wall time and tails). Tracing costs two clock reads a chunk and a few a run.
+// A run of one chunk, or on a pool without workers, runs inline and is not traced.
 struct PoolTrace {
   enum class Kind : uint8_t {
-    kOpen,       // the caller opens run `run` (chunk: its chunk count, participant: its size)
+    kOpen,       // the caller opens run `run` (chunk: its chunk count)
     kJoin,       // a participant starts on the run (chunk: 1 if the worker slept before it)
     kOwn,        // it starts a chunk of its own block
     kStolen,     // it starts a chunk stolen from another's block
@@ -96,6 +98,21 @@ struct PoolTrace {
   // [participant]: each participant's events in its order. Reserve before tracing: a push that
   // reallocates times the allocation, not the pool.
   std::vector<std::vector<Event>> events;
+
+  // The traced runs (those with an opening and an end), their wall time, from the opening
+  // (kOpen) to the caller seeing every chunk done (kAllDone), and their tails, from the moment
+  // the first participant found no chunk left to take (the run's earliest kLeave) to that end;
+  // ns, summed over the runs. A tail is where a run's participants wait for the chunks still
+  // running; on a machine where another process takes a core, for a chunk whose thread that
+  // process has descheduled (docs/performance.md, "A shared machine").
+  struct Times {
+    int64_t runs = 0;
+    double wall_ns = 0;
+    double tail_ns = 0;
+  };
+  Times times() const;
+  // Every list emptied, its capacity kept (so that the next runs traced allocate nothing).
+  void clear();
 };
 
 // The most standby workers a default (adaptive) pool keeps beside its one thread a core.
@@ -142,22 +159,12 @@ class ThreadPool {
   bool adaptive() const { return adaptive_; }
   // Runs so far of more than one chunk on a pool with workers, and their participants summed:
   // the mean is the thread count the runs used (a report, e.g. `glint bench`'s threads_mean).
-  // With timing on (set_timing), also those runs' wall time, from opening to the caller seeing
-  // every chunk done, and their tails: from the moment the first participant found no chunk
-  // left to take to that end, ns summed. A tail is where a run's participants wait for the
-  // chunks still running; on a machine where another process takes a core, for a chunk whose
-  // thread that process has descheduled (docs/performance.md, "A shared machine").
+  // The runs' times: PoolTrace (set_trace).
   struct Use {
     int64_t runs = 0;
     int64_t participants = 0;
-    double wall_ns = 0;
-    double tail_ns = 0;
   };
   Use use() const { return caller_.use; }
-  // Off by default: on, each pooled run reads the clock three times more (open, the first
-  // participant out of chunks, the end), which a 128^2 frame's ten runs would feel. Not while
-  // a run is in progress.
-  void set_timing(bool on) { timing_ = on; }
   // "" when every requested thread started, else "started K of N threads (why)".
   const std::string& start_failure() const { return start_failure_; }
 
@@ -184,6 +191,9 @@ class ThreadPool {
   // Participant `self` of a run of n: its own block, then the others'.
   void participate(int self, int n, uint64_t generation, FunctionRef<void(int64_t)> task);
   void execute(int64_t chunk, FunctionRef<void(int64_t)> task);
+  // execute() between the probe's two events of the chunk (kind: kOwn or kStolen; trace_ set).
+  void traced(int self, PoolTrace::Kind kind, uint64_t run, int64_t chunk,
+              FunctionRef<void(int64_t)> task);
   // The probe's event (trace_ set).
   void note(int self, PoolTrace::Kind kind, uint64_t run, int64_t chunk) const;
   // perturb_: the delay before a participant's next chunk; `state` is its generator.
@@ -202,7 +212,6 @@ class ThreadPool {
   int max_size_ = 1;
   int cores_ = 1;
   bool adaptive_ = false;
-  bool timing_ = false;  // set_timing; read by participants only inside a run
   std::string start_failure_;
   SchedulePerturbation perturb_;
   PoolTrace* trace_ = nullptr;
@@ -231,9 +240,6 @@ class ThreadPool {
   alignas(64) std::atomic<uint64_t> generation_{0};  // bumped when a run opens
   alignas(64) std::atomic<int64_t> finished_{0};     // chunks of the open run done
   std::atomic<int> active_{0};                       // workers inside the open run
-  // With timing_: when the open run's first participant found no chunk left (steady_clock ns;
-  // 0 until then). Beside finished_, which every chunk writes anyway.
-  std::atomic<int64_t> tail_start_{0};
   std::mutex mutex_;  // guards the fields below, joining a run, and the sleep of workers
   std::condition_variable wake_;
   std::condition_variable standby_wake_;
