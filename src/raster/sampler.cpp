@@ -108,16 +108,41 @@ GLINT_AVX2 __m256 tap8(const float* gray, __m256 border, __m256i row, __m256i i,
   return _mm256_mask_i32gather_ps(border, gray, _mm256_add_epi32(row, i),
                                   _mm256_castsi256_ps(_mm256_and_si256(in_row, in_i)), 4);
 }
+// The texel pairs (index, index + 1) of the lanes whose row is in range (in_row), the
+// border's pair elsewhere: p the first texel of each lane's pair, q the second. Eight 64-bit
+// loads, not gathers: on this EPYC a gather of four 64-bit pairs cost as much as one of eight
+// floats (the sampler's share of the 512 x 512 sphere's samples stayed 11 %; with the loads,
+// 8.7 %). Packed as lanes (0, 1, 4, 5) and (2, 3, 6, 7), so that the two unpacking shuffles
+// give the lanes back in order.
+GLINT_AVX2 void pairs8(const float* gray, __m256 border, __m256i index, __m256i in_row, __m256& p,
+                       __m256& q) {
+  alignas(32) int32_t at[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(at), index);
+  const unsigned live = unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(in_row)));
+  alignas(8) float border_pair[2];
+  _mm_storel_pi(reinterpret_cast<__m64*>(border_pair), _mm256_castps256_ps128(border));
+  auto pair = [&](int k) __attribute__((target("avx2"))) {
+    const float* src = (live >> k & 1) ? gray + at[k] : border_pair;
+    return _mm_loadl_epi64(reinterpret_cast<const __m128i*>(src));
+  };
+  auto two = [&](int k) __attribute__((target("avx2"))) {
+    return _mm_unpacklo_epi64(pair(k), pair(k + 1));
+  };
+  const __m256 a = _mm256_castsi256_ps(_mm256_setr_m128i(two(0), two(4)));
+  const __m256 c = _mm256_castsi256_ps(_mm256_setr_m128i(two(2), two(6)));
+  p = _mm256_shuffle_ps(a, c, 0x88);
+  q = _mm256_shuffle_ps(a, c, 0xdd);
+}
 #undef GLINT_AVX2
 
 __attribute__((target("avx2"))) int sample_gray_border_avx2(const float* gray, int tw, int th,
                                                             float border, int count, const float* u,
-                                                            const float* v, glm::vec4* out) {
+                                                            const float* v, float* out) {
   const __m256 w = _mm256_set1_ps(float(tw)), h = _mm256_set1_ps(float(th));
   const __m256 half = _mm256_set1_ps(0.5f), one = _mm256_set1_ps(1.0f);
   const __m256 b = _mm256_set1_ps(border);
   const __m256i width = _mm256_set1_epi32(tw), height = _mm256_set1_epi32(th);
-  const __m256i one_i = _mm256_set1_epi32(1);
+  const __m256i one_i = _mm256_set1_epi32(1), last_pair = _mm256_set1_epi32(tw - 2);
   int k = 0;
   for (; k + 8 <= count; k += 8) {
     const __m256 x = sanitize8(_mm256_sub_ps(_mm256_mul_ps(_mm256_loadu_ps(u + k), w), half));
@@ -129,16 +154,33 @@ __attribute__((target("avx2"))) int sample_gray_border_avx2(const float* gray, i
     const __m256i in_i0 = inside8(i0, width), in_i1 = inside8(i1, width);
     const __m256i in_j0 = inside8(j0, height), in_j1 = inside8(j1, height);
     const __m256i row0 = _mm256_mullo_epi32(j0, width), row1 = _mm256_mullo_epi32(j1, width);
-    const __m256 t00 = tap8(gray, b, row0, i0, in_j0, in_i0);
-    const __m256 t10 = tap8(gray, b, row0, i1, in_j0, in_i1);
-    const __m256 t01 = tap8(gray, b, row1, i0, in_j1, in_i0);
-    const __m256 t11 = tap8(gray, b, row1, i1, in_j1, in_i1);
+    __m256 t00, t10, t01, t11;
+    if (tw >= 2) {
+      // Each row's two taps as one 64-bit load: the pair at column c = clamp(i0, 0, tw - 2),
+      // always inside the row, then each tap picked from it (i0 == c: the pair is (t0, t1);
+      // i0 == -1: t1 is the pair's first; i0 == tw - 1: t0 is its second) or the border where
+      // its column is outside. The same texels as four gathers of single taps, in half the
+      // loads.
+      const __m256i c = _mm256_min_epi32(_mm256_max_epi32(i0, _mm256_setzero_si256()), last_pair);
+      const __m256 at_c = _mm256_castsi256_ps(_mm256_cmpeq_epi32(i0, c));
+      __m256 p0, q0, p1, q1;
+      pairs8(gray, b, _mm256_add_epi32(row0, c), in_j0, p0, q0);
+      pairs8(gray, b, _mm256_add_epi32(row1, c), in_j1, p1, q1);
+      const __m256 ok0 = _mm256_castsi256_ps(in_i0), ok1 = _mm256_castsi256_ps(in_i1);
+      t00 = _mm256_blendv_ps(b, _mm256_blendv_ps(q0, p0, at_c), ok0);
+      t10 = _mm256_blendv_ps(b, _mm256_blendv_ps(p0, q0, at_c), ok1);
+      t01 = _mm256_blendv_ps(b, _mm256_blendv_ps(q1, p1, at_c), ok0);
+      t11 = _mm256_blendv_ps(b, _mm256_blendv_ps(p1, q1, at_c), ok1);
+    } else {
+      t00 = tap8(gray, b, row0, i0, in_j0, in_i0);
+      t10 = tap8(gray, b, row0, i1, in_j0, in_i1);
+      t01 = tap8(gray, b, row1, i0, in_j1, in_i0);
+      t11 = tap8(gray, b, row1, i1, in_j1, in_i1);
+    }
     const __m256 gx = _mm256_sub_ps(one, fx), gy = _mm256_sub_ps(one, fy);
     const __m256 top = _mm256_add_ps(_mm256_mul_ps(t00, gx), _mm256_mul_ps(t10, fx));
     const __m256 bottom = _mm256_add_ps(_mm256_mul_ps(t01, gx), _mm256_mul_ps(t11, fx));
-    alignas(32) float r[8];
-    _mm256_store_ps(r, _mm256_add_ps(_mm256_mul_ps(top, gy), _mm256_mul_ps(bottom, fy)));
-    for (int q = 0; q < 8; ++q) out[k + q] = glm::vec4(r[q]);
+    _mm256_storeu_ps(out + k, _mm256_add_ps(_mm256_mul_ps(top, gy), _mm256_mul_ps(bottom, fy)));
   }
   return k;
 }
@@ -158,39 +200,58 @@ glm::vec4 sample(const Texture& texture, const SamplerState& state, glm::vec2 uv
   return sample_checked(texture, state, uv.x, uv.y);
 }
 
+bool is_gray_case(const Texture& texture, const SamplerState& state) {
+  const glm::vec4 b = state.border;
+  auto bits = [](float x) { return std::bit_cast<uint32_t>(x); };  // -0 and +0 differ here
+  return state.filter == Filter::kBilinear && state.address_u == AddressMode::kBorder &&
+         state.address_v == AddressMode::kBorder && !texture.gray.empty() &&
+         bits(b.r) == bits(b.g) && bits(b.r) == bits(b.b) && bits(b.r) == bits(b.a);
+}
+
+void sample_batch_gray(const Texture& texture, const SamplerState& state, int count, const float* u,
+                       const float* v, float* out, VectorIsa isa) {
+  check_texture(texture);
+  GLINT_CHECK(is_gray_case(texture, state));
+  // sample_checked with the switches resolved. Every tap is (g, g, g, g) (a gray texel or an
+  // equal-channel border), so the four channels are the same computation on the same
+  // operands; it is done once, on the red channel's operands.
+  const float* gray = texture.gray.data();
+  const float border = state.border.r;
+  const int64_t tw = texture.width, th = texture.height;
+  const float w = float(texture.width), h = float(texture.height);
+  auto tap = [&](int64_t i, int64_t j) {
+    return i < 0 || i >= tw || j < 0 || j >= th ? border : gray[j * tw + i];
+  };
+  int k = 0;
+#if GLINT_SAMPLER_AVX2
+  if (isa == VectorIsa::kAvx2)
+    k = sample_gray_border_avx2(gray, texture.width, texture.height, border, count, u, v, out);
+#endif
+  (void)isa;
+  for (; k < count; ++k) {
+    const float x = sanitize(u[k] * w - 0.5f), y = sanitize(v[k] * h - 0.5f);
+    const float x0 = floor_sanitized(x), y0 = floor_sanitized(y);
+    const float fx = x - x0, fy = y - y0;
+    const int64_t i0 = int64_t(x0), j0 = int64_t(y0);
+    const float t00 = tap(i0, j0), t10 = tap(i0 + 1, j0);
+    const float t01 = tap(i0, j0 + 1), t11 = tap(i0 + 1, j0 + 1);
+    const float top = t00 * (1.0f - fx) + t10 * fx;
+    const float bottom = t01 * (1.0f - fx) + t11 * fx;
+    out[k] = top * (1.0f - fy) + bottom * fy;
+  }
+}
+
 void sample_batch(const Texture& texture, const SamplerState& state, int count, const float* u,
                   const float* v, glm::vec4* out, VectorIsa isa) {
   check_texture(texture);
-  const glm::vec4 b = state.border;
-  auto bits = [](float x) { return std::bit_cast<uint32_t>(x); };  // -0 and +0 differ here
-  if (state.filter == Filter::kBilinear && state.address_u == AddressMode::kBorder &&
-      state.address_v == AddressMode::kBorder && !texture.gray.empty() && bits(b.r) == bits(b.g) &&
-      bits(b.r) == bits(b.b) && bits(b.r) == bits(b.a)) {
-    // The highlight shader's case: sample_checked with the switches resolved. Every tap is
-    // (g, g, g, g) (a gray texel or an equal-channel border), so the four channels are the
-    // same computation on the same operands; it is done once, on the red channel's operands.
-    const float* gray = texture.gray.data();
-    const float border = b.r;
-    const int64_t tw = texture.width, th = texture.height;
-    const float w = float(texture.width), h = float(texture.height);
-    auto tap = [&](int64_t i, int64_t j) {
-      return i < 0 || i >= tw || j < 0 || j >= th ? border : gray[j * tw + i];
-    };
-    int k = 0;
-#if GLINT_SAMPLER_AVX2
-    if (isa == VectorIsa::kAvx2)
-      k = sample_gray_border_avx2(gray, texture.width, texture.height, border, count, u, v, out);
-#endif
-    for (; k < count; ++k) {
-      const float x = sanitize(u[k] * w - 0.5f), y = sanitize(v[k] * h - 0.5f);
-      const float x0 = floor_sanitized(x), y0 = floor_sanitized(y);
-      const float fx = x - x0, fy = y - y0;
-      const int64_t i0 = int64_t(x0), j0 = int64_t(y0);
-      const float t00 = tap(i0, j0), t10 = tap(i0 + 1, j0);
-      const float t01 = tap(i0, j0 + 1), t11 = tap(i0 + 1, j0 + 1);
-      const float top = t00 * (1.0f - fx) + t10 * fx;
-      const float bottom = t01 * (1.0f - fx) + t11 * fx;
-      out[k] = glm::vec4(top * (1.0f - fy) + bottom * fy);
+  if (is_gray_case(texture, state)) {
+    // The highlight shader's case: one channel sampled, then copied to the four.
+    constexpr int kChunk = 64;
+    for (int k = 0; k < count; k += kChunk) {
+      const int n = count - k < kChunk ? count - k : kChunk;
+      float g[kChunk];
+      sample_batch_gray(texture, state, n, u + k, v + k, g, isa);
+      for (int q = 0; q < n; ++q) out[k + q] = glm::vec4(g[q]);
     }
     return;
   }

@@ -73,6 +73,7 @@ HighlightPixelShader::HighlightPixelShader(const raster::Texture& texture) : tex
   sampler_.filter = raster::Filter::kBilinear;
   sampler_.address_u = sampler_.address_v = raster::AddressMode::kBorder;
   sampler_.border = glm::vec4(0.0f);
+  gray_ = raster::is_gray_case(texture_, sampler_);
 }
 
 raster::VaryingStorage HighlightPixelShader::varying_storage() const {
@@ -99,8 +100,22 @@ void HighlightPixelShader::shade_pixels(const raster::FragmentBatch& in, glm::ve
     if (x < -1.0f || x >= w || y < -1.0f || y >= h) continue;
     us[n] = v[i], vs[n] = v[B + i], index[n++] = i;
   }
+  if (n == 0) return;
+  if (gray_) {
+    // A gray texture (the built-in shapes): one float a sample, every channel's value. The
+    // tint is flat, the provoking vertex's for the whole batch (one primitive): read once.
+    alignas(32) float g[B];
+    raster::sample_batch_gray(texture_, sampler_, n, us, vs, g, in.isa);
+    const glm::vec4 tint(v[2 * B], v[3 * B], v[4 * B], 1.0f);
+    for (int k = 0; k < n; ++k) {
+      const int i = index[k];
+      color[i] = glm::vec4(g[k]) * tint;  // texel * tint, as below
+      keep[i] = g[k] > 0.0f;              // the texel's alpha
+    }
+    return;
+  }
   glm::vec4 texels[B];
-  if (n > 0) raster::sample_batch(texture_, sampler_, n, us, vs, texels, in.isa);
+  raster::sample_batch(texture_, sampler_, n, us, vs, texels, in.isa);
   for (int k = 0; k < n; ++k) {
     const int i = index[k];
     const glm::vec4 texel = texels[k];

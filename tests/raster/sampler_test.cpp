@@ -266,3 +266,45 @@ TEST_CASE("sampler: a gray texture (one float per texel) samples to the bits of 
   CHECK_THROWS_AS(sample(short_gray, state(Filter::kNearest, AddressMode::kClamp), {0.5f, 0.5f}),
                   std::logic_error);
 }
+
+TEST_CASE("sampler: sample_batch_gray gives every channel of sample, bit for bit, at any width") {
+  // The gray case (bilinear, border on both axes, an equal-channel border), one float a
+  // sample. Textures 1, 2, 3 and 7 texels wide: the AVX2 batch reads each row's two taps as
+  // one pair of texels, clamped into the row (a texture one texel wide has no pair and reads
+  // them one by one), with coordinates across, on and outside every edge.
+  int compared = 0, mismatches = 0;
+  for (int width : {1, 2, 3, 7})
+    for (int height : {1, 4}) {
+      Texture gray;
+      gray.width = width, gray.height = height;
+      for (int k = 0; k < width * height; ++k)
+        gray.gray.push_back(k % 5 == 0 ? -0.0f : float(k % 9) * 0.37f - 1.0f + 0.01f * float(k));
+      for (const glm::vec4& border : {glm::vec4(0.0f), glm::vec4(0.625f), glm::vec4(-0.0f)}) {
+        const SamplerState s = state(Filter::kBilinear, AddressMode::kBorder, border);
+        CHECK(is_gray_case(gray, s));
+        std::vector<float> us, vs;
+        for (int a = -40; a <= 140; ++a)
+          for (int b = -12; b <= 112; b += 31)
+            us.push_back(float(a) / 97.0f), vs.push_back(float(b) / 97.0f);
+        std::vector<float> narrow(us.size()), wide(us.size());
+        sample_batch_gray(gray, s, int(us.size()), us.data(), vs.data(), narrow.data());
+        sample_batch_gray(gray, s, int(us.size()), us.data(), vs.data(), wide.data(),
+                          best_vector_isa());
+        for (size_t k = 0; k < us.size(); ++k, ++compared) {
+          const glm::vec4 expected = sample(gray, s, {us[k], vs[k]});
+          mismatches += !same_bits(glm::vec4(narrow[k]), expected);
+          mismatches += !same_bits(glm::vec4(wide[k]), expected);
+        }
+      }
+    }
+  CHECK(compared > 0);
+  CHECK(mismatches == 0);
+  // Not the gray case: refused.
+  Texture rgba;
+  rgba.width = rgba.height = 1;
+  rgba.texels.push_back(glm::vec4(1.0f));
+  const SamplerState s = state(Filter::kBilinear, AddressMode::kBorder);
+  CHECK_FALSE(is_gray_case(rgba, s));
+  float u0 = 0.5f, out = 0.0f;
+  CHECK_THROWS_AS(sample_batch_gray(rgba, s, 1, &u0, &u0, &out), std::logic_error);
+}

@@ -58,4 +58,15 @@ glm::vec4 sample(const Texture& texture, const SamplerState& state, glm::vec2 uv
 void sample_batch(const Texture& texture, const SamplerState& state, int count, const float* u,
                   const float* v, glm::vec4* out, VectorIsa isa = VectorIsa::kBaseline);
 
+// True for the highlight shader's case of sample_batch: bilinear, border on both axes, a gray
+// texture, a border whose four channels have the same bits. Every sample's four channels are
+// then equal.
+bool is_gray_case(const Texture& texture, const SamplerState& state);
+
+// The gray case (is_gray_case must hold): out[i] = the value of every channel of
+// sample(texture, state, (u[i], v[i])), bit for bit, for i < count; one float a sample, where
+// sample_batch writes four. With VectorIsa::kAvx2 eight samples at a time.
+void sample_batch_gray(const Texture& texture, const SamplerState& state, int count, const float* u,
+                       const float* v, float* out, VectorIsa isa = VectorIsa::kBaseline);
+
 }  // namespace glint::raster

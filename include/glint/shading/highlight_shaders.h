@@ -114,6 +114,7 @@ class HighlightPixelShader final : public raster::PixelShader {
  private:
   const raster::Texture& texture_;
   raster::SamplerState sampler_;
+  bool gray_ = false;  // raster::is_gray_case: sampled one float a fragment
 };
 
 }  // namespace glint::shading
