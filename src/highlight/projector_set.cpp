@@ -123,42 +123,67 @@ using Clock = std::chrono::steady_clock;
 
 }  // namespace
 
-void frame_projectors(const FrameProjectorInput& input, ThreadPool& pool,
-                      RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
-                      FrameProjectorStats* stats) {
-  GLINT_CHECK(input.mesh != nullptr && input.adjacency != nullptr && input.frames != nullptr);
-  const mesh::TriangleMesh& mesh = *input.mesh;
+void frame_specular_points(const FrameProjectorInput& input, ThreadPool& pool,
+                           std::vector<std::vector<SpecularPoint>>* points,
+                           FrameProjectorStats* stats) {
+  GLINT_CHECK(input.mesh != nullptr && input.frames != nullptr);
+  points->resize(input.lights.size());
   FrameProjectorStats s;
-  for (const FrameLight& fl : input.lights) {
-    auto t0 = Clock::now();
+  for (size_t i = 0; i < input.lights.size(); ++i) {
+    const FrameLight& fl = input.lights[i];
+    const auto t0 = Clock::now();
     SpecularPointStats point_stats;
-    std::vector<SpecularPoint> points =
-        input.hooks.find_points
-            ? input.hooks.find_points(fl, input.eye)
-            : find_specular_points(
-                  mesh, *input.frames, fl.light, input.eye, fl.settings.points, pool, &point_stats,
-                  input.frames_validated ? FramesCheck::kSizesOnly : FramesCheck::kFull);
+    (*points)[i] = input.hooks.find_points
+                       ? input.hooks.find_points(fl, input.eye)
+                       : find_specular_points(
+                             *input.mesh, *input.frames, fl.light, input.eye, fl.settings.points,
+                             pool, &point_stats,
+                             input.frames_validated ? FramesCheck::kSizesOnly : FramesCheck::kFull);
     s.specular_points_ms += ms_since(t0);
     s.halfway_ms += point_stats.halfway_ms;
     s.point_search_ms += point_stats.search_ms;
-    t0 = Clock::now();
+  }
+  if (stats) {
+    stats->specular_points_ms += s.specular_points_ms;
+    stats->halfway_ms += s.halfway_ms;
+    stats->point_search_ms += s.point_search_ms;
+  }
+}
+
+void projectors_from_points(const FrameProjectorInput& input,
+                            std::vector<std::vector<SpecularPoint>>& points, ThreadPool& pool,
+                            RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
+                            FrameProjectorStats* stats) {
+  GLINT_CHECK(input.mesh != nullptr && input.adjacency != nullptr && input.frames != nullptr);
+  GLINT_CHECK(points.size() == input.lights.size());
+  const mesh::TriangleMesh& mesh = *input.mesh;
+  FrameProjectorStats s;
+  for (size_t i = 0; i < input.lights.size(); ++i) {
+    const FrameLight& fl = input.lights[i];
+    const auto t0 = Clock::now();
     if (input.camera_reference)
-      for (SpecularPoint& p : points)
+      for (SpecularPoint& p : points[i])
         orient_by_camera(mesh, *input.frames, *input.camera_reference, p);
     const size_t first = out->size();
-    make_light_projectors(mesh, *input.adjacency, points, fl, input.eye, pool, workspaces, out,
+    make_light_projectors(mesh, *input.adjacency, points[i], fl, input.eye, pool, workspaces, out,
                           input.hooks.make_projector);
     for (size_t k = first; k < out->size(); ++k) s.triangles_visited += (*out)[k].visited;
     if (input.one_per_region) keep_one_per_region(*out, first);
     s.projectors_ms += ms_since(t0);
   }
   if (stats) {
-    stats->specular_points_ms += s.specular_points_ms;
-    stats->halfway_ms += s.halfway_ms;
-    stats->point_search_ms += s.point_search_ms;
     stats->projectors_ms += s.projectors_ms;
     stats->triangles_visited += s.triangles_visited;
   }
+}
+
+void frame_projectors(const FrameProjectorInput& input, ThreadPool& pool,
+                      RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
+                      FrameProjectorStats* stats) {
+  GLINT_CHECK(input.mesh != nullptr && input.adjacency != nullptr && input.frames != nullptr);
+  std::vector<std::vector<SpecularPoint>> points;
+  frame_specular_points(input, pool, &points, stats);
+  projectors_from_points(input, points, pool, workspaces, out, stats);
 }
 
 namespace {

@@ -81,16 +81,18 @@ void check_call(const DrawCall& call, int W, int H) {
 // group binned by the task that set it up: a second call adds no join of its own, and no
 // stage of a draw runs on one thread alone. Chunks and groups are fixed per call (by its
 // triangle count): the same work goes together whatever the other calls and the pool. The
-// shared runs' times go to stats[0].
+// shared runs' times go to stats[0]. beside.task is the vertex run's task 0, followed there by
+// the late calls' vertex stages (VertexStageBeside); a late call joins the others from setup on.
 void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H, VectorIsa isa,
-                   CallScratch* s, DrawStats* stats) {
+                   CallScratch* s, DrawStats* stats, const VertexStageBeside& beside) {
   const GuardBand guard = guard_band(W, H);
-  int64_t vertex_chunks = 0, bin_groups = 0;  // of all calls
   const int tiles_x = (W + kTileSize - 1) / kTileSize, tiles_y = (H + kTileSize - 1) / kTileSize;
-  for (int c = 0; c < n; ++c) {
+  auto late = [&](int c) {
+    return std::find(beside.late.begin(), beside.late.end(), c) != beside.late.end();
+  };
+  // Call c's scratch, chunk counts and setup context, from the call as it is now.
+  auto size_call = [&](int c) {
     CallScratch& sc = s[c];
-    ++stats[c].draws;
-    stats[c].triangles_in += calls[c].triangle_count;
     sc.layout = calls[c].vertex_shader->varyings();
     const size_t nv = size_t(calls[c].vertex_count);
     if (sc.clip.size() < nv) sc.clip.resize(nv);
@@ -102,14 +104,29 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
         std::max<int64_t>(1, (sc.setup_chunks + kMaxBinGroups - 1) / kMaxBinGroups);
     sc.bin_groups = (sc.setup_chunks + sc.chunks_per_group - 1) / sc.chunks_per_group;
     if (int64_t(sc.groups.size()) < sc.bin_groups) sc.groups.resize(size_t(sc.bin_groups));
-    sc.first_vertex_chunk = vertex_chunks, sc.first_group = bin_groups;
-    vertex_chunks += (calls[c].vertex_count + kVertexChunk - 1) / kVertexChunk;
-    bin_groups += sc.bin_groups;
     detail::SetupContext& x = sc.setup;
     x.width = W, x.height = H, x.guard = guard, x.state = calls[c].state;
     x.layout = sc.layout;
     x.vertex_count = calls[c].vertex_count;
     x.clip = sc.clip.data(), x.varyings = sc.varyings.data(), x.post = &sc.post;
+  };
+  // Vertices [begin, end) of call c: the vertex shader, then their outcodes and window positions.
+  auto shade = [&](int c, int64_t begin, int64_t end) {
+    CallScratch& sc = s[c];
+    calls[c].vertex_shader->shade_vertices(int32_t(begin), int32_t(end), sc.clip.data() + begin,
+                                           sc.varyings.data() + begin * kMaxVaryings);
+    detail::window_vertices(sc.clip.data(), begin, end, guard, W, H, sc.post, isa);
+  };
+  int64_t vertex_chunks = 0;  // of the calls that are not late
+  for (int c = 0; c < n; ++c) {
+    CallScratch& sc = s[c];
+    if (late(c)) {
+      sc.first_vertex_chunk = std::numeric_limits<int64_t>::max();  // no chunk of the run
+      continue;
+    }
+    size_call(c);
+    sc.first_vertex_chunk = vertex_chunks;
+    vertex_chunks += (calls[c].vertex_count + kVertexChunk - 1) / kVertexChunk;
   }
   // The call that holds chunk g of a shared run (the last whose first chunk is <= g).
   auto call_of = [&](int64_t g, int64_t CallScratch::*first) {
@@ -118,18 +135,34 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
     return c;
   };
 
-  // Vertex stage, then each vertex's outcode and window position.
+  // Vertex stage, then each vertex's outcode and window position; beside it, the caller's task
+  // and then the late calls' vertices, in chunks of the same size.
   auto t0 = std::chrono::steady_clock::now();
-  pool.run(vertex_chunks, [&](int64_t g) {
+  const int64_t side = beside.task ? 1 : 0;
+  pool.run(side + vertex_chunks, [&](int64_t g) {
+    if (g < side) {
+      beside.task();
+      for (const int32_t c : beside.late) {
+        check_call(calls[c], W, H);
+        size_call(c);
+        for (int64_t begin = 0; begin < calls[c].vertex_count; begin += kVertexChunk)
+          shade(c, begin, std::min<int64_t>(calls[c].vertex_count, begin + kVertexChunk));
+      }
+      return;
+    }
+    g -= side;
     const int c = call_of(g, &CallScratch::first_vertex_chunk);
-    CallScratch& sc = s[c];
-    const int64_t begin = (g - sc.first_vertex_chunk) * kVertexChunk;
-    const int64_t end = std::min<int64_t>(calls[c].vertex_count, begin + kVertexChunk);
-    calls[c].vertex_shader->shade_vertices(int32_t(begin), int32_t(end), sc.clip.data() + begin,
-                                           sc.varyings.data() + begin * kMaxVaryings);
-    detail::window_vertices(sc.clip.data(), begin, end, guard, W, H, sc.post, isa);
+    const int64_t begin = (g - s[c].first_vertex_chunk) * kVertexChunk;
+    shade(c, begin, std::min<int64_t>(calls[c].vertex_count, begin + kVertexChunk));
   });
   stats[0].vertex_ms += ms_since(t0);
+  int64_t bin_groups = 0;  // of all calls
+  for (int c = 0; c < n; ++c) {
+    ++stats[c].draws;
+    stats[c].triangles_in += calls[c].triangle_count;
+    s[c].first_group = bin_groups;
+    bin_groups += s[c].bin_groups;
+  }
 
   // Setup and binning, one group of one call's setup chunks per task. Setup checks each
   // triangle's vertex indices before it reads them (the pool rethrows the lowest group's
@@ -254,7 +287,7 @@ void Renderer::draw(const DrawCall& call, Framebuffer& target) {
   GLINT_CHECK(target.color.size() == size_t(W) * H && target.depth.size() == target.color.size());
   if (scratch_->calls.empty()) scratch_->calls.resize(1);
   CallScratch& s = scratch_->calls[0];
-  prepare_calls(pool_, &call, 1, W, H, isa_, &s, &stats_);
+  prepare_calls(pool_, &call, 1, W, H, isa_, &s, &stats_, {});
 
   // Every tile whole by one thread, in place in the target.
   const auto t0 = std::chrono::steady_clock::now();
@@ -271,10 +304,18 @@ void Renderer::draw(const DrawCall& call, Framebuffer& target) {
 
 void Renderer::draw_tiles(const DrawCall* calls, int call_count, int width, int height,
                           const TileSink& sink, DrawStats* call_stats,
-                          std::span<const TileCommand> program, int group) {
+                          std::span<const TileCommand> program, int group,
+                          const VertexStageBeside& beside) {
   GLINT_CHECK(call_count >= 1 && calls[0].clear_first != nullptr);
   GLINT_CHECK(group >= 1 && group <= kMaxTileGroup);
-  for (int c = 0; c < call_count; ++c) check_call(calls[c], width, height);
+  GLINT_CHECK(beside.task || beside.late.empty());
+  for (size_t k = 0; k < beside.late.size(); ++k) {
+    GLINT_CHECK(beside.late[k] > 0 && beside.late[k] < call_count);
+    for (size_t j = 0; j < k; ++j) GLINT_CHECK(beside.late[j] != beside.late[k]);
+  }
+  for (int c = 0; c < call_count; ++c)  // the late calls once the task has completed them
+    if (std::find(beside.late.begin(), beside.late.end(), c) == beside.late.end())
+      check_call(calls[c], width, height);
   Scratch& sc = *scratch_;
   if (program.empty()) {
     sc.default_program.clear();
@@ -293,7 +334,8 @@ void Renderer::draw_tiles(const DrawCall* calls, int call_count, int width, int 
   if (int(sc.calls.size()) < call_count) sc.calls.resize(size_t(call_count));
   std::vector<DrawStats>& stats = sc.stats;
   stats.assign(size_t(call_count), DrawStats{});
-  prepare_calls(pool_, calls, call_count, width, height, isa_, sc.calls.data(), stats.data());
+  prepare_calls(pool_, calls, call_count, width, height, isa_, sc.calls.data(), stats.data(),
+                beside);
 
   // Every tile whole by one thread, its program in tile-sized buffers, then to the sink. A
   // one-target tile that no call's triangle reaches holds only the clear: it goes to the

@@ -65,8 +65,8 @@ AovPasses::AovPasses(const FrameInputs& inputs, const PreparedScene& prepared,
     mask_ps_.emplace_back(uniforms, int(i), float(inputs.lights[i].settings.projector.threshold));
 }
 
-void AovPasses::append(const raster::DrawCall* highlight, std::vector<raster::DrawCall>& calls,
-                       std::vector<raster::TileCommand>& program) {
+int32_t AovPasses::append(const raster::DrawCall* highlight, std::vector<raster::DrawCall>& calls,
+                          std::vector<raster::TileCommand>& program) {
   using raster::TileCommand;
   // A copy: `highlight` may point into `calls`, which grows below.
   const std::optional<raster::DrawCall> highlight_draw =
@@ -95,15 +95,18 @@ void AovPasses::append(const raster::DrawCall* highlight, std::vector<raster::Dr
       program.push_back(TileCommand::max(kMaskTarget, kMaskLightTarget));
     }
   }
+  int32_t coverage = -1;
   if (wants(aovs_, Aov::kHighlight)) {
     program.push_back(TileCommand::clear(kCoverageTarget, glm::vec4(0)));
     if (highlight_draw) {
       raster::DrawCall call = *highlight_draw;
       call.state.blend = raster::BlendMode::kPremultipliedOver;
-      program.push_back(TileCommand::draw(int32_t(calls.size()), kCoverageTarget));
+      coverage = int32_t(calls.size());
+      program.push_back(TileCommand::draw(coverage, kCoverageTarget));
       calls.push_back(call);
     }
   }
+  return coverage;
 }
 
 ImageTileSink::ImageTileSink(image::Image& image, std::vector<int64_t>& first_bad, VectorIsa isa)

@@ -82,10 +82,9 @@ FrameInputs frame_inputs(const scene::Scene& scene, const PreparedScene& prepare
   return in;
 }
 
-void frame_projectors(const FrameInputs& inputs, const PreparedScene& prepared, ThreadPool& pool,
-                      highlight::RestrictionWorkspaces& workspaces,
-                      std::vector<highlight::HighlightProjector>* out,
-                      highlight::FrameProjectorStats* stats, const highlight::FrameHooks& hooks) {
+highlight::FrameProjectorInput projector_input(const FrameInputs& inputs,
+                                               const PreparedScene& prepared,
+                                               const highlight::FrameHooks& hooks) {
   GLINT_CHECK(prepared.highlights);
   const HighlightResources& res = *prepared.highlights;
   highlight::FrameProjectorInput input;
@@ -98,7 +97,15 @@ void frame_projectors(const FrameInputs& inputs, const PreparedScene& prepared, 
   input.one_per_region = inputs.one_per_region;
   input.frames_validated = true;  // by prepare_highlights, once for every frame
   input.hooks = hooks;
-  highlight::frame_projectors(input, pool, workspaces, out, stats);
+  return input;
+}
+
+void frame_projectors(const FrameInputs& inputs, const PreparedScene& prepared, ThreadPool& pool,
+                      highlight::RestrictionWorkspaces& workspaces,
+                      std::vector<highlight::HighlightProjector>* out,
+                      highlight::FrameProjectorStats* stats, const highlight::FrameHooks& hooks) {
+  highlight::frame_projectors(projector_input(inputs, prepared, hooks), pool, workspaces, out,
+                              stats);
 }
 
 }  // namespace glint::render

@@ -38,14 +38,15 @@ static_assert(kCoverageTarget < raster::kMaxTileTargets);
 // `calls`, their tile commands to `program`. `highlight` is the colour highlight draw, or
 // null when the frame has none; its coverage pass is that draw blended premultiplied-over.
 // The object holds the AOVs' pixel shaders: keep it (and `aovs`) alive until the frame is
-// drawn.
+// drawn. append returns the coverage pass's index in `calls` (-1: none), a copy of the
+// highlight draw whose geometry is that draw's.
 class AovPasses {
  public:
   AovPasses(const FrameInputs& inputs, const PreparedScene& prepared,
             const shading::SurfaceUniforms& uniforms, const raster::VertexShader& surface_vs,
             const std::vector<Aov>& aovs);
-  void append(const raster::DrawCall* highlight, std::vector<raster::DrawCall>& calls,
-              std::vector<raster::TileCommand>& program);
+  int32_t append(const raster::DrawCall* highlight, std::vector<raster::DrawCall>& calls,
+                 std::vector<raster::TileCommand>& program);
 
  private:
   const PreparedScene& prepared_;

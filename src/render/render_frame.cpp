@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <span>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -31,6 +32,11 @@ using Clock = std::chrono::steady_clock;
 }  // namespace
 
 struct FrameRenderer::Buffers {
+  // The frame's specular points, one list per highlight light, and the pool of one thread the
+  // projectors are made on beside the base draw's vertex stage (render: the draws' pool is in
+  // that run).
+  std::vector<std::vector<highlight::SpecularPoint>> points;
+  ThreadPool serial{1};
   highlight::RestrictionWorkspaces walks;
   // Where the highlight texture can paint (made once, from the prepared scene's texture).
   std::optional<shading::HighlightTextureSupport> support;
@@ -61,13 +67,21 @@ FrameRenderer::FrameRenderer(const scene::Scene& scene, const PreparedScene& pre
 
 FrameRenderer::~FrameRenderer() { delete buffers_; }
 
-void FrameRenderer::find_projectors(const FrameInputs& inputs) {
+void FrameRenderer::find_points(const FrameInputs& inputs) {
   FrameResult& result = result_;
   highlight::FrameProjectorStats stats;
-  frame_projectors(inputs, prepared_, pool_, buffers_->walks, &result.projectors, &stats);
+  highlight::frame_specular_points(projector_input(inputs, prepared_), pool_, &buffers_->points,
+                                   &stats);
   result.times.specular_points += stats.specular_points_ms;
   result.times.halfway += stats.halfway_ms;
   result.times.point_search += stats.point_search_ms;
+}
+
+void FrameRenderer::make_projectors(const FrameInputs& inputs, ThreadPool& pool) {
+  FrameResult& result = result_;
+  highlight::FrameProjectorStats stats;
+  highlight::projectors_from_points(projector_input(inputs, prepared_), buffers_->points, pool,
+                                    buffers_->walks, &result.projectors, &stats);
   result.times.projectors += stats.projectors_ms;
   result.triangles_visited += stats.triangles_visited;
 }
@@ -134,18 +148,23 @@ bool FrameRenderer::collect_highlight_geometry(const shading::SurfaceUniforms& u
 
 raster::DrawCall FrameRenderer::highlight_call(const shading::HighlightVertexShader& vs,
                                                const shading::HighlightPixelShader& ps,
-                                               raster::BlendMode blend) const {
-  const Buffers& buf = *buffers_;
+                                               raster::BlendMode blend) {
   raster::DrawCall call;
   call.vertex_shader = &vs;
   call.pixel_shader = &ps;
-  call.vertex_count = int32_t(buf.highlight_vertices.size());
-  call.triangles = buf.highlight_triangles.data();
-  call.triangle_count = int32_t(buf.highlight_triangles.size());
+  call.vertex_count = 0;  // until set_highlight_geometry
+  call.triangle_count = 0;
   call.state.depth_test = raster::DepthTest::kLessEqual;
   call.state.depth_write = false;
   call.state.blend = blend;
   return call;
+}
+
+void FrameRenderer::set_highlight_geometry(raster::DrawCall& call) const {
+  const Buffers& buf = *buffers_;
+  call.vertex_count = int32_t(buf.highlight_vertices.size());
+  call.triangles = buf.highlight_triangles.data();
+  call.triangle_count = int32_t(buf.highlight_triangles.size());
 }
 
 FrameResult render_frame(const scene::Scene& scene, const PreparedScene& prepared,
@@ -187,8 +206,18 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   renderer_.reset_stats();
   highlight::recycle_projectors(&result.projectors, buf.walks);
 
-  // Specular points and projectors in object space: they need only the geometry.
-  if (scene.highlights) find_projectors(inputs);
+  // Specular points and projectors in object space: they need only the geometry. The points'
+  // projectors run side by side on the pool, here; a frame of one point (whose one task a pool
+  // run would run inline, on this thread alone) makes it beside the base draw's vertex stage
+  // instead (below), when it draws.
+  size_t points = 0;
+  if (scene.highlights) {
+    find_points(inputs);
+    for (const std::vector<highlight::SpecularPoint>& light_points : buf.points)
+      points += light_points.size();
+  }
+  const bool projector_beside = request.draw && points <= 1;
+  if (scene.highlights && !projector_beside) make_projectors(inputs, pool_);
   if (!request.draw) {
     result.image = image::Image();
     result.times.total = ms_since(t_frame);
@@ -197,7 +226,8 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
 
   // Shaders and draws, in order: the base pass (it clears each tile first), the highlight
   // pass (one draw for every projector), then the AOVs' passes over the base pass's depth.
-  // Each draw has its tile command; every tile runs the program in order.
+  // Each draw has its tile command; every tile runs the program in order. The highlight draw
+  // and its coverage pass get their geometry once the projectors are made (below).
   const raster::TargetClear base_clear{scene.image.background, 1.0f};
   const shading::BaseShading base(prepared.mesh, uniforms);
   raster::DrawCall base_call;
@@ -213,17 +243,36 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   program.assign(1, raster::TileCommand::draw(0, kColourTarget));
   std::optional<shading::HighlightVertexShader> highlight_vs;
   std::optional<shading::HighlightPixelShader> highlight_ps;
-  int highlight = -1;  // the highlight draw's index in calls
-  if (scene.highlights && collect_highlight_geometry(uniforms)) {
+  int32_t highlight = -1;  // the highlight draw's index in calls
+  if (scene.highlights) {
     highlight_vs.emplace(prepared.mesh, buf.highlight_vertices, buf.projections,
                          uniforms.world_from_object, uniforms.clip_from_world);
     highlight_ps.emplace(prepared.highlights->texture);
-    highlight = int(calls.size());
+    highlight = int32_t(calls.size());
     calls.push_back(highlight_call(*highlight_vs, *highlight_ps, scene.highlights->blend));
     program.push_back(raster::TileCommand::draw(highlight, kColourTarget));
   }
   AovPasses aov_passes(inputs, prepared, uniforms, base.surface_vertex_shader(), request.aovs);
-  aov_passes.append(highlight >= 0 ? &calls[size_t(highlight)] : nullptr, calls, program);
+  const int32_t coverage =
+      aov_passes.append(highlight >= 0 ? &calls[size_t(highlight)] : nullptr, calls, program);
+
+  // The highlight draw's geometry (collect_highlight_geometry), and a one-point frame's
+  // projector, beside the base draw's vertex stage, which needs neither
+  // (raster::VertexStageBeside): the projector on a pool of one thread, since the draws' pool is
+  // in that run. A frame without highlight geometry draws the highlight draw empty, which changes
+  // no pixel.
+  const int32_t late[2] = {highlight, coverage};
+  auto projectors_and_geometry = [&] {
+    if (projector_beside) make_projectors(inputs, buf.serial);
+    if (!collect_highlight_geometry(uniforms)) return;
+    set_highlight_geometry(calls[size_t(highlight)]);
+    if (coverage >= 0) set_highlight_geometry(calls[size_t(coverage)]);
+  };
+  raster::VertexStageBeside beside;
+  if (highlight >= 0) {
+    beside.task = projectors_and_geometry;
+    beside.late = std::span<const int32_t>(late, coverage >= 0 ? 2 : 1);
+  }
 
   // Every pass tile by tile, in a tile-sized buffer per target, and each finished tile
   // straight into the image. A frame of ss x ss samples per pixel draws its tiles in groups
@@ -243,14 +292,15 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   if (request.aovs.empty() && ss == 1)
     renderer_.draw_tiles(calls.data(), int(calls.size()), width, height,
                          ImageTileSink(image, buf.first_bad, renderer_.isa()),
-                         buf.call_stats.data(), program);
+                         buf.call_stats.data(), program, 1, beside);
   else
     renderer_.draw_tiles(
         calls.data(), int(calls.size()), width * ss, height * ss,
         ResolveTileSink(scene, request.aovs, image, buf.first_bad, renderer_.isa()),
-        buf.call_stats.data(), program, ss);
+        buf.call_stats.data(), program, ss, beside);
   result.stats = buf.call_stats[0];
-  if (highlight >= 0) result.highlight_stats = buf.call_stats[size_t(highlight)];
+  if (highlight >= 0 && !buf.highlight_triangles.empty())
+    result.highlight_stats = buf.call_stats[size_t(highlight)];
   result.times.base_pass = ms_since(t0);
 
   // The image's NaN and infinity check (no NaN reaches an output): the tiles' first bad

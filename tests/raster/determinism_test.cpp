@@ -411,6 +411,108 @@ TEST_CASE("draw_tiles: calls without vertices or triangles between others change
   }
 }
 
+TEST_CASE("draw_tiles: calls completed beside the vertex stage, as the same calls given whole") {
+  // Three calls: 0 and 2 given whole, 1 and the copy of it at 3 late (VertexStageBeside): the
+  // task gives call 1's vertex shader its vertices and both late calls their counts and
+  // triangles, as the frame's highlight draw and its coverage pass get theirs once the
+  // projectors are made. Their vertex stage must run after the task and size their scratch from
+  // what it set: a second draw with twice the late geometry reuses the first's scratch. The
+  // pixels and counts must be those of the four calls given whole, on any pool.
+  const RandomScene scene;
+  const WavySoaShader ps;
+  const int32_t nv = int32_t(scene.vs.clip.size());
+  const std::vector<std::array<int32_t, 3>> first(scene.tris.begin(), scene.tris.begin() + 2000);
+  const TargetClear clear{glm::vec4(0.1f, 0.2f, 0.3f, 1), 1.0f};
+  const TileCommand program[] = {TileCommand::draw(0), TileCommand::draw(1), TileCommand::draw(2),
+                                 TileCommand::draw(3)};
+  for (const int late_triangles : {1000, 2000}) {
+    // The late calls' geometry: triangles [2000, 2000 + late_triangles) of the scene, with
+    // their vertices renumbered from 0 in a vertex shader of their own.
+    ArrayVertexShader late_vs;
+    late_vs.layout = scene.vs.layout;
+    std::vector<std::array<int32_t, 3>> late_tris;
+    for (int t = 2000; t < 2000 + late_triangles; ++t) {
+      std::array<int32_t, 3> tri{};
+      for (int k = 0; k < 3; ++k) {
+        const int32_t v = scene.tris[size_t(t)][size_t(k)];
+        tri[size_t(k)] = int32_t(late_vs.clip.size());
+        late_vs.clip.push_back(scene.vs.clip[size_t(v)]);
+        for (int j = 0; j < late_vs.layout.count; ++j)
+          late_vs.values.push_back(scene.vs.values[size_t(v) * 3 + size_t(j)]);
+      }
+      late_tris.push_back(tri);
+    }
+    DrawCall calls[4];
+    calls[0] = make_call(scene.vs, ps, first, nv);
+    calls[0].clear_first = &clear;
+    calls[1] = make_call(late_vs, ps, late_tris, int32_t(late_vs.clip.size()));
+    calls[2] = make_call(scene.vs, ps, scene.tris, nv);
+    calls[2].triangles = scene.tris.data() + 3000;
+    calls[2].triangle_count = 1000;
+    for (DrawCall& c : calls) {
+      c.state.cull = CullMode::kNone;
+      c.state.depth_test = DepthTest::kLessEqual;
+    }
+    calls[1].state.blend = BlendMode::kAdd;
+    calls[2].state.blend = BlendMode::kPremultipliedOver;
+    calls[3] = calls[1];
+    calls[3].state.blend = BlendMode::kPremultipliedOver;
+    calls[3].state.depth_test = DepthTest::kAlways;
+    const int W = 300, H = 200;
+    const size_t tiles =
+        size_t(((W + kTileSize - 1) / kTileSize) * ((H + kTileSize - 1) / kTileSize));
+    ThreadPool one(1);
+    Renderer reference(one);
+    Framebuffer want(W, H, glm::vec4(-7.0f), -7.0f);
+    std::vector<int> want_calls(tiles, 0);
+    DrawStats want_stats[4];
+    reference.draw_tiles(calls, 4, W, H, CollectingSink(want, want_calls), want_stats, program);
+    REQUIRE(want_stats[1].fragments_shaded > 1000);
+    REQUIRE(want_stats[3].fragments_shaded > 1000);
+    for (int threads : {1, 2, 3}) {
+      ThreadPool pool(threads, {uint64_t(threads), 20});
+      Renderer renderer(pool);
+      for (int draw = 0; draw < 2; ++draw) {  // the second reuses the late calls' scratch
+        // The late calls as the frame starts them: no geometry, a vertex shader with none yet.
+        ArrayVertexShader filled;
+        filled.layout = late_vs.layout;
+        DrawCall given[4] = {calls[0], calls[1], calls[2], calls[3]};
+        for (int c : {1, 3}) {
+          given[c].vertex_shader = &filled;
+          given[c].vertex_count = 0, given[c].triangle_count = 0, given[c].triangles = nullptr;
+        }
+        int task_runs = 0;
+        auto task = [&] {
+          ++task_runs;
+          filled.clip = late_vs.clip, filled.values = late_vs.values;
+          for (int c : {1, 3}) {
+            given[c].vertex_count = calls[c].vertex_count;
+            given[c].triangles = calls[c].triangles;
+            given[c].triangle_count = calls[c].triangle_count;
+          }
+        };
+        const int32_t late[] = {1, 3};
+        VertexStageBeside beside;
+        beside.task = task;
+        beside.late = late;
+        Framebuffer got(W, H, glm::vec4(-7.0f), -7.0f);
+        std::vector<int> tile_calls(tiles, 0);
+        DrawStats per_call[4];
+        renderer.draw_tiles(given, 4, W, H, CollectingSink(got, tile_calls), per_call, program, 1,
+                            beside);
+        CHECK(task_runs == 1);
+        CHECK(same_bits(got, want));
+        for (int n : tile_calls) CHECK(n == 1);
+        for (int c = 0; c < 4; ++c) {
+          CHECK(per_call[c].triangles_in == want_stats[c].triangles_in);
+          CHECK(per_call[c].triangles_rasterized == want_stats[c].triangles_rasterized);
+          CHECK(per_call[c].fragments_shaded == want_stats[c].fragments_shaded);
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("draw_tiles: a tile no triangle reaches is handed over as the clear, not drawn") {
   // The random scene's small triangles left of x = 0.2 (NDC, pixel 180) in the first call,
   // right of x = 0.75 (pixel 262) in the second: they reach the three left columns of tiles

@@ -176,6 +176,22 @@ void frame_projectors(const FrameProjectorInput& input, ThreadPool& pool,
                       RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
                       FrameProjectorStats* stats = nullptr);
 
+// frame_projectors in its two steps, for a caller that runs the second beside other work (the
+// render driver runs it beside the base draw's vertex stage, on a pool of one thread:
+// render/render_frame.cpp). frame_specular_points: every light's points (find_specular_points,
+// or hooks.find_points), one list per light of input.lights, into *points (resized to the
+// lights). projectors_from_points: from those lists (oriented in place when camera_reference is
+// set) the projectors, appended to *out as frame_projectors appends them (make_light_projectors,
+// keep_one_per_region when asked). Each light's projectors depend on its own points only, so
+// the two in a row give frame_projectors' *out, on any pools. stats (if set) are added to.
+void frame_specular_points(const FrameProjectorInput& input, ThreadPool& pool,
+                           std::vector<std::vector<SpecularPoint>>* points,
+                           FrameProjectorStats* stats = nullptr);
+void projectors_from_points(const FrameProjectorInput& input,
+                            std::vector<std::vector<SpecularPoint>>& points, ThreadPool& pool,
+                            RestrictionWorkspaces& workspaces, std::vector<HighlightProjector>* out,
+                            FrameProjectorStats* stats = nullptr);
+
 // {"version": 1, "projectors": [ ... ]} with the fields above.
 nlohmann::json projectors_to_json(const std::vector<HighlightProjector>& projectors);
 

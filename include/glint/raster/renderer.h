@@ -10,6 +10,7 @@
 
 #include <glm/vec4.hpp>
 
+#include "glint/core/function_ref.h"
 #include "glint/core/parallel.h"
 #include "glint/core/vector_isa.h"
 #include "glint/raster/pipeline.h"
@@ -35,6 +36,20 @@ struct DrawStats {
     vertex_ms += o.vertex_ms, setup_ms += o.setup_ms, raster_ms += o.raster_ms;
     return *this;
   }
+};
+
+// Work of the caller's that draw_tiles runs beside its vertex stage, and the calls it completes
+// (draw_tiles' `beside`). `task` runs once, as the first task of the pool run that shades the
+// vertices of every call not in `late` (task 0, the start of the calling thread's block: it runs
+// there unless the schedule moves it). It must not use draw_tiles' pool (that run is under way).
+// It may set, of each call in `late`, the vertex and triangle counts, the triangles and what the
+// call's shaders read, all of which draw_tiles reads only after it (and checks then); each late
+// call's vertex stage runs after the task, in the same task, in late's order, and its setup and
+// tiles with the other calls'. The same pixels as draw_tiles of the calls as the task leaves
+// them. calls[0] is never late.
+struct VertexStageBeside {
+  FunctionRef<void()> task;       // empty: nothing beside, no call late
+  std::span<const int32_t> late;  // indices into the calls, each at most once
 };
 
 // Executes draw calls on a ThreadPool the caller owns. Holds scratch memory reused across
@@ -72,9 +87,11 @@ class Renderer {
   // thread): the same pixels again, since every tile is independent. A supersampled frame of
   // g x g samples per pixel draws so that every group holds whole output pixels (kTileSize
   // of them a side), which its sink resolves at once: no target is ever stored whole.
+  // beside: work run beside the vertex stage, which may complete calls (VertexStageBeside).
   void draw_tiles(const DrawCall* calls, int call_count, int width, int height,
                   const TileSink& sink, DrawStats* call_stats = nullptr,
-                  std::span<const TileCommand> program = {}, int group = 1);
+                  std::span<const TileCommand> program = {}, int group = 1,
+                  const VertexStageBeside& beside = {});
 
   // Sets every pixel of `target` to clear_color and its depth to clear_depth, on the pool
   // (fixed chunks of pixels; the same result as std::fill, faster on a large target).

@@ -63,6 +63,14 @@ struct FrameInputs {
 FrameInputs frame_inputs(const scene::Scene& scene, const PreparedScene& prepared, int frame,
                          int width, int height);
 
+// What the frame's projectors depend on (highlight::FrameProjectorInput over
+// inputs.highlight_lights, the mesh, adjacency and curvature field of `prepared`, which must have
+// highlights; `hooks` as below): for a caller that runs highlight::frame_specular_points and
+// projectors_from_points apart. It points into inputs, prepared and hooks.
+highlight::FrameProjectorInput projector_input(const FrameInputs& inputs,
+                                               const PreparedScene& prepared,
+                                               const highlight::FrameHooks& hooks = {});
+
 // The frame's projectors (highlight::frame_projectors over inputs.highlight_lights, the mesh,
 // adjacency and curvature field of `prepared`, which must have highlights), appended to *out;
 // `hooks`: a port's own point search and projector (highlight::FrameHooks).

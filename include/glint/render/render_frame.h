@@ -44,7 +44,9 @@ struct FrameRequest {
 struct FrameTimes {
   double specular_points = 0;  // halfway vectors per vertex and the eq. 6 solves, all lights
   double halfway = 0, point_search = 0;  // its two parts (SpecularPointStats), all lights
-  double projectors = 0;                 // frames, frusta and the restriction walks
+  // Frames, frusta and the restriction walks: in a drawn frame they run beside the base
+  // pass's vertex stage (render_frame.cpp), so base_pass and its vertex stage hold them too.
+  double projectors = 0;
   // base_pass: every pass of the frame, drawn together tile by tile (base, highlights, AOVs),
   // with each tile's copy into the image, or its resolve and packing (supersampled frames and
   // AOVs); resolve: what is left after the tiles, the image's NaN and infinity check.
@@ -83,16 +85,20 @@ class FrameRenderer {
 
  private:
   struct Buffers;
-  // Specular points and projectors of every light, in object space, into result_
-  // (frame_inputs.h: frame_projectors).
-  void find_projectors(const FrameInputs& inputs);
+  // Specular points of every light, in object space, into the buffers
+  // (highlight::frame_specular_points), then their projectors into result_
+  // (highlight::projectors_from_points, on `pool`): frame_inputs.h's frame_projectors in two.
+  void find_points(const FrameInputs& inputs);
+  void make_projectors(const FrameInputs& inputs, ThreadPool& pool);
   // The highlight draw's vertices and triangles (every projector of result_.projectors, in
   // order, over its kept triangles) into the buffers; false when there are none.
   bool collect_highlight_geometry(const shading::SurfaceUniforms& uniforms);
-  // The highlight draw over the collected geometry, blended with `blend`.
-  raster::DrawCall highlight_call(const shading::HighlightVertexShader& vs,
-                                  const shading::HighlightPixelShader& ps,
-                                  raster::BlendMode blend) const;
+  // The highlight draw, blended with `blend`, with no geometry until set_highlight_geometry
+  // gives it the collected one.
+  static raster::DrawCall highlight_call(const shading::HighlightVertexShader& vs,
+                                         const shading::HighlightPixelShader& ps,
+                                         raster::BlendMode blend);
+  void set_highlight_geometry(raster::DrawCall& call) const;
 
   const scene::Scene& scene_;
   const PreparedScene& prepared_;
