@@ -6,6 +6,7 @@
 // varyings widened to double, the colour rounded to float at the end. That variant measures
 // how far the float reference is from exact arithmetic (docs/stability.md, "Precision").
 #include <cmath>
+#include <stdexcept>
 
 #include <glm/geometric.hpp>
 
@@ -29,6 +30,13 @@ namespace glint::shading {
 using raster::FragmentBatch;
 using raster::kMaxVaryings;
 
+PhongPixelShader::PhongPixelShader(const SurfaceUniforms& uniforms, SurfaceVaryings layout)
+    : u_(uniforms), normal_(layout == SurfaceVaryings::kNormal ? 0 : 3) {
+  if (layout == SurfaceVaryings::kNormal && phong_reads_position(uniforms))
+    throw std::invalid_argument(
+        "PhongPixelShader: SurfaceVaryings::kNormal for uniforms that read the world position");
+}
+
 #if defined(GLINT_BASE_PASS_DOUBLE)
 
 raster::VaryingStorage PhongPixelShader::varying_storage() const {
@@ -39,8 +47,10 @@ void PhongPixelShader::shade_pixels(const FragmentBatch& in, glm::vec4* color,
                                     uint8_t* keep) const {
   for (int i = 0; i < in.count; ++i) {
     const float* v = in.varyings + size_t(i) * kMaxVaryings;
-    const glm::dvec3 p(v[0], v[1], v[2]);
-    const glm::dvec3 n = glm::normalize(glm::dvec3(v[3], v[4], v[5]));
+    // With SurfaceVaryings::kNormal there is no position, and blinn_phong reads none.
+    const glm::dvec3 p = normal_ == 3 ? glm::dvec3(v[0], v[1], v[2]) : glm::dvec3(0.0);
+    const float* vn = v + normal_;
+    const glm::dvec3 n = glm::normalize(glm::dvec3(vn[0], vn[1], vn[2]));
     const glm::dvec3 c =
         blinn_phong_in<double>(u_.material, u_.lights.data(), int(u_.lights.size()), u_.view, p, n);
     color[i] = glm::vec4(glm::vec3(c), 1.0f);
@@ -102,17 +112,18 @@ struct Lanes {
 #pragma GCC pop_options
 #endif
 
-void shade_phong_soa(const SurfaceUniforms& u, const FragmentBatch& in, glm::vec4* color) {
+void shade_phong_soa(const SurfaceUniforms& u, int normal, const FragmentBatch& in,
+                     glm::vec4* color) {
   const float eye[3] = {float(u.view.eye.x), float(u.view.eye.y), float(u.view.eye.z)};
   const float to_eye[3] = {float(u.view.to_eye.x), float(u.view.to_eye.y), float(u.view.to_eye.z)};
   const ShaderLight* lights = u.lights.data();
   const int light_count = int(u.lights.size());
 #if GLINT_AVX2_SHADERS
   if (in.isa == VectorIsa::kAvx2)
-    return avx2::shade(u.material, lights, light_count, u.view.orthographic, eye, to_eye, in,
-                       color);
+    return avx2::shade(u.material, lights, light_count, u.view.orthographic, eye, to_eye, normal,
+                       in, color);
 #endif
-  sse2::shade(u.material, lights, light_count, u.view.orthographic, eye, to_eye, in, color);
+  sse2::shade(u.material, lights, light_count, u.view.orthographic, eye, to_eye, normal, in, color);
 }
 
 }  // namespace
@@ -130,7 +141,7 @@ void PhongPixelShader::shade_pixels(const FragmentBatch& in, glm::vec4* color,
                                     uint8_t* keep) const {
 #if defined(__SSE2__)
   if (in.varyings_soa) {
-    shade_phong_soa(u_, in, color);
+    shade_phong_soa(u_, normal_, in, color);
     // The count in a local: keep's byte stores may alias in.count, which a loop bound of
     // in.count reloaded after every store (one byte a cycle; 1 % of the 512 x 512 sphere's
     // frame), where the local lets the loop be a few vector stores.
@@ -141,9 +152,11 @@ void PhongPixelShader::shade_pixels(const FragmentBatch& in, glm::vec4* color,
 #endif
   for (int i = 0; i < in.count; ++i) {
     const float* v = in.varyings + size_t(i) * kMaxVaryings;
-    const glm::vec3 c =
-        blinn_phong(u_.material, u_.lights.data(), int(u_.lights.size()), u_.view,
-                    glm::vec3(v[0], v[1], v[2]), glm::normalize(glm::vec3(v[3], v[4], v[5])));
+    // With SurfaceVaryings::kNormal there is no position, and blinn_phong reads none.
+    const glm::vec3 p = normal_ == 3 ? glm::vec3(v[0], v[1], v[2]) : glm::vec3(0.0f);
+    const float* vn = v + normal_;
+    const glm::vec3 c = blinn_phong(u_.material, u_.lights.data(), int(u_.lights.size()), u_.view,
+                                    p, glm::normalize(glm::vec3(vn[0], vn[1], vn[2])));
     color[i] = glm::vec4(c, 1.0f);
     keep[i] = 1;
   }

@@ -38,12 +38,17 @@ inline Vec3L load3(const float* x, const float* y, const float* z, int i0) {
 // of their own (a call clobbers every vector register: inside the vector code it would spill
 // and reload all of them, four times per group of fragments).
 //  eye, to_eye: the view's eye position and direction to the eye, as floats.
+//  normal: the normal's first varying (3 after the world position, or 0 where the vertex
+//  shader hands the normal alone: then no light is a point light and there is no V to make,
+//  so the position, varyings 0-2, is never read).
 void shade(const Material& m, const ShaderLight* lights, int light_count, bool orthographic,
-           const float eye[3], const float to_eye[3], const FragmentBatch& in, glm::vec4* color) {
+           const float eye[3], const float to_eye[3], int normal, const FragmentBatch& in,
+           glm::vec4* color) {
   constexpr int W = Lanes::kWidth;
   constexpr int B = raster::kFragmentBatch;
   static_assert(B % W == 0, "a batch is whole groups of lanes");
-  const float* V = in.varyings_soa;  // V[k * B + i]: world position 0-2, normal 3-5
+  const float* V = in.varyings_soa;  // V[k * B + i]: world position 0-2 (normal = 3)
+  const float* N = V + normal * B;   // N[k * B + i]: the normal, k = 0-2
   const int count = in.count, groups = (count + W - 1) / W;
   const Lanes::F zero = Lanes::zero();
   // Per fragment (SoA over the batch): the unit normal and view vector, the colour so far.
@@ -54,7 +59,7 @@ void shade(const Material& m, const ShaderLight* lights, int light_count, bool o
               ambient_b = m.k_a * m.albedo.z;
   for (int g = 0; g < groups; ++g) {
     const int i0 = W * g;
-    const Vec3L n = normalize(load3(V + 3 * B, V + 4 * B, V + 5 * B, i0));
+    const Vec3L n = normalize(load3(N, N + B, N + 2 * B, i0));
     Lanes::store(nx + i0, n.x), Lanes::store(ny + i0, n.y), Lanes::store(nz + i0, n.z);
     if (!orthographic && specular) {
       const Vec3L v = normalize({Lanes::sub(Lanes::set1(eye[0]), Lanes::load(V + 0 * B + i0)),

@@ -42,8 +42,13 @@ BaseShading::BaseShading(const mesh::TriangleMesh& mesh, const SurfaceUniforms& 
     : surface_vs_(mesh, uniforms) {
   switch (uniforms.material.model) {
     case ShadingModel::kPhong:
-      vs_ = &surface_vs_;
-      ps_ = &phong_ps_.emplace(uniforms);
+      if (phong_reads_position(uniforms)) {
+        vs_ = &surface_vs_;
+        ps_ = &phong_ps_.emplace(uniforms);
+      } else {
+        vs_ = &normal_vs_.emplace(mesh, uniforms, SurfaceVaryings::kNormal);
+        ps_ = &phong_ps_.emplace(uniforms, SurfaceVaryings::kNormal);
+      }
       break;
     case ShadingModel::kGouraud:
       vs_ = &gouraud_vs_.emplace(mesh, uniforms);
@@ -67,14 +72,31 @@ VaryingLayout perspective_varyings(int count) {
 glm::vec3 read3(const float* v) { return glm::vec3(v[0], v[1], v[2]); }
 }  // namespace
 
-SurfaceVertexShader::SurfaceVertexShader(const mesh::TriangleMesh& mesh, const SurfaceUniforms& u)
+bool phong_reads_position(const SurfaceUniforms& u) {
+  if (u.material.k_s != 0.0f && !u.view.orthographic) return true;  // V = normalize(eye - p)
+  for (const ShaderLight& l : u.lights)
+    if (l.point) return true;  // L = normalize(position - p)
+  return false;
+}
+
+SurfaceVertexShader::SurfaceVertexShader(const mesh::TriangleMesh& mesh, const SurfaceUniforms& u,
+                                         SurfaceVaryings layout)
     : mesh_(mesh),
       clip_from_object_(u.clip_from_world * u.world_from_object),
       world_from_object_(u.world_from_object),
       normal_from_object_(glm::transpose(glm::inverse(glm::dmat3(u.world_from_object)))),
-      isa_(u.isa) {}
+      isa_(u.isa),
+      layout_(layout) {}
 
-VaryingLayout SurfaceVertexShader::varyings() const { return perspective_varyings(6); }
+VaryingLayout SurfaceVertexShader::varyings() const {
+  switch (layout_) {
+    case SurfaceVaryings::kPositionAndNormal:
+      return perspective_varyings(6);
+    case SurfaceVaryings::kNormal:
+      return perspective_varyings(3);
+  }
+  return perspective_varyings(6);
+}
 
 namespace {
 
@@ -84,10 +106,12 @@ namespace {
 // (mat4 * vec4: (m0 x + m1 y) + (m2 z + m3 w); mat3 * vec3 per row: (a x + b y) + c z;
 // normalize: v * (1 / sqrt((x x + y y) + z z))), so each lane gives the scalar loop's bits
 // (intrinsics are never contracted into FMAs). Returns the first vertex it did not do.
+// with_position: the world position in varyings 0..2 and the normal in 3..5; else the normal
+// alone in 0..2 (SurfaceVaryings).
 __attribute__((target("avx2"))) int32_t shade_vertices_avx2(
     const glm::dmat4& clip_m, const glm::dmat4& world_m, const glm::dmat3& normal_m,
     const glm::dvec3* positions, const glm::dvec3* normals, int32_t begin, int32_t end,
-    glm::vec4* clip, float* varyings) {
+    bool with_position, glm::vec4* clip, float* varyings) {
   const __m256d one = _mm256_set1_pd(1.0);
   auto lanes = [&](const glm::dvec3* v, int c) __attribute__((target("avx2"))) {
     return _mm256_setr_pd(v[0][c], v[1][c], v[2][c], v[3][c]);
@@ -115,9 +139,10 @@ __attribute__((target("avx2"))) int32_t shade_vertices_avx2(
     float* out_clip = &clip[i - begin].x;
     _mm_storeu_ps(out_clip, c0), _mm_storeu_ps(out_clip + 4, c1);
     _mm_storeu_ps(out_clip + 8, c2), _mm_storeu_ps(out_clip + 12, c3);
-    // World position and normal.
+    // World position (with_position) and normal.
     alignas(16) float v[6][4];
-    for (int r = 0; r < 3; ++r) _mm_store_ps(v[r], _mm256_cvtpd_ps(row4(world_m, r, x, y, z)));
+    if (with_position)
+      for (int r = 0; r < 3; ++r) _mm_store_ps(v[r], _mm256_cvtpd_ps(row4(world_m, r, x, y, z)));
     const __m256d nx = lanes(normals + i, 0), ny = lanes(normals + i, 1),
                   nz = lanes(normals + i, 2);
     __m256d n[3];
@@ -130,9 +155,10 @@ __attribute__((target("avx2"))) int32_t shade_vertices_avx2(
                       _mm256_mul_pd(n[2], n[2]));
     const __m256d inv = _mm256_div_pd(one, _mm256_sqrt_pd(dot));
     for (int r = 0; r < 3; ++r) _mm_store_ps(v[3 + r], _mm256_cvtpd_ps(_mm256_mul_pd(n[r], inv)));
+    const int first = with_position ? 0 : 3;
     for (int k = 0; k < 4; ++k) {
       float* out = varyings + size_t(i - begin + k) * kMaxVaryings;
-      for (int r = 0; r < 6; ++r) out[r] = v[r][k];
+      for (int r = first; r < 6; ++r) out[r - first] = v[r][k];
     }
   }
   return i;
@@ -144,20 +170,24 @@ __attribute__((target("avx2"))) int32_t shade_vertices_avx2(
 void SurfaceVertexShader::shade_vertices(int32_t begin, int32_t end, glm::vec4* clip,
                                          float* varyings) const {
   int32_t i = begin;
+  const bool with_position = layout_ == SurfaceVaryings::kPositionAndNormal;
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
   if (isa_ == VectorIsa::kAvx2)
     i = shade_vertices_avx2(clip_from_object_, world_from_object_, normal_from_object_,
-                            mesh_.positions.data(), mesh_.normals.data(), begin, end, clip,
-                            varyings);
+                            mesh_.positions.data(), mesh_.normals.data(), begin, end, with_position,
+                            clip, varyings);
 #endif
   for (; i < end; ++i) {
     const glm::dvec4 p(mesh_.positions[i], 1.0);
     clip[i - begin] = glm::vec4(clip_from_object_ * p);
-    const glm::dvec3 w = glm::dvec3(world_from_object_ * p);
     const glm::dvec3 n = glm::normalize(normal_from_object_ * mesh_.normals[i]);
     float* out = varyings + size_t(i - begin) * kMaxVaryings;
-    out[0] = float(w.x), out[1] = float(w.y), out[2] = float(w.z);
-    out[3] = float(n.x), out[4] = float(n.y), out[5] = float(n.z);
+    if (with_position) {
+      const glm::dvec3 w = glm::dvec3(world_from_object_ * p);
+      out[0] = float(w.x), out[1] = float(w.y), out[2] = float(w.z);
+      out += 3;
+    }
+    out[0] = float(n.x), out[1] = float(n.y), out[2] = float(n.z);
   }
 }
 

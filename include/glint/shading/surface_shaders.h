@@ -6,8 +6,11 @@
 //  - Vertex data come straight from the TriangleMesh (object space, double). The vertex stage
 //    transforms in double and hands float varyings on, as a GPU's float pipeline would after
 //    a double-precision set-up on the host: clip = clip_from_world * world_from_object * p.
-//  - Surface varyings (SurfaceVertexShader): 0..2 world position, 3..5 world normal (not
-//    normalised after interpolation; the pixel shaders normalise), perspective-correct.
+//  - Surface varyings (SurfaceVertexShader, SurfaceVaryings::kPositionAndNormal): 0..2 world
+//    position, 3..5 world normal (not normalised after interpolation; the pixel shaders
+//    normalise), perspective-correct. SurfaceVaryings::kNormal: 0..2 the same world normal
+//    alone, for a Phong pass that never reads the position (phong_reads_position); each
+//    varying is interpolated on its own, so the normal gets the same bits in either layout.
 //  - Gouraud varyings: 0..2 linear RGB colour, perspective-correct.
 //  - Normals transform with the inverse transpose of world_from_object's upper 3x3.
 //  - Pixel shaders write linear RGB with alpha 1 and never discard.
@@ -39,9 +42,18 @@ struct SurfaceUniforms {
 
 std::vector<ShaderLight> to_shader_lights(const std::vector<Light>& lights);
 
+// Which varyings SurfaceVertexShader hands on (the header's conventions).
+enum class SurfaceVaryings : uint8_t { kPositionAndNormal, kNormal };
+
+// Whether blinn_phong reads the world position p under these uniforms: for a point light's L,
+// or for V when there is a specular term and the view is perspective. Where it does not, a
+// Phong pass may draw with SurfaceVaryings::kNormal (3 varyings interpolated, not 6).
+bool phong_reads_position(const SurfaceUniforms& uniforms);
+
 class SurfaceVertexShader final : public raster::VertexShader {
  public:
-  SurfaceVertexShader(const mesh::TriangleMesh& mesh, const SurfaceUniforms& uniforms);
+  SurfaceVertexShader(const mesh::TriangleMesh& mesh, const SurfaceUniforms& uniforms,
+                      SurfaceVaryings layout = SurfaceVaryings::kPositionAndNormal);
   raster::VaryingLayout varyings() const override;
   void shade_vertices(int32_t begin, int32_t end, glm::vec4* clip, float* varyings) const override;
 
@@ -51,6 +63,7 @@ class SurfaceVertexShader final : public raster::VertexShader {
   glm::dmat4 world_from_object_;
   glm::dmat3 normal_from_object_;
   VectorIsa isa_;
+  SurfaceVaryings layout_;
 };
 
 class GouraudVertexShader final : public raster::VertexShader {
@@ -76,15 +89,19 @@ inline namespace base_pass_double {
 // (SSE2: the same IEEE operations, in the same order, lane by lane, and the same std::pow
 // call per lit fragment, skipped where k_s = 0 makes its product exactly k_s), so its output
 // is bit-identical to blinn_phong's (tests/shading/phong_soa_test.cpp).
+// `layout` names the vertex shader's varyings (SurfaceVaryings); kNormal needs
+// !phong_reads_position(uniforms) (else std::invalid_argument).
 class PhongPixelShader final : public raster::PixelShader {
  public:
-  explicit PhongPixelShader(const SurfaceUniforms& uniforms) : u_(uniforms) {}
+  explicit PhongPixelShader(const SurfaceUniforms& uniforms,
+                            SurfaceVaryings layout = SurfaceVaryings::kPositionAndNormal);
   raster::VaryingStorage varying_storage() const override;
   void shade_pixels(const raster::FragmentBatch& in, glm::vec4* color,
                     uint8_t* keep) const override;
 
  private:
   const SurfaceUniforms& u_;
+  int normal_;  // the first of the normal's three varyings: 3, or 0 for SurfaceVaryings::kNormal
 };
 #if defined(GLINT_BASE_PASS_DOUBLE)
 }  // namespace base_pass_double
@@ -110,8 +127,11 @@ class VaryingColorPixelShader final : public raster::PixelShader {
 // The base pass's shaders for uniforms.material.model, and only those: one exhaustive switch
 // over the shading models (-Werror=switch: a new model is a compile error here until it has
 // its shaders). The surface vertex shader is made for every model: the AOV passes draw with
-// it. Keeps references to `mesh` and `uniforms`. (Not in the precision study's double build,
-// whose PhongPixelShader is another class.)
+// it. A Phong pass that never reads the world position (phong_reads_position) draws with a
+// normal-only vertex shader of its own (SurfaceVaryings::kNormal), so the rasterizer
+// interpolates 3 varyings a fragment, not 6: the same bits, the work of 3 fewer. Keeps references
+// to `mesh` and `uniforms`. (Not in the precision study's double build, whose PhongPixelShader is
+// another class.)
 #if !defined(GLINT_BASE_PASS_DOUBLE)
 class BaseShading {
  public:
@@ -124,6 +144,7 @@ class BaseShading {
 
  private:
   SurfaceVertexShader surface_vs_;
+  std::optional<SurfaceVertexShader> normal_vs_;
   std::optional<GouraudVertexShader> gouraud_vs_;
   std::optional<PhongPixelShader> phong_ps_;
   std::optional<CartoonPixelShader> cartoon_ps_;
