@@ -13,6 +13,7 @@
 #include "glint/core/error.h"
 #include "glint/image/fill_pixels.h"
 #include "glint/image/nonfinite.h"
+#include "glint/image/row_stores.h"
 #include "glint/raster/fixed_point.h"
 #include "render/frame_stages.h"
 
@@ -109,11 +110,13 @@ int32_t AovPasses::append(const raster::DrawCall* highlight, std::vector<raster:
   return coverage;
 }
 
-ImageTileSink::ImageTileSink(image::Image& image, std::vector<int64_t>& first_bad, VectorIsa isa)
+ImageTileSink::ImageTileSink(image::Image& image, std::vector<int64_t>& first_bad, VectorIsa isa,
+                             image::RowStores stores)
     : image_(image),
       first_bad_(first_bad),
       tiles_x_((image.width + raster::kTileSize - 1) / raster::kTileSize),
-      isa_(isa) {}
+      isa_(isa),
+      stores_(stores) {}
 
 void ImageTileSink::tile_done(const raster::TileView& t) const {
   static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "colour rows are copied as floats");
@@ -126,7 +129,8 @@ void ImageTileSink::tile_done(const raster::TileView& t) const {
     const float rgba[4] = {c.r, c.g, c.b, c.a};
     for (int32_t y = t.y0; y < t.y1; ++y)
       image::fill_pixels(&image_.pixels[(size_t(y) * size_t(image_.width) + size_t(t.x0)) * 4],
-                         size_t(t.x1 - t.x0), rgba, isa_);
+                         size_t(t.x1 - t.x0), rgba, isa_, stores_);
+    if (stores_ == image::RowStores::kStreaming) image::store_fence();
     for (int k = 0; k < 4 && bad < 0; ++k)
       if (!std::isfinite(c[k]))
         bad = int64_t((size_t(t.y0) * size_t(image_.width) + size_t(t.x0)) * 4 + size_t(k));
@@ -136,13 +140,15 @@ void ImageTileSink::tile_done(const raster::TileView& t) const {
   for (int32_t y = t.y0; y < t.y1; ++y) {
     const size_t begin = (size_t(y) * size_t(image_.width) + size_t(t.x0)) * 4;
     const float* row = &t.color[size_t(y - t.y0) * t.stride].x;
-    if (!image::copy_and_find_nonfinite(row, &image_.pixels[begin], n, isa_) || bad >= 0) continue;
+    if (!image::copy_and_find_nonfinite(row, &image_.pixels[begin], n, isa_, stores_) || bad >= 0)
+      continue;
     for (size_t q = 0; q < n; ++q)
       if (!std::isfinite(row[q])) {
         bad = int64_t(begin + q);
         break;
       }
   }
+  if (stores_ == image::RowStores::kStreaming) image::store_fence();  // before the task ends
   first_bad_[tile] = bad;
 }
 

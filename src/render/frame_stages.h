@@ -17,6 +17,7 @@
 #include "glint/core/vector_isa.h"
 #include "glint/highlight/projector_set.h"
 #include "glint/image/image.h"
+#include "glint/image/row_stores.h"
 #include "glint/raster/pipeline.h"
 #include "glint/render/frame_inputs.h"
 #include "glint/render/render_frame.h"
@@ -58,17 +59,21 @@ class AovPasses {
 
 // An RGBA frame of one sample per pixel: each finished tile's colour rows copied into the
 // image, and the tile's first non-finite value (row-major, -1 if none) into first_bad[tile],
-// so the error names the same pixel on any pool.
+// so the error names the same pixel on any pool. `stores`: how the rows reach the image
+// (image::row_stores_for the image's bytes: streamed into an image larger than the caches,
+// with one store_fence a tile).
 class ImageTileSink : public raster::TileSink {
  public:
-  ImageTileSink(image::Image& image, std::vector<int64_t>& first_bad, VectorIsa isa);
+  ImageTileSink(image::Image& image, std::vector<int64_t>& first_bad, VectorIsa isa,
+                image::RowStores stores);
   void tile_done(const raster::TileView& t) const override;
 
  private:
   image::Image& image_;
   std::vector<int64_t>& first_bad_;
   int tiles_x_;
-  VectorIsa isa_;  // of the rows' copy and fill (the same bits either way)
+  VectorIsa isa_;            // of the rows' copy and fill (the same bits either way)
+  image::RowStores stores_;  // the same bits either way
 };
 
 // The image's channels for `aovs`: R, G, B, A, then the AOVs' in request order.

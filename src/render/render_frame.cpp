@@ -16,6 +16,7 @@
 #include "glint/highlight/projector.h"
 #include "glint/highlight/projector_set.h"
 #include "glint/highlight/restriction.h"
+#include "glint/image/row_stores.h"
 #include "glint/raster/fixed_point.h"
 #include "glint/render/camera.h"
 #include "glint/render/frame_inputs.h"
@@ -291,7 +292,8 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   buf.call_stats.resize(calls.size());
   if (request.aovs.empty() && ss == 1)
     renderer_.draw_tiles(calls.data(), int(calls.size()), width, height,
-                         ImageTileSink(image, buf.first_bad, renderer_.isa()),
+                         ImageTileSink(image, buf.first_bad, renderer_.isa(),
+                                       image::row_stores_for(image.pixels.size() * sizeof(float))),
                          buf.call_stats.data(), program, 1, beside);
   else
     renderer_.draw_tiles(

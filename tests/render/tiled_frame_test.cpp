@@ -12,6 +12,7 @@
 #include <cstring>
 #include <string>
 
+#include "glint/image/row_stores.h"
 #include "glint/raster/pipeline.h"
 #include "glint/raster/renderer.h"
 #include "glint/render/render_frame.h"
@@ -21,7 +22,8 @@ using namespace glint;
 
 namespace {
 
-void check_same_rgba(const std::string& text, int frames) {
+// width, height: the frames' size (0: the scene's).
+void check_same_rgba(const std::string& text, int frames, int width = 0, int height = 0) {
   const scene::Scene scene = scene::parse_scene(text, "tiled.json");
   ThreadPool pool(2);
   const render::PreparedScene prepared = render::prepare_scene(scene, pool);
@@ -29,6 +31,7 @@ void check_same_rgba(const std::string& text, int frames) {
   for (int f = 0; f < frames; ++f) {
     render::FrameRequest plain;
     plain.frame = f;
+    plain.width = width, plain.height = height;
     render::FrameRequest with_aov = plain;
     with_aov.aovs = {render::Aov::kZ, render::Aov::kN, render::Aov::kMask, render::Aov::kHighlight};
     const render::FrameResult& a = tiled.render(plain);
@@ -80,6 +83,18 @@ TEST_CASE("tiled frame: the same RGBA as the full-framebuffer passes") {
       scene_text(R"({"shading": "cartoon"})",
                  R"(, "highlights": {"texture": "exclamation", "blend": "add"})", ortho),
       2);
+}
+
+TEST_CASE("tiled frame: an image of kStreamingImageBytes and more, streamed, the same RGBA") {
+  // 1024 x 768 float RGBA is 12 MiB: its tiles' rows and the untouched tiles' fill are streamed
+  // into the image (image::row_stores_for), the AOV frame's resolve stores them through the
+  // caches.
+  REQUIRE(image::row_stores_for(size_t(1024) * 768 * 4 * sizeof(float)) ==
+          image::RowStores::kStreaming);
+  const std::string persp = R"({"position": [0, 0, 4], "fov": 45})";
+  check_same_rgba(scene_text(R"({"ks": 0.5})", "", persp), 2, 1024, 768);
+  check_same_rgba(scene_text(R"({"ks": 0})", R"(, "highlights": {"texture": "circle"})", persp), 1,
+                  1024, 768);
 }
 
 namespace {
