@@ -19,8 +19,8 @@ enum class RowStores : unsigned char { kCached, kStreaming };
 // Measured on the 2-core VM glint is timed on (issue 27, docs/performance.md, session 20): the
 // 16 MiB float RGBA image of a 1024 x 1024 frame is no longer in the caches when the next frame
 // writes it, so every ordinary store waited for its line's read (the untouched tiles' fill of
-// knot1.off's frame 1.0-1.1 ms on-CPU, streamed 0.4 ms); the 4 MiB image of a 512 x 512 frame
-// stays in the caches, where streaming it out costs more than the reads it saves (session 18).
+// knot1.off's frame 0.8-1.1 ms on-CPU, streamed 0.36-0.43 ms); the 4 MiB image of a 512 x 512
+// frame stays in the caches, and streaming it saved nothing measurable there.
 constexpr size_t kStreamingImageBytes = size_t(8) << 20;
 
 // kStreaming for an image of `bytes` bytes at or above kStreamingImageBytes, else kCached.
