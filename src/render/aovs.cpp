@@ -38,6 +38,19 @@ std::vector<Aov> parse_aovs(const std::vector<std::string>& names) {
 
 namespace {
 
+// The sinks' row copy: row[0, count) into pixels[begin, begin + count) with its non-finite
+// scan; while bad < 0, the index of the row's first non-finite value (if any) goes into bad,
+// so that rows copied in order leave the smallest index of them.
+void copy_row(const float* row, std::vector<float>& pixels, size_t begin, size_t count,
+              VectorIsa isa, image::RowStores stores, int64_t& bad) {
+  if (!image::copy_and_find_nonfinite(row, &pixels[begin], count, isa, stores) || bad >= 0) return;
+  for (size_t q = 0; q < count; ++q)
+    if (!std::isfinite(row[q])) {
+      bad = int64_t(begin + q);
+      return;
+    }
+}
+
 bool wants(const std::vector<Aov>& aovs, Aov aov) {
   return std::find(aovs.begin(), aovs.end(), aov) != aovs.end();
 }
@@ -140,13 +153,7 @@ void ImageTileSink::tile_done(const raster::TileView& t) const {
   for (int32_t y = t.y0; y < t.y1; ++y) {
     const size_t begin = (size_t(y) * size_t(image_.width) + size_t(t.x0)) * 4;
     const float* row = &t.color[size_t(y - t.y0) * t.stride].x;
-    if (!image::copy_and_find_nonfinite(row, &image_.pixels[begin], n, isa_, stores_) || bad >= 0)
-      continue;
-    for (size_t q = 0; q < n; ++q)
-      if (!std::isfinite(row[q])) {
-        bad = int64_t(begin + q);
-        break;
-      }
+    copy_row(row, image_.pixels, begin, n, isa_, stores_, bad);
   }
   if (stores_ == image::RowStores::kStreaming) image::store_fence();  // before the task ends
   first_bad_[tile] = bad;
@@ -175,7 +182,7 @@ std::vector<std::string> image_channels(const std::vector<Aov>& aovs) {
 
 ResolveTileSink::ResolveTileSink(const scene::Scene& scene, const std::vector<Aov>& aovs,
                                  image::Image& image, std::vector<int64_t>& first_bad,
-                                 VectorIsa isa)
+                                 VectorIsa isa, image::RowStores stores)
     : aovs_(aovs),
       image_(image),
       first_bad_(first_bad),
@@ -184,7 +191,8 @@ ResolveTileSink::ResolveTileSink(const scene::Scene& scene, const std::vector<Ao
       near_(scene.camera.near),
       far_(scene.camera.far),
       ortho_(orthographic(scene.camera.projection)),
-      isa_(isa) {}
+      isa_(isa),
+      stores_(stores) {}
 
 void ResolveTileSink::tile_done(const raster::TileView& t) const {
   const int ss = ss_;
@@ -227,44 +235,48 @@ void ResolveTileSink::tile_done(const raster::TileView& t) const {
       }
     return float(sum / (ss * ss));
   };
+  // Each output row packed, piece by piece, into `row` (on the stack, in the image's layout),
+  // then copied into the image with its non-finite scan in one pass (streamed into a large
+  // image: stores_). A piece is the whole row but for frames of more than 16 channels (an AOV
+  // named more than once); pieces and rows in order, so the first non-finite value found is
+  // the smallest index of the tile's.
+  constexpr size_t kRowFloats = size_t(raster::kTileSize) * 16;
+  GLINT_CHECK(nc <= kRowFloats);
+  const int piece = int(kRowFloats / nc);
+  alignas(32) float row[kRowFloats];
+  int64_t bad = -1;
   for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) {
-      float* px = &image_.pixels[(size_t(y) * width + size_t(x)) * nc];
-      const glm::vec4 c = resolve(kColourTarget, x, y);
-      px[0] = c.r, px[1] = c.g, px[2] = c.b, px[3] = c.a;
-      size_t k = 4;
-      for (const Aov aov : aovs_) {
-        switch (aov) {
-          case Aov::kZ:
-            px[k++] = view_depth(x, y);
-            break;
-          case Aov::kN: {
-            const glm::vec4 nn = resolve(kNormalTarget, x, y);
-            px[k++] = nn.x, px[k++] = nn.y, px[k++] = nn.z;
-            break;
+    for (int p0 = x0; p0 < x1; p0 += piece) {
+      const int p1 = std::min(x1, p0 + piece);
+      for (int x = p0; x < p1; ++x) {
+        float* px = &row[size_t(x - p0) * nc];
+        const glm::vec4 c = resolve(kColourTarget, x, y);
+        px[0] = c.r, px[1] = c.g, px[2] = c.b, px[3] = c.a;
+        size_t k = 4;
+        for (const Aov aov : aovs_) {
+          switch (aov) {
+            case Aov::kZ:
+              px[k++] = view_depth(x, y);
+              break;
+            case Aov::kN: {
+              const glm::vec4 nn = resolve(kNormalTarget, x, y);
+              px[k++] = nn.x, px[k++] = nn.y, px[k++] = nn.z;
+              break;
+            }
+            case Aov::kMask:
+              px[k++] = resolve(kMaskTarget, x, y).r;
+              break;
+            case Aov::kHighlight:
+              px[k++] = resolve(kCoverageTarget, x, y).a;
+              break;
           }
-          case Aov::kMask:
-            px[k++] = resolve(kMaskTarget, x, y).r;
-            break;
-          case Aov::kHighlight:
-            px[k++] = resolve(kCoverageTarget, x, y).a;
-            break;
         }
       }
+      const size_t begin = (size_t(y) * width + size_t(p0)) * nc;
+      const size_t count = size_t(p1 - p0) * nc;
+      copy_row(row, image_.pixels, begin, count, isa_, stores_, bad);
     }
-  // The tile's first non-finite value, row by row (the smallest index of the tile's).
-  int64_t bad = -1;
-  const size_t count = size_t(x1 - x0) * nc;
-  for (int y = y0; y < y1 && bad < 0; ++y) {
-    const size_t begin = (size_t(y) * width + size_t(x0)) * nc;
-    const float* values = &image_.pixels[begin];
-    if (!image::copy_and_find_nonfinite(values, nullptr, count, isa_)) continue;
-    for (size_t q = 0; q < count; ++q)
-      if (!std::isfinite(values[q])) {
-        bad = int64_t(begin + q);
-        break;
-      }
-  }
+  if (stores_ == image::RowStores::kStreaming) image::store_fence();  // before the task ends
   first_bad_[size_t(y0 / raster::kTileSize) * size_t(tiles_x_) + size_t(x0 / raster::kTileSize)] =
       bad;
 }

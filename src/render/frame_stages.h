@@ -86,11 +86,12 @@ std::vector<std::string> image_channels(const std::vector<Aov>& aovs);
 // samples summed row by row, left to right, then divided by ss^2; at one sample, the values
 // themselves), Z as the mean of the samples' view depths; the output tile's first non-finite
 // value (row-major, -1 if none) into first_bad[tile], as ImageTileSink's. No target is ever
-// stored whole.
+// stored whole. Each output row is packed on the stack and copied into the image with its
+// non-finite scan, its stores as `stores` says (image::row_stores_for the image's bytes).
 class ResolveTileSink : public raster::TileSink {
  public:
   ResolveTileSink(const scene::Scene& scene, const std::vector<Aov>& aovs, image::Image& image,
-                  std::vector<int64_t>& first_bad, VectorIsa isa);
+                  std::vector<int64_t>& first_bad, VectorIsa isa, image::RowStores stores);
   void tile_done(const raster::TileView& t) const override;
 
  private:
@@ -102,6 +103,7 @@ class ResolveTileSink : public raster::TileSink {
   double near_, far_;
   bool ortho_;
   VectorIsa isa_;
+  image::RowStores stores_;
 };
 
 // Never let a NaN or an infinity reach an output. first_bad: per piece of the image (a tile,

@@ -298,7 +298,8 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   else
     renderer_.draw_tiles(
         calls.data(), int(calls.size()), width * ss, height * ss,
-        ResolveTileSink(scene, request.aovs, image, buf.first_bad, renderer_.isa()),
+        ResolveTileSink(scene, request.aovs, image, buf.first_bad, renderer_.isa(),
+                        image::row_stores_for(image.pixels.size() * sizeof(float))),
         buf.call_stats.data(), program, ss, beside);
   result.stats = buf.call_stats[0];
   if (highlight >= 0 && !buf.highlight_triangles.empty())
