@@ -202,16 +202,20 @@ void ResolveTileSink::tile_done(const raster::TileView& t) const {
   // A uniform view (no AOV pass: target_count 1) holds its clear in every sample.
   const glm::vec4 clear_color = t.uniform ? t.uniform->color : glm::vec4(0.0f);
   const float clear_depth = t.uniform ? t.uniform->depth : 0.0f;
+  // A uniform view's every output pixel: its ss^2 clear samples resolved, once a view.
+  glm::vec4 uniform_value = clear_color;
+  if (t.uniform && ss > 1) {
+    glm::vec4 sum(0.0f);
+    for (int q = 0; q < ss * ss; ++q) sum += clear_color;
+    uniform_value = sum / n;
+  }
   // Output pixel (x, y) of colour target k, resolved as raster::resolve_box does: the
   // samples summed row by row, left to right, then divided by ss^2 (at one sample, the
   // sample itself).
   auto resolve = [&](int k, int x, int y) {
     if (t.uniform) {
       GLINT_CHECK(k == kColourTarget);
-      if (ss == 1) return clear_color;
-      glm::vec4 sum(0.0f);
-      for (int q = 0; q < ss * ss; ++q) sum += clear_color;
-      return sum / n;
+      return uniform_value;
     }
     const glm::vec4* p =
         t.targets[size_t(k)] + size_t(y * ss - t.y0) * t.stride + size_t(x * ss - t.x0);
