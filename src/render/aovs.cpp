@@ -249,10 +249,13 @@ void ResolveTileSink::tile_done(const raster::TileView& t) const {
   const int piece = int(kRowFloats / nc);
   alignas(32) float row[kRowFloats];
   int64_t bad = -1;
+  // A uniform view's rows are all the same values (its colour and Z do not depend on the
+  // pixel): one row packed serves every row, where a row is one piece.
+  const bool same_rows = t.uniform && piece >= x1 - x0;
   for (int y = y0; y < y1; ++y)
     for (int p0 = x0; p0 < x1; p0 += piece) {
       const int p1 = std::min(x1, p0 + piece);
-      for (int x = p0; x < p1; ++x) {
+      for (int x = p0; x < p1 && (!same_rows || y == y0); ++x) {
         float* px = &row[size_t(x - p0) * nc];
         const glm::vec4 c = resolve(kColourTarget, x, y);
         px[0] = c.r, px[1] = c.g, px[2] = c.b, px[3] = c.a;
