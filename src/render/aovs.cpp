@@ -13,6 +13,7 @@
 #include "glint/core/error.h"
 #include "glint/image/fill_pixels.h"
 #include "glint/image/nonfinite.h"
+#include "glint/image/row_stores.h"
 #include "glint/raster/fixed_point.h"
 #include "render/frame_stages.h"
 
@@ -36,6 +37,19 @@ std::vector<Aov> parse_aovs(const std::vector<std::string>& names) {
 }
 
 namespace {
+
+// The sinks' row copy: row[0, count) into pixels[begin, begin + count) with its non-finite
+// scan; while bad < 0, the index of the row's first non-finite value (if any) goes into bad,
+// so that rows copied in order leave the smallest index of them.
+void copy_row(const float* row, std::vector<float>& pixels, size_t begin, size_t count,
+              VectorIsa isa, image::RowStores stores, int64_t& bad) {
+  if (!image::copy_and_find_nonfinite(row, &pixels[begin], count, isa, stores) || bad >= 0) return;
+  for (size_t q = 0; q < count; ++q)
+    if (!std::isfinite(row[q])) {
+      bad = int64_t(begin + q);
+      return;
+    }
+}
 
 bool wants(const std::vector<Aov>& aovs, Aov aov) {
   return std::find(aovs.begin(), aovs.end(), aov) != aovs.end();
@@ -109,11 +123,13 @@ int32_t AovPasses::append(const raster::DrawCall* highlight, std::vector<raster:
   return coverage;
 }
 
-ImageTileSink::ImageTileSink(image::Image& image, std::vector<int64_t>& first_bad, VectorIsa isa)
+ImageTileSink::ImageTileSink(image::Image& image, std::vector<int64_t>& first_bad, VectorIsa isa,
+                             image::RowStores stores)
     : image_(image),
       first_bad_(first_bad),
       tiles_x_((image.width + raster::kTileSize - 1) / raster::kTileSize),
-      isa_(isa) {}
+      isa_(isa),
+      stores_(stores) {}
 
 void ImageTileSink::tile_done(const raster::TileView& t) const {
   static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "colour rows are copied as floats");
@@ -126,7 +142,8 @@ void ImageTileSink::tile_done(const raster::TileView& t) const {
     const float rgba[4] = {c.r, c.g, c.b, c.a};
     for (int32_t y = t.y0; y < t.y1; ++y)
       image::fill_pixels(&image_.pixels[(size_t(y) * size_t(image_.width) + size_t(t.x0)) * 4],
-                         size_t(t.x1 - t.x0), rgba, isa_);
+                         size_t(t.x1 - t.x0), rgba, isa_, stores_);
+    if (stores_ == image::RowStores::kStreaming) image::store_fence();
     for (int k = 0; k < 4 && bad < 0; ++k)
       if (!std::isfinite(c[k]))
         bad = int64_t((size_t(t.y0) * size_t(image_.width) + size_t(t.x0)) * 4 + size_t(k));
@@ -136,13 +153,9 @@ void ImageTileSink::tile_done(const raster::TileView& t) const {
   for (int32_t y = t.y0; y < t.y1; ++y) {
     const size_t begin = (size_t(y) * size_t(image_.width) + size_t(t.x0)) * 4;
     const float* row = &t.color[size_t(y - t.y0) * t.stride].x;
-    if (!image::copy_and_find_nonfinite(row, &image_.pixels[begin], n, isa_) || bad >= 0) continue;
-    for (size_t q = 0; q < n; ++q)
-      if (!std::isfinite(row[q])) {
-        bad = int64_t(begin + q);
-        break;
-      }
+    copy_row(row, image_.pixels, begin, n, isa_, stores_, bad);
   }
+  if (stores_ == image::RowStores::kStreaming) image::store_fence();  // before the task ends
   first_bad_[tile] = bad;
 }
 
@@ -169,7 +182,7 @@ std::vector<std::string> image_channels(const std::vector<Aov>& aovs) {
 
 ResolveTileSink::ResolveTileSink(const scene::Scene& scene, const std::vector<Aov>& aovs,
                                  image::Image& image, std::vector<int64_t>& first_bad,
-                                 VectorIsa isa)
+                                 VectorIsa isa, image::RowStores stores)
     : aovs_(aovs),
       image_(image),
       first_bad_(first_bad),
@@ -178,7 +191,8 @@ ResolveTileSink::ResolveTileSink(const scene::Scene& scene, const std::vector<Ao
       near_(scene.camera.near),
       far_(scene.camera.far),
       ortho_(orthographic(scene.camera.projection)),
-      isa_(isa) {}
+      isa_(isa),
+      stores_(stores) {}
 
 void ResolveTileSink::tile_done(const raster::TileView& t) const {
   const int ss = ss_;
@@ -188,16 +202,20 @@ void ResolveTileSink::tile_done(const raster::TileView& t) const {
   // A uniform view (no AOV pass: target_count 1) holds its clear in every sample.
   const glm::vec4 clear_color = t.uniform ? t.uniform->color : glm::vec4(0.0f);
   const float clear_depth = t.uniform ? t.uniform->depth : 0.0f;
+  // A uniform view's every output pixel: its ss^2 clear samples resolved, once a view.
+  glm::vec4 uniform_value = clear_color;
+  if (t.uniform && ss > 1) {
+    glm::vec4 sum(0.0f);
+    for (int q = 0; q < ss * ss; ++q) sum += clear_color;
+    uniform_value = sum / n;
+  }
   // Output pixel (x, y) of colour target k, resolved as raster::resolve_box does: the
   // samples summed row by row, left to right, then divided by ss^2 (at one sample, the
   // sample itself).
   auto resolve = [&](int k, int x, int y) {
     if (t.uniform) {
       GLINT_CHECK(k == kColourTarget);
-      if (ss == 1) return clear_color;
-      glm::vec4 sum(0.0f);
-      for (int q = 0; q < ss * ss; ++q) sum += clear_color;
-      return sum / n;
+      return uniform_value;
     }
     const glm::vec4* p =
         t.targets[size_t(k)] + size_t(y * ss - t.y0) * t.stride + size_t(x * ss - t.x0);
@@ -221,44 +239,51 @@ void ResolveTileSink::tile_done(const raster::TileView& t) const {
       }
     return float(sum / (ss * ss));
   };
+  // Each output row packed, piece by piece, into `row` (on the stack, in the image's layout),
+  // then copied into the image with its non-finite scan in one pass (streamed into a large
+  // image: stores_). A piece is the whole row but for frames of more than 16 channels (an AOV
+  // named more than once); pieces and rows in order, so the first non-finite value found is
+  // the smallest index of the tile's.
+  constexpr size_t kRowFloats = size_t(raster::kTileSize) * 16;
+  GLINT_CHECK(nc <= kRowFloats);
+  const int piece = int(kRowFloats / nc);
+  alignas(32) float row[kRowFloats];
+  int64_t bad = -1;
+  // A uniform view's rows are all the same values (its colour and Z do not depend on the
+  // pixel): one row packed serves every row, where a row is one piece.
+  const bool same_rows = t.uniform && piece >= x1 - x0;
   for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) {
-      float* px = &image_.pixels[(size_t(y) * width + size_t(x)) * nc];
-      const glm::vec4 c = resolve(kColourTarget, x, y);
-      px[0] = c.r, px[1] = c.g, px[2] = c.b, px[3] = c.a;
-      size_t k = 4;
-      for (const Aov aov : aovs_) {
-        switch (aov) {
-          case Aov::kZ:
-            px[k++] = view_depth(x, y);
-            break;
-          case Aov::kN: {
-            const glm::vec4 nn = resolve(kNormalTarget, x, y);
-            px[k++] = nn.x, px[k++] = nn.y, px[k++] = nn.z;
-            break;
+    for (int p0 = x0; p0 < x1; p0 += piece) {
+      const int p1 = std::min(x1, p0 + piece);
+      for (int x = p0; x < p1 && (!same_rows || y == y0); ++x) {
+        float* px = &row[size_t(x - p0) * nc];
+        const glm::vec4 c = resolve(kColourTarget, x, y);
+        px[0] = c.r, px[1] = c.g, px[2] = c.b, px[3] = c.a;
+        size_t k = 4;
+        for (const Aov aov : aovs_) {
+          switch (aov) {
+            case Aov::kZ:
+              px[k++] = view_depth(x, y);
+              break;
+            case Aov::kN: {
+              const glm::vec4 nn = resolve(kNormalTarget, x, y);
+              px[k++] = nn.x, px[k++] = nn.y, px[k++] = nn.z;
+              break;
+            }
+            case Aov::kMask:
+              px[k++] = resolve(kMaskTarget, x, y).r;
+              break;
+            case Aov::kHighlight:
+              px[k++] = resolve(kCoverageTarget, x, y).a;
+              break;
           }
-          case Aov::kMask:
-            px[k++] = resolve(kMaskTarget, x, y).r;
-            break;
-          case Aov::kHighlight:
-            px[k++] = resolve(kCoverageTarget, x, y).a;
-            break;
         }
       }
+      const size_t begin = (size_t(y) * width + size_t(p0)) * nc;
+      const size_t count = size_t(p1 - p0) * nc;
+      copy_row(row, image_.pixels, begin, count, isa_, stores_, bad);
     }
-  // The tile's first non-finite value, row by row (the smallest index of the tile's).
-  int64_t bad = -1;
-  const size_t count = size_t(x1 - x0) * nc;
-  for (int y = y0; y < y1 && bad < 0; ++y) {
-    const size_t begin = (size_t(y) * width + size_t(x0)) * nc;
-    const float* values = &image_.pixels[begin];
-    if (!image::copy_and_find_nonfinite(values, nullptr, count, isa_)) continue;
-    for (size_t q = 0; q < count; ++q)
-      if (!std::isfinite(values[q])) {
-        bad = int64_t(begin + q);
-        break;
-      }
-  }
+  if (stores_ == image::RowStores::kStreaming) image::store_fence();  // before the task ends
   first_bad_[size_t(y0 / raster::kTileSize) * size_t(tiles_x_) + size_t(x0 / raster::kTileSize)] =
       bad;
 }

@@ -17,6 +17,7 @@
 #include "glint/core/vector_isa.h"
 #include "glint/highlight/projector_set.h"
 #include "glint/image/image.h"
+#include "glint/image/row_stores.h"
 #include "glint/raster/pipeline.h"
 #include "glint/render/frame_inputs.h"
 #include "glint/render/render_frame.h"
@@ -58,17 +59,21 @@ class AovPasses {
 
 // An RGBA frame of one sample per pixel: each finished tile's colour rows copied into the
 // image, and the tile's first non-finite value (row-major, -1 if none) into first_bad[tile],
-// so the error names the same pixel on any pool.
+// so the error names the same pixel on any pool. `stores`: how the rows reach the image
+// (image::row_stores_for the image's bytes: streamed into an image larger than the caches,
+// with one store_fence a tile).
 class ImageTileSink : public raster::TileSink {
  public:
-  ImageTileSink(image::Image& image, std::vector<int64_t>& first_bad, VectorIsa isa);
+  ImageTileSink(image::Image& image, std::vector<int64_t>& first_bad, VectorIsa isa,
+                image::RowStores stores);
   void tile_done(const raster::TileView& t) const override;
 
  private:
   image::Image& image_;
   std::vector<int64_t>& first_bad_;
   int tiles_x_;
-  VectorIsa isa_;  // of the rows' copy and fill (the same bits either way)
+  VectorIsa isa_;            // of the rows' copy and fill (the same bits either way)
+  image::RowStores stores_;  // the same bits either way
 };
 
 // The image's channels for `aovs`: R, G, B, A, then the AOVs' in request order.
@@ -81,11 +86,12 @@ std::vector<std::string> image_channels(const std::vector<Aov>& aovs);
 // samples summed row by row, left to right, then divided by ss^2; at one sample, the values
 // themselves), Z as the mean of the samples' view depths; the output tile's first non-finite
 // value (row-major, -1 if none) into first_bad[tile], as ImageTileSink's. No target is ever
-// stored whole.
+// stored whole. Each output row is packed on the stack and copied into the image with its
+// non-finite scan, its stores as `stores` says (image::row_stores_for the image's bytes).
 class ResolveTileSink : public raster::TileSink {
  public:
   ResolveTileSink(const scene::Scene& scene, const std::vector<Aov>& aovs, image::Image& image,
-                  std::vector<int64_t>& first_bad, VectorIsa isa);
+                  std::vector<int64_t>& first_bad, VectorIsa isa, image::RowStores stores);
   void tile_done(const raster::TileView& t) const override;
 
  private:
@@ -97,6 +103,7 @@ class ResolveTileSink : public raster::TileSink {
   double near_, far_;
   bool ortho_;
   VectorIsa isa_;
+  image::RowStores stores_;
 };
 
 // Never let a NaN or an infinity reach an output. first_bad: per piece of the image (a tile,
