@@ -6,10 +6,12 @@
 // varyings widened to double, the colour rounded to float at the end. That variant measures
 // how far the float reference is from exact arithmetic (docs/stability.md, "Precision").
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
 
+#include "glint/shading/specular_power.h"
 #include "glint/shading/surface_shaders.h"
 
 #if !defined(GLINT_BASE_PASS_DOUBLE)
@@ -65,6 +67,31 @@ namespace {
 
 // The lane kernel, four SSE2 lanes wide.
 namespace sse2 {
+// specular_power's core on two double lanes (specular_power_core.inc).
+struct PowLanes {
+  using D = __m128d;
+  using I = __m128i;
+  static D set1(double x) { return _mm_set1_pd(x); }
+  static I set1_i(uint64_t x) { return _mm_set1_epi64x(int64_t(x)); }
+  static D add(D a, D b) { return _mm_add_pd(a, b); }
+  static D sub(D a, D b) { return _mm_sub_pd(a, b); }
+  static D mul(D a, D b) { return _mm_mul_pd(a, b); }
+  static D div(D a, D b) { return _mm_div_pd(a, b); }
+  static I as_i(D a) { return _mm_castpd_si128(a); }
+  static D as_d(I a) { return _mm_castsi128_pd(a); }
+  static I and_i(I a, I b) { return _mm_and_si128(a, b); }
+  static I or_i(I a, I b) { return _mm_or_si128(a, b); }
+  static I add_i(I a, I b) { return _mm_add_epi64(a, b); }
+  static I sub_i(I a, I b) { return _mm_sub_epi64(a, b); }
+  static I srli52(I a) { return _mm_srli_epi64(a, 52); }
+  static I slli52(I a) { return _mm_slli_epi64(a, 52); }
+  static D cmpge(D a, D b) { return _mm_cmpge_pd(a, b); }
+  static D select(D mask, D a, D b) {
+    return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b));
+  }
+};
+#include "specular_power_core.inc"
+
 struct Lanes {
   using F = __m128;
   static constexpr int kWidth = 4;
@@ -79,8 +106,16 @@ struct Lanes {
   static F sqrt(F a) { return _mm_sqrt_ps(a); }
   static F cmpnle(F a, F b) { return _mm_cmpnle_ps(a, b); }  // !(a <= b): true for NaN
   static int movemask(F a) { return _mm_movemask_ps(a); }
-  static F select(F mask, F a, F b) {  // mask ? a : b
+  static F cmplt(F a, F b) { return _mm_cmplt_ps(a, b); }  // a < b: false for NaN
+  static F select(F mask, F a, F b) {                      // mask ? a : b
     return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
+  }
+  // specular_power on each lane, x positive and finite, by specular_power_lanes on two
+  // doubles at a time.
+  static F specular_power(F x, float n) {
+    const __m128d lo = specular_power_lanes(_mm_cvtps_pd(x), n);
+    const __m128d hi = specular_power_lanes(_mm_cvtps_pd(_mm_movehl_ps(x, x)), n);
+    return _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi));
   }
 };
 #include "phong_soa_kernel.inc"
@@ -91,6 +126,28 @@ struct Lanes {
 #pragma GCC push_options
 #pragma GCC target("avx2")
 namespace avx2 {
+struct PowLanes {
+  using D = __m256d;
+  using I = __m256i;
+  static D set1(double x) { return _mm256_set1_pd(x); }
+  static I set1_i(uint64_t x) { return _mm256_set1_epi64x(int64_t(x)); }
+  static D add(D a, D b) { return _mm256_add_pd(a, b); }
+  static D sub(D a, D b) { return _mm256_sub_pd(a, b); }
+  static D mul(D a, D b) { return _mm256_mul_pd(a, b); }
+  static D div(D a, D b) { return _mm256_div_pd(a, b); }
+  static I as_i(D a) { return _mm256_castpd_si256(a); }
+  static D as_d(I a) { return _mm256_castsi256_pd(a); }
+  static I and_i(I a, I b) { return _mm256_and_si256(a, b); }
+  static I or_i(I a, I b) { return _mm256_or_si256(a, b); }
+  static I add_i(I a, I b) { return _mm256_add_epi64(a, b); }
+  static I sub_i(I a, I b) { return _mm256_sub_epi64(a, b); }
+  static I srli52(I a) { return _mm256_srli_epi64(a, 52); }
+  static I slli52(I a) { return _mm256_slli_epi64(a, 52); }
+  static D cmpge(D a, D b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
+  static D select(D mask, D a, D b) { return _mm256_blendv_pd(b, a, mask); }
+};
+#include "specular_power_core.inc"
+
 struct Lanes {
   using F = __m256;
   static constexpr int kWidth = 8;
@@ -105,7 +162,14 @@ struct Lanes {
   static F sqrt(F a) { return _mm256_sqrt_ps(a); }
   static F cmpnle(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_NLE_UQ); }  // as cmpnleps
   static int movemask(F a) { return _mm256_movemask_ps(a); }
+  static F cmplt(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }  // as cmpltps
   static F select(F mask, F a, F b) { return _mm256_blendv_ps(b, a, mask); }
+  static F specular_power(F x, float n) {
+    const __m256d lo = specular_power_lanes(_mm256_cvtps_pd(_mm256_castps256_ps128(x)), n);
+    const __m256d hi = specular_power_lanes(_mm256_cvtps_pd(_mm256_extractf128_ps(x, 1)), n);
+    return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(lo)), _mm256_cvtpd_ps(hi),
+                                1);
+  }
 };
 #include "phong_soa_kernel.inc"
 }  // namespace avx2

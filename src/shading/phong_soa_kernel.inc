@@ -3,14 +3,17 @@
 // `#pragma GCC target("avx2")`. Lanes provides F (a register of kWidth floats) and the
 // lane-wise IEEE operations below; nothing here calls an inline or template function that
 // could be compiled under the AVX2 target and then shared with baseline code: the kernel
-// reads plain fields only, and std::pow (defined before the pragma) keeps the baseline target.
+// reads plain fields only, Lanes::specular_power runs the includer's own copy of
+// specular_power_core.inc, and the scalar specular_power (specular_power.cpp, out of line)
+// keeps the baseline target.
 //
 // blinn_phong (blinn_phong.h) on kWidth fragments at once, with normalize(n) of the
 // interpolated normal first, as PhongPixelShader's scalar path does. Every operation is the
 // scalar code's, in its order: glm's dot is (x x' + y y') + z z', normalize is
 // v * (1 / sqrt(dot(v, v))), max(a, 0) is (a < 0 ? 0 : a); sqrt and division round exactly as
 // sqrtf and '/' in every lane. A light's term is added only in lanes with !(N.L <= 0) (a NaN
-// N.L adds it, as the scalar test does), and std::pow runs only there. With k_s = 0 there is
+// N.L adds it, as the scalar test does), and its specular_power is used only there (the lanes
+// give specular_power's bits: the same operations, specular_power.h). With k_s = 0 there is
 // no specular term (material.h): neither H nor N.H is computed, and the term is k_s itself.
 
 struct Vec3L {
@@ -34,9 +37,9 @@ inline Vec3L load3(const float* x, const float* y, const float* z, int i0) {
   return {Lanes::load(x + i0), Lanes::load(y + i0), Lanes::load(z + i0)};
 }
 
-// In three sweeps over the batch per light, so that the std::pow calls run in a tight loop
-// of their own (a call clobbers every vector register: inside the vector code it would spill
-// and reload all of them, four times per group of fragments).
+// In three sweeps over the batch per light, so that the specular power (a long sequence in
+// double, and the scalar call of a special lane, which clobbers every vector register) runs in
+// a loop of its own, apart from the vectors the other sweeps keep in registers.
 //  eye, to_eye: the view's eye position and direction to the eye, as floats.
 //  normal: the normal's first varying (3 after the world position, or 0 where the vertex
 //  shader hands the normal alone: then no light is a point light and there is no V to make,
@@ -96,13 +99,30 @@ void shade(const Material& m, const ShaderLight* lights, int light_count, bool o
       Lanes::store(n_dot_h + i0, dot(n, h));
     }
     if (!any_lit) continue;
-    // Sweep 2: the specular term, scalar (std::pow), only in lit lanes.
+    // Sweep 2: the specular term k_s max(N.H, 0)^n in the groups with a lit lane, by
+    // specular_power on the lanes (the unlit lanes' values are not read); a lane whose clamped
+    // N.H is not positive and finite (0, -0, NaN, inf) takes specular_power's special values,
+    // one lane at a time.
     if (specular) {
-      for (int i = 0; i < count; ++i) {
-        spec[i] = 0.0f;
-        if (!(lit_bits[i / W] & (1 << (i % W)))) continue;
-        const float nh = n_dot_h[i] < 0.0f ? 0.0f : n_dot_h[i];  // glm::max(n_dot_h, 0)
-        spec[i] = m.k_s * std::pow(nh, m.shininess);
+      const bool finite_n = std::isfinite(m.shininess);  // the loader's range: always
+      const Lanes::F one = Lanes::set1(1.0f), inf = Lanes::set1(__builtin_inff());
+      for (int g = 0; g < groups; ++g) {
+        if (lit_bits[g] == 0) continue;
+        const int i0 = W * g;
+        const Lanes::F nh_raw = Lanes::load(n_dot_h + i0);
+        const Lanes::F nh = Lanes::select(Lanes::cmplt(nh_raw, zero), zero, nh_raw);  // max(, 0)
+        const Lanes::F regular = Lanes::select(Lanes::cmplt(zero, nh), Lanes::cmplt(nh, inf), zero);
+        int special = lit_bits[g] & ~Lanes::movemask(regular);
+        if (finite_n) {
+          const Lanes::F p = Lanes::specular_power(Lanes::select(regular, nh, one), m.shininess);
+          Lanes::store(spec + i0, Lanes::mul(Lanes::set1(m.k_s), p));
+        } else {
+          special = lit_bits[g];
+        }
+        for (; special != 0; special &= special - 1) {
+          const int i = i0 + __builtin_ctz(unsigned(special));
+          spec[i] = m.k_s * specular_power(n_dot_h[i] < 0.0f ? 0.0f : n_dot_h[i], m.shininess);
+        }
       }
     }
     // Sweep 3: c += light colour * (k_d N.L albedo + spec), in lit lanes.

@@ -1,7 +1,8 @@
 // PhongPixelShader (four SSE2 or eight AVX2 lanes at a time from SoA varyings) against the
 // scalar blinn_phong it stands for, bit for bit: materials with k_s = 0.5, +0 and -0 (k_s = 0
-// leaves the specular term out in both: the same signed zero), shininess 0, 1, 40 and the loader's
-// limit 1e6, normals on, near and away from the half vector, directional and point lights,
+// leaves the specular term out in both: the same signed zero), shininess 0, 1, 7.25, 40, 1024 (by
+// squaring, specular_power_core.inc) and the loader's
+// limit 1e6, normals on, near and away from the half vector and NaN, directional and point lights,
 // perspective and orthographic views, and batch sizes that leave partial lane groups.
 #include <doctest/doctest.h>
 
@@ -41,7 +42,7 @@ TEST_CASE("Phong SoA shader equals blinn_phong bit for bit, k_s = 0 included, SS
   else
     MESSAGE("this CPU has no AVX2: only the baseline kernel is checked");
   for (float ks : {0.5f, 0.0f, -0.0f})
-    for (float shininess : {0.0f, 1.0f, 40.0f, 1e6f})
+    for (float shininess : {0.0f, 1.0f, 7.25f, 40.0f, 1024.0f, 1e6f})
       for (bool ortho : {false, true})
         for (bool point : {false, true}) {
           shading::SurfaceUniforms uni;
@@ -70,6 +71,9 @@ TEST_CASE("Phong SoA shader equals blinn_phong bit for bit, k_s = 0 included, SS
                 const glm::vec3 v = shading::view_direction(uni.view, p[size_t(i)]);
                 nn = shading::light_direction(light, p[size_t(i)]) + v;
               }
+              // A NaN normal: N.L is NaN, so the light's term is added (as the scalar test does)
+              // and N.H is a special lane of specular_power (the scalar fallback).
+              if (i % 11 == 5) nn.x = NAN;
               n[size_t(i)] = nn;  // unnormalised: the shader normalises, as blinn_phong's caller
               for (int k = 0; k < 3; ++k) {
                 soa[k * B + i] = p[size_t(i)][k];
@@ -103,7 +107,7 @@ TEST_CASE("Phong SoA shader equals blinn_phong bit for bit, k_s = 0 included, SS
             }
           }
         }
-  CHECK(compared == int(isas.size()) * 3 * 4 * 2 * 2 * (1 + 3 + 4 + 5 + 31 + 64));
+  CHECK(compared == int(isas.size()) * 3 * 6 * 2 * 2 * (1 + 3 + 4 + 5 + 31 + 64));
   CHECK(zero_spec_lit > 100);  // the shortcut was taken, many times
 }
 

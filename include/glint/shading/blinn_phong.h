@@ -5,11 +5,13 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "glint/shading/material.h"
+#include "glint/shading/specular_power.h"
 
 namespace glint::shading {
 
@@ -54,7 +56,12 @@ glm::vec<3, Real> blinn_phong_in(const Material& m, const ShaderLight* lights, i
     if (m.k_s != 0.0f) {
       const V3 h = glm::normalize(l + v);
       const Real n_dot_h = glm::max(glm::dot(n, h), Real(0));
-      spec = Real(m.k_s) * std::pow(n_dot_h, Real(m.shininess));
+      // float: glint's own power (specular_power.h), the Phong lanes' bits; double (the
+      // precision study): std::pow.
+      if constexpr (std::is_same_v<Real, float>)
+        spec = m.k_s * specular_power(n_dot_h, m.shininess);
+      else
+        spec = Real(m.k_s) * std::pow(n_dot_h, Real(m.shininess));
     }
     c += V3(lights[i].color) * (Real(m.k_d) * n_dot_l * albedo + V3(spec));
   }
@@ -88,7 +95,7 @@ inline glm::vec3 cartoon(const Material& m, const ShaderLight* lights, int light
     c += lights[i].color * (m.k_d * tone * m.albedo);
     if (m.cartoon_specular && n_dot_l > 0.0f) {
       const glm::vec3 h = glm::normalize(l + v);
-      if (std::pow(glm::max(glm::dot(n, h), 0.0f), m.shininess) >= 0.5f)
+      if (specular_power(glm::max(glm::dot(n, h), 0.0f), m.shininess) >= 0.5f)
         c += lights[i].color * glm::vec3(m.k_s);
     }
   }
