@@ -6,6 +6,7 @@
 #include <chrono>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include <glm/common.hpp>
 
@@ -57,6 +58,8 @@ struct Renderer::Scratch {
   ScratchPool<GroupBuffers> groups;          // draw_tiles' tile groups: at most one per thread
   std::vector<DrawStats> stats;              // draw_tiles: per call
   std::vector<TileCommand> default_program;  // draw_tiles without a program: each call in turn
+  std::vector<int64_t> tile_cost;            // draw_tiles: per tile (order_tiles)
+  std::vector<int32_t> tile_order;           // draw_tiles: chunk -> tile (order_tiles)
 };
 
 Renderer::Renderer(ThreadPool& pool) : pool_(pool), scratch_(new Scratch) {}
@@ -279,6 +282,26 @@ void draw_tile_buffers(const DrawCall* calls, CallScratch* s, const TileCommand*
   sink.tile_done(view);
 }
 
+// The tiles' order in the pool's run (order[chunk] = tile), from each tile's cost. The pool
+// hands each of its n participants a contiguous block of chunks, run from the front, and a
+// participant that runs dry takes the others' chunks from their backs; the run ends when its
+// last tile does. In row order the 512 x 512 sphere's tile run at 2 threads ended 34 us of 458
+// after the worker ran dry: the caller's block (the upper half) ends in the sphere's centre
+// rows, and the worker took those heavy tiles from its back one at a time. So each block keeps
+// its tiles (a thread keeps its part of the image, which its caches hold) but runs them
+// heaviest first: what is left at a block's back for a thief is its lightest tiles. The order
+// is a function of the costs alone (ties by tile index), and each tile's output is its own:
+// any order gives the same bits.
+void order_tiles(const std::vector<int64_t>& cost, int n, std::vector<int32_t>& order) {
+  const int64_t count = int64_t(cost.size());
+  order.resize(size_t(count));
+  for (int64_t t = 0; t < count; ++t) order[size_t(t)] = int32_t(t);
+  n = int(std::clamp<int64_t>(n, 1, std::max<int64_t>(count, 1)));
+  for (int w = 0; w < n; ++w)  // block w is [count w / n, count (w + 1) / n), as run() splits
+    std::stable_sort(order.begin() + count * w / n, order.begin() + count * (w + 1) / n,
+                     [&](int32_t a, int32_t b) { return cost[size_t(a)] > cost[size_t(b)]; });
+}
+
 }  // namespace
 
 void Renderer::draw(const DrawCall& call, Framebuffer& target) {
@@ -396,7 +419,18 @@ void Renderer::draw_tiles(const DrawCall* calls, int call_count, int width, int 
       sc.groups.give_back(std::move(buffers));
     });
   } else {
-    pool_.run(int64_t(tiles_x) * tiles_y, [&](int64_t tile) {
+    // A tile's cost: the triangles binned to it, over every call (one for a tile none reaches:
+    // its sink's fill).
+    const size_t tiles = size_t(tiles_x) * size_t(tiles_y);
+    sc.tile_cost.assign(tiles, 1);
+    for (int c = 0; c < call_count; ++c) {
+      const CallScratch& cs = sc.calls[size_t(c)];
+      for (size_t t = 0; t < tiles; ++t)
+        sc.tile_cost[t] += detail::TileBin{cs.groups.data(), int(cs.bin_groups), t}.triangles();
+    }
+    order_tiles(sc.tile_cost, pool_.size(), sc.tile_order);
+    pool_.run(int64_t(tiles), [&](int64_t chunk) {
+      const int32_t tile = sc.tile_order[size_t(chunk)];
       const int tx = int(tile % tiles_x), ty = int(tile / tiles_x);
       const int32_t x0 = tx * kTileSize, y0 = ty * kTileSize;
       TileView view;

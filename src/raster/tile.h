@@ -56,6 +56,11 @@ struct TileBin {
       if (groups[g].first[tile + 1] > groups[g].first[tile]) return false;
     return true;
   }
+  int64_t triangles() const {
+    int64_t n = 0;
+    for (int g = 0; g < group_count; ++g) n += groups[g].first[tile + 1] - groups[g].first[tile];
+    return n;
+  }
 };
 
 // Where the pixels of the tile being rendered live: the whole target (origin 0, stride =
