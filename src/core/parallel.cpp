@@ -1,6 +1,8 @@
 #include "glint/core/parallel.h"
 
 #include <fcntl.h>
+#include <pthread.h>
+#include <sched.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -34,6 +36,20 @@ constexpr std::chrono::milliseconds kSampleEvery(kSampleMs);
 // of spinning: that costs nothing when no other thread is runnable there and otherwise lets it
 // run, quite possibly the worker whose chunk everyone waits for. With at most one thread a
 // core a poll spins throughout: yielding there would hand the core to another process.
+
+// Whether the caller (participant 0) is pinned too, to the first allowed CPU, while the
+// workers are. Not: it would also pin every thread the caller starts meanwhile (they inherit
+// its affinity), and a pool made meanwhile would take that one CPU for its allowed set.
+constexpr bool kPinCaller = false;
+
+// The calling thread's affinity set to `cpus` (CPU ids below CPU_SETSIZE); a failure is
+// ignored: pinning is performance state only.
+void set_own_affinity(const int* cpus, size_t count) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  for (size_t i = 0; i < count; ++i) CPU_SET(cpus[i], &set);
+  (void)pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+}
 
 inline void cpu_relax() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -166,6 +182,17 @@ ThreadPool::ThreadPool(int threads, SchedulePerturbation perturb) : perturb_(per
       if (!perturb_.resize) max_size_ = threads;
     }
   }
+  if (adaptive_) {
+    // The CPUs to pin to while standby workers run: this thread's allowed set, which the
+    // workers inherit (parallel.h). None where it cannot be read or holds one CPU.
+    cpu_set_t allowed;
+    CPU_ZERO(&allowed);
+    if (sched_getaffinity(0, sizeof allowed, &allowed) == 0) {
+      for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu)
+        if (CPU_ISSET(cpu, &allowed)) pin_cpus_.push_back(cpu);
+      if (pin_cpus_.size() < 2) pin_cpus_.clear();
+    }
+  }
   for (int i = 1; i < max_size_; ++i) {
     try {
       // Workers from `threads` on are the standby ones (the count asked for: size_ may still
@@ -190,7 +217,7 @@ ThreadPool::ThreadPool(int threads, SchedulePerturbation perturb) : perturb_(per
       break;
     }
   }
-  if (max_size_ == size_) adaptive_ = false;
+  if (max_size_ == size_) adaptive_ = false, pin_cpus_.clear();
   if (adaptive_) sample(std::chrono::steady_clock::now());  // the first window opens here
 }
 
@@ -204,6 +231,9 @@ ThreadPool::~ThreadPool() {
   standby_wake_.notify_all();
   for (auto& w : workers_) w.join();
   if (caller_.stat_fd >= 0) close(caller_.stat_fd);
+  // A pinned caller (kPinCaller) gets its allowed set back.
+  if (caller_.pin_seen % 2 == 1 && !pin_cpus_.empty())
+    set_own_affinity(pin_cpus_.data(), pin_cpus_.size());
 }
 
 void ThreadPool::set_target(int n) {
@@ -225,9 +255,33 @@ int ThreadPool::next_run_size() {
     return target_.load(std::memory_order_relaxed);
   }
   if (!adaptive_) return size_;
-  const auto now = std::chrono::steady_clock::now();
-  if (now >= caller_.next_sample) sample(now);
+  if (caller_.forced_extra >= 0) {
+    decide(std::clamp(caller_.forced_extra, 0, max_size_ - size_));
+  } else {
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= caller_.next_sample) sample(now);
+  }
   return size_ + caller_.extra;
+}
+
+void ThreadPool::decide(int extra) {
+  caller_.extra = extra;
+  set_target(size_ + extra);
+  // Pinned while standby workers run, and only then (parallel.h). Only the caller writes the
+  // counter; participants read it as they join the next run, which opens after this.
+  const uint32_t pins = pin_generation_.load(std::memory_order_relaxed);
+  if (!pin_cpus_.empty() && (pins % 2 == 1) != (extra > 0))
+    pin_generation_.store(pins + 1, std::memory_order_relaxed);
+}
+
+void ThreadPool::follow_pin(int self, uint32_t& seen) const {
+  const uint32_t pins = pin_generation_.load(std::memory_order_relaxed);
+  if (pins == seen) return;
+  seen = pins;
+  if (pins % 2 == 1)
+    set_own_affinity(&pin_cpus_[size_t(self) % pin_cpus_.size()], 1);
+  else
+    set_own_affinity(pin_cpus_.data(), pin_cpus_.size());
 }
 
 void ThreadPool::sample(std::chrono::steady_clock::time_point now) {
@@ -246,8 +300,7 @@ void ThreadPool::sample(std::chrono::steady_clock::time_point now) {
     const int64_t runs = c.use.runs - c.use_at_sample.runs;
     w.participants =
         runs > 0 ? double(c.use.participants - c.use_at_sample.participants) / double(runs) : 0;
-    c.extra = adaptive_extra(max_size_ - size_, c.extra, w);
-    set_target(size_ + c.extra);
+    decide(adaptive_extra(max_size_ - size_, c.extra, w));
   }
   c.sampled = true;
   c.wall_ns = wall, c.own_ns = own, c.idle_ns = idle;
@@ -294,6 +347,7 @@ void ThreadPool::run(int64_t chunks, FunctionRef<void(int64_t)> task) {
   }
   wake_.notify_all();
   const uint64_t generation = generation_.load(std::memory_order_relaxed);
+  if (kPinCaller) follow_pin(0, caller_.pin_seen);
   if (trace_) note(0, PoolTrace::Kind::kJoin, generation, 0);
   participate(0, n, generation, task);
 
@@ -398,11 +452,14 @@ void ThreadPool::participate(int self, int n, uint64_t generation,
 
 void ThreadPool::worker_loop(int self, bool standby) {
   uint64_t seen = 0;
+  uint32_t pin_seen = 0;  // the pin state this worker follows (follow_pin)
   for (;;) {
     // Only a standby worker ever sleeps on standby_wake_ (a fixed pool's workers never read
     // target_); the others of a run that uses fewer (the perturbed schedule's) skip it below.
     if (standby && self >= target_.load(std::memory_order_acquire)) {
-      // Standby: asleep until a run wants this worker (or the pool stops).
+      // Standby: asleep until a run wants this worker (or the pool stops), its allowed set
+      // back first if the standby workers just left.
+      follow_pin(self, pin_seen);
       std::unique_lock lock(mutex_);
       standby_wake_.wait(lock,
                          [&] { return stop_ || self < target_.load(std::memory_order_relaxed); });
@@ -427,6 +484,7 @@ void ThreadPool::worker_loop(int self, bool standby) {
     const FunctionRef<void(int64_t)> task = task_;
     const int n = run_size_;
     lock.unlock();
+    follow_pin(self, pin_seen);
     if (trace_) note(self, PoolTrace::Kind::kJoin, seen, slept ? 1 : 0);
     participate(self, n, seen, task);
     active_.fetch_sub(1, std::memory_order_release);

@@ -40,6 +40,23 @@
 // default pool stays at one participant a core. Chunk boundaries never depend on any of this
 // (above), so the output is the same bits whatever the pool decides, run by run.
 //
+// While its standby workers run (and only then: never on an idle machine, never in a fixed pool),
+// the adaptive pool pins its workers, worker i to the (i mod count)-th CPU of the set the process
+// was allowed when the pool was made (sched_getaffinity: a user's taskset is respected; with one
+// CPU allowed, or where the calls fail, nothing is pinned). Why: beside a busy loop on one of two
+// cores, session 20's trace of the torus gave the pool's four participants 1.38 cores, where a fair
+// share of five runnable threads is 1.6; the scheduler gathers woken workers on the caller's core,
+// beside the loop, rather than spreading them, and pinning spreads them by force. 30 quiet pairs
+// with the workers pinned (4 standby) measured 1.31 of the idle frame against the default's 1.42,
+// part of it a slower idle frame (docs/performance.md, goal 4). When the standby workers leave (the
+// machine idle again) every pinned thread gets its whole allowed set back. A thread sets its own
+// affinity (pthread_setaffinity_np), when it joins a run (or, a standby worker, before it sleeps)
+// and only when the pool's pin state changed since its last look (a counter, odd while pinned, on
+// the line workers read anyway): no system call per run otherwise. The caller is not pinned
+// (kPinCaller in parallel.cpp says why), and the standby workers are still kMaxStandby (session
+// 20's 1.31 was with four: docs/performance.md, session 21, for what was measured of both).
+// Affinity is performance state too: no result depends on it.
+//
 // A ThreadPool is an explicit object passed down by the caller (no global pool). With
 // threads == 1 everything runs on the calling thread.
 #pragma once
@@ -176,6 +193,17 @@ class ThreadPool {
   // call run() on the same pool.
   void run(int64_t chunks, FunctionRef<void(int64_t chunk)> task);
 
+  // The CPUs the adaptive pool pins its workers to while standby workers run (the process's
+  // allowed set when the pool was made, in increasing order; participant i on the (i mod
+  // size)-th); empty where it never pins (a fixed pool, one CPU allowed, the calls failed).
+  const std::vector<int>& pin_cpus() const { return pin_cpus_; }
+
+  // A test seam: from the next run on, the adaptive pool's decision is `extra` standby
+  // workers (clamped to 0 .. max_size() - size()), as if its samples had made it, with the
+  // pinning that goes with it; -1 gives the decision back to the samples. Only between runs;
+  // a pool that does not adapt ignores it.
+  void force_standby(int extra) { caller_.forced_extra = extra; }
+
   // Traces every later run into `trace` (nullptr: off, the default), which must outlive them and
   // hold max_size() lists; only between runs.
   void set_trace(PoolTrace* trace) { trace_ = trace; }
@@ -206,7 +234,12 @@ class ThreadPool {
   int next_run_size();
   // The adaptive pool's sample: reads the machine's load and decides (next_run_size).
   void sample(std::chrono::steady_clock::time_point now);
+  // The decision's effects: the standby workers' target, the pin state (caller only).
+  void decide(int extra);
   void set_target(int n);
+  // Participant `self` follows the pool's pin state: when pin_generation_ differs from `seen`
+  // (its last look), pins itself to its CPU (odd) or restores the allowed set (even).
+  void follow_pin(int self, uint32_t& seen) const;
 
   int size_ = 1;
   int max_size_ = 1;
@@ -230,13 +263,19 @@ class ThreadPool {
     double wall_ns = 0, own_ns = 0, idle_ns = 0;
     Use use_at_sample;
     int extra = 0;
+    int forced_extra = -1;  // force_standby's decision, -1: the samples'
+    uint32_t pin_seen = 0;  // the pin state the caller follows (kPinCaller)
   } caller_;
+  std::vector<int> pin_cpus_;  // pin_cpus(); set before any worker starts
   // Read by workers: the next run's participants (a standby worker with self >= target_
   // sleeps on standby_wake_), and how many microseconds an idle poll spins,
   // the rest yields (kPoll with at most one participant a core, 0 above). A fixed pool never
   // writes them after its workers start.
   alignas(64) std::atomic<int> target_{1};
   std::atomic<int> poll_us_{0};
+  // The pin state: bumped each time pinning starts or stops, so odd while pinned; written by
+  // the caller before it opens a run (decide), read by participants as they join one.
+  std::atomic<uint32_t> pin_generation_{0};
   alignas(64) std::atomic<uint64_t> generation_{0};  // bumped when a run opens
   alignas(64) std::atomic<int64_t> finished_{0};     // chunks of the open run done
   std::atomic<int> active_{0};                       // workers inside the open run
