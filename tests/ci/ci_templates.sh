@@ -19,6 +19,10 @@ if [ "$engine" = kubernetes ]; then
   cp -r "$src/docs/ci" "$image/docs/"
   extra=(--image-path "/opt/glint=$image" --image-bin "$package/root/usr/bin")
 fi
+# This machine's temporary folder for the run, which must be empty after it: a job's own
+# temporary files belong to its runner or pod (run_ci.py), as on the real engines.
+export TMPDIR=$scratch-tmp
+rm -rf "$TMPDIR" && mkdir -p "$TMPDIR"
 out=$(python3 "$src/tests/ci/run_ci.py" "$engine" "$file" --source "$src" --work "$scratch" \
         --var "GLINT_DEB_URL=file://$package/glint.deb" --lost 2 "${extra[@]}") || {
   echo "$out"
@@ -35,4 +39,6 @@ assert r["summary"]["failed"] == 0, r["summary"]
 assert r["parts"] == 3, r["parts"]
 assert r["summary"]["scenes"] == r["selected"], (r["summary"], r["selected"])
 PY
+left=$(ls -A "$TMPDIR")
+[ -z "$left" ] || fail "the $engine run left files in this machine's temporary folder: $left"
 echo "ci_templates.sh: $engine ran $(basename "$file"): 3 shards merged into a complete report"

@@ -452,6 +452,11 @@ class Kubernetes(Ci):
             cwd = self.work / "pods" / slug
             shutil.rmtree(cwd, ignore_errors=True)
             cwd.mkdir(parents=True)
+            # The pod's own /tmp, gone with the pod as a real pod's is: a job's `mktemp -d`
+            # (kubernetes.yaml's) lands there, not in this machine's /tmp, which it filled
+            # before (three 9 MB folders a run, never removed).
+            (cwd / "tmp").mkdir()
+            full["TMPDIR"] = str(cwd / "tmp")
             argv = list(c["command"]) + list(c.get("args", []))
             with open(log, "a") as out:
                 r = subprocess.run(argv, cwd=cwd, env=full, stdout=out, stderr=subprocess.STDOUT)
