@@ -11,8 +11,27 @@
 # Under --sanitize, tests labelled measures-memory are skipped, named on stderr: they compare
 # the peak resident set with glint's own estimate, and ASan's shadow memory and quarantine
 # are in that set without being the program's. Every other test runs.
+# Every way: the tests run with TMPDIR the build folder's test-scratch/tmp, and files left
+# there after ctest fail the run (run_ctest below).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+
+# ctest ARGS in the current folder (a build folder), with TMPDIR a fresh folder of its own
+# that must be empty afterwards: a test or a tool it runs that leaves temporary files behind
+# fails the suite, named (they would pile up in /tmp on every machine that runs it).
+run_ctest() {
+  local tmp status=0 left
+  tmp="$PWD/test-scratch/tmp"
+  rm -rf "$tmp" && mkdir -p "$tmp"
+  TMPDIR=$tmp ctest "$@" || status=$?
+  left=$(ls -A "$tmp")
+  if [ -n "$left" ]; then
+    echo "tools/test.sh: the tests left files in their temporary folder $tmp:" >&2
+    sed 's/^/  /' <<<"$left" >&2
+    [ $status -ne 0 ] || status=1
+  fi
+  return $status
+}
 if [ "${1:-}" = "--preset" ]; then
   [ -n "${2:-}" ] || { echo "tools/test.sh: --preset needs a name (CMakePresets.json)" >&2; exit 2; }
   preset=$2
@@ -34,7 +53,7 @@ PY
   # Configuring extracted the real meshes into the preset's folder, where the scenes'
   # $GLINT_MESH_DIR resolves (CMakeLists.txt); the CLI tests run there.
   cd "$build"
-  ctest --output-on-failure -j "$(nproc)" "$@"
+  run_ctest --output-on-failure -j "$(nproc)" "$@"
   exit
 fi
 "$root/tools/setup.sh"
@@ -63,9 +82,9 @@ if [ "${1:-}" = "--sanitize" ]; then
   echo "test.sh --sanitize: the large-page operator new and its tests are not in this build" >&2
   start=$(date +%s)
   status=0
-  ctest --output-on-failure -j "$(nproc)" -LE '^measures-memory$' "$@" || status=$?
+  run_ctest --output-on-failure -j "$(nproc)" -LE '^measures-memory$' "$@" || status=$?
   echo "test.sh --sanitize: ctest took $(( $(date +%s) - start )) s" >&2
   exit $status
 fi
 cd "$root/build"
-ctest --output-on-failure -j "$(nproc)" "$@"
+run_ctest --output-on-failure -j "$(nproc)" "$@"

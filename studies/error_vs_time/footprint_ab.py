@@ -56,7 +56,8 @@ def main() -> int:
     if a.meshes:
         os.environ["GLINT_MESH_DIR"] = os.path.abspath(a.meshes)
     os.environ.setdefault("GLINT_MESH_DIR", os.path.join(root, "build", "meshes"))
-    work = tempfile.mkdtemp(prefix="footprint-ab-")
+    work_dir = tempfile.TemporaryDirectory(prefix="footprint-ab-")  # removed at exit
+    work = work_dir.name
     bins = {"before": os.path.abspath(a.before), "after": os.path.abspath(a.after)}
     footprints = ["paper", "traced"] if a.paper else ["traced"]
     print(f"{a.threads} worker thread(s); load average at start {' '.join(open('/proc/loadavg').read().split()[:3])}")

@@ -105,7 +105,8 @@ def main() -> int:
         raise SystemExit("knot1_state: --frames must be above 10")
     if a.rounds < 2:
         raise SystemExit("knot1_state: --rounds must be 2 or more (a rank correlation)")
-    scene = os.path.join(tempfile.mkdtemp(prefix="knot1_state."), "knot1.json")
+    scene_dir = tempfile.TemporaryDirectory(prefix="knot1_state.")  # removed at exit
+    scene = os.path.join(scene_dir.name, "knot1.json")
     with open(scene, "w") as f:
         json.dump(knot1_scene(mesh), f)
     lp_env = {"LP_NUM_THREADS": "2"}

@@ -97,7 +97,8 @@ def main() -> int:
     ap.add_argument("--scenes", default="sphere128,torus")
     ap.add_argument("--verbose", action="store_true", help="print every window")
     a = ap.parse_args()
-    work = tempfile.mkdtemp(prefix="shared_probe.")
+    work_dir = tempfile.TemporaryDirectory(prefix="shared_probe.")  # removed at exit
+    work = work_dir.name
     torus = os.path.join(work, "torus.json")
     with open(torus, "w") as f:
         json.dump(torus_scene(1000, 500), f)

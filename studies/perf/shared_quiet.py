@@ -132,7 +132,8 @@ def main() -> int:
     # Killed with SIGTERM, unwind, so that a running loop is stopped (Loop.__exit__).
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     configs = [parse_config(c) for c in a.configs]
-    work = tempfile.mkdtemp(prefix="shared_quiet.")
+    work_dir = tempfile.TemporaryDirectory(prefix="shared_quiet.")  # removed at exit
+    work = work_dir.name
     scene = os.path.join(work, "torus.json")
     with open(scene, "w") as f:
         json.dump(torus_scene(1000, 500), f)

@@ -85,7 +85,8 @@ def main() -> int:
     # (label, binary, threads): the baseline first, at the first count
     who = ([(f"baseline {name(counts[0])}", a.baseline, counts[0])] if a.baseline else []) + \
         [(name(t), a.glint, t) for t in counts]
-    work = tempfile.mkdtemp(prefix="shared_threads.")
+    work_dir = tempfile.TemporaryDirectory(prefix="shared_threads.")  # removed at exit
+    work = work_dir.name
     scene = os.path.join(work, "torus.json")
     with open(scene, "w") as f:
         json.dump(torus_scene(1000, 500), f)

@@ -25,9 +25,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// This process's scratch folder (remove_scratch takes it away).
+fs::path scratch_dir() {
+  return fs::temp_directory_path() / ("glint_fuzz_" + std::to_string(::getpid()));
+}
+
 // This process's scratch folder, holding a file of the given name with the input.
 fs::path scratch_named(const char* name, const uint8_t* data, size_t size) {
-  const fs::path dir = fs::temp_directory_path() / ("glint_fuzz_" + std::to_string(::getpid()));
+  const fs::path dir = scratch_dir();
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream out(p, std::ios::binary | std::ios::trunc);
@@ -143,6 +148,11 @@ int projectors(const uint8_t* data, size_t size) {
 }
 int curvature(const uint8_t* data, size_t size) {
   return candidate_document("curvature.json", data, size);
+}
+
+void remove_scratch() {
+  std::error_code ec;  // nothing to remove, or already gone: nothing to do
+  fs::remove_all(scratch_dir(), ec);
 }
 
 Target find_target(const std::string& name) {

@@ -34,6 +34,10 @@ int manifest(const uint8_t* data, size_t size);
 int projectors(const uint8_t* data, size_t size);
 int curvature(const uint8_t* data, size_t size);
 
+// Removes this process's temporary folder, which the mesh and image targets write their
+// input into (the replay calls it before it exits).
+void remove_scratch();
+
 // The target called `name` ("off", ..., "curvature"), or nullptr.
 using Target = int (*)(const uint8_t*, size_t);
 Target find_target(const std::string& name);

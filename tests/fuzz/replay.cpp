@@ -57,10 +57,12 @@ int main(int argc, char** argv) {
     if (s > kMaxSeconds) {
       std::fprintf(stderr, "fuzz_replay %s: %s took %.2f s, over the %.0f s bound\n", argv[1],
                    f.string().c_str(), s, kMaxSeconds);
+      glint::fuzz::remove_scratch();
       return 1;
     }
     slowest = std::max(slowest, s);
   }
+  glint::fuzz::remove_scratch();
   std::printf("fuzz_replay %s: %zu inputs, no finding, slowest %.3f s\n", argv[1], files.size(),
               slowest);
   return 0;
