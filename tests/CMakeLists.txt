@@ -70,6 +70,19 @@ else()
            COMMAND bash -c "echo 'skipped: needs GCC on x86-64, a Release or RelWithDebInfo build, no sanitizers (this build: ${CMAKE_CXX_COMPILER_ID} ${CMAKE_SYSTEM_PROCESSOR} ${CMAKE_BUILD_TYPE}, GLINT_SANITIZE=${GLINT_SANITIZE})'; exit 77")
   set_tests_properties("${inlined_test}" PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+# Every C++ file as clang-format writes it (docs/architecture.md). clang-format comes with
+# tools/setup.sh's packages; a build without it says so and skips.
+find_program(GLINT_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(GLINT_CLANG_FORMAT)
+  add_test(NAME "style: every C++ file is clang-format clean"
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_format.py
+                   ${GLINT_CLANG_FORMAT} ${PROJECT_SOURCE_DIR})
+else()
+  add_test(NAME "style: every C++ file is clang-format clean"
+           COMMAND bash -c "echo 'skipped: no clang-format (tools/setup.sh installs it)'; exit 77")
+  set_tests_properties("style: every C++ file is clang-format clean" PROPERTIES
+                       SKIP_RETURN_CODE 77)
+endif()
 # Every "method.md §N" / "Table N" in the sources and docs names a part of docs/method.md.
 add_test(NAME "docs: method.md citations resolve"
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_method_citations.py

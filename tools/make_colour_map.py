@@ -29,6 +29,8 @@ def main(argv):
     print(f"// matplotlib's {name} colour map (CC0, Nathaniel Smith and Stefan van der Walt), 256")
     print("// display-referred sRGB entries as listed in Debian's python3-matplotlib 3.6.3")
     print(f"// (_cm_listed.py). Made by tools/make_colour_map.py; do not edit.")
+    print("// One entry a line, not reflowed, to the end of the file:")
+    print("// clang-format off")
     for r in rows:
         print("{%sf, %sf, %sf}," % tuple(repr(float(v)) for v in r))
     return 0

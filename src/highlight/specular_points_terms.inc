@@ -6,9 +6,9 @@
 // minpd and maxpd), movemask, gather(p, component) (component 0, 1, 2 of p[0 .. kLanes)),
 // store (kLanes doubles to memory) and gather_terms (a corner's D and |D|^2 of kLanes
 // triangles; set from the terms, not loaded from a stack array, which would stall on store
-// forwarding: the cull was 1.6 times slower so). Each lane does the scalar code's IEEE operations in its order
-// (glm::dot is (x x + y y) + z z, glm's length the square root of it, a vector over a scalar
-// three divisions; no FMA), so every width gives the same bits; a lane's branches are
+// forwarding: the cull was 1.6 times slower so). Each lane does the scalar code's IEEE operations
+// in its order (glm::dot is (x x + y y) + z z, glm's length the square root of it, a vector over a
+// scalar three divisions; no FMA), so every width gives the same bits; a lane's branches are
 // selects.
 
 struct Lanes3 {
@@ -46,9 +46,9 @@ inline Lanes3 towards(const Lanes3& p, const Lanes3& x) {
 // The terms of vertices [begin, begin + kLanes k) for the largest k that fits in [begin, end);
 // returns the first vertex left to the caller. l0, v0: a directional light's L and an
 // orthographic eye's V (fixed_l, fixed_v), normalised once.
-int64_t vertex_terms(const mesh::TriangleMesh& mesh, const ObjectLight& light,
-                     const ObjectEye& eye, bool fixed_l, bool fixed_v, const glm::dvec3& l0,
-                     const glm::dvec3& v0, int64_t begin, int64_t end, VertexTerms* out) {
+int64_t vertex_terms(const mesh::TriangleMesh& mesh, const ObjectLight& light, const ObjectEye& eye,
+                     bool fixed_l, bool fixed_v, const glm::dvec3& l0, const glm::dvec3& v0,
+                     int64_t begin, int64_t end, VertexTerms* out) {
   const V zero = set1(0.0), tiny = set1(1e-9);
   const Lanes3 light_at = broadcast(light.position), eye_at = broadcast(eye.position);
   const Lanes3 fixed_l_lanes = broadcast(l0), fixed_v_lanes = broadcast(v0);

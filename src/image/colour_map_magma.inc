@@ -1,6 +1,8 @@
 // matplotlib's magma colour map (CC0, Nathaniel Smith and Stefan van der Walt), 256
 // display-referred sRGB entries as listed in Debian's python3-matplotlib 3.6.3
 // (_cm_listed.py). Made by tools/make_colour_map.py; do not edit.
+// One entry a line, not reflowed, to the end of the file:
+// clang-format off
 {0.001462f, 0.000466f, 0.013866f},
 {0.002258f, 0.001295f, 0.018331f},
 {0.003279f, 0.002305f, 0.023708f},

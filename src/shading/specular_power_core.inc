@@ -63,8 +63,8 @@ inline PowLanes::D specular_power_squaring(PowLanes::D x, int n) {
 }
 
 // c[0] + c[1] u + ... + c[N] u^N by Estrin's scheme (pairs, then pairs of pairs): the same
-// number of operations as Horner's rule, a third of its chain of dependent ones, which is what bounds the
-// shader's sweep (one long chain per group of lanes).
+// number of operations as Horner's rule, a third of its chain of dependent ones, which is what
+// bounds the shader's sweep (one long chain per group of lanes).
 inline PowLanes::D pair(PowLanes::D u, const double* c) {
   return PowLanes::add(PowLanes::set1(c[0]), PowLanes::mul(PowLanes::set1(c[1]), u));
 }

@@ -86,15 +86,15 @@ std::map<pid_t, std::vector<int>> run_until(ThreadPool& pool, Done done) {
 
 }  // namespace
 
-TEST_CASE("ThreadPool: the adaptive pool pins its workers while standby workers run, and only then") {
+TEST_CASE(
+    "ThreadPool: the adaptive pool pins its workers while standby workers run, and only then") {
   const std::vector<int> allowed = affinity_of(0);
   REQUIRE(!allowed.empty());
   ThreadPool pool(0);
   if (!pool.adaptive() || allowed.size() < 2) {
     // One CPU allowed (or one core, or no /proc/stat): nothing to pin to.
     CHECK(pool.pin_cpus().empty());
-    MESSAGE("no pinning here: " << allowed.size() << " CPUs allowed, adaptive "
-                                << pool.adaptive());
+    MESSAGE("no pinning here: " << allowed.size() << " CPUs allowed, adaptive " << pool.adaptive());
     return;
   }
   CHECK(pool.pin_cpus() == allowed);
