@@ -4,12 +4,20 @@
 # column or a configuration, or a figure that is not a finite number. Label "study": the
 # slowest test of the suite (about a minute on 2 loaded cores); `ctest -LE study` leaves it out.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The two quick studies' time limit: 300 s, three times that under ASan and UBSan, whose
+# programs run several times slower (error_vs_time --quick took 217 s on an idle machine
+# and ran past 300 s at load 12 in a sanitizer run).
+set(glint_study_timeout 300)
+if(GLINT_SANITIZE)
+  set(glint_study_timeout 900)
+endif()
 add_test(NAME "study: error_vs_time --quick"
          COMMAND ${CMAKE_COMMAND} -E env BUILD=${CMAKE_BINARY_DIR}
                  bash ${PROJECT_SOURCE_DIR}/tools/error_vs_time.sh --quick
                  --out ${CMAKE_BINARY_DIR}/error-vs-time-quick
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-set_tests_properties("study: error_vs_time --quick" PROPERTIES LABELS "study" TIMEOUT 300)
+set_tests_properties("study: error_vs_time --quick" PROPERTIES LABELS "study"
+                     TIMEOUT ${glint_study_timeout})
 # check.py itself: a NaN, a missing configuration and a missing column each fail it.
 add_test(NAME "study: check.py refuses a NaN, a missing configuration, a missing column"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_refuses.sh
@@ -31,7 +39,8 @@ add_test(NAME "perf: speed_table --quick"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_table_quick.sh $<TARGET_FILE:glint>
                  ${CMAKE_CURRENT_BINARY_DIR}/speed-table-quick
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-set_tests_properties("perf: speed_table --quick" PROPERTIES LABELS "study" TIMEOUT 300)
+set_tests_properties("perf: speed_table --quick" PROPERTIES LABELS "study"
+                     TIMEOUT ${glint_study_timeout})
 # studies/perf/stage_ab.py, the paired A/B of two builds behind the figures of issue 27's steps:
 # it runs and prints a finite paired ratio for every stage asked (one run of two frames: the
 # figure means nothing).
