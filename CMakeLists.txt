@@ -66,14 +66,14 @@ find_package(doctest REQUIRED)
 include(doctest)
 
 # The real meshes some scenes use (CGAL's head, mannequin-devil, knot1) and the benchmarks'
-# scanned models (armadillo, bunny00: studies/perf/speed_table.py) come from Debian's
-# libcgal-demo archive, extracted at configure time into build/meshes, which is where a scene's
-# "$GLINT_MESH_DIR/..." resolves unless the environment's GLINT_MESH_DIR says otherwise
-# (docs/scene-format.md). So any build folder works; nothing is downloaded.
+# scanned models and knots (armadillo, bunny00, knot, knot2: studies/perf/speed_table.py) come
+# from Debian's libcgal-demo archive, extracted at configure time into build/meshes, which is
+# where a scene's "$GLINT_MESH_DIR/..." resolves unless the environment's GLINT_MESH_DIR says
+# otherwise (docs/scene-format.md). So any build folder works; nothing is downloaded.
 set(GLINT_MESH_ARCHIVE /usr/share/doc/libcgal-dev/data.tar.gz CACHE FILEPATH
-    "CGAL's data archive (Debian: libcgal-demo) holding data/meshes/{head,mannequin-devil,knot1,armadillo,bunny00}.off")
+    "CGAL's data archive (Debian: libcgal-demo) holding data/meshes/{head,mannequin-devil,knot,knot1,knot2,armadillo,bunny00}.off")
 set(GLINT_MESH_DIR ${CMAKE_BINARY_DIR}/meshes)
-set(glint_meshes head.off mannequin-devil.off knot1.off armadillo.off bunny00.off)
+set(glint_meshes head.off mannequin-devil.off knot.off knot1.off knot2.off armadillo.off bunny00.off)
 set(glint_meshes_missing FALSE)
 foreach(m ${glint_meshes})
   if(NOT EXISTS ${GLINT_MESH_DIR}/${m})

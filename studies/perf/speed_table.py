@@ -17,7 +17,8 @@ Parts (each a Markdown section on stdout; progress on stderr):
                wall time and peak memory; procedural and read from an OFF file; and the stages
                of `glint bench --frames 1`.
   frames       `glint bench --threads 2` on the paper's timing-table scenes at 512 x 512 (FPS
-               against the paper's GeForce 7800), the sphere at 128 x 128, and CGAL's knot1.off
+               against the paper's GeForce 7800), the sphere at 128 x 128, and CGAL's knots
+               (knot.off, knot1.off, knot2.off)
                at 1024 x 1024 against Mesa llvmpipe's frame (tools/llvmpipe_bench, 2 threads).
   shared       the 1M-face torus at 1024 x 1024 (base pass, each build's default thread count:
                glint's adaptive pool, one thread a core idle) with one core taken by another
@@ -395,27 +396,37 @@ def part_frames(ctx: Ctx) -> str:
            "raster_and_shade, which covers every pass's tiles):\n",
            common.md_table(["stage", "1 thread ms", "2 threads ms"],
                            [[k, fmt_ms(stages[(1, k)]), fmt_ms(stages[(2, k)])] for k in names])]
-    # CGAL's knot1.off at 1024 x 1024 against llvmpipe.
-    knot1 = ctx.scene("knot1", {"image": {"width": 1024, "height": 1024},
-                                "camera": {"position": [0, 0, 2.2], "target": [0, 0, 0], "up": [0, 1, 0],
-                                           "fov": 45, "near": 0.1, "far": 100},
-                                "lights": LIGHTS, "material": PHONG,
-                                "mesh": {"file": os.path.join(ctx.meshes, "knot1.off")}})
+    # CGAL's three knots at 1024 x 1024 against llvmpipe: the "hidden knot.off" may be
+    # any of them (knot.off 4,160 faces, knot1.off 6,400, knot2.off 11,520; build/meshes).
+    knots = [("knot.off", "4,160"), ("knot1.off", "6,400"), ("knot2.off", "11,520")]
+    scenes = {m: ctx.scene(m.replace(".off", ""),
+                           {"image": {"width": 1024, "height": 1024},
+                            "camera": {"position": [0, 0, 2.2], "target": [0, 0, 0], "up": [0, 1, 0],
+                                       "fov": 45, "near": 0.1, "far": 100},
+                            "lights": LIGHTS, "material": PHONG,
+                            "mesh": {"file": os.path.join(ctx.meshes, m)}})
+              for m, _ in knots}
     if ctx.llvmpipe:
-        g, l, ratio = [], [], []
+        g = {m: [] for m, _ in knots}
+        l = {m: [] for m, _ in knots}
+        ratio = {m: [] for m, _ in knots}
         for r in range(ctx.runs):
-            log(f"knot1.off against llvmpipe run {r + 1}/{ctx.runs}")
-            lp = ctx.llvmpipe_ms(knot1, "1024x1024")
-            gl = ctx.bench(ctx.glint, knot1, "1024x1024")["frame_ms"]
-            g.append(gl)
-            l.append(lp)
-            ratio.append(gl / lp)
-        md += [f"\nknot1.off (CGAL's, 6,400 faces), 1024 x 1024, base pass (Blinn-Phong), 2 threads "
-               f"(`LP_NUM_THREADS=2` for llvmpipe), {ctx.runs} alternating runs (load {load()}):\n",
-               common.md_table(["glint frame ms", "llvmpipe frame ms", "glint / llvmpipe (per run)",
-                                "runs at most 1/3"],
-                               [[fmt_ms(g), fmt_ms(l), f"{med(ratio):.3f} ({rng(ratio)})",
-                                 f"{sum(x <= 1 / 3 for x in ratio)} of {len(ratio)}"]])]
+            for m, _ in knots:  # each run: every knot, llvmpipe then glint
+                log(f"{m} against llvmpipe run {r + 1}/{ctx.runs}")
+                lp = ctx.llvmpipe_ms(scenes[m], "1024x1024")
+                gl = ctx.bench(ctx.glint, scenes[m], "1024x1024")["frame_ms"]
+                g[m].append(gl)
+                l[m].append(lp)
+                ratio[m].append(gl / lp)
+        md += [f"\nCGAL's knots (data/meshes/knot.off, knot1.off, knot2.off), 1024 x 1024, base pass "
+               f"(Blinn-Phong), 2 threads (`LP_NUM_THREADS=2` for llvmpipe), {ctx.runs} alternating "
+               f"runs (load {load()}):\n",
+               common.md_table(["mesh", "faces", "glint frame ms", "llvmpipe frame ms",
+                                "glint / llvmpipe (per run)", "runs at most 1/3"],
+                               [[m, faces, fmt_ms(g[m]), fmt_ms(l[m]),
+                                 f"{med(ratio[m]):.3f} ({rng(ratio[m])})",
+                                 f"{sum(x <= 1 / 3 for x in ratio[m])} of {len(ratio[m])}"]
+                                for m, faces in knots])]
     return "\n".join(md)
 
 
