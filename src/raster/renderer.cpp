@@ -291,15 +291,37 @@ void draw_tile_buffers(const DrawCall* calls, CallScratch* s, const TileCommand*
 // its tiles (a thread keeps its part of the image, which its caches hold) but runs them
 // heaviest first: what is left at a block's back for a thief is its lightest tiles. The order
 // is a function of the costs alone (ties by tile index), and each tile's output is its own:
-// any order gives the same bits.
+// any order gives the same bits. With fewer than four tiles a participant the blocks are
+// dealt by cost instead (below): the 128 x 128 sphere's 4 tiles at 2 threads, one of them
+// holding the highlight, left a tail of 21-28 us of a 92-121 us tile run in row blocks, and
+// 9-12 us dealt (`build/tools/pool_trace scenes/table_sphere.json 128 128 2 2000`, session 22).
 void order_tiles(const std::vector<int64_t>& cost, int n, std::vector<int32_t>& order) {
   const int64_t count = int64_t(cost.size());
   order.resize(size_t(count));
   for (int64_t t = 0; t < count; ++t) order[size_t(t)] = int32_t(t);
   n = int(std::clamp<int64_t>(n, 1, std::max<int64_t>(count, 1)));
+  auto heavier = [&](int32_t a, int32_t b) { return cost[size_t(a)] > cost[size_t(b)]; };
+  if (n > 1 && count < 4 * int64_t(n)) {
+    // A few tiles a participant (the 128 x 128 sphere: 4 tiles, 2 threads): too few for the
+    // thieves to even out the blocks, so the blocks are dealt instead, heaviest tile first to
+    // the block with the least cost so far and room left (the blocks' sizes are run()'s).
+    std::vector<int32_t> sorted(order);
+    std::stable_sort(sorted.begin(), sorted.end(), heavier);
+    std::vector<int64_t> load(size_t(n), 0), filled(size_t(n), 0);
+    for (int32_t t : sorted) {
+      int best = -1;
+      for (int w = 0; w < n; ++w) {
+        const int64_t size = count * (w + 1) / n - count * w / n;
+        if (filled[size_t(w)] < size && (best < 0 || load[size_t(w)] < load[size_t(best)]))
+          best = w;
+      }
+      order[size_t(count * best / n + filled[size_t(best)]++)] = t;
+      load[size_t(best)] += cost[size_t(t)];
+    }
+    return;
+  }
   for (int w = 0; w < n; ++w)  // block w is [count w / n, count (w + 1) / n), as run() splits
-    std::stable_sort(order.begin() + count * w / n, order.begin() + count * (w + 1) / n,
-                     [&](int32_t a, int32_t b) { return cost[size_t(a)] > cost[size_t(b)]; });
+    std::stable_sort(order.begin() + count * w / n, order.begin() + count * (w + 1) / n, heavier);
 }
 
 }  // namespace
