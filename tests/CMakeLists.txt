@@ -70,19 +70,29 @@ else()
            COMMAND bash -c "echo 'skipped: needs GCC on x86-64, a Release or RelWithDebInfo build, no sanitizers (this build: ${CMAKE_CXX_COMPILER_ID} ${CMAKE_SYSTEM_PROCESSOR} ${CMAKE_BUILD_TYPE}, GLINT_SANITIZE=${GLINT_SANITIZE})'; exit 77")
   set_tests_properties("${inlined_test}" PROPERTIES SKIP_RETURN_CODE 77)
 endif()
-# Every C++ file as clang-format writes it (docs/architecture.md). clang-format comes with
-# tools/setup.sh's packages; a build without it says so and skips.
+# A test that needs a program tools/setup.sh installs: COMMAND... where the program (the
+# variable PROGRAM, a find_program result) was found; elsewhere a skip that says MISSING.
+function(glint_test_needing name program missing)
+  if(${program})
+    add_test(NAME "${name}" COMMAND ${ARGN})
+  else()
+    add_test(NAME "${name}" COMMAND bash -c "echo 'skipped: ${missing}'; exit 77")
+    set_tests_properties("${name}" PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+endfunction()
+# Every C++ file as clang-format writes it (docs/architecture.md).
 find_program(GLINT_CLANG_FORMAT NAMES clang-format clang-format-14)
-if(GLINT_CLANG_FORMAT)
-  add_test(NAME "style: every C++ file is clang-format clean"
-           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_format.py
+glint_test_needing("style: every C++ file is clang-format clean" GLINT_CLANG_FORMAT
+                   "no clang-format (tools/setup.sh installs it)"
+                   Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_format.py
                    ${GLINT_CLANG_FORMAT} ${PROJECT_SOURCE_DIR})
-else()
-  add_test(NAME "style: every C++ file is clang-format clean"
-           COMMAND bash -c "echo 'skipped: no clang-format (tools/setup.sh installs it)'; exit 77")
-  set_tests_properties("style: every C++ file is clang-format clean" PROPERTIES
-                       SKIP_RETURN_CODE 77)
-endif()
+# The AVX2 blocks compile with clang as with GCC (tools/fuzz.sh builds the tree with clang, and
+# the two spell a block's target differently: GLINT_AVX2_BEGIN, core/vector_isa.h).
+find_program(GLINT_CLANGXX NAMES clang++-14 clang++)
+glint_test_needing("build: the AVX2 blocks compile with clang" GLINT_CLANGXX
+                   "no clang++ (tools/setup.sh installs clang-14)"
+                   Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_clang.py
+                   ${GLINT_CLANGXX} ${PROJECT_BINARY_DIR})
 # Every "method.md §N" / "Table N" in the sources and docs names a part of docs/method.md.
 add_test(NAME "docs: method.md citations resolve"
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_method_citations.py

@@ -13,6 +13,7 @@ packages=(cmake ninja-build g++ pkg-config libcgal-dev libeigen3-dev libopenimag
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libvulkan-dev mesa-vulkan-drivers glslc
   vulkan-validationlayers python3 python3-yaml dpkg-dev libmd-dev chromium
   clang-format  # ctest "style: every C++ file is clang-format clean"
+  clang-14  # ctest "build: the AVX2 blocks compile with clang" (tools/fuzz.sh's compiler)
   time  # GNU time: the peak memory studies/perf/speed_table.py reports
   linux-perf)  # perf: studies/perf/knot1_state.py's wake-up probe, shared_threads.py --perf-stat
 missing=()

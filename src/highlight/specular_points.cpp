@@ -205,10 +205,9 @@ inline void gather_terms(const VertexTerms* terms, const std::array<int32_t, 3>*
 #include "specular_points_terms.inc"
 }  // namespace sse2
 
-// (The pragma, not an attribute, so that every function of the included file is compiled for
-// AVX2.)
-#pragma GCC push_options
-#pragma GCC target("avx2")
+// (A region, not an attribute a function, so that every function of the included file is
+// compiled for AVX2: core/vector_isa.h.)
+GLINT_AVX2_BEGIN
 namespace avx2 {
 using V = __m256d;
 constexpr int kLanes = 4;
@@ -240,7 +239,7 @@ inline void gather_terms(const VertexTerms* terms, const std::array<int32_t, 3>*
 }
 #include "specular_points_terms.inc"
 }  // namespace avx2
-#pragma GCC pop_options
+GLINT_AVX2_END
 #endif
 
 // halfway_at at every vertex, with what does not depend on the point (a directional light's

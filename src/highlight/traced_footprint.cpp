@@ -369,8 +369,7 @@ struct PolishRays {
 // projector on table_head2, so the wider lanes; lo2 and hi2 are written before they are read,
 // ray by ray, so they are not zeroed.)
 #if defined(__SSE2__)
-#pragma GCC push_options
-#pragma GCC target("avx2")
+GLINT_AVX2_BEGIN
 int iou_terms_avx2(const PolishRays& p, double ia, double ib, double c0, double* lo2, double* hi2) {
   int k = 0;
   const __m256d via = _mm256_set1_pd(ia), vib = _mm256_set1_pd(ib), vc0 = _mm256_set1_pd(c0);
@@ -389,7 +388,7 @@ int iou_terms_avx2(const PolishRays& p, double ia, double ib, double c0, double*
   }
   return k;
 }
-#pragma GCC pop_options
+GLINT_AVX2_END
 #endif
 
 double negative_iou(const PolishRays& p, bool avx2_lanes, double la, double lb) {

@@ -11,6 +11,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "glint/core/vector_isa.h"
 #include "glint/shading/specular_power.h"
 #include "glint/shading/surface_shaders.h"
 
@@ -18,8 +19,8 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
-// The AVX2 build of the Phong lane kernel needs GCC on x86-64 (its target pragma).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// The AVX2 build of the Phong lane kernel needs GCC or clang on x86-64 (GLINT_AVX2_BEGIN).
+#if defined(__x86_64__) && defined(__GNUC__)
 #define GLINT_AVX2_SHADERS 1
 #include <immintrin.h>
 #else
@@ -123,8 +124,7 @@ struct Lanes {
 
 #if GLINT_AVX2_SHADERS
 // The same kernel eight AVX2 lanes wide, for CPUs that have AVX2 (best_vector_isa).
-#pragma GCC push_options
-#pragma GCC target("avx2")
+GLINT_AVX2_BEGIN
 namespace avx2 {
 struct PowLanes {
   using D = __m256d;
@@ -173,7 +173,7 @@ struct Lanes {
 };
 #include "phong_soa_kernel.inc"
 }  // namespace avx2
-#pragma GCC pop_options
+GLINT_AVX2_END
 #endif
 
 void shade_phong_soa(const SurfaceUniforms& u, int normal, const FragmentBatch& in,

@@ -1,6 +1,6 @@
 // The Phong pixel shader's lane kernel (surface_shaders.cpp), included twice: with `Lanes`
 // four SSE2 lanes wide (the baseline build), and eight AVX2 lanes wide under
-// `#pragma GCC target("avx2")`. Lanes provides F (a register of kWidth floats) and the
+// GLINT_AVX2_BEGIN (core/vector_isa.h). Lanes provides F (a register of kWidth floats) and the
 // lane-wise IEEE operations below; nothing here calls an inline or template function that
 // could be compiled under the AVX2 target and then shared with baseline code: the kernel
 // reads plain fields only, Lanes::specular_power runs the includer's own copy of
