@@ -289,12 +289,20 @@ def _table_scenes(ctx: common.Context) -> list[dict]:
     # More repetitions than the grid's: the ratio is a goal's measure, and a loaded machine's
     # pairs scatter.
     times = _bench(ctx, paths, reps=ctx.reps if ctx.quick else max(ctx.reps, TABLE_REPS))
+    # The pixels each footprint paints: the `highlight` AOV (the highlight passes' coverage)
+    # above zero, one render at the timed size. Where the traced footprint paints more, the
+    # highlight pass costs more, whatever the footprint's own computation costs.
+    painted = []
+    for path, (w, h) in paths:
+        im = frames.render(ctx, path, os.path.basename(path)[:-5] + "-painted", aovs=["highlight"],
+                           size=(w, h), channels=["highlight"])
+        painted.append(sum(1 for x in im.channel("highlight") if x > 0))
     rows = []
     for k, n in enumerate(names):
         a, b = times[2 * k], times[2 * k + 1]
         ratios = [y / x for x, y in zip(a["samples"], b["samples"])]
-        for f, t in (("paper", a), ("traced", b)):
-            rows.append(dict(scene=n, footprint=f, size=f"{size[0]}x{size[1]}",
+        for f, t, px in (("paper", a, painted[2 * k]), ("traced", b, painted[2 * k + 1])):
+            rows.append(dict(scene=n, footprint=f, size=f"{size[0]}x{size[1]}", painted_px=px,
                              regions=float(t["last"]["highlight_regions"]), frame_ms=t["median"],
                              frame_ms_min=t["min"], frame_ms_max=t["max"],
                              projectors_ms=t["projectors_ms"],
@@ -390,8 +398,8 @@ def run(ctx: common.Context) -> common.Part:
     frames_table = common.Table(
         name="footprint-frames",
         columns=["scene", "footprint", "size", "regions", "frame_ms", "frame_ms_min",
-                 "frame_ms_max", "projectors_ms", "highlight_fragments", "paired_ratio",
-                 "stage_share"],
+                 "frame_ms_max", "projectors_ms", "highlight_fragments", "painted_px",
+                 "paired_ratio", "stage_share"],
         key=["scene", "footprint", "size"],
         expected=[(n, f, "128x128" if ctx.quick else "512x512")
                   for n in (["table_knot"] if ctx.quick else TABLE_SCENES) for f in ("paper", "traced")])
@@ -726,14 +734,22 @@ def _frames_md(table_rows) -> list[str]:
         trs.append([n, f"{a['regions']:g}", f"{a['frame_ms']:.3f}", f"{b['frame_ms']:.3f}",
                     f"{b['paired_ratio']:.3f}", f"{a['projectors_ms']:.3f}", f"{b['projectors_ms']:.3f}",
                     f"{100 * b['stage_share']:.1f} %",
-                    f"{a['highlight_fragments']:,.0f} / {b['highlight_fragments']:,.0f}"])
+                    f"{100 * (b['paired_ratio'] - 1 - b['stage_share']):+.1f} %",
+                    f"{a['highlight_fragments']:,.0f} / {b['highlight_fragments']:,.0f}",
+                    f"{a['painted_px']:,} / {b['painted_px']:,}"])
     md.append(common.md_table(["scene", "regions", "paper frame ms", "traced frame ms",
                                "paired ratio", "paper projectors ms", "traced projectors ms",
-                               "stage's share", "highlight fragments (paper / traced)"], trs))
+                               "stage's share", "the rest", "highlight fragments (paper / traced)",
+                               "painted px (paper / traced)"], trs))
     md.append("The highlight fragments are counts, not times: where they differ the two "
               "footprints paint different areas (the traced one the region's, up to the radius "
               "bound r where eq. 8 stops at sqrt(1 - s_t^2) r), and the highlight pass's cost "
-              "differs with them.")
+              "differs with them. The painted pixels are those the highlight passes cover (the "
+              "`highlight` AOV above zero, one render at the same size). The rest is the paired "
+              "ratio less 1 and the stage's share: what the frame's other stages add, mostly the "
+              "highlight pass drawing the larger region (and the machine's noise: it can be "
+              "negative). The goal (at most 10 % above) needs the stage's share and the rest "
+              "together within 10 %.")
     md.append("")
     return md
 
@@ -812,7 +828,13 @@ def _goals_md(ctx, rows, facets, table_rows, coherence, surfaces, cell, thr) -> 
                   f"**{'met' if worst['paired_ratio'] <= GOAL_FRAME_RATIO else 'not met'}** "
                   "(paired ratios " + ", ".join(f"{r['scene']} {r['paired_ratio']:.3f}" for r in ratios)
                   + "; the projectors stage's extra time "
-                  + ", ".join(f"{100 * r['stage_share']:.1f} %" for r in ratios) + " of the frame)")
+                  + ", ".join(f"{100 * r['stage_share']:.1f} %" for r in ratios) + " of the frame, "
+                  "the rest " + ", ".join(f"{100 * (r['paired_ratio'] - 1 - r['stage_share']):+.1f} %"
+                                          for r in ratios)
+                  + "; painted px traced / paper "
+                  + ", ".join(f"{r['painted_px'] / max(1, p['painted_px']):.2f}"
+                              for r, p in zip(ratios, [q for q in table_rows if q["footprint"] == "paper"]))
+                  + ")")
     if len(coherence) == 2:
         p, t = coherence
         kinds = ("appeared", "vanished", "split", "merged")
