@@ -2,7 +2,8 @@
 """tools/check_clang.py CLANGXX BUILD_DIR -- every source file of the build that holds an AVX2
 block (GLINT_AVX2_BEGIN, core/vector_isa.h) or a function built for AVX2 (target("avx2"))
 compiles with clang as well as with GCC: the build's own command for it (BUILD_DIR's
-compile_commands.json), run by CLANGXX to LLVM IR (discarded). Prints each file that does not, with
+compile_commands.json, less any -Werror: GCC's warnings are the build's business, clang's are
+not this check's), run by CLANGXX to LLVM IR (discarded). Prints each file that does not, with
 clang's first errors, and exits 1; exit 0 when every one compiles.
 
 Why: tools/fuzz.sh builds the whole tree with clang (libFuzzer), and the two compilers spell
@@ -35,7 +36,7 @@ def clang_command(entry, clangxx):
         if a == "-o":
             skip = True
             continue
-        if a == "-c":
+        if a == "-c" or a.startswith("-Werror"):  # clang's own warnings are not the check's
             continue
         out.append(a)
     # LLVM IR, not -fsyntax-only: clang checks a call's target features (an AVX2 intrinsic
