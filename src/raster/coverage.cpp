@@ -49,41 +49,121 @@ inline bool span_occluded(const float* depth, int32_t n, float z) {
   return true;
 }
 
-// A tile's fragment batches, flushed one triangle late: a triangle's batch waits until the
-// next triangle with fragments has been scanned (into the other buffer), so that flush's
-// loads of the candidates do not meet the scan's stores still in flight. Straight after the
-// scan they did: a batch's 32-byte loads overlap several of the scan's stores, which cannot
-// be forwarded, and flush waited for them to drain (about 15 % of flush's samples on the
-// 128 x 128 sphere, on the first load). Exact: batches are still flushed in submission
-// order, and the occlusion tests of the scan in between read a stored depth that the pending
-// batch has not yet lowered: they drop fewer fragments, never one that would pass (a stored
-// depth only falls under the tests they are made for), and flush's depth test rejects the rest.
+// A tile's fragment batches, each flushed one batch late: a full batch waits while the next
+// one is scanned (into the other buffer), and is flushed when that one fills in turn or the
+// tile ends, so that flush's loads of the candidates do not meet the scan's stores still in
+// flight. Straight after the scan they did: a batch's 32-byte loads overlap several of the
+// scan's stores, which cannot be forwarded, and flush waited for them to drain (about 15 % of
+// flush's samples on the 128 x 128 sphere, on the first load). Exact: batches are still flushed
+// in submission order, and the occlusion tests of the scan in between read a stored depth that
+// the pending batch has not yet lowered: they drop fewer fragments, never one that would pass
+// (a stored depth only falls under the tests they are made for), and flush's depth test
+// rejects the rest.
+//
+// Small triangles share batches: consecutive triangles whose boxes in the tile are at most
+// kJoinSize pixels on a side (the small-box scan's, AVX2) go into one batch, so that flush and
+// the pixel shader work on whole groups of lanes (on the 128 x 128 sphere a triangle has four
+// fragments, and a batch each was half its lanes empty and a shader call each). A larger
+// triangle starts a batch and keeps it: joining saves little where a triangle fills groups of
+// its own, and costs the segments' partial groups. Where a batch must hold each pixel at most
+// once (TileJob::one_per_pixel), the small-box scan marks each joining triangle's pixels in the
+// batch's rows (Candidates::taken), and a triangle that meets a pixel the batch already holds
+// -- one covered by an earlier triangle in the same tile, as where a surface folds over itself
+// -- moves to a batch of its own with its fragments (separate).
 class BatchQueue {
  public:
-  // The buffer the triangle being scanned appends to.
+  static constexpr int32_t kJoinSize = 8;
+
+  BatchQueue(const TileJob& job, int32_t tile_x0, int32_t tile_y0, int64_t& shaded)
+      : job_(job), shaded_(shaded) {
+    for (Candidates& c : c_)
+      c.tile_x0 = tile_x0, c.tile_y0 = tile_y0, c.taken_lo = kTileSize, c.taken_hi = 0;
+  }
+  // The buffer that the triangle being scanned appends to.
   Candidates& current() { return c_[cur_]; }
-  // The current buffer holds a full batch of t: the pending batch goes first, then this one.
-  void flush_full(const TileJob& job, const SetupTriangle& t, int64_t& shaded) {
-    flush_pending(job, shaded);
-    flush(job, t, c_[cur_], shaded);
+  // Triangle t's fragments follow; `joins`: t may share its batch (a small box).
+  void open(const SetupTriangle& t, bool joins) {
+    if (c_[cur_].n > 0 && !(joins && joinable_)) hand_on();
+    c_[cur_].open(t);
+    joins_ = joins;
+    joinable_ = joins;
   }
-  // t's scan is done: its last batch, if any, is pending (the one before it flushed first),
-  // and the next triangle scans into the other buffer.
-  void end_triangle(const TileJob& job, const SetupTriangle& t, int64_t& shaded) {
-    if (c_[cur_].n == 0) return;
-    flush_pending(job, shaded);
-    pending_ = &t;
-    cur_ = 1 - cur_;
+  // Whether the scan of the triangle opened last marks its pixels (Candidates::taken).
+  bool marks() const { return joins_ && job_.one_per_pixel; }
+  // Before the first mark of t: the rows t may mark count as taken rows (cleared after the
+  // flush).
+  void begin_marks(const SetupTriangle& t) { mark_range(c_[cur_], t); }
+  // t's scan met a pixel that the batch held before it: t's fragments move to a batch of
+  // their own.
+  void separate(const SetupTriangle& t) {
+    Candidates& c = c_[cur_];
+    move_on(t, c.begin[c.segments - 1], c.n);
   }
-  void flush_pending(const TileJob& job, int64_t& shaded) {
-    if (pending_) flush(job, *pending_, c_[1 - cur_], shaded);
-    pending_ = nullptr;
+  // The current buffer holds `total` >= kFragmentBatch fragments, the last of them t's (those
+  // past kFragmentBatch in its slack): the first kFragmentBatch become the pending batch, the
+  // rest move to the front of the other buffer, which becomes current with t's segment open.
+  // `meet`: t meets a pixel that the batch held before it; t's fragments so far move on
+  // instead (separate), in batches of their own.
+  Candidates& full(const SetupTriangle& t, int total, bool meet = false) {
+    if (!meet) return move_on(t, kFragmentBatch, total);
+    Candidates& c = c_[cur_];
+    c.n = total;
+    Candidates* to = &move_on(t, c.begin[c.segments - 1], total);
+    if (to->n >= kFragmentBatch) to = &move_on(t, kFragmentBatch, to->n);
+    return *to;
+  }
+  // The tile's end: the pending batch, then the current one.
+  void finish() {
+    flush_pending();
+    if (c_[cur_].n > 0) flush(job_, c_[cur_], shaded_);
   }
 
  private:
+  // The current batch becomes the pending one (the one pending before is flushed first).
+  void hand_on() {
+    flush_pending();
+    pending_ = true;
+    cur_ = 1 - cur_;
+  }
+  // Fragments [0, cut) of the current buffer become the pending batch; [cut, total), all
+  // t's, move to the front of the other buffer, which becomes current with t's segment open
+  // and, where t marks, their pixels marked.
+  Candidates& move_on(const SetupTriangle& t, int cut, int total) {
+    c_[cur_].n = cut;
+    hand_on();
+    Candidates &from = c_[1 - cur_], &to = c_[cur_];
+    to.open(t);
+    if (marks()) mark_range(to, t);
+    for (int i = cut; i < total; ++i) {
+      const int k = i - cut;
+      to.x[k] = from.x[i], to.y[k] = from.y[i];
+      to.e[0][k] = from.e[0][i], to.e[1][k] = from.e[1][i], to.e[2][k] = from.e[2][i];
+      if (marks()) to.taken[to.y[k] - to.tile_y0] |= uint64_t(1) << (to.x[k] - to.tile_x0);
+    }
+    to.n = total - cut;
+    return to;
+  }
+  void flush_pending() {
+    if (!pending_) return;
+    Candidates& c = c_[1 - cur_];
+    flush(job_, c, shaded_);
+    for (int32_t r = c.taken_lo; r < c.taken_hi; ++r) c.taken[r] = 0;
+    c.taken_lo = kTileSize, c.taken_hi = 0;
+    pending_ = false;
+  }
+  // The rows of c's tile that t covers count as taken rows.
+  static void mark_range(Candidates& c, const SetupTriangle& t) {
+    c.taken_lo = std::min(c.taken_lo, std::max(t.bbox[1] - c.tile_y0, 0));
+    c.taken_hi = std::max(c.taken_hi, std::min(t.bbox[3] - c.tile_y0 + 1, kTileSize));
+  }
+
+  const TileJob& job_;
+  int64_t& shaded_;
   Candidates c_[2]{};  // zeroed: flush reads the padding lanes (fragment_batch.h)
   int cur_ = 0;
-  const SetupTriangle* pending_ = nullptr;  // the triangle of the batch in c_[1 - cur_]
+  bool pending_ = false;   // c_[1 - cur_] holds a batch not yet flushed
+  bool joins_ = false;     // the triangle opened last may share its batch
+  bool joinable_ = false;  // the current batch holds joining triangles only
 };
 
 // Appends fragments x .. x + count - 1 of row y to `c`, whose unbiased edge functions are
@@ -91,10 +171,9 @@ class BatchQueue {
 // four steps, fit in int32 lanes (kLaneEdgeLimit; they are linear: both ends are checked) they are
 // made four at a time in int32 lanes; cvtdq2ps rounds an integer to float exactly as cvtsi2ss does,
 // so the floats are those of the scalar int64 path.
-void append_span(const TileJob& job, const SetupTriangle& t, BatchQueue& queue, int64_t& shaded,
-                 int32_t x, int32_t y, int32_t count, const int64_t start[3],
-                 const int64_t step[3]) {
-  Candidates& c = queue.current();
+void append_span(const SetupTriangle& t, BatchQueue& queue, int32_t x, int32_t y, int32_t count,
+                 const int64_t start[3], const int64_t step[3]) {
+  Candidates* c = &queue.current();
   int64_t v[3] = {start[0], start[1], start[2]};
 #if defined(__SSE2__)
   bool fits = true;
@@ -115,12 +194,12 @@ void append_span(const TileJob& job, const SetupTriangle& t, BatchQueue& queue, 
     };
     const __m128i ys = _mm_set1_epi32(y);
     while (count > 0) {
-      const int32_t m = std::min(count, kFragmentBatch - c.n);
+      const int32_t m = std::min(count, kFragmentBatch - c->n);
       // Named registers, not arrays: an array indexed in a loop lives on the stack.
       __m128i xs = _mm_add_epi32(_mm_set1_epi32(x), lane);
       __m128i ev0 = lanes(v[0], step[0]), ev1 = lanes(v[1], step[1]), ev2 = lanes(v[2], step[2]);
-      int32_t *cx = c.x + c.n, *cy = c.y + c.n;
-      float *ce0 = c.e[0] + c.n, *ce1 = c.e[1] + c.n, *ce2 = c.e[2] + c.n;
+      int32_t *cx = c->x + c->n, *cy = c->y + c->n;
+      float *ce0 = c->e[0] + c->n, *ce1 = c->e[1] + c->n, *ce2 = c->e[2] + c->n;
       // Lanes past m (at most 3, inside the arrays' slack) hold garbage, never read.
       for (int32_t q = 0; q < m; q += 4) {
         _mm_storeu_si128(reinterpret_cast<__m128i*>(cx + q), xs);
@@ -132,22 +211,22 @@ void append_span(const TileJob& job, const SetupTriangle& t, BatchQueue& queue, 
         ev0 = _mm_add_epi32(ev0, st0), ev1 = _mm_add_epi32(ev1, st1), ev2 = _mm_add_epi32(ev2, st2);
       }
       for (int j = 0; j < 3; ++j) v[j] += int64_t(m) * step[j];
-      c.n += m, x += m, count -= m;
-      if (c.n == kFragmentBatch) queue.flush_full(job, t, shaded);
+      c->n += m, x += m, count -= m;
+      if (c->n == kFragmentBatch) c = &queue.full(t, kFragmentBatch);
     }
     return;
   }
 #endif
   while (count > 0) {
-    const int32_t m = std::min(count, kFragmentBatch - c.n);
+    const int32_t m = std::min(count, kFragmentBatch - c->n);
     for (int32_t q = 0; q < m; ++q) {
-      const int i = c.n + q;
-      c.x[i] = x + q, c.y[i] = y;
-      c.e[0][i] = float(v[0]), c.e[1][i] = float(v[1]), c.e[2][i] = float(v[2]);
+      const int i = c->n + q;
+      c->x[i] = x + q, c->y[i] = y;
+      c->e[0][i] = float(v[0]), c->e[1][i] = float(v[1]), c->e[2][i] = float(v[2]);
       v[0] += step[0], v[1] += step[1], v[2] += step[2];
     }
-    c.n += m, x += m, count -= m;
-    if (c.n == kFragmentBatch) queue.flush_full(job, t, shaded);
+    c->n += m, x += m, count -= m;
+    if (c->n == kFragmentBatch) c = &queue.full(t, kFragmentBatch);
   }
 }
 
@@ -208,12 +287,14 @@ inline bool small_box_fits(const SetupTriangle& t, const Edge (&e)[3], int32_t n
 // Per row, eight lanes of E - bias; a lane is inside when all three are >= 0 (sign bits of
 // their OR clear). The covered lanes are compacted to the end of the candidates, whose slack
 // takes a batch's overflow until it is flushed.
-__attribute__((target("avx2,popcnt"))) void scan_small_box(const TileJob& job,
-                                                           const SetupTriangle& t,
+// kMarks: BatchQueue::marks(), in the template so that a scan that marks nothing has no trace
+// of it in its loop.
+template <bool kMarks>
+__attribute__((target("avx2,popcnt"))) void scan_small_box(const SetupTriangle& t,
                                                            const Edge (&e)[3], int32_t x0,
                                                            int32_t y0, int32_t x1, int32_t y1,
-                                                           BatchQueue& queue, int64_t& shaded) {
-  Candidates& c = queue.current();
+                                                           BatchQueue& queue) {
+  Candidates* c = &queue.current();
   // Every value a vector, stepped by adds: no broadcast inside the loops.
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256i eight = _mm256_set1_epi32(8), end_x = _mm256_set1_epi32(x1 + 1);
@@ -226,8 +307,16 @@ __attribute__((target("avx2,popcnt"))) void scan_small_box(const TileJob& job,
     bias[j] = _mm256_set1_epi32(int32_t(e[j].bias));
   }
   const __m256i first_xs = _mm256_add_epi32(_mm256_set1_epi32(x0), lane);
+  // Where the batch must hold each pixel once, each chunk's pixels marked in the batch's rows
+  // as it is scanned (Candidates::taken; in the loop, not a call a chunk: that cost a call's
+  // spills and the queue's fields reloaded past the stores), and whether one was already
+  // there gathered in `meet`, which moves the triangle to a batch of its own (separate).
+  if (kMarks) queue.begin_marks(t);
+  uint64_t meet = 0;
+  uint64_t* taken_row = c->taken + (y0 - c->tile_y0);
+  const int32_t first_shift = x0 - c->tile_x0;
   __m256i ys = _mm256_set1_epi32(y0);
-  int n = c.n;  // in a register: the stores into c's int32 arrays could alias c.n
+  int n = c->n;  // in a register: the stores into c's int32 arrays could alias c->n
   for (int32_t y = y0; y <= y1; ++y) {
     __m256i ev0 = row[0], ev1 = row[1], ev2 = row[2], xs = first_xs;
     // Every chunk of the row, without a branch on its coverage: the same trip count row after
@@ -239,6 +328,11 @@ __attribute__((target("avx2,popcnt"))) void scan_small_box(const TileJob& job,
       const __m256i valid = _mm256_cmpgt_epi32(end_x, xs);
       const __m256i inside = _mm256_andnot_si256(_mm256_srai_epi32(outside, 31), valid);
       const uint32_t keep = uint32_t(_mm256_movemask_ps(_mm256_castsi256_ps(inside)));
+      if constexpr (kMarks) {  // lanes past x1 are never kept: every bit lies in the tile's row
+        const uint64_t bits = uint64_t(keep) << (first_shift + (x - x0));
+        meet |= *taken_row & bits;
+        *taken_row |= bits;
+      }
       const __m256i perm = _mm256_cvtepu8_epi32(
           _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&kCompact.index[keep])));
       const int at = n;
@@ -246,22 +340,18 @@ __attribute__((target("avx2,popcnt"))) void scan_small_box(const TileJob& job,
       auto put = [&](void* dst, __m256i v) __attribute__((target("avx2"))) {
         _mm256_storeu_si256(static_cast<__m256i*>(dst), _mm256_permutevar8x32_epi32(v, perm));
       };
-      put(c.x + at, xs);
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.y + at), ys);
-      put(c.e[0] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev0, bias[0]))));
-      put(c.e[1] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev1, bias[1]))));
-      put(c.e[2] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev2, bias[2]))));
+      put(c->x + at, xs);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(c->y + at), ys);
+      put(c->e[0] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev0, bias[0]))));
+      put(c->e[1] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev1, bias[1]))));
+      put(c->e[2] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev2, bias[2]))));
       const int total = at + __builtin_popcount(keep);
       n = total;
-      if (total >= kFragmentBatch) {  // a full batch; then the overflow, in the slack, to the front
-        c.n = kFragmentBatch;
-        queue.flush_full(job, t, shaded);  // reads and reorders only [0, kFragmentBatch)
-        for (int i = kFragmentBatch; i < total; ++i) {
-          const int k = i - kFragmentBatch;
-          c.x[k] = c.x[i], c.y[k] = c.y[i];
-          c.e[0][k] = c.e[0][i], c.e[1][k] = c.e[1][i], c.e[2][k] = c.e[2][i];
-        }
-        n = total - kFragmentBatch;
+      if (total >= kFragmentBatch) {  // a full batch; the overflow, in the slack, goes on
+        c = &queue.full(t, total, meet != 0);
+        n = c->n;
+        meet = 0;
+        taken_row = c->taken + (y - c->tile_y0);
       }
       ev0 = _mm256_add_epi32(ev0, chunk_step[0]);
       ev1 = _mm256_add_epi32(ev1, chunk_step[1]);
@@ -270,9 +360,10 @@ __attribute__((target("avx2,popcnt"))) void scan_small_box(const TileJob& job,
     }
     for (int j = 0; j < 3; ++j) row[j] = _mm256_add_epi32(row[j], row_step[j]);
     ys = _mm256_add_epi32(ys, _mm256_set1_epi32(1));
+    ++taken_row;
   }
-  c.n = n;
-  queue.end_triangle(job, t, shaded);
+  c->n = n;
+  if (meet) queue.separate(t);
 }
 #endif
 
@@ -322,7 +413,7 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
     }
   }
   int64_t shaded = 0;
-  BatchQueue queue;
+  BatchQueue queue(job, tx0, ty0, shaded);
   // The tile's triangles, group after group (submission order).
   int group = 0;
   int32_t next = bin.group_count > 0 ? bin.groups[0].first[bin.tile] : 0;
@@ -351,26 +442,31 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
     const float z_floor = std::min({t.z[0], t.z[1], t.z[2]}) - 1e-6f;
 #if defined(GLINT_HAVE_AVX2_PATH)
     if (job.isa == VectorIsa::kAvx2 && small_box_fits(t, e, n, y1 - y0 + 1)) {
-      scan_small_box(job, t, e, x0, y0, x1, y1, queue, shaded);
+      queue.open(t, n <= BatchQueue::kJoinSize && y1 - y0 < BatchQueue::kJoinSize);
+      if (queue.marks())
+        scan_small_box<true>(t, e, x0, y0, x1, y1, queue);
+      else
+        scan_small_box<false>(t, e, x0, y0, x1, y1, queue);
       continue;
     }
 #endif
+    queue.open(t, false);
     int64_t r[3] = {e0.value, e1.value, e2.value};
-    Candidates& c = queue.current();
     if (n <= kScanWidth) {
       // A narrow box: test every pixel (cheaper than finding the crossings).
+      Candidates* c = &queue.current();
       for (int32_t y = y0; y <= y1; ++y) {
         int64_t v0 = r[0], v1 = r[1], v2 = r[2];
         bool entered = false;
         for (int32_t x = x0; x <= x1; ++x) {
           if ((v0 | v1 | v2) >= 0) {
             entered = true;
-            const int i = c.n++;
-            c.x[i] = x, c.y[i] = y;
-            c.e[0][i] = float(v0 + e0.bias);
-            c.e[1][i] = float(v1 + e1.bias);
-            c.e[2][i] = float(v2 + e2.bias);
-            if (c.n == kFragmentBatch) queue.flush_full(job, t, shaded);
+            const int i = c->n++;
+            c->x[i] = x, c->y[i] = y;
+            c->e[0][i] = float(v0 + e0.bias);
+            c->e[1][i] = float(v1 + e1.bias);
+            c->e[2][i] = float(v2 + e2.bias);
+            if (c->n == kFragmentBatch) c = &queue.full(t, kFragmentBatch);
           } else if (entered) {
             break;  // a triangle is convex: its pixels in a row are one span
           }
@@ -378,7 +474,6 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
         }
         r[0] += e0.step_y, r[1] += e1.step_y, r[2] += e2.step_y;
       }
-      queue.end_triangle(job, t, shaded);
       continue;
     }
     const int64_t steps[3] = {e0.step_x, e1.step_x, e2.step_x};
@@ -423,14 +518,26 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
         const int64_t unbiased[3] = {r[0] + lo * e0.step_x + e0.bias,
                                      r[1] + lo * e1.step_x + e1.bias,
                                      r[2] + lo * e2.step_x + e2.bias};
-        append_span(job, t, queue, shaded, x0 + lo, y, hi - lo + 1, unbiased, steps);
+        append_span(t, queue, x0 + lo, y, hi - lo + 1, unbiased, steps);
       }
       r[0] += e0.step_y, r[1] += e1.step_y, r[2] += e2.step_y;
     }
-    queue.end_triangle(job, t, shaded);
   }
-  queue.flush_pending(job, shaded);
+  queue.finish();
   return shaded;
+}
+
+TileJob make_tile_job(const DrawCall& call, const VaryingLayout& layout, int32_t width,
+                      int32_t height, VectorIsa isa) {
+  TileJob job;
+  job.layout = &layout, job.shader = call.pixel_shader;
+  job.state = call.state;
+  job.width = width, job.height = height;
+  job.soa = call.pixel_shader->varying_storage() == VaryingStorage::kSoA;
+  job.clear_first = call.clear_first;
+  job.isa = isa;
+  job.one_per_pixel = call.state.depth_write && call.state.depth_test != DepthTest::kAlways;
+  return job;
 }
 
 }  // namespace glint::raster::detail

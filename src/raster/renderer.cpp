@@ -200,13 +200,7 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
   for (int c = 0; c < n; ++c) {
     CallScratch& sc = s[c];
     sc.tile_fragments.assign(size_t(tiles_x) * tiles_y, 0);
-    sc.job = {};
-    sc.job.layout = &sc.layout, sc.job.shader = calls[c].pixel_shader;
-    sc.job.state = calls[c].state;
-    sc.job.width = W, sc.job.height = H;
-    sc.job.soa = calls[c].pixel_shader->varying_storage() == VaryingStorage::kSoA;
-    sc.job.clear_first = calls[c].clear_first;
-    sc.job.isa = isa;
+    sc.job = detail::make_tile_job(calls[c], sc.layout, W, H, isa);
   }
   stats[0].raster_ms += ms_since(t0);
 }

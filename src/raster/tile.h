@@ -8,16 +8,16 @@
 // triangle of its bin, in order, the pixels of the triangle's bounding box inside the tile are
 // tested with incremental 64-bit edge functions (Direct3D 11 top-left rule; a wide box finds each
 // row's span from the edges' crossings, exactly), gathered into batches of up to kFragmentBatch,
-// depth-tested, shaded, and merged, in submission order (a triangle's last batch waits until
-// the next triangle with fragments is scanned: coverage.cpp's BatchQueue). Varyings reach the
-// shader AoS or SoA, as it asks. Shortcuts that change no result: a row span whose stored depths
-// all lie in front of the triangle is skipped before its fragments are made; spans whose edge
-// values fit in int32 lanes (raster/fixed_point.h, kLaneEdgeLimit) are made four fragments at a
-// time; the depth test runs four at a time into a bit mask. With VectorIsa::kAvx2, a box whose edge
-// values fit in int32 lanes (every triangle of a few dozen pixels) is instead scanned eight pixels
-// at a time in int32 lanes, dropping each covered pixel whose stored depth lies in front of the
-// triangle: the same fragments, in the same order, less some that the depth test would have
-// rejected.
+// depth-tested, shaded, and merged, in submission order (consecutive small triangles share a
+// batch, and a full batch waits until the next one fills: coverage.cpp's BatchQueue;
+// make_tile_job says why that is exact). Varyings reach the shader AoS or SoA, as it asks.
+// Shortcuts that change no result: a row span whose stored depths all lie in front of the
+// triangle is skipped before its fragments are made; spans whose edge values fit in int32 lanes
+// (raster/fixed_point.h, kLaneEdgeLimit) are made four fragments at a time; the depth test runs
+// four at a time into a bit mask. With VectorIsa::kAvx2, a box whose edge values fit in int32
+// lanes (every triangle of a few dozen pixels) is instead scanned eight pixels at a time in
+// int32 lanes: the same fragments, in the same order, less the spans that the span scan's
+// occlusion test drops (the depth test rejects their fragments anyway).
 #pragma once
 
 #include <utility>
@@ -83,7 +83,20 @@ struct TileJob {
   bool soa = false;  // shader->varying_storage() == kSoA: fill FragmentBatch::varyings_soa
   const TargetClear* clear_first = nullptr;  // DrawCall::clear_first
   VectorIsa isa = VectorIsa::kBaseline;      // Renderer::isa(): which build of the batch loops
+  // A batch holds each pixel at most once (make_tile_job).
+  bool one_per_pixel = false;
 };
+
+// The job of a draw: its state, shader, layout and target size. A batch holds the fragments
+// of consecutive triangles (fragment_batch.h), tested, shaded and merged together; that is
+// exact where the draw writes and tests depth only if the batch holds each pixel at most
+// once: then the depth a fragment is tested against is the one a late test would see, as
+// nothing else writes its pixel until the batch is merged, and a fragment the shader discards
+// writes nothing, exactly as after a late test. (A triangle whose pixels meet the batch's
+// starts a batch of its own: coverage.cpp's BatchQueue.) Without a depth write, or without a
+// test, no fragment's test depends on another's, and the merge applies colours in order.
+TileJob make_tile_job(const DrawCall& call, const VaryingLayout& layout, int32_t width,
+                      int32_t height, VectorIsa isa);
 
 // Renders tile (tile_x, tile_y) of the target job.pixels points into from `bin` (after
 // clearing the tile when job.clear_first is set); returns the fragments shaded.

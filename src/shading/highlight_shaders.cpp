@@ -103,12 +103,12 @@ void HighlightPixelShader::shade_pixels(const raster::FragmentBatch& in, glm::ve
   if (n == 0) return;
   if (gray_) {
     // A gray texture (the built-in shapes): one float a sample, every channel's value. The
-    // tint is flat, the provoking vertex's for the whole batch (one primitive): read once.
+    // tint is flat (each fragment's primitive's: a batch may hold several).
     alignas(32) float g[B];
     raster::sample_batch_gray(texture_, sampler_, n, us, vs, g, in.isa);
-    const glm::vec4 tint(v[2 * B], v[3 * B], v[4 * B], 1.0f);
     for (int k = 0; k < n; ++k) {
       const int i = index[k];
+      const glm::vec4 tint(v[2 * B + i], v[3 * B + i], v[4 * B + i], 1.0f);
       color[i] = glm::vec4(g[k]) * tint;  // texel * tint, as below
       keep[i] = g[k] > 0.0f;              // the texel's alpha
     }

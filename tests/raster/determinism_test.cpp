@@ -103,6 +103,32 @@ class WavySoaShader : public PixelShader {
   }
 };
 
+// Colour from the varyings (AoS or SoA), the depth, and the fragment's primitive (plus
+// `first`, the index of the draw's first triangle in the scene) and facing; discards some
+// fragments.
+class PrimitiveShader : public PixelShader {
+ public:
+  PrimitiveShader(bool soa, int32_t first) : soa_(soa), first_(first) {}
+  VaryingStorage varying_storage() const override {
+    return soa_ ? VaryingStorage::kSoA : VaryingStorage::kAoS;
+  }
+  void shade_pixels(const FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override {
+    for (int i = 0; i < in.count; ++i) {
+      float v[3];
+      for (int k = 0; k < 3; ++k)
+        v[k] = soa_ ? in.varyings_soa[k * kFragmentBatch + i] : in.varyings[i * kMaxVaryings + k];
+      const float a = 0.25f + 0.5f * std::abs(std::sin(v[0] * 7.0f + v[1]));
+      color[i] = glm::vec4(v[0] * a + float(first_ + in.primitive[i]), v[1] * a,
+                           v[2] * in.depth[i] * a + (in.front_facing[i] ? 2.0f : 0.0f), a);
+      keep[i] = std::fmod(std::abs(v[2]) * 13.0f, 1.0f) > 0.1f;
+    }
+  }
+
+ private:
+  bool soa_;
+  int32_t first_;
+};
+
 }  // namespace
 
 TEST_CASE("determinism: thousands of random triangles, thread counts 1, 2, 3, 8") {
@@ -188,6 +214,50 @@ TEST_CASE("determinism: the baseline (SSE2) and AVX2 batch loops give the same b
     CHECK(base_stats.fragments_shaded > 10000);
     CHECK(wide_stats.fragments_shaded == base_stats.fragments_shaded);
     CHECK(same_bits(base, wide));
+  }
+}
+
+TEST_CASE("batches of several triangles: the bits of a draw a triangle, folds included") {
+  // A batch holds the fragments of consecutive triangles; under a depth test with a depth
+  // write, a triangle that meets a pixel its batch holds already moves to a batch of its own.
+  // 1,500 overlapping random triangles of every size (most a few pixels: many to a batch, and
+  // many meeting in it), under LESS_EQUAL with a depth write, then under ALWAYS adding, with a
+  // shader that discards some fragments and reads each fragment's own primitive and facing:
+  // one draw gives the bits of a draw for each triangle in turn, for both builds of the batch
+  // loops, AoS and SoA.
+  const RandomScene scene(1500);
+  const int32_t nv = int32_t(scene.vs.clip.size());
+  for (bool soa : {false, true}) {
+    const PrimitiveShader ps(soa, 0);
+    for (VectorIsa isa : {VectorIsa::kBaseline, best_vector_isa()}) {
+      for (DepthTest test : {DepthTest::kLessEqual, DepthTest::kAlways}) {
+        CAPTURE(soa);
+        CAPTURE(int(isa));
+        CAPTURE(int(test));
+        ThreadPool pool(2);
+        Renderer r(pool);
+        r.set_isa(isa);
+        DrawCall call = make_call(scene.vs, ps, scene.tris, nv);
+        call.state.cull = CullMode::kNone;
+        call.state.depth_test = test;
+        call.state.blend = test == DepthTest::kAlways ? BlendMode::kAdd : BlendMode::kReplace;
+        Framebuffer one(300, 200, glm::vec4(0.1f, 0.2f, 0.3f, 1)), each = one;
+        r.draw(call, one);
+        const int64_t shaded_one = r.stats().fragments_shaded;
+        r.reset_stats();
+        for (int32_t k = 0; k < int32_t(scene.tris.size()); ++k) {
+          const PrimitiveShader ps_k(soa, k);
+          DrawCall single = call;
+          single.pixel_shader = &ps_k;
+          single.triangles = scene.tris.data() + k;
+          single.triangle_count = 1;
+          r.draw(single, each);
+        }
+        CHECK(shaded_one > 10000);
+        CHECK(r.stats().fragments_shaded == shaded_one);
+        CHECK(same_bits(one, each));
+      }
+    }
   }
 }
 

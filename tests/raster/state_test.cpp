@@ -265,7 +265,7 @@ TEST_CASE("culling: CullMode and FrontFace against the winding on screen") {
    public:
     void shade_pixels(const FragmentBatch& in, glm::vec4* color, uint8_t* keep) const override {
       for (int i = 0; i < in.count; ++i)
-        color[i] = glm::vec4(1, in.front_facing ? 1.0f : 0.0f, 0, 1), keep[i] = 1;
+        color[i] = glm::vec4(1, in.front_facing[i] ? 1.0f : 0.0f, 0, 1), keep[i] = 1;
     }
   } facing;
   for (const Case& c : cases) {

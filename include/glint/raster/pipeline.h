@@ -70,7 +70,8 @@ class VertexShader {
                               float* varyings) const = 0;
 };
 
-// Up to kFragmentBatch fragments of one primitive, all inside one tile.
+// Up to kFragmentBatch fragments of one draw, all inside one tile, of one primitive or of
+// several (in submission order; which share a batch is not part of the contract).
 struct FragmentBatch {
   int count = 0;
   const int32_t* x = nullptr;       // [count] pixel column in the render target
@@ -82,8 +83,8 @@ struct FragmentBatch {
   // then `varyings` is nullptr (and otherwise this is). Entries i in [count, kFragmentBatch)
   // exist (readable, so a shader may load whole groups of lanes) but hold unspecified values.
   const float* varyings_soa = nullptr;
-  int32_t primitive = 0;  // index of the triangle within the draw call's triangle list
-  bool front_facing = true;
+  const int32_t* primitive = nullptr;     // [count] the triangle's index in the draw's list
+  const uint8_t* front_facing = nullptr;  // [count] 1 where the triangle faces the viewer
   // The rasterizer's instruction set (Renderer::isa); a shader with lane kernels may follow
   // it, so that Renderer::set_isa(kBaseline) reaches the whole pixel stage.
   VectorIsa isa = VectorIsa::kBaseline;
@@ -96,8 +97,9 @@ enum class VaryingStorage : uint8_t { kAoS, kSoA };
 // Pixel stage. shade_pixels is called concurrently for different tiles and must be const.
 // Fragment i's outputs must depend on fragment i's inputs only: which fragments share a batch
 // is not part of the contract (it differs between Renderer::isa() settings, which drop
-// occluded fragments at different points), so a shader that mixed lanes would not give the
-// same image on every CPU.
+// occluded fragments at different points and batch small triangles together or not), so a
+// shader that mixed lanes, or read one fragment's primitive or flat varyings for another's,
+// would not give the same image on every CPU.
 class PixelShader {
  public:
   virtual ~PixelShader() = default;
