@@ -385,8 +385,9 @@ template <bool kWide>
   for (int s = 0; s < segments; ++s) {
     const int lo = c.begin[s], hi = c.begin[s + 1];
     if (lo == hi) continue;
-    // The last segment's groups run to the batch's padded end, for the survivors' loops below.
-    const int end = s + 1 == segments ? padded(n) : hi;
+    // The last non-empty segment's groups run to the batch's padded end, for the survivors'
+    // loops below (an empty segment may follow it: the one open when the batch filled).
+    const int end = hi == n ? padded(n) : hi;
     const SetupTriangle& t = *c.tri[s];
     uint64_t mine;
 #if defined(GLINT_HAVE_AVX2_PATH)
