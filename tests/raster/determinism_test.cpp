@@ -217,45 +217,95 @@ TEST_CASE("determinism: the baseline (SSE2) and AVX2 batch loops give the same b
   }
 }
 
+// Thousands of triangles of at most 6 x 6 pixels (the size that shares batches: coverage.cpp's
+// BatchQueue) on a 64 x 64 target: half cells of a 6-pixel grid, walked in order, each
+// followed with probability 1/4 by another triangle over one of the three before it (its
+// corners, another depth), so that batches fill with triangles apart and some triangles --
+// among them ones that fill a batch -- meet pixels of the ones before them in their batch.
+struct TinyPile {
+  ArrayVertexShader vs;
+  std::vector<std::array<int32_t, 3>> tris;
+  static constexpr int kSize = 64;
+  explicit TinyPile(int count) {
+    std::mt19937 rng(2024);
+    std::uniform_real_distribution<float> jitter(-0.4f, 0.4f), depth(0.05f, 0.95f), val(0.0f, 1.0f);
+    std::uniform_int_distribution<int> back(1, 3);
+    vs.layout.count = 3;
+    vs.layout.modes[0] = Interpolation::kPerspective;
+    vs.layout.modes[1] = Interpolation::kNoPerspective;
+    vs.layout.modes[2] = Interpolation::kFlat;
+    std::vector<std::array<glm::vec2, 3>> corners;
+    auto add = [&](const std::array<glm::vec2, 3>& c) {
+      const float z = depth(rng);
+      int32_t v[3];
+      for (int k = 0; k < 3; ++k)
+        v[k] = vs.add_window(c[k].x, c[k].y, z + 0.01f * jitter(rng), kSize, kSize, 1.0f + val(rng),
+                             {val(rng), val(rng), val(rng)});
+      tris.push_back({v[0], v[1], v[2]});
+      corners.push_back(c);
+    };
+    for (int cell = 0; int(tris.size()) < count; ++cell) {
+      const float x = 2.0f + 6.0f * float(cell % 10), y = 2.0f + 6.0f * float(cell / 10 % 10);
+      for (int half = 0; half < 2; ++half) {
+        const glm::vec2 a(x + jitter(rng), y + jitter(rng)), b(x + 6.0f, y + jitter(rng)),
+            c(x + jitter(rng), y + 6.0f), d(x + 6.0f, y + 6.0f);
+        add(half == 0 ? std::array<glm::vec2, 3>{a, b, c} : std::array<glm::vec2, 3>{b, d, c});
+        if (rng() % 4 == 0 && corners.size() > 3) add(corners[corners.size() - size_t(back(rng))]);
+      }
+    }
+  }
+};
+
 TEST_CASE("batches of several triangles: the bits of a draw a triangle, folds included") {
-  // A batch holds the fragments of consecutive triangles; under a depth test with a depth
+  // A batch holds the fragments of consecutive small triangles; under a depth test with a depth
   // write, a triangle that meets a pixel its batch holds already moves to a batch of its own.
-  // 1,500 overlapping random triangles of every size (most a few pixels: many to a batch, and
-  // many meeting in it), under LESS_EQUAL with a depth write, then under ALWAYS adding, with a
-  // shader that discards some fragments and reads each fragment's own primitive and facing:
-  // one draw gives the bits of a draw for each triangle in turn, for both builds of the batch
-  // loops, AoS and SoA.
-  const RandomScene scene(1500);
-  const int32_t nv = int32_t(scene.vs.clip.size());
-  for (bool soa : {false, true}) {
-    const PrimitiveShader ps(soa, 0);
-    for (VectorIsa isa : {VectorIsa::kBaseline, best_vector_isa()}) {
-      for (DepthTest test : {DepthTest::kLessEqual, DepthTest::kAlways}) {
-        CAPTURE(soa);
-        CAPTURE(int(isa));
-        CAPTURE(int(test));
-        ThreadPool pool(2);
-        Renderer r(pool);
-        r.set_isa(isa);
-        DrawCall call = make_call(scene.vs, ps, scene.tris, nv);
-        call.state.cull = CullMode::kNone;
-        call.state.depth_test = test;
-        call.state.blend = test == DepthTest::kAlways ? BlendMode::kAdd : BlendMode::kReplace;
-        Framebuffer one(300, 200, glm::vec4(0.1f, 0.2f, 0.3f, 1)), each = one;
-        r.draw(call, one);
-        const int64_t shaded_one = r.stats().fragments_shaded;
-        r.reset_stats();
-        for (int32_t k = 0; k < int32_t(scene.tris.size()); ++k) {
-          const PrimitiveShader ps_k(soa, k);
-          DrawCall single = call;
-          single.pixel_shader = &ps_k;
-          single.triangles = scene.tris.data() + k;
-          single.triangle_count = 1;
-          r.draw(single, each);
+  // Two scenes: 1,500 overlapping random triangles of every size over a 300 x 200 target, and
+  // 3,000 of at most 6 x 6 pixels piled on one patch (nearly every one meets the ones before it,
+  // some as their batch fills). Under LESS_EQUAL with a depth write, then under ALWAYS adding,
+  // with a shader that discards some fragments and reads each fragment's own primitive and
+  // facing, one draw gives the bits of a draw for each triangle in turn, for both builds of the
+  // batch loops, AoS and SoA.
+  const RandomScene random(1500);
+  const TinyPile pile(3000);
+  struct Case {
+    const ArrayVertexShader& vs;
+    const std::vector<std::array<int32_t, 3>>& tris;
+    int width, height;
+  };
+  for (const Case& scene : {Case{random.vs, random.tris, 300, 200},
+                            Case{pile.vs, pile.tris, TinyPile::kSize, TinyPile::kSize}}) {
+    const int32_t nv = int32_t(scene.vs.clip.size());
+    for (bool soa : {false, true}) {
+      const PrimitiveShader ps(soa, 0);
+      for (VectorIsa isa : {VectorIsa::kBaseline, best_vector_isa()}) {
+        for (DepthTest test : {DepthTest::kLessEqual, DepthTest::kAlways}) {
+          CAPTURE(scene.width);
+          CAPTURE(soa);
+          CAPTURE(int(isa));
+          CAPTURE(int(test));
+          ThreadPool pool(2);
+          Renderer r(pool);
+          r.set_isa(isa);
+          DrawCall call = make_call(scene.vs, ps, scene.tris, nv);
+          call.state.cull = CullMode::kNone;
+          call.state.depth_test = test;
+          call.state.blend = test == DepthTest::kAlways ? BlendMode::kAdd : BlendMode::kReplace;
+          Framebuffer one(scene.width, scene.height, glm::vec4(0.1f, 0.2f, 0.3f, 1)), each = one;
+          r.draw(call, one);
+          const int64_t shaded_one = r.stats().fragments_shaded;
+          r.reset_stats();
+          for (int32_t k = 0; k < int32_t(scene.tris.size()); ++k) {
+            const PrimitiveShader ps_k(soa, k);
+            DrawCall single = call;
+            single.pixel_shader = &ps_k;
+            single.triangles = scene.tris.data() + k;
+            single.triangle_count = 1;
+            r.draw(single, each);
+          }
+          CHECK(shaded_one > 2000);
+          CHECK(r.stats().fragments_shaded == shaded_one);
+          CHECK(same_bits(one, each));
         }
-        CHECK(shaded_one > 10000);
-        CHECK(r.stats().fragments_shaded == shaded_one);
-        CHECK(same_bits(one, each));
       }
     }
   }
