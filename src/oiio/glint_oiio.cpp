@@ -30,7 +30,11 @@ void put(const std::string& text, char* out, std::size_t size) {
 bool read(const char* path, GlintOiioAllocateFn allocate, void* user, GlintOiioInfo& info,
           std::string& error) {
   // One thread: the conversion to float is per value, and OpenImageIO's pool is not needed.
-  OIIO::attribute("threads", 1);
+  // Set once, by the first call, under the thread-safe initialisation of a local static:
+  // `glint diff` reads its two images on two threads (read_image_pair), and the attribute
+  // resizes OpenImageIO's thread pool, so two calls at once could meet inside it and abort
+  // ("thread.cpp:127: size: Assertion 'm_size == ...' failed", seen once in the package test).
+  [[maybe_unused]] static const bool single_thread = [] { return OIIO::attribute("threads", 1); }();
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha straight
   auto in = OIIO::ImageInput::open(path, &config);
