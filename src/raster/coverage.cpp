@@ -283,6 +283,31 @@ inline bool small_box_fits(const SetupTriangle& t, const Edge (&e)[3], int32_t n
   return true;
 }
 
+#if defined(GLINT_HAVE_AVX2_PATH)
+// A chunk's kept lanes (bit l of keep for lane l) appended at candidates [at, at + popcount):
+// in lane order, each lane's x, y and its three edge values E_j (e0..e2) as floats.
+// Whole vectors are stored: the lanes past the kept ones land in the candidates' slack, and
+// the next chunk's overwrite them. ys_uniform: every lane's y is ys's (one row a chunk).
+[[gnu::always_inline]] inline __attribute__((target("avx2"))) void put_kept(
+    Candidates* c, int at, uint32_t keep, __m256i xs, __m256i ys, bool ys_uniform, __m256i e0,
+    __m256i e1, __m256i e2) {
+  const __m256i perm = _mm256_cvtepu8_epi32(
+      _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&kCompact.index[keep])));
+  // The lambda names its target too: clang does not give it the enclosing function's.
+  auto put = [&](void* dst, __m256i v) __attribute__((target("avx2"))) {
+    _mm256_storeu_si256(static_cast<__m256i*>(dst), _mm256_permutevar8x32_epi32(v, perm));
+  };
+  put(c->x + at, xs);
+  if (ys_uniform)
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(c->y + at), ys);
+  else
+    put(c->y + at, ys);
+  put(c->e[0] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(e0)));
+  put(c->e[1] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(e1)));
+  put(c->e[2] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(e2)));
+}
+#endif
+
 // The box [x0, x1] x [y0, y1] (inside the tile) of triangle t, whose edges e are at (x0, y0).
 // Per row, eight lanes of E - bias; a lane is inside when all three are >= 0 (sign bits of
 // their OR clear). The covered lanes are compacted to the end of the candidates, whose slack
@@ -333,18 +358,9 @@ __attribute__((target("avx2,popcnt"))) void scan_small_box(const SetupTriangle& 
         meet |= *taken_row & bits;
         *taken_row |= bits;
       }
-      const __m256i perm = _mm256_cvtepu8_epi32(
-          _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&kCompact.index[keep])));
       const int at = n;
-      // The lambda names its target too: clang does not give it the enclosing function's.
-      auto put = [&](void* dst, __m256i v) __attribute__((target("avx2"))) {
-        _mm256_storeu_si256(static_cast<__m256i*>(dst), _mm256_permutevar8x32_epi32(v, perm));
-      };
-      put(c->x + at, xs);
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(c->y + at), ys);
-      put(c->e[0] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev0, bias[0]))));
-      put(c->e[1] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev1, bias[1]))));
-      put(c->e[2] + at, _mm256_castps_si256(_mm256_cvtepi32_ps(_mm256_add_epi32(ev2, bias[2]))));
+      put_kept(c, at, keep, xs, ys, true, _mm256_add_epi32(ev0, bias[0]),
+               _mm256_add_epi32(ev1, bias[1]), _mm256_add_epi32(ev2, bias[2]));
       const int total = at + __builtin_popcount(keep);
       n = total;
       if (total >= kFragmentBatch) {  // a full batch; the overflow, in the slack, goes on
@@ -368,6 +384,106 @@ __attribute__((target("avx2,popcnt"))) void scan_small_box(const SetupTriangle& 
 #endif
 
 #if defined(GLINT_HAVE_AVX2_PATH)
+// A box of n <= kMaxPackedWidth pixels a row, scanned as scan_small_box scans it but several
+// rows a chunk: lane l holds pixel (x0 + l % n, y + l / n), rows[n] = 8 / n rows of n pixels,
+// so that the box takes a chunk for every two to eight of its rows where the row-by-row scan
+// took one for each. At 128 x 128 the sphere's triangles have about four fragments: 84 % of
+// their boxes are one to four pixels wide and one to five rows tall, and row by row a chunk
+// held 1.2 fragments (docs/performance.md, session 25). The lanes past rows[n] * n, and those
+// of rows past y1, are never kept; their edge values, of pixels at most seven rows below the
+// box, stay within the bound that small_box_fits(t, e, n, y1 - y0 + 8) checks. The kept lanes
+// are compacted in lane order, which is row-major: the candidates of the row-by-row scan, in
+// its order.
+struct PackedLanes {
+  int32_t dx[5][8], dy[5][8], live[5][8];
+  int32_t rows[5];
+};
+constexpr PackedLanes make_packed_lanes() {
+  PackedLanes p{};
+  for (int n = 1; n <= 4; ++n) {
+    p.rows[n] = 8 / n;
+    for (int l = 0; l < 8; ++l) {
+      const bool in = l < (8 / n) * n;
+      p.dx[n][l] = in ? l % n : 0;
+      p.dy[n][l] = in ? l / n : 0;
+      p.live[n][l] = in ? -1 : 0;
+    }
+  }
+  return p;
+}
+constexpr PackedLanes kPackedLanes = make_packed_lanes();
+constexpr int32_t kMaxPackedWidth = 4;
+
+template <bool kMarks>
+__attribute__((target("avx2,popcnt"))) void scan_packed_box(const SetupTriangle& t,
+                                                            const Edge (&e)[3], int32_t x0,
+                                                            int32_t y0, int32_t x1, int32_t y1,
+                                                            BatchQueue& queue) {
+  Candidates* c = &queue.current();
+  const int32_t n = x1 - x0 + 1, rows = kPackedLanes.rows[n];
+  const __m256i dx = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kPackedLanes.dx[n]));
+  const __m256i dy = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kPackedLanes.dy[n]));
+  const __m256i live = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kPackedLanes.live[n]));
+  // Named vectors, not arrays: GCC keeps an array of them on the stack, loaded and stored
+  // again every chunk.
+  auto edge_at = [&](const Edge& edge) __attribute__((target("avx2"))) {
+    return _mm256_add_epi32(
+        _mm256_set1_epi32(int32_t(edge.value)),
+        _mm256_add_epi32(_mm256_mullo_epi32(_mm256_set1_epi32(int32_t(edge.step_x)), dx),
+                         _mm256_mullo_epi32(_mm256_set1_epi32(int32_t(edge.step_y)), dy)));
+  };
+  __m256i ev0 = edge_at(e[0]), ev1 = edge_at(e[1]), ev2 = edge_at(e[2]);
+  const __m256i step0 = _mm256_set1_epi32(int32_t(e[0].step_y) * rows);
+  const __m256i step1 = _mm256_set1_epi32(int32_t(e[1].step_y) * rows);
+  const __m256i step2 = _mm256_set1_epi32(int32_t(e[2].step_y) * rows);
+  const __m256i bias0 = _mm256_set1_epi32(int32_t(e[0].bias));
+  const __m256i bias1 = _mm256_set1_epi32(int32_t(e[1].bias));
+  const __m256i bias2 = _mm256_set1_epi32(int32_t(e[2].bias));
+  const __m256i xs = _mm256_add_epi32(_mm256_set1_epi32(x0), dx);
+  __m256i ys = _mm256_add_epi32(_mm256_set1_epi32(y0), dy);
+  const __m256i rows8 = _mm256_set1_epi32(rows);
+  if (kMarks) queue.begin_marks(t);
+  uint64_t meet = 0;
+  const uint32_t row_bits = (1u << n) - 1;
+  const int32_t first_shift = x0 - c->tile_x0;
+  int count = c->n;  // in a register, as scan_small_box's
+  for (int32_t y = y0; y <= y1; y += rows) {
+    // Lanes of rows y .. y1 (dy <= y1 - y) of the live ones.
+    const __m256i valid =
+        _mm256_and_si256(live, _mm256_cmpgt_epi32(_mm256_set1_epi32(y1 - y + 1), dy));
+    const __m256i outside = _mm256_or_si256(_mm256_or_si256(ev0, ev1), ev2);
+    const __m256i inside = _mm256_andnot_si256(_mm256_srai_epi32(outside, 31), valid);
+    const uint32_t keep = uint32_t(_mm256_movemask_ps(_mm256_castsi256_ps(inside)));
+    if constexpr (kMarks) {
+      // Row by row of the chunk's (the lanes of rows past y1 are not kept: no bits).
+      uint64_t* taken_row = c->taken + (y - c->tile_y0);
+      const int32_t last = std::min(rows, y1 - y + 1);
+      uint32_t rest = keep;
+      for (int32_t r = 0; r < last; ++r, rest >>= n) {
+        const uint64_t bits = uint64_t(rest & row_bits) << first_shift;
+        meet |= taken_row[r] & bits;
+        taken_row[r] |= bits;
+      }
+    }
+    const int at = count;
+    put_kept(c, at, keep, xs, ys, false, _mm256_add_epi32(ev0, bias0), _mm256_add_epi32(ev1, bias1),
+             _mm256_add_epi32(ev2, bias2));
+    const int total = at + __builtin_popcount(keep);
+    count = total;
+    if (total >= kFragmentBatch) {  // a full batch; the overflow, in the slack, goes on
+      c = &queue.full(t, total, meet != 0);
+      count = c->n;
+      meet = 0;
+    }
+    ev0 = _mm256_add_epi32(ev0, step0);
+    ev1 = _mm256_add_epi32(ev1, step1);
+    ev2 = _mm256_add_epi32(ev2, step2);
+    ys = _mm256_add_epi32(ys, rows8);
+  }
+  c->n = count;
+  if (meet) queue.separate(t);
+}
+
 // The tile's clear, 32 bytes a store (two colours, eight depths): the baseline build's fill
 // stores 16 bytes a pixel, and the clear was a fifth of render_tile's samples on the 128 x 128
 // sphere (a 64 x 64 tile is 80 KiB of colour and depth). The same values, bit for bit.
@@ -441,6 +557,15 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
     const bool occlusion_test = job.state.depth_test != DepthTest::kAlways;
     const float z_floor = std::min({t.z[0], t.z[1], t.z[2]}) - 1e-6f;
 #if defined(GLINT_HAVE_AVX2_PATH)
+    if (job.isa == VectorIsa::kAvx2 && n <= kMaxPackedWidth &&
+        small_box_fits(t, e, n, y1 - y0 + 8)) {
+      queue.open(t, y1 - y0 < BatchQueue::kJoinSize);
+      if (queue.marks())
+        scan_packed_box<true>(t, e, x0, y0, x1, y1, queue);
+      else
+        scan_packed_box<false>(t, e, x0, y0, x1, y1, queue);
+      continue;
+    }
     if (job.isa == VectorIsa::kAvx2 && small_box_fits(t, e, n, y1 - y0 + 1)) {
       queue.open(t, n <= BatchQueue::kJoinSize && y1 - y0 < BatchQueue::kJoinSize);
       if (queue.marks())

@@ -218,15 +218,17 @@ TEST_CASE("determinism: the baseline (SSE2) and AVX2 batch loops give the same b
 }
 
 // Thousands of triangles of at most 6 x 6 pixels (the size that shares batches: coverage.cpp's
-// BatchQueue) on a 64 x 64 target: half cells of a 6-pixel grid, walked in order, each
-// followed with probability 1/4 by another triangle over one of the three before it (its
-// corners, another depth), so that batches fill with triangles apart and some triangles --
-// among them ones that fill a batch -- meet pixels of the ones before them in their batch.
+// BatchQueue) on a 64 x 64 target: half cells of a w x h grid (6 x 6; 3 x 6 and 1.5 x 7 for
+// boxes of at most four pixels a row, coverage.cpp's scan_packed_box, two to eight rows a
+// chunk), walked in order, each followed with probability 1/4 by another triangle over one of
+// the three before it (its corners, another depth), so that batches fill with triangles apart
+// and some triangles -- among them ones that fill a batch -- meet pixels of the ones before
+// them in their batch.
 struct TinyPile {
   ArrayVertexShader vs;
   std::vector<std::array<int32_t, 3>> tris;
   static constexpr int kSize = 64;
-  explicit TinyPile(int count) {
+  explicit TinyPile(int count, float w = 6.0f, float h = 6.0f) {
     std::mt19937 rng(2024);
     std::uniform_real_distribution<float> jitter(-0.4f, 0.4f), depth(0.05f, 0.95f), val(0.0f, 1.0f);
     std::uniform_int_distribution<int> back(1, 3);
@@ -244,11 +246,13 @@ struct TinyPile {
       tris.push_back({v[0], v[1], v[2]});
       corners.push_back(c);
     };
+    const int columns = int(float(kSize - 4) / w), rows = int(float(kSize - 4) / h);
     for (int cell = 0; int(tris.size()) < count; ++cell) {
-      const float x = 2.0f + 6.0f * float(cell % 10), y = 2.0f + 6.0f * float(cell / 10 % 10);
+      const float x = 2.0f + w * float(cell % columns);
+      const float y = 2.0f + h * float(cell / columns % rows);
       for (int half = 0; half < 2; ++half) {
-        const glm::vec2 a(x + jitter(rng), y + jitter(rng)), b(x + 6.0f, y + jitter(rng)),
-            c(x + jitter(rng), y + 6.0f), d(x + 6.0f, y + 6.0f);
+        const glm::vec2 a(x + jitter(rng), y + jitter(rng)), b(x + w, y + jitter(rng)),
+            c(x + jitter(rng), y + h), d(x + w, y + h);
         add(half == 0 ? std::array<glm::vec2, 3>{a, b, c} : std::array<glm::vec2, 3>{b, d, c});
         if (rng() % 4 == 0 && corners.size() > 3) add(corners[corners.size() - size_t(back(rng))]);
       }
@@ -259,21 +263,24 @@ struct TinyPile {
 TEST_CASE("batches of several triangles: the bits of a draw a triangle, folds included") {
   // A batch holds the fragments of consecutive small triangles; under a depth test with a depth
   // write, a triangle that meets a pixel its batch holds already moves to a batch of its own.
-  // Two scenes: 1,500 overlapping random triangles of every size over a 300 x 200 target, and
-  // 3,000 of at most 6 x 6 pixels piled on one patch (nearly every one meets the ones before it,
+  // Four scenes: 1,500 overlapping random triangles of every size over a 300 x 200 target, and
+  // three piles of 3,000 of at most 6 x 6 pixels on one patch, one of them of boxes at most
+  // four pixels wide and one of at most two (nearly every triangle meets the ones before it,
   // some as their batch fills). Under LESS_EQUAL with a depth write, then under ALWAYS adding,
   // with a shader that discards some fragments and reads each fragment's own primitive and
   // facing, one draw gives the bits of a draw for each triangle in turn, for both builds of the
   // batch loops, AoS and SoA.
   const RandomScene random(1500);
-  const TinyPile pile(3000);
+  const TinyPile pile(3000), narrow(3000, 3.0f, 6.0f), thin(3000, 1.5f, 7.0f);
   struct Case {
     const ArrayVertexShader& vs;
     const std::vector<std::array<int32_t, 3>>& tris;
     int width, height;
   };
   for (const Case& scene : {Case{random.vs, random.tris, 300, 200},
-                            Case{pile.vs, pile.tris, TinyPile::kSize, TinyPile::kSize}}) {
+                            Case{pile.vs, pile.tris, TinyPile::kSize, TinyPile::kSize},
+                            Case{narrow.vs, narrow.tris, TinyPile::kSize, TinyPile::kSize},
+                            Case{thin.vs, thin.tris, TinyPile::kSize, TinyPile::kSize}}) {
     const int32_t nv = int32_t(scene.vs.clip.size());
     for (bool soa : {false, true}) {
       const PrimitiveShader ps(soa, 0);
