@@ -152,29 +152,34 @@ struct WindowVertex {
   int64_t clip_offset;
 };
 
-// Emits the triangle (a, b, c) of primitive `prim`, given its facing, with area2 != 0 of
-// the sign that matches the facing. Swaps b and c to make the area positive.
-void emit(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c, int64_t area2,
-          bool front, int32_t prim, const float* flat, int width, int height,
-          std::vector<std::pair<int64_t, int64_t>>& fixups, SetupChunk& out) {
-  const WindowVertex* v[3] = {&a, &b, &c};
-  if (area2 < 0) std::swap(v[1], v[2]), area2 = -area2;
+// Emits the triangle (v(0), v(1), v(2)) of primitive `prim`, given its facing, with area2 != 0
+// of the sign that matches the facing. Swaps v(1) and v(2) to make the area positive. v(k):
+// vertex k as a WindowVertex; kClipped: some vertex may be a clipper's (its varyings fixed up
+// at the chunk's end). A template, so that an unclipped triangle's vertices are read from the
+// vertex arrays straight into the record (no WindowVertex on the stack, no fixup test).
+template <bool kClipped, class VertexAt>
+[[gnu::always_inline]] inline void emit(const VertexAt& v, int64_t area2, bool front, int32_t prim,
+                                        const float* flat, int width, int height,
+                                        std::vector<std::pair<int64_t, int64_t>>& fixups,
+                                        SetupChunk& out) {
+  int order[3] = {0, 1, 2};
+  if (area2 < 0) std::swap(order[1], order[2]), area2 = -area2;
   int32_t X[3], Y[3], bbox[4];
-  for (int i = 0; i < 3; ++i) X[i] = v[i]->X, Y[i] = v[i]->Y;
+  for (int i = 0; i < 3; ++i) X[i] = v(order[i]).X, Y[i] = v(order[i]).Y;
   if (!bounding_box(X, Y, width, height, bbox)) return;
   const int64_t index = int64_t(out.triangles.size());
   SetupTriangle& t = out.triangles.emplace_back();  // in place: no copy of the record
   for (int i = 0; i < 3; ++i) {
-    t.X[i] = X[i], t.Y[i] = Y[i], t.z[i] = v[i]->z, t.inv_w[i] = v[i]->inv_w;
-    t.var[i] = v[i]->var;
+    const WindowVertex w = v(order[i]);
+    t.X[i] = X[i], t.Y[i] = Y[i], t.z[i] = w.z, t.inv_w[i] = w.inv_w;
+    t.var[i] = w.var;
+    if (kClipped && !w.var) fixups.push_back({index * 3 + i, w.clip_offset});
   }
   for (int k = 0; k < 4; ++k) t.bbox[k] = bbox[k];
   t.area2 = area2;
   t.flat = flat;
   t.primitive = prim;
   t.front_facing = front;
-  for (int i = 0; i < 3; ++i)
-    if (!v[i]->var) fixups.push_back({index * 3 + i, v[i]->clip_offset});
 }
 
 }  // namespace
@@ -391,13 +396,13 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
         ++culled;
         continue;
       }
-      WindowVertex w[3];
-      for (int i = 0; i < 3; ++i) {
-        const int32_t v = tri[i];
-        w[i] = {X[i], Y[i], post.z[v], post.inv_w[v], ctx.varyings + size_t(v) * kMaxVaryings, 0};
-      }
+      auto vertex = [&](int k) {
+        const int32_t v = tri[size_t(k)];
+        return WindowVertex{
+            X[k], Y[k], post.z[v], post.inv_w[v], ctx.varyings + size_t(v) * kMaxVaryings, 0};
+      };
       const size_t before = out.triangles.size();
-      emit(w[0], w[1], w[2], area2, front, prim, flat, W, H, fixups, out);
+      emit<false>(vertex, area2, front, prim, flat, W, H, fixups, out);
       if (out.triangles.size() == before) ++culled;  // off-screen
       continue;
     }
@@ -458,7 +463,8 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
     const size_t before = out.triangles.size();
     for (int i = 1; i + 1 < n; ++i) {
       if (areas[i] == 0 || (areas[i] < 0) != (total < 0)) continue;
-      emit(w[0], w[i], w[i + 1], areas[i], front, prim, flat, W, H, fixups, out);
+      const WindowVertex* fan[3] = {&w[0], &w[i], &w[i + 1]};
+      emit<true>([&](int k) { return *fan[k]; }, areas[i], front, prim, flat, W, H, fixups, out);
     }
     if (out.triangles.size() == before) ++culled;
   }
