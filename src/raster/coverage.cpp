@@ -262,15 +262,13 @@ constexpr CompactTable kCompact = make_compact_table();
 // True when every edge value the small-box scan computes -- at each pixel of the box
 // [x0, x0 + 8 ceil(n / 8)] x [y0, y1 + 1]: the lanes past x1, and one chunk and one row
 // beyond the last -- lies in (-kLaneEdgeLimit, kLaneEdgeLimit) (raster/fixed_point.h). Always so
-// for a triangle whose vertices span at most kSmallSpan pixels on each axis: an edge's dX, dY are
-// then at most 48 * 256 and those pixels lie within 57 * 256 of its vertices, so |E| <= 256^2 (48 *
-// 50 + 48 * 57) < 2^29. Otherwise the values are checked at the box's corners (they are linear in
-// the pixel).
-constexpr int32_t kSmallSpan = 48;
+// for a small triangle (setup.h: its vertices span at most kSmallSpan pixels on each axis): an
+// edge's dX, dY are then at most 48 * 256 and those pixels lie within 57 * 256 of its vertices,
+// so |E| <= 256^2 (48 * 50 + 48 * 57) < 2^29. Otherwise the values are checked at the box's
+// corners (they are linear in the pixel).
+static_assert(kSmallSpan == 48, "the bound above is worked out for 48 pixels");
 inline bool small_box_fits(const SetupTriangle& t, const Edge (&e)[3], int32_t n, int32_t rows) {
-  const int32_t span_x = std::max({t.X[0], t.X[1], t.X[2]}) - std::min({t.X[0], t.X[1], t.X[2]});
-  const int32_t span_y = std::max({t.Y[0], t.Y[1], t.Y[2]}) - std::min({t.Y[0], t.Y[1], t.Y[2]});
-  if (span_x <= kSmallSpan * kSubpixelScale && span_y <= kSmallSpan * kSubpixelScale) return true;
+  if (t.small) return true;
   const int64_t limit = kLaneEdgeLimit;
   const int64_t columns = (int64_t(n) + 7) / 8 * 8;
   for (const Edge& edge : e) {

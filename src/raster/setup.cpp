@@ -121,12 +121,19 @@ inline int64_t area2_of(const int32_t* X, const int32_t* Y) {
   return int64_t(X[1] - X[0]) * (Y[2] - Y[0]) - int64_t(X[2] - X[0]) * (Y[1] - Y[0]);
 }
 
-// Fills bbox from the snapped positions; false when no pixel centre of the target can be
-// inside it. Pixel i's centre is at i * 256 + 128, so the first pixel at or right of X is
-// ceil((X - 128) / 256) and the last at or left of X is floor((X - 128) / 256).
-inline bool bounding_box(const int32_t* X, const int32_t* Y, int width, int height, int32_t* bbox) {
-  const int32_t x_min = std::min({X[0], X[1], X[2]}), x_max = std::max({X[0], X[1], X[2]});
-  const int32_t y_min = std::min({Y[0], Y[1], Y[2]}), y_max = std::max({Y[0], Y[1], Y[2]});
+// Fills bbox from the snapped positions, and small (setup.h's kSmallSpan); false when no
+// pixel centre of the target can be inside it. Pixel i's centre is at i * 256 + 128, so the
+// first pixel at or right of X is ceil((X - 128) / 256) and the last at or left of X is
+// floor((X - 128) / 256).
+inline bool bounding_box(const int32_t* X, const int32_t* Y, int width, int height, int32_t* bbox,
+                         bool& small) {
+  // Pairwise, not std::min({...}): the initializer list's array went through the stack.
+  const int32_t x_min = std::min(std::min(X[0], X[1]), X[2]);
+  const int32_t x_max = std::max(std::max(X[0], X[1]), X[2]);
+  const int32_t y_min = std::min(std::min(Y[0], Y[1]), Y[2]);
+  const int32_t y_max = std::max(std::max(Y[0], Y[1]), Y[2]);
+  small = x_max - x_min <= kSmallSpan * kSubpixelScale &&  // |X|, |Y| <= 2^23: no overflow
+          y_max - y_min <= kSmallSpan * kSubpixelScale;
   bbox[0] = std::max(0, (x_min - kSubpixelHalf + kSubpixelScale - 1) >> kSubpixelBits);
   bbox[1] = std::max(0, (y_min - kSubpixelHalf + kSubpixelScale - 1) >> kSubpixelBits);
   bbox[2] = std::min(width - 1, (x_max - kSubpixelHalf) >> kSubpixelBits);
@@ -152,6 +159,33 @@ struct WindowVertex {
   int64_t clip_offset;
 };
 
+// A chunk's records, written in place at `count`: while the chunk is set up the vector is kept
+// as long as its capacity (its records past `count` unset), and it is cut to `count` when done
+// (also when a bad index throws). An append is then a compare and an increment, where
+// std::vector::emplace_back stayed an out-of-line call a triangle (25 instructions of the
+// ~115 a triangle of the 128 x 128 sphere's setup).
+class TriangleAppender {
+ public:
+  TriangleAppender(std::vector<SetupTriangle>& v, size_t expected) : v_(v) {
+    v_.clear();
+    v_.resize(std::max(v_.capacity(), expected));
+  }
+  ~TriangleAppender() { v_.resize(count_); }
+  TriangleAppender(const TriangleAppender&) = delete;
+  TriangleAppender& operator=(const TriangleAppender&) = delete;
+  size_t count() const { return count_; }
+  SetupTriangle& append() {
+    if (count_ == v_.size()) [[unlikely]]
+      v_.resize(2 * count_ + 16);
+    return v_[count_++];
+  }
+  SetupTriangle& operator[](size_t i) { return v_[i]; }
+
+ private:
+  std::vector<SetupTriangle>& v_;
+  size_t count_ = 0;
+};
+
 // Emits the triangle (v(0), v(1), v(2)) of primitive `prim`, given its facing, with area2 != 0
 // of the sign that matches the facing. Swaps v(1) and v(2) to make the area positive. v(k):
 // vertex k as a WindowVertex; kClipped: some vertex may be a clipper's (its varyings fixed up
@@ -161,14 +195,15 @@ template <bool kClipped, class VertexAt>
 [[gnu::always_inline]] inline void emit(const VertexAt& v, int64_t area2, bool front, int32_t prim,
                                         const float* flat, int width, int height,
                                         std::vector<std::pair<int64_t, int64_t>>& fixups,
-                                        SetupChunk& out) {
+                                        TriangleAppender& out) {
   int order[3] = {0, 1, 2};
   if (area2 < 0) std::swap(order[1], order[2]), area2 = -area2;
   int32_t X[3], Y[3], bbox[4];
   for (int i = 0; i < 3; ++i) X[i] = v(order[i]).X, Y[i] = v(order[i]).Y;
-  if (!bounding_box(X, Y, width, height, bbox)) return;
-  const int64_t index = int64_t(out.triangles.size());
-  SetupTriangle& t = out.triangles.emplace_back();  // in place: no copy of the record
+  bool small;
+  if (!bounding_box(X, Y, width, height, bbox, small)) return;
+  const int64_t index = int64_t(out.count());
+  SetupTriangle& t = out.append();  // in place: no copy of the record
   for (int i = 0; i < 3; ++i) {
     const WindowVertex w = v(order[i]);
     t.X[i] = X[i], t.Y[i] = Y[i], t.z[i] = w.z, t.inv_w[i] = w.inv_w;
@@ -180,6 +215,7 @@ template <bool kClipped, class VertexAt>
   t.flat = flat;
   t.primitive = prim;
   t.front_facing = front;
+  t.small = small;
 }
 
 }  // namespace
@@ -357,7 +393,7 @@ namespace {
 
 void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* triangles,
                      int32_t begin, int32_t end, SetupChunk& out) {
-  out.triangles.clear();
+  TriangleAppender triangles_out(out.triangles, size_t(end - begin));
   out.clip_varyings.clear();
   // Counted in locals, stored once at the end: `out` shares no cache line with another
   // chunk's (SetupChunk is cache-line aligned), but an increment through it a triangle is a
@@ -401,9 +437,9 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
         return WindowVertex{
             X[k], Y[k], post.z[v], post.inv_w[v], ctx.varyings + size_t(v) * kMaxVaryings, 0};
       };
-      const size_t before = out.triangles.size();
-      emit<false>(vertex, area2, front, prim, flat, W, H, fixups, out);
-      if (out.triangles.size() == before) ++culled;  // off-screen
+      const size_t before = triangles_out.count();
+      emit<false>(vertex, area2, front, prim, flat, W, H, fixups, triangles_out);
+      if (triangles_out.count() == before) ++culled;  // off-screen
       continue;
     }
 
@@ -460,16 +496,17 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
       ++culled;
       continue;
     }
-    const size_t before = out.triangles.size();
+    const size_t before = triangles_out.count();
     for (int i = 1; i + 1 < n; ++i) {
       if (areas[i] == 0 || (areas[i] < 0) != (total < 0)) continue;
       const WindowVertex* fan[3] = {&w[0], &w[i], &w[i + 1]};
-      emit<true>([&](int k) { return *fan[k]; }, areas[i], front, prim, flat, W, H, fixups, out);
+      emit<true>([&](int k) { return *fan[k]; }, areas[i], front, prim, flat, W, H, fixups,
+                 triangles_out);
     }
-    if (out.triangles.size() == before) ++culled;
+    if (triangles_out.count() == before) ++culled;
   }
   for (const auto& [slot, offset] : fixups)
-    out.triangles[slot / 3].var[slot % 3] = out.clip_varyings.data() + offset;
+    triangles_out[size_t(slot / 3)].var[slot % 3] = out.clip_varyings.data() + offset;
   out.culled = culled, out.clipped = clipped;
 }
 

@@ -42,6 +42,11 @@ struct PostVertices {
   }
 };
 
+// A small triangle: its vertices span at most kSmallSpan pixels on each axis, so that every
+// edge value the rasterizer's int32 lanes compute near its box fits them (coverage.cpp's
+// small_box_fits has the bound). Setup tells, from the box it computes anyway.
+inline constexpr int32_t kSmallSpan = 48;
+
 // A triangle ready to rasterize. Its constructor leaves the fields unset on purpose: setup
 // appends records in place and writes every field (a zeroing constructor cost a rep stos of
 // the whole record per triangle).
@@ -56,6 +61,7 @@ struct SetupTriangle {
   int32_t bbox[4];      // inclusive pixel bounds x0, y0, x1, y1, inside the target
   int32_t primitive;    // index in the draw's triangle list
   bool front_facing;
+  bool small;  // both spans of X and Y at most kSmallSpan pixels
 };
 
 // One setup chunk's output. Clipped triangles' new vertices keep their varyings here.
