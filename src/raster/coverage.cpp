@@ -25,6 +25,7 @@
 #include <immintrin.h>
 #endif
 
+#include "glint/core/min_max3.h"
 #include "raster/edge.h"
 #include "raster/fragment_batch.h"
 
@@ -553,7 +554,7 @@ int64_t render_tile(const TileJob& job, int tile_x, int tile_y, const TileBin& b
     // any fragment is made (the small-box scan does not: see scan_small_box). Exact: those
     // fragments would have been rejected before shading.
     const bool occlusion_test = job.state.depth_test != DepthTest::kAlways;
-    const float z_floor = std::min({t.z[0], t.z[1], t.z[2]}) - 1e-6f;
+    const float z_floor = min3(t.z[0], t.z[1], t.z[2]) - 1e-6f;
 #if defined(GLINT_HAVE_AVX2_PATH)
     if (job.isa == VectorIsa::kAvx2 && n <= kMaxPackedWidth &&
         small_box_fits(t, e, n, y1 - y0 + 8)) {

@@ -15,6 +15,8 @@
 #include <immintrin.h>
 #endif
 
+#include "glint/core/min_max3.h"
+
 namespace glint::raster::detail {
 namespace {
 
@@ -127,11 +129,8 @@ inline int64_t area2_of(const int32_t* X, const int32_t* Y) {
 // floor((X - 128) / 256).
 inline bool bounding_box(const int32_t* X, const int32_t* Y, int width, int height, int32_t* bbox,
                          bool& small) {
-  // Pairwise, not std::min({...}): the initializer list's array went through the stack.
-  const int32_t x_min = std::min(std::min(X[0], X[1]), X[2]);
-  const int32_t x_max = std::max(std::max(X[0], X[1]), X[2]);
-  const int32_t y_min = std::min(std::min(Y[0], Y[1]), Y[2]);
-  const int32_t y_max = std::max(std::max(Y[0], Y[1]), Y[2]);
+  const int32_t x_min = min3(X[0], X[1], X[2]), x_max = max3(X[0], X[1], X[2]);
+  const int32_t y_min = min3(Y[0], Y[1], Y[2]), y_max = max3(Y[0], Y[1], Y[2]);
   small = x_max - x_min <= kSmallSpan * kSubpixelScale &&  // |X|, |Y| <= 2^23: no overflow
           y_max - y_min <= kSmallSpan * kSubpixelScale;
   bbox[0] = std::max(0, (x_min - kSubpixelHalf + kSubpixelScale - 1) >> kSubpixelBits);
