@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -155,6 +156,9 @@ struct VertexTerms {
   double dd;
   glm::dvec3 h;
 };
+// The lane kernels store D and |D|^2 as four doubles in a row (store_terms).
+static_assert(sizeof(glm::dvec3) == 24 && offsetof(VertexTerms, dd) == 24 &&
+              offsetof(VertexTerms, h) == 32 && sizeof(VertexTerms) == 56);
 
 // One vertex's terms, from its L and V (to_light, to_eye) and render normal n.
 inline void terms_from(const glm::dvec3& l, const glm::dvec3& v, const glm::dvec3& n,
@@ -191,7 +195,16 @@ inline V and_lanes(V a, V b) { return _mm_and_pd(a, b); }
 inline V or_lanes(V a, V b) { return _mm_or_pd(a, b); }
 inline V andnot(V a, V b) { return _mm_andnot_pd(a, b); }
 inline V gather(const glm::dvec3* p, int c) { return _mm_set_pd(p[1][c], p[0][c]); }
-inline void store(double* dst, V v) { _mm_storeu_pd(dst, v); }
+// Lane k's D, |D|^2 and H into out[k] (VertexTerms' d, dd side by side, then h).
+inline void store_terms(VertexTerms* out, V dx, V dy, V dz, V dd, V hx, V hy, V hz) {
+  _mm_storeu_pd(&out[0].d.x, _mm_unpacklo_pd(dx, dy)),
+      _mm_storeu_pd(&out[1].d.x, _mm_unpackhi_pd(dx, dy));
+  _mm_storeu_pd(&out[0].d.z, _mm_unpacklo_pd(dz, dd)),
+      _mm_storeu_pd(&out[1].d.z, _mm_unpackhi_pd(dz, dd));
+  _mm_storeu_pd(&out[0].h.x, _mm_unpacklo_pd(hx, hy)),
+      _mm_storeu_pd(&out[1].h.x, _mm_unpackhi_pd(hx, hy));
+  _mm_store_sd(&out[0].h.z, hz), _mm_storeh_pd(&out[1].h.z, hz);
+}
 inline V min_lanes(V a, V b) { return _mm_min_pd(a, b); }
 inline V max_lanes(V a, V b) { return _mm_max_pd(a, b); }
 inline int movemask(V a) { return _mm_movemask_pd(a); }
@@ -225,7 +238,23 @@ inline V andnot(V a, V b) { return _mm256_andnot_pd(a, b); }
 inline V gather(const glm::dvec3* p, int c) {
   return _mm256_set_pd(p[3][c], p[2][c], p[1][c], p[0][c]);
 }
-inline void store(double* dst, V v) { _mm256_storeu_pd(dst, v); }
+// Lane k's D, |D|^2 and H into out[k] (VertexTerms' d, dd side by side, then h): a 4 x 4
+// transpose of (D, |D|^2), and H's x, y in pairs with z alone (a whole vector at h would write
+// into the next vertex's record, which may be past the array or another chunk's).
+inline void store_terms(VertexTerms* out, V dx, V dy, V dz, V dd, V hx, V hy, V hz) {
+  const V t0 = _mm256_unpacklo_pd(dx, dy), t1 = _mm256_unpackhi_pd(dx, dy);  // x y of 0 2, of 1 3
+  const V t2 = _mm256_unpacklo_pd(dz, dd), t3 = _mm256_unpackhi_pd(dz, dd);  // z dd of 0 2, 1 3
+  _mm256_storeu_pd(&out[0].d.x, _mm256_permute2f128_pd(t0, t2, 0x20));
+  _mm256_storeu_pd(&out[1].d.x, _mm256_permute2f128_pd(t1, t3, 0x20));
+  _mm256_storeu_pd(&out[2].d.x, _mm256_permute2f128_pd(t0, t2, 0x31));
+  _mm256_storeu_pd(&out[3].d.x, _mm256_permute2f128_pd(t1, t3, 0x31));
+  const V u0 = _mm256_unpacklo_pd(hx, hy), u1 = _mm256_unpackhi_pd(hx, hy);
+  const __m128d z01 = _mm256_castpd256_pd128(hz), z23 = _mm256_extractf128_pd(hz, 1);
+  _mm_storeu_pd(&out[0].h.x, _mm256_castpd256_pd128(u0)), _mm_store_sd(&out[0].h.z, z01);
+  _mm_storeu_pd(&out[1].h.x, _mm256_castpd256_pd128(u1)), _mm_storeh_pd(&out[1].h.z, z01);
+  _mm_storeu_pd(&out[2].h.x, _mm256_extractf128_pd(u0, 1)), _mm_store_sd(&out[2].h.z, z23);
+  _mm_storeu_pd(&out[3].h.x, _mm256_extractf128_pd(u1, 1)), _mm_storeh_pd(&out[3].h.z, z23);
+}
 inline V min_lanes(V a, V b) { return _mm256_min_pd(a, b); }
 inline V max_lanes(V a, V b) { return _mm256_max_pd(a, b); }
 inline int movemask(V a) { return _mm256_movemask_pd(a); }

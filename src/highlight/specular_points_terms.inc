@@ -4,12 +4,13 @@
 // lane operations set1, add, sub, mul, div, sqrt_lanes, greater (a > b, false on NaN), equal
 // (a == b, false on NaN), and_lanes, or_lanes, andnot (~a & b), min_lanes and max_lanes (as
 // minpd and maxpd), movemask, gather(p, component) (component 0, 1, 2 of p[0 .. kLanes)),
-// store (kLanes doubles to memory) and gather_terms (a corner's D and |D|^2 of kLanes
-// triangles; set from the terms, not loaded from a stack array, which would stall on store
-// forwarding: the cull was 1.6 times slower so). Each lane does the scalar code's IEEE operations
-// in its order (glm::dot is (x x + y y) + z z, glm's length the square root of it, a vector over a
-// scalar three divisions; no FMA), so every width gives the same bits; a lane's branches are
-// selects.
+// store_terms (kLanes vertices' D, |D|^2 and H into their VertexTerms, transposed in
+// registers: through a stack array it was seven vector stores and 28 scalar copies) and
+// gather_terms (a corner's D and |D|^2 of kLanes triangles; set from the terms, not loaded from
+// a stack array, which would stall on store forwarding: the cull was 1.6 times slower so).
+// Each lane does the scalar code's IEEE operations in its order (glm::dot is (x x + y y) + z z,
+// glm's length the square root of it, a vector over a scalar three divisions; no FMA), so
+// every width gives the same bits; a lane's branches are selects.
 
 struct Lanes3 {
   V x, y, z;
@@ -66,15 +67,7 @@ int64_t vertex_terms(const mesh::TriangleMesh& mesh, const ObjectLight& light, c
     const Lanes3 d{select(none, zero, sub(n.x, h.x)), select(none, zero, sub(n.y, h.y)),
                    select(none, zero, sub(n.z, h.z))};
     const V dd = select(none, set1(-1.0), dot(d, d));
-    alignas(32) double lanes[7][kLanes];
-    store(lanes[0], h.x), store(lanes[1], h.y), store(lanes[2], h.z);
-    store(lanes[3], d.x), store(lanes[4], d.y), store(lanes[5], d.z), store(lanes[6], dd);
-    for (int k = 0; k < kLanes; ++k) {
-      VertexTerms& t = out[i + k];
-      t.h = glm::dvec3(lanes[0][k], lanes[1][k], lanes[2][k]);
-      t.d = glm::dvec3(lanes[3][k], lanes[4][k], lanes[5][k]);
-      t.dd = lanes[6][k];
-    }
+    store_terms(out + i, d.x, d.y, d.z, dd, h.x, h.y, h.z);
   }
   return i;
 }
