@@ -156,7 +156,8 @@ struct VertexTerms {
   double dd;
   glm::dvec3 h;
 };
-// The lane kernels store D and |D|^2 as four doubles in a row (store_terms).
+// The lane kernels store and load D and |D|^2 as four doubles in a row (store_terms,
+// gather_terms).
 static_assert(sizeof(glm::dvec3) == 24 && offsetof(VertexTerms, dd) == 24 &&
               offsetof(VertexTerms, h) == 32 && sizeof(VertexTerms) == 56);
 
@@ -211,9 +212,12 @@ inline int movemask(V a) { return _mm_movemask_pd(a); }
 // Corner k's D and |D|^2 of triangles tris[0 .. 2), a triangle a lane.
 inline void gather_terms(const VertexTerms* terms, const std::array<int32_t, 3>* tris, int k, V& x,
                          V& y, V& z, V& dd) {
+  // Each vertex's (d.x, d.y) and (d.z, dd) in one load, paired up across the two triangles.
   const VertexTerms &a = terms[tris[0][size_t(k)]], &b = terms[tris[1][size_t(k)]];
-  x = _mm_set_pd(b.d.x, a.d.x), y = _mm_set_pd(b.d.y, a.d.y), z = _mm_set_pd(b.d.z, a.d.z);
-  dd = _mm_set_pd(b.dd, a.dd);
+  const V a0 = _mm_loadu_pd(&a.d.x), a1 = _mm_loadu_pd(&a.d.z);
+  const V b0 = _mm_loadu_pd(&b.d.x), b1 = _mm_loadu_pd(&b.d.z);
+  x = _mm_unpacklo_pd(a0, b0), y = _mm_unpackhi_pd(a0, b0);
+  z = _mm_unpacklo_pd(a1, b1), dd = _mm_unpackhi_pd(a1, b1);
 }
 #include "specular_points_terms.inc"
 }  // namespace sse2
@@ -261,10 +265,15 @@ inline int movemask(V a) { return _mm256_movemask_pd(a); }
 // Corner k's D and |D|^2 of triangles tris[0 .. 4), a triangle a lane.
 inline void gather_terms(const VertexTerms* terms, const std::array<int32_t, 3>* tris, int k, V& x,
                          V& y, V& z, V& dd) {
+  // Each vertex's (d.x, d.y, d.z, dd) in one load, then a 4 x 4 transpose: triangle l in lane l.
   const VertexTerms &a = terms[tris[0][size_t(k)]], &b = terms[tris[1][size_t(k)]],
                     &c = terms[tris[2][size_t(k)]], &d = terms[tris[3][size_t(k)]];
-  x = _mm256_set_pd(d.d.x, c.d.x, b.d.x, a.d.x), y = _mm256_set_pd(d.d.y, c.d.y, b.d.y, a.d.y);
-  z = _mm256_set_pd(d.d.z, c.d.z, b.d.z, a.d.z), dd = _mm256_set_pd(d.dd, c.dd, b.dd, a.dd);
+  const V ra = _mm256_loadu_pd(&a.d.x), rb = _mm256_loadu_pd(&b.d.x);
+  const V rc = _mm256_loadu_pd(&c.d.x), rd = _mm256_loadu_pd(&d.d.x);
+  const V t0 = _mm256_unpacklo_pd(ra, rb), t1 = _mm256_unpackhi_pd(ra, rb);  // x z of a b, y dd
+  const V t2 = _mm256_unpacklo_pd(rc, rd), t3 = _mm256_unpackhi_pd(rc, rd);  // x z of c d, y dd
+  x = _mm256_permute2f128_pd(t0, t2, 0x20), y = _mm256_permute2f128_pd(t1, t3, 0x20);
+  z = _mm256_permute2f128_pd(t0, t2, 0x31), dd = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 #include "specular_points_terms.inc"
 }  // namespace avx2

@@ -6,8 +6,9 @@
 // minpd and maxpd), movemask, gather(p, component) (component 0, 1, 2 of p[0 .. kLanes)),
 // store_terms (kLanes vertices' D, |D|^2 and H into their VertexTerms, transposed in
 // registers: through a stack array it was seven vector stores and 28 scalar copies) and
-// gather_terms (a corner's D and |D|^2 of kLanes triangles; set from the terms, not loaded from
-// a stack array, which would stall on store forwarding: the cull was 1.6 times slower so).
+// gather_terms (a corner's D and |D|^2 of kLanes triangles, each vertex's four in one load
+// from the terms and transposed; not through a stack array, which would stall on store
+// forwarding: the cull was 1.6 times slower so).
 // Each lane does the scalar code's IEEE operations in its order (glm::dot is (x x + y y) + z z,
 // glm's length the square root of it, a vector over a scalar three divisions; no FMA), so
 // every width gives the same bits; a lane's branches are selects.
