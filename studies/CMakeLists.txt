@@ -10,6 +10,13 @@ target_link_libraries(frame_bench PRIVATE glint_render glint_scene glint_shading
 target_link_options(frame_bench PRIVATE -Wl,--as-needed)
 set_target_properties(frame_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
 
+# search_bench: the specular-point search of a procedural scene's mesh, timed, for valgrind as
+# frame_bench is (studies/perf/search_bench.cpp). build/tools/search_bench.
+add_executable(search_bench perf/search_bench.cpp)
+target_link_libraries(search_bench PRIVATE glint_scene glint_highlight glint_mesh glint_core)
+target_link_options(search_bench PRIVATE -Wl,--as-needed)
+set_target_properties(search_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+
 # pool_handoff: one ThreadPool::run's cost beside its chunks (studies/perf/pool_handoff.cpp), for
 # studies/perf/frame_overheads.py. build/tools/pool_handoff.
 add_executable(pool_handoff perf/pool_handoff.cpp)
