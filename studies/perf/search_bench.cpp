@@ -6,7 +6,8 @@
 // session 26). Scratch tool for the search's optimisation: the mesh's analytic principal
 // frames stand in for the estimated ones, and the light and eye are the scene's first light
 // and camera taken as object space (the scene's transform is not applied), so its points are
-// not the renderer's. It prints the median search time, the counts and a checksum of every
+// not the renderer's; the frames' values are checked on the first run only, as a prepared
+// scene's are. It prints the median search time, the counts and a checksum of every
 // point's bits, so that two builds can be compared. Built by CMake: build/tools/search_bench.
 //
 // usage: search_bench SCENE [FRAMES]
@@ -60,7 +61,11 @@ int main(int argc, char** argv) {
   highlight::SpecularPointStats stats;
   for (int i = 0; i < frames; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    points = highlight::find_specular_points(pm.mesh, pf, light, eye, options, pool, &stats);
+    // The frames' values checked the first time only, as a prepared scene's are (a frame's
+    // search then checks their sizes: render_frame).
+    const highlight::FramesCheck check =
+        i == 0 ? highlight::FramesCheck::kFull : highlight::FramesCheck::kSizesOnly;
+    points = highlight::find_specular_points(pm.mesh, pf, light, eye, options, pool, &stats, check);
     ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
