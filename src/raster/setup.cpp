@@ -403,6 +403,17 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
   const PostVertices& post = *ctx.post;
   const int nvar = ctx.layout.count;
   const int W = ctx.width, H = ctx.height;
+  // The common path's inputs in locals: read through ctx and post, each was loaded again a
+  // triangle (the records written between may alias them, as far as the compiler knows; the
+  // 128 x 128 sphere's setup 534k -> 520k instructions a frame, 0.971 of its time at 1 thread).
+  const int32_t* const post_X = post.X.data();
+  const int32_t* const post_Y = post.Y.data();
+  const float* const post_z = post.z.data();
+  const float* const post_inv_w = post.inv_w.data();
+  const uint8_t* const post_outcode = post.outcode.data();
+  const float* const varyings = ctx.varyings;
+  const FrontFace front_face = ctx.state.front_face;
+  const CullMode cull = ctx.state.cull;
 
   // The indices checked where they are read, one never-taken branch a triangle: a separate
   // pass over the draw's indices before setup was 1.6 % of the 128 x 128 sphere's one-thread
@@ -412,9 +423,9 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
     const std::array<int32_t, 3>& tri = triangles[prim];
     if ((uint32_t(tri[0]) >= nv) | (uint32_t(tri[1]) >= nv) | (uint32_t(tri[2]) >= nv)) [[unlikely]]
       throw_bad_index(prim, tri, ctx.vertex_count);
-    const uint8_t c0 = post.outcode[tri[0]], c1 = post.outcode[tri[1]], c2 = post.outcode[tri[2]];
-    const float* flat = ctx.varyings + size_t(tri[0]) * kMaxVaryings;  // provoking vertex
-    if (((c0 | c1 | c2) & kOutNonFinite) || (c0 & c1 & c2)) {  // bad, or all outside one plane
+    const uint8_t c0 = post_outcode[tri[0]], c1 = post_outcode[tri[1]], c2 = post_outcode[tri[2]];
+    const float* flat = varyings + size_t(tri[0]) * kMaxVaryings;  // provoking vertex
+    if (((c0 | c1 | c2) & kOutNonFinite) || (c0 & c1 & c2)) {      // bad, or all outside one plane
       ++culled;
       continue;
     }
@@ -423,18 +434,18 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
       // vertices gathered only for a triangle that survives it: about half of a closed mesh's
       // triangles face away, and gathering first (to the stack, then reading X and Y back)
       // cost the 128 x 128 sphere's setup a store-forwarding stall a triangle.
-      const int32_t X[3] = {post.X[tri[0]], post.X[tri[1]], post.X[tri[2]]},
-                    Y[3] = {post.Y[tri[0]], post.Y[tri[1]], post.Y[tri[2]]};
+      const int32_t X[3] = {post_X[tri[0]], post_X[tri[1]], post_X[tri[2]]},
+                    Y[3] = {post_Y[tri[0]], post_Y[tri[1]], post_Y[tri[2]]};
       const int64_t area2 = area2_of(X, Y);
-      const bool front = is_front(area2, ctx.state.front_face);
-      if (area2 == 0 || is_culled(front, ctx.state.cull)) {
+      const bool front = is_front(area2, front_face);
+      if (area2 == 0 || is_culled(front, cull)) {
         ++culled;
         continue;
       }
       auto vertex = [&](int k) {
         const int32_t v = tri[size_t(k)];
         return WindowVertex{
-            X[k], Y[k], post.z[v], post.inv_w[v], ctx.varyings + size_t(v) * kMaxVaryings, 0};
+            X[k], Y[k], post_z[v], post_inv_w[v], varyings + size_t(v) * kMaxVaryings, 0};
       };
       const size_t before = triangles_out.count();
       emit<false>(vertex, area2, front, prim, flat, W, H, fixups, triangles_out);
