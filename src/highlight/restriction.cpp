@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
 #include "glint/core/error.h"
+#include "glint/core/min_max3.h"
 
 namespace glint::highlight {
 
@@ -38,6 +40,28 @@ void RestrictionWorkspaces::give_back_list(std::vector<int32_t> list) {
   free_lists_.push_back(std::move(list));
 }
 
+namespace {
+
+// The generic form of step 3: the axis a_k x e_i as glm::cross forms it, for inputs that are
+// not all finite (where 0 * inf is NaN, which the specialised form below would not make).
+bool edge_axes_separate_generic(const glm::dvec3 v[3], const glm::dvec3 e[3],
+                                const glm::dvec3& half) {
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      glm::dvec3 axis_k(0.0);
+      axis_k[k] = 1.0;
+      const glm::dvec3 ax = glm::cross(axis_k, e[i]);
+      if (glm::dot(ax, ax) == 0) continue;
+      const double p0 = glm::dot(ax, v[0]), p1 = glm::dot(ax, v[1]), p2 = glm::dot(ax, v[2]);
+      const double r = half.x * std::abs(ax.x) + half.y * std::abs(ax.y) + half.z * std::abs(ax.z);
+      if (min3(p0, p1, p2) > r || max3(p0, p1, p2) < -r) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 bool triangle_overlaps_box(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                            const glm::dvec3& centre, const glm::dvec3& half) {
   const glm::dvec3 v[3] = {a - centre, b - centre, c - centre};
@@ -45,8 +69,8 @@ bool triangle_overlaps_box(const glm::dvec3& a, const glm::dvec3& b, const glm::
   // inside the box means the triangle is inside it: overlap, without the other axes.
   bool inside = true;
   for (int k = 0; k < 3; ++k) {
-    const double lo = std::min({v[0][k], v[1][k], v[2][k]});
-    const double hi = std::max({v[0][k], v[1][k], v[2][k]});
+    const double lo = min3(v[0][k], v[1][k], v[2][k]);
+    const double hi = max3(v[0][k], v[1][k], v[2][k]);
     if (lo > half[k] || hi < -half[k]) return false;
     inside = inside && lo >= -half[k] && hi <= half[k];
   }
@@ -58,19 +82,53 @@ bool triangle_overlaps_box(const glm::dvec3& a, const glm::dvec3& b, const glm::
     const double r = half.x * std::abs(n.x) + half.y * std::abs(n.y) + half.z * std::abs(n.z);
     if (std::abs(glm::dot(n, v[0])) > r) return false;
   }
-  // 3. The nine cross products of box axes and triangle edges.
-  for (int i = 0; i < 3; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      glm::dvec3 axis_k(0.0);
-      axis_k[k] = 1.0;
-      const glm::dvec3 ax = glm::cross(axis_k, e[i]);
-      if (glm::dot(ax, ax) == 0) continue;
-      const double p0 = glm::dot(ax, v[0]), p1 = glm::dot(ax, v[1]), p2 = glm::dot(ax, v[2]);
-      const double r = half.x * std::abs(ax.x) + half.y * std::abs(ax.y) + half.z * std::abs(ax.z);
-      if (std::min({p0, p1, p2}) > r || std::max({p0, p1, p2}) < -r) return false;
-    }
+  // 3. The nine cross products of box axes and triangle edges. glm::cross(a_k, e) with a_k a
+  // unit axis is (+-0, -e.z, e.y), (e.z, +-0, -e.x), (-e.y, e.x, +-0), and every product of its
+  // zero with a finite value is a zero that leaves the sums it joins as they are: so for
+  // finite inputs the two nonzero terms alone give the same dot products, squared length and
+  // radius to the bit (a - b is a + (-b) in IEEE arithmetic), and so the same decisions, -0
+  // against +0 included (they compare equal). A third of the generic form's multiplies, and
+  // the walk's cost (the 128 x 128 sphere: 268 triangles a frame, most across the box's
+  // edge). The sum of magnitudes is finite only where every v, e and half is.
+  double magnitude = std::abs(half.x) + std::abs(half.y) + std::abs(half.z);
+  for (const glm::dvec3& x : v) magnitude += std::abs(x.x) + std::abs(x.y) + std::abs(x.z);
+  if (!(magnitude <= std::numeric_limits<double>::max()))
+    return !edge_axes_separate_generic(v, e, half);
+  auto separates = [&](double p0, double p1, double p2, double r) {
+    return min3(p0, p1, p2) > r || max3(p0, p1, p2) < -r;
+  };
+  for (const glm::dvec3& ei : e) {
+    if (ei.z * ei.z + ei.y * ei.y != 0 &&  // a_x x e = (0, -e.z, e.y)
+        separates(ei.y * v[0].z - ei.z * v[0].y, ei.y * v[1].z - ei.z * v[1].y,
+                  ei.y * v[2].z - ei.z * v[2].y, half.y * std::abs(ei.z) + half.z * std::abs(ei.y)))
+      return false;
+    if (ei.z * ei.z + ei.x * ei.x != 0 &&  // a_y x e = (e.z, 0, -e.x)
+        separates(ei.z * v[0].x - ei.x * v[0].z, ei.z * v[1].x - ei.x * v[1].z,
+                  ei.z * v[2].x - ei.x * v[2].z, half.x * std::abs(ei.z) + half.z * std::abs(ei.x)))
+      return false;
+    if (ei.y * ei.y + ei.x * ei.x != 0 &&  // a_z x e = (-e.y, e.x, 0)
+        separates(ei.x * v[0].y - ei.y * v[0].x, ei.x * v[1].y - ei.y * v[1].x,
+                  ei.x * v[2].y - ei.y * v[2].x, half.x * std::abs(ei.y) + half.y * std::abs(ei.x)))
+      return false;
   }
   return true;
+}
+
+bool faces_projector(const glm::dvec3& n, const glm::dvec3& axis, double threshold) {
+  const double x = glm::dot(n, axis);
+  // The paper's threshold 0 without the square root and the division: the quotient x / |n|
+  // is positive exactly where x is and |n| is positive and finite, unless it underflows to 0;
+  // with x > 1e-150 and n.n in [1e-300, 1e300] it is at least 1e-300. Elsewhere (a tiny or
+  // huge triangle, or a NaN) the quotient itself. (Each visited triangle's square root and
+  // division, one after the other, were the walk's latency; same decisions.)
+  if (threshold == 0) {
+    if (!(x > 0)) return false;  // x / |n| <= 0, or NaN, or the zero normal's 0
+    const double nn = glm::dot(n, n);
+    if (x > 1e-150 && nn >= 1e-300 && nn <= 1e300) return true;
+  }
+  const double len = glm::length(n);
+  const double facing = len > 0 ? x / len : 0.0;
+  return facing > threshold;
 }
 
 namespace {
@@ -131,10 +189,8 @@ int64_t restrict_projector(const mesh::TriangleMesh& mesh, const mesh::MeshAdjac
     const auto& tri = mesh.triangles[t];
     const glm::dvec3 &a = mesh.positions[tri[0]], &b = mesh.positions[tri[1]],
                      &c = mesh.positions[tri[2]];
-    const glm::dvec3 n = glm::cross(b - a, c - a);
-    const double len = glm::length(n);
-    const double facing = len > 0 ? glm::dot(n, projector.axis) / len : 0.0;
-    if (!(facing > options.facing_threshold)) continue;
+    if (!faces_projector(glm::cross(b - a, c - a), projector.axis, options.facing_threshold))
+      continue;
     glm::dvec3 v[3];
     for (int k = 0; k < 3; ++k) {
       const glm::dvec3 x = mesh.positions[tri[k]] - projector.centre;

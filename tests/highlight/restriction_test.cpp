@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "glint/highlight/restriction.h"
 #include "glint/mesh/adjacency.h"
@@ -249,4 +251,130 @@ TEST_CASE("corrugated sheet: the walk does not cross rejected triangles") {
         (pm.mesh.positions[f[0]].x + pm.mesh.positions[f[1]].x + pm.mesh.positions[f[2]].x) / 3;
     CHECK(std::abs(x - 0.125) < 0.13);  // the seed's crest, not the next one at 0.625
   }
+}
+
+namespace {
+
+// Uniform doubles in [lo, hi) from a fixed seed.
+struct SplitMix {
+  explicit SplitMix(uint64_t seed) : state(seed) {}
+  uint64_t state;
+  double uniform(double lo, double hi) {
+    uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    z ^= z >> 31;
+    return lo + (hi - lo) * double(z >> 11) * 0x1.0p-53;
+  }
+};
+
+// triangle_overlaps_box as it was written before its edge axes were specialised (at 6bf66b3:
+// glm::cross with the unit axes, std::min / std::max of initializer lists). Returns whether
+// they overlap, and in *step the step that decided (1 the bounding boxes, 2 the normal, 3 an
+// edge axis, 4 none separated).
+bool generic_overlaps_box(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                          const glm::dvec3& centre, const glm::dvec3& half, int* step) {
+  const glm::dvec3 v[3] = {a - centre, b - centre, c - centre};
+  bool inside = true;
+  *step = 1;
+  for (int k = 0; k < 3; ++k) {
+    const double lo = std::min({v[0][k], v[1][k], v[2][k]});
+    const double hi = std::max({v[0][k], v[1][k], v[2][k]});
+    if (lo > half[k] || hi < -half[k]) return false;
+    inside = inside && lo >= -half[k] && hi <= half[k];
+  }
+  if (inside) return true;
+  const glm::dvec3 e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
+  const glm::dvec3 n = glm::cross(e[0], e[1]);
+  *step = 2;
+  if (glm::dot(n, n) > 0) {
+    const double r = half.x * std::abs(n.x) + half.y * std::abs(n.y) + half.z * std::abs(n.z);
+    if (std::abs(glm::dot(n, v[0])) > r) return false;
+  }
+  *step = 3;
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      glm::dvec3 axis_k(0.0);
+      axis_k[k] = 1.0;
+      const glm::dvec3 ax = glm::cross(axis_k, e[i]);
+      if (glm::dot(ax, ax) == 0) continue;
+      const double p0 = glm::dot(ax, v[0]), p1 = glm::dot(ax, v[1]), p2 = glm::dot(ax, v[2]);
+      const double r = half.x * std::abs(ax.x) + half.y * std::abs(ax.y) + half.z * std::abs(ax.z);
+      if (std::min({p0, p1, p2}) > r || std::max({p0, p1, p2}) < -r) return false;
+    }
+  }
+  *step = 4;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("triangle_overlaps_box: the same decisions as the generic separating-axis test") {
+  // Triangles about a box, their corners on a grid of quarter half-sizes (so that vertices
+  // lie on the box's faces, edges run along the axes, triangles are degenerate or touch the
+  // box along an edge axis) or anywhere, at scales from 1e-160 to 1e150, and with inf and NaN
+  // coordinates; the decisions must be the generic test's, one by one.
+  SplitMix rng(2027);
+  int decided_by_edges = 0, kept = 0, rejected = 0;
+  const double scales[] = {1.0, 1e-160, 1e150, 3.7e-3};
+  for (int trial = 0; trial < 60000; ++trial) {
+    const double s = scales[trial % 4];
+    const glm::dvec3 centre = s * glm::dvec3(rng.uniform(-1, 1), rng.uniform(-1, 1), 0.0);
+    const glm::dvec3 half =
+        s * glm::dvec3(rng.uniform(0.2, 1.5), rng.uniform(0.2, 1.5), rng.uniform(0.2, 1.5));
+    const bool grid = trial % 3 != 0;
+    glm::dvec3 p[3];
+    for (glm::dvec3& x : p)
+      for (int k = 0; k < 3; ++k) {
+        const double u = grid ? 0.25 * std::floor(rng.uniform(-10, 10)) : rng.uniform(-2.5, 2.5);
+        x[k] = centre[k] + u * half[k];
+      }
+    if (trial % 11 == 0) p[2] = p[trial % 2];  // a degenerate triangle
+    if (trial % 97 == 0) p[trial % 3][trial % 2] = std::numeric_limits<double>::infinity();
+    if (trial % 101 == 0) p[trial % 3][2] = std::numeric_limits<double>::quiet_NaN();
+    int step = 0;
+    const bool expected = generic_overlaps_box(p[0], p[1], p[2], centre, half, &step);
+    const bool got = triangle_overlaps_box(p[0], p[1], p[2], centre, half);
+    if (got != expected) {
+      CAPTURE(trial);
+      CAPTURE(step);
+      CHECK(got == expected);
+    }
+    decided_by_edges += step == 3 ? 1 : 0;
+    (expected ? kept : rejected) += 1;
+  }
+  // The cases the specialised axes decide are many (not a test of steps 1 and 2 alone).
+  CHECK(decided_by_edges > 1000);
+  CHECK(kept > 5000);
+  CHECK(rejected > 5000);
+}
+
+TEST_CASE("faces_projector: the same decisions as the normalised dot product") {
+  // n of every magnitude (subnormal to 1e300, zero, inf, NaN), unit and non-unit axes (a huge
+  // axis with a tiny normal: x / |n| > 0 where n.n underflows to 0, and |n| is 0 there),
+  // thresholds 0 and not.
+  SplitMix rng(7);
+  int kept = 0, total = 0;
+  const double magnitudes[] = {1.0, 1e-155, 1e-170, 1e-320, 1e150, 1e160, 0.0};
+  const double thresholds[] = {0.0, 0.0, 0.3, -0.2};
+  for (int trial = 0; trial < 40000; ++trial) {
+    const glm::dvec3 dir(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    glm::dvec3 n = magnitudes[trial % 7] * dir;
+    if (trial % 53 == 0) n.x = std::numeric_limits<double>::infinity();
+    if (trial % 59 == 0) n.y = std::numeric_limits<double>::quiet_NaN();
+    glm::dvec3 axis = glm::normalize(glm::dvec3(rng.uniform(-1, 1), rng.uniform(-1, 1), 1.0));
+    if (trial % 5 == 0) axis *= 1e30;
+    if (trial % 5 == 1) axis = glm::normalize(dir + 0.01 * axis);  // nearly along n
+    const double t = thresholds[trial % 4];
+    const double len = glm::length(n);
+    const bool expected = (len > 0 ? glm::dot(n, axis) / len : 0.0) > t;
+    if (faces_projector(n, axis, t) != expected) {
+      CAPTURE(trial);
+      CHECK(faces_projector(n, axis, t) == expected);
+    }
+    kept += expected ? 1 : 0;
+    ++total;
+  }
+  CHECK(kept > total / 4);
+  CHECK(kept < 3 * total / 4);
 }

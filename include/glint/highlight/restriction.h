@@ -87,6 +87,11 @@ class RestrictionWorkspaces {
 bool triangle_overlaps_box(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                            const glm::dvec3& centre, const glm::dvec3& half);
 
+// The facing test (c): n / |n| . axis > threshold, n a triangle's (unnormalised) face normal,
+// axis a unit vector; a zero normal's facing is 0. Exact in double: the same decisions as
+// that quotient computed and compared.
+bool faces_projector(const glm::dvec3& n, const glm::dvec3& axis, double threshold);
+
 // Inputs: mesh (#V positions, #F triangles, object space), its adjacency, the projector,
 // the seed triangle (in [0, #F)), options, workspace. Output: *kept = the ids of the kept
 // triangles in increasing order (cleared first; its capacity is reused). Returns the number
