@@ -279,41 +279,25 @@ void draw_tile_buffers(const DrawCall* calls, CallScratch* s, const TileCommand*
 // The tiles' order in the pool's run (order[chunk] = tile), from each tile's cost. The pool
 // hands each of its n participants a contiguous block of chunks, run from the front, and a
 // participant that runs dry takes the others' chunks from their backs; the run ends when its
-// last tile does. In row order the 512 x 512 sphere's tile run at 2 threads ended 34 us of 458
-// after the worker ran dry: the caller's block (the upper half) ends in the sphere's centre
-// rows, and the worker took those heavy tiles from its back one at a time. So each block keeps
-// its tiles (a thread keeps its part of the image, which its caches hold) but runs them
-// heaviest first: what is left at a block's back for a thief is its lightest tiles. The order
-// is a function of the costs alone (ties by tile index), and each tile's output is its own:
-// any order gives the same bits. With fewer than four tiles a participant the blocks are
-// dealt by cost instead (below): the 128 x 128 sphere's 4 tiles at 2 threads, one of them
-// holding the highlight, left a tail of 21-28 us of a 92-121 us tile run in row blocks, and
-// 9-12 us dealt (`build/tools/pool_trace scenes/table_sphere.json 128 128 2 2000`, session 22).
+// last tile does. Each block keeps its tiles in row order -- whole rows of tiles, so that a
+// thread keeps its part of the image, and (where the mesh's order follows the screen, as
+// setup's blocks of groups do the mesh's) the tiles whose triangles it set up -- but runs them
+// heaviest first: what is left at a block's back for a thief is its lightest tiles (in row
+// order the 512 x 512 sphere's tile run at 2 threads ended 34 us of 458 after the worker ran
+// dry, taking the heavy centre rows from its back one at a time). The order is a function of
+// the costs alone (ties by tile index), and each tile's output is its own: any order gives
+// the same bits. Not dealt by cost where there are few tiles a participant (4a4f0b9 to
+// 481edae): the 128 x 128 sphere's 4 tiles at 2 threads went to the threads crosswise (the
+// caller tiles 1 and 2), so that each thread read the records the other set up, wrote rows of
+// the image the other wrote, and the frame took 0.184 ms against 0.142 in row blocks (session
+// 27, docs/performance.md), the balance it bought (a tail of 9-12 us against 21-28 us) being
+// the smaller part.
 void order_tiles(const std::vector<int64_t>& cost, int n, std::vector<int32_t>& order) {
   const int64_t count = int64_t(cost.size());
   order.resize(size_t(count));
   for (int64_t t = 0; t < count; ++t) order[size_t(t)] = int32_t(t);
   n = int(std::clamp<int64_t>(n, 1, std::max<int64_t>(count, 1)));
   auto heavier = [&](int32_t a, int32_t b) { return cost[size_t(a)] > cost[size_t(b)]; };
-  if (n > 1 && count < 4 * int64_t(n)) {
-    // A few tiles a participant (the 128 x 128 sphere: 4 tiles, 2 threads): too few for the
-    // thieves to even out the blocks, so the blocks are dealt instead, heaviest tile first to
-    // the block with the least cost so far and room left (the blocks' sizes are run()'s).
-    std::vector<int32_t> sorted(order);
-    std::stable_sort(sorted.begin(), sorted.end(), heavier);
-    std::vector<int64_t> load(size_t(n), 0), filled(size_t(n), 0);
-    for (int32_t t : sorted) {
-      int best = -1;
-      for (int w = 0; w < n; ++w) {
-        const int64_t size = count * (w + 1) / n - count * w / n;
-        if (filled[size_t(w)] < size && (best < 0 || load[size_t(w)] < load[size_t(best)]))
-          best = w;
-      }
-      order[size_t(count * best / n + filled[size_t(best)]++)] = t;
-      load[size_t(best)] += cost[size_t(t)];
-    }
-    return;
-  }
   for (int w = 0; w < n; ++w)  // block w is [count w / n, count (w + 1) / n), as run() splits
     std::stable_sort(order.begin() + count * w / n, order.begin() + count * (w + 1) / n, heavier);
 }
