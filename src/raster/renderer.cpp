@@ -42,6 +42,7 @@ struct CallScratch {
   // prepare_calls: this call's first chunk in the shared vertex run and first group in the
   // shared setup run, its number of setup chunks and groups, and its setup context.
   int64_t first_vertex_chunk = 0, first_group = 0, setup_chunks = 0;
+  std::vector<int> group_order;  // calls[0]'s: the setup run's calls in run order
   int64_t bin_groups = 0, chunks_per_group = 1;
   detail::SetupContext setup;
 };
@@ -159,21 +160,37 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
     shade(c, begin, std::min<int64_t>(calls[c].vertex_count, begin + kVertexChunk));
   });
   stats[0].vertex_ms += ms_since(t0);
+  // The setup run's groups: the late calls' first, then the others', each call's in order.
+  // The late calls' vertices were shaded beside, by the vertex run's chunk 0, which the
+  // caller runs (the front of its block); the setup run's front is the caller's too, so their
+  // setup reads vertices in its own caches. Last, as they were, the worker set up the
+  // highlight draw from the caller's vertices: 10 us against the base groups' 3 (the 128 x
+  // 128 sphere at 2 threads; the frame 0.951 of that, session 27).
+  std::vector<int>& group_order = s[0].group_order;  // run position -> call
+  group_order.clear();
+  for (int c = 0; c < n; ++c)
+    if (late(c)) group_order.push_back(c);
+  for (int c = 0; c < n; ++c)
+    if (!late(c)) group_order.push_back(c);
   int64_t bin_groups = 0;  // of all calls
+  for (const int c : group_order) {
+    s[c].first_group = bin_groups;
+    bin_groups += s[c].bin_groups;
+  }
   for (int c = 0; c < n; ++c) {
     ++stats[c].draws;
     stats[c].triangles_in += calls[c].triangle_count;
-    s[c].first_group = bin_groups;
-    bin_groups += s[c].bin_groups;
   }
 
   // Setup and binning, one group of one call's setup chunks per task. Setup checks each
   // triangle's vertex indices before it reads them (the pool rethrows the lowest group's
   // error, and a group's chunks run in order, so the message names the draw's first bad
-  // triangle).
+  // triangle; of several bad draws, the first in the run's order).
   t0 = std::chrono::steady_clock::now();
   pool.run(bin_groups, [&](int64_t g) {
-    const int c = call_of(g, &CallScratch::first_group);
+    int k = int(group_order.size()) - 1;  // the last call in run order that starts at or before g
+    while (k > 0 && s[group_order[size_t(k)]].first_group > g) --k;
+    const int c = group_order[size_t(k)];
     CallScratch& sc = s[c];
     const int64_t j = g - sc.first_group;
     const int64_t k0 = j * sc.chunks_per_group;
