@@ -23,6 +23,13 @@ add_executable(pool_handoff perf/pool_handoff.cpp)
 target_link_libraries(pool_handoff PRIVATE glint_core)
 set_target_properties(pool_handoff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
 
+# vcpu_probe: how the first two CPUs share work and data (cache-line hand-offs, remote lines,
+# private buffers written side by side), for reading 2-thread timings
+# (studies/perf/vcpu_probe.cpp, docs/performance.md). build/tools/vcpu_probe.
+add_executable(vcpu_probe perf/vcpu_probe.cpp)
+target_link_libraries(vcpu_probe PRIVATE Threads::Threads)
+set_target_properties(vcpu_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+
 # port_study: a port's error by kind of pixel (silhouette, texture border, interior), for
 # tools/port_study.sh and docs/porting.md. build/tools/port_study.
 add_executable(port_study port_study/port_study.cpp)
