@@ -165,7 +165,7 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
   // caller runs (the front of its block); the setup run's front is the caller's too, so their
   // setup reads vertices in its own caches. Last, as they were, the worker set up the
   // highlight draw from the caller's vertices: 10 us against the base groups' 3 (the 128 x
-  // 128 sphere at 2 threads; the frame 0.951 of that, session 27).
+  // 128 sphere at 2 threads; its frame 0.936 of that, session 27).
   std::vector<int>& group_order = s[0].group_order;  // run position -> call
   group_order.clear();
   for (int c = 0; c < n; ++c)
