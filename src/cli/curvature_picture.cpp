@@ -53,7 +53,7 @@ class ArrayVertexShader final : public raster::VertexShader {
     for (int32_t i = begin; i < end; ++i) {
       clip[i - begin] = clip_[i];
       for (int k = 0; k < layout_.count; ++k)
-        varyings[(i - begin) * raster::kMaxVaryings + k] = values_[size_t(i) * layout_.count + k];
+        varyings[(i - begin) * layout_.count + k] = values_[size_t(i) * layout_.count + k];
     }
   }
 

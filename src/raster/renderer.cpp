@@ -32,7 +32,7 @@ constexpr int64_t kMaxBinGroups = 64;
 // draw call of a draw_tiles sequence (draw uses the first).
 struct CallScratch {
   std::vector<glm::vec4> clip;  // [vertex_count] vertex shader output positions
-  std::vector<float> varyings;  // [vertex_count * kMaxVaryings]
+  std::vector<float> varyings;  // [vertex_count * layout.count]: VertexShader's packed rows
   detail::PostVertices post;    // [vertex_count] window data
   std::vector<detail::SetupChunk> chunks;
   std::vector<detail::BinGroup> groups;  // [bin_groups]: groups of chunks_per_group chunks
@@ -100,7 +100,8 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
     sc.layout = calls[c].vertex_shader->varyings();
     const size_t nv = size_t(calls[c].vertex_count);
     if (sc.clip.size() < nv) sc.clip.resize(nv);
-    if (sc.varyings.size() < nv * kMaxVaryings) sc.varyings.resize(nv * kMaxVaryings);
+    const size_t nvar = size_t(sc.layout.count);
+    if (sc.varyings.size() < nv * nvar) sc.varyings.resize(nv * nvar);
     if (sc.post.X.size() < nv) sc.post.resize(nv);
     sc.setup_chunks = (calls[c].triangle_count + kSetupChunk - 1) / kSetupChunk;
     if (int64_t(sc.chunks.size()) < sc.setup_chunks) sc.chunks.resize(size_t(sc.setup_chunks));
@@ -118,7 +119,7 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
   auto shade = [&](int c, int64_t begin, int64_t end) {
     CallScratch& sc = s[c];
     calls[c].vertex_shader->shade_vertices(int32_t(begin), int32_t(end), sc.clip.data() + begin,
-                                           sc.varyings.data() + begin * kMaxVaryings);
+                                           sc.varyings.data() + begin * sc.layout.count);
     detail::window_vertices(sc.clip.data(), begin, end, guard, W, H, sc.post, isa);
   };
   int64_t vertex_chunks = 0;  // of the calls that are not late

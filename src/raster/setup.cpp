@@ -424,7 +424,7 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
     if ((uint32_t(tri[0]) >= nv) | (uint32_t(tri[1]) >= nv) | (uint32_t(tri[2]) >= nv)) [[unlikely]]
       throw_bad_index(prim, tri, ctx.vertex_count);
     const uint8_t c0 = post_outcode[tri[0]], c1 = post_outcode[tri[1]], c2 = post_outcode[tri[2]];
-    const float* flat = varyings + size_t(tri[0]) * kMaxVaryings;  // provoking vertex
+    const float* flat = varyings + size_t(tri[0]) * size_t(nvar);  // provoking vertex
     if (((c0 | c1 | c2) & kOutNonFinite) || (c0 & c1 & c2)) {      // bad, or all outside one plane
       ++culled;
       continue;
@@ -445,7 +445,7 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
       auto vertex = [&](int k) {
         const int32_t v = tri[size_t(k)];
         return WindowVertex{
-            X[k], Y[k], post_z[v], post_inv_w[v], varyings + size_t(v) * kMaxVaryings, 0};
+            X[k], Y[k], post_z[v], post_inv_w[v], varyings + size_t(v) * size_t(nvar), 0};
       };
       const size_t before = triangles_out.count();
       emit<false>(vertex, area2, front, prim, flat, W, H, fixups, triangles_out);
@@ -461,7 +461,7 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
       const glm::vec4& c = ctx.clip[tri[i]];
       ClipVertex& cv = buf[0][i];
       cv.p[0] = c.x, cv.p[1] = c.y, cv.p[2] = c.z, cv.p[3] = c.w;
-      const float* src = ctx.varyings + size_t(tri[i]) * kMaxVaryings;
+      const float* src = ctx.varyings + size_t(tri[i]) * size_t(nvar);
       std::copy(src, src + nvar, cv.v);
       cv.original = tri[i];
     }
@@ -482,7 +482,7 @@ void setup_triangles(const SetupContext& ctx, const std::array<int32_t, 3>* tria
       if (cv.original >= 0) {  // an original vertex: exactly the data its neighbours use
         const int32_t v = cv.original;
         w[i] = {
-            post.X[v], post.Y[v], post.z[v], post.inv_w[v], ctx.varyings + size_t(v) * kMaxVaryings,
+            post.X[v], post.Y[v], post.z[v], post.inv_w[v], ctx.varyings + size_t(v) * size_t(nvar),
             0};
       } else {
         const glm::vec4 c(float(cv.p[0]), float(cv.p[1]), float(cv.p[2]),

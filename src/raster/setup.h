@@ -56,8 +56,8 @@ struct SetupTriangle {
   int64_t area2;        // twice the signed area in 16.16 units (y down)
   float z[3];           // z / w
   float inv_w[3];       // 1 / w
-  const float* var[3];  // [kMaxVaryings] varyings of each vertex
-  const float* flat;    // [kMaxVaryings] varyings of the provoking vertex
+  const float* var[3];  // [layout.count] varyings of each vertex
+  const float* flat;    // [layout.count] varyings of the provoking vertex
   int32_t bbox[4];      // inclusive pixel bounds x0, y0, x1, y1, inside the target
   int32_t primitive;    // index in the draw's triangle list
   bool front_facing;
@@ -84,7 +84,7 @@ struct SetupContext {
   VaryingLayout layout;
   int32_t vertex_count = 0;         // the draw's; setup_triangles checks each index against it
   const glm::vec4* clip = nullptr;  // [vertex_count]
-  const float* varyings = nullptr;  // [vertex_count * kMaxVaryings]
+  const float* varyings = nullptr;  // [vertex_count * layout.count] (VertexShader's rows)
   const PostVertices* post = nullptr;
 };
 

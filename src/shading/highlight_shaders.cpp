@@ -31,8 +31,8 @@ void HighlightVertexShader::shade_vertices(int32_t begin, int32_t end, glm::vec4
     const HighlightProjection& proj = projections_[size_t(hv.projector)];
     const glm::dvec4 p(mesh_.positions[size_t(hv.vertex)], 1.0);
     clip[i - begin] = glm::vec4(clip_from_object_ * p);
-    float* out = varyings + size_t(i - begin) * raster::kMaxVaryings;
-    out[0] = hv.uv.x, out[1] = hv.uv.y;  // eq. 9, computed when the draw was assembled
+    float* out = varyings + size_t(i - begin) * 5;  // varyings(): 5, packed
+    out[0] = hv.uv.x, out[1] = hv.uv.y;             // eq. 9, computed when the draw was assembled
     out[2] = proj.tint.r, out[3] = proj.tint.g, out[4] = proj.tint.b;
   }
 }

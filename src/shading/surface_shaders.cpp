@@ -155,9 +155,9 @@ __attribute__((target("avx2"))) int32_t shade_vertices_avx2(
                       _mm256_mul_pd(n[2], n[2]));
     const __m256d inv = _mm256_div_pd(one, _mm256_sqrt_pd(dot));
     for (int r = 0; r < 3; ++r) _mm_store_ps(v[3 + r], _mm256_cvtpd_ps(_mm256_mul_pd(n[r], inv)));
-    const int first = with_position ? 0 : 3;
+    const int first = with_position ? 0 : 3, count = 6 - first;
     for (int k = 0; k < 4; ++k) {
-      float* out = varyings + size_t(i - begin + k) * kMaxVaryings;
+      float* out = varyings + size_t(i - begin + k) * size_t(count);
       for (int r = first; r < 6; ++r) out[r - first] = v[r][k];
     }
   }
@@ -171,6 +171,7 @@ void SurfaceVertexShader::shade_vertices(int32_t begin, int32_t end, glm::vec4* 
                                          float* varyings) const {
   int32_t i = begin;
   const bool with_position = layout_ == SurfaceVaryings::kPositionAndNormal;
+  const size_t count = with_position ? 6 : 3;  // varyings(), packed
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
   if (isa_ == VectorIsa::kAvx2)
     i = shade_vertices_avx2(clip_from_object_, world_from_object_, normal_from_object_,
@@ -181,7 +182,7 @@ void SurfaceVertexShader::shade_vertices(int32_t begin, int32_t end, glm::vec4* 
     const glm::dvec4 p(mesh_.positions[i], 1.0);
     clip[i - begin] = glm::vec4(clip_from_object_ * p);
     const glm::dvec3 n = glm::normalize(normal_from_object_ * mesh_.normals[i]);
-    float* out = varyings + size_t(i - begin) * kMaxVaryings;
+    float* out = varyings + size_t(i - begin) * count;
     if (with_position) {
       const glm::dvec3 w = glm::dvec3(world_from_object_ * p);
       out[0] = float(w.x), out[1] = float(w.y), out[2] = float(w.z);
@@ -198,13 +199,21 @@ VaryingLayout GouraudVertexShader::varyings() const { return perspective_varying
 
 void GouraudVertexShader::shade_vertices(int32_t begin, int32_t end, glm::vec4* clip,
                                          float* varyings) const {
-  surface_.shade_vertices(begin, end, clip, varyings);
+  // The surface's position and normal (6 varyings) a block at a time on the stack, each
+  // vertex's colour then into its row of 3.
+  constexpr int32_t kBlock = 64;
+  float surface[kBlock * 6];
   const auto& u = uniforms_;
-  for (int32_t i = begin; i < end; ++i) {
-    float* v = varyings + size_t(i - begin) * kMaxVaryings;
-    const glm::vec3 c = blinn_phong(u.material, u.lights.data(), int(u.lights.size()), u.view,
-                                    read3(v), glm::normalize(read3(v + 3)));
-    v[0] = c.x, v[1] = c.y, v[2] = c.z;
+  for (int32_t b = begin; b < end; b += kBlock) {
+    const int32_t e = std::min(end, b + kBlock);
+    surface_.shade_vertices(b, e, clip + (b - begin), surface);
+    for (int32_t i = b; i < e; ++i) {
+      const float* v = surface + size_t(i - b) * 6;
+      const glm::vec3 c = blinn_phong(u.material, u.lights.data(), int(u.lights.size()), u.view,
+                                      read3(v), glm::normalize(read3(v + 3)));
+      float* out = varyings + size_t(i - begin) * 3;
+      out[0] = c.x, out[1] = c.y, out[2] = c.z;
+    }
   }
 }
 

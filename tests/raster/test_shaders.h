@@ -26,7 +26,7 @@ class ArrayVertexShader : public VertexShader {
     for (int32_t i = begin; i < end; ++i) {
       out_clip[i - begin] = clip[i];
       for (int k = 0; k < layout.count; ++k)
-        out_varyings[(i - begin) * kMaxVaryings + k] = values[size_t(i) * layout.count + k];
+        out_varyings[(i - begin) * layout.count + k] = values[size_t(i) * layout.count + k];
     }
   }
   // Adds a vertex given in window coordinates (pixels, y down) at depth z, w = 1, scaled by

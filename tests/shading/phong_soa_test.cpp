@@ -184,9 +184,9 @@ TEST_CASE("surface vertex shader: the AVX2 vertex loop gives the baseline's bits
     const SurfaceVertexShader vs(mesh, uniforms);
     const int32_t n = int32_t(mesh.positions.size());
     clip.assign(size_t(n), glm::vec4(0));
-    varyings.assign(size_t(n) * raster::kMaxVaryings, 0.0f);
+    varyings.assign(size_t(n) * 6, 0.0f);                     // 6 varyings a vertex, packed
     vs.shade_vertices(0, 501, clip.data(), varyings.data());  // two calls: a tail in each
-    vs.shade_vertices(501, n, clip.data() + 501, varyings.data() + 501 * raster::kMaxVaryings);
+    vs.shade_vertices(501, n, clip.data() + 501, varyings.data() + 501 * 6);
   };
   std::vector<glm::vec4> clip_base, clip_wide;
   std::vector<float> var_base, var_wide;
@@ -195,8 +195,7 @@ TEST_CASE("surface vertex shader: the AVX2 vertex loop gives the baseline's bits
   CHECK(std::memcmp(clip_base.data(), clip_wide.data(), clip_base.size() * sizeof(glm::vec4)) == 0);
   CHECK(std::memcmp(var_base.data(), var_wide.data(), var_base.size() * sizeof(float)) == 0);
   int nan_normals = 0;
-  for (size_t i = 0; i < mesh.positions.size(); ++i)
-    nan_normals += std::isnan(var_base[i * raster::kMaxVaryings + 3]);
+  for (size_t i = 0; i < mesh.positions.size(); ++i) nan_normals += std::isnan(var_base[i * 6 + 3]);
   CHECK(nan_normals == 11);  // the zero normals: the NaN path is compared too
 
   // Through the float outputs an order of the double operations shows only where it moves a
@@ -215,7 +214,7 @@ TEST_CASE("surface vertex shader: the AVX2 vertex loop gives the baseline's bits
     tie.isa = isa;
     const SurfaceVertexShader vs(one, tie);
     std::vector<glm::vec4> clip(5);
-    std::vector<float> varyings(5 * raster::kMaxVaryings);
+    std::vector<float> varyings(5 * 6);
     vs.shade_vertices(0, 5, clip.data(), varyings.data());
     for (const glm::vec4& c : clip) CHECK(c.x == std::nextafter(1.0f, 2.0f));
   }

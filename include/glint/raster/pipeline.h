@@ -65,7 +65,10 @@ class VertexShader {
   virtual VaryingLayout varyings() const = 0;
   // For every vertex i in [begin, end) of the draw's vertex buffer write
   //   clip[i - begin]                              the clip-space position,
-  //   varyings[(i - begin) * kMaxVaryings + k]     varying k < varyings().count.
+  //   varyings[(i - begin) * count + k]            varying k < count = varyings().count
+  // (packed: a vertex's varyings follow the one before's, so that the three of a Phong pass
+  // take 12 bytes a vertex, not a 64-byte line; setup and the fragment batches read them
+  // through pointers, and a frame's 2 threads hand them from one core to the other).
   virtual void shade_vertices(int32_t begin, int32_t end, glm::vec4* clip,
                               float* varyings) const = 0;
 };
