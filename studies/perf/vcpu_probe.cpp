@@ -15,6 +15,8 @@
 //     iteration (the core's adders busy: two hyperthreads of one core would halve it).
 //
 // usage: vcpu_probe [REPEATS]   (default 5; the median of the repeats is printed)
+//        vcpu_probe --handoff [REPEATS]   (probe 1 alone: its median in ns, a bare number, for
+//        studies/perf/core_states.py, which classes each of its rounds by it)
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
@@ -27,6 +29,7 @@
 #include <cstdlib>
 #include <numeric>
 #include <random>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -152,10 +155,18 @@ double beside_ratio(Work work, Beside beside) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+  const bool handoff_only = argc > 1 && std::string(argv[1]) == "--handoff";
+  const int at = handoff_only ? 2 : 1;
+  const int repeats = argc > at ? std::max(1, std::atoi(argv[at])) : 5;
   if (std::thread::hardware_concurrency() < 2 || !pin(0)) {
     std::fprintf(stderr, "vcpu_probe: needs CPUs 0 and 1\n");
     return 2;
+  }
+  if (handoff_only) {
+    std::vector<double> pp;
+    for (int r = 0; r < repeats; ++r) pp.push_back(ping_pong());
+    std::printf("%.1f\n", median(pp));
+    return 0;
   }
   std::vector<double> pp, remote, local;
   for (int r = 0; r < repeats; ++r) {
