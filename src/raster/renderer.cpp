@@ -3,9 +3,12 @@
 #include "glint/raster/renderer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
 #include <limits>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include <glm/common.hpp>
@@ -26,6 +29,16 @@ constexpr int64_t kSetupChunk = 256;
 // chunks: enough tasks to balance two to a few threads, few enough that a tile's walk over
 // the groups' bins stays short.
 constexpr int64_t kMaxBinGroups = 64;
+// The most vertex chunks (of the calls that are not late) a fused vertex-and-setup run takes
+// (VertexStageBeside::fuse_setup): the small draws, whose frame the runs' fixed costs and
+// the data crossing between threads make up.
+constexpr int64_t kMaxFusedVertexChunks = 32;
+
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
 }  // namespace
 
 // Memory reused across draws: it only grows, so steady-state draws allocate nothing. One per
@@ -140,60 +153,12 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
     return c;
   };
 
-  // Vertex stage, then each vertex's outcode and window position; beside it, the caller's task
-  // and then the late calls' vertices, in chunks of the same size.
-  auto t0 = std::chrono::steady_clock::now();
-  const int64_t side = beside.task ? 1 : 0;
-  pool.run(side + vertex_chunks, [&](int64_t g) {
-    if (g < side) {
-      beside.task();
-      for (const int32_t c : beside.late) {
-        check_call(calls[c], W, H);
-        size_call(c);
-        for (int64_t begin = 0; begin < calls[c].vertex_count; begin += kVertexChunk)
-          shade(c, begin, std::min<int64_t>(calls[c].vertex_count, begin + kVertexChunk));
-      }
-      return;
-    }
-    g -= side;
-    const int c = call_of(g, &CallScratch::first_vertex_chunk);
-    const int64_t begin = (g - s[c].first_vertex_chunk) * kVertexChunk;
-    shade(c, begin, std::min<int64_t>(calls[c].vertex_count, begin + kVertexChunk));
-  });
-  stats[0].vertex_ms += ms_since(t0);
-  // The setup run's groups: the late calls' first, then the others', each call's in order.
-  // The late calls' vertices were shaded beside, by the vertex run's chunk 0, which the
-  // caller runs (the front of its block); the setup run's front is the caller's too, so their
-  // setup reads vertices in its own caches. Last, as they were, the worker set up the
-  // highlight draw from the caller's vertices: 10 us against the base groups' 3 (the 128 x
-  // 128 sphere at 2 threads; its frame 0.936 of that, session 27).
-  std::vector<int>& group_order = s[0].group_order;  // run position -> call
-  group_order.clear();
-  for (int c = 0; c < n; ++c)
-    if (late(c)) group_order.push_back(c);
-  for (int c = 0; c < n; ++c)
-    if (!late(c)) group_order.push_back(c);
-  int64_t bin_groups = 0;  // of all calls
-  for (const int c : group_order) {
-    s[c].first_group = bin_groups;
-    bin_groups += s[c].bin_groups;
-  }
-  for (int c = 0; c < n; ++c) {
-    ++stats[c].draws;
-    stats[c].triangles_in += calls[c].triangle_count;
-  }
-
-  // Setup and binning, one group of one call's setup chunks per task. Setup checks each
-  // triangle's vertex indices before it reads them (the pool rethrows the lowest group's
-  // error, and a group's chunks run in order, so the message names the draw's first bad
-  // triangle; of several bad draws, the first in the run's order).
-  t0 = std::chrono::steady_clock::now();
-  pool.run(bin_groups, [&](int64_t g) {
-    int k = int(group_order.size()) - 1;  // the last call in run order that starts at or before g
-    while (k > 0 && s[group_order[size_t(k)]].first_group > g) --k;
-    const int c = group_order[size_t(k)];
+  // Setup and binning of group j of call c's setup chunks. Setup checks each triangle's
+  // vertex indices before it reads them (the pool rethrows the lowest task's error, and a
+  // group's chunks run in order, so the message names the draw's first bad triangle; of
+  // several bad draws, the first in the run's order).
+  auto setup_group = [&](int c, int64_t j) {
     CallScratch& sc = s[c];
-    const int64_t j = g - sc.first_group;
     const int64_t k0 = j * sc.chunks_per_group;
     const int64_t k1 = std::min(sc.setup_chunks, k0 + sc.chunks_per_group);
     const int32_t count = calls[c].triangle_count;
@@ -203,8 +168,130 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
       detail::setup_triangles(sc.setup, calls[c].triangles, begin, end, sc.chunks[size_t(k)]);
     }
     detail::bin_group(sc.chunks.data() + k0, int(k1 - k0), tiles_x, tiles_y, sc.groups[size_t(j)]);
-  });
+  };
+  // Vertex chunk g of the shared vertex run (of the calls that are not late).
+  auto shade_chunk = [&](int64_t g) {
+    const int c = call_of(g, &CallScratch::first_vertex_chunk);
+    const int64_t begin = (g - s[c].first_vertex_chunk) * kVertexChunk;
+    shade(c, begin, std::min<int64_t>(calls[c].vertex_count, begin + kVertexChunk));
+  };
+  // The late calls, after the task: their vertex stages, in late's order.
+  auto late_vertices = [&] {
+    for (const int32_t c : beside.late) {
+      check_call(calls[c], W, H);
+      size_call(c);
+      for (int64_t begin = 0; begin < calls[c].vertex_count; begin += kVertexChunk)
+        shade(c, begin, std::min<int64_t>(calls[c].vertex_count, begin + kVertexChunk));
+    }
+  };
+  std::vector<int>& group_order = s[0].group_order;  // run position -> call
+  // The call of a shared setup run's group g (the last in run order whose first group is <= g).
+  auto group_call = [&](int64_t g) {
+    int k = int(group_order.size()) - 1;
+    while (k > 0 && s[group_order[size_t(k)]].first_group > g) --k;
+    return group_order[size_t(k)];
+  };
+
+  const int64_t side = beside.task ? 1 : 0;
+  auto t0 = std::chrono::steady_clock::now();
+  if (beside.fuse_setup && side && pool.max_size() > 1 && vertex_chunks <= kMaxFusedVertexChunks) {
+    // One run for both stages (VertexStageBeside::fuse_setup): task 0 is the caller's task,
+    // then the late calls' vertex stages and their setup groups; tasks 1.. are the other calls'
+    // setup groups, each of which first shades whatever vertex chunks are still unclaimed
+    // (claimed one at a time from a shared counter) and then waits until every one is done.
+    // So while the caller runs its task, the worker shades the vertices and sets up the
+    // triangles that read them, from its own caches; the caller takes what setup groups are
+    // left once its task is done. No wait can deadlock: a waiter waits only for chunks already
+    // claimed, and a vertex chunk waits for nothing. Which thread shades or sets up what never
+    // changes a result (each writes only its own outputs).
+    group_order.clear();
+    for (int c = 0; c < n; ++c)
+      if (!late(c)) group_order.push_back(c);
+    int64_t bin_groups = 0;
+    for (const int c : group_order) {
+      s[c].first_group = bin_groups;
+      bin_groups += s[c].bin_groups;
+    }
+    std::atomic<int64_t> next_vertex{0}, vertices_done{0};
+    std::atomic<int64_t> vertices_end_ns{0};
+    std::exception_ptr vertex_error[kMaxFusedVertexChunks];
+    auto ensure_vertices = [&] {
+      for (int64_t g; (g = next_vertex.fetch_add(1, std::memory_order_relaxed)) < vertex_chunks;) {
+        try {
+          shade_chunk(g);
+        } catch (...) {  // counted done all the same, so that no waiter waits for it
+          vertex_error[g] = std::current_exception();
+        }
+        if (vertices_done.fetch_add(1, std::memory_order_acq_rel) + 1 == vertex_chunks)
+          vertices_end_ns.store(std::chrono::steady_clock::now().time_since_epoch().count(),
+                                std::memory_order_relaxed);
+      }
+      for (int spins = 0; vertices_done.load(std::memory_order_acquire) < vertex_chunks; ++spins)
+        spins < 4096 ? cpu_relax() : std::this_thread::yield();
+    };
+    pool.run(1 + bin_groups, [&](int64_t k) {
+      if (k == 0) {
+        beside.task();
+        late_vertices();
+        for (const int32_t c : beside.late)
+          for (int64_t j = 0; j < s[c].bin_groups; ++j) setup_group(c, j);
+        return;
+      }
+      ensure_vertices();
+      const int c = group_call(k - 1);
+      setup_group(c, k - 1 - s[c].first_group);
+    });
+    // A vertex chunk's error (none of glint's vertex shaders throws), the lowest, once no
+    // task's error was rethrown above.
+    for (int64_t g = 0; g < vertex_chunks; ++g)
+      if (vertex_error[g]) std::rethrow_exception(vertex_error[g]);
+    // The vertex stage's time up to its last chunk's end (the caller's task may end later).
+    const auto t_vertices = std::chrono::steady_clock::time_point(
+        std::chrono::steady_clock::duration(vertices_end_ns.load(std::memory_order_relaxed)));
+    const auto t1 = std::chrono::steady_clock::now();
+    const auto split = vertex_chunks > 0 ? std::clamp(t_vertices, t0, t1) : t0;
+    stats[0].vertex_ms += std::chrono::duration<double, std::milli>(split - t0).count();
+    stats[0].setup_ms += std::chrono::duration<double, std::milli>(t1 - split).count();
+  } else {
+    // Vertex stage, then each vertex's outcode and window position; beside it, the caller's
+    // task and then the late calls' vertices, in chunks of the same size.
+    pool.run(side + vertex_chunks, [&](int64_t g) {
+      if (g < side) {
+        beside.task();
+        late_vertices();
+        return;
+      }
+      shade_chunk(g - side);
+    });
+    stats[0].vertex_ms += ms_since(t0);
+    // The setup run's groups: the late calls' first, then the others', each call's in order.
+    // The late calls' vertices were shaded beside, by the vertex run's chunk 0, which the
+    // caller runs (the front of its block); the setup run's front is the caller's too, so
+    // their setup reads vertices in its own caches. Last, as they were, the worker set up the
+    // highlight draw from the caller's vertices: 10 us against the base groups' 3 (the 128 x
+    // 128 sphere at 2 threads; its frame 0.936 of that, session 27).
+    group_order.clear();
+    for (int c = 0; c < n; ++c)
+      if (late(c)) group_order.push_back(c);
+    for (int c = 0; c < n; ++c)
+      if (!late(c)) group_order.push_back(c);
+    int64_t bin_groups = 0;  // of all calls
+    for (const int c : group_order) {
+      s[c].first_group = bin_groups;
+      bin_groups += s[c].bin_groups;
+    }
+    // Setup and binning, one group of one call's setup chunks per task.
+    t0 = std::chrono::steady_clock::now();
+    pool.run(bin_groups, [&](int64_t g) {
+      const int c = group_call(g);
+      setup_group(c, g - s[c].first_group);
+    });
+    stats[0].setup_ms += ms_since(t0);
+  }
+  // (The late calls' triangle counts are the task's, so counted once it has run.)
   for (int c = 0; c < n; ++c) {
+    ++stats[c].draws;
+    stats[c].triangles_in += calls[c].triangle_count;
     for (int64_t k = 0; k < s[c].setup_chunks; ++k) {
       const detail::SetupChunk& chunk = s[c].chunks[size_t(k)];
       stats[c].triangles_culled += chunk.culled;
@@ -212,7 +299,6 @@ void prepare_calls(ThreadPool& pool, const DrawCall* calls, int n, int W, int H,
       stats[c].triangles_rasterized += int64_t(chunk.triangles.size());
     }
   }
-  stats[0].setup_ms += ms_since(t0);
 
   t0 = std::chrono::steady_clock::now();
   for (int c = 0; c < n; ++c) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -30,6 +31,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The largest mesh whose specular-point search may run beside the base draw's vertex stage
+// (render): up to the raster's fused vertex-and-setup run's size (raster/renderer.cpp's
+// kMaxFusedVertexChunks, 32 chunks of 256 vertices). A larger mesh's search is worth its pool.
+constexpr int32_t kSearchBesideVertices = 8192;
+
 }  // namespace
 
 struct FrameRenderer::Buffers {
@@ -38,6 +44,8 @@ struct FrameRenderer::Buffers {
   // that run).
   std::vector<std::vector<highlight::SpecularPoint>> points;
   ThreadPool serial{1};
+  // The last frame's point count (render: where its search runs; SIZE_MAX before the first).
+  size_t last_points = SIZE_MAX;
   highlight::RestrictionWorkspaces walks;
   // Where the highlight texture can paint (made once, from the prepared scene's texture).
   std::optional<shading::HighlightTextureSupport> support;
@@ -68,10 +76,10 @@ FrameRenderer::FrameRenderer(const scene::Scene& scene, const PreparedScene& pre
 
 FrameRenderer::~FrameRenderer() { delete buffers_; }
 
-void FrameRenderer::find_points(const FrameInputs& inputs) {
+void FrameRenderer::find_points(const FrameInputs& inputs, ThreadPool& pool) {
   FrameResult& result = result_;
   highlight::FrameProjectorStats stats;
-  highlight::frame_specular_points(projector_input(inputs, prepared_), pool_, &buffers_->points,
+  highlight::frame_specular_points(projector_input(inputs, prepared_), pool, &buffers_->points,
                                    &stats);
   result.times.specular_points += stats.specular_points_ms;
   result.times.halfway += stats.halfway_ms;
@@ -210,14 +218,23 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   // Specular points and projectors in object space: they need only the geometry. The points'
   // projectors run side by side on the pool, here; a frame of one point (whose one task a pool
   // run would run inline, on this thread alone) makes it beside the base draw's vertex stage
-  // instead (below), when it draws.
+  // instead (below), when it draws. On a small mesh whose last frame had at most one point,
+  // the search goes there too, on this thread alone: its two pool runs bought nothing there
+  // (the 128 x 128 sphere's 25 us on one thread or two), and beside it the worker shades the
+  // base draw's vertices and sets up its triangles (raster::VertexStageBeside::fuse_setup).
+  // Which of the two a frame does is scheduling alone: the points are the same bits on any
+  // pool (highlight/specular_points.h), and a frame that finds more than one point there makes
+  // its projectors on this thread (the next frame searches on the pool again).
   size_t points = 0;
-  if (scene.highlights) {
-    find_points(inputs);
+  const bool search_beside = request.draw && scene.highlights && buf.last_points <= 1 &&
+                             prepared.mesh.vertex_count() <= kSearchBesideVertices;
+  if (scene.highlights && !search_beside) {
+    find_points(inputs, pool_);
     for (const std::vector<highlight::SpecularPoint>& light_points : buf.points)
       points += light_points.size();
+    buf.last_points = points;
   }
-  const bool projector_beside = request.draw && points <= 1;
+  const bool projector_beside = request.draw && (search_beside || points <= 1);
   if (scene.highlights && !projector_beside) make_projectors(inputs, pool_);
   if (!request.draw) {
     result.image = image::Image();
@@ -264,6 +281,12 @@ const FrameResult& FrameRenderer::render(const FrameRequest& request) {
   // no pixel.
   const int32_t late[2] = {highlight, coverage};
   auto projectors_and_geometry = [&] {
+    if (search_beside) {
+      find_points(inputs, buf.serial);
+      buf.last_points = 0;
+      for (const std::vector<highlight::SpecularPoint>& light_points : buf.points)
+        buf.last_points += light_points.size();
+    }
     if (projector_beside) make_projectors(inputs, buf.serial);
     if (!collect_highlight_geometry(uniforms)) return;
     set_highlight_geometry(calls[size_t(highlight)]);

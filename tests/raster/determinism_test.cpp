@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -538,6 +539,34 @@ TEST_CASE("draw_tiles: calls without vertices or triangles between others change
   }
 }
 
+namespace {
+
+// calls[0 .. n) drawn by draw_tiles on one thread, the reference the beside tests compare
+// with: the pixels (-7 where the sink wrote none), how often the sink got each tile, and each
+// call's counters.
+struct TilesReference {
+  Framebuffer image;
+  std::vector<int> tile_calls;
+  std::vector<DrawStats> stats;
+};
+
+size_t tile_count(int W, int H) {
+  return size_t(((W + kTileSize - 1) / kTileSize) * ((H + kTileSize - 1) / kTileSize));
+}
+
+TilesReference reference_tiles(const DrawCall* calls, int n, int W, int H,
+                               std::span<const TileCommand> program) {
+  ThreadPool one(1);
+  Renderer reference(one);
+  TilesReference r{Framebuffer(W, H, glm::vec4(-7.0f), -7.0f),
+                   std::vector<int>(tile_count(W, H), 0), std::vector<DrawStats>(size_t(n))};
+  reference.draw_tiles(calls, n, W, H, CollectingSink(r.image, r.tile_calls), r.stats.data(),
+                       program);
+  return r;
+}
+
+}  // namespace
+
 TEST_CASE("draw_tiles: calls completed beside the vertex stage, as the same calls given whole") {
   // Three calls: 0 and 2 given whole, 1 and the copy of it at 3 late (VertexStageBeside): the
   // task gives call 1's vertex shader its vertices and both late calls their counts and
@@ -586,14 +615,10 @@ TEST_CASE("draw_tiles: calls completed beside the vertex stage, as the same call
     calls[3].state.blend = BlendMode::kPremultipliedOver;
     calls[3].state.depth_test = DepthTest::kAlways;
     const int W = 300, H = 200;
-    const size_t tiles =
-        size_t(((W + kTileSize - 1) / kTileSize) * ((H + kTileSize - 1) / kTileSize));
-    ThreadPool one(1);
-    Renderer reference(one);
-    Framebuffer want(W, H, glm::vec4(-7.0f), -7.0f);
-    std::vector<int> want_calls(tiles, 0);
-    DrawStats want_stats[4];
-    reference.draw_tiles(calls, 4, W, H, CollectingSink(want, want_calls), want_stats, program);
+    const size_t tiles = tile_count(W, H);
+    const TilesReference reference = reference_tiles(calls, 4, W, H, program);
+    const Framebuffer& want = reference.image;
+    const DrawStats* want_stats = reference.stats.data();
     REQUIRE(want_stats[1].fragments_shaded > 1000);
     REQUIRE(want_stats[3].fragments_shaded > 1000);
     for (int threads : {1, 2, 3}) {
@@ -636,6 +661,104 @@ TEST_CASE("draw_tiles: calls completed beside the vertex stage, as the same call
           CHECK(per_call[c].fragments_shaded == want_stats[c].fragments_shaded);
         }
       }
+    }
+  }
+}
+
+TEST_CASE("draw_tiles: a small draw's vertices and setup in one run with the task, as in two") {
+  // A small draw (VertexStageBeside::fuse_setup: at most 32 chunks of 256 vertices, here two
+  // calls of 3,000 vertices, 24 chunks) and a late call: whether its vertex stage and setup
+  // share one run with the task, whose setup groups shade the vertex chunks nobody has claimed
+  // yet, or run one after the other, the pixels and counts are those of the calls given whole,
+  // on any pool and schedule; the fused one opens one run fewer (PoolTrace), so that it is the
+  // path taken. A bad vertex index is reported as in two runs, whichever thread meets it.
+  const RandomScene scene(1000);
+  const WavySoaShader ps;
+  const int32_t nv = int32_t(scene.vs.clip.size());
+  REQUIRE(nv == 3000);
+  const std::vector<std::array<int32_t, 3>> first(scene.tris.begin(), scene.tris.begin() + 600);
+  const std::vector<std::array<int32_t, 3>> rest(scene.tris.begin() + 600, scene.tris.end());
+  const TargetClear clear{glm::vec4(0.1f, 0.2f, 0.3f, 1), 1.0f};
+  const TileCommand program[] = {TileCommand::draw(0), TileCommand::draw(1), TileCommand::draw(2)};
+  DrawCall calls[3];
+  calls[0] = make_call(scene.vs, ps, first, nv);
+  calls[0].clear_first = &clear;
+  calls[1] = make_call(scene.vs, ps, rest, nv);  // the late call, once the task has set it
+  calls[2] = make_call(scene.vs, ps, rest, nv);
+  for (DrawCall& c : calls) {
+    c.state.cull = CullMode::kNone;
+    c.state.depth_test = DepthTest::kLessEqual;
+  }
+  calls[1].state.blend = BlendMode::kAdd;
+  calls[2].state.blend = BlendMode::kPremultipliedOver;
+  const int W = 200, H = 150;
+  const size_t tiles = tile_count(W, H);
+  const TilesReference reference = reference_tiles(calls, 3, W, H, program);
+  const Framebuffer& want = reference.image;
+  const DrawStats* want_stats = reference.stats.data();
+  REQUIRE(want_stats[0].fragments_shaded > 1000);
+  REQUIRE(want_stats[1].fragments_shaded > 1000);
+  for (int threads : {2, 3}) {
+    for (const int delay : {0, 20}) {
+      ThreadPool pool(threads, {uint64_t(threads + delay), delay});
+      Renderer renderer(pool);
+      int64_t runs[2] = {};
+      for (const bool fuse : {true, false}) {
+        DrawCall given[3] = {calls[0], calls[1], calls[2]};
+        given[1].vertex_count = 0, given[1].triangle_count = 0, given[1].triangles = nullptr;
+        int task_runs = 0;
+        auto task = [&] {
+          ++task_runs;
+          given[1].vertex_count = calls[1].vertex_count;
+          given[1].triangles = calls[1].triangles;
+          given[1].triangle_count = calls[1].triangle_count;
+        };
+        const int32_t late[] = {1};
+        VertexStageBeside beside;
+        beside.task = task;
+        beside.late = late;
+        beside.fuse_setup = fuse;
+        PoolTrace trace;
+        trace.events.resize(size_t(pool.max_size()));
+        pool.set_trace(&trace);
+        Framebuffer got(W, H, glm::vec4(-7.0f), -7.0f);
+        std::vector<int> tile_calls(tiles, 0);
+        DrawStats per_call[3];
+        renderer.draw_tiles(given, 3, W, H, CollectingSink(got, tile_calls), per_call, program, 1,
+                            beside);
+        pool.set_trace(nullptr);
+        for (const PoolTrace::Event& e : trace.events[0])
+          runs[fuse ? 0 : 1] += e.kind == PoolTrace::Kind::kOpen;
+        CHECK(task_runs == 1);
+        CHECK(same_bits(got, want));
+        for (int n : tile_calls) CHECK(n == 1);
+        for (int c = 0; c < 3; ++c) {
+          CHECK(per_call[c].triangles_in == want_stats[c].triangles_in);
+          CHECK(per_call[c].triangles_rasterized == want_stats[c].triangles_rasterized);
+          CHECK(per_call[c].fragments_shaded == want_stats[c].fragments_shaded);
+        }
+        // A bad index in call 2 (triangle 250) and in call 0 (triangle 500): call 0's is named.
+        std::vector<std::array<int32_t, 3>> bad0 = first, bad2 = rest;
+        bad0[500][1] = nv + 5;
+        bad2[250][2] = -1;
+        DrawCall broken[3] = {given[0], given[1], given[2]};
+        broken[0].triangles = bad0.data();
+        broken[2].triangles = bad2.data();
+        auto noop = [] {};
+        VertexStageBeside beside_broken;
+        beside_broken.task = noop;
+        beside_broken.late = late;
+        beside_broken.fuse_setup = fuse;
+        try {
+          renderer.draw_tiles(broken, 3, W, H, CollectingSink(got, tile_calls), nullptr, program, 1,
+                              beside_broken);
+          FAIL("no error");
+        } catch (const std::out_of_range& e) {
+          CHECK(std::string(e.what()) ==
+                "glint::raster::Renderer::draw: triangle 500 has vertex index 3005 out of range");
+        }
+      }
+      CHECK(runs[0] + 1 == runs[1]);
     }
   }
 }

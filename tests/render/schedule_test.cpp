@@ -7,11 +7,14 @@
 // machine. A result merged in the order chunks finish, or kept per thread, fails here.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
 
 #include "glint/core/parallel.h"
+#include "glint/highlight/projector_set.h"
 #include "glint/render/render_frame.h"
 #include "glint/scene/scene.h"
 
@@ -121,5 +124,60 @@ TEST_CASE("schedule: the same frames when the pool's thread count switches mid-f
       CHECK(same_bits(run.images[f], reference.images[f]));
     }
     CHECK(run.counts == reference.counts);
+  }
+}
+
+TEST_CASE("schedule: a frame whose search runs beside the vertex stage, as a first frame's") {
+  // A renderer whose last frame had at most one specular point searches beside the base draw's
+  // vertex stage, on the calling thread alone, and makes its projectors there whatever it finds
+  // (render_frame.cpp). Each frame of one renderer must be the bits (image, counts, projectors)
+  // of a first frame, which searches on the pool: a sphere under one light (one point every
+  // frame), and an ellipsoid rotating under two, the second from behind, whose frame 9 has one
+  // point and frame 10 two (so that frame 10 searches beside and finds more than one).
+  const std::string text =
+      R"({"image": {"width": 128, "height": 112, "background": [0.1, 0.2, 0.3, 1]},
+    "camera": {"position": [0, 0.5, 4], "target": [0, 0, 0], "up": [0, 1, 0], "fov": 40},
+    "lights": [{"type": "directional", "direction": [0.5, 0.6, 1.0]}LIGHT],
+    "material": {"shading": "phong", "albedo": [0.8, 0.3, 0.2], "ka": 0.1, "kd": 0.7,
+                 "ks": 0.3, "shininess": 20},
+    "mesh": {"procedural": "SHAPE"},
+    "highlights": {"texture": "circle"},
+    "animation": {"frames": 12, "axis": [0, 1, 0.3], "degrees_per_frame": 30}})";
+  struct Case {
+    const char* shape;
+    const char* light;
+  };
+  for (const Case& c :
+       {Case{"sphere", ""},
+        Case{"ellipsoid", R"(, {"type": "directional", "direction": [0.2, 0.1, -1]})"}}) {
+    std::string t = text;
+    t.replace(t.find("SHAPE"), 5, c.shape);
+    t.replace(t.find("LIGHT"), 5, c.light);
+    const scene::Scene scene = scene::parse_scene(t, "beside.json");
+    for (int threads : {1, 2, 3}) {
+      ThreadPool pool(threads, {uint64_t(threads), threads == 3 ? 20 : 0});
+      const render::PreparedScene prepared = render::prepare_scene(scene, pool);
+      render::FrameRenderer renderer(scene, prepared, pool);
+      size_t most = 0, fewest = SIZE_MAX;
+      for (int f = 0; f < 12; ++f) {
+        render::FrameRequest request;
+        request.frame = f;
+        const render::FrameResult& r = renderer.render(request);
+        render::FrameRenderer first(scene, prepared, pool);
+        const render::FrameResult& want = first.render(request);
+        INFO(c.shape << ", threads " << threads << ", frame " << f);
+        CHECK(same_bits(r.image.pixels, want.image.pixels));
+        CHECK(r.stats.fragments_shaded == want.stats.fragments_shaded);
+        CHECK(r.highlight_stats.fragments_shaded == want.highlight_stats.fragments_shaded);
+        CHECK(r.triangles_visited == want.triangles_visited);
+        CHECK(highlight::projectors_to_json(r.projectors) ==
+              highlight::projectors_to_json(want.projectors));
+        most = std::max(most, r.projectors.size()), fewest = std::min(fewest, r.projectors.size());
+      }
+      if (std::string(c.shape) == "sphere")
+        CHECK((fewest == 1 && most == 1));
+      else
+        CHECK((fewest == 1 && most == 2));
+    }
   }
 }

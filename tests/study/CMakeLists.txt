@@ -63,14 +63,15 @@ add_test(NAME "perf: stage_ab --threads-b"
 set_tests_properties("perf: stage_ab --threads-b" PROPERTIES LABELS "study"
   PASS_REGULAR_EXPRESSION "A 1 thread\\(s\\), B 2, ")
 # studies/perf/pool_trace (the pool's probe, issue 27's goal 3): the 128 x 128 sphere's frame
-# is 5 pooled runs (halfway, search, vertex stage, setup, tiles), the same in every frame, and
-# the runs' times from the same events as glint bench --pool-timing's are those 100 runs' (a
-# few frames: the times mean nothing).
+# (after the warm-up: its one point's search beside the vertex stage) is 2 pooled runs (the
+# search, projector and highlight geometry beside the vertex stage and setup, then the tiles),
+# the same in every frame, and the runs' times from the same events as glint bench
+# --pool-timing's are those 40 runs' (a few frames: the times mean nothing).
 add_test(NAME "perf: pool_trace smoke"
          COMMAND $<TARGET_FILE:pool_trace> ${PROJECT_SOURCE_DIR}/scenes/table_sphere.json 128 128 2 20
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties("perf: pool_trace smoke" PROPERTIES LABELS "study" TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "2 threads, 20 frames: 5 pooled runs a frame \\(20 of 20 frames alike\\).*wall time a frame [0-9.]+ ms, their tails [0-9.]+ ms .*, 100 runs\\..*\\| 5 \\| 4 \\| [0-9.]+ \\| [0-9.]+ \\|")
+  PASS_REGULAR_EXPRESSION "2 threads, 20 frames: 2 pooled runs a frame \\(20 of 20 frames alike\\).*wall time a frame [0-9.]+ ms, their tails [0-9.]+ ms .*, 40 runs\\..*\\| 1 \\| 17 \\| [0-9.]+ \\| [0-9.]+ \\|.*\\| 2 \\| 4 \\| [0-9.]+ \\| [0-9.]+ \\|")
 # studies/perf/knot1_state.py (the knot1.off row): runs both programs round by round and prints
 # finite rank correlations (two short rounds: the figures mean nothing).
 add_test(NAME "perf: knot1_state smoke"

@@ -50,6 +50,17 @@ struct DrawStats {
 struct VertexStageBeside {
   FunctionRef<void()> task;       // empty: nothing beside, no call late
   std::span<const int32_t> late;  // indices into the calls, each at most once
+  // Whether a small draw (at most 32 chunks of 256 vertices, the calls not late together) on
+  // a pool of more than one thread shades its vertices and sets up its triangles in one pool
+  // run with the task: task 0 is the task, then the late calls' vertex stages and their setup;
+  // the other tasks are the other calls' setup groups, each of which first shades what vertex
+  // chunks nobody has claimed yet and waits for the rest. So the worker shades the vertices
+  // and sets up the triangles that read them, in its own caches, while the caller runs the
+  // task, and no run ends between the stages (the 128 x 128 sphere at 2 threads: 0.961 of
+  // the frame in two runs, docs/performance.md, session 29). false, or a larger draw: a run
+  // each (the vertex run with the task as its task 0, then the setup run). The same pixels
+  // either way; the stage times split where the last vertex chunk ends.
+  bool fuse_setup = true;
 };
 
 // Executes draw calls on a ThreadPool the caller owns. Holds scratch memory reused across
@@ -76,8 +87,9 @@ class Renderer {
   // running the program on frame-sized targets with Renderer::draw (every pixel sees the
   // same fragments in the same order; tiles are independent). call_stats (if set):
   // [call_count], each call's counters; the calls' vertex stages run together, then their
-  // setups, then their binning (one pool run each), and then the tiles, so those times all go
-  // to the first call's vertex_ms, setup_ms and raster_ms. The tile buffers (80 KiB for one
+  // setups and binning (one pool run each, or one for both: VertexStageBeside::fuse_setup),
+  // and then the tiles, so those times all go to the first call's vertex_ms, setup_ms and
+  // raster_ms. The tile buffers (80 KiB for one
   // target, 400 KiB for more) live on the stack of each thread that draws a tile, the calling
   // thread included: call it from a thread with at least a MiB of stack (the main thread's
   // and std::thread's defaults are megabytes).

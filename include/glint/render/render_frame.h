@@ -88,7 +88,7 @@ class FrameRenderer {
   // Specular points of every light, in object space, into the buffers
   // (highlight::frame_specular_points), then their projectors into result_
   // (highlight::projectors_from_points, on `pool`): frame_inputs.h's frame_projectors in two.
-  void find_points(const FrameInputs& inputs);
+  void find_points(const FrameInputs& inputs, ThreadPool& pool);
   void make_projectors(const FrameInputs& inputs, ThreadPool& pool);
   // The highlight draw's vertices and triangles (every projector of result_.projectors, in
   // order, over its kept triangles) into the buffers; false when there are none.
