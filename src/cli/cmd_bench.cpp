@@ -151,8 +151,10 @@ int run(const Args& args) {
   j["preprocess_ms"] = prepared.preprocess_ms;
   if (prepared.highlights) {
     const auto& h = *prepared.highlights;
-    j["preprocess_stages_ms"] = {
-        {"adjacency", h.adjacency_ms}, {"curvature", h.curvature_ms}, {"texture", h.texture_ms}};
+    j["preprocess_stages_ms"] = {{"adjacency", h.adjacency_ms},
+                                 {"search_clusters", h.clusters_ms},
+                                 {"curvature", h.curvature_ms},
+                                 {"texture", h.texture_ms}};
   }
   j["frame_ms"] = median(total);
   // The frame without its last stage, resolve (the image's NaN/Inf check; each tile's copy or

@@ -138,7 +138,8 @@ void frame_specular_points(const FrameProjectorInput& input, ThreadPool& pool,
                        : find_specular_points(
                              *input.mesh, *input.frames, fl.light, input.eye, fl.settings.points,
                              pool, &point_stats,
-                             input.frames_validated ? FramesCheck::kSizesOnly : FramesCheck::kFull);
+                             input.frames_validated ? FramesCheck::kSizesOnly : FramesCheck::kFull,
+                             input.search_clusters);
     s.specular_points_ms += ms_since(t0);
     s.halfway_ms += point_stats.halfway_ms;
     s.point_search_ms += point_stats.search_ms;

@@ -341,6 +341,76 @@ bool residual_exceeds_everywhere(const glm::dvec3 d[3], double d_max_squared,
   return lower > 0 && lower * lower > t * t * d_max_squared * len_squared;
 }
 
+// The test that skips a whole search cluster (search_clusters.h), with what of it depends on
+// the frame alone: the light's and the eye's directions where they are fixed (unit), the
+// bound's eps and t.
+struct ClusterBound {
+  bool fixed_l = false, fixed_v = false;
+  glm::dvec3 l{0.0}, v{0.0};              // where fixed
+  glm::dvec3 light_at{0.0}, eye_at{0.0};  // where not
+  double eps = 0, t = 0;
+
+  ClusterBound(const ObjectLight& light, const ObjectEye& eye, const SpecularPointOptions& o)
+      : fixed_l(light_direction_constant(light.kind)),
+        fixed_v(eye.orthographic),
+        l(fixed_l ? to_light(light, glm::dvec3(0.0)) : glm::dvec3(0.0)),
+        v(fixed_v ? to_eye(eye, glm::dvec3(0.0)) : glm::dvec3(0.0)),
+        light_at(light.position),
+        eye_at(eye.position),
+        eps(o.barycentric_eps),
+        t(o.max_relative_residual + 1e-9) {}
+
+  // A unit direction from the cluster's centre towards p, and its spread over the cluster.
+  static bool towards(const glm::dvec3& p, const SearchCluster& c, glm::dvec3& d, double& spread) {
+    const glm::dvec3 a = p - c.centre;
+    const double len = std::sqrt(glm::dot(a, a));
+    if (!(len > 0) || !(len < 1e300)) return false;
+    const double inv = 1.0 / len;
+    d = a * inv, spread = 2.0 * c.radius * inv;
+    return true;
+  }
+
+  // True when residual_exceeds_everywhere holds for every triangle of cluster c, whatever its
+  // vertices' positions and render normals within the cluster's balls: the search may then
+  // skip the cluster, its counters being what the triangles' own bounds would give.
+  //
+  // Why it holds. V(x) = (E - x) / |E - x| over the position ball B(p, R): for vectors a, b,
+  // |a/|a| - b/|b|| <= 2 |a - b| / |b|, so |V(x) - V(p)| <= 2 R / |E - p| (0 for an orthographic
+  // eye), and the same for a point light's L. W = L + V is then within rho_w = rho_l + rho_v of
+  // W(p), and H = W / |W| within rho_h = 2 rho_w / |W(p)| of H(p), W never zero where |W(p)| >
+  // rho_w. Every D_k = N_k - H_k of the cluster is so in the ball B(c, rho), c = normal_centre -
+  // H(p), rho = normal_radius + rho_h. In the triangle's bound, S = D_0 + D_1 + D_2 is 3 times a
+  // point of that (convex) ball, so its direction u is within asin(rho / |c|) of c: u.c >=
+  // sqrt(|c|^2 - rho^2), and each c_k = u.D_k >= lo = sqrt(|c|^2 - rho^2) - rho, while c_k and
+  // |D_k| are at most hi = |c| + rho. The bound culls when (1 + eps) c_min - eps c_max > t d_max
+  // (t with its 1e-9), which (1 + eps) lo - eps hi > t hi implies. Rounding: the vertex terms
+  // and this test each err by a few ulps of quantities of order 1 (|D| <= 2): rho gains 1e-12,
+  // and the inequality must hold by 1e-7 hi, so the computed triangle test agrees. |W(p)| - rho_w
+  // > 1e-3 keeps every vertex's H defined (no kDegenerate vertex: an eye or a point light
+  // within the cluster's position ball makes rho_w >= 2 and fails it) and |c| - rho > 1e-6
+  // keeps |S|^2 far above the bound's 1e-24.
+  bool culled(const SearchCluster& c) const {
+    if (!(c.radius < 1e300) || !(c.normal_radius < 1e300)) return false;  // NaN or infinite
+    glm::dvec3 lc = l, vc = v;
+    double rho_l = 0, rho_v = 0;
+    if ((!fixed_l && !towards(light_at, c, lc, rho_l)) ||
+        (!fixed_v && !towards(eye_at, c, vc, rho_v)))
+      return false;
+    const glm::dvec3 w = lc + vc;
+    const double w_len = std::sqrt(glm::dot(w, w)), rho_w = rho_l + rho_v;
+    if (!(w_len - rho_w > 1e-3)) return false;
+    const double inv = 1.0 / w_len;
+    const double rho = c.normal_radius + 2.0 * rho_w * inv + 1e-12;
+    const glm::dvec3 d = c.normal_centre - w * inv;
+    const double c2 = glm::dot(d, d), c_len = std::sqrt(c2);
+    if (!(c_len - rho > 1e-6)) return false;
+    // (1 + eps) (sqrt(|c|^2 - rho^2) - rho) - (eps + t) hi > 1e-7 hi, squared (both sides
+    // positive; the squares' rounding is far inside the 1e-7).
+    const double hi = c_len + rho, rhs = (1.0 + eps) * rho + (eps + t + 1e-7) * hi;
+    return (1.0 + eps) * (1.0 + eps) * (c2 - rho * rho) > rhs * rhs;
+  }
+};
+
 // f(alpha, beta) = N^.H^ with N, H the affine interpolants (defined outside the triangle too),
 // and its gradient with respect to (alpha, beta).
 struct Objective {
@@ -711,12 +781,10 @@ std::vector<SpecularPoint> finish_specular_points(const mesh::TriangleMesh& mesh
   return finish_points(mesh, frames, light, eye, options, candidates, stats);
 }
 
-std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
-                                                const PrincipalFrames& frames,
-                                                const ObjectLight& light, const ObjectEye& eye,
-                                                const SpecularPointOptions& options,
-                                                ThreadPool& pool, SpecularPointStats* stats,
-                                                FramesCheck frames_check) {
+std::vector<SpecularPoint> find_specular_points(
+    const mesh::TriangleMesh& mesh, const PrincipalFrames& frames, const ObjectLight& light,
+    const ObjectEye& eye, const SpecularPointOptions& options, ThreadPool& pool,
+    SpecularPointStats* stats, FramesCheck frames_check, const SearchClusters* clusters) {
   if (mesh.normals.size() != mesh.positions.size())
     throw InputError(mesh.source, "normals", "the mesh needs one render normal per vertex");
   validate_principal_frames(frames, mesh.vertex_count(), mesh.source, frames_check);
@@ -727,26 +795,20 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
   const bool avx2_lanes = options.isa == VectorIsa::kAvx2 && best_vector_isa() == VectorIsa::kAvx2;
   const std::unique_ptr<VertexTerms[]> terms =
       std::make_unique_for_overwrite<VertexTerms[]>(static_cast<size_t>(nv));
-  parallel_for(pool, nv, 256, [&](int64_t begin, int64_t end) {
-    vertex_terms(mesh, light, eye, avx2_lanes, begin, end, terms.get());
-  });
-  const auto t_halfway = std::chrono::steady_clock::now();
-  // Fixed chunks of triangles; each keeps its counters and its (few) solutions, in triangle
-  // order, so that the sequential pass below sees them in triangle order whatever the pool.
-  constexpr int64_t kChunk = 256;
+  const bool cull = options.cull_by_bound && options.solve == SpecularSolve::kLinear;
+  bool by_clusters =
+      cull && clusters != nullptr && !clusters->clusters.empty() && clusters->fits(mesh);
+
+  // A run of triangles' outcomes into r, in the run's order: corners[i] is triangle
+  // id(i)'s. With the cull, the bound four (AVX2) or two triangles at a time; the survivors
+  // solved as before (their bound, evaluated again by solve_triangle, gives the same answer).
   struct ChunkResult {
     SpecularPointStats counts;
     std::vector<PointCandidate> solved;  // outcome kOk only
   };
-  std::vector<ChunkResult> chunks(static_cast<size_t>((nf + kChunk - 1) / kChunk));
-  [[maybe_unused]] const bool cull =
-      options.cull_by_bound && options.solve == SpecularSolve::kLinear;
-  pool.run(int64_t(chunks.size()), [&](int64_t c) {
-    ChunkResult& r = chunks[size_t(c)];
-    const int64_t first = c * kChunk, end = std::min(nf, (c + 1) * kChunk);
-    // Triangle t's outcome into r, in triangle order.
-    auto solve = [&](int64_t t) {
-      const TriangleSolution s = solve_triangle(mesh, mesh.triangles[t], terms.get(), options);
+  auto scan = [&](const std::array<int32_t, 3>* corners, auto id, int64_t count, ChunkResult& r) {
+    auto solve = [&](int64_t i) {
+      const TriangleSolution s = solve_triangle(mesh, corners[i], terms.get(), options);
       switch (s.outcome) {
         case Outcome::kDegenerate:
           ++r.counts.degenerate_halfway;
@@ -764,35 +826,112 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
         case Outcome::kNone:
           break;
         case Outcome::kOk:
-          r.solved.push_back({int32_t(t), s.alpha, s.beta, s.relative_residual, s.ridge});
+          r.solved.push_back({id(i), s.alpha, s.beta, s.relative_residual, s.ridge});
           break;
       }
     };
-    int64_t t = first;
+    int64_t i = 0;
 #if defined(__SSE2__)
     if (cull) {
-      // The bound four (AVX2) or two triangles at a time; the survivors solved as before,
-      // in triangle order (their bound, evaluated again by solve_triangle, gives the same
-      // answer).
       auto lanes = [&](int k_lanes, int culled) {
         for (int k = 0; k < k_lanes; ++k) {
           if (culled >> k & 1) {
             ++r.counts.residual_rejected;
             ++r.counts.residual_bound;
           } else {
-            solve(t + k);
+            solve(i + k);
           }
         }
       };
       if (avx2_lanes)
-        for (; t + 4 <= end; t += 4)
-          lanes(4, avx2::culled_lanes(terms.get(), &mesh.triangles[size_t(t)], options));
-      for (; t + 2 <= end; t += 2)
-        lanes(2, sse2::culled_lanes(terms.get(), &mesh.triangles[size_t(t)], options));
+        for (; i + 4 <= count; i += 4)
+          lanes(4, avx2::culled_lanes(terms.get(), corners + i, options));
+      for (; i + 2 <= count; i += 2)
+        lanes(2, sse2::culled_lanes(terms.get(), corners + i, options));
     }
 #endif
-    for (; t < end; ++t) solve(t);
-  });
+    for (; i < count; ++i) solve(i);
+  };
+
+  // The clusters the bound culls whole (search_clusters.h), when given: the others are kept,
+  // and only their triangles are searched, with H at their vertices alone (their vertex list
+  // sorted, deduplicated and taken in runs of consecutive vertices; each vertex's terms are
+  // its own: the same bits as over every vertex). That pays while the kept clusters hold at
+  // most a quarter of the triangles; beyond, the search goes on triangle by triangle as
+  // without clusters, having spent only the clusters' tests.
+  std::vector<int32_t> kept;
+  int64_t kept_triangles = 0, halfway_vertices = nv;
+  if (by_clusters) {
+    const std::vector<SearchCluster>& all = clusters->clusters;
+    std::vector<uint8_t> culled(all.size());
+    const ClusterBound bound(light, eye, options);
+    parallel_for(pool, int64_t(all.size()), 256, [&](int64_t begin, int64_t end) {
+      for (int64_t c = begin; c < end; ++c) culled[size_t(c)] = bound.culled(all[size_t(c)]);
+    });
+    for (size_t c = 0; c < all.size(); ++c)
+      if (!culled[c]) kept.push_back(int32_t(c)), kept_triangles += all[c].triangle_count;
+    by_clusters = kept_triangles * 4 <= nf;
+  }
+  if (by_clusters) {
+    const std::vector<SearchCluster>& all = clusters->clusters;
+    std::vector<int32_t> needed;
+    for (const int32_t c : kept) {
+      const int32_t* v = &clusters->vertices[size_t(all[size_t(c)].first_vertex)];
+      needed.insert(needed.end(), v, v + all[size_t(c)].vertex_count);
+    }
+    std::sort(needed.begin(), needed.end());
+    needed.erase(std::unique(needed.begin(), needed.end()), needed.end());
+    halfway_vertices = int64_t(needed.size());
+    parallel_for(pool, int64_t(needed.size()), 256, [&](int64_t begin, int64_t end) {
+      for (int64_t i = begin; i < end;) {
+        int64_t j = i + 1;  // needed[i, j): consecutive vertices
+        while (j < end && needed[size_t(j)] == needed[size_t(j - 1)] + 1) ++j;
+        vertex_terms(mesh, light, eye, avx2_lanes, needed[size_t(i)], needed[size_t(j - 1)] + 1,
+                     terms.get());
+        i = j;
+      }
+    });
+  } else {
+    parallel_for(pool, nv, 256, [&](int64_t begin, int64_t end) {
+      vertex_terms(mesh, light, eye, avx2_lanes, begin, end, terms.get());
+    });
+  }
+  const auto t_halfway = std::chrono::steady_clock::now();
+
+  std::vector<ChunkResult> chunks;
+  constexpr int64_t kChunk = 256;
+  if (by_clusters) {
+    // The kept clusters' triangles, in chunks of consecutive kept clusters holding kChunk
+    // triangles or more, as the plain path's chunks hold (a cluster holds tens), each cluster
+    // scanned as a run.
+    const std::vector<SearchCluster>& all = clusters->clusters;
+    std::vector<size_t> first_kept{0};  // chunk k: kept[first_kept[k], first_kept[k + 1])
+    int64_t held = 0;
+    for (size_t k = 0; k < kept.size(); ++k) {
+      held += all[size_t(kept[k])].triangle_count;
+      if (held >= kChunk || k + 1 == kept.size()) first_kept.push_back(k + 1), held = 0;
+    }
+    chunks.resize(first_kept.size() - 1);
+    pool.run(int64_t(chunks.size()), [&](int64_t k) {
+      for (size_t i = first_kept[size_t(k)]; i < first_kept[size_t(k) + 1]; ++i) {
+        const SearchCluster& c = all[size_t(kept[i])];
+        const int32_t* ids = &clusters->triangles[size_t(c.first_triangle)];
+        scan(
+            &clusters->corners[size_t(c.first_triangle)], [ids](int64_t j) { return ids[j]; },
+            c.triangle_count, chunks[size_t(k)]);
+      }
+    });
+  } else {
+    // Fixed chunks of triangles; each keeps its counters and its (few) solutions, in triangle
+    // order, so that the sequential pass below sees them in triangle order whatever the pool.
+    chunks.resize(static_cast<size_t>((nf + kChunk - 1) / kChunk));
+    pool.run(int64_t(chunks.size()), [&](int64_t c) {
+      const int64_t first = c * kChunk, end = std::min(nf, (c + 1) * kChunk);
+      scan(
+          &mesh.triangles[size_t(first)], [first](int64_t i) { return int32_t(first + i); },
+          end - first, chunks[size_t(c)]);
+    });
+  }
 
   SpecularPointStats st;
   st.triangles = nf;
@@ -805,6 +944,17 @@ std::vector<SpecularPoint> find_specular_points(const mesh::TriangleMesh& mesh,
     st.residual_bound += r.counts.residual_bound;
     candidates.insert(candidates.end(), r.solved.begin(), r.solved.end());
   }
+  const int64_t skipped = by_clusters ? nf - kept_triangles : 0;  // counted as their bound says
+  st.residual_rejected += skipped;
+  st.residual_bound += skipped;
+  st.residual_cluster = skipped;
+  st.halfway_vertices = halfway_vertices;
+  // The kept clusters' candidates in increasing triangle order, as the chunks give them (a
+  // triangle gives at most one).
+  if (by_clusters)
+    std::sort(
+        candidates.begin(), candidates.end(),
+        [](const PointCandidate& a, const PointCandidate& b) { return a.triangle < b.triangle; });
   std::vector<SpecularPoint> points =
       finish_points(mesh, frames, light, eye, options, candidates, &st);
   const auto t_end = std::chrono::steady_clock::now();

@@ -96,6 +96,7 @@ highlight::FrameProjectorInput projector_input(const FrameInputs& inputs,
   input.camera_reference = inputs.camera_reference;
   input.one_per_region = inputs.one_per_region;
   input.frames_validated = true;  // by prepare_highlights, once for every frame
+  input.search_clusters = &res.search_clusters;
   input.hooks = hooks;
   return input;
 }

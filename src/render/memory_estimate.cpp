@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "glint/core/error.h"
+#include "glint/highlight/search_clusters.h"
 #include "glint/mesh/load_mesh.h"
 #include "glint/mesh/procedural.h"
 
@@ -58,9 +59,13 @@ SceneMemory estimate_scene_memory(const scene::Scene& scene, int threads) {
     // Adjacency, curvature (the balanced ball's walk) and the projectors' per-thread scratch;
     // the coefficients follow the measured peak of procedural spheres of 16k to 1M vertices
     // (tests/cli/memory_estimate.sh), after the adjacency build lost its global sort.
+    // The search's clusters (highlight/search_clusters.h): held, and while made.
+    const double clusters = double(highlight::search_clusters_bytes(m.counts.triangles));
+    const double clusters_build = clusters > 0 ? 13 * F + 4 * V : 0;
     m.highlights =
-        with_allocator(70 * V + 100 * F + double(std::max(threads, 1)) * (4 * V + 4 * F));
-    m.highlights_held = with_allocator(100 * V + 24 * F);
+        with_allocator(70 * V + 100 * F + double(std::max(threads, 1)) * (4 * V + 4 * F) +
+                       clusters + clusters_build);
+    m.highlights_held = with_allocator(100 * V + 24 * F + clusters);
   }
   m.frame = with_allocator(45 * V + 20 * F);
   return m;

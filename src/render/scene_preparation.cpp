@@ -40,6 +40,9 @@ HighlightResources prepare_highlights(const scene::Scene& scene, const mesh::Tri
   auto t0 = Clock::now();
   h.adjacency = mesh::build_adjacency(mesh, pool);
   h.adjacency_ms = ms_since(t0);
+  t0 = Clock::now();
+  h.search_clusters = highlight::build_search_clusters(mesh);
+  h.clusters_ms = ms_since(t0);
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
   for (const glm::dvec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
   for (const glm::dvec3& p : mesh.positions)
@@ -92,7 +95,7 @@ PreparedScene prepare_scene(const scene::Scene& scene, ThreadPool& pool) {
   if (scene.highlights) prepared.highlights = prepare_highlights(scene, prepared.mesh, pool);
   if (prepared.highlights) {
     const auto& h = *prepared.highlights;
-    prepared.preprocess_ms = h.adjacency_ms + h.curvature_ms + h.texture_ms;
+    prepared.preprocess_ms = h.adjacency_ms + h.clusters_ms + h.curvature_ms + h.texture_ms;
   }
   return prepared;
 }

@@ -416,16 +416,7 @@ TEST_CASE("the residual bound skips solves without changing a single point") {
           find_specular_points(pm.mesh, frames_from_truth(pm), l, e, full, pool, &st_full);
       const auto b =
           find_specular_points(pm.mesh, frames_from_truth(pm), l, e, culling, pool, &st_cull);
-      REQUIRE(a.size() == b.size());
-      for (size_t i = 0; i < a.size(); ++i) {
-        CHECK(a[i].triangle == b[i].triangle);
-        CHECK(a[i].alpha == b[i].alpha);
-        CHECK(a[i].beta == b[i].beta);
-        CHECK(a[i].position == b[i].position);
-        CHECK(a[i].e_max == b[i].e_max);
-        CHECK(a[i].merged == b[i].merged);
-        CHECK(a[i].relative_residual == b[i].relative_residual);
-      }
+      check_same_points(a, b);
       CHECK(st_full.residual_bound == 0);
       CHECK(st_cull.candidates == st_full.candidates);
       CHECK(st_cull.rank_deficient + st_cull.outside + st_cull.residual_rejected ==
@@ -471,21 +462,8 @@ TEST_CASE("the search's lanes four wide (AVX2) give the two-lane search's bits")
       const auto a = find_specular_points(pm.mesh, frames_from_truth(pm), l, e, two, pool, &st_two);
       const auto b =
           find_specular_points(pm.mesh, frames_from_truth(pm), l, e, four, pool, &st_four);
-      CHECK(st_two.degenerate_halfway == st_four.degenerate_halfway);
-      CHECK(st_two.rank_deficient == st_four.rank_deficient);
-      CHECK(st_two.outside == st_four.outside);
-      CHECK(st_two.residual_rejected == st_four.residual_rejected);
-      CHECK(st_two.residual_bound == st_four.residual_bound);
-      CHECK(st_two.candidates == st_four.candidates);
-      REQUIRE(a.size() == b.size());
-      for (size_t i = 0; i < a.size(); ++i) {
-        CHECK(a[i].triangle == b[i].triangle);
-        CHECK(a[i].alpha == b[i].alpha);
-        CHECK(a[i].beta == b[i].beta);
-        CHECK(a[i].relative_residual == b[i].relative_residual);
-        CHECK(a[i].position == b[i].position);
-        CHECK(a[i].halfway == b[i].halfway);
-      }
+      check_same_outcomes(st_two, st_four);
+      check_same_points(a, b);
       points += int64_t(a.size());
     }
   }

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cmath>
+#include <vector>
 
+#include <doctest/doctest.h>
 #include <glm/geometric.hpp>
 
 #include "glint/highlight/principal_frames.h"
@@ -112,6 +114,45 @@ inline ObjectEye orthographic(glm::dvec3 d) {
 
 inline bool finite3(const glm::dvec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// Two searches' points, bit for bit: the same count and every field of each (the searches
+// compared give the same points by construction: the bound, the lanes, the clusters).
+inline void check_same_points(const std::vector<SpecularPoint>& a,
+                              const std::vector<SpecularPoint>& b) {
+  REQUIRE(a.size() == b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    CHECK(a[i].triangle == b[i].triangle);
+    CHECK(a[i].alpha == b[i].alpha);
+    CHECK(a[i].beta == b[i].beta);
+    CHECK(a[i].gamma == b[i].gamma);
+    CHECK(a[i].position == b[i].position);
+    CHECK(a[i].normal == b[i].normal);
+    CHECK(a[i].e_max == b[i].e_max);
+    CHECK(a[i].e_min == b[i].e_min);
+    CHECK(a[i].kappa_max == b[i].kappa_max);
+    CHECK(a[i].kappa_min == b[i].kappa_min);
+    CHECK(a[i].halfway == b[i].halfway);
+    CHECK(a[i].n_dot_h == b[i].n_dot_h);
+    CHECK(a[i].relative_residual == b[i].relative_residual);
+    CHECK(a[i].merged == b[i].merged);
+  }
+}
+
+// Two searches' counters, each of the triangles' outcomes and of the merge, equal; the
+// counters of how the search got there (residual_cluster, halfway_vertices, the times) aside.
+inline void check_same_outcomes(const SpecularPointStats& a, const SpecularPointStats& b) {
+  CHECK(a.triangles == b.triangles);
+  CHECK(a.degenerate_halfway == b.degenerate_halfway);
+  CHECK(a.rank_deficient == b.rank_deficient);
+  CHECK(a.outside == b.outside);
+  CHECK(a.residual_rejected == b.residual_rejected);
+  CHECK(a.residual_bound == b.residual_bound);
+  CHECK(a.candidates == b.candidates);
+  CHECK(a.ridge_candidates == b.ridge_candidates);
+  CHECK(a.merged_away == b.merged_away);
+  CHECK(a.facing_rejected == b.facing_rejected);
+  CHECK(a.points == b.points);
 }
 
 }  // namespace glint::highlight::test

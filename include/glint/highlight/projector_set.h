@@ -155,6 +155,8 @@ struct FrameProjectorInput {
   // The caller ran validate_principal_frames(*frames, ...) in full and has not changed the
   // frames since (a prepared scene's curvature): glint's search checks only their sizes.
   bool frames_validated = false;
+  // The mesh's search clusters (build_search_clusters), or none: the same points either way.
+  const SearchClusters* search_clusters = nullptr;
   FrameHooks hooks;  // the callables must outlive the frame_projectors call
 };
 

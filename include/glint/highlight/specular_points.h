@@ -32,6 +32,7 @@
 #include "glint/core/parallel.h"
 #include "glint/core/vector_isa.h"
 #include "glint/highlight/principal_frames.h"
+#include "glint/highlight/search_clusters.h"
 #include "glint/mesh/triangle_mesh.h"
 
 namespace glint::highlight {
@@ -125,12 +126,15 @@ struct SpecularPoint {
 // Counters of one call, for reports and tests.
 struct SpecularPointStats {
   int64_t triangles = 0;
+  int64_t halfway_vertices = 0;    // vertices whose H was computed (fewer with clusters)
   int64_t degenerate_halfway = 0;  // triangles skipped: |L + V| ~ 0 at a vertex
   int64_t rank_deficient = 0;
   int64_t outside = 0;  // solution outside [-eps, 1 + eps]
   int64_t residual_rejected = 0;
-  int64_t residual_bound = 0;    // of residual_rejected: by the bound, without a solve
-  int64_t candidates = 0;        // passed all per-triangle tests
+  int64_t residual_bound = 0;  // of residual_rejected: by the bound, without a solve
+  int64_t residual_cluster =
+      0;                   // of residual_bound: skipped with their cluster (search_clusters.h)
+  int64_t candidates = 0;  // passed all per-triangle tests
   int64_t ridge_candidates = 0;  // of which rank-1 (SpecularPointOptions::ridges)
   int64_t merged_away = 0;       // candidates dropped as duplicates (ridges not counted)
   int64_t facing_rejected = 0;   // N.V <= 0 or N.L <= 0 at the point
@@ -188,12 +192,16 @@ std::vector<SpecularPoint> finish_specular_points(const mesh::TriangleMesh& mesh
 // space), light and eye in object space, options; pool: per-triangle solves run in fixed
 // chunks (the result does not depend on its size). Output: the points sorted by seed
 // triangle index, and the counters when `stats` is not null. The solves give candidates,
-// which finish_specular_points turns into points.
+// which finish_specular_points turns into points. clusters (if not null, made for this mesh
+// by build_search_clusters, and options.cull_by_bound with the linear solve): the clusters
+// the residual bound culls whole are skipped, H computed only at the other clusters'
+// vertices; the same points and counters (search_clusters.h).
 // Throws InputError when mesh.normals or the frames do not have #V entries, and (unless
 // frames_check is kSizesOnly: frames validated before) when a frame's value is not finite.
 std::vector<SpecularPoint> find_specular_points(
     const mesh::TriangleMesh& mesh, const PrincipalFrames& frames, const ObjectLight& light,
     const ObjectEye& eye, const SpecularPointOptions& options, ThreadPool& pool,
-    SpecularPointStats* stats = nullptr, FramesCheck frames_check = FramesCheck::kFull);
+    SpecularPointStats* stats = nullptr, FramesCheck frames_check = FramesCheck::kFull,
+    const SearchClusters* clusters = nullptr);
 
 }  // namespace glint::highlight

@@ -20,14 +20,16 @@
 //               adjacency (4 V + 24 F, and its edge list while built, 48 F), the curvature
 //               field (96 V) and its working set (per triangle: normal, area, the three
 //               edges' tensors, lengths and angles), together measured at 70 V + 320 F, plus
-//               each thread's visit stamps (4 V + 4 F).
+//               each thread's visit stamps (4 V + 4 F), and the specular-point search's
+//               clusters (at most 32 F held, 13 F + 4 V more while made; none beyond 2^18
+//               triangles: highlight/search_clusters.h).
 //   frame       one frame's geometry above what is held: the vertex stage's clip positions
 //               and varyings, setup and bins, the projectors' kept triangles and walks
 //               (measured: 45 V + 20 F).
 // The peak is the largest of: build; mesh + highlights; mesh + the highlights' held part
-// (adjacency and field, 100 V + 24 F) + frame. Every figure carries 10 % for what the
-// allocator keeps (copies while a vector grows, blocks it holds after they are freed, the
-// 2 MiB rounding of large blocks: src/core/large_pages). The measured figures are peak
+// (adjacency, field and clusters, 100 V + 24 F + the clusters' 32 F) + frame. Every figure carries
+// 10 % for what the allocator keeps (copies while a vector grows, blocks it holds after they are
+// freed, the 2 MiB rounding of large blocks: src/core/large_pages). The measured figures are peak
 // resident sets of this build on meshes of 16 thousand to 2.6 million vertices;
 // tests/cli/memory_estimate.sh holds the whole estimate within 25 % of a run's peak.
 #pragma once

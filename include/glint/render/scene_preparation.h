@@ -12,6 +12,7 @@
 
 #include "glint/core/parallel.h"
 #include "glint/curvature/curvature_tensor.h"
+#include "glint/highlight/search_clusters.h"
 #include "glint/mesh/adjacency.h"
 #include "glint/mesh/load_mesh.h"
 #include "glint/mesh/triangle_mesh.h"
@@ -21,14 +22,16 @@
 namespace glint::render {
 
 // What a scene with highlights needs once: adjacency for the walks, the curvature field in
-// object space (it holds under the object's rigid motion), and the highlight texture.
+// object space (it holds under the object's rigid motion), the search's clusters and the
+// highlight texture.
 struct HighlightResources {
   mesh::MeshAdjacency adjacency;
+  highlight::SearchClusters search_clusters;  // highlight/search_clusters.h
   curvature::CurvatureField
       curvature;  // also the highlight stages' frames (highlight/principal_frames.h)
   raster::Texture texture;
   double mesh_radius = 0;  // bounding-sphere radius about the bounding box's centre, object space
-  double adjacency_ms = 0, curvature_ms = 0, texture_ms = 0;
+  double adjacency_ms = 0, clusters_ms = 0, curvature_ms = 0, texture_ms = 0;
 };
 
 struct PreparedScene {
@@ -36,7 +39,7 @@ struct PreparedScene {
   mesh::MeshLoadReport load_report;
   std::optional<HighlightResources> highlights;  // only when the scene has highlights
   double load_ms = 0;                            // reading or building the mesh
-  double preprocess_ms = 0;  // adjacency, curvature, textures (0 when not needed)
+  double preprocess_ms = 0;  // adjacency, clusters, curvature, textures (0 when not needed)
 };
 
 PreparedScene prepare_scene(const scene::Scene& scene, ThreadPool& pool);
