@@ -949,8 +949,8 @@ std::vector<SpecularPoint> find_specular_points(
   st.residual_bound += skipped;
   st.residual_cluster = skipped;
   st.halfway_vertices = halfway_vertices;
-  // The kept clusters' candidates in increasing triangle order, as the chunks give them (a
-  // triangle gives at most one).
+  // The kept clusters' candidates in increasing triangle order, as the plain path's chunks
+  // give them (a triangle gives at most one).
   if (by_clusters)
     std::sort(
         candidates.begin(), candidates.end(),
