@@ -56,8 +56,12 @@ int normal_key(const glm::dvec3& m) {
   return (face * kNormalCells + bin(u / major)) * kNormalCells + bin(v / major);
 }
 
-// A computed distance rounded up past its rounding error (a few ulps of the operands).
-double rounded_up(double r) { return r * (1.0 + 1e-12); }
+// A computed distance from a computed centre, rounded up past both one's rounding error: a
+// few ulps of the distance and of the centre's magnitude (a cluster far from the origin has
+// coordinates far larger than its radius).
+double rounded_up(double r, const glm::dvec3& centre) {
+  return r * (1.0 + 1e-12) + 1e-15 * (std::abs(centre.x) + std::abs(centre.y) + std::abs(centre.z));
+}
 
 }  // namespace
 
@@ -184,8 +188,8 @@ SearchClusters build_search_clusters(const mesh::TriangleMesh& mesh) {
         rn = std::max(rn, glm::dot(dn, dn)), rp = std::max(rp, glm::dot(dp, dp));
       }
       rn = std::sqrt(rn), rp = std::sqrt(rp);
-      c.normal_radius = finite ? rounded_up(rn) : inf;
-      c.radius = finite ? rounded_up(rp) : inf;
+      c.normal_radius = finite ? rounded_up(rn, c.normal_centre) : inf;
+      c.radius = finite ? rounded_up(rp, c.centre) : inf;
       out.clusters.push_back(c);
       i = j;
     }

@@ -30,6 +30,15 @@ mesh::ProceduralMesh torus() {
   return mesh::make_procedural(p);
 }
 
+// The 64 x 32 unit sphere moved 600 units from the origin: coordinates far larger than a
+// cluster, so that the balls' rounding is the coordinates' size.
+const glm::dvec3 kFarOffset(300.0, -200.0, 500.0);
+mesh::ProceduralMesh far_sphere() {
+  mesh::ProceduralMesh pm = sphere(1.0, 64, 32);
+  for (glm::dvec3& p : pm.mesh.positions) p += kFarOffset;
+  return pm;
+}
+
 // A light and an eye per config: directional (even) or point (odd) light, orthographic
 // (config % 4 < 2) or perspective eye, both turning with the config; the point light and the
 // eye at `distance` from the origin (near: the clusters' position balls matter).
@@ -49,7 +58,7 @@ std::pair<ObjectLight, ObjectEye> light_and_eye(int config, double distance) {
 
 TEST_CASE("search clusters hold every triangle once, inside balls that hold their vertices") {
   for (const mesh::ProceduralMesh& pm :
-       {sphere(1.0, 64, 32), ellipsoid({1, 0.7, 0.5}, 96, 48), torus()}) {
+       {sphere(1.0, 64, 32), ellipsoid({1, 0.7, 0.5}, 96, 48), torus(), far_sphere()}) {
     const mesh::TriangleMesh& m = pm.mesh;
     const SearchClusters sc = build_search_clusters(m);
     REQUIRE(!sc.clusters.empty());
@@ -83,15 +92,17 @@ TEST_CASE("search clusters hold every triangle once, inside balls that hold thei
 }
 
 TEST_CASE("the search that skips clusters keeps every point and every counter") {
-  // Smooth surfaces, a sphere of radius 50 (the bound's margins are relative, not absolute),
+  // Smooth surfaces, a sphere of radius 50 (the bound's margins are relative, not absolute)
+  // and one 600 units from the origin (the balls' rounding is the coordinates' size),
   // directional and point lights, orthographic and perspective eyes near and far, residual
   // thresholds down to 0.02 (kept points' residuals near the threshold, where a bound that is
   // not a true one would drop them), and 1 and 3 threads: the points are bit-identical and the
   // counters equal, residual_cluster (the skipped, counted in residual_bound) aside.
-  mesh::ProceduralMesh big = sphere(50.0, 64, 32);
-  const mesh::ProceduralMesh meshes[] = {sphere(1.0, 64, 32), sphere(1.0, 160, 80),
-                                         ellipsoid({1, 0.7, 0.5}, 96, 48), torus(), std::move(big)};
-  const double scale[] = {1, 1, 1, 1, 50};
+  const mesh::ProceduralMesh meshes[] = {
+      sphere(1.0, 64, 32),  sphere(1.0, 160, 80), ellipsoid({1, 0.7, 0.5}, 96, 48), torus(),
+      sphere(50.0, 64, 32), far_sphere()};
+  const double scale[] = {1, 1, 1, 1, 50, 1};
+  const glm::dvec3 offset[] = {{}, {}, {}, {}, {}, kFarOffset};
   ThreadPool one(1), three(3);
   int64_t triangles = 0, skipped = 0, points = 0, every_vertex = 0, fewer_vertices = 0;
   for (size_t s = 0; s < std::size(meshes); ++s) {
@@ -100,7 +111,8 @@ TEST_CASE("the search that skips clusters keeps every point and every counter") 
     REQUIRE(!sc.clusters.empty());
     const PrincipalFrames frames = frames_from_truth(pm);
     for (int config = 0; config < 32; ++config) {
-      const auto [l, e] = light_and_eye(config, scale[s] * (config < 16 ? 4.0 : 1.6));
+      auto [l, e] = light_and_eye(config, scale[s] * (config < 16 ? 4.0 : 1.6));
+      l.position += offset[s], e.position += offset[s];
       SpecularPointOptions o;
       o.max_relative_residual = config % 3 == 0 ? 0.25 : config % 3 == 1 ? 0.05 : 0.02;
       o.ridges = config % 8 >= 4;
