@@ -24,7 +24,7 @@
 //    side) crossed with the cells of a cube map over the triangles' mean normals (4 x 4 a
 //    face), in the order of (cell, cube-map cell): a function of the mesh alone.
 //  - No clusters (an empty SearchClusters, which the search ignores) for a mesh of more than
-//    2^18 triangles, or whose clusters would hold fewer than 16 triangles on average (a scan's
+//    2^18 triangles, or whose clusters would hold fewer than 20 triangles on average (a scan's
 //    noisy normals spread a cell's triangles over many cube-map cells: each cluster's test
 //    would then cost about what it saves).
 #pragma once
